@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// callipack-cli: batch jobs on Callipack projects. `callipack-cli help` lists the subcommands.
+#include "cli.h"
+
+#include <callipack/plugins/plugin_registry.h>
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <cstdio>
+
+namespace {
+
+struct Subcommand {
+    const char *name;
+    int (*run)(callipack::cli::Context &);
+    const char *summary;
+};
+
+const Subcommand subcommands[] = {
+    {"plugins", callipack::cli::runPlugins, "list the stage plugins found, with status and errors"},
+    {"new", callipack::cli::runNew, "make a project from a container (or photo) and a word"},
+    {"render", callipack::cli::runRender, "draw a project to SVG or PNG with its glyph styles"},
+    {"segment", callipack::cli::runSegment, "extract a container from a photo and strokes (§3.1)"},
+    {"subdivide", callipack::cli::runSubdivide, "divide a container among the letters (§3.2)"},
+    {"pack", callipack::cli::runPack, "run every stage: container and word to a packing"},
+};
+
+void printUsage(FILE *to)
+{
+    QTextStream out(to);
+    out << "Usage: callipack-cli <subcommand> [options]\n\n"
+           "Calligraphic packing from the command line (Xu & Kaplan, GI 2007).\n\nSubcommands:\n";
+    for (const Subcommand &s : subcommands)
+        out << "  " << QString::fromLatin1(s.name).leftJustified(10) << ' ' << s.summary << '\n';
+    out << "\n`callipack-cli <subcommand> --help` describes its options.\n";
+}
+
+} // namespace
+
+int main(int argc, char *argv[])
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("Callipack"));
+    QCoreApplication::setApplicationName(QStringLiteral("callipack"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(CALLIPACK_VERSION));
+
+    QStringList args = QCoreApplication::arguments();
+    if (args.size() < 2 || args[1] == QLatin1String("help") || args[1] == QLatin1String("--help")
+        || args[1] == QLatin1String("-h")) {
+        printUsage(args.size() < 2 ? stderr : stdout);
+        return args.size() < 2 ? callipack::cli::ExitUsage : callipack::cli::ExitOk;
+    }
+    if (args[1] == QLatin1String("--version")) {
+        QTextStream(stdout) << "callipack-cli " << CALLIPACK_VERSION << '\n';
+        return 0;
+    }
+    const QString name = args[1];
+    for (const Subcommand &s : subcommands) {
+        if (name != QLatin1String(s.name))
+            continue;
+        callipack::plugins::PluginRegistry registry;
+        registry.discover();
+        args.removeAt(1);
+        args[0] = QStringLiteral("callipack-cli ") + name;
+        callipack::cli::Context context{args, registry};
+        return s.run(context);
+    }
+    callipack::cli::fail(callipack::cli::ExitUsage,
+                         QStringLiteral("unknown subcommand '%1' (see callipack-cli help)").arg(name));
+    return callipack::cli::ExitUsage;
+}

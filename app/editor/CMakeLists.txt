@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# callipack: the Qt Widgets editor (main window, canvas, tools, docks).
+
+# Everything but main.cpp: tests/app compiles the window from these same sources (one target
+# per folder, so no library target here). Read them with
+#   get_target_property(<var> callipack CALLIPACK_WINDOW_SOURCES)
+set(window_sources
+  canvas_scene.h
+  canvas_scene.cpp
+  canvas_tool.h
+  canvas_view.h
+  canvas_view.cpp
+  container_overlay.h
+  container_overlay.cpp
+  letter_item.h
+  letter_item.cpp
+  main_window.h
+  main_window.cpp
+  move_letter_tool.h
+  move_letter_tool.cpp
+  plugins_dialog.h
+  plugins_dialog.cpp
+)
+list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+
+add_executable(callipack main.cpp ${window_sources})
+target_link_libraries(callipack PRIVATE Callipack::Core Qt6::Widgets)
+target_compile_definitions(callipack PRIVATE CALLIPACK_VERSION="${PROJECT_VERSION}")
+callipack_set_warnings(callipack)
+set_target_properties(callipack PROPERTIES
+  CALLIPACK_WINDOW_SOURCES "${window_sources}"
+  CALLIPACK_WINDOW_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+install(TARGETS callipack RUNTIME DESTINATION bin)

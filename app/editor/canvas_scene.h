@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/model/project.h>
+
+#include <QGraphicsScene>
+#include <QPointer>
+#include <QVector>
+
+class QGraphicsPathItem;
+class QGraphicsPixmapItem;
+class QGraphicsRectItem;
+
+namespace callipack::geometry { class GlyphProvider; }
+
+namespace callipack::app {
+
+class LetterItem;
+
+/// The canvas's scene, built from a project and kept in step with its change signals. Layers,
+/// bottom to top: paper, photo, container, subregions, warped glyphs, letters. The scene is a
+/// view of the model, never the model: nothing here edits the project.
+class CanvasScene : public QGraphicsScene
+{
+    Q_OBJECT
+public:
+    /// The layers, each a parent item that can be hidden as a whole.
+    enum class Layer { Photo, Container, Subregions, Glyphs, Letters };
+
+    /// A scene showing nothing until setProject(); `glyphs` outlines the letters (may be null:
+    /// letters are then drawn with the application font).
+    explicit CanvasScene(const geometry::GlyphProvider *glyphs, QObject *parent = nullptr);
+    ~CanvasScene() override;
+
+    /// Shows a project (or nothing, for nullptr) and follows its signals.
+    void setProject(const model::Project *project);
+    const model::Project *project() const { return m_project; }
+
+    /// The rectangle of the drawing: the container's (or photo's) pixel rectangle.
+    QRectF drawingRect() const { return m_drawingRect; }
+
+    /// Shows or hides a layer.
+    void setLayerVisible(Layer layer, bool visible);
+    bool isLayerVisible(Layer layer) const;
+
+    /// The photo item (its pixmap is null when the project has no photo).
+    QGraphicsPixmapItem *photoItem() const { return m_photo; }
+    /// The container item (its pixmap is null when the project has no container).
+    QGraphicsPixmapItem *containerItem() const { return m_container; }
+    /// One item per letter, in letter order.
+    const QVector<LetterItem *> &letterItems() const { return m_letters; }
+    /// One outline item per subregion, in subregions() order.
+    const QVector<QGraphicsPathItem *> &subregionItems() const { return m_subregions; }
+    /// One outline item per warped glyph, in glyphs() order.
+    const QVector<QGraphicsPathItem *> &glyphItems() const { return m_glyphs; }
+
+    /// The index of the topmost letter whose glyph box contains a scene point, or -1.
+    int letterAt(const QPointF &scenePos) const;
+
+Q_SIGNALS:
+    /// The drawing's rectangle changed (a new photo or container): views may want to fit.
+    void drawingRectChanged(const QRectF &rect);
+
+private:
+    void onChanged(model::Project::Parts parts);
+    void onLetterChanged(int letter);
+    void rebuildImages();
+    void syncLetters();
+    void rebuildSubregions();
+    void rebuildGlyphs();
+    void updateDrawingRect();
+    QGraphicsItem *layerItem(Layer layer) const;
+
+    const geometry::GlyphProvider *m_glyphProvider;
+    QPointer<const model::Project> m_project;
+    QVector<QMetaObject::Connection> m_connections;
+
+    QRectF m_drawingRect;
+    QGraphicsRectItem *m_paper = nullptr;
+    QGraphicsItem *m_layers[5] = {};
+    QGraphicsPixmapItem *m_photo = nullptr;
+    QGraphicsPixmapItem *m_container = nullptr;
+    QVector<QGraphicsPathItem *> m_subregions;
+    QVector<QGraphicsPathItem *> m_glyphs;
+    QVector<LetterItem *> m_letters;
+};
+
+} // namespace callipack::app

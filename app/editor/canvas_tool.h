@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <QPointF>
+#include <Qt>
+
+class QMouseEvent;
+
+namespace callipack::app {
+
+class CanvasView;
+
+/// What the canvas does with the left mouse button: one tool at a time (move letters now;
+/// strokes, constraint curves and node editing later). A tool reads the model through the
+/// scene and changes it only by pushing undo commands. Positions are in scene coordinates
+/// (the container's pixel frame).
+class CanvasTool
+{
+public:
+    virtual ~CanvasTool() = default;
+    /// A button went down on the canvas; true when the tool took the event.
+    virtual bool mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) = 0;
+    /// The mouse moved (with or without a button); true when the tool took the event.
+    virtual bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) = 0;
+    /// A button went up; true when the tool took the event.
+    virtual bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) = 0;
+    /// Abandons a gesture in progress (Escape, focus loss, the tool being switched off).
+    virtual void cancel(CanvasView *view) = 0;
+    /// The cursor the tool shows when idle.
+    virtual Qt::CursorShape idleCursor() const { return Qt::ArrowCursor; }
+};
+
+} // namespace callipack::app

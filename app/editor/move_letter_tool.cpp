@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "move_letter_tool.h"
+
+#include "canvas_scene.h"
+#include "canvas_view.h"
+#include "letter_item.h"
+
+#include <callipack/commands/project_commands.h>
+#include <callipack/model/project.h>
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QUndoStack>
+
+namespace callipack::app {
+
+MoveLetterTool::MoveLetterTool(model::Project *project, QUndoStack *stack, CanvasScene *scene)
+    : m_project(project), m_stack(stack), m_scene(scene)
+{
+}
+
+bool MoveLetterTool::mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+{
+    if (event->button() != Qt::LeftButton)
+        return false;
+    if (m_letter >= 0) {
+        // The release of the last drag never arrived (a popup took the mouse): end it there.
+        if (m_dragging)
+            push(m_lastPosition, false);
+        m_letter = -1;
+        m_dragging = false;
+    }
+    const int letter = m_scene->letterAt(scenePos);
+    if (letter < 0 || letter >= m_project->letters().size())
+        return false;
+    m_letter = letter;
+    m_dragging = false;
+    m_pressViewPos = event->position().toPoint();
+    m_pressScenePos = scenePos;
+    m_startSeed = m_project->letters().at(letter).seed.position;
+    m_lastPosition = m_startSeed;
+    view->viewport()->setCursor(Qt::ClosedHandCursor);
+    return true;
+}
+
+bool MoveLetterTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+{
+    if (m_letter < 0) {
+        const int letter = m_scene->letterAt(scenePos);
+        setHovered(letter);
+        view->viewport()->setCursor(letter >= 0 ? Qt::OpenHandCursor : idleCursor());
+        return false;
+    }
+    if (!m_dragging) {
+        const QPoint travel = event->position().toPoint() - m_pressViewPos;
+        if (travel.manhattanLength() < QApplication::startDragDistance())
+            return true;
+        m_dragging = true;
+    }
+    m_lastPosition = m_startSeed + (scenePos - m_pressScenePos);
+    push(m_lastPosition, false);
+    return true;
+}
+
+bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+{
+    if (m_letter < 0 || event->button() != Qt::LeftButton)
+        return false;
+    if (m_dragging)
+        push(m_startSeed + (scenePos - m_pressScenePos), true);
+    m_letter = -1;
+    m_dragging = false;
+    view->viewport()->setCursor(m_scene->letterAt(scenePos) >= 0 ? Qt::OpenHandCursor
+                                                                  : idleCursor());
+    return true;
+}
+
+void MoveLetterTool::cancel(CanvasView *view)
+{
+    if (m_letter >= 0 && m_dragging)
+        push(m_startSeed, true); // back where it began: the merged command turns obsolete
+    m_letter = -1;
+    m_dragging = false;
+    setHovered(-1);
+    if (view)
+        view->viewport()->setCursor(idleCursor());
+}
+
+void MoveLetterTool::push(const QPointF &position, bool commit)
+{
+    if (m_letter < 0 || m_letter >= m_project->letters().size())
+        return;
+    m_stack->push(new commands::MoveLetterCommand(m_project, m_letter, position, commit));
+}
+
+void MoveLetterTool::setHovered(int letter)
+{
+    if (letter == m_hovered)
+        return;
+    const auto &items = m_scene->letterItems();
+    if (m_hovered >= 0 && m_hovered < items.size())
+        items[m_hovered]->setHighlighted(false);
+    m_hovered = letter;
+    if (m_hovered >= 0 && m_hovered < items.size())
+        items[m_hovered]->setHighlighted(true);
+}
+
+} // namespace callipack::app

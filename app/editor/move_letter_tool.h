@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include "canvas_tool.h"
+
+#include <QPoint>
+
+class QUndoStack;
+
+namespace callipack::model { class Project; }
+
+namespace callipack::app {
+
+class CanvasScene;
+
+/// Drags letters by their seeds. Every mouse move pushes a MoveLetterCommand with
+/// commit = false and the release pushes commit = true, so the stack merges the whole drag into
+/// one history entry; Escape puts the letter back (the merged command becomes obsolete).
+class MoveLetterTool : public CanvasTool
+{
+public:
+    /// A tool editing `project` through `stack`, finding letters in `scene`.
+    MoveLetterTool(model::Project *project, QUndoStack *stack, CanvasScene *scene);
+
+    bool mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    void cancel(CanvasView *view) override;
+
+    /// The letter being dragged, or -1.
+    int activeLetter() const { return m_letter; }
+
+private:
+    void push(const QPointF &position, bool commit);
+    void setHovered(int letter);
+
+    model::Project *m_project;
+    QUndoStack *m_stack;
+    CanvasScene *m_scene;
+
+    int m_letter = -1;       // the letter under the press, while the button is down
+    int m_hovered = -1;
+    bool m_dragging = false; // moved past the drag distance: commands are being pushed
+    QPoint m_pressViewPos;
+    QPointF m_pressScenePos;
+    QPointF m_startSeed;
+    QPointF m_lastPosition;
+};
+
+} // namespace callipack::app

@@ -1,0 +1,80 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# callipack-core: the document model, undo commands, stage interfaces, plugin registry,
+# project files, glyph outlines and export. Qt6::Gui only — never Widgets.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+
+add_library(callipack-core SHARED)
+add_library(Callipack::Core ALIAS callipack-core)
+
+target_sources(callipack-core PRIVATE
+  # model
+  include/callipack/core_export.h
+  include/callipack/model/types.h
+  include/callipack/model/project.h
+  include/callipack/model/document.h
+  src/model/document.cpp
+  src/model/types.cpp
+  src/model/project.cpp
+  # commands
+  include/callipack/commands/command_ids.h
+  include/callipack/commands/value_command.h
+  include/callipack/commands/project_commands.h
+  src/commands/project_commands.cpp
+  # stages
+  include/callipack/stages/progress.h
+  include/callipack/stages/parameters.h
+  include/callipack/stages/stage_error.h
+  include/callipack/stages/segmenter.h
+  include/callipack/stages/subdivider.h
+  include/callipack/stages/warper.h
+  include/callipack/stages/matcher.h
+  include/callipack/stages/render_style.h
+  src/stages/progress.cpp
+  src/stages/parameters.cpp
+  src/stages/stage_error.cpp
+  src/stages/render_style.cpp
+  # plugins
+  include/callipack/plugins/plugin_info.h
+  include/callipack/plugins/plugin_registry.h
+  src/plugins/plugin_info.cpp
+  src/plugins/plugin_registry.cpp
+  # geometry
+  include/callipack/geometry/glyph_provider.h
+  include/callipack/geometry/path_utils.h
+  src/geometry/glyph_provider.cpp
+  src/geometry/path_utils.cpp
+  # io
+  include/callipack/io/image_io.h
+  src/io/json_reader.h
+  include/callipack/io/project_file.h
+  include/callipack/io/drawing.h
+  include/callipack/io/svg_writer.h
+  include/callipack/io/container_image.h
+  include/callipack/io/seeds_file.h
+  src/io/container_image.cpp
+  src/io/seeds_file.cpp
+  src/io/image_io.cpp
+  src/io/json_reader.cpp
+  src/io/project_file.cpp
+  src/io/drawing.cpp
+  src/io/svg_writer.cpp
+)
+
+target_include_directories(callipack-core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(callipack-core PRIVATE CALLIPACK_CORE_BUILDING
+  CALLIPACK_VERSION="${PROJECT_VERSION}"
+  CALLIPACK_PLUGIN_SUBDIR="${CALLIPACK_PLUGIN_SUBDIR}")
+target_link_libraries(callipack-core
+  PUBLIC Qt6::Core Qt6::Gui
+  PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG)
+callipack_set_warnings(callipack-core)
+set_target_properties(callipack-core PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  OUTPUT_NAME callipack-core)
+
+install(TARGETS callipack-core EXPORT CallipackTargets
+  LIBRARY DESTINATION lib NAMELINK_SKIP)

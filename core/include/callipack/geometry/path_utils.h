@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/core_export.h>
+#include <callipack/model/types.h>
+
+#include <QPainterPath>
+#include <QPolygonF>
+#include <QTransform>
+#include <QVector>
+
+namespace callipack::geometry {
+
+/// Flattens a path into closed polylines, one per subpath, each within `tolerance` of the
+/// curves (adaptive subdivision of the cubics). The closing point is not repeated.
+CALLIPACK_CORE_EXPORT QVector<QPolygonF> flattenPath(const QPainterPath &path, double tolerance);
+/// Signed area of a closed polygon (shoelace), positive when counter-clockwise in y-up axes.
+CALLIPACK_CORE_EXPORT double signedArea(const QPolygonF &polygon);
+/// For each contour, how many other contours contain it (by a point test).
+CALLIPACK_CORE_EXPORT QVector<int> nestingDepths(const QVector<QPolygonF> &contours);
+/// Number of contours nested in an odd number of others: the holes of a glyph.
+CALLIPACK_CORE_EXPORT int holeCount(const QVector<QPolygonF> &contours);
+/// The transform placing an em-unit glyph at a seed: scale 1 = 100 px per em, rotation by the
+/// seed's angle (degrees, clockwise on screen), the glyph's centre `centre` (em units) on the
+/// seed position.
+CALLIPACK_CORE_EXPORT QTransform seedTransform(const model::Seed &seed, const QPointF &centre);
+
+} // namespace callipack::geometry

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/core_export.h>
+#include <callipack/model/project.h>
+#include <callipack/stages/render_style.h>
+
+#include <QImage>
+#include <QPainterPath>
+#include <QSize>
+#include <QStringList>
+#include <QVector>
+
+#include <optional>
+
+class QPainter;
+
+namespace callipack::geometry { class GlyphProvider; }
+namespace callipack::plugins { class PluginRegistry; }
+
+namespace callipack::io {
+
+/// One letter as drawn: the paths its RenderStyle produced, and what it shows.
+struct DrawnGlyph {
+    int letter = -1;
+    char32_t letterCharacter = 0; ///< the letter of the word
+    char32_t glyphCharacter = 0;  ///< the character drawn (after the case choice)
+    QString fontFamily;
+    bool warped = false;          ///< false: the unwarped glyph at its seed (before matching)
+    QVector<stages::StyledPath> paths;
+};
+
+/// A subregion as drawn.
+struct DrawnSubregion {
+    int letter = -1;
+    QPainterPath path;
+};
+
+/// Everything the canvas and the exporters draw, in the container's pixel frame.
+struct Drawing {
+    QSize size;                         ///< the container's (or photo's) pixel size
+    QImage container;                   ///< may be null
+    QVector<DrawnSubregion> subregions;
+    QVector<DrawnGlyph> glyphs;
+};
+
+/// Which layers to draw.
+struct DrawingLayers {
+    bool container = true;
+    bool subregions = false;
+    bool glyphs = true;
+};
+
+/// Builds the drawing of a project: each letter's warped glyph (or, before matching, its glyph
+/// at its seed in the first candidate typeface that has it) rendered by the letter's style
+/// plugin. nullopt with *error when a style plugin is missing or fails, or a character has no
+/// glyph in any candidate typeface.
+CALLIPACK_CORE_EXPORT std::optional<Drawing>
+buildDrawing(const model::ProjectData &project, const plugins::PluginRegistry &registry,
+             const geometry::GlyphProvider &glyphs, QString *error);
+
+/// Paints a drawing with a QPainter whose coordinates are the container's pixel frame.
+CALLIPACK_CORE_EXPORT void paintDrawing(QPainter &painter, const Drawing &drawing,
+                                        const DrawingLayers &layers);
+
+/// The outline of the container's inside (black pixels) as a path of pixel squares merged into
+/// runs, in the pixel frame.
+CALLIPACK_CORE_EXPORT QPainterPath containerPath(const QImage &container);
+
+} // namespace callipack::io

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/core_export.h>
+#include <callipack/model/types.h>
+
+#include <QByteArray>
+#include <QString>
+#include <QVector>
+
+#include <optional>
+
+namespace callipack::io {
+
+/// Parses a seeds file: `[{"x": …, "y": …, "angle": degrees, "scale": …}, …]`, one entry per
+/// letter in the container's pixel frame; angle defaults to 0 and scale to 1. nullopt with
+/// *error naming the bad entry, or when the count is not `letterCount`.
+CALLIPACK_CORE_EXPORT std::optional<QVector<model::Seed>> parseSeeds(const QByteArray &json,
+                                                                     int letterCount, QString *error);
+/// The seeds as such a file.
+CALLIPACK_CORE_EXPORT QByteArray serializeSeeds(const QVector<model::Seed> &seeds);
+
+} // namespace callipack::io

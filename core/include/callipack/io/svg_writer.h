@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/core_export.h>
+#include <callipack/io/drawing.h>
+
+#include <QByteArray>
+#include <QColor>
+#include <QString>
+
+namespace callipack::io {
+
+/// How a drawing becomes SVG.
+struct SvgOptions {
+    DrawingLayers layers;
+    QColor background = Qt::white; ///< invalid for a transparent background
+};
+
+/// An SVG document with viewBox "0 0 W H" (the container's pixel frame): the container layer
+/// `<g id="container">`, subregions as `<path class="subregion" data-index="i">` in
+/// `<g id="subregions">`, and glyphs in `<g id="glyphs">`, one
+/// `<g class="glyph" data-index data-letter data-glyph data-font>` per letter holding its paths.
+CALLIPACK_CORE_EXPORT QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options);
+/// SVG path data for a path ("M x y L … C … Z"), numbers with at most 3 decimals.
+CALLIPACK_CORE_EXPORT QByteArray svgPathData(const QPainterPath &path);
+/// Writes svgDocument() atomically.
+CALLIPACK_CORE_EXPORT bool writeSvg(const Drawing &drawing, const SvgOptions &options,
+                                    const QString &fileName, QString *error);
+
+} // namespace callipack::io

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/core_export.h>
+#include <callipack/model/types.h>
+
+#include <QImage>
+#include <QMap>
+#include <QObject>
+#include <QStringList>
+
+namespace callipack::model {
+
+/// Everything a Callipack document holds, as one value (what a project file stores).
+///
+/// Conventions: all geometry is in the container's pixel frame (x right, y down). The container
+/// is an 8-bit grey image, 0 (black) inside and 255 (white) outside — the paper's black shape on
+/// white. The object mask is 8-bit grey, 255 object and 0 background, unblurred (§3.1).
+/// `subregions` and `glyphs` are keyed by their `letter` index.
+struct CALLIPACK_CORE_EXPORT ProjectData {
+    QImage sourceImage;              ///< the photo, RGB32 or ARGB32; may be null
+    QVector<Stroke> strokes;         ///< fg/bg marks on the photo
+    QImage objectMask;               ///< segmentation result (Grayscale8); may be null
+    ContainerSettings containerSettings;
+    QImage container;                ///< bi-level container (Grayscale8, 0 inside); may be null
+    QVector<Letter> letters;         ///< the word, one entry per code point
+    QVector<ConstraintCurve> constraints;
+    QVector<Subregion> subregions;
+    QVector<WarpedGlyph> glyphs;
+    QStringList typefaces;           ///< candidate font families (§3.4), in preference order
+    bool tryLowerCase = true;        ///< candidates include lower-case glyphs
+    bool tryUpperCase = true;        ///< candidates include upper-case glyphs
+    QMap<QString, QVariantMap> stageParameters; ///< per plugin id, values overriding defaults
+
+    ProjectData();
+    /// The word the letters spell.
+    QString text() const;
+    friend CALLIPACK_CORE_EXPORT bool operator==(const ProjectData &a, const ProjectData &b);
+    friend bool operator!=(const ProjectData &a, const ProjectData &b) { return !(a == b); }
+};
+
+/// The paper's four typefaces (§3.4): URW Bookman, Bitstream Vera Sans, Courier (as Nimbus Mono
+/// PS) and DejaVu Serif.
+CALLIPACK_CORE_EXPORT QStringList defaultTypefaces();
+
+/// Letters for a word: one per code point, seeds laid out on a line, default style.
+CALLIPACK_CORE_EXPORT QVector<Letter> lettersForText(const QString &text);
+
+/// Normalises an image to the format the model stores for that role.
+CALLIPACK_CORE_EXPORT QImage normalizedPhoto(const QImage &image);
+/// 8-bit grey, every pixel 0 or 255.
+CALLIPACK_CORE_EXPORT QImage normalizedContainer(const QImage &image);
+/// 8-bit grey.
+CALLIPACK_CORE_EXPORT QImage normalizedMask(const QImage &image);
+
+/// The document: owns a ProjectData and tells views what changed. Edits from the user go through
+/// the commands in callipack/commands; this class only applies them and emits signals.
+class CALLIPACK_CORE_EXPORT Project : public QObject
+{
+    Q_OBJECT
+public:
+    enum class Part {
+        SourceImage = 0x1,
+        Strokes = 0x2,
+        ObjectMask = 0x4,
+        Container = 0x8,
+        Letters = 0x10,
+        Constraints = 0x20,
+        Subregions = 0x40,
+        Glyphs = 0x80,
+        Candidates = 0x100, ///< typefaces and cases
+        StageParameters = 0x200,
+        All = 0x3ff
+    };
+    Q_DECLARE_FLAGS(Parts, Part)
+    Q_FLAG(Parts)
+
+    explicit Project(QObject *parent = nullptr);
+    explicit Project(ProjectData data, QObject *parent = nullptr);
+
+    /// The whole document as a value.
+    const ProjectData &data() const { return m_data; }
+    /// Replaces the whole document; emits changed(All).
+    void setData(ProjectData data);
+    /// Copies the named parts from data (e.g. Letters | Subregions after a stage run) and emits
+    /// changed(parts). Letters covers the letters; Candidates covers typefaces and cases.
+    void assignParts(const ProjectData &data, Parts parts);
+
+    const QImage &sourceImage() const { return m_data.sourceImage; }
+    /// Sets the photo (normalised with normalizedPhoto).
+    void setSourceImage(const QImage &image);
+
+    const QVector<Stroke> &strokes() const { return m_data.strokes; }
+    void setStrokes(const QVector<Stroke> &strokes);
+    /// Inserts a stroke at index (0 ≤ index ≤ count).
+    void insertStroke(int index, const Stroke &stroke);
+    /// Removes the stroke at index.
+    void removeStroke(int index);
+
+    const QImage &objectMask() const { return m_data.objectMask; }
+    void setObjectMask(const QImage &mask);
+
+    const ContainerSettings &containerSettings() const { return m_data.containerSettings; }
+    void setContainerSettings(const ContainerSettings &settings);
+
+    const QImage &container() const { return m_data.container; }
+    /// Sets the bi-level container (normalised with normalizedContainer).
+    void setContainer(const QImage &container);
+
+    const QVector<Letter> &letters() const { return m_data.letters; }
+    QString text() const { return m_data.text(); }
+    /// Replaces the letters; subregions and glyphs that name a letter no longer there are dropped.
+    void setLetters(const QVector<Letter> &letters);
+    void setSeed(int letter, const Seed &seed);
+    void setStyle(int letter, const GlyphStyle &style);
+
+    const QVector<ConstraintCurve> &constraints() const { return m_data.constraints; }
+    void setConstraints(const QVector<ConstraintCurve> &constraints);
+    void insertConstraint(int index, const ConstraintCurve &curve);
+    void removeConstraint(int index);
+
+    const QVector<Subregion> &subregions() const { return m_data.subregions; }
+    void setSubregions(const QVector<Subregion> &subregions);
+    /// Index into subregions() of the subregion of a letter, or -1.
+    int subregionIndexOf(int letter) const;
+    /// Sets the path of the subregion at index.
+    void setSubregionPath(int index, const QPainterPath &path);
+
+    const QVector<WarpedGlyph> &glyphs() const { return m_data.glyphs; }
+    void setGlyphs(const QVector<WarpedGlyph> &glyphs);
+    /// Index into glyphs() of the glyph of a letter, or -1.
+    int glyphIndexOf(int letter) const;
+    /// Replaces the glyph at index.
+    void setGlyph(int index, const WarpedGlyph &glyph);
+
+    const QStringList &typefaces() const { return m_data.typefaces; }
+    void setCandidateSettings(const QStringList &typefaces, bool lower, bool upper);
+
+    /// Parameter overrides for a plugin id (empty when none).
+    QVariantMap stageParameters(const QString &pluginId) const;
+    void setStageParameters(const QString &pluginId, const QVariantMap &values);
+
+Q_SIGNALS:
+    /// Some parts of the document changed.
+    void changed(callipack::model::Project::Parts parts);
+    /// One letter's seed or style changed (also covered by changed(Letters)).
+    void letterChanged(int letter);
+    /// One subregion's path changed (index into subregions()).
+    void subregionChanged(int index);
+    /// One glyph changed (index into glyphs()).
+    void glyphChanged(int index);
+
+private:
+    void dropOrphans();
+    ProjectData m_data;
+};
+
+} // namespace callipack::model
+
+Q_DECLARE_OPERATORS_FOR_FLAGS(callipack::model::Project::Parts)

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Value types of the Callipack document. They carry no behaviour beyond comparison so the
+// undo commands can store before/after copies and tests can compare them.
+#include <callipack/core_export.h>
+
+#include <QColor>
+#include <QPainterPath>
+#include <QPointF>
+#include <QPolygonF>
+#include <QString>
+#include <QVariantMap>
+#include <QVector>
+
+namespace callipack::model {
+
+/// Where and how a letter starts (§3.2): position in the container's pixel frame, angle in
+/// degrees (clockwise, y down), and a scale where 1 means one em = 100 px.
+struct Seed {
+    QPointF position;
+    double angle = 0.0;
+    double scale = 1.0;
+    friend bool operator==(const Seed &a, const Seed &b)
+    {
+        return a.position == b.position && a.angle == b.angle && a.scale == b.scale;
+    }
+    friend bool operator!=(const Seed &a, const Seed &b) { return !(a == b); }
+};
+
+/// How one glyph is drawn: a RenderStyle plugin id, its parameters, and the stroke-direction
+/// guide curves (§4) the designer drew for it, in the container's pixel frame.
+struct GlyphStyle {
+    QString styleId = QStringLiteral("style-solid");
+    QVariantMap parameters;
+    QVector<QPolygonF> guideCurves;
+    friend bool operator==(const GlyphStyle &a, const GlyphStyle &b)
+    {
+        return a.styleId == b.styleId && a.parameters == b.parameters
+            && a.guideCurves == b.guideCurves;
+    }
+    friend bool operator!=(const GlyphStyle &a, const GlyphStyle &b) { return !(a == b); }
+};
+
+/// One letter of the word: its character (one Unicode code point), its seed and the style its
+/// glyph is drawn with. The style lives with the letter so it survives re-matching.
+struct Letter {
+    char32_t character = U'a';
+    Seed seed;
+    GlyphStyle style;
+    friend bool operator==(const Letter &a, const Letter &b)
+    {
+        return a.character == b.character && a.seed == b.seed && a.style == b.style;
+    }
+    friend bool operator!=(const Letter &a, const Letter &b) { return !(a == b); }
+};
+
+/// A foreground or background mark the designer made on the photo (§3.1).
+struct Stroke {
+    enum class Kind { Foreground, Background };
+    Kind kind = Kind::Foreground;
+    double width = 8.0;
+    QPolygonF points;
+    friend bool operator==(const Stroke &a, const Stroke &b)
+    {
+        return a.kind == b.kind && a.width == b.width && a.points == b.points;
+    }
+    friend bool operator!=(const Stroke &a, const Stroke &b) { return !(a == b); }
+};
+
+/// A closed curve constraining the subdivision (§3.2, Fig. 5 and 6).
+struct ConstraintCurve {
+    enum class Kind { ForcedCluster, Exclusion };
+    Kind kind = Kind::ForcedCluster;
+    QPolygonF polygon;
+    friend bool operator==(const ConstraintCurve &a, const ConstraintCurve &b)
+    {
+        return a.kind == b.kind && a.polygon == b.polygon;
+    }
+    friend bool operator!=(const ConstraintCurve &a, const ConstraintCurve &b) { return !(a == b); }
+};
+
+/// The subregion R_i a letter's glyph is warped into: an editable closed path.
+struct Subregion {
+    int letter = -1;
+    QPainterPath path;
+    friend bool operator==(const Subregion &a, const Subregion &b)
+    {
+        return a.letter == b.letter && a.path == b.path;
+    }
+    friend bool operator!=(const Subregion &a, const Subregion &b) { return !(a == b); }
+};
+
+/// The cost terms of §3.4: Δ = αΔg + βΔo + γΔa.
+struct MatchCosts {
+    double shape = 0.0;       ///< Δg, mean χ² distance of shape contexts
+    double orientation = 0.0; ///< Δo = |θ|/π
+    double area = 0.0;        ///< Δa = 1 − A_w/A_r
+    double total = 0.0;       ///< Δ
+    friend bool operator==(const MatchCosts &a, const MatchCosts &b)
+    {
+        return a.shape == b.shape && a.orientation == b.orientation && a.area == b.area
+            && a.total == b.total;
+    }
+    friend bool operator!=(const MatchCosts &a, const MatchCosts &b) { return !(a == b); }
+};
+
+/// One glyph tried for a letter: a typeface, the character drawn (after the case choice), the
+/// best cyclic shift k of the correspondence and the costs at that shift.
+struct GlyphCandidate {
+    QString fontFamily;
+    char32_t glyph = U'a';
+    int shift = 0;
+    MatchCosts costs;
+    friend bool operator==(const GlyphCandidate &a, const GlyphCandidate &b)
+    {
+        return a.fontFamily == b.fontFamily && a.glyph == b.glyph && a.shift == b.shift
+            && a.costs == b.costs;
+    }
+    friend bool operator!=(const GlyphCandidate &a, const GlyphCandidate &b) { return !(a == b); }
+};
+
+/// The result of warping and matching one letter (§3.3–3.4).
+struct WarpedGlyph {
+    int letter = -1;
+    GlyphCandidate chosen;    ///< the candidate drawn
+    int sampleCount = 100;    ///< n, samples on C_i and R_i; the correspondence is (n, chosen.shift)
+    QPainterPath outline;     ///< the warped outline in the container frame (holes by odd-even)
+    bool handEdited = false;  ///< the designer edited the outline by hand
+    QVector<GlyphCandidate> candidates; ///< every candidate's best shift and cost, best first
+    friend bool operator==(const WarpedGlyph &a, const WarpedGlyph &b)
+    {
+        return a.letter == b.letter && a.chosen == b.chosen && a.sampleCount == b.sampleCount
+            && a.outline == b.outline && a.handEdited == b.handEdited
+            && a.candidates == b.candidates;
+    }
+    friend bool operator!=(const WarpedGlyph &a, const WarpedGlyph &b) { return !(a == b); }
+};
+
+/// Container extraction settings (§3.1): Gaussian blur σ in pixels and brightness threshold.
+struct ContainerSettings {
+    double blurSigma = 2.0;
+    int threshold = 128;
+    friend bool operator==(const ContainerSettings &a, const ContainerSettings &b)
+    {
+        return a.blurSigma == b.blurSigma && a.threshold == b.threshold;
+    }
+    friend bool operator!=(const ContainerSettings &a, const ContainerSettings &b) { return !(a == b); }
+};
+
+/// Printable form of a code point for messages: 'é' (U+00E9).
+CALLIPACK_CORE_EXPORT QString describeCodePoint(char32_t c);
+/// The string holding one code point.
+CALLIPACK_CORE_EXPORT QString codePointToString(char32_t c);
+/// The code points of a string, in order.
+CALLIPACK_CORE_EXPORT QVector<char32_t> codePointsOf(const QString &text);
+
+} // namespace callipack::model

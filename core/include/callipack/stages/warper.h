@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/stages/stage_error.h>
+
+#include <QPolygonF>
+#include <QVariantMap>
+#include <QVector>
+#include <QtPlugin>
+
+#include <memory>
+
+namespace callipack::stages {
+
+/// A glyph and the subregion it is to be warped into (§3.3).
+struct WarpInput {
+    QVector<QPolygonF> glyph;  ///< flattened closed contours of the glyph, holes included
+    QPolygonF region;          ///< the subregion R_i, flattened, container frame
+    int samples = 100;         ///< n, points placed evenly on C_i and R_i
+};
+
+/// One warp: the glyph mapped through the correspondence with a given shift.
+struct WarpOutput {
+    QVector<QPolygonF> outline; ///< the warped contours
+    QPolygonF sourcePoints;     ///< v_i, points on the original glyph used for matching
+    QPolygonF warpedPoints;     ///< w_i, the same points warped
+    double warpedArea = 0.0;    ///< A_w
+    double regionArea = 0.0;    ///< A_r
+    bool folded = false;        ///< a mapped piece folded over (the warp is not injective)
+};
+
+/// The work a warp shares across shifts, prepared once per (glyph, region) pair.
+class WarpPlan
+{
+public:
+    virtual ~WarpPlan() = default;
+    /// Number of distinct shifts k (normally n).
+    virtual int shiftCount() const = 0;
+    /// The warp for shift k in [0, shiftCount()). Safe to call from several threads at once.
+    virtual WarpOutput warp(int shift) const = 0;
+};
+
+/// Warps glyphs into subregions (convex partition + mean value coordinates, …).
+class Warper
+{
+public:
+    virtual ~Warper() = default;
+    /// Prepares the warps of one glyph into one region. Throws StageError when the input cannot
+    /// be warped (degenerate region, empty glyph).
+    virtual std::unique_ptr<WarpPlan> plan(const WarpInput &input,
+                                           const QVariantMap &parameters) const = 0;
+};
+
+} // namespace callipack::stages
+
+#define CALLIPACK_WARPER_IID "org.callipack.Warper/1.0"
+Q_DECLARE_INTERFACE(callipack::stages::Warper, CALLIPACK_WARPER_IID)

@@ -1,0 +1,421 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/commands/project_commands.h>
+
+#include <QCoreApplication>
+
+namespace callipack::commands {
+
+using model::Project;
+
+namespace {
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("callipack::commands", text);
+}
+
+QString letterName(const Project *project, int letter)
+{
+    return model::codePointToString(project->letters().at(letter).character);
+}
+
+model::Seed seedOf(const Project *project, int letter)
+{
+    Q_ASSERT(letter >= 0 && letter < project->letters().size());
+    return project->letters().at(letter).seed;
+}
+
+model::GlyphStyle styleOf(const Project *project, int letter)
+{
+    Q_ASSERT(letter >= 0 && letter < project->letters().size());
+    return project->letters().at(letter).style;
+}
+
+constexpr int noMerge = -1;
+
+int mergeId(CommandId id)
+{
+    return int(id);
+}
+
+} // namespace
+
+SetSourceImageCommand::SetSourceImageCommand(Project *project, const QImage &image, QUndoCommand *parent)
+    : ValueCommand(project, 0, project->sourceImage(), model::normalizedPhoto(image), true, noMerge,
+                   tr("Open photo"), parent)
+{
+}
+
+void SetSourceImageCommand::apply(const QImage &value)
+{
+    m_project->setSourceImage(value);
+}
+
+SetContainerCommand::SetContainerCommand(Project *project, const QImage &container, QUndoCommand *parent)
+    : ValueCommand(project, 0, project->container(), model::normalizedContainer(container), true,
+                   noMerge, tr("Set container"), parent)
+{
+}
+
+void SetContainerCommand::apply(const QImage &value)
+{
+    m_project->setContainer(value);
+}
+
+AddStrokeCommand::AddStrokeCommand(Project *project, const model::Stroke &stroke, QUndoCommand *parent)
+    : QUndoCommand(stroke.kind == model::Stroke::Kind::Foreground ? tr("Add foreground stroke")
+                                                                  : tr("Add background stroke"),
+                   parent),
+      m_project(project), m_stroke(stroke), m_index(project->strokes().size())
+{
+}
+
+void AddStrokeCommand::undo()
+{
+    m_project->removeStroke(m_index);
+}
+
+void AddStrokeCommand::redo()
+{
+    m_project->insertStroke(m_index, m_stroke);
+}
+
+RemoveStrokeCommand::RemoveStrokeCommand(Project *project, int index, QUndoCommand *parent)
+    : QUndoCommand(tr("Remove stroke"), parent), m_project(project),
+      m_stroke(project->strokes().at(index)), m_index(index)
+{
+}
+
+void RemoveStrokeCommand::undo()
+{
+    m_project->insertStroke(m_index, m_stroke);
+}
+
+void RemoveStrokeCommand::redo()
+{
+    m_project->removeStroke(m_index);
+}
+
+SetContainerSettingsCommand::SetContainerSettingsCommand(Project *project,
+                                                         const model::ContainerSettings &settings,
+                                                         const QImage &container, bool commit,
+                                                         QUndoCommand *parent)
+    : ValueCommand(project, 0, {project->containerSettings(), project->container()},
+                   {settings, model::normalizedContainer(container)}, commit,
+                   mergeId(CommandId::ContainerSettings), tr("Change blur and threshold"), parent)
+{
+}
+
+void SetContainerSettingsCommand::apply(const std::pair<model::ContainerSettings, QImage> &value)
+{
+    model::ProjectData data = m_project->data();
+    data.containerSettings = value.first;
+    data.container = value.second;
+    m_project->assignParts(data, Project::Part::Container);
+}
+
+SetTextCommand::SetTextCommand(Project *project, const QVector<model::Letter> &letters,
+                               QUndoCommand *parent)
+    : QUndoCommand(parent), m_project(project), m_before(project->data()), m_letters(letters)
+{
+    QString text;
+    for (const model::Letter &l : letters)
+        text += model::codePointToString(l.character);
+    setText(tr("Set word to \u201c%1\u201d").arg(text));
+}
+
+void SetTextCommand::undo()
+{
+    m_project->assignParts(m_before, Project::Part::Letters | Project::Part::Subregions
+                                         | Project::Part::Glyphs);
+}
+
+void SetTextCommand::redo()
+{
+    model::ProjectData after;
+    after.letters = m_letters;
+    m_project->assignParts(after, Project::Part::Letters | Project::Part::Subregions
+                                      | Project::Part::Glyphs);
+}
+
+MoveLetterCommand::MoveLetterCommand(Project *project, int letter, const QPointF &position,
+                                     bool commit, QUndoCommand *parent)
+    : ValueCommand(project, letter, seedOf(project, letter),
+                   [&] {
+                       model::Seed s = seedOf(project, letter);
+                       s.position = position;
+                       return s;
+                   }(),
+                   commit, mergeId(CommandId::MoveLetter),
+                   tr("Move letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
+{
+}
+
+void MoveLetterCommand::apply(const model::Seed &value)
+{
+    m_project->setSeed(m_target, value);
+}
+
+RotateLetterCommand::RotateLetterCommand(Project *project, int letter, double angle, bool commit,
+                                         QUndoCommand *parent)
+    : ValueCommand(project, letter, seedOf(project, letter),
+                   [&] {
+                       model::Seed s = seedOf(project, letter);
+                       s.angle = angle;
+                       return s;
+                   }(),
+                   commit, mergeId(CommandId::RotateLetter),
+                   tr("Rotate letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
+{
+}
+
+void RotateLetterCommand::apply(const model::Seed &value)
+{
+    m_project->setSeed(m_target, value);
+}
+
+ScaleLetterCommand::ScaleLetterCommand(Project *project, int letter, double scale, bool commit,
+                                       QUndoCommand *parent)
+    : ValueCommand(project, letter, seedOf(project, letter),
+                   [&] {
+                       model::Seed s = seedOf(project, letter);
+                       s.scale = scale;
+                       return s;
+                   }(),
+                   commit, mergeId(CommandId::ScaleLetter),
+                   tr("Scale letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
+{
+}
+
+void ScaleLetterCommand::apply(const model::Seed &value)
+{
+    m_project->setSeed(m_target, value);
+}
+
+AddConstraintCommand::AddConstraintCommand(Project *project, const model::ConstraintCurve &curve,
+                                           QUndoCommand *parent)
+    : QUndoCommand(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
+                       ? tr("Add forced cluster")
+                       : tr("Add exclusion"),
+                   parent),
+      m_project(project), m_curve(curve), m_index(project->constraints().size())
+{
+}
+
+void AddConstraintCommand::undo()
+{
+    m_project->removeConstraint(m_index);
+}
+
+void AddConstraintCommand::redo()
+{
+    m_project->insertConstraint(m_index, m_curve);
+}
+
+RemoveConstraintCommand::RemoveConstraintCommand(Project *project, int index, QUndoCommand *parent)
+    : QUndoCommand(project->constraints().at(index).kind == model::ConstraintCurve::Kind::ForcedCluster
+                       ? tr("Remove forced cluster")
+                       : tr("Remove exclusion"),
+                   parent),
+      m_project(project), m_curve(project->constraints().at(index)), m_index(index)
+{
+}
+
+void RemoveConstraintCommand::undo()
+{
+    m_project->insertConstraint(m_index, m_curve);
+}
+
+void RemoveConstraintCommand::redo()
+{
+    m_project->removeConstraint(m_index);
+}
+
+EditSubregionPathCommand::EditSubregionPathCommand(Project *project, int index,
+                                                   const QPainterPath &path, bool commit,
+                                                   QUndoCommand *parent)
+    : ValueCommand(project, index, project->subregions().at(index).path, path, commit,
+                   mergeId(CommandId::EditSubregionPath),
+                   tr("Edit subregion of \u2018%1\u2019")
+                       .arg(letterName(project, project->subregions().at(index).letter)),
+                   parent)
+{
+}
+
+void EditSubregionPathCommand::apply(const QPainterPath &value)
+{
+    m_project->setSubregionPath(m_target, value);
+}
+
+EditGlyphOutlineCommand::EditGlyphOutlineCommand(Project *project, int index,
+                                                 const QPainterPath &outline, bool commit,
+                                                 QUndoCommand *parent)
+    : ValueCommand(project, index, project->glyphs().at(index),
+                   [&] {
+                       model::WarpedGlyph g = project->glyphs().at(index);
+                       g.outline = outline;
+                       g.handEdited = true;
+                       return g;
+                   }(),
+                   commit, mergeId(CommandId::EditGlyphOutline),
+                   tr("Edit glyph of \u2018%1\u2019")
+                       .arg(letterName(project, project->glyphs().at(index).letter)),
+                   parent)
+{
+}
+
+void EditGlyphOutlineCommand::apply(const model::WarpedGlyph &value)
+{
+    m_project->setGlyph(m_target, value);
+}
+
+ChooseCandidateCommand::ChooseCandidateCommand(Project *project, int index,
+                                               const model::WarpedGlyph &glyph, QUndoCommand *parent)
+    : ValueCommand(project, index, project->glyphs().at(index), glyph, true, noMerge,
+                   tr("Use %1 \u2018%2\u2019 for \u2018%3\u2019")
+                       .arg(glyph.chosen.fontFamily, model::codePointToString(glyph.chosen.glyph),
+                            letterName(project, project->glyphs().at(index).letter)),
+                   parent)
+{
+}
+
+void ChooseCandidateCommand::apply(const model::WarpedGlyph &value)
+{
+    m_project->setGlyph(m_target, value);
+}
+
+SetGlyphStyleCommand::SetGlyphStyleCommand(Project *project, int letter, const QString &styleId,
+                                           const QVariantMap &parameters, QUndoCommand *parent)
+    : ValueCommand(project, letter, styleOf(project, letter),
+                   [&] {
+                       model::GlyphStyle s = styleOf(project, letter);
+                       s.styleId = styleId;
+                       s.parameters = parameters;
+                       return s;
+                   }(),
+                   true, noMerge,
+                   tr("Style \u2018%1\u2019 with %2").arg(letterName(project, letter), styleId), parent)
+{
+}
+
+void SetGlyphStyleCommand::apply(const model::GlyphStyle &value)
+{
+    m_project->setStyle(m_target, value);
+}
+
+SetStyleParameterCommand::SetStyleParameterCommand(Project *project, int letter, const QString &name,
+                                                   const QVariant &value, bool commit,
+                                                   QUndoCommand *parent)
+    : ValueCommand(project, letter, styleOf(project, letter),
+                   [&] {
+                       model::GlyphStyle s = styleOf(project, letter);
+                       s.parameters.insert(name, value);
+                       return s;
+                   }(),
+                   commit, mergeId(CommandId::StyleParameter),
+                   tr("Set %1 of \u2018%2\u2019").arg(name, letterName(project, letter)), parent)
+{
+}
+
+void SetStyleParameterCommand::apply(const model::GlyphStyle &value)
+{
+    m_project->setStyle(m_target, value);
+}
+
+AddGuideCurveCommand::AddGuideCurveCommand(Project *project, int letter, const QPolygonF &curve,
+                                           QUndoCommand *parent)
+    : ValueCommand(project, letter, styleOf(project, letter),
+                   [&] {
+                       model::GlyphStyle s = styleOf(project, letter);
+                       s.guideCurves.append(curve);
+                       return s;
+                   }(),
+                   true, noMerge, tr("Add guide curve to \u2018%1\u2019").arg(letterName(project, letter)),
+                   parent)
+{
+}
+
+void AddGuideCurveCommand::apply(const model::GlyphStyle &value)
+{
+    m_project->setStyle(m_target, value);
+}
+
+RemoveGuideCurveCommand::RemoveGuideCurveCommand(Project *project, int letter, int curve,
+                                                 QUndoCommand *parent)
+    : ValueCommand(project, letter, styleOf(project, letter),
+                   [&] {
+                       model::GlyphStyle s = styleOf(project, letter);
+                       Q_ASSERT(curve >= 0 && curve < s.guideCurves.size());
+                       s.guideCurves.removeAt(curve);
+                       return s;
+                   }(),
+                   true, noMerge,
+                   tr("Remove guide curve from \u2018%1\u2019").arg(letterName(project, letter)), parent)
+{
+}
+
+void RemoveGuideCurveCommand::apply(const model::GlyphStyle &value)
+{
+    m_project->setStyle(m_target, value);
+}
+
+namespace {
+// Merging compares targets by int; parameter sets of different plugins must not merge, so the
+// target is a stable hash of the plugin id (collisions only merge two form edits of the same
+// gesture, which the commit flag bounds anyway).
+int pluginTarget(const QString &pluginId)
+{
+    return int(qHash(pluginId, 0x5eed) & 0x7fffffff);
+}
+} // namespace
+
+SetStageParametersCommand::SetStageParametersCommand(Project *project, const QString &pluginId,
+                                                     const QVariantMap &values, bool commit,
+                                                     QUndoCommand *parent)
+    : ValueCommand(project, pluginTarget(pluginId), project->stageParameters(pluginId), values, commit,
+                   mergeId(CommandId::StageParameters), tr("Change %1 settings").arg(pluginId), parent),
+      m_pluginId(pluginId)
+{
+}
+
+void SetStageParametersCommand::apply(const QVariantMap &value)
+{
+    m_project->setStageParameters(m_pluginId, value);
+}
+
+SetCandidateSettingsCommand::SetCandidateSettingsCommand(Project *project, const QStringList &typefaces,
+                                                         bool lower, bool upper, QUndoCommand *parent)
+    : QUndoCommand(tr("Change candidate typefaces"), parent), m_project(project),
+      m_typefaces{project->data().typefaces, typefaces},
+      m_lower{project->data().tryLowerCase, lower}, m_upper{project->data().tryUpperCase, upper}
+{
+}
+
+void SetCandidateSettingsCommand::undo()
+{
+    m_project->setCandidateSettings(m_typefaces[0], m_lower[0], m_upper[0]);
+}
+
+void SetCandidateSettingsCommand::redo()
+{
+    m_project->setCandidateSettings(m_typefaces[1], m_lower[1], m_upper[1]);
+}
+
+StageRunCommand::StageRunCommand(Project *project, const QString &text, Project::Parts parts,
+                                 const model::ProjectData &result, QUndoCommand *parent)
+    : QUndoCommand(text, parent), m_project(project), m_parts(parts), m_before(project->data()),
+      m_after(result)
+{
+}
+
+void StageRunCommand::undo()
+{
+    m_project->assignParts(m_before, m_parts);
+}
+
+void StageRunCommand::redo()
+{
+    m_project->assignParts(m_after, m_parts);
+}
+
+} // namespace callipack::commands

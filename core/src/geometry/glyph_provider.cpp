@@ -1,0 +1,406 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/geometry/glyph_provider.h>
+
+#include <callipack/model/types.h>
+
+#include <fontconfig/fontconfig.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+
+#include <QFile>
+
+#include <map>
+#include <mutex>
+#include <tuple>
+#include <utility>
+
+namespace callipack::geometry {
+
+namespace {
+
+/// A face inside a font file (collections hold several).
+struct FaceLocation {
+    QString file;
+    int index = 0;
+    friend bool operator<(const FaceLocation &a, const FaceLocation &b)
+    {
+        return std::tie(a.file, a.index) < std::tie(b.file, b.index);
+    }
+};
+
+/// The outcome of looking a family up: a face, or the reason there is none.
+struct FamilyLookup {
+    std::optional<FaceLocation> face;
+    QString error;
+};
+
+const FcChar8 *fcString(const QByteArray &utf8)
+{
+    return reinterpret_cast<const FcChar8 *>(utf8.constData());
+}
+
+QString fromFc(const FcChar8 *s)
+{
+    return QString::fromUtf8(reinterpret_cast<const char *>(s));
+}
+
+/// Whether one of the pattern's family names equals `family`, ignoring case.
+bool hasFamily(FcPattern *pattern, const QString &family)
+{
+    FcChar8 *name = nullptr;
+    for (int i = 0; FcPatternGetString(pattern, FC_FAMILY, i, &name) == FcResultMatch; ++i) {
+        if (fromFc(name).compare(family, Qt::CaseInsensitive) == 0)
+            return true;
+    }
+    return false;
+}
+
+int integerOf(FcPattern *pattern, const char *object, int fallback)
+{
+    int value = fallback;
+    if (FcPatternGetInteger(pattern, object, 0, &value) != FcResultMatch)
+        return fallback;
+    return value;
+}
+
+/// Outline formats FreeType reads natively rank before Type 1, which is kept as a fallback.
+int formatRank(FcPattern *pattern)
+{
+    FcChar8 *format = nullptr;
+    if (FcPatternGetString(pattern, FC_FONTFORMAT, 0, &format) != FcResultMatch)
+        return 2;
+    const QString f = fromFc(format);
+    if (f == QLatin1String("CFF") || f == QLatin1String("TrueType"))
+        return 0;
+    if (f == QLatin1String("Type 1"))
+        return 1;
+    return 2;
+}
+
+std::optional<FaceLocation> locationOf(FcPattern *pattern)
+{
+    FcChar8 *file = nullptr;
+    if (FcPatternGetString(pattern, FC_FILE, 0, &file) != FcResultMatch)
+        return std::nullopt;
+    return FaceLocation{fromFc(file), integerOf(pattern, FC_INDEX, 0)};
+}
+
+/// Among the installed faces with the same family and style as `match`, the one in the
+/// preferred format, ties broken by path: URW ships each style as .otf, .t1 and .pfb.
+std::optional<FaceLocation> preferredFileOfStyle(const QString &family, FcPattern *match)
+{
+    const QByteArray familyUtf8 = family.toUtf8();
+    FcPattern *pattern = FcPatternCreate();
+    FcPatternAddString(pattern, FC_FAMILY, fcString(familyUtf8));
+    FcPatternAddInteger(pattern, FC_SLANT, integerOf(match, FC_SLANT, FC_SLANT_ROMAN));
+    FcPatternAddInteger(pattern, FC_WEIGHT, integerOf(match, FC_WEIGHT, FC_WEIGHT_REGULAR));
+    FcPatternAddInteger(pattern, FC_WIDTH, integerOf(match, FC_WIDTH, FC_WIDTH_NORMAL));
+    FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
+    FcObjectSet *objects = FcObjectSetBuild(FC_FAMILY, FC_FILE, FC_INDEX, FC_FONTFORMAT,
+                                            static_cast<char *>(nullptr));
+    FcFontSet *fonts = FcFontList(nullptr, pattern, objects);
+    std::optional<std::tuple<int, QString, int>> best;
+    if (fonts) {
+        for (int i = 0; i < fonts->nfont; ++i) {
+            FcPattern *font = fonts->fonts[i];
+            if (!hasFamily(font, family))
+                continue;
+            const std::optional<FaceLocation> location = locationOf(font);
+            if (!location)
+                continue;
+            const auto key = std::make_tuple(formatRank(font), location->file, location->index);
+            if (!best || key < *best)
+                best = key;
+        }
+        FcFontSetDestroy(fonts);
+    }
+    FcObjectSetDestroy(objects);
+    FcPatternDestroy(pattern);
+    if (!best)
+        return std::nullopt;
+    return FaceLocation{std::get<1>(*best), std::get<2>(*best)};
+}
+
+FamilyLookup lookUpFamily(const QString &family)
+{
+    if (family.trimmed().isEmpty())
+        return {std::nullopt, QStringLiteral("no font family given")};
+    const QString notInstalled = QStringLiteral("no installed font of family '%1'").arg(family);
+    const QByteArray familyUtf8 = family.toUtf8();
+    FcPattern *pattern = FcPatternCreate();
+    FcPatternAddString(pattern, FC_FAMILY, fcString(familyUtf8));
+    FcPatternAddInteger(pattern, FC_SLANT, FC_SLANT_ROMAN);
+    FcPatternAddInteger(pattern, FC_WEIGHT, FC_WEIGHT_REGULAR);
+    FcPatternAddInteger(pattern, FC_WIDTH, FC_WIDTH_NORMAL);
+    FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
+    FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);
+    FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+    FcDefaultSubstitute(pattern);
+    FcResult result = FcResultNoMatch;
+    FcPattern *match = FcFontMatch(nullptr, pattern, &result);
+    FcPatternDestroy(pattern);
+    if (!match)
+        return {std::nullopt, notInstalled};
+
+    FamilyLookup lookup;
+    FcBool outline = FcFalse;
+    // fontconfig always answers with some font: a substitute of another family is no match.
+    if (!hasFamily(match, family)) {
+        lookup.error = notInstalled;
+    } else if (FcPatternGetBool(match, FC_OUTLINE, 0, &outline) == FcResultMatch && !outline) {
+        lookup.error = QStringLiteral("the font of family '%1' has no outlines").arg(family);
+    } else {
+        lookup.face = preferredFileOfStyle(family, match);
+        if (!lookup.face)
+            lookup.face = locationOf(match);
+        if (!lookup.face)
+            lookup.error = notInstalled;
+    }
+    FcPatternDestroy(match);
+    return lookup;
+}
+
+/// FT_Outline_Decompose callbacks writing a QPainterPath in em units, y down.
+struct Decomposer {
+    QPainterPath path;
+    double scale = 1.0; ///< em per font unit
+    QPointF last;
+    bool open = false;
+
+    QPointF toEm(const FT_Vector *v) const
+    {
+        return QPointF(double(v->x) * scale, -double(v->y) * scale);
+    }
+
+    static Decomposer *of(void *user) { return static_cast<Decomposer *>(user); }
+
+    static int moveTo(const FT_Vector *to, void *user)
+    {
+        Decomposer *d = of(user);
+        if (d->open)
+            d->path.closeSubpath();
+        d->last = d->toEm(to);
+        d->path.moveTo(d->last);
+        d->open = true;
+        return 0;
+    }
+    static int lineTo(const FT_Vector *to, void *user)
+    {
+        Decomposer *d = of(user);
+        d->last = d->toEm(to);
+        d->path.lineTo(d->last);
+        return 0;
+    }
+    static int conicTo(const FT_Vector *control, const FT_Vector *to, void *user)
+    {
+        // A quadratic is exactly the cubic with its control points 2/3 of the way to q.
+        Decomposer *d = of(user);
+        const QPointF q = d->toEm(control);
+        const QPointF p = d->toEm(to);
+        const QPointF c1 = d->last + (q - d->last) * (2.0 / 3.0);
+        const QPointF c2 = p + (q - p) * (2.0 / 3.0);
+        d->path.cubicTo(c1, c2, p);
+        d->last = p;
+        return 0;
+    }
+    static int cubicTo(const FT_Vector *control1, const FT_Vector *control2,
+                       const FT_Vector *to, void *user)
+    {
+        Decomposer *d = of(user);
+        d->last = d->toEm(to);
+        d->path.cubicTo(d->toEm(control1), d->toEm(control2), d->last);
+        return 0;
+    }
+};
+
+} // namespace
+
+struct GlyphProvider::Private {
+    std::mutex mutex;
+    FT_Library library = nullptr;
+    QString initError;
+    std::map<QString, FamilyLookup> families;
+    std::map<FaceLocation, FT_Face> faces;
+    std::map<FaceLocation, QString> faceErrors;
+    std::map<std::pair<QString, char32_t>, GlyphOutline> outlines;
+
+    const FamilyLookup &family(const QString &name)
+    {
+        auto it = families.find(name);
+        if (it == families.end())
+            it = families.emplace(name, lookUpFamily(name)).first;
+        return it->second;
+    }
+
+    /// The FreeType face of a family, or nullptr with *error.
+    FT_Face face(const QString &familyName, QString *error)
+    {
+        const FamilyLookup &lookup = family(familyName);
+        if (!lookup.face) {
+            if (error)
+                *error = lookup.error;
+            return nullptr;
+        }
+        if (!library) {
+            if (error)
+                *error = initError;
+            return nullptr;
+        }
+        const FaceLocation &location = *lookup.face;
+        if (const auto it = faces.find(location); it != faces.end())
+            return it->second;
+        if (const auto it = faceErrors.find(location); it != faceErrors.end()) {
+            if (error)
+                *error = it->second;
+            return nullptr;
+        }
+        FT_Face ftFace = nullptr;
+        const QByteArray path = QFile::encodeName(location.file);
+        if (FT_New_Face(library, path.constData(), location.index, &ftFace) != 0) {
+            const QString message = QStringLiteral("cannot read font file '%1' of family '%2'")
+                                        .arg(location.file, familyName);
+            faceErrors.emplace(location, message);
+            if (error)
+                *error = message;
+            return nullptr;
+        }
+        FT_Select_Charmap(ftFace, FT_ENCODING_UNICODE); // Type 1 faces get a synthesised one
+        faces.emplace(location, ftFace);
+        return ftFace;
+    }
+
+    std::optional<GlyphOutline> load(const QString &familyName, char32_t character,
+                                     QString *error)
+    {
+        const auto key = std::make_pair(familyName, character);
+        if (const auto it = outlines.find(key); it != outlines.end())
+            return it->second;
+        FT_Face ftFace = face(familyName, error);
+        if (!ftFace)
+            return std::nullopt;
+        const FT_UInt index = FT_Get_Char_Index(ftFace, FT_ULong(character));
+        if (index == 0) {
+            if (error)
+                *error = QStringLiteral("%1 has no glyph for %2")
+                             .arg(familyName, model::describeCodePoint(character));
+            return std::nullopt;
+        }
+        if (ftFace->units_per_EM == 0) {
+            if (error)
+                *error = QStringLiteral("%1 is not a scalable font").arg(familyName);
+            return std::nullopt;
+        }
+        const FT_Int32 flags = FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP;
+        if (FT_Load_Glyph(ftFace, index, flags) != 0
+            || ftFace->glyph->format != FT_GLYPH_FORMAT_OUTLINE) {
+            if (error)
+                *error = QStringLiteral("cannot load the outline of %1 from %2")
+                             .arg(model::describeCodePoint(character), familyName);
+            return std::nullopt;
+        }
+
+        Decomposer decomposer;
+        decomposer.scale = 1.0 / double(ftFace->units_per_EM);
+        FT_Outline_Funcs funcs{};
+        funcs.move_to = &Decomposer::moveTo;
+        funcs.line_to = &Decomposer::lineTo;
+        funcs.conic_to = &Decomposer::conicTo;
+        funcs.cubic_to = &Decomposer::cubicTo;
+        funcs.shift = 0;
+        funcs.delta = 0;
+        if (FT_Outline_Decompose(&ftFace->glyph->outline, &funcs, &decomposer) != 0) {
+            if (error)
+                *error = QStringLiteral("cannot decompose the outline of %1 in %2")
+                             .arg(model::describeCodePoint(character), familyName);
+            return std::nullopt;
+        }
+        if (decomposer.open)
+            decomposer.path.closeSubpath();
+        decomposer.path.setFillRule(Qt::OddEvenFill);
+
+        GlyphOutline outline;
+        outline.family = familyName;
+        outline.fontFile = family(familyName).face->file;
+        outline.character = character;
+        outline.path = decomposer.path;
+        outline.advance = double(ftFace->glyph->metrics.horiAdvance) * decomposer.scale;
+        outlines.emplace(key, outline);
+        return outline;
+    }
+};
+
+GlyphProvider::GlyphProvider()
+    : d(std::make_unique<Private>())
+{
+    if (FT_Init_FreeType(&d->library) != 0) {
+        d->library = nullptr;
+        d->initError = QStringLiteral("cannot initialise FreeType");
+    }
+}
+
+GlyphProvider::~GlyphProvider()
+{
+    for (auto &entry : d->faces)
+        FT_Done_Face(entry.second);
+    if (d->library)
+        FT_Done_FreeType(d->library);
+}
+
+std::optional<QString> GlyphProvider::fontFile(const QString &family, QString *error) const
+{
+    const std::lock_guard<std::mutex> lock(d->mutex);
+    const FamilyLookup &lookup = d->family(family);
+    if (!lookup.face) {
+        if (error)
+            *error = lookup.error;
+        return std::nullopt;
+    }
+    return lookup.face->file;
+}
+
+bool GlyphProvider::hasGlyph(const QString &family, char32_t character) const
+{
+    const std::lock_guard<std::mutex> lock(d->mutex);
+    FT_Face ftFace = d->face(family, nullptr);
+    return ftFace && FT_Get_Char_Index(ftFace, FT_ULong(character)) != 0;
+}
+
+std::optional<GlyphOutline> GlyphProvider::outline(const QString &family, char32_t character,
+                                                   QString *error) const
+{
+    const std::lock_guard<std::mutex> lock(d->mutex);
+    return d->load(family, character, error);
+}
+
+std::optional<QString> GlyphProvider::firstFamilyWith(const QStringList &families,
+                                                      char32_t character, QString *error) const
+{
+    const std::lock_guard<std::mutex> lock(d->mutex);
+    QStringList missing;
+    for (const QString &family : families) {
+        FT_Face ftFace = d->face(family, nullptr);
+        if (!ftFace) {
+            missing << family;
+            continue;
+        }
+        if (FT_Get_Char_Index(ftFace, FT_ULong(character)) != 0)
+            return family;
+    }
+    if (error) {
+        if (families.isEmpty()) {
+            *error = QStringLiteral("no font families to look for %1 in")
+                         .arg(model::describeCodePoint(character));
+        } else {
+            *error = QStringLiteral("none of the families %1 has a glyph for %2")
+                         .arg(families.join(QStringLiteral(", ")),
+                              model::describeCodePoint(character));
+            if (!missing.isEmpty())
+                *error += QStringLiteral(" (not installed: %1)")
+                              .arg(missing.join(QStringLiteral(", ")));
+        }
+    }
+    return std::nullopt;
+}
+
+} // namespace callipack::geometry

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/path_utils.h>
+#include <callipack/io/drawing.h>
+#include <callipack/plugins/plugin_registry.h>
+
+#include <QPainter>
+
+#include <cmath>
+#include <exception>
+
+namespace callipack::io {
+
+using namespace callipack::model;
+
+namespace {
+
+bool isFinitePath(const QPainterPath &path)
+{
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        if (!std::isfinite(e.x) || !std::isfinite(e.y))
+            return false;
+    }
+    return true;
+}
+
+} // namespace
+
+std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::PluginRegistry &registry,
+                                    const geometry::GlyphProvider &glyphs, QString *error)
+{
+    auto setError = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    Drawing drawing;
+    drawing.container = project.container;
+    drawing.size = !project.container.isNull() ? project.container.size()
+        : !project.sourceImage.isNull()        ? project.sourceImage.size()
+                                               : QSize(800, 600);
+    for (const Subregion &s : project.subregions)
+        drawing.subregions.append({s.letter, s.path});
+
+    QHash<int, const WarpedGlyph *> warped;
+    for (const WarpedGlyph &g : project.glyphs)
+        warped.insert(g.letter, &g);
+
+    for (int i = 0; i < project.letters.size(); ++i) {
+        const Letter &letter = project.letters[i];
+        DrawnGlyph drawn;
+        drawn.letter = i;
+        drawn.letterCharacter = letter.character;
+        QPainterPath outline;
+        if (const WarpedGlyph *g = warped.value(i)) {
+            drawn.warped = true;
+            drawn.glyphCharacter = g->chosen.glyph;
+            drawn.fontFamily = g->chosen.fontFamily;
+            outline = g->outline;
+        } else {
+            // Before matching: the letter as typed, at its seed, in the first candidate typeface
+            // that has it.
+            QString message;
+            const std::optional<QString> family =
+                glyphs.firstFamilyWith(project.typefaces, letter.character, &message);
+            if (!family)
+                return setError(message);
+            const std::optional<geometry::GlyphOutline> glyph = glyphs.outline(*family, letter.character, &message);
+            if (!glyph)
+                return setError(message);
+            drawn.glyphCharacter = letter.character;
+            drawn.fontFamily = *family;
+            const QRectF box = glyph->path.boundingRect();
+            outline = geometry::seedTransform(letter.seed, box.center()).map(glyph->path);
+            outline.setFillRule(Qt::OddEvenFill);
+        }
+
+        const QString &styleId = letter.style.styleId;
+        stages::RenderStyle *style = registry.renderStyle(styleId);
+        const plugins::PluginInfo *info = registry.info(styleId);
+        if (!style || !info)
+            return setError(registry.unavailableMessage(plugins::Stage::RenderStyle, styleId));
+        QString message;
+        const std::optional<QVariantMap> parameters = info->parameters.resolve(letter.style.parameters, &message);
+        if (!parameters)
+            return setError(QStringLiteral("letter %1 %2: style %3: %4")
+                                .arg(i)
+                                .arg(describeCodePoint(letter.character), styleId, message));
+        stages::StyleInput input;
+        input.glyph = outline;
+        input.guideCurves = letter.style.guideCurves;
+        input.seed = quint32(i);
+        for (const Subregion &s : project.subregions)
+            if (s.letter == i)
+                input.subregion = s.path;
+        try {
+            drawn.paths = style->render(input, *parameters);
+        } catch (const stages::StageError &e) {
+            return setError(QStringLiteral("style %1 failed on letter %2: %3")
+                                .arg(styleId, describeCodePoint(letter.character), e.message()));
+        } catch (const std::exception &e) {
+            return setError(QStringLiteral("style %1 failed on letter %2: %3")
+                                .arg(styleId, describeCodePoint(letter.character), QString::fromLocal8Bit(e.what())));
+        } catch (...) {
+            return setError(QStringLiteral("style %1 failed on letter %2 with an unknown error")
+                                .arg(styleId, describeCodePoint(letter.character)));
+        }
+        for (const stages::StyledPath &p : drawn.paths)
+            if (!isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
+                return setError(QStringLiteral("style %1 returned invalid geometry for letter %2")
+                                    .arg(styleId, describeCodePoint(letter.character)));
+        drawing.glyphs.append(std::move(drawn));
+    }
+    return drawing;
+}
+
+QPainterPath containerPath(const QImage &container)
+{
+    // Runs of inside pixels per row, merged with identical runs of the rows below into
+    // rectangles, so a smooth shape costs about one rectangle per boundary step.
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    if (container.isNull())
+        return path;
+    const QImage grey = normalizedContainer(container);
+    struct Run { int x0, x1, y0; };
+    QVector<Run> open;
+    auto runsOf = [&](int y) {
+        QVector<QPair<int, int>> runs;
+        const uchar *row = grey.constScanLine(y);
+        for (int x = 0; x < grey.width();) {
+            if (row[x] != 0) {
+                ++x;
+                continue;
+            }
+            const int start = x;
+            while (x < grey.width() && row[x] == 0)
+                ++x;
+            runs.append({start, x});
+        }
+        return runs;
+    };
+    for (int y = 0; y <= grey.height(); ++y) {
+        const QVector<QPair<int, int>> runs = y < grey.height() ? runsOf(y) : QVector<QPair<int, int>>();
+        QVector<Run> next;
+        for (const auto &r : runs) {
+            bool continued = false;
+            for (int k = 0; k < open.size(); ++k) {
+                if (open[k].x0 == r.first && open[k].x1 == r.second) {
+                    next.append(open[k]);
+                    open.removeAt(k);
+                    continued = true;
+                    break;
+                }
+            }
+            if (!continued)
+                next.append({r.first, r.second, y});
+        }
+        for (const Run &done : open)
+            path.addRect(QRectF(done.x0, done.y0, done.x1 - done.x0, y - done.y0));
+        open = next;
+    }
+    return path;
+}
+
+void paintDrawing(QPainter &painter, const Drawing &drawing, const DrawingLayers &layers)
+{
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    if (layers.container && !drawing.container.isNull()) {
+        painter.save();
+        painter.setRenderHint(QPainter::Antialiasing, false);
+        painter.fillPath(containerPath(drawing.container), QColor(0xe0, 0xe0, 0xe0));
+        painter.restore();
+    }
+    if (layers.subregions) {
+        for (const DrawnSubregion &s : drawing.subregions) {
+            painter.fillPath(s.path, QColor(0xc8, 0xdc, 0xf0));
+            painter.strokePath(s.path, QPen(QColor(0x30, 0x70, 0xc0), 1.0));
+        }
+    }
+    if (layers.glyphs)
+        for (const DrawnGlyph &g : drawing.glyphs)
+            stages::paintStyledPaths(painter, g.paths);
+    painter.restore();
+}
+
+} // namespace callipack::io

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "json_reader.h"
+
+#include <QStringList>
+
+#include <algorithm>
+#include <cmath>
+
+namespace callipack::io::detail {
+
+QString JsonError::text() const
+{
+    return path.isEmpty() ? message : path + QStringLiteral(": ") + message;
+}
+
+QString describeJsonType(const QJsonValue &value)
+{
+    switch (value.type()) {
+    case QJsonValue::Null: return QStringLiteral("null");
+    case QJsonValue::Bool: return QStringLiteral("a boolean");
+    case QJsonValue::Double: return QStringLiteral("a number");
+    case QJsonValue::String: return QStringLiteral("a string");
+    case QJsonValue::Array: return QStringLiteral("an array");
+    case QJsonValue::Object: return QStringLiteral("an object");
+    case QJsonValue::Undefined: break;
+    }
+    return QStringLiteral("nothing");
+}
+
+namespace {
+[[noreturn]] void fail(const QString &path, const QString &message)
+{
+    throw JsonError{path, message};
+}
+
+QString formatLimit(double v)
+{
+    return QString::number(v, 'g', 10);
+}
+} // namespace
+
+double readNumber(const QJsonValue &value, const QString &path, double min, double max)
+{
+    if (!value.isDouble())
+        fail(path, QStringLiteral("expected a number, found %1").arg(describeJsonType(value)));
+    const double v = value.toDouble();
+    if (!std::isfinite(v))
+        fail(path, QStringLiteral("must be a finite number"));
+    if (v < min || v > max)
+        fail(path, QStringLiteral("%1 is outside the allowed range [%2, %3]")
+                       .arg(formatLimit(v), formatLimit(min), formatLimit(max)));
+    return v;
+}
+
+int readInt(const QJsonValue &value, const QString &path, int min, int max)
+{
+    const double v = readNumber(value, path, min, max);
+    if (v != std::floor(v))
+        fail(path, QStringLiteral("must be a whole number, found %1").arg(formatLimit(v)));
+    return int(v);
+}
+
+bool readBool(const QJsonValue &value, const QString &path)
+{
+    if (!value.isBool())
+        fail(path, QStringLiteral("expected true or false, found %1").arg(describeJsonType(value)));
+    return value.toBool();
+}
+
+QString readString(const QJsonValue &value, const QString &path)
+{
+    if (!value.isString())
+        fail(path, QStringLiteral("expected a string, found %1").arg(describeJsonType(value)));
+    return value.toString();
+}
+
+QJsonArray readArray(const QJsonValue &value, const QString &path)
+{
+    if (!value.isArray())
+        fail(path, QStringLiteral("expected an array, found %1").arg(describeJsonType(value)));
+    return value.toArray();
+}
+
+ObjectReader::ObjectReader(const QJsonValue &value, QString path) : m_path(std::move(path))
+{
+    if (!value.isObject())
+        fail(m_path, QStringLiteral("expected an object, found %1").arg(describeJsonType(value)));
+    m_object = value.toObject();
+}
+
+QString ObjectReader::pathOf(const QString &key) const
+{
+    return m_path.isEmpty() ? key : m_path + QLatin1Char('.') + key;
+}
+
+QJsonValue ObjectReader::required(const QString &key)
+{
+    m_read.insert(key);
+    const auto it = m_object.constFind(key);
+    if (it == m_object.constEnd())
+        fail(pathOf(key), QStringLiteral("missing field"));
+    return *it;
+}
+
+QJsonValue ObjectReader::optional(const QString &key)
+{
+    m_read.insert(key);
+    return m_object.value(key);
+}
+
+void ObjectReader::finish() const
+{
+    QStringList unknown;
+    for (auto it = m_object.constBegin(); it != m_object.constEnd(); ++it)
+        if (!m_read.contains(it.key()))
+            unknown.append(it.key());
+    if (!unknown.isEmpty()) {
+        std::sort(unknown.begin(), unknown.end());
+        fail(pathOf(unknown.first()), QStringLiteral("unknown field"));
+    }
+}
+
+QString indexPath(const QString &path, qsizetype index)
+{
+    return QStringLiteral("%1[%2]").arg(path).arg(index);
+}
+
+} // namespace callipack::io::detail

@@ -1,0 +1,554 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/io/image_io.h>
+#include <callipack/io/project_file.h>
+
+#include "json_reader.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QRegularExpression>
+
+namespace callipack::io {
+
+using namespace callipack::model;
+using detail::JsonError;
+using detail::ObjectReader;
+using detail::indexPath;
+
+namespace {
+
+// Bounds that keep every later stage's arithmetic sane; far beyond any real project.
+constexpr double maxCoordinate = 1e6;
+constexpr int maxPoints = 1'000'000;
+constexpr qint64 maxFileBytes = 1024LL * 1024 * 1024;
+
+const QString kForeground = QStringLiteral("foreground");
+const QString kBackground = QStringLiteral("background");
+const QString kForced = QStringLiteral("forced-cluster");
+const QString kExclusion = QStringLiteral("exclusion");
+const QString kOddEven = QStringLiteral("odd-even");
+const QString kNonZero = QStringLiteral("nonzero");
+
+[[noreturn]] void fail(const QString &path, const QString &message)
+{
+    throw JsonError{path, message};
+}
+
+bool isPluginId(const QString &id)
+{
+    static const QRegularExpression re(QStringLiteral("^[a-z0-9][a-z0-9-]*$"));
+    return re.match(id).hasMatch();
+}
+
+// ---------------------------------------------------------------- writing
+
+QJsonValue imageToJson(const QImage &image)
+{
+    if (image.isNull())
+        return QJsonValue::Null;
+    return QString::fromLatin1(encodePng(image).toBase64());
+}
+
+QJsonArray pointsToJson(const QPolygonF &points)
+{
+    QJsonArray a;
+    for (const QPointF &p : points) {
+        a.append(p.x());
+        a.append(p.y());
+    }
+    return a;
+}
+
+QJsonObject pathToJson(const QPainterPath &path)
+{
+    QJsonArray elements;
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        switch (e.type) {
+        case QPainterPath::MoveToElement:
+            elements.append(QJsonArray{QStringLiteral("M"), e.x, e.y});
+            break;
+        case QPainterPath::LineToElement:
+            elements.append(QJsonArray{QStringLiteral("L"), e.x, e.y});
+            break;
+        case QPainterPath::CurveToElement: {
+            const QPainterPath::Element c2 = path.elementAt(i + 1);
+            const QPainterPath::Element end = path.elementAt(i + 2);
+            elements.append(QJsonArray{QStringLiteral("C"), e.x, e.y, c2.x, c2.y, end.x, end.y});
+            i += 2;
+            break;
+        }
+        case QPainterPath::CurveToDataElement:
+            break; // consumed with its CurveTo
+        }
+    }
+    return QJsonObject{{QStringLiteral("fillRule"), path.fillRule() == Qt::OddEvenFill ? kOddEven : kNonZero},
+                       {QStringLiteral("elements"), elements}};
+}
+
+QJsonObject costsToJson(const MatchCosts &c)
+{
+    return QJsonObject{{QStringLiteral("shape"), c.shape},
+                       {QStringLiteral("orientation"), c.orientation},
+                       {QStringLiteral("area"), c.area},
+                       {QStringLiteral("total"), c.total}};
+}
+
+QJsonObject candidateToJson(const GlyphCandidate &c)
+{
+    return QJsonObject{{QStringLiteral("font"), c.fontFamily},
+                       {QStringLiteral("glyph"), codePointToString(c.glyph)},
+                       {QStringLiteral("shift"), c.shift},
+                       {QStringLiteral("costs"), costsToJson(c.costs)}};
+}
+
+QJsonObject parametersToJson(const QVariantMap &values)
+{
+    return QJsonObject::fromVariantMap(values);
+}
+
+QJsonObject styleToJson(const GlyphStyle &s)
+{
+    QJsonArray curves;
+    for (const QPolygonF &c : s.guideCurves)
+        curves.append(pointsToJson(c));
+    return QJsonObject{{QStringLiteral("id"), s.styleId},
+                       {QStringLiteral("parameters"), parametersToJson(s.parameters)},
+                       {QStringLiteral("guideCurves"), curves}};
+}
+
+// ---------------------------------------------------------------- reading
+
+QImage imageFromJson(const QJsonValue &value, const QString &path)
+{
+    if (value.isNull())
+        return {};
+    const QString text = detail::readString(value, path);
+    const auto decoded = QByteArray::fromBase64Encoding(text.toLatin1(), QByteArray::AbortOnBase64DecodingErrors);
+    if (!decoded)
+        fail(path, QStringLiteral("not valid base64 image data"));
+    QString error;
+    std::optional<QImage> image = decodeImage(*decoded, path, &error);
+    if (!image)
+        throw JsonError{QString(), error};
+    return *image;
+}
+
+double coordinate(const QJsonValue &v, const QString &path)
+{
+    return detail::readNumber(v, path, -maxCoordinate, maxCoordinate);
+}
+
+QPolygonF pointsFromJson(const QJsonValue &value, const QString &path, int minPoints)
+{
+    const QJsonArray a = detail::readArray(value, path);
+    if (a.size() % 2 != 0)
+        fail(path, QStringLiteral("expected x, y pairs, found an odd count of %1 numbers").arg(a.size()));
+    if (a.size() / 2 < minPoints)
+        fail(path, QStringLiteral("needs at least %1 points, found %2").arg(minPoints).arg(a.size() / 2));
+    if (a.size() / 2 > maxPoints)
+        fail(path, QStringLiteral("has more than %1 points").arg(maxPoints));
+    QPolygonF points;
+    points.reserve(a.size() / 2);
+    for (qsizetype i = 0; i < a.size(); i += 2)
+        points.append(QPointF(coordinate(a[i], indexPath(path, i)), coordinate(a[i + 1], indexPath(path, i + 1))));
+    return points;
+}
+
+QPainterPath pathFromJson(const QJsonValue &value, const QString &path)
+{
+    ObjectReader o(value, path);
+    QPainterPath out;
+    const QString rule = o.string(QStringLiteral("fillRule"));
+    if (rule == kOddEven)
+        out.setFillRule(Qt::OddEvenFill);
+    else if (rule == kNonZero)
+        out.setFillRule(Qt::WindingFill);
+    else
+        fail(o.pathOf(QStringLiteral("fillRule")), QStringLiteral("expected \"odd-even\" or \"nonzero\", found \"%1\"").arg(rule));
+    const QJsonArray elements = o.array(QStringLiteral("elements"));
+    const QString ePath = o.pathOf(QStringLiteral("elements"));
+    if (elements.size() > maxPoints)
+        fail(ePath, QStringLiteral("has more than %1 elements").arg(maxPoints));
+    for (qsizetype i = 0; i < elements.size(); ++i) {
+        const QString p = indexPath(ePath, i);
+        const QJsonArray e = detail::readArray(elements[i], p);
+        if (e.isEmpty())
+            fail(p, QStringLiteral("empty path element"));
+        const QString op = detail::readString(e[0], indexPath(p, 0));
+        auto num = [&](int k) { return coordinate(e[k], indexPath(p, k)); };
+        auto expectSize = [&](int n) {
+            if (e.size() != n)
+                fail(p, QStringLiteral("\"%1\" takes %2 numbers, found %3").arg(op).arg(n - 1).arg(e.size() - 1));
+        };
+        if (i == 0 && op != QLatin1String("M"))
+            fail(p, QStringLiteral("a path must start with \"M\""));
+        if (op == QLatin1String("M")) {
+            expectSize(3);
+            out.moveTo(num(1), num(2));
+        } else if (op == QLatin1String("L")) {
+            expectSize(3);
+            out.lineTo(num(1), num(2));
+        } else if (op == QLatin1String("C")) {
+            expectSize(7);
+            out.cubicTo(num(1), num(2), num(3), num(4), num(5), num(6));
+        } else {
+            fail(indexPath(p, 0), QStringLiteral("unknown path operator \"%1\" (expected M, L or C)").arg(op));
+        }
+    }
+    o.finish();
+    return out;
+}
+
+char32_t characterFromJson(const QJsonValue &value, const QString &path)
+{
+    const QString s = detail::readString(value, path);
+    const QVector<char32_t> cps = codePointsOf(s);
+    if (cps.size() != 1)
+        fail(path, QStringLiteral("must hold exactly one character, found %1").arg(cps.size()));
+    const char32_t c = cps.first();
+    const QChar::Category cat = QChar::category(c);
+    if (cat == QChar::Other_Control || cat == QChar::Other_Surrogate || cat == QChar::Separator_Space
+        || cat == QChar::Separator_Line || cat == QChar::Separator_Paragraph)
+        fail(path, QStringLiteral("%1 is not a letter that can be drawn").arg(describeCodePoint(c)));
+    return c;
+}
+
+MatchCosts costsFromJson(const QJsonValue &value, const QString &path)
+{
+    ObjectReader o(value, path);
+    MatchCosts c;
+    c.shape = o.number(QStringLiteral("shape"), -1e9, 1e9);
+    c.orientation = o.number(QStringLiteral("orientation"), -1e9, 1e9);
+    c.area = o.number(QStringLiteral("area"), -1e9, 1e9);
+    c.total = o.number(QStringLiteral("total"), -1e9, 1e9);
+    o.finish();
+    return c;
+}
+
+GlyphCandidate candidateFromJson(const QJsonValue &value, const QString &path, int samples)
+{
+    ObjectReader o(value, path);
+    GlyphCandidate c;
+    c.fontFamily = o.string(QStringLiteral("font"));
+    if (c.fontFamily.trimmed().isEmpty())
+        fail(o.pathOf(QStringLiteral("font")), QStringLiteral("must name a font family"));
+    c.glyph = characterFromJson(o.required(QStringLiteral("glyph")), o.pathOf(QStringLiteral("glyph")));
+    c.shift = o.integer(QStringLiteral("shift"), 0, samples - 1);
+    c.costs = costsFromJson(o.required(QStringLiteral("costs")), o.pathOf(QStringLiteral("costs")));
+    o.finish();
+    return c;
+}
+
+QVariantMap parametersFromJson(const QJsonValue &value, const QString &path)
+{
+    ObjectReader o(value, path);
+    QVariantMap out;
+    const QJsonObject obj = value.toObject();
+    for (auto it = obj.constBegin(); it != obj.constEnd(); ++it) {
+        const QString p = o.pathOf(it.key());
+        const QJsonValue v = o.required(it.key());
+        if (it.key().isEmpty())
+            fail(p, QStringLiteral("parameter names must not be empty"));
+        if (v.isDouble())
+            out.insert(it.key(), detail::readNumber(v, p));
+        else if (v.isBool() || v.isString())
+            out.insert(it.key(), v.toVariant());
+        else
+            fail(p, QStringLiteral("a parameter value must be a number, a boolean or a string, found %1")
+                        .arg(detail::describeJsonType(v)));
+    }
+    o.finish();
+    return out;
+}
+
+GlyphStyle styleFromJson(const QJsonValue &value, const QString &path)
+{
+    ObjectReader o(value, path);
+    GlyphStyle s;
+    s.styleId = o.string(QStringLiteral("id"));
+    if (!isPluginId(s.styleId))
+        fail(o.pathOf(QStringLiteral("id")), QStringLiteral("\"%1\" is not a plugin id (lower-case letters, digits and '-')").arg(s.styleId));
+    s.parameters = parametersFromJson(o.required(QStringLiteral("parameters")), o.pathOf(QStringLiteral("parameters")));
+    const QJsonArray curves = o.array(QStringLiteral("guideCurves"));
+    for (qsizetype i = 0; i < curves.size(); ++i)
+        s.guideCurves.append(pointsFromJson(curves[i], indexPath(o.pathOf(QStringLiteral("guideCurves")), i), 2));
+    o.finish();
+    return s;
+}
+
+void checkSameSize(const QImage &a, const QString &aName, const QImage &b, const QString &bName)
+{
+    if (!a.isNull() && !b.isNull() && a.size() != b.size())
+        fail(bName, QStringLiteral("is %1×%2 pixels but %3 is %4×%5")
+                        .arg(b.width()).arg(b.height()).arg(aName).arg(a.width()).arg(a.height()));
+}
+
+ProjectData parseRoot(const QJsonValue &rootValue)
+{
+    ObjectReader root(rootValue, QString());
+    const QString format = root.string(QStringLiteral("format"));
+    if (format != QLatin1String(ProjectFormatName))
+        fail(QStringLiteral("format"), QStringLiteral("\"%1\" is not a Callipack project (expected \"%2\")")
+                                           .arg(format, QLatin1String(ProjectFormatName)));
+    const QJsonValue versionValue = root.required(QStringLiteral("version"));
+    const int version = detail::readInt(versionValue, QStringLiteral("version"), 0, 1 << 30);
+    if (version > ProjectFormatVersion)
+        fail(QStringLiteral("version"), QStringLiteral("the file has format version %1, written by a newer Callipack; "
+                                                       "this one reads up to version %2")
+                                            .arg(version).arg(ProjectFormatVersion));
+    if (version < 1)
+        fail(QStringLiteral("version"), QStringLiteral("unknown format version %1").arg(version));
+
+    ProjectData d;
+    d.sourceImage = normalizedPhoto(imageFromJson(root.required(QStringLiteral("photo")), QStringLiteral("photo")));
+
+    const QJsonArray strokes = root.array(QStringLiteral("strokes"));
+    for (qsizetype i = 0; i < strokes.size(); ++i) {
+        ObjectReader o(strokes[i], indexPath(QStringLiteral("strokes"), i));
+        Stroke s;
+        const QString kind = o.string(QStringLiteral("kind"));
+        if (kind == kForeground)
+            s.kind = Stroke::Kind::Foreground;
+        else if (kind == kBackground)
+            s.kind = Stroke::Kind::Background;
+        else
+            fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"foreground\" or \"background\", found \"%1\"").arg(kind));
+        s.width = o.number(QStringLiteral("width"), 0.1, 1000);
+        s.points = pointsFromJson(o.required(QStringLiteral("points")), o.pathOf(QStringLiteral("points")), 1);
+        o.finish();
+        d.strokes.append(s);
+    }
+
+    d.objectMask = normalizedMask(imageFromJson(root.required(QStringLiteral("objectMask")), QStringLiteral("objectMask")));
+    checkSameSize(d.sourceImage, QStringLiteral("the photo"), d.objectMask, QStringLiteral("objectMask"));
+
+    {
+        ObjectReader o = root.object(QStringLiteral("container"));
+        d.containerSettings.blurSigma = o.number(QStringLiteral("blurSigma"), 0, 500);
+        d.containerSettings.threshold = o.integer(QStringLiteral("threshold"), 0, 255);
+        d.container = normalizedContainer(imageFromJson(o.required(QStringLiteral("image")), o.pathOf(QStringLiteral("image"))));
+        o.finish();
+        checkSameSize(d.objectMask, QStringLiteral("objectMask"), d.container, QStringLiteral("container.image"));
+    }
+
+    const QJsonArray letters = root.array(QStringLiteral("letters"));
+    if (letters.size() > 10000)
+        fail(QStringLiteral("letters"), QStringLiteral("more than 10000 letters"));
+    for (qsizetype i = 0; i < letters.size(); ++i) {
+        ObjectReader o(letters[i], indexPath(QStringLiteral("letters"), i));
+        Letter l;
+        l.character = characterFromJson(o.required(QStringLiteral("character")), o.pathOf(QStringLiteral("character")));
+        l.seed.position = QPointF(coordinate(o.required(QStringLiteral("x")), o.pathOf(QStringLiteral("x"))),
+                                  coordinate(o.required(QStringLiteral("y")), o.pathOf(QStringLiteral("y"))));
+        l.seed.angle = o.number(QStringLiteral("angle"), -36000, 36000);
+        const double scale = o.number(QStringLiteral("scale"));
+        if (!(scale > 0.0) || scale > 1000.0)
+            fail(o.pathOf(QStringLiteral("scale")), QStringLiteral("must be greater than 0 and at most 1000, found %1").arg(scale));
+        l.seed.scale = scale;
+        l.style = styleFromJson(o.required(QStringLiteral("style")), o.pathOf(QStringLiteral("style")));
+        o.finish();
+        d.letters.append(l);
+    }
+    const int n = d.letters.size();
+
+    const QJsonArray constraints = root.array(QStringLiteral("constraints"));
+    for (qsizetype i = 0; i < constraints.size(); ++i) {
+        ObjectReader o(constraints[i], indexPath(QStringLiteral("constraints"), i));
+        ConstraintCurve c;
+        const QString kind = o.string(QStringLiteral("kind"));
+        if (kind == kForced)
+            c.kind = ConstraintCurve::Kind::ForcedCluster;
+        else if (kind == kExclusion)
+            c.kind = ConstraintCurve::Kind::Exclusion;
+        else
+            fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"forced-cluster\" or \"exclusion\", found \"%1\"").arg(kind));
+        c.polygon = pointsFromJson(o.required(QStringLiteral("points")), o.pathOf(QStringLiteral("points")), 3);
+        o.finish();
+        d.constraints.append(c);
+    }
+
+    auto letterIndex = [n](ObjectReader &o, QSet<int> &seen) {
+        const QString p = o.pathOf(QStringLiteral("letter"));
+        if (n == 0)
+            fail(p, QStringLiteral("there are no letters to refer to"));
+        const int letter = o.integer(QStringLiteral("letter"), 0, n - 1);
+        if (seen.contains(letter))
+            fail(p, QStringLiteral("letter %1 appears twice").arg(letter));
+        seen.insert(letter);
+        return letter;
+    };
+
+    QSet<int> seenSubregions;
+    const QJsonArray subregions = root.array(QStringLiteral("subregions"));
+    for (qsizetype i = 0; i < subregions.size(); ++i) {
+        ObjectReader o(subregions[i], indexPath(QStringLiteral("subregions"), i));
+        Subregion s;
+        s.letter = letterIndex(o, seenSubregions);
+        s.path = pathFromJson(o.required(QStringLiteral("path")), o.pathOf(QStringLiteral("path")));
+        o.finish();
+        d.subregions.append(s);
+    }
+
+    QSet<int> seenGlyphs;
+    const QJsonArray glyphs = root.array(QStringLiteral("glyphs"));
+    for (qsizetype i = 0; i < glyphs.size(); ++i) {
+        ObjectReader o(glyphs[i], indexPath(QStringLiteral("glyphs"), i));
+        WarpedGlyph g;
+        g.letter = letterIndex(o, seenGlyphs);
+        g.sampleCount = o.integer(QStringLiteral("samples"), 3, 100000);
+        g.chosen = candidateFromJson(o.required(QStringLiteral("chosen")), o.pathOf(QStringLiteral("chosen")), g.sampleCount);
+        g.outline = pathFromJson(o.required(QStringLiteral("outline")), o.pathOf(QStringLiteral("outline")));
+        g.handEdited = o.boolean(QStringLiteral("handEdited"));
+        const QJsonArray candidates = o.array(QStringLiteral("candidates"));
+        for (qsizetype k = 0; k < candidates.size(); ++k)
+            g.candidates.append(candidateFromJson(candidates[k], indexPath(o.pathOf(QStringLiteral("candidates")), k), g.sampleCount));
+        o.finish();
+        d.glyphs.append(g);
+    }
+
+    {
+        ObjectReader o = root.object(QStringLiteral("candidates"));
+        const QJsonArray faces = o.array(QStringLiteral("typefaces"));
+        d.typefaces.clear();
+        for (qsizetype i = 0; i < faces.size(); ++i) {
+            const QString p = indexPath(o.pathOf(QStringLiteral("typefaces")), i);
+            const QString family = detail::readString(faces[i], p);
+            if (family.trimmed().isEmpty())
+                fail(p, QStringLiteral("must name a font family"));
+            d.typefaces.append(family);
+        }
+        d.tryLowerCase = o.boolean(QStringLiteral("lowerCase"));
+        d.tryUpperCase = o.boolean(QStringLiteral("upperCase"));
+        o.finish();
+    }
+
+    {
+        const QJsonValue value = root.required(QStringLiteral("stageParameters"));
+        ObjectReader o(value, QStringLiteral("stageParameters"));
+        const QJsonObject obj = value.toObject();
+        for (auto it = obj.constBegin(); it != obj.constEnd(); ++it) {
+            if (!isPluginId(it.key()))
+                fail(o.pathOf(it.key()), QStringLiteral("\"%1\" is not a plugin id").arg(it.key()));
+            const QVariantMap values = parametersFromJson(o.required(it.key()), o.pathOf(it.key()));
+            if (!values.isEmpty())
+                d.stageParameters.insert(it.key(), values);
+        }
+        o.finish();
+    }
+    root.finish();
+    return d;
+}
+
+} // namespace
+
+QByteArray serializeProject(const ProjectData &d)
+{
+    QJsonObject root;
+    root.insert(QStringLiteral("format"), QLatin1String(ProjectFormatName));
+    root.insert(QStringLiteral("version"), ProjectFormatVersion);
+    root.insert(QStringLiteral("photo"), imageToJson(d.sourceImage));
+    QJsonArray strokes;
+    for (const Stroke &s : d.strokes)
+        strokes.append(QJsonObject{{QStringLiteral("kind"), s.kind == Stroke::Kind::Foreground ? kForeground : kBackground},
+                                   {QStringLiteral("width"), s.width},
+                                   {QStringLiteral("points"), pointsToJson(s.points)}});
+    root.insert(QStringLiteral("strokes"), strokes);
+    root.insert(QStringLiteral("objectMask"), imageToJson(d.objectMask));
+    root.insert(QStringLiteral("container"),
+                QJsonObject{{QStringLiteral("blurSigma"), d.containerSettings.blurSigma},
+                            {QStringLiteral("threshold"), d.containerSettings.threshold},
+                            {QStringLiteral("image"), imageToJson(d.container)}});
+    QJsonArray letters;
+    for (const Letter &l : d.letters)
+        letters.append(QJsonObject{{QStringLiteral("character"), codePointToString(l.character)},
+                                   {QStringLiteral("x"), l.seed.position.x()},
+                                   {QStringLiteral("y"), l.seed.position.y()},
+                                   {QStringLiteral("angle"), l.seed.angle},
+                                   {QStringLiteral("scale"), l.seed.scale},
+                                   {QStringLiteral("style"), styleToJson(l.style)}});
+    root.insert(QStringLiteral("letters"), letters);
+    QJsonArray constraints;
+    for (const ConstraintCurve &c : d.constraints)
+        constraints.append(QJsonObject{{QStringLiteral("kind"), c.kind == ConstraintCurve::Kind::ForcedCluster ? kForced : kExclusion},
+                                       {QStringLiteral("points"), pointsToJson(c.polygon)}});
+    root.insert(QStringLiteral("constraints"), constraints);
+    QJsonArray subregions;
+    for (const Subregion &s : d.subregions)
+        subregions.append(QJsonObject{{QStringLiteral("letter"), s.letter}, {QStringLiteral("path"), pathToJson(s.path)}});
+    root.insert(QStringLiteral("subregions"), subregions);
+    QJsonArray glyphs;
+    for (const WarpedGlyph &g : d.glyphs) {
+        QJsonArray candidates;
+        for (const GlyphCandidate &c : g.candidates)
+            candidates.append(candidateToJson(c));
+        glyphs.append(QJsonObject{{QStringLiteral("letter"), g.letter},
+                                  {QStringLiteral("samples"), g.sampleCount},
+                                  {QStringLiteral("chosen"), candidateToJson(g.chosen)},
+                                  {QStringLiteral("outline"), pathToJson(g.outline)},
+                                  {QStringLiteral("handEdited"), g.handEdited},
+                                  {QStringLiteral("candidates"), candidates}});
+    }
+    root.insert(QStringLiteral("glyphs"), glyphs);
+    root.insert(QStringLiteral("candidates"),
+                QJsonObject{{QStringLiteral("typefaces"), QJsonArray::fromStringList(d.typefaces)},
+                            {QStringLiteral("lowerCase"), d.tryLowerCase},
+                            {QStringLiteral("upperCase"), d.tryUpperCase}});
+    QJsonObject stage;
+    for (auto it = d.stageParameters.constBegin(); it != d.stageParameters.constEnd(); ++it)
+        stage.insert(it.key(), parametersToJson(it.value()));
+    root.insert(QStringLiteral("stageParameters"), stage);
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+std::optional<ProjectData> parseProject(const QByteArray &bytes, QString *error)
+{
+    auto setError = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    if (bytes.isEmpty())
+        return setError(QStringLiteral("the file is empty"));
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        return setError(QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString()));
+    if (!doc.isObject())
+        return setError(QStringLiteral("expected a JSON object at the top level"));
+    try {
+        return parseRoot(doc.object());
+    } catch (const JsonError &e) {
+        return setError(e.text());
+    }
+}
+
+bool saveProject(const ProjectData &project, const QString &fileName, QString *error)
+{
+    return writeFileAtomically(fileName, serializeProject(project), error);
+}
+
+std::optional<ProjectData> loadProject(const QString &fileName, QString *error)
+{
+    QFile file(fileName);
+    auto setError = [&](const QString &message) {
+        if (error)
+            *error = fileName + QStringLiteral(": ") + message;
+        return std::nullopt;
+    };
+    if (!QFileInfo(fileName).isFile())
+        return setError(QStringLiteral("no such file"));
+    if (!file.open(QIODevice::ReadOnly))
+        return setError(QStringLiteral("cannot open (%1)").arg(file.errorString()));
+    if (file.size() > maxFileBytes)
+        return setError(QStringLiteral("the file is larger than 1 GiB"));
+    const QByteArray bytes = file.readAll();
+    QString message;
+    std::optional<ProjectData> data = parseProject(bytes, &message);
+    if (!data)
+        return setError(message);
+    return data;
+}
+
+} // namespace callipack::io

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/model/types.h>
+
+namespace callipack::model {
+
+QString codePointToString(char32_t c)
+{
+    return QString::fromUcs4(&c, 1);
+}
+
+QString describeCodePoint(char32_t c)
+{
+    const QString code = QStringLiteral("U+%1").arg(uint(c), c > 0xFFFF ? 6 : 4, 16, QLatin1Char('0')).toUpper();
+    const QChar::Category cat = QChar::category(c);
+    const bool printable = c <= 0x10FFFF && cat != QChar::Other_Control && cat != QChar::Other_Format
+        && cat != QChar::Other_Surrogate && cat != QChar::Other_NotAssigned
+        && cat != QChar::Separator_Line && cat != QChar::Separator_Paragraph;
+    if (!printable)
+        return code;
+    return QStringLiteral("'%1' (%2)").arg(codePointToString(c), code);
+}
+
+QVector<char32_t> codePointsOf(const QString &text)
+{
+    QVector<char32_t> out;
+    const QList<uint> ucs4 = text.toUcs4();
+    out.reserve(ucs4.size());
+    for (uint u : ucs4)
+        out.append(char32_t(u));
+    return out;
+}
+
+} // namespace callipack::model

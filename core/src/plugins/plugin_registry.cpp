@@ -1,0 +1,388 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/plugins/plugin_registry.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QLibrary>
+#include <QLoggingCategory>
+#include <QPluginLoader>
+#include <QStandardPaths>
+
+#include <algorithm>
+
+#ifndef CALLIPACK_PLUGIN_SUBDIR
+#define CALLIPACK_PLUGIN_SUBDIR "lib/callipack/plugins"
+#endif
+
+Q_LOGGING_CATEGORY(lcPlugins, "callipack.plugins", QtWarningMsg)
+
+namespace callipack::plugins {
+
+/// What keeps a plugin alive: its loader (dynamic plugins) or its instance function (static ones),
+/// and the root object once it loaded and implements its stage.
+struct PluginRegistry::Entry {
+    std::unique_ptr<QPluginLoader> loader;
+    QtPluginInstanceFunction staticInstance = nullptr;
+    QObject *instance = nullptr;
+};
+
+namespace {
+
+const QString kEnvironmentVariable = QStringLiteral("CALLIPACK_PLUGIN_PATH");
+
+QString quoted(const QString &text)
+{
+    return QLatin1Char('"') + text + QLatin1Char('"');
+}
+
+struct SearchPaths {
+    QStringList folders;
+    QStringList warnings;
+};
+
+SearchPaths searchPaths()
+{
+    SearchPaths paths;
+    const auto add = [&](const QString &folder) {
+        const QString clean = QDir::cleanPath(folder);
+        if (!paths.folders.contains(clean))
+            paths.folders << clean;
+    };
+    // Without an application object there is no executable folder to start from.
+    if (QCoreApplication::instance())
+        add(QCoreApplication::applicationDirPath() + QStringLiteral("/../")
+            + QStringLiteral(CALLIPACK_PLUGIN_SUBDIR));
+    const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    if (!data.isEmpty())
+        add(data + QStringLiteral("/plugins"));
+    const QStringList entries =
+        qEnvironmentVariable(qPrintable(kEnvironmentVariable)).split(QDir::listSeparator());
+    for (const QString &entry : entries) {
+        if (entry.isEmpty())
+            continue;
+        if (QDir::isRelativePath(entry)) {
+            paths.warnings << QStringLiteral("%1: ignoring the relative folder %2; give absolute "
+                                             "paths")
+                                  .arg(kEnvironmentVariable, quoted(entry));
+            continue;
+        }
+        if (!QFileInfo(entry).isDir())
+            paths.warnings << QStringLiteral("%1: the folder %2 does not exist")
+                                  .arg(kEnvironmentVariable, quoted(entry));
+        add(entry);
+    }
+    return paths;
+}
+
+bool implementsStage(QObject *object, Stage stage)
+{
+    switch (stage) {
+    case Stage::Segmenter:
+        return qobject_cast<stages::Segmenter *>(object) != nullptr;
+    case Stage::Subdivider:
+        return qobject_cast<stages::Subdivider *>(object) != nullptr;
+    case Stage::Warper:
+        return qobject_cast<stages::Warper *>(object) != nullptr;
+    case Stage::Matcher:
+        return qobject_cast<stages::Matcher *>(object) != nullptr;
+    case Stage::RenderStyle:
+        return qobject_cast<stages::RenderStyle *>(object) != nullptr;
+    }
+    return false;
+}
+
+} // namespace
+
+PluginRegistry::PluginRegistry() = default;
+
+PluginRegistry::~PluginRegistry() = default; // loaders stay loaded: other registries may share them
+
+QStringList PluginRegistry::defaultSearchPaths()
+{
+    return searchPaths().folders;
+}
+
+void PluginRegistry::discover()
+{
+    const SearchPaths paths = searchPaths();
+    discover(paths.folders, true);
+    m_warnings = paths.warnings + m_warnings;
+    for (const QString &warning : paths.warnings)
+        qCWarning(lcPlugins).noquote() << warning;
+}
+
+void PluginRegistry::discover(const QStringList &folders, bool includeStatic)
+{
+    clear();
+    if (includeStatic)
+        addStatic();
+    for (const QString &folder : folders) {
+        if (folder.isEmpty())
+            continue;
+        if (QDir::isRelativePath(folder)) {
+            const QString warning =
+                QStringLiteral("ignoring the relative plugin folder %1").arg(quoted(folder));
+            m_warnings << warning;
+            qCWarning(lcPlugins).noquote() << warning;
+            continue;
+        }
+        addFolder(folder);
+    }
+    m_seenPaths.clear();
+}
+
+void PluginRegistry::clear()
+{
+    m_infos.clear();
+    m_entries.clear();
+    m_warnings.clear();
+    m_seenPaths.clear();
+}
+
+void PluginRegistry::addStatic()
+{
+    struct Candidate {
+        QString path;
+        QJsonObject metaData;
+        QtPluginInstanceFunction instance;
+    };
+    std::vector<Candidate> candidates;
+    const QList<QStaticPlugin> plugins = QPluginLoader::staticPlugins();
+    for (const QStaticPlugin &plugin : plugins) {
+        // A plugin imported twice (an explicit Q_IMPORT_PLUGIN next to the import that
+        // qt_add_plugin(STATIC) links in) is registered twice with the same instance function.
+        const bool seen = std::any_of(candidates.begin(), candidates.end(),
+                                      [&](const Candidate &c) { return c.instance == plugin.instance; });
+        if (seen)
+            continue;
+        const QJsonObject metaData = plugin.metaData();
+        // Static plugins of Qt itself or of other subsystems are none of our business.
+        if (!metaData.value(QStringLiteral("IID")).toString().startsWith(
+                QLatin1String("org.callipack.")))
+            continue;
+        candidates.push_back({QStringLiteral("static:")
+                                  + metaData.value(QStringLiteral("className")).toString(),
+                              metaData, plugin.instance});
+    }
+    // Registration order depends on static initialisation; the class name does not.
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate &a, const Candidate &b) { return a.path < b.path; });
+    for (const Candidate &candidate : candidates) {
+        PluginInfo info;
+        info.path = candidate.path;
+        info.isStatic = true;
+        auto entry = std::make_unique<Entry>();
+        entry->staticInstance = candidate.instance;
+        addCandidate(std::move(info), candidate.metaData, std::move(entry));
+    }
+}
+
+void PluginRegistry::addFolder(const QString &folder)
+{
+    const QFileInfo folderInfo(folder);
+    if (!folderInfo.isDir())
+        return;
+    const QString canonicalFolder = folderInfo.canonicalFilePath();
+    if (m_seenPaths.contains(canonicalFolder))
+        return;
+    m_seenPaths.insert(canonicalFolder);
+
+    QStringList names = QDir(canonicalFolder).entryList(QDir::Files | QDir::Readable);
+    std::sort(names.begin(), names.end());
+    for (const QString &name : names) {
+        if (!QLibrary::isLibrary(name))
+            continue;
+        // Always an absolute canonical path: with a bare name QPluginLoader would search the
+        // library paths, the current directory among them.
+        const QString path = QFileInfo(canonicalFolder + QLatin1Char('/') + name).canonicalFilePath();
+        if (path.isEmpty() || m_seenPaths.contains(path))
+            continue;
+        m_seenPaths.insert(path);
+
+        PluginInfo info;
+        info.path = path;
+        if (QFileInfo(path).size() == 0) { // Qt would only warn that it cannot map it
+            info.error = QStringLiteral("not a Qt plugin: the file is empty");
+            append(std::move(info), nullptr);
+            continue;
+        }
+        auto entry = std::make_unique<Entry>();
+        entry->loader = std::make_unique<QPluginLoader>(path);
+        // Reads the plugin's metadata section without running any of its code.
+        const QJsonObject metaData = entry->loader->metaData();
+        if (metaData.isEmpty()) {
+            QString reason = entry->loader->errorString();
+            if (reason.isEmpty() || reason == QLatin1String("Unknown error"))
+                reason = QStringLiteral("no Qt plugin metadata found");
+            info.error = QStringLiteral("not a Qt plugin: ") + reason;
+            append(std::move(info), nullptr);
+            continue;
+        }
+        addCandidate(std::move(info), metaData, std::move(entry));
+    }
+}
+
+void PluginRegistry::addCandidate(PluginInfo info, const QJsonObject &metaData,
+                                  std::unique_ptr<Entry> entry)
+{
+    info.iid = metaData.value(QStringLiteral("IID")).toString();
+    const QJsonValue pluginMetaData = metaData.value(QStringLiteral("MetaData"));
+
+    QString iidError;
+    const std::optional<Stage> stage = stageForIid(info.iid, &iidError);
+    if (!stage) {
+        // Read what can be read for the plugin list, but judge only the interface.
+        readPluginMetaData(pluginMetaData.toObject(), &info);
+        info.error = iidError;
+        append(std::move(info), nullptr);
+        return;
+    }
+    if (!pluginMetaData.isObject() || pluginMetaData.toObject().isEmpty()) {
+        info.error = QStringLiteral("metadata: missing; build the plugin with "
+                                    "Q_PLUGIN_METADATA(IID \"%1\" FILE \"<plugin>.json\")")
+                         .arg(info.iid);
+        append(std::move(info), nullptr);
+        return;
+    }
+    if (!readPluginMetaData(pluginMetaData.toObject(), &info)) {
+        append(std::move(info), nullptr);
+        return;
+    }
+    if (info.stage != stage) {
+        info.error = QStringLiteral("metadata: \"stage\" %1 does not match the interface %2 "
+                                    "(a %3 plugin has stage %4)")
+                         .arg(quoted(info.stageName), info.iid, stageInterfaceName(*stage),
+                              quoted(stageName(*stage)));
+        append(std::move(info), nullptr);
+        return;
+    }
+    for (const PluginInfo &other : std::as_const(m_infos)) {
+        if (other.status == PluginInfo::Status::Loaded && other.id == info.id) {
+            info.error = QStringLiteral("duplicate id %1: %2 already provides it")
+                             .arg(quoted(info.id), other.path);
+            append(std::move(info), nullptr);
+            return;
+        }
+    }
+
+    QObject *object = nullptr;
+    if (entry->loader) {
+        object = entry->loader->instance();
+        if (!object) {
+            info.error = QStringLiteral("could not load: ") + entry->loader->errorString();
+            append(std::move(info), nullptr);
+            return;
+        }
+    } else if (entry->staticInstance) {
+        object = entry->staticInstance();
+    }
+    if (!object || !implementsStage(object, *stage)) {
+        const QString className = object ? QString::fromLatin1(object->metaObject()->className())
+                                         : metaData.value(QStringLiteral("className")).toString();
+        info.error = QStringLiteral("its object (class %1) does not implement %2, although it "
+                                    "declares %3")
+                         .arg(className, stageInterfaceName(*stage), info.iid);
+        if (entry->loader)
+            entry->loader->unload();
+        append(std::move(info), nullptr);
+        return;
+    }
+    entry->instance = object;
+    info.status = PluginInfo::Status::Loaded;
+    info.error.clear();
+    append(std::move(info), std::move(entry));
+}
+
+void PluginRegistry::append(PluginInfo info, std::unique_ptr<Entry> entry)
+{
+    if (info.status == PluginInfo::Status::Loaded)
+        qCDebug(lcPlugins).noquote() << "loaded" << info.id << info.version << "from" << info.path;
+    else
+        qCDebug(lcPlugins).noquote() << "refused" << info.path << "-" << info.error;
+    m_infos.append(std::move(info));
+    m_entries.push_back(std::move(entry));
+}
+
+const PluginInfo *PluginRegistry::info(const QString &id) const
+{
+    const PluginInfo *found = nullptr;
+    for (const PluginInfo &info : m_infos) {
+        if (info.id != id)
+            continue;
+        if (info.status == PluginInfo::Status::Loaded)
+            return &info;
+        if (!found)
+            found = &info;
+    }
+    return found;
+}
+
+QStringList PluginRegistry::loadedIds(Stage stage) const
+{
+    QStringList ids;
+    for (const PluginInfo &info : m_infos) {
+        if (info.status == PluginInfo::Status::Loaded && info.stage == stage)
+            ids << info.id;
+    }
+    return ids;
+}
+
+QObject *PluginRegistry::instance(const QString &id, Stage stage) const
+{
+    for (qsizetype i = 0; i < m_infos.size(); ++i) {
+        const PluginInfo &info = m_infos.at(i);
+        if (info.status == PluginInfo::Status::Loaded && info.id == id && info.stage == stage)
+            return m_entries.at(size_t(i)) ? m_entries.at(size_t(i))->instance : nullptr;
+    }
+    return nullptr;
+}
+
+stages::Segmenter *PluginRegistry::segmenter(const QString &id) const
+{
+    return qobject_cast<stages::Segmenter *>(instance(id, Stage::Segmenter));
+}
+
+stages::Subdivider *PluginRegistry::subdivider(const QString &id) const
+{
+    return qobject_cast<stages::Subdivider *>(instance(id, Stage::Subdivider));
+}
+
+stages::Warper *PluginRegistry::warper(const QString &id) const
+{
+    return qobject_cast<stages::Warper *>(instance(id, Stage::Warper));
+}
+
+stages::Matcher *PluginRegistry::matcher(const QString &id) const
+{
+    return qobject_cast<stages::Matcher *>(instance(id, Stage::Matcher));
+}
+
+stages::RenderStyle *PluginRegistry::renderStyle(const QString &id) const
+{
+    return qobject_cast<stages::RenderStyle *>(instance(id, Stage::RenderStyle));
+}
+
+QString PluginRegistry::unavailableMessage(Stage stage, const QString &id) const
+{
+    if (instance(id, stage))
+        return QString();
+    const QString sentence = QStringLiteral("no %1 plugin '%2' is loaded")
+                                 .arg(stageInterfaceName(stage), id);
+    for (const PluginInfo &info : m_infos) {
+        if (info.id == id && info.status == PluginInfo::Status::Loaded && info.stage)
+            return sentence + QStringLiteral("; '%1' is a %2 plugin")
+                                  .arg(id, stageInterfaceName(*info.stage));
+    }
+    for (const PluginInfo &info : m_infos) {
+        if (info.id == id)
+            return sentence + QStringLiteral(": %1: %2").arg(info.path, info.error);
+    }
+    const QStringList loaded = loadedIds(stage);
+    if (loaded.isEmpty())
+        return sentence + QStringLiteral("; no %1 plugins are loaded").arg(stageInterfaceName(stage));
+    return sentence + QStringLiteral("; loaded %1 plugins: %2")
+                          .arg(stageInterfaceName(stage), loaded.join(QStringLiteral(", ")));
+}
+
+} // namespace callipack::plugins

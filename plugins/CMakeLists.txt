@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# One folder per plugin, named <stage>-<method>; each builds with callipack_add_plugin().
+add_subdirectory(style-solid)

@@ -1,0 +1,673 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The editor frame: opening, dragging a letter (one undo entry), undo, save and reopen, the
+// unsaved-changes prompt on close and New, error reporting, zoom, the canvas layers.
+#include "canvas_scene.h"
+#include "canvas_view.h"
+#include "container_overlay.h"
+#include "letter_item.h"
+#include "main_window.h"
+#include "plugins_dialog.h"
+
+#include <callipack/commands/project_commands.h>
+#include <callipack/model/document.h>
+#include <callipack/plugins/plugin_registry.h>
+
+#include <QDockWidget>
+#include <QFile>
+#include <QGraphicsPixmapItem>
+#include <QLabel>
+#include <QScrollBar>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <QUndoView>
+
+using callipack::app::CanvasScene;
+using callipack::app::CanvasView;
+using callipack::app::LetterItem;
+using callipack::app::MainWindow;
+
+namespace {
+
+const QString kSample = QStringLiteral(CALLIPACK_SOURCE_DIR "/resources/sample/sample.callipack");
+
+// Records how often the window asked about unsaved changes and answers as told.
+struct PromptRecorder {
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+    int calls = 0;
+    QString lastName;
+    void install(MainWindow &window)
+    {
+        window.setUnsavedChangesPrompt([this](QWidget *, const QString &name) {
+            ++calls;
+            lastName = name;
+            return answer;
+        });
+    }
+};
+
+// Records the errors the window reported instead of showing them.
+struct ErrorRecorder {
+    QStringList messages;
+    void install(MainWindow &window)
+    {
+        window.setErrorReporter([this](QWidget *, const QString &, const QString &message) {
+            messages << message;
+        });
+    }
+};
+
+// A window where any prompt or error box would make the test fail instead of blocking.
+struct TestWindow {
+    MainWindow window;
+    PromptRecorder prompt;
+    ErrorRecorder errors;
+    TestWindow()
+    {
+        prompt.install(window);
+        errors.install(window);
+    }
+    QUndoStack &stack() { return window.document().undoStack(); }
+    const callipack::model::Project &project() { return window.document().project(); }
+};
+
+bool showAndWait(MainWindow &window)
+{
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window))
+        return false;
+    window.canvas()->fitToWindow();
+    return true;
+}
+
+// A letter whose seed the user can grab: the topmost letter at its own seed, with room on the
+// screen to drag it by `travel`. Returns -1 when none.
+int grabbableLetter(MainWindow &window, const QPoint &travel, QPoint *viewportPos)
+{
+    CanvasView *view = window.canvas();
+    const auto &letters = window.document().project().letters();
+    const QRect area = view->viewport()->rect().adjusted(4, 4, -4, -4);
+    for (int i = 0; i < letters.size(); ++i) {
+        const QPoint p = view->mapFromScene(letters.at(i).seed.position);
+        if (!area.contains(p) || !area.contains(p + travel))
+            continue;
+        if (window.scene()->letterAt(view->mapToScene(p)) == i) {
+            *viewportPos = p;
+            return i;
+        }
+    }
+    return -1;
+}
+
+// A mouse move with no button down, delivered straight to the widget (QTest::mouseMove would
+// move the platform cursor instead, which is not deterministic).
+void hover(QWidget *viewport, const QPoint &pos)
+{
+    QMouseEvent move(QEvent::MouseMove, QPointF(pos), viewport->mapToGlobal(QPointF(pos)),
+                     Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(viewport, &move);
+}
+
+// Zooms so the scene is at least twice the viewport each way (so it scrolls), centred.
+void zoomUntilScrollable(CanvasView *view)
+{
+    const QRectF scene = view->sceneRect();
+    const QSize port = view->viewport()->size();
+    const double zoom = qMax(1.0, qMax(2.0 * port.width() / scene.width(),
+                                       2.0 * port.height() / scene.height()));
+    view->setZoom(zoom);
+    view->centerOn(scene.center());
+}
+
+// Presses at `from`, moves in `steps` equal steps by `travel` and releases there, as the user
+// would; returns the release point.
+QPoint dragOnViewport(QWidget *viewport, const QPoint &from, const QPoint &travel, int steps)
+{
+    hover(viewport, from);
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, from);
+    for (int s = 1; s <= steps; ++s)
+        QTest::mouseMove(viewport, from + travel * s / steps);
+    const QPoint to = from + travel;
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, to);
+    return to;
+}
+
+bool near(const QPointF &a, const QPointF &b, double tolerance)
+{
+    return std::abs(a.x() - b.x()) <= tolerance && std::abs(a.y() - b.y()) <= tolerance;
+}
+
+QString describe(const QPointF &p)
+{
+    return QStringLiteral("(%1, %2)").arg(p.x()).arg(p.y());
+}
+
+} // namespace
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+
+    void newWindowIsUntitled();
+    void openSampleBuildsScene();
+    void dragLetterIsOneUndoEntry();
+    void escapeCancelsDrag();
+    void clickWithoutMovingPushesNothing();
+    void saveAndReopenKeepsMovedSeed();
+    void closeWithUnsavedChangesAsks();
+    void closeUnmodifiedDoesNotAsk();
+    void closeAnsweringSaveSaves();
+    void newClearsDocument();
+    void openFailureIsReported();
+    void saveFailureIsReported();
+    void letterItemsFollowTheModel();
+    void zoomAndFit();
+    void statusBarShowsCursorPosition();
+    void containerOverlay();
+    void pluginsDialogListsRegistry();
+};
+
+void TestMainWindow::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("CallipackTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_main_window"));
+    QVERIFY2(QFile::exists(kSample), qPrintable(kSample));
+}
+
+void TestMainWindow::newWindowIsUntitled()
+{
+    TestWindow t;
+    QCOMPARE(t.window.documentName(), MainWindow::tr("Untitled"));
+    QVERIFY(t.window.windowTitle().contains(MainWindow::tr("Untitled")));
+    QVERIFY(t.window.windowTitle().contains(QStringLiteral("[*]")));
+    QVERIFY(!t.window.isWindowModified());
+    QCOMPARE(t.stack().count(), 0);
+    QVERIFY(t.window.findChild<CanvasView *>(QStringLiteral("canvas")));
+    auto *dock = t.window.findChild<QDockWidget *>(QStringLiteral("historyDock"));
+    QVERIFY(dock);
+    auto *view = t.window.findChild<QUndoView *>(QStringLiteral("historyView"));
+    QVERIFY(view);
+    QCOMPARE(view->stack(), &t.stack());
+    QCOMPARE(dock->widget(), view);
+    QVERIFY(t.window.scene()->letterItems().isEmpty());
+    QVERIFY(t.window.scene()->containerItem()->pixmap().isNull());
+}
+
+void TestMainWindow::openSampleBuildsScene()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.prompt.calls, 0);
+    QCOMPARE(t.window.document().fileName(), kSample);
+    QCOMPARE(t.window.documentName(), QStringLiteral("sample"));
+    QVERIFY(t.window.windowTitle().startsWith(QStringLiteral("sample")));
+    QVERIFY(!t.window.isWindowModified());
+    QCOMPARE(t.stack().count(), 0);
+
+    CanvasScene *scene = t.window.scene();
+    const auto &project = t.project();
+    QVERIFY(!project.container().isNull());
+    const QPixmap container = scene->containerItem()->pixmap();
+    QVERIFY(!container.isNull());
+    QCOMPARE(container.size(), project.container().size());
+    QCOMPARE(scene->drawingRect(), QRectF(QPointF(0, 0), QSizeF(project.container().size())));
+    if (!project.sourceImage().isNull())
+        QCOMPARE(scene->photoItem()->pixmap().size(), project.sourceImage().size());
+
+    QVERIFY(!project.letters().isEmpty());
+    QCOMPARE(scene->letterItems().size(), project.letters().size());
+    for (int i = 0; i < project.letters().size(); ++i) {
+        LetterItem *item = scene->letterItems().at(i);
+        QCOMPARE(item->index(), i);
+        QVERIFY(!item->glyphPath().isEmpty());
+        // The glyph's box is centred on the seed.
+        const QPointF centre = item->shape().boundingRect().center();
+        QVERIFY2(near(centre, project.letters().at(i).seed.position, 0.5), qPrintable(describe(centre)));
+    }
+    QCOMPARE(scene->subregionItems().size(), project.subregions().size());
+    QCOMPARE(scene->glyphItems().size(), project.glyphs().size());
+}
+
+void TestMainWindow::dragLetterIsOneUndoEntry()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+
+    const QPoint travel(48, 30);
+    QPoint from;
+    const int letter = grabbableLetter(t.window, travel, &from);
+    QVERIFY2(letter >= 0, "no letter of the sample can be grabbed on screen");
+    const QPointF before = t.project().letters().at(letter).seed.position;
+    const int countBefore = t.stack().count();
+
+    const QPoint to = dragOnViewport(view->viewport(), from, travel, 6);
+
+    QCOMPARE(t.stack().count(), countBefore + 1);
+    QCOMPARE(t.stack().index(), countBefore + 1);
+    const QString text = t.stack().text(countBefore);
+    QVERIFY(!text.isEmpty());
+    const QString character =
+        callipack::model::codePointToString(t.project().letters().at(letter).character);
+    QVERIFY2(text.contains(character), qPrintable(text));
+
+    const QPointF expected = before + (view->mapToScene(to) - view->mapToScene(from));
+    const QPointF after = t.project().letters().at(letter).seed.position;
+    QVERIFY2(near(after, expected, 1.0),
+             qPrintable(describe(after) + QStringLiteral(" != ") + describe(expected)));
+    QVERIFY(!near(after, before, 5.0));
+
+    QVERIFY(t.window.isWindowModified());
+    QVERIFY(t.window.document().isModified());
+
+    // The history dock lists the edit under the initial state.
+    QAbstractItemModel *model = t.window.historyView()->model();
+    QCOMPARE(model->rowCount(), countBefore + 2);
+    QCOMPARE(model->index(countBefore + 1, 0).data().toString(), text);
+
+    // The letter item followed the model.
+    const QPointF centre = t.window.scene()->letterItems().at(letter)->shape().boundingRect().center();
+    QVERIFY2(near(centre, after, 0.5), qPrintable(describe(centre)));
+
+    t.stack().undo();
+    QCOMPARE(t.project().letters().at(letter).seed.position, before);
+    QVERIFY(!t.window.isWindowModified());
+    t.stack().redo();
+    QCOMPARE(t.project().letters().at(letter).seed.position, after);
+    QVERIFY(t.window.isWindowModified());
+
+    // A second drag of the same letter is a second entry, not merged into the first.
+    dragOnViewport(view->viewport(), view->mapFromScene(after), QPoint(-20, 0), 3);
+    QCOMPARE(t.stack().count(), countBefore + 2);
+    QCOMPARE(t.prompt.calls, 0);
+    t.prompt.answer = QMessageBox::Discard; // let the window close at the end
+}
+
+void TestMainWindow::escapeCancelsDrag()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    QPoint from;
+    const int letter = grabbableLetter(t.window, QPoint(40, 0), &from);
+    QVERIFY(letter >= 0);
+    const QPointF before = t.project().letters().at(letter).seed.position;
+
+    QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::NoModifier, from);
+    for (int s = 1; s <= 4; ++s)
+        QTest::mouseMove(view->viewport(), from + QPoint(10 * s, 0));
+    QVERIFY(t.project().letters().at(letter).seed.position != before);
+    QTest::keyClick(view, Qt::Key_Escape);
+    QCOMPARE(t.project().letters().at(letter).seed.position, before);
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(40, 0));
+    QCOMPARE(t.project().letters().at(letter).seed.position, before);
+    // The gesture that ended where it began left nothing to undo.
+    QCOMPARE(t.stack().count(), 0);
+    QVERIFY(!t.window.isWindowModified());
+}
+
+void TestMainWindow::clickWithoutMovingPushesNothing()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QPoint at;
+    const int letter = grabbableLetter(t.window, QPoint(), &at);
+    QVERIFY(letter >= 0);
+    QTest::mouseClick(t.window.canvas()->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(t.stack().count(), 0);
+    QVERIFY(!t.window.isWindowModified());
+}
+
+void TestMainWindow::saveAndReopenKeepsMovedSeed()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString fileName = dir.filePath(QStringLiteral("moved.callipack"));
+
+    QPointF moved;
+    int letter = -1;
+    {
+        TestWindow t;
+        QVERIFY(t.window.openFile(kSample));
+        QVERIFY(showAndWait(t.window));
+        QPoint from;
+        letter = grabbableLetter(t.window, QPoint(-36, 24), &from);
+        QVERIFY(letter >= 0);
+        dragOnViewport(t.window.canvas()->viewport(), from, QPoint(-36, 24), 5);
+        QCOMPARE(t.stack().count(), 1);
+        moved = t.project().letters().at(letter).seed.position;
+        QVERIFY(t.window.isWindowModified());
+
+        QVERIFY(t.window.saveTo(fileName));
+        QVERIFY(t.errors.messages.isEmpty());
+        QVERIFY(!t.window.isWindowModified());
+        QCOMPARE(t.window.document().fileName(), fileName);
+        QCOMPARE(t.window.documentName(), QStringLiteral("moved"));
+        QVERIFY(t.window.windowTitle().startsWith(QStringLiteral("moved")));
+        // Saving keeps the history: undo makes it modified again.
+        QCOMPARE(t.stack().count(), 1);
+        t.stack().undo();
+        QVERIFY(t.window.isWindowModified());
+        t.stack().redo();
+        QVERIFY(!t.window.isWindowModified());
+        QVERIFY(t.window.close());
+        QCOMPARE(t.prompt.calls, 0);
+    }
+
+    TestWindow reopened;
+    QVERIFY(reopened.window.openFile(fileName));
+    QVERIFY(!reopened.window.isWindowModified());
+    QCOMPARE(reopened.stack().count(), 0);
+    QCOMPARE(reopened.window.documentName(), QStringLiteral("moved"));
+    QVERIFY(letter < reopened.project().letters().size());
+    const QPointF loaded = reopened.project().letters().at(letter).seed.position;
+    QVERIFY2(near(loaded, moved, 1e-6), qPrintable(describe(loaded)));
+    const QPointF centre =
+        reopened.window.scene()->letterItems().at(letter)->shape().boundingRect().center();
+    QVERIFY(near(centre, moved, 0.5));
+}
+
+void TestMainWindow::closeWithUnsavedChangesAsks()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    auto &project = t.window.document().project();
+    const QPointF p = project.letters().at(0).seed.position;
+    t.stack().push(new callipack::commands::MoveLetterCommand(&project, 0, p + QPointF(5, 5)));
+    QVERIFY(t.window.isWindowModified());
+
+    t.prompt.answer = QMessageBox::Cancel;
+    QVERIFY(!t.window.close());
+    QCOMPARE(t.prompt.calls, 1);
+    QCOMPARE(t.prompt.lastName, QStringLiteral("sample"));
+    QVERIFY(t.window.isVisible());
+    QVERIFY(t.window.isWindowModified());
+    QCOMPARE(t.stack().count(), 1);
+
+    t.prompt.answer = QMessageBox::Discard;
+    QVERIFY(t.window.close());
+    QCOMPARE(t.prompt.calls, 2);
+    QVERIFY(!t.window.isVisible());
+    // Discarding never writes the file.
+    TestWindow fresh;
+    QVERIFY(fresh.window.openFile(kSample));
+    QCOMPARE(fresh.project().letters().at(0).seed.position, p);
+}
+
+void TestMainWindow::closeUnmodifiedDoesNotAsk()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QVERIFY(t.window.close());
+    QCOMPARE(t.prompt.calls, 0);
+    QVERIFY(!t.window.isVisible());
+}
+
+void TestMainWindow::closeAnsweringSaveSaves()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString fileName = dir.filePath(QStringLiteral("copy.callipack"));
+    QVERIFY(QFile::copy(kSample, fileName));
+    QFile::setPermissions(fileName, QFile::ReadOwner | QFile::WriteOwner);
+
+    QPointF target;
+    {
+        TestWindow t;
+        QVERIFY(t.window.openFile(fileName));
+        QVERIFY(showAndWait(t.window));
+        auto &project = t.window.document().project();
+        target = project.letters().at(0).seed.position + QPointF(-7, 3);
+        t.stack().push(new callipack::commands::MoveLetterCommand(&project, 0, target));
+        t.prompt.answer = QMessageBox::Save;
+        QVERIFY(t.window.close());
+        QCOMPARE(t.prompt.calls, 1);
+        QVERIFY(t.errors.messages.isEmpty());
+        QVERIFY(!t.window.isWindowModified());
+    }
+    TestWindow reopened;
+    QVERIFY(reopened.window.openFile(fileName));
+    QCOMPARE(reopened.project().letters().at(0).seed.position, target);
+}
+
+void TestMainWindow::newClearsDocument()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    auto &project = t.window.document().project();
+    const int letterCount = int(project.letters().size());
+    t.stack().push(new callipack::commands::MoveLetterCommand(
+        &project, 0, project.letters().at(0).seed.position + QPointF(3, 0)));
+
+    t.prompt.answer = QMessageBox::Cancel;
+    QVERIFY(!t.window.newFile());
+    QCOMPARE(t.prompt.calls, 1);
+    QCOMPARE(t.window.document().fileName(), kSample);
+    QCOMPARE(t.window.scene()->letterItems().size(), letterCount);
+    QCOMPARE(t.stack().count(), 1);
+
+    t.prompt.answer = QMessageBox::Discard;
+    QVERIFY(t.window.newFile());
+    QCOMPARE(t.prompt.calls, 2);
+    QVERIFY(t.window.document().fileName().isEmpty());
+    QCOMPARE(t.stack().count(), 0);
+    QVERIFY(project.letters().isEmpty());
+    QVERIFY(project.container().isNull());
+    QVERIFY(t.window.scene()->letterItems().isEmpty());
+    QVERIFY(t.window.scene()->containerItem()->pixmap().isNull());
+    QVERIFY(t.window.windowTitle().startsWith(MainWindow::tr("Untitled")));
+    QVERIFY(!t.window.isWindowModified());
+    QCOMPARE(t.window.historyView()->model()->rowCount(), 1);
+
+    // New on an unmodified document does not ask; Open over modified changes does.
+    QVERIFY(t.window.newFile());
+    QCOMPARE(t.prompt.calls, 2);
+    QVERIFY(t.window.openFile(kSample));
+    t.stack().push(new callipack::commands::MoveLetterCommand(
+        &project, 0, project.letters().at(0).seed.position + QPointF(3, 0)));
+    t.prompt.answer = QMessageBox::Cancel;
+    QVERIFY(!t.window.openFile(kSample));
+    QCOMPARE(t.prompt.calls, 3);
+    QCOMPARE(t.stack().count(), 1);
+    t.prompt.answer = QMessageBox::Discard;
+}
+
+void TestMainWindow::openFailureIsReported()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    const int letters = int(t.project().letters().size());
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString missing = dir.filePath(QStringLiteral("missing.callipack"));
+    QVERIFY(!t.window.openFile(missing));
+    QCOMPARE(t.errors.messages.size(), 1);
+    QVERIFY(!t.errors.messages.constFirst().isEmpty());
+
+    const QString broken = dir.filePath(QStringLiteral("broken.callipack"));
+    {
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("{ \"format\": \"callipack-project\", \"version\": ");
+    }
+    QVERIFY(!t.window.openFile(broken));
+    QCOMPARE(t.errors.messages.size(), 2);
+
+    // The document is left as it was.
+    QCOMPARE(t.window.document().fileName(), kSample);
+    QCOMPARE(int(t.project().letters().size()), letters);
+    QCOMPARE(t.window.scene()->letterItems().size(), letters);
+    QVERIFY(t.window.windowTitle().startsWith(QStringLiteral("sample")));
+}
+
+void TestMainWindow::saveFailureIsReported()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    auto &project = t.window.document().project();
+    t.stack().push(new callipack::commands::MoveLetterCommand(
+        &project, 0, project.letters().at(0).seed.position + QPointF(1, 1)));
+
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString impossible = dir.filePath(QStringLiteral("no/such/folder/x.callipack"));
+    QVERIFY(!t.window.saveTo(impossible));
+    QCOMPARE(t.errors.messages.size(), 1);
+    QVERIFY(!t.errors.messages.constFirst().isEmpty());
+    QVERIFY(t.window.isWindowModified());
+    QCOMPARE(t.window.document().fileName(), kSample);
+    QVERIFY(!QFile::exists(impossible));
+    t.prompt.answer = QMessageBox::Discard;
+}
+
+void TestMainWindow::letterItemsFollowTheModel()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    auto &project = t.window.document().project();
+    CanvasScene *scene = t.window.scene();
+
+    // A command pushed by anyone (a dock, a script) moves the item: the scene is a view.
+    const QPointF target(12.5, 20.25);
+    t.stack().push(new callipack::commands::MoveLetterCommand(&project, 0, target));
+    QVERIFY(near(scene->letterItems().at(0)->shape().boundingRect().center(), target, 0.5));
+    t.stack().undo();
+
+    // Retyping the word rebuilds the letter items.
+    const QString word = QStringLiteral("ab");
+    t.stack().push(new callipack::commands::SetTextCommand(
+        &project, callipack::model::lettersForText(word)));
+    QCOMPARE(scene->letterItems().size(), 2);
+    t.stack().undo();
+    QCOMPARE(scene->letterItems().size(), project.letters().size());
+
+    // Hiding the letters layer makes them ungrabbable.
+    const QPointF seed = project.letters().at(0).seed.position;
+    QCOMPARE(scene->letterAt(seed) >= 0, true);
+    scene->setLayerVisible(CanvasScene::Layer::Letters, false);
+    QCOMPARE(scene->letterAt(seed), -1);
+    scene->setLayerVisible(CanvasScene::Layer::Letters, true);
+    t.prompt.answer = QMessageBox::Discard;
+}
+
+void TestMainWindow::zoomAndFit()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    auto *zoomLabel = t.window.findChild<QLabel *>(QStringLiteral("zoomLabel"));
+    QVERIFY(zoomLabel);
+
+    // Fit shows the whole drawing.
+    const QRectF drawing = t.window.scene()->drawingRect();
+    const QRectF visible = view->mapToScene(view->viewport()->rect()).boundingRect();
+    QVERIFY(visible.adjusted(-1, -1, 1, 1).contains(drawing));
+
+    view->actualSize();
+    QCOMPARE(view->zoom(), 1.0);
+    QCOMPARE(zoomLabel->text(), QStringLiteral("100%"));
+    view->zoomIn();
+    QVERIFY(view->zoom() > 1.0);
+    view->actualSize();
+    view->zoomOut();
+    QVERIFY(view->zoom() < 1.0);
+
+    // The wheel zooms about the cursor: the scene point under it stays put.
+    zoomUntilScrollable(view);
+    const double zoomBefore = view->zoom();
+    const QPoint cursor = view->viewport()->rect().center() + QPoint(60, -40);
+    const QPointF under = view->mapToScene(cursor);
+    QWheelEvent wheel(cursor, view->viewport()->mapToGlobal(cursor), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(view->viewport(), &wheel);
+    QCOMPARE(view->zoom(), zoomBefore * 1.25);
+    QVERIFY2(near(view->mapToScene(cursor), under, 2.0 / view->zoom() + 0.01),
+             qPrintable(describe(view->mapToScene(cursor)) + QStringLiteral(" vs ") + describe(under)));
+
+    // Zoom stays in range.
+    for (int i = 0; i < 60; ++i)
+        view->zoomIn();
+    QCOMPARE(view->zoom(), CanvasView::maxZoom());
+
+    // The middle button pans.
+    zoomUntilScrollable(view);
+    const int h = view->horizontalScrollBar()->value();
+    const QPoint start = view->viewport()->rect().center();
+    QTest::mousePress(view->viewport(), Qt::MiddleButton, Qt::NoModifier, start);
+    QTest::mouseMove(view->viewport(), start + QPoint(-30, 0));
+    QTest::mouseRelease(view->viewport(), Qt::MiddleButton, Qt::NoModifier, start + QPoint(-30, 0));
+    QCOMPARE(view->horizontalScrollBar()->value(), h + 30);
+    QCOMPARE(t.stack().count(), 0);
+}
+
+void TestMainWindow::statusBarShowsCursorPosition()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    view->actualSize();
+    auto *label = t.window.findChild<QLabel *>(QStringLiteral("positionLabel"));
+    QVERIFY(label);
+    const QPoint at = view->mapFromScene(QPointF(10.5, 20.5));
+    hover(view->viewport(), at);
+    const QPointF scenePos = view->mapToScene(at);
+    QCOMPARE(label->text(), MainWindow::tr("x %1, y %2")
+                                .arg(int(std::floor(scenePos.x())))
+                                .arg(int(std::floor(scenePos.y()))));
+}
+
+void TestMainWindow::containerOverlay()
+{
+    using callipack::app::ContainerLook;
+    QImage container(3, 1, QImage::Format_Grayscale8);
+    container.scanLine(0)[0] = 0;
+    container.scanLine(0)[1] = 255;
+    container.scanLine(0)[2] = 0;
+
+    const QImage alone = callipack::app::containerOverlay(container, ContainerLook::BlackOnWhite);
+    QCOMPARE(alone.size(), container.size());
+    QCOMPARE(alone.pixel(0, 0), qRgba(0, 0, 0, 255));
+    QCOMPARE(alone.pixel(1, 0), qRgba(255, 255, 255, 255));
+
+    const QImage tint = callipack::app::containerOverlay(container, ContainerLook::Tint);
+    QVERIFY(qAlpha(tint.pixel(0, 0)) > 0);
+    QVERIFY(qAlpha(tint.pixel(0, 0)) < 255); // translucent: the photo shows through
+    QCOMPARE(qAlpha(tint.pixel(1, 0)), 0);
+    QCOMPARE(tint.pixel(2, 0), tint.pixel(0, 0));
+
+    QVERIFY(callipack::app::containerOverlay(QImage(), ContainerLook::Tint).isNull());
+}
+
+void TestMainWindow::pluginsDialogListsRegistry()
+{
+    TestWindow t;
+    const auto &infos = t.window.pluginRegistry().plugins();
+    callipack::app::PluginsDialog dialog(t.window.pluginRegistry());
+    QTableWidget *table = dialog.table();
+    QCOMPARE(table->rowCount(), int(infos.size()));
+    QCOMPARE(table->columnCount(), int(callipack::app::PluginsDialog::ColumnCount));
+    for (int row = 0; row < infos.size(); ++row) {
+        QCOMPARE(table->item(row, callipack::app::PluginsDialog::IdColumn)->text(), infos.at(row).id);
+        QCOMPARE(table->item(row, callipack::app::PluginsDialog::PathColumn)->text(),
+                 infos.at(row).path);
+        QCOMPARE(table->item(row, callipack::app::PluginsDialog::ErrorColumn)->text(),
+                 infos.at(row).error);
+    }
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_main_window.moc"

@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Suites for callipack-core, one per unit.
+
+# --- model, commands, io
+callipack_add_test(tst_commands SOURCES tst_commands.cpp test_projects.h)
+callipack_add_test(tst_project_file SOURCES tst_project_file.cpp test_projects.h)
+callipack_add_test(tst_image_io SOURCES tst_image_io.cpp)
+callipack_add_test(tst_svg_writer SOURCES tst_svg_writer.cpp test_projects.h)
+# --- geometry (glyph outlines, paths)
+callipack_add_test(tst_glyph_provider SOURCES tst_glyph_provider.cpp)
+callipack_add_test(tst_path_utils SOURCES tst_path_utils.cpp)
+# --- stages and plugins (parameters, registry)
+callipack_add_test(tst_parameter_schema SOURCES tst_parameter_schema.cpp)
+# The fixture plugins come from tests/fixtures (added before this folder); fixture-static is
+# linked in and imported with Q_IMPORT_PLUGIN.
+callipack_add_test(tst_plugin_registry SOURCES tst_plugin_registry.cpp LIBRARIES fixture-static)
+add_dependencies(tst_plugin_registry ${CALLIPACK_FIXTURE_PLUGINS})
+target_compile_definitions(tst_plugin_registry PRIVATE
+  CALLIPACK_FIXTURE_PLUGIN_DIR="${CALLIPACK_FIXTURE_PLUGIN_DIR}")

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Small projects built in code for the core suites: every part of the model filled in.
+#include <callipack/model/project.h>
+
+#include <QPainter>
+
+namespace callipack::tests {
+
+/// A 64×48 container with a filled ellipse inside.
+inline QImage ellipseContainer(int w = 64, int h = 48)
+{
+    QImage image(w, h, QImage::Format_Grayscale8);
+    image.fill(255);
+    QPainter p(&image);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::black);
+    p.drawEllipse(QRectF(4, 4, w - 8, h - 8));
+    p.end();
+    return model::normalizedContainer(image);
+}
+
+/// A project in which every field differs from its default.
+inline model::ProjectData richProject()
+{
+    using namespace callipack::model;
+    ProjectData d;
+    QImage photo(64, 48, QImage::Format_RGB32);
+    for (int y = 0; y < photo.height(); ++y)
+        for (int x = 0; x < photo.width(); ++x)
+            photo.setPixel(x, y, qRgb(x * 4, y * 5, (x + y) % 256));
+    d.sourceImage = photo;
+    d.strokes = {Stroke{Stroke::Kind::Foreground, 6.5, QPolygonF({{10, 10}, {20, 12.25}, {30, 14}})},
+                 Stroke{Stroke::Kind::Background, 3, QPolygonF({{1, 1}, {60, 2}})}};
+    QImage mask(64, 48, QImage::Format_Grayscale8);
+    mask.fill(0);
+    for (int y = 8; y < 40; ++y)
+        for (int x = 8; x < 56; ++x)
+            mask.scanLine(y)[x] = 255;
+    d.objectMask = mask;
+    d.containerSettings = ContainerSettings{3.5, 140};
+    d.container = ellipseContainer();
+    d.letters = lettersForText(QStringLiteral("añ\U0001D49C"));
+    d.letters[1].seed = Seed{QPointF(31.5, 22.125), -15.0, 0.3};
+    d.letters[2].style.styleId = QStringLiteral("style-rough");
+    d.letters[2].style.parameters = {{QStringLiteral("amplitude"), 1.5}, {QStringLiteral("color"), QStringLiteral("#ff0000")},
+                                     {QStringLiteral("closed"), true}};
+    d.letters[2].style.guideCurves = {QPolygonF({{1, 2}, {3, 4}, {5, 7}})};
+    d.constraints = {ConstraintCurve{ConstraintCurve::Kind::ForcedCluster, QPolygonF({{10, 10}, {20, 10}, {15, 20}})},
+                     ConstraintCurve{ConstraintCurve::Kind::Exclusion, QPolygonF({{40, 10}, {50, 10}, {45, 20}, {41, 19}})}};
+    QPainterPath region;
+    region.moveTo(5, 5);
+    region.cubicTo(10, 2, 20, 2, 25, 5);
+    region.lineTo(25, 30);
+    region.closeSubpath();
+    d.subregions = {Subregion{0, region}, Subregion{2, QPainterPath(QPointF(30, 30))}};
+    d.subregions[1].path.lineTo(40, 30);
+    d.subregions[1].path.lineTo(40, 40);
+    d.subregions[1].path.closeSubpath();
+    WarpedGlyph g;
+    g.letter = 1;
+    g.chosen = GlyphCandidate{QStringLiteral("DejaVu Serif"), U'Ñ', 17, MatchCosts{0.25, 0.125, 0.5, 0.275}};
+    g.sampleCount = 100;
+    QPainterPath outline;
+    outline.addEllipse(QRectF(20, 10, 10, 12));
+    outline.addEllipse(QRectF(23, 13, 4, 6));
+    outline.setFillRule(Qt::OddEvenFill);
+    g.outline = outline;
+    g.handEdited = true;
+    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}}};
+    d.glyphs = {g};
+    d.typefaces = {QStringLiteral("DejaVu Serif"), QStringLiteral("URW Bookman")};
+    d.tryUpperCase = false;
+    d.stageParameters = {{QStringLiteral("subdivide-levelset"), {{QStringLiteral("iterations"), 12}}},
+                         {QStringLiteral("match-shapecontext"), {{QStringLiteral("alpha"), 0.5}}}};
+    return d;
+}
+
+} // namespace callipack::tests

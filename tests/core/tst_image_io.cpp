@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Image files in, with clear errors for bad ones; containers from any image, either polarity.
+#include <callipack/io/container_image.h>
+#include <callipack/io/image_io.h>
+
+#include <QBuffer>
+#include <QFile>
+#include <QPainter>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace callipack;
+
+namespace {
+
+quint32 crc32Of(const QByteArray &bytes)
+{
+    // PNG's CRC-32 (ISO 3309), bit by bit: small data, no table needed.
+    quint32 crc = 0xffffffffu;
+    for (char c : bytes) {
+        crc ^= quint8(c);
+        for (int k = 0; k < 8; ++k)
+            crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return crc ^ 0xffffffffu;
+}
+
+QByteArray pngBytes(const QImage &image)
+{
+    return io::encodePng(image);
+}
+
+// A PNG whose IHDR claims a size, with a correct CRC, and no real pixel data.
+QByteArray pngClaiming(quint32 w, quint32 h)
+{
+    QByteArray ihdr("IHDR");
+    auto be32 = [](QByteArray &b, quint32 v) {
+        b.append(char(v >> 24)).append(char(v >> 16)).append(char(v >> 8)).append(char(v));
+    };
+    be32(ihdr, w);
+    be32(ihdr, h);
+    ihdr.append(char(8)).append(char(0)).append(char(0)).append(char(0)).append(char(0));
+    QByteArray out("\x89PNG\r\n\x1a\n", 8);
+    be32(out, 13);
+    out += ihdr;
+    be32(out, crc32Of(ihdr));
+    // One tiny IDAT so a reader finds the image data start, then IEND: the header is all a
+    // careful reader needs to refuse the file.
+    const QByteArray idat = QByteArray("IDAT") + QByteArray("\x78\x9c\x03\x00\x00\x00\x00\x01", 8);
+    be32(out, 8);
+    out += idat;
+    be32(out, crc32Of(idat));
+    be32(out, 0);
+    out += "IEND";
+    be32(out, crc32Of("IEND"));
+    return out;
+}
+
+QString writeFile(const QTemporaryDir &dir, const QString &name, const QByteArray &bytes)
+{
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return {};
+    f.write(bytes);
+    return path;
+}
+
+QImage shape(bool whiteOnBlack, bool touchBorder)
+{
+    QImage img(40, 30, QImage::Format_RGB32);
+    img.fill(whiteOnBlack ? Qt::black : Qt::white);
+    QPainter p(&img);
+    p.setPen(Qt::NoPen);
+    p.setBrush(whiteOnBlack ? Qt::white : Qt::black);
+    p.drawRect(touchBorder ? QRect(0, 5, 25, 20) : QRect(10, 5, 15, 20));
+    return img;
+}
+
+} // namespace
+
+class tst_ImageIo : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void badFilesGiveClearErrors_data();
+    void badFilesGiveClearErrors();
+    void onePixelImageIsRead();
+    void pngEncodingIsDeterministic();
+    void writeImageIsAtomic();
+    void containerPolarity_data();
+    void containerPolarity();
+    void emptyContainerIsAnError();
+    void wholeFrameContainerIsValid();
+};
+
+void tst_ImageIo::badFilesGiveClearErrors_data()
+{
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("message");
+    QImage img(20, 20, QImage::Format_RGB32);
+    img.fill(Qt::red);
+    const QByteArray png = pngBytes(img);
+    QTest::newRow("zero bytes") << QByteArray() << QStringLiteral("the file is empty");
+    QTest::newRow("text file") << QByteArray("hello, I am not an image\n") << QStringLiteral("not an image Callipack can read");
+    QTest::newRow("truncated png") << png.left(png.size() / 2) << QStringLiteral("cannot decode the image");
+    QTest::newRow("claims 40000x40000") << pngClaiming(40000, 40000) << QStringLiteral("40000×40000 pixels is too large");
+    QTest::newRow("claims 20000x100") << pngClaiming(20000, 100) << QStringLiteral("20000×100 pixels is too large");
+}
+
+void tst_ImageIo::badFilesGiveClearErrors()
+{
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("input.png"), bytes);
+    QString error;
+    QVERIFY(!io::readImage(path, &error));
+    QVERIFY2(error.startsWith(path + QStringLiteral(": ")), qPrintable(error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(!error.contains(QLatin1Char('\n')));
+
+    QVERIFY(!io::decodeImage(bytes, QStringLiteral("field"), &error));
+    QVERIFY2(error.startsWith(QStringLiteral("field: ")), qPrintable(error));
+}
+
+void tst_ImageIo::onePixelImageIsRead()
+{
+    QTemporaryDir dir;
+    QImage img(1, 1, QImage::Format_RGB32);
+    img.fill(Qt::blue);
+    QString error;
+    const std::optional<QImage> read = io::readImage(writeFile(dir, QStringLiteral("one.png"), pngBytes(img)), &error);
+    QVERIFY2(read, qPrintable(error));
+    QCOMPARE(read->size(), QSize(1, 1));
+    QCOMPARE(QColor(read->pixel(0, 0)), QColor(Qt::blue));
+    QVERIFY(!io::readImage(dir.filePath(QStringLiteral("missing.png")), &error));
+    QVERIFY(error.endsWith(QStringLiteral("no such file")));
+}
+
+void tst_ImageIo::pngEncodingIsDeterministic()
+{
+    QImage a(30, 20, QImage::Format_RGB32);
+    a.fill(Qt::yellow);
+    QImage b = a.copy();
+    b.setText(QStringLiteral("Software"), QStringLiteral("something"));
+    b.setDotsPerMeterX(9999);
+    QCOMPARE(pngBytes(a), pngBytes(b));
+}
+
+void tst_ImageIo::writeImageIsAtomic()
+{
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("out.png"), QByteArray("previous"));
+    QString error;
+    QVERIFY(!io::writeImage(QImage(), path, &error));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), QByteArray("previous"));
+}
+
+void tst_ImageIo::containerPolarity_data()
+{
+    QTest::addColumn<QImage>("image");
+    QTest::addColumn<QString>("mode");
+    QTest::newRow("black on white, auto") << shape(false, false) << QStringLiteral("auto");
+    QTest::newRow("white on black, auto") << shape(true, false) << QStringLiteral("auto");
+    QTest::newRow("white on black touching border, auto") << shape(true, true) << QStringLiteral("auto");
+    QTest::newRow("black on white, dark") << shape(false, false) << QStringLiteral("dark");
+    QTest::newRow("white on black, light") << shape(true, true) << QStringLiteral("light");
+    QImage alpha(40, 30, QImage::Format_ARGB32);
+    alpha.fill(Qt::transparent);
+    QPainter p(&alpha);
+    p.fillRect(QRect(10, 5, 15, 20), QColor(255, 255, 255)); // white but opaque: alpha decides
+    p.end();
+    QTest::newRow("opaque on transparent, auto") << alpha << QStringLiteral("auto");
+    QTest::newRow("opaque on transparent, alpha") << alpha << QStringLiteral("alpha");
+}
+
+void tst_ImageIo::containerPolarity()
+{
+    QFETCH(QImage, image);
+    QFETCH(QString, mode);
+    QString error;
+    const std::optional<QImage> c = io::containerFromImage(image, *io::insideModeFromString(mode), &error);
+    QVERIFY2(c, qPrintable(error));
+    QCOMPARE(c->format(), QImage::Format_Grayscale8);
+    QCOMPARE(c->size(), image.size());
+    QCOMPARE(int(c->pixelColor(15, 15).red()), 0);  // inside the shape
+    QCOMPARE(int(c->pixelColor(35, 2).red()), 255); // background
+    const bool touches = QColor(image.pixel(0, 15)) == QColor(image.pixel(15, 15));
+    const qint64 expected = touches ? 25 * 20 : 15 * 20;
+    QCOMPARE(io::insidePixelCount(*c), expected);
+}
+
+void tst_ImageIo::emptyContainerIsAnError()
+{
+    QImage white(20, 20, QImage::Format_RGB32);
+    white.fill(Qt::white);
+    QString error;
+    QVERIFY(!io::containerFromImage(white, io::InsideMode::Dark, &error));
+    QVERIFY(error.contains(QStringLiteral("empty")));
+    QImage clear(20, 20, QImage::Format_ARGB32);
+    clear.fill(Qt::transparent);
+    QVERIFY(!io::containerFromImage(clear, io::InsideMode::Automatic, &error));
+}
+
+void tst_ImageIo::wholeFrameContainerIsValid()
+{
+    QImage black(20, 20, QImage::Format_RGB32);
+    black.fill(Qt::black);
+    QString error;
+    const std::optional<QImage> c = io::containerFromImage(black, io::InsideMode::Dark, &error);
+    QVERIFY2(c, qPrintable(error));
+    QCOMPARE(io::insidePixelCount(*c), qint64(400));
+}
+
+QTEST_GUILESS_MAIN(tst_ImageIo)
+#include "tst_image_io.moc"

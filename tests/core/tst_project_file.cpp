@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Project files: byte-identical round trips, strict validation naming the bad field, atomic writes.
+#include "test_projects.h"
+
+#include <callipack/io/image_io.h>
+#include <callipack/io/project_file.h>
+#include <callipack/model/document.h>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <functional>
+
+using namespace callipack;
+using namespace callipack::model;
+
+using Mutate = std::function<void(QJsonObject &)>;
+Q_DECLARE_METATYPE(Mutate)
+
+namespace {
+
+QJsonObject richJson()
+{
+    return QJsonDocument::fromJson(io::serializeProject(tests::richProject())).object();
+}
+
+// Applies f to the object at a path of keys and indexes inside root.
+void edit(QJsonObject &root, const QStringList &path, const std::function<void(QJsonValueRef)> &f)
+{
+    std::function<void(QJsonValueRef, int)> walk = [&](QJsonValueRef ref, int depth) {
+        if (depth == path.size()) {
+            f(ref);
+            return;
+        }
+        bool isIndex = false;
+        const int index = path[depth].toInt(&isIndex);
+        if (isIndex) {
+            QJsonArray a = ref.toArray();
+            walk(a[index], depth + 1);
+            ref = a;
+        } else {
+            QJsonObject o = ref.toObject();
+            walk(o[path[depth]], depth + 1);
+            ref = o;
+        }
+    };
+    QJsonValue rootValue(root);
+    QJsonObject holder{{QStringLiteral("r"), root}};
+    walk(holder[QStringLiteral("r")], 0);
+    root = holder[QStringLiteral("r")].toObject();
+}
+
+Mutate setAt(const QStringList &path, const QJsonValue &value)
+{
+    return [=](QJsonObject &root) { edit(root, path, [&](QJsonValueRef ref) { ref = value; }); };
+}
+
+Mutate removeAt(const QStringList &path)
+{
+    return [=](QJsonObject &root) {
+        QStringList parent = path;
+        const QString key = parent.takeLast();
+        edit(root, parent, [&](QJsonValueRef ref) {
+            QJsonObject o = ref.toObject();
+            o.remove(key);
+            ref = o;
+        });
+    };
+}
+
+} // namespace
+
+class tst_ProjectFile : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void roundTripIsByteIdentical();
+    void roundTripKeepsEveryField();
+    void emptyProjectRoundTrips();
+    void bundledSampleRoundTrips();
+    void rejectsMalformedDocuments_data();
+    void rejectsMalformedDocuments();
+    void rejectsMalformedFields_data();
+    void rejectsMalformedFields();
+    void saveIsAtomic();
+    void documentTracksCleanState();
+};
+
+void tst_ProjectFile::roundTripIsByteIdentical()
+{
+    const QByteArray first = io::serializeProject(tests::richProject());
+    QString error;
+    const std::optional<ProjectData> loaded = io::parseProject(first, &error);
+    QVERIFY2(loaded, qPrintable(error));
+    const QByteArray second = io::serializeProject(*loaded);
+    QCOMPARE(second, first);
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.callipack"));
+    QVERIFY2(io::saveProject(*loaded, path, &error), qPrintable(error));
+    const std::optional<ProjectData> reread = io::loadProject(path, &error);
+    QVERIFY2(reread, qPrintable(error));
+    QCOMPARE(io::serializeProject(*reread), first);
+}
+
+void tst_ProjectFile::roundTripKeepsEveryField()
+{
+    const ProjectData original = tests::richProject();
+    QString error;
+    const std::optional<ProjectData> loaded = io::parseProject(io::serializeProject(original), &error);
+    QVERIFY2(loaded, qPrintable(error));
+    QCOMPARE(loaded->sourceImage, original.sourceImage);
+    QCOMPARE(loaded->strokes, original.strokes);
+    QCOMPARE(loaded->objectMask, original.objectMask);
+    QCOMPARE(loaded->container, original.container);
+    QVERIFY(loaded->containerSettings == original.containerSettings);
+    QVERIFY(loaded->letters == original.letters);
+    QCOMPARE(loaded->text(), QStringLiteral("añ\U0001D49C"));
+    QVERIFY(loaded->constraints == original.constraints);
+    QVERIFY(loaded->subregions == original.subregions);
+    QVERIFY(loaded->glyphs == original.glyphs);
+    QCOMPARE(loaded->glyphs[0].outline.fillRule(), Qt::OddEvenFill);
+    QCOMPARE(loaded->typefaces, original.typefaces);
+    QCOMPARE(loaded->tryUpperCase, false);
+    QVERIFY(loaded->stageParameters == original.stageParameters);
+    QVERIFY(*loaded == original);
+}
+
+void tst_ProjectFile::emptyProjectRoundTrips()
+{
+    const QByteArray bytes = io::serializeProject(ProjectData());
+    QString error;
+    const std::optional<ProjectData> loaded = io::parseProject(bytes, &error);
+    QVERIFY2(loaded, qPrintable(error));
+    QVERIFY(*loaded == ProjectData());
+    QCOMPARE(io::serializeProject(*loaded), bytes);
+}
+
+void tst_ProjectFile::bundledSampleRoundTrips()
+{
+    QFile file(QStringLiteral(CALLIPACK_SOURCE_DIR "/resources/sample/sample.callipack"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = file.readAll();
+    QString error;
+    const std::optional<ProjectData> sample = io::parseProject(bytes, &error);
+    QVERIFY2(sample, qPrintable(error));
+    QVERIFY(!sample->container.isNull());
+    QCOMPARE(sample->text(), QStringLiteral("elephant"));
+    const QByteArray again = io::serializeProject(*sample);
+    if (again != bytes) {
+        QFile out(QDir::temp().filePath(QStringLiteral("sample-roundtrip.callipack")));
+        if (out.open(QIODevice::WriteOnly))
+            out.write(again);
+        qWarning("round trip written to %s", qPrintable(out.fileName()));
+    }
+    QCOMPARE(again, bytes);
+}
+
+void tst_ProjectFile::rejectsMalformedDocuments_data()
+{
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("zero bytes") << QByteArray() << QStringLiteral("the file is empty");
+    QTest::newRow("invalid json") << QByteArray("{\"format\": ") << QStringLiteral("not valid JSON at byte");
+    QTest::newRow("array at top") << QByteArray("[1, 2]") << QStringLiteral("expected a JSON object at the top level");
+    QTest::newRow("wrong shape") << QByteArray("{\"hello\": 1}") << QStringLiteral("format: missing field");
+    QTest::newRow("other format") << QByteArray("{\"format\": \"svg\", \"version\": 1}")
+                                  << QStringLiteral("format: \"svg\" is not a Callipack project");
+    QTest::newRow("future version") << QByteArray("{\"format\": \"callipack-project\", \"version\": 7}")
+                                    << QStringLiteral("version: the file has format version 7, written by a newer Callipack");
+    QTest::newRow("version zero") << QByteArray("{\"format\": \"callipack-project\", \"version\": 0}")
+                                  << QStringLiteral("version: unknown format version 0");
+    QTest::newRow("binary garbage") << QByteArray("\x89PNG\r\n\x1a\n\0\0\0", 11) << QStringLiteral("not valid JSON");
+}
+
+void tst_ProjectFile::rejectsMalformedDocuments()
+{
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, message);
+    QString error;
+    QVERIFY(!io::parseProject(bytes, &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+}
+
+void tst_ProjectFile::rejectsMalformedFields_data()
+{
+    QTest::addColumn<Mutate>("mutate");
+    QTest::addColumn<QString>("message");
+    auto S = [](const char *s) { return QString::fromUtf8(s); };
+    QTest::newRow("letters deleted") << removeAt({S("letters")}) << S("letters: missing field");
+    QTest::newRow("letters not array") << setAt({S("letters")}, S("abc")) << S("letters: expected an array, found a string");
+    QTest::newRow("scale deleted") << removeAt({S("letters"), S("1"), S("scale")}) << S("letters[1].scale: missing field");
+    QTest::newRow("scale negative") << setAt({S("letters"), S("1"), S("scale")}, -2) << S("letters[1].scale: must be greater than 0");
+    QTest::newRow("scale zero") << setAt({S("letters"), S("0"), S("scale")}, 0) << S("letters[0].scale: must be greater than 0");
+    QTest::newRow("x huge") << setAt({S("letters"), S("0"), S("x")}, 1e300) << S("letters[0].x: 1e+300 is outside the allowed range");
+    QTest::newRow("x string") << setAt({S("letters"), S("0"), S("x")}, S("12")) << S("letters[0].x: expected a number, found a string");
+    QTest::newRow("x null (NaN)") << setAt({S("letters"), S("0"), S("x")}, QJsonValue::Null) << S("letters[0].x: expected a number, found null");
+    QTest::newRow("character two") << setAt({S("letters"), S("0"), S("character")}, S("ab")) << S("letters[0].character: must hold exactly one character, found 2");
+    QTest::newRow("character space") << setAt({S("letters"), S("0"), S("character")}, S(" ")) << S("letters[0].character: ' ' (U+0020) is not a letter");
+    QTest::newRow("unknown field") << setAt({S("letters"), S("0"), S("colour")}, 1) << S("letters[0].colour: unknown field");
+    QTest::newRow("style id bad") << setAt({S("letters"), S("2"), S("style"), S("id")}, S("../evil")) << S("letters[2].style.id: \"../evil\" is not a plugin id");
+    QTest::newRow("style param object") << setAt({S("letters"), S("2"), S("style"), S("parameters"), S("amplitude")}, QJsonObject())
+                                        << S("letters[2].style.parameters.amplitude: a parameter value must be a number");
+    QTest::newRow("guide curve one point") << setAt({S("letters"), S("2"), S("style"), S("guideCurves"), S("0")}, QJsonArray{1, 2})
+                                           << S("letters[2].style.guideCurves[0]: needs at least 2 points");
+    QTest::newRow("odd points") << setAt({S("strokes"), S("0"), S("points")}, QJsonArray{1, 2, 3}) << S("strokes[0].points: expected x, y pairs");
+    QTest::newRow("stroke kind") << setAt({S("strokes"), S("1"), S("kind")}, S("middle")) << S("strokes[1].kind: expected \"foreground\" or \"background\"");
+    QTest::newRow("stroke width zero") << setAt({S("strokes"), S("1"), S("width")}, 0) << S("strokes[1].width: 0 is outside");
+    QTest::newRow("threshold fraction") << setAt({S("container"), S("threshold")}, 12.5) << S("container.threshold: must be a whole number");
+    QTest::newRow("threshold huge") << setAt({S("container"), S("threshold")}, 256) << S("container.threshold: 256 is outside the allowed range [0, 255]");
+    QTest::newRow("truncated image") << Mutate([](QJsonObject &root) {
+        QJsonObject c = root[QStringLiteral("container")].toObject();
+        const QByteArray png = QByteArray::fromBase64(c[QStringLiteral("image")].toString().toLatin1());
+        c[QStringLiteral("image")] = QString::fromLatin1(png.left(png.size() / 2).toBase64());
+        root[QStringLiteral("container")] = c;
+    }) << S("container.image: cannot decode the image");
+    QTest::newRow("image not base64") << setAt({S("photo")}, S("@@@@")) << S("photo: not valid base64 image data");
+    QTest::newRow("image not an image") << setAt({S("photo")}, S("aGVsbG8gd29ybGQ=")) << S("photo: not an image Callipack can read");
+    QTest::newRow("mask size mismatch") << Mutate([](QJsonObject &root) {
+        QImage small(8, 8, QImage::Format_Grayscale8);
+        small.fill(0);
+        root[QStringLiteral("objectMask")] = QString::fromLatin1(io::encodePng(small).toBase64());
+    }) << S("objectMask: is 8×8 pixels but the photo is 64×48");
+    QTest::newRow("subregion letter out of range") << setAt({S("subregions"), S("0"), S("letter")}, 3) << S("subregions[0].letter: 3 is outside the allowed range [0, 2]");
+    QTest::newRow("subregion letter twice") << setAt({S("subregions"), S("1"), S("letter")}, 0) << S("subregions[1].letter: letter 0 appears twice");
+    QTest::newRow("path bad operator") << setAt({S("subregions"), S("0"), S("path"), S("elements"), S("1")}, QJsonArray{S("Q"), 1, 2, 3, 4})
+                                       << S("subregions[0].path.elements[1][0]: unknown path operator \"Q\"");
+    QTest::newRow("path cubic short") << setAt({S("subregions"), S("0"), S("path"), S("elements"), S("1")}, QJsonArray{S("C"), 1, 2})
+                                      << S("subregions[0].path.elements[1]: \"C\" takes 6 numbers, found 2");
+    QTest::newRow("path starts with line") << setAt({S("subregions"), S("0"), S("path"), S("elements"), S("0")}, QJsonArray{S("L"), 1, 2})
+                                           << S("subregions[0].path.elements[0]: a path must start with \"M\"");
+    QTest::newRow("fill rule") << setAt({S("glyphs"), S("0"), S("outline"), S("fillRule")}, S("even")) << S("glyphs[0].outline.fillRule: expected \"odd-even\" or \"nonzero\"");
+    QTest::newRow("shift beyond samples") << setAt({S("glyphs"), S("0"), S("chosen"), S("shift")}, 100) << S("glyphs[0].chosen.shift: 100 is outside the allowed range [0, 99]");
+    QTest::newRow("costs deleted") << removeAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("costs")}) << S("glyphs[0].candidates[1].costs: missing field");
+    QTest::newRow("hand edited number") << setAt({S("glyphs"), S("0"), S("handEdited")}, 1) << S("glyphs[0].handEdited: expected true or false, found a number");
+    QTest::newRow("typeface empty") << setAt({S("candidates"), S("typefaces"), S("0")}, S(" ")) << S("candidates.typefaces[0]: must name a font family");
+    QTest::newRow("stage plugin id") << setAt({S("stageParameters"), S("Bad Id")}, QJsonObject()) << S("stageParameters.Bad Id: \"Bad Id\" is not a plugin id");
+    QTest::newRow("constraint two points") << setAt({S("constraints"), S("0"), S("points")}, QJsonArray{1, 2, 3, 4}) << S("constraints[0].points: needs at least 3 points, found 2");
+    QTest::newRow("top-level unknown") << setAt({S("extra")}, true) << S("extra: unknown field");
+}
+
+void tst_ProjectFile::rejectsMalformedFields()
+{
+    QFETCH(Mutate, mutate);
+    QFETCH(QString, message);
+    QJsonObject root = richJson();
+    mutate(root);
+    QString error;
+    const std::optional<ProjectData> loaded = io::parseProject(QJsonDocument(root).toJson(), &error);
+    QVERIFY2(!loaded, "a malformed project was accepted");
+    QVERIFY2(error.startsWith(message), qPrintable(QStringLiteral("got: ") + error));
+}
+
+void tst_ProjectFile::saveIsAtomic()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("keep.callipack"));
+    QString error;
+    QVERIFY(io::saveProject(tests::richProject(), path, &error));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray before = file.readAll();
+    file.close();
+
+    // A folder that does not exist: the save fails, nothing is written anywhere.
+    const QString missing = dir.filePath(QStringLiteral("no/such/folder/p.callipack"));
+    QVERIFY(!io::saveProject(ProjectData(), missing, &error));
+    QVERIFY2(error.startsWith(missing), qPrintable(error));
+    QVERIFY(!QFile::exists(missing));
+
+    // A read-only folder holding the file: QSaveFile cannot create its temporary, the old file stays.
+    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner);
+    const bool writable = QFileInfo(dir.path()).isWritable(); // root ignores permissions
+    const bool saved = io::saveProject(ProjectData(), path, &error);
+    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    if (!writable)
+        QVERIFY(!saved);
+    if (!saved) {
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), before);
+        file.close();
+    }
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
+}
+
+void tst_ProjectFile::documentTracksCleanState()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("doc.callipack"));
+    QString error;
+    QVERIFY(io::saveProject(tests::richProject(), path, &error));
+    Document doc;
+    QVERIFY(!doc.isModified());
+    QVERIFY2(doc.load(path, &error), qPrintable(error));
+    QCOMPARE(doc.fileName(), path);
+    QVERIFY(!doc.isModified());
+    doc.project().setSeed(0, Seed{QPointF(1, 1), 0, 1}); // not through the stack: not tracked
+    QVERIFY(!doc.isModified());
+    QVERIFY(!doc.load(dir.filePath(QStringLiteral("missing.callipack")), &error));
+    QCOMPARE(doc.fileName(), path); // a failed load leaves the document as it was
+    QVERIFY(error.contains(QStringLiteral("no such file")));
+}
+
+QTEST_GUILESS_MAIN(tst_ProjectFile)
+#include "tst_project_file.moc"
