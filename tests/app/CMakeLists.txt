@@ -17,3 +17,10 @@ add_dependencies(tst_cli callipack-cli style-solid)
 target_compile_definitions(tst_cli PRIVATE
   CALLIPACK_CLI="$<TARGET_FILE:callipack-cli>"
   CALLIPACK_SAMPLE="${PROJECT_BINARY_DIR}/share/callipack/samples/sample.callipack")
+
+# `cmake --install` reproduces the build tree's layout and the installed tree runs on its own.
+add_test(NAME install_layout
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DPREFIX=${PROJECT_BINARY_DIR}/tests/install-prefix
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+set_tests_properties(install_layout PROPERTIES LABELS "app;install" TIMEOUT 120)
