@@ -45,6 +45,7 @@ endif()
 
 include(core/cmake/CallipackWarnings.cmake)
 include(core/cmake/CallipackPlugin.cmake)
+include(core/cmake/CallipackThirdParty.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

@@ -35,6 +35,8 @@ target_sources(callipack-core PRIVATE
   src/stages/parameters.cpp
   src/stages/stage_error.cpp
   src/stages/render_style.cpp
+  include/callipack/stages/glyph_matching.h
+  src/stages/glyph_matching.cpp
   # plugins
   include/callipack/plugins/plugin_info.h
   include/callipack/plugins/plugin_registry.h
@@ -43,6 +45,8 @@ target_sources(callipack-core PRIVATE
   # geometry
   include/callipack/geometry/glyph_provider.h
   include/callipack/geometry/path_utils.h
+  include/callipack/geometry/letter_shapes.h
+  src/geometry/letter_shapes.cpp
   src/geometry/glyph_provider.cpp
   src/geometry/path_utils.cpp
   # io
@@ -51,6 +55,8 @@ target_sources(callipack-core PRIVATE
   include/callipack/io/project_file.h
   include/callipack/io/drawing.h
   include/callipack/io/svg_writer.h
+  include/callipack/io/export.h
+  src/io/export.cpp
   include/callipack/io/container_image.h
   include/callipack/io/seeds_file.h
   src/io/container_image.cpp

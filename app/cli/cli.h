@@ -11,7 +11,11 @@
 
 #include <optional>
 
+#include <callipack/io/drawing.h>
+#include <callipack/model/project.h>
+
 namespace callipack::plugins { class PluginRegistry; }
+namespace callipack::geometry { class GlyphProvider; }
 
 namespace callipack::cli {
 
@@ -42,5 +46,16 @@ std::optional<int> parseOrExit(QCommandLineParser &parser, const Context &contex
 /// "<plugin-id>.<name>" or, for a single plugin, a bare name for `defaultPlugin`.
 std::optional<QMap<QString, QVariantMap>> parseParams(const QStringList &params,
                                                       const QString &defaultPlugin, QString *error);
+
+/// Reads a container image (any polarity; mode is auto, dark, light or alpha) into the model's
+/// bi-level form.
+std::optional<QImage> readContainer(const QString &fileName, const QString &mode, QString *error);
+/// The letters of a word, refusing empty text, spaces and characters no candidate typeface has.
+std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
+                                                     const geometry::GlyphProvider &glyphs, QString *error);
+/// Parses a comma-separated layer list (container, subregions, glyphs).
+bool parseLayers(const QString &list, io::DrawingLayers *layers, QString *error);
+/// Applies a seeds file (one entry per letter) to letters.
+bool applySeedsFile(const QString &fileName, QVector<model::Letter> &letters, QString *error);
 
 } // namespace callipack::cli

@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli.h"
 
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/io/container_image.h>
+#include <callipack/io/image_io.h>
+#include <callipack/io/seeds_file.h>
+
+#include <QFile>
 #include <QTextStream>
 
 #include <cstdio>
@@ -62,6 +68,82 @@ std::optional<QMap<QString, QVariantMap>> parseParams(const QStringList &params,
         out[plugin].insert(key, value);
     }
     return out;
+}
+
+std::optional<QImage> readContainer(const QString &fileName, const QString &mode, QString *error)
+{
+    const std::optional<io::InsideMode> inside = io::insideModeFromString(mode);
+    if (!inside) {
+        *error = QStringLiteral("--inside must be auto, dark, light or alpha, not '%1'").arg(mode);
+        return std::nullopt;
+    }
+    const std::optional<QImage> image = io::readImage(fileName, error);
+    if (!image)
+        return std::nullopt;
+    QString message;
+    const std::optional<QImage> container = io::containerFromImage(*image, *inside, &message);
+    if (!container) {
+        *error = fileName + QStringLiteral(": ") + message;
+        return std::nullopt;
+    }
+    return container;
+}
+
+std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
+                                                     const geometry::GlyphProvider &glyphs, QString *error)
+{
+    if (text.trimmed().isEmpty()) {
+        *error = QStringLiteral("the text is empty");
+        return std::nullopt;
+    }
+    for (const QChar c : text) {
+        if (c.isSpace()) {
+            *error = QStringLiteral("the text must be one word without spaces");
+            return std::nullopt;
+        }
+    }
+    const QVector<model::Letter> letters = model::lettersForText(text);
+    for (const model::Letter &l : letters)
+        if (!glyphs.firstFamilyWith(typefaces, l.character, error))
+            return std::nullopt;
+    return letters;
+}
+
+bool parseLayers(const QString &list, io::DrawingLayers *layers, QString *error)
+{
+    *layers = {false, false, false};
+    for (const QString &layer : list.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const QString l = layer.trimmed();
+        if (l == QLatin1String("container"))
+            layers->container = true;
+        else if (l == QLatin1String("subregions"))
+            layers->subregions = true;
+        else if (l == QLatin1String("glyphs"))
+            layers->glyphs = true;
+        else {
+            *error = QStringLiteral("unknown layer '%1' (container, subregions, glyphs)").arg(l);
+            return false;
+        }
+    }
+    return true;
+}
+
+bool applySeedsFile(const QString &fileName, QVector<model::Letter> &letters, QString *error)
+{
+    QFile file(fileName);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot open (%2)").arg(fileName, file.errorString());
+        return false;
+    }
+    QString message;
+    const std::optional<QVector<model::Seed>> seeds = io::parseSeeds(file.readAll(), int(letters.size()), &message);
+    if (!seeds) {
+        *error = fileName + QStringLiteral(": ") + message;
+        return false;
+    }
+    for (int i = 0; i < seeds->size(); ++i)
+        letters[i].seed = seeds->at(i);
+    return true;
 }
 
 } // namespace callipack::cli

@@ -3,7 +3,26 @@
 // plugins it needs are loaded and exits 2 naming the missing one.
 #include "cli.h"
 
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
+#include <callipack/geometry/path_utils.h>
+#include <callipack/io/export.h>
+#include <callipack/stages/glyph_matching.h>
+#include <callipack/io/container_image.h>
+#include <callipack/io/image_io.h>
+#include <callipack/io/project_file.h>
+#include <callipack/io/seeds_file.h>
+#include <callipack/io/svg_writer.h>
 #include <callipack/plugins/plugin_registry.h>
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <cmath>
 
 namespace callipack::cli {
 
@@ -73,45 +92,375 @@ int runSegment(Context &context)
     return notYetDriven(QStringLiteral("segment"));
 }
 
+namespace {
+
+/// The plugin's parameters: its schema's defaults overridden by `--param` values given for it.
+std::optional<QVariantMap> resolveParameters(const Context &context, const QString &pluginId,
+                                             const QMap<QString, QVariantMap> &given, QString *error)
+{
+    const plugins::PluginInfo *info = context.registry.info(pluginId);
+    QString message;
+    const std::optional<QVariantMap> values = info->parameters.resolve(given.value(pluginId), &message);
+    if (!values)
+        *error = QStringLiteral("--param for %1: %2").arg(pluginId, message);
+    return values;
+}
+
+/// Refuses `--param` values for plugins the subcommand does not run.
+bool onlyKnownPlugins(const QMap<QString, QVariantMap> &given, const QStringList &plugins, QString *error)
+{
+    for (auto it = given.constBegin(); it != given.constEnd(); ++it) {
+        if (!plugins.contains(it.key())) {
+            *error = QStringLiteral("--param names the plugin '%1', which this subcommand does not use (it uses %2)")
+                         .arg(it.key(), plugins.join(QStringLiteral(", ")));
+            return false;
+        }
+    }
+    return true;
+}
+
+void printNotes(const QStringList &notes)
+{
+    for (const QString &note : notes)
+        QTextStream(stderr) << "callipack-cli: note: " << note << '\n';
+}
+
+/// §3.2 on a project whose container and letters are set: places the letters when `place`,
+/// subdivides, and stores the relaxed seeds and the subregions in the project. StageError on
+/// failure.
+stages::SubdivisionResult subdivideProject(model::ProjectData &data, const QVector<QPainterPath> &shapes,
+                                           const stages::Subdivider &subdivider, const QString &method,
+                                           const QVariantMap &parameters, bool place, stages::Progress &progress)
+{
+    if (place) {
+        const QVector<model::Seed> seeds = subdivider.placeLetters({data.container, shapes, data.constraints}, parameters, progress);
+        if (seeds.size() != data.letters.size())
+            throw stages::StageError(QStringLiteral("%1 placed %2 seeds for %3 letters").arg(method).arg(seeds.size()).arg(data.letters.size()));
+        for (int i = 0; i < seeds.size(); ++i)
+            data.letters[i].seed = seeds[i];
+    }
+    stages::SubdivisionInput input;
+    input.container = data.container;
+    for (const model::Letter &l : data.letters)
+        input.seeds.append(l.seed);
+    input.letterShapes = shapes;
+    input.constraints = data.constraints;
+    input.iterations = parameters.value(QStringLiteral("iterations"), 0).toInt();
+    stages::SubdivisionResult result = subdivider.subdivide(input, parameters, progress);
+    if (result.seeds.size() != data.letters.size() || result.subregions.size() != data.letters.size())
+        throw stages::StageError(QStringLiteral("%1 returned %2 subregions for %3 letters")
+                                     .arg(method).arg(result.subregions.size()).arg(data.letters.size()));
+    if (!result.labels.isNull() && result.labels.size() != data.container.size())
+        throw stages::StageError(QStringLiteral("%1 returned a label image of the wrong size").arg(method));
+    data.subregions.clear();
+    for (int i = 0; i < data.letters.size(); ++i) {
+        data.letters[i].seed = result.seeds[i];
+        data.subregions.append(model::Subregion{i, result.subregions[i]});
+    }
+    return result;
+}
+
+/// Runs a stage call, turning the exceptions a plugin may throw into an error message.
+template <typename F>
+bool guarded(const QString &what, QString *error, F &&f)
+{
+    try {
+        f();
+        return true;
+    } catch (const stages::StageError &e) {
+        *error = what + QStringLiteral(": ") + e.message();
+    } catch (const stages::Canceled &) {
+        *error = what + QStringLiteral(": canceled");
+    } catch (const std::exception &e) {
+        *error = what + QStringLiteral(": ") + QString::fromLocal8Bit(e.what());
+    } catch (...) {
+        *error = what + QStringLiteral(": unknown error");
+    }
+    return false;
+}
+
+} // namespace
+
 int runSubdivide(Context &context)
 {
     QCommandLineParser parser;
-    parser.addOptions({
-        valueOption(QStringLiteral("container"), QStringLiteral("The container image."), QStringLiteral("IMAGE")),
-        valueOption(QStringLiteral("text"), QStringLiteral("The word."), QStringLiteral("WORD")),
-        valueOption(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON)."), QStringLiteral("FILE")),
-        valueOption(QStringLiteral("method"), QStringLiteral("Subdivider plugin id (default subdivide-levelset)."), QStringLiteral("ID"), QStringLiteral("subdivide-levelset")),
-        valueOption(QStringLiteral("param"), QStringLiteral("A plugin parameter (repeatable)."), QStringLiteral("name=value")),
-        valueOption(QStringLiteral("out"), QStringLiteral("Output (.svg or .callipack)."), QStringLiteral("FILE")),
-    });
-    if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters (§3.2).")))
+    const QCommandLineOption containerOpt(QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE"));
+    const QCommandLineOption insideOpt(QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto"));
+    const QCommandLineOption textOpt(QStringLiteral("text"), QStringLiteral("The word."), QStringLiteral("WORD"));
+    const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
+    const QCommandLineOption methodOpt(QStringLiteral("method"), QStringLiteral("Subdivider plugin id (default subdivide-levelset)."), QStringLiteral("ID"), QStringLiteral("subdivide-levelset"));
+    const QCommandLineOption paramOpt(QStringLiteral("param"), QStringLiteral("A subdivider parameter, name=value (repeatable); see `callipack-cli plugins`."), QStringLiteral("name=value"));
+    const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("The subregions as SVG (viewBox = the container's pixels)."), QStringLiteral("regions.svg"));
+    const QCommandLineOption labelsOpt(QStringLiteral("labels"), QStringLiteral("Also write the label image: 16-bit PNG, 0 = no letter, i + 1 = letter i."), QStringLiteral("labels.png"));
+    const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write a project with the container, letters and subregions."), QStringLiteral("P.callipack"));
+    const QCommandLineOption seedsOutOpt(QStringLiteral("seeds-out"), QStringLiteral("Also write the final seeds (JSON)."), QStringLiteral("FILE"));
+    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt});
+    if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a word (§3.2).")))
         return *exit;
-    if (auto exit = requirePlugins(context, QStringLiteral("subdivide"),
-                                   {{plugins::Stage::Subdivider, parser.value(QStringLiteral("method"))}}))
+    const QString method = parser.value(methodOpt);
+    if (auto exit = requirePlugins(context, QStringLiteral("subdivide"), {{plugins::Stage::Subdivider, method}}))
         return *exit;
-    return notYetDriven(QStringLiteral("subdivide"));
+    if (!parser.isSet(containerOpt) || !parser.isSet(textOpt) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("subdivide: --container, --text and --out are required"));
+    if (QFileInfo(parser.value(outOpt)).suffix().toLower() != QLatin1String("svg"))
+        return fail(ExitUsage, QStringLiteral("subdivide: --out must end in .svg"));
+    if (!io::insideModeFromString(parser.value(insideOpt)))
+        return fail(ExitUsage, QStringLiteral("subdivide: --inside must be auto, dark, light or alpha"));
+
+    QString error;
+    const std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), method, &error);
+    if (!given || !onlyKnownPlugins(*given, {method}, &error))
+        return fail(ExitUsage, error);
+    const std::optional<QVariantMap> parameters = resolveParameters(context, method, *given, &error);
+    if (!parameters)
+        return fail(ExitUsage, error);
+
+    model::ProjectData data;
+    const std::optional<QImage> container = readContainer(parser.value(containerOpt), parser.value(insideOpt), &error);
+    if (!container)
+        return fail(ExitFailure, error);
+    data.container = *container;
+    geometry::GlyphProvider glyphs;
+    std::optional<QVector<model::Letter>> letters = lettersForWord(parser.value(textOpt), data.typefaces, glyphs, &error);
+    if (!letters)
+        return fail(ExitFailure, error);
+    data.letters = *letters;
+    if (parser.isSet(seedsOpt) && !applySeedsFile(parser.value(seedsOpt), data.letters, &error))
+        return fail(ExitFailure, error);
+    const std::optional<QVector<QPainterPath>> shapes = geometry::letterShapes(data, glyphs, &error);
+    if (!shapes)
+        return fail(ExitFailure, error);
+
+    stages::SimpleProgress progress;
+    stages::SubdivisionResult result;
+    if (!guarded(QStringLiteral("subdivide"), &error, [&] {
+            result = subdivideProject(data, *shapes, *context.registry.subdivider(method), method, *parameters,
+                                      !parser.isSet(seedsOpt), progress);
+        }))
+        return fail(ExitFailure, error);
+    printNotes(result.notes);
+
+    // Everything is computed; now write, the SVG last so that its presence means success.
+    if (parser.isSet(labelsOpt) && !io::writeImage(result.labels, parser.value(labelsOpt), &error))
+        return fail(ExitFailure, error);
+    if (parser.isSet(seedsOutOpt)) {
+        QVector<model::Seed> seeds;
+        for (const model::Letter &l : data.letters)
+            seeds.append(l.seed);
+        if (!io::writeFileAtomically(parser.value(seedsOutOpt), io::serializeSeeds(seeds), &error))
+            return fail(ExitFailure, error);
+    }
+    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
+        return fail(ExitFailure, error);
+    io::SvgOptions options;
+    options.layers = {true, true, true};
+    io::Drawing drawing;
+    if (context.registry.renderStyle(QStringLiteral("style-solid"))) {
+        const std::optional<io::Drawing> built = io::buildDrawing(data, context.registry, glyphs, &error);
+        if (!built)
+            return fail(ExitFailure, error);
+        drawing = *built;
+    } else { // the letters are a courtesy; the subregions are the result
+        drawing.size = data.container.size();
+        drawing.container = data.container;
+        for (const model::Subregion &s : data.subregions)
+            drawing.subregions.append({s.letter, data.letters[s.letter].character, s.path});
+        options.layers.glyphs = false;
+    }
+    if (!io::writeSvg(drawing, options, parser.value(outOpt), &error))
+        return fail(ExitFailure, error);
+    QTextStream(stdout) << QFileInfo(parser.value(outOpt)).absoluteFilePath() << '\n';
+    return ExitOk;
 }
 
 int runPack(Context &context)
 {
     QCommandLineParser parser;
-    parser.addOptions({
-        valueOption(QStringLiteral("container"), QStringLiteral("The container image."), QStringLiteral("IMAGE")),
-        valueOption(QStringLiteral("text"), QStringLiteral("The word."), QStringLiteral("WORD")),
-        valueOption(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON)."), QStringLiteral("FILE")),
-        valueOption(QStringLiteral("style"), QStringLiteral("Rendering style plugin id for every glyph (default style-solid)."), QStringLiteral("ID"), QStringLiteral("style-solid")),
-        valueOption(QStringLiteral("param"), QStringLiteral("A plugin parameter (repeatable)."), QStringLiteral("name=value")),
-        valueOption(QStringLiteral("out"), QStringLiteral("Output (.svg, .pdf, .ps, .eps, .png or .callipack)."), QStringLiteral("FILE")),
-    });
-    if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: every stage in order.")))
+    const QCommandLineOption containerOpt(QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE"));
+    const QCommandLineOption insideOpt(QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto"));
+    const QCommandLineOption textOpt(QStringLiteral("text"), QStringLiteral("The word."), QStringLiteral("WORD"));
+    const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
+    const QCommandLineOption fontsOpt(QStringLiteral("fonts"), QStringLiteral("Candidate typefaces, comma-separated font families (default: the paper's four)."), QStringLiteral("\"A,B\""));
+    const QCommandLineOption casesOpt(QStringLiteral("cases"), QStringLiteral("Candidate cases: lower, upper or lower,upper (default)."), QStringLiteral("LIST"), QStringLiteral("lower,upper"));
+    const QCommandLineOption styleOpt(QStringLiteral("style"), QStringLiteral("Rendering style plugin id for every glyph (default style-solid)."), QStringLiteral("ID"), QStringLiteral("style-solid"));
+    const QCommandLineOption paramOpt(QStringLiteral("param"), QStringLiteral("A stage parameter, <stage>.<name>=value with stage subdivide, warp, match or style, or <plugin-id>.<name>=value (repeatable)."), QStringLiteral("stage.name=value"));
+    const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("Output: .svg, .pdf, .ps, .eps or .png."), QStringLiteral("FILE"));
+    const QCommandLineOption layersOpt(QStringLiteral("layers"), QStringLiteral("Comma-separated layers: container, subregions, glyphs (default container,glyphs, as render)."), QStringLiteral("LIST"), QStringLiteral("container,glyphs"));
+    const QCommandLineOption scaleOpt(QStringLiteral("scale"), QStringLiteral("PNG pixels per container pixel (default 1)."), QStringLiteral("S"), QStringLiteral("1"));
+    const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write the project (.callipack)."), QStringLiteral("P.callipack"));
+    const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs and areas; per stage its time."), QStringLiteral("R.json"));
+    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt});
+    if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: subdivision, warping and matching, style (§3.2–§4).")))
         return *exit;
+    const QString subdividerId = QStringLiteral("subdivide-levelset");
+    const QString warperId = QStringLiteral("warp-meanvalue");
+    const QString matcherId = QStringLiteral("match-shapecontext");
+    const QString styleId = parser.value(styleOpt);
     if (auto exit = requirePlugins(context, QStringLiteral("pack"),
-                                   {{plugins::Stage::Subdivider, QStringLiteral("subdivide-levelset")},
-                                    {plugins::Stage::Warper, QStringLiteral("warp-meanvalue")},
-                                    {plugins::Stage::Matcher, QStringLiteral("match-shapecontext")},
-                                    {plugins::Stage::RenderStyle, parser.value(QStringLiteral("style"))}}))
+                                   {{plugins::Stage::Subdivider, subdividerId},
+                                    {plugins::Stage::Warper, warperId},
+                                    {plugins::Stage::Matcher, matcherId},
+                                    {plugins::Stage::RenderStyle, styleId}}))
         return *exit;
-    return notYetDriven(QStringLiteral("pack"));
+    if (!parser.isSet(containerOpt) || !parser.isSet(textOpt) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("pack: --container, --text and --out are required"));
+    const QString out = parser.value(outOpt);
+    if (!io::isExportFileName(out))
+        return fail(ExitUsage, QStringLiteral("pack: --out must end in .svg, .pdf, .ps, .eps or .png"));
+    if (!io::insideModeFromString(parser.value(insideOpt)))
+        return fail(ExitUsage, QStringLiteral("pack: --inside must be auto, dark, light or alpha"));
+    QString error;
+    io::ExportOptions exportOptions;
+    if (!parseLayers(parser.value(layersOpt), &exportOptions.layers, &error))
+        return fail(ExitUsage, QStringLiteral("pack: ") + error);
+    bool scaleOk = false;
+    exportOptions.scale = parser.value(scaleOpt).toDouble(&scaleOk);
+    if (!scaleOk || !(exportOptions.scale > 0.0) || exportOptions.scale > 16.0)
+        return fail(ExitUsage, QStringLiteral("pack: --scale must be a number in (0, 16]"));
+
+    // Parameters: "<stage>.<name>" or "<plugin-id>.<name>".
+    std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), QString(), &error);
+    if (!given)
+        return fail(ExitUsage, error);
+    const QMap<QString, QString> stageToPlugin{{QStringLiteral("subdivide"), subdividerId},
+                                               {QStringLiteral("warp"), warperId},
+                                               {QStringLiteral("match"), matcherId},
+                                               {QStringLiteral("style"), styleId}};
+    QMap<QString, QVariantMap> byPlugin;
+    for (auto it = given->constBegin(); it != given->constEnd(); ++it) {
+        QVariantMap &target = byPlugin[stageToPlugin.value(it.key(), it.key())];
+        for (auto v = it.value().constBegin(); v != it.value().constEnd(); ++v)
+            target.insert(v.key(), v.value());
+    }
+    if (!onlyKnownPlugins(byPlugin, stageToPlugin.values(), &error))
+        return fail(ExitUsage, error);
+    QMap<QString, QVariantMap> parameters;
+    for (const QString &id : stageToPlugin.values()) {
+        const std::optional<QVariantMap> values = resolveParameters(context, id, byPlugin, &error);
+        if (!values)
+            return fail(ExitUsage, error);
+        parameters.insert(id, *values);
+    }
+
+    model::ProjectData data;
+    if (parser.isSet(fontsOpt)) {
+        data.typefaces.clear();
+        for (const QString &f : parser.value(fontsOpt).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            data.typefaces.append(f.trimmed());
+        if (data.typefaces.isEmpty())
+            return fail(ExitUsage, QStringLiteral("pack: --fonts names no typeface"));
+    }
+    const QStringList cases = parser.value(casesOpt).split(QLatin1Char(','), Qt::SkipEmptyParts);
+    data.tryLowerCase = cases.contains(QLatin1String("lower"));
+    data.tryUpperCase = cases.contains(QLatin1String("upper"));
+    for (const QString &c : cases)
+        if (c != QLatin1String("lower") && c != QLatin1String("upper"))
+            return fail(ExitUsage, QStringLiteral("pack: --cases takes lower, upper or lower,upper"));
+    if (!data.tryLowerCase && !data.tryUpperCase)
+        return fail(ExitUsage, QStringLiteral("pack: --cases takes lower, upper or lower,upper"));
+
+    geometry::GlyphProvider glyphs;
+    for (const QString &family : data.typefaces)
+        if (!glyphs.fontFile(family, &error))
+            return fail(ExitFailure, QStringLiteral("pack: ") + error);
+    QElapsedTimer clock;
+    clock.start();
+    QJsonObject times;
+    auto lap = [&](const char *stage) {
+        times.insert(QLatin1String(stage), double(clock.nsecsElapsed()) / 1e9);
+        clock.restart();
+    };
+
+    const std::optional<QImage> container = readContainer(parser.value(containerOpt), parser.value(insideOpt), &error);
+    if (!container)
+        return fail(ExitFailure, error);
+    data.container = *container;
+    std::optional<QVector<model::Letter>> letters = lettersForWord(parser.value(textOpt), data.typefaces, glyphs, &error);
+    if (!letters)
+        return fail(ExitFailure, error);
+    data.letters = *letters;
+    for (model::Letter &l : data.letters) {
+        l.style.styleId = styleId;
+        l.style.parameters = byPlugin.value(styleId);
+    }
+    if (parser.isSet(seedsOpt) && !applySeedsFile(parser.value(seedsOpt), data.letters, &error))
+        return fail(ExitFailure, error);
+    const std::optional<QVector<QPainterPath>> shapes = geometry::letterShapes(data, glyphs, &error);
+    if (!shapes)
+        return fail(ExitFailure, error);
+    lap("input");
+
+    stages::SimpleProgress progress;
+    stages::SubdivisionResult subdivision;
+    if (!guarded(QStringLiteral("pack: subdivide"), &error, [&] {
+            subdivision = subdivideProject(data, *shapes, *context.registry.subdivider(subdividerId), subdividerId,
+                                           parameters[subdividerId], !parser.isSet(seedsOpt), progress);
+        }))
+        return fail(ExitFailure, error);
+    printNotes(subdivision.notes);
+    lap("subdivide");
+
+    stages::MatchSettings settings;
+    settings.warper = context.registry.warper(warperId);
+    settings.matcher = context.registry.matcher(matcherId);
+    settings.warperParameters = parameters[warperId];
+    settings.matcherParameters = parameters[matcherId];
+    std::optional<QVector<model::WarpedGlyph>> matched;
+    if (!guarded(QStringLiteral("pack: warp and match"), &error,
+                 [&] { matched = stages::matchGlyphs(data, {}, glyphs, settings, progress, &error); }))
+        return fail(ExitFailure, error);
+    if (!matched)
+        return fail(ExitFailure, QStringLiteral("pack: ") + error);
+    data.glyphs = *matched;
+    lap("match");
+
+    const std::optional<io::Drawing> drawing = io::buildDrawing(data, context.registry, glyphs, &error);
+    if (!drawing)
+        return fail(ExitFailure, QStringLiteral("pack: ") + error);
+    const std::optional<QByteArray> bytes = io::exportBytes(*drawing, QFileInfo(out).suffix(), exportOptions, &error);
+    if (!bytes)
+        return fail(ExitFailure, QStringLiteral("pack: ") + error);
+    lap("render");
+
+    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
+        return fail(ExitFailure, error);
+    if (parser.isSet(reportOpt)) {
+        QJsonArray glyphRows;
+        for (const model::WarpedGlyph &g : data.glyphs) {
+            const QChar::Category cat = QChar::category(g.chosen.glyph);
+            const double regionArea = std::abs(geometry::signedArea(stages::regionPolygon(data.subregions[g.letter].path, 0.25)));
+            double inkArea = 0.0;
+            const QVector<QPolygonF> contours = geometry::flattenPath(g.outline, 0.25);
+            const QVector<int> depth = geometry::nestingDepths(contours);
+            for (int k = 0; k < contours.size(); ++k)
+                inkArea += (depth[k] % 2 ? -1.0 : 1.0) * std::abs(geometry::signedArea(contours[k]));
+            glyphRows.append(QJsonObject{
+                {QStringLiteral("index"), g.letter},
+                {QStringLiteral("letter"), model::codePointToString(data.letters[g.letter].character)},
+                {QStringLiteral("glyph"), model::codePointToString(g.chosen.glyph)},
+                {QStringLiteral("typeface"), g.chosen.fontFamily},
+                {QStringLiteral("case"), cat == QChar::Letter_Uppercase ? QStringLiteral("upper") : cat == QChar::Letter_Lowercase ? QStringLiteral("lower") : QStringLiteral("none")},
+                {QStringLiteral("shift"), g.chosen.shift},
+                {QStringLiteral("shape"), g.chosen.costs.shape},
+                {QStringLiteral("orientation"), g.chosen.costs.orientation},
+                {QStringLiteral("area"), g.chosen.costs.area},
+                {QStringLiteral("total"), g.chosen.costs.total},
+                {QStringLiteral("glyphArea"), inkArea},
+                {QStringLiteral("regionArea"), regionArea},
+                {QStringLiteral("candidates"), g.candidates.size()}});
+        }
+        const QJsonObject report{{QStringLiteral("word"), data.text()},
+                                 {QStringLiteral("container"), QJsonArray{data.container.width(), data.container.height()}},
+                                 {QStringLiteral("glyphs"), glyphRows},
+                                 {QStringLiteral("seconds"), times},
+                                 {QStringLiteral("notes"), QJsonArray::fromStringList(subdivision.notes)}};
+        if (!io::writeFileAtomically(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented), &error))
+            return fail(ExitFailure, error);
+    }
+    if (!io::writeFileAtomically(out, *bytes, &error))
+        return fail(ExitFailure, error);
+    QTextStream(stdout) << QFileInfo(out).absoluteFilePath() << '\n';
+    return ExitOk;
 }
 
 } // namespace callipack::cli

@@ -89,6 +89,12 @@ private Q_SLOTS:
     void renderBundledSample();
     void badInputFailsCleanly_data();
     void badInputFailsCleanly();
+    void subdivideWritesEveryOutput();
+    void packAndRenderAgree();
+    void packFormats_data();
+    void packFormats();
+    void packBadInput_data();
+    void packBadInput();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -156,8 +162,12 @@ void tst_Cli::missingStagePluginExitsTwo_data()
     QTest::addColumn<QString>("message");
     QTest::newRow("segment") << QStringList{QStringLiteral("segment"), QStringLiteral("--method"), QStringLiteral("grabcut")}
                              << QStringLiteral("no Segmenter plugin 'segment-grabcut'");
-    QTest::newRow("subdivide") << QStringList{QStringLiteral("subdivide")} << QStringLiteral("no Subdivider plugin 'subdivide-levelset'");
-    QTest::newRow("pack") << QStringList{QStringLiteral("pack")} << QStringLiteral("no Subdivider plugin 'subdivide-levelset'");
+    QTest::newRow("subdivide") << QStringList{QStringLiteral("subdivide"), QStringLiteral("--method"), QStringLiteral("subdivide-voronoi")}
+                               << QStringLiteral("no Subdivider plugin 'subdivide-voronoi'");
+    QTest::newRow("subdivide with a style") << QStringList{QStringLiteral("subdivide"), QStringLiteral("--method"), QStringLiteral("style-solid")}
+                                            << QStringLiteral("'style-solid' is a RenderStyle plugin");
+    QTest::newRow("pack") << QStringList{QStringLiteral("pack"), QStringLiteral("--style"), QStringLiteral("style-fur")}
+                          << QStringLiteral("no RenderStyle plugin 'style-fur'");
 }
 
 void tst_Cli::missingStagePluginExitsTwo()
@@ -295,6 +305,158 @@ void tst_Cli::badInputFailsCleanly()
     QCOMPARE(err.count(QLatin1Char('\n')), 1); // one line
     QCOMPARE(readFile(out), QByteArray("previous contents"));
     QCOMPARE(readFile(outSvg), QByteArray("previous contents"));
+}
+
+void tst_Cli::subdivideWritesEveryOutput()
+{
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("regions.svg"));
+    const QString labels = dir.filePath(QStringLiteral("labels.png"));
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    const QString seeds = dir.filePath(QStringLiteral("seeds.json"));
+    const Run r = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"),
+                       QStringLiteral("ok"), QStringLiteral("--param"), QStringLiteral("iterations=3"), QStringLiteral("--out"), svg,
+                       QStringLiteral("--labels"), labels, QStringLiteral("--project"), project, QStringLiteral("--seeds-out"), seeds});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QByteArray bytes = readFile(svg);
+    QVERIFY(bytes.contains("viewBox=\"0 0 120 80\""));
+    QCOMPARE(bytes.count("class=\"subregion\""), 2);
+    QVERIFY(bytes.contains("data-index=\"1\" data-letter=\"k\""));
+
+    QString error;
+    const std::optional<QImage> labelImage = io::readImage(labels, &error);
+    QVERIFY2(labelImage, qPrintable(error));
+    QCOMPARE(labelImage->size(), QSize(120, 80));
+    const QImage grey16 = labelImage->convertToFormat(QImage::Format_Grayscale16);
+    QSet<int> values;
+    for (int y = 0; y < grey16.height(); ++y)
+        for (int x = 0; x < grey16.width(); ++x)
+            values.insert(reinterpret_cast<const quint16 *>(grey16.constScanLine(y))[x]);
+    QCOMPARE(values, QSet<int>({0, 1, 2}));
+
+    const std::optional<model::ProjectData> data = io::loadProject(project, &error);
+    QVERIFY2(data, qPrintable(error));
+    QCOMPARE(data->subregions.size(), 2);
+    QCOMPARE(data->text(), QStringLiteral("ok"));
+    QVERIFY(readFile(seeds).contains("\"x\""));
+
+    // Bad parameters are a usage error, and nothing is written.
+    const QString other = dir.filePath(QStringLiteral("other.svg"));
+    Run bad = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"),
+                   QStringLiteral("ok"), QStringLiteral("--param"), QStringLiteral("colour=red"), QStringLiteral("--out"), other});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("colour"), bad.err.constData());
+    bad = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"),
+               QStringLiteral("ok"), QStringLiteral("--param"), QStringLiteral("iterations=-4"), QStringLiteral("--out"), other});
+    QCOMPARE(bad.exitCode, 2);
+    // Sixty letters cannot share a 10×10 container.
+    QImage tiny(10, 10, QImage::Format_RGB32);
+    tiny.fill(Qt::black);
+    tiny.save(dir.filePath(QStringLiteral("tiny.png")));
+    bad = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), dir.filePath(QStringLiteral("tiny.png")),
+               QStringLiteral("--inside"), QStringLiteral("dark"), QStringLiteral("--text"), QString(60, QLatin1Char('a')),
+               QStringLiteral("--out"), other});
+    QCOMPARE(bad.exitCode, 1);
+    QVERIFY2(bad.err.startsWith("callipack-cli: subdivide: "), bad.err.constData());
+    QVERIFY(!QFile::exists(other));
+}
+
+void tst_Cli::packAndRenderAgree()
+{
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("pack.svg"));
+    const QString project = dir.filePath(QStringLiteral("pack.callipack"));
+    const QString report = dir.filePath(QStringLiteral("report.json"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("Ox"),
+                       QStringLiteral("--fonts"), QStringLiteral("DejaVu Serif,URW Bookman"), QStringLiteral("--out"), svg,
+                       QStringLiteral("--project"), project, QStringLiteral("--report"), report});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QByteArray bytes = readFile(svg);
+    QCOMPARE(bytes.count("class=\"glyph\""), 2);
+    QVERIFY(bytes.contains("data-letter=\"O\""));
+    QVERIFY(bytes.contains("data-warped=\"true\""));
+    QVERIFY(!bytes.contains("data-warped=\"false\""));
+
+    const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+    QCOMPARE(rep.value(QStringLiteral("word")).toString(), QStringLiteral("Ox"));
+    const QJsonArray rows = rep.value(QStringLiteral("glyphs")).toArray();
+    QCOMPARE(rows.size(), 2);
+    for (const QJsonValue &row : rows) {
+        const QJsonObject o = row.toObject();
+        QVERIFY(QStringList({QStringLiteral("DejaVu Serif"), QStringLiteral("URW Bookman")}).contains(o.value(QStringLiteral("typeface")).toString()));
+        QCOMPARE(o.value(QStringLiteral("candidates")).toInt(), 4); // 2 typefaces × 2 cases
+        const double total = o.value(QStringLiteral("total")).toDouble();
+        const double expected = 0.6 * o.value(QStringLiteral("shape")).toDouble() + 0.2 * o.value(QStringLiteral("orientation")).toDouble()
+            + 0.2 * o.value(QStringLiteral("area")).toDouble();
+        QVERIFY(std::abs(total - expected) < 1e-9);
+        QVERIFY(o.value(QStringLiteral("glyphArea")).toDouble() > 0);
+        QVERIFY(o.value(QStringLiteral("glyphArea")).toDouble() < o.value(QStringLiteral("regionArea")).toDouble() * 1.02);
+    }
+    for (const char *stage : {"subdivide", "match", "render"})
+        QVERIFY(rep.value(QStringLiteral("seconds")).toObject().contains(QLatin1String(stage)));
+
+    // render redraws the saved project byte for byte.
+    const QString again = dir.filePath(QStringLiteral("again.svg"));
+    const Run rr = cli({QStringLiteral("render"), project, QStringLiteral("--out"), again});
+    QVERIFY2(rr.exitCode == 0, rr.err.constData());
+    QCOMPARE(readFile(again), bytes);
+}
+
+void tst_Cli::packFormats_data()
+{
+    QTest::addColumn<QString>("suffix");
+    QTest::addColumn<QByteArray>("magic");
+    QTest::newRow("pdf") << QStringLiteral("pdf") << QByteArray("%PDF-");
+    QTest::newRow("ps") << QStringLiteral("ps") << QByteArray("%!PS-Adobe-3.0\n");
+    QTest::newRow("eps") << QStringLiteral("eps") << QByteArray("%!PS-Adobe-3.0 EPSF-3.0");
+    QTest::newRow("png") << QStringLiteral("png") << QByteArray("\x89PNG");
+}
+
+void tst_Cli::packFormats()
+{
+    QFETCH(QString, suffix);
+    QFETCH(QByteArray, magic);
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("pack.") + suffix);
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab"),
+                       QStringLiteral("--fonts"), QStringLiteral("DejaVu Serif"), QStringLiteral("--cases"), QStringLiteral("lower"),
+                       QStringLiteral("--out"), out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY(readFile(out).startsWith(magic));
+}
+
+void tst_Cli::packBadInput_data()
+{
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("font not installed") << QStringList{QStringLiteral("--fonts"), QStringLiteral("No Such Family 123")} << 1
+                                        << QStringLiteral("no installed font of family 'No Such Family 123'");
+    QTest::newRow("bad case list") << QStringList{QStringLiteral("--cases"), QStringLiteral("title")} << 2 << QStringLiteral("--cases");
+    QTest::newRow("unknown stage parameter") << QStringList{QStringLiteral("--param"), QStringLiteral("match.colour=2")} << 2
+                                             << QStringLiteral("--param for match-shapecontext");
+    QTest::newRow("parameter for another plugin") << QStringList{QStringLiteral("--param"), QStringLiteral("segment-grabcut.iterations=2")} << 2
+                                                  << QStringLiteral("which this subcommand does not use");
+    QTest::newRow("bad extension") << QStringList{QStringLiteral("--out"), QStringLiteral("@DIR@/x.tiff")} << 2 << QStringLiteral("--out must end in");
+}
+
+void tst_Cli::packBadInput()
+{
+    QFETCH(QStringList, extra);
+    QFETCH(int, exitCode);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("keep.svg"));
+    writeFile(out, "previous");
+    QStringList args{QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab")};
+    if (!extra.contains(QStringLiteral("--out")))
+        args << QStringLiteral("--out") << out;
+    for (QString &e : extra)
+        e.replace(QStringLiteral("@DIR@"), dir.path());
+    const Run r = cli(args + extra);
+    QCOMPARE(r.exitCode, exitCode);
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    QCOMPARE(readFile(out), QByteArray("previous"));
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

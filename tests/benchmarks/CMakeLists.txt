@@ -10,3 +10,35 @@ target_compile_definitions(bench_core PRIVATE
 callipack_set_warnings(bench_core)
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(bench_core style-solid)
+
+# match-shapecontext: plan() and cost() of §3.4 for m = 100, through the built module.
+add_executable(bench_match bench_match.cpp)
+target_link_libraries(bench_match PRIVATE Callipack::Core benchmark::benchmark)
+target_compile_definitions(bench_match PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
+callipack_set_warnings(bench_match)
+set_target_properties(bench_match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(bench_match match-shapecontext)
+
+# subdivide-levelset: one growth (the plugin's growth sources compiled in) and a whole subdivide()
+# call through the built module, against container size and letter count.
+add_executable(bench_subdivide bench_subdivide.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/level_set_growth.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/raster.cpp)
+target_include_directories(bench_subdivide PRIVATE ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset)
+target_link_libraries(bench_subdivide PRIVATE Callipack::Core Callipack::OpenCV benchmark::benchmark)
+target_compile_definitions(bench_subdivide PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
+callipack_set_warnings(bench_subdivide)
+set_target_properties(bench_subdivide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(bench_subdivide subdivide-levelset)
+
+# warp-meanvalue: plan() and warp(shift) of §3.3, a DejaVu Serif 'a' into an ellipse and an L,
+# through the built module.
+add_executable(bench_warp bench_warp.cpp)
+target_link_libraries(bench_warp PRIVATE Callipack::Core benchmark::benchmark)
+target_compile_definitions(bench_warp PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
+callipack_set_warnings(bench_warp)
+set_target_properties(bench_warp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(bench_warp warp-meanvalue)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Small projects built in code for the core suites: every part of the model filled in.
+#include <callipack/io/drawing.h>
 #include <callipack/model/project.h>
 
 #include <QPainter>
@@ -75,5 +76,41 @@ inline model::ProjectData richProject()
                          {QStringLiteral("match-shapecontext"), {{QStringLiteral("alpha"), 0.5}}}};
     return d;
 }
+
+/// A 64×48 drawing: a ring glyph (odd-even hole), a two-stroke glyph, one subregion.
+inline io::Drawing sampleDrawing()
+{
+    io::Drawing d;
+    d.size = QSize(64, 48);
+    d.container = tests::ellipseContainer();
+    QPainterPath ring;
+    ring.addEllipse(QRectF(10, 10, 20, 20));
+    ring.addEllipse(QRectF(15, 15, 10, 10));
+    ring.setFillRule(Qt::OddEvenFill);
+    io::DrawnGlyph o;
+    o.letter = 0;
+    o.letterCharacter = U'o';
+    o.glyphCharacter = U'O';
+    o.fontFamily = QStringLiteral("DejaVu Serif");
+    o.warped = true;
+    o.paths = {stages::StyledPath{ring, QColor(Qt::black), QColor(), 1.0, Qt::RoundCap, Qt::RoundJoin}};
+    io::DrawnGlyph l;
+    l.letter = 1;
+    l.letterCharacter = U'&';
+    l.glyphCharacter = U'&';
+    l.fontFamily = QStringLiteral("A \"quoted\" <font>");
+    QPainterPath stroke1(QPointF(40, 10));
+    stroke1.lineTo(40, 38);
+    QPainterPath stroke2(QPointF(50, 10));
+    stroke2.cubicTo(52, 20, 48, 30, 50, 38);
+    l.paths = {stages::StyledPath{stroke1, QColor(), QColor(Qt::black), 3.0, Qt::FlatCap, Qt::MiterJoin},
+               stages::StyledPath{stroke2, QColor(), QColor(Qt::black), 3.0, Qt::RoundCap, Qt::RoundJoin}};
+    d.glyphs = {o, l};
+    QPainterPath region;
+    region.addRect(5, 5, 30, 30);
+    d.subregions = {io::DrawnSubregion{0, U'o', region}};
+    return d;
+}
+
 
 } // namespace callipack::tests

@@ -14,43 +14,6 @@
 
 using namespace callipack;
 
-namespace {
-
-io::Drawing sampleDrawing()
-{
-    io::Drawing d;
-    d.size = QSize(64, 48);
-    d.container = tests::ellipseContainer();
-    QPainterPath ring;
-    ring.addEllipse(QRectF(10, 10, 20, 20));
-    ring.addEllipse(QRectF(15, 15, 10, 10));
-    ring.setFillRule(Qt::OddEvenFill);
-    io::DrawnGlyph o;
-    o.letter = 0;
-    o.letterCharacter = U'o';
-    o.glyphCharacter = U'O';
-    o.fontFamily = QStringLiteral("DejaVu Serif");
-    o.warped = true;
-    o.paths = {stages::StyledPath{ring, QColor(Qt::black), QColor(), 1.0, Qt::RoundCap, Qt::RoundJoin}};
-    io::DrawnGlyph l;
-    l.letter = 1;
-    l.letterCharacter = U'&';
-    l.glyphCharacter = U'&';
-    l.fontFamily = QStringLiteral("A \"quoted\" <font>");
-    QPainterPath stroke1(QPointF(40, 10));
-    stroke1.lineTo(40, 38);
-    QPainterPath stroke2(QPointF(50, 10));
-    stroke2.cubicTo(52, 20, 48, 30, 50, 38);
-    l.paths = {stages::StyledPath{stroke1, QColor(), QColor(Qt::black), 3.0, Qt::FlatCap, Qt::MiterJoin},
-               stages::StyledPath{stroke2, QColor(), QColor(Qt::black), 3.0, Qt::RoundCap, Qt::RoundJoin}};
-    d.glyphs = {o, l};
-    QPainterPath region;
-    region.addRect(5, 5, 30, 30);
-    d.subregions = {io::DrawnSubregion{0, region}};
-    return d;
-}
-
-} // namespace
 
 class tst_SvgWriter : public QObject
 {
@@ -96,7 +59,7 @@ void tst_SvgWriter::documentStructure()
 {
     io::SvgOptions options;
     options.layers.subregions = true;
-    const QByteArray svg = io::svgDocument(sampleDrawing(), options);
+    const QByteArray svg = io::svgDocument(tests::sampleDrawing(), options);
     QXmlStreamReader xml(svg);
     QStringList glyphIds;
     int subregions = 0;
@@ -135,7 +98,7 @@ void tst_SvgWriter::layersAreOptional()
     io::SvgOptions options;
     options.layers = {false, false, true};
     options.background = QColor();
-    const QByteArray svg = io::svgDocument(sampleDrawing(), options);
+    const QByteArray svg = io::svgDocument(tests::sampleDrawing(), options);
     QVERIFY(!svg.contains("id=\"container\""));
     QVERIFY(!svg.contains("class=\"subregion\""));
     QVERIFY(!svg.contains("id=\"background\""));
@@ -150,7 +113,7 @@ void tst_SvgWriter::rendersInRsvgConvert()
     const QString svgPath = dir.filePath(QStringLiteral("d.svg"));
     const QString pngPath = dir.filePath(QStringLiteral("d.png"));
     QString error;
-    QVERIFY2(io::writeSvg(sampleDrawing(), io::SvgOptions(), svgPath, &error), qPrintable(error));
+    QVERIFY2(io::writeSvg(tests::sampleDrawing(), io::SvgOptions(), svgPath, &error), qPrintable(error));
     QProcess p;
     p.start(rsvg, {svgPath, QStringLiteral("-o"), pngPath});
     QVERIFY(p.waitForFinished(30000));

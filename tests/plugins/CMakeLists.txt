@@ -8,3 +8,42 @@ add_dependencies(tst_style_solid style-solid)
 target_compile_definitions(tst_style_solid PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
   CALLIPACK_STYLE_SOLID_JSON="${PROJECT_SOURCE_DIR}/plugins/style-solid/style_solid.json")
+
+# subdivide-levelset: the built module through the registry; the plugin's raster helpers are
+# compiled in to rasterise paths back for the checks.
+callipack_add_test(tst_subdivide_levelset
+  SOURCES tst_subdivide_levelset.cpp ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/raster.cpp
+  LIBRARIES Callipack::OpenCV)
+add_dependencies(tst_subdivide_levelset subdivide-levelset)
+target_include_directories(tst_subdivide_levelset PRIVATE ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset)
+target_compile_definitions(tst_subdivide_levelset PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
+  CALLIPACK_SUBDIVIDE_LEVELSET_JSON="${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/subdivide_levelset.json")
+
+# match-shapecontext: the built module through the registry; the plugin's shape-context helpers
+# are compiled in to test the histograms themselves.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+callipack_add_test(tst_match_shapecontext
+  SOURCES tst_match_shapecontext.cpp ${PROJECT_SOURCE_DIR}/plugins/match-shapecontext/shape_context.cpp
+  LIBRARIES Eigen3::Eigen)
+add_dependencies(tst_match_shapecontext match-shapecontext)
+target_include_directories(tst_match_shapecontext PRIVATE ${PROJECT_SOURCE_DIR}/plugins/match-shapecontext)
+target_compile_definitions(tst_match_shapecontext PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
+  CALLIPACK_MATCH_SHAPECONTEXT_JSON="${PROJECT_SOURCE_DIR}/plugins/match-shapecontext/match_shapecontext.json")
+
+# warp-meanvalue: the built module through the registry, and the plugin's geometry library
+# (sampling, partition, mean value coordinates) linked in to test it directly.
+callipack_add_test(tst_warp_meanvalue SOURCES tst_warp_meanvalue.cpp
+  LIBRARIES warp-meanvalue-geometry)
+add_dependencies(tst_warp_meanvalue warp-meanvalue)
+target_compile_definitions(tst_warp_meanvalue PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
+  CALLIPACK_WARP_MEANVALUE_JSON="${PROJECT_SOURCE_DIR}/plugins/warp-meanvalue/warp_meanvalue.json")
+
+# subdivide-levelset's placeLetters(): automatic placement in reading order on real silhouettes.
+callipack_add_test(tst_reading_order_placement SOURCES tst_reading_order_placement.cpp TIMEOUT 300)
+add_dependencies(tst_reading_order_placement subdivide-levelset)
+target_compile_definitions(tst_reading_order_placement PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
+  CALLIPACK_SUBDIVIDE_LEVELSET_JSON="${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/subdivide_levelset.json")

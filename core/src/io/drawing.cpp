@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -41,7 +42,9 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         : !project.sourceImage.isNull()        ? project.sourceImage.size()
                                                : QSize(800, 600);
     for (const Subregion &s : project.subregions)
-        drawing.subregions.append({s.letter, s.path});
+        drawing.subregions.append({s.letter,
+                                   s.letter >= 0 && s.letter < project.letters.size() ? project.letters[s.letter].character : char32_t(0),
+                                   s.path});
 
     QHash<int, const WarpedGlyph *> warped;
     for (const WarpedGlyph &g : project.glyphs)
@@ -62,17 +65,13 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
             // Before matching: the letter as typed, at its seed, in the first candidate typeface
             // that has it.
             QString message;
-            const std::optional<QString> family =
-                glyphs.firstFamilyWith(project.typefaces, letter.character, &message);
-            if (!family)
-                return setError(message);
-            const std::optional<geometry::GlyphOutline> glyph = glyphs.outline(*family, letter.character, &message);
-            if (!glyph)
+            const std::optional<geometry::LetterShape> shape =
+                geometry::letterShape(project.typefaces, letter.character, glyphs, &message);
+            if (!shape)
                 return setError(message);
             drawn.glyphCharacter = letter.character;
-            drawn.fontFamily = *family;
-            const QRectF box = glyph->path.boundingRect();
-            outline = geometry::seedTransform(letter.seed, box.center()).map(glyph->path);
+            drawn.fontFamily = shape->family;
+            outline = geometry::seedTransform(letter.seed, shape->path.boundingRect().center()).map(shape->path);
             outline.setFillRule(Qt::OddEvenFill);
         }
 

@@ -167,6 +167,8 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
             xml.writeEmptyElement(QStringLiteral("path"));
             xml.writeAttribute(QStringLiteral("class"), QStringLiteral("subregion"));
             xml.writeAttribute(QStringLiteral("data-index"), QString::number(s.letter));
+            if (s.letterCharacter)
+                xml.writeAttribute(QStringLiteral("data-letter"), model::codePointToString(s.letterCharacter));
             xml.writeAttribute(QStringLiteral("fill-rule"), s.path.fillRule() == Qt::OddEvenFill ? QStringLiteral("evenodd") : QStringLiteral("nonzero"));
             xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(s.path)));
         }

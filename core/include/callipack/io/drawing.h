@@ -32,6 +32,7 @@ struct DrawnGlyph {
 /// A subregion as drawn.
 struct DrawnSubregion {
     int letter = -1;
+    char32_t letterCharacter = 0;
     QPainterPath path;
 };
 

@@ -11,23 +11,33 @@
 
 namespace callipack::stages {
 
+/// What automatic letter placement works on.
+struct PlacementInput {
+    QImage container;                     ///< Grayscale8, 0 inside, 255 outside
+    QVector<QPainterPath> letterShapes;   ///< each letter's glyph in em units (see SubdivisionInput)
+    QVector<model::ConstraintCurve> constraints; ///< exclusions are not placed into
+};
+
 /// What a subdivision works on (§3.2).
 struct SubdivisionInput {
     QImage container;                     ///< Grayscale8, 0 inside, 255 outside
-    QVector<model::Seed> seeds;           ///< one per letter
-    QVector<QPainterPath> letterShapes;   ///< each letter's glyph in em units at the origin;
-                                          ///< model::seedTransform(seed) places it
+    QVector<model::Seed> seeds;           ///< one per letter, container pixel frame
+    /// Each letter's glyph in em units at the origin; it is placed at its seed with
+    /// geometry::seedTransform(seed, letterShapes[i].boundingRect().center()).
+    QVector<QPainterPath> letterShapes;
     QVector<model::ConstraintCurve> constraints;
-    int iterations = 0;                   ///< relaxation steps to run; 0 grows once, no relaxing
+    int iterations = 0;                   ///< relaxation steps to run at most; 0 grows once
 };
 
 /// What a subdivision produces.
 struct SubdivisionResult {
     QVector<model::Seed> seeds;           ///< after relaxation (moved to centroids, rescaled)
-    QImage labels;                        ///< Grayscale16: 0 no letter, i + 1 letter i
+    QImage labels;                        ///< Grayscale16 of the container's size: 0 no letter
+                                          ///< (outside or excluded), i + 1 letter i
     QVector<QPainterPath> subregions;     ///< one closed path per letter, container frame
-    int iterationsRun = 0;
+    int iterationsRun = 0;                ///< relaxation steps done (< iterations when converged)
     double lastMovement = 0.0;            ///< largest seed movement in the last step, pixels
+    QStringList notes;                    ///< corrections made to the input, for the user
 };
 
 /// Divides the container among the letters (level-set growth + Lloyd relaxation, …).
@@ -35,8 +45,14 @@ class Subdivider
 {
 public:
     virtual ~Subdivider() = default;
+    /// Initial seeds for the letters when the designer gives none: inside the container, spread
+    /// over it, in reading order. Throws StageError when the letters cannot be placed.
+    virtual QVector<model::Seed> placeLetters(const PlacementInput &input,
+                                              const QVariantMap &parameters,
+                                              Progress &progress) const = 0;
     /// Grows one subregion per seed until the container is consumed, relaxing the seeds
-    /// `input.iterations` times. Throws StageError for unusable input, Canceled on cancel.
+    /// `input.iterations` times at most (stopping early when they settle). Throws StageError for
+    /// unusable input, Canceled on cancel.
     virtual SubdivisionResult subdivide(const SubdivisionInput &input,
                                         const QVariantMap &parameters,
                                         Progress &progress) const = 0;

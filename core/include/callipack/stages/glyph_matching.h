@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// §3.3–3.4 driven for a whole word: every candidate glyph (typeface × case) of every letter is
+// warped into the letter's subregion at every cyclic shift of the correspondence, scored, and the
+// cheapest kept. Candidates run in parallel.
+#include <callipack/core_export.h>
+#include <callipack/model/project.h>
+#include <callipack/stages/matcher.h>
+#include <callipack/stages/progress.h>
+#include <callipack/stages/warper.h>
+
+#include <QStringList>
+#include <QVariantMap>
+
+#include <optional>
+
+namespace callipack::geometry { class GlyphProvider; }
+
+namespace callipack::stages {
+
+/// What the matching of a word uses besides the project.
+struct MatchSettings {
+    const Warper *warper = nullptr;
+    const Matcher *matcher = nullptr;
+    QVariantMap warperParameters;   ///< resolved against the warper's schema
+    QVariantMap matcherParameters;  ///< resolved against the matcher's schema
+    int samples = 100;              ///< n, points on C_i and R_i (§3.3: 100 is adequate)
+    double flattenTolerance = 0.25; ///< px: curves of glyphs and subregions become polylines
+    int threads = 0;                ///< 0: one per core
+};
+
+/// The characters tried for a letter: lower and/or upper case (one when they coincide).
+CALLIPACK_CORE_EXPORT QVector<char32_t> caseVariants(char32_t letter, bool lower, bool upper);
+
+/// The subregion's outer contour as a polygon in the container frame.
+CALLIPACK_CORE_EXPORT QPolygonF regionPolygon(const QPainterPath &subregion, double tolerance);
+
+/// Matches the letters of the project that have a subregion (all when `letters` is empty, else
+/// those indices): each result's `candidates` holds every candidate's best shift and cost, best
+/// first, and `chosen` is the first. Letters keep hand-edited glyphs only if `letters` names
+/// them. nullopt with *error naming the letter when a subregion is degenerate, a character has
+/// no candidate glyph, or a stage fails. Throws Canceled when progress is canceled.
+CALLIPACK_CORE_EXPORT std::optional<QVector<model::WarpedGlyph>>
+matchGlyphs(const model::ProjectData &project, const QVector<int> &letters, const geometry::GlyphProvider &glyphs,
+            const MatchSettings &settings, Progress &progress, QString *error);
+
+/// The warped glyph of one candidate at one shift (the candidate browser's choice).
+CALLIPACK_CORE_EXPORT std::optional<model::WarpedGlyph>
+warpCandidate(const model::ProjectData &project, int letter, const model::GlyphCandidate &candidate,
+              const geometry::GlyphProvider &glyphs, const MatchSettings &settings, QString *error);
+
+} // namespace callipack::stages

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# subdivide-levelset: §3.2 of the paper — level-set growth of letter clusters, Lloyd relaxation,
+# forced-cluster and exclusion curves, regions to potrace paths; and automatic reading-order
+# placement of the letters (the paper's first item of future work).
+callipack_add_plugin(subdivide-levelset
+  SOURCES
+    subdivide_levelset.json
+    levelset_subdivider.h
+    levelset_subdivider.cpp
+    raster.h
+    raster.cpp
+    level_set_growth.h
+    level_set_growth.cpp
+    relaxation.h
+    relaxation.cpp
+    region_paths.h
+    region_paths.cpp
+    reading_order_placement.h
+    reading_order_placement.cpp
+  LIBRARIES Callipack::OpenCV Callipack::Potrace)

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "levelset_subdivider.h"
+
+#include "level_set_growth.h"
+#include "reading_order_placement.h"
+#include "region_paths.h"
+#include "relaxation.h"
+
+#include <callipack/stages/stage_error.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace callipack::subdivide {
+
+QVector<model::Seed> LevelSetSubdivider::placeLetters(const stages::PlacementInput &input,
+                                                      const QVariantMap &parameters,
+                                                      stages::Progress &progress) const
+{
+    return placeLettersInReadingOrder(input, parameters, progress);
+}
+
+// subdivide(): see below.
+
+} // namespace callipack::subdivide
+
+// ---------------------------------------------------------------------------------------------
+// subdivide(): §3.2 — level-set growth, Lloyd relaxation, regions to paths.
+
+namespace callipack::subdivide {
+
+namespace {
+
+// Below this many usable pixels per letter a cluster cannot hold a readable letter (and the
+// smoothing would erase it).
+constexpr int kMinPixelsPerLetter = 20;
+
+double doubleParameter(const QVariantMap &parameters, const QString &name, double fallback,
+                       double lo, double hi)
+{
+    const QVariant value = parameters.value(name);
+    if (!value.isValid())
+        return fallback;
+    bool ok = false;
+    const double v = value.toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        throw stages::StageError(
+            LevelSetSubdivider::tr("Parameter %1 must be a number, not \"%2\".")
+                .arg(name, value.toString()));
+    return std::clamp(v, lo, hi);
+}
+
+int intParameter(const QVariantMap &parameters, const QString &name, int fallback, int lo, int hi)
+{
+    return int(std::lround(doubleParameter(parameters, name, fallback, lo, hi)));
+}
+
+QString pointText(const QPointF &p)
+{
+    return QStringLiteral("(%1, %2)").arg(p.x(), 0, 'f', 1).arg(p.y(), 0, 'f', 1);
+}
+
+void addNotes(QStringList &notes, const QStringList &more)
+{
+    for (const QString &note : more)
+        if (!notes.contains(note))
+            notes << note;
+}
+
+QImage labelImage(const cv::Mat1w &labels)
+{
+    QImage image(labels.cols, labels.rows, QImage::Format_Grayscale16);
+    for (int y = 0; y < labels.rows; ++y)
+        std::copy_n(labels.ptr<ushort>(y), labels.cols,
+                    reinterpret_cast<quint16 *>(image.scanLine(y)));
+    return image;
+}
+
+} // namespace
+
+stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::SubdivisionInput &input,
+                                                        const QVariantMap &parameters,
+                                                        stages::Progress &progress) const
+{
+    if (input.container.isNull() || input.container.width() <= 0 || input.container.height() <= 0)
+        throw stages::StageError(tr("The container is empty."));
+    const int n = int(input.letterShapes.size());
+    if (n == 0)
+        throw stages::StageError(tr("There are no letters to divide the container among."));
+    if (input.seeds.size() != n)
+        throw stages::StageError(tr("%1 seeds were given for %2 letters; every letter needs "
+                                    "exactly one seed.")
+                                     .arg(input.seeds.size())
+                                     .arg(n));
+    if (n >= 65535)
+        throw stages::StageError(tr("At most 65534 letters can be subdivided, not %1.").arg(n));
+
+    RelaxationSettings relax;
+    relax.snugness = doubleParameter(parameters, QStringLiteral("snugness"), 0.85, 0.1, 1.0);
+    relax.autoOrient = parameters.value(QStringLiteral("autoOrient"), false).toBool();
+    const double tolerance = doubleParameter(parameters, QStringLiteral("tolerance"), 0.5, 0.0, 1e9);
+    RegionPathSettings trace;
+    trace.smoothIterations = intParameter(parameters, QStringLiteral("smoothIterations"), 2, 0, 10);
+    trace.smoothKernel = intParameter(parameters, QStringLiteral("smoothKernel"), 5, 1, 51);
+    trace.gapKernel = intParameter(parameters, QStringLiteral("gapKernel"), 3, 1, 51);
+    trace.curveTolerance = doubleParameter(parameters, QStringLiteral("curveTolerance"), 0.2, 0, 5);
+    trace.cornerThreshold =
+        doubleParameter(parameters, QStringLiteral("cornerThreshold"), 1.0, 0, 1.3334);
+    const int iterations = std::max(0, input.iterations);
+
+    progress.report(0.0, tr("Preparing the container"));
+    LevelSetGrowth growth(input.container, input.constraints);
+    if (growth.insideCount() == 0)
+        throw stages::StageError(tr("The container is empty."));
+    if (growth.usableCount() == 0)
+        throw stages::StageError(tr("The exclusion curves cover the whole container."));
+    const int room = growth.usableCount() / kMinPixelsPerLetter;
+    if (n > room)
+        throw stages::StageError(tr("The container has room for at most %1 letters of the %2 "
+                                    "given (%3 usable pixels; each letter needs about %4).")
+                                     .arg(room)
+                                     .arg(n)
+                                     .arg(growth.usableCount())
+                                     .arg(kMinPixelsPerLetter));
+
+    stages::SubdivisionResult result;
+    QVector<model::Seed> seeds = input.seeds;
+    for (int i = 0; i < n; ++i) {
+        model::Seed &seed = seeds[i];
+        if (!std::isfinite(seed.angle))
+            seed.angle = 0.0;
+        if (!std::isfinite(seed.scale) || seed.scale <= 0) {
+            result.notes << tr("Letter %1 had no usable scale; it starts at 1 (a documented "
+                               "correction).")
+                                .arg(i + 1);
+            seed.scale = 1.0;
+        }
+        const QPointF p = seed.position;
+        const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
+        if (finite && growth.isUsable(int(std::floor(p.x())), int(std::floor(p.y()))))
+            continue;
+        const cv::Point nearest = growth.nearestUsablePixel(p);
+        seed.position = QPointF(nearest.x + 0.5, nearest.y + 0.5);
+        result.notes << tr("Letter %1's seed %2 is outside the container or inside an exclusion "
+                           "curve; it was moved to the nearest usable pixel %3 (a documented "
+                           "correction).")
+                            .arg(i + 1)
+                            .arg(finite ? pointText(p) : tr("(not a number)"))
+                            .arg(pointText(seed.position));
+    }
+
+    // §3.2: grow, then "move each letter to the centroid of its cluster", rescale and regrow
+    // until the letters settle. Every growth is the same function of its seeds (clean-up
+    // included), so a run of k steps equals k runs of one step.
+    const double steps = iterations + 2.0;
+    progress.report(0.5 / steps, tr("Growing clusters"));
+    GrowthResult grown = growth.grow(input.letterShapes, seeds, &progress);
+    addNotes(result.notes, grown.notes);
+    for (int step = 1; step <= iterations; ++step) {
+        progress.checkCanceled();
+        progress.report(step / steps, tr("Relaxation step %1 of at most %2").arg(step).arg(iterations));
+        const RelaxationStep relaxed = relaxSeeds(grown.labels, input.letterShapes, seeds, relax);
+        seeds = relaxed.seeds;
+        result.lastMovement = relaxed.movement;
+        result.iterationsRun = step;
+        const bool last = step == iterations || relaxed.movement < tolerance;
+        grown = growth.grow(input.letterShapes, seeds, &progress);
+        if (last) {
+            addNotes(result.notes, grown.notes);
+            break;
+        }
+    }
+    if (grown.unreachable > 0)
+        result.notes << tr("%n container pixel(s) cannot be reached from any letter (a part of "
+                           "the container with no letter in it) and stay unassigned.",
+                           nullptr, grown.unreachable);
+
+    progress.checkCanceled();
+    progress.report((iterations + 1.0) / steps, tr("Tracing subregions"));
+    QVector<QPointF> positions;
+    positions.reserve(n);
+    for (const model::Seed &seed : seeds)
+        positions << seed.position;
+    QStringList traceNotes;
+    result.subregions =
+        regionPaths(grown.labels, growth.usableMask(), positions, trace, &traceNotes, &progress);
+    addNotes(result.notes, traceNotes);
+    result.labels = labelImage(grown.labels);
+    result.seeds = seeds;
+    progress.report(1.0, tr("Subdivided"));
+    return result;
+}
+
+} // namespace callipack::subdivide

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Rasters shared by the subdivision's parts. Every mask is CV_8U, 255 = set, 0 = clear, in the
+// container's pixel frame (no padding: code that needs a border pads itself).
+#include <callipack/model/types.h>
+
+#include <QImage>
+#include <QPainterPath>
+#include <QTransform>
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace callipack::subdivide {
+
+/// The inside of a model container (Grayscale8, 0 inside) as a mask.
+cv::Mat1b insideMask(const QImage &container);
+/// A filled path (odd-even or winding, as the path says) transformed into the pixel frame,
+/// rasterised at pixel centres without antialiasing.
+cv::Mat1b rasterizePath(const QPainterPath &path, const QTransform &transform, cv::Size size);
+/// A filled closed polygon (a constraint curve) in the pixel frame.
+cv::Mat1b rasterizePolygon(const QPolygonF &polygon, cv::Size size);
+/// The transform that places a letter's em-unit shape at its seed (centre of its bounding box on
+/// the seed position; see SubdivisionInput).
+QTransform letterTransform(const QPainterPath &shape, const model::Seed &seed);
+/// Number of set pixels.
+int countSet(const cv::Mat1b &mask);
+
+/// The prepared constraint masks of a subdivision.
+struct ConstraintMasks {
+    cv::Mat1b excluded;                 ///< union of exclusion curves
+    std::vector<cv::Mat1b> forced;      ///< one per forced-cluster curve, inside the container
+};
+/// Rasterises the constraint curves.
+ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, cv::Size size);
+
+} // namespace callipack::subdivide

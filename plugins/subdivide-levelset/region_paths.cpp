@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "region_paths.h"
+
+#include <QCoreApplication>
+
+#include <opencv2/imgproc.hpp>
+
+#include <potracelib.h>
+
+#include <algorithm>
+#include <climits>
+#include <memory>
+#include <vector>
+
+namespace callipack::subdivide {
+
+namespace {
+
+QString tr(const char *text) { return QCoreApplication::translate("RegionPaths", text); }
+
+cv::Mat ellipse(int diameter)
+{
+    const int d = std::max(1, diameter);
+    return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(d, d));
+}
+
+struct PotraceParamDeleter {
+    void operator()(potrace_param_t *p) const { potrace_param_free(p); }
+};
+struct PotraceStateDeleter {
+    void operator()(potrace_state_t *s) const { potrace_state_free(s); }
+};
+
+QPointF point(const potrace_dpoint_t &p, const QPointF &offset)
+{
+    return QPointF(p.x + offset.x(), p.y + offset.y());
+}
+
+} // namespace
+
+void smoothRegion(cv::Mat1b &mask, const cv::Mat1b &allowed, const RegionPathSettings &settings)
+{
+    const cv::Point anchor(-1, -1);
+    const cv::Scalar clear(0);
+    // §3.2: "We smooth the boundaries of the subregions by applying a few iterations of the Open
+    // and Close morphological operations." Closing may bridge over the container's edge or an
+    // exclusion, so each pass is cut back to the usable pixels.
+    const cv::Mat smooth = ellipse(settings.smoothKernel);
+    for (int i = 0; i < settings.smoothIterations; ++i) {
+        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, smooth, anchor, 1, cv::BORDER_CONSTANT, clear);
+        cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, smooth, anchor, 1, cv::BORDER_CONSTANT, clear);
+        cv::bitwise_and(mask, allowed, mask);
+    }
+    // §3.2: "We finish by applying Open three more times to shrink the subregion boundaries and
+    // create space between them." An opening is idempotent — repeating it neither shrinks a
+    // region nor opens gaps — so each of the three passes opens (dropping spurs thinner than the
+    // kernel) and then erodes by the gap kernel, which does the shrinking the paper describes:
+    // every region loses about 3·(gapKernel − 1)/2 pixels along its edge, neighbours end that far
+    // apart twice over, and the traced paths stay inside the container.
+    const cv::Mat gap = ellipse(settings.gapKernel);
+    for (int i = 0; i < 3; ++i) {
+        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, gap, anchor, 1, cv::BORDER_CONSTANT, clear);
+        cv::erode(mask, mask, gap, anchor, 1, cv::BORDER_CONSTANT, clear);
+    }
+}
+
+cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)
+{
+    cv::Mat1i pieces;
+    cv::Mat stats;
+    cv::Mat centroids;
+    const int count = cv::connectedComponentsWithStats(mask, pieces, stats, centroids, 4, CV_32S);
+    if (count <= 2) // background and at most one piece
+        return mask.clone();
+    int largest = 1;
+    for (int c = 2; c < count; ++c)
+        if (stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))
+            largest = c;
+    int chosen = largest;
+    if (seed.x >= 0 && seed.y >= 0 && seed.x < mask.cols && seed.y < mask.rows) {
+        const int atSeed = pieces(seed.y, seed.x);
+        // The piece the letter sits on, unless it is a sliver next to the region's body.
+        if (atSeed > 0
+            && 2 * stats.at<int>(atSeed, cv::CC_STAT_AREA) >= stats.at<int>(largest, cv::CC_STAT_AREA))
+            chosen = atSeed;
+    }
+    cv::Mat1b kept;
+    cv::compare(pieces, chosen, kept, cv::CMP_EQ);
+    return kept;
+}
+
+QPainterPath traceMask(const cv::Mat1b &mask, const QPointF &offset, double curveTolerance,
+                       double cornerThreshold, int turdSize)
+{
+    QPainterPath path;
+    path.setFillRule(Qt::OddEvenFill);
+    if (mask.empty())
+        return path;
+    constexpr int kBits = int(sizeof(potrace_word) * CHAR_BIT);
+    potrace_bitmap_t bitmap;
+    bitmap.w = mask.cols;
+    bitmap.h = mask.rows;
+    bitmap.dy = (mask.cols + kBits - 1) / kBits;
+    std::vector<potrace_word> words(size_t(bitmap.dy) * size_t(bitmap.h), 0);
+    bitmap.map = words.data();
+    // Potrace reads scanline n as y = n with y up and writes coordinates in that frame. Storing
+    // the mask's rows top to bottom in scanlines 0, 1, … therefore gives coordinates in the
+    // mask's own y-down frame (pixel (x, y) is the square [x, x+1] × [y, y+1]) — the mirror
+    // image only flips each curve's orientation, which the odd-even fill does not care about.
+    for (int y = 0; y < mask.rows; ++y) {
+        const uchar *row = mask.ptr<uchar>(y);
+        potrace_word *line = words.data() + size_t(y) * size_t(bitmap.dy);
+        for (int x = 0; x < mask.cols; ++x)
+            if (row[x])
+                line[x / kBits] |= potrace_word(1) << (kBits - 1 - x % kBits);
+    }
+    std::unique_ptr<potrace_param_t, PotraceParamDeleter> param(potrace_param_default());
+    if (!param)
+        return path;
+    param->turdsize = turdSize;
+    param->alphamax = cornerThreshold;
+    param->opticurve = curveTolerance > 0 ? 1 : 0;
+    param->opttolerance = curveTolerance;
+    std::unique_ptr<potrace_state_t, PotraceStateDeleter> state(
+        potrace_trace(param.get(), &bitmap));
+    if (!state || state->status != POTRACE_STATUS_OK)
+        return path;
+    // Every path of the list — the outline and its holes (sign '-') — as one subpath; the
+    // holes come out by odd-even filling.
+    for (const potrace_path_t *p = state->plist; p; p = p->next) {
+        const potrace_curve_t &curve = p->curve;
+        if (curve.n <= 0)
+            continue;
+        path.moveTo(point(curve.c[curve.n - 1][2], offset));
+        for (int i = 0; i < curve.n; ++i) {
+            const potrace_dpoint_t *c = curve.c[i];
+            if (curve.tag[i] == POTRACE_CURVETO) {
+                path.cubicTo(point(c[0], offset), point(c[1], offset), point(c[2], offset));
+            } else { // POTRACE_CORNER: c[1] is the corner, c[2] the segment's end
+                path.lineTo(point(c[1], offset));
+                path.lineTo(point(c[2], offset));
+            }
+        }
+        path.closeSubpath();
+    }
+    return path;
+}
+
+QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usable,
+                                  const QVector<QPointF> &seeds,
+                                  const RegionPathSettings &settings, QStringList *notes,
+                                  const stages::Progress *progress)
+{
+    const int n = int(seeds.size());
+    // One pass for every region's bounding box, so each is smoothed on a small crop.
+    std::vector<int> x0(size_t(n), INT_MAX), y0(size_t(n), INT_MAX), x1(size_t(n), -1),
+        y1(size_t(n), -1);
+    for (int y = 0; y < labels.rows; ++y) {
+        const ushort *row = labels.ptr<ushort>(y);
+        for (int x = 0; x < labels.cols; ++x) {
+            const int l = row[x];
+            if (!l || l > n)
+                continue;
+            const size_t i = size_t(l - 1);
+            x0[i] = std::min(x0[i], x);
+            x1[i] = std::max(x1[i], x);
+            y0[i] = std::min(y0[i], y);
+            y1[i] = std::max(y1[i], y);
+        }
+    }
+    const int pad = std::max({settings.smoothKernel, settings.gapKernel, 1}) + 2;
+    const cv::Rect image(0, 0, labels.cols, labels.rows);
+
+    QVector<QPainterPath> paths(n);
+    for (int i = 0; i < n; ++i) {
+        if (progress)
+            progress->checkCanceled();
+        const ushort label = ushort(i + 1);
+        const QPointF seed = seeds[i];
+        if (x1[size_t(i)] < 0) {
+            // No pixel at all (cannot happen after a growth; kept so every letter has a path).
+            QPainterPath dot;
+            dot.addRect(QRectF(std::floor(seed.x()), std::floor(seed.y()), 1, 1));
+            paths[i] = dot;
+            continue;
+        }
+        const cv::Rect crop(x0[size_t(i)] - pad, y0[size_t(i)] - pad,
+                            x1[size_t(i)] - x0[size_t(i)] + 1 + 2 * pad,
+                            y1[size_t(i)] - y0[size_t(i)] + 1 + 2 * pad);
+        const cv::Rect inImage = crop & image;
+        const cv::Rect local = inImage - crop.tl();
+        cv::Mat1b region = cv::Mat1b::zeros(crop.size());
+        cv::Mat1b allowed = cv::Mat1b::zeros(crop.size());
+        cv::compare(labels(inImage), cv::Scalar(label), region(local), cv::CMP_EQ);
+        usable(inImage).copyTo(allowed(local));
+        const cv::Mat1b raw = region.clone();
+        const cv::Point seedInCrop(int(std::floor(seed.x())) - crop.x,
+                                   int(std::floor(seed.y())) - crop.y);
+        const QPointF offset(crop.x, crop.y);
+
+        smoothRegion(region, allowed, settings);
+        QPainterPath path;
+        if (cv::countNonZero(region) > 0)
+            path = traceMask(keepOnePiece(region, seedInCrop), offset, settings.curveTolerance,
+                             settings.cornerThreshold);
+        if (path.isEmpty()) {
+            if (notes)
+                *notes << tr("Letter %1's subregion is too small to survive smoothing; its "
+                             "unsmoothed region is traced instead.")
+                              .arg(i + 1);
+            path = traceMask(keepOnePiece(raw, seedInCrop), offset, settings.curveTolerance,
+                             settings.cornerThreshold, 0);
+        }
+        if (path.isEmpty()) {
+            path.addRect(QRectF(std::floor(seed.x()), std::floor(seed.y()), 1, 1));
+            path.setFillRule(Qt::OddEvenFill);
+        }
+        paths[i] = path;
+    }
+    return paths;
+}
+
+} // namespace callipack::subdivide

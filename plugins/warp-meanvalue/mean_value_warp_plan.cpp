@@ -1,0 +1,552 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mean_value_warp_plan.h"
+
+#include "warp_geometry.h"
+
+#include <callipack/geometry/path_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace callipack::warp {
+
+using stages::StageError;
+
+namespace {
+
+int wrap(int index, int n)
+{
+    index %= n;
+    return index < 0 ? index + n : index;
+}
+
+struct Sums {
+    double w = 0.0, x = 0.0, y = 0.0;
+};
+
+/// Σ w_h, Σ w_h·rx_h, Σ w_h·ry_h over h0 ≤ h < h1 with w_h = (tan_{h−1} + tan_h)·invR_h: the
+/// mean value weights of a run of hull samples between two hull sample edges. The hot loop of
+/// warp(); built for AVX2 as well where the compiler can dispatch at run time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+Sums weightedRun(const double *tan, const double *invR, const double *rx, const double *ry, int h0,
+                 int h1)
+{
+    double sw = 0.0, sx = 0.0, sy = 0.0;
+#pragma omp simd reduction(+ : sw, sx, sy)
+    for (int h = h0; h < h1; ++h) {
+        const double w = (tan[h - 1] + tan[h]) * invR[h];
+        sw += w;
+        sx += w * rx[h];
+        sy += w * ry[h];
+    }
+    return {sw, sx, sy};
+}
+
+/// wrap() for an index in [−n, 2n).
+inline int wrapOnce(int index, int n)
+{
+    return index < 0 ? index + n : (index >= n ? index - n : index);
+}
+
+} // namespace
+
+MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanOptions &options)
+{
+    m_n = input.samples;
+    if (m_n < 3 || m_n > 100000)
+        throw StageError(QStringLiteral("warp-meanvalue: the number of samples must be between 3 "
+                                        "and 100000, not %1").arg(m_n));
+    if (options.matchPoints < 1)
+        throw StageError(QStringLiteral("warp-meanvalue: \"matchPoints\" must be at least 1, not %1")
+                             .arg(options.matchPoints));
+    if (!(options.maxEdgeFraction > 0.0) || !std::isfinite(options.maxEdgeFraction))
+        throw StageError(QStringLiteral("warp-meanvalue: \"maxEdge\" must be a positive number"));
+
+    // The glyph: its contours without repeated points, and its convex hull C_i.
+    QPolygonF allGlyphPoints;
+    for (const QPolygonF &contour : input.glyph) {
+        if (!isFinite(contour))
+            throw StageError(QStringLiteral("warp-meanvalue: the glyph has non-finite coordinates"));
+        allGlyphPoints += contour;
+    }
+    const double glyphTolerance = 1e-12 * diagonal(allGlyphPoints);
+    QVector<QPolygonF> contours;
+    for (const QPolygonF &contour : input.glyph) {
+        const QPolygonF clean = withoutDuplicates(contour, glyphTolerance);
+        if (clean.size() >= 3)
+            contours.append(clean);
+    }
+    if (contours.isEmpty())
+        throw StageError(QStringLiteral("warp-meanvalue: the glyph is empty (no contour has 3 "
+                                        "distinct points)"));
+    m_hull = convexHull(contours);
+    const double hullDiagonal = diagonal(m_hull);
+    if (m_hull.size() < 3 || !(geometry::signedArea(m_hull) > 1e-12 * hullDiagonal * hullDiagonal))
+        throw StageError(QStringLiteral("warp-meanvalue: the glyph has no area (its points are "
+                                        "collinear)"));
+    m_eps = 1e-9 * hullDiagonal;
+
+    // The region R_i, positively oriented.
+    if (!isFinite(input.region))
+        throw StageError(QStringLiteral("warp-meanvalue: the region has non-finite coordinates"));
+    QPolygonF region = withoutDuplicates(input.region, 1e-9 * std::max(1.0, diagonal(input.region)));
+    if (region.size() < 3)
+        throw StageError(QStringLiteral("warp-meanvalue: the region is too thin to sample: it has "
+                                        "%1 distinct points, at least 3 are needed")
+                             .arg(region.size()));
+    double area = geometry::signedArea(region);
+    if (area < 0.0) {
+        std::reverse(region.begin(), region.end());
+        area = -area;
+    }
+    if (!(area >= 1.0))
+        throw StageError(QStringLiteral("warp-meanvalue: the region is too thin to sample: its area "
+                                        "is %1 px², at least 1 px² is needed")
+                             .arg(area, 0, 'g', 3));
+    m_regionArea = area;
+
+    // §3.3: "we place the same number of sample points evenly around both C_i and R_i".
+    m_hullSamples = sampleByArcLength(m_hull, m_n, topmostVertex(m_hull, m_eps));
+    m_regionSamples = sampleByArcLength(region, m_n, topmostVertex(region, 1e-9 * diagonal(region)));
+    m_hx.resize(size_t(m_n));
+    m_hy.resize(size_t(m_n));
+    m_rx.resize(size_t(2 * m_n));
+    m_ry.resize(size_t(2 * m_n));
+    for (int j = 0; j < m_n; ++j) {
+        m_hx[size_t(j)] = m_hullSamples[j].x();
+        m_hy[size_t(j)] = m_hullSamples[j].y();
+        m_rx[size_t(j)] = m_rx[size_t(j + m_n)] = m_regionSamples[j].x();
+        m_ry[size_t(j)] = m_ry[size_t(j + m_n)] = m_regionSamples[j].y();
+    }
+
+    // §3.3: "we partition R_i into convex pieces using the approximation algorithm of Greene".
+    m_partition = convexPartition(m_regionSamples);
+    m_whole = m_partition.method == ConvexPartition::Method::Whole;
+    buildPieces();
+    buildShifts();
+
+    // §3.3: the outlines "are approximated by piecewise-linear paths"; long straight edges are
+    // split so that they bend with the warp instead of staying straight chords.
+    const QVector<QPolygonF> dense = densified(contours, options.maxEdgeFraction * hullDiagonal);
+    const QPolygonF matchPoints = pointsAlongContours(contours, options.matchPoints);
+    preparePoints(dense, matchPoints);
+
+    const QVector<int> depths = geometry::nestingDepths(dense);
+    for (int c = 0; c < int(dense.size()); ++c) {
+        const double orientation = geometry::signedArea(dense[c]) >= 0.0 ? 1.0 : -1.0;
+        m_contourSign.push_back(depths[c] % 2 == 0 ? orientation : -orientation);
+        m_contourIsInk.push_back(depths[c] % 2 == 0 ? 1 : 0);
+    }
+}
+
+void MeanValueWarpPlan::buildPieces()
+{
+    const int n = m_n;
+    // Diagonal (u, v), u < v → its index and the pieces along it.
+    std::map<std::pair<int, int>, int> diagonalIndex;
+    std::vector<std::vector<int>> edgesOfDiagonal;
+    for (const QVector<int> &indices : m_partition.pieces) {
+        Piece piece;
+        piece.chainBegin = int(m_chains.size());
+        const int size = int(indices.size());
+        if (size >= n) { // the whole sample polygon
+            piece.closed = true;
+            m_chains.push_back({0, n, n - 1});
+            m_edges.push_back({});
+            piece.chainEnd = int(m_chains.size());
+            m_pieces.push_back(piece);
+            continue;
+        }
+        // Start at a vertex whose predecessor in the piece is not its predecessor on R_i.
+        int start = 0;
+        while (start < size && indices[wrap(start - 1, size)] == wrap(indices[start] - 1, n))
+            ++start;
+        std::vector<Chain> chains;
+        for (int i = 0; i < size; ++i) {
+            const int v = indices[(start + i) % size];
+            if (!chains.empty() && wrap(chains.back().last + 1, n) == v) {
+                ++chains.back().length;
+                chains.back().last = v;
+            } else {
+                chains.push_back({v, 1, v});
+            }
+        }
+        for (size_t c = 0; c < chains.size(); ++c) {
+            const int u = chains[c].last;
+            const int v = chains[(c + 1) % chains.size()].first;
+            const std::pair<int, int> key(std::min(u, v), std::max(u, v));
+            auto found = diagonalIndex.find(key);
+            if (found == diagonalIndex.end()) {
+                found = diagonalIndex.emplace(key, int(m_diagonals.size())).first;
+                m_diagonals.emplace_back(u, v);
+                edgesOfDiagonal.emplace_back();
+            }
+            Edge edge;
+            edge.diagonal = found->second;
+            edge.side = m_diagonals[size_t(found->second)].first == u ? 1.0 : -1.0;
+            edgesOfDiagonal[size_t(found->second)].push_back(int(m_edges.size()));
+            m_chains.push_back(chains[c]);
+            m_edges.push_back(edge);
+        }
+        piece.chainEnd = int(m_chains.size());
+        m_pieces.push_back(piece);
+    }
+    // Each diagonal separates two pieces; a lone one (never for a valid partition) is a wall.
+    std::vector<int> pieceOfEdge(m_edges.size(), -1);
+    for (size_t p = 0; p < m_pieces.size(); ++p)
+        for (int e = m_pieces[p].chainBegin; e < m_pieces[p].chainEnd; ++e)
+            pieceOfEdge[size_t(e)] = int(p);
+    for (const std::vector<int> &edges : edgesOfDiagonal)
+        if (edges.size() == 2) {
+            m_edges[size_t(edges[0])].neighbour = pieceOfEdge[size_t(edges[1])];
+            m_edges[size_t(edges[1])].neighbour = pieceOfEdge[size_t(edges[0])];
+        }
+}
+
+void MeanValueWarpPlan::buildShifts()
+{
+    const int n = m_n;
+    const size_t diagonals = m_diagonals.size();
+    m_lines.assign(size_t(n) * diagonals * 3, 0.0);
+    m_degenerate.assign(size_t(n), 0);
+    const double hullArea = geometry::signedArea(m_hullSamples);
+    const double regionArea = std::abs(geometry::signedArea(m_regionSamples));
+    std::vector<double> regionShare;
+    for (int p = 0; p < int(m_pieces.size()); ++p)
+        regionShare.push_back(std::abs(geometry::signedArea(regionPiece(p))) / regionArea);
+
+    for (int k = 0; k < n; ++k) {
+        double *lines = m_lines.data() + size_t(k) * diagonals * 3;
+        for (size_t d = 0; d < diagonals; ++d) {
+            // The diagonal u → v of R_i joins hull samples u − k → v − k.
+            const int a = wrap(m_diagonals[d].first - k, n);
+            const int b = wrap(m_diagonals[d].second - k, n);
+            const double dx = m_hx[size_t(b)] - m_hx[size_t(a)];
+            const double dy = m_hy[size_t(b)] - m_hy[size_t(a)];
+            const double length = std::sqrt(dx * dx + dy * dy);
+            // Unit normal to the left (the inside of a positively oriented piece running a → b).
+            const double nx = -dy / length, ny = dx / length;
+            lines[3 * d] = nx;
+            lines[3 * d + 1] = ny;
+            lines[3 * d + 2] = nx * m_hx[size_t(a)] + ny * m_hy[size_t(a)];
+        }
+        if (m_whole)
+            continue;
+        for (int p = 0; p < int(m_pieces.size()); ++p) {
+            // A region piece of some size (1 % of R_i or more) whose hull piece has collapsed
+            // onto a straight stretch of C_i: the glyph leaves a hole there. Small ears near
+            // reflex corners collapse often and harmlessly; they do not count.
+            const QVector<int> &indices = m_partition.pieces[p];
+            double twice = 0.0;
+            for (int i = 0, size = int(indices.size()); i < size; ++i) {
+                const size_t a = size_t(wrapOnce(indices[i] - k, n));
+                const size_t b = size_t(wrapOnce(indices[i + 1 < size ? i + 1 : 0] - k, n));
+                twice += m_hx[a] * m_hy[b] - m_hy[a] * m_hx[b];
+            }
+            const double share = twice / 2.0 / hullArea;
+            if (regionShare[size_t(p)] >= 0.01 && share < 1e-3 * regionShare[size_t(p)])
+                m_degenerate[size_t(k)] = 1;
+        }
+    }
+}
+
+void MeanValueWarpPlan::preparePoints(const QVector<QPolygonF> &contours,
+                                      const QPolygonF &matchPoints)
+{
+    for (const QPolygonF &contour : contours) {
+        for (const QPointF &p : contour) {
+            m_px.push_back(p.x());
+            m_py.push_back(p.y());
+        }
+        m_contourEnd.push_back(int(m_px.size()));
+    }
+    m_contourPoints = int(m_px.size());
+    for (const QPointF &p : matchPoints) {
+        m_px.push_back(p.x());
+        m_py.push_back(p.y());
+    }
+
+    const int n = m_n;
+    const size_t count = m_px.size();
+    m_boundaryEdge.assign(count, -1);
+    m_boundaryT.assign(count, 0.0);
+    m_interior.assign(count, -1);
+    std::vector<double> invLength(static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        const double ex = m_hx[size_t((j + 1) % n)] - m_hx[size_t(j)];
+        const double ey = m_hy[size_t((j + 1) % n)] - m_hy[size_t(j)];
+        invLength[size_t(j)] = 1.0 / std::sqrt(ex * ex + ey * ey); // samples are distinct
+    }
+    const size_t tanStride = size_t(n + 1), invStride = size_t(n);
+    m_tan.reserve(count * tanStride);
+    m_invR.reserve(count * invStride);
+    std::vector<double> dx(size_t(n) + 1), dy(size_t(n) + 1), r(size_t(n) + 1);
+    std::vector<double> cross(static_cast<size_t>(n)), dot(static_cast<size_t>(n));
+    std::vector<double> tan(tanStride), invR(invStride);
+    int rows = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const double px = m_px[i], py = m_py[i];
+        // (Plain loops over arrays, so that they vectorise.)
+        for (int j = 0; j < n; ++j) {
+            dx[size_t(j)] = m_hx[size_t(j)] - px;
+            dy[size_t(j)] = m_hy[size_t(j)] - py;
+        }
+        dx[size_t(n)] = dx[0];
+        dy[size_t(n)] = dy[0];
+        for (int j = 0; j <= n; ++j)
+            r[size_t(j)] = std::sqrt(dx[size_t(j)] * dx[size_t(j)] + dy[size_t(j)] * dy[size_t(j)]);
+        for (int j = 0; j < n; ++j) {
+            cross[size_t(j)] = dx[size_t(j)] * dy[size_t(j) + 1] - dy[size_t(j)] * dx[size_t(j) + 1];
+            dot[size_t(j)] = dx[size_t(j)] * dx[size_t(j) + 1] + dy[size_t(j)] * dy[size_t(j) + 1];
+        }
+        bool boundary = false;
+        for (int j = 0; j < n; ++j) {
+            const size_t s = size_t(j);
+            if (r[s] <= m_eps) { // on hull sample j
+                m_boundaryEdge[i] = j;
+                m_boundaryT[i] = 0.0;
+                boundary = true;
+                break;
+            }
+            if (std::abs(cross[s]) * invLength[s] <= m_eps && dot[s] <= 0.0) {
+                // On the edge j → j+1, between its ends: every shift maps it linearly onto
+                // R_i's edge, and the weights would divide by zero here.
+                m_boundaryEdge[i] = j;
+                m_boundaryT[i] = std::clamp(r[s] / (r[s] + r[s + 1]), 0.0, 1.0);
+                boundary = true;
+                break;
+            }
+        }
+        if (boundary)
+            continue;
+        // §3.3 with Hormann & Floater's weights: tan(α_j/2) of each edge j → j+1 seen from p
+        // (tanHalfAngle()'s two forms) and 1/r_j, the parts of every shift's weights that do not
+        // depend on the shift. Inside, or just outside where the hull bulges out between two
+        // samples: there the piece's coordinates extrapolate, which keeps linear precision.
+        for (int j = 0; j < n; ++j) {
+            const size_t s = size_t(j);
+            const double rr = r[s] * r[s + 1];
+            const bool acute = dot[s] > 0.0;
+            tan[s + 1] = (acute ? cross[s] : rr - dot[s]) / (acute ? rr + dot[s] : cross[s]);
+            invR[s] = 1.0 / r[s];
+        }
+        tan[0] = tan[size_t(n)]; // edge −1 ≡ edge n − 1
+        m_interior[i] = rows++;
+        m_tan.insert(m_tan.end(), tan.cbegin(), tan.cend());
+        m_invR.insert(m_invR.end(), invR.cbegin(), invR.cend());
+    }
+}
+
+QPolygonF MeanValueWarpPlan::regionPiece(int piece) const
+{
+    QPolygonF polygon;
+    for (const int v : m_partition.pieces.at(piece))
+        polygon.append(m_regionSamples[v]);
+    return polygon;
+}
+
+QPolygonF MeanValueWarpPlan::hullPiece(int piece, int shift) const
+{
+    QPolygonF polygon;
+    for (const int v : m_partition.pieces.at(piece))
+        polygon.append(m_hullSamples[wrap(v - shift, m_n)]);
+    return polygon;
+}
+
+int MeanValueWarpPlan::locate(double px, double py, int start, const double *lines) const
+{
+    // Walk the dual tree of the hull pieces: leave the piece across any diagonal the point is
+    // beyond. The pieces tile a convex polygon, so each step gets closer and the walk ends in at
+    // most one step per piece.
+    int piece = start;
+    for (size_t steps = 0; steps <= m_pieces.size(); ++steps) {
+        const Piece &p = m_pieces[size_t(piece)];
+        if (p.closed)
+            return piece;
+        int next = -1;
+        for (int e = p.chainBegin; e < p.chainEnd; ++e) {
+            const Edge &edge = m_edges[size_t(e)];
+            if (edge.neighbour < 0)
+                continue;
+            const double *line = lines + 3 * edge.diagonal;
+            if (edge.side * (line[0] * px + line[1] * py - line[2]) < -m_eps) {
+                next = edge.neighbour;
+                break;
+            }
+        }
+        if (next < 0)
+            return piece;
+        piece = next;
+    }
+    // Not reached in exact arithmetic; take the piece the point is least outside of.
+    int best = 0;
+    double bestDistance = -std::numeric_limits<double>::infinity();
+    for (int q = 0; q < int(m_pieces.size()); ++q) {
+        double worst = std::numeric_limits<double>::infinity();
+        for (int e = m_pieces[size_t(q)].chainBegin; e < m_pieces[size_t(q)].chainEnd; ++e) {
+            const Edge &edge = m_edges[size_t(e)];
+            if (m_pieces[size_t(q)].closed || edge.neighbour < 0)
+                continue;
+            const double *line = lines + 3 * edge.diagonal;
+            worst = std::min(worst, edge.side * (line[0] * px + line[1] * py - line[2]));
+        }
+        if (worst > bestDistance) {
+            bestDistance = worst;
+            best = q;
+        }
+    }
+    return best;
+}
+
+QPointF MeanValueWarpPlan::warpInterior(int point, int piece, int shift, const double *lines,
+                                        std::vector<double> &tangents) const
+{
+    const int n = m_n;
+    const double px = m_px[size_t(point)], py = m_py[size_t(point)];
+    const size_t row = size_t(m_interior[size_t(point)]);
+    const double *tan = m_tan.data() + row * size_t(n + 1) + 1; // tan[-1] is edge n − 1
+    const double *invR = m_invR.data() + row * size_t(n);
+    // Hull sample h corresponds to region sample h + shift < 2n: the region arrays are doubled.
+    const double *rx = m_rx.data() + shift;
+    const double *ry = m_ry.data() + shift;
+    const Piece &p = m_pieces[size_t(piece)];
+
+    // §3.3: "we apply the geometric warp of Hormann and Floater inside each convex piece": the
+    // point's mean value coordinates in its hull piece, applied to the region piece's corners.
+    // Runs of consecutive hull samples h0 … h1 − 1 whose edges on both sides are hull sample
+    // edges add (tan(α_{h−1}/2) + tan(α_h/2)) / r_h each.
+    double sw = 0.0, sx = 0.0, sy = 0.0;
+    auto addRun = [&](int h0, int h1) {
+        const Sums run = weightedRun(tan, invR, rx, ry, h0, h1);
+        sw += run.w;
+        sx += run.x;
+        sy += run.y;
+    };
+    auto addVertex = [&](int h, double in, double out) {
+        const double w = (in + out) * invR[h];
+        sw += w;
+        sx += w * rx[h];
+        sy += w * ry[h];
+    };
+    if (p.closed) {
+        addRun(0, n);
+        return {sx / sw, sy / sw};
+    }
+
+    const int chains = p.chainEnd - p.chainBegin;
+    if (tangents.size() < size_t(chains))
+        tangents.resize(size_t(chains));
+    for (int c = 0; c < chains; ++c) {
+        // The diagonal from this chain's last sample u to the next chain's first v.
+        const Chain &chain = m_chains[size_t(p.chainBegin + c)];
+        const Edge &edge = m_edges[size_t(p.chainBegin + c)];
+        const int a = wrapOnce(chain.last - shift, n);
+        const int b = wrapOnce(m_chains[size_t(p.chainBegin + (c + 1 < chains ? c + 1 : 0))].first
+                                   - shift, n);
+        const double *line = lines + 3 * edge.diagonal;
+        const double distance = edge.side * (line[0] * px + line[1] * py - line[2]);
+        const double ax = m_hx[size_t(a)] - px, ay = m_hy[size_t(a)] - py;
+        const double bx = m_hx[size_t(b)] - px, by = m_hy[size_t(b)] - py;
+        if (distance <= m_eps) {
+            // On the diagonal, which both its pieces map linearly onto R_i's diagonal u → v.
+            const double ex = bx - ax, ey = by - ay;
+            const double t = std::clamp(-(ax * ex + ay * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+            return {rx[a] + t * (rx[b] - rx[a]), ry[a] + t * (ry[b] - ry[a])};
+        }
+        const double ra = 1.0 / invR[a], rb = 1.0 / invR[b];
+        tangents[size_t(c)] = tanHalfAngle(ax, ay, bx, by, ra, rb);
+    }
+    for (int c = 0; c < chains; ++c) {
+        const Chain &chain = m_chains[size_t(p.chainBegin + c)];
+        const double in = tangents[size_t(c > 0 ? c - 1 : chains - 1)];
+        const double out = tangents[size_t(c)];
+        const int first = wrapOnce(chain.first - shift, n);
+        if (chain.length == 1) {
+            addVertex(first, in, out);
+            continue;
+        }
+        const int last = wrapOnce(chain.last - shift, n);
+        addVertex(first, in, tan[first]);
+        addVertex(last, tan[last - 1], out);
+        // The samples strictly between, split where the hull index wraps round.
+        const int begin = first + 1, end = first + chain.length - 1;
+        if (end <= n) {
+            addRun(begin, end);
+        } else {
+            addRun(begin, n);
+            addRun(0, end - n);
+        }
+    }
+    return {sx / sw, sy / sw};
+}
+
+stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
+{
+    if (shift < 0 || shift >= m_n)
+        throw StageError(QStringLiteral("warp-meanvalue: shift %1 is outside [0, %2)")
+                             .arg(shift)
+                             .arg(m_n));
+    const double *lines = m_lines.data() + size_t(shift) * m_diagonals.size() * 3;
+    std::vector<double> tangents;
+    tangents.reserve(16);
+
+    stages::WarpOutput output;
+    output.regionArea = m_regionArea;
+    output.folded = m_whole || m_degenerate[size_t(shift)] != 0;
+    output.outline.resize(int(m_contourEnd.size()));
+    for (int c = 0; c < int(m_contourEnd.size()); ++c)
+        output.outline[c].reserve(m_contourEnd[size_t(c)] - (c > 0 ? m_contourEnd[size_t(c - 1)] : 0));
+    output.sourcePoints.reserve(int(m_px.size()) - m_contourPoints);
+    output.warpedPoints.reserve(int(m_px.size()) - m_contourPoints);
+    int piece = 0; // consecutive points mostly share a piece: start each walk at the last one
+    int contour = 0;
+    bool finite = true;
+    for (int i = 0; i < int(m_px.size()); ++i) {
+        QPointF w;
+        const int edge = m_boundaryEdge[size_t(i)];
+        if (edge >= 0) {
+            const int a = edge + shift, b = edge + 1 + shift;
+            const double t = m_boundaryT[size_t(i)];
+            w = QPointF(m_rx[size_t(a)] + t * (m_rx[size_t(b)] - m_rx[size_t(a)]),
+                        m_ry[size_t(a)] + t * (m_ry[size_t(b)] - m_ry[size_t(a)]));
+        } else {
+            piece = locate(m_px[size_t(i)], m_py[size_t(i)], piece, lines);
+            w = warpInterior(i, piece, shift, lines, tangents);
+        }
+        if (!std::isfinite(w.x()) || !std::isfinite(w.y())) {
+            // Never hand out NaN: a point the weights cannot place goes to its nearest sample.
+            finite = false;
+            w = m_regionSamples[0];
+        }
+        if (i < m_contourPoints) {
+            while (i >= m_contourEnd[size_t(contour)])
+                ++contour;
+            output.outline[contour].append(w);
+        } else {
+            output.sourcePoints.append(QPointF(m_px[size_t(i)], m_py[size_t(i)]));
+            output.warpedPoints.append(w);
+        }
+    }
+
+    // A_w: the odd-even area, each contour's signed area turned into ink (+) or counter (−) by
+    // the original's nesting and orientation. An orientation-preserving warp keeps both; a
+    // contour that turned over is a fold, and its area then counts against the ink.
+    double ink = 0.0;
+    for (int c = 0; c < int(output.outline.size()); ++c) {
+        const double signedArea = geometry::signedArea(output.outline[c]);
+        const double contribution = m_contourSign[size_t(c)] * signedArea;
+        ink += contribution;
+        const bool wasInk = m_contourIsInk[size_t(c)] != 0;
+        if ((contribution > 0.0) != wasInk && std::abs(signedArea) > 1e-9 * m_regionArea)
+            output.folded = true;
+    }
+    output.warpedArea = std::max(0.0, ink);
+    output.folded = output.folded || !finite;
+    return output;
+}
+
+} // namespace callipack::warp

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include "convex_partition.h"
+
+#include <callipack/stages/warper.h>
+
+#include <QPolygonF>
+#include <QVector>
+
+#include <vector>
+
+namespace callipack::warp {
+
+/// What a plan needs besides the WarpInput (the plugin's parameters, resolved).
+struct PlanOptions {
+    int matchPoints = 100;        ///< how many v_i along the glyph's outline
+    double maxEdgeFraction = 0.02; ///< glyph edges longer than this × hull diagonal are split
+};
+
+/// The warps of one glyph into one region (Xu & Kaplan 2007, §3.3), one per cyclic shift.
+///
+/// C_i (the glyph's convex hull) and R_i are each sampled with n points evenly by arc length,
+/// both positively oriented (counter-clockwise in y-up terms, clockwise on a y-down screen) and
+/// starting from their topmost vertex; shift k pairs hull sample j with region sample
+/// (j + k) mod n. R_i's sample polygon is cut into convex pieces once (Greene); the same index
+/// lists, shifted by −k, cut C_i's sample polygon into convex pieces that tile it, and every glyph
+/// point is carried from its hull piece to the region piece by mean value coordinates.
+///
+/// Everything that does not depend on k is computed in the constructor: the pieces, each glyph
+/// point's distances to all hull samples and the tan(α/2) of every hull sample edge seen from
+/// it. warp() then only locates the point's piece and sums the weights.
+class MeanValueWarpPlan final : public stages::WarpPlan
+{
+public:
+    /// Prepares the warps; throws stages::StageError for a glyph without area, a region too thin
+    /// to sample (fewer than 3 distinct points, area below 1 px²), non-finite coordinates or
+    /// fewer than 3 samples.
+    MeanValueWarpPlan(const stages::WarpInput &input, const PlanOptions &options);
+
+    /// n, the number of samples.
+    int shiftCount() const override { return m_n; }
+    /// The warp for shift k. Thread-safe (reads the plan only). Throws StageError for k out of
+    /// range.
+    stages::WarpOutput warp(int shift) const override;
+
+    /// C_i, the glyph's convex hull (positive area, no collinear vertices).
+    const QPolygonF &hull() const { return m_hull; }
+    /// The n samples on C_i, sample 0 on its topmost vertex.
+    const QPolygonF &hullSamples() const { return m_hullSamples; }
+    /// The n samples on R_i, sample 0 on its topmost vertex.
+    const QPolygonF &regionSamples() const { return m_regionSamples; }
+    /// The convex partition of R_i's sample polygon (indices into regionSamples()).
+    const ConvexPartition &partition() const { return m_partition; }
+    /// Piece p of R_i's sample polygon.
+    QPolygonF regionPiece(int piece) const;
+    /// The piece of C_i's sample polygon that maps onto regionPiece(piece) under a shift.
+    QPolygonF hullPiece(int piece, int shift) const;
+    /// Whether some hull piece is degenerate under a shift: its region piece covers 1 % of R_i or
+    /// more, but its share of C_i's area is below 1/1000 of that (it has collapsed onto a straight
+    /// stretch of the hull), so the region piece receives almost none of the glyph.
+    bool hasDegeneratePiece(int shift) const { return m_degenerate[size_t(shift)] != 0; }
+    /// The glyph points warped: the densified contours' vertices, then the match points v_i.
+    int pointCount() const { return int(m_px.size()); }
+
+private:
+    struct Chain {
+        int first = 0;  ///< region sample index of the chain's first vertex
+        int length = 0; ///< consecutive samples first … first + length − 1 (mod n)
+        int last = 0;   ///< (first + length − 1) mod n
+    };
+    struct Edge { // the diagonal from the end of chain c to the start of chain c + 1
+        int diagonal = 0;   ///< index into the per-shift diagonal lines
+        double side = 1.0;  ///< +1 when the piece runs along the diagonal's own direction
+        int neighbour = -1; ///< the piece on its other side
+    };
+    struct Piece {
+        int chainBegin = 0, chainEnd = 0; ///< into m_chains and m_edges (one edge per chain)
+        bool closed = false;              ///< the whole sample polygon: one chain, no diagonals
+    };
+
+    void buildPieces();
+    void buildShifts();
+    void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
+    int locate(double px, double py, int start, const double *lines) const;
+    QPointF warpInterior(int point, int piece, int shift, const double *lines,
+                         std::vector<double> &tangents) const;
+
+    int m_n = 0;
+    double m_eps = 0.0; ///< lengths in glyph space below this count as zero
+    QPolygonF m_hull, m_hullSamples, m_regionSamples;
+    ConvexPartition m_partition;
+    bool m_whole = false; ///< R_i's samples could not be partitioned (not simple)
+    double m_regionArea = 0.0;
+
+    std::vector<double> m_hx, m_hy; ///< hull samples
+    std::vector<double> m_rx, m_ry; ///< region samples, twice over (index up to 2n − 1)
+    std::vector<Chain> m_chains;
+    std::vector<Edge> m_edges;
+    std::vector<Piece> m_pieces;
+    std::vector<std::pair<int, int>> m_diagonals; ///< region sample indices u → v
+    std::vector<double> m_lines;     ///< per shift, per diagonal: nx, ny, c (unit normal, left +)
+    std::vector<char> m_degenerate;  ///< per shift
+
+    // The points to warp, and what is known about them independently of the shift.
+    std::vector<double> m_px, m_py;
+    std::vector<int> m_contourEnd;   ///< end offset of each contour in the points
+    int m_contourPoints = 0;          ///< the points after these are the match points
+    std::vector<double> m_contourSign; ///< ±1: turns a warped contour's signed area into its ink
+    std::vector<char> m_contourIsInk;  ///< the contour is nested in an even number of others
+    std::vector<int> m_boundaryEdge; ///< hull sample edge a point lies on, or −1
+    std::vector<double> m_boundaryT; ///< its position along that edge
+    std::vector<int> m_interior;     ///< row of a point off the boundary in m_tan / m_invR, or −1
+    std::vector<double> m_tan;       ///< per such point: n + 1 values, tan(α_h/2) for edges −1 … n−1
+    std::vector<double> m_invR;      ///< per such point: n values, 1/|hull sample h − p|
+};
+
+} // namespace callipack::warp

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mean_value_warper.h"
+
+#include "mean_value_warp_plan.h"
+
+#include <cmath>
+
+namespace callipack::warp {
+
+std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput &input,
+                                                        const QVariantMap &parameters) const
+{
+    // The defaults and ranges repeat warp_meanvalue.json; the host normally passes resolved values.
+    PlanOptions options;
+    bool ok = true;
+    if (parameters.contains(QStringLiteral("matchPoints"))) {
+        const QVariant value = parameters.value(QStringLiteral("matchPoints"));
+        options.matchPoints = value.toInt(&ok);
+        if (!ok || options.matchPoints < 8 || options.matchPoints > 5000)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"matchPoints\" must be an integer in [8, 5000], "
+                               "not \"%1\"").arg(value.toString()));
+    }
+    if (parameters.contains(QStringLiteral("maxEdge"))) {
+        const QVariant value = parameters.value(QStringLiteral("maxEdge"));
+        options.maxEdgeFraction = value.toDouble(&ok);
+        if (!ok || !std::isfinite(options.maxEdgeFraction) || options.maxEdgeFraction < 0.001
+            || options.maxEdgeFraction > 1.0)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"maxEdge\" must be a number in [0.001, 1], "
+                               "not \"%1\"").arg(value.toString()));
+    }
+    return std::make_unique<MeanValueWarpPlan>(input, options);
+}
+
+} // namespace callipack::warp

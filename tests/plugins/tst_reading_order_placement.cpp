@@ -1,0 +1,667 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// subdivide-levelset's automatic letter placement in reading order (the paper's first item of
+// future work, §6; docs/placement.md) as the application uses it: the built module, found and
+// loaded by the registry. The acceptance figures are measured on real MPEG-7 silhouettes copied
+// into tests/data/silhouettes, with the class name as the word, after the plugin's own level-set
+// growth from the placed letters: consecutive letters' clusters within 4 % of the container's
+// larger side, coefficient of variation of the cluster areas, one connected cluster per letter.
+//
+// Set CALLIPACK_PLACEMENT_RENDER_DIR to a folder to get a picture of every placement there
+// (container grey, clusters coloured, letters drawn, the reading path in red, numbers in blue).
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/path_utils.h>
+#include <callipack/io/container_image.h>
+#include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/subdivider.h>
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QPainter>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
+#include <vector>
+
+using callipack::model::ConstraintCurve;
+using callipack::model::Seed;
+using callipack::plugins::PluginInfo;
+using callipack::plugins::PluginRegistry;
+using callipack::stages::PlacementInput;
+using callipack::stages::SubdivisionInput;
+
+namespace {
+
+const QString kPluginId = QStringLiteral("subdivide-levelset");
+const QString kFamily = QStringLiteral("DejaVu Sans");
+
+/// A copied MPEG-7 silhouette (white object on black) as a model container.
+QImage silhouette(const QString &file)
+{
+    const QImage image(QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/") + file);
+    if (image.isNull())
+        qFatal("missing test image %s", qPrintable(file));
+    QString error;
+    const std::optional<QImage> container =
+        callipack::io::containerFromImage(image, callipack::io::InsideMode::Automatic, &error);
+    if (!container)
+        qFatal("%s: %s", qPrintable(file), qPrintable(error));
+    return *container;
+}
+
+/// A model container (Grayscale8, 0 inside) drawn by a painter function in black on white.
+template<typename Draw>
+QImage drawnContainer(QSize size, Draw draw)
+{
+    QImage image(size, QImage::Format_Grayscale8);
+    image.fill(255);
+    QPainter painter(&image);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0));
+    draw(painter);
+    painter.end();
+    return image;
+}
+
+/// A 700 × 700 elephant: body, head, ear, a trunk hanging down, four legs and a thin tail.
+QImage elephant()
+{
+    return drawnContainer(QSize(700, 700), [](QPainter &p) {
+        p.setRenderHint(QPainter::Antialiasing);
+        p.drawEllipse(QPointF(390, 330), 200, 130);
+        p.drawEllipse(QPointF(180, 260), 95, 95);
+        p.drawEllipse(QPointF(250, 250), 70, 90);
+        for (const int x : {250, 330, 460, 540})
+            p.drawRoundedRect(QRectF(x - 28, 380, 56, 250), 10, 10);
+        QPainterPath trunk;
+        trunk.moveTo(120, 300);
+        trunk.cubicTo(70, 380, 60, 480, 100, 580);
+        p.setBrush(Qt::NoBrush);
+        p.setPen(QPen(Qt::black, 44, Qt::SolidLine, Qt::RoundCap));
+        p.drawPath(trunk);
+        p.setPen(QPen(Qt::black, 10, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(QPointF(585, 300), QPointF(630, 430));
+    });
+}
+
+bool isInside(const QImage &container, QPointF p)
+{
+    const QPoint q(int(std::floor(p.x())), int(std::floor(p.y())));
+    return container.rect().contains(q) && qGray(container.pixel(q)) < 128;
+}
+
+/// Labels of a subdivision as a flat vector (0 none, i + 1 letter i).
+std::vector<int> labelVector(const QImage &labels)
+{
+    std::vector<int> out(size_t(labels.width()) * size_t(labels.height()));
+    for (int y = 0; y < labels.height(); ++y) {
+        const auto *row = reinterpret_cast<const quint16 *>(labels.constScanLine(y));
+        for (int x = 0; x < labels.width(); ++x)
+            out[size_t(y) * size_t(labels.width()) + size_t(x)] = row[x];
+    }
+    return out;
+}
+
+/// The acceptance figures of a labelling.
+struct Figures {
+    int pairs = 0;          ///< consecutive letter pairs
+    int adjacentPairs = 0;  ///< … whose clusters are within 4 % of the larger side
+    double worstGap = 0.0;  ///< largest gap between consecutive clusters, fraction of the side
+    double areaCv = 0.0;    ///< coefficient of variation of the cluster areas
+    int connected = 0;      ///< letters with exactly one 8-connected cluster
+};
+
+Figures measure(const std::vector<int> &label, int w, int h, int n)
+{
+    Figures f;
+    std::vector<double> area(size_t(n), 0.0);
+    for (const int v : label)
+        if (v > 0)
+            area[size_t(v - 1)] += 1;
+    double mean = 0, var = 0;
+    for (const double a : area)
+        mean += a;
+    mean /= n;
+    for (const double a : area)
+        var += (a - mean) * (a - mean);
+    f.areaCv = mean > 0 ? std::sqrt(var / n) / mean : 0.0;
+
+    std::vector<bool> seen(label.size(), false);
+    std::vector<int> pieces(size_t(n), 0);
+    for (size_t s = 0; s < label.size(); ++s) {
+        if (label[s] <= 0 || seen[s])
+            continue;
+        const int l = label[s];
+        ++pieces[size_t(l - 1)];
+        std::vector<size_t> stack{s};
+        seen[s] = true;
+        while (!stack.empty()) {
+            const size_t p = stack.back();
+            stack.pop_back();
+            const int x = int(p % size_t(w)), y = int(p / size_t(w));
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int qx = x + dx, qy = y + dy;
+                    if (qx < 0 || qy < 0 || qx >= w || qy >= h)
+                        continue;
+                    const size_t q = size_t(qy) * size_t(w) + size_t(qx);
+                    if (label[q] == l && !seen[q]) {
+                        seen[q] = true;
+                        stack.push_back(q);
+                    }
+                }
+        }
+    }
+    for (const int c : pieces)
+        f.connected += c == 1;
+
+    // Gap between consecutive clusters: nearest boundary pixels (pixels strictly between).
+    const double side = std::max(w, h);
+    for (int i = 1; i < n; ++i) {
+        std::vector<QPoint> a, b;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const int v = label[size_t(y) * size_t(w) + size_t(x)];
+                if (v != i && v != i + 1)
+                    continue;
+                bool edge = false;
+                for (const QPoint d : {QPoint(1, 0), QPoint(-1, 0), QPoint(0, 1), QPoint(0, -1)}) {
+                    const int qx = x + d.x(), qy = y + d.y();
+                    edge = edge || qx < 0 || qy < 0 || qx >= w || qy >= h
+                        || label[size_t(qy) * size_t(w) + size_t(qx)] != v;
+                }
+                if (edge)
+                    (v == i ? a : b).push_back(QPoint(x, y));
+            }
+        double best = std::numeric_limits<double>::infinity();
+        for (const QPoint &p : a)
+            for (const QPoint &q : b)
+                best = std::min(best, double(QPoint::dotProduct(p - q, p - q)));
+        const double gap = a.empty() || b.empty() ? side : std::max(0.0, std::sqrt(best) - 1.0);
+        ++f.pairs;
+        f.adjacentPairs += gap <= 0.04 * side;
+        f.worstGap = std::max(f.worstGap, gap / side);
+    }
+    return f;
+}
+
+/// Saves a picture of a placement when CALLIPACK_PLACEMENT_RENDER_DIR is set.
+void render(const QString &name, const QImage &container, const std::vector<int> &label,
+            const QVector<Seed> &seeds, const QVector<QPainterPath> &shapes)
+{
+    const QString folder = qEnvironmentVariable("CALLIPACK_PLACEMENT_RENDER_DIR");
+    if (folder.isEmpty())
+        return;
+    QDir().mkpath(folder);
+    QImage image(container.size(), QImage::Format_RGB32);
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const int v = label.empty() ? 0 : label[size_t(y) * size_t(image.width()) + size_t(x)];
+            const bool in = qGray(container.pixel(x, y)) < 128;
+            image.setPixel(x, y, v > 0 ? QColor::fromHsv((v * 67) % 360, 90, 235).rgb()
+                                       : in ? qRgb(160, 160, 160) : qRgb(255, 255, 255));
+        }
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(0, 0, 0, 200));
+    for (int i = 0; i < seeds.size(); ++i) {
+        p.save();
+        p.setTransform(callipack::geometry::seedTransform(seeds[i],
+                                                          shapes[i].boundingRect().center()));
+        p.drawPath(shapes[i]);
+        p.restore();
+    }
+    p.setPen(QPen(QColor(200, 0, 0), 2));
+    for (int i = 1; i < seeds.size(); ++i)
+        p.drawLine(seeds[i - 1].position, seeds[i].position);
+    QFont font;
+    font.setPixelSize(std::max(10, image.height() / 30));
+    font.setBold(true);
+    p.setFont(font);
+    p.setPen(Qt::blue);
+    for (int i = 0; i < seeds.size(); ++i)
+        p.drawText(seeds[i].position + QPointF(4, -4), QString::number(i + 1));
+    p.end();
+    image.save(folder + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
+} // namespace
+
+class TestReadingOrderPlacement : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void declaresPlacementParameters();
+    void realSilhouettes_data();
+    void realSilhouettes();
+    void pooledFigures();
+    void protrusionsReceiveLetters();
+    void readsAlongBars_data();
+    void readsAlongBars();
+    void readsRowsTopToBottom();
+    void spreadsOverSeparateParts();
+    void avoidsExclusions();
+    void isDeterministic();
+    void refusesImpossibleInput_data();
+    void refusesImpossibleInput();
+    void noLettersNoSeeds();
+    void honoursCancel();
+    void isFastEnough();
+
+private:
+    QVector<QPainterPath> shapes(const QString &word) const;
+    QVector<Seed> place(const QImage &container, const QVector<QPainterPath> &letters,
+                        const QVector<ConstraintCurve> &constraints = {},
+                        const QVariantMap &parameters = {}) const;
+    std::vector<int> grow(const QImage &container, const QVector<Seed> &seeds,
+                          const QVector<QPainterPath> &letters, int iterations,
+                          QVector<Seed> *relaxed = nullptr) const;
+    void checkSeeds(const QImage &container, const QVector<Seed> &seeds,
+                    const QVector<QPainterPath> &letters) const;
+
+    PluginRegistry m_registry;
+    callipack::stages::Subdivider *m_subdivider = nullptr;
+    callipack::geometry::GlyphProvider m_glyphs;
+    // Pooled over the real silhouettes.
+    int m_pairs = 0;
+    int m_adjacentPairs = 0;
+    double m_worstCv = 0.0;
+    int m_letters = 0;
+    int m_connected = 0;
+    int m_rows = 0;
+};
+
+void TestReadingOrderPlacement::initTestCase()
+{
+    m_registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+    const PluginInfo *info = m_registry.info(kPluginId);
+    QVERIFY2(info, CALLIPACK_BUILT_PLUGIN_DIR);
+    QVERIFY2(info->status == PluginInfo::Status::Loaded, qPrintable(info->error));
+    m_subdivider = m_registry.subdivider(kPluginId);
+    QVERIFY(m_subdivider);
+    QString error;
+    QVERIFY2(m_glyphs.fontFile(kFamily, &error), qPrintable(error));
+}
+
+QVector<QPainterPath> TestReadingOrderPlacement::shapes(const QString &word) const
+{
+    QVector<QPainterPath> out;
+    for (const QChar c : word) {
+        QString error;
+        const auto glyph = m_glyphs.outline(kFamily, c.unicode(), &error);
+        if (!glyph)
+            qFatal("%s", qPrintable(error));
+        out.push_back(glyph->path);
+    }
+    return out;
+}
+
+QVector<Seed> TestReadingOrderPlacement::place(const QImage &container,
+                                               const QVector<QPainterPath> &letters,
+                                               const QVector<ConstraintCurve> &constraints,
+                                               const QVariantMap &parameters) const
+{
+    // As the application does: the schema's defaults overridden by the given values.
+    QString error;
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve(parameters, &error);
+    if (!resolved)
+        qFatal("parameters refused: %s", qPrintable(error));
+    PlacementInput input;
+    input.container = container;
+    input.letterShapes = letters;
+    input.constraints = constraints;
+    callipack::stages::SimpleProgress progress;
+    return m_subdivider->placeLetters(input, *resolved, progress);
+}
+
+std::vector<int> TestReadingOrderPlacement::grow(const QImage &container,
+                                                 const QVector<Seed> &seeds,
+                                                 const QVector<QPainterPath> &letters,
+                                                 int iterations, QVector<Seed> *relaxed) const
+{
+    SubdivisionInput input;
+    input.container = container;
+    input.seeds = seeds;
+    input.letterShapes = letters;
+    input.iterations = iterations;
+    QString error;
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve({}, &error);
+    callipack::stages::SimpleProgress progress;
+    const callipack::stages::SubdivisionResult result =
+        m_subdivider->subdivide(input, *resolved, progress);
+    if (relaxed)
+        *relaxed = result.seeds;
+    return labelVector(result.labels);
+}
+
+void TestReadingOrderPlacement::checkSeeds(const QImage &container, const QVector<Seed> &seeds,
+                                           const QVector<QPainterPath> &letters) const
+{
+    QCOMPARE(seeds.size(), letters.size());
+    QImage ink(container.size(), QImage::Format_Grayscale8);
+    for (int i = 0; i < seeds.size(); ++i) {
+        const Seed &s = seeds[i];
+        QVERIFY2(isInside(container, s.position), qPrintable(QString::number(i)));
+        QCOMPARE(s.angle, 0.0); // upright letters read best
+        QVERIFY(s.scale > 0.0 && std::isfinite(s.scale));
+        // The placed letter lies (almost) inside the container.
+        ink.fill(0);
+        QPainter p(&ink);
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::white);
+        p.setTransform(callipack::geometry::seedTransform(s, letters[i].boundingRect().center()));
+        p.drawPath(letters[i]);
+        p.end();
+        int total = 0, outside = 0;
+        for (int y = 0; y < ink.height(); ++y) {
+            const uchar *row = ink.constScanLine(y);
+            for (int x = 0; x < ink.width(); ++x)
+                if (row[x] > 127) {
+                    ++total;
+                    outside += qGray(container.pixel(x, y)) >= 128;
+                }
+        }
+        QVERIFY2(total == 0 || outside <= 0.05 * total,
+                 qPrintable(QStringLiteral("letter %1: %2 of %3 pixels outside")
+                                .arg(i)
+                                .arg(outside)
+                                .arg(total)));
+    }
+}
+
+void TestReadingOrderPlacement::declaresPlacementParameters()
+{
+    const callipack::stages::ParameterSchema &schema = m_registry.info(kPluginId)->parameters;
+    const auto *iterations = schema.find(QStringLiteral("placementIterations"));
+    QVERIFY(iterations);
+    QCOMPARE(iterations->type, callipack::stages::ParameterSpec::Type::Int);
+    QCOMPARE(iterations->defaultValue, QVariant(30));
+    const auto *resolution = schema.find(QStringLiteral("placementResolution"));
+    QVERIFY(resolution);
+    QCOMPARE(resolution->type, callipack::stages::ParameterSpec::Type::Int);
+    QCOMPARE(resolution->defaultValue, QVariant(160));
+    const auto *fill = schema.find(QStringLiteral("placementFill"));
+    QVERIFY(fill);
+    QCOMPARE(fill->type, callipack::stages::ParameterSpec::Type::Double);
+    QCOMPARE(fill->defaultValue, QVariant(0.5));
+
+    // The schema the module carries is the one in the source tree.
+    QFile file(QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    PluginInfo fromSource;
+    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
+             qPrintable(fromSource.error));
+    QCOMPARE(fromSource.parameters.specs(), schema.specs());
+}
+
+void TestReadingOrderPlacement::realSilhouettes_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("word");
+    const QStringList files = QDir(QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes"))
+                                  .entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+    QVERIFY(!files.isEmpty());
+    for (const QString &file : files) {
+        // MPEG-7 names are <class>-<number>.png; the class name is the word.
+        const QString word = file.section(QLatin1Char('-'), 0, 0).toLower();
+        QTest::newRow(qPrintable(file)) << file << word;
+    }
+}
+
+void TestReadingOrderPlacement::realSilhouettes()
+{
+    QFETCH(QString, file);
+    QFETCH(QString, word);
+    const QImage container = silhouette(file);
+    const QVector<QPainterPath> letters = shapes(word);
+
+    QElapsedTimer timer;
+    timer.start();
+    const QVector<Seed> seeds = place(container, letters);
+    const double placeMs = timer.nsecsElapsed() / 1e6;
+    checkSeeds(container, seeds, letters);
+    if (QTest::currentTestFailed())
+        return;
+
+    // The acceptance figures after the level-set growth from the placed letters.
+    const std::vector<int> grown = grow(container, seeds, letters, 0);
+    const Figures f = measure(grown, container.width(), container.height(), int(seeds.size()));
+    render(QFileInfo(file).completeBaseName(), container, grown, seeds, letters);
+    // For information: after ten relaxation steps of the subdivision.
+    QVector<Seed> relaxed;
+    const std::vector<int> settled = grow(container, seeds, letters, 10, &relaxed);
+    const Figures r = measure(settled, container.width(), container.height(), int(seeds.size()));
+    render(QFileInfo(file).completeBaseName() + QStringLiteral("-relaxed"), container, settled,
+           relaxed, letters);
+    qDebug("%-13s %-7s %4dx%-4d adjacent %d/%d (worst gap %.3f) cv %.2f connected %d/%d "
+           "%.0f ms | after 10 steps: adjacent %d/%d cv %.2f connected %d/%d",
+           qPrintable(file), qPrintable(word), container.width(), container.height(),
+           f.adjacentPairs, f.pairs, f.worstGap, f.areaCv, f.connected, int(seeds.size()),
+           placeMs, r.adjacentPairs, r.pairs, r.areaCv, r.connected, int(seeds.size()));
+
+    m_pairs += f.pairs;
+    m_adjacentPairs += f.adjacentPairs;
+    m_worstCv = std::max(m_worstCv, f.areaCv);
+    m_letters += int(seeds.size());
+    m_connected += f.connected;
+    ++m_rows;
+
+    // Per silhouette, a little slack against the pooled targets checked below.
+    QVERIFY2(f.adjacentPairs >= f.pairs - 1, qPrintable(QStringLiteral("%1 of %2 pairs adjacent")
+                                                            .arg(f.adjacentPairs)
+                                                            .arg(f.pairs)));
+    QVERIFY2(f.areaCv <= 0.5, qPrintable(QString::number(f.areaCv)));
+    QCOMPARE(f.connected, int(seeds.size()));
+}
+
+void TestReadingOrderPlacement::pooledFigures()
+{
+    if (m_rows == 0)
+        QSKIP("realSilhouettes did not run");
+    qDebug("pooled over %d silhouettes: %d/%d consecutive pairs adjacent (%.1f %%), worst cv "
+           "%.2f, %d/%d letters with one connected cluster",
+           m_rows, m_adjacentPairs, m_pairs, 100.0 * m_adjacentPairs / std::max(1, m_pairs),
+           m_worstCv, m_connected, m_letters);
+    QVERIFY(m_adjacentPairs >= 0.9 * m_pairs);
+    QVERIFY(m_worstCv <= 0.5);
+    QCOMPARE(m_connected, m_letters);
+}
+
+void TestReadingOrderPlacement::protrusionsReceiveLetters()
+{
+    const QImage container = elephant();
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("elephant"));
+    const QVector<Seed> seeds = place(container, letters);
+    checkSeeds(container, seeds, letters);
+    if (QTest::currentTestFailed())
+        return;
+    // The trunk and each of the four legs hold a letter.
+    auto holds = [&](const QRectF &part) {
+        return std::any_of(seeds.begin(), seeds.end(),
+                           [&](const Seed &s) { return part.contains(s.position); });
+    };
+    QVERIFY2(holds(QRectF(50, 360, 80, 240)), "trunk");
+    for (const int x : {250, 330, 460, 540})
+        QVERIFY2(holds(QRectF(x - 28, 462, 56, 170)), qPrintable(QStringLiteral("leg at %1").arg(x)));
+    const std::vector<int> grown = grow(container, seeds, letters, 0);
+    render(QStringLiteral("elephant"), container, grown, seeds, letters);
+    const Figures f = measure(grown, container.width(), container.height(), int(seeds.size()));
+    qDebug("elephant: adjacent %d/%d, cv %.2f, connected %d/%d", f.adjacentPairs, f.pairs,
+           f.areaCv, f.connected, int(seeds.size()));
+    QCOMPARE(f.adjacentPairs, f.pairs);
+    QVERIFY(f.areaCv <= 0.5);
+    QCOMPARE(f.connected, int(seeds.size()));
+}
+
+void TestReadingOrderPlacement::readsAlongBars_data()
+{
+    QTest::addColumn<QSize>("size");
+    QTest::addColumn<bool>("wide");
+    QTest::newRow("wide bar reads left to right") << QSize(700, 140) << true;
+    QTest::newRow("tall bar reads top to bottom") << QSize(140, 700) << false;
+}
+
+void TestReadingOrderPlacement::readsAlongBars()
+{
+    QFETCH(QSize, size);
+    QFETCH(bool, wide);
+    const QImage container = drawnContainer(
+        size, [&](QPainter &p) { p.drawRect(QRect(QPoint(10, 10), size - QSize(20, 20))); });
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("reading"));
+    const QVector<Seed> seeds = place(container, letters);
+    checkSeeds(container, seeds, letters);
+    for (int i = 1; i < seeds.size(); ++i) {
+        const QPointF step = seeds[i].position - seeds[i - 1].position;
+        QVERIFY2(wide ? step.x() > 0 : step.y() > 0, qPrintable(QString::number(i)));
+    }
+}
+
+void TestReadingOrderPlacement::readsRowsTopToBottom()
+{
+    // A square holds a word in lines: the first letter is in the top left quarter, the last in
+    // the bottom half, and no step goes up by more than a letter's spacing.
+    const QImage container =
+        drawnContainer(QSize(400, 400), [](QPainter &p) { p.drawRect(QRect(20, 20, 360, 360)); });
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("sentence"));
+    const QVector<Seed> seeds = place(container, letters);
+    checkSeeds(container, seeds, letters);
+    QVERIFY(seeds.first().position.x() < 200 && seeds.first().position.y() < 200);
+    QVERIFY(seeds.last().position.y() > 200);
+    const double spacing = 360.0 / std::sqrt(double(seeds.size()));
+    for (int i = 1; i < seeds.size(); ++i)
+        QVERIFY(seeds[i].position.y() > seeds[i - 1].position.y() - 0.5 * spacing);
+    const std::vector<int> grown = grow(container, seeds, letters, 0);
+    render(QStringLiteral("square"), container, grown, seeds, letters);
+    const Figures f = measure(grown, container.width(), container.height(), int(seeds.size()));
+    QCOMPARE(f.adjacentPairs, f.pairs);
+}
+
+void TestReadingOrderPlacement::spreadsOverSeparateParts()
+{
+    // Two discs, the left one with twice the area: six letters split four to two, read left
+    // to right.
+    const QImage container = drawnContainer(QSize(600, 300), [](QPainter &p) {
+        p.drawEllipse(QPointF(170, 150), 130, 130);
+        p.drawEllipse(QPointF(470, 150), 92, 92);
+    });
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("planet"));
+    const QVector<Seed> seeds = place(container, letters);
+    checkSeeds(container, seeds, letters);
+    const int left = int(std::count_if(seeds.begin(), seeds.end(),
+                                       [](const Seed &s) { return s.position.x() < 330; }));
+    QCOMPARE(left, 4);
+    for (int i = 0; i < 4; ++i)
+        QVERIFY(seeds[i].position.x() < 330);
+}
+
+void TestReadingOrderPlacement::avoidsExclusions()
+{
+    const QImage container =
+        drawnContainer(QSize(500, 300), [](QPainter &p) { p.drawRect(QRect(10, 10, 480, 280)); });
+    ConstraintCurve exclusion;
+    exclusion.kind = ConstraintCurve::Kind::Exclusion;
+    exclusion.polygon = QPolygonF(QRectF(150, 0, 200, 300));
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("gap"));
+    const QVector<Seed> seeds = place(container, letters, {exclusion});
+    checkSeeds(container, seeds, letters);
+    for (const Seed &s : seeds)
+        QVERIFY(!exclusion.polygon.boundingRect().adjusted(-5, 0, 5, 0).contains(s.position));
+}
+
+void TestReadingOrderPlacement::isDeterministic()
+{
+    const QImage container = silhouette(QStringLiteral("cattle-2.png"));
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("cattle"));
+    QCOMPARE(place(container, letters), place(container, letters));
+}
+
+void TestReadingOrderPlacement::refusesImpossibleInput_data()
+{
+    QTest::addColumn<QImage>("container");
+    QTest::addColumn<QString>("word");
+    QTest::addColumn<QVariantMap>("parameters");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("empty container")
+        << drawnContainer(QSize(100, 100), [](QPainter &) {}) << QStringLiteral("abc")
+        << QVariantMap() << QStringLiteral("empty");
+    // 10 × 10 = 100 inside pixels: room for five letters at 20 pixels each.
+    QTest::newRow("more letters than room")
+        << drawnContainer(QSize(40, 40), [](QPainter &p) { p.drawRect(QRect(10, 10, 10, 10)); })
+        << QStringLiteral("sixsix") << QVariantMap() << QStringLiteral("at most 5 letters");
+    QTest::newRow("bad parameter")
+        << drawnContainer(QSize(100, 100), [](QPainter &p) { p.drawRect(QRect(10, 10, 80, 80)); })
+        << QStringLiteral("abc") << QVariantMap{{QStringLiteral("placementFill"), 3.0}}
+        << QStringLiteral("placementFill");
+}
+
+void TestReadingOrderPlacement::refusesImpossibleInput()
+{
+    QFETCH(QImage, container);
+    QFETCH(QString, word);
+    QFETCH(QVariantMap, parameters);
+    QFETCH(QString, message);
+    PlacementInput input;
+    input.container = container;
+    input.letterShapes = shapes(word);
+    callipack::stages::SimpleProgress progress;
+    try {
+        m_subdivider->placeLetters(input, parameters, progress);
+        QFAIL("no StageError");
+    } catch (const callipack::stages::StageError &e) {
+        QVERIFY2(e.message().contains(message), qPrintable(e.message()));
+    }
+}
+
+void TestReadingOrderPlacement::noLettersNoSeeds()
+{
+    const QImage container =
+        drawnContainer(QSize(100, 100), [](QPainter &p) { p.drawRect(QRect(10, 10, 80, 80)); });
+    QVERIFY(place(container, {}).isEmpty());
+}
+
+void TestReadingOrderPlacement::honoursCancel()
+{
+    PlacementInput input;
+    input.container = silhouette(QStringLiteral("cattle-2.png"));
+    input.letterShapes = shapes(QStringLiteral("cattle"));
+    callipack::stages::SimpleProgress progress;
+    progress.cancel();
+    QVERIFY_THROWS_EXCEPTION(callipack::stages::Canceled,
+                             m_subdivider->placeLetters(input, {}, progress));
+}
+
+void TestReadingOrderPlacement::isFastEnough()
+{
+    // A 700 × 700 container and eight letters: 0.3 s in a Release build. Measured as processor
+    // time, best of three, so a machine busy with other work does not fail it.
+    const QImage container = elephant();
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("elephant"));
+    double best = std::numeric_limits<double>::infinity(), wall = 0;
+    for (int run = 0; run < 3; ++run) {
+        QElapsedTimer timer;
+        timer.start();
+        const std::clock_t start = std::clock();
+        place(container, letters);
+        const double ms = 1000.0 * double(std::clock() - start) / CLOCKS_PER_SEC;
+        if (ms < best) {
+            best = ms;
+            wall = timer.nsecsElapsed() / 1e6;
+        }
+    }
+    qDebug("placement of 8 letters in 700 x 700: %.0f ms processor time (%.0f ms elapsed)", best,
+           wall);
+#ifdef QT_NO_DEBUG
+    QVERIFY2(best <= 300.0, qPrintable(QString::number(best)));
+#else
+    QVERIFY2(best <= 3000.0, qPrintable(QString::number(best)));
+#endif
+}
+
+QTEST_MAIN(TestReadingOrderPlacement)
+#include "tst_reading_order_placement.moc"

@@ -1,0 +1,978 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// subdivide-levelset's subdivide() (Xu & Kaplan 2007, §3.2) as the application uses it: the built
+// module, found and loaded by the registry, on a synthetic ellipse and on real MPEG-7
+// silhouettes copied into tests/data/silhouettes.
+#include "raster.h"
+
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/io/container_image.h>
+#include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/subdivider.h>
+
+#include <QFile>
+#include <QPainter>
+#include <QRegularExpression>
+#include <QtTest>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+using callipack::model::ConstraintCurve;
+using callipack::model::Seed;
+using callipack::plugins::PluginInfo;
+using callipack::plugins::PluginRegistry;
+using callipack::stages::SubdivisionInput;
+using callipack::stages::SubdivisionResult;
+namespace sub = callipack::subdivide;
+
+namespace {
+
+const QString kPluginId = QStringLiteral("subdivide-levelset");
+// Letters without dots or separate pieces, so each outline rasterises to one piece.
+const char32_t kLetters[] = U"ABCDEFGHKLMNOPRSTUVWXYZ";
+
+/// A model container (Grayscale8, 0 inside) holding a filled ellipse.
+QImage ellipseContainer(QSize size, const QRectF &ellipse)
+{
+    QImage image(size, QImage::Format_Grayscale8);
+    image.fill(255);
+    QPainter painter(&image);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0));
+    painter.drawEllipse(ellipse);
+    painter.end();
+    return image;
+}
+
+/// A model container holding a filled polygon.
+QImage polygonContainer(QSize size, const QPolygonF &polygon)
+{
+    QImage image(size, QImage::Format_Grayscale8);
+    image.fill(255);
+    QPainter painter(&image);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0));
+    painter.drawPolygon(polygon);
+    painter.end();
+    return image;
+}
+
+/// A copied MPEG-7 silhouette (white object on black), scaled by factor, as a model container.
+QImage silhouette(const QString &name, double factor = 1.0)
+{
+    QImage image(QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/") + name);
+    if (image.isNull())
+        qFatal("missing test image %s", qPrintable(name));
+    if (factor != 1.0)
+        image = image.scaled(image.size() * factor, Qt::IgnoreAspectRatio, Qt::FastTransformation);
+    QString error;
+    const std::optional<QImage> container =
+        callipack::io::containerFromImage(image, callipack::io::InsideMode::Automatic, &error);
+    if (!container)
+        qFatal("%s: %s", qPrintable(name), qPrintable(error));
+    return *container;
+}
+
+QImage namedContainer(const QString &name)
+{
+    if (name == QLatin1String("ellipse"))
+        return ellipseContainer(QSize(420, 320), QRectF(10, 10, 400, 300));
+    if (name == QLatin1String("heart"))
+        return silhouette(QStringLiteral("Heart-1.png"), 1.25);
+    if (name == QLatin1String("teddy"))
+        return silhouette(QStringLiteral("teddy-1.png"), 1.6);
+    if (name == QLatin1String("key"))
+        return silhouette(QStringLiteral("key-1.png"), 1.25);
+    qFatal("unknown container %s", qPrintable(name));
+}
+
+QPainterPath glyph(char32_t c)
+{
+    static callipack::geometry::GlyphProvider provider;
+    QString error;
+    const auto outline = provider.outline(QStringLiteral("DejaVu Serif"), c, &error);
+    if (!outline)
+        qFatal("%s", qPrintable(error));
+    return outline->path;
+}
+
+QVector<QPainterPath> letters(int n)
+{
+    QVector<QPainterPath> shapes;
+    for (int i = 0; i < n; ++i)
+        shapes << glyph(kLetters[i % 23]);
+    return shapes;
+}
+
+cv::Mat1b usableMask(const QImage &container, const QVector<ConstraintCurve> &constraints = {})
+{
+    const cv::Mat1b inside = sub::insideMask(container);
+    const sub::ConstraintMasks masks = sub::constraintMasks(constraints, inside.size());
+    return inside & ~masks.excluded;
+}
+
+/// n seeds spread over the inside on a regular grid (deterministic), letters of the given scale.
+QVector<Seed> spreadSeeds(const QImage &container, int n, double scale)
+{
+    const cv::Mat1b inside = usableMask(container);
+    const cv::Rect box = cv::boundingRect(inside);
+    for (int grid = 2;; ++grid) {
+        QVector<QPointF> points;
+        for (int j = 0; j < grid; ++j)
+            for (int i = 0; i < grid; ++i) {
+                const int x = box.x + int((i + 0.5) * box.width / grid);
+                const int y = box.y + int((j + 0.5) * box.height / grid);
+                if (inside(y, x))
+                    points << QPointF(x + 0.5, y + 0.5);
+            }
+        if (points.size() < n)
+            continue;
+        QVector<Seed> seeds;
+        for (int k = 0; k < n; ++k) {
+            Seed seed;
+            seed.position = points[int(qint64(k) * points.size() / n)];
+            seed.scale = scale;
+            seeds << seed;
+        }
+        return seeds;
+    }
+}
+
+cv::Mat1w labelsOf(const SubdivisionResult &result)
+{
+    cv::Mat1w labels(result.labels.height(), result.labels.width());
+    for (int y = 0; y < labels.rows; ++y)
+        std::memcpy(labels.ptr<ushort>(y), result.labels.constScanLine(y),
+                    size_t(labels.cols) * sizeof(ushort));
+    return labels;
+}
+
+std::vector<int> areasOf(const cv::Mat1w &labels, int n)
+{
+    std::vector<int> areas(static_cast<size_t>(n), 0);
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            if (labels(y, x) > 0 && labels(y, x) <= n)
+                ++areas[size_t(labels(y, x) - 1)];
+    return areas;
+}
+
+double coefficientOfVariation(const std::vector<int> &areas)
+{
+    double mean = 0;
+    for (int a : areas)
+        mean += a;
+    mean /= double(areas.size());
+    double var = 0;
+    for (int a : areas)
+        var += (a - mean) * (a - mean);
+    return std::sqrt(var / double(areas.size())) / mean;
+}
+
+cv::Mat1b letterRaster(const QPainterPath &shape, const Seed &seed, cv::Size size)
+{
+    return sub::rasterizePath(shape, sub::letterTransform(shape, seed), size);
+}
+
+/// With CALLIPACK_TEST_DUMP set to a folder, writes the labels (one colour per letter), the
+/// seeds and the subregion paths there as <name>.png, for looking at a failure.
+void dump(const QString &name, const SubdivisionInput &input, const SubdivisionResult &result)
+{
+    const QString folder = qEnvironmentVariable("CALLIPACK_TEST_DUMP");
+    if (folder.isEmpty())
+        return;
+    QImage image(result.labels.size(), QImage::Format_RGB32);
+    const cv::Mat1w labels = labelsOf(result);
+    const cv::Mat1b inside = sub::insideMask(input.container);
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x) {
+            const int l = labels(y, x);
+            image.setPixel(x, y, l ? QColor::fromHsv((l * 67) % 360, 120, 230).rgb()
+                                   : (inside(y, x) ? qRgb(60, 60, 60) : qRgb(255, 255, 255)));
+        }
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(Qt::black, 1));
+    painter.setBrush(Qt::NoBrush);
+    for (const QPainterPath &path : result.subregions)
+        painter.drawPath(path);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0, 160));
+    for (int i = 0; i < result.seeds.size(); ++i)
+        painter.drawPath(sub::letterTransform(input.letterShapes[i], result.seeds[i])
+                             .map(input.letterShapes[i]));
+    painter.end();
+    QString file = name;
+    file.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9]+")), QStringLiteral("-"));
+    image.save(folder + QLatin1Char('/') + file + QStringLiteral(".png"));
+}
+
+/// Empty when the labels partition the reachable usable pixels into one 8-connected region per
+/// letter, each holding its letter's outline; otherwise what is wrong.
+QString partitionProblem(const SubdivisionInput &input, const SubdivisionResult &result)
+{
+    const int n = int(input.letterShapes.size());
+    if (result.labels.format() != QImage::Format_Grayscale16)
+        return QStringLiteral("labels are not Grayscale16");
+    if (result.labels.size() != input.container.size())
+        return QStringLiteral("labels are not the container's size");
+    if (result.seeds.size() != n || result.subregions.size() != n)
+        return QStringLiteral("not one seed and one subregion per letter");
+    const cv::Mat1w labels = labelsOf(result);
+    const cv::Mat1b usable = usableMask(input.container, input.constraints);
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x) {
+            if (labels(y, x) > n)
+                return QStringLiteral("label %1 at (%2, %3)").arg(labels(y, x)).arg(x).arg(y);
+            if (labels(y, x) && !usable(y, x))
+                return QStringLiteral("labelled pixel (%1, %2) outside the usable area").arg(x).arg(y);
+        }
+    // Regions: one 8-connected piece each, holding the letter's start: its outline, where outlines
+    // overlap the pixel going to the nearer seed, cut to its largest piece.
+    std::vector<cv::Mat1b> rasters;
+    for (int i = 0; i < n; ++i)
+        rasters.push_back(letterRaster(input.letterShapes[i], result.seeds[i], usable.size()) & usable);
+    cv::Mat1i owner(usable.size(), -1);
+    cv::Mat1d ownerDistance(usable.size(), 0.0);
+    for (int i = 0; i < n; ++i)
+        for (int y = 0; y < usable.rows; ++y)
+            for (int x = 0; x < usable.cols; ++x) {
+                if (!rasters[size_t(i)](y, x))
+                    continue;
+                const QPointF d = QPointF(x + 0.5, y + 0.5) - result.seeds[i].position;
+                const double d2 = QPointF::dotProduct(d, d);
+                if (owner(y, x) < 0 || d2 < ownerDistance(y, x)) {
+                    owner(y, x) = i;
+                    ownerDistance(y, x) = d2;
+                }
+            }
+    for (int i = 0; i < n; ++i) {
+        cv::Mat1b region;
+        cv::compare(labels, cv::Scalar(i + 1), region, cv::CMP_EQ);
+        if (cv::countNonZero(region) == 0)
+            return QStringLiteral("letter %1 has no region").arg(i + 1);
+        cv::Mat1i pieces;
+        const int count = cv::connectedComponents(region, pieces, 8, CV_32S);
+        if (count != 2)
+            return QStringLiteral("letter %1's region has %2 pieces").arg(i + 1).arg(count - 1);
+        cv::Mat1b own;
+        cv::compare(owner, cv::Scalar(i), own, cv::CMP_EQ);
+        cv::Mat1i ownPieces;
+        cv::Mat stats, centroids;
+        const int ownCount = cv::connectedComponentsWithStats(own, ownPieces, stats, centroids, 8, CV_32S);
+        int largest = 0;
+        for (int c = 1; c < ownCount; ++c)
+            if (largest == 0 || stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))
+                largest = c;
+        if (largest == 0)
+            continue;
+        cv::Mat1b start;
+        cv::compare(ownPieces, largest, start, cv::CMP_EQ);
+        const int outside = cv::countNonZero(start & ~region);
+        if (outside > 0)
+            return QStringLiteral("%1 of letter %2's %3 start pixels are outside its region")
+                .arg(outside)
+                .arg(i + 1)
+                .arg(cv::countNonZero(start));
+    }
+    // Cover: every usable pixel connected to a letter is labelled.
+    cv::Mat1i parts;
+    cv::connectedComponents(usable, parts, 8, CV_32S);
+    QSet<int> reached;
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            if (labels(y, x))
+                reached.insert(parts(y, x));
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            if (usable(y, x) && !labels(y, x) && reached.contains(parts(y, x)))
+                return QStringLiteral("reachable pixel (%1, %2) is unlabelled").arg(x).arg(y);
+    return {};
+}
+
+} // namespace
+
+class TestSubdivideLevelSet : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void isLoadedFromTheBuildTree();
+    void declaresItsParameters();
+    void regionsPartitionTheContainer_data();
+    void regionsPartitionTheContainer();
+    void startsInsideRegionsWithoutRelaxation();
+    void relaxationEvensTheAreas_data();
+    void relaxationEvensTheAreas();
+    void pathsCoverTheContainer_data();
+    void pathsCoverTheContainer();
+    void pathsAreInThePixelFrame();
+    void forcedClusterIsOneLabel();
+    void forcedClusterWithTwoStartsGoesToTheLarger();
+    void exclusionPixelsAreLabelZero();
+    void iterationsZeroGrowsOnce();
+    void iterationsOneIsOneStep();
+    void stopsWhenSettled();
+    void autoOrientFollowsTheCluster_data();
+    void autoOrientFollowsTheCluster();
+    void seedOutsideIsMoved();
+    void unreachableIslandStaysUnassigned();
+    void tinyAndCoincidentLettersGetRegions();
+    void centroidOutsideTheClusterStaysInside();
+    void regionTooSmallToSmoothIsTracedRaw();
+    void badInputIsRefused_data();
+    void badInputIsRefused();
+    void cancelThrowsCanceled();
+    void isDeterministic();
+
+private:
+    SubdivisionResult run(const SubdivisionInput &input, const QVariantMap &values = {}) const;
+
+    PluginRegistry m_registry;
+    callipack::stages::Subdivider *m_subdivider = nullptr;
+};
+
+void TestSubdivideLevelSet::initTestCase()
+{
+    m_registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+    const PluginInfo *info = m_registry.info(kPluginId);
+    QVERIFY2(info, CALLIPACK_BUILT_PLUGIN_DIR);
+    QVERIFY2(info->status == PluginInfo::Status::Loaded, qPrintable(info->error));
+    m_subdivider = m_registry.subdivider(kPluginId);
+    QVERIFY(m_subdivider);
+}
+
+SubdivisionResult TestSubdivideLevelSet::run(const SubdivisionInput &input,
+                                             const QVariantMap &values) const
+{
+    // As the application does: the schema's defaults overridden by the given values.
+    QString error;
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve(values, &error);
+    if (!resolved)
+        qFatal("parameters refused: %s", qPrintable(error));
+    callipack::stages::SimpleProgress progress;
+    return m_subdivider->subdivide(input, *resolved, progress);
+}
+
+void TestSubdivideLevelSet::isLoadedFromTheBuildTree()
+{
+    const PluginInfo *info = m_registry.info(kPluginId);
+    QCOMPARE(info->path, QFileInfo(QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR "/subdivide-levelset.so"))
+                             .canonicalFilePath());
+    QCOMPARE(info->stage, std::optional(callipack::plugins::Stage::Subdivider));
+    QCOMPARE(info->iid, QStringLiteral(CALLIPACK_SUBDIVIDER_IID));
+}
+
+void TestSubdivideLevelSet::declaresItsParameters()
+{
+    const callipack::stages::ParameterSchema &schema = m_registry.info(kPluginId)->parameters;
+    for (const char *name : {"iterations", "tolerance", "snugness", "autoOrient", "smoothIterations",
+                             "smoothKernel", "gapKernel", "curveTolerance", "cornerThreshold"})
+        QVERIFY2(schema.find(QLatin1String(name)), name);
+    QFile file(QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    PluginInfo fromSource;
+    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
+             qPrintable(fromSource.error));
+    QCOMPARE(fromSource.parameters.specs(), schema.specs());
+}
+
+void TestSubdivideLevelSet::regionsPartitionTheContainer_data()
+{
+    QTest::addColumn<QString>("container");
+    QTest::addColumn<int>("letterCount");
+    QTest::addColumn<double>("scale");
+    QTest::addColumn<int>("iterations");
+    QTest::newRow("ellipse, 4 letters, grown once") << "ellipse" << 4 << 0.6 << 0;
+    QTest::newRow("ellipse, 8 big overlapping letters, grown once") << "ellipse" << 8 << 1.5 << 0;
+    QTest::newRow("ellipse, 8 letters, relaxed") << "ellipse" << 8 << 0.5 << 10;
+    QTest::newRow("ellipse, 16 letters, relaxed") << "ellipse" << 16 << 0.3 << 10;
+    QTest::newRow("heart, 6 letters, relaxed") << "heart" << 6 << 0.5 << 10;
+    QTest::newRow("teddy, 8 letters, relaxed") << "teddy" << 8 << 0.4 << 10;
+    QTest::newRow("key, 5 letters, relaxed") << "key" << 5 << 0.4 << 10;
+}
+
+void TestSubdivideLevelSet::regionsPartitionTheContainer()
+{
+    QFETCH(QString, container);
+    QFETCH(int, letterCount);
+    QFETCH(double, scale);
+    QFETCH(int, iterations);
+    SubdivisionInput input;
+    input.container = namedContainer(container);
+    input.letterShapes = letters(letterCount);
+    input.seeds = spreadSeeds(input.container, letterCount, scale);
+    input.iterations = iterations;
+    const SubdivisionResult result = run(input);
+    dump(QString::fromLatin1(QTest::currentDataTag()), input, result);
+    const QString problem = partitionProblem(input, result);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    QVERIFY2(result.notes.isEmpty(), qPrintable(result.notes.join(QLatin1Char('\n'))));
+}
+
+void TestSubdivideLevelSet::startsInsideRegionsWithoutRelaxation()
+{
+    // Grown once from given seeds: each letter's whole outline (no overlaps here) is in its
+    // region, and the seeds come back unchanged.
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("heart"));
+    input.letterShapes = letters(5);
+    input.seeds = spreadSeeds(input.container, 5, 0.45);
+    const SubdivisionResult result = run(input);
+    QCOMPARE(result.seeds, input.seeds);
+    const cv::Mat1w labels = labelsOf(result);
+    const cv::Mat1b usable = usableMask(input.container);
+    for (int i = 0; i < 5; ++i) {
+        const cv::Mat1b raster = letterRaster(input.letterShapes[i], input.seeds[i], usable.size()) & usable;
+        cv::Mat1b region;
+        cv::compare(labels, cv::Scalar(i + 1), region, cv::CMP_EQ);
+        QVERIFY(cv::countNonZero(raster) > 100);
+        QCOMPARE(cv::countNonZero(raster & ~region), 0);
+    }
+}
+
+void TestSubdivideLevelSet::relaxationEvensTheAreas_data()
+{
+    QTest::addColumn<QString>("container");
+    QTest::addColumn<int>("letterCount");
+    QTest::addColumn<double>("factor"); // the spread after must be below factor × before
+    QTest::newRow("ellipse, 6 letters crowded left") << "ellipse" << 6 << 0.5;
+    QTest::newRow("heart, 5 letters crowded left") << "heart" << 5 << 0.7;
+    // The teddy's small limbs each hold a letter in the end: its clusters stay uneven.
+    QTest::newRow("teddy, 6 letters crowded left") << "teddy" << 6 << 0.95;
+}
+
+void TestSubdivideLevelSet::relaxationEvensTheAreas()
+{
+    QFETCH(QString, container);
+    QFETCH(int, letterCount);
+    QFETCH(double, factor);
+    SubdivisionInput input;
+    input.container = namedContainer(container);
+    input.letterShapes = letters(letterCount);
+    // A deliberately bad placement: all letters in a column near the left edge.
+    const cv::Mat1b usable = usableMask(input.container);
+    const cv::Rect box = cv::boundingRect(usable);
+    for (int k = 0; k < letterCount; ++k) {
+        const int y = box.y + (k + 1) * box.height / (letterCount + 1);
+        int x = box.x;
+        while (x < box.x + box.width && !usable(y, x))
+            ++x;
+        Seed seed;
+        seed.position = QPointF(x + 12.5, y + 0.5);
+        seed.scale = 0.2;
+        input.seeds << seed;
+    }
+    input.iterations = 0;
+    const SubdivisionResult before = run(input);
+    input.iterations = 10;
+    const SubdivisionResult after = run(input);
+    dump(QStringLiteral("relax-before-") + QString::fromLatin1(QTest::currentDataTag()), input, before);
+    dump(QStringLiteral("relax-after-") + QString::fromLatin1(QTest::currentDataTag()), input, after);
+    const double cvBefore = coefficientOfVariation(areasOf(labelsOf(before), letterCount));
+    const double cvAfter = coefficientOfVariation(areasOf(labelsOf(after), letterCount));
+    qInfo("coefficient of variation of areas: %.3f before, %.3f after %d steps", cvBefore, cvAfter,
+          after.iterationsRun);
+    QVERIFY2(cvAfter < factor * cvBefore, qPrintable(QStringLiteral("%1 → %2").arg(cvBefore).arg(cvAfter)));
+    QVERIFY(after.iterationsRun >= 1);
+    const QString problem = partitionProblem(input, after);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+}
+
+void TestSubdivideLevelSet::pathsCoverTheContainer_data()
+{
+    QTest::addColumn<QString>("container");
+    QTest::addColumn<int>("letterCount");
+    QTest::newRow("ellipse, 4 letters") << "ellipse" << 4;
+    QTest::newRow("ellipse, 8 letters") << "ellipse" << 8;
+    QTest::newRow("heart, 6 letters") << "heart" << 6;
+    QTest::newRow("teddy, 5 letters") << "teddy" << 5;
+    QTest::newRow("key, 4 letters") << "key" << 4;
+}
+
+void TestSubdivideLevelSet::pathsCoverTheContainer()
+{
+    QFETCH(QString, container);
+    QFETCH(int, letterCount);
+    SubdivisionInput input;
+    input.container = namedContainer(container);
+    input.letterShapes = letters(letterCount);
+    input.seeds = spreadSeeds(input.container, letterCount, 0.4);
+    input.iterations = 10;
+    const SubdivisionResult result = run(input);
+    dump(QStringLiteral("paths-") + QString::fromLatin1(QTest::currentDataTag()), input, result);
+    QCOMPARE(result.subregions.size(), letterCount);
+    const cv::Mat1b inside = sub::insideMask(input.container);
+    cv::Mat1b all = cv::Mat1b::zeros(inside.size());
+    int sumOfAreas = 0;
+    for (int i = 0; i < letterCount; ++i) {
+        const QPainterPath &path = result.subregions[i];
+        QVERIFY2(!path.isEmpty(), qPrintable(QString::number(i)));
+        const cv::Mat1b raster = sub::rasterizePath(path, QTransform(), inside.size());
+        const int area = cv::countNonZero(raster);
+        QVERIFY2(area > 0, qPrintable(QString::number(i)));
+        // Every subpath is closed (potrace outlines and their holes).
+        for (const QPolygonF &polygon : path.toSubpathPolygons())
+            QVERIFY(polygon.isClosed());
+        sumOfAreas += area;
+        all |= raster;
+    }
+    const int union_ = cv::countNonZero(all);
+    const int insideCount = cv::countNonZero(inside);
+    const int outside = cv::countNonZero(all & ~inside);
+    qInfo("paths cover %.1f %% of the container; %.2f %% of path area outside", 100.0 * union_ / insideCount,
+          100.0 * outside / union_);
+    QVERIFY2(union_ >= 0.8 * insideCount, qPrintable(QString::number(double(union_) / insideCount)));
+    QVERIFY2(outside <= 0.01 * union_, qPrintable(QString::number(outside)));
+    // The shrink passes leave the paths apart.
+    QVERIFY2(sumOfAreas - union_ <= 0.001 * union_, qPrintable(QString::number(sumOfAreas - union_)));
+}
+
+void TestSubdivideLevelSet::pathsAreInThePixelFrame()
+{
+    // A triangle with its right angle at the top left: a path mirrored in y (potrace's frame)
+    // would fall mostly outside it.
+    SubdivisionInput input;
+    input.container = polygonContainer(
+        QSize(300, 200), QPolygonF({QPointF(10, 10), QPointF(290, 10), QPointF(10, 190)}));
+    input.letterShapes = letters(1);
+    Seed seed;
+    seed.position = QPointF(80, 60);
+    seed.scale = 0.5;
+    input.seeds << seed;
+    const SubdivisionResult result = run(input);
+    const cv::Mat1b inside = sub::insideMask(input.container);
+    const cv::Mat1b raster = sub::rasterizePath(result.subregions.front(), QTransform(), inside.size());
+    const int area = cv::countNonZero(raster);
+    QVERIFY(area > 0.85 * cv::countNonZero(inside));
+    QVERIFY2(cv::countNonZero(raster & ~inside) <= 0.01 * area,
+             qPrintable(QString::number(cv::countNonZero(raster & ~inside))));
+    const QRectF bounds = result.subregions.front().boundingRect();
+    QVERIFY2(bounds.top() < 20 && bounds.bottom() > 180 && bounds.left() < 20 && bounds.right() > 280,
+             qPrintable(QStringLiteral("%1 %2 %3 %4").arg(bounds.left()).arg(bounds.top())
+                            .arg(bounds.right()).arg(bounds.bottom())));
+}
+
+void TestSubdivideLevelSet::forcedClusterIsOneLabel()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(2);
+    Seed left, right;
+    left.position = QPointF(110, 160);
+    right.position = QPointF(310, 160);
+    left.scale = right.scale = 0.4;
+    input.seeds = {left, right};
+    // A square across where the two clusters meet.
+    const QPolygonF square({QPointF(160, 110), QPointF(260, 110), QPointF(260, 210), QPointF(160, 210)});
+    auto labelsInSquare = [&](const SubdivisionResult &result) {
+        const cv::Mat1w labels = labelsOf(result);
+        QSet<int> seen;
+        for (int y = 111; y < 209; ++y)
+            for (int x = 161; x < 259; ++x)
+                seen.insert(labels(y, x));
+        return seen;
+    };
+    // Without the curve, the square is split (so this test can fail).
+    QCOMPARE(labelsInSquare(run(input)).size(), 2);
+
+    ConstraintCurve forced;
+    forced.kind = ConstraintCurve::Kind::ForcedCluster;
+    forced.polygon = square;
+    input.constraints << forced;
+    const SubdivisionResult result = run(input);
+    const QSet<int> seen = labelsInSquare(result);
+    QCOMPARE(seen.size(), 1);
+    QVERIFY(!seen.contains(0));
+    const QString problem = partitionProblem(input, result);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+
+    // Also with relaxation, and every pixel the curve rasterises to agrees.
+    input.iterations = 5;
+    const SubdivisionResult relaxed = run(input);
+    const cv::Mat1b mask = sub::rasterizePolygon(square, cv::Size(420, 320)) & usableMask(input.container);
+    const cv::Mat1w labels = labelsOf(relaxed);
+    QSet<int> inMask;
+    for (int y = 0; y < mask.rows; ++y)
+        for (int x = 0; x < mask.cols; ++x)
+            if (mask(y, x))
+                inMask.insert(labels(y, x));
+    QCOMPARE(inMask.size(), 1);
+    QVERIFY(partitionProblem(input, relaxed).isEmpty());
+}
+
+void TestSubdivideLevelSet::forcedClusterWithTwoStartsGoesToTheLarger()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(3);
+    Seed a, b, c;
+    a.position = QPointF(150, 160); // wholly inside the curve
+    b.position = QPointF(215, 160); // partly inside
+    c.position = QPointF(340, 160);
+    a.scale = b.scale = c.scale = 0.4;
+    input.seeds = {a, b, c};
+    ConstraintCurve forced;
+    forced.kind = ConstraintCurve::Kind::ForcedCluster;
+    forced.polygon = QPolygonF({QPointF(110, 100), QPointF(210, 100), QPointF(210, 220), QPointF(110, 220)});
+    input.constraints << forced;
+    const SubdivisionResult result = run(input);
+    QVERIFY2(result.notes.join(QLatin1Char(' ')).contains(QLatin1String("forced-cluster")),
+             qPrintable(result.notes.join(QLatin1Char('\n'))));
+    QVERIFY(result.notes.join(QLatin1Char(' ')).contains(QLatin1String("documented correction")));
+    const cv::Mat1w labels = labelsOf(result);
+    const cv::Mat1b mask = sub::rasterizePolygon(forced.polygon, cv::Size(420, 320)) & usableMask(input.container);
+    for (int y = 0; y < mask.rows; ++y)
+        for (int x = 0; x < mask.cols; ++x)
+            if (mask(y, x))
+                QCOMPARE(int(labels(y, x)), 1);
+    const std::vector<int> areas = areasOf(labels, 3);
+    for (int area : areas)
+        QVERIFY(area > 0);
+    cv::Mat1b regionB;
+    cv::compare(labels, cv::Scalar(2), regionB, cv::CMP_EQ);
+    cv::Mat1i pieces;
+    QCOMPARE(cv::connectedComponents(regionB, pieces, 8, CV_32S), 2);
+}
+
+void TestSubdivideLevelSet::exclusionPixelsAreLabelZero()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(4);
+    input.seeds = spreadSeeds(input.container, 4, 0.4);
+    ConstraintCurve exclusion;
+    exclusion.kind = ConstraintCurve::Kind::Exclusion;
+    exclusion.polygon = QPolygonF({QPointF(180, 130), QPointF(240, 130), QPointF(240, 190), QPointF(180, 190)});
+    input.constraints << exclusion;
+    input.iterations = 5;
+    const SubdivisionResult result = run(input);
+    const cv::Mat1b excluded = sub::rasterizePolygon(exclusion.polygon, cv::Size(420, 320));
+    QVERIFY(cv::countNonZero(excluded) > 3000);
+    const cv::Mat1w labels = labelsOf(result);
+    for (int y = 0; y < labels.rows; ++y)
+        for (int x = 0; x < labels.cols; ++x)
+            if (excluded(y, x))
+                QCOMPARE(int(labels(y, x)), 0);
+    const QString problem = partitionProblem(input, result);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    for (const QPainterPath &path : result.subregions) {
+        const cv::Mat1b raster = sub::rasterizePath(path, QTransform(), excluded.size());
+        QVERIFY(cv::countNonZero(raster & excluded) <= 0.01 * cv::countNonZero(raster));
+    }
+}
+
+void TestSubdivideLevelSet::iterationsZeroGrowsOnce()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(5);
+    input.seeds = spreadSeeds(input.container, 5, 0.4);
+    input.iterations = 0;
+    const SubdivisionResult result = run(input);
+    QCOMPARE(result.iterationsRun, 0);
+    QCOMPARE(result.lastMovement, 0.0);
+    QCOMPARE(result.seeds, input.seeds);
+}
+
+void TestSubdivideLevelSet::iterationsOneIsOneStep()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("heart"));
+    input.letterShapes = letters(5);
+    input.seeds = spreadSeeds(input.container, 5, 0.3);
+    const QVariantMap noEarlyStop{{QStringLiteral("tolerance"), 0.0}};
+    input.iterations = 1;
+    const SubdivisionResult one = run(input, noEarlyStop);
+    QCOMPARE(one.iterationsRun, 1);
+    QVERIFY(one.seeds != input.seeds);
+    QVERIFY(one.lastMovement > 0);
+    // Two single steps are the same as one run of two.
+    input.iterations = 2;
+    const SubdivisionResult two = run(input, noEarlyStop);
+    QCOMPARE(two.iterationsRun, 2);
+    SubdivisionInput again = input;
+    again.seeds = one.seeds;
+    again.iterations = 1;
+    const SubdivisionResult oneMore = run(again, noEarlyStop);
+    QCOMPARE(oneMore.seeds, two.seeds);
+    QCOMPARE(oneMore.labels, two.labels);
+    QCOMPARE(oneMore.lastMovement, two.lastMovement);
+}
+
+void TestSubdivideLevelSet::stopsWhenSettled()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("heart"));
+    input.letterShapes = letters(3);
+    input.seeds = spreadSeeds(input.container, 3, 0.4);
+    input.iterations = 10;
+    const SubdivisionResult loose = run(input, {{QStringLiteral("tolerance"), 100.0}});
+    QCOMPARE(loose.iterationsRun, 1);
+    QVERIFY(loose.lastMovement < 100.0);
+    // With the default tolerance it runs more steps, and settles before 60.
+    input.iterations = 60;
+    const SubdivisionResult settled = run(input);
+    dump(QStringLiteral("settled"), input, settled);
+    QVERIFY(settled.iterationsRun > 1);
+    QVERIFY2(settled.iterationsRun < 60, qPrintable(QString::number(settled.lastMovement)));
+    QVERIFY(settled.lastMovement < 0.5);
+}
+
+void TestSubdivideLevelSet::autoOrientFollowsTheCluster_data()
+{
+    QTest::addColumn<bool>("autoOrient");
+    QTest::addColumn<bool>("wide");
+    QTest::addColumn<double>("minAbsAngle");
+    QTest::addColumn<double>("maxAbsAngle");
+    QTest::newRow("off keeps the angle") << false << true << 0.0 << 0.0;
+    QTest::newRow("wide cluster turns a tall letter") << true << true << 80.0 << 90.0;
+    QTest::newRow("tall cluster keeps a tall letter upright") << true << false << 0.0 << 10.0;
+}
+
+void TestSubdivideLevelSet::autoOrientFollowsTheCluster()
+{
+    QFETCH(bool, autoOrient);
+    QFETCH(bool, wide);
+    QFETCH(double, minAbsAngle);
+    QFETCH(double, maxAbsAngle);
+    SubdivisionInput input;
+    input.container = wide ? ellipseContainer(QSize(520, 140), QRectF(10, 10, 500, 120))
+                           : ellipseContainer(QSize(140, 520), QRectF(10, 10, 120, 500));
+    input.letterShapes = {glyph(U'I')};
+    Seed seed;
+    seed.position = wide ? QPointF(260, 70) : QPointF(70, 260);
+    seed.scale = 0.3;
+    input.seeds << seed;
+    input.iterations = 3;
+    const SubdivisionResult result = run(input, {{QStringLiteral("autoOrient"), autoOrient}});
+    const double angle = std::abs(result.seeds.front().angle);
+    QVERIFY2(angle >= minAbsAngle && angle <= maxAbsAngle, qPrintable(QString::number(result.seeds.front().angle)));
+    QVERIFY(result.seeds.front().angle >= -90.0 && result.seeds.front().angle < 90.0);
+}
+
+void TestSubdivideLevelSet::seedOutsideIsMoved()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(3);
+    input.seeds = spreadSeeds(input.container, 3, 0.4);
+    input.seeds[1].position = QPointF(-50, 400);
+    const SubdivisionResult result = run(input);
+    QVERIFY2(result.notes.join(QLatin1Char(' ')).contains(QLatin1String("moved")),
+             qPrintable(result.notes.join(QLatin1Char('\n'))));
+    const QPointF moved = result.seeds[1].position;
+    const cv::Mat1b usable = usableMask(input.container);
+    QVERIFY(usable(int(moved.y()), int(moved.x())));
+    // The inside pixel nearest to where it was.
+    double nearest = 1e9;
+    for (int y = 0; y < usable.rows; ++y)
+        for (int x = 0; x < usable.cols; ++x)
+            if (usable(y, x))
+                nearest = std::min(nearest, std::hypot(x + 0.5 + 50, y + 0.5 - 400));
+    QCOMPARE(std::hypot(moved.x() + 50, moved.y() - 400), nearest);
+    QVERIFY(partitionProblem(input, result).isEmpty());
+}
+
+void TestSubdivideLevelSet::unreachableIslandStaysUnassigned()
+{
+    QImage container(400, 200, QImage::Format_Grayscale8);
+    container.fill(255);
+    QPainter painter(&container);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0));
+    painter.drawEllipse(QRectF(10, 10, 180, 180));
+    painter.drawEllipse(QRectF(250, 50, 100, 100));
+    painter.end();
+    SubdivisionInput input;
+    input.container = container;
+    input.letterShapes = letters(3);
+    for (int k = 0; k < 3; ++k) {
+        Seed seed;
+        seed.position = QPointF(60 + 40 * k, 100);
+        seed.scale = 0.2;
+        input.seeds << seed;
+    }
+    input.iterations = 3;
+    const SubdivisionResult result = run(input);
+    const cv::Mat1w labels = labelsOf(result);
+    const cv::Mat1b inside = sub::insideMask(container);
+    int island = 0;
+    for (int y = 0; y < 200; ++y)
+        for (int x = 220; x < 400; ++x)
+            if (inside(y, x)) {
+                ++island;
+                QCOMPARE(int(labels(y, x)), 0);
+            }
+    QVERIFY(island > 7000);
+    QVERIFY2(result.notes.join(QLatin1Char(' ')).contains(QString::number(island)),
+             qPrintable(result.notes.join(QLatin1Char('\n'))));
+    QVERIFY(partitionProblem(input, result).isEmpty());
+}
+
+void TestSubdivideLevelSet::tinyAndCoincidentLettersGetRegions()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(4);
+    input.seeds = spreadSeeds(input.container, 4, 0.4);
+    input.seeds[1].scale = 0.001;              // rasterises to nothing
+    input.seeds[2].position = input.seeds[3].position; // same place as letter 4
+    input.letterShapes[0] = QPainterPath();    // a space: no outline at all
+    for (int iterations : {0, 3}) {
+        input.iterations = iterations;
+        const SubdivisionResult result = run(input);
+        const std::vector<int> areas = areasOf(labelsOf(result), 4);
+        for (int i = 0; i < 4; ++i)
+            QVERIFY2(areas[size_t(i)] > 100, qPrintable(QStringLiteral("letter %1: %2").arg(i).arg(areas[size_t(i)])));
+        for (const QPainterPath &path : result.subregions)
+            QVERIFY(!path.isEmpty());
+        const cv::Mat1w labels = labelsOf(result);
+        const QPointF tiny = result.seeds[1].position;
+        QCOMPARE(int(labels(int(tiny.y()), int(tiny.x()))), 2);
+    }
+}
+
+void TestSubdivideLevelSet::centroidOutsideTheClusterStaysInside()
+{
+    // A ring: the one cluster's centroid is the ring's empty centre.
+    QImage container(300, 300, QImage::Format_Grayscale8);
+    container.fill(255);
+    QPainter painter(&container);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(0, 0, 0));
+    painter.drawEllipse(QRectF(10, 10, 280, 280));
+    painter.setBrush(QColor(255, 255, 255));
+    painter.drawEllipse(QRectF(60, 60, 180, 180));
+    painter.end();
+    SubdivisionInput input;
+    input.container = container;
+    input.letterShapes = letters(1);
+    Seed seed;
+    seed.position = QPointF(150, 35);
+    seed.scale = 0.2;
+    input.seeds << seed;
+    input.iterations = 1;
+    const SubdivisionResult result = run(input);
+    const QPointF p = result.seeds.front().position;
+    const cv::Mat1w labels = labelsOf(result);
+    QCOMPARE(int(labels(int(p.y()), int(p.x()))), 1);
+    // Not on the ring's edge: about midway across the ring (25 px thick either side).
+    const double r = std::hypot(p.x() - 150, p.y() - 150);
+    QVERIFY2(r > 100 && r < 130, qPrintable(QString::number(r)));
+    QVERIFY(result.seeds.front().scale > 0.05);
+}
+
+void TestSubdivideLevelSet::regionTooSmallToSmoothIsTracedRaw()
+{
+    // 24 letters in a disc of about 1250 pixels: regions of ~50 pixels vanish in the default
+    // smoothing and shrinking, and are traced as they are instead.
+    SubdivisionInput input;
+    input.container = ellipseContainer(QSize(44, 44), QRectF(2, 2, 40, 40));
+    input.letterShapes = letters(24);
+    input.seeds = spreadSeeds(input.container, 24, 0.05);
+    const SubdivisionResult result = run(input);
+    QCOMPARE(result.subregions.size(), 24);
+    for (const QPainterPath &path : result.subregions)
+        QVERIFY(!path.isEmpty());
+    QVERIFY2(result.notes.join(QLatin1Char(' ')).contains(QLatin1String("unsmoothed")),
+             qPrintable(result.notes.join(QLatin1Char('\n'))));
+    QVERIFY(partitionProblem(input, result).isEmpty());
+}
+
+void TestSubdivideLevelSet::badInputIsRefused_data()
+{
+    QTest::addColumn<QImage>("container");
+    QTest::addColumn<int>("letterCount");
+    QTest::addColumn<int>("seedCount");
+    QTest::addColumn<bool>("excludeAll");
+    QTest::addColumn<QString>("message");
+    QImage white(100, 100, QImage::Format_Grayscale8);
+    white.fill(255);
+    const QImage ellipse = ellipseContainer(QSize(100, 100), QRectF(10, 10, 80, 80));
+    QTest::newRow("null container") << QImage() << 2 << 2 << false << "container is empty";
+    QTest::newRow("empty container") << white << 2 << 2 << false << "container is empty";
+    QTest::newRow("no letters") << ellipse << 0 << 0 << false << "no letters";
+    QTest::newRow("fewer seeds than letters") << ellipse << 3 << 2 << false << "2 seeds were given for 3 letters";
+    QTest::newRow("more seeds than letters") << ellipse << 1 << 2 << false << "2 seeds were given for 1 letters";
+    QTest::newRow("too many letters") << ellipseContainer(QSize(20, 20), QRectF(5, 5, 10, 10)) << 8 << 8
+                                      << false << "room for at most";
+    QTest::newRow("everything excluded") << ellipse << 2 << 2 << true << "exclusion curves cover";
+}
+
+void TestSubdivideLevelSet::badInputIsRefused()
+{
+    QFETCH(QImage, container);
+    QFETCH(int, letterCount);
+    QFETCH(int, seedCount);
+    QFETCH(bool, excludeAll);
+    QFETCH(QString, message);
+    SubdivisionInput input;
+    input.container = container;
+    input.letterShapes = letters(letterCount);
+    for (int k = 0; k < seedCount; ++k) {
+        Seed seed;
+        seed.position = QPointF(container.width() / 2.0, container.height() / 2.0);
+        input.seeds << seed;
+    }
+    if (excludeAll) {
+        ConstraintCurve exclusion;
+        exclusion.kind = ConstraintCurve::Kind::Exclusion;
+        exclusion.polygon = QPolygonF({QPointF(-1, -1), QPointF(200, -1), QPointF(200, 200), QPointF(-1, 200)});
+        input.constraints << exclusion;
+    }
+    try {
+        run(input);
+        QFAIL("no StageError");
+    } catch (const callipack::stages::StageError &error) {
+        QVERIFY2(error.message().contains(message, Qt::CaseInsensitive), qPrintable(error.message()));
+    }
+}
+
+void TestSubdivideLevelSet::cancelThrowsCanceled()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("ellipse"));
+    input.letterShapes = letters(4);
+    input.seeds = spreadSeeds(input.container, 4, 0.4);
+    input.iterations = 10;
+    const QVariantMap parameters = m_registry.info(kPluginId)->parameters.defaults();
+    {
+        callipack::stages::SimpleProgress progress;
+        progress.cancel();
+        QVERIFY_THROWS_EXCEPTION(callipack::stages::Canceled,
+                                 m_subdivider->subdivide(input, parameters, progress));
+    }
+    {
+        // Canceled in the middle, from the progress callback of a later step.
+        int reports = 0;
+        callipack::stages::SimpleProgress *self = nullptr;
+        callipack::stages::SimpleProgress progress([&](double, const QString &) {
+            if (++reports == 4)
+                self->cancel();
+        });
+        self = &progress;
+        QVERIFY_THROWS_EXCEPTION(callipack::stages::Canceled,
+                                 m_subdivider->subdivide(input, parameters, progress));
+        QCOMPARE(reports, 4);
+    }
+}
+
+void TestSubdivideLevelSet::isDeterministic()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("teddy"));
+    input.letterShapes = letters(6);
+    input.seeds = spreadSeeds(input.container, 6, 0.4);
+    input.iterations = 4;
+    const SubdivisionResult a = run(input);
+    const SubdivisionResult b = run(input);
+    QCOMPARE(a.labels, b.labels);
+    QCOMPARE(a.seeds, b.seeds);
+    QCOMPARE(a.subregions, b.subregions);
+}
+
+QTEST_GUILESS_MAIN(TestSubdivideLevelSet)
+#include "tst_subdivide_levelset.moc"
