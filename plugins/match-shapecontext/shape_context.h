@@ -24,9 +24,10 @@ inline constexpr double kDegenerateCost = 1.0e6;
 /// default); as in Belongie et al.'s code, points nearer than innerRadius fall in the innermost
 /// bin and points at or beyond outerRadius in none. Angles are measured in the shape's own frame
 /// (x right, y down): the histograms are not rotation-invariant. With w = 2π/angular, angular
-/// bin k spans [(k − ¾)w, (k + ¼)w), so +x lies in bin 0 and, for an even count, no edge falls
-/// on a multiple of 45°: the horizontal, vertical and diagonal strokes fonts are made of stay
-/// clear of the edges, where rounding (in a moved or scaled copy) would flip them to the next bin.
+/// bin k spans [(k − ¾)w, (k + ¼)w), so +x lies in bin 0 and, for a multiple of 4 bins (the
+/// default 12), no edge falls on a multiple of 45°: the horizontal, vertical and diagonal
+/// strokes fonts are made of stay clear of the edges, where rounding (in a moved or scaled copy)
+/// would flip them to the next bin.
 struct ShapeContextBins {
     int radial = 5;
     int angular = 12;

@@ -31,6 +31,49 @@ namespace callipack::subdivide {
 
 namespace {
 
+// How uneven a subdivision is, lower is better: the coefficient of variation of the cluster
+// areas plus the share of consecutive letters whose clusters do not touch (reading order, §6).
+double unevenness(const GrowthResult &grown, int n)
+{
+    if (n <= 1)
+        return 0.0;
+    double mean = 0.0;
+    for (int a : grown.areas)
+        mean += a;
+    mean /= n;
+    double variance = 0.0;
+    for (int a : grown.areas)
+        variance += (a - mean) * (a - mean);
+    const double cv = mean > 0 ? std::sqrt(variance / n) / mean : 0.0;
+    std::vector<char> touches(size_t(n), 0); // touches[i]: label i+1 meets label i+2
+    const cv::Mat1w &labels = grown.labels;
+    for (int y = 0; y < labels.rows; ++y) {
+        const ushort *row = labels.ptr<ushort>(y);
+        const ushort *below = y + 1 < labels.rows ? labels.ptr<ushort>(y + 1) : nullptr;
+        for (int x = 0; x < labels.cols; ++x) {
+            const int a = row[x];
+            if (a == 0)
+                continue;
+            auto check = [&](int b) {
+                if (b == 0)
+                    return;
+                if (b == a + 1)
+                    touches[size_t(a - 1)] = 1;
+                else if (b + 1 == a)
+                    touches[size_t(b - 1)] = 1;
+            };
+            if (x + 1 < labels.cols)
+                check(row[x + 1]);
+            if (below)
+                check(below[x]);
+        }
+    }
+    int apart = 0;
+    for (int i = 0; i + 1 < n; ++i)
+        apart += !touches[size_t(i)];
+    return cv + double(apart) / (n - 1);
+}
+
 // Below this many usable pixels per letter a cluster cannot hold a readable letter (and the
 // smoothing would erase it).
 constexpr int kMinPixelsPerLetter = 20;
@@ -98,6 +141,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     RelaxationSettings relax;
     relax.snugness = doubleParameter(parameters, QStringLiteral("snugness"), 0.85, 0.1, 1.0);
     relax.autoOrient = parameters.value(QStringLiteral("autoOrient"), false).toBool();
+    relax.oneTypeSize = parameters.value(QStringLiteral("oneTypeSize"), true).toBool();
     const double tolerance = doubleParameter(parameters, QStringLiteral("tolerance"), 0.5, 0.0, 1e9);
     RegionPathSettings trace;
     trace.smoothIterations = intParameter(parameters, QStringLiteral("smoothIterations"), 2, 0, 10);
@@ -156,6 +200,13 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     progress.report(0.5 / steps, tr("Growing clusters"));
     GrowthResult grown = growth.grow(input.letterShapes, seeds, &progress);
     addNotes(result.notes, grown.notes);
+    // Lloyd steps can drift (a letter pulled out of a leg leaves it to a neighbour), so a run of
+    // several steps keeps the most even subdivision it met — the "until the user is satisfied"
+    // of §3.2 made automatic. A single step (the editor's Step) is always taken.
+    const bool keepBest = iterations > 1 && parameters.value(QStringLiteral("keepBest"), true).toBool();
+    GrowthResult best = grown;
+    QVector<model::Seed> bestSeeds = seeds;
+    double bestScore = unevenness(grown, n);
     for (int step = 1; step <= iterations; ++step) {
         progress.checkCanceled();
         progress.report(step / steps, tr("Relaxation step %1 of at most %2").arg(step).arg(iterations));
@@ -165,10 +216,20 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         result.iterationsRun = step;
         const bool last = step == iterations || relaxed.movement < tolerance;
         grown = growth.grow(input.letterShapes, seeds, &progress);
+        const double score = unevenness(grown, n);
+        if (score <= bestScore) { // ties go to the later, more relaxed step
+            bestScore = score;
+            best = grown;
+            bestSeeds = seeds;
+        }
         if (last) {
             addNotes(result.notes, grown.notes);
             break;
         }
+    }
+    if (keepBest) {
+        grown = best;
+        seeds = bestSeeds;
     }
     if (grown.unreachable > 0)
         result.notes << tr("%n container pixel(s) cannot be reached from any letter (a part of "

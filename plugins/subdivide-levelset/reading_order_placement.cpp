@@ -4,20 +4,20 @@
 // eye is naturally drawn across them in the order in which they are intended to be read".
 //
 // In short (docs/placement.md has the details and the measured figures):
-//   1. On a downscaled inside mask, several deterministic starting layouts of n sites
-//      (farthest-point sampling, sweeps along x, y and the shape's geodesic diameter, rows) are
-//      each relaxed by Lloyd's method under the geodesic metric (5-7-11 chamfer distances
-//      inside the shape), so protrusions receive sites in proportion to their area.
-//   2. For each relaxed layout the order of its regions is the cheapest path through all of
-//      them (Held–Karp for small n, greedy + local search beyond): consecutive regions should
-//      touch, and the path should run left to right and top to bottom.
-//   3. Letter i goes to the i-th region of the path: its most interior point near the
-//      centroid, angle 0, the largest scale that keeps it inside the region, capped at the
-//      word's median so the word has one type size. The level-set growth of §3.2 is then
-//      simulated on the working grid, and letters whose clusters grow too large shrink (too
-//      small ones grow, within their regions) for a few rounds.
-//   4. The layout whose simulated growth reads best (consecutive clusters touching, reading
-//      direction), is most even and most spread out wins.
+//   1. On a downscaled mask of the usable pixels, several deterministic starting layouts of n
+//      sites (geodesic farthest-point sampling, equal-area sweeps along x, y and the shape's
+//      geodesic diameter, rows) are each relaxed by Lloyd's method under the geodesic metric
+//      (5-7-11 chamfer distances inside the shape), so protrusions receive sites in proportion
+//      to their area; uneven layouts also get a variant whose sites move towards larger
+//      neighbours until the region areas even out.
+//   2. For each layout the order of its regions is the cheapest path through all of them
+//      (Held–Karp for small n, greedy + or-opt/2-opt beyond): consecutive regions should touch,
+//      and the path should run left to right and top to bottom.
+//   3. Letter i goes to the i-th region of the path: its most interior point near the site,
+//      angle 0, the largest scale that keeps it inside the region, capped at the word's median
+//      (one type size). The level-set growth of §3.2 is simulated on the working grid, and
+//      letters whose clusters grow too large shrink (small ones grow) for a few rounds.
+//   4. The layout whose simulated growth reads best, is most even and best spread wins.
 #include "reading_order_placement.h"
 
 #include "raster.h"
@@ -472,72 +472,87 @@ std::vector<int> cheapestPath(const std::vector<std::vector<double>> &cost,
     }
 
     // Many letters: greedy paths from the best starts, improved by moving segments of 1–3
-    // nodes (or-opt) and reversing segments (2-opt), until no move helps.
-    auto pathCost = [&](const std::vector<int> &p) {
-        double c = start[size_t(p.front())];
-        for (size_t i = 1; i < p.size(); ++i)
-            c += cost[size_t(p[i - 1])][size_t(p[i])];
-        return c;
+    // letters (or-opt) and reversing segments (2-opt) until no move helps. The path is kept as
+    // a tour through a virtual node V (index n): V → first costs start[first], last → V nothing.
+    const int V = n;
+    auto c = [&](int a, int b) {
+        return a == V ? start[size_t(b)] : b == V ? 0.0 : cost[size_t(a)][size_t(b)];
     };
     std::vector<int> starts(static_cast<size_t>(n));
     std::iota(starts.begin(), starts.end(), 0);
     std::stable_sort(starts.begin(), starts.end(),
                      [&](int a, int b) { return start[size_t(a)] < start[size_t(b)]; });
     starts.resize(std::min<size_t>(starts.size(), 6));
-    std::vector<int> bestPath;
+    std::vector<int> bestTour;
     double bestCost = std::numeric_limits<double>::infinity();
-    for (const int s : starts) {
-        std::vector<int> path{s};
+    for (const int first : starts) {
+        std::vector<int> t{V, first};
         std::vector<bool> used(size_t(n), false);
-        used[size_t(s)] = true;
-        while (int(path.size()) < n) {
+        used[size_t(first)] = true;
+        while (int(t.size()) < n + 1) {
             int next = -1;
             for (int k = 0; k < n; ++k)
-                if (!used[size_t(k)]
-                    && (next < 0 || cost[size_t(path.back())][size_t(k)]
-                                        < cost[size_t(path.back())][size_t(next)]))
+                if (!used[size_t(k)] && (next < 0 || c(t.back(), k) < c(t.back(), next)))
                     next = k;
             used[size_t(next)] = true;
-            path.push_back(next);
+            t.push_back(next);
         }
-        double c = pathCost(path);
-        for (bool improved = true; improved;) {
-            improved = false;
-            for (int len = 1; len <= 3; ++len)
-                for (int i = 0; i + len <= n; ++i)
-                    for (int j = 0; j <= n - len; ++j) {
-                        if (j == i)
+        const int m = n + 1; // tour length; t[m] means t[0]
+        auto at = [&](int k) { return t[size_t(k % m)]; };
+        std::vector<double> forward(size_t(m) + 1), backward(size_t(m) + 1);
+        for (int pass = 0; pass < 200; ++pass) {
+            bool improved = false;
+            // Or-opt: move t[i .. i+len) between t[k] and t[k+1].
+            for (int len = 1; len <= 3 && !improved; ++len)
+                for (int i = 1; i + len <= n && !improved; ++i) {
+                    const int a = at(i - 1), s0 = at(i), s1 = at(i + len - 1), b = at(i + len);
+                    const double removed = c(a, s0) + c(s1, b) - c(a, b);
+                    for (int k = 0; k < m && !improved; ++k) {
+                        if (k >= i - 1 && k <= i + len - 1)
                             continue;
-                        std::vector<int> trial = path;
-                        std::vector<int> seg(trial.begin() + i, trial.begin() + i + len);
-                        trial.erase(trial.begin() + i, trial.begin() + i + len);
-                        trial.insert(trial.begin() + j, seg.begin(), seg.end());
-                        const double tc = pathCost(trial);
-                        if (tc < c - 1e-9) {
-                            path = trial;
-                            c = tc;
+                        const int x = at(k), y = at(k + 1);
+                        if (c(x, s0) + c(s1, y) - c(x, y) < removed - 1e-9) {
+                            std::vector<int> seg(t.begin() + i, t.begin() + i + len);
+                            std::vector<int> rest(t.begin(), t.begin() + i);
+                            rest.insert(rest.end(), t.begin() + i + len, t.end());
+                            const int x_pos = int(std::find(rest.begin(), rest.end(), x) - rest.begin());
+                            rest.insert(rest.begin() + x_pos + 1, seg.begin(), seg.end());
+                            t = rest;
                             improved = true;
                         }
                     }
-            for (int i = 0; i < n; ++i)
-                for (int j = i + 1; j < n; ++j) {
-                    std::vector<int> trial = path;
-                    std::reverse(trial.begin() + i, trial.begin() + j + 1);
-                    const double tc = pathCost(trial);
-                    if (tc < c - 1e-9) {
-                        path = trial;
-                        c = tc;
-                        improved = true;
-                    }
                 }
+            // 2-opt: reverse t[i .. j], with prefix sums of the edges both ways.
+            if (!improved) {
+                for (int k = 0; k < m; ++k) {
+                    forward[size_t(k) + 1] = forward[size_t(k)] + c(at(k), at(k + 1));
+                    backward[size_t(k) + 1] = backward[size_t(k)] + c(at(k + 1), at(k));
+                }
+                for (int i = 1; i < n && !improved; ++i)
+                    for (int j = i + 1; j <= n && !improved; ++j) {
+                        const double inner = (backward[size_t(j)] - backward[size_t(i)])
+                            - (forward[size_t(j)] - forward[size_t(i)]);
+                        const double delta = c(at(i - 1), at(j)) + c(at(i), at(j + 1))
+                            - c(at(i - 1), at(i)) - c(at(j), at(j + 1)) + inner;
+                        if (delta < -1e-9) {
+                            std::reverse(t.begin() + i, t.begin() + j + 1);
+                            improved = true;
+                        }
+                    }
+            }
+            if (!improved)
+                break;
         }
-        if (c < bestCost) {
-            bestCost = c;
-            bestPath = path;
+        double total = 0;
+        for (int k = 0; k < m; ++k)
+            total += c(at(k), at(k + 1));
+        if (total < bestCost) {
+            bestCost = total;
+            bestTour = t;
         }
     }
     *total = bestCost;
-    return bestPath;
+    return std::vector<int>(bestTour.begin() + 1, bestTour.end());
 }
 
 /// Sizes and centroids of the regions of a labelling (grid coordinates).
@@ -861,7 +876,7 @@ void fullResolutionRegions(const Room &room, const Grid &grid, const std::vector
 }
 
 /// The letter's seed in its region (full resolution): the most interior pixel near the
-/// centroid, angle 0 (upright letters read best), and the largest scale, up to `fill` of the
+/// layout's site, angle 0 (upright letters read best), and the largest scale, up to `fill` of the
 /// region's area for the glyph's box, at which 95 % of the rasterised letter lies in the region.
 model::Seed fitLetter(const QPainterPath &shape, const cv::Mat1i &labels, int region,
                       const cv::Rect &box, const QPointF &site, double fill)

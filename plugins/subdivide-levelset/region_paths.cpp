@@ -52,16 +52,17 @@ void smoothRegion(cv::Mat1b &mask, const cv::Mat1b &allowed, const RegionPathSet
         cv::bitwise_and(mask, allowed, mask);
     }
     // §3.2: "We finish by applying Open three more times to shrink the subregion boundaries and
-    // create space between them." An opening is idempotent — repeating it neither shrinks a
-    // region nor opens gaps — so each of the three passes opens (dropping spurs thinner than the
-    // kernel) and then erodes by the gap kernel, which does the shrinking the paper describes:
-    // every region loses about 3·(gapKernel − 1)/2 pixels along its edge, neighbours end that far
-    // apart twice over, and the traced paths stay inside the container.
-    const cv::Mat gap = ellipse(settings.gapKernel);
-    for (int i = 0; i < 3; ++i) {
-        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, gap, anchor, 1, cv::BORDER_CONSTANT, clear);
-        cv::erode(mask, mask, gap, anchor, 1, cv::BORDER_CONSTANT, clear);
+    // create space between them." An opening is idempotent — repeating it with one kernel
+    // neither shrinks a region nor opens gaps — so the three opens grow (gapKernel, then 2× and
+    // 3× its radius), dropping ever thicker spurs and rounding corners, and one erosion by the gap
+    // kernel does the shrinking: every region loses (gapKernel − 1)/2 pixels along its edge, so
+    // neighbours end gapKernel − 1 pixels apart and the traced paths stay inside the container.
+    // A fixed small shrink keeps thin shapes (a bottle's neck, a 60-pixel bell) covered.
+    for (int i = 1; i <= 3; ++i) {
+        const cv::Mat open = ellipse(1 + i * (settings.gapKernel - 1));
+        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open, anchor, 1, cv::BORDER_CONSTANT, clear);
     }
+    cv::erode(mask, mask, ellipse(settings.gapKernel), anchor, 1, cv::BORDER_CONSTANT, clear);
 }
 
 cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)

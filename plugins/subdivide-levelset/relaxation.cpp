@@ -159,6 +159,7 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
 
     RelaxationStep step;
     step.seeds = seeds;
+    std::vector<double> fitted(size_t(n), 0.0); // largest fitting scale per letter, 0 if none
     cv::Mat1f depth;
     for (int i = 0; i < n; ++i) {
         const ClusterMoments &m = moments[size_t(i)];
@@ -226,9 +227,26 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
             / (kPixelsPerEm * std::max({em.width(), em.height(), 1e-3}));
         const double largest =
             largestFittingScale(labels, label, seed.position, seed.angle, em, maxScale);
-        if (largest > 0)
-            seed.scale = settings.snugness * largest;
+        fitted[size_t(i)] = largest;
     }
+    // One type size for the word: a letter may not exceed the median fitting size, else a big
+    // cluster gets a big letter, which claims a bigger cluster in the next growth, and the
+    // areas drift apart step after step (measured: area CV 0.12 → 0.94 in ten steps on a
+    // beetle). With it off, each letter gets its own fit, as the paper words it.
+    double cap = std::numeric_limits<double>::infinity();
+    if (settings.oneTypeSize) {
+        std::vector<double> positive;
+        for (double f : fitted)
+            if (f > 0)
+                positive.push_back(f);
+        if (!positive.empty()) {
+            std::nth_element(positive.begin(), positive.begin() + long(positive.size() / 2), positive.end());
+            cap = positive[positive.size() / 2];
+        }
+    }
+    for (int i = 0; i < n; ++i)
+        if (fitted[size_t(i)] > 0)
+            step.seeds[i].scale = settings.snugness * std::min(fitted[size_t(i)], cap);
     return step;
 }
 

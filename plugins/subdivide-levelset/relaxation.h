@@ -15,6 +15,7 @@ namespace callipack::subdivide {
 struct RelaxationSettings {
     double snugness = 0.85;  ///< fraction of the largest fitting scale a letter is given
     bool autoOrient = false; ///< turn letters to their clusters' principal axes
+    bool oneTypeSize = true; ///< cap every letter at the word's median fitting scale
 };
 
 /// What one relaxation step produced.

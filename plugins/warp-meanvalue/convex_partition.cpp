@@ -288,8 +288,10 @@ bool isSimple(const QPolygonF &polygon)
     }
 }
 
-ConvexPartition convexPartition(const QPolygonF &polygon, double tolerance)
+ConvexPartition convexPartition(const QPolygonF &polygon, double tolerance,
+                                ConvexPartition::Method first)
 {
+    using Method = ConvexPartition::Method;
     const int n = int(polygon.size());
     ConvexPartition result;
     QVector<int> all(n);
@@ -324,32 +326,35 @@ ConvexPartition convexPartition(const QPolygonF &polygon, double tolerance)
     // §3.3: "we partition R_i into convex pieces using the approximation algorithm of Greene".
     // CGAL throws Failure_exception on a failed check (when checks are compiled in); any failure
     // falls through to the next method.
-    try {
-        std::list<PiecePolygon> out;
-        CGAL::greene_approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(out));
-        pieces = indexPieces(out, index);
-        mergeInessentialDiagonals(cleaned, pieces, tolerance);
-        if (!pieces.isEmpty() && isValidPartition(cleaned, pieces, tolerance))
-            result.method = ConvexPartition::Method::Greene;
-    } catch (const std::exception &) {
+    if (first == Method::Greene) {
+        try {
+            std::list<PiecePolygon> out;
+            CGAL::greene_approx_convex_partition_2(points.begin(), points.end(),
+                                                   std::back_inserter(out));
+            pieces = indexPieces(out, index);
+            mergeInessentialDiagonals(cleaned, pieces, tolerance);
+            if (!pieces.isEmpty() && isValidPartition(cleaned, pieces, tolerance))
+                result.method = Method::Greene;
+        } catch (const std::exception &) {
+        }
     }
-    if (result.method == ConvexPartition::Method::Whole) {
+    if (result.method == Method::Whole && first != Method::EarClipping) {
         try {
             std::list<PiecePolygon> out;
             CGAL::approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(out));
             pieces = indexPieces(out, index);
             if (!pieces.isEmpty() && isValidPartition(cleaned, pieces, tolerance))
-                result.method = ConvexPartition::Method::HertelMehlhorn;
+                result.method = Method::HertelMehlhorn;
         } catch (const std::exception &) {
         }
     }
-    if (result.method == ConvexPartition::Method::Whole) {
+    if (result.method == Method::Whole) {
         pieces = earClipping(cleaned);
         mergeInessentialDiagonals(cleaned, pieces, tolerance);
         if (!pieces.isEmpty() && isValidPartition(cleaned, pieces, tolerance))
-            result.method = ConvexPartition::Method::EarClipping;
+            result.method = Method::EarClipping;
     }
-    if (result.method == ConvexPartition::Method::Whole)
+    if (result.method == Method::Whole)
         return result;
 
     // Back to the polygon's own indices, with the dropped vertices put back into the boundary

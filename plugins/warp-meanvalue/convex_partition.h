@@ -12,7 +12,7 @@ struct ConvexPartition {
     enum class Method {
         Greene,         ///< CGAL::greene_approx_convex_partition_2 (the paper's choice, §3.3)
         HertelMehlhorn, ///< CGAL::approx_convex_partition_2, when Greene's failed
-        EarClipping,    ///< triangles, when both failed
+        EarClipping,    ///< triangles, merged by Hertel–Mehlhorn's rule, when both failed
         Whole,          ///< one piece, the polygon itself: it is not simple
     };
     /// Vertex indices of each piece, counter-clockwise (positive area), increasing cyclically.
@@ -40,7 +40,9 @@ bool isSimple(const QPolygonF &polygon);
 /// vertex index appears in a piece, and every boundary edge (i, i+1) in exactly one. The result
 /// is checked (convex pieces, areas summing to the polygon's); when Greene's fails, Hertel–
 /// Mehlhorn's, then ear clipping are tried. A polygon that is not simple gives Method::Whole.
-ConvexPartition convexPartition(const QPolygonF &polygon, double tolerance = -1.0);
+/// `first` starts the chain later (tests of the fallbacks).
+ConvexPartition convexPartition(const QPolygonF &polygon, double tolerance = -1.0,
+                                ConvexPartition::Method first = ConvexPartition::Method::Greene);
 
 /// Mean value coordinates by CGAL::Barycentric_coordinates::mean_value_coordinates_2: the
 /// reference the own meanValueCoordinates() is tested against.

@@ -518,9 +518,12 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
             w = warpInterior(i, piece, shift, lines, tangents);
         }
         if (!std::isfinite(w.x()) || !std::isfinite(w.y())) {
-            // Never hand out NaN: a point the weights cannot place goes to its nearest sample.
+            // Never hand out NaN: a point the weights cannot place (a degenerate hull piece)
+            // goes where its nearest hull sample goes, and the warp counts as folded.
             finite = false;
-            w = m_regionSamples[0];
+            const double *invR = m_invR.data() + size_t(m_interior[size_t(i)]) * size_t(m_n);
+            const int nearest = int(std::max_element(invR, invR + m_n) - invR);
+            w = m_regionSamples[wrapOnce(nearest + shift, m_n)];
         }
         if (i < m_contourPoints) {
             while (i >= m_contourEnd[size_t(contour)])

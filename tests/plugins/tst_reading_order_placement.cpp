@@ -245,6 +245,7 @@ private slots:
     void readsAlongBars_data();
     void readsAlongBars();
     void readsRowsTopToBottom();
+    void lineBreaksReadRowsLikeText();
     void spreadsOverSeparateParts();
     void avoidsExclusions();
     void isDeterministic();
@@ -390,6 +391,10 @@ void TestReadingOrderPlacement::declaresPlacementParameters()
     QVERIFY(fill);
     QCOMPARE(fill->type, callipack::stages::ParameterSpec::Type::Double);
     QCOMPARE(fill->defaultValue, QVariant(0.5));
+    const auto *lineBreaks = schema.find(QStringLiteral("placementLineBreaks"));
+    QVERIFY(lineBreaks);
+    QCOMPARE(lineBreaks->type, callipack::stages::ParameterSpec::Type::Bool);
+    QCOMPARE(lineBreaks->defaultValue, QVariant(false));
 
     // The schema the module carries is the one in the source tree.
     QFile file(QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
@@ -540,6 +545,29 @@ void TestReadingOrderPlacement::readsRowsTopToBottom()
     render(QStringLiteral("square"), container, grown, seeds, letters);
     const Figures f = measure(grown, container.width(), container.height(), int(seeds.size()));
     QCOMPARE(f.adjacentPairs, f.pairs);
+}
+
+void TestReadingOrderPlacement::lineBreaksReadRowsLikeText()
+{
+    // With line breaks, a wide rectangle holds "sentence" in rows read left to right: every
+    // step goes right along a row, or down and back to the start of the next row.
+    const QImage container =
+        drawnContainer(QSize(440, 240), [](QPainter &p) { p.drawRect(QRect(20, 20, 400, 200)); });
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("sentence"));
+    const QVector<Seed> seeds =
+        place(container, letters, {}, {{QStringLiteral("placementLineBreaks"), true}});
+    checkSeeds(container, seeds, letters);
+    const double spacing = std::sqrt(400.0 * 200.0 / double(seeds.size()));
+    int newLines = 0;
+    for (int i = 1; i < seeds.size(); ++i) {
+        const QPointF step = seeds[i].position - seeds[i - 1].position;
+        if (step.x() > 0 && std::abs(step.y()) < 0.5 * spacing)
+            continue; // along the row
+        QVERIFY2(step.x() < 0 && step.y() >= 0.5 * spacing, qPrintable(QString::number(i)));
+        ++newLines;
+    }
+    QVERIFY(newLines >= 1);
+    render(QStringLiteral("lines"), container, grow(container, seeds, letters, 0), seeds, letters);
 }
 
 void TestReadingOrderPlacement::spreadsOverSeparateParts()

@@ -84,6 +84,8 @@ QImage namedContainer(const QString &name)
         return silhouette(QStringLiteral("teddy-1.png"), 1.6);
     if (name == QLatin1String("key"))
         return silhouette(QStringLiteral("key-1.png"), 1.25);
+    if (name == QLatin1String("beetle"))
+        return silhouette(QStringLiteral("beetle-1.png"), 1.0);
     qFatal("unknown container %s", qPrintable(name));
 }
 
@@ -314,6 +316,7 @@ private slots:
     void exclusionPixelsAreLabelZero();
     void iterationsZeroGrowsOnce();
     void iterationsOneIsOneStep();
+    void keepBestReturnsTheMostEvenStep();
     void stopsWhenSettled();
     void autoOrientFollowsTheCluster_data();
     void autoOrientFollowsTheCluster();
@@ -683,7 +686,8 @@ void TestSubdivideLevelSet::iterationsOneIsOneStep()
     input.container = namedContainer(QStringLiteral("heart"));
     input.letterShapes = letters(5);
     input.seeds = spreadSeeds(input.container, 5, 0.3);
-    const QVariantMap noEarlyStop{{QStringLiteral("tolerance"), 0.0}};
+    // keepBest off: a run must be its steps, not the most even of them.
+    const QVariantMap noEarlyStop{{QStringLiteral("tolerance"), 0.0}, {QStringLiteral("keepBest"), false}};
     input.iterations = 1;
     const SubdivisionResult one = run(input, noEarlyStop);
     QCOMPARE(one.iterationsRun, 1);
@@ -700,6 +704,38 @@ void TestSubdivideLevelSet::iterationsOneIsOneStep()
     QCOMPARE(oneMore.seeds, two.seeds);
     QCOMPARE(oneMore.labels, two.labels);
     QCOMPARE(oneMore.lastMovement, two.lastMovement);
+}
+
+void TestSubdivideLevelSet::keepBestReturnsTheMostEvenStep()
+{
+    // The paper's per-letter fit (oneTypeSize off) drifts on a beetle: big clusters breed big
+    // letters. A run with keepBest returns a clearly more even subdivision than its last step.
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("beetle"));
+    input.letterShapes = letters(6);
+    input.seeds = spreadSeeds(input.container, 6, 0.3);
+    input.iterations = 10;
+    auto areaSpread = [](const QImage &labels, int n) {
+        QVector<double> areas(n, 0.0);
+        for (int y = 0; y < labels.height(); ++y) {
+            const quint16 *row = reinterpret_cast<const quint16 *>(labels.constScanLine(y));
+            for (int x = 0; x < labels.width(); ++x)
+                if (row[x] > 0)
+                    areas[row[x] - 1] += 1;
+        }
+        double mean = 0, var = 0;
+        for (double a : areas)
+            mean += a / n;
+        for (double a : areas)
+            var += (a - mean) * (a - mean) / n;
+        return std::sqrt(var) / mean;
+    };
+    const QVariantMap last{{QStringLiteral("tolerance"), 0.0}, {QStringLiteral("keepBest"), false}, {QStringLiteral("oneTypeSize"), false}};
+    const QVariantMap best{{QStringLiteral("tolerance"), 0.0}, {QStringLiteral("keepBest"), true}, {QStringLiteral("oneTypeSize"), false}};
+    const double spreadLast = areaSpread(run(input, last).labels, 6);
+    const double spreadBest = areaSpread(run(input, best).labels, 6);
+    qDebug("area CV: last step %.3f, most even step %.3f", spreadLast, spreadBest);
+    QVERIFY2(spreadBest < spreadLast - 0.05, qPrintable(QStringLiteral("%1 vs %2").arg(spreadBest).arg(spreadLast)));
 }
 
 void TestSubdivideLevelSet::stopsWhenSettled()

@@ -4,7 +4,7 @@
 // built module loaded by the registry.
 //
 // CALLIPACK_WARP_PICTURE=<file.png> writes a picture of a DejaVu Serif 'a' warped into a bean
-// (the panels of the paper's Fig. 7).
+// at the shift closest to a plain scaling (the panels of the paper's Fig. 7).
 #include "convex_partition.h"
 #include "mean_value_warp_plan.h"
 #include "warp_geometry.h"
@@ -33,8 +33,6 @@ using callipack::stages::WarpInput;
 using callipack::stages::WarpOutput;
 using callipack::stages::WarpPlan;
 using namespace callipack::warp;
-
-Q_DECLARE_METATYPE(QPolygonF)
 
 namespace {
 
@@ -246,6 +244,8 @@ private slots:
 
     void partitionIsConvexAndComplete_data();
     void partitionIsConvexAndComplete();
+    void fallbackPartitionsAreConvexAndComplete_data();
+    void fallbackPartitionsAreConvexAndComplete();
     void partitionOfCrossingPolygonIsWhole();
     void convexHullIsPositive();
 
@@ -272,6 +272,7 @@ private slots:
     void writesPicture();
 
 private:
+    static void verifyPartition(const QPolygonF &polygon, const ConvexPartition &partition);
     std::unique_ptr<WarpPlan> plan(const WarpInput &input, const QVariantMap &parameters = {}) const;
 
     PluginRegistry m_registry;
@@ -440,13 +441,40 @@ void TestWarpMeanValue::partitionIsConvexAndComplete()
     QFETCH(QPolygonF, polygon);
     QFETCH(int, maxPieces);
     const ConvexPartition partition = convexPartition(polygon);
-    QVERIFY2(partition.method != ConvexPartition::Method::Whole, methodName(partition.method));
+    QCOMPARE(partition.method, ConvexPartition::Method::Greene); // no fallback needed
     if (maxPieces > 0)
         QVERIFY2(int(partition.pieces.size()) <= maxPieces,
                  qPrintable(QStringLiteral("%1 pieces").arg(partition.pieces.size())));
-    if (polygon.size() >= 100)
-        QCOMPARE(partition.method, ConvexPartition::Method::Greene);
+    verifyPartition(polygon, partition);
+}
 
+void TestWarpMeanValue::fallbackPartitionsAreConvexAndComplete_data()
+{
+    QTest::addColumn<QPolygonF>("polygon");
+    QTest::addColumn<int>("method");
+    for (const auto method : {ConvexPartition::Method::HertelMehlhorn, ConvexPartition::Method::EarClipping}) {
+        const char *name = methodName(method);
+        QTest::addRow("%s: L corners", name) << lShape() << int(method);
+        QTest::addRow("%s: L samples", name) << sampleByArcLength(lShape(), 100) << int(method);
+        QTest::addRow("%s: comb samples", name) << sampleByArcLength(comb(), 100) << int(method);
+        QTest::addRow("%s: bean samples", name) << sampleByArcLength(bean(), 100) << int(method);
+        QTest::addRow("%s: ellipse samples", name)
+            << sampleByArcLength(ellipse(QPointF(0, 0), 80, 30, 64), 100) << int(method);
+    }
+}
+
+void TestWarpMeanValue::fallbackPartitionsAreConvexAndComplete()
+{
+    QFETCH(QPolygonF, polygon);
+    QFETCH(int, method);
+    const ConvexPartition partition =
+        convexPartition(polygon, -1.0, ConvexPartition::Method(method));
+    QCOMPARE(int(partition.method), method);
+    verifyPartition(polygon, partition);
+}
+
+void TestWarpMeanValue::verifyPartition(const QPolygonF &polygon, const ConvexPartition &partition)
+{
     const int n = int(polygon.size());
     const double size = diagonal(polygon);
     QVector<int> uses(n, 0);   // how often each vertex is a corner of a piece
@@ -889,7 +917,12 @@ void TestWarpMeanValue::writesPicture()
     if (file.isEmpty())
         QSKIP("set CALLIPACK_WARP_PICTURE=<file.png> to draw the warp");
     const QVector<QPolygonF> a = glyph(U'a');
-    const QPolygonF region = bean();
+    // CALLIPACK_WARP_PICTURE_REGION=l|comb|ellipse draws another region than the bean.
+    const QString which = qEnvironmentVariable("CALLIPACK_WARP_PICTURE_REGION");
+    const QPolygonF region = which == QLatin1String("l")         ? sampleByArcLength(lShape(250), 300)
+                             : which == QLatin1String("comb")    ? sampleByArcLength(comb(), 300)
+                             : which == QLatin1String("ellipse") ? ellipse(QPointF(0, 0), 120, 70, 90)
+                                                                 : bean();
     const MeanValueWarpPlan warpPlan({a, region, 100}, {});
     int best = 0;
     double bestResidual = std::numeric_limits<double>::infinity();
@@ -907,6 +940,9 @@ void TestWarpMeanValue::writesPicture()
     // partition carried onto the hull, (d) the warped letter in the region.
     const double glyphScale = 280.0; // px per em in panels (a) and (c)
     const QPointF glyphOffset(40, 260);
+    const QRectF regionBox = region.boundingRect();
+    const double regionScale = std::min(520.0 / regionBox.width(), 300.0 / regionBox.height());
+    const QPointF regionOffset = QPointF(300, 185) - regionBox.center() * regionScale;
     QImage image(1200, 700, QImage::Format_RGB32);
     image.fill(Qt::white);
     QPainter painter(&image);
@@ -927,8 +963,8 @@ void TestWarpMeanValue::writesPicture()
         painter.drawText(panelOffset + QPointF(10, 20),
                          QStringLiteral("(%1)").arg(QChar(u'a' + panel)));
         const bool glyphSpace = panel == 0 || panel == 2;
-        const QPointF offset = glyphSpace ? panelOffset + glyphOffset : panelOffset + QPointF(50, -30);
-        const double scale = glyphSpace ? glyphScale : 1.0;
+        const QPointF offset = glyphSpace ? panelOffset + glyphOffset : panelOffset + regionOffset;
+        const double scale = glyphSpace ? glyphScale : regionScale;
         if (panel == 1 || panel == 2 || panel == 3)
             for (int p = 0; p < pieces; ++p) {
                 const QPolygonF piece = panel == 2 ? warpPlan.hullPiece(p, best) : warpPlan.regionPiece(p);
@@ -958,7 +994,7 @@ void TestWarpMeanValue::writesPicture()
             painter.drawEllipse(p * scale + offset, 1.8, 1.8);
     }
     painter.setPen(Qt::black);
-    painter.drawText(QPointF(610, 690), QStringLiteral("shift %1 of %2, %3 pieces (%4), A_w/A_r = %5%6")
+    painter.drawText(QPointF(640, 370), QStringLiteral("shift %1 of %2, %3 pieces (%4), A_w/A_r = %5%6")
                                           .arg(best).arg(warpPlan.shiftCount()).arg(pieces)
                                           .arg(QLatin1String(methodName(warpPlan.partition().method)))
                                           .arg(out.warpedArea / out.regionArea, 0, 'f', 3)
