@@ -89,16 +89,24 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
             throw StageError(QStringLiteral("the warper offers no correspondence"));
         const WarpOutput first = plan->warp(0);
         const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
+        // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
+        // term sees well; such shifts are taken only when every shift folds.
         MatchCosts best;
         int bestShift = -1;
+        bool bestFolded = true;
         for (int k = 0; k < shifts; ++k) {
             if ((k & 15) == 0)
                 progress.checkCanceled();
             const WarpOutput out = k == 0 ? first : plan->warp(k);
+            if (out.folded && !bestFolded)
+                continue;
             const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
-            if (std::isfinite(c.total) && (bestShift < 0 || c.total < best.total)) {
+            if (!std::isfinite(c.total))
+                continue;
+            if (bestShift < 0 || (bestFolded && !out.folded) || c.total < best.total) {
                 best = c;
                 bestShift = k;
+                bestFolded = out.folded;
             }
         }
         if (bestShift < 0)
