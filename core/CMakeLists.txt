@@ -52,6 +52,8 @@ target_sources(callipack-core PRIVATE
   # io
   include/callipack/io/image_io.h
   src/io/json_reader.h
+  src/io/path_text.h
+  src/io/path_text.cpp
   include/callipack/io/project_file.h
   include/callipack/io/drawing.h
   include/callipack/io/svg_writer.h

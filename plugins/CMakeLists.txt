@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One folder per plugin, named <stage>-<method>; each builds with callipack_add_plugin().
 add_subdirectory(match-shapecontext)
+add_subdirectory(segment-grabcut)
+add_subdirectory(segment-lazysnapping)
 add_subdirectory(style-solid)
 add_subdirectory(subdivide-levelset)
 add_subdirectory(warp-meanvalue)

@@ -16,6 +16,7 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -46,19 +47,6 @@ std::optional<int> requirePlugins(const Context &context, const QString &subcomm
     return std::nullopt;
 }
 
-/// The stage drivers arrive with the issues that bring their plugins (subdivision, warping and
-/// matching, segmentation); until then a build that somehow has the plugin says so plainly.
-int notYetDriven(const QString &subcommand)
-{
-    return fail(ExitFailure, subcommand + QStringLiteral(": this version of callipack-cli cannot drive the stage yet"));
-}
-
-QCommandLineOption valueOption(const QString &name, const QString &description, const QString &valueName,
-                               const QString &defaultValue = QString())
-{
-    return QCommandLineOption(name, description, valueName, defaultValue);
-}
-
 QString segmenterId(const QString &method)
 {
     if (method == QLatin1String("lazy-snapping"))
@@ -69,28 +57,6 @@ QString segmenterId(const QString &method)
 }
 
 } // namespace
-
-int runSegment(Context &context)
-{
-    QCommandLineParser parser;
-    parser.addOptions({
-        valueOption(QStringLiteral("image"), QStringLiteral("The photo."), QStringLiteral("PHOTO")),
-        valueOption(QStringLiteral("fg-strokes"), QStringLiteral("Foreground strokes: non-zero pixels are marked."), QStringLiteral("FG.png")),
-        valueOption(QStringLiteral("bg-strokes"), QStringLiteral("Background strokes: non-zero pixels are marked."), QStringLiteral("BG.png")),
-        valueOption(QStringLiteral("method"), QStringLiteral("lazy-snapping (default), grabcut, or a segmenter plugin id."), QStringLiteral("METHOD"), QStringLiteral("lazy-snapping")),
-        valueOption(QStringLiteral("blur"), QStringLiteral("Gaussian blur sigma in pixels."), QStringLiteral("SIGMA")),
-        valueOption(QStringLiteral("threshold"), QStringLiteral("Threshold 0-255."), QStringLiteral("T")),
-        valueOption(QStringLiteral("param"), QStringLiteral("A plugin parameter (repeatable)."), QStringLiteral("name=value")),
-        valueOption(QStringLiteral("out"), QStringLiteral("The container mask to write (PNG, black object on white)."), QStringLiteral("MASK.png")),
-        valueOption(QStringLiteral("project"), QStringLiteral("Also write a project file."), QStringLiteral("P.callipack")),
-    });
-    if (auto exit = parseOrExit(parser, context, QStringLiteral("Extracts a container from a photo and strokes (§3.1).")))
-        return *exit;
-    if (auto exit = requirePlugins(context, QStringLiteral("segment"),
-                                   {{plugins::Stage::Segmenter, segmenterId(parser.value(QStringLiteral("method")))}}))
-        return *exit;
-    return notYetDriven(QStringLiteral("segment"));
-}
 
 namespace {
 
@@ -181,6 +147,133 @@ bool guarded(const QString &what, QString *error, F &&f)
 
 } // namespace
 
+namespace {
+
+/// The options that give a container from a photo and strokes: `segment`'s, and `pack`'s in
+/// place of --container.
+struct PhotoOptions {
+    QCommandLineOption image{QStringLiteral("image"), QStringLiteral("The photo."), QStringLiteral("PHOTO")};
+    QCommandLineOption foreground{QStringLiteral("fg-strokes"), QStringLiteral("Foreground strokes, an image of the photo's size: non-zero pixels are marked."), QStringLiteral("FG.png")};
+    QCommandLineOption background{QStringLiteral("bg-strokes"), QStringLiteral("Background strokes, an image of the photo's size: non-zero pixels are marked."), QStringLiteral("BG.png")};
+    QCommandLineOption method{QStringLiteral("method"), QStringLiteral("lazy-snapping (default), grabcut, or a segmenter plugin id."), QStringLiteral("METHOD"), QStringLiteral("lazy-snapping")};
+    QCommandLineOption blur{QStringLiteral("blur"), QStringLiteral("Gaussian blur of the object, sigma in pixels, 0-100 (default 2)."), QStringLiteral("SIGMA"), QString::number(model::ContainerSettings().blurSigma)};
+    QCommandLineOption threshold{QStringLiteral("threshold"), QStringLiteral("Blurred object values at or above it are inside, 1-255 (default 128; lower grows the shape)."), QStringLiteral("T"), QString::number(model::ContainerSettings().threshold)};
+
+    void addTo(QCommandLineParser &parser) const { parser.addOptions({image, foreground, background, method, blur, threshold}); }
+};
+
+/// A stroke image as a Grayscale8 mask: 255 where any colour channel of an opaque pixel is
+/// non-zero. Refuses images of another size than the photo's.
+std::optional<QImage> readStrokes(const QString &fileName, const QSize &photoSize, const char *what, QString *error)
+{
+    const std::optional<QImage> image = io::readImage(fileName, error);
+    if (!image)
+        return std::nullopt;
+    if (image->size() != photoSize) {
+        *error = QStringLiteral("%1: the %2 strokes are %3×%4 pixels but the photo is %5×%6")
+                     .arg(fileName, QLatin1String(what)).arg(image->width()).arg(image->height())
+                     .arg(photoSize.width()).arg(photoSize.height());
+        return std::nullopt;
+    }
+    const QImage argb = image->convertToFormat(QImage::Format_ARGB32);
+    QImage mask(argb.size(), QImage::Format_Grayscale8);
+    for (int y = 0; y < argb.height(); ++y) {
+        const QRgb *src = reinterpret_cast<const QRgb *>(argb.constScanLine(y));
+        uchar *dst = mask.scanLine(y);
+        for (int x = 0; x < argb.width(); ++x)
+            dst[x] = (qAlpha(src[x]) >= 128 && (src[x] & 0xffffff) != 0) ? 255 : 0;
+    }
+    return mask;
+}
+
+/// §3.1 from the command line: reads the photo and strokes, runs the segmenter and derives the
+/// container (blur, threshold) into data (photo, object mask, settings, container; the strokes
+/// stay images and are not stored). nullopt on success, else the exit code, the error printed.
+std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser &parser, const PhotoOptions &options,
+                                const QString &method, const QVariantMap &parameters, const QString &subcommand,
+                                model::ProjectData &data)
+{
+    bool ok = false;
+    const double sigma = parser.value(options.blur).toDouble(&ok);
+    if (!ok || !std::isfinite(sigma) || sigma < 0.0 || sigma > 100.0)
+        return fail(ExitUsage, subcommand + QStringLiteral(": --blur must be a number in [0, 100]"));
+    const int threshold = parser.value(options.threshold).toInt(&ok);
+    if (!ok || threshold < 1 || threshold > 255)
+        return fail(ExitUsage, subcommand + QStringLiteral(": --threshold must be an integer in [1, 255]"));
+    QString error;
+    const std::optional<QImage> photo = io::readImage(parser.value(options.image), &error);
+    if (!photo)
+        return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
+    stages::SegmentationInput input;
+    input.photo = model::normalizedPhoto(*photo);
+    const std::optional<QImage> fg = readStrokes(parser.value(options.foreground), input.photo.size(), "foreground", &error);
+    if (!fg)
+        return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
+    const std::optional<QImage> bg = readStrokes(parser.value(options.background), input.photo.size(), "background", &error);
+    if (!bg)
+        return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
+    input.foreground = *fg;
+    input.background = *bg;
+    QImage object;
+    stages::SimpleProgress progress;
+    if (!guarded(subcommand + QStringLiteral(": ") + method, &error,
+                 [&] { object = context.registry.segmenter(method)->segment(input, parameters, progress); }))
+        return fail(ExitFailure, error);
+    if (object.size() != input.photo.size())
+        return fail(ExitFailure, QStringLiteral("%1: %2 returned a mask of the wrong size").arg(subcommand, method));
+    data.sourceImage = input.photo;
+    data.objectMask = object.convertToFormat(QImage::Format_Grayscale8);
+    data.containerSettings.blurSigma = sigma;
+    data.containerSettings.threshold = threshold;
+    data.container = io::containerFromObjectMask(data.objectMask, sigma, threshold);
+    if (io::insidePixelCount(data.container) == 0)
+        return fail(ExitFailure, QStringLiteral("%1: the container is empty (the object vanishes at --blur %2 --threshold %3)")
+                                     .arg(subcommand).arg(sigma).arg(threshold));
+    return std::nullopt;
+}
+
+} // namespace
+
+int runSegment(Context &context)
+{
+    QCommandLineParser parser;
+    const PhotoOptions photo;
+    photo.addTo(parser);
+    const QCommandLineOption paramOpt(QStringLiteral("param"), QStringLiteral("A segmenter parameter, name=value (repeatable); see `callipack-cli plugins`."), QStringLiteral("name=value"));
+    const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("The container mask to write (8-bit PNG, black object on white)."), QStringLiteral("MASK.png"));
+    const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write a project with the photo, object mask, container settings and container."), QStringLiteral("P.callipack"));
+    parser.addOptions({paramOpt, outOpt, projectOpt});
+    if (auto exit = parseOrExit(parser, context, QStringLiteral("Extracts a container from a photo and strokes (§3.1).")))
+        return *exit;
+    const QString method = segmenterId(parser.value(photo.method));
+    if (auto exit = requirePlugins(context, QStringLiteral("segment"), {{plugins::Stage::Segmenter, method}}))
+        return *exit;
+    if (!parser.isSet(photo.image) || !parser.isSet(photo.foreground) || !parser.isSet(photo.background) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("segment: --image, --fg-strokes, --bg-strokes and --out are required"));
+    QString error;
+    const std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), method, &error);
+    if (!given)
+        return fail(ExitUsage, QStringLiteral("segment: ") + error);
+    if (!onlyKnownPlugins(*given, {method}, &error))
+        return fail(ExitUsage, QStringLiteral("segment: ") + error);
+    const std::optional<QVariantMap> parameters = resolveParameters(context, method, *given, &error);
+    if (!parameters)
+        return fail(ExitUsage, QStringLiteral("segment: ") + error);
+    model::ProjectData data;
+    if (!given->value(method).isEmpty())
+        data.stageParameters.insert(method, given->value(method));
+    if (const std::optional<int> exit = segmentPhoto(context, parser, photo, method, *parameters,
+                                                     QStringLiteral("segment"), data))
+        return *exit;
+    // Everything is computed; write the mask last so that its presence means success.
+    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
+        return fail(ExitFailure, error);
+    if (!io::writeImage(data.container, parser.value(outOpt), &error))
+        return fail(ExitFailure, error);
+    QTextStream(stdout) << QFileInfo(parser.value(outOpt)).absoluteFilePath() << '\n';
+    return ExitOk;
+}
+
 int runSubdivide(Context &context)
 {
     QCommandLineParser parser;
@@ -194,7 +287,10 @@ int runSubdivide(Context &context)
     const QCommandLineOption labelsOpt(QStringLiteral("labels"), QStringLiteral("Also write the label image: 16-bit PNG, 0 = no letter, i + 1 = letter i."), QStringLiteral("labels.png"));
     const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write a project with the container, letters and subregions."), QStringLiteral("P.callipack"));
     const QCommandLineOption seedsOutOpt(QStringLiteral("seeds-out"), QStringLiteral("Also write the final seeds (JSON)."), QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt});
+    const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
+                                            QStringLiteral("Forced-cluster and exclusion curves: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]}, …]."),
+                                            QStringLiteral("FILE"));
+    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a word (§3.2).")))
         return *exit;
     const QString method = parser.value(methodOpt);
@@ -227,6 +323,15 @@ int runSubdivide(Context &context)
     data.letters = *letters;
     if (parser.isSet(seedsOpt) && !applySeedsFile(parser.value(seedsOpt), data.letters, &error))
         return fail(ExitFailure, error);
+    if (parser.isSet(constraintsOpt)) {
+        QFile file(parser.value(constraintsOpt));
+        if (!file.open(QIODevice::ReadOnly))
+            return fail(ExitFailure, QStringLiteral("%1: cannot open (%2)").arg(file.fileName(), file.errorString()));
+        const std::optional<QVector<model::ConstraintCurve>> curves = io::parseConstraints(file.readAll(), &error);
+        if (!curves)
+            return fail(ExitFailure, file.fileName() + QStringLiteral(": ") + error);
+        data.constraints = *curves;
+    }
     const std::optional<QVector<QPainterPath>> shapes = geometry::letterShapes(data, glyphs, &error);
     if (!shapes)
         return fail(ExitFailure, error);

@@ -65,6 +65,8 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
                              .arg(options.matchPoints));
     if (!(options.maxEdgeFraction > 0.0) || !std::isfinite(options.maxEdgeFraction))
         throw StageError(QStringLiteral("warp-meanvalue: \"maxEdge\" must be a positive number"));
+    if (!(options.smoothingFraction >= 0.0) || !std::isfinite(options.smoothingFraction))
+        throw StageError(QStringLiteral("warp-meanvalue: \"smoothing\" must be 0 or more"));
 
     // The glyph: its contours without repeated points, and its convex hull C_i.
     QPolygonF allGlyphPoints;
@@ -134,6 +136,8 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     const QVector<QPolygonF> dense = densified(contours, options.maxEdgeFraction * hullDiagonal);
     const QPolygonF matchPoints = pointsAlongContours(contours, options.matchPoints);
     preparePoints(dense, matchPoints);
+    if (options.smoothingFraction > 0.0)
+        prepareSmoothing(dense, options.smoothingFraction * hullDiagonal);
 
     const QVector<int> depths = geometry::nestingDepths(dense);
     for (int c = 0; c < int(dense.size()); ++c) {
@@ -341,6 +345,59 @@ void MeanValueWarpPlan::preparePoints(const QVector<QPolygonF> &contours,
     }
 }
 
+void MeanValueWarpPlan::prepareSmoothing(const QVector<QPolygonF> &contours, double sigma)
+{
+    // Gaussian weights over the arc length s of the original contour, truncated at 3σ and
+    // normalised per point; a contour shorter than the window wraps round (each neighbour
+    // counted once per side). Points on C_i keep their own displacement only.
+    m_smoothBegin.assign(1, 0);
+    int offset = 0;
+    for (const QPolygonF &contour : contours) {
+        const int size = int(contour.size());
+        std::vector<double> s(size_t(size) + 1, 0.0);
+        for (int i = 0; i < size; ++i)
+            s[size_t(i) + 1] = s[size_t(i)] + QLineF(contour[i], contour[(i + 1) % size]).length();
+        const double length = s[size_t(size)];
+        const double reach = std::min(3.0 * sigma, 0.5 * length);
+        for (int i = 0; i < size; ++i) {
+            const int self = offset + i;
+            if (m_boundaryEdge[size_t(self)] >= 0 || !(reach > 0.0)) {
+                m_smoothIndex.push_back(self);
+                m_smoothWeight.push_back(1.0);
+                m_smoothBegin.push_back(int(m_smoothIndex.size()));
+                continue;
+            }
+            const size_t begin = m_smoothWeight.size();
+            double total = 0.0;
+            auto add = [&](int j, double distance) {
+                const double w = std::exp(-0.5 * (distance / sigma) * (distance / sigma));
+                m_smoothIndex.push_back(offset + j);
+                m_smoothWeight.push_back(w);
+                total += w;
+            };
+            add(i, 0.0);
+            for (int step = 1; step < size; ++step) { // forwards
+                const int j = (i + step) % size;
+                const double d = j > i ? s[size_t(j)] - s[size_t(i)] : length - s[size_t(i)] + s[size_t(j)];
+                if (d > reach)
+                    break;
+                add(j, d);
+            }
+            for (int step = 1; step < size; ++step) { // backwards
+                const int j = wrap(i - step, size);
+                const double d = j < i ? s[size_t(i)] - s[size_t(j)] : length - s[size_t(j)] + s[size_t(i)];
+                if (d >= reach)
+                    break;
+                add(j, d);
+            }
+            for (size_t t = begin; t < m_smoothWeight.size(); ++t)
+                m_smoothWeight[t] /= total;
+            m_smoothBegin.push_back(int(m_smoothIndex.size()));
+        }
+        offset += size;
+    }
+}
+
 QPolygonF MeanValueWarpPlan::regionPiece(int piece) const
 {
     QPolygonF polygon;
@@ -533,6 +590,29 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
             output.sourcePoints.append(QPointF(m_px[size_t(i)], m_py[size_t(i)]));
             output.warpedPoints.append(w);
         }
+    }
+
+    if (!m_smoothBegin.empty()) {
+        // Smooth the displacement along each contour (see the class comment).
+        const size_t contourPoints = static_cast<size_t>(m_contourPoints);
+        std::vector<double> dx(contourPoints), dy(contourPoints);
+        for (int c = 0, i = 0; c < int(output.outline.size()); ++c)
+            for (const QPointF &w : std::as_const(output.outline[c])) {
+                dx[size_t(i)] = w.x() - m_px[size_t(i)];
+                dy[size_t(i)] = w.y() - m_py[size_t(i)];
+                ++i;
+            }
+        for (int c = 0, i = 0; c < int(output.outline.size()); ++c)
+            for (QPointF &w : output.outline[c]) {
+                double sx = 0.0, sy = 0.0;
+                for (int t = m_smoothBegin[size_t(i)]; t < m_smoothBegin[size_t(i) + 1]; ++t) {
+                    const double weight = m_smoothWeight[size_t(t)];
+                    sx += weight * dx[size_t(m_smoothIndex[size_t(t)])];
+                    sy += weight * dy[size_t(m_smoothIndex[size_t(t)])];
+                }
+                w = QPointF(m_px[size_t(i)] + sx, m_py[size_t(i)] + sy);
+                ++i;
+            }
     }
 
     // A_w: the odd-even area, each contour's signed area turned into ink (+) or counter (−) by

@@ -15,6 +15,10 @@ namespace callipack::warp {
 struct PlanOptions {
     int matchPoints = 100;        ///< how many v_i along the glyph's outline
     double maxEdgeFraction = 0.02; ///< glyph edges longer than this × hull diagonal are split
+    /// σ of the Gaussian, as a fraction of the hull's diagonal, with which the outline's
+    /// displacement w − v is smoothed along each contour (in the original's arc length); 0
+    /// draws the piecewise map as it is. See MeanValueWarpPlan.
+    double smoothingFraction = 0.0;
 };
 
 /// The warps of one glyph into one region (Xu & Kaplan 2007, §3.3), one per cyclic shift.
@@ -25,6 +29,14 @@ struct PlanOptions {
 /// (j + k) mod n. R_i's sample polygon is cut into convex pieces once (Greene); the same index
 /// lists, shifted by −k, cut C_i's sample polygon into convex pieces that tile it, and every glyph
 /// point is carried from its hull piece to the region piece by mean value coordinates.
+///
+/// The piecewise map is continuous but its derivative jumps across every diagonal, which draws
+/// a visible corner where a smooth stroke crosses from one piece into the next (the paper
+/// leaves this open). With a positive smoothingFraction the drawn outline is v_i + G∗(w − v)_i:
+/// the displacement, not the point, is filtered with a Gaussian along the contour, so the
+/// glyph's own corners and curves stay as they are and only the warp's kinks are rounded.
+/// Points on C_i stay pinned to R_i's boundary. The match points (warpedPoints) are the
+/// unsmoothed map, so the energy of §3.4 measures the paper's warp.
 ///
 /// Everything that does not depend on k is computed in the constructor: the pieces, each glyph
 /// point's distances to all hull samples and the tan(α/2) of every hull sample edge seen from
@@ -81,6 +93,7 @@ private:
     void buildPieces();
     void buildShifts();
     void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
+    void prepareSmoothing(const QVector<QPolygonF> &contours, double sigma);
     int locate(double px, double py, int start, const double *lines) const;
     QPointF warpInterior(int point, int piece, int shift, const double *lines,
                          std::vector<double> &tangents) const;
@@ -112,6 +125,13 @@ private:
     std::vector<int> m_interior;     ///< row of a point off the boundary in m_tan / m_invR, or −1
     std::vector<double> m_tan;       ///< per such point: n + 1 values, tan(α_h/2) for edges −1 … n−1
     std::vector<double> m_invR;      ///< per such point: n values, 1/|hull sample h − p|
+
+    // The displacement filter of the outline (empty: none). Contour point i's smoothed
+    // displacement is Σ m_smoothWeight[t] · d[m_smoothIndex[t]] for t in
+    // [m_smoothBegin[i], m_smoothBegin[i + 1]).
+    std::vector<int> m_smoothBegin;
+    std::vector<int> m_smoothIndex;
+    std::vector<double> m_smoothWeight;
 };
 
 } // namespace callipack::warp

@@ -30,6 +30,15 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"maxEdge\" must be a number in [0.001, 1], "
                                "not \"%1\"").arg(value.toString()));
     }
+    if (parameters.contains(QStringLiteral("smoothing"))) {
+        const QVariant value = parameters.value(QStringLiteral("smoothing"));
+        options.smoothingFraction = value.toDouble(&ok);
+        if (!ok || !std::isfinite(options.smoothingFraction) || options.smoothingFraction < 0.0
+            || options.smoothingFraction > 0.2)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"smoothing\" must be a number in [0, 0.2], "
+                               "not \"%1\"").arg(value.toString()));
+    }
     return std::make_unique<MeanValueWarpPlan>(input, options);
 }
 

@@ -24,6 +24,7 @@ private Q_SLOTS:
     void documentStructure();
     void layersAreOptional();
     void rendersInRsvgConvert();
+    void excludedPartIsDrawnSolid();
 };
 
 void tst_SvgWriter::pathData_data()
@@ -128,6 +129,19 @@ void tst_SvgWriter::rendersInRsvgConvert()
     QVERIFY(grey(1, 1) > 250);                  // background outside the container
     QVERIFY(grey(40, 24) < 60);                 // the stroked glyph
     QVERIFY(grey(44, 24) > 180);                // between its strokes
+}
+
+void tst_SvgWriter::excludedPartIsDrawnSolid()
+{
+    // Fig. 6: the container inside an exclusion curve takes no letter and is drawn as ink.
+    io::Drawing d = tests::sampleDrawing();
+    d.excluded.addRect(50, 30, 8, 8);
+    QByteArray svg = io::svgDocument(d, io::SvgOptions());
+    QVERIFY(svg.contains("class=\"excluded\""));
+    QVERIFY(svg.indexOf("id=\"excluded\"") < svg.indexOf("id=\"glyphs\""));
+    io::SvgOptions noGlyphs;
+    noGlyphs.layers.glyphs = false;
+    QVERIFY(!io::svgDocument(d, noGlyphs).contains("class=\"excluded\""));
 }
 
 QTEST_GUILESS_MAIN(tst_SvgWriter)

@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/io/container_image.h>
 
+#include <QPainter>
+#include <QPen>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace callipack::io {
 
 std::optional<InsideMode> insideModeFromString(const QString &text)
@@ -101,6 +108,113 @@ qint64 insidePixelCount(const QImage &container)
             n += row[x] == 0;
     }
     return n;
+}
+
+} // namespace callipack::io
+
+namespace callipack::io {
+
+namespace {
+
+/// Normalised 1-D Gaussian taps, radius ceil(3 sigma).
+std::vector<float> gaussianKernel(double sigma)
+{
+    const int radius = std::max(1, int(std::ceil(3.0 * sigma)));
+    std::vector<float> k(size_t(2 * radius + 1));
+    double sum = 0.0;
+    for (int i = -radius; i <= radius; ++i) {
+        const double v = std::exp(-0.5 * double(i) * i / (sigma * sigma));
+        k[size_t(i + radius)] = float(v);
+        sum += v;
+    }
+    for (float &v : k)
+        v = float(v / sum);
+    return k;
+}
+
+} // namespace
+
+QImage containerFromObjectMask(const QImage &objectMask, double sigma, int threshold)
+{
+    if (objectMask.isNull())
+        return {};
+    const QImage mask = objectMask.convertToFormat(QImage::Format_Grayscale8);
+    const int w = mask.width();
+    const int h = mask.height();
+    threshold = std::clamp(threshold, 1, 255);
+    sigma = std::isfinite(sigma) ? std::clamp(sigma, 0.0, 256.0) : 0.0;
+
+    QImage out(w, h, QImage::Format_Grayscale8);
+    if (sigma < 0.05) { // no blur: the object itself
+        for (int y = 0; y < h; ++y) {
+            const uchar *m = mask.constScanLine(y);
+            uchar *o = out.scanLine(y);
+            for (int x = 0; x < w; ++x)
+                o[x] = (m[x] ? 255 : 0) >= threshold ? 0 : 255;
+        }
+        return out;
+    }
+    // Separable blur of the 0/255 object; outside the image counts as background (edge pixels
+    // are not replicated, so an object touching the border is not extended beyond it).
+    const std::vector<float> k = gaussianKernel(sigma);
+    const int r = int(k.size() / 2);
+    std::vector<float> horizontal(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y) {
+        const uchar *m = mask.constScanLine(y);
+        float *dst = horizontal.data() + size_t(y) * size_t(w);
+        for (int x = 0; x < w; ++x) {
+            float acc = 0.0f;
+            const int lo = std::max(0, x - r);
+            const int hi = std::min(w - 1, x + r);
+            for (int xx = lo; xx <= hi; ++xx)
+                if (m[xx])
+                    acc += k[size_t(xx - x + r)];
+            dst[x] = acc * 255.0f;
+        }
+    }
+    std::vector<float> column(static_cast<size_t>(w));
+    for (int y = 0; y < h; ++y) {
+        std::fill(column.begin(), column.end(), 0.0f);
+        const int lo = std::max(0, y - r);
+        const int hi = std::min(h - 1, y + r);
+        for (int yy = lo; yy <= hi; ++yy) {
+            const float weight = k[size_t(yy - y + r)];
+            const float *src = horizontal.data() + size_t(yy) * size_t(w);
+            for (int x = 0; x < w; ++x)
+                column[size_t(x)] += weight * src[x];
+        }
+        uchar *o = out.scanLine(y);
+        for (int x = 0; x < w; ++x)
+            o[x] = std::lround(column[size_t(x)]) >= threshold ? 0 : 255;
+    }
+    return out;
+}
+
+std::pair<QImage, QImage> strokeMasks(const QVector<model::Stroke> &strokes, const QSize &size)
+{
+    QImage fg(size, QImage::Format_Grayscale8);
+    QImage bg(size, QImage::Format_Grayscale8);
+    fg.fill(0);
+    bg.fill(0);
+    if (size.isEmpty())
+        return {fg, bg};
+    QPainter fgPainter(&fg);
+    QPainter bgPainter(&bg);
+    for (const model::Stroke &s : strokes) {
+        if (s.points.isEmpty())
+            continue;
+        QPainter &p = s.kind == model::Stroke::Kind::Foreground ? fgPainter : bgPainter;
+        const double width = std::isfinite(s.width) && s.width > 0.0 ? s.width : 1.0;
+        p.setPen(QPen(QColor(255, 255, 255), width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        p.setBrush(Qt::NoBrush);
+        if (s.points.size() == 1)
+            p.drawPoint(s.points.first());
+        else
+            p.drawPolyline(s.points);
+    }
+    fgPainter.end();
+    bgPainter.end();
+    return {fg, bg};
 }
 
 } // namespace callipack::io

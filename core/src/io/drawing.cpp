@@ -46,6 +46,32 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
                                    s.letter >= 0 && s.letter < project.letters.size() ? project.letters[s.letter].character : char32_t(0),
                                    s.path});
 
+    if (!project.container.isNull()) {
+        QImage mask(project.container.size(), QImage::Format_Grayscale8);
+        mask.fill(255);
+        QPainter p(&mask);
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(0, 0, 0));
+        bool any = false;
+        for (const ConstraintCurve &c : project.constraints) {
+            if (c.kind == ConstraintCurve::Kind::Exclusion) {
+                p.drawPolygon(c.polygon);
+                any = true;
+            }
+        }
+        p.end();
+        if (any) {
+            // Inside both: dark in the container and dark in the mask.
+            for (int y = 0; y < mask.height(); ++y) {
+                uchar *m = mask.scanLine(y);
+                const uchar *c = project.container.constScanLine(y);
+                for (int x = 0; x < mask.width(); ++x)
+                    m[x] = (m[x] == 0 && c[x] == 0) ? 0 : 255;
+            }
+            drawing.excluded = containerPath(mask);
+        }
+    }
+
     QHash<int, const WarpedGlyph *> warped;
     for (const WarpedGlyph &g : project.glyphs)
         warped.insert(g.letter, &g);
@@ -179,9 +205,16 @@ void paintDrawing(QPainter &painter, const Drawing &drawing, const DrawingLayers
             painter.strokePath(s.path, QPen(QColor(0x30, 0x70, 0xc0), 1.0));
         }
     }
-    if (layers.glyphs)
+    if (layers.glyphs) {
+        if (!drawing.excluded.isEmpty()) {
+            painter.save();
+            painter.setRenderHint(QPainter::Antialiasing, false);
+            painter.fillPath(drawing.excluded, Qt::black);
+            painter.restore();
+        }
         for (const DrawnGlyph &g : drawing.glyphs)
             stages::paintStyledPaths(painter, g.paths);
+    }
     painter.restore();
 }
 

@@ -9,20 +9,15 @@
 #include <QPainter>
 #include <QPdfWriter>
 
+#include "path_text.h"
+
 namespace callipack::io {
 
 namespace {
 
 QByteArray psNumber(double v)
 {
-    QByteArray s = QByteArray::number(v, 'f', 3);
-    while (s.endsWith('0'))
-        s.chop(1);
-    if (s.endsWith('.'))
-        s.chop(1);
-    if (s == "-0")
-        s = "0";
-    return s;
+    return detail::formatNumber(v);
 }
 
 QByteArray psColor(const QColor &c)
@@ -36,43 +31,21 @@ QByteArray psColor(const QColor &c)
 QByteArray psPath(const QPainterPath &path)
 {
     QByteArray out = "newpath\n";
-    QPointF start;
-    QPointF current;
-    bool open = false;
-    auto endSubpath = [&] {
-        if (open && current == start)
-            out += " closepath";
-        if (open)
-            out += '\n';
-        open = false;
-    };
-    for (int i = 0; i < path.elementCount(); ++i) {
-        const QPainterPath::Element e = path.elementAt(i);
-        switch (e.type) {
-        case QPainterPath::MoveToElement:
-            endSubpath();
-            out += psNumber(e.x) + ' ' + psNumber(e.y) + " m";
-            start = current = e;
-            open = true;
-            break;
-        case QPainterPath::LineToElement:
-            out += ' ' + psNumber(e.x) + ' ' + psNumber(e.y) + " l";
-            current = e;
-            break;
-        case QPainterPath::CurveToElement: {
-            const QPainterPath::Element c2 = path.elementAt(i + 1);
-            const QPainterPath::Element end = path.elementAt(i + 2);
-            out += ' ' + psNumber(e.x) + ' ' + psNumber(e.y) + ' ' + psNumber(c2.x) + ' ' + psNumber(c2.y) + ' '
-                + psNumber(end.x) + ' ' + psNumber(end.y) + " c";
-            current = end;
-            i += 2;
-            break;
-        }
-        case QPainterPath::CurveToDataElement:
-            break;
-        }
-    }
-    endSubpath();
+    bool first = true;
+    auto point = [](QPointF p) -> QByteArray { return psNumber(p.x()) + ' ' + psNumber(p.y()); };
+    detail::visitPath(path, {[&](QPointF p) {
+                                 if (!first)
+                                     out += '\n';
+                                 first = false;
+                                 out += point(p) + " m";
+                             },
+                             [&](QPointF p) { out += ' ' + point(p) + " l"; },
+                             [&](QPointF c1, QPointF c2, QPointF p) {
+                                 out += ' ' + point(c1) + ' ' + point(c2) + ' ' + point(p) + " c";
+                             },
+                             [&] { out += " closepath"; }});
+    if (!first)
+        out += '\n';
     return out;
 }
 
@@ -132,6 +105,8 @@ QByteArray postScriptDocument(const Drawing &drawing, const ExportOptions &optio
         }
     }
     if (options.layers.glyphs) {
+        if (!drawing.excluded.isEmpty())
+            out += "% excluded part of the container\n" + psColor(Qt::black) + psPath(drawing.excluded) + "fill\n";
         for (const DrawnGlyph &g : drawing.glyphs) {
             out += "% glyph " + QByteArray::number(g.letter) + '\n';
             for (const stages::StyledPath &p : g.paths)

@@ -9,18 +9,24 @@
 
 namespace callipack::io {
 
-std::optional<QVector<model::Seed>> parseSeeds(const QByteArray &json, int letterCount, QString *error)
+namespace {
+
+// The document's top-level array; throws JsonError (at `what`) for anything else.
+QJsonArray topLevelArray(const QByteArray &json, const QString &what)
 {
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
-    if (parseError.error != QJsonParseError::NoError) {
-        if (error)
-            *error = QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString());
-        return std::nullopt;
-    }
+    if (parseError.error != QJsonParseError::NoError)
+        throw detail::JsonError{QString(), QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString())};
+    return detail::readArray(doc.isArray() ? QJsonValue(doc.array()) : QJsonValue(doc.object()), what);
+}
+
+} // namespace
+
+std::optional<QVector<model::Seed>> parseSeeds(const QByteArray &json, int letterCount, QString *error)
+{
     try {
-        const QJsonArray array = detail::readArray(doc.isArray() ? QJsonValue(doc.array()) : QJsonValue(doc.object()),
-                                                   QStringLiteral("seeds"));
+        const QJsonArray array = topLevelArray(json, QStringLiteral("seeds"));
         if (array.size() != letterCount)
             throw detail::JsonError{QStringLiteral("seeds"),
                                     QStringLiteral("%1 seeds for %2 letters; give one per letter")
@@ -41,6 +47,40 @@ std::optional<QVector<model::Seed>> parseSeeds(const QByteArray &json, int lette
             seeds.append(s);
         }
         return seeds;
+    } catch (const detail::JsonError &e) {
+        if (error)
+            *error = e.text();
+        return std::nullopt;
+    }
+}
+
+std::optional<QVector<model::ConstraintCurve>> parseConstraints(const QByteArray &json, QString *error)
+{
+    try {
+        const QJsonArray array = topLevelArray(json, QStringLiteral("constraints"));
+        QVector<model::ConstraintCurve> curves;
+        for (qsizetype i = 0; i < array.size(); ++i) {
+            detail::ObjectReader o(array[i], detail::indexPath(QStringLiteral("constraints"), i));
+            model::ConstraintCurve c;
+            const QString kind = o.string(QStringLiteral("kind"));
+            if (kind == QLatin1String("forced-cluster"))
+                c.kind = model::ConstraintCurve::Kind::ForcedCluster;
+            else if (kind == QLatin1String("exclusion"))
+                c.kind = model::ConstraintCurve::Kind::Exclusion;
+            else
+                throw detail::JsonError{o.pathOf(QStringLiteral("kind")),
+                                        QStringLiteral("expected \"forced-cluster\" or \"exclusion\", found \"%1\"").arg(kind)};
+            const QJsonArray points = o.array(QStringLiteral("points"));
+            const QString path = o.pathOf(QStringLiteral("points"));
+            if (points.size() % 2 != 0 || points.size() < 6)
+                throw detail::JsonError{path, QStringLiteral("expected at least 3 x, y pairs")};
+            for (qsizetype k = 0; k < points.size(); k += 2)
+                c.polygon.append(QPointF(detail::readNumber(points[k], detail::indexPath(path, k), -1e6, 1e6),
+                                         detail::readNumber(points[k + 1], detail::indexPath(path, k + 1), -1e6, 1e6)));
+            o.finish();
+            curves.append(c);
+        }
+        return curves;
     } catch (const detail::JsonError &e) {
         if (error)
             *error = e.text();

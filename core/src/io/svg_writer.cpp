@@ -4,22 +4,11 @@
 
 #include <QXmlStreamWriter>
 
+#include "path_text.h"
+
 namespace callipack::io {
 
 namespace {
-
-QByteArray number(double v)
-{
-    // Three decimals are a thousandth of a container pixel; trailing zeros trimmed.
-    QByteArray s = QByteArray::number(v, 'f', 3);
-    while (s.endsWith('0'))
-        s.chop(1);
-    if (s.endsWith('.'))
-        s.chop(1);
-    if (s == "-0")
-        s = "0";
-    return s;
-}
 
 QString colorName(const QColor &c)
 {
@@ -31,7 +20,7 @@ void writePaintAttributes(QXmlStreamWriter &xml, const stages::StyledPath &p)
     if (p.fill.isValid()) {
         xml.writeAttribute(QStringLiteral("fill"), colorName(p.fill));
         if (p.fill.alpha() != 255)
-            xml.writeAttribute(QStringLiteral("fill-opacity"), QString::fromLatin1(number(p.fill.alphaF())));
+            xml.writeAttribute(QStringLiteral("fill-opacity"), QString::fromLatin1(detail::formatNumber(p.fill.alphaF())));
         xml.writeAttribute(QStringLiteral("fill-rule"),
                            p.path.fillRule() == Qt::OddEvenFill ? QStringLiteral("evenodd") : QStringLiteral("nonzero"));
     } else {
@@ -40,8 +29,8 @@ void writePaintAttributes(QXmlStreamWriter &xml, const stages::StyledPath &p)
     if (p.stroke.isValid()) {
         xml.writeAttribute(QStringLiteral("stroke"), colorName(p.stroke));
         if (p.stroke.alpha() != 255)
-            xml.writeAttribute(QStringLiteral("stroke-opacity"), QString::fromLatin1(number(p.stroke.alphaF())));
-        xml.writeAttribute(QStringLiteral("stroke-width"), QString::fromLatin1(number(p.strokeWidth)));
+            xml.writeAttribute(QStringLiteral("stroke-opacity"), QString::fromLatin1(detail::formatNumber(p.stroke.alphaF())));
+        xml.writeAttribute(QStringLiteral("stroke-width"), QString::fromLatin1(detail::formatNumber(p.strokeWidth)));
         xml.writeAttribute(QStringLiteral("stroke-linecap"),
                            p.cap == Qt::FlatCap ? QStringLiteral("butt")
                            : p.cap == Qt::SquareCap ? QStringLiteral("square") : QStringLiteral("round"));
@@ -65,57 +54,31 @@ void writeGlyphAttributes(QXmlStreamWriter &xml, const DrawnGlyph &g)
 
 QByteArray svgPathData(const QPainterPath &path)
 {
-    // A subpath is written closed ("Z") only when it ends where it began, so open strokes stay
-    // open.
     QByteArray d;
-    auto point = [&](double x, double y) {
-        d += number(x);
+    auto point = [&](QPointF p) {
+        d += detail::formatNumber(p.x());
         d += ' ';
-        d += number(y);
+        d += detail::formatNumber(p.y());
     };
-    QPointF start;
-    QPointF current;
-    bool open = false;
-    auto endSubpath = [&] {
-        if (open && current == start)
-            d += " Z";
-        open = false;
-    };
-    for (int i = 0; i < path.elementCount(); ++i) {
-        const QPainterPath::Element e = path.elementAt(i);
-        switch (e.type) {
-        case QPainterPath::MoveToElement:
-            endSubpath();
-            if (!d.isEmpty())
-                d += ' ';
-            d += "M ";
-            point(e.x, e.y);
-            start = current = e;
-            open = true;
-            break;
-        case QPainterPath::LineToElement:
-            d += " L ";
-            point(e.x, e.y);
-            current = e;
-            break;
-        case QPainterPath::CurveToElement: {
-            const QPainterPath::Element c2 = path.elementAt(i + 1);
-            const QPainterPath::Element end = path.elementAt(i + 2);
-            d += " C ";
-            point(e.x, e.y);
-            d += ' ';
-            point(c2.x, c2.y);
-            d += ' ';
-            point(end.x, end.y);
-            current = end;
-            i += 2;
-            break;
-        }
-        case QPainterPath::CurveToDataElement:
-            break;
-        }
-    }
-    endSubpath();
+    detail::visitPath(path, {[&](QPointF p) {
+                                 if (!d.isEmpty())
+                                     d += ' ';
+                                 d += "M ";
+                                 point(p);
+                             },
+                             [&](QPointF p) {
+                                 d += " L ";
+                                 point(p);
+                             },
+                             [&](QPointF c1, QPointF c2, QPointF p) {
+                                 d += " C ";
+                                 point(c1);
+                                 d += ' ';
+                                 point(c2);
+                                 d += ' ';
+                                 point(p);
+                             },
+                             [&] { d += " Z"; }});
     return d;
 }
 
@@ -172,6 +135,16 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
             xml.writeAttribute(QStringLiteral("fill-rule"), s.path.fillRule() == Qt::OddEvenFill ? QStringLiteral("evenodd") : QStringLiteral("nonzero"));
             xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(s.path)));
         }
+        xml.writeEndElement();
+    }
+    if (options.layers.glyphs && !drawing.excluded.isEmpty()) {
+        xml.writeStartElement(QStringLiteral("g"));
+        xml.writeAttribute(QStringLiteral("id"), QStringLiteral("excluded"));
+        xml.writeEmptyElement(QStringLiteral("path"));
+        xml.writeAttribute(QStringLiteral("class"), QStringLiteral("excluded"));
+        xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#000000"));
+        xml.writeAttribute(QStringLiteral("shape-rendering"), QStringLiteral("crispEdges"));
+        xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(drawing.excluded)));
         xml.writeEndElement();
     }
     if (options.layers.glyphs) {

@@ -42,6 +42,14 @@ QPolygonF regionPolygon(const QPainterPath &subregion, double tolerance)
     return best;
 }
 
+int correspondenceRank(bool folded, const MatchCosts &costs, double maxRotation)
+{
+    if (folded)
+        return 2;
+    // Δo = |θ|/π; a small margin so that a rotation of exactly maxRotation is admitted.
+    return costs.orientation * 3.14159265358979323846 <= maxRotation + 1e-9 ? 0 : 1;
+}
+
 namespace {
 
 struct Job {
@@ -51,6 +59,7 @@ struct Job {
     const QPolygonF *region = nullptr;
     QString error;
     bool done = false;
+    int rank = 2;                   // correspondenceRank() of the best shift
 };
 
 // The glyph in em units scaled so its size matches the region's, so that one flattening
@@ -90,29 +99,33 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         const WarpOutput first = plan->warp(0);
         const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
         // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
-        // term sees well; such shifts are taken only when every shift folds.
+        // term sees well, and one turned on its side reads as another letter or none: shifts
+        // are ranked first (correspondenceRank), and Δ decides within the best rank present.
         MatchCosts best;
         int bestShift = -1;
-        bool bestFolded = true;
+        int bestRank = 3;
         for (int k = 0; k < shifts; ++k) {
             if ((k & 15) == 0)
                 progress.checkCanceled();
             const WarpOutput out = k == 0 ? first : plan->warp(k);
-            if (out.folded && !bestFolded)
-                continue;
+            if (out.folded && bestRank < 2)
+                continue; // cannot win: skip the matcher
             const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
             if (!std::isfinite(c.total))
                 continue;
-            if (bestShift < 0 || (bestFolded && !out.folded) || c.total < best.total) {
+            static const double maxRot = qEnvironmentVariableIsSet("CPX_MAXROT") ? qEnvironmentVariable("CPX_MAXROT").toDouble() : settings.maxRotation; // TEMP
+            const int rank = correspondenceRank(out.folded, c, maxRot);
+            if (bestShift < 0 || rank < bestRank || (rank == bestRank && c.total < best.total)) {
                 best = c;
                 bestShift = k;
-                bestFolded = out.folded;
+                bestRank = rank;
             }
         }
         if (bestShift < 0)
             throw StageError(QStringLiteral("no correspondence gave a finite cost"));
         job.candidate.shift = bestShift;
         job.candidate.costs = best;
+        job.rank = bestRank;
         job.done = true;
     } catch (const Canceled &) {
         throw;
@@ -235,18 +248,24 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         g.letter = i;
         g.sampleCount = settings.samples;
         QStringList failures;
+        std::vector<std::pair<int, GlyphCandidate>> ranked;
         for (const Job &job : jobs) {
             if (job.letter != i)
                 continue;
             if (job.done)
-                g.candidates.append(job.candidate);
+                ranked.emplace_back(job.rank, job.candidate);
             else
                 failures << QStringLiteral("%1 %2: %3").arg(job.candidate.fontFamily, describeCodePoint(job.candidate.glyph), job.error);
         }
-        if (g.candidates.isEmpty())
+        if (ranked.empty())
             return setError(QStringLiteral("%1: no candidate could be warped (%2)").arg(letterLabel(project, i), failures.join(QStringLiteral("; "))));
-        std::stable_sort(g.candidates.begin(), g.candidates.end(),
-                         [](const GlyphCandidate &a, const GlyphCandidate &b) { return a.costs.total < b.costs.total; });
+        // The same ranking across candidates as across shifts: an upright unfolded candidate
+        // beats a cheaper one that had to be turned or folded.
+        std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {
+            return a.first != b.first ? a.first < b.first : a.second.costs.total < b.second.costs.total;
+        });
+        for (const auto &entry : ranked)
+            g.candidates.append(entry.second);
         g.chosen = g.candidates.first();
         QString message;
         const std::optional<WarpedGlyph> warped = warpCandidate(project, i, g.chosen, glyphs, settings, &message);

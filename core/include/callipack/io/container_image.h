@@ -2,10 +2,14 @@
 #pragma once
 #include <callipack/core_export.h>
 
+#include <callipack/model/types.h>
+
 #include <QImage>
 #include <QString>
+#include <QVector>
 
 #include <optional>
+#include <utility>
 
 namespace callipack::io {
 
@@ -27,5 +31,20 @@ CALLIPACK_CORE_EXPORT std::optional<QImage> containerFromImage(const QImage &ima
 
 /// Number of inside pixels of a model container.
 CALLIPACK_CORE_EXPORT qint64 insidePixelCount(const QImage &container);
+
+/// §3.1: the container from an unblurred object mask (Grayscale8, non-zero object). The mask
+/// (object 255, background 0) is blurred with a Gaussian of standard deviation `sigma` pixels
+/// (0 = no blur) and a pixel is inside when its blurred value is at least `threshold` (1..255):
+/// a low threshold grows the shape, a high one shrinks it, 128 keeps the boundary in place.
+/// Returns the model's container (Grayscale8, 0 inside, 255 outside) of the mask's size; a null
+/// image for a null mask. sigma is clamped to [0, 256], threshold to [1, 255].
+CALLIPACK_CORE_EXPORT QImage containerFromObjectMask(const QImage &objectMask, double sigma,
+                                                     int threshold);
+
+/// The designer's strokes rasterised: two Grayscale8 images of `size`, 255 where a foreground
+/// (first) or background (second) stroke passes, 0 elsewhere. Each stroke is its polyline drawn
+/// with its width, round caps and joins, without antialiasing; a one-point stroke is a dot.
+CALLIPACK_CORE_EXPORT std::pair<QImage, QImage> strokeMasks(const QVector<model::Stroke> &strokes,
+                                                            const QSize &size);
 
 } // namespace callipack::io

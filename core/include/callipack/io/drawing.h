@@ -42,6 +42,9 @@ struct Drawing {
     QImage container;                   ///< may be null
     QVector<DrawnSubregion> subregions;
     QVector<DrawnGlyph> glyphs;
+    /// The container inside the exclusion curves: no letter goes there, so it is drawn solid
+    /// from the container itself, in the glyph layer (§3.2, Fig. 6 and 11).
+    QPainterPath excluded;
 };
 
 /// Which layers to draw.

@@ -16,6 +16,11 @@ namespace callipack::io {
 /// *error naming the bad entry, or when the count is not `letterCount`.
 CALLIPACK_CORE_EXPORT std::optional<QVector<model::Seed>> parseSeeds(const QByteArray &json,
                                                                      int letterCount, QString *error);
+/// Parses a constraints file: `[{"kind": "forced-cluster"|"exclusion", "points": [x0, y0, x1, y1,
+/// …]}, …]`, closed polygons of at least 3 points in the container's pixel frame (§3.2, Fig. 5
+/// and 6). nullopt with *error naming the bad entry.
+CALLIPACK_CORE_EXPORT std::optional<QVector<model::ConstraintCurve>> parseConstraints(const QByteArray &json,
+                                                                                      QString *error);
 /// The seeds as such a file.
 CALLIPACK_CORE_EXPORT QByteArray serializeSeeds(const QVector<model::Seed> &seeds);
 

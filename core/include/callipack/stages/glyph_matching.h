@@ -27,7 +27,18 @@ struct MatchSettings {
     int samples = 100;              ///< n, points on C_i and R_i (§3.3: 100 is adequate)
     double flattenTolerance = 0.25; ///< px: curves of glyphs and subregions become polylines
     int threads = 0;                ///< 0: one per core
+    /// Legibility gate on the rotation θ of the least-squares rigid fit (Δo = |θ|/π): shifts
+    /// and candidates turned by more than this many radians are taken only when no unfolded one
+    /// within it exists, so a glyph is never chosen on its side or upside down when a
+    /// near-upright correspondence exists (§3.4: "a rotated letter may turn into a different
+    /// letter entirely"). Among the admissible ones the cheapest Δ wins, as in the paper. π (or
+    /// more) turns the gate off.
+    double maxRotation = 0.25 * 3.14159265358979323846;
 };
+
+/// How a correspondence ranks before its cost (lower is better): 0 unfolded and within
+/// maxRotation, 1 unfolded but turned further, 2 folded. Δ decides only within one rank.
+CALLIPACK_CORE_EXPORT int correspondenceRank(bool folded, const model::MatchCosts &costs, double maxRotation);
 
 /// The characters tried for a letter: lower and/or upper case (one when they coincide).
 CALLIPACK_CORE_EXPORT QVector<char32_t> caseVariants(char32_t letter, bool lower, bool upper);

@@ -1,0 +1,418 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "segmentation_common.h"
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace callipack::segment {
+
+namespace {
+
+/// A stroke image as 0/255, any non-zero pixel marked.
+cv::Mat strokeMat(const QImage &image)
+{
+    const QImage grey = image.convertToFormat(QImage::Format_Grayscale8);
+    cv::Mat out(grey.height(), grey.width(), CV_8UC1);
+    for (int y = 0; y < grey.height(); ++y) {
+        const uchar *src = grey.constScanLine(y);
+        uchar *dst = out.ptr<uchar>(y);
+        for (int x = 0; x < grey.width(); ++x)
+            dst[x] = src[x] ? 255 : 0;
+    }
+    return out;
+}
+
+} // namespace
+
+SegmentationImages checkedImages(const stages::SegmentationInput &input, const QString &plugin)
+{
+    auto error = [&](const QString &message) { return stages::StageError(plugin + QStringLiteral(": ") + message); };
+    if (input.photo.isNull())
+        throw error(QStringLiteral("no photo"));
+    const QSize size = input.photo.size();
+    auto checkSize = [&](const QImage &strokes, const char *what) {
+        if (strokes.size() != size)
+            throw error(QStringLiteral("the %1 strokes are %2×%3 but the photo is %4×%5")
+                            .arg(QLatin1String(what)).arg(strokes.width()).arg(strokes.height())
+                            .arg(size.width()).arg(size.height()));
+    };
+    checkSize(input.foreground, "foreground");
+    checkSize(input.background, "background");
+
+    SegmentationImages out;
+    const QImage rgb = input.photo.convertToFormat(QImage::Format_RGB32);
+    out.photo.create(rgb.height(), rgb.width(), CV_8UC3);
+    bool oneColour = true;
+    const QRgb first = rgb.pixel(0, 0) & 0xffffff;
+    for (int y = 0; y < rgb.height(); ++y) {
+        const QRgb *src = reinterpret_cast<const QRgb *>(rgb.constScanLine(y));
+        cv::Vec3b *dst = out.photo.ptr<cv::Vec3b>(y);
+        for (int x = 0; x < rgb.width(); ++x) {
+            dst[x] = cv::Vec3b(uchar(qBlue(src[x])), uchar(qGreen(src[x])), uchar(qRed(src[x])));
+            oneColour = oneColour && (src[x] & 0xffffff) == first;
+        }
+    }
+    if (oneColour)
+        throw error(QStringLiteral("the photo is all one colour; there is nothing to tell the object from"));
+    out.foreground = strokeMat(input.foreground);
+    out.background = strokeMat(input.background);
+    const cv::Mat both = out.foreground & out.background;
+    out.foreground.setTo(0, both);
+    out.background.setTo(0, both);
+    if (cv::countNonZero(out.foreground) == 0)
+        throw error(QStringLiteral("no foreground strokes: mark some of the object"));
+    if (cv::countNonZero(out.background) == 0)
+        throw error(QStringLiteral("no background strokes: mark some of the background"));
+    return out;
+}
+
+double workingScale(const cv::Size &size, double maxPixels)
+{
+    const double pixels = double(size.width) * double(size.height);
+    return pixels <= maxPixels ? 1.0 : std::sqrt(maxPixels / pixels);
+}
+
+SegmentationImages scaledImages(const SegmentationImages &images, double scale)
+{
+    if (scale >= 1.0)
+        return images;
+    const cv::Size size(std::max(1, int(std::lround(images.photo.cols * scale))),
+                        std::max(1, int(std::lround(images.photo.rows * scale))));
+    SegmentationImages out;
+    cv::resize(images.photo, out.photo, size, 0, 0, cv::INTER_AREA);
+    cv::resize(images.foreground, out.foreground, size, 0, 0, cv::INTER_AREA);
+    cv::resize(images.background, out.background, size, 0, 0, cv::INTER_AREA);
+    // Marked wherever a stroke covers part of the working pixel, unless both do.
+    cv::Mat fg = out.foreground > out.background;
+    cv::Mat bg = out.background > out.foreground;
+    out.foreground = fg;
+    out.background = bg;
+    return out;
+}
+
+QImage toQImage(const cv::Mat &mask)
+{
+    QImage out(mask.cols, mask.rows, QImage::Format_Grayscale8);
+    for (int y = 0; y < mask.rows; ++y) {
+        const uchar *src = mask.ptr<uchar>(y);
+        uchar *dst = out.scanLine(y);
+        for (int x = 0; x < mask.cols; ++x)
+            dst[x] = src[x] ? 255 : 0;
+    }
+    return out;
+}
+
+void keepStrokedComponents(cv::Mat &mask, const cv::Mat &foreground, const cv::Mat &background,
+                           double maxHoleArea)
+{
+    cv::Mat labels;
+    const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
+    std::vector<bool> keep(size_t(n), false);
+    for (int y = 0; y < mask.rows; ++y) {
+        const int *l = labels.ptr<int>(y);
+        const uchar *f = foreground.ptr<uchar>(y);
+        for (int x = 0; x < mask.cols; ++x)
+            if (f[x] && l[x] > 0)
+                keep[size_t(l[x])] = true;
+    }
+    for (int y = 0; y < mask.rows; ++y) {
+        const int *l = labels.ptr<int>(y);
+        uchar *m = mask.ptr<uchar>(y);
+        for (int x = 0; x < mask.cols; ++x)
+            m[x] = (l[x] > 0 && keep[size_t(l[x])]) ? 255 : 0;
+    }
+    // Holes: background components (4-connected) not touching the border, small and unmarked.
+    cv::Mat holes = mask == 0;
+    cv::Mat stats, centroids;
+    const int h = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 4, CV_32S);
+    std::vector<bool> fill(size_t(h), false);
+    for (int i = 1; i < h; ++i) {
+        const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
+        const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), hh = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+        const bool border = x == 0 || y == 0 || x + w == mask.cols || y + hh == mask.rows;
+        fill[size_t(i)] = !border && stats.at<int>(i, cv::CC_STAT_AREA) <= maxHoleArea;
+    }
+    for (int y = 0; y < mask.rows; ++y) {
+        const int *l = labels.ptr<int>(y);
+        const uchar *b = background.ptr<uchar>(y);
+        for (int x = 0; x < mask.cols; ++x)
+            if (l[x] > 0 && b[x])
+                fill[size_t(l[x])] = false;
+    }
+    for (int y = 0; y < mask.rows; ++y) {
+        const int *l = labels.ptr<int>(y);
+        uchar *m = mask.ptr<uchar>(y);
+        for (int x = 0; x < mask.cols; ++x)
+            if (l[x] > 0 && fill[size_t(l[x])])
+                m[x] = 255;
+    }
+}
+
+cv::Mat strokeClusters(const cv::Mat &lab, const cv::Mat &strokes, int k, int maxSamples)
+{
+    std::vector<cv::Point> points;
+    cv::findNonZero(strokes, points);
+    const size_t stride = std::max<size_t>(1, points.size() / size_t(std::max(1, maxSamples)));
+    cv::Mat samples;
+    for (size_t i = 0; i < points.size(); i += stride) {
+        const cv::Vec3b c = lab.at<cv::Vec3b>(points[i]);
+        const float row[3] = {float(c[0]), float(c[1]), float(c[2])};
+        samples.push_back(cv::Mat(1, 3, CV_32F, const_cast<float *>(row)).clone());
+    }
+    k = std::min(k, samples.rows);
+    if (k <= 1 || samples.rows < 2) {
+        cv::Mat mean;
+        cv::reduce(samples, mean, 0, cv::REDUCE_AVG);
+        return mean;
+    }
+    cv::theRNG().state = 0x5eed5eedULL; // deterministic clusters
+    cv::Mat labels, centres;
+    cv::kmeans(samples, k, labels, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 10, 0.5),
+               1, cv::KMEANS_PP_CENTERS, centres);
+    return centres;
+}
+
+float nearestDistance(const float *colour, const cv::Mat &centres)
+{
+    float best = std::numeric_limits<float>::max();
+    for (int i = 0; i < centres.rows; ++i) {
+        const float *c = centres.ptr<float>(i);
+        const float d0 = colour[0] - c[0], d1 = colour[1] - c[1], d2 = colour[2] - c[2];
+        best = std::min(best, d0 * d0 + d1 * d1 + d2 * d2);
+    }
+    return best;
+}
+
+MinCut::MinCut(int nodes) : m_nodes(nodes), m_source(size_t(nodes), 0.0), m_sink(size_t(nodes), 0.0) {}
+
+void MinCut::addTerminal(int node, double toSource, double toSink)
+{
+    m_source[size_t(node)] += toSource;
+    m_sink[size_t(node)] += toSink;
+}
+
+void MinCut::addEdge(int a, int b, double capacity)
+{
+    if (capacity > 0.0 && a != b)
+        m_edges.push_back({a, b, capacity});
+}
+
+// Boost.Graph's edge iterators trip GCC's -Wmaybe-uninitialized in boykov_kolmogorov_max_flow.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+std::vector<bool> MinCut::solve()
+{
+    using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+    struct VertexData {
+        boost::default_color_type color;
+        long distance;
+        Traits::edge_descriptor predecessor;
+    };
+    struct EdgeData {
+        double capacity;
+        double residual;
+        Traits::edge_descriptor reverse;
+    };
+    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, VertexData, EdgeData>;
+    const int source = m_nodes;
+    const int sink = m_nodes + 1;
+    Graph g(size_t(m_nodes + 2));
+    auto link = [&](int a, int b, double ab, double ba) {
+        const auto e = boost::add_edge(a, b, g).first;
+        const auto r = boost::add_edge(b, a, g).first;
+        g[e].capacity = ab;
+        g[r].capacity = ba;
+        g[e].reverse = r;
+        g[r].reverse = e;
+    };
+    for (int i = 0; i < m_nodes; ++i) {
+        // Only the excess of one terminal weight over the other matters for the cut.
+        const double common = std::min(m_source[size_t(i)], m_sink[size_t(i)]);
+        const double s = m_source[size_t(i)] - common;
+        const double t = m_sink[size_t(i)] - common;
+        if (s > 0.0)
+            link(source, i, s, 0.0);
+        if (t > 0.0)
+            link(i, sink, t, 0.0);
+    }
+    for (const Edge &e : m_edges)
+        link(e.a, e.b, e.capacity, e.capacity);
+    boost::boykov_kolmogorov_max_flow(g, boost::get(&EdgeData::capacity, g), boost::get(&EdgeData::residual, g),
+                                      boost::get(&EdgeData::reverse, g), boost::get(&VertexData::predecessor, g),
+                                      boost::get(&VertexData::color, g), boost::get(&VertexData::distance, g),
+                                      boost::get(boost::vertex_index, g), source, sink);
+    std::vector<bool> out(static_cast<size_t>(m_nodes));
+    for (int i = 0; i < m_nodes; ++i)
+        out[size_t(i)] = g[size_t(i)].color == boost::black_color; // the source tree
+    return out;
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace {
+
+/// Refines the band pixels of one tile.
+void refineTile(const cv::Mat &bgr, cv::Mat &mask, const cv::Mat &band, const cv::Mat &foreground,
+                const cv::Mat &background, const cv::Mat &fgCentres, const cv::Mat &bgCentres,
+                const BandRefinement &settings, const cv::Rect &tile)
+{
+    // The tile plus a one-pixel frame, so that every band pixel sees its neighbours.
+    const cv::Rect frame = (tile + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, mask.cols, mask.rows);
+    cv::Mat lab;
+    cv::cvtColor(bgr(frame), lab, cv::COLOR_BGR2Lab);
+    cv::Mat index(frame.size(), CV_32S, cv::Scalar(-1));
+    int nodes = 0;
+    for (int y = tile.y; y < tile.y + tile.height; ++y)
+        for (int x = tile.x; x < tile.x + tile.width; ++x)
+            if (band.at<uchar>(y, x))
+                index.at<int>(y - frame.y, x - frame.x) = nodes++;
+    if (nodes == 0)
+        return;
+    // The mean squared colour difference of neighbours in the band normalises the smoothness.
+    static const int dx[4] = {1, 0, 1, -1}, dy[4] = {0, 1, 1, 1};
+    double sum = 0.0;
+    long count = 0;
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            if (index.at<int>(y, x) < 0)
+                continue;
+            const cv::Vec3b c = lab.at<cv::Vec3b>(y, x);
+            for (int k = 0; k < 4; ++k) {
+                const int xx = x + dx[k], yy = y + dy[k];
+                if (xx < 0 || yy < 0 || xx >= frame.width || yy >= frame.height)
+                    continue;
+                const cv::Vec3b d = lab.at<cv::Vec3b>(yy, xx);
+                const double e = cv::norm(cv::Vec3d(c) - cv::Vec3d(d), cv::NORM_L2SQR);
+                sum += e;
+                ++count;
+            }
+        }
+    const double meanDiff = count ? std::max(1.0, sum / double(count)) : 1.0;
+
+    MinCut cut(nodes);
+    for (int y = 0; y < frame.height; ++y)
+        for (int x = 0; x < frame.width; ++x) {
+            const int i = index.at<int>(y, x);
+            if (i < 0)
+                continue;
+            const int gx = x + frame.x, gy = y + frame.y;
+            if (foreground.at<uchar>(gy, gx))
+                cut.addTerminal(i, HardCapacity, 0.0);
+            else if (background.at<uchar>(gy, gx))
+                cut.addTerminal(i, 0.0, HardCapacity);
+            const cv::Vec3b c = lab.at<cv::Vec3b>(y, x);
+            const float colour[3] = {float(c[0]), float(c[1]), float(c[2])};
+            const double dF = std::sqrt(nearestDistance(colour, fgCentres));
+            const double dB = std::sqrt(nearestDistance(colour, bgCentres));
+            const double total = dF + dB > 1e-9 ? dF + dB : 1.0;
+            // Cost of labelling object is dF/(dF+dB): paid by cutting the sink link.
+            cut.addTerminal(i, dB / total, dF / total);
+            static const int nx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, ny[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+            for (int k = 0; k < 8; ++k) {
+                const int xx = x + nx[k], yy = y + ny[k];
+                if (xx < 0 || yy < 0 || xx >= frame.width || yy >= frame.height)
+                    continue;
+                const int j = index.at<int>(yy, xx);
+                if (j >= 0 && j < i)
+                    continue; // the pair was added from the other side
+                const cv::Vec3b d = lab.at<cv::Vec3b>(yy, xx);
+                const double e = cv::norm(cv::Vec3d(c) - cv::Vec3d(d), cv::NORM_L2SQR);
+                const double w = settings.lambda / (1.0 + e / meanDiff) / std::hypot(double(nx[k]), double(ny[k]));
+                if (j >= 0)
+                    cut.addEdge(i, j, w);
+                else if (mask.at<uchar>(yy + frame.y, xx + frame.x)) // fixed neighbour: object
+                    cut.addTerminal(i, w, 0.0);
+                else
+                    cut.addTerminal(i, 0.0, w);
+            }
+        }
+    const std::vector<bool> object = cut.solve();
+    for (int y = tile.y; y < tile.y + tile.height; ++y)
+        for (int x = tile.x; x < tile.x + tile.width; ++x) {
+            const int i = index.at<int>(y - frame.y, x - frame.x);
+            if (i >= 0)
+                mask.at<uchar>(y, x) = object[size_t(i)] ? 255 : 0;
+        }
+}
+
+} // namespace
+
+void refineBand(const cv::Mat &bgr, cv::Mat &mask, const cv::Mat &foreground, const cv::Mat &background,
+                const cv::Mat &fgCentres, const cv::Mat &bgCentres, const BandRefinement &settings)
+{
+    // The boundary: object pixels with a background 4-neighbour and vice versa, then widened.
+    cv::Mat eroded, dilated;
+    cv::erode(mask, eroded, cv::Mat());
+    cv::dilate(mask, dilated, cv::Mat());
+    cv::Mat band = dilated != eroded;
+    const int r = std::max(1, settings.radius);
+    cv::dilate(band, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
+    constexpr int tileSize = 1024; // bounds the graph's memory on large photos
+    for (int y = 0; y < mask.rows; y += tileSize)
+        for (int x = 0; x < mask.cols; x += tileSize) {
+            const cv::Rect tile = cv::Rect(x, y, tileSize, tileSize) & cv::Rect(0, 0, mask.cols, mask.rows);
+            if (cv::countNonZero(band(tile)) > 0)
+                refineTile(bgr, mask, band, foreground, background, fgCentres, bgCentres, settings, tile);
+        }
+}
+
+cv::Mat geodesicDistance(const cv::Mat &lab, const cv::Mat &seeds, float stepCost, int passes)
+{
+    const int w = lab.cols, h = lab.rows;
+    cv::Mat dist(h, w, CV_32F, cv::Scalar(std::numeric_limits<float>::max()));
+    dist.setTo(0.0f, seeds);
+    auto step = [&](int x, int y, int xx, int yy, float *d) {
+        const cv::Vec3b a = lab.at<cv::Vec3b>(y, x), b = lab.at<cv::Vec3b>(yy, xx);
+        const float e0 = float(a[0]) - b[0], e1 = float(a[1]) - b[1], e2 = float(a[2]) - b[2];
+        const float diagonal = (x != xx && y != yy) ? 1.41421356f : 1.0f;
+        const float c = dist.at<float>(yy, xx) + std::sqrt(e0 * e0 + e1 * e1 + e2 * e2) + stepCost * diagonal;
+        if (c < *d)
+            *d = c;
+    };
+    for (int pass = 0; pass < passes; ++pass) {
+        for (int y = 0; y < h; ++y) // forward: neighbours above and to the left
+            for (int x = 0; x < w; ++x) {
+                float *d = &dist.at<float>(y, x);
+                if (x > 0) step(x, y, x - 1, y, d);
+                if (y > 0) {
+                    step(x, y, x, y - 1, d);
+                    if (x > 0) step(x, y, x - 1, y - 1, d);
+                    if (x + 1 < w) step(x, y, x + 1, y - 1, d);
+                }
+            }
+        for (int y = h - 1; y >= 0; --y) // backward: below and to the right
+            for (int x = w - 1; x >= 0; --x) {
+                float *d = &dist.at<float>(y, x);
+                if (x + 1 < w) step(x, y, x + 1, y, d);
+                if (y + 1 < h) {
+                    step(x, y, x, y + 1, d);
+                    if (x + 1 < w) step(x, y, x + 1, y + 1, d);
+                    if (x > 0) step(x, y, x - 1, y + 1, d);
+                }
+            }
+    }
+    return dist;
+}
+
+double numberParameter(const QVariantMap &parameters, const QString &name, double fallback, double min,
+                       double max, const QString &plugin)
+{
+    if (!parameters.contains(name))
+        return fallback;
+    bool ok = false;
+    const double v = parameters.value(name).toDouble(&ok);
+    if (!ok || !std::isfinite(v) || v < min || v > max)
+        throw stages::StageError(QStringLiteral("%1: \"%2\" must be a number in [%3, %4], not \"%5\"")
+                                     .arg(plugin, name).arg(min).arg(max).arg(parameters.value(name).toString()));
+    return v;
+}
+
+} // namespace callipack::segment
