@@ -84,5 +84,30 @@ set_target_properties(callipack-core PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   OUTPUT_NAME callipack-core)
 
+# Exported as Callipack::Core, the name in-tree code uses through the alias above.
+set_target_properties(callipack-core PROPERTIES EXPORT_NAME Core)
+
+# The SDK (docs/plugin-sdk.md): the library with its development link, the public headers, and a
+# CMake package so that find_package(Callipack) gives Callipack::Core and callipack_add_plugin().
 install(TARGETS callipack-core EXPORT CallipackTargets
-  LIBRARY DESTINATION lib NAMELINK_SKIP)
+  LIBRARY DESTINATION lib
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/callipack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+set(CALLIPACK_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Callipack")
+install(EXPORT CallipackTargets NAMESPACE Callipack:: FILE CallipackTargets.cmake
+  DESTINATION "${CALLIPACK_CMAKE_INSTALL_DIR}")
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/CallipackConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/CallipackConfig.cmake"
+  INSTALL_DESTINATION "${CALLIPACK_CMAKE_INSTALL_DIR}")
+# 0.x: a minor release may change the interfaces (and bump their IIDs), so only the same minor
+# version is compatible.
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/CallipackConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/CallipackConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/CallipackConfigVersion.cmake"
+  cmake/CallipackPlugin.cmake
+  cmake/CallipackWarnings.cmake
+  DESTINATION "${CALLIPACK_CMAKE_INSTALL_DIR}")

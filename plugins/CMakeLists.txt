@@ -3,6 +3,8 @@
 add_subdirectory(match-shapecontext)
 add_subdirectory(segment-grabcut)
 add_subdirectory(segment-lazysnapping)
+add_subdirectory(style-rough)
 add_subdirectory(style-solid)
+add_subdirectory(style-streamlines)
 add_subdirectory(subdivide-levelset)
 add_subdirectory(warp-meanvalue)

@@ -216,7 +216,7 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
     input.background = *bg;
     QImage object;
     stages::SimpleProgress progress;
-    if (!guarded(subcommand + QStringLiteral(": ") + method, &error,
+    if (!guarded(subcommand, &error, // the plugin names itself in its messages
                  [&] { object = context.registry.segmenter(method)->segment(input, parameters, progress); }))
         return fail(ExitFailure, error);
     if (object.size() != input.photo.size())
@@ -395,20 +395,30 @@ int runPack(Context &context)
     const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write the project (.callipack)."), QStringLiteral("P.callipack"));
     const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs and areas; per stage its time."), QStringLiteral("R.json"));
     parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt});
+    const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
+    photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: subdivision, warping and matching, style (§3.2–§4).")))
         return *exit;
     const QString subdividerId = QStringLiteral("subdivide-levelset");
     const QString warperId = QStringLiteral("warp-meanvalue");
     const QString matcherId = QStringLiteral("match-shapecontext");
     const QString styleId = parser.value(styleOpt);
-    if (auto exit = requirePlugins(context, QStringLiteral("pack"),
-                                   {{plugins::Stage::Subdivider, subdividerId},
-                                    {plugins::Stage::Warper, warperId},
-                                    {plugins::Stage::Matcher, matcherId},
-                                    {plugins::Stage::RenderStyle, styleId}}))
+    const bool fromPhoto = parser.isSet(photo.image);
+    const QString segmenter = segmenterId(parser.value(photo.method));
+    QVector<Requirement> requirements{{plugins::Stage::Subdivider, subdividerId},
+                                      {plugins::Stage::Warper, warperId},
+                                      {plugins::Stage::Matcher, matcherId},
+                                      {plugins::Stage::RenderStyle, styleId}};
+    if (fromPhoto)
+        requirements.prepend({plugins::Stage::Segmenter, segmenter});
+    if (auto exit = requirePlugins(context, QStringLiteral("pack"), requirements))
         return *exit;
-    if (!parser.isSet(containerOpt) || !parser.isSet(textOpt) || !parser.isSet(outOpt))
-        return fail(ExitUsage, QStringLiteral("pack: --container, --text and --out are required"));
+    if (fromPhoto == parser.isSet(containerOpt))
+        return fail(ExitUsage, QStringLiteral("pack: give either --container or --image (with --fg-strokes and --bg-strokes)"));
+    if (fromPhoto && (!parser.isSet(photo.foreground) || !parser.isSet(photo.background)))
+        return fail(ExitUsage, QStringLiteral("pack: --image needs --fg-strokes and --bg-strokes"));
+    if (!parser.isSet(textOpt) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("pack: --container (or --image), --text and --out are required"));
     const QString out = parser.value(outOpt);
     if (!io::isExportFileName(out))
         return fail(ExitUsage, QStringLiteral("pack: --out must end in .svg, .pdf, .ps, .eps or .png"));
@@ -427,10 +437,12 @@ int runPack(Context &context)
     std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), QString(), &error);
     if (!given)
         return fail(ExitUsage, error);
-    const QMap<QString, QString> stageToPlugin{{QStringLiteral("subdivide"), subdividerId},
-                                               {QStringLiteral("warp"), warperId},
-                                               {QStringLiteral("match"), matcherId},
-                                               {QStringLiteral("style"), styleId}};
+    QMap<QString, QString> stageToPlugin{{QStringLiteral("subdivide"), subdividerId},
+                                         {QStringLiteral("warp"), warperId},
+                                         {QStringLiteral("match"), matcherId},
+                                         {QStringLiteral("style"), styleId}};
+    if (fromPhoto)
+        stageToPlugin.insert(QStringLiteral("segment"), segmenter);
     QMap<QString, QVariantMap> byPlugin;
     for (auto it = given->constBegin(); it != given->constEnd(); ++it) {
         QVariantMap &target = byPlugin[stageToPlugin.value(it.key(), it.key())];
@@ -476,10 +488,17 @@ int runPack(Context &context)
         clock.restart();
     };
 
-    const std::optional<QImage> container = readContainer(parser.value(containerOpt), parser.value(insideOpt), &error);
-    if (!container)
-        return fail(ExitFailure, error);
-    data.container = *container;
+    if (fromPhoto) {
+        if (const std::optional<int> exit = segmentPhoto(context, parser, photo, segmenter, parameters[segmenter],
+                                                         QStringLiteral("pack"), data))
+            return *exit;
+        lap("segment");
+    } else {
+        const std::optional<QImage> container = readContainer(parser.value(containerOpt), parser.value(insideOpt), &error);
+        if (!container)
+            return fail(ExitFailure, error);
+        data.container = *container;
+    }
     std::optional<QVector<model::Letter>> letters = lettersForWord(parser.value(textOpt), data.typefaces, glyphs, &error);
     if (!letters)
         return fail(ExitFailure, error);

@@ -153,8 +153,9 @@ void CanvasScene::rebuildGlyphs()
         QPainterPath outline = glyph.outline;
         outline.setFillRule(Qt::OddEvenFill);
         auto *item = new QGraphicsPathItem(outline, layerItem(Layer::Glyphs));
-        item->setPen(cosmeticPen(QColor(200, 30, 60), 1.5));
-        item->setBrush(Qt::NoBrush);
+        // Warped glyphs as ink, like the solid style draws them; a hairline keeps thin ones visible.
+        item->setPen(cosmeticPen(QColor(20, 20, 20), 0.5));
+        item->setBrush(QColor(20, 20, 20));
         item->setAcceptedMouseButtons(Qt::NoButton);
         m_glyphs.append(item);
     }

@@ -22,7 +22,8 @@ QImage containerOverlay(const QImage &container, ContainerLook look)
         inside = containerTintColor().rgba();
         outside = qRgba(0, 0, 0, 0);
     } else {
-        inside = qRgba(0, 0, 0, 255);
+        // The exports' look: a light container on white paper, so ink drawn on it reads.
+        inside = qRgba(0xe0, 0xe0, 0xe0, 255);
         outside = qRgba(255, 255, 255, 255);
     }
     inside = qPremultiply(inside);

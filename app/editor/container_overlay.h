@@ -8,7 +8,7 @@ namespace callipack::app {
 /// How the container layer shows the bi-level container.
 enum class ContainerLook {
     Tint,        ///< over a photo: the inside tinted, the outside left clear
-    BlackOnWhite ///< alone: the paper's black shape on white (§3.1, Fig. 2)
+    BlackOnWhite ///< alone: the shape on white paper, drawn light grey like the exports so ink reads on it
 };
 
 /// The colour the inside of the container is tinted with over a photo.

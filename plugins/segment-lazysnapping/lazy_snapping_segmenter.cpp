@@ -78,9 +78,11 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
     const double lambda = numberParameter(parameters, QStringLiteral("lambda"), 1.0, 0.0, 100.0, Plugin);
     const int bandRadius = int(numberParameter(parameters, QStringLiteral("bandRadius"), 4, 0, 30, Plugin));
     const double bandLambda = numberParameter(parameters, QStringLiteral("bandLambda"), 1.0, 0.0, 100.0, Plugin);
-    const double geodesicPrior = numberParameter(parameters, QStringLiteral("geodesicPrior"), 0.5, 0.0, 1.0, Plugin);
+    const double geodesicPrior = numberParameter(parameters, QStringLiteral("geodesicPrior"), 0.4, 0.0, 1.0, Plugin);
     const double workingPixels = numberParameter(parameters, QStringLiteral("workingPixels"), 400000, 20000, 4000000, Plugin);
     const bool keepStroked = parameters.value(QStringLiteral("keepStroked"), true).toBool();
+    const bool modelSpread = parameters.value(QStringLiteral("modelSpread"), false).toBool();
+    const int iterations = int(numberParameter(parameters, QStringLiteral("iterations"), 2, 1, 10, Plugin));
 
     progress.report(0.0, QStringLiteral("Reading the strokes"));
     SegmentationImages full = checkedImages(input, Plugin);
@@ -92,20 +94,26 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
     cv::cvtColor(work.photo, lab, cv::COLOR_BGR2Lab);
     progress.checkCanceled();
 
-    // Colour models: K-means of the stroke colours (Lazy Snapping §2.1).
-    progress.report(0.1, QStringLiteral("Clustering the stroke colours"));
-    const cv::Mat fgCentres = strokeClusters(lab, work.foreground, clusters);
-    const cv::Mat bgCentres = strokeClusters(lab, work.background, clusters);
-    progress.checkCanceled();
-
-    progress.report(0.2, QStringLiteral("Over-segmenting"));
+    progress.report(0.1, QStringLiteral("Over-segmenting"));
     cv::Mat labels;
     const int n = overSegment(work.photo, lab, step, labels);
-    cv::Mat toObject, toBackground;
-    if (geodesicPrior > 0.0) {
-        toObject = geodesicDistance(lab, work.foreground);
-        toBackground = geodesicDistance(lab, work.background);
+    const cv::Mat toObject = geodesicDistance(lab, work.foreground);
+    const cv::Mat toBackground = geodesicDistance(lab, work.background);
+    progress.checkCanceled();
+
+    // Colour models: K-means clusters (Lazy Snapping §2.1) of the stroke colours, or with
+    // `modelSpread`, of the pixels colour-geodesically nearer to each side's strokes — a few
+    // strokes rarely show all of the object's colours.
+    progress.report(0.2, QStringLiteral("Clustering the colours"));
+    cv::Mat fgSamples = work.foreground.clone();
+    cv::Mat bgSamples = work.background.clone();
+    if (modelSpread) {
+        fgSamples = (toObject < toBackground) & (work.background == 0);
+        bgSamples = (toObject >= toBackground) & (work.foreground == 0);
     }
+    cv::Mat fgCentres = strokeClusters(lab, fgSamples, clusters);
+    cv::Mat bgCentres = strokeClusters(lab, bgSamples, clusters);
+    const cv::Mat strokeFgCentres = fgCentres.clone(), strokeBgCentres = bgCentres.clone();
     progress.checkCanceled();
 
     std::vector<Region> regions(static_cast<size_t>(n));
@@ -120,10 +128,8 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
             ++r.pixels;
             r.foreground += work.foreground.at<uchar>(y, x) != 0;
             r.background += work.background.at<uchar>(y, x) != 0;
-            if (geodesicPrior > 0.0) {
-                r.toObject += toObject.at<float>(y, x);
-                r.toBackground += toBackground.at<float>(y, x);
-            }
+            r.toObject += toObject.at<float>(y, x);
+            r.toBackground += toBackground.at<float>(y, x);
             auto neighbour = [&](int m) {
                 if (m != l)
                     boundary[(quint64(std::min(l, m)) << 32) | quint64(std::max(l, m))] += 1.0;
@@ -154,42 +160,51 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
         meanDiff += colourDistance(regions[size_t(key >> 32)], regions[size_t(key & 0xffffffffu)]);
     meanDiff = boundary.empty() ? 1.0 : std::max(1.0, meanDiff / double(boundary.size()));
 
-    MinCut cut(n);
-    for (int i = 0; i < n; ++i) {
-        const Region &r = regions[size_t(i)];
-        if (r.pixels == 0)
-            continue;
-        if (r.foreground > 0 || r.background > 0) {
-            if (r.foreground >= r.background)
-                cut.addTerminal(i, HardCapacity, 0.0);
-            else
-                cut.addTerminal(i, 0.0, HardCapacity);
-            continue;
-        }
-        const float colour[3] = {float(r.colour[0]), float(r.colour[1]), float(r.colour[2])};
-        const double dF = std::sqrt(nearestDistance(colour, fgCentres));
-        const double dB = std::sqrt(nearestDistance(colour, bgCentres));
-        double objectCost = dF + dB > 1e-9 ? dF / (dF + dB) : 0.5;
-        if (geodesicPrior > 0.0) {
-            const double total = r.toObject + r.toBackground;
-            const double g = total > 1e-9 ? r.toObject / total : 0.5;
-            objectCost = (1.0 - geodesicPrior) * objectCost + geodesicPrior * g;
-        }
-        // Labelling the region object costs objectCost: paid when its sink link is cut.
-        cut.addTerminal(i, (1.0 - objectCost) * r.pixels, objectCost * r.pixels);
-    }
-    for (const auto &[key, length] : boundary) {
-        const int a = int(key >> 32), b = int(key & 0xffffffffu);
-        cut.addEdge(a, b, lambda * length / (1.0 + colourDistance(regions[size_t(a)], regions[size_t(b)]) / meanDiff));
-    }
-    progress.report(0.5, QStringLiteral("Graph cut"));
-    progress.checkCanceled();
-    const std::vector<bool> object = cut.solve();
-
     cv::Mat mask(labels.size(), CV_8UC1);
-    for (int y = 0; y < labels.rows; ++y)
-        for (int x = 0; x < labels.cols; ++x)
-            mask.at<uchar>(y, x) = object[size_t(labels.at<int>(y, x))] ? 255 : 0;
+    for (int iteration = 0; iteration < iterations; ++iteration) {
+        if (iteration > 0) { // re-estimate the colour models from the last cut, as GrabCut does
+            // The stroke clusters stay: the cut's colours are added to them, not put in their place.
+            cv::vconcat(strokeFgCentres, strokeClusters(lab, mask, clusters), fgCentres);
+            cv::vconcat(strokeBgCentres, strokeClusters(lab, mask == 0, clusters), bgCentres);
+        }
+        MinCut cut(n);
+        for (int i = 0; i < n; ++i) {
+            const Region &r = regions[size_t(i)];
+            if (r.pixels == 0)
+                continue;
+            if (r.foreground > 0 || r.background > 0) {
+                if (r.foreground >= r.background)
+                    cut.addTerminal(i, HardCapacity, 0.0);
+                else
+                    cut.addTerminal(i, 0.0, HardCapacity);
+                continue;
+            }
+            const float colour[3] = {float(r.colour[0]), float(r.colour[1]), float(r.colour[2])};
+            const double dF = std::sqrt(nearestDistance(colour, fgCentres));
+            const double dB = std::sqrt(nearestDistance(colour, bgCentres));
+            double objectCost = dF + dB > 1e-9 ? dF / (dF + dB) : 0.5;
+            if (geodesicPrior > 0.0) {
+                const double total = r.toObject + r.toBackground;
+                const double g = total > 1e-9 ? r.toObject / total : 0.5;
+                objectCost = (1.0 - geodesicPrior) * objectCost + geodesicPrior * g;
+            }
+            // Labelling the region object costs objectCost: paid when its sink link is cut.
+            cut.addTerminal(i, (1.0 - objectCost) * r.pixels, objectCost * r.pixels);
+        }
+        for (const auto &[key, length] : boundary) {
+            const int a = int(key >> 32), b = int(key & 0xffffffffu);
+            cut.addEdge(a, b, lambda * length / (1.0 + colourDistance(regions[size_t(a)], regions[size_t(b)]) / meanDiff));
+        }
+        progress.report(0.5, QStringLiteral("Graph cut"));
+        progress.checkCanceled();
+        const std::vector<bool> object = cut.solve();
+
+        for (int y = 0; y < labels.rows; ++y)
+            for (int x = 0; x < labels.cols; ++x)
+                mask.at<uchar>(y, x) = object[size_t(labels.at<int>(y, x))] ? 255 : 0;
+    if (cv::countNonZero(mask) == 0 || cv::countNonZero(mask) == int(mask.total()))
+        break; // nothing left to learn a model from
+    }
     const double holeShare = 0.002;
     if (keepStroked)
         keepStrokedComponents(mask, work.foreground, work.background, holeShare * double(mask.total()));

@@ -460,6 +460,7 @@ int MeanValueWarpPlan::locate(double px, double py, int start, const double *lin
 }
 
 QPointF MeanValueWarpPlan::warpInterior(int point, int piece, int shift, const double *lines,
+                                        const double *rx, const double *ry,
                                         std::vector<double> &tangents) const
 {
     const int n = m_n;
@@ -467,9 +468,7 @@ QPointF MeanValueWarpPlan::warpInterior(int point, int piece, int shift, const d
     const size_t row = size_t(m_interior[size_t(point)]);
     const double *tan = m_tan.data() + row * size_t(n + 1) + 1; // tan[-1] is edge n − 1
     const double *invR = m_invR.data() + row * size_t(n);
-    // Hull sample h corresponds to region sample h + shift < 2n: the region arrays are doubled.
-    const double *rx = m_rx.data() + shift;
-    const double *ry = m_ry.data() + shift;
+    // rx[h], ry[h]: where hull sample h goes (region sample h + shift).
     const Piece &p = m_pieces[size_t(piece)];
 
     // §3.3: "we apply the geometric warp of Hormann and Floater inside each convex piece": the
@@ -559,6 +558,9 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
         output.outline[c].reserve(m_contourEnd[size_t(c)] - (c > 0 ? m_contourEnd[size_t(c - 1)] : 0));
     output.sourcePoints.reserve(int(m_px.size()) - m_contourPoints);
     output.warpedPoints.reserve(int(m_px.size()) - m_contourPoints);
+    // Hull sample h goes to region sample h + shift < 2n: the region arrays are doubled.
+    const double *rx = m_rx.data() + shift;
+    const double *ry = m_ry.data() + shift;
     int piece = 0; // consecutive points mostly share a piece: start each walk at the last one
     int contour = 0;
     bool finite = true;
@@ -566,13 +568,12 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
         QPointF w;
         const int edge = m_boundaryEdge[size_t(i)];
         if (edge >= 0) {
-            const int a = edge + shift, b = edge + 1 + shift;
+            const int a = edge, b = edge + 1 < m_n ? edge + 1 : 0;
             const double t = m_boundaryT[size_t(i)];
-            w = QPointF(m_rx[size_t(a)] + t * (m_rx[size_t(b)] - m_rx[size_t(a)]),
-                        m_ry[size_t(a)] + t * (m_ry[size_t(b)] - m_ry[size_t(a)]));
+            w = QPointF(rx[a] + t * (rx[b] - rx[a]), ry[a] + t * (ry[b] - ry[a]));
         } else {
             piece = locate(m_px[size_t(i)], m_py[size_t(i)], piece, lines);
-            w = warpInterior(i, piece, shift, lines, tangents);
+            w = warpInterior(i, piece, shift, lines, rx, ry, tangents);
         }
         if (!std::isfinite(w.x()) || !std::isfinite(w.y())) {
             // Never hand out NaN: a point the weights cannot place (a degenerate hull piece)

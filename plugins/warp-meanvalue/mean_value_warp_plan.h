@@ -95,8 +95,8 @@ private:
     void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
     void prepareSmoothing(const QVector<QPolygonF> &contours, double sigma);
     int locate(double px, double py, int start, const double *lines) const;
-    QPointF warpInterior(int point, int piece, int shift, const double *lines,
-                         std::vector<double> &tangents) const;
+    QPointF warpInterior(int point, int piece, int shift, const double *lines, const double *rx,
+                         const double *ry, std::vector<double> &tangents) const;
 
     int m_n = 0;
     double m_eps = 0.0; ///< lengths in glyph space below this count as zero

@@ -24,3 +24,11 @@ add_test(NAME install_layout
           -DPREFIX=${PROJECT_BINARY_DIR}/tests/install-prefix
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(install_layout PROPERTIES LABELS "app;install" TIMEOUT 120)
+
+# The plugin SDK: install, build examples/style-plugin out of tree against the prefix, load it
+# into the installed CLI through CALLIPACK_PLUGIN_PATH and pack a word with it.
+add_test(NAME sdk_example_plugin
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/sdk-example
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sdk.cmake)
+set_tests_properties(sdk_example_plugin PROPERTIES LABELS "app;install;sdk" TIMEOUT 300)

@@ -95,6 +95,11 @@ private Q_SLOTS:
     void packFormats();
     void packBadInput_data();
     void packBadInput();
+    void segmentWritesMaskAndProject_data();
+    void segmentWritesMaskAndProject();
+    void segmentBadInput_data();
+    void segmentBadInput();
+    void packFromPhoto();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -160,8 +165,8 @@ void tst_Cli::missingStagePluginExitsTwo_data()
 {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
-    QTest::newRow("segment") << QStringList{QStringLiteral("segment"), QStringLiteral("--method"), QStringLiteral("grabcut")}
-                             << QStringLiteral("no Segmenter plugin 'segment-grabcut'");
+    QTest::newRow("segment") << QStringList{QStringLiteral("segment"), QStringLiteral("--method"), QStringLiteral("segment-nonesuch")}
+                             << QStringLiteral("no Segmenter plugin 'segment-nonesuch'");
     QTest::newRow("subdivide") << QStringList{QStringLiteral("subdivide"), QStringLiteral("--method"), QStringLiteral("subdivide-voronoi")}
                                << QStringLiteral("no Subdivider plugin 'subdivide-voronoi'");
     QTest::newRow("subdivide with a style") << QStringList{QStringLiteral("subdivide"), QStringLiteral("--method"), QStringLiteral("style-solid")}
@@ -457,6 +462,180 @@ void tst_Cli::packBadInput()
     QCOMPARE(r.exitCode, exitCode);
     QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
     QCOMPARE(readFile(out), QByteArray("previous"));
+}
+
+namespace {
+
+/// A synthetic photo (a red disc on a textured blue-grey ground, 160×120) and its strokes: a
+/// foreground line inside the disc, a background line along the left edge. Paths in dir.
+struct StrokedPhoto {
+    QString photo, foreground, background;
+};
+
+StrokedPhoto strokedPhoto(const QTemporaryDir &dir)
+{
+    QImage photo(160, 120, QImage::Format_RGB32);
+    for (int y = 0; y < photo.height(); ++y)
+        for (int x = 0; x < photo.width(); ++x)
+            photo.setPixel(x, y, qRgb(60 + (x * 7 + y * 3) % 20, 80 + (x * 5) % 15, 140 + (y * 11) % 25));
+    QPainter p(&photo);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(200, 40, 30));
+    p.drawEllipse(QPointF(80, 60), 40, 35);
+    p.end();
+    QImage fg(photo.size(), QImage::Format_Grayscale8), bg(photo.size(), QImage::Format_Grayscale8);
+    fg.fill(0);
+    bg.fill(0);
+    for (int x = 65; x < 95; ++x)
+        fg.setPixel(x, 60, 255);
+    for (int y = 10; y < 110; ++y)
+        bg.setPixel(8, y, 255);
+    StrokedPhoto out{dir.filePath(QStringLiteral("photo.png")), dir.filePath(QStringLiteral("fg.png")),
+                     dir.filePath(QStringLiteral("bg.png"))};
+    photo.save(out.photo);
+    fg.save(out.foreground);
+    bg.save(out.background);
+    return out;
+}
+
+} // namespace
+
+void tst_Cli::segmentWritesMaskAndProject_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::newRow("lazy-snapping") << QStringLiteral("lazy-snapping");
+    QTest::newRow("grabcut") << QStringLiteral("grabcut");
+}
+
+void tst_Cli::segmentWritesMaskAndProject()
+{
+    QFETCH(QString, method);
+    QTemporaryDir dir;
+    const StrokedPhoto in = strokedPhoto(dir);
+    const QString out = dir.filePath(QStringLiteral("mask.png"));
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    const Run r = cli({QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--fg-strokes"), in.foreground,
+                       QStringLiteral("--bg-strokes"), in.background, QStringLiteral("--method"), method,
+                       QStringLiteral("--blur"), QStringLiteral("1.5"), QStringLiteral("--out"), out,
+                       QStringLiteral("--project"), project});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QImage mask(out);
+    QCOMPARE(mask.size(), QSize(160, 120));
+    QVERIFY(mask.isGrayscale());
+    QCOMPARE(qGray(mask.pixel(80, 60)), 0);    // black object
+    QCOMPARE(qGray(mask.pixel(150, 10)), 255); // on white
+    QCOMPARE(qGray(mask.pixel(80, 30)), 0);    // the disc is whole, not just the stroke
+    QCOMPARE(qGray(mask.pixel(80, 100)), 255);
+    QVERIFY(QFileInfo::exists(project));
+    const Run again = cli({QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--fg-strokes"), in.foreground,
+                           QStringLiteral("--bg-strokes"), in.background, QStringLiteral("--method"), method,
+                           QStringLiteral("--blur"), QStringLiteral("1.5"), QStringLiteral("--out"), dir.filePath(QStringLiteral("b.png"))});
+    QCOMPARE(again.exitCode, 0);
+    QCOMPARE(readFile(dir.filePath(QStringLiteral("b.png"))), readFile(out)); // deterministic
+}
+
+void tst_Cli::segmentBadInput_data()
+{
+    QTest::addColumn<QString>("fault");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("strokes of another size") << "size" << 1 << "strokes are 10×10 pixels but the photo is 160×120";
+    QTest::newRow("no foreground strokes") << "nofg" << 1 << "no foreground strokes";
+    QTest::newRow("no background strokes") << "nobg" << 1 << "no background strokes";
+    QTest::newRow("unreadable photo") << "corrupt" << 1 << "photo.png";
+    QTest::newRow("40000x40000 header") << "huge" << 1 << "too large";
+    QTest::newRow("one-colour photo") << "flat" << 1 << "all one colour";
+    QTest::newRow("missing photo") << "missing" << 1 << "no-such-photo.png";
+    QTest::newRow("bad threshold") << "threshold" << 2 << "--threshold must be";
+    QTest::newRow("bad blur") << "blur" << 2 << "--blur must be";
+    QTest::newRow("no output") << "noout" << 2 << "are required";
+    QTest::newRow("unknown parameter") << "param" << 2 << "unknown parameter";
+}
+
+void tst_Cli::segmentBadInput()
+{
+    QFETCH(QString, fault);
+    QFETCH(int, exitCode);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    StrokedPhoto in = strokedPhoto(dir);
+    QImage blank(160, 120, QImage::Format_Grayscale8);
+    blank.fill(0);
+    if (fault == QLatin1String("size"))
+        blank.scaled(10, 10).save(in.foreground);
+    else if (fault == QLatin1String("nofg"))
+        blank.save(in.foreground);
+    else if (fault == QLatin1String("nobg"))
+        blank.save(in.background);
+    else if (fault == QLatin1String("corrupt"))
+        writeFile(in.photo, QByteArray("\x89PNG\r\n\x1a\n garbage", 17));
+    else if (fault == QLatin1String("flat")) {
+        QImage flat(160, 120, QImage::Format_RGB32);
+        flat.fill(QColor(40, 80, 120));
+        flat.save(in.photo);
+    } else if (fault == QLatin1String("huge")) {
+        // A PNG whose header claims 40000×40000: refused before any pixel is decoded.
+        auto chunk = [](const QByteArray &type, const QByteArray &data) -> QByteArray {
+            auto be32 = [](quint32 v) -> QByteArray {
+                QByteArray out;
+                for (int shift = 24; shift >= 0; shift -= 8)
+                    out.append(char((v >> shift) & 0xff));
+                return out;
+            };
+            quint32 crc = 0xffffffffu; // PNG's CRC-32 over the chunk type and data
+            const QByteArray covered = type + data;
+            for (const char c : covered) {
+                crc ^= quint8(c);
+                for (int k = 0; k < 8; ++k)
+                    crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+            }
+            return be32(quint32(data.size())) + type + data + be32(crc ^ 0xffffffffu);
+        };
+        const QByteArray header = QByteArray::fromHex("00009c4000009c400802000000"); // 40000², RGB 8-bit
+        writeFile(in.photo, QByteArray("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header)
+                                + chunk("IDAT", qCompress(QByteArray(64, '\0')).mid(4)) + chunk("IEND", {}));
+    } else if (fault == QLatin1String("missing"))
+        in.photo = dir.filePath(QStringLiteral("no-such-photo.png"));
+    const QString out = dir.filePath(QStringLiteral("keep.png"));
+    writeFile(out, "previous");
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    QStringList args{QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--fg-strokes"), in.foreground,
+                     QStringLiteral("--bg-strokes"), in.background, QStringLiteral("--project"), project};
+    if (fault != QLatin1String("noout"))
+        args << QStringLiteral("--out") << out;
+    if (fault == QLatin1String("threshold"))
+        args << QStringLiteral("--threshold") << QStringLiteral("300");
+    if (fault == QLatin1String("blur"))
+        args << QStringLiteral("--blur") << QStringLiteral("-1");
+    if (fault == QLatin1String("param"))
+        args << QStringLiteral("--param") << QStringLiteral("nonsense=1");
+    for (const QString &method : {QStringLiteral("lazy-snapping"), QStringLiteral("grabcut")}) {
+        const Run r = cli(args + QStringList{QStringLiteral("--method"), method});
+        QCOMPARE(r.exitCode, exitCode);
+        QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+        QCOMPARE(r.err.count("callipack-cli:"), 1); // one line of ours (libpng may add its own)
+        QCOMPARE(readFile(out), QByteArray("previous"));
+        QVERIFY(!QFileInfo::exists(project));
+    }
+}
+
+void tst_Cli::packFromPhoto()
+{
+    QTemporaryDir dir;
+    const StrokedPhoto in = strokedPhoto(dir);
+    const QString out = dir.filePath(QStringLiteral("pack.svg"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--image"), in.photo, QStringLiteral("--fg-strokes"), in.foreground,
+                       QStringLiteral("--bg-strokes"), in.background, QStringLiteral("--method"), QStringLiteral("grabcut"),
+                       QStringLiteral("--param"), QStringLiteral("segment.iterations=3"),
+                       QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), out});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY(readFile(out).contains("<svg"));
+    // --container and --image together are refused.
+    const Run both = cli({QStringLiteral("pack"), QStringLiteral("--image"), in.photo, QStringLiteral("--container"), discContainer(dir),
+                          QStringLiteral("--fg-strokes"), in.foreground, QStringLiteral("--bg-strokes"), in.background,
+                          QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x.svg"))});
+    QCOMPARE(both.exitCode, 2);
+    QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("x.svg"))));
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

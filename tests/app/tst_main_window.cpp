@@ -640,7 +640,7 @@ void TestMainWindow::containerOverlay()
 
     const QImage alone = callipack::app::containerOverlay(container, ContainerLook::BlackOnWhite);
     QCOMPARE(alone.size(), container.size());
-    QCOMPARE(alone.pixel(0, 0), qRgba(0, 0, 0, 255));
+    QCOMPARE(alone.pixel(0, 0), qRgba(0xe0, 0xe0, 0xe0, 255)); // inside: the exports' light grey
     QCOMPARE(alone.pixel(1, 0), qRgba(255, 255, 255, 255));
 
     const QImage tint = callipack::app::containerOverlay(container, ContainerLook::Tint);

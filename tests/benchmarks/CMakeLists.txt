@@ -42,3 +42,14 @@ target_compile_definitions(bench_warp PRIVATE
 callipack_set_warnings(bench_warp)
 set_target_properties(bench_warp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(bench_warp warp-meanvalue)
+
+# segment-grabcut and segment-lazysnapping: time per photo (§3.1) on the GrabCut database photos
+# with sparse scribbles, and one photo scaled to 24 megapixels, through the built modules.
+add_executable(bench_segment bench_segment.cpp)
+target_link_libraries(bench_segment PRIVATE Callipack::Core benchmark::benchmark)
+target_compile_definitions(bench_segment PRIVATE
+  CALLIPACK_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
+callipack_set_warnings(bench_segment)
+set_target_properties(bench_segment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(bench_segment segment-grabcut segment-lazysnapping)

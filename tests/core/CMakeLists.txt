@@ -7,6 +7,7 @@ callipack_add_test(tst_project_file SOURCES tst_project_file.cpp test_projects.h
 callipack_add_test(tst_image_io SOURCES tst_image_io.cpp)
 callipack_add_test(tst_svg_writer SOURCES tst_svg_writer.cpp test_projects.h)
 callipack_add_test(tst_export SOURCES tst_export.cpp test_projects.h)
+callipack_add_test(tst_container_from_mask SOURCES tst_container_from_mask.cpp)
 callipack_add_test(tst_seeds_file SOURCES tst_seeds_file.cpp)
 # --- geometry (glyph outlines, paths)
 callipack_add_test(tst_glyph_provider SOURCES tst_glyph_provider.cpp)

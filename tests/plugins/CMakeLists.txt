@@ -47,3 +47,34 @@ add_dependencies(tst_reading_order_placement subdivide-levelset)
 target_compile_definitions(tst_reading_order_placement PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
   CALLIPACK_SUBDIVIDE_LEVELSET_JSON="${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/subdivide_levelset.json")
+
+# style-rough: the built module through the registry.
+callipack_add_test(tst_style_rough SOURCES tst_style_rough.cpp)
+add_dependencies(tst_style_rough style-rough)
+target_compile_definitions(tst_style_rough PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
+  CALLIPACK_STYLE_ROUGH_JSON="${PROJECT_SOURCE_DIR}/plugins/style-rough/style_rough.json")
+
+# segment-grabcut and segment-lazysnapping: one suite (segment_suite.h) run on each built module,
+# scoring IoU on the GrabCut database photos with real scribbles in tests/data/segmentation.
+foreach(_segmenter grabcut lazysnapping)
+  callipack_add_test(tst_segment_${_segmenter}
+    SOURCES tst_segment_${_segmenter}.cpp segment_suite.h segment_test_support.h TIMEOUT 300)
+  add_dependencies(tst_segment_${_segmenter} segment-${_segmenter})
+  target_compile_definitions(tst_segment_${_segmenter} PRIVATE
+    SEGMENTER_ID="segment-${_segmenter}"
+    CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")
+endforeach()
+
+# style-streamlines: the built module through the registry; its direction field and tracer are
+# compiled in to test them directly.
+callipack_add_test(tst_style_streamlines
+  SOURCES tst_style_streamlines.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/style-streamlines/direction_field.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/style-streamlines/streamline_tracer.cpp
+  LIBRARIES Eigen3::Eigen)
+add_dependencies(tst_style_streamlines style-streamlines)
+target_include_directories(tst_style_streamlines PRIVATE ${PROJECT_SOURCE_DIR}/plugins/style-streamlines)
+target_compile_definitions(tst_style_streamlines PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
+  CALLIPACK_STYLE_STREAMLINES_JSON="${PROJECT_SOURCE_DIR}/plugins/style-streamlines/style_streamlines.json")

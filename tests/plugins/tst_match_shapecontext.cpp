@@ -7,6 +7,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/matcher.h>
 
 #include <QFile>
@@ -200,6 +201,7 @@ private slots:
     void angularBinsClearTheAxes_data();
     void angularBinsClearTheAxes();
     void chiSquaredValues();
+    void uprightUnfoldedCorrespondencesRankFirst();
 
 private:
     std::unique_ptr<MatchPlan> plan(const QPolygonF &original,
@@ -729,4 +731,28 @@ void TestMatchShapeContext::chiSquaredValues()
 }
 
 QTEST_GUILESS_MAIN(TestMatchShapeContext)
+void TestMatchShapeContext::uprightUnfoldedCorrespondencesRankFirst()
+{
+    // The legibility gate of matchGlyphs(): rank before Δ; Δo = |θ|/π.
+    using callipack::stages::correspondenceRank;
+    constexpr double pi = 3.14159265358979323846;
+    callipack::model::MatchCosts upright;
+    upright.orientation = 0.1; // 18°
+    callipack::model::MatchCosts turned;
+    turned.orientation = 0.5; // a quarter turn
+    callipack::model::MatchCosts limit;
+    limit.orientation = 0.25; // exactly 45°
+    QCOMPARE(correspondenceRank(false, upright, pi / 4), 0);
+    QCOMPARE(correspondenceRank(false, limit, pi / 4), 0);
+    QCOMPARE(correspondenceRank(false, turned, pi / 4), 1);
+    QCOMPARE(correspondenceRank(true, upright, pi / 4), 2);
+    QCOMPARE(correspondenceRank(true, turned, pi / 4), 2);
+    // A limit of π or more turns the gate off: only folding ranks.
+    QCOMPARE(correspondenceRank(false, turned, pi), 0);
+    callipack::model::MatchCosts halfTurn;
+    halfTurn.orientation = 1.0;
+    QCOMPARE(correspondenceRank(false, halfTurn, pi), 0);
+    QCOMPARE(callipack::stages::MatchSettings().maxRotation, pi / 4);
+}
+
 #include "tst_match_shapecontext.moc"

@@ -258,6 +258,7 @@ private slots:
     void scaledRegionScalesTheGlyph();
     void hullPiecesTileTheHull();
     void warpMatchesCgalMeanValueMap();
+    void smoothingRoundsKinksOnly();
     void warpStaysInsideTheRegion_data();
     void warpStaysInsideTheRegion();
     void matchPointsLieOnTheOutline();
@@ -326,6 +327,10 @@ void TestWarpMeanValue::declaresItsParameters()
     QVERIFY(maxEdge);
     QCOMPARE(maxEdge->type, ParameterSpec::Type::Double);
     QCOMPARE(maxEdge->defaultValue, QVariant(0.02));
+    const ParameterSpec *smoothing = schema.find(QStringLiteral("smoothing"));
+    QVERIFY(smoothing);
+    QCOMPARE(smoothing->type, ParameterSpec::Type::Double);
+    QCOMPARE(smoothing->defaultValue, QVariant(0.0)); // the paper's piecewise map by default
 
     QFile file(QStringLiteral(CALLIPACK_WARP_MEANVALUE_JSON));
     QVERIFY(file.open(QIODevice::ReadOnly));
@@ -708,6 +713,57 @@ void TestWarpMeanValue::warpMatchesCgalMeanValueMap()
     QVERIFY2(checked > 200, qPrintable(QString::number(checked)));
 }
 
+namespace {
+/// Σ |turning angle| over every vertex of every contour: a kink adds its whole angle.
+double totalTurning(const QVector<QPolygonF> &contours)
+{
+    double total = 0.0;
+    for (const QPolygonF &c : contours)
+        for (int i = 0, n = int(c.size()); i < n; ++i) {
+            const QPointF a = c[(i + n - 1) % n], b = c[i], d = c[(i + 1) % n];
+            const double t1 = std::atan2(b.y() - a.y(), b.x() - a.x());
+            const double t2 = std::atan2(d.y() - b.y(), d.x() - b.x());
+            total += std::abs(std::remainder(t2 - t1, 2.0 * M_PI));
+        }
+    return total;
+}
+} // namespace
+
+void TestWarpMeanValue::smoothingRoundsKinksOnly()
+{
+    // Identity stays identity: a zero displacement smooths to zero.
+    {
+        const QPolygonF shape = ellipse(QPointF(100, 80), 90, 40, 64);
+        const auto warpPlan = plan({{shape}, shape, 100}, {{QStringLiteral("maxEdge"), 1.0},
+                                                          {QStringLiteral("smoothing"), 0.05}});
+        const WarpOutput out = warpPlan->warp(0);
+        for (int i = 0; i < int(shape.size()); ++i)
+            QVERIFY(QLineF(out.outline[0][i], shape[i]).length() <= 1e-6 * diagonal(shape));
+    }
+    // Into an L, whose partition has diagonals: the drawn outline turns less in total (the
+    // kinks are rounded), moves only a little, and the match points, which the energy reads,
+    // are the paper's map unchanged.
+    const QVector<QPolygonF> a = glyph(U'a');
+    const QPolygonF region = sampleByArcLength(lShape(250, QPointF(20, 20)), 200);
+    const auto sharp = plan({a, region, 100});
+    const auto smooth = plan({a, region, 100}, {{QStringLiteral("smoothing"), 0.03}});
+    QVERIFY(MeanValueWarpPlan({a, region, 100}, {}).partition().pieces.size() >= 2);
+    int rounder = 0, shifts = 0;
+    for (int k = 0; k < sharp->shiftCount(); k += 10, ++shifts) {
+        const WarpOutput s0 = sharp->warp(k);
+        const WarpOutput s1 = smooth->warp(k);
+        QCOMPARE(s1.warpedPoints, s0.warpedPoints);
+        QCOMPARE(s1.outline.size(), s0.outline.size());
+        double moved = 0.0;
+        for (int c = 0; c < int(s0.outline.size()); ++c)
+            for (int i = 0; i < int(s0.outline[c].size()); ++i)
+                moved = std::max(moved, QLineF(s0.outline[c][i], s1.outline[c][i]).length());
+        QVERIFY2(moved <= 0.05 * diagonal(region), qPrintable(QString::number(moved)));
+        rounder += totalTurning(s1.outline) < totalTurning(s0.outline);
+    }
+    QVERIFY2(rounder == shifts, qPrintable(QStringLiteral("%1 of %2").arg(rounder).arg(shifts)));
+}
+
 void TestWarpMeanValue::warpStaysInsideTheRegion_data()
 {
     QTest::addColumn<QPolygonF>("region");
@@ -873,6 +929,8 @@ void TestWarpMeanValue::refusesBadParameters_data()
     QTest::newRow("matchPoints not a number") << "matchPoints" << QVariant(QStringLiteral("many"));
     QTest::newRow("maxEdge 0") << "maxEdge" << QVariant(0.0);
     QTest::newRow("maxEdge NaN") << "maxEdge" << QVariant(std::numeric_limits<double>::quiet_NaN());
+    QTest::newRow("smoothing negative") << "smoothing" << QVariant(-0.01);
+    QTest::newRow("smoothing too wide") << "smoothing" << QVariant(0.5);
 }
 
 void TestWarpMeanValue::refusesBadParameters()

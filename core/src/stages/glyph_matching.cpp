@@ -113,8 +113,7 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
             const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
             if (!std::isfinite(c.total))
                 continue;
-            static const double maxRot = qEnvironmentVariableIsSet("CPX_MAXROT") ? qEnvironmentVariable("CPX_MAXROT").toDouble() : settings.maxRotation; // TEMP
-            const int rank = correspondenceRank(out.folded, c, maxRot);
+            const int rank = correspondenceRank(out.folded, c, settings.maxRotation);
             if (bestShift < 0 || rank < bestRank || (rank == bestRank && c.total < best.total)) {
                 best = c;
                 bestShift = k;
