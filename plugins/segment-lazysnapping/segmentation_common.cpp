@@ -402,17 +402,5 @@ cv::Mat geodesicDistance(const cv::Mat &lab, const cv::Mat &seeds, float stepCos
     return dist;
 }
 
-double numberParameter(const QVariantMap &parameters, const QString &name, double fallback, double min,
-                       double max, const QString &plugin)
-{
-    if (!parameters.contains(name))
-        return fallback;
-    bool ok = false;
-    const double v = parameters.value(name).toDouble(&ok);
-    if (!ok || !std::isfinite(v) || v < min || v > max)
-        throw stages::StageError(QStringLiteral("%1: \"%2\" must be a number in [%3, %4], not \"%5\"")
-                                     .arg(plugin, name).arg(min).arg(max).arg(parameters.value(name).toString()));
-    return v;
-}
 
 } // namespace callipack::segment

@@ -3,6 +3,7 @@
 // What both segmenters share: input checks, conversions between QImage and cv::Mat, the working
 // scale, colour clusters of the strokes, a Boykov–Kolmogorov min cut (Boost.Graph) and the
 // pixel-level refinement of a mask in a narrow band along its boundary.
+#include <callipack/stages/parameters.h>
 #include <callipack/stages/segmenter.h>
 
 #include <opencv2/core.hpp>
@@ -94,8 +95,8 @@ void refineBand(const cv::Mat &bgr, cv::Mat &mask, const cv::Mat &foreground, co
 /// `seeds`: the least sum of ‖ΔC‖ + `stepCost` along a path. CV_32F of the image's size.
 cv::Mat geodesicDistance(const cv::Mat &lab, const cv::Mat &seeds, float stepCost = 1.0f, int passes = 3);
 
-/// Reads a numeric parameter, checking its range; StageError naming the plugin and parameter.
-double numberParameter(const QVariantMap &parameters, const QString &name, double fallback, double min,
-                       double max, const QString &plugin);
+
+/// Checked number parameters (core): `numberParameter(parameters, name, fallback, min, max, plugin)`.
+using stages::numberParameter;
 
 } // namespace callipack::segment

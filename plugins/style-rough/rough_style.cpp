@@ -81,14 +81,7 @@ QPolygonF resampleClosed(const QPolygonF &polygon, double spacing, QVector<doubl
 double numberParameter(const QVariantMap &parameters, const QString &name, double fallback,
                        double minimum, double maximum)
 {
-    const QVariant value = parameters.value(name, fallback);
-    bool ok = false;
-    const double number = value.toDouble(&ok);
-    if (!ok || !std::isfinite(number) || number < minimum || number > maximum)
-        throw stages::StageError(
-            QStringLiteral("style-rough: \"%1\" must be a number in [%2, %3], not \"%4\"")
-                .arg(name).arg(minimum).arg(maximum).arg(value.toString()));
-    return number;
+    return stages::numberParameter(parameters, name, fallback, minimum, maximum, QStringLiteral("style-rough"));
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/stages/parameters.h>
+#include <callipack/stages/stage_error.h>
 
 #include <QLocale>
 
@@ -503,6 +504,20 @@ std::optional<QVariantMap> ParameterSchema::resolve(const QVariantMap &values,
         resolved.insert(spec->name, *value);
     }
     return resolved;
+}
+
+double numberParameter(const QVariantMap &parameters, const QString &name, double fallback, double minimum,
+                       double maximum, const QString &plugin)
+{
+    if (!parameters.contains(name))
+        return fallback;
+    const QVariant value = parameters.value(name);
+    bool ok = false;
+    const double number = value.toDouble(&ok);
+    if (!ok || !std::isfinite(number) || number < minimum || number > maximum)
+        throw StageError(QStringLiteral("%1: \"%2\" must be a number in [%3, %4], not \"%5\"")
+                             .arg(plugin, name).arg(minimum).arg(maximum).arg(value.toString()));
+    return number;
 }
 
 } // namespace callipack::stages

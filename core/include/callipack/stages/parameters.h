@@ -75,4 +75,10 @@ private:
     QVector<ParameterSpec> m_specs;
 };
 
+/// A number from a plugin's parameters, for a plugin checking what it was given: `fallback`
+/// when absent; throws StageError `<plugin>: "<name>" must be a number in [min, max], not "…"`
+/// when it is not a finite number in range.
+CALLIPACK_CORE_EXPORT double numberParameter(const QVariantMap &parameters, const QString &name, double fallback,
+                                             double minimum, double maximum, const QString &plugin);
+
 } // namespace callipack::stages
