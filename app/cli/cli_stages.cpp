@@ -145,10 +145,6 @@ bool guarded(const QString &what, QString *error, F &&f)
     return false;
 }
 
-} // namespace
-
-namespace {
-
 /// The options that give a container from a photo and strokes: `segment`'s, and `pack`'s in
 /// place of --container.
 struct PhotoOptions {
