@@ -3,6 +3,7 @@
 #include <callipack/io/image_io.h>
 #include <callipack/io/project_file.h>
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -91,6 +92,7 @@ private Q_SLOTS:
     void badInputFailsCleanly();
     void subdivideWritesEveryOutput();
     void packAndRenderAgree();
+    void packMatchesGoldenSvg();
     void packFormats_data();
     void packFormats();
     void packBadInput_data();
@@ -405,6 +407,32 @@ void tst_Cli::packAndRenderAgree()
     const Run rr = cli({QStringLiteral("render"), project, QStringLiteral("--out"), again});
     QVERIFY2(rr.exitCode == 0, rr.err.constData());
     QCOMPARE(readFile(again), bytes);
+}
+
+void tst_Cli::packMatchesGoldenSvg()
+{
+    // One small packing, byte for byte. After an intended change to any stage, regenerate with
+    // CALLIPACK_REGENERATE_GOLDEN=1 and look at the picture before committing it.
+    QTemporaryDir dir;
+    writeFile(dir.filePath(QStringLiteral("seeds.json")), R"([{"x": 40, "y": 40}, {"x": 80, "y": 40}])");
+    const QString svg = dir.filePath(QStringLiteral("golden.svg"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab"),
+                       QStringLiteral("--seeds"), dir.filePath(QStringLiteral("seeds.json")), QStringLiteral("--fonts"),
+                       QStringLiteral("DejaVu Serif"), QStringLiteral("--cases"), QStringLiteral("lower"), QStringLiteral("--out"), svg});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QString golden = QStringLiteral(CALLIPACK_TEST_DATA "/golden/pack-ab.svg");
+    const QByteArray actual = readFile(svg);
+    if (qEnvironmentVariableIsSet("CALLIPACK_REGENERATE_GOLDEN")) {
+        writeFile(golden, actual);
+        QSKIP("golden SVG regenerated");
+    }
+    const QByteArray expected = readFile(golden);
+    QVERIFY2(!expected.isEmpty(), "tests/data/golden/pack-ab.svg is missing (CALLIPACK_REGENERATE_GOLDEN=1 makes it)");
+    if (actual != expected) {
+        const QString kept = QDir::temp().filePath(QStringLiteral("pack-ab.actual.svg"));
+        writeFile(kept, actual);
+        QFAIL(qPrintable(QStringLiteral("the packing differs from %1; the actual SVG is in %2").arg(golden, kept)));
+    }
 }
 
 void tst_Cli::packFormats_data()

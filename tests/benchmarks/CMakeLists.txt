@@ -53,3 +53,14 @@ target_compile_definitions(bench_segment PRIVATE
 callipack_set_warnings(bench_segment)
 set_target_properties(bench_segment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 add_dependencies(bench_segment segment-grabcut segment-lazysnapping)
+
+# The packing pipeline per stage on the bundled sample: subdivision, warp & match of all letters,
+# re-matching one letter after a hand edit, drawing and SVG export.
+add_executable(bench_pack bench_pack.cpp)
+target_link_libraries(bench_pack PRIVATE Callipack::Core benchmark::benchmark)
+target_compile_definitions(bench_pack PRIVATE
+  CALLIPACK_SAMPLE="${PROJECT_BINARY_DIR}/share/callipack/samples/sample.callipack"
+  CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
+callipack_set_warnings(bench_pack)
+set_target_properties(bench_pack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(bench_pack subdivide-levelset warp-meanvalue match-shapecontext style-solid)

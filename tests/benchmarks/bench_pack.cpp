@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The packing pipeline per stage on the bundled sample (the 8-letter "elephant"): subdivision,
+// warp & match of every letter, re-matching one letter after its subregion changed (the
+// editor's hand edit), and drawing + SVG export. Plugins are the built modules.
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
+#include <callipack/io/drawing.h>
+#include <callipack/io/project_file.h>
+#include <callipack/io/svg_writer.h>
+#include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/glyph_matching.h>
+
+#include <QCoreApplication>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+
+using namespace callipack;
+
+namespace {
+
+struct Fixture {
+    model::ProjectData sample;
+    plugins::PluginRegistry registry;
+    geometry::GlyphProvider glyphs;
+    stages::MatchSettings settings;
+    QVector<QPainterPath> shapes;
+
+    Fixture()
+    {
+        QString error;
+        std::optional<model::ProjectData> d = io::loadProject(QStringLiteral(CALLIPACK_SAMPLE), &error);
+        if (!d) {
+            fprintf(stderr, "%s\n", qPrintable(error));
+            std::abort();
+        }
+        sample = *d;
+        registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+        settings.warper = registry.warper(QStringLiteral("warp-meanvalue"));
+        settings.matcher = registry.matcher(QStringLiteral("match-shapecontext"));
+        if (!settings.warper || !settings.matcher || !registry.subdivider(QStringLiteral("subdivide-levelset"))) {
+            fprintf(stderr, "the stage plugins are not built in %s\n", CALLIPACK_BUILT_PLUGIN_DIR);
+            std::abort();
+        }
+        settings.warperParameters = registry.info(QStringLiteral("warp-meanvalue"))->parameters.defaults();
+        settings.matcherParameters = registry.info(QStringLiteral("match-shapecontext"))->parameters.defaults();
+        shapes = *geometry::letterShapes(sample, glyphs, &error);
+    }
+};
+
+Fixture &fixture()
+{
+    static Fixture f;
+    return f;
+}
+
+void BM_SubdivideSample(benchmark::State &state)
+{
+    Fixture &f = fixture();
+    stages::SubdivisionInput input;
+    input.container = f.sample.container;
+    for (const model::Letter &l : f.sample.letters)
+        input.seeds.append(l.seed);
+    input.letterShapes = f.shapes;
+    input.iterations = int(state.range(0));
+    const QVariantMap parameters = f.registry.info(QStringLiteral("subdivide-levelset"))->parameters.defaults();
+    stages::SimpleProgress progress;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(f.registry.subdivider(QStringLiteral("subdivide-levelset"))->subdivide(input, parameters, progress));
+}
+BENCHMARK(BM_SubdivideSample)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_MatchAllLetters(benchmark::State &state)
+{
+    Fixture &f = fixture();
+    stages::SimpleProgress progress;
+    QString error;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(stages::matchGlyphs(f.sample, {}, f.glyphs, f.settings, progress, &error));
+    state.counters["candidates"] = double(f.sample.letters.size() * f.sample.typefaces.size() * 2);
+}
+BENCHMARK(BM_MatchAllLetters)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RematchOneLetter(benchmark::State &state)
+{
+    // A hand edit: letter 3's subregion moves by a pixel, and only that letter is matched again.
+    Fixture &f = fixture();
+    model::ProjectData edited = f.sample;
+    const int index = 3;
+    for (model::Subregion &s : edited.subregions)
+        if (s.letter == index)
+            s.path.translate(1.0, 0.5);
+    stages::SimpleProgress progress;
+    QString error;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(stages::matchGlyphs(edited, {index}, f.glyphs, f.settings, progress, &error));
+}
+BENCHMARK(BM_RematchOneLetter)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_DrawAndExportPacking(benchmark::State &state)
+{
+    Fixture &f = fixture();
+    plugins::PluginRegistry styles;
+    styles.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+    QString error;
+    for (auto _ : state) {
+        const std::optional<io::Drawing> drawing = io::buildDrawing(f.sample, styles, f.glyphs, &error);
+        benchmark::DoNotOptimize(io::svgDocument(*drawing, io::SvgOptions()));
+    }
+}
+BENCHMARK(BM_DrawAndExportPacking)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
