@@ -12,6 +12,8 @@ set(window_sources
   canvas_view.cpp
   container_overlay.h
   container_overlay.cpp
+  export_dialog.h
+  export_dialog.cpp
   letter_item.h
   letter_item.cpp
   main_window.h
@@ -20,6 +22,12 @@ set(window_sources
   move_letter_tool.cpp
   plugins_dialog.h
   plugins_dialog.cpp
+  stage_jobs.h
+  stage_jobs.cpp
+  stage_runner.h
+  stage_runner.cpp
+  stage_settings_widget.h
+  stage_settings_widget.cpp
 )
 list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 

@@ -38,6 +38,8 @@ LetterItem::LetterItem(const model::Project *project, const geometry::GlyphProvi
     : QGraphicsItem(parent), m_project(project), m_glyphs(glyphs), m_index(index)
 {
     setAcceptHoverEvents(false);
+    // Selected letters are what Warp & match works on; the move tool selects by clicking.
+    setFlag(ItemIsSelectable);
 }
 
 void LetterItem::loadOutline(char32_t character, const QStringList &families)
@@ -123,6 +125,11 @@ void LetterItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option
     }
     painter->drawPath(m_path);
 
+    if (option->state & QStyle::State_Selected) {
+        painter->setPen(cosmeticPen(QColor(40, 120, 255), 2.0));
+        painter->setBrush(QColor(40, 120, 255, 40));
+        painter->drawPolygon(m_box);
+    }
     if (m_highlighted) {
         painter->setPen(cosmeticPen(QColor(255, 210, 60), 1.5, Qt::DashLine));
         painter->setBrush(Qt::NoBrush);

@@ -7,6 +7,9 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QTimer>
+#include <QAction>
+
+#include <functional>
 
 #include <cstdio>
 
@@ -34,6 +37,20 @@ int main(int argc, char *argv[])
         QStringLiteral("file"));
     screenshotOption.setFlags(QCommandLineOption::HiddenFromHelp);
     parser.addOption(screenshotOption);
+    // For documentation: trigger workflow actions (object names, comma-separated) one after
+    // the other once shown, each after the previous stage run ended; the screenshot follows.
+    QCommandLineOption runOption(
+        QStringLiteral("run"),
+        QApplication::translate("main", "Trigger these workflow actions in turn (comma-separated)."),
+        QStringLiteral("actions"));
+    runOption.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(runOption);
+    // With --run: grab the window while the last action's stage is still running.
+    QCommandLineOption duringOption(
+        QStringLiteral("screenshot-during-run"),
+        QApplication::translate("main", "Take the screenshot while the last stage runs."));
+    duringOption.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(duringOption);
     parser.process(app);
 
     const QStringList positional = parser.positionalArguments();
@@ -51,16 +68,49 @@ int main(int argc, char *argv[])
     }
     window.show();
 
-    if (!screenshot.isEmpty()) {
-        QTimer::singleShot(300, &window, [&window, &screenshot] {
+    QStringList pending = parser.value(runOption).split(QLatin1Char(','), Qt::SkipEmptyParts);
+    const bool duringRun = parser.isSet(duringOption);
+    auto takeScreenshot = [&window, &screenshot] {
+        if (screenshot.isEmpty())
+            return;
+        QApplication::processEvents();
+        const bool ok = window.grab().save(screenshot);
+        if (!ok)
+            std::fprintf(stderr, "callipack: cannot write %s\n", qPrintable(screenshot));
+        QApplication::exit(ok ? 0 : 1);
+    };
+    // Triggers the next pending action; the screenshot once none is left.
+    std::function<void()> runNext = [&] {
+        if (pending.isEmpty()) {
+            takeScreenshot();
+            return;
+        }
+        const QString name = pending.takeFirst().trimmed();
+        auto *action = window.findChild<QAction *>(name);
+        if (!action || !action->isEnabled()) {
+            std::fprintf(stderr, "callipack: no enabled action %s\n", qPrintable(name));
+            pending.clear();
+            runNext();
+            return;
+        }
+        action->trigger();
+        if (!window.isStageRunning())
+            QTimer::singleShot(0, &window, runNext);
+        else if (pending.isEmpty() && duringRun)
+            QTimer::singleShot(20, &window, takeScreenshot);
+    };
+    QObject::connect(&window, &callipack::app::MainWindow::stageFinished, &window, [&] {
+        if (!(pending.isEmpty() && duringRun))
+            QTimer::singleShot(0, &window, runNext);
+    });
+
+    if (!screenshot.isEmpty() || !pending.isEmpty()) {
+        QTimer::singleShot(300, &window, [&window, &runNext] {
             window.canvas()->fitToWindow();
-            QApplication::processEvents();
-            const bool ok = window.grab().save(screenshot);
-            if (!ok)
-                std::fprintf(stderr, "callipack: cannot write %s\n", qPrintable(screenshot));
-            QApplication::exit(ok ? 0 : 1);
+            runNext();
         });
-    } else {
+    }
+    if (screenshot.isEmpty()) {
         QObject::connect(&app, &QApplication::aboutToQuit, &window,
                          [&window] { window.writeSettings(); });
     }

@@ -3,10 +3,17 @@
 
 #include "canvas_scene.h"
 #include "canvas_view.h"
+#include "export_dialog.h"
+#include "letter_item.h"
 #include "move_letter_tool.h"
 #include "plugins_dialog.h"
+#include "stage_jobs.h"
+#include "stage_settings_widget.h"
 
+#include <callipack/commands/project_commands.h>
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
+#include <callipack/io/drawing.h>
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
 
@@ -18,15 +25,19 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QUndoView>
 
+#include <algorithm>
 #include <cmath>
 
 namespace callipack::app {
@@ -35,6 +46,18 @@ namespace {
 
 constexpr const char *kProjectSuffix = "callipack";
 constexpr int kStatusMessageTimeout = 4000;
+// The stage plugins the workflow runs (the CLI's defaults).
+const QString kSubdividerId = QStringLiteral("subdivide-levelset");
+const QString kWarperId = QStringLiteral("warp-meanvalue");
+const QString kMatcherId = QStringLiteral("match-shapecontext");
+
+QString exportFilter()
+{
+    return MainWindow::tr("SVG (*.svg)") + QStringLiteral(";;") + MainWindow::tr("PDF (*.pdf)")
+        + QStringLiteral(";;") + MainWindow::tr("PostScript (*.ps)") + QStringLiteral(";;")
+        + MainWindow::tr("Encapsulated PostScript (*.eps)") + QStringLiteral(";;")
+        + MainWindow::tr("PNG image (*.png)");
+}
 
 QString projectFilter()
 {
@@ -84,11 +107,27 @@ MainWindow::MainWindow(QWidget *parent)
                                                   m_scene);
     m_canvas->setTool(m_moveTool.get());
     m_scene->setProject(&m_document->project());
+    m_runner = new StageRunner(this);
+    m_runner->setObjectName(QStringLiteral("stageRunner"));
 
     createActions();
     createDocks();
     createMenus();
+    createWorkflowToolBar();
     createStatusBar();
+
+    connect(m_runner, &StageRunner::started, this, &MainWindow::onStageStarted);
+    connect(m_runner, &StageRunner::progressed, this, &MainWindow::onStageProgress);
+    connect(m_runner, &StageRunner::finished, this, &MainWindow::onStageFinished);
+    connect(&m_document->project(), &model::Project::changed, this,
+            [this](model::Project::Parts parts) {
+                if (m_runner->isRunning() && (parts & ~model::Project::Parts(model::Project::Part::StageParameters)))
+                    m_changedDuringRun = true;
+                if (parts & model::Project::Part::Letters)
+                    updateWordEdit();
+            });
+    updateStageActions();
+    updateWordEdit();
 
     connect(m_document.get(), &model::Document::stateChanged, this, &MainWindow::updateTitle);
     connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
@@ -103,8 +142,10 @@ MainWindow::MainWindow(QWidget *parent)
 
 MainWindow::~MainWindow()
 {
-    // The canvas and the history view are child widgets, deleted after the members: detach
-    // them from the document first.
+    // The worker may use the plugins and the glyph provider, members destroyed before the
+    // children: stop it first. Then detach the child widgets from the document.
+    m_runner->shutdown();
+    m_stageSettings->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
     m_scene->setProject(nullptr);
     m_historyView->setStack(nullptr);
@@ -188,6 +229,36 @@ void MainWindow::createActions()
                                 tr("&About Callipack"), this);
     m_aboutAction->setMenuRole(QAction::AboutRole);
     connect(m_aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
+    m_exportAction = new QAction(tr("6 &Export…"), this);
+    m_exportAction->setObjectName(QStringLiteral("exportAction"));
+    m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    m_exportAction->setStatusTip(tr("Export the drawing as SVG, PDF, PostScript, EPS or PNG"));
+    m_exportAction->setToolTip(tr("Export the drawing (Ctrl+E)"));
+    connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportDrawing);
+
+    m_autoPlaceAction = new QAction(tr("Auto &Place"), this);
+    m_autoPlaceAction->setObjectName(QStringLiteral("autoPlaceAction"));
+    m_autoPlaceAction->setStatusTip(tr("Spread the letters over the container in reading order"));
+    connect(m_autoPlaceAction, &QAction::triggered, this, &MainWindow::autoPlaceLetters);
+    m_stepAction = new QAction(tr("S&tep"), this);
+    m_stepAction->setObjectName(QStringLiteral("subdivideStepAction"));
+    m_stepAction->setShortcut(QKeySequence(Qt::Key_F6));
+    m_stepAction->setStatusTip(tr("Subdivide the container with one relaxation step"));
+    m_stepAction->setToolTip(tr("Subdivide with one relaxation step (F6)"));
+    connect(m_stepAction, &QAction::triggered, this, &MainWindow::subdivideStep);
+    m_runAction = new QAction(tr("&Run"), this);
+    m_runAction->setObjectName(QStringLiteral("subdivideRunAction"));
+    m_runAction->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F6));
+    m_runAction->setStatusTip(tr("Subdivide, relaxing until the letters settle"));
+    m_runAction->setToolTip(tr("Subdivide, relaxing until the letters settle (Shift+F6)"));
+    connect(m_runAction, &QAction::triggered, this, &MainWindow::subdivideRun);
+    m_matchAction = new QAction(tr("&Warp && Match"), this);
+    m_matchAction->setObjectName(QStringLiteral("warpMatchAction"));
+    m_matchAction->setShortcut(QKeySequence(Qt::Key_F7));
+    m_matchAction->setStatusTip(tr("Warp and match the selected letters, or all when none is selected"));
+    m_matchAction->setToolTip(tr("Warp and match the selected letters, or all (F7)"));
+    connect(m_matchAction, &QAction::triggered, this, &MainWindow::warpAndMatch);
+
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
     connect(m_aboutPluginsAction, &QAction::triggered, this, &MainWindow::showAboutPlugins);
 }
@@ -200,7 +271,17 @@ void MainWindow::createDocks()
     m_historyView->setObjectName(QStringLiteral("historyView"));
     m_historyView->setEmptyLabel(tr("<New document>"));
     m_historyDock->setWidget(m_historyView);
+    m_stageSettingsDock = new QDockWidget(tr("Stage Settings"), this);
+    m_stageSettingsDock->setObjectName(QStringLiteral("stageSettingsDock"));
+    m_stageSettings = new StageSettingsWidget(*m_registry, m_stageSettingsDock);
+    m_stageSettings->setProject(&m_document->project(), &m_document->undoStack());
+    m_stageSettingsDock->setWidget(m_stageSettings);
+
+    addDockWidget(Qt::RightDockWidgetArea, m_stageSettingsDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
+    splitDockWidget(m_stageSettingsDock, m_historyDock, Qt::Vertical);
+    resizeDocks({m_stageSettingsDock, m_historyDock}, {560, 200}, Qt::Vertical);
+    resizeDocks({m_stageSettingsDock}, {330}, Qt::Horizontal);
 }
 
 void MainWindow::createMenus()
@@ -211,6 +292,8 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(m_saveAction);
     file->addAction(m_saveAsAction);
+    file->addSeparator();
+    file->addAction(m_exportAction);
     file->addSeparator();
     file->addAction(m_quitAction);
 
@@ -234,6 +317,9 @@ void MainWindow::createMenus()
     historyToggle->setText(tr("&History"));
     historyToggle->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_H));
     view->addAction(historyToggle);
+    QAction *settingsToggle = m_stageSettingsDock->toggleViewAction();
+    settingsToggle->setText(tr("&Stage Settings"));
+    view->addAction(settingsToggle);
     QAction *toolBarToggle = toolBar->toggleViewAction();
     toolBarToggle->setText(tr("&Toolbar"));
     view->addAction(toolBarToggle);
@@ -260,6 +346,19 @@ void MainWindow::createStatusBar()
     m_zoomLabel->setObjectName(QStringLiteral("zoomLabel"));
     m_zoomLabel->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0000%")));
     m_zoomLabel->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    m_stageProgress = new QProgressBar(this);
+    m_stageProgress->setObjectName(QStringLiteral("stageProgress"));
+    m_stageProgress->setRange(0, 1000);
+    m_stageProgress->setMaximumWidth(260);
+    m_stageProgress->setVisible(false);
+    m_stageCancelButton = new QToolButton(this);
+    m_stageCancelButton->setObjectName(QStringLiteral("stageCancelButton"));
+    m_stageCancelButton->setText(tr("Cancel"));
+    m_stageCancelButton->setToolTip(tr("Stop the running stage; the project stays as it was"));
+    m_stageCancelButton->setVisible(false);
+    connect(m_stageCancelButton, &QToolButton::clicked, this, &MainWindow::cancelStage);
+    statusBar()->addPermanentWidget(m_stageProgress);
+    statusBar()->addPermanentWidget(m_stageCancelButton);
     statusBar()->addPermanentWidget(m_positionLabel);
     statusBar()->addPermanentWidget(m_zoomLabel);
 }
@@ -470,6 +569,340 @@ void MainWindow::showEvent(QShowEvent *event)
         m_firstShow = false;
         m_canvas->fitToWindow();
     }
+}
+
+void MainWindow::createWorkflowToolBar()
+{
+    QToolBar *bar = addToolBar(tr("Workflow"));
+    bar->setObjectName(QStringLiteral("workflowToolBar"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    auto stepLabel = [bar](const QString &text, const char *name) {
+        auto *label = new QLabel(text, bar);
+        label->setObjectName(QLatin1String(name));
+        label->setContentsMargins(8, 0, 4, 0);
+        QFont font = label->font();
+        font.setBold(true);
+        label->setFont(font);
+        bar->addWidget(label);
+    };
+    stepLabel(tr("2 Letters"), "lettersStepLabel");
+    m_wordEdit = new QLineEdit(bar);
+    m_wordEdit->setObjectName(QStringLiteral("wordEdit"));
+    m_wordEdit->setPlaceholderText(tr("Word"));
+    m_wordEdit->setToolTip(tr("The word to pack; Enter sets it"));
+    m_wordEdit->setClearButtonEnabled(true);
+    m_wordEdit->setMaximumWidth(160);
+    connect(m_wordEdit, &QLineEdit::editingFinished, this, [this] {
+        if (m_wordEdit->text() != m_document->project().text())
+            setWord(m_wordEdit->text());
+    });
+    bar->addWidget(m_wordEdit);
+    bar->addAction(m_autoPlaceAction);
+    bar->addSeparator();
+    stepLabel(tr("3 Subdivide"), "subdivideStepLabel");
+    bar->addAction(m_stepAction);
+    bar->addAction(m_runAction);
+    bar->addSeparator();
+    stepLabel(tr("4 Warp & match"), "matchStepLabel");
+    bar->addAction(m_matchAction);
+    bar->addSeparator();
+    bar->addAction(m_exportAction);
+
+    QMenu *stages = menuBar()->addMenu(tr("&Stages"));
+    stages->addAction(m_autoPlaceAction);
+    stages->addSeparator();
+    stages->addAction(m_stepAction);
+    stages->addAction(m_runAction);
+    stages->addSeparator();
+    stages->addAction(m_matchAction);
+    // Keep Help last.
+    menuBar()->insertMenu(menuBar()->actions().at(menuBar()->actions().size() - 2), stages);
+}
+
+void MainWindow::updateWordEdit()
+{
+    if (m_wordEdit && !m_wordEdit->hasFocus())
+        m_wordEdit->setText(m_document->project().text());
+}
+
+void MainWindow::updateStageActions()
+{
+    const bool running = m_runner->isRunning();
+    const QString subdivider = m_registry->unavailableMessage(plugins::Stage::Subdivider, kSubdividerId);
+    QString matching = m_registry->unavailableMessage(plugins::Stage::Warper, kWarperId);
+    if (matching.isEmpty())
+        matching = m_registry->unavailableMessage(plugins::Stage::Matcher, kMatcherId);
+    const std::pair<QAction *, QString> actions[] = {
+        {m_autoPlaceAction, subdivider}, {m_stepAction, subdivider},
+        {m_runAction, subdivider}, {m_matchAction, matching}};
+    for (const auto &[action, missing] : actions) {
+        action->setEnabled(!running && missing.isEmpty());
+        // The reason a stage cannot run is what its tooltip says.
+        if (!missing.isEmpty())
+            action->setToolTip(missing);
+    }
+    m_exportAction->setEnabled(!running);
+}
+
+std::optional<QVariantMap> MainWindow::resolvedParameters(const QString &pluginId, QString *error) const
+{
+    const plugins::PluginInfo *info = m_registry->info(pluginId);
+    if (!info) {
+        *error = tr("no plugin '%1' is loaded").arg(pluginId);
+        return std::nullopt;
+    }
+    QString message;
+    std::optional<QVariantMap> values
+        = info->parameters.resolve(m_document->project().stageParameters(pluginId), &message);
+    if (!values)
+        *error = tr("The settings of %1 are not valid: %2").arg(info->name, message);
+    return values;
+}
+
+QVector<int> MainWindow::selectedLetters() const
+{
+    QVector<int> letters;
+    for (const LetterItem *item : m_scene->letterItems())
+        if (item->isSelected())
+            letters.append(item->index());
+    std::sort(letters.begin(), letters.end());
+    return letters;
+}
+
+bool MainWindow::setWord(const QString &word)
+{
+    const QString text = word.trimmed();
+    const model::Project &project = m_document->project();
+    if (text == project.text())
+        return false;
+    QString error;
+    if (text.isEmpty())
+        error = tr("Type a word to pack.");
+    else if (std::any_of(text.begin(), text.end(), [](QChar c) { return c.isSpace(); }))
+        error = tr("The text must be one word, without spaces.");
+    const QVector<model::Letter> letters = model::lettersForText(text);
+    for (int i = 0; error.isEmpty() && i < letters.size(); ++i) {
+        QString message;
+        if (!m_glyphs->firstFamilyWith(project.typefaces(), letters[i].character, &message))
+            error = message;
+    }
+    if (!error.isEmpty()) {
+        reportError(tr("Cannot Set the Word"), error);
+        updateWordEdit();
+        return false;
+    }
+    m_document->undoStack().push(new commands::SetTextCommand(&m_document->project(), letters));
+    statusBar()->showMessage(tr("Now place the letters: drag them, or Auto Place"), kStatusMessageTimeout);
+    return true;
+}
+
+std::optional<QVector<QPainterPath>> MainWindow::subdivisionShapes(const QString &failureTitle)
+{
+    const model::Project &project = m_document->project();
+    QString error;
+    if (project.container().isNull())
+        error = tr("The project has no container yet.");
+    else if (project.letters().isEmpty())
+        error = tr("Type a word first.");
+    std::optional<QVector<QPainterPath>> shapes;
+    if (error.isEmpty())
+        shapes = geometry::letterShapes(project.data(), *m_glyphs, &error);
+    if (!shapes)
+        reportError(failureTitle, error);
+    return shapes;
+}
+
+bool MainWindow::autoPlaceLetters()
+{
+    const QString title = tr("Cannot Place the Letters");
+    if (m_runner->isRunning() || !m_autoPlaceAction->isEnabled())
+        return false;
+    const std::optional<QVector<QPainterPath>> shapes = subdivisionShapes(title);
+    if (!shapes)
+        return false;
+    QString error;
+    const std::optional<QVariantMap> parameters = resolvedParameters(kSubdividerId, &error);
+    if (!parameters) {
+        reportError(title, error);
+        return false;
+    }
+    return startStage(title, model::Project::Part::Letters,
+                      StageJobs::placement(m_registry->subdivider(kSubdividerId), *shapes, *parameters));
+}
+
+bool MainWindow::subdivideStep()
+{
+    return runSubdivision(1);
+}
+
+bool MainWindow::subdivideRun()
+{
+    QString error;
+    const std::optional<QVariantMap> parameters = resolvedParameters(kSubdividerId, &error);
+    if (!parameters) {
+        reportError(tr("Cannot Subdivide"), error);
+        return false;
+    }
+    return runSubdivision(parameters->value(QStringLiteral("iterations")).toInt());
+}
+
+bool MainWindow::runSubdivision(int iterations)
+{
+    const QString title = tr("Cannot Subdivide");
+    if (m_runner->isRunning() || !m_stepAction->isEnabled())
+        return false;
+    const std::optional<QVector<QPainterPath>> shapes = subdivisionShapes(title);
+    if (!shapes)
+        return false;
+    QString error;
+    const std::optional<QVariantMap> parameters = resolvedParameters(kSubdividerId, &error);
+    if (!parameters) {
+        reportError(title, error);
+        return false;
+    }
+    using Part = model::Project::Part;
+    return startStage(title, Part::Letters | Part::Subregions | Part::Glyphs,
+                      StageJobs::subdivision(m_registry->subdivider(kSubdividerId), *shapes,
+                                             *parameters, iterations));
+}
+
+bool MainWindow::warpAndMatch()
+{
+    const QString title = tr("Cannot Warp and Match");
+    if (m_runner->isRunning() || !m_matchAction->isEnabled())
+        return false;
+    if (m_document->project().subregions().isEmpty()) {
+        reportError(title, tr("The container is not subdivided yet: run step 3 first."));
+        return false;
+    }
+    QString error;
+    const std::optional<QVariantMap> warper = resolvedParameters(kWarperId, &error);
+    const std::optional<QVariantMap> matcher = warper ? resolvedParameters(kMatcherId, &error) : std::nullopt;
+    if (!matcher) {
+        reportError(title, error);
+        return false;
+    }
+    stages::MatchSettings settings;
+    settings.warper = m_registry->warper(kWarperId);
+    settings.matcher = m_registry->matcher(kMatcherId);
+    settings.warperParameters = *warper;
+    settings.matcherParameters = *matcher;
+    return startStage(title, model::Project::Part::Glyphs,
+                      StageJobs::matching(settings, m_glyphs.get(), selectedLetters()));
+}
+
+bool MainWindow::startStage(const QString &failureTitle, model::Project::Parts parts,
+                            StageRunner::Work work)
+{
+    m_stageFailureTitle = failureTitle;
+    m_changedDuringRun = false;
+    return m_runner->start(m_document->project().data(), parts, std::move(work));
+}
+
+void MainWindow::cancelStage()
+{
+    m_runner->cancel();
+    m_stageCancelButton->setEnabled(false);
+    m_stageProgress->setFormat(tr("Canceling…"));
+}
+
+void MainWindow::onStageStarted()
+{
+    statusBar()->clearMessage();
+    m_stageProgress->setValue(0);
+    m_stageProgress->setFormat(tr("Working… %p%"));
+    m_stageProgress->setVisible(true);
+    m_stageCancelButton->setEnabled(true);
+    m_stageCancelButton->setVisible(true);
+    updateStageActions();
+}
+
+void MainWindow::onStageProgress(double fraction, const QString &message)
+{
+    if (!m_stageCancelButton->isEnabled())
+        return; // canceling
+    m_stageProgress->setValue(int(std::lround(fraction * 1000.0)));
+    m_stageProgress->setFormat(message.isEmpty() ? tr("%p%") : message + QStringLiteral(" – %p%"));
+    m_stageProgress->setToolTip(message);
+}
+
+void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
+{
+    m_stageProgress->setVisible(false);
+    m_stageCancelButton->setVisible(false);
+    updateStageActions();
+    bool applied = false;
+    switch (outcome.status) {
+    case StageRunner::Status::Finished:
+        if (m_changedDuringRun) {
+            // Its input is gone: applying it would overwrite the newer edits.
+            reportError(m_stageFailureTitle,
+                        tr("The project changed while “%1” ran; its result was discarded.").arg(outcome.text));
+            break;
+        }
+        m_document->undoStack().push(new commands::StageRunCommand(
+            &m_document->project(), outcome.text, outcome.parts, outcome.result));
+        statusBar()->showMessage(tr("Done: %1").arg(outcome.text), kStatusMessageTimeout);
+        applied = true;
+        break;
+    case StageRunner::Status::Canceled:
+        statusBar()->showMessage(tr("Canceled; the project is unchanged"), kStatusMessageTimeout);
+        break;
+    case StageRunner::Status::Failed:
+        reportError(m_stageFailureTitle, outcome.error);
+        break;
+    }
+    m_changedDuringRun = false;
+    Q_EMIT stageFinished(applied);
+}
+
+void MainWindow::exportDrawing()
+{
+    QString suggestion = m_document->fileName();
+    suggestion = suggestion.isEmpty()
+        ? QDir(dialogDirectory()).filePath(tr("Untitled") + QStringLiteral(".svg"))
+        : QFileInfo(suggestion).absolutePath() + QLatin1Char('/') + QFileInfo(suggestion).completeBaseName()
+            + QStringLiteral(".svg");
+    QString filter;
+    QString fileName = QFileDialog::getSaveFileName(this, tr("Export Drawing"), suggestion,
+                                                    exportFilter(), &filter);
+    if (fileName.isEmpty())
+        return;
+    if (!io::isExportFileName(fileName)) {
+        // The chosen filter names the format: "PNG image (*.png)" → ".png".
+        const int star = filter.indexOf(QStringLiteral("*."));
+        fileName += filter.mid(star + 1, filter.indexOf(QLatin1Char(')'), star) - star - 1);
+    }
+    ExportDialog dialog(fileName, this);
+    dialog.setOptions(m_exportOptions);
+    dialog.setDrawingSize(m_scene->drawingRect().size().toSize());
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    m_exportOptions = dialog.options();
+    exportTo(fileName, m_exportOptions);
+}
+
+bool MainWindow::exportTo(const QString &fileName, const io::ExportOptions &options)
+{
+    const QString title = tr("Cannot Export");
+    const model::Project &project = m_document->project();
+    if (project.container().isNull() && project.letters().isEmpty()) {
+        reportError(title, tr("There is nothing to export yet."));
+        return false;
+    }
+    QString error;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const std::optional<io::Drawing> drawing = io::buildDrawing(project.data(), *m_registry, *m_glyphs, &error);
+    const bool ok = drawing && io::exportDrawing(*drawing, fileName, options, &error);
+    QApplication::restoreOverrideCursor();
+    if (!ok) {
+        reportError(title, error.isEmpty() ? tr("Cannot write “%1”.").arg(QDir::toNativeSeparators(fileName))
+                                           : error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(fileName)),
+                             kStatusMessageTimeout);
+    return true;
 }
 
 } // namespace callipack::app

@@ -1,14 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include "stage_runner.h"
+
+#include <callipack/io/export.h>
+
 #include <QMainWindow>
 #include <QMessageBox>
+#include <QPainterPath>
+#include <QVariantMap>
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QAction;
 class QDockWidget;
 class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QToolButton;
 class QUndoView;
 
 namespace callipack::model { class Document; }
@@ -20,6 +30,7 @@ namespace callipack::app {
 class CanvasScene;
 class CanvasView;
 class MoveLetterTool;
+class StageSettingsWidget;
 
 /// The editor's main window: one document, its canvas, the history dock, menus and status bar.
 /// Every path that would drop unsaved changes (New, Open, closing) asks first; file errors are
@@ -51,6 +62,19 @@ public:
     /// The history list (objectName "historyView") in the dock "historyDock".
     QUndoView *historyView() const { return m_historyView; }
 
+    /// The "Stage settings" form (objectName "stageSettings") in the dock "stageSettingsDock".
+    StageSettingsWidget *stageSettings() const { return m_stageSettings; }
+    /// Runs the workflow's stages off the GUI thread, one at a time.
+    StageRunner *stageRunner() const { return m_runner; }
+    /// True while a stage runs (the stage actions are disabled meanwhile).
+    bool isStageRunning() const { return m_runner->isRunning(); }
+    /// The letters selected on the canvas, in letter order.
+    QVector<int> selectedLetters() const;
+
+    /// Writes the document's drawing to a file in the format its suffix names (svg, pdf, ps,
+    /// eps, png). False on failure (reported).
+    bool exportTo(const QString &fileName, const io::ExportOptions &options);
+
     /// Replaces the unsaved-changes question (default: a QMessageBox).
     void setUnsavedChangesPrompt(UnsavedChangesPrompt prompt);
     /// Replaces the error display (default: a warning QMessageBox).
@@ -79,10 +103,30 @@ public Q_SLOTS:
     bool save();
     /// File › Save As…: picks a file with a dialog and saves there. False on failure or cancel.
     bool saveAs();
+    /// Step 2: replaces the word (one undo entry). False when unchanged or refused (reported).
+    bool setWord(const QString &word);
+    /// Step 2, Auto place: spreads the letters over the container in reading order, on the
+    /// worker thread. False when no run started (reported, or another run is in progress).
+    bool autoPlaceLetters();
+    /// Step 3, Step: one relaxation step of the subdivision. False when no run started.
+    bool subdivideStep();
+    /// Step 3, Run: as many relaxation steps as the subdivider's "iterations" setting.
+    bool subdivideRun();
+    /// Step 4: warps and matches the selected letters, or all when none is selected.
+    bool warpAndMatch();
+    /// Step 6, Export…: asks for a file and the options, then exports.
+    void exportDrawing();
+    /// Cancels the running stage (the model stays as it was).
+    void cancelStage();
     /// Help › About Callipack.
     void showAbout();
     /// Help › About Plugins: the plugins found, with status and errors.
     void showAboutPlugins();
+
+Q_SIGNALS:
+    /// A stage run ended; `applied` when its result was pushed as one undo command (false when
+    /// canceled, failed or discarded).
+    void stageFinished(bool applied);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -93,6 +137,19 @@ private:
     void createMenus();
     void createDocks();
     void createStatusBar();
+    void createWorkflowToolBar();
+    /// Starts a stage run on a copy of the project; `failureTitle` heads its error message.
+    bool startStage(const QString &failureTitle, model::Project::Parts parts, StageRunner::Work work);
+    void onStageStarted();
+    void onStageProgress(double fraction, const QString &message);
+    void onStageFinished(const StageRunner::Outcome &outcome);
+    void updateStageActions();
+    /// A plugin's parameters: its defaults overridden by the project's values.
+    std::optional<QVariantMap> resolvedParameters(const QString &pluginId, QString *error) const;
+    /// Checks the subdivider and its input; the letter shapes, or nullopt (reported).
+    std::optional<QVector<QPainterPath>> subdivisionShapes(const QString &failureTitle);
+    bool runSubdivision(int iterations);
+    void updateWordEdit();
     /// True when it is fine to drop the document (saved, discarded or unmodified).
     bool maybeSave();
     void updateTitle();
@@ -113,6 +170,20 @@ private:
     QUndoView *m_historyView = nullptr;
     QLabel *m_zoomLabel = nullptr;
     QLabel *m_positionLabel = nullptr;
+    QDockWidget *m_stageSettingsDock = nullptr;
+    StageSettingsWidget *m_stageSettings = nullptr;
+    StageRunner *m_runner = nullptr;
+    QProgressBar *m_stageProgress = nullptr;
+    QToolButton *m_stageCancelButton = nullptr;
+    QLineEdit *m_wordEdit = nullptr;
+    QAction *m_autoPlaceAction = nullptr;
+    QAction *m_stepAction = nullptr;
+    QAction *m_runAction = nullptr;
+    QAction *m_matchAction = nullptr;
+    QAction *m_exportAction = nullptr;
+    QString m_stageFailureTitle;
+    bool m_changedDuringRun = false;
+    io::ExportOptions m_exportOptions;
 
     QAction *m_newAction = nullptr;
     QAction *m_openAction = nullptr;

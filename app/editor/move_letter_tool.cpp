@@ -31,8 +31,11 @@ bool MoveLetterTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoi
         m_dragging = false;
     }
     const int letter = m_scene->letterAt(scenePos);
-    if (letter < 0 || letter >= m_project->letters().size())
+    if (letter < 0 || letter >= m_project->letters().size()) {
+        if (!(event->modifiers() & Qt::ControlModifier))
+            m_scene->clearSelection();
         return false;
+    }
     m_letter = letter;
     m_dragging = false;
     m_pressViewPos = event->position().toPoint();
@@ -66,8 +69,18 @@ bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QP
 {
     if (m_letter < 0 || event->button() != Qt::LeftButton)
         return false;
-    if (m_dragging)
+    if (m_dragging) {
         push(m_startSeed + (scenePos - m_pressScenePos), true);
+    } else if (m_letter < m_scene->letterItems().size()) {
+        // A click selects the letter (Ctrl toggles it): Warp & match then works on the selection.
+        LetterItem *item = m_scene->letterItems().at(m_letter);
+        if (event->modifiers() & Qt::ControlModifier) {
+            item->setSelected(!item->isSelected());
+        } else {
+            m_scene->clearSelection();
+            item->setSelected(true);
+        }
+    }
     m_letter = -1;
     m_dragging = false;
     view->viewport()->setCursor(m_scene->letterAt(scenePos) >= 0 ? Qt::OpenHandCursor

@@ -12,7 +12,7 @@ namespace callipack::app {
 
 class CanvasScene;
 
-/// Drags letters by their seeds. Every mouse move pushes a MoveLetterCommand with
+/// Drags letters by their seeds; a click without a drag selects the letter (Ctrl toggles). Every mouse move pushes a MoveLetterCommand with
 /// commit = false and the release pushes commit = true, so the stack merges the whole drag into
 /// one history entry; Escape puts the letter back (the merged command becomes obsolete).
 class MoveLetterTool : public CanvasTool

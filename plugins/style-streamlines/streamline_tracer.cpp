@@ -86,7 +86,12 @@ public:
 private:
     struct Entry { QPointF p; int line; double arc; };
     qint64 cellOf(double v) const { return qint64(std::floor(v / m_cell)); }
-    static qint64 pack(qint64 x, qint64 y) { return (x << 32) ^ (y & 0xffffffff); }
+    // In unsigned arithmetic: cells left of or above the origin have negative coordinates, and
+    // shifting a negative value left is undefined behaviour (UBSan, asan preset).
+    static qint64 pack(qint64 x, qint64 y)
+    {
+        return qint64((quint64(x) << 32) ^ (quint64(y) & 0xffffffffu));
+    }
     qint64 key(const QPointF &p) const
     {
         return pack(cellOf(p.x() - m_origin.x()), cellOf(p.y() - m_origin.y()));

@@ -9,6 +9,14 @@ if(TARGET callipack)
     LIBRARIES Qt6::Widgets
     LABELS app gui)
   target_include_directories(tst_main_window PRIVATE ${callipack_window_include})
+  # The workflow's stage runs load the real plugins through the default discovery.
+  callipack_add_test(tst_stage_runs
+    SOURCES tst_stage_runs.cpp ${callipack_window_sources}
+    LIBRARIES Qt6::Widgets
+    LABELS app gui
+    TIMEOUT 600)
+  target_include_directories(tst_stage_runs PRIVATE ${callipack_window_include})
+  add_dependencies(tst_stage_runs subdivide-levelset warp-meanvalue match-shapecontext style-solid)
 endif()
 
 # callipack-cli driven as a real process.

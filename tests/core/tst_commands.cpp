@@ -240,6 +240,17 @@ void tst_Commands::gestureBackToStartIsObsolete()
     stack.push(new MoveLetterCommand(&project, 0, start, true));
     QCOMPARE(stack.count(), 0);
     QCOMPARE(project.letters()[0].seed.position, start);
+
+    // Released a hair's breadth from the start: QPointF's == is fuzzy, so the gesture is still
+    // obsolete and leaves the stack, and the project must then hold the exact start, not the
+    // nudged position (which no command could undo any more).
+    const QPointF nudged(start.x() * (1 + 1e-13), start.y());
+    QVERIFY(nudged == start && nudged.x() != start.x());
+    stack.push(new MoveLetterCommand(&project, 0, start + QPointF(5, 5), false));
+    stack.push(new MoveLetterCommand(&project, 0, nudged, true));
+    QCOMPARE(stack.count(), 0);
+    QVERIFY(project.letters()[0].seed.position.x() == start.x()); // exactly (QCOMPARE is fuzzy)
+    QVERIFY(project.data() == tests::richProject());
 }
 
 void tst_Commands::setTextDropsOldSubregionsAndGlyphs()

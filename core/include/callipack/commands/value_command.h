@@ -27,7 +27,14 @@ public:
             return false;
         m_after = next->m_after;
         m_committed = next->m_committed;
-        setObsolete(m_before == m_after);
+        const bool backToStart = m_before == m_after;
+        if (backToStart) {
+            // QUndoStack deletes an obsolete command without undo(), and "equal" is fuzzy for
+            // QPointF and QPainterPath: put the exact start value back so the project matches the
+            // stack's state (and its file) byte for byte.
+            apply(m_before);
+        }
+        setObsolete(backToStart);
         return true;
     }
     /// The value redo() applies.

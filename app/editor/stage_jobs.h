@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include "stage_runner.h"
+
+#include <callipack/stages/glyph_matching.h>
+
+#include <QCoreApplication>
+#include <QPainterPath>
+#include <QVariantMap>
+#include <QVector>
+
+namespace callipack::geometry { class GlyphProvider; }
+namespace callipack::stages { class Subdivider; }
+
+namespace callipack::app {
+
+/// The editor's stage runs as StageRunner work, the same steps the CLI takes (§3.2–3.4). Each
+/// captures what it needs by value (plugins and the glyph provider by pointer: they must outlive
+/// the run) and changes only the parts it names.
+class StageJobs
+{
+    Q_DECLARE_TR_FUNCTIONS(StageJobs)
+public:
+    /// Automatic placement: new seeds for every letter (parts: Letters).
+    static StageRunner::Work placement(const stages::Subdivider *subdivider,
+                                       QVector<QPainterPath> letterShapes, QVariantMap parameters);
+    /// Subdivision from the current seeds with at most `iterations` relaxation steps: relaxed
+    /// seeds and one subregion per letter; the warped glyphs, fitted to the old subregions, are
+    /// dropped (parts: Letters | Subregions | Glyphs).
+    static StageRunner::Work subdivision(const stages::Subdivider *subdivider,
+                                         QVector<QPainterPath> letterShapes, QVariantMap parameters,
+                                         int iterations);
+    /// Warp & match of the given letters (all when empty); the other letters keep their glyphs
+    /// (parts: Glyphs).
+    static StageRunner::Work matching(stages::MatchSettings settings,
+                                      const geometry::GlyphProvider *glyphs, QVector<int> letters);
+};
+
+} // namespace callipack::app

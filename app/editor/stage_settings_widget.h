@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/model/project.h>
+#include <callipack/stages/parameters.h>
+
+#include <QHash>
+#include <QPointer>
+#include <QWidget>
+
+class QComboBox;
+class QFormLayout;
+class QLabel;
+class QPushButton;
+class QUndoStack;
+
+namespace callipack::plugins { class PluginRegistry; }
+
+namespace callipack::app {
+
+/// The "Stage settings" dock's contents: a combo of the loaded stage plugins (subdivide, warp,
+/// match, style) and a form generated from the chosen plugin's ParameterSchema, showing the
+/// project's overrides over the defaults (overridden labels in bold). Every change pushes a
+/// SetStageParametersCommand; spin-box edits merge while typing or dragging (commit = false)
+/// and close on editingFinished (commit = true). The form follows undo and redo.
+class StageSettingsWidget : public QWidget
+{
+    Q_OBJECT
+public:
+    /// A form over the plugins of `registry` (which must outlive it), editing nothing until
+    /// setProject().
+    explicit StageSettingsWidget(const plugins::PluginRegistry &registry, QWidget *parent = nullptr);
+    ~StageSettingsWidget() override;
+
+    /// Edits `project`'s stage parameters through `stack` (nullptr for neither).
+    void setProject(model::Project *project, QUndoStack *stack);
+
+    /// The plugin whose parameters the form shows ("" when no stage plugin is loaded).
+    QString currentPlugin() const;
+    /// Shows a plugin's parameters; false when it is not in the combo.
+    bool setCurrentPlugin(const QString &pluginId);
+    /// The editor of a parameter of the current plugin (objectName = the parameter's name), or
+    /// nullptr.
+    QWidget *editor(const QString &name) const { return m_editors.value(name); }
+
+private:
+    void rebuildForm();
+    void refreshValues();
+    void onProjectChanged(model::Project::Parts parts);
+    /// The value shown for a parameter: the project's override, else the default.
+    QVariant currentValue(const stages::ParameterSpec &spec) const;
+    void pushValue(const QString &name, const QVariant &value, bool commit);
+    void resetToDefaults();
+    void chooseColor(const QString &name);
+    QWidget *createEditor(const stages::ParameterSpec &spec);
+
+    const plugins::PluginRegistry &m_registry;
+    QPointer<model::Project> m_project;
+    QUndoStack *m_stack = nullptr;
+    QMetaObject::Connection m_connection;
+
+    QComboBox *m_pluginCombo = nullptr;
+    QLabel *m_descriptionLabel = nullptr;
+    QWidget *m_form = nullptr;
+    QFormLayout *m_formLayout = nullptr;
+    QPushButton *m_resetButton = nullptr;
+    stages::ParameterSchema m_schema;
+    QHash<QString, QWidget *> m_editors;
+    QHash<QString, QLabel *> m_labels;
+    bool m_pushing = false;     // our own command is being applied: the form already shows it
+    bool m_gestureOpen = false; // the last push was commit = false
+};
+
+} // namespace callipack::app
