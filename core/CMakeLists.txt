@@ -37,6 +37,8 @@ target_sources(callipack-core PRIVATE
   src/stages/render_style.cpp
   include/callipack/stages/glyph_matching.h
   src/stages/glyph_matching.cpp
+  include/callipack/stages/subdivision_run.h
+  src/stages/subdivision_run.cpp
   # plugins
   include/callipack/plugins/plugin_info.h
   include/callipack/plugins/plugin_registry.h

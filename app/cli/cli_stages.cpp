@@ -8,6 +8,7 @@
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/export.h>
 #include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/subdivision_run.h>
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
 #include <callipack/io/project_file.h>
@@ -92,38 +93,15 @@ void printNotes(const QStringList &notes)
 }
 
 /// §3.2 on a project whose container and letters are set: places the letters when `place`,
-/// subdivides, and stores the relaxed seeds and the subregions in the project. StageError on
-/// failure.
+/// subdivides with the plugin's "iterations", and stores the relaxed seeds and the subregions.
 stages::SubdivisionResult subdivideProject(model::ProjectData &data, const QVector<QPainterPath> &shapes,
-                                           const stages::Subdivider &subdivider, const QString &method,
-                                           const QVariantMap &parameters, bool place, stages::Progress &progress)
+                                           const stages::Subdivider &subdivider, const QVariantMap &parameters,
+                                           bool place, stages::Progress &progress)
 {
-    if (place) {
-        const QVector<model::Seed> seeds = subdivider.placeLetters({data.container, shapes, data.constraints}, parameters, progress);
-        if (seeds.size() != data.letters.size())
-            throw stages::StageError(QStringLiteral("%1 placed %2 seeds for %3 letters").arg(method).arg(seeds.size()).arg(data.letters.size()));
-        for (int i = 0; i < seeds.size(); ++i)
-            data.letters[i].seed = seeds[i];
-    }
-    stages::SubdivisionInput input;
-    input.container = data.container;
-    for (const model::Letter &l : data.letters)
-        input.seeds.append(l.seed);
-    input.letterShapes = shapes;
-    input.constraints = data.constraints;
-    input.iterations = parameters.value(QStringLiteral("iterations"), 0).toInt();
-    stages::SubdivisionResult result = subdivider.subdivide(input, parameters, progress);
-    if (result.seeds.size() != data.letters.size() || result.subregions.size() != data.letters.size())
-        throw stages::StageError(QStringLiteral("%1 returned %2 subregions for %3 letters")
-                                     .arg(method).arg(result.subregions.size()).arg(data.letters.size()));
-    if (!result.labels.isNull() && result.labels.size() != data.container.size())
-        throw stages::StageError(QStringLiteral("%1 returned a label image of the wrong size").arg(method));
-    data.subregions.clear();
-    for (int i = 0; i < data.letters.size(); ++i) {
-        data.letters[i].seed = result.seeds[i];
-        data.subregions.append(model::Subregion{i, result.subregions[i]});
-    }
-    return result;
+    if (place)
+        stages::placeLettersInto(data, shapes, subdivider, parameters, progress);
+    return stages::subdivideInto(data, shapes, subdivider, parameters,
+                                 parameters.value(QStringLiteral("iterations"), 0).toInt(), progress);
 }
 
 /// Runs a stage call, turning the exceptions a plugin may throw into an error message.
@@ -335,7 +313,7 @@ int runSubdivide(Context &context)
     stages::SimpleProgress progress;
     stages::SubdivisionResult result;
     if (!guarded(QStringLiteral("subdivide"), &error, [&] {
-            result = subdivideProject(data, *shapes, *context.registry.subdivider(method), method, *parameters,
+            result = subdivideProject(data, *shapes, *context.registry.subdivider(method), *parameters,
                                       !parser.isSet(seedsOpt), progress);
         }))
         return fail(ExitFailure, error);
@@ -513,7 +491,7 @@ int runPack(Context &context)
     stages::SimpleProgress progress;
     stages::SubdivisionResult subdivision;
     if (!guarded(QStringLiteral("pack: subdivide"), &error, [&] {
-            subdivision = subdivideProject(data, *shapes, *context.registry.subdivider(subdividerId), subdividerId,
+            subdivision = subdivideProject(data, *shapes, *context.registry.subdivider(subdividerId),
                                            parameters[subdividerId], !parser.isSet(seedsOpt), progress);
         }))
         return fail(ExitFailure, error);

@@ -3,6 +3,7 @@
 
 #include <callipack/stages/stage_error.h>
 #include <callipack/stages/subdivider.h>
+#include <callipack/stages/subdivision_run.h>
 
 #include <QSet>
 
@@ -15,15 +16,9 @@ StageRunner::Work StageJobs::placement(const stages::Subdivider *subdivider,
 {
     return [subdivider, shapes = std::move(letterShapes),
             parameters = std::move(parameters)](model::ProjectData &data, stages::Progress &progress) {
-        const QVector<model::Seed> seeds
-            = subdivider->placeLetters({data.container, shapes, data.constraints}, parameters, progress);
-        if (seeds.size() != data.letters.size())
-            throw stages::StageError(tr("placement gave %1 seeds for %2 letters")
-                                         .arg(seeds.size())
-                                         .arg(data.letters.size()));
-        for (int i = 0; i < seeds.size(); ++i)
-            data.letters[i].seed = seeds[i];
-        return seeds.size() == 1 ? tr("Auto place 1 letter") : tr("Auto place %1 letters").arg(seeds.size());
+        stages::placeLettersInto(data, shapes, *subdivider, parameters, progress);
+        const int placed = int(data.letters.size());
+        return placed == 1 ? tr("Auto place 1 letter") : tr("Auto place %1 letters").arg(placed);
     };
 }
 
@@ -33,23 +28,7 @@ StageRunner::Work StageJobs::subdivision(const stages::Subdivider *subdivider,
 {
     return [subdivider, shapes = std::move(letterShapes), parameters = std::move(parameters),
             iterations](model::ProjectData &data, stages::Progress &progress) {
-        stages::SubdivisionInput input;
-        input.container = data.container;
-        for (const model::Letter &l : data.letters)
-            input.seeds.append(l.seed);
-        input.letterShapes = shapes;
-        input.constraints = data.constraints;
-        input.iterations = iterations;
-        const stages::SubdivisionResult result = subdivider->subdivide(input, parameters, progress);
-        const int n = int(data.letters.size());
-        if (result.seeds.size() != n || result.subregions.size() != n)
-            throw stages::StageError(
-                tr("the subdivider returned %1 subregions for %2 letters").arg(result.subregions.size()).arg(n));
-        data.subregions.clear();
-        for (int i = 0; i < n; ++i) {
-            data.letters[i].seed = result.seeds[i];
-            data.subregions.append(model::Subregion{i, result.subregions[i]});
-        }
+        stages::subdivideInto(data, shapes, *subdivider, parameters, iterations, progress);
         data.glyphs.clear();
         if (iterations == 0)
             return tr("Subdivide (no relaxation)");

@@ -2,7 +2,7 @@
 # Google Benchmark programs (not ctest entries: they measure, they do not pass or fail).
 # Run: build/tests/bench_core --benchmark_min_time=0.5
 find_package(benchmark REQUIRED)
-add_executable(bench_core bench_core.cpp)
+add_executable(bench_core bench_core.cpp bench_main.cpp)
 target_link_libraries(bench_core PRIVATE Callipack::Core benchmark::benchmark)
 target_compile_definitions(bench_core PRIVATE
   CALLIPACK_SAMPLE="${PROJECT_BINARY_DIR}/share/callipack/samples/sample.callipack"
@@ -12,7 +12,7 @@ set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_B
 add_dependencies(bench_core style-solid)
 
 # match-shapecontext: plan() and cost() of §3.4 for m = 100, through the built module.
-add_executable(bench_match bench_match.cpp)
+add_executable(bench_match bench_match.cpp bench_main.cpp)
 target_link_libraries(bench_match PRIVATE Callipack::Core benchmark::benchmark)
 target_compile_definitions(bench_match PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
@@ -22,7 +22,7 @@ add_dependencies(bench_match match-shapecontext)
 
 # subdivide-levelset: one growth (the plugin's growth sources compiled in) and a whole subdivide()
 # call through the built module, against container size and letter count.
-add_executable(bench_subdivide bench_subdivide.cpp
+add_executable(bench_subdivide bench_subdivide.cpp bench_main.cpp
   ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/level_set_growth.cpp
   ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/raster.cpp)
 target_include_directories(bench_subdivide PRIVATE ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset)
@@ -35,7 +35,7 @@ add_dependencies(bench_subdivide subdivide-levelset)
 
 # warp-meanvalue: plan() and warp(shift) of §3.3, a DejaVu Serif 'a' into an ellipse and an L,
 # through the built module.
-add_executable(bench_warp bench_warp.cpp)
+add_executable(bench_warp bench_warp.cpp bench_main.cpp)
 target_link_libraries(bench_warp PRIVATE Callipack::Core benchmark::benchmark)
 target_compile_definitions(bench_warp PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
@@ -56,7 +56,7 @@ add_dependencies(bench_segment segment-grabcut segment-lazysnapping)
 
 # The packing pipeline per stage on the bundled sample: subdivision, warp & match of all letters,
 # re-matching one letter after a hand edit, drawing and SVG export.
-add_executable(bench_pack bench_pack.cpp)
+add_executable(bench_pack bench_pack.cpp bench_main.cpp)
 target_link_libraries(bench_pack PRIVATE Callipack::Core benchmark::benchmark)
 target_compile_definitions(bench_pack PRIVATE
   CALLIPACK_SAMPLE="${PROJECT_BINARY_DIR}/share/callipack/samples/sample.callipack"

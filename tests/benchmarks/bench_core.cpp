@@ -7,7 +7,6 @@
 #include <callipack/io/svg_writer.h>
 #include <callipack/plugins/plugin_registry.h>
 
-#include <QCoreApplication>
 
 #include <benchmark/benchmark.h>
 
@@ -100,11 +99,4 @@ BENCHMARK(BM_DrawAndExportSample)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
-int main(int argc, char **argv)
-{
-    QCoreApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+// main(): bench_main.cpp

@@ -7,7 +7,6 @@
 #include <callipack/geometry/path_utils.h>
 #include <callipack/plugins/plugin_registry.h>
 
-#include <QCoreApplication>
 #include <QLineF>
 #include <QTransform>
 
@@ -137,11 +136,4 @@ BENCHMARK(BM_MatchCandidateAllShifts)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
-int main(int argc, char **argv)
-{
-    QCoreApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+// main(): bench_main.cpp

@@ -10,7 +10,6 @@
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/glyph_matching.h>
 
-#include <QCoreApplication>
 
 #include <benchmark/benchmark.h>
 
@@ -113,11 +112,4 @@ BENCHMARK(BM_DrawAndExportPacking)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
-int main(int argc, char **argv)
-{
-    QCoreApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+// main(): bench_main.cpp

@@ -9,7 +9,6 @@
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/subdivider.h>
 
-#include <QCoreApplication>
 #include <QPainter>
 
 #include <benchmark/benchmark.h>
@@ -110,11 +109,4 @@ BENCHMARK(BM_Subdivide10Steps)->Apply(sizes)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
-int main(int argc, char **argv)
-{
-    QCoreApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+// main(): bench_main.cpp

@@ -124,4 +124,4 @@ BENCHMARK(BM_PlanAndAllShifts)->ArgName("L")->Arg(0)->Arg(1)->Unit(benchmark::kM
 
 } // namespace
 
-BENCHMARK_MAIN();
+// main(): bench_main.cpp

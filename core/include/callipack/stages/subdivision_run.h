@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// §3.2 applied to a project: what the CLI and the editor both do with a Subdivider's answers.
+#include <callipack/core_export.h>
+#include <callipack/model/project.h>
+#include <callipack/stages/subdivider.h>
+
+namespace callipack::stages {
+
+/// Places the letters of `data` with the subdivider (reading order when none are given) and stores
+/// the seeds. Throws StageError when the plugin returns a seed count other than the letters'.
+CALLIPACK_CORE_EXPORT void placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
+                                            const Subdivider &subdivider, const QVariantMap &parameters,
+                                            Progress &progress);
+
+/// Subdivides `data` with at most `iterations` relaxation steps and stores the relaxed seeds and
+/// the subregions, replacing the old ones (the warped glyphs are left to the caller). Returns the
+/// plugin's result for its notes and labels. Throws StageError when the result does not fit the
+/// letters or the container.
+CALLIPACK_CORE_EXPORT SubdivisionResult subdivideInto(model::ProjectData &data,
+                                                      const QVector<QPainterPath> &letterShapes,
+                                                      const Subdivider &subdivider, const QVariantMap &parameters,
+                                                      int iterations, Progress &progress);
+
+} // namespace callipack::stages
