@@ -28,3 +28,16 @@ add_subdirectory(app)
 if(CALLIPACK_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# libFuzzer smoke run (tests/fuzz): a separate clang++ build cached in tests/fuzz-build.
+add_test(NAME fuzz_smoke COMMAND ${CMAKE_COMMAND}
+  -DSOURCE_DIR=${CMAKE_SOURCE_DIR}/tests/fuzz
+  -DBINARY_DIR=${PROJECT_BINARY_DIR}/tests/fuzz-build
+  -DGENERATOR=${CMAKE_GENERATOR}
+  -DQt6_DIR=${Qt6_DIR}
+  -P ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_smoke.cmake)
+set_tests_properties(fuzz_smoke PROPERTIES
+  TIMEOUT 300
+  SKIP_REGULAR_EXPRESSION "CALLIPACK_FUZZ_SKIP"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ASAN_OPTIONS=detect_leaks=1"
+  LABELS "fuzz")

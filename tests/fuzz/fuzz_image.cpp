@@ -5,9 +5,18 @@
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
 
+#include <QtGlobal>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+
+// Qt's warnings (libpng's complaints, JSON errors) would flood the log and slow every run.
+extern "C" int LLVMFuzzerInitialize(int *, char ***)
+{
+    qInstallMessageHandler([](QtMsgType, const QMessageLogContext &, const QString &) {});
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

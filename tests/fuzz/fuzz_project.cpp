@@ -3,9 +3,18 @@
 // an error message — never a crash, a sanitizer report, a hang or an unbounded allocation.
 #include <callipack/io/project_file.h>
 
+#include <QtGlobal>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+
+// Qt's warnings (libpng's complaints, JSON errors) would flood the log and slow every run.
+extern "C" int LLVMFuzzerInitialize(int *, char ***)
+{
+    qInstallMessageHandler([](QtMsgType, const QMessageLogContext &, const QString &) {});
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
