@@ -140,13 +140,8 @@ QPainterPath roughOutline(const QPainterPath &glyph, double amplitude, double wa
 QVector<stages::StyledPath> RoughStyle::render(const stages::StyleInput &input,
                                                const QVariantMap &parameters) const
 {
-    const QVariant colorValue = parameters.value(QStringLiteral("color"),
-                                                 QStringLiteral("#000000"));
-    const QColor color = stages::parameterColor(colorValue);
-    if (!color.isValid())
-        throw stages::StageError(
-            QStringLiteral("style-rough: \"color\" must be #rrggbb or #rrggbbaa, not \"%1\"")
-                .arg(colorValue.toString()));
+    const QColor color = stages::colorParameter(parameters, QStringLiteral("color"), QStringLiteral("#000000"),
+                                                QStringLiteral("style-rough"));
     const double amplitude = numberParameter(parameters, QStringLiteral("amplitude"), 2.5, 0.0, 50.0);
     const double wavelength =
         numberParameter(parameters, QStringLiteral("wavelength"), 12.0, 1.0, 1000.0);

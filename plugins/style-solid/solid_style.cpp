@@ -3,7 +3,6 @@
 
 #include <callipack/stages/parameters.h>
 
-#include <cmath>
 
 namespace callipack::plugins {
 
@@ -11,20 +10,10 @@ QVector<stages::StyledPath> SolidStyle::render(const stages::StyleInput &input,
                                                const QVariantMap &parameters) const
 {
     // The defaults repeat style_solid.json; the host normally passes resolved values.
-    const QVariant colorValue = parameters.value(QStringLiteral("color"),
-                                                 QStringLiteral("#000000"));
-    QColor color = stages::parameterColor(colorValue);
-    if (!color.isValid())
-        throw stages::StageError(
-            QStringLiteral("style-solid: \"color\" must be #rrggbb or #rrggbbaa, not \"%1\"")
-                .arg(colorValue.toString()));
-
-    bool ok = false;
-    const double opacity = parameters.value(QStringLiteral("opacity"), 1.0).toDouble(&ok);
-    if (!ok || !std::isfinite(opacity) || opacity < 0.0 || opacity > 1.0)
-        throw stages::StageError(
-            QStringLiteral("style-solid: \"opacity\" must be a number in [0, 1], not \"%1\"")
-                .arg(parameters.value(QStringLiteral("opacity")).toString()));
+    QColor color = stages::colorParameter(parameters, QStringLiteral("color"), QStringLiteral("#000000"),
+                                          QStringLiteral("style-solid"));
+    const double opacity =
+        stages::numberParameter(parameters, QStringLiteral("opacity"), 1.0, 0.0, 1.0, QStringLiteral("style-solid"));
 
     if (input.glyph.isEmpty())
         return {};

@@ -58,13 +58,8 @@ void appendStretch(QPainterPath &path, const QPolygonF &line, const QVector<doub
 QVector<stages::StyledPath> StreamlinesStyle::render(const stages::StyleInput &input,
                                                      const QVariantMap &parameters) const
 {
-    const QVariant colorValue = parameters.value(QStringLiteral("color"),
-                                                 QStringLiteral("#000000"));
-    const QColor color = stages::parameterColor(colorValue);
-    if (!color.isValid())
-        throw stages::StageError(
-            QStringLiteral("style-streamlines: \"color\" must be #rrggbb or #rrggbbaa, not \"%1\"")
-                .arg(colorValue.toString()));
+    const QColor color = stages::colorParameter(parameters, QStringLiteral("color"), QStringLiteral("#000000"),
+                                                QStringLiteral("style-streamlines"));
     const double width = numberParameter(parameters, QStringLiteral("width"), 1.6, 0.05, 50.0);
     StreamlineSettings settings;
     settings.separation = numberParameter(parameters, QStringLiteral("d_sep"), 4.0, 0.5, 200.0);

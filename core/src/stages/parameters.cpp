@@ -506,6 +506,17 @@ std::optional<QVariantMap> ParameterSchema::resolve(const QVariantMap &values,
     return resolved;
 }
 
+QColor colorParameter(const QVariantMap &parameters, const QString &name, const QString &fallback,
+                      const QString &plugin)
+{
+    const QVariant value = parameters.value(name, fallback);
+    const QColor color = parameterColor(value);
+    if (!color.isValid())
+        throw StageError(QStringLiteral("%1: \"%2\" must be #rrggbb or #rrggbbaa, not \"%3\"")
+                             .arg(plugin, name, value.toString()));
+    return color;
+}
+
 double numberParameter(const QVariantMap &parameters, const QString &name, double fallback, double minimum,
                        double maximum, const QString &plugin)
 {

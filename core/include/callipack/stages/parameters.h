@@ -75,6 +75,11 @@ private:
     QVector<ParameterSpec> m_specs;
 };
 
+/// A colour from a plugin's parameters (`#rrggbb` or `#rrggbbaa`), `fallback` when absent; throws
+/// StageError `<plugin>: "<name>" must be #rrggbb or #rrggbbaa, not "…"` otherwise.
+CALLIPACK_CORE_EXPORT QColor colorParameter(const QVariantMap &parameters, const QString &name,
+                                            const QString &fallback, const QString &plugin);
+
 /// A number from a plugin's parameters, for a plugin checking what it was given: `fallback`
 /// when absent; throws StageError `<plugin>: "<name>" must be a number in [min, max], not "…"`
 /// when it is not a finite number in range.
