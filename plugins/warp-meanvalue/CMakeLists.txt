@@ -10,6 +10,8 @@ find_package(CGAL REQUIRED)
 add_library(warp-meanvalue-geometry STATIC
   warp_geometry.h
   warp_geometry.cpp
+  fitted_correspondence.h
+  fitted_correspondence.cpp
   convex_partition.h
   convex_partition.cpp
   mean_value_warp_plan.h

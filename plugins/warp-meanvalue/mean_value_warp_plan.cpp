@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mean_value_warp_plan.h"
 
+#include "fitted_correspondence.h"
 #include "warp_geometry.h"
 
 #include <callipack/geometry/path_utils.h>
+
+#include <QPainter>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
@@ -129,14 +133,41 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     m_partition = convexPartition(m_regionSamples);
     m_whole = m_partition.method == ConvexPartition::Method::Whole;
     buildPieces();
-    buildShifts();
+    m_shifts = m_n;
+    if (options.fitted)
+        buildFitted(options.maxStretch, options.maxTurn);
+    else
+        buildShifts();
+    m_fill = options.fill;
+    if (options.fitted) {
+        const QRectF box = region.boundingRect();
+        // At least one cell per container pixel (thin subregions are a few pixels wide).
+        const double scale = std::clamp(256.0 / std::max(1.0, std::max(box.width(), box.height())), 1.0, 8.0);
+        m_toMask = QTransform::fromTranslate(-box.left(), -box.top()) * QTransform::fromScale(scale, scale);
+        m_regionMask = QImage(int(std::ceil(box.width() * scale)) + 1, int(std::ceil(box.height() * scale)) + 1,
+                              QImage::Format_Grayscale8);
+        m_regionMask.fill(0);
+        QPainter painter(&m_regionMask);
+        painter.setTransform(m_toMask);
+        QPainterPath inside;
+        inside.setFillRule(Qt::OddEvenFill);
+        for (const QPolygonF &contour : input.regionContours)
+            if (contour.size() >= 3 && isFinite(contour))
+                inside.addPolygon(contour), inside.closeSubpath();
+        if (inside.isEmpty())
+            inside.addPolygon(region);
+        painter.fillPath(inside, Qt::white);
+        // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
+        // inside (the host cuts the final outline at the subregion's exact boundary).
+        painter.strokePath(inside, QPen(Qt::white, 2.0 / scale));
+    }
 
     // §3.3: the outlines "are approximated by piecewise-linear paths"; long straight edges are
     // split so that they bend with the warp instead of staying straight chords.
     const QVector<QPolygonF> dense = densified(contours, options.maxEdgeFraction * hullDiagonal);
     const QPolygonF matchPoints = pointsAlongContours(contours, options.matchPoints);
     preparePoints(dense, matchPoints);
-    if (options.smoothingFraction > 0.0)
+    if (options.smoothingFraction > 0.0 && !options.fitted) // the fitted blend replaces it
         prepareSmoothing(dense, options.smoothingFraction * hullDiagonal);
 
     const QVector<int> depths = geometry::nestingDepths(dense);
@@ -273,6 +304,8 @@ void MeanValueWarpPlan::preparePoints(const QVector<QPolygonF> &contours,
         m_px.push_back(p.x());
         m_py.push_back(p.y());
     }
+    if (!m_fx.empty())
+        return; // the fitted warp computes its weights per piece and shift (warpFitted)
 
     const int n = m_n;
     const size_t count = m_px.size();
@@ -409,6 +442,12 @@ QPolygonF MeanValueWarpPlan::regionPiece(int piece) const
 QPolygonF MeanValueWarpPlan::hullPiece(int piece, int shift) const
 {
     QPolygonF polygon;
+    if (!m_fx.empty()) {
+        const size_t offset = size_t(shift) * size_t(m_n);
+        for (const int v : m_partition.pieces.at(piece))
+            polygon.append(QPointF(m_fx[offset + size_t(v)], m_fy[offset + size_t(v)]));
+        return polygon;
+    }
     for (const int v : m_partition.pieces.at(piece))
         polygon.append(m_hullSamples[wrap(v - shift, m_n)]);
     return polygon;
@@ -453,6 +492,45 @@ int MeanValueWarpPlan::locate(double px, double py, int start, const double *lin
         }
         if (worst > bestDistance) {
             bestDistance = worst;
+            best = q;
+        }
+    }
+    return best;
+}
+
+int MeanValueWarpPlan::locateFitted(double px, double py, int start, const double *lines,
+                                    const char *empty) const
+{
+    // The fitted hull pieces may have collapsed to segments or points (samples that share a hull
+    // point); such pieces receive no points, so the dual-tree walk cannot pass through them.
+    // Pieces are few: test the last one, then all, by their diagonals only (a point of C_i may
+    // lie just outside a hull chord).
+    auto inside = [&](int q) {
+        double worst = std::numeric_limits<double>::infinity();
+        const Piece &p = m_pieces[size_t(q)];
+        if (p.closed)
+            return worst;
+        for (int e = p.chainBegin; e < p.chainEnd; ++e) {
+            const Edge &edge = m_edges[size_t(e)];
+            if (edge.neighbour < 0)
+                continue;
+            const double *line = lines + 3 * edge.diagonal;
+            worst = std::min(worst, edge.side * (line[0] * px + line[1] * py - line[2]));
+        }
+        return worst;
+    };
+    if (!empty[start] && inside(start) >= -m_eps)
+        return start;
+    int best = start;
+    double bestDistance = -std::numeric_limits<double>::infinity();
+    for (int q = 0; q < int(m_pieces.size()); ++q) {
+        if (empty[q])
+            continue;
+        const double distance = inside(q);
+        if (distance >= -m_eps)
+            return q;
+        if (distance > bestDistance) {
+            bestDistance = distance;
             best = q;
         }
     }
@@ -542,10 +620,12 @@ QPointF MeanValueWarpPlan::warpInterior(int point, int piece, int shift, const d
 
 stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
 {
-    if (shift < 0 || shift >= m_n)
+    if (shift < 0 || shift >= m_shifts)
         throw StageError(QStringLiteral("warp-meanvalue: shift %1 is outside [0, %2)")
                              .arg(shift)
-                             .arg(m_n));
+                             .arg(m_shifts));
+    if (!m_fx.empty())
+        return warpFitted(shift);
     const double *lines = m_lines.data() + size_t(shift) * m_diagonals.size() * 3;
     std::vector<double> tangents;
     tangents.reserve(16);
@@ -593,6 +673,13 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
         }
     }
 
+    output.folded = output.folded || !finite;
+    finish(output);
+    return output;
+}
+
+void MeanValueWarpPlan::finish(stages::WarpOutput &output) const
+{
     if (!m_smoothBegin.empty()) {
         // Smooth the displacement along each contour (see the class comment).
         const size_t contourPoints = static_cast<size_t>(m_contourPoints);
@@ -629,8 +716,249 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
             output.folded = true;
     }
     output.warpedArea = std::max(0.0, ink);
+}
+
+void MeanValueWarpPlan::buildFitted(double maxStretch, double maxTurn)
+{
+    // Shift k turns the glyph by θ_k = 2πk/n (k > n/2: negative), fits the moments, and carries
+    // every region sample back onto C_i radially (fitted_correspondence.h). A shift for which
+    // that fails keeps the paper's cyclic-shift hull samples.
+    const int n = m_n;
+    const AreaMoments glyph = areaMoments(m_hull);
+    const AreaMoments region = areaMoments(m_regionSamples);
+    const QPointF centre(glyph.cx, glyph.cy);
+    // Shifts 0 … turns turn by +2πk/n, the rest by −2π(m_shifts − k)/n.
+    const int turns = int(std::floor(std::max(0.0, maxTurn) / (2.0 * 3.14159265358979323846 / n) + 1e-9));
+    m_shifts = std::min(n, 2 * turns + 1);
+    const int positive = m_shifts == n ? n / 2 : turns;
+    m_fx.resize(size_t(m_shifts) * size_t(n));
+    m_fy.resize(size_t(m_shifts) * size_t(n));
+    const size_t diagonals = m_diagonals.size();
+    m_fittedLines.assign(size_t(m_shifts) * diagonals * 3, 0.0);
+    m_degenerate.assign(size_t(m_shifts), 0); // collapsed hull pieces are expected here
+    QPolygonF points;
+    for (int k = 0; k < m_shifts; ++k) {
+        const double theta = 2.0 * 3.14159265358979323846 * (k <= positive ? k : k - m_shifts) / n;
+        const AffineFit fit = momentFit(glyph, region, theta, maxStretch);
+        const QPointF t = fit.map(QPointF(0.0, 0.0));
+        m_fits.insert(m_fits.end(), {fit.m00, fit.m01, fit.m10, fit.m11, t.x(), t.y()});
+        double *fx = m_fx.data() + size_t(k) * size_t(n);
+        double *fy = m_fy.data() + size_t(k) * size_t(n);
+        if (radialCorrespondence(m_hull, centre, m_regionSamples, fit, &points)) {
+            for (int j = 0; j < n; ++j) {
+                fx[j] = points[j].x();
+                fy[j] = points[j].y();
+            }
+        } else {
+            for (int j = 0; j < n; ++j) {
+                fx[j] = m_hx[size_t(wrap(j - k, n))];
+                fy[j] = m_hy[size_t(wrap(j - k, n))];
+            }
+        }
+        for (const QVector<int> &indices : m_partition.pieces) {
+            double twice = 0.0;
+            for (int i = 0, size = int(indices.size()); i < size; ++i) {
+                const int a = indices[i], b = indices[i + 1 < size ? i + 1 : 0];
+                twice += fx[a] * fy[b] - fy[a] * fx[b];
+            }
+            m_fittedEmpty.push_back(twice / 2.0 <= 1e-9 * std::abs(glyph.area) ? 1 : 0);
+        }
+        double *lines = m_fittedLines.data() + size_t(k) * diagonals * 3;
+        for (size_t d = 0; d < diagonals; ++d) {
+            const int a = m_diagonals[d].first, b = m_diagonals[d].second;
+            const double dx = fx[b] - fx[a], dy = fy[b] - fy[a];
+            const double length = std::sqrt(dx * dx + dy * dy);
+            if (!(length > m_eps))
+                continue; // collapsed: (0, 0, 0) is never crossed
+            const double nx = -dy / length, ny = dx / length;
+            lines[3 * d] = nx;
+            lines[3 * d + 1] = ny;
+            lines[3 * d + 2] = nx * fx[a] + ny * fy[a];
+        }
+    }
+}
+
+QPointF MeanValueWarpPlan::warpInPiece(int piece, const double *hx, const double *hy, double px,
+                                       double py, std::vector<double> &scratch) const
+{
+    // Hormann–Floater mean value coordinates of p in the hull piece, applied to the region
+    // piece's corners (§3.3). Few corners per piece: computed directly.
+    const QVector<int> &indices = m_partition.pieces.at(piece);
+    const int size = int(indices.size());
+    scratch.resize(size_t(3 * size));
+    double *dx = scratch.data(), *dy = dx + size, *r = dy + size;
+    for (int i = 0; i < size; ++i) {
+        const int v = indices[i];
+        dx[i] = hx[v] - px;
+        dy[i] = hy[v] - py;
+        r[i] = std::sqrt(dx[i] * dx[i] + dy[i] * dy[i]);
+        if (r[i] <= m_eps)
+            return m_regionSamples[v];
+    }
+    double sw = 0.0, sx = 0.0, sy = 0.0;
+    double first = 0.0, previous = 0.0;
+    for (int i = 0; i < size; ++i) {
+        const int next = i + 1 < size ? i + 1 : 0;
+        const double cross = dx[i] * dy[next] - dy[i] * dx[next];
+        const double dot = dx[i] * dx[next] + dy[i] * dy[next];
+        const double ex = dx[next] - dx[i], ey = dy[next] - dy[i];
+        const double length = std::sqrt(ex * ex + ey * ey);
+        if (length > 0.0 && std::abs(cross) <= m_eps * length && dot <= 0.0) {
+            // On the edge: both pieces map it linearly.
+            const double t = r[i] / (r[i] + r[next]);
+            const QPointF a = m_regionSamples[indices[i]], b = m_regionSamples[indices[next]];
+            return a + t * (b - a);
+        }
+        const double tan = tanHalfAngle(dx[i], dy[i], dx[next], dy[next], r[i], r[next]);
+        if (i == 0) {
+            first = tan;
+        } else {
+            const double w = (previous + tan) / r[i];
+            const QPointF q = m_regionSamples[indices[i]];
+            sw += w;
+            sx += w * q.x();
+            sy += w * q.y();
+        }
+        previous = tan;
+    }
+    const double w = (previous + first) / r[0];
+    const QPointF q = m_regionSamples[indices[0]];
+    sw += w;
+    sx += w * q.x();
+    sy += w * q.y();
+    return {sx / sw, sy / sw};
+}
+
+stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift) const
+{
+    const size_t n = size_t(m_n);
+    const double *hx = m_fx.data() + size_t(shift) * n, *hy = m_fy.data() + size_t(shift) * n;
+    const double *lines = m_fittedLines.data() + size_t(shift) * m_diagonals.size() * 3;
+    const double *fit = m_fits.data() + size_t(shift) * 6;
+    const char *empty = m_fittedEmpty.data() + size_t(shift) * m_pieces.size();
+    std::vector<double> scratch;
+    stages::WarpOutput output;
+    output.regionArea = m_regionArea;
+    output.folded = m_whole;
+    output.outline.resize(int(m_contourEnd.size()));
+    int piece = 0, contour = 0;
+    bool finite = true;
+    for (int i = 0; i < int(m_px.size()); ++i) {
+        const double px = m_px[size_t(i)], py = m_py[size_t(i)];
+        piece = locateFitted(px, py, piece, lines, empty);
+        QPointF w = warpInPiece(piece, hx, hy, px, py, scratch);
+        // A point of C_i between two hull points lies outside their chord, where mean value
+        // coordinates extrapolate badly: it goes to the region's chord, where its foot on the
+        // hull chord goes (the sliver between chord and hull is flattened onto R_i's boundary).
+        {
+            const QVector<int> &indices = m_partition.pieces.at(piece);
+            const int size = int(indices.size());
+            double worst = -m_eps;
+            int edge = -1;
+            for (int e = 0; e < size; ++e) {
+                const int a = indices[e], b = indices[e + 1 < size ? e + 1 : 0];
+                if (b != (a + 1) % m_n)
+                    continue; // a diagonal
+                const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
+                const double length = std::sqrt(ex * ex + ey * ey);
+                if (!(length > m_eps))
+                    continue;
+                const double distance = (ex * (py - hy[a]) - ey * (px - hx[a])) / length;
+                if (distance < worst) {
+                    worst = distance;
+                    edge = e;
+                }
+            }
+            if (edge >= 0) {
+                const int a = indices[edge], b = indices[edge + 1 < size ? edge + 1 : 0];
+                const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
+                const double t = std::clamp(((px - hx[a]) * ex + (py - hy[a]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+                w = m_regionSamples[a] + t * (m_regionSamples[b] - m_regionSamples[a]);
+            }
+        }
+        if (!std::isfinite(w.x()) || !std::isfinite(w.y())) {
+            finite = false;
+            size_t nearest = 0;
+            double best = std::numeric_limits<double>::infinity();
+            for (size_t h = 0; h < n; ++h) {
+                const double d = (hx[h] - px) * (hx[h] - px) + (hy[h] - py) * (hy[h] - py);
+                if (d < best) {
+                    best = d;
+                    nearest = h;
+                }
+            }
+            w = m_regionSamples[int(nearest)];
+        }
+        if (i < m_contourPoints) {
+            while (i >= m_contourEnd[size_t(contour)])
+                ++contour;
+            output.outline[contour].append(w);
+        } else {
+            output.sourcePoints.append(QPointF(px, py));
+            output.warpedPoints.append(w);
+        }
+    }
     output.folded = output.folded || !finite;
+    blendTowardsFit(output, fit);
+    finish(output);
     return output;
+}
+
+void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double *fit) const
+{
+    // Each point moves from where the warp puts it, w, towards where the moment fit puts it, a,
+    // by t ≤ 1 − fill, and only as far as the segment stays inside R_i (bisection on the
+    // region's raster): where the fit sticks out of R_i the glyph keeps the warp's shape, and
+    // elsewhere it keeps its own instead of being stretched into every lobe. The match points
+    // move alike, so that Δ (§3.4) measures the glyph as drawn. (One t for the whole glyph, or
+    // t smoothed along the contour, were tried and read much worse: docs/warping-and-matching.md.)
+    const double keep = 1.0 - m_fill;
+    // How far each point goes: along w → w + keep·(a − w) until it would first leave R_i,
+    // marched in steps of about one raster cell and refined by bisection in the last one (a
+    // segment may leave R_i and enter it again across a notch; bisection alone could land in
+    // either part and shatter the outline). A point the warp put on R_i's boundary counts as
+    // inside.
+    const double cell = 1.0 / std::max(1e-9, m_toMask.m11());
+    auto blended = [&](const QPointF &w, const QPointF &a) {
+        const QPointF d = keep * (a - w);
+        const double length = std::hypot(d.x(), d.y());
+        const int steps = std::max(1, int(std::ceil(length / cell)));
+        double lo = 0.0;
+        for (int step = 1; step <= steps; ++step) {
+            const double t = double(step) / steps;
+            if (!insideRegion(w + t * d)) {
+                double hi = t;
+                for (int refine = 0; refine < 4; ++refine) {
+                    const double mid = 0.5 * (lo + hi);
+                    (insideRegion(w + mid * d) ? lo : hi) = mid;
+                }
+                return w + lo * d;
+            }
+            lo = t;
+        }
+        return w + d;
+    };
+    auto fitted = [&](size_t i) {
+        const double px = m_px[i], py = m_py[i];
+        return QPointF(fit[0] * px + fit[1] * py + fit[4], fit[2] * px + fit[3] * py + fit[5]);
+    };
+    size_t i = 0;
+    for (QPolygonF &contour : output.outline)
+        for (QPointF &w : contour)
+            w = blended(w, fitted(i++));
+    for (int j = 0; j < int(output.warpedPoints.size()); ++j) {
+        QPointF &w = output.warpedPoints[j];
+        w = blended(w, fitted(size_t(m_contourPoints + j)));
+    }
+}
+
+bool MeanValueWarpPlan::insideRegion(const QPointF &p) const
+{
+    const QPointF q = m_toMask.map(p);
+    const int x = int(std::floor(q.x())), y = int(std::floor(q.y()));
+    if (x < 0 || y < 0 || x >= m_regionMask.width() || y >= m_regionMask.height())
+        return false;
+    return m_regionMask.constScanLine(y)[x] > 127;
 }
 
 } // namespace callipack::warp

@@ -4,7 +4,9 @@
 
 #include <callipack/stages/warper.h>
 
+#include <QImage>
 #include <QPolygonF>
+#include <QTransform>
 #include <QVector>
 
 #include <vector>
@@ -19,6 +21,18 @@ struct PlanOptions {
     /// displacement w − v is smoothed along each contour (in the original's arc length); 0
     /// draws the piecewise map as it is. See MeanValueWarpPlan.
     double smoothingFraction = 0.0;
+    /// The correspondence: false pairs the hull's and the region's arc-length samples by a
+    /// cyclic shift (the paper's §3.3); true fits it to the region's shape (see
+    /// MeanValueWarpPlan). The plugin's default is the fitted one.
+    bool fitted = false;
+    /// Fitted only: the largest ratio between the two stretches of the moment fit (1: the fit
+    /// is a similarity).
+    double maxStretch = 1.0;
+    /// Fitted only: how far the drawn outline follows the warp (1) rather than the moment fit
+    /// (0); points the fit would put outside R_i stay where the warp puts them.
+    double fill = 1.0;
+    /// Fitted only: the turns tried, up to this many radians either way in steps of 2π/n.
+    double maxTurn = 3.14159265358979323846 / 4.0;
 };
 
 /// The warps of one glyph into one region (Xu & Kaplan 2007, §3.3), one per cyclic shift.
@@ -50,7 +64,7 @@ public:
     MeanValueWarpPlan(const stages::WarpInput &input, const PlanOptions &options);
 
     /// n, the number of samples.
-    int shiftCount() const override { return m_n; }
+    int shiftCount() const override { return m_shifts; }
     /// The warp for shift k. Thread-safe (reads the plan only). Throws StageError for k out of
     /// range.
     stages::WarpOutput warp(int shift) const override;
@@ -91,14 +105,21 @@ private:
     };
 
     void buildPieces();
+    void buildFitted(double maxStretch, double maxTurn);
+    stages::WarpOutput warpFitted(int shift) const;
+    QPointF warpInPiece(int piece, const double *hx, const double *hy, double px, double py,
+                        std::vector<double> &scratch) const;
+    void finish(stages::WarpOutput &output) const;
     void buildShifts();
     void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
     void prepareSmoothing(const QVector<QPolygonF> &contours, double sigma);
     int locate(double px, double py, int start, const double *lines) const;
+    int locateFitted(double px, double py, int start, const double *lines, const char *empty) const;
     QPointF warpInterior(int point, int piece, int shift, const double *lines, const double *rx,
                          const double *ry, std::vector<double> &tangents) const;
 
     int m_n = 0;
+    int m_shifts = 0; ///< n for the cyclic shifts; the turns tried for the fitted correspondence
     double m_eps = 0.0; ///< lengths in glyph space below this count as zero
     QPolygonF m_hull, m_hullSamples, m_regionSamples;
     ConvexPartition m_partition;
@@ -113,6 +134,18 @@ private:
     std::vector<std::pair<int, int>> m_diagonals; ///< region sample indices u → v
     std::vector<double> m_lines;     ///< per shift, per diagonal: nx, ny, c (unit normal, left +)
     std::vector<char> m_degenerate;  ///< per shift
+
+    // The fitted correspondence (empty: the paper's cyclic shifts). Per shift k, n hull points
+    // (the one for region sample j at k·n + j) and the diagonals' lines through them.
+    std::vector<double> m_fx, m_fy;
+    std::vector<double> m_fittedLines;
+    std::vector<char> m_fittedEmpty; ///< per shift, per piece: the hull piece has no area
+    std::vector<double> m_fits;
+    double m_fill = 1.0;
+    QImage m_regionMask;          ///< R_i rasterised, for the fill blend's inside test
+    QTransform m_toMask;
+    bool insideRegion(const QPointF &p) const;
+    void blendTowardsFit(stages::WarpOutput &output, const double *fit) const; ///< per shift: the moment fit's m00 m01 m10 m11 tx ty (p ↦ M·p + t)
 
     // The points to warp, and what is known about them independently of the shift.
     std::vector<double> m_px, m_py;

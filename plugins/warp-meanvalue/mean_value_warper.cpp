@@ -39,6 +39,39 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"smoothing\" must be a number in [0, 0.2], "
                                "not \"%1\"").arg(value.toString()));
     }
+    if (parameters.contains(QStringLiteral("correspondence"))) {
+        const QString value = parameters.value(QStringLiteral("correspondence")).toString();
+        if (value != QLatin1String("fitted") && value != QLatin1String("arclength"))
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"correspondence\" must be \"fitted\" or "
+                               "\"arclength\", not \"%1\"").arg(value));
+        options.fitted = value == QLatin1String("fitted");
+    }
+    if (parameters.contains(QStringLiteral("maxStretch"))) {
+        const QVariant value = parameters.value(QStringLiteral("maxStretch"));
+        options.maxStretch = value.toDouble(&ok);
+        if (!ok || !std::isfinite(options.maxStretch) || options.maxStretch < 1.0 || options.maxStretch > 4.0)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"maxStretch\" must be a number in [1, 4], "
+                               "not \"%1\"").arg(value.toString()));
+    }
+    if (parameters.contains(QStringLiteral("maxTurn"))) {
+        const QVariant value = parameters.value(QStringLiteral("maxTurn"));
+        const double degrees = value.toDouble(&ok);
+        if (!ok || !std::isfinite(degrees) || degrees < 0.0 || degrees > 180.0)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"maxTurn\" must be a number of degrees in [0, 180], "
+                               "not \"%1\"").arg(value.toString()));
+        options.maxTurn = degrees * 3.14159265358979323846 / 180.0;
+    }
+    if (parameters.contains(QStringLiteral("fill"))) {
+        const QVariant value = parameters.value(QStringLiteral("fill"));
+        options.fill = value.toDouble(&ok);
+        if (!ok || !std::isfinite(options.fill) || options.fill < 0.0 || options.fill > 1.0)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"fill\" must be a number in [0, 1], "
+                               "not \"%1\"").arg(value.toString()));
+    }
     return std::make_unique<MeanValueWarpPlan>(input, options);
 }
 

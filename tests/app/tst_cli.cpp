@@ -209,7 +209,7 @@ void tst_Cli::newAndRenderSvg()
     QVERIFY(bytes.contains("viewBox=\"0 0 120 80\""));
     QCOMPARE(bytes.count("class=\"glyph\""), 2);
     QVERIFY(bytes.contains("data-letter=\"o\""));
-    QVERIFY(bytes.contains("data-font=\"URW Bookman\""));
+    QVERIFY(bytes.contains("data-font=\"URW Bookman:bold\"")); // the first default typeface
 
     // The SVG renders in a real renderer, with ink where the letters are.
     const QString png = dir.filePath(QStringLiteral("p.png"));

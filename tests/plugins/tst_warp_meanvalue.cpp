@@ -6,6 +6,7 @@
 // CALLIPACK_WARP_PICTURE=<file.png> writes a picture of a DejaVu Serif 'a' warped into a bean
 // at the shift closest to a plain scaling (the panels of the paper's Fig. 7).
 #include "convex_partition.h"
+#include "fitted_correspondence.h"
 #include "mean_value_warp_plan.h"
 #include "warp_geometry.h"
 
@@ -259,6 +260,13 @@ private slots:
     void hullPiecesTileTheHull();
     void warpMatchesCgalMeanValueMap();
     void smoothingRoundsKinksOnly();
+    void areaMomentsOfARectangle();
+    void momentFitOfEqualShapesIsTheTurn();
+    void radialCorrespondenceLiesOnTheHullInOrder();
+    void radialCorrespondenceRefusesACentreOutside();
+    void fittedIsTheIdentityWhenRegionIsTheHull();
+    void fittedKeepsTheGlyphsProportions();
+    void fittedStaysInsideTheRegion();
     void warpStaysInsideTheRegion_data();
     void warpStaysInsideTheRegion();
     void matchPointsLieOnTheOutline();
@@ -293,10 +301,14 @@ void TestWarpMeanValue::initTestCase()
 std::unique_ptr<WarpPlan> TestWarpMeanValue::plan(const WarpInput &input,
                                                   const QVariantMap &parameters) const
 {
-    // As the application does: the schema's defaults overridden by the given values.
+    // As the application does: the schema's defaults overridden by the given values. Most cases
+    // check the paper's map (§3.3), so the correspondence is the arc-length one unless given.
+    QVariantMap given = parameters;
+    if (!given.contains(QStringLiteral("correspondence")))
+        given.insert(QStringLiteral("correspondence"), QStringLiteral("arclength"));
     QString error;
     const auto resolved =
-        m_registry.info(QStringLiteral("warp-meanvalue"))->parameters.resolve(parameters, &error);
+        m_registry.info(QStringLiteral("warp-meanvalue"))->parameters.resolve(given, &error);
     if (!resolved)
         qFatal("parameters refused: %s", qPrintable(error));
     return m_warper->plan(input, *resolved);
@@ -764,6 +776,152 @@ void TestWarpMeanValue::smoothingRoundsKinksOnly()
     QVERIFY2(rounder == shifts, qPrintable(QStringLiteral("%1 of %2").arg(rounder).arg(shifts)));
 }
 
+void TestWarpMeanValue::areaMomentsOfARectangle()
+{
+    // 4 × 2 rectangle at (1, 3): area 8, centroid (3, 4), variances w²/12 and h²/12.
+    const AreaMoments m = areaMoments(QPolygonF({{1, 3}, {5, 3}, {5, 5}, {1, 5}}));
+    QCOMPARE(m.area, 8.0);
+    QCOMPARE(m.cx, 3.0);
+    QCOMPARE(m.cy, 4.0);
+    QVERIFY(std::abs(m.xx - 16.0 / 12.0) < 1e-12);
+    QVERIFY(std::abs(m.yy - 4.0 / 12.0) < 1e-12);
+    QVERIFY(std::abs(m.xy) < 1e-12);
+}
+
+void TestWarpMeanValue::momentFitOfEqualShapesIsTheTurn()
+{
+    const QPolygonF e = ellipse({10, 20}, 30, 12, 64);
+    const AreaMoments m = areaMoments(e);
+    const AffineFit identity = momentFit(m, m, 0.0, 1.0);
+    for (const QPointF &p : e)
+        QVERIFY(QLineF(identity.map(p), p).length() < 1e-9);
+    // A disc turned by θ is the same disc: the fit is the rotation about its centre.
+    const QPolygonF disc = ellipse({0, 0}, 10, 10, 256);
+    const AreaMoments d = areaMoments(disc);
+    const AffineFit turned = momentFit(d, d, 0.5, 1.0);
+    const QPointF q = turned.map(QPointF(10, 0));
+    QVERIFY(QLineF(q, QPointF(10 * std::cos(0.5), 10 * std::sin(0.5))).length() < 1e-3);
+    QVERIFY(QLineF(turned.unmap(q), QPointF(10, 0)).length() < 1e-9);
+    // A 3:1 region for a round glyph with maxStretch 1: a similarity (equal singular values).
+    const AffineFit similar = momentFit(d, areaMoments(ellipse({0, 0}, 30, 10, 256)), 0.0, 1.0);
+    QVERIFY(std::abs(similar.m00 - similar.m11) < 1e-9 && std::abs(similar.m01) < 1e-9);
+}
+
+void TestWarpMeanValue::radialCorrespondenceLiesOnTheHullInOrder()
+{
+    const QPolygonF hull = convexHull({ellipse({0, 0}, 20, 30, 40)});
+    const QPolygonF region = sampleByArcLength(lShape(200), 100);
+    const AffineFit fit = momentFit(areaMoments(hull), areaMoments(region), 0.0, 1.0);
+    QPolygonF points;
+    const AreaMoments h = areaMoments(hull);
+    QVERIFY(radialCorrespondence(hull, {h.cx, h.cy}, region, fit, &points));
+    QCOMPARE(points.size(), region.size());
+    double turned = 0.0;
+    for (int j = 0; j < points.size(); ++j) {
+        // On C's boundary: on one of its edges.
+        double nearest = 1e300;
+        for (int e = 0; e < hull.size(); ++e) {
+            const QPointF a = hull[e], b = hull[(e + 1) % hull.size()];
+            const QPointF d = b - a;
+            const double t = std::clamp(QPointF::dotProduct(points[j] - a, d) / QPointF::dotProduct(d, d), 0.0, 1.0);
+            nearest = std::min(nearest, QLineF(points[j], a + t * d).length());
+        }
+        QVERIFY2(nearest < 1e-9, qPrintable(QStringLiteral("point %1 is %2 off the hull").arg(j).arg(nearest)));
+        // In C's cyclic order: the direction from the centre never turns back.
+        const QPointF u = points[j] - QPointF(h.cx, h.cy), v = points[(j + 1) % points.size()] - QPointF(h.cx, h.cy);
+        const double step = std::atan2(u.x() * v.y() - u.y() * v.x(), QPointF::dotProduct(u, v));
+        QVERIFY2(step >= -1e-9, qPrintable(QStringLiteral("turns back at %1").arg(j)));
+        turned += step;
+    }
+    QVERIFY(std::abs(turned - 2.0 * M_PI) < 1e-6);
+}
+
+void TestWarpMeanValue::radialCorrespondenceRefusesACentreOutside()
+{
+    const QPolygonF hull = convexHull({ellipse({0, 0}, 20, 30, 40)});
+    const QPolygonF region = sampleByArcLength(lShape(200), 100);
+    AffineFit far;
+    far.toX = 5000.0; // the region's samples carried back land far from the hull: no winding
+    QPolygonF points({{1, 2}});
+    QVERIFY(!radialCorrespondence(hull, {0, 0}, region, far, &points));
+    QCOMPARE(points.size(), 1); // untouched
+}
+
+void TestWarpMeanValue::fittedIsTheIdentityWhenRegionIsTheHull()
+{
+    QVector<QPolygonF> a = glyph(U'a');
+    for (QPolygonF &c : a)
+        c = QTransform::fromScale(400, 400).map(c); // pixels: regions need an area of 1 px²
+    const QPolygonF hull = convexHull(a);
+    std::unique_ptr<WarpPlan> warpPlan;
+    try {
+        warpPlan = plan({a, hull, 100}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
+    } catch (const StageError &e) {
+        QFAIL(qPrintable(e.message()));
+    }
+    const WarpOutput out = warpPlan->warp(0);
+    QVERIFY(!out.folded);
+    // Shift 0 turns by 0, the moment fit is the identity, the region samples go back onto
+    // themselves; points on C_i are found inside R_i on a raster (≤ 1/16 cell off).
+    const double tolerance = 1e-3 * diagonal(hull);
+    const QVector<QPolygonF> dense = densified(a, 0.02 * diagonal(hull));
+    QCOMPARE(out.outline.size(), dense.size());
+    for (int c = 0; c < dense.size(); ++c)
+        for (int i = 0; i < dense[c].size(); ++i)
+            QVERIFY2(QLineF(out.outline[c][i], dense[c][i]).length() <= tolerance,
+                     qPrintable(QStringLiteral("contour %1 vertex %2 moved by %3").arg(c).arg(i).arg(QLineF(out.outline[c][i], dense[c][i]).length())));
+}
+
+void TestWarpMeanValue::fittedKeepsTheGlyphsProportions()
+{
+    // An "o" in a 3:1 ellipse: the paper's map stretches it to fill the ellipse; the fitted one
+    // with maxStretch 1 keeps it much rounder, and inside the region.
+    const QVector<QPolygonF> o = glyph(U'o');
+    const QPolygonF region = ellipse({300, 200}, 150, 50, 200);
+    auto aspect = [](const QVector<QPolygonF> &outline) {
+        QRectF box;
+        for (const QPolygonF &c : outline)
+            box = box.united(c.boundingRect());
+        return box.width() / box.height();
+    };
+    const QVector<QPolygonF> paper = plan({o, region, 100})->warp(0).outline;
+    const QVector<QPolygonF> fitted = plan({o, region, 100, {region}},
+                                           {{QStringLiteral("correspondence"), QStringLiteral("fitted")}})->warp(0).outline;
+    const double original = aspect(o);
+    // The fit (a similarity of the ellipse's area) is taller than the ellipse: the "o" is
+    // flattened where it meets the boundary, but far less stretched than by the paper's map.
+    QVERIFY2(aspect(paper) > 2.5 * original, qPrintable(QString::number(aspect(paper) / original)));
+    QVERIFY2(aspect(fitted) < 2.0 * original, qPrintable(QString::number(aspect(fitted) / original)));
+    for (const QPolygonF &c : fitted)
+        for (const QPointF &p : c)
+            QVERIFY(region.containsPoint(p, Qt::OddEvenFill) || QLineF(p, QPointF(300, 200)).length() > 45.0);
+}
+
+void TestWarpMeanValue::fittedStaysInsideTheRegion()
+{
+    // The moment fit of an "m" sticks out of an L-shaped region; the blend stops at its boundary.
+    const QPolygonF region = lShape(200);
+    const auto warpPlan = plan({glyph(U'm'), region, 100, {region}},
+                               {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
+    // Turns up to 45° either way in steps of 360°/100: 0 … +12 and −12 … −1.
+    QCOMPARE(warpPlan->shiftCount(), 25);
+    QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(25));
+    for (int k : {0, 3, 24}) {
+        const WarpOutput out = warpPlan->warp(k);
+        int outside = 0, total = 0;
+        for (const QPolygonF &c : out.outline)
+            for (const QPointF &p : c) {
+                ++total;
+                // The raster test allows about one pixel at the boundary.
+                bool in = region.containsPoint(p, Qt::OddEvenFill);
+                for (const QPointF d : {QPointF(1.5, 0), QPointF(-1.5, 0), QPointF(0, 1.5), QPointF(0, -1.5)})
+                    in = in || region.containsPoint(p + d, Qt::OddEvenFill);
+                outside += !in;
+            }
+        QVERIFY2(outside == 0, qPrintable(QStringLiteral("shift %1: %2 of %3 points outside").arg(k).arg(outside).arg(total)));
+    }
+}
+
 void TestWarpMeanValue::warpStaysInsideTheRegion_data()
 {
     QTest::addColumn<QPolygonF>("region");
@@ -931,6 +1089,11 @@ void TestWarpMeanValue::refusesBadParameters_data()
     QTest::newRow("maxEdge NaN") << "maxEdge" << QVariant(std::numeric_limits<double>::quiet_NaN());
     QTest::newRow("smoothing negative") << "smoothing" << QVariant(-0.01);
     QTest::newRow("smoothing too wide") << "smoothing" << QVariant(0.5);
+    QTest::newRow("correspondence unknown") << "correspondence" << QVariant(QStringLiteral("nearest"));
+    QTest::newRow("maxStretch below 1") << "maxStretch" << QVariant(0.5);
+    QTest::newRow("maxStretch NaN") << "maxStretch" << QVariant(std::numeric_limits<double>::quiet_NaN());
+    QTest::newRow("fill above 1") << "fill" << QVariant(1.5);
+    QTest::newRow("fill negative") << "fill" << QVariant(-0.1);
 }
 
 void TestWarpMeanValue::refusesBadParameters()

@@ -122,17 +122,34 @@ std::optional<FaceLocation> preferredFileOfStyle(const QString &family, FcPatter
     return FaceLocation{std::get<1>(*best), std::get<2>(*best)};
 }
 
-FamilyLookup lookUpFamily(const QString &family)
+FamilyLookup lookUpFamily(const QString &name)
 {
-    if (family.trimmed().isEmpty())
+    if (name.trimmed().isEmpty())
         return {std::nullopt, QStringLiteral("no font family given")};
-    const QString notInstalled = QStringLiteral("no installed font of family '%1'").arg(family);
+    const QString notInstalled = QStringLiteral("no installed font of family '%1'").arg(name);
+    // A typeface is a family name, optionally with fontconfig's style suffix ("DejaVu Serif:bold",
+    // "URW Bookman:weight=demibold", "Nimbus Mono PS:bold:italic"): the regular upright face
+    // unless the suffix says otherwise.
+    const qsizetype colon = name.indexOf(QLatin1Char(':'));
+    const QString family = (colon < 0 ? name : name.left(colon)).trimmed();
+    FcPattern *pattern = nullptr;
+    if (colon >= 0) {
+        pattern = FcNameParse(fcString(name.toUtf8()));
+        if (!pattern)
+            return {std::nullopt, QStringLiteral("'%1' is not a valid font name (family:style)").arg(name)};
+        FcPatternDel(pattern, FC_FAMILY);
+    } else {
+        pattern = FcPatternCreate();
+    }
     const QByteArray familyUtf8 = family.toUtf8();
-    FcPattern *pattern = FcPatternCreate();
     FcPatternAddString(pattern, FC_FAMILY, fcString(familyUtf8));
-    FcPatternAddInteger(pattern, FC_SLANT, FC_SLANT_ROMAN);
-    FcPatternAddInteger(pattern, FC_WEIGHT, FC_WEIGHT_REGULAR);
-    FcPatternAddInteger(pattern, FC_WIDTH, FC_WIDTH_NORMAL);
+    FcValue unused;
+    if (FcPatternGet(pattern, FC_SLANT, 0, &unused) != FcResultMatch)
+        FcPatternAddInteger(pattern, FC_SLANT, FC_SLANT_ROMAN);
+    if (FcPatternGet(pattern, FC_WEIGHT, 0, &unused) != FcResultMatch)
+        FcPatternAddInteger(pattern, FC_WEIGHT, FC_WEIGHT_REGULAR);
+    if (FcPatternGet(pattern, FC_WIDTH, 0, &unused) != FcResultMatch)
+        FcPatternAddInteger(pattern, FC_WIDTH, FC_WIDTH_NORMAL);
     FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
     FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);
     FcConfigSubstitute(nullptr, pattern, FcMatchPattern);

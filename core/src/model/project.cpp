@@ -27,8 +27,8 @@ bool operator==(const ProjectData &a, const ProjectData &b)
 
 QStringList defaultTypefaces()
 {
-    return {QStringLiteral("URW Bookman"), QStringLiteral("Bitstream Vera Sans"),
-            QStringLiteral("Nimbus Mono PS"), QStringLiteral("DejaVu Serif")};
+    return {QStringLiteral("URW Bookman:bold"), QStringLiteral("Bitstream Vera Sans:bold"),
+            QStringLiteral("Nimbus Mono PS:bold"), QStringLiteral("DejaVu Serif:bold")};
 }
 
 QVector<Letter> lettersForText(const QString &text)

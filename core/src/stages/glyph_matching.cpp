@@ -57,6 +57,7 @@ struct Job {
     GlyphCandidate candidate;       // costs and shift filled in by the job
     QVector<QPolygonF> contours;    // the glyph, flattened at the region's scale
     const QPolygonF *region = nullptr;
+    const QVector<QPolygonF> *regionContours = nullptr;
     QString error;
     bool done = false;
     int rank = 2;                   // correspondenceRank() of the best shift
@@ -91,7 +92,7 @@ QPainterPath outlinePath(const QVector<QPolygonF> &contours)
 void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
 {
     try {
-        WarpInput input{job.contours, *job.region, settings.samples};
+        WarpInput input{job.contours, *job.region, settings.samples, *job.regionContours};
         const std::unique_ptr<WarpPlan> plan = settings.warper->plan(input, settings.warperParameters);
         const int shifts = plan->shiftCount();
         if (shifts <= 0)
@@ -196,6 +197,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
 
     // Regions first: a degenerate one fails the whole run before any work.
     QHash<int, QPolygonF> regions;
+    QHash<int, QVector<QPolygonF>> regionContours;
     for (int i : wanted) {
         if (i < 0 || i >= project.letters.size())
             return setError(QStringLiteral("there is no letter %1").arg(i));
@@ -209,6 +211,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         if (region.size() < 3 || std::abs(geometry::signedArea(region)) < 4.0)
             return setError(QStringLiteral("%1: its subregion is too small or thin to warp a glyph into").arg(letterLabel(project, i)));
         regions.insert(i, region);
+        regionContours.insert(i, geometry::flattenPath(s->path, settings.flattenTolerance));
     }
 
     std::vector<Job> jobs;
@@ -228,6 +231,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
                 job.candidate.fontFamily = family;
                 job.candidate.glyph = variant;
                 job.region = &regions[i];
+                job.regionContours = &regionContours[i];
                 job.contours = glyphContours(outline->path, *job.region, settings.flattenTolerance);
                 jobs.push_back(std::move(job));
                 any = true;
@@ -299,7 +303,9 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         return setError(message);
     try {
         const std::unique_ptr<WarpPlan> plan = settings.warper->plan(
-            {glyphContours(outline->path, region, settings.flattenTolerance), region, settings.samples}, settings.warperParameters);
+            {glyphContours(outline->path, region, settings.flattenTolerance), region, settings.samples,
+             geometry::flattenPath(s->path, settings.flattenTolerance)},
+            settings.warperParameters);
         if (candidate.shift < 0 || candidate.shift >= plan->shiftCount())
             return setError(QStringLiteral("shift %1 is out of range").arg(candidate.shift));
         const WarpOutput out = plan->warp(candidate.shift);
@@ -307,7 +313,12 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         g.letter = letter;
         g.chosen = candidate;
         g.sampleCount = settings.samples;
-        g.outline = outlinePath(out.outline);
+        // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
+        // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
+        QPainterPath subregion = s->path;
+        subregion.setFillRule(Qt::OddEvenFill);
+        g.outline = outlinePath(out.outline).intersected(subregion);
+        g.outline.setFillRule(Qt::OddEvenFill);
         return g;
     } catch (const StageError &e) {
         return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));

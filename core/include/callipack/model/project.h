@@ -39,7 +39,9 @@ struct CALLIPACK_CORE_EXPORT ProjectData {
 };
 
 /// The paper's four typefaces (§3.4): URW Bookman, Bitstream Vera Sans, Courier (as Nimbus Mono
-/// PS) and DejaVu Serif.
+/// PS) and DejaVu Serif, in their bold faces ("Family:bold", fontconfig's style syntax): a bold
+/// glyph inks more of its subregion, which lets the fitted warp keep the letter's own shape
+/// (docs/warping-and-matching.md). Any installed family, with or without a style, may be chosen.
 CALLIPACK_CORE_EXPORT QStringList defaultTypefaces();
 
 /// Letters for a word: one per code point, seeds laid out on a line, default style.

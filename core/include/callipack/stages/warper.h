@@ -16,6 +16,9 @@ struct WarpInput {
     QVector<QPolygonF> glyph;  ///< flattened closed contours of the glyph, holes included
     QPolygonF region;          ///< the subregion R_i, flattened, container frame
     int samples = 100;         ///< n, points placed evenly on C_i and R_i
+    /// Every contour of the subregion (outer boundary, holes, islands; odd-even fill), container
+    /// frame, for tests of what is inside it; empty: `region` alone.
+    QVector<QPolygonF> regionContours;
 };
 
 /// One warp: the glyph mapped through the correspondence with a given shift.
