@@ -782,50 +782,58 @@ QPointF MeanValueWarpPlan::warpInPiece(int piece, const double *hx, const double
                                        double py, std::vector<double> &scratch) const
 {
     // Hormann–Floater mean value coordinates of p in the hull piece, applied to the region
-    // piece's corners (§3.3). Few corners per piece: computed directly.
+    // piece's corners (§3.3). Written as plain loops over arrays so that they vectorise; the
+    // rare special cases (p on a corner or an edge) are checked after the fact.
     const QVector<int> &indices = m_partition.pieces.at(piece);
     const int size = int(indices.size());
-    scratch.resize(size_t(3 * size));
-    double *dx = scratch.data(), *dy = dx + size, *r = dy + size;
+    scratch.resize(size_t(7 * (size + 1)));
+    double *dx = scratch.data(), *dy = dx + size + 1, *r = dy + size + 1, *tan = r + size + 1;
+    double *qx = tan + size + 1, *qy = qx + size + 1, *cross = qy + size + 1;
     for (int i = 0; i < size; ++i) {
         const int v = indices[i];
         dx[i] = hx[v] - px;
         dy[i] = hy[v] - py;
+        qx[i] = m_regionSamples[v].x();
+        qy[i] = m_regionSamples[v].y();
+    }
+    dx[size] = dx[0];
+    dy[size] = dy[0];
+    for (int i = 0; i <= size; ++i)
         r[i] = std::sqrt(dx[i] * dx[i] + dy[i] * dy[i]);
-        if (r[i] <= m_eps)
-            return m_regionSamples[v];
+    bool special = false;
+    for (int i = 0; i < size; ++i) {
+        const double c = dx[i] * dy[i + 1] - dy[i] * dx[i + 1];
+        const double dot = dx[i] * dx[i + 1] + dy[i] * dy[i + 1];
+        const double rr = r[i] * r[i + 1];
+        cross[i] = c;
+        tan[i] = dot > 0.0 ? c / (rr + dot) : (rr - dot) / c; // tanHalfAngle()
+        special = special || r[i] <= m_eps || (dot <= 0.0 && std::abs(c) <= m_eps * (r[i] + r[i + 1]));
+    }
+    if (special) {
+        for (int i = 0; i < size; ++i)
+            if (r[i] <= m_eps)
+                return {qx[i], qy[i]};
+        for (int i = 0; i < size; ++i) {
+            const int next = i + 1 < size ? i + 1 : 0;
+            const double dot = dx[i] * dx[i + 1] + dy[i] * dy[i + 1];
+            if (dot <= 0.0 && std::abs(cross[i]) <= m_eps * (r[i] + r[i + 1])) {
+                // On the edge: both pieces map it linearly.
+                const double t = r[i] / (r[i] + r[i + 1]);
+                return {qx[i] + t * (qx[next] - qx[i]), qy[i] + t * (qy[next] - qy[i])};
+            }
+        }
     }
     double sw = 0.0, sx = 0.0, sy = 0.0;
-    double first = 0.0, previous = 0.0;
-    for (int i = 0; i < size; ++i) {
-        const int next = i + 1 < size ? i + 1 : 0;
-        const double cross = dx[i] * dy[next] - dy[i] * dx[next];
-        const double dot = dx[i] * dx[next] + dy[i] * dy[next];
-        const double ex = dx[next] - dx[i], ey = dy[next] - dy[i];
-        const double length = std::sqrt(ex * ex + ey * ey);
-        if (length > 0.0 && std::abs(cross) <= m_eps * length && dot <= 0.0) {
-            // On the edge: both pieces map it linearly.
-            const double t = r[i] / (r[i] + r[next]);
-            const QPointF a = m_regionSamples[indices[i]], b = m_regionSamples[indices[next]];
-            return a + t * (b - a);
-        }
-        const double tan = tanHalfAngle(dx[i], dy[i], dx[next], dy[next], r[i], r[next]);
-        if (i == 0) {
-            first = tan;
-        } else {
-            const double w = (previous + tan) / r[i];
-            const QPointF q = m_regionSamples[indices[i]];
-            sw += w;
-            sx += w * q.x();
-            sy += w * q.y();
-        }
-        previous = tan;
+    const double last = tan[size - 1];
+    sw = (last + tan[0]) / r[0];
+    sx = sw * qx[0];
+    sy = sw * qy[0];
+    for (int i = 1; i < size; ++i) {
+        const double w = (tan[i - 1] + tan[i]) / r[i];
+        sw += w;
+        sx += w * qx[i];
+        sy += w * qy[i];
     }
-    const double w = (previous + first) / r[0];
-    const QPointF q = m_regionSamples[indices[0]];
-    sw += w;
-    sx += w * q.x();
-    sy += w * q.y();
     return {sx / sw, sy / sw};
 }
 
@@ -914,11 +922,11 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
     // t smoothed along the contour, were tried and read much worse: docs/warping-and-matching.md.)
     const double keep = 1.0 - m_fill;
     // How far each point goes: along w → w + keep·(a − w) until it would first leave R_i,
-    // marched in steps of about one raster cell and refined by bisection in the last one (a
+    // marched in steps of about two raster cells and refined by bisection in the last one (a
     // segment may leave R_i and enter it again across a notch; bisection alone could land in
     // either part and shatter the outline). A point the warp put on R_i's boundary counts as
     // inside.
-    const double cell = 1.0 / std::max(1e-9, m_toMask.m11());
+    const double cell = 2.0 / std::max(1e-9, m_toMask.m11());
     auto blended = [&](const QPointF &w, const QPointF &a) {
         const QPointF d = keep * (a - w);
         const double length = std::hypot(d.x(), d.y());
@@ -928,7 +936,7 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
             const double t = double(step) / steps;
             if (!insideRegion(w + t * d)) {
                 double hi = t;
-                for (int refine = 0; refine < 4; ++refine) {
+                for (int refine = 0; refine < 5; ++refine) {
                     const double mid = 0.5 * (lo + hi);
                     (insideRegion(w + mid * d) ? lo : hi) = mid;
                 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // warp-meanvalue figures (§3.3) for n = 100 samples and 100 match points: plan() once per
-// (glyph, region) pair, warp() once per cyclic shift (8 letters × 8 candidates × 100 shifts per
-// packing), for a DejaVu Serif 'a' into an ellipse (one convex piece) and an L (two pieces).
+// (glyph, region) pair, warp() once per shift (8 letters × 8 candidates × 100 cyclic shifts, or
+// 25 turns of the fitted correspondence, per packing), for a DejaVu Serif 'a' into an ellipse (one convex piece) and an L (two pieces).
 // Run: build/tests/bench_warp --benchmark_min_time=0.5
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
@@ -83,21 +83,31 @@ QPolygonF lRegion()
 
 stages::WarpInput input(bool lShaped)
 {
-    return {glyph(), lShaped ? lRegion() : ellipseRegion(), kSamples};
+    const QPolygonF region = lShaped ? lRegion() : ellipseRegion();
+    return {glyph(), region, kSamples, {region}};
+}
+
+/// Argument F: 0 the paper's cyclic shifts (100 per pair), 1 the plugin's default fitted
+/// correspondence (25 turns per pair, blended towards the moment fit).
+QVariantMap parameters(const benchmark::State &state)
+{
+    return {{QStringLiteral("correspondence"),
+             state.range(1) != 0 ? QStringLiteral("fitted") : QStringLiteral("arclength")},
+            {QStringLiteral("fill"), 0.0}, {QStringLiteral("maxStretch"), 1.0}, {QStringLiteral("maxTurn"), 45.0}};
 }
 
 void BM_Plan(benchmark::State &state)
 {
     const stages::WarpInput in = input(state.range(0) != 0);
     for (auto _ : state)
-        benchmark::DoNotOptimize(warper().plan(in, {}));
+        benchmark::DoNotOptimize(warper().plan(in, parameters(state)));
     state.SetLabel(QStringLiteral("%1 glyph vertices").arg(vertexCount(glyph())).toStdString());
 }
-BENCHMARK(BM_Plan)->ArgName("L")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Plan)->ArgNames({"L", "F"})->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 void BM_Warp(benchmark::State &state)
 {
-    const auto plan = warper().plan(input(state.range(0) != 0), {});
+    const auto plan = warper().plan(input(state.range(0) != 0), parameters(state));
     int shift = 0;
     int points = 0;
     for (auto _ : state) {
@@ -108,19 +118,19 @@ void BM_Warp(benchmark::State &state)
     }
     state.SetLabel(QStringLiteral("%1 points warped").arg(points).toStdString());
 }
-BENCHMARK(BM_Warp)->ArgName("L")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Warp)->ArgNames({"L", "F"})->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 /// What a packing does per letter and candidate glyph: one plan, every shift.
 void BM_PlanAndAllShifts(benchmark::State &state)
 {
     const stages::WarpInput in = input(state.range(0) != 0);
     for (auto _ : state) {
-        const auto plan = warper().plan(in, {});
+        const auto plan = warper().plan(in, parameters(state));
         for (int k = 0; k < plan->shiftCount(); ++k)
             benchmark::DoNotOptimize(plan->warp(k));
     }
 }
-BENCHMARK(BM_PlanAndAllShifts)->ArgName("L")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanAndAllShifts)->ArgNames({"L", "F"})->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -96,6 +96,15 @@ void TestGlyphProvider::fontFile_data()
         << kDejaVuSerif << QStringLiteral("DejaVuSerif.ttf");
     QTest::newRow("family names ignore case")
         << QStringLiteral("dejavu serif") << QStringLiteral("DejaVuSerif.ttf");
+    // fontconfig's style suffix: the defaults are the bold faces of the four typefaces.
+    QTest::newRow("URW Bookman:bold picks Demi .otf")
+        << QStringLiteral("URW Bookman:bold") << QStringLiteral("URWBookman-Demi.otf");
+    QTest::newRow("Bitstream Vera Sans:bold") << QStringLiteral("Bitstream Vera Sans:bold") << QStringLiteral("VeraBd.ttf");
+    QTest::newRow("Nimbus Mono PS:bold")
+        << QStringLiteral("Nimbus Mono PS:bold") << QStringLiteral("NimbusMonoPS-Bold.otf");
+    QTest::newRow("DejaVu Serif:bold") << QStringLiteral("DejaVu Serif:bold") << QStringLiteral("DejaVuSerif-Bold.ttf");
+    QTest::newRow("DejaVu Serif:bold:italic")
+        << QStringLiteral("DejaVu Serif:bold:italic") << QStringLiteral("DejaVuSerif-BoldItalic.ttf");
 }
 
 void TestGlyphProvider::fontFile()
@@ -269,6 +278,8 @@ void TestGlyphProvider::missingFamily_data()
     QTest::newRow("made-up family") << kMissingFamily;
     QTest::newRow("family fontconfig would alias to another") << QStringLiteral("Helvetica Neue XYZ");
     QTest::newRow("a style name, not a family") << QStringLiteral("DejaVu Serif Bold Italic Extra");
+    QTest::newRow("a style on a made-up family") << QStringLiteral("No Such Family XYZ:bold");
+    QTest::newRow("an empty family before the style") << QStringLiteral(":bold");
 }
 
 void TestGlyphProvider::missingFamily()
