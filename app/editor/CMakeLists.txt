@@ -15,6 +15,8 @@ set(window_sources
   export_dialog.h
   export_dialog.cpp
   letter_item.h
+  letters_widget.h
+  letters_widget.cpp
   letter_item.cpp
   main_window.h
   main_window.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "main_window.h"
 
+#include "letters_widget.h"
+
 #include "canvas_scene.h"
 #include "canvas_view.h"
 #include "export_dialog.h"
@@ -276,7 +278,17 @@ void MainWindow::createDocks()
     m_stageSettings = new StageSettingsWidget(*m_registry, m_stageSettingsDock);
     m_stageSettings->setProject(&m_document->project(), &m_document->undoStack());
     m_stageSettingsDock->setWidget(m_stageSettings);
+    m_lettersDock = new QDockWidget(tr("Word & Letters"), this);
+    m_lettersDock->setObjectName(QStringLiteral("lettersDock"));
+    m_letters = new LettersWidget(*m_glyphs, [this](QString *error) { return matchSettings(error); }, m_lettersDock);
+    m_letters->setObjectName(QStringLiteral("letters"));
+    m_letters->setProject(&m_document->project(), &m_document->undoStack());
+    connect(m_letters, &LettersWidget::failed, this,
+            [this](const QString &message) { reportError(tr("Cannot Use This Candidate"), message); });
+    m_lettersDock->setWidget(m_letters);
 
+    addDockWidget(Qt::LeftDockWidgetArea, m_lettersDock);
+    resizeDocks({m_lettersDock}, {300}, Qt::Horizontal);
     addDockWidget(Qt::RightDockWidgetArea, m_stageSettingsDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_stageSettingsDock, m_historyDock, Qt::Vertical);
@@ -776,19 +788,27 @@ bool MainWindow::warpAndMatch()
         return false;
     }
     QString error;
-    const std::optional<QVariantMap> warper = resolvedParameters(kWarperId, &error);
-    const std::optional<QVariantMap> matcher = warper ? resolvedParameters(kMatcherId, &error) : std::nullopt;
-    if (!matcher) {
+    const std::optional<stages::MatchSettings> settings = matchSettings(&error);
+    if (!settings) {
         reportError(title, error);
         return false;
     }
+    return startStage(title, model::Project::Part::Glyphs,
+                      StageJobs::matching(*settings, m_glyphs.get(), selectedLetters()));
+}
+
+std::optional<stages::MatchSettings> MainWindow::matchSettings(QString *error) const
+{
+    const std::optional<QVariantMap> warper = resolvedParameters(kWarperId, error);
+    const std::optional<QVariantMap> matcher = warper ? resolvedParameters(kMatcherId, error) : std::nullopt;
+    if (!matcher)
+        return std::nullopt;
     stages::MatchSettings settings;
     settings.warper = m_registry->warper(kWarperId);
     settings.matcher = m_registry->matcher(kMatcherId);
     settings.warperParameters = *warper;
     settings.matcherParameters = *matcher;
-    return startStage(title, model::Project::Part::Glyphs,
-                      StageJobs::matching(settings, m_glyphs.get(), selectedLetters()));
+    return settings;
 }
 
 bool MainWindow::startStage(const QString &failureTitle, model::Project::Parts parts,

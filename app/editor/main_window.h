@@ -3,6 +3,7 @@
 #include "stage_runner.h"
 
 #include <callipack/io/export.h>
+#include <callipack/stages/glyph_matching.h>
 
 #include <QMainWindow>
 #include <QMessageBox>
@@ -30,6 +31,7 @@ namespace callipack::app {
 class CanvasScene;
 class CanvasView;
 class MoveLetterTool;
+class LettersWidget;
 class StageSettingsWidget;
 
 /// The editor's main window: one document, its canvas, the history dock, menus and status bar.
@@ -62,6 +64,9 @@ public:
     /// The history list (objectName "historyView") in the dock "historyDock".
     QUndoView *historyView() const { return m_historyView; }
 
+    /// The "Word & letters" dock's contents (objectName "letters", dock "lettersDock"): the
+    /// letters' costs and the candidate browser.
+    LettersWidget *letters() const { return m_letters; }
     /// The "Stage settings" form (objectName "stageSettings") in the dock "stageSettingsDock".
     StageSettingsWidget *stageSettings() const { return m_stageSettings; }
     /// Runs the workflow's stages off the GUI thread, one at a time.
@@ -144,6 +149,9 @@ private:
     void onStageProgress(double fraction, const QString &message);
     void onStageFinished(const StageRunner::Outcome &outcome);
     void updateStageActions();
+    /// What warping and matching use now (the stage plugins and their resolved parameters), or
+    /// nullopt with *error.
+    std::optional<stages::MatchSettings> matchSettings(QString *error) const;
     /// A plugin's parameters: its defaults overridden by the project's values.
     std::optional<QVariantMap> resolvedParameters(const QString &pluginId, QString *error) const;
     /// Checks the subdivider and its input; the letter shapes, or nullopt (reported).
@@ -171,6 +179,8 @@ private:
     QLabel *m_zoomLabel = nullptr;
     QLabel *m_positionLabel = nullptr;
     QDockWidget *m_stageSettingsDock = nullptr;
+    QDockWidget *m_lettersDock = nullptr;
+    LettersWidget *m_letters = nullptr;
     StageSettingsWidget *m_stageSettings = nullptr;
     StageRunner *m_runner = nullptr;
     QProgressBar *m_stageProgress = nullptr;

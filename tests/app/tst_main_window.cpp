@@ -5,6 +5,7 @@
 #include "canvas_view.h"
 #include "container_overlay.h"
 #include "letter_item.h"
+#include "letters_widget.h"
 #include "main_window.h"
 #include "plugins_dialog.h"
 
@@ -16,6 +17,8 @@
 #include <QFile>
 #include <QGraphicsPixmapItem>
 #include <QLabel>
+#include <QListWidget>
+#include <QTreeWidget>
 #include <QScrollBar>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -169,6 +172,7 @@ private Q_SLOTS:
     void statusBarShowsCursorPosition();
     void containerOverlay();
     void pluginsDialogListsRegistry();
+    void candidateBrowserChoosesAndUndoes();
 };
 
 void TestMainWindow::initTestCase()
@@ -667,6 +671,62 @@ void TestMainWindow::pluginsDialogListsRegistry()
         QCOMPARE(table->item(row, callipack::app::PluginsDialog::ErrorColumn)->text(),
                  infos.at(row).error);
     }
+}
+
+void TestMainWindow::candidateBrowserChoosesAndUndoes()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    callipack::app::LettersWidget *letters = t.window.letters();
+    QVERIFY(letters);
+    QCOMPARE(letters->objectName(), QStringLiteral("letters"));
+    const auto &project = t.project();
+    QCOMPARE(letters->letterTable()->topLevelItemCount(), project.letters().size());
+    for (int i = 0; i < project.letters().size(); ++i) {
+        const int g = project.glyphIndexOf(i);
+        QVERIFY(g >= 0);
+        // The typeface as a person writes it ("DejaVu Serif Bold"), the fontconfig name in the tip.
+        QCOMPARE(letters->letterTable()->topLevelItem(i)->toolTip(1), project.glyphs()[g].chosen.fontFamily);
+        QVERIFY(!letters->letterTable()->topLevelItem(i)->text(1).contains(QLatin1Char(':')));
+    }
+
+    // Letter 0's candidates, each with a thumbnail of its own warp, the chosen one current.
+    letters->setCurrentLetter(0);
+    QCOMPARE(letters->currentLetter(), 0);
+    const int g = project.glyphIndexOf(0);
+    const callipack::model::WarpedGlyph before = project.glyphs()[g];
+    QListWidget *list = letters->candidateList();
+    QCOMPARE(list->count(), before.candidates.size());
+    QVERIFY(list->count() >= 2);
+    for (int row = 0; row < list->count(); ++row)
+        QVERIFY2(!list->item(row)->icon().isNull(), qPrintable(QStringLiteral("row %1 has no thumbnail").arg(row)));
+    int other = -1;
+    for (int row = 0; row < before.candidates.size() && other < 0; ++row)
+        if (before.candidates[row] != before.chosen)
+            other = row;
+    QVERIFY(other >= 0);
+
+    // Double-clicking it in the real view draws that candidate: one undo entry.
+    t.window.activateWindow();
+    list->scrollToItem(list->item(other));
+    const QPoint centre = list->visualItemRect(list->item(other)).center();
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, centre);
+    QTest::mouseDClick(list->viewport(), Qt::LeftButton, {}, centre);
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.stack().count(), 1);
+    const callipack::model::WarpedGlyph after = project.glyphs()[g];
+    QCOMPARE(after.chosen, before.candidates[other]);
+    QCOMPARE(after.candidates, before.candidates);
+    QVERIFY(after.outline != before.outline);
+    QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Use ")));
+    QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(1), after.chosen.fontFamily);
+
+    t.stack().undo();
+    QCOMPARE(project.glyphs()[g], before);
+    QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(1), before.chosen.fontFamily);
+    t.stack().redo();
+    QCOMPARE(project.glyphs()[g], after);
 }
 
 QTEST_MAIN(TestMainWindow)

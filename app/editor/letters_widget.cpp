@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "letters_widget.h"
+
+#include <callipack/commands/project_commands.h>
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/model/project.h>
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QPainter>
+#include <QPixmap>
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace callipack::app {
+
+namespace {
+
+constexpr int kThumbnail = 72;
+
+QString costText(double value)
+{
+    return QString::number(value, 'f', 3);
+}
+
+QString glyphText(char32_t c)
+{
+    return QString::fromUcs4(&c, 1);
+}
+
+/// "DejaVu Serif:bold" → "DejaVu Serif Bold" (fontconfig's style suffix, as a person writes it).
+QString typefaceText(const QString &typeface)
+{
+    QStringList parts = typeface.split(QLatin1Char(':'), Qt::SkipEmptyParts);
+    if (parts.isEmpty())
+        return typeface;
+    QString text = parts.takeFirst().trimmed();
+    for (QString part : std::as_const(parts)) {
+        part = part.trimmed();
+        if (part.contains(QLatin1Char('=')))
+            part = part.section(QLatin1Char('='), 1);
+        if (!part.isEmpty())
+            part[0] = part[0].toUpper();
+        text += QLatin1Char(' ') + part;
+    }
+    return text;
+}
+
+} // namespace
+
+LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProvider settings, QWidget *parent)
+    : QWidget(parent), m_glyphs(glyphs), m_settings(std::move(settings))
+{
+    m_table = new QTreeWidget(this);
+    m_table->setObjectName(QStringLiteral("letterTable"));
+    m_table->setRootIsDecorated(false);
+    m_table->setUniformRowHeights(true);
+    m_table->setAlternatingRowColors(true);
+    m_table->setHeaderLabels({tr("Letter"), tr("Typeface"), tr("Glyph"), tr("Shift"), tr("Δg"), tr("Δo"), tr("Δa"),
+                              tr("Δ")});
+    m_table->headerItem()->setToolTip(4, tr("Shape: mean χ² distance of shape contexts (§3.4)"));
+    m_table->headerItem()->setToolTip(5, tr("Orientation: |θ|/π of the rigid fit"));
+    m_table->headerItem()->setToolTip(6, tr("Area: 1 − A_w/A_r"));
+    m_table->headerItem()->setToolTip(7, tr("Total cost αΔg + βΔo + γΔa"));
+    m_table->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+
+    m_hint = new QLabel(this);
+    m_hint->setWordWrap(true);
+
+    m_candidates = new QListWidget(this);
+    m_candidates->setObjectName(QStringLiteral("candidateList"));
+    m_candidates->setViewMode(QListView::IconMode);
+    m_candidates->setIconSize(QSize(kThumbnail, kThumbnail));
+    m_candidates->setResizeMode(QListView::Adjust);
+    m_candidates->setMovement(QListView::Static);
+    m_candidates->setWordWrap(true);
+    m_candidates->setGridSize(QSize(kThumbnail + 40, kThumbnail + 84));
+    m_candidates->setUniformItemSizes(true);
+    m_candidates->setToolTip(tr("Double-click a candidate (or press Enter) to draw it instead"));
+
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_table, 1);
+    layout->addWidget(m_hint);
+    layout->addWidget(m_candidates, 3);
+
+    connect(m_table, &QTreeWidget::currentItemChanged, this, [this] {
+        if (!m_rebuilding)
+            rebuildCandidates();
+    });
+    connect(m_candidates, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
+        QString error;
+        if (!chooseCandidate(m_candidates->row(item), &error) && !error.isEmpty())
+            Q_EMIT failed(error);
+    });
+    rebuildTable();
+}
+
+void LettersWidget::setProject(model::Project *project, QUndoStack *undoStack)
+{
+    if (m_project)
+        disconnect(m_project, nullptr, this, nullptr);
+    m_project = project;
+    m_undoStack = undoStack;
+    if (m_project) {
+        connect(m_project, &model::Project::changed, this, [this](model::Project::Parts parts) {
+            if (parts & (model::Project::Part::Letters | model::Project::Part::Glyphs))
+                rebuildTable();
+        });
+        connect(m_project, &model::Project::glyphChanged, this, [this] { rebuildTable(); });
+        connect(m_project, &model::Project::letterChanged, this, [this] { rebuildTable(); });
+    }
+    rebuildTable();
+}
+
+int LettersWidget::currentLetter() const
+{
+    const QTreeWidgetItem *item = m_table->currentItem();
+    return item ? item->data(0, Qt::UserRole).toInt() : -1;
+}
+
+void LettersWidget::setCurrentLetter(int letter)
+{
+    if (letter >= 0 && letter < m_table->topLevelItemCount())
+        m_table->setCurrentItem(m_table->topLevelItem(letter));
+}
+
+void LettersWidget::rebuildTable()
+{
+    const int current = std::max(0, currentLetter());
+    m_rebuilding = true;
+    m_table->clear();
+    if (m_project) {
+        const auto &letters = m_project->letters();
+        for (int i = 0; i < letters.size(); ++i) {
+            auto *item = new QTreeWidgetItem(m_table);
+            item->setData(0, Qt::UserRole, i);
+            item->setText(0, glyphText(letters[i].character));
+            const int g = m_project->glyphIndexOf(i);
+            if (g < 0) {
+                item->setText(1, tr("not matched"));
+                continue;
+            }
+            const model::WarpedGlyph &glyph = m_project->glyphs()[g];
+            const model::GlyphCandidate &c = glyph.chosen;
+            item->setText(1, typefaceText(c.fontFamily));
+            item->setToolTip(1, c.fontFamily);
+            item->setText(2, glyphText(c.glyph) + (glyph.handEdited ? tr(" (edited)") : QString()));
+            item->setText(3, QString::number(c.shift));
+            item->setText(4, costText(c.costs.shape));
+            item->setText(5, costText(c.costs.orientation));
+            item->setText(6, costText(c.costs.area));
+            item->setText(7, costText(c.costs.total));
+            for (int column = 3; column <= 7; ++column)
+                item->setTextAlignment(column, Qt::AlignRight | Qt::AlignVCenter);
+        }
+    }
+    if (m_table->topLevelItemCount() > 0)
+        m_table->setCurrentItem(m_table->topLevelItem(std::min(current, m_table->topLevelItemCount() - 1)));
+    m_rebuilding = false;
+    rebuildCandidates();
+}
+
+QIcon LettersWidget::thumbnail(const QPainterPath &outline) const
+{
+    QPixmap pixmap(kThumbnail * 2, kThumbnail * 2); // drawn at 2×, crisp on HiDPI
+    pixmap.setDevicePixelRatio(2.0);
+    pixmap.fill(palette().base().color());
+    const QRectF box = outline.boundingRect();
+    if (!box.isEmpty()) {
+        QPainter painter(&pixmap);
+        painter.setRenderHint(QPainter::Antialiasing);
+        const double scale = (kThumbnail - 8) / std::max(box.width(), box.height());
+        painter.translate(kThumbnail / 2.0, kThumbnail / 2.0);
+        painter.scale(scale, scale);
+        painter.translate(-box.center());
+        painter.fillPath(outline, palette().text().color());
+    }
+    return QIcon(pixmap);
+}
+
+void LettersWidget::rebuildCandidates()
+{
+    m_candidates->clear();
+    const int letter = currentLetter();
+    const int g = m_project && letter >= 0 ? m_project->glyphIndexOf(letter) : -1;
+    if (g < 0) {
+        m_hint->setText(m_project && letter >= 0 ? tr("Warp and match (step 4) to see this letter's candidates.")
+                                                 : QString());
+        return;
+    }
+    const model::WarpedGlyph &glyph = m_project->glyphs()[g];
+    m_hint->setText(tr("Candidates for ‘%1’, cheapest first:").arg(glyphText(m_project->letters()[letter].character)));
+    QString error;
+    const std::optional<stages::MatchSettings> settings = m_settings ? m_settings(&error) : std::nullopt;
+    for (const model::GlyphCandidate &c : glyph.candidates) {
+        auto *item = new QListWidgetItem(m_candidates);
+        item->setText(QStringLiteral("%1 ‘%2’\nΔ %3").arg(typefaceText(c.fontFamily), glyphText(c.glyph), costText(c.costs.total)));
+        item->setToolTip(tr("%1 ‘%2’, shift %3\nΔg %4  Δo %5  Δa %6  Δ %7")
+                             .arg(typefaceText(c.fontFamily), glyphText(c.glyph))
+                             .arg(c.shift)
+                             .arg(costText(c.costs.shape), costText(c.costs.orientation), costText(c.costs.area),
+                                  costText(c.costs.total)));
+        if (c == glyph.chosen) {
+            item->setIcon(thumbnail(glyph.outline));
+            QFont font = item->font();
+            font.setBold(true);
+            item->setFont(font);
+            m_candidates->setCurrentItem(item);
+            continue;
+        }
+        if (!settings)
+            continue;
+        const std::optional<model::WarpedGlyph> warped =
+            stages::warpCandidate(m_project->data(), letter, c, m_glyphs, *settings, &error);
+        if (warped)
+            item->setIcon(thumbnail(warped->outline));
+    }
+}
+
+bool LettersWidget::chooseCandidate(int row, QString *error)
+{
+    auto fail = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    const int letter = currentLetter();
+    const int g = m_project && letter >= 0 ? m_project->glyphIndexOf(letter) : -1;
+    if (g < 0 || !m_undoStack)
+        return fail(QString());
+    const model::WarpedGlyph &current = m_project->glyphs()[g];
+    if (row < 0 || row >= current.candidates.size())
+        return fail(QString());
+    const model::GlyphCandidate candidate = current.candidates[row];
+    if (candidate == current.chosen && !current.handEdited)
+        return fail(QString());
+    QString message;
+    const std::optional<stages::MatchSettings> settings = m_settings ? m_settings(&message) : std::nullopt;
+    if (!settings)
+        return fail(message);
+    const std::optional<model::WarpedGlyph> warped =
+        stages::warpCandidate(m_project->data(), letter, candidate, m_glyphs, *settings, &message);
+    if (!warped)
+        return fail(message);
+    model::WarpedGlyph next = *warped;
+    next.candidates = current.candidates; // the browser keeps every candidate
+    m_undoStack->push(new commands::ChooseCandidateCommand(m_project, g, next));
+    return true;
+}
+
+} // namespace callipack::app

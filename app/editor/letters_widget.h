@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <callipack/stages/glyph_matching.h>
+
+#include <QWidget>
+
+#include <functional>
+#include <optional>
+
+class QLabel;
+class QListWidget;
+class QListWidgetItem;
+class QTreeWidget;
+class QUndoStack;
+
+namespace callipack::model { class Project; }
+namespace callipack::geometry { class GlyphProvider; }
+
+namespace callipack::app {
+
+/// The "Word & letters" dock: per letter its chosen typeface, glyph (case), shift and the costs
+/// Δg, Δo, Δa, Δ of §3.4, and a candidate browser for the current letter — a thumbnail of every
+/// candidate's best warp (other typefaces and cases), cheapest first. Activating a candidate
+/// (double-click or Enter) draws that warp instead, as one undoable command.
+class LettersWidget : public QWidget
+{
+    Q_OBJECT
+public:
+    /// What warping a candidate needs (the window resolves the stage plugins' parameters);
+    /// nullopt with *error when the stages cannot run.
+    using SettingsProvider = std::function<std::optional<stages::MatchSettings>(QString *error)>;
+
+    LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProvider settings,
+                  QWidget *parent = nullptr);
+
+    /// The document shown and the stack its commands go to (either may be null: empty view).
+    void setProject(model::Project *project, QUndoStack *undoStack);
+
+    /// The letter table (objectName "letterTable"): one row per letter, in letter order.
+    QTreeWidget *letterTable() const { return m_table; }
+    /// The candidate browser (objectName "candidateList") of the current letter.
+    QListWidget *candidateList() const { return m_candidates; }
+    /// The letter whose candidates are shown, or −1.
+    int currentLetter() const;
+    /// Shows a letter's candidates (selects its row).
+    void setCurrentLetter(int letter);
+    /// Draws candidate `row` of the current letter's list instead of the chosen one: one undo
+    /// command "Use <typeface> ‘g’ for ‘l’". False when there is nothing to do or it failed
+    /// (the reason in *error).
+    bool chooseCandidate(int row, QString *error = nullptr);
+
+Q_SIGNALS:
+    /// Choosing a candidate failed; the message says why.
+    void failed(const QString &message);
+
+private:
+    void rebuildTable();
+    void rebuildCandidates();
+    QIcon thumbnail(const QPainterPath &outline) const;
+
+    const geometry::GlyphProvider &m_glyphs;
+    SettingsProvider m_settings;
+    model::Project *m_project = nullptr;
+    QUndoStack *m_undoStack = nullptr;
+    QTreeWidget *m_table = nullptr;
+    QListWidget *m_candidates = nullptr;
+    QLabel *m_hint = nullptr;
+    bool m_rebuilding = false;
+};
+
+} // namespace callipack::app
