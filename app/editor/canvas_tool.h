@@ -4,6 +4,7 @@
 #include <Qt>
 
 class QMouseEvent;
+class QWheelEvent;
 
 namespace callipack::app {
 
@@ -23,6 +24,13 @@ public:
     virtual bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) = 0;
     /// A button went up; true when the tool took the event.
     virtual bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) = 0;
+    /// The wheel turned over the canvas with Ctrl held (without it the view zooms); true when
+    /// the tool took the event.
+    virtual bool wheel(CanvasView *view, QWheelEvent *event, const QPointF &scenePos)
+    {
+        (void)view, (void)event, (void)scenePos;
+        return false;
+    }
     /// Abandons a gesture in progress (Escape, focus loss, the tool being switched off).
     virtual void cancel(CanvasView *view) = 0;
     /// The cursor the tool shows when idle.

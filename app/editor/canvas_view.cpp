@@ -109,6 +109,11 @@ void CanvasView::actualSize()
 
 void CanvasView::wheelEvent(QWheelEvent *event)
 {
+    if ((event->modifiers() & Qt::ControlModifier) && m_tool
+        && m_tool->wheel(this, event, mapToScene(event->position().toPoint()))) {
+        event->accept();
+        return;
+    }
     const int delta = event->angleDelta().y();
     if (delta == 0 || (event->modifiers() & Qt::ShiftModifier)) {
         QGraphicsView::wheelEvent(event); // horizontal wheels and Shift scroll

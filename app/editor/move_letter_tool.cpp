@@ -10,17 +10,68 @@
 
 #include <QApplication>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QUndoStack>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
 
 namespace callipack::app {
 
 MoveLetterTool::MoveLetterTool(model::Project *project, QUndoStack *stack, CanvasScene *scene)
     : m_project(project), m_stack(stack), m_scene(scene)
 {
+    m_wheelTimer = new QTimer(scene);
+    m_wheelTimer->setSingleShot(true);
+    m_wheelTimer->setInterval(500);
+    QObject::connect(m_wheelTimer, &QTimer::timeout, scene, [this] { endWheel(); });
+}
+
+bool MoveLetterTool::wheel(CanvasView *, QWheelEvent *event, const QPointF &scenePos)
+{
+    const QPoint angle = event->angleDelta();
+    const int delta = angle.y() != 0 ? angle.y() : angle.x(); // Shift may turn it horizontal
+    const int letter = m_scene->letterAt(scenePos);
+    if (delta == 0 || m_letter >= 0 || letter < 0 || letter >= m_project->letters().size())
+        return false;
+    const WheelKind kind = (event->modifiers() & Qt::ShiftModifier) ? WheelKind::Rotate : WheelKind::Scale;
+    if (kind != m_wheelKind || letter != m_wheelLetter)
+        endWheel();
+    m_wheelKind = kind;
+    m_wheelLetter = letter;
+    const model::Seed &seed = m_project->letters().at(letter).seed;
+    const double notches = delta / 120.0;
+    if (kind == WheelKind::Scale) {
+        const double scale = std::clamp(seed.scale * std::pow(1.1, notches), 0.05, 20.0);
+        m_stack->push(new commands::ScaleLetterCommand(m_project, letter, scale, false));
+    } else {
+        m_stack->push(new commands::RotateLetterCommand(m_project, letter, seed.angle + 5.0 * notches, false));
+    }
+    m_wheelTimer->start();
+    return true;
+}
+
+void MoveLetterTool::endWheel()
+{
+    m_wheelTimer->stop();
+    if (m_wheelKind == WheelKind::None || m_wheelLetter < 0 || m_wheelLetter >= m_project->letters().size()) {
+        m_wheelKind = WheelKind::None;
+        return;
+    }
+    // The same value with commit = true closes the merged command.
+    const model::Seed &seed = m_project->letters().at(m_wheelLetter).seed;
+    if (m_wheelKind == WheelKind::Scale)
+        m_stack->push(new commands::ScaleLetterCommand(m_project, m_wheelLetter, seed.scale, true));
+    else
+        m_stack->push(new commands::RotateLetterCommand(m_project, m_wheelLetter, seed.angle, true));
+    m_wheelKind = WheelKind::None;
+    m_wheelLetter = -1;
 }
 
 bool MoveLetterTool::mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
 {
+    endWheel();
     if (event->button() != Qt::LeftButton)
         return false;
     if (m_letter >= 0) {

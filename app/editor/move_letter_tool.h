@@ -4,6 +4,7 @@
 
 #include <QPoint>
 
+class QTimer;
 class QUndoStack;
 
 namespace callipack::model { class Project; }
@@ -12,9 +13,12 @@ namespace callipack::app {
 
 class CanvasScene;
 
-/// Drags letters by their seeds; a click without a drag selects the letter (Ctrl toggles). Every mouse move pushes a MoveLetterCommand with
-/// commit = false and the release pushes commit = true, so the stack merges the whole drag into
-/// one history entry; Escape puts the letter back (the merged command becomes obsolete).
+/// Drags letters by their seeds; a click without a drag selects the letter (Ctrl toggles). Every
+/// mouse move pushes a MoveLetterCommand with commit = false and the release pushes commit =
+/// true, so the stack merges the whole drag into one history entry; Escape puts the letter back
+/// (the merged command becomes obsolete). Ctrl+wheel over a letter scales it (×1.1 a notch) and
+/// Ctrl+Shift+wheel turns it (5° a notch); a run of notches is one history entry, ended by a
+/// pause of half a second, a mouse press or another letter.
 class MoveLetterTool : public CanvasTool
 {
 public:
@@ -25,6 +29,9 @@ public:
     bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
     bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
     void cancel(CanvasView *view) override;
+    bool wheel(CanvasView *view, QWheelEvent *event, const QPointF &scenePos) override;
+    /// Ends a run of wheel notches: the next notch starts a new history entry.
+    void endWheel();
 
     /// The letter being dragged, or -1.
     int activeLetter() const { return m_letter; }
@@ -44,6 +51,11 @@ private:
     QPointF m_pressScenePos;
     QPointF m_startSeed;
     QPointF m_lastPosition;
+
+    enum class WheelKind { None, Scale, Rotate };
+    WheelKind m_wheelKind = WheelKind::None; // the run of wheel notches in progress
+    int m_wheelLetter = -1;
+    QTimer *m_wheelTimer = nullptr;
 };
 
 } // namespace callipack::app

@@ -13,6 +13,7 @@
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <QApplication>
 #include <QDockWidget>
 #include <QFile>
 #include <QGraphicsPixmapItem>
@@ -25,6 +26,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QUndoView>
 
 using callipack::app::CanvasScene;
@@ -173,6 +175,7 @@ private Q_SLOTS:
     void containerOverlay();
     void pluginsDialogListsRegistry();
     void candidateBrowserChoosesAndUndoes();
+    void ctrlWheelScalesAndTurnsALetter();
 };
 
 void TestMainWindow::initTestCase()
@@ -727,6 +730,50 @@ void TestMainWindow::candidateBrowserChoosesAndUndoes()
     QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(1), before.chosen.fontFamily);
     t.stack().redo();
     QCOMPARE(project.glyphs()[g], after);
+}
+
+namespace {
+void wheel(QWidget *viewport, const QPoint &pos, int notches, Qt::KeyboardModifiers modifiers)
+{
+    for (int i = 0; i < std::abs(notches); ++i) {
+        QWheelEvent event(QPointF(pos), QPointF(viewport->mapToGlobal(pos)), QPoint(),
+                          QPoint(0, notches > 0 ? 120 : -120), Qt::NoButton, modifiers, Qt::NoScrollPhase,
+                          false);
+        QApplication::sendEvent(viewport, &event);
+    }
+}
+} // namespace
+
+void TestMainWindow::ctrlWheelScalesAndTurnsALetter()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QPoint pos;
+    const int letter = grabbableLetter(t.window, QPoint(0, 0), &pos);
+    QVERIFY2(letter >= 0, "no letter of the sample is under the cursor anywhere");
+    const callipack::model::Seed before = t.project().letters().at(letter).seed;
+    const double zoom = t.window.canvas()->transform().m11();
+
+    // Three notches with Ctrl: ×1.1³, one history entry once the run pauses; the view keeps its zoom.
+    wheel(t.window.canvas()->viewport(), pos, 3, Qt::ControlModifier);
+    QVERIFY(std::abs(t.project().letters().at(letter).seed.scale - before.scale * std::pow(1.1, 3)) < 1e-9);
+    QCOMPARE(t.window.canvas()->transform().m11(), zoom);
+    QTRY_COMPARE_WITH_TIMEOUT(t.stack().count(), 1, 2000);
+    QTest::qWait(600);
+    // Two notches with Ctrl+Shift: turned by 10°, a second entry.
+    wheel(t.window.canvas()->viewport(), pos, 2, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_COMPARE_WITH_TIMEOUT(t.stack().count(), 2, 2000);
+    QCOMPARE(t.project().letters().at(letter).seed.angle, before.angle + 10.0);
+
+    t.stack().undo();
+    QCOMPARE(t.project().letters().at(letter).seed.angle, before.angle);
+    t.stack().undo();
+    QCOMPARE(t.project().letters().at(letter).seed, before);
+    // Without Ctrl the wheel zooms the view and leaves the letter alone.
+    wheel(t.window.canvas()->viewport(), pos, 1, Qt::NoModifier);
+    QVERIFY(t.window.canvas()->transform().m11() > zoom);
+    QCOMPARE(t.project().letters().at(letter).seed, before);
 }
 
 QTEST_MAIN(TestMainWindow)
