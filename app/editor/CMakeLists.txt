@@ -22,6 +22,8 @@ set(window_sources
   main_window.cpp
   move_letter_tool.h
   move_letter_tool.cpp
+  node_edit_tool.h
+  node_edit_tool.cpp
   plugins_dialog.h
   plugins_dialog.cpp
   stage_jobs.h

@@ -2,6 +2,7 @@
 #include "main_window.h"
 
 #include "letters_widget.h"
+#include "node_edit_tool.h"
 
 #include "canvas_scene.h"
 #include "canvas_view.h"
@@ -108,7 +109,16 @@ MainWindow::MainWindow(QWidget *parent)
     m_moveTool = std::make_unique<MoveLetterTool>(&m_document->project(), &m_document->undoStack(),
                                                   m_scene);
     m_canvas->setTool(m_moveTool.get());
+    m_nodeTool = std::make_unique<NodeEditTool>(
+        &m_document->project(), &m_document->undoStack(), m_scene, m_glyphs.get(),
+        [this](QString *error) { return matchSettings(error); },
+        [this](const QString &message) { statusBar()->showMessage(message, 5000); });
     m_scene->setProject(&m_document->project());
+    // After every change (an edit, undo, another file) the node handles follow the model.
+    connect(&m_document->project(), &model::Project::changed, this, [this] {
+        if (m_nodeTool->selectedTarget() != NodeEditTool::Target::None)
+            m_nodeTool->select(m_nodeTool->selectedTarget(), m_nodeTool->selectedIndex());
+    });
     m_runner = new StageRunner(this);
     m_runner->setObjectName(QStringLiteral("stageRunner"));
 
@@ -149,6 +159,7 @@ MainWindow::~MainWindow()
     m_runner->shutdown();
     m_stageSettings->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
+    m_nodeTool->clearSelection();
     m_scene->setProject(nullptr);
     m_historyView->setStack(nullptr);
 }
@@ -261,6 +272,21 @@ void MainWindow::createActions()
     m_matchAction->setToolTip(tr("Warp and match the selected letters, or all (F7)"));
     connect(m_matchAction, &QAction::triggered, this, &MainWindow::warpAndMatch);
 
+    m_nodeAction = new QAction(tr("Edit &Nodes"), this);
+    m_nodeAction->setObjectName(QStringLiteral("editNodesAction"));
+    m_nodeAction->setCheckable(true);
+    m_nodeAction->setShortcut(QKeySequence(Qt::Key_N));
+    m_nodeAction->setStatusTip(tr("Click a glyph or a subregion, then drag its nodes; editing a subregion "
+                                  "re-matches its letter"));
+    m_nodeAction->setToolTip(tr("Edit the nodes of subregions and glyphs (N)"));
+    connect(m_nodeAction, &QAction::toggled, this, [this](bool on) {
+        m_canvas->setTool(nullptr);
+        if (!on)
+            m_nodeTool->clearSelection();
+        m_canvas->setTool(on ? static_cast<CanvasTool *>(m_nodeTool.get()) : m_moveTool.get());
+        statusBar()->showMessage(on ? m_nodeAction->statusTip() : QString(), on ? 0 : 1);
+    });
+
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
     connect(m_aboutPluginsAction, &QAction::triggered, this, &MainWindow::showAboutPlugins);
 }
@@ -312,6 +338,8 @@ void MainWindow::createMenus()
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(m_undoAction);
     edit->addAction(m_redoAction);
+    edit->addSeparator();
+    edit->addAction(m_nodeAction);
 
     QToolBar *toolBar = addToolBar(tr("Main Toolbar"));
     toolBar->setObjectName(QStringLiteral("mainToolBar"));
@@ -617,6 +645,7 @@ void MainWindow::createWorkflowToolBar()
     bar->addSeparator();
     stepLabel(tr("4 Warp & match"), "matchStepLabel");
     bar->addAction(m_matchAction);
+    bar->addAction(m_nodeAction);
     bar->addSeparator();
     bar->addAction(m_exportAction);
 

@@ -31,6 +31,7 @@ namespace callipack::app {
 class CanvasScene;
 class CanvasView;
 class MoveLetterTool;
+class NodeEditTool;
 class LettersWidget;
 class StageSettingsWidget;
 
@@ -64,6 +65,8 @@ public:
     /// The history list (objectName "historyView") in the dock "historyDock".
     QUndoView *historyView() const { return m_historyView; }
 
+    /// The node editing tool (Edit › Edit Nodes, objectName of its action "editNodesAction").
+    NodeEditTool *nodeTool() const { return m_nodeTool.get(); }
     /// The "Word & letters" dock's contents (objectName "letters", dock "lettersDock"): the
     /// letters' costs and the candidate browser.
     LettersWidget *letters() const { return m_letters; }
@@ -171,6 +174,7 @@ private:
     std::unique_ptr<geometry::GlyphProvider> m_glyphs;
     std::unique_ptr<model::Document> m_document;
     std::unique_ptr<MoveLetterTool> m_moveTool;
+    std::unique_ptr<NodeEditTool> m_nodeTool;
 
     CanvasScene *m_scene = nullptr;
     CanvasView *m_canvas = nullptr;
@@ -190,6 +194,7 @@ private:
     QAction *m_stepAction = nullptr;
     QAction *m_runAction = nullptr;
     QAction *m_matchAction = nullptr;
+    QAction *m_nodeAction = nullptr;
     QAction *m_exportAction = nullptr;
     QString m_stageFailureTitle;
     bool m_changedDuringRun = false;

@@ -7,12 +7,14 @@
 #include "letter_item.h"
 #include "letters_widget.h"
 #include "main_window.h"
+#include "node_edit_tool.h"
 #include "plugins_dialog.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFile>
@@ -176,6 +178,8 @@ private Q_SLOTS:
     void pluginsDialogListsRegistry();
     void candidateBrowserChoosesAndUndoes();
     void ctrlWheelScalesAndTurnsALetter();
+    void dragSubregionNodeRematchesOnlyThatLetter();
+    void dragGlyphNodeMarksItHandEdited();
 };
 
 void TestMainWindow::initTestCase()
@@ -774,6 +778,174 @@ void TestMainWindow::ctrlWheelScalesAndTurnsALetter()
     wheel(t.window.canvas()->viewport(), pos, 1, Qt::NoModifier);
     QVERIFY(t.window.canvas()->transform().m11() > zoom);
     QCOMPARE(t.project().letters().at(letter).seed, before);
+}
+
+namespace {
+// Drags with the real view's mouse events from one scene point to another.
+void dragScene(CanvasView *view, const QPointF &from, const QPointF &to)
+{
+    const QPoint a = view->mapFromScene(from), b = view->mapFromScene(to);
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, a);
+    for (int step = 1; step <= 4; ++step) {
+        const QPoint p = a + (b - a) * step / 4;
+        QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view->viewport(), &move);
+    }
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, b);
+}
+
+// An on-curve node of a path that can be dragged `inward` px towards the path's centre and stays
+// on screen: its element index, or -1.
+int onCurveNode(const QPainterPath &path, CanvasView *view, double inward, QPointF *from, QPointF *to)
+{
+    const QPointF centre = path.boundingRect().center();
+    const QRect area = view->viewport()->rect().adjusted(10, 10, -10, -10);
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        if (e.type != QPainterPath::LineToElement && e.type != QPainterPath::MoveToElement)
+            continue;
+        const QPointF p(e.x, e.y);
+        const QLineF towards(p, centre);
+        if (towards.length() < 3 * inward)
+            continue;
+        const QPointF q = towards.pointAt(inward / towards.length());
+        if (area.contains(view->mapFromScene(p)) && area.contains(view->mapFromScene(q))) {
+            *from = p;
+            *to = q;
+            return i;
+        }
+    }
+    return -1;
+}
+} // namespace
+
+void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QAction *action = t.window.findChild<QAction *>(QStringLiteral("editNodesAction"));
+    QVERIFY(action);
+    action->trigger();
+    QVERIFY(action->isChecked());
+    const auto &project = t.project();
+    const QVector<callipack::model::Subregion> regionsBefore = project.subregions();
+    const QVector<callipack::model::WarpedGlyph> glyphsBefore = project.glyphs();
+
+    // Subregion paths are potrace's: pick a subregion with an on-curve node to drag inwards.
+    int region = -1, element = -1;
+    QPointF from, to;
+    for (int r = 0; r < regionsBefore.size() && element < 0; ++r) {
+        const QPainterPath flat = regionsBefore[r].path;
+        element = onCurveNode(flat, t.window.canvas(), 15.0, &from, &to);
+        region = r;
+        if (element < 0) { // curves only: use a curve's end point
+            for (int i = 2; i < flat.elementCount() && element < 0; ++i)
+                if (flat.elementAt(i).type == QPainterPath::CurveToDataElement
+                    && flat.elementAt(i - 2).type == QPainterPath::CurveToElement) {
+                    const QPointF p(flat.elementAt(i).x, flat.elementAt(i).y);
+                    const QLineF towards(p, flat.boundingRect().center());
+                    const QRect area = t.window.canvas()->viewport()->rect().adjusted(10, 10, -10, -10);
+                    const QPointF q = towards.pointAt(15.0 / towards.length());
+                    if (towards.length() > 45 && area.contains(t.window.canvas()->mapFromScene(p))
+                        && area.contains(t.window.canvas()->mapFromScene(q))) {
+                        element = i;
+                        from = p;
+                        to = q;
+                    }
+                }
+        }
+    }
+    QVERIFY2(element >= 0, "no subregion node to drag on screen");
+    // A click inside a subregion where no glyph is selects it.
+    {
+        const QRectF box = regionsBefore[region].path.boundingRect();
+        QPointF inside;
+        bool found = false;
+        for (int y = 0; y < 40 && !found; ++y)
+            for (int x = 0; x < 40 && !found; ++x) {
+                const QPointF p(box.left() + box.width() * (x + 0.5) / 40, box.top() + box.height() * (y + 0.5) / 40);
+                bool inGlyph = false;
+                for (const auto &glyph : project.glyphs())
+                    inGlyph = inGlyph || glyph.outline.contains(p);
+                if (regionsBefore[region].path.contains(p) && !inGlyph
+                    && t.window.canvas()->viewport()->rect().contains(t.window.canvas()->mapFromScene(p))) {
+                    inside = p;
+                    found = true;
+                }
+            }
+        QVERIFY(found);
+        QTest::mouseClick(t.window.canvas()->viewport(), Qt::LeftButton, {}, t.window.canvas()->mapFromScene(inside));
+        QCOMPARE(t.window.nodeTool()->selectedTarget(), callipack::app::NodeEditTool::Target::Subregion);
+        QCOMPARE(t.window.nodeTool()->selectedIndex(), region);
+    }
+    QCOMPARE(t.window.nodeTool()->nodePositions().size(), regionsBefore[region].path.elementCount());
+    QCOMPARE(t.stack().count(), 0); // selecting is no edit
+
+    dragScene(t.window.canvas(), from, to);
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.stack().count(), 1);
+    QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Edit subregion of")));
+    const int letter = regionsBefore[region].letter;
+    const QPainterPath::Element moved = project.subregions()[region].path.elementAt(element);
+    QVERIFY2(QLineF(QPointF(moved.x, moved.y), to).length() < 2.0, "the node did not follow the mouse");
+    for (int r = 0; r < regionsBefore.size(); ++r)
+        if (r != region)
+            QCOMPARE(project.subregions()[r], regionsBefore[r]);
+    // Only that letter is re-matched: its glyph fits the new region, the others are untouched.
+    const int g = project.glyphIndexOf(letter);
+    QVERIFY(project.glyphs()[g].outline != glyphsBefore[g].outline);
+    for (int i = 0; i < glyphsBefore.size(); ++i)
+        if (i != g)
+            QCOMPARE(project.glyphs()[i], glyphsBefore[i]);
+    const auto regionsAfter = project.subregions();
+    const auto glyphsAfter = project.glyphs();
+
+    t.stack().undo();
+    QCOMPARE(project.subregions(), regionsBefore);
+    QCOMPARE(project.glyphs(), glyphsBefore);
+    t.stack().redo();
+    QCOMPARE(project.subregions(), regionsAfter);
+    QCOMPARE(project.glyphs(), glyphsAfter);
+}
+
+void TestMainWindow::dragGlyphNodeMarksItHandEdited()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    const auto &project = t.project();
+    const QVector<callipack::model::WarpedGlyph> before = project.glyphs();
+    int g = -1, element = -1;
+    QPointF from, to;
+    for (int i = 0; i < before.size() && element < 0; ++i) {
+        element = onCurveNode(before[i].outline, t.window.canvas(), 6.0, &from, &to);
+        g = i;
+    }
+    QVERIFY2(element >= 0, "no glyph node to drag on screen");
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Glyph, g);
+    dragScene(t.window.canvas(), from, to);
+    QCOMPARE(t.stack().count(), 1);
+    QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Edit glyph")));
+    QVERIFY(project.glyphs()[g].handEdited);
+    QVERIFY(project.glyphs()[g].outline != before[g].outline);
+    QCOMPARE(project.glyphs()[g].chosen, before[g].chosen);
+    t.stack().undo();
+    QCOMPARE(project.glyphs(), before);
+    // Escape during a drag puts the node back and pushes nothing.
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Glyph, g);
+    const QPoint a = t.window.canvas()->mapFromScene(from);
+    QTest::mousePress(t.window.canvas()->viewport(), Qt::LeftButton, {}, a);
+    QMouseEvent move(QEvent::MouseMove, QPointF(a + QPoint(8, 8)), QPointF(t.window.canvas()->viewport()->mapToGlobal(a + QPoint(8, 8))),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(t.window.canvas()->viewport(), &move);
+    QTest::keyClick(t.window.canvas(), Qt::Key_Escape);
+    QTest::mouseRelease(t.window.canvas()->viewport(), Qt::LeftButton, {}, a + QPoint(8, 8));
+    QCOMPARE(t.stack().count(), 1); // only the undone edit, nothing new
+    QCOMPARE(t.stack().index(), 0);
+    QCOMPARE(project.glyphs(), before);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "node_edit_tool.h"
+
+#include "canvas_scene.h"
+#include "canvas_view.h"
+
+#include <callipack/commands/project_commands.h>
+#include <callipack/model/project.h>
+#include <callipack/stages/progress.h>
+
+#include <QCoreApplication>
+#include <QGraphicsEllipseItem>
+#include <QGraphicsPathItem>
+#include <QGraphicsRectItem>
+#include <QMouseEvent>
+#include <QPen>
+#include <QUndoStack>
+
+namespace callipack::app {
+
+namespace {
+
+constexpr double kHandle = 7.0;    // px on screen
+constexpr double kPickRadius = 8.0; // px on screen
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("NodeEditTool", text);
+}
+
+QString letterText(char32_t c)
+{
+    return QString::fromUcs4(&c, 1);
+}
+
+} // namespace
+
+NodeEditTool::NodeEditTool(model::Project *project, QUndoStack *stack, CanvasScene *scene,
+                           const geometry::GlyphProvider *glyphs, SettingsProvider settings, Reporter status)
+    : m_project(project), m_stack(stack), m_scene(scene), m_glyphs(glyphs), m_settings(std::move(settings)),
+      m_status(std::move(status))
+{
+}
+
+NodeEditTool::~NodeEditTool()
+{
+    clearSelection();
+}
+
+QGraphicsPathItem *NodeEditTool::targetItem() const
+{
+    if (m_target == Target::Subregion && m_index >= 0 && m_index < m_scene->subregionItems().size())
+        return m_scene->subregionItems().at(m_index);
+    if (m_target == Target::Glyph && m_index >= 0 && m_index < m_scene->glyphItems().size())
+        return m_scene->glyphItems().at(m_index);
+    return nullptr;
+}
+
+QPainterPath NodeEditTool::modelPath() const
+{
+    if (m_target == Target::Subregion && m_index >= 0 && m_index < m_project->subregions().size())
+        return m_project->subregions().at(m_index).path;
+    if (m_target == Target::Glyph && m_index >= 0 && m_index < m_project->glyphs().size())
+        return m_project->glyphs().at(m_index).outline;
+    return {};
+}
+
+void NodeEditTool::clearSelection()
+{
+    qDeleteAll(m_handles);
+    m_handles.clear();
+    m_target = Target::None;
+    m_index = -1;
+    m_dragElement = -1;
+}
+
+void NodeEditTool::select(Target target, int index)
+{
+    clearSelection();
+    m_target = target;
+    m_index = index;
+    if (modelPath().isEmpty()) {
+        clearSelection();
+        return;
+    }
+    showNodes(modelPath());
+}
+
+void NodeEditTool::showNodes(const QPainterPath &path)
+{
+    qDeleteAll(m_handles);
+    m_handles.clear();
+    const QPen pen(QColor(20, 90, 200), 0);
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        const bool control = e.type == QPainterPath::CurveToElement || e.type == QPainterPath::CurveToDataElement;
+        const bool onCurve = !control
+            || (e.type == QPainterPath::CurveToDataElement && i + 1 < path.elementCount()
+                && path.elementAt(i + 1).type != QPainterPath::CurveToDataElement);
+        QAbstractGraphicsShapeItem *item = nullptr;
+        const QRectF box(-kHandle / 2, -kHandle / 2, kHandle, kHandle);
+        if (onCurve)
+            item = new QGraphicsRectItem(box);
+        else
+            item = new QGraphicsEllipseItem(box.adjusted(1, 1, -1, -1));
+        item->setPen(pen);
+        item->setBrush(onCurve ? QColor(255, 255, 255) : QColor(20, 90, 200));
+        item->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        item->setAcceptedMouseButtons(Qt::NoButton);
+        item->setZValue(1000);
+        item->setPos(e.x, e.y);
+        m_scene->addItem(item);
+        m_handles.append(item);
+    }
+}
+
+QVector<QPointF> NodeEditTool::nodePositions() const
+{
+    QVector<QPointF> out;
+    for (const QGraphicsItem *h : m_handles)
+        out.append(h->pos());
+    return out;
+}
+
+QPainterPath NodeEditTool::moved(const QPainterPath &path, int element, const QPointF &to) const
+{
+    QPainterPath out = path;
+    const QPainterPath::Element e = path.elementAt(element);
+    const QPointF delta = to - QPointF(e.x, e.y);
+    auto shift = [&](int i) {
+        if (i >= 0 && i < out.elementCount()) {
+            const QPainterPath::Element f = path.elementAt(i);
+            out.setElementPositionAt(i, f.x + delta.x(), f.y + delta.y());
+        }
+    };
+    shift(element);
+    const int count = path.elementCount();
+    const bool endOfCurve = e.type == QPainterPath::CurveToDataElement && element >= 2
+        && path.elementAt(element - 2).type == QPainterPath::CurveToElement;
+    const bool onCurve = e.type == QPainterPath::MoveToElement || e.type == QPainterPath::LineToElement || endOfCurve;
+    if (!onCurve)
+        return out;
+    // An on-curve point takes its handles along: the one before it (ending a curve) and the
+    // one after it (starting the next curve).
+    if (endOfCurve)
+        shift(element - 1);
+    if (element + 1 < count && path.elementAt(element + 1).type == QPainterPath::CurveToElement)
+        shift(element + 1);
+    // A closed subpath's first point (moveTo) and last point coincide: keep them together.
+    int start = element;
+    while (start > 0 && path.elementAt(start).type != QPainterPath::MoveToElement)
+        --start;
+    int end = start + 1;
+    while (end < count && path.elementAt(end).type != QPainterPath::MoveToElement)
+        ++end;
+    const QPointF first(path.elementAt(start).x, path.elementAt(start).y);
+    const QPointF last(path.elementAt(end - 1).x, path.elementAt(end - 1).y);
+    if (end - 1 > start && QLineF(first, last).length() < 1e-9) {
+        if (element == start) {
+            shift(end - 1);
+            if (path.elementAt(end - 1).type == QPainterPath::CurveToDataElement)
+                shift(end - 2);
+        } else if (element == end - 1) {
+            shift(start);
+            if (start + 1 < count && path.elementAt(start + 1).type == QPainterPath::CurveToElement)
+                shift(start + 1);
+        }
+    }
+    return out;
+}
+
+bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+{
+    if (event->button() != Qt::LeftButton)
+        return false;
+    // A node of the selected path, within the pick radius on screen.
+    const double radius = kPickRadius / std::max(1e-9, view->transform().m11());
+    int best = -1;
+    double bestDistance = radius;
+    for (int i = 0; i < m_handles.size(); ++i) {
+        const double d = QLineF(m_handles[i]->pos(), scenePos).length();
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = i;
+        }
+    }
+    if (best >= 0) {
+        m_dragElement = best;
+        m_dragStart = modelPath();
+        m_preview = m_dragStart;
+        return true;
+    }
+    // Otherwise select what is under the cursor: a glyph first, then a subregion.
+    const auto &glyphs = m_scene->glyphItems();
+    for (int i = int(glyphs.size()) - 1; i >= 0; --i)
+        if (glyphs[i]->isVisible() && glyphs[i]->path().contains(scenePos)) {
+            select(Target::Glyph, i);
+            return true;
+        }
+    const auto &regions = m_scene->subregionItems();
+    for (int i = int(regions.size()) - 1; i >= 0; --i)
+        if (regions[i]->isVisible() && regions[i]->path().contains(scenePos)) {
+            select(Target::Subregion, i);
+            return true;
+        }
+    clearSelection();
+    return true;
+}
+
+bool NodeEditTool::mouseMove(CanvasView *, QMouseEvent *, const QPointF &scenePos)
+{
+    if (m_dragElement < 0)
+        return false;
+    m_preview = moved(m_dragStart, m_dragElement, scenePos);
+    if (QGraphicsPathItem *item = targetItem())
+        item->setPath(m_preview);
+    for (int i = 0; i < m_handles.size() && i < m_preview.elementCount(); ++i)
+        m_handles[i]->setPos(m_preview.elementAt(i).x, m_preview.elementAt(i).y);
+    return true;
+}
+
+bool NodeEditTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+{
+    if (m_dragElement < 0 || event->button() != Qt::LeftButton)
+        return false;
+    mouseMove(view, event, scenePos);
+    const QPainterPath path = m_preview;
+    m_dragElement = -1;
+    if (path != m_dragStart)
+        commit(path);
+    return true;
+}
+
+void NodeEditTool::cancel(CanvasView *)
+{
+    if (m_dragElement < 0)
+        return;
+    m_dragElement = -1;
+    if (QGraphicsPathItem *item = targetItem())
+        item->setPath(m_dragStart);
+    showNodes(m_dragStart);
+}
+
+void NodeEditTool::commit(const QPainterPath &path)
+{
+    const Target target = m_target;
+    const int index = m_index;
+    if (target == Target::Glyph) {
+        const char32_t c = m_project->letters().at(m_project->glyphs().at(index).letter).character;
+        auto *edit = new commands::EditGlyphOutlineCommand(m_project, index, path, true);
+        edit->setText(tr("Edit glyph ‘%1’").arg(letterText(c)));
+        m_stack->push(edit);
+        select(target, index);
+        return;
+    }
+    const int letter = m_project->subregions().at(index).letter;
+    const char32_t c = letter >= 0 && letter < m_project->letters().size() ? m_project->letters().at(letter).character : U'?';
+    // One entry for the path and the letter's new glyph: undo restores both.
+    m_stack->beginMacro(tr("Edit subregion of ‘%1’").arg(letterText(c)));
+    m_stack->push(new commands::EditSubregionPathCommand(m_project, index, path, true));
+    const int g = m_project->glyphIndexOf(letter);
+    QString message;
+    if (g >= 0 && m_project->glyphs().at(g).handEdited) {
+        message = tr("‘%1’ keeps its hand-edited glyph; Warp & Match it to re-match").arg(letterText(c));
+    } else if (g >= 0 && m_glyphs && m_settings) {
+        QString error;
+        const std::optional<stages::MatchSettings> settings = m_settings(&error);
+        std::optional<QVector<model::WarpedGlyph>> matched;
+        if (settings) {
+            stages::SimpleProgress progress;
+            matched = stages::matchGlyphs(m_project->data(), {letter}, *m_glyphs, *settings, progress, &error);
+        }
+        if (matched && matched->size() == 1) {
+            m_stack->push(new commands::ChooseCandidateCommand(m_project, g, matched->first()));
+            message = tr("Re-matched ‘%1’").arg(letterText(c));
+        } else {
+            message = tr("‘%1’ was not re-matched: %2").arg(letterText(c), error);
+        }
+    }
+    m_stack->endMacro();
+    if (m_status && !message.isEmpty())
+        m_status(message);
+    select(target, index);
+}
+
+} // namespace callipack::app

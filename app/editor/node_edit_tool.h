@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include "canvas_tool.h"
+
+#include <callipack/stages/glyph_matching.h>
+
+#include <QPainterPath>
+#include <QPointF>
+#include <QString>
+#include <QVector>
+
+#include <functional>
+#include <optional>
+
+class QGraphicsItem;
+class QGraphicsPathItem;
+class QUndoStack;
+
+namespace callipack::model { class Project; }
+namespace callipack::geometry { class GlyphProvider; }
+
+namespace callipack::app {
+
+class CanvasScene;
+
+/// Hand editing of paths (§3.2's subregions and §3.3's warped glyphs): a click on a glyph or,
+/// where there is none, on a subregion selects its path and shows its nodes — on-curve points as
+/// squares, Bézier handles as circles. Dragging a node moves it (an on-curve point takes its two
+/// handles along); the path on the canvas follows live, and the release pushes one undo entry:
+/// for a subregion "Edit subregion of ‘e’", which also re-matches that one letter (§3.3–3.4 on
+/// its new region; a glyph edited by hand is kept, and the status says so); for a glyph "Edit
+/// glyph ‘e’", which marks it hand-edited. Escape puts the node back.
+class NodeEditTool : public CanvasTool
+{
+public:
+    enum class Target { None, Subregion, Glyph };
+    using SettingsProvider = std::function<std::optional<stages::MatchSettings>(QString *error)>;
+    using Reporter = std::function<void(const QString &message)>;
+
+    NodeEditTool(model::Project *project, QUndoStack *stack, CanvasScene *scene,
+                 const geometry::GlyphProvider *glyphs, SettingsProvider settings, Reporter status);
+    ~NodeEditTool() override;
+
+    bool mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    void cancel(CanvasView *view) override;
+    Qt::CursorShape idleCursor() const override { return Qt::CrossCursor; }
+
+    /// Selects a path (index into subregions() or glyphs()) and shows its nodes.
+    void select(Target target, int index);
+    Target selectedTarget() const { return m_target; }
+    int selectedIndex() const { return m_index; }
+    /// The shown node positions (scene coordinates), in path element order.
+    QVector<QPointF> nodePositions() const;
+    /// Hides the nodes (the tool being switched off, the model replaced).
+    void clearSelection();
+
+private:
+    QGraphicsPathItem *targetItem() const;
+    QPainterPath modelPath() const;
+    void showNodes(const QPainterPath &path);
+    QPainterPath moved(const QPainterPath &path, int element, const QPointF &to) const;
+    void commit(const QPainterPath &path);
+
+    model::Project *m_project;
+    QUndoStack *m_stack;
+    CanvasScene *m_scene;
+    const geometry::GlyphProvider *m_glyphs;
+    SettingsProvider m_settings;
+    Reporter m_status;
+
+    Target m_target = Target::None;
+    int m_index = -1;
+    QVector<QGraphicsItem *> m_handles;
+    int m_dragElement = -1;
+    QPainterPath m_dragStart;
+    QPainterPath m_preview;
+};
+
+} // namespace callipack::app
