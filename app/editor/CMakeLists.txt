@@ -32,6 +32,8 @@ set(window_sources
   stage_runner.cpp
   stage_settings_widget.h
   stage_settings_widget.cpp
+  stroke_tool.h
+  stroke_tool.cpp
 )
 list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 

@@ -43,8 +43,11 @@ CanvasScene::CanvasScene(const geometry::GlyphProvider *glyphs, QObject *parent)
 {
     m_paper = addRect(QRectF(), Qt::NoPen, Qt::white);
     m_paper->setZValue(-1);
-    for (int i = 0; i < 5; ++i) {
-        m_layers[i] = new LayerItem(i);
+    // z by Layer: photo 0, container 1, strokes 1.5 (over the container's tint), subregions 2,
+    // glyphs 3, letters 4.
+    static const double z[6] = {0, 1, 2, 3, 4, 1.5};
+    for (int i = 0; i < 6; ++i) {
+        m_layers[i] = new LayerItem(z[i]);
         addItem(m_layers[i]);
     }
     m_photo = new QGraphicsPixmapItem(layerItem(Layer::Photo));
@@ -89,6 +92,8 @@ void CanvasScene::onChanged(model::Project::Parts parts)
     using Part = model::Project::Part;
     if (parts & (Part::SourceImage | Part::Container))
         rebuildImages();
+    if (parts & Part::Strokes)
+        rebuildStrokes();
     if (parts & Part::Subregions)
         rebuildSubregions();
     if (parts & Part::Glyphs)
@@ -140,6 +145,32 @@ void CanvasScene::rebuildSubregions()
         item->setBrush(Qt::NoBrush);
         item->setAcceptedMouseButtons(Qt::NoButton);
         m_subregions.append(item);
+    }
+}
+
+void CanvasScene::rebuildStrokes()
+{
+    qDeleteAll(m_strokes);
+    m_strokes.clear();
+    if (!m_project)
+        return;
+    for (const model::Stroke &stroke : m_project->strokes()) {
+        QPainterPath path;
+        if (!stroke.points.isEmpty()) {
+            path.moveTo(stroke.points.first());
+            for (int i = 1; i < stroke.points.size(); ++i)
+                path.lineTo(stroke.points[i]);
+            if (stroke.points.size() == 1)
+                path.lineTo(stroke.points.first() + QPointF(0.01, 0)); // a dot
+        }
+        auto *item = new QGraphicsPathItem(path, layerItem(Layer::Strokes));
+        // In the container's pixels, as the segmenter sees them: red object, blue background.
+        const QColor colour = stroke.kind == model::Stroke::Kind::Foreground ? QColor(220, 40, 40, 170)
+                                                                             : QColor(40, 90, 220, 170);
+        item->setPen(QPen(colour, stroke.width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        item->setBrush(Qt::NoBrush);
+        item->setAcceptedMouseButtons(Qt::NoButton);
+        m_strokes.append(item);
     }
 }
 

@@ -17,14 +17,14 @@ namespace callipack::app {
 class LetterItem;
 
 /// The canvas's scene, built from a project and kept in step with its change signals. Layers,
-/// bottom to top: paper, photo, container, subregions, warped glyphs, letters. The scene is a
+/// bottom to top: paper, photo, container, strokes, subregions, warped glyphs, letters. The scene is a
 /// view of the model, never the model: nothing here edits the project.
 class CanvasScene : public QGraphicsScene
 {
     Q_OBJECT
 public:
     /// The layers, each a parent item that can be hidden as a whole.
-    enum class Layer { Photo, Container, Subregions, Glyphs, Letters };
+    enum class Layer { Photo, Container, Subregions, Glyphs, Letters, Strokes };
 
     /// A scene showing nothing until setProject(); `glyphs` outlines the letters (may be null:
     /// letters are then drawn with the application font).
@@ -50,6 +50,8 @@ public:
     const QVector<LetterItem *> &letterItems() const { return m_letters; }
     /// One outline item per subregion, in subregions() order.
     const QVector<QGraphicsPathItem *> &subregionItems() const { return m_subregions; }
+    /// One item per foreground/background stroke, in strokes() order.
+    const QVector<QGraphicsPathItem *> &strokeItems() const { return m_strokes; }
     /// One outline item per warped glyph, in glyphs() order.
     const QVector<QGraphicsPathItem *> &glyphItems() const { return m_glyphs; }
 
@@ -67,6 +69,7 @@ private:
     void syncLetters();
     void rebuildSubregions();
     void rebuildGlyphs();
+    void rebuildStrokes();
     void updateDrawingRect();
     QGraphicsItem *layerItem(Layer layer) const;
 
@@ -76,7 +79,8 @@ private:
 
     QRectF m_drawingRect;
     QGraphicsRectItem *m_paper = nullptr;
-    QGraphicsItem *m_layers[5] = {};
+    QGraphicsItem *m_layers[6] = {};
+    QVector<QGraphicsPathItem *> m_strokes;
     QGraphicsPixmapItem *m_photo = nullptr;
     QGraphicsPixmapItem *m_container = nullptr;
     QVector<QGraphicsPathItem *> m_subregions;

@@ -3,6 +3,7 @@
 
 #include "letters_widget.h"
 #include "node_edit_tool.h"
+#include "stroke_tool.h"
 
 #include "canvas_scene.h"
 #include "canvas_view.h"
@@ -14,6 +15,8 @@
 #include "stage_settings_widget.h"
 
 #include <callipack/commands/project_commands.h>
+#include <callipack/io/container_image.h>
+#include <callipack/io/image_io.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/drawing.h>
@@ -21,6 +24,11 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
+#include <QActionGroup>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSignalBlocker>
+#include <QSpinBox>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -109,6 +117,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_moveTool = std::make_unique<MoveLetterTool>(&m_document->project(), &m_document->undoStack(),
                                                   m_scene);
     m_canvas->setTool(m_moveTool.get());
+    m_strokeTool = std::make_unique<StrokeTool>(&m_document->project(), &m_document->undoStack(), m_scene);
     m_nodeTool = std::make_unique<NodeEditTool>(
         &m_document->project(), &m_document->undoStack(), m_scene, m_glyphs.get(),
         [this](QString *error) { return matchSettings(error); },
@@ -160,6 +169,7 @@ MainWindow::~MainWindow()
     m_stageSettings->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
     m_nodeTool->clearSelection();
+    m_strokeTool->cancel(m_canvas);
     m_scene->setProject(nullptr);
     m_historyView->setStack(nullptr);
 }
@@ -224,6 +234,7 @@ void MainWindow::createActions()
     const std::pair<CanvasScene::Layer, QString> layers[] = {
         {CanvasScene::Layer::Photo, tr("&Photo")},
         {CanvasScene::Layer::Container, tr("&Container")},
+        {CanvasScene::Layer::Strokes, tr("S&trokes")},
         {CanvasScene::Layer::Subregions, tr("&Subregions")},
         {CanvasScene::Layer::Glyphs, tr("&Warped Glyphs")},
         {CanvasScene::Layer::Letters, tr("&Letters")},
@@ -279,12 +290,65 @@ void MainWindow::createActions()
     m_nodeAction->setStatusTip(tr("Click a glyph or a subregion, then drag its nodes; editing a subregion "
                                   "re-matches its letter"));
     m_nodeAction->setToolTip(tr("Edit the nodes of subregions and glyphs (N)"));
-    connect(m_nodeAction, &QAction::toggled, this, [this](bool on) {
+    m_moveToolAction = new QAction(tr("&Move Letters"), this);
+    m_moveToolAction->setObjectName(QStringLiteral("moveToolAction"));
+    m_moveToolAction->setCheckable(true);
+    m_moveToolAction->setShortcut(QKeySequence(Qt::Key_V));
+    m_moveToolAction->setStatusTip(tr("Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns"));
+    m_moveToolAction->setToolTip(tr("Move, scale and turn letters (V)"));
+    m_objectBrushAction = new QAction(tr("&Object Brush"), this);
+    m_objectBrushAction->setObjectName(QStringLiteral("objectBrushAction"));
+    m_objectBrushAction->setCheckable(true);
+    m_objectBrushAction->setShortcut(QKeySequence(Qt::Key_F));
+    m_objectBrushAction->setStatusTip(tr("Paint over the object to extract (red strokes)"));
+    m_objectBrushAction->setToolTip(tr("Mark the object on the photo (F)"));
+    m_backgroundBrushAction = new QAction(tr("&Background Brush"), this);
+    m_backgroundBrushAction->setObjectName(QStringLiteral("backgroundBrushAction"));
+    m_backgroundBrushAction->setCheckable(true);
+    m_backgroundBrushAction->setShortcut(QKeySequence(Qt::Key_B));
+    m_backgroundBrushAction->setStatusTip(tr("Paint over the background around the object (blue strokes)"));
+    m_backgroundBrushAction->setToolTip(tr("Mark the background on the photo (B)"));
+    auto *tools = new QActionGroup(this);
+    for (QAction *a : {m_moveToolAction, m_objectBrushAction, m_backgroundBrushAction, m_nodeAction})
+        tools->addAction(a);
+    m_moveToolAction->setChecked(true);
+    connect(tools, &QActionGroup::triggered, this, [this](QAction *action) {
         m_canvas->setTool(nullptr);
-        if (!on)
+        if (action != m_nodeAction)
             m_nodeTool->clearSelection();
-        m_canvas->setTool(on ? static_cast<CanvasTool *>(m_nodeTool.get()) : m_moveTool.get());
-        statusBar()->showMessage(on ? m_nodeAction->statusTip() : QString(), on ? 0 : 1);
+        CanvasTool *tool = m_moveTool.get();
+        if (action == m_nodeAction)
+            tool = m_nodeTool.get();
+        else if (action == m_objectBrushAction || action == m_backgroundBrushAction) {
+            m_strokeTool->setKind(action == m_objectBrushAction ? model::Stroke::Kind::Foreground
+                                                                : model::Stroke::Kind::Background);
+            tool = m_strokeTool.get();
+        }
+        m_canvas->setTool(tool);
+        statusBar()->showMessage(action->statusTip());
+    });
+
+    m_segmentAction = new QAction(tr("&Segment"), this);
+    m_segmentAction->setObjectName(QStringLiteral("segmentAction"));
+    m_segmentAction->setShortcut(QKeySequence(Qt::Key_F5));
+    m_segmentAction->setStatusTip(tr("Extract the object the strokes mark from the photo (§3.1)"));
+    m_segmentAction->setToolTip(tr("Segment the photo with the chosen method (F5)"));
+    connect(m_segmentAction, &QAction::triggered, this, &MainWindow::segment);
+    m_newFromPhotoAction = new QAction(tr("New from &Photo…"), this);
+    m_newFromPhotoAction->setObjectName(QStringLiteral("newFromPhotoAction"));
+    connect(m_newFromPhotoAction, &QAction::triggered, this, [this] {
+        const QString file = QFileDialog::getOpenFileName(this, tr("New from Photo"), dialogDirectory(),
+                                                          tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)"));
+        if (!file.isEmpty())
+            newFromImage(file, false);
+    });
+    m_newFromContainerAction = new QAction(tr("New from &Container Image…"), this);
+    m_newFromContainerAction->setObjectName(QStringLiteral("newFromContainerAction"));
+    connect(m_newFromContainerAction, &QAction::triggered, this, [this] {
+        const QString file = QFileDialog::getOpenFileName(this, tr("New from Container Image"), dialogDirectory(),
+                                                          tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)"));
+        if (!file.isEmpty())
+            newFromImage(file, true);
     });
 
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
@@ -326,6 +390,8 @@ void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(m_newAction);
+    file->addAction(m_newFromPhotoAction);
+    file->addAction(m_newFromContainerAction);
     file->addAction(m_openAction);
     file->addSeparator();
     file->addAction(m_saveAction);
@@ -339,6 +405,9 @@ void MainWindow::createMenus()
     edit->addAction(m_undoAction);
     edit->addAction(m_redoAction);
     edit->addSeparator();
+    edit->addAction(m_moveToolAction);
+    edit->addAction(m_objectBrushAction);
+    edit->addAction(m_backgroundBrushAction);
     edit->addAction(m_nodeAction);
 
     QToolBar *toolBar = addToolBar(tr("Main Toolbar"));
@@ -613,10 +682,16 @@ void MainWindow::showEvent(QShowEvent *event)
 
 void MainWindow::createWorkflowToolBar()
 {
-    QToolBar *bar = addToolBar(tr("Workflow"));
-    bar->setObjectName(QStringLiteral("workflowToolBar"));
-    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
-    auto stepLabel = [bar](const QString &text, const char *name) {
+    // Step 1 shares the first row with the file actions; steps 2–6 have the second row.
+    QToolBar *containerBar = addToolBar(tr("Container"));
+    containerBar->setObjectName(QStringLiteral("containerToolBar"));
+    containerBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    addToolBarBreak();
+    QToolBar *bar = containerBar;
+    QToolBar *workflow = addToolBar(tr("Workflow"));
+    workflow->setObjectName(QStringLiteral("workflowToolBar"));
+    workflow->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    auto stepLabel = [&bar](const QString &text, const char *name) {
         auto *label = new QLabel(text, bar);
         label->setObjectName(QLatin1String(name));
         label->setContentsMargins(8, 0, 4, 0);
@@ -625,7 +700,64 @@ void MainWindow::createWorkflowToolBar()
         label->setFont(font);
         bar->addWidget(label);
     };
+    stepLabel(tr("1 Container"), "containerStepLabel");
+    bar->addAction(m_objectBrushAction);
+    bar->addAction(m_backgroundBrushAction);
+    m_brushSize = new QSpinBox(bar);
+    m_brushSize->setObjectName(QStringLiteral("brushSize"));
+    m_brushSize->setRange(1, 200);
+    m_brushSize->setValue(12);
+    m_brushSize->setSuffix(tr(" px"));
+    m_brushSize->setToolTip(tr("Brush size, in photo pixels"));
+    m_strokeTool->setWidth(12);
+    connect(m_brushSize, &QSpinBox::valueChanged, this, [this](int v) { m_strokeTool->setWidth(v); });
+    bar->addWidget(m_brushSize);
+    m_segmenterCombo = new QComboBox(bar);
+    m_segmenterCombo->setObjectName(QStringLiteral("segmenterCombo"));
+    m_segmenterCombo->setToolTip(tr("The segmentation method"));
+    for (const QString &id : m_registry->loadedIds(plugins::Stage::Segmenter))
+        m_segmenterCombo->addItem(m_registry->info(id)->name, id);
+    bar->addWidget(m_segmenterCombo);
+    bar->addAction(m_segmentAction);
+    m_blurSigma = new QDoubleSpinBox(bar);
+    m_blurSigma->setObjectName(QStringLiteral("blurSigma"));
+    m_blurSigma->setRange(0.0, 64.0);
+    m_blurSigma->setDecimals(1);
+    m_blurSigma->setSingleStep(0.5);
+    m_blurSigma->setPrefix(tr("σ "));
+    m_blurSigma->setToolTip(tr("Blur of the object mask before the threshold (§3.1), pixels"));
+    m_threshold = new QSpinBox(bar);
+    m_threshold->setObjectName(QStringLiteral("threshold"));
+    m_threshold->setRange(1, 255);
+    m_threshold->setPrefix(tr("threshold "));
+    m_threshold->setToolTip(tr("Lower grows the container, higher shrinks it (128 keeps the mask's edge)"));
+    auto applyContainerSettings = [this] {
+        const model::Project &project = m_document->project();
+        model::ContainerSettings settings{m_blurSigma->value(), m_threshold->value()};
+        if (settings == project.containerSettings())
+            return;
+        if (project.objectMask().isNull()) {
+            updateContainerControls();
+            return;
+        }
+        const QImage container = io::containerFromObjectMask(project.objectMask(), settings.blurSigma, settings.threshold);
+        if (io::insidePixelCount(container) == 0) {
+            statusBar()->showMessage(tr("That would leave the container empty"), kStatusMessageTimeout);
+            updateContainerControls();
+            return;
+        }
+        m_document->undoStack().push(
+            new commands::SetContainerSettingsCommand(&m_document->project(), settings, container, true));
+    };
+    connect(m_blurSigma, &QDoubleSpinBox::valueChanged, this, applyContainerSettings);
+    connect(m_threshold, &QSpinBox::valueChanged, this, applyContainerSettings);
+    bar->addWidget(m_blurSigma);
+    bar->addWidget(m_threshold);
+    connect(&m_document->project(), &model::Project::changed, this, [this] { updateContainerControls(); });
+    updateContainerControls();
+    bar = workflow;
     stepLabel(tr("2 Letters"), "lettersStepLabel");
+    bar->addAction(m_moveToolAction);
     m_wordEdit = new QLineEdit(bar);
     m_wordEdit->setObjectName(QStringLiteral("wordEdit"));
     m_wordEdit->setPlaceholderText(tr("Word"));
@@ -683,6 +815,7 @@ void MainWindow::updateStageActions()
             action->setToolTip(missing);
     }
     m_exportAction->setEnabled(!running);
+    updateContainerControls();
 }
 
 std::optional<QVariantMap> MainWindow::resolvedParameters(const QString &pluginId, QString *error) const
@@ -824,6 +957,78 @@ bool MainWindow::warpAndMatch()
     }
     return startStage(title, model::Project::Part::Glyphs,
                       StageJobs::matching(*settings, m_glyphs.get(), selectedLetters()));
+}
+
+bool MainWindow::segment()
+{
+    const QString title = tr("Cannot Segment");
+    if (m_runner->isRunning())
+        return false;
+    const QString id = m_segmenterCombo->currentData().toString();
+    const stages::Segmenter *segmenter = m_registry->segmenter(id);
+    if (!segmenter) {
+        reportError(title, tr("No segmentation plugin is loaded (see Help › About Plugins)."));
+        return false;
+    }
+    QString error;
+    const std::optional<QVariantMap> parameters = resolvedParameters(id, &error);
+    if (!parameters) {
+        reportError(title, error);
+        return false;
+    }
+    return startStage(title, model::Project::Part::ObjectMask | model::Project::Part::Container,
+                      StageJobs::segmentation(segmenter, *parameters));
+}
+
+bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
+{
+    if (!maybeSave())
+        return false;
+    QString error;
+    const std::optional<QImage> image = io::readImage(fileName, &error);
+    if (!image) {
+        reportError(tr("Cannot Open Image"), error);
+        return false;
+    }
+    std::optional<QImage> container;
+    if (isContainer) {
+        container = io::containerFromImage(*image, io::InsideMode::Automatic, &error);
+        if (!container) {
+            reportError(tr("Cannot Use as Container"), QStringLiteral("%1: %2").arg(fileName, error));
+            return false;
+        }
+    }
+    m_document->clear();
+    // The image is the document's starting point, not an edit to undo.
+    model::ProjectData data = m_document->project().data();
+    if (isContainer)
+        data.container = model::normalizedContainer(*container);
+    else
+        data.sourceImage = model::normalizedPhoto(*image);
+    m_document->project().assignParts(data, model::Project::Part::All);
+    rememberDirectory(fileName);
+    updateTitle();
+    m_canvas->fitToWindow();
+    statusBar()->showMessage(isContainer ? tr("New project from the container %1").arg(QFileInfo(fileName).fileName())
+                                         : tr("New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)")
+                                               .arg(QFileInfo(fileName).fileName()),
+                             kStatusMessageTimeout);
+    return true;
+}
+
+void MainWindow::updateContainerControls()
+{
+    if (!m_blurSigma)
+        return;
+    const model::Project &project = m_document->project();
+    const QSignalBlocker a(m_blurSigma), b(m_threshold);
+    m_blurSigma->setValue(project.containerSettings().blurSigma);
+    m_threshold->setValue(project.containerSettings().threshold);
+    const bool hasMask = !project.objectMask().isNull();
+    m_blurSigma->setEnabled(hasMask);
+    m_threshold->setEnabled(hasMask);
+    m_segmentAction->setEnabled(!project.sourceImage().isNull() && m_segmenterCombo->count() > 0
+                                && !m_runner->isRunning());
 }
 
 std::optional<stages::MatchSettings> MainWindow::matchSettings(QString *error) const

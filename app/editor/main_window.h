@@ -15,6 +15,9 @@
 #include <optional>
 
 class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
 class QDockWidget;
 class QLabel;
 class QLineEdit;
@@ -32,6 +35,7 @@ class CanvasScene;
 class CanvasView;
 class MoveLetterTool;
 class NodeEditTool;
+class StrokeTool;
 class LettersWidget;
 class StageSettingsWidget;
 
@@ -120,6 +124,13 @@ public Q_SLOTS:
     bool subdivideStep();
     /// Step 3, Run: as many relaxation steps as the subdivider's "iterations" setting.
     bool subdivideRun();
+    /// Step 1: segments the photo with the strokes (the method chosen in the toolbar), on the
+    /// worker thread; the container follows from blur σ and threshold. False when no run started.
+    bool segment();
+    /// File › New from Photo / from Container Image: a new document starting from an image file
+    /// (a photo to segment, or a container whose dark or opaque side is inside). False when
+    /// cancelled or the file is refused (reported; the document is left as it was).
+    bool newFromImage(const QString &fileName, bool isContainer);
     /// Step 4: warps and matches the selected letters, or all when none is selected.
     bool warpAndMatch();
     /// Step 6, Export…: asks for a file and the options, then exports.
@@ -161,6 +172,7 @@ private:
     std::optional<QVector<QPainterPath>> subdivisionShapes(const QString &failureTitle);
     bool runSubdivision(int iterations);
     void updateWordEdit();
+    void updateContainerControls();
     /// True when it is fine to drop the document (saved, discarded or unmodified).
     bool maybeSave();
     void updateTitle();
@@ -175,6 +187,7 @@ private:
     std::unique_ptr<model::Document> m_document;
     std::unique_ptr<MoveLetterTool> m_moveTool;
     std::unique_ptr<NodeEditTool> m_nodeTool;
+    std::unique_ptr<StrokeTool> m_strokeTool;
 
     CanvasScene *m_scene = nullptr;
     CanvasView *m_canvas = nullptr;
@@ -195,6 +208,16 @@ private:
     QAction *m_runAction = nullptr;
     QAction *m_matchAction = nullptr;
     QAction *m_nodeAction = nullptr;
+    QAction *m_moveToolAction = nullptr;
+    QAction *m_objectBrushAction = nullptr;
+    QAction *m_backgroundBrushAction = nullptr;
+    QAction *m_segmentAction = nullptr;
+    QAction *m_newFromPhotoAction = nullptr;
+    QAction *m_newFromContainerAction = nullptr;
+    QSpinBox *m_brushSize = nullptr;
+    QComboBox *m_segmenterCombo = nullptr;
+    QDoubleSpinBox *m_blurSigma = nullptr;
+    QSpinBox *m_threshold = nullptr;
     QAction *m_exportAction = nullptr;
     QString m_stageFailureTitle;
     bool m_changedDuringRun = false;

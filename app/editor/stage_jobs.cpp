@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stage_jobs.h"
 
+#include <callipack/io/container_image.h>
+#include <callipack/stages/segmenter.h>
 #include <callipack/stages/stage_error.h>
 #include <callipack/stages/subdivider.h>
 #include <callipack/stages/subdivision_run.h>
@@ -33,6 +35,30 @@ StageRunner::Work StageJobs::subdivision(const stages::Subdivider *subdivider,
         if (iterations == 0)
             return tr("Subdivide (no relaxation)");
         return iterations == 1 ? tr("Subdivide (1 step)") : tr("Subdivide (%1 steps)").arg(iterations);
+    };
+}
+
+StageRunner::Work StageJobs::segmentation(const stages::Segmenter *segmenter, QVariantMap parameters)
+{
+    return [segmenter, parameters = std::move(parameters)](model::ProjectData &data, stages::Progress &progress) {
+        if (data.sourceImage.isNull())
+            throw stages::StageError(tr("there is no photo to segment: use File › New from Photo first"));
+        bool foreground = false, background = false;
+        for (const model::Stroke &s : std::as_const(data.strokes))
+            (s.kind == model::Stroke::Kind::Foreground ? foreground : background) = true;
+        if (!foreground || !background)
+            throw stages::StageError(tr("draw at least one foreground and one background stroke first"));
+        const auto [fg, bg] = io::strokeMasks(data.strokes, data.sourceImage.size());
+        const QImage mask = segmenter->segment({data.sourceImage, fg, bg}, parameters, progress);
+        if (mask.isNull() || mask.size() != data.sourceImage.size())
+            throw stages::StageError(tr("the segmenter returned no mask of the photo's size"));
+        const QImage container = io::containerFromObjectMask(mask, data.containerSettings.blurSigma,
+                                                             data.containerSettings.threshold);
+        if (io::insidePixelCount(container) == 0)
+            throw stages::StageError(tr("the segmentation found no object: add foreground strokes on it"));
+        data.objectMask = mask;
+        data.container = container;
+        return tr("Segment the photo");
     };
 }
 

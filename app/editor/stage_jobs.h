@@ -10,7 +10,7 @@
 #include <QVector>
 
 namespace callipack::geometry { class GlyphProvider; }
-namespace callipack::stages { class Subdivider; }
+namespace callipack::stages { class Segmenter; class Subdivider; }
 
 namespace callipack::app {
 
@@ -30,6 +30,9 @@ public:
     static StageRunner::Work subdivision(const stages::Subdivider *subdivider,
                                          QVector<QPainterPath> letterShapes, QVariantMap parameters,
                                          int iterations);
+    /// §3.1: the object mask from the photo and the strokes, and the container it gives with the
+    /// project's blur σ and threshold (parts: ObjectMask | Container).
+    static StageRunner::Work segmentation(const stages::Segmenter *segmenter, QVariantMap parameters);
     /// Warp & match of the given letters (all when empty); the other letters keep their glyphs
     /// (parts: Glyphs).
     static StageRunner::Work matching(stages::MatchSettings settings,

@@ -26,6 +26,8 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QSignalSpy>
+#include <QSpinBox>
 #include <QTest>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -180,6 +182,7 @@ private Q_SLOTS:
     void ctrlWheelScalesAndTurnsALetter();
     void dragSubregionNodeRematchesOnlyThatLetter();
     void dragGlyphNodeMarksItHandEdited();
+    void photoToContainerWithStrokesAndSegmentation();
 };
 
 void TestMainWindow::initTestCase()
@@ -946,6 +949,89 @@ void TestMainWindow::dragGlyphNodeMarksItHandEdited()
     QCOMPARE(t.stack().count(), 1); // only the undone edit, nothing new
     QCOMPARE(t.stack().index(), 0);
     QCOMPARE(project.glyphs(), before);
+}
+
+void TestMainWindow::photoToContainerWithStrokesAndSegmentation()
+{
+    // A photo from the shared segmentation data (tests/data/README.md) and its true mask, used
+    // here only to know where to paint.
+    const QString photo = QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/data/segmentation/images/flower.png");
+    const QImage truth = QImage(QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/data/segmentation/gt/flower.png"))
+                             .convertToFormat(QImage::Format_Grayscale8);
+    QVERIFY(!truth.isNull());
+    TestWindow t;
+    QVERIFY(t.window.newFromImage(photo, false));
+    QVERIFY(showAndWait(t.window));
+    const auto &project = t.project();
+    QCOMPARE(project.sourceImage().size(), truth.size());
+    QVERIFY(project.container().isNull());
+    QCOMPARE(t.stack().count(), 0);
+
+    // The object's centre row inside the true mask, and a frame just inside the photo's border.
+    double sx = 0, sy = 0, n = 0;
+    for (int y = 0; y < truth.height(); ++y)
+        for (int x = 0; x < truth.width(); ++x)
+            if (qGray(truth.pixel(x, y)) > 127) {
+                sx += x;
+                sy += y;
+                ++n;
+            }
+    QVERIFY(n > 0);
+    const QPointF centre(sx / n, sy / n);
+    CanvasView *view = t.window.canvas();
+    QAction *object = t.window.findChild<QAction *>(QStringLiteral("objectBrushAction"));
+    QAction *background = t.window.findChild<QAction *>(QStringLiteral("backgroundBrushAction"));
+    QVERIFY(object && background);
+    object->trigger();
+    dragScene(view, centre - QPointF(20, 0), centre + QPointF(20, 0));
+    background->trigger();
+    const QRectF frame = QRectF(QPointF(0, 0), QSizeF(truth.size())).adjusted(6, 6, -6, -6);
+    dragScene(view, frame.topLeft(), frame.topRight());
+    dragScene(view, frame.bottomLeft(), frame.bottomRight());
+    QCOMPARE(t.stack().count(), 3);
+    QCOMPARE(project.strokes().size(), 3);
+    QCOMPARE(project.strokes()[0].kind, callipack::model::Stroke::Kind::Foreground);
+    QCOMPARE(project.strokes()[1].kind, callipack::model::Stroke::Kind::Background);
+    QCOMPARE(t.window.scene()->strokeItems().size(), 3);
+
+    // Segment on the worker thread: one history entry, a container where the object is.
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+    QVERIFY(t.window.segment());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.first().first().toBool(), true);
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.stack().count(), 4);
+    QVERIFY(!project.objectMask().isNull());
+    QVERIFY(!project.container().isNull());
+    qint64 agree = 0, total = 0;
+    for (int y = 0; y < truth.height(); y += 3)
+        for (int x = 0; x < truth.width(); x += 3) {
+            const bool inside = qGray(project.container().pixel(x, y)) < 128;
+            agree += inside == (qGray(truth.pixel(x, y)) > 127);
+            ++total;
+        }
+    QVERIFY2(agree > 0.85 * total, qPrintable(QStringLiteral("%1 of %2 pixels agree with the truth").arg(agree).arg(total)));
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // for looking at it, and the docs
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/segmented.png"));
+
+    // The threshold control re-derives the container from the kept mask: a lower one grows it.
+    QSpinBox *threshold = t.window.findChild<QSpinBox *>(QStringLiteral("threshold"));
+    QVERIFY(threshold && threshold->isEnabled());
+    const QImage before = project.container();
+    auto inside = [](const QImage &c) {
+        qint64 k = 0;
+        for (int y = 0; y < c.height(); ++y)
+            for (int x = 0; x < c.width(); ++x)
+                k += qGray(c.pixel(x, y)) < 128;
+        return k;
+    };
+    threshold->setValue(40);
+    QCOMPARE(t.stack().count(), 5);
+    QCOMPARE(project.containerSettings().threshold, 40);
+    QVERIFY(inside(project.container()) > inside(before));
+    t.stack().undo();
+    QCOMPARE(project.container(), before);
+    QCOMPARE(threshold->value(), 128);
 }
 
 QTEST_MAIN(TestMainWindow)
