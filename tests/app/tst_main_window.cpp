@@ -183,6 +183,8 @@ private Q_SLOTS:
     void dragSubregionNodeRematchesOnlyThatLetter();
     void dragGlyphNodeMarksItHandEdited();
     void photoToContainerWithStrokesAndSegmentation();
+    void photoToExportedSvgAndPdf();
+    void newFromBadImageIsReportedAndKeepsTheDocument();
 };
 
 void TestMainWindow::initTestCase()
@@ -890,6 +892,8 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
     QCOMPARE(t.stack().count(), 1);
     QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Edit subregion of")));
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-5-nodes.png"));
     const int letter = regionsBefore[region].letter;
     const QPainterPath::Element moved = project.subregions()[region].path.elementAt(element);
     QVERIFY2(QLineF(QPointF(moved.x, moved.y), to).length() < 2.0, "the node did not follow the mouse");
@@ -1032,6 +1036,99 @@ void TestMainWindow::photoToContainerWithStrokesAndSegmentation()
     t.stack().undo();
     QCOMPARE(project.container(), before);
     QCOMPARE(threshold->value(), 128);
+}
+
+void TestMainWindow::photoToExportedSvgAndPdf()
+{
+    // End to end through the window (slowest GUI case, ~2 s): photo → strokes → segment → word →
+    // auto place → subdivide → warp & match → SVG and PDF, each stage one history entry. The
+    // photo is the project's own (resources/sample/elephant-photo.png); with
+    // CALLIPACK_SCREENSHOT_DIR set this case takes the user guide's screenshots.
+    const QString photo = QStringLiteral(CALLIPACK_SOURCE_DIR "/resources/sample/elephant-photo.png");
+    TestWindow t;
+    QVERIFY(t.window.newFromImage(photo, false));
+    QVERIFY(showAndWait(t.window));
+    const QString shots = qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR");
+    auto shoot = [&](const char *name) {
+        if (!shots.isEmpty())
+            t.window.grab().save(shots + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"));
+    };
+    CanvasView *view = t.window.canvas();
+    t.window.findChild<QAction *>(QStringLiteral("objectBrushAction"))->trigger();
+    dragScene(view, QPointF(180, 170), QPointF(420, 190));
+    dragScene(view, QPointF(330, 260), QPointF(340, 330));
+    t.window.findChild<QAction *>(QStringLiteral("backgroundBrushAction"))->trigger();
+    dragScene(view, QPointF(10, 20), QPointF(590, 20));
+    dragScene(view, QPointF(10, 400), QPointF(590, 400));
+    dragScene(view, QPointF(220, 380), QPointF(280, 300));
+    shoot("guide-1-strokes");
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+    auto run = [&](bool started) {
+        if (!started)
+            return false;
+        const int before = finished.count();
+        return finished.wait(60000) && finished.count() == before + 1 && finished.last().first().toBool();
+    };
+    QVERIFY(run(t.window.segment()));
+    shoot("guide-2-segmented");
+    t.window.findChild<QAction *>(QStringLiteral("moveToolAction"))->trigger();
+    QVERIFY(t.window.setWord(QStringLiteral("elephant")));
+    QVERIFY(run(t.window.autoPlaceLetters()));
+    QVERIFY(run(t.window.subdivideRun()));
+    shoot("guide-3-subdivided");
+    QVERIFY(run(t.window.warpAndMatch()));
+    shoot("guide-4-packed");
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.project().glyphs().size(), 8);
+    // 5 strokes, segment, word, place, subdivide, match.
+    QCOMPARE(t.stack().count(), 10);
+
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("elephant.svg")), pdf = dir.filePath(QStringLiteral("elephant.pdf"));
+    QVERIFY(t.window.exportTo(svg, {}));
+    QVERIFY(t.window.exportTo(pdf, {}));
+    QFile file(svg);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = file.readAll();
+    QCOMPARE(bytes.count("class=\"glyph\""), 8);
+    QVERIFY(bytes.contains("viewBox=\"0 0 600 420\""));
+    QFile pdfFile(pdf);
+    QVERIFY(pdfFile.open(QIODevice::ReadOnly));
+    QVERIFY(pdfFile.read(5) == "%PDF-");
+    // Everything undoes back to the photo alone.
+    while (t.stack().canUndo())
+        t.stack().undo();
+    QVERIFY(t.project().strokes().isEmpty());
+    QVERIFY(t.project().container().isNull());
+    QVERIFY(t.project().letters().isEmpty());
+}
+
+void TestMainWindow::newFromBadImageIsReportedAndKeepsTheDocument()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    const callipack::model::ProjectData before = t.project().data();
+    QTemporaryDir dir;
+    const QString text = dir.filePath(QStringLiteral("not-an-image.png"));
+    QFile file(text);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("this is not a PNG");
+    file.close();
+    const QString blank = dir.filePath(QStringLiteral("blank.png"));
+    QImage white(40, 30, QImage::Format_RGB32);
+    white.fill(Qt::white);
+    QVERIFY(white.save(blank));
+    const QString rows[] = {text, dir.filePath(QStringLiteral("missing.png")), blank};
+    for (const QString &name : rows) {
+        t.errors.messages.clear();
+        // The blank image is a fine photo but an empty container.
+        const bool container = name == blank;
+        QVERIFY(!t.window.newFromImage(name, container));
+        QCOMPARE(t.errors.messages.size(), 1);
+        QVERIFY2(!t.errors.messages.first().isEmpty(), qPrintable(name));
+        QVERIFY(t.project().data() == before);
+        QCOMPARE(t.window.document().fileName(), kSample);
+    }
 }
 
 QTEST_MAIN(TestMainWindow)
