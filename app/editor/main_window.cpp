@@ -25,6 +25,11 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QSet>
+#include <QUrl>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QSignalBlocker>
@@ -113,6 +118,10 @@ MainWindow::MainWindow(QWidget *parent)
     m_scene = new CanvasScene(m_glyphs.get(), this);
     m_scene->setObjectName(QStringLiteral("canvasScene"));
     m_canvas = new CanvasView(m_scene, this);
+    // Files dropped anywhere on the window, the canvas included, reach dropEvent().
+    m_canvas->setAcceptDrops(false);
+    m_canvas->viewport()->setAcceptDrops(false);
+    setAcceptDrops(true);
     setCentralWidget(m_canvas);
     m_moveTool = std::make_unique<MoveLetterTool>(&m_document->project(), &m_document->undoStack(),
                                                   m_scene);
@@ -334,6 +343,20 @@ void MainWindow::createActions()
     m_segmentAction->setStatusTip(tr("Extract the object the strokes mark from the photo (§3.1)"));
     m_segmentAction->setToolTip(tr("Segment the photo with the chosen method (F5)"));
     connect(m_segmentAction, &QAction::triggered, this, &MainWindow::segment);
+    m_revertAction = new QAction(tr("Re&vert"), this);
+    m_revertAction->setObjectName(QStringLiteral("revertAction"));
+    m_revertAction->setStatusTip(tr("Reload the saved file, dropping the unsaved changes"));
+    connect(m_revertAction, &QAction::triggered, this, [this] {
+        if (m_document->fileName().isEmpty())
+            return;
+        if (isWindowModified()
+            && QMessageBox::question(this, tr("Revert"),
+                                     tr("Drop the unsaved changes and reload “%1”?").arg(documentName()),
+                                     QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel)
+                   != QMessageBox::Discard)
+            return;
+        revertToSaved();
+    });
     m_newFromPhotoAction = new QAction(tr("New from &Photo…"), this);
     m_newFromPhotoAction->setObjectName(QStringLiteral("newFromPhotoAction"));
     connect(m_newFromPhotoAction, &QAction::triggered, this, [this] {
@@ -393,9 +416,13 @@ void MainWindow::createMenus()
     file->addAction(m_newFromPhotoAction);
     file->addAction(m_newFromContainerAction);
     file->addAction(m_openAction);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    rebuildRecentMenu();
     file->addSeparator();
     file->addAction(m_saveAction);
     file->addAction(m_saveAsAction);
+    file->addAction(m_revertAction);
     file->addSeparator();
     file->addAction(m_exportAction);
     file->addSeparator();
@@ -494,6 +521,8 @@ void MainWindow::updateTitle()
     setWindowTitle(documentName() + QStringLiteral("[*]"));
     setWindowModified(m_document->isModified());
     setWindowFilePath(m_document->fileName());
+    if (m_revertAction)
+        m_revertAction->setEnabled(!m_document->fileName().isEmpty() && m_document->isModified());
 }
 
 void MainWindow::updateZoomLabel(double zoom)
@@ -565,12 +594,116 @@ bool MainWindow::openFile(const QString &fileName)
         return false;
     }
     rememberDirectory(fileName);
+    addRecentFile(fileName);
     m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
     updateTitle();
     m_canvas->fitToWindow();
     statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(fileName)),
                              kStatusMessageTimeout);
     return true;
+}
+
+bool MainWindow::revertToSaved()
+{
+    const QString fileName = m_document->fileName();
+    if (fileName.isEmpty())
+        return false;
+    QString error;
+    if (!m_document->load(fileName, &error)) {
+        reportError(tr("Cannot Revert"), error.isEmpty() ? tr("Cannot open “%1”.").arg(QDir::toNativeSeparators(fileName)) : error);
+        return false;
+    }
+    m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
+    updateTitle();
+    statusBar()->showMessage(tr("Reverted to %1").arg(QDir::toNativeSeparators(fileName)), kStatusMessageTimeout);
+    return true;
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+}
+
+void MainWindow::addRecentFile(const QString &fileName)
+{
+    QStringList files = recentFiles();
+    const QString path = QFileInfo(fileName).absoluteFilePath();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > 8)
+        files.removeLast();
+    QSettings().setValue(QStringLiteral("recentFiles"), files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    m_recentMenu->clear();
+    const QStringList files = recentFiles();
+    int shown = 0;
+    for (const QString &file : files) {
+        if (!QFileInfo::exists(file))
+            continue;
+        ++shown;
+        QAction *action = m_recentMenu->addAction(
+            shown < 10 ? QStringLiteral("&%1 %2").arg(shown).arg(QFileInfo(file).fileName()) : QFileInfo(file).fileName());
+        action->setToolTip(QDir::toNativeSeparators(file));
+        action->setStatusTip(QDir::toNativeSeparators(file));
+        connect(action, &QAction::triggered, this, [this, file] { openFile(file); });
+    }
+    m_recentMenu->addSeparator();
+    QAction *clear = m_recentMenu->addAction(tr("&Clear Menu"));
+    clear->setEnabled(shown > 0);
+    connect(clear, &QAction::triggered, this, [this] {
+        QSettings().remove(QStringLiteral("recentFiles"));
+        rebuildRecentMenu();
+    });
+    m_recentMenu->setEnabled(true);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.first().isLocalFile()) {
+        const QString suffix = QFileInfo(urls.first().toLocalFile()).suffix().toLower();
+        static const QStringList accepted{QStringLiteral("callipack"), QStringLiteral("png"), QStringLiteral("jpg"),
+                                          QStringLiteral("jpeg"), QStringLiteral("bmp"), QStringLiteral("tif"),
+                                          QStringLiteral("tiff"), QStringLiteral("webp")};
+        if (accepted.contains(suffix)) {
+            event->acceptProposedAction();
+            return;
+        }
+    }
+    event->ignore();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() != 1 || !urls.first().isLocalFile())
+        return;
+    const QString file = urls.first().toLocalFile();
+    event->acceptProposedAction();
+    if (QFileInfo(file).suffix().compare(QLatin1String("callipack"), Qt::CaseInsensitive) == 0) {
+        openFile(file);
+        return;
+    }
+    // Two grey levels (or two alpha levels) is a silhouette: the container; else a photo.
+    QString error;
+    const std::optional<QImage> image = io::readImage(file, &error);
+    if (!image) {
+        reportError(tr("Cannot Open Image"), error);
+        return;
+    }
+    const QImage probe = image->scaled(std::min(image->width(), 256), std::min(image->height(), 256))
+                             .convertToFormat(QImage::Format_ARGB32);
+    QSet<QRgb> levels;
+    for (int y = 0; y < probe.height() && levels.size() <= 2; ++y)
+        for (int x = 0; x < probe.width() && levels.size() <= 2; ++x)
+            levels.insert(probe.pixel(x, y));
+    newFromImage(file, levels.size() <= 2);
 }
 
 bool MainWindow::save()
@@ -608,6 +741,7 @@ bool MainWindow::saveTo(const QString &fileName)
         return false;
     }
     rememberDirectory(fileName);
+    addRecentFile(fileName);
     updateTitle();
     statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(fileName)),
                              kStatusMessageTimeout);

@@ -15,6 +15,7 @@
 #include <optional>
 
 class QAction;
+class QMenu;
 class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
@@ -98,6 +99,12 @@ public:
     /// Saves the document to a file, which becomes its file. False on failure (reported).
     bool saveTo(const QString &fileName);
 
+    /// File › Revert: reloads the document's file, dropping the unsaved changes (no question;
+    /// the menu action asks first). False without a file or when loading fails (reported).
+    bool revertToSaved();
+    /// File › Open Recent: the remembered project files, most recent first (at most 8).
+    QStringList recentFiles() const;
+
     /// "Untitled" for a new document, else the file's base name.
     QString documentName() const;
 
@@ -150,6 +157,10 @@ Q_SIGNALS:
 protected:
     void closeEvent(QCloseEvent *event) override;
     void showEvent(QShowEvent *event) override;
+    /// Drops of a project file open it; of an image start a new document from it (a two-level
+    /// image as the container, anything else as the photo).
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
 
 private:
     void createActions();
@@ -173,6 +184,8 @@ private:
     bool runSubdivision(int iterations);
     void updateWordEdit();
     void updateContainerControls();
+    void addRecentFile(const QString &fileName);
+    void rebuildRecentMenu();
     /// True when it is fine to drop the document (saved, discarded or unmodified).
     bool maybeSave();
     void updateTitle();
@@ -214,6 +227,8 @@ private:
     QAction *m_segmentAction = nullptr;
     QAction *m_newFromPhotoAction = nullptr;
     QAction *m_newFromContainerAction = nullptr;
+    QAction *m_revertAction = nullptr;
+    QMenu *m_recentMenu = nullptr;
     QSpinBox *m_brushSize = nullptr;
     QComboBox *m_segmenterCombo = nullptr;
     QDoubleSpinBox *m_blurSigma = nullptr;

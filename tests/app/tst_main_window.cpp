@@ -28,6 +28,11 @@
 #include <QTemporaryDir>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QMimeData>
+#include <QUrl>
+#include <QMenu>
+#include <QSettings>
+#include <QDragEnterEvent>
 #include <QTest>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -185,6 +190,7 @@ private Q_SLOTS:
     void photoToContainerWithStrokesAndSegmentation();
     void photoToExportedSvgAndPdf();
     void newFromBadImageIsReportedAndKeepsTheDocument();
+    void recentFilesRevertAndDrops();
 };
 
 void TestMainWindow::initTestCase()
@@ -1129,6 +1135,54 @@ void TestMainWindow::newFromBadImageIsReportedAndKeepsTheDocument()
         QVERIFY(t.project().data() == before);
         QCOMPARE(t.window.document().fileName(), kSample);
     }
+}
+
+void TestMainWindow::recentFilesRevertAndDrops()
+{
+    QSettings().remove(QStringLiteral("recentFiles"));
+    QTemporaryDir dir;
+    const QString copy = dir.filePath(QStringLiteral("copy.callipack"));
+    QVERIFY(QFile::copy(kSample, copy));
+    TestWindow t;
+    QVERIFY(t.window.openFile(copy));
+    QCOMPARE(t.window.recentFiles(), QStringList{QFileInfo(copy).absoluteFilePath()});
+    auto *recent = t.window.findChild<QMenu *>(QStringLiteral("recentMenu"));
+    QVERIFY(recent);
+    QVERIFY(recent->actions().first()->text().contains(QStringLiteral("copy.callipack")));
+
+    // Revert drops an unsaved edit and reloads the file.
+    QAction *revert = t.window.findChild<QAction *>(QStringLiteral("revertAction"));
+    QVERIFY(revert && !revert->isEnabled());
+    const callipack::model::ProjectData saved = t.project().data();
+    t.window.setWord(QStringLiteral("cow"));
+    QVERIFY(t.window.isWindowModified());
+    QVERIFY(revert->isEnabled());
+    QVERIFY(t.window.revertToSaved());
+    QVERIFY(t.project().data() == saved);
+    QVERIFY(!t.window.isWindowModified());
+
+    // Dropping a silhouette starts a new document with it as the container; a photo as the photo.
+    auto drop = [&](const QString &file) {
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(file)});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&t.window, &enter);
+        if (!enter.isAccepted())
+            return false;
+        QDropEvent event(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&t.window, &event);
+        return true;
+    };
+    QVERIFY(drop(QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/data/silhouettes/Heart-1.png")));
+    QVERIFY(!t.project().container().isNull());
+    QVERIFY(t.project().sourceImage().isNull());
+    QVERIFY(drop(QStringLiteral(CALLIPACK_SOURCE_DIR "/resources/sample/elephant-photo.png")));
+    QVERIFY(!t.project().sourceImage().isNull());
+    QVERIFY(t.project().container().isNull());
+    QVERIFY(drop(copy));
+    QCOMPARE(t.window.document().fileName(), copy);
+    QVERIFY(!drop(dir.filePath(QStringLiteral("notes.txt")))); // refused at the door
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
 }
 
 QTEST_MAIN(TestMainWindow)
