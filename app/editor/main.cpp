@@ -67,6 +67,9 @@ int main(int argc, char *argv[])
         window.openFile(QDir::cleanPath(fileName));
     }
     window.show();
+    // Work a crash or a kill left behind: offered once the window is up (not when scripted).
+    if (screenshot.isEmpty() && !parser.isSet(runOption))
+        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
 
     QStringList pending = parser.value(runOption).split(QLatin1Char(','), Qt::SkipEmptyParts);
     const bool duringRun = parser.isSet(duringOption);

@@ -17,6 +17,7 @@
 #include <callipack/commands/project_commands.h>
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
+#include <callipack/io/project_file.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/drawing.h>
@@ -41,6 +42,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QProgressBar>
@@ -48,6 +50,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
@@ -57,6 +60,23 @@
 #include <cmath>
 
 namespace callipack::app {
+
+namespace {
+
+QString autosaveDirectory()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
+}
+
+// autosave-<pid>-<n>.callipack, with <same>.origin holding the file it belongs to (may be empty).
+QString originOf(const QString &autosave)
+{
+    QFile file(autosave + QStringLiteral(".origin"));
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+} // namespace
+
 
 namespace {
 
@@ -165,6 +185,18 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_canvas, &CanvasView::cursorMoved, this, &MainWindow::showCursorPosition);
     connect(m_canvas, &CanvasView::cursorLeft, m_positionLabel, &QLabel::clear);
 
+    static int windows = 0;
+    m_autosaveFile = autosaveDirectory()
+        + QStringLiteral("/autosave-%1-%2.callipack").arg(QCoreApplication::applicationPid()).arg(++windows);
+    m_autosaveTimer = new QTimer(this);
+    connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    setAutosaveInterval(QSettings().value(QStringLiteral("autosave/intervalSeconds"), 120).toInt());
+    // A document back at its saved state needs no autosave.
+    connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
+        if (clean)
+            removeAutosave();
+    });
+
     resize(1200, 800);
     updateTitle();
     updateZoomLabel(m_canvas->zoom());
@@ -175,6 +207,11 @@ MainWindow::~MainWindow()
     // The worker may use the plugins and the glyph provider, members destroyed before the
     // children: stop it first. Then detach the child widgets from the document.
     m_runner->shutdown();
+    // The document outlives some members (it is declared first): its stack and project must not
+    // call back into a window being torn down (the undo stack emits cleanChanged as it dies).
+    disconnect(&m_document->undoStack(), nullptr, this, nullptr);
+    disconnect(&m_document->project(), nullptr, this, nullptr);
+    m_letters->setProject(nullptr, nullptr);
     m_stageSettings->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
     m_nodeTool->clearSelection();
@@ -561,6 +598,7 @@ bool MainWindow::newFile()
     if (!maybeSave())
         return false;
     m_document->clear();
+    removeAutosave();
     m_historyView->setEmptyLabel(tr("<New document>"));
     updateTitle();
     m_canvas->fitToWindow();
@@ -595,12 +633,118 @@ bool MainWindow::openFile(const QString &fileName)
     }
     rememberDirectory(fileName);
     addRecentFile(fileName);
+    removeAutosave();
     m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
     updateTitle();
     m_canvas->fitToWindow();
     statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(fileName)),
                              kStatusMessageTimeout);
     return true;
+}
+
+
+void MainWindow::setAutosaveInterval(int seconds)
+{
+    if (seconds <= 0) {
+        m_autosaveTimer->stop();
+        m_autosaveTimer->setInterval(0);
+        return;
+    }
+    m_autosaveTimer->start(seconds * 1000);
+}
+
+int MainWindow::autosaveInterval() const
+{
+    return m_autosaveTimer->isActive() ? m_autosaveTimer->interval() / 1000 : 0;
+}
+
+bool MainWindow::autosaveNow()
+{
+    if (!m_document->isModified())
+        return false;
+    QDir().mkpath(autosaveDirectory());
+    QString error;
+    if (!io::saveProject(m_document->project().data(), m_autosaveFile, &error)) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(error), kStatusMessageTimeout);
+        return false;
+    }
+    io::writeFileAtomically(m_autosaveFile + QStringLiteral(".origin"), m_document->fileName().toUtf8(), &error);
+    return true;
+}
+
+void MainWindow::removeAutosave()
+{
+    QFile::remove(m_autosaveFile);
+    QFile::remove(m_autosaveFile + QStringLiteral(".origin"));
+}
+
+QStringList MainWindow::orphanedAutosaves()
+{
+    QDir dir(autosaveDirectory());
+    QFileInfoList files = dir.entryInfoList({QStringLiteral("autosave-*.callipack")}, QDir::Files, QDir::Time);
+    QStringList out;
+    const QString self = QString::number(QCoreApplication::applicationPid());
+    for (const QFileInfo &info : files) {
+        const QString pid = info.fileName().section(QLatin1Char('-'), 1, 1);
+        // A process that is still running (another window of this one included) owns its file.
+        if (pid == self || QFileInfo::exists(QStringLiteral("/proc/") + pid))
+            continue;
+        out << info.absoluteFilePath();
+    }
+    return out;
+}
+
+bool MainWindow::recoverAutosave(const QString &autosave)
+{
+    QString error;
+    const std::optional<model::ProjectData> recovered = io::loadProject(autosave, &error);
+    if (!recovered) {
+        reportError(tr("Cannot Recover"), error);
+        return false;
+    }
+    const QString origin = originOf(autosave);
+    if (!origin.isEmpty() && QFileInfo::exists(origin) && m_document->load(origin, &error)) {
+        m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
+        addRecentFile(origin);
+    } else {
+        m_document->clear();
+        m_historyView->setEmptyLabel(tr("<New document>"));
+    }
+    m_document->undoStack().push(new commands::StageRunCommand(&m_document->project(), tr("Recover unsaved changes"),
+                                                               model::Project::Part::All, *recovered));
+    QFile::remove(autosave);
+    QFile::remove(autosave + QStringLiteral(".origin"));
+    updateTitle();
+    m_canvas->fitToWindow();
+    statusBar()->showMessage(tr("Recovered unsaved changes"), kStatusMessageTimeout);
+    autosaveNow(); // under this window's name now
+    return true;
+}
+
+void MainWindow::offerRecovery()
+{
+    for (const QString &autosave : orphanedAutosaves()) {
+        const QString origin = originOf(autosave);
+        const QString description = tr("Callipack did not close normally. Unsaved changes to %1 from %2 were kept.")
+                                        .arg(origin.isEmpty() ? tr("an untitled project") : QDir::toNativeSeparators(origin),
+                                             QLocale().toString(QFileInfo(autosave).lastModified(), QLocale::ShortFormat));
+        const bool recover = m_recoveryPrompt
+            ? m_recoveryPrompt(this, description)
+            : QMessageBox::question(this, tr("Recover Unsaved Changes"), description + QLatin1Char('\n') + tr("Recover them?"),
+                                    QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes)
+                  == QMessageBox::Yes;
+        if (recover) {
+            recoverAutosave(autosave);
+            return; // one document per window
+        }
+        QFile::remove(autosave);
+        QFile::remove(autosave + QStringLiteral(".origin"));
+    }
+}
+
+void MainWindow::setRecoveryPrompt(std::function<bool(QWidget *, const QString &)> prompt)
+{
+    m_recoveryPrompt = std::move(prompt);
 }
 
 bool MainWindow::revertToSaved()
@@ -799,10 +943,12 @@ void MainWindow::showAboutPlugins()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (maybeSave())
+    if (maybeSave()) {
+        removeAutosave(); // a normal close: saved or discarded on purpose
         event->accept();
-    else
+    } else {
         event->ignore();
+    }
 }
 
 void MainWindow::showEvent(QShowEvent *event)
@@ -1133,6 +1279,7 @@ bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
         }
     }
     m_document->clear();
+    removeAutosave();
     // The image is the document's starting point, not an edit to undo.
     model::ProjectData data = m_document->project().data();
     if (isContainer)

@@ -16,6 +16,7 @@
 
 class QAction;
 class QMenu;
+class QTimer;
 class QComboBox;
 class QDoubleSpinBox;
 class QSpinBox;
@@ -102,6 +103,27 @@ public:
     /// File › Revert: reloads the document's file, dropping the unsaved changes (no question;
     /// the menu action asks first). False without a file or when loading fails (reported).
     bool revertToSaved();
+    /// Autosave (§ crash safety): every `seconds` (0: off; default from the settings, 120 s) a
+    /// modified document is written atomically to autosaveFile() in the per-user data folder,
+    /// with the file it belongs to; saving, reverting, New, Open and a normal close remove it.
+    void setAutosaveInterval(int seconds);
+    int autosaveInterval() const;
+    /// Writes the autosave now if the document is modified. False when nothing was written.
+    bool autosaveNow();
+    /// This window's autosave file (it need not exist).
+    QString autosaveFile() const { return m_autosaveFile; }
+    /// Autosaves left behind by windows that did not close normally (a crash, a kill), newest
+    /// first; those of other running processes are not listed.
+    static QStringList orphanedAutosaves();
+    /// Opens an orphaned autosave as unsaved work: the file it belongs to (if any) is loaded and
+    /// the autosaved state pushed as one undo entry "Recover unsaved changes", so undo shows the
+    /// saved file and Save writes the recovered work there. The autosave is then removed.
+    bool recoverAutosave(const QString &autosave);
+    /// Asks (through the recovery prompt) about each orphaned autosave: recover it or drop it.
+    void offerRecovery();
+    /// Replaces the recovery question (default: a QMessageBox): true to recover.
+    void setRecoveryPrompt(std::function<bool(QWidget *parent, const QString &description)> prompt);
+
     /// File › Open Recent: the remembered project files, most recent first (at most 8).
     QStringList recentFiles() const;
 
@@ -185,6 +207,7 @@ private:
     void updateWordEdit();
     void updateContainerControls();
     void addRecentFile(const QString &fileName);
+    void removeAutosave();
     void rebuildRecentMenu();
     /// True when it is fine to drop the document (saved, discarded or unmodified).
     bool maybeSave();
@@ -229,6 +252,9 @@ private:
     QAction *m_newFromContainerAction = nullptr;
     QAction *m_revertAction = nullptr;
     QMenu *m_recentMenu = nullptr;
+    QTimer *m_autosaveTimer = nullptr;
+    QString m_autosaveFile;
+    std::function<bool(QWidget *, const QString &)> m_recoveryPrompt;
     QSpinBox *m_brushSize = nullptr;
     QComboBox *m_segmenterCombo = nullptr;
     QDoubleSpinBox *m_blurSigma = nullptr;

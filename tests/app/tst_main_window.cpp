@@ -11,6 +11,7 @@
 #include "plugins_dialog.h"
 
 #include <callipack/commands/project_commands.h>
+#include <callipack/io/project_file.h>
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
 
@@ -191,6 +192,7 @@ private Q_SLOTS:
     void photoToExportedSvgAndPdf();
     void newFromBadImageIsReportedAndKeepsTheDocument();
     void recentFilesRevertAndDrops();
+    void autosaveIsOfferedAfterACrash();
 };
 
 void TestMainWindow::initTestCase()
@@ -1183,6 +1185,73 @@ void TestMainWindow::recentFilesRevertAndDrops()
     QCOMPARE(t.window.document().fileName(), copy);
     QVERIFY(!drop(dir.filePath(QStringLiteral("notes.txt")))); // refused at the door
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+}
+
+void TestMainWindow::autosaveIsOfferedAfterACrash()
+{
+    QTemporaryDir dir;
+    const QString copy = dir.filePath(QStringLiteral("work.callipack"));
+    QVERIFY(QFile::copy(kSample, copy));
+    QString autosave;
+    callipack::model::ProjectData edited, saved;
+    {
+        TestWindow t;
+        t.window.setAutosaveInterval(1);
+        QCOMPARE(t.window.autosaveInterval(), 1);
+        QVERIFY(t.window.openFile(copy));
+        saved = t.project().data();
+        QVERIFY(!t.window.autosaveNow()); // unmodified: nothing to keep
+        QVERIFY(t.window.setWord(QStringLiteral("cow")));
+        edited = t.project().data();
+        autosave = t.window.autosaveFile();
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(autosave), 3000); // the timer wrote it
+        // Undoing back to the saved state removes it again; redo, and it is written again.
+        t.stack().undo();
+        QVERIFY(!QFile::exists(autosave));
+        t.stack().redo();
+        QVERIFY(t.window.autosaveNow());
+        // A crash: the window goes away without closing, so the autosave stays. Pretend it
+        // belonged to a process that is gone (the name carries the pid).
+        const QString orphan = QFileInfo(autosave).absolutePath() + QStringLiteral("/autosave-999999999-1.callipack");
+        QFile::remove(orphan);
+        QFile::remove(orphan + QStringLiteral(".origin"));
+        QVERIFY(QFile::rename(autosave, orphan));
+        QVERIFY(QFile::rename(autosave + QStringLiteral(".origin"), orphan + QStringLiteral(".origin")));
+        autosave = orphan;
+        t.stack().setClean(); // so that the window closes without asking
+    }
+    QVERIFY(QFile::exists(autosave));
+    QVERIFY(callipack::app::MainWindow::orphanedAutosaves().contains(autosave));
+
+    // The next start offers it; recovering shows the saved file with the work on top.
+    TestWindow t;
+    QStringList asked;
+    t.window.setRecoveryPrompt([&asked](QWidget *, const QString &description) {
+        asked << description;
+        return true;
+    });
+    t.window.offerRecovery();
+    QCOMPARE(asked.size(), 1);
+    QVERIFY(asked.first().contains(QStringLiteral("work.callipack")));
+    QVERIFY(!QFile::exists(autosave));
+    QCOMPARE(t.window.document().fileName(), copy);
+    QVERIFY(t.window.isWindowModified());
+    QVERIFY(t.project().data() == edited);
+    QCOMPARE(t.stack().count(), 1);
+    QCOMPARE(t.stack().text(0), QStringLiteral("Recover unsaved changes"));
+    t.stack().undo();
+    QVERIFY(t.project().data() == saved);
+    t.stack().redo();
+    QVERIFY(t.window.saveTo(copy));
+    QVERIFY(!QFile::exists(t.window.autosaveFile()));
+
+    // Declining drops it.
+    callipack::io::saveProject(edited, autosave, nullptr);
+    TestWindow u;
+    u.window.setRecoveryPrompt([](QWidget *, const QString &) { return false; });
+    u.window.offerRecovery();
+    QVERIFY(!QFile::exists(autosave));
+    QVERIFY(u.project().letters().isEmpty());
 }
 
 QTEST_MAIN(TestMainWindow)
