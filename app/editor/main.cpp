@@ -51,6 +51,12 @@ int main(int argc, char *argv[])
         QApplication::translate("main", "Take the screenshot while the last stage runs."));
     duringOption.setFlags(QCommandLineOption::HiddenFromHelp);
     parser.addOption(duringOption);
+    // Scripted recovery (tests, kiosks): take the newest orphaned autosave without asking.
+    QCommandLineOption recoverOption(
+        QStringLiteral("recover"),
+        QApplication::translate("main", "Recover the newest unsaved work a crash left, without asking."));
+    recoverOption.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(recoverOption);
     parser.process(app);
 
     const QStringList positional = parser.positionalArguments();
@@ -66,9 +72,14 @@ int main(int argc, char *argv[])
         const QString fileName = QDir::current().absoluteFilePath(positional.constFirst());
         window.openFile(QDir::cleanPath(fileName));
     }
+    if (parser.isSet(recoverOption)) {
+        const QStringList orphans = callipack::app::MainWindow::orphanedAutosaves();
+        if (!orphans.isEmpty())
+            window.recoverAutosave(orphans.first());
+    }
     window.show();
     // Work a crash or a kill left behind: offered once the window is up (not when scripted).
-    if (screenshot.isEmpty() && !parser.isSet(runOption))
+    if (screenshot.isEmpty() && !parser.isSet(runOption) && !parser.isSet(recoverOption))
         QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
 
     QStringList pending = parser.value(runOption).split(QLatin1Char(','), Qt::SkipEmptyParts);

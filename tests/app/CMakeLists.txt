@@ -17,6 +17,12 @@ if(TARGET callipack)
     TIMEOUT 600)
   target_include_directories(tst_stage_runs PRIVATE ${callipack_window_include})
   add_dependencies(tst_stage_runs subdivide-levelset warp-meanvalue match-shapecontext style-solid)
+  # The editor as a real process killed with SIGKILL, then recovered (~5 s).
+  callipack_add_test(tst_crash_recovery SOURCES tst_crash_recovery.cpp LABELS app gui TIMEOUT 120)
+  add_dependencies(tst_crash_recovery callipack subdivide-levelset style-solid)
+  target_compile_definitions(tst_crash_recovery PRIVATE
+    CALLIPACK_EDITOR="$<TARGET_FILE:callipack>"
+    CALLIPACK_SAMPLE="${PROJECT_SOURCE_DIR}/resources/sample/sample.callipack")
 endif()
 
 # callipack-cli driven as a real process.
