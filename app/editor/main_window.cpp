@@ -299,61 +299,53 @@ void MainWindow::createActions()
                                 tr("&About Callipack"), this);
     m_aboutAction->setMenuRole(QAction::AboutRole);
     connect(m_aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
-    m_exportAction = new QAction(tr("6 &Export…"), this);
-    m_exportAction->setObjectName(QStringLiteral("exportAction"));
-    m_exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    m_exportAction->setStatusTip(tr("Export the drawing as SVG, PDF, PostScript, EPS or PNG"));
-    m_exportAction->setToolTip(tr("Export the drawing (Ctrl+E)"));
+    // The workflow's and the tools' actions: text, object name (for tests and --run), shortcut,
+    // status tip, tooltip, and whether it is a checkable tool.
+    auto makeAction = [this](const QString &text, const char *name, const QKeySequence &shortcut,
+                             const QString &statusTip, const QString &toolTip, bool checkable = false) {
+        auto *action = new QAction(text, this);
+        action->setObjectName(QLatin1String(name));
+        action->setShortcut(shortcut);
+        action->setStatusTip(statusTip);
+        if (!toolTip.isEmpty())
+            action->setToolTip(toolTip);
+        action->setCheckable(checkable);
+        return action;
+    };
+    m_exportAction = makeAction(tr("6 &Export…"), "exportAction", QKeySequence(Qt::CTRL | Qt::Key_E),
+                                tr("Export the drawing as SVG, PDF, PostScript, EPS or PNG"),
+                                tr("Export the drawing (Ctrl+E)"));
     connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportDrawing);
 
-    m_autoPlaceAction = new QAction(tr("Auto &Place"), this);
-    m_autoPlaceAction->setObjectName(QStringLiteral("autoPlaceAction"));
-    m_autoPlaceAction->setStatusTip(tr("Spread the letters over the container in reading order"));
+    m_autoPlaceAction = makeAction(tr("Auto &Place"), "autoPlaceAction", {},
+                                   tr("Spread the letters over the container in reading order"), {});
     connect(m_autoPlaceAction, &QAction::triggered, this, &MainWindow::autoPlaceLetters);
-    m_stepAction = new QAction(tr("S&tep"), this);
-    m_stepAction->setObjectName(QStringLiteral("subdivideStepAction"));
-    m_stepAction->setShortcut(QKeySequence(Qt::Key_F6));
-    m_stepAction->setStatusTip(tr("Subdivide the container with one relaxation step"));
-    m_stepAction->setToolTip(tr("Subdivide with one relaxation step (F6)"));
+    m_stepAction = makeAction(tr("S&tep"), "subdivideStepAction", QKeySequence(Qt::Key_F6),
+                              tr("Subdivide the container with one relaxation step"),
+                              tr("Subdivide with one relaxation step (F6)"));
     connect(m_stepAction, &QAction::triggered, this, &MainWindow::subdivideStep);
-    m_runAction = new QAction(tr("&Run"), this);
-    m_runAction->setObjectName(QStringLiteral("subdivideRunAction"));
-    m_runAction->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F6));
-    m_runAction->setStatusTip(tr("Subdivide, relaxing until the letters settle"));
-    m_runAction->setToolTip(tr("Subdivide, relaxing until the letters settle (Shift+F6)"));
+    m_runAction = makeAction(tr("&Run"), "subdivideRunAction", QKeySequence(Qt::SHIFT | Qt::Key_F6),
+                             tr("Subdivide, relaxing until the letters settle"),
+                             tr("Subdivide, relaxing until the letters settle (Shift+F6)"));
     connect(m_runAction, &QAction::triggered, this, &MainWindow::subdivideRun);
-    m_matchAction = new QAction(tr("&Warp && Match"), this);
-    m_matchAction->setObjectName(QStringLiteral("warpMatchAction"));
-    m_matchAction->setShortcut(QKeySequence(Qt::Key_F7));
-    m_matchAction->setStatusTip(tr("Warp and match the selected letters, or all when none is selected"));
-    m_matchAction->setToolTip(tr("Warp and match the selected letters, or all (F7)"));
+    m_matchAction = makeAction(tr("&Warp && Match"), "warpMatchAction", QKeySequence(Qt::Key_F7),
+                               tr("Warp and match the selected letters, or all when none is selected"),
+                               tr("Warp and match the selected letters, or all (F7)"));
     connect(m_matchAction, &QAction::triggered, this, &MainWindow::warpAndMatch);
 
-    m_nodeAction = new QAction(tr("Edit &Nodes"), this);
-    m_nodeAction->setObjectName(QStringLiteral("editNodesAction"));
-    m_nodeAction->setCheckable(true);
-    m_nodeAction->setShortcut(QKeySequence(Qt::Key_N));
-    m_nodeAction->setStatusTip(tr("Click a glyph or a subregion, then drag its nodes; editing a subregion "
-                                  "re-matches its letter"));
-    m_nodeAction->setToolTip(tr("Edit the nodes of subregions and glyphs (N)"));
-    m_moveToolAction = new QAction(tr("&Move Letters"), this);
-    m_moveToolAction->setObjectName(QStringLiteral("moveToolAction"));
-    m_moveToolAction->setCheckable(true);
-    m_moveToolAction->setShortcut(QKeySequence(Qt::Key_V));
-    m_moveToolAction->setStatusTip(tr("Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns"));
-    m_moveToolAction->setToolTip(tr("Move, scale and turn letters (V)"));
-    m_objectBrushAction = new QAction(tr("&Object Brush"), this);
-    m_objectBrushAction->setObjectName(QStringLiteral("objectBrushAction"));
-    m_objectBrushAction->setCheckable(true);
-    m_objectBrushAction->setShortcut(QKeySequence(Qt::Key_F));
-    m_objectBrushAction->setStatusTip(tr("Paint over the object to extract (red strokes)"));
-    m_objectBrushAction->setToolTip(tr("Mark the object on the photo (F)"));
-    m_backgroundBrushAction = new QAction(tr("&Background Brush"), this);
-    m_backgroundBrushAction->setObjectName(QStringLiteral("backgroundBrushAction"));
-    m_backgroundBrushAction->setCheckable(true);
-    m_backgroundBrushAction->setShortcut(QKeySequence(Qt::Key_B));
-    m_backgroundBrushAction->setStatusTip(tr("Paint over the background around the object (blue strokes)"));
-    m_backgroundBrushAction->setToolTip(tr("Mark the background on the photo (B)"));
+    m_nodeAction = makeAction(tr("Edit &Nodes"), "editNodesAction", QKeySequence(Qt::Key_N),
+                              tr("Click a glyph or a subregion, then drag its nodes; editing a subregion "
+                                 "re-matches its letter"),
+                              tr("Edit the nodes of subregions and glyphs (N)"), true);
+    m_moveToolAction = makeAction(tr("&Move Letters"), "moveToolAction", QKeySequence(Qt::Key_V),
+                                  tr("Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns"),
+                                  tr("Move, scale and turn letters (V)"), true);
+    m_objectBrushAction = makeAction(tr("&Object Brush"), "objectBrushAction", QKeySequence(Qt::Key_F),
+                                     tr("Paint over the object to extract (red strokes)"),
+                                     tr("Mark the object on the photo (F)"), true);
+    m_backgroundBrushAction = makeAction(tr("&Background Brush"), "backgroundBrushAction", QKeySequence(Qt::Key_B),
+                                         tr("Paint over the background around the object (blue strokes)"),
+                                         tr("Mark the background on the photo (B)"), true);
     auto *tools = new QActionGroup(this);
     for (QAction *a : {m_moveToolAction, m_objectBrushAction, m_backgroundBrushAction, m_nodeAction})
         tools->addAction(a);
@@ -374,15 +366,12 @@ void MainWindow::createActions()
         statusBar()->showMessage(action->statusTip());
     });
 
-    m_segmentAction = new QAction(tr("&Segment"), this);
-    m_segmentAction->setObjectName(QStringLiteral("segmentAction"));
-    m_segmentAction->setShortcut(QKeySequence(Qt::Key_F5));
-    m_segmentAction->setStatusTip(tr("Extract the object the strokes mark from the photo (§3.1)"));
-    m_segmentAction->setToolTip(tr("Segment the photo with the chosen method (F5)"));
+    m_segmentAction = makeAction(tr("&Segment"), "segmentAction", QKeySequence(Qt::Key_F5),
+                                 tr("Extract the object the strokes mark from the photo (§3.1)"),
+                                 tr("Segment the photo with the chosen method (F5)"));
     connect(m_segmentAction, &QAction::triggered, this, &MainWindow::segment);
-    m_revertAction = new QAction(tr("Re&vert"), this);
-    m_revertAction->setObjectName(QStringLiteral("revertAction"));
-    m_revertAction->setStatusTip(tr("Reload the saved file, dropping the unsaved changes"));
+    m_revertAction = makeAction(tr("Re&vert"), "revertAction", {},
+                                tr("Reload the saved file, dropping the unsaved changes"), {});
     connect(m_revertAction, &QAction::triggered, this, [this] {
         if (m_document->fileName().isEmpty())
             return;
@@ -394,16 +383,16 @@ void MainWindow::createActions()
             return;
         revertToSaved();
     });
-    m_newFromPhotoAction = new QAction(tr("New from &Photo…"), this);
-    m_newFromPhotoAction->setObjectName(QStringLiteral("newFromPhotoAction"));
+    m_newFromPhotoAction = makeAction(tr("New from &Photo…"), "newFromPhotoAction", {},
+                                      tr("Start a project from a photo to segment"), {});
     connect(m_newFromPhotoAction, &QAction::triggered, this, [this] {
         const QString file = QFileDialog::getOpenFileName(this, tr("New from Photo"), dialogDirectory(),
                                                           tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)"));
         if (!file.isEmpty())
             newFromImage(file, false);
     });
-    m_newFromContainerAction = new QAction(tr("New from &Container Image…"), this);
-    m_newFromContainerAction->setObjectName(QStringLiteral("newFromContainerAction"));
+    m_newFromContainerAction = makeAction(tr("New from &Container Image…"), "newFromContainerAction", {},
+                                          tr("Start a project from a silhouette (dark or opaque inside)"), {});
     connect(m_newFromContainerAction, &QAction::triggered, this, [this] {
         const QString file = QFileDialog::getOpenFileName(this, tr("New from Container Image"), dialogDirectory(),
                                                           tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)"));
