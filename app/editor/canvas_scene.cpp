@@ -38,6 +38,25 @@ constexpr QSizeF kEmptyDrawingSize(800, 600);
 
 } // namespace
 
+QPainterPath strokeDrawingPath(const QPolygonF &points)
+{
+    QPainterPath path;
+    if (points.isEmpty())
+        return path;
+    path.moveTo(points.first());
+    for (int i = 1; i < points.size(); ++i)
+        path.lineTo(points[i]);
+    if (points.size() == 1)
+        path.lineTo(points.first() + QPointF(0.01, 0)); // a dot
+    return path;
+}
+
+QPen strokeDrawingPen(model::Stroke::Kind kind, double width)
+{
+    const QColor colour = kind == model::Stroke::Kind::Foreground ? QColor(220, 40, 40, 170) : QColor(40, 90, 220, 170);
+    return QPen(colour, width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+}
+
 CanvasScene::CanvasScene(const geometry::GlyphProvider *glyphs, QObject *parent)
     : QGraphicsScene(parent), m_glyphProvider(glyphs)
 {
@@ -155,19 +174,9 @@ void CanvasScene::rebuildStrokes()
     if (!m_project)
         return;
     for (const model::Stroke &stroke : m_project->strokes()) {
-        QPainterPath path;
-        if (!stroke.points.isEmpty()) {
-            path.moveTo(stroke.points.first());
-            for (int i = 1; i < stroke.points.size(); ++i)
-                path.lineTo(stroke.points[i]);
-            if (stroke.points.size() == 1)
-                path.lineTo(stroke.points.first() + QPointF(0.01, 0)); // a dot
-        }
-        auto *item = new QGraphicsPathItem(path, layerItem(Layer::Strokes));
-        // In the container's pixels, as the segmenter sees them: red object, blue background.
-        const QColor colour = stroke.kind == model::Stroke::Kind::Foreground ? QColor(220, 40, 40, 170)
-                                                                             : QColor(40, 90, 220, 170);
-        item->setPen(QPen(colour, stroke.width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        // In the container's pixels, as the segmenter sees them.
+        auto *item = new QGraphicsPathItem(strokeDrawingPath(stroke.points), layerItem(Layer::Strokes));
+        item->setPen(strokeDrawingPen(stroke.kind, stroke.width));
         item->setBrush(Qt::NoBrush);
         item->setAcceptedMouseButtons(Qt::NoButton);
         m_strokes.append(item);

@@ -3,6 +3,9 @@
 #include <callipack/model/project.h>
 
 #include <QGraphicsScene>
+#include <QPainterPath>
+#include <QPen>
+#include <QPolygonF>
 #include <QPointer>
 #include <QVector>
 
@@ -15,6 +18,12 @@ namespace callipack::geometry { class GlyphProvider; }
 namespace callipack::app {
 
 class LetterItem;
+
+/// How the canvas draws a foreground/background stroke (a polyline of container pixels): its
+/// path (a dot for a single point) and its round pen of the stroke's width — red for the object,
+/// blue for the background. Shared by the scene and the stroke tool's preview.
+QPainterPath strokeDrawingPath(const QPolygonF &points);
+QPen strokeDrawingPen(model::Stroke::Kind kind, double width);
 
 /// The canvas's scene, built from a project and kept in step with its change signals. Layers,
 /// bottom to top: paper, photo, container, strokes, subregions, warped glyphs, letters. The scene is a

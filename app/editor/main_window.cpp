@@ -1139,7 +1139,7 @@ bool MainWindow::setWord(const QString &word)
     return true;
 }
 
-std::optional<QVector<QPainterPath>> MainWindow::subdivisionShapes(const QString &failureTitle)
+std::optional<MainWindow::SubdivisionInput> MainWindow::subdivisionInput(const QString &failureTitle)
 {
     const model::Project &project = m_document->project();
     QString error;
@@ -1150,9 +1150,12 @@ std::optional<QVector<QPainterPath>> MainWindow::subdivisionShapes(const QString
     std::optional<QVector<QPainterPath>> shapes;
     if (error.isEmpty())
         shapes = geometry::letterShapes(project.data(), *m_glyphs, &error);
-    if (!shapes)
+    const std::optional<QVariantMap> parameters = shapes ? resolvedParameters(kSubdividerId, &error) : std::nullopt;
+    if (!parameters) {
         reportError(failureTitle, error);
-    return shapes;
+        return std::nullopt;
+    }
+    return SubdivisionInput{*shapes, *parameters};
 }
 
 bool MainWindow::autoPlaceLetters()
@@ -1160,17 +1163,11 @@ bool MainWindow::autoPlaceLetters()
     const QString title = tr("Cannot Place the Letters");
     if (m_runner->isRunning() || !m_autoPlaceAction->isEnabled())
         return false;
-    const std::optional<QVector<QPainterPath>> shapes = subdivisionShapes(title);
-    if (!shapes)
+    const std::optional<SubdivisionInput> input = subdivisionInput(title);
+    if (!input)
         return false;
-    QString error;
-    const std::optional<QVariantMap> parameters = resolvedParameters(kSubdividerId, &error);
-    if (!parameters) {
-        reportError(title, error);
-        return false;
-    }
     return startStage(title, model::Project::Part::Letters,
-                      StageJobs::placement(m_registry->subdivider(kSubdividerId), *shapes, *parameters));
+                      StageJobs::placement(m_registry->subdivider(kSubdividerId), input->shapes, input->parameters));
 }
 
 bool MainWindow::subdivideStep()
@@ -1194,19 +1191,13 @@ bool MainWindow::runSubdivision(int iterations)
     const QString title = tr("Cannot Subdivide");
     if (m_runner->isRunning() || !m_stepAction->isEnabled())
         return false;
-    const std::optional<QVector<QPainterPath>> shapes = subdivisionShapes(title);
-    if (!shapes)
+    const std::optional<SubdivisionInput> input = subdivisionInput(title);
+    if (!input)
         return false;
-    QString error;
-    const std::optional<QVariantMap> parameters = resolvedParameters(kSubdividerId, &error);
-    if (!parameters) {
-        reportError(title, error);
-        return false;
-    }
     using Part = model::Project::Part;
     return startStage(title, Part::Letters | Part::Subregions | Part::Glyphs,
-                      StageJobs::subdivision(m_registry->subdivider(kSubdividerId), *shapes,
-                                             *parameters, iterations));
+                      StageJobs::subdivision(m_registry->subdivider(kSubdividerId), input->shapes,
+                                             input->parameters, iterations));
 }
 
 bool MainWindow::warpAndMatch()

@@ -201,8 +201,13 @@ private:
     std::optional<stages::MatchSettings> matchSettings(QString *error) const;
     /// A plugin's parameters: its defaults overridden by the project's values.
     std::optional<QVariantMap> resolvedParameters(const QString &pluginId, QString *error) const;
-    /// Checks the subdivider and its input; the letter shapes, or nullopt (reported).
-    std::optional<QVector<QPainterPath>> subdivisionShapes(const QString &failureTitle);
+    /// What a placement or subdivision run takes: the letter shapes and the subdivider's
+    /// resolved parameters, or nullopt (reported under failureTitle).
+    struct SubdivisionInput {
+        QVector<QPainterPath> shapes;
+        QVariantMap parameters;
+    };
+    std::optional<SubdivisionInput> subdivisionInput(const QString &failureTitle);
     bool runSubdivision(int iterations);
     void updateWordEdit();
     void updateContainerControls();

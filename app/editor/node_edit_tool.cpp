@@ -28,11 +28,6 @@ QString tr(const char *text)
     return QCoreApplication::translate("NodeEditTool", text);
 }
 
-QString letterText(char32_t c)
-{
-    return QString::fromUcs4(&c, 1);
-}
-
 } // namespace
 
 NodeEditTool::NodeEditTool(model::Project *project, QUndoStack *stack, CanvasScene *scene,
@@ -248,7 +243,7 @@ void NodeEditTool::commit(const QPainterPath &path)
     if (target == Target::Glyph) {
         const char32_t c = m_project->letters().at(m_project->glyphs().at(index).letter).character;
         auto *edit = new commands::EditGlyphOutlineCommand(m_project, index, path, true);
-        edit->setText(tr("Edit glyph ‘%1’").arg(letterText(c)));
+        edit->setText(tr("Edit glyph ‘%1’").arg(model::codePointToString(c)));
         m_stack->push(edit);
         select(target, index);
         return;
@@ -256,12 +251,12 @@ void NodeEditTool::commit(const QPainterPath &path)
     const int letter = m_project->subregions().at(index).letter;
     const char32_t c = letter >= 0 && letter < m_project->letters().size() ? m_project->letters().at(letter).character : U'?';
     // One entry for the path and the letter's new glyph: undo restores both.
-    m_stack->beginMacro(tr("Edit subregion of ‘%1’").arg(letterText(c)));
+    m_stack->beginMacro(tr("Edit subregion of ‘%1’").arg(model::codePointToString(c)));
     m_stack->push(new commands::EditSubregionPathCommand(m_project, index, path, true));
     const int g = m_project->glyphIndexOf(letter);
     QString message;
     if (g >= 0 && m_project->glyphs().at(g).handEdited) {
-        message = tr("‘%1’ keeps its hand-edited glyph; Warp & Match it to re-match").arg(letterText(c));
+        message = tr("‘%1’ keeps its hand-edited glyph; Warp & Match it to re-match").arg(model::codePointToString(c));
     } else if (g >= 0 && m_glyphs && m_settings) {
         QString error;
         const std::optional<stages::MatchSettings> settings = m_settings(&error);
@@ -272,9 +267,9 @@ void NodeEditTool::commit(const QPainterPath &path)
         }
         if (matched && matched->size() == 1) {
             m_stack->push(new commands::ChooseCandidateCommand(m_project, g, matched->first()));
-            message = tr("Re-matched ‘%1’").arg(letterText(c));
+            message = tr("Re-matched ‘%1’").arg(model::codePointToString(c));
         } else {
-            message = tr("‘%1’ was not re-matched: %2").arg(letterText(c), error);
+            message = tr("‘%1’ was not re-matched: %2").arg(model::codePointToString(c), error);
         }
     }
     m_stack->endMacro();

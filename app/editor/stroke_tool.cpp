@@ -8,7 +8,6 @@
 
 #include <QGraphicsPathItem>
 #include <QMouseEvent>
-#include <QPen>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -85,17 +84,8 @@ void StrokeTool::updatePreview()
 {
     if (!m_preview)
         return;
-    QPainterPath path;
-    if (!m_points.isEmpty()) {
-        path.moveTo(m_points.first());
-        for (int i = 1; i < m_points.size(); ++i)
-            path.lineTo(m_points[i]);
-        if (m_points.size() == 1)
-            path.lineTo(m_points.first() + QPointF(0.01, 0));
-    }
-    const QColor colour = m_kind == model::Stroke::Kind::Foreground ? QColor(220, 40, 40, 170) : QColor(40, 90, 220, 170);
-    m_preview->setPen(QPen(colour, m_width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    m_preview->setPath(path);
+    m_preview->setPen(strokeDrawingPen(m_kind, m_width));
+    m_preview->setPath(strokeDrawingPath(m_points));
 }
 
 } // namespace callipack::app
