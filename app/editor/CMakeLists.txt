@@ -12,6 +12,8 @@ set(window_sources
   canvas_view.cpp
   container_overlay.h
   container_overlay.cpp
+  curve_tool.h
+  curve_tool.cpp
   export_dialog.h
   export_dialog.cpp
   letter_item.h
@@ -24,6 +26,8 @@ set(window_sources
   move_letter_tool.cpp
   node_edit_tool.h
   node_edit_tool.cpp
+  parameter_form.h
+  parameter_form.cpp
   plugins_dialog.h
   plugins_dialog.cpp
   stage_jobs.h
@@ -32,8 +36,6 @@ set(window_sources
   stage_runner.cpp
   stage_settings_widget.h
   stage_settings_widget.cpp
-  stroke_tool.h
-  stroke_tool.cpp
 )
 list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 

@@ -4,6 +4,9 @@
 #include "container_overlay.h"
 #include "letter_item.h"
 
+#include <callipack/io/drawing.h>
+#include <callipack/plugins/plugin_registry.h>
+
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
@@ -36,6 +39,49 @@ QPen cosmeticPen(const QColor &colour, double width, Qt::PenStyle style = Qt::So
 
 constexpr QSizeF kEmptyDrawingSize(800, 600);
 
+// A warped glyph: its outline is what node editing moves and what hit tests see; it is drawn
+// as its style plugin renders it (the paths every exporter writes). While the outline differs
+// from the one the style rendered (a node drag in progress) it is drawn as plain ink.
+class GlyphItem : public QGraphicsPathItem
+{
+public:
+    GlyphItem(const QPainterPath &outline, QGraphicsItem *parent) : QGraphicsPathItem(outline, parent)
+    {
+        // Warped glyphs as ink, like the solid style draws them; a hairline keeps thin ones visible.
+        setPen(cosmeticPen(QColor(20, 20, 20), 0.5));
+        setBrush(QColor(20, 20, 20));
+        setAcceptedMouseButtons(Qt::NoButton);
+    }
+    void setStyled(const QVector<stages::StyledPath> &paths)
+    {
+        prepareGeometryChange();
+        m_styled = paths;
+        m_styledFor = path();
+        m_styledBounds = QRectF();
+        for (const stages::StyledPath &p : paths)
+            m_styledBounds |= p.path.boundingRect().adjusted(-p.strokeWidth, -p.strokeWidth,
+                                                               p.strokeWidth, p.strokeWidth);
+    }
+    QRectF boundingRect() const override
+    {
+        return QGraphicsPathItem::boundingRect() | m_styledBounds;
+    }
+    void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override
+    {
+        if (m_styled.isEmpty() || path() != m_styledFor) {
+            QGraphicsPathItem::paint(painter, option, widget);
+            return;
+        }
+        painter->setRenderHint(QPainter::Antialiasing);
+        stages::paintStyledPaths(*painter, m_styled);
+    }
+
+private:
+    QVector<stages::StyledPath> m_styled;
+    QPainterPath m_styledFor;
+    QRectF m_styledBounds;
+};
+
 } // namespace
 
 QPainterPath strokeDrawingPath(const QPolygonF &points)
@@ -62,10 +108,10 @@ CanvasScene::CanvasScene(const geometry::GlyphProvider *glyphs, QObject *parent)
 {
     m_paper = addRect(QRectF(), Qt::NoPen, Qt::white);
     m_paper->setZValue(-1);
-    // z by Layer: photo 0, container 1, strokes 1.5 (over the container's tint), subregions 2,
-    // glyphs 3, letters 4.
-    static const double z[6] = {0, 1, 2, 3, 4, 1.5};
-    for (int i = 0; i < 6; ++i) {
+    // z by Layer: photo 0, container 1, strokes 1.5 (over the container's tint), constraint
+    // curves 1.7, subregions 2, glyphs 3, guide curves 3.5 (over the ink they steer), letters 4.
+    static const double z[kLayerCount] = {0, 1, 2, 3, 4, 1.5, 1.7, 3.5};
+    for (int i = 0; i < kLayerCount; ++i) {
         m_layers[i] = new LayerItem(z[i]);
         addItem(m_layers[i]);
     }
@@ -92,6 +138,7 @@ void CanvasScene::setProject(const model::Project *project)
         disconnect(c);
     m_connections.clear();
     m_project = project;
+    m_styled.clear();
     if (project) {
         m_connections << connect(project, &model::Project::changed, this, &CanvasScene::onChanged)
                       << connect(project, &model::Project::letterChanged, this,
@@ -113,9 +160,14 @@ void CanvasScene::onChanged(model::Project::Parts parts)
         rebuildImages();
     if (parts & Part::Strokes)
         rebuildStrokes();
+    if (parts & Part::Constraints)
+        rebuildConstraints();
+    if (parts & Part::Letters)
+        rebuildGuides();
     if (parts & Part::Subregions)
         rebuildSubregions();
-    if (parts & Part::Glyphs)
+    // A glyph's look follows its letter's style, the style's project settings and its subregion.
+    if (parts & (Part::Glyphs | Part::Letters | Part::StageParameters | Part::Subregions))
         rebuildGlyphs();
     if (parts & (Part::Letters | Part::Candidates | Part::Glyphs))
         syncLetters();
@@ -127,6 +179,8 @@ void CanvasScene::onLetterChanged(int letter)
         m_letters[letter]->refresh();
     else
         syncLetters();
+    rebuildGlyphs(); // its style may have changed (only changed styles are re-rendered)
+    rebuildGuides();
 }
 
 void CanvasScene::rebuildImages()
@@ -183,6 +237,85 @@ void CanvasScene::rebuildStrokes()
     }
 }
 
+QPainterPath constraintDrawingPath(const QPolygonF &polygon)
+{
+    QPainterPath path;
+    path.addPolygon(polygon);
+    path.closeSubpath();
+    return path;
+}
+
+void styleConstraintItem(QGraphicsPathItem *item, model::ConstraintCurve::Kind kind)
+{
+    if (kind == model::ConstraintCurve::Kind::ForcedCluster) {
+        item->setPen(cosmeticPen(QColor(230, 130, 0), 2.0));
+        item->setBrush(QColor(230, 130, 0, 40));
+    } else {
+        item->setPen(cosmeticPen(QColor(200, 30, 60), 2.0, Qt::DashLine));
+        item->setBrush(QBrush(QColor(200, 30, 60, 110), Qt::BDiagPattern));
+    }
+}
+
+QPainterPath guideDrawingPath(const QPolygonF &curve)
+{
+    QPainterPath path = strokeDrawingPath(curve);
+    if (curve.size() >= 2) {
+        // An arrowhead at the end: the direction the strokes follow.
+        const QLineF last(curve[curve.size() - 2], curve.last());
+        if (last.length() > 0) {
+            QLineF wing = QLineF(curve.last(), last.p1()).unitVector();
+            wing.setLength(6);
+            for (double turn : {25.0, -25.0}) {
+                QLineF w = wing;
+                w.setAngle(wing.angle() + turn);
+                path.moveTo(curve.last());
+                path.lineTo(w.p2());
+            }
+        }
+    }
+    return path;
+}
+
+QPen guideDrawingPen()
+{
+    QPen pen = cosmeticPen(QColor(0, 150, 210), 1.5);
+    pen.setCapStyle(Qt::RoundCap);
+    pen.setJoinStyle(Qt::RoundJoin);
+    return pen;
+}
+
+void CanvasScene::rebuildConstraints()
+{
+    qDeleteAll(m_constraints);
+    m_constraints.clear();
+    if (!m_project)
+        return;
+    for (const model::ConstraintCurve &curve : m_project->constraints()) {
+        auto *item = new QGraphicsPathItem(constraintDrawingPath(curve.polygon), layerItem(Layer::Constraints));
+        styleConstraintItem(item, curve.kind);
+        item->setAcceptedMouseButtons(Qt::NoButton);
+        item->setToolTip(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
+                             ? tr("Forced cluster: the first letter to reach it takes all of it")
+                             : tr("Exclusion: no letter goes here"));
+        m_constraints.append(item);
+    }
+}
+
+void CanvasScene::rebuildGuides()
+{
+    qDeleteAll(m_guides);
+    m_guides.clear();
+    if (!m_project)
+        return;
+    for (const model::Letter &letter : m_project->letters())
+        for (const QPolygonF &curve : letter.style.guideCurves) {
+            auto *item = new QGraphicsPathItem(guideDrawingPath(curve), layerItem(Layer::Guides));
+            item->setPen(guideDrawingPen());
+            item->setAcceptedMouseButtons(Qt::NoButton);
+            m_guides.append(item);
+        }
+}
+
 void CanvasScene::rebuildGlyphs()
 {
     qDeleteAll(m_glyphs);
@@ -192,13 +325,38 @@ void CanvasScene::rebuildGlyphs()
     for (const model::WarpedGlyph &glyph : m_project->glyphs()) {
         QPainterPath outline = glyph.outline;
         outline.setFillRule(Qt::OddEvenFill);
-        auto *item = new QGraphicsPathItem(outline, layerItem(Layer::Glyphs));
-        // Warped glyphs as ink, like the solid style draws them; a hairline keeps thin ones visible.
-        item->setPen(cosmeticPen(QColor(20, 20, 20), 0.5));
-        item->setBrush(QColor(20, 20, 20));
-        item->setAcceptedMouseButtons(Qt::NoButton);
+        auto *item = new GlyphItem(outline, layerItem(Layer::Glyphs));
         m_glyphs.append(item);
+        if (!m_registry || glyph.letter < 0 || glyph.letter >= m_project->letters().size())
+            continue;
+        const model::ProjectData &data = m_project->data();
+        const model::GlyphStyle &style = data.letters[glyph.letter].style;
+        QPainterPath subregion;
+        for (const model::Subregion &s : data.subregions)
+            if (s.letter == glyph.letter)
+                subregion = s.path;
+        const QVariantMap projectValues = data.stageParameters.value(style.styleId);
+        StyledGlyph &cached = m_styled[glyph.letter];
+        if (cached.style != style || cached.projectValues != projectValues || cached.outline != outline
+            || cached.subregion != subregion || (!cached.paths && cached.error.isEmpty())) {
+            cached.style = style;
+            cached.projectValues = projectValues;
+            cached.outline = outline;
+            cached.subregion = subregion;
+            cached.error.clear();
+            cached.paths = io::renderLetter(data, glyph.letter, outline, *m_registry, &cached.error);
+        }
+        if (cached.paths)
+            item->setStyled(*cached.paths);
+        else
+            item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
     }
+}
+
+void CanvasScene::setStyleRegistry(const plugins::PluginRegistry *registry)
+{
+    m_registry = registry;
+    rebuildGlyphs();
 }
 
 void CanvasScene::updateDrawingRect()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <callipack/model/project.h>
+#include <callipack/stages/render_style.h>
 
 #include <QGraphicsScene>
 #include <QPainterPath>
@@ -9,11 +10,14 @@
 #include <QPointer>
 #include <QVector>
 
+#include <optional>
+
 class QGraphicsPathItem;
 class QGraphicsPixmapItem;
 class QGraphicsRectItem;
 
 namespace callipack::geometry { class GlyphProvider; }
+namespace callipack::plugins { class PluginRegistry; }
 
 namespace callipack::app {
 
@@ -24,6 +28,13 @@ class LetterItem;
 /// blue for the background. Shared by the scene and the stroke tool's preview.
 QPainterPath strokeDrawingPath(const QPolygonF &points);
 QPen strokeDrawingPen(model::Stroke::Kind kind, double width);
+/// How the canvas draws a constraint curve (closed): forced clusters orange, exclusions hatched
+/// red. Shared by the scene and the lasso's preview.
+QPainterPath constraintDrawingPath(const QPolygonF &polygon);
+void styleConstraintItem(QGraphicsPathItem *item, model::ConstraintCurve::Kind kind);
+/// How the canvas draws a guide curve: a thin blue line with an arrowhead at its end.
+QPainterPath guideDrawingPath(const QPolygonF &curve);
+QPen guideDrawingPen();
 
 /// The canvas's scene, built from a project and kept in step with its change signals. Layers,
 /// bottom to top: paper, photo, container, strokes, subregions, warped glyphs, letters. The scene is a
@@ -33,7 +44,8 @@ class CanvasScene : public QGraphicsScene
     Q_OBJECT
 public:
     /// The layers, each a parent item that can be hidden as a whole.
-    enum class Layer { Photo, Container, Subregions, Glyphs, Letters, Strokes };
+    enum class Layer { Photo, Container, Subregions, Glyphs, Letters, Strokes, Constraints, Guides };
+    static constexpr int kLayerCount = 8;
 
     /// A scene showing nothing until setProject(); `glyphs` outlines the letters (may be null:
     /// letters are then drawn with the application font).
@@ -46,6 +58,10 @@ public:
 
     /// The rectangle of the drawing: the container's (or photo's) pixel rectangle.
     QRectF drawingRect() const { return m_drawingRect; }
+
+    /// Draws warped glyphs through their letters' style plugins from `registry` (which must
+    /// outlive the scene); without one (the default) glyphs are plain ink.
+    void setStyleRegistry(const plugins::PluginRegistry *registry);
 
     /// Shows or hides a layer.
     void setLayerVisible(Layer layer, bool visible);
@@ -61,6 +77,10 @@ public:
     const QVector<QGraphicsPathItem *> &subregionItems() const { return m_subregions; }
     /// One item per foreground/background stroke, in strokes() order.
     const QVector<QGraphicsPathItem *> &strokeItems() const { return m_strokes; }
+    /// One item per forced-cluster or exclusion curve, in constraints() order.
+    const QVector<QGraphicsPathItem *> &constraintItems() const { return m_constraints; }
+    /// One item per guide curve, letter by letter.
+    const QVector<QGraphicsPathItem *> &guideItems() const { return m_guides; }
     /// One outline item per warped glyph, in glyphs() order.
     const QVector<QGraphicsPathItem *> &glyphItems() const { return m_glyphs; }
 
@@ -79,17 +99,33 @@ private:
     void rebuildSubregions();
     void rebuildGlyphs();
     void rebuildStrokes();
+    void rebuildConstraints();
+    void rebuildGuides();
     void updateDrawingRect();
     QGraphicsItem *layerItem(Layer layer) const;
 
     const geometry::GlyphProvider *m_glyphProvider;
+    const plugins::PluginRegistry *m_registry = nullptr;
+    /// What each letter's style last rendered, and from what: a rebuild re-renders only the
+    /// glyphs whose style input changed (a letter drag must not re-run a streamline style).
+    struct StyledGlyph {
+        model::GlyphStyle style;
+        QVariantMap projectValues;
+        QPainterPath outline;
+        QPainterPath subregion;
+        std::optional<QVector<stages::StyledPath>> paths;
+        QString error;
+    };
+    QHash<int, StyledGlyph> m_styled;
     QPointer<const model::Project> m_project;
     QVector<QMetaObject::Connection> m_connections;
 
     QRectF m_drawingRect;
     QGraphicsRectItem *m_paper = nullptr;
-    QGraphicsItem *m_layers[6] = {};
+    QGraphicsItem *m_layers[kLayerCount] = {};
     QVector<QGraphicsPathItem *> m_strokes;
+    QVector<QGraphicsPathItem *> m_constraints;
+    QVector<QGraphicsPathItem *> m_guides;
     QGraphicsPixmapItem *m_photo = nullptr;
     QGraphicsPixmapItem *m_container = nullptr;
     QVector<QGraphicsPathItem *> m_subregions;

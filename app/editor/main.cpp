@@ -3,6 +3,8 @@
 #include "canvas_view.h"
 #include "main_window.h"
 
+#include <callipack/i18n/translations.h>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -21,6 +23,8 @@ int main(int argc, char *argv[])
     QApplication::setApplicationDisplayName(QStringLiteral("Callipack"));
     QApplication::setApplicationVersion(QStringLiteral(CALLIPACK_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("org.callipack.Callipack"));
+    // The system locale's language (LANG, LANGUAGE, …) when Callipack has it, else English.
+    callipack::i18n::installTranslators();
 
     QCommandLineParser parser;
     parser.setApplicationDescription(

@@ -3,10 +3,10 @@
 
 #include "letters_widget.h"
 #include "node_edit_tool.h"
-#include "stroke_tool.h"
 
 #include "canvas_scene.h"
 #include "canvas_view.h"
+#include "curve_tool.h"
 #include "export_dialog.h"
 #include "letter_item.h"
 #include "move_letter_tool.h"
@@ -146,7 +146,9 @@ MainWindow::MainWindow(QWidget *parent)
     m_moveTool = std::make_unique<MoveLetterTool>(&m_document->project(), &m_document->undoStack(),
                                                   m_scene);
     m_canvas->setTool(m_moveTool.get());
-    m_strokeTool = std::make_unique<StrokeTool>(&m_document->project(), &m_document->undoStack(), m_scene);
+    m_curveTool = std::make_unique<CurveTool>(&m_document->project(), &m_document->undoStack(), m_scene);
+    m_curveTool->setNotifier([this](const QString &message) { statusBar()->showMessage(message, 5000); });
+    m_scene->setStyleRegistry(m_registry.get());
     m_nodeTool = std::make_unique<NodeEditTool>(
         &m_document->project(), &m_document->undoStack(), m_scene, m_glyphs.get(),
         [this](QString *error) { return matchSettings(error); },
@@ -215,7 +217,7 @@ MainWindow::~MainWindow()
     m_stageSettings->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
     m_nodeTool->clearSelection();
-    m_strokeTool->cancel(m_canvas);
+    m_curveTool->cancel(m_canvas);
     m_scene->setProject(nullptr);
     m_historyView->setStack(nullptr);
 }
@@ -346,8 +348,29 @@ void MainWindow::createActions()
     m_backgroundBrushAction = makeAction(tr("&Background Brush"), "backgroundBrushAction", QKeySequence(Qt::Key_B),
                                          tr("Paint over the background around the object (blue strokes)"),
                                          tr("Mark the background on the photo (B)"), true);
+    m_clusterLassoAction = makeAction(tr("&Cluster Lasso"), "clusterLassoAction", QKeySequence(Qt::Key_C),
+                                      tr("Draw round an area one letter must take whole (§3.2, forced cluster)"),
+                                      tr("Force an area into one letter's subregion (C)"), true);
+    m_exclusionLassoAction = makeAction(tr("E&xclusion Lasso"), "exclusionLassoAction", QKeySequence(Qt::Key_X),
+                                        tr("Draw round an area no letter may enter; it is drawn solid (§3.2)"),
+                                        tr("Keep letters out of an area (X)"), true);
+    m_guideCurveAction = makeAction(tr("&Guide Curve"), "guideCurveAction", QKeySequence(Qt::Key_G),
+                                    tr("Drag across a glyph along the direction its strokes should follow (§4)"),
+                                    tr("Steer the strokes of a glyph's style (G)"), true);
+    m_clearConstraintsAction = makeAction(tr("Clear Constraint C&urves"), "clearConstraintsAction", {},
+                                          tr("Remove every forced-cluster and exclusion curve"), {});
+    connect(m_clearConstraintsAction, &QAction::triggered, this, [this] {
+        model::Project &project = m_document->project();
+        if (project.constraints().isEmpty())
+            return;
+        auto *macro = new QUndoCommand(tr("Clear %n constraint curve(s)", nullptr, int(project.constraints().size())));
+        for (int i = int(project.constraints().size()) - 1; i >= 0; --i)
+            new commands::RemoveConstraintCommand(&project, i, macro);
+        m_document->undoStack().push(macro);
+    });
     auto *tools = new QActionGroup(this);
-    for (QAction *a : {m_moveToolAction, m_objectBrushAction, m_backgroundBrushAction, m_nodeAction})
+    for (QAction *a : {m_moveToolAction, m_objectBrushAction, m_backgroundBrushAction, m_nodeAction,
+                       m_clusterLassoAction, m_exclusionLassoAction, m_guideCurveAction})
         tools->addAction(a);
     m_moveToolAction->setChecked(true);
     connect(tools, &QActionGroup::triggered, this, [this](QAction *action) {
@@ -357,10 +380,14 @@ void MainWindow::createActions()
         CanvasTool *tool = m_moveTool.get();
         if (action == m_nodeAction)
             tool = m_nodeTool.get();
-        else if (action == m_objectBrushAction || action == m_backgroundBrushAction) {
-            m_strokeTool->setKind(action == m_objectBrushAction ? model::Stroke::Kind::Foreground
-                                                                : model::Stroke::Kind::Background);
-            tool = m_strokeTool.get();
+        else if (action != m_moveToolAction) {
+            using Mode = CurveTool::Mode;
+            m_curveTool->setMode(action == m_objectBrushAction       ? Mode::ForegroundStroke
+                                 : action == m_backgroundBrushAction ? Mode::BackgroundStroke
+                                 : action == m_clusterLassoAction    ? Mode::ForcedClusterLasso
+                                 : action == m_exclusionLassoAction  ? Mode::ExclusionLasso
+                                                                     : Mode::GuideCurve);
+            tool = m_curveTool.get();
         }
         m_canvas->setTool(tool);
         statusBar()->showMessage(action->statusTip());
@@ -978,8 +1005,8 @@ void MainWindow::createWorkflowToolBar()
     m_brushSize->setValue(12);
     m_brushSize->setSuffix(tr(" px"));
     m_brushSize->setToolTip(tr("Brush size, in photo pixels"));
-    m_strokeTool->setWidth(12);
-    connect(m_brushSize, &QSpinBox::valueChanged, this, [this](int v) { m_strokeTool->setWidth(v); });
+    m_curveTool->setWidth(12);
+    connect(m_brushSize, &QSpinBox::valueChanged, this, [this](int v) { m_curveTool->setWidth(v); });
     bar->addWidget(m_brushSize);
     m_segmenterCombo = new QComboBox(bar);
     m_segmenterCombo->setObjectName(QStringLiteral("segmenterCombo"));
@@ -1041,6 +1068,8 @@ void MainWindow::createWorkflowToolBar()
     bar->addAction(m_autoPlaceAction);
     bar->addSeparator();
     stepLabel(tr("3 Subdivide"), "subdivideStepLabel");
+    bar->addAction(m_clusterLassoAction);
+    bar->addAction(m_exclusionLassoAction);
     bar->addAction(m_stepAction);
     bar->addAction(m_runAction);
     bar->addSeparator();
@@ -1048,11 +1077,18 @@ void MainWindow::createWorkflowToolBar()
     bar->addAction(m_matchAction);
     bar->addAction(m_nodeAction);
     bar->addSeparator();
+    stepLabel(tr("5 Style"), "styleStepLabel");
+    bar->addAction(m_guideCurveAction);
+    bar->addSeparator();
+    stepLabel(tr("6 Export"), "exportStepLabel");
     bar->addAction(m_exportAction);
 
     QMenu *stages = menuBar()->addMenu(tr("&Stages"));
     stages->addAction(m_autoPlaceAction);
     stages->addSeparator();
+    stages->addAction(m_clusterLassoAction);
+    stages->addAction(m_exclusionLassoAction);
+    stages->addAction(m_clearConstraintsAction);
     stages->addAction(m_stepAction);
     stages->addAction(m_runAction);
     stages->addSeparator();

@@ -37,7 +37,7 @@ class CanvasScene;
 class CanvasView;
 class MoveLetterTool;
 class NodeEditTool;
-class StrokeTool;
+class CurveTool;
 class LettersWidget;
 class StageSettingsWidget;
 
@@ -228,7 +228,7 @@ private:
     std::unique_ptr<model::Document> m_document;
     std::unique_ptr<MoveLetterTool> m_moveTool;
     std::unique_ptr<NodeEditTool> m_nodeTool;
-    std::unique_ptr<StrokeTool> m_strokeTool;
+    std::unique_ptr<CurveTool> m_curveTool;
 
     CanvasScene *m_scene = nullptr;
     CanvasView *m_canvas = nullptr;
@@ -249,6 +249,10 @@ private:
     QAction *m_runAction = nullptr;
     QAction *m_matchAction = nullptr;
     QAction *m_nodeAction = nullptr;
+    QAction *m_clusterLassoAction = nullptr;
+    QAction *m_exclusionLassoAction = nullptr;
+    QAction *m_guideCurveAction = nullptr;
+    QAction *m_clearConstraintsAction = nullptr;
     QAction *m_moveToolAction = nullptr;
     QAction *m_objectBrushAction = nullptr;
     QAction *m_backgroundBrushAction = nullptr;

@@ -8,7 +8,6 @@
 #include <QWidget>
 
 class QComboBox;
-class QFormLayout;
 class QLabel;
 class QPushButton;
 class QUndoStack;
@@ -16,6 +15,8 @@ class QUndoStack;
 namespace callipack::plugins { class PluginRegistry; }
 
 namespace callipack::app {
+
+class ParameterForm;
 
 /// The "Stage settings" dock's contents: a combo of the loaded stage plugins (subdivide, warp,
 /// match, style) and a form generated from the chosen plugin's ParameterSchema, showing the
@@ -40,18 +41,14 @@ public:
     bool setCurrentPlugin(const QString &pluginId);
     /// The editor of a parameter of the current plugin (objectName = the parameter's name), or
     /// nullptr.
-    QWidget *editor(const QString &name) const { return m_editors.value(name); }
+    QWidget *editor(const QString &name) const;
 
 private:
     void rebuildForm();
     void refreshValues();
     void onProjectChanged(model::Project::Parts parts);
-    /// The value shown for a parameter: the project's override, else the default.
-    QVariant currentValue(const stages::ParameterSpec &spec) const;
     void pushValue(const QString &name, const QVariant &value, bool commit);
     void resetToDefaults();
-    void chooseColor(const QString &name);
-    QWidget *createEditor(const stages::ParameterSpec &spec);
 
     const plugins::PluginRegistry &m_registry;
     QPointer<model::Project> m_project;
@@ -60,12 +57,8 @@ private:
 
     QComboBox *m_pluginCombo = nullptr;
     QLabel *m_descriptionLabel = nullptr;
-    QWidget *m_form = nullptr;
-    QFormLayout *m_formLayout = nullptr;
+    ParameterForm *m_form = nullptr;
     QPushButton *m_resetButton = nullptr;
-    stages::ParameterSchema m_schema;
-    QHash<QString, QWidget *> m_editors;
-    QHash<QString, QLabel *> m_labels;
     bool m_pushing = false;     // our own command is being applied: the form already shows it
     bool m_gestureOpen = false; // the last push was commit = false
 };

@@ -28,6 +28,60 @@ bool isFinitePath(const QPainterPath &path)
 
 } // namespace
 
+std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &project, int letterIndex,
+                                                        const QPainterPath &outline,
+                                                        const plugins::PluginRegistry &registry, QString *error)
+{
+    const auto fail = [error](const QString &message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    if (letterIndex < 0 || letterIndex >= project.letters.size())
+        return fail(QStringLiteral("no letter %1").arg(letterIndex));
+    const Letter &letter = project.letters[letterIndex];
+    const QString &styleId = letter.style.styleId;
+    stages::RenderStyle *style = registry.renderStyle(styleId);
+    const plugins::PluginInfo *info = registry.info(styleId);
+    if (!style || !info)
+        return fail(registry.unavailableMessage(plugins::Stage::RenderStyle, styleId));
+    // Defaults, then the project's settings for the style (all letters), then the letter's own.
+    QVariantMap values = project.stageParameters.value(styleId);
+    for (auto it = letter.style.parameters.constBegin(); it != letter.style.parameters.constEnd(); ++it)
+        values.insert(it.key(), it.value());
+    QString message;
+    const std::optional<QVariantMap> parameters = info->parameters.resolve(values, &message);
+    if (!parameters)
+        return fail(QStringLiteral("letter %1 %2: style %3: %4")
+                        .arg(letterIndex)
+                        .arg(describeCodePoint(letter.character), styleId, message));
+    stages::StyleInput input;
+    input.glyph = outline;
+    input.guideCurves = letter.style.guideCurves;
+    input.seed = quint32(letterIndex);
+    for (const Subregion &s : project.subregions)
+        if (s.letter == letterIndex)
+            input.subregion = s.path;
+    QVector<stages::StyledPath> paths;
+    try {
+        paths = style->render(input, *parameters);
+    } catch (const stages::StageError &e) {
+        return fail(QStringLiteral("style %1 failed on letter %2: %3")
+                        .arg(styleId, describeCodePoint(letter.character), e.message()));
+    } catch (const std::exception &e) {
+        return fail(QStringLiteral("style %1 failed on letter %2: %3")
+                        .arg(styleId, describeCodePoint(letter.character), QString::fromLocal8Bit(e.what())));
+    } catch (...) {
+        return fail(QStringLiteral("style %1 failed on letter %2 with an unknown error")
+                        .arg(styleId, describeCodePoint(letter.character)));
+    }
+    for (const stages::StyledPath &p : paths)
+        if (!isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
+            return fail(QStringLiteral("style %1 returned invalid geometry for letter %2")
+                            .arg(styleId, describeCodePoint(letter.character)));
+    return paths;
+}
+
 std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::PluginRegistry &registry,
                                     const geometry::GlyphProvider &glyphs, QString *error)
 {
@@ -101,40 +155,11 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
             outline.setFillRule(Qt::OddEvenFill);
         }
 
-        const QString &styleId = letter.style.styleId;
-        stages::RenderStyle *style = registry.renderStyle(styleId);
-        const plugins::PluginInfo *info = registry.info(styleId);
-        if (!style || !info)
-            return setError(registry.unavailableMessage(plugins::Stage::RenderStyle, styleId));
         QString message;
-        const std::optional<QVariantMap> parameters = info->parameters.resolve(letter.style.parameters, &message);
-        if (!parameters)
-            return setError(QStringLiteral("letter %1 %2: style %3: %4")
-                                .arg(i)
-                                .arg(describeCodePoint(letter.character), styleId, message));
-        stages::StyleInput input;
-        input.glyph = outline;
-        input.guideCurves = letter.style.guideCurves;
-        input.seed = quint32(i);
-        for (const Subregion &s : project.subregions)
-            if (s.letter == i)
-                input.subregion = s.path;
-        try {
-            drawn.paths = style->render(input, *parameters);
-        } catch (const stages::StageError &e) {
-            return setError(QStringLiteral("style %1 failed on letter %2: %3")
-                                .arg(styleId, describeCodePoint(letter.character), e.message()));
-        } catch (const std::exception &e) {
-            return setError(QStringLiteral("style %1 failed on letter %2: %3")
-                                .arg(styleId, describeCodePoint(letter.character), QString::fromLocal8Bit(e.what())));
-        } catch (...) {
-            return setError(QStringLiteral("style %1 failed on letter %2 with an unknown error")
-                                .arg(styleId, describeCodePoint(letter.character)));
-        }
-        for (const stages::StyledPath &p : drawn.paths)
-            if (!isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
-                return setError(QStringLiteral("style %1 returned invalid geometry for letter %2")
-                                    .arg(styleId, describeCodePoint(letter.character)));
+        std::optional<QVector<stages::StyledPath>> paths = renderLetter(project, i, outline, registry, &message);
+        if (!paths)
+            return setError(message);
+        drawn.paths = std::move(*paths);
         drawing.glyphs.append(std::move(drawn));
     }
     return drawing;

@@ -62,6 +62,14 @@ CALLIPACK_CORE_EXPORT std::optional<Drawing>
 buildDrawing(const model::ProjectData &project, const plugins::PluginRegistry &registry,
              const geometry::GlyphProvider &glyphs, QString *error);
 
+/// One letter's glyph `outline` as its style plugin draws it: the style's defaults overridden by
+/// the project's settings for that style (`stageParameters`, all letters) and then by the
+/// letter's own parameters; its guide curves and subregion passed on. nullopt with *error when
+/// the style is missing, a value is refused, or the plugin throws or returns bad geometry.
+CALLIPACK_CORE_EXPORT std::optional<QVector<stages::StyledPath>>
+renderLetter(const model::ProjectData &project, int letter, const QPainterPath &outline,
+             const plugins::PluginRegistry &registry, QString *error);
+
 /// Paints a drawing with a QPainter whose coordinates are the container's pixel frame.
 CALLIPACK_CORE_EXPORT void paintDrawing(QPainter &painter, const Drawing &drawing,
                                         const DrawingLayers &layers);
