@@ -51,6 +51,7 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(resources)
 add_subdirectory(app)
+add_subdirectory(translations)
 
 if(CALLIPACK_BUILD_TESTS)
   enable_testing()

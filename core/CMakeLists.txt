@@ -5,6 +5,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 
+# Where i18n::installTranslators() looks, under the executable's folder's parent (build tree and
+# install prefix alike); translations/ puts the .qm files there. Also for the parent scope.
+set(CALLIPACK_TRANSLATIONS_SUBDIR "share/callipack/translations")
+set(CALLIPACK_TRANSLATIONS_SUBDIR "${CALLIPACK_TRANSLATIONS_SUBDIR}" PARENT_SCOPE)
+
 add_library(callipack-core SHARED)
 add_library(Callipack::Core ALIAS callipack-core)
 
@@ -70,6 +75,9 @@ target_sources(callipack-core PRIVATE
   src/io/project_file.cpp
   src/io/drawing.cpp
   src/io/svg_writer.cpp
+  # i18n
+  include/callipack/i18n/translations.h
+  src/i18n/translations.cpp
 )
 
 target_include_directories(callipack-core PUBLIC
@@ -77,7 +85,8 @@ target_include_directories(callipack-core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(callipack-core PRIVATE CALLIPACK_CORE_BUILDING
   CALLIPACK_VERSION="${PROJECT_VERSION}"
-  CALLIPACK_PLUGIN_SUBDIR="${CALLIPACK_PLUGIN_SUBDIR}")
+  CALLIPACK_PLUGIN_SUBDIR="${CALLIPACK_PLUGIN_SUBDIR}"
+  CALLIPACK_TRANSLATIONS_SUBDIR="${CALLIPACK_TRANSLATIONS_SUBDIR}")
 target_link_libraries(callipack-core
   PUBLIC Qt6::Core Qt6::Gui
   PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG)

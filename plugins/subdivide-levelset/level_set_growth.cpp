@@ -41,7 +41,10 @@ constexpr uint8_t kViaGroup = 17;
 
 int sign(int v) { return (v > 0) - (v < 0); }
 
-QString tr(const char *text) { return QCoreApplication::translate("LevelSetGrowth", text); }
+// Notes for the user: one context for lupdate and at run time (translations/README.md).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(LevelSetGrowth)
+};
 
 // Union-find with path halving over an index array.
 int32_t findRoot(std::vector<int32_t> &parent, int32_t i)
@@ -306,9 +309,9 @@ void LevelSetGrowth::seedClusters(const QVector<QPainterPath> &shapes,
             for (const int32_t idx : m_groupPixels[g])
                 if (m_cells[size_t(idx)].label != 0 && m_cells[size_t(idx)].label != best + 1)
                     m_cells[size_t(idx)].label = 0;
-            result.notes << tr("Letters %1 and %2 start inside the same forced-cluster area; it "
-                               "goes to letter %1, which has the most of its outline inside, and "
-                               "the others grow from outside it (a documented correction).")
+            result.notes << Text::tr("Letters %1 and %2 start inside the same forced-cluster area; it "
+                                     "goes to letter %1, which has the most of its outline inside, and "
+                                     "the others grow from outside it (a documented correction).")
                                 .arg(best + 1)
                                 .arg(losers.join(QStringLiteral(", ")));
         }
@@ -409,11 +412,11 @@ void LevelSetGrowth::seedClusters(const QVector<QPainterPath> &shapes,
             }
             if (chosen < 0)
                 throw stages::StageError(
-                    tr("The forced-cluster curves leave letter %1 no pixel to grow from.")
+                    Text::tr("The forced-cluster curves leave letter %1 no pixel to grow from.")
                         .arg(i + 1));
-            result.notes << tr("Letter %1 has no free pixel under its outline; its cluster grows "
-                               "from the nearest free pixel to its seed instead (a documented "
-                               "correction).")
+            result.notes << Text::tr("Letter %1 has no free pixel under its outline; its cluster grows "
+                                     "from the nearest free pixel to its seed instead (a documented "
+                                     "correction).")
                                 .arg(i + 1);
         }
         m_cells[size_t(chosen)].label = label;

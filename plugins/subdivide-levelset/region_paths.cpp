@@ -16,7 +16,10 @@ namespace callipack::subdivide {
 
 namespace {
 
-QString tr(const char *text) { return QCoreApplication::translate("RegionPaths", text); }
+// Notes for the user: one context for lupdate and at run time (translations/README.md).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(RegionPaths)
+};
 
 cv::Mat ellipse(int diameter)
 {
@@ -206,8 +209,8 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
                              settings.cornerThreshold);
         if (path.isEmpty()) {
             if (notes)
-                *notes << tr("Letter %1's subregion is too small to survive smoothing; its "
-                             "unsmoothed region is traced instead.")
+                *notes << Text::tr("Letter %1's subregion is too small to survive smoothing; its "
+                                   "unsmoothed region is traced instead.")
                               .arg(i + 1);
             path = traceMask(keepOnePiece(raw, seedInCrop), offset, settings.curveTolerance,
                              settings.cornerThreshold, 0);

@@ -9,10 +9,11 @@ using model::Project;
 
 namespace {
 
-QString tr(const char *text)
-{
-    return QCoreApplication::translate("callipack::commands", text);
-}
+// The undo commands' names: one context for lupdate and at run time (Text::tr, not a bare
+// tr() lupdate would file under each command class).
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(callipack::commands)
+};
 
 QString letterName(const Project *project, int letter)
 {
@@ -42,7 +43,7 @@ int mergeId(CommandId id)
 
 SetSourceImageCommand::SetSourceImageCommand(Project *project, const QImage &image, QUndoCommand *parent)
     : ValueCommand(project, 0, project->sourceImage(), model::normalizedPhoto(image), true, noMerge,
-                   tr("Open photo"), parent)
+                   Text::tr("Open photo"), parent)
 {
 }
 
@@ -53,7 +54,7 @@ void SetSourceImageCommand::apply(const QImage &value)
 
 SetContainerCommand::SetContainerCommand(Project *project, const QImage &container, QUndoCommand *parent)
     : ValueCommand(project, 0, project->container(), model::normalizedContainer(container), true,
-                   noMerge, tr("Set container"), parent)
+                   noMerge, Text::tr("Set container"), parent)
 {
 }
 
@@ -63,8 +64,8 @@ void SetContainerCommand::apply(const QImage &value)
 }
 
 AddStrokeCommand::AddStrokeCommand(Project *project, const model::Stroke &stroke, QUndoCommand *parent)
-    : QUndoCommand(stroke.kind == model::Stroke::Kind::Foreground ? tr("Add foreground stroke")
-                                                                  : tr("Add background stroke"),
+    : QUndoCommand(stroke.kind == model::Stroke::Kind::Foreground ? Text::tr("Add foreground stroke")
+                                                                  : Text::tr("Add background stroke"),
                    parent),
       m_project(project), m_stroke(stroke), m_index(project->strokes().size())
 {
@@ -81,7 +82,7 @@ void AddStrokeCommand::redo()
 }
 
 RemoveStrokeCommand::RemoveStrokeCommand(Project *project, int index, QUndoCommand *parent)
-    : QUndoCommand(tr("Remove stroke"), parent), m_project(project),
+    : QUndoCommand(Text::tr("Remove stroke"), parent), m_project(project),
       m_stroke(project->strokes().at(index)), m_index(index)
 {
 }
@@ -102,7 +103,7 @@ SetContainerSettingsCommand::SetContainerSettingsCommand(Project *project,
                                                          QUndoCommand *parent)
     : ValueCommand(project, 0, {project->containerSettings(), project->container()},
                    {settings, model::normalizedContainer(container)}, commit,
-                   mergeId(CommandId::ContainerSettings), tr("Change blur and threshold"), parent)
+                   mergeId(CommandId::ContainerSettings), Text::tr("Change blur and threshold"), parent)
 {
 }
 
@@ -121,7 +122,7 @@ SetTextCommand::SetTextCommand(Project *project, const QVector<model::Letter> &l
     QString text;
     for (const model::Letter &l : letters)
         text += model::codePointToString(l.character);
-    setText(tr("Set word to \u201c%1\u201d").arg(text));
+    setText(Text::tr("Set word to \u201c%1\u201d").arg(text));
 }
 
 void SetTextCommand::undo()
@@ -147,7 +148,7 @@ MoveLetterCommand::MoveLetterCommand(Project *project, int letter, const QPointF
                        return s;
                    }(),
                    commit, mergeId(CommandId::MoveLetter),
-                   tr("Move letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
+                   Text::tr("Move letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
 {
 }
 
@@ -165,7 +166,7 @@ RotateLetterCommand::RotateLetterCommand(Project *project, int letter, double an
                        return s;
                    }(),
                    commit, mergeId(CommandId::RotateLetter),
-                   tr("Rotate letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
+                   Text::tr("Rotate letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
 {
 }
 
@@ -183,7 +184,7 @@ ScaleLetterCommand::ScaleLetterCommand(Project *project, int letter, double scal
                        return s;
                    }(),
                    commit, mergeId(CommandId::ScaleLetter),
-                   tr("Scale letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
+                   Text::tr("Scale letter \u2018%1\u2019").arg(letterName(project, letter)), parent)
 {
 }
 
@@ -195,8 +196,8 @@ void ScaleLetterCommand::apply(const model::Seed &value)
 AddConstraintCommand::AddConstraintCommand(Project *project, const model::ConstraintCurve &curve,
                                            QUndoCommand *parent)
     : QUndoCommand(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
-                       ? tr("Add forced cluster")
-                       : tr("Add exclusion"),
+                       ? Text::tr("Add forced cluster")
+                       : Text::tr("Add exclusion"),
                    parent),
       m_project(project), m_curve(curve), m_index(project->constraints().size())
 {
@@ -214,8 +215,8 @@ void AddConstraintCommand::redo()
 
 RemoveConstraintCommand::RemoveConstraintCommand(Project *project, int index, QUndoCommand *parent)
     : QUndoCommand(project->constraints().at(index).kind == model::ConstraintCurve::Kind::ForcedCluster
-                       ? tr("Remove forced cluster")
-                       : tr("Remove exclusion"),
+                       ? Text::tr("Remove forced cluster")
+                       : Text::tr("Remove exclusion"),
                    parent),
       m_project(project), m_curve(project->constraints().at(index)), m_index(index)
 {
@@ -236,7 +237,7 @@ EditSubregionPathCommand::EditSubregionPathCommand(Project *project, int index,
                                                    QUndoCommand *parent)
     : ValueCommand(project, index, project->subregions().at(index).path, path, commit,
                    mergeId(CommandId::EditSubregionPath),
-                   tr("Edit subregion of \u2018%1\u2019")
+                   Text::tr("Edit subregion of \u2018%1\u2019")
                        .arg(letterName(project, project->subregions().at(index).letter)),
                    parent)
 {
@@ -258,7 +259,7 @@ EditGlyphOutlineCommand::EditGlyphOutlineCommand(Project *project, int index,
                        return g;
                    }(),
                    commit, mergeId(CommandId::EditGlyphOutline),
-                   tr("Edit glyph of \u2018%1\u2019")
+                   Text::tr("Edit glyph of \u2018%1\u2019")
                        .arg(letterName(project, project->glyphs().at(index).letter)),
                    parent)
 {
@@ -272,7 +273,7 @@ void EditGlyphOutlineCommand::apply(const model::WarpedGlyph &value)
 ChooseCandidateCommand::ChooseCandidateCommand(Project *project, int index,
                                                const model::WarpedGlyph &glyph, QUndoCommand *parent)
     : ValueCommand(project, index, project->glyphs().at(index), glyph, true, noMerge,
-                   tr("Use %1 \u2018%2\u2019 for \u2018%3\u2019")
+                   Text::tr("Use %1 \u2018%2\u2019 for \u2018%3\u2019")
                        .arg(glyph.chosen.fontFamily, model::codePointToString(glyph.chosen.glyph),
                             letterName(project, project->glyphs().at(index).letter)),
                    parent)
@@ -294,7 +295,7 @@ SetGlyphStyleCommand::SetGlyphStyleCommand(Project *project, int letter, const Q
                        return s;
                    }(),
                    true, noMerge,
-                   tr("Style \u2018%1\u2019 with %2").arg(letterName(project, letter), styleId), parent)
+                   Text::tr("Style \u2018%1\u2019 with %2").arg(letterName(project, letter), styleId), parent)
 {
 }
 
@@ -313,7 +314,7 @@ SetStyleParameterCommand::SetStyleParameterCommand(Project *project, int letter,
                        return s;
                    }(),
                    commit, mergeId(CommandId::StyleParameter),
-                   tr("Set %1 of \u2018%2\u2019").arg(name, letterName(project, letter)), parent)
+                   Text::tr("Set %1 of \u2018%2\u2019").arg(name, letterName(project, letter)), parent)
 {
 }
 
@@ -330,7 +331,7 @@ AddGuideCurveCommand::AddGuideCurveCommand(Project *project, int letter, const Q
                        s.guideCurves.append(curve);
                        return s;
                    }(),
-                   true, noMerge, tr("Add guide curve to \u2018%1\u2019").arg(letterName(project, letter)),
+                   true, noMerge, Text::tr("Add guide curve to \u2018%1\u2019").arg(letterName(project, letter)),
                    parent)
 {
 }
@@ -350,7 +351,7 @@ RemoveGuideCurveCommand::RemoveGuideCurveCommand(Project *project, int letter, i
                        return s;
                    }(),
                    true, noMerge,
-                   tr("Remove guide curve from \u2018%1\u2019").arg(letterName(project, letter)), parent)
+                   Text::tr("Remove guide curve from \u2018%1\u2019").arg(letterName(project, letter)), parent)
 {
 }
 
@@ -373,7 +374,7 @@ SetStageParametersCommand::SetStageParametersCommand(Project *project, const QSt
                                                      const QVariantMap &values, bool commit,
                                                      QUndoCommand *parent)
     : ValueCommand(project, pluginTarget(pluginId), project->stageParameters(pluginId), values, commit,
-                   mergeId(CommandId::StageParameters), tr("Change %1 settings").arg(pluginId), parent),
+                   mergeId(CommandId::StageParameters), Text::tr("Change %1 settings").arg(pluginId), parent),
       m_pluginId(pluginId)
 {
 }
@@ -385,7 +386,7 @@ void SetStageParametersCommand::apply(const QVariantMap &value)
 
 SetCandidateSettingsCommand::SetCandidateSettingsCommand(Project *project, const QStringList &typefaces,
                                                          bool lower, bool upper, QUndoCommand *parent)
-    : QUndoCommand(tr("Change candidate typefaces"), parent), m_project(project),
+    : QUndoCommand(Text::tr("Change candidate typefaces"), parent), m_project(project),
       m_typefaces{project->data().typefaces, typefaces},
       m_lower{project->data().tryLowerCase, lower}, m_upper{project->data().tryUpperCase, upper}
 {
