@@ -16,6 +16,8 @@ set(window_sources
   curve_tool.cpp
   export_dialog.h
   export_dialog.cpp
+  layers_widget.h
+  layers_widget.cpp
   letter_item.h
   letters_widget.h
   letters_widget.cpp
@@ -36,6 +38,8 @@ set(window_sources
   stage_runner.cpp
   stage_settings_widget.h
   stage_settings_widget.cpp
+  style_widget.h
+  style_widget.cpp
 )
 list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 

@@ -385,7 +385,44 @@ QGraphicsItem *CanvasScene::layerItem(Layer layer) const
 
 void CanvasScene::setLayerVisible(Layer layer, bool visible)
 {
+    if (layerItem(layer)->isVisible() == visible)
+        return;
     layerItem(layer)->setVisible(visible);
+    Q_EMIT layerStateChanged(layer);
+}
+
+void CanvasScene::setLayerLocked(Layer layer, bool locked)
+{
+    if (!isLockable(layer) || m_locked[int(layer)] == locked)
+        return;
+    m_locked[int(layer)] = locked;
+    Q_EMIT layerStateChanged(layer);
+}
+
+bool CanvasScene::isLayerLocked(Layer layer) const
+{
+    return m_locked[int(layer)];
+}
+
+QVector<CanvasScene::Layer> CanvasScene::layersTopFirst()
+{
+    return {Layer::Letters, Layer::Guides, Layer::Glyphs, Layer::Subregions, Layer::Constraints,
+            Layer::Strokes, Layer::Container, Layer::Photo};
+}
+
+QString CanvasScene::layerName(Layer layer)
+{
+    switch (layer) {
+    case Layer::Photo: return tr("&Photo");
+    case Layer::Container: return tr("&Container");
+    case Layer::Strokes: return tr("S&trokes");
+    case Layer::Constraints: return tr("C&onstraint Curves");
+    case Layer::Subregions: return tr("&Subregions");
+    case Layer::Glyphs: return tr("&Warped Glyphs");
+    case Layer::Guides: return tr("&Guide Curves");
+    case Layer::Letters: return tr("&Letters");
+    }
+    return {};
 }
 
 bool CanvasScene::isLayerVisible(Layer layer) const

@@ -56,6 +56,9 @@ public:
     void setProject(const model::Project *project);
     const model::Project *project() const { return m_project; }
 
+    /// The layers from bottom to top, as the Layers dock lists them (top first).
+    static QVector<Layer> layersTopFirst();
+
     /// The rectangle of the drawing: the container's (or photo's) pixel rectangle.
     QRectF drawingRect() const { return m_drawingRect; }
 
@@ -66,6 +69,14 @@ public:
     /// Shows or hides a layer.
     void setLayerVisible(Layer layer, bool visible);
     bool isLayerVisible(Layer layer) const;
+    /// Locks a layer: the canvas tools leave what it shows alone (a view setting, not saved in
+    /// the project). Every layer starts unlocked.
+    void setLayerLocked(Layer layer, bool locked);
+    bool isLayerLocked(Layer layer) const;
+    /// A layer's name as the View menu and the Layers dock show it (with a mnemonic).
+    static QString layerName(Layer layer);
+    /// True for the layers a canvas tool edits (all but the photo).
+    static bool isLockable(Layer layer) { return layer != Layer::Photo; }
 
     /// The photo item (its pixmap is null when the project has no photo).
     QGraphicsPixmapItem *photoItem() const { return m_photo; }
@@ -90,6 +101,8 @@ public:
 Q_SIGNALS:
     /// The drawing's rectangle changed (a new photo or container): views may want to fit.
     void drawingRectChanged(const QRectF &rect);
+    /// A layer was shown, hidden, locked or unlocked.
+    void layerStateChanged(callipack::app::CanvasScene::Layer layer);
 
 private:
     void onChanged(model::Project::Parts parts);
@@ -123,6 +136,7 @@ private:
     QRectF m_drawingRect;
     QGraphicsRectItem *m_paper = nullptr;
     QGraphicsItem *m_layers[kLayerCount] = {};
+    bool m_locked[kLayerCount] = {};
     QVector<QGraphicsPathItem *> m_strokes;
     QVector<QGraphicsPathItem *> m_constraints;
     QVector<QGraphicsPathItem *> m_guides;

@@ -87,6 +87,14 @@ bool CurveTool::mousePress(CanvasView *, QMouseEvent *event, const QPointF &scen
 {
     if (event->button() != Qt::LeftButton)
         return false;
+    const CanvasScene::Layer layer = m_mode == Mode::GuideCurve ? CanvasScene::Layer::Guides
+        : (m_mode == Mode::ForcedClusterLasso || m_mode == Mode::ExclusionLasso) ? CanvasScene::Layer::Constraints
+                                                                                 : CanvasScene::Layer::Strokes;
+    if (m_scene->isLayerLocked(layer) || !m_scene->isLayerVisible(layer)) {
+        notify(trCurve("The %1 layer is hidden or locked (Layers dock)")
+                   .arg(CanvasScene::layerName(layer).remove(QLatin1Char('&'))));
+        return true;
+    }
     switch (m_mode) {
     case Mode::ForegroundStroke:
     case Mode::BackgroundStroke:

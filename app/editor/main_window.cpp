@@ -8,11 +8,13 @@
 #include "canvas_view.h"
 #include "curve_tool.h"
 #include "export_dialog.h"
+#include "layers_widget.h"
 #include "letter_item.h"
 #include "move_letter_tool.h"
 #include "plugins_dialog.h"
 #include "stage_jobs.h"
 #include "stage_settings_widget.h"
+#include "style_widget.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/io/container_image.h>
@@ -215,6 +217,7 @@ MainWindow::~MainWindow()
     disconnect(&m_document->project(), nullptr, this, nullptr);
     m_letters->setProject(nullptr, nullptr);
     m_stageSettings->setProject(nullptr, nullptr);
+    m_style->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
     m_nodeTool->clearSelection();
     m_curveTool->cancel(m_canvas);
@@ -279,21 +282,16 @@ void MainWindow::createActions()
     m_actualSizeAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
     connect(m_actualSizeAction, &QAction::triggered, m_canvas, &CanvasView::actualSize);
 
-    const std::pair<CanvasScene::Layer, QString> layers[] = {
-        {CanvasScene::Layer::Photo, tr("&Photo")},
-        {CanvasScene::Layer::Container, tr("&Container")},
-        {CanvasScene::Layer::Strokes, tr("S&trokes")},
-        {CanvasScene::Layer::Subregions, tr("&Subregions")},
-        {CanvasScene::Layer::Glyphs, tr("&Warped Glyphs")},
-        {CanvasScene::Layer::Letters, tr("&Letters")},
-    };
-    for (const auto &[layer, text] : layers) {
-        auto *action = new QAction(text, this);
+    // View › Layers, top first as the Layers dock lists them; both follow the scene.
+    for (const CanvasScene::Layer layer : CanvasScene::layersTopFirst()) {
+        auto *action = new QAction(CanvasScene::layerName(layer), this);
         action->setCheckable(true);
         action->setChecked(m_scene->isLayerVisible(layer));
-        const CanvasScene::Layer l = layer;
-        connect(action, &QAction::toggled, this,
-                [this, l](bool on) { m_scene->setLayerVisible(l, on); });
+        connect(action, &QAction::toggled, this, [this, layer](bool on) { m_scene->setLayerVisible(layer, on); });
+        connect(m_scene, &CanvasScene::layerStateChanged, action, [this, action, layer](CanvasScene::Layer changed) {
+            if (changed == layer)
+                action->setChecked(m_scene->isLayerVisible(layer));
+        });
         m_layerActions.append(action);
     }
 
@@ -314,7 +312,7 @@ void MainWindow::createActions()
         action->setCheckable(checkable);
         return action;
     };
-    m_exportAction = makeAction(tr("6 &Export…"), "exportAction", QKeySequence(Qt::CTRL | Qt::Key_E),
+    m_exportAction = makeAction(tr("&Export…"), "exportAction", QKeySequence(Qt::CTRL | Qt::Key_E),
                                 tr("Export the drawing as SVG, PDF, PostScript, EPS or PNG"),
                                 tr("Export the drawing (Ctrl+E)"));
     connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportDrawing);
@@ -363,11 +361,19 @@ void MainWindow::createActions()
         model::Project &project = m_document->project();
         if (project.constraints().isEmpty())
             return;
-        auto *macro = new QUndoCommand(tr("Clear %n constraint curve(s)", nullptr, int(project.constraints().size())));
+        const int count = int(project.constraints().size());
+        auto *macro = new QUndoCommand(count == 1 ? tr("Clear 1 constraint curve")
+                                                  : tr("Clear %1 constraint curves").arg(count));
         for (int i = int(project.constraints().size()) - 1; i >= 0; --i)
             new commands::RemoveConstraintCommand(&project, i, macro);
         m_document->undoStack().push(macro);
     });
+    // The workflow toolbar shows short names (iconText); menus show the full ones.
+    m_moveToolAction->setIconText(tr("Move"));
+    m_clusterLassoAction->setIconText(tr("Cluster"));
+    m_exclusionLassoAction->setIconText(tr("Exclude"));
+    m_nodeAction->setIconText(tr("Nodes"));
+    m_guideCurveAction->setIconText(tr("Guide"));
     auto *tools = new QActionGroup(this);
     for (QAction *a : {m_moveToolAction, m_objectBrushAction, m_backgroundBrushAction, m_nodeAction,
                        m_clusterLassoAction, m_exclusionLassoAction, m_guideCurveAction})
@@ -452,14 +458,28 @@ void MainWindow::createDocks()
     connect(m_letters, &LettersWidget::failed, this,
             [this](const QString &message) { reportError(tr("Cannot Use This Candidate"), message); });
     m_lettersDock->setWidget(m_letters);
+    m_styleDock = new QDockWidget(tr("Style"), this);
+    m_styleDock->setObjectName(QStringLiteral("styleDock"));
+    m_style = new StyleWidget(*m_registry, m_styleDock);
+    m_style->setProject(&m_document->project(), &m_document->undoStack());
+    m_styleDock->setWidget(m_style);
+    connect(m_scene, &QGraphicsScene::selectionChanged, this, [this] { m_style->setSelection(selectedLetters()); });
+    m_layersDock = new QDockWidget(tr("Layers"), this);
+    m_layersDock->setObjectName(QStringLiteral("layersDock"));
+    m_layers = new LayersWidget(m_scene, m_layersDock);
+    m_layersDock->setWidget(m_layers);
 
+    // Left: the word. Right: the stage and style settings above, history and layers below.
     addDockWidget(Qt::LeftDockWidgetArea, m_lettersDock);
-    resizeDocks({m_lettersDock}, {300}, Qt::Horizontal);
     addDockWidget(Qt::RightDockWidgetArea, m_stageSettingsDock);
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_stageSettingsDock, m_historyDock, Qt::Vertical);
-    resizeDocks({m_stageSettingsDock, m_historyDock}, {560, 200}, Qt::Vertical);
-    resizeDocks({m_stageSettingsDock}, {330}, Qt::Horizontal);
+    tabifyDockWidget(m_stageSettingsDock, m_styleDock);
+    tabifyDockWidget(m_historyDock, m_layersDock);
+    m_stageSettingsDock->raise();
+    m_historyDock->raise();
+    resizeDocks({m_stageSettingsDock, m_historyDock}, {540, 220}, Qt::Vertical);
+    resizeDocks({m_lettersDock, m_stageSettingsDock}, {300, 330}, Qt::Horizontal);
 }
 
 void MainWindow::createMenus()
@@ -488,7 +508,10 @@ void MainWindow::createMenus()
     edit->addAction(m_moveToolAction);
     edit->addAction(m_objectBrushAction);
     edit->addAction(m_backgroundBrushAction);
+    edit->addAction(m_clusterLassoAction);
+    edit->addAction(m_exclusionLassoAction);
     edit->addAction(m_nodeAction);
+    edit->addAction(m_guideCurveAction);
 
     QToolBar *toolBar = addToolBar(tr("Main Toolbar"));
     toolBar->setObjectName(QStringLiteral("mainToolBar"));
@@ -509,6 +532,15 @@ void MainWindow::createMenus()
     QAction *settingsToggle = m_stageSettingsDock->toggleViewAction();
     settingsToggle->setText(tr("&Stage Settings"));
     view->addAction(settingsToggle);
+    QAction *lettersToggle = m_lettersDock->toggleViewAction();
+    lettersToggle->setText(tr("&Word && Letters"));
+    view->addAction(lettersToggle);
+    QAction *styleToggle = m_styleDock->toggleViewAction();
+    styleToggle->setText(tr("St&yle"));
+    view->addAction(styleToggle);
+    QAction *layersToggle = m_layersDock->toggleViewAction();
+    layersToggle->setText(tr("Layers &Dock"));
+    view->addAction(layersToggle);
     QAction *toolBarToggle = toolBar->toggleViewAction();
     toolBarToggle->setText(tr("&Toolbar"));
     view->addAction(toolBarToggle);
@@ -1050,6 +1082,7 @@ void MainWindow::createWorkflowToolBar()
     bar->addWidget(m_blurSigma);
     bar->addWidget(m_threshold);
     connect(&m_document->project(), &model::Project::changed, this, [this] { updateContainerControls(); });
+    connect(m_scene, &CanvasScene::layerStateChanged, this, [this] { updateContainerControls(); });
     updateContainerControls();
     bar = workflow;
     stepLabel(tr("2 Letters"), "lettersStepLabel");
@@ -1260,6 +1293,10 @@ bool MainWindow::segment()
     const QString title = tr("Cannot Segment");
     if (m_runner->isRunning())
         return false;
+    if (m_scene->isLayerLocked(CanvasScene::Layer::Container)) {
+        statusBar()->showMessage(tr("The Container layer is locked (Layers dock)"), kStatusMessageTimeout);
+        return false;
+    }
     const QString id = m_segmenterCombo->currentData().toString();
     const stages::Segmenter *segmenter = m_registry->segmenter(id);
     if (!segmenter) {
@@ -1321,11 +1358,13 @@ void MainWindow::updateContainerControls()
     const QSignalBlocker a(m_blurSigma), b(m_threshold);
     m_blurSigma->setValue(project.containerSettings().blurSigma);
     m_threshold->setValue(project.containerSettings().threshold);
+    // A locked container layer keeps its container: no re-segmentation, no σ or threshold.
+    const bool unlocked = !m_scene->isLayerLocked(CanvasScene::Layer::Container);
     const bool hasMask = !project.objectMask().isNull();
-    m_blurSigma->setEnabled(hasMask);
-    m_threshold->setEnabled(hasMask);
+    m_blurSigma->setEnabled(hasMask && unlocked);
+    m_threshold->setEnabled(hasMask && unlocked);
     m_segmentAction->setEnabled(!project.sourceImage().isNull() && m_segmenterCombo->count() > 0
-                                && !m_runner->isRunning());
+                                && !m_runner->isRunning() && unlocked);
 }
 
 std::optional<stages::MatchSettings> MainWindow::matchSettings(QString *error) const

@@ -40,6 +40,8 @@ class NodeEditTool;
 class CurveTool;
 class LettersWidget;
 class StageSettingsWidget;
+class StyleWidget;
+class LayersWidget;
 
 /// The editor's main window: one document, its canvas, the history dock, menus and status bar.
 /// Every path that would drop unsaved changes (New, Open, closing) asks first; file errors are
@@ -78,6 +80,10 @@ public:
     LettersWidget *letters() const { return m_letters; }
     /// The "Stage settings" form (objectName "stageSettings") in the dock "stageSettingsDock".
     StageSettingsWidget *stageSettings() const { return m_stageSettings; }
+    /// The "Style" dock's contents (objectName "style", dock "styleDock").
+    StyleWidget *styleWidget() const { return m_style; }
+    /// The "Layers" dock's contents (objectName "layers", dock "layersDock").
+    LayersWidget *layers() const { return m_layers; }
     /// Runs the workflow's stages off the GUI thread, one at a time.
     StageRunner *stageRunner() const { return m_runner; }
     /// True while a stage runs (the stage actions are disabled meanwhile).
@@ -240,6 +246,10 @@ private:
     QDockWidget *m_lettersDock = nullptr;
     LettersWidget *m_letters = nullptr;
     StageSettingsWidget *m_stageSettings = nullptr;
+    QDockWidget *m_styleDock = nullptr;
+    StyleWidget *m_style = nullptr;
+    QDockWidget *m_layersDock = nullptr;
+    LayersWidget *m_layers = nullptr;
     StageRunner *m_runner = nullptr;
     QProgressBar *m_stageProgress = nullptr;
     QToolButton *m_stageCancelButton = nullptr;

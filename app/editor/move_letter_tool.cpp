@@ -33,7 +33,8 @@ bool MoveLetterTool::wheel(CanvasView *, QWheelEvent *event, const QPointF &scen
     const QPoint angle = event->angleDelta();
     const int delta = angle.y() != 0 ? angle.y() : angle.x(); // Shift may turn it horizontal
     const int letter = m_scene->letterAt(scenePos);
-    if (delta == 0 || m_letter >= 0 || letter < 0 || letter >= m_project->letters().size())
+    if (delta == 0 || m_letter >= 0 || letter < 0 || letter >= m_project->letters().size()
+        || m_scene->isLayerLocked(CanvasScene::Layer::Letters))
         return false;
     const WheelKind kind = (event->modifiers() & Qt::ShiftModifier) ? WheelKind::Rotate : WheelKind::Scale;
     if (kind != m_wheelKind || letter != m_wheelLetter)
@@ -107,7 +108,9 @@ bool MoveLetterTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPoin
     }
     if (!m_dragging) {
         const QPoint travel = event->position().toPoint() - m_pressViewPos;
-        if (travel.manhattanLength() < QApplication::startDragDistance())
+        // A locked letters layer still lets a click select (Warp & match works on the selection).
+        if (travel.manhattanLength() < QApplication::startDragDistance()
+            || m_scene->isLayerLocked(CanvasScene::Layer::Letters))
             return true;
         m_dragging = true;
     }

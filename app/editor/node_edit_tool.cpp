@@ -179,6 +179,15 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
             best = i;
         }
     }
+    const bool glyphsLocked = m_scene->isLayerLocked(CanvasScene::Layer::Glyphs);
+    const bool subregionsLocked = m_scene->isLayerLocked(CanvasScene::Layer::Subregions);
+    if (best >= 0 && ((m_target == Target::Glyph && glyphsLocked)
+                      || (m_target == Target::Subregion && subregionsLocked))) {
+        if (m_status)
+            m_status(m_target == Target::Glyph ? tr("The Warped Glyphs layer is locked (Layers dock)")
+                                               : tr("The Subregions layer is locked (Layers dock)"));
+        return true;
+    }
     if (best >= 0) {
         m_dragElement = best;
         m_dragStart = modelPath();
@@ -187,13 +196,13 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     }
     // Otherwise select what is under the cursor: a glyph first, then a subregion.
     const auto &glyphs = m_scene->glyphItems();
-    for (int i = int(glyphs.size()) - 1; i >= 0; --i)
+    for (int i = int(glyphs.size()) - 1; !glyphsLocked && i >= 0; --i)
         if (glyphs[i]->isVisible() && glyphs[i]->path().contains(scenePos)) {
             select(Target::Glyph, i);
             return true;
         }
     const auto &regions = m_scene->subregionItems();
-    for (int i = int(regions.size()) - 1; i >= 0; --i)
+    for (int i = int(regions.size()) - 1; !subregionsLocked && i >= 0; --i)
         if (regions[i]->isVisible() && regions[i]->path().contains(scenePos)) {
             select(Target::Subregion, i);
             return true;

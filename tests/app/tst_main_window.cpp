@@ -7,8 +7,11 @@
 #include "letter_item.h"
 #include "letters_widget.h"
 #include "main_window.h"
+#include "layers_widget.h"
 #include "node_edit_tool.h"
+#include "parameter_form.h"
 #include "plugins_dialog.h"
+#include "style_widget.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/io/project_file.h>
@@ -16,6 +19,10 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPainter>
+#include <QStyleOptionGraphicsItem>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFile>
@@ -193,6 +200,9 @@ private Q_SLOTS:
     void newFromBadImageIsReportedAndKeepsTheDocument();
     void recentFilesRevertAndDrops();
     void autosaveIsOfferedAfterACrash();
+    void lassosAndGuideCurvesAreOneEntryEach();
+    void styleDockStylesTheSelectionOrAll();
+    void layersDockHidesAndLocks();
 };
 
 void TestMainWindow::initTestCase()
@@ -1252,6 +1262,246 @@ void TestMainWindow::autosaveIsOfferedAfterACrash()
     u.window.offerRecovery();
     QVERIFY(!QFile::exists(autosave));
     QVERIFY(u.project().letters().isEmpty());
+}
+
+namespace {
+// Draws a free-hand curve through scene points with the real view's mouse events.
+void drawScene(CanvasView *view, const QVector<QPointF> &points)
+{
+    const QPoint first = view->mapFromScene(points.first());
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, first);
+    for (int i = 1; i < points.size(); ++i) {
+        const QPoint p = view->mapFromScene(points[i]);
+        QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view->viewport(), &move);
+    }
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(points.last()));
+}
+
+// A closed loop of `n` points round a centre.
+QVector<QPointF> loop(const QPointF &centre, double radius, int n = 24)
+{
+    QVector<QPointF> points;
+    for (int i = 0; i <= n; ++i) {
+        const double a = 2 * M_PI * i / n;
+        points.append(centre + radius * QPointF(std::cos(a), std::sin(a)));
+    }
+    return points;
+}
+
+// The glyph layer as the canvas paints it over a scene rectangle (the letters layer, which
+// shows the selection, left out).
+QImage renderScene(CanvasScene *scene, const QRectF &rect)
+{
+    QImage image(200, 200, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.setWindow(rect.toAlignedRect());
+    QStyleOptionGraphicsItem option;
+    for (QGraphicsPathItem *item : scene->glyphItems())
+        item->paint(&painter, &option, nullptr);
+    return image;
+}
+} // namespace
+
+void TestMainWindow::lassosAndGuideCurvesAreOneEntryEach()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    const callipack::model::ProjectData start = t.project().data();
+    CanvasView *view = t.window.canvas();
+    const QPointF centre = t.window.scene()->drawingRect().center();
+
+    // A forced cluster and an exclusion: one history entry each, drawn on the canvas.
+    t.window.findChild<QAction *>(QStringLiteral("clusterLassoAction"))->trigger();
+    drawScene(view, loop(centre, 40));
+    QCOMPARE(t.stack().count(), 1);
+    QCOMPARE(t.stack().text(0), QStringLiteral("Add forced cluster"));
+    QCOMPARE(t.project().constraints().size(), 1);
+    QCOMPARE(t.project().constraints()[0].kind, callipack::model::ConstraintCurve::Kind::ForcedCluster);
+    QVERIFY(t.project().constraints()[0].polygon.boundingRect().width() > 70);
+    t.window.findChild<QAction *>(QStringLiteral("exclusionLassoAction"))->trigger();
+    drawScene(view, loop(centre + QPointF(0, 120), 25));
+    QCOMPARE(t.stack().count(), 2);
+    QCOMPARE(t.project().constraints()[1].kind, callipack::model::ConstraintCurve::Kind::Exclusion);
+    QCOMPARE(t.window.scene()->constraintItems().size(), 2);
+    // A click encloses nothing: no entry.
+    drawScene(view, {centre, centre});
+    QCOMPARE(t.stack().count(), 2);
+
+    // A guide curve starts on a glyph's subregion and belongs to its letter.
+    const callipack::model::Subregion region = t.project().subregions().first();
+    const QRectF box = region.path.boundingRect();
+    QPointF a, b;
+    for (int i = 0; i < 50 && a.isNull(); ++i) {
+        const QPointF p = box.topLeft() + QPointF(box.width() * (i + 0.5) / 50, box.height() / 2);
+        if (region.path.contains(p))
+            a = p;
+    }
+    QVERIFY(!a.isNull());
+    b = a + QPointF(box.width() / 3, box.height() / 6);
+    t.window.findChild<QAction *>(QStringLiteral("guideCurveAction"))->trigger();
+    drawScene(view, {a, (a + b) / 2, b});
+    QCOMPARE(t.stack().count(), 3);
+    QVERIFY(t.stack().text(2).startsWith(QStringLiteral("Add guide curve to")));
+    QCOMPARE(t.project().letters()[region.letter].style.guideCurves.size(), 1);
+    QCOMPARE(t.window.scene()->guideItems().size(), 1);
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-3-constraints.png"));
+    // Off every letter: nothing, and the status bar says why.
+    drawScene(view, {QPointF(-50, -50), QPointF(-20, -40)});
+    QCOMPARE(t.stack().count(), 3);
+
+    // Subdivision takes the constraints: the exclusion's pixels are in no subregion.
+    QVERIFY(t.window.subdivideStep());
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.first().first().toBool(), true);
+    const QPointF excluded = centre + QPointF(0, 120);
+    if (t.project().container().pixelColor(excluded.toPoint()).black() > 128) // inside the container
+        for (const auto &r : t.project().subregions())
+            QVERIFY2(!r.path.contains(excluded), "an excluded pixel is in a subregion");
+
+    // Stages › Clear Constraint Curves is one entry; undoing everything gives the sample back.
+    t.window.findChild<QAction *>(QStringLiteral("clearConstraintsAction"))->trigger();
+    QVERIFY(t.project().constraints().isEmpty());
+    while (t.stack().canUndo())
+        t.stack().undo();
+    QVERIFY(t.project().data() == start);
+    QVERIFY(t.window.scene()->constraintItems().isEmpty());
+    QVERIFY(t.window.scene()->guideItems().isEmpty());
+}
+
+void TestMainWindow::styleDockStylesTheSelectionOrAll()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    const callipack::model::ProjectData start = t.project().data();
+    callipack::app::StyleWidget *style = t.window.styleWidget();
+    QVERIFY(style);
+    QCOMPARE(style->targets().size(), t.project().letters().size()); // nothing selected: all
+
+    // Select one letter on the canvas: the dock edits only it.
+    const int letter = t.project().glyphs().first().letter;
+    t.window.scene()->letterItems()[letter]->setSelected(true);
+    QCOMPARE(style->targets(), QVector<int>{letter});
+    QVERIFY(style->findChild<QLabel *>(QStringLiteral("styleTargets"))->text().startsWith(QStringLiteral("Selected")));
+
+    const QRectF where = t.project().glyphs().first().outline.boundingRect().adjusted(-4, -4, 4, 4);
+    const QRectF elsewhere = t.project().glyphs().last().outline.boundingRect().adjusted(-4, -4, 4, 4);
+    const QImage solid = renderScene(t.window.scene(), where);
+    const QImage otherBefore = renderScene(t.window.scene(), elsewhere);
+
+    // Choose "Rough outline" with the keyboard in the dock's combo.
+    auto *combo = style->findChild<QComboBox *>(QStringLiteral("styleCombo"));
+    QVERIFY(combo);
+    const int rough = combo->findData(QStringLiteral("style-rough"));
+    QVERIFY(rough >= 0);
+    combo->setFocus();
+    while (combo->currentIndex() != rough)
+        QTest::keyClick(combo, combo->currentIndex() < rough ? Qt::Key_Down : Qt::Key_Up);
+    QCOMPARE(t.project().letters()[letter].style.styleId, QStringLiteral("style-rough"));
+    for (int i = 0; i < t.project().letters().size(); ++i)
+        if (i != letter)
+            QCOMPARE(t.project().letters()[i].style, start.letters[i].style);
+    QVERIFY(t.stack().text(t.stack().count() - 1).contains(QStringLiteral("Rough outline")));
+    // The canvas draws it through the plugin: that glyph looks different, the others do not.
+    QVERIFY(renderScene(t.window.scene(), where) != solid);
+    QCOMPARE(renderScene(t.window.scene(), elsewhere), otherBefore);
+
+    // A parameter of the letter: arrow steps merge into one entry, closed by editingFinished.
+    const int entries = t.stack().count();
+    auto *amplitude = qobject_cast<QDoubleSpinBox *>(style->form()->editor(QStringLiteral("amplitude")));
+    QVERIFY(amplitude);
+    const double before = amplitude->value();
+    amplitude->setFocus();
+    QTest::keyClick(amplitude, Qt::Key_Up);
+    QTest::keyClick(amplitude, Qt::Key_Up);
+    QMetaObject::invokeMethod(amplitude, "editingFinished");
+    QCOMPARE(t.stack().count(), entries + 1);
+    QVERIFY(t.project().letters()[letter].style.parameters.value(QStringLiteral("amplitude")).toDouble() > before);
+
+    // No selection: the style goes to every letter at once, one entry.
+    t.window.scene()->clearSelection();
+    QCOMPARE(style->targets().size(), t.project().letters().size());
+    QVERIFY(style->setStyle(QStringLiteral("style-streamlines")));
+    QCOMPARE(t.stack().count(), entries + 2);
+    for (const auto &l : t.project().letters())
+        QCOMPARE(l.style.styleId, QStringLiteral("style-streamlines"));
+    QVERIFY(renderScene(t.window.scene(), elsewhere) != otherBefore);
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // the user guide's picture
+        t.window.findChild<QDockWidget *>(QStringLiteral("styleDock"))->raise();
+        QTest::qWait(50); // the form's new editors show from the event loop
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-6-style.png"));
+    }
+
+    while (t.stack().canUndo())
+        t.stack().undo();
+    QVERIFY(t.project().data() == start);
+    QCOMPARE(renderScene(t.window.scene(), where), solid);
+}
+
+void TestMainWindow::layersDockHidesAndLocks()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    using Layer = CanvasScene::Layer;
+    CanvasScene *scene = t.window.scene();
+    callipack::app::LayersWidget *layers = t.window.layers();
+    QVERIFY(layers);
+
+    // Visibility: the dock's check box, the scene and View › Layers agree.
+    QTreeWidgetItem *subregions = layers->item(Layer::Subregions);
+    QVERIFY(subregions);
+    QCOMPARE(subregions->checkState(0), Qt::Checked);
+    subregions->setCheckState(0, Qt::Unchecked);
+    QVERIFY(!scene->isLayerVisible(Layer::Subregions));
+    QAction *menuItem = nullptr;
+    for (QAction *a : t.window.findChildren<QAction *>())
+        if (a->text() == CanvasScene::layerName(Layer::Subregions) && a->isCheckable())
+            menuItem = a;
+    QVERIFY(menuItem);
+    QVERIFY(!menuItem->isChecked());
+    menuItem->trigger();
+    QVERIFY(scene->isLayerVisible(Layer::Subregions));
+    QCOMPARE(subregions->checkState(0), Qt::Checked);
+    QVERIFY(layers->item(Layer::Photo)->data(1, Qt::CheckStateRole).isNull()); // not lockable
+
+    // A locked letters layer: a drag moves nothing (a click still selects).
+    layers->item(Layer::Letters)->setCheckState(1, Qt::Checked);
+    QVERIFY(scene->isLayerLocked(Layer::Letters));
+    QPoint grab;
+    const int letter = grabbableLetter(t.window, QPoint(40, 25), &grab);
+    QVERIFY(letter >= 0);
+    const QPointF seed = t.project().letters()[letter].seed.position;
+    dragOnViewport(t.window.canvas()->viewport(), grab, QPoint(40, 25), 5);
+    QCOMPARE(t.project().letters()[letter].seed.position, seed);
+    QCOMPARE(t.stack().count(), 0);
+
+    // A locked subregions layer: the node tool does not pick a subregion.
+    layers->item(Layer::Subregions)->setCheckState(1, Qt::Checked);
+    layers->item(Layer::Glyphs)->setCheckState(1, Qt::Checked);
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    const QPainterPath region = t.project().subregions().first().path;
+    QPointF inside = region.boundingRect().center();
+    for (int i = 0; i < 400 && !region.contains(inside); ++i)
+        inside = region.boundingRect().topLeft()
+            + QPointF(region.boundingRect().width() * ((i % 20) + 0.5) / 20, region.boundingRect().height() * ((i / 20) + 0.5) / 20);
+    QTest::mouseClick(t.window.canvas()->viewport(), Qt::LeftButton, {}, t.window.canvas()->mapFromScene(inside));
+    QCOMPARE(t.window.nodeTool()->selectedTarget(), callipack::app::NodeEditTool::Target::None);
+    // Unlocked again, the same click selects.
+    layers->item(Layer::Subregions)->setCheckState(1, Qt::Unchecked);
+    layers->item(Layer::Glyphs)->setCheckState(1, Qt::Unchecked);
+    QTest::mouseClick(t.window.canvas()->viewport(), Qt::LeftButton, {}, t.window.canvas()->mapFromScene(inside));
+    QVERIFY(t.window.nodeTool()->selectedTarget() != callipack::app::NodeEditTool::Target::None);
+
+    // A locked container layer refuses re-segmentation.
+    layers->item(Layer::Container)->setCheckState(1, Qt::Checked);
+    QVERIFY(!t.window.findChild<QAction *>(QStringLiteral("segmentAction"))->isEnabled());
 }
 
 QTEST_MAIN(TestMainWindow)

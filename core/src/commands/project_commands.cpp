@@ -323,6 +323,38 @@ void SetStyleParameterCommand::apply(const model::GlyphStyle &value)
     m_project->setStyle(m_target, value);
 }
 
+SetLetterStylesCommand::SetLetterStylesCommand(Project *project, const QMap<int, model::GlyphStyle> &styles,
+                                               const QString &text, const QString &gestureKey, bool commit,
+                                               QUndoCommand *parent)
+    : ValueCommand(project, 0,
+                   [&] {
+                       QMap<int, model::GlyphStyle> before;
+                       for (auto it = styles.constBegin(); it != styles.constEnd(); ++it)
+                           before.insert(it.key(), styleOf(project, it.key()));
+                       return before;
+                   }(),
+                   styles, commit, gestureKey.isEmpty() ? noMerge : mergeId(CommandId::LetterStyles), text,
+                   parent),
+      m_gestureKey(gestureKey)
+{
+}
+
+bool SetLetterStylesCommand::mergeWith(const QUndoCommand *other)
+{
+    if (other->id() != id())
+        return false;
+    const auto *next = static_cast<const SetLetterStylesCommand *>(other);
+    if (next->m_gestureKey != m_gestureKey || next->before().keys() != before().keys())
+        return false;
+    return ValueCommand::mergeWith(other);
+}
+
+void SetLetterStylesCommand::apply(const QMap<int, model::GlyphStyle> &value)
+{
+    for (auto it = value.constBegin(); it != value.constEnd(); ++it)
+        m_project->setStyle(it.key(), it.value());
+}
+
 AddGuideCurveCommand::AddGuideCurveCommand(Project *project, int letter, const QPolygonF &curve,
                                            QUndoCommand *parent)
     : ValueCommand(project, letter, styleOf(project, letter),

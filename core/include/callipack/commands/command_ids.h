@@ -14,6 +14,7 @@ enum class CommandId : int {
     EditGlyphOutline,
     StyleParameter,
     StageParameters,
+    LetterStyles,
 };
 
 } // namespace callipack::commands

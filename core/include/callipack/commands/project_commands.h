@@ -186,6 +186,24 @@ protected:
     void apply(const model::GlyphStyle &value) override;
 };
 
+/// Sets the styles of several letters at once (the Style dock on a selection, or on every
+/// letter): one history entry. Edits of the same `gestureKey` (e.g. one parameter being dragged)
+/// on the same letters merge until a command with `commit = true` ends the gesture.
+class CALLIPACK_CORE_EXPORT SetLetterStylesCommand : public ValueCommand<QMap<int, model::GlyphStyle>>
+{
+public:
+    SetLetterStylesCommand(model::Project *project, const QMap<int, model::GlyphStyle> &styles,
+                           const QString &text, const QString &gestureKey = {}, bool commit = true,
+                           QUndoCommand *parent = nullptr);
+    bool mergeWith(const QUndoCommand *other) override;
+
+protected:
+    void apply(const QMap<int, model::GlyphStyle> &value) override;
+
+private:
+    QString m_gestureKey;
+};
+
 /// Adds a stroke-direction guide curve to a letter's glyph (§4).
 class CALLIPACK_CORE_EXPORT AddGuideCurveCommand : public ValueCommand<model::GlyphStyle>
 {
