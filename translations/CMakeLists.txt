@@ -53,3 +53,13 @@ qt_add_translations(callipack-translations
   QM_FILES_OUTPUT_VARIABLE callipack_qm_files)
 
 install(FILES ${callipack_qm_files} DESTINATION "${CALLIPACK_TRANSLATIONS_SUBDIR}")
+
+# For the translation_catalogue_current test (tests/app): lupdate and its inputs, so that the
+# test can run lupdate into a scratch copy and see whether the sources have strings the .ts lacks.
+list(TRANSFORM callipack_ts_files PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE ts_paths)
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/catalogue_check.cmake" CONTENT
+"set(LUPDATE \"$<TARGET_FILE:Qt6::lupdate>\")
+set(TS_FILES \"${ts_paths}\")
+set(SOURCES \"${callipack_tr_sources}\")
+set(INCLUDE_DIRECTORIES \"${callipack_tr_includes}\")
+")

@@ -46,3 +46,29 @@ add_test(NAME sdk_example_plugin
           -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/sdk-example
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sdk.cmake)
 set_tests_properties(sdk_example_plugin PROPERTIES LABELS "app;install;sdk" TIMEOUT 300)
+
+# The German translation (translations/README.md): the built callipack_de.qm through core's
+# loader, the .ts complete and consistent, the editor window in German; the loader again under a
+# German and a C system locale; and lupdate finding no string the .ts lacks.
+if(TARGET callipack AND TARGET callipack-translations)
+  get_target_property(tr_window_sources callipack CALLIPACK_WINDOW_SOURCES)
+  get_target_property(tr_window_include callipack CALLIPACK_WINDOW_INCLUDE_DIR)
+  callipack_add_test(tst_translation
+    SOURCES tst_translation.cpp ${tr_window_sources}
+    LIBRARIES Qt6::Widgets
+    LABELS app gui i18n)
+  target_include_directories(tst_translation PRIVATE ${tr_window_include})
+  add_dependencies(tst_translation callipack-translations)
+  foreach(tr_case IN ITEMS "de;LANG=de_DE.UTF-8;LANGUAGE=de" "en;LANG=C;LANGUAGE=")
+    list(POP_FRONT tr_case tr_expect)
+    string(REPLACE "en" "c" tr_suffix "${tr_expect}")
+    add_test(NAME tst_translation_system_${tr_suffix} COMMAND tst_translation systemLocale)
+    set_tests_properties(tst_translation_system_${tr_suffix} PROPERTIES LABELS "app;i18n" TIMEOUT 60
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;CALLIPACK_PLUGIN_PATH=;LC_ALL=;LC_MESSAGES=;${tr_case};CALLIPACK_TEST_EXPECT_LANGUAGE=${tr_expect}")
+  endforeach()
+  add_test(NAME translation_catalogue_current
+    COMMAND ${CMAKE_COMMAND} -DCONFIG=${PROJECT_BINARY_DIR}/translations/catalogue_check.cmake
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/translation-check
+            -P ${PROJECT_SOURCE_DIR}/translations/check_catalogue.cmake)
+  set_tests_properties(translation_catalogue_current PROPERTIES LABELS "app;i18n" TIMEOUT 120)
+endif()
