@@ -32,6 +32,8 @@ set(window_sources
   parameter_form.cpp
   plugins_dialog.h
   plugins_dialog.cpp
+  preferences_dialog.h
+  preferences_dialog.cpp
   stage_jobs.h
   stage_jobs.cpp
   stage_runner.h

@@ -12,6 +12,7 @@
 #include "letter_item.h"
 #include "move_letter_tool.h"
 #include "plugins_dialog.h"
+#include "preferences_dialog.h"
 #include "stage_jobs.h"
 #include "stage_settings_widget.h"
 #include "style_widget.h"
@@ -136,6 +137,8 @@ MainWindow::MainWindow(QWidget *parent)
 {
     setObjectName(QStringLiteral("mainWindow"));
     m_registry->discover();
+    // The first document starts like every New: with the preferred typefaces and weights.
+    m_document->clear(newProjectTemplate());
 
     m_scene = new CanvasScene(m_glyphs.get(), this);
     m_scene->setObjectName(QStringLiteral("canvasScene"));
@@ -435,6 +438,91 @@ void MainWindow::createActions()
 
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
     connect(m_aboutPluginsAction, &QAction::triggered, this, &MainWindow::showAboutPlugins);
+
+    m_preferencesAction = new QAction(tr("Pre&ferences…"), this);
+    m_preferencesAction->setObjectName(QStringLiteral("preferencesAction"));
+    m_preferencesAction->setMenuRole(QAction::PreferencesRole);
+    m_preferencesAction->setShortcut(QKeySequence::keyBindings(QKeySequence::Preferences).isEmpty()
+                                         ? QKeySequence(Qt::CTRL | Qt::Key_Comma)
+                                         : QKeySequence(QKeySequence::Preferences));
+    m_preferencesAction->setStatusTip(tr("Typefaces and matching weights for new projects, autosave"));
+    connect(m_preferencesAction, &QAction::triggered, this, &MainWindow::showPreferences);
+    m_candidatesAction = makeAction(tr("&Typefaces && Cases…"), "candidatesAction", {},
+                                    tr("The typefaces and cases this project's letters are matched with"), {});
+    connect(m_candidatesAction, &QAction::triggered, this, &MainWindow::editCandidates);
+}
+
+QString MainWindow::typefaceProblem(const QString &typeface) const
+{
+    QString error;
+    return m_glyphs->fontFile(typeface, &error) ? QString() : error;
+}
+
+model::ProjectData MainWindow::newProjectTemplate() const
+{
+    const Preferences preferences = Preferences::load(*m_registry);
+    model::ProjectData data;
+    QStringList usable;
+    for (const QString &t : preferences.typefaces)
+        if (typefaceProblem(t).isEmpty())
+            usable.append(t);
+    if (!usable.isEmpty())
+        data.typefaces = usable;
+    data.tryLowerCase = preferences.tryLowerCase;
+    data.tryUpperCase = preferences.tryUpperCase;
+    // Only weights that differ from the matcher's defaults are project settings.
+    if (const plugins::PluginInfo *info = m_registry->info(kMatcherId)) {
+        QVariantMap weights;
+        const std::pair<const char *, double> values[] = {
+            {"alpha", preferences.alpha}, {"beta", preferences.beta}, {"gamma", preferences.gamma}};
+        for (const auto &[name, value] : values)
+            if (const stages::ParameterSpec *spec = info->parameters.find(QLatin1String(name)))
+                if (std::abs(spec->defaultValue.toDouble() - value) > 1e-12)
+                    weights.insert(QLatin1String(name), value);
+        if (!weights.isEmpty())
+            data.stageParameters.insert(kMatcherId, weights);
+    }
+    return data;
+}
+
+void MainWindow::applyPreferences(const Preferences &preferences)
+{
+    preferences.save();
+    setAutosaveInterval(preferences.autosaveSeconds);
+}
+
+void MainWindow::showPreferences()
+{
+    PreferencesDialog dialog(Preferences::load(*m_registry), *m_registry,
+                             [this](const QString &t) { return typefaceProblem(t); }, this);
+    if (dialog.exec() == QDialog::Accepted)
+        applyPreferences(dialog.preferences());
+}
+
+bool MainWindow::setCandidates(const QStringList &typefaces, bool lower, bool upper)
+{
+    const model::Project &project = m_document->project();
+    if (typefaces.isEmpty() || (!lower && !upper))
+        return false;
+    for (const QString &t : typefaces)
+        if (const QString problem = typefaceProblem(t); !problem.isEmpty()) {
+            reportError(tr("Cannot Use This Typeface"), tr("“%1”: %2").arg(t, problem));
+            return false;
+        }
+    if (typefaces == project.typefaces() && lower == project.data().tryLowerCase && upper == project.data().tryUpperCase)
+        return false;
+    m_document->undoStack().push(
+        new commands::SetCandidateSettingsCommand(&m_document->project(), typefaces, lower, upper));
+    return true;
+}
+
+void MainWindow::editCandidates()
+{
+    const model::Project &project = m_document->project();
+    CandidatesDialog dialog(project.typefaces(), project.data().tryLowerCase, project.data().tryUpperCase,
+                            [this](const QString &t) { return typefaceProblem(t); }, this);
+    if (dialog.exec() == QDialog::Accepted)
+        setCandidates(dialog.typefaces(), dialog.tryLowerCase(), dialog.tryUpperCase());
 }
 
 void MainWindow::createDocks()
@@ -556,6 +644,8 @@ void MainWindow::createMenus()
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(m_aboutAction);
     help->addAction(m_aboutPluginsAction);
+    edit->addSeparator();
+    edit->addAction(m_preferencesAction);
 }
 
 void MainWindow::createStatusBar()
@@ -645,7 +735,7 @@ bool MainWindow::newFile()
 {
     if (!maybeSave())
         return false;
-    m_document->clear();
+    m_document->clear(newProjectTemplate());
     removeAutosave();
     m_historyView->setEmptyLabel(tr("<New document>"));
     updateTitle();
@@ -1126,6 +1216,7 @@ void MainWindow::createWorkflowToolBar()
     stages->addAction(m_runAction);
     stages->addSeparator();
     stages->addAction(m_matchAction);
+    stages->addAction(m_candidatesAction);
     // Keep Help last.
     menuBar()->insertMenu(menuBar()->actions().at(menuBar()->actions().size() - 2), stages);
 }
@@ -1331,7 +1422,7 @@ bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
             return false;
         }
     }
-    m_document->clear();
+    m_document->clear(newProjectTemplate());
     removeAutosave();
     // The image is the document's starting point, not an edit to undo.
     model::ProjectData data = m_document->project().data();

@@ -41,6 +41,7 @@ class CurveTool;
 class LettersWidget;
 class StageSettingsWidget;
 class StyleWidget;
+struct Preferences;
 class LayersWidget;
 
 /// The editor's main window: one document, its canvas, the history dock, menus and status bar.
@@ -130,6 +131,16 @@ public:
     /// Replaces the recovery question (default: a QMessageBox): true to recover.
     void setRecoveryPrompt(std::function<bool(QWidget *parent, const QString &description)> prompt);
 
+    /// Stores preferences (QSettings) and applies what applies at once (the autosave interval);
+    /// the rest is what New and New from … start with.
+    void applyPreferences(const Preferences &preferences);
+    /// What New starts with: the preferred typefaces (those installed), cases and weights.
+    model::ProjectData newProjectTemplate() const;
+    /// Sets this project's candidate typefaces and cases (one undo entry "Set typefaces").
+    /// False when unchanged or refused (an unusable typeface is reported).
+    bool setCandidates(const QStringList &typefaces, bool lower, bool upper);
+    /// Empty when a typeface (a fontconfig name) is installed, else why not.
+    QString typefaceProblem(const QString &typeface) const;
     /// File › Open Recent: the remembered project files, most recent first (at most 8).
     QStringList recentFiles() const;
 
@@ -176,6 +187,10 @@ public Q_SLOTS:
     void showAbout();
     /// Help › About Plugins: the plugins found, with status and errors.
     void showAboutPlugins();
+    /// Edit › Preferences…: typefaces, cases and α β γ for new projects; the autosave interval.
+    void showPreferences();
+    /// Stages › Typefaces & Cases…: this project's candidates, one undo entry.
+    void editCandidates();
 
 Q_SIGNALS:
     /// A stage run ended; `applied` when its result was pushed as one undo command (false when
@@ -263,6 +278,8 @@ private:
     QAction *m_exclusionLassoAction = nullptr;
     QAction *m_guideCurveAction = nullptr;
     QAction *m_clearConstraintsAction = nullptr;
+    QAction *m_preferencesAction = nullptr;
+    QAction *m_candidatesAction = nullptr;
     QAction *m_moveToolAction = nullptr;
     QAction *m_objectBrushAction = nullptr;
     QAction *m_backgroundBrushAction = nullptr;

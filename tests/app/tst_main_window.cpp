@@ -11,6 +11,7 @@
 #include "node_edit_tool.h"
 #include "parameter_form.h"
 #include "plugins_dialog.h"
+#include "preferences_dialog.h"
 #include "style_widget.h"
 
 #include <callipack/commands/project_commands.h>
@@ -20,6 +21,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QPushButton>
 #include <QDoubleSpinBox>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
@@ -203,6 +205,7 @@ private Q_SLOTS:
     void lassosAndGuideCurvesAreOneEntryEach();
     void styleDockStylesTheSelectionOrAll();
     void layersDockHidesAndLocks();
+    void preferencesStartNewProjectsCandidatesEditThisOne();
 };
 
 void TestMainWindow::initTestCase()
@@ -1502,6 +1505,73 @@ void TestMainWindow::layersDockHidesAndLocks()
     // A locked container layer refuses re-segmentation.
     layers->item(Layer::Container)->setCheckState(1, Qt::Checked);
     QVERIFY(!t.window.findChild<QAction *>(QStringLiteral("segmentAction"))->isEnabled());
+}
+
+void TestMainWindow::preferencesStartNewProjectsCandidatesEditThisOne()
+{
+    TestWindow t;
+    using callipack::app::Preferences;
+    using callipack::app::PreferencesDialog;
+    const auto check = [&t](const QString &face) { return t.window.typefaceProblem(face); };
+    QVERIFY(t.window.typefaceProblem(QStringLiteral("DejaVu Sans:style=Bold")).isEmpty());
+    QVERIFY(!t.window.typefaceProblem(QStringLiteral("No Such Family Anywhere")).isEmpty());
+
+    // The dialog: stored values shown; an unusable entry refused; an empty list is not accepted.
+    PreferencesDialog dialog(Preferences::load(t.window.pluginRegistry()), t.window.pluginRegistry(), check);
+    callipack::app::TypefaceListEditor *faces = dialog.typefaceEditor();
+    QCOMPARE(faces->typefaces(), callipack::model::defaultTypefaces());
+    QVERIFY(!faces->addTypeface(QStringLiteral("No Such Family Anywhere")));
+    QVERIFY(faces->addTypeface(QStringLiteral("DejaVu Sans:style=Bold")));
+    QCOMPARE(faces->typefaces().last(), QStringLiteral("DejaVu Sans:style=Bold"));
+    auto *remove = faces->findChild<QPushButton *>(QStringLiteral("removeTypeface"));
+    auto *list = faces->findChild<QListWidget *>(QStringLiteral("typefaceList"));
+    while (list->count() > 0) {
+        list->setCurrentRow(0);
+        remove->click();
+    }
+    dialog.accept();
+    QCOMPARE(dialog.result(), int(QDialog::Rejected)); // still open, saying why
+    QVERIFY(dialog.findChild<QLabel *>(QStringLiteral("problem"))->isVisibleTo(&dialog));
+    QVERIFY(faces->addTypeface(QStringLiteral("DejaVu Sans:style=Bold")));
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // the user guide's picture
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        dialog.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-preferences.png"));
+    }
+    dialog.findChild<QDoubleSpinBox *>(QStringLiteral("alpha"))->setValue(1.5);
+    dialog.findChild<QSpinBox *>(QStringLiteral("autosaveSeconds"))->setValue(30);
+    dialog.accept();
+    QCOMPARE(dialog.result(), int(QDialog::Accepted));
+
+    // Applied: the autosave interval at once, the rest to every new project.
+    t.window.applyPreferences(dialog.preferences());
+    QCOMPARE(t.window.autosaveInterval(), 30);
+    QVERIFY(t.window.newFile());
+    QCOMPARE(t.project().typefaces(), QStringList{QStringLiteral("DejaVu Sans:style=Bold")});
+    QCOMPARE(t.project().stageParameters(QStringLiteral("match-shapecontext")).value(QStringLiteral("alpha")).toDouble(), 1.5);
+    QVERIFY(!t.project().stageParameters(QStringLiteral("match-shapecontext")).contains(QStringLiteral("beta")));
+    QCOMPARE(t.stack().count(), 0); // a starting point, not an edit
+    {
+        MainWindow second; // a new window reads them too
+        QCOMPARE(second.document().project().typefaces(), QStringList{QStringLiteral("DejaVu Sans:style=Bold")});
+    }
+
+    // Stages › Typefaces & Cases edits the open project: one entry, undoable; bad input refused.
+    QVERIFY(t.window.openFile(kSample));
+    const QStringList sampleFaces = t.project().typefaces();
+    QVERIFY(!t.window.setCandidates({QStringLiteral("No Such Family Anywhere")}, true, true));
+    QCOMPARE(t.errors.messages.size(), 1);
+    QVERIFY(!t.window.setCandidates(sampleFaces, false, false));
+    QVERIFY(t.window.setCandidates({QStringLiteral("DejaVu Serif:bold")}, true, false));
+    QCOMPARE(t.stack().count(), 1);
+    QCOMPARE(t.project().typefaces(), QStringList{QStringLiteral("DejaVu Serif:bold")});
+    QVERIFY(!t.project().data().tryUpperCase);
+    t.stack().undo();
+    QCOMPARE(t.project().typefaces(), sampleFaces);
+    QVERIFY(t.project().data().tryUpperCase);
+
+    QSettings().remove(QStringLiteral("newProject"));
+    QSettings().remove(QStringLiteral("autosave"));
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -9,10 +9,10 @@ Document::Document(QObject *parent) : QObject(parent)
     connect(&m_undoStack, &QUndoStack::cleanChanged, this, &Document::stateChanged);
 }
 
-void Document::clear()
+void Document::clear(const ProjectData &start)
 {
     m_undoStack.clear();
-    m_project.setData(ProjectData());
+    m_project.setData(start);
     m_fileName.clear();
     m_undoStack.setClean();
     Q_EMIT stateChanged();

@@ -26,8 +26,9 @@ public:
     /// True when the project differs from the file (the undo stack is not at its clean index).
     bool isModified() const { return !m_undoStack.isClean(); }
 
-    /// Starts a new, empty project (history cleared, no file name).
-    void clear();
+    /// Starts a new project (history cleared, no file name): `start` — by default an empty
+    /// project; the editor passes one with the user's preferred typefaces and weights.
+    void clear(const ProjectData &start = ProjectData());
     /// Loads a project file, replacing the document; on failure returns false with *error set
     /// and leaves the document as it was.
     bool load(const QString &fileName, QString *error);
