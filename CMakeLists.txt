@@ -22,6 +22,12 @@ option(CALLIPACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CALLIPACK_BUILD_EDITOR "Build the Qt Widgets editor" ON)
 
 include(GNUInstallDirs)
+# Debian's and the FHS's name for the documentation folder, where the Debian copyright file goes
+# (packaging/), unless one was given: GNUInstallDirs' default uses the project name, "Callipack".
+if(CMAKE_INSTALL_DOCDIR STREQUAL "${CMAKE_INSTALL_DATAROOTDIR}/doc/${PROJECT_NAME}")
+  set(CMAKE_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/callipack")
+  set(CMAKE_INSTALL_FULL_DOCDIR "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DOCDIR}")
+endif()
 # The layout a build runs from, reproduced by `cmake --install` under the prefix:
 #   bin/                     executables
 #   lib/                     libcallipack-core.so
@@ -51,6 +57,7 @@ add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(resources)
 add_subdirectory(app)
+add_subdirectory(packaging)
 add_subdirectory(translations)
 
 if(CALLIPACK_BUILD_TESTS)
@@ -59,3 +66,6 @@ if(CALLIPACK_BUILD_TESTS)
 endif()
 
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# `cpack -G DEB` (docs/packaging.md).
+include(packaging/CallipackCPack.cmake)
