@@ -6,6 +6,7 @@
 #   share/mime/packages/<id>.xml                  shared-mime-info: application/x-callipack
 #   share/icons/hicolor/{scalable,NxN}/apps/      the icon, PNGs made from the SVG by rsvg-convert
 #   share/man/man1/callipack{,-cli}.1.gz          manual pages
+#   share/doc/callipack/{copyright,changelog.gz}  Debian's copyright file and changelog
 # The PNGs and manual pages are also made in the build tree's share/ (the `all` target).
 
 # One id everywhere: the file names here, the desktop entry's Icon=, the metainfo's <id> and
@@ -60,10 +61,19 @@ foreach(page callipack callipack-cli)
   list(APPEND generated "${man_dir}/${page}.1.gz")
   install(FILES "${man_dir}/${page}.1.gz" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
 endforeach()
-add_custom_target(callipack-desktop-files ALL DEPENDS ${generated})
 
-# Debian's copyright file, where dpkg and lintian look for it.
-install(FILES debian/copyright DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+# Debian's copyright file and changelog (a native package's: changelog.gz), where dpkg and
+# lintian look for them. A new version in project() needs its changelog entry (deb_package).
+set(changelog_gz "${CMAKE_CURRENT_BINARY_DIR}/changelog.gz")
+add_custom_command(OUTPUT "${changelog_gz}"
+  COMMAND sh -c "\"$1\" -9 -n -c \"$2\" > \"$3\"" sh "${CALLIPACK_GZIP}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/debian/changelog" "${changelog_gz}"
+  DEPENDS debian/changelog
+  COMMENT "Compressing the Debian changelog"
+  VERBATIM)
+list(APPEND generated "${changelog_gz}")
+install(FILES debian/copyright "${changelog_gz}" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+add_custom_target(callipack-desktop-files ALL DEPENDS ${generated})
 
 # The icon inside the editor too, for its window icon when the theme has none (":/icons/<id>.svg").
 if(TARGET callipack)

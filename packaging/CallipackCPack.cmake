@@ -41,8 +41,10 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS
 # TIFF and WebP photos; a native Wayland window.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-image-formats-plugins, qt6-wayland")
 # libcallipack-core.so.0 in /usr/lib: a shlibs file for plugins packaged elsewhere, and ldconfig
-# in postinst/postrm. (CPack warns that the plugin modules have no soname: they need none.)
+# through a dpkg trigger (CPack's postinst/postrm call it too). CPack warns that the plugin
+# modules have no soname: they need none.
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY "=")
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_LIST_DIR}/debian/triggers")
 
 include(CPack)

@@ -5,8 +5,9 @@
 #              release is the project's version, screenshots are docs/images files of that size
 #   man        groff -man -ww with any warning an error; every option of the programs' --help is
 #              in the page and every option in the page is in a --help (no hidden ones)
-#   deb        cpack -G DEB into a fresh folder; the control fields, the files, and the extracted
-#              tree running on its own (libcallipack-core and the plugins found relative to bin/)
+#   deb        the Debian changelog's newest entry is the project's version; cpack -G DEB into a
+#              fresh folder; the control fields, the files, and the extracted tree running on its
+#              own (libcallipack-core and the plugins found relative to bin/)
 # Run as: cmake -DCHECK=… -DSOURCE_DIR=… -DBUILD_DIR=… -DAPP_ID=… -DVERSION=…
 #               [-DWORK_DIR=… -DCPACK=… -DICON_SIZES=… -DDOCDIR=…] -P check_packaging.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -234,6 +235,15 @@ elseif(CHECK STREQUAL "deb")
   need_program(dpkg_deb dpkg-deb dpkg)
   need_program(dpkg_shlibdeps dpkg-shlibdeps dpkg-dev)
   need_program(readelf readelf binutils)
+  # The changelog's newest entry is this version.
+  need_program(parsechangelog dpkg-parsechangelog dpkg-dev)
+  execute_process(COMMAND "${parsechangelog}" -l "${SOURCE_DIR}/packaging/debian/changelog" -S Version
+                  OUTPUT_VARIABLE logged OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc
+                  ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT logged STREQUAL VERSION)
+    message(FATAL_ERROR "packaging/debian/changelog: the newest entry is '${logged}', the project "
+                        "is ${VERSION}; add an entry (${err})")
+  endif()
   file(REMOVE_RECURSE "${WORK_DIR}")
   file(MAKE_DIRECTORY "${WORK_DIR}")
   execute_process(COMMAND "${CPACK}" -G DEB -B "${WORK_DIR}" --config "${BUILD_DIR}/CPackConfig.cmake"
@@ -292,7 +302,7 @@ elseif(CHECK STREQUAL "deb")
     usr/share/mime/packages/${APP_ID}.xml
     usr/share/icons/hicolor/scalable/apps/${APP_ID}.svg
     usr/share/man/man1/callipack.1.gz usr/share/man/man1/callipack-cli.1.gz
-    usr/${DOCDIR}/copyright)
+    usr/${DOCDIR}/copyright usr/${DOCDIR}/changelog.gz)
   foreach(size IN LISTS ICON_SIZES)
     list(APPEND expected "usr/share/icons/hicolor/${size}x${size}/apps/${APP_ID}.png")
   endforeach()
