@@ -29,6 +29,8 @@ set(window_sources
   node_edit_tool.h
   node_edit_tool.cpp
   parameter_form.h
+  path_nodes.h
+  path_nodes.cpp
   parameter_form.cpp
   plugins_dialog.h
   plugins_dialog.cpp

@@ -3,6 +3,7 @@
 #include <QPointF>
 #include <Qt>
 
+class QKeyEvent;
 class QMouseEvent;
 class QWheelEvent;
 
@@ -29,6 +30,18 @@ public:
     virtual bool wheel(CanvasView *view, QWheelEvent *event, const QPointF &scenePos)
     {
         (void)view, (void)event, (void)scenePos;
+        return false;
+    }
+    /// A double click on the canvas (after its press and release); true when taken.
+    virtual bool mouseDoubleClick(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+    {
+        (void)view, (void)event, (void)scenePos;
+        return false;
+    }
+    /// A key pressed while the canvas has the focus (Escape always cancels); true when taken.
+    virtual bool keyPress(CanvasView *view, QKeyEvent *event)
+    {
+        (void)view, (void)event;
         return false;
     }
     /// Abandons a gesture in progress (Escape, focus loss, the tool being switched off).

@@ -126,7 +126,7 @@ void CanvasView::wheelEvent(QWheelEvent *event)
 
 void CanvasView::mousePressEvent(QMouseEvent *event)
 {
-    if (event->button() == Qt::MiddleButton) {
+    if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && m_spaceHeld)) {
         m_panning = true;
         m_panLast = event->position().toPoint();
         viewport()->setCursor(Qt::ClosedHandCursor);
@@ -162,9 +162,9 @@ void CanvasView::mouseMoveEvent(QMouseEvent *event)
 
 void CanvasView::mouseReleaseEvent(QMouseEvent *event)
 {
-    if (event->button() == Qt::MiddleButton && m_panning) {
+    if ((event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton) && m_panning) {
         m_panning = false;
-        viewport()->setCursor(m_tool ? m_tool->idleCursor() : Qt::ArrowCursor);
+        viewport()->setCursor(m_spaceHeld ? Qt::OpenHandCursor : m_tool ? m_tool->idleCursor() : Qt::ArrowCursor);
         event->accept();
         return;
     }
@@ -175,6 +175,15 @@ void CanvasView::mouseReleaseEvent(QMouseEvent *event)
     QGraphicsView::mouseReleaseEvent(event);
 }
 
+void CanvasView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    if (!m_spaceHeld && m_tool && m_tool->mouseDoubleClick(this, event, mapToScene(event->position().toPoint()))) {
+        event->accept();
+        return;
+    }
+    QGraphicsView::mouseDoubleClickEvent(event);
+}
+
 void CanvasView::keyPressEvent(QKeyEvent *event)
 {
     if (event->key() == Qt::Key_Escape && m_tool) {
@@ -182,7 +191,42 @@ void CanvasView::keyPressEvent(QKeyEvent *event)
         event->accept();
         return;
     }
+    if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
+        if (m_tool)
+            m_tool->cancel(this);
+        m_spaceHeld = true;
+        viewport()->setCursor(Qt::OpenHandCursor);
+        event->accept();
+        return;
+    }
+    if (event->key() == Qt::Key_Space) { // auto-repeat while held
+        event->accept();
+        return;
+    }
+    if (m_tool && m_tool->keyPress(this, event)) {
+        event->accept();
+        return;
+    }
     QGraphicsView::keyPressEvent(event);
+}
+
+void CanvasView::keyReleaseEvent(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
+        m_spaceHeld = false;
+        if (!m_panning)
+            viewport()->setCursor(m_tool ? m_tool->idleCursor() : Qt::ArrowCursor);
+        event->accept();
+        return;
+    }
+    QGraphicsView::keyReleaseEvent(event);
+}
+
+void CanvasView::focusOutEvent(QFocusEvent *event)
+{
+    // A space released in another window never arrives here.
+    m_spaceHeld = false;
+    QGraphicsView::focusOutEvent(event);
 }
 
 void CanvasView::leaveEvent(QEvent *event)

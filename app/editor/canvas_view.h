@@ -53,7 +53,10 @@ protected:
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
+    void keyReleaseEvent(QKeyEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
     void leaveEvent(QEvent *event) override;
 
 private:
@@ -64,6 +67,7 @@ private:
     CanvasScene *m_scene;
     CanvasTool *m_tool = nullptr;
     bool m_panning = false;
+    bool m_spaceHeld = false; // space-drag pans, as in drawing programs
     QPoint m_panLast;
 };
 

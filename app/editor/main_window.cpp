@@ -109,6 +109,18 @@ QIcon themeIcon(const char *name, QStyle::StandardPixmap fallback, const QStyle 
     return QIcon::fromTheme(QString::fromLatin1(name), style->standardIcon(fallback));
 }
 
+QMessageBox::StandardButton askAboutHandEdits(QWidget *parent, const QStringList &letters)
+{
+    QMessageBox box(QMessageBox::Question, MainWindow::tr("Re-match Hand-Edited Glyphs?"),
+                    MainWindow::tr("You edited the glyphs of %1 by hand. Warp and match them again, "
+                                   "replacing your edits?").arg(letters.join(QStringLiteral(", "))),
+                    QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, parent);
+    box.button(QMessageBox::Yes)->setText(MainWindow::tr("Re-match All"));
+    box.button(QMessageBox::No)->setText(MainWindow::tr("Keep My Edits"));
+    box.setDefaultButton(QMessageBox::No);
+    return QMessageBox::StandardButton(box.exec());
+}
+
 QMessageBox::StandardButton askAboutUnsavedChanges(QWidget *parent, const QString &documentName)
 {
     QMessageBox box(QMessageBox::Warning, MainWindow::tr("Unsaved Changes"),
@@ -133,6 +145,7 @@ MainWindow::MainWindow(QWidget *parent)
       m_glyphs(std::make_unique<geometry::GlyphProvider>()),
       m_document(std::make_unique<model::Document>()),
       m_prompt(askAboutUnsavedChanges),
+      m_handEditPrompt(askAboutHandEdits),
       m_errorReporter(showErrorBox)
 {
     setObjectName(QStringLiteral("mainWindow"));
@@ -158,6 +171,9 @@ MainWindow::MainWindow(QWidget *parent)
         &m_document->project(), &m_document->undoStack(), m_scene, m_glyphs.get(),
         [this](QString *error) { return matchSettings(error); },
         [this](const QString &message) { statusBar()->showMessage(message, 5000); });
+    m_nodeTool->setHandEditQuestion([this](const QString &letter) {
+        return m_handEditPrompt(this, {letter}) == QMessageBox::Yes;
+    });
     m_scene->setProject(&m_document->project());
     // After every change (an edit, undo, another file) the node handles follow the model.
     connect(&m_document->project(), &model::Project::changed, this, [this] {
@@ -337,8 +353,9 @@ void MainWindow::createActions()
     connect(m_matchAction, &QAction::triggered, this, &MainWindow::warpAndMatch);
 
     m_nodeAction = makeAction(tr("Edit &Nodes"), "editNodesAction", QKeySequence(Qt::Key_N),
-                              tr("Click a glyph or a subregion, then drag its nodes; editing a subregion "
-                                 "re-matches its letter"),
+                              tr("Click a glyph or a subregion, then drag its nodes; double-click its outline "
+                                 "to add a node, Delete removes one, S makes it smooth or a corner; editing a "
+                                 "subregion re-matches its letter"),
                               tr("Edit the nodes of subregions and glyphs (N)"), true);
     m_moveToolAction = makeAction(tr("&Move Letters"), "moveToolAction", QKeySequence(Qt::Key_V),
                                   tr("Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns"),
@@ -1375,8 +1392,43 @@ bool MainWindow::warpAndMatch()
         reportError(title, error);
         return false;
     }
-    return startStage(title, model::Project::Part::Glyphs,
-                      StageJobs::matching(*settings, m_glyphs.get(), selectedLetters()));
+    // Glyphs edited by hand are re-matched only when the user says so.
+    const model::Project &project = m_document->project();
+    QVector<int> letters = selectedLetters();
+    if (letters.isEmpty())
+        for (int i = 0; i < project.letters().size(); ++i)
+            letters.append(i);
+    QVector<int> untouched;
+    QStringList edited;
+    for (int letter : std::as_const(letters)) {
+        const int g = project.glyphIndexOf(letter);
+        if (g >= 0 && project.glyphs().at(g).handEdited)
+            edited.append(QStringLiteral("‘%1’").arg(model::codePointToString(project.letters().at(letter).character)));
+        else
+            untouched.append(letter);
+    }
+    if (!edited.isEmpty()) {
+        switch (m_handEditPrompt(this, edited)) {
+        case QMessageBox::Yes:
+            break; // re-match them too
+        case QMessageBox::No:
+            if (untouched.isEmpty()) {
+                statusBar()->showMessage(tr("Nothing to match: every chosen glyph was edited by hand"),
+                                         kStatusMessageTimeout);
+                return false;
+            }
+            letters = untouched;
+            break;
+        default:
+            return false;
+        }
+    }
+    return startStage(title, model::Project::Part::Glyphs, StageJobs::matching(*settings, m_glyphs.get(), letters));
+}
+
+void MainWindow::setHandEditPrompt(HandEditPrompt prompt)
+{
+    m_handEditPrompt = std::move(prompt);
 }
 
 bool MainWindow::segment()

@@ -59,6 +59,9 @@ public:
     using ErrorReporter =
         std::function<void(QWidget *parent, const QString &title, const QString &message)>;
 
+    /// Asked before Warp & Match replaces glyphs edited by hand (`letters` names them): Yes
+    /// re-matches them too, No matches only the others, Cancel nothing.
+    using HandEditPrompt = std::function<QMessageBox::StandardButton(QWidget *parent, const QStringList &letters)>;
     /// A window on a new, empty document; discovers the plugins.
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
@@ -98,6 +101,8 @@ public:
 
     /// Replaces the unsaved-changes question (default: a QMessageBox).
     void setUnsavedChangesPrompt(UnsavedChangesPrompt prompt);
+    /// Replaces the hand-edit question (default: a QMessageBox).
+    void setHandEditPrompt(HandEditPrompt prompt);
     /// Replaces the error display (default: a warning QMessageBox).
     void setErrorReporter(ErrorReporter reporter);
 
@@ -316,6 +321,7 @@ private:
     QList<QAction *> m_layerActions;
 
     UnsavedChangesPrompt m_prompt;
+    HandEditPrompt m_handEditPrompt;
     ErrorReporter m_errorReporter;
     bool m_firstShow = true;
 };

@@ -3,6 +3,7 @@
 
 #include "canvas_scene.h"
 #include "canvas_view.h"
+#include "path_nodes.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/project.h>
@@ -12,7 +13,9 @@
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
+#include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPainterPathStroker>
 #include <QPen>
 #include <QUndoStack>
 
@@ -67,10 +70,12 @@ void NodeEditTool::clearSelection()
     m_target = Target::None;
     m_index = -1;
     m_dragElement = -1;
+    m_selectedNode = -1;
 }
 
 void NodeEditTool::select(Target target, int index)
 {
+    const int node = (target == m_target && index == m_index) ? m_selectedNode : -1;
     clearSelection();
     m_target = target;
     m_index = index;
@@ -78,7 +83,80 @@ void NodeEditTool::select(Target target, int index)
         clearSelection();
         return;
     }
+    m_selectedNode = node < modelPath().elementCount() ? node : -1;
     showNodes(modelPath());
+}
+
+void NodeEditTool::selectNode(int element)
+{
+    m_selectedNode = element >= 0 && element < modelPath().elementCount() ? element : -1;
+    showNodes(m_dragElement >= 0 ? m_preview : modelPath());
+}
+
+bool NodeEditTool::locked() const
+{
+    return (m_target == Target::Glyph && m_scene->isLayerLocked(CanvasScene::Layer::Glyphs))
+        || (m_target == Target::Subregion && m_scene->isLayerLocked(CanvasScene::Layer::Subregions));
+}
+
+bool NodeEditTool::insertNodeAt(const QPointF &scenePos, double tolerance)
+{
+    if (m_target == Target::None || locked())
+        return false;
+    const std::optional<NodeEdit> edit = insertNode(modelPath(), scenePos, tolerance);
+    if (!edit)
+        return false;
+    m_selectedNode = edit->element;
+    commit(edit->path, Edit::Insert);
+    return true;
+}
+
+bool NodeEditTool::deleteSelectedNode()
+{
+    if (m_target == Target::None || m_selectedNode < 0 || locked())
+        return false;
+    const std::optional<NodeEdit> edit = deleteNode(modelPath(), m_selectedNode);
+    if (!edit) {
+        if (m_status && isOnCurveNode(modelPath(), m_selectedNode))
+            m_status(tr("A closed path keeps at least three nodes"));
+        return false;
+    }
+    m_selectedNode = -1;
+    commit(edit->path, Edit::Delete);
+    return true;
+}
+
+bool NodeEditTool::toggleSelectedNodeSmooth()
+{
+    if (m_target == Target::None || m_selectedNode < 0 || locked())
+        return false;
+    const bool wasSmooth = isSmoothNode(modelPath(), m_selectedNode);
+    const std::optional<NodeEdit> edit = toggleSmooth(modelPath(), m_selectedNode);
+    if (!edit)
+        return false;
+    m_selectedNode = edit->element;
+    commit(edit->path, wasSmooth ? Edit::Corner : Edit::Smooth);
+    return true;
+}
+
+bool NodeEditTool::mouseDoubleClick(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
+{
+    if (event->button() != Qt::LeftButton || m_target == Target::None)
+        return false;
+    const double radius = kPickRadius / std::max(1e-9, view->transform().m11());
+    insertNodeAt(scenePos, radius);
+    return true;
+}
+
+bool NodeEditTool::keyPress(CanvasView *, QKeyEvent *event)
+{
+    if (m_target == Target::None || m_dragElement >= 0 || event->modifiers() & (Qt::ControlModifier | Qt::AltModifier))
+        return false;
+    if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace)
+        return deleteSelectedNode() || m_selectedNode >= 0;
+    if (event->key() == Qt::Key_S)
+        return toggleSelectedNodeSmooth() || m_selectedNode >= 0;
+    return false;
 }
 
 void NodeEditTool::showNodes(const QPainterPath &path)
@@ -99,7 +177,7 @@ void NodeEditTool::showNodes(const QPainterPath &path)
         else
             item = new QGraphicsEllipseItem(box.adjusted(1, 1, -1, -1));
         item->setPen(pen);
-        item->setBrush(onCurve ? QColor(255, 255, 255) : QColor(20, 90, 200));
+        item->setBrush(i == m_selectedNode ? QColor(255, 140, 0) : onCurve ? QColor(255, 255, 255) : QColor(20, 90, 200));
         item->setFlag(QGraphicsItem::ItemIgnoresTransformations);
         item->setAcceptedMouseButtons(Qt::NoButton);
         item->setZValue(1000);
@@ -189,10 +267,19 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
         return true;
     }
     if (best >= 0) {
+        m_selectedNode = best;
         m_dragElement = best;
         m_dragStart = modelPath();
         m_preview = m_dragStart;
+        showNodes(m_dragStart);
         return true;
+    }
+    // On the selected path's outline: keep it (a double click there inserts a node).
+    if (m_target != Target::None) {
+        QPainterPathStroker stroker;
+        stroker.setWidth(2 * radius);
+        if (stroker.createStroke(modelPath()).contains(scenePos))
+            return true;
     }
     // Otherwise select what is under the cursor: a glyph first, then a subregion.
     const auto &glyphs = m_scene->glyphItems();
@@ -245,14 +332,19 @@ void NodeEditTool::cancel(CanvasView *)
     showNodes(m_dragStart);
 }
 
-void NodeEditTool::commit(const QPainterPath &path)
+void NodeEditTool::commit(const QPainterPath &path, Edit kind)
 {
     const Target target = m_target;
     const int index = m_index;
     if (target == Target::Glyph) {
         const char32_t c = m_project->letters().at(m_project->glyphs().at(index).letter).character;
+        const QString name = model::codePointToString(c);
         auto *edit = new commands::EditGlyphOutlineCommand(m_project, index, path, true);
-        edit->setText(tr("Edit glyph ‘%1’").arg(model::codePointToString(c)));
+        edit->setText(kind == Edit::Insert   ? tr("Insert node in glyph ‘%1’").arg(name)
+                      : kind == Edit::Delete ? tr("Delete node of glyph ‘%1’").arg(name)
+                      : kind == Edit::Smooth ? tr("Make node of glyph ‘%1’ smooth").arg(name)
+                      : kind == Edit::Corner ? tr("Make node of glyph ‘%1’ a corner").arg(name)
+                                             : tr("Edit glyph ‘%1’").arg(name));
         m_stack->push(edit);
         select(target, index);
         return;
@@ -260,12 +352,19 @@ void NodeEditTool::commit(const QPainterPath &path)
     const int letter = m_project->subregions().at(index).letter;
     const char32_t c = letter >= 0 && letter < m_project->letters().size() ? m_project->letters().at(letter).character : U'?';
     // One entry for the path and the letter's new glyph: undo restores both.
-    m_stack->beginMacro(tr("Edit subregion of ‘%1’").arg(model::codePointToString(c)));
+    const QString name = model::codePointToString(c);
+    m_stack->beginMacro(kind == Edit::Insert   ? tr("Insert node in subregion of ‘%1’").arg(name)
+                        : kind == Edit::Delete ? tr("Delete node of subregion of ‘%1’").arg(name)
+                        : kind == Edit::Smooth ? tr("Make node of subregion of ‘%1’ smooth").arg(name)
+                        : kind == Edit::Corner ? tr("Make node of subregion of ‘%1’ a corner").arg(name)
+                                               : tr("Edit subregion of ‘%1’").arg(name));
     m_stack->push(new commands::EditSubregionPathCommand(m_project, index, path, true));
     const int g = m_project->glyphIndexOf(letter);
     QString message;
-    if (g >= 0 && m_project->glyphs().at(g).handEdited) {
-        message = tr("‘%1’ keeps its hand-edited glyph; Warp & Match it to re-match").arg(model::codePointToString(c));
+    const bool keep = g >= 0 && m_project->glyphs().at(g).handEdited
+        && !(m_askHandEdit && m_askHandEdit(QStringLiteral("\u2018%1\u2019").arg(name)));
+    if (keep) {
+        message = tr("‘%1’ keeps its hand-edited glyph; Warp & Match it to re-match").arg(name);
     } else if (g >= 0 && m_glyphs && m_settings) {
         QString error;
         const std::optional<stages::MatchSettings> settings = m_settings(&error);

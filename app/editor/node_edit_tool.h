@@ -30,6 +30,9 @@ class CanvasScene;
 /// for a subregion "Edit subregion of ‘e’", which also re-matches that one letter (§3.3–3.4 on
 /// its new region; a glyph edited by hand is kept, and the status says so); for a glyph "Edit
 /// glyph ‘e’", which marks it hand-edited. Escape puts the node back.
+/// A click on a node selects it (drawn filled); Delete or Backspace removes it, S toggles it
+/// between smooth and corner; a double click on the path's outline inserts a node there (the
+/// shape unchanged). Each is one undo entry like a drag, with the same re-match.
 class NodeEditTool : public CanvasTool
 {
 public:
@@ -44,8 +47,26 @@ public:
     bool mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
     bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
     bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    bool mouseDoubleClick(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    bool keyPress(CanvasView *view, QKeyEvent *event) override;
     void cancel(CanvasView *view) override;
     Qt::CursorShape idleCursor() const override { return Qt::CrossCursor; }
+
+    /// Asked when a subregion edit would re-match a glyph edited by hand (the letter's name):
+    /// true replaces the glyph, false keeps it. Without one the glyph is kept.
+    void setHandEditQuestion(std::function<bool(const QString &letter)> question) { m_askHandEdit = std::move(question); }
+
+    /// The selected node (element index of the selected path), or -1.
+    int selectedNode() const { return m_selectedNode; }
+    /// Selects a node of the selected path (an element index; -1 for none).
+    void selectNode(int element);
+    /// Inserts a node on the selected path's outline nearest `scenePos` (within `tolerance`
+    /// scene units). False when no path is selected or the point is off its outline.
+    bool insertNodeAt(const QPointF &scenePos, double tolerance);
+    /// Deletes the selected on-curve node. False when there is none or its subpath is too small.
+    bool deleteSelectedNode();
+    /// Toggles the selected on-curve node between smooth and corner.
+    bool toggleSelectedNodeSmooth();
 
     /// Selects a path (index into subregions() or glyphs()) and shows its nodes.
     void select(Target target, int index);
@@ -61,7 +82,9 @@ private:
     QPainterPath modelPath() const;
     void showNodes(const QPainterPath &path);
     QPainterPath moved(const QPainterPath &path, int element, const QPointF &to) const;
-    void commit(const QPainterPath &path);
+    enum class Edit { Move, Insert, Delete, Smooth, Corner };
+    void commit(const QPainterPath &path, Edit edit = Edit::Move);
+    bool locked() const;
 
     model::Project *m_project;
     QUndoStack *m_stack;
@@ -69,11 +92,13 @@ private:
     const geometry::GlyphProvider *m_glyphs;
     SettingsProvider m_settings;
     Reporter m_status;
+    std::function<bool(const QString &)> m_askHandEdit;
 
     Target m_target = Target::None;
     int m_index = -1;
     QVector<QGraphicsItem *> m_handles;
     int m_dragElement = -1;
+    int m_selectedNode = -1;
     QPainterPath m_dragStart;
     QPainterPath m_preview;
 };

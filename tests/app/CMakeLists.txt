@@ -9,6 +9,11 @@ if(TARGET callipack)
     LIBRARIES Qt6::Widgets
     LABELS app gui)
   target_include_directories(tst_main_window PRIVATE ${callipack_window_include})
+  # The Edit Nodes tool's path edits, on their own.
+  callipack_add_test(tst_path_nodes
+    SOURCES tst_path_nodes.cpp ${callipack_window_include}/path_nodes.cpp
+    LABELS app)
+  target_include_directories(tst_path_nodes PRIVATE ${callipack_window_include})
   # The workflow's stage runs load the real plugins through the default discovery.
   callipack_add_test(tst_stage_runs
     SOURCES tst_stage_runs.cpp ${callipack_window_sources}

@@ -84,14 +84,29 @@ struct ErrorRecorder {
 };
 
 // A window where any prompt or error box would make the test fail instead of blocking.
+// Answers the "re-match hand-edited glyphs?" question as told and records who was named.
+struct HandEditRecorder {
+    QMessageBox::StandardButton answer = QMessageBox::No;
+    QStringList asked;
+    void install(MainWindow &window)
+    {
+        window.setHandEditPrompt([this](QWidget *, const QStringList &letters) {
+            asked << letters;
+            return answer;
+        });
+    }
+};
+
 struct TestWindow {
     MainWindow window;
     PromptRecorder prompt;
     ErrorRecorder errors;
+    HandEditRecorder handEdits;
     TestWindow()
     {
         prompt.install(window);
         errors.install(window);
+        handEdits.install(window);
     }
     QUndoStack &stack() { return window.document().undoStack(); }
     const callipack::model::Project &project() { return window.document().project(); }
@@ -206,6 +221,8 @@ private Q_SLOTS:
     void styleDockStylesTheSelectionOrAll();
     void layersDockHidesAndLocks();
     void preferencesStartNewProjectsCandidatesEditThisOne();
+    void insertDeleteAndSmoothNodesAreOneEntryEach();
+    void rematchingAHandEditedGlyphAsksFirst();
 };
 
 void TestMainWindow::initTestCase()
@@ -1572,6 +1589,123 @@ void TestMainWindow::preferencesStartNewProjectsCandidatesEditThisOne()
 
     QSettings().remove(QStringLiteral("newProject"));
     QSettings().remove(QStringLiteral("autosave"));
+}
+
+void TestMainWindow::insertDeleteAndSmoothNodesAreOneEntryEach()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    const auto regionsBefore = t.project().subregions();
+    const auto glyphsBefore = t.project().glyphs();
+    callipack::app::NodeEditTool *tool = t.window.nodeTool();
+    CanvasView *view = t.window.canvas();
+    const QRect area = view->viewport()->rect().adjusted(20, 20, -20, -20);
+
+    // A point on a subregion's outline, on screen and away from its nodes.
+    int region = -1;
+    QPointF onOutline;
+    for (int r = 0; r < regionsBefore.size() && region < 0; ++r) {
+        const QPainterPath &path = regionsBefore[r].path;
+        for (int k = 1; k < 40 && region < 0; ++k) {
+            const QPointF p = path.pointAtPercent(k / 40.0);
+            bool nearNode = false;
+            for (int i = 0; i < path.elementCount(); ++i)
+                nearNode = nearNode || QLineF(p, QPointF(path.elementAt(i).x, path.elementAt(i).y)).length() * view->transform().m11() < 14;
+            if (!nearNode && area.contains(view->mapFromScene(p))) {
+                region = r;
+                onOutline = p;
+            }
+        }
+    }
+    QVERIFY(region >= 0);
+    tool->select(callipack::app::NodeEditTool::Target::Subregion, region);
+    const int elements = regionsBefore[region].path.elementCount();
+
+    // Double-click on the outline: a node there, one entry, the letter re-matched alike.
+    QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(onOutline));
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.stack().count(), 1);
+    QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Insert node in subregion of")));
+    QCOMPARE(tool->selectedTarget(), callipack::app::NodeEditTool::Target::Subregion);
+    QVERIFY(t.project().subregions()[region].path.elementCount() > elements);
+    const int node = tool->selectedNode();
+    QVERIFY(node >= 0);
+    const QPainterPath::Element inserted = t.project().subregions()[region].path.elementAt(node);
+    QVERIFY(QLineF(QPointF(inserted.x, inserted.y), onOutline).length() * view->transform().m11() < 9);
+
+    // S toggles it (a node inserted in a smooth curve is smooth: it becomes a corner).
+    view->setFocus();
+    QTest::keyClick(view, Qt::Key_S);
+    QCOMPARE(t.stack().count(), 2);
+    QVERIFY(t.stack().text(1).startsWith(QStringLiteral("Make node of subregion of")));
+    // Delete removes it.
+    QTest::keyClick(view, Qt::Key_Delete);
+    QCOMPARE(t.stack().count(), 3);
+    QVERIFY(t.stack().text(2).startsWith(QStringLiteral("Delete node of subregion of")));
+    QCOMPARE(t.project().subregions()[region].path.elementCount(), elements);
+    for (int r = 0; r < regionsBefore.size(); ++r)
+        if (r != region)
+            QCOMPARE(t.project().subregions()[r], regionsBefore[r]);
+
+    while (t.stack().canUndo())
+        t.stack().undo();
+    QCOMPARE(t.project().subregions(), regionsBefore);
+    QCOMPARE(t.project().glyphs(), glyphsBefore);
+}
+
+void TestMainWindow::rematchingAHandEditedGlyphAsksFirst()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    // Hand-edit one glyph (moved a little), then warp & match everything.
+    const int g = 0;
+    const int letter = t.project().glyphs()[g].letter;
+    const QPainterPath edited = QTransform::fromTranslate(3, 2).map(t.project().glyphs()[g].outline);
+    t.stack().push(new callipack::commands::EditGlyphOutlineCommand(&t.window.document().project(), g, edited, true));
+    QVERIFY(t.project().glyphs()[g].handEdited);
+    const auto editedGlyph = t.project().glyphs()[g];
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+
+    // Cancel: nothing runs.
+    t.handEdits.answer = QMessageBox::Cancel;
+    QVERIFY(!t.window.warpAndMatch());
+    QCOMPARE(t.handEdits.asked.size(), 1);
+    QVERIFY(t.handEdits.asked.first().contains(callipack::model::codePointToString(t.project().letters()[letter].character)));
+
+    // Keep my edits: the others are matched, the edited glyph stays as it is.
+    t.handEdits.answer = QMessageBox::No;
+    QVERIFY(t.window.warpAndMatch());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.takeFirst().first().toBool(), true);
+    QCOMPARE(t.project().glyphs()[t.project().glyphIndexOf(letter)], editedGlyph);
+    QCOMPARE(t.stack().text(t.stack().count() - 1), QStringLiteral("Warp & match %1 letters").arg(t.project().letters().size() - 1));
+
+    // Re-match all: it is replaced by a fresh, unedited warp.
+    t.handEdits.answer = QMessageBox::Yes;
+    QVERIFY(t.window.warpAndMatch());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.takeFirst().first().toBool(), true);
+    QVERIFY(!t.project().glyphs()[t.project().glyphIndexOf(letter)].handEdited);
+    QCOMPARE(t.handEdits.asked.size(), 3);
+
+    // A subregion edit of a hand-edited letter asks too (answered No: the glyph is kept).
+    t.stack().undo(); // back to the hand-edited glyph
+    QVERIFY(t.project().glyphs()[t.project().glyphIndexOf(letter)].handEdited);
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    int region = -1;
+    for (int r = 0; r < t.project().subregions().size(); ++r)
+        if (t.project().subregions()[r].letter == letter)
+            region = r;
+    QVERIFY(region >= 0);
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Subregion, region);
+    t.handEdits.answer = QMessageBox::No;
+    const QPainterPath path = t.project().subregions()[region].path;
+    QVERIFY(t.window.nodeTool()->insertNodeAt(path.pointAtPercent(0.37), 3.0));
+    QCOMPARE(t.handEdits.asked.size(), 4);
+    QCOMPARE(t.project().glyphs()[t.project().glyphIndexOf(letter)], editedGlyph);
 }
 
 QTEST_MAIN(TestMainWindow)
