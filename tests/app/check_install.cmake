@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the build into a fresh prefix and checks that the installed tree runs on its own:
-# the layout of the build tree (bin/, lib/, lib/callipack/plugins/, share/callipack/samples/),
+# the layout of the build tree (bin/, lib/, lib/callipack/plugins/, share/callipack/samples/,
+# share/callipack/translations/),
 # the CLI finding style-solid next to itself, and the sample rendering from there.
 # Run as: cmake -DBUILD_DIR=… -DPREFIX=… -P check_install.cmake
 file(REMOVE_RECURSE "${PREFIX}")
@@ -9,7 +10,8 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PR
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
-foreach(f bin/callipack-cli lib/callipack/plugins/style-solid.so share/callipack/samples/sample.callipack)
+foreach(f bin/callipack-cli lib/callipack/plugins/style-solid.so share/callipack/samples/sample.callipack
+         share/callipack/translations/callipack_de.qm)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "missing from the installation: ${f}")
   endif()
