@@ -19,7 +19,7 @@
     <message>
         <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="415"/>
         <source>The forced-cluster curves leave letter %1 no pixel to grow from.</source>
-        <translation>Die Kurven der erzwungenen Cluster lassen Buchstabe %1 kein Pixel, von dem aus er wachsen kann.</translation>
+        <translation>Die Kurven der erzwungenen Cluster lassen Buchstabe %1 kein Pixel zum Wachsen.</translation>
     </message>
     <message>
         <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="417"/>
@@ -182,7 +182,7 @@
     <message>
         <location filename="../app/editor/preferences_dialog.cpp" line="386"/>
         <source>This project&apos;s candidate typefaces (§3.4), tried in this order. Warp &amp; Match again to use them.</source>
-        <translation>Die Kandidaten-Schriftarten dieses Projekts (§3.4), in dieser Reihenfolge versucht. Erneut verzerren &amp; zuordnen, um sie zu verwenden.</translation>
+        <translation>Die Kandidaten-Schriftarten dieses Projekts (§3.4), in dieser Reihenfolge versucht. Erneut zuordnen, um sie zu verwenden.</translation>
     </message>
 </context>
 <context>
@@ -409,7 +409,7 @@
     <message>
         <location filename="../app/editor/letters_widget.cpp" line="76"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
-        <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um stattdessen ihn zu zeichnen</translation>
+        <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
         <location filename="../app/editor/letters_widget.cpp" line="138"/>
@@ -424,7 +424,7 @@
     <message>
         <location filename="../app/editor/letters_widget.cpp" line="185"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
-        <translation>Verzerren und zuordnen (Schritt 4), um die Kandidaten dieses Buchstabens zu sehen.</translation>
+        <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
         <location filename="../app/editor/letters_widget.cpp" line="190"/>
@@ -1457,7 +1457,7 @@
     <message>
         <location filename="../app/editor/node_edit_tool.cpp" line="367"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
-        <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen Zuordnen ausführen</translation>
+        <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
         <location filename="../app/editor/node_edit_tool.cpp" line="378"/>
