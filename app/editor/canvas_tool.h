@@ -44,6 +44,8 @@ public:
         (void)view, (void)event;
         return false;
     }
+    /// The tool became the canvas's tool (true) or stopped being it (false).
+    virtual void setActive(bool active) { (void)active; }
     /// Abandons a gesture in progress (Escape, focus loss, the tool being switched off).
     virtual void cancel(CanvasView *view) = 0;
     /// The cursor the tool shows when idle.

@@ -36,9 +36,13 @@ void CanvasView::setTool(CanvasTool *tool)
 {
     if (m_tool == tool)
         return;
-    if (m_tool)
+    if (m_tool) {
         m_tool->cancel(this);
+        m_tool->setActive(false);
+    }
     m_tool = tool;
+    if (m_tool)
+        m_tool->setActive(true);
     viewport()->setCursor(m_tool ? m_tool->idleCursor() : Qt::ArrowCursor);
 }
 

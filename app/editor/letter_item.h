@@ -33,6 +33,8 @@ public:
     void refresh();
     /// The glyph outline in scene (container pixel) coordinates.
     const QPainterPath &glyphPath() const { return m_path; }
+    /// The glyph's box in scene coordinates, rotated with the letter: TL, TR, BR, BL, TL.
+    const QPolygonF &box() const { return m_box; }
     /// The font family the glyph was taken from; empty when no candidate typeface has it.
     const QString &fontFamily() const { return m_family; }
     /// Shows the item as hovered (the move tool's feedback).

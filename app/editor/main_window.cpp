@@ -568,7 +568,17 @@ void MainWindow::createDocks()
     m_style = new StyleWidget(*m_registry, m_styleDock);
     m_style->setProject(&m_document->project(), &m_document->undoStack());
     m_styleDock->setWidget(m_style);
-    connect(m_scene, &QGraphicsScene::selectionChanged, this, [this] { m_style->setSelection(selectedLetters()); });
+    connect(m_scene, &QGraphicsScene::selectionChanged, this, [this] {
+        const QVector<int> selected = selectedLetters();
+        m_style->setSelection(selected);
+        m_moveTool->updateHandles();
+        // The letters dock shows the candidates of the letter picked on the canvas.
+        if (selected.size() == 1)
+            m_letters->setCurrentLetter(selected.first());
+    });
+    connect(&m_document->project(), &model::Project::changed, this, [this] { m_moveTool->updateHandles(); });
+    connect(&m_document->project(), &model::Project::letterChanged, this, [this] { m_moveTool->updateHandles(); });
+    connect(m_scene, &CanvasScene::layerStateChanged, this, [this] { m_moveTool->updateHandles(); });
     m_layersDock = new QDockWidget(tr("Layers"), this);
     m_layersDock->setObjectName(QStringLiteral("layersDock"));
     m_layers = new LayersWidget(m_scene, m_layersDock);

@@ -77,6 +77,8 @@ public:
     /// The history list (objectName "historyView") in the dock "historyDock".
     QUndoView *historyView() const { return m_historyView; }
 
+    /// The move tool (Edit › Move Letters, the default tool).
+    MoveLetterTool *moveTool() const { return m_moveTool.get(); }
     /// The node editing tool (Edit › Edit Nodes, objectName of its action "editNodesAction").
     NodeEditTool *nodeTool() const { return m_nodeTool.get(); }
     /// The "Word & letters" dock's contents (objectName "letters", dock "lettersDock"): the

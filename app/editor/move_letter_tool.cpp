@@ -9,6 +9,9 @@
 #include <callipack/model/project.h>
 
 #include <QApplication>
+#include <QGraphicsEllipseItem>
+#include <QGraphicsLineItem>
+#include <QGraphicsRectItem>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QUndoStack>
@@ -19,9 +22,35 @@
 
 namespace callipack::app {
 
+namespace {
+constexpr double kHandleSize = 9.0;  // px on screen
+constexpr double kHandlePick = 9.0;  // px on screen
+} // namespace
+
 MoveLetterTool::MoveLetterTool(model::Project *project, QUndoStack *stack, CanvasScene *scene)
     : m_project(project), m_stack(stack), m_scene(scene)
 {
+    const QPen pen(QColor(20, 90, 200), 0);
+    const QRectF box(-kHandleSize / 2, -kHandleSize / 2, kHandleSize, kHandleSize);
+    m_scaleHandle = new QGraphicsRectItem(box);
+    m_rotateHandle = new QGraphicsEllipseItem(box);
+    m_rotateStem = new QGraphicsLineItem;
+    m_rotateStem->setPen(QPen(QColor(20, 90, 200), 0, Qt::DashLine));
+    for (QAbstractGraphicsShapeItem *h : {static_cast<QAbstractGraphicsShapeItem *>(m_scaleHandle),
+                                          static_cast<QAbstractGraphicsShapeItem *>(m_rotateHandle)}) {
+        h->setPen(pen);
+        h->setBrush(Qt::white);
+        h->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    }
+    m_scaleHandle->setToolTip(QCoreApplication::translate("MoveLetterTool", "Drag to scale the letter"));
+    m_rotateHandle->setToolTip(QCoreApplication::translate("MoveLetterTool", "Drag to turn the letter (Shift: 15° steps)"));
+    for (QGraphicsItem *h : {static_cast<QGraphicsItem *>(m_scaleHandle), static_cast<QGraphicsItem *>(m_rotateHandle),
+                             static_cast<QGraphicsItem *>(m_rotateStem)}) {
+        h->setZValue(1000);
+        h->setAcceptedMouseButtons(Qt::NoButton);
+        h->setVisible(false);
+        scene->addItem(h); // owned by the scene
+    }
     m_wheelTimer = new QTimer(scene);
     m_wheelTimer->setSingleShot(true);
     m_wheelTimer->setInterval(500);
@@ -82,6 +111,22 @@ bool MoveLetterTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoi
         m_letter = -1;
         m_dragging = false;
     }
+    // A handle of the selected letter.
+    if (m_scaleHandle->isVisible()) {
+        const QPoint at = event->position().toPoint();
+        const auto near = [&](const QPointF &handle) {
+            return QLineF(view->mapFromScene(handle), at).length() <= kHandlePick;
+        };
+        const bool scale = near(m_scaleHandle->pos()), rotate = near(m_rotateHandle->pos());
+        if (scale || rotate) {
+            m_letter = selectedLetter();
+            m_handleDrag = scale ? HandleDrag::Scale : HandleDrag::Rotate;
+            m_handleStart = m_project->letters().at(m_letter).seed;
+            m_pressScenePos = scenePos;
+            m_dragging = false;
+            return true;
+        }
+    }
     const int letter = m_scene->letterAt(scenePos);
     if (letter < 0 || letter >= m_project->letters().size()) {
         if (!(event->modifiers() & Qt::ControlModifier))
@@ -106,6 +151,25 @@ bool MoveLetterTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPoin
         view->viewport()->setCursor(letter >= 0 ? Qt::OpenHandCursor : idleCursor());
         return false;
     }
+    if (m_handleDrag != HandleDrag::None) {
+        model::Seed seed = m_handleStart;
+        const QPointF centre = m_handleStart.position;
+        if (m_handleDrag == HandleDrag::Scale) {
+            const double from = QLineF(centre, m_pressScenePos).length();
+            if (from > 1e-6)
+                seed.scale = std::clamp(m_handleStart.scale * QLineF(centre, scenePos).length() / from, 0.05, 20.0);
+        } else {
+            const double turn = QLineF(centre, m_pressScenePos).angleTo(QLineF(centre, scenePos));
+            // angleTo is counter-clockwise in y-up terms, which is clockwise on screen negated.
+            double angle = m_handleStart.angle - (turn > 180 ? turn - 360 : turn);
+            if (event->modifiers() & Qt::ShiftModifier)
+                angle = 15.0 * std::round(angle / 15.0);
+            seed.angle = angle;
+        }
+        m_dragging = true;
+        pushSeedChange(seed, false);
+        return true;
+    }
     if (!m_dragging) {
         const QPoint travel = event->position().toPoint() - m_pressViewPos;
         // A locked letters layer still lets a click select (Warp & match works on the selection).
@@ -123,6 +187,14 @@ bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QP
 {
     if (m_letter < 0 || event->button() != Qt::LeftButton)
         return false;
+    if (m_handleDrag != HandleDrag::None) {
+        if (m_dragging) // the same value with commit = true closes the merged command
+            pushSeedChange(m_project->letters().at(m_letter).seed, true);
+        m_handleDrag = HandleDrag::None;
+        m_letter = -1;
+        m_dragging = false;
+        return true;
+    }
     if (m_dragging) {
         push(m_startSeed + (scenePos - m_pressScenePos), true);
     } else if (m_letter < m_scene->letterItems().size()) {
@@ -142,8 +214,71 @@ bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QP
     return true;
 }
 
+void MoveLetterTool::setActive(bool active)
+{
+    m_active = active;
+    updateHandles();
+}
+
+int MoveLetterTool::selectedLetter() const
+{
+    int selected = -1;
+    for (const LetterItem *item : m_scene->letterItems())
+        if (item->isSelected()) {
+            if (selected >= 0)
+                return -1; // more than one
+            selected = item->index();
+        }
+    return selected;
+}
+
+void MoveLetterTool::updateHandles()
+{
+    const int letter = selectedLetter();
+    const bool show = m_active && letter >= 0 && letter < m_scene->letterItems().size()
+        && m_scene->isLayerVisible(CanvasScene::Layer::Letters) && !m_scene->isLayerLocked(CanvasScene::Layer::Letters);
+    m_scaleHandle->setVisible(show);
+    m_rotateHandle->setVisible(show);
+    m_rotateStem->setVisible(show);
+    if (!show)
+        return;
+    const QPolygonF box = m_scene->letterItems().at(letter)->box();
+    if (box.size() < 4)
+        return;
+    // The box's corners in order TL, TR, BR, BL of the glyph's own (rotated) frame.
+    const QPointF topMid = (box[0] + box[1]) / 2, bottomMid = (box[2] + box[3]) / 2;
+    const QPointF up = topMid - bottomMid;
+    m_scaleHandle->setPos(box[2]);
+    m_rotateHandle->setPos(topMid + 0.3 * up);
+    m_rotateStem->setLine(QLineF(topMid, topMid + 0.3 * up));
+}
+
+QPointF MoveLetterTool::scaleHandlePos() const
+{
+    return m_scaleHandle->isVisible() ? m_scaleHandle->pos() : QPointF();
+}
+
+QPointF MoveLetterTool::rotateHandlePos() const
+{
+    return m_rotateHandle->isVisible() ? m_rotateHandle->pos() : QPointF();
+}
+
+void MoveLetterTool::pushSeedChange(const model::Seed &seed, bool commit)
+{
+    if (m_letter < 0 || m_letter >= m_project->letters().size())
+        return;
+    if (m_handleDrag == HandleDrag::Scale)
+        m_stack->push(new commands::ScaleLetterCommand(m_project, m_letter, seed.scale, commit));
+    else
+        m_stack->push(new commands::RotateLetterCommand(m_project, m_letter, seed.angle, commit));
+}
+
 void MoveLetterTool::cancel(CanvasView *view)
 {
+    if (m_letter >= 0 && m_handleDrag != HandleDrag::None) {
+        pushSeedChange(m_handleStart, true); // back where it began
+        m_handleDrag = HandleDrag::None;
+    }
     if (m_letter >= 0 && m_dragging)
         push(m_startSeed, true); // back where it began: the merged command turns obsolete
     m_letter = -1;

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <callipack/model/types.h>
 #include "canvas_tool.h"
 
 #include <QPoint>
 
+class QGraphicsEllipseItem;
+class QGraphicsLineItem;
+class QGraphicsRectItem;
 class QTimer;
 class QUndoStack;
 
@@ -19,6 +23,8 @@ class CanvasScene;
 /// (the merged command becomes obsolete). Ctrl+wheel over a letter scales it (×1.1 a notch) and
 /// Ctrl+Shift+wheel turns it (5° a notch); a run of notches is one history entry, ended by a
 /// pause of half a second, a mouse press or another letter.
+/// A single selected letter shows two handles: a square at its box's corner scales it about its
+/// seed and a round one above it turns it (Shift snaps to 15°); each drag is one entry.
 class MoveLetterTool : public CanvasTool
 {
 public:
@@ -36,8 +42,18 @@ public:
     /// The letter being dragged, or -1.
     int activeLetter() const { return m_letter; }
 
+    void setActive(bool active) override;
+    /// Places the handles on the single selected letter, or hides them (call after selection
+    /// or model changes).
+    void updateHandles();
+    /// Where the handles are (scene coordinates); null when hidden.
+    QPointF scaleHandlePos() const;
+    QPointF rotateHandlePos() const;
+
 private:
     void push(const QPointF &position, bool commit);
+    void pushSeedChange(const model::Seed &seed, bool commit);
+    int selectedLetter() const;
     void setHovered(int letter);
 
     model::Project *m_project;
@@ -51,6 +67,14 @@ private:
     QPointF m_pressScenePos;
     QPointF m_startSeed;
     QPointF m_lastPosition;
+
+    enum class HandleDrag { None, Scale, Rotate };
+    HandleDrag m_handleDrag = HandleDrag::None;
+    model::Seed m_handleStart;
+    bool m_active = false;
+    QGraphicsRectItem *m_scaleHandle = nullptr;
+    QGraphicsEllipseItem *m_rotateHandle = nullptr;
+    QGraphicsLineItem *m_rotateStem = nullptr;
 
     enum class WheelKind { None, Scale, Rotate };
     WheelKind m_wheelKind = WheelKind::None; // the run of wheel notches in progress

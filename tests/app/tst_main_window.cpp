@@ -8,6 +8,7 @@
 #include "letters_widget.h"
 #include "main_window.h"
 #include "layers_widget.h"
+#include "move_letter_tool.h"
 #include "node_edit_tool.h"
 #include "parameter_form.h"
 #include "plugins_dialog.h"
@@ -223,6 +224,7 @@ private Q_SLOTS:
     void preferencesStartNewProjectsCandidatesEditThisOne();
     void insertDeleteAndSmoothNodesAreOneEntryEach();
     void rematchingAHandEditedGlyphAsksFirst();
+    void rotateAndScaleHandles();
 };
 
 void TestMainWindow::initTestCase()
@@ -1706,6 +1708,60 @@ void TestMainWindow::rematchingAHandEditedGlyphAsksFirst()
     QVERIFY(t.window.nodeTool()->insertNodeAt(path.pointAtPercent(0.37), 3.0));
     QCOMPARE(t.handEdits.asked.size(), 4);
     QCOMPARE(t.project().glyphs()[t.project().glyphIndexOf(letter)], editedGlyph);
+}
+
+void TestMainWindow::rotateAndScaleHandles()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    t.window.canvas()->setZoom(1.5);
+    callipack::app::MoveLetterTool *tool = nullptr;
+    // Nothing selected: no handles. One letter selected: both.
+    const int letter = 1;
+    CanvasView *view = t.window.canvas();
+    view->centerOn(t.project().letters()[letter].seed.position);
+    QVERIFY(t.window.moveTool());
+    tool = t.window.moveTool();
+    QVERIFY(tool->scaleHandlePos().isNull());
+    t.window.scene()->letterItems()[letter]->setSelected(true);
+    QCOMPARE(t.window.letters()->currentLetter(), letter); // the dock shows its candidates
+    QVERIFY(!tool->scaleHandlePos().isNull());
+    QVERIFY(!tool->rotateHandlePos().isNull());
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-2-handles.png"));
+    const callipack::model::Seed start = t.project().letters()[letter].seed;
+
+    // The corner handle dragged to 1.5 × its distance from the seed scales by 1.5.
+    const QPointF corner = tool->scaleHandlePos();
+    dragScene(view, corner, start.position + 1.5 * (corner - start.position));
+    QCOMPARE(t.stack().count(), 1);
+    QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Scale letter")));
+    QVERIFY2(std::abs(t.project().letters()[letter].seed.scale / start.scale - 1.5) < 0.03,
+             qPrintable(QString::number(t.project().letters()[letter].seed.scale / start.scale)));
+    QCOMPARE(t.project().letters()[letter].seed.position, start.position);
+    // The handles follow the letter.
+    QVERIFY(QLineF(tool->scaleHandlePos(), start.position).length() > 1.4 * QLineF(corner, start.position).length());
+
+    // The round handle carried a quarter turn clockwise round the seed turns it by 90°.
+    const QPointF knob = tool->rotateHandlePos();
+    const QLineF arm(start.position, knob);
+    QLineF quarter = arm;
+    quarter.setAngle(arm.angle() - 90); // QLineF angles run counter-clockwise on screen
+    dragScene(view, knob, quarter.p2());
+    QCOMPARE(t.stack().count(), 2);
+    QVERIFY(t.stack().text(1).startsWith(QStringLiteral("Rotate letter")));
+    const double turned = t.project().letters()[letter].seed.angle - start.angle;
+    QVERIFY2(std::abs(turned - 90.0) < 3.0, qPrintable(QString::number(turned)));
+
+    // A locked letters layer hides them.
+    t.window.scene()->setLayerLocked(CanvasScene::Layer::Letters, true);
+    QVERIFY(tool->scaleHandlePos().isNull());
+    t.window.scene()->setLayerLocked(CanvasScene::Layer::Letters, false);
+
+    t.stack().undo();
+    t.stack().undo();
+    QCOMPARE(t.project().letters()[letter].seed, start);
 }
 
 QTEST_MAIN(TestMainWindow)
