@@ -334,6 +334,13 @@ elseif(CHECK STREQUAL "deb")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "dpkg-deb --extract ${deb} failed")
   endif()
+  # The installed tree as AppStream sees it: the metainfo with its desktop entry and icon.
+  need_program(appstreamcli appstreamcli appstream)
+  execute_process(COMMAND "${appstreamcli}" validate-tree --no-net --strict "${root}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "appstreamcli validate-tree of the unpacked package (${rc}):\n${out}")
+  endif()
   foreach(exe callipack callipack-cli)
     execute_process(COMMAND "${readelf}" -d "${root}/usr/bin/${exe}" OUTPUT_VARIABLE dyn)
     if(NOT dyn MATCHES "(RUNPATH|RPATH)[^\n]*\\[\\$ORIGIN/\\.\\./lib\\]")
