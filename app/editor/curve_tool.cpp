@@ -18,10 +18,10 @@ namespace callipack::app {
 
 namespace {
 
-QString trCurve(const char *text)
-{
-    return QCoreApplication::translate("CurveTool", text);
-}
+// One context for lupdate and at run time.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(callipack::app::CurveTool)
+};
 
 double polygonArea(const QPolygonF &polygon)
 {
@@ -91,7 +91,7 @@ bool CurveTool::mousePress(CanvasView *, QMouseEvent *event, const QPointF &scen
         : (m_mode == Mode::ForcedClusterLasso || m_mode == Mode::ExclusionLasso) ? CanvasScene::Layer::Constraints
                                                                                  : CanvasScene::Layer::Strokes;
     if (m_scene->isLayerLocked(layer) || !m_scene->isLayerVisible(layer)) {
-        notify(trCurve("The %1 layer is hidden or locked (Layers dock)")
+        notify(Text::tr("The %1 layer is hidden or locked (Layers dock)")
                    .arg(CanvasScene::layerName(layer).remove(QLatin1Char('&'))));
         return true;
     }
@@ -104,14 +104,14 @@ bool CurveTool::mousePress(CanvasView *, QMouseEvent *event, const QPointF &scen
     case Mode::ForcedClusterLasso:
     case Mode::ExclusionLasso:
         if (m_project->container().isNull()) {
-            notify(trCurve("Constraint curves need a container: segment the photo or open a container image first."));
+            notify(Text::tr("Constraint curves need a container: segment the photo or open a container image first."));
             return true;
         }
         break;
     case Mode::GuideCurve:
         m_letter = letterUnder(scenePos);
         if (m_letter < 0) {
-            notify(trCurve("Start a guide curve on a glyph: it steers that glyph's strokes."));
+            notify(Text::tr("Start a guide curve on a glyph: it steers that glyph's strokes."));
             return true;
         }
         break;
@@ -167,7 +167,7 @@ void CurveTool::finish()
     case Mode::ExclusionLasso: {
         // At least a few pixels enclosed: a click or a line encloses nothing.
         if (m_points.size() < 3 || polygonArea(m_points) < 4.0) {
-            notify(trCurve("Draw round the area: the lasso closes itself where you let go."));
+            notify(Text::tr("Draw round the area: the lasso closes itself where you let go."));
             return;
         }
         model::ConstraintCurve curve;
@@ -179,7 +179,7 @@ void CurveTool::finish()
     }
     case Mode::GuideCurve:
         if (m_points.size() < 2 || polylineLength(m_points) < 2.0) {
-            notify(trCurve("Drag along the direction the strokes should follow."));
+            notify(Text::tr("Drag along the direction the strokes should follow."));
             return;
         }
         if (m_letter >= 0 && m_letter < m_project->letters().size())

@@ -109,7 +109,11 @@ QIcon themeIcon(const char *name, QStyle::StandardPixmap fallback, const QStyle 
     return QIcon::fromTheme(QString::fromLatin1(name), style->standardIcon(fallback));
 }
 
-QMessageBox::StandardButton askAboutHandEdits(QWidget *parent, const QStringList &letters)
+// A plain type name in the signature: lupdate files the tr() calls below under MainWindow's
+// context only then (a qualified QMessageBox::StandardButton misleads it).
+using StandardButton = QMessageBox::StandardButton;
+
+StandardButton askAboutHandEdits(QWidget *parent, const QStringList &letters)
 {
     QMessageBox box(QMessageBox::Question, MainWindow::tr("Re-match Hand-Edited Glyphs?"),
                     MainWindow::tr("You edited the glyphs of %1 by hand. Warp and match them again, "
@@ -118,10 +122,10 @@ QMessageBox::StandardButton askAboutHandEdits(QWidget *parent, const QStringList
     box.button(QMessageBox::Yes)->setText(MainWindow::tr("Re-match All"));
     box.button(QMessageBox::No)->setText(MainWindow::tr("Keep My Edits"));
     box.setDefaultButton(QMessageBox::No);
-    return QMessageBox::StandardButton(box.exec());
+    return StandardButton(box.exec());
 }
 
-QMessageBox::StandardButton askAboutUnsavedChanges(QWidget *parent, const QString &documentName)
+StandardButton askAboutUnsavedChanges(QWidget *parent, const QString &documentName)
 {
     QMessageBox box(QMessageBox::Warning, MainWindow::tr("Unsaved Changes"),
                     MainWindow::tr("The document “%1” has unsaved changes.").arg(documentName),
@@ -129,7 +133,7 @@ QMessageBox::StandardButton askAboutUnsavedChanges(QWidget *parent, const QStrin
     box.setInformativeText(MainWindow::tr("Do you want to save your changes?"));
     box.setDefaultButton(QMessageBox::Save);
     box.setObjectName(QStringLiteral("unsavedChangesBox"));
-    return static_cast<QMessageBox::StandardButton>(box.exec());
+    return static_cast<StandardButton>(box.exec());
 }
 
 void showErrorBox(QWidget *parent, const QString &title, const QString &message)

@@ -10,6 +10,7 @@
 #include <callipack/stages/progress.h>
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsRectItem>
@@ -28,7 +29,8 @@ constexpr double kPickRadius = 8.0; // px on screen
 
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("NodeEditTool", text);
+    // The context lupdate gives tr() calls in this namespace's file.
+    return QCoreApplication::translate("callipack::app::NodeEditTool", text);
 }
 
 } // namespace
@@ -269,6 +271,8 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     if (best >= 0) {
         m_selectedNode = best;
         m_dragElement = best;
+        m_liveRematches = 0;
+        m_liveGlyph.reset();
         m_dragStart = modelPath();
         m_preview = m_dragStart;
         showNodes(m_dragStart);
@@ -307,7 +311,50 @@ bool NodeEditTool::mouseMove(CanvasView *, QMouseEvent *, const QPointF &scenePo
         item->setPath(m_preview);
     for (int i = 0; i < m_handles.size() && i < m_preview.elementCount(); ++i)
         m_handles[i]->setPos(m_preview.elementAt(i).x, m_preview.elementAt(i).y);
+    if (m_target == Target::Subregion)
+        livePreview();
     return true;
+}
+
+std::optional<model::WarpedGlyph> NodeEditTool::rematch(int subregion, const QPainterPath &path, QString *error)
+{
+    if (!m_glyphs || !m_settings)
+        return std::nullopt;
+    const std::optional<stages::MatchSettings> settings = m_settings(error);
+    if (!settings)
+        return std::nullopt;
+    const int letter = m_project->subregions().at(subregion).letter;
+    model::ProjectData data = m_project->data();
+    data.subregions[subregion].path = path;
+    QElapsedTimer timer;
+    timer.start();
+    stages::SimpleProgress progress;
+    const std::optional<QVector<model::WarpedGlyph>> matched =
+        stages::matchGlyphs(data, {letter}, *m_glyphs, *settings, progress, error);
+    m_lastRematchMs = double(timer.nsecsElapsed()) / 1e6;
+    if (!matched || matched->size() != 1)
+        return std::nullopt;
+    return matched->first();
+}
+
+void NodeEditTool::livePreview()
+{
+    // Only when a re-match fits in the budget (unknown yet: try once, which measures it).
+    if (m_liveBudget <= 0 || (m_lastRematchMs >= 0 && m_lastRematchMs > m_liveBudget))
+        return;
+    const int letter = m_project->subregions().at(m_index).letter;
+    const int g = m_project->glyphIndexOf(letter);
+    if (g < 0 || m_project->glyphs().at(g).handEdited || g >= m_scene->glyphItems().size())
+        return;
+    QString error;
+    m_liveGlyph = rematch(m_index, m_preview, &error);
+    m_livePath = m_preview;
+    if (!m_liveGlyph)
+        return;
+    ++m_liveRematches;
+    QPainterPath outline = m_liveGlyph->outline;
+    outline.setFillRule(Qt::OddEvenFill);
+    m_scene->glyphItems().at(g)->setPath(outline); // drawn as plain ink until the release
 }
 
 bool NodeEditTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
@@ -329,6 +376,16 @@ void NodeEditTool::cancel(CanvasView *)
     m_dragElement = -1;
     if (QGraphicsPathItem *item = targetItem())
         item->setPath(m_dragStart);
+    if (m_target == Target::Subregion && m_liveGlyph) {
+        // The live preview goes: the letter's glyph as it is in the model.
+        const int g = m_project->glyphIndexOf(m_project->subregions().at(m_index).letter);
+        if (g >= 0 && g < m_scene->glyphItems().size()) {
+            QPainterPath outline = m_project->glyphs().at(g).outline;
+            outline.setFillRule(Qt::OddEvenFill);
+            m_scene->glyphItems().at(g)->setPath(outline);
+        }
+    }
+    m_liveGlyph.reset();
     showNodes(m_dragStart);
 }
 
@@ -367,14 +424,12 @@ void NodeEditTool::commit(const QPainterPath &path, Edit kind)
         message = tr("‘%1’ keeps its hand-edited glyph; Warp & Match it to re-match").arg(name);
     } else if (g >= 0 && m_glyphs && m_settings) {
         QString error;
-        const std::optional<stages::MatchSettings> settings = m_settings(&error);
-        std::optional<QVector<model::WarpedGlyph>> matched;
-        if (settings) {
-            stages::SimpleProgress progress;
-            matched = stages::matchGlyphs(m_project->data(), {letter}, *m_glyphs, *settings, progress, &error);
-        }
-        if (matched && matched->size() == 1) {
-            m_stack->push(new commands::ChooseCandidateCommand(m_project, g, matched->first()));
+        // The live re-match of this very path, when there was one; else match now.
+        std::optional<model::WarpedGlyph> matched =
+            m_liveGlyph && m_livePath == path ? m_liveGlyph : rematch(index, m_project->subregions().at(index).path, &error);
+        m_liveGlyph.reset();
+        if (matched) {
+            m_stack->push(new commands::ChooseCandidateCommand(m_project, g, *matched));
             message = tr("Re-matched ‘%1’").arg(model::codePointToString(c));
         } else {
             message = tr("‘%1’ was not re-matched: %2").arg(model::codePointToString(c), error);

@@ -56,6 +56,15 @@ public:
     /// true replaces the glyph, false keeps it. Without one the glyph is kept.
     void setHandEditQuestion(std::function<bool(const QString &letter)> question) { m_askHandEdit = std::move(question); }
 
+    /// Live re-matching while a subregion node is dragged (§3.3–3.4 on the region as it is):
+    /// done on each move while the last re-match of a letter took at most `milliseconds`
+    /// (default 16, a frame), else only on release. 0 turns it off; a large value forces it.
+    void setLiveRematchBudget(double milliseconds) { m_liveBudget = milliseconds; }
+    /// How long the last re-match of one letter took (ms), or -1 before the first.
+    double lastRematchMilliseconds() const { return m_lastRematchMs; }
+    /// Re-matches done live during the current or last drag.
+    int liveRematches() const { return m_liveRematches; }
+
     /// The selected node (element index of the selected path), or -1.
     int selectedNode() const { return m_selectedNode; }
     /// Selects a node of the selected path (an element index; -1 for none).
@@ -82,6 +91,10 @@ private:
     QPainterPath modelPath() const;
     void showNodes(const QPainterPath &path);
     QPainterPath moved(const QPainterPath &path, int element, const QPointF &to) const;
+    /// The letter's glyph matched to a subregion path (timed into m_lastRematchMs), or nullopt
+    /// with *error.
+    std::optional<model::WarpedGlyph> rematch(int subregion, const QPainterPath &path, QString *error);
+    void livePreview();
     enum class Edit { Move, Insert, Delete, Smooth, Corner };
     void commit(const QPainterPath &path, Edit edit = Edit::Move);
     bool locked() const;
@@ -99,6 +112,12 @@ private:
     QVector<QGraphicsItem *> m_handles;
     int m_dragElement = -1;
     int m_selectedNode = -1;
+    double m_liveBudget = 16.0;
+    double m_lastRematchMs = -1.0;
+    int m_liveRematches = 0;
+    /// The glyph matched live for m_livePath (reused on release when the path is final).
+    std::optional<model::WarpedGlyph> m_liveGlyph;
+    QPainterPath m_livePath;
     QPainterPath m_dragStart;
     QPainterPath m_preview;
 };

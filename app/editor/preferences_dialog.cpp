@@ -69,10 +69,10 @@ QLabel *problemLabel(QWidget *parent)
 
 QGroupBox *casesGroup(QCheckBox **lower, QCheckBox **upper, QWidget *parent)
 {
-    auto *group = new QGroupBox(QCoreApplication::translate("PreferencesDialog", "Cases tried for each letter"), parent);
-    *lower = new QCheckBox(QCoreApplication::translate("PreferencesDialog", "&Lower case"), group);
+    auto *group = new QGroupBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "Cases tried for each letter"), parent);
+    *lower = new QCheckBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "&Lower case"), group);
     (*lower)->setObjectName(QStringLiteral("tryLowerCase"));
-    *upper = new QCheckBox(QCoreApplication::translate("PreferencesDialog", "&Upper case"), group);
+    *upper = new QCheckBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "&Upper case"), group);
     (*upper)->setObjectName(QStringLiteral("tryUpperCase"));
     auto *layout = new QHBoxLayout(group);
     layout->addWidget(*lower);
@@ -88,7 +88,7 @@ QString candidatesProblem(const TypefaceListEditor *editor, const QCheckBox *low
     if (!problem.isEmpty())
         return problem;
     if (!lower->isChecked() && !upper->isChecked())
-        return QCoreApplication::translate("PreferencesDialog", "Try at least one case.");
+        return QCoreApplication::translate("callipack::app::PreferencesDialog", "Try at least one case.");
     return {};
 }
 

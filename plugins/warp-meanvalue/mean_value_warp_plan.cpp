@@ -926,19 +926,30 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
     // segment may leave R_i and enter it again across a notch; bisection alone could land in
     // either part and shatter the outline). A point the warp put on R_i's boundary counts as
     // inside.
-    const double cell = 2.0 / std::max(1e-9, m_toMask.m11());
+    const double cell = 2.0;  // mask cells
+    const int width = m_regionMask.width(), height = m_regionMask.height();
+    const uchar *mask = m_regionMask.constBits();
+    const qsizetype stride = m_regionMask.bytesPerLine();
+    // The march runs in the mask's frame (m_toMask is a scale and a shift), so each test is
+    // two multiply-adds and a lookup.
+    auto inside = [&](double x, double y) {
+        const int ix = int(std::floor(x)), iy = int(std::floor(y));
+        return ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127;
+    };
     auto blended = [&](const QPointF &w, const QPointF &a) {
         const QPointF d = keep * (a - w);
-        const double length = std::hypot(d.x(), d.y());
+        const QPointF q0 = m_toMask.map(w);
+        const QPointF qd = m_toMask.map(w + d) - q0;
+        const double length = std::hypot(qd.x(), qd.y());
         const int steps = std::max(1, int(std::ceil(length / cell)));
         double lo = 0.0;
         for (int step = 1; step <= steps; ++step) {
             const double t = double(step) / steps;
-            if (!insideRegion(w + t * d)) {
+            if (!inside(q0.x() + t * qd.x(), q0.y() + t * qd.y())) {
                 double hi = t;
                 for (int refine = 0; refine < 5; ++refine) {
                     const double mid = 0.5 * (lo + hi);
-                    (insideRegion(w + mid * d) ? lo : hi) = mid;
+                    (inside(q0.x() + mid * qd.x(), q0.y() + mid * qd.y()) ? lo : hi) = mid;
                 }
                 return w + lo * d;
             }
@@ -958,15 +969,6 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
         QPointF &w = output.warpedPoints[j];
         w = blended(w, fitted(size_t(m_contourPoints + j)));
     }
-}
-
-bool MeanValueWarpPlan::insideRegion(const QPointF &p) const
-{
-    const QPointF q = m_toMask.map(p);
-    const int x = int(std::floor(q.x())), y = int(std::floor(q.y()));
-    if (x < 0 || y < 0 || x >= m_regionMask.width() || y >= m_regionMask.height())
-        return false;
-    return m_regionMask.constScanLine(y)[x] > 127;
 }
 
 } // namespace callipack::warp

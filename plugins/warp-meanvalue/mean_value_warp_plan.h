@@ -144,8 +144,10 @@ private:
     double m_fill = 1.0;
     QImage m_regionMask;          ///< R_i rasterised, for the fill blend's inside test
     QTransform m_toMask;
-    bool insideRegion(const QPointF &p) const;
-    void blendTowardsFit(stages::WarpOutput &output, const double *fit) const; ///< per shift: the moment fit's m00 m01 m10 m11 tx ty (p ↦ M·p + t)
+
+    /// Moves the warped outline and match points towards `fit` (one shift's moment fit:
+    /// m00 m01 m10 m11 tx ty, p ↦ M·p + t) as far as each stays inside R_i.
+    void blendTowardsFit(stages::WarpOutput &output, const double *fit) const;
 
     // The points to warp, and what is known about them independently of the shift.
     std::vector<double> m_px, m_py;

@@ -928,7 +928,13 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     QCOMPARE(t.window.nodeTool()->nodePositions().size(), regionsBefore[region].path.elementCount());
     QCOMPARE(t.stack().count(), 0); // selecting is no edit
 
+    // Live re-matching forced on (this machine may be slower than a frame): the glyph follows
+    // during the drag, and the release keeps the last live match of the final path.
+    t.window.nodeTool()->setLiveRematchBudget(1e9);
     dragScene(t.window.canvas(), from, to);
+    QVERIFY(t.window.nodeTool()->liveRematches() >= 4);
+    QVERIFY(t.window.nodeTool()->lastRematchMilliseconds() > 0);
+    qInfo("re-match of one letter during the drag: %.1f ms", t.window.nodeTool()->lastRematchMilliseconds());
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
     QCOMPARE(t.stack().count(), 1);
     QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Edit subregion of")));
@@ -953,6 +959,15 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     QCOMPARE(project.subregions(), regionsBefore);
     QCOMPARE(project.glyphs(), glyphsBefore);
     t.stack().redo();
+    QCOMPARE(project.subregions(), regionsAfter);
+    QCOMPARE(project.glyphs(), glyphsAfter);
+
+    // The same drag with live re-matching off gives the same result, matched on release.
+    t.stack().undo();
+    t.window.nodeTool()->setLiveRematchBudget(0);
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Subregion, region);
+    dragScene(t.window.canvas(), from, to);
+    QCOMPARE(t.window.nodeTool()->liveRematches(), 0);
     QCOMPARE(project.subregions(), regionsAfter);
     QCOMPARE(project.glyphs(), glyphsAfter);
 }

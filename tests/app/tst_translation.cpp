@@ -310,16 +310,11 @@ void TestTranslation::stringsTranslateInTheirRuntimeContexts_data()
     row("RegionPaths", "Letter %1's subregion is too small to survive smoothing; its unsmoothed "
                        "region is traced instead.");
     row("callipack::commands", "Set container");
-    row("callipack::app::MainWindow", "Do you want to save your changes?",
-        "main_window.cpp: lupdate reads askAboutUnsavedChanges() (return type "
-        "QMessageBox::StandardButton) as a QMessageBox member and files its MainWindow::tr() "
-        "strings under \"MainWindow\"");
-    row("NodeEditTool", "Re-matched \u2018%1\u2019",
-        "node_edit_tool.cpp: its tr() wrapper looks up \"NodeEditTool\"; lupdate files the "
-        "strings under \"callipack::app::NodeEditTool\"");
-    row("CurveTool", "Drag along the direction the strokes should follow.",
-        "curve_tool.cpp: trCurve() is no function lupdate knows, so its strings are not in the "
-        "catalogue");
+    // Once filed under another context by lupdate (a qualified return type, a file-local tr()
+    // wrapper, a wrapper lupdate does not know): kept as regression rows.
+    row("callipack::app::MainWindow", "Do you want to save your changes?");
+    row("callipack::app::NodeEditTool", "Re-matched \u2018%1\u2019");
+    row("callipack::app::CurveTool", "Drag along the direction the strokes should follow.");
 }
 
 void TestTranslation::stringsTranslateInTheirRuntimeContexts()
