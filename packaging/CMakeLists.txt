@@ -19,36 +19,43 @@ set(CALLIPACK_ICON_SIZES "${CALLIPACK_ICON_SIZES}" PARENT_SCOPE)
 set(desktop_dir "${CMAKE_CURRENT_SOURCE_DIR}/desktop")
 set(icon_svg "${desktop_dir}/${CALLIPACK_APP_ID}.svg")
 
-install(FILES "${desktop_dir}/${CALLIPACK_APP_ID}.desktop"
-  DESTINATION "${CMAKE_INSTALL_DATADIR}/applications")
-install(FILES "${desktop_dir}/${CALLIPACK_APP_ID}.metainfo.xml"
-  DESTINATION "${CMAKE_INSTALL_DATADIR}/metainfo")
-install(FILES "${desktop_dir}/${CALLIPACK_APP_ID}.xml"
-  DESTINATION "${CMAKE_INSTALL_DATADIR}/mime/packages")
-install(FILES "${icon_svg}"
-  DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps")
-
-# Raster icons for the sizes desktops look up first.
-find_program(CALLIPACK_RSVG_CONVERT rsvg-convert REQUIRED)
 set(generated "")
-foreach(size IN LISTS CALLIPACK_ICON_SIZES)
-  set(png_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps")
-  set(png "${png_dir}/${CALLIPACK_APP_ID}.png")
-  add_custom_command(OUTPUT "${png}"
-    COMMAND ${CMAKE_COMMAND} -E make_directory "${png_dir}"
-    COMMAND "${CALLIPACK_RSVG_CONVERT}" --width=${size} --height=${size} --format=png
-            --output "${png}" "${icon_svg}"
-    DEPENDS "${icon_svg}"
-    COMMENT "Rendering the ${size}x${size} icon"
-    VERBATIM)
-  list(APPEND generated "${png}")
-  install(FILES "${png}" DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps")
-endforeach()
+# The desktop side exists with the editor (CALLIPACK_BUILD_EDITOR) only.
+if(TARGET callipack)
+  install(FILES "${desktop_dir}/${CALLIPACK_APP_ID}.desktop"
+    DESTINATION "${CMAKE_INSTALL_DATADIR}/applications")
+  install(FILES "${desktop_dir}/${CALLIPACK_APP_ID}.metainfo.xml"
+    DESTINATION "${CMAKE_INSTALL_DATADIR}/metainfo")
+  install(FILES "${desktop_dir}/${CALLIPACK_APP_ID}.xml"
+    DESTINATION "${CMAKE_INSTALL_DATADIR}/mime/packages")
+  install(FILES "${icon_svg}"
+    DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps")
+
+  # Raster icons for the sizes desktops look up first.
+  find_program(CALLIPACK_RSVG_CONVERT rsvg-convert REQUIRED)
+  foreach(size IN LISTS CALLIPACK_ICON_SIZES)
+    set(png_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps")
+    set(png "${png_dir}/${CALLIPACK_APP_ID}.png")
+    add_custom_command(OUTPUT "${png}"
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${png_dir}"
+      COMMAND "${CALLIPACK_RSVG_CONVERT}" --width=${size} --height=${size} --format=png
+              --output "${png}" "${icon_svg}"
+      DEPENDS "${icon_svg}"
+      COMMENT "Rendering the ${size}x${size} icon"
+      VERBATIM)
+    list(APPEND generated "${png}")
+    install(FILES "${png}" DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps")
+  endforeach()
+endif()
 
 # Manual pages: the version filled in, gzipped without a time stamp (reproducible).
 find_program(CALLIPACK_GZIP gzip REQUIRED)
 set(man_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_MANDIR}/man1")
-foreach(page callipack callipack-cli)
+set(pages callipack-cli)
+if(TARGET callipack)
+  list(APPEND pages callipack)
+endif()
+foreach(page IN LISTS pages)
   set(roff "${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1")
   configure_file("man/${page}.1.in" "${roff}" @ONLY)
   add_custom_command(OUTPUT "${man_dir}/${page}.1.gz"
