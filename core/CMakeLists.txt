@@ -56,6 +56,8 @@ target_sources(callipack-core PRIVATE
   src/geometry/letter_shapes.cpp
   src/geometry/glyph_provider.cpp
   src/geometry/path_utils.cpp
+  include/callipack/geometry/trace.h
+  src/geometry/trace.cpp
   # io
   include/callipack/io/image_io.h
   src/io/json_reader.h
@@ -75,6 +77,8 @@ target_sources(callipack-core PRIVATE
   src/io/project_file.cpp
   src/io/drawing.cpp
   src/io/svg_writer.cpp
+  include/callipack/io/shape_import.h
+  src/io/shape_import.cpp
   # i18n
   include/callipack/i18n/translations.h
   src/i18n/translations.cpp
@@ -89,7 +93,7 @@ target_compile_definitions(callipack-core PRIVATE CALLIPACK_CORE_BUILDING
   CALLIPACK_TRANSLATIONS_SUBDIR="${CALLIPACK_TRANSLATIONS_SUBDIR}")
 target_link_libraries(callipack-core
   PUBLIC Qt6::Core Qt6::Gui
-  PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG)
+  PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG Qt6::Svg Callipack::Potrace)
 callipack_set_warnings(callipack-core)
 set_target_properties(callipack-core PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -69,8 +69,17 @@ void LetterItem::refresh()
     QStringList families = m_project->typefaces();
     if (families.isEmpty())
         families = model::defaultTypefaces();
-    if (m_emPath.isEmpty() || letter.character != m_character || families != m_families)
+    if (letter.isShape()) {
+        // An imported shape is its own outline (em units like a glyph's).
+        if (m_emPath != letter.shape) {
+            m_emPath = letter.shape;
+            m_character = letter.character;
+            m_families.clear();
+            m_family.clear();
+        }
+    } else if (m_emPath.isEmpty() || letter.character != m_character || families != m_families) {
         loadOutline(letter.character, families);
+    }
 
     prepareGeometryChange();
     m_seed = letter.seed;
@@ -85,7 +94,7 @@ void LetterItem::refresh()
     m_warped = m_project->glyphIndexOf(m_index) >= 0;
     setToolTip(tr("Letter %1 of the word: %2%3")
                    .arg(m_index + 1)
-                   .arg(model::describeCodePoint(letter.character),
+                   .arg(model::describeLetter(letter),
                         m_family.isEmpty() ? QString() : QStringLiteral(" — ") + m_family));
     update();
 }

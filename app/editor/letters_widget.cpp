@@ -132,7 +132,7 @@ void LettersWidget::rebuildTable()
         for (int i = 0; i < letters.size(); ++i) {
             auto *item = new QTreeWidgetItem(m_table);
             item->setData(0, Qt::UserRole, i);
-            item->setText(0, model::codePointToString(letters[i].character));
+            item->setText(0, model::letterText(letters[i]));
             const int g = m_project->glyphIndexOf(i);
             if (g < 0) {
                 item->setText(1, tr("not matched"));
@@ -140,9 +140,10 @@ void LettersWidget::rebuildTable()
             }
             const model::WarpedGlyph &glyph = m_project->glyphs()[g];
             const model::GlyphCandidate &c = glyph.chosen;
-            item->setText(1, typefaceText(c.fontFamily));
+            item->setText(1, letters[i].isShape() ? tr("Imported shape") : typefaceText(c.fontFamily));
             item->setToolTip(1, c.fontFamily);
-            item->setText(2, model::codePointToString(c.glyph) + (glyph.handEdited ? tr(" (edited)") : QString()));
+            item->setText(2, (letters[i].isShape() ? tr("shape") : model::codePointToString(c.glyph))
+                                 + (glyph.handEdited ? tr(" (edited)") : QString()));
             item->setText(3, QString::number(c.shift));
             item->setText(4, costText(c.costs.shape));
             item->setText(5, costText(c.costs.orientation));
@@ -187,14 +188,18 @@ void LettersWidget::rebuildCandidates()
         return;
     }
     const model::WarpedGlyph &glyph = m_project->glyphs()[g];
-    m_hint->setText(tr("Candidates for ‘%1’, cheapest first:").arg(model::codePointToString(m_project->letters()[letter].character)));
+    const model::Letter &shown = m_project->letters()[letter];
+    m_hint->setText(shown.isShape() ? tr("An imported shape has one candidate, itself:")
+                                    : tr("Candidates for ‘%1’, cheapest first:").arg(model::letterText(shown)));
     QString error;
     const std::optional<stages::MatchSettings> settings = m_settings ? m_settings(&error) : std::nullopt;
     for (const model::GlyphCandidate &c : glyph.candidates) {
         auto *item = new QListWidgetItem(m_candidates);
-        item->setText(QStringLiteral("%1 ‘%2’\nΔ %3").arg(typefaceText(c.fontFamily), model::codePointToString(c.glyph), costText(c.costs.total)));
+        const QString face = shown.isShape() ? tr("Shape") : typefaceText(c.fontFamily);
+        const QString glyphName = shown.isShape() ? model::letterText(shown) : model::codePointToString(c.glyph);
+        item->setText(QStringLiteral("%1 ‘%2’\nΔ %3").arg(face, glyphName, costText(c.costs.total)));
         item->setToolTip(tr("%1 ‘%2’, shift %3\nΔg %4  Δo %5  Δa %6  Δ %7")
-                             .arg(typefaceText(c.fontFamily), model::codePointToString(c.glyph))
+                             .arg(face, glyphName)
                              .arg(c.shift)
                              .arg(costText(c.costs.shape), costText(c.costs.orientation), costText(c.costs.area),
                                   costText(c.costs.total)));

@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QIcon>
 #include <QTimer>
 #include <QAction>
 
@@ -23,6 +24,9 @@ int main(int argc, char *argv[])
     QApplication::setApplicationDisplayName(QStringLiteral("Callipack"));
     QApplication::setApplicationVersion(QStringLiteral(CALLIPACK_VERSION));
     QApplication::setDesktopFileName(QStringLiteral("org.callipack.Callipack"));
+    // The installed theme icon where there is one, else the copy built into the program.
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("org.callipack.Callipack"),
+                                                 QIcon(QStringLiteral(":/icons/org.callipack.Callipack.svg"))));
     // The system locale's language (LANG, LANGUAGE, …) when Callipack has it, else English.
     callipack::i18n::installTranslators();
 

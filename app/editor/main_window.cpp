@@ -21,6 +21,7 @@
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
 #include <callipack/io/project_file.h>
+#include <callipack/io/shape_import.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/drawing.h>
@@ -460,6 +461,15 @@ void MainWindow::createActions()
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
     connect(m_aboutPluginsAction, &QAction::triggered, this, &MainWindow::showAboutPlugins);
 
+    m_importShapeAction = makeAction(tr("&Import Shape as Letter…"), "importShapeAction", {},
+                                     tr("Add an SVG drawing (a symbol, a seal character) to the word as a letter"), {});
+    connect(m_importShapeAction, &QAction::triggered, this, [this] {
+        const QString file = QFileDialog::getOpenFileName(this, tr("Import Shape as Letter"), dialogDirectory(),
+                                                          tr("SVG drawings (*.svg)"));
+        if (!file.isEmpty())
+            importShape(file);
+    });
+
     m_preferencesAction = new QAction(tr("Pre&ferences…"), this);
     m_preferencesAction->setObjectName(QStringLiteral("preferencesAction"));
     m_preferencesAction->setMenuRole(QAction::PreferencesRole);
@@ -616,6 +626,7 @@ void MainWindow::createMenus()
     file->addAction(m_saveAsAction);
     file->addAction(m_revertAction);
     file->addSeparator();
+    file->addAction(m_importShapeAction);
     file->addAction(m_exportAction);
     file->addSeparator();
     file->addAction(m_quitAction);
@@ -1314,8 +1325,24 @@ bool MainWindow::setWord(const QString &word)
         error = tr("Type a word to pack.");
     else if (std::any_of(text.begin(), text.end(), [](QChar c) { return c.isSpace(); }))
         error = tr("The text must be one word, without spaces.");
-    const QVector<model::Letter> letters = model::lettersForText(text);
+    QVector<model::Letter> letters = model::lettersForText(text);
+    // U+FFFC stands for an imported shape: the word keeps its shapes, in order.
+    QVector<model::Letter> shapes;
+    for (const model::Letter &l : project.letters())
+        if (l.isShape())
+            shapes.append(l);
     for (int i = 0; error.isEmpty() && i < letters.size(); ++i) {
+        if (letters[i].character == model::kShapeCharacter) {
+            if (shapes.isEmpty()) {
+                error = tr("The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.");
+                break;
+            }
+            const model::Letter shape = shapes.takeFirst();
+            letters[i].shape = shape.shape;
+            letters[i].shapeName = shape.shapeName;
+            letters[i].style = shape.style;
+            continue;
+        }
         QString message;
         if (!m_glyphs->firstFamilyWith(project.typefaces(), letters[i].character, &message))
             error = message;
@@ -1417,7 +1444,7 @@ bool MainWindow::warpAndMatch()
     for (int letter : std::as_const(letters)) {
         const int g = project.glyphIndexOf(letter);
         if (g >= 0 && project.glyphs().at(g).handEdited)
-            edited.append(QStringLiteral("‘%1’").arg(model::codePointToString(project.letters().at(letter).character)));
+            edited.append(QStringLiteral("‘%1’").arg(model::letterText(project.letters().at(letter))));
         else
             untouched.append(letter);
     }
@@ -1438,6 +1465,33 @@ bool MainWindow::warpAndMatch()
         }
     }
     return startStage(title, model::Project::Part::Glyphs, StageJobs::matching(*settings, m_glyphs.get(), letters));
+}
+
+bool MainWindow::importShape(const QString &fileName)
+{
+    QString error;
+    const std::optional<QPainterPath> shape = io::shapeFromSvg(fileName, &error);
+    if (!shape) {
+        reportError(tr("Cannot Import the Shape"), error);
+        return false;
+    }
+    const model::Project &project = m_document->project();
+    QVector<model::Letter> letters = project.letters();
+    model::Letter letter;
+    letter.character = model::kShapeCharacter;
+    letter.shape = *shape;
+    letter.shapeName = QFileInfo(fileName).completeBaseName();
+    // After the word's last letter, as a typed letter would go; alone, in the drawing's middle.
+    letter.seed.position = letters.isEmpty() ? m_scene->drawingRect().center()
+                                             : letters.last().seed.position + QPointF(80.0, 0.0);
+    letters.append(letter);
+    auto *command = new commands::SetTextCommand(&m_document->project(), letters);
+    command->setText(tr("Import shape ‘%1’").arg(letter.shapeName));
+    m_document->undoStack().push(command);
+    rememberDirectory(fileName);
+    statusBar()->showMessage(tr("Imported “%1” as the word's last letter: place it, then subdivide").arg(letter.shapeName),
+                             kStatusMessageTimeout);
+    return true;
 }
 
 void MainWindow::setHandEditPrompt(HandEditPrompt prompt)

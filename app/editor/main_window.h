@@ -170,6 +170,9 @@ public Q_SLOTS:
     bool saveAs();
     /// Step 2: replaces the word (one undo entry). False when unchanged or refused (reported).
     bool setWord(const QString &word);
+    /// File › Import Shape as Letter: an SVG drawing traced into a shape letter appended to the
+    /// word (§5's symbols), one undo entry. False when the file is refused (reported).
+    bool importShape(const QString &fileName);
     /// Step 2, Auto place: spreads the letters over the container in reading order, on the
     /// worker thread. False when no run started (reported, or another run is in progress).
     bool autoPlaceLetters();
@@ -286,6 +289,7 @@ private:
     QAction *m_guideCurveAction = nullptr;
     QAction *m_clearConstraintsAction = nullptr;
     QAction *m_preferencesAction = nullptr;
+    QAction *m_importShapeAction = nullptr;
     QAction *m_candidatesAction = nullptr;
     QAction *m_moveToolAction = nullptr;
     QAction *m_objectBrushAction = nullptr;

@@ -394,8 +394,7 @@ void NodeEditTool::commit(const QPainterPath &path, Edit kind)
     const Target target = m_target;
     const int index = m_index;
     if (target == Target::Glyph) {
-        const char32_t c = m_project->letters().at(m_project->glyphs().at(index).letter).character;
-        const QString name = model::codePointToString(c);
+        const QString name = model::letterText(m_project->letters().at(m_project->glyphs().at(index).letter));
         auto *edit = new commands::EditGlyphOutlineCommand(m_project, index, path, true);
         edit->setText(kind == Edit::Insert   ? tr("Insert node in glyph ‘%1’").arg(name)
                       : kind == Edit::Delete ? tr("Delete node of glyph ‘%1’").arg(name)
@@ -407,9 +406,9 @@ void NodeEditTool::commit(const QPainterPath &path, Edit kind)
         return;
     }
     const int letter = m_project->subregions().at(index).letter;
-    const char32_t c = letter >= 0 && letter < m_project->letters().size() ? m_project->letters().at(letter).character : U'?';
+    const QString name = letter >= 0 && letter < m_project->letters().size()
+        ? model::letterText(m_project->letters().at(letter)) : QStringLiteral("?");
     // One entry for the path and the letter's new glyph: undo restores both.
-    const QString name = model::codePointToString(c);
     m_stack->beginMacro(kind == Edit::Insert   ? tr("Insert node in subregion of ‘%1’").arg(name)
                         : kind == Edit::Delete ? tr("Delete node of subregion of ‘%1’").arg(name)
                         : kind == Edit::Smooth ? tr("Make node of subregion of ‘%1’ smooth").arg(name)
@@ -430,9 +429,9 @@ void NodeEditTool::commit(const QPainterPath &path, Edit kind)
         m_liveGlyph.reset();
         if (matched) {
             m_stack->push(new commands::ChooseCandidateCommand(m_project, g, *matched));
-            message = tr("Re-matched ‘%1’").arg(model::codePointToString(c));
+            message = tr("Re-matched ‘%1’").arg(name);
         } else {
-            message = tr("‘%1’ was not re-matched: %2").arg(model::codePointToString(c), error);
+            message = tr("‘%1’ was not re-matched: %2").arg(name, error);
         }
     }
     m_stack->endMacro();

@@ -128,7 +128,7 @@ QVector<int> StyleWidget::targets() const
 QString StyleWidget::describeTargets(const QVector<int> &letters) const
 {
     if (letters.size() == 1)
-        return QStringLiteral("\u2018%1\u2019").arg(model::codePointToString(m_project->letters()[letters.first()].character));
+        return QStringLiteral("\u2018%1\u2019").arg(model::letterText(m_project->letters()[letters.first()]));
     return tr("%1 letters").arg(letters.size());
 }
 

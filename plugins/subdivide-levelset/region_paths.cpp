@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <potracelib.h>
+#include <callipack/geometry/trace.h>
 
 #include <algorithm>
 #include <climits>
@@ -25,18 +25,6 @@ cv::Mat ellipse(int diameter)
 {
     const int d = std::max(1, diameter);
     return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(d, d));
-}
-
-struct PotraceParamDeleter {
-    void operator()(potrace_param_t *p) const { potrace_param_free(p); }
-};
-struct PotraceStateDeleter {
-    void operator()(potrace_state_t *s) const { potrace_state_free(s); }
-};
-
-QPointF point(const potrace_dpoint_t &p, const QPointF &offset)
-{
-    return QPointF(p.x + offset.x(), p.y + offset.y());
 }
 
 } // namespace
@@ -96,58 +84,13 @@ cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)
 QPainterPath traceMask(const cv::Mat1b &mask, const QPointF &offset, double curveTolerance,
                        double cornerThreshold, int turdSize)
 {
-    QPainterPath path;
-    path.setFillRule(Qt::OddEvenFill);
-    if (mask.empty())
-        return path;
-    constexpr int kBits = int(sizeof(potrace_word) * CHAR_BIT);
-    potrace_bitmap_t bitmap;
-    bitmap.w = mask.cols;
-    bitmap.h = mask.rows;
-    bitmap.dy = (mask.cols + kBits - 1) / kBits;
-    std::vector<potrace_word> words(size_t(bitmap.dy) * size_t(bitmap.h), 0);
-    bitmap.map = words.data();
-    // Potrace reads scanline n as y = n with y up and writes coordinates in that frame. Storing
-    // the mask's rows top to bottom in scanlines 0, 1, … therefore gives coordinates in the
-    // mask's own y-down frame (pixel (x, y) is the square [x, x+1] × [y, y+1]) — the mirror
-    // image only flips each curve's orientation, which the odd-even fill does not care about.
-    for (int y = 0; y < mask.rows; ++y) {
-        const uchar *row = mask.ptr<uchar>(y);
-        potrace_word *line = words.data() + size_t(y) * size_t(bitmap.dy);
-        for (int x = 0; x < mask.cols; ++x)
-            if (row[x])
-                line[x / kBits] |= potrace_word(1) << (kBits - 1 - x % kBits);
+    if (mask.empty()) {
+        QPainterPath empty;
+        empty.setFillRule(Qt::OddEvenFill);
+        return empty;
     }
-    std::unique_ptr<potrace_param_t, PotraceParamDeleter> param(potrace_param_default());
-    if (!param)
-        return path;
-    param->turdsize = turdSize;
-    param->alphamax = cornerThreshold;
-    param->opticurve = curveTolerance > 0 ? 1 : 0;
-    param->opttolerance = curveTolerance;
-    std::unique_ptr<potrace_state_t, PotraceStateDeleter> state(
-        potrace_trace(param.get(), &bitmap));
-    if (!state || state->status != POTRACE_STATUS_OK)
-        return path;
-    // Every path of the list — the outline and its holes (sign '-') — as one subpath; the
-    // holes come out by odd-even filling.
-    for (const potrace_path_t *p = state->plist; p; p = p->next) {
-        const potrace_curve_t &curve = p->curve;
-        if (curve.n <= 0)
-            continue;
-        path.moveTo(point(curve.c[curve.n - 1][2], offset));
-        for (int i = 0; i < curve.n; ++i) {
-            const potrace_dpoint_t *c = curve.c[i];
-            if (curve.tag[i] == POTRACE_CURVETO) {
-                path.cubicTo(point(c[0], offset), point(c[1], offset), point(c[2], offset));
-            } else { // POTRACE_CORNER: c[1] is the corner, c[2] the segment's end
-                path.lineTo(point(c[1], offset));
-                path.lineTo(point(c[2], offset));
-            }
-        }
-        path.closeSubpath();
-    }
-    return path;
+    return geometry::traceBitmap(mask.ptr<uchar>(0), mask.cols, mask.rows, qsizetype(mask.step[0]), offset,
+                                 {curveTolerance, cornerThreshold, turdSize});
 }
 
 QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usable,

@@ -23,6 +23,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QPushButton>
+#include <QProcess>
 #include <QDoubleSpinBox>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
@@ -225,6 +226,7 @@ private Q_SLOTS:
     void insertDeleteAndSmoothNodesAreOneEntryEach();
     void rematchingAHandEditedGlyphAsksFirst();
     void rotateAndScaleHandles();
+    void importedShapeIsPackedAsALetter();
 };
 
 void TestMainWindow::initTestCase()
@@ -1777,6 +1779,94 @@ void TestMainWindow::rotateAndScaleHandles()
     t.stack().undo();
     t.stack().undo();
     QCOMPARE(t.project().letters()[letter].seed, start);
+}
+
+void TestMainWindow::importedShapeIsPackedAsALetter()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    const QString note = QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/data/shapes/note.svg");
+    const int letters = int(t.project().letters().size());
+
+    // A file that is no SVG is refused and changes nothing.
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.svg"));
+    {
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("not svg at all");
+    }
+    QVERIFY(!t.window.importShape(bad));
+    QCOMPARE(t.errors.messages.size(), 1);
+    QCOMPARE(t.stack().count(), 0);
+
+    // File › Import Shape as Letter: one entry; the word ends with the note.
+    QVERIFY(t.window.importShape(note));
+    QCOMPARE(t.stack().count(), 1);
+    QCOMPARE(t.stack().text(0), QStringLiteral("Import shape ‘note’"));
+    QCOMPARE(t.project().letters().size(), letters + 1);
+    const callipack::model::Letter &shape = t.project().letters().last();
+    QVERIFY(shape.isShape());
+    QCOMPARE(shape.character, callipack::model::kShapeCharacter);
+    QCOMPARE(t.window.scene()->letterItems().size(), letters + 1);
+    QVERIFY(t.window.scene()->letterItems().last()->fontFamily().isEmpty());
+
+    // Placed, subdivided, warped and matched with the letters; it has one candidate, itself.
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+    auto run = [&](bool started) {
+        if (!started)
+            return false;
+        const int before = finished.count();
+        return finished.wait(60000) && finished.count() == before + 1 && finished.last().first().toBool();
+    };
+    QVERIFY(run(t.window.autoPlaceLetters()));
+    QVERIFY(run(t.window.subdivideRun()));
+    QVERIFY(run(t.window.warpAndMatch()));
+    QVERIFY2(t.errors.messages.size() == 1, qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.project().glyphs().size(), letters + 1);
+    const int g = t.project().glyphIndexOf(letters);
+    QVERIFY(g >= 0);
+    const callipack::model::WarpedGlyph &glyph = t.project().glyphs()[g];
+    QCOMPARE(glyph.candidates.size(), 1);
+    QVERIFY(glyph.chosen.fontFamily.isEmpty());
+    QVERIFY(!glyph.outline.isEmpty());
+    const QPainterPath region = t.project().subregions()[t.project().subregions().size() - 1].path;
+    QVERIFY(region.boundingRect().adjusted(-2, -2, 2, 2).contains(glyph.outline.boundingRect()));
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-shape.png"));
+
+    // Exported and read back by a real renderer.
+    const QString svg = dir.filePath(QStringLiteral("with-note.svg"));
+    QVERIFY(t.window.exportTo(svg, {}));
+    QProcess rsvg;
+    rsvg.start(QStringLiteral("rsvg-convert"), {QStringLiteral("-o"), dir.filePath(QStringLiteral("with-note.png")), svg});
+    QVERIFY(rsvg.waitForFinished(30000));
+    QCOMPARE(rsvg.exitCode(), 0);
+    QVERIFY(!QImage(dir.filePath(QStringLiteral("with-note.png"))).isNull());
+
+    // Saved and reopened alike.
+    const QString saved = dir.filePath(QStringLiteral("with-note.callipack"));
+    QVERIFY(t.window.saveTo(saved));
+    const callipack::model::ProjectData packed = t.project().data();
+    MainWindow other;
+    ErrorRecorder otherErrors;
+    otherErrors.install(other);
+    QVERIFY2(other.openFile(saved), qPrintable(otherErrors.messages.join(QLatin1Char('\n'))));
+    QVERIFY(other.document().project().data() == packed);
+
+    // Retyping the word keeps the shape where U+FFFC stands; a second U+FFFC has no shape.
+    QString text = t.project().text();
+    text.remove(0, 1);
+    QVERIFY(t.window.setWord(text));
+    QVERIFY(t.project().letters().last().isShape());
+    QCOMPARE(t.project().letters().last().shapeName, QStringLiteral("note"));
+    QVERIFY(!t.window.setWord(text + QChar(0xFFFC)));
+    QVERIFY(t.errors.messages.last().contains(QStringLiteral("U+FFFC")));
+
+    while (t.stack().canUndo())
+        t.stack().undo();
+    QCOMPARE(t.project().letters().size(), letters);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -9,6 +9,8 @@ callipack_add_test(tst_svg_writer SOURCES tst_svg_writer.cpp test_projects.h)
 callipack_add_test(tst_export SOURCES tst_export.cpp test_projects.h)
 callipack_add_test(tst_container_from_mask SOURCES tst_container_from_mask.cpp)
 callipack_add_test(tst_seeds_file SOURCES tst_seeds_file.cpp)
+# SVG drawings as shape letters; shape letters in project files.
+callipack_add_test(tst_shape_import SOURCES tst_shape_import.cpp)
 # 10,000 random edits, undos and redos with invariants after each (issue 8, item 5).
 callipack_add_test(tst_undo_property SOURCES tst_undo_property.cpp test_projects.h)
 # --- geometry (glyph outlines, paths)

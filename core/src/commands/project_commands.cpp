@@ -17,7 +17,7 @@ struct Text {
 
 QString letterName(const Project *project, int letter)
 {
-    return model::codePointToString(project->letters().at(letter).character);
+    return model::letterText(project->letters().at(letter));
 }
 
 model::Seed seedOf(const Project *project, int letter)

@@ -18,13 +18,21 @@ std::optional<LetterShape> letterShape(const QStringList &typefaces, char32_t ch
     return shape;
 }
 
+std::optional<LetterShape> letterShape(const model::Letter &letter, const QStringList &typefaces,
+                                       const GlyphProvider &glyphs, QString *error)
+{
+    if (letter.isShape())
+        return LetterShape{QString(), letter.shape};
+    return letterShape(typefaces, letter.character, glyphs, error);
+}
+
 std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &project, const GlyphProvider &glyphs,
                                                   QString *error)
 {
     QVector<QPainterPath> shapes;
     shapes.reserve(project.letters.size());
     for (const model::Letter &letter : project.letters) {
-        const std::optional<LetterShape> shape = letterShape(project.typefaces, letter.character, glyphs, error);
+        const std::optional<LetterShape> shape = letterShape(letter, project.typefaces, glyphs, error);
         if (!shape)
             return std::nullopt;
         shapes.append(shape->path);

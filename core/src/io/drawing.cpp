@@ -54,7 +54,7 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
     if (!parameters)
         return fail(QStringLiteral("letter %1 %2: style %3: %4")
                         .arg(letterIndex)
-                        .arg(describeCodePoint(letter.character), styleId, message));
+                        .arg(describeLetter(letter), styleId, message));
     stages::StyleInput input;
     input.glyph = outline;
     input.guideCurves = letter.style.guideCurves;
@@ -67,18 +67,18 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
         paths = style->render(input, *parameters);
     } catch (const stages::StageError &e) {
         return fail(QStringLiteral("style %1 failed on letter %2: %3")
-                        .arg(styleId, describeCodePoint(letter.character), e.message()));
+                        .arg(styleId, describeLetter(letter), e.message()));
     } catch (const std::exception &e) {
         return fail(QStringLiteral("style %1 failed on letter %2: %3")
-                        .arg(styleId, describeCodePoint(letter.character), QString::fromLocal8Bit(e.what())));
+                        .arg(styleId, describeLetter(letter), QString::fromLocal8Bit(e.what())));
     } catch (...) {
         return fail(QStringLiteral("style %1 failed on letter %2 with an unknown error")
-                        .arg(styleId, describeCodePoint(letter.character)));
+                        .arg(styleId, describeLetter(letter)));
     }
     for (const stages::StyledPath &p : paths)
         if (!isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
             return fail(QStringLiteral("style %1 returned invalid geometry for letter %2")
-                            .arg(styleId, describeCodePoint(letter.character)));
+                            .arg(styleId, describeLetter(letter)));
     return paths;
 }
 
@@ -146,7 +146,7 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
             // that has it.
             QString message;
             const std::optional<geometry::LetterShape> shape =
-                geometry::letterShape(project.typefaces, letter.character, glyphs, &message);
+                geometry::letterShape(letter, project.typefaces, glyphs, &message);
             if (!shape)
                 return setError(message);
             drawn.glyphCharacter = letter.character;

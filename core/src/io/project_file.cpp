@@ -232,9 +232,12 @@ GlyphCandidate candidateFromJson(const QJsonValue &value, const QString &path, i
     ObjectReader o(value, path);
     GlyphCandidate c;
     c.fontFamily = o.string(QStringLiteral("font"));
-    if (c.fontFamily.trimmed().isEmpty())
-        fail(o.pathOf(QStringLiteral("font")), QStringLiteral("must name a font family"));
     c.glyph = characterFromJson(o.required(QStringLiteral("glyph")), o.pathOf(QStringLiteral("glyph")));
+    // A shape letter's one candidate is the shape itself (glyph U+FFFC): no font.
+    if (c.fontFamily.trimmed().isEmpty() && c.glyph != kShapeCharacter)
+        fail(o.pathOf(QStringLiteral("font")), QStringLiteral("must name a font family"));
+    if (!c.fontFamily.isEmpty() && c.glyph == kShapeCharacter)
+        fail(o.pathOf(QStringLiteral("font")), QStringLiteral("must be empty for a shape (glyph U+FFFC)"));
     c.shift = o.integer(QStringLiteral("shift"), 0, samples - 1);
     c.costs = costsFromJson(o.required(QStringLiteral("costs")), o.pathOf(QStringLiteral("costs")));
     o.finish();
@@ -348,6 +351,17 @@ ProjectData parseRoot(const QJsonValue &rootValue)
             fail(o.pathOf(QStringLiteral("scale")), QStringLiteral("must be greater than 0 and at most 1000, found %1").arg(scale));
         l.seed.scale = scale;
         l.style = styleFromJson(o.required(QStringLiteral("style")), o.pathOf(QStringLiteral("style")));
+        // A shape letter (optional fields): its outline and name; its character is U+FFFC.
+        if (o.has(QStringLiteral("shape"))) {
+            l.shape = pathFromJson(o.required(QStringLiteral("shape")), o.pathOf(QStringLiteral("shape")));
+            if (l.shape.isEmpty())
+                fail(o.pathOf(QStringLiteral("shape")), QStringLiteral("must not be empty"));
+            if (l.character != kShapeCharacter)
+                fail(o.pathOf(QStringLiteral("character")), QStringLiteral("must be U+FFFC for a shape letter"));
+            l.shapeName = o.has(QStringLiteral("shapeName")) ? o.string(QStringLiteral("shapeName")) : QString();
+        } else if (l.character == kShapeCharacter) {
+            fail(o.pathOf(QStringLiteral("shape")), QStringLiteral("missing field (the letter is U+FFFC, a shape)"));
+        }
         o.finish();
         d.letters.append(l);
     }
@@ -399,6 +413,10 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         g.letter = letterIndex(o, seenGlyphs);
         g.sampleCount = o.integer(QStringLiteral("samples"), 3, 100000);
         g.chosen = candidateFromJson(o.required(QStringLiteral("chosen")), o.pathOf(QStringLiteral("chosen")), g.sampleCount);
+        if ((g.chosen.glyph == kShapeCharacter) != d.letters[g.letter].isShape())
+            fail(o.pathOf(QStringLiteral("chosen")), d.letters[g.letter].isShape()
+                                                      ? QStringLiteral("letter %1 is a shape: its glyph must be U+FFFC").arg(g.letter)
+                                                      : QStringLiteral("letter %1 is no shape: its glyph cannot be U+FFFC").arg(g.letter));
         g.outline = pathFromJson(o.required(QStringLiteral("outline")), o.pathOf(QStringLiteral("outline")));
         g.handEdited = o.boolean(QStringLiteral("handEdited"));
         const QJsonArray candidates = o.array(QStringLiteral("candidates"));
@@ -461,13 +479,19 @@ QByteArray serializeProject(const ProjectData &d)
                             {QStringLiteral("threshold"), d.containerSettings.threshold},
                             {QStringLiteral("image"), imageToJson(d.container)}});
     QJsonArray letters;
-    for (const Letter &l : d.letters)
-        letters.append(QJsonObject{{QStringLiteral("character"), codePointToString(l.character)},
-                                   {QStringLiteral("x"), l.seed.position.x()},
-                                   {QStringLiteral("y"), l.seed.position.y()},
-                                   {QStringLiteral("angle"), l.seed.angle},
-                                   {QStringLiteral("scale"), l.seed.scale},
-                                   {QStringLiteral("style"), styleToJson(l.style)}});
+    for (const Letter &l : d.letters) {
+        QJsonObject letter{{QStringLiteral("character"), codePointToString(l.character)},
+                           {QStringLiteral("x"), l.seed.position.x()},
+                           {QStringLiteral("y"), l.seed.position.y()},
+                           {QStringLiteral("angle"), l.seed.angle},
+                           {QStringLiteral("scale"), l.seed.scale},
+                           {QStringLiteral("style"), styleToJson(l.style)}};
+        if (l.isShape()) {
+            letter.insert(QStringLiteral("shape"), pathToJson(l.shape));
+            letter.insert(QStringLiteral("shapeName"), l.shapeName);
+        }
+        letters.append(letter);
+    }
     root.insert(QStringLiteral("letters"), letters);
     QJsonArray constraints;
     for (const ConstraintCurve &c : d.constraints)

@@ -20,6 +20,20 @@ QString describeCodePoint(char32_t c)
     return QStringLiteral("'%1' (%2)").arg(codePointToString(c), code);
 }
 
+QString letterText(const Letter &letter)
+{
+    if (letter.isShape())
+        return letter.shapeName.isEmpty() ? QStringLiteral("shape") : letter.shapeName;
+    return codePointToString(letter.character);
+}
+
+QString describeLetter(const Letter &letter)
+{
+    if (letter.isShape())
+        return QStringLiteral("shape \u2018%1\u2019").arg(letter.shapeName.isEmpty() ? QStringLiteral("?") : letter.shapeName);
+    return describeCodePoint(letter.character);
+}
+
 QVector<char32_t> codePointsOf(const QString &text)
 {
     QVector<char32_t> out;

@@ -171,7 +171,7 @@ void runParallel(std::vector<Job> &jobs, const MatchSettings &settings, Progress
 
 QString letterLabel(const ProjectData &project, int letter)
 {
-    return QStringLiteral("letter %1 %2").arg(letter).arg(describeCodePoint(project.letters[letter].character));
+    return QStringLiteral("letter %1 %2").arg(letter).arg(describeLetter(project.letters[letter]));
 }
 
 } // namespace
@@ -187,13 +187,14 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     };
     if (!settings.warper || !settings.matcher)
         return setError(QStringLiteral("no warper or matcher to match with"));
-    if (project.typefaces.isEmpty())
-        return setError(QStringLiteral("no candidate typefaces are chosen"));
-
     QVector<int> wanted = letters;
     if (wanted.isEmpty())
         for (int i = 0; i < project.letters.size(); ++i)
             wanted.append(i);
+    // Typefaces are needed for the characters; shape letters bring their own outline.
+    for (int i : wanted)
+        if (i >= 0 && i < project.letters.size() && !project.letters[i].isShape() && project.typefaces.isEmpty())
+            return setError(QStringLiteral("no candidate typefaces are chosen"));
 
     // Regions first: a degenerate one fails the whole run before any work.
     QHash<int, QPolygonF> regions;
@@ -217,6 +218,17 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     std::vector<Job> jobs;
     for (int i : wanted) {
         const char32_t c = project.letters[i].character;
+        if (project.letters[i].isShape()) {
+            // A shape letter has one candidate, itself: no typefaces, no cases (§5's symbols).
+            Job job;
+            job.letter = i;
+            job.candidate.glyph = c;
+            job.region = &regions[i];
+            job.regionContours = &regionContours[i];
+            job.contours = glyphContours(project.letters[i].shape, *job.region, settings.flattenTolerance);
+            jobs.push_back(std::move(job));
+            continue;
+        }
         bool any = false;
         for (char32_t variant : caseVariants(c, project.tryLowerCase, project.tryUpperCase)) {
             for (const QString &family : project.typefaces) {
@@ -298,12 +310,18 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         return setError(QStringLiteral("letter %1 has no subregion").arg(letter));
     const QPolygonF region = regionPolygon(s->path, settings.flattenTolerance);
     QString message;
-    const std::optional<geometry::GlyphOutline> outline = glyphs.outline(candidate.fontFamily, candidate.glyph, &message);
-    if (!outline)
-        return setError(message);
+    QPainterPath source;
+    if (project.letters[letter].isShape()) {
+        source = project.letters[letter].shape;
+    } else {
+        const std::optional<geometry::GlyphOutline> outline = glyphs.outline(candidate.fontFamily, candidate.glyph, &message);
+        if (!outline)
+            return setError(message);
+        source = outline->path;
+    }
     try {
         const std::unique_ptr<WarpPlan> plan = settings.warper->plan(
-            {glyphContours(outline->path, region, settings.flattenTolerance), region, settings.samples,
+            {glyphContours(source, region, settings.flattenTolerance), region, settings.samples,
              geometry::flattenPath(s->path, settings.flattenTolerance)},
             settings.warperParameters);
         if (candidate.shift < 0 || candidate.shift >= plan->shiftCount())

@@ -23,6 +23,10 @@ struct LetterShape {
 /// naming the character when none has.
 CALLIPACK_CORE_EXPORT std::optional<LetterShape> letterShape(const QStringList &typefaces, char32_t character,
                                                              const GlyphProvider &glyphs, QString *error);
+/// A letter's shape before matching: its imported shape (family empty), or its character's in the
+/// first candidate typeface that has it.
+CALLIPACK_CORE_EXPORT std::optional<LetterShape> letterShape(const model::Letter &letter, const QStringList &typefaces,
+                                                             const GlyphProvider &glyphs, QString *error);
 /// The shapes of every letter of a project, in order (what subdivision and placement grow from).
 CALLIPACK_CORE_EXPORT std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &project,
                                                                         const GlyphProvider &glyphs,

@@ -47,12 +47,24 @@ struct Letter {
     char32_t character = U'a';
     Seed seed;
     GlyphStyle style;
+    /// A custom "letter" (the paper's musical symbols and seal-script characters, §5): an
+    /// imported shape, in em units with y down and its base on y = 0 like a glyph outline,
+    /// warped and drawn instead of a glyph (no typefaces, no cases). Empty for a character.
+    /// A shape letter's character is kShapeCharacter.
+    QPainterPath shape;
+    QString shapeName; ///< what the shape is called (the file it came from), for display
+    bool isShape() const { return !shape.isEmpty(); }
     friend bool operator==(const Letter &a, const Letter &b)
     {
-        return a.character == b.character && a.seed == b.seed && a.style == b.style;
+        return a.character == b.character && a.seed == b.seed && a.style == b.style
+            && a.shape == b.shape && a.shapeName == b.shapeName;
     }
     friend bool operator!=(const Letter &a, const Letter &b) { return !(a == b); }
 };
+
+/// The character that stands for a shape letter in the word's text: U+FFFC OBJECT REPLACEMENT
+/// CHARACTER.
+inline constexpr char32_t kShapeCharacter = U'\uFFFC';
 
 /// A foreground or background mark the designer made on the photo (§3.1).
 struct Stroke {
@@ -149,6 +161,10 @@ struct ContainerSettings {
 
 /// Printable form of a code point for messages: 'é' (U+00E9).
 CALLIPACK_CORE_EXPORT QString describeCodePoint(char32_t c);
+/// A letter as the interface names it: its character, or its shape's name.
+CALLIPACK_CORE_EXPORT QString letterText(const Letter &letter);
+/// A letter for messages: describeCodePoint() of its character, or "shape ‘name’".
+CALLIPACK_CORE_EXPORT QString describeLetter(const Letter &letter);
 /// The string holding one code point.
 CALLIPACK_CORE_EXPORT QString codePointToString(char32_t c);
 /// The code points of a string, in order.
