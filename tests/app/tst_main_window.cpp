@@ -227,6 +227,9 @@ private Q_SLOTS:
     void rematchingAHandEditedGlyphAsksFirst();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
+    void hostileFilesThroughTheEditor_data();
+    void hostileFilesThroughTheEditor();
+    void hostileWordsAndExportsThroughTheEditor();
 };
 
 void TestMainWindow::initTestCase()
@@ -1867,6 +1870,141 @@ void TestMainWindow::importedShapeIsPackedAsALetter()
     while (t.stack().canUndo())
         t.stack().undo();
     QCOMPARE(t.project().letters().size(), letters);
+}
+
+// Issue 8's hostile input, through the editor's own entry points (File › New from Photo / from
+// Container Image, Open, Import Shape): each refused with one message naming the file, the
+// document as it was, nothing on the undo stack.
+void TestMainWindow::hostileFilesThroughTheEditor_data()
+{
+    QTest::addColumn<QString>("entry"); // photo, container, project, shape
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("corpusFile"); // or a file of the fuzz corpus
+    const QByteArray none;
+    for (const char *entry : {"photo", "container"}) {
+        QTest::addRow("%s: zero bytes", entry) << entry << none << QString();
+        QTest::addRow("%s: not an image", entry) << entry << QByteArray("GIF89a but not really") << QString();
+        QTest::addRow("%s: truncated PNG", entry) << entry << none << QStringLiteral("truncated.png");
+        QTest::addRow("%s: header claims 40000 x 40000", entry) << entry << none << QStringLiteral("huge-header.png");
+    }
+    QTest::addRow("project: zero bytes") << "project" << none << QString();
+    QTest::addRow("project: not JSON") << "project" << QByteArray("\x89PNG not json") << QString();
+    QTest::addRow("project: wrong shape") << "project" << QByteArray("[1, 2, 3]") << QString();
+    QTest::addRow("project: future version") << "project" << none << QStringLiteral("../project/malformed-future-version.callipack");
+    QTest::addRow("project: wrong types") << "project" << none << QStringLiteral("../project/malformed-wrong-types.callipack");
+    QTest::addRow("project: truncated image") << "project" << none << QStringLiteral("../project/malformed-truncated-image.callipack");
+    QTest::addRow("shape: zero bytes") << "shape" << none << QString();
+    QTest::addRow("shape: a PNG") << "shape" << none << QStringLiteral("tiny.png");
+}
+
+void TestMainWindow::hostileFilesThroughTheEditor()
+{
+    QFETCH(QString, entry);
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, corpusFile);
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    const callipack::model::ProjectData before = t.project().data();
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("hostile.input"));
+    if (!corpusFile.isEmpty()) {
+        QVERIFY(QFile::copy(QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/fuzz/corpus/image/") + corpusFile, file));
+    } else {
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(bytes);
+    }
+    bool accepted = true;
+    if (entry == QLatin1String("photo"))
+        accepted = t.window.newFromImage(file, false);
+    else if (entry == QLatin1String("container"))
+        accepted = t.window.newFromImage(file, true);
+    else if (entry == QLatin1String("project"))
+        accepted = t.window.openFile(file);
+    else
+        accepted = t.window.importShape(file);
+    QVERIFY(!accepted);
+    QCOMPARE(t.errors.messages.size(), 1);
+    QVERIFY2(t.errors.messages.first().contains(QStringLiteral("hostile.input")), qPrintable(t.errors.messages.first()));
+    QVERIFY(t.project().data() == before);
+    QCOMPARE(t.stack().count(), 0);
+    QCOMPARE(t.window.document().fileName(), kSample);
+}
+
+void TestMainWindow::hostileWordsAndExportsThroughTheEditor()
+{
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    const callipack::model::ProjectData before = t.project().data();
+    // Empty text, two words, a character no installed font has: refused, the word kept.
+    for (const QString &word : {QString(), QStringLiteral("   "), QStringLiteral("two words"),
+                                QString::fromUcs4(U"a\U0010FFFD")}) {
+        const int errors = int(t.errors.messages.size());
+        QVERIFY(!t.window.setWord(word));
+        QCOMPARE(t.errors.messages.size(), errors + 1);
+        QVERIFY(t.project().data() == before);
+    }
+    QVERIFY2(t.errors.messages.last().contains(QStringLiteral("U+10FFFD")), qPrintable(t.errors.messages.last()));
+    QCOMPARE(t.stack().count(), 0);
+
+    QTemporaryDir dir;
+    // An export whose folder is a file: refused, nothing written.
+    const QString notAFolder = dir.filePath(QStringLiteral("plain-file"));
+    {
+        QFile f(notAFolder);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("x");
+    }
+    const int errors = int(t.errors.messages.size());
+    QVERIFY(!t.window.exportTo(notAFolder + QStringLiteral("/out.svg"), {}));
+    QCOMPARE(t.errors.messages.size(), errors + 1);
+    // An export that fails while drawing (a letter's style plugin is missing) leaves the file
+    // already at the output path as it was.
+    const QString existing = dir.filePath(QStringLiteral("existing.svg"));
+    {
+        QFile f(existing);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("<svg>keep me</svg>");
+    }
+    t.stack().push(new callipack::commands::SetGlyphStyleCommand(&t.window.document().project(), 0,
+                                                                 QStringLiteral("style-not-installed"), {}));
+    QVERIFY(!t.window.exportTo(existing, {}));
+    QCOMPARE(t.errors.messages.size(), errors + 2);
+    QVERIFY2(t.errors.messages.last().contains(QStringLiteral("style-not-installed")), qPrintable(t.errors.messages.last()));
+    QFile kept(existing);
+    QVERIFY(kept.open(QIODevice::ReadOnly));
+    QCOMPARE(kept.readAll(), QByteArray("<svg>keep me</svg>"));
+    t.stack().undo();
+
+    // More letters than room: 60 letters in a 10 × 10 container is refused by placement with a
+    // message, and the model stays as it was.
+    const QString tiny = dir.filePath(QStringLiteral("tiny.png"));
+    QImage small(10, 10, QImage::Format_Grayscale8);
+    small.fill(255);
+    for (int y = 2; y < 8; ++y)
+        for (int x = 2; x < 8; ++x)
+            small.setPixel(x, y, 0);
+    QVERIFY(small.save(tiny));
+    t.prompt.answer = QMessageBox::Discard;
+    QVERIFY(t.window.newFromImage(tiny, true));
+    QVERIFY(t.window.setWord(QString(60, QLatin1Char('m'))));
+    const callipack::model::ProjectData placed = t.project().data();
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+    const int errorsBefore = int(t.errors.messages.size());
+    if (t.window.autoPlaceLetters()) {
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.first().first().toBool(), false);
+    }
+    QCOMPARE(t.errors.messages.size(), errorsBefore + 1);
+    QVERIFY2(!t.errors.messages.last().isEmpty(), "no message");
+    QVERIFY(t.project().data() == placed);
+    // A container that is the whole frame is valid input.
+    const QString full = dir.filePath(QStringLiteral("full.png"));
+    QImage black(40, 30, QImage::Format_Grayscale8);
+    black.fill(0);
+    QVERIFY(black.save(full));
+    QVERIFY2(t.window.newFromImage(full, true), qPrintable(t.errors.messages.last()));
+    QCOMPARE(t.project().container().size(), QSize(40, 30));
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -213,6 +213,11 @@ void tst_ImageIo::wholeFrameContainerIsValid()
     const std::optional<QImage> c = io::containerFromImage(black, io::InsideMode::Dark, &error);
     QVERIFY2(c, qPrintable(error));
     QCOMPARE(io::insidePixelCount(*c), qint64(400));
+    // Automatic (the editor's New from Container Image, drops): dark everywhere is the whole
+    // frame too, not a light shape that is not there.
+    const std::optional<QImage> automatic = io::containerFromImage(black, io::InsideMode::Automatic, &error);
+    QVERIFY2(automatic, qPrintable(error));
+    QCOMPARE(io::insidePixelCount(*automatic), qint64(400));
 }
 
 QTEST_GUILESS_MAIN(tst_ImageIo)

@@ -88,6 +88,10 @@ std::optional<QImage> containerFromImage(const QImage &image, InsideMode mode, Q
             count(w - 1, y);
         }
         invert = 2 * dark > total;
+        // An image dark all over is a container filling the whole frame (valid input), not a
+        // white shape on black with no shape.
+        if (invert && insidePixelCount(out) == qint64(w) * h)
+            invert = false;
     }
     if (invert)
         out.invertPixels();
