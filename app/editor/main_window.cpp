@@ -88,6 +88,9 @@ constexpr const char *kProjectSuffix = "callipack";
 constexpr int kStatusMessageTimeout = 4000;
 // The stage plugins the workflow runs (the CLI's defaults).
 const QString kSubdividerId = QStringLiteral("subdivide-levelset");
+// The dock and toolbar layout's version (saveState): 2 added the Style and Layers docks and the
+// steps 5 and 6 on the workflow toolbar.
+constexpr int kLayoutVersion = 2;
 const QString kWarperId = QStringLiteral("warp-meanvalue");
 const QString kMatcherId = QStringLiteral("match-shapecontext");
 
@@ -1092,14 +1095,16 @@ void MainWindow::readSettings()
 {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // A layout saved by an editor with other docks or toolbars is not restored: the default
+    // layout is better than docks of that one put where these no longer fit.
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
 }
 
 void MainWindow::writeSettings() const
 {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
 }
 
 void MainWindow::showAbout()

@@ -24,6 +24,7 @@
 #include <QComboBox>
 #include <QPushButton>
 #include <QProcess>
+#include <QToolBar>
 #include <QDoubleSpinBox>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
@@ -230,6 +231,7 @@ private Q_SLOTS:
     void hostileFilesThroughTheEditor_data();
     void hostileFilesThroughTheEditor();
     void hostileWordsAndExportsThroughTheEditor();
+    void windowLayoutIsRestored();
 };
 
 void TestMainWindow::initTestCase()
@@ -2005,6 +2007,41 @@ void TestMainWindow::hostileWordsAndExportsThroughTheEditor()
     QVERIFY(black.save(full));
     QVERIFY2(t.window.newFromImage(full, true), qPrintable(t.errors.messages.last()));
     QCOMPARE(t.project().container().size(), QSize(40, 30));
+}
+
+void TestMainWindow::windowLayoutIsRestored()
+{
+    QSettings().remove(QStringLiteral("window"));
+    {
+        MainWindow first;
+        QVERIFY(showAndWait(first));
+        auto *layersDock = first.findChild<QDockWidget *>(QStringLiteral("layersDock"));
+        auto *historyDock = first.findChild<QDockWidget *>(QStringLiteral("historyDock"));
+        QVERIFY(layersDock && historyDock);
+        first.addDockWidget(Qt::LeftDockWidgetArea, layersDock);
+        historyDock->hide();
+        first.findChild<QToolBar *>(QStringLiteral("containerToolBar"))->hide();
+        first.writeSettings();
+    }
+    MainWindow second;
+    second.readSettings();
+    QVERIFY(showAndWait(second));
+    QCOMPARE(second.dockWidgetArea(second.findChild<QDockWidget *>(QStringLiteral("layersDock"))), Qt::LeftDockWidgetArea);
+    QVERIFY(second.findChild<QDockWidget *>(QStringLiteral("historyDock"))->isHidden());
+    QVERIFY(second.findChild<QToolBar *>(QStringLiteral("containerToolBar"))->isHidden());
+    QVERIFY(!second.findChild<QToolBar *>(QStringLiteral("workflowToolBar"))->isHidden());
+
+    // A layout of another version (an older editor's) is not restored: the default one shows.
+    {
+        QSettings settings;
+        settings.setValue(QStringLiteral("window/state"), second.saveState(1));
+    }
+    MainWindow third;
+    third.readSettings();
+    QVERIFY(showAndWait(third));
+    QCOMPARE(third.dockWidgetArea(third.findChild<QDockWidget *>(QStringLiteral("layersDock"))), Qt::RightDockWidgetArea);
+    QVERIFY(!third.findChild<QDockWidget *>(QStringLiteral("historyDock"))->isHidden());
+    QSettings().remove(QStringLiteral("window"));
 }
 
 QTEST_MAIN(TestMainWindow)
