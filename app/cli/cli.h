@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <optional>
 
 #include <callipack/io/drawing.h>
@@ -34,6 +35,11 @@ int runRender(Context &context);
 int runSegment(Context &context);
 int runSubdivide(Context &context);
 int runPack(Context &context);
+
+/// Runs `read` (a decode of untrusted bytes: an image, a project with embedded PNGs) with stderr
+/// sent to /dev/null: libpng prints its own "libpng error: …" lines there, and a failed run must
+/// print one line, ours. CALLIPACK_QT_WARNINGS=1 keeps them.
+void withQuietDecoders(const std::function<void()> &read);
 
 /// Prints "callipack-cli: message" to stderr and returns code.
 int fail(int code, const QString &message);

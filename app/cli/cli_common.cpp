@@ -11,7 +11,31 @@
 
 #include <cstdio>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace callipack::cli {
+
+void withQuietDecoders(const std::function<void()> &read)
+{
+    if (qEnvironmentVariableIntValue("CALLIPACK_QT_WARNINGS") != 0) {
+        read();
+        return;
+    }
+    std::fflush(stderr);
+    const int saved = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved >= 0 && null >= 0)
+        ::dup2(null, STDERR_FILENO);
+    if (null >= 0)
+        ::close(null);
+    read();
+    std::fflush(stderr);
+    if (saved >= 0) {
+        ::dup2(saved, STDERR_FILENO);
+        ::close(saved);
+    }
+}
 
 int fail(int code, const QString &message)
 {
@@ -77,7 +101,8 @@ std::optional<QImage> readContainer(const QString &fileName, const QString &mode
         *error = QStringLiteral("--inside must be auto, dark, light or alpha, not '%1'").arg(mode);
         return std::nullopt;
     }
-    const std::optional<QImage> image = io::readImage(fileName, error);
+    std::optional<QImage> image;
+    withQuietDecoders([&] { image = io::readImage(fileName, error); });
     if (!image)
         return std::nullopt;
     QString message;

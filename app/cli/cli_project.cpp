@@ -44,7 +44,8 @@ int runNew(Context &context)
     ProjectData data;
     QString error;
     if (parser.isSet(photoOpt)) {
-        const std::optional<QImage> photo = io::readImage(parser.value(photoOpt), &error);
+        std::optional<QImage> photo;
+        withQuietDecoders([&] { photo = io::readImage(parser.value(photoOpt), &error); });
         if (!photo)
             return fail(ExitFailure, error);
         data.sourceImage = normalizedPhoto(*photo);
@@ -115,7 +116,8 @@ int runRender(Context &context)
     if (!scaleOk || !(options.scale > 0.0) || options.scale > 16.0)
         return fail(ExitUsage, QStringLiteral("render: --scale must be a number in (0, 16]"));
 
-    const std::optional<ProjectData> project = io::loadProject(parser.positionalArguments().first(), &error);
+    std::optional<ProjectData> project;
+    withQuietDecoders([&] { project = io::loadProject(parser.positionalArguments().first(), &error); });
     if (!project)
         return fail(ExitFailure, error);
     geometry::GlyphProvider glyphs;

@@ -140,7 +140,8 @@ struct PhotoOptions {
 /// non-zero. Refuses images of another size than the photo's.
 std::optional<QImage> readStrokes(const QString &fileName, const QSize &photoSize, const char *what, QString *error)
 {
-    const std::optional<QImage> image = io::readImage(fileName, error);
+    std::optional<QImage> image;
+    withQuietDecoders([&] { image = io::readImage(fileName, error); });
     if (!image)
         return std::nullopt;
     if (image->size() != photoSize) {
@@ -175,7 +176,8 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
     if (!ok || threshold < 1 || threshold > 255)
         return fail(ExitUsage, subcommand + QStringLiteral(": --threshold must be an integer in [1, 255]"));
     QString error;
-    const std::optional<QImage> photo = io::readImage(parser.value(options.image), &error);
+    std::optional<QImage> photo;
+    withQuietDecoders([&] { photo = io::readImage(parser.value(options.image), &error); });
     if (!photo)
         return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
     stages::SegmentationInput input;

@@ -36,10 +36,22 @@ void printUsage(FILE *to)
     out << "\n`callipack-cli <subcommand> --help` describes its options.\n";
 }
 
+// Qt's and its image plugins' own warnings ("libpng error: Read Error") would add lines to the
+// one-line error a failed run prints: the CLI keeps them out of stderr unless asked for
+// (CALLIPACK_QT_WARNINGS=1). Critical and fatal messages always show.
+void messageHandler(QtMsgType type, const QMessageLogContext &, const QString &message)
+{
+    static const bool verbose = qEnvironmentVariableIntValue("CALLIPACK_QT_WARNINGS") != 0;
+    if (!verbose && (type == QtDebugMsg || type == QtInfoMsg || type == QtWarningMsg))
+        return;
+    QTextStream(stderr) << message << '\n';
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
+    qInstallMessageHandler(messageHandler);
     QCoreApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("Callipack"));
     QCoreApplication::setApplicationName(QStringLiteral("callipack"));

@@ -12,6 +12,7 @@
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QBuffer>
 #include <QTest>
 
 using namespace callipack;
@@ -91,6 +92,7 @@ private Q_SLOTS:
     void badInputFailsCleanly_data();
     void badInputFailsCleanly();
     void subdivideWritesEveryOutput();
+    void wholeFrameContainerPacks();
     void packAndRenderAgree();
     void packMatchesGoldenSvg();
     void packFormats_data();
@@ -279,6 +281,12 @@ void tst_Cli::badInputFailsCleanly_data()
                                           << 2 << QStringLiteral("unknown layer 'fur'");
     QTest::newRow("unwritable output") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QStringLiteral("a"), QStringLiteral("--out"), QStringLiteral("/nonexistent-dir/p.callipack")}
                                        << 1 << QStringLiteral("/nonexistent-dir/p.callipack: cannot write");
+    QTest::newRow("zero-byte container") << QStringList{QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral("@ZERO@"), QStringLiteral("--text"), QStringLiteral("a"), QStringLiteral("--out"), QStringLiteral("@OUTSVG@")}
+                                         << 1 << QStringLiteral("zero.png");
+    QTest::newRow("truncated PNG container") << QStringList{QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral("@TRUNCATED@"), QStringLiteral("--text"), QStringLiteral("a"), QStringLiteral("--out"), QStringLiteral("@OUTSVG@")}
+                                             << 1 << QStringLiteral("truncated.png");
+    QTest::newRow("1x1 container") << QStringList{QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral("@ONE@"), QStringLiteral("--inside"), QStringLiteral("dark"), QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), QStringLiteral("@OUTSVG@")}
+                                   << 1 << QStringLiteral("callipack-cli: ");
 }
 
 void tst_Cli::badInputFailsCleanly()
@@ -296,6 +304,18 @@ void tst_Cli::badInputFailsCleanly()
     white.save(dir.filePath(QStringLiteral("white.png")));
     writeFile(dir.filePath(QStringLiteral("seeds.json")), R"([{"x": 1, "y": 2}])");
     const QString text = writeFile(dir.filePath(QStringLiteral("text.png")), "plain text\n");
+    {
+        // A real PNG cut in half, and a 1×1 black image.
+        QImage disc(QImage(discContainer(dir)));
+        QByteArray png;
+        QBuffer buffer(&png);
+        buffer.open(QIODevice::WriteOnly);
+        disc.save(&buffer, "PNG");
+        writeFile(dir.filePath(QStringLiteral("truncated.png")), png.left(png.size() / 2));
+        QImage one(1, 1, QImage::Format_RGB32);
+        one.fill(Qt::black);
+        one.save(dir.filePath(QStringLiteral("one.png")));
+    }
     for (QString &a : args) {
         a.replace(QStringLiteral("@OUT@"), out);
         a.replace(QStringLiteral("@OUTSVG@"), outSvg);
@@ -303,6 +323,9 @@ void tst_Cli::badInputFailsCleanly()
         a.replace(QStringLiteral("@TEXT@"), text);
         a.replace(QStringLiteral("@DISC@"), discContainer(dir));
         a.replace(QStringLiteral("@SEEDS@"), dir.filePath(QStringLiteral("seeds.json")));
+        a.replace(QStringLiteral("@ZERO@"), writeFile(dir.filePath(QStringLiteral("zero.png")), ""));
+        a.replace(QStringLiteral("@TRUNCATED@"), dir.filePath(QStringLiteral("truncated.png")));
+        a.replace(QStringLiteral("@ONE@"), dir.filePath(QStringLiteral("one.png")));
     }
     const Run r = cli(args);
     QCOMPARE(r.exitCode, exitCode);
@@ -366,6 +389,20 @@ void tst_Cli::subdivideWritesEveryOutput()
     QCOMPARE(bad.exitCode, 1);
     QVERIFY2(bad.err.startsWith("callipack-cli: subdivide: "), bad.err.constData());
     QVERIFY(!QFile::exists(other));
+}
+
+void tst_Cli::wholeFrameContainerPacks()
+{
+    // A container that is the whole frame is valid input (in the automatic polarity too).
+    QTemporaryDir dir;
+    QImage black(160, 100, QImage::Format_RGB32);
+    black.fill(Qt::black);
+    QVERIFY(black.save(dir.filePath(QStringLiteral("full.png"))));
+    const QString svg = dir.filePath(QStringLiteral("full.svg"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), dir.filePath(QStringLiteral("full.png")),
+                       QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), svg});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(readFile(svg).count("class=\"glyph\""), 2);
 }
 
 void tst_Cli::packAndRenderAgree()
