@@ -464,6 +464,17 @@ void MainWindow::createActions()
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
     connect(m_aboutPluginsAction, &QAction::triggered, this, &MainWindow::showAboutPlugins);
 
+    m_rerunAction = makeAction(tr("Re-run on Setting &Changes"), "rerunAction", {},
+                               tr("A change in Stage Settings runs again what it makes out of date: "
+                                  "the subdivision and the matching, or the matching"), {}, true);
+    m_rerunAction->setChecked(QSettings().value(QStringLiteral("stages/rerunOnChange"), true).toBool());
+    connect(m_rerunAction, &QAction::toggled, this,
+            [](bool on) { QSettings().setValue(QStringLiteral("stages/rerunOnChange"), on); });
+    m_rerunTimer = new QTimer(this);
+    m_rerunTimer->setSingleShot(true);
+    m_rerunTimer->setInterval(600);
+    connect(m_rerunTimer, &QTimer::timeout, this, &MainWindow::rerunInvalidated);
+
     m_importShapeAction = makeAction(tr("&Import Shape as Letter…"), "importShapeAction", {},
                                      tr("Add an SVG drawing (a symbol, a seal character) to the word as a letter"), {});
     connect(m_importShapeAction, &QAction::triggered, this, [this] {
@@ -572,6 +583,7 @@ void MainWindow::createDocks()
     m_stageSettings = new StageSettingsWidget(*m_registry, m_stageSettingsDock);
     m_stageSettings->setProject(&m_document->project(), &m_document->undoStack());
     m_stageSettingsDock->setWidget(m_stageSettings);
+    connect(m_stageSettings, &StageSettingsWidget::settingsChanged, this, &MainWindow::onStageSettingsChanged);
     m_lettersDock = new QDockWidget(tr("Word & Letters"), this);
     m_lettersDock->setObjectName(QStringLiteral("lettersDock"));
     m_letters = new LettersWidget(*m_glyphs, [this](QString *error) { return matchSettings(error); }, m_lettersDock);
@@ -1264,6 +1276,8 @@ void MainWindow::createWorkflowToolBar()
     stages->addSeparator();
     stages->addAction(m_matchAction);
     stages->addAction(m_candidatesAction);
+    stages->addSeparator();
+    stages->addAction(m_rerunAction);
     // Keep Help last.
     menuBar()->insertMenu(menuBar()->actions().at(menuBar()->actions().size() - 2), stages);
 }
@@ -1499,6 +1513,74 @@ bool MainWindow::importShape(const QString &fileName)
     return true;
 }
 
+void MainWindow::onStageSettingsChanged(const QString &pluginId)
+{
+    if (!m_rerunAction->isChecked())
+        return;
+    const plugins::PluginInfo *info = m_registry->info(pluginId);
+    if (!info)
+        return;
+    // What the setting invalidates: the subregions (and the glyphs warped into them), or the
+    // glyphs; a style's settings only change the drawing, which redraws by itself.
+    if (info->stage == plugins::Stage::Subdivider)
+        m_pendingRerun |= RerunSubdivision;
+    else if (info->stage == plugins::Stage::Warper || info->stage == plugins::Stage::Matcher)
+        m_pendingRerun |= RerunMatching;
+    else
+        return;
+    m_rerunTimer->start(); // after a pause, so a drag of a spin box runs the stage once
+}
+
+void MainWindow::rerunInvalidated()
+{
+    if (!m_pendingRerun)
+        return;
+    if (m_runner->isRunning()) {
+        m_rerunTimer->start(); // try again once the current run is over
+        return;
+    }
+    const model::Project &project = m_document->project();
+    const int pending = m_pendingRerun;
+    m_pendingRerun = 0;
+    if ((pending & RerunSubdivision) && !project.subregions().isEmpty()) {
+        // Subdividing drops the glyphs: match again afterwards if there were any.
+        m_matchAfterSubdivision = !project.glyphs().isEmpty();
+        if (!subdivideRun())
+            m_matchAfterSubdivision = false;
+        return;
+    }
+    if ((pending & (RerunSubdivision | RerunMatching)) && !project.glyphs().isEmpty())
+        rematchExistingGlyphs();
+}
+
+bool MainWindow::rematchExistingGlyphs()
+{
+    // The letters that have glyphs, but not those edited by hand (kept without asking: the
+    // user did not ask for a match).
+    const model::Project &project = m_document->project();
+    QVector<int> letters;
+    for (const model::WarpedGlyph &g : project.glyphs())
+        if (!g.handEdited)
+            letters.append(g.letter);
+    if (m_matchAfterSubdivision) {
+        letters.clear();
+        for (int i = 0; i < project.letters().size(); ++i)
+            letters.append(i);
+    }
+    m_matchAfterSubdivision = false;
+    if (letters.isEmpty())
+        return false;
+    QString error;
+    const std::optional<stages::MatchSettings> settings = matchSettings(&error);
+    if (!settings) {
+        reportError(tr("Cannot Warp and Match"), error);
+        return false;
+    }
+    std::sort(letters.begin(), letters.end());
+    return startStage(tr("Cannot Warp and Match"), model::Project::Part::Glyphs,
+                      StageJobs::matching(*settings, m_glyphs.get(), letters));
+}
+
 void MainWindow::setHandEditPrompt(HandEditPrompt prompt)
 {
     m_handEditPrompt = std::move(prompt);
@@ -1660,6 +1742,13 @@ void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
     }
     m_changedDuringRun = false;
     Q_EMIT stageFinished(applied);
+    // A setting change re-ran the subdivision, which dropped the glyphs: match again.
+    if (m_matchAfterSubdivision) {
+        if (applied)
+            QTimer::singleShot(0, this, [this] { rematchExistingGlyphs(); });
+        else
+            m_matchAfterSubdivision = false;
+    }
 }
 
 void MainWindow::exportDrawing()

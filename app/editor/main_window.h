@@ -240,6 +240,11 @@ private:
     };
     std::optional<SubdivisionInput> subdivisionInput(const QString &failureTitle);
     bool runSubdivision(int iterations);
+    /// Stage Settings changed a plugin's settings: schedules a re-run of what they invalidate.
+    void onStageSettingsChanged(const QString &pluginId);
+    void rerunInvalidated();
+    /// Warp & match again the letters that have glyphs (all after a re-run subdivision).
+    bool rematchExistingGlyphs();
     void updateWordEdit();
     void updateContainerControls();
     void addRecentFile(const QString &fileName);
@@ -290,6 +295,11 @@ private:
     QAction *m_clearConstraintsAction = nullptr;
     QAction *m_preferencesAction = nullptr;
     QAction *m_importShapeAction = nullptr;
+    QAction *m_rerunAction = nullptr;
+    QTimer *m_rerunTimer = nullptr;
+    enum Rerun { RerunSubdivision = 1, RerunMatching = 2 };
+    int m_pendingRerun = 0;
+    bool m_matchAfterSubdivision = false;
     QAction *m_candidatesAction = nullptr;
     QAction *m_moveToolAction = nullptr;
     QAction *m_objectBrushAction = nullptr;

@@ -170,6 +170,7 @@ void StageSettingsWidget::pushValue(const QString &name, const QVariant &value, 
     m_stack->push(new commands::SetStageParametersCommand(m_project, pluginId, after, commit));
     m_pushing = false;
     m_gestureOpen = !commit;
+    Q_EMIT settingsChanged(pluginId);
     // Bold labels follow the overrides; the editors already show the value.
     refreshValues();
 }
@@ -180,6 +181,7 @@ void StageSettingsWidget::resetToDefaults()
         return;
     m_gestureOpen = false;
     m_stack->push(new commands::SetStageParametersCommand(m_project, currentPlugin(), {}, true));
+    Q_EMIT settingsChanged(currentPlugin());
 }
 
 } // namespace callipack::app

@@ -43,6 +43,11 @@ public:
     /// nullptr.
     QWidget *editor(const QString &name) const;
 
+Q_SIGNALS:
+    /// The user changed a plugin's settings (an edit, a step of a spin-box drag, Reset to
+    /// Defaults): what the stage made from the old ones is out of date.
+    void settingsChanged(const QString &pluginId);
+
 private:
     void rebuildForm();
     void refreshValues();

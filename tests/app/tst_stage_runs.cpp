@@ -17,6 +17,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QSettings>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -95,6 +96,7 @@ private Q_SLOTS:
     void editDuringRunDiscardsTheResult();
     void settingsFormFollowsTheSchema();
     void settingsEditsMergeAndUndo();
+    void settingChangesRerunWhatTheyInvalidate();
     void exportWritesFiles();
     void exportDialogOptions();
 };
@@ -390,6 +392,67 @@ void TestStageRuns::settingsFormFollowsTheSchema()
     QVERIFY(form->setCurrentPlugin(QStringLiteral("match-shapecontext")));
     QVERIFY(!form->editor(QStringLiteral("iterations")));
     QVERIFY(!form->setCurrentPlugin(QStringLiteral("no-such-plugin")));
+}
+
+void TestStageRuns::settingChangesRerunWhatTheyInvalidate()
+{
+    QSettings().remove(QStringLiteral("stages/rerunOnChange"));
+    SampleWindow w;
+    QVERIFY(w.open());
+    QAction *rerun = w.action("rerunAction");
+    QVERIFY(rerun && rerun->isChecked()); // on by default
+    StageSettingsWidget *form = w.window.stageSettings();
+    const QVector<model::WarpedGlyph> glyphs = w.project().glyphs();
+    const QVector<model::Subregion> regions = w.project().subregions();
+    QSignalSpy finished(&w.window, &MainWindow::stageFinished);
+
+    // A matching weight: the glyphs are matched again, the subregions stay.
+    QVERIFY(form->setCurrentPlugin(QStringLiteral("match-shapecontext")));
+    auto *beta = qobject_cast<QDoubleSpinBox *>(form->editor(QStringLiteral("beta")));
+    QVERIFY(beta);
+    beta->setValue(1.5);
+    Q_EMIT beta->editingFinished();
+    QVERIFY(finished.wait(kStageTimeout));
+    QCOMPARE(finished.takeFirst().first().toBool(), true);
+    QCOMPARE(w.stack().count(), 2);
+    QVERIFY(w.stack().text(1).startsWith(QStringLiteral("Warp & match")));
+    QCOMPARE(w.project().subregions(), regions);
+    QCOMPARE(w.project().glyphs().size(), glyphs.size());
+    bool costsChanged = false;
+    for (int i = 0; i < glyphs.size(); ++i)
+        costsChanged = costsChanged || w.project().glyphs()[i].chosen.costs.total != glyphs[i].chosen.costs.total;
+    QVERIFY(costsChanged);
+
+    // A subdivision setting: subdivided again (which drops the glyphs), then matched again.
+    QVERIFY(form->setCurrentPlugin(QStringLiteral("subdivide-levelset")));
+    auto *gap = qobject_cast<QSpinBox *>(form->editor(QStringLiteral("gapKernel")));
+    QVERIFY(gap);
+    gap->setValue(gap->value() + 4); // wider gaps between the subregions
+    Q_EMIT gap->editingFinished();
+    QVERIFY(finished.wait(kStageTimeout));
+    if (finished.size() < 2)
+        QVERIFY(finished.wait(kStageTimeout));
+    QCOMPARE(finished.size(), 2);
+    QVERIFY(finished[0].first().toBool() && finished[1].first().toBool());
+    finished.clear();
+    QCOMPARE(w.stack().count(), 5);
+    QVERIFY(w.stack().text(3).startsWith(QStringLiteral("Subdivide")));
+    QVERIFY(w.stack().text(4).startsWith(QStringLiteral("Warp & match")));
+    QVERIFY(w.project().subregions() != regions);
+    QCOMPARE(w.project().glyphs().size(), glyphs.size());
+    QVERIFY(w.errors.isEmpty());
+
+    // Off: a change is only a change.
+    rerun->setChecked(false);
+    QVERIFY(form->setCurrentPlugin(QStringLiteral("match-shapecontext")));
+    auto *gamma = qobject_cast<QDoubleSpinBox *>(form->editor(QStringLiteral("gamma")));
+    QVERIFY(gamma);
+    gamma->setValue(0.9);
+    Q_EMIT gamma->editingFinished();
+    QTest::qWait(1200);
+    QVERIFY(finished.isEmpty());
+    QCOMPARE(w.stack().count(), 6);
+    QSettings().remove(QStringLiteral("stages/rerunOnChange"));
 }
 
 void TestStageRuns::settingsEditsMergeAndUndo()
