@@ -35,6 +35,9 @@ foreach(tr_target IN LISTS callipack_tr_targets)
     endif()
   endforeach()
 endforeach()
+# The in-tree plugins' metadata strings (names, descriptions, parameter labels), as
+# QT_TRANSLATE_NOOP entries generated from their JSON (read by lupdate, not compiled).
+list(APPEND callipack_tr_sources "${CMAKE_CURRENT_SOURCE_DIR}/plugin_metadata_strings.cpp")
 list(REMOVE_DUPLICATES callipack_tr_sources)
 list(REMOVE_DUPLICATES callipack_tr_includes)
 

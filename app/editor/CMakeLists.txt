@@ -32,6 +32,7 @@ set(window_sources
   path_nodes.h
   path_nodes.cpp
   parameter_form.cpp
+  plugin_text.h
   plugins_dialog.h
   plugins_dialog.cpp
   preferences_dialog.h

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "main_window.h"
+#include "plugin_text.h"
 
 #include "letters_widget.h"
 #include "node_edit_tool.h"
@@ -1193,7 +1194,7 @@ void MainWindow::createWorkflowToolBar()
     m_segmenterCombo->setObjectName(QStringLiteral("segmenterCombo"));
     m_segmenterCombo->setToolTip(tr("The segmentation method"));
     for (const QString &id : m_registry->loadedIds(plugins::Stage::Segmenter))
-        m_segmenterCombo->addItem(m_registry->info(id)->name, id);
+        m_segmenterCombo->addItem(pluginText(m_registry->info(id)->name), id);
     bar->addWidget(m_segmenterCombo);
     bar->addAction(m_segmentAction);
     m_blurSigma = new QDoubleSpinBox(bar);
@@ -1319,7 +1320,7 @@ std::optional<QVariantMap> MainWindow::resolvedParameters(const QString &pluginI
     std::optional<QVariantMap> values
         = info->parameters.resolve(m_document->project().stageParameters(pluginId), &message);
     if (!values)
-        *error = tr("The settings of %1 are not valid: %2").arg(info->name, message);
+        *error = tr("The settings of %1 are not valid: %2").arg(pluginText(info->name), message);
     return values;
 }
 

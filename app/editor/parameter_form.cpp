@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "parameter_form.h"
+#include "plugin_text.h"
 
 #include <QCheckBox>
 #include <QColorDialog>
@@ -82,11 +83,11 @@ void ParameterForm::setSchema(const stages::ParameterSchema &schema, bool hasPlu
     for (const ParameterSpec &spec : m_schema.specs()) {
         QWidget *editor = createEditor(spec);
         editor->setObjectName(spec.name);
-        auto *label = new QLabel(spec.label.isEmpty() ? spec.name : spec.label);
+        auto *label = new QLabel(spec.label.isEmpty() ? spec.name : pluginText(spec.label));
         label->setBuddy(editor);
         const QString tip = spec.description.isEmpty()
             ? tr("Default: %1").arg(displayValue(spec, spec.defaultValue))
-            : tr("%1\nDefault: %2").arg(spec.description, displayValue(spec, spec.defaultValue));
+            : tr("%1\nDefault: %2").arg(pluginText(spec.description), displayValue(spec, spec.defaultValue));
         label->setToolTip(tip);
         editor->setToolTip(tip);
         m_layout->addRow(label, editor);
@@ -202,7 +203,7 @@ void ParameterForm::chooseColor(const QString &name)
     if (!spec)
         return;
     const QColor color = QColorDialog::getColor(stages::parameterColor(shownValue(name)), this,
-                                                tr("Choose %1").arg(spec->label.isEmpty() ? name : spec->label),
+                                                tr("Choose %1").arg(spec->label.isEmpty() ? name : pluginText(spec->label)),
                                                 QColorDialog::ShowAlphaChannel);
     if (!color.isValid())
         return;

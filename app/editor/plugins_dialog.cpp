@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "plugins_dialog.h"
 
+#include "plugin_text.h"
+
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QDialogButtonBox>
@@ -37,7 +39,7 @@ PluginsDialog::PluginsDialog(const plugins::PluginRegistry &registry, QWidget *p
         const plugins::PluginInfo &info = infos.at(row);
         const bool ok = info.status == plugins::PluginInfo::Status::Loaded;
         const QString values[ColumnCount] = {
-            info.id, info.name, info.version, info.stageName,
+            info.id, pluginText(info.name), info.version, info.stageName,
             ok ? tr("loaded") : tr("error"), info.error, info.path};
         for (int column = 0; column < ColumnCount; ++column) {
             auto *item = new QTableWidgetItem(values[column]);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "stage_settings_widget.h"
+#include "plugin_text.h"
 
 #include "parameter_form.h"
 
@@ -45,8 +46,8 @@ StageSettingsWidget::StageSettingsWidget(const plugins::PluginRegistry &registry
                                  plugins::Stage::Matcher, plugins::Stage::RenderStyle}) {
         for (const QString &id : registry.loadedIds(stage)) {
             const plugins::PluginInfo *info = registry.info(id);
-            m_pluginCombo->addItem(tr("%1: %2").arg(stageTitle(stage), info->name), id);
-            m_pluginCombo->setItemData(m_pluginCombo->count() - 1, info->description, Qt::ToolTipRole);
+            m_pluginCombo->addItem(tr("%1: %2").arg(stageTitle(stage), pluginText(info->name)), id);
+            m_pluginCombo->setItemData(m_pluginCombo->count() - 1, pluginText(info->description), Qt::ToolTipRole);
         }
     }
     if (m_pluginCombo->count() == 0) {
@@ -124,7 +125,7 @@ void StageSettingsWidget::rebuildForm()
 {
     m_gestureOpen = false;
     const plugins::PluginInfo *info = m_registry.info(currentPlugin());
-    m_descriptionLabel->setText(info ? info->description : QString());
+    m_descriptionLabel->setText(info ? pluginText(info->description) : QString());
     m_descriptionLabel->setVisible(info && !info->description.isEmpty());
     m_form->setSchema(info ? info->parameters : stages::ParameterSchema(), info != nullptr);
     refreshValues();

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "style_widget.h"
+#include "plugin_text.h"
 
 #include "parameter_form.h"
 
@@ -16,6 +17,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace callipack::app {
 
 StyleWidget::StyleWidget(const plugins::PluginRegistry &registry, QWidget *parent)
@@ -31,8 +34,8 @@ StyleWidget::StyleWidget(const plugins::PluginRegistry &registry, QWidget *paren
     m_styleCombo->setToolTip(tr("How the glyphs are drawn: the loaded style plugins"));
     for (const QString &id : registry.loadedIds(plugins::Stage::RenderStyle)) {
         const plugins::PluginInfo *info = registry.info(id);
-        m_styleCombo->addItem(info->name, id);
-        m_styleCombo->setItemData(m_styleCombo->count() - 1, info->description, Qt::ToolTipRole);
+        m_styleCombo->addItem(pluginText(info->name), id);
+        m_styleCombo->setItemData(m_styleCombo->count() - 1, pluginText(info->description), Qt::ToolTipRole);
     }
     connect(m_styleCombo, &QComboBox::activated, this,
             [this](int index) { setStyle(m_styleCombo->itemData(index).toString()); });
@@ -104,7 +107,9 @@ void StyleWidget::setProject(model::Project *project, QUndoStack *stack)
 
 void StyleWidget::setSelection(const QVector<int> &letters)
 {
-    if (letters == m_selection)
+    // Element by element: QList's operator== hands memcmp a null pointer for two empty lists,
+    // which UBSan (the asan preset) rightly rejects.
+    if (std::equal(letters.begin(), letters.end(), m_selection.begin(), m_selection.end()))
         return;
     m_selection = letters;
     refresh();
@@ -171,7 +176,7 @@ void StyleWidget::refresh()
     if (m_formStyle != style.styleId || !info) {
         m_formStyle = style.styleId;
         m_form->setSchema(info ? info->parameters : stages::ParameterSchema(), info != nullptr);
-        m_descriptionLabel->setText(info ? info->description
+        m_descriptionLabel->setText(info ? pluginText(info->description)
                                          : tr("The style “%1” is not loaded; the letters draw as plain ink.")
                                                .arg(style.styleId));
     }
@@ -208,7 +213,7 @@ bool StyleWidget::setStyle(const QString &styleId)
     }
     if (after.isEmpty())
         return false;
-    const QString name = m_registry.info(styleId)->name;
+    const QString name = pluginText(m_registry.info(styleId)->name);
     m_stack->push(new commands::SetLetterStylesCommand(
         m_project, after, tr("Draw %1 with %2").arg(describeTargets(after.keys().toVector()), name)));
     return true;
@@ -245,7 +250,7 @@ bool StyleWidget::setParameter(const QString &name, const QVariant &value, bool 
     if (after.isEmpty())
         return false;
     const stages::ParameterSpec *spec = m_form->schema().find(name);
-    const QString label = spec && !spec->label.isEmpty() ? spec->label : name;
+    const QString label = spec && !spec->label.isEmpty() ? pluginText(spec->label) : name;
     m_pushing = true;
     m_stack->push(new commands::SetLetterStylesCommand(
         m_project, after, tr("Set %1 of %2").arg(label, describeTargets(after.keys().toVector())), name, commit));

@@ -76,4 +76,9 @@ if(TARGET callipack AND TARGET callipack-translations)
             -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/translation-check
             -P ${PROJECT_SOURCE_DIR}/translations/check_catalogue.cmake)
   set_tests_properties(translation_catalogue_current PROPERTIES LABELS "app;i18n" TIMEOUT 120)
+  add_test(NAME plugin_metadata_strings_current
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${PROJECT_BINARY_DIR}/tests/plugin-strings-check
+            -P ${PROJECT_SOURCE_DIR}/translations/check_plugin_strings.cmake)
+  set_tests_properties(plugin_metadata_strings_current PROPERTIES LABELS "app;i18n" TIMEOUT 60)
 endif()
