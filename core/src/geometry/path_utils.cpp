@@ -151,4 +151,22 @@ QTransform seedTransform(const model::Seed &seed, const QPointF &centre)
     return t;
 }
 
+bool isFinitePath(const QPainterPath &path, double limit)
+{
+    for (int i = 0; i < path.elementCount(); ++i) {
+        const QPainterPath::Element e = path.elementAt(i);
+        if (!std::isfinite(e.x) || !std::isfinite(e.y) || std::abs(e.x) > limit || std::abs(e.y) > limit)
+            return false;
+    }
+    return true;
+}
+
+bool isFinitePolygon(const QPolygonF &polygon, double limit)
+{
+    for (const QPointF &p : polygon)
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || std::abs(p.x()) > limit || std::abs(p.y()) > limit)
+            return false;
+    return true;
+}
+
 } // namespace callipack::geometry

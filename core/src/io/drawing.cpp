@@ -16,15 +16,6 @@ using namespace callipack::model;
 
 namespace {
 
-bool isFinitePath(const QPainterPath &path)
-{
-    for (int i = 0; i < path.elementCount(); ++i) {
-        const QPainterPath::Element e = path.elementAt(i);
-        if (!std::isfinite(e.x) || !std::isfinite(e.y))
-            return false;
-    }
-    return true;
-}
 
 } // namespace
 
@@ -76,7 +67,7 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
                         .arg(styleId, describeLetter(letter)));
     }
     for (const stages::StyledPath &p : paths)
-        if (!isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
+        if (!geometry::isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
             return fail(QStringLiteral("style %1 returned invalid geometry for letter %2")
                             .arg(styleId, describeLetter(letter)));
     return paths;

@@ -97,6 +97,8 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         const int shifts = plan->shiftCount();
         if (shifts <= 0)
             throw StageError(QStringLiteral("the warper offers no correspondence"));
+        if (shifts > 100000)
+            throw StageError(QStringLiteral("the warper offers %1 correspondences (at most 100000)").arg(shifts));
         const WarpOutput first = plan->warp(0);
         const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
         // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
@@ -111,8 +113,12 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
             const WarpOutput out = k == 0 ? first : plan->warp(k);
             if (out.folded && bestRank < 2)
                 continue; // cannot win: skip the matcher
+            if (!geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea)
+                || !std::isfinite(out.regionArea))
+                continue; // a warper's garbage is no correspondence
             const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
-            if (!std::isfinite(c.total))
+            if (!std::isfinite(c.total) || !std::isfinite(c.shape) || !std::isfinite(c.orientation)
+                || !std::isfinite(c.area))
                 continue;
             const int rank = correspondenceRank(out.folded, c, settings.maxRotation);
             if (bestShift < 0 || rank < bestRank || (rank == bestRank && c.total < best.total)) {
@@ -327,6 +333,9 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         if (candidate.shift < 0 || candidate.shift >= plan->shiftCount())
             return setError(QStringLiteral("shift %1 is out of range").arg(candidate.shift));
         const WarpOutput out = plan->warp(candidate.shift);
+        for (const QPolygonF &contour : out.outline)
+            if (!geometry::isFinitePolygon(contour))
+                throw StageError(QStringLiteral("the warper returned points that are not finite"));
         WarpedGlyph g;
         g.letter = letter;
         g.chosen = candidate;

@@ -1,7 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/geometry/path_utils.h>
 #include <callipack/stages/subdivision_run.h>
 
+#include <cmath>
+
 namespace callipack::stages {
+
+namespace {
+
+// A plugin's seed must be a usable one before it enters the model.
+bool usableSeed(const model::Seed &s)
+{
+    return std::isfinite(s.position.x()) && std::isfinite(s.position.y()) && std::abs(s.position.x()) < 1e7
+        && std::abs(s.position.y()) < 1e7 && std::isfinite(s.angle) && std::abs(s.angle) <= 36000
+        && std::isfinite(s.scale) && s.scale > 0 && s.scale <= 1000;
+}
+
+} // namespace
 
 void placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
                       const Subdivider &subdivider, const QVariantMap &parameters, Progress &progress)
@@ -10,6 +25,9 @@ void placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &let
                                                                parameters, progress);
     if (seeds.size() != data.letters.size())
         throw StageError(QStringLiteral("the placement gave %1 seeds for %2 letters").arg(seeds.size()).arg(data.letters.size()));
+    for (int i = 0; i < seeds.size(); ++i)
+        if (!usableSeed(seeds[i]))
+            throw StageError(QStringLiteral("the placement gave letter %1 an unusable seed (not finite or out of range)").arg(i));
     for (int i = 0; i < seeds.size(); ++i)
         data.letters[i].seed = seeds[i];
 }
@@ -31,6 +49,12 @@ SubdivisionResult subdivideInto(model::ProjectData &data, const QVector<QPainter
         throw StageError(QStringLiteral("the subdivider returned %1 subregions for %2 letters").arg(result.subregions.size()).arg(n));
     if (!result.labels.isNull() && result.labels.size() != data.container.size())
         throw StageError(QStringLiteral("the subdivider returned a label image of the wrong size"));
+    for (int i = 0; i < n; ++i) {
+        if (!usableSeed(result.seeds[i]))
+            throw StageError(QStringLiteral("the subdivider gave letter %1 an unusable seed (not finite or out of range)").arg(i));
+        if (result.subregions[i].isEmpty() || !geometry::isFinitePath(result.subregions[i]))
+            throw StageError(QStringLiteral("the subdivider returned an empty or non-finite subregion for letter %1").arg(i));
+    }
     data.subregions.clear();
     for (int i = 0; i < n; ++i) {
         data.letters[i].seed = result.seeds[i];

@@ -24,4 +24,11 @@ CALLIPACK_CORE_EXPORT int holeCount(const QVector<QPolygonF> &contours);
 /// seed position.
 CALLIPACK_CORE_EXPORT QTransform seedTransform(const model::Seed &seed, const QPointF &centre);
 
+/// True when every element of a path has finite coordinates of at most `limit` in size (what a
+/// stage plugin's answer must be before it enters the model: a NaN or 1e300 would poison files,
+/// drawings and every later stage).
+CALLIPACK_CORE_EXPORT bool isFinitePath(const QPainterPath &path, double limit = 1e7);
+/// The same for a polygon.
+CALLIPACK_CORE_EXPORT bool isFinitePolygon(const QPolygonF &polygon, double limit = 1e7);
+
 } // namespace callipack::geometry
