@@ -903,12 +903,12 @@
 <context>
     <name>callipack::app::CandidatesDialog</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="374"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="385"/>
         <source>Typefaces &amp; Cases</source>
         <translation>Schriftarten &amp; Schreibweisen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="386"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="392"/>
         <source>This project&apos;s candidate typefaces (§3.4), tried in this order. Warp &amp; Match again to use them.</source>
         <translation>Die Kandidaten-Schriftarten dieses Projekts (§3.4), in dieser Reihenfolge versucht. Erneut zuordnen, um sie zu verwenden.</translation>
     </message>
@@ -2432,82 +2432,82 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::PreferencesDialog</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="72"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="219"/>
         <source>Cases tried for each letter</source>
         <translation>Für jeden Buchstaben versuchte Schreibweisen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="73"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="220"/>
         <source>&amp;Lower case</source>
         <translation>&amp;Kleinbuchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="75"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="222"/>
         <source>&amp;Upper case</source>
         <translation>&amp;Großbuchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="91"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="265"/>
         <source>Try at least one case.</source>
         <translation>Mindestens eine Schreibweise versuchen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="297"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="318"/>
         <source>Preferences</source>
         <translation>Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="298"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="319"/>
         <source>New projects</source>
         <translation>Neue Projekte</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="311"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="329"/>
         <source>Shape weight &amp;α:</source>
         <translation>Gewicht der &amp;Form α:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="312"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="330"/>
         <source>Orientation weight &amp;β:</source>
         <translation>Gewicht der &amp;Ausrichtung β:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="313"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="331"/>
         <source>Area weight &amp;γ:</source>
         <translation>Gewicht der F&amp;läche γ:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="315"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="333"/>
         <source>Candidate typefaces (§3.4), tried in this order:</source>
         <translation>Kandidaten-Schriftarten (§3.4), in dieser Reihenfolge versucht:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="318"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="335"/>
         <source>Matching cost Δ = α·Δg + β·Δo + γ·Δa:</source>
         <translation>Zuordnungskosten Δ = α·Δg + β·Δo + γ·Δa:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="321"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="338"/>
         <source>Safety</source>
         <translation>Sicherheit</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="325"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="342"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="326"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="343"/>
         <source>Off</source>
         <translation>Aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="328"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="345"/>
         <source>How often unsaved work is written to the recovery folder; 0 turns it off</source>
         <translation>Wie oft ungespeicherte Arbeit in den Wiederherstellungsordner geschrieben wird; 0 schaltet das aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="330"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="347"/>
         <source>Auto&amp;save every:</source>
         <translation>Automatisch &amp;sichern alle:</translation>
     </message>
@@ -2568,87 +2568,87 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::StyleWidget</name>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="32"/>
+        <location filename="../app/editor/style_widget.cpp" line="34"/>
         <source>How the glyphs are drawn: the loaded style plugins</source>
         <translation>Wie die Glyphen gezeichnet werden: die geladenen Stil-Plugins</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="54"/>
+        <location filename="../app/editor/style_widget.cpp" line="56"/>
         <source>Reset Letter Settings</source>
         <translation>Buchstabeneinstellungen zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="56"/>
+        <location filename="../app/editor/style_widget.cpp" line="58"/>
         <source>Drop these letters&apos; own values: they follow Stage Settings › Style again</source>
         <translation>Die eigenen Werte dieser Buchstaben verwerfen: Sie folgen wieder Stufeneinstellungen › Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="61"/>
+        <location filename="../app/editor/style_widget.cpp" line="63"/>
         <source>Clear Guides</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="63"/>
+        <location filename="../app/editor/style_widget.cpp" line="65"/>
         <source>Remove these letters&apos; guide curves</source>
         <translation>Die Führungskurven dieser Buchstaben entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="133"/>
+        <location filename="../app/editor/style_widget.cpp" line="137"/>
         <source>%1 letters</source>
         <translation>%1 Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="191"/>
+        <location filename="../app/editor/style_widget.cpp" line="195"/>
         <source>No guide curves (Guide tool, G)</source>
         <translation>Keine Führungskurven (Führung, G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="192"/>
+        <location filename="../app/editor/style_widget.cpp" line="196"/>
         <source>1 guide curve</source>
         <translation>1 Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="192"/>
+        <location filename="../app/editor/style_widget.cpp" line="196"/>
         <source>%1 guide curves</source>
         <translation>%1 Führungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="153"/>
+        <location filename="../app/editor/style_widget.cpp" line="157"/>
         <source>No letters: type a word first.</source>
         <translation>Keine Buchstaben: zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="155"/>
+        <location filename="../app/editor/style_widget.cpp" line="159"/>
         <source>All letters (select letters on the canvas to style only those)</source>
         <translation>Alle Buchstaben (Buchstaben auf der Zeichenfläche auswählen, um nur diese zu gestalten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="157"/>
+        <location filename="../app/editor/style_widget.cpp" line="161"/>
         <source>Selected: %1</source>
         <translation>Ausgewählt: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="176"/>
+        <location filename="../app/editor/style_widget.cpp" line="180"/>
         <source>The style “%1” is not loaded; the letters draw as plain ink.</source>
         <translation>Der Stil „%1“ ist nicht geladen; die Buchstaben werden als einfache Tinte gezeichnet.</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="214"/>
+        <location filename="../app/editor/style_widget.cpp" line="236"/>
         <source>Draw %1 with %2</source>
         <translation>%1 mit %2 zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="252"/>
+        <location filename="../app/editor/style_widget.cpp" line="265"/>
         <source>Set %1 of %2</source>
         <translation>%1 von %2 setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="274"/>
+        <location filename="../app/editor/style_widget.cpp" line="277"/>
         <source>Reset style settings of %1</source>
         <translation>Stileinstellungen von %1 zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="294"/>
+        <location filename="../app/editor/style_widget.cpp" line="289"/>
         <source>Clear guide curves of %1</source>
         <translation>Führungskurven von %1 entfernen</translation>
     </message>
@@ -2656,62 +2656,62 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::TypefaceListEditor</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="105"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="68"/>
         <source>Tried in this order; drag to reorder</source>
         <translation>In dieser Reihenfolge versucht; zum Umordnen ziehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="106"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="69"/>
         <source>&amp;Add…</source>
         <translation>&amp;Hinzufügen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="108"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="71"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="110"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="73"/>
         <source>Move U&amp;p</source>
         <translation>Nach &amp;oben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="111"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="74"/>
         <source>Move Do&amp;wn</source>
         <translation>Nach &amp;unten</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="112"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="75"/>
         <source>&amp;Paper&apos;s Four</source>
         <translation>&amp;Vier aus dem Artikel</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="114"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="77"/>
         <source>URW Bookman, Bitstream Vera Sans, Nimbus Mono PS and DejaVu Serif, bold (§3.4)</source>
         <translation>URW Bookman, Bitstream Vera Sans, Nimbus Mono PS und DejaVu Serif, fett (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="172"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="135"/>
         <source>Add at least one typeface.</source>
         <translation>Mindestens eine Schriftart hinzufügen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="176"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="139"/>
         <source>“%1” cannot be used: %2</source>
         <translation>„%1“ kann nicht verwendet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="201"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="164"/>
         <source>Add Typeface</source>
         <translation>Schriftart hinzufügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="217"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="180"/>
         <source>&amp;Family:</source>
         <translation>&amp;Familie:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="218"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="181"/>
         <source>&amp;Style:</source>
         <translation>&amp;Schnitt:</translation>
     </message>

@@ -55,43 +55,6 @@ QDoubleSpinBox *weightBox(const plugins::PluginRegistry &registry, const char *n
     return box;
 }
 
-QLabel *problemLabel(QWidget *parent)
-{
-    auto *label = new QLabel(parent);
-    label->setObjectName(QStringLiteral("problem"));
-    label->setWordWrap(true);
-    QPalette palette = label->palette();
-    palette.setColor(QPalette::WindowText, QColor(180, 30, 30));
-    label->setPalette(palette);
-    label->hide();
-    return label;
-}
-
-QGroupBox *casesGroup(QCheckBox **lower, QCheckBox **upper, QWidget *parent)
-{
-    auto *group = new QGroupBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "Cases tried for each letter"), parent);
-    *lower = new QCheckBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "&Lower case"), group);
-    (*lower)->setObjectName(QStringLiteral("tryLowerCase"));
-    *upper = new QCheckBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "&Upper case"), group);
-    (*upper)->setObjectName(QStringLiteral("tryUpperCase"));
-    auto *layout = new QHBoxLayout(group);
-    layout->addWidget(*lower);
-    layout->addWidget(*upper);
-    layout->addStretch(1);
-    return group;
-}
-
-// Empty when fine, else why not: a typeface list needs an entry, every entry usable, and a case.
-QString candidatesProblem(const TypefaceListEditor *editor, const QCheckBox *lower, const QCheckBox *upper)
-{
-    const QString problem = editor->problem();
-    if (!problem.isEmpty())
-        return problem;
-    if (!lower->isChecked() && !upper->isChecked())
-        return QCoreApplication::translate("callipack::app::PreferencesDialog", "Try at least one case.");
-    return {};
-}
-
 } // namespace
 
 // ---- TypefaceListEditor ----
@@ -247,6 +210,64 @@ void TypefaceListEditor::updateButtons()
     m_down->setEnabled(row >= 0 && row + 1 < m_list->count());
 }
 
+// ---- CandidatesEditor ----
+
+CandidatesEditor::CandidatesEditor(std::function<QString(const QString &)> checkTypeface, QWidget *parent)
+    : QWidget(parent)
+{
+    m_typefaces = new TypefaceListEditor(std::move(checkTypeface), this);
+    auto *cases = new QGroupBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "Cases tried for each letter"), this);
+    m_lower = new QCheckBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "&Lower case"), cases);
+    m_lower->setObjectName(QStringLiteral("tryLowerCase"));
+    m_upper = new QCheckBox(QCoreApplication::translate("callipack::app::PreferencesDialog", "&Upper case"), cases);
+    m_upper->setObjectName(QStringLiteral("tryUpperCase"));
+    auto *caseLayout = new QHBoxLayout(cases);
+    caseLayout->addWidget(m_lower);
+    caseLayout->addWidget(m_upper);
+    caseLayout->addStretch(1);
+    m_problem = new QLabel(this);
+    m_problem->setObjectName(QStringLiteral("problem"));
+    m_problem->setWordWrap(true);
+    QPalette palette = m_problem->palette();
+    palette.setColor(QPalette::WindowText, QColor(180, 30, 30));
+    m_problem->setPalette(palette);
+    m_problem->hide();
+    connect(m_typefaces, &TypefaceListEditor::changed, m_problem, &QLabel::hide);
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_typefaces, 1);
+    layout->addWidget(cases);
+    layout->addWidget(m_problem);
+}
+
+void CandidatesEditor::setCandidates(const QStringList &typefaces, bool lower, bool upper)
+{
+    m_typefaces->setTypefaces(typefaces);
+    m_lower->setChecked(lower);
+    m_upper->setChecked(upper);
+}
+
+bool CandidatesEditor::tryLowerCase() const
+{
+    return m_lower->isChecked();
+}
+
+bool CandidatesEditor::tryUpperCase() const
+{
+    return m_upper->isChecked();
+}
+
+bool CandidatesEditor::check()
+{
+    // A typeface list needs an entry, every entry usable, and a case to try.
+    QString problem = m_typefaces->problem();
+    if (problem.isEmpty() && !m_lower->isChecked() && !m_upper->isChecked())
+        problem = QCoreApplication::translate("callipack::app::PreferencesDialog", "Try at least one case.");
+    m_problem->setText(problem);
+    m_problem->setVisible(!problem.isEmpty());
+    return problem.isEmpty();
+}
+
 // ---- Preferences ----
 
 Preferences Preferences::load(const plugins::PluginRegistry &registry)
@@ -296,11 +317,8 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, const plugi
     setObjectName(QStringLiteral("preferencesDialog"));
     setWindowTitle(tr("Preferences"));
     auto *newProjects = new QGroupBox(tr("New projects"), this);
-    m_typefaces = new TypefaceListEditor(std::move(checkTypeface), newProjects);
-    m_typefaces->setTypefaces(preferences.typefaces);
-    QGroupBox *cases = casesGroup(&m_lower, &m_upper, newProjects);
-    m_lower->setChecked(preferences.tryLowerCase);
-    m_upper->setChecked(preferences.tryUpperCase);
+    m_candidates = new CandidatesEditor(std::move(checkTypeface), newProjects);
+    m_candidates->setCandidates(preferences.typefaces, preferences.tryLowerCase, preferences.tryUpperCase);
     m_alpha = weightBox(registry, kWeights[0], newProjects);
     m_beta = weightBox(registry, kWeights[1], newProjects);
     m_gamma = weightBox(registry, kWeights[2], newProjects);
@@ -313,8 +331,7 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, const plugi
     weights->addRow(tr("Area weight &γ:"), m_gamma);
     auto *newLayout = new QVBoxLayout(newProjects);
     newLayout->addWidget(new QLabel(tr("Candidate typefaces (§3.4), tried in this order:"), newProjects));
-    newLayout->addWidget(m_typefaces, 1);
-    newLayout->addWidget(cases);
+    newLayout->addWidget(m_candidates, 1);
     newLayout->addWidget(new QLabel(tr("Matching cost Δ = α·Δg + β·Δo + γ·Δa:"), newProjects));
     newLayout->addLayout(weights);
 
@@ -329,15 +346,12 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, const plugi
     auto *generalLayout = new QFormLayout(general);
     generalLayout->addRow(tr("Auto&save every:"), m_autosave);
 
-    m_problem = problemLabel(this);
-    connect(m_typefaces, &TypefaceListEditor::changed, m_problem, &QLabel::hide);
     auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(box, &QDialogButtonBox::accepted, this, &PreferencesDialog::accept);
     connect(box, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(newProjects, 1);
     layout->addWidget(general);
-    layout->addWidget(m_problem);
     layout->addWidget(box);
     resize(560, 560);
 }
@@ -345,9 +359,9 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, const plugi
 Preferences PreferencesDialog::preferences() const
 {
     Preferences p;
-    p.typefaces = m_typefaces->typefaces();
-    p.tryLowerCase = m_lower->isChecked();
-    p.tryUpperCase = m_upper->isChecked();
+    p.typefaces = m_candidates->typefaces();
+    p.tryLowerCase = m_candidates->tryLowerCase();
+    p.tryUpperCase = m_candidates->tryUpperCase();
     p.alpha = m_alpha->value();
     p.beta = m_beta->value();
     p.gamma = m_gamma->value();
@@ -357,10 +371,7 @@ Preferences PreferencesDialog::preferences() const
 
 void PreferencesDialog::accept()
 {
-    const QString problem = candidatesProblem(m_typefaces, m_lower, m_upper);
-    m_problem->setText(problem);
-    m_problem->setVisible(!problem.isEmpty());
-    if (problem.isEmpty())
+    if (m_candidates->check())
         QDialog::accept();
 }
 
@@ -372,47 +383,22 @@ CandidatesDialog::CandidatesDialog(const QStringList &typefaces, bool lower, boo
 {
     setObjectName(QStringLiteral("candidatesDialog"));
     setWindowTitle(tr("Typefaces & Cases"));
-    m_typefaces = new TypefaceListEditor(std::move(checkTypeface), this);
-    m_typefaces->setTypefaces(typefaces);
-    QGroupBox *cases = casesGroup(&m_lower, &m_upper, this);
-    m_lower->setChecked(lower);
-    m_upper->setChecked(upper);
-    m_problem = problemLabel(this);
-    connect(m_typefaces, &TypefaceListEditor::changed, m_problem, &QLabel::hide);
+    m_candidates = new CandidatesEditor(std::move(checkTypeface), this);
+    m_candidates->setCandidates(typefaces, lower, upper);
     auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(box, &QDialogButtonBox::accepted, this, &CandidatesDialog::accept);
     connect(box, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(new QLabel(tr("This project's candidate typefaces (§3.4), tried in this order. "
                                     "Warp & Match again to use them."), this));
-    layout->addWidget(m_typefaces, 1);
-    layout->addWidget(cases);
-    layout->addWidget(m_problem);
+    layout->addWidget(m_candidates, 1);
     layout->addWidget(box);
     resize(520, 420);
 }
 
-QStringList CandidatesDialog::typefaces() const
-{
-    return m_typefaces->typefaces();
-}
-
-bool CandidatesDialog::tryLowerCase() const
-{
-    return m_lower->isChecked();
-}
-
-bool CandidatesDialog::tryUpperCase() const
-{
-    return m_upper->isChecked();
-}
-
 void CandidatesDialog::accept()
 {
-    const QString problem = candidatesProblem(m_typefaces, m_lower, m_upper);
-    m_problem->setText(problem);
-    m_problem->setVisible(!problem.isEmpty());
-    if (problem.isEmpty())
+    if (m_candidates->check())
         QDialog::accept();
 }
 

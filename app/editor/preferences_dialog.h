@@ -49,6 +49,29 @@ private:
     QPushButton *m_down = nullptr;
 };
 
+/// The candidates of §3.4 as a form: the typeface list, the cases tried, and a line saying what
+/// is wrong with them (shown by check()). Used by Preferences and by Typefaces & Cases.
+class CandidatesEditor : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit CandidatesEditor(std::function<QString(const QString &)> checkTypeface, QWidget *parent = nullptr);
+    void setCandidates(const QStringList &typefaces, bool lower, bool upper);
+    QStringList typefaces() const { return m_typefaces->typefaces(); }
+    bool tryLowerCase() const;
+    bool tryUpperCase() const;
+    TypefaceListEditor *typefaceEditor() const { return m_typefaces; }
+    /// True when the candidates can be used; else shows why (at least one usable typeface and
+    /// one case) and returns false.
+    bool check();
+
+private:
+    TypefaceListEditor *m_typefaces = nullptr;
+    QCheckBox *m_lower = nullptr;
+    QCheckBox *m_upper = nullptr;
+    QLabel *m_problem = nullptr;
+};
+
 /// What a new project starts with and how the editor behaves, kept in QSettings:
 /// the candidate typefaces and cases, the matching weights α β γ (§3.4, eq. 2), and the
 /// autosave interval.
@@ -74,18 +97,15 @@ public:
     PreferencesDialog(const Preferences &preferences, const plugins::PluginRegistry &registry,
                       std::function<QString(const QString &)> checkTypeface, QWidget *parent = nullptr);
     Preferences preferences() const;
-    TypefaceListEditor *typefaceEditor() const { return m_typefaces; }
+    TypefaceListEditor *typefaceEditor() const { return m_candidates->typefaceEditor(); }
     void accept() override;
 
 private:
-    TypefaceListEditor *m_typefaces = nullptr;
-    QCheckBox *m_lower = nullptr;
-    QCheckBox *m_upper = nullptr;
+    CandidatesEditor *m_candidates = nullptr;
     QDoubleSpinBox *m_alpha = nullptr;
     QDoubleSpinBox *m_beta = nullptr;
     QDoubleSpinBox *m_gamma = nullptr;
     QSpinBox *m_autosave = nullptr;
-    QLabel *m_problem = nullptr;
 };
 
 /// Stages › Typefaces & Cases: the open project's candidate typefaces and cases.
@@ -95,17 +115,14 @@ class CandidatesDialog : public QDialog
 public:
     CandidatesDialog(const QStringList &typefaces, bool lower, bool upper,
                      std::function<QString(const QString &)> checkTypeface, QWidget *parent = nullptr);
-    QStringList typefaces() const;
-    bool tryLowerCase() const;
-    bool tryUpperCase() const;
-    TypefaceListEditor *typefaceEditor() const { return m_typefaces; }
+    QStringList typefaces() const { return m_candidates->typefaces(); }
+    bool tryLowerCase() const { return m_candidates->tryLowerCase(); }
+    bool tryUpperCase() const { return m_candidates->tryUpperCase(); }
+    TypefaceListEditor *typefaceEditor() const { return m_candidates->typefaceEditor(); }
     void accept() override;
 
 private:
-    TypefaceListEditor *m_typefaces = nullptr;
-    QCheckBox *m_lower = nullptr;
-    QCheckBox *m_upper = nullptr;
-    QLabel *m_problem = nullptr;
+    CandidatesEditor *m_candidates = nullptr;
 };
 
 } // namespace callipack::app

@@ -197,106 +197,96 @@ void StyleWidget::refresh()
     m_clearGuidesButton->setEnabled(guides > 0);
 }
 
-bool StyleWidget::setStyle(const QString &styleId)
+bool StyleWidget::apply(const std::function<bool(model::GlyphStyle &)> &change,
+                        const std::function<QString(const QString &letters)> &text, const QString &gestureKey,
+                        bool commit)
 {
-    const QVector<int> letters = targets();
-    if (!m_project || !m_stack || letters.isEmpty() || !m_registry.info(styleId))
+    if (!m_project || !m_stack)
         return false;
     QMap<int, model::GlyphStyle> after;
-    for (int i : letters) {
+    for (int i : targets()) {
         model::GlyphStyle style = m_project->letters()[i].style;
-        if (style.styleId == styleId)
-            continue;
-        style.styleId = styleId;
-        style.parameters.clear();
-        after.insert(i, style);
+        if (change(style))
+            after.insert(i, style);
     }
     if (after.isEmpty())
         return false;
-    const QString name = pluginText(m_registry.info(styleId)->name);
-    m_stack->push(new commands::SetLetterStylesCommand(
-        m_project, after, tr("Draw %1 with %2").arg(describeTargets(after.keys().toVector()), name)));
-    return true;
-}
-
-bool StyleWidget::setParameter(const QString &name, const QVariant &value, bool commit)
-{
-    const QVector<int> letters = targets();
-    if (!m_project || !m_stack || letters.isEmpty())
-        return false;
-    QMap<int, model::GlyphStyle> after;
-    for (int i : letters) {
-        model::GlyphStyle style = m_project->letters()[i].style;
-        const plugins::PluginInfo *info = m_registry.info(style.styleId);
-        const stages::ParameterSpec *spec = info ? info->parameters.find(name) : nullptr;
-        if (!spec)
-            continue; // another style, without that parameter
-        QString error;
-        const std::optional<QVariant> coerced = spec->coerce(value, &error);
-        if (!coerced)
-            continue;
-        // The value the letter would inherit: the project's setting, else the default.
-        QVariant base = spec->defaultValue;
-        const QVariantMap project = inherited(style.styleId);
-        if (project.contains(name))
-            if (const std::optional<QVariant> v = spec->coerce(project.value(name), &error))
-                base = *v;
-        if (*coerced == base)
-            style.parameters.remove(name);
-        else
-            style.parameters.insert(name, *coerced);
-        after.insert(i, style);
-    }
-    if (after.isEmpty())
-        return false;
-    const stages::ParameterSpec *spec = m_form->schema().find(name);
-    const QString label = spec && !spec->label.isEmpty() ? pluginText(spec->label) : name;
     m_pushing = true;
-    m_stack->push(new commands::SetLetterStylesCommand(
-        m_project, after, tr("Set %1 of %2").arg(label, describeTargets(after.keys().toVector())), name, commit));
+    m_stack->push(new commands::SetLetterStylesCommand(m_project, after, text(describeTargets(after.keys().toVector())),
+                                                       gestureKey, commit));
     m_pushing = false;
     refresh();
     return true;
 }
 
+bool StyleWidget::setStyle(const QString &styleId)
+{
+    const plugins::PluginInfo *info = m_registry.info(styleId);
+    if (!info)
+        return false;
+    const QString name = pluginText(info->name);
+    return apply(
+        [&styleId](model::GlyphStyle &style) {
+            if (style.styleId == styleId)
+                return false;
+            style.styleId = styleId;
+            style.parameters.clear(); // they belong to the old style; guide curves stay
+            return true;
+        },
+        [&name](const QString &letters) { return tr("Draw %1 with %2").arg(letters, name); });
+}
+
+bool StyleWidget::setParameter(const QString &name, const QVariant &value, bool commit)
+{
+    const stages::ParameterSpec *shown = m_form->schema().find(name);
+    const QString label = shown && !shown->label.isEmpty() ? pluginText(shown->label) : name;
+    return apply(
+        [&](model::GlyphStyle &style) {
+            const plugins::PluginInfo *info = m_registry.info(style.styleId);
+            const stages::ParameterSpec *spec = info ? info->parameters.find(name) : nullptr;
+            if (!spec)
+                return false; // another style, without that parameter
+            QString error;
+            const std::optional<QVariant> coerced = spec->coerce(value, &error);
+            if (!coerced)
+                return false;
+            // The value the letter would inherit: the project's setting, else the default.
+            QVariant base = spec->defaultValue;
+            const QVariantMap project = inherited(style.styleId);
+            if (project.contains(name))
+                if (const std::optional<QVariant> v = spec->coerce(project.value(name), &error))
+                    base = *v;
+            if (*coerced == base)
+                style.parameters.remove(name);
+            else
+                style.parameters.insert(name, *coerced);
+            return true;
+        },
+        [&label](const QString &letters) { return tr("Set %1 of %2").arg(label, letters); }, name, commit);
+}
+
 bool StyleWidget::resetParameters()
 {
-    const QVector<int> letters = targets();
-    if (!m_project || !m_stack)
-        return false;
-    QMap<int, model::GlyphStyle> after;
-    for (int i : letters) {
-        model::GlyphStyle style = m_project->letters()[i].style;
-        if (style.parameters.isEmpty())
-            continue;
-        style.parameters.clear();
-        after.insert(i, style);
-    }
-    if (after.isEmpty())
-        return false;
-    m_stack->push(new commands::SetLetterStylesCommand(
-        m_project, after, tr("Reset style settings of %1").arg(describeTargets(after.keys().toVector()))));
-    return true;
+    return apply(
+        [](model::GlyphStyle &style) {
+            if (style.parameters.isEmpty())
+                return false;
+            style.parameters.clear();
+            return true;
+        },
+        [](const QString &letters) { return tr("Reset style settings of %1").arg(letters); });
 }
 
 bool StyleWidget::clearGuides()
 {
-    const QVector<int> letters = targets();
-    if (!m_project || !m_stack)
-        return false;
-    QMap<int, model::GlyphStyle> after;
-    for (int i : letters) {
-        model::GlyphStyle style = m_project->letters()[i].style;
-        if (style.guideCurves.isEmpty())
-            continue;
-        style.guideCurves.clear();
-        after.insert(i, style);
-    }
-    if (after.isEmpty())
-        return false;
-    m_stack->push(new commands::SetLetterStylesCommand(
-        m_project, after, tr("Clear guide curves of %1").arg(describeTargets(after.keys().toVector()))));
-    return true;
+    return apply(
+        [](model::GlyphStyle &style) {
+            if (style.guideCurves.isEmpty())
+                return false;
+            style.guideCurves.clear();
+            return true;
+        },
+        [](const QString &letters) { return tr("Clear guide curves of %1").arg(letters); });
 }
 
 } // namespace callipack::app

@@ -6,6 +6,8 @@
 #include <QVector>
 #include <QWidget>
 
+#include <functional>
+
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -58,6 +60,11 @@ private:
     QString describeTargets(const QVector<int> &letters) const;
     /// The values a letter's style inherits: the project's settings for the style over nothing.
     QVariantMap inherited(const QString &styleId) const;
+    /// Applies `change` to each target's style (it returns false to leave a letter as it is) and
+    /// pushes the changed ones as one entry named by `text` (given the letters' description).
+    bool apply(const std::function<bool(model::GlyphStyle &)> &change,
+               const std::function<QString(const QString &letters)> &text, const QString &gestureKey = {},
+               bool commit = true);
 
     const plugins::PluginRegistry &m_registry;
     QPointer<model::Project> m_project;

@@ -115,6 +115,20 @@ struct TestWindow {
     const callipack::model::Project &project() { return window.document().project(); }
 };
 
+// Waits for the stage run a call started: run(window.segment()) is true when it started,
+// finished within a minute and its result was applied.
+struct StageWaiter {
+    explicit StageWaiter(MainWindow &window) : finished(&window, &MainWindow::stageFinished) {}
+    bool operator()(bool started)
+    {
+        if (!started)
+            return false;
+        const int before = int(finished.count());
+        return finished.wait(60000) && finished.count() == before + 1 && finished.last().first().toBool();
+    }
+    QSignalSpy finished;
+};
+
 bool showAndWait(MainWindow &window)
 {
     window.show();
@@ -1124,13 +1138,7 @@ void TestMainWindow::photoToExportedSvgAndPdf()
     dragScene(view, QPointF(10, 400), QPointF(590, 400));
     dragScene(view, QPointF(220, 380), QPointF(280, 300));
     shoot("guide-1-strokes");
-    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
-    auto run = [&](bool started) {
-        if (!started)
-            return false;
-        const int before = finished.count();
-        return finished.wait(60000) && finished.count() == before + 1 && finished.last().first().toBool();
-    };
+    StageWaiter run(t.window);
     QVERIFY(run(t.window.segment()));
     shoot("guide-2-segmented");
     t.window.findChild<QAction *>(QStringLiteral("moveToolAction"))->trigger();
@@ -1397,6 +1405,13 @@ void TestMainWindow::lassosAndGuideCurvesAreOneEntryEach()
     // Off every letter: nothing, and the status bar says why.
     drawScene(view, {QPointF(-50, -50), QPointF(-20, -40)});
     QCOMPARE(t.stack().count(), 3);
+    // The Style dock's Clear Guides removes it (one entry), undo brings it back.
+    QVERIFY(t.window.styleWidget()->clearGuides());
+    QCOMPARE(t.stack().count(), 4);
+    QVERIFY(t.project().letters()[region.letter].style.guideCurves.isEmpty());
+    QVERIFY(!t.window.styleWidget()->clearGuides()); // nothing left to clear
+    t.stack().undo();
+    QCOMPARE(t.project().letters()[region.letter].style.guideCurves.size(), 1);
 
     // Subdivision takes the constraints: the exclusion's pixels are in no subregion.
     QVERIFY(t.window.subdivideStep());
@@ -1818,13 +1833,7 @@ void TestMainWindow::importedShapeIsPackedAsALetter()
     QVERIFY(t.window.scene()->letterItems().last()->fontFamily().isEmpty());
 
     // Placed, subdivided, warped and matched with the letters; it has one candidate, itself.
-    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
-    auto run = [&](bool started) {
-        if (!started)
-            return false;
-        const int before = finished.count();
-        return finished.wait(60000) && finished.count() == before + 1 && finished.last().first().toBool();
-    };
+    StageWaiter run(t.window);
     QVERIFY(run(t.window.autoPlaceLetters()));
     QVERIFY(run(t.window.subdivideRun()));
     QVERIFY(run(t.window.warpAndMatch()));
