@@ -114,6 +114,20 @@ QPointF segmentStart(const Subpath &sub, int k)
     return k == 0 ? sub.start : sub.segments[k - 1].end;
 }
 
+// Segments k and `next` of a subpath as one, the node between them gone: a cubic keeping their
+// outer handles (a line side gets a handle a third along it), or a line when both were lines.
+Segment joinAt(const Subpath &sub, int k, int next)
+{
+    const Segment &a = sub.segments[k], &b = sub.segments[next];
+    const QPointF from = segmentStart(sub, k);
+    Segment joined;
+    joined.cubic = a.cubic || b.cubic;
+    joined.c1 = a.cubic ? a.c1 : from + (a.end - from) / 3;
+    joined.c2 = b.cubic ? b.c2 : b.end + (a.end - b.end) / 3;
+    joined.end = b.end;
+    return joined;
+}
+
 QPointF unit(const QPointF &v)
 {
     const double l = std::hypot(v.x(), v.y());
@@ -219,13 +233,8 @@ std::optional<NodeEdit> deleteNode(const QPainterPath &path, int element)
             return std::nullopt;
         // The node ends segment k and starts segment k+1 (cyclically): join them.
         const int next = (k + 1) % n;
-        const Segment a = sub.segments[k], b = sub.segments[next];
-        Segment joined;
-        joined.cubic = a.cubic || b.cubic;
-        const QPointF from = segmentStart(sub, k);
-        joined.c1 = a.cubic ? a.c1 : from + (a.end - from) / 3;
-        joined.c2 = b.cubic ? b.c2 : b.end + (a.end - b.end) / 3;
-        joined.end = b.end;
+        const Segment b = sub.segments[next];
+        const Segment joined = joinAt(sub, k, next);
         if (next == 0) {
             // The joined segment ends where the subpath starts: start at b's end instead.
             sub.segments.removeAt(k);
@@ -247,14 +256,7 @@ std::optional<NodeEdit> deleteNode(const QPainterPath &path, int element)
     } else if (k == n - 1) {
         sub.segments.removeLast();
     } else {
-        const Segment a = sub.segments[k], b = sub.segments[k + 1];
-        Segment joined;
-        joined.cubic = a.cubic || b.cubic;
-        const QPointF from = segmentStart(sub, k);
-        joined.c1 = a.cubic ? a.c1 : from + (a.end - from) / 3;
-        joined.c2 = b.cubic ? b.c2 : b.end + (a.end - b.end) / 3;
-        joined.end = b.end;
-        sub.segments[k] = joined;
+        sub.segments[k] = joinAt(sub, k, k + 1);
         sub.segments.removeAt(k + 1);
     }
     edit.path = join(subs, path.fillRule(), s, -1, &edit.element);
