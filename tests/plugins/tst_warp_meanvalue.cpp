@@ -604,7 +604,7 @@ void TestWarpMeanValue::identityWhenRegionIsTheHull()
     QPolygonF scaled;
     for (const QPointF &p : shape)
         scaled.append(p * scale);
-    WarpInput input{{scaled}, scaled, samples};
+    WarpInput input{{scaled}, scaled, samples, {}};
     const auto warpPlan = plan(input, {{QStringLiteral("maxEdge"), 1.0}}); // no extra vertices
     const WarpOutput out = warpPlan->warp(0);
     const double tolerance = 1e-6 * diagonal(scaled);
@@ -642,8 +642,8 @@ void TestWarpMeanValue::scaledRegionScalesTheGlyph()
     QPolygonF region;
     for (const QPointF &p : hull)
         region.append(p * scale + offset);
-    const auto identity = plan({a, hull, 100});
-    const auto moved = plan({a, region, 100});
+    const auto identity = plan({a, hull, 100, {}});
+    const auto moved = plan({a, region, 100, {}});
     for (const int k : {0, 13, 50, 99}) {
         const WarpOutput reference = identity->warp(k);
         const WarpOutput out = moved->warp(k);
@@ -678,7 +678,7 @@ void TestWarpMeanValue::scaledRegionScalesTheGlyph()
 
 void TestWarpMeanValue::hullPiecesTileTheHull()
 {
-    const MeanValueWarpPlan warpPlan({glyph(U'a'), sampleByArcLength(lShape(120), 300), 100}, {});
+    const MeanValueWarpPlan warpPlan({glyph(U'a'), sampleByArcLength(lShape(120), 300), 100, {}}, {});
     QCOMPARE(warpPlan.partition().method, ConvexPartition::Method::Greene);
     QVERIFY(warpPlan.partition().pieces.size() >= 2);
     const double hullArea = callipack::geometry::signedArea(warpPlan.hullSamples());
@@ -696,7 +696,7 @@ void TestWarpMeanValue::hullPiecesTileTheHull()
 void TestWarpMeanValue::warpMatchesCgalMeanValueMap()
 {
     // The plan's precomputed weights against CGAL's coordinates in the piece the point is in.
-    const MeanValueWarpPlan warpPlan({glyph(U'a'), bean(), 100}, {});
+    const MeanValueWarpPlan warpPlan({glyph(U'a'), bean(), 100, {}}, {});
     const int pieces = int(warpPlan.partition().pieces.size());
     QVERIFY(pieces >= 2);
     const double tolerance = 1e-7 * diagonal(bean());
@@ -746,7 +746,7 @@ void TestWarpMeanValue::smoothingRoundsKinksOnly()
     // Identity stays identity: a zero displacement smooths to zero.
     {
         const QPolygonF shape = ellipse(QPointF(100, 80), 90, 40, 64);
-        const auto warpPlan = plan({{shape}, shape, 100}, {{QStringLiteral("maxEdge"), 1.0},
+        const auto warpPlan = plan({{shape}, shape, 100, {}}, {{QStringLiteral("maxEdge"), 1.0},
                                                           {QStringLiteral("smoothing"), 0.05}});
         const WarpOutput out = warpPlan->warp(0);
         for (int i = 0; i < int(shape.size()); ++i)
@@ -757,9 +757,9 @@ void TestWarpMeanValue::smoothingRoundsKinksOnly()
     // are the paper's map unchanged.
     const QVector<QPolygonF> a = glyph(U'a');
     const QPolygonF region = sampleByArcLength(lShape(250, QPointF(20, 20)), 200);
-    const auto sharp = plan({a, region, 100});
-    const auto smooth = plan({a, region, 100}, {{QStringLiteral("smoothing"), 0.03}});
-    QVERIFY(MeanValueWarpPlan({a, region, 100}, {}).partition().pieces.size() >= 2);
+    const auto sharp = plan({a, region, 100, {}});
+    const auto smooth = plan({a, region, 100, {}}, {{QStringLiteral("smoothing"), 0.03}});
+    QVERIFY(MeanValueWarpPlan({a, region, 100, {}}, {}).partition().pieces.size() >= 2);
     int rounder = 0, shifts = 0;
     for (int k = 0; k < sharp->shiftCount(); k += 10, ++shifts) {
         const WarpOutput s0 = sharp->warp(k);
@@ -855,7 +855,7 @@ void TestWarpMeanValue::fittedIsTheIdentityWhenRegionIsTheHull()
     const QPolygonF hull = convexHull(a);
     std::unique_ptr<WarpPlan> warpPlan;
     try {
-        warpPlan = plan({a, hull, 100}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
+        warpPlan = plan({a, hull, 100, {}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
     } catch (const StageError &e) {
         QFAIL(qPrintable(e.message()));
     }
@@ -884,7 +884,7 @@ void TestWarpMeanValue::fittedKeepsTheGlyphsProportions()
             box = box.united(c.boundingRect());
         return box.width() / box.height();
     };
-    const QVector<QPolygonF> paper = plan({o, region, 100})->warp(0).outline;
+    const QVector<QPolygonF> paper = plan({o, region, 100, {}})->warp(0).outline;
     const QVector<QPolygonF> fitted = plan({o, region, 100, {region}},
                                            {{QStringLiteral("correspondence"), QStringLiteral("fitted")}})->warp(0).outline;
     const double original = aspect(o);
@@ -941,7 +941,7 @@ void TestWarpMeanValue::warpStaysInsideTheRegion()
     QFETCH(QPolygonF, region);
     QFETCH(QChar, letter);
     QFETCH(double, inside);
-    const auto warpPlan = plan({glyph(char32_t(letter.unicode())), region, 100});
+    const auto warpPlan = plan({glyph(char32_t(letter.unicode())), region, 100, {}});
     const QRectF box = region.boundingRect().adjusted(-20, -20, 20, 20);
     for (int k = 0; k < warpPlan->shiftCount(); k += 9) {
         const WarpOutput out = warpPlan->warp(k);
@@ -979,7 +979,7 @@ void TestWarpMeanValue::matchPointsLieOnTheOutline()
 {
     const QVector<QPolygonF> a = glyph(U'a');
     for (const int count : {8, 100, 333}) {
-        const auto warpPlan = plan({a, bean(), 100}, {{QStringLiteral("matchPoints"), count}});
+        const auto warpPlan = plan({a, bean(), 100, {}}, {{QStringLiteral("matchPoints"), count}});
         const WarpOutput out = warpPlan->warp(3);
         QCOMPARE(out.sourcePoints.size(), count);
         QCOMPARE(out.warpedPoints.size(), count);
@@ -1003,7 +1003,7 @@ void TestWarpMeanValue::foldedWhenAPieceCollapses()
                                               QPointF(160, 10), QPointF(160, 30), QPointF(300, 30),
                                               QPointF(300, 60), QPointF(0, 60)}));
     const QPolygonF region = sampleByArcLength(bar, 350);
-    const MeanValueWarpPlan warpPlan({{triangle}, region, 100}, {});
+    const MeanValueWarpPlan warpPlan({{triangle}, region, 100, {}}, {});
     QVERIFY(warpPlan.partition().pieces.size() >= 2);
     int folded = 0, plain = 0;
     for (int k = 0; k < warpPlan.shiftCount(); ++k) {
@@ -1017,7 +1017,7 @@ void TestWarpMeanValue::foldedWhenAPieceCollapses()
 
     // The warp into the triangle itself never folds.
     const QPolygonF big = QTransform::fromScale(100, 100).map(triangle);
-    const MeanValueWarpPlan self({{big}, big, 100}, {});
+    const MeanValueWarpPlan self({{big}, big, 100, {}}, {});
     for (int k = 0; k < self.shiftCount(); ++k)
         QVERIFY(!self.warp(k).folded);
 }
@@ -1026,7 +1026,7 @@ void TestWarpMeanValue::foldedForACrossingRegion()
 {
     // A twisted region (its outline crosses itself) cannot be cut into convex pieces: one
     // mean value map over the whole outline, every shift folded, nothing NaN.
-    const auto warpPlan = plan({glyph(U'a'), figureEight(), 100});
+    const auto warpPlan = plan({glyph(U'a'), figureEight(), 100, {}});
     for (int k = 0; k < warpPlan->shiftCount(); k += 5) {
         const WarpOutput out = warpPlan->warp(k);
         QVERIFY(out.folded);
@@ -1071,7 +1071,7 @@ void TestWarpMeanValue::degenerateInputThrows()
     QFETCH(int, samples);
     QFETCH(QString, message);
     try {
-        plan({glyph, region, samples});
+        plan({glyph, region, samples, {}});
         QFAIL("no StageError");
     } catch (const StageError &error) {
         QVERIFY2(error.message().contains(message), qPrintable(error.message()));
@@ -1100,12 +1100,12 @@ void TestWarpMeanValue::refusesBadParameters()
 {
     QFETCH(QString, name);
     QFETCH(QVariant, value);
-    QVERIFY_THROWS_EXCEPTION(StageError, m_warper->plan({glyph(U'a'), bean(), 100}, {{name, value}}));
+    QVERIFY_THROWS_EXCEPTION(StageError, m_warper->plan({glyph(U'a'), bean(), 100, {}}, {{name, value}}));
 }
 
 void TestWarpMeanValue::shiftOutOfRangeThrows()
 {
-    const auto warpPlan = plan({glyph(U'a'), bean(), 40});
+    const auto warpPlan = plan({glyph(U'a'), bean(), 40, {}});
     QCOMPARE(warpPlan->shiftCount(), 40);
     QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(40));
     QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(-1));
@@ -1113,7 +1113,7 @@ void TestWarpMeanValue::shiftOutOfRangeThrows()
 
 void TestWarpMeanValue::warpIsThreadSafe()
 {
-    const auto warpPlan = plan({glyph(U'a'), sampleByArcLength(lShape(200), 400), 100});
+    const auto warpPlan = plan({glyph(U'a'), sampleByArcLength(lShape(200), 400), 100, {}});
     const int n = warpPlan->shiftCount();
     std::vector<WarpOutput> serial;
     for (int k = 0; k < n; ++k)
@@ -1144,7 +1144,7 @@ void TestWarpMeanValue::writesPicture()
                              : which == QLatin1String("comb")    ? sampleByArcLength(comb(), 300)
                              : which == QLatin1String("ellipse") ? ellipse(QPointF(0, 0), 120, 70, 90)
                                                                  : bean();
-    const MeanValueWarpPlan warpPlan({a, region, 100}, {});
+    const MeanValueWarpPlan warpPlan({a, region, 100, {}}, {});
     int best = 0;
     double bestResidual = std::numeric_limits<double>::infinity();
     for (int k = 0; k < warpPlan.shiftCount(); ++k) {
