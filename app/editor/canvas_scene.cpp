@@ -179,8 +179,13 @@ void CanvasScene::onLetterChanged(int letter)
         m_letters[letter]->refresh();
     else
         syncLetters();
-    rebuildGlyphs(); // its style may have changed (only changed styles are re-rendered)
-    rebuildGuides();
+    // A style edit redraws the glyphs and guides; a seed moved by a drag changes neither.
+    const model::GlyphStyle *style = m_project && letter >= 0 && letter < m_project->letters().size()
+        ? &m_project->letters()[letter].style : nullptr;
+    if (!style || !m_shownStyles.contains(letter) || m_shownStyles.value(letter) != *style) {
+        rebuildGlyphs();
+        rebuildGuides();
+    }
 }
 
 void CanvasScene::rebuildImages()
@@ -305,8 +310,11 @@ void CanvasScene::rebuildGuides()
 {
     qDeleteAll(m_guides);
     m_guides.clear();
+    m_shownStyles.clear();
     if (!m_project)
         return;
+    for (int i = 0; i < m_project->letters().size(); ++i)
+        m_shownStyles.insert(i, m_project->letters()[i].style);
     for (const model::Letter &letter : m_project->letters())
         for (const QPolygonF &curve : letter.style.guideCurves) {
             auto *item = new QGraphicsPathItem(guideDrawingPath(curve), layerItem(Layer::Guides));

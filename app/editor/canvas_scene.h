@@ -130,6 +130,8 @@ private:
         QString error;
     };
     QHash<int, StyledGlyph> m_styled;
+    /// The letters' styles the glyph and guide layers show (rebuildGuides() records them).
+    QHash<int, model::GlyphStyle> m_shownStyles;
     QPointer<const model::Project> m_project;
     QVector<QMetaObject::Connection> m_connections;
 
