@@ -36,6 +36,7 @@ target_sources(callipack-core PRIVATE
   include/callipack/stages/warper.h
   include/callipack/stages/matcher.h
   include/callipack/stages/render_style.h
+  include/callipack/stages/judge.h
   src/stages/progress.cpp
   src/stages/parameters.cpp
   src/stages/stage_error.cpp
@@ -44,6 +45,8 @@ target_sources(callipack-core PRIVATE
   src/stages/glyph_matching.cpp
   include/callipack/stages/subdivision_run.h
   src/stages/subdivision_run.cpp
+  include/callipack/stages/legibility.h
+  src/stages/legibility.cpp
   # plugins
   include/callipack/plugins/plugin_info.h
   include/callipack/plugins/plugin_registry.h
@@ -58,6 +61,8 @@ target_sources(callipack-core PRIVATE
   src/geometry/path_utils.cpp
   include/callipack/geometry/trace.h
   src/geometry/trace.cpp
+  include/callipack/geometry/topology.h
+  src/geometry/topology.cpp
   # io
   include/callipack/io/image_io.h
   src/io/json_reader.h

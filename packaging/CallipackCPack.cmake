@@ -34,10 +34,11 @@ set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 # The shared libraries' packages, computed by dpkg-shlibdeps (dpkg-dev) from the binaries, plus
 # what is loaded at run time and so not linked: the paper's four typefaces (the default candidate
 # set and the sample's), fontconfig to find them, Qt's platform plugins (xcb) for the editor
-# and Qt's SVG image format and icon engine (SVG containers, the SVG icon).
+# and Qt's SVG image format and icon engine (SVG containers, the SVG icon), and the English
+# language data the legibility judge (judge-tesseract) reads with.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "fontconfig, fonts-urw-base35, ttf-bitstream-vera, fonts-dejavu-core, qt6-qpa-plugins, libqt6svg6")
+  "fontconfig, fonts-urw-base35, ttf-bitstream-vera, fonts-dejavu-core, qt6-qpa-plugins, libqt6svg6, tesseract-ocr-eng")
 # TIFF and WebP photos; a native Wayland window.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-image-formats-plugins, qt6-wayland")
 # libcallipack-core.so.0 in /usr/lib: a shlibs file for plugins packaged elsewhere, and ldconfig

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One folder per plugin, named <stage>-<method>; each builds with callipack_add_plugin().
+add_subdirectory(judge-tesseract)
 add_subdirectory(match-shapecontext)
 add_subdirectory(segment-grabcut)
 add_subdirectory(segment-lazysnapping)

@@ -44,786 +44,846 @@
     <name>PluginMetadata</name>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="8"/>
+        <source>Tesseract legibility judge</source>
+        <extracomment>judge-tesseract name</extracomment>
+        <translation>Tesseract-Lesbarkeitsprüfung</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="10"/>
+        <source>Reads each warped glyph as a single character with the Tesseract OCR engine (page segmentation mode 10, single character) and says whether it reads as its letter. Characters of a script the language data does not cover are judged unknown, not wrong.</source>
+        <extracomment>judge-tesseract description</extracomment>
+        <translation>Liest jede verzerrte Glyphe mit der Texterkennung Tesseract als einzelnes Zeichen (Seitenaufteilung 10, ein Zeichen) und sagt, ob sie als ihr Buchstabe gelesen wird. Zeichen einer Schrift, für die keine Sprachdaten installiert sind, gelten als unbekannt, nicht als falsch.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="12"/>
+        <source>Language data</source>
+        <extracomment>judge-tesseract language label</extracomment>
+        <translation>Sprachdaten</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="14"/>
+        <source>Tesseract language data to read with, e.g. eng, deu or eng+fra (the traineddata files installed under /usr/share/tesseract-ocr/5/tessdata).</source>
+        <extracomment>judge-tesseract language description</extracomment>
+        <translation>Tesseract-Sprachdaten, mit denen gelesen wird, z. B. eng, deu oder eng+fra (die traineddata-Dateien unter /usr/share/tesseract-ocr/5/tessdata).</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="16"/>
+        <source>Re-rank candidates</source>
+        <extracomment>judge-tesseract rerank label</extracomment>
+        <translation>Kandidaten neu ordnen</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="18"/>
+        <source>During Warp &amp; Match, how many of each letter&apos;s cheapest whole candidates are read; the cheapest one that reads as its letter is drawn. 0 only judges the result (the editor&apos;s badges, the report).</source>
+        <extracomment>judge-tesseract rerank description</extracomment>
+        <translation>Wie viele der günstigsten unversehrten Kandidaten jedes Buchstabens beim Verzerren und Zuordnen gelesen werden; gezeichnet wird der günstigste, der als sein Buchstabe gelesen wird. 0 prüft nur das Ergebnis (die Markierungen im Editor, den Bericht).</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="20"/>
         <source>Shape-context matching</source>
         <extracomment>match-shapecontext name</extracomment>
         <translation>Shape-Context-Zuordnung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="10"/>
+        <location filename="plugin_metadata_strings.cpp" line="22"/>
         <source>Scores a warped glyph against the original (Xu &amp; Kaplan 2007, §3.4): Δ = αΔg + βΔo + γΔa, where Δg is the mean χ² distance between the log-polar shape contexts (Belongie et al. 2002) of corresponding points, Δo = |θ|/π for the rotation θ of the least-squares rigid fit, and Δa = 1 − A_w/A_r.</source>
         <extracomment>match-shapecontext description</extracomment>
         <translation>Bewertet eine verzerrte Glyphe gegenüber dem Original (Xu &amp; Kaplan 2007, §3.4): Δ = αΔg + βΔo + γΔa, wobei Δg die mittlere χ²-Distanz zwischen den log-polaren Shape Contexts (Belongie et al. 2002) einander entsprechender Punkte ist, Δo = |θ|/π für die Drehung θ der starren Anpassung nach der Methode der kleinsten Quadrate und Δa = 1 − A_w/A_r.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="12"/>
+        <location filename="plugin_metadata_strings.cpp" line="24"/>
         <source>Shape weight α</source>
         <extracomment>match-shapecontext alpha label</extracomment>
         <translation>Gewicht der Form α</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="14"/>
+        <location filename="plugin_metadata_strings.cpp" line="26"/>
         <source>Weight of Δg, the shape-context distance between the warped glyph and the original.</source>
         <extracomment>match-shapecontext alpha description</extracomment>
         <translation>Gewicht von Δg, der Shape-Context-Distanz zwischen der verzerrten Glyphe und dem Original.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="16"/>
+        <location filename="plugin_metadata_strings.cpp" line="28"/>
         <source>Orientation weight β</source>
         <extracomment>match-shapecontext beta label</extracomment>
         <translation>Gewicht der Ausrichtung β</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="18"/>
+        <location filename="plugin_metadata_strings.cpp" line="30"/>
         <source>Weight of Δo = |θ|/π, the rotation the warp gives the glyph (1 for a half-turn).</source>
         <extracomment>match-shapecontext beta description</extracomment>
         <translation>Gewicht von Δo = |θ|/π, der Drehung, die die Verzerrung der Glyphe gibt (1 bei einer halben Drehung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="20"/>
+        <location filename="plugin_metadata_strings.cpp" line="32"/>
         <source>Area weight γ</source>
         <extracomment>match-shapecontext gamma label</extracomment>
         <translation>Gewicht der Fläche γ</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="22"/>
+        <location filename="plugin_metadata_strings.cpp" line="34"/>
         <source>Weight of Δa = 1 − A_w/A_r, the part of the subregion the warped glyph leaves empty.</source>
         <extracomment>match-shapecontext gamma description</extracomment>
         <translation>Gewicht von Δa = 1 − A_w/A_r, dem Teil des Teilbereichs, den die verzerrte Glyphe leer lässt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="24"/>
+        <location filename="plugin_metadata_strings.cpp" line="36"/>
         <source>Radial bins</source>
         <extracomment>match-shapecontext radialBins label</extracomment>
         <translation>Radiale Klassen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="26"/>
+        <location filename="plugin_metadata_strings.cpp" line="38"/>
         <source>Log-distance bins of each shape context.</source>
         <extracomment>match-shapecontext radialBins description</extracomment>
         <translation>Klassen des logarithmischen Abstands in jedem Shape Context.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="28"/>
+        <location filename="plugin_metadata_strings.cpp" line="40"/>
         <source>Angular bins</source>
         <extracomment>match-shapecontext angularBins label</extracomment>
         <translation>Winkelklassen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="30"/>
+        <location filename="plugin_metadata_strings.cpp" line="42"/>
         <source>Direction bins of each shape context; bin 0 is centred on the +x axis.</source>
         <extracomment>match-shapecontext angularBins description</extracomment>
         <translation>Richtungsklassen jedes Shape Context; Klasse 0 ist auf der +x-Achse zentriert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="32"/>
+        <location filename="plugin_metadata_strings.cpp" line="44"/>
         <source>Inner radius</source>
         <extracomment>match-shapecontext innerRadius label</extracomment>
         <translation>Innenradius</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="34"/>
+        <location filename="plugin_metadata_strings.cpp" line="46"/>
         <source>First radial bin edge, in units of the shape&apos;s mean pairwise distance; nearer points share the innermost bin.</source>
         <extracomment>match-shapecontext innerRadius description</extracomment>
         <translation>Erste Grenze der radialen Klassen, in Einheiten des mittleren paarweisen Abstands der Form; nähere Punkte teilen sich die innerste Klasse.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="36"/>
+        <location filename="plugin_metadata_strings.cpp" line="48"/>
         <source>Outer radius</source>
         <extracomment>match-shapecontext outerRadius label</extracomment>
         <translation>Außenradius</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="38"/>
+        <location filename="plugin_metadata_strings.cpp" line="50"/>
         <source>Last radial bin edge, in units of the mean pairwise distance; points at or beyond it are not counted. Must exceed the inner radius.</source>
         <extracomment>match-shapecontext outerRadius description</extracomment>
         <translation>Letzte Grenze der radialen Klassen, in Einheiten des mittleren paarweisen Abstands; Punkte auf oder jenseits dieser Grenze werden nicht gezählt. Muss größer als der Innenradius sein.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="40"/>
+        <location filename="plugin_metadata_strings.cpp" line="52"/>
         <source>Rotation-invariant shape term</source>
         <extracomment>match-shapecontext rotationInvariant label</extracomment>
         <translation>Drehinvarianter Formterm</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="42"/>
+        <location filename="plugin_metadata_strings.cpp" line="54"/>
         <source>Compare the shape contexts after undoing the fitted rotation, so that only Δo penalises turning. Off, as in Belongie et al., a rotated glyph also costs shape.</source>
         <extracomment>match-shapecontext rotationInvariant description</extracomment>
         <translation>Die Shape Contexts vergleichen, nachdem die angepasste Drehung rückgängig gemacht wurde, sodass nur Δo das Drehen bestraft. Aus (wie bei Belongie et al.) erhöht eine gedrehte Glyphe auch die Formkosten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="44"/>
+        <location filename="plugin_metadata_strings.cpp" line="56"/>
         <source>GrabCut</source>
         <extracomment>segment-grabcut name</extracomment>
         <translation>GrabCut</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="46"/>
+        <location filename="plugin_metadata_strings.cpp" line="58"/>
         <source>OpenCV GrabCut (Rother, Kolmogorov &amp; Blake, SIGGRAPH 2004) seeded from the strokes: strokes are definite, the rest starts as probable object or background by colour-geodesic distance to the strokes; large photos are iterated at a working size and refined at full resolution.</source>
         <extracomment>segment-grabcut description</extracomment>
         <translation>OpenCV GrabCut (Rother, Kolmogorov &amp; Blake, SIGGRAPH 2004) ausgehend von den Pinselstrichen: Die Pinselstriche gelten als sicher, der Rest beginnt je nach farbgeodätischer Distanz zu den Pinselstrichen als wahrscheinliches Objekt oder wahrscheinlicher Hintergrund; große Fotos werden in einer Arbeitsgröße iteriert und in voller Auflösung verfeinert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="48"/>
+        <location filename="plugin_metadata_strings.cpp" line="60"/>
         <source>Iterations</source>
         <extracomment>segment-grabcut iterations label</extracomment>
         <translation>Iterationen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="50"/>
+        <location filename="plugin_metadata_strings.cpp" line="62"/>
         <source>GrabCut iterations (colour models re-estimated, then a graph cut) at the working size.</source>
         <extracomment>segment-grabcut iterations description</extracomment>
         <translation>GrabCut-Iterationen (Farbmodelle neu geschätzt, dann ein Graph-Cut) in der Arbeitsgröße.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="52"/>
+        <location filename="plugin_metadata_strings.cpp" line="64"/>
         <source>Working size (pixels)</source>
         <extracomment>segment-grabcut workingPixels label</extracomment>
         <translation>Arbeitsgröße (Pixel)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="54"/>
+        <location filename="plugin_metadata_strings.cpp" line="66"/>
         <source>Photos larger than this are scaled down for the GrabCut iterations, then refined at full resolution by a pixel graph cut along the boundary.</source>
         <extracomment>segment-grabcut workingPixels description</extracomment>
         <translation>Fotos mit mehr Pixeln werden für die GrabCut-Iterationen verkleinert und dann in voller Auflösung durch einen Pixel-Graph-Cut entlang der Grenze verfeinert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="56"/>
+        <location filename="plugin_metadata_strings.cpp" line="68"/>
         <source>Geodesic start</source>
         <extracomment>segment-grabcut geodesicInit label</extracomment>
         <translation>Geodätischer Start</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="58"/>
+        <location filename="plugin_metadata_strings.cpp" line="70"/>
         <source>Start unmarked pixels nearer (colour-geodesically) to a foreground stroke as probable object; off starts them all as probable background (plain GrabCut).</source>
         <extracomment>segment-grabcut geodesicInit description</extracomment>
         <translation>Nicht markierte Pixel, die (farbgeodätisch) näher an einem Pinselstrich auf dem Objekt liegen, als wahrscheinliches Objekt beginnen lassen; aus: Alle beginnen als wahrscheinlicher Hintergrund (einfaches GrabCut).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="60"/>
+        <location filename="plugin_metadata_strings.cpp" line="72"/>
         <source>Only stroked parts</source>
         <extracomment>segment-grabcut keepStroked label</extracomment>
         <translation>Nur bemalte Teile</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="62"/>
+        <location filename="plugin_metadata_strings.cpp" line="74"/>
         <source>Keep only the parts of the object that touch a foreground stroke, and fill small unmarked holes.</source>
         <extracomment>segment-grabcut keepStroked description</extracomment>
         <translation>Nur die Teile des Objekts behalten, die einen Pinselstrich auf dem Objekt berühren, und kleine nicht markierte Löcher füllen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="64"/>
+        <location filename="plugin_metadata_strings.cpp" line="76"/>
         <source>Lazy Snapping</source>
         <extracomment>segment-lazysnapping name</extracomment>
         <translation>Lazy Snapping</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="66"/>
+        <location filename="plugin_metadata_strings.cpp" line="78"/>
         <source>Lazy Snapping (Li, Sun, Tang &amp; Shum, SIGGRAPH 2004), as in the paper&apos;s §3.1: watershed regions, K-means colour likelihoods from the strokes, a region graph cut (Boost.Graph Boykov–Kolmogorov) with the strokes as hard constraints, then a pixel graph cut in a band along the boundary.</source>
         <extracomment>segment-lazysnapping description</extracomment>
         <translation>Lazy Snapping (Li, Sun, Tang &amp; Shum, SIGGRAPH 2004), wie in §3.1 des Artikels: Wasserscheiden-Regionen, K-Means-Farbwahrscheinlichkeiten aus den Pinselstrichen, ein Graph-Cut über die Regionen (Boost.Graph Boykov–Kolmogorov) mit den Pinselstrichen als harten Bedingungen, dann ein Pixel-Graph-Cut in einem Band entlang der Grenze.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="68"/>
+        <location filename="plugin_metadata_strings.cpp" line="80"/>
         <source>Region size (px)</source>
         <extracomment>segment-lazysnapping regionSize label</extracomment>
         <translation>Regionsgröße (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="70"/>
+        <location filename="plugin_metadata_strings.cpp" line="82"/>
         <source>Spacing of the watershed markers at the working size: the over-segmentation&apos;s region size.</source>
         <extracomment>segment-lazysnapping regionSize description</extracomment>
         <translation>Abstand der Wasserscheiden-Marker in der Arbeitsgröße: die Regionsgröße der Übersegmentierung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="72"/>
+        <location filename="plugin_metadata_strings.cpp" line="84"/>
         <source>Colour clusters</source>
         <extracomment>segment-lazysnapping clusters label</extracomment>
         <translation>Farbcluster</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="74"/>
+        <location filename="plugin_metadata_strings.cpp" line="86"/>
         <source>K-means clusters for each of the foreground and background stroke colours (64 in Lazy Snapping).</source>
         <extracomment>segment-lazysnapping clusters description</extracomment>
         <translation>K-Means-Cluster jeweils für die Farben der Pinselstriche auf dem Objekt und auf dem Hintergrund (64 bei Lazy Snapping).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="76"/>
+        <location filename="plugin_metadata_strings.cpp" line="88"/>
         <source>Smoothness</source>
         <extracomment>segment-lazysnapping lambda label</extracomment>
         <translation>Glattheit</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="78"/>
+        <location filename="plugin_metadata_strings.cpp" line="90"/>
         <source>Weight of the boundary term against the colour term in the region graph cut.</source>
         <extracomment>segment-lazysnapping lambda description</extracomment>
         <translation>Gewicht des Grenzterms gegenüber dem Farbterm im Graph-Cut über die Regionen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="80"/>
+        <location filename="plugin_metadata_strings.cpp" line="92"/>
         <source>Refinement band (px)</source>
         <extracomment>segment-lazysnapping bandRadius label</extracomment>
         <translation>Verfeinerungsband (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="82"/>
+        <location filename="plugin_metadata_strings.cpp" line="94"/>
         <source>Half width, at the working size, of the band along the boundary relabelled per pixel (0 = no refinement).</source>
         <extracomment>segment-lazysnapping bandRadius description</extracomment>
         <translation>Halbe Breite (in der Arbeitsgröße) des Bands entlang der Grenze, das pixelweise neu klassifiziert wird (0 = keine Verfeinerung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="84"/>
+        <location filename="plugin_metadata_strings.cpp" line="96"/>
         <source>Band smoothness</source>
         <extracomment>segment-lazysnapping bandLambda label</extracomment>
         <translation>Glattheit im Band</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="86"/>
+        <location filename="plugin_metadata_strings.cpp" line="98"/>
         <source>Weight of the boundary term in the pixel graph cut of the band.</source>
         <extracomment>segment-lazysnapping bandLambda description</extracomment>
         <translation>Gewicht des Grenzterms im Pixel-Graph-Cut des Bands.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="88"/>
+        <location filename="plugin_metadata_strings.cpp" line="100"/>
         <source>Geodesic prior</source>
         <extracomment>segment-lazysnapping geodesicPrior label</extracomment>
         <translation>Geodätischer Anteil</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="90"/>
+        <location filename="plugin_metadata_strings.cpp" line="102"/>
         <source>Mixes into the colour term how much nearer (colour-geodesically) a region is to the foreground strokes than to the background ones; 0 is Lazy Snapping&apos;s colour term alone.</source>
         <extracomment>segment-lazysnapping geodesicPrior description</extracomment>
         <translation>Mischt in den Farbterm, um wie viel (farbgeodätisch) näher eine Region an den Pinselstrichen auf dem Objekt liegt als an denen auf dem Hintergrund; 0 ist der Farbterm von Lazy Snapping allein.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="92"/>
+        <location filename="plugin_metadata_strings.cpp" line="104"/>
         <source>Photos larger than this are segmented scaled down, then refined at full resolution along the boundary.</source>
         <extracomment>segment-lazysnapping workingPixels description</extracomment>
         <translation>Fotos mit mehr Pixeln werden verkleinert segmentiert und dann in voller Auflösung entlang der Grenze verfeinert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="94"/>
+        <location filename="plugin_metadata_strings.cpp" line="106"/>
         <source>Spread the colour models</source>
         <extracomment>segment-lazysnapping modelSpread label</extracomment>
         <translation>Farbmodelle ausweiten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="96"/>
+        <location filename="plugin_metadata_strings.cpp" line="108"/>
         <source>Cluster the colours of all pixels colour-geodesically nearer to each side&apos;s strokes, not only the stroke pixels (few strokes rarely show all of the object&apos;s colours).</source>
         <extracomment>segment-lazysnapping modelSpread description</extracomment>
         <translation>Die Farben aller Pixel clustern, die farbgeodätisch näher an den Pinselstrichen der jeweiligen Seite liegen, nicht nur die Pixel der Pinselstriche (wenige Pinselstriche zeigen selten alle Farben des Objekts).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="98"/>
+        <location filename="plugin_metadata_strings.cpp" line="110"/>
         <source>Region graph cuts; each after the first re-clusters the colours of the last cut&apos;s two sides, as GrabCut does.</source>
         <extracomment>segment-lazysnapping iterations description</extracomment>
         <translation>Graph-Cuts über die Regionen; jeder nach dem ersten clustert die Farben der beiden Seiten des vorigen Cuts neu, wie es GrabCut tut.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="100"/>
+        <location filename="plugin_metadata_strings.cpp" line="112"/>
         <source>Rough outline</source>
         <extracomment>style-rough name</extracomment>
         <translation>Rauer Umriss</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="102"/>
+        <location filename="plugin_metadata_strings.cpp" line="114"/>
         <source>Perturbs each glyph&apos;s boundary along its normal with smooth noise along the arc length, then fills it (holes kept); ink stays inside the glyph&apos;s subregion.</source>
         <extracomment>style-rough description</extracomment>
         <translation>Verschiebt den Umriss jeder Glyphe entlang seiner Normalen mit glattem Rauschen entlang der Bogenlänge und füllt ihn dann (Löcher bleiben erhalten); die Tinte bleibt im Teilbereich der Glyphe.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="104"/>
+        <location filename="plugin_metadata_strings.cpp" line="116"/>
         <source>Colour</source>
         <extracomment>style-rough color label</extracomment>
         <translation>Farbe</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="106"/>
+        <location filename="plugin_metadata_strings.cpp" line="118"/>
         <source>Ink colour, #rrggbb or #rrggbbaa.</source>
         <extracomment>style-rough color description</extracomment>
         <translation>Farbe der Tinte, #rrggbb oder #rrggbbaa.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="108"/>
+        <location filename="plugin_metadata_strings.cpp" line="120"/>
         <source>Amplitude (px)</source>
         <extracomment>style-rough amplitude label</extracomment>
         <translation>Amplitude (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="110"/>
+        <location filename="plugin_metadata_strings.cpp" line="122"/>
         <source>Largest displacement of the boundary along its normal; 0 draws the glyph unchanged.</source>
         <extracomment>style-rough amplitude description</extracomment>
         <translation>Größte Verschiebung des Umrisses entlang seiner Normalen; 0 zeichnet die Glyphe unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="112"/>
+        <location filename="plugin_metadata_strings.cpp" line="124"/>
         <source>Wavelength (px)</source>
         <extracomment>style-rough wavelength label</extracomment>
         <translation>Wellenlänge (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="114"/>
+        <location filename="plugin_metadata_strings.cpp" line="126"/>
         <source>Arc length between the noise&apos;s lattice points: small values give a ragged edge, large ones a gentle wobble.</source>
         <extracomment>style-rough wavelength description</extracomment>
         <translation>Bogenlänge zwischen den Gitterpunkten des Rauschens: Kleine Werte ergeben eine ausgefranste Kante, große eine sanfte Welligkeit.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="116"/>
+        <location filename="plugin_metadata_strings.cpp" line="128"/>
         <source>Octaves</source>
         <extracomment>style-rough octaves label</extracomment>
         <translation>Oktaven</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="118"/>
+        <location filename="plugin_metadata_strings.cpp" line="130"/>
         <source>Layers of noise, each at half the wavelength and half the amplitude of the one before.</source>
         <extracomment>style-rough octaves description</extracomment>
         <translation>Schichten von Rauschen, jede mit der halben Wellenlänge und der halben Amplitude der vorigen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="120"/>
+        <location filename="plugin_metadata_strings.cpp" line="132"/>
         <source>Seed</source>
         <extracomment>style-rough seed label</extracomment>
         <translation>Startwert</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="122"/>
+        <location filename="plugin_metadata_strings.cpp" line="134"/>
         <source>Random seed, combined with the glyph&apos;s own seed; the same seed draws the same outline.</source>
         <extracomment>style-rough seed description</extracomment>
         <translation>Zufallsstartwert, kombiniert mit dem eigenen Startwert der Glyphe; derselbe Startwert zeichnet denselben Umriss.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="124"/>
+        <location filename="plugin_metadata_strings.cpp" line="136"/>
         <source>Solid fill</source>
         <extracomment>style-solid name</extracomment>
         <translation>Einfarbige Füllung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="126"/>
+        <location filename="plugin_metadata_strings.cpp" line="138"/>
         <source>Fills each warped glyph with one flat colour; holes (counters) stay empty.</source>
         <extracomment>style-solid description</extracomment>
         <translation>Füllt jede verzerrte Glyphe mit einer einzigen flachen Farbe; Löcher (Punzen) bleiben leer.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="128"/>
+        <location filename="plugin_metadata_strings.cpp" line="140"/>
         <source>Opacity</source>
         <extracomment>style-solid opacity label</extracomment>
         <translation>Deckkraft</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="130"/>
+        <location filename="plugin_metadata_strings.cpp" line="142"/>
         <source>Multiplies the colour&apos;s alpha: 0 is invisible, 1 is the colour as given.</source>
         <extracomment>style-solid opacity description</extracomment>
         <translation>Multipliziert den Alphawert der Farbe: 0 ist unsichtbar, 1 ist die Farbe wie angegeben.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="132"/>
+        <location filename="plugin_metadata_strings.cpp" line="144"/>
         <source>Streamlines</source>
         <extracomment>style-streamlines name</extracomment>
         <translation>Stromlinien</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="134"/>
+        <location filename="plugin_metadata_strings.cpp" line="146"/>
         <source>Fills each glyph with long curved strokes following a direction field interpolated (radial basis functions, doubled angle) from the glyph&apos;s guide curves, or along its principal axis without them; evenly spaced after Jobard and Lefer, tapered at the ends, clipped to the glyph.</source>
         <extracomment>style-streamlines description</extracomment>
         <translation>Füllt jede Glyphe mit langen, gebogenen Strichen, die einem Richtungsfeld folgen, das aus den Führungskurven der Glyphe interpoliert wird (radiale Basisfunktionen, verdoppelter Winkel), ohne Führungskurven entlang ihrer Hauptachse; gleichmäßig verteilt nach Jobard und Lefer, an den Enden verjüngt, auf die Glyphe beschnitten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="136"/>
+        <location filename="plugin_metadata_strings.cpp" line="148"/>
         <source>Stroke colour, #rrggbb or #rrggbbaa.</source>
         <extracomment>style-streamlines color description</extracomment>
         <translation>Farbe der Striche, #rrggbb oder #rrggbbaa.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="138"/>
+        <location filename="plugin_metadata_strings.cpp" line="150"/>
         <source>Stroke width (px)</source>
         <extracomment>style-streamlines width label</extracomment>
         <translation>Strichbreite (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="140"/>
+        <location filename="plugin_metadata_strings.cpp" line="152"/>
         <source>Width of each streamline away from its tapered ends.</source>
         <extracomment>style-streamlines width description</extracomment>
         <translation>Breite jeder Stromlinie abseits ihrer verjüngten Enden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="142"/>
+        <location filename="plugin_metadata_strings.cpp" line="154"/>
         <source>Separation (px)</source>
         <extracomment>style-streamlines d_sep label</extracomment>
         <translation>Abstand (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="144"/>
+        <location filename="plugin_metadata_strings.cpp" line="156"/>
         <source>Jobard–Lefer d_sep: the distance between neighbouring streamlines.</source>
         <extracomment>style-streamlines d_sep description</extracomment>
         <translation>Jobard–Lefer d_sep: der Abstand zwischen benachbarten Stromlinien.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="146"/>
+        <location filename="plugin_metadata_strings.cpp" line="158"/>
         <source>Stop distance (× separation)</source>
         <extracomment>style-streamlines d_test label</extracomment>
         <translation>Stoppabstand (× Abstand)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="148"/>
+        <location filename="plugin_metadata_strings.cpp" line="160"/>
         <source>Jobard–Lefer d_test as a fraction of d_sep: a line stops when it comes this close to another.</source>
         <extracomment>style-streamlines d_test description</extracomment>
         <translation>Jobard–Lefer d_test als Bruchteil von d_sep: Eine Linie endet, wenn sie einer anderen so nahe kommt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="150"/>
+        <location filename="plugin_metadata_strings.cpp" line="162"/>
         <source>Integration step (px)</source>
         <extracomment>style-streamlines step label</extracomment>
         <translation>Integrationsschritt (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="152"/>
+        <location filename="plugin_metadata_strings.cpp" line="164"/>
         <source>Step of the Runge–Kutta integration; capped at half of d_test.</source>
         <extracomment>style-streamlines step description</extracomment>
         <translation>Schrittweite der Runge–Kutta-Integration; höchstens die Hälfte von d_test.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="154"/>
+        <location filename="plugin_metadata_strings.cpp" line="166"/>
         <source>Integrator</source>
         <extracomment>style-streamlines integrator label</extracomment>
         <translation>Integrator</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="156"/>
+        <location filename="plugin_metadata_strings.cpp" line="168"/>
         <source>Runge–Kutta order: rk2 (midpoint) or rk4.</source>
         <extracomment>style-streamlines integrator description</extracomment>
         <translation>Ordnung des Runge–Kutta-Verfahrens: rk2 (Mittelpunktregel) oder rk4.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="158"/>
+        <location filename="plugin_metadata_strings.cpp" line="170"/>
         <source>End taper (px)</source>
         <extracomment>style-streamlines taper label</extracomment>
         <translation>Endverjüngung (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="160"/>
+        <location filename="plugin_metadata_strings.cpp" line="172"/>
         <source>Length over which each end narrows to a point; 0 for blunt ends.</source>
         <extracomment>style-streamlines taper description</extracomment>
         <translation>Länge, über die sich jedes Ende zu einer Spitze verjüngt; 0 für stumpfe Enden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="162"/>
+        <location filename="plugin_metadata_strings.cpp" line="174"/>
         <source>Shortest line (px)</source>
         <extracomment>style-streamlines min_length label</extracomment>
         <translation>Kürzeste Linie (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="164"/>
+        <location filename="plugin_metadata_strings.cpp" line="176"/>
         <source>Streamlines shorter than this are dropped.</source>
         <extracomment>style-streamlines min_length description</extracomment>
         <translation>Kürzere Stromlinien werden verworfen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="166"/>
+        <location filename="plugin_metadata_strings.cpp" line="178"/>
         <source>RBF kernel</source>
         <extracomment>style-streamlines kernel label</extracomment>
         <translation>RBF-Kern</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="168"/>
+        <location filename="plugin_metadata_strings.cpp" line="180"/>
         <source>Radial basis function interpolating the guide curves&apos; directions.</source>
         <extracomment>style-streamlines kernel description</extracomment>
         <translation>Radiale Basisfunktion, die die Richtungen der Führungskurven interpoliert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="170"/>
+        <location filename="plugin_metadata_strings.cpp" line="182"/>
         <source>Kernel scale (px)</source>
         <extracomment>style-streamlines kernel_scale label</extracomment>
         <translation>Kerngröße (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="172"/>
+        <location filename="plugin_metadata_strings.cpp" line="184"/>
         <source>Width of the Gaussian, offset of the multiquadric; unused by thin-plate.</source>
         <extracomment>style-streamlines kernel_scale description</extracomment>
         <translation>Breite der Gauß-Funktion (gaussian), Versatz der Multiquadrik (multiquadric); bei thin-plate ohne Wirkung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="174"/>
+        <location filename="plugin_metadata_strings.cpp" line="186"/>
         <source>Level-set subdivision</source>
         <extracomment>subdivide-levelset name</extracomment>
         <translation>Level-Set-Unterteilung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="176"/>
+        <location filename="plugin_metadata_strings.cpp" line="188"/>
         <source>Grows one cluster per letter from its rasterised outline at a constant rate until the container is consumed, relaxes the letters to their clusters&apos; centroids (Lloyd), and traces each cluster into an editable Bézier path with potrace (Xu &amp; Kaplan 2007, §3.2). Places letters in reading order when none are given.</source>
         <extracomment>subdivide-levelset description</extracomment>
         <translation>Lässt von jedem Buchstaben aus, ausgehend von seinem gerasterten Umriss, mit konstanter Geschwindigkeit einen Cluster wachsen, bis der Container aufgebraucht ist, relaxiert die Buchstaben zu den Schwerpunkten ihrer Cluster (Lloyd) und zeichnet jeden Cluster mit potrace als bearbeitbaren Bézierpfad nach (Xu &amp; Kaplan 2007, §3.2). Verteilt die Buchstaben in Lesereihenfolge, wenn keine Positionen vorgegeben sind.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="178"/>
+        <location filename="plugin_metadata_strings.cpp" line="190"/>
         <source>Relaxation steps</source>
         <extracomment>subdivide-levelset iterations label</extracomment>
         <translation>Relaxationsschritte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="180"/>
+        <location filename="plugin_metadata_strings.cpp" line="192"/>
         <source>Lloyd steps run at most by one Run; the editor&apos;s Step runs one.</source>
         <extracomment>subdivide-levelset iterations description</extracomment>
         <translation>Lloyd-Schritte, die „Ausführen“ höchstens durchläuft; „Schritt“ im Editor führt einen aus.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="182"/>
+        <location filename="plugin_metadata_strings.cpp" line="194"/>
         <source>Settled below (px)</source>
         <extracomment>subdivide-levelset tolerance label</extracomment>
         <translation>Ruhe unter (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="184"/>
+        <location filename="plugin_metadata_strings.cpp" line="196"/>
         <source>Relaxation stops when no letter moves more than this.</source>
         <extracomment>subdivide-levelset tolerance description</extracomment>
         <translation>Die Relaxation endet, wenn sich kein Buchstabe weiter als diesen Wert bewegt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="186"/>
+        <location filename="plugin_metadata_strings.cpp" line="198"/>
         <source>Snugness</source>
         <extracomment>subdivide-levelset snugness label</extracomment>
         <translation>Passgenauigkeit</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="188"/>
+        <location filename="plugin_metadata_strings.cpp" line="200"/>
         <source>How much of its cluster a letter&apos;s outline may span when rescaled (1 = touching the cluster&apos;s edge).</source>
         <extracomment>subdivide-levelset snugness description</extracomment>
         <translation>Wie viel seines Clusters der Umriss eines Buchstabens beim Skalieren überspannen darf (1 = berührt den Rand des Clusters).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="190"/>
+        <location filename="plugin_metadata_strings.cpp" line="202"/>
         <source>Auto-orient</source>
         <extracomment>subdivide-levelset autoOrient label</extracomment>
         <translation>Automatisch ausrichten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="192"/>
+        <location filename="plugin_metadata_strings.cpp" line="204"/>
         <source>Turn each letter to its cluster&apos;s principal axis; off keeps the designer&apos;s angles.</source>
         <extracomment>subdivide-levelset autoOrient description</extracomment>
         <translation>Jeden Buchstaben zur Hauptachse seines Clusters drehen; aus: Die von Hand gesetzten Winkel bleiben erhalten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="194"/>
+        <location filename="plugin_metadata_strings.cpp" line="206"/>
         <source>Keep the most even</source>
         <extracomment>subdivide-levelset keepBest label</extracomment>
         <translation>Gleichmäßigste behalten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="196"/>
+        <location filename="plugin_metadata_strings.cpp" line="208"/>
         <source>A run of several steps returns the most even subdivision it met (area spread plus consecutive letters apart), not the last; a single step is always taken.</source>
         <extracomment>subdivide-levelset keepBest description</extracomment>
         <translation>Ein Lauf über mehrere Schritte liefert die gleichmäßigste Unterteilung, die er erreicht hat (Streuung der Flächen plus getrennt liegende aufeinanderfolgende Buchstaben), nicht die letzte; ein einzelner Schritt wird immer übernommen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="198"/>
+        <location filename="plugin_metadata_strings.cpp" line="210"/>
         <source>One type size</source>
         <extracomment>subdivide-levelset oneTypeSize label</extracomment>
         <translation>Eine Schriftgröße</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="200"/>
+        <location filename="plugin_metadata_strings.cpp" line="212"/>
         <source>No letter grows beyond the word&apos;s median fitting size when relaxing, so big clusters do not breed bigger letters; off gives every letter its own snug fit, as in the paper.</source>
         <extracomment>subdivide-levelset oneTypeSize description</extracomment>
         <translation>Beim Relaxieren wächst kein Buchstabe über den Median der Passgrößen des Worts hinaus, sodass große Cluster keine größeren Buchstaben hervorbringen; aus: Jeder Buchstabe bekommt seine eigene enge Passung, wie im Artikel.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="202"/>
+        <location filename="plugin_metadata_strings.cpp" line="214"/>
         <source>Smoothing passes</source>
         <extracomment>subdivide-levelset smoothIterations label</extracomment>
         <translation>Glättungsdurchgänge</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="204"/>
+        <location filename="plugin_metadata_strings.cpp" line="216"/>
         <source>Open and close passes that smooth each region&apos;s boundary.</source>
         <extracomment>subdivide-levelset smoothIterations description</extracomment>
         <translation>Durchgänge aus Öffnen und Schließen, die den Rand jedes Bereichs glätten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="206"/>
+        <location filename="plugin_metadata_strings.cpp" line="218"/>
         <source>Smoothing kernel (px)</source>
         <extracomment>subdivide-levelset smoothKernel label</extracomment>
         <translation>Glättungskern (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="208"/>
+        <location filename="plugin_metadata_strings.cpp" line="220"/>
         <source>Diameter of the elliptical kernel of the smoothing passes.</source>
         <extracomment>subdivide-levelset smoothKernel description</extracomment>
         <translation>Durchmesser des elliptischen Kerns der Glättungsdurchgänge.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="210"/>
+        <location filename="plugin_metadata_strings.cpp" line="222"/>
         <source>Gap kernel (px)</source>
         <extracomment>subdivide-levelset gapKernel label</extracomment>
         <translation>Lückenkern (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="212"/>
+        <location filename="plugin_metadata_strings.cpp" line="224"/>
         <source>Diameter of the kernel of the three final opens that shrink the regions and make gaps between them.</source>
         <extracomment>subdivide-levelset gapKernel description</extracomment>
         <translation>Durchmesser des Kerns der drei abschließenden Öffnungen, die die Bereiche verkleinern und Lücken zwischen ihnen schaffen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="214"/>
+        <location filename="plugin_metadata_strings.cpp" line="226"/>
         <source>Curve fit tolerance</source>
         <extracomment>subdivide-levelset curveTolerance label</extracomment>
         <translation>Kurventoleranz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="216"/>
+        <location filename="plugin_metadata_strings.cpp" line="228"/>
         <source>potrace&apos;s optimisation tolerance: larger merges more curve segments.</source>
         <extracomment>subdivide-levelset curveTolerance description</extracomment>
         <translation>Optimierungstoleranz von potrace: Größere Werte fassen mehr Kurvensegmente zusammen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="218"/>
+        <location filename="plugin_metadata_strings.cpp" line="230"/>
         <source>Corner threshold</source>
         <extracomment>subdivide-levelset cornerThreshold label</extracomment>
         <translation>Eckenschwelle</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="220"/>
+        <location filename="plugin_metadata_strings.cpp" line="232"/>
         <source>potrace&apos;s alphamax: smaller keeps more corners.</source>
         <extracomment>subdivide-levelset cornerThreshold description</extracomment>
         <translation>alphamax von potrace: Kleinere Werte behalten mehr Ecken.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="222"/>
+        <location filename="plugin_metadata_strings.cpp" line="234"/>
         <source>Placement: Lloyd steps</source>
         <extracomment>subdivide-levelset placementIterations label</extracomment>
         <translation>Verteilen: Lloyd-Schritte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="224"/>
+        <location filename="plugin_metadata_strings.cpp" line="236"/>
         <source>Automatic placement: geodesic Lloyd steps at most for each starting layout of the letters (docs/placement.md).</source>
         <extracomment>subdivide-levelset placementIterations description</extracomment>
         <translation>Automatisches Verteilen: höchstens so viele geodätische Lloyd-Schritte für jede Startanordnung der Buchstaben (docs/placement.md).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="226"/>
+        <location filename="plugin_metadata_strings.cpp" line="238"/>
         <source>Placement: grid size (px)</source>
         <extracomment>subdivide-levelset placementResolution label</extracomment>
         <translation>Verteilen: Rastergröße (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="228"/>
+        <location filename="plugin_metadata_strings.cpp" line="240"/>
         <source>Automatic placement works on the container scaled so its longer side has about this many pixels (finer when there are many letters).</source>
         <extracomment>subdivide-levelset placementResolution description</extracomment>
         <translation>Das automatische Verteilen arbeitet auf dem Container, so skaliert, dass seine längere Seite etwa so viele Pixel hat (feiner bei vielen Buchstaben).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="230"/>
+        <location filename="plugin_metadata_strings.cpp" line="242"/>
         <source>Placement: letter size</source>
         <extracomment>subdivide-levelset placementFill label</extracomment>
         <translation>Verteilen: Buchstabengröße</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="232"/>
+        <location filename="plugin_metadata_strings.cpp" line="244"/>
         <source>Automatic placement: largest share of its region a letter&apos;s bounding box may cover; letters are also kept inside their regions and in one type size.</source>
         <extracomment>subdivide-levelset placementFill description</extracomment>
         <translation>Automatisches Verteilen: größter Anteil seines Bereichs, den das umschließende Rechteck eines Buchstabens bedecken darf; die Buchstaben bleiben außerdem in ihren Bereichen und in einer Schriftgröße.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="234"/>
+        <location filename="plugin_metadata_strings.cpp" line="246"/>
+        <source>Placement: thin parts</source>
+        <extracomment>subdivide-levelset thinParts label</extracomment>
+        <translation>Verteilen: dünne Teile</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="248"/>
+        <source>Automatic placement leaves out parts of the shape narrower than this fraction of the letter height (legs, tails, antennae) as exclusion curves: they are drawn from the container instead of receiving a letter that would tear in them. 0 packs every part.</source>
+        <extracomment>subdivide-levelset thinParts description</extracomment>
+        <translation>Das automatische Verteilen lässt Teile der Form, die schmaler als dieser Bruchteil der Buchstabenhöhe sind (Beine, Schwänze, Fühler), als Ausschlusskurven aus: Sie werden aus dem Behälter gezeichnet, statt einen Buchstaben zu bekommen, der in ihnen zerrissen würde. 0 füllt jeden Teil.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="250"/>
         <source>Placement: line breaks</source>
         <extracomment>subdivide-levelset placementLineBreaks label</extracomment>
         <translation>Verteilen: Zeilenumbrüche</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="236"/>
+        <location filename="plugin_metadata_strings.cpp" line="252"/>
         <source>Automatic placement: read in rows left to right like text, jumping back at each row&apos;s end; off snakes through the shape so consecutive letters always touch.</source>
         <extracomment>subdivide-levelset placementLineBreaks description</extracomment>
         <translation>Automatisches Verteilen: in Zeilen von links nach rechts lesen wie Text, am Ende jeder Zeile zurückspringen; aus: schlängelt sich durch die Form, sodass aufeinanderfolgende Buchstaben sich immer berühren.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="238"/>
+        <location filename="plugin_metadata_strings.cpp" line="254"/>
         <source>Mean value warp</source>
         <extracomment>warp-meanvalue name</extracomment>
         <translation>Mittelwert-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="240"/>
+        <location filename="plugin_metadata_strings.cpp" line="256"/>
         <source>Warps a glyph into its subregion after Xu &amp; Kaplan 2007, §3.3: samples around the glyph&apos;s convex hull and around the region, Greene&apos;s convex partition of the region carried back onto the hull, and Hormann–Floater mean value coordinates inside each convex piece. The correspondence is either the paper&apos;s cyclic shift of arc-length samples or (default) one fitted to the region: a moment fit of the glyph, region samples carried back onto the hull radially, and the drawn outline blended towards the fit as far as the region allows.</source>
         <extracomment>warp-meanvalue description</extracomment>
         <translation>Verzerrt eine Glyphe in ihren Teilbereich nach Xu &amp; Kaplan 2007, §3.3: Abtastpunkte rund um die konvexe Hülle der Glyphe und rund um den Bereich, die konvexe Zerlegung des Bereichs nach Greene, zurück auf die Hülle übertragen, und Mittelwertkoordinaten nach Hormann–Floater in jedem konvexen Teilstück. Die Korrespondenz ist entweder die zyklische Verschiebung von Bogenlängen-Abtastpunkten aus dem Artikel oder (Vorgabe) eine an den Bereich angepasste: eine Momentenanpassung der Glyphe, radial zurück auf die Hülle übertragene Abtastpunkte des Bereichs und der gezeichnete Umriss, so weit der Bereich es zulässt, zur Anpassung hin überblendet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="242"/>
+        <location filename="plugin_metadata_strings.cpp" line="258"/>
         <source>Match points</source>
         <extracomment>warp-meanvalue matchPoints label</extracomment>
         <translation>Zuordnungspunkte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="244"/>
+        <location filename="plugin_metadata_strings.cpp" line="260"/>
         <source>How many points v_i are placed evenly by arc length along the glyph&apos;s outline (all contours, in proportion to their lengths) and warped to w_i for the matcher.</source>
         <extracomment>warp-meanvalue matchPoints description</extracomment>
         <translation>Wie viele Punkte v_i gleichmäßig nach Bogenlänge entlang des Umrisses der Glyphe verteilt (alle Konturen, im Verhältnis ihrer Längen) und für die Zuordnung zu w_i verzerrt werden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="246"/>
+        <location filename="plugin_metadata_strings.cpp" line="262"/>
         <source>Longest glyph edge</source>
         <extracomment>warp-meanvalue maxEdge label</extracomment>
         <translation>Längste Glyphenkante</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="248"/>
+        <location filename="plugin_metadata_strings.cpp" line="264"/>
         <source>Glyph edges longer than this fraction of the convex hull&apos;s diagonal are subdivided before warping, so straight strokes bend smoothly with the warp.</source>
         <extracomment>warp-meanvalue maxEdge description</extracomment>
         <translation>Glyphenkanten, die länger als dieser Bruchteil der Diagonale der konvexen Hülle sind, werden vor dem Verzerren unterteilt, sodass sich gerade Striche mit der Verzerrung glatt biegen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="250"/>
+        <location filename="plugin_metadata_strings.cpp" line="266"/>
         <source>Smoothing across pieces</source>
         <extracomment>warp-meanvalue smoothing label</extracomment>
         <translation>Glättung über Teilstücke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="252"/>
+        <location filename="plugin_metadata_strings.cpp" line="268"/>
         <source>σ of a Gaussian, as a fraction of the convex hull&apos;s diagonal, that smooths the outline&apos;s displacement along each contour, rounding the corners the piecewise map draws where a stroke crosses from one convex piece into the next. 0 draws the piecewise map as it is.</source>
         <extracomment>warp-meanvalue smoothing description</extracomment>
         <translation>σ einer Gauß-Funktion, als Bruchteil der Diagonale der konvexen Hülle, die die Verschiebung des Umrisses entlang jeder Kontur glättet und so die Ecken abrundet, die die stückweise Abbildung dort zeichnet, wo ein Strich von einem konvexen Teilstück ins nächste übergeht. 0 zeichnet die stückweise Abbildung unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="254"/>
+        <location filename="plugin_metadata_strings.cpp" line="270"/>
         <source>Correspondence</source>
         <extracomment>warp-meanvalue correspondence label</extracomment>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="256"/>
+        <location filename="plugin_metadata_strings.cpp" line="272"/>
         <source>arclength: the paper&apos;s — n samples evenly around hull and region, paired by a cyclic shift. fitted: shift k turns the glyph by 2πk/n, fits its area moments to the region&apos;s, and carries each region sample back onto the hull along the ray from the hull&apos;s centroid; the hull is then only bent where the region differs from the fitted glyph.</source>
         <extracomment>warp-meanvalue correspondence description</extracomment>
         <translation>arclength: die des Artikels — n Abtastpunkte gleichmäßig rund um Hülle und Bereich, gepaart durch eine zyklische Verschiebung. fitted: Verschiebung k dreht die Glyphe um 2πk/n, passt ihre Flächenmomente an die des Bereichs an und überträgt jeden Abtastpunkt des Bereichs entlang des Strahls vom Schwerpunkt der Hülle zurück auf die Hülle; die Hülle wird dann nur dort gebogen, wo der Bereich von der angepassten Glyphe abweicht.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="258"/>
+        <location filename="plugin_metadata_strings.cpp" line="274"/>
         <source>Largest stretch ratio</source>
         <extracomment>warp-meanvalue maxStretch label</extracomment>
         <translation>Größte Streckung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="260"/>
+        <location filename="plugin_metadata_strings.cpp" line="276"/>
         <source>Fitted correspondence: the largest ratio between the moment fit&apos;s stretches along the region&apos;s two principal axes. 1 keeps the glyph&apos;s proportions (a similarity).</source>
         <extracomment>warp-meanvalue maxStretch description</extracomment>
         <translation>Korrespondenz „fitted“: das größte Verhältnis zwischen den Streckungen der Momentenanpassung entlang der beiden Hauptachsen des Bereichs. 1 erhält die Proportionen der Glyphe (eine Ähnlichkeitsabbildung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="262"/>
+        <location filename="plugin_metadata_strings.cpp" line="278"/>
         <source>Fill</source>
         <extracomment>warp-meanvalue fill label</extracomment>
         <translation>Füllgrad</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="264"/>
+        <location filename="plugin_metadata_strings.cpp" line="280"/>
         <source>Fitted correspondence: how far the drawn glyph follows the warp into every part of its subregion (1) rather than keeping the moment fit&apos;s undistorted shape (0). Points stay inside the subregion either way: where the fit sticks out, the glyph keeps the warp&apos;s shape.</source>
         <extracomment>warp-meanvalue fill description</extracomment>
         <translation>Korrespondenz „fitted“: wie weit die gezeichnete Glyphe der Verzerrung in jeden Teil ihres Teilbereichs folgt (1), statt die unverzerrte Form der Momentenanpassung zu behalten (0). Die Punkte bleiben in jedem Fall im Teilbereich: Wo die Anpassung herausragt, behält die Glyphe die Form der Verzerrung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="266"/>
+        <location filename="plugin_metadata_strings.cpp" line="282"/>
+        <source>Keep inside</source>
+        <extracomment>warp-meanvalue inscribe label</extracomment>
+        <translation>Innen halten</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="284"/>
+        <source>Fitted correspondence: the glyph&apos;s moment fit is shrunk until at least this share of its outline lies inside the subregion, so the letter keeps its own shape instead of being flattened where it would stick out. 0 keeps the moment fit&apos;s size.</source>
+        <extracomment>warp-meanvalue inscribe description</extracomment>
+        <translation>Angepasste Zuordnung: Die Momentanpassung der Glyphe wird verkleinert, bis mindestens dieser Anteil ihres Umrisses im Teilbereich liegt, damit der Buchstabe seine eigene Form behält, statt dort abgeflacht zu werden, wo er herausragen würde. 0 behält die Größe der Momentanpassung.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="286"/>
         <source>Largest turn (degrees)</source>
         <extracomment>warp-meanvalue maxTurn label</extracomment>
         <translation>Größte Drehung (Grad)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="268"/>
+        <location filename="plugin_metadata_strings.cpp" line="288"/>
         <source>Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher&apos;s rotation gate admits 45° by default; 180 tries every turn.</source>
         <extracomment>warp-meanvalue maxTurn description</extracomment>
         <translation>Korrespondenz „fitted“: Die Glyphe wird um 0, ±360°/n, ±2·360°/n, … bis zu diesem Winkel in beide Richtungen gedreht versucht (jede Drehung ist eine Verschiebung). Die Drehgrenze der Zuordnung lässt in der Vorgabe 45° zu; 180 versucht jede Drehung.</translation>
@@ -850,52 +910,62 @@
         <translation>%1 Buchstaben verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="36"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="28"/>
+        <source>%1, 1 thin part drawn from the container</source>
+        <translation>%1, 1 dünner Teil aus dem Behälter gezeichnet</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="29"/>
+        <source>%1, %2 thin parts drawn from the container</source>
+        <translation>%1, %2 dünne Teile aus dem Behälter gezeichnet</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
         <source>Subdivide (no relaxation)</source>
         <translation>Unterteilen (ohne Relaxation)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="37"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="43"/>
         <source>Subdivide (1 step)</source>
         <translation>Unterteilen (1 Schritt)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="37"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="43"/>
         <source>Subdivide (%1 steps)</source>
         <translation>Unterteilen (%1 Schritte)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="45"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="51"/>
         <source>there is no photo to segment: use File › New from Photo first</source>
         <translation>es gibt kein Foto zum Segmentieren: zuerst Datei › Neu aus Foto wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="50"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="56"/>
         <source>draw at least one foreground and one background stroke first</source>
         <translation>zuerst mindestens einen Pinselstrich auf das Objekt und einen auf den Hintergrund malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="54"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="60"/>
         <source>the segmenter returned no mask of the photo&apos;s size</source>
         <translation>die Segmentierung lieferte keine Maske in der Größe des Fotos</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="58"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="64"/>
         <source>the segmentation found no object: add foreground strokes on it</source>
         <translation>die Segmentierung fand kein Objekt: weitere Pinselstriche auf das Objekt malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="61"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="67"/>
         <source>Segment the photo</source>
         <translation>Foto segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="88"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="94"/>
         <source>Warp &amp; match 1 letter</source>
         <translation>1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="88"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="94"/>
         <source>Warp &amp; match %1 letters</source>
         <translation>%1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
@@ -916,57 +986,57 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="298"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="303"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="299"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="304"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="352"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="360"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="416"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="424"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="417"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="425"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="418"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="426"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="419"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="427"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="420"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="428"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="421"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="429"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="422"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="430"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="423"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="431"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1218,1034 +1288,1034 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="100"/>
+        <location filename="../app/editor/main_window.cpp" line="101"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="100"/>
+        <location filename="../app/editor/main_window.cpp" line="101"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="101"/>
+        <location filename="../app/editor/main_window.cpp" line="102"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="102"/>
+        <location filename="../app/editor/main_window.cpp" line="103"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="103"/>
+        <location filename="../app/editor/main_window.cpp" line="104"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="108"/>
+        <location filename="../app/editor/main_window.cpp" line="109"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="109"/>
+        <location filename="../app/editor/main_window.cpp" line="110"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="259"/>
+        <location filename="../app/editor/main_window.cpp" line="260"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="261"/>
+        <location filename="../app/editor/main_window.cpp" line="262"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="265"/>
+        <location filename="../app/editor/main_window.cpp" line="266"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="267"/>
+        <location filename="../app/editor/main_window.cpp" line="268"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="271"/>
+        <location filename="../app/editor/main_window.cpp" line="272"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="273"/>
+        <location filename="../app/editor/main_window.cpp" line="274"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="277"/>
+        <location filename="../app/editor/main_window.cpp" line="278"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="279"/>
+        <location filename="../app/editor/main_window.cpp" line="280"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="283"/>
+        <location filename="../app/editor/main_window.cpp" line="284"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="286"/>
+        <location filename="../app/editor/main_window.cpp" line="287"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="290"/>
+        <location filename="../app/editor/main_window.cpp" line="291"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="293"/>
+        <location filename="../app/editor/main_window.cpp" line="294"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="297"/>
+        <location filename="../app/editor/main_window.cpp" line="298"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="300"/>
+        <location filename="../app/editor/main_window.cpp" line="301"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="305"/>
+        <location filename="../app/editor/main_window.cpp" line="306"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="309"/>
+        <location filename="../app/editor/main_window.cpp" line="310"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="327"/>
+        <location filename="../app/editor/main_window.cpp" line="328"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="344"/>
+        <location filename="../app/editor/main_window.cpp" line="345"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="345"/>
+        <location filename="../app/editor/main_window.cpp" line="346"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="348"/>
+        <location filename="../app/editor/main_window.cpp" line="349"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="349"/>
+        <location filename="../app/editor/main_window.cpp" line="350"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="351"/>
+        <location filename="../app/editor/main_window.cpp" line="352"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="352"/>
+        <location filename="../app/editor/main_window.cpp" line="353"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="353"/>
+        <location filename="../app/editor/main_window.cpp" line="354"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="355"/>
+        <location filename="../app/editor/main_window.cpp" line="356"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="356"/>
+        <location filename="../app/editor/main_window.cpp" line="357"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="357"/>
+        <location filename="../app/editor/main_window.cpp" line="358"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="359"/>
+        <location filename="../app/editor/main_window.cpp" line="360"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="360"/>
+        <location filename="../app/editor/main_window.cpp" line="361"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="361"/>
+        <location filename="../app/editor/main_window.cpp" line="362"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="364"/>
+        <location filename="../app/editor/main_window.cpp" line="365"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="368"/>
+        <location filename="../app/editor/main_window.cpp" line="369"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="369"/>
+        <location filename="../app/editor/main_window.cpp" line="370"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="370"/>
+        <location filename="../app/editor/main_window.cpp" line="371"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="371"/>
+        <location filename="../app/editor/main_window.cpp" line="372"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="373"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="373"/>
+        <location filename="../app/editor/main_window.cpp" line="374"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="374"/>
+        <location filename="../app/editor/main_window.cpp" line="375"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="375"/>
+        <location filename="../app/editor/main_window.cpp" line="376"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="377"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="377"/>
+        <location filename="../app/editor/main_window.cpp" line="378"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="378"/>
+        <location filename="../app/editor/main_window.cpp" line="379"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="379"/>
+        <location filename="../app/editor/main_window.cpp" line="380"/>
         <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
         <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="381"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="381"/>
+        <location filename="../app/editor/main_window.cpp" line="382"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window.cpp" line="383"/>
         <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
         <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
+        <location filename="../app/editor/main_window.cpp" line="384"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="384"/>
+        <location filename="../app/editor/main_window.cpp" line="385"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="385"/>
+        <location filename="../app/editor/main_window.cpp" line="386"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="386"/>
+        <location filename="../app/editor/main_window.cpp" line="387"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="387"/>
+        <location filename="../app/editor/main_window.cpp" line="388"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="388"/>
+        <location filename="../app/editor/main_window.cpp" line="389"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="343"/>
+        <location filename="../app/editor/main_window.cpp" line="344"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="123"/>
+        <location filename="../app/editor/main_window.cpp" line="124"/>
         <source>Re-match Hand-Edited Glyphs?</source>
         <translation>Von Hand bearbeitete Glyphen neu zuordnen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="124"/>
+        <location filename="../app/editor/main_window.cpp" line="125"/>
         <source>You edited the glyphs of %1 by hand. Warp and match them again, replacing your edits?</source>
         <translation>Sie haben die Glyphen von %1 von Hand bearbeitet. Erneut verzerren und zuordnen und Ihre Änderungen ersetzen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="127"/>
+        <location filename="../app/editor/main_window.cpp" line="128"/>
         <source>Re-match All</source>
         <translation>Alle neu zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="128"/>
+        <location filename="../app/editor/main_window.cpp" line="129"/>
         <source>Keep My Edits</source>
         <translation>Änderungen behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="135"/>
+        <location filename="../app/editor/main_window.cpp" line="136"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="136"/>
+        <location filename="../app/editor/main_window.cpp" line="137"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="138"/>
+        <location filename="../app/editor/main_window.cpp" line="139"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="365"/>
+        <location filename="../app/editor/main_window.cpp" line="366"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="394"/>
+        <location filename="../app/editor/main_window.cpp" line="395"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="395"/>
+        <location filename="../app/editor/main_window.cpp" line="396"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <location filename="../app/editor/main_window.cpp" line="402"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="402"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="404"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="404"/>
+        <location filename="../app/editor/main_window.cpp" line="405"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="405"/>
+        <location filename="../app/editor/main_window.cpp" line="406"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="431"/>
+        <location filename="../app/editor/main_window.cpp" line="432"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="432"/>
+        <location filename="../app/editor/main_window.cpp" line="433"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="435"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
+        <location filename="../app/editor/main_window.cpp" line="437"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="441"/>
+        <location filename="../app/editor/main_window.cpp" line="442"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="442"/>
+        <location filename="../app/editor/main_window.cpp" line="443"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="448"/>
+        <location filename="../app/editor/main_window.cpp" line="449"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="449"/>
+        <location filename="../app/editor/main_window.cpp" line="450"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="451"/>
+        <location filename="../app/editor/main_window.cpp" line="452"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="452"/>
-        <location filename="../app/editor/main_window.cpp" line="460"/>
+        <location filename="../app/editor/main_window.cpp" line="453"/>
+        <location filename="../app/editor/main_window.cpp" line="461"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="456"/>
+        <location filename="../app/editor/main_window.cpp" line="457"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="457"/>
+        <location filename="../app/editor/main_window.cpp" line="458"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="459"/>
+        <location filename="../app/editor/main_window.cpp" line="460"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="465"/>
+        <location filename="../app/editor/main_window.cpp" line="466"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="468"/>
+        <location filename="../app/editor/main_window.cpp" line="469"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="469"/>
+        <location filename="../app/editor/main_window.cpp" line="470"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="479"/>
+        <location filename="../app/editor/main_window.cpp" line="480"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window.cpp" line="481"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="482"/>
+        <location filename="../app/editor/main_window.cpp" line="483"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="483"/>
+        <location filename="../app/editor/main_window.cpp" line="484"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="488"/>
+        <location filename="../app/editor/main_window.cpp" line="489"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="494"/>
+        <location filename="../app/editor/main_window.cpp" line="495"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="496"/>
+        <location filename="../app/editor/main_window.cpp" line="497"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="497"/>
+        <location filename="../app/editor/main_window.cpp" line="498"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="555"/>
+        <location filename="../app/editor/main_window.cpp" line="556"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="555"/>
+        <location filename="../app/editor/main_window.cpp" line="556"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="576"/>
+        <location filename="../app/editor/main_window.cpp" line="577"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="580"/>
-        <location filename="../app/editor/main_window.cpp" line="798"/>
-        <location filename="../app/editor/main_window.cpp" line="907"/>
+        <location filename="../app/editor/main_window.cpp" line="581"/>
+        <location filename="../app/editor/main_window.cpp" line="799"/>
+        <location filename="../app/editor/main_window.cpp" line="908"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="582"/>
+        <location filename="../app/editor/main_window.cpp" line="583"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="588"/>
+        <location filename="../app/editor/main_window.cpp" line="589"/>
         <source>Word &amp; Letters</source>
         <translation>Wort &amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="594"/>
+        <location filename="../app/editor/main_window.cpp" line="595"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="596"/>
+        <location filename="../app/editor/main_window.cpp" line="597"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="612"/>
+        <location filename="../app/editor/main_window.cpp" line="613"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="632"/>
+        <location filename="../app/editor/main_window.cpp" line="633"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="637"/>
+        <location filename="../app/editor/main_window.cpp" line="638"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="650"/>
+        <location filename="../app/editor/main_window.cpp" line="651"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="662"/>
+        <location filename="../app/editor/main_window.cpp" line="663"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="673"/>
+        <location filename="../app/editor/main_window.cpp" line="674"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="675"/>
+        <location filename="../app/editor/main_window.cpp" line="676"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="679"/>
+        <location filename="../app/editor/main_window.cpp" line="680"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="682"/>
+        <location filename="../app/editor/main_window.cpp" line="683"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="685"/>
+        <location filename="../app/editor/main_window.cpp" line="686"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="688"/>
+        <location filename="../app/editor/main_window.cpp" line="689"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="691"/>
+        <location filename="../app/editor/main_window.cpp" line="692"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="694"/>
+        <location filename="../app/editor/main_window.cpp" line="695"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="702"/>
+        <location filename="../app/editor/main_window.cpp" line="703"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="725"/>
+        <location filename="../app/editor/main_window.cpp" line="726"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="726"/>
+        <location filename="../app/editor/main_window.cpp" line="727"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="748"/>
-        <location filename="../app/editor/main_window.cpp" line="1060"/>
-        <location filename="../app/editor/main_window.cpp" line="1759"/>
+        <location filename="../app/editor/main_window.cpp" line="749"/>
+        <location filename="../app/editor/main_window.cpp" line="1061"/>
+        <location filename="../app/editor/main_window.cpp" line="1770"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="763"/>
+        <location filename="../app/editor/main_window.cpp" line="764"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="768"/>
+        <location filename="../app/editor/main_window.cpp" line="769"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="801"/>
+        <location filename="../app/editor/main_window.cpp" line="802"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="809"/>
+        <location filename="../app/editor/main_window.cpp" line="810"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="825"/>
+        <location filename="../app/editor/main_window.cpp" line="826"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="826"/>
-        <location filename="../app/editor/main_window.cpp" line="953"/>
+        <location filename="../app/editor/main_window.cpp" line="827"/>
+        <location filename="../app/editor/main_window.cpp" line="954"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="833"/>
-        <location filename="../app/editor/main_window.cpp" line="903"/>
-        <location filename="../app/editor/main_window.cpp" line="956"/>
+        <location filename="../app/editor/main_window.cpp" line="834"/>
+        <location filename="../app/editor/main_window.cpp" line="904"/>
+        <location filename="../app/editor/main_window.cpp" line="957"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="836"/>
+        <location filename="../app/editor/main_window.cpp" line="837"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="864"/>
+        <location filename="../app/editor/main_window.cpp" line="865"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="898"/>
+        <location filename="../app/editor/main_window.cpp" line="899"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="909"/>
+        <location filename="../app/editor/main_window.cpp" line="910"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="915"/>
+        <location filename="../app/editor/main_window.cpp" line="916"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="924"/>
+        <location filename="../app/editor/main_window.cpp" line="925"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="925"/>
+        <location filename="../app/editor/main_window.cpp" line="926"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="929"/>
+        <location filename="../app/editor/main_window.cpp" line="930"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="929"/>
+        <location filename="../app/editor/main_window.cpp" line="930"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="953"/>
+        <location filename="../app/editor/main_window.cpp" line="954"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="958"/>
+        <location filename="../app/editor/main_window.cpp" line="959"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="997"/>
+        <location filename="../app/editor/main_window.cpp" line="998"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1037"/>
-        <location filename="../app/editor/main_window.cpp" line="1622"/>
+        <location filename="../app/editor/main_window.cpp" line="1038"/>
+        <location filename="../app/editor/main_window.cpp" line="1623"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1062"/>
+        <location filename="../app/editor/main_window.cpp" line="1063"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1078"/>
+        <location filename="../app/editor/main_window.cpp" line="1079"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1079"/>
+        <location filename="../app/editor/main_window.cpp" line="1080"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1086"/>
+        <location filename="../app/editor/main_window.cpp" line="1087"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1126"/>
+        <location filename="../app/editor/main_window.cpp" line="1127"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1127"/>
+        <location filename="../app/editor/main_window.cpp" line="1128"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1164"/>
+        <location filename="../app/editor/main_window.cpp" line="1165"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1169"/>
+        <location filename="../app/editor/main_window.cpp" line="1170"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1181"/>
+        <location filename="../app/editor/main_window.cpp" line="1182"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1188"/>
+        <location filename="../app/editor/main_window.cpp" line="1189"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1189"/>
+        <location filename="../app/editor/main_window.cpp" line="1190"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1195"/>
+        <location filename="../app/editor/main_window.cpp" line="1196"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1205"/>
+        <location filename="../app/editor/main_window.cpp" line="1206"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1206"/>
+        <location filename="../app/editor/main_window.cpp" line="1207"/>
         <source>Blur of the object mask before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung der Objektmaske vor dem Schwellenwert (§3.1), in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1210"/>
+        <location filename="../app/editor/main_window.cpp" line="1211"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1211"/>
+        <location filename="../app/editor/main_window.cpp" line="1212"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1223"/>
+        <location filename="../app/editor/main_window.cpp" line="1224"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1238"/>
+        <location filename="../app/editor/main_window.cpp" line="1239"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1242"/>
+        <location filename="../app/editor/main_window.cpp" line="1243"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1243"/>
+        <location filename="../app/editor/main_window.cpp" line="1244"/>
         <source>The word to pack; Enter sets it</source>
         <translation>Das zu packende Wort; Eingabe übernimmt es</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1253"/>
+        <location filename="../app/editor/main_window.cpp" line="1254"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1259"/>
+        <location filename="../app/editor/main_window.cpp" line="1260"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1263"/>
+        <location filename="../app/editor/main_window.cpp" line="1264"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1266"/>
+        <location filename="../app/editor/main_window.cpp" line="1267"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1269"/>
+        <location filename="../app/editor/main_window.cpp" line="1270"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1316"/>
+        <location filename="../app/editor/main_window.cpp" line="1317"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1323"/>
+        <location filename="../app/editor/main_window.cpp" line="1324"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1345"/>
+        <location filename="../app/editor/main_window.cpp" line="1346"/>
         <source>Type a word to pack.</source>
         <translation>Ein zu packendes Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1347"/>
+        <location filename="../app/editor/main_window.cpp" line="1348"/>
         <source>The text must be one word, without spaces.</source>
         <translation>Der Text muss ein einzelnes Wort ohne Leerzeichen sein.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1357"/>
+        <location filename="../app/editor/main_window.cpp" line="1358"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1371"/>
+        <location filename="../app/editor/main_window.cpp" line="1372"/>
         <source>Cannot Set the Word</source>
         <translation>Wort kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1376"/>
+        <location filename="../app/editor/main_window.cpp" line="1377"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1385"/>
+        <location filename="../app/editor/main_window.cpp" line="1386"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1387"/>
+        <location filename="../app/editor/main_window.cpp" line="1388"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1401"/>
+        <location filename="../app/editor/main_window.cpp" line="1402"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1421"/>
-        <location filename="../app/editor/main_window.cpp" line="1429"/>
+        <location filename="../app/editor/main_window.cpp" line="1422"/>
+        <location filename="../app/editor/main_window.cpp" line="1430"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1443"/>
-        <location filename="../app/editor/main_window.cpp" line="1577"/>
-        <location filename="../app/editor/main_window.cpp" line="1581"/>
+        <location filename="../app/editor/main_window.cpp" line="1444"/>
+        <location filename="../app/editor/main_window.cpp" line="1578"/>
+        <location filename="../app/editor/main_window.cpp" line="1582"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1447"/>
+        <location filename="../app/editor/main_window.cpp" line="1448"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1477"/>
+        <location filename="../app/editor/main_window.cpp" line="1478"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1495"/>
+        <location filename="../app/editor/main_window.cpp" line="1496"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1509"/>
+        <location filename="../app/editor/main_window.cpp" line="1510"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1512"/>
+        <location filename="../app/editor/main_window.cpp" line="1513"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1592"/>
+        <location filename="../app/editor/main_window.cpp" line="1593"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1596"/>
+        <location filename="../app/editor/main_window.cpp" line="1597"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1602"/>
+        <location filename="../app/editor/main_window.cpp" line="1603"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1629"/>
+        <location filename="../app/editor/main_window.cpp" line="1630"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1645"/>
+        <location filename="../app/editor/main_window.cpp" line="1646"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1646"/>
+        <location filename="../app/editor/main_window.cpp" line="1647"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1695"/>
+        <location filename="../app/editor/main_window.cpp" line="1706"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1702"/>
+        <location filename="../app/editor/main_window.cpp" line="1713"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1714"/>
+        <location filename="../app/editor/main_window.cpp" line="1725"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1729"/>
+        <location filename="../app/editor/main_window.cpp" line="1740"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1734"/>
+        <location filename="../app/editor/main_window.cpp" line="1745"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1738"/>
+        <location filename="../app/editor/main_window.cpp" line="1749"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1763"/>
+        <location filename="../app/editor/main_window.cpp" line="1774"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1783"/>
+        <location filename="../app/editor/main_window.cpp" line="1794"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1786"/>
+        <location filename="../app/editor/main_window.cpp" line="1797"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1795"/>
+        <location filename="../app/editor/main_window.cpp" line="1806"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1799"/>
+        <location filename="../app/editor/main_window.cpp" line="1810"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -2540,27 +2610,32 @@ Vorgabe: %2</translation>
         <translation>Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="44"/>
+        <location filename="../app/editor/stage_settings_widget.cpp" line="32"/>
+        <source>Judge</source>
+        <translation>Prüfen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_settings_widget.cpp" line="45"/>
         <source>The stage plugin whose settings the form shows</source>
         <translation>Das Stufen-Plugin, dessen Einstellungen das Formular zeigt</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="49"/>
+        <location filename="../app/editor/stage_settings_widget.cpp" line="50"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="54"/>
+        <location filename="../app/editor/stage_settings_widget.cpp" line="55"/>
         <source>No stage plugin is loaded</source>
         <translation>Kein Stufen-Plugin geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="70"/>
+        <location filename="../app/editor/stage_settings_widget.cpp" line="71"/>
         <source>Reset to Defaults</source>
         <translation>Auf Vorgaben zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="72"/>
+        <location filename="../app/editor/stage_settings_widget.cpp" line="73"/>
         <source>Drop this plugin&apos;s settings saved in the project</source>
         <translation>Die im Projekt gespeicherten Einstellungen dieses Plugins verwerfen</translation>
     </message>

@@ -4,6 +4,18 @@
 //   cmake -DSOURCE_DIR=. -DOUT=translations/plugin_metadata_strings.cpp -P translations/plugin_metadata_strings.cmake
 // Read by lupdate only (never compiled): the plugins' names, descriptions and parameter labels.
 static const char *const kPluginMetadataStrings[] = {
+    //: judge-tesseract name
+    QT_TRANSLATE_NOOP("PluginMetadata", "Tesseract legibility judge"),
+    //: judge-tesseract description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Reads each warped glyph as a single character with the Tesseract OCR engine (page segmentation mode 10, single character) and says whether it reads as its letter. Characters of a script the language data does not cover are judged unknown, not wrong."),
+    //: judge-tesseract language label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Language data"),
+    //: judge-tesseract language description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Tesseract language data to read with, e.g. eng, deu or eng+fra (the traineddata files installed under /usr/share/tesseract-ocr/5/tessdata)."),
+    //: judge-tesseract rerank label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Re-rank candidates"),
+    //: judge-tesseract rerank description
+    QT_TRANSLATE_NOOP("PluginMetadata", "During Warp & Match, how many of each letter's cheapest whole candidates are read; the cheapest one that reads as its letter is drawn. 0 only judges the result (the editor's badges, the report)."),
     //: match-shapecontext name
     QT_TRANSLATE_NOOP("PluginMetadata", "Shape-context matching"),
     //: match-shapecontext description
@@ -230,6 +242,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Placement: letter size"),
     //: subdivide-levelset placementFill description
     QT_TRANSLATE_NOOP("PluginMetadata", "Automatic placement: largest share of its region a letter's bounding box may cover; letters are also kept inside their regions and in one type size."),
+    //: subdivide-levelset thinParts label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Placement: thin parts"),
+    //: subdivide-levelset thinParts description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Automatic placement leaves out parts of the shape narrower than this fraction of the letter height (legs, tails, antennae) as exclusion curves: they are drawn from the container instead of receiving a letter that would tear in them. 0 packs every part."),
     //: subdivide-levelset placementLineBreaks label
     QT_TRANSLATE_NOOP("PluginMetadata", "Placement: line breaks"),
     //: subdivide-levelset placementLineBreaks description
@@ -262,6 +278,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Fill"),
     //: warp-meanvalue fill description
     QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: how far the drawn glyph follows the warp into every part of its subregion (1) rather than keeping the moment fit's undistorted shape (0). Points stay inside the subregion either way: where the fit sticks out, the glyph keeps the warp's shape."),
+    //: warp-meanvalue inscribe label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Keep inside"),
+    //: warp-meanvalue inscribe description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the glyph's moment fit is shrunk until at least this share of its outline lies inside the subregion, so the letter keeps its own shape instead of being flattened where it would stick out. 0 keeps the moment fit's size."),
     //: warp-meanvalue maxTurn label
     QT_TRANSLATE_NOOP("PluginMetadata", "Largest turn (degrees)"),
     //: warp-meanvalue maxTurn description

@@ -8,6 +8,7 @@
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/export.h>
 #include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/legibility.h>
 #include <callipack/stages/subdivision_run.h>
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
@@ -98,10 +99,13 @@ stages::SubdivisionResult subdivideProject(model::ProjectData &data, const QVect
                                            const stages::Subdivider &subdivider, const QVariantMap &parameters,
                                            bool place, stages::Progress &progress)
 {
+    QStringList notes;
     if (place)
-        stages::placeLettersInto(data, shapes, subdivider, parameters, progress);
-    return stages::subdivideInto(data, shapes, subdivider, parameters,
-                                 parameters.value(QStringLiteral("iterations"), 0).toInt(), progress);
+        notes = stages::placeLettersInto(data, shapes, subdivider, parameters, progress).notes;
+    stages::SubdivisionResult result = stages::subdivideInto(
+        data, shapes, subdivider, parameters, parameters.value(QStringLiteral("iterations"), 0).toInt(), progress);
+    result.notes = notes + result.notes;
+    return result;
 }
 
 /// Runs a stage call, turning the exceptions a plugin may throw into an error message.
@@ -369,8 +373,9 @@ int runPack(Context &context)
     const QCommandLineOption layersOpt(QStringLiteral("layers"), QStringLiteral("Comma-separated layers: container, subregions, glyphs (default container,glyphs, as render)."), QStringLiteral("LIST"), QStringLiteral("container,glyphs"));
     const QCommandLineOption scaleOpt(QStringLiteral("scale"), QStringLiteral("PNG pixels per container pixel (default 1)."), QStringLiteral("S"), QStringLiteral("1"));
     const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write the project (.callipack)."), QStringLiteral("P.callipack"));
-    const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs and areas; per stage its time."), QStringLiteral("R.json"));
-    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt});
+    const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs, areas, pieces and holes, and what the judge reads; per stage its time."), QStringLiteral("R.json"));
+    const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
+    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, judgeOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: subdivision, warping and matching, style (§3.2–§4).")))
@@ -387,6 +392,15 @@ int runPack(Context &context)
                                       {plugins::Stage::RenderStyle, styleId}};
     if (fromPhoto)
         requirements.prepend({plugins::Stage::Segmenter, segmenter});
+    // The judge: the one named, or the bundled one when it is loaded (it is optional: without it
+    // nothing is read, and the report says so).
+    QString judgeId = parser.isSet(judgeOpt) ? parser.value(judgeOpt).trimmed() : QStringLiteral("judge-tesseract");
+    if (judgeId == QLatin1String("none"))
+        judgeId.clear();
+    if (parser.isSet(judgeOpt) && !judgeId.isEmpty())
+        requirements.append({plugins::Stage::Judge, judgeId});
+    else if (!judgeId.isEmpty() && !context.registry.judge(judgeId))
+        judgeId.clear();
     if (auto exit = requirePlugins(context, QStringLiteral("pack"), requirements))
         return *exit;
     if (fromPhoto == parser.isSet(containerOpt))
@@ -419,6 +433,8 @@ int runPack(Context &context)
                                          {QStringLiteral("style"), styleId}};
     if (fromPhoto)
         stageToPlugin.insert(QStringLiteral("segment"), segmenter);
+    if (!judgeId.isEmpty())
+        stageToPlugin.insert(QStringLiteral("judge"), judgeId);
     QMap<QString, QVariantMap> byPlugin;
     for (auto it = given->constBegin(); it != given->constEnd(); ++it) {
         QVariantMap &target = byPlugin[stageToPlugin.value(it.key(), it.key())];
@@ -505,13 +521,20 @@ int runPack(Context &context)
     settings.matcher = context.registry.matcher(matcherId);
     settings.warperParameters = parameters[warperId];
     settings.matcherParameters = parameters[matcherId];
+    if (!judgeId.isEmpty()) {
+        settings.judge = context.registry.judge(judgeId);
+        settings.judgeParameters = parameters[judgeId];
+        settings.judgeRerank = settings.judgeParameters.value(QStringLiteral("rerank"), 0).toInt();
+    }
     std::optional<QVector<model::WarpedGlyph>> matched;
+    QStringList matchNotes;
     if (!guarded(QStringLiteral("pack: warp and match"), &error,
-                 [&] { matched = stages::matchGlyphs(data, {}, glyphs, settings, progress, &error); }))
+                 [&] { matched = stages::matchGlyphs(data, {}, glyphs, settings, progress, &error, &matchNotes); }))
         return fail(ExitFailure, error);
     if (!matched)
         return fail(ExitFailure, QStringLiteral("pack: ") + error);
     data.glyphs = *matched;
+    printNotes(matchNotes);
     lap("match");
 
     const std::optional<io::Drawing> drawing = io::buildDrawing(data, context.registry, glyphs, &error);
@@ -525,7 +548,12 @@ int runPack(Context &context)
     if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
         return fail(ExitFailure, error);
     if (parser.isSet(reportOpt)) {
+        // Every glyph's topology, and what the judge reads it as (one session: the report is
+        // written once).
+        stages::JudgeSessions judging(settings.judge, settings.judgeParameters, 1);
+        stages::JudgeSession *reader = judging.session(0);
         QJsonArray glyphRows;
+        int torn = 0, right = 0, judged = 0;
         for (const model::WarpedGlyph &g : data.glyphs) {
             const QChar::Category cat = QChar::category(g.chosen.glyph);
             const double regionArea = std::abs(geometry::signedArea(stages::regionPolygon(data.subregions[g.letter].path, 0.25)));
@@ -534,7 +562,7 @@ int runPack(Context &context)
             const QVector<int> depth = geometry::nestingDepths(contours);
             for (int k = 0; k < contours.size(); ++k)
                 inkArea += (depth[k] % 2 ? -1.0 : 1.0) * std::abs(geometry::signedArea(contours[k]));
-            glyphRows.append(QJsonObject{
+            QJsonObject row{
                 {QStringLiteral("index"), g.letter},
                 {QStringLiteral("letter"), model::codePointToString(data.letters[g.letter].character)},
                 {QStringLiteral("glyph"), model::codePointToString(g.chosen.glyph)},
@@ -547,13 +575,50 @@ int runPack(Context &context)
                 {QStringLiteral("total"), g.chosen.costs.total},
                 {QStringLiteral("glyphArea"), inkArea},
                 {QStringLiteral("regionArea"), regionArea},
-                {QStringLiteral("candidates"), g.candidates.size()}});
+                {QStringLiteral("candidates"), g.candidates.size()}};
+            if (const std::optional<stages::GlyphCheck> check = stages::checkGlyph(data, g, glyphs)) {
+                row.insert(QStringLiteral("pieces"), check->drawn.pieces);
+                row.insert(QStringLiteral("holes"), check->drawn.holes);
+                row.insert(QStringLiteral("letterPieces"), check->expected.pieces);
+                row.insert(QStringLiteral("letterHoles"), check->expected.holes);
+                row.insert(QStringLiteral("whole"), check->whole());
+                torn += !check->whole();
+            }
+            if (reader) {
+                QString judgeError;
+                const stages::Verdict v = stages::judgeGlyph(*reader, g.outline, g.chosen.glyph, &judgeError);
+                row.insert(QStringLiteral("reading"), v.reading == stages::Verdict::Reading::Right ? QStringLiteral("right")
+                                                      : v.reading == stages::Verdict::Reading::Wrong ? QStringLiteral("wrong")
+                                                                                                      : QStringLiteral("unknown"));
+                row.insert(QStringLiteral("read"), v.read);
+                row.insert(QStringLiteral("confidence"), v.confidence);
+                if (!judgeError.isEmpty())
+                    row.insert(QStringLiteral("judgeError"), judgeError);
+                judged += v.reading != stages::Verdict::Reading::Unknown;
+                right += v.reading == stages::Verdict::Reading::Right;
+            }
+            glyphRows.append(row);
+        }
+        QJsonObject summary{{QStringLiteral("glyphs"), data.glyphs.size()}, {QStringLiteral("torn"), torn}};
+        if (reader) {
+            summary.insert(QStringLiteral("judge"), judgeId);
+            summary.insert(QStringLiteral("judged"), judged);
+            summary.insert(QStringLiteral("readRight"), right);
+        } else if (judgeId.isEmpty()) {
+            summary.insert(QStringLiteral("judge"), QStringLiteral("none"));
+        } else {
+            // The judge could not be opened: no reading, and why.
+            summary.insert(QStringLiteral("judge"), judgeId);
+            summary.insert(QStringLiteral("judgeError"), judging.error());
+            if (!matchNotes.join(QLatin1Char('\n')).contains(QLatin1String("legibility judge")))
+                printNotes({QStringLiteral("the legibility judge is not used: %1").arg(judging.error())});
         }
         const QJsonObject report{{QStringLiteral("word"), data.text()},
                                  {QStringLiteral("container"), QJsonArray{data.container.width(), data.container.height()}},
                                  {QStringLiteral("glyphs"), glyphRows},
+                                 {QStringLiteral("legibility"), summary},
                                  {QStringLiteral("seconds"), times},
-                                 {QStringLiteral("notes"), QJsonArray::fromStringList(subdivision.notes)}};
+                                 {QStringLiteral("notes"), QJsonArray::fromStringList(subdivision.notes + matchNotes)}};
         if (!io::writeFileAtomically(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented), &error))
             return fail(ExitFailure, error);
     }

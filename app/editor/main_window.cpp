@@ -94,6 +94,7 @@ const QString kSubdividerId = QStringLiteral("subdivide-levelset");
 constexpr int kLayoutVersion = 2;
 const QString kWarperId = QStringLiteral("warp-meanvalue");
 const QString kMatcherId = QStringLiteral("match-shapecontext");
+const QString kJudgeId = QStringLiteral("judge-tesseract");
 
 QString exportFilter()
 {
@@ -1404,7 +1405,7 @@ bool MainWindow::autoPlaceLetters()
     const std::optional<SubdivisionInput> input = subdivisionInput(title);
     if (!input)
         return false;
-    return startStage(title, model::Project::Part::Letters,
+    return startStage(title, model::Project::Part::Letters | model::Project::Part::Constraints,
                       StageJobs::placement(m_registry->subdivider(kSubdividerId), input->shapes, input->parameters));
 }
 
@@ -1677,6 +1678,16 @@ std::optional<stages::MatchSettings> MainWindow::matchSettings(QString *error) c
     settings.matcher = m_registry->matcher(kMatcherId);
     settings.warperParameters = *warper;
     settings.matcherParameters = *matcher;
+    // The legibility judge is optional: without it (or with its data missing) Δ and topology
+    // decide alone.
+    if (stages::Judge *judge = m_registry->judge(kJudgeId)) {
+        QString ignored;
+        if (const std::optional<QVariantMap> values = resolvedParameters(kJudgeId, &ignored)) {
+            settings.judge = judge;
+            settings.judgeParameters = *values;
+            settings.judgeRerank = values->value(QStringLiteral("rerank"), 0).toInt();
+        }
+    }
     return settings;
 }
 

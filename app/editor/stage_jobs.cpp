@@ -18,9 +18,15 @@ StageRunner::Work StageJobs::placement(const stages::Subdivider *subdivider,
 {
     return [subdivider, shapes = std::move(letterShapes),
             parameters = std::move(parameters)](model::ProjectData &data, stages::Progress &progress) {
-        stages::placeLettersInto(data, shapes, *subdivider, parameters, progress);
-        const int placed = int(data.letters.size());
-        return placed == 1 ? tr("Auto place 1 letter") : tr("Auto place %1 letters").arg(placed);
+        const stages::PlacementResult placed = stages::placeLettersInto(data, shapes, *subdivider, parameters, progress);
+        const int letters = int(data.letters.size());
+        const QString text = letters == 1 ? tr("Auto place 1 letter") : tr("Auto place %1 letters").arg(letters);
+        if (placed.exclusions.isEmpty())
+            return text;
+        // The thin parts it left out are in the project as exclusion curves the designer sees
+        // and may edit or delete; the history entry says so.
+        return placed.exclusions.size() == 1 ? tr("%1, 1 thin part drawn from the container").arg(text)
+                                             : tr("%1, %2 thin parts drawn from the container").arg(text).arg(placed.exclusions.size());
     };
 }
 

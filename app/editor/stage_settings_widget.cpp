@@ -29,6 +29,7 @@ QString stageTitle(plugins::Stage stage)
     case plugins::Stage::Matcher: return StageSettingsWidget::tr("Match");
     case plugins::Stage::RenderStyle: return StageSettingsWidget::tr("Style");
     case plugins::Stage::Segmenter: return StageSettingsWidget::tr("Segment");
+    case plugins::Stage::Judge: return StageSettingsWidget::tr("Judge");
     }
     return {};
 }
@@ -43,7 +44,7 @@ StageSettingsWidget::StageSettingsWidget(const plugins::PluginRegistry &registry
     m_pluginCombo->setObjectName(QStringLiteral("stagePluginCombo"));
     m_pluginCombo->setToolTip(tr("The stage plugin whose settings the form shows"));
     for (plugins::Stage stage : {plugins::Stage::Subdivider, plugins::Stage::Warper,
-                                 plugins::Stage::Matcher, plugins::Stage::RenderStyle}) {
+                                 plugins::Stage::Matcher, plugins::Stage::Judge, plugins::Stage::RenderStyle}) {
         for (const QString &id : registry.loadedIds(stage)) {
             const plugins::PluginInfo *info = registry.info(id);
             m_pluginCombo->addItem(tr("%1: %2").arg(stageTitle(stage), pluginText(info->name)), id);

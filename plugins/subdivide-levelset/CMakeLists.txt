@@ -17,4 +17,6 @@ callipack_add_plugin(subdivide-levelset
     region_paths.cpp
     reading_order_placement.h
     reading_order_placement.cpp
+    thin_parts.h
+    thin_parts.cpp
   LIBRARIES Callipack::OpenCV Callipack::Potrace)

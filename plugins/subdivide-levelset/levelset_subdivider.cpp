@@ -13,9 +13,9 @@
 
 namespace callipack::subdivide {
 
-QVector<model::Seed> LevelSetSubdivider::placeLetters(const stages::PlacementInput &input,
-                                                      const QVariantMap &parameters,
-                                                      stages::Progress &progress) const
+stages::PlacementResult LevelSetSubdivider::placeLetters(const stages::PlacementInput &input,
+                                                         const QVariantMap &parameters,
+                                                         stages::Progress &progress) const
 {
     return placeLettersInReadingOrder(input, parameters, progress);
 }

@@ -13,7 +13,7 @@ class LevelSetSubdivider : public QObject, public stages::Subdivider
     Q_PLUGIN_METADATA(IID CALLIPACK_SUBDIVIDER_IID FILE "subdivide_levelset.json")
     Q_INTERFACES(callipack::stages::Subdivider)
 public:
-    QVector<model::Seed> placeLetters(const stages::PlacementInput &input,
+    stages::PlacementResult placeLetters(const stages::PlacementInput &input,
                                       const QVariantMap &parameters,
                                       stages::Progress &progress) const override;
     stages::SubdivisionResult subdivide(const stages::SubdivisionInput &input,

@@ -20,6 +20,8 @@
 //   4. The layout whose simulated growth reads best, is most even and best spread wins.
 #include "reading_order_placement.h"
 
+#include "thin_parts.h"
+
 #include "raster.h"
 
 #include <opencv2/imgproc.hpp>
@@ -76,6 +78,7 @@ struct Parameters {
     int resolution = 160;
     double fill = 0.5;
     bool lineBreaks = false;
+    double thinParts = 0.5;
 };
 
 double number(const QVariantMap &parameters, const QString &name, double fallback, double low,
@@ -103,6 +106,7 @@ Parameters readParameters(const QVariantMap &parameters)
     p.resolution = int(number(parameters, QStringLiteral("placementResolution"), p.resolution, 32,
                               1024, true));
     p.fill = number(parameters, QStringLiteral("placementFill"), p.fill, 0.05, 1.0, false);
+    p.thinParts = number(parameters, QStringLiteral("thinParts"), p.thinParts, 0.0, 2.0, false);
     const QVariant lineBreaks = parameters.value(QStringLiteral("placementLineBreaks"), false);
     if (lineBreaks.typeId() == QMetaType::Bool) {
         p.lineBreaks = lineBreaks.toBool();
@@ -1071,9 +1075,9 @@ Placement placeIntoLayout(const Room &room, const Grid &grid, const Layout &layo
 
 } // namespace
 
-QVector<model::Seed> placeLettersInReadingOrder(const stages::PlacementInput &input,
-                                                const QVariantMap &parameters,
-                                                stages::Progress &progress)
+stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput &input,
+                                                   const QVariantMap &parameters,
+                                                   stages::Progress &progress)
 {
     const Parameters params = readParameters(parameters);
     const int n = int(input.letterShapes.size());
@@ -1086,13 +1090,33 @@ QVector<model::Seed> placeLettersInReadingOrder(const stages::PlacementInput &in
     room.inside = insideMask(input.container);
     room.size = room.inside.size();
     room.inside.setTo(0, constraintMasks(input.constraints, room.size).excluded);
+    stages::PlacementResult result;
+    if (n > 0 && countSet(room.inside) >= n * kMinPixelsPerLetter) {
+        // Thin parts are drawn from the container, not packed (issue 13): left out before the
+        // letters are placed, so no letter is placed into a leg and no region spans two.
+        const ThinParts thin = findThinParts(room.inside, n, params.thinParts);
+        if (!thin.curves.isEmpty() && thin.usableAfter >= n * kMinPixelsPerLetter) {
+            room.inside.setTo(0, thin.excluded);
+            result.exclusions = thin.curves;
+            const QString detail = QStringLiteral("narrower than %1 px (%2 of the letter height, %3 px)")
+                                       .arg(qRound(thin.width))
+                                       .arg(params.thinParts)
+                                       .arg(qRound(thin.letterHeight));
+            const QString share = QString::number(100.0 * (thin.usableBefore - thin.usableAfter) / std::max(1, thin.usableBefore), 'f', 1);
+            result.notes << (thin.curves.size() == 1
+                                 ? QStringLiteral("1 thin part of the shape, %1, is drawn from the container: %2 % of the shape").arg(detail, share)
+                                 : QStringLiteral("%1 thin parts of the shape, %2, are drawn from the container: %3 % of the shape")
+                                       .arg(thin.curves.size())
+                                       .arg(detail, share));
+        }
+    }
     const int usable = countSet(room.inside);
     if (usable == 0)
         throw stages::StageError(QStringLiteral(
             "The container is empty (no inside pixel outside the exclusion curves): there is "
             "nowhere to place letters."));
     if (n == 0)
-        return {};
+        return result;
     if (usable < n * kMinPixelsPerLetter)
         throw stages::StageError(
             QStringLiteral("The container has room for at most %1 letters (%2 usable pixels, "
@@ -1249,7 +1273,8 @@ QVector<model::Seed> placeLettersInReadingOrder(const stages::PlacementInput &in
             chosen = std::move(p);
         progress.report(0.6 + 0.4 * double(i + 1) / double(layouts.size()), message);
     }
-    return chosen.seeds;
+    result.seeds = chosen.seeds;
+    return result;
 }
 
 } // namespace callipack::subdivide

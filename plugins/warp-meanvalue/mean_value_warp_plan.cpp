@@ -20,6 +20,16 @@ using stages::StageError;
 
 namespace {
 
+/// The inscribed fit is never shrunk below this share of the moment fit's size: a region that
+/// holds even less of the glyph gets the flattened glyph instead of a speck.
+constexpr double kSmallestInscribedScale = 0.5;
+/// The inscribed copy may leave this share of its outline points outside R_i (its raster's
+/// staircase; the host trims the rest).
+constexpr double kInscribedOutside = 0.005;
+/// The inscribed copies' height over width, relative to the glyph's own. Taller copies (1.2, 1.4)
+/// were tried: Δ (§3.4) never chose one over the copy at its own proportions, whose Δg is 0.
+constexpr double kInscribedAspects[] = {1.0};
+
 int wrap(int index, int n)
 {
     index %= n;
@@ -169,6 +179,10 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     preparePoints(dense, matchPoints);
     if (options.smoothingFraction > 0.0 && !options.fitted) // the fitted blend replaces it
         prepareSmoothing(dense, options.smoothingFraction * hullDiagonal);
+    if (options.fitted && options.inscribe > 0.0)
+        inscribeFits(options.inscribe);
+    if (options.fitted)
+        buildInscribed();
 
     const QVector<int> depths = geometry::nestingDepths(dense);
     for (int c = 0; c < int(dense.size()); ++c) {
@@ -620,10 +634,12 @@ QPointF MeanValueWarpPlan::warpInterior(int point, int piece, int shift, const d
 
 stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
 {
-    if (shift < 0 || shift >= m_shifts)
+    if (shift < 0 || shift >= shiftCount())
         throw StageError(QStringLiteral("warp-meanvalue: shift %1 is outside [0, %2)")
                              .arg(shift)
-                             .arg(m_shifts));
+                             .arg(shiftCount()));
+    if (shift >= m_shifts)
+        return warpInscribed(shift - m_shifts);
     if (!m_fx.empty())
         return warpFitted(shift);
     const double *lines = m_lines.data() + size_t(shift) * m_diagonals.size() * 3;
@@ -908,6 +924,143 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift) const
     }
     output.folded = output.folded || !finite;
     blendTowardsFit(output, fit);
+    finish(output);
+    return output;
+}
+
+void MeanValueWarpPlan::inscribeFits(double share)
+{
+    // The outline points, thinned to a few hundred: the share inside is an average.
+    const int count = m_contourPoints;
+    if (count <= 0 || m_regionMask.isNull())
+        return;
+    const int step = std::max(1, count / 400);
+    const int width = m_regionMask.width(), height = m_regionMask.height();
+    const uchar *mask = m_regionMask.constBits();
+    const qsizetype stride = m_regionMask.bytesPerLine();
+    const AreaMoments glyph = areaMoments(m_hull);
+    for (size_t k = 0; k < size_t(m_shifts); ++k) {
+        double *fit = m_fits.data() + 6 * k;
+        // The glyph's centroid goes to the region's centroid; shrinking keeps it there.
+        const double cx = fit[0] * glyph.cx + fit[1] * glyph.cy + fit[4];
+        const double cy = fit[2] * glyph.cx + fit[3] * glyph.cy + fit[5];
+        auto insideShare = [&](double s) {
+            int in = 0, all = 0;
+            for (int i = 0; i < count; i += step) {
+                const double px = m_px[size_t(i)], py = m_py[size_t(i)];
+                const double x = cx + s * (fit[0] * px + fit[1] * py + fit[4] - cx);
+                const double y = cy + s * (fit[2] * px + fit[3] * py + fit[5] - cy);
+                const QPointF q = m_toMask.map(QPointF(x, y));
+                const int ix = int(std::floor(q.x())), iy = int(std::floor(q.y()));
+                in += ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127;
+                ++all;
+            }
+            return double(in) / std::max(all, 1);
+        };
+        if (insideShare(1.0) >= share)
+            continue;
+        double lo = kSmallestInscribedScale, hi = 1.0;
+        if (insideShare(lo) >= share) {
+            for (int refine = 0; refine < 8; ++refine) {
+                const double mid = 0.5 * (lo + hi);
+                (insideShare(mid) >= share ? lo : hi) = mid;
+            }
+        }
+        // p ↦ c + s·(M·p + t − c)
+        for (int e = 0; e < 4; ++e)
+            fit[e] *= lo;
+        fit[4] = cx + lo * (fit[4] - cx);
+        fit[5] = cy + lo * (fit[5] - cy);
+    }
+}
+
+void MeanValueWarpPlan::buildInscribed()
+{
+    // The glyph upright at its own proportions (and made taller, kInscribedAspects: a reader —
+    // and OCR — takes a condensed letter far better than an extended one), moved to each of a
+    // grid of places in R_i and grown by bisection while all but kInscribedOutside of its outline
+    // points stay inside R_i's raster; the largest wins, one shift per aspect.
+    const int count = m_contourPoints;
+    if (count <= 0 || m_regionMask.isNull() || m_fits.size() < 6)
+        return;
+    const int step = std::max(1, count / 300);
+    const int width = m_regionMask.width(), height = m_regionMask.height();
+    const uchar *mask = m_regionMask.constBits();
+    const qsizetype stride = m_regionMask.bytesPerLine();
+    const QTransform fromMask = m_toMask.inverted();
+    const AreaMoments glyph = areaMoments(m_hull);
+    // Turn 0's fit gives the reference size: s = 1 is the moment fit's size.
+    const double *fit0 = m_fits.data();
+    const double unit = std::sqrt(std::abs(fit0[0] * fit0[3] - fit0[1] * fit0[2]));
+    if (!(unit > 0.0) || !std::isfinite(unit))
+        return;
+    std::vector<double> ux, uy; // outline points about the glyph's centroid, at scale 1
+    for (int i = 0; i < count; i += step) {
+        ux.push_back(unit * (m_px[size_t(i)] - glyph.cx));
+        uy.push_back(unit * (m_py[size_t(i)] - glyph.cy));
+    }
+    const int allowed = int(kInscribedOutside * double(ux.size()));
+    for (const double aspect : kInscribedAspects) {
+        auto fits = [&](double cx, double cy, double s) {
+            int outside = 0;
+            for (size_t i = 0; i < ux.size(); ++i) {
+                const QPointF q = m_toMask.map(QPointF(cx + s * ux[i], cy + s * aspect * uy[i]));
+                const int ix = int(std::floor(q.x())), iy = int(std::floor(q.y()));
+                if (!(ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127)
+                    && ++outside > allowed)
+                    return false;
+            }
+            return true;
+        };
+        double best = 0.0, bestX = 0.0, bestY = 0.0;
+        constexpr int kGrid = 12;
+        for (int gy = 0; gy < kGrid; ++gy) {
+            for (int gx = 0; gx < kGrid; ++gx) {
+                const int mx = int((gx + 0.5) * width / kGrid), my = int((gy + 0.5) * height / kGrid);
+                if (mask[my * stride + mx] <= 127)
+                    continue;
+                const QPointF c = fromMask.map(QPointF(mx + 0.5, my + 0.5));
+                double lo = best, hi = 1.5;
+                if (!fits(c.x(), c.y(), std::max(lo, 1e-3)))
+                    continue;
+                for (int refine = 0; refine < 10; ++refine) {
+                    const double mid = 0.5 * (lo + hi);
+                    (fits(c.x(), c.y(), mid) ? lo : hi) = mid;
+                }
+                if (lo > best) {
+                    best = lo;
+                    bestX = c.x();
+                    bestY = c.y();
+                }
+            }
+        }
+        if (!(best > 0.0))
+            continue;
+        const double sx = best * unit, sy = best * unit * aspect;
+        // p ↦ diag(sx, sy)·(p − g) + c
+        m_inscribed.push_back({sx, 0.0, 0.0, sy, bestX - sx * glyph.cx, bestY - sy * glyph.cy});
+    }
+}
+
+stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which) const
+{
+    stages::WarpOutput output;
+    output.regionArea = m_regionArea;
+    output.outline.resize(int(m_contourEnd.size()));
+    const std::array<double, 6> &a = m_inscribed[size_t(which)];
+    int contour = 0;
+    for (int i = 0; i < int(m_px.size()); ++i) {
+        const double px = m_px[size_t(i)], py = m_py[size_t(i)];
+        const QPointF w(a[0] * px + a[1] * py + a[4], a[2] * px + a[3] * py + a[5]);
+        if (i < m_contourPoints) {
+            while (i >= m_contourEnd[size_t(contour)])
+                ++contour;
+            output.outline[contour].append(w);
+        } else {
+            output.sourcePoints.append(QPointF(px, py));
+            output.warpedPoints.append(w);
+        }
+    }
     finish(output);
     return output;
 }

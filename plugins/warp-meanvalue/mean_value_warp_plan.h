@@ -9,6 +9,7 @@
 #include <QTransform>
 #include <QVector>
 
+#include <array>
 #include <vector>
 
 namespace callipack::warp {
@@ -33,6 +34,11 @@ struct PlanOptions {
     double fill = 1.0;
     /// Fitted only: the turns tried, up to this many radians either way in steps of 2π/n.
     double maxTurn = 3.14159265358979323846 / 4.0;
+    /// Fitted only: the moment fit the outline is blended towards is shrunk (about the region's
+    /// centroid) until at least this share of the glyph's outline lies inside R_i, so that the
+    /// glyph keeps its own shape instead of being flattened against R_i's boundary where it
+    /// sticks out. 0 keeps the moment fit's size.
+    double inscribe = 0.0;
 };
 
 /// The warps of one glyph into one region (Xu & Kaplan 2007, §3.3), one per cyclic shift.
@@ -63,8 +69,17 @@ public:
     /// fewer than 3 samples.
     MeanValueWarpPlan(const stages::WarpInput &input, const PlanOptions &options);
 
-    /// n, the number of samples.
-    int shiftCount() const override { return m_shifts; }
+    /// n, the number of samples (the paper's cyclic shifts); with the fitted correspondence the
+    /// turns, and one more when the glyph can be inscribed in R_i (inscribedShift()).
+    int shiftCount() const override { return m_shifts + int(m_inscribed.size()); }
+    /// Fitted only: the shifts that draw the glyph unwarped — upright, scaled (and made up to
+    /// kInscribedTallest times taller) and moved as far as it stays inside R_i — follow the
+    /// turns: this is the first of them, or −1. Such a warp cannot tear the letter (a stroke
+    /// crossing a notch of R_i is only trimmed), so matching falls back to it when every warp
+    /// would.
+    int inscribedShift() const { return m_inscribed.empty() ? -1 : m_shifts; }
+    /// The number of inscribed shifts.
+    int inscribedCount() const { return int(m_inscribed.size()); }
     /// The warp for shift k. Thread-safe (reads the plan only). Throws StageError for k out of
     /// range.
     stages::WarpOutput warp(int shift) const override;
@@ -148,6 +163,12 @@ private:
     /// Moves the warped outline and match points towards `fit` (one shift's moment fit:
     /// m00 m01 m10 m11 tx ty, p ↦ M·p + t) as far as each stays inside R_i.
     void blendTowardsFit(stages::WarpOutput &output, const double *fit) const;
+    /// Shrinks every shift's fit until `share` of the outline points it maps lie inside R_i.
+    void inscribeFits(double share);
+    /// Finds the largest upright copy of the glyph inside R_i (inscribedShift()).
+    void buildInscribed();
+    stages::WarpOutput warpInscribed(int which) const;
+    std::vector<std::array<double, 6>> m_inscribed; ///< per inscribed shift: m00 m01 m10 m11 tx ty
 
     // The points to warp, and what is known about them independently of the shift.
     std::vector<double> m_px, m_py;

@@ -72,6 +72,14 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"fill\" must be a number in [0, 1], "
                                "not \"%1\"").arg(value.toString()));
     }
+    if (parameters.contains(QStringLiteral("inscribe"))) {
+        const QVariant value = parameters.value(QStringLiteral("inscribe"));
+        options.inscribe = value.toDouble(&ok);
+        if (!ok || !std::isfinite(options.inscribe) || options.inscribe < 0.0 || options.inscribe > 1.0)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"inscribe\" must be a number in [0, 1], "
+                               "not \"%1\"").arg(value.toString()));
+    }
     return std::make_unique<MeanValueWarpPlan>(input, options);
 }
 

@@ -95,6 +95,11 @@ private Q_SLOTS:
     void wholeFrameContainerPacks();
     void packAndRenderAgree();
     void packMatchesGoldenSvg();
+    void thinLeggedShapeKeepsEveryGlyphWhole();
+    void pinchedRegionKeepsTheGlyphWhole();
+    void reportReadsEveryGlyph();
+    void judgeOption_data();
+    void judgeOption();
     void packFormats_data();
     void packFormats();
     void packBadInput_data();
@@ -403,6 +408,172 @@ void tst_Cli::wholeFrameContainerPacks()
                        QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), svg});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     QCOMPARE(readFile(svg).count("class=\"glyph\""), 2);
+}
+
+namespace {
+
+/// A 640 × 480 animal in black on white: a body, a head, four legs 16 px wide and a tail.
+QString leggedAnimal(const QTemporaryDir &dir)
+{
+    QImage img(640, 480, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::black);
+    p.drawRect(QRect(120, 100, 380, 150));
+    p.drawRect(QRect(470, 40, 110, 100));
+    for (const int x : {140, 190, 420, 470})
+        p.drawRect(QRect(x, 240, 16, 200));
+    p.drawRect(QRect(40, 120, 90, 8));
+    p.end();
+    const QString path = dir.filePath(QStringLiteral("animal.png"));
+    img.save(path);
+    return path;
+}
+
+/// Two discs joined by a neck 16 px wide.
+QString dumbbell(const QTemporaryDir &dir)
+{
+    QImage img(400, 200, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::black);
+    p.drawEllipse(QPointF(100, 100), 80, 80);
+    p.drawEllipse(QPointF(300, 100), 80, 80);
+    p.drawRect(QRectF(100, 92, 200, 16));
+    p.end();
+    const QString path = dir.filePath(QStringLiteral("dumbbell.png"));
+    img.save(path);
+    return path;
+}
+
+QJsonObject packReport(const QStringList &args, QString *error)
+{
+    QTemporaryDir dir;
+    const QString report = dir.filePath(QStringLiteral("r.json"));
+    const Run r = cli(QStringList{QStringLiteral("pack")} + args
+                      + QStringList{QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg")), QStringLiteral("--report"), report});
+    if (r.exitCode != 0) {
+        *error = QString::fromUtf8(r.err);
+        return {};
+    }
+    return QJsonDocument::fromJson(readFile(report)).object();
+}
+
+} // namespace
+
+void tst_Cli::thinLeggedShapeKeepsEveryGlyphWhole()
+{
+    // Issue 13: legs and a tail far thinner than a letter. They are drawn from the container
+    // (class "excluded") and every glyph keeps the pieces and holes of its letter.
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("animal.svg"));
+    const QString report = dir.filePath(QStringLiteral("r.json"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), leggedAnimal(dir), QStringLiteral("--text"),
+                       QStringLiteral("horses"), QStringLiteral("--out"), svg, QStringLiteral("--report"), report});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("thin part"), r.err.constData());
+    QVERIFY(readFile(svg).contains("class=\"excluded\""));
+    const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+    const QJsonArray glyphs = rep.value(QStringLiteral("glyphs")).toArray();
+    QCOMPARE(glyphs.size(), 6);
+    for (const QJsonValue &g : glyphs) {
+        const QJsonObject o = g.toObject();
+        QVERIFY2(o.value(QStringLiteral("whole")).toBool(),
+                 qPrintable(QStringLiteral("%1: %2 pieces, %3 holes; the letter has %4 and %5")
+                                .arg(o.value(QStringLiteral("glyph")).toString())
+                                .arg(o.value(QStringLiteral("pieces")).toInt())
+                                .arg(o.value(QStringLiteral("holes")).toInt())
+                                .arg(o.value(QStringLiteral("letterPieces")).toInt())
+                                .arg(o.value(QStringLiteral("letterHoles")).toInt())));
+    }
+    QCOMPARE(rep.value(QStringLiteral("legibility")).toObject().value(QStringLiteral("torn")).toInt(), 0);
+}
+
+void tst_Cli::pinchedRegionKeepsTheGlyphWhole()
+{
+    // One "o" for a dumbbell, its neck left in (thin parts off): every warp across the neck is
+    // cut in two there, so the glyph drawn is the inscribed copy in one disc — one piece, one
+    // hole — never a torn one.
+    QTemporaryDir dir;
+    QString error;
+    const QJsonObject rep = packReport({QStringLiteral("--container"), dumbbell(dir), QStringLiteral("--text"), QStringLiteral("o"),
+                                        QStringLiteral("--param"), QStringLiteral("subdivide.thinParts=0")},
+                                       &error);
+    QVERIFY2(!rep.isEmpty(), qPrintable(error));
+    const QJsonObject o = rep.value(QStringLiteral("glyphs")).toArray().first().toObject();
+    QCOMPARE(o.value(QStringLiteral("pieces")).toInt(), 1);
+    QCOMPARE(o.value(QStringLiteral("holes")).toInt(), 1);
+    QVERIFY(o.value(QStringLiteral("whole")).toBool());
+}
+
+void tst_Cli::reportReadsEveryGlyph()
+{
+    // With the bundled judge loaded, the report says what it reads each glyph as.
+    QTemporaryDir dir;
+    QString error;
+    const QJsonObject rep = packReport({QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("Ox")}, &error);
+    QVERIFY2(!rep.isEmpty(), qPrintable(error));
+    for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray()) {
+        const QJsonObject o = g.toObject();
+        QVERIFY(QStringList({QStringLiteral("right"), QStringLiteral("wrong")}).contains(o.value(QStringLiteral("reading")).toString()));
+        QVERIFY(o.contains(QStringLiteral("read")));
+        const double confidence = o.value(QStringLiteral("confidence")).toDouble(-1);
+        QVERIFY(confidence >= 0 && confidence <= 1);
+    }
+    const QJsonObject summary = rep.value(QStringLiteral("legibility")).toObject();
+    QCOMPARE(summary.value(QStringLiteral("judge")).toString(), QStringLiteral("judge-tesseract"));
+    QCOMPARE(summary.value(QStringLiteral("judged")).toInt(), 2);
+}
+
+void tst_Cli::judgeOption_data()
+{
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("judge"); // the report's summary, or the error
+    QTest::newRow("none") << QStringList{QStringLiteral("--judge"), QStringLiteral("none")} << 0 << QStringLiteral("none");
+    QTest::newRow("re-ranking") << QStringList{QStringLiteral("--param"), QStringLiteral("judge.rerank=3")} << 0 << QStringLiteral("judge-tesseract");
+    QTest::newRow("missing") << QStringList{QStringLiteral("--judge"), QStringLiteral("judge-nothing")} << 2 << QStringLiteral("no Judge plugin 'judge-nothing' is loaded");
+    QTest::newRow("not a judge") << QStringList{QStringLiteral("--judge"), QStringLiteral("style-solid")} << 2 << QStringLiteral("'style-solid' is a RenderStyle plugin");
+    QTest::newRow("bad language") << QStringList{QStringLiteral("--param"), QStringLiteral("judge.language=../x")} << 0
+                                  << QStringLiteral("judge-tesseract");
+    QTest::newRow("bad language, re-ranking") << QStringList{QStringLiteral("--param"), QStringLiteral("judge.language=xyz"), QStringLiteral("--param"), QStringLiteral("judge.rerank=2")} << 0
+                                              << QStringLiteral("judge-tesseract");
+}
+
+void tst_Cli::judgeOption()
+{
+    QFETCH(QStringList, extra);
+    QFETCH(int, exitCode);
+    QFETCH(QString, judge);
+    QTemporaryDir dir;
+    const QString report = dir.filePath(QStringLiteral("r.json"));
+    const Run r = cli(QStringList{QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"),
+                                  QStringLiteral("ab"), QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg")),
+                                  QStringLiteral("--report"), report}
+                      + extra);
+    QCOMPARE(r.exitCode, exitCode);
+    if (exitCode != 0) {
+        QVERIFY2(r.err.contains(judge.toUtf8()), r.err.constData());
+        QVERIFY(!QFile::exists(report));
+        return;
+    }
+    const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+    QVERIFY2(rep.value(QStringLiteral("legibility")).toObject().value(QStringLiteral("judge")).toString().startsWith(judge),
+             qPrintable(rep.value(QStringLiteral("legibility")).toObject().value(QStringLiteral("judge")).toString()));
+    // A judge that cannot be opened is not used, and a note says why (stderr and the report);
+    // the packing is done without it.
+    if (extra.join(QLatin1Char(' ')).contains(QStringLiteral("language="))) {
+        QVERIFY2(r.err.contains("callipack-cli: note: the legibility judge is not used: judge-tesseract: "), r.err.constData());
+        QVERIFY(!rep.value(QStringLiteral("legibility")).toObject().value(QStringLiteral("judgeError")).toString().isEmpty());
+        for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray())
+            QVERIFY(!g.toObject().contains(QStringLiteral("reading")));
+    } else if (judge == QLatin1String("none")) {
+        for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray())
+            QVERIFY(!g.toObject().contains(QStringLiteral("reading")));
+    }
 }
 
 void tst_Cli::packAndRenderAgree()

@@ -46,6 +46,7 @@
 #include <QMenu>
 #include <QSettings>
 #include <QDragEnterEvent>
+#include <QStatusBar>
 #include <QTest>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -1365,20 +1366,26 @@ void TestMainWindow::lassosAndGuideCurvesAreOneEntryEach()
     const callipack::model::ProjectData start = t.project().data();
     CanvasView *view = t.window.canvas();
     const QPointF centre = t.window.scene()->drawingRect().center();
+    // The sample's automatic placement left the trunk out: one automatic exclusion curve.
+    const qsizetype before = t.project().constraints().size();
+    QCOMPARE(before, 1);
+    QVERIFY(t.project().constraints()[0].automatic);
+    QCOMPARE(t.window.scene()->constraintItems().size(), before);
 
     // A forced cluster and an exclusion: one history entry each, drawn on the canvas.
     t.window.findChild<QAction *>(QStringLiteral("clusterLassoAction"))->trigger();
     drawScene(view, loop(centre, 40));
     QCOMPARE(t.stack().count(), 1);
     QCOMPARE(t.stack().text(0), QStringLiteral("Add forced cluster"));
-    QCOMPARE(t.project().constraints().size(), 1);
-    QCOMPARE(t.project().constraints()[0].kind, callipack::model::ConstraintCurve::Kind::ForcedCluster);
-    QVERIFY(t.project().constraints()[0].polygon.boundingRect().width() > 70);
+    QCOMPARE(t.project().constraints().size(), before + 1);
+    QCOMPARE(t.project().constraints()[before].kind, callipack::model::ConstraintCurve::Kind::ForcedCluster);
+    QVERIFY(!t.project().constraints()[before].automatic);
+    QVERIFY(t.project().constraints()[before].polygon.boundingRect().width() > 70);
     t.window.findChild<QAction *>(QStringLiteral("exclusionLassoAction"))->trigger();
     drawScene(view, loop(centre + QPointF(0, 120), 25));
     QCOMPARE(t.stack().count(), 2);
-    QCOMPARE(t.project().constraints()[1].kind, callipack::model::ConstraintCurve::Kind::Exclusion);
-    QCOMPARE(t.window.scene()->constraintItems().size(), 2);
+    QCOMPARE(t.project().constraints()[before + 1].kind, callipack::model::ConstraintCurve::Kind::Exclusion);
+    QCOMPARE(t.window.scene()->constraintItems().size(), before + 2);
     // A click encloses nothing: no entry.
     drawScene(view, {centre, centre});
     QCOMPARE(t.stack().count(), 2);
@@ -1387,16 +1394,20 @@ void TestMainWindow::lassosAndGuideCurvesAreOneEntryEach()
     const callipack::model::Subregion region = t.project().subregions().first();
     const QRectF box = region.path.boundingRect();
     QPointF a, b;
-    for (int i = 0; i < 50 && a.isNull(); ++i) {
+    // Well inside the subregion (not at its edge, where the view's pixel grid may miss it): the
+    // middle of its inside points along the box's middle line.
+    QVector<QPointF> inside;
+    for (int i = 0; i < 50; ++i) {
         const QPointF p = box.topLeft() + QPointF(box.width() * (i + 0.5) / 50, box.height() / 2);
         if (region.path.contains(p))
-            a = p;
+            inside.append(p);
     }
-    QVERIFY(!a.isNull());
+    QVERIFY(!inside.isEmpty());
+    a = inside[inside.size() / 2];
     b = a + QPointF(box.width() / 3, box.height() / 6);
     t.window.findChild<QAction *>(QStringLiteral("guideCurveAction"))->trigger();
     drawScene(view, {a, (a + b) / 2, b});
-    QCOMPARE(t.stack().count(), 3);
+    QVERIFY2(t.stack().count() == 3, qPrintable(t.window.statusBar()->currentMessage() + QStringLiteral(" at %1,%2").arg(a.x()).arg(a.y())));
     QVERIFY(t.stack().text(2).startsWith(QStringLiteral("Add guide curve to")));
     QCOMPARE(t.project().letters()[region.letter].style.guideCurves.size(), 1);
     QCOMPARE(t.window.scene()->guideItems().size(), 1);
@@ -1429,7 +1440,7 @@ void TestMainWindow::lassosAndGuideCurvesAreOneEntryEach()
     while (t.stack().canUndo())
         t.stack().undo();
     QVERIFY(t.project().data() == start);
-    QVERIFY(t.window.scene()->constraintItems().isEmpty());
+    QCOMPARE(t.window.scene()->constraintItems().size(), before);
     QVERIFY(t.window.scene()->guideItems().isEmpty());
 }
 

@@ -163,7 +163,19 @@ void TestStageRuns::newWordToGlyphs()
     QCOMPARE(w.stack().count(), 1);
 
     QVERIFY(w.runAction("autoPlaceAction").value_or(false));
-    QCOMPARE(w.stack().text(1), QStringLiteral("Auto place 5 letters"));
+    // The elephant's tail is too thin for a letter: Auto Place leaves it out as an automatic
+    // exclusion curve, and the history entry says so; undo takes the curve away again.
+    // The sample already has the automatic curve of its own placement ("elephant"); placing
+    // "mouse" replaces it with the new placement's, and undo brings the old one back.
+    QCOMPARE(w.stack().text(1), QStringLiteral("Auto place 5 letters, 1 thin part drawn from the container"));
+    QCOMPARE(w.project().constraints().size(), 1);
+    QVERIFY(w.project().constraints().first().automatic);
+    QCOMPARE(w.project().constraints().first().kind, callipack::model::ConstraintCurve::Kind::Exclusion);
+    const auto placed = w.project().constraints();
+    w.stack().undo();
+    QCOMPARE(w.project().constraints().size(), 1);
+    w.stack().redo();
+    QCOMPARE(w.project().constraints(), placed);
     QVERIFY(w.runAction("subdivideRunAction").value_or(false));
     QCOMPARE(w.project().subregions().size(), 5);
     QVERIFY(w.runAction("warpMatchAction").value_or(false));

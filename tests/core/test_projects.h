@@ -48,7 +48,8 @@ inline model::ProjectData richProject()
                                      {QStringLiteral("closed"), true}};
     d.letters[2].style.guideCurves = {QPolygonF({{1, 2}, {3, 4}, {5, 7}})};
     d.constraints = {ConstraintCurve{ConstraintCurve::Kind::ForcedCluster, QPolygonF({{10, 10}, {20, 10}, {15, 20}})},
-                     ConstraintCurve{ConstraintCurve::Kind::Exclusion, QPolygonF({{40, 10}, {50, 10}, {45, 20}, {41, 19}})}};
+                     ConstraintCurve{ConstraintCurve::Kind::Exclusion, QPolygonF({{40, 10}, {50, 10}, {45, 20}, {41, 19}})},
+                     ConstraintCurve{ConstraintCurve::Kind::Exclusion, QPolygonF({{2, 40}, {8, 40}, {5, 47}}), true}};
     QPainterPath region;
     region.moveTo(5, 5);
     region.cubicTo(10, 2, 20, 2, 25, 5);
@@ -68,7 +69,7 @@ inline model::ProjectData richProject()
     outline.setFillRule(Qt::OddEvenFill);
     g.outline = outline;
     g.handEdited = true;
-    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}}};
+    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}, true}};
     d.glyphs = {g};
     d.typefaces = {QStringLiteral("DejaVu Serif"), QStringLiteral("URW Bookman")};
     d.tryUpperCase = false;

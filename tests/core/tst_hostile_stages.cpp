@@ -23,7 +23,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-enum class Misbehaviour { Throw, ThrowInt, NaN, Huge, TooMany, Folded };
+enum class Misbehaviour { Throw, ThrowInt, NaN, Huge, TooMany, Folded, BadCurve };
 
 // A warper whose plans misbehave as told (Folded: a fine warp, to check the rest works).
 class FakeWarpPlan : public stages::WarpPlan
@@ -100,8 +100,8 @@ class FakeSubdivider : public stages::Subdivider
 {
 public:
     explicit FakeSubdivider(Misbehaviour m) : m_m(m) {}
-    QVector<model::Seed> placeLetters(const stages::PlacementInput &in, const QVariantMap &,
-                                      stages::Progress &) const override
+    stages::PlacementResult placeLetters(const stages::PlacementInput &in, const QVariantMap &,
+                                         stages::Progress &) const override
     {
         QVector<model::Seed> seeds(in.letterShapes.size());
         if (m_m == Misbehaviour::TooMany)
@@ -112,7 +112,10 @@ public:
             seeds[0].scale = 1e12;
         if (m_m == Misbehaviour::Throw)
             throw std::runtime_error("placement exploded");
-        return seeds;
+        stages::PlacementResult result{seeds, {}, {}};
+        if (m_m == Misbehaviour::BadCurve) // a usable seed list with an unusable exclusion
+            result.exclusions.append(QPolygonF({QPointF(0, 0), QPointF(kNaN, 5), QPointF(5, 5)}));
+        return result;
     }
     stages::SubdivisionResult subdivide(const stages::SubdivisionInput &in, const QVariantMap &,
                                         stages::Progress &) const override
@@ -211,6 +214,7 @@ void TestHostileStages::garbageFromTheSubdividerIsAnError_data()
         QTest::addRow("placement: %s", name) << int(m) << true;
         QTest::addRow("subdivision: %s", name) << int(m) << false;
     }
+    QTest::addRow("placement: a NaN exclusion curve") << int(Misbehaviour::BadCurve) << true;
 }
 
 void TestHostileStages::garbageFromTheSubdividerIsAnError()
@@ -241,6 +245,7 @@ void TestHostileStages::garbageFromTheSubdividerIsAnError()
         QVERIFY(std::isfinite(l.seed.position.x()) && l.seed.scale < 1000);
     for (const model::Subregion &r : data.subregions)
         QVERIFY(geometry::isFinitePath(r.path));
+    QCOMPARE(data.constraints, before.constraints);
 }
 
 void TestHostileStages::aWellBehavedFakeStillWorks()

@@ -108,15 +108,19 @@ void TestPluginRegistry::stageNames()
 {
     using namespace callipack::plugins;
     const Stage all[] = {Stage::Segmenter, Stage::Subdivider, Stage::Warper, Stage::Matcher,
-                         Stage::RenderStyle};
-    const char *names[] = {"segment", "subdivide", "warp", "match", "style"};
-    const char *interfaces[] = {"Segmenter", "Subdivider", "Warper", "Matcher", "RenderStyle"};
-    for (int i = 0; i < 5; ++i) {
+                         Stage::RenderStyle, Stage::Judge};
+    const char *names[] = {"segment", "subdivide", "warp", "match", "style", "judge"};
+    const char *interfaces[] = {"Segmenter", "Subdivider", "Warper", "Matcher", "RenderStyle", "Judge"};
+    // Subdivider 2.0: placeLetters() answers a PlacementResult (automatic exclusions); Warper
+    // 2.0: warpForScoring().
+    const char *versions[] = {"1.0", "2.0", "2.0", "1.0", "1.0", "1.0"};
+    for (int i = 0; i < 6; ++i) {
         QCOMPARE(stageName(all[i]), QString::fromLatin1(names[i]));
         QCOMPARE(stageFromName(QString::fromLatin1(names[i])), std::optional<Stage>(all[i]));
         QCOMPARE(stageInterfaceName(all[i]), QString::fromLatin1(interfaces[i]));
-        QCOMPARE(stageIid(all[i]), QStringLiteral("org.callipack.%1/1.0").arg(QLatin1String(interfaces[i])));
+        QCOMPARE(stageIid(all[i]), QStringLiteral("org.callipack.%1/%2").arg(QLatin1String(interfaces[i]), QLatin1String(versions[i])));
     }
+    QCOMPARE(stageIid(Stage::Judge), QStringLiteral(CALLIPACK_JUDGE_IID));
     QCOMPARE(stageIid(Stage::RenderStyle), QStringLiteral(CALLIPACK_RENDERSTYLE_IID));
     QVERIFY(!stageFromName(QStringLiteral("Style")));
     QVERIFY(!stageFromName(QString()));
@@ -174,8 +178,8 @@ void TestPluginRegistry::refusesBrokenFixtures_data()
     QTest::newRow("foreign IID")
         << "fixture-wrong-iid" << "fixture-wrong-iid"
         << "unknown interface \"org.example.Foo/1.0\"; a Callipack plugin declares one of "
-           "org.callipack.Segmenter/1.0, org.callipack.Subdivider/1.0, org.callipack.Warper/1.0, "
-           "org.callipack.Matcher/1.0, org.callipack.RenderStyle/1.0";
+           "org.callipack.Segmenter/1.0, org.callipack.Subdivider/2.0, org.callipack.Warper/2.0, "
+           "org.callipack.Matcher/1.0, org.callipack.RenderStyle/1.0, org.callipack.Judge/1.0";
     QTest::newRow("stage does not match IID")
         << "fixture-stage-mismatch" << "fixture-stage-mismatch"
         << "metadata: \"stage\" \"style\" does not match the interface "
@@ -432,13 +436,17 @@ void TestPluginRegistry::stageForIid_data()
     QTest::addColumn<int>("stage"); // -1: refused
     QTest::addColumn<QString>("errorStart");
     QTest::newRow("segmenter") << "org.callipack.Segmenter/1.0" << int(Stage::Segmenter) << "";
-    QTest::newRow("subdivider") << "org.callipack.Subdivider/1.0" << int(Stage::Subdivider) << "";
-    QTest::newRow("warper") << "org.callipack.Warper/1.0" << int(Stage::Warper) << "";
+    QTest::newRow("subdivider") << "org.callipack.Subdivider/2.0" << int(Stage::Subdivider) << "";
+    QTest::newRow("warper") << "org.callipack.Warper/2.0" << int(Stage::Warper) << "";
+    QTest::newRow("judge") << "org.callipack.Judge/1.0" << int(Stage::Judge) << "";
+    QTest::newRow("subdivider 1.0 (before automatic exclusions)")
+        << "org.callipack.Subdivider/1.0" << -1
+        << "built for org.callipack.Subdivider/1.0; this Callipack provides org.callipack.Subdivider/2.0 (the plugin is older";
     QTest::newRow("matcher") << "org.callipack.Matcher/1.0" << int(Stage::Matcher) << "";
     QTest::newRow("style") << "org.callipack.RenderStyle/1.0" << int(Stage::RenderStyle) << "";
-    QTest::newRow("newer minor") << "org.callipack.Warper/1.1" << -1
-                                 << "built for org.callipack.Warper/1.1; this Callipack provides "
-                                    "org.callipack.Warper/1.0 (the plugin is newer";
+    QTest::newRow("newer minor") << "org.callipack.Warper/2.1" << -1
+                                 << "built for org.callipack.Warper/2.1; this Callipack provides "
+                                    "org.callipack.Warper/2.0 (the plugin is newer";
     QTest::newRow("older") << "org.callipack.Matcher/0.1" << -1
                            << "built for org.callipack.Matcher/0.1; this Callipack provides "
                               "org.callipack.Matcher/1.0 (the plugin is older";
@@ -493,7 +501,7 @@ void TestPluginRegistry::readsMetaData_data()
         "metadata: \"stage\" is missing");
     row("stage unknown", R"({"id": "a", "name": "A", "version": "1", "stage": "render"})",
         "metadata: unknown \"stage\" \"render\"; expected one of segment, subdivide, warp, match, "
-        "style");
+        "style, judge");
     row("licence not a string",
         R"({"id": "a", "name": "A", "version": "1", "stage": "warp", "licence": ["MIT"]})",
         "metadata: \"licence\" must be a string");

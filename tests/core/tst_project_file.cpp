@@ -82,6 +82,7 @@ private Q_SLOTS:
     void roundTripKeepsEveryField();
     void emptyProjectRoundTrips();
     void bundledSampleRoundTrips();
+    void versionOneFileOpensUnchanged();
     void rejectsMalformedDocuments_data();
     void rejectsMalformedDocuments();
     void rejectsMalformedFields_data();
@@ -158,6 +159,36 @@ void tst_ProjectFile::bundledSampleRoundTrips()
         qWarning("round trip written to %s", qPrintable(out.fileName()));
     }
     QCOMPARE(again, bytes);
+}
+
+void tst_ProjectFile::versionOneFileOpensUnchanged()
+{
+    // A file of format version 1, written by Callipack before issue 13 (`callipack-cli pack
+    // --project` of "ab" in an ellipse): it opens as it was — no automatic curves, no candidate
+    // marked torn — and is saved as version 2, which opens to the same project.
+    QFile file(QStringLiteral(CALLIPACK_TEST_DATA "/projects/version1.callipack"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = file.readAll();
+    QVERIFY(bytes.contains("\"version\": 1"));
+    QString error;
+    const std::optional<ProjectData> old = io::parseProject(bytes, &error);
+    QVERIFY2(old, qPrintable(error));
+    QCOMPARE(old->text(), QStringLiteral("ab"));
+    QCOMPARE(old->subregions.size(), 2);
+    QCOMPARE(old->glyphs.size(), 2);
+    for (const ConstraintCurve &c : old->constraints)
+        QVERIFY(!c.automatic);
+    for (const WarpedGlyph &g : old->glyphs) {
+        QVERIFY(!g.chosen.torn);
+        QVERIFY(!g.candidates.isEmpty());
+        for (const GlyphCandidate &c : g.candidates)
+            QVERIFY(!c.torn);
+    }
+    const QByteArray saved = io::serializeProject(*old);
+    QVERIFY(saved.contains("\"version\": 2"));
+    const std::optional<ProjectData> again = io::parseProject(saved, &error);
+    QVERIFY2(again, qPrintable(error));
+    QVERIFY(*again == *old);
 }
 
 void tst_ProjectFile::rejectsMalformedDocuments_data()
@@ -241,6 +272,9 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("stage plugin id") << setAt({S("stageParameters"), S("Bad Id")}, QJsonObject()) << S("stageParameters.Bad Id: \"Bad Id\" is not a plugin id");
     QTest::newRow("constraint two points") << setAt({S("constraints"), S("0"), S("points")}, QJsonArray{1, 2, 3, 4}) << S("constraints[0].points: needs at least 3 points, found 2");
     QTest::newRow("top-level unknown") << setAt({S("extra")}, true) << S("extra: unknown field");
+    QTest::newRow("automatic not a boolean") << setAt({S("constraints"), S("2"), S("automatic")}, S("yes")) << S("constraints[2].automatic: expected true or false, found a string");
+    QTest::newRow("torn not a boolean") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("torn")}, 1) << S("glyphs[0].candidates[1].torn: expected true or false, found a number");
+    QTest::newRow("version 3") << setAt({S("version")}, 3) << S("version: the file has format version 3, written by a newer Callipack; this one reads up to version 2");
 }
 
 void tst_ProjectFile::rejectsMalformedFields()

@@ -283,7 +283,7 @@ elseif(CHECK STREQUAL "deb")
   list(TRANSFORM depends STRIP)
   foreach(package libqt6widgets6 libqt6gui6 libqt6core6 libfreetype6 libfontconfig1 libc6
                   fontconfig fonts-urw-base35 ttf-bitstream-vera fonts-dejavu-core
-                  qt6-qpa-plugins libqt6svg6)
+                  qt6-qpa-plugins libqt6svg6 libtesseract5 tesseract-ocr-eng)
     if(NOT package IN_LIST depends)
       message(FATAL_ERROR "${deb}: Depends lacks ${package}: ${field_Depends}")
     endif()

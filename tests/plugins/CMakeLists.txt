@@ -78,3 +78,9 @@ target_include_directories(tst_style_streamlines PRIVATE ${PROJECT_SOURCE_DIR}/p
 target_compile_definitions(tst_style_streamlines PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}"
   CALLIPACK_STYLE_STREAMLINES_JSON="${PROJECT_SOURCE_DIR}/plugins/style-streamlines/style_streamlines.json")
+
+# judge-tesseract: the built module through the registry, reading FreeType glyphs (issue 13).
+callipack_add_test(tst_judge_tesseract SOURCES tst_judge_tesseract.cpp)
+add_dependencies(tst_judge_tesseract judge-tesseract)
+target_compile_definitions(tst_judge_tesseract PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")

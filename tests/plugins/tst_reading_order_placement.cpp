@@ -12,6 +12,7 @@
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/container_image.h>
 #include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/subdivision_run.h>
 #include <callipack/stages/subdivider.h>
 
 #include <QDir>
@@ -248,6 +249,12 @@ private slots:
     void lineBreaksReadRowsLikeText();
     void spreadsOverSeparateParts();
     void avoidsExclusions();
+    void thinPartsAreDrawnFromTheContainer();
+    void thinPartsOfARealSilhouette();
+    void noThinPartsInARoundShape();
+    void thinPartsOffPacksEveryPart();
+    void allThinShapeKeepsItsParts();
+    void earlierAutomaticExclusionsAreReplaced();
     void isDeterministic();
     void refusesImpossibleInput_data();
     void refusesImpossibleInput();
@@ -260,6 +267,9 @@ private:
     QVector<Seed> place(const QImage &container, const QVector<QPainterPath> &letters,
                         const QVector<ConstraintCurve> &constraints = {},
                         const QVariantMap &parameters = {}) const;
+    /// The placement with the plugin's defaults (thin parts left out).
+    callipack::stages::PlacementResult placeWhole(const QImage &container, const QVector<QPainterPath> &letters,
+                                                  const QVariantMap &parameters = {}) const;
     std::vector<int> grow(const QImage &container, const QVector<Seed> &seeds,
                           const QVector<QPainterPath> &letters, int iterations,
                           QVector<Seed> *relaxed = nullptr) const;
@@ -309,8 +319,13 @@ QVector<Seed> TestReadingOrderPlacement::place(const QImage &container,
                                                const QVariantMap &parameters) const
 {
     // As the application does: the schema's defaults overridden by the given values.
+    // The placement itself is tested on the whole shape: thin parts are left in unless a test
+    // asks for them (thinPartsAreDrawnFromTheContainer and after).
+    QVariantMap given = parameters;
+    if (!given.contains(QStringLiteral("thinParts")))
+        given.insert(QStringLiteral("thinParts"), 0.0);
     QString error;
-    const auto resolved = m_registry.info(kPluginId)->parameters.resolve(parameters, &error);
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve(given, &error);
     if (!resolved)
         qFatal("parameters refused: %s", qPrintable(error));
     PlacementInput input;
@@ -318,7 +333,7 @@ QVector<Seed> TestReadingOrderPlacement::place(const QImage &container,
     input.letterShapes = letters;
     input.constraints = constraints;
     callipack::stages::SimpleProgress progress;
-    return m_subdivider->placeLetters(input, *resolved, progress);
+    return m_subdivider->placeLetters(input, *resolved, progress).seeds;
 }
 
 std::vector<int> TestReadingOrderPlacement::grow(const QImage &container,
@@ -600,6 +615,161 @@ void TestReadingOrderPlacement::avoidsExclusions()
     checkSeeds(container, seeds, letters);
     for (const Seed &s : seeds)
         QVERIFY(!exclusion.polygon.boundingRect().adjusted(-5, 0, 5, 0).contains(s.position));
+}
+
+callipack::stages::PlacementResult TestReadingOrderPlacement::placeWhole(const QImage &container,
+                                                                        const QVector<QPainterPath> &letters,
+                                                                        const QVariantMap &parameters) const
+{
+    QString error;
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve(parameters, &error);
+    if (!resolved)
+        qFatal("parameters refused: %s", qPrintable(error));
+    PlacementInput input;
+    input.container = container;
+    input.letterShapes = letters;
+    callipack::stages::SimpleProgress progress;
+    return m_subdivider->placeLetters(input, *resolved, progress);
+}
+
+namespace {
+
+/// A 640 × 480 animal: a body, a head on a short neck, four legs 16 px wide and a tail 8 px wide.
+QImage leggedAnimal()
+{
+    return drawnContainer(QSize(640, 480), [](QPainter &p) {
+        p.drawRect(QRect(120, 100, 380, 150));  // body
+        p.drawRect(QRect(470, 40, 110, 100));   // head
+        for (const int x : {140, 190, 420, 470})
+            p.drawRect(QRect(x, 240, 16, 200)); // legs
+        p.drawRect(QRect(40, 120, 90, 8));      // tail
+    });
+}
+
+/// Pixels of `container`'s inside covered by the automatic exclusion curves.
+int excludedInside(const QImage &container, const QVector<QPolygonF> &curves, const QRect &area)
+{
+    QImage covered(container.size(), QImage::Format_Grayscale8);
+    covered.fill(0);
+    QPainter p(&covered);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::white);
+    for (const QPolygonF &c : curves)
+        p.drawPolygon(c);
+    p.end();
+    int count = 0;
+    for (int y = area.top(); y <= area.bottom(); ++y)
+        for (int x = area.left(); x <= area.right(); ++x)
+            count += qGray(container.pixel(x, y)) < 128 && qGray(covered.pixel(x, y)) > 127;
+    return count;
+}
+
+} // namespace
+
+void TestReadingOrderPlacement::thinPartsAreDrawnFromTheContainer()
+{
+    // Legs and a tail far narrower than a letter (issue 13, item 2 b): each becomes an exclusion
+    // curve, no letter is placed in them, and the body and head — wide enough — are packed.
+    const QImage container = leggedAnimal();
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("horse"));
+    const callipack::stages::PlacementResult result = placeWhole(container, letters);
+    QCOMPARE(result.seeds.size(), letters.size());
+    QCOMPARE(result.exclusions.size(), 5);
+    QVERIFY(!result.notes.isEmpty());
+    for (const int x : {140, 190, 420, 470}) {
+        const QRect leg(x, 260, 16, 180); // below the body, where the leg is only a leg
+        QCOMPARE(excludedInside(container, result.exclusions, leg), leg.width() * leg.height());
+    }
+    const QRect tail(40, 120, 70, 8);
+    QCOMPARE(excludedInside(container, result.exclusions, tail), tail.width() * tail.height());
+    QCOMPARE(excludedInside(container, result.exclusions, QRect(130, 110, 360, 120)), 0); // body
+    QCOMPARE(excludedInside(container, result.exclusions, QRect(480, 50, 90, 80)), 0);    // head
+    for (const Seed &s : result.seeds)
+        QVERIFY2(s.position.y() < 250 && s.position.x() > 120,
+                 qPrintable(QStringLiteral("a letter at (%1, %2)").arg(s.position.x()).arg(s.position.y())));
+    // The head holds a letter: no large part is left without one.
+    QVERIFY(std::any_of(result.seeds.cbegin(), result.seeds.cend(), [](const Seed &s) {
+        return QRectF(470, 40, 110, 100).contains(s.position);
+    }));
+}
+
+void TestReadingOrderPlacement::thinPartsOfARealSilhouette()
+{
+    // cattle-2's legs are thin; whatever is left out, no letter stands in it.
+    const QImage container = silhouette(QStringLiteral("cattle-2.png"));
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("cattle"));
+    const callipack::stages::PlacementResult result = placeWhole(container, letters);
+    QVERIFY(!result.exclusions.isEmpty());
+    for (const Seed &s : result.seeds)
+        for (const QPolygonF &c : result.exclusions)
+            QVERIFY(!c.containsPoint(s.position, Qt::OddEvenFill));
+    checkSeeds(container, result.seeds, letters);
+    QCOMPARE(placeWhole(container, letters).exclusions, result.exclusions); // deterministic
+}
+
+void TestReadingOrderPlacement::noThinPartsInARoundShape()
+{
+    const QImage container = drawnContainer(QSize(400, 400), [](QPainter &p) {
+        p.setRenderHint(QPainter::Antialiasing);
+        p.drawEllipse(QPointF(200, 200), 180, 160);
+    });
+    QVERIFY(placeWhole(container, shapes(QStringLiteral("round"))).exclusions.isEmpty());
+}
+
+void TestReadingOrderPlacement::thinPartsOffPacksEveryPart()
+{
+    const callipack::stages::PlacementResult result
+        = placeWhole(leggedAnimal(), shapes(QStringLiteral("horse")), {{QStringLiteral("thinParts"), 0.0}});
+    QVERIFY(result.exclusions.isEmpty());
+    QVERIFY(result.notes.isEmpty());
+}
+
+void TestReadingOrderPlacement::allThinShapeKeepsItsParts()
+{
+    // A shape that is nothing but thin bars: leaving them out would leave nothing to pack, so
+    // they stay, and the letters go into them.
+    const QImage container = drawnContainer(QSize(400, 300), [](QPainter &p) {
+        for (const int y : {40, 120, 200})
+            p.drawRect(QRect(20, y, 360, 12));
+        p.drawRect(QRect(20, 40, 12, 172));
+    });
+    const callipack::stages::PlacementResult result = placeWhole(container, shapes(QStringLiteral("bars")));
+    QVERIFY(result.exclusions.isEmpty());
+    QCOMPARE(result.seeds.size(), 4);
+}
+
+void TestReadingOrderPlacement::earlierAutomaticExclusionsAreReplaced()
+{
+    // The host's side: placing again drops the automatic curves of the last placement (not the
+    // designer's) and stores the new ones, marked automatic.
+    callipack::model::ProjectData data;
+    data.container = leggedAnimal();
+    for (const QChar c : QStringLiteral("horse")) {
+        callipack::model::Letter l;
+        l.character = c.unicode();
+        data.letters.append(l);
+    }
+    ConstraintCurve designers;
+    designers.kind = ConstraintCurve::Kind::ForcedCluster;
+    designers.polygon = QPolygonF(QRectF(200, 120, 40, 40));
+    ConstraintCurve stale;
+    stale.kind = ConstraintCurve::Kind::Exclusion;
+    stale.polygon = QPolygonF(QRectF(300, 120, 40, 40));
+    stale.automatic = true;
+    data.constraints = {designers, stale};
+    QString error;
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve({}, &error);
+    QVERIFY(resolved);
+    callipack::stages::SimpleProgress progress;
+    const auto result = callipack::stages::placeLettersInto(data, shapes(QStringLiteral("horse")), *m_subdivider,
+                                                            *resolved, progress);
+    QCOMPARE(data.constraints.size(), 1 + result.exclusions.size());
+    QCOMPARE(data.constraints.first(), designers);
+    for (int i = 1; i < data.constraints.size(); ++i) {
+        QVERIFY(data.constraints[i].automatic);
+        QCOMPARE(data.constraints[i].kind, ConstraintCurve::Kind::Exclusion);
+        QCOMPARE(data.constraints[i].polygon, result.exclusions[i - 1]);
+    }
 }
 
 void TestReadingOrderPlacement::isDeterministic()

@@ -267,6 +267,7 @@ private slots:
     void fittedIsTheIdentityWhenRegionIsTheHull();
     void fittedKeepsTheGlyphsProportions();
     void fittedStaysInsideTheRegion();
+    void inscribedCopyIsTheGlyphUnwarpedInside();
     void warpStaysInsideTheRegion_data();
     void warpStaysInsideTheRegion();
     void matchPointsLieOnTheOutline();
@@ -903,9 +904,10 @@ void TestWarpMeanValue::fittedStaysInsideTheRegion()
     const QPolygonF region = lShape(200);
     const auto warpPlan = plan({glyph(U'm'), region, 100, {region}},
                                {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
-    // Turns up to 45° either way in steps of 360°/100: 0 … +12 and −12 … −1.
-    QCOMPARE(warpPlan->shiftCount(), 25);
-    QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(25));
+    // Turns up to 45° either way in steps of 360°/100: 0 … +12 and −12 … −1; then the
+    // inscribed copy.
+    QCOMPARE(warpPlan->shiftCount(), 26);
+    QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(26));
     for (int k : {0, 3, 24}) {
         const WarpOutput out = warpPlan->warp(k);
         int outside = 0, total = 0;
@@ -920,6 +922,59 @@ void TestWarpMeanValue::fittedStaysInsideTheRegion()
             }
         QVERIFY2(outside == 0, qPrintable(QStringLiteral("shift %1: %2 of %3 points outside").arg(k).arg(outside).arg(total)));
     }
+}
+
+void TestWarpMeanValue::inscribedCopyIsTheGlyphUnwarpedInside()
+{
+    // Issue 13: a dumbbell — two discs and a neck narrower than any stroke of an "o" drawn across
+    // it. The last fitted shift draws the "o" as it is (an upright scaled copy, no warp) in one
+    // of the discs, as large as fits: the one correspondence a cut at the neck cannot tear.
+    QPolygonF region;
+    for (int i = 0; i <= 40; ++i) { // left disc, from the neck's top round to its bottom
+        const double a = (10 + 340.0 * i / 40) * 3.14159265358979 / 180;
+        region << QPointF(100 + 80 * std::cos(a), 100 - 80 * std::sin(a));
+    }
+    for (int i = 0; i <= 40; ++i) { // right disc, from the neck's bottom round to its top
+        const double a = (190 + 340.0 * i / 40) * 3.14159265358979 / 180;
+        region << QPointF(300 + 80 * std::cos(a), 100 - 80 * std::sin(a));
+    }
+    const QVector<QPolygonF> o = glyph(U'o');
+    const auto warpPlan = plan({o, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
+    const auto *mv = dynamic_cast<const callipack::warp::MeanValueWarpPlan *>(warpPlan.get());
+    QVERIFY(mv);
+    QCOMPARE(mv->inscribedShift(), warpPlan->shiftCount() - 1);
+    const WarpOutput out = warpPlan->warp(mv->inscribedShift());
+    QCOMPARE(out.outline.size(), o.size()); // the same contours, densified
+    QVERIFY(!out.folded);
+    // A similarity of the original: every pair of matched points keeps its distance ratio.
+    const double scale = QLineF(out.warpedPoints[0], out.warpedPoints[50]).length()
+        / QLineF(out.sourcePoints[0], out.sourcePoints[50]).length();
+    QVERIFY(scale > 0);
+    for (int i = 1; i < out.sourcePoints.size(); i += 7) {
+        const double d = QLineF(out.sourcePoints[0], out.sourcePoints[i]).length();
+        QVERIFY(qAbs(QLineF(out.warpedPoints[0], out.warpedPoints[i]).length() - scale * d) < 1e-6 * scale + 1e-9);
+        // Upright: the same direction.
+        QVERIFY(qAbs(QLineF(out.warpedPoints[0], out.warpedPoints[i]).angleTo(QLineF(out.sourcePoints[0], out.sourcePoints[i]))) < 1e-6
+                || qAbs(QLineF(out.warpedPoints[0], out.warpedPoints[i]).angleTo(QLineF(out.sourcePoints[0], out.sourcePoints[i])) - 360) < 1e-6);
+    }
+    // Inside one disc, nearly filling it (the "o" is about as wide as it is high).
+    const QRectF box = out.warpedPoints.boundingRect();
+    QVERIFY2(box.right() < 185 || box.left() > 215, "the copy spans the neck");
+    QVERIFY2(box.height() > 110, qPrintable(QString::number(box.height())));
+    int outside = 0, total = 0;
+    for (const QPolygonF &c : out.outline)
+        for (const QPointF &p : c) {
+            ++total;
+            // The raster test allows about one pixel at the boundary (the host trims it).
+            bool in = region.containsPoint(p, Qt::OddEvenFill);
+            for (const QPointF d : {QPointF(1.5, 0), QPointF(-1.5, 0), QPointF(0, 1.5), QPointF(0, -1.5)})
+                in = in || region.containsPoint(p + d, Qt::OddEvenFill);
+            outside += !in;
+        }
+    QVERIFY2(outside <= total / 200, qPrintable(QStringLiteral("%1 of %2 outside").arg(outside).arg(total)));
+    // The paper's correspondence offers no inscribed copy.
+    const auto paper = plan({o, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("arclength")}});
+    QCOMPARE(dynamic_cast<const callipack::warp::MeanValueWarpPlan *>(paper.get())->inscribedShift(), -1);
 }
 
 void TestWarpMeanValue::warpStaysInsideTheRegion_data()

@@ -97,10 +97,13 @@ QJsonObject costsToJson(const MatchCosts &c)
 
 QJsonObject candidateToJson(const GlyphCandidate &c)
 {
-    return QJsonObject{{QStringLiteral("font"), c.fontFamily},
-                       {QStringLiteral("glyph"), codePointToString(c.glyph)},
-                       {QStringLiteral("shift"), c.shift},
-                       {QStringLiteral("costs"), costsToJson(c.costs)}};
+    QJsonObject o{{QStringLiteral("font"), c.fontFamily},
+                  {QStringLiteral("glyph"), codePointToString(c.glyph)},
+                  {QStringLiteral("shift"), c.shift},
+                  {QStringLiteral("costs"), costsToJson(c.costs)}};
+    if (c.torn) // version 2; absent means not found torn
+        o.insert(QStringLiteral("torn"), true);
+    return o;
 }
 
 QJsonObject parametersToJson(const QVariantMap &values)
@@ -240,6 +243,8 @@ GlyphCandidate candidateFromJson(const QJsonValue &value, const QString &path, i
         fail(o.pathOf(QStringLiteral("font")), QStringLiteral("must be empty for a shape (glyph U+FFFC)"));
     c.shift = o.integer(QStringLiteral("shift"), 0, samples - 1);
     c.costs = costsFromJson(o.required(QStringLiteral("costs")), o.pathOf(QStringLiteral("costs")));
+    if (o.has(QStringLiteral("torn")))
+        c.torn = o.boolean(QStringLiteral("torn"));
     o.finish();
     return c;
 }
@@ -379,6 +384,8 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         else
             fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"forced-cluster\" or \"exclusion\", found \"%1\"").arg(kind));
         c.polygon = pointsFromJson(o.required(QStringLiteral("points")), o.pathOf(QStringLiteral("points")), 3);
+        if (o.has(QStringLiteral("automatic"))) // version 2
+            c.automatic = o.boolean(QStringLiteral("automatic"));
         o.finish();
         d.constraints.append(c);
     }
@@ -494,9 +501,13 @@ QByteArray serializeProject(const ProjectData &d)
     }
     root.insert(QStringLiteral("letters"), letters);
     QJsonArray constraints;
-    for (const ConstraintCurve &c : d.constraints)
-        constraints.append(QJsonObject{{QStringLiteral("kind"), c.kind == ConstraintCurve::Kind::ForcedCluster ? kForced : kExclusion},
-                                       {QStringLiteral("points"), pointsToJson(c.polygon)}});
+    for (const ConstraintCurve &c : d.constraints) {
+        QJsonObject curve{{QStringLiteral("kind"), c.kind == ConstraintCurve::Kind::ForcedCluster ? kForced : kExclusion},
+                          {QStringLiteral("points"), pointsToJson(c.polygon)}};
+        if (c.automatic)
+            curve.insert(QStringLiteral("automatic"), true);
+        constraints.append(curve);
+    }
     root.insert(QStringLiteral("constraints"), constraints);
     QJsonArray subregions;
     for (const Subregion &s : d.subregions)

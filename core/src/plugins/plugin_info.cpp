@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/plugins/plugin_info.h>
 
+#include <callipack/stages/judge.h>
 #include <callipack/stages/matcher.h>
 #include <callipack/stages/render_style.h>
 #include <callipack/stages/segmenter.h>
@@ -17,7 +18,7 @@ namespace callipack::plugins {
 namespace {
 
 constexpr Stage kStages[] = {Stage::Segmenter, Stage::Subdivider, Stage::Warper, Stage::Matcher,
-                             Stage::RenderStyle};
+                             Stage::RenderStyle, Stage::Judge};
 
 QString quoted(const QString &text)
 {
@@ -69,6 +70,8 @@ QString stageName(Stage stage)
         return QStringLiteral("match");
     case Stage::RenderStyle:
         return QStringLiteral("style");
+    case Stage::Judge:
+        return QStringLiteral("judge");
     }
     return QString();
 }
@@ -95,6 +98,8 @@ QString stageIid(Stage stage)
         return QStringLiteral(CALLIPACK_MATCHER_IID);
     case Stage::RenderStyle:
         return QStringLiteral(CALLIPACK_RENDERSTYLE_IID);
+    case Stage::Judge:
+        return QStringLiteral(CALLIPACK_JUDGE_IID);
     }
     return QString();
 }
@@ -112,6 +117,8 @@ QString stageInterfaceName(Stage stage)
         return QStringLiteral("Matcher");
     case Stage::RenderStyle:
         return QStringLiteral("RenderStyle");
+    case Stage::Judge:
+        return QStringLiteral("Judge");
     }
     return QString();
 }

@@ -88,6 +88,8 @@ bool implementsStage(QObject *object, Stage stage)
         return qobject_cast<stages::Matcher *>(object) != nullptr;
     case Stage::RenderStyle:
         return qobject_cast<stages::RenderStyle *>(object) != nullptr;
+    case Stage::Judge:
+        return qobject_cast<stages::Judge *>(object) != nullptr;
     }
     return false;
 }
@@ -361,6 +363,11 @@ stages::Matcher *PluginRegistry::matcher(const QString &id) const
 stages::RenderStyle *PluginRegistry::renderStyle(const QString &id) const
 {
     return qobject_cast<stages::RenderStyle *>(instance(id, Stage::RenderStyle));
+}
+
+stages::Judge *PluginRegistry::judge(const QString &id) const
+{
+    return qobject_cast<stages::Judge *>(instance(id, Stage::Judge));
 }
 
 QString PluginRegistry::unavailableMessage(Stage stage, const QString &id) const

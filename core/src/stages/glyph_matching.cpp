@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
+#include <callipack/geometry/topology.h>
 #include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/legibility.h>
 
 #include <algorithm>
 #include <atomic>
@@ -52,15 +54,36 @@ int correspondenceRank(bool folded, const MatchCosts &costs, double maxRotation)
 
 namespace {
 
+/// How many of a candidate's cheapest correspondences are drawn and checked for the letter's
+/// topology before the cheapest one is taken torn.
+constexpr int kTopologyChecks = 4;
+/// How many candidates of a letter, cheapest first, are drawn and checked before the cheapest
+/// one is taken torn.
+constexpr int kCandidatesChecked = 4;
+/// At most this many more drawings of a letter look for a whole glyph among the other
+/// correspondences when none of the cheapest is whole.
+constexpr int kFallbackDrawings = 60;
+
+/// A correspondence of one candidate with its rank and costs.
+struct Scored {
+    int shift = 0;
+    int rank = 2;
+    MatchCosts costs;
+};
+
 struct Job {
     int letter = 0;                 // index into project.letters
     GlyphCandidate candidate;       // costs and shift filled in by the job
     QVector<QPolygonF> contours;    // the glyph, flattened at the region's scale
     const QPolygonF *region = nullptr;
     const QVector<QPolygonF> *regionContours = nullptr;
+    const QPainterPath *subregion = nullptr;
+    geometry::Topology expected;    // the letter's own pieces and holes
     QString error;
     bool done = false;
     int rank = 2;                   // correspondenceRank() of the best shift
+    std::vector<Scored> best;       // the cheapest few correspondences of the best rank
+    std::vector<Scored> rest;       // every other correspondence, in (rank, Δ) order
 };
 
 // The glyph in em units scaled so its size matches the region's, so that one flattening
@@ -88,7 +111,19 @@ QPainterPath outlinePath(const QVector<QPolygonF> &contours)
     return path;
 }
 
-// Every shift of one candidate (§3.4: "We compute Δ for every possible correspondence").
+// The glyph as drawn: the warp's outline cut at its subregion, so that no ink leaves it (a chord
+// of R_i's samples may cut across a notch or a thin neck).
+QPainterPath cutOutline(const QVector<QPolygonF> &outline, const QPainterPath &subregionPath)
+{
+    QPainterPath subregion = subregionPath;
+    subregion.setFillRule(Qt::OddEvenFill);
+    QPainterPath drawn = outlinePath(outline).intersected(subregion);
+    drawn.setFillRule(Qt::OddEvenFill);
+    return drawn;
+}
+
+// Every shift of one candidate (§3.4: "We compute Δ for every possible correspondence"); the
+// job keeps its cheapest few, best first.
 void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
 {
     try {
@@ -99,18 +134,17 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
             throw StageError(QStringLiteral("the warper offers no correspondence"));
         if (shifts > 100000)
             throw StageError(QStringLiteral("the warper offers %1 correspondences (at most 100000)").arg(shifts));
-        const WarpOutput first = plan->warp(0);
+        const WarpOutput first = plan->warpForScoring(0);
         const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
         // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
         // term sees well, and one turned on its side reads as another letter or none: shifts
         // are ranked first (correspondenceRank), and Δ decides within the best rank present.
-        MatchCosts best;
-        int bestShift = -1;
         int bestRank = 3;
+        std::vector<Scored> order;
         for (int k = 0; k < shifts; ++k) {
             if ((k & 15) == 0)
                 progress.checkCanceled();
-            const WarpOutput out = k == 0 ? first : plan->warp(k);
+            const WarpOutput out = k == 0 ? first : plan->warpForScoring(k);
             if (out.folded && bestRank < 2)
                 continue; // cannot win: skip the matcher
             if (!geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea)
@@ -121,17 +155,25 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
                 || !std::isfinite(c.area))
                 continue;
             const int rank = correspondenceRank(out.folded, c, settings.maxRotation);
-            if (bestShift < 0 || rank < bestRank || (rank == bestRank && c.total < best.total)) {
-                best = c;
-                bestShift = k;
-                bestRank = rank;
-            }
+            order.push_back({k, rank, c});
+            bestRank = std::min(bestRank, rank);
         }
-        if (bestShift < 0)
+        if (order.empty())
             throw StageError(QStringLiteral("no correspondence gave a finite cost"));
-        job.candidate.shift = bestShift;
-        job.candidate.costs = best;
-        job.rank = bestRank;
+        std::stable_sort(order.begin(), order.end(), [](const Scored &a, const Scored &b) {
+            return a.rank != b.rank ? a.rank < b.rank : a.costs.total < b.costs.total;
+        });
+        // Only correspondences of the best rank are kept: the rotation and fold gate is never
+        // traded for wholeness.
+        size_t keep = 0;
+        while (keep < order.size() && keep < size_t(kTopologyChecks) && order[keep].rank == order.front().rank)
+            ++keep;
+        job.rest.assign(order.begin() + qsizetype(keep), order.end());
+        order.resize(keep);
+        job.best = std::move(order);
+        job.candidate.shift = job.best.front().shift;
+        job.candidate.costs = job.best.front().costs;
+        job.rank = job.best.front().rank;
         job.done = true;
     } catch (const Canceled &) {
         throw;
@@ -144,35 +186,166 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
     }
 }
 
-void runParallel(std::vector<Job> &jobs, const MatchSettings &settings, Progress &progress)
+int threadCount(int threads)
 {
-    const int threads = settings.threads > 0 ? settings.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// Runs body(i, thread) for i in [0, count) on up to `threads` threads (thread in [0, threads));
+/// the first exception thrown stops the others from starting more and is rethrown.
+template <typename Body>
+void parallelFor(size_t count, int threads, Body &&body)
+{
+    threads = threadCount(threads);
     std::atomic<size_t> next{0};
-    std::atomic<size_t> finished{0};
     std::exception_ptr failure;
     std::mutex failureMutex;
-    auto worker = [&] {
-        for (size_t i = next++; i < jobs.size(); i = next++) {
+    auto worker = [&](int thread) {
+        for (size_t i = next++; i < count; i = next++) {
             try {
-                evaluate(jobs[i], settings, progress);
+                body(i, thread);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(failureMutex);
                 if (!failure)
                     failure = std::current_exception();
-                next = jobs.size();
+                next = count;
                 return;
             }
-            ++finished;
         }
     };
     std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(threads, int(jobs.size())); ++t)
-        pool.emplace_back(worker);
-    worker();
+    for (int t = 1; t < std::min<int>(threads, int(count)); ++t)
+        pool.emplace_back(worker, t);
+    worker(0);
     for (std::thread &t : pool)
         t.join();
     if (failure)
         std::rethrow_exception(failure);
+}
+
+/// What the choice among a letter's candidates found.
+struct Choice {
+    const Job *job = nullptr;
+    Scored scored;
+    QPainterPath outline; ///< as drawn: cut at the subregion
+    bool whole = false;
+    QVector<const Job *> torn; ///< candidates whose best correspondences were all drawn torn
+    std::optional<Verdict> verdict; ///< the judge's, when it read the chosen one
+    int judged = 0;       ///< glyphs the judge read for this letter
+    QString error;
+};
+
+// The choice for one letter (issue 13): candidates in (rank, Δ) order, and of each its cheapest
+// correspondences, until one draws a glyph with the letter's own pieces and holes — a stroke cut
+// where the warp crosses the subregion's border, or a fold, tears a letter into something else.
+// When none of the first few candidates is whole, the cheapest one stands, marked torn. With a
+// judge that re-ranks, the first whole glyph of each of the cheapest `rerank` candidates is read,
+// and the cheapest one that reads as its letter wins (else the cheapest whole one).
+Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &settings, JudgeSession *judge,
+              const Progress &progress)
+{
+    struct Option {
+        const Job *job;
+        Scored scored;
+        QPainterPath outline;
+    };
+    std::vector<Option> whole;
+    const int rerank = judge ? std::max(0, settings.judgeRerank) : 0;
+    const int wanted = std::max(1, rerank);
+    Choice choice;
+    // The first whole drawing among `shifts` of `job`, or false; `budget` counts the drawings.
+    int budget = kFallbackDrawings;
+    auto firstWhole = [&](const Job *job, const std::vector<Scored> &shifts, const WarpPlan &plan) {
+        for (const Scored &scored : shifts) {
+            if (budget-- <= 0)
+                return false;
+            WarpOutput out;
+            try {
+                out = plan.warp(scored.shift);
+            } catch (const StageError &e) {
+                choice.error = e.message();
+                continue;
+            }
+            if (!std::all_of(out.outline.cbegin(), out.outline.cend(),
+                             [](const QPolygonF &c) { return geometry::isFinitePolygon(c); })) {
+                choice.error = QStringLiteral("the warper returned points that are not finite");
+                continue;
+            }
+            QPainterPath drawn = cutOutline(out.outline, *job->subregion);
+            const bool isWhole = geometry::pathTopology(drawn) == job->expected;
+            if (!choice.job) { // the cheapest, kept in case none is whole
+                choice.job = job;
+                choice.scored = scored;
+                choice.outline = drawn;
+            }
+            if (isWhole) {
+                whole.push_back({job, scored, std::move(drawn)});
+                return true;
+            }
+        }
+        return false;
+    };
+    auto planOf = [&](const Job *job) -> std::unique_ptr<WarpPlan> {
+        try {
+            return settings.warper->plan({job->contours, *job->region, settings.samples, *job->regionContours},
+                                         settings.warperParameters);
+        } catch (const StageError &e) {
+            choice.error = e.message();
+        }
+        return nullptr;
+    };
+    std::vector<const Job *> tried;
+    for (const Job *job : ranked) {
+        if (int(tried.size()) >= std::max(kCandidatesChecked, rerank) || int(whole.size()) >= wanted)
+            break;
+        progress.checkCanceled();
+        tried.push_back(job);
+        budget = std::max(budget, int(job->best.size())); // the cheapest few are always drawn
+        const std::unique_ptr<WarpPlan> plan = planOf(job);
+        if (plan && !firstWhole(job, job->best, *plan))
+            choice.torn.append(job);
+        else if (!plan)
+            choice.torn.append(job);
+    }
+    // None of the cheapest correspondences is whole: the candidates' other ones, cheapest
+    // first, within a budget of drawings — among them the warper's unwarped, inscribed copy
+    // when it offers one, which a cut can only trim (issue 13: "pick another correspondence").
+    if (whole.empty()) {
+        budget = kFallbackDrawings;
+        for (const Job *job : tried) {
+            progress.checkCanceled();
+            const std::unique_ptr<WarpPlan> plan = planOf(job);
+            if (plan && firstWhole(job, job->rest, *plan)) {
+                choice.torn.removeAll(job);
+                break;
+            }
+        }
+    }
+    if (whole.empty())
+        return choice;
+    const Option *best = &whole.front();
+    if (rerank > 0) {
+        for (const Option &o : whole) {
+            progress.checkCanceled();
+            QString ignored;
+            const Verdict v = judgeGlyph(*judge, o.outline, o.job->candidate.glyph, &ignored);
+            ++choice.judged;
+            if (&o == &whole.front())
+                choice.verdict = v;
+            if (v.reading == Verdict::Reading::Right) {
+                best = &o;
+                choice.verdict = v;
+                break;
+            }
+        }
+    }
+    choice.job = best->job;
+    choice.scored = best->scored;
+    choice.outline = best->outline;
+    choice.whole = true;
+    // Candidates passed over for one that reads are not torn.
+    choice.torn.removeAll(best->job);
+    return choice;
 }
 
 QString letterLabel(const ProjectData &project, int letter)
@@ -184,7 +357,7 @@ QString letterLabel(const ProjectData &project, int letter)
 
 std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, const QVector<int> &letters,
                                                 const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
-                                                Progress &progress, QString *error)
+                                                Progress &progress, QString *error, QStringList *notes)
 {
     auto setError = [&](const QString &message) {
         if (error)
@@ -205,6 +378,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     // Regions first: a degenerate one fails the whole run before any work.
     QHash<int, QPolygonF> regions;
     QHash<int, QVector<QPolygonF>> regionContours;
+    QHash<int, QPainterPath> subregionPaths;
     for (int i : wanted) {
         if (i < 0 || i >= project.letters.size())
             return setError(QStringLiteral("there is no letter %1").arg(i));
@@ -219,6 +393,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             return setError(QStringLiteral("%1: its subregion is too small or thin to warp a glyph into").arg(letterLabel(project, i)));
         regions.insert(i, region);
         regionContours.insert(i, geometry::flattenPath(s->path, settings.flattenTolerance));
+        subregionPaths.insert(i, s->path);
     }
 
     std::vector<Job> jobs;
@@ -231,6 +406,8 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             job.candidate.glyph = c;
             job.region = &regions[i];
             job.regionContours = &regionContours[i];
+            job.subregion = &subregionPaths[i];
+            job.expected = geometry::glyphTopology(project.letters[i].shape);
             job.contours = glyphContours(project.letters[i].shape, *job.region, settings.flattenTolerance);
             jobs.push_back(std::move(job));
             continue;
@@ -250,6 +427,8 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
                 job.candidate.glyph = variant;
                 job.region = &regions[i];
                 job.regionContours = &regionContours[i];
+                job.subregion = &subregionPaths[i];
+                job.expected = geometry::glyphTopology(outline->path);
                 job.contours = glyphContours(outline->path, *job.region, settings.flattenTolerance);
                 jobs.push_back(std::move(job));
                 any = true;
@@ -261,38 +440,63 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     }
 
     progress.report(0.0, QStringLiteral("Matching %1 candidate glyphs").arg(jobs.size()));
-    runParallel(jobs, settings, progress);
+    parallelFor(jobs.size(), settings.threads, [&](size_t j, int) { evaluate(jobs[j], settings, progress); });
 
-    QVector<WarpedGlyph> out;
-    for (int i : wanted) {
-        WarpedGlyph g;
-        g.letter = i;
-        g.sampleCount = settings.samples;
-        QStringList failures;
-        std::vector<std::pair<int, GlyphCandidate>> ranked;
+    // Each letter's candidates in the order of their best correspondence: the same ranking
+    // across candidates as across shifts, so an upright unfolded candidate beats a cheaper one
+    // that had to be turned or folded.
+    std::vector<std::vector<const Job *>> ranked(size_t(wanted.size()));
+    std::vector<QStringList> failures(size_t(wanted.size()));
+    for (int w = 0; w < wanted.size(); ++w) {
         for (const Job &job : jobs) {
-            if (job.letter != i)
+            if (job.letter != wanted[w])
                 continue;
             if (job.done)
-                ranked.emplace_back(job.rank, job.candidate);
+                ranked[size_t(w)].push_back(&job);
             else
-                failures << QStringLiteral("%1 %2: %3").arg(job.candidate.fontFamily, describeCodePoint(job.candidate.glyph), job.error);
+                failures[size_t(w)] << QStringLiteral("%1 %2: %3").arg(job.candidate.fontFamily, describeCodePoint(job.candidate.glyph), job.error);
         }
-        if (ranked.empty())
-            return setError(QStringLiteral("%1: no candidate could be warped (%2)").arg(letterLabel(project, i), failures.join(QStringLiteral("; "))));
-        // The same ranking across candidates as across shifts: an upright unfolded candidate
-        // beats a cheaper one that had to be turned or folded.
-        std::stable_sort(ranked.begin(), ranked.end(), [](const auto &a, const auto &b) {
-            return a.first != b.first ? a.first < b.first : a.second.costs.total < b.second.costs.total;
+        if (ranked[size_t(w)].empty())
+            return setError(QStringLiteral("%1: no candidate could be warped (%2)")
+                                .arg(letterLabel(project, wanted[w]), failures[size_t(w)].join(QStringLiteral("; "))));
+        std::stable_sort(ranked[size_t(w)].begin(), ranked[size_t(w)].end(), [](const Job *a, const Job *b) {
+            return a->rank != b->rank ? a->rank < b->rank : a->candidate.costs.total < b->candidate.costs.total;
         });
-        for (const auto &entry : ranked)
-            g.candidates.append(entry.second);
-        g.chosen = g.candidates.first();
-        QString message;
-        const std::optional<WarpedGlyph> warped = warpCandidate(project, i, g.chosen, glyphs, settings, &message);
-        if (!warped)
-            return setError(message);
-        g.outline = warped->outline;
+    }
+    std::vector<Choice> choices(size_t(wanted.size()));
+    JudgeSessions sessions(settings.judgeRerank > 0 ? settings.judge : nullptr, settings.judgeParameters,
+                           threadCount(settings.threads));
+    parallelFor(choices.size(), settings.threads, [&](size_t w, int thread) {
+        choices[w] = choose(ranked[w], settings, sessions.session(thread), progress);
+    });
+    if (notes && !sessions.error().isEmpty())
+        notes->append(QStringLiteral("the legibility judge is not used: %1").arg(sessions.error()));
+
+    QVector<WarpedGlyph> out;
+    for (int w = 0; w < wanted.size(); ++w) {
+        const Choice &choice = choices[size_t(w)];
+        if (!choice.job)
+            return setError(QStringLiteral("%1: %2").arg(letterLabel(project, wanted[w]), choice.error));
+        WarpedGlyph g;
+        g.letter = wanted[w];
+        g.sampleCount = settings.samples;
+        g.chosen = choice.job->candidate;
+        g.chosen.shift = choice.scored.shift;
+        g.chosen.costs = choice.scored.costs;
+        g.chosen.torn = !choice.whole;
+        g.outline = choice.outline;
+        // The browser's list: the chosen first, then the others in rank order, those drawn torn
+        // after every one that was not.
+        g.candidates.append(g.chosen);
+        QVector<GlyphCandidate> tornOnes;
+        for (const Job *job : ranked[size_t(w)]) {
+            if (job == choice.job)
+                continue;
+            GlyphCandidate c = job->candidate;
+            c.torn = choice.torn.contains(job);
+            (c.torn ? tornOnes : g.candidates).append(c);
+        }
+        g.candidates += tornOnes;
         out.append(g);
     }
     progress.report(1.0, QStringLiteral("Matched %1 letters").arg(out.size()));
@@ -342,10 +546,7 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         g.sampleCount = settings.samples;
         // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
         // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
-        QPainterPath subregion = s->path;
-        subregion.setFillRule(Qt::OddEvenFill);
-        g.outline = outlinePath(out.outline).intersected(subregion);
-        g.outline.setFillRule(Qt::OddEvenFill);
+        g.outline = cutOutline(out.outline, s->path);
         return g;
     } catch (const StageError &e) {
         return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));

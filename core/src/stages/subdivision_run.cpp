@@ -16,20 +16,38 @@ bool usableSeed(const model::Seed &s)
         && std::isfinite(s.scale) && s.scale > 0 && s.scale <= 1000;
 }
 
+/// More automatic exclusions than any shape needs: a plugin's garbage.
+constexpr int kMaxAutomaticExclusions = 1000;
+
 } // namespace
 
-void placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
-                      const Subdivider &subdivider, const QVariantMap &parameters, Progress &progress)
+PlacementResult placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
+                                 const Subdivider &subdivider, const QVariantMap &parameters, Progress &progress)
 {
-    const QVector<model::Seed> seeds = subdivider.placeLetters({data.container, letterShapes, data.constraints},
-                                                               parameters, progress);
+    // An earlier placement's automatic exclusions are its own decision, made again now.
+    QVector<model::ConstraintCurve> designers;
+    for (const model::ConstraintCurve &c : std::as_const(data.constraints))
+        if (!c.automatic)
+            designers.append(c);
+    PlacementResult result = subdivider.placeLetters({data.container, letterShapes, designers}, parameters, progress);
+    const QVector<model::Seed> &seeds = result.seeds;
     if (seeds.size() != data.letters.size())
         throw StageError(QStringLiteral("the placement gave %1 seeds for %2 letters").arg(seeds.size()).arg(data.letters.size()));
     for (int i = 0; i < seeds.size(); ++i)
         if (!usableSeed(seeds[i]))
             throw StageError(QStringLiteral("the placement gave letter %1 an unusable seed (not finite or out of range)").arg(i));
+    if (result.exclusions.size() > kMaxAutomaticExclusions)
+        throw StageError(QStringLiteral("the placement gave %1 exclusion curves (at most %2)")
+                             .arg(result.exclusions.size()).arg(kMaxAutomaticExclusions));
+    for (const QPolygonF &p : std::as_const(result.exclusions))
+        if (p.size() < 3 || p.size() > 100000 || !geometry::isFinitePolygon(p))
+            throw StageError(QStringLiteral("the placement gave an exclusion curve that is not a usable polygon"));
     for (int i = 0; i < seeds.size(); ++i)
         data.letters[i].seed = seeds[i];
+    for (const QPolygonF &p : std::as_const(result.exclusions))
+        designers.append(model::ConstraintCurve{model::ConstraintCurve::Kind::Exclusion, p, true});
+    data.constraints = designers;
+    return result;
 }
 
 SubdivisionResult subdivideInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,

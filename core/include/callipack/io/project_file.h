@@ -13,7 +13,9 @@ namespace callipack::io {
 /// The `format` field of every project file.
 inline constexpr const char *ProjectFormatName = "callipack-project";
 /// The version this build writes; files of a newer version are refused, older ones upgraded.
-inline constexpr int ProjectFormatVersion = 1;
+/// Version 2 adds constraint curves' `automatic` and candidates' `torn`; a version 1 file reads
+/// as it always did (neither field, both false).
+inline constexpr int ProjectFormatVersion = 2;
 
 /// The project as a `.callipack` document: indented JSON, keys sorted, images embedded as
 /// base64 PNG. Equal projects give identical bytes.

@@ -84,9 +84,12 @@ struct ConstraintCurve {
     enum class Kind { ForcedCluster, Exclusion };
     Kind kind = Kind::ForcedCluster;
     QPolygonF polygon;
+    /// Drawn by automatic placement, not by the designer (a thin part left out of the packing):
+    /// placing the letters again replaces it. Editing it makes it the designer's.
+    bool automatic = false;
     friend bool operator==(const ConstraintCurve &a, const ConstraintCurve &b)
     {
-        return a.kind == b.kind && a.polygon == b.polygon;
+        return a.kind == b.kind && a.polygon == b.polygon && a.automatic == b.automatic;
     }
     friend bool operator!=(const ConstraintCurve &a, const ConstraintCurve &b) { return !(a == b); }
 };
@@ -123,10 +126,14 @@ struct GlyphCandidate {
     char32_t glyph = U'a';
     int shift = 0;
     MatchCosts costs;
+    /// The matcher drew this candidate and its cheapest correspondences and each lost pieces or
+    /// holes of the letter (a stroke cut at the subregion's border, a fold): it is offered after
+    /// every candidate that was not found torn.
+    bool torn = false;
     friend bool operator==(const GlyphCandidate &a, const GlyphCandidate &b)
     {
         return a.fontFamily == b.fontFamily && a.glyph == b.glyph && a.shift == b.shift
-            && a.costs == b.costs;
+            && a.costs == b.costs && a.torn == b.torn;
     }
     friend bool operator!=(const GlyphCandidate &a, const GlyphCandidate &b) { return !(a == b); }
 };

@@ -12,16 +12,17 @@
 namespace callipack::plugins {
 
 /// The five kinds of stage a plugin can provide.
-enum class Stage { Segmenter, Subdivider, Warper, Matcher, RenderStyle };
+enum class Stage { Segmenter, Subdivider, Warper, Matcher, RenderStyle, Judge };
 
-/// The stage's name as written in plugin metadata: segment, subdivide, warp, match, style.
+/// The stage's name as written in plugin metadata: segment, subdivide, warp, match, style, judge.
 CALLIPACK_CORE_EXPORT QString stageName(Stage stage);
 /// The stage for a metadata name, or nullopt.
 CALLIPACK_CORE_EXPORT std::optional<Stage> stageFromName(const QString &name);
 /// The interface id this build of Callipack provides for a stage, e.g.
 /// "org.callipack.RenderStyle/1.0".
 CALLIPACK_CORE_EXPORT QString stageIid(Stage stage);
-/// The interface's class name for messages: Segmenter, Subdivider, Warper, Matcher, RenderStyle.
+/// The interface's class name for messages: Segmenter, Subdivider, Warper, Matcher, RenderStyle,
+/// Judge.
 CALLIPACK_CORE_EXPORT QString stageInterfaceName(Stage stage);
 
 /// What the registry knows about one plugin file (or static plugin), loaded or not.

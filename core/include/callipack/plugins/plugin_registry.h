@@ -2,6 +2,7 @@
 #pragma once
 #include <callipack/core_export.h>
 #include <callipack/plugins/plugin_info.h>
+#include <callipack/stages/judge.h>
 #include <callipack/stages/matcher.h>
 #include <callipack/stages/render_style.h>
 #include <callipack/stages/segmenter.h>
@@ -62,6 +63,7 @@ public:
     stages::Warper *warper(const QString &id) const;
     stages::Matcher *matcher(const QString &id) const;
     stages::RenderStyle *renderStyle(const QString &id) const;
+    stages::Judge *judge(const QString &id) const;
 
     /// A user-facing sentence saying a stage plugin is missing or broken, with the reason
     /// (e.g. "no Subdivider plugin 'subdivide-levelset' is loaded; …"); empty when it is loaded.

@@ -5,6 +5,7 @@
 // cheapest kept. Candidates run in parallel.
 #include <callipack/core_export.h>
 #include <callipack/model/project.h>
+#include <callipack/stages/judge.h>
 #include <callipack/stages/matcher.h>
 #include <callipack/stages/progress.h>
 #include <callipack/stages/warper.h>
@@ -34,6 +35,12 @@ struct MatchSettings {
     /// letter entirely"). Among the admissible ones the cheapest Δ wins, as in the paper. π (or
     /// more) turns the gate off.
     double maxRotation = 0.25 * 3.14159265358979323846;
+    /// A legibility judge (issue 13) and its parameters: with judgeRerank > 0 the first whole
+    /// glyph of each of a letter's cheapest judgeRerank candidates is read, and the cheapest
+    /// that reads as its letter is drawn. Null or 0: Δ and topology alone decide.
+    const Judge *judge = nullptr;
+    QVariantMap judgeParameters;
+    int judgeRerank = 0;
 };
 
 /// How a correspondence ranks before its cost (lower is better): 0 unfolded and within
@@ -47,13 +54,17 @@ CALLIPACK_CORE_EXPORT QVector<char32_t> caseVariants(char32_t letter, bool lower
 CALLIPACK_CORE_EXPORT QPolygonF regionPolygon(const QPainterPath &subregion, double tolerance);
 
 /// Matches the letters of the project that have a subregion (all when `letters` is empty, else
-/// those indices): each result's `candidates` holds every candidate's best shift and cost, best
-/// first, and `chosen` is the first. Letters keep hand-edited glyphs only if `letters` names
+/// those indices): each result's `candidates` holds every candidate's best shift and cost, the
+/// chosen one first. The chosen one is the cheapest (rank, then Δ) whose drawn glyph keeps the
+/// letter's pieces and holes (geometry/topology.h) — checked for the cheapest few correspondences
+/// of the cheapest few candidates — else the cheapest, marked `torn`; with a re-ranking judge,
+/// the cheapest whole one that reads. Letters keep hand-edited glyphs only if `letters` names
 /// them. nullopt with *error naming the letter when a subregion is degenerate, a character has
-/// no candidate glyph, or a stage fails. Throws Canceled when progress is canceled.
+/// no candidate glyph, or a stage fails. A judge that cannot be used is skipped with a line in
+/// *notes. Throws Canceled when progress is canceled.
 CALLIPACK_CORE_EXPORT std::optional<QVector<model::WarpedGlyph>>
 matchGlyphs(const model::ProjectData &project, const QVector<int> &letters, const geometry::GlyphProvider &glyphs,
-            const MatchSettings &settings, Progress &progress, QString *error);
+            const MatchSettings &settings, Progress &progress, QString *error, QStringList *notes = nullptr);
 
 /// The warped glyph of one candidate at one shift (the candidate browser's choice).
 CALLIPACK_CORE_EXPORT std::optional<model::WarpedGlyph>

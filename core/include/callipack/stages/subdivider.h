@@ -18,6 +18,18 @@ struct PlacementInput {
     QVector<model::ConstraintCurve> constraints; ///< exclusions are not placed into
 };
 
+/// What automatic placement decides: the seeds, and the parts of the container it leaves out of
+/// the packing.
+struct PlacementResult {
+    QVector<model::Seed> seeds;           ///< one per letter, container pixel frame
+    /// Exclusion curves the placement chose (issue 13: thin parts — legs, tails, antennae too
+    /// narrow for a letter — drawn from the container, as the paper draws Mona Lisa's nose).
+    /// The host keeps them as the project's automatic exclusion curves, replacing those of an
+    /// earlier placement; the designer may edit or delete them like their own.
+    QVector<QPolygonF> exclusions;
+    QStringList notes;                    ///< what the placement decided, for the user
+};
+
 /// What a subdivision works on (§3.2).
 struct SubdivisionInput {
     QImage container;                     ///< Grayscale8, 0 inside, 255 outside
@@ -46,10 +58,11 @@ class Subdivider
 public:
     virtual ~Subdivider() = default;
     /// Initial seeds for the letters when the designer gives none: inside the container, spread
-    /// over it, in reading order. Throws StageError when the letters cannot be placed.
-    virtual QVector<model::Seed> placeLetters(const PlacementInput &input,
-                                              const QVariantMap &parameters,
-                                              Progress &progress) const = 0;
+    /// over it, in reading order, and the parts of the container too thin for letters, left out
+    /// as exclusions. `input.constraints` holds the designer's curves only (earlier automatic
+    /// exclusions removed). Throws StageError when the letters cannot be placed.
+    virtual PlacementResult placeLetters(const PlacementInput &input, const QVariantMap &parameters,
+                                         Progress &progress) const = 0;
     /// Grows one subregion per seed until the container is consumed, relaxing the seeds
     /// `input.iterations` times at most (stopping early when they settle). Throws StageError for
     /// unusable input, Canceled on cancel.
@@ -60,5 +73,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/1.0"
+#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/2.0"
 Q_DECLARE_INTERFACE(callipack::stages::Subdivider, CALLIPACK_SUBDIVIDER_IID)

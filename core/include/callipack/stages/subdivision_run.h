@@ -8,8 +8,10 @@
 namespace callipack::stages {
 
 /// Places the letters of `data` with the subdivider (reading order when none are given) and stores
-/// the seeds. Throws StageError when the plugin returns a seed count other than the letters'.
-CALLIPACK_CORE_EXPORT void placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
+/// the seeds, and the placement's exclusions as automatic constraint curves in place of those of
+/// an earlier placement. Returns the plugin's result for its notes. Throws StageError when the
+/// plugin returns a seed count other than the letters' or unusable seeds or curves.
+CALLIPACK_CORE_EXPORT PlacementResult placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
                                             const Subdivider &subdivider, const QVariantMap &parameters,
                                             Progress &progress);
 

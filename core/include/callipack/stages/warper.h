@@ -40,6 +40,11 @@ public:
     virtual int shiftCount() const = 0;
     /// The warp for shift k in [0, shiftCount()). Safe to call from several threads at once.
     virtual WarpOutput warp(int shift) const = 0;
+    /// The warp for shift k as the matcher scores it (§3.4): sourcePoints, warpedPoints,
+    /// warpedArea, regionArea and folded must be those of warp(shift); the outline may be left
+    /// empty, so a plan whose drawn outline is costly (the spine warp expands its strokes) draws
+    /// it only for the correspondences that are kept. The default is warp(shift).
+    virtual WarpOutput warpForScoring(int shift) const { return warp(shift); }
 };
 
 /// Warps glyphs into subregions (convex partition + mean value coordinates, …).
@@ -55,5 +60,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_WARPER_IID "org.callipack.Warper/1.0"
+#define CALLIPACK_WARPER_IID "org.callipack.Warper/2.0"
 Q_DECLARE_INTERFACE(callipack::stages::Warper, CALLIPACK_WARPER_IID)

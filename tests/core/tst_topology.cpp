@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Pieces and holes of drawn shapes (geometry/topology.h), the check that a warped glyph is still
+// its letter (issue 13), and the legibility helpers around it (stages/legibility.h).
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/topology.h>
+#include <callipack/stages/legibility.h>
+
+#include <QTest>
+
+#include <initializer_list>
+
+using namespace callipack;
+using namespace callipack::geometry;
+
+class TestTopology : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void rasters_data();
+    void rasters();
+    void specksAreIgnored();
+    void emptyShapes();
+    void letters_data();
+    void letters();
+    void cutStrokeIsTorn();
+    void largeShapesAreDrawnSmaller();
+    void judgeImageIsDarkOnWhite();
+    void checkGlyphComparesWithTheLetter();
+
+private:
+    GlyphProvider m_glyphs;
+};
+
+namespace {
+
+/// A raster from rows of '#' (ink) and '.' (background).
+QImage raster(const QStringList &rows)
+{
+    QImage image(int(rows.first().size()), int(rows.size()), QImage::Format_Grayscale8);
+    image.fill(0);
+    for (int y = 0; y < rows.size(); ++y)
+        for (int x = 0; x < rows[y].size(); ++x)
+            image.scanLine(y)[x] = rows[y][x] == QLatin1Char('#') ? 255 : 0;
+    return image;
+}
+
+QStringList lines(std::initializer_list<const char *> rows)
+{
+    QStringList out;
+    for (const char *r : rows)
+        out << QString::fromLatin1(r);
+    return out;
+}
+
+Topology of(const QImage &image, double speck = kTopologySpeck)
+{
+    return rasterTopology(image.constBits(), image.width(), image.height(), image.bytesPerLine(), speck);
+}
+
+} // namespace
+
+void TestTopology::rasters_data()
+{
+    QTest::addColumn<QStringList>("rows");
+    QTest::addColumn<int>("pieces");
+    QTest::addColumn<int>("holes");
+    QTest::newRow("one block") << lines({"....", ".##.", ".##.", "...."}) << 1 << 0;
+    QTest::newRow("ring") << lines({"#####", "#...#", "#...#", "#####"}) << 1 << 1;
+    QTest::newRow("two rings") << lines({"#########", "#...#...#", "#########"}) << 1 << 2;
+    QTest::newRow("two blocks") << lines({"##..##", "##..##"}) << 2 << 0;
+    // Ink is 8-connected: a diagonal step joins.
+    QTest::newRow("diagonal") << lines({"##..", "##..", "..##", "..##"}) << 1 << 0;
+    // Background is 4-connected: a gap through a diagonal is no way out, the hole stays closed.
+    QTest::newRow("diagonal wall") << lines({".###.", "#...#", "#...#", ".###."}) << 1 << 1;
+    // The shape touches the raster's edge: the background around it is still the outside.
+    QTest::newRow("touching the edge") << lines({"###", "#.#", "###"}) << 1 << 1;
+    QTest::newRow("c open at the edge") << lines({"###", "#..", "###"}) << 1 << 0;
+}
+
+void TestTopology::rasters()
+{
+    QFETCH(QStringList, rows);
+    QFETCH(int, pieces);
+    QFETCH(int, holes);
+    const Topology t = of(raster(rows), 0.0);
+    QCOMPARE(t.pieces, pieces);
+    QCOMPARE(t.holes, holes);
+}
+
+void TestTopology::specksAreIgnored()
+{
+    // A 20 × 20 block (400 pixels of ink) with a one-pixel speck and a one-pixel hole: both are
+    // under 1 % of the ink, so the shape counts as one piece without holes; counted with no
+    // threshold they show.
+    QStringList rows(24, QString(24, QLatin1Char('.')));
+    for (int y = 2; y < 22; ++y)
+        for (int x = 2; x < 22; ++x)
+            rows[y][x] = QLatin1Char('#');
+    rows[10][10] = QLatin1Char('.');
+    rows[0][0] = QLatin1Char('#');
+    QCOMPARE(of(raster(rows)), (Topology{1, 0}));
+    QCOMPARE(of(raster(rows), 0.0), (Topology{2, 1}));
+}
+
+void TestTopology::emptyShapes()
+{
+    QCOMPARE(pathTopology(QPainterPath()), (Topology{0, 0}));
+    QCOMPARE(of(raster(lines({"...", "..."}))), (Topology{0, 0}));
+    QVERIFY(rasterizeFilled(QPainterPath(), 1.0).isNull());
+    QPainterPath nan;
+    nan.addRect(QRectF(0, 0, qQNaN(), 1));
+    QCOMPARE(pathTopology(nan), (Topology{0, 0}));
+}
+
+void TestTopology::letters_data()
+{
+    QTest::addColumn<QString>("family");
+    QTest::addColumn<QString>("letter");
+    QTest::addColumn<int>("pieces");
+    QTest::addColumn<int>("holes");
+    const QString serif = QStringLiteral("DejaVu Serif:bold");
+    const QString sans = QStringLiteral("Bitstream Vera Sans:bold");
+    QTest::newRow("o") << serif << QStringLiteral("o") << 1 << 1;
+    QTest::newRow("B") << serif << QStringLiteral("B") << 1 << 2;
+    QTest::newRow("i") << serif << QStringLiteral("i") << 2 << 0;
+    QTest::newRow("j") << sans << QStringLiteral("j") << 2 << 0;
+    QTest::newRow("c") << sans << QStringLiteral("c") << 1 << 0;
+    QTest::newRow("g serif") << serif << QStringLiteral("g") << 1 << 1;
+    QTest::newRow("8") << sans << QStringLiteral("8") << 1 << 2;
+    QTest::newRow("ä") << sans << QStringLiteral("ä") << 3 << 1;
+}
+
+void TestTopology::letters()
+{
+    QFETCH(QString, family);
+    QFETCH(QString, letter);
+    QFETCH(int, pieces);
+    QFETCH(int, holes);
+    QString error;
+    const auto glyph = m_glyphs.outline(family, letter.toUcs4().first(), &error);
+    QVERIFY2(glyph, qPrintable(error));
+    const Topology t = glyphTopology(glyph->path);
+    QCOMPARE(t.pieces, pieces);
+    QCOMPARE(t.holes, holes);
+}
+
+void TestTopology::cutStrokeIsTorn()
+{
+    // An "o" cut by a vertical band, as a subregion's border cuts a stroke: two pieces, no hole.
+    QString error;
+    const auto o = m_glyphs.outline(QStringLiteral("DejaVu Serif:bold"), U'o', &error);
+    QVERIFY2(o, qPrintable(error));
+    const QPainterPath drawn = o->path * QTransform::fromScale(100, 100);
+    const QRectF box = drawn.boundingRect();
+    QPainterPath keep;
+    keep.addRect(box.adjusted(-1, -1, 1, 1));
+    QPainterPath band;
+    band.addRect(QRectF(box.center().x() - 3, box.top() - 2, 6, box.height() + 4));
+    const QPainterPath cut = drawn.intersected(keep.subtracted(band));
+    QCOMPARE(pathTopology(drawn), (Topology{1, 1}));
+    QCOMPARE(pathTopology(cut), (Topology{2, 0}));
+}
+
+void TestTopology::largeShapesAreDrawnSmaller()
+{
+    QPainterPath ring;
+    ring.setFillRule(Qt::OddEvenFill);
+    ring.addEllipse(QPointF(0, 0), 50000, 50000);
+    ring.addEllipse(QPointF(0, 0), 25000, 25000);
+    const QImage image = rasterizeFilled(ring, 1.0, 512);
+    QVERIFY(image.width() <= 512 && image.height() <= 512);
+    QCOMPARE(pathTopology(ring), (Topology{1, 1}));
+}
+
+void TestTopology::judgeImageIsDarkOnWhite()
+{
+    QPainterPath square;
+    square.addRect(QRectF(10, 10, 4, 4)); // smaller than the judge's least height
+    const QImage image = stages::judgeImage(square);
+    QCOMPARE(image.format(), QImage::Format_Grayscale8);
+    QVERIFY(image.height() >= 24);
+    QCOMPARE(qGray(image.pixel(0, 0)), 255);
+    QCOMPARE(qGray(image.pixel(image.width() / 2, image.height() / 2)), 0);
+    QVERIFY(stages::judgeImage(QPainterPath()).isNull());
+}
+
+void TestTopology::checkGlyphComparesWithTheLetter()
+{
+    model::ProjectData project;
+    model::Letter letter;
+    letter.character = U'o';
+    project.letters.append(letter);
+    QString error;
+    const auto o = m_glyphs.outline(QStringLiteral("DejaVu Serif:bold"), U'o', &error);
+    QVERIFY2(o, qPrintable(error));
+    model::WarpedGlyph g;
+    g.letter = 0;
+    g.chosen.fontFamily = QStringLiteral("DejaVu Serif:bold");
+    g.chosen.glyph = U'o';
+    g.outline = o->path * QTransform::fromScale(80, 80);
+    auto check = stages::checkGlyph(project, g, m_glyphs);
+    QVERIFY(check);
+    QVERIFY(check->whole());
+    // The counter filled in: one piece, no hole — not the letter any more.
+    QPainterPath blob;
+    blob.addEllipse(g.outline.boundingRect());
+    g.outline = blob;
+    check = stages::checkGlyph(project, g, m_glyphs);
+    QVERIFY(check);
+    QCOMPARE(check->drawn, (Topology{1, 0}));
+    QCOMPARE(check->expected, (Topology{1, 1}));
+    QVERIFY(!check->whole());
+    g.letter = 3;
+    QVERIFY(!stages::checkGlyph(project, g, m_glyphs));
+}
+
+QTEST_MAIN(TestTopology)
+#include "tst_topology.moc"
