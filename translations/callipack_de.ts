@@ -888,6 +888,78 @@
         <extracomment>warp-meanvalue maxTurn description</extracomment>
         <translation>Korrespondenz „fitted“: Die Glyphe wird um 0, ±360°/n, ±2·360°/n, … bis zu diesem Winkel in beide Richtungen gedreht versucht (jede Drehung ist eine Verschiebung). Die Drehgrenze der Zuordnung lässt in der Vorgabe 45° zu; 180 versucht jede Drehung.</translation>
     </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="290"/>
+        <source>Spine warp</source>
+        <extracomment>warp-spine name</extracomment>
+        <translation>Mittellinien-Verzerrung</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="292"/>
+        <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
+        <extracomment>warp-spine description</extracomment>
+        <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="294"/>
+        <source>Offer spine letters</source>
+        <extracomment>warp-spine offer label</extracomment>
+        <translation>Mittellinien-Buchstaben anbieten</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="296"/>
+        <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
+        <extracomment>warp-spine offer description</extracomment>
+        <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="298"/>
+        <source>Largest weight</source>
+        <extracomment>warp-spine weight label</extracomment>
+        <translation>Größte Strichstärke</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="300"/>
+        <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
+        <extracomment>warp-spine weight description</extracomment>
+        <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="302"/>
+        <source>Counters kept</source>
+        <extracomment>warp-spine counters label</extracomment>
+        <translation>Erhaltene Punzen</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="304"/>
+        <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
+        <extracomment>warp-spine counters description</extracomment>
+        <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="306"/>
+        <source>Spurs pruned</source>
+        <extracomment>warp-spine spur label</extracomment>
+        <translation>Gestutzte Sporne</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
+        <extracomment>warp-spine spur description</extracomment>
+        <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="310"/>
+        <source>Thinnest stroke</source>
+        <extracomment>warp-spine thinnest label</extracomment>
+        <translation>Dünnster Strich</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="312"/>
+        <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
+        <extracomment>warp-spine thinnest description</extracomment>
+        <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
+    </message>
 </context>
 <context>
     <name>RegionPaths</name>
@@ -986,57 +1058,77 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="303"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="309"/>
+        <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
+        <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="313"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="304"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="314"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="360"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="374"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="424"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="449"/>
+        <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
+        <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="455"/>
+        <source>Does not read: the judge reads no letter here</source>
+        <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="457"/>
+        <source>Does not read: the judge reads it as ‘%1’</source>
+        <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="525"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="425"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="526"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="426"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="527"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="427"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="528"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="428"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="529"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="429"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="530"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="430"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="531"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="431"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="532"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1173,112 +1265,192 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="56"/>
+        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <source>Reads</source>
+        <translation>Lesbar</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="62"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="57"/>
+        <location filename="../app/editor/letters_widget.cpp" line="62"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="58"/>
+        <location filename="../app/editor/letters_widget.cpp" line="63"/>
+        <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
+        <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="64"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="59"/>
+        <location filename="../app/editor/letters_widget.cpp" line="65"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="60"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="76"/>
+        <location filename="../app/editor/letters_widget.cpp" line="82"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="138"/>
+        <location filename="../app/editor/letters_widget.cpp" line="144"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="143"/>
+        <location filename="../app/editor/letters_widget.cpp" line="149"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="145"/>
+        <location filename="../app/editor/letters_widget.cpp" line="151"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="146"/>
+        <location filename="../app/editor/letters_widget.cpp" line="152"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="186"/>
+        <location filename="../app/editor/letters_widget.cpp" line="194"/>
+        <source>Being checked</source>
+        <translation>Wird geprüft</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="200"/>
+        <source>torn</source>
+        <translation>zerrissen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="201"/>
+        <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
+        <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="207"/>
+        <source>whole</source>
+        <translation>ganz</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="208"/>
+        <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
+        <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="209"/>
+        <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
+        <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="212"/>
+        <source>Reads as ‘%1’ (confidence %2 %)</source>
+        <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="215"/>
+        <source>The judge has no data for this script</source>
+        <translation>Der Prüfer hat keine Daten für diese Schrift</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="217"/>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="217"/>
+        <source>as ‘%1’</source>
+        <translation>als ‚%1‘</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="218"/>
+        <source>The judge reads no letter here</source>
+        <translation>Der Prüfer liest hier keinen Buchstaben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="219"/>
+        <source>The judge reads it as ‘%1’</source>
+        <translation>Der Prüfer liest es als ‚%1‘</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="254"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="192"/>
+        <location filename="../app/editor/letters_widget.cpp" line="260"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="193"/>
+        <location filename="../app/editor/letters_widget.cpp" line="261"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="198"/>
+        <location filename="../app/editor/letters_widget.cpp" line="266"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="201"/>
+        <location filename="../app/editor/letters_widget.cpp" line="270"/>
+        <source> · spine</source>
+        <translation> · Mittellinie</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="272"/>
+        <source> · torn</source>
+        <translation> · zerrissen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="274"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
@@ -1288,1034 +1460,1059 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="101"/>
+        <location filename="../app/editor/main_window.cpp" line="103"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="101"/>
+        <location filename="../app/editor/main_window.cpp" line="103"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="102"/>
+        <location filename="../app/editor/main_window.cpp" line="104"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="103"/>
+        <location filename="../app/editor/main_window.cpp" line="105"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="104"/>
+        <location filename="../app/editor/main_window.cpp" line="106"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="109"/>
+        <location filename="../app/editor/main_window.cpp" line="111"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="110"/>
+        <location filename="../app/editor/main_window.cpp" line="112"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="260"/>
+        <location filename="../app/editor/main_window.cpp" line="274"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="262"/>
+        <location filename="../app/editor/main_window.cpp" line="276"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="266"/>
+        <location filename="../app/editor/main_window.cpp" line="280"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="268"/>
+        <location filename="../app/editor/main_window.cpp" line="282"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="272"/>
+        <location filename="../app/editor/main_window.cpp" line="286"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="274"/>
+        <location filename="../app/editor/main_window.cpp" line="288"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="278"/>
+        <location filename="../app/editor/main_window.cpp" line="292"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="280"/>
+        <location filename="../app/editor/main_window.cpp" line="294"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="284"/>
+        <location filename="../app/editor/main_window.cpp" line="298"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="287"/>
+        <location filename="../app/editor/main_window.cpp" line="301"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="291"/>
+        <location filename="../app/editor/main_window.cpp" line="305"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="294"/>
+        <location filename="../app/editor/main_window.cpp" line="308"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="298"/>
+        <location filename="../app/editor/main_window.cpp" line="312"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="301"/>
+        <location filename="../app/editor/main_window.cpp" line="315"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="306"/>
+        <location filename="../app/editor/main_window.cpp" line="320"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="310"/>
+        <location filename="../app/editor/main_window.cpp" line="324"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="328"/>
+        <location filename="../app/editor/main_window.cpp" line="342"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="345"/>
+        <location filename="../app/editor/main_window.cpp" line="359"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="346"/>
+        <location filename="../app/editor/main_window.cpp" line="360"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="349"/>
+        <location filename="../app/editor/main_window.cpp" line="363"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="350"/>
+        <location filename="../app/editor/main_window.cpp" line="364"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="352"/>
+        <location filename="../app/editor/main_window.cpp" line="366"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="353"/>
+        <location filename="../app/editor/main_window.cpp" line="367"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="354"/>
+        <location filename="../app/editor/main_window.cpp" line="368"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="356"/>
+        <location filename="../app/editor/main_window.cpp" line="370"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="357"/>
+        <location filename="../app/editor/main_window.cpp" line="371"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="358"/>
+        <location filename="../app/editor/main_window.cpp" line="372"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="360"/>
+        <location filename="../app/editor/main_window.cpp" line="374"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="361"/>
+        <location filename="../app/editor/main_window.cpp" line="375"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="362"/>
+        <location filename="../app/editor/main_window.cpp" line="376"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="365"/>
+        <location filename="../app/editor/main_window.cpp" line="379"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="369"/>
+        <location filename="../app/editor/main_window.cpp" line="383"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="370"/>
+        <location filename="../app/editor/main_window.cpp" line="384"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="371"/>
+        <location filename="../app/editor/main_window.cpp" line="385"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="386"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="373"/>
+        <location filename="../app/editor/main_window.cpp" line="387"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="374"/>
+        <location filename="../app/editor/main_window.cpp" line="388"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="375"/>
+        <location filename="../app/editor/main_window.cpp" line="389"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="390"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="377"/>
+        <location filename="../app/editor/main_window.cpp" line="391"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="378"/>
+        <location filename="../app/editor/main_window.cpp" line="392"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="379"/>
+        <location filename="../app/editor/main_window.cpp" line="393"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="394"/>
         <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
         <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="381"/>
+        <location filename="../app/editor/main_window.cpp" line="395"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window.cpp" line="396"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
+        <location filename="../app/editor/main_window.cpp" line="397"/>
         <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
         <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="384"/>
+        <location filename="../app/editor/main_window.cpp" line="398"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="385"/>
+        <location filename="../app/editor/main_window.cpp" line="399"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="386"/>
+        <location filename="../app/editor/main_window.cpp" line="400"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="387"/>
+        <location filename="../app/editor/main_window.cpp" line="401"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="388"/>
+        <location filename="../app/editor/main_window.cpp" line="402"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="389"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="344"/>
+        <location filename="../app/editor/main_window.cpp" line="358"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="124"/>
+        <location filename="../app/editor/main_window.cpp" line="126"/>
         <source>Re-match Hand-Edited Glyphs?</source>
         <translation>Von Hand bearbeitete Glyphen neu zuordnen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="125"/>
+        <location filename="../app/editor/main_window.cpp" line="127"/>
         <source>You edited the glyphs of %1 by hand. Warp and match them again, replacing your edits?</source>
         <translation>Sie haben die Glyphen von %1 von Hand bearbeitet. Erneut verzerren und zuordnen und Ihre Änderungen ersetzen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="128"/>
+        <location filename="../app/editor/main_window.cpp" line="130"/>
         <source>Re-match All</source>
         <translation>Alle neu zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="129"/>
+        <location filename="../app/editor/main_window.cpp" line="131"/>
         <source>Keep My Edits</source>
         <translation>Änderungen behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="136"/>
+        <location filename="../app/editor/main_window.cpp" line="138"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="137"/>
+        <location filename="../app/editor/main_window.cpp" line="139"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="139"/>
+        <location filename="../app/editor/main_window.cpp" line="141"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="366"/>
+        <location filename="../app/editor/main_window.cpp" line="380"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="395"/>
+        <location filename="../app/editor/main_window.cpp" line="409"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="396"/>
+        <location filename="../app/editor/main_window.cpp" line="410"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="402"/>
+        <location filename="../app/editor/main_window.cpp" line="416"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="417"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="404"/>
+        <location filename="../app/editor/main_window.cpp" line="418"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="405"/>
+        <location filename="../app/editor/main_window.cpp" line="419"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="406"/>
+        <location filename="../app/editor/main_window.cpp" line="420"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="432"/>
+        <location filename="../app/editor/main_window.cpp" line="446"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="447"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="434"/>
+        <location filename="../app/editor/main_window.cpp" line="448"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
+        <location filename="../app/editor/main_window.cpp" line="450"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="437"/>
+        <location filename="../app/editor/main_window.cpp" line="451"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="442"/>
+        <location filename="../app/editor/main_window.cpp" line="456"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="443"/>
+        <location filename="../app/editor/main_window.cpp" line="457"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="449"/>
+        <location filename="../app/editor/main_window.cpp" line="463"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="450"/>
+        <location filename="../app/editor/main_window.cpp" line="464"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="452"/>
+        <location filename="../app/editor/main_window.cpp" line="466"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="453"/>
-        <location filename="../app/editor/main_window.cpp" line="461"/>
+        <location filename="../app/editor/main_window.cpp" line="467"/>
+        <location filename="../app/editor/main_window.cpp" line="475"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="457"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="458"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="460"/>
+        <location filename="../app/editor/main_window.cpp" line="474"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="466"/>
+        <location filename="../app/editor/main_window.cpp" line="480"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="469"/>
+        <location filename="../app/editor/main_window.cpp" line="483"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="470"/>
+        <location filename="../app/editor/main_window.cpp" line="484"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window.cpp" line="494"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="481"/>
+        <location filename="../app/editor/main_window.cpp" line="495"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="483"/>
+        <location filename="../app/editor/main_window.cpp" line="497"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="484"/>
+        <location filename="../app/editor/main_window.cpp" line="498"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="489"/>
+        <location filename="../app/editor/main_window.cpp" line="503"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="495"/>
+        <location filename="../app/editor/main_window.cpp" line="509"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="497"/>
+        <location filename="../app/editor/main_window.cpp" line="511"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="498"/>
+        <location filename="../app/editor/main_window.cpp" line="512"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="556"/>
+        <location filename="../app/editor/main_window.cpp" line="570"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="556"/>
+        <location filename="../app/editor/main_window.cpp" line="570"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="577"/>
+        <location filename="../app/editor/main_window.cpp" line="591"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="581"/>
-        <location filename="../app/editor/main_window.cpp" line="799"/>
-        <location filename="../app/editor/main_window.cpp" line="908"/>
+        <location filename="../app/editor/main_window.cpp" line="595"/>
+        <location filename="../app/editor/main_window.cpp" line="814"/>
+        <location filename="../app/editor/main_window.cpp" line="923"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="583"/>
+        <location filename="../app/editor/main_window.cpp" line="597"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="589"/>
+        <location filename="../app/editor/main_window.cpp" line="603"/>
         <source>Word &amp; Letters</source>
         <translation>Wort &amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="595"/>
+        <location filename="../app/editor/main_window.cpp" line="610"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="597"/>
+        <location filename="../app/editor/main_window.cpp" line="612"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="613"/>
+        <location filename="../app/editor/main_window.cpp" line="628"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="633"/>
+        <location filename="../app/editor/main_window.cpp" line="648"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="638"/>
+        <location filename="../app/editor/main_window.cpp" line="653"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="651"/>
+        <location filename="../app/editor/main_window.cpp" line="666"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="663"/>
+        <location filename="../app/editor/main_window.cpp" line="678"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="674"/>
+        <location filename="../app/editor/main_window.cpp" line="689"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="676"/>
+        <location filename="../app/editor/main_window.cpp" line="691"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="680"/>
+        <location filename="../app/editor/main_window.cpp" line="695"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="683"/>
+        <location filename="../app/editor/main_window.cpp" line="698"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="686"/>
+        <location filename="../app/editor/main_window.cpp" line="701"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="689"/>
+        <location filename="../app/editor/main_window.cpp" line="704"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="692"/>
+        <location filename="../app/editor/main_window.cpp" line="707"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="695"/>
+        <location filename="../app/editor/main_window.cpp" line="710"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="703"/>
+        <location filename="../app/editor/main_window.cpp" line="718"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="726"/>
+        <location filename="../app/editor/main_window.cpp" line="741"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="727"/>
+        <location filename="../app/editor/main_window.cpp" line="742"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="749"/>
-        <location filename="../app/editor/main_window.cpp" line="1061"/>
-        <location filename="../app/editor/main_window.cpp" line="1770"/>
+        <location filename="../app/editor/main_window.cpp" line="764"/>
+        <location filename="../app/editor/main_window.cpp" line="1076"/>
+        <location filename="../app/editor/main_window.cpp" line="1843"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="764"/>
+        <location filename="../app/editor/main_window.cpp" line="779"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="769"/>
+        <location filename="../app/editor/main_window.cpp" line="784"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="802"/>
+        <location filename="../app/editor/main_window.cpp" line="817"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="810"/>
+        <location filename="../app/editor/main_window.cpp" line="825"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="826"/>
+        <location filename="../app/editor/main_window.cpp" line="841"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="827"/>
-        <location filename="../app/editor/main_window.cpp" line="954"/>
+        <location filename="../app/editor/main_window.cpp" line="842"/>
+        <location filename="../app/editor/main_window.cpp" line="969"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="834"/>
-        <location filename="../app/editor/main_window.cpp" line="904"/>
-        <location filename="../app/editor/main_window.cpp" line="957"/>
+        <location filename="../app/editor/main_window.cpp" line="849"/>
+        <location filename="../app/editor/main_window.cpp" line="919"/>
+        <location filename="../app/editor/main_window.cpp" line="972"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="837"/>
+        <location filename="../app/editor/main_window.cpp" line="852"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="865"/>
+        <location filename="../app/editor/main_window.cpp" line="880"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="899"/>
+        <location filename="../app/editor/main_window.cpp" line="914"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="910"/>
+        <location filename="../app/editor/main_window.cpp" line="925"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="916"/>
+        <location filename="../app/editor/main_window.cpp" line="931"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="925"/>
+        <location filename="../app/editor/main_window.cpp" line="940"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="926"/>
+        <location filename="../app/editor/main_window.cpp" line="941"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="930"/>
+        <location filename="../app/editor/main_window.cpp" line="945"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="930"/>
+        <location filename="../app/editor/main_window.cpp" line="945"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="954"/>
+        <location filename="../app/editor/main_window.cpp" line="969"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="959"/>
+        <location filename="../app/editor/main_window.cpp" line="974"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="998"/>
+        <location filename="../app/editor/main_window.cpp" line="1013"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1038"/>
-        <location filename="../app/editor/main_window.cpp" line="1623"/>
+        <location filename="../app/editor/main_window.cpp" line="1053"/>
+        <location filename="../app/editor/main_window.cpp" line="1638"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1063"/>
+        <location filename="../app/editor/main_window.cpp" line="1078"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1079"/>
+        <location filename="../app/editor/main_window.cpp" line="1094"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1080"/>
+        <location filename="../app/editor/main_window.cpp" line="1095"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1087"/>
+        <location filename="../app/editor/main_window.cpp" line="1102"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1127"/>
+        <location filename="../app/editor/main_window.cpp" line="1142"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1128"/>
+        <location filename="../app/editor/main_window.cpp" line="1143"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1165"/>
+        <location filename="../app/editor/main_window.cpp" line="1180"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1170"/>
+        <location filename="../app/editor/main_window.cpp" line="1185"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1182"/>
+        <location filename="../app/editor/main_window.cpp" line="1197"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1189"/>
+        <location filename="../app/editor/main_window.cpp" line="1204"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1190"/>
+        <location filename="../app/editor/main_window.cpp" line="1205"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1196"/>
+        <location filename="../app/editor/main_window.cpp" line="1211"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1206"/>
+        <location filename="../app/editor/main_window.cpp" line="1221"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1207"/>
+        <location filename="../app/editor/main_window.cpp" line="1222"/>
         <source>Blur of the object mask before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung der Objektmaske vor dem Schwellenwert (§3.1), in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1211"/>
+        <location filename="../app/editor/main_window.cpp" line="1226"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1212"/>
+        <location filename="../app/editor/main_window.cpp" line="1227"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1224"/>
+        <location filename="../app/editor/main_window.cpp" line="1239"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1239"/>
+        <location filename="../app/editor/main_window.cpp" line="1254"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1243"/>
+        <location filename="../app/editor/main_window.cpp" line="1258"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1244"/>
+        <location filename="../app/editor/main_window.cpp" line="1259"/>
         <source>The word to pack; Enter sets it</source>
         <translation>Das zu packende Wort; Eingabe übernimmt es</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1254"/>
+        <location filename="../app/editor/main_window.cpp" line="1269"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1260"/>
+        <location filename="../app/editor/main_window.cpp" line="1275"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1264"/>
+        <location filename="../app/editor/main_window.cpp" line="1279"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1267"/>
+        <location filename="../app/editor/main_window.cpp" line="1282"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1270"/>
+        <location filename="../app/editor/main_window.cpp" line="1285"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1317"/>
+        <location filename="../app/editor/main_window.cpp" line="1332"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1324"/>
+        <location filename="../app/editor/main_window.cpp" line="1339"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1346"/>
+        <location filename="../app/editor/main_window.cpp" line="1361"/>
         <source>Type a word to pack.</source>
         <translation>Ein zu packendes Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1348"/>
+        <location filename="../app/editor/main_window.cpp" line="1363"/>
         <source>The text must be one word, without spaces.</source>
         <translation>Der Text muss ein einzelnes Wort ohne Leerzeichen sein.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1358"/>
+        <location filename="../app/editor/main_window.cpp" line="1373"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1372"/>
+        <location filename="../app/editor/main_window.cpp" line="1387"/>
         <source>Cannot Set the Word</source>
         <translation>Wort kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1377"/>
+        <location filename="../app/editor/main_window.cpp" line="1392"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1386"/>
+        <location filename="../app/editor/main_window.cpp" line="1401"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1388"/>
+        <location filename="../app/editor/main_window.cpp" line="1403"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1402"/>
+        <location filename="../app/editor/main_window.cpp" line="1417"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1422"/>
-        <location filename="../app/editor/main_window.cpp" line="1430"/>
+        <location filename="../app/editor/main_window.cpp" line="1437"/>
+        <location filename="../app/editor/main_window.cpp" line="1445"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1444"/>
-        <location filename="../app/editor/main_window.cpp" line="1578"/>
-        <location filename="../app/editor/main_window.cpp" line="1582"/>
+        <location filename="../app/editor/main_window.cpp" line="1459"/>
+        <location filename="../app/editor/main_window.cpp" line="1593"/>
+        <location filename="../app/editor/main_window.cpp" line="1597"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1448"/>
+        <location filename="../app/editor/main_window.cpp" line="1463"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1478"/>
+        <location filename="../app/editor/main_window.cpp" line="1493"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1496"/>
+        <location filename="../app/editor/main_window.cpp" line="1511"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1510"/>
+        <location filename="../app/editor/main_window.cpp" line="1525"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1513"/>
+        <location filename="../app/editor/main_window.cpp" line="1528"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1593"/>
+        <location filename="../app/editor/main_window.cpp" line="1608"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1597"/>
+        <location filename="../app/editor/main_window.cpp" line="1612"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1603"/>
+        <location filename="../app/editor/main_window.cpp" line="1618"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1630"/>
+        <location filename="../app/editor/main_window.cpp" line="1645"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1646"/>
+        <location filename="../app/editor/main_window.cpp" line="1661"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1647"/>
+        <location filename="../app/editor/main_window.cpp" line="1662"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1706"/>
+        <location filename="../app/editor/main_window.cpp" line="1692"/>
+        <source>Pack This Thin Part Too</source>
+        <translation>Diesen dünnen Teil auch packen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1693"/>
+        <source>Delete Forced Cluster</source>
+        <translation>Erzwungene Gruppe löschen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1694"/>
+        <source>Delete Exclusion Curve</source>
+        <translation>Ausschlusskurve löschen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1698"/>
+        <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
+        <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1699"/>
+        <source>Remove this curve; subdivide again to see the change</source>
+        <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1779"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1713"/>
+        <location filename="../app/editor/main_window.cpp" line="1786"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1725"/>
+        <location filename="../app/editor/main_window.cpp" line="1798"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1740"/>
+        <location filename="../app/editor/main_window.cpp" line="1813"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1745"/>
+        <location filename="../app/editor/main_window.cpp" line="1818"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1749"/>
+        <location filename="../app/editor/main_window.cpp" line="1822"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1774"/>
+        <location filename="../app/editor/main_window.cpp" line="1847"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1794"/>
+        <location filename="../app/editor/main_window.cpp" line="1867"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1797"/>
+        <location filename="../app/editor/main_window.cpp" line="1870"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1806"/>
+        <location filename="../app/editor/main_window.cpp" line="1879"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1810"/>
+        <location filename="../app/editor/main_window.cpp" line="1883"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

@@ -286,4 +286,28 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Largest turn (degrees)"),
     //: warp-meanvalue maxTurn description
     QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher's rotation gate admits 45° by default; 180 tries every turn."),
+    //: warp-spine name
+    QT_TRANSLATE_NOOP("PluginMetadata", "Spine warp"),
+    //: warp-spine description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Places the glyph's centre line in its subregion and draws the letter again around it (the paper's future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter's own stroke contrast, thinner near the subregion's boundary and heavier where it has room, without closing a counter."),
+    //: warp-spine offer label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Offer spine letters"),
+    //: warp-spine offer description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Warp & Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better."),
+    //: warp-spine weight label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Largest weight"),
+    //: warp-spine weight description
+    QT_TRANSLATE_NOOP("PluginMetadata", "The strokes may grow to this many times the letter's own stroke width where the subregion has room; 1 keeps the letter's weight. A heavier letter fills more of its subregion."),
+    //: warp-spine counters label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Counters kept"),
+    //: warp-spine counters description
+    QT_TRANSLATE_NOOP("PluginMetadata", "The least share of its counters' area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further."),
+    //: warp-spine spur label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Spurs pruned"),
+    //: warp-spine spur description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Branches of the centre line from a stroke's end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only."),
+    //: warp-spine thinnest label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Thinnest stroke"),
+    //: warp-spine thinnest description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Near the subregion's boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room."),
 };

@@ -374,24 +374,47 @@ int runPack(Context &context)
     const QCommandLineOption scaleOpt(QStringLiteral("scale"), QStringLiteral("PNG pixels per container pixel (default 1)."), QStringLiteral("S"), QStringLiteral("1"));
     const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write the project (.callipack)."), QStringLiteral("P.callipack"));
     const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs, areas, pieces and holes, and what the judge reads; per stage its time."), QStringLiteral("R.json"));
+    const QCommandLineOption warpersOpt(QStringLiteral("warpers"), QStringLiteral("Warper plugin ids, comma-separated (default warp-meanvalue; e.g. warp-meanvalue,warp-spine): every candidate glyph is tried with each and the cheapest drawn; warp.<name> sets the first one's parameters, <id>.<name> any one's."), QStringLiteral("LIST"));
     const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
-    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, judgeOpt});
+    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: subdivision, warping and matching, style (§3.2–§4).")))
         return *exit;
     const QString subdividerId = QStringLiteral("subdivide-levelset");
-    const QString warperId = QStringLiteral("warp-meanvalue");
+    // The hull warp alone by default (it reads better than with the spine warp beside it:
+    // docs/warping-and-matching.md § The spine warp); another loaded warper is offered too when
+    // its "offer" parameter is set (--param warp-spine.offer=true).
+    QStringList warperIds = parser.isSet(warpersOpt)
+        ? parser.value(warpersOpt).split(QLatin1Char(','), Qt::SkipEmptyParts)
+        : QStringList{QStringLiteral("warp-meanvalue")};
+    if (!parser.isSet(warpersOpt)) {
+        for (const QString &id : context.registry.loadedIds(plugins::Stage::Warper)) {
+            if (warperIds.contains(id))
+                continue;
+            for (const QString &p : parser.values(paramOpt))
+                if (p.trimmed() == id + QStringLiteral(".offer=true"))
+                    warperIds.append(id);
+        }
+    }
+    for (QString &id : warperIds)
+        id = id.trimmed();
+    warperIds.removeAll(QString());
+    warperIds.removeDuplicates();
+    if (warperIds.isEmpty())
+        return fail(ExitUsage, QStringLiteral("pack: --warpers names no warper"));
+    const QString warperId = warperIds.first();
     const QString matcherId = QStringLiteral("match-shapecontext");
     const QString styleId = parser.value(styleOpt);
     const bool fromPhoto = parser.isSet(photo.image);
     const QString segmenter = segmenterId(parser.value(photo.method));
     QVector<Requirement> requirements{{plugins::Stage::Subdivider, subdividerId},
-                                      {plugins::Stage::Warper, warperId},
                                       {plugins::Stage::Matcher, matcherId},
                                       {plugins::Stage::RenderStyle, styleId}};
     if (fromPhoto)
         requirements.prepend({plugins::Stage::Segmenter, segmenter});
+    for (const QString &id : std::as_const(warperIds))
+        requirements.append({plugins::Stage::Warper, id});
     // The judge: the one named, or the bundled one when it is loaded (it is optional: without it
     // nothing is read, and the report says so).
     QString judgeId = parser.isSet(judgeOpt) ? parser.value(judgeOpt).trimmed() : QStringLiteral("judge-tesseract");
@@ -435,16 +458,20 @@ int runPack(Context &context)
         stageToPlugin.insert(QStringLiteral("segment"), segmenter);
     if (!judgeId.isEmpty())
         stageToPlugin.insert(QStringLiteral("judge"), judgeId);
+    QStringList usedPlugins = stageToPlugin.values();
+    for (const QString &id : std::as_const(warperIds))
+        if (!usedPlugins.contains(id))
+            usedPlugins.append(id);
     QMap<QString, QVariantMap> byPlugin;
     for (auto it = given->constBegin(); it != given->constEnd(); ++it) {
         QVariantMap &target = byPlugin[stageToPlugin.value(it.key(), it.key())];
         for (auto v = it.value().constBegin(); v != it.value().constEnd(); ++v)
             target.insert(v.key(), v.value());
     }
-    if (!onlyKnownPlugins(byPlugin, stageToPlugin.values(), &error))
+    if (!onlyKnownPlugins(byPlugin, usedPlugins, &error))
         return fail(ExitUsage, error);
     QMap<QString, QVariantMap> parameters;
-    for (const QString &id : stageToPlugin.values()) {
+    for (const QString &id : std::as_const(usedPlugins)) {
         const std::optional<QVariantMap> values = resolveParameters(context, id, byPlugin, &error);
         if (!values)
             return fail(ExitUsage, error);
@@ -521,6 +548,8 @@ int runPack(Context &context)
     settings.matcher = context.registry.matcher(matcherId);
     settings.warperParameters = parameters[warperId];
     settings.matcherParameters = parameters[matcherId];
+    for (int w = 1; w < warperIds.size(); ++w)
+        settings.alternativeWarpers.append({warperIds[w], context.registry.warper(warperIds[w]), parameters[warperIds[w]]});
     if (!judgeId.isEmpty()) {
         settings.judge = context.registry.judge(judgeId);
         settings.judgeParameters = parameters[judgeId];
@@ -567,6 +596,7 @@ int runPack(Context &context)
                 {QStringLiteral("letter"), model::codePointToString(data.letters[g.letter].character)},
                 {QStringLiteral("glyph"), model::codePointToString(g.chosen.glyph)},
                 {QStringLiteral("typeface"), g.chosen.fontFamily},
+                {QStringLiteral("warper"), g.chosen.warper.isEmpty() ? warperId : g.chosen.warper},
                 {QStringLiteral("case"), cat == QChar::Letter_Uppercase ? QStringLiteral("upper") : cat == QChar::Letter_Lowercase ? QStringLiteral("lower") : QStringLiteral("none")},
                 {QStringLiteral("shift"), g.chosen.shift},
                 {QStringLiteral("shape"), g.chosen.costs.shape},

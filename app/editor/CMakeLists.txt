@@ -18,6 +18,8 @@ set(window_sources
   export_dialog.cpp
   layers_widget.h
   layers_widget.cpp
+  legibility_watcher.h
+  legibility_watcher.cpp
   letter_item.h
   letters_widget.h
   letters_widget.cpp

@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "canvas_scene.h"
 
+#include "legibility_watcher.h"
+
 #include "container_overlay.h"
 #include "letter_item.h"
 
 #include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
+#include <QGraphicsSimpleTextItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
 #include <QPainter>
@@ -299,9 +303,17 @@ void CanvasScene::rebuildConstraints()
         auto *item = new QGraphicsPathItem(constraintDrawingPath(curve.polygon), layerItem(Layer::Constraints));
         styleConstraintItem(item, curve.kind);
         item->setAcceptedMouseButtons(Qt::NoButton);
-        item->setToolTip(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
-                             ? tr("Forced cluster: the first letter to reach it takes all of it")
-                             : tr("Exclusion: no letter goes here"));
+        if (curve.automatic) {
+            // Auto Place's: a lighter hatch, the same red, so the designer's own stand out.
+            item->setBrush(QBrush(QColor(200, 30, 60, 70), Qt::FDiagPattern));
+            item->setToolTip(tr("Thin part, drawn from the container: Auto Place left it out of the packing (too narrow "
+                                "for a letter). Right-click to pack it too."));
+        } else {
+            item->setToolTip(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
+                                 ? tr("Forced cluster: the first letter to reach it takes all of it")
+                                 : tr("Exclusion: no letter goes here"));
+        }
+        item->setData(0, int(m_constraints.size())); // its index in constraints()
         m_constraints.append(item);
     }
 }
@@ -328,8 +340,10 @@ void CanvasScene::rebuildGlyphs()
 {
     qDeleteAll(m_glyphs);
     m_glyphs.clear();
-    if (!m_project)
+    if (!m_project) {
+        updateBadges();
         return;
+    }
     for (const model::WarpedGlyph &glyph : m_project->glyphs()) {
         QPainterPath outline = glyph.outline;
         outline.setFillRule(Qt::OddEvenFill);
@@ -359,6 +373,93 @@ void CanvasScene::rebuildGlyphs()
         else
             item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
     }
+    updateBadges(); // where the glyphs are now, as far as they are known to read
+}
+
+int CanvasScene::constraintAt(const QPointF &scenePos) const
+{
+    if (!m_project)
+        return -1;
+    const auto &curves = m_project->constraints();
+    for (int i = int(curves.size()) - 1; i >= 0; --i)
+        if (curves[i].polygon.containsPoint(scenePos, Qt::OddEvenFill))
+            return i;
+    return -1;
+}
+
+void CanvasScene::setLegibility(const LegibilityWatcher *watcher)
+{
+    if (m_legibility)
+        disconnect(m_legibility, nullptr, this, nullptr);
+    m_legibility = watcher;
+    if (m_legibility)
+        connect(m_legibility, &LegibilityWatcher::stateChanged, this, &CanvasScene::updateBadge);
+    updateBadges();
+}
+
+void CanvasScene::updateBadges()
+{
+    qDeleteAll(m_badges);
+    m_badges.clear();
+    if (!m_project)
+        return;
+    for (int letter = 0; letter < m_project->letters().size(); ++letter)
+        updateBadge(letter);
+}
+
+namespace {
+
+/// A round red badge with "!" that keeps its size on screen at any zoom.
+QGraphicsItem *makeBadge(QGraphicsItem *parent, const QString &tip)
+{
+    constexpr double kRadius = 9.0;
+    auto *badge = new QGraphicsEllipseItem(QRectF(-kRadius, -kRadius, 2 * kRadius, 2 * kRadius), parent);
+    badge->setBrush(QColor(0xc6, 0x28, 0x28));
+    badge->setPen(QPen(Qt::white, 1.5));
+    badge->setFlag(QGraphicsItem::ItemIgnoresTransformations, true);
+    badge->setToolTip(tip);
+    badge->setZValue(10);
+    auto *mark = new QGraphicsSimpleTextItem(QStringLiteral("!"), badge);
+    QFont font = mark->font();
+    font.setBold(true);
+    font.setPixelSize(13);
+    mark->setFont(font);
+    mark->setBrush(Qt::white);
+    const QRectF box = mark->boundingRect();
+    mark->setPos(-box.width() / 2.0, -box.height() / 2.0);
+    mark->setAcceptedMouseButtons(Qt::NoButton);
+    return badge;
+}
+
+} // namespace
+
+void CanvasScene::updateBadge(int letter)
+{
+    delete m_badges.take(letter);
+    if (!m_project || !m_legibility)
+        return;
+    const int g = m_project->glyphIndexOf(letter);
+    if (g < 0)
+        return;
+    const LegibilityWatcher::State state = m_legibility->state(letter);
+    if (!state.readsBadly())
+        return;
+    QString tip;
+    if (!state.whole())
+        tip = tr("Torn: %1 pieces and %2 holes where the letter has %3 and %4")
+                  .arg(state.drawn.pieces)
+                  .arg(state.drawn.holes)
+                  .arg(state.expected.pieces)
+                  .arg(state.expected.holes);
+    else if (state.verdict->read.isEmpty())
+        tip = tr("Does not read: the judge reads no letter here");
+    else
+        tip = tr("Does not read: the judge reads it as ‘%1’").arg(state.verdict->read);
+    QGraphicsItem *badge = makeBadge(layerItem(Layer::Glyphs), tip);
+    const QRectF box = m_project->glyphs()[g].outline.boundingRect();
+    badge->setPos(box.topRight());
+    badge->setData(0, letter);
+    m_badges.insert(letter, badge);
 }
 
 void CanvasScene::setStyleRegistry(const plugins::PluginRegistry *registry)

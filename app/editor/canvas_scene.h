@@ -22,6 +22,7 @@ namespace callipack::plugins { class PluginRegistry; }
 namespace callipack::app {
 
 class LetterItem;
+class LegibilityWatcher;
 
 /// How the canvas draws a foreground/background stroke (a polyline of container pixels): its
 /// path (a dot for a single point) and its round pen of the stroke's width — red for the object,
@@ -97,6 +98,13 @@ public:
 
     /// The index of the topmost letter whose glyph box contains a scene point, or -1.
     int letterAt(const QPointF &scenePos) const;
+    /// The index of the topmost constraint curve enclosing a scene point, or -1.
+    int constraintAt(const QPointF &scenePos) const;
+    /// Marks the glyphs that do not read (torn, or read as another letter) with a badge from
+    /// `watcher`'s findings (issue 13); null: no badges. The watcher must outlive the scene.
+    void setLegibility(const LegibilityWatcher *watcher);
+    /// The badge shown for a letter's glyph, or null when it reads (or is not known yet).
+    QGraphicsItem *legibilityBadge(int letter) const { return m_badges.value(letter); }
 
 Q_SIGNALS:
     /// The drawing's rectangle changed (a new photo or container): views may want to fit.
@@ -115,7 +123,11 @@ private:
     void rebuildConstraints();
     void rebuildGuides();
     void updateDrawingRect();
+    void updateBadge(int letter);
+    void updateBadges();
     QGraphicsItem *layerItem(Layer layer) const;
+    QPointer<const LegibilityWatcher> m_legibility;
+    QHash<int, QGraphicsItem *> m_badges;
 
     const geometry::GlyphProvider *m_glyphProvider;
     const plugins::PluginRegistry *m_registry = nullptr;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "canvas_view.h"
 
+#include <QContextMenuEvent>
+
 #include "canvas_scene.h"
 #include "canvas_tool.h"
 
@@ -237,6 +239,12 @@ void CanvasView::leaveEvent(QEvent *event)
 {
     Q_EMIT cursorLeft();
     QGraphicsView::leaveEvent(event);
+}
+
+void CanvasView::contextMenuEvent(QContextMenuEvent *event)
+{
+    Q_EMIT contextMenuRequested(mapToScene(event->pos()), event->globalPos());
+    event->accept();
 }
 
 } // namespace callipack::app

@@ -47,6 +47,9 @@ Q_SIGNALS:
     void cursorMoved(const QPointF &scenePos);
     /// The cursor left the canvas.
     void cursorLeft();
+    /// A context menu was asked for at `scenePos` (right button or the Menu key); `globalPos`
+    /// is where to open it.
+    void contextMenuRequested(const QPointF &scenePos, const QPoint &globalPos);
 
 protected:
     void wheelEvent(QWheelEvent *event) override;
@@ -58,6 +61,7 @@ protected:
     void keyReleaseEvent(QKeyEvent *event) override;
     void focusOutEvent(QFocusEvent *event) override;
     void leaveEvent(QEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
 
 private:
     // Scales by `factor` (clamped to the zoom range) keeping the scene point under the viewport

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "letters_widget.h"
 
+#include "legibility_watcher.h"
+
 #include <callipack/commands/project_commands.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/model/project.h>
@@ -19,6 +21,9 @@ namespace callipack::app {
 namespace {
 
 constexpr int kThumbnail = 72;
+// The table's columns: the letter, whether it reads (where the eye goes first), then what drew it.
+enum Column { kLetterColumn, kReadsColumn, kTypefaceColumn, kGlyphColumn, kShiftColumn, kShapeColumn,
+              kOrientationColumn, kAreaColumn, kTotalColumn };
 
 QString costText(double value)
 {
@@ -53,12 +58,13 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_table->setRootIsDecorated(false);
     m_table->setUniformRowHeights(true);
     m_table->setAlternatingRowColors(true);
-    m_table->setHeaderLabels({tr("Letter"), tr("Typeface"), tr("Glyph"), tr("Shift"), tr("Δg"), tr("Δo"), tr("Δa"),
-                              tr("Δ")});
-    m_table->headerItem()->setToolTip(4, tr("Shape: mean χ² distance of shape contexts (§3.4)"));
-    m_table->headerItem()->setToolTip(5, tr("Orientation: |θ|/π of the rigid fit"));
-    m_table->headerItem()->setToolTip(6, tr("Area: 1 − A_w/A_r"));
-    m_table->headerItem()->setToolTip(7, tr("Total cost αΔg + βΔo + γΔa"));
+    m_table->setHeaderLabels({tr("Letter"), tr("Reads"), tr("Typeface"), tr("Glyph"), tr("Shift"), tr("Δg"), tr("Δo"),
+                              tr("Δa"), tr("Δ")});
+    m_table->headerItem()->setToolTip(kReadsColumn, tr("Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads"));
+    m_table->headerItem()->setToolTip(kShapeColumn, tr("Shape: mean χ² distance of shape contexts (§3.4)"));
+    m_table->headerItem()->setToolTip(kOrientationColumn, tr("Orientation: |θ|/π of the rigid fit"));
+    m_table->headerItem()->setToolTip(kAreaColumn, tr("Area: 1 − A_w/A_r"));
+    m_table->headerItem()->setToolTip(kTotalColumn, tr("Total cost αΔg + βΔo + γΔa"));
     m_table->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
 
     m_hint = new QLabel(this);
@@ -132,31 +138,93 @@ void LettersWidget::rebuildTable()
         for (int i = 0; i < letters.size(); ++i) {
             auto *item = new QTreeWidgetItem(m_table);
             item->setData(0, Qt::UserRole, i);
-            item->setText(0, model::letterText(letters[i]));
+            item->setText(kLetterColumn, model::letterText(letters[i]));
             const int g = m_project->glyphIndexOf(i);
             if (g < 0) {
-                item->setText(1, tr("not matched"));
+                item->setText(kTypefaceColumn, tr("not matched"));
                 continue;
             }
             const model::WarpedGlyph &glyph = m_project->glyphs()[g];
             const model::GlyphCandidate &c = glyph.chosen;
-            item->setText(1, letters[i].isShape() ? tr("Imported shape") : typefaceText(c.fontFamily));
-            item->setToolTip(1, c.fontFamily);
-            item->setText(2, (letters[i].isShape() ? tr("shape") : model::codePointToString(c.glyph))
-                                 + (glyph.handEdited ? tr(" (edited)") : QString()));
-            item->setText(3, QString::number(c.shift));
-            item->setText(4, costText(c.costs.shape));
-            item->setText(5, costText(c.costs.orientation));
-            item->setText(6, costText(c.costs.area));
-            item->setText(7, costText(c.costs.total));
-            for (int column = 3; column <= 7; ++column)
+            item->setText(kTypefaceColumn, letters[i].isShape() ? tr("Imported shape") : typefaceText(c.fontFamily));
+            item->setToolTip(kTypefaceColumn, c.fontFamily);
+            item->setText(kGlyphColumn, (letters[i].isShape() ? tr("shape") : model::codePointToString(c.glyph))
+                                            + (glyph.handEdited ? tr(" (edited)") : QString()));
+            item->setText(kShiftColumn, QString::number(c.shift));
+            item->setText(kShapeColumn, costText(c.costs.shape));
+            item->setText(kOrientationColumn, costText(c.costs.orientation));
+            item->setText(kAreaColumn, costText(c.costs.area));
+            item->setText(kTotalColumn, costText(c.costs.total));
+            for (int column = kShiftColumn; column <= kTotalColumn; ++column)
                 item->setTextAlignment(column, Qt::AlignRight | Qt::AlignVCenter);
         }
     }
     if (m_table->topLevelItemCount() > 0)
         m_table->setCurrentItem(m_table->topLevelItem(std::min(current, m_table->topLevelItemCount() - 1)));
+    for (int i = 0; i < m_table->topLevelItemCount(); ++i)
+        updateReading(i);
     m_rebuilding = false;
     rebuildCandidates();
+}
+
+void LettersWidget::setLegibility(const LegibilityWatcher *watcher)
+{
+    if (m_legibility)
+        disconnect(m_legibility, nullptr, this, nullptr);
+    m_legibility = watcher;
+    if (m_legibility)
+        connect(m_legibility, &LegibilityWatcher::stateChanged, this, &LettersWidget::updateReading);
+    for (int i = 0; i < m_table->topLevelItemCount(); ++i)
+        updateReading(i);
+}
+
+void LettersWidget::updateReading(int letter)
+{
+    QTreeWidgetItem *item = letter >= 0 && letter < m_table->topLevelItemCount() ? m_table->topLevelItem(letter) : nullptr;
+    if (!item)
+        return;
+    item->setIcon(kReadsColumn, QIcon());
+    item->setText(kReadsColumn, QString());
+    item->setToolTip(kReadsColumn, QString());
+    if (!m_legibility || !m_project || m_project->glyphIndexOf(letter) < 0)
+        return;
+    const LegibilityWatcher::State state = m_legibility->state(letter);
+    if (!state.known) {
+        item->setText(kReadsColumn, QStringLiteral("…"));
+        item->setToolTip(kReadsColumn, tr("Being checked"));
+        return;
+    }
+    QString tip;
+    QString text;
+    if (!state.whole()) {
+        text = tr("torn");
+        tip = tr("%1 pieces and %2 holes where the letter has %3 and %4")
+                  .arg(state.drawn.pieces)
+                  .arg(state.drawn.holes)
+                  .arg(state.expected.pieces)
+                  .arg(state.expected.holes);
+    } else if (!state.verdict) {
+        text = tr("whole");
+        tip = state.judgeError.isEmpty() ? tr("The letter's pieces and holes; no legibility judge is loaded")
+                                         : tr("The letter's pieces and holes; the judge is not used: %1").arg(state.judgeError);
+    } else if (state.verdict->reading == stages::Verdict::Reading::Right) {
+        text = QStringLiteral("✓");
+        tip = tr("Reads as ‘%1’ (confidence %2 %)").arg(state.verdict->read).arg(qRound(100 * state.verdict->confidence));
+    } else if (state.verdict->reading == stages::Verdict::Reading::Unknown) {
+        text = QStringLiteral("?");
+        tip = state.judgeError.isEmpty() ? tr("The judge has no data for this script") : state.judgeError;
+    } else {
+        text = state.verdict->read.isEmpty() ? tr("no") : tr("as ‘%1’").arg(state.verdict->read);
+        tip = state.verdict->read.isEmpty() ? tr("The judge reads no letter here")
+                                            : tr("The judge reads it as ‘%1’").arg(state.verdict->read);
+    }
+    item->setText(kReadsColumn, text);
+    item->setToolTip(kReadsColumn, tip);
+    item->setTextAlignment(kReadsColumn, Qt::AlignCenter);
+    if (state.readsBadly())
+        item->setForeground(kReadsColumn, QColor(0xc6, 0x28, 0x28));
+    else
+        item->setForeground(kReadsColumn, palette().text());
 }
 
 QIcon LettersWidget::thumbnail(const QPainterPath &outline) const
@@ -197,7 +265,12 @@ void LettersWidget::rebuildCandidates()
         auto *item = new QListWidgetItem(m_candidates);
         const QString face = shown.isShape() ? tr("Shape") : typefaceText(c.fontFamily);
         const QString glyphName = shown.isShape() ? model::letterText(shown) : model::codePointToString(c.glyph);
-        item->setText(QStringLiteral("%1 ‘%2’\nΔ %3").arg(face, glyphName, costText(c.costs.total)));
+        QString label = QStringLiteral("%1 ‘%2’\nΔ %3").arg(face, glyphName, costText(c.costs.total));
+        if (!c.warper.isEmpty())
+            label += c.warper == QLatin1String("warp-spine") ? tr(" · spine") : QStringLiteral(" · ") + c.warper;
+        if (c.torn)
+            label += tr(" · torn");
+        item->setText(label);
         item->setToolTip(tr("%1 ‘%2’, shift %3\nΔg %4  Δo %5  Δa %6  Δ %7")
                              .arg(face, glyphName)
                              .arg(c.shift)

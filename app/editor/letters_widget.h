@@ -2,6 +2,7 @@
 #pragma once
 #include <callipack/stages/glyph_matching.h>
 
+#include <QPointer>
 #include <QWidget>
 
 #include <functional>
@@ -17,6 +18,8 @@ namespace callipack::model { class Project; }
 namespace callipack::geometry { class GlyphProvider; }
 
 namespace callipack::app {
+
+class LegibilityWatcher;
 
 /// The "Word & letters" dock: per letter its chosen typeface, glyph (case), shift and the costs
 /// Δg, Δo, Δa, Δ of §3.4, and a candidate browser for the current letter — a thumbnail of every
@@ -35,6 +38,8 @@ public:
 
     /// The document shown and the stack its commands go to (either may be null: empty view).
     void setProject(model::Project *project, QUndoStack *undoStack);
+    /// Shows in the table's "Reads" column how each glyph reads (issue 13); null: nothing.
+    void setLegibility(const LegibilityWatcher *watcher);
 
     /// The letter table (objectName "letterTable"): one row per letter, in letter order.
     QTreeWidget *letterTable() const { return m_table; }
@@ -56,6 +61,7 @@ Q_SIGNALS:
 private:
     void rebuildTable();
     void rebuildCandidates();
+    void updateReading(int letter);
     QIcon thumbnail(const QPainterPath &outline) const;
 
     const geometry::GlyphProvider &m_glyphs;
@@ -66,6 +72,7 @@ private:
     QListWidget *m_candidates = nullptr;
     QLabel *m_hint = nullptr;
     bool m_rebuilding = false;
+    QPointer<const LegibilityWatcher> m_legibility;
 };
 
 } // namespace callipack::app

@@ -2,6 +2,7 @@
 #include "main_window.h"
 #include "plugin_text.h"
 
+#include "legibility_watcher.h"
 #include "letters_widget.h"
 #include "node_edit_tool.h"
 
@@ -49,6 +50,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QSettings>
@@ -166,6 +168,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_scene = new CanvasScene(m_glyphs.get(), this);
     m_scene->setObjectName(QStringLiteral("canvasScene"));
     m_canvas = new CanvasView(m_scene, this);
+    connect(m_canvas, &CanvasView::contextMenuRequested, this, &MainWindow::showCanvasMenu);
     // Files dropped anywhere on the window, the canvas included, reach dropEvent().
     m_canvas->setAcceptDrops(false);
     m_canvas->viewport()->setAcceptDrops(false);
@@ -185,6 +188,14 @@ MainWindow::MainWindow(QWidget *parent)
         return m_handEditPrompt(this, {letter}) == QMessageBox::Yes;
     });
     m_scene->setProject(&m_document->project());
+    m_legibility = std::make_unique<LegibilityWatcher>(*m_glyphs);
+    m_legibility->setProject(&m_document->project());
+    m_scene->setLegibility(m_legibility.get());
+    updateLegibilityJudge();
+    connect(&m_document->project(), &model::Project::changed, this, [this](model::Project::Parts parts) {
+        if (parts & model::Project::Part::StageParameters)
+            updateLegibilityJudge();
+    });
     // After every change (an edit, undo, another file) the node handles follow the model.
     connect(&m_document->project(), &model::Project::changed, this, [this] {
         if (m_nodeTool->selectedTarget() != NodeEditTool::Target::None)
@@ -245,6 +256,9 @@ MainWindow::~MainWindow()
     disconnect(&m_document->undoStack(), nullptr, this, nullptr);
     disconnect(&m_document->project(), nullptr, this, nullptr);
     m_letters->setProject(nullptr, nullptr);
+    m_letters->setLegibility(nullptr);
+    m_scene->setLegibility(nullptr);
+    m_legibility->setProject(nullptr);
     m_stageSettings->setProject(nullptr, nullptr);
     m_style->setProject(nullptr, nullptr);
     m_canvas->setTool(nullptr);
@@ -591,6 +605,7 @@ void MainWindow::createDocks()
     m_letters = new LettersWidget(*m_glyphs, [this](QString *error) { return matchSettings(error); }, m_lettersDock);
     m_letters->setObjectName(QStringLiteral("letters"));
     m_letters->setProject(&m_document->project(), &m_document->undoStack());
+    m_letters->setLegibility(m_legibility.get());
     connect(m_letters, &LettersWidget::failed, this,
             [this](const QString &message) { reportError(tr("Cannot Use This Candidate"), message); });
     m_lettersDock->setWidget(m_letters);
@@ -1667,6 +1682,54 @@ void MainWindow::updateContainerControls()
                                 && !m_runner->isRunning() && unlocked);
 }
 
+void MainWindow::showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos)
+{
+    QMenu menu(this);
+    menu.setObjectName(QStringLiteral("canvasMenu"));
+    const int curve = m_scene->constraintAt(scenePos);
+    if (curve >= 0) {
+        const model::ConstraintCurve &c = m_document->project().constraints()[curve];
+        const QString text = c.automatic ? tr("Pack This Thin Part Too")
+            : c.kind == model::ConstraintCurve::Kind::ForcedCluster ? tr("Delete Forced Cluster")
+                                                                     : tr("Delete Exclusion Curve");
+        QAction *remove = menu.addAction(text);
+        remove->setObjectName(QStringLiteral("removeConstraintAction"));
+        remove->setEnabled(!m_scene->isLayerLocked(CanvasScene::Layer::Constraints));
+        remove->setStatusTip(c.automatic ? tr("Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter")
+                                         : tr("Remove this curve; subdivide again to see the change"));
+        connect(remove, &QAction::triggered, this, [this, curve] { removeConstraint(curve); });
+    }
+    if (menu.isEmpty())
+        return;
+    if (m_canvasMenuHook)
+        m_canvasMenuHook(&menu);
+    else
+        menu.exec(globalPos);
+}
+
+void MainWindow::removeConstraint(int index)
+{
+    model::Project &project = m_document->project();
+    if (index < 0 || index >= project.constraints().size())
+        return;
+    m_document->undoStack().push(new commands::RemoveConstraintCommand(&project, index));
+}
+
+void MainWindow::updateLegibilityJudge()
+{
+    stages::Judge *judge = m_registry->judge(kJudgeId);
+    QString ignored;
+    const std::optional<QVariantMap> values = judge ? resolvedParameters(kJudgeId, &ignored) : std::nullopt;
+    // Only a change of the judge's own settings re-judges (not every stage setting).
+    const QVariantMap shown = values.value_or(QVariantMap());
+    if (m_legibilityJudged && m_legibilityParameters == shown && m_legibilityJudge == judge)
+        return;
+    m_legibilityJudged = true;
+    m_legibilityJudge = judge;
+    m_legibilityParameters = shown;
+    m_legibility->setJudge(values ? judge : nullptr, shown);
+}
+
 std::optional<stages::MatchSettings> MainWindow::matchSettings(QString *error) const
 {
     const std::optional<QVariantMap> warper = resolvedParameters(kWarperId, error);
@@ -1678,6 +1741,16 @@ std::optional<stages::MatchSettings> MainWindow::matchSettings(QString *error) c
     settings.matcher = m_registry->matcher(kMatcherId);
     settings.warperParameters = *warper;
     settings.matcherParameters = *matcher;
+    // Other loaded warpers whose "offer" setting is on (the spine warp): every candidate is
+    // tried with them too.
+    for (const QString &id : m_registry->loadedIds(plugins::Stage::Warper)) {
+        if (id == kWarperId)
+            continue;
+        QString ignored;
+        const std::optional<QVariantMap> values = resolvedParameters(id, &ignored);
+        if (values && values->value(QStringLiteral("offer"), false).toBool())
+            settings.alternativeWarpers.append({id, m_registry->warper(id), *values});
+    }
     // The legibility judge is optional: without it (or with its data missing) Δ and topology
     // decide alone.
     if (stages::Judge *judge = m_registry->judge(kJudgeId)) {

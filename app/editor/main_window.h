@@ -38,6 +38,7 @@ class CanvasView;
 class MoveLetterTool;
 class NodeEditTool;
 class CurveTool;
+class LegibilityWatcher;
 class LettersWidget;
 class StageSettingsWidget;
 class StyleWidget;
@@ -230,6 +231,20 @@ private:
     /// What warping and matching use now (the stage plugins and their resolved parameters), or
     /// nullopt with *error.
     std::optional<stages::MatchSettings> matchSettings(QString *error) const;
+    /// Gives the legibility watcher the judge and its current settings.
+    void updateLegibilityJudge();
+    /// The canvas's context menu (delete a constraint curve, pack a thin part after all).
+    void showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos);
+    void removeConstraint(int index);
+public:
+    /// Tests: instead of opening the canvas menu, hand it to `hook` (nullptr: open it).
+    void setCanvasMenuHook(std::function<void(QMenu *)> hook) { m_canvasMenuHook = std::move(hook); }
+private:
+    std::function<void(QMenu *)> m_canvasMenuHook;
+public:
+    /// How each glyph reads (the canvas badges and the letters dock's "Reads" column).
+    LegibilityWatcher *legibility() const { return m_legibility.get(); }
+private:
     /// A plugin's parameters: its defaults overridden by the project's values.
     std::optional<QVariantMap> resolvedParameters(const QString &pluginId, QString *error) const;
     /// What a placement or subdivision run takes: the letter shapes and the subdivider's
@@ -262,6 +277,12 @@ private:
     std::unique_ptr<plugins::PluginRegistry> m_registry;
     std::unique_ptr<geometry::GlyphProvider> m_glyphs;
     std::unique_ptr<model::Document> m_document;
+    /// How each glyph reads (badges on the canvas, the letters dock): after the document, so it
+    /// stops watching before the document goes.
+    std::unique_ptr<LegibilityWatcher> m_legibility;
+    bool m_legibilityJudged = false;
+    const stages::Judge *m_legibilityJudge = nullptr;
+    QVariantMap m_legibilityParameters;
     std::unique_ptr<MoveLetterTool> m_moveTool;
     std::unique_ptr<NodeEditTool> m_nodeTool;
     std::unique_ptr<CurveTool> m_curveTool;

@@ -175,7 +175,9 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     // §3.3: the outlines "are approximated by piecewise-linear paths"; long straight edges are
     // split so that they bend with the warp instead of staying straight chords.
     const QVector<QPolygonF> dense = densified(contours, options.maxEdgeFraction * hullDiagonal);
-    const QPolygonF matchPoints = pointsAlongContours(contours, options.matchPoints);
+    const QPolygonF matchPoints = options.explicitMatchPoints.isEmpty()
+        ? pointsAlongContours(contours, options.matchPoints)
+        : options.explicitMatchPoints;
     preparePoints(dense, matchPoints);
     if (options.smoothingFraction > 0.0 && !options.fitted) // the fitted blend replaces it
         prepareSmoothing(dense, options.smoothingFraction * hullDiagonal);

@@ -39,6 +39,9 @@ struct PlanOptions {
     /// glyph keeps its own shape instead of being flattened against R_i's boundary where it
     /// sticks out. 0 keeps the moment fit's size.
     double inscribe = 0.0;
+    /// The points v_i warped for the matcher in place of matchPoints points along the outline
+    /// (the spine warp's centre line); empty: along the outline.
+    QPolygonF explicitMatchPoints;
 };
 
 /// The warps of one glyph into one region (Xu & Kaplan 2007, §3.3), one per cyclic shift.

@@ -5,6 +5,7 @@
 #include "canvas_view.h"
 #include "container_overlay.h"
 #include "letter_item.h"
+#include "legibility_watcher.h"
 #include "letters_widget.h"
 #include "main_window.h"
 #include "layers_widget.h"
@@ -46,6 +47,8 @@
 #include <QMenu>
 #include <QSettings>
 #include <QDragEnterEvent>
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QStatusBar>
 #include <QTest>
 #include <QUndoStack>
@@ -247,6 +250,8 @@ private Q_SLOTS:
     void hostileFilesThroughTheEditor();
     void hostileWordsAndExportsThroughTheEditor();
     void windowLayoutIsRestored();
+    void glyphsThatDoNotReadAreMarked();
+    void automaticExclusionCanBePackedAfterAll();
 };
 
 void TestMainWindow::initTestCase()
@@ -761,8 +766,8 @@ void TestMainWindow::candidateBrowserChoosesAndUndoes()
         const int g = project.glyphIndexOf(i);
         QVERIFY(g >= 0);
         // The typeface as a person writes it ("DejaVu Serif Bold"), the fontconfig name in the tip.
-        QCOMPARE(letters->letterTable()->topLevelItem(i)->toolTip(1), project.glyphs()[g].chosen.fontFamily);
-        QVERIFY(!letters->letterTable()->topLevelItem(i)->text(1).contains(QLatin1Char(':')));
+        QCOMPARE(letters->letterTable()->topLevelItem(i)->toolTip(2), project.glyphs()[g].chosen.fontFamily);
+        QVERIFY(!letters->letterTable()->topLevelItem(i)->text(2).contains(QLatin1Char(':'))); // the typeface
     }
 
     // Letter 0's candidates, each with a thumbnail of its own warp, the chosen one current.
@@ -794,11 +799,11 @@ void TestMainWindow::candidateBrowserChoosesAndUndoes()
     QCOMPARE(after.candidates, before.candidates);
     QVERIFY(after.outline != before.outline);
     QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Use ")));
-    QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(1), after.chosen.fontFamily);
+    QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(2), after.chosen.fontFamily);
 
     t.stack().undo();
     QCOMPARE(project.glyphs()[g], before);
-    QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(1), before.chosen.fontFamily);
+    QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(2), before.chosen.fontFamily);
     t.stack().redo();
     QCOMPARE(project.glyphs()[g], after);
 }
@@ -2062,6 +2067,103 @@ void TestMainWindow::windowLayoutIsRestored()
     QCOMPARE(third.dockWidgetArea(third.findChild<QDockWidget *>(QStringLiteral("layersDock"))), Qt::RightDockWidgetArea);
     QVERIFY(!third.findChild<QDockWidget *>(QStringLiteral("historyDock"))->isHidden());
     QSettings().remove(QStringLiteral("window"));
+}
+
+void TestMainWindow::glyphsThatDoNotReadAreMarked()
+{
+    // Issue 13: after every edit the editor works out in the background whether each glyph
+    // still reads — its pieces and holes, and the judge's reading — and marks the ones that do
+    // not, on the canvas and in the Word & Letters dock.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    callipack::app::LegibilityWatcher *watcher = t.window.legibility();
+    QVERIFY(watcher);
+    QVERIFY(watcher->waitUntilIdle(60000));
+    QTreeWidget *table = t.window.letters()->letterTable();
+    constexpr int kReads = 1;
+    QCOMPARE(table->headerItem()->text(kReads), QStringLiteral("Reads"));
+    for (const callipack::model::WarpedGlyph &g : t.project().glyphs()) {
+        const auto state = watcher->state(g.letter);
+        QVERIFY(state.known);
+        QVERIFY2(state.whole(), "the sample's glyphs keep their letters' pieces and holes");
+        QVERIFY(state.verdict); // the bundled judge read it
+        QCOMPARE(t.window.scene()->legibilityBadge(g.letter) != nullptr, state.readsBadly());
+        QVERIFY(!table->topLevelItem(g.letter)->text(kReads).isEmpty());
+    }
+
+    // The designer fills in a counter by hand: the glyph is torn, the badge appears.
+    int index = -1;
+    for (int i = 0; i < t.project().glyphs().size() && index < 0; ++i)
+        if (watcher->state(t.project().glyphs()[i].letter).expected.holes > 0)
+            index = i;
+    QVERIFY2(index >= 0, "the sample has a glyph with a counter");
+    const int letter = t.project().glyphs()[index].letter;
+    QPainterPath blob;
+    blob.addEllipse(t.project().glyphs()[index].outline.boundingRect());
+    t.stack().push(new callipack::commands::EditGlyphOutlineCommand(&t.window.document().project(), index, blob));
+    QVERIFY(watcher->waitUntilIdle(30000));
+    const auto torn = watcher->state(letter);
+    QVERIFY(torn.known && !torn.whole() && torn.readsBadly());
+    QGraphicsItem *badge = t.window.scene()->legibilityBadge(letter);
+    QVERIFY(badge);
+    QVERIFY(badge->isVisible());
+    QVERIFY2(badge->toolTip().startsWith(QStringLiteral("Torn:")), qPrintable(badge->toolTip()));
+    QCOMPARE(table->topLevelItem(letter)->text(kReads), QStringLiteral("torn"));
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-legibility.png"));
+
+    // Undo: the glyph as it was, known at once (kept by outline), and no badge.
+    t.stack().undo();
+    QVERIFY(watcher->state(letter).known);
+    QCOMPARE(t.window.scene()->legibilityBadge(letter) != nullptr, watcher->state(letter).readsBadly());
+    QVERIFY(table->topLevelItem(letter)->text(kReads) != QStringLiteral("torn"));
+}
+
+void TestMainWindow::automaticExclusionCanBePackedAfterAll()
+{
+    // The sample's trunk was left out by Auto Place (an automatic exclusion, drawn hatched):
+    // right-clicking it offers to pack it after all, one history entry, undoable.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QCOMPARE(t.project().constraints().size(), 1);
+    const callipack::model::ConstraintCurve trunk = t.project().constraints().first();
+    QVERIFY(trunk.automatic);
+    QVERIFY(t.window.scene()->constraintItems().first()->toolTip().startsWith(QStringLiteral("Thin part")));
+    // A point inside the curve and inside the container.
+    QPointF inside;
+    const QRectF box = trunk.polygon.boundingRect();
+    for (int i = 0; i < 400 && inside.isNull(); ++i) {
+        const QPointF p(box.left() + box.width() * ((i % 20) + 0.5) / 20, box.top() + box.height() * ((i / 20) + 0.5) / 20);
+        if (trunk.polygon.containsPoint(p, Qt::OddEvenFill) && t.project().container().pixelColor(p.toPoint()).black() > 128)
+            inside = p;
+    }
+    QVERIFY(!inside.isNull());
+    QStringList offered;
+    t.window.setCanvasMenuHook([&](QMenu *menu) {
+        for (QAction *a : menu->actions())
+            offered << a->text();
+        if (QAction *remove = menu->findChild<QAction *>(QStringLiteral("removeConstraintAction")))
+            remove->trigger();
+    });
+    CanvasView *view = t.window.canvas();
+    const QPoint at = view->mapFromScene(inside);
+    QContextMenuEvent event(QContextMenuEvent::Mouse, at, view->viewport()->mapToGlobal(at));
+    QCoreApplication::sendEvent(view->viewport(), &event);
+    QCOMPARE(offered, QStringList{QStringLiteral("Pack This Thin Part Too")});
+    QVERIFY(t.project().constraints().isEmpty());
+    QCOMPARE(t.stack().count(), 1);
+    QCOMPARE(t.stack().text(0), QStringLiteral("Remove exclusion"));
+    t.stack().undo();
+    QCOMPARE(t.project().constraints().size(), 1);
+    QVERIFY(t.project().constraints().first() == trunk);
+    // Outside every curve there is no menu.
+    offered.clear();
+    const QPoint elsewhere = view->mapFromScene(QPointF(2, 2));
+    QContextMenuEvent outside(QContextMenuEvent::Mouse, elsewhere, view->viewport()->mapToGlobal(elsewhere));
+    QCoreApplication::sendEvent(view->viewport(), &outside);
+    QVERIFY(offered.isEmpty());
 }
 
 QTEST_MAIN(TestMainWindow)

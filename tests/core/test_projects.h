@@ -61,7 +61,7 @@ inline model::ProjectData richProject()
     d.subregions[1].path.closeSubpath();
     WarpedGlyph g;
     g.letter = 1;
-    g.chosen = GlyphCandidate{QStringLiteral("DejaVu Serif"), U'Ñ', 17, MatchCosts{0.25, 0.125, 0.5, 0.275}};
+    g.chosen = GlyphCandidate{QStringLiteral("DejaVu Serif"), U'Ñ', 17, MatchCosts{0.25, 0.125, 0.5, 0.275}, false, QString()};
     g.sampleCount = 100;
     QPainterPath outline;
     outline.addEllipse(QRectF(20, 10, 10, 12));
@@ -69,7 +69,7 @@ inline model::ProjectData richProject()
     outline.setFillRule(Qt::OddEvenFill);
     g.outline = outline;
     g.handEdited = true;
-    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}, true}};
+    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}, true, QStringLiteral("warp-spine")}};
     d.glyphs = {g};
     d.typefaces = {QStringLiteral("DejaVu Serif"), QStringLiteral("URW Bookman")};
     d.tryUpperCase = false;

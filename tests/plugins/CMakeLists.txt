@@ -84,3 +84,9 @@ callipack_add_test(tst_judge_tesseract SOURCES tst_judge_tesseract.cpp)
 add_dependencies(tst_judge_tesseract judge-tesseract)
 target_compile_definitions(tst_judge_tesseract PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")
+
+# warp-spine: the built module through the registry, and its skeleton and plan linked in.
+callipack_add_test(tst_warp_spine SOURCES tst_warp_spine.cpp LIBRARIES warp-spine-geometry)
+add_dependencies(tst_warp_spine warp-spine)
+target_compile_definitions(tst_warp_spine PRIVATE
+  CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")

@@ -103,6 +103,8 @@ QJsonObject candidateToJson(const GlyphCandidate &c)
                   {QStringLiteral("costs"), costsToJson(c.costs)}};
     if (c.torn) // version 2; absent means not found torn
         o.insert(QStringLiteral("torn"), true);
+    if (!c.warper.isEmpty()) // version 2; absent means the default warper
+        o.insert(QStringLiteral("warper"), c.warper);
     return o;
 }
 
@@ -245,6 +247,11 @@ GlyphCandidate candidateFromJson(const QJsonValue &value, const QString &path, i
     c.costs = costsFromJson(o.required(QStringLiteral("costs")), o.pathOf(QStringLiteral("costs")));
     if (o.has(QStringLiteral("torn")))
         c.torn = o.boolean(QStringLiteral("torn"));
+    if (o.has(QStringLiteral("warper"))) {
+        c.warper = o.string(QStringLiteral("warper"));
+        if (!isPluginId(c.warper))
+            fail(o.pathOf(QStringLiteral("warper")), QStringLiteral("\"%1\" is not a plugin id").arg(c.warper));
+    }
     o.finish();
     return c;
 }

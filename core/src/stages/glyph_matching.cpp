@@ -73,6 +73,8 @@ struct Scored {
 
 struct Job {
     int letter = 0;                 // index into project.letters
+    const Warper *warper = nullptr; // the warper this job tries (candidate.warper names it)
+    const QVariantMap *warperParameters = nullptr;
     GlyphCandidate candidate;       // costs and shift filled in by the job
     QVector<QPolygonF> contours;    // the glyph, flattened at the region's scale
     const QPolygonF *region = nullptr;
@@ -128,7 +130,7 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
 {
     try {
         WarpInput input{job.contours, *job.region, settings.samples, *job.regionContours};
-        const std::unique_ptr<WarpPlan> plan = settings.warper->plan(input, settings.warperParameters);
+        const std::unique_ptr<WarpPlan> plan = job.warper->plan(input, *job.warperParameters);
         const int shifts = plan->shiftCount();
         if (shifts <= 0)
             throw StageError(QStringLiteral("the warper offers no correspondence"));
@@ -287,8 +289,8 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
     };
     auto planOf = [&](const Job *job) -> std::unique_ptr<WarpPlan> {
         try {
-            return settings.warper->plan({job->contours, *job->region, settings.samples, *job->regionContours},
-                                         settings.warperParameters);
+            return job->warper->plan({job->contours, *job->region, settings.samples, *job->regionContours},
+                                     *job->warperParameters);
         } catch (const StageError &e) {
             choice.error = e.message();
         }
@@ -397,6 +399,21 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     }
 
     std::vector<Job> jobs;
+    // One job per candidate and warper: the default warper's, then each alternative's.
+    auto addJobs = [&](Job job) {
+        job.warper = settings.warper;
+        job.warperParameters = &settings.warperParameters;
+        jobs.push_back(job);
+        for (const AlternativeWarper &alternative : settings.alternativeWarpers) {
+            if (!alternative.warper)
+                continue;
+            Job other = job;
+            other.warper = alternative.warper;
+            other.warperParameters = &alternative.parameters;
+            other.candidate.warper = alternative.id;
+            jobs.push_back(std::move(other));
+        }
+    };
     for (int i : wanted) {
         const char32_t c = project.letters[i].character;
         if (project.letters[i].isShape()) {
@@ -409,7 +426,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             job.subregion = &subregionPaths[i];
             job.expected = geometry::glyphTopology(project.letters[i].shape);
             job.contours = glyphContours(project.letters[i].shape, *job.region, settings.flattenTolerance);
-            jobs.push_back(std::move(job));
+            addJobs(std::move(job));
             continue;
         }
         bool any = false;
@@ -430,7 +447,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
                 job.subregion = &subregionPaths[i];
                 job.expected = geometry::glyphTopology(outline->path);
                 job.contours = glyphContours(outline->path, *job.region, settings.flattenTolerance);
-                jobs.push_back(std::move(job));
+                addJobs(std::move(job));
                 any = true;
             }
         }
@@ -454,7 +471,10 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             if (job.done)
                 ranked[size_t(w)].push_back(&job);
             else
-                failures[size_t(w)] << QStringLiteral("%1 %2: %3").arg(job.candidate.fontFamily, describeCodePoint(job.candidate.glyph), job.error);
+                failures[size_t(w)] << QStringLiteral("%1 %2%3: %4")
+                                           .arg(job.candidate.fontFamily, describeCodePoint(job.candidate.glyph),
+                                                job.candidate.warper.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(job.candidate.warper),
+                                                job.error);
         }
         if (ranked[size_t(w)].empty())
             return setError(QStringLiteral("%1: no candidate could be warped (%2)")
@@ -529,11 +549,26 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
             return setError(message);
         source = outline->path;
     }
+    const Warper *warper = settings.warper;
+    const QVariantMap *parameters = &settings.warperParameters;
+    if (!candidate.warper.isEmpty()) {
+        warper = nullptr;
+        for (const AlternativeWarper &alternative : settings.alternativeWarpers)
+            if (alternative.id == candidate.warper) {
+                warper = alternative.warper;
+                parameters = &alternative.parameters;
+            }
+        if (!warper)
+            return setError(QStringLiteral("%1: its candidate is drawn by the warper '%2', which is not loaded or not in use")
+                                .arg(letterLabel(project, letter), candidate.warper));
+    }
+    if (!warper)
+        return setError(QStringLiteral("no warper to warp with"));
     try {
-        const std::unique_ptr<WarpPlan> plan = settings.warper->plan(
+        const std::unique_ptr<WarpPlan> plan = warper->plan(
             {glyphContours(source, region, settings.flattenTolerance), region, settings.samples,
              geometry::flattenPath(s->path, settings.flattenTolerance)},
-            settings.warperParameters);
+            *parameters);
         if (candidate.shift < 0 || candidate.shift >= plan->shiftCount())
             return setError(QStringLiteral("shift %1 is out of range").arg(candidate.shift));
         const WarpOutput out = plan->warp(candidate.shift);

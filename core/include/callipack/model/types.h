@@ -130,10 +130,13 @@ struct GlyphCandidate {
     /// holes of the letter (a stroke cut at the subregion's border, a fold): it is offered after
     /// every candidate that was not found torn.
     bool torn = false;
+    /// The warper plugin that draws this candidate, when it is not the project's default one
+    /// (the hull warp): e.g. "warp-spine". Empty for the default.
+    QString warper;
     friend bool operator==(const GlyphCandidate &a, const GlyphCandidate &b)
     {
         return a.fontFamily == b.fontFamily && a.glyph == b.glyph && a.shift == b.shift
-            && a.costs == b.costs && a.torn == b.torn;
+            && a.costs == b.costs && a.torn == b.torn && a.warper == b.warper;
     }
     friend bool operator!=(const GlyphCandidate &a, const GlyphCandidate &b) { return !(a == b); }
 };

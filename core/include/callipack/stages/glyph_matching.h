@@ -19,6 +19,13 @@ namespace callipack::geometry { class GlyphProvider; }
 
 namespace callipack::stages {
 
+/// A warper offered beside MatchSettings::warper, with its plugin id and parameters.
+struct AlternativeWarper {
+    QString id;
+    const Warper *warper = nullptr;
+    QVariantMap parameters;
+};
+
 /// What the matching of a word uses besides the project.
 struct MatchSettings {
     const Warper *warper = nullptr;
@@ -41,6 +48,10 @@ struct MatchSettings {
     const Judge *judge = nullptr;
     QVariantMap judgeParameters;
     int judgeRerank = 0;
+    /// Further warpers (issue 13: the spine warp): every candidate glyph is also tried with each
+    /// of them, and Δ chooses among all; a candidate names the one that drew it
+    /// (GlyphCandidate::warper, empty for `warper`).
+    QVector<AlternativeWarper> alternativeWarpers;
 };
 
 /// How a correspondence ranks before its cost (lower is better): 0 unfolded and within
