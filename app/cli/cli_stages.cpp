@@ -26,6 +26,7 @@
 #include <QTextStream>
 
 #include <cmath>
+#include <future>
 
 namespace callipack::cli {
 
@@ -383,7 +384,7 @@ int runPack(Context &context)
         return *exit;
     const QString subdividerId = QStringLiteral("subdivide-levelset");
     // The hull warp alone by default (it reads better than with the spine warp beside it:
-    // docs/warping-and-matching.md § The spine warp); another loaded warper is offered too when
+    // docs/legibility.md § 3); another loaded warper is offered too when
     // its "offer" parameter is set (--param warp-spine.offer=true).
     QStringList warperIds = parser.isSet(warpersOpt)
         ? parser.value(warpersOpt).split(QLatin1Char(','), Qt::SkipEmptyParts)
@@ -499,6 +500,13 @@ int runPack(Context &context)
     for (const QString &family : data.typefaces)
         if (!glyphs.fontFile(family, &error))
             return fail(ExitFailure, QStringLiteral("pack: ") + error);
+    // The report's judge loads its language data (a quarter of a second for Tesseract) on a
+    // thread of its own while the stages run; the report waits for it (docs/legibility.md).
+    const stages::Judge *reportJudge = parser.isSet(reportOpt) && !judgeId.isEmpty() ? context.registry.judge(judgeId) : nullptr;
+    stages::JudgeSessions judging(reportJudge, reportJudge ? parameters.value(judgeId) : QVariantMap{}, 1);
+    std::future<void> judgeOpened;
+    if (reportJudge)
+        judgeOpened = std::async(std::launch::async, [&judging] { judging.session(0); });
     QElapsedTimer clock;
     clock.start();
     QJsonObject times;
@@ -579,7 +587,8 @@ int runPack(Context &context)
     if (parser.isSet(reportOpt)) {
         // Every glyph's topology, and what the judge reads it as (one session: the report is
         // written once).
-        stages::JudgeSessions judging(settings.judge, settings.judgeParameters, 1);
+        if (judgeOpened.valid())
+            judgeOpened.get();
         stages::JudgeSession *reader = judging.session(0);
         QJsonArray glyphRows;
         int torn = 0, right = 0, judged = 0;

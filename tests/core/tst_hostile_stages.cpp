@@ -7,6 +7,7 @@
 #include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/judge.h>
 #include <callipack/stages/progress.h>
 #include <callipack/stages/stage_error.h>
 #include <callipack/stages/subdivision_run.h>
@@ -140,6 +141,44 @@ public:
     Misbehaviour m_m;
 };
 
+// A legibility judge that fails as told: when opening, or on every glyph (issue 13, bad input:
+// "a judge plugin that crashes or is missing its data").
+enum class BadJudge { OpenThrows, OpenThrowsInt, OpenGivesNothing, JudgeThrows, JudgeGarbage };
+
+class FakeJudgeSession : public stages::JudgeSession
+{
+public:
+    explicit FakeJudgeSession(BadJudge b) : m_b(b) {}
+    stages::Verdict judge(const QImage &, char32_t) override
+    {
+        if (m_b == BadJudge::JudgeThrows)
+            throw std::runtime_error("judge exploded");
+        stages::Verdict v;
+        v.reading = stages::Verdict::Reading::Right;
+        v.read = QString(100000, QLatin1Char('x'));
+        v.confidence = kNaN;
+        return v;
+    }
+    BadJudge m_b;
+};
+
+class FakeJudge : public stages::Judge
+{
+public:
+    explicit FakeJudge(BadJudge b) : m_b(b) {}
+    std::unique_ptr<stages::JudgeSession> open(const QVariantMap &) const override
+    {
+        if (m_b == BadJudge::OpenThrows)
+            throw stages::StageError(QStringLiteral("no language data here"));
+        if (m_b == BadJudge::OpenThrowsInt)
+            throw 7;
+        if (m_b == BadJudge::OpenGivesNothing)
+            return nullptr;
+        return std::make_unique<FakeJudgeSession>(m_b);
+    }
+    BadJudge m_b;
+};
+
 // Two letters, each with a square subregion: enough for the matcher to run.
 model::ProjectData project()
 {
@@ -168,6 +207,8 @@ private Q_SLOTS:
     void garbageFromTheSubdividerIsAnError_data();
     void garbageFromTheSubdividerIsAnError();
     void aWellBehavedFakeStillWorks();
+    void aBrokenJudgeNeverStopsMatching_data();
+    void aBrokenJudgeNeverStopsMatching();
 };
 
 void TestHostileStages::garbageFromTheWarperOrMatcherIsAnError_data()
@@ -268,6 +309,53 @@ void TestHostileStages::aWellBehavedFakeStillWorks()
     const auto matched = stages::matchGlyphs(project(), {}, glyphs, settings, progress, &error);
     QVERIFY2(matched, qPrintable(error));
     QCOMPARE(matched->size(), 2);
+}
+
+void TestHostileStages::aBrokenJudgeNeverStopsMatching_data()
+{
+    QTest::addColumn<int>("judge");
+    QTest::addColumn<QString>("note"); // what the matcher says, empty when it says nothing
+    QTest::newRow("open throws (no data)") << int(BadJudge::OpenThrows) << QStringLiteral("no language data here");
+    QTest::newRow("open throws an int") << int(BadJudge::OpenThrowsInt) << QStringLiteral("judge failed to open");
+    QTest::newRow("open gives no session") << int(BadJudge::OpenGivesNothing) << QStringLiteral("opened no session");
+    QTest::newRow("every glyph throws") << int(BadJudge::JudgeThrows) << QString();
+    QTest::newRow("garbage verdicts") << int(BadJudge::JudgeGarbage) << QString();
+}
+
+void TestHostileStages::aBrokenJudgeNeverStopsMatching()
+{
+    // Re-ranking by a judge that fails: the letters are matched as without it, and the matcher
+    // says why the judge is not used.
+    QFETCH(int, judge);
+    QFETCH(QString, note);
+    const geometry::GlyphProvider glyphs;
+    const FakeWarper w{Misbehaviour::Folded};
+    const FakeMatcher m{Misbehaviour::Folded};
+    const FakeJudge j{BadJudge(judge)};
+    stages::MatchSettings settings;
+    settings.warper = &w;
+    settings.matcher = &m;
+    settings.samples = 24;
+    stages::SimpleProgress progress;
+    QString error;
+    const auto plain = stages::matchGlyphs(project(), {}, glyphs, settings, progress, &error);
+    QVERIFY2(plain, qPrintable(error));
+    settings.judge = &j;
+    settings.judgeRerank = 3;
+    QStringList notes;
+    const auto matched = stages::matchGlyphs(project(), {}, glyphs, settings, progress, &error, &notes);
+    QVERIFY2(matched, qPrintable(error));
+    QCOMPARE(matched->size(), 2);
+    for (int i = 0; i < 2; ++i) {
+        QVERIFY(geometry::isFinitePath((*matched)[i].outline));
+        QCOMPARE((*matched)[i].chosen.shift, (*plain)[i].chosen.shift);
+    }
+    if (note.isEmpty()) {
+        QVERIFY2(notes.filter(QStringLiteral("judge")).isEmpty(), qPrintable(notes.join(QLatin1Char('\n'))));
+    } else {
+        QCOMPARE(notes.filter(QStringLiteral("the legibility judge is not used")).size(), 1);
+        QVERIFY2(notes.join(QLatin1Char('\n')).contains(note), qPrintable(notes.join(QLatin1Char('\n'))));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestHostileStages)
