@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // callipack: the calligraphic packing editor.
 #include "canvas_view.h"
+#include "legibility_watcher.h"
 #include "main_window.h"
 
 #include <callipack/i18n/translations.h>
@@ -95,6 +96,10 @@ int main(int argc, char *argv[])
     auto takeScreenshot = [&window, &screenshot] {
         if (screenshot.isEmpty())
             return;
+        // The picture shows what the glyphs read as (the Reads column, the badges), as a
+        // designer sees it a moment after opening.
+        if (window.legibility())
+            window.legibility()->waitUntilIdle(30000);
         QApplication::processEvents();
         const bool ok = window.grab().save(screenshot);
         if (!ok)

@@ -1036,6 +1036,34 @@ void MeanValueWarpPlan::buildInscribed()
                 }
             }
         }
+        // The largest place is rarely a grid point: a pattern search from the best one, the step
+        // halved each round, moves the copy while it can grow (issue 13: larger inscribed copies
+        // are chosen more often and read better, docs/legibility.md).
+        constexpr int kNeighbours[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+        double step = 0.5 * std::max(width, height) / kGrid; // mask cells
+        for (int round = 0; round < 5 && best > 0.0; ++round, step *= 0.5) {
+            bool moved = true;
+            for (int tries = 0; moved && tries < 6; ++tries) {
+                moved = false;
+                const QPointF at = m_toMask.map(QPointF(bestX, bestY));
+                for (const auto &n : kNeighbours) {
+                    const QPointF c = fromMask.map(QPointF(at.x() + n[0] * step, at.y() + n[1] * step));
+                    double lo = best * 1.002, hi = 1.5;
+                    if (!fits(c.x(), c.y(), lo))
+                        continue;
+                    for (int refine = 0; refine < 8; ++refine) {
+                        const double mid = 0.5 * (lo + hi);
+                        (fits(c.x(), c.y(), mid) ? lo : hi) = mid;
+                    }
+                    if (lo > best) {
+                        best = lo;
+                        bestX = c.x();
+                        bestY = c.y();
+                        moved = true;
+                    }
+                }
+            }
+        }
         if (!(best > 0.0))
             continue;
         const double sx = best * unit, sy = best * unit * aspect;

@@ -1153,6 +1153,8 @@ void TestMainWindow::photoToExportedSvgAndPdf()
     QVERIFY(run(t.window.subdivideRun()));
     shoot("guide-3-subdivided");
     QVERIFY(run(t.window.warpAndMatch()));
+    if (!shots.isEmpty()) // the picture shows the Reads column filled in
+        QVERIFY(t.window.legibility()->waitUntilIdle(60000));
     shoot("guide-4-packed");
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
     QCOMPARE(t.project().glyphs().size(), 8);

@@ -268,6 +268,7 @@ private slots:
     void fittedKeepsTheGlyphsProportions();
     void fittedStaysInsideTheRegion();
     void inscribedCopyIsTheGlyphUnwarpedInside();
+    void inscribedCopyFindsTheLargestPlace();
     void warpStaysInsideTheRegion_data();
     void warpStaysInsideTheRegion();
     void matchPointsLieOnTheOutline();
@@ -975,6 +976,32 @@ void TestWarpMeanValue::inscribedCopyIsTheGlyphUnwarpedInside()
     // The paper's correspondence offers no inscribed copy.
     const auto paper = plan({o, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("arclength")}});
     QCOMPARE(dynamic_cast<const callipack::warp::MeanValueWarpPlan *>(paper.get())->inscribedShift(), -1);
+}
+
+void TestWarpMeanValue::inscribedCopyFindsTheLargestPlace()
+{
+    // A region with one room the glyph fits well: a narrow rectangle a little larger than an "l"'s
+    // box, at the end of a long thin corridor. The largest upright copy sits in the rectangle and
+    // fills nearly all of its height — on a grid of places alone it came out a third smaller, since
+    // the room's centre is not a grid point (issue 13: larger copies read better and fill more).
+    const QVector<QPolygonF> l = glyph(U'l');
+    QRectF box;
+    for (const QPolygonF &c : l)
+        box |= c.boundingRect();
+    const double roomH = 160.0, roomW = roomH * box.width() / box.height() * 1.08;
+    QPolygonF region;
+    region << QPointF(0, 0) << QPointF(roomW, 0) << QPointF(roomW, roomH * 0.47) << QPointF(roomW + 300, roomH * 0.47)
+           << QPointF(roomW + 300, roomH * 0.53) << QPointF(roomW, roomH * 0.53) << QPointF(roomW, roomH) << QPointF(0, roomH);
+    const auto warpPlan = plan({l, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")}});
+    const auto *mv = dynamic_cast<const callipack::warp::MeanValueWarpPlan *>(warpPlan.get());
+    QVERIFY(mv && mv->inscribedShift() >= 0);
+    const WarpOutput out = warpPlan->warp(mv->inscribedShift());
+    QRectF drawn;
+    for (const QPolygonF &c : out.outline)
+        drawn |= c.boundingRect();
+    QVERIFY2(drawn.right() < roomW + 2, "the copy sits in the room");
+    QVERIFY2(drawn.height() > 0.95 * roomH, qPrintable(QStringLiteral("%1 of %2").arg(drawn.height()).arg(roomH)));
+    QVERIFY2(drawn.height() < roomH + 3, qPrintable(QStringLiteral("%1 of %2").arg(drawn.height()).arg(roomH)));
 }
 
 void TestWarpMeanValue::warpStaysInsideTheRegion_data()
