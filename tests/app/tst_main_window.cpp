@@ -206,6 +206,15 @@ QString describe(const QPointF &p)
 
 } // namespace
 
+// The user guide's pictures (CALLIPACK_SCREENSHOT_DIR) show the window once the background
+// legibility check has answered, as a designer sees it a moment later.
+static QPixmap guidePicture(callipack::app::MainWindow &window)
+{
+    if (window.legibility())
+        window.legibility()->waitUntilIdle(60000);
+    return window.grab();
+}
+
 class TestMainWindow : public QObject
 {
     Q_OBJECT
@@ -966,7 +975,7 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     QCOMPARE(t.stack().count(), 1);
     QVERIFY(t.stack().text(0).startsWith(QStringLiteral("Edit subregion of")));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-5-nodes.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-5-nodes.png"));
     const int letter = regionsBefore[region].letter;
     const QPainterPath::Element moved = project.subregions()[region].path.elementAt(element);
     QVERIFY2(QLineF(QPointF(moved.x, moved.y), to).length() < 2.0, "the node did not follow the mouse");
@@ -1098,7 +1107,7 @@ void TestMainWindow::photoToContainerWithStrokesAndSegmentation()
         }
     QVERIFY2(agree > 0.85 * total, qPrintable(QStringLiteral("%1 of %2 pixels agree with the truth").arg(agree).arg(total)));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // for looking at it, and the docs
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/segmented.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/segmented.png"));
 
     // The threshold control re-derives the container from the kept mask: a lower one grows it.
     QSpinBox *threshold = t.window.findChild<QSpinBox *>(QStringLiteral("threshold"));
@@ -1133,7 +1142,7 @@ void TestMainWindow::photoToExportedSvgAndPdf()
     const QString shots = qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR");
     auto shoot = [&](const char *name) {
         if (!shots.isEmpty())
-            t.window.grab().save(shots + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"));
+            guidePicture(t.window).save(shots + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"));
     };
     CanvasView *view = t.window.canvas();
     t.window.findChild<QAction *>(QStringLiteral("objectBrushAction"))->trigger();
@@ -1153,8 +1162,6 @@ void TestMainWindow::photoToExportedSvgAndPdf()
     QVERIFY(run(t.window.subdivideRun()));
     shoot("guide-3-subdivided");
     QVERIFY(run(t.window.warpAndMatch()));
-    if (!shots.isEmpty()) // the picture shows the Reads column filled in
-        QVERIFY(t.window.legibility()->waitUntilIdle(60000));
     shoot("guide-4-packed");
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
     QCOMPARE(t.project().glyphs().size(), 8);
@@ -1419,7 +1426,7 @@ void TestMainWindow::lassosAndGuideCurvesAreOneEntryEach()
     QCOMPARE(t.project().letters()[region.letter].style.guideCurves.size(), 1);
     QCOMPARE(t.window.scene()->guideItems().size(), 1);
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-3-constraints.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-3-constraints.png"));
     // Off every letter: nothing, and the status bar says why.
     drawScene(view, {QPointF(-50, -50), QPointF(-20, -40)});
     QCOMPARE(t.stack().count(), 3);
@@ -1512,7 +1519,7 @@ void TestMainWindow::styleDockStylesTheSelectionOrAll()
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // the user guide's picture
         t.window.findChild<QDockWidget *>(QStringLiteral("styleDock"))->raise();
         QTest::qWait(50); // the form's new editors show from the event loop
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-6-style.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-6-style.png"));
     }
 
     while (t.stack().canUndo())
@@ -1784,7 +1791,7 @@ void TestMainWindow::rotateAndScaleHandles()
     QVERIFY(!tool->scaleHandlePos().isNull());
     QVERIFY(!tool->rotateHandlePos().isNull());
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-2-handles.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-2-handles.png"));
     const callipack::model::Seed start = t.project().letters()[letter].seed;
 
     // The corner handle dragged to 1.5 × its distance from the seed scales by 1.5.
@@ -1866,7 +1873,7 @@ void TestMainWindow::importedShapeIsPackedAsALetter()
     const QPainterPath region = t.project().subregions()[t.project().subregions().size() - 1].path;
     QVERIFY(region.boundingRect().adjusted(-2, -2, 2, 2).contains(glyph.outline.boundingRect()));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-shape.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-shape.png"));
 
     // Exported and read back by a real renderer.
     const QString svg = dir.filePath(QStringLiteral("with-note.svg"));
@@ -2113,7 +2120,7 @@ void TestMainWindow::glyphsThatDoNotReadAreMarked()
     QVERIFY2(badge->toolTip().startsWith(QStringLiteral("Torn:")), qPrintable(badge->toolTip()));
     QCOMPARE(table->topLevelItem(letter)->text(kReads), QStringLiteral("torn"));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
-        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-legibility.png"));
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-legibility.png"));
 
     // Undo: the glyph as it was, known at once (kept by outline), and no badge.
     t.stack().undo();

@@ -7,6 +7,7 @@
 
 #include <QTest>
 
+#include <cmath>
 #include <initializer_list>
 
 using namespace callipack;
@@ -27,6 +28,7 @@ private slots:
     void largeShapesAreDrawnSmaller();
     void judgeImageIsDarkOnWhite();
     void checkGlyphComparesWithTheLetter();
+    void openAndSelfIntersectingContours();
 
 private:
     GlyphProvider m_glyphs;
@@ -213,6 +215,48 @@ void TestTopology::checkGlyphComparesWithTheLetter()
     QVERIFY(!check->whole());
     g.letter = 3;
     QVERIFY(!stages::checkGlyph(project, g, m_glyphs));
+}
+
+void TestTopology::openAndSelfIntersectingContours()
+{
+    // Issue 13, bad input: fonts with open or self-intersecting contours. The count follows the
+    // path's own fill rule, as a renderer draws it; an open contour is filled as if closed; a
+    // contour without area is no ink; nothing throws.
+    // One contour that runs round a square, crosses to an inner square and runs round it the same
+    // way, then back: inside the inner square it winds twice.
+    QPainterPath loops;
+    loops.moveTo(0, 0);
+    for (const QPointF p : {QPointF(100, 0), QPointF(100, 100), QPointF(0, 100), QPointF(0, 0), QPointF(30, 30), QPointF(70, 30),
+                            QPointF(70, 70), QPointF(30, 70), QPointF(30, 30)})
+        loops.lineTo(p);
+    loops.closeSubpath();
+    loops.setFillRule(Qt::OddEvenFill);
+    QCOMPARE(pathTopology(loops), (Topology{1, 1})); // the inner square is a counter
+    loops.setFillRule(Qt::WindingFill);
+    QCOMPARE(pathTopology(loops), (Topology{1, 0}));
+    QPainterPath twice; // a square traced twice: odd-even leaves nothing, winding fills it
+    twice.moveTo(0, 0);
+    for (int round = 0; round < 2; ++round)
+        for (const QPointF p : {QPointF(100, 0), QPointF(100, 100), QPointF(0, 100), QPointF(0, 0)})
+            twice.lineTo(p);
+    twice.setFillRule(Qt::OddEvenFill);
+    QCOMPARE(pathTopology(twice), (Topology{0, 0}));
+    twice.setFillRule(Qt::WindingFill);
+    QCOMPARE(pathTopology(twice), (Topology{1, 0}));
+    QPainterPath open; // a square ring whose outer contour is never closed
+    open.moveTo(0, 0);
+    open.lineTo(100, 0);
+    open.lineTo(100, 100);
+    open.lineTo(0, 100);
+    open.addRect(30, 30, 40, 40);
+    open.setFillRule(Qt::OddEvenFill);
+    QCOMPARE(pathTopology(open), (Topology{1, 1}));
+    QPainterPath hairline; // no area at all
+    hairline.moveTo(0, 0);
+    hairline.lineTo(100, 0);
+    hairline.lineTo(0, 0);
+    QCOMPARE(pathTopology(hairline), (Topology{0, 0}));
+    QCOMPARE(glyphTopology(hairline), (Topology{0, 0}));
 }
 
 QTEST_MAIN(TestTopology)
