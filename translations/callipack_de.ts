@@ -1396,8 +1396,8 @@
     </message>
     <message>
         <location filename="../app/editor/letters_widget.cpp" line="215"/>
-        <source>The judge has no data for this script</source>
-        <translation>Der Prüfer hat keine Daten für diese Schrift</translation>
+        <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
+        <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
         <location filename="../app/editor/letters_widget.cpp" line="217"/>
@@ -3196,32 +3196,32 @@ Vorgabe: %2</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/editor/main.cpp" line="35"/>
+        <location filename="../app/editor/main.cpp" line="36"/>
         <source>Calligraphic packing editor.</source>
         <translation>Editor für kalligrafische Packungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="39"/>
+        <location filename="../app/editor/main.cpp" line="40"/>
         <source>A project file to open.</source>
         <translation>Eine zu öffnende Projektdatei.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="44"/>
+        <location filename="../app/editor/main.cpp" line="45"/>
         <source>Save a picture of the window to &lt;file&gt; and quit.</source>
         <translation>Ein Bild des Fensters in &lt;file&gt; speichern und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="52"/>
+        <location filename="../app/editor/main.cpp" line="53"/>
         <source>Trigger these workflow actions in turn (comma-separated).</source>
         <translation>Diese Aktionen des Arbeitsablaufs nacheinander auslösen (durch Kommas getrennt).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="59"/>
+        <location filename="../app/editor/main.cpp" line="60"/>
         <source>Take the screenshot while the last stage runs.</source>
         <translation>Das Bildschirmfoto aufnehmen, während die letzte Stufe läuft.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="65"/>
+        <location filename="../app/editor/main.cpp" line="66"/>
         <source>Recover the newest unsaved work a crash left, without asking.</source>
         <translation>Die neueste nach einem Absturz ungespeicherte Arbeit ohne Rückfrage wiederherstellen.</translation>
     </message>

@@ -212,7 +212,7 @@ void LettersWidget::updateReading(int letter)
         tip = tr("Reads as ‘%1’ (confidence %2 %)").arg(state.verdict->read).arg(qRound(100 * state.verdict->confidence));
     } else if (state.verdict->reading == stages::Verdict::Reading::Unknown) {
         text = QStringLiteral("?");
-        tip = state.judgeError.isEmpty() ? tr("The judge has no data for this script") : state.judgeError;
+        tip = state.judgeError.isEmpty() ? tr("The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes") : state.judgeError;
     } else {
         text = state.verdict->read.isEmpty() ? tr("no") : tr("as ‘%1’").arg(state.verdict->read);
         tip = state.verdict->read.isEmpty() ? tr("The judge reads no letter here")

@@ -54,6 +54,10 @@ public:
             && !m_api.IsValidCharacter(want.toUpper().toUtf8().constData())
             && !m_api.IsValidCharacter(want.toLower().toUtf8().constData()))
             return verdict;
+        // A mark alone (a period, a hyphen, a comma) is a blot once cropped to its ink and scaled:
+        // its place on the line is what makes it that mark. No opinion either.
+        if (!want.isEmpty() && !QChar::isLetterOrNumber(expected))
+            return verdict;
         if (glyph.isNull() || glyph.width() > kMaxSide || glyph.height() > kMaxSide)
             throw stages::StageError(QStringLiteral("judge-tesseract: the glyph image is empty or larger than %1 px").arg(kMaxSide));
         const QImage page = prepared(glyph);

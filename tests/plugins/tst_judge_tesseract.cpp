@@ -149,6 +149,14 @@ void TestJudgeTesseract::scriptsWithoutDataAreUnknown()
         QCOMPARE(v.reading, Verdict::Reading::Unknown);
         QVERIFY(v.read.isEmpty());
     }
+    // A mark alone — a period, a hyphen, a comma — cannot be told from a blot once cropped to
+    // its ink: no opinion either, even drawn cleanly (a hyphen's crop was read as "p").
+    for (const char32_t c : {U'.', U'-', U',', U'!'}) {
+        const Verdict v = session->judge(glyphImage(QStringLiteral("DejaVu Sans:bold"), c), c);
+        QCOMPARE(v.reading, Verdict::Reading::Unknown);
+    }
+    // Digits and letters are still read.
+    QCOMPARE(session->judge(glyphImage(QStringLiteral("DejaVu Sans:bold"), U'7'), U'7').reading, Verdict::Reading::Right);
 }
 
 void TestJudgeTesseract::badInput()
