@@ -1015,25 +1015,30 @@ void MeanValueWarpPlan::buildInscribed()
             return true;
         };
         double best = 0.0, bestX = 0.0, bestY = 0.0;
+        // The copy at c, when it fits there at size `least`, grown by bisection between `from`
+        // and 1.5; true when it is larger there than the best so far, which it then becomes.
+        auto growAt = [&](const QPointF &c, double least, double from, int refinements) {
+            if (!fits(c.x(), c.y(), least))
+                return false;
+            double lo = from, hi = 1.5;
+            for (int refine = 0; refine < refinements; ++refine) {
+                const double mid = 0.5 * (lo + hi);
+                (fits(c.x(), c.y(), mid) ? lo : hi) = mid;
+            }
+            if (!(lo > best))
+                return false;
+            best = lo;
+            bestX = c.x();
+            bestY = c.y();
+            return true;
+        };
         constexpr int kGrid = 12;
         for (int gy = 0; gy < kGrid; ++gy) {
             for (int gx = 0; gx < kGrid; ++gx) {
                 const int mx = int((gx + 0.5) * width / kGrid), my = int((gy + 0.5) * height / kGrid);
                 if (mask[my * stride + mx] <= 127)
                     continue;
-                const QPointF c = fromMask.map(QPointF(mx + 0.5, my + 0.5));
-                double lo = best, hi = 1.5;
-                if (!fits(c.x(), c.y(), std::max(lo, 1e-3)))
-                    continue;
-                for (int refine = 0; refine < 10; ++refine) {
-                    const double mid = 0.5 * (lo + hi);
-                    (fits(c.x(), c.y(), mid) ? lo : hi) = mid;
-                }
-                if (lo > best) {
-                    best = lo;
-                    bestX = c.x();
-                    bestY = c.y();
-                }
+                growAt(fromMask.map(QPointF(mx + 0.5, my + 0.5)), std::max(best, 1e-3), best, 10);
             }
         }
         // The largest place is rarely a grid point: a pattern search from the best one, the step
@@ -1046,22 +1051,9 @@ void MeanValueWarpPlan::buildInscribed()
             for (int tries = 0; moved && tries < 6; ++tries) {
                 moved = false;
                 const QPointF at = m_toMask.map(QPointF(bestX, bestY));
-                for (const auto &n : kNeighbours) {
-                    const QPointF c = fromMask.map(QPointF(at.x() + n[0] * step, at.y() + n[1] * step));
-                    double lo = best * 1.002, hi = 1.5;
-                    if (!fits(c.x(), c.y(), lo))
-                        continue;
-                    for (int refine = 0; refine < 8; ++refine) {
-                        const double mid = 0.5 * (lo + hi);
-                        (fits(c.x(), c.y(), mid) ? lo : hi) = mid;
-                    }
-                    if (lo > best) {
-                        best = lo;
-                        bestX = c.x();
-                        bestY = c.y();
-                        moved = true;
-                    }
-                }
+                for (const auto &n : kNeighbours)
+                    moved = growAt(fromMask.map(QPointF(at.x() + n[0] * step, at.y() + n[1] * step)), best * 1.002, best * 1.002, 8)
+                            || moved;
             }
         }
         if (!(best > 0.0))

@@ -63,6 +63,23 @@ QPolygonF rectangle(double x, double y, double w, double h)
 }
 
 /// An L: a tall bar on the left and a foot to the right.
+/// Outline points of `out` outside `region`, counting `*total`; a point within 1.5 px of it is
+/// inside (the warp's raster test allows about one pixel at the boundary).
+int outlinePointsOutside(const WarpOutput &out, const QPolygonF &region, int *total)
+{
+    int outside = 0;
+    *total = 0;
+    for (const QPolygonF &c : out.outline)
+        for (const QPointF &p : c) {
+            ++*total;
+            bool in = region.containsPoint(p, Qt::OddEvenFill);
+            for (const QPointF d : {QPointF(1.5, 0), QPointF(-1.5, 0), QPointF(0, 1.5), QPointF(0, -1.5)})
+                in = in || region.containsPoint(p + d, Qt::OddEvenFill);
+            outside += !in;
+        }
+    return outside;
+}
+
 QPolygonF lShape(double size = 100.0, QPointF origin = QPointF(0, 0))
 {
     const double s = size, t = 0.4 * size;
@@ -911,16 +928,8 @@ void TestWarpMeanValue::fittedStaysInsideTheRegion()
     QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(26));
     for (int k : {0, 3, 24}) {
         const WarpOutput out = warpPlan->warp(k);
-        int outside = 0, total = 0;
-        for (const QPolygonF &c : out.outline)
-            for (const QPointF &p : c) {
-                ++total;
-                // The raster test allows about one pixel at the boundary.
-                bool in = region.containsPoint(p, Qt::OddEvenFill);
-                for (const QPointF d : {QPointF(1.5, 0), QPointF(-1.5, 0), QPointF(0, 1.5), QPointF(0, -1.5)})
-                    in = in || region.containsPoint(p + d, Qt::OddEvenFill);
-                outside += !in;
-            }
+        int total = 0;
+        const int outside = outlinePointsOutside(out, region, &total);
         QVERIFY2(outside == 0, qPrintable(QStringLiteral("shift %1: %2 of %3 points outside").arg(k).arg(outside).arg(total)));
     }
 }
@@ -962,16 +971,8 @@ void TestWarpMeanValue::inscribedCopyIsTheGlyphUnwarpedInside()
     const QRectF box = out.warpedPoints.boundingRect();
     QVERIFY2(box.right() < 185 || box.left() > 215, "the copy spans the neck");
     QVERIFY2(box.height() > 110, qPrintable(QString::number(box.height())));
-    int outside = 0, total = 0;
-    for (const QPolygonF &c : out.outline)
-        for (const QPointF &p : c) {
-            ++total;
-            // The raster test allows about one pixel at the boundary (the host trims it).
-            bool in = region.containsPoint(p, Qt::OddEvenFill);
-            for (const QPointF d : {QPointF(1.5, 0), QPointF(-1.5, 0), QPointF(0, 1.5), QPointF(0, -1.5)})
-                in = in || region.containsPoint(p + d, Qt::OddEvenFill);
-            outside += !in;
-        }
+    int total = 0;
+    const int outside = outlinePointsOutside(out, region, &total); // the host trims these
     QVERIFY2(outside <= total / 200, qPrintable(QStringLiteral("%1 of %2 outside").arg(outside).arg(total)));
     // The paper's correspondence offers no inscribed copy.
     const auto paper = plan({o, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("arclength")}});
