@@ -24,10 +24,7 @@ public:
 
     void setJudge(const callipack::stages::Judge *judge, const QVariantMap &parameters)
     {
-        m_judge = judge;
-        m_parameters = parameters;
-        m_session.reset();
-        m_error.clear();
+        m_judging = std::make_unique<stages::JudgeSessions>(judge, parameters, 1);
     }
 
     void work(quint64 generation, int letter, const QByteArray &key, const QPainterPath &outline,
@@ -41,24 +38,14 @@ public:
         }
         state.expected = geometry::glyphTopology(source);
         state.drawn = geometry::pathTopology(outline);
-        if (m_judge && shape.isEmpty()) {
-            if (!m_session && m_error.isEmpty()) {
-                try {
-                    m_session = m_judge->open(m_parameters);
-                } catch (const stages::StageError &e) {
-                    m_error = e.message();
-                } catch (const std::exception &e) {
-                    m_error = QString::fromLocal8Bit(e.what());
-                } catch (...) {
-                    m_error = QStringLiteral("the judge failed to open");
-                }
-            }
-            if (m_session) {
+        if (m_judging && shape.isEmpty()) {
+            // Opened when first needed; a judge that cannot open says why once and is not retried.
+            if (stages::JudgeSession *session = m_judging->session(0)) {
                 QString error;
-                state.verdict = stages::judgeGlyph(*m_session, outline, char32_t(glyph), &error);
+                state.verdict = stages::judgeGlyph(*session, outline, char32_t(glyph), &error);
                 state.judgeError = error;
             } else {
-                state.judgeError = m_error;
+                state.judgeError = m_judging->error();
             }
         }
         state.known = true;
@@ -70,10 +57,7 @@ Q_SIGNALS:
 
 private:
     const geometry::GlyphProvider &m_glyphs;
-    const stages::Judge *m_judge = nullptr;
-    QVariantMap m_parameters;
-    std::unique_ptr<stages::JudgeSession> m_session;
-    QString m_error;
+    std::unique_ptr<stages::JudgeSessions> m_judging; ///< one session: this thread's
 };
 
 namespace {
