@@ -12,17 +12,17 @@
 <context>
     <name>LevelSetGrowth</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="312"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="337"/>
         <source>Letters %1 and %2 start inside the same forced-cluster area; it goes to letter %1, which has the most of its outline inside, and the others grow from outside it (a documented correction).</source>
         <translation>Die Buchstaben %1 und %2 beginnen im selben erzwungenen Cluster; er geht an Buchstabe %1, dessen Umriss am meisten darin liegt, und die anderen wachsen von außerhalb (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="415"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="440"/>
         <source>The forced-cluster curves leave letter %1 no pixel to grow from.</source>
         <translation>Die Kurven der erzwungenen Cluster lassen Buchstabe %1 kein Pixel zum Wachsen.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="417"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="442"/>
         <source>Letter %1 has no free pixel under its outline; its cluster grows from the nearest free pixel to its seed instead (a documented correction).</source>
         <translation>Buchstabe %1 hat kein freies Pixel unter seinem Umriss; sein Cluster wächst stattdessen vom freien Pixel aus, das seinem Startpunkt am nächsten liegt (eine dokumentierte Korrektur).</translation>
     </message>
@@ -770,192 +770,228 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="250"/>
+        <source>Keep lines level</source>
+        <extracomment>subdivide-levelset lineZones label</extracomment>
+        <translation>Zeilen waagerecht halten</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="252"/>
+        <source>When the letters are set in lines, each line&apos;s clusters grow within the band of rows between its neighbours first, so a line&apos;s glyphs share one height; the rest of the shape then goes to the nearest cluster.</source>
+        <extracomment>subdivide-levelset lineZones description</extracomment>
+        <translation>Sind die Buchstaben in Zeilen gesetzt, wachsen die Cluster jeder Zeile zuerst im Streifen zwischen ihren Nachbarzeilen, sodass die Glyphen einer Zeile eine Höhe teilen; der Rest der Form geht dann an den nächsten Cluster.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="254"/>
+        <source>Placement: set as text</source>
+        <extracomment>subdivide-levelset placementAsText label</extracomment>
+        <translation>Platzierung: als Text setzen</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="256"/>
+        <source>Automatic placement sets the text in lines inside the shape, as a typographer sets a shaped column: lines from the top, each read left to right (right to left for Hebrew and Arabic), broken at word boundaries where the shape allows. Off spreads the letters freely and finds a reading path through them (one word only).</source>
+        <extracomment>subdivide-levelset placementAsText description</extracomment>
+        <translation>Die automatische Platzierung setzt den Text in Zeilen in die Form, wie ein Setzer eine geformte Spalte setzt: Zeilen von oben, jede von links nach rechts gelesen (bei Hebräisch und Arabisch von rechts nach links), an Wortgrenzen umbrochen, wo die Form es erlaubt. Aus verteilt die Buchstaben frei und sucht einen Lesepfad durch sie (nur ein Wort).</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="258"/>
+        <source>Space between words</source>
+        <extracomment>subdivide-levelset wordGap label</extracomment>
+        <translation>Abstand zwischen Wörtern</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="260"/>
+        <source>The gap left between two words on a line, as a fraction of the letter height: placement keeps it free and the subregions stop short of it.</source>
+        <extracomment>subdivide-levelset wordGap description</extracomment>
+        <translation>Der Abstand zwischen zwei Wörtern einer Zeile, als Anteil der Buchstabenhöhe: Die Platzierung hält ihn frei, und die Teilbereiche enden davor.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="262"/>
         <source>Placement: line breaks</source>
         <extracomment>subdivide-levelset placementLineBreaks label</extracomment>
         <translation>Verteilen: Zeilenumbrüche</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="252"/>
-        <source>Automatic placement: read in rows left to right like text, jumping back at each row&apos;s end; off snakes through the shape so consecutive letters always touch.</source>
+        <location filename="plugin_metadata_strings.cpp" line="264"/>
+        <source>Automatic placement without &quot;set as text&quot;: read in rows left to right like text, jumping back at each row&apos;s end; off snakes through the shape so consecutive letters always touch.</source>
         <extracomment>subdivide-levelset placementLineBreaks description</extracomment>
-        <translation>Automatisches Verteilen: in Zeilen von links nach rechts lesen wie Text, am Ende jeder Zeile zurückspringen; aus: schlängelt sich durch die Form, sodass aufeinanderfolgende Buchstaben sich immer berühren.</translation>
+        <translation>Automatische Platzierung ohne „als Text setzen“: in Zeilen von links nach rechts wie Text lesen und am Zeilenende zurückspringen; aus schlängelt sich durch die Form, sodass aufeinanderfolgende Buchstaben sich immer berühren.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="254"/>
+        <location filename="plugin_metadata_strings.cpp" line="266"/>
         <source>Mean value warp</source>
         <extracomment>warp-meanvalue name</extracomment>
         <translation>Mittelwert-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="256"/>
+        <location filename="plugin_metadata_strings.cpp" line="268"/>
         <source>Warps a glyph into its subregion after Xu &amp; Kaplan 2007, §3.3: samples around the glyph&apos;s convex hull and around the region, Greene&apos;s convex partition of the region carried back onto the hull, and Hormann–Floater mean value coordinates inside each convex piece. The correspondence is either the paper&apos;s cyclic shift of arc-length samples or (default) one fitted to the region: a moment fit of the glyph, region samples carried back onto the hull radially, and the drawn outline blended towards the fit as far as the region allows.</source>
         <extracomment>warp-meanvalue description</extracomment>
         <translation>Verzerrt eine Glyphe in ihren Teilbereich nach Xu &amp; Kaplan 2007, §3.3: Abtastpunkte rund um die konvexe Hülle der Glyphe und rund um den Bereich, die konvexe Zerlegung des Bereichs nach Greene, zurück auf die Hülle übertragen, und Mittelwertkoordinaten nach Hormann–Floater in jedem konvexen Teilstück. Die Korrespondenz ist entweder die zyklische Verschiebung von Bogenlängen-Abtastpunkten aus dem Artikel oder (Vorgabe) eine an den Bereich angepasste: eine Momentenanpassung der Glyphe, radial zurück auf die Hülle übertragene Abtastpunkte des Bereichs und der gezeichnete Umriss, so weit der Bereich es zulässt, zur Anpassung hin überblendet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="258"/>
+        <location filename="plugin_metadata_strings.cpp" line="270"/>
         <source>Match points</source>
         <extracomment>warp-meanvalue matchPoints label</extracomment>
         <translation>Zuordnungspunkte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="260"/>
+        <location filename="plugin_metadata_strings.cpp" line="272"/>
         <source>How many points v_i are placed evenly by arc length along the glyph&apos;s outline (all contours, in proportion to their lengths) and warped to w_i for the matcher.</source>
         <extracomment>warp-meanvalue matchPoints description</extracomment>
         <translation>Wie viele Punkte v_i gleichmäßig nach Bogenlänge entlang des Umrisses der Glyphe verteilt (alle Konturen, im Verhältnis ihrer Längen) und für die Zuordnung zu w_i verzerrt werden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="262"/>
+        <location filename="plugin_metadata_strings.cpp" line="274"/>
         <source>Longest glyph edge</source>
         <extracomment>warp-meanvalue maxEdge label</extracomment>
         <translation>Längste Glyphenkante</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="264"/>
+        <location filename="plugin_metadata_strings.cpp" line="276"/>
         <source>Glyph edges longer than this fraction of the convex hull&apos;s diagonal are subdivided before warping, so straight strokes bend smoothly with the warp.</source>
         <extracomment>warp-meanvalue maxEdge description</extracomment>
         <translation>Glyphenkanten, die länger als dieser Bruchteil der Diagonale der konvexen Hülle sind, werden vor dem Verzerren unterteilt, sodass sich gerade Striche mit der Verzerrung glatt biegen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="266"/>
+        <location filename="plugin_metadata_strings.cpp" line="278"/>
         <source>Smoothing across pieces</source>
         <extracomment>warp-meanvalue smoothing label</extracomment>
         <translation>Glättung über Teilstücke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="268"/>
+        <location filename="plugin_metadata_strings.cpp" line="280"/>
         <source>σ of a Gaussian, as a fraction of the convex hull&apos;s diagonal, that smooths the outline&apos;s displacement along each contour, rounding the corners the piecewise map draws where a stroke crosses from one convex piece into the next. 0 draws the piecewise map as it is.</source>
         <extracomment>warp-meanvalue smoothing description</extracomment>
         <translation>σ einer Gauß-Funktion, als Bruchteil der Diagonale der konvexen Hülle, die die Verschiebung des Umrisses entlang jeder Kontur glättet und so die Ecken abrundet, die die stückweise Abbildung dort zeichnet, wo ein Strich von einem konvexen Teilstück ins nächste übergeht. 0 zeichnet die stückweise Abbildung unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="270"/>
+        <location filename="plugin_metadata_strings.cpp" line="282"/>
         <source>Correspondence</source>
         <extracomment>warp-meanvalue correspondence label</extracomment>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="272"/>
+        <location filename="plugin_metadata_strings.cpp" line="284"/>
         <source>arclength: the paper&apos;s — n samples evenly around hull and region, paired by a cyclic shift. fitted: shift k turns the glyph by 2πk/n, fits its area moments to the region&apos;s, and carries each region sample back onto the hull along the ray from the hull&apos;s centroid; the hull is then only bent where the region differs from the fitted glyph.</source>
         <extracomment>warp-meanvalue correspondence description</extracomment>
         <translation>arclength: die des Artikels — n Abtastpunkte gleichmäßig rund um Hülle und Bereich, gepaart durch eine zyklische Verschiebung. fitted: Verschiebung k dreht die Glyphe um 2πk/n, passt ihre Flächenmomente an die des Bereichs an und überträgt jeden Abtastpunkt des Bereichs entlang des Strahls vom Schwerpunkt der Hülle zurück auf die Hülle; die Hülle wird dann nur dort gebogen, wo der Bereich von der angepassten Glyphe abweicht.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="274"/>
+        <location filename="plugin_metadata_strings.cpp" line="286"/>
         <source>Largest stretch ratio</source>
         <extracomment>warp-meanvalue maxStretch label</extracomment>
         <translation>Größte Streckung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="276"/>
+        <location filename="plugin_metadata_strings.cpp" line="288"/>
         <source>Fitted correspondence: the largest ratio between the moment fit&apos;s stretches along the region&apos;s two principal axes. 1 keeps the glyph&apos;s proportions (a similarity).</source>
         <extracomment>warp-meanvalue maxStretch description</extracomment>
         <translation>Korrespondenz „fitted“: das größte Verhältnis zwischen den Streckungen der Momentenanpassung entlang der beiden Hauptachsen des Bereichs. 1 erhält die Proportionen der Glyphe (eine Ähnlichkeitsabbildung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="278"/>
+        <location filename="plugin_metadata_strings.cpp" line="290"/>
         <source>Fill</source>
         <extracomment>warp-meanvalue fill label</extracomment>
         <translation>Füllgrad</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="280"/>
+        <location filename="plugin_metadata_strings.cpp" line="292"/>
         <source>Fitted correspondence: how far the drawn glyph follows the warp into every part of its subregion (1) rather than keeping the moment fit&apos;s undistorted shape (0). Points stay inside the subregion either way: where the fit sticks out, the glyph keeps the warp&apos;s shape.</source>
         <extracomment>warp-meanvalue fill description</extracomment>
         <translation>Korrespondenz „fitted“: wie weit die gezeichnete Glyphe der Verzerrung in jeden Teil ihres Teilbereichs folgt (1), statt die unverzerrte Form der Momentenanpassung zu behalten (0). Die Punkte bleiben in jedem Fall im Teilbereich: Wo die Anpassung herausragt, behält die Glyphe die Form der Verzerrung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="282"/>
+        <location filename="plugin_metadata_strings.cpp" line="294"/>
         <source>Keep inside</source>
         <extracomment>warp-meanvalue inscribe label</extracomment>
         <translation>Innen halten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="284"/>
+        <location filename="plugin_metadata_strings.cpp" line="296"/>
         <source>Fitted correspondence: the glyph&apos;s moment fit is shrunk until at least this share of its outline lies inside the subregion, so the letter keeps its own shape instead of being flattened where it would stick out. 0 keeps the moment fit&apos;s size.</source>
         <extracomment>warp-meanvalue inscribe description</extracomment>
         <translation>Angepasste Zuordnung: Die Momentanpassung der Glyphe wird verkleinert, bis mindestens dieser Anteil ihres Umrisses im Teilbereich liegt, damit der Buchstabe seine eigene Form behält, statt dort abgeflacht zu werden, wo er herausragen würde. 0 behält die Größe der Momentanpassung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="286"/>
+        <location filename="plugin_metadata_strings.cpp" line="298"/>
         <source>Largest turn (degrees)</source>
         <extracomment>warp-meanvalue maxTurn label</extracomment>
         <translation>Größte Drehung (Grad)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="288"/>
+        <location filename="plugin_metadata_strings.cpp" line="300"/>
         <source>Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher&apos;s rotation gate admits 45° by default; 180 tries every turn.</source>
         <extracomment>warp-meanvalue maxTurn description</extracomment>
         <translation>Korrespondenz „fitted“: Die Glyphe wird um 0, ±360°/n, ±2·360°/n, … bis zu diesem Winkel in beide Richtungen gedreht versucht (jede Drehung ist eine Verschiebung). Die Drehgrenze der Zuordnung lässt in der Vorgabe 45° zu; 180 versucht jede Drehung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="290"/>
+        <location filename="plugin_metadata_strings.cpp" line="302"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="292"/>
+        <location filename="plugin_metadata_strings.cpp" line="304"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="294"/>
+        <location filename="plugin_metadata_strings.cpp" line="306"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="296"/>
+        <location filename="plugin_metadata_strings.cpp" line="308"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="298"/>
+        <location filename="plugin_metadata_strings.cpp" line="310"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="300"/>
+        <location filename="plugin_metadata_strings.cpp" line="312"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="302"/>
+        <location filename="plugin_metadata_strings.cpp" line="314"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="304"/>
+        <location filename="plugin_metadata_strings.cpp" line="316"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="306"/>
+        <location filename="plugin_metadata_strings.cpp" line="318"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <location filename="plugin_metadata_strings.cpp" line="320"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="310"/>
+        <location filename="plugin_metadata_strings.cpp" line="322"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="312"/>
+        <location filename="plugin_metadata_strings.cpp" line="324"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -1265,192 +1301,252 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="61"/>
+        <location filename="../app/editor/letters_widget.cpp" line="66"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="62"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="62"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="63"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <source>Word</source>
+        <translation>Wort</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="68"/>
+        <source>The letter&apos;s word and line in the text</source>
+        <translation>Wort und Zeile des Buchstabens im Text</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="73"/>
+        <source>Type the text to pack: words, and lines on lines</source>
+        <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="74"/>
+        <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
+        <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="77"/>
+        <source>Set Text</source>
+        <translation>Text setzen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="79"/>
+        <source>Set the text typed above (Ctrl+Return)</source>
+        <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="83"/>
+        <source>One case per word</source>
+        <translation>Eine Schreibweise je Wort</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="84"/>
+        <source>Case per letter (the paper)</source>
+        <translation>Schreibweise je Buchstabe (der Artikel)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="85"/>
+        <source>As typed</source>
+        <translation>Wie eingegeben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="86"/>
+        <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
+        <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="99"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="64"/>
+        <location filename="../app/editor/letters_widget.cpp" line="100"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="65"/>
+        <location filename="../app/editor/letters_widget.cpp" line="101"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="102"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="82"/>
+        <location filename="../app/editor/letters_widget.cpp" line="118"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="144"/>
+        <location filename="../app/editor/letters_widget.cpp" line="124"/>
+        <source>&amp;Cases:</source>
+        <translation>&amp;Schreibweisen:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="208"/>
+        <source>%1 · %2 (line %3)</source>
+        <translation>%1 · %2 (Zeile %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="211"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="149"/>
+        <location filename="../app/editor/letters_widget.cpp" line="216"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="151"/>
+        <location filename="../app/editor/letters_widget.cpp" line="218"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="152"/>
+        <location filename="../app/editor/letters_widget.cpp" line="219"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="194"/>
+        <location filename="../app/editor/letters_widget.cpp" line="261"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="200"/>
+        <location filename="../app/editor/letters_widget.cpp" line="267"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="201"/>
+        <location filename="../app/editor/letters_widget.cpp" line="268"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="207"/>
+        <location filename="../app/editor/letters_widget.cpp" line="274"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="208"/>
+        <location filename="../app/editor/letters_widget.cpp" line="275"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="209"/>
+        <location filename="../app/editor/letters_widget.cpp" line="276"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="212"/>
+        <location filename="../app/editor/letters_widget.cpp" line="279"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="215"/>
+        <location filename="../app/editor/letters_widget.cpp" line="282"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="217"/>
+        <location filename="../app/editor/letters_widget.cpp" line="284"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="217"/>
+        <location filename="../app/editor/letters_widget.cpp" line="284"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="218"/>
+        <location filename="../app/editor/letters_widget.cpp" line="285"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="219"/>
+        <location filename="../app/editor/letters_widget.cpp" line="286"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="254"/>
+        <location filename="../app/editor/letters_widget.cpp" line="321"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="260"/>
+        <location filename="../app/editor/letters_widget.cpp" line="327"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="261"/>
+        <location filename="../app/editor/letters_widget.cpp" line="328"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="266"/>
+        <location filename="../app/editor/letters_widget.cpp" line="333"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="270"/>
+        <location filename="../app/editor/letters_widget.cpp" line="337"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="272"/>
+        <location filename="../app/editor/letters_widget.cpp" line="339"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="274"/>
+        <location filename="../app/editor/letters_widget.cpp" line="341"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
@@ -1755,6 +1851,32 @@
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
+        <location filename="../app/editor/main_window.cpp" line="603"/>
+        <location filename="../app/editor/main_window.cpp" line="1259"/>
+        <source>Text</source>
+        <translation>Text</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1260"/>
+        <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
+        <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1361"/>
+        <source>Type a text to pack.</source>
+        <translation>Einen zu packenden Text eingeben.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1363"/>
+        <source>This text cannot be packed: %1.</source>
+        <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1393"/>
+        <source>Cannot Set the Text</source>
+        <translation>Text kann nicht gesetzt werden</translation>
+    </message>
+    <message>
         <location filename="../app/editor/main_window.cpp" line="358"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
@@ -1977,8 +2099,8 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="595"/>
-        <location filename="../app/editor/main_window.cpp" line="814"/>
-        <location filename="../app/editor/main_window.cpp" line="923"/>
+        <location filename="../app/editor/main_window.cpp" line="815"/>
+        <location filename="../app/editor/main_window.cpp" line="924"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
@@ -1988,531 +2110,501 @@
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="603"/>
-        <source>Word &amp; Letters</source>
-        <translation>Wort &amp; Buchstaben</translation>
-    </message>
-    <message>
         <location filename="../app/editor/main_window.cpp" line="610"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="612"/>
+        <location filename="../app/editor/main_window.cpp" line="613"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="628"/>
+        <location filename="../app/editor/main_window.cpp" line="629"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="648"/>
+        <location filename="../app/editor/main_window.cpp" line="649"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="653"/>
+        <location filename="../app/editor/main_window.cpp" line="654"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="666"/>
+        <location filename="../app/editor/main_window.cpp" line="667"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="678"/>
+        <location filename="../app/editor/main_window.cpp" line="679"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="689"/>
+        <location filename="../app/editor/main_window.cpp" line="690"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="691"/>
+        <location filename="../app/editor/main_window.cpp" line="692"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="695"/>
+        <location filename="../app/editor/main_window.cpp" line="696"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="698"/>
+        <location filename="../app/editor/main_window.cpp" line="699"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="701"/>
+        <location filename="../app/editor/main_window.cpp" line="702"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="704"/>
+        <location filename="../app/editor/main_window.cpp" line="705"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="707"/>
+        <location filename="../app/editor/main_window.cpp" line="708"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="710"/>
+        <location filename="../app/editor/main_window.cpp" line="711"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="718"/>
+        <location filename="../app/editor/main_window.cpp" line="719"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="741"/>
+        <location filename="../app/editor/main_window.cpp" line="742"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="742"/>
+        <location filename="../app/editor/main_window.cpp" line="743"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="764"/>
-        <location filename="../app/editor/main_window.cpp" line="1076"/>
-        <location filename="../app/editor/main_window.cpp" line="1843"/>
+        <location filename="../app/editor/main_window.cpp" line="765"/>
+        <location filename="../app/editor/main_window.cpp" line="1077"/>
+        <location filename="../app/editor/main_window.cpp" line="1849"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="779"/>
+        <location filename="../app/editor/main_window.cpp" line="780"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="784"/>
+        <location filename="../app/editor/main_window.cpp" line="785"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="817"/>
+        <location filename="../app/editor/main_window.cpp" line="818"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="825"/>
+        <location filename="../app/editor/main_window.cpp" line="826"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="841"/>
+        <location filename="../app/editor/main_window.cpp" line="842"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="842"/>
-        <location filename="../app/editor/main_window.cpp" line="969"/>
+        <location filename="../app/editor/main_window.cpp" line="843"/>
+        <location filename="../app/editor/main_window.cpp" line="970"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="849"/>
-        <location filename="../app/editor/main_window.cpp" line="919"/>
-        <location filename="../app/editor/main_window.cpp" line="972"/>
+        <location filename="../app/editor/main_window.cpp" line="850"/>
+        <location filename="../app/editor/main_window.cpp" line="920"/>
+        <location filename="../app/editor/main_window.cpp" line="973"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="852"/>
+        <location filename="../app/editor/main_window.cpp" line="853"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="880"/>
+        <location filename="../app/editor/main_window.cpp" line="881"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="914"/>
+        <location filename="../app/editor/main_window.cpp" line="915"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="925"/>
+        <location filename="../app/editor/main_window.cpp" line="926"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="931"/>
+        <location filename="../app/editor/main_window.cpp" line="932"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="940"/>
+        <location filename="../app/editor/main_window.cpp" line="941"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="941"/>
+        <location filename="../app/editor/main_window.cpp" line="942"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="945"/>
+        <location filename="../app/editor/main_window.cpp" line="946"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="945"/>
+        <location filename="../app/editor/main_window.cpp" line="946"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="969"/>
+        <location filename="../app/editor/main_window.cpp" line="970"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="974"/>
+        <location filename="../app/editor/main_window.cpp" line="975"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1013"/>
+        <location filename="../app/editor/main_window.cpp" line="1014"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1053"/>
-        <location filename="../app/editor/main_window.cpp" line="1638"/>
+        <location filename="../app/editor/main_window.cpp" line="1054"/>
+        <location filename="../app/editor/main_window.cpp" line="1644"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1078"/>
+        <location filename="../app/editor/main_window.cpp" line="1079"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1094"/>
+        <location filename="../app/editor/main_window.cpp" line="1095"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1095"/>
+        <location filename="../app/editor/main_window.cpp" line="1096"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1102"/>
+        <location filename="../app/editor/main_window.cpp" line="1103"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1142"/>
+        <location filename="../app/editor/main_window.cpp" line="1143"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1143"/>
+        <location filename="../app/editor/main_window.cpp" line="1144"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1180"/>
+        <location filename="../app/editor/main_window.cpp" line="1181"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1185"/>
+        <location filename="../app/editor/main_window.cpp" line="1186"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1197"/>
+        <location filename="../app/editor/main_window.cpp" line="1198"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1204"/>
+        <location filename="../app/editor/main_window.cpp" line="1205"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1205"/>
+        <location filename="../app/editor/main_window.cpp" line="1206"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1211"/>
+        <location filename="../app/editor/main_window.cpp" line="1212"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1221"/>
+        <location filename="../app/editor/main_window.cpp" line="1222"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1222"/>
+        <location filename="../app/editor/main_window.cpp" line="1223"/>
         <source>Blur of the object mask before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung der Objektmaske vor dem Schwellenwert (§3.1), in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1226"/>
+        <location filename="../app/editor/main_window.cpp" line="1227"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1227"/>
+        <location filename="../app/editor/main_window.cpp" line="1228"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1239"/>
+        <location filename="../app/editor/main_window.cpp" line="1240"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1254"/>
+        <location filename="../app/editor/main_window.cpp" line="1255"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1258"/>
-        <source>Word</source>
-        <translation>Wort</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="1259"/>
-        <source>The word to pack; Enter sets it</source>
-        <translation>Das zu packende Wort; Eingabe übernimmt es</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="1269"/>
+        <location filename="../app/editor/main_window.cpp" line="1272"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1275"/>
+        <location filename="../app/editor/main_window.cpp" line="1278"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1279"/>
+        <location filename="../app/editor/main_window.cpp" line="1282"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1282"/>
+        <location filename="../app/editor/main_window.cpp" line="1285"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1285"/>
+        <location filename="../app/editor/main_window.cpp" line="1288"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1332"/>
+        <location filename="../app/editor/main_window.cpp" line="1335"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1339"/>
+        <location filename="../app/editor/main_window.cpp" line="1342"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1361"/>
-        <source>Type a word to pack.</source>
-        <translation>Ein zu packendes Wort eingeben.</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="1363"/>
-        <source>The text must be one word, without spaces.</source>
-        <translation>Der Text muss ein einzelnes Wort ohne Leerzeichen sein.</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="1373"/>
+        <location filename="../app/editor/main_window.cpp" line="1379"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1387"/>
-        <source>Cannot Set the Word</source>
-        <translation>Wort kann nicht gesetzt werden</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="1392"/>
+        <location filename="../app/editor/main_window.cpp" line="1398"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1401"/>
+        <location filename="../app/editor/main_window.cpp" line="1407"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1403"/>
+        <location filename="../app/editor/main_window.cpp" line="1409"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1417"/>
+        <location filename="../app/editor/main_window.cpp" line="1423"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1437"/>
-        <location filename="../app/editor/main_window.cpp" line="1445"/>
+        <location filename="../app/editor/main_window.cpp" line="1443"/>
+        <location filename="../app/editor/main_window.cpp" line="1451"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1459"/>
-        <location filename="../app/editor/main_window.cpp" line="1593"/>
-        <location filename="../app/editor/main_window.cpp" line="1597"/>
+        <location filename="../app/editor/main_window.cpp" line="1465"/>
+        <location filename="../app/editor/main_window.cpp" line="1599"/>
+        <location filename="../app/editor/main_window.cpp" line="1603"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1463"/>
+        <location filename="../app/editor/main_window.cpp" line="1469"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1493"/>
+        <location filename="../app/editor/main_window.cpp" line="1499"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1511"/>
+        <location filename="../app/editor/main_window.cpp" line="1517"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1525"/>
+        <location filename="../app/editor/main_window.cpp" line="1531"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1528"/>
+        <location filename="../app/editor/main_window.cpp" line="1534"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1608"/>
+        <location filename="../app/editor/main_window.cpp" line="1614"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1612"/>
+        <location filename="../app/editor/main_window.cpp" line="1618"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1618"/>
+        <location filename="../app/editor/main_window.cpp" line="1624"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1645"/>
+        <location filename="../app/editor/main_window.cpp" line="1651"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1661"/>
+        <location filename="../app/editor/main_window.cpp" line="1667"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1662"/>
+        <location filename="../app/editor/main_window.cpp" line="1668"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1692"/>
+        <location filename="../app/editor/main_window.cpp" line="1698"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1693"/>
+        <location filename="../app/editor/main_window.cpp" line="1699"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1694"/>
+        <location filename="../app/editor/main_window.cpp" line="1700"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1698"/>
+        <location filename="../app/editor/main_window.cpp" line="1704"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1699"/>
+        <location filename="../app/editor/main_window.cpp" line="1705"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1779"/>
+        <location filename="../app/editor/main_window.cpp" line="1785"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1786"/>
+        <location filename="../app/editor/main_window.cpp" line="1792"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1798"/>
+        <location filename="../app/editor/main_window.cpp" line="1804"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1813"/>
+        <location filename="../app/editor/main_window.cpp" line="1819"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1818"/>
+        <location filename="../app/editor/main_window.cpp" line="1824"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1822"/>
+        <location filename="../app/editor/main_window.cpp" line="1828"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1847"/>
+        <location filename="../app/editor/main_window.cpp" line="1853"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1867"/>
+        <location filename="../app/editor/main_window.cpp" line="1873"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1870"/>
+        <location filename="../app/editor/main_window.cpp" line="1876"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1879"/>
+        <location filename="../app/editor/main_window.cpp" line="1885"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1883"/>
+        <location filename="../app/editor/main_window.cpp" line="1889"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3021,87 +3113,92 @@ Vorgabe: %2</translation>
         <translation>Weichzeichnung und Schwellenwert ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="125"/>
-        <source>Set word to “%1”</source>
-        <translation>Wort auf „%1“ setzen</translation>
+        <location filename="../core/src/commands/project_commands.cpp" line="127"/>
+        <source>Set text to “%1”</source>
+        <translation>Text auf „%1“ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="151"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="143"/>
+        <source>Change the case policy</source>
+        <translation>Schreibweisenregel ändern</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="167"/>
         <source>Move letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ bewegen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="169"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="185"/>
         <source>Rotate letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ drehen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="187"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="203"/>
         <source>Scale letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ skalieren</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="199"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="215"/>
         <source>Add forced cluster</source>
         <translation>Erzwungenen Cluster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="200"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="216"/>
         <source>Add exclusion</source>
         <translation>Ausschluss hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="218"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="234"/>
         <source>Remove forced cluster</source>
         <translation>Erzwungenen Cluster entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="219"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="235"/>
         <source>Remove exclusion</source>
         <translation>Ausschluss entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="240"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="256"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="262"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="278"/>
         <source>Edit glyph of ‘%1’</source>
         <translation>Glyphe von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="276"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="292"/>
         <source>Use %1 ‘%2’ for ‘%3’</source>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="298"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="314"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="317"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="333"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="366"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="382"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="386"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="402"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="409"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="425"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="421"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="437"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>
@@ -3109,73 +3206,73 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::subdivide::LevelSetSubdivider</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="91"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="276"/>
         <source>Parameter %1 must be a number, not &quot;%2&quot;.</source>
         <translation>Der Parameter %1 muss eine Zahl sein, nicht „%2“.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="129"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="158"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="314"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="343"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="132"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="317"/>
         <source>There are no letters to divide the container among.</source>
         <translation>Es gibt keine Buchstaben, auf die der Container aufgeteilt werden kann.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="134"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="319"/>
         <source>%1 seeds were given for %2 letters; every letter needs exactly one seed.</source>
         <translation>Für %2 Buchstaben wurden %1 Startpunkte angegeben; jeder Buchstabe braucht genau einen Startpunkt.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="139"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="324"/>
         <source>At most 65534 letters can be subdivided, not %1.</source>
         <translation>Höchstens 65534 Buchstaben lassen sich unterteilen, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="155"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="340"/>
         <source>Preparing the container</source>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="160"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="345"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="163"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="348"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="177"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="362"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="188"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="373"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="192"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="377"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="200"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="406"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="212"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="418"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="235"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="441"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -3183,12 +3280,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="240"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="449"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="251"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="460"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

@@ -246,10 +246,22 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Placement: thin parts"),
     //: subdivide-levelset thinParts description
     QT_TRANSLATE_NOOP("PluginMetadata", "Automatic placement leaves out parts of the shape narrower than this fraction of the letter height (legs, tails, antennae) as exclusion curves: they are drawn from the container instead of receiving a letter that would tear in them. 0 packs every part."),
+    //: subdivide-levelset lineZones label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Keep lines level"),
+    //: subdivide-levelset lineZones description
+    QT_TRANSLATE_NOOP("PluginMetadata", "When the letters are set in lines, each line's clusters grow within the band of rows between its neighbours first, so a line's glyphs share one height; the rest of the shape then goes to the nearest cluster."),
+    //: subdivide-levelset placementAsText label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Placement: set as text"),
+    //: subdivide-levelset placementAsText description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Automatic placement sets the text in lines inside the shape, as a typographer sets a shaped column: lines from the top, each read left to right (right to left for Hebrew and Arabic), broken at word boundaries where the shape allows. Off spreads the letters freely and finds a reading path through them (one word only)."),
+    //: subdivide-levelset wordGap label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Space between words"),
+    //: subdivide-levelset wordGap description
+    QT_TRANSLATE_NOOP("PluginMetadata", "The gap left between two words on a line, as a fraction of the letter height: placement keeps it free and the subregions stop short of it."),
     //: subdivide-levelset placementLineBreaks label
     QT_TRANSLATE_NOOP("PluginMetadata", "Placement: line breaks"),
     //: subdivide-levelset placementLineBreaks description
-    QT_TRANSLATE_NOOP("PluginMetadata", "Automatic placement: read in rows left to right like text, jumping back at each row's end; off snakes through the shape so consecutive letters always touch."),
+    QT_TRANSLATE_NOOP("PluginMetadata", "Automatic placement without \"set as text\": read in rows left to right like text, jumping back at each row's end; off snakes through the shape so consecutive letters always touch."),
     //: warp-meanvalue name
     QT_TRANSLATE_NOOP("PluginMetadata", "Mean value warp"),
     //: warp-meanvalue description

@@ -56,9 +56,33 @@ std::optional<QMap<QString, QVariantMap>> parseParams(const QStringList &params,
 /// Reads a container image (any polarity; mode is auto, dark, light or alpha) into the model's
 /// bi-level form.
 std::optional<QImage> readContainer(const QString &fileName, const QString &mode, QString *error);
-/// The letters of a word, refusing empty text, spaces and characters no candidate typeface has.
+/// The options that give the text to pack (issue 14): --text, --text-file and --case-policy.
+struct TextOptions {
+    QCommandLineOption text{QStringLiteral("text"),
+                            QStringLiteral("The text: one word or several, lines separated by line breaks."),
+                            QStringLiteral("TEXT")};
+    QCommandLineOption file{QStringLiteral("text-file"), QStringLiteral("Read the text from a UTF-8 file instead."),
+                            QStringLiteral("FILE")};
+    QCommandLineOption casePolicy{QStringLiteral("case-policy"),
+                                  QStringLiteral("How glyph cases are chosen: per-word (default: each word in "
+                                                 "one case), per-letter (the paper), as-typed, lower or upper."),
+                                  QStringLiteral("POLICY")};
+    QList<QCommandLineOption> all() const { return {text, file, casePolicy}; }
+    bool isSet(const QCommandLineParser &parser) const { return parser.isSet(text) || parser.isSet(file); }
+};
+/// The text the options give: exactly one of --text and --text-file (a UTF-8 file of at most
+/// 1 MB). nullopt with *error (and *usage set when the options themselves are wrong).
+std::optional<QString> readText(const QCommandLineParser &parser, const TextOptions &options, QString *error,
+                                bool *usage);
+/// Applies --case-policy, when given, to the project's case policy and candidate cases.
+bool applyCasePolicy(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
+                     QString *error);
+/// The letters of a text (model::lettersForText), refusing what model::textProblem() names and
+/// characters no candidate typeface has.
 std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
                                                      const geometry::GlyphProvider &glyphs, QString *error);
+/// Reads a constraints file (io::parseConstraints) into data.constraints.
+bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QString *error);
 /// Parses a comma-separated layer list (container, subregions, glyphs).
 bool parseLayers(const QString &list, io::DrawingLayers *layers, QString *error);
 /// Applies a seeds file (one entry per letter) to letters.

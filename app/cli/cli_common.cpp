@@ -7,6 +7,7 @@
 #include <callipack/io/seeds_file.h>
 
 #include <QFile>
+#include <QStringDecoder>
 #include <QTextStream>
 
 #include <cstdio>
@@ -114,18 +115,82 @@ std::optional<QImage> readContainer(const QString &fileName, const QString &mode
     return container;
 }
 
+std::optional<QString> readText(const QCommandLineParser &parser, const TextOptions &options, QString *error,
+                                bool *usage)
+{
+    *usage = false;
+    if (parser.isSet(options.text) == parser.isSet(options.file)) {
+        *usage = true;
+        *error = QStringLiteral("give the text with either --text or --text-file");
+        return std::nullopt;
+    }
+    if (parser.isSet(options.text))
+        return parser.value(options.text);
+    const QString fileName = parser.value(options.file);
+    QFile file(fileName);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot open (%2)").arg(fileName, file.errorString());
+        return std::nullopt;
+    }
+    constexpr qint64 kMaxTextFile = 1 << 20;
+    const QByteArray bytes = file.read(kMaxTextFile + 1);
+    if (bytes.size() > kMaxTextFile) {
+        *error = QStringLiteral("%1: the text file is larger than 1 MB").arg(fileName);
+        return std::nullopt;
+    }
+    QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+    const QString text = decoder(bytes.startsWith("\xEF\xBB\xBF") ? bytes.mid(3) : bytes);
+    if (decoder.hasError()) {
+        *error = QStringLiteral("%1: the text file is not valid UTF-8").arg(fileName);
+        return std::nullopt;
+    }
+    return text;
+}
+
+bool applyCasePolicy(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
+                     QString *error)
+{
+    if (!parser.isSet(options.casePolicy))
+        return true;
+    const QString name = parser.value(options.casePolicy);
+    if (name == QLatin1String("lower") || name == QLatin1String("upper")) {
+        data.casePolicy = model::CasePolicy::PerLetter;
+        data.tryLowerCase = name == QLatin1String("lower");
+        data.tryUpperCase = !data.tryLowerCase;
+        return true;
+    }
+    const std::optional<model::CasePolicy> policy = model::casePolicyFromName(name);
+    if (!policy) {
+        *error = QStringLiteral("--case-policy must be as-typed, per-word, per-letter, lower or upper, not '%1'").arg(name);
+        return false;
+    }
+    data.casePolicy = *policy;
+    return true;
+}
+
+bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QString *error)
+{
+    QFile file(fileName);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot open (%2)").arg(fileName, file.errorString());
+        return false;
+    }
+    const std::optional<QVector<model::ConstraintCurve>> curves = io::parseConstraints(file.readAll(), error);
+    if (!curves) {
+        *error = fileName + QStringLiteral(": ") + *error;
+        return false;
+    }
+    data.constraints = *curves;
+    return true;
+}
+
 std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
                                                      const geometry::GlyphProvider &glyphs, QString *error)
 {
-    if (text.trimmed().isEmpty()) {
-        *error = QStringLiteral("the text is empty");
+    const QString problem = model::textProblem(text);
+    if (!problem.isEmpty()) {
+        *error = problem;
         return std::nullopt;
-    }
-    for (const QChar c : text) {
-        if (c.isSpace()) {
-            *error = QStringLiteral("the text must be one word without spaces");
-            return std::nullopt;
-        }
     }
     const QVector<model::Letter> letters = model::lettersForText(text);
     for (const model::Letter &l : letters)

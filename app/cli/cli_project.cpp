@@ -29,13 +29,13 @@ int runNew(Context &context)
     const QCommandLineOption insideOpt(QStringLiteral("inside"),
                                        QStringLiteral("Which side of the container image is inside: auto (default), dark, light, alpha."),
                                        QStringLiteral("MODE"), QStringLiteral("auto"));
-    const QCommandLineOption textOpt(QStringLiteral("text"), QStringLiteral("The word to pack."), QStringLiteral("WORD"));
+    const TextOptions textOpts;
     const QCommandLineOption seedsOpt(QStringLiteral("seeds"),
                                       QStringLiteral("Letter seeds: [{\"x\":…,\"y\":…,\"angle\":degrees,\"scale\":…}, …], one per letter."),
                                       QStringLiteral("FILE"));
     const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("The project file to write (.callipack)."), QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, photoOpt, insideOpt, textOpt, seedsOpt, outOpt});
-    if (auto exit = parseOrExit(parser, context, QStringLiteral("Makes a project from a container or photo and a word.")))
+    parser.addOptions({containerOpt, photoOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, outOpt});
+    if (auto exit = parseOrExit(parser, context, QStringLiteral("Makes a project from a container or photo and a text.")))
         return *exit;
     if (!parser.isSet(outOpt))
         return fail(ExitUsage, QStringLiteral("new: --out is required"));
@@ -63,8 +63,14 @@ int runNew(Context &context)
         data.container = *container;
     }
     geometry::GlyphProvider glyphs;
-    if (parser.isSet(textOpt)) {
-        std::optional<QVector<Letter>> letters = lettersForWord(parser.value(textOpt), data.typefaces, glyphs, &error);
+    if (!applyCasePolicy(parser, textOpts, data, &error))
+        return fail(ExitUsage, QStringLiteral("new: ") + error);
+    if (textOpts.isSet(parser)) {
+        bool usage = false;
+        const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
+        if (!text)
+            return fail(usage ? ExitUsage : ExitFailure, QStringLiteral("new: ") + error);
+        std::optional<QVector<Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error);
         if (!letters)
             return fail(ExitFailure, error);
         data.letters = *letters;

@@ -260,7 +260,7 @@ int runSubdivide(Context &context)
     QCommandLineParser parser;
     const QCommandLineOption containerOpt(QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE"));
     const QCommandLineOption insideOpt(QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto"));
-    const QCommandLineOption textOpt(QStringLiteral("text"), QStringLiteral("The word."), QStringLiteral("WORD"));
+    const TextOptions textOpts;
     const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
     const QCommandLineOption methodOpt(QStringLiteral("method"), QStringLiteral("Subdivider plugin id (default subdivide-levelset)."), QStringLiteral("ID"), QStringLiteral("subdivide-levelset"));
     const QCommandLineOption paramOpt(QStringLiteral("param"), QStringLiteral("A subdivider parameter, name=value (repeatable); see `callipack-cli plugins`."), QStringLiteral("name=value"));
@@ -271,14 +271,14 @@ int runSubdivide(Context &context)
     const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
                                             QStringLiteral("Forced-cluster and exclusion curves: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]}, …]."),
                                             QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
-    if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a word (§3.2).")))
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
+    if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a text (§3.2).")))
         return *exit;
     const QString method = parser.value(methodOpt);
     if (auto exit = requirePlugins(context, QStringLiteral("subdivide"), {{plugins::Stage::Subdivider, method}}))
         return *exit;
-    if (!parser.isSet(containerOpt) || !parser.isSet(textOpt) || !parser.isSet(outOpt))
-        return fail(ExitUsage, QStringLiteral("subdivide: --container, --text and --out are required"));
+    if (!parser.isSet(containerOpt) || !textOpts.isSet(parser) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("subdivide: --container, --text (or --text-file) and --out are required"));
     if (QFileInfo(parser.value(outOpt)).suffix().toLower() != QLatin1String("svg"))
         return fail(ExitUsage, QStringLiteral("subdivide: --out must end in .svg"));
     if (!io::insideModeFromString(parser.value(insideOpt)))
@@ -298,21 +298,18 @@ int runSubdivide(Context &context)
         return fail(ExitFailure, error);
     data.container = *container;
     geometry::GlyphProvider glyphs;
-    std::optional<QVector<model::Letter>> letters = lettersForWord(parser.value(textOpt), data.typefaces, glyphs, &error);
+    bool usage = false;
+    const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
+    if (!text)
+        return fail(usage ? ExitUsage : ExitFailure, QStringLiteral("subdivide: ") + error);
+    std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error);
     if (!letters)
         return fail(ExitFailure, error);
     data.letters = *letters;
     if (parser.isSet(seedsOpt) && !applySeedsFile(parser.value(seedsOpt), data.letters, &error))
         return fail(ExitFailure, error);
-    if (parser.isSet(constraintsOpt)) {
-        QFile file(parser.value(constraintsOpt));
-        if (!file.open(QIODevice::ReadOnly))
-            return fail(ExitFailure, QStringLiteral("%1: cannot open (%2)").arg(file.fileName(), file.errorString()));
-        const std::optional<QVector<model::ConstraintCurve>> curves = io::parseConstraints(file.readAll(), &error);
-        if (!curves)
-            return fail(ExitFailure, file.fileName() + QStringLiteral(": ") + error);
-        data.constraints = *curves;
-    }
+    if (parser.isSet(constraintsOpt) && !applyConstraintsFile(parser.value(constraintsOpt), data, &error))
+        return fail(ExitFailure, error);
     const std::optional<QVector<QPainterPath>> shapes = geometry::letterShapes(data, glyphs, &error);
     if (!shapes)
         return fail(ExitFailure, error);
@@ -364,8 +361,11 @@ int runPack(Context &context)
     QCommandLineParser parser;
     const QCommandLineOption containerOpt(QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE"));
     const QCommandLineOption insideOpt(QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto"));
-    const QCommandLineOption textOpt(QStringLiteral("text"), QStringLiteral("The word."), QStringLiteral("WORD"));
+    const TextOptions textOpts;
     const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
+    const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
+                                            QStringLiteral("Forced-cluster and exclusion curves: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]}, …]."),
+                                            QStringLiteral("FILE"));
     const QCommandLineOption fontsOpt(QStringLiteral("fonts"), QStringLiteral("Candidate typefaces, comma-separated font families (default: the paper's four)."), QStringLiteral("\"A,B\""));
     const QCommandLineOption casesOpt(QStringLiteral("cases"), QStringLiteral("Candidate cases: lower, upper or lower,upper (default)."), QStringLiteral("LIST"), QStringLiteral("lower,upper"));
     const QCommandLineOption styleOpt(QStringLiteral("style"), QStringLiteral("Rendering style plugin id for every glyph (default style-solid)."), QStringLiteral("ID"), QStringLiteral("style-solid"));
@@ -377,7 +377,7 @@ int runPack(Context &context)
     const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs, areas, pieces and holes, and what the judge reads; per stage its time."), QStringLiteral("R.json"));
     const QCommandLineOption warpersOpt(QStringLiteral("warpers"), QStringLiteral("Warper plugin ids, comma-separated (default warp-meanvalue; e.g. warp-meanvalue,warp-spine): every candidate glyph is tried with each and the cheapest drawn; warp.<name> sets the first one's parameters, <id>.<name> any one's."), QStringLiteral("LIST"));
     const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
-    parser.addOptions({containerOpt, insideOpt, textOpt, seedsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt});
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: subdivision, warping and matching, style (§3.2–§4).")))
@@ -431,8 +431,8 @@ int runPack(Context &context)
         return fail(ExitUsage, QStringLiteral("pack: give either --container or --image (with --fg-strokes and --bg-strokes)"));
     if (fromPhoto && (!parser.isSet(photo.foreground) || !parser.isSet(photo.background)))
         return fail(ExitUsage, QStringLiteral("pack: --image needs --fg-strokes and --bg-strokes"));
-    if (!parser.isSet(textOpt) || !parser.isSet(outOpt))
-        return fail(ExitUsage, QStringLiteral("pack: --container (or --image), --text and --out are required"));
+    if (!textOpts.isSet(parser) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("pack: --container (or --image), --text (or --text-file) and --out are required"));
     const QString out = parser.value(outOpt);
     if (!io::isExportFileName(out))
         return fail(ExitUsage, QStringLiteral("pack: --out must end in .svg, .pdf, .ps, .eps or .png"));
@@ -495,6 +495,12 @@ int runPack(Context &context)
             return fail(ExitUsage, QStringLiteral("pack: --cases takes lower, upper or lower,upper"));
     if (!data.tryLowerCase && !data.tryUpperCase)
         return fail(ExitUsage, QStringLiteral("pack: --cases takes lower, upper or lower,upper"));
+    if (!applyCasePolicy(parser, textOpts, data, &error))
+        return fail(ExitUsage, QStringLiteral("pack: ") + error);
+    bool usage = false;
+    const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
+    if (!text)
+        return fail(usage ? ExitUsage : ExitFailure, QStringLiteral("pack: ") + error);
 
     geometry::GlyphProvider glyphs;
     for (const QString &family : data.typefaces)
@@ -526,10 +532,12 @@ int runPack(Context &context)
             return fail(ExitFailure, error);
         data.container = *container;
     }
-    std::optional<QVector<model::Letter>> letters = lettersForWord(parser.value(textOpt), data.typefaces, glyphs, &error);
+    std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error);
     if (!letters)
         return fail(ExitFailure, error);
     data.letters = *letters;
+    if (parser.isSet(constraintsOpt) && !applyConstraintsFile(parser.value(constraintsOpt), data, &error))
+        return fail(ExitFailure, error);
     for (model::Letter &l : data.letters) {
         l.style.styleId = styleId;
         l.style.parameters = byPlugin.value(styleId);
@@ -603,6 +611,8 @@ int runPack(Context &context)
             QJsonObject row{
                 {QStringLiteral("index"), g.letter},
                 {QStringLiteral("letter"), model::codePointToString(data.letters[g.letter].character)},
+                {QStringLiteral("word"), data.letters[g.letter].word},
+                {QStringLiteral("line"), data.letters[g.letter].line},
                 {QStringLiteral("glyph"), model::codePointToString(g.chosen.glyph)},
                 {QStringLiteral("typeface"), g.chosen.fontFamily},
                 {QStringLiteral("warper"), g.chosen.warper.isEmpty() ? warperId : g.chosen.warper},
@@ -652,7 +662,49 @@ int runPack(Context &context)
             if (!matchNotes.join(QLatin1Char('\n')).contains(QLatin1String("legibility judge")))
                 printNotes({QStringLiteral("the legibility judge is not used: %1").arg(judging.error())});
         }
+        // The text's words and lines, each with its letters (the glyphs' "index").
+        QJsonArray words, lines;
+        for (int i = 0; i < data.letters.size(); ++i) {
+            const model::Letter &l = data.letters[i];
+            const int last = i + 1 == data.letters.size() ? -1 : i + 1;
+            const bool wordEnds = last < 0 || data.letters[last].word != l.word;
+            const bool lineEnds = last < 0 || data.letters[last].line != l.line;
+            if (!wordEnds)
+                continue;
+            int first = i;
+            while (first > 0 && data.letters[first - 1].word == l.word)
+                --first;
+            QString text;
+            QJsonArray letters;
+            for (int k = first; k <= i; ++k) {
+                text += model::codePointToString(data.letters[k].character);
+                letters.append(k);
+            }
+            words.append(QJsonObject{{QStringLiteral("text"), text}, {QStringLiteral("line"), l.line},
+                                     {QStringLiteral("letters"), letters}});
+            if (!lineEnds)
+                continue;
+            QStringList lineWords;
+            QJsonArray wordIndices, lineLetters;
+            for (int w = 0; w < words.size(); ++w) {
+                const QJsonObject o = words[w].toObject();
+                if (o.value(QStringLiteral("line")).toInt() != l.line)
+                    continue;
+                lineWords << o.value(QStringLiteral("text")).toString();
+                wordIndices.append(w);
+            }
+            for (int k = 0; k <= i; ++k)
+                if (data.letters[k].line == l.line)
+                    lineLetters.append(k);
+            lines.append(QJsonObject{{QStringLiteral("text"), lineWords.join(QLatin1Char(' '))},
+                                     {QStringLiteral("words"), wordIndices},
+                                     {QStringLiteral("letters"), lineLetters}});
+        }
         const QJsonObject report{{QStringLiteral("word"), data.text()},
+                                 {QStringLiteral("text"), data.text()},
+                                 {QStringLiteral("words"), words},
+                                 {QStringLiteral("lines"), lines},
+                                 {QStringLiteral("casePolicy"), model::casePolicyName(data.casePolicy)},
                                  {QStringLiteral("container"), QJsonArray{data.container.width(), data.container.height()}},
                                  {QStringLiteral("glyphs"), glyphRows},
                                  {QStringLiteral("legibility"), summary},

@@ -7,8 +7,13 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/model/project.h>
 
+#include <QComboBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QShortcut>
 #include <QListWidget>
 #include <QPainter>
 #include <QPixmap>
@@ -23,7 +28,7 @@ namespace {
 constexpr int kThumbnail = 72;
 // The table's columns: the letter, whether it reads (where the eye goes first), then what drew it.
 enum Column { kLetterColumn, kReadsColumn, kTypefaceColumn, kGlyphColumn, kShiftColumn, kShapeColumn,
-              kOrientationColumn, kAreaColumn, kTotalColumn };
+              kOrientationColumn, kAreaColumn, kTotalColumn, kWordColumn };
 
 QString costText(double value)
 {
@@ -59,7 +64,38 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_table->setUniformRowHeights(true);
     m_table->setAlternatingRowColors(true);
     m_table->setHeaderLabels({tr("Letter"), tr("Reads"), tr("Typeface"), tr("Glyph"), tr("Shift"), tr("Δg"), tr("Δo"),
-                              tr("Δa"), tr("Δ")});
+                              tr("Δa"), tr("Δ"), tr("Word")});
+    m_table->headerItem()->setToolTip(kWordColumn, tr("The letter's word and line in the text"));
+
+    // The text: any words, lines as lines (issue 14).
+    m_text = new QPlainTextEdit(this);
+    m_text->setObjectName(QStringLiteral("textEdit"));
+    m_text->setPlaceholderText(tr("Type the text to pack: words, and lines on lines"));
+    m_text->setToolTip(tr("The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs."));
+    m_text->setTabChangesFocus(true);
+    m_text->setFixedHeight(m_text->fontMetrics().lineSpacing() * 4 + 12);
+    m_setText = new QPushButton(tr("Set Text"), this);
+    m_setText->setObjectName(QStringLiteral("setText"));
+    m_setText->setToolTip(tr("Set the text typed above (Ctrl+Return)"));
+    m_setText->setEnabled(false);
+    m_casePolicy = new QComboBox(this);
+    m_casePolicy->setObjectName(QStringLiteral("casePolicy"));
+    m_casePolicy->addItem(tr("One case per word"), int(model::CasePolicy::PerWord));
+    m_casePolicy->addItem(tr("Case per letter (the paper)"), int(model::CasePolicy::PerLetter));
+    m_casePolicy->addItem(tr("As typed"), int(model::CasePolicy::AsTyped));
+    m_casePolicy->setToolTip(tr("How each glyph's case is chosen among the candidate cases when letters are matched"));
+    connect(m_text, &QPlainTextEdit::textChanged, this, [this] {
+        m_setText->setEnabled(m_project && m_text->toPlainText() != m_project->text());
+    });
+    connect(m_setText, &QPushButton::clicked, this, [this] { Q_EMIT textEntered(m_text->toPlainText()); });
+    auto *enter = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return), m_text);
+    enter->setContext(Qt::WidgetShortcut);
+    connect(enter, &QShortcut::activated, m_setText, &QPushButton::click);
+    connect(m_casePolicy, &QComboBox::activated, this, [this] {
+        const auto policy = model::CasePolicy(m_casePolicy->currentData().toInt());
+        if (m_project && m_undoStack && policy != m_project->casePolicy())
+            m_undoStack->push(new commands::SetCasePolicyCommand(m_project, policy));
+    });
     m_table->headerItem()->setToolTip(kReadsColumn, tr("Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads"));
     m_table->headerItem()->setToolTip(kShapeColumn, tr("Shape: mean χ² distance of shape contexts (§3.4)"));
     m_table->headerItem()->setToolTip(kOrientationColumn, tr("Orientation: |θ|/π of the rigid fit"));
@@ -83,6 +119,14 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_text);
+    auto *row = new QHBoxLayout;
+    auto *caseLabel = new QLabel(tr("&Cases:"), this);
+    caseLabel->setBuddy(m_casePolicy);
+    row->addWidget(caseLabel);
+    row->addWidget(m_casePolicy, 1);
+    row->addWidget(m_setText);
+    layout->addLayout(row);
     layout->addWidget(m_table, 1);
     layout->addWidget(m_hint);
     layout->addWidget(m_candidates, 3);
@@ -107,13 +151,31 @@ void LettersWidget::setProject(model::Project *project, QUndoStack *undoStack)
     m_undoStack = undoStack;
     if (m_project) {
         connect(m_project, &model::Project::changed, this, [this](model::Project::Parts parts) {
+            if (parts & model::Project::Part::Letters)
+                updateTextField();
             if (parts & (model::Project::Part::Letters | model::Project::Part::Glyphs))
                 rebuildTable();
+            if (parts & model::Project::Part::Candidates) {
+                const int index = m_casePolicy->findData(int(m_project->casePolicy()));
+                m_casePolicy->setCurrentIndex(std::max(0, index));
+            }
         });
         connect(m_project, &model::Project::glyphChanged, this, [this] { rebuildTable(); });
         connect(m_project, &model::Project::letterChanged, this, [this] { rebuildTable(); });
+        m_casePolicy->setCurrentIndex(std::max(0, m_casePolicy->findData(int(m_project->casePolicy()))));
     }
+    m_casePolicy->setEnabled(m_project != nullptr);
+    m_text->setEnabled(m_project != nullptr);
+    updateTextField();
     rebuildTable();
+}
+
+void LettersWidget::updateTextField()
+{
+    const QString text = m_project ? m_project->text() : QString();
+    if (m_text->toPlainText() != text)
+        m_text->setPlainText(text);
+    m_setText->setEnabled(false);
 }
 
 int LettersWidget::currentLetter() const
@@ -135,10 +197,15 @@ void LettersWidget::rebuildTable()
     m_table->clear();
     if (m_project) {
         const auto &letters = m_project->letters();
+        QVector<QString> words(model::wordCount(letters));
+        for (const model::Letter &l : letters)
+            if (l.word >= 0 && l.word < words.size())
+                words[l.word] += model::letterText(l);
         for (int i = 0; i < letters.size(); ++i) {
             auto *item = new QTreeWidgetItem(m_table);
             item->setData(0, Qt::UserRole, i);
             item->setText(kLetterColumn, model::letterText(letters[i]));
+            item->setText(kWordColumn, tr("%1 · %2 (line %3)").arg(letters[i].word + 1).arg(words.value(letters[i].word)).arg(letters[i].line + 1));
             const int g = m_project->glyphIndexOf(i);
             if (g < 0) {
                 item->setText(kTypefaceColumn, tr("not matched"));

@@ -8,8 +8,11 @@
 #include <functional>
 #include <optional>
 
+class QComboBox;
 class QLabel;
 class QListWidget;
+class QPlainTextEdit;
+class QPushButton;
 class QListWidgetItem;
 class QTreeWidget;
 class QUndoStack;
@@ -21,7 +24,8 @@ namespace callipack::app {
 
 class LegibilityWatcher;
 
-/// The "Word & letters" dock: per letter its chosen typeface, glyph (case), shift and the costs
+/// The "Text" dock (issue 14): the text (several words and lines; Set Text or Ctrl+Return sets
+/// it), the case policy, then per letter its word, its chosen typeface, glyph (case), shift and the costs
 /// Δg, Δo, Δa, Δ of §3.4, and a candidate browser for the current letter — a thumbnail of every
 /// candidate's best warp (other typefaces and cases), cheapest first. Activating a candidate
 /// (double-click or Enter) draws that warp instead, as one undoable command.
@@ -43,6 +47,10 @@ public:
 
     /// The letter table (objectName "letterTable"): one row per letter, in letter order.
     QTreeWidget *letterTable() const { return m_table; }
+    /// The text field (objectName "textEdit"): the project's text, lines as lines.
+    QPlainTextEdit *textEdit() const { return m_text; }
+    /// The case policy chooser (objectName "casePolicy").
+    QComboBox *casePolicyBox() const { return m_casePolicy; }
     /// The candidate browser (objectName "candidateList") of the current letter.
     QListWidget *candidateList() const { return m_candidates; }
     /// The letter whose candidates are shown, or −1.
@@ -57,9 +65,12 @@ public:
 Q_SIGNALS:
     /// Choosing a candidate failed; the message says why.
     void failed(const QString &message);
+    /// The designer asked to set this text (the window checks it and pushes the command).
+    void textEntered(const QString &text);
 
 private:
     void rebuildTable();
+    void updateTextField();
     void rebuildCandidates();
     void updateReading(int letter);
     QIcon thumbnail(const QPainterPath &outline) const;
@@ -71,6 +82,9 @@ private:
     QTreeWidget *m_table = nullptr;
     QListWidget *m_candidates = nullptr;
     QLabel *m_hint = nullptr;
+    QPlainTextEdit *m_text = nullptr;
+    QPushButton *m_setText = nullptr;
+    QComboBox *m_casePolicy = nullptr;
     bool m_rebuilding = false;
     QPointer<const LegibilityWatcher> m_legibility;
 };

@@ -600,7 +600,7 @@ void MainWindow::createDocks()
     m_stageSettings->setProject(&m_document->project(), &m_document->undoStack());
     m_stageSettingsDock->setWidget(m_stageSettings);
     connect(m_stageSettings, &StageSettingsWidget::settingsChanged, this, &MainWindow::onStageSettingsChanged);
-    m_lettersDock = new QDockWidget(tr("Word & Letters"), this);
+    m_lettersDock = new QDockWidget(tr("Text"), this);
     m_lettersDock->setObjectName(QStringLiteral("lettersDock"));
     m_letters = new LettersWidget(*m_glyphs, [this](QString *error) { return matchSettings(error); }, m_lettersDock);
     m_letters->setObjectName(QStringLiteral("letters"));
@@ -608,6 +608,7 @@ void MainWindow::createDocks()
     m_letters->setLegibility(m_legibility.get());
     connect(m_letters, &LettersWidget::failed, this,
             [this](const QString &message) { reportError(tr("Cannot Use This Candidate"), message); });
+    connect(m_letters, &LettersWidget::textEntered, this, [this](const QString &text) { setWord(text); });
     m_lettersDock->setWidget(m_letters);
     m_styleDock = new QDockWidget(tr("Style"), this);
     m_styleDock->setObjectName(QStringLiteral("styleDock"));
@@ -1255,13 +1256,15 @@ void MainWindow::createWorkflowToolBar()
     bar->addAction(m_moveToolAction);
     m_wordEdit = new QLineEdit(bar);
     m_wordEdit->setObjectName(QStringLiteral("wordEdit"));
-    m_wordEdit->setPlaceholderText(tr("Word"));
-    m_wordEdit->setToolTip(tr("The word to pack; Enter sets it"));
+    m_wordEdit->setPlaceholderText(tr("Text"));
+    m_wordEdit->setToolTip(tr("The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines)."));
     m_wordEdit->setClearButtonEnabled(true);
     m_wordEdit->setMaximumWidth(160);
     connect(m_wordEdit, &QLineEdit::editingFinished, this, [this] {
-        if (m_wordEdit->text() != m_document->project().text())
-            setWord(m_wordEdit->text());
+        QString text = m_wordEdit->text();
+        text.replace(QStringLiteral(" \u21B5 "), QStringLiteral("\n")).replace(QChar(0x21B5), QLatin1Char('\n'));
+        if (text != m_document->project().text())
+            setWord(text);
     });
     bar->addWidget(m_wordEdit);
     bar->addAction(m_autoPlaceAction);
@@ -1302,7 +1305,7 @@ void MainWindow::createWorkflowToolBar()
 void MainWindow::updateWordEdit()
 {
     if (m_wordEdit && !m_wordEdit->hasFocus())
-        m_wordEdit->setText(m_document->project().text());
+        m_wordEdit->setText(m_document->project().text().replace(QLatin1Char('\n'), QStringLiteral(" \u21B5 ")));
 }
 
 void MainWindow::updateStageActions()
@@ -1352,16 +1355,19 @@ QVector<int> MainWindow::selectedLetters() const
 
 bool MainWindow::setWord(const QString &word)
 {
-    const QString text = word.trimmed();
     const model::Project &project = m_document->project();
-    if (text == project.text())
-        return false;
     QString error;
-    if (text.isEmpty())
-        error = tr("Type a word to pack.");
-    else if (std::any_of(text.begin(), text.end(), [](QChar c) { return c.isSpace(); }))
-        error = tr("The text must be one word, without spaces.");
-    QVector<model::Letter> letters = model::lettersForText(text);
+    if (word.trimmed().isEmpty())
+        error = tr("Type a text to pack.");
+    else if (const QString problem = model::textProblem(word); !problem.isEmpty())
+        error = tr("This text cannot be packed: %1.").arg(problem);
+    QVector<model::Letter> letters = model::lettersForText(word);
+    {
+        model::ProjectData typed;
+        typed.letters = letters;
+        if (error.isEmpty() && typed.text() == project.text())
+            return false;
+    }
     // U+FFFC stands for an imported shape: the word keeps its shapes, in order.
     QVector<model::Letter> shapes;
     for (const model::Letter &l : project.letters())
@@ -1384,7 +1390,7 @@ bool MainWindow::setWord(const QString &word)
             error = message;
     }
     if (!error.isEmpty()) {
-        reportError(tr("Cannot Set the Word"), error);
+        reportError(tr("Cannot Set the Text"), error);
         updateWordEdit();
         return false;
     }

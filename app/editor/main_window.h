@@ -169,7 +169,8 @@ public Q_SLOTS:
     bool save();
     /// File › Save As…: picks a file with a dialog and saves there. False on failure or cancel.
     bool saveAs();
-    /// Step 2: replaces the word (one undo entry). False when unchanged or refused (reported).
+    /// Step 2: replaces the text (issue 14: words, lines), keeping what was made of the letters
+    /// that stay (model::retext), in one undo entry. False when unchanged or refused (reported).
     bool setWord(const QString &word);
     /// File › Import Shape as Letter: an SVG drawing traced into a shape letter appended to the
     /// word (§5's symbols), one undo entry. False when the file is refused (reported).

@@ -19,4 +19,6 @@ callipack_add_plugin(subdivide-levelset
     reading_order_placement.cpp
     thin_parts.h
     thin_parts.cpp
+    text_lines.h
+    text_lines.cpp
   LIBRARIES Callipack::OpenCV Callipack::Potrace)

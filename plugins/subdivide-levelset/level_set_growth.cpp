@@ -207,7 +207,32 @@ GrowthResult LevelSetGrowth::grow(const QVector<QPainterPath> &shapes,
     seedClusters(shapes, seeds, result);
     if (progress)
         progress->checkCanceled();
-    propagate(progress);
+    const bool zoned = !m_letterLine.empty() && int(m_letterLine.size()) == n;
+    propagate(progress, zoned);
+    if (zoned) {
+        // What no line reached inside its zone goes to the nearest cluster, from every edge of
+        // the grown clusters at once.
+        for (auto &bucket : m_buckets)
+            bucket.clear();
+        bool open = false;
+        for (const int32_t p : m_usableList) {
+            Cell &c = m_cells[size_t(p)];
+            if (!c.label)
+                continue;
+            for (int k = 0; k < 8; ++k) {
+                const Cell &q = m_cells[size_t(p + m_offset[k])];
+                if ((q.flags & kUsable) && !q.label) {
+                    c.flags &= uint8_t(~kDone);
+                    c.dist = 0;
+                    m_buckets[0].push_back(p);
+                    open = true;
+                    break;
+                }
+            }
+        }
+        if (open)
+            propagate(progress, false);
+    }
 
     std::vector<int32_t> startIndex(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i)
@@ -430,7 +455,19 @@ void LevelSetGrowth::seedClusters(const QVector<QPainterPath> &shapes,
     }
 }
 
-void LevelSetGrowth::propagate(const stages::Progress *progress)
+void LevelSetGrowth::setLineZones(std::vector<int> letterLine, std::vector<int> rowZone)
+{
+    m_letterLine = std::move(letterLine);
+    m_zoneOfPaddedRow.assign(size_t(m_height + 2 * kPad), -1);
+    if (m_letterLine.empty() || int(rowZone.size()) != m_height) {
+        m_letterLine.clear();
+        return;
+    }
+    for (int y = 0; y < m_height; ++y)
+        m_zoneOfPaddedRow[size_t(y + kPad)] = rowZone[size_t(y)];
+}
+
+void LevelSetGrowth::propagate(const stages::Progress *progress, bool zoned)
 {
     // §3.2: "Each cluster claims the pixels adjacent to its boundary … the subregion boundaries
     // grow at a roughly constant rate until they encounter one another and consume the
@@ -484,6 +521,11 @@ void LevelSetGrowth::propagate(const stages::Progress *progress)
                 if (k >= 8 && !(cells[p + m_between[k][0]].flags & kUsable)
                     && !(cells[p + m_between[k][1]].flags & kUsable))
                     continue;
+                if (zoned) {
+                    const int zone = m_zoneOfPaddedRow[size_t(q / m_stride)];
+                    if (zone >= 0 && zone != m_letterLine[size_t(l - 1)])
+                        continue;
+                }
                 cq.dist = nd;
                 cq.label = l;
                 cq.via = uint8_t(k);

@@ -64,6 +64,13 @@ public:
     GrowthResult grow(const QVector<QPainterPath> &shapes, const QVector<model::Seed> &seeds,
                       const stages::Progress *progress, bool enforceConnectivity = true);
 
+    /// Line zones for a text set in lines (issue 14): letter i belongs to line letterLine[i],
+    /// and the image row y to zone rowZone[y] (size()·height entries; -1: any line). A cluster
+    /// grows only into its own line's zone first, so a line's letters share its height; what
+    /// no line's letters reach in their zones is then grown into by the nearest cluster, as
+    /// without zones. Empty vectors turn the zones off.
+    void setLineZones(std::vector<int> letterLine, std::vector<int> rowZone);
+
 private:
     /// One pixel's growth state, packed so the front touches one cache line per neighbour.
     struct Cell {
@@ -75,7 +82,7 @@ private:
 
     void seedClusters(const QVector<QPainterPath> &shapes, const QVector<model::Seed> &seeds,
                       GrowthResult &result);
-    void propagate(const stages::Progress *progress);
+    void propagate(const stages::Progress *progress, bool zoned);
     bool hasBrokenKnightLinks() const;
     void makeRegionsConnected(int letterCount, const std::vector<int32_t> &startIndex);
 
@@ -95,6 +102,9 @@ private:
     std::vector<int32_t> m_mark;
     std::vector<uint8_t> m_groupAssigned;
     std::array<std::vector<int32_t>, 12> m_buckets;
+    std::vector<int> m_letterLine;         // per letter, or empty
+    std::vector<int> m_zoneOfPaddedRow;    // per padded row, -1 any line
+
 };
 
 } // namespace callipack::subdivide

@@ -8,6 +8,8 @@
 
 #include <callipack/stages/stage_error.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,7 +35,40 @@ namespace {
 
 // How uneven a subdivision is, lower is better: the coefficient of variation of the cluster
 // areas plus the share of consecutive letters whose clusters do not touch (reading order, §6).
-double unevenness(const GrowthResult &grown, int n)
+/// Steps from a letter to the next that a reader cannot follow (issue 14), as a share of the
+/// steps: each is right along a line, a return to the start of a line below, or down a column
+/// (half), judged from the seeds and their letters' boxes as callipack-measure judges glyphs.
+double misreadSteps(const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
+                    const stages::TextLayout &text)
+{
+    const int n = int(seeds.size());
+    if (n <= 1)
+        return 0.0;
+    double wrong = 0.0;
+    for (int i = 0; i + 1 < n; ++i) {
+        auto box = [&](int k) {
+            const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
+            return QSizeF(em.width() * seeds[k].scale * 100.0, em.height() * seeds[k].scale * 100.0);
+        };
+        const QSizeF a = box(i), b = box(i + 1);
+        const double w = 0.5 * (a.width() + b.width()), h = 0.5 * (a.height() + b.height());
+        double dx = seeds[i + 1].position.x() - seeds[i].position.x();
+        const double dy = seeds[i + 1].position.y() - seeds[i].position.y();
+        if (text.rightToLeft)
+            dx = -dx;
+        if (dx > 0.2 * w && std::abs(dy) <= 0.5 * h)
+            continue; // right
+        if (dy >= 0.35 * h && dx < -0.2 * w)
+            continue; // return
+        if (dy >= 0.35 * h && std::abs(dx) <= 0.2 * w)
+            wrong += 0.5; // down
+        else if (!(dx > 0 && dy > 0))
+            wrong += 1.0;
+    }
+    return wrong / (n - 1);
+}
+
+double unevenness(const GrowthResult &grown, int n, const stages::TextLayout &text)
 {
     if (n <= 1)
         return 0.0;
@@ -68,10 +103,160 @@ double unevenness(const GrowthResult &grown, int n)
                 check(below[x]);
         }
     }
+    // Consecutive letters of one word should touch; words are apart on purpose (issue 14).
     int apart = 0;
     for (int i = 0; i + 1 < n; ++i)
-        apart += !touches[size_t(i)];
+        apart += !touches[size_t(i)] && text.word(i) == text.word(i + 1);
     return cv + double(apart) / (n - 1);
+}
+
+// How much a step that breaks the reading order counts against a relaxation step, per share of
+// the steps (issue 14): more than the whole unevenness of a typical subdivision.
+constexpr double kMisreadWeight = 2.0;
+constexpr double kInOrder = 0.2; // seeds misread at most this much are in reading order
+constexpr double kLevelLine = 0.3; // seeds set in lines lie within this × letter height of their line's middle
+
+/// The lines the seeds are set in, and the band of image rows each line grows in.
+struct LineZones {
+    std::vector<int> letterLine; // per letter; empty when the seeds are not set in lines
+    std::vector<int> rowZone;    // per image row
+};
+
+/// Reads the seeds as lines of text (issue 14): a new line begins where a letter steps down by
+/// a third of a letter height or more and back against the reading direction. With two lines
+/// or more, running top to bottom, each line's zone reaches halfway to its neighbours' middle
+/// rows; otherwise (one line, or seeds not set in lines) there are no zones.
+LineZones lineZones(const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
+                    const stages::TextLayout &text, int height)
+{
+    const int n = int(seeds.size());
+    LineZones z;
+    if (n < 2)
+        return z;
+    auto letterHeight = [&](int k) {
+        const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
+        return em.height() * seeds[k].scale * 100.0;
+    };
+    std::vector<int> line(size_t(n), 0);
+    std::vector<double> sumY(1, seeds[0].position.y());
+    std::vector<int> count(1, 1);
+    double meanHeight = letterHeight(0);
+    for (int i = 1; i < n; ++i) {
+        meanHeight += letterHeight(i);
+        const double h = 0.5 * (letterHeight(i) + letterHeight(i - 1));
+        double dx = seeds[i].position.x() - seeds[i - 1].position.x();
+        const double dy = seeds[i].position.y() - seeds[i - 1].position.y();
+        if (text.rightToLeft)
+            dx = -dx;
+        const bool newLine = dy >= 0.35 * h && dx < 0;
+        line[size_t(i)] = line[size_t(i - 1)] + (newLine ? 1 : 0);
+        if (newLine) {
+            sumY.push_back(0.0);
+            count.push_back(0);
+        }
+        sumY.back() += seeds[i].position.y();
+        ++count.back();
+    }
+    meanHeight /= n;
+    const size_t lines = sumY.size();
+    if (lines < 2 || n < 1.5 * lines)
+        return z; // one line, or a column of single letters: no lines to keep level
+    std::vector<double> middle(lines);
+    for (size_t k = 0; k < lines; ++k)
+        middle[k] = sumY[k] / count[k];
+    for (size_t k = 1; k < lines; ++k)
+        if (middle[k] < middle[k - 1] + 0.3 * meanHeight)
+            return z; // not lines from the top down: the designer placed the letters otherwise
+    for (int i = 0; i < n; ++i)
+        if (std::abs(seeds[i].position.y() - middle[size_t(line[size_t(i)])]) > kLevelLine * meanHeight)
+            return z; // lines that are not level: letters spread over the shape, not set in lines
+    z.letterLine = line;
+    z.rowZone.assign(size_t(height), 0);
+    size_t k = 0;
+    for (int y = 0; y < height; ++y) {
+        while (k + 1 < lines && y + 0.5 > 0.5 * (middle[k] + middle[k + 1]))
+            ++k;
+        z.rowZone[size_t(y)] = int(k);
+    }
+    return z;
+}
+
+/// The zones of fixed lines (letterLine from lineZones() of the run's first seeds) around the
+/// current seeds' line middles; none when the lines no longer run from the top down.
+std::vector<int> zonesAround(const QVector<model::Seed> &seeds, const std::vector<int> &letterLine, int height)
+{
+    const int lines = letterLine.empty() ? 0 : letterLine.back() + 1;
+    std::vector<double> sum(static_cast<size_t>(lines), 0.0);
+    std::vector<int> count(static_cast<size_t>(lines), 0);
+    for (int i = 0; i < seeds.size(); ++i) {
+        sum[size_t(letterLine[size_t(i)])] += seeds[i].position.y();
+        ++count[size_t(letterLine[size_t(i)])];
+    }
+    std::vector<double> middle(static_cast<size_t>(lines));
+    for (int k = 0; k < lines; ++k) {
+        middle[size_t(k)] = sum[size_t(k)] / std::max(1, count[size_t(k)]);
+        if (k > 0 && middle[size_t(k)] <= middle[size_t(k - 1)])
+            return {};
+    }
+    std::vector<int> zone(static_cast<size_t>(height), 0);
+    int k = 0;
+    for (int y = 0; y < height; ++y) {
+        while (k + 1 < lines && y + 0.5 > 0.5 * (middle[size_t(k)] + middle[size_t(k + 1)]))
+            ++k;
+        zone[size_t(y)] = k;
+    }
+    return zone;
+}
+
+/// Opens the space between words (issue 14): where the last letter of a word and the first of
+/// the next on the same line have touching clusters, the pixels of each within half the gap of
+/// the other leave both, so the warped glyphs keep a visible space between them. The gap is
+/// `wordGap` × the two letters' mean height. Returns the pairs opened.
+int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
+                 const stages::TextLayout &text, double wordGap)
+{
+    int opened = 0;
+    const int n = int(seeds.size());
+    for (int i = 0; wordGap > 0 && i + 1 < n; ++i) {
+        if (text.word(i) == text.word(i + 1) || text.line(i) != text.line(i + 1))
+            continue;
+        auto height = [&](int k) {
+            const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
+            return em.height() * seeds[k].scale * 100.0;
+        };
+        const double half = 0.25 * wordGap * (height(i) + height(i + 1));
+        if (half < 0.5)
+            continue;
+        const ushort a = ushort(i + 1), b = ushort(i + 2);
+        cv::Rect box;
+        for (int y = 0; y < labels.rows; ++y) {
+            const ushort *row = labels.ptr<ushort>(y);
+            for (int x = 0; x < labels.cols; ++x)
+                if (row[x] == a || row[x] == b)
+                    box = box.empty() ? cv::Rect(x, y, 1, 1) : (box | cv::Rect(x, y, 1, 1));
+        }
+        if (box.empty())
+            continue;
+        const cv::Mat1w sub = labels(box);
+        cv::Mat1b notA(sub.size(), uchar(255)), notB(sub.size(), uchar(255));
+        notA.setTo(0, sub == a);
+        notB.setTo(0, sub == b);
+        cv::Mat1f toA, toB;
+        cv::distanceTransform(notA, toA, cv::DIST_L2, cv::DIST_MASK_5);
+        cv::distanceTransform(notB, toB, cv::DIST_L2, cv::DIST_MASK_5);
+        bool touched = false;
+        cv::Mat1w target = labels(box);
+        for (int y = 0; y < sub.rows; ++y)
+            for (int x = 0; x < sub.cols; ++x) {
+                const ushort v = target(y, x);
+                if ((v == a && toB(y, x) <= half) || (v == b && toA(y, x) <= half)) {
+                    touched = touched || (v == a ? toB(y, x) <= 1.5f : toA(y, x) <= 1.5f);
+                    target(y, x) = 0;
+                }
+            }
+        opened += touched ? 1 : 0;
+    }
+    return opened;
 }
 
 // Below this many usable pixels per letter a cluster cannot hold a readable letter (and the
@@ -197,8 +382,29 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     // until the letters settle. Every growth is the same function of its seeds (clean-up
     // included), so a run of k steps equals k runs of one step.
     const double steps = iterations + 2.0;
+    // Letters set in lines (issue 14) keep their lines through the run: the seeds given are read
+    // as lines once, and each growth keeps every line in the band around its seeds' middle.
+    const LineZones lines = parameters.value(QStringLiteral("lineZones"), true).toBool()
+        ? lineZones(seeds, input.letterShapes, input.text, growth.size().height)
+        : LineZones{};
+    auto grow = [&](const QVector<model::Seed> &s) {
+        if (!lines.letterLine.empty()) {
+            std::vector<int> zone = zonesAround(s, lines.letterLine, growth.size().height);
+            growth.setLineZones(zone.empty() ? std::vector<int>{} : lines.letterLine, std::move(zone));
+        }
+        return growth.grow(input.letterShapes, s, &progress);
+    };
+    // What a step is worth: even areas, touching neighbours, and — for letters set in lines
+    // and in reading order to begin with — the text still reading in that order (issue 14:
+    // relaxation may move the letters of a text, not reorder them).
+    const double misreadAtStart = misreadSteps(seeds, input.letterShapes, input.text);
+    const bool inOrder = !lines.letterLine.empty() && misreadAtStart <= kInOrder;
+    auto scoreOf = [&](const GrowthResult &g, const QVector<model::Seed> &s) {
+        const double misread = inOrder ? std::max(0.0, misreadSteps(s, input.letterShapes, input.text) - misreadAtStart) : 0.0;
+        return unevenness(g, n, input.text) + kMisreadWeight * misread;
+    };
     progress.report(0.5 / steps, tr("Growing clusters"));
-    GrowthResult grown = growth.grow(input.letterShapes, seeds, &progress);
+    GrowthResult grown = grow(seeds);
     addNotes(result.notes, grown.notes);
     // Lloyd steps can drift (a letter pulled out of a leg leaves it to a neighbour), so a run of
     // several steps keeps the most even subdivision it met — the "until the user is satisfied"
@@ -206,7 +412,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     const bool keepBest = iterations > 1 && parameters.value(QStringLiteral("keepBest"), true).toBool();
     GrowthResult best = grown;
     QVector<model::Seed> bestSeeds = seeds;
-    double bestScore = unevenness(grown, n);
+    double bestScore = scoreOf(grown, seeds);
     for (int step = 1; step <= iterations; ++step) {
         progress.checkCanceled();
         progress.report(step / steps, tr("Relaxation step %1 of at most %2").arg(step).arg(iterations));
@@ -215,8 +421,8 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         result.lastMovement = relaxed.movement;
         result.iterationsRun = step;
         const bool last = step == iterations || relaxed.movement < tolerance;
-        grown = growth.grow(input.letterShapes, seeds, &progress);
-        const double score = unevenness(grown, n);
+        grown = grow(seeds);
+        const double score = scoreOf(grown, seeds);
         if (score <= bestScore) { // ties go to the later, more relaxed step
             bestScore = score;
             best = grown;
@@ -235,6 +441,9 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         result.notes << tr("%n container pixel(s) cannot be reached from any letter (a part of "
                            "the container with no letter in it) and stay unassigned.",
                            nullptr, grown.unreachable);
+
+    openWordGaps(grown.labels, seeds, input.letterShapes, input.text,
+                 doubleParameter(parameters, QStringLiteral("wordGap"), 0.35, 0.0, 2.0));
 
     progress.checkCanceled();
     progress.report((iterations + 1.0) / steps, tr("Tracing subregions"));

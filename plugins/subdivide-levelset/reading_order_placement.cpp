@@ -20,6 +20,7 @@
 //   4. The layout whose simulated growth reads best, is most even and best spread wins.
 #include "reading_order_placement.h"
 
+#include "text_lines.h"
 #include "thin_parts.h"
 
 #include "raster.h"
@@ -72,6 +73,13 @@ constexpr double kSmallestSize = 0.6;       // balancing shrinks a letter to thi
 constexpr int kSiteBalanceRounds = 20;
 constexpr double kUnevenCv = 0.25;          // layouts more uneven than this also try balancing
 constexpr double kSitePush = 0.5;           // how far a site moves toward larger neighbours
+// Texts set in lines (text_lines.h): which settings are grown, and how their cost counts.
+constexpr double kSettingSlack = 1.5;       // settings costing at most this × the best …
+constexpr double kSettingMargin = 0.1;      // … plus this (per letter) are grown
+constexpr double kSettingWeight = 1.0;      // × letters × the setting's cost per letter
+// How strongly a letter's seed keeps to its site against going deeper into its region.
+constexpr double kFreePull = 0.5;
+constexpr double kTextPull = 2.0;
 
 struct Parameters {
     int iterations = 30;
@@ -79,7 +87,21 @@ struct Parameters {
     double fill = 0.5;
     bool lineBreaks = false;
     double thinParts = 0.5;
+    bool asText = true;
+    double wordGap = 0.35;
 };
+
+bool boolean(const QVariantMap &parameters, const QString &name, bool fallback)
+{
+    const QVariant value = parameters.value(name, fallback);
+    if (value.typeId() == QMetaType::Bool)
+        return value.toBool();
+    const QString text = value.toString().trimmed().toLower();
+    if (text != QLatin1String("true") && text != QLatin1String("false"))
+        throw stages::StageError(QStringLiteral("subdivide-levelset: \"%1\" must be true or false, not \"%2\"")
+                                     .arg(name, value.toString()));
+    return text == QLatin1String("true");
+}
 
 double number(const QVariantMap &parameters, const QString &name, double fallback, double low,
               double high, bool integer)
@@ -107,17 +129,9 @@ Parameters readParameters(const QVariantMap &parameters)
                               1024, true));
     p.fill = number(parameters, QStringLiteral("placementFill"), p.fill, 0.05, 1.0, false);
     p.thinParts = number(parameters, QStringLiteral("thinParts"), p.thinParts, 0.0, 2.0, false);
-    const QVariant lineBreaks = parameters.value(QStringLiteral("placementLineBreaks"), false);
-    if (lineBreaks.typeId() == QMetaType::Bool) {
-        p.lineBreaks = lineBreaks.toBool();
-    } else {
-        const QString text = lineBreaks.toString().trimmed().toLower();
-        if (text != QLatin1String("true") && text != QLatin1String("false"))
-            throw stages::StageError(QStringLiteral(
-                "subdivide-levelset: \"placementLineBreaks\" must be true or false, not \"%1\"")
-                                         .arg(lineBreaks.toString()));
-        p.lineBreaks = text == QLatin1String("true");
-    }
+    p.lineBreaks = boolean(parameters, QStringLiteral("placementLineBreaks"), p.lineBreaks);
+    p.asText = boolean(parameters, QStringLiteral("placementAsText"), p.asText);
+    p.wordGap = number(parameters, QStringLiteral("wordGap"), p.wordGap, 0.0, 2.0, false);
     return p;
 }
 
@@ -722,6 +736,8 @@ struct Layout {
     double energy = 0.0;     // Σ squared geodesic distance to the own site (grid pixels²)
     std::vector<int> order;  // reading order of the regions
     double pathCost = 0.0;   // reading cost of that order over the layout's own regions
+    double settingCost = 0.0; // a text setting's cost per letter (text_lines.h), 0 otherwise
+    bool text = false;        // a text setting: letters stay on their lines
 };
 
 /// Lloyd's method under the geodesic metric: each site moves to the pixel of its region nearest
@@ -883,7 +899,7 @@ void fullResolutionRegions(const Room &room, const Grid &grid, const std::vector
 /// layout's site, angle 0 (upright letters read best), and the largest scale, up to `fill` of the
 /// region's area for the glyph's box, at which 95 % of the rasterised letter lies in the region.
 model::Seed fitLetter(const QPainterPath &shape, const cv::Mat1i &labels, int region,
-                      const cv::Rect &box, const QPointF &site, double fill)
+                      const cv::Rect &box, const QPointF &site, double fill, double pull)
 {
     // Region mask over its box, with a clear border so the region's edge counts as boundary.
     cv::Mat1b sub = cv::Mat1b::zeros(box.height + 2, box.width + 2);
@@ -910,7 +926,7 @@ model::Seed fitLetter(const QPainterPath &shape, const cv::Mat1i &labels, int re
             const float r = depth(y + 1, x + 1);
             if (r <= 0)
                 continue;
-            const double score = r - 0.5 * std::hypot(x - cx, y - cy);
+            const double score = r - pull * std::hypot(x - cx, y - cy);
             if (score > bestScore) {
                 bestScore = score;
                 best = {x, y};
@@ -1025,7 +1041,9 @@ Placement placeIntoLayout(const Room &room, const Grid &grid, const Layout &layo
             seeds[i].position = site;
             seeds[i].scale = 0.05;
         } else {
-            seeds[i] = fitLetter(shapes[i], labels, region, boxes[size_t(region)], site, fill);
+            // A text's letters stay near their line's middle; free sites may drift inwards.
+            seeds[i] = fitLetter(shapes[i], labels, region, boxes[size_t(region)], site, fill,
+                                 layout.text ? kTextPull : kFreePull);
         }
         largest[size_t(i)] = seeds[i].scale;
     }
@@ -1204,6 +1222,55 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
         starts.push_back(Start::Rows3);
 
     std::vector<Layout> layouts;
+    if (params.asText) {
+        // The text set in lines inside the shape (issue 14, text_lines.h): each setting's sites
+        // are the letters in text order, so the order is the letters' own.
+        std::vector<double> widths;
+        for (const QPainterPath &shape : input.letterShapes)
+            widths.push_back(shape.isEmpty() ? 0.5 : shape.boundingRect().width());
+        TextSettingOptions options;
+        options.wordGap = params.wordGap;
+        options.best = kPlacedLayouts;
+        const std::vector<TextSetting> settings = setText(room.low, widths, input.text, options);
+        for (const TextSetting &setting : settings) {
+            // Only settings nearly as good as the best go on to be grown and judged.
+            if (setting.cost > kSettingSlack * settings.front().cost + kSettingMargin)
+                continue;
+            std::vector<int> sites;
+            std::vector<char> taken(grid.cells(), 0);
+            for (const cv::Point &p : setting.sites) {
+                int site = grid.index(p.x, p.y);
+                if (taken[size_t(site)]) {
+                    // Two letters on one working pixel (a tiny run): the nearest free one.
+                    double bestD = std::numeric_limits<double>::infinity();
+                    for (const int q : grid.pixels()) {
+                        const double d = std::hypot(grid.x(q) - p.x, grid.y(q) - p.y);
+                        if (!taken[size_t(q)] && d < bestD) {
+                            bestD = d;
+                            site = q;
+                        }
+                    }
+                }
+                taken[size_t(site)] = 1;
+                sites.push_back(site);
+            }
+            Layout l = relax(grid, sites, 0, progress);
+            l.settingCost = setting.cost;
+            l.text = true;
+            l.order.resize(size_t(n));
+            std::iota(l.order.begin(), l.order.end(), 0);
+            const ReadingCosts costs = readingCosts(
+                l.regions, touching(grid, l.label, size_t(n), room.h, room.nearGap), room.h, true);
+            l.pathCost = costs.start[0];
+            for (int i = 1; i < n; ++i)
+                l.pathCost += costs.step[size_t(i - 1)][size_t(i)];
+            layouts.push_back(std::move(l));
+        }
+        if (!layouts.empty()) {
+            room.lineBreaks = true; // the growth is judged as lines of text
+            starts.clear();
+        }
+    }
     for (size_t s = 0; s < starts.size(); ++s) {
         std::vector<int> sites;
         for (size_t c = 0; c < parts.size(); ++c) {
@@ -1258,7 +1325,8 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
         leastEnergy = std::min(leastEnergy, l.energy);
     auto score = [&](double readingCost, double cv, const Layout &l) {
         return readingCost + kEvennessWeight * cv + kUnevenPenalty * std::max(0.0, cv - kUnevenLimit)
-            + kSpreadWeight * (leastEnergy > 0 ? l.energy / leastEnergy - 1.0 : 0.0);
+            + kSpreadWeight * (leastEnergy > 0 ? l.energy / leastEnergy - 1.0 : 0.0)
+            + kSettingWeight * n * l.settingCost;
     };
     std::stable_sort(layouts.begin(), layouts.end(), [&](const Layout &a, const Layout &b) {
         return score(a.pathCost, a.regions.cv, a) < score(b.pathCost, b.regions.cv, b);

@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <QPainter>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QBuffer>
@@ -109,6 +110,7 @@ private Q_SLOTS:
     void segmentBadInput_data();
     void segmentBadInput();
     void packFromPhoto();
+    void packText();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -275,7 +277,20 @@ void tst_Cli::badInputFailsCleanly_data()
     QTest::newRow("character no font has") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QString(QChar(0x4E00)), QStringLiteral("--out"), out}
                                            << 1 << QStringLiteral("U+4E00");
     QTest::newRow("empty text") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QString(), QStringLiteral("--out"), out}
-                                << 1 << QStringLiteral("the text is empty");
+                                << 1 << QStringLiteral("the text has no letters");
+    // Texts (issue 14): what a text may not be.
+    auto pack = [](const QStringList &more) {
+        return QStringList{QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--out"), QStringLiteral("@OUTSVG@")} + more;
+    };
+    QTest::newRow("text of spaces") << pack({QStringLiteral("--text"), QStringLiteral("  \n ")}) << 1 << QStringLiteral("the text has no letters");
+    QTest::newRow("control character") << pack({QStringLiteral("--text"), QStringLiteral("a\u0007b")}) << 1 << QStringLiteral("control character U+0007");
+    QTest::newRow("text file not UTF-8") << pack({QStringLiteral("--text-file"), QStringLiteral("@LATIN1@")}) << 1 << QStringLiteral("not valid UTF-8");
+    QTest::newRow("text file missing") << pack({QStringLiteral("--text-file"), QStringLiteral("/nonexistent.txt")}) << 1 << QStringLiteral("/nonexistent.txt: cannot open");
+    QTest::newRow("text and text file") << pack({QStringLiteral("--text"), QStringLiteral("a"), QStringLiteral("--text-file"), QStringLiteral("@LATIN1@")}) << 2 << QStringLiteral("either --text or --text-file");
+    QTest::newRow("case policy") << pack({QStringLiteral("--text"), QStringLiteral("a"), QStringLiteral("--case-policy"), QStringLiteral("title")}) << 2 << QStringLiteral("--case-policy must be");
+    QTest::newRow("10,000 letters") << pack({QStringLiteral("--text"), QString(10000, QLatin1Char('a'))}) << 1 << QStringLiteral("more than 2000 letters");
+    QTest::newRow("more letters than room") << pack({QStringLiteral("--text"), QString(400, QLatin1Char('a'))}) << 1 << QStringLiteral("room for at most");
+    QTest::newRow("constraints missing") << pack({QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--constraints"), QStringLiteral("/nonexistent.json")}) << 1 << QStringLiteral("/nonexistent.json: cannot open");
     QTest::newRow("seeds count") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QStringLiteral("abc"), QStringLiteral("--seeds"), QStringLiteral("@SEEDS@"), QStringLiteral("--out"), out}
                                  << 1 << QStringLiteral("seeds: 1 seeds for 3 letters");
     QTest::newRow("bad inside mode") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--inside"), QStringLiteral("up"), QStringLiteral("--out"), out}
@@ -331,6 +346,7 @@ void tst_Cli::badInputFailsCleanly()
         a.replace(QStringLiteral("@ZERO@"), writeFile(dir.filePath(QStringLiteral("zero.png")), ""));
         a.replace(QStringLiteral("@TRUNCATED@"), dir.filePath(QStringLiteral("truncated.png")));
         a.replace(QStringLiteral("@ONE@"), dir.filePath(QStringLiteral("one.png")));
+        a.replace(QStringLiteral("@LATIN1@"), writeFile(dir.filePath(QStringLiteral("latin1.txt")), "caf\xe9 cr\xe8me\n"));
     }
     const Run r = cli(args);
     QCOMPARE(r.exitCode, exitCode);
@@ -872,6 +888,79 @@ void tst_Cli::packFromPhoto()
                           QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x.svg"))});
     QCOMPARE(both.exitCode, 2);
     QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("x.svg"))));
+}
+
+void tst_Cli::packText()
+{
+    // Issue 14: a text of two lines read from a UTF-8 file, packed as a reader reads it; every
+    // glyph names its word and line; the report lists words and lines; as typed keeps the case.
+    QTemporaryDir dir;
+    QImage img(360, 240, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    {
+        QPainter p(&img);
+        p.fillRect(QRect(10, 10, 340, 220), Qt::black);
+    }
+    const QString container = dir.filePath(QStringLiteral("wide.png"));
+    QVERIFY(img.save(container));
+    const QString textFile = writeFile(dir.filePath(QStringLiteral("text.txt")), "\xEF\xBB\xBFGo now\r\nCaf\xC3\xA9\n");
+    const QString svg = dir.filePath(QStringLiteral("t.svg"));
+    const QString report = dir.filePath(QStringLiteral("t.json"));
+    const QString projectFile = dir.filePath(QStringLiteral("t.callipack"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text-file"), textFile,
+                       QStringLiteral("--case-policy"), QStringLiteral("as-typed"), QStringLiteral("--judge"), QStringLiteral("none"),
+                       QStringLiteral("--out"), svg, QStringLiteral("--report"), report, QStringLiteral("--project"), projectFile});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+
+    // Glyphs in text order with their word and line, their centres read as lines of text.
+    const QString svgText = QString::fromUtf8(readFile(svg));
+    struct G { QString letter; int word, line; QRectF box; };
+    QVector<G> glyphs;
+    const QRegularExpression attributes(QStringLiteral("class=\"glyph\"[^>]*data-letter=\"([^\"]+)\" data-word=\"(\\d+)\" data-line=\"(\\d+)\""));
+    for (const QRegularExpressionMatch &m : attributes.globalMatch(svgText))
+        glyphs.append({m.captured(1), m.captured(2).toInt(), m.captured(3).toInt(), QRectF()});
+    QString error;
+    const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+    QVERIFY2(project, qPrintable(error));
+    QCOMPARE(project->glyphs.size(), glyphs.size());
+    for (const model::WarpedGlyph &g : project->glyphs)
+        glyphs[g.letter].box = g.outline.boundingRect();
+    QCOMPARE(glyphs.size(), 9);
+    QString letters;
+    for (const G &g : glyphs)
+        letters += g.letter + QString::number(g.word) + QString::number(g.line);
+    QCOMPARE(letters, QString::fromUtf8("G00o00n10o10w10C21a21f21é21"));
+    for (int i = 0; i + 1 < glyphs.size(); ++i) {
+        const QPointF a = glyphs[i].box.center(), b = glyphs[i + 1].box.center();
+        if (glyphs[i].line == glyphs[i + 1].line) {
+            // Along the line (within a glyph's height: an x-height glyph may sit high or low in
+            // its subregion, a known gap in docs/placement.md "Texts").
+            QVERIFY2(b.x() > a.x(), qPrintable(QStringLiteral("glyph %1 is not right of glyph %2").arg(i + 1).arg(i)));
+            QVERIFY(std::abs(b.y() - a.y()) < std::max(glyphs[i].box.height(), glyphs[i + 1].box.height()));
+        } else {
+            QVERIFY2(b.y() > a.y() + 0.35 * glyphs[i].box.height(), "the second line is not below the first");
+            QVERIFY(b.x() < a.x());
+        }
+    }
+    // A visible space between "Go" and "now": wider than the gaps inside the words.
+    const double between = glyphs[2].box.left() - glyphs[1].box.right();
+    const double inside = std::max(glyphs[1].box.left() - glyphs[0].box.right(), glyphs[3].box.left() - glyphs[2].box.right());
+    QVERIFY2(between > inside, qPrintable(QStringLiteral("word gap %1 px, letter gap %2 px").arg(between).arg(inside)));
+
+    const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+    QCOMPARE(rep.value(QStringLiteral("text")).toString(), QString::fromUtf8("Go now\nCafé"));
+    QCOMPARE(rep.value(QStringLiteral("casePolicy")).toString(), QStringLiteral("as-typed"));
+    const QJsonArray words = rep.value(QStringLiteral("words")).toArray();
+    QCOMPARE(words.size(), 3);
+    QCOMPARE(words[1].toObject().value(QStringLiteral("text")).toString(), QStringLiteral("now"));
+    QCOMPARE(words[1].toObject().value(QStringLiteral("letters")).toArray(), (QJsonArray{2, 3, 4}));
+    const QJsonArray lines = rep.value(QStringLiteral("lines")).toArray();
+    QCOMPARE(lines.size(), 2);
+    QCOMPARE(lines[0].toObject().value(QStringLiteral("text")).toString(), QStringLiteral("Go now"));
+    QCOMPARE(lines[1].toObject().value(QStringLiteral("words")).toArray(), (QJsonArray{2}));
+    // As typed: the glyphs drawn are the letters typed.
+    for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray())
+        QCOMPARE(g.toObject().value(QStringLiteral("glyph")).toString(), g.toObject().value(QStringLiteral("letter")).toString());
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

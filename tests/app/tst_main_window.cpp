@@ -24,6 +24,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QPushButton>
+#include <QPlainTextEdit>
 #include <QProcess>
 #include <QToolBar>
 #include <QDoubleSpinBox>
@@ -260,6 +261,7 @@ private Q_SLOTS:
     void hostileWordsAndExportsThroughTheEditor();
     void windowLayoutIsRestored();
     void glyphsThatDoNotReadAreMarked();
+    void textDockKeepsTheWorkOfUnchangedWords();
     void automaticExclusionCanBePackedAfterAll();
 };
 
@@ -1972,9 +1974,10 @@ void TestMainWindow::hostileWordsAndExportsThroughTheEditor()
     TestWindow t;
     QVERIFY(t.window.openFile(kSample));
     const callipack::model::ProjectData before = t.project().data();
-    // Empty text, two words, a character no installed font has: refused, the word kept.
-    for (const QString &word : {QString(), QStringLiteral("   "), QStringLiteral("two words"),
-                                QString::fromUcs4(U"a\U0010FFFD")}) {
+    // Empty text, only spaces, a control character, a letter of two code points, a character no
+    // installed font has: refused, the text kept.
+    for (const QString &word : {QString(), QStringLiteral("   \n "), QStringLiteral("two\u001Bwords"),
+                                QStringLiteral("q\u0303"), QString::fromUcs4(U"a\U0010FFFD")}) {
         const int errors = int(t.errors.messages.size());
         QVERIFY(!t.window.setWord(word));
         QCOMPARE(t.errors.messages.size(), errors + 1);
@@ -2078,6 +2081,66 @@ void TestMainWindow::windowLayoutIsRestored()
     QSettings().remove(QStringLiteral("window"));
 }
 
+void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
+{
+    // Issue 14: the Text dock takes a text of several words and lines; the letters of the words
+    // kept keep their seeds, styles and glyphs (a hand-edited one too); it is one undo step.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    const callipack::model::ProjectData before = t.project().data();
+    QCOMPARE(before.glyphs.size(), 8);
+    QPainterPath edited = before.glyphs[2].outline;
+    edited.translate(1.0, 0.0);
+    t.stack().push(new callipack::commands::EditGlyphOutlineCommand(&t.window.document().project(), 2, edited));
+    const callipack::model::ProjectData editedData = t.project().data();
+    const int entries = t.stack().count();
+
+    callipack::app::LettersWidget *dock = t.window.letters();
+    QPlainTextEdit *text = dock->textEdit();
+    QCOMPARE(text->toPlainText(), QStringLiteral("elephant"));
+    auto *setText = dock->findChild<QPushButton *>(QStringLiteral("setText"));
+    QVERIFY(setText);
+    QVERIFY(!setText->isEnabled());
+    text->setPlainText(QStringLiteral("the elephant\nnever forgets"));
+    QVERIFY(setText->isEnabled());
+    QTest::mouseClick(setText, Qt::LeftButton);
+    QCOMPARE(t.stack().count(), entries + 1);
+    QCOMPARE(t.project().text(), QStringLiteral("the elephant\nnever forgets"));
+    const auto &letters = t.project().letters();
+    QCOMPARE(letters.size(), 3 + 8 + 5 + 7);
+    QCOMPARE(letters[3].word, 1);
+    QCOMPARE(letters[11].line, 1);
+    // "elephant" is letters 3–10 now: its seeds, glyphs and the hand edit are kept.
+    for (int i = 0; i < 8; ++i) {
+        QCOMPARE(letters[3 + i].seed, editedData.letters[i].seed);
+        const int g = t.project().glyphIndexOf(3 + i);
+        QVERIFY(g >= 0);
+        for (const callipack::model::WarpedGlyph &old : editedData.glyphs)
+            if (old.letter == i)
+                QCOMPARE(t.project().glyphs()[g].outline, old.outline);
+    }
+    QVERIFY(t.project().glyphs()[t.project().glyphIndexOf(5)].handEdited);
+    QCOMPARE(t.project().glyphIndexOf(0), -1); // "the" is new: no glyph yet
+    QCOMPARE(t.project().subregionIndexOf(12), -1);
+    // The table names each letter's word and line.
+    QVERIFY(dock->letterTable()->topLevelItem(12)->text(9).contains(QStringLiteral("never")));
+    t.stack().undo();
+    QVERIFY(t.project().data() == editedData);
+    QCOMPARE(text->toPlainText(), QStringLiteral("elephant"));
+
+    // The case policy is one undoable choice, saved with the project.
+    QComboBox *cases = dock->casePolicyBox();
+    QCOMPARE(cases->currentData().toInt(), int(before.casePolicy));
+    const int asTyped = cases->findData(int(callipack::model::CasePolicy::AsTyped));
+    cases->setCurrentIndex(asTyped);
+    Q_EMIT cases->activated(asTyped);
+    QCOMPARE(t.project().casePolicy(), callipack::model::CasePolicy::AsTyped);
+    t.stack().undo();
+    QCOMPARE(t.project().casePolicy(), before.casePolicy);
+    QCOMPARE(cases->currentData().toInt(), int(before.casePolicy));
+}
+
 void TestMainWindow::glyphsThatDoNotReadAreMarked()
 {
     // Issue 13: after every edit the editor works out in the background whether each glyph
@@ -2140,10 +2203,11 @@ void TestMainWindow::automaticExclusionCanBePackedAfterAll()
     const callipack::model::ConstraintCurve trunk = t.project().constraints().first();
     QVERIFY(trunk.automatic);
     QVERIFY(t.window.scene()->constraintItems().first()->toolTip().startsWith(QStringLiteral("Thin part")));
-    // A point inside the curve and inside the container.
+    // A point inside the curve and inside the container, from the trunk's tip up (its root
+    // meets the body, where a glyph may be drawn).
     QPointF inside;
     const QRectF box = trunk.polygon.boundingRect();
-    for (int i = 0; i < 400 && inside.isNull(); ++i) {
+    for (int i = 399; i >= 0 && inside.isNull(); --i) {
         const QPointF p(box.left() + box.width() * ((i % 20) + 0.5) / 20, box.top() + box.height() * ((i / 20) + 0.5) / 20);
         if (trunk.polygon.containsPoint(p, Qt::OddEvenFill) && t.project().container().pixelColor(p.toPoint()).black() > 128)
             inside = p;

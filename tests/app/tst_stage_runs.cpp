@@ -187,7 +187,7 @@ void TestStageRuns::newWordToGlyphs()
     while (w.stack().canUndo())
         w.stack().undo();
     QCOMPARE(w.bytes(), io::serializeProject(io::loadProject(kSample, nullptr).value()));
-    QVERIFY(!w.window.setWord(QStringLiteral("two words")));
+    QVERIFY(!w.window.setWord(QStringLiteral("bell\u0007")));
     QCOMPARE(w.errors.size(), 1);
     QCOMPARE(word->text(), QStringLiteral("elephant"));
 }
@@ -350,7 +350,7 @@ void TestStageRuns::editDuringRunDiscardsTheResult()
     QVERIFY(finished.wait(kStageTimeout));
     QCOMPARE(finished.constFirst().constFirst().toBool(), false);
     QCOMPARE(w.stack().count(), 1);
-    QCOMPARE(w.stack().text(0), QStringLiteral("Set word to \u201celk\u201d"));
+    QCOMPARE(w.stack().text(0), QStringLiteral("Set text to \u201celk\u201d"));
     QCOMPARE(w.project().text(), QStringLiteral("elk"));
     QCOMPARE(w.errors.size(), 1);
 }

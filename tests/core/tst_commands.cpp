@@ -76,7 +76,7 @@ void tst_Commands::redoUndoRedo_data()
                                      d.subregions.clear();
                                      d.glyphs.clear();
                                  })
-                              << QStringLiteral("Set word to \u201czebra\u201d");
+                              << QStringLiteral("Set text to \u201czebra\u201d");
 
     QTest::newRow("move letter") << MakeCommand([](Project *p) { return new MoveLetterCommand(p, 1, QPointF(7, 8)); })
                                  << Expect([](ProjectData &d) { d.letters[1].seed.position = QPointF(7, 8); })

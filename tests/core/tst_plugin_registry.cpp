@@ -113,7 +113,7 @@ void TestPluginRegistry::stageNames()
     const char *interfaces[] = {"Segmenter", "Subdivider", "Warper", "Matcher", "RenderStyle", "Judge"};
     // Subdivider 2.0: placeLetters() answers a PlacementResult (automatic exclusions); Warper
     // 2.0: warpForScoring().
-    const char *versions[] = {"1.0", "2.0", "2.0", "1.0", "1.0", "1.0"};
+    const char *versions[] = {"1.0", "3.0", "2.0", "1.0", "1.0", "1.0"};
     for (int i = 0; i < 6; ++i) {
         QCOMPARE(stageName(all[i]), QString::fromLatin1(names[i]));
         QCOMPARE(stageFromName(QString::fromLatin1(names[i])), std::optional<Stage>(all[i]));
@@ -178,7 +178,7 @@ void TestPluginRegistry::refusesBrokenFixtures_data()
     QTest::newRow("foreign IID")
         << "fixture-wrong-iid" << "fixture-wrong-iid"
         << "unknown interface \"org.example.Foo/1.0\"; a Callipack plugin declares one of "
-           "org.callipack.Segmenter/1.0, org.callipack.Subdivider/2.0, org.callipack.Warper/2.0, "
+           "org.callipack.Segmenter/1.0, org.callipack.Subdivider/3.0, org.callipack.Warper/2.0, "
            "org.callipack.Matcher/1.0, org.callipack.RenderStyle/1.0, org.callipack.Judge/1.0";
     QTest::newRow("stage does not match IID")
         << "fixture-stage-mismatch" << "fixture-stage-mismatch"
@@ -436,12 +436,12 @@ void TestPluginRegistry::stageForIid_data()
     QTest::addColumn<int>("stage"); // -1: refused
     QTest::addColumn<QString>("errorStart");
     QTest::newRow("segmenter") << "org.callipack.Segmenter/1.0" << int(Stage::Segmenter) << "";
-    QTest::newRow("subdivider") << "org.callipack.Subdivider/2.0" << int(Stage::Subdivider) << "";
+    QTest::newRow("subdivider") << "org.callipack.Subdivider/3.0" << int(Stage::Subdivider) << "";
     QTest::newRow("warper") << "org.callipack.Warper/2.0" << int(Stage::Warper) << "";
     QTest::newRow("judge") << "org.callipack.Judge/1.0" << int(Stage::Judge) << "";
     QTest::newRow("subdivider 1.0 (before automatic exclusions)")
         << "org.callipack.Subdivider/1.0" << -1
-        << "built for org.callipack.Subdivider/1.0; this Callipack provides org.callipack.Subdivider/2.0 (the plugin is older";
+        << "built for org.callipack.Subdivider/1.0; this Callipack provides org.callipack.Subdivider/3.0 (the plugin is older";
     QTest::newRow("matcher") << "org.callipack.Matcher/1.0" << int(Stage::Matcher) << "";
     QTest::newRow("style") << "org.callipack.RenderStyle/1.0" << int(Stage::RenderStyle) << "";
     QTest::newRow("newer minor") << "org.callipack.Warper/2.1" << -1

@@ -165,7 +165,8 @@ void tst_ProjectFile::versionOneFileOpensUnchanged()
 {
     // A file of format version 1, written by Callipack before issue 13 (`callipack-cli pack
     // --project` of "ab" in an ellipse): it opens as it was — no automatic curves, no candidate
-    // marked torn — and is saved as version 2, which opens to the same project.
+    // marked torn, every letter in word 0 on line 0 — and is saved as version 3, which opens to
+    // the same project.
     QFile file(QStringLiteral(CALLIPACK_TEST_DATA "/projects/version1.callipack"));
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QByteArray bytes = file.readAll();
@@ -185,7 +186,11 @@ void tst_ProjectFile::versionOneFileOpensUnchanged()
             QVERIFY(!c.torn);
     }
     const QByteArray saved = io::serializeProject(*old);
-    QVERIFY(saved.contains("\"version\": 2"));
+    for (const Letter &l : old->letters) {
+        QCOMPARE(l.word, 0);
+        QCOMPARE(l.line, 0);
+    }
+    QVERIFY(saved.contains("\"version\": 3"));
     const std::optional<ProjectData> again = io::parseProject(saved, &error);
     QVERIFY2(again, qPrintable(error));
     QVERIFY(*again == *old);
@@ -274,7 +279,12 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("top-level unknown") << setAt({S("extra")}, true) << S("extra: unknown field");
     QTest::newRow("automatic not a boolean") << setAt({S("constraints"), S("2"), S("automatic")}, S("yes")) << S("constraints[2].automatic: expected true or false, found a string");
     QTest::newRow("torn not a boolean") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("torn")}, 1) << S("glyphs[0].candidates[1].torn: expected true or false, found a number");
-    QTest::newRow("version 3") << setAt({S("version")}, 3) << S("version: the file has format version 3, written by a newer Callipack; this one reads up to version 2");
+    QTest::newRow("word skips") << setAt({S("letters"), S("1"), S("word")}, 2) << S("letters[1].word: must be 0 or 1 (the previous letter's word or the next one), found 2");
+    QTest::newRow("word negative") << setAt({S("letters"), S("1"), S("word")}, -1) << S("letters[1].word: -1 is outside the allowed range");
+    QTest::newRow("first word not 0") << setAt({S("letters"), S("0"), S("word")}, 1) << S("letters[0].word: the first letter is in word 0 on line 0");
+    QTest::newRow("line without word") << setAt({S("letters"), S("1"), S("line")}, 1) << S("letters[1].word: a letter on a new line starts a new word (1), found 0");
+    QTest::newRow("line text") << setAt({S("letters"), S("2"), S("line")}, S("2")) << S("letters[2].line: expected a number, found a string");
+    QTest::newRow("version 4") << setAt({S("version")}, 4) << S("version: the file has format version 4, written by a newer Callipack; this one reads up to version 3");
 }
 
 void tst_ProjectFile::rejectsMalformedFields()

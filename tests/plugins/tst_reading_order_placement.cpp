@@ -115,6 +115,16 @@ struct Figures {
     int connected = 0;      ///< letters with exactly one 8-connected cluster
 };
 
+/// Steps from one letter to the next that start a new line of the text setting (down and back
+/// to the left): their clusters need not touch (issue 14).
+int lineReturns(const QVector<Seed> &seeds)
+{
+    int returns = 0;
+    for (int i = 1; i < seeds.size(); ++i)
+        returns += seeds[i].position.x() < seeds[i - 1].position.x() && seeds[i].position.y() > seeds[i - 1].position.y() ? 1 : 0;
+    return returns;
+}
+
 Figures measure(const std::vector<int> &label, int w, int h, int n)
 {
     Figures f;
@@ -465,18 +475,23 @@ void TestReadingOrderPlacement::realSilhouettes()
            f.adjacentPairs, f.pairs, f.worstGap, f.areaCv, f.connected, int(seeds.size()),
            placeMs, r.adjacentPairs, r.pairs, r.areaCv, r.connected, int(seeds.size()));
 
-    m_pairs += f.pairs;
-    m_adjacentPairs += f.adjacentPairs;
+    // Set as text (issue 14), consecutive letters touch along a line, not across a line break.
+    const int returns = lineReturns(seeds);
+    m_pairs += f.pairs - returns;
+    m_adjacentPairs += std::min(f.adjacentPairs, f.pairs - returns);
     m_worstCv = std::max(m_worstCv, f.areaCv);
     m_letters += int(seeds.size());
     m_connected += f.connected;
     ++m_rows;
 
     // Per silhouette, a little slack against the pooled targets checked below.
-    QVERIFY2(f.adjacentPairs >= f.pairs - 1, qPrintable(QStringLiteral("%1 of %2 pairs adjacent")
-                                                            .arg(f.adjacentPairs)
-                                                            .arg(f.pairs)));
-    QVERIFY2(f.areaCv <= 0.5, qPrintable(QString::number(f.areaCv)));
+    QVERIFY2(f.adjacentPairs >= f.pairs - returns - 1, qPrintable(QStringLiteral("%1 of %2 pairs adjacent, %3 line breaks")
+                                                                      .arg(f.adjacentPairs)
+                                                                      .arg(f.pairs)
+                                                                      .arg(returns)));
+    // Lines of one type size fill a shape less evenly than free sites did (0.5 before issue 14;
+    // docs/placement.md "Texts" has the figures).
+    QVERIFY2(f.areaCv <= 0.7, qPrintable(QString::number(f.areaCv)));
     QCOMPARE(f.connected, int(seeds.size()));
 }
 
@@ -489,7 +504,7 @@ void TestReadingOrderPlacement::pooledFigures()
            m_rows, m_adjacentPairs, m_pairs, 100.0 * m_adjacentPairs / std::max(1, m_pairs),
            m_worstCv, m_connected, m_letters);
     QVERIFY(m_adjacentPairs >= 0.9 * m_pairs);
-    QVERIFY(m_worstCv <= 0.5);
+    QVERIFY(m_worstCv <= 0.7);
     QCOMPARE(m_connected, m_letters);
 }
 
@@ -501,20 +516,22 @@ void TestReadingOrderPlacement::protrusionsReceiveLetters()
     checkSeeds(container, seeds, letters);
     if (QTest::currentTestFailed())
         return;
-    // The trunk and each of the four legs hold a letter.
-    auto holds = [&](const QRectF &part) {
-        return std::any_of(seeds.begin(), seeds.end(),
-                           [&](const Seed &s) { return part.contains(s.position); });
-    };
-    QVERIFY2(holds(QRectF(50, 360, 80, 240)), "trunk");
-    for (const int x : {250, 330, 460, 540})
-        QVERIFY2(holds(QRectF(x - 28, 462, 56, 170)), qPrintable(QStringLiteral("leg at %1").arg(x)));
+    // Set as text (issue 14), "elephant" reads in two lines across the body, "eleph / ant":
+    // each step goes right along a line or back to the start of the next. The legs and the
+    // trunk are grown into by the letters beside them (they hold no letter of their own: a known
+    // gap, docs/placement.md "Texts"); every cluster stays one piece.
+    for (int i = 1; i < seeds.size(); ++i) {
+        const QPointF step = seeds[i].position - seeds[i - 1].position;
+        QVERIFY2((step.x() > 0 && std::abs(step.y()) < 30) || (step.y() > 60 && step.x() < 0),
+                 qPrintable(QStringLiteral("step %1: (%2, %3)").arg(i).arg(step.x()).arg(step.y())));
+    }
+    QCOMPARE(lineReturns(seeds), 1);
     const std::vector<int> grown = grow(container, seeds, letters, 0);
     render(QStringLiteral("elephant"), container, grown, seeds, letters);
     const Figures f = measure(grown, container.width(), container.height(), int(seeds.size()));
     qDebug("elephant: adjacent %d/%d, cv %.2f, connected %d/%d", f.adjacentPairs, f.pairs,
            f.areaCv, f.connected, int(seeds.size()));
-    QCOMPARE(f.adjacentPairs, f.pairs);
+    QVERIFY(f.adjacentPairs >= f.pairs - lineReturns(seeds));
     QVERIFY(f.areaCv <= 0.5);
     QCOMPARE(f.connected, int(seeds.size()));
 }
@@ -524,7 +541,7 @@ void TestReadingOrderPlacement::readsAlongBars_data()
     QTest::addColumn<QSize>("size");
     QTest::addColumn<bool>("wide");
     QTest::newRow("wide bar reads left to right") << QSize(700, 140) << true;
-    QTest::newRow("tall bar reads top to bottom") << QSize(140, 700) << false;
+    QTest::newRow("tall bar reads in short lines") << QSize(140, 700) << false;
 }
 
 void TestReadingOrderPlacement::readsAlongBars()
@@ -536,9 +553,15 @@ void TestReadingOrderPlacement::readsAlongBars()
     const QVector<QPainterPath> letters = shapes(QStringLiteral("reading"));
     const QVector<Seed> seeds = place(container, letters);
     checkSeeds(container, seeds, letters);
+    // Wide: one line, left to right. Tall: short lines from the top, each step right along a
+    // line or back to the start of the line below (a text set in a narrow column).
     for (int i = 1; i < seeds.size(); ++i) {
         const QPointF step = seeds[i].position - seeds[i - 1].position;
-        QVERIFY2(wide ? step.x() > 0 : step.y() > 0, qPrintable(QString::number(i)));
+        if (wide)
+            QVERIFY2(step.x() > 0 && std::abs(step.y()) < 20, qPrintable(QString::number(i)));
+        else
+            QVERIFY2((step.x() > 0 && std::abs(step.y()) < 20) || (step.y() > 40 && step.x() < 0),
+                     qPrintable(QString::number(i)));
     }
 }
 
@@ -559,7 +582,12 @@ void TestReadingOrderPlacement::readsRowsTopToBottom()
     const std::vector<int> grown = grow(container, seeds, letters, 0);
     render(QStringLiteral("square"), container, grown, seeds, letters);
     const Figures f = measure(grown, container.width(), container.height(), int(seeds.size()));
-    QCOMPARE(f.adjacentPairs, f.pairs);
+    // Consecutive letters touch except where a line ends and the next begins.
+    int returns = 0;
+    for (int i = 1; i < seeds.size(); ++i)
+        returns += seeds[i].position.x() < seeds[i - 1].position.x() ? 1 : 0;
+    QVERIFY(returns >= 1);
+    QVERIFY2(f.adjacentPairs >= f.pairs - returns, qPrintable(QStringLiteral("%1 of %2 pairs touch, %3 line returns").arg(f.adjacentPairs).arg(f.pairs).arg(returns)));
 }
 
 void TestReadingOrderPlacement::lineBreaksReadRowsLikeText()

@@ -117,12 +117,14 @@ void SetContainerSettingsCommand::apply(const std::pair<model::ContainerSettings
 
 SetTextCommand::SetTextCommand(Project *project, const QVector<model::Letter> &letters,
                                QUndoCommand *parent)
-    : QUndoCommand(parent), m_project(project), m_before(project->data()), m_letters(letters)
+    : QUndoCommand(parent), m_project(project), m_before(project->data()),
+      m_after(model::retext(project->data(), letters))
 {
-    QString text;
-    for (const model::Letter &l : letters)
-        text += model::codePointToString(l.character);
-    setText(Text::tr("Set word to \u201c%1\u201d").arg(text));
+    QString text = m_after.text();
+    text.replace(QLatin1Char('\n'), QStringLiteral(" / "));
+    if (text.size() > 40)
+        text = text.left(39) + QChar(0x2026);
+    setText(Text::tr("Set text to \u201c%1\u201d").arg(text));
 }
 
 void SetTextCommand::undo()
@@ -133,10 +135,24 @@ void SetTextCommand::undo()
 
 void SetTextCommand::redo()
 {
-    model::ProjectData after;
-    after.letters = m_letters;
-    m_project->assignParts(after, Project::Part::Letters | Project::Part::Subregions
-                                      | Project::Part::Glyphs);
+    m_project->assignParts(m_after, Project::Part::Letters | Project::Part::Subregions
+                                        | Project::Part::Glyphs);
+}
+
+SetCasePolicyCommand::SetCasePolicyCommand(Project *project, model::CasePolicy policy, QUndoCommand *parent)
+    : QUndoCommand(Text::tr("Change the case policy"), parent), m_project(project),
+      m_policy{project->casePolicy(), policy}
+{
+}
+
+void SetCasePolicyCommand::undo()
+{
+    m_project->setCasePolicy(m_policy[0]);
+}
+
+void SetCasePolicyCommand::redo()
+{
+    m_project->setCasePolicy(m_policy[1]);
 }
 
 MoveLetterCommand::MoveLetterCommand(Project *project, int letter, const QPointF &position,

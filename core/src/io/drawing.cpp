@@ -126,6 +126,8 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         DrawnGlyph drawn;
         drawn.letter = i;
         drawn.letterCharacter = letter.character;
+        drawn.word = letter.word;
+        drawn.line = letter.line;
         QPainterPath outline;
         if (const WarpedGlyph *g = warped.value(i)) {
             drawn.warped = true;

@@ -358,6 +358,26 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         l.seed.position = QPointF(coordinate(o.required(QStringLiteral("x")), o.pathOf(QStringLiteral("x"))),
                                   coordinate(o.required(QStringLiteral("y")), o.pathOf(QStringLiteral("y"))));
         l.seed.angle = o.number(QStringLiteral("angle"), -36000, 36000);
+        // Version 3: the letter's word and line; absent, every letter is in word 0 on line 0.
+        if (o.has(QStringLiteral("word")))
+            l.word = o.integer(QStringLiteral("word"), 0, 10000);
+        if (o.has(QStringLiteral("line")))
+            l.line = o.integer(QStringLiteral("line"), 0, 10000);
+        if (!d.letters.isEmpty()) {
+            const Letter &p = d.letters.last();
+            if (l.word != p.word && l.word != p.word + 1)
+                fail(o.pathOf(QStringLiteral("word")), QStringLiteral("must be %1 or %2 (the previous letter's word or the next one), found %3")
+                                                             .arg(p.word).arg(p.word + 1).arg(l.word));
+            if (l.line != p.line && l.line != p.line + 1)
+                fail(o.pathOf(QStringLiteral("line")), QStringLiteral("must be %1 or %2 (the previous letter's line or the next one), found %3")
+                                                             .arg(p.line).arg(p.line + 1).arg(l.line));
+            if (l.line != p.line && l.word == p.word)
+                fail(o.pathOf(QStringLiteral("word")), QStringLiteral("a letter on a new line starts a new word (%1), found %2")
+                                                             .arg(p.word + 1).arg(l.word));
+        } else if (l.word != 0 || l.line != 0) {
+            fail(o.pathOf(l.word != 0 ? QStringLiteral("word") : QStringLiteral("line")),
+                 QStringLiteral("the first letter is in word 0 on line 0"));
+        }
         const double scale = o.number(QStringLiteral("scale"));
         if (!(scale > 0.0) || scale > 1000.0)
             fail(o.pathOf(QStringLiteral("scale")), QStringLiteral("must be greater than 0 and at most 1000, found %1").arg(scale));
@@ -453,6 +473,16 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         }
         d.tryLowerCase = o.boolean(QStringLiteral("lowerCase"));
         d.tryUpperCase = o.boolean(QStringLiteral("upperCase"));
+        // Version 3; an older file chose each letter's case on its own.
+        d.casePolicy = CasePolicy::PerLetter;
+        if (o.has(QStringLiteral("casePolicy"))) {
+            const QString name = o.string(QStringLiteral("casePolicy"));
+            const std::optional<CasePolicy> policy = casePolicyFromName(name);
+            if (!policy)
+                fail(o.pathOf(QStringLiteral("casePolicy")),
+                     QStringLiteral("expected \"per-letter\", \"per-word\" or \"as-typed\", found \"%1\"").arg(name));
+            d.casePolicy = *policy;
+        }
         o.finish();
     }
 
@@ -498,6 +528,8 @@ QByteArray serializeProject(const ProjectData &d)
                            {QStringLiteral("x"), l.seed.position.x()},
                            {QStringLiteral("y"), l.seed.position.y()},
                            {QStringLiteral("angle"), l.seed.angle},
+                           {QStringLiteral("word"), l.word},
+                           {QStringLiteral("line"), l.line},
                            {QStringLiteral("scale"), l.seed.scale},
                            {QStringLiteral("style"), styleToJson(l.style)}};
         if (l.isShape()) {
@@ -536,6 +568,7 @@ QByteArray serializeProject(const ProjectData &d)
     root.insert(QStringLiteral("candidates"),
                 QJsonObject{{QStringLiteral("typefaces"), QJsonArray::fromStringList(d.typefaces)},
                             {QStringLiteral("lowerCase"), d.tryLowerCase},
+                            {QStringLiteral("casePolicy"), casePolicyName(d.casePolicy)},
                             {QStringLiteral("upperCase"), d.tryUpperCase}});
     QJsonObject stage;
     for (auto it = d.stageParameters.constBegin(); it != d.stageParameters.constEnd(); ++it)

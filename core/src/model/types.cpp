@@ -44,4 +44,22 @@ QVector<char32_t> codePointsOf(const QString &text)
     return out;
 }
 
+QString casePolicyName(CasePolicy policy)
+{
+    switch (policy) {
+    case CasePolicy::PerLetter: return QStringLiteral("per-letter");
+    case CasePolicy::PerWord: return QStringLiteral("per-word");
+    case CasePolicy::AsTyped: return QStringLiteral("as-typed");
+    }
+    return {};
+}
+
+std::optional<CasePolicy> casePolicyFromName(const QString &name)
+{
+    for (const CasePolicy p : {CasePolicy::PerLetter, CasePolicy::PerWord, CasePolicy::AsTyped})
+        if (casePolicyName(p) == name)
+            return p;
+    return std::nullopt;
+}
+
 } // namespace callipack::model

@@ -5,7 +5,10 @@
 #include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/legibility.h>
 
+#include <QMap>
+
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -357,6 +360,83 @@ QString letterLabel(const ProjectData &project, int letter)
 
 } // namespace
 
+namespace {
+
+/// 0 for a caseless glyph (a digit, a mark, a CJK character), 1 lower case, 2 upper case.
+int letterCase(char32_t glyph)
+{
+    if (QChar::toLower(glyph) == QChar::toUpper(glyph))
+        return 0;
+    return glyph == QChar::toUpper(glyph) ? 2 : 1;
+}
+
+/// The per-word case policy (issue 14): each word's letters keep only the candidates of one
+/// case, the one every cased letter of the word can take whose best candidates cost least summed
+/// over the word (Δ, plus one per rank below upright and unfolded); caseless letters keep theirs.
+/// When some of the word's letters are not matched now (re-matching one letter), the case most
+/// of their glyphs have is kept, so the word stays in one case.
+void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
+                        std::vector<std::vector<const Job *>> &ranked)
+{
+    struct Vote {
+        int cased = 0;                    // letters being matched that have a cased candidate
+        std::array<int, 3> able{};        // … that have one of that case
+        std::array<double, 3> sum{};      // summed best cost of that case
+        std::array<int, 3> kept{};        // glyphs of the word not matched now, by case
+    };
+    QMap<int, Vote> votes;
+    for (int w = 0; w < wanted.size(); ++w) {
+        Vote &v = votes[project.letters[wanted[w]].word];
+        std::array<double, 3> best{0.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+        for (const Job *job : ranked[size_t(w)]) {
+            const int c = letterCase(job->candidate.glyph);
+            if (c > 0)
+                best[size_t(c)] = std::min(best[size_t(c)], job->candidate.costs.total + job->rank);
+        }
+        if (std::isfinite(best[1]) || std::isfinite(best[2]))
+            ++v.cased;
+        for (size_t c = 1; c <= 2; ++c)
+            if (std::isfinite(best[c])) {
+                ++v.able[c];
+                v.sum[c] += best[c];
+            }
+    }
+    for (const WarpedGlyph &g : project.glyphs)
+        if (g.letter >= 0 && g.letter < project.letters.size() && !wanted.contains(g.letter)) {
+            auto it = votes.find(project.letters[g.letter].word);
+            if (it != votes.end())
+                ++it->kept[size_t(letterCase(g.chosen.glyph))];
+        }
+    QMap<int, int> keep; // per word: the case kept, 0 for no restriction
+    for (auto it = votes.cbegin(); it != votes.cend(); ++it) {
+        const Vote &v = it.value();
+        int c = 0;
+        for (int k = 1; k <= 2; ++k) {
+            if (v.cased == 0 || v.able[size_t(k)] < v.cased)
+                continue; // a letter of the word has no glyph of this case
+            if (c == 0)
+                c = k;
+            else if (v.kept[size_t(k)] != v.kept[size_t(c)] ? v.kept[size_t(k)] > v.kept[size_t(c)]
+                                                             : v.sum[size_t(k)] < v.sum[size_t(c)])
+                c = k;
+        }
+        keep.insert(it.key(), c);
+    }
+    for (int w = 0; w < wanted.size(); ++w) {
+        const int c = keep.value(project.letters[wanted[w]].word);
+        if (c == 0)
+            continue;
+        std::vector<const Job *> kept;
+        for (const Job *job : ranked[size_t(w)])
+            if (letterCase(job->candidate.glyph) == 0 || letterCase(job->candidate.glyph) == c)
+                kept.push_back(job);
+        if (!kept.empty())
+            ranked[size_t(w)] = std::move(kept);
+    }
+}
+
+} // namespace
+
 std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, const QVector<int> &letters,
                                                 const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
                                                 Progress &progress, QString *error, QStringList *notes)
@@ -430,7 +510,10 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             continue;
         }
         bool any = false;
-        for (char32_t variant : caseVariants(c, project.tryLowerCase, project.tryUpperCase)) {
+        const QVector<char32_t> variants = project.casePolicy == CasePolicy::AsTyped
+            ? QVector<char32_t>{c}
+            : caseVariants(c, project.tryLowerCase, project.tryUpperCase);
+        for (char32_t variant : variants) {
             for (const QString &family : project.typefaces) {
                 if (!glyphs.hasGlyph(family, variant))
                     continue;
@@ -483,6 +566,10 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             return a->rank != b->rank ? a->rank < b->rank : a->candidate.costs.total < b->candidate.costs.total;
         });
     }
+    // The browser lists every candidate; the case policy only narrows what is chosen from.
+    const std::vector<std::vector<const Job *>> listed = ranked;
+    if (project.casePolicy == CasePolicy::PerWord)
+        keepOneCasePerWord(project, wanted, ranked);
     std::vector<Choice> choices(size_t(wanted.size()));
     JudgeSessions sessions(settings.judgeRerank > 0 ? settings.judge : nullptr, settings.judgeParameters,
                            threadCount(settings.threads));
@@ -509,7 +596,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         // after every one that was not.
         g.candidates.append(g.chosen);
         QVector<GlyphCandidate> tornOnes;
-        for (const Job *job : ranked[size_t(w)]) {
+        for (const Job *job : listed[size_t(w)]) {
             if (job == choice.job)
                 continue;
             GlyphCandidate c = job->candidate;

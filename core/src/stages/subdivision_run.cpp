@@ -21,6 +21,24 @@ constexpr int kMaxAutomaticExclusions = 1000;
 
 } // namespace
 
+TextLayout textLayoutOf(const QVector<model::Letter> &letters)
+{
+    TextLayout t;
+    int rtl = 0, ltr = 0;
+    for (const model::Letter &l : letters) {
+        t.words.append(l.word);
+        t.lines.append(l.line);
+        switch (QChar::direction(l.character)) {
+        case QChar::DirR:
+        case QChar::DirAL: ++rtl; break;
+        case QChar::DirL: ++ltr; break;
+        default: break;
+        }
+    }
+    t.rightToLeft = rtl > ltr;
+    return t;
+}
+
 PlacementResult placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
                                  const Subdivider &subdivider, const QVariantMap &parameters, Progress &progress)
 {
@@ -29,7 +47,8 @@ PlacementResult placeLettersInto(model::ProjectData &data, const QVector<QPainte
     for (const model::ConstraintCurve &c : std::as_const(data.constraints))
         if (!c.automatic)
             designers.append(c);
-    PlacementResult result = subdivider.placeLetters({data.container, letterShapes, designers}, parameters, progress);
+    PlacementResult result = subdivider.placeLetters({data.container, letterShapes, designers, textLayoutOf(data.letters)},
+                                                     parameters, progress);
     const QVector<model::Seed> &seeds = result.seeds;
     if (seeds.size() != data.letters.size())
         throw StageError(QStringLiteral("the placement gave %1 seeds for %2 letters").arg(seeds.size()).arg(data.letters.size()));
@@ -61,6 +80,7 @@ SubdivisionResult subdivideInto(model::ProjectData &data, const QVector<QPainter
     input.letterShapes = letterShapes;
     input.constraints = data.constraints;
     input.iterations = iterations;
+    input.text = textLayoutOf(data.letters);
     SubdivisionResult result = subdivider.subdivide(input, parameters, progress);
     const int n = int(data.letters.size());
     if (result.seeds.size() != n || result.subregions.size() != n)

@@ -64,8 +64,8 @@ protected:
     void apply(const std::pair<model::ContainerSettings, QImage> &value) override;
 };
 
-/// Types a new word: replaces the letters (one per code point, laid out anew) and drops the
-/// subregions and glyphs of the old word.
+/// Types a new text (issue 14): replaces the letters with `letters` (model::lettersForText),
+/// keeping what the designer made of the letters that stay — model::retext() — in one undo step.
 class CALLIPACK_CORE_EXPORT SetTextCommand : public QUndoCommand
 {
 public:
@@ -76,7 +76,19 @@ public:
 private:
     model::Project *m_project;
     model::ProjectData m_before;
-    QVector<model::Letter> m_letters;
+    model::ProjectData m_after;
+};
+
+/// Chooses how glyph cases are picked (issue 14).
+class CALLIPACK_CORE_EXPORT SetCasePolicyCommand : public QUndoCommand
+{
+public:
+    SetCasePolicyCommand(model::Project *project, model::CasePolicy policy, QUndoCommand *parent = nullptr);
+    void undo() override;
+    void redo() override;
+private:
+    model::Project *m_project;
+    model::CasePolicy m_policy[2];
 };
 
 /// Moves a letter's seed; drags merge.

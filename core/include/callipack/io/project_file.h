@@ -14,8 +14,9 @@ namespace callipack::io {
 inline constexpr const char *ProjectFormatName = "callipack-project";
 /// The version this build writes; files of a newer version are refused, older ones upgraded.
 /// Version 2 adds constraint curves' `automatic` and candidates' `torn`; a version 1 file reads
-/// as it always did (neither field, both false).
-inline constexpr int ProjectFormatVersion = 2;
+/// as it always did (neither field, both false). Version 3 adds letters' `word` and `line` (the
+/// text of issue 14); an older file's letters are one word on one line, as they always were.
+inline constexpr int ProjectFormatVersion = 3;
 
 /// The project as a `.callipack` document: indented JSON, keys sorted, images embedded as
 /// base64 PNG. Equal projects give identical bytes.

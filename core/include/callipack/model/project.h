@@ -22,17 +22,21 @@ struct CALLIPACK_CORE_EXPORT ProjectData {
     QImage objectMask;               ///< segmentation result (Grayscale8); may be null
     ContainerSettings containerSettings;
     QImage container;                ///< bi-level container (Grayscale8, 0 inside); may be null
-    QVector<Letter> letters;         ///< the word, one entry per code point
+    QVector<Letter> letters;         ///< the text, one entry per letter (grapheme cluster)
     QVector<ConstraintCurve> constraints;
     QVector<Subregion> subregions;
     QVector<WarpedGlyph> glyphs;
     QStringList typefaces;           ///< candidate font families (§3.4), in preference order
     bool tryLowerCase = true;        ///< candidates include lower-case glyphs
     bool tryUpperCase = true;        ///< candidates include upper-case glyphs
+    /// How a glyph's case is chosen among the candidate cases; files before version 3 read as
+    /// PerLetter (what they did).
+    CasePolicy casePolicy = CasePolicy::PerWord;
     QMap<QString, QVariantMap> stageParameters; ///< per plugin id, values overriding defaults
 
     ProjectData();
-    /// The word the letters spell.
+    /// The text the letters spell: a word's letters together, words on a line separated by one
+    /// space, lines by a line feed.
     QString text() const;
     friend CALLIPACK_CORE_EXPORT bool operator==(const ProjectData &a, const ProjectData &b);
     friend bool operator!=(const ProjectData &a, const ProjectData &b) { return !(a == b); }
@@ -44,8 +48,38 @@ struct CALLIPACK_CORE_EXPORT ProjectData {
 /// (docs/warping-and-matching.md). Any installed family, with or without a style, may be chosen.
 CALLIPACK_CORE_EXPORT QStringList defaultTypefaces();
 
-/// Letters for a word: one per code point, seeds laid out on a line, default style.
+/// Most letters a text may have (a short poem has 300; the project format allows 10000).
+inline constexpr int kMaxTextLetters = 2000;
+
+/// What makes a text unusable as the letters of a packing, or an empty string when it is fine:
+/// unpaired surrogates, control characters other than tabs and line breaks, no letter at all,
+/// more than kMaxTextLetters letters, or a letter (a grapheme cluster of the NFC text) made of
+/// more than one code point, which Callipack cannot draw as one glyph yet.
+CALLIPACK_CORE_EXPORT QString textProblem(const QString &text);
+
+/// Letters for a text (issue 14): the text is normalised to NFC; a letter is a grapheme cluster
+/// (QTextBoundaryFinder), words are separated by white space, lines by line breaks (LF, CR LF,
+/// CR, U+2028, U+2029); empty lines and runs of spaces count once. Each letter knows its word
+/// and line. Seeds are laid out as the text reads, default style. Characters textProblem()
+/// rejects are left out.
 CALLIPACK_CORE_EXPORT QVector<Letter> lettersForText(const QString &text);
+
+/// The project with a new text (issue 14): `letters` replace the old ones, and each letter
+/// that stays keeps its seed, style and shape, its subregion and its glyph (hand edits
+/// included), renumbered. What stays: the unchanged words (longest common subsequence of the
+/// words), and between two of them the common letters of the changed stretch when they are at
+/// least half of it ("elephant" → "elephants", not "elephant" → "mouse"). Words that change
+/// places are new. New letters take their place from `letters`, with no subregion or glyph.
+CALLIPACK_CORE_EXPORT ProjectData retext(const ProjectData &before, const QVector<Letter> &letters);
+
+/// Makes the letters' word and line indices valid (see Letter::word): starting at 0, never
+/// decreasing, growing by at most one, a new line starting a new word. Keeps the letters'
+/// grouping where it is valid.
+CALLIPACK_CORE_EXPORT void renumberText(QVector<Letter> &letters);
+
+/// Number of words and of lines of the letters (0 for none).
+CALLIPACK_CORE_EXPORT int wordCount(const QVector<Letter> &letters);
+CALLIPACK_CORE_EXPORT int lineCount(const QVector<Letter> &letters);
 
 /// Normalises an image to the format the model stores for that role.
 CALLIPACK_CORE_EXPORT QImage normalizedPhoto(const QImage &image);
@@ -136,6 +170,9 @@ public:
 
     const QStringList &typefaces() const { return m_data.typefaces; }
     void setCandidateSettings(const QStringList &typefaces, bool lower, bool upper);
+    CasePolicy casePolicy() const { return m_data.casePolicy; }
+    /// Sets the case policy; emits changed(Candidates).
+    void setCasePolicy(CasePolicy policy);
 
     /// Parameter overrides for a plugin id (empty when none).
     QVariantMap stageParameters(const QString &pluginId) const;

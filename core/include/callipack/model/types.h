@@ -12,6 +12,8 @@
 #include <QVariantMap>
 #include <QVector>
 
+#include <optional>
+
 namespace callipack::model {
 
 /// Where and how a letter starts (§3.2): position in the container's pixel frame, angle in
@@ -41,10 +43,16 @@ struct GlyphStyle {
     friend bool operator!=(const GlyphStyle &a, const GlyphStyle &b) { return !(a == b); }
 };
 
-/// One letter of the word: its character (one Unicode code point), its seed and the style its
-/// glyph is drawn with. The style lives with the letter so it survives re-matching.
+/// One letter of the text: its character (one Unicode code point: a grapheme cluster of the
+/// NFC text), the word and line of the text it belongs to, its seed and the style its glyph is
+/// drawn with. The style lives with the letter so it survives re-matching.
 struct Letter {
     char32_t character = U'a';
+    /// Index of the letter's word in the text (0-based, in text order over all lines), and of its
+    /// line (0-based). Over a project's letters both never decrease and grow by at most one from
+    /// one letter to the next; a new line starts a new word (see model::lettersForText).
+    int word = 0;
+    int line = 0;
     Seed seed;
     GlyphStyle style;
     /// A custom "letter" (the paper's musical symbols and seal-script characters, §5): an
@@ -56,8 +64,9 @@ struct Letter {
     bool isShape() const { return !shape.isEmpty(); }
     friend bool operator==(const Letter &a, const Letter &b)
     {
-        return a.character == b.character && a.seed == b.seed && a.style == b.style
-            && a.shape == b.shape && a.shapeName == b.shapeName;
+        return a.character == b.character && a.word == b.word && a.line == b.line
+            && a.seed == b.seed && a.style == b.style && a.shape == b.shape
+            && a.shapeName == b.shapeName;
     }
     friend bool operator!=(const Letter &a, const Letter &b) { return !(a == b); }
 };
@@ -168,6 +177,18 @@ struct ContainerSettings {
     }
     friend bool operator!=(const ContainerSettings &a, const ContainerSettings &b) { return !(a == b); }
 };
+
+/// How the case of each letter's glyph is chosen (issue 14). The project's lower/upper flags say
+/// which cases are candidates; the policy says how a glyph's case is picked among them.
+enum class CasePolicy {
+    PerLetter, ///< each letter takes the case that fits its subregion best (the paper, §3.4)
+    PerWord,   ///< each word takes the case whose glyphs cost least summed over the word
+    AsTyped,   ///< every letter as typed (the candidate cases are not used)
+};
+/// "per-letter", "per-word", "as-typed".
+CALLIPACK_CORE_EXPORT QString casePolicyName(CasePolicy policy);
+/// The policy of a name casePolicyName() gives, or nullopt.
+CALLIPACK_CORE_EXPORT std::optional<CasePolicy> casePolicyFromName(const QString &name);
 
 /// Printable form of a code point for messages: 'é' (U+00E9).
 CALLIPACK_CORE_EXPORT QString describeCodePoint(char32_t c);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <callipack/core_export.h>
 #include <callipack/model/types.h>
 #include <callipack/stages/progress.h>
 #include <callipack/stages/stage_error.h>
@@ -11,11 +12,27 @@
 
 namespace callipack::stages {
 
+/// Where each letter stands in the text (issue 14): its word and line (model::Letter::word and
+/// ::line), and the text's direction.
+struct TextLayout {
+    QVector<int> words;                   ///< per letter; empty: all letters are one word
+    QVector<int> lines;                   ///< per letter; empty: one line
+    bool rightToLeft = false;             ///< the text reads right to left (Hebrew, Arabic)
+    /// word / line of letter i (0 when not given)
+    int word(int i) const { return i < words.size() ? words[i] : 0; }
+    int line(int i) const { return i < lines.size() ? lines[i] : 0; }
+};
+
+/// The text layout of a project's letters (words, lines, and right to left when most of its
+/// letters are of a right-to-left script).
+CALLIPACK_CORE_EXPORT TextLayout textLayoutOf(const QVector<model::Letter> &letters);
+
 /// What automatic letter placement works on.
 struct PlacementInput {
     QImage container;                     ///< Grayscale8, 0 inside, 255 outside
     QVector<QPainterPath> letterShapes;   ///< each letter's glyph in em units (see SubdivisionInput)
     QVector<model::ConstraintCurve> constraints; ///< exclusions are not placed into
+    TextLayout text;                      ///< the letters' words and lines
 };
 
 /// What automatic placement decides: the seeds, and the parts of the container it leaves out of
@@ -39,6 +56,7 @@ struct SubdivisionInput {
     QVector<QPainterPath> letterShapes;
     QVector<model::ConstraintCurve> constraints;
     int iterations = 0;                   ///< relaxation steps to run at most; 0 grows once
+    TextLayout text;                      ///< the letters' words and lines (gaps between words)
 };
 
 /// What a subdivision produces.
@@ -73,5 +91,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/2.0"
+#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/3.0"
 Q_DECLARE_INTERFACE(callipack::stages::Subdivider, CALLIPACK_SUBDIVIDER_IID)

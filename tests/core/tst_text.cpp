@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The text model of issue 14: letters as grapheme clusters of the NFC text, each knowing its
+// word and line; what a text may not hold.
+#include <callipack/model/project.h>
+
+#include <QTest>
+
+using namespace callipack::model;
+
+class tst_Text : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void wordsAndLines();
+    void textReadsBack_data();
+    void textReadsBack();
+    void normalisedToNfc();
+    void problems_data();
+    void problems();
+    void renumberMakesIndicesValid();
+    void retextKeepsTheLettersThatStay();
+};
+
+namespace {
+
+QString letters(const QVector<Letter> &ls)
+{
+    QString out;
+    for (const Letter &l : ls)
+        out += codePointToString(l.character) + QString::number(l.word) + QString::number(l.line);
+    return out;
+}
+
+} // namespace
+
+void tst_Text::wordsAndLines()
+{
+    const QVector<Letter> ls = lettersForText(QStringLiteral("  ab c\n\nd-1 \r\n e"));
+    // a b in word 0 line 0, c word 1 line 0, "d-1" word 2 line 1 (empty line counted once),
+    // e word 3 line 2; digits and punctuation are letters.
+    QCOMPARE(letters(ls), QStringLiteral("a00b00c10d21-21121e32"));
+    QCOMPARE(wordCount(ls), 4);
+    QCOMPARE(lineCount(ls), 3);
+    QCOMPARE(wordCount({}), 0);
+    // Seeds start laid out as the text reads: a line to the right, the next line below.
+    QVERIFY(ls[1].seed.position.x() > ls[0].seed.position.x());
+    QVERIFY(ls[3].seed.position.y() > ls[2].seed.position.y());
+    QVERIFY(ls[3].seed.position.x() < ls[2].seed.position.x());
+}
+
+void tst_Text::textReadsBack_data()
+{
+    QTest::addColumn<QString>("typed");
+    QTest::addColumn<QString>("text");
+    QTest::newRow("one word") << QStringLiteral("elephant") << QStringLiteral("elephant");
+    QTest::newRow("runs of spaces") << QStringLiteral(" like  a\tbird ") << QStringLiteral("like a bird");
+    QTest::newRow("lines") << QStringLiteral("laugh\r\ncry\u2028now") << QStringLiteral("laugh\ncry\nnow");
+    QTest::newRow("cjk") << QStringLiteral("鳥鳥鳥") << QStringLiteral("鳥鳥鳥");
+    QTest::newRow("astral") << QStringLiteral("a\U0001D49C b") << QStringLiteral("a\U0001D49C b");
+}
+
+void tst_Text::textReadsBack()
+{
+    QFETCH(QString, typed);
+    QFETCH(QString, text);
+    ProjectData d;
+    d.letters = lettersForText(typed);
+    QCOMPARE(d.text(), text);
+    QVERIFY(textProblem(typed).isEmpty());
+}
+
+void tst_Text::normalisedToNfc()
+{
+    // "é" typed as e + U+0301 is one letter, U+00E9; "Å" as A + ring, U+00C5.
+    const QVector<Letter> ls = lettersForText(QStringLiteral("e\u0301A\u030A"));
+    QCOMPARE(ls.size(), 2);
+    QCOMPARE(ls[0].character, U'\u00E9');
+    QCOMPARE(ls[1].character, U'\u00C5');
+}
+
+void tst_Text::problems_data()
+{
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("problem");
+    QTest::newRow("empty") << QString() << QStringLiteral("the text has no letters");
+    QTest::newRow("only spaces") << QStringLiteral(" \t \n ") << QStringLiteral("the text has no letters");
+    QTest::newRow("control") << QStringLiteral("ab\u0007c") << QStringLiteral("the text holds the control character U+0007");
+    QTest::newRow("escape") << QStringLiteral("a\u001Bb") << QStringLiteral("the text holds the control character U+001B");
+    QTest::newRow("unpaired surrogate") << (QStringLiteral("ab") + QChar(0xD800)) << QStringLiteral("unpaired surrogate");
+    QTest::newRow("no precomposed form") << QStringLiteral("q\u0303") << QStringLiteral("is made of 2 code points");
+    QTest::newRow("too long") << QString(kMaxTextLetters + 1, QLatin1Char('a'))
+                              << QStringLiteral("the text has more than %1 letters").arg(kMaxTextLetters);
+    QTest::newRow("fine") << QString(kMaxTextLetters, QLatin1Char('a')) << QString();
+}
+
+void tst_Text::problems()
+{
+    QFETCH(QString, text);
+    QFETCH(QString, problem);
+    const QString found = textProblem(text);
+    if (problem.isEmpty())
+        QVERIFY2(found.isEmpty(), qPrintable(found));
+    else
+        QVERIFY2(found.contains(problem), qPrintable(found));
+}
+
+void tst_Text::renumberMakesIndicesValid()
+{
+    QVector<Letter> ls = lettersForText(QStringLiteral("abc"));
+    ls[0].word = 5;
+    ls[1].word = 5;
+    ls[2].word = 9; // a new word
+    ls[2].line = 3; // on a new line
+    renumberText(ls);
+    QCOMPARE(letters(ls), QStringLiteral("a00b00c11"));
+    // A new line always starts a new word.
+    ls = lettersForText(QStringLiteral("ab"));
+    ls[1].line = 1;
+    renumberText(ls);
+    QCOMPARE(letters(ls), QStringLiteral("a00b11"));
+}
+
+void tst_Text::retextKeepsTheLettersThatStay()
+{
+    // A placed and matched "cat dog": each letter's seed x is 10·index, each has a subregion
+    // and a glyph named after it.
+    ProjectData d;
+    d.letters = lettersForText(QStringLiteral("cat dog"));
+    for (int i = 0; i < d.letters.size(); ++i) {
+        d.letters[i].seed.position = QPointF(10.0 * i, 5.0);
+        QPainterPath p;
+        p.addRect(QRectF(i, 0, 1, 1));
+        d.subregions.append(Subregion{i, p});
+        WarpedGlyph g;
+        g.letter = i;
+        g.outline = p;
+        g.handEdited = i == 4;
+        d.glyphs.append(g);
+    }
+    auto oldIndexOf = [](const ProjectData &p, int letter) {
+        for (const WarpedGlyph &g : p.glyphs)
+            if (g.letter == letter)
+                return int(g.outline.boundingRect().x());
+        return -1;
+    };
+    // A word added in front and a letter added to a word on a new line: "cat" keeps its
+    // letters, "dog" → "dogs" keeps d, o (hand-edited) and g. (Words that change places are
+    // new letters: the match keeps the order.)
+    const ProjectData after = retext(d, lettersForText(QStringLiteral("a cat\ndogs")));
+    QCOMPARE(after.text(), QStringLiteral("a cat\ndogs"));
+    const QVector<int> expected{-1, 0, 1, 2, 3, 4, 5, -1};
+    for (int j = 0; j < expected.size(); ++j) {
+        QCOMPARE(oldIndexOf(after, j), expected[j]);
+        if (expected[j] >= 0)
+            QCOMPARE(after.letters[j].seed.position.x(), 10.0 * expected[j]);
+    }
+    QCOMPARE(after.letters[4].line, 1); // the kept letters take their new word and line
+    QCOMPARE(after.letters[4].word, 2);
+    QCOMPARE(after.subregions.size(), 6);
+    for (const WarpedGlyph &g : after.glyphs)
+        QCOMPARE(g.handEdited, g.letter == 5);
+    // Nothing in common: nothing kept but the rest of the project.
+    const ProjectData other = retext(d, lettersForText(QStringLiteral("xyz")));
+    QVERIFY(other.glyphs.isEmpty() && other.subregions.isEmpty());
+    QCOMPARE(other.typefaces, d.typefaces);
+}
+
+QTEST_APPLESS_MAIN(tst_Text)
+#include "tst_text.moc"
