@@ -12,17 +12,17 @@
 <context>
     <name>LevelSetGrowth</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="337"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="352"/>
         <source>Letters %1 and %2 start inside the same forced-cluster area; it goes to letter %1, which has the most of its outline inside, and the others grow from outside it (a documented correction).</source>
         <translation>Die Buchstaben %1 und %2 beginnen im selben erzwungenen Cluster; er geht an Buchstabe %1, dessen Umriss am meisten darin liegt, und die anderen wachsen von außerhalb (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="440"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="455"/>
         <source>The forced-cluster curves leave letter %1 no pixel to grow from.</source>
         <translation>Die Kurven der erzwungenen Cluster lassen Buchstabe %1 kein Pixel zum Wachsen.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="442"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="457"/>
         <source>Letter %1 has no free pixel under its outline; its cluster grows from the nearest free pixel to its seed instead (a documented correction).</source>
         <translation>Buchstabe %1 hat kein freies Pixel unter seinem Umriss; sein Cluster wächst stattdessen vom freien Pixel aus, das seinem Startpunkt am nächsten liegt (eine dokumentierte Korrektur).</translation>
     </message>
@@ -1094,77 +1094,82 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="309"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="312"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="313"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="319"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="314"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="321"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="374"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="322"/>
+        <source>Word region: words %1 of the text are packed here, and only they</source>
+        <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="382"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="449"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="457"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="455"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="463"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="457"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="465"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="525"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="533"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="526"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="534"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="527"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="535"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="528"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="536"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="529"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="537"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="530"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="538"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="531"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="539"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="532"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="540"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1172,27 +1177,42 @@
 <context>
     <name>callipack::app::CurveTool</name>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="94"/>
+        <location filename="../app/editor/curve_tool.cpp" line="95"/>
         <source>The %1 layer is hidden or locked (Layers dock)</source>
         <translation>Die Ebene „%1“ ist ausgeblendet oder gesperrt (Ebenen-Dock)</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="107"/>
+        <location filename="../app/editor/curve_tool.cpp" line="109"/>
         <source>Constraint curves need a container: segment the photo or open a container image first.</source>
         <translation>Vorgabekurven brauchen einen Container: Segmentieren Sie zuerst das Foto oder öffnen Sie ein Container-Bild.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="114"/>
+        <location filename="../app/editor/curve_tool.cpp" line="116"/>
         <source>Start a guide curve on a glyph: it steers that glyph&apos;s strokes.</source>
         <translation>Beginnen Sie eine Führungskurve auf einer Glyphe: Sie lenkt deren Striche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="170"/>
+        <location filename="../app/editor/curve_tool.cpp" line="172"/>
         <source>Draw round the area: the lasso closes itself where you let go.</source>
         <translation>Umfahren Sie den Bereich: Das Lasso schließt sich, wo Sie loslassen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="182"/>
+        <location filename="../app/editor/curve_tool.cpp" line="184"/>
+        <source>Draw round the words: the lasso closes itself where you let go.</source>
+        <translation>Um die Wörter herum zeichnen: Das Lasso schließt sich, wo Sie loslassen.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/curve_tool.cpp" line="200"/>
+        <source>Draw the word region round the letters of its words, or select them first.</source>
+        <translation>Den Wortbereich um die Buchstaben seiner Wörter zeichnen oder diese zuerst auswählen.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/curve_tool.cpp" line="211"/>
+        <source>Word %1 already has a word region: delete that one first (right-click it).</source>
+        <translation>Wort %1 hat schon einen Wortbereich: diesen zuerst löschen (Rechtsklick darauf).</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/curve_tool.cpp" line="220"/>
         <source>Drag along the direction the strokes should follow.</source>
         <translation>Ziehen Sie in der Richtung, der die Striche folgen sollen.</translation>
     </message>
@@ -1826,53 +1846,53 @@
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="399"/>
+        <location filename="../app/editor/main_window.cpp" line="402"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="400"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <location filename="../app/editor/main_window.cpp" line="404"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="402"/>
+        <location filename="../app/editor/main_window.cpp" line="405"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="406"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="603"/>
-        <location filename="../app/editor/main_window.cpp" line="1259"/>
+        <location filename="../app/editor/main_window.cpp" line="608"/>
+        <location filename="../app/editor/main_window.cpp" line="1265"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1260"/>
+        <location filename="../app/editor/main_window.cpp" line="1266"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1361"/>
+        <location filename="../app/editor/main_window.cpp" line="1369"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1363"/>
+        <location filename="../app/editor/main_window.cpp" line="1371"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1393"/>
+        <location filename="../app/editor/main_window.cpp" line="1401"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -1922,689 +1942,714 @@
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="409"/>
+        <location filename="../app/editor/main_window.cpp" line="399"/>
+        <source>&amp;Word Region Lasso</source>
+        <translation>Wortbere&amp;ich-Lasso</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="400"/>
+        <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
+        <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <source>Give words a part of the figure of their own (W)</source>
+        <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="412"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="410"/>
+        <location filename="../app/editor/main_window.cpp" line="413"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="416"/>
+        <location filename="../app/editor/main_window.cpp" line="419"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="417"/>
+        <location filename="../app/editor/main_window.cpp" line="420"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="418"/>
+        <location filename="../app/editor/main_window.cpp" line="421"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="419"/>
+        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <source>Words</source>
+        <translation>Wörter</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="423"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="420"/>
+        <location filename="../app/editor/main_window.cpp" line="424"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="446"/>
+        <location filename="../app/editor/main_window.cpp" line="451"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="447"/>
+        <location filename="../app/editor/main_window.cpp" line="452"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="448"/>
+        <location filename="../app/editor/main_window.cpp" line="453"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="450"/>
+        <location filename="../app/editor/main_window.cpp" line="455"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="451"/>
+        <location filename="../app/editor/main_window.cpp" line="456"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="456"/>
+        <location filename="../app/editor/main_window.cpp" line="461"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="457"/>
+        <location filename="../app/editor/main_window.cpp" line="462"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="463"/>
+        <location filename="../app/editor/main_window.cpp" line="468"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="464"/>
+        <location filename="../app/editor/main_window.cpp" line="469"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="466"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="467"/>
-        <location filename="../app/editor/main_window.cpp" line="475"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="480"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="476"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="477"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="474"/>
+        <location filename="../app/editor/main_window.cpp" line="479"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window.cpp" line="485"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="483"/>
+        <location filename="../app/editor/main_window.cpp" line="488"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="484"/>
+        <location filename="../app/editor/main_window.cpp" line="489"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="494"/>
+        <location filename="../app/editor/main_window.cpp" line="499"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="495"/>
+        <location filename="../app/editor/main_window.cpp" line="500"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="497"/>
+        <location filename="../app/editor/main_window.cpp" line="502"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="498"/>
+        <location filename="../app/editor/main_window.cpp" line="503"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="503"/>
+        <location filename="../app/editor/main_window.cpp" line="508"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="509"/>
+        <location filename="../app/editor/main_window.cpp" line="514"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="511"/>
+        <location filename="../app/editor/main_window.cpp" line="516"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="512"/>
+        <location filename="../app/editor/main_window.cpp" line="517"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="570"/>
+        <location filename="../app/editor/main_window.cpp" line="575"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="570"/>
+        <location filename="../app/editor/main_window.cpp" line="575"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="591"/>
+        <location filename="../app/editor/main_window.cpp" line="596"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="595"/>
-        <location filename="../app/editor/main_window.cpp" line="815"/>
-        <location filename="../app/editor/main_window.cpp" line="924"/>
+        <location filename="../app/editor/main_window.cpp" line="600"/>
+        <location filename="../app/editor/main_window.cpp" line="821"/>
+        <location filename="../app/editor/main_window.cpp" line="930"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="597"/>
+        <location filename="../app/editor/main_window.cpp" line="602"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="610"/>
+        <location filename="../app/editor/main_window.cpp" line="615"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="613"/>
+        <location filename="../app/editor/main_window.cpp" line="618"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="629"/>
+        <location filename="../app/editor/main_window.cpp" line="634"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="649"/>
+        <location filename="../app/editor/main_window.cpp" line="654"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="654"/>
+        <location filename="../app/editor/main_window.cpp" line="659"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="667"/>
+        <location filename="../app/editor/main_window.cpp" line="672"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="679"/>
+        <location filename="../app/editor/main_window.cpp" line="685"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="690"/>
+        <location filename="../app/editor/main_window.cpp" line="696"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="692"/>
+        <location filename="../app/editor/main_window.cpp" line="698"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="696"/>
+        <location filename="../app/editor/main_window.cpp" line="702"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="699"/>
+        <location filename="../app/editor/main_window.cpp" line="705"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="702"/>
+        <location filename="../app/editor/main_window.cpp" line="708"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="705"/>
+        <location filename="../app/editor/main_window.cpp" line="711"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="708"/>
+        <location filename="../app/editor/main_window.cpp" line="714"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="711"/>
+        <location filename="../app/editor/main_window.cpp" line="717"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="719"/>
+        <location filename="../app/editor/main_window.cpp" line="725"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="742"/>
+        <location filename="../app/editor/main_window.cpp" line="748"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="743"/>
+        <location filename="../app/editor/main_window.cpp" line="749"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="765"/>
-        <location filename="../app/editor/main_window.cpp" line="1077"/>
-        <location filename="../app/editor/main_window.cpp" line="1849"/>
+        <location filename="../app/editor/main_window.cpp" line="771"/>
+        <location filename="../app/editor/main_window.cpp" line="1083"/>
+        <location filename="../app/editor/main_window.cpp" line="1858"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="780"/>
+        <location filename="../app/editor/main_window.cpp" line="786"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="785"/>
+        <location filename="../app/editor/main_window.cpp" line="791"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="818"/>
+        <location filename="../app/editor/main_window.cpp" line="824"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="826"/>
+        <location filename="../app/editor/main_window.cpp" line="832"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="842"/>
+        <location filename="../app/editor/main_window.cpp" line="848"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="843"/>
-        <location filename="../app/editor/main_window.cpp" line="970"/>
+        <location filename="../app/editor/main_window.cpp" line="849"/>
+        <location filename="../app/editor/main_window.cpp" line="976"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="850"/>
-        <location filename="../app/editor/main_window.cpp" line="920"/>
-        <location filename="../app/editor/main_window.cpp" line="973"/>
+        <location filename="../app/editor/main_window.cpp" line="856"/>
+        <location filename="../app/editor/main_window.cpp" line="926"/>
+        <location filename="../app/editor/main_window.cpp" line="979"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="853"/>
+        <location filename="../app/editor/main_window.cpp" line="859"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="881"/>
+        <location filename="../app/editor/main_window.cpp" line="887"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="915"/>
+        <location filename="../app/editor/main_window.cpp" line="921"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="926"/>
+        <location filename="../app/editor/main_window.cpp" line="932"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="932"/>
+        <location filename="../app/editor/main_window.cpp" line="938"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="941"/>
+        <location filename="../app/editor/main_window.cpp" line="947"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="942"/>
+        <location filename="../app/editor/main_window.cpp" line="948"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="946"/>
+        <location filename="../app/editor/main_window.cpp" line="952"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="946"/>
+        <location filename="../app/editor/main_window.cpp" line="952"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="970"/>
+        <location filename="../app/editor/main_window.cpp" line="976"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="975"/>
+        <location filename="../app/editor/main_window.cpp" line="981"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1014"/>
+        <location filename="../app/editor/main_window.cpp" line="1020"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1054"/>
-        <location filename="../app/editor/main_window.cpp" line="1644"/>
+        <location filename="../app/editor/main_window.cpp" line="1060"/>
+        <location filename="../app/editor/main_window.cpp" line="1652"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1079"/>
+        <location filename="../app/editor/main_window.cpp" line="1085"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1095"/>
+        <location filename="../app/editor/main_window.cpp" line="1101"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1096"/>
+        <location filename="../app/editor/main_window.cpp" line="1102"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1103"/>
+        <location filename="../app/editor/main_window.cpp" line="1109"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1143"/>
+        <location filename="../app/editor/main_window.cpp" line="1149"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1144"/>
+        <location filename="../app/editor/main_window.cpp" line="1150"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1181"/>
+        <location filename="../app/editor/main_window.cpp" line="1187"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1186"/>
+        <location filename="../app/editor/main_window.cpp" line="1192"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1198"/>
+        <location filename="../app/editor/main_window.cpp" line="1204"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1205"/>
+        <location filename="../app/editor/main_window.cpp" line="1211"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1206"/>
+        <location filename="../app/editor/main_window.cpp" line="1212"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1212"/>
+        <location filename="../app/editor/main_window.cpp" line="1218"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1222"/>
+        <location filename="../app/editor/main_window.cpp" line="1228"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1223"/>
+        <location filename="../app/editor/main_window.cpp" line="1229"/>
         <source>Blur of the object mask before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung der Objektmaske vor dem Schwellenwert (§3.1), in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1227"/>
+        <location filename="../app/editor/main_window.cpp" line="1233"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1228"/>
+        <location filename="../app/editor/main_window.cpp" line="1234"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1240"/>
+        <location filename="../app/editor/main_window.cpp" line="1246"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1255"/>
+        <location filename="../app/editor/main_window.cpp" line="1261"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1272"/>
+        <location filename="../app/editor/main_window.cpp" line="1279"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1278"/>
+        <location filename="../app/editor/main_window.cpp" line="1285"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1282"/>
+        <location filename="../app/editor/main_window.cpp" line="1289"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1285"/>
+        <location filename="../app/editor/main_window.cpp" line="1292"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1288"/>
+        <location filename="../app/editor/main_window.cpp" line="1295"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1335"/>
+        <location filename="../app/editor/main_window.cpp" line="1343"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1342"/>
+        <location filename="../app/editor/main_window.cpp" line="1350"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1379"/>
+        <location filename="../app/editor/main_window.cpp" line="1387"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1398"/>
+        <location filename="../app/editor/main_window.cpp" line="1406"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1407"/>
+        <location filename="../app/editor/main_window.cpp" line="1415"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1409"/>
+        <location filename="../app/editor/main_window.cpp" line="1417"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1423"/>
+        <location filename="../app/editor/main_window.cpp" line="1431"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1443"/>
         <location filename="../app/editor/main_window.cpp" line="1451"/>
+        <location filename="../app/editor/main_window.cpp" line="1459"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1465"/>
-        <location filename="../app/editor/main_window.cpp" line="1599"/>
-        <location filename="../app/editor/main_window.cpp" line="1603"/>
+        <location filename="../app/editor/main_window.cpp" line="1473"/>
+        <location filename="../app/editor/main_window.cpp" line="1607"/>
+        <location filename="../app/editor/main_window.cpp" line="1611"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1469"/>
+        <location filename="../app/editor/main_window.cpp" line="1477"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1499"/>
+        <location filename="../app/editor/main_window.cpp" line="1507"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1517"/>
+        <location filename="../app/editor/main_window.cpp" line="1525"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1531"/>
+        <location filename="../app/editor/main_window.cpp" line="1539"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1534"/>
+        <location filename="../app/editor/main_window.cpp" line="1542"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1614"/>
+        <location filename="../app/editor/main_window.cpp" line="1622"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1618"/>
+        <location filename="../app/editor/main_window.cpp" line="1626"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1624"/>
+        <location filename="../app/editor/main_window.cpp" line="1632"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1651"/>
+        <location filename="../app/editor/main_window.cpp" line="1659"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1667"/>
+        <location filename="../app/editor/main_window.cpp" line="1675"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1668"/>
+        <location filename="../app/editor/main_window.cpp" line="1676"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1698"/>
+        <location filename="../app/editor/main_window.cpp" line="1706"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1699"/>
+        <location filename="../app/editor/main_window.cpp" line="1707"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1700"/>
+        <location filename="../app/editor/main_window.cpp" line="1708"/>
+        <source>Delete Word Region</source>
+        <translation>Wortbereich löschen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1709"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1704"/>
+        <location filename="../app/editor/main_window.cpp" line="1713"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1705"/>
+        <location filename="../app/editor/main_window.cpp" line="1714"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1785"/>
+        <location filename="../app/editor/main_window.cpp" line="1794"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1792"/>
+        <location filename="../app/editor/main_window.cpp" line="1801"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1804"/>
+        <location filename="../app/editor/main_window.cpp" line="1813"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1819"/>
+        <location filename="../app/editor/main_window.cpp" line="1828"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1824"/>
+        <location filename="../app/editor/main_window.cpp" line="1833"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1828"/>
+        <location filename="../app/editor/main_window.cpp" line="1837"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1853"/>
+        <location filename="../app/editor/main_window.cpp" line="1862"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1873"/>
+        <location filename="../app/editor/main_window.cpp" line="1882"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1876"/>
+        <location filename="../app/editor/main_window.cpp" line="1885"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1885"/>
+        <location filename="../app/editor/main_window.cpp" line="1894"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1889"/>
+        <location filename="../app/editor/main_window.cpp" line="1898"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3138,14 +3183,19 @@ Vorgabe: %2</translation>
         <translation>Buchstabe ‚%1‘ skalieren</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="215"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="214"/>
         <source>Add forced cluster</source>
         <translation>Erzwungenen Cluster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="216"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="215"/>
         <source>Add exclusion</source>
         <translation>Ausschluss hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="216"/>
+        <source>Add word region</source>
+        <translation>Wortbereich hinzufügen</translation>
     </message>
     <message>
         <location filename="../core/src/commands/project_commands.cpp" line="234"/>
@@ -3153,52 +3203,57 @@ Vorgabe: %2</translation>
         <translation>Erzwungenen Cluster entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="235"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="236"/>
         <source>Remove exclusion</source>
         <translation>Ausschluss entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="256"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="237"/>
+        <source>Remove word region</source>
+        <translation>Wortbereich entfernen</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="258"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="278"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="280"/>
         <source>Edit glyph of ‘%1’</source>
         <translation>Glyphe von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="292"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="294"/>
         <source>Use %1 ‘%2’ for ‘%3’</source>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="314"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="316"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="333"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="335"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="382"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="384"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="402"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="404"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="425"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="427"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="437"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="439"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>
@@ -3262,17 +3317,17 @@ Vorgabe: %2</translation>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="406"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="420"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="418"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="432"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="441"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="455"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -3280,12 +3335,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="449"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="463"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="460"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="474"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

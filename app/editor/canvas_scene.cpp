@@ -259,6 +259,9 @@ void styleConstraintItem(QGraphicsPathItem *item, model::ConstraintCurve::Kind k
     if (kind == model::ConstraintCurve::Kind::ForcedCluster) {
         item->setPen(cosmeticPen(QColor(230, 130, 0), 2.0));
         item->setBrush(QColor(230, 130, 0, 40));
+    } else if (kind == model::ConstraintCurve::Kind::WordRegion) {
+        item->setPen(cosmeticPen(QColor(30, 140, 70), 2.0, Qt::DashDotLine));
+        item->setBrush(QColor(30, 140, 70, 30));
     } else {
         item->setPen(cosmeticPen(QColor(200, 30, 60), 2.0, Qt::DashLine));
         item->setBrush(QBrush(QColor(200, 30, 60, 110), Qt::BDiagPattern));
@@ -309,9 +312,14 @@ void CanvasScene::rebuildConstraints()
             item->setToolTip(tr("Thin part, drawn from the container: Auto Place left it out of the packing (too narrow "
                                 "for a letter). Right-click to pack it too."));
         } else {
+            QStringList words;
+            for (const int w : curve.words)
+                words << QString::number(w + 1);
             item->setToolTip(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
                                  ? tr("Forced cluster: the first letter to reach it takes all of it")
-                                 : tr("Exclusion: no letter goes here"));
+                             : curve.kind == model::ConstraintCurve::Kind::Exclusion
+                                 ? tr("Exclusion: no letter goes here")
+                                 : tr("Word region: words %1 of the text are packed here, and only they").arg(words.join(QStringLiteral(", "))));
         }
         item->setData(0, int(m_constraints.size())); // its index in constraints()
         m_constraints.append(item);

@@ -2,6 +2,7 @@
 #include "curve_tool.h"
 
 #include "canvas_scene.h"
+#include "letter_item.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/project.h>
@@ -88,7 +89,7 @@ bool CurveTool::mousePress(CanvasView *, QMouseEvent *event, const QPointF &scen
     if (event->button() != Qt::LeftButton)
         return false;
     const CanvasScene::Layer layer = m_mode == Mode::GuideCurve ? CanvasScene::Layer::Guides
-        : (m_mode == Mode::ForcedClusterLasso || m_mode == Mode::ExclusionLasso) ? CanvasScene::Layer::Constraints
+        : (m_mode == Mode::ForcedClusterLasso || m_mode == Mode::ExclusionLasso || m_mode == Mode::WordRegionLasso) ? CanvasScene::Layer::Constraints
                                                                                  : CanvasScene::Layer::Strokes;
     if (m_scene->isLayerLocked(layer) || !m_scene->isLayerVisible(layer)) {
         notify(Text::tr("The %1 layer is hidden or locked (Layers dock)")
@@ -103,6 +104,7 @@ bool CurveTool::mousePress(CanvasView *, QMouseEvent *event, const QPointF &scen
         break;
     case Mode::ForcedClusterLasso:
     case Mode::ExclusionLasso:
+    case Mode::WordRegionLasso:
         if (m_project->container().isNull()) {
             notify(Text::tr("Constraint curves need a container: segment the photo or open a container image first."));
             return true;
@@ -177,6 +179,42 @@ void CurveTool::finish()
         m_stack->push(new commands::AddConstraintCommand(m_project, curve));
         return;
     }
+    case Mode::WordRegionLasso: {
+        if (m_points.size() < 3 || polygonArea(m_points) < 4.0) {
+            notify(Text::tr("Draw round the words: the lasso closes itself where you let go."));
+            return;
+        }
+        // The words: those of the letters drawn round, else those of the selected letters.
+        model::ConstraintCurve curve;
+        curve.kind = model::ConstraintCurve::Kind::WordRegion;
+        curve.polygon = m_points;
+        const auto &letters = m_project->letters();
+        for (int i = 0; i < letters.size(); ++i)
+            if (m_points.containsPoint(letters[i].seed.position, Qt::OddEvenFill) && !curve.words.contains(letters[i].word))
+                curve.words.append(letters[i].word);
+        if (curve.words.isEmpty())
+            for (const LetterItem *item : m_scene->letterItems())
+                if (item->isSelected() && item->index() < letters.size() && !curve.words.contains(letters[item->index()].word))
+                    curve.words.append(letters[item->index()].word);
+        if (curve.words.isEmpty()) {
+            notify(Text::tr("Draw the word region round the letters of its words, or select them first."));
+            return;
+        }
+        std::sort(curve.words.begin(), curve.words.end());
+        // A word belongs to one region: the new one takes it from an older one.
+        for (int c = int(m_project->constraints().size()) - 1; c >= 0; --c) {
+            const model::ConstraintCurve &old = m_project->constraints()[c];
+            if (old.kind != model::ConstraintCurve::Kind::WordRegion)
+                continue;
+            for (const int w : curve.words)
+                if (old.words.contains(w)) {
+                    notify(Text::tr("Word %1 already has a word region: delete that one first (right-click it).").arg(w + 1));
+                    return;
+                }
+        }
+        m_stack->push(new commands::AddConstraintCommand(m_project, curve));
+        return;
+    }
     case Mode::GuideCurve:
         if (m_points.size() < 2 || polylineLength(m_points) < 2.0) {
             notify(Text::tr("Drag along the direction the strokes should follow."));
@@ -210,8 +248,10 @@ void CurveTool::updatePreview()
         break;
     case Mode::ForcedClusterLasso:
     case Mode::ExclusionLasso:
+    case Mode::WordRegionLasso:
         styleConstraintItem(m_preview, m_mode == Mode::ForcedClusterLasso ? model::ConstraintCurve::Kind::ForcedCluster
-                                                                          : model::ConstraintCurve::Kind::Exclusion);
+                                       : m_mode == Mode::ExclusionLasso   ? model::ConstraintCurve::Kind::Exclusion
+                                                                          : model::ConstraintCurve::Kind::WordRegion);
         m_preview->setPath(m_points.size() >= 2 ? constraintDrawingPath(m_points) : QPainterPath());
         break;
     case Mode::GuideCurve:

@@ -31,7 +31,7 @@ class CanvasScene;
 class CurveTool : public CanvasTool
 {
 public:
-    enum class Mode { ForegroundStroke, BackgroundStroke, ForcedClusterLasso, ExclusionLasso, GuideCurve };
+    enum class Mode { ForegroundStroke, BackgroundStroke, ForcedClusterLasso, ExclusionLasso, WordRegionLasso, GuideCurve };
 
     CurveTool(model::Project *project, QUndoStack *stack, CanvasScene *scene);
     ~CurveTool() override;

@@ -396,6 +396,9 @@ void MainWindow::createActions()
     m_exclusionLassoAction = makeAction(tr("E&xclusion Lasso"), "exclusionLassoAction", QKeySequence(Qt::Key_X),
                                         tr("Draw round an area no letter may enter; it is drawn solid (§3.2)"),
                                         tr("Keep letters out of an area (X)"), true);
+    m_wordRegionLassoAction = makeAction(tr("&Word Region Lasso"), "wordRegionLassoAction", QKeySequence(Qt::Key_W),
+                                         tr("Draw round the letters of one or more words: they are packed in that part of the figure, and only they"),
+                                         tr("Give words a part of the figure of their own (W)"), true);
     m_guideCurveAction = makeAction(tr("&Guide Curve"), "guideCurveAction", QKeySequence(Qt::Key_G),
                                     tr("Drag across a glyph along the direction its strokes should follow (§4)"),
                                     tr("Steer the strokes of a glyph's style (G)"), true);
@@ -416,11 +419,12 @@ void MainWindow::createActions()
     m_moveToolAction->setIconText(tr("Move"));
     m_clusterLassoAction->setIconText(tr("Cluster"));
     m_exclusionLassoAction->setIconText(tr("Exclude"));
+    m_wordRegionLassoAction->setIconText(tr("Words"));
     m_nodeAction->setIconText(tr("Nodes"));
     m_guideCurveAction->setIconText(tr("Guide"));
     auto *tools = new QActionGroup(this);
     for (QAction *a : {m_moveToolAction, m_objectBrushAction, m_backgroundBrushAction, m_nodeAction,
-                       m_clusterLassoAction, m_exclusionLassoAction, m_guideCurveAction})
+                       m_clusterLassoAction, m_exclusionLassoAction, m_wordRegionLassoAction, m_guideCurveAction})
         tools->addAction(a);
     m_moveToolAction->setChecked(true);
     connect(tools, &QActionGroup::triggered, this, [this](QAction *action) {
@@ -436,6 +440,7 @@ void MainWindow::createActions()
                                  : action == m_backgroundBrushAction ? Mode::BackgroundStroke
                                  : action == m_clusterLassoAction    ? Mode::ForcedClusterLasso
                                  : action == m_exclusionLassoAction  ? Mode::ExclusionLasso
+                                 : action == m_wordRegionLassoAction ? Mode::WordRegionLasso
                                                                      : Mode::GuideCurve);
             tool = m_curveTool.get();
         }
@@ -673,6 +678,7 @@ void MainWindow::createMenus()
     edit->addAction(m_backgroundBrushAction);
     edit->addAction(m_clusterLassoAction);
     edit->addAction(m_exclusionLassoAction);
+    edit->addAction(m_wordRegionLassoAction);
     edit->addAction(m_nodeAction);
     edit->addAction(m_guideCurveAction);
 
@@ -1267,6 +1273,7 @@ void MainWindow::createWorkflowToolBar()
             setWord(text);
     });
     bar->addWidget(m_wordEdit);
+    bar->addAction(m_wordRegionLassoAction);
     bar->addAction(m_autoPlaceAction);
     bar->addSeparator();
     stepLabel(tr("3 Subdivide"), "subdivideStepLabel");
@@ -1290,6 +1297,7 @@ void MainWindow::createWorkflowToolBar()
     stages->addSeparator();
     stages->addAction(m_clusterLassoAction);
     stages->addAction(m_exclusionLassoAction);
+    stages->addAction(m_wordRegionLassoAction);
     stages->addAction(m_clearConstraintsAction);
     stages->addAction(m_stepAction);
     stages->addAction(m_runAction);
@@ -1697,6 +1705,7 @@ void MainWindow::showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos
         const model::ConstraintCurve &c = m_document->project().constraints()[curve];
         const QString text = c.automatic ? tr("Pack This Thin Part Too")
             : c.kind == model::ConstraintCurve::Kind::ForcedCluster ? tr("Delete Forced Cluster")
+            : c.kind == model::ConstraintCurve::Kind::WordRegion    ? tr("Delete Word Region")
                                                                      : tr("Delete Exclusion Curve");
         QAction *remove = menu.addAction(text);
         remove->setObjectName(QStringLiteral("removeConstraintAction"));

@@ -313,6 +313,7 @@ private:
     QAction *m_nodeAction = nullptr;
     QAction *m_clusterLassoAction = nullptr;
     QAction *m_exclusionLassoAction = nullptr;
+    QAction *m_wordRegionLassoAction = nullptr;
     QAction *m_guideCurveAction = nullptr;
     QAction *m_clearConstraintsAction = nullptr;
     QAction *m_preferencesAction = nullptr;

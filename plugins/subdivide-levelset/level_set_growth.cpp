@@ -106,6 +106,17 @@ LevelSetGrowth::LevelSetGrowth(const QImage &container,
             out[x].flags = (in[x] && !ex[x]) ? kUsable : 0;
     }
 
+    // Word regions (issue 14): the area each pixel belongs to (the first region holding it).
+    m_wordRegions = int(std::min<size_t>(masks.wordRegions.size(), 254));
+    m_area.assign(total, 0);
+    for (int k = m_wordRegions - 1; k >= 0; --k)
+        for (int y = 0; y < m_height; ++y) {
+            const uchar *w = masks.wordRegions[size_t(k)].ptr<uchar>(y);
+            for (int x = 0; x < m_width; ++x)
+                if (w[x])
+                    m_area[size_t(y + kPad) * m_stride + kPad + x] = uint8_t(k + 1);
+        }
+
     // Forced-cluster curves (Fig. 5): overlapping curves must end in the same cluster, so they
     // join into one group.
     const int curves = int(masks.forced.size());
@@ -208,6 +219,8 @@ GrowthResult LevelSetGrowth::grow(const QVector<QPainterPath> &shapes,
     if (progress)
         progress->checkCanceled();
     const bool zoned = !m_letterLine.empty() && int(m_letterLine.size()) == n;
+    if (!m_letterArea.empty() && int(m_letterArea.size()) != n)
+        m_letterArea.clear();
     propagate(progress, zoned);
     if (zoned) {
         // What no line reached inside its zone goes to the nearest cluster, from every edge of
@@ -290,6 +303,8 @@ void LevelSetGrowth::seedClusters(const QVector<QPainterPath> &shapes,
                 const int32_t idx = int32_t(size_t(y0 + y + kPad) * m_stride + kPad + x0 + x);
                 if (!(m_cells[size_t(idx)].flags & kUsable))
                     continue;
+                if (int(m_letterArea.size()) == n && m_area[size_t(idx)] != m_letterArea[size_t(i)])
+                    continue; // outside the letter's word region (or inside another's)
                 raster[size_t(i)].push_back(idx);
                 const double dx = x0 + x + 0.5 - sx;
                 const double dy = y0 + y + 0.5 - sy;
@@ -455,6 +470,11 @@ void LevelSetGrowth::seedClusters(const QVector<QPainterPath> &shapes,
     }
 }
 
+void LevelSetGrowth::setLetterAreas(std::vector<int> letterArea)
+{
+    m_letterArea = m_wordRegions > 0 ? std::move(letterArea) : std::vector<int>{};
+}
+
 void LevelSetGrowth::setLineZones(std::vector<int> letterLine, std::vector<int> rowZone)
 {
     m_letterLine = std::move(letterLine);
@@ -526,6 +546,8 @@ void LevelSetGrowth::propagate(const stages::Progress *progress, bool zoned)
                     if (zone >= 0 && zone != m_letterLine[size_t(l - 1)])
                         continue;
                 }
+                if (!m_letterArea.empty() && m_area[size_t(q)] != m_letterArea[size_t(l - 1)])
+                    continue; // a word region's letters stay in it, the others outside it
                 cq.dist = nd;
                 cq.label = l;
                 cq.via = uint8_t(k);

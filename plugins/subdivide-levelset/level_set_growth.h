@@ -64,6 +64,13 @@ public:
     GrowthResult grow(const QVector<QPainterPath> &shapes, const QVector<model::Seed> &seeds,
                       const stages::Progress *progress, bool enforceConnectivity = true);
 
+    /// Word regions (issue 14): letter i grows only in area letterArea[i] — k + 1 for the k-th
+    /// word-region curve given to the constructor, 0 for the rest of the container. Empty: one
+    /// area. Pixels of no letter's area stay unassigned.
+    void setLetterAreas(std::vector<int> letterArea);
+    /// Number of word-region curves the constructor was given.
+    int wordRegionCount() const { return m_wordRegions; }
+
     /// Line zones for a text set in lines (issue 14): letter i belongs to line letterLine[i],
     /// and the image row y to zone rowZone[y] (size()·height entries; -1: any line). A cluster
     /// grows only into its own line's zone first, so a line's letters share its height; what
@@ -103,6 +110,9 @@ private:
     std::vector<uint8_t> m_groupAssigned;
     std::array<std::vector<int32_t>, 12> m_buckets;
     std::vector<int> m_letterLine;         // per letter, or empty
+    std::vector<uint8_t> m_area;           // padded: 0 outside word regions, k + 1 in the k-th
+    std::vector<int> m_letterArea;         // per letter, or empty
+    int m_wordRegions = 0;
     std::vector<int> m_zoneOfPaddedRow;    // per padded row, -1 any line
 
 };

@@ -384,7 +384,21 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     const double steps = iterations + 2.0;
     // Letters set in lines (issue 14) keep their lines through the run: the seeds given are read
     // as lines once, and each growth keeps every line in the band around its seeds' middle.
-    const LineZones lines = parameters.value(QStringLiteral("lineZones"), true).toBool()
+    // Word regions (issue 14): each letter grows in its word's region, or outside them all.
+    if (growth.wordRegionCount() > 0) {
+        std::vector<int> area(size_t(n), 0);
+        int k = 0;
+        for (const model::ConstraintCurve &c : input.constraints) {
+            if (c.kind != model::ConstraintCurve::Kind::WordRegion)
+                continue;
+            ++k;
+            for (int i = 0; i < n; ++i)
+                if (c.words.contains(input.text.word(i)) && area[size_t(i)] == 0)
+                    area[size_t(i)] = k;
+        }
+        growth.setLetterAreas(std::move(area));
+    }
+    const LineZones lines = parameters.value(QStringLiteral("lineZones"), true).toBool() && growth.wordRegionCount() == 0
         ? lineZones(seeds, input.letterShapes, input.text, growth.size().height)
         : LineZones{};
     auto grow = [&](const QVector<model::Seed> &s) {

@@ -62,8 +62,10 @@ ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, c
         const cv::Mat1b m = rasterizePolygon(c.polygon, size);
         if (c.kind == model::ConstraintCurve::Kind::Exclusion)
             masks.excluded |= m;
-        else
+        else if (c.kind == model::ConstraintCurve::Kind::ForcedCluster)
             masks.forced.push_back(m);
+        else
+            masks.wordRegions.push_back(m);
     }
     return masks;
 }

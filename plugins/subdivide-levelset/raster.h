@@ -31,6 +31,7 @@ int countSet(const cv::Mat1b &mask);
 struct ConstraintMasks {
     cv::Mat1b excluded;                 ///< union of exclusion curves
     std::vector<cv::Mat1b> forced;      ///< one per forced-cluster curve, inside the container
+    std::vector<cv::Mat1b> wordRegions; ///< one per word region (issue 14), in curve order
 };
 /// Rasterises the constraint curves.
 ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, cv::Size size);

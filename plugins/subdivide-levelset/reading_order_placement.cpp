@@ -27,6 +27,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <QPainter>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -1091,12 +1093,100 @@ Placement placeIntoLayout(const Room &room, const Grid &grid, const Layout &layo
     return best;
 }
 
+/// Word regions (issue 14, Fig. 12 and 17b): each region's words are placed inside its curve and
+/// the rest of the text outside every region, each part set as a text of its own.
+stages::PlacementResult placeWithWordRegions(const stages::PlacementInput &input, const QVariantMap &parameters,
+                                             stages::Progress &progress)
+{
+    const int n = int(input.letterShapes.size());
+    QVector<model::ConstraintCurve> others;
+    QVector<const model::ConstraintCurve *> regions;
+    for (const model::ConstraintCurve &c : input.constraints) {
+        if (c.kind == model::ConstraintCurve::Kind::WordRegion)
+            regions.append(&c);
+        else
+            others.append(c);
+    }
+    stages::PlacementResult result;
+    result.seeds.resize(n);
+    const QSize size = input.container.size();
+    QImage inRegions(size, QImage::Format_Grayscale8);
+    inRegions.fill(0);
+    {
+        QPainter p(&inRegions);
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::white);
+        for (const model::ConstraintCurve *c : regions)
+            p.drawPolygon(c->polygon);
+    }
+    for (int part = 0; part <= regions.size(); ++part) {
+        // Part k < regions: region k's words, inside it; the last part: the rest, outside all.
+        QVector<int> letters;
+        for (int i = 0; i < n; ++i) {
+            const int word = input.text.word(i);
+            int owner = int(regions.size());
+            for (int k = 0; k < regions.size() && owner == regions.size(); ++k)
+                if (regions[k]->words.contains(word))
+                    owner = k;
+            if (owner == part)
+                letters.append(i);
+        }
+        if (letters.isEmpty())
+            continue;
+        QImage mask(size, QImage::Format_Grayscale8);
+        if (part < regions.size()) {
+            mask.fill(0);
+            QPainter p(&mask);
+            p.setPen(Qt::NoPen);
+            p.setBrush(Qt::white);
+            p.drawPolygon(regions[part]->polygon);
+        } else {
+            mask = inRegions;
+            mask.invertPixels();
+        }
+        stages::PlacementInput sub;
+        sub.container = input.container.copy();
+        for (int y = 0; y < size.height(); ++y) {
+            uchar *row = sub.container.scanLine(y);
+            const uchar *m = mask.constScanLine(y);
+            for (int x = 0; x < size.width(); ++x)
+                if (m[x] < 128)
+                    row[x] = 255; // outside this part
+        }
+        sub.constraints = others;
+        sub.text.rightToLeft = input.text.rightToLeft;
+        for (const int i : letters) {
+            sub.letterShapes.append(input.letterShapes[i]);
+            sub.text.words.append(input.text.word(i));
+            sub.text.lines.append(input.text.line(i));
+        }
+        stages::PlacementResult placed;
+        try {
+            placed = placeLettersInReadingOrder(sub, parameters, progress);
+        } catch (const stages::StageError &e) {
+            throw stages::StageError(part < regions.size()
+                                         ? QStringLiteral("Word region %1: %2").arg(part + 1).arg(e.message())
+                                         : QStringLiteral("Outside the word regions: %1").arg(e.message()));
+        }
+        for (int k = 0; k < letters.size(); ++k)
+            result.seeds[letters[k]] = placed.seeds[k];
+        result.exclusions += placed.exclusions;
+        for (const QString &note : std::as_const(placed.notes))
+            result.notes << (part < regions.size() ? QStringLiteral("word region %1: %2").arg(part + 1).arg(note) : note);
+    }
+    return result;
+}
+
 } // namespace
 
 stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput &input,
                                                    const QVariantMap &parameters,
                                                    stages::Progress &progress)
 {
+    if (std::any_of(input.constraints.begin(), input.constraints.end(), [](const model::ConstraintCurve &c) {
+            return c.kind == model::ConstraintCurve::Kind::WordRegion;
+        }))
+        return placeWithWordRegions(input, parameters, progress);
     const Parameters params = readParameters(parameters);
     const int n = int(input.letterShapes.size());
     if (input.container.isNull() || input.container.width() <= 0)

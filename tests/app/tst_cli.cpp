@@ -111,6 +111,7 @@ private Q_SLOTS:
     void segmentBadInput();
     void packFromPhoto();
     void packText();
+    void packWordRegions();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -961,6 +962,66 @@ void tst_Cli::packText()
     // As typed: the glyphs drawn are the letters typed.
     for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray())
         QCOMPARE(g.toObject().value(QStringLiteral("glyph")).toString(), g.toObject().value(QStringLiteral("letter")).toString());
+}
+
+void tst_Cli::packWordRegions()
+{
+    // Issue 14, item 3 (Fig. 17b): "cry" gets the right part of the figure, "laugh" the rest;
+    // every glyph's ink lies in its part. Bad regions are refused with a clear message.
+    QTemporaryDir dir;
+    QImage img(360, 240, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    {
+        QPainter p(&img);
+        p.fillRect(QRect(10, 10, 340, 220), Qt::black);
+    }
+    const QString container = dir.filePath(QStringLiteral("wide.png"));
+    QVERIFY(img.save(container));
+    const QString constraints = writeFile(dir.filePath(QStringLiteral("c.json")),
+                                          R"([{"kind": "words", "words": [1], "points": [190, 0, 360, 0, 360, 240, 190, 240]}])");
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    const QString svg = dir.filePath(QStringLiteral("p.svg"));
+    Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), QStringLiteral("laugh cry"),
+                 QStringLiteral("--constraints"), constraints, QStringLiteral("--judge"), QStringLiteral("none"),
+                 QStringLiteral("--out"), svg, QStringLiteral("--project"), project});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QString error;
+    const std::optional<model::ProjectData> data = io::loadProject(project, &error);
+    QVERIFY2(data, qPrintable(error));
+    QCOMPARE(data->glyphs.size(), 8);
+    QCOMPARE(data->constraints.size(), 1);
+    QCOMPARE(data->constraints[0].kind, model::ConstraintCurve::Kind::WordRegion);
+    QCOMPARE(data->constraints[0].words, QVector<int>{1});
+    QPainterPath region;
+    region.addRect(QRectF(190, 0, 170, 240));
+    for (const model::WarpedGlyph &g : data->glyphs) {
+        const bool cry = data->letters[g.letter].word == 1;
+        const QPainterPath stray = cry ? g.outline.subtracted(region) : g.outline.intersected(region);
+        const QRectF box = stray.boundingRect();
+        QVERIFY2(box.width() * box.height() < 1.0,
+                 qPrintable(QStringLiteral("letter %1 has ink %2 its word's part").arg(g.letter).arg(cry ? QStringLiteral("outside") : QStringLiteral("inside"))));
+    }
+
+    // Refused: a word the text does not have, overlapping regions, a region off the container.
+    const struct {
+        const char *json;
+        const char *message;
+    } bad[] = {
+        {R"([{"kind": "words", "words": [2], "points": [190, 0, 360, 0, 360, 240]}])", "word region 1 names word 2, but the text has 2 words"},
+        {R"([{"kind": "words", "words": [0], "points": [0, 0, 200, 0, 200, 240]}, {"kind": "words", "words": [1], "points": [150, 0, 360, 0, 360, 240]}])", "word regions 1 and 2 overlap"},
+        {R"([{"kind": "words", "words": [1], "points": [400, 400, 500, 400, 500, 500]}])", "word region 1 lies outside the container"},
+        {R"([{"kind": "words", "words": [], "points": [0, 0, 10, 0, 10, 10]}])", "names no word"},
+        {R"([{"kind": "words", "words": [0, 0], "points": [0, 0, 10, 0, 10, 10]}])", "word 0 appears twice"},
+    };
+    for (const auto &b : bad) {
+        const QString out = dir.filePath(QStringLiteral("bad.svg"));
+        r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), QStringLiteral("laugh cry"),
+                 QStringLiteral("--constraints"), writeFile(dir.filePath(QStringLiteral("bad.json")), b.json),
+                 QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), out});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(b.message), r.err.constData());
+        QVERIFY(!QFile::exists(out));
+    }
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

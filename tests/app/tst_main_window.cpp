@@ -2081,6 +2081,23 @@ void TestMainWindow::windowLayoutIsRestored()
     QSettings().remove(QStringLiteral("window"));
 }
 
+namespace {
+
+/// Triggers a stage action and waits for its run to finish; whether it applied its result.
+bool runStage(MainWindow &window, const char *name)
+{
+    QSignalSpy finished(&window, &MainWindow::stageFinished);
+    QAction *a = window.findChild<QAction *>(QString::fromLatin1(name));
+    if (!a || !a->isEnabled())
+        return false;
+    a->trigger();
+    if (!window.isStageRunning() || !finished.wait(60000))
+        return false;
+    return finished.constFirst().constFirst().toBool();
+}
+
+} // namespace
+
 void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
 {
     // Issue 14: the Text dock takes a text of several words and lines; the letters of the words
@@ -2106,6 +2123,10 @@ void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
     QVERIFY(setText->isEnabled());
     QTest::mouseClick(setText, Qt::LeftButton);
     QCOMPARE(t.stack().count(), entries + 1);
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // the user guide's picture
+        t.window.letters()->setCurrentLetter(12);
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-2-text.png"));
+    }
     QCOMPARE(t.project().text(), QStringLiteral("the elephant\nnever forgets"));
     const auto &letters = t.project().letters();
     QCOMPARE(letters.size(), 3 + 8 + 5 + 7);
@@ -2139,6 +2160,30 @@ void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
     t.stack().undo();
     QCOMPARE(t.project().casePolicy(), before.casePolicy);
     QCOMPARE(cases->currentData().toInt(), int(before.casePolicy));
+
+    // A word region (issue 14, item 3): drawn round the letters of a word, it names that word;
+    // one undo entry, shown on the canvas, and Auto Place then keeps the word inside it.
+    QVERIFY(t.window.setWord(QStringLiteral("the elephant\nnever forgets")));
+    QVERIFY(runStage(t.window, "autoPlaceAction"));
+    const int regionsBefore = int(t.project().constraints().size());
+    QRectF around; // the seeds of "never" (word 2)
+    for (const callipack::model::Letter &l : t.project().letters())
+        if (l.word == 2)
+            around = around.isNull() ? QRectF(l.seed.position, QSizeF(1, 1)) : around.united(QRectF(l.seed.position, QSizeF(1, 1)));
+    t.window.findChild<QAction *>(QStringLiteral("wordRegionLassoAction"))->trigger();
+    const QPointF c = around.center();
+    const double radius = 0.5 * std::hypot(around.width(), around.height()) + 20;
+    drawScene(t.window.canvas(), loop(c, radius));
+    QCOMPARE(int(t.project().constraints().size()), regionsBefore + 1);
+    const callipack::model::ConstraintCurve region = t.project().constraints().last();
+    QCOMPARE(region.kind, callipack::model::ConstraintCurve::Kind::WordRegion);
+    QVERIFY(region.words.contains(2));
+    QCOMPARE(t.stack().text(t.stack().index() - 1), QStringLiteral("Add word region"));
+    QVERIFY(t.window.scene()->constraintItems().last()->toolTip().startsWith(QStringLiteral("Word region")));
+    QVERIFY(runStage(t.window, "autoPlaceAction"));
+    for (const callipack::model::Letter &l : t.project().letters())
+        QCOMPARE(region.polygon.containsPoint(l.seed.position, Qt::OddEvenFill), region.words.contains(l.word));
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
 }
 
 void TestMainWindow::glyphsThatDoNotReadAreMarked()

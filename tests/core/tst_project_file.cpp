@@ -284,6 +284,15 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("first word not 0") << setAt({S("letters"), S("0"), S("word")}, 1) << S("letters[0].word: the first letter is in word 0 on line 0");
     QTest::newRow("line without word") << setAt({S("letters"), S("1"), S("line")}, 1) << S("letters[1].word: a letter on a new line starts a new word (1), found 0");
     QTest::newRow("line text") << setAt({S("letters"), S("2"), S("line")}, S("2")) << S("letters[2].line: expected a number, found a string");
+    QTest::newRow("word region without words") << setAt({S("constraints"), S("0"), S("kind")}, S("words")) << S("constraints[0].words: missing field");
+    QTest::newRow("word region, no such word") << Mutate([](QJsonObject &root) {
+        QJsonArray curves = root[QStringLiteral("constraints")].toArray();
+        QJsonObject c = curves[0].toObject();
+        c[QStringLiteral("kind")] = QStringLiteral("words");
+        c[QStringLiteral("words")] = QJsonArray{0, 7};
+        curves[0] = c;
+        root[QStringLiteral("constraints")] = curves;
+    }) << S("constraints[0].words[1]: word 7 does not exist (the text has 1 words)");
     QTest::newRow("version 4") << setAt({S("version")}, 4) << S("version: the file has format version 4, written by a newer Callipack; this one reads up to version 3");
 }
 

@@ -211,9 +211,9 @@ void ScaleLetterCommand::apply(const model::Seed &value)
 
 AddConstraintCommand::AddConstraintCommand(Project *project, const model::ConstraintCurve &curve,
                                            QUndoCommand *parent)
-    : QUndoCommand(curve.kind == model::ConstraintCurve::Kind::ForcedCluster
-                       ? Text::tr("Add forced cluster")
-                       : Text::tr("Add exclusion"),
+    : QUndoCommand(curve.kind == model::ConstraintCurve::Kind::ForcedCluster ? Text::tr("Add forced cluster")
+                   : curve.kind == model::ConstraintCurve::Kind::Exclusion   ? Text::tr("Add exclusion")
+                                                                              : Text::tr("Add word region"),
                    parent),
       m_project(project), m_curve(curve), m_index(project->constraints().size())
 {
@@ -232,7 +232,9 @@ void AddConstraintCommand::redo()
 RemoveConstraintCommand::RemoveConstraintCommand(Project *project, int index, QUndoCommand *parent)
     : QUndoCommand(project->constraints().at(index).kind == model::ConstraintCurve::Kind::ForcedCluster
                        ? Text::tr("Remove forced cluster")
-                       : Text::tr("Remove exclusion"),
+                   : project->constraints().at(index).kind == model::ConstraintCurve::Kind::Exclusion
+                       ? Text::tr("Remove exclusion")
+                       : Text::tr("Remove word region"),
                    parent),
       m_project(project), m_curve(project->constraints().at(index)), m_index(index)
 {

@@ -408,9 +408,26 @@ ProjectData parseRoot(const QJsonValue &rootValue)
             c.kind = ConstraintCurve::Kind::ForcedCluster;
         else if (kind == kExclusion)
             c.kind = ConstraintCurve::Kind::Exclusion;
+        else if (kind == QLatin1String("words")) // version 3
+            c.kind = ConstraintCurve::Kind::WordRegion;
         else
-            fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"forced-cluster\" or \"exclusion\", found \"%1\"").arg(kind));
+            fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"forced-cluster\", \"exclusion\" or \"words\", found \"%1\"").arg(kind));
         c.polygon = pointsFromJson(o.required(QStringLiteral("points")), o.pathOf(QStringLiteral("points")), 3);
+        if (c.kind == ConstraintCurve::Kind::WordRegion) {
+            const QJsonArray words = o.array(QStringLiteral("words"));
+            const QString path = o.pathOf(QStringLiteral("words"));
+            const int wordCount = d.letters.isEmpty() ? 0 : d.letters.last().word + 1;
+            if (words.isEmpty())
+                fail(path, QStringLiteral("names no word"));
+            for (qsizetype k = 0; k < words.size(); ++k) {
+                const int w = detail::readInt(words[k], indexPath(path, k), 0, 10000);
+                if (w >= wordCount)
+                    fail(indexPath(path, k), QStringLiteral("word %1 does not exist (the text has %2 words)").arg(w).arg(wordCount));
+                if (!c.words.isEmpty() && w <= c.words.last())
+                    fail(indexPath(path, k), QStringLiteral("word indices must be distinct and ascending"));
+                c.words.append(w);
+            }
+        }
         if (o.has(QStringLiteral("automatic"))) // version 2
             c.automatic = o.boolean(QStringLiteral("automatic"));
         o.finish();
@@ -541,8 +558,16 @@ QByteArray serializeProject(const ProjectData &d)
     root.insert(QStringLiteral("letters"), letters);
     QJsonArray constraints;
     for (const ConstraintCurve &c : d.constraints) {
-        QJsonObject curve{{QStringLiteral("kind"), c.kind == ConstraintCurve::Kind::ForcedCluster ? kForced : kExclusion},
+        QJsonObject curve{{QStringLiteral("kind"), c.kind == ConstraintCurve::Kind::ForcedCluster ? kForced
+                                                   : c.kind == ConstraintCurve::Kind::Exclusion   ? kExclusion
+                                                                                                  : QStringLiteral("words")},
                           {QStringLiteral("points"), pointsToJson(c.polygon)}};
+        if (c.kind == ConstraintCurve::Kind::WordRegion) {
+            QJsonArray words;
+            for (const int w : c.words)
+                words.append(w);
+            curve.insert(QStringLiteral("words"), words);
+        }
         if (c.automatic)
             curve.insert(QStringLiteral("automatic"), true);
         constraints.append(curve);

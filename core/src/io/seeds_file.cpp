@@ -7,6 +7,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
+
 namespace callipack::io {
 
 namespace {
@@ -54,6 +56,28 @@ std::optional<QVector<model::Seed>> parseSeeds(const QByteArray &json, int lette
     }
 }
 
+namespace {
+
+/// A word region's "words": a non-empty array of distinct word indices, kept ascending.
+QVector<int> wordList(detail::ObjectReader &o)
+{
+    const QJsonArray words = o.array(QStringLiteral("words"));
+    const QString path = o.pathOf(QStringLiteral("words"));
+    if (words.isEmpty())
+        throw detail::JsonError{path, QStringLiteral("names no word")};
+    QVector<int> out;
+    for (qsizetype k = 0; k < words.size(); ++k) {
+        const int w = detail::readInt(words[k], detail::indexPath(path, k), 0, 10000);
+        if (out.contains(w))
+            throw detail::JsonError{detail::indexPath(path, k), QStringLiteral("word %1 appears twice").arg(w)};
+        out.append(w);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
 std::optional<QVector<model::ConstraintCurve>> parseConstraints(const QByteArray &json, QString *error)
 {
     try {
@@ -67,9 +91,13 @@ std::optional<QVector<model::ConstraintCurve>> parseConstraints(const QByteArray
                 c.kind = model::ConstraintCurve::Kind::ForcedCluster;
             else if (kind == QLatin1String("exclusion"))
                 c.kind = model::ConstraintCurve::Kind::Exclusion;
+            else if (kind == QLatin1String("words"))
+                c.kind = model::ConstraintCurve::Kind::WordRegion;
             else
                 throw detail::JsonError{o.pathOf(QStringLiteral("kind")),
-                                        QStringLiteral("expected \"forced-cluster\" or \"exclusion\", found \"%1\"").arg(kind)};
+                                        QStringLiteral("expected \"forced-cluster\", \"exclusion\" or \"words\", found \"%1\"").arg(kind)};
+            if (c.kind == model::ConstraintCurve::Kind::WordRegion)
+                c.words = wordList(o);
             const QJsonArray points = o.array(QStringLiteral("points"));
             const QString path = o.pathOf(QStringLiteral("points"));
             if (points.size() % 2 != 0 || points.size() < 6)

@@ -21,6 +21,60 @@ constexpr int kMaxAutomaticExclusions = 1000;
 
 } // namespace
 
+QString wordRegionProblem(const model::ProjectData &data)
+{
+    const int words = model::wordCount(data.letters);
+    QVector<int> regionOfWord(words, -1);
+    QVector<int> regions; // indices into data.constraints
+    for (int c = 0; c < data.constraints.size(); ++c)
+        if (data.constraints[c].kind == model::ConstraintCurve::Kind::WordRegion)
+            regions.append(c);
+    for (int r = 0; r < regions.size(); ++r) {
+        const model::ConstraintCurve &curve = data.constraints[regions[r]];
+        if (curve.words.isEmpty())
+            return QStringLiteral("word region %1 names no word").arg(r + 1);
+        for (const int w : curve.words) {
+            if (w < 0 || w >= words)
+                return QStringLiteral("word region %1 names word %2, but the text has %3 words (numbered from 0)")
+                    .arg(r + 1).arg(w).arg(words);
+            if (regionOfWord[w] >= 0)
+                return QStringLiteral("word %1 is in word regions %2 and %3").arg(w).arg(regionOfWord[w] + 1).arg(r + 1);
+            regionOfWord[w] = r;
+        }
+        QPainterPath path;
+        path.addPolygon(curve.polygon);
+        path.closeSubpath();
+        for (int o = 0; o < r; ++o) {
+            QPainterPath other;
+            other.addPolygon(data.constraints[regions[o]].polygon);
+            other.closeSubpath();
+            const QRectF overlap = path.intersected(other).boundingRect();
+            if (overlap.width() > 0.5 && overlap.height() > 0.5)
+                return QStringLiteral("word regions %1 and %2 overlap").arg(o + 1).arg(r + 1);
+        }
+        if (data.container.isNull())
+            continue;
+        // Room: the container's inside pixels in the curve, 20 per letter as everywhere.
+        const QRect box = path.boundingRect().toAlignedRect() & data.container.rect();
+        int inside = 0;
+        for (int y = box.top(); y <= box.bottom(); ++y) {
+            const uchar *row = data.container.constScanLine(y);
+            for (int x = box.left(); x <= box.right(); ++x)
+                if (row[x] == 0 && curve.polygon.containsPoint(QPointF(x + 0.5, y + 0.5), Qt::OddEvenFill))
+                    ++inside;
+        }
+        int letters = 0;
+        for (const model::Letter &l : data.letters)
+            letters += curve.words.contains(l.word) ? 1 : 0;
+        if (inside == 0)
+            return QStringLiteral("word region %1 lies outside the container").arg(r + 1);
+        if (inside < 20 * letters)
+            return QStringLiteral("word region %1 has room for at most %2 letters (%3 pixels of the container), but its words have %4")
+                .arg(r + 1).arg(inside / 20).arg(inside).arg(letters);
+    }
+    return {};
+}
+
 TextLayout textLayoutOf(const QVector<model::Letter> &letters)
 {
     TextLayout t;
@@ -42,6 +96,8 @@ TextLayout textLayoutOf(const QVector<model::Letter> &letters)
 PlacementResult placeLettersInto(model::ProjectData &data, const QVector<QPainterPath> &letterShapes,
                                  const Subdivider &subdivider, const QVariantMap &parameters, Progress &progress)
 {
+    if (const QString problem = wordRegionProblem(data); !problem.isEmpty())
+        throw StageError(problem);
     // An earlier placement's automatic exclusions are its own decision, made again now.
     QVector<model::ConstraintCurve> designers;
     for (const model::ConstraintCurve &c : std::as_const(data.constraints))
@@ -73,6 +129,8 @@ SubdivisionResult subdivideInto(model::ProjectData &data, const QVector<QPainter
                                 const Subdivider &subdivider, const QVariantMap &parameters, int iterations,
                                 Progress &progress)
 {
+    if (const QString problem = wordRegionProblem(data); !problem.isEmpty())
+        throw StageError(problem);
     SubdivisionInput input;
     input.container = data.container;
     for (const model::Letter &l : data.letters)

@@ -88,17 +88,23 @@ struct Stroke {
     friend bool operator!=(const Stroke &a, const Stroke &b) { return !(a == b); }
 };
 
-/// A closed curve constraining the subdivision (§3.2, Fig. 5 and 6).
+/// A closed curve constraining the subdivision (§3.2, Fig. 5 and 6), or giving words of the
+/// text a part of the figure of their own (issue 14, Fig. 12 and 17b: a word region).
 struct ConstraintCurve {
-    enum class Kind { ForcedCluster, Exclusion };
+    enum class Kind { ForcedCluster, Exclusion, WordRegion };
     Kind kind = Kind::ForcedCluster;
     QPolygonF polygon;
     /// Drawn by automatic placement, not by the designer (a thin part left out of the packing):
     /// placing the letters again replaces it. Editing it makes it the designer's.
     bool automatic = false;
+    /// A word region's words (0-based indices into the text's words, ascending): they are placed,
+    /// grown and relaxed only inside the curve, the rest of the text only outside. Empty for
+    /// the other kinds.
+    QVector<int> words{};
     friend bool operator==(const ConstraintCurve &a, const ConstraintCurve &b)
     {
-        return a.kind == b.kind && a.polygon == b.polygon && a.automatic == b.automatic;
+        return a.kind == b.kind && a.polygon == b.polygon && a.automatic == b.automatic
+            && a.words == b.words;
     }
     friend bool operator!=(const ConstraintCurve &a, const ConstraintCurve &b) { return !(a == b); }
 };

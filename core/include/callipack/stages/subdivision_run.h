@@ -7,6 +7,12 @@
 
 namespace callipack::stages {
 
+/// What is wrong with the project's word regions (issue 14), or an empty string: a region naming
+/// a word the text does not have, a word in two regions, two regions that overlap, a region with
+/// no inside pixel of the container or too little room for its letters. Both stage functions
+/// below throw it as a StageError.
+CALLIPACK_CORE_EXPORT QString wordRegionProblem(const model::ProjectData &data);
+
 /// Places the letters of `data` with the subdivider (reading order when none are given) and stores
 /// the seeds, and the placement's exclusions as automatic constraint curves in place of those of
 /// an earlier placement. Returns the plugin's result for its notes. Throws StageError when the
