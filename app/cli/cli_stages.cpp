@@ -269,7 +269,7 @@ int runSubdivide(Context &context)
     const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write a project with the container, letters and subregions."), QStringLiteral("P.callipack"));
     const QCommandLineOption seedsOutOpt(QStringLiteral("seeds-out"), QStringLiteral("Also write the final seeds (JSON)."), QStringLiteral("FILE"));
     const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
-                                            QStringLiteral("Forced-cluster and exclusion curves: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]}, …]."),
+                                            QStringLiteral("Forced-cluster and exclusion curves and word regions: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]} or {\"kind\": \"words\", \"words\": [i, …], \"points\": […]}, …]."),
                                             QStringLiteral("FILE"));
     parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a text (§3.2).")))
@@ -364,7 +364,7 @@ int runPack(Context &context)
     const TextOptions textOpts;
     const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
     const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
-                                            QStringLiteral("Forced-cluster and exclusion curves: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]}, …]."),
+                                            QStringLiteral("Forced-cluster and exclusion curves and word regions: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]} or {\"kind\": \"words\", \"words\": [i, …], \"points\": […]}, …]."),
                                             QStringLiteral("FILE"));
     const QCommandLineOption fontsOpt(QStringLiteral("fonts"), QStringLiteral("Candidate typefaces, comma-separated font families (default: the paper's four)."), QStringLiteral("\"A,B\""));
     const QCommandLineOption casesOpt(QStringLiteral("cases"), QStringLiteral("Candidate cases: lower, upper or lower,upper (default)."), QStringLiteral("LIST"), QStringLiteral("lower,upper"));
@@ -380,7 +380,7 @@ int runPack(Context &context)
     parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
-    if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a word into a container: subdivision, warping and matching, style (§3.2–§4).")))
+    if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a text into a container: placement, subdivision, warping and matching, style (§3.2–§4).")))
         return *exit;
     const QString subdividerId = QStringLiteral("subdivide-levelset");
     // The hull warp alone by default (it reads better than with the spine warp beside it:

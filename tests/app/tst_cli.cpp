@@ -11,6 +11,7 @@
 #include <QPainter>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSet>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QBuffer>
@@ -112,6 +113,7 @@ private Q_SLOTS:
     void packFromPhoto();
     void packText();
     void packWordRegions();
+    void perWordCaseKeepsWordsInOneCase();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1022,6 +1024,31 @@ void tst_Cli::packWordRegions()
         QVERIFY2(r.err.contains(b.message), r.err.constData());
         QVERIFY(!QFile::exists(out));
     }
+}
+
+void tst_Cli::perWordCaseKeepsWordsInOneCase()
+{
+    // Issue 14, item 4: by default each word takes one case — "GI" typed in capitals stays an
+    // acronym, "cow" is all lower or all upper, never mixed.
+    QTemporaryDir dir;
+    const QString report = dir.filePath(QStringLiteral("r.json"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"),
+                       QStringLiteral("GI cow 7"), QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"),
+                       dir.filePath(QStringLiteral("o.svg")), QStringLiteral("--report"), report});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+    QCOMPARE(rep.value(QStringLiteral("casePolicy")).toString(), QStringLiteral("per-word"));
+    QString drawn;
+    QSet<QString> cowCases;
+    for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray()) {
+        const QJsonObject o = g.toObject();
+        drawn += o.value(QStringLiteral("glyph")).toString();
+        if (o.value(QStringLiteral("word")).toInt() == 1)
+            cowCases.insert(o.value(QStringLiteral("case")).toString());
+    }
+    QVERIFY2(drawn.startsWith(QStringLiteral("GI")), qPrintable(drawn));
+    QCOMPARE(cowCases.size(), 1);
+    QVERIFY(drawn.endsWith(QLatin1Char('7')));
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

@@ -374,7 +374,8 @@ int letterCase(char32_t glyph)
 /// case, the one every cased letter of the word can take whose best candidates cost least summed
 /// over the word (Δ, plus one per rank below upright and unfolded); caseless letters keep theirs.
 /// When some of the word's letters are not matched now (re-matching one letter), the case most
-/// of their glyphs have is kept, so the word stays in one case.
+/// of their glyphs have is kept, so the word stays in one case. A word typed in capitals (two or
+/// more, no lower case) stays in capitals.
 void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                         std::vector<std::vector<const Job *>> &ranked)
 {
@@ -383,6 +384,7 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
         std::array<int, 3> able{};        // … that have one of that case
         std::array<double, 3> sum{};      // summed best cost of that case
         std::array<int, 3> kept{};        // glyphs of the word not matched now, by case
+        int typedLower = 0, typedUpper = 0; // the word's letters as typed
     };
     QMap<int, Vote> votes;
     for (int w = 0; w < wanted.size(); ++w) {
@@ -401,6 +403,12 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                 v.sum[c] += best[c];
             }
     }
+    for (auto it = votes.begin(); it != votes.end(); ++it)
+        for (const Letter &l : project.letters)
+            if (l.word == it.key() && !l.isShape()) {
+                it->typedLower += letterCase(l.character) == 1 ? 1 : 0;
+                it->typedUpper += letterCase(l.character) == 2 ? 1 : 0;
+            }
     for (const WarpedGlyph &g : project.glyphs)
         if (g.letter >= 0 && g.letter < project.letters.size() && !wanted.contains(g.letter)) {
             auto it = votes.find(project.letters[g.letter].word);
@@ -420,6 +428,9 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                                                              : v.sum[size_t(k)] < v.sum[size_t(c)])
                 c = k;
         }
+        // A word typed in capitals ("GI", "NASA") is an acronym: it stays in capitals.
+        if (v.typedUpper >= 2 && v.typedLower == 0 && v.cased > 0 && v.able[2] == v.cased)
+            c = 2;
         keep.insert(it.key(), c);
     }
     for (int w = 0; w < wanted.size(); ++w) {
