@@ -217,7 +217,19 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
 {
     int opened = 0;
     const int n = int(seeds.size());
-    for (int i = 0; wordGap > 0 && i + 1 < n; ++i) {
+    if (wordGap <= 0 || n < 2)
+        return 0;
+    // Each cluster's bounding box, in one pass over the labels.
+    std::vector<cv::Rect> boxes(size_t(n) + 1);
+    for (int y = 0; y < labels.rows; ++y) {
+        const ushort *row = labels.ptr<ushort>(y);
+        for (int x = 0; x < labels.cols; ++x)
+            if (row[x] > 0 && row[x] <= n) {
+                cv::Rect &b = boxes[row[x]];
+                b = b.empty() ? cv::Rect(x, y, 1, 1) : (b | cv::Rect(x, y, 1, 1));
+            }
+    }
+    for (int i = 0; i + 1 < n; ++i) {
         if (text.word(i) == text.word(i + 1) || text.line(i) != text.line(i + 1))
             continue;
         auto height = [&](int k) {
@@ -228,15 +240,9 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
         if (half < 0.5)
             continue;
         const ushort a = ushort(i + 1), b = ushort(i + 2);
-        cv::Rect box;
-        for (int y = 0; y < labels.rows; ++y) {
-            const ushort *row = labels.ptr<ushort>(y);
-            for (int x = 0; x < labels.cols; ++x)
-                if (row[x] == a || row[x] == b)
-                    box = box.empty() ? cv::Rect(x, y, 1, 1) : (box | cv::Rect(x, y, 1, 1));
-        }
-        if (box.empty())
+        if (boxes[a].empty() || boxes[b].empty())
             continue;
+        const cv::Rect box = boxes[a] | boxes[b];
         const cv::Mat1w sub = labels(box);
         cv::Mat1b notA(sub.size(), uchar(255)), notB(sub.size(), uchar(255));
         notA.setTo(0, sub == a);
