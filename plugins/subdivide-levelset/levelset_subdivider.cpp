@@ -35,6 +35,13 @@ namespace {
 
 // How uneven a subdivision is, lower is better: the coefficient of variation of the cluster
 // areas plus the share of consecutive letters whose clusters do not touch (reading order, §6).
+/// Letter k's box at its seed, in pixels (an empty glyph counts as a modest 0.5 × 0.7 em box).
+QSizeF letterBox(const QVector<QPainterPath> &shapes, const QVector<model::Seed> &seeds, int k)
+{
+    const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
+    return QSizeF(em.width(), em.height()) * (seeds[k].scale * 100.0);
+}
+
 /// Steps from a letter to the next that a reader cannot follow (issue 14), as a share of the
 /// steps: each is right along a line, a return to the start of a line below, or down a column
 /// (half), judged from the seeds and their letters' boxes as callipack-measure judges glyphs.
@@ -46,11 +53,7 @@ double misreadSteps(const QVector<model::Seed> &seeds, const QVector<QPainterPat
         return 0.0;
     double wrong = 0.0;
     for (int i = 0; i + 1 < n; ++i) {
-        auto box = [&](int k) {
-            const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
-            return QSizeF(em.width() * seeds[k].scale * 100.0, em.height() * seeds[k].scale * 100.0);
-        };
-        const QSizeF a = box(i), b = box(i + 1);
+        const QSizeF a = letterBox(shapes, seeds, i), b = letterBox(shapes, seeds, i + 1);
         const double w = 0.5 * (a.width() + b.width()), h = 0.5 * (a.height() + b.height());
         double dx = seeds[i + 1].position.x() - seeds[i].position.x();
         const double dy = seeds[i + 1].position.y() - seeds[i].position.y();
@@ -133,10 +136,7 @@ LineZones lineZones(const QVector<model::Seed> &seeds, const QVector<QPainterPat
     LineZones z;
     if (n < 2)
         return z;
-    auto letterHeight = [&](int k) {
-        const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
-        return em.height() * seeds[k].scale * 100.0;
-    };
+    auto letterHeight = [&](int k) { return letterBox(shapes, seeds, k).height(); };
     std::vector<int> line(size_t(n), 0);
     std::vector<double> sumY(1, seeds[0].position.y());
     std::vector<int> count(1, 1);
@@ -232,10 +232,7 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
     for (int i = 0; i + 1 < n; ++i) {
         if (text.word(i) == text.word(i + 1) || text.line(i) != text.line(i + 1))
             continue;
-        auto height = [&](int k) {
-            const QRectF em = shapes[k].isEmpty() ? QRectF(0, 0, 0.5, 0.7) : shapes[k].boundingRect();
-            return em.height() * seeds[k].scale * 100.0;
-        };
+        auto height = [&](int k) { return letterBox(shapes, seeds, k).height(); };
         const double half = 0.25 * wordGap * (height(i) + height(i + 1));
         if (half < 0.5)
             continue;

@@ -77,6 +77,19 @@ QString discContainer(const QTemporaryDir &dir)
     return path;
 }
 
+/// A 360×240 image holding a black 340×220 rectangle: room for a text of a few lines.
+QString wideContainer(const QTemporaryDir &dir)
+{
+    QImage img(360, 240, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.fillRect(QRect(10, 10, 340, 220), Qt::black);
+    p.end();
+    const QString path = dir.filePath(QStringLiteral("wide.png"));
+    img.save(path);
+    return path;
+}
+
 } // namespace
 
 class tst_Cli : public QObject
@@ -898,14 +911,7 @@ void tst_Cli::packText()
     // Issue 14: a text of two lines read from a UTF-8 file, packed as a reader reads it; every
     // glyph names its word and line; the report lists words and lines; as typed keeps the case.
     QTemporaryDir dir;
-    QImage img(360, 240, QImage::Format_RGB32);
-    img.fill(Qt::white);
-    {
-        QPainter p(&img);
-        p.fillRect(QRect(10, 10, 340, 220), Qt::black);
-    }
-    const QString container = dir.filePath(QStringLiteral("wide.png"));
-    QVERIFY(img.save(container));
+    const QString container = wideContainer(dir);
     const QString textFile = writeFile(dir.filePath(QStringLiteral("text.txt")), "\xEF\xBB\xBFGo now\r\nCaf\xC3\xA9\n");
     const QString svg = dir.filePath(QStringLiteral("t.svg"));
     const QString report = dir.filePath(QStringLiteral("t.json"));
@@ -971,14 +977,7 @@ void tst_Cli::packWordRegions()
     // Issue 14, item 3 (Fig. 17b): "cry" gets the right part of the figure, "laugh" the rest;
     // every glyph's ink lies in its part. Bad regions are refused with a clear message.
     QTemporaryDir dir;
-    QImage img(360, 240, QImage::Format_RGB32);
-    img.fill(Qt::white);
-    {
-        QPainter p(&img);
-        p.fillRect(QRect(10, 10, 340, 220), Qt::black);
-    }
-    const QString container = dir.filePath(QStringLiteral("wide.png"));
-    QVERIFY(img.save(container));
+    const QString container = wideContainer(dir);
     const QString constraints = writeFile(dir.filePath(QStringLiteral("c.json")),
                                           R"([{"kind": "words", "words": [1], "points": [190, 0, 360, 0, 360, 240, 190, 240]}])");
     const QString project = dir.filePath(QStringLiteral("p.callipack"));
