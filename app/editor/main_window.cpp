@@ -1534,6 +1534,11 @@ bool MainWindow::importShape(const QString &fileName)
     // After the word's last letter, as a typed letter would go; alone, in the drawing's middle.
     letter.seed.position = letters.isEmpty() ? m_scene->drawingRect().center()
                                              : letters.last().seed.position + QPointF(80.0, 0.0);
+    // Part of the text's last word (a letter's word and line never go back: model::Letter).
+    if (!letters.isEmpty()) {
+        letter.word = letters.last().word;
+        letter.line = letters.last().line;
+    }
     letters.append(letter);
     auto *command = new commands::SetTextCommand(&m_document->project(), letters);
     command->setText(tr("Import shape ‘%1’").arg(letter.shapeName));

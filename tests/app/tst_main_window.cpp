@@ -1857,6 +1857,19 @@ void TestMainWindow::importedShapeIsPackedAsALetter()
     QVERIFY(shape.isShape());
     QCOMPARE(shape.character, callipack::model::kShapeCharacter);
     QCOMPARE(t.window.scene()->letterItems().size(), letters + 1);
+    {
+        // Imported after a text of two lines, it joins the last word: the project still saves
+        // and opens (a letter's word and line never go back).
+        QVERIFY(t.window.setWord(QStringLiteral("ab\ncd")));
+        QVERIFY(t.window.importShape(note));
+        const callipack::model::Letter &last = t.project().letters().last();
+        QCOMPARE(last.word, 1);
+        QCOMPARE(last.line, 1);
+        QString error;
+        QVERIFY2(callipack::io::parseProject(callipack::io::serializeProject(t.project().data()), &error), qPrintable(error));
+        t.stack().undo();
+        t.stack().undo();
+    }
     QVERIFY(t.window.scene()->letterItems().last()->fontFamily().isEmpty());
 
     // Placed, subdivided, warped and matched with the letters; it has one candidate, itself.
