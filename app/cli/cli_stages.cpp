@@ -377,7 +377,8 @@ int runPack(Context &context)
     const QCommandLineOption reportOpt(QStringLiteral("report"), QStringLiteral("Also write a JSON report: per glyph its typeface, case, shift, costs, areas, pieces and holes, and what the judge reads; per stage its time."), QStringLiteral("R.json"));
     const QCommandLineOption warpersOpt(QStringLiteral("warpers"), QStringLiteral("Warper plugin ids, comma-separated (default warp-meanvalue; e.g. warp-meanvalue,warp-spine): every candidate glyph is tried with each and the cheapest drawn; warp.<name> sets the first one's parameters, <id>.<name> any one's."), QStringLiteral("LIST"));
     const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
-    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt});
+    const QCommandLineOption freeBaselinesOpt(QStringLiteral("no-baseline-alignment"), QStringLiteral("Leave each glyph where its warp put it, instead of moving (and at most slightly shrinking) the glyphs that leave room in their subregions onto their word's baseline."));
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a text into a container: placement, subdivision, warping and matching, style (§3.2–§4).")))
@@ -566,6 +567,7 @@ int runPack(Context &context)
     settings.matcherParameters = parameters[matcherId];
     for (int w = 1; w < warperIds.size(); ++w)
         settings.alternativeWarpers.append({warperIds[w], context.registry.warper(warperIds[w]), parameters[warperIds[w]]});
+    settings.alignBaselines = !parser.isSet(freeBaselinesOpt);
     if (!judgeId.isEmpty()) {
         settings.judge = context.registry.judge(judgeId);
         settings.judgeParameters = parameters[judgeId];
@@ -603,11 +605,7 @@ int runPack(Context &context)
         for (const model::WarpedGlyph &g : data.glyphs) {
             const QChar::Category cat = QChar::category(g.chosen.glyph);
             const double regionArea = std::abs(geometry::signedArea(stages::regionPolygon(data.subregions[g.letter].path, 0.25)));
-            double inkArea = 0.0;
-            const QVector<QPolygonF> contours = geometry::flattenPath(g.outline, 0.25);
-            const QVector<int> depth = geometry::nestingDepths(contours);
-            for (int k = 0; k < contours.size(); ++k)
-                inkArea += (depth[k] % 2 ? -1.0 : 1.0) * std::abs(geometry::signedArea(contours[k]));
+            const double inkArea = geometry::filledArea(g.outline);
             QJsonObject row{
                 {QStringLiteral("index"), g.letter},
                 {QStringLiteral("letter"), model::codePointToString(data.letters[g.letter].character)},

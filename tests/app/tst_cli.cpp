@@ -127,6 +127,7 @@ private Q_SLOTS:
     void packText();
     void packWordRegions();
     void perWordCaseKeepsWordsInOneCase();
+    void wordsStandOnOneBaseline();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1048,6 +1049,65 @@ void tst_Cli::perWordCaseKeepsWordsInOneCase()
     QVERIFY2(drawn.startsWith(QStringLiteral("GI")), qPrintable(drawn));
     QCOMPARE(cowCases.size(), 1);
     QVERIFY(drawn.endsWith(QLatin1Char('7')));
+}
+
+void tst_Cli::wordsStandOnOneBaseline()
+{
+    // Issue 14: in the teddy (tests/data/silhouettes) "Mona Lisa" gets tall subregions in which
+    // the upright glyphs have room; the glyphs of a word come to one baseline as far as their
+    // subregions allow. None of these letters has a descender, so a baseline is a glyph's foot.
+    // Without the alignment the "o" of "Mona" stands at the foot of its subregion, far below the
+    // "m", and "Lisa" is ragged.
+    QTemporaryDir dir;
+    const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/teddy-1.png");
+    auto feet = [&](const QStringList &extra, QVector<QRectF> *boxes) {
+        const QString projectFile = dir.filePath(QStringLiteral("b%1.callipack").arg(extra.size()));
+        const Run r = cli(QStringList{QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"),
+                                      QStringLiteral("Mona Lisa"), QStringLiteral("--judge"), QStringLiteral("none"),
+                                      QStringLiteral("--out"), dir.filePath(QStringLiteral("b.svg")),
+                                      QStringLiteral("--project"), projectFile} + extra);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QString error;
+        const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+        QVERIFY2(project, qPrintable(error));
+        QCOMPARE(project->glyphs.size(), 8);
+        boxes->resize(8);
+        for (const model::WarpedGlyph &g : project->glyphs)
+            (*boxes)[g.letter] = g.outline.boundingRect();
+    };
+    // The steps between neighbours' feet within a word, in their mean height: the largest and
+    // the mean.
+    auto steps = [](const QVector<QRectF> &b) {
+        double worst = 0.0, sum = 0.0;
+        int count = 0;
+        for (int i = 0; i + 1 < b.size(); ++i) {
+            if (i == 3)
+                continue; // "a" → "L" is the line break
+            const double step = std::abs(b[i + 1].bottom() - b[i].bottom()) / (0.5 * (b[i].height() + b[i + 1].height()));
+            worst = std::max(worst, step);
+            sum += step;
+            ++count;
+        }
+        return std::make_pair(worst, sum / count);
+    };
+    QVector<QRectF> aligned, free;
+    feet({}, &aligned);
+    feet({QStringLiteral("--no-baseline-alignment")}, &free);
+    const auto [freeWorst, freeMean] = steps(free);
+    const auto [alignedWorst, alignedMean] = steps(aligned);
+    const QString figures = QStringLiteral("largest step %1 → %2, mean %3 → %4").arg(freeWorst).arg(alignedWorst).arg(freeMean).arg(alignedMean);
+    qInfo("%s", qPrintable(figures));
+    QVERIFY2(freeWorst > 1.0, qPrintable(figures));
+    // The "o" of "Mona" climbs as far as 0.85 of its size allows (its subregion narrows above
+    // it); "Lisa" comes to one baseline.
+    QVERIFY2(alignedWorst < 0.8 * freeWorst, qPrintable(figures));
+    QVERIFY2(alignedMean < 0.8 * freeMean, qPrintable(figures));
+    for (int i = 4; i < 7; ++i)
+        QVERIFY2(std::abs(aligned[i + 1].bottom() - aligned[i].bottom()) < 0.3 * aligned[i + 1].height(),
+                 qPrintable(QStringLiteral("letters %1 and %2 of \"Mona Lisa\" stand %3 px apart").arg(i).arg(i + 1).arg(aligned[i + 1].bottom() - aligned[i].bottom())));
+    // Nothing left its subregion or shrank below 0.85 of its size.
+    for (int i = 0; i < 8; ++i)
+        QVERIFY(aligned[i].height() >= 0.85 * free[i].height() - 0.5);
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

@@ -20,6 +20,8 @@ callipack_add_test(tst_glyph_provider SOURCES tst_glyph_provider.cpp)
 callipack_add_test(tst_path_utils SOURCES tst_path_utils.cpp)
 # Pieces and holes of drawn glyphs, the judge's image (issue 13).
 callipack_add_test(tst_topology SOURCES tst_topology.cpp)
+# A word's glyphs moved onto one baseline after matching (issue 14).
+callipack_add_test(tst_baseline_alignment SOURCES tst_baseline_alignment.cpp)
 # Stage plugins that throw or answer garbage: an error, never the model (issue 8, item 8).
 callipack_add_test(tst_hostile_stages SOURCES tst_hostile_stages.cpp)
 # --- stages and plugins (parameters, registry)

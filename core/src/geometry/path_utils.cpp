@@ -138,6 +138,16 @@ int holeCount(const QVector<QPolygonF> &contours)
     return int(std::count_if(depths.cbegin(), depths.cend(), [](int d) { return d % 2 == 1; }));
 }
 
+double filledArea(const QPainterPath &path, double tolerance)
+{
+    const QVector<QPolygonF> contours = flattenPath(path, tolerance);
+    const QVector<int> depth = nestingDepths(contours);
+    double area = 0.0;
+    for (int k = 0; k < contours.size(); ++k)
+        area += (depth[k] % 2 ? -1.0 : 1.0) * std::abs(signedArea(contours[k]));
+    return area;
+}
+
 QTransform seedTransform(const model::Seed &seed, const QPointF &centre)
 {
     constexpr double kPixelsPerEm = 100.0;

@@ -2,6 +2,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/geometry/topology.h>
+#include <callipack/stages/baseline_alignment.h>
 #include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/legibility.h>
 
@@ -12,6 +13,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -446,6 +448,78 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
     }
 }
 
+/// Where a drawn glyph's baseline is: the unwarped glyph's baseline at the same share of its
+/// height (exact for an upright copy, an estimate for a warped one). nullopt for a shape letter
+/// or a glyph the typefaces no longer have.
+std::optional<double> drawnBaseline(const ProjectData &project, const WarpedGlyph &g,
+                                    const geometry::GlyphProvider &glyphs)
+{
+    if (g.letter < 0 || g.letter >= project.letters.size() || project.letters[g.letter].isShape()
+        || g.chosen.fontFamily.isEmpty())
+        return std::nullopt;
+    const std::optional<geometry::GlyphOutline> outline = glyphs.outline(g.chosen.fontFamily, g.chosen.glyph);
+    if (!outline)
+        return std::nullopt;
+    const QRectF em = outline->path.boundingRect(), drawn = g.outline.boundingRect();
+    if (!(em.height() > 0.0) || !(drawn.height() > 0.0))
+        return std::nullopt;
+    // Em units run down from the baseline at y = 0 (a descender is below it).
+    return drawn.top() + drawn.height() * (0.0 - em.top()) / em.height();
+}
+
+/// The newly matched glyphs that leave room in their subregions moved onto their neighbours'
+/// baselines (stages/baseline_alignment.h); the project's other glyphs, torn ones and hand
+/// edits hold still and are what the new ones align to.
+void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider &glyphs,
+                      const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched)
+{
+    QMap<int, int> fresh; // letter → index in `matched`
+    for (int m = 0; m < matched.size(); ++m)
+        fresh.insert(matched[m].letter, m);
+    QMap<int, const WarpedGlyph *> byLetter;
+    for (const WarpedGlyph &g : project.glyphs)
+        if (!fresh.contains(g.letter))
+            byLetter.insert(g.letter, &g);
+    for (const WarpedGlyph &g : matched)
+        byLetter.insert(g.letter, &g);
+    QVector<BaselineSlot> items;
+    QVector<int> itemGlyph; // index in `matched`, or −1 for a glyph that holds still
+    std::vector<std::unique_ptr<BaselineRoom>> rooms;
+    for (auto it = byLetter.cbegin(); it != byLetter.cend(); ++it) {
+        const WarpedGlyph &g = **it;
+        const std::optional<double> baseline = drawnBaseline(project, g, glyphs);
+        if (!baseline)
+            continue;
+        BaselineSlot slot;
+        slot.letter = g.letter;
+        slot.line = project.letters[g.letter].line;
+        slot.word = project.letters[g.letter].word;
+        slot.box = g.outline.boundingRect();
+        slot.baseline = *baseline;
+        const int m = fresh.value(g.letter, -1);
+        if (m >= 0 && !g.chosen.torn && !g.handEdited && subregions.contains(g.letter)) {
+            rooms.push_back(std::make_unique<BaselineRoom>(g.outline, *baseline, subregions.value(g.letter)));
+            slot.room = rooms.back().get();
+        }
+        items.append(slot);
+        itemGlyph.append(m);
+    }
+    const QVector<BaselineMove> moves = alignBaselines(items);
+    for (int i = 0; i < items.size(); ++i) {
+        if (itemGlyph[i] < 0 || moves[i].transform.isIdentity())
+            continue;
+        WarpedGlyph &g = matched[itemGlyph[i]];
+        // The move keeps the drawing; cut at the subregion as every glyph is, it must lose
+        // nothing visible (the raster's rounding at most) and keep its pieces and holes, or the
+        // glyph stays where it was.
+        const QPainterPath moved = moves[i].transform.map(g.outline);
+        const QPainterPath cut = cutOutline(geometry::flattenPath(moved, 0.25), subregions.value(g.letter));
+        const double before = geometry::filledArea(moved), after = geometry::filledArea(cut);
+        if (before > 0.0 && after >= 0.995 * before && geometry::pathTopology(cut) == geometry::pathTopology(g.outline))
+            g.outline = cut;
+    }
+}
+
 } // namespace
 
 std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, const QVector<int> &letters,
@@ -617,6 +691,8 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         g.candidates += tornOnes;
         out.append(g);
     }
+    if (settings.alignBaselines)
+        alignToBaselines(project, glyphs, subregionPaths, out);
     progress.report(1.0, QStringLiteral("Matched %1 letters").arg(out.size()));
     return out;
 }

@@ -19,6 +19,9 @@ CALLIPACK_CORE_EXPORT double signedArea(const QPolygonF &polygon);
 CALLIPACK_CORE_EXPORT QVector<int> nestingDepths(const QVector<QPolygonF> &contours);
 /// Number of contours nested in an odd number of others: the holes of a glyph.
 CALLIPACK_CORE_EXPORT int holeCount(const QVector<QPolygonF> &contours);
+/// Area of a path filled odd-even (contours nested in an odd number of others are holes),
+/// flattened within `tolerance`.
+CALLIPACK_CORE_EXPORT double filledArea(const QPainterPath &path, double tolerance = 0.25);
 /// The transform placing an em-unit glyph at a seed: scale 1 = 100 px per em, rotation by the
 /// seed's angle (degrees, clockwise on screen), the glyph's centre `centre` (em units) on the
 /// seed position.

@@ -52,6 +52,9 @@ struct MatchSettings {
     /// of them, and Δ chooses among all; a candidate names the one that drew it
     /// (GlyphCandidate::warper, empty for `warper`).
     QVector<AlternativeWarper> alternativeWarpers;
+    /// After matching, glyphs that leave room in their subregions move up or down in it so that
+    /// neighbouring letters of a line share a baseline (stages/baseline_alignment.h, issue 14).
+    bool alignBaselines = true;
 };
 
 /// How a correspondence ranks before its cost (lower is better): 0 unfolded and within
@@ -70,7 +73,8 @@ CALLIPACK_CORE_EXPORT QPolygonF regionPolygon(const QPainterPath &subregion, dou
 /// letter's pieces and holes (geometry/topology.h) — checked for the cheapest few correspondences
 /// of the cheapest few candidates — else the cheapest, marked `torn`; with a re-ranking judge,
 /// the cheapest whole one that reads. Letters keep hand-edited glyphs only if `letters` names
-/// them. nullopt with *error naming the letter when a subregion is degenerate, a character has
+/// them. With settings.alignBaselines the new glyphs are then moved within their subregions onto
+/// their neighbours' baselines (the glyphs kept stay where they are). nullopt with *error naming the letter when a subregion is degenerate, a character has
 /// no candidate glyph, or a stage fails. A judge that cannot be used is skipped with a line in
 /// *notes. Throws Canceled when progress is canceled.
 CALLIPACK_CORE_EXPORT std::optional<QVector<model::WarpedGlyph>>

@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/stages/baseline_alignment.h>
+
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+
+namespace callipack::stages {
+
+namespace {
+
+/// Cells of the subregion's raster on its longer side.
+constexpr double kMaskSide = 160.0;
+/// At most this many outline points are tested per place.
+constexpr int kMostPoints = 300;
+
+} // namespace
+
+BaselineRoom::BaselineRoom(const QPainterPath &glyph, double baseline, const QPainterPath &subregion)
+{
+    const QRectF box = subregion.boundingRect();
+    const QRectF ink = glyph.boundingRect();
+    if (glyph.isEmpty() || subregion.isEmpty() || !(box.width() > 0.0) || !(box.height() > 0.0)
+        || !std::isfinite(box.width() + box.height() + baseline) || !ink.isValid())
+        return;
+    constexpr int kMargin = 2;
+    m_cellsPerUnit = kMaskSide / std::max(box.width(), box.height());
+    const int width = int(std::ceil(box.width() * m_cellsPerUnit)) + 2 * kMargin;
+    const int height = int(std::ceil(box.height() * m_cellsPerUnit)) + 2 * kMargin;
+    m_toMask.translate(kMargin, kMargin);
+    m_toMask.scale(m_cellsPerUnit, m_cellsPerUnit);
+    m_toMask.translate(-box.left(), -box.top());
+    m_mask = QImage(width, height, QImage::Format_Alpha8);
+    m_mask.fill(0);
+    QPainter painter(&m_mask);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(Qt::black);
+    painter.setTransform(m_toMask);
+    painter.drawPath(subregion);
+    painter.end();
+
+    m_reach = box.height();
+    m_anchorX = ink.center().x();
+    m_anchorY = baseline;
+    // The outline's points, no further apart than a cell, at most kMostPoints of them.
+    const double spacing = 1.0 / m_cellsPerUnit;
+    std::vector<QPointF> points;
+    for (const QPolygonF &contour : glyph.toSubpathPolygons()) {
+        for (int i = 0; i + 1 < contour.size(); ++i) {
+            const QPointF a = contour[i], b = contour[i + 1];
+            const int steps = std::max(1, int(std::ceil(std::hypot(b.x() - a.x(), b.y() - a.y()) / spacing)));
+            for (int k = 0; k < steps; ++k)
+                points.push_back(a + (b - a) * (double(k) / steps));
+        }
+    }
+    const size_t step = std::max<size_t>(1, (points.size() + kMostPoints - 1) / kMostPoints);
+    for (size_t i = 0; i < points.size(); i += step) {
+        m_x.push_back(points[i].x() - m_anchorX);
+        m_y.push_back(points[i].y() - m_anchorY);
+    }
+}
+
+bool BaselineRoom::fits(double y, double s, double *x) const
+{
+    // The anchor's column c is free when every point lands inside; tested for all columns at
+    // once, point by point, until none is left.
+    const int width = m_mask.width(), height = m_mask.height();
+    const double a = m_cellsPerUnit;
+    const QPointF origin = m_toMask.map(QPointF(0.0, y));
+    std::vector<char> free(size_t(width), 1);
+    int left = width;
+    for (size_t k = 0; k < m_x.size() && left > 0; ++k) {
+        const int row = int(std::floor(origin.y() + a * s * m_y[k]));
+        if (row < 0 || row >= height)
+            return false;
+        const uchar *cells = m_mask.constScanLine(row);
+        const double offset = a * s * m_x[k];
+        for (int c = 0; c < width; ++c) {
+            if (!free[size_t(c)])
+                continue;
+            const int column = int(std::floor(c + 0.5 + offset));
+            if (column < 0 || column >= width || cells[column] <= 200) {
+                free[size_t(c)] = 0;
+                --left;
+            }
+        }
+    }
+    if (left <= 0)
+        return false;
+    // The free column nearest the glyph's own.
+    const double own = m_toMask.map(QPointF(m_anchorX, y)).x() - 0.5;
+    int best = -1;
+    for (int c = 0; c < width; ++c)
+        if (free[size_t(c)] && (best < 0 || std::abs(c - own) < std::abs(best - own)))
+            best = c;
+    // Back to the container frame: the mask is the frame scaled by a and shifted.
+    *x = m_anchorX + (best - own) / a;
+    return true;
+}
+
+double BaselineRoom::fitAt(double y, double least, QTransform *moved) const
+{
+    if (!isValid() || !std::isfinite(y))
+        return 0.0;
+    double x = 0.0;
+    double s = 1.0;
+    if (!fits(y, 1.0, &x)) {
+        if (!(least < 1.0) || !fits(y, least, &x))
+            return 0.0;
+        double lo = least, hi = 1.0, xlo = x;
+        for (int refine = 0; refine < 6; ++refine) {
+            const double mid = 0.5 * (lo + hi);
+            double xm = 0.0;
+            if (fits(y, mid, &xm)) {
+                lo = mid;
+                xlo = xm;
+            } else {
+                hi = mid;
+            }
+        }
+        s = lo;
+        x = xlo;
+    }
+    if (moved) {
+        // p ↦ (x, y) + s·(p − anchor)
+        QTransform t;
+        t.translate(x, y);
+        t.scale(s, s);
+        t.translate(-m_anchorX, -m_anchorY);
+        *moved = t;
+    }
+    return s;
+}
+
+QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items)
+{
+    const int n = items.size();
+    QVector<BaselineMove> moves(n);
+    for (int i = 0; i < n; ++i)
+        moves[i].baseline = items[i].baseline;
+    // Runs of neighbours: consecutive letters of one word and line, horizontally close (a word
+    // that continues in another part of the shape is two runs).
+    std::vector<std::vector<int>> runs;
+    for (int i = 0; i < n; ++i) {
+        const bool joins = i > 0 && !runs.empty() && [&] {
+            const BaselineSlot &a = items[i - 1], &c = items[i];
+            if (c.letter != a.letter + 1 || c.line != a.line || c.word != a.word)
+                return false;
+            const double gap = std::max(c.box.left() - a.box.right(), a.box.left() - c.box.right());
+            return gap <= std::max(a.box.height(), c.box.height());
+        }();
+        if (joins)
+            runs.back().push_back(i);
+        else
+            runs.push_back({i});
+    }
+    // Each movable glyph's places: baselines from a subregion's height above to one below where
+    // it is, and the scale it fits at there (none: nowhere). Where it is, it fits at its own size.
+    constexpr int kPlaces = 8; // each way
+    // A glyph may shrink to 0.85 of its size to reach the run's baseline, and a place costs half
+    // the area it gives up: measured on the shared silhouettes (docs/placement.md, § Baselines),
+    // smaller glyphs read in order but leave the shape emptier.
+    constexpr double kLeastScale = 0.85;
+    constexpr double kShrink = 0.5;
+    struct Place {
+        double y = 0.0, scale = 0.0;
+        QTransform transform;
+    };
+    std::vector<std::vector<Place>> places(static_cast<size_t>(n));
+    for (const std::vector<int> &run : runs) {
+        if (run.size() < 2)
+            continue;
+        for (const int i : run) {
+            const BaselineSlot &s = items[i];
+            places[size_t(i)].push_back({s.baseline, 1.0, QTransform()});
+            if (!s.room || !s.room->isValid())
+                continue;
+            // The other glyphs' baselines (one of them becomes the run's), and a ladder between.
+            std::vector<double> tries;
+            for (const int j : run)
+                if (j != i)
+                    tries.push_back(items[j].baseline);
+            const double reach = s.room->reach();
+            for (int k = -kPlaces; k <= kPlaces; ++k)
+                if (k != 0)
+                    tries.push_back(s.baseline + reach * double(k) / kPlaces);
+            for (const double y : tries) {
+                if (std::abs(y - s.baseline) > reach || std::abs(y - s.baseline) < 1e-9)
+                    continue;
+                Place p;
+                p.y = y;
+                p.scale = s.room->fitAt(p.y, kLeastScale, &p.transform);
+                if (p.scale > 0.0)
+                    places[size_t(i)].push_back(p);
+            }
+        }
+    }
+    // A run's baseline T: of the baselines its glyphs have now, the one that costs least when
+    // each glyph takes its cheapest place, ((y − T) / h)² + (1 − s), h the run's mean height.
+    for (const std::vector<int> &run : runs) {
+        if (run.size() < 2)
+            continue;
+        double h = 0.0;
+        for (const int i : run)
+            h += items[i].box.height();
+        h /= double(run.size());
+        if (!(h > 0.0))
+            continue;
+        auto cheapest = [&](int i, double target, const Place **best) {
+            double least = 0.0;
+            *best = nullptr;
+            for (const Place &p : places[size_t(i)]) {
+                const double off = (p.y - target) / h;
+                const double cost = off * off + kShrink * (1.0 - p.scale * p.scale);
+                if (!*best || cost < least - 1e-12) {
+                    least = cost;
+                    *best = &p;
+                }
+            }
+            return least;
+        };
+        double bestTotal = 0.0, bestTarget = items[run.front()].baseline;
+        bool first = true;
+        for (const int t : run) {
+            const double target = items[t].baseline;
+            double total = 0.0;
+            const Place *ignored = nullptr;
+            for (const int i : run)
+                total += cheapest(i, target, &ignored);
+            if (first || total < bestTotal - 1e-12) {
+                first = false;
+                bestTotal = total;
+                bestTarget = target;
+            }
+        }
+        for (const int i : run) {
+            const Place *p = nullptr;
+            cheapest(i, bestTarget, &p);
+            if (p)
+                moves[i] = {p->y, p->transform, p->scale};
+        }
+    }
+    return moves;
+}
+
+} // namespace callipack::stages
