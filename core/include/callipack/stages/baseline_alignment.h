@@ -14,7 +14,6 @@
 #include <QTransform>
 #include <QVector>
 
-#include <memory>
 #include <vector>
 
 namespace callipack::stages {
@@ -37,7 +36,7 @@ public:
 
 private:
     bool fits(double y, double s, double *x) const;
-    QImage m_mask;         // the subregion, ink where inside
+    QImage m_mask;         // the subregion, 255 where inside (geometry::rasterizeFilled)
     QTransform m_toMask;   // container frame → mask cells
     double m_cellsPerUnit = 1.0;
     double m_reach = 0.0;
