@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Letters of a word on one baseline (stages/baseline_alignment.h, issue 14): where a drawn glyph
 // can go in its subregion, and which places a word's glyphs take.
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/model/project.h>
 #include <callipack/stages/baseline_alignment.h>
+#include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/matcher.h>
+#include <callipack/stages/progress.h>
+#include <callipack/stages/warper.h>
 
 #include <QTest>
 
@@ -21,6 +27,7 @@ private slots:
     void aWordComesToOneBaseline();
     void onlyNeighboursOfOneWordAndLineAlign();
     void aGlyphWithoutRoomStays();
+    void matchingAndTheCandidateBrowserAlign();
 };
 
 namespace {
@@ -63,6 +70,66 @@ BaselineSlot slot(int letter, double baseline, const BaselineRoom *room, int wor
     s.room = room;
     return s;
 }
+
+/// A warper that draws the glyph upright, 12 units tall, standing on its subregion's foot (as
+/// an inscribed copy in a tall subregion may): one correspondence.
+class FootPlan : public stages::WarpPlan
+{
+public:
+    explicit FootPlan(const stages::WarpInput &in) : m_in(in) {}
+    int shiftCount() const override { return 1; }
+    stages::WarpOutput warp(int) const override
+    {
+        QRectF g;
+        for (const QPolygonF &c : m_in.glyph)
+            g = g.united(c.boundingRect());
+        const QRectF r = m_in.region.boundingRect();
+        const double s = 12.0 / g.height();
+        QTransform t;
+        t.translate(r.center().x(), r.bottom() - 2.0);
+        t.scale(s, s);
+        t.translate(-g.center().x(), -g.bottom());
+        stages::WarpOutput out;
+        for (const QPolygonF &c : m_in.glyph)
+            out.outline.append(t.map(c));
+        out.sourcePoints = m_in.region;
+        out.warpedPoints = m_in.region;
+        out.warpedArea = out.regionArea = 1.0;
+        return out;
+    }
+
+private:
+    stages::WarpInput m_in;
+};
+
+class FootWarper : public stages::Warper
+{
+public:
+    std::unique_ptr<stages::WarpPlan> plan(const stages::WarpInput &in, const QVariantMap &) const override
+    {
+        return std::make_unique<FootPlan>(in);
+    }
+};
+
+class FlatPlan : public stages::MatchPlan
+{
+public:
+    model::MatchCosts cost(const QPolygonF &, double, double) const override
+    {
+        model::MatchCosts c;
+        c.total = 0.5;
+        return c;
+    }
+};
+
+class FlatMatcher : public stages::Matcher
+{
+public:
+    std::unique_ptr<stages::MatchPlan> plan(const QPolygonF &, const QVariantMap &) const override
+    {
+        return std::make_unique<FlatPlan>();
+    }
+};
 
 } // namespace
 
@@ -155,6 +222,46 @@ void TestBaselineAlignment::aGlyphWithoutRoomStays()
     QVERIFY(moves[0].transform.isIdentity());
     // 30 is above the column's head for a disc of 30 (its top would be at 0: it just fits).
     QVERIFY2(std::abs(moves[1].baseline - 30) < 26, qPrintable(QString::number(moves[1].baseline)));
+}
+
+void TestBaselineAlignment::matchingAndTheCandidateBrowserAlign()
+{
+    // "ab" in two neighbouring columns, the first reaching further down: the warp stands each glyph on its
+    // column's foot, 22 units apart. Matching brings the "a" up to the "b"'s baseline (the "b"
+    // cannot go lower); the candidate browser's warp of the chosen candidate is that same glyph.
+    model::ProjectData d;
+    d.container = QImage(64, 64, QImage::Format_Grayscale8);
+    d.container.fill(0);
+    d.letters = model::lettersForText(QStringLiteral("ab"));
+    d.subregions.append({0, rect(2, 2, 20, 60)});
+    d.subregions.append({1, rect(22, 2, 20, 38)});
+    d.typefaces = {QStringLiteral("DejaVu Sans")};
+    d.tryUpperCase = false;
+    const geometry::GlyphProvider glyphs;
+    const FootWarper warper;
+    const FlatMatcher matcher;
+    stages::MatchSettings settings;
+    settings.warper = &warper;
+    settings.matcher = &matcher;
+    settings.samples = 24;
+    stages::SimpleProgress progress;
+    QString error;
+    settings.alignBaselines = false;
+    const auto free = stages::matchGlyphs(d, {}, glyphs, settings, progress, &error);
+    QVERIFY2(free, qPrintable(error));
+    QVERIFY(std::abs(free->at(0).outline.boundingRect().bottom() - 60) < 0.5);
+    QVERIFY(std::abs(free->at(1).outline.boundingRect().bottom() - 38) < 0.5);
+    settings.alignBaselines = true;
+    const auto aligned = stages::matchGlyphs(d, {}, glyphs, settings, progress, &error);
+    QVERIFY2(aligned, qPrintable(error));
+    const QRectF a = aligned->at(0).outline.boundingRect(), b = aligned->at(1).outline.boundingRect();
+    QVERIFY2(std::abs(a.bottom() - b.bottom()) < 1.0, qPrintable(QStringLiteral("%1 %2").arg(a.bottom()).arg(b.bottom())));
+    QVERIFY(std::abs(b.bottom() - 38) < 0.5);
+    QVERIFY(std::abs(a.height() - free->at(0).outline.boundingRect().height()) < 0.5); // the column has room
+    d.glyphs = *aligned;
+    const auto chosenAgain = stages::warpCandidate(d, 0, aligned->at(0).chosen, glyphs, settings, &error);
+    QVERIFY2(chosenAgain, qPrintable(error));
+    QVERIFY(std::abs(chosenAgain->outline.boundingRect().bottom() - a.bottom()) < 0.5);
 }
 
 QTEST_MAIN(TestBaselineAlignment)

@@ -756,6 +756,13 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
         // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
         g.outline = cutOutline(out.outline, s->path);
+        // Drawn as matching draws it: on its word's baseline, the other glyphs holding still,
+        // so that choosing a letter's own candidate again gives back the glyph it had.
+        if (settings.alignBaselines) {
+            QVector<WarpedGlyph> one{g};
+            alignToBaselines(project, glyphs, {{letter, s->path}}, one);
+            g = one.front();
+        }
         return g;
     } catch (const StageError &e) {
         return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));

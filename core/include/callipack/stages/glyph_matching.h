@@ -81,7 +81,8 @@ CALLIPACK_CORE_EXPORT std::optional<QVector<model::WarpedGlyph>>
 matchGlyphs(const model::ProjectData &project, const QVector<int> &letters, const geometry::GlyphProvider &glyphs,
             const MatchSettings &settings, Progress &progress, QString *error, QStringList *notes = nullptr);
 
-/// The warped glyph of one candidate at one shift (the candidate browser's choice).
+/// The warped glyph of one candidate at one shift (the candidate browser's choice), aligned to
+/// its word's other glyphs as matchGlyphs() aligns it when settings.alignBaselines.
 CALLIPACK_CORE_EXPORT std::optional<model::WarpedGlyph>
 warpCandidate(const model::ProjectData &project, int letter, const model::GlyphCandidate &candidate,
               const geometry::GlyphProvider &glyphs, const MatchSettings &settings, QString *error);
