@@ -4,6 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 
 # Where i18n::installTranslators() looks, under the executable's folder's parent (build tree and
 # install prefix alike); translations/ puts the .qm files there. Also for the parent scope.
@@ -100,7 +101,7 @@ target_compile_definitions(callipack-core PRIVATE CALLIPACK_CORE_BUILDING
   CALLIPACK_TRANSLATIONS_SUBDIR="${CALLIPACK_TRANSLATIONS_SUBDIR}")
 target_link_libraries(callipack-core
   PUBLIC Qt6::Core Qt6::Gui
-  PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG Qt6::Svg Callipack::Potrace)
+  PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG PkgConfig::HARFBUZZ Qt6::Svg Callipack::Potrace)
 callipack_set_warnings(callipack-core)
 set_target_properties(callipack-core PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

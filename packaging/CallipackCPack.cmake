@@ -40,7 +40,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
   "fontconfig, fonts-urw-base35, ttf-bitstream-vera, fonts-dejavu-core, qt6-qpa-plugins, libqt6svg6, tesseract-ocr-eng")
 # TIFF and WebP photos; a native Wayland window.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-image-formats-plugins, qt6-wayland")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-image-formats-plugins, qt6-wayland, fonts-wqy-microhei")
 # libcallipack-core.so.0 in /usr/lib: a shlibs file for plugins packaged elsewhere, and ldconfig
 # through a dpkg trigger (CPack's postinst/postrm call it too). CPack warns that the plugin
 # modules have no soname: they need none.

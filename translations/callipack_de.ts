@@ -4,7 +4,7 @@
 <context>
     <name>LetterItem</name>
     <message>
-        <location filename="../app/editor/letter_item.cpp" line="95"/>
+        <location filename="../app/editor/letter_item.cpp" line="98"/>
         <source>Letter %1 of the word: %2%3</source>
         <translation>Buchstabe %1 des Worts: %2%3</translation>
     </message>
@@ -1416,157 +1416,177 @@
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="99"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <source>Rows</source>
+        <translation>Zeilen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="90"/>
+        <source>Columns</source>
+        <translation>Spalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="91"/>
+        <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
+        <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="110"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="100"/>
+        <location filename="../app/editor/letters_widget.cpp" line="111"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="101"/>
+        <location filename="../app/editor/letters_widget.cpp" line="112"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="102"/>
+        <location filename="../app/editor/letters_widget.cpp" line="113"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/letters_widget.cpp" line="114"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="118"/>
+        <location filename="../app/editor/letters_widget.cpp" line="129"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="124"/>
+        <location filename="../app/editor/letters_widget.cpp" line="135"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="208"/>
+        <location filename="../app/editor/letters_widget.cpp" line="142"/>
+        <source>&amp;Flow:</source>
+        <translation>&amp;Fluss:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="229"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="211"/>
+        <location filename="../app/editor/letters_widget.cpp" line="232"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="216"/>
+        <location filename="../app/editor/letters_widget.cpp" line="237"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="218"/>
+        <location filename="../app/editor/letters_widget.cpp" line="239"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="219"/>
+        <location filename="../app/editor/letters_widget.cpp" line="240"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="261"/>
+        <location filename="../app/editor/letters_widget.cpp" line="282"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="267"/>
+        <location filename="../app/editor/letters_widget.cpp" line="288"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="268"/>
+        <location filename="../app/editor/letters_widget.cpp" line="289"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="274"/>
+        <location filename="../app/editor/letters_widget.cpp" line="295"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="275"/>
+        <location filename="../app/editor/letters_widget.cpp" line="296"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="276"/>
+        <location filename="../app/editor/letters_widget.cpp" line="297"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="279"/>
+        <location filename="../app/editor/letters_widget.cpp" line="300"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="282"/>
+        <location filename="../app/editor/letters_widget.cpp" line="303"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="284"/>
+        <location filename="../app/editor/letters_widget.cpp" line="305"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="284"/>
+        <location filename="../app/editor/letters_widget.cpp" line="305"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="285"/>
+        <location filename="../app/editor/letters_widget.cpp" line="306"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="286"/>
+        <location filename="../app/editor/letters_widget.cpp" line="307"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="321"/>
+        <location filename="../app/editor/letters_widget.cpp" line="342"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="327"/>
+        <location filename="../app/editor/letters_widget.cpp" line="348"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="328"/>
+        <location filename="../app/editor/letters_widget.cpp" line="349"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="333"/>
+        <location filename="../app/editor/letters_widget.cpp" line="354"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="337"/>
+        <location filename="../app/editor/letters_widget.cpp" line="358"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="339"/>
+        <location filename="../app/editor/letters_widget.cpp" line="360"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="341"/>
+        <location filename="../app/editor/letters_widget.cpp" line="362"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
@@ -2242,7 +2262,7 @@
     <message>
         <location filename="../app/editor/main_window.cpp" line="771"/>
         <location filename="../app/editor/main_window.cpp" line="1083"/>
-        <location filename="../app/editor/main_window.cpp" line="1858"/>
+        <location filename="../app/editor/main_window.cpp" line="1863"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -2346,7 +2366,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="1060"/>
-        <location filename="../app/editor/main_window.cpp" line="1652"/>
+        <location filename="../app/editor/main_window.cpp" line="1657"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
@@ -2508,8 +2528,8 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="1473"/>
-        <location filename="../app/editor/main_window.cpp" line="1607"/>
-        <location filename="../app/editor/main_window.cpp" line="1611"/>
+        <location filename="../app/editor/main_window.cpp" line="1612"/>
+        <location filename="../app/editor/main_window.cpp" line="1616"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
@@ -2529,127 +2549,127 @@
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1539"/>
+        <location filename="../app/editor/main_window.cpp" line="1544"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1542"/>
+        <location filename="../app/editor/main_window.cpp" line="1547"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1622"/>
+        <location filename="../app/editor/main_window.cpp" line="1627"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1626"/>
+        <location filename="../app/editor/main_window.cpp" line="1631"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1632"/>
+        <location filename="../app/editor/main_window.cpp" line="1637"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1659"/>
+        <location filename="../app/editor/main_window.cpp" line="1664"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1675"/>
+        <location filename="../app/editor/main_window.cpp" line="1680"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1676"/>
+        <location filename="../app/editor/main_window.cpp" line="1681"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1706"/>
+        <location filename="../app/editor/main_window.cpp" line="1711"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1707"/>
+        <location filename="../app/editor/main_window.cpp" line="1712"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1708"/>
+        <location filename="../app/editor/main_window.cpp" line="1713"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1709"/>
+        <location filename="../app/editor/main_window.cpp" line="1714"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1713"/>
+        <location filename="../app/editor/main_window.cpp" line="1718"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1714"/>
+        <location filename="../app/editor/main_window.cpp" line="1719"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1794"/>
+        <location filename="../app/editor/main_window.cpp" line="1799"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1801"/>
+        <location filename="../app/editor/main_window.cpp" line="1806"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1813"/>
+        <location filename="../app/editor/main_window.cpp" line="1818"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1828"/>
+        <location filename="../app/editor/main_window.cpp" line="1833"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1833"/>
+        <location filename="../app/editor/main_window.cpp" line="1838"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1837"/>
+        <location filename="../app/editor/main_window.cpp" line="1842"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1862"/>
+        <location filename="../app/editor/main_window.cpp" line="1867"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1882"/>
+        <location filename="../app/editor/main_window.cpp" line="1887"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1885"/>
+        <location filename="../app/editor/main_window.cpp" line="1890"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1894"/>
+        <location filename="../app/editor/main_window.cpp" line="1899"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1898"/>
+        <location filename="../app/editor/main_window.cpp" line="1903"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3168,92 +3188,102 @@ Vorgabe: %2</translation>
         <translation>Schreibweisenregel ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="167"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="159"/>
+        <source>Set the text in columns</source>
+        <translation>Text in Spalten setzen</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="159"/>
+        <source>Set the text in rows</source>
+        <translation>Text in Zeilen setzen</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="184"/>
         <source>Move letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ bewegen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="185"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="202"/>
         <source>Rotate letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ drehen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="203"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="220"/>
         <source>Scale letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ skalieren</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="214"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="231"/>
         <source>Add forced cluster</source>
         <translation>Erzwungenen Cluster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="215"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="232"/>
         <source>Add exclusion</source>
         <translation>Ausschluss hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="216"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="233"/>
         <source>Add word region</source>
         <translation>Wortbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="234"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="251"/>
         <source>Remove forced cluster</source>
         <translation>Erzwungenen Cluster entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="236"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="253"/>
         <source>Remove exclusion</source>
         <translation>Ausschluss entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="237"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="254"/>
         <source>Remove word region</source>
         <translation>Wortbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="258"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="275"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="280"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="297"/>
         <source>Edit glyph of ‘%1’</source>
         <translation>Glyphe von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="294"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="311"/>
         <source>Use %1 ‘%2’ for ‘%3’</source>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="316"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="333"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="335"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="352"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="384"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="401"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="404"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="421"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="427"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="444"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="439"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="456"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>
@@ -3261,73 +3291,73 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::subdivide::LevelSetSubdivider</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="276"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="279"/>
         <source>Parameter %1 must be a number, not &quot;%2&quot;.</source>
         <translation>Der Parameter %1 muss eine Zahl sein, nicht „%2“.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="314"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="343"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="317"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="346"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="317"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="320"/>
         <source>There are no letters to divide the container among.</source>
         <translation>Es gibt keine Buchstaben, auf die der Container aufgeteilt werden kann.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="319"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="322"/>
         <source>%1 seeds were given for %2 letters; every letter needs exactly one seed.</source>
         <translation>Für %2 Buchstaben wurden %1 Startpunkte angegeben; jeder Buchstabe braucht genau einen Startpunkt.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="324"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="327"/>
         <source>At most 65534 letters can be subdivided, not %1.</source>
         <translation>Höchstens 65534 Buchstaben lassen sich unterteilen, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="340"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="343"/>
         <source>Preparing the container</source>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="345"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="348"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="348"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="351"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="362"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="365"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="373"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="376"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="377"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="380"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="420"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="423"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="432"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="435"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="455"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="458"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -3335,12 +3365,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="463"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="466"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="474"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="477"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

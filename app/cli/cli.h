@@ -56,7 +56,8 @@ std::optional<QMap<QString, QVariantMap>> parseParams(const QStringList &params,
 /// Reads a container image (any polarity; mode is auto, dark, light or alpha) into the model's
 /// bi-level form.
 std::optional<QImage> readContainer(const QString &fileName, const QString &mode, QString *error);
-/// The options that give the text to pack (issue 14): --text, --text-file and --case-policy.
+/// The options that give the text to pack (issue 14): --text, --text-file, --case-policy and
+/// --columns.
 struct TextOptions {
     QCommandLineOption text{QStringLiteral("text"),
                             QStringLiteral("The text: one word or several, lines separated by line breaks."),
@@ -67,15 +68,19 @@ struct TextOptions {
                                   QStringLiteral("How glyph cases are chosen: per-word (default: each word in "
                                                  "one case), per-letter (the paper), as-typed, lower or upper."),
                                   QStringLiteral("POLICY")};
-    QList<QCommandLineOption> all() const { return {text, file, casePolicy}; }
+    QCommandLineOption columns{QStringLiteral("columns"),
+                               QStringLiteral("Set the text in columns, top to bottom, the first on the right "
+                                              "(traditional vertical CJK writing), instead of rows.")};
+    QList<QCommandLineOption> all() const { return {text, file, casePolicy, columns}; }
     bool isSet(const QCommandLineParser &parser) const { return parser.isSet(text) || parser.isSet(file); }
 };
 /// The text the options give: exactly one of --text and --text-file (a UTF-8 file of at most
 /// 1 MB). nullopt with *error (and *usage set when the options themselves are wrong).
 std::optional<QString> readText(const QCommandLineParser &parser, const TextOptions &options, QString *error,
                                 bool *usage);
-/// Applies --case-policy, when given, to the project's case policy and candidate cases.
-bool applyCasePolicy(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
+/// Applies --case-policy, when given, to the project's case policy and candidate cases, and
+/// --columns to its text flow.
+bool applyTextSettings(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
                      QString *error);
 /// The letters of a text (model::lettersForText), refusing what model::textProblem() names and
 /// characters no candidate typeface has.

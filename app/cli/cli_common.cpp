@@ -2,6 +2,7 @@
 #include "cli.h"
 
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
 #include <callipack/io/seeds_file.h>
@@ -147,9 +148,11 @@ std::optional<QString> readText(const QCommandLineParser &parser, const TextOpti
     return text;
 }
 
-bool applyCasePolicy(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
+bool applyTextSettings(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
                      QString *error)
 {
+    if (parser.isSet(options.columns))
+        data.textFlow = model::TextFlow::Columns;
     if (!parser.isSet(options.casePolicy))
         return true;
     const QString name = parser.value(options.casePolicy);
@@ -193,8 +196,8 @@ std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const 
         return std::nullopt;
     }
     const QVector<model::Letter> letters = model::lettersForText(text);
-    for (const model::Letter &l : letters)
-        if (!glyphs.firstFamilyWith(typefaces, l.character, error))
+    for (int i = 0; i < letters.size(); ++i)
+        if (!glyphs.firstFamilyWith(typefaces, geometry::glyphTextOf(letters, i), error))
             return std::nullopt;
     return letters;
 }

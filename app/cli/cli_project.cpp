@@ -34,7 +34,7 @@ int runNew(Context &context)
                                       QStringLiteral("Letter seeds: [{\"x\":…,\"y\":…,\"angle\":degrees,\"scale\":…}, …], one per letter."),
                                       QStringLiteral("FILE"));
     const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("The project file to write (.callipack)."), QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, photoOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, outOpt});
+    parser.addOptions({containerOpt, photoOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, seedsOpt, outOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Makes a project from a container or photo and a text.")))
         return *exit;
     if (!parser.isSet(outOpt))
@@ -63,7 +63,7 @@ int runNew(Context &context)
         data.container = *container;
     }
     geometry::GlyphProvider glyphs;
-    if (!applyCasePolicy(parser, textOpts, data, &error))
+    if (!applyTextSettings(parser, textOpts, data, &error))
         return fail(ExitUsage, QStringLiteral("new: ") + error);
     if (textOpts.isSet(parser)) {
         bool usage = false;

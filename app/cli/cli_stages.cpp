@@ -271,7 +271,7 @@ int runSubdivide(Context &context)
     const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
                                             QStringLiteral("Forced-cluster and exclusion curves and word regions: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]} or {\"kind\": \"words\", \"words\": [i, …], \"points\": […]}, …]."),
                                             QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.columns, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a text (§3.2).")))
         return *exit;
     const QString method = parser.value(methodOpt);
@@ -297,6 +297,8 @@ int runSubdivide(Context &context)
     if (!container)
         return fail(ExitFailure, error);
     data.container = *container;
+    if (!applyTextSettings(parser, textOpts, data, &error))
+        return fail(ExitUsage, QStringLiteral("subdivide: ") + error);
     geometry::GlyphProvider glyphs;
     bool usage = false;
     const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
@@ -378,7 +380,7 @@ int runPack(Context &context)
     const QCommandLineOption warpersOpt(QStringLiteral("warpers"), QStringLiteral("Warper plugin ids, comma-separated (default warp-meanvalue; e.g. warp-meanvalue,warp-spine): every candidate glyph is tried with each and the cheapest drawn; warp.<name> sets the first one's parameters, <id>.<name> any one's."), QStringLiteral("LIST"));
     const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
     const QCommandLineOption freeBaselinesOpt(QStringLiteral("no-baseline-alignment"), QStringLiteral("Leave each glyph where its warp put it, instead of moving (and at most slightly shrinking) the glyphs that leave room in their subregions onto their word's baseline."));
-    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt});
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a text into a container: placement, subdivision, warping and matching, style (§3.2–§4).")))
@@ -496,7 +498,7 @@ int runPack(Context &context)
             return fail(ExitUsage, QStringLiteral("pack: --cases takes lower, upper or lower,upper"));
     if (!data.tryLowerCase && !data.tryUpperCase)
         return fail(ExitUsage, QStringLiteral("pack: --cases takes lower, upper or lower,upper"));
-    if (!applyCasePolicy(parser, textOpts, data, &error))
+    if (!applyTextSettings(parser, textOpts, data, &error))
         return fail(ExitUsage, QStringLiteral("pack: ") + error);
     bool usage = false;
     const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
@@ -608,10 +610,10 @@ int runPack(Context &context)
             const double inkArea = geometry::filledArea(g.outline);
             QJsonObject row{
                 {QStringLiteral("index"), g.letter},
-                {QStringLiteral("letter"), model::codePointToString(data.letters[g.letter].character)},
+                {QStringLiteral("letter"), QString(model::codePointToString(data.letters[g.letter].character) + data.letters[g.letter].marks)},
                 {QStringLiteral("word"), data.letters[g.letter].word},
                 {QStringLiteral("line"), data.letters[g.letter].line},
-                {QStringLiteral("glyph"), model::codePointToString(g.chosen.glyph)},
+                {QStringLiteral("glyph"), QString(model::codePointToString(g.chosen.glyph) + data.letters[g.letter].marks)},
                 {QStringLiteral("typeface"), g.chosen.fontFamily},
                 {QStringLiteral("warper"), g.chosen.warper.isEmpty() ? warperId : g.chosen.warper},
                 {QStringLiteral("case"), cat == QChar::Letter_Uppercase ? QStringLiteral("upper") : cat == QChar::Letter_Lowercase ? QStringLiteral("lower") : QStringLiteral("none")},
@@ -675,7 +677,7 @@ int runPack(Context &context)
             QString text;
             QJsonArray letters;
             for (int k = first; k <= i; ++k) {
-                text += model::codePointToString(data.letters[k].character);
+                text += model::codePointToString(data.letters[k].character) + data.letters[k].marks;
                 letters.append(k);
             }
             words.append(QJsonObject{{QStringLiteral("text"), text}, {QStringLiteral("line"), l.line},
@@ -703,6 +705,7 @@ int runPack(Context &context)
                                  {QStringLiteral("words"), words},
                                  {QStringLiteral("lines"), lines},
                                  {QStringLiteral("casePolicy"), model::casePolicyName(data.casePolicy)},
+                                 {QStringLiteral("textFlow"), data.textFlow == model::TextFlow::Columns ? QStringLiteral("columns") : QStringLiteral("rows")},
                                  {QStringLiteral("container"), QJsonArray{data.container.width(), data.container.height()}},
                                  {QStringLiteral("glyphs"), glyphRows},
                                  {QStringLiteral("legibility"), summary},

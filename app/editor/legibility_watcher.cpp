@@ -2,6 +2,7 @@
 #include "legibility_watcher.h"
 
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/model/project.h>
 #include <callipack/stages/legibility.h>
 
@@ -28,12 +29,12 @@ public:
     }
 
     void work(quint64 generation, int letter, const QByteArray &key, const QPainterPath &outline,
-                          uint glyph, const QString &family, const QPainterPath &shape)
+                          const geometry::GlyphText &text, const QString &family, const QPainterPath &shape)
     {
         LegibilityWatcher::State state;
         QPainterPath source = shape;
         if (source.isEmpty()) {
-            if (const auto o = m_glyphs.outline(family, char32_t(glyph), nullptr))
+            if (const auto o = m_glyphs.outline(family, text, nullptr))
                 source = o->path;
         }
         state.expected = geometry::glyphTopology(source);
@@ -42,7 +43,7 @@ public:
             // Opened when first needed; a judge that cannot open says why once and is not retried.
             if (stages::JudgeSession *session = m_judging->session(0)) {
                 QString error;
-                state.verdict = stages::judgeGlyph(*session, outline, char32_t(glyph), &error);
+                state.verdict = stages::judgeGlyph(*session, outline, text.character, &error);
                 state.judgeError = error;
             } else {
                 state.judgeError = m_judging->error();
@@ -123,7 +124,11 @@ LegibilityWatcher::Key LegibilityWatcher::keyOf(int letter) const
         return key;
     const model::WarpedGlyph &glyph = m_project->glyphs()[g];
     QDataStream out(&key.bytes, QIODevice::WriteOnly);
-    out << glyph.outline << uint(glyph.chosen.glyph) << glyph.chosen.fontFamily << m_project->letters()[letter].shape;
+    const geometry::GlyphText text = m_project->letters()[letter].isShape()
+        ? geometry::GlyphText(glyph.chosen.glyph)
+        : geometry::glyphTextOf(m_project->letters(), letter, glyph.chosen.glyph);
+    out << glyph.outline << uint(text.character) << text.marks << text.joinsBefore << text.joinsAfter
+        << glyph.chosen.fontFamily << m_project->letters()[letter].shape;
     return key;
 }
 
@@ -162,9 +167,11 @@ void LegibilityWatcher::submit()
         QMetaObject::invokeMethod(
             m_worker,
             [worker, generation = m_generation, letter, bytes = key.bytes, outline = glyph.outline,
-             character = uint(glyph.chosen.glyph), family = glyph.chosen.fontFamily,
-             shape = m_project->letters()[letter].shape] {
-                worker->work(generation, letter, bytes, outline, character, family, shape);
+             text = m_project->letters()[letter].isShape()
+                 ? geometry::GlyphText(glyph.chosen.glyph)
+                 : geometry::glyphTextOf(m_project->letters(), letter, glyph.chosen.glyph),
+             family = glyph.chosen.fontFamily, shape = m_project->letters()[letter].shape] {
+                worker->work(generation, letter, bytes, outline, text, family, shape);
             },
             Qt::QueuedConnection);
         Q_EMIT stateChanged(letter); // unknown until worked out

@@ -2,6 +2,7 @@
 #include "letter_item.h"
 
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/model/project.h>
 
@@ -42,15 +43,16 @@ LetterItem::LetterItem(const model::Project *project, const geometry::GlyphProvi
     setFlag(ItemIsSelectable);
 }
 
-void LetterItem::loadOutline(char32_t character, const QStringList &families)
+void LetterItem::loadOutline(const geometry::GlyphText &text, const QStringList &families)
 {
-    m_character = character;
+    m_text = text;
+    const char32_t character = text.character;
     m_families = families;
     m_family.clear();
     m_emPath = QPainterPath();
     if (m_glyphs) {
-        if (const auto family = m_glyphs->firstFamilyWith(families, character)) {
-            if (const auto outline = m_glyphs->outline(*family, character)) {
+        if (const auto family = m_glyphs->firstFamilyWith(families, text)) {
+            if (const auto outline = m_glyphs->outline(*family, text)) {
                 m_family = *family;
                 m_emPath = outline->path;
             }
@@ -73,12 +75,13 @@ void LetterItem::refresh()
         // An imported shape is its own outline (em units like a glyph's).
         if (m_emPath != letter.shape) {
             m_emPath = letter.shape;
-            m_character = letter.character;
+            m_text = geometry::GlyphText(letter.character);
             m_families.clear();
             m_family.clear();
         }
-    } else if (m_emPath.isEmpty() || letter.character != m_character || families != m_families) {
-        loadOutline(letter.character, families);
+    } else if (const geometry::GlyphText text = geometry::glyphTextOf(m_project->letters(), m_index);
+               m_emPath.isEmpty() || text != m_text || families != m_families) {
+        loadOutline(text, families);
     }
 
     prepareGeometryChange();

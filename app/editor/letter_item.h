@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include <callipack/geometry/glyph_provider.h>
 #include <callipack/model/types.h>
 
 #include <QCoreApplication>
@@ -9,7 +10,6 @@
 #include <QStringList>
 
 namespace callipack::model { class Project; }
-namespace callipack::geometry { class GlyphProvider; }
 
 namespace callipack::app {
 
@@ -46,14 +46,14 @@ public:
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
 
 private:
-    void loadOutline(char32_t character, const QStringList &families);
+    void loadOutline(const geometry::GlyphText &text, const QStringList &families);
 
     const model::Project *m_project;
     const geometry::GlyphProvider *m_glyphs;
     int m_index;
 
     // The em-unit outline, reloaded only when the character or the typefaces change.
-    char32_t m_character = 0;
+    geometry::GlyphText m_text;
     QStringList m_families;
     QString m_family;
     QPainterPath m_emPath;

@@ -84,6 +84,12 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_casePolicy->addItem(tr("Case per letter (the paper)"), int(model::CasePolicy::PerLetter));
     m_casePolicy->addItem(tr("As typed"), int(model::CasePolicy::AsTyped));
     m_casePolicy->setToolTip(tr("How each glyph's case is chosen among the candidate cases when letters are matched"));
+    m_textFlow = new QComboBox(this);
+    m_textFlow->setObjectName(QStringLiteral("textFlow"));
+    m_textFlow->addItem(tr("Rows"), int(model::TextFlow::Rows));
+    m_textFlow->addItem(tr("Columns"), int(model::TextFlow::Columns));
+    m_textFlow->setToolTip(tr("How Auto Place sets the text: in rows, or in columns from top to bottom, "
+                              "the first on the right (traditional vertical Chinese and Japanese)"));
     connect(m_text, &QPlainTextEdit::textChanged, this, [this] {
         m_setText->setEnabled(m_project && m_text->toPlainText() != m_project->text());
     });
@@ -95,6 +101,11 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
         const auto policy = model::CasePolicy(m_casePolicy->currentData().toInt());
         if (m_project && m_undoStack && policy != m_project->casePolicy())
             m_undoStack->push(new commands::SetCasePolicyCommand(m_project, policy));
+    });
+    connect(m_textFlow, &QComboBox::activated, this, [this] {
+        const auto flow = model::TextFlow(m_textFlow->currentData().toInt());
+        if (m_project && m_undoStack && flow != m_project->textFlow())
+            m_undoStack->push(new commands::SetTextFlowCommand(m_project, flow));
     });
     m_table->headerItem()->setToolTip(kReadsColumn, tr("Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads"));
     m_table->headerItem()->setToolTip(kShapeColumn, tr("Shape: mean χ² distance of shape contexts (§3.4)"));
@@ -127,6 +138,13 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     row->addWidget(m_casePolicy, 1);
     row->addWidget(m_setText);
     layout->addLayout(row);
+    auto *flowRow = new QHBoxLayout;
+    auto *flowLabel = new QLabel(tr("&Flow:"), this);
+    flowLabel->setBuddy(m_textFlow);
+    flowLabel->setMinimumWidth(caseLabel->sizeHint().width());
+    flowRow->addWidget(flowLabel);
+    flowRow->addWidget(m_textFlow, 1);
+    layout->addLayout(flowRow);
     layout->addWidget(m_table, 1);
     layout->addWidget(m_hint);
     layout->addWidget(m_candidates, 3);
@@ -158,13 +176,16 @@ void LettersWidget::setProject(model::Project *project, QUndoStack *undoStack)
             if (parts & model::Project::Part::Candidates) {
                 const int index = m_casePolicy->findData(int(m_project->casePolicy()));
                 m_casePolicy->setCurrentIndex(std::max(0, index));
+                m_textFlow->setCurrentIndex(std::max(0, m_textFlow->findData(int(m_project->textFlow()))));
             }
         });
         connect(m_project, &model::Project::glyphChanged, this, [this] { rebuildTable(); });
         connect(m_project, &model::Project::letterChanged, this, [this] { rebuildTable(); });
         m_casePolicy->setCurrentIndex(std::max(0, m_casePolicy->findData(int(m_project->casePolicy()))));
+        m_textFlow->setCurrentIndex(std::max(0, m_textFlow->findData(int(m_project->textFlow()))));
     }
     m_casePolicy->setEnabled(m_project != nullptr);
+    m_textFlow->setEnabled(m_project != nullptr);
     m_text->setEnabled(m_project != nullptr);
     updateTextField();
     rebuildTable();

@@ -51,6 +51,8 @@ public:
     QPlainTextEdit *textEdit() const { return m_text; }
     /// The case policy chooser (objectName "casePolicy").
     QComboBox *casePolicyBox() const { return m_casePolicy; }
+    /// Rows or columns (objectName "textFlow").
+    QComboBox *textFlowBox() const { return m_textFlow; }
     /// The candidate browser (objectName "candidateList") of the current letter.
     QListWidget *candidateList() const { return m_candidates; }
     /// The letter whose candidates are shown, or −1.
@@ -85,6 +87,7 @@ private:
     QPlainTextEdit *m_text = nullptr;
     QPushButton *m_setText = nullptr;
     QComboBox *m_casePolicy = nullptr;
+    QComboBox *m_textFlow = nullptr;
     bool m_rebuilding = false;
     QPointer<const LegibilityWatcher> m_legibility;
 };

@@ -1394,7 +1394,7 @@ bool MainWindow::setWord(const QString &word)
             continue;
         }
         QString message;
-        if (!m_glyphs->firstFamilyWith(project.typefaces(), letters[i].character, &message))
+        if (!m_glyphs->firstFamilyWith(project.typefaces(), geometry::glyphTextOf(letters, i), &message))
             error = message;
     }
     if (!error.isEmpty()) {

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // callipack-cli as a user runs it: real processes, real files, real readers of what it writes.
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/image_io.h>
 #include <callipack/io/project_file.h>
 
@@ -128,6 +130,7 @@ private Q_SLOTS:
     void packWordRegions();
     void perWordCaseKeepsWordsInOneCase();
     void wordsStandOnOneBaseline();
+    void columnsAndRightToLeft();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1108,6 +1111,62 @@ void tst_Cli::wordsStandOnOneBaseline()
     // Nothing left its subregion or shrank below 0.85 of its size.
     for (int i = 0; i < 8; ++i)
         QVERIFY(aligned[i].height() >= 0.85 * free[i].height() - 0.5);
+}
+
+void tst_Cli::columnsAndRightToLeft()
+{
+    // Issue 14, scripts: "鳥鳥鳥 山水花" with --columns runs down the heart (tests/data) in two
+    // columns, the first on the right; in rows (the default) it runs left to right. An Arabic
+    // text runs right to left and its letters are drawn in their contextual forms.
+    QTemporaryDir dir;
+    const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/Heart-1.png");
+    auto seeds = [&](const QString &text, const QString &font, const QStringList &extra, model::ProjectData *out) {
+        const QString projectFile = dir.filePath(QStringLiteral("s.callipack"));
+        QFile::remove(projectFile);
+        const Run r = cli(QStringList{QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), text,
+                                      QStringLiteral("--fonts"), font, QStringLiteral("--judge"), QStringLiteral("none"),
+                                      QStringLiteral("--out"), dir.filePath(QStringLiteral("s.svg")),
+                                      QStringLiteral("--project"), projectFile} + extra);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QString error;
+        const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+        QVERIFY2(project, qPrintable(error));
+        *out = *project;
+    };
+    const QString cjk = QStringLiteral("鳥鳥鳥 山水花"), cjkFont = QStringLiteral("WenQuanYi Micro Hei");
+    model::ProjectData columns, rows;
+    seeds(cjk, cjkFont, {QStringLiteral("--columns")}, &columns);
+    seeds(cjk, cjkFont, {}, &rows);
+    QCOMPARE(columns.textFlow, model::TextFlow::Columns);
+    QCOMPARE(rows.textFlow, model::TextFlow::Rows);
+    QCOMPARE(columns.glyphs.size(), 6);
+    auto at = [](const model::ProjectData &d, int i) { return d.letters[i].seed.position; };
+    for (const int first : {0, 3}) {
+        for (int i = first; i < first + 2; ++i) {
+            // Down the column: below the one before, about as far left or right as it is tall.
+            QVERIFY2(at(columns, i + 1).y() > at(columns, i).y(), qPrintable(QStringLiteral("letter %1").arg(i + 1)));
+            QVERIFY(std::abs(at(columns, i + 1).x() - at(columns, i).x()) < at(columns, i + 1).y() - at(columns, i).y());
+            // In rows: to the right of the one before.
+            QVERIFY(at(rows, i + 1).x() > at(rows, i).x());
+        }
+    }
+    for (int i = 0; i < 3; ++i)
+        QVERIFY2(at(columns, i).x() > at(columns, i + 3).x(), "the first column is on the right");
+
+    // Arabic: right to left on each line, and "س" (initial form, joined to the "ل" after it) is not
+    // drawn as the isolated letter: its unwarped shape is narrower.
+    model::ProjectData arabic;
+    seeds(QStringLiteral("سلام"), QStringLiteral("DejaVu Sans"), {}, &arabic);
+    QCOMPARE(arabic.glyphs.size(), 4);
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(at(arabic, i + 1).y() - at(arabic, i).y()) < 20)
+            QVERIFY2(at(arabic, i + 1).x() < at(arabic, i).x(), qPrintable(QStringLiteral("letter %1 is not left of letter %2").arg(i + 1).arg(i)));
+    geometry::GlyphProvider glyphs;
+    const std::optional<geometry::LetterShape> initial =
+        geometry::letterShape(arabic.letters, 0, {QStringLiteral("DejaVu Sans")}, glyphs, nullptr);
+    const std::optional<geometry::GlyphOutline> isolated = glyphs.outline(QStringLiteral("DejaVu Sans"), U'\u0633');
+    QVERIFY(initial && isolated);
+    QVERIFY(initial->path.boundingRect().width() < 0.9 * isolated->path.boundingRect().width());
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

@@ -1987,10 +1987,10 @@ void TestMainWindow::hostileWordsAndExportsThroughTheEditor()
     TestWindow t;
     QVERIFY(t.window.openFile(kSample));
     const callipack::model::ProjectData before = t.project().data();
-    // Empty text, only spaces, a control character, a letter of two code points, a character no
-    // installed font has: refused, the text kept.
+    // Empty text, only spaces, a control character, a letter with a mark no candidate typeface
+    // has (U+1AB0), a character no installed font has: refused, the text kept.
     for (const QString &word : {QString(), QStringLiteral("   \n "), QStringLiteral("two\u001Bwords"),
-                                QStringLiteral("q\u0303"), QString::fromUcs4(U"a\U0010FFFD")}) {
+                                QStringLiteral("q\u1AB0"), QString::fromUcs4(U"a\U0010FFFD")}) {
         const int errors = int(t.errors.messages.size());
         QVERIFY(!t.window.setWord(word));
         QCOMPARE(t.errors.messages.size(), errors + 1);
@@ -2173,6 +2173,24 @@ void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
     t.stack().undo();
     QCOMPARE(t.project().casePolicy(), before.casePolicy);
     QCOMPARE(cases->currentData().toInt(), int(before.casePolicy));
+
+    // So is the text flow: columns, then Auto Place runs the letters down the shape.
+    QComboBox *flow = dock->textFlowBox();
+    QCOMPARE(flow->currentData().toInt(), int(callipack::model::TextFlow::Rows));
+    const int columns = flow->findData(int(callipack::model::TextFlow::Columns));
+    flow->setCurrentIndex(columns);
+    Q_EMIT flow->activated(columns);
+    QCOMPARE(t.project().textFlow(), callipack::model::TextFlow::Columns);
+    QCOMPARE(t.stack().undoText(), QStringLiteral("Set the text in columns"));
+    QVERIFY(runStage(t.window, "autoPlaceAction"));
+    {
+        const auto &placed = t.project().letters();
+        QVERIFY2(placed[1].seed.position.y() > placed[0].seed.position.y(), "the second letter is below the first");
+    }
+    t.stack().undo(); // the placement
+    t.stack().undo(); // the flow
+    QCOMPARE(t.project().textFlow(), callipack::model::TextFlow::Rows);
+    QCOMPARE(flow->currentData().toInt(), int(callipack::model::TextFlow::Rows));
 
     // A word region (issue 14, item 3): drawn round the letters of a word, it names that word;
     // one undo entry, shown on the canvas, and Auto Place then keeps the word inside it.

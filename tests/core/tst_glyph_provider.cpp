@@ -3,6 +3,7 @@
 // (fonts-urw-base35, ttf-bitstream-vera, fonts-dejavu-core); no font is bundled.
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
+#include <callipack/geometry/topology.h>
 
 #include <QFileInfo>
 #include <QTest>
@@ -80,6 +81,10 @@ private slots:
     void firstFamilyWithNoneErrorNamesEverything();
     void cachingReturnsIdenticalOutlines();
     void concurrentCallsAgree();
+    void joiningNeighbours();
+    void arabicContextualForms();
+    void clusterIsOneOutlineWithItsMarks();
+    void clusterWithoutMarkGlyph();
 };
 
 void TestGlyphProvider::fontFile_data()
@@ -393,8 +398,15 @@ void TestGlyphProvider::firstFamilyWithNoneErrorNamesEverything()
     for (const QString &family : families)
         QVERIFY2(error.contains(family), qPrintable(error));
 
+    QVERIFY2(!error.contains(QLatin1String("has it")), qPrintable(error)); // no font has U+10FFFD
+
     QVERIFY(!provider.firstFamilyWith({}, U'a', &error));
     QVERIFY2(error.contains(QLatin1String("U+0061")), qPrintable(error));
+
+    // A CJK letter the paper's typefaces lack: the error names an installed family that has it
+    // (packaging/debian-packages.txt installs WenQuanYi Micro Hei).
+    QVERIFY(!provider.firstFamilyWith(paperFamilies(), U'\u9CE5', &error));
+    QVERIFY2(error.contains(QLatin1String("the installed family 'WenQuanYi Micro Hei' has it")), qPrintable(error));
 }
 
 void TestGlyphProvider::cachingReturnsIdenticalOutlines()
@@ -467,5 +479,86 @@ void TestGlyphProvider::concurrentCallsAgree()
     }
 }
 
-QTEST_GUILESS_MAIN(TestGlyphProvider)
+void TestGlyphProvider::joiningNeighbours()
+{
+    // Arabic beh (dual joining) between two behs joins both; alef (right joining) joins only the
+    // letter before it; Hebrew and Latin letters never join.
+    const GlyphText medial = GlyphText::inWord(U'\u0628', {}, U'\u0628', U'\u0628');
+    QVERIFY(medial.joinsBefore && medial.joinsAfter && !medial.nominal());
+    const GlyphText alef = GlyphText::inWord(U'\u0627', {}, U'\u0628', U'\u0628');
+    QVERIFY(alef.joinsBefore && !alef.joinsAfter);
+    const GlyphText afterAlef = GlyphText::inWord(U'\u0628', {}, U'\u0627', 0);
+    QVERIFY(!afterAlef.joinsBefore && !afterAlef.joinsAfter && afterAlef.nominal());
+    QVERIFY(GlyphText::inWord(U'\u05E9', {}, U'\u05DC', U'\u05DD').nominal());
+    QVERIFY(GlyphText::inWord(U'a', {}, U'b', U'c').nominal());
+    QVERIFY(!GlyphText::inWord(U'n', QStringLiteral("\u0308"), 0, 0).nominal());
+}
+
+void TestGlyphProvider::arabicContextualForms()
+{
+    // The four forms of beh, shaped with HarfBuzz in DejaVu Sans: four different outlines, the
+    // isolated one the font's nominal glyph, each one piece with its dot (two pieces).
+    GlyphProvider provider;
+    const QString family = QStringLiteral("DejaVu Sans");
+    QString error;
+    GlyphText isolated(U'\u0628'), initial(U'\u0628'), medial(U'\u0628'), final_(U'\u0628');
+    initial.joinsAfter = true;
+    medial.joinsBefore = medial.joinsAfter = true;
+    final_.joinsBefore = true;
+    QVector<QPainterPath> paths;
+    for (const GlyphText &t : {isolated, initial, medial, final_}) {
+        const std::optional<GlyphOutline> o = provider.outline(family, t, &error);
+        QVERIFY2(o, qPrintable(error));
+        QVERIFY(!o->path.isEmpty());
+        QCOMPARE(o->character, U'\u0628');
+        QCOMPARE(callipack::geometry::glyphTopology(o->path).pieces, 2);
+        paths.append(o->path);
+    }
+    for (int i = 0; i < paths.size(); ++i)
+        for (int j = i + 1; j < paths.size(); ++j)
+            QVERIFY2(paths[i] != paths[j], qPrintable(QStringLiteral("forms %1 and %2 are the same").arg(i).arg(j)));
+    // The initial form is narrower than the isolated one (its tail is the join).
+    QVERIFY(paths[1].boundingRect().width() < paths[0].boundingRect().width());
+}
+
+void TestGlyphProvider::clusterIsOneOutlineWithItsMarks()
+{
+    // n + U+0308 (no precomposed character): the n and the two dots of the diaeresis above it,
+    // placed by the font's mark positioning, in one outline.
+    GlyphProvider provider;
+    const QString family = QStringLiteral("DejaVu Sans");
+    GlyphText cluster(U'n');
+    cluster.marks = QStringLiteral("\u0308");
+    QVERIFY(provider.hasGlyph(family, cluster));
+    QString error;
+    const std::optional<GlyphOutline> n = provider.outline(family, U'n', &error);
+    const std::optional<GlyphOutline> withMarks = provider.outline(family, cluster, &error);
+    QVERIFY2(n && withMarks, qPrintable(error));
+    QCOMPARE(callipack::geometry::glyphTopology(n->path).pieces, 1);
+    QCOMPARE(callipack::geometry::glyphTopology(withMarks->path).pieces, 3);
+    const QRectF a = n->path.boundingRect(), b = withMarks->path.boundingRect();
+    QVERIFY2(b.top() < a.top() - 0.1, "the diaeresis is above the n");
+    QVERIFY(std::abs(b.left() - a.left()) < 0.05 && std::abs(b.right() - a.right()) < 0.05);
+    QCOMPARE(withMarks->advance, n->advance);
+    // Vera has an n but no combining diaeresis: the cluster is drawn in the next family.
+    QVERIFY(provider.hasGlyph(kVera, U'n') && !provider.hasGlyph(kVera, cluster));
+    QCOMPARE(provider.firstFamilyWith({kVera, family}, cluster, &error).value_or(QString()), family);
+}
+
+void TestGlyphProvider::clusterWithoutMarkGlyph()
+{
+    // A cluster whose mark the family lacks (U+20DD COMBINING ENCLOSING CIRCLE is not in Vera):
+    // no glyph, and the error names the mark.
+    GlyphProvider provider;
+    GlyphText cluster(U'a');
+    cluster.marks = QStringLiteral("\u20DD");
+    QVERIFY(!provider.hasGlyph(kVera, cluster));
+    QString error;
+    QVERIFY(!provider.outline(kVera, cluster, &error));
+    QVERIFY2(error.contains(QLatin1String("U+20DD")), qPrintable(error));
+    QVERIFY(!provider.firstFamilyWith({kVera}, cluster, &error));
+    QVERIFY2(error.contains(QStringLiteral("'a\u20DD'")), qPrintable(error));
+}
+
+QTEST_APPLESS_MAIN(TestGlyphProvider)
 #include "tst_glyph_provider.moc"

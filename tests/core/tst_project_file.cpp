@@ -81,6 +81,7 @@ private Q_SLOTS:
     void roundTripIsByteIdentical();
     void roundTripKeepsEveryField();
     void emptyProjectRoundTrips();
+    void clustersAndColumnsRoundTrip();
     void bundledSampleRoundTrips();
     void versionOneFileOpensUnchanged();
     void rejectsMalformedDocuments_data();
@@ -131,6 +132,34 @@ void tst_ProjectFile::roundTripKeepsEveryField()
     QVERIFY(*loaded == original);
 }
 
+void tst_ProjectFile::clustersAndColumnsRoundTrip()
+{
+    // Version 4: a letter of two code points (n + U+0308, no precomposed form) and columns.
+    ProjectData d = tests::richProject();
+    d.letters = lettersForText(QStringLiteral("n\u0308a q"));
+    d.subregions.clear();
+    d.glyphs.clear();
+    d.constraints.clear();
+    d.textFlow = TextFlow::Columns;
+    const QByteArray bytes = io::serializeProject(d);
+    QVERIFY(bytes.contains("\"textFlow\": \"columns\""));
+    QString error;
+    const std::optional<ProjectData> loaded = io::parseProject(bytes, &error);
+    QVERIFY2(loaded, qPrintable(error));
+    QCOMPARE(loaded->letters[0].character, U'n');
+    QCOMPARE(loaded->letters[0].marks, QStringLiteral("\u0308"));
+    QCOMPARE(loaded->text(), QStringLiteral("n\u0308a q"));
+    QCOMPARE(loaded->textFlow, TextFlow::Columns);
+    QVERIFY(*loaded == d);
+    // A file without the field (version 3 and older) runs in rows.
+    QJsonObject root = QJsonDocument::fromJson(bytes).object();
+    root.remove(QStringLiteral("textFlow"));
+    root[QStringLiteral("version")] = 3;
+    const std::optional<ProjectData> older = io::parseProject(QJsonDocument(root).toJson(), &error);
+    QVERIFY2(older, qPrintable(error));
+    QCOMPARE(older->textFlow, TextFlow::Rows);
+}
+
 void tst_ProjectFile::emptyProjectRoundTrips()
 {
     const QByteArray bytes = io::serializeProject(ProjectData());
@@ -165,7 +194,7 @@ void tst_ProjectFile::versionOneFileOpensUnchanged()
 {
     // A file of format version 1, written by Callipack before issue 13 (`callipack-cli pack
     // --project` of "ab" in an ellipse): it opens as it was — no automatic curves, no candidate
-    // marked torn, every letter in word 0 on line 0 — and is saved as version 3, which opens to
+    // marked torn, every letter in word 0 on line 0, rows — and is saved as version 4, which opens to
     // the same project.
     QFile file(QStringLiteral(CALLIPACK_TEST_DATA "/projects/version1.callipack"));
     QVERIFY(file.open(QIODevice::ReadOnly));
@@ -190,7 +219,8 @@ void tst_ProjectFile::versionOneFileOpensUnchanged()
         QCOMPARE(l.word, 0);
         QCOMPARE(l.line, 0);
     }
-    QVERIFY(saved.contains("\"version\": 3"));
+    QVERIFY(saved.contains("\"version\": 4"));
+    QVERIFY(saved.contains("\"textFlow\": \"rows\""));
     const std::optional<ProjectData> again = io::parseProject(saved, &error);
     QVERIFY2(again, qPrintable(error));
     QVERIFY(*again == *old);
@@ -235,7 +265,10 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("x huge") << setAt({S("letters"), S("0"), S("x")}, 1e300) << S("letters[0].x: 1e+300 is outside the allowed range");
     QTest::newRow("x string") << setAt({S("letters"), S("0"), S("x")}, S("12")) << S("letters[0].x: expected a number, found a string");
     QTest::newRow("x null (NaN)") << setAt({S("letters"), S("0"), S("x")}, QJsonValue::Null) << S("letters[0].x: expected a number, found null");
-    QTest::newRow("character two") << setAt({S("letters"), S("0"), S("character")}, S("ab")) << S("letters[0].character: must hold exactly one character, found 2");
+    QTest::newRow("character two") << setAt({S("letters"), S("0"), S("character")}, S("ab")) << S("letters[0].character: must hold one letter (one grapheme cluster), found \"ab\"");
+    QTest::newRow("character not NFC") << setAt({S("letters"), S("0"), S("character")}, S("e\u0301")) << S("letters[0].character: must be in Unicode normalisation form C");
+    QTest::newRow("candidate glyph two") << setAt({S("glyphs"), S("0"), S("chosen"), S("glyph")}, S("n\u0308")) << S("glyphs[0].chosen.glyph: must hold exactly one character, found 2");
+    QTest::newRow("text flow") << setAt({S("textFlow")}, S("spiral")) << S("textFlow: expected \"rows\" or \"columns\", found \"spiral\"");
     QTest::newRow("character space") << setAt({S("letters"), S("0"), S("character")}, S(" ")) << S("letters[0].character: ' ' (U+0020) is not a letter");
     QTest::newRow("unknown field") << setAt({S("letters"), S("0"), S("colour")}, 1) << S("letters[0].colour: unknown field");
     QTest::newRow("style id bad") << setAt({S("letters"), S("2"), S("style"), S("id")}, S("../evil")) << S("letters[2].style.id: \"../evil\" is not a plugin id");
@@ -293,7 +326,7 @@ void tst_ProjectFile::rejectsMalformedFields_data()
         curves[0] = c;
         root[QStringLiteral("constraints")] = curves;
     }) << S("constraints[0].words[1]: word 7 does not exist (the text has 1 words)");
-    QTest::newRow("version 4") << setAt({S("version")}, 4) << S("version: the file has format version 4, written by a newer Callipack; this one reads up to version 3");
+    QTest::newRow("version 5") << setAt({S("version")}, 5) << S("version: the file has format version 5, written by a newer Callipack; this one reads up to version 4");
 }
 
 void tst_ProjectFile::rejectsMalformedFields()

@@ -16,6 +16,7 @@ private slots:
     void textReadsBack_data();
     void textReadsBack();
     void normalisedToNfc();
+    void clustersWithoutPrecomposedForm();
     void problems_data();
     void problems();
     void renumberMakesIndicesValid();
@@ -58,6 +59,8 @@ void tst_Text::textReadsBack_data()
     QTest::newRow("lines") << QStringLiteral("laugh\r\ncry\u2028now") << QStringLiteral("laugh\ncry\nnow");
     QTest::newRow("cjk") << QStringLiteral("鳥鳥鳥") << QStringLiteral("鳥鳥鳥");
     QTest::newRow("astral") << QStringLiteral("a\U0001D49C b") << QStringLiteral("a\U0001D49C b");
+    QTest::newRow("combining marks") << QStringLiteral("Spin\u0308al Tap") << QStringLiteral("Spin\u0308al Tap");
+    QTest::newRow("devanagari") << QStringLiteral("नमस्ते") << QStringLiteral("नमस्ते");
 }
 
 void tst_Text::textReadsBack()
@@ -77,6 +80,24 @@ void tst_Text::normalisedToNfc()
     QCOMPARE(ls.size(), 2);
     QCOMPARE(ls[0].character, U'\u00E9');
     QCOMPARE(ls[1].character, U'\u00C5');
+    QVERIFY(ls[0].marks.isEmpty() && ls[1].marks.isEmpty());
+}
+
+void tst_Text::clustersWithoutPrecomposedForm()
+{
+    // n + diaeresis has no precomposed character: one letter, 'n' with the mark after it; marks
+    // in canonical order (NFC reorders U+0323 below before U+0307 above).
+    const QVector<Letter> ls = lettersForText(QStringLiteral("in\u0308 q\u0307\u0323"));
+    QCOMPARE(ls.size(), 3);
+    QCOMPARE(ls[1].character, U'n');
+    QCOMPARE(ls[1].marks, QStringLiteral("\u0308"));
+    QCOMPARE(ls[2].character, U'q');
+    QCOMPARE(ls[2].marks, QStringLiteral("\u0323\u0307"));
+    QCOMPARE(ls[2].word, 1);
+    QCOMPARE(letterText(ls[1]), QStringLiteral("n\u0308"));
+    QVERIFY2(describeLetter(ls[1]).contains(QStringLiteral("U+006E U+0308")), qPrintable(describeLetter(ls[1])));
+    // An Arabic word is one letter per code point (its contextual forms are the glyphs').
+    QCOMPARE(lettersForText(QStringLiteral("سلام")).size(), 4);
 }
 
 void tst_Text::problems_data()
@@ -88,7 +109,9 @@ void tst_Text::problems_data()
     QTest::newRow("control") << QStringLiteral("ab\u0007c") << QStringLiteral("the text holds the control character U+0007");
     QTest::newRow("escape") << QStringLiteral("a\u001Bb") << QStringLiteral("the text holds the control character U+001B");
     QTest::newRow("unpaired surrogate") << (QStringLiteral("ab") + QChar(0xD800)) << QStringLiteral("unpaired surrogate");
-    QTest::newRow("no precomposed form") << QStringLiteral("q\u0303") << QStringLiteral("is made of 2 code points");
+    QTest::newRow("a cluster of 17 code points") << (QStringLiteral("q") + QString(16, QChar(0x0301)))
+                                                 << QStringLiteral("is made of 17 code points");
+    QTest::newRow("no precomposed form") << QStringLiteral("q\u0303") << QString();
     QTest::newRow("too long") << QString(kMaxTextLetters + 1, QLatin1Char('a'))
                               << QStringLiteral("the text has more than %1 letters").arg(kMaxTextLetters);
     QTest::newRow("fine") << QString(kMaxTextLetters, QLatin1Char('a')) << QString();

@@ -155,6 +155,23 @@ void SetCasePolicyCommand::redo()
     m_project->setCasePolicy(m_policy[1]);
 }
 
+SetTextFlowCommand::SetTextFlowCommand(Project *project, model::TextFlow flow, QUndoCommand *parent)
+    : QUndoCommand(flow == model::TextFlow::Columns ? Text::tr("Set the text in columns") : Text::tr("Set the text in rows"),
+                   parent),
+      m_project(project), m_flow{project->textFlow(), flow}
+{
+}
+
+void SetTextFlowCommand::undo()
+{
+    m_project->setTextFlow(m_flow[0]);
+}
+
+void SetTextFlowCommand::redo()
+{
+    m_project->setTextFlow(m_flow[1]);
+}
+
 MoveLetterCommand::MoveLetterCommand(Project *project, int letter, const QPointF &position,
                                      bool commit, QUndoCommand *parent)
     : ValueCommand(project, letter, seedOf(project, letter),

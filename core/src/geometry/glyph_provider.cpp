@@ -8,6 +8,9 @@
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
 
+#include <hb-ft.h>
+#include <hb.h>
+
 #include <QFile>
 
 #include <map>
@@ -182,12 +185,13 @@ FamilyLookup lookUpFamily(const QString &name)
 struct Decomposer {
     QPainterPath path;
     double scale = 1.0; ///< em per font unit
+    double dx = 0.0, dy = 0.0; ///< where the glyph is drawn, font units (y up)
     QPointF last;
     bool open = false;
 
     QPointF toEm(const FT_Vector *v) const
     {
-        return QPointF(double(v->x) * scale, -double(v->y) * scale);
+        return QPointF((double(v->x) + dx) * scale, -(double(v->y) + dy) * scale);
     }
 
     static Decomposer *of(void *user) { return static_cast<Decomposer *>(user); }
@@ -241,6 +245,8 @@ struct GlyphProvider::Private {
     std::map<FaceLocation, FT_Face> faces;
     std::map<FaceLocation, QString> faceErrors;
     std::map<std::pair<QString, char32_t>, GlyphOutline> outlines;
+    std::map<std::pair<QString, GlyphText>, GlyphOutline> shaped;
+    std::map<FT_Face, hb_font_t *> hbFonts;
 
     const FamilyLookup &family(const QString &name)
     {
@@ -287,6 +293,41 @@ struct GlyphProvider::Private {
         return ftFace;
     }
 
+    /// The outline of glyph `index` of a face drawn at (dx, dy) font units, em units y down;
+    /// nullopt with *error.
+    static std::optional<QPainterPath> glyphPath(FT_Face ftFace, FT_UInt index, double dx, double dy,
+                                                 const QString &what, const QString &familyName,
+                                                 QString *error)
+    {
+        const FT_Int32 flags = FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP;
+        if (FT_Load_Glyph(ftFace, index, flags) != 0
+            || ftFace->glyph->format != FT_GLYPH_FORMAT_OUTLINE) {
+            if (error)
+                *error = QStringLiteral("cannot load the outline of %1 from %2").arg(what, familyName);
+            return std::nullopt;
+        }
+        Decomposer decomposer;
+        decomposer.scale = 1.0 / double(ftFace->units_per_EM);
+        decomposer.dx = dx;
+        decomposer.dy = dy;
+        FT_Outline_Funcs funcs{};
+        funcs.move_to = &Decomposer::moveTo;
+        funcs.line_to = &Decomposer::lineTo;
+        funcs.conic_to = &Decomposer::conicTo;
+        funcs.cubic_to = &Decomposer::cubicTo;
+        funcs.shift = 0;
+        funcs.delta = 0;
+        if (FT_Outline_Decompose(&ftFace->glyph->outline, &funcs, &decomposer) != 0) {
+            if (error)
+                *error = QStringLiteral("cannot decompose the outline of %1 in %2").arg(what, familyName);
+            return std::nullopt;
+        }
+        if (decomposer.open)
+            decomposer.path.closeSubpath();
+        decomposer.path.setFillRule(Qt::OddEvenFill);
+        return decomposer.path;
+    }
+
     std::optional<GlyphOutline> load(const QString &familyName, char32_t character,
                                      QString *error)
     {
@@ -308,44 +349,190 @@ struct GlyphProvider::Private {
                 *error = QStringLiteral("%1 is not a scalable font").arg(familyName);
             return std::nullopt;
         }
-        const FT_Int32 flags = FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP;
-        if (FT_Load_Glyph(ftFace, index, flags) != 0
-            || ftFace->glyph->format != FT_GLYPH_FORMAT_OUTLINE) {
-            if (error)
-                *error = QStringLiteral("cannot load the outline of %1 from %2")
-                             .arg(model::describeCodePoint(character), familyName);
+        const std::optional<QPainterPath> path =
+            glyphPath(ftFace, index, 0.0, 0.0, model::describeCodePoint(character), familyName, error);
+        if (!path)
             return std::nullopt;
-        }
-
-        Decomposer decomposer;
-        decomposer.scale = 1.0 / double(ftFace->units_per_EM);
-        FT_Outline_Funcs funcs{};
-        funcs.move_to = &Decomposer::moveTo;
-        funcs.line_to = &Decomposer::lineTo;
-        funcs.conic_to = &Decomposer::conicTo;
-        funcs.cubic_to = &Decomposer::cubicTo;
-        funcs.shift = 0;
-        funcs.delta = 0;
-        if (FT_Outline_Decompose(&ftFace->glyph->outline, &funcs, &decomposer) != 0) {
-            if (error)
-                *error = QStringLiteral("cannot decompose the outline of %1 in %2")
-                             .arg(model::describeCodePoint(character), familyName);
-            return std::nullopt;
-        }
-        if (decomposer.open)
-            decomposer.path.closeSubpath();
-        decomposer.path.setFillRule(Qt::OddEvenFill);
-
         GlyphOutline outline;
         outline.family = familyName;
         outline.fontFile = family(familyName).face->file;
         outline.character = character;
-        outline.path = decomposer.path;
-        outline.advance = double(ftFace->glyph->metrics.horiAdvance) * decomposer.scale;
+        outline.path = *path;
+        outline.advance = double(ftFace->glyph->metrics.horiAdvance) / double(ftFace->units_per_EM);
         outlines.emplace(key, outline);
         return outline;
     }
+
+    /// HarfBuzz's font for a FreeType face (font units: its scale is the em).
+    hb_font_t *hbFont(FT_Face ftFace)
+    {
+        if (const auto it = hbFonts.find(ftFace); it != hbFonts.end())
+            return it->second;
+        hb_face_t *hbFace = hb_ft_face_create_referenced(ftFace);
+        hb_font_t *font = hb_font_create(hbFace); // OpenType functions, scale = units per em
+        hb_face_destroy(hbFace);
+        hbFonts.emplace(ftFace, font);
+        return font;
+    }
+
+    /// A cluster or a contextual form, shaped with HarfBuzz: the glyphs it shapes to, each at
+    /// its position, as one outline.
+    std::optional<GlyphOutline> shape(const QString &familyName, const GlyphText &text, QString *error)
+    {
+        const auto key = std::make_pair(familyName, text);
+        if (const auto it = shaped.find(key); it != shaped.end())
+            return it->second;
+        FT_Face ftFace = face(familyName, error);
+        if (!ftFace)
+            return std::nullopt;
+        if (ftFace->units_per_EM == 0) {
+            if (error)
+                *error = QStringLiteral("%1 is not a scalable font").arg(familyName);
+            return std::nullopt;
+        }
+        const QString cluster = text.text();
+        const QString what = QStringLiteral("'%1'").arg(cluster);
+        for (const char32_t c : model::codePointsOf(cluster))
+            if (FT_Get_Char_Index(ftFace, FT_ULong(c)) == 0) {
+                if (error)
+                    *error = QStringLiteral("%1 has no glyph for %2").arg(familyName, model::describeCodePoint(c));
+                return std::nullopt;
+            }
+        // The neighbours are context only (HarfBuzz's pre- and post-context): a zero width
+        // joiner stands for a joining letter, so the cluster takes its contextual form and
+        // stays one glyph (no ligature across letters).
+        QString all;
+        if (text.joinsBefore)
+            all += QChar(0x200D);
+        const int offset = int(all.size());
+        all += cluster;
+        if (text.joinsAfter)
+            all += QChar(0x200D);
+        hb_buffer_t *buffer = hb_buffer_create();
+        hb_buffer_add_utf16(buffer, reinterpret_cast<const uint16_t *>(all.utf16()), int(all.size()),
+                            unsigned(offset), int(cluster.size()));
+        hb_buffer_guess_segment_properties(buffer);
+        hb_shape(hbFont(ftFace), buffer, nullptr, 0);
+        unsigned count = 0;
+        const hb_glyph_info_t *infos = hb_buffer_get_glyph_infos(buffer, &count);
+        const hb_glyph_position_t *positions = hb_buffer_get_glyph_positions(buffer, &count);
+        QPainterPath path;
+        path.setFillRule(Qt::OddEvenFill);
+        double pen = 0.0;
+        bool ok = count > 0;
+        for (unsigned g = 0; ok && g < count; ++g) {
+            if (infos[g].codepoint == 0) {
+                if (error)
+                    *error = QStringLiteral("%1 cannot shape %2").arg(familyName, what);
+                ok = false;
+                break;
+            }
+            const std::optional<QPainterPath> piece =
+                glyphPath(ftFace, infos[g].codepoint, pen + positions[g].x_offset, positions[g].y_offset,
+                          what, familyName, error);
+            if (!piece) {
+                ok = false;
+                break;
+            }
+            // A mark drawn over its base is merged with it (odd-even fill would cut it out).
+            if (!path.isEmpty() && path.intersects(*piece)) {
+                path = path.united(*piece).simplified();
+                path.setFillRule(Qt::OddEvenFill);
+            } else {
+                path.addPath(*piece);
+            }
+            pen += positions[g].x_advance;
+        }
+        hb_buffer_destroy(buffer);
+        if (!ok)
+            return std::nullopt;
+        GlyphOutline outline;
+        outline.family = familyName;
+        outline.fontFile = family(familyName).face->file;
+        outline.character = text.character;
+        outline.path = path;
+        outline.advance = pen / double(ftFace->units_per_EM);
+        shaped.emplace(key, outline);
+        return outline;
+    }
+
+    std::optional<GlyphOutline> outline(const QString &familyName, const GlyphText &text, QString *error)
+    {
+        return text.nominal() ? load(familyName, text.character, error) : shape(familyName, text, error);
+    }
+
+    /// Whether the face has a glyph for every code point of the text.
+    static bool covers(FT_Face ftFace, const GlyphText &text)
+    {
+        if (!ftFace)
+            return false;
+        if (text.marks.isEmpty())
+            return FT_Get_Char_Index(ftFace, FT_ULong(text.character)) != 0;
+        for (const char32_t c : model::codePointsOf(text.text()))
+            if (FT_Get_Char_Index(ftFace, FT_ULong(c)) == 0)
+                return false;
+        return true;
+    }
 };
+
+namespace {
+
+bool joinsOnItsEnd(QChar::JoiningType t) // the side towards the next letter
+{
+    return t == QChar::Joining_Dual || t == QChar::Joining_Left || t == QChar::Joining_Causing;
+}
+
+bool joinsOnItsStart(QChar::JoiningType t) // the side towards the previous letter
+{
+    return t == QChar::Joining_Dual || t == QChar::Joining_Right || t == QChar::Joining_Causing;
+}
+
+/// An installed outline family with glyphs for every code point of the text (the first by name,
+/// for a stable message), or an empty string.
+QString familyCovering(const GlyphText &text)
+{
+    FcCharSet *chars = FcCharSetCreate();
+    for (const char32_t c : model::codePointsOf(text.text()))
+        FcCharSetAddChar(chars, FcChar32(c));
+    FcPattern *pattern = FcPatternCreate();
+    FcPatternAddCharSet(pattern, FC_CHARSET, chars);
+    FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
+    FcObjectSet *objects = FcObjectSetBuild(FC_FAMILY, static_cast<char *>(nullptr));
+    FcFontSet *fonts = FcFontList(nullptr, pattern, objects);
+    QString best;
+    if (fonts) {
+        for (int i = 0; i < fonts->nfont; ++i) {
+            FcChar8 *name = nullptr;
+            if (FcPatternGetString(fonts->fonts[i], FC_FAMILY, 0, &name) == FcResultMatch) {
+                const QString family = fromFc(name);
+                if (best.isEmpty() || family < best)
+                    best = family;
+            }
+        }
+        FcFontSetDestroy(fonts);
+    }
+    FcObjectSetDestroy(objects);
+    FcPatternDestroy(pattern);
+    FcCharSetDestroy(chars);
+    return best;
+}
+
+} // namespace
+
+GlyphText GlyphText::inWord(char32_t character, const QString &marks, char32_t before, char32_t after)
+{
+    GlyphText t(character);
+    t.marks = marks;
+    const QChar::JoiningType self = QChar::joiningType(character);
+    t.joinsBefore = before != 0 && joinsOnItsEnd(QChar::joiningType(before)) && joinsOnItsStart(self);
+    t.joinsAfter = after != 0 && joinsOnItsStart(QChar::joiningType(after)) && joinsOnItsEnd(self);
+    return t;
+}
+
+QString GlyphText::text() const
+{
+    return model::codePointToString(character) + marks;
+}
 
 GlyphProvider::GlyphProvider()
     : d(std::make_unique<Private>())
@@ -358,6 +545,8 @@ GlyphProvider::GlyphProvider()
 
 GlyphProvider::~GlyphProvider()
 {
+    for (auto &entry : d->hbFonts)
+        hb_font_destroy(entry.second);
     for (auto &entry : d->faces)
         FT_Done_Face(entry.second);
     if (d->library)
@@ -376,22 +565,21 @@ std::optional<QString> GlyphProvider::fontFile(const QString &family, QString *e
     return lookup.face->file;
 }
 
-bool GlyphProvider::hasGlyph(const QString &family, char32_t character) const
+bool GlyphProvider::hasGlyph(const QString &family, const GlyphText &text) const
 {
     const std::lock_guard<std::mutex> lock(d->mutex);
-    FT_Face ftFace = d->face(family, nullptr);
-    return ftFace && FT_Get_Char_Index(ftFace, FT_ULong(character)) != 0;
+    return Private::covers(d->face(family, nullptr), text);
 }
 
-std::optional<GlyphOutline> GlyphProvider::outline(const QString &family, char32_t character,
+std::optional<GlyphOutline> GlyphProvider::outline(const QString &family, const GlyphText &text,
                                                    QString *error) const
 {
     const std::lock_guard<std::mutex> lock(d->mutex);
-    return d->load(family, character, error);
+    return d->outline(family, text, error);
 }
 
 std::optional<QString> GlyphProvider::firstFamilyWith(const QStringList &families,
-                                                      char32_t character, QString *error) const
+                                                      const GlyphText &text, QString *error) const
 {
     const std::lock_guard<std::mutex> lock(d->mutex);
     QStringList missing;
@@ -401,20 +589,22 @@ std::optional<QString> GlyphProvider::firstFamilyWith(const QStringList &familie
             missing << family;
             continue;
         }
-        if (FT_Get_Char_Index(ftFace, FT_ULong(character)) != 0)
+        if (Private::covers(ftFace, text))
             return family;
     }
+    const QString character = text.marks.isEmpty() ? model::describeCodePoint(text.character)
+                                                   : QStringLiteral("'%1'").arg(text.text());
     if (error) {
         if (families.isEmpty()) {
-            *error = QStringLiteral("no font families to look for %1 in")
-                         .arg(model::describeCodePoint(character));
+            *error = QStringLiteral("no font families to look for %1 in").arg(character);
         } else {
             *error = QStringLiteral("none of the families %1 has a glyph for %2")
-                         .arg(families.join(QStringLiteral(", ")),
-                              model::describeCodePoint(character));
+                         .arg(families.join(QStringLiteral(", ")), character);
             if (!missing.isEmpty())
                 *error += QStringLiteral(" (not installed: %1)")
                               .arg(missing.join(QStringLiteral(", ")));
+            if (const QString other = familyCovering(text); !other.isEmpty())
+                *error += QStringLiteral("; the installed family '%1' has it: add it to the candidate typefaces").arg(other);
         }
     }
     return std::nullopt;

@@ -4,13 +4,28 @@
 
 namespace callipack::geometry {
 
-std::optional<LetterShape> letterShape(const QStringList &typefaces, char32_t character,
+GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i, char32_t drawn)
+{
+    const auto neighbour = [&](int j) -> char32_t {
+        if (j < 0 || j >= letters.size() || letters[j].word != letters[i].word || letters[j].isShape())
+            return 0;
+        return letters[j].character;
+    };
+    return GlyphText::inWord(drawn, letters[i].marks, neighbour(i - 1), neighbour(i + 1));
+}
+
+GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i)
+{
+    return glyphTextOf(letters, i, letters[i].character);
+}
+
+std::optional<LetterShape> letterShape(const QStringList &typefaces, const GlyphText &text,
                                        const GlyphProvider &glyphs, QString *error)
 {
-    const std::optional<QString> family = glyphs.firstFamilyWith(typefaces, character, error);
+    const std::optional<QString> family = glyphs.firstFamilyWith(typefaces, text, error);
     if (!family)
         return std::nullopt;
-    const std::optional<GlyphOutline> outline = glyphs.outline(*family, character, error);
+    const std::optional<GlyphOutline> outline = glyphs.outline(*family, text, error);
     if (!outline)
         return std::nullopt;
     LetterShape shape{*family, outline->path};
@@ -18,12 +33,12 @@ std::optional<LetterShape> letterShape(const QStringList &typefaces, char32_t ch
     return shape;
 }
 
-std::optional<LetterShape> letterShape(const model::Letter &letter, const QStringList &typefaces,
+std::optional<LetterShape> letterShape(const QVector<model::Letter> &letters, int i, const QStringList &typefaces,
                                        const GlyphProvider &glyphs, QString *error)
 {
-    if (letter.isShape())
-        return LetterShape{QString(), letter.shape};
-    return letterShape(typefaces, letter.character, glyphs, error);
+    if (letters[i].isShape())
+        return LetterShape{QString(), letters[i].shape};
+    return letterShape(typefaces, glyphTextOf(letters, i), glyphs, error);
 }
 
 std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &project, const GlyphProvider &glyphs,
@@ -31,8 +46,8 @@ std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &proj
 {
     QVector<QPainterPath> shapes;
     shapes.reserve(project.letters.size());
-    for (const model::Letter &letter : project.letters) {
-        const std::optional<LetterShape> shape = letterShape(letter, project.typefaces, glyphs, error);
+    for (int i = 0; i < project.letters.size(); ++i) {
+        const std::optional<LetterShape> shape = letterShape(project.letters, i, project.typefaces, glyphs, error);
         if (!shape)
             return std::nullopt;
         shapes.append(shape->path);

@@ -126,6 +126,7 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         DrawnGlyph drawn;
         drawn.letter = i;
         drawn.letterCharacter = letter.character;
+        drawn.marks = letter.marks;
         drawn.word = letter.word;
         drawn.line = letter.line;
         QPainterPath outline;
@@ -139,7 +140,7 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
             // that has it.
             QString message;
             const std::optional<geometry::LetterShape> shape =
-                geometry::letterShape(letter, project.typefaces, glyphs, &message);
+                geometry::letterShape(project.letters, i, project.typefaces, glyphs, &message);
             if (!shape)
                 return setError(message);
             drawn.glyphCharacter = letter.character;

@@ -8,6 +8,9 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QRegularExpression>
+#include <QTextBoundaryFinder>
+
+#include <tuple>
 
 namespace callipack::io {
 
@@ -206,18 +209,45 @@ QPainterPath pathFromJson(const QJsonValue &value, const QString &path)
     return out;
 }
 
+/// A drawable code point: not a control, surrogate or separator.
+void checkDrawable(char32_t c, const QString &path)
+{
+    const QChar::Category cat = QChar::category(c);
+    if (cat == QChar::Other_Control || cat == QChar::Other_Surrogate || cat == QChar::Separator_Space
+        || cat == QChar::Separator_Line || cat == QChar::Separator_Paragraph)
+        fail(path, QStringLiteral("%1 is not a letter that can be drawn").arg(describeCodePoint(c)));
+}
+
 char32_t characterFromJson(const QJsonValue &value, const QString &path)
 {
     const QString s = detail::readString(value, path);
     const QVector<char32_t> cps = codePointsOf(s);
     if (cps.size() != 1)
         fail(path, QStringLiteral("must hold exactly one character, found %1").arg(cps.size()));
-    const char32_t c = cps.first();
-    const QChar::Category cat = QChar::category(c);
-    if (cat == QChar::Other_Control || cat == QChar::Other_Surrogate || cat == QChar::Separator_Space
-        || cat == QChar::Separator_Line || cat == QChar::Separator_Paragraph)
-        fail(path, QStringLiteral("%1 is not a letter that can be drawn").arg(describeCodePoint(c)));
-    return c;
+    checkDrawable(cps.first(), path);
+    return cps.first();
+}
+
+/// A letter's grapheme cluster (version 4: more than one code point): its first code point and
+/// the marks after it.
+std::pair<char32_t, QString> clusterFromJson(const QJsonValue &value, const QString &path)
+{
+    const QString s = detail::readString(value, path);
+    const QVector<char32_t> cps = codePointsOf(s);
+    if (cps.isEmpty())
+        fail(path, QStringLiteral("must hold a character, found none"));
+    if (cps.size() > 16)
+        fail(path, QStringLiteral("must hold one letter (a grapheme cluster of at most 16 code points), found %1 code points").arg(cps.size()));
+    QTextBoundaryFinder finder(QTextBoundaryFinder::Grapheme, s);
+    if (cps.size() > 1 && s.normalized(QString::NormalizationForm_C) != s)
+        fail(path, QStringLiteral("must be in Unicode normalisation form C"));
+    if (cps.size() > 1 && finder.toNextBoundary() != s.size())
+        fail(path, QStringLiteral("must hold one letter (one grapheme cluster), found \"%1\"").arg(s));
+    checkDrawable(cps.first(), path);
+    for (const char32_t c : cps)
+        if (QChar::category(c) == QChar::Other_Control || QChar::category(c) == QChar::Other_Surrogate)
+            fail(path, QStringLiteral("%1 is not a letter that can be drawn").arg(describeCodePoint(c)));
+    return {cps.first(), s.mid(QString::fromUcs4(&cps.first(), 1).size())};
 }
 
 MatchCosts costsFromJson(const QJsonValue &value, const QString &path)
@@ -354,7 +384,7 @@ ProjectData parseRoot(const QJsonValue &rootValue)
     for (qsizetype i = 0; i < letters.size(); ++i) {
         ObjectReader o(letters[i], indexPath(QStringLiteral("letters"), i));
         Letter l;
-        l.character = characterFromJson(o.required(QStringLiteral("character")), o.pathOf(QStringLiteral("character")));
+        std::tie(l.character, l.marks) = clusterFromJson(o.required(QStringLiteral("character")), o.pathOf(QStringLiteral("character")));
         l.seed.position = QPointF(coordinate(o.required(QStringLiteral("x")), o.pathOf(QStringLiteral("x"))),
                                   coordinate(o.required(QStringLiteral("y")), o.pathOf(QStringLiteral("y"))));
         l.seed.angle = o.number(QStringLiteral("angle"), -36000, 36000);
@@ -516,6 +546,16 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         }
         o.finish();
     }
+    // Version 4; an older file's text runs in rows.
+    d.textFlow = TextFlow::Rows;
+    if (root.has(QStringLiteral("textFlow"))) {
+        const QString name = root.string(QStringLiteral("textFlow"));
+        if (name == QLatin1String("columns"))
+            d.textFlow = TextFlow::Columns;
+        else if (name != QLatin1String("rows"))
+            fail(QStringLiteral("textFlow"),
+                 QStringLiteral("expected \"rows\" or \"columns\", found \"%1\"").arg(name));
+    }
     root.finish();
     return d;
 }
@@ -541,7 +581,7 @@ QByteArray serializeProject(const ProjectData &d)
                             {QStringLiteral("image"), imageToJson(d.container)}});
     QJsonArray letters;
     for (const Letter &l : d.letters) {
-        QJsonObject letter{{QStringLiteral("character"), codePointToString(l.character)},
+        QJsonObject letter{{QStringLiteral("character"), QString(codePointToString(l.character) + l.marks)},
                            {QStringLiteral("x"), l.seed.position.x()},
                            {QStringLiteral("y"), l.seed.position.y()},
                            {QStringLiteral("angle"), l.seed.angle},
@@ -556,6 +596,7 @@ QByteArray serializeProject(const ProjectData &d)
         letters.append(letter);
     }
     root.insert(QStringLiteral("letters"), letters);
+    root.insert(QStringLiteral("textFlow"), d.textFlow == TextFlow::Columns ? QStringLiteral("columns") : QStringLiteral("rows"));
     QJsonArray constraints;
     for (const ConstraintCurve &c : d.constraints) {
         QJsonObject curve{{QStringLiteral("kind"), c.kind == ConstraintCurve::Kind::ForcedCluster ? kForced

@@ -44,10 +44,10 @@ void writeGlyphAttributes(QXmlStreamWriter &xml, const DrawnGlyph &g)
 {
     xml.writeAttribute(QStringLiteral("class"), QStringLiteral("glyph"));
     xml.writeAttribute(QStringLiteral("data-index"), QString::number(g.letter));
-    xml.writeAttribute(QStringLiteral("data-letter"), model::codePointToString(g.letterCharacter));
+    xml.writeAttribute(QStringLiteral("data-letter"), model::codePointToString(g.letterCharacter) + g.marks);
     xml.writeAttribute(QStringLiteral("data-word"), QString::number(g.word));
     xml.writeAttribute(QStringLiteral("data-line"), QString::number(g.line));
-    xml.writeAttribute(QStringLiteral("data-glyph"), model::codePointToString(g.glyphCharacter));
+    xml.writeAttribute(QStringLiteral("data-glyph"), model::codePointToString(g.glyphCharacter) + g.marks);
     xml.writeAttribute(QStringLiteral("data-font"), g.fontFamily);
     xml.writeAttribute(QStringLiteral("data-warped"), g.warped ? QStringLiteral("true") : QStringLiteral("false"));
 }
@@ -104,7 +104,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
         const DrawnGlyph &g = drawing.glyphs[i];
         if (i > 0 && g.word != drawing.glyphs[i - 1].word)
             word += QLatin1Char(' ');
-        word += model::codePointToString(g.letterCharacter);
+        word += model::codePointToString(g.letterCharacter) + g.marks;
     }
     xml.writeTextElement(QStringLiteral("title"), QStringLiteral("Calligraphic packing of \u201c%1\u201d").arg(word));
     xml.writeTextElement(QStringLiteral("desc"), QStringLiteral("Made with Callipack"));

@@ -18,7 +18,7 @@ QString ProjectData::text() const
             out += QLatin1Char('\n');
         else if (i > 0 && letters[i].word != letters[i - 1].word)
             out += QLatin1Char(' ');
-        out += codePointToString(letters[i].character);
+        out += codePointToString(letters[i].character) + letters[i].marks;
     }
     return out;
 }
@@ -30,7 +30,7 @@ bool operator==(const ProjectData &a, const ProjectData &b)
         && a.letters == b.letters && a.constraints == b.constraints
         && a.subregions == b.subregions && a.glyphs == b.glyphs && a.typefaces == b.typefaces
         && a.tryLowerCase == b.tryLowerCase && a.tryUpperCase == b.tryUpperCase
-        && a.casePolicy == b.casePolicy
+        && a.casePolicy == b.casePolicy && a.textFlow == b.textFlow
         && a.stageParameters == b.stageParameters;
 }
 
@@ -79,10 +79,8 @@ QString textProblem(const QString &text)
             if (QChar::category(c) == QChar::Other_Control && c != U'\t' && !isLineBreak(c))
                 return QStringLiteral("the text holds the control character U+%1")
                     .arg(QString::number(uint(c), 16).toUpper().rightJustified(4, QLatin1Char('0')));
-        if (cps.size() > 1)
-            return QStringLiteral("the letter '%1' is made of %2 code points (a base with combining marks "
-                                  "that Unicode has no precomposed character for); Callipack draws one "
-                                  "code point per letter")
+        if (cps.size() > 16)
+            return QStringLiteral("the letter '%1' is made of %2 code points (at most 16 make one letter)")
                 .arg(cluster)
                 .arg(cps.size());
         if (++letters > kMaxTextLetters)
@@ -112,7 +110,7 @@ QVector<Letter> lettersForText(const QString &text)
             wordBreak = true;
             continue;
         }
-        if (cps.size() != 1 || QChar::category(cps[0]) == QChar::Other_Control)
+        if (QChar::category(cps[0]) == QChar::Other_Control)
             continue;
         if (!letters.isEmpty() && (wordBreak || lineBreak)) {
             ++word;
@@ -128,6 +126,7 @@ QVector<Letter> lettersForText(const QString &text)
         // A first layout before automatic placement: the text as it reads, one em apart.
         Letter l;
         l.character = cps[0];
+        l.marks = cluster.mid(QString::fromUcs4(&cps[0], 1).size());
         l.word = word;
         l.line = line;
         l.seed.position = QPointF(x, y);
@@ -500,6 +499,12 @@ void Project::setCandidateSettings(const QStringList &typefaces, bool lower, boo
 void Project::setCasePolicy(CasePolicy policy)
 {
     m_data.casePolicy = policy;
+    Q_EMIT changed(Part::Candidates);
+}
+
+void Project::setTextFlow(TextFlow flow)
+{
+    m_data.textFlow = flow;
     Q_EMIT changed(Part::Candidates);
 }
 

@@ -24,13 +24,19 @@ QString letterText(const Letter &letter)
 {
     if (letter.isShape())
         return letter.shapeName.isEmpty() ? QStringLiteral("shape") : letter.shapeName;
-    return codePointToString(letter.character);
+    return codePointToString(letter.character) + letter.marks;
 }
 
 QString describeLetter(const Letter &letter)
 {
     if (letter.isShape())
         return QStringLiteral("shape \u2018%1\u2019").arg(letter.shapeName.isEmpty() ? QStringLiteral("?") : letter.shapeName);
+    if (!letter.marks.isEmpty()) {
+        QStringList codes;
+        for (const char32_t c : codePointsOf(codePointToString(letter.character) + letter.marks))
+            codes << QStringLiteral("U+%1").arg(uint(c), c > 0xFFFF ? 6 : 4, 16, QLatin1Char('0')).toUpper();
+        return QStringLiteral("'%1' (%2)").arg(letterText(letter), codes.join(QLatin1Char(' ')));
+    }
     return describeCodePoint(letter.character);
 }
 

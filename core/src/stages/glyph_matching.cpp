@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/geometry/topology.h>
 #include <callipack/stages/baseline_alignment.h>
@@ -457,7 +458,8 @@ std::optional<double> drawnBaseline(const ProjectData &project, const WarpedGlyp
     if (g.letter < 0 || g.letter >= project.letters.size() || project.letters[g.letter].isShape()
         || g.chosen.fontFamily.isEmpty())
         return std::nullopt;
-    const std::optional<geometry::GlyphOutline> outline = glyphs.outline(g.chosen.fontFamily, g.chosen.glyph);
+    const std::optional<geometry::GlyphOutline> outline =
+        glyphs.outline(g.chosen.fontFamily, geometry::glyphTextOf(project.letters, g.letter, g.chosen.glyph));
     if (!outline)
         return std::nullopt;
     const QRectF em = outline->path.boundingRect(), drawn = g.outline.boundingRect();
@@ -600,10 +602,11 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             : caseVariants(c, project.tryLowerCase, project.tryUpperCase);
         for (char32_t variant : variants) {
             for (const QString &family : project.typefaces) {
-                if (!glyphs.hasGlyph(family, variant))
+                const geometry::GlyphText text = geometry::glyphTextOf(project.letters, i, variant);
+                if (!glyphs.hasGlyph(family, text))
                     continue;
                 QString message;
-                const std::optional<geometry::GlyphOutline> outline = glyphs.outline(family, variant, &message);
+                const std::optional<geometry::GlyphOutline> outline = glyphs.outline(family, text, &message);
                 if (!outline || outline->path.isEmpty())
                     continue; // e.g. a font that maps the character to an empty glyph
                 Job job;
@@ -691,7 +694,8 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         g.candidates += tornOnes;
         out.append(g);
     }
-    if (settings.alignBaselines)
+    // A text in columns stands on no shared baseline (its letters are stacked).
+    if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
         alignToBaselines(project, glyphs, subregionPaths, out);
     progress.report(1.0, QStringLiteral("Matched %1 letters").arg(out.size()));
     return out;
@@ -718,7 +722,8 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
     if (project.letters[letter].isShape()) {
         source = project.letters[letter].shape;
     } else {
-        const std::optional<geometry::GlyphOutline> outline = glyphs.outline(candidate.fontFamily, candidate.glyph, &message);
+        const std::optional<geometry::GlyphOutline> outline =
+            glyphs.outline(candidate.fontFamily, geometry::glyphTextOf(project.letters, letter, candidate.glyph), &message);
         if (!outline)
             return setError(message);
         source = outline->path;
@@ -758,7 +763,7 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         g.outline = cutOutline(out.outline, s->path);
         // Drawn as matching draws it: on its word's baseline, the other glyphs holding still,
         // so that choosing a letter's own candidate again gives back the glyph it had.
-        if (settings.alignBaselines) {
+        if (settings.alignBaselines && project.textFlow == TextFlow::Rows) {
             QVector<WarpedGlyph> one{g};
             alignToBaselines(project, glyphs, {{letter, s->path}}, one);
             g = one.front();

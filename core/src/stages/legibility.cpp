@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/stages/legibility.h>
 
 #include <QPainter>
@@ -114,7 +115,7 @@ std::optional<GlyphCheck> checkGlyph(const model::ProjectData &project, const mo
     if (letter.isShape()) {
         source = letter.shape;
     } else {
-        const std::optional<geometry::GlyphOutline> outline = glyphs.outline(glyph.chosen.fontFamily, glyph.chosen.glyph, nullptr);
+        const std::optional<geometry::GlyphOutline> outline = glyphs.outline(glyph.chosen.fontFamily, geometry::glyphTextOf(project.letters, glyph.letter, glyph.chosen.glyph), nullptr);
         if (!outline)
             return std::nullopt;
         source = outline->path;

@@ -2,7 +2,10 @@
 #include <callipack/geometry/path_utils.h>
 #include <callipack/stages/subdivision_run.h>
 
+#include <QTransform>
+
 #include <cmath>
+#include <cstring>
 
 namespace callipack::stages {
 
@@ -18,6 +21,81 @@ bool usableSeed(const model::Seed &s)
 
 /// More automatic exclusions than any shape needs: a plugin's garbage.
 constexpr int kMaxAutomaticExclusions = 1000;
+
+/// The working frame of a text in columns (model::TextFlow::Columns): the container turned a
+/// quarter turn, (x, y) → (y, W − x), so that its columns — top to bottom, the first on the
+/// right — are the rows a subdivider lays out, left to right from the top. The letters turn
+/// with it, so each stands upright again when the results are turned back; a seed's angle is
+/// unchanged (rotations commute). Pixels map onto pixels: nothing is resampled.
+class ColumnFrame
+{
+public:
+    explicit ColumnFrame(const QImage &container) : m_width(container.width()) {}
+
+    QTransform toWork() const { return QTransform(0, -1, 1, 0, 0, m_width); }
+    QTransform toImage() const { return QTransform(0, 1, -1, 0, m_width, 0); }
+
+    /// A Grayscale8 or Grayscale16 image in the working frame: work(u, v) = image(W − 1 − v, u).
+    QImage work(const QImage &image) const { return turned(image, true); }
+    /// A working-frame image turned back.
+    QImage back(const QImage &image) const { return turned(image, false); }
+
+    model::Seed work(model::Seed s) const
+    {
+        s.position = toWork().map(s.position);
+        return s;
+    }
+    model::Seed back(model::Seed s) const
+    {
+        s.position = toImage().map(s.position);
+        return s;
+    }
+    static QPainterPath workShape(const QPainterPath &emShape)
+    {
+        QPainterPath p = QTransform(0, -1, 1, 0, 0, 0).map(emShape);
+        p.setFillRule(emShape.fillRule());
+        return p;
+    }
+
+private:
+    static QImage turned(const QImage &image, bool toWork)
+    {
+        if (image.isNull())
+            return image;
+        // Turning to the working frame is a quarter turn anticlockwise (as seen on screen, y down);
+        // turning back is a quarter turn clockwise.
+        QImage out(image.height(), image.width(), image.format());
+        const int bytes = image.depth() / 8;
+        for (int y = 0; y < image.height(); ++y) {
+            const uchar *row = image.constScanLine(y);
+            for (int x = 0; x < image.width(); ++x) {
+                // to work: (x, y) → (y, W − 1 − x); back: (u, v) → (H' − 1 − v, u) with H' the
+                // working image's height, which is the original width.
+                const int ox = toWork ? y : image.height() - 1 - y;
+                const int oy = toWork ? image.width() - 1 - x : x;
+                std::memcpy(out.scanLine(oy) + ox * bytes, row + x * bytes, size_t(bytes));
+            }
+        }
+        return out;
+    }
+    int m_width = 0;
+};
+
+QVector<QPainterPath> workShapes(const QVector<QPainterPath> &shapes)
+{
+    QVector<QPainterPath> out;
+    out.reserve(shapes.size());
+    for (const QPainterPath &p : shapes)
+        out.append(ColumnFrame::workShape(p));
+    return out;
+}
+
+QVector<model::ConstraintCurve> workCurves(QVector<model::ConstraintCurve> curves, const ColumnFrame &frame)
+{
+    for (model::ConstraintCurve &c : curves)
+        c.polygon = frame.toWork().map(c.polygon);
+    return curves;
+}
 
 } // namespace
 
@@ -103,8 +181,22 @@ PlacementResult placeLettersInto(model::ProjectData &data, const QVector<QPainte
     for (const model::ConstraintCurve &c : std::as_const(data.constraints))
         if (!c.automatic)
             designers.append(c);
-    PlacementResult result = subdivider.placeLetters({data.container, letterShapes, designers, textLayoutOf(data.letters)},
-                                                     parameters, progress);
+    PlacementResult result;
+    if (data.textFlow == model::TextFlow::Columns) {
+        const ColumnFrame frame(data.container);
+        TextLayout text = textLayoutOf(data.letters);
+        text.rightToLeft = false; // the columns' order, right to left, is the frame's
+        result = subdivider.placeLetters({frame.work(data.container), workShapes(letterShapes),
+                                          workCurves(designers, frame), text},
+                                         parameters, progress);
+        for (model::Seed &seed : result.seeds)
+            seed = frame.back(seed);
+        for (QPolygonF &p : result.exclusions)
+            p = frame.toImage().map(p);
+    } else {
+        result = subdivider.placeLetters({data.container, letterShapes, designers, textLayoutOf(data.letters)},
+                                         parameters, progress);
+    }
     const QVector<model::Seed> &seeds = result.seeds;
     if (seeds.size() != data.letters.size())
         throw StageError(QStringLiteral("the placement gave %1 seeds for %2 letters").arg(seeds.size()).arg(data.letters.size()));
@@ -139,7 +231,24 @@ SubdivisionResult subdivideInto(model::ProjectData &data, const QVector<QPainter
     input.constraints = data.constraints;
     input.iterations = iterations;
     input.text = textLayoutOf(data.letters);
-    SubdivisionResult result = subdivider.subdivide(input, parameters, progress);
+    SubdivisionResult result;
+    if (data.textFlow == model::TextFlow::Columns) {
+        const ColumnFrame frame(data.container);
+        input.container = frame.work(input.container);
+        for (model::Seed &seed : input.seeds)
+            seed = frame.work(seed);
+        input.letterShapes = workShapes(input.letterShapes);
+        input.constraints = workCurves(input.constraints, frame);
+        input.text.rightToLeft = false;
+        result = subdivider.subdivide(input, parameters, progress);
+        for (model::Seed &seed : result.seeds)
+            seed = frame.back(seed);
+        for (QPainterPath &p : result.subregions)
+            p = frame.toImage().map(p);
+        result.labels = frame.back(result.labels);
+    } else {
+        result = subdivider.subdivide(input, parameters, progress);
+    }
     const int n = int(data.letters.size());
     if (result.seeds.size() != n || result.subregions.size() != n)
         throw StageError(QStringLiteral("the subdivider returned %1 subregions for %2 letters").arg(result.subregions.size()).arg(n));

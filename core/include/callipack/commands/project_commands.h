@@ -91,6 +91,18 @@ private:
     model::CasePolicy m_policy[2];
 };
 
+/// Sets the text in rows or in columns (issue 14, vertical CJK writing).
+class CALLIPACK_CORE_EXPORT SetTextFlowCommand : public QUndoCommand
+{
+public:
+    SetTextFlowCommand(model::Project *project, model::TextFlow flow, QUndoCommand *parent = nullptr);
+    void undo() override;
+    void redo() override;
+private:
+    model::Project *m_project;
+    model::TextFlow m_flow[2];
+};
+
 /// Moves a letter's seed; drags merge.
 class CALLIPACK_CORE_EXPORT MoveLetterCommand : public ValueCommand<model::Seed>
 {

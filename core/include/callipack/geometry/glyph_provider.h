@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <optional>
+#include <tuple>
 
 namespace callipack::geometry {
 
@@ -25,6 +26,42 @@ struct GlyphOutline {
     double advance = 0.0; ///< horizontal advance, em units
 };
 
+/// What one letter's glyph draws (issue 14): a grapheme cluster and, for a script whose letters
+/// join (Arabic, Syriac, N'Ko, Mongolian), whether the letters beside it in its word join it,
+/// which chooses its contextual form (isolated, initial, medial, final). A cluster of one code
+/// point with no joining neighbour is a font's nominal glyph for it; anything else is shaped
+/// with HarfBuzz: the cluster's glyphs (a base and its marks) at their shaped positions, one
+/// outline, in the form its context gives.
+struct CALLIPACK_CORE_EXPORT GlyphText {
+    char32_t character = 0; ///< the cluster's first code point (after the case choice)
+    QString marks;          ///< the cluster's other code points (combining marks, …)
+    bool joinsBefore = false; ///< the previous letter of the word joins this one
+    bool joinsAfter = false;  ///< the next letter of the word joins this one
+
+    GlyphText() = default;
+    /// A lone code point (no marks, no neighbours).
+    GlyphText(char32_t c) : character(c) {}
+    /// A letter of a word: its cluster and its neighbours' first code points (0 for none, or a
+    /// letter of another word); joinsBefore/After are set by the Unicode joining types of the
+    /// three, so letters of scripts that do not join have none.
+    static GlyphText inWord(char32_t character, const QString &marks, char32_t before, char32_t after);
+    /// The cluster as a string.
+    QString text() const;
+    /// One code point in its nominal form: no shaping needed.
+    bool nominal() const { return marks.isEmpty() && !joinsBefore && !joinsAfter; }
+    friend bool operator==(const GlyphText &a, const GlyphText &b)
+    {
+        return a.character == b.character && a.marks == b.marks && a.joinsBefore == b.joinsBefore
+            && a.joinsAfter == b.joinsAfter;
+    }
+    friend bool operator!=(const GlyphText &a, const GlyphText &b) { return !(a == b); }
+    friend bool operator<(const GlyphText &a, const GlyphText &b)
+    {
+        return std::tie(a.character, a.marks, a.joinsBefore, a.joinsAfter)
+            < std::tie(b.character, b.marks, b.joinsBefore, b.joinsAfter);
+    }
+};
+
 /// Loads glyph outlines with FreeType from fonts located through fontconfig.
 /// Thread-safe; outlines are cached.
 class CALLIPACK_CORE_EXPORT GlyphProvider
@@ -38,15 +75,17 @@ public:
     /// The regular (upright, closest to normal weight) outline font file of an installed family,
     /// or nullopt with *error when fontconfig has no font of that family.
     std::optional<QString> fontFile(const QString &family, QString *error = nullptr) const;
-    /// Whether the family is installed and has a glyph for the code point.
-    bool hasGlyph(const QString &family, char32_t character) const;
+    /// Whether the family is installed and has a glyph for the code point (for every code point
+    /// of a cluster).
+    bool hasGlyph(const QString &family, const GlyphText &text) const;
     /// The outline of a code point in a family, or nullopt with *error naming the character
     /// (e.g. "DejaVu Serif has no glyph for 'ж' (U+0436)").
-    std::optional<GlyphOutline> outline(const QString &family, char32_t character,
+    /// A cluster or a contextual form (GlyphText::nominal() false) is shaped with HarfBuzz.
+    std::optional<GlyphOutline> outline(const QString &family, const GlyphText &text,
                                         QString *error = nullptr) const;
     /// The first family of the list with a glyph for the code point, or nullopt with *error
     /// naming the character and the families tried.
-    std::optional<QString> firstFamilyWith(const QStringList &families, char32_t character,
+    std::optional<QString> firstFamilyWith(const QStringList &families, const GlyphText &text,
                                            QString *error = nullptr) const;
 
 private:

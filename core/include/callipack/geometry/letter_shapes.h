@@ -12,6 +12,14 @@
 namespace callipack::geometry {
 
 class GlyphProvider;
+struct GlyphText;
+
+/// What letter `i` of a text draws with `drawn` as its first code point (its character, or a
+/// case variant of it): its cluster, and whether its word's letters beside it join it (the
+/// contextual form of Arabic letters). Undefined for a shape letter.
+CALLIPACK_CORE_EXPORT GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i, char32_t drawn);
+/// The same with the letter's own character.
+CALLIPACK_CORE_EXPORT GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i);
 
 /// A letter as drawn before matching: the character as typed, in a typeface, em units.
 struct LetterShape {
@@ -21,11 +29,12 @@ struct LetterShape {
 
 /// The letter's shape in the first of `typefaces` that has a glyph for it; nullopt with *error
 /// naming the character when none has.
-CALLIPACK_CORE_EXPORT std::optional<LetterShape> letterShape(const QStringList &typefaces, char32_t character,
+CALLIPACK_CORE_EXPORT std::optional<LetterShape> letterShape(const QStringList &typefaces, const GlyphText &text,
                                                              const GlyphProvider &glyphs, QString *error);
-/// A letter's shape before matching: its imported shape (family empty), or its character's in the
-/// first candidate typeface that has it.
-CALLIPACK_CORE_EXPORT std::optional<LetterShape> letterShape(const model::Letter &letter, const QStringList &typefaces,
+/// Letter `i`'s shape before matching: its imported shape (family empty), or its glyph (in its
+/// word's context) in the first candidate typeface that has it.
+CALLIPACK_CORE_EXPORT std::optional<LetterShape> letterShape(const QVector<model::Letter> &letters, int i,
+                                                             const QStringList &typefaces,
                                                              const GlyphProvider &glyphs, QString *error);
 /// The shapes of every letter of a project, in order (what subdivision and placement grow from).
 CALLIPACK_CORE_EXPORT std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &project,

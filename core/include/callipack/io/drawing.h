@@ -22,7 +22,8 @@ namespace callipack::io {
 /// One letter as drawn: the paths its RenderStyle produced, and what it shows.
 struct DrawnGlyph {
     int letter = -1;
-    char32_t letterCharacter = 0; ///< the letter of the text
+    char32_t letterCharacter = 0; ///< the letter of the text (its cluster's first code point)
+    QString marks;                ///< the cluster's other code points (model::Letter::marks)
     int word = 0;                 ///< the letter's word and line in the text (0-based)
     int line = 0;
     char32_t glyphCharacter = 0;  ///< the character drawn (after the case choice)

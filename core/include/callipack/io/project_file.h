@@ -16,7 +16,10 @@ inline constexpr const char *ProjectFormatName = "callipack-project";
 /// Version 2 adds constraint curves' `automatic` and candidates' `torn`; a version 1 file reads
 /// as it always did (neither field, both false). Version 3 adds letters' `word` and `line` (the
 /// text of issue 14); an older file's letters are one word on one line, as they always were.
-inline constexpr int ProjectFormatVersion = 3;
+/// Version 4 lets a letter's `character` hold a whole grapheme cluster (a base and its combining
+/// marks, NFC) and adds `textFlow` ("rows", or "columns" for vertical text); an
+/// older file's text runs in rows.
+inline constexpr int ProjectFormatVersion = 4;
 
 /// The project as a `.callipack` document: indented JSON, keys sorted, images embedded as
 /// base64 PNG. Equal projects give identical bytes.

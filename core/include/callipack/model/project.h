@@ -32,6 +32,8 @@ struct CALLIPACK_CORE_EXPORT ProjectData {
     /// How a glyph's case is chosen among the candidate cases; files before version 3 read as
     /// PerLetter (what they did).
     CasePolicy casePolicy = CasePolicy::PerWord;
+    /// Rows (files before version 5), or top-to-bottom columns read right to left.
+    TextFlow textFlow = TextFlow::Rows;
     QMap<QString, QVariantMap> stageParameters; ///< per plugin id, values overriding defaults
 
     ProjectData();
@@ -53,8 +55,8 @@ inline constexpr int kMaxTextLetters = 2000;
 
 /// What makes a text unusable as the letters of a packing, or an empty string when it is fine:
 /// unpaired surrogates, control characters other than tabs and line breaks, no letter at all,
-/// more than kMaxTextLetters letters, or a letter (a grapheme cluster of the NFC text) made of
-/// more than one code point, which Callipack cannot draw as one glyph yet.
+/// more than kMaxTextLetters letters, a letter (a grapheme cluster of the NFC text) of more than
+/// 16 code points.
 CALLIPACK_CORE_EXPORT QString textProblem(const QString &text);
 
 /// Letters for a text (issue 14): the text is normalised to NFC; a letter is a grapheme cluster
@@ -173,6 +175,10 @@ public:
     CasePolicy casePolicy() const { return m_data.casePolicy; }
     /// Sets the case policy; emits changed(Candidates).
     void setCasePolicy(CasePolicy policy);
+    TextFlow textFlow() const { return m_data.textFlow; }
+    /// Rows or columns for the next automatic placement (emits Part::Candidates, the text's
+    /// settings, like the case policy).
+    void setTextFlow(TextFlow flow);
 
     /// Parameter overrides for a plugin id (empty when none).
     QVariantMap stageParameters(const QString &pluginId) const;

@@ -43,11 +43,17 @@ struct GlyphStyle {
     friend bool operator!=(const GlyphStyle &a, const GlyphStyle &b) { return !(a == b); }
 };
 
-/// One letter of the text: its character (one Unicode code point: a grapheme cluster of the
-/// NFC text), the word and line of the text it belongs to, its seed and the style its glyph is
-/// drawn with. The style lives with the letter so it survives re-matching.
+/// One letter of the text: a grapheme cluster of the NFC text (its first code point, the
+/// character, and the code points after it, the marks), the word and line of the text it belongs
+/// to, its seed and the style its glyph is drawn with. The style lives with the letter so it
+/// survives re-matching.
 struct Letter {
     char32_t character = U'a';
+    /// The cluster's code points after the first: combining marks with no precomposed character
+    /// ("n̈", Devanagari vowel signs), a variation selector… Empty for most letters. The glyph is
+    /// the cluster shaped with HarfBuzz (geometry::GlyphText); a case variant changes the
+    /// character only.
+    QString marks;
     /// Index of the letter's word in the text (0-based, in text order over all lines), and of its
     /// line (0-based). Over a project's letters both never decrease and grow by at most one from
     /// one letter to the next; a new line starts a new word (see model::lettersForText).
@@ -64,7 +70,7 @@ struct Letter {
     bool isShape() const { return !shape.isEmpty(); }
     friend bool operator==(const Letter &a, const Letter &b)
     {
-        return a.character == b.character && a.word == b.word && a.line == b.line
+        return a.character == b.character && a.marks == b.marks && a.word == b.word && a.line == b.line
             && a.seed == b.seed && a.style == b.style && a.shape == b.shape
             && a.shapeName == b.shapeName;
     }
@@ -74,6 +80,10 @@ struct Letter {
 /// The character that stands for a shape letter in the word's text: U+FFFC OBJECT REPLACEMENT
 /// CHARACTER.
 inline constexpr char32_t kShapeCharacter = U'\uFFFC';
+
+/// How the text runs through the shape (issue 14): in rows, or in top-to-bottom columns read
+/// from right to left (traditional vertical CJK writing).
+enum class TextFlow { Rows, Columns };
 
 /// A foreground or background mark the designer made on the photo (§3.1).
 struct Stroke {
