@@ -1068,14 +1068,24 @@
         <translation>Foto segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="94"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="98"/>
         <source>Warp &amp; match 1 letter</source>
         <translation>1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="94"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="98"/>
         <source>Warp &amp; match %1 letters</source>
         <translation>%1 Buchstaben verzerren &amp; zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="101"/>
+        <source>%1 (1 could not be matched)</source>
+        <translation>%1 (1 Buchstabe nicht zugeordnet)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="102"/>
+        <source>%1 (%2 could not be matched)</source>
+        <translation>%1 (%2 Buchstaben nicht zugeordnet)</translation>
     </message>
 </context>
 <context>
@@ -1094,82 +1104,87 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="312"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="314"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="319"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="321"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="321"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="323"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="322"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="324"/>
         <source>Word region: words %1 of the text are packed here, and only they</source>
         <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="382"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="384"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="457"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="467"/>
+        <source>Could not be matched: %1</source>
+        <translation>Nicht zugeordnet: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="480"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="463"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="486"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="465"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="488"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="533"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="556"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="534"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="557"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="535"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="558"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="536"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="559"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="537"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="560"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="538"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="561"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="539"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="562"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="540"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="563"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -2262,7 +2277,7 @@
     <message>
         <location filename="../app/editor/main_window.cpp" line="771"/>
         <location filename="../app/editor/main_window.cpp" line="1083"/>
-        <location filename="../app/editor/main_window.cpp" line="1863"/>
+        <location filename="../app/editor/main_window.cpp" line="1883"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -2366,7 +2381,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="1060"/>
-        <location filename="../app/editor/main_window.cpp" line="1657"/>
+        <location filename="../app/editor/main_window.cpp" line="1660"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
@@ -2528,8 +2543,8 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="1473"/>
-        <location filename="../app/editor/main_window.cpp" line="1612"/>
-        <location filename="../app/editor/main_window.cpp" line="1616"/>
+        <location filename="../app/editor/main_window.cpp" line="1614"/>
+        <location filename="../app/editor/main_window.cpp" line="1619"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
@@ -2544,132 +2559,152 @@
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1525"/>
+        <location filename="../app/editor/main_window.cpp" line="1527"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1544"/>
+        <location filename="../app/editor/main_window.cpp" line="1546"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1547"/>
+        <location filename="../app/editor/main_window.cpp" line="1549"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1627"/>
+        <location filename="../app/editor/main_window.cpp" line="1630"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1631"/>
+        <location filename="../app/editor/main_window.cpp" line="1634"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1637"/>
+        <location filename="../app/editor/main_window.cpp" line="1640"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1664"/>
+        <location filename="../app/editor/main_window.cpp" line="1667"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1680"/>
+        <location filename="../app/editor/main_window.cpp" line="1683"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1681"/>
+        <location filename="../app/editor/main_window.cpp" line="1684"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1711"/>
+        <location filename="../app/editor/main_window.cpp" line="1714"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1712"/>
+        <location filename="../app/editor/main_window.cpp" line="1715"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1713"/>
+        <location filename="../app/editor/main_window.cpp" line="1716"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1714"/>
+        <location filename="../app/editor/main_window.cpp" line="1717"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1718"/>
+        <location filename="../app/editor/main_window.cpp" line="1721"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1719"/>
+        <location filename="../app/editor/main_window.cpp" line="1722"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1799"/>
+        <location filename="../app/editor/main_window.cpp" line="1802"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1806"/>
+        <location filename="../app/editor/main_window.cpp" line="1809"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1818"/>
+        <location filename="../app/editor/main_window.cpp" line="1821"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1833"/>
+        <location filename="../app/editor/main_window.cpp" line="1836"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1838"/>
+        <location filename="../app/editor/main_window.cpp" line="1841"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1842"/>
+        <location filename="../app/editor/main_window.cpp" line="1848"/>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1851"/>
+        <source>‘%1’ (letter %2)</source>
+        <translation>‚%1‘ (Buchstabe %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1854"/>
+        <source>%1 could not be matched: %2 (marked on the canvas)</source>
+        <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1855"/>
+        <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
+        <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1861"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1867"/>
+        <location filename="../app/editor/main_window.cpp" line="1887"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1887"/>
+        <location filename="../app/editor/main_window.cpp" line="1907"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1890"/>
+        <location filename="../app/editor/main_window.cpp" line="1910"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1899"/>
+        <location filename="../app/editor/main_window.cpp" line="1919"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1903"/>
+        <location filename="../app/editor/main_window.cpp" line="1923"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

@@ -380,7 +380,8 @@ int runPack(Context &context)
     const QCommandLineOption warpersOpt(QStringLiteral("warpers"), QStringLiteral("Warper plugin ids, comma-separated (default warp-meanvalue; e.g. warp-meanvalue,warp-spine): every candidate glyph is tried with each and the cheapest drawn; warp.<name> sets the first one's parameters, <id>.<name> any one's."), QStringLiteral("LIST"));
     const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
     const QCommandLineOption freeBaselinesOpt(QStringLiteral("no-baseline-alignment"), QStringLiteral("Leave each glyph where its warp put it, instead of moving (and at most slightly shrinking) the glyphs that leave room in their subregions onto their word's baseline."));
-    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt});
+    const QCommandLineOption strictOpt(QStringLiteral("strict"), QStringLiteral("Fail (exit 1, nothing written) when a letter cannot be matched, instead of packing the others with a warning."));
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt, strictOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a text into a container: placement, subdivision, warping and matching, style (§3.2–§4).")))
@@ -577,16 +578,25 @@ int runPack(Context &context)
     }
     std::optional<QVector<model::WarpedGlyph>> matched;
     QStringList matchNotes;
+    QVector<stages::LetterFailure> unmatched;
     if (!guarded(QStringLiteral("pack: warp and match"), &error,
-                 [&] { matched = stages::matchGlyphs(data, {}, glyphs, settings, progress, &error, &matchNotes); }))
+                 [&] { matched = stages::matchGlyphs(data, {}, glyphs, settings, progress, &error, &matchNotes, &unmatched); }))
         return fail(ExitFailure, error);
     if (!matched)
         return fail(ExitFailure, QStringLiteral("pack: ") + error);
+    // Issue 15: a letter that cannot be matched does not block the others; --strict makes it fail.
+    if (!unmatched.isEmpty() && parser.isSet(strictOpt))
+        return fail(ExitFailure, QStringLiteral("pack: %1 (--strict: nothing written)").arg(unmatched.first().message(data)));
+    QSet<int> omitted;
+    for (const stages::LetterFailure &f : std::as_const(unmatched)) {
+        omitted.insert(f.letter);
+        QTextStream(stderr) << QStringLiteral("pack: warning: %1; the packing leaves it out\n").arg(f.message(data));
+    }
     data.glyphs = *matched;
     printNotes(matchNotes);
     lap("match");
 
-    const std::optional<io::Drawing> drawing = io::buildDrawing(data, context.registry, glyphs, &error);
+    const std::optional<io::Drawing> drawing = io::buildDrawing(data, context.registry, glyphs, &error, omitted);
     if (!drawing)
         return fail(ExitFailure, QStringLiteral("pack: ") + error);
     const std::optional<QByteArray> bytes = io::exportBytes(*drawing, QFileInfo(out).suffix(), exportOptions, &error);
@@ -700,6 +710,12 @@ int runPack(Context &context)
                                      {QStringLiteral("words"), wordIndices},
                                      {QStringLiteral("letters"), lineLetters}});
         }
+        QJsonArray unmatchedRows;
+        for (const stages::LetterFailure &f : std::as_const(unmatched))
+            unmatchedRows.append(QJsonObject{{QStringLiteral("index"), f.letter},
+                                             {QStringLiteral("letter"), QString(model::codePointToString(data.letters[f.letter].character) + data.letters[f.letter].marks)},
+                                             {QStringLiteral("reason"), f.reason},
+                                             {QStringLiteral("remedy"), f.remedy}});
         const QJsonObject report{{QStringLiteral("word"), data.text()},
                                  {QStringLiteral("text"), data.text()},
                                  {QStringLiteral("words"), words},
@@ -710,6 +726,7 @@ int runPack(Context &context)
                                  {QStringLiteral("glyphs"), glyphRows},
                                  {QStringLiteral("legibility"), summary},
                                  {QStringLiteral("seconds"), times},
+                                 {QStringLiteral("unmatched"), unmatchedRows},
                                  {QStringLiteral("notes"), QJsonArray::fromStringList(subdivision.notes + matchNotes)}};
         if (!io::writeFileAtomically(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented), &error))
             return fail(ExitFailure, error);

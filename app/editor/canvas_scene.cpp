@@ -160,6 +160,8 @@ void CanvasScene::setProject(const model::Project *project)
 void CanvasScene::onChanged(model::Project::Parts parts)
 {
     using Part = model::Project::Part;
+    if (parts & (Part::Letters | Part::Subregions))
+        m_unmatched.clear(); // what they said is about letters and regions that are gone
     if (parts & (Part::SourceImage | Part::Container))
         rebuildImages();
     if (parts & Part::Strokes)
@@ -441,13 +443,34 @@ QGraphicsItem *makeBadge(QGraphicsItem *parent, const QString &tip)
 
 } // namespace
 
+void CanvasScene::setUnmatched(const QHash<int, QString> &reasons)
+{
+    m_unmatched = reasons;
+    updateBadges();
+}
+
 void CanvasScene::updateBadge(int letter)
 {
     delete m_badges.take(letter);
-    if (!m_project || !m_legibility)
+    if (!m_project)
         return;
     const int g = m_project->glyphIndexOf(letter);
-    if (g < 0)
+    if (g < 0) {
+        // A letter the matching could not warp: marked on its subregion (or at its seed).
+        const QString reason = m_unmatched.value(letter);
+        if (reason.isEmpty())
+            return;
+        QPointF at = m_project->letters().value(letter).seed.position;
+        const int s = m_project->subregionIndexOf(letter);
+        if (s >= 0)
+            at = m_project->subregions()[s].path.boundingRect().topRight();
+        QGraphicsItem *badge = makeBadge(layerItem(Layer::Glyphs), tr("Could not be matched: %1").arg(reason));
+        badge->setPos(at);
+        badge->setData(0, letter);
+        m_badges.insert(letter, badge);
+        return;
+    }
+    if (!m_legibility)
         return;
     const LegibilityWatcher::State state = m_legibility->state(letter);
     if (!state.readsBadly())

@@ -105,6 +105,11 @@ public:
     void setLegibility(const LegibilityWatcher *watcher);
     /// The badge shown for a letter's glyph, or null when it reads (or is not known yet).
     QGraphicsItem *legibilityBadge(int letter) const { return m_badges.value(letter); }
+    /// Letters the last Warp & Match could not match, with why and what to do (issue 15): each
+    /// is marked with a badge on its subregion while it has no glyph. Cleared when the letters
+    /// or subregions change.
+    void setUnmatched(const QHash<int, QString> &reasons);
+    QString unmatchedReason(int letter) const { return m_unmatched.value(letter); }
 
 Q_SIGNALS:
     /// The drawing's rectangle changed (a new photo or container): views may want to fit.
@@ -128,6 +133,7 @@ private:
     QGraphicsItem *layerItem(Layer layer) const;
     QPointer<const LegibilityWatcher> m_legibility;
     QHash<int, QGraphicsItem *> m_badges;
+    QHash<int, QString> m_unmatched;
 
     const geometry::GlyphProvider *m_glyphProvider;
     const plugins::PluginRegistry *m_registry = nullptr;

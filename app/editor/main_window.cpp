@@ -1514,7 +1514,9 @@ bool MainWindow::warpAndMatch()
             return false;
         }
     }
-    return startStage(title, model::Project::Part::Glyphs, StageJobs::matching(*settings, m_glyphs.get(), letters));
+    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
+    return startStage(title, model::Project::Part::Glyphs,
+                      StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
 }
 
 bool MainWindow::importShape(const QString &fileName)
@@ -1613,8 +1615,9 @@ bool MainWindow::rematchExistingGlyphs()
         return false;
     }
     std::sort(letters.begin(), letters.end());
+    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
     return startStage(tr("Cannot Warp and Match"), model::Project::Part::Glyphs,
-                      StageJobs::matching(*settings, m_glyphs.get(), letters));
+                      StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
 }
 
 void MainWindow::setHandEditPrompt(HandEditPrompt prompt)
@@ -1837,6 +1840,22 @@ void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
             &m_document->project(), outcome.text, outcome.parts, outcome.result));
         statusBar()->showMessage(tr("Done: %1").arg(outcome.text), kStatusMessageTimeout);
         applied = true;
+        if (m_matchFailures && !m_matchFailures->isEmpty()) {
+            // Issue 15: the others are matched; these are marked on the canvas with why and
+            // what to do, and the status bar names the first.
+            QHash<int, QString> reasons;
+            for (const stages::LetterFailure &f : std::as_const(*m_matchFailures))
+                reasons.insert(f.letter, f.remedy.isEmpty() ? f.reason : tr("%1; %2").arg(f.reason, f.remedy));
+            m_scene->setUnmatched(reasons);
+            const stages::LetterFailure &first = m_matchFailures->first();
+            const QString which = tr("‘%1’ (letter %2)").arg(model::letterText(m_document->project().letters().value(first.letter)))
+                                      .arg(first.letter + 1);
+            statusBar()->showMessage(m_matchFailures->size() == 1
+                                         ? tr("%1 could not be matched: %2 (marked on the canvas)").arg(which, reasons.value(first.letter))
+                                         : tr("%1 letters could not be matched, %2 first: %3 (marked on the canvas)")
+                                               .arg(m_matchFailures->size()).arg(which, reasons.value(first.letter)),
+                                     3 * kStatusMessageTimeout);
+        }
         break;
     case StageRunner::Status::Canceled:
         statusBar()->showMessage(tr("Canceled; the project is unchanged"), kStatusMessageTimeout);
@@ -1846,6 +1865,7 @@ void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
         break;
     }
     m_changedDuringRun = false;
+    m_matchFailures.reset();
     Q_EMIT stageFinished(applied);
     // A setting change re-ran the subdivision, which dropped the glyphs: match again.
     if (m_matchAfterSubdivision) {

@@ -323,6 +323,8 @@ private:
     enum Rerun { RerunSubdivision = 1, RerunMatching = 2 };
     int m_pendingRerun = 0;
     bool m_matchAfterSubdivision = false;
+    /// The letters the Warp & Match in progress could not match (filled by its worker).
+    std::shared_ptr<QVector<stages::LetterFailure>> m_matchFailures;
     QAction *m_candidatesAction = nullptr;
     QAction *m_moveToolAction = nullptr;
     QAction *m_objectBrushAction = nullptr;

@@ -69,13 +69,17 @@ StageRunner::Work StageJobs::segmentation(const stages::Segmenter *segmenter, QV
 }
 
 StageRunner::Work StageJobs::matching(stages::MatchSettings settings,
-                                      const geometry::GlyphProvider *glyphs, QVector<int> letters)
+                                      const geometry::GlyphProvider *glyphs, QVector<int> letters,
+                                      std::shared_ptr<QVector<stages::LetterFailure>> failures)
 {
-    return [settings = std::move(settings), glyphs,
-            letters = std::move(letters)](model::ProjectData &data, stages::Progress &progress) {
+    return [settings = std::move(settings), glyphs, letters = std::move(letters),
+            failures = std::move(failures)](model::ProjectData &data, stages::Progress &progress) {
         QString error;
+        QVector<stages::LetterFailure> failed;
         const std::optional<QVector<model::WarpedGlyph>> matched
-            = stages::matchGlyphs(data, letters, *glyphs, settings, progress, &error);
+            = stages::matchGlyphs(data, letters, *glyphs, settings, progress, &error, nullptr, &failed);
+        if (failures)
+            *failures = failed;
         if (!matched)
             throw stages::StageError(error);
         // Keep the glyphs of the letters not matched; the list stays in letter order.
@@ -91,7 +95,11 @@ StageRunner::Work StageJobs::matching(stages::MatchSettings settings,
             return a.letter < b.letter;
         });
         data.glyphs = kept;
-        return matched->size() == 1 ? tr("Warp & match 1 letter") : tr("Warp & match %1 letters").arg(matched->size());
+        const QString text = matched->size() == 1 ? tr("Warp & match 1 letter") : tr("Warp & match %1 letters").arg(matched->size());
+        if (failed.isEmpty())
+            return text;
+        return failed.size() == 1 ? tr("%1 (1 could not be matched)").arg(text)
+                                  : tr("%1 (%2 could not be matched)").arg(text).arg(failed.size());
     };
 }
 

@@ -34,9 +34,12 @@ public:
     /// project's blur σ and threshold (parts: ObjectMask | Container).
     static StageRunner::Work segmentation(const stages::Segmenter *segmenter, QVariantMap parameters);
     /// Warp & match of the given letters (all when empty); the other letters keep their glyphs
-    /// (parts: Glyphs).
+    /// (parts: Glyphs). A letter that cannot be matched keeps what it had and is listed in
+    /// *failures (filled on the worker thread, read after the run finishes), the others are
+    /// matched (issue 15).
     static StageRunner::Work matching(stages::MatchSettings settings,
-                                      const geometry::GlyphProvider *glyphs, QVector<int> letters);
+                                      const geometry::GlyphProvider *glyphs, QVector<int> letters,
+                                      std::shared_ptr<QVector<stages::LetterFailure>> failures);
 };
 
 } // namespace callipack::app

@@ -131,6 +131,7 @@ private Q_SLOTS:
     void perWordCaseKeepsWordsInOneCase();
     void wordsStandOnOneBaseline();
     void columnsAndRightToLeft();
+    void unmatchedLetterIsLeftOutOrFailsStrict();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1167,6 +1168,55 @@ void tst_Cli::columnsAndRightToLeft()
     const std::optional<geometry::GlyphOutline> isolated = glyphs.outline(QStringLiteral("DejaVu Sans"), U'\u0633');
     QVERIFY(initial && isolated);
     QVERIFY(initial->path.boundingRect().width() < 0.9 * isolated->path.boundingRect().width());
+}
+
+void tst_Cli::unmatchedLetterIsLeftOutOrFailsStrict()
+{
+    // Issue 15, partial results: a letter seeded into a speck of the container gets a subregion
+    // too small to warp into. pack leaves it out with a warning naming it and a report row, and
+    // packs the others; --strict fails instead and writes nothing.
+    QTemporaryDir dir;
+    QImage img(240, 120, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    {
+        QPainter p(&img);
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::black);
+        p.drawEllipse(QRect(10, 10, 160, 100));
+        p.fillRect(QRect(220, 60, 2, 2), Qt::black);
+    }
+    const QString container = dir.filePath(QStringLiteral("speck.png"));
+    QVERIFY(img.save(container));
+    const QString seeds = writeFile(dir.filePath(QStringLiteral("seeds.json")),
+                                    R"([{"x": 50, "y": 60}, {"x": 221, "y": 61}, {"x": 120, "y": 60}])");
+    const QString svg = dir.filePath(QStringLiteral("p.svg"));
+    const QString report = dir.filePath(QStringLiteral("r.json"));
+    const QStringList args{QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), QStringLiteral("abc"),
+                           QStringLiteral("--seeds"), seeds, QStringLiteral("--out"), svg, QStringLiteral("--report"), report};
+
+    const Run strict = cli(args + QStringList{QStringLiteral("--strict")});
+    QCOMPARE(strict.exitCode, 1);
+    QVERIFY2(strict.err.contains("letter 1 'b'") && strict.err.contains("too small"), strict.err.constData());
+    QVERIFY(!QFile::exists(svg));
+    QVERIFY(!QFile::exists(report));
+
+    const Run r = cli(args);
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("warning: letter 1 'b'") && r.err.contains("leaves it out"), r.err.constData());
+    const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+    const QJsonArray unmatched = rep.value(QStringLiteral("unmatched")).toArray();
+    QCOMPARE(unmatched.size(), 1);
+    QCOMPARE(unmatched.first().toObject().value(QStringLiteral("index")).toInt(), 1);
+    QCOMPARE(unmatched.first().toObject().value(QStringLiteral("letter")).toString(), QStringLiteral("b"));
+    QVERIFY(!unmatched.first().toObject().value(QStringLiteral("remedy")).toString().isEmpty());
+    QStringList drawn;
+    for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray())
+        drawn << g.toObject().value(QStringLiteral("letter")).toString();
+    QCOMPARE(drawn, (QStringList{QStringLiteral("a"), QStringLiteral("c")}));
+    const QByteArray svgBytes = readFile(svg);
+    QVERIFY(svgBytes.contains("data-letter=\"a\""));
+    QVERIFY(svgBytes.contains("data-letter=\"c\""));
+    QVERIFY(!svgBytes.contains("data-letter=\"b\""));
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

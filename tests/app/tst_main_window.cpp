@@ -259,6 +259,7 @@ private Q_SLOTS:
     void hostileFilesThroughTheEditor_data();
     void hostileFilesThroughTheEditor();
     void hostileWordsAndExportsThroughTheEditor();
+    void oneLetterThatCannotBeMatchedIsMarkedAndTheOthersMatch();
     void windowLayoutIsRestored();
     void glyphsThatDoNotReadAreMarked();
     void textDockKeepsTheWorkOfUnchangedWords();
@@ -1980,6 +1981,41 @@ void TestMainWindow::hostileFilesThroughTheEditor()
     QVERIFY(t.project().data() == before);
     QCOMPARE(t.stack().count(), 0);
     QCOMPARE(t.window.document().fileName(), kSample);
+}
+
+void TestMainWindow::oneLetterThatCannotBeMatchedIsMarkedAndTheOthersMatch()
+{
+    // Issue 15: the sample's "p" (letter 3) gets a subregion of one square pixel. Warp & Match
+    // matches the seven other letters, keeps what the "p" had (here: no glyph), marks it on the
+    // canvas with why and what to do, and says so in the history and the status bar — no
+    // dialog. Re-subdividing (a new set of subregions) clears the mark.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    callipack::model::ProjectData data = t.project().data();
+    data.glyphs.clear();
+    for (callipack::model::Subregion &s : data.subregions)
+        if (s.letter == 3) {
+            QPainterPath sliver;
+            sliver.addRect(QRectF(s.path.boundingRect().center(), QSizeF(1, 1)));
+            s.path = sliver;
+        }
+    t.window.document().project().setData(data);
+    StageWaiter run(t.window);
+    QVERIFY(run(t.window.warpAndMatch()));
+    QCOMPARE(t.errors.messages.size(), 0);
+    for (int i = 0; i < t.project().letters().size(); ++i)
+        QCOMPARE(t.project().glyphIndexOf(i) >= 0, i != 3);
+    QVERIFY2(t.stack().undoText().contains(QStringLiteral("(1 could not be matched)")), qPrintable(t.stack().undoText()));
+    const QString reason = t.window.scene()->unmatchedReason(3);
+    QVERIFY2(reason.contains(QStringLiteral("too small")) && reason.contains(QStringLiteral("enlarge")), qPrintable(reason));
+    QGraphicsItem *badge = t.window.scene()->legibilityBadge(3);
+    QVERIFY(badge);
+    QVERIFY(badge->toolTip().contains(reason));
+    QVERIFY(t.window.statusBar()->currentMessage().contains(QStringLiteral("‘p’ (letter 4) could not be matched")));
+    // New subregions: the mark is about regions that are gone.
+    t.window.document().project().setSubregions(t.project().subregions());
+    QVERIFY(t.window.scene()->unmatchedReason(3).isEmpty());
+    QVERIFY(!t.window.scene()->legibilityBadge(3));
 }
 
 void TestMainWindow::hostileWordsAndExportsThroughTheEditor()

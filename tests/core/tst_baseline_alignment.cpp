@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Letters of a word on one baseline (stages/baseline_alignment.h, issue 14): where a drawn glyph
-// can go in its subregion, and which places a word's glyphs take.
+// can go in its subregion, and which places a word's glyphs take. Its fake warper and matcher
+// also drive matchGlyphs for a letter that cannot be matched (issue 15: partial results).
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/model/project.h>
 #include <callipack/stages/baseline_alignment.h>
@@ -28,6 +29,7 @@ private slots:
     void onlyNeighboursOfOneWordAndLineAlign();
     void aGlyphWithoutRoomStays();
     void matchingAndTheCandidateBrowserAlign();
+    void aLetterThatCannotBeMatchedDoesNotBlockTheOthers();
 };
 
 namespace {
@@ -131,6 +133,34 @@ public:
     }
 };
 
+/// Matching with the fake warper and matcher over one 64×64 container, DejaVu Sans lower case.
+struct MatchRig {
+    model::ProjectData d;
+    const geometry::GlyphProvider glyphs;
+    const FootWarper warper;
+    const FlatMatcher matcher;
+    stages::MatchSettings settings;
+    stages::SimpleProgress progress;
+    QString error;
+    MatchRig(const QString &text, const QVector<QPainterPath> &subregions)
+    {
+        d.container = QImage(64, 64, QImage::Format_Grayscale8);
+        d.container.fill(0);
+        d.letters = model::lettersForText(text);
+        for (int i = 0; i < subregions.size(); ++i)
+            d.subregions.append({i, subregions[i]});
+        d.typefaces = {QStringLiteral("DejaVu Sans")};
+        d.tryUpperCase = false;
+        settings.warper = &warper;
+        settings.matcher = &matcher;
+        settings.samples = 24;
+    }
+    std::optional<QVector<model::WarpedGlyph>> match(QVector<stages::LetterFailure> *failures = nullptr)
+    {
+        return stages::matchGlyphs(d, {}, glyphs, settings, progress, &error, nullptr, failures);
+    }
+};
+
 } // namespace
 
 void TestBaselineAlignment::roomMovesAGlyphUpAndDown()
@@ -229,39 +259,57 @@ void TestBaselineAlignment::matchingAndTheCandidateBrowserAlign()
     // "ab" in two neighbouring columns, the first reaching further down: the warp stands each glyph on its
     // column's foot, 22 units apart. Matching brings the "a" up to the "b"'s baseline (the "b"
     // cannot go lower); the candidate browser's warp of the chosen candidate is that same glyph.
-    model::ProjectData d;
-    d.container = QImage(64, 64, QImage::Format_Grayscale8);
-    d.container.fill(0);
-    d.letters = model::lettersForText(QStringLiteral("ab"));
-    d.subregions.append({0, rect(2, 2, 20, 60)});
-    d.subregions.append({1, rect(22, 2, 20, 38)});
-    d.typefaces = {QStringLiteral("DejaVu Sans")};
-    d.tryUpperCase = false;
-    const geometry::GlyphProvider glyphs;
-    const FootWarper warper;
-    const FlatMatcher matcher;
-    stages::MatchSettings settings;
-    settings.warper = &warper;
-    settings.matcher = &matcher;
-    settings.samples = 24;
-    stages::SimpleProgress progress;
-    QString error;
+    MatchRig rig(QStringLiteral("ab"), {rect(2, 2, 20, 60), rect(22, 2, 20, 38)});
+    const model::ProjectData &d = rig.d;
+    stages::MatchSettings &settings = rig.settings;
+    QString &error = rig.error;
     settings.alignBaselines = false;
-    const auto free = stages::matchGlyphs(d, {}, glyphs, settings, progress, &error);
+    const auto free = rig.match();
     QVERIFY2(free, qPrintable(error));
     QVERIFY(std::abs(free->at(0).outline.boundingRect().bottom() - 60) < 0.5);
     QVERIFY(std::abs(free->at(1).outline.boundingRect().bottom() - 38) < 0.5);
     settings.alignBaselines = true;
-    const auto aligned = stages::matchGlyphs(d, {}, glyphs, settings, progress, &error);
+    const auto aligned = rig.match();
     QVERIFY2(aligned, qPrintable(error));
     const QRectF a = aligned->at(0).outline.boundingRect(), b = aligned->at(1).outline.boundingRect();
     QVERIFY2(std::abs(a.bottom() - b.bottom()) < 1.0, qPrintable(QStringLiteral("%1 %2").arg(a.bottom()).arg(b.bottom())));
     QVERIFY(std::abs(b.bottom() - 38) < 0.5);
     QVERIFY(std::abs(a.height() - free->at(0).outline.boundingRect().height()) < 0.5); // the column has room
-    d.glyphs = *aligned;
-    const auto chosenAgain = stages::warpCandidate(d, 0, aligned->at(0).chosen, glyphs, settings, &error);
+    rig.d.glyphs = *aligned;
+    const auto chosenAgain = stages::warpCandidate(d, 0, aligned->at(0).chosen, rig.glyphs, settings, &error);
     QVERIFY2(chosenAgain, qPrintable(error));
     QVERIFY(std::abs(chosenAgain->outline.boundingRect().bottom() - a.bottom()) < 0.5);
+}
+
+void TestBaselineAlignment::aLetterThatCannotBeMatchedDoesNotBlockTheOthers()
+{
+    // "abc" where the "b"'s subregion is a sliver of one square pixel: with a failure list the
+    // "a" and the "c" are matched and the "b" is listed with why and what to do; without one the
+    // run fails naming it; when every letter fails, the run fails naming them all.
+    MatchRig rig(QStringLiteral("abc"), {rect(2, 2, 20, 60), rect(22, 2, 1, 1), rect(30, 2, 20, 38)});
+    model::ProjectData &d = rig.d;
+    d.tryUpperCase = true;
+    const QString &error = rig.error;
+    QVector<stages::LetterFailure> failures;
+    const auto partial = rig.match(&failures);
+    QVERIFY2(partial, qPrintable(error));
+    QCOMPARE(partial->size(), 2);
+    QCOMPARE(partial->at(0).letter, 0);
+    QCOMPARE(partial->at(1).letter, 2);
+    QCOMPARE(failures.size(), 1);
+    QCOMPARE(failures[0].letter, 1);
+    QVERIFY(failures[0].reason.contains(QLatin1String("too small or thin")));
+    QVERIFY(failures[0].remedy.contains(QLatin1String("enlarge its subregion")));
+    QVERIFY2(failures[0].message(d).startsWith(QLatin1String("letter 1 'b'")), qPrintable(failures[0].message(d)));
+
+    QVERIFY(!rig.match());
+    QVERIFY2(error.startsWith(QLatin1String("letter 1 'b'")) && error.contains(QLatin1String("too small")), qPrintable(error));
+
+    d.subregions[0].path = rect(2, 2, 1, 1);
+    d.subregions[2].path = rect(30, 2, 1, 1);
+    QVERIFY(!rig.match(&failures));
+    QVERIFY2(error.startsWith(QLatin1String("no letter could be matched")) && error.contains(QLatin1String("letter 2 'c'")),
+             qPrintable(error));
 }
 
 QTEST_MAIN(TestBaselineAlignment)

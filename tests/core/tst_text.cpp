@@ -21,6 +21,7 @@ private slots:
     void problems();
     void renumberMakesIndicesValid();
     void retextKeepsTheLettersThatStay();
+    void retextKeepsOnlyTheSameGlyph();
 };
 
 namespace {
@@ -187,6 +188,35 @@ void tst_Text::retextKeepsTheLettersThatStay()
     const ProjectData other = retext(d, lettersForText(QStringLiteral("xyz")));
     QVERIFY(other.glyphs.isEmpty() && other.subregions.isEmpty());
     QCOMPARE(other.typefaces, d.typefaces);
+}
+
+void tst_Text::retextKeepsOnlyTheSameGlyph()
+{
+    // A letter stays only as the same glyph: its whole cluster, and in Arabic its contextual
+    // form. "n̈ab" → "nab": the n is new (it lost its mark), a and b stay. "ببب" (initial, medial,
+    // final beh) → "بب" (initial, final): the first and last stay, the medial one goes.
+    auto matched = [](const QString &from, const QString &to) {
+        ProjectData d;
+        d.letters = lettersForText(from);
+        for (int i = 0; i < d.letters.size(); ++i) {
+            WarpedGlyph g;
+            g.letter = i;
+            g.outline.addRect(QRectF(i, 0, 1, 1));
+            d.glyphs.append(g);
+        }
+        const ProjectData after = retext(d, lettersForText(to));
+        QVector<int> kept(after.letters.size(), -1);
+        for (const WarpedGlyph &g : after.glyphs)
+            kept[g.letter] = int(g.outline.boundingRect().x());
+        return kept;
+    };
+    QCOMPARE(matched(QStringLiteral("n\u0308ab"), QStringLiteral("nab")), (QVector<int>{-1, 1, 2}));
+    QCOMPARE(matched(QStringLiteral("\u0628\u0628\u0628"), QStringLiteral("\u0628\u0628")), (QVector<int>{0, 2}));
+    const QVector<Letter> beh = lettersForText(QStringLiteral("\u0628\u0628\u0628 \u0628"));
+    QVERIFY(joiningOf(beh, 0) == (Joining{false, true}));
+    QVERIFY(joiningOf(beh, 1) == (Joining{true, true}));
+    QVERIFY(joiningOf(beh, 2) == (Joining{true, false})); // the next word does not join it
+    QVERIFY(joiningOf(beh, 3) == (Joining{false, false}));
 }
 
 QTEST_APPLESS_MAIN(tst_Text)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/geometry/glyph_provider.h>
 
+#include <callipack/model/project.h>
 #include <callipack/model/types.h>
 
 #include <fontconfig/fontconfig.h>
@@ -477,16 +478,6 @@ struct GlyphProvider::Private {
 
 namespace {
 
-bool joinsOnItsEnd(QChar::JoiningType t) // the side towards the next letter
-{
-    return t == QChar::Joining_Dual || t == QChar::Joining_Left || t == QChar::Joining_Causing;
-}
-
-bool joinsOnItsStart(QChar::JoiningType t) // the side towards the previous letter
-{
-    return t == QChar::Joining_Dual || t == QChar::Joining_Right || t == QChar::Joining_Causing;
-}
-
 /// An installed outline family with glyphs for every code point of the text (the first by name,
 /// for a stable message), or an empty string.
 QString familyCovering(const GlyphText &text)
@@ -523,9 +514,9 @@ GlyphText GlyphText::inWord(char32_t character, const QString &marks, char32_t b
 {
     GlyphText t(character);
     t.marks = marks;
-    const QChar::JoiningType self = QChar::joiningType(character);
-    t.joinsBefore = before != 0 && joinsOnItsEnd(QChar::joiningType(before)) && joinsOnItsStart(self);
-    t.joinsAfter = after != 0 && joinsOnItsStart(QChar::joiningType(after)) && joinsOnItsEnd(self);
+    const model::Joining joins = model::joiningOf(character, before, after);
+    t.joinsBefore = joins.before;
+    t.joinsAfter = joins.after;
     return t;
 }
 

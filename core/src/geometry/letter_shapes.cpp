@@ -6,12 +6,13 @@ namespace callipack::geometry {
 
 GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i, char32_t drawn)
 {
-    const auto neighbour = [&](int j) -> char32_t {
-        if (j < 0 || j >= letters.size() || letters[j].word != letters[i].word || letters[j].isShape())
-            return 0;
-        return letters[j].character;
-    };
-    return GlyphText::inWord(drawn, letters[i].marks, neighbour(i - 1), neighbour(i + 1));
+    // The joining is the letter's as typed: case variants exist only in scripts that do not join.
+    const model::Joining joins = model::joiningOf(letters, i);
+    GlyphText t(drawn);
+    t.marks = letters[i].marks;
+    t.joinsBefore = joins.before;
+    t.joinsAfter = joins.after;
+    return t;
 }
 
 GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i)

@@ -74,7 +74,7 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
 }
 
 std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::PluginRegistry &registry,
-                                    const geometry::GlyphProvider &glyphs, QString *error)
+                                    const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted)
 {
     auto setError = [&](const QString &message) {
         if (error)
@@ -122,6 +122,8 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         warped.insert(g.letter, &g);
 
     for (int i = 0; i < project.letters.size(); ++i) {
+        if (omitted.contains(i) && !warped.contains(i))
+            continue;
         const Letter &letter = project.letters[i];
         DrawnGlyph drawn;
         drawn.letter = i;

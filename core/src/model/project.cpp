@@ -176,13 +176,49 @@ std::vector<std::pair<int, int>> commonSubsequence(int n, int m, Same same)
 
 } // namespace
 
+namespace {
+
+bool joinsOnItsEnd(QChar::JoiningType t) // the side towards the next letter
+{
+    return t == QChar::Joining_Dual || t == QChar::Joining_Left || t == QChar::Joining_Causing;
+}
+
+bool joinsOnItsStart(QChar::JoiningType t) // the side towards the previous letter
+{
+    return t == QChar::Joining_Dual || t == QChar::Joining_Right || t == QChar::Joining_Causing;
+}
+
+} // namespace
+
+Joining joiningOf(char32_t character, char32_t before, char32_t after)
+{
+    const QChar::JoiningType self = QChar::joiningType(character);
+    Joining j;
+    j.before = before != 0 && joinsOnItsEnd(QChar::joiningType(before)) && joinsOnItsStart(self);
+    j.after = after != 0 && joinsOnItsStart(QChar::joiningType(after)) && joinsOnItsEnd(self);
+    return j;
+}
+
+Joining joiningOf(const QVector<Letter> &letters, int i)
+{
+    const auto neighbour = [&](int k) -> char32_t {
+        if (k < 0 || k >= letters.size() || letters[k].word != letters[i].word || letters[k].isShape())
+            return 0;
+        return letters[k].character;
+    };
+    if (letters[i].isShape())
+        return {};
+    return joiningOf(letters[i].character, neighbour(i - 1), neighbour(i + 1));
+}
+
 ProjectData retext(const ProjectData &before, const QVector<Letter> &letters)
 {
     const QVector<Letter> &old = before.letters;
     const int n = int(old.size()), m = int(letters.size());
     auto same = [&](int i, int j) {
         const Letter &a = old[i], &b = letters[j];
-        return a.character == b.character && (!b.isShape() || (a.shape == b.shape && a.shapeName == b.shapeName));
+        return a.character == b.character && a.marks == b.marks && joiningOf(old, i) == joiningOf(letters, j)
+            && (!b.isShape() || (a.shape == b.shape && a.shapeName == b.shapeName));
     };
     // Words first: the unchanged words keep their letters; between two kept words, the letters
     // of the words that changed are matched letter by letter ("elephant" → "elephants").

@@ -8,6 +8,7 @@
 #include <callipack/stages/legibility.h>
 
 #include <QMap>
+#include <QSet>
 
 #include <algorithm>
 #include <array>
@@ -361,6 +362,15 @@ QString letterLabel(const ProjectData &project, int letter)
     return QStringLiteral("letter %1 %2").arg(letter).arg(describeLetter(project.letters[letter]));
 }
 
+/// Failed letters for a message: "letter 3 'm': reason; letter 7 …".
+QString failureList(const ProjectData &project, const QVector<LetterFailure> &failed)
+{
+    QStringList parts;
+    for (const LetterFailure &f : failed)
+        parts << QStringLiteral("%1: %2").arg(letterLabel(project, f.letter), f.reason);
+    return parts.join(QStringLiteral("; "));
+}
+
 } // namespace
 
 namespace {
@@ -524,14 +534,32 @@ void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider 
 
 } // namespace
 
+QString LetterFailure::message(const ProjectData &project) const
+{
+    return remedy.isEmpty() ? QStringLiteral("%1: %2").arg(letterLabel(project, letter), reason)
+                            : QStringLiteral("%1: %2; %3").arg(letterLabel(project, letter), reason, remedy);
+}
+
 std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, const QVector<int> &letters,
                                                 const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
-                                                Progress &progress, QString *error, QStringList *notes)
+                                                Progress &progress, QString *error, QStringList *notes,
+                                                QVector<LetterFailure> *failures)
 {
     auto setError = [&](const QString &message) {
         if (error)
             *error = message;
         return std::nullopt;
+    };
+    // A letter that cannot be matched: left out with `failures`, else the run's error.
+    QVector<LetterFailure> failed;
+    QSet<int> failedLetters;
+    auto fail = [&](int letter, const QString &reason, const QString &remedy) {
+        failed.append(LetterFailure{letter, reason, remedy});
+        failedLetters.insert(letter);
+        return failures != nullptr;
+    };
+    auto dropFailed = [&](QVector<int> &list) {
+        list.erase(std::remove_if(list.begin(), list.end(), [&](int i) { return failedLetters.contains(i); }), list.end());
     };
     if (!settings.warper || !settings.matcher)
         return setError(QStringLiteral("no warper or matcher to match with"));
@@ -558,12 +586,18 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         if (!s)
             return setError(QStringLiteral("%1 has no subregion; subdivide first").arg(letterLabel(project, i)));
         const QPolygonF region = regionPolygon(s->path, settings.flattenTolerance);
-        if (region.size() < 3 || std::abs(geometry::signedArea(region)) < 4.0)
-            return setError(QStringLiteral("%1: its subregion is too small or thin to warp a glyph into").arg(letterLabel(project, i)));
+        if (region.size() < 3 || std::abs(geometry::signedArea(region)) < 4.0) {
+            if (fail(i, QStringLiteral("its subregion is too small or thin to warp a glyph into"),
+                     QStringLiteral("enlarge its subregion (Nodes tool), or remove a constraint curve that squeezes it, and match it again")))
+                continue;
+            return setError(failed.last().message(project));
+        }
         regions.insert(i, region);
         regionContours.insert(i, geometry::flattenPath(s->path, settings.flattenTolerance));
         subregionPaths.insert(i, s->path);
     }
+
+    dropFailed(wanted);
 
     std::vector<Job> jobs;
     // One job per candidate and warper: the default warper's, then each alternative's.
@@ -622,10 +656,16 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
                 any = true;
             }
         }
-        if (!any)
-            return setError(QStringLiteral("%1: none of the candidate typefaces (%2) has a glyph for it")
-                                .arg(letterLabel(project, i), project.typefaces.join(QStringLiteral(", "))));
+        if (!any) {
+            if (fail(i, QStringLiteral("none of the candidate typefaces (%1) has a glyph for it").arg(project.typefaces.join(QStringLiteral(", "))),
+                     QStringLiteral("add a typeface that has it (Stages › Typefaces & Cases, pack --fonts)")))
+                continue;
+            return setError(failed.last().message(project));
+        }
     }
+    dropFailed(wanted);
+    if (wanted.isEmpty())
+        return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
 
     progress.report(0.0, QStringLiteral("Matching %1 candidate glyphs").arg(jobs.size()));
     parallelFor(jobs.size(), settings.threads, [&](size_t j, int) { evaluate(jobs[j], settings, progress); });
@@ -634,7 +674,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     // across candidates as across shifts, so an upright unfolded candidate beats a cheaper one
     // that had to be turned or folded.
     std::vector<std::vector<const Job *>> ranked(size_t(wanted.size()));
-    std::vector<QStringList> failures(size_t(wanted.size()));
+    std::vector<QStringList> jobErrors(size_t(wanted.size()));
     for (int w = 0; w < wanted.size(); ++w) {
         for (const Job &job : jobs) {
             if (job.letter != wanted[w])
@@ -642,18 +682,29 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             if (job.done)
                 ranked[size_t(w)].push_back(&job);
             else
-                failures[size_t(w)] << QStringLiteral("%1 %2%3: %4")
+                jobErrors[size_t(w)] << QStringLiteral("%1 %2%3: %4")
                                            .arg(job.candidate.fontFamily, describeCodePoint(job.candidate.glyph),
                                                 job.candidate.warper.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(job.candidate.warper),
                                                 job.error);
         }
-        if (ranked[size_t(w)].empty())
-            return setError(QStringLiteral("%1: no candidate could be warped (%2)")
-                                .arg(letterLabel(project, wanted[w]), failures[size_t(w)].join(QStringLiteral("; "))));
+        if (ranked[size_t(w)].empty()) {
+            if (fail(wanted[w], QStringLiteral("no candidate could be warped (%1)").arg(jobErrors[size_t(w)].join(QStringLiteral("; "))),
+                     QStringLiteral("enlarge its subregion or give it a simpler shape")))
+                continue;
+            return setError(failed.last().message(project));
+        }
         std::stable_sort(ranked[size_t(w)].begin(), ranked[size_t(w)].end(), [](const Job *a, const Job *b) {
             return a->rank != b->rank ? a->rank < b->rank : a->candidate.costs.total < b->candidate.costs.total;
         });
     }
+    // Letters none of whose candidates could be warped are left out (with `failures`).
+    for (int w = int(wanted.size()) - 1; w >= 0; --w)
+        if (failedLetters.contains(wanted[w])) {
+            wanted.removeAt(w);
+            ranked.erase(ranked.begin() + w);
+        }
+    if (wanted.isEmpty())
+        return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
     // The browser lists every candidate; the case policy only narrows what is chosen from.
     const std::vector<std::vector<const Job *>> listed = ranked;
     if (project.casePolicy == CasePolicy::PerWord)
@@ -670,8 +721,13 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     QVector<WarpedGlyph> out;
     for (int w = 0; w < wanted.size(); ++w) {
         const Choice &choice = choices[size_t(w)];
-        if (!choice.job)
-            return setError(QStringLiteral("%1: %2").arg(letterLabel(project, wanted[w]), choice.error));
+        if (failedLetters.contains(wanted[w]))
+            continue;
+        if (!choice.job) {
+            if (fail(wanted[w], choice.error, QString()))
+                continue;
+            return setError(failed.last().message(project));
+        }
         WarpedGlyph g;
         g.letter = wanted[w];
         g.sampleCount = settings.samples;
@@ -697,6 +753,10 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     // A text in columns stands on no shared baseline (its letters are stacked).
     if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
         alignToBaselines(project, glyphs, subregionPaths, out);
+    if (out.isEmpty() && !failed.isEmpty())
+        return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
+    if (failures)
+        *failures = failed;
     progress.report(1.0, QStringLiteral("Matched %1 letters").arg(out.size()));
     return out;
 }

@@ -6,6 +6,7 @@
 
 #include <QImage>
 #include <QPainterPath>
+#include <QSet>
 #include <QSize>
 #include <QStringList>
 #include <QVector>
@@ -60,10 +61,11 @@ struct DrawingLayers {
 /// Builds the drawing of a project: each letter's warped glyph (or, before matching, its glyph
 /// at its seed in the first candidate typeface that has it) rendered by the letter's style
 /// plugin. nullopt with *error when a style plugin is missing or fails, or a character has no
-/// glyph in any candidate typeface.
+/// glyph in any candidate typeface. Letters in `omitted` (letters matching could not warp:
+/// their subregions stay empty) are left out.
 CALLIPACK_CORE_EXPORT std::optional<Drawing>
 buildDrawing(const model::ProjectData &project, const plugins::PluginRegistry &registry,
-             const geometry::GlyphProvider &glyphs, QString *error);
+             const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted = {});
 
 /// One letter's glyph `outline` as its style plugin draws it: the style's defaults overridden by
 /// the project's settings for that style (`stageParameters`, all letters) and then by the

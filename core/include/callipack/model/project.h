@@ -66,12 +66,27 @@ CALLIPACK_CORE_EXPORT QString textProblem(const QString &text);
 /// rejects are left out.
 CALLIPACK_CORE_EXPORT QVector<Letter> lettersForText(const QString &text);
 
+/// Whether a letter joins the letter before it and the one after it in its word, by the Unicode
+/// joining types of the three (Arabic, Syriac, N'Ko, Mongolian; 0 for no neighbour): what
+/// chooses an Arabic letter's contextual form. Letters of other scripts join nothing.
+struct Joining {
+    bool before = false;
+    bool after = false;
+    friend bool operator==(const Joining &a, const Joining &b) { return a.before == b.before && a.after == b.after; }
+    friend bool operator!=(const Joining &a, const Joining &b) { return !(a == b); }
+};
+CALLIPACK_CORE_EXPORT Joining joiningOf(char32_t character, char32_t before, char32_t after);
+/// The joining of letter `i` with its word's neighbours (shape letters and other words join
+/// nothing).
+CALLIPACK_CORE_EXPORT Joining joiningOf(const QVector<Letter> &letters, int i);
+
 /// The project with a new text (issue 14): `letters` replace the old ones, and each letter
 /// that stays keeps its seed, style and shape, its subregion and its glyph (hand edits
 /// included), renumbered. What stays: the unchanged words (longest common subsequence of the
 /// words), and between two of them the common letters of the changed stretch when they are at
 /// least half of it ("elephant" → "elephants", not "elephant" → "mouse"). Words that change
-/// places are new. New letters take their place from `letters`, with no subregion or glyph.
+/// places are new. New letters take their place from `letters`, with no subregion or glyph. A
+/// letter stays only with its whole cluster and, in a joining script, its contextual form.
 CALLIPACK_CORE_EXPORT ProjectData retext(const ProjectData &before, const QVector<Letter> &letters);
 
 /// Makes the letters' word and line indices valid (see Letter::word): starting at 0, never

@@ -67,6 +67,16 @@ CALLIPACK_CORE_EXPORT QVector<char32_t> caseVariants(char32_t letter, bool lower
 /// The subregion's outer contour as a polygon in the container frame.
 CALLIPACK_CORE_EXPORT QPolygonF regionPolygon(const QPainterPath &subregion, double tolerance);
 
+/// A letter that could not be matched (issue 15: partial results): which, why, and what the
+/// designer can do about it.
+struct CALLIPACK_CORE_EXPORT LetterFailure {
+    int letter = -1;
+    QString reason;  ///< e.g. "its subregion is too small or thin to warp a glyph into"
+    QString remedy;  ///< e.g. "enlarge its subregion (Nodes tool) or remove a constraint curve that squeezes it"
+    /// "letter 13 'm': reason; remedy"
+    QString message(const model::ProjectData &project) const;
+};
+
 /// Matches the letters of the project that have a subregion (all when `letters` is empty, else
 /// those indices): each result's `candidates` holds every candidate's best shift and cost, the
 /// chosen one first. The chosen one is the cheapest (rank, then Δ) whose drawn glyph keeps the
@@ -74,12 +84,18 @@ CALLIPACK_CORE_EXPORT QPolygonF regionPolygon(const QPainterPath &subregion, dou
 /// of the cheapest few candidates — else the cheapest, marked `torn`; with a re-ranking judge,
 /// the cheapest whole one that reads. Letters keep hand-edited glyphs only if `letters` names
 /// them. With settings.alignBaselines the new glyphs are then moved within their subregions onto
-/// their neighbours' baselines (the glyphs kept stay where they are). nullopt with *error naming the letter when a subregion is degenerate, a character has
-/// no candidate glyph, or a stage fails. A judge that cannot be used is skipped with a line in
-/// *notes. Throws Canceled when progress is canceled.
+/// their neighbours' baselines (the glyphs kept stay where they are).
+///
+/// A letter whose subregion is degenerate, whose character no candidate typeface has or none of
+/// whose candidates could be warped is, with `failures`, listed there and left out, and the
+/// others are matched; without it, it fails the run (nullopt with *error naming the letter).
+/// nullopt with *error as well when no letter could be matched, a letter has no subregion
+/// (subdivide first) or the settings are unusable. A judge that cannot be used is skipped with
+/// a line in *notes. Throws Canceled when progress is canceled.
 CALLIPACK_CORE_EXPORT std::optional<QVector<model::WarpedGlyph>>
 matchGlyphs(const model::ProjectData &project, const QVector<int> &letters, const geometry::GlyphProvider &glyphs,
-            const MatchSettings &settings, Progress &progress, QString *error, QStringList *notes = nullptr);
+            const MatchSettings &settings, Progress &progress, QString *error, QStringList *notes = nullptr,
+            QVector<LetterFailure> *failures = nullptr);
 
 /// The warped glyph of one candidate at one shift (the candidate browser's choice), aligned to
 /// its word's other glyphs as matchGlyphs() aligns it when settings.alignBaselines.
