@@ -650,348 +650,360 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="210"/>
+        <source>Keep the reading order</source>
+        <extracomment>subdivide-levelset keepOrder label</extracomment>
+        <translation>Lesereihenfolge beibehalten</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="212"/>
+        <source>When the seeds read in order (a designer&apos;s or the automatic placement&apos;s), relaxation moves a letter less, or not at all, where its move would change its place in the reading order; off, every letter goes to its cluster&apos;s centroid.</source>
+        <extracomment>subdivide-levelset keepOrder description</extracomment>
+        <translation>Wenn die Startpunkte in Lesereihenfolge stehen (von Hand oder von der automatischen Platzierung gesetzt), bewegt die Relaxation einen Buchstaben weniger oder gar nicht, wo er sonst seinen Platz in der Lesereihenfolge verlöre; aus: jeder Buchstabe geht zum Schwerpunkt seines Clusters.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="214"/>
         <source>One type size</source>
         <extracomment>subdivide-levelset oneTypeSize label</extracomment>
         <translation>Eine Schriftgröße</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="212"/>
+        <location filename="plugin_metadata_strings.cpp" line="216"/>
         <source>No letter grows beyond the word&apos;s median fitting size when relaxing, so big clusters do not breed bigger letters; off gives every letter its own snug fit, as in the paper.</source>
         <extracomment>subdivide-levelset oneTypeSize description</extracomment>
         <translation>Beim Relaxieren wächst kein Buchstabe über den Median der Passgrößen des Worts hinaus, sodass große Cluster keine größeren Buchstaben hervorbringen; aus: Jeder Buchstabe bekommt seine eigene enge Passung, wie im Artikel.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="214"/>
+        <location filename="plugin_metadata_strings.cpp" line="218"/>
         <source>Smoothing passes</source>
         <extracomment>subdivide-levelset smoothIterations label</extracomment>
         <translation>Glättungsdurchgänge</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="216"/>
+        <location filename="plugin_metadata_strings.cpp" line="220"/>
         <source>Open and close passes that smooth each region&apos;s boundary.</source>
         <extracomment>subdivide-levelset smoothIterations description</extracomment>
         <translation>Durchgänge aus Öffnen und Schließen, die den Rand jedes Bereichs glätten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="218"/>
+        <location filename="plugin_metadata_strings.cpp" line="222"/>
         <source>Smoothing kernel (px)</source>
         <extracomment>subdivide-levelset smoothKernel label</extracomment>
         <translation>Glättungskern (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="220"/>
+        <location filename="plugin_metadata_strings.cpp" line="224"/>
         <source>Diameter of the elliptical kernel of the smoothing passes.</source>
         <extracomment>subdivide-levelset smoothKernel description</extracomment>
         <translation>Durchmesser des elliptischen Kerns der Glättungsdurchgänge.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="222"/>
+        <location filename="plugin_metadata_strings.cpp" line="226"/>
         <source>Gap kernel (px)</source>
         <extracomment>subdivide-levelset gapKernel label</extracomment>
         <translation>Lückenkern (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="224"/>
+        <location filename="plugin_metadata_strings.cpp" line="228"/>
         <source>Diameter of the kernel of the three final opens that shrink the regions and make gaps between them.</source>
         <extracomment>subdivide-levelset gapKernel description</extracomment>
         <translation>Durchmesser des Kerns der drei abschließenden Öffnungen, die die Bereiche verkleinern und Lücken zwischen ihnen schaffen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="226"/>
+        <location filename="plugin_metadata_strings.cpp" line="230"/>
         <source>Curve fit tolerance</source>
         <extracomment>subdivide-levelset curveTolerance label</extracomment>
         <translation>Kurventoleranz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="228"/>
+        <location filename="plugin_metadata_strings.cpp" line="232"/>
         <source>potrace&apos;s optimisation tolerance: larger merges more curve segments.</source>
         <extracomment>subdivide-levelset curveTolerance description</extracomment>
         <translation>Optimierungstoleranz von potrace: Größere Werte fassen mehr Kurvensegmente zusammen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="230"/>
+        <location filename="plugin_metadata_strings.cpp" line="234"/>
         <source>Corner threshold</source>
         <extracomment>subdivide-levelset cornerThreshold label</extracomment>
         <translation>Eckenschwelle</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="232"/>
+        <location filename="plugin_metadata_strings.cpp" line="236"/>
         <source>potrace&apos;s alphamax: smaller keeps more corners.</source>
         <extracomment>subdivide-levelset cornerThreshold description</extracomment>
         <translation>alphamax von potrace: Kleinere Werte behalten mehr Ecken.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="234"/>
+        <location filename="plugin_metadata_strings.cpp" line="238"/>
         <source>Placement: Lloyd steps</source>
         <extracomment>subdivide-levelset placementIterations label</extracomment>
         <translation>Verteilen: Lloyd-Schritte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="236"/>
+        <location filename="plugin_metadata_strings.cpp" line="240"/>
         <source>Automatic placement: geodesic Lloyd steps at most for each starting layout of the letters (docs/placement.md).</source>
         <extracomment>subdivide-levelset placementIterations description</extracomment>
         <translation>Automatisches Verteilen: höchstens so viele geodätische Lloyd-Schritte für jede Startanordnung der Buchstaben (docs/placement.md).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="238"/>
+        <location filename="plugin_metadata_strings.cpp" line="242"/>
         <source>Placement: grid size (px)</source>
         <extracomment>subdivide-levelset placementResolution label</extracomment>
         <translation>Verteilen: Rastergröße (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="240"/>
+        <location filename="plugin_metadata_strings.cpp" line="244"/>
         <source>Automatic placement works on the container scaled so its longer side has about this many pixels (finer when there are many letters).</source>
         <extracomment>subdivide-levelset placementResolution description</extracomment>
         <translation>Das automatische Verteilen arbeitet auf dem Container, so skaliert, dass seine längere Seite etwa so viele Pixel hat (feiner bei vielen Buchstaben).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="242"/>
+        <location filename="plugin_metadata_strings.cpp" line="246"/>
         <source>Placement: letter size</source>
         <extracomment>subdivide-levelset placementFill label</extracomment>
         <translation>Verteilen: Buchstabengröße</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="244"/>
+        <location filename="plugin_metadata_strings.cpp" line="248"/>
         <source>Automatic placement: largest share of its region a letter&apos;s bounding box may cover; letters are also kept inside their regions and in one type size.</source>
         <extracomment>subdivide-levelset placementFill description</extracomment>
         <translation>Automatisches Verteilen: größter Anteil seines Bereichs, den das umschließende Rechteck eines Buchstabens bedecken darf; die Buchstaben bleiben außerdem in ihren Bereichen und in einer Schriftgröße.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="246"/>
+        <location filename="plugin_metadata_strings.cpp" line="250"/>
         <source>Placement: thin parts</source>
         <extracomment>subdivide-levelset thinParts label</extracomment>
         <translation>Verteilen: dünne Teile</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="248"/>
+        <location filename="plugin_metadata_strings.cpp" line="252"/>
         <source>Automatic placement leaves out parts of the shape narrower than this fraction of the letter height (legs, tails, antennae) as exclusion curves: they are drawn from the container instead of receiving a letter that would tear in them. 0 packs every part.</source>
         <extracomment>subdivide-levelset thinParts description</extracomment>
         <translation>Das automatische Verteilen lässt Teile der Form, die schmaler als dieser Bruchteil der Buchstabenhöhe sind (Beine, Schwänze, Fühler), als Ausschlusskurven aus: Sie werden aus dem Behälter gezeichnet, statt einen Buchstaben zu bekommen, der in ihnen zerrissen würde. 0 füllt jeden Teil.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="250"/>
+        <location filename="plugin_metadata_strings.cpp" line="254"/>
         <source>Keep lines level</source>
         <extracomment>subdivide-levelset lineZones label</extracomment>
         <translation>Zeilen waagerecht halten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="252"/>
+        <location filename="plugin_metadata_strings.cpp" line="256"/>
         <source>When the letters are set in lines, each line&apos;s clusters grow within the band of rows between its neighbours first, so a line&apos;s glyphs share one height; the rest of the shape then goes to the nearest cluster.</source>
         <extracomment>subdivide-levelset lineZones description</extracomment>
         <translation>Sind die Buchstaben in Zeilen gesetzt, wachsen die Cluster jeder Zeile zuerst im Streifen zwischen ihren Nachbarzeilen, sodass die Glyphen einer Zeile eine Höhe teilen; der Rest der Form geht dann an den nächsten Cluster.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="254"/>
+        <location filename="plugin_metadata_strings.cpp" line="258"/>
         <source>Placement: set as text</source>
         <extracomment>subdivide-levelset placementAsText label</extracomment>
         <translation>Platzierung: als Text setzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="256"/>
+        <location filename="plugin_metadata_strings.cpp" line="260"/>
         <source>Automatic placement sets the text in lines inside the shape, as a typographer sets a shaped column: lines from the top, each read left to right (right to left for Hebrew and Arabic), broken at word boundaries where the shape allows. Off spreads the letters freely and finds a reading path through them (one word only).</source>
         <extracomment>subdivide-levelset placementAsText description</extracomment>
         <translation>Die automatische Platzierung setzt den Text in Zeilen in die Form, wie ein Setzer eine geformte Spalte setzt: Zeilen von oben, jede von links nach rechts gelesen (bei Hebräisch und Arabisch von rechts nach links), an Wortgrenzen umbrochen, wo die Form es erlaubt. Aus verteilt die Buchstaben frei und sucht einen Lesepfad durch sie (nur ein Wort).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="258"/>
+        <location filename="plugin_metadata_strings.cpp" line="262"/>
         <source>Space between words</source>
         <extracomment>subdivide-levelset wordGap label</extracomment>
         <translation>Abstand zwischen Wörtern</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="260"/>
+        <location filename="plugin_metadata_strings.cpp" line="264"/>
         <source>The gap left between two words on a line, as a fraction of the letter height: placement keeps it free and the subregions stop short of it.</source>
         <extracomment>subdivide-levelset wordGap description</extracomment>
         <translation>Der Abstand zwischen zwei Wörtern einer Zeile, als Anteil der Buchstabenhöhe: Die Platzierung hält ihn frei, und die Teilbereiche enden davor.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="262"/>
+        <location filename="plugin_metadata_strings.cpp" line="266"/>
         <source>Placement: line breaks</source>
         <extracomment>subdivide-levelset placementLineBreaks label</extracomment>
         <translation>Verteilen: Zeilenumbrüche</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="264"/>
+        <location filename="plugin_metadata_strings.cpp" line="268"/>
         <source>Automatic placement without &quot;set as text&quot;: read in rows left to right like text, jumping back at each row&apos;s end; off snakes through the shape so consecutive letters always touch.</source>
         <extracomment>subdivide-levelset placementLineBreaks description</extracomment>
         <translation>Automatische Platzierung ohne „als Text setzen“: in Zeilen von links nach rechts wie Text lesen und am Zeilenende zurückspringen; aus schlängelt sich durch die Form, sodass aufeinanderfolgende Buchstaben sich immer berühren.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="266"/>
+        <location filename="plugin_metadata_strings.cpp" line="270"/>
         <source>Mean value warp</source>
         <extracomment>warp-meanvalue name</extracomment>
         <translation>Mittelwert-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="268"/>
+        <location filename="plugin_metadata_strings.cpp" line="272"/>
         <source>Warps a glyph into its subregion after Xu &amp; Kaplan 2007, §3.3: samples around the glyph&apos;s convex hull and around the region, Greene&apos;s convex partition of the region carried back onto the hull, and Hormann–Floater mean value coordinates inside each convex piece. The correspondence is either the paper&apos;s cyclic shift of arc-length samples or (default) one fitted to the region: a moment fit of the glyph, region samples carried back onto the hull radially, and the drawn outline blended towards the fit as far as the region allows.</source>
         <extracomment>warp-meanvalue description</extracomment>
         <translation>Verzerrt eine Glyphe in ihren Teilbereich nach Xu &amp; Kaplan 2007, §3.3: Abtastpunkte rund um die konvexe Hülle der Glyphe und rund um den Bereich, die konvexe Zerlegung des Bereichs nach Greene, zurück auf die Hülle übertragen, und Mittelwertkoordinaten nach Hormann–Floater in jedem konvexen Teilstück. Die Korrespondenz ist entweder die zyklische Verschiebung von Bogenlängen-Abtastpunkten aus dem Artikel oder (Vorgabe) eine an den Bereich angepasste: eine Momentenanpassung der Glyphe, radial zurück auf die Hülle übertragene Abtastpunkte des Bereichs und der gezeichnete Umriss, so weit der Bereich es zulässt, zur Anpassung hin überblendet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="270"/>
+        <location filename="plugin_metadata_strings.cpp" line="274"/>
         <source>Match points</source>
         <extracomment>warp-meanvalue matchPoints label</extracomment>
         <translation>Zuordnungspunkte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="272"/>
+        <location filename="plugin_metadata_strings.cpp" line="276"/>
         <source>How many points v_i are placed evenly by arc length along the glyph&apos;s outline (all contours, in proportion to their lengths) and warped to w_i for the matcher.</source>
         <extracomment>warp-meanvalue matchPoints description</extracomment>
         <translation>Wie viele Punkte v_i gleichmäßig nach Bogenlänge entlang des Umrisses der Glyphe verteilt (alle Konturen, im Verhältnis ihrer Längen) und für die Zuordnung zu w_i verzerrt werden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="274"/>
+        <location filename="plugin_metadata_strings.cpp" line="278"/>
         <source>Longest glyph edge</source>
         <extracomment>warp-meanvalue maxEdge label</extracomment>
         <translation>Längste Glyphenkante</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="276"/>
+        <location filename="plugin_metadata_strings.cpp" line="280"/>
         <source>Glyph edges longer than this fraction of the convex hull&apos;s diagonal are subdivided before warping, so straight strokes bend smoothly with the warp.</source>
         <extracomment>warp-meanvalue maxEdge description</extracomment>
         <translation>Glyphenkanten, die länger als dieser Bruchteil der Diagonale der konvexen Hülle sind, werden vor dem Verzerren unterteilt, sodass sich gerade Striche mit der Verzerrung glatt biegen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="278"/>
+        <location filename="plugin_metadata_strings.cpp" line="282"/>
         <source>Smoothing across pieces</source>
         <extracomment>warp-meanvalue smoothing label</extracomment>
         <translation>Glättung über Teilstücke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="280"/>
+        <location filename="plugin_metadata_strings.cpp" line="284"/>
         <source>σ of a Gaussian, as a fraction of the convex hull&apos;s diagonal, that smooths the outline&apos;s displacement along each contour, rounding the corners the piecewise map draws where a stroke crosses from one convex piece into the next. 0 draws the piecewise map as it is.</source>
         <extracomment>warp-meanvalue smoothing description</extracomment>
         <translation>σ einer Gauß-Funktion, als Bruchteil der Diagonale der konvexen Hülle, die die Verschiebung des Umrisses entlang jeder Kontur glättet und so die Ecken abrundet, die die stückweise Abbildung dort zeichnet, wo ein Strich von einem konvexen Teilstück ins nächste übergeht. 0 zeichnet die stückweise Abbildung unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="282"/>
+        <location filename="plugin_metadata_strings.cpp" line="286"/>
         <source>Correspondence</source>
         <extracomment>warp-meanvalue correspondence label</extracomment>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="284"/>
+        <location filename="plugin_metadata_strings.cpp" line="288"/>
         <source>arclength: the paper&apos;s — n samples evenly around hull and region, paired by a cyclic shift. fitted: shift k turns the glyph by 2πk/n, fits its area moments to the region&apos;s, and carries each region sample back onto the hull along the ray from the hull&apos;s centroid; the hull is then only bent where the region differs from the fitted glyph.</source>
         <extracomment>warp-meanvalue correspondence description</extracomment>
         <translation>arclength: die des Artikels — n Abtastpunkte gleichmäßig rund um Hülle und Bereich, gepaart durch eine zyklische Verschiebung. fitted: Verschiebung k dreht die Glyphe um 2πk/n, passt ihre Flächenmomente an die des Bereichs an und überträgt jeden Abtastpunkt des Bereichs entlang des Strahls vom Schwerpunkt der Hülle zurück auf die Hülle; die Hülle wird dann nur dort gebogen, wo der Bereich von der angepassten Glyphe abweicht.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="286"/>
+        <location filename="plugin_metadata_strings.cpp" line="290"/>
         <source>Largest stretch ratio</source>
         <extracomment>warp-meanvalue maxStretch label</extracomment>
         <translation>Größte Streckung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="288"/>
+        <location filename="plugin_metadata_strings.cpp" line="292"/>
         <source>Fitted correspondence: the largest ratio between the moment fit&apos;s stretches along the region&apos;s two principal axes. 1 keeps the glyph&apos;s proportions (a similarity).</source>
         <extracomment>warp-meanvalue maxStretch description</extracomment>
         <translation>Korrespondenz „fitted“: das größte Verhältnis zwischen den Streckungen der Momentenanpassung entlang der beiden Hauptachsen des Bereichs. 1 erhält die Proportionen der Glyphe (eine Ähnlichkeitsabbildung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="290"/>
+        <location filename="plugin_metadata_strings.cpp" line="294"/>
         <source>Fill</source>
         <extracomment>warp-meanvalue fill label</extracomment>
         <translation>Füllgrad</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="292"/>
+        <location filename="plugin_metadata_strings.cpp" line="296"/>
         <source>Fitted correspondence: how far the drawn glyph follows the warp into every part of its subregion (1) rather than keeping the moment fit&apos;s undistorted shape (0). Points stay inside the subregion either way: where the fit sticks out, the glyph keeps the warp&apos;s shape.</source>
         <extracomment>warp-meanvalue fill description</extracomment>
         <translation>Korrespondenz „fitted“: wie weit die gezeichnete Glyphe der Verzerrung in jeden Teil ihres Teilbereichs folgt (1), statt die unverzerrte Form der Momentenanpassung zu behalten (0). Die Punkte bleiben in jedem Fall im Teilbereich: Wo die Anpassung herausragt, behält die Glyphe die Form der Verzerrung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="294"/>
+        <location filename="plugin_metadata_strings.cpp" line="298"/>
         <source>Keep inside</source>
         <extracomment>warp-meanvalue inscribe label</extracomment>
         <translation>Innen halten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="296"/>
+        <location filename="plugin_metadata_strings.cpp" line="300"/>
         <source>Fitted correspondence: the glyph&apos;s moment fit is shrunk until at least this share of its outline lies inside the subregion, so the letter keeps its own shape instead of being flattened where it would stick out. 0 keeps the moment fit&apos;s size.</source>
         <extracomment>warp-meanvalue inscribe description</extracomment>
         <translation>Angepasste Zuordnung: Die Momentanpassung der Glyphe wird verkleinert, bis mindestens dieser Anteil ihres Umrisses im Teilbereich liegt, damit der Buchstabe seine eigene Form behält, statt dort abgeflacht zu werden, wo er herausragen würde. 0 behält die Größe der Momentanpassung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="298"/>
+        <location filename="plugin_metadata_strings.cpp" line="302"/>
         <source>Largest turn (degrees)</source>
         <extracomment>warp-meanvalue maxTurn label</extracomment>
         <translation>Größte Drehung (Grad)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="300"/>
+        <location filename="plugin_metadata_strings.cpp" line="304"/>
         <source>Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher&apos;s rotation gate admits 45° by default; 180 tries every turn.</source>
         <extracomment>warp-meanvalue maxTurn description</extracomment>
         <translation>Korrespondenz „fitted“: Die Glyphe wird um 0, ±360°/n, ±2·360°/n, … bis zu diesem Winkel in beide Richtungen gedreht versucht (jede Drehung ist eine Verschiebung). Die Drehgrenze der Zuordnung lässt in der Vorgabe 45° zu; 180 versucht jede Drehung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="302"/>
+        <location filename="plugin_metadata_strings.cpp" line="306"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="304"/>
+        <location filename="plugin_metadata_strings.cpp" line="308"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="306"/>
+        <location filename="plugin_metadata_strings.cpp" line="310"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <location filename="plugin_metadata_strings.cpp" line="312"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="310"/>
+        <location filename="plugin_metadata_strings.cpp" line="314"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="312"/>
+        <location filename="plugin_metadata_strings.cpp" line="316"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="314"/>
+        <location filename="plugin_metadata_strings.cpp" line="318"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="316"/>
+        <location filename="plugin_metadata_strings.cpp" line="320"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="318"/>
+        <location filename="plugin_metadata_strings.cpp" line="322"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="320"/>
+        <location filename="plugin_metadata_strings.cpp" line="324"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="322"/>
+        <location filename="plugin_metadata_strings.cpp" line="326"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="324"/>
+        <location filename="plugin_metadata_strings.cpp" line="328"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -3326,73 +3338,73 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::subdivide::LevelSetSubdivider</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="279"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="356"/>
         <source>Parameter %1 must be a number, not &quot;%2&quot;.</source>
         <translation>Der Parameter %1 muss eine Zahl sein, nicht „%2“.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="317"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="346"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="394"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="423"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="320"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="397"/>
         <source>There are no letters to divide the container among.</source>
         <translation>Es gibt keine Buchstaben, auf die der Container aufgeteilt werden kann.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="322"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="399"/>
         <source>%1 seeds were given for %2 letters; every letter needs exactly one seed.</source>
         <translation>Für %2 Buchstaben wurden %1 Startpunkte angegeben; jeder Buchstabe braucht genau einen Startpunkt.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="327"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="404"/>
         <source>At most 65534 letters can be subdivided, not %1.</source>
         <translation>Höchstens 65534 Buchstaben lassen sich unterteilen, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="343"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="420"/>
         <source>Preparing the container</source>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="348"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="425"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="351"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="428"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="365"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="442"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="376"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="453"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="380"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="457"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="423"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="508"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="435"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="520"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="458"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="554"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -3400,12 +3412,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="466"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="562"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="477"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="573"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

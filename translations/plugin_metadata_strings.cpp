@@ -206,6 +206,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Keep the most even"),
     //: subdivide-levelset keepBest description
     QT_TRANSLATE_NOOP("PluginMetadata", "A run of several steps returns the most even subdivision it met (area spread plus consecutive letters apart), not the last; a single step is always taken."),
+    //: subdivide-levelset keepOrder label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Keep the reading order"),
+    //: subdivide-levelset keepOrder description
+    QT_TRANSLATE_NOOP("PluginMetadata", "When the seeds read in order (a designer's or the automatic placement's), relaxation moves a letter less, or not at all, where its move would change its place in the reading order; off, every letter goes to its cluster's centroid."),
     //: subdivide-levelset oneTypeSize label
     QT_TRANSLATE_NOOP("PluginMetadata", "One type size"),
     //: subdivide-levelset oneTypeSize description

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include <callipack/io/drawing.h>
+#include <callipack/io/export.h>
 #include <callipack/model/project.h>
 
 namespace callipack::plugins { class PluginRegistry; }
@@ -35,6 +36,7 @@ int runRender(Context &context);
 int runSegment(Context &context);
 int runSubdivide(Context &context);
 int runPack(Context &context);
+int runRun(Context &context);
 
 /// Runs `read` (a decode of untrusted bytes: an image, a project with embedded PNGs) with stderr
 /// sent to /dev/null: libpng prints its own "libpng error: …" lines there, and a failed run must
@@ -90,6 +92,8 @@ std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const 
 bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QString *error);
 /// Parses a comma-separated layer list (container, subregions, glyphs).
 bool parseLayers(const QString &list, io::DrawingLayers *layers, QString *error);
+/// --layers and --scale (PNG pixels per container pixel, in (0, 16]) into options.
+bool parseExportOptions(const QString &layers, const QString &scale, io::ExportOptions *options, QString *error);
 /// Applies a seeds file (one entry per letter) to letters.
 bool applySeedsFile(const QString &fileName, QVector<model::Letter> &letters, QString *error);
 

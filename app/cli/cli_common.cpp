@@ -202,6 +202,19 @@ std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const 
     return letters;
 }
 
+bool parseExportOptions(const QString &layers, const QString &scale, io::ExportOptions *options, QString *error)
+{
+    if (!parseLayers(layers, &options->layers, error))
+        return false;
+    bool ok = false;
+    options->scale = scale.toDouble(&ok);
+    if (!ok || !(options->scale > 0.0) || options->scale > 16.0) {
+        *error = QStringLiteral("--scale must be a number in (0, 16]");
+        return false;
+    }
+    return true;
+}
+
 bool parseLayers(const QString &list, io::DrawingLayers *layers, QString *error)
 {
     *layers = {false, false, false};

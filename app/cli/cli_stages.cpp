@@ -2,6 +2,7 @@
 // `segment`, `subdivide` and `pack`: the stage subcommands. Each first checks that the stage
 // plugins it needs are loaded and exits 2 naming the missing one.
 #include "cli.h"
+#include "cli_stage_support.h"
 
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
@@ -30,13 +31,6 @@
 
 namespace callipack::cli {
 
-namespace {
-
-struct Requirement {
-    plugins::Stage stage;
-    QString id;
-};
-
 /// ExitUsage with the registry's explanation when one of the plugins is not loaded.
 std::optional<int> requirePlugins(const Context &context, const QString &subcommand,
                                   const QVector<Requirement> &requirements)
@@ -50,6 +44,8 @@ std::optional<int> requirePlugins(const Context &context, const QString &subcomm
     return std::nullopt;
 }
 
+namespace {
+
 QString segmenterId(const QString &method)
 {
     if (method == QLatin1String("lazy-snapping"))
@@ -60,8 +56,6 @@ QString segmenterId(const QString &method)
 }
 
 } // namespace
-
-namespace {
 
 /// The plugin's parameters: its schema's defaults overridden by `--param` values given for it.
 std::optional<QVariantMap> resolveParameters(const Context &context, const QString &pluginId,
@@ -109,24 +103,7 @@ stages::SubdivisionResult subdivideProject(model::ProjectData &data, const QVect
     return result;
 }
 
-/// Runs a stage call, turning the exceptions a plugin may throw into an error message.
-template <typename F>
-bool guarded(const QString &what, QString *error, F &&f)
-{
-    try {
-        f();
-        return true;
-    } catch (const stages::StageError &e) {
-        *error = what + QStringLiteral(": ") + e.message();
-    } catch (const stages::Canceled &) {
-        *error = what + QStringLiteral(": canceled");
-    } catch (const std::exception &e) {
-        *error = what + QStringLiteral(": ") + QString::fromLocal8Bit(e.what());
-    } catch (...) {
-        *error = what + QStringLiteral(": unknown error");
-    }
-    return false;
-}
+namespace {
 
 /// The options that give a container from a photo and strokes: `segment`'s, and `pack`'s in
 /// place of --container.
@@ -444,12 +421,8 @@ int runPack(Context &context)
         return fail(ExitUsage, QStringLiteral("pack: --inside must be auto, dark, light or alpha"));
     QString error;
     io::ExportOptions exportOptions;
-    if (!parseLayers(parser.value(layersOpt), &exportOptions.layers, &error))
+    if (!parseExportOptions(parser.value(layersOpt), parser.value(scaleOpt), &exportOptions, &error))
         return fail(ExitUsage, QStringLiteral("pack: ") + error);
-    bool scaleOk = false;
-    exportOptions.scale = parser.value(scaleOpt).toDouble(&scaleOk);
-    if (!scaleOk || !(exportOptions.scale > 0.0) || exportOptions.scale > 16.0)
-        return fail(ExitUsage, QStringLiteral("pack: --scale must be a number in (0, 16]"));
 
     // Parameters: "<stage>.<name>" or "<plugin-id>.<name>".
     std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), QString(), &error);

@@ -24,6 +24,7 @@ const Subcommand subcommands[] = {
     {"segment", callipack::cli::runSegment, "extract a container from a photo and strokes (§3.1)"},
     {"subdivide", callipack::cli::runSubdivide, "divide a container among the letters (§3.2)"},
     {"pack", callipack::cli::runPack, "run every stage: container and word to a packing"},
+    {"run", callipack::cli::runRun, "run the remaining stages on a saved project, keeping hand edits"},
 };
 
 void printUsage(FILE *to)

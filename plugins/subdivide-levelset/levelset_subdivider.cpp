@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 
 namespace callipack::subdivide {
@@ -42,16 +43,14 @@ QSizeF letterBox(const QVector<QPainterPath> &shapes, const QVector<model::Seed>
     return QSizeF(em.width(), em.height()) * (seeds[k].scale * 100.0);
 }
 
-/// Steps from a letter to the next that a reader cannot follow (issue 14), as a share of the
-/// steps: each is right along a line, a return to the start of a line below, or down a column
-/// (half), judged from the seeds and their letters' boxes as callipack-measure judges glyphs.
-double misreadSteps(const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
-                    const stages::TextLayout &text)
+/// How far a reader goes astray on each step from letter i to i + 1 (issue 14): 0 for a step
+/// right along a line or a return to the start of a line below, 0.5 down a column, 1 for any
+/// other — judged from the seeds and their letters' boxes as callipack-measure judges glyphs.
+std::vector<double> stepCosts(const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
+                              const stages::TextLayout &text)
 {
     const int n = int(seeds.size());
-    if (n <= 1)
-        return 0.0;
-    double wrong = 0.0;
+    std::vector<double> cost(size_t(std::max(0, n - 1)), 0.0);
     for (int i = 0; i + 1 < n; ++i) {
         const QSizeF a = letterBox(shapes, seeds, i), b = letterBox(shapes, seeds, i + 1);
         const double w = 0.5 * (a.width() + b.width()), h = 0.5 * (a.height() + b.height());
@@ -64,11 +63,89 @@ double misreadSteps(const QVector<model::Seed> &seeds, const QVector<QPainterPat
         if (dy >= 0.35 * h && dx < -0.2 * w)
             continue; // return
         if (dy >= 0.35 * h && std::abs(dx) <= 0.2 * w)
-            wrong += 0.5; // down
+            cost[size_t(i)] = 0.5; // down
         else if (!(dx > 0 && dy > 0))
-            wrong += 1.0;
+            cost[size_t(i)] = 1.0;
     }
-    return wrong / (n - 1);
+    return cost;
+}
+
+/// The steps a reader cannot follow, as a share of the steps (stepCosts summed).
+double misreadSteps(const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
+                    const stages::TextLayout &text)
+{
+    const std::vector<double> cost = stepCosts(seeds, shapes, text);
+    return cost.empty() ? 0.0 : std::accumulate(cost.begin(), cost.end(), 0.0) / double(cost.size());
+}
+
+/// The seeds moved to their clusters' centroids (a letter with an empty cluster stays): where
+/// the glyphs will stand, to judge a growth's reading order by.
+QVector<model::Seed> clusterCentres(const cv::Mat1w &labels, const QVector<model::Seed> &seeds)
+{
+    const int n = int(seeds.size());
+    std::vector<double> sx(size_t(n) + 1, 0.0), sy(size_t(n) + 1, 0.0);
+    std::vector<long long> count(size_t(n) + 1, 0);
+    for (int y = 0; y < labels.rows; ++y) {
+        const ushort *row = labels.ptr<ushort>(y);
+        for (int x = 0; x < labels.cols; ++x)
+            if (row[x] > 0 && row[x] <= n) {
+                sx[row[x]] += x + 0.5;
+                sy[row[x]] += y + 0.5;
+                ++count[row[x]];
+            }
+    }
+    QVector<model::Seed> centres = seeds;
+    for (int i = 0; i < n; ++i)
+        if (count[size_t(i) + 1] > 0)
+            centres[i].position = QPointF(sx[size_t(i) + 1] / count[size_t(i) + 1], sy[size_t(i) + 1] / count[size_t(i) + 1]);
+    return centres;
+}
+
+/// Issue 15, item 4: relaxation may move the seeds a designer placed, not reorder them. Returns
+/// the relaxed seeds with each letter's move (position, scale, angle) from `before` damped —
+/// halved, then halved again, at last undone — wherever a step to or from it would read worse
+/// than it does at `before` (stepCosts()). Step by step the text never reads worse than the
+/// seeds it started from, and a run of k steps is still k runs of one. Sets *damped to the
+/// number of letters whose move was damped.
+QVector<model::Seed> keepReadingOrder(const QVector<model::Seed> &before, const QVector<model::Seed> &relaxed,
+                                      const QVector<QPainterPath> &shapes, const stages::TextLayout &text,
+                                      int *damped)
+{
+    const int n = int(before.size());
+    const std::vector<double> startCost = stepCosts(before, shapes, text);
+    std::vector<double> share(size_t(n), 1.0);
+    auto blend = [&] {
+        QVector<model::Seed> s = relaxed;
+        for (int i = 0; i < n; ++i) {
+            const double t = share[size_t(i)];
+            if (t >= 1.0)
+                continue;
+            s[i].position = before[i].position + t * (relaxed[i].position - before[i].position);
+            s[i].scale = before[i].scale + t * (relaxed[i].scale - before[i].scale);
+            s[i].angle = before[i].angle + t * (relaxed[i].angle - before[i].angle);
+        }
+        return s;
+    };
+    // Each round halves the moves of the letters at a worsened step's ends (a share under 1/8
+    // becomes 0), so at most 4 rounds a letter reach `before`.
+    for (int round = 0; round <= 4 * n; ++round) {
+        const QVector<model::Seed> s = blend();
+        const std::vector<double> cost = stepCosts(s, shapes, text);
+        bool worse = false;
+        for (size_t i = 0; i < cost.size(); ++i) {
+            if (cost[i] <= startCost[i] + 1e-9)
+                continue;
+            worse = true;
+            for (size_t k : {i, i + 1})
+                share[k] = share[k] > 0.2 ? 0.5 * share[k] : 0.0;
+        }
+        if (!worse) {
+            *damped = int(std::count_if(share.begin(), share.end(), [](double t) { return t < 1.0; }));
+            return s;
+        }
+    }
+    *damped = n;
+    return before;
 }
 
 double unevenness(const GrowthResult &grown, int n, const stages::TextLayout &text)
@@ -414,10 +491,18 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     // What a step is worth: even areas, touching neighbours, and — for letters set in lines
     // and in reading order to begin with — the text still reading in that order (issue 14:
     // relaxation may move the letters of a text, not reorder them).
+    // Seeds in reading order — a designer's or the automatic placement's — keep it (issue 15,
+    // keepOrder): each relaxation step from seeds in order is damped where it would reorder them
+    // (keepReadingOrder), and a step's score counts how much worse than the seeds given the text
+    // reads where its glyphs will stand, at the clusters' centroids. Without keepOrder, only
+    // seeds set in lines count how their seeds read (issue 14), and the steps are the paper's.
+    const bool keepOrder = parameters.value(QStringLiteral("keepOrder"), true).toBool();
     const double misreadAtStart = misreadSteps(seeds, input.letterShapes, input.text);
-    const bool inOrder = !lines.letterLine.empty() && misreadAtStart <= kInOrder;
+    const bool inOrder = misreadAtStart <= kInOrder && (keepOrder || !lines.letterLine.empty());
     auto scoreOf = [&](const GrowthResult &g, const QVector<model::Seed> &s) {
-        const double misread = inOrder ? std::max(0.0, misreadSteps(s, input.letterShapes, input.text) - misreadAtStart) : 0.0;
+        const double misread = inOrder
+            ? std::max(0.0, misreadSteps(keepOrder ? clusterCentres(g.labels, s) : s, input.letterShapes, input.text) - misreadAtStart)
+            : 0.0;
         return unevenness(g, n, input.text) + kMisreadWeight * misread;
     };
     progress.report(0.5 / steps, tr("Growing clusters"));
@@ -434,10 +519,21 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         progress.checkCanceled();
         progress.report(step / steps, tr("Relaxation step %1 of at most %2").arg(step).arg(iterations));
         const RelaxationStep relaxed = relaxSeeds(grown.labels, input.letterShapes, seeds, relax);
-        seeds = relaxed.seeds;
-        result.lastMovement = relaxed.movement;
+        double movement = relaxed.movement;
+        if (keepOrder && misreadSteps(seeds, input.letterShapes, input.text) <= kInOrder) {
+            int damped = 0;
+            const QVector<model::Seed> kept =
+                keepReadingOrder(seeds, relaxed.seeds, input.letterShapes, input.text, &damped);
+            movement = 0.0;
+            for (int i = 0; i < n; ++i)
+                movement = std::max(movement, QLineF(seeds[i].position, kept[i].position).length());
+            seeds = kept;
+        } else {
+            seeds = relaxed.seeds;
+        }
+        result.lastMovement = movement;
         result.iterationsRun = step;
-        const bool last = step == iterations || relaxed.movement < tolerance;
+        const bool last = step == iterations || movement < tolerance;
         grown = grow(seeds);
         const double score = scoreOf(grown, seeds);
         if (score <= bestScore) { // ties go to the later, more relaxed step

@@ -132,6 +132,8 @@ private Q_SLOTS:
     void wordsStandOnOneBaseline();
     void columnsAndRightToLeft();
     void unmatchedLetterIsLeftOutOrFailsStrict();
+    void runRerunsTheRemainingStages();
+    void runRefusesWhatItCannotDo();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1217,6 +1219,93 @@ void tst_Cli::unmatchedLetterIsLeftOutOrFailsStrict()
     QVERIFY(svgBytes.contains("data-letter=\"a\""));
     QVERIFY(svgBytes.contains("data-letter=\"c\""));
     QVERIFY(!svgBytes.contains("data-letter=\"b\""));
+}
+
+void tst_Cli::runRerunsTheRemainingStages()
+{
+    // Issue 15, CLI parity: `run` warps and matches a saved project again keeping a hand-edited
+    // glyph, refuses to subdivide over it unless told, and keeps the parameters it was given.
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    const Run packed = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("Ox"),
+                            QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg")),
+                            QStringLiteral("--project"), project});
+    QVERIFY2(packed.exitCode == 0, packed.err.constData());
+    QString error;
+    std::optional<callipack::model::ProjectData> data = callipack::io::loadProject(project, &error);
+    QVERIFY2(data && data->glyphs.size() == 2, qPrintable(error));
+    QPainterPath edited;
+    edited.addRect(30, 30, 12, 14); // the designer's "O": a box, as unlike a warp as can be
+    data->glyphs[0].outline = edited;
+    data->glyphs[0].handEdited = true;
+    QVERIFY2(callipack::io::saveProject(*data, project, &error), qPrintable(error));
+    const QByteArray before = readFile(project);
+
+    const QString warped = dir.filePath(QStringLiteral("w.callipack"));
+    const Run w = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("warp"), QStringLiteral("--out"),
+                       dir.filePath(QStringLiteral("w.svg")), QStringLiteral("--project"), warped});
+    QVERIFY2(w.exitCode == 0, w.err.constData());
+    QVERIFY2(w.err.contains("kept the hand-edited glyphs of letter 0 'O'"), w.err.constData());
+    const std::optional<callipack::model::ProjectData> afterWarp = callipack::io::loadProject(warped, &error);
+    QVERIFY2(afterWarp && afterWarp->glyphs.size() == 2, qPrintable(error));
+    QVERIFY(afterWarp->glyphs[0].handEdited);
+    QCOMPARE(afterWarp->glyphs[0].outline.boundingRect(), edited.boundingRect());
+    QCOMPARE(afterWarp->glyphs[1].letter, 1);
+    QVERIFY(!afterWarp->glyphs[1].outline.isEmpty());
+    QVERIFY(readFile(dir.filePath(QStringLiteral("w.svg"))).contains("data-letter=\"x\"")
+            || readFile(dir.filePath(QStringLiteral("w.svg"))).contains("data-letter=\"X\""));
+
+    // Subdividing would throw the edit away: refused, nothing written, the project unchanged.
+    const QString out = dir.filePath(QStringLiteral("s.svg"));
+    const Run refused = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("subdivide"), QStringLiteral("--out"), out,
+                             QStringLiteral("--project"), project});
+    QCOMPARE(refused.exitCode, 1);
+    QVERIFY2(refused.err.contains("edited by hand") && refused.err.contains("--discard-edits"), refused.err.constData());
+    QVERIFY(!QFile::exists(out));
+    QCOMPARE(readFile(project), before);
+
+    const QString redone = dir.filePath(QStringLiteral("s.callipack"));
+    const Run s = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("subdivide"), QStringLiteral("--discard-edits"),
+                       QStringLiteral("--param"), QStringLiteral("subdivide.iterations=2"), QStringLiteral("--out"), out,
+                       QStringLiteral("--project"), redone});
+    QVERIFY2(s.exitCode == 0, s.err.constData());
+    const std::optional<callipack::model::ProjectData> afterSubdivide = callipack::io::loadProject(redone, &error);
+    QVERIFY2(afterSubdivide && afterSubdivide->glyphs.size() == 2, qPrintable(error));
+    QVERIFY(!afterSubdivide->glyphs[0].handEdited);
+    QCOMPARE(afterSubdivide->stageParameters.value(QStringLiteral("subdivide-levelset")).value(QStringLiteral("iterations")).toInt(), 2);
+    QVERIFY(readFile(out).startsWith("<?xml"));
+}
+
+void tst_Cli::runRefusesWhatItCannotDo()
+{
+    // A project missing an earlier stage's result, a stage that does not exist, a parameter for a
+    // stage that does not run: a clear error, exit 1 or 2, nothing written.
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("n.callipack"));
+    QCOMPARE(cli({QStringLiteral("new"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab"),
+                  QStringLiteral("--out"), project}).exitCode, 0);
+    const QString out = dir.filePath(QStringLiteral("x.svg"));
+    struct Case {
+        QStringList args;
+        int exit;
+        const char *message;
+    } cases[] = {
+        {{QStringLiteral("--from"), QStringLiteral("warp")}, 1, "is not subdivided; run --from subdivide first"},
+        {{QStringLiteral("--from"), QStringLiteral("style")}, 2, "--from must be subdivide or warp"},
+        {{QStringLiteral("--from"), QStringLiteral("warp"), QStringLiteral("--param"), QStringLiteral("subdivide.iterations=3")}, 2, "does not use"},
+        {{QStringLiteral("--from"), QStringLiteral("warp"), QStringLiteral("--place")}, 2, "--place needs --from subdivide"},
+        {{QStringLiteral("--from"), QStringLiteral("subdivide"), QStringLiteral("--param"), QStringLiteral("subdivide.iterations=zero")}, 2, "iterations"},
+    };
+    for (const Case &c : cases) {
+        const Run r = cli(QStringList{QStringLiteral("run"), project, QStringLiteral("--out"), out} + c.args);
+        QVERIFY2(r.exitCode == c.exit, qPrintable(c.args.join(QLatin1Char(' ')) + QStringLiteral(": ") + QString::fromUtf8(r.err)));
+        QVERIFY2(r.err.contains(c.message), r.err.constData());
+        QVERIFY(!QFile::exists(out));
+    }
+    const Run missing = cli({QStringLiteral("run"), dir.filePath(QStringLiteral("none.callipack")), QStringLiteral("--from"), QStringLiteral("warp"),
+                             QStringLiteral("--out"), out});
+    QCOMPARE(missing.exitCode, 1);
+    QVERIFY(!QFile::exists(out));
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)

@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <numeric>
 
 using callipack::model::ConstraintCurve;
 using callipack::model::Seed;
@@ -329,6 +330,7 @@ private slots:
     void badInputIsRefused();
     void cancelThrowsCanceled();
     void isDeterministic();
+    void relaxationKeepsTheDesignersOrder();
 
 private:
     SubdivisionResult run(const SubdivisionInput &input, const QVariantMap &values = {}) const;
@@ -468,10 +470,13 @@ void TestSubdivideLevelSet::relaxationEvensTheAreas()
         seed.scale = 0.2;
         input.seeds << seed;
     }
+    // The paper's relaxation, free to reorder: a column drifting right reads to the measure as
+    // letters in order, which keepOrder would keep (relaxationKeepsTheDesignersOrder).
+    const QVariantMap free{{QStringLiteral("keepOrder"), false}};
     input.iterations = 0;
-    const SubdivisionResult before = run(input);
+    const SubdivisionResult before = run(input, free);
     input.iterations = 10;
-    const SubdivisionResult after = run(input);
+    const SubdivisionResult after = run(input, free);
     dump(QStringLiteral("relax-before-") + QString::fromLatin1(QTest::currentDataTag()), input, before);
     dump(QStringLiteral("relax-after-") + QString::fromLatin1(QTest::currentDataTag()), input, after);
     const double cvBefore = coefficientOfVariation(areasOf(labelsOf(before), letterCount));
@@ -1008,6 +1013,81 @@ void TestSubdivideLevelSet::isDeterministic()
     QCOMPARE(a.labels, b.labels);
     QCOMPARE(a.seeds, b.seeds);
     QCOMPARE(a.subregions, b.subregions);
+}
+
+namespace {
+
+/// How a reader steps from letter i to i + 1, as callipack-measure judges it from boxes: 0 right
+/// along a line or back to the start of a line below, 0.5 down, 1 anything else. Boxes are the
+/// letters' shapes at their seeds.
+QVector<double> readingSteps(const QVector<Seed> &seeds, const QVector<QPainterPath> &shapes)
+{
+    QVector<double> steps;
+    for (int i = 0; i + 1 < seeds.size(); ++i) {
+        auto box = [&](int k) { return shapes[k].boundingRect().size() * (seeds[k].scale * 100.0); };
+        const double w = 0.5 * (box(i).width() + box(i + 1).width()), h = 0.5 * (box(i).height() + box(i + 1).height());
+        const QPointF d = seeds[i + 1].position - seeds[i].position;
+        if ((d.x() > 0.2 * w && std::abs(d.y()) <= 0.5 * h) || (d.y() >= 0.35 * h && d.x() < -0.2 * w) || (d.x() > 0 && d.y() > 0.5 * h))
+            steps << 0.0;
+        else if (d.y() >= 0.35 * h && std::abs(d.x()) <= 0.2 * w)
+            steps << 0.5;
+        else
+            steps << 1.0;
+    }
+    return steps;
+}
+
+} // namespace
+
+void TestSubdivideLevelSet::relaxationKeepsTheDesignersOrder()
+{
+    // Issue 15: "DA / VANCE / CODE" seeded in three rows in a bottle whose neck rises above the
+    // "A". Free relaxation pulls the "A" up into the neck, above the "D" (the text reads "A D …");
+    // with keepOrder (the default) every step reads as it did, and each word's letters touch.
+    QPolygonF bottle;
+    bottle << QPointF(50, 120) << QPointF(140, 120) << QPointF(140, 20) << QPointF(180, 20) << QPointF(180, 120)
+           << QPointF(210, 120) << QPointF(210, 300) << QPointF(50, 300);
+    SubdivisionInput input;
+    input.container = polygonContainer(QSize(260, 320), bottle);
+    const QString text = QStringLiteral("DAVANCECODE");
+    for (const QChar c : text)
+        input.letterShapes << glyph(c.unicode());
+    input.text.words = {0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2};
+    const QVector<QPointF> at{{110, 150}, {150, 150}, {70, 210}, {100, 210}, {130, 210}, {160, 210}, {190, 210},
+                              {85, 270}, {115, 270}, {145, 270}, {175, 270}};
+    for (const QPointF &p : at) {
+        Seed seed;
+        seed.position = p;
+        seed.scale = 0.3;
+        input.seeds << seed;
+    }
+    input.iterations = 10;
+    const QVector<double> start = readingSteps(input.seeds, input.letterShapes);
+    QCOMPARE(std::accumulate(start.begin(), start.end(), 0.0), 0.0);
+
+    const SubdivisionResult free = run(input, {{QStringLiteral("keepOrder"), false}, {QStringLiteral("keepBest"), false}});
+    const QVector<double> freeSteps = readingSteps(free.seeds, input.letterShapes);
+    QVERIFY2(std::accumulate(freeSteps.begin(), freeSteps.end(), 0.0) > 0.0, "free relaxation should reorder this layout");
+
+    // Every step of the run, not only the one kept, reads as the seeds did: the last of ten.
+    const SubdivisionResult last = run(input, {{QStringLiteral("keepBest"), false}});
+    QCOMPARE(readingSteps(last.seeds, input.letterShapes), start);
+    QVERIFY(last.seeds != input.seeds); // it relaxed, not stood still
+    const SubdivisionResult kept = run(input);
+    dump(QStringLiteral("designers-order"), input, kept);
+    QCOMPARE(readingSteps(kept.seeds, input.letterShapes), start);
+    const cv::Mat1w labels = labelsOf(kept);
+    for (int i = 0; i + 1 < text.size(); ++i) {
+        if (input.text.word(i) != input.text.word(i + 1))
+            continue;
+        bool touch = false;
+        for (int y = 0; y + 1 < labels.rows && !touch; ++y)
+            for (int x = 0; x + 1 < labels.cols && !touch; ++x) {
+                const int a = labels(y, x), r = labels(y, x + 1), b = labels(y + 1, x);
+                touch = (a == i + 1 && (r == i + 2 || b == i + 2)) || (a == i + 2 && (r == i + 1 || b == i + 1));
+            }
+        QVERIFY2(touch, qPrintable(QStringLiteral("letters %1 and %2 do not touch").arg(i).arg(i + 1)));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestSubdivideLevelSet)
