@@ -7,6 +7,7 @@ add_executable(callipack-cli
   cli_plugins.cpp
   cli_project.cpp
   cli_run.cpp
+  cli_set.cpp
   cli_stages.cpp)
 target_link_libraries(callipack-cli PRIVATE Callipack::Core)
 target_compile_definitions(callipack-cli PRIVATE CALLIPACK_VERSION="${PROJECT_VERSION}")

@@ -37,6 +37,7 @@ int runSegment(Context &context);
 int runSubdivide(Context &context);
 int runPack(Context &context);
 int runRun(Context &context);
+int runSet(Context &context);
 
 /// Runs `read` (a decode of untrusted bytes: an image, a project with embedded PNGs) with stderr
 /// sent to /dev/null: libpng prints its own "libpng error: …" lines there, and a failed run must
@@ -88,6 +89,11 @@ bool applyTextSettings(const QCommandLineParser &parser, const TextOptions &opti
 /// characters no candidate typeface has.
 std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
                                                      const geometry::GlyphProvider &glyphs, QString *error);
+/// A side file's bytes (a text, seeds, constraints or patch file): a regular file of at most
+/// `limit` bytes — a FIFO, a device (/dev/zero) or a bigger file is refused with *error naming it.
+std::optional<QByteArray> readSideFile(const QString &fileName, qint64 limit, const char *what, QString *error);
+/// The largest seeds, constraints or patch file read (16 MB).
+inline constexpr qint64 kMaxSideFile = qint64(16) << 20;
 /// Reads a constraints file (io::parseConstraints) into data.constraints.
 bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QString *error);
 /// Parses a comma-separated layer list (container, subregions, glyphs).

@@ -8,6 +8,7 @@
 #include <callipack/io/seeds_file.h>
 
 #include <QFile>
+#include <QFileInfo>
 #include <QStringDecoder>
 #include <QTextStream>
 
@@ -128,17 +129,10 @@ std::optional<QString> readText(const QCommandLineParser &parser, const TextOpti
     if (parser.isSet(options.text))
         return parser.value(options.text);
     const QString fileName = parser.value(options.file);
-    QFile file(fileName);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open (%2)").arg(fileName, file.errorString());
+    const std::optional<QByteArray> read = readSideFile(fileName, qint64(1) << 20, "text file", error);
+    if (!read)
         return std::nullopt;
-    }
-    constexpr qint64 kMaxTextFile = 1 << 20;
-    const QByteArray bytes = file.read(kMaxTextFile + 1);
-    if (bytes.size() > kMaxTextFile) {
-        *error = QStringLiteral("%1: the text file is larger than 1 MB").arg(fileName);
-        return std::nullopt;
-    }
+    const QByteArray &bytes = *read;
     QStringDecoder decoder(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
     const QString text = decoder(bytes.startsWith("\xEF\xBB\xBF") ? bytes.mid(3) : bytes);
     if (decoder.hasError()) {
@@ -171,14 +165,32 @@ bool applyTextSettings(const QCommandLineParser &parser, const TextOptions &opti
     return true;
 }
 
-bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QString *error)
+std::optional<QByteArray> readSideFile(const QString &fileName, qint64 limit, const char *what, QString *error)
 {
+    const QFileInfo info(fileName);
+    if (info.exists() && !info.isFile()) {
+        *error = QStringLiteral("%1: the %2 is not a regular file").arg(fileName, QLatin1String(what));
+        return std::nullopt;
+    }
     QFile file(fileName);
     if (!file.open(QIODevice::ReadOnly)) {
         *error = QStringLiteral("%1: cannot open (%2)").arg(fileName, file.errorString());
-        return false;
+        return std::nullopt;
     }
-    const std::optional<QVector<model::ConstraintCurve>> curves = io::parseConstraints(file.readAll(), error);
+    const QByteArray bytes = file.read(limit + 1);
+    if (bytes.size() > limit) {
+        *error = QStringLiteral("%1: the %2 is larger than %3 MB").arg(fileName, QLatin1String(what)).arg(limit >> 20);
+        return std::nullopt;
+    }
+    return bytes;
+}
+
+bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QString *error)
+{
+    const std::optional<QByteArray> bytes = readSideFile(fileName, kMaxSideFile, "constraints file", error);
+    if (!bytes)
+        return false;
+    const std::optional<QVector<model::ConstraintCurve>> curves = io::parseConstraints(*bytes, error);
     if (!curves) {
         *error = fileName + QStringLiteral(": ") + *error;
         return false;
@@ -236,13 +248,11 @@ bool parseLayers(const QString &list, io::DrawingLayers *layers, QString *error)
 
 bool applySeedsFile(const QString &fileName, QVector<model::Letter> &letters, QString *error)
 {
-    QFile file(fileName);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open (%2)").arg(fileName, file.errorString());
+    const std::optional<QByteArray> bytes = readSideFile(fileName, kMaxSideFile, "seeds file", error);
+    if (!bytes)
         return false;
-    }
     QString message;
-    const std::optional<QVector<model::Seed>> seeds = io::parseSeeds(file.readAll(), int(letters.size()), &message);
+    const std::optional<QVector<model::Seed>> seeds = io::parseSeeds(*bytes, int(letters.size()), &message);
     if (!seeds) {
         *error = fileName + QStringLiteral(": ") + message;
         return false;

@@ -25,6 +25,7 @@ const Subcommand subcommands[] = {
     {"subdivide", callipack::cli::runSubdivide, "divide a container among the letters (§3.2)"},
     {"pack", callipack::cli::runPack, "run every stage: container and word to a packing"},
     {"run", callipack::cli::runRun, "run the remaining stages on a saved project, keeping hand edits"},
+    {"set", callipack::cli::runSet, "change letters' styles, guides and candidates, and stage parameters"},
 };
 
 void printUsage(FILE *to)

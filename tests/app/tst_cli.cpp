@@ -134,6 +134,9 @@ private Q_SLOTS:
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
     void runRefusesWhatItCannotDo();
+    void setChangesLettersAndParameters();
+    void setRefusesABadPatch_data();
+    void setRefusesABadPatch();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -718,6 +721,11 @@ void tst_Cli::packBadInput_data()
     QTest::newRow("parameter for another plugin") << QStringList{QStringLiteral("--param"), QStringLiteral("segment-grabcut.iterations=2")} << 2
                                                   << QStringLiteral("which this subcommand does not use");
     QTest::newRow("bad extension") << QStringList{QStringLiteral("--out"), QStringLiteral("@DIR@/x.tiff")} << 2 << QStringLiteral("--out must end in");
+    // Side files are regular files (issue 19): a device would be read without end.
+    QTest::newRow("seeds from a device") << QStringList{QStringLiteral("--seeds"), QStringLiteral("/dev/zero")} << 1
+                                         << QStringLiteral("/dev/zero: the seeds file is not a regular file");
+    QTest::newRow("constraints from a device") << QStringList{QStringLiteral("--constraints"), QStringLiteral("/dev/urandom")} << 1
+                                               << QStringLiteral("/dev/urandom: the constraints file is not a regular file");
 }
 
 void tst_Cli::packBadInput()
@@ -1306,6 +1314,102 @@ void tst_Cli::runRefusesWhatItCannotDo()
                              QStringLiteral("--out"), out});
     QCOMPARE(missing.exitCode, 1);
     QVERIFY(!QFile::exists(out));
+}
+
+namespace {
+
+/// A packed "Ox" in the disc, saved as dir/p.callipack (its path).
+QString packedProject(const QTemporaryDir &dir)
+{
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("Ox"),
+                       QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg")),
+                       QStringLiteral("--project"), project});
+    return r.exitCode == 0 ? project : QString();
+}
+
+} // namespace
+
+void tst_Cli::setChangesLettersAndParameters()
+{
+    // Issue 15, CLI parity: a letter's style and its parameters, its guide curves, its glyph's
+    // typeface and case among the candidates, and a stage parameter, from one patch file.
+    QTemporaryDir dir;
+    const QString project = packedProject(dir);
+    QVERIFY(!project.isEmpty());
+    QString error;
+    const std::optional<callipack::model::ProjectData> before = callipack::io::loadProject(project, &error);
+    QVERIFY2(before, qPrintable(error));
+    const callipack::model::WarpedGlyph &x = before->glyphs[1];
+    // Another candidate for the "x": the first of another typeface, in the other case.
+    const bool upper = QChar::isUpper(x.chosen.glyph);
+    QString family;
+    for (const callipack::model::GlyphCandidate &c : x.candidates)
+        if (c.fontFamily != x.chosen.fontFamily && family.isEmpty())
+            family = c.fontFamily;
+    QVERIFY(!family.isEmpty());
+    const QString patch = writeFile(dir.filePath(QStringLiteral("patch.json")),
+        QStringLiteral(R"({"letters": [{"index": 0, "style": "style-rough", "styleParameters": {"amplitude": 2.5}, "guides": [[20, 20, 60, 40, 90, 30]]},
+                                        {"index": 1, "typeface": "%1", "case": "%2"}],
+                           "stageParameters": {"subdivide-levelset": {"iterations": 4}}})")
+            .arg(family, upper ? QStringLiteral("lower") : QStringLiteral("upper")).toUtf8());
+    const QString changed = dir.filePath(QStringLiteral("q.callipack"));
+    const Run r = cli({QStringLiteral("set"), project, QStringLiteral("--patch"), patch, QStringLiteral("--out"), changed});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const std::optional<callipack::model::ProjectData> after = callipack::io::loadProject(changed, &error);
+    QVERIFY2(after, qPrintable(error));
+    QCOMPARE(after->letters[0].style.styleId, QStringLiteral("style-rough"));
+    QCOMPARE(after->letters[0].style.parameters.value(QStringLiteral("amplitude")).toDouble(), 2.5);
+    QCOMPARE(after->letters[0].style.guideCurves.size(), 1);
+    QCOMPARE(after->letters[0].style.guideCurves[0].size(), 3);
+    QCOMPARE(after->glyphs[1].chosen.fontFamily, family);
+    QCOMPARE(bool(QChar::isUpper(after->glyphs[1].chosen.glyph)), !upper);
+    QVERIFY(after->glyphs[1].outline != x.outline);
+    QCOMPARE(after->glyphs[1].candidates, x.candidates);
+    QCOMPARE(after->glyphs[0].outline, before->glyphs[0].outline);
+    QCOMPARE(after->stageParameters.value(QStringLiteral("subdivide-levelset")).value(QStringLiteral("iterations")).toInt(), 4);
+    // The project given is untouched (--out), and render draws the change.
+    QCOMPARE(*callipack::io::loadProject(project, &error), *before);
+    const Run drawn = cli({QStringLiteral("render"), changed, QStringLiteral("--out"), dir.filePath(QStringLiteral("q.svg"))});
+    QVERIFY2(drawn.exitCode == 0, drawn.err.constData());
+    const QByteArray drawnSvg = readFile(dir.filePath(QStringLiteral("q.svg")));
+    QVERIFY(drawnSvg.startsWith("<?xml") && drawnSvg != readFile(dir.filePath(QStringLiteral("p.svg"))));
+}
+
+void tst_Cli::setRefusesABadPatch_data()
+{
+    QTest::addColumn<QByteArray>("patch");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("no such letter") << QByteArray(R"({"letters": [{"index": 7}]})") << "there is no letter 7";
+    QTest::newRow("no such field") << QByteArray(R"({"letters": [{"index": 1, "colour": "red"}]})") << "no field \"colour\"";
+    QTest::newRow("no such top field") << QByteArray(R"({"glyphs": []})") << "no field \"glyphs\"";
+    QTest::newRow("no such style") << QByteArray(R"({"letters": [{"index": 0, "style": "style-none"}]})") << "no loaded style 'style-none'";
+    QTest::newRow("no such style parameter") << QByteArray(R"({"letters": [{"index": 0, "styleParameters": {"nope": 1}}]})") << "nope";
+    QTest::newRow("bad stage parameter") << QByteArray(R"({"stageParameters": {"subdivide-levelset": {"iterations": "x"}}})") << "iterations";
+    QTest::newRow("no such plugin") << QByteArray(R"({"stageParameters": {"subdivide-magic": {}}})") << "no loaded plugin 'subdivide-magic'";
+    QTest::newRow("no such candidate") << QByteArray(R"({"letters": [{"index": 1, "typeface": "Comic Sans"}]})") << "no candidate is Comic Sans";
+    QTest::newRow("bad case") << QByteArray(R"({"letters": [{"index": 1, "case": "title"}]})") << "lower or upper";
+    QTest::newRow("guide of one point") << QByteArray(R"({"letters": [{"index": 1, "guides": [[1, 2]]}]})") << "2 to";
+    QTest::newRow("guide not finite") << QByteArray(R"({"letters": [{"index": 1, "guides": [[1, 2, "a", 4]]}]})") << "not a finite number";
+    QTest::newRow("twice") << QByteArray(R"({"letters": [{"index": 1}, {"index": 1}]})") << "listed twice";
+    QTest::newRow("not json") << QByteArray("{letters") << "not a JSON object";
+    // The second entry fails: the first is not applied either.
+    QTest::newRow("all or nothing") << QByteArray(R"({"letters": [{"index": 0, "style": "style-rough"}, {"index": 9}]})") << "there is no letter 9";
+}
+
+void tst_Cli::setRefusesABadPatch()
+{
+    QFETCH(QByteArray, patch);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    const QString project = packedProject(dir);
+    QVERIFY(!project.isEmpty());
+    const QByteArray before = readFile(project);
+    const QString file = writeFile(dir.filePath(QStringLiteral("patch.json")), patch);
+    const Run r = cli({QStringLiteral("set"), project, QStringLiteral("--patch"), file});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    QCOMPARE(readFile(project), before);
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)
