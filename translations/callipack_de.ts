@@ -1070,32 +1070,32 @@
         <translation>die Segmentierung lieferte keine Maske in der Größe des Fotos</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="64"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="63"/>
         <source>the segmentation found no object: add foreground strokes on it</source>
         <translation>die Segmentierung fand kein Objekt: weitere Pinselstriche auf das Objekt malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="67"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="66"/>
         <source>Segment the photo</source>
         <translation>Foto segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="98"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="97"/>
         <source>Warp &amp; match 1 letter</source>
         <translation>1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="98"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="97"/>
         <source>Warp &amp; match %1 letters</source>
         <translation>%1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="101"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="100"/>
         <source>%1 (1 could not be matched)</source>
         <translation>%1 (1 Buchstabe nicht zugeordnet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="102"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="101"/>
         <source>%1 (%2 could not be matched)</source>
         <translation>%1 (%2 Buchstaben nicht zugeordnet)</translation>
     </message>
@@ -1919,27 +1919,47 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="608"/>
-        <location filename="../app/editor/main_window.cpp" line="1265"/>
+        <location filename="../app/editor/main_window.cpp" line="1279"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1266"/>
+        <location filename="../app/editor/main_window.cpp" line="1229"/>
+        <source>Blur of the object before the threshold (§3.1), pixels</source>
+        <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1239"/>
+        <source>Silhouette</source>
+        <translation>Silhouette</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1240"/>
+        <source>Brightness</source>
+        <translation>Helligkeit</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1241"/>
+        <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
+        <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1280"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1369"/>
+        <location filename="../app/editor/main_window.cpp" line="1383"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1371"/>
+        <location filename="../app/editor/main_window.cpp" line="1385"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1401"/>
+        <location filename="../app/editor/main_window.cpp" line="1415"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2289,7 +2309,7 @@
     <message>
         <location filename="../app/editor/main_window.cpp" line="771"/>
         <location filename="../app/editor/main_window.cpp" line="1083"/>
-        <location filename="../app/editor/main_window.cpp" line="1883"/>
+        <location filename="../app/editor/main_window.cpp" line="1899"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -2393,7 +2413,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="1060"/>
-        <location filename="../app/editor/main_window.cpp" line="1660"/>
+        <location filename="../app/editor/main_window.cpp" line="1674"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
@@ -2463,11 +2483,6 @@
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1229"/>
-        <source>Blur of the object mask before the threshold (§3.1), pixels</source>
-        <translation>Weichzeichnung der Objektmaske vor dem Schwellenwert (§3.1), in Pixeln</translation>
-    </message>
-    <message>
         <location filename="../app/editor/main_window.cpp" line="1233"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
@@ -2478,245 +2493,245 @@
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1246"/>
+        <location filename="../app/editor/main_window.cpp" line="1258"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1261"/>
+        <location filename="../app/editor/main_window.cpp" line="1275"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1279"/>
+        <location filename="../app/editor/main_window.cpp" line="1293"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1285"/>
+        <location filename="../app/editor/main_window.cpp" line="1299"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1289"/>
+        <location filename="../app/editor/main_window.cpp" line="1303"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1292"/>
+        <location filename="../app/editor/main_window.cpp" line="1306"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1295"/>
+        <location filename="../app/editor/main_window.cpp" line="1309"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1343"/>
+        <location filename="../app/editor/main_window.cpp" line="1357"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1350"/>
+        <location filename="../app/editor/main_window.cpp" line="1364"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1387"/>
+        <location filename="../app/editor/main_window.cpp" line="1401"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1406"/>
+        <location filename="../app/editor/main_window.cpp" line="1420"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1415"/>
+        <location filename="../app/editor/main_window.cpp" line="1429"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1417"/>
+        <location filename="../app/editor/main_window.cpp" line="1431"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1431"/>
+        <location filename="../app/editor/main_window.cpp" line="1445"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1451"/>
-        <location filename="../app/editor/main_window.cpp" line="1459"/>
+        <location filename="../app/editor/main_window.cpp" line="1465"/>
+        <location filename="../app/editor/main_window.cpp" line="1473"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1473"/>
-        <location filename="../app/editor/main_window.cpp" line="1614"/>
-        <location filename="../app/editor/main_window.cpp" line="1619"/>
+        <location filename="../app/editor/main_window.cpp" line="1487"/>
+        <location filename="../app/editor/main_window.cpp" line="1628"/>
+        <location filename="../app/editor/main_window.cpp" line="1633"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1477"/>
+        <location filename="../app/editor/main_window.cpp" line="1491"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1507"/>
+        <location filename="../app/editor/main_window.cpp" line="1521"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1527"/>
+        <location filename="../app/editor/main_window.cpp" line="1541"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1546"/>
+        <location filename="../app/editor/main_window.cpp" line="1560"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1549"/>
+        <location filename="../app/editor/main_window.cpp" line="1563"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1630"/>
+        <location filename="../app/editor/main_window.cpp" line="1644"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1634"/>
+        <location filename="../app/editor/main_window.cpp" line="1648"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1640"/>
+        <location filename="../app/editor/main_window.cpp" line="1654"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1667"/>
+        <location filename="../app/editor/main_window.cpp" line="1681"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1683"/>
+        <location filename="../app/editor/main_window.cpp" line="1697"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1684"/>
+        <location filename="../app/editor/main_window.cpp" line="1698"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1714"/>
+        <location filename="../app/editor/main_window.cpp" line="1730"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1715"/>
+        <location filename="../app/editor/main_window.cpp" line="1731"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1716"/>
+        <location filename="../app/editor/main_window.cpp" line="1732"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1717"/>
+        <location filename="../app/editor/main_window.cpp" line="1733"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1721"/>
+        <location filename="../app/editor/main_window.cpp" line="1737"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1722"/>
+        <location filename="../app/editor/main_window.cpp" line="1738"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1802"/>
+        <location filename="../app/editor/main_window.cpp" line="1818"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1809"/>
+        <location filename="../app/editor/main_window.cpp" line="1825"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1821"/>
+        <location filename="../app/editor/main_window.cpp" line="1837"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1836"/>
+        <location filename="../app/editor/main_window.cpp" line="1852"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1841"/>
+        <location filename="../app/editor/main_window.cpp" line="1857"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1848"/>
+        <location filename="../app/editor/main_window.cpp" line="1864"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1851"/>
+        <location filename="../app/editor/main_window.cpp" line="1867"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1854"/>
+        <location filename="../app/editor/main_window.cpp" line="1870"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1855"/>
+        <location filename="../app/editor/main_window.cpp" line="1871"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1861"/>
+        <location filename="../app/editor/main_window.cpp" line="1877"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1887"/>
+        <location filename="../app/editor/main_window.cpp" line="1903"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1907"/>
+        <location filename="../app/editor/main_window.cpp" line="1923"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1910"/>
+        <location filename="../app/editor/main_window.cpp" line="1926"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1919"/>
+        <location filename="../app/editor/main_window.cpp" line="1935"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1923"/>
+        <location filename="../app/editor/main_window.cpp" line="1939"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

@@ -113,9 +113,10 @@ struct PhotoOptions {
     QCommandLineOption background{QStringLiteral("bg-strokes"), QStringLiteral("Background strokes, an image of the photo's size: non-zero pixels are marked."), QStringLiteral("BG.png")};
     QCommandLineOption method{QStringLiteral("method"), QStringLiteral("lazy-snapping (default), grabcut, or a segmenter plugin id."), QStringLiteral("METHOD"), QStringLiteral("lazy-snapping")};
     QCommandLineOption blur{QStringLiteral("blur"), QStringLiteral("Gaussian blur of the object, sigma in pixels, 0-100 (default 2)."), QStringLiteral("SIGMA"), QString::number(model::ContainerSettings().blurSigma)};
-    QCommandLineOption threshold{QStringLiteral("threshold"), QStringLiteral("Blurred object values at or above it are inside, 1-255 (default 128; lower grows the shape)."), QStringLiteral("T"), QString::number(model::ContainerSettings().threshold)};
+    QCommandLineOption threshold{QStringLiteral("threshold"), QStringLiteral("Inside where the blurred mask (silhouette) or the blurred object's darkness, 255 minus its grey (brightness), is at least T, 1-255 (default 128 for a silhouette, %1 for brightness; lower grows the shape).").arg(model::defaultContainerThreshold(model::ContainerMode::Brightness)), QStringLiteral("T")};
+    QCommandLineOption mode{QStringLiteral("container-mode"), QStringLiteral("silhouette (the blurred mask; the default) or brightness (the blurred object thresholded by brightness as in §3.1, Fig. 3: interior detail lighter than the threshold becomes holes)."), QStringLiteral("MODE"), QStringLiteral("silhouette")};
 
-    void addTo(QCommandLineParser &parser) const { parser.addOptions({image, foreground, background, method, blur, threshold}); }
+    void addTo(QCommandLineParser &parser) const { parser.addOptions({image, foreground, background, method, blur, threshold, mode}); }
 };
 
 /// A stroke image as a Grayscale8 mask: 255 where any colour channel of an opaque pixel is
@@ -154,8 +155,12 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
     const double sigma = parser.value(options.blur).toDouble(&ok);
     if (!ok || !std::isfinite(sigma) || sigma < 0.0 || sigma > 100.0)
         return fail(ExitUsage, subcommand + QStringLiteral(": --blur must be a number in [0, 100]"));
-    const int threshold = parser.value(options.threshold).toInt(&ok);
-    if (!ok || threshold < 1 || threshold > 255)
+    const QString modeName = parser.value(options.mode);
+    if (modeName != QLatin1String("silhouette") && modeName != QLatin1String("brightness"))
+        return fail(ExitUsage, subcommand + QStringLiteral(": --container-mode must be silhouette or brightness"));
+    const model::ContainerMode mode = modeName == QLatin1String("brightness") ? model::ContainerMode::Brightness : model::ContainerMode::Silhouette;
+    const int threshold = parser.isSet(options.threshold) ? parser.value(options.threshold).toInt(&ok) : model::defaultContainerThreshold(mode);
+    if ((parser.isSet(options.threshold) && !ok) || threshold < 1 || threshold > 255)
         return fail(ExitUsage, subcommand + QStringLiteral(": --threshold must be an integer in [1, 255]"));
     QString error;
     std::optional<QImage> photo;
@@ -183,10 +188,11 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
     data.objectMask = object.convertToFormat(QImage::Format_Grayscale8);
     data.containerSettings.blurSigma = sigma;
     data.containerSettings.threshold = threshold;
-    data.container = io::containerFromObjectMask(data.objectMask, sigma, threshold);
+    data.containerSettings.mode = mode;
+    data.container = io::containerFromObject(data.sourceImage, data.objectMask, data.containerSettings);
     if (io::insidePixelCount(data.container) == 0)
-        return fail(ExitFailure, QStringLiteral("%1: the container is empty (the object vanishes at --blur %2 --threshold %3)")
-                                     .arg(subcommand).arg(sigma).arg(threshold));
+        return fail(ExitFailure, QStringLiteral("%1: the container is empty (the object vanishes at --container-mode %2 --blur %3 --threshold %4)")
+                                     .arg(subcommand, modeName).arg(sigma).arg(threshold));
     return std::nullopt;
 }
 

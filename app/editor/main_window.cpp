@@ -1226,22 +1226,34 @@ void MainWindow::createWorkflowToolBar()
     m_blurSigma->setDecimals(1);
     m_blurSigma->setSingleStep(0.5);
     m_blurSigma->setPrefix(tr("σ "));
-    m_blurSigma->setToolTip(tr("Blur of the object mask before the threshold (§3.1), pixels"));
+    m_blurSigma->setToolTip(tr("Blur of the object before the threshold (§3.1), pixels"));
     m_threshold = new QSpinBox(bar);
     m_threshold->setObjectName(QStringLiteral("threshold"));
     m_threshold->setRange(1, 255);
     m_threshold->setPrefix(tr("threshold "));
     m_threshold->setToolTip(tr("Lower grows the container, higher shrinks it (128 keeps the mask's edge)"));
+    // §3.1: the container as a silhouette of the object, or the object thresholded by brightness
+    // (Fig. 3), which keeps its interior detail.
+    m_containerMode = new QComboBox(bar);
+    m_containerMode->setObjectName(QStringLiteral("containerMode"));
+    m_containerMode->addItem(tr("Silhouette"), int(model::ContainerMode::Silhouette));
+    m_containerMode->addItem(tr("Brightness"), int(model::ContainerMode::Brightness));
+    m_containerMode->setToolTip(tr("Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it "
+                                   "is, so lighter parts inside it become holes (Xu & Kaplan, Fig. 3)"));
     auto applyContainerSettings = [this] {
         const model::Project &project = m_document->project();
-        model::ContainerSettings settings{m_blurSigma->value(), m_threshold->value()};
+        model::ContainerSettings settings{m_blurSigma->value(), m_threshold->value(),
+                                          model::ContainerMode(m_containerMode->currentData().toInt())};
+        // Another mode starts from its own threshold: one undo step changes both.
+        if (settings.mode != project.containerSettings().mode)
+            settings.threshold = model::defaultContainerThreshold(settings.mode);
         if (settings == project.containerSettings())
             return;
         if (project.objectMask().isNull()) {
             updateContainerControls();
             return;
         }
-        const QImage container = io::containerFromObjectMask(project.objectMask(), settings.blurSigma, settings.threshold);
+        const QImage container = io::containerFromObject(project.sourceImage(), project.objectMask(), settings);
         if (io::insidePixelCount(container) == 0) {
             statusBar()->showMessage(tr("That would leave the container empty"), kStatusMessageTimeout);
             updateContainerControls();
@@ -1252,6 +1264,8 @@ void MainWindow::createWorkflowToolBar()
     };
     connect(m_blurSigma, &QDoubleSpinBox::valueChanged, this, applyContainerSettings);
     connect(m_threshold, &QSpinBox::valueChanged, this, applyContainerSettings);
+    connect(m_containerMode, &QComboBox::currentIndexChanged, this, applyContainerSettings);
+    bar->addWidget(m_containerMode);
     bar->addWidget(m_blurSigma);
     bar->addWidget(m_threshold);
     connect(&m_document->project(), &model::Project::changed, this, [this] { updateContainerControls(); });
@@ -1692,14 +1706,16 @@ void MainWindow::updateContainerControls()
     if (!m_blurSigma)
         return;
     const model::Project &project = m_document->project();
-    const QSignalBlocker a(m_blurSigma), b(m_threshold);
+    const QSignalBlocker a(m_blurSigma), b(m_threshold), c(m_containerMode);
     m_blurSigma->setValue(project.containerSettings().blurSigma);
     m_threshold->setValue(project.containerSettings().threshold);
+    m_containerMode->setCurrentIndex(m_containerMode->findData(int(project.containerSettings().mode)));
     // A locked container layer keeps its container: no re-segmentation, no σ or threshold.
     const bool unlocked = !m_scene->isLayerLocked(CanvasScene::Layer::Container);
     const bool hasMask = !project.objectMask().isNull();
     m_blurSigma->setEnabled(hasMask && unlocked);
     m_threshold->setEnabled(hasMask && unlocked);
+    m_containerMode->setEnabled(hasMask && unlocked);
     m_segmentAction->setEnabled(!project.sourceImage().isNull() && m_segmenterCombo->count() > 0
                                 && !m_runner->isRunning() && unlocked);
 }

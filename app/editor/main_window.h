@@ -341,6 +341,7 @@ private:
     QComboBox *m_segmenterCombo = nullptr;
     QDoubleSpinBox *m_blurSigma = nullptr;
     QSpinBox *m_threshold = nullptr;
+    QComboBox *m_containerMode = nullptr;
     QAction *m_exportAction = nullptr;
     QString m_stageFailureTitle;
     bool m_changedDuringRun = false;

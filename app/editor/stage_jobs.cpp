@@ -58,8 +58,7 @@ StageRunner::Work StageJobs::segmentation(const stages::Segmenter *segmenter, QV
         const QImage mask = segmenter->segment({data.sourceImage, fg, bg}, parameters, progress);
         if (mask.isNull() || mask.size() != data.sourceImage.size())
             throw stages::StageError(tr("the segmenter returned no mask of the photo's size"));
-        const QImage container = io::containerFromObjectMask(mask, data.containerSettings.blurSigma,
-                                                             data.containerSettings.threshold);
+        const QImage container = io::containerFromObject(data.sourceImage, mask, data.containerSettings);
         if (io::insidePixelCount(container) == 0)
             throw stages::StageError(tr("the segmentation found no object: add foreground strokes on it"));
         data.objectMask = mask;

@@ -815,6 +815,20 @@ void tst_Cli::segmentWritesMaskAndProject()
                            QStringLiteral("--blur"), QStringLiteral("1.5"), QStringLiteral("--out"), dir.filePath(QStringLiteral("b.png"))});
     QCOMPARE(again.exitCode, 0);
     QCOMPARE(readFile(dir.filePath(QStringLiteral("b.png"))), readFile(out)); // deterministic
+    // By brightness (§3.1, Fig. 3) the dark red disc is ink as well, and the project says so.
+    const QString bright = dir.filePath(QStringLiteral("bright.png"));
+    const Run b = cli({QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--fg-strokes"), in.foreground,
+                       QStringLiteral("--bg-strokes"), in.background, QStringLiteral("--method"), method, QStringLiteral("--container-mode"),
+                       QStringLiteral("brightness"), QStringLiteral("--out"), bright, QStringLiteral("--project"), project});
+    QVERIFY2(b.exitCode == 0, b.err.constData());
+    const QImage byBrightness(bright);
+    QCOMPARE(qGray(byBrightness.pixel(80, 60)), 0);
+    QCOMPARE(qGray(byBrightness.pixel(150, 10)), 255);
+    QString error;
+    const std::optional<callipack::model::ProjectData> saved = callipack::io::loadProject(project, &error);
+    QVERIFY2(saved, qPrintable(error));
+    QCOMPARE(saved->containerSettings.mode, callipack::model::ContainerMode::Brightness);
+    QCOMPARE(saved->containerSettings.threshold, 32);
 }
 
 void tst_Cli::segmentBadInput_data()
@@ -831,6 +845,9 @@ void tst_Cli::segmentBadInput_data()
     QTest::newRow("missing photo") << "missing" << 1 << "no-such-photo.png";
     QTest::newRow("bad threshold") << "threshold" << 2 << "--threshold must be";
     QTest::newRow("bad blur") << "blur" << 2 << "--blur must be";
+    QTest::newRow("bad container mode") << "mode" << 2 << "--container-mode must be silhouette or brightness";
+    // The red disc's darkness is about 168: a brightness threshold of 200 leaves no container.
+    QTest::newRow("brightness leaves nothing") << "dark" << 1 << "the container is empty";
     QTest::newRow("no output") << "noout" << 2 << "are required";
     QTest::newRow("unknown parameter") << "param" << 2 << "unknown parameter";
 }
@@ -888,6 +905,10 @@ void tst_Cli::segmentBadInput()
         args << QStringLiteral("--out") << out;
     if (fault == QLatin1String("threshold"))
         args << QStringLiteral("--threshold") << QStringLiteral("300");
+    if (fault == QLatin1String("mode"))
+        args << QStringLiteral("--container-mode") << QStringLiteral("posterised");
+    if (fault == QLatin1String("dark"))
+        args << QStringLiteral("--container-mode") << QStringLiteral("brightness") << QStringLiteral("--threshold") << QStringLiteral("200");
     if (fault == QLatin1String("blur"))
         args << QStringLiteral("--blur") << QStringLiteral("-1");
     if (fault == QLatin1String("param"))

@@ -17,6 +17,7 @@
 #include "style_widget.h"
 
 #include <callipack/commands/project_commands.h>
+#include <callipack/io/container_image.h>
 #include <callipack/io/project_file.h>
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -1129,6 +1130,23 @@ void TestMainWindow::photoToContainerWithStrokesAndSegmentation()
     QVERIFY(inside(project.container()) > inside(before));
     t.stack().undo();
     QCOMPARE(project.container(), before);
+    QCOMPARE(threshold->value(), 128);
+
+    // Brightness (§3.1 as written, issue 15): one undo step sets the mode and its own threshold,
+    // and the container is the object thresholded by how dark it is — within the silhouette's
+    // reach, lighter parts of the elephant left out.
+    QComboBox *mode = t.window.findChild<QComboBox *>(QStringLiteral("containerMode"));
+    QVERIFY(mode && mode->isEnabled());
+    mode->setCurrentIndex(mode->findData(int(callipack::model::ContainerMode::Brightness)));
+    QCOMPARE(t.stack().count(), 5);
+    QCOMPARE(project.containerSettings().mode, callipack::model::ContainerMode::Brightness);
+    QCOMPARE(threshold->value(), 32);
+    QCOMPARE(project.container(), callipack::io::containerFromBrightness(project.sourceImage(), project.objectMask(),
+                                                              project.containerSettings().blurSigma, 32));
+    QVERIFY(project.container() != before);
+    t.stack().undo();
+    QCOMPARE(project.container(), before);
+    QCOMPARE(mode->currentData().toInt(), int(callipack::model::ContainerMode::Silhouette));
     QCOMPARE(threshold->value(), 128);
 }
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // §3.1 segmentation through the built modules: time per photo of segment-grabcut and
 // segment-lazysnapping on the GrabCut database photos with their sparse scribbles
-// (tests/data/segmentation), and on one photo scaled to 24 megapixels (6000×4000).
+// (tests/data/segmentation), and on one photo scaled to 24 megapixels (6000×4000); and §3.1's
+// last step, the container from the object, as a silhouette and by brightness on a 2 MP photo
+// (what the editor computes on each change of σ or the threshold).
+#include <callipack/io/container_image.h>
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/progress.h>
 #include <callipack/stages/segmenter.h>
@@ -65,6 +68,28 @@ void segment(benchmark::State &state, const char *plugin, const char *photo, dou
     state.counters["megapixels"] = double(in.photo.width()) * in.photo.height() / 1e6;
 }
 
+/// The container from a 2 MP photo (1732×1155, llama scaled) and an elliptical object mask.
+void container(benchmark::State &state, callipack::model::ContainerMode mode)
+{
+    const QSize size(1732, 1155);
+    const QImage photo = input("llama").photo.scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    QImage mask(size, QImage::Format_Grayscale8);
+    mask.fill(0);
+    for (int y = 0; y < size.height(); ++y)
+        for (int x = 0; x < size.width(); ++x) {
+            const double u = (x - 866.0) / 700.0, v = (y - 577.0) / 480.0;
+            if (u * u + v * v <= 1.0)
+                mask.scanLine(y)[x] = 255;
+        }
+    callipack::model::ContainerSettings settings;
+    settings.mode = mode;
+    settings.threshold = callipack::model::defaultContainerThreshold(mode);
+    settings.blurSigma = double(state.range(0));
+    for (auto _ : state)
+        benchmark::DoNotOptimize(callipack::io::containerFromObject(photo, mask, settings));
+    state.counters["megapixels"] = double(size.width()) * size.height() / 1e6;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -78,6 +103,10 @@ int main(int argc, char **argv)
             ->Unit(benchmark::kMillisecond)
             ->Iterations(1);
     }
+    benchmark::RegisterBenchmark("container/silhouette-2MP", container, callipack::model::ContainerMode::Silhouette)
+        ->Arg(2)->Arg(8)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("container/brightness-2MP", container, callipack::model::ContainerMode::Brightness)
+        ->Arg(2)->Arg(8)->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     return 0;

@@ -6,6 +6,8 @@
 #include <QPainter>
 #include <QtTest>
 
+#include <cmath>
+
 using callipack::io::containerFromObjectMask;
 using callipack::io::insidePixelCount;
 using callipack::model::Stroke;
@@ -56,6 +58,8 @@ private slots:
     void strokeMasksSeparateTheKinds();
     void strokeWidthIsRespected();
     void emptyStrokesGiveEmptyMasks();
+    void brightnessKeepsInteriorDetail();
+    void brightnessThresholdAndModeChoice();
 };
 
 void TestContainerFromMask::noBlurKeepsTheObject()
@@ -168,6 +172,76 @@ void TestContainerFromMask::emptyStrokesGiveEmptyMasks()
     // insidePixelCount counts zeros: every pixel of both masks is unmarked.
     QCOMPARE(insidePixelCount(f), qint64(30 * 20));
     QCOMPARE(insidePixelCount(b), qint64(30 * 20));
+}
+
+namespace {
+
+/// A photo of a mid-grey disc (grey 80) of radius 60 with a light spot (grey 235, radius 12) and a
+/// dark eye (grey 10, radius 6) in it, on a light background; and the disc as the object mask.
+std::pair<QImage, QImage> face()
+{
+    QImage photo(200, 200, QImage::Format_RGB32);
+    photo.fill(QColor(250, 250, 250));
+    QPainter p(&photo);
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(80, 80, 80));
+    p.drawEllipse(QPointF(100, 100), 60, 60);
+    p.setBrush(QColor(235, 235, 235));
+    p.drawEllipse(QPointF(80, 90), 12, 12);
+    p.setBrush(QColor(10, 10, 10));
+    p.drawEllipse(QPointF(125, 90), 6, 6);
+    p.end();
+    return {photo, disc(60)};
+}
+
+} // namespace
+
+void TestContainerFromMask::brightnessKeepsInteriorDetail()
+{
+    // §3.1 as written (Fig. 3c–d): the object's brightness, blurred and thresholded. The light
+    // spot inside the face becomes a hole; the silhouette has none; both outlines agree.
+    const auto [photo, mask] = face();
+    const QImage bright = callipack::io::containerFromBrightness(photo, mask, 2.0, 32);
+    const QImage silhouette = containerFromObjectMask(mask, 2.0, 128);
+    QCOMPARE(bright.size(), photo.size());
+    QCOMPARE(bright.format(), QImage::Format_Grayscale8);
+    QCOMPARE(qGray(bright.pixel(80, 90)), 255);     // the light spot: a hole
+    QCOMPARE(qGray(silhouette.pixel(80, 90)), 0);   // the silhouette fills it
+    QCOMPARE(qGray(bright.pixel(125, 90)), 0);      // the dark eye: ink
+    QCOMPARE(qGray(bright.pixel(100, 140)), 0);     // the mid-grey face: ink
+    QCOMPARE(qGray(bright.pixel(10, 10)), 255);     // the background, light or not, is outside
+    // Outside the spot the two agree to within the blur's reach.
+    int differ = 0;
+    for (int y = 0; y < 200; ++y)
+        for (int x = 0; x < 200; ++x)
+            if (std::hypot(x - 80.0, y - 90.0) > 18 && qGray(bright.pixel(x, y)) != qGray(silhouette.pixel(x, y)))
+                ++differ;
+    QVERIFY2(differ < 2 * M_PI * 60 * 2, qPrintable(QString::number(differ)));
+    // Without a blur the spot's edge is exact.
+    const QImage sharp = callipack::io::containerFromBrightness(photo, mask, 0.0, 32);
+    QCOMPARE(qGray(sharp.pixel(80 + 11, 90)), 255);
+    QCOMPARE(qGray(sharp.pixel(80 + 14, 90)), 0);
+}
+
+void TestContainerFromMask::brightnessThresholdAndModeChoice()
+{
+    const auto [photo, mask] = face();
+    // A threshold above the face's darkness (175) leaves only the eye.
+    const QImage eye = callipack::io::containerFromBrightness(photo, mask, 0.0, 200);
+    QCOMPARE(qGray(eye.pixel(125, 90)), 0);
+    QCOMPARE(qGray(eye.pixel(100, 140)), 255);
+    QVERIFY(insidePixelCount(eye) < 200);
+    // Sizes that differ, or a missing photo, give no container.
+    QVERIFY(callipack::io::containerFromBrightness(photo.copy(0, 0, 100, 100), mask, 2.0, 32).isNull());
+    QVERIFY(callipack::io::containerFromBrightness(QImage(), mask, 2.0, 32).isNull());
+    // containerFromObject follows the settings' mode.
+    callipack::model::ContainerSettings settings;
+    QCOMPARE(callipack::io::containerFromObject(photo, mask, settings), containerFromObjectMask(mask, settings.blurSigma, settings.threshold));
+    settings.mode = callipack::model::ContainerMode::Brightness;
+    settings.threshold = callipack::model::defaultContainerThreshold(settings.mode);
+    QCOMPARE(settings.threshold, 32);
+    QCOMPARE(callipack::io::containerFromObject(photo, mask, settings), callipack::io::containerFromBrightness(photo, mask, 2.0, 32));
 }
 
 QTEST_GUILESS_MAIN(TestContainerFromMask)

@@ -158,6 +158,15 @@ void tst_ProjectFile::clustersAndColumnsRoundTrip()
     const std::optional<ProjectData> older = io::parseProject(QJsonDocument(root).toJson(), &error);
     QVERIFY2(older, qPrintable(error));
     QCOMPARE(older->textFlow, TextFlow::Rows);
+    // Version 4: a container made by brightness (issue 15); a file without a mode made a silhouette.
+    d.containerSettings.mode = ContainerMode::Brightness;
+    d.containerSettings.threshold = 32;
+    const QByteArray bright = io::serializeProject(d);
+    QVERIFY(bright.contains("\"mode\": \"brightness\""));
+    const std::optional<ProjectData> reloaded = io::parseProject(bright, &error);
+    QVERIFY2(reloaded, qPrintable(error));
+    QVERIFY(reloaded->containerSettings == d.containerSettings);
+    QCOMPARE(older->containerSettings.mode, ContainerMode::Silhouette);
 }
 
 void tst_ProjectFile::emptyProjectRoundTrips()
@@ -269,6 +278,7 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("character not NFC") << setAt({S("letters"), S("0"), S("character")}, S("e\u0301")) << S("letters[0].character: must be in Unicode normalisation form C");
     QTest::newRow("candidate glyph two") << setAt({S("glyphs"), S("0"), S("chosen"), S("glyph")}, S("n\u0308")) << S("glyphs[0].chosen.glyph: must hold exactly one character, found 2");
     QTest::newRow("text flow") << setAt({S("textFlow")}, S("spiral")) << S("textFlow: expected \"rows\" or \"columns\", found \"spiral\"");
+    QTest::newRow("container mode") << setAt({S("container"), S("mode")}, S("posterised")) << S("container.mode: expected \"silhouette\" or \"brightness\", found \"posterised\"");
     QTest::newRow("character space") << setAt({S("letters"), S("0"), S("character")}, S(" ")) << S("letters[0].character: ' ' (U+0020) is not a letter");
     QTest::newRow("unknown field") << setAt({S("letters"), S("0"), S("colour")}, 1) << S("letters[0].colour: unknown field");
     QTest::newRow("style id bad") << setAt({S("letters"), S("2"), S("style"), S("id")}, S("../evil")) << S("letters[2].style.id: \"../evil\" is not a plugin id");

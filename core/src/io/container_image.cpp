@@ -194,6 +194,72 @@ QImage containerFromObjectMask(const QImage &objectMask, double sigma, int thres
     return out;
 }
 
+QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, double sigma, int threshold)
+{
+    if (photo.isNull() || objectMask.isNull() || photo.size() != objectMask.size())
+        return {};
+    const QImage mask = objectMask.convertToFormat(QImage::Format_Grayscale8);
+    const QImage grey = photo.convertToFormat(QImage::Format_Grayscale8);
+    const int w = mask.width();
+    const int h = mask.height();
+    threshold = std::clamp(threshold, 1, 255);
+    sigma = std::isfinite(sigma) ? std::clamp(sigma, 0.0, 256.0) : 0.0;
+    // The extracted object (Fig. 3b) as darkness: 255 − its grey inside the mask, 0 (white) on
+    // the background and beyond the image's edge.
+    std::vector<float> dark(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y) {
+        const uchar *m = mask.constScanLine(y);
+        const uchar *g = grey.constScanLine(y);
+        float *d = dark.data() + size_t(y) * size_t(w);
+        for (int x = 0; x < w; ++x)
+            d[x] = m[x] ? float(255 - g[x]) : 0.0f;
+    }
+    QImage out(w, h, QImage::Format_Grayscale8);
+    if (sigma >= 0.05) { // Fig. 3c: the blurred object, separably
+        const std::vector<float> k = gaussianKernel(sigma);
+        const int r = int(k.size() / 2);
+        std::vector<float> horizontal(dark.size());
+        for (int y = 0; y < h; ++y) {
+            const float *src = dark.data() + size_t(y) * size_t(w);
+            float *dst = horizontal.data() + size_t(y) * size_t(w);
+            for (int x = 0; x < w; ++x) {
+                float acc = 0.0f;
+                const int lo = std::max(0, x - r), hi = std::min(w - 1, x + r);
+                for (int xx = lo; xx <= hi; ++xx)
+                    acc += k[size_t(xx - x + r)] * src[xx];
+                dst[x] = acc;
+            }
+        }
+        std::vector<float> column(static_cast<size_t>(w));
+        for (int y = 0; y < h; ++y) {
+            std::fill(column.begin(), column.end(), 0.0f);
+            const int lo = std::max(0, y - r), hi = std::min(h - 1, y + r);
+            for (int yy = lo; yy <= hi; ++yy) {
+                const float weight = k[size_t(yy - y + r)];
+                const float *src = horizontal.data() + size_t(yy) * size_t(w);
+                for (int x = 0; x < w; ++x)
+                    column[size_t(x)] += weight * src[x];
+            }
+            std::copy(column.begin(), column.end(), dark.begin() + std::ptrdiff_t(y) * w);
+        }
+    }
+    // Fig. 3d: thresholded by brightness — dark enough is inside.
+    for (int y = 0; y < h; ++y) {
+        const float *d = dark.data() + size_t(y) * size_t(w);
+        uchar *o = out.scanLine(y);
+        for (int x = 0; x < w; ++x)
+            o[x] = std::lround(d[x]) >= threshold ? 0 : 255;
+    }
+    return out;
+}
+
+QImage containerFromObject(const QImage &photo, const QImage &objectMask, const model::ContainerSettings &settings)
+{
+    if (settings.mode == model::ContainerMode::Brightness)
+        return containerFromBrightness(photo, objectMask, settings.blurSigma, settings.threshold);
+    return containerFromObjectMask(objectMask, settings.blurSigma, settings.threshold);
+}
+
 std::pair<QImage, QImage> strokeMasks(const QVector<model::Stroke> &strokes, const QSize &size)
 {
     QImage fg(size, QImage::Format_Grayscale8);

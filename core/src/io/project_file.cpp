@@ -373,6 +373,16 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         ObjectReader o = root.object(QStringLiteral("container"));
         d.containerSettings.blurSigma = o.number(QStringLiteral("blurSigma"), 0, 500);
         d.containerSettings.threshold = o.integer(QStringLiteral("threshold"), 0, 255);
+        // Version 4 (issue 15); older files made silhouettes.
+        d.containerSettings.mode = ContainerMode::Silhouette;
+        if (o.has(QStringLiteral("mode"))) {
+            const QString mode = o.string(QStringLiteral("mode"));
+            if (mode == QLatin1String("brightness"))
+                d.containerSettings.mode = ContainerMode::Brightness;
+            else if (mode != QLatin1String("silhouette"))
+                fail(o.pathOf(QStringLiteral("mode")),
+                     QStringLiteral("expected \"silhouette\" or \"brightness\", found \"%1\"").arg(mode));
+        }
         d.container = normalizedContainer(imageFromJson(o.required(QStringLiteral("image")), o.pathOf(QStringLiteral("image"))));
         o.finish();
         checkSameSize(d.objectMask, QStringLiteral("objectMask"), d.container, QStringLiteral("container.image"));
@@ -578,6 +588,8 @@ QByteArray serializeProject(const ProjectData &d)
     root.insert(QStringLiteral("container"),
                 QJsonObject{{QStringLiteral("blurSigma"), d.containerSettings.blurSigma},
                             {QStringLiteral("threshold"), d.containerSettings.threshold},
+                            {QStringLiteral("mode"), d.containerSettings.mode == ContainerMode::Brightness ? QStringLiteral("brightness")
+                                                                                                          : QStringLiteral("silhouette")},
                             {QStringLiteral("image"), imageToJson(d.container)}});
     QJsonArray letters;
     for (const Letter &l : d.letters) {

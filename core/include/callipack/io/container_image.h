@@ -41,6 +41,20 @@ CALLIPACK_CORE_EXPORT qint64 insidePixelCount(const QImage &container);
 CALLIPACK_CORE_EXPORT QImage containerFromObjectMask(const QImage &objectMask, double sigma,
                                                      int threshold);
 
+/// §3.1 as the paper writes it (Fig. 3c–d): the extracted object — the photo's grey inside the
+/// mask, white outside it — blurred with a Gaussian of `sigma` pixels and thresholded by
+/// brightness: a pixel is inside when its darkness (255 − blurred grey) is at least `threshold`.
+/// So dark detail inside the object (a beard, eyes, a mouth on a lighter face) stays ink while
+/// parts lighter than the threshold become holes; a lower threshold grows the container, as for
+/// containerFromObjectMask. A null image for a null photo or mask or sizes that differ.
+CALLIPACK_CORE_EXPORT QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, double sigma,
+                                                     int threshold);
+
+/// The container of a segmented photo by its settings' mode: containerFromObjectMask for a
+/// silhouette, containerFromBrightness for brightness.
+CALLIPACK_CORE_EXPORT QImage containerFromObject(const QImage &photo, const QImage &objectMask,
+                                                 const model::ContainerSettings &settings);
+
 /// The designer's strokes rasterised: two Grayscale8 images of `size`, 255 where a foreground
 /// (first) or background (second) stroke passes, 0 elsewhere. Each stroke is its polyline drawn
 /// with its width, round caps and joins, without antialiasing; a one-point stroke is a dot.

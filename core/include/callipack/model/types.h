@@ -184,12 +184,22 @@ struct WarpedGlyph {
 };
 
 /// Container extraction settings (§3.1): Gaussian blur σ in pixels and brightness threshold.
+/// How §3.1 turns a segmented photo into a container (issue 15): the blurred object mask
+/// thresholded (a plain silhouette), or the blurred object thresholded by brightness (the paper's
+/// Fig. 3, interior dark detail kept).
+enum class ContainerMode { Silhouette, Brightness };
+
+/// The threshold a container mode starts from: 128 keeps a silhouette's edge where the mask's
+/// is; for brightness, a darkness of 32 and more is ink (docs/segmentation.md § Brightness).
+inline int defaultContainerThreshold(ContainerMode mode) { return mode == ContainerMode::Brightness ? 32 : 128; }
+
 struct ContainerSettings {
     double blurSigma = 2.0;
     int threshold = 128;
+    ContainerMode mode = ContainerMode::Silhouette; ///< files without a mode read as silhouette
     friend bool operator==(const ContainerSettings &a, const ContainerSettings &b)
     {
-        return a.blurSigma == b.blurSigma && a.threshold == b.threshold;
+        return a.blurSigma == b.blurSigma && a.threshold == b.threshold && a.mode == b.mode;
     }
     friend bool operator!=(const ContainerSettings &a, const ContainerSettings &b) { return !(a == b); }
 };
