@@ -1202,6 +1202,29 @@
     </message>
 </context>
 <context>
+    <name>callipack::app::CorrespondencePlot</name>
+    <message>
+        <location filename="../app/editor/correspondence_plot.cpp" line="19"/>
+        <source>Δ over every correspondence of this candidate (Xu &amp; Kaplan, Fig. 9): click or use the arrow keys to see another</source>
+        <translation>Δ über jede Zuordnung dieses Kandidaten (Xu &amp; Kaplan, Abb. 9): klicken oder mit den Pfeiltasten eine andere ansehen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/correspondence_plot.cpp" line="63"/>
+        <source>Match again to see this candidate&apos;s correspondences</source>
+        <translation>Erneut zuordnen, um die Zuordnungen dieses Kandidaten zu sehen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/correspondence_plot.cpp" line="117"/>
+        <source>not scored</source>
+        <translation>nicht bewertet</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/correspondence_plot.cpp" line="119"/>
+        <source>shift %1 of %2 · Δ %3</source>
+        <translation>Verschiebung %1 von %2 · Δ %3</translation>
+    </message>
+</context>
+<context>
     <name>callipack::app::CurveTool</name>
     <message>
         <location filename="../app/editor/curve_tool.cpp" line="95"/>
@@ -1348,276 +1371,291 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="66"/>
+        <location filename="../app/editor/letters_widget.cpp" line="67"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="68"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="68"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="68"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="68"/>
+        <location filename="../app/editor/letters_widget.cpp" line="69"/>
         <source>The letter&apos;s word and line in the text</source>
         <translation>Wort und Zeile des Buchstabens im Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="73"/>
+        <location filename="../app/editor/letters_widget.cpp" line="74"/>
         <source>Type the text to pack: words, and lines on lines</source>
         <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="74"/>
+        <location filename="../app/editor/letters_widget.cpp" line="75"/>
         <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
         <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="77"/>
+        <location filename="../app/editor/letters_widget.cpp" line="78"/>
         <source>Set Text</source>
         <translation>Text setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="79"/>
+        <location filename="../app/editor/letters_widget.cpp" line="80"/>
         <source>Set the text typed above (Ctrl+Return)</source>
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/letters_widget.cpp" line="84"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="84"/>
+        <location filename="../app/editor/letters_widget.cpp" line="85"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="85"/>
+        <location filename="../app/editor/letters_widget.cpp" line="86"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="86"/>
+        <location filename="../app/editor/letters_widget.cpp" line="87"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="90"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="90"/>
+        <location filename="../app/editor/letters_widget.cpp" line="91"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="91"/>
+        <location filename="../app/editor/letters_widget.cpp" line="92"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="110"/>
+        <location filename="../app/editor/letters_widget.cpp" line="111"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="111"/>
+        <location filename="../app/editor/letters_widget.cpp" line="112"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="112"/>
+        <location filename="../app/editor/letters_widget.cpp" line="113"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="113"/>
+        <location filename="../app/editor/letters_widget.cpp" line="114"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="114"/>
+        <location filename="../app/editor/letters_widget.cpp" line="115"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="129"/>
+        <location filename="../app/editor/letters_widget.cpp" line="130"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="135"/>
+        <location filename="../app/editor/letters_widget.cpp" line="137"/>
+        <source>&amp;Use This Correspondence</source>
+        <translation>Diese &amp;Zuordnung verwenden</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="139"/>
+        <source>Draw the selected candidate with the correspondence shown in the plot</source>
+        <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="146"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="142"/>
+        <location filename="../app/editor/letters_widget.cpp" line="153"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="229"/>
+        <location filename="../app/editor/letters_widget.cpp" line="254"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="232"/>
+        <location filename="../app/editor/letters_widget.cpp" line="257"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="237"/>
+        <location filename="../app/editor/letters_widget.cpp" line="262"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="239"/>
+        <location filename="../app/editor/letters_widget.cpp" line="264"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="240"/>
+        <location filename="../app/editor/letters_widget.cpp" line="265"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="282"/>
+        <location filename="../app/editor/letters_widget.cpp" line="307"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="288"/>
+        <location filename="../app/editor/letters_widget.cpp" line="313"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="289"/>
+        <location filename="../app/editor/letters_widget.cpp" line="314"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="295"/>
+        <location filename="../app/editor/letters_widget.cpp" line="320"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="296"/>
+        <location filename="../app/editor/letters_widget.cpp" line="321"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="297"/>
+        <location filename="../app/editor/letters_widget.cpp" line="322"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="300"/>
+        <location filename="../app/editor/letters_widget.cpp" line="325"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="303"/>
+        <location filename="../app/editor/letters_widget.cpp" line="328"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="305"/>
+        <location filename="../app/editor/letters_widget.cpp" line="330"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="305"/>
+        <location filename="../app/editor/letters_widget.cpp" line="330"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="306"/>
+        <location filename="../app/editor/letters_widget.cpp" line="331"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="307"/>
+        <location filename="../app/editor/letters_widget.cpp" line="332"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="342"/>
+        <location filename="../app/editor/letters_widget.cpp" line="374"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="348"/>
+        <location filename="../app/editor/letters_widget.cpp" line="380"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="349"/>
+        <location filename="../app/editor/letters_widget.cpp" line="381"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="354"/>
+        <location filename="../app/editor/letters_widget.cpp" line="386"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="358"/>
+        <location filename="../app/editor/letters_widget.cpp" line="390"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="360"/>
+        <location filename="../app/editor/letters_widget.cpp" line="392"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="362"/>
+        <location filename="../app/editor/letters_widget.cpp" line="394"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="456"/>
+        <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
+        <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
 </context>
 <context>
@@ -3315,37 +3353,42 @@ Vorgabe: %2</translation>
         <translation>Glyphe von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="311"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="313"/>
+        <source>Use correspondence %1 for ‘%2’</source>
+        <translation>Zuordnung %1 für ‚%2‘ verwenden</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="316"/>
         <source>Use %1 ‘%2’ for ‘%3’</source>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="333"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="338"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="352"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="357"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="401"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="406"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="421"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="426"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="444"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="449"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="456"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="461"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>
@@ -3353,73 +3396,73 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::subdivide::LevelSetSubdivider</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="356"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="351"/>
         <source>Parameter %1 must be a number, not &quot;%2&quot;.</source>
         <translation>Der Parameter %1 muss eine Zahl sein, nicht „%2“.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="394"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="423"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="389"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="418"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="397"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="392"/>
         <source>There are no letters to divide the container among.</source>
         <translation>Es gibt keine Buchstaben, auf die der Container aufgeteilt werden kann.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="399"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="394"/>
         <source>%1 seeds were given for %2 letters; every letter needs exactly one seed.</source>
         <translation>Für %2 Buchstaben wurden %1 Startpunkte angegeben; jeder Buchstabe braucht genau einen Startpunkt.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="404"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="399"/>
         <source>At most 65534 letters can be subdivided, not %1.</source>
         <translation>Höchstens 65534 Buchstaben lassen sich unterteilen, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="420"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="415"/>
         <source>Preparing the container</source>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="425"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="420"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="428"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="423"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="442"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="437"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="453"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="448"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="457"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="452"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="508"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="501"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="520"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="513"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="554"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="545"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -3427,12 +3470,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="562"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="553"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="573"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="564"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

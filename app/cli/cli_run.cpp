@@ -123,6 +123,10 @@ int runRun(Context &context)
             return fail(ExitUsage, QStringLiteral("run: ") + error);
         parameters.insert(id, *values);
     }
+    // The project keeps the values given, as the plugin reads them (a number, not its text).
+    for (auto it = overrides.constBegin(); it != overrides.constEnd(); ++it)
+        for (auto v = it.value().constBegin(); v != it.value().constEnd(); ++v)
+            data.stageParameters[it.key()].insert(v.key(), parameters[it.key()].value(v.key(), v.value()));
 
     // What the stages need from the project, named before any work.
     if (data.container.isNull())

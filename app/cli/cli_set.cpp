@@ -109,7 +109,7 @@ bool applyLetter(const Context &context, const QJsonObject &entry, model::Projec
     model::Letter &letter = data.letters[index];
     const QString where = QStringLiteral("letter %1 %2").arg(index).arg(model::describeLetter(letter));
     if (!onlyKeys(entry, {QStringLiteral("index"), QStringLiteral("style"), QStringLiteral("styleParameters"), QStringLiteral("guides"),
-                          QStringLiteral("typeface"), QStringLiteral("case")},
+                          QStringLiteral("typeface"), QStringLiteral("case"), QStringLiteral("shift")},
                   where, error))
         return false;
     if (entry.contains(QStringLiteral("style"))) {
@@ -135,7 +135,7 @@ bool applyLetter(const Context &context, const QJsonObject &entry, model::Projec
             return false;
         letter.style.guideCurves = *curves;
     }
-    if (!entry.contains(QStringLiteral("typeface")) && !entry.contains(QStringLiteral("case")))
+    if (!entry.contains(QStringLiteral("typeface")) && !entry.contains(QStringLiteral("case")) && !entry.contains(QStringLiteral("shift")))
         return true;
     // The candidate: as the candidate browser chooses one, among those matching found.
     int g = -1;
@@ -170,8 +170,16 @@ bool applyLetter(const Context &context, const QJsonObject &entry, model::Projec
         return refuse(error, where, QStringLiteral("no candidate is %1 in %2 case (its candidates: %3)")
                                         .arg(family, targetCase.isEmpty() ? QStringLiteral("no") : targetCase, offered.join(QStringLiteral(", "))));
     }
+    model::GlyphCandidate chosen = *pick;
+    if (entry.contains(QStringLiteral("shift"))) { // Fig. 9: any correspondence, not only the best
+        const double shift = entry.value(QStringLiteral("shift")).toDouble(-1);
+        const int shifts = pick->shiftCosts.isEmpty() ? current.sampleCount : int(pick->shiftCosts.size());
+        if (!entry.value(QStringLiteral("shift")).isDouble() || shift != std::floor(shift) || shift < 0 || shift >= shifts)
+            return refuse(error, where, QStringLiteral("\"shift\" is a correspondence from 0 to %1").arg(shifts - 1));
+        chosen.shift = int(shift);
+    }
     QString message;
-    const std::optional<model::WarpedGlyph> warped = stages::warpCandidate(data, index, *pick, glyphs, settings, &message);
+    const std::optional<model::WarpedGlyph> warped = stages::warpCandidate(data, index, chosen, glyphs, settings, &message);
     if (!warped)
         return refuse(error, where, message);
     model::WarpedGlyph next = *warped;
@@ -186,7 +194,7 @@ int runSet(Context &context)
 {
     QCommandLineParser parser;
     const QCommandLineOption patchOpt(QStringLiteral("patch"),
-                                      QStringLiteral("The changes, JSON: {\"letters\": [{\"index\": i, \"style\": id, \"styleParameters\": {…}, \"guides\": [[x0, y0, …], …], \"typeface\": family, \"case\": \"lower\"|\"upper\"}, …], \"stageParameters\": {\"plugin-id\": {…}, …}}."),
+                                      QStringLiteral("The changes, JSON: {\"letters\": [{\"index\": i, \"style\": id, \"styleParameters\": {…}, \"guides\": [[x0, y0, …], …], \"typeface\": family, \"case\": \"lower\"|\"upper\", \"shift\": k}, …], \"stageParameters\": {\"plugin-id\": {…}, …}}."),
                                       QStringLiteral("FILE.json"));
     const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("Write the changed project here instead of over the one given."), QStringLiteral("P2.callipack"));
     parser.addOptions({patchOpt, outOpt});
@@ -237,6 +245,9 @@ int runSet(Context &context)
     const QString warperId = QStringLiteral("warp-meanvalue");
     settings.warper = context.registry.warper(warperId);
     settings.matcher = context.registry.matcher(QStringLiteral("match-shapecontext"));
+    if (const std::optional<QVariantMap> values = resolveParameters(context, QStringLiteral("match-shapecontext"), data.stageParameters, &error);
+        values && settings.matcher)
+        settings.matcherParameters = *values;
     if (const std::optional<QVariantMap> values = resolveParameters(context, warperId, data.stageParameters, &error); values && settings.warper)
         settings.warperParameters = *values;
     for (const QString &id : context.registry.loadedIds(plugins::Stage::Warper)) {

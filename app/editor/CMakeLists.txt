@@ -12,6 +12,8 @@ set(window_sources
   canvas_view.cpp
   container_overlay.h
   container_overlay.cpp
+  correspondence_plot.h
+  correspondence_plot.cpp
   curve_tool.h
   curve_tool.cpp
   export_dialog.h

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "letters_widget.h"
 
+#include "correspondence_plot.h"
 #include "legibility_watcher.h"
 
 #include <callipack/commands/project_commands.h>
@@ -128,6 +129,16 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_candidates->setUniformItemSizes(true);
     m_candidates->setToolTip(tr("Double-click a candidate (or press Enter) to draw it instead"));
 
+    m_plot = new CorrespondencePlot(this);
+    m_shiftPreview = new QLabel(this);
+    m_shiftPreview->setObjectName(QStringLiteral("correspondencePreview"));
+    m_shiftPreview->setFixedSize(kThumbnail, kThumbnail);
+    m_shiftPreview->setAlignment(Qt::AlignCenter);
+    m_useShift = new QPushButton(tr("&Use This Correspondence"), this);
+    m_useShift->setObjectName(QStringLiteral("useCorrespondence"));
+    m_useShift->setToolTip(tr("Draw the selected candidate with the correspondence shown in the plot"));
+    m_useShift->setEnabled(false);
+
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(m_text);
@@ -148,10 +159,24 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     layout->addWidget(m_table, 1);
     layout->addWidget(m_hint);
     layout->addWidget(m_candidates, 3);
+    auto *shiftRow = new QHBoxLayout;
+    shiftRow->addWidget(m_plot, 1);
+    auto *shiftSide = new QVBoxLayout;
+    shiftSide->addWidget(m_shiftPreview, 0, Qt::AlignHCenter);
+    shiftSide->addWidget(m_useShift);
+    shiftRow->addLayout(shiftSide);
+    layout->addLayout(shiftRow);
 
     connect(m_table, &QTreeWidget::currentItemChanged, this, [this] {
         if (!m_rebuilding)
             rebuildCandidates();
+    });
+    connect(m_candidates, &QListWidget::currentRowChanged, this, [this] { updateCorrespondence(); });
+    connect(m_plot, &CorrespondencePlot::shiftPicked, this, [this](int shift) { showShift(shift); });
+    connect(m_useShift, &QPushButton::clicked, this, [this] {
+        QString error;
+        if (!chooseCorrespondence(m_candidates->currentRow(), m_plot->shown(), &error) && !error.isEmpty())
+            Q_EMIT failed(error);
     });
     connect(m_candidates, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
         QString error;
@@ -335,6 +360,13 @@ QIcon LettersWidget::thumbnail(const QPainterPath &outline) const
 
 void LettersWidget::rebuildCandidates()
 {
+    fillCandidates();
+    updateCorrespondence();
+}
+
+void LettersWidget::fillCandidates()
+{
+    const QSignalBlocker blocker(m_candidates);
     m_candidates->clear();
     const int letter = currentLetter();
     const int g = m_project && letter >= 0 ? m_project->glyphIndexOf(letter) : -1;
@@ -364,7 +396,7 @@ void LettersWidget::rebuildCandidates()
                              .arg(c.shift)
                              .arg(costText(c.costs.shape), costText(c.costs.orientation), costText(c.costs.area),
                                   costText(c.costs.total)));
-        if (c == glyph.chosen) {
+        if (c.sameGlyphAs(glyph.chosen)) {
             item->setIcon(thumbnail(glyph.outline));
             QFont font = item->font();
             font.setBold(true);
@@ -381,7 +413,54 @@ void LettersWidget::rebuildCandidates()
     }
 }
 
-bool LettersWidget::chooseCandidate(int row, QString *error)
+void LettersWidget::updateCorrespondence()
+{
+    const int letter = currentLetter();
+    const int g = m_project && letter >= 0 ? m_project->glyphIndexOf(letter) : -1;
+    const int row = m_candidates->currentRow();
+    if (g < 0 || row < 0 || row >= m_project->glyphs()[g].candidates.size()) {
+        m_plot->setCurve({}, {}, -1, -1);
+        m_shiftPreview->clear();
+        m_useShift->setEnabled(false);
+        return;
+    }
+    const model::WarpedGlyph &glyph = m_project->glyphs()[g];
+    const model::GlyphCandidate &c = glyph.candidates[row];
+    const bool drawn = c.sameGlyphAs(glyph.chosen);
+    const int shown = drawn ? glyph.chosen.shift : c.shift;
+    m_plot->setCurve(c.shiftCosts, c.shiftRanks, drawn ? glyph.chosen.shift : -1, shown);
+    showShift(shown);
+}
+
+void LettersWidget::showShift(int shift)
+{
+    const int letter = currentLetter();
+    const int g = m_project && letter >= 0 ? m_project->glyphIndexOf(letter) : -1;
+    const int row = m_candidates->currentRow();
+    if (g < 0 || row < 0 || row >= m_project->glyphs()[g].candidates.size())
+        return;
+    const model::WarpedGlyph &glyph = m_project->glyphs()[g];
+    model::GlyphCandidate c = glyph.candidates[row];
+    c.shift = shift;
+    const bool same = c.sameGlyphAs(glyph.chosen) && shift == glyph.chosen.shift;
+    m_useShift->setEnabled(!same && !c.shiftCosts.isEmpty());
+    // The warp at this shift, live (one warp: a few milliseconds).
+    QString error;
+    const std::optional<stages::MatchSettings> settings = m_settings ? m_settings(&error) : std::nullopt;
+    std::optional<model::WarpedGlyph> warped;
+    if (same)
+        warped = glyph;
+    else if (settings)
+        warped = stages::warpCandidate(m_project->data(), letter, c, m_glyphs, *settings, &error);
+    m_shiftPreview->setPixmap(warped ? thumbnail(warped->outline).pixmap(kThumbnail, kThumbnail) : QPixmap());
+    m_shiftPreview->setToolTip(warped ? tr("Shift %1: Δg %2  Δo %3  Δa %4  Δ %5")
+                                            .arg(shift)
+                                            .arg(costText(warped->chosen.costs.shape), costText(warped->chosen.costs.orientation),
+                                                 costText(warped->chosen.costs.area), costText(warped->chosen.costs.total))
+                                      : error);
+}
+
+bool LettersWidget::chooseCorrespondence(int row, int shift, QString *error)
 {
     auto fail = [&](const QString &message) {
         if (error)
@@ -393,10 +472,13 @@ bool LettersWidget::chooseCandidate(int row, QString *error)
     if (g < 0 || !m_undoStack)
         return fail(QString());
     const model::WarpedGlyph &current = m_project->glyphs()[g];
-    if (row < 0 || row >= current.candidates.size())
+    const int shifts = current.candidates.value(row).shiftCosts.isEmpty() ? current.sampleCount
+                                                                          : int(current.candidates.value(row).shiftCosts.size());
+    if (row < 0 || row >= current.candidates.size() || shift < 0 || shift >= shifts)
         return fail(QString());
-    const model::GlyphCandidate candidate = current.candidates[row];
-    if (candidate == current.chosen && !current.handEdited)
+    model::GlyphCandidate candidate = current.candidates[row];
+    candidate.shift = shift;
+    if (candidate.sameGlyphAs(current.chosen) && shift == current.chosen.shift && !current.handEdited)
         return fail(QString());
     QString message;
     const std::optional<stages::MatchSettings> settings = m_settings ? m_settings(&message) : std::nullopt;
@@ -410,6 +492,19 @@ bool LettersWidget::chooseCandidate(int row, QString *error)
     next.candidates = current.candidates; // the browser keeps every candidate
     m_undoStack->push(new commands::ChooseCandidateCommand(m_project, g, next));
     return true;
+}
+
+bool LettersWidget::chooseCandidate(int row, QString *error)
+{
+    // The candidate at the correspondence matching found cheapest for it.
+    const int letter = currentLetter();
+    const int g = m_project && letter >= 0 ? m_project->glyphIndexOf(letter) : -1;
+    if (g < 0 || row < 0 || row >= m_project->glyphs()[g].candidates.size()) {
+        if (error)
+            *error = QString();
+        return false;
+    }
+    return chooseCorrespondence(row, m_project->glyphs()[g].candidates[row].shift, error);
 }
 
 } // namespace callipack::app

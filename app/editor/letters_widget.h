@@ -22,13 +22,16 @@ namespace callipack::geometry { class GlyphProvider; }
 
 namespace callipack::app {
 
+class CorrespondencePlot;
 class LegibilityWatcher;
 
 /// The "Text" dock (issue 14): the text (several words and lines; Set Text or Ctrl+Return sets
 /// it), the case policy, then per letter its word, its chosen typeface, glyph (case), shift and the costs
 /// Δg, Δo, Δa, Δ of §3.4, and a candidate browser for the current letter — a thumbnail of every
 /// candidate's best warp (other typefaces and cases), cheapest first. Activating a candidate
-/// (double-click or Enter) draws that warp instead, as one undoable command.
+/// (double-click or Enter) draws that warp instead, as one undoable command. Below it, Δ over
+/// every correspondence of the selected candidate (Fig. 9): stepping through them shows each
+/// warp live, and Use This Correspondence draws it (one undoable command).
 class LettersWidget : public QWidget
 {
     Q_OBJECT
@@ -63,6 +66,13 @@ public:
     /// command "Use <typeface> ‘g’ for ‘l’". False when there is nothing to do or it failed
     /// (the reason in *error).
     bool chooseCandidate(int row, QString *error = nullptr);
+    /// Draws candidate `row` at correspondence `shift` (Fig. 9): one undo command. False when
+    /// there is nothing to do or it failed (the reason in *error).
+    bool chooseCorrespondence(int row, int shift, QString *error = nullptr);
+    /// The plot of Δ over the shifts of the candidate selected in the browser.
+    CorrespondencePlot *correspondencePlot() const { return m_plot; }
+    /// "Use This Correspondence" (objectName "useCorrespondence").
+    QPushButton *useCorrespondenceButton() const { return m_useShift; }
 
 Q_SIGNALS:
     /// Choosing a candidate failed; the message says why.
@@ -74,7 +84,10 @@ private:
     void rebuildTable();
     void updateTextField();
     void rebuildCandidates();
+    void fillCandidates();
     void updateReading(int letter);
+    void updateCorrespondence();
+    void showShift(int shift);
     QIcon thumbnail(const QPainterPath &outline) const;
 
     const geometry::GlyphProvider &m_glyphs;
@@ -84,6 +97,9 @@ private:
     QTreeWidget *m_table = nullptr;
     QListWidget *m_candidates = nullptr;
     QLabel *m_hint = nullptr;
+    CorrespondencePlot *m_plot = nullptr;
+    QLabel *m_shiftPreview = nullptr;
+    QPushButton *m_useShift = nullptr;
     QPlainTextEdit *m_text = nullptr;
     QPushButton *m_setText = nullptr;
     QComboBox *m_casePolicy = nullptr;

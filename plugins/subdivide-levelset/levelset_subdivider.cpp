@@ -105,11 +105,9 @@ QVector<model::Seed> clusterCentres(const cv::Mat1w &labels, const QVector<model
 /// the relaxed seeds with each letter's move (position, scale, angle) from `before` damped —
 /// halved, then halved again, at last undone — wherever a step to or from it would read worse
 /// than it does at `before` (stepCosts()). Step by step the text never reads worse than the
-/// seeds it started from, and a run of k steps is still k runs of one. Sets *damped to the
-/// number of letters whose move was damped.
+/// seeds it started from, and a run of k steps is still k runs of one.
 QVector<model::Seed> keepReadingOrder(const QVector<model::Seed> &before, const QVector<model::Seed> &relaxed,
-                                      const QVector<QPainterPath> &shapes, const stages::TextLayout &text,
-                                      int *damped)
+                                      const QVector<QPainterPath> &shapes, const stages::TextLayout &text)
 {
     const int n = int(before.size());
     const std::vector<double> startCost = stepCosts(before, shapes, text);
@@ -139,12 +137,9 @@ QVector<model::Seed> keepReadingOrder(const QVector<model::Seed> &before, const 
             for (size_t k : {i, i + 1})
                 share[k] = share[k] > 0.2 ? 0.5 * share[k] : 0.0;
         }
-        if (!worse) {
-            *damped = int(std::count_if(share.begin(), share.end(), [](double t) { return t < 1.0; }));
+        if (!worse)
             return s;
-        }
     }
-    *damped = n;
     return before;
 }
 
@@ -488,9 +483,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         }
         return growth.grow(input.letterShapes, s, &progress);
     };
-    // What a step is worth: even areas, touching neighbours, and — for letters set in lines
-    // and in reading order to begin with — the text still reading in that order (issue 14:
-    // relaxation may move the letters of a text, not reorder them).
+    // What a step is worth: even areas, touching neighbours, and the text still reading in order.
     // Seeds in reading order — a designer's or the automatic placement's — keep it (issue 15,
     // keepOrder): each relaxation step from seeds in order is damped where it would reorder them
     // (keepReadingOrder), and a step's score counts how much worse than the seeds given the text
@@ -521,9 +514,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         const RelaxationStep relaxed = relaxSeeds(grown.labels, input.letterShapes, seeds, relax);
         double movement = relaxed.movement;
         if (keepOrder && misreadSteps(seeds, input.letterShapes, input.text) <= kInOrder) {
-            int damped = 0;
-            const QVector<model::Seed> kept =
-                keepReadingOrder(seeds, relaxed.seeds, input.letterShapes, input.text, &damped);
+            const QVector<model::Seed> kept = keepReadingOrder(seeds, relaxed.seeds, input.letterShapes, input.text);
             movement = 0.0;
             for (int i = 0; i < n; ++i)
                 movement = std::max(movement, QLineF(seeds[i].position, kept[i].position).length());

@@ -1371,7 +1371,7 @@ void tst_Cli::setChangesLettersAndParameters()
     QVERIFY(!family.isEmpty());
     const QString patch = writeFile(dir.filePath(QStringLiteral("patch.json")),
         QStringLiteral(R"({"letters": [{"index": 0, "style": "style-rough", "styleParameters": {"amplitude": 2.5}, "guides": [[20, 20, 60, 40, 90, 30]]},
-                                        {"index": 1, "typeface": "%1", "case": "%2"}],
+                                        {"index": 1, "typeface": "%1", "case": "%2", "shift": 7}],
                            "stageParameters": {"subdivide-levelset": {"iterations": 4}}})")
             .arg(family, upper ? QStringLiteral("lower") : QStringLiteral("upper")).toUtf8());
     const QString changed = dir.filePath(QStringLiteral("q.callipack"));
@@ -1385,6 +1385,7 @@ void tst_Cli::setChangesLettersAndParameters()
     QCOMPARE(after->letters[0].style.guideCurves[0].size(), 3);
     QCOMPARE(after->glyphs[1].chosen.fontFamily, family);
     QCOMPARE(bool(QChar::isUpper(after->glyphs[1].chosen.glyph)), !upper);
+    QCOMPARE(after->glyphs[1].chosen.shift, 7); // any correspondence, with its own costs (Fig. 9)
     QVERIFY(after->glyphs[1].outline != x.outline);
     QCOMPARE(after->glyphs[1].candidates, x.candidates);
     QCOMPARE(after->glyphs[0].outline, before->glyphs[0].outline);
@@ -1409,6 +1410,7 @@ void tst_Cli::setRefusesABadPatch_data()
     QTest::newRow("bad stage parameter") << QByteArray(R"({"stageParameters": {"subdivide-levelset": {"iterations": "x"}}})") << "iterations";
     QTest::newRow("no such plugin") << QByteArray(R"({"stageParameters": {"subdivide-magic": {}}})") << "no loaded plugin 'subdivide-magic'";
     QTest::newRow("no such candidate") << QByteArray(R"({"letters": [{"index": 1, "typeface": "Comic Sans"}]})") << "no candidate is Comic Sans";
+    QTest::newRow("bad shift") << QByteArray(R"({"letters": [{"index": 1, "shift": 100}]})") << "is a correspondence from 0 to";
     QTest::newRow("bad case") << QByteArray(R"({"letters": [{"index": 1, "case": "title"}]})") << "lower or upper";
     QTest::newRow("guide of one point") << QByteArray(R"({"letters": [{"index": 1, "guides": [[1, 2]]}]})") << "2 to";
     QTest::newRow("guide not finite") << QByteArray(R"({"letters": [{"index": 1, "guides": [[1, 2, "a", 4]]}]})") << "not a finite number";

@@ -6,6 +6,7 @@
 #include "container_overlay.h"
 #include "letter_item.h"
 #include "legibility_watcher.h"
+#include "correspondence_plot.h"
 #include "letters_widget.h"
 #include "main_window.h"
 #include "layers_widget.h"
@@ -241,6 +242,7 @@ private Q_SLOTS:
     void containerOverlay();
     void pluginsDialogListsRegistry();
     void candidateBrowserChoosesAndUndoes();
+    void correspondencePlotStepsAndChooses();
     void ctrlWheelScalesAndTurnsALetter();
     void dragSubregionNodeRematchesOnlyThatLetter();
     void dragGlyphNodeMarksItHandEdited();
@@ -819,6 +821,66 @@ void TestMainWindow::candidateBrowserChoosesAndUndoes()
     QCOMPARE(letters->letterTable()->topLevelItem(0)->toolTip(2), before.chosen.fontFamily);
     t.stack().redo();
     QCOMPARE(project.glyphs()[g], after);
+}
+
+void TestMainWindow::correspondencePlotStepsAndChooses()
+{
+    // Fig. 9 (issue 15, item 5): after matching, the browser plots Δ over all 100 shifts of the
+    // selected candidate; the arrow keys step through them, each shown live; Use This
+    // Correspondence draws that shift with its own costs: one undo step.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QSignalSpy finished(&t.window, &MainWindow::stageFinished);
+    QVERIFY(t.window.warpAndMatch());
+    QVERIFY(finished.wait(60000));
+    QVERIFY2(finished.first().first().toBool(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    const int entries = t.stack().count();
+    const auto &project = t.project();
+    callipack::app::LettersWidget *letters = t.window.letters();
+    letters->setCurrentLetter(0);
+    const int g = project.glyphIndexOf(0);
+    const callipack::model::WarpedGlyph before = project.glyphs()[g];
+    const callipack::model::GlyphCandidate &drawn = before.candidates.first();
+    QVERIFY(drawn.sameGlyphAs(before.chosen));
+    // As many as the warper offers (the fitted correspondence: the turns and the inscribed copy).
+    QVERIFY(drawn.shiftCosts.size() > 2 && drawn.shiftCosts.size() <= before.sampleCount);
+    QCOMPARE(drawn.shiftRanks.size(), drawn.shiftCosts.size());
+    // The chosen shift is of the best rank present, and no shift of that rank is cheaper than
+    // the cheapest it could have been (it may pass over a cheaper torn one).
+    const char best = *std::min_element(drawn.shiftRanks.begin(), drawn.shiftRanks.end());
+    QCOMPARE(drawn.shiftRanks[before.chosen.shift], best);
+    QVERIFY(std::abs(drawn.shiftCosts[before.chosen.shift] - before.chosen.costs.total) < 1e-4);
+
+    callipack::app::CorrespondencePlot *plot = letters->correspondencePlot();
+    QCOMPARE(plot->shiftCount(), drawn.shiftCosts.size());
+    QCOMPARE(plot->shown(), before.chosen.shift);
+    QVERIFY(!letters->useCorrespondenceButton()->isEnabled()); // the drawn one is shown
+    // Step right to the next shift of the best rank.
+    plot->setFocus();
+    do
+        QTest::keyClick(plot, Qt::Key_Right);
+    while (drawn.shiftRanks[plot->shown()] != best);
+    const int k = plot->shown();
+    QVERIFY(k != before.chosen.shift);
+    QLabel *preview = letters->findChild<QLabel *>(QStringLiteral("correspondencePreview"));
+    QVERIFY(preview && !preview->pixmap().isNull());
+    QVERIFY(letters->useCorrespondenceButton()->isEnabled());
+    QCOMPARE(t.stack().count(), entries); // looking is not an edit
+    QTest::mouseClick(letters->useCorrespondenceButton(), Qt::LeftButton);
+    QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    QCOMPARE(t.stack().count(), entries + 1);
+    QCOMPARE(t.stack().text(entries), QStringLiteral("Use correspondence %1 for ‘%2’").arg(k).arg(callipack::model::letterText(project.letters()[0])));
+    const callipack::model::WarpedGlyph after = project.glyphs()[g];
+    QCOMPARE(after.chosen.shift, k);
+    QVERIFY(after.chosen.sameGlyphAs(before.chosen));
+    QVERIFY(std::abs(after.chosen.costs.total - drawn.shiftCosts[k]) < 1e-4);
+    QVERIFY(after.outline != before.outline);
+    QCOMPARE(after.candidates, before.candidates);
+    QCOMPARE(letters->correspondencePlot()->shown(), k); // the plot follows the drawn shift
+    t.stack().undo();
+    QCOMPARE(project.glyphs()[g], before);
+    QCOMPARE(letters->correspondencePlot()->shown(), before.chosen.shift);
 }
 
 namespace {

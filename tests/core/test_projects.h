@@ -6,6 +6,8 @@
 
 #include <QPainter>
 
+#include <limits>
+
 namespace callipack::tests {
 
 /// A 64×48 container with a filled ellipse inside.
@@ -70,6 +72,11 @@ inline model::ProjectData richProject()
     g.outline = outline;
     g.handEdited = true;
     g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}, true, QStringLiteral("warp-spine")}};
+    // Δ over every shift (Fig. 9, version 4): one shift folded and not scored.
+    for (int k = 0; k < g.sampleCount; ++k) {
+        g.candidates[1].shiftCosts.append(k == 40 ? std::numeric_limits<double>::quiet_NaN() : 0.34 + 0.001 * ((k * 37) % 100));
+        g.candidates[1].shiftRanks.append(k == 40 ? '3' : k > 90 ? '2' : '0');
+    }
     d.glyphs = {g};
     d.typefaces = {QStringLiteral("DejaVu Serif"), QStringLiteral("URW Bookman")};
     d.tryUpperCase = false;

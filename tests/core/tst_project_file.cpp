@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <functional>
 
 using namespace callipack;
@@ -124,6 +125,9 @@ void tst_ProjectFile::roundTripKeepsEveryField()
     QCOMPARE(loaded->text(), QStringLiteral("añ\U0001D49C"));
     QVERIFY(loaded->constraints == original.constraints);
     QVERIFY(loaded->subregions == original.subregions);
+    QCOMPARE(loaded->glyphs[0].candidates[1].shiftCosts.size(), 100);
+    QVERIFY(std::isnan(loaded->glyphs[0].candidates[1].shiftCosts[40]));
+    QCOMPARE(loaded->glyphs[0].candidates[1].shiftRanks, original.glyphs[0].candidates[1].shiftRanks);
     QVERIFY(loaded->glyphs == original.glyphs);
     QCOMPARE(loaded->glyphs[0].outline.fillRule(), Qt::OddEvenFill);
     QCOMPARE(loaded->typefaces, original.typefaces);
@@ -313,6 +317,10 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("path starts with line") << setAt({S("subregions"), S("0"), S("path"), S("elements"), S("0")}, QJsonArray{S("L"), 1, 2})
                                            << S("subregions[0].path.elements[0]: a path must start with \"M\"");
     QTest::newRow("fill rule") << setAt({S("glyphs"), S("0"), S("outline"), S("fillRule")}, S("even")) << S("glyphs[0].outline.fillRule: expected \"odd-even\" or \"nonzero\"");
+    QTest::newRow("shift costs too few") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, QJsonArray{0.1, 0.2}) << S("glyphs[0].candidates[1].shiftRanks: holds 100 ranks for 2 shifts");
+    QTest::newRow("shift costs too many") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, QJsonArray::fromVariantList(QVariantList(101, 0.5))) << S("glyphs[0].candidates[1].shiftCosts: holds 101 values; a warper offers 1 to 100 shifts");
+    QTest::newRow("shift rank not a digit") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftRanks")}, QString(100, QLatin1Char('x'))) << S("glyphs[0].candidates[1].shiftRanks: expected one digit 0-3 per shift");
+    QTest::newRow("shift costs without ranks") << removeAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftRanks")}) << S("glyphs[0].candidates[1].shiftRanks: missing field");
     QTest::newRow("shift beyond samples") << setAt({S("glyphs"), S("0"), S("chosen"), S("shift")}, 100) << S("glyphs[0].chosen.shift: 100 is outside the allowed range [0, 99]");
     QTest::newRow("costs deleted") << removeAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("costs")}) << S("glyphs[0].candidates[1].costs: missing field");
     QTest::newRow("hand edited number") << setAt({S("glyphs"), S("0"), S("handEdited")}, 1) << S("glyphs[0].handEdited: expected true or false, found a number");

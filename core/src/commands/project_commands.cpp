@@ -308,9 +308,14 @@ void EditGlyphOutlineCommand::apply(const model::WarpedGlyph &value)
 ChooseCandidateCommand::ChooseCandidateCommand(Project *project, int index,
                                                const model::WarpedGlyph &glyph, QUndoCommand *parent)
     : ValueCommand(project, index, project->glyphs().at(index), glyph, true, noMerge,
-                   Text::tr("Use %1 \u2018%2\u2019 for \u2018%3\u2019")
-                       .arg(glyph.chosen.fontFamily, model::codePointToString(glyph.chosen.glyph),
-                            letterName(project, project->glyphs().at(index).letter)),
+                   // The same candidate at another correspondence (Fig. 9) says which.
+                   glyph.chosen.sameGlyphAs(project->glyphs().at(index).chosen)
+                       ? Text::tr("Use correspondence %1 for \u2018%2\u2019")
+                             .arg(glyph.chosen.shift)
+                             .arg(letterName(project, project->glyphs().at(index).letter))
+                       : Text::tr("Use %1 \u2018%2\u2019 for \u2018%3\u2019")
+                             .arg(glyph.chosen.fontFamily, model::codePointToString(glyph.chosen.glyph),
+                                  letterName(project, project->glyphs().at(index).letter)),
                    parent)
 {
 }

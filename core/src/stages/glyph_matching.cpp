@@ -11,6 +11,7 @@
 #include <QSet>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -150,6 +151,9 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         // are ranked first (correspondenceRank), and Δ decides within the best rank present.
         int bestRank = 3;
         std::vector<Scored> order;
+        // Fig. 9: the cost over every correspondence, for the candidate browser's plot.
+        job.candidate.shiftCosts = QVector<double>(shifts, std::numeric_limits<double>::quiet_NaN());
+        job.candidate.shiftRanks = QByteArray(shifts, '3');
         for (int k = 0; k < shifts; ++k) {
             if ((k & 15) == 0)
                 progress.checkCanceled();
@@ -165,6 +169,8 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
                 continue;
             const int rank = correspondenceRank(out.folded, c, settings.maxRotation);
             order.push_back({k, rank, c});
+            job.candidate.shiftCosts[k] = std::round(c.total * 1e4) / 1e4;
+            job.candidate.shiftRanks[k] = char('0' + rank);
             bestRank = std::min(bestRank, rank);
         }
         if (order.empty())
@@ -818,6 +824,17 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         g.letter = letter;
         g.chosen = candidate;
         g.sampleCount = settings.samples;
+        // The costs of this very correspondence: the browser may pick any shift (Fig. 9), not
+        // only the one matching found cheapest.
+        if (settings.matcher) {
+            const WarpOutput scored = plan->warpForScoring(candidate.shift);
+            const std::unique_ptr<MatchPlan> match = settings.matcher->plan(scored.sourcePoints, settings.matcherParameters);
+            if (geometry::isFinitePolygon(scored.warpedPoints) && std::isfinite(scored.warpedArea) && std::isfinite(scored.regionArea)) {
+                const MatchCosts c = match->cost(scored.warpedPoints, scored.warpedArea, scored.regionArea);
+                if (std::isfinite(c.total) && std::isfinite(c.shape) && std::isfinite(c.orientation) && std::isfinite(c.area))
+                    g.chosen.costs = c;
+            }
+        }
         // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
         // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
         g.outline = cutOutline(out.outline, s->path);

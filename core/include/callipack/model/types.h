@@ -146,6 +146,17 @@ struct MatchCosts {
 
 /// One glyph tried for a letter: a typeface, the character drawn (after the case choice), the
 /// best cyclic shift k of the correspondence and the costs at that shift.
+/// Equal Δ curves, NaN equal to NaN.
+inline bool sameCosts(const QVector<double> &a, const QVector<double> &b)
+{
+    if (a.size() != b.size())
+        return false;
+    for (qsizetype i = 0; i < a.size(); ++i)
+        if (!(a[i] == b[i] || (a[i] != a[i] && b[i] != b[i])))
+            return false;
+    return true;
+}
+
 struct GlyphCandidate {
     QString fontFamily;
     char32_t glyph = U'a';
@@ -158,10 +169,22 @@ struct GlyphCandidate {
     /// The warper plugin that draws this candidate, when it is not the project's default one
     /// (the hull warp): e.g. "warp-spine". Empty for the default.
     QString warper;
+    /// Fig. 9 (issue 15): Δ at every shift k (the correspondence of hull sample j with region
+    /// sample j + k), rounded to 1e-4, NaN where it was not scored (a folded warp once an
+    /// unfolded one was found, or no finite cost); empty when not recorded. shiftRanks[k] is
+    /// the shift's rank (0 upright and unfolded, 1 turned too far, 2 folded, 3 not scored).
+    QVector<double> shiftCosts;
+    QByteArray shiftRanks;
+    /// The same typeface, glyph and warper: the same candidate at whatever shift.
+    bool sameGlyphAs(const GlyphCandidate &other) const
+    {
+        return fontFamily == other.fontFamily && glyph == other.glyph && warper == other.warper;
+    }
     friend bool operator==(const GlyphCandidate &a, const GlyphCandidate &b)
     {
         return a.fontFamily == b.fontFamily && a.glyph == b.glyph && a.shift == b.shift
-            && a.costs == b.costs && a.torn == b.torn && a.warper == b.warper;
+            && a.costs == b.costs && a.torn == b.torn && a.warper == b.warper
+            && a.shiftRanks == b.shiftRanks && sameCosts(a.shiftCosts, b.shiftCosts);
     }
     friend bool operator!=(const GlyphCandidate &a, const GlyphCandidate &b) { return !(a == b); }
 };
