@@ -317,8 +317,10 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("path starts with line") << setAt({S("subregions"), S("0"), S("path"), S("elements"), S("0")}, QJsonArray{S("L"), 1, 2})
                                            << S("subregions[0].path.elements[0]: a path must start with \"M\"");
     QTest::newRow("fill rule") << setAt({S("glyphs"), S("0"), S("outline"), S("fillRule")}, S("even")) << S("glyphs[0].outline.fillRule: expected \"odd-even\" or \"nonzero\"");
-    QTest::newRow("shift costs too few") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, QJsonArray{0.1, 0.2}) << S("glyphs[0].candidates[1].shiftRanks: holds 100 ranks for 2 shifts");
-    QTest::newRow("shift costs too many") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, QJsonArray::fromVariantList(QVariantList(101, 0.5))) << S("glyphs[0].candidates[1].shiftCosts: holds 101 values; a warper offers 1 to 100 shifts");
+    QTest::newRow("shift costs too few") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, S("0.1 0.2")) << S("glyphs[0].candidates[1].shiftRanks: holds 100 ranks for 2 shifts");
+    QTest::newRow("shift costs too many") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, QStringList(101, S("0.5")).join(QLatin1Char(' '))) << S("glyphs[0].candidates[1].shiftCosts: holds 101 values; a warper offers 1 to 100 shifts");
+    QTest::newRow("shift cost not a number") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, S("0.1 nan")) << S("glyphs[0].candidates[1].shiftCosts: value 1, \"nan\", is not a number or \"-\"");
+    QTest::newRow("shift costs an array") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftCosts")}, QJsonArray{0.1}) << S("glyphs[0].candidates[1].shiftCosts: expected a string");
     QTest::newRow("shift rank not a digit") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftRanks")}, QString(100, QLatin1Char('x'))) << S("glyphs[0].candidates[1].shiftRanks: expected one digit 0-3 per shift");
     QTest::newRow("shift costs without ranks") << removeAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("shiftRanks")}) << S("glyphs[0].candidates[1].shiftRanks: missing field");
     QTest::newRow("shift beyond samples") << setAt({S("glyphs"), S("0"), S("chosen"), S("shift")}, 100) << S("glyphs[0].chosen.shift: 100 is outside the allowed range [0, 99]");

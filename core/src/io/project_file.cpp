@@ -7,6 +7,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <QLocale>
 #include <QRegularExpression>
 #include <QTextBoundaryFinder>
 
@@ -110,11 +111,11 @@ QJsonObject candidateToJson(const GlyphCandidate &c)
         o.insert(QStringLiteral("torn"), true);
     if (!c.warper.isEmpty()) // version 2; absent means the default warper
         o.insert(QStringLiteral("warper"), c.warper);
-    if (!c.shiftCosts.isEmpty()) { // version 4: Δ over every shift (null: not scored)
-        QJsonArray costs;
+    if (!c.shiftCosts.isEmpty()) { // version 4: Δ over every shift ("-": not scored), one line
+        QStringList costs;
         for (double v : c.shiftCosts)
-            costs.append(std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null));
-        o.insert(QStringLiteral("shiftCosts"), costs);
+            costs << (std::isfinite(v) ? QString::number(v, 'g', QLocale::FloatingPointShortest) : QStringLiteral("-"));
+        o.insert(QStringLiteral("shiftCosts"), costs.join(QLatin1Char(' ')));
         o.insert(QStringLiteral("shiftRanks"), QString::fromLatin1(c.shiftRanks));
     }
     return o;
@@ -292,26 +293,21 @@ GlyphCandidate candidateFromJson(const QJsonValue &value, const QString &path, i
             fail(o.pathOf(QStringLiteral("warper")), QStringLiteral("\"%1\" is not a plugin id").arg(c.warper));
     }
     if (o.has(QStringLiteral("shiftCosts")) || o.has(QStringLiteral("shiftRanks"))) {
-        // Version 4: one Δ (or null) and one rank digit per shift the warper offers (≤ samples).
+        // Version 4: one Δ (or "-") and one rank digit per shift the warper offers (≤ samples).
         const QString costsPath = o.pathOf(QStringLiteral("shiftCosts"));
-        const QJsonValue costs = o.required(QStringLiteral("shiftCosts"));
-        if (!costs.isArray())
-            fail(costsPath, QStringLiteral("expected an array of numbers and nulls"));
-        const QJsonArray array = costs.toArray();
-        if (array.isEmpty() || array.size() > samples)
-            fail(costsPath, QStringLiteral("holds %1 values; a warper offers 1 to %2 shifts").arg(array.size()).arg(samples));
-        for (qsizetype k = 0; k < array.size(); ++k) {
-            const QJsonValue v = array[k];
-            if (v.isNull())
-                c.shiftCosts.append(std::numeric_limits<double>::quiet_NaN());
-            else if (v.isDouble() && std::isfinite(v.toDouble()) && std::abs(v.toDouble()) <= 1e6)
-                c.shiftCosts.append(v.toDouble());
-            else
-                fail(indexPath(costsPath, int(k)), QStringLiteral("expected a number or null"));
+        const QStringList values = o.string(QStringLiteral("shiftCosts")).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+        if (values.isEmpty() || values.size() > samples)
+            fail(costsPath, QStringLiteral("holds %1 values; a warper offers 1 to %2 shifts").arg(values.size()).arg(samples));
+        for (qsizetype k = 0; k < values.size(); ++k) {
+            bool ok = false;
+            const double v = values[k] == QLatin1String("-") ? std::numeric_limits<double>::quiet_NaN() : values[k].toDouble(&ok);
+            if (values[k] != QLatin1String("-") && (!ok || !std::isfinite(v) || std::abs(v) > 1e6))
+                fail(costsPath, QStringLiteral("value %1, \"%2\", is not a number or \"-\"").arg(k).arg(values[k].left(20)));
+            c.shiftCosts.append(v);
         }
         const QString ranks = o.string(QStringLiteral("shiftRanks"));
-        if (ranks.size() != array.size())
-            fail(o.pathOf(QStringLiteral("shiftRanks")), QStringLiteral("holds %1 ranks for %2 shifts").arg(ranks.size()).arg(array.size()));
+        if (ranks.size() != values.size())
+            fail(o.pathOf(QStringLiteral("shiftRanks")), QStringLiteral("holds %1 ranks for %2 shifts").arg(ranks.size()).arg(values.size()));
         for (const QChar r : ranks)
             if (r < QLatin1Char('0') || r > QLatin1Char('3'))
                 fail(o.pathOf(QStringLiteral("shiftRanks")), QStringLiteral("expected one digit 0-3 per shift"));
