@@ -17,7 +17,6 @@
 #include <QSet>
 #include <QTextStream>
 
-#include <algorithm>
 
 namespace callipack::cli {
 
@@ -208,19 +207,10 @@ int runRun(Context &context)
         printNotes(notes);
         // The glyphs of the letters not matched again stay (in letter order); a letter that
         // could not be matched loses the glyph of its old subregion.
-        QSet<int> redone;
-        for (const model::WarpedGlyph &g : std::as_const(*matched))
-            redone.insert(g.letter);
+        QSet<int> failedLetters;
         for (const stages::LetterFailure &f : std::as_const(unmatched))
-            redone.insert(f.letter);
-        QVector<model::WarpedGlyph> kept;
-        for (const model::WarpedGlyph &g : std::as_const(data.glyphs))
-            if (!redone.contains(g.letter))
-                kept << g;
-        kept += *matched;
-        std::stable_sort(kept.begin(), kept.end(),
-                         [](const model::WarpedGlyph &a, const model::WarpedGlyph &b) { return a.letter < b.letter; });
-        data.glyphs = kept;
+            failedLetters.insert(f.letter);
+        data.glyphs = stages::mergeGlyphs(data.glyphs, *matched, failedLetters);
     }
     QSet<int> omitted;
     for (const stages::LetterFailure &f : std::as_const(unmatched)) {

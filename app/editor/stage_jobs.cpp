@@ -9,7 +9,6 @@
 
 #include <QSet>
 
-#include <algorithm>
 
 namespace callipack::app {
 
@@ -82,18 +81,7 @@ StageRunner::Work StageJobs::matching(stages::MatchSettings settings,
         if (!matched)
             throw stages::StageError(error);
         // Keep the glyphs of the letters not matched; the list stays in letter order.
-        QSet<int> redone;
-        for (const model::WarpedGlyph &g : *matched)
-            redone.insert(g.letter);
-        QVector<model::WarpedGlyph> kept;
-        for (const model::WarpedGlyph &g : data.glyphs)
-            if (!redone.contains(g.letter))
-                kept.append(g);
-        kept += *matched;
-        std::stable_sort(kept.begin(), kept.end(), [](const model::WarpedGlyph &a, const model::WarpedGlyph &b) {
-            return a.letter < b.letter;
-        });
-        data.glyphs = kept;
+        data.glyphs = stages::mergeGlyphs(data.glyphs, *matched);
         const QString text = matched->size() == 1 ? tr("Warp & match 1 letter") : tr("Warp & match %1 letters").arg(matched->size());
         if (failed.isEmpty())
             return text;

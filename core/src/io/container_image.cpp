@@ -136,6 +136,52 @@ std::vector<float> gaussianKernel(double sigma)
     return k;
 }
 
+/// Separable Gaussian blur of a w×h image in place (radius ⌈3σ⌉); outside the image counts as
+/// 0 (edge pixels are not replicated, so an object touching the border is not extended beyond
+/// it). Each horizontal sum is multiplied by `scale` before the vertical pass.
+void blurInPlace(std::vector<float> &values, int w, int h, double sigma, float scale)
+{
+    const std::vector<float> k = gaussianKernel(sigma);
+    const int r = int(k.size() / 2);
+    std::vector<float> horizontal(values.size());
+    for (int y = 0; y < h; ++y) {
+        const float *src = values.data() + size_t(y) * size_t(w);
+        float *dst = horizontal.data() + size_t(y) * size_t(w);
+        for (int x = 0; x < w; ++x) {
+            float acc = 0.0f;
+            const int lo = std::max(0, x - r), hi = std::min(w - 1, x + r);
+            for (int xx = lo; xx <= hi; ++xx)
+                acc += k[size_t(xx - x + r)] * src[xx];
+            dst[x] = acc * scale;
+        }
+    }
+    std::vector<float> column(static_cast<size_t>(w));
+    for (int y = 0; y < h; ++y) {
+        std::fill(column.begin(), column.end(), 0.0f);
+        const int lo = std::max(0, y - r), hi = std::min(h - 1, y + r);
+        for (int yy = lo; yy <= hi; ++yy) {
+            const float weight = k[size_t(yy - y + r)];
+            const float *src = horizontal.data() + size_t(yy) * size_t(w);
+            for (int x = 0; x < w; ++x)
+                column[size_t(x)] += weight * src[x];
+        }
+        std::copy(column.begin(), column.end(), values.begin() + std::ptrdiff_t(y) * w);
+    }
+}
+
+/// The model container (Grayscale8, 0 inside) where a value rounds to `threshold` or more.
+QImage thresholded(const std::vector<float> &values, int w, int h, int threshold)
+{
+    QImage out(w, h, QImage::Format_Grayscale8);
+    for (int y = 0; y < h; ++y) {
+        const float *v = values.data() + size_t(y) * size_t(w);
+        uchar *o = out.scanLine(y);
+        for (int x = 0; x < w; ++x)
+            o[x] = std::lround(v[x]) >= threshold ? 0 : 255;
+    }
+    return out;
+}
+
 } // namespace
 
 QImage containerFromObjectMask(const QImage &objectMask, double sigma, int threshold)
@@ -147,51 +193,20 @@ QImage containerFromObjectMask(const QImage &objectMask, double sigma, int thres
     const int h = mask.height();
     threshold = std::clamp(threshold, 1, 255);
     sigma = std::isfinite(sigma) ? std::clamp(sigma, 0.0, 256.0) : 0.0;
-
-    QImage out(w, h, QImage::Format_Grayscale8);
-    if (sigma < 0.05) { // no blur: the object itself
-        for (int y = 0; y < h; ++y) {
-            const uchar *m = mask.constScanLine(y);
-            uchar *o = out.scanLine(y);
-            for (int x = 0; x < w; ++x)
-                o[x] = (m[x] ? 255 : 0) >= threshold ? 0 : 255;
-        }
-        return out;
-    }
-    // Separable blur of the 0/255 object; outside the image counts as background (edge pixels
-    // are not replicated, so an object touching the border is not extended beyond it).
-    const std::vector<float> k = gaussianKernel(sigma);
-    const int r = int(k.size() / 2);
-    std::vector<float> horizontal(size_t(w) * size_t(h));
+    // The object as 1, the background as 0; blurred (or not: the object itself) and scaled to 0..255.
+    std::vector<float> object(size_t(w) * size_t(h));
     for (int y = 0; y < h; ++y) {
         const uchar *m = mask.constScanLine(y);
-        float *dst = horizontal.data() + size_t(y) * size_t(w);
-        for (int x = 0; x < w; ++x) {
-            float acc = 0.0f;
-            const int lo = std::max(0, x - r);
-            const int hi = std::min(w - 1, x + r);
-            for (int xx = lo; xx <= hi; ++xx)
-                if (m[xx])
-                    acc += k[size_t(xx - x + r)];
-            dst[x] = acc * 255.0f;
-        }
-    }
-    std::vector<float> column(static_cast<size_t>(w));
-    for (int y = 0; y < h; ++y) {
-        std::fill(column.begin(), column.end(), 0.0f);
-        const int lo = std::max(0, y - r);
-        const int hi = std::min(h - 1, y + r);
-        for (int yy = lo; yy <= hi; ++yy) {
-            const float weight = k[size_t(yy - y + r)];
-            const float *src = horizontal.data() + size_t(yy) * size_t(w);
-            for (int x = 0; x < w; ++x)
-                column[size_t(x)] += weight * src[x];
-        }
-        uchar *o = out.scanLine(y);
+        float *o = object.data() + size_t(y) * size_t(w);
         for (int x = 0; x < w; ++x)
-            o[x] = std::lround(column[size_t(x)]) >= threshold ? 0 : 255;
+            o[x] = m[x] ? 1.0f : 0.0f;
     }
-    return out;
+    if (sigma >= 0.05)
+        blurInPlace(object, w, h, sigma, 255.0f);
+    else
+        for (float &v : object)
+            v *= 255.0f;
+    return thresholded(object, w, h, threshold);
 }
 
 QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, double sigma, int threshold)
@@ -205,7 +220,8 @@ QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, do
     threshold = std::clamp(threshold, 1, 255);
     sigma = std::isfinite(sigma) ? std::clamp(sigma, 0.0, 256.0) : 0.0;
     // The extracted object (Fig. 3b) as darkness: 255 − its grey inside the mask, 0 (white) on
-    // the background and beyond the image's edge.
+    // the background and beyond the image's edge; Fig. 3c: blurred; Fig. 3d: thresholded by
+    // brightness — dark enough is inside.
     std::vector<float> dark(size_t(w) * size_t(h));
     for (int y = 0; y < h; ++y) {
         const uchar *m = mask.constScanLine(y);
@@ -214,43 +230,9 @@ QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, do
         for (int x = 0; x < w; ++x)
             d[x] = m[x] ? float(255 - g[x]) : 0.0f;
     }
-    QImage out(w, h, QImage::Format_Grayscale8);
-    if (sigma >= 0.05) { // Fig. 3c: the blurred object, separably
-        const std::vector<float> k = gaussianKernel(sigma);
-        const int r = int(k.size() / 2);
-        std::vector<float> horizontal(dark.size());
-        for (int y = 0; y < h; ++y) {
-            const float *src = dark.data() + size_t(y) * size_t(w);
-            float *dst = horizontal.data() + size_t(y) * size_t(w);
-            for (int x = 0; x < w; ++x) {
-                float acc = 0.0f;
-                const int lo = std::max(0, x - r), hi = std::min(w - 1, x + r);
-                for (int xx = lo; xx <= hi; ++xx)
-                    acc += k[size_t(xx - x + r)] * src[xx];
-                dst[x] = acc;
-            }
-        }
-        std::vector<float> column(static_cast<size_t>(w));
-        for (int y = 0; y < h; ++y) {
-            std::fill(column.begin(), column.end(), 0.0f);
-            const int lo = std::max(0, y - r), hi = std::min(h - 1, y + r);
-            for (int yy = lo; yy <= hi; ++yy) {
-                const float weight = k[size_t(yy - y + r)];
-                const float *src = horizontal.data() + size_t(yy) * size_t(w);
-                for (int x = 0; x < w; ++x)
-                    column[size_t(x)] += weight * src[x];
-            }
-            std::copy(column.begin(), column.end(), dark.begin() + std::ptrdiff_t(y) * w);
-        }
-    }
-    // Fig. 3d: thresholded by brightness — dark enough is inside.
-    for (int y = 0; y < h; ++y) {
-        const float *d = dark.data() + size_t(y) * size_t(w);
-        uchar *o = out.scanLine(y);
-        for (int x = 0; x < w; ++x)
-            o[x] = std::lround(d[x]) >= threshold ? 0 : 255;
-    }
-    return out;
+    if (sigma >= 0.05)
+        blurInPlace(dark, w, h, sigma, 1.0f);
+    return thresholded(dark, w, h, threshold);
 }
 
 QImage containerFromObject(const QImage &photo, const QImage &objectMask, const model::ContainerSettings &settings)

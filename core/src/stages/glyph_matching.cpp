@@ -767,6 +767,20 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     return out;
 }
 
+QVector<WarpedGlyph> mergeGlyphs(const QVector<WarpedGlyph> &glyphs, const QVector<WarpedGlyph> &matched, const QSet<int> &dropped)
+{
+    QSet<int> redone = dropped;
+    for (const WarpedGlyph &g : matched)
+        redone.insert(g.letter);
+    QVector<WarpedGlyph> kept;
+    for (const WarpedGlyph &g : glyphs)
+        if (!redone.contains(g.letter))
+            kept.append(g);
+    kept += matched;
+    std::stable_sort(kept.begin(), kept.end(), [](const WarpedGlyph &a, const WarpedGlyph &b) { return a.letter < b.letter; });
+    return kept;
+}
+
 std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter, const GlyphCandidate &candidate,
                                          const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
                                          QString *error)

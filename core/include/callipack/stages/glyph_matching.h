@@ -10,6 +10,7 @@
 #include <callipack/stages/progress.h>
 #include <callipack/stages/warper.h>
 
+#include <QSet>
 #include <QStringList>
 #include <QVariantMap>
 
@@ -96,6 +97,12 @@ CALLIPACK_CORE_EXPORT std::optional<QVector<model::WarpedGlyph>>
 matchGlyphs(const model::ProjectData &project, const QVector<int> &letters, const geometry::GlyphProvider &glyphs,
             const MatchSettings &settings, Progress &progress, QString *error, QStringList *notes = nullptr,
             QVector<LetterFailure> *failures = nullptr);
+
+/// `glyphs` with `matched` in place of the glyphs of the same letters and without those of the
+/// `dropped` letters, in letter order: a partial re-match merged into the project's glyphs.
+CALLIPACK_CORE_EXPORT QVector<model::WarpedGlyph> mergeGlyphs(const QVector<model::WarpedGlyph> &glyphs,
+                                                              const QVector<model::WarpedGlyph> &matched,
+                                                              const QSet<int> &dropped = {});
 
 /// The warped glyph of one candidate at one shift (the candidate browser's choice), aligned to
 /// its word's other glyphs as matchGlyphs() aligns it when settings.alignBaselines.
