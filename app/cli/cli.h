@@ -74,8 +74,17 @@ struct TextOptions {
     QCommandLineOption columns{QStringLiteral("columns"),
                                QStringLiteral("Set the text in columns, top to bottom, the first on the right "
                                               "(traditional vertical CJK writing), instead of rows.")};
-    QList<QCommandLineOption> all() const { return {text, file, casePolicy, columns}; }
-    bool isSet(const QCommandLineParser &parser) const { return parser.isSet(text) || parser.isSet(file); }
+    QCommandLineOption shape{QStringLiteral("shape"),
+                             QStringLiteral("An SVG drawing as a letter, as the editor's Import Shape as Letter "
+                                            "(repeatable): each U+FFFC in the text takes the next one; a text "
+                                            "without U+FFFC gets them after its last letter; shapes alone need "
+                                            "no text."),
+                             QStringLiteral("F.svg")};
+    QList<QCommandLineOption> all() const { return {text, file, casePolicy, columns, shape}; }
+    bool isSet(const QCommandLineParser &parser) const
+    {
+        return parser.isSet(text) || parser.isSet(file) || parser.isSet(shape);
+    }
 };
 /// The text the options give: exactly one of --text and --text-file (a UTF-8 file of at most
 /// 1 MB). nullopt with *error (and *usage set when the options themselves are wrong).
@@ -86,9 +95,13 @@ std::optional<QString> readText(const QCommandLineParser &parser, const TextOpti
 bool applyTextSettings(const QCommandLineParser &parser, const TextOptions &options, model::ProjectData &data,
                      QString *error);
 /// The letters of a text (model::lettersForText), refusing what model::textProblem() names and
-/// characters no candidate typeface has.
+/// characters no candidate typeface has; with shape files (--shape), each U+FFFC of the text
+/// becomes the next shape letter (io::shapeFromSvg), or the shapes follow the text's last letter
+/// in its word when it has no U+FFFC (an empty text: the shapes alone, one word). A U+FFFC without
+/// a shape, or a shape left over, is an error.
 std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
-                                                     const geometry::GlyphProvider &glyphs, QString *error);
+                                                     const geometry::GlyphProvider &glyphs, QString *error,
+                                                     const QStringList &shapeFiles = {});
 /// A side file's bytes (a text, seeds, constraints or patch file): a regular file of at most
 /// `limit` bytes — a FIFO, a device (/dev/zero) or a bigger file is refused with *error naming it.
 std::optional<QByteArray> readSideFile(const QString &fileName, qint64 limit, const char *what, QString *error);

@@ -6,6 +6,7 @@
 #include <callipack/io/container_image.h>
 #include <callipack/io/image_io.h>
 #include <callipack/io/seeds_file.h>
+#include <callipack/io/shape_import.h>
 
 #include <QFile>
 #include <QFileInfo>
@@ -121,6 +122,8 @@ std::optional<QString> readText(const QCommandLineParser &parser, const TextOpti
                                 bool *usage)
 {
     *usage = false;
+    if (!parser.isSet(options.text) && !parser.isSet(options.file) && parser.isSet(options.shape))
+        return QString(); // shapes alone
     if (parser.isSet(options.text) == parser.isSet(options.file)) {
         *usage = true;
         *error = QStringLiteral("give the text with either --text or --text-file");
@@ -200,17 +203,56 @@ bool applyConstraintsFile(const QString &fileName, model::ProjectData &data, QSt
 }
 
 std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const QStringList &typefaces,
-                                                     const geometry::GlyphProvider &glyphs, QString *error)
+                                                     const geometry::GlyphProvider &glyphs, QString *error,
+                                                     const QStringList &shapeFiles)
 {
-    const QString problem = model::textProblem(text);
+    const QChar placeholder(char16_t(model::kShapeCharacter));
+    const int placeholders = int(text.count(placeholder));
+    if (placeholders > 0 && placeholders != shapeFiles.size()) {
+        *error = QStringLiteral("the text has %1 U+FFFC (a shape letter's place) but %2 --shape file(s) were given")
+                     .arg(placeholders).arg(shapeFiles.size());
+        return std::nullopt;
+    }
+    // Shapes alone: one word of placeholders.
+    const QString typed = text.isEmpty() && !shapeFiles.isEmpty() ? QString(shapeFiles.size(), placeholder) : text;
+    const QString problem = model::textProblem(typed);
     if (!problem.isEmpty()) {
         *error = problem;
         return std::nullopt;
     }
-    const QVector<model::Letter> letters = model::lettersForText(text);
-    for (int i = 0; i < letters.size(); ++i)
+    QVector<model::Letter> letters = model::lettersForText(typed);
+    QVector<model::Letter> shapes;
+    for (const QString &file : shapeFiles) {
+        const std::optional<QPainterPath> shape = io::shapeFromSvg(file, error);
+        if (!shape)
+            return std::nullopt;
+        model::Letter letter;
+        letter.character = model::kShapeCharacter;
+        letter.shape = *shape;
+        letter.shapeName = QFileInfo(file).completeBaseName();
+        shapes.append(letter);
+    }
+    if (placeholders == 0 && !text.isEmpty()) {
+        // After the text's last letter, in its word and line (as the editor's import does).
+        for (model::Letter &s : shapes) {
+            s.word = letters.last().word;
+            s.line = letters.last().line;
+            letters.append(s);
+        }
+        shapes.clear();
+    }
+    for (int i = 0; i < letters.size(); ++i) {
+        if (letters[i].character == model::kShapeCharacter) {
+            if (letters[i].shape.isEmpty()) { // a placeholder: the next shape (counted above)
+                const model::Letter shape = shapes.takeFirst();
+                letters[i].shape = shape.shape;
+                letters[i].shapeName = shape.shapeName;
+            }
+            continue;
+        }
         if (!glyphs.firstFamilyWith(typefaces, geometry::glyphTextOf(letters, i), error))
             return std::nullopt;
+    }
     return letters;
 }
 

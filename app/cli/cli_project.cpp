@@ -34,7 +34,7 @@ int runNew(Context &context)
                                       QStringLiteral("Letter seeds: [{\"x\":…,\"y\":…,\"angle\":degrees,\"scale\":…}, …], one per letter."),
                                       QStringLiteral("FILE"));
     const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("The project file to write (.callipack)."), QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, photoOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, seedsOpt, outOpt});
+    parser.addOptions({containerOpt, photoOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, textOpts.shape, seedsOpt, outOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Makes a project from a container or photo and a text.")))
         return *exit;
     if (!parser.isSet(outOpt))
@@ -70,7 +70,7 @@ int runNew(Context &context)
         const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
         if (!text)
             return fail(usage ? ExitUsage : ExitFailure, QStringLiteral("new: ") + error);
-        std::optional<QVector<Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error);
+        std::optional<QVector<Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error, parser.values(textOpts.shape));
         if (!letters)
             return fail(ExitFailure, error);
         data.letters = *letters;

@@ -116,7 +116,14 @@ struct PhotoOptions {
     QCommandLineOption threshold{QStringLiteral("threshold"), QStringLiteral("Inside where the blurred mask (silhouette) or the blurred object's darkness, 255 minus its grey (brightness), is at least T, 1-255 (default 128 for a silhouette, %1 for brightness; lower grows the shape).").arg(model::defaultContainerThreshold(model::ContainerMode::Brightness)), QStringLiteral("T")};
     QCommandLineOption mode{QStringLiteral("container-mode"), QStringLiteral("silhouette (the blurred mask; the default) or brightness (the blurred object thresholded by brightness as in §3.1, Fig. 3: interior detail lighter than the threshold becomes holes)."), QStringLiteral("MODE"), QStringLiteral("silhouette")};
 
-    void addTo(QCommandLineParser &parser) const { parser.addOptions({image, foreground, background, method, blur, threshold, mode}); }
+    QCommandLineOption mask{QStringLiteral("mask"), QStringLiteral("The object's mask, an image of the photo's size, in place of strokes and a segmenter (a matte made elsewhere, of any polarity, as a container image)."), QStringLiteral("MASK.png")};
+    void addTo(QCommandLineParser &parser) const { parser.addOptions({image, foreground, background, mask, method, blur, threshold, mode}); }
+    /// Either both stroke images or a mask, not both.
+    bool hasObject(const QCommandLineParser &parser) const
+    {
+        const bool strokes = parser.isSet(foreground) && parser.isSet(background);
+        return parser.isSet(mask) ? !parser.isSet(foreground) && !parser.isSet(background) : strokes;
+    }
 };
 
 /// A stroke image as a Grayscale8 mask: 255 where any colour channel of an opaque pixel is
@@ -169,6 +176,20 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
         return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
     stages::SegmentationInput input;
     input.photo = model::normalizedPhoto(*photo);
+    QImage object;
+    if (parser.isSet(options.mask)) {
+        // A matte made elsewhere: its inside, as a container image's (black on white), inverted
+        // into the object mask (255 = object).
+        const std::optional<QImage> mask = readContainer(parser.value(options.mask), QStringLiteral("auto"), &error);
+        if (!mask)
+            return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
+        if (mask->size() != input.photo.size())
+            return fail(ExitFailure, QStringLiteral("%1: %2: the mask is %3×%4 pixels but the photo is %5×%6")
+                                         .arg(subcommand, parser.value(options.mask)).arg(mask->width()).arg(mask->height())
+                                         .arg(input.photo.width()).arg(input.photo.height()));
+        object = mask->convertToFormat(QImage::Format_Grayscale8);
+        object.invertPixels();
+    } else {
     const std::optional<QImage> fg = readStrokes(parser.value(options.foreground), input.photo.size(), "foreground", &error);
     if (!fg)
         return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
@@ -177,13 +198,13 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
         return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
     input.foreground = *fg;
     input.background = *bg;
-    QImage object;
     stages::SimpleProgress progress;
     if (!guarded(subcommand, &error, // the plugin names itself in its messages
                  [&] { object = context.registry.segmenter(method)->segment(input, parameters, progress); }))
         return fail(ExitFailure, error);
     if (object.size() != input.photo.size())
         return fail(ExitFailure, QStringLiteral("%1: %2 returned a mask of the wrong size").arg(subcommand, method));
+    }
     data.sourceImage = input.photo;
     data.objectMask = object.convertToFormat(QImage::Format_Grayscale8);
     data.containerSettings.blurSigma = sigma;
@@ -212,8 +233,8 @@ int runSegment(Context &context)
     const QString method = segmenterId(parser.value(photo.method));
     if (auto exit = requirePlugins(context, QStringLiteral("segment"), {{plugins::Stage::Segmenter, method}}))
         return *exit;
-    if (!parser.isSet(photo.image) || !parser.isSet(photo.foreground) || !parser.isSet(photo.background) || !parser.isSet(outOpt))
-        return fail(ExitUsage, QStringLiteral("segment: --image, --fg-strokes, --bg-strokes and --out are required"));
+    if (!parser.isSet(photo.image) || !photo.hasObject(parser) || !parser.isSet(outOpt))
+        return fail(ExitUsage, QStringLiteral("segment: --image, --fg-strokes and --bg-strokes (or --mask), and --out are required"));
     QString error;
     const std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), method, &error);
     if (!given)
@@ -254,7 +275,7 @@ int runSubdivide(Context &context)
     const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
                                             QStringLiteral("Forced-cluster and exclusion curves and word regions: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]} or {\"kind\": \"words\", \"words\": [i, …], \"points\": […]}, …]."),
                                             QStringLiteral("FILE"));
-    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.columns, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.columns, textOpts.shape, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a text (§3.2).")))
         return *exit;
     const QString method = parser.value(methodOpt);
@@ -287,7 +308,7 @@ int runSubdivide(Context &context)
     const std::optional<QString> text = readText(parser, textOpts, &error, &usage);
     if (!text)
         return fail(usage ? ExitUsage : ExitFailure, QStringLiteral("subdivide: ") + error);
-    std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error);
+    std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error, parser.values(textOpts.shape));
     if (!letters)
         return fail(ExitFailure, error);
     data.letters = *letters;
@@ -364,7 +385,7 @@ int runPack(Context &context)
     const QCommandLineOption judgeOpt(QStringLiteral("judge"), QStringLiteral("Legibility judge plugin id, or none (default judge-tesseract when it is loaded): reads each glyph for --report and, with judge.rerank=N, re-ranks each letter's N cheapest candidates."), QStringLiteral("ID"));
     const QCommandLineOption freeBaselinesOpt(QStringLiteral("no-baseline-alignment"), QStringLiteral("Leave each glyph where its warp put it, instead of moving (and at most slightly shrinking) the glyphs that leave room in their subregions onto their word's baseline."));
     const QCommandLineOption strictOpt(QStringLiteral("strict"), QStringLiteral("Fail (exit 1, nothing written) when a letter cannot be matched, instead of packing the others with a warning."));
-    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt, strictOpt});
+    parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, textOpts.shape, seedsOpt, constraintsOpt, fontsOpt, casesOpt, styleOpt, paramOpt, outOpt, layersOpt, scaleOpt, projectOpt, reportOpt, warpersOpt, judgeOpt, freeBaselinesOpt, strictOpt});
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a text into a container: placement, subdivision, warping and matching, style (§3.2–§4).")))
@@ -416,8 +437,8 @@ int runPack(Context &context)
         return *exit;
     if (fromPhoto == parser.isSet(containerOpt))
         return fail(ExitUsage, QStringLiteral("pack: give either --container or --image (with --fg-strokes and --bg-strokes)"));
-    if (fromPhoto && (!parser.isSet(photo.foreground) || !parser.isSet(photo.background)))
-        return fail(ExitUsage, QStringLiteral("pack: --image needs --fg-strokes and --bg-strokes"));
+    if (fromPhoto && !photo.hasObject(parser))
+        return fail(ExitUsage, QStringLiteral("pack: --image needs --fg-strokes and --bg-strokes, or --mask"));
     if (!textOpts.isSet(parser) || !parser.isSet(outOpt))
         return fail(ExitUsage, QStringLiteral("pack: --container (or --image), --text (or --text-file) and --out are required"));
     const QString out = parser.value(outOpt);
@@ -515,7 +536,7 @@ int runPack(Context &context)
             return fail(ExitFailure, error);
         data.container = *container;
     }
-    std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error);
+    std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error, parser.values(textOpts.shape));
     if (!letters)
         return fail(ExitFailure, error);
     data.letters = *letters;
@@ -614,6 +635,23 @@ int runPack(Context &context)
                 {QStringLiteral("glyphArea"), inkArea},
                 {QStringLiteral("regionArea"), regionArea},
                 {QStringLiteral("candidates"), g.candidates.size()}};
+            // Every candidate's best fit, cheapest first as offered (Fig. 10: each typeface and
+            // case in the same subregion).
+            QJsonArray alternatives;
+            for (const model::GlyphCandidate &c : g.candidates) {
+                const QChar::Category cc = QChar::category(c.glyph);
+                QJsonObject alternative{
+                    {QStringLiteral("typeface"), c.fontFamily},
+                    {QStringLiteral("glyph"), model::codePointToString(c.glyph)},
+                    {QStringLiteral("case"), cc == QChar::Letter_Uppercase ? QStringLiteral("upper") : cc == QChar::Letter_Lowercase ? QStringLiteral("lower") : QStringLiteral("none")},
+                    {QStringLiteral("shift"), c.shift},
+                    {QStringLiteral("total"), c.costs.total},
+                    {QStringLiteral("torn"), c.torn}};
+                if (!c.warper.isEmpty())
+                    alternative.insert(QStringLiteral("warper"), c.warper);
+                alternatives.append(alternative);
+            }
+            row.insert(QStringLiteral("alternatives"), alternatives);
             if (const std::optional<stages::GlyphCheck> check = stages::checkGlyph(data, g, glyphs)) {
                 row.insert(QStringLiteral("pieces"), check->drawn.pieces);
                 row.insert(QStringLiteral("holes"), check->drawn.holes);

@@ -37,6 +37,13 @@ target_compile_definitions(tst_cli PRIVATE
   CALLIPACK_CLI="$<TARGET_FILE:callipack-cli>"
   CALLIPACK_SAMPLE="${PROJECT_BINARY_DIR}/share/callipack/samples/sample.callipack")
 
+# The gallery (examples/figures/): rebuilt with the real CLI and checked against its pictures.
+callipack_add_test(tst_gallery SOURCES tst_gallery.cpp LABELS app gallery TIMEOUT 120)
+add_dependencies(tst_gallery callipack-cli subdivide-levelset warp-meanvalue match-shapecontext style-solid style-rough)
+target_compile_definitions(tst_gallery PRIVATE
+  CALLIPACK_CLI="$<TARGET_FILE:callipack-cli>"
+  CALLIPACK_FIGURES="${PROJECT_SOURCE_DIR}/examples/figures")
+
 # `cmake --install` reproduces the build tree's layout and the installed tree runs on its own.
 add_test(NAME install_layout
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -137,6 +137,7 @@ private Q_SLOTS:
     void setChangesLettersAndParameters();
     void setRefusesABadPatch_data();
     void setRefusesABadPatch();
+    void shapeLettersAndGivenMasks();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1433,6 +1434,103 @@ void tst_Cli::setRefusesABadPatch()
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
     QCOMPARE(readFile(project), before);
+}
+
+void tst_Cli::shapeLettersAndGivenMasks()
+{
+    // Issue 15 item 6 (the gallery's Figs. 11, 12, 14, 15): a photo with a matte made elsewhere
+    // (--mask) in place of strokes, and SVG drawings as letters (--shape) from the command line.
+    QTemporaryDir dir;
+    const StrokedPhoto in = strokedPhoto(dir);
+    QImage matte(160, 120, QImage::Format_RGB32); // black object on white: the disc and a margin
+    matte.fill(Qt::white);
+    {
+        QPainter p(&matte);
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::black);
+        p.drawEllipse(QPointF(80, 60), 44, 39);
+    }
+    const QString mask = dir.filePath(QStringLiteral("matte.png"));
+    matte.save(mask);
+    const QString out = dir.filePath(QStringLiteral("c.png"));
+    const QString project = dir.filePath(QStringLiteral("m.callipack"));
+    const Run r = cli({QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--mask"), mask,
+                       QStringLiteral("--container-mode"), QStringLiteral("brightness"), QStringLiteral("--out"), out,
+                       QStringLiteral("--project"), project});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QString error;
+    const std::optional<model::ProjectData> segmented = io::loadProject(project, &error);
+    QVERIFY2(segmented, qPrintable(error));
+    QCOMPARE(qGray(segmented->objectMask.pixel(80, 60)), 255); // the matte is the object
+    QCOMPARE(qGray(segmented->objectMask.pixel(80, 97)), 255);
+    QCOMPARE(qGray(segmented->objectMask.pixel(5, 5)), 0);
+    const QImage container(out);
+    QCOMPARE(qGray(container.pixel(80, 60)), 0);   // the dark red disc is ink
+    QCOMPARE(qGray(container.pixel(80, 96)), 0);   // so is the bluish margin inside the matte
+    QCOMPARE(qGray(container.pixel(5, 5)), 255);   // not the photo outside it
+    // A matte of another size, or with strokes as well: refused, nothing written.
+    const QString small = dir.filePath(QStringLiteral("small.png"));
+    matte.scaled(80, 60).save(small);
+    const QString none = dir.filePath(QStringLiteral("none.png"));
+    const Run wrongSize = cli({QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--mask"), small,
+                               QStringLiteral("--out"), none});
+    QCOMPARE(wrongSize.exitCode, 1);
+    QVERIFY2(wrongSize.err.contains("the mask is 80×60 pixels but the photo is 160×120"), wrongSize.err.constData());
+    const Run both = cli({QStringLiteral("segment"), QStringLiteral("--image"), in.photo, QStringLiteral("--mask"), mask,
+                          QStringLiteral("--fg-strokes"), in.foreground, QStringLiteral("--bg-strokes"), in.background,
+                          QStringLiteral("--out"), none});
+    QCOMPARE(both.exitCode, 2);
+    QVERIFY(!QFileInfo::exists(none));
+
+    // Shapes: an SVG drawing is a letter; U+FFFC marks where each goes, or they follow the text.
+    const QString svg = writeFile(dir.filePath(QStringLiteral("star.svg")),
+                                  "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100\" height=\"100\">"
+                                  "<path d=\"M50 5 L61 38 L95 38 L67 58 L78 92 L50 71 L22 92 L33 58 L5 38 L39 38 Z\"/></svg>");
+    const QString wide = wideContainer(dir);
+    struct Case { QString text; int shapes; int exitCode; int letters; int shapeAt; QByteArray message; };
+    const QVector<Case> cases{
+        {QString(), 2, 0, 2, 0, {}},                                       // shapes alone
+        {QStringLiteral("ab"), 1, 0, 3, 2, {}},                            // after the text
+        {QStringLiteral("a") + QChar(0xFFFC) + QStringLiteral("b"), 1, 0, 3, 1, {}}, // in its place
+        {QStringLiteral("a") + QChar(0xFFFC), 2, 1, 0, 0, "the text has 1 U+FFFC"},  // one left over
+    };
+    for (const Case &c : cases) {
+        QStringList args{QStringLiteral("pack"), QStringLiteral("--container"), wide, QStringLiteral("--judge"), QStringLiteral("none")};
+        if (!c.text.isEmpty())
+            args << QStringLiteral("--text") << c.text;
+        for (int i = 0; i < c.shapes; ++i)
+            args << QStringLiteral("--shape") << svg;
+        const QString packed = dir.filePath(QStringLiteral("s.callipack"));
+        const QString report = dir.filePath(QStringLiteral("s.json"));
+        QFile::remove(packed);
+        args << QStringLiteral("--out") << dir.filePath(QStringLiteral("s.svg")) << QStringLiteral("--project") << packed
+             << QStringLiteral("--report") << report;
+        const Run p = cli(args);
+        QVERIFY2(p.exitCode == c.exitCode, p.err.constData());
+        if (c.exitCode != 0) {
+            QVERIFY2(p.err.contains(c.message), p.err.constData());
+            QVERIFY(!QFileInfo::exists(packed));
+            continue;
+        }
+        const std::optional<model::ProjectData> data = io::loadProject(packed, &error);
+        QVERIFY2(data, qPrintable(error));
+        QCOMPARE(data->letters.size(), c.letters);
+        QCOMPARE(data->glyphs.size(), c.letters);
+        QVERIFY(data->letters[c.shapeAt].isShape());
+        QCOMPARE(data->letters[c.shapeAt].shapeName, QStringLiteral("star"));
+        QCOMPARE(data->letters[c.shapeAt].word, 0);
+        // The report lists every candidate's fit (Fig. 10).
+        const QJsonObject json = QJsonDocument::fromJson(readFile(report)).object();
+        const QJsonArray rows = json.value(QStringLiteral("glyphs")).toArray();
+        QCOMPARE(rows.size(), c.letters);
+        for (const QJsonValue &row : rows) {
+            const QJsonArray alternatives = row.toObject().value(QStringLiteral("alternatives")).toArray();
+            QCOMPARE(alternatives.size(), row.toObject().value(QStringLiteral("candidates")).toInt());
+            QVERIFY(!alternatives.isEmpty());
+            QCOMPARE(alternatives.first().toObject().value(QStringLiteral("total")).toDouble(),
+                     row.toObject().value(QStringLiteral("total")).toDouble());
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(tst_Cli)
