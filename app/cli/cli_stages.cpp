@@ -190,20 +190,20 @@ std::optional<int> segmentPhoto(const Context &context, const QCommandLineParser
         object = mask->convertToFormat(QImage::Format_Grayscale8);
         object.invertPixels();
     } else {
-    const std::optional<QImage> fg = readStrokes(parser.value(options.foreground), input.photo.size(), "foreground", &error);
-    if (!fg)
-        return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
-    const std::optional<QImage> bg = readStrokes(parser.value(options.background), input.photo.size(), "background", &error);
-    if (!bg)
-        return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
-    input.foreground = *fg;
-    input.background = *bg;
-    stages::SimpleProgress progress;
-    if (!guarded(subcommand, &error, // the plugin names itself in its messages
-                 [&] { object = context.registry.segmenter(method)->segment(input, parameters, progress); }))
-        return fail(ExitFailure, error);
-    if (object.size() != input.photo.size())
-        return fail(ExitFailure, QStringLiteral("%1: %2 returned a mask of the wrong size").arg(subcommand, method));
+        const std::optional<QImage> fg = readStrokes(parser.value(options.foreground), input.photo.size(), "foreground", &error);
+        if (!fg)
+            return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
+        const std::optional<QImage> bg = readStrokes(parser.value(options.background), input.photo.size(), "background", &error);
+        if (!bg)
+            return fail(ExitFailure, subcommand + QStringLiteral(": ") + error);
+        input.foreground = *fg;
+        input.background = *bg;
+        stages::SimpleProgress progress;
+        if (!guarded(subcommand, &error, // the plugin names itself in its messages
+                     [&] { object = context.registry.segmenter(method)->segment(input, parameters, progress); }))
+            return fail(ExitFailure, error);
+        if (object.size() != input.photo.size())
+            return fail(ExitFailure, QStringLiteral("%1: %2 returned a mask of the wrong size").arg(subcommand, method));
     }
     data.sourceImage = input.photo;
     data.objectMask = object.convertToFormat(QImage::Format_Grayscale8);
@@ -436,7 +436,7 @@ int runPack(Context &context)
     if (auto exit = requirePlugins(context, QStringLiteral("pack"), requirements))
         return *exit;
     if (fromPhoto == parser.isSet(containerOpt))
-        return fail(ExitUsage, QStringLiteral("pack: give either --container or --image (with --fg-strokes and --bg-strokes)"));
+        return fail(ExitUsage, QStringLiteral("pack: give either --container or --image (with --fg-strokes and --bg-strokes, or --mask)"));
     if (fromPhoto && !photo.hasObject(parser))
         return fail(ExitUsage, QStringLiteral("pack: --image needs --fg-strokes and --bg-strokes, or --mask"));
     if (!textOpts.isSet(parser) || !parser.isSet(outOpt))
