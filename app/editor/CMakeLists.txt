@@ -10,6 +10,8 @@ set(window_sources
   canvas_tool.h
   canvas_view.h
   canvas_view.cpp
+  container_job.h
+  container_job.cpp
   container_overlay.h
   container_overlay.cpp
   correspondence_plot.h

@@ -203,6 +203,8 @@ MainWindow::MainWindow(QWidget *parent)
     });
     m_runner = new StageRunner(this);
     m_runner->setObjectName(QStringLiteral("stageRunner"));
+    m_containerJob = new ContainerJob(this);
+    m_containerJob->setObjectName(QStringLiteral("containerJob"));
 
     createActions();
     createDocks();
@@ -1240,28 +1242,62 @@ void MainWindow::createWorkflowToolBar()
     m_containerMode->addItem(tr("Brightness"), int(model::ContainerMode::Brightness));
     m_containerMode->setToolTip(tr("Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it "
                                    "is, so lighter parts inside it become holes (Xu & Kaplan, Fig. 3)"));
+    // The value is applied when it is settled (Return, focus out, an arrow step), not per typed
+    // digit: typing 135 is one change (issue 18).
+    m_blurSigma->setKeyboardTracking(false);
+    m_threshold->setKeyboardTracking(false);
     auto applyContainerSettings = [this] {
         const model::Project &project = m_document->project();
         model::ContainerSettings settings{m_blurSigma->value(), m_threshold->value(),
                                           model::ContainerMode(m_containerMode->currentData().toInt())};
         // Another mode starts from its own threshold: one undo step changes both.
-        if (settings.mode != project.containerSettings().mode)
+        if (settings.mode != project.containerSettings().mode) {
             settings.threshold = model::defaultContainerThreshold(settings.mode);
-        if (settings == project.containerSettings())
-            return;
+            const QSignalBlocker block(m_threshold);
+            m_threshold->setValue(settings.threshold);
+        }
         if (project.objectMask().isNull()) {
+            m_containerRequest = 0;
             updateContainerControls();
             return;
         }
-        const QImage container = io::containerFromObject(project.sourceImage(), project.objectMask(), settings);
-        if (io::insidePixelCount(container) == 0) {
-            statusBar()->showMessage(tr("That would leave the container empty"), kStatusMessageTimeout);
-            updateContainerControls();
+        if (settings == project.containerSettings()) {
+            m_containerRequest = 0; // back where it was: a pending answer is not wanted
             return;
         }
-        m_document->undoStack().push(
-            new commands::SetContainerSettingsCommand(&m_document->project(), settings, container, true));
+        // Derived on the container job's thread (about 50 ms for 2 MP on 2 cores); the controls
+        // keep the new values meanwhile and the answer becomes one undo step.
+        m_containerPhotoKey = project.sourceImage().cacheKey();
+        m_containerMaskKey = project.objectMask().cacheKey();
+        m_containerRequest = m_containerJob->request(project.sourceImage(), project.objectMask(), settings);
     };
+    connect(m_containerJob, &ContainerJob::ready, this,
+            [this](quint64 number, const model::ContainerSettings &settings, const QImage &container) {
+                if (number != m_containerRequest)
+                    return; // superseded, or the document changed under it
+                m_containerRequest = 0;
+                const model::Project &project = m_document->project();
+                if (project.sourceImage().cacheKey() != m_containerPhotoKey || project.objectMask().cacheKey() != m_containerMaskKey
+                    || settings == project.containerSettings()) {
+                    updateContainerControls();
+                    return;
+                }
+                if (io::insidePixelCount(container) == 0) {
+                    statusBar()->showMessage(tr("That would leave the container empty"), kStatusMessageTimeout);
+                    updateContainerControls();
+                    return;
+                }
+                m_document->undoStack().push(
+                    new commands::SetContainerSettingsCommand(&m_document->project(), settings, container, true));
+            });
+    // An undo, redo or any other edit while a container is on its way: the controls show the
+    // project again and the answer is dropped.
+    connect(&m_document->undoStack(), &QUndoStack::indexChanged, this, [this] {
+        if (m_containerRequest) {
+            m_containerRequest = 0;
+            updateContainerControls();
+        }
+    });
     connect(m_blurSigma, &QDoubleSpinBox::valueChanged, this, applyContainerSettings);
     connect(m_threshold, &QSpinBox::valueChanged, this, applyContainerSettings);
     connect(m_containerMode, &QComboBox::currentIndexChanged, this, applyContainerSettings);
@@ -1706,10 +1742,12 @@ void MainWindow::updateContainerControls()
     if (!m_blurSigma)
         return;
     const model::Project &project = m_document->project();
-    const QSignalBlocker a(m_blurSigma), b(m_threshold), c(m_containerMode);
-    m_blurSigma->setValue(project.containerSettings().blurSigma);
-    m_threshold->setValue(project.containerSettings().threshold);
-    m_containerMode->setCurrentIndex(m_containerMode->findData(int(project.containerSettings().mode)));
+    if (!m_containerRequest) { // a container on its way: the controls keep the values asked for
+        const QSignalBlocker a(m_blurSigma), b(m_threshold), c(m_containerMode);
+        m_blurSigma->setValue(project.containerSettings().blurSigma);
+        m_threshold->setValue(project.containerSettings().threshold);
+        m_containerMode->setCurrentIndex(m_containerMode->findData(int(project.containerSettings().mode)));
+    }
     // A locked container layer keeps its container: no re-segmentation, no σ or threshold.
     const bool unlocked = !m_scene->isLayerLocked(CanvasScene::Layer::Container);
     const bool hasMask = !project.objectMask().isNull();

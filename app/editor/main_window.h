@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include "container_job.h"
 #include "stage_runner.h"
 
 #include <callipack/io/export.h>
@@ -95,6 +96,8 @@ public:
     StageRunner *stageRunner() const { return m_runner; }
     /// True while a stage runs (the stage actions are disabled meanwhile).
     bool isStageRunning() const { return m_runner->isRunning(); }
+    /// Derives the container off the GUI thread while σ, the threshold or the mode move.
+    ContainerJob *containerJob() const { return m_containerJob; }
     /// The letters selected on the canvas, in letter order.
     QVector<int> selectedLetters() const;
 
@@ -303,6 +306,12 @@ private:
     QDockWidget *m_layersDock = nullptr;
     LayersWidget *m_layers = nullptr;
     StageRunner *m_runner = nullptr;
+    ContainerJob *m_containerJob = nullptr;
+    /// The container request the controls wait for (0: none): its answer becomes one undo
+    /// step if the photo and mask are still the ones it was asked for.
+    quint64 m_containerRequest = 0;
+    qint64 m_containerPhotoKey = 0;
+    qint64 m_containerMaskKey = 0;
     QProgressBar *m_stageProgress = nullptr;
     QToolButton *m_stageCancelButton = nullptr;
     QLineEdit *m_wordEdit = nullptr;

@@ -1186,11 +1186,44 @@ void TestMainWindow::photoToContainerWithStrokesAndSegmentation()
                 k += qGray(c.pixel(x, y)) < 128;
         return k;
     };
+    // The container is derived off the GUI thread (issue 15): setting the value returns at once
+    // with the project unchanged, the answer arrives as one undo step.
     threshold->setValue(40);
-    QCOMPARE(t.stack().count(), 5);
+    QCOMPARE(t.stack().count(), 4);
+    QCOMPARE(project.containerSettings().threshold, 128);
+    QCOMPARE(threshold->value(), 40); // the control keeps the value asked for meanwhile
+    QTRY_COMPARE(t.stack().count(), 5);
     QCOMPARE(project.containerSettings().threshold, 40);
     QVERIFY(inside(project.container()) > inside(before));
     t.stack().undo();
+    QCOMPARE(project.container(), before);
+    QCOMPARE(threshold->value(), 128);
+    // Values in quick succession (an arrow key held): only the last becomes the container, in
+    // one step; typed digits are one value, applied on Return (issue 18: "135" was three steps).
+    for (int v = 100; v >= 60; v -= 10)
+        threshold->setValue(v);
+    QVERIFY(t.window.containerJob()->waitForIdle(10000));
+    QTRY_COMPARE(project.containerSettings().threshold, 60);
+    QCOMPARE(t.stack().count(), 5);
+    t.stack().undo();
+    threshold->setFocus();
+    threshold->selectAll();
+    QTest::keyClicks(threshold, QStringLiteral("135"));
+    QCOMPARE(threshold->value(), 128); // nothing applied while typing…
+    QTest::keyClick(threshold, Qt::Key_Return);
+    QTRY_COMPARE(project.containerSettings().threshold, 135); // …one change on Return
+    QCOMPARE(t.stack().count(), 5);
+    QCOMPARE(project.container(), callipack::io::containerFromObjectMask(project.objectMask(), project.containerSettings().blurSigma, 135));
+    t.stack().undo();
+    QCOMPARE(project.container(), before);
+    // An undo while a container is on its way drops it: the controls show the project again.
+    threshold->setValue(90);
+    t.stack().undo(); // the segmentation
+    QVERIFY(t.window.containerJob()->waitForIdle(10000));
+    QTest::qWait(50);
+    QCOMPARE(t.stack().index(), 3); // nothing pushed: the threshold step undone before stays to redo
+    QCOMPARE(t.stack().count(), 5);
+    t.stack().redo();
     QCOMPARE(project.container(), before);
     QCOMPARE(threshold->value(), 128);
 
@@ -1200,6 +1233,8 @@ void TestMainWindow::photoToContainerWithStrokesAndSegmentation()
     QComboBox *mode = t.window.findChild<QComboBox *>(QStringLiteral("containerMode"));
     QVERIFY(mode && mode->isEnabled());
     mode->setCurrentIndex(mode->findData(int(callipack::model::ContainerMode::Brightness)));
+    QCOMPARE(threshold->value(), 32); // at once
+    QTRY_COMPARE(t.stack().index(), 5);
     QCOMPARE(t.stack().count(), 5);
     QCOMPARE(project.containerSettings().mode, callipack::model::ContainerMode::Brightness);
     QCOMPARE(threshold->value(), 32);

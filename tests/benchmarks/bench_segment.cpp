@@ -104,9 +104,9 @@ int main(int argc, char **argv)
             ->Iterations(1);
     }
     benchmark::RegisterBenchmark("container/silhouette-2MP", container, callipack::model::ContainerMode::Silhouette)
-        ->Arg(2)->Arg(8)->Unit(benchmark::kMillisecond);
+        ->Arg(2)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("container/brightness-2MP", container, callipack::model::ContainerMode::Brightness)
-        ->Arg(2)->Arg(8)->Unit(benchmark::kMillisecond);
+        ->Arg(2)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     return 0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 namespace callipack::io {
@@ -136,37 +137,75 @@ std::vector<float> gaussianKernel(double sigma)
     return k;
 }
 
+/// Runs body(first, last) over [0, n) in up to four slices on threads of their own when the work
+/// is large enough to pay for them (a 2 MP container on 2 cores: about half the time); each
+/// slice writes only its own rows, so the result does not depend on the split.
+template <typename Body>
+void forRowSlices(int n, qint64 work, const Body &body)
+{
+    const int hardware = int(std::thread::hardware_concurrency());
+    const int slices = work < 250000 ? 1 : std::clamp(hardware, 1, 4);
+    if (slices <= 1 || n < 2 * slices) {
+        body(0, n);
+        return;
+    }
+    std::vector<std::thread> threads;
+    threads.reserve(size_t(slices - 1));
+    for (int s = 1; s < slices; ++s)
+        threads.emplace_back([&, s] { body(n * s / slices, n * (s + 1) / slices); });
+    body(0, n / slices);
+    for (std::thread &t : threads)
+        t.join();
+}
+
 /// Separable Gaussian blur of a w×h image in place (radius ⌈3σ⌉); outside the image counts as
 /// 0 (edge pixels are not replicated, so an object touching the border is not extended beyond
 /// it). Each horizontal sum is multiplied by `scale` before the vertical pass.
+///
+/// Both passes add the taps in the same order for every pixel, tap by tap over a whole row (the
+/// horizontal one over a zero-padded copy of the row), so the compiler vectorises the inner
+/// loops; a tap that falls outside the image adds an exact 0, so the sums are those of a
+/// pixel-by-pixel loop over the taps inside it, bit for bit.
 void blurInPlace(std::vector<float> &values, int w, int h, double sigma, float scale)
 {
     const std::vector<float> k = gaussianKernel(sigma);
     const int r = int(k.size() / 2);
+    const int taps = int(k.size());
     std::vector<float> horizontal(values.size());
-    for (int y = 0; y < h; ++y) {
-        const float *src = values.data() + size_t(y) * size_t(w);
-        float *dst = horizontal.data() + size_t(y) * size_t(w);
-        for (int x = 0; x < w; ++x) {
-            float acc = 0.0f;
-            const int lo = std::max(0, x - r), hi = std::min(w - 1, x + r);
-            for (int xx = lo; xx <= hi; ++xx)
-                acc += k[size_t(xx - x + r)] * src[xx];
-            dst[x] = acc * scale;
-        }
-    }
-    std::vector<float> column(static_cast<size_t>(w));
-    for (int y = 0; y < h; ++y) {
-        std::fill(column.begin(), column.end(), 0.0f);
-        const int lo = std::max(0, y - r), hi = std::min(h - 1, y + r);
-        for (int yy = lo; yy <= hi; ++yy) {
-            const float weight = k[size_t(yy - y + r)];
-            const float *src = horizontal.data() + size_t(yy) * size_t(w);
+    const qint64 work = qint64(w) * h * taps;
+    forRowSlices(h, work, [&](int first, int last) {
+        std::vector<float> padded(size_t(w) + size_t(2 * r), 0.0f);
+        std::vector<float> acc(static_cast<size_t>(w));
+        for (int y = first; y < last; ++y) {
+            const float *src = values.data() + size_t(y) * size_t(w);
+            std::copy(src, src + w, padded.begin() + r);
+            std::fill(acc.begin(), acc.end(), 0.0f);
+            for (int j = 0; j < taps; ++j) {
+                const float weight = k[size_t(j)];
+                const float *p = padded.data() + j;
+                float *a = acc.data();
+                for (int x = 0; x < w; ++x)
+                    a[x] += weight * p[x];
+            }
+            float *dst = horizontal.data() + size_t(y) * size_t(w);
             for (int x = 0; x < w; ++x)
-                column[size_t(x)] += weight * src[x];
+                dst[x] = acc[size_t(x)] * scale;
         }
-        std::copy(column.begin(), column.end(), values.begin() + std::ptrdiff_t(y) * w);
-    }
+    });
+    forRowSlices(h, work, [&](int first, int last) {
+        std::vector<float> column(static_cast<size_t>(w));
+        for (int y = first; y < last; ++y) {
+            std::fill(column.begin(), column.end(), 0.0f);
+            const int lo = std::max(0, y - r), hi = std::min(h - 1, y + r);
+            for (int yy = lo; yy <= hi; ++yy) {
+                const float weight = k[size_t(yy - y + r)];
+                const float *src = horizontal.data() + size_t(yy) * size_t(w);
+                for (int x = 0; x < w; ++x)
+                    column[size_t(x)] += weight * src[x];
+            }
+            std::copy(column.begin(), column.end(), values.begin() + std::ptrdiff_t(y) * w);
+        }
+    });
 }
 
 /// The model container (Grayscale8, 0 inside) where a value rounds to `threshold` or more.
