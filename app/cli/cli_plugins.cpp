@@ -19,6 +19,7 @@ int runPlugins(Context &context)
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Lists the stage plugins found, in discovery order.")))
         return *exit;
 
+    context.registry.loadAll(); // loading was deferred (main.cpp): the list says what loads
     const auto &plugins = context.registry.plugins();
     QTextStream out(stdout);
     if (parser.isSet(json)) {

@@ -101,7 +101,7 @@ int runRun(Context &context)
     for (const QString &id : context.registry.loadedIds(plugins::Stage::Warper))
         if (!used.contains(id))
             used << id;
-    if (context.registry.judge(kJudgeId))
+    if (offered(context.registry, kJudgeId, plugins::Stage::Judge))
         used << kJudgeId;
     if (!onlyKnownPlugins(overrides, used, &error))
         return fail(ExitUsage, QStringLiteral("run: ") + error);
@@ -180,12 +180,17 @@ int runRun(Context &context)
     settings.warperParameters = parameters[kWarperId];
     settings.matcherParameters = parameters[kMatcherId];
     for (const QString &id : context.registry.loadedIds(plugins::Stage::Warper))
-        if (id != kWarperId && parameters[id].value(QStringLiteral("offer"), false).toBool())
-            settings.alternativeWarpers.append({id, context.registry.warper(id), parameters[id]});
-    if (stages::Judge *judge = context.registry.judge(kJudgeId)) {
-        settings.judge = judge;
+        if (id != kWarperId && parameters[id].value(QStringLiteral("offer"), false).toBool()) {
+            stages::Warper *warper = context.registry.warper(id);
+            if (!warper)
+                return fail(ExitUsage, QStringLiteral("run: ") + context.registry.unavailableMessage(plugins::Stage::Warper, id));
+            settings.alternativeWarpers.append({id, warper, parameters[id]});
+        }
+    if (offered(context.registry, kJudgeId, plugins::Stage::Judge)) {
         settings.judgeParameters = parameters[kJudgeId];
         settings.judgeRerank = settings.judgeParameters.value(QStringLiteral("rerank"), 0).toInt();
+        if (settings.judgeRerank > 0) // loaded only to re-rank
+            settings.judge = context.registry.judge(kJudgeId);
     }
     settings.alignBaselines = !parser.isSet(freeBaselinesOpt);
     // Hand-edited glyphs stay unless --discard-edits (after a new subdivision there are none).

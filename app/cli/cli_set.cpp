@@ -253,8 +253,9 @@ int runSet(Context &context)
     for (const QString &id : context.registry.loadedIds(plugins::Stage::Warper)) {
         QString ignored;
         const std::optional<QVariantMap> values = id == warperId ? std::nullopt : resolveParameters(context, id, data.stageParameters, &ignored);
-        if (values)
-            settings.alternativeWarpers.append({id, context.registry.warper(id), *values});
+        stages::Warper *warper = values ? context.registry.warper(id) : nullptr; // loads it
+        if (warper)
+            settings.alternativeWarpers.append({id, warper, *values});
     }
     const QJsonValue letters = patch.value(QStringLiteral("letters"));
     if (patch.contains(QStringLiteral("letters")) && !letters.isArray())

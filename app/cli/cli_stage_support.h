@@ -25,6 +25,14 @@ struct Requirement {
 std::optional<int> requirePlugins(const Context &context, const QString &subcommand,
                                   const QVector<Requirement> &requirements);
 
+/// True when the registry offers a plugin of that id and stage (its metadata is valid), without
+/// loading it (main.cpp defers loading until a plugin is used).
+inline bool offered(const plugins::PluginRegistry &registry, const QString &id, plugins::Stage stage)
+{
+    const plugins::PluginInfo *info = registry.info(id);
+    return info && info->status == plugins::PluginInfo::Status::Loaded && info->stage == stage;
+}
+
 /// The plugin's parameters: its schema's defaults overridden by the values given for it.
 std::optional<QVariantMap> resolveParameters(const Context &context, const QString &pluginId,
                                              const QMap<QString, QVariantMap> &given, QString *error);

@@ -36,6 +36,7 @@ std::optional<int> requirePlugins(const Context &context, const QString &subcomm
                                   const QVector<Requirement> &requirements)
 {
     for (const Requirement &r : requirements) {
+        context.registry.ensureLoaded(r.id); // deferred until now (main.cpp)
         const plugins::PluginInfo *info = context.registry.info(r.id);
         if (!info || info->status != plugins::PluginInfo::Status::Loaded || info->stage != r.stage)
             return fail(ExitUsage, subcommand + QStringLiteral(": ")
@@ -431,8 +432,8 @@ int runPack(Context &context)
         judgeId.clear();
     if (parser.isSet(judgeOpt) && !judgeId.isEmpty())
         requirements.append({plugins::Stage::Judge, judgeId});
-    else if (!judgeId.isEmpty() && !context.registry.judge(judgeId))
-        judgeId.clear();
+    else if (!judgeId.isEmpty() && !offered(context.registry, judgeId, plugins::Stage::Judge))
+        judgeId.clear(); // not installed: nothing is read, and the report says so
     if (auto exit = requirePlugins(context, QStringLiteral("pack"), requirements))
         return *exit;
     if (fromPhoto == parser.isSet(containerOpt))
@@ -572,9 +573,14 @@ int runPack(Context &context)
         settings.alternativeWarpers.append({warperIds[w], context.registry.warper(warperIds[w]), parameters[warperIds[w]]});
     settings.alignBaselines = !parser.isSet(freeBaselinesOpt);
     if (!judgeId.isEmpty()) {
-        settings.judge = context.registry.judge(judgeId);
         settings.judgeParameters = parameters[judgeId];
         settings.judgeRerank = settings.judgeParameters.value(QStringLiteral("rerank"), 0).toInt();
+        // Loaded only to re-rank (the report's reading loads it above): 20 ms of start-up.
+        if (settings.judgeRerank > 0) {
+            settings.judge = context.registry.judge(judgeId);
+            if (!settings.judge)
+                return fail(ExitUsage, QStringLiteral("pack: ") + context.registry.unavailableMessage(plugins::Stage::Judge, judgeId));
+        }
     }
     std::optional<QVector<model::WarpedGlyph>> matched;
     QStringList matchNotes;

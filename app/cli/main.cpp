@@ -74,6 +74,9 @@ int main(int argc, char *argv[])
         if (name != QLatin1String(s.name))
             continue;
         callipack::plugins::PluginRegistry registry;
+        // Only the plugins a subcommand asks for are loaded (a pack without --report never maps
+        // Tesseract): `plugins` loads them all to say which load (docs/plugins.md).
+        registry.setDeferredLoading(true);
         registry.discover();
         args.removeAt(1);
         args[0] = QStringLiteral("callipack-cli ") + name;

@@ -74,6 +74,7 @@ private slots:
     void refusesBrokenFixtures_data();
     void refusesBrokenFixtures();
     void refusesTheDuplicate();
+    void deferredLoadingLoadsOnFirstUse();
     void everyFileGetsOneInfo();
     void refusesFilesThatAreNoPlugins();
     void staticPluginComesFirst();
@@ -224,6 +225,41 @@ void TestPluginRegistry::refusesBrokenFixtures()
         QVERIFY(!m_registry.renderStyle(id));
         QVERIFY(!m_registry.segmenter(id));
         QVERIFY(!m_registry.loadedIds(Stage::RenderStyle).contains(id));
+    }
+}
+
+void TestPluginRegistry::deferredLoadingLoadsOnFirstUse()
+{
+    // The command line's registry (issue 16): discovery checks metadata and runs no plugin code;
+    // a plugin loads when asked for, and one whose object is the wrong kind is refused then, with
+    // the message eager discovery gives it.
+    PluginRegistry deferred;
+    deferred.setDeferredLoading(true);
+    deferred.discover({kFolderA, kFolderB});
+    QCOMPARE(deferred.plugins().size(), m_registry.plugins().size());
+    const PluginInfo *notStyle = deferred.info(QStringLiteral("fixture-not-style"));
+    QVERIFY(notStyle);
+    QCOMPARE(notStyle->statusName(), QStringLiteral("loaded")); // valid metadata, not run yet
+    QVERIFY(deferred.loadedIds(Stage::RenderStyle).contains(QStringLiteral("fixture-not-style")));
+    QVERIFY(!deferred.renderStyle(QStringLiteral("fixture-not-style"))); // loads it: refused
+    QCOMPARE(notStyle->statusName(), QStringLiteral("error"));
+    QCOMPARE(notStyle->error, QStringLiteral("its object (class FixtureNotStyle) does not implement RenderStyle, "
+                                             "although it declares org.callipack.RenderStyle/1.0"));
+    QVERIFY(!deferred.loadedIds(Stage::RenderStyle).contains(QStringLiteral("fixture-not-style")));
+    QVERIFY(!deferred.ensureLoaded(QStringLiteral("fixture-not-style")));
+    // The good one loads on first use, and is the same object after.
+    QVERIFY(deferred.ensureLoaded(QStringLiteral("fixture-good")));
+    callipack::stages::RenderStyle *good = deferred.renderStyle(QStringLiteral("fixture-good"));
+    QVERIFY(good);
+    QCOMPARE(deferred.renderStyle(QStringLiteral("fixture-good")), good);
+    QVERIFY(!deferred.segmenter(QStringLiteral("fixture-good"))); // another stage: nothing
+    // loadAll() settles every plugin: the statuses eager discovery gives, file by file.
+    deferred.loadAll();
+    for (const PluginInfo &info : m_registry.plugins()) {
+        const PluginInfo *same = byPath(deferred, info.path);
+        QVERIFY2(same, qPrintable(info.path));
+        QCOMPARE(same->statusName(), info.statusName());
+        QCOMPARE(same->error, info.error);
     }
 }
 

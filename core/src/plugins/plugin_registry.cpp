@@ -25,6 +25,8 @@ struct PluginRegistry::Entry {
     std::unique_ptr<QPluginLoader> loader;
     QtPluginInstanceFunction staticInstance = nullptr;
     QObject *instance = nullptr;
+    QString className; ///< from the metadata, for the message when the object is the wrong kind
+    bool deferred = false; ///< metadata checked, code not run yet (setDeferredLoading)
 };
 
 namespace {
@@ -268,39 +270,74 @@ void PluginRegistry::addCandidate(PluginInfo info, const QJsonObject &metaData,
         }
     }
 
+    info.status = PluginInfo::Status::Loaded;
+    info.error.clear();
+    entry->className = metaData.value(QStringLiteral("className")).toString();
+    entry->deferred = true;
+    append(std::move(info), std::move(entry));
+    if (!m_deferred)
+        load(m_infos.size() - 1);
+}
+
+bool PluginRegistry::load(qsizetype index) const
+{
+    const std::lock_guard<std::recursive_mutex> lock(m_loadMutex);
+    PluginInfo &info = m_infos[index];
+    Entry *entry = m_entries[size_t(index)].get();
+    if (info.status != PluginInfo::Status::Loaded || !entry)
+        return false;
+    if (!entry->deferred)
+        return entry->instance != nullptr;
+    entry->deferred = false;
     QObject *object = nullptr;
     if (entry->loader) {
         object = entry->loader->instance();
         if (!object) {
+            info.status = PluginInfo::Status::Error;
             info.error = QStringLiteral("could not load: ") + entry->loader->errorString();
-            append(std::move(info), nullptr);
-            return;
+            qCDebug(lcPlugins).noquote() << "refused" << info.path << "-" << info.error;
+            m_entries[size_t(index)].reset();
+            return false;
         }
     } else if (entry->staticInstance) {
         object = entry->staticInstance();
     }
-    if (!object || !implementsStage(object, *stage)) {
-        const QString className = object ? QString::fromLatin1(object->metaObject()->className())
-                                         : metaData.value(QStringLiteral("className")).toString();
+    if (!object || !implementsStage(object, *info.stage)) {
+        const QString className = object ? QString::fromLatin1(object->metaObject()->className()) : entry->className;
+        info.status = PluginInfo::Status::Error;
         info.error = QStringLiteral("its object (class %1) does not implement %2, although it "
                                     "declares %3")
-                         .arg(className, stageInterfaceName(*stage), info.iid);
+                         .arg(className, stageInterfaceName(*info.stage), info.iid);
         if (entry->loader)
             entry->loader->unload();
-        append(std::move(info), nullptr);
-        return;
+        qCDebug(lcPlugins).noquote() << "refused" << info.path << "-" << info.error;
+        m_entries[size_t(index)].reset();
+        return false;
     }
     entry->instance = object;
-    info.status = PluginInfo::Status::Loaded;
-    info.error.clear();
-    append(std::move(info), std::move(entry));
+    qCDebug(lcPlugins).noquote() << "loaded" << info.id << info.version << "from" << info.path;
+    return true;
+}
+
+bool PluginRegistry::ensureLoaded(const QString &id) const
+{
+    const std::lock_guard<std::recursive_mutex> lock(m_loadMutex);
+    for (qsizetype i = 0; i < m_infos.size(); ++i)
+        if (m_infos.at(i).id == id && m_infos.at(i).status == PluginInfo::Status::Loaded)
+            return load(i);
+    return false;
+}
+
+void PluginRegistry::loadAll() const
+{
+    const std::lock_guard<std::recursive_mutex> lock(m_loadMutex);
+    for (qsizetype i = 0; i < m_infos.size(); ++i)
+        load(i);
 }
 
 void PluginRegistry::append(PluginInfo info, std::unique_ptr<Entry> entry)
 {
-    if (info.status == PluginInfo::Status::Loaded)
-        qCDebug(lcPlugins).noquote() << "loaded" << info.id << info.version << "from" << info.path;
-    else
+    if (info.status != PluginInfo::Status::Loaded)
         qCDebug(lcPlugins).noquote() << "refused" << info.path << "-" << info.error;
     m_infos.append(std::move(info));
     m_entries.push_back(std::move(entry));
@@ -332,10 +369,11 @@ QStringList PluginRegistry::loadedIds(Stage stage) const
 
 QObject *PluginRegistry::instance(const QString &id, Stage stage) const
 {
+    const std::lock_guard<std::recursive_mutex> lock(m_loadMutex);
     for (qsizetype i = 0; i < m_infos.size(); ++i) {
         const PluginInfo &info = m_infos.at(i);
         if (info.status == PluginInfo::Status::Loaded && info.id == id && info.stage == stage)
-            return m_entries.at(size_t(i)) ? m_entries.at(size_t(i))->instance : nullptr;
+            return load(i) ? m_entries.at(size_t(i))->instance : nullptr;
     }
     return nullptr;
 }

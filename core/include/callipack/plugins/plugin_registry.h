@@ -14,6 +14,8 @@
 #include <QStringList>
 #include <QVector>
 
+#include <mutex>
+
 #include <memory>
 
 class QObject;
@@ -43,12 +45,25 @@ public:
     /// Relative entries of CALLIPACK_PLUGIN_PATH are skipped (and reported by discover()).
     static QStringList defaultSearchPaths();
 
+    /// Deferred loading (the command line, issue 16): discover() reads and checks every plugin's
+    /// metadata as before but runs no plugin code; each plugin is loaded the first time it is
+    /// asked for (segmenter() … judge(), ensureLoaded()), and one that then does not load turns
+    /// to Status::Error with its reason, as discovery would have found it. A process that never
+    /// needs the Tesseract judge does not map Tesseract. Off by default: the editor loads every
+    /// plugin at once for its menus and About Plugins. Set it before discover().
+    void setDeferredLoading(bool deferred) { m_deferred = deferred; }
+    /// Loads the plugin with this id now when its loading was deferred; true when it is loaded.
+    bool ensureLoaded(const QString &id) const;
+    /// Loads every deferred plugin (for a list of what loads and what does not).
+    void loadAll() const;
+
     /// Discovers static plugins and those in defaultSearchPaths(). Replaces earlier results.
     void discover();
     /// Discovers static plugins (when includeStatic) and those in the given folders, in order.
     void discover(const QStringList &folders, bool includeStatic = true);
 
-    /// Every plugin found, loaded or not, in discovery order.
+    /// Every plugin found, loaded or not, in discovery order (with deferred loading, a plugin
+    /// not yet asked for shows Status::Loaded: its metadata is valid; loadAll() settles it).
     const QVector<PluginInfo> &plugins() const { return m_infos; }
     /// Problems not tied to one plugin file (e.g. a relative CALLIPACK_PLUGIN_PATH entry).
     const QStringList &warnings() const { return m_warnings; }
@@ -77,9 +92,16 @@ private:
     void addFolder(const QString &folder);
     void addCandidate(PluginInfo info, const QJsonObject &metaData, std::unique_ptr<Entry> entry);
     void append(PluginInfo info, std::unique_ptr<Entry> entry);
+    /// Runs the plugin's code (its root object) and checks it implements its stage; on failure
+    /// the info turns to Status::Error and the entry is dropped. Under m_loadMutex.
+    bool load(qsizetype index) const;
 
-    QVector<PluginInfo> m_infos;
-    std::vector<std::unique_ptr<Entry>> m_entries; // parallel to m_infos
+    // Loading a deferred plugin is logically const (what the registry offers does not change,
+    // only when the code is mapped): the infos and entries are mutable, guarded by m_loadMutex.
+    mutable QVector<PluginInfo> m_infos;
+    mutable std::vector<std::unique_ptr<Entry>> m_entries; // parallel to m_infos
+    mutable std::recursive_mutex m_loadMutex;
+    bool m_deferred = false;
     QStringList m_warnings;
     QSet<QString> m_seenPaths; // canonical folders and files searched by the current discover()
 };
