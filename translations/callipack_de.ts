@@ -938,72 +938,84 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="306"/>
+        <source>Scoring outline stride</source>
+        <extracomment>warp-meanvalue scoringStride label</extracomment>
+        <translation>Schrittweite des Bewertungsumrisses</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <source>Fitted correspondence: the turns are ranked on every k-th point of the glyph&apos;s outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower).</source>
+        <extracomment>warp-meanvalue scoringStride description</extracomment>
+        <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Punkt des Glyphenumrisses gereiht (seine Fläche um die Sehnen berichtigt); die drei günstigsten und die gezeichnete Glyphe verwenden jeden Punkt. 1 reiht am ganzen Umriss (langsamer).</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="310"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <location filename="plugin_metadata_strings.cpp" line="312"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="310"/>
+        <location filename="plugin_metadata_strings.cpp" line="314"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="312"/>
+        <location filename="plugin_metadata_strings.cpp" line="316"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="314"/>
+        <location filename="plugin_metadata_strings.cpp" line="318"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="316"/>
+        <location filename="plugin_metadata_strings.cpp" line="320"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="318"/>
+        <location filename="plugin_metadata_strings.cpp" line="322"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="320"/>
+        <location filename="plugin_metadata_strings.cpp" line="324"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="322"/>
+        <location filename="plugin_metadata_strings.cpp" line="326"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="324"/>
+        <location filename="plugin_metadata_strings.cpp" line="328"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="326"/>
+        <location filename="plugin_metadata_strings.cpp" line="330"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="328"/>
+        <location filename="plugin_metadata_strings.cpp" line="332"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -1020,82 +1032,82 @@
 <context>
     <name>StageJobs</name>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="23"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="22"/>
         <source>Auto place 1 letter</source>
         <translation>1 Buchstaben verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="23"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="22"/>
         <source>Auto place %1 letters</source>
         <translation>%1 Buchstaben verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="28"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="27"/>
         <source>%1, 1 thin part drawn from the container</source>
         <translation>%1, 1 dünner Teil aus dem Behälter gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="29"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="28"/>
         <source>%1, %2 thin parts drawn from the container</source>
         <translation>%1, %2 dünne Teile aus dem Behälter gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="41"/>
         <source>Subdivide (no relaxation)</source>
         <translation>Unterteilen (ohne Relaxation)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="43"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
         <source>Subdivide (1 step)</source>
         <translation>Unterteilen (1 Schritt)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="43"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
         <source>Subdivide (%1 steps)</source>
         <translation>Unterteilen (%1 Schritte)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="51"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="50"/>
         <source>there is no photo to segment: use File › New from Photo first</source>
         <translation>es gibt kein Foto zum Segmentieren: zuerst Datei › Neu aus Foto wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="56"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="55"/>
         <source>draw at least one foreground and one background stroke first</source>
         <translation>zuerst mindestens einen Pinselstrich auf das Objekt und einen auf den Hintergrund malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="60"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="59"/>
         <source>the segmenter returned no mask of the photo&apos;s size</source>
         <translation>die Segmentierung lieferte keine Maske in der Größe des Fotos</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="63"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="62"/>
         <source>the segmentation found no object: add foreground strokes on it</source>
         <translation>die Segmentierung fand kein Objekt: weitere Pinselstriche auf das Objekt malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="66"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="65"/>
         <source>Segment the photo</source>
         <translation>Foto segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="97"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="85"/>
         <source>Warp &amp; match 1 letter</source>
         <translation>1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="97"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="85"/>
         <source>Warp &amp; match %1 letters</source>
         <translation>%1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="100"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="88"/>
         <source>%1 (1 could not be matched)</source>
         <translation>%1 (1 Buchstabe nicht zugeordnet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="101"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="89"/>
         <source>%1 (%2 could not be matched)</source>
         <translation>%1 (%2 Buchstaben nicht zugeordnet)</translation>
     </message>
@@ -1696,313 +1708,313 @@
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="274"/>
+        <location filename="../app/editor/main_window.cpp" line="276"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="276"/>
+        <location filename="../app/editor/main_window.cpp" line="278"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="280"/>
+        <location filename="../app/editor/main_window.cpp" line="282"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="282"/>
+        <location filename="../app/editor/main_window.cpp" line="284"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="286"/>
+        <location filename="../app/editor/main_window.cpp" line="288"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="288"/>
+        <location filename="../app/editor/main_window.cpp" line="290"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="292"/>
+        <location filename="../app/editor/main_window.cpp" line="294"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="294"/>
+        <location filename="../app/editor/main_window.cpp" line="296"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="298"/>
+        <location filename="../app/editor/main_window.cpp" line="300"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="301"/>
+        <location filename="../app/editor/main_window.cpp" line="303"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="305"/>
+        <location filename="../app/editor/main_window.cpp" line="307"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="308"/>
+        <location filename="../app/editor/main_window.cpp" line="310"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="312"/>
+        <location filename="../app/editor/main_window.cpp" line="314"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="315"/>
+        <location filename="../app/editor/main_window.cpp" line="317"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="320"/>
+        <location filename="../app/editor/main_window.cpp" line="322"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="324"/>
+        <location filename="../app/editor/main_window.cpp" line="326"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="342"/>
+        <location filename="../app/editor/main_window.cpp" line="344"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="359"/>
+        <location filename="../app/editor/main_window.cpp" line="361"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="360"/>
+        <location filename="../app/editor/main_window.cpp" line="362"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="363"/>
+        <location filename="../app/editor/main_window.cpp" line="365"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="364"/>
+        <location filename="../app/editor/main_window.cpp" line="366"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="366"/>
+        <location filename="../app/editor/main_window.cpp" line="368"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="367"/>
+        <location filename="../app/editor/main_window.cpp" line="369"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="368"/>
+        <location filename="../app/editor/main_window.cpp" line="370"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="370"/>
+        <location filename="../app/editor/main_window.cpp" line="372"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="371"/>
+        <location filename="../app/editor/main_window.cpp" line="373"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="374"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="374"/>
+        <location filename="../app/editor/main_window.cpp" line="376"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="375"/>
+        <location filename="../app/editor/main_window.cpp" line="377"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="378"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="379"/>
+        <location filename="../app/editor/main_window.cpp" line="381"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
+        <location filename="../app/editor/main_window.cpp" line="385"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="384"/>
+        <location filename="../app/editor/main_window.cpp" line="386"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="385"/>
+        <location filename="../app/editor/main_window.cpp" line="387"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="386"/>
+        <location filename="../app/editor/main_window.cpp" line="388"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="387"/>
+        <location filename="../app/editor/main_window.cpp" line="389"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="388"/>
+        <location filename="../app/editor/main_window.cpp" line="390"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="389"/>
+        <location filename="../app/editor/main_window.cpp" line="391"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="390"/>
+        <location filename="../app/editor/main_window.cpp" line="392"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="391"/>
+        <location filename="../app/editor/main_window.cpp" line="393"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="392"/>
+        <location filename="../app/editor/main_window.cpp" line="394"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="393"/>
+        <location filename="../app/editor/main_window.cpp" line="395"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="394"/>
+        <location filename="../app/editor/main_window.cpp" line="396"/>
         <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
         <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="395"/>
+        <location filename="../app/editor/main_window.cpp" line="397"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="396"/>
+        <location filename="../app/editor/main_window.cpp" line="398"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="397"/>
+        <location filename="../app/editor/main_window.cpp" line="399"/>
         <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
         <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="398"/>
+        <location filename="../app/editor/main_window.cpp" line="400"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="402"/>
+        <location filename="../app/editor/main_window.cpp" line="404"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="405"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="404"/>
+        <location filename="../app/editor/main_window.cpp" line="406"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="405"/>
+        <location filename="../app/editor/main_window.cpp" line="407"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="406"/>
+        <location filename="../app/editor/main_window.cpp" line="408"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="608"/>
-        <location filename="../app/editor/main_window.cpp" line="1279"/>
+        <location filename="../app/editor/main_window.cpp" line="610"/>
+        <location filename="../app/editor/main_window.cpp" line="1315"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1229"/>
+        <location filename="../app/editor/main_window.cpp" line="1231"/>
         <source>Blur of the object before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1239"/>
+        <location filename="../app/editor/main_window.cpp" line="1241"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1240"/>
+        <location filename="../app/editor/main_window.cpp" line="1242"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1241"/>
+        <location filename="../app/editor/main_window.cpp" line="1243"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1280"/>
+        <location filename="../app/editor/main_window.cpp" line="1316"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1383"/>
+        <location filename="../app/editor/main_window.cpp" line="1419"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1385"/>
+        <location filename="../app/editor/main_window.cpp" line="1421"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1415"/>
+        <location filename="../app/editor/main_window.cpp" line="1451"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="358"/>
+        <location filename="../app/editor/main_window.cpp" line="360"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
@@ -2042,734 +2054,734 @@
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="382"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="399"/>
+        <location filename="../app/editor/main_window.cpp" line="401"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="400"/>
+        <location filename="../app/editor/main_window.cpp" line="402"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="412"/>
+        <location filename="../app/editor/main_window.cpp" line="414"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="413"/>
+        <location filename="../app/editor/main_window.cpp" line="415"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="419"/>
+        <location filename="../app/editor/main_window.cpp" line="421"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="420"/>
+        <location filename="../app/editor/main_window.cpp" line="422"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="421"/>
+        <location filename="../app/editor/main_window.cpp" line="423"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <location filename="../app/editor/main_window.cpp" line="424"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="423"/>
+        <location filename="../app/editor/main_window.cpp" line="425"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="424"/>
+        <location filename="../app/editor/main_window.cpp" line="426"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="451"/>
+        <location filename="../app/editor/main_window.cpp" line="453"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="452"/>
+        <location filename="../app/editor/main_window.cpp" line="454"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="453"/>
+        <location filename="../app/editor/main_window.cpp" line="455"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="455"/>
+        <location filename="../app/editor/main_window.cpp" line="457"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="456"/>
+        <location filename="../app/editor/main_window.cpp" line="458"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="461"/>
+        <location filename="../app/editor/main_window.cpp" line="463"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="462"/>
+        <location filename="../app/editor/main_window.cpp" line="464"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="468"/>
+        <location filename="../app/editor/main_window.cpp" line="470"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="469"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="473"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window.cpp" line="474"/>
+        <location filename="../app/editor/main_window.cpp" line="482"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="476"/>
+        <location filename="../app/editor/main_window.cpp" line="478"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="477"/>
+        <location filename="../app/editor/main_window.cpp" line="479"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="479"/>
+        <location filename="../app/editor/main_window.cpp" line="481"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="485"/>
+        <location filename="../app/editor/main_window.cpp" line="487"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="488"/>
+        <location filename="../app/editor/main_window.cpp" line="490"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="489"/>
+        <location filename="../app/editor/main_window.cpp" line="491"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="499"/>
+        <location filename="../app/editor/main_window.cpp" line="501"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="500"/>
+        <location filename="../app/editor/main_window.cpp" line="502"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="502"/>
+        <location filename="../app/editor/main_window.cpp" line="504"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="503"/>
+        <location filename="../app/editor/main_window.cpp" line="505"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="508"/>
+        <location filename="../app/editor/main_window.cpp" line="510"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="514"/>
+        <location filename="../app/editor/main_window.cpp" line="516"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="516"/>
+        <location filename="../app/editor/main_window.cpp" line="518"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="517"/>
+        <location filename="../app/editor/main_window.cpp" line="519"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="575"/>
+        <location filename="../app/editor/main_window.cpp" line="577"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="575"/>
+        <location filename="../app/editor/main_window.cpp" line="577"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="596"/>
+        <location filename="../app/editor/main_window.cpp" line="598"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="600"/>
-        <location filename="../app/editor/main_window.cpp" line="821"/>
-        <location filename="../app/editor/main_window.cpp" line="930"/>
+        <location filename="../app/editor/main_window.cpp" line="602"/>
+        <location filename="../app/editor/main_window.cpp" line="823"/>
+        <location filename="../app/editor/main_window.cpp" line="932"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="602"/>
+        <location filename="../app/editor/main_window.cpp" line="604"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="615"/>
+        <location filename="../app/editor/main_window.cpp" line="617"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="618"/>
+        <location filename="../app/editor/main_window.cpp" line="620"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="634"/>
+        <location filename="../app/editor/main_window.cpp" line="636"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="654"/>
+        <location filename="../app/editor/main_window.cpp" line="656"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="659"/>
+        <location filename="../app/editor/main_window.cpp" line="661"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="672"/>
+        <location filename="../app/editor/main_window.cpp" line="674"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="685"/>
+        <location filename="../app/editor/main_window.cpp" line="687"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="696"/>
+        <location filename="../app/editor/main_window.cpp" line="698"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="698"/>
+        <location filename="../app/editor/main_window.cpp" line="700"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="702"/>
+        <location filename="../app/editor/main_window.cpp" line="704"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="705"/>
+        <location filename="../app/editor/main_window.cpp" line="707"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="708"/>
+        <location filename="../app/editor/main_window.cpp" line="710"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="711"/>
+        <location filename="../app/editor/main_window.cpp" line="713"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="714"/>
+        <location filename="../app/editor/main_window.cpp" line="716"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="717"/>
+        <location filename="../app/editor/main_window.cpp" line="719"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="725"/>
+        <location filename="../app/editor/main_window.cpp" line="727"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="748"/>
+        <location filename="../app/editor/main_window.cpp" line="750"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="749"/>
+        <location filename="../app/editor/main_window.cpp" line="751"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="771"/>
-        <location filename="../app/editor/main_window.cpp" line="1083"/>
-        <location filename="../app/editor/main_window.cpp" line="1899"/>
+        <location filename="../app/editor/main_window.cpp" line="773"/>
+        <location filename="../app/editor/main_window.cpp" line="1085"/>
+        <location filename="../app/editor/main_window.cpp" line="1937"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="786"/>
+        <location filename="../app/editor/main_window.cpp" line="788"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="791"/>
+        <location filename="../app/editor/main_window.cpp" line="793"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="824"/>
+        <location filename="../app/editor/main_window.cpp" line="826"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="832"/>
+        <location filename="../app/editor/main_window.cpp" line="834"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="848"/>
+        <location filename="../app/editor/main_window.cpp" line="850"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="849"/>
-        <location filename="../app/editor/main_window.cpp" line="976"/>
+        <location filename="../app/editor/main_window.cpp" line="851"/>
+        <location filename="../app/editor/main_window.cpp" line="978"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="856"/>
-        <location filename="../app/editor/main_window.cpp" line="926"/>
-        <location filename="../app/editor/main_window.cpp" line="979"/>
+        <location filename="../app/editor/main_window.cpp" line="858"/>
+        <location filename="../app/editor/main_window.cpp" line="928"/>
+        <location filename="../app/editor/main_window.cpp" line="981"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="859"/>
+        <location filename="../app/editor/main_window.cpp" line="861"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="887"/>
+        <location filename="../app/editor/main_window.cpp" line="889"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="921"/>
+        <location filename="../app/editor/main_window.cpp" line="923"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="932"/>
+        <location filename="../app/editor/main_window.cpp" line="934"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="938"/>
+        <location filename="../app/editor/main_window.cpp" line="940"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="947"/>
+        <location filename="../app/editor/main_window.cpp" line="949"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="948"/>
+        <location filename="../app/editor/main_window.cpp" line="950"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="952"/>
+        <location filename="../app/editor/main_window.cpp" line="954"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="952"/>
+        <location filename="../app/editor/main_window.cpp" line="954"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="976"/>
+        <location filename="../app/editor/main_window.cpp" line="978"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="981"/>
+        <location filename="../app/editor/main_window.cpp" line="983"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1020"/>
+        <location filename="../app/editor/main_window.cpp" line="1022"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1060"/>
-        <location filename="../app/editor/main_window.cpp" line="1674"/>
+        <location filename="../app/editor/main_window.cpp" line="1062"/>
+        <location filename="../app/editor/main_window.cpp" line="1710"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1085"/>
+        <location filename="../app/editor/main_window.cpp" line="1087"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1101"/>
+        <location filename="../app/editor/main_window.cpp" line="1103"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1102"/>
+        <location filename="../app/editor/main_window.cpp" line="1104"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1109"/>
+        <location filename="../app/editor/main_window.cpp" line="1111"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1149"/>
+        <location filename="../app/editor/main_window.cpp" line="1151"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1150"/>
+        <location filename="../app/editor/main_window.cpp" line="1152"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1187"/>
+        <location filename="../app/editor/main_window.cpp" line="1189"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1192"/>
+        <location filename="../app/editor/main_window.cpp" line="1194"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1204"/>
+        <location filename="../app/editor/main_window.cpp" line="1206"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1211"/>
+        <location filename="../app/editor/main_window.cpp" line="1213"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1212"/>
+        <location filename="../app/editor/main_window.cpp" line="1214"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1218"/>
+        <location filename="../app/editor/main_window.cpp" line="1220"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1228"/>
+        <location filename="../app/editor/main_window.cpp" line="1230"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1233"/>
+        <location filename="../app/editor/main_window.cpp" line="1235"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1234"/>
+        <location filename="../app/editor/main_window.cpp" line="1236"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1258"/>
+        <location filename="../app/editor/main_window.cpp" line="1286"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1275"/>
+        <location filename="../app/editor/main_window.cpp" line="1311"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1293"/>
+        <location filename="../app/editor/main_window.cpp" line="1329"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1299"/>
+        <location filename="../app/editor/main_window.cpp" line="1335"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1303"/>
+        <location filename="../app/editor/main_window.cpp" line="1339"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1306"/>
+        <location filename="../app/editor/main_window.cpp" line="1342"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1309"/>
+        <location filename="../app/editor/main_window.cpp" line="1345"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1357"/>
+        <location filename="../app/editor/main_window.cpp" line="1393"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1364"/>
+        <location filename="../app/editor/main_window.cpp" line="1400"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1401"/>
+        <location filename="../app/editor/main_window.cpp" line="1437"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1420"/>
+        <location filename="../app/editor/main_window.cpp" line="1456"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1429"/>
+        <location filename="../app/editor/main_window.cpp" line="1465"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1431"/>
+        <location filename="../app/editor/main_window.cpp" line="1467"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1445"/>
+        <location filename="../app/editor/main_window.cpp" line="1481"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1465"/>
-        <location filename="../app/editor/main_window.cpp" line="1473"/>
+        <location filename="../app/editor/main_window.cpp" line="1501"/>
+        <location filename="../app/editor/main_window.cpp" line="1509"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1487"/>
-        <location filename="../app/editor/main_window.cpp" line="1628"/>
-        <location filename="../app/editor/main_window.cpp" line="1633"/>
+        <location filename="../app/editor/main_window.cpp" line="1523"/>
+        <location filename="../app/editor/main_window.cpp" line="1664"/>
+        <location filename="../app/editor/main_window.cpp" line="1669"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1491"/>
+        <location filename="../app/editor/main_window.cpp" line="1527"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1521"/>
+        <location filename="../app/editor/main_window.cpp" line="1557"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1541"/>
+        <location filename="../app/editor/main_window.cpp" line="1577"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1560"/>
+        <location filename="../app/editor/main_window.cpp" line="1596"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1563"/>
+        <location filename="../app/editor/main_window.cpp" line="1599"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1644"/>
+        <location filename="../app/editor/main_window.cpp" line="1680"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1648"/>
+        <location filename="../app/editor/main_window.cpp" line="1684"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1654"/>
+        <location filename="../app/editor/main_window.cpp" line="1690"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1681"/>
+        <location filename="../app/editor/main_window.cpp" line="1717"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1697"/>
+        <location filename="../app/editor/main_window.cpp" line="1733"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1698"/>
+        <location filename="../app/editor/main_window.cpp" line="1734"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1730"/>
+        <location filename="../app/editor/main_window.cpp" line="1768"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1731"/>
+        <location filename="../app/editor/main_window.cpp" line="1769"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1732"/>
+        <location filename="../app/editor/main_window.cpp" line="1770"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1733"/>
+        <location filename="../app/editor/main_window.cpp" line="1771"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1737"/>
+        <location filename="../app/editor/main_window.cpp" line="1775"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1738"/>
+        <location filename="../app/editor/main_window.cpp" line="1776"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1818"/>
+        <location filename="../app/editor/main_window.cpp" line="1856"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1825"/>
+        <location filename="../app/editor/main_window.cpp" line="1863"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1837"/>
+        <location filename="../app/editor/main_window.cpp" line="1875"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1852"/>
+        <location filename="../app/editor/main_window.cpp" line="1890"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1857"/>
+        <location filename="../app/editor/main_window.cpp" line="1895"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1864"/>
+        <location filename="../app/editor/main_window.cpp" line="1902"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1867"/>
+        <location filename="../app/editor/main_window.cpp" line="1905"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1870"/>
+        <location filename="../app/editor/main_window.cpp" line="1908"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1871"/>
+        <location filename="../app/editor/main_window.cpp" line="1909"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1877"/>
+        <location filename="../app/editor/main_window.cpp" line="1915"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1903"/>
+        <location filename="../app/editor/main_window.cpp" line="1941"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1923"/>
+        <location filename="../app/editor/main_window.cpp" line="1961"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1926"/>
+        <location filename="../app/editor/main_window.cpp" line="1964"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1935"/>
+        <location filename="../app/editor/main_window.cpp" line="1973"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1939"/>
+        <location filename="../app/editor/main_window.cpp" line="1977"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

@@ -302,6 +302,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Largest turn (degrees)"),
     //: warp-meanvalue maxTurn description
     QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher's rotation gate admits 45° by default; 180 tries every turn."),
+    //: warp-meanvalue scoringStride label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Scoring outline stride"),
+    //: warp-meanvalue scoringStride description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th point of the glyph's outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower)."),
     //: warp-spine name
     QT_TRANSLATE_NOOP("PluginMetadata", "Spine warp"),
     //: warp-spine description

@@ -192,6 +192,39 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         m_contourSign.push_back(depths[c] % 2 == 0 ? orientation : -orientation);
         m_contourIsInk.push_back(depths[c] % 2 == 0 ? 1 : 0);
     }
+    if (options.fitted && options.scoringStride > 1)
+        prepareScoring(dense, options.scoringStride);
+}
+
+void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int stride)
+{
+    // Every stride-th point of each contour, a contour of fewer than 4 · stride points whole;
+    // the area lost to the thinned contour's chords, as a ratio of the unwarped areas, is put
+    // back after the warp (a smooth warp scales both alike).
+    int begin = 0;
+    for (int c = 0; c < int(contours.size()); ++c) {
+        const int end = m_contourEnd[size_t(c)];
+        const int step = end - begin < 4 * stride ? 1 : stride;
+        QPolygonF thinned;
+        for (int i = begin; i < end; i += step) {
+            m_scoringPoints.push_back(i);
+            thinned.append(QPointF(m_px[size_t(i)], m_py[size_t(i)]));
+        }
+        const double full = geometry::signedArea(contours[c]);
+        const double thin = geometry::signedArea(thinned);
+        const double ratio = std::abs(thin) > 1e-9 * std::abs(full) ? full / thin : 1.0;
+        m_areaCorrection.push_back(std::isfinite(ratio) && ratio > 0.5 && ratio < 2.0 ? ratio : 1.0);
+        begin = end;
+    }
+    for (int i = m_contourPoints; i < int(m_px.size()); ++i)
+        m_scoringPoints.push_back(i);
+}
+
+stages::WarpOutput MeanValueWarpPlan::warpForScoring(int shift) const
+{
+    if (m_scoringPoints.empty() || m_fx.empty() || shift < 0 || shift >= m_shifts)
+        return warp(shift);
+    return warpFitted(shift, &m_scoringPoints);
 }
 
 void MeanValueWarpPlan::buildPieces()
@@ -696,7 +729,7 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
     return output;
 }
 
-void MeanValueWarpPlan::finish(stages::WarpOutput &output) const
+void MeanValueWarpPlan::finish(stages::WarpOutput &output, bool thinned) const
 {
     if (!m_smoothBegin.empty()) {
         // Smooth the displacement along each contour (see the class comment).
@@ -726,7 +759,7 @@ void MeanValueWarpPlan::finish(stages::WarpOutput &output) const
     // contour that turned over is a fold, and its area then counts against the ink.
     double ink = 0.0;
     for (int c = 0; c < int(output.outline.size()); ++c) {
-        const double signedArea = geometry::signedArea(output.outline[c]);
+        const double signedArea = geometry::signedArea(output.outline[c]) * (thinned ? m_areaCorrection[size_t(c)] : 1.0);
         const double contribution = m_contourSign[size_t(c)] * signedArea;
         ink += contribution;
         const bool wasInk = m_contourIsInk[size_t(c)] != 0;
@@ -855,7 +888,7 @@ QPointF MeanValueWarpPlan::warpInPiece(int piece, const double *hx, const double
     return {sx / sw, sy / sw};
 }
 
-stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift) const
+stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<int> *subset) const
 {
     const size_t n = size_t(m_n);
     const double *hx = m_fx.data() + size_t(shift) * n, *hy = m_fy.data() + size_t(shift) * n;
@@ -869,7 +902,9 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift) const
     output.outline.resize(int(m_contourEnd.size()));
     int piece = 0, contour = 0;
     bool finite = true;
-    for (int i = 0; i < int(m_px.size()); ++i) {
+    const int count = subset ? int(subset->size()) : int(m_px.size());
+    for (int k = 0; k < count; ++k) {
+        const int i = subset ? (*subset)[size_t(k)] : k;
         const double px = m_px[size_t(i)], py = m_py[size_t(i)];
         piece = locateFitted(px, py, piece, lines, empty);
         QPointF w = warpInPiece(piece, hx, hy, px, py, scratch);
@@ -925,8 +960,8 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift) const
         }
     }
     output.folded = output.folded || !finite;
-    blendTowardsFit(output, fit);
-    finish(output);
+    blendTowardsFit(output, fit, subset);
+    finish(output, subset != nullptr);
     return output;
 }
 
@@ -1087,7 +1122,7 @@ stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which) const
     return output;
 }
 
-void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double *fit) const
+void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double *fit, const std::vector<int> *subset) const
 {
     // Each point moves from where the warp puts it, w, towards where the moment fit puts it, a,
     // by t ≤ 1 − fill, and only as far as the segment stays inside R_i (bisection on the
@@ -1136,10 +1171,12 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
         const double px = m_px[i], py = m_py[i];
         return QPointF(fit[0] * px + fit[1] * py + fit[4], fit[2] * px + fit[3] * py + fit[5]);
     };
-    size_t i = 0;
+    size_t k = 0; // the outline's points are the first ones of `subset`, when there is one
     for (QPolygonF &contour : output.outline)
-        for (QPointF &w : contour)
-            w = blended(w, fitted(i++));
+        for (QPointF &w : contour) {
+            w = blended(w, fitted(subset ? size_t((*subset)[k]) : k));
+            ++k;
+        }
     for (int j = 0; j < int(output.warpedPoints.size()); ++j) {
         QPointF &w = output.warpedPoints[j];
         w = blended(w, fitted(size_t(m_contourPoints + j)));

@@ -39,6 +39,10 @@ struct PlanOptions {
     /// glyph keeps its own shape instead of being flattened against R_i's boundary where it
     /// sticks out. 0 keeps the moment fit's size.
     double inscribe = 0.0;
+    /// Fitted only: the matcher scores each turn on every `scoringStride`-th outline point (its
+    /// area corrected by the ratio of the unwarped contour's area to its thinned one's); the
+    /// outlines that are drawn use every point. 1 scores on the whole outline.
+    int scoringStride = 1;
     /// The points v_i warped for the matcher in place of matchPoints points along the outline
     /// (the spine warp's centre line); empty: along the outline.
     QPolygonF explicitMatchPoints;
@@ -86,6 +90,11 @@ public:
     /// The warp for shift k. Thread-safe (reads the plan only). Throws StageError for k out of
     /// range.
     stages::WarpOutput warp(int shift) const override;
+    /// The warp for shift k as the matcher scores it: with scoringStride > 1 and the fitted
+    /// correspondence, a turn is warped on the thinned outline (warpedPoints exact, warpedArea
+    /// within a fraction of a percent, the outline thinned); otherwise warp(shift).
+    stages::WarpOutput warpForScoring(int shift) const override;
+    bool scoresThinned() const override { return !m_scoringPoints.empty() && !m_fx.empty(); }
 
     /// C_i, the glyph's convex hull (positive area, no collinear vertices).
     const QPolygonF &hull() const { return m_hull; }
@@ -124,13 +133,16 @@ private:
 
     void buildPieces();
     void buildFitted(double maxStretch, double maxTurn);
-    stages::WarpOutput warpFitted(int shift) const;
+    /// `subset`: the point indices to warp (thinned contours, then every match point), or null
+    /// for all of them.
+    stages::WarpOutput warpFitted(int shift, const std::vector<int> *subset = nullptr) const;
     QPointF warpInPiece(int piece, const double *hx, const double *hy, double px, double py,
                         std::vector<double> &scratch) const;
-    void finish(stages::WarpOutput &output) const;
+    void finish(stages::WarpOutput &output, bool thinned = false) const;
     void buildShifts();
     void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
     void prepareSmoothing(const QVector<QPolygonF> &contours, double sigma);
+    void prepareScoring(const QVector<QPolygonF> &contours, int stride);
     int locate(double px, double py, int start, const double *lines) const;
     int locateFitted(double px, double py, int start, const double *lines, const char *empty) const;
     QPointF warpInterior(int point, int piece, int shift, const double *lines, const double *rx,
@@ -165,7 +177,7 @@ private:
 
     /// Moves the warped outline and match points towards `fit` (one shift's moment fit:
     /// m00 m01 m10 m11 tx ty, p ↦ M·p + t) as far as each stays inside R_i.
-    void blendTowardsFit(stages::WarpOutput &output, const double *fit) const;
+    void blendTowardsFit(stages::WarpOutput &output, const double *fit, const std::vector<int> *subset = nullptr) const;
     /// Shrinks every shift's fit until `share` of the outline points it maps lie inside R_i.
     void inscribeFits(double share);
     /// Finds the largest upright copy of the glyph inside R_i (inscribedShift()).
@@ -179,6 +191,11 @@ private:
     int m_contourPoints = 0;          ///< the points after these are the match points
     std::vector<double> m_contourSign; ///< ±1: turns a warped contour's signed area into its ink
     std::vector<char> m_contourIsInk;  ///< the contour is nested in an even number of others
+    // The thinned outline the matcher scores on (empty: the whole one): point indices, every
+    // contour's thinned points then every match point; per contour, its unwarped area over its
+    // thinned unwarped area (the warped thinned area is scaled by it).
+    std::vector<int> m_scoringPoints;
+    std::vector<double> m_areaCorrection;
     std::vector<int> m_boundaryEdge; ///< hull sample edge a point lies on, or −1
     std::vector<double> m_boundaryT; ///< its position along that edge
     std::vector<int> m_interior;     ///< row of a point off the boundary in m_tan / m_invR, or −1

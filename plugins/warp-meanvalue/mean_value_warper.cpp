@@ -80,6 +80,14 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"inscribe\" must be a number in [0, 1], "
                                "not \"%1\"").arg(value.toString()));
     }
+    if (parameters.contains(QStringLiteral("scoringStride"))) {
+        const QVariant value = parameters.value(QStringLiteral("scoringStride"));
+        options.scoringStride = value.toInt(&ok);
+        if (!ok || options.scoringStride < 1 || options.scoringStride > 16)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"scoringStride\" must be an integer in [1, 16], "
+                               "not \"%1\"").arg(value.toString()));
+    }
     return std::make_unique<MeanValueWarpPlan>(input, options);
 }
 

@@ -284,6 +284,7 @@ private slots:
     void fittedIsTheIdentityWhenRegionIsTheHull();
     void fittedKeepsTheGlyphsProportions();
     void fittedStaysInsideTheRegion();
+    void thinnedScoringKeepsWhatTheMatcherSees();
     void inscribedCopyIsTheGlyphUnwarpedInside();
     void inscribedCopyFindsTheLargestPlace();
     void warpStaysInsideTheRegion_data();
@@ -932,6 +933,52 @@ void TestWarpMeanValue::fittedStaysInsideTheRegion()
         const int outside = outlinePointsOutside(out, region, &total);
         QVERIFY2(outside == 0, qPrintable(QStringLiteral("shift %1: %2 of %3 points outside").arg(k).arg(outside).arg(total)));
     }
+}
+
+void TestWarpMeanValue::thinnedScoringKeepsWhatTheMatcherSees()
+{
+    // Issue 16: with scoringStride 3 each turn is scored on a third of the outline. The match
+    // points are warped exactly as in the drawn warp, folds are found alike, and Δa sees A_w
+    // within 3 % of R_i's area at worst and 0.5 % typically (the chords' loss is put back; what
+    // is left comes where the blend stops the outline at R_i's boundary, as in the L) — for
+    // curved, straight and holed letters in a region that bends the blend and one that does not.
+    // The host scores the cheapest few again on the whole outline (glyph_matching.cpp).
+    const QPolygonF regions[] = {lShape(200), ellipse(QPointF(100, 80), 90, 60, 90)};
+    std::vector<double> errors;
+    for (const QPolygonF &region : regions) {
+        for (char32_t letter : {U'a', U'e', U'm', U'g', U'R', U'o', U'k'}) {
+            const QVector<QPolygonF> g = glyph(letter);
+            const auto thinned = plan({g, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")},
+                                                                   {QStringLiteral("scoringStride"), 3}});
+            const auto whole = plan({g, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")},
+                                                                 {QStringLiteral("scoringStride"), 1}});
+            QVERIFY(thinned->scoresThinned());
+            QVERIFY(!whole->scoresThinned());
+            QCOMPARE(thinned->shiftCount(), whole->shiftCount());
+            const QString what = QStringLiteral("'%1'").arg(QString::fromUcs4(&letter, 1));
+            int fewer = 0, outline = 0;
+            for (int k = 0; k < whole->shiftCount(); ++k) {
+                const WarpOutput a = thinned->warpForScoring(k);
+                const WarpOutput b = whole->warpForScoring(k);
+                const WarpOutput drawn = thinned->warp(k);
+                QCOMPARE(a.warpedPoints, b.warpedPoints);
+                QCOMPARE(drawn.warpedPoints, b.warpedPoints);
+                QCOMPARE(drawn.warpedArea, b.warpedArea); // the drawn warp uses every point
+                QCOMPARE(drawn.outline, b.outline);
+                QVERIFY2(a.folded == b.folded, qPrintable(QStringLiteral("%1 shift %2").arg(what).arg(k)));
+                const double error = std::abs(a.warpedArea - b.warpedArea) / b.regionArea;
+                QVERIFY2(error <= 0.03, qPrintable(QStringLiteral("%1 shift %2: area %3 against %4").arg(what).arg(k).arg(a.warpedArea).arg(b.warpedArea)));
+                errors.push_back(error);
+                for (int c = 0; c < a.outline.size(); ++c) {
+                    fewer += int(a.outline[c].size());
+                    outline += int(b.outline[c].size());
+                }
+            }
+            QVERIFY2(fewer < outline / 2, qPrintable(QStringLiteral("%1: %2 of %3 points").arg(what).arg(fewer).arg(outline)));
+        }
+    }
+    std::nth_element(errors.begin(), errors.begin() + qsizetype(errors.size() / 2), errors.end());
+    QVERIFY2(errors[errors.size() / 2] <= 0.005, qPrintable(QString::number(errors[errors.size() / 2])));
 }
 
 void TestWarpMeanValue::inscribedCopyIsTheGlyphUnwarpedInside()

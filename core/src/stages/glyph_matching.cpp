@@ -65,6 +65,9 @@ namespace {
 /// How many of a candidate's cheapest correspondences are drawn and checked for the letter's
 /// topology before the cheapest one is taken torn.
 constexpr int kTopologyChecks = 4;
+/// With a thinned scoring outline (WarpPlan::scoresThinned), how many of a candidate's cheapest
+/// correspondences are scored again on the whole outline.
+constexpr int kExactRescores = 3;
 /// How many candidates of a letter, cheapest first, are drawn and checked before the cheapest
 /// one is taken torn.
 constexpr int kCandidatesChecked = 4;
@@ -94,6 +97,9 @@ struct Job {
     int rank = 2;                   // correspondenceRank() of the best shift
     std::vector<Scored> best;       // the cheapest few correspondences of the best rank
     std::vector<Scored> rest;       // every other correspondence, in (rank, Δ) order
+    // The glyph's match plan, kept to score a drawn correspondence on its whole outline (a
+    // warper may score on a thinned one: WarpPlan::warpForScoring).
+    std::shared_ptr<const MatchPlan> match;
 };
 
 // The glyph in em units scaled so its size matches the region's, so that one flattening
@@ -145,7 +151,8 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         if (shifts > 100000)
             throw StageError(QStringLiteral("the warper offers %1 correspondences (at most 100000)").arg(shifts));
         const WarpOutput first = plan->warpForScoring(0);
-        const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
+        const std::shared_ptr<const MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
+        job.match = match;
         // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
         // term sees well, and one turned on its side reads as another letter or none: shifts
         // are ranked first (correspondenceRank), and Δ decides within the best rank present.
@@ -175,9 +182,31 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         }
         if (order.empty())
             throw StageError(QStringLiteral("no correspondence gave a finite cost"));
-        std::stable_sort(order.begin(), order.end(), [](const Scored &a, const Scored &b) {
+        auto cheaper = [](const Scored &a, const Scored &b) {
             return a.rank != b.rank ? a.rank < b.rank : a.costs.total < b.costs.total;
-        });
+        };
+        std::stable_sort(order.begin(), order.end(), cheaper);
+        // Issue 16: a warper may score on a thinned outline (warpForScoring); the cheapest few
+        // are scored again on the whole one, so the correspondence kept and its Δ are exact
+        // whenever the best is among them (its Δ within a fraction of a percent of the thinned
+        // one's). Free when the scoring warp is the drawn one.
+        if (plan->scoresThinned()) {
+            const size_t again = std::min(order.size(), size_t(kExactRescores));
+            for (size_t i = 0; i < again; ++i) {
+                Scored &s = order[i];
+                const WarpOutput out = plan->warp(s.shift);
+                if (!geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea))
+                    continue;
+                const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+                if (!std::isfinite(c.total) || !std::isfinite(c.shape) || !std::isfinite(c.orientation) || !std::isfinite(c.area))
+                    continue;
+                s.costs = c;
+                s.rank = correspondenceRank(out.folded, c, settings.maxRotation);
+                job.candidate.shiftCosts[s.shift] = std::round(c.total * 1e4) / 1e4;
+                job.candidate.shiftRanks[s.shift] = char('0' + s.rank);
+            }
+            std::stable_sort(order.begin(), order.end(), cheaper);
+        }
         // Only correspondences of the best rank are kept: the rotation and fold gate is never
         // traded for wholeness.
         size_t keep = 0;
@@ -288,13 +317,21 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
             }
             QPainterPath drawn = cutOutline(out.outline, *job->subregion);
             const bool isWhole = geometry::pathTopology(drawn) == job->expected;
+            // Δ of the glyph as drawn, on its whole outline (the ranking may have used a
+            // thinned one).
+            Scored exact = scored;
+            if (job->match && geometry::isFinitePolygon(out.warpedPoints) && std::isfinite(out.warpedArea)) {
+                const MatchCosts c = job->match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+                if (std::isfinite(c.total) && std::isfinite(c.shape) && std::isfinite(c.orientation) && std::isfinite(c.area))
+                    exact.costs = c;
+            }
             if (!choice.job) { // the cheapest, kept in case none is whole
                 choice.job = job;
-                choice.scored = scored;
+                choice.scored = exact;
                 choice.outline = drawn;
             }
             if (isWhole) {
-                whole.push_back({job, scored, std::move(drawn)});
+                whole.push_back({job, exact, std::move(drawn)});
                 return true;
             }
         }

@@ -45,6 +45,10 @@ public:
     /// empty, so a plan whose drawn outline is costly (the spine warp expands its strokes) draws
     /// it only for the correspondences that are kept. The default is warp(shift).
     virtual WarpOutput warpForScoring(int shift) const { return warp(shift); }
+    /// True when warpForScoring() approximates warpedArea (or folded) to save time — a thinned
+    /// outline — so the host scores the cheapest few correspondences again with warp(). The
+    /// default, false: warpForScoring() gives warp()'s figures.
+    virtual bool scoresThinned() const { return false; }
 };
 
 /// Warps glyphs into subregions (convex partition + mean value coordinates, …).
@@ -60,5 +64,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_WARPER_IID "org.callipack.Warper/2.0"
+#define CALLIPACK_WARPER_IID "org.callipack.Warper/2.1"
 Q_DECLARE_INTERFACE(callipack::stages::Warper, CALLIPACK_WARPER_IID)
