@@ -138,6 +138,7 @@ private Q_SLOTS:
     void setRefusesABadPatch_data();
     void setRefusesABadPatch();
     void shapeLettersAndGivenMasks();
+    void thinnedScoringChoosesAsTheExhaustiveSearch();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1529,6 +1530,39 @@ void tst_Cli::shapeLettersAndGivenMasks()
             QVERIFY(!alternatives.isEmpty());
             QCOMPARE(alternatives.first().toObject().value(QStringLiteral("total")).toDouble(),
                      row.toObject().value(QStringLiteral("total")).toDouble());
+        }
+    }
+}
+
+void tst_Cli::thinnedScoringChoosesAsTheExhaustiveSearch()
+{
+    // Issue 16: ranking the turns on a thinned outline (warp-meanvalue's scoringStride 3, the
+    // default) with the cheapest three scored again on the whole one picks what the exhaustive
+    // search (scoringStride 1) picks — typeface, case, shift and Δ of every glyph — on shared
+    // silhouettes, among them the three where the thinned Δ alone picked another near-tie.
+    QTemporaryDir dir;
+    for (const char *shape : {"Heart-2", "cattle-2", "teddy-2", "key-1", "guitar-1", "bell-2"}) {
+        const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/%1.png").arg(QLatin1String(shape));
+        const QString word = QString::fromLatin1(shape).section(QLatin1Char('-'), 0, 0).toLower();
+        QJsonArray rows[2];
+        for (int stride : {1, 3}) {
+            const QString report = dir.filePath(QStringLiteral("%1-%2.json").arg(QLatin1String(shape)).arg(stride));
+            const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), word,
+                               QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--param"),
+                               QStringLiteral("warp.scoringStride=%1").arg(stride), QStringLiteral("--out"),
+                               dir.filePath(QStringLiteral("p.svg")), QStringLiteral("--report"), report});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            rows[stride == 3] = QJsonDocument::fromJson(readFile(report)).object().value(QStringLiteral("glyphs")).toArray();
+        }
+        QCOMPARE(rows[1].size(), rows[0].size());
+        for (int i = 0; i < rows[0].size(); ++i) {
+            const QJsonObject a = rows[0][i].toObject(), b = rows[1][i].toObject();
+            const QString where = QStringLiteral("%1 letter %2").arg(QLatin1String(shape)).arg(i);
+            QVERIFY2(a.value(QStringLiteral("typeface")) == b.value(QStringLiteral("typeface")), qPrintable(where));
+            QVERIFY2(a.value(QStringLiteral("glyph")) == b.value(QStringLiteral("glyph")), qPrintable(where));
+            QVERIFY2(a.value(QStringLiteral("shift")) == b.value(QStringLiteral("shift")), qPrintable(where));
+            QVERIFY2(std::abs(a.value(QStringLiteral("total")).toDouble() - b.value(QStringLiteral("total")).toDouble()) < 1e-9,
+                     qPrintable(where));
         }
     }
 }
