@@ -17,6 +17,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -97,9 +98,6 @@ struct Job {
     int rank = 2;                   // correspondenceRank() of the best shift
     std::vector<Scored> best;       // the cheapest few correspondences of the best rank
     std::vector<Scored> rest;       // every other correspondence, in (rank, Δ) order
-    // The glyph's match plan, kept to score a drawn correspondence on its whole outline (a
-    // warper may score on a thinned one: WarpPlan::warpForScoring).
-    std::shared_ptr<const MatchPlan> match;
 };
 
 // The glyph in em units scaled so its size matches the region's, so that one flattening
@@ -151,8 +149,7 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         if (shifts > 100000)
             throw StageError(QStringLiteral("the warper offers %1 correspondences (at most 100000)").arg(shifts));
         const WarpOutput first = plan->warpForScoring(0);
-        const std::shared_ptr<const MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
-        job.match = match;
+        const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
         // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
         // term sees well, and one turned on its side reads as another letter or none: shifts
         // are ranked first (correspondenceRank), and Δ decides within the best rank present.
@@ -299,6 +296,10 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
     Choice choice;
     // The first whole drawing among `shifts` of `job`, or false; `budget` counts the drawings.
     int budget = kFallbackDrawings;
+    // Each tried candidate's match plan, to score what is drawn on its whole outline (a warper
+    // may rank on a thinned one: WarpPlan::scoresThinned); made here, not kept in the jobs, so
+    // that memory does not grow with the letters.
+    std::map<const Job *, std::unique_ptr<MatchPlan>> matchPlans;
     auto firstWhole = [&](const Job *job, const std::vector<Scored> &shifts, const WarpPlan &plan) {
         for (const Scored &scored : shifts) {
             if (budget-- <= 0)
@@ -320,8 +321,16 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
             // Δ of the glyph as drawn, on its whole outline (the ranking may have used a
             // thinned one).
             Scored exact = scored;
-            if (job->match && geometry::isFinitePolygon(out.warpedPoints) && std::isfinite(out.warpedArea)) {
-                const MatchCosts c = job->match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+            std::unique_ptr<MatchPlan> &match = matchPlans[job];
+            if (!match && plan.scoresThinned()) {
+                try {
+                    match = settings.matcher->plan(out.sourcePoints, settings.matcherParameters);
+                } catch (const StageError &) {
+                    // scored as ranked
+                }
+            }
+            if (match && geometry::isFinitePolygon(out.warpedPoints) && std::isfinite(out.warpedArea)) {
+                const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
                 if (std::isfinite(c.total) && std::isfinite(c.shape) && std::isfinite(c.orientation) && std::isfinite(c.area))
                     exact.costs = c;
             }
