@@ -470,6 +470,16 @@ void CanvasScene::updateBadge(int letter)
         m_badges.insert(letter, badge);
         return;
     }
+    // A style plugin that failed on this glyph (it threw, returned bad geometry or more than the
+    // host takes): the glyph is drawn as plain ink, and the badge says why (issue 17).
+    const auto styled = m_styled.constFind(letter);
+    if (styled != m_styled.constEnd() && !styled->paths && !styled->error.isEmpty()) {
+        QGraphicsItem *badge = makeBadge(layerItem(Layer::Glyphs), tr("Drawn as plain ink: %1").arg(styled->error));
+        badge->setPos(m_project->glyphs()[g].outline.boundingRect().topRight());
+        badge->setData(0, letter);
+        m_badges.insert(letter, badge);
+        return;
+    }
     if (!m_legibility)
         return;
     const LegibilityWatcher::State state = m_legibility->state(letter);

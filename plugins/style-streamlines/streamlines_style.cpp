@@ -124,6 +124,14 @@ QVector<stages::StyledPath> StreamlinesStyle::render(const stages::StyleInput &i
     addPath(body, width);
     for (int k = kLevels - 1; k >= 0; --k)
         addPath(ends[k], width * (k + 1) / (kLevels + 1));
+    if (out.isEmpty()) {
+        // No streamline fits (a glyph narrower than the lines' spacing): the letter is filled
+        // instead of vanishing from the drawing.
+        stages::StyledPath filled;
+        filled.path = input.glyph;
+        filled.fill = color;
+        out << filled;
+    }
     return out;
 }
 

@@ -9,6 +9,7 @@ if(TARGET callipack)
     LIBRARIES Qt6::Widgets
     LABELS app gui)
   target_include_directories(tst_main_window PRIVATE ${callipack_window_include})
+  add_dependencies(tst_main_window fixture-hostile-style)
   # The Edit Nodes tool's path edits, on their own.
   callipack_add_test(tst_path_nodes
     SOURCES tst_path_nodes.cpp ${callipack_window_include}/path_nodes.cpp

@@ -222,6 +222,7 @@ class TestMainWindow : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void aFailingStyleShowsItsMessageOnTheCanvas();
     void initTestCase();
 
     void newWindowIsUntitled();
@@ -2464,6 +2465,33 @@ void TestMainWindow::automaticExclusionCanBePackedAfterAll()
     QContextMenuEvent outside(QContextMenuEvent::Mouse, elsewhere, view->viewport()->mapToGlobal(elsewhere));
     QCoreApplication::sendEvent(view->viewport(), &outside);
     QVERIFY(offered.isEmpty());
+}
+
+void TestMainWindow::aFailingStyleShowsItsMessageOnTheCanvas()
+{
+    // Issue 17: a style plugin that throws on a glyph leaves it drawn as plain ink, with a badge
+    // on the canvas that says why — a real plugin (tests/fixtures/c), not a blank glyph.
+    callipack::plugins::PluginRegistry registry; // outlives the window that points at it
+    registry.discover({QStringLiteral(CALLIPACK_BINARY_DIR "/lib/callipack/plugins"),
+                       QStringLiteral(CALLIPACK_BINARY_DIR "/tests/fixture-plugins/c")},
+                      false);
+    QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    t.window.scene()->setStyleRegistry(&registry);
+    QVERIFY(!t.window.scene()->legibilityBadge(2) || !t.window.scene()->legibilityBadge(2)->toolTip().startsWith(QStringLiteral("Drawn as plain ink")));
+    callipack::model::GlyphStyle hostile = t.project().letters()[2].style;
+    hostile.styleId = QStringLiteral("fixture-hostile-style");
+    hostile.parameters = {{QStringLiteral("mode"), QStringLiteral("throw")}};
+    t.stack().push(new callipack::commands::SetLetterStylesCommand(&t.window.document().project(), {{2, hostile}},
+                                                                   QStringLiteral("hostile style")));
+    QGraphicsItem *badge = t.window.scene()->legibilityBadge(2);
+    QVERIFY(badge);
+    QVERIFY2(badge->toolTip().startsWith(QStringLiteral("Drawn as plain ink: style fixture-hostile-style failed on letter")),
+             qPrintable(badge->toolTip()));
+    QVERIFY2(badge->toolTip().contains(QStringLiteral("told to fail")), qPrintable(badge->toolTip()));
+    t.stack().undo(); // the style back: no such badge
+    QVERIFY(!t.window.scene()->legibilityBadge(2) || !t.window.scene()->legibilityBadge(2)->toolTip().startsWith(QStringLiteral("Drawn as plain ink")));
 }
 
 QTEST_MAIN(TestMainWindow)

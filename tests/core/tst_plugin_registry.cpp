@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The registry against real fixture plugins (tests/fixtures): one good, each of the others broken
 // in one way, plus files that are no plugins at all and a statically linked plugin.
+#include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QDir>
@@ -24,6 +25,7 @@ namespace {
 const QString kFixtureDir = QStringLiteral(CALLIPACK_FIXTURE_PLUGIN_DIR);
 const QString kFolderA = kFixtureDir + QStringLiteral("/a");
 const QString kFolderB = kFixtureDir + QStringLiteral("/b");
+const QString kFolderC = kFixtureDir + QStringLiteral("/c");
 
 QString fixturePath(const QString &folder, const QString &name)
 {
@@ -75,6 +77,8 @@ private slots:
     void refusesBrokenFixtures();
     void refusesTheDuplicate();
     void deferredLoadingLoadsOnFirstUse();
+    void aHostileStyleFailsItsGlyphWithAMessage_data();
+    void aHostileStyleFailsItsGlyphWithAMessage();
     void everyFileGetsOneInfo();
     void refusesFilesThatAreNoPlugins();
     void staticPluginComesFirst();
@@ -261,6 +265,51 @@ void TestPluginRegistry::deferredLoadingLoadsOnFirstUse()
         QCOMPARE(same->statusName(), info.statusName());
         QCOMPARE(same->error, info.error);
     }
+}
+
+void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage_data()
+{
+    QTest::addColumn<QString>("mode");
+    QTest::addColumn<QString>("message"); // empty: drawn
+    QTest::newRow("well behaved") << "fill" << "";
+    QTest::newRow("throws") << "throw" << "style fixture-hostile-style failed on letter 'a' (U+0061): fixture-hostile-style: told to fail";
+    QTest::newRow("throws an int") << "throw-int" << "style fixture-hostile-style failed on letter 'a' (U+0061) with an unknown error";
+    QTest::newRow("out of memory") << "bad-alloc" << "style fixture-hostile-style failed on letter 'a' (U+0061): std::bad_alloc";
+    QTest::newRow("NaN") << "nan" << "style fixture-hostile-style returned invalid geometry for letter 'a'";
+    QTest::newRow("NaN dropped by Qt") << "dropped" << "style fixture-hostile-style drew nothing for letter 'a' (U+0061)";
+    QTest::newRow("infinite stroke") << "infinite-width" << "style fixture-hostile-style returned invalid geometry for letter 'a'";
+    QTest::newRow("enormous stroke") << "wide" << "style fixture-hostile-style asked for a stroke 20000 px wide for letter 'a' (U+0061) (at most 10000)";
+    QTest::newRow("too many paths") << "many-paths" << "style fixture-hostile-style drew 50001 paths for letter 'a' (U+0061), more than the 50000 a glyph may have";
+    QTest::newRow("too many points") << "many-points" << "style fixture-hostile-style drew more than 1000000 path points for letter 'a' (U+0061) (the limit of a glyph)";
+}
+
+void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage()
+{
+    // Issue 17: what a style plugin hands the host is checked — a throw of any kind, non-finite
+    // geometry, more paths or points than a glyph may have — and the glyph fails with a message
+    // naming the style and the letter, never an abort (a real plugin, tests/fixtures/c).
+    QFETCH(QString, mode);
+    QFETCH(QString, message);
+    PluginRegistry registry;
+    registry.discover({kFolderC}, false);
+    QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
+    callipack::model::ProjectData project;
+    callipack::model::Letter letter;
+    letter.character = U'a';
+    letter.style.styleId = QStringLiteral("fixture-hostile-style");
+    letter.style.parameters.insert(QStringLiteral("mode"), mode);
+    project.letters.append(letter);
+    QPainterPath outline;
+    outline.addRect(0, 0, 20, 30);
+    QString error;
+    const auto paths = callipack::io::renderLetter(project, 0, outline, registry, &error);
+    if (message.isEmpty()) {
+        QVERIFY2(paths, qPrintable(error));
+        QCOMPARE(paths->size(), 1);
+        return;
+    }
+    QVERIFY(!paths);
+    QVERIFY2(error.startsWith(message), qPrintable(error));
 }
 
 void TestPluginRegistry::refusesTheDuplicate()

@@ -7,6 +7,7 @@
 
 #include <QPainter>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -66,10 +67,32 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
         return fail(QStringLiteral("style %1 failed on letter %2 with an unknown error")
                         .arg(styleId, describeLetter(letter)));
     }
-    for (const stages::StyledPath &p : paths)
+    if (paths.size() > kMaxStylePathsPerGlyph)
+        return fail(QStringLiteral("style %1 drew %2 paths for letter %3, more than the %4 a glyph may have")
+                        .arg(styleId).arg(paths.size()).arg(describeLetter(letter)).arg(kMaxStylePathsPerGlyph));
+    qsizetype elements = 0;
+    for (const stages::StyledPath &p : paths) {
+        elements += p.path.elementCount();
+        if (elements > kMaxStyleElementsPerGlyph)
+            return fail(QStringLiteral("style %1 drew more than %2 path points for letter %3 (the limit of a glyph)")
+                            .arg(styleId).arg(kMaxStyleElementsPerGlyph).arg(describeLetter(letter)));
         if (!geometry::isFinitePath(p.path) || !std::isfinite(p.strokeWidth) || p.strokeWidth < 0)
-            return fail(QStringLiteral("style %1 returned invalid geometry for letter %2")
+            return fail(QStringLiteral("style %1 returned invalid geometry for letter %2 (coordinates or a stroke width "
+                                       "that are not finite numbers)")
                             .arg(styleId, describeLetter(letter)));
+        if (p.strokeWidth > kMaxStyleStrokeWidth)
+            return fail(QStringLiteral("style %1 asked for a stroke %2 px wide for letter %3 (at most %4)")
+                            .arg(styleId).arg(p.strokeWidth).arg(describeLetter(letter)).arg(kMaxStyleStrokeWidth));
+    }
+    // Paths that are all empty: QPainterPath drops points that are not finite numbers, so a
+    // style computing NaN ends up here rather than with invalid geometry. (A style may return
+    // no path at all, on purpose.)
+    const bool drewSomething = std::any_of(paths.cbegin(), paths.cend(), [](const stages::StyledPath &p) {
+        return !p.path.isEmpty();
+    });
+    if (!paths.isEmpty() && !drewSomething && !outline.isEmpty())
+        return fail(QStringLiteral("style %1 drew nothing for letter %2 (its coordinates may not be finite numbers)")
+                        .arg(styleId, describeLetter(letter)));
     return paths;
 }
 
@@ -120,6 +143,7 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
     QHash<int, const WarpedGlyph *> warped;
     for (const WarpedGlyph &g : project.glyphs)
         warped.insert(g.letter, &g);
+    qsizetype drawingElements = 0;
 
     for (int i = 0; i < project.letters.size(); ++i) {
         if (omitted.contains(i) && !warped.contains(i))
@@ -155,6 +179,12 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         std::optional<QVector<stages::StyledPath>> paths = renderLetter(project, i, outline, registry, &message);
         if (!paths)
             return setError(message);
+        for (const stages::StyledPath &p : std::as_const(*paths))
+            drawingElements += p.path.elementCount();
+        if (drawingElements > kMaxStyleElementsPerDrawing)
+            return setError(QStringLiteral("the styles drew more than %1 path points in all (at letter %2 %3): "
+                                           "a lighter style or fewer letters")
+                                .arg(kMaxStyleElementsPerDrawing).arg(i).arg(describeLetter(letter)));
         drawn.paths = std::move(*paths);
         drawing.glyphs.append(std::move(drawn));
     }

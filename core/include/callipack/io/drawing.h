@@ -67,10 +67,21 @@ CALLIPACK_CORE_EXPORT std::optional<Drawing>
 buildDrawing(const model::ProjectData &project, const plugins::PluginRegistry &registry,
              const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted = {});
 
+/// What a style plugin may hand the host (issue 17; docs/plugin-sdk.md § Limits): more paths or
+/// path elements (moveTo, lineTo, each curve's points) for one glyph, or more elements for a
+/// whole drawing, fail that glyph (or the drawing) with a message naming the style, the letter
+/// and the count — a style cannot make the exporters or the canvas run out of memory.
+inline constexpr qsizetype kMaxStylePathsPerGlyph = 50000;
+inline constexpr qsizetype kMaxStyleElementsPerGlyph = 1000000;
+inline constexpr qsizetype kMaxStyleElementsPerDrawing = 8000000;
+/// The widest stroke a style may ask for, in container pixels.
+inline constexpr double kMaxStyleStrokeWidth = 10000.0;
+
 /// One letter's glyph `outline` as its style plugin draws it: the style's defaults overridden by
 /// the project's settings for that style (`stageParameters`, all letters) and then by the
 /// letter's own parameters; its guide curves and subregion passed on. nullopt with *error when
-/// the style is missing, a value is refused, or the plugin throws or returns bad geometry.
+/// the style is missing, a value is refused, or the plugin throws (bad_alloc included), returns
+/// bad geometry (non-finite coordinates or stroke widths) or more than the limits above.
 CALLIPACK_CORE_EXPORT std::optional<QVector<stages::StyledPath>>
 renderLetter(const model::ProjectData &project, int letter, const QPainterPath &outline,
              const plugins::PluginRegistry &registry, QString *error);
