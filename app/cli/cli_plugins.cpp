@@ -14,7 +14,7 @@ int runPlugins(Context &context)
 {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"),
-                                  QStringLiteral("Print a JSON array of {id, name, stage, version, status, path, error}."));
+                                  QStringLiteral("Print a JSON array of {id, name, stage, interface, version, licence, description, static, status, path, error, parameters: [{name, type, default, min, max, choices, label, description}]}."));
     parser.addOption(json);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Lists the stage plugins found, in discovery order.")))
         return *exit;
@@ -25,13 +25,37 @@ int runPlugins(Context &context)
     if (parser.isSet(json)) {
         QJsonArray array;
         for (const plugins::PluginInfo &p : plugins) {
+            // Everything a plugin author or a front end needs to see what was found: the
+            // interface it declares, its metadata and its parameters' schema (issue 17).
+            QJsonArray parameters;
+            for (const stages::ParameterSpec &spec : p.parameters.specs()) {
+                QJsonObject q{{QStringLiteral("name"), spec.name},
+                              {QStringLiteral("type"), stages::ParameterSpec::typeName(spec.type)},
+                              {QStringLiteral("default"), QJsonValue::fromVariant(spec.defaultValue)}};
+                if (spec.minimum.isValid())
+                    q.insert(QStringLiteral("min"), QJsonValue::fromVariant(spec.minimum));
+                if (spec.maximum.isValid())
+                    q.insert(QStringLiteral("max"), QJsonValue::fromVariant(spec.maximum));
+                if (!spec.choices.isEmpty())
+                    q.insert(QStringLiteral("choices"), QJsonArray::fromStringList(spec.choices));
+                if (!spec.label.isEmpty())
+                    q.insert(QStringLiteral("label"), spec.label);
+                if (!spec.description.isEmpty())
+                    q.insert(QStringLiteral("description"), spec.description);
+                parameters.append(q);
+            }
             QJsonObject o{{QStringLiteral("id"), p.id},
                           {QStringLiteral("name"), p.name},
                           {QStringLiteral("stage"), p.stageName},
+                          {QStringLiteral("interface"), p.iid},
                           {QStringLiteral("version"), p.version},
+                          {QStringLiteral("licence"), p.licence},
+                          {QStringLiteral("description"), p.description},
+                          {QStringLiteral("static"), p.isStatic},
                           {QStringLiteral("status"), p.statusName()},
                           {QStringLiteral("path"), p.path},
-                          {QStringLiteral("error"), p.error.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(p.error)}};
+                          {QStringLiteral("error"), p.error.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(p.error)},
+                          {QStringLiteral("parameters"), parameters}};
             array.append(o);
         }
         out << QJsonDocument(array).toJson(QJsonDocument::Indented);

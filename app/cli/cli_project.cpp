@@ -95,7 +95,13 @@ int runRender(Context &context)
                                            QStringLiteral("COLOR"), QStringLiteral("#ffffff"));
     const QCommandLineOption scaleOpt(QStringLiteral("scale"), QStringLiteral("PNG pixels per container pixel (default 1; 2 doubles the resolution)."),
                                       QStringLiteral("S"), QStringLiteral("1"));
-    parser.addOptions({outOpt, layersOpt, backgroundOpt, scaleOpt});
+    const QCommandLineOption styleOpt(QStringLiteral("style"),
+                                      QStringLiteral("Draw every glyph with this style plugin instead of each letter's own (the project is not changed)."),
+                                      QStringLiteral("ID"));
+    const QCommandLineOption paramOpt(QStringLiteral("param"),
+                                      QStringLiteral("A style parameter for every letter, style.<name>=value (the --style one) or <style-id>.<name>=value (repeatable)."),
+                                      QStringLiteral("style.name=value"));
+    parser.addOptions({outOpt, layersOpt, backgroundOpt, scaleOpt, styleOpt, paramOpt});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("The project file (.callipack)."));
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Draws a project with its glyph styles."), 1, 1))
         return *exit;
@@ -122,10 +128,62 @@ int runRender(Context &context)
     if (!scaleOk || !(options.scale > 0.0) || options.scale > 16.0)
         return fail(ExitUsage, QStringLiteral("render: --scale must be a number in (0, 16]"));
 
+    // --style and --param: checked before the project is read, as pack checks them.
+    const QString forcedStyle = parser.value(styleOpt).trimmed();
+    if (parser.isSet(styleOpt)) {
+        context.registry.ensureLoaded(forcedStyle);
+        if (!context.registry.renderStyle(forcedStyle))
+            return fail(ExitUsage, QStringLiteral("render: ") + context.registry.unavailableMessage(plugins::Stage::RenderStyle, forcedStyle));
+    }
+    std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), QString(), &error);
+    if (!given)
+        return fail(ExitUsage, QStringLiteral("render: ") + error);
+    if (given->contains(QStringLiteral("style"))) {
+        if (forcedStyle.isEmpty())
+            return fail(ExitUsage, QStringLiteral("render: --param style.<name> needs --style (or name the style: <style-id>.<name>)"));
+        QVariantMap &target = (*given)[forcedStyle];
+        const QVariantMap values = given->take(QStringLiteral("style"));
+        for (auto it = values.constBegin(); it != values.constEnd(); ++it)
+            target.insert(it.key(), it.value());
+    }
+    for (auto it = given->constBegin(); it != given->constEnd(); ++it) {
+        const plugins::PluginInfo *info = context.registry.info(it.key());
+        if (!info || info->stage != plugins::Stage::RenderStyle || !context.registry.renderStyle(it.key()))
+            return fail(ExitUsage, QStringLiteral("render: --param: ") + context.registry.unavailableMessage(plugins::Stage::RenderStyle, it.key()));
+        QString message;
+        if (!info->parameters.resolve(it.value(), &message))
+            return fail(ExitUsage, QStringLiteral("render: --param for %1: %2").arg(it.key(), message));
+    }
+
     std::optional<ProjectData> project;
     withQuietDecoders([&] { project = io::loadProject(parser.positionalArguments().first(), &error); });
     if (!project)
         return fail(ExitFailure, error);
+    if (!forcedStyle.isEmpty())
+        for (model::Letter &letter : project->letters)
+            if (letter.style.styleId != forcedStyle) {
+                letter.style.styleId = forcedStyle;
+                letter.style.parameters.clear(); // another style's values mean nothing to this one
+            }
+    for (auto it = given->constBegin(); it != given->constEnd(); ++it) {
+        QVariantMap &values = project->stageParameters[it.key()];
+        for (auto v = it.value().constBegin(); v != it.value().constEnd(); ++v)
+            values.insert(v.key(), v.value());
+        // A letter's own value would win over the project's: the command line wins here.
+        for (model::Letter &letter : project->letters)
+            if (letter.style.styleId == it.key())
+                for (auto v = it.value().constBegin(); v != it.value().constEnd(); ++v)
+                    letter.style.parameters.remove(v.key());
+    }
+    // A style the project names that is not installed is the same usage error as for pack
+    // (exit 2); a style that fails on a glyph is a failure (exit 1).
+    QStringList styles;
+    for (const model::Letter &letter : std::as_const(project->letters))
+        if (!styles.contains(letter.style.styleId))
+            styles << letter.style.styleId;
+    for (const QString &id : std::as_const(styles))
+        if (!context.registry.renderStyle(id))
+            return fail(ExitUsage, QStringLiteral("render: ") + context.registry.unavailableMessage(plugins::Stage::RenderStyle, id));
     geometry::GlyphProvider glyphs;
     const std::optional<io::Drawing> drawing = io::buildDrawing(*project, context.registry, glyphs, &error);
     if (!drawing)

@@ -139,6 +139,7 @@ private Q_SLOTS:
     void setRefusesABadPatch();
     void shapeLettersAndGivenMasks();
     void thinnedScoringChoosesAsTheExhaustiveSearch();
+    void renderTakesAStyleAndItsParameters();
 };
 
 void tst_Cli::helpAndUnknownSubcommand()
@@ -1564,6 +1565,46 @@ void tst_Cli::thinnedScoringChoosesAsTheExhaustiveSearch()
             QVERIFY2(std::abs(a.value(QStringLiteral("total")).toDouble() - b.value(QStringLiteral("total")).toDouble()) < 1e-9,
                      qPrintable(where));
         }
+    }
+}
+
+void tst_Cli::renderTakesAStyleAndItsParameters()
+{
+    // Issue 17: render --style ID [--param …] draws every glyph with another style without
+    // changing the project; a missing style or a refused value is exit 2, as for pack.
+    QTemporaryDir dir;
+    const QString project = QStringLiteral(CALLIPACK_SAMPLE);
+    const QString before = QString::fromUtf8(readFile(project));
+    auto render = [&](const QStringList &extra, const QString &name) {
+        return cli(QStringList{QStringLiteral("render"), project, QStringLiteral("--out"), dir.filePath(name)} + extra);
+    };
+    const Run solid = render({}, QStringLiteral("solid.svg"));
+    QVERIFY2(solid.exitCode == 0, solid.err.constData());
+    const Run rough = render({QStringLiteral("--style"), QStringLiteral("style-rough")}, QStringLiteral("rough.svg"));
+    QVERIFY2(rough.exitCode == 0, rough.err.constData());
+    QVERIFY(readFile(dir.filePath(QStringLiteral("rough.svg"))) != readFile(dir.filePath(QStringLiteral("solid.svg"))));
+    const Run calm = render({QStringLiteral("--style"), QStringLiteral("style-rough"), QStringLiteral("--param"), QStringLiteral("style.amplitude=0"),
+                             QStringLiteral("--param"), QStringLiteral("style.color=#336699")},
+                            QStringLiteral("calm.svg"));
+    QVERIFY2(calm.exitCode == 0, calm.err.constData());
+    const QByteArray calmSvg = readFile(dir.filePath(QStringLiteral("calm.svg")));
+    QVERIFY(calmSvg.contains("#336699"));
+    QVERIFY(calmSvg != readFile(dir.filePath(QStringLiteral("rough.svg"))));
+    QCOMPARE(QString::fromUtf8(readFile(project)), before); // the project is not changed
+
+    struct Bad { QStringList args; QByteArray message; };
+    const QVector<Bad> bad{
+        {{QStringLiteral("--style"), QStringLiteral("style-missing")}, "style-missing"},
+        {{QStringLiteral("--param"), QStringLiteral("style.amplitude=2")}, "needs --style"},
+        {{QStringLiteral("--style"), QStringLiteral("style-rough"), QStringLiteral("--param"), QStringLiteral("style.amplitude=900")}, "amplitude"},
+        {{QStringLiteral("--param"), QStringLiteral("style-missing.width=2")}, "style-missing"},
+    };
+    for (const Bad &b : bad) {
+        const QString out = dir.filePath(QStringLiteral("bad.svg"));
+        const Run r = render(b.args, QStringLiteral("bad.svg"));
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(b.message), r.err.constData());
+        QVERIFY(!QFileInfo::exists(out));
     }
 }
 
