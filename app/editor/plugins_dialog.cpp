@@ -6,10 +6,15 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QDialogButtonBox>
+#include <QGuiApplication>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScreen>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace callipack::app {
 
@@ -65,7 +70,17 @@ PluginsDialog::PluginsDialog(const plugins::PluginRegistry &registry, QWidget *p
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
-    resize(900, 360);
+    // Tall enough for every row (third-party plugins come last, after the bundled ones) up to
+    // most of the screen; beyond that the table scrolls.
+    const int rows = m_table->verticalHeader()->length() + m_table->horizontalHeader()->height()
+        + 2 * m_table->frameWidth() + m_table->horizontalScrollBar()->sizeHint().height();
+    const int chrome = summary->sizeHint().height() + buttons->sizeHint().height()
+        + layout->contentsMargins().top() + layout->contentsMargins().bottom() + 3 * layout->spacing()
+        + (registry.warnings().isEmpty() ? 0 : 60);
+    int height = std::max(360, rows + chrome);
+    if (const QScreen *screen = parent ? parent->screen() : QGuiApplication::primaryScreen())
+        height = std::min(height, int(0.85 * screen->availableGeometry().height()));
+    resize(900, height);
 }
 
 } // namespace callipack::app

@@ -766,6 +766,14 @@ void TestMainWindow::pluginsDialogListsRegistry()
         QCOMPARE(table->item(row, callipack::app::PluginsDialog::ErrorColumn)->text(),
                  infos.at(row).error);
     }
+    // Every row shows without scrolling (issue 17: third-party rows came below the fold).
+    dialog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+    const int last = table->rowCount() - 1;
+    QVERIFY(last >= 0);
+    QVERIFY2(table->visualItemRect(table->item(last, 0)).bottom() <= table->viewport()->height(),
+             qPrintable(QStringLiteral("row %1 ends at %2, the table shows %3").arg(last)
+                            .arg(table->visualItemRect(table->item(last, 0)).bottom()).arg(table->viewport()->height())));
 }
 
 void TestMainWindow::candidateBrowserChoosesAndUndoes()
