@@ -88,4 +88,59 @@ if(NOT raster EQUAL -1)
   message(FATAL_ERROR "the hatched SVG contains a raster image")
 endif()
 message(STATUS "style-hatching built out of tree, loaded and rendered ${stroke_count} stroked paths")
-file(REMOVE_RECURSE "${WORK_DIR}")
+
+# docs/plugin-sdk.md as printed (issue 17): its JSON (section 2), C++ (section 3) and CMake
+# (section 4) blocks are written to files and built the same way, then the installed CLI draws
+# the installed sample with it, as section 5 shows. A page that stops compiling fails here.
+file(READ "${SOURCE_DIR}/docs/plugin-sdk.md" doc)
+function(_doc_block heading lang file)
+  string(FIND "${doc}" "${heading}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "docs/plugin-sdk.md has no section '${heading}'")
+  endif()
+  string(SUBSTRING "${doc}" ${at} -1 rest)
+  string(FIND "${rest}" "\n```${lang}\n" open)
+  if(open EQUAL -1)
+    message(FATAL_ERROR "docs/plugin-sdk.md: no ```${lang} block after '${heading}'")
+  endif()
+  string(LENGTH "\n```${lang}\n" skip)
+  math(EXPR begin "${open} + ${skip}")
+  string(SUBSTRING "${rest}" ${begin} -1 rest)
+  string(FIND "${rest}" "\n```" close)
+  string(SUBSTRING "${rest}" 0 ${close} block)
+  file(WRITE "${WORK_DIR}/doc-src/${file}" "${block}\n")
+endfunction()
+_doc_block("## 2. The metadata" "json" "style_hatching.json")
+_doc_block("## 3. The code" "cpp" "hatching_style.cpp")
+_doc_block("## 4. The build" "cmake" "CMakeLists.txt")
+set(doc_build "${WORK_DIR}/doc-build")
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK_DIR}/doc-src" -B "${doc_build}" -G Ninja
+                        -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+                        -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring docs/plugin-sdk.md's example failed (${rc}):\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${doc_build}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "docs/plugin-sdk.md's example does not build (${rc}):\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env "CALLIPACK_PLUGIN_PATH=${doc_build}" LD_LIBRARY_PATH=
+                        "${cli}" render "${prefix}/share/callipack/samples/sample.callipack"
+                        --style style-hatching --param style.spacing=3 --param style.cross=true
+                        --out "${WORK_DIR}/doc-hatched.svg"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/doc-hatched.svg")
+  message(FATAL_ERROR "render --style style-hatching (docs/plugin-sdk.md's plugin) failed (${rc}):\n${out}\n${err}")
+endif()
+file(READ "${WORK_DIR}/doc-hatched.svg" svg)
+string(REGEX MATCHALL "class=\"glyph\"" glyphs "${svg}")
+list(LENGTH glyphs glyph_count)
+if(glyph_count LESS 8)
+  message(FATAL_ERROR "docs/plugin-sdk.md's style drew ${glyph_count} glyphs of the sample's 8")
+endif()
+message(STATUS "docs/plugin-sdk.md's style built from the page and drew the sample's ${glyph_count} glyphs")
+if(NOT KEEP) # -DKEEP=1 leaves the builds and pictures to look at
+  file(REMOVE_RECURSE "${WORK_DIR}")
+endif()
