@@ -1149,6 +1149,7 @@
     </message>
     <message>
         <location filename="../app/editor/canvas_scene.cpp" line="384"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="477"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
@@ -1158,57 +1159,57 @@
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="480"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="490"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="486"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="496"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="488"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="498"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="556"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="566"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="557"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="567"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="558"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="568"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="559"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="569"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="560"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="570"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="561"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="571"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="562"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="572"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="563"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="573"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1858,158 +1859,158 @@
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="381"/>
+        <location filename="../app/editor/main_window.cpp" line="382"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="385"/>
+        <location filename="../app/editor/main_window.cpp" line="386"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="386"/>
+        <location filename="../app/editor/main_window.cpp" line="387"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="387"/>
+        <location filename="../app/editor/main_window.cpp" line="388"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="388"/>
+        <location filename="../app/editor/main_window.cpp" line="389"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="389"/>
+        <location filename="../app/editor/main_window.cpp" line="390"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="390"/>
+        <location filename="../app/editor/main_window.cpp" line="391"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="391"/>
+        <location filename="../app/editor/main_window.cpp" line="392"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="392"/>
+        <location filename="../app/editor/main_window.cpp" line="393"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="393"/>
+        <location filename="../app/editor/main_window.cpp" line="394"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="394"/>
+        <location filename="../app/editor/main_window.cpp" line="395"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="395"/>
+        <location filename="../app/editor/main_window.cpp" line="396"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="396"/>
+        <location filename="../app/editor/main_window.cpp" line="397"/>
         <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
         <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="397"/>
+        <location filename="../app/editor/main_window.cpp" line="398"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="398"/>
+        <location filename="../app/editor/main_window.cpp" line="399"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="399"/>
+        <location filename="../app/editor/main_window.cpp" line="400"/>
         <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
         <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="400"/>
+        <location filename="../app/editor/main_window.cpp" line="401"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="404"/>
+        <location filename="../app/editor/main_window.cpp" line="405"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="405"/>
+        <location filename="../app/editor/main_window.cpp" line="406"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="406"/>
+        <location filename="../app/editor/main_window.cpp" line="407"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="407"/>
+        <location filename="../app/editor/main_window.cpp" line="408"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="408"/>
+        <location filename="../app/editor/main_window.cpp" line="409"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="610"/>
-        <location filename="../app/editor/main_window.cpp" line="1315"/>
+        <location filename="../app/editor/main_window.cpp" line="611"/>
+        <location filename="../app/editor/main_window.cpp" line="1321"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1231"/>
+        <location filename="../app/editor/main_window.cpp" line="1237"/>
         <source>Blur of the object before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1241"/>
+        <location filename="../app/editor/main_window.cpp" line="1247"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1242"/>
+        <location filename="../app/editor/main_window.cpp" line="1248"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1243"/>
+        <location filename="../app/editor/main_window.cpp" line="1249"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1316"/>
+        <location filename="../app/editor/main_window.cpp" line="1322"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1419"/>
+        <location filename="../app/editor/main_window.cpp" line="1425"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1421"/>
+        <location filename="../app/editor/main_window.cpp" line="1427"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1451"/>
+        <location filename="../app/editor/main_window.cpp" line="1457"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2054,734 +2055,780 @@
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="1765"/>
+        <source>Warp &amp; Match</source>
+        <translation>Verzerren &amp; Zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="383"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <location filename="../app/editor/main_window.cpp" line="402"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="402"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="404"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="414"/>
+        <location filename="../app/editor/main_window.cpp" line="415"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="415"/>
+        <location filename="../app/editor/main_window.cpp" line="416"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="421"/>
+        <location filename="../app/editor/main_window.cpp" line="422"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <location filename="../app/editor/main_window.cpp" line="423"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="423"/>
+        <location filename="../app/editor/main_window.cpp" line="424"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="424"/>
+        <location filename="../app/editor/main_window.cpp" line="425"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="425"/>
+        <location filename="../app/editor/main_window.cpp" line="426"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="426"/>
+        <location filename="../app/editor/main_window.cpp" line="427"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="453"/>
+        <location filename="../app/editor/main_window.cpp" line="454"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="454"/>
+        <location filename="../app/editor/main_window.cpp" line="455"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="455"/>
+        <location filename="../app/editor/main_window.cpp" line="456"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="457"/>
+        <location filename="../app/editor/main_window.cpp" line="458"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="458"/>
+        <location filename="../app/editor/main_window.cpp" line="459"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="463"/>
+        <location filename="../app/editor/main_window.cpp" line="464"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="464"/>
+        <location filename="../app/editor/main_window.cpp" line="465"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="470"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="473"/>
+        <location filename="../app/editor/main_window.cpp" line="474"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="474"/>
-        <location filename="../app/editor/main_window.cpp" line="482"/>
+        <location filename="../app/editor/main_window.cpp" line="475"/>
+        <location filename="../app/editor/main_window.cpp" line="483"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="478"/>
+        <location filename="../app/editor/main_window.cpp" line="479"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="479"/>
+        <location filename="../app/editor/main_window.cpp" line="480"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="481"/>
+        <location filename="../app/editor/main_window.cpp" line="482"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="487"/>
+        <location filename="../app/editor/main_window.cpp" line="488"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="490"/>
+        <location filename="../app/editor/main_window.cpp" line="491"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="491"/>
+        <location filename="../app/editor/main_window.cpp" line="492"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="501"/>
+        <location filename="../app/editor/main_window.cpp" line="502"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="502"/>
+        <location filename="../app/editor/main_window.cpp" line="503"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="504"/>
+        <location filename="../app/editor/main_window.cpp" line="505"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="505"/>
+        <location filename="../app/editor/main_window.cpp" line="506"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="510"/>
+        <location filename="../app/editor/main_window.cpp" line="511"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="516"/>
+        <location filename="../app/editor/main_window.cpp" line="517"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="518"/>
+        <location filename="../app/editor/main_window.cpp" line="519"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="519"/>
+        <location filename="../app/editor/main_window.cpp" line="520"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="577"/>
+        <location filename="../app/editor/main_window.cpp" line="578"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="577"/>
+        <location filename="../app/editor/main_window.cpp" line="578"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="598"/>
+        <location filename="../app/editor/main_window.cpp" line="599"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="602"/>
-        <location filename="../app/editor/main_window.cpp" line="823"/>
-        <location filename="../app/editor/main_window.cpp" line="932"/>
+        <location filename="../app/editor/main_window.cpp" line="603"/>
+        <location filename="../app/editor/main_window.cpp" line="829"/>
+        <location filename="../app/editor/main_window.cpp" line="938"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="604"/>
+        <location filename="../app/editor/main_window.cpp" line="605"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="617"/>
+        <location filename="../app/editor/main_window.cpp" line="618"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="620"/>
+        <location filename="../app/editor/main_window.cpp" line="621"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="636"/>
+        <location filename="../app/editor/main_window.cpp" line="642"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="656"/>
+        <location filename="../app/editor/main_window.cpp" line="662"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="661"/>
+        <location filename="../app/editor/main_window.cpp" line="667"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="674"/>
+        <location filename="../app/editor/main_window.cpp" line="680"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="687"/>
+        <location filename="../app/editor/main_window.cpp" line="693"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="698"/>
+        <location filename="../app/editor/main_window.cpp" line="704"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="700"/>
+        <location filename="../app/editor/main_window.cpp" line="706"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="704"/>
+        <location filename="../app/editor/main_window.cpp" line="710"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="707"/>
+        <location filename="../app/editor/main_window.cpp" line="713"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="710"/>
+        <location filename="../app/editor/main_window.cpp" line="716"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="713"/>
+        <location filename="../app/editor/main_window.cpp" line="719"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="716"/>
+        <location filename="../app/editor/main_window.cpp" line="722"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="719"/>
+        <location filename="../app/editor/main_window.cpp" line="725"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="727"/>
+        <location filename="../app/editor/main_window.cpp" line="733"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="750"/>
+        <location filename="../app/editor/main_window.cpp" line="756"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="751"/>
+        <location filename="../app/editor/main_window.cpp" line="757"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="773"/>
-        <location filename="../app/editor/main_window.cpp" line="1085"/>
-        <location filename="../app/editor/main_window.cpp" line="1937"/>
+        <location filename="../app/editor/main_window.cpp" line="779"/>
+        <location filename="../app/editor/main_window.cpp" line="1091"/>
+        <location filename="../app/editor/main_window.cpp" line="1965"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="788"/>
+        <location filename="../app/editor/main_window.cpp" line="794"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="793"/>
+        <location filename="../app/editor/main_window.cpp" line="799"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="826"/>
+        <location filename="../app/editor/main_window.cpp" line="832"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="834"/>
+        <location filename="../app/editor/main_window.cpp" line="840"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="850"/>
+        <location filename="../app/editor/main_window.cpp" line="856"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="851"/>
-        <location filename="../app/editor/main_window.cpp" line="978"/>
+        <location filename="../app/editor/main_window.cpp" line="857"/>
+        <location filename="../app/editor/main_window.cpp" line="984"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="858"/>
-        <location filename="../app/editor/main_window.cpp" line="928"/>
-        <location filename="../app/editor/main_window.cpp" line="981"/>
+        <location filename="../app/editor/main_window.cpp" line="864"/>
+        <location filename="../app/editor/main_window.cpp" line="934"/>
+        <location filename="../app/editor/main_window.cpp" line="987"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="861"/>
+        <location filename="../app/editor/main_window.cpp" line="867"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="889"/>
+        <location filename="../app/editor/main_window.cpp" line="895"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="923"/>
+        <location filename="../app/editor/main_window.cpp" line="929"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="934"/>
+        <location filename="../app/editor/main_window.cpp" line="940"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="940"/>
+        <location filename="../app/editor/main_window.cpp" line="946"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="949"/>
+        <location filename="../app/editor/main_window.cpp" line="955"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="950"/>
+        <location filename="../app/editor/main_window.cpp" line="956"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="954"/>
+        <location filename="../app/editor/main_window.cpp" line="960"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="954"/>
+        <location filename="../app/editor/main_window.cpp" line="960"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="978"/>
+        <location filename="../app/editor/main_window.cpp" line="984"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="983"/>
+        <location filename="../app/editor/main_window.cpp" line="989"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1022"/>
+        <location filename="../app/editor/main_window.cpp" line="1028"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1062"/>
-        <location filename="../app/editor/main_window.cpp" line="1710"/>
+        <location filename="../app/editor/main_window.cpp" line="1068"/>
+        <location filename="../app/editor/main_window.cpp" line="1716"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1087"/>
+        <location filename="../app/editor/main_window.cpp" line="1093"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1103"/>
+        <location filename="../app/editor/main_window.cpp" line="1109"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1104"/>
+        <location filename="../app/editor/main_window.cpp" line="1110"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1111"/>
+        <location filename="../app/editor/main_window.cpp" line="1117"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1151"/>
+        <location filename="../app/editor/main_window.cpp" line="1157"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1152"/>
+        <location filename="../app/editor/main_window.cpp" line="1158"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1189"/>
+        <location filename="../app/editor/main_window.cpp" line="1195"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1194"/>
+        <location filename="../app/editor/main_window.cpp" line="1200"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1206"/>
+        <location filename="../app/editor/main_window.cpp" line="1212"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1213"/>
+        <location filename="../app/editor/main_window.cpp" line="1219"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1214"/>
+        <location filename="../app/editor/main_window.cpp" line="1220"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1220"/>
+        <location filename="../app/editor/main_window.cpp" line="1226"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1230"/>
+        <location filename="../app/editor/main_window.cpp" line="1236"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1235"/>
+        <location filename="../app/editor/main_window.cpp" line="1241"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1236"/>
+        <location filename="../app/editor/main_window.cpp" line="1242"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1286"/>
+        <location filename="../app/editor/main_window.cpp" line="1292"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1311"/>
+        <location filename="../app/editor/main_window.cpp" line="1317"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1329"/>
+        <location filename="../app/editor/main_window.cpp" line="1335"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1335"/>
+        <location filename="../app/editor/main_window.cpp" line="1341"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1339"/>
+        <location filename="../app/editor/main_window.cpp" line="1345"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1342"/>
+        <location filename="../app/editor/main_window.cpp" line="1348"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1345"/>
+        <location filename="../app/editor/main_window.cpp" line="1351"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1393"/>
+        <location filename="../app/editor/main_window.cpp" line="1399"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1400"/>
+        <location filename="../app/editor/main_window.cpp" line="1406"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1437"/>
+        <location filename="../app/editor/main_window.cpp" line="1443"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1456"/>
+        <location filename="../app/editor/main_window.cpp" line="1462"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1465"/>
+        <location filename="../app/editor/main_window.cpp" line="1471"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1467"/>
+        <location filename="../app/editor/main_window.cpp" line="1473"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1481"/>
+        <location filename="../app/editor/main_window.cpp" line="1487"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1501"/>
-        <location filename="../app/editor/main_window.cpp" line="1509"/>
+        <location filename="../app/editor/main_window.cpp" line="1507"/>
+        <location filename="../app/editor/main_window.cpp" line="1515"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1523"/>
-        <location filename="../app/editor/main_window.cpp" line="1664"/>
-        <location filename="../app/editor/main_window.cpp" line="1669"/>
+        <location filename="../app/editor/main_window.cpp" line="1529"/>
+        <location filename="../app/editor/main_window.cpp" line="1670"/>
+        <location filename="../app/editor/main_window.cpp" line="1675"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1527"/>
+        <location filename="../app/editor/main_window.cpp" line="1533"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1557"/>
+        <location filename="../app/editor/main_window.cpp" line="1563"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1577"/>
+        <location filename="../app/editor/main_window.cpp" line="1583"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1596"/>
+        <location filename="../app/editor/main_window.cpp" line="1602"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1599"/>
+        <location filename="../app/editor/main_window.cpp" line="1605"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1680"/>
+        <location filename="../app/editor/main_window.cpp" line="1686"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1684"/>
+        <location filename="../app/editor/main_window.cpp" line="1690"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1690"/>
+        <location filename="../app/editor/main_window.cpp" line="1696"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1717"/>
+        <location filename="../app/editor/main_window.cpp" line="1723"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1733"/>
+        <location filename="../app/editor/main_window.cpp" line="1739"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1734"/>
+        <location filename="../app/editor/main_window.cpp" line="1740"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1768"/>
+        <location filename="../app/editor/main_window.cpp" line="1753"/>
+        <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
+        <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1754"/>
+        <source>Warp and match the selected letter (F7); click an empty place to select none</source>
+        <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1756"/>
+        <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
+        <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1757"/>
+        <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
+        <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1759"/>
+        <source>&amp;Warp &amp;&amp; Match the Letter</source>
+        <translation>Den Buchstaben &amp;zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1760"/>
+        <source>Warp and match the letter (F7)</source>
+        <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1762"/>
+        <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
+        <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1763"/>
+        <source>Warp and match all %1 letters (F7); select letters to match only them</source>
+        <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1796"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1769"/>
+        <location filename="../app/editor/main_window.cpp" line="1797"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1770"/>
+        <location filename="../app/editor/main_window.cpp" line="1798"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1771"/>
+        <location filename="../app/editor/main_window.cpp" line="1799"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1775"/>
+        <location filename="../app/editor/main_window.cpp" line="1803"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1776"/>
+        <location filename="../app/editor/main_window.cpp" line="1804"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1856"/>
+        <location filename="../app/editor/main_window.cpp" line="1884"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1863"/>
+        <location filename="../app/editor/main_window.cpp" line="1891"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1875"/>
+        <location filename="../app/editor/main_window.cpp" line="1903"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1890"/>
+        <location filename="../app/editor/main_window.cpp" line="1918"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1895"/>
+        <location filename="../app/editor/main_window.cpp" line="1923"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1902"/>
+        <location filename="../app/editor/main_window.cpp" line="1930"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1905"/>
+        <location filename="../app/editor/main_window.cpp" line="1933"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1908"/>
+        <location filename="../app/editor/main_window.cpp" line="1936"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1909"/>
+        <location filename="../app/editor/main_window.cpp" line="1937"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1915"/>
+        <location filename="../app/editor/main_window.cpp" line="1943"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1941"/>
+        <location filename="../app/editor/main_window.cpp" line="1969"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1961"/>
+        <location filename="../app/editor/main_window.cpp" line="1989"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1964"/>
+        <location filename="../app/editor/main_window.cpp" line="1992"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1973"/>
+        <location filename="../app/editor/main_window.cpp" line="2001"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1977"/>
+        <location filename="../app/editor/main_window.cpp" line="2005"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -2907,12 +2954,12 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::PluginsDialog</name>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="20"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="25"/>
         <source>About Plugins</source>
         <translation>Über Plugins</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/editor/plugins_dialog.cpp" line="27"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="32"/>
         <source>%n plugin(s) found, %1 loaded.</source>
         <translation>
             <numerusform>%n Plugin gefunden, %1 geladen.</numerusform>
@@ -2920,47 +2967,47 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="31"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
         <source>Id</source>
         <translation>Kennung</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="31"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="31"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
         <source>Version</source>
         <translation>Version</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="31"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
         <source>Stage</source>
         <translation>Stufe</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="32"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="37"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="32"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="37"/>
         <source>Error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="32"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="37"/>
         <source>Path</source>
         <translation>Pfad</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="43"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="48"/>
         <source>loaded</source>
         <translation>geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="43"/>
+        <location filename="../app/editor/plugins_dialog.cpp" line="48"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>

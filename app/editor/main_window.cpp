@@ -377,6 +377,7 @@ void MainWindow::createActions()
                                tr("Warp and match the selected letters, or all when none is selected"),
                                tr("Warp and match the selected letters, or all (F7)"));
     connect(m_matchAction, &QAction::triggered, this, &MainWindow::warpAndMatch);
+    m_matchAction->setIconText(tr("Warp & Match")); // the toolbar's button stays short
 
     m_nodeAction = makeAction(tr("Edit &Nodes"), "editNodesAction", QKeySequence(Qt::Key_N),
                               tr("Click a glyph or a subregion, then drag its nodes; double-click its outline "
@@ -624,13 +625,18 @@ void MainWindow::createDocks()
     m_styleDock->setWidget(m_style);
     connect(m_scene, &QGraphicsScene::selectionChanged, this, [this] {
         const QVector<int> selected = selectedLetters();
+        updateMatchScope();
         m_style->setSelection(selected);
         m_moveTool->updateHandles();
         // The letters dock shows the candidates of the letter picked on the canvas.
         if (selected.size() == 1)
             m_letters->setCurrentLetter(selected.first());
     });
-    connect(&m_document->project(), &model::Project::changed, this, [this] { m_moveTool->updateHandles(); });
+    connect(&m_document->project(), &model::Project::changed, this, [this] {
+        m_moveTool->updateHandles();
+        updateMatchScope();
+    });
+    updateMatchScope();
     connect(&m_document->project(), &model::Project::letterChanged, this, [this] { m_moveTool->updateHandles(); });
     connect(m_scene, &CanvasScene::layerStateChanged, this, [this] { m_moveTool->updateHandles(); });
     m_layersDock = new QDockWidget(tr("Layers"), this);
@@ -1735,6 +1741,28 @@ bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
                                                .arg(QFileInfo(fileName).fileName()),
                              kStatusMessageTimeout);
     return true;
+}
+
+void MainWindow::updateMatchScope()
+{
+    // Singular and plural as separate strings: the English text has no translation file to
+    // supply %n's plural forms.
+    const int selected = int(selectedLetters().size());
+    const int all = int(m_document->project().letters().size());
+    if (selected == 1) {
+        m_matchAction->setText(tr("&Warp && Match the Selected Letter"));
+        m_matchAction->setToolTip(tr("Warp and match the selected letter (F7); click an empty place to select none"));
+    } else if (selected > 1) {
+        m_matchAction->setText(tr("&Warp && Match %1 Selected Letters").arg(selected));
+        m_matchAction->setToolTip(tr("Warp and match the %1 selected letters (F7); click an empty place to select none").arg(selected));
+    } else if (all == 1) {
+        m_matchAction->setText(tr("&Warp && Match the Letter"));
+        m_matchAction->setToolTip(tr("Warp and match the letter (F7)"));
+    } else {
+        m_matchAction->setText(tr("&Warp && Match All %1 Letters").arg(all));
+        m_matchAction->setToolTip(tr("Warp and match all %1 letters (F7); select letters to match only them").arg(all));
+    }
+    m_matchAction->setIconText(tr("Warp & Match"));
 }
 
 void MainWindow::updateContainerControls()

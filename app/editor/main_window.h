@@ -266,6 +266,8 @@ private:
     bool rematchExistingGlyphs();
     void updateWordEdit();
     void updateContainerControls();
+    /// Warp & Match names what it will do: all the letters, or the selected ones (issue 18).
+    void updateMatchScope();
     void addRecentFile(const QString &fileName);
     void removeAutosave();
     void rebuildRecentMenu();

@@ -222,6 +222,7 @@ class TestMainWindow : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void warpAndMatchNamesItsScope();
     void aFailingStyleShowsItsMessageOnTheCanvas();
     void initTestCase();
 
@@ -2500,6 +2501,28 @@ void TestMainWindow::aFailingStyleShowsItsMessageOnTheCanvas()
     QVERIFY2(badge->toolTip().contains(QStringLiteral("told to fail")), qPrintable(badge->toolTip()));
     t.stack().undo(); // the style back: no such badge
     QVERIFY(!t.window.scene()->legibilityBadge(2) || !t.window.scene()->legibilityBadge(2)->toolTip().startsWith(QStringLiteral("Drawn as plain ink")));
+}
+
+void TestMainWindow::warpAndMatchNamesItsScope()
+{
+    // Issue 18: F7 used to work on a leftover selection without saying so. Its menu text and
+    // tooltip say what it will do; the toolbar keeps the short name.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QAction *match = t.window.findChild<QAction *>(QStringLiteral("warpMatchAction"));
+    QVERIFY(match);
+    QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
+    QVERIFY(match->toolTip().startsWith(QStringLiteral("Warp and match all 8 letters")));
+    QCOMPARE(match->iconText(), QStringLiteral("Warp & Match"));
+    t.window.scene()->letterItems()[1]->setSelected(true);
+    t.window.scene()->letterItems()[4]->setSelected(true);
+    QCOMPARE(match->text(), QStringLiteral("&Warp && Match 2 Selected Letters"));
+    QVERIFY(match->toolTip().startsWith(QStringLiteral("Warp and match the 2 selected letters")));
+    t.window.scene()->letterItems()[4]->setSelected(false);
+    QCOMPARE(match->text(), QStringLiteral("&Warp && Match the Selected Letter"));
+    t.window.scene()->clearSelection();
+    QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
+    QCOMPARE(match->iconText(), QStringLiteral("Warp & Match"));
 }
 
 QTEST_MAIN(TestMainWindow)
