@@ -471,18 +471,22 @@ void MainWindow::createActions()
     m_newFromPhotoAction = makeAction(tr("New from &Photo…"), "newFromPhotoAction", {},
                                       tr("Start a project from a photo to segment"), {});
     connect(m_newFromPhotoAction, &QAction::triggered, this, [this] {
+        if (!maybeSave()) // asked once, before the dialog
+            return;
         const QString file = QFileDialog::getOpenFileName(this, tr("New from Photo"), dialogDirectory(),
                                                           tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)"));
         if (!file.isEmpty())
-            newFromImage(file, false);
+            startFromImage(file, false);
     });
     m_newFromContainerAction = makeAction(tr("New from &Container Image…"), "newFromContainerAction", {},
                                           tr("Start a project from a silhouette (dark or opaque inside)"), {});
     connect(m_newFromContainerAction, &QAction::triggered, this, [this] {
+        if (!maybeSave())
+            return;
         const QString file = QFileDialog::getOpenFileName(this, tr("New from Container Image"), dialogDirectory(),
                                                           tr("Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)"));
         if (!file.isEmpty())
-            newFromImage(file, true);
+            startFromImage(file, true);
     });
 
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
@@ -826,6 +830,7 @@ bool MainWindow::newFile()
         return false;
     m_document->clear(newProjectTemplate());
     removeAutosave();
+    m_startedFrom.clear();
     m_historyView->setEmptyLabel(tr("<New document>"));
     updateTitle();
     m_canvas->fitToWindow();
@@ -835,19 +840,22 @@ bool MainWindow::newFile()
 
 void MainWindow::open()
 {
-    if (!maybeSave())
+    if (!maybeSave()) // asked once, before the dialog
         return;
     const QString fileName = QFileDialog::getOpenFileName(this, tr("Open Project"),
                                                           dialogDirectory(), projectFilter());
     if (fileName.isEmpty())
         return;
-    openFile(fileName);
+    loadFile(fileName);
 }
 
 bool MainWindow::openFile(const QString &fileName)
 {
-    if (!maybeSave())
-        return false;
+    return maybeSave() && loadFile(fileName);
+}
+
+bool MainWindow::loadFile(const QString &fileName)
+{
     QString error;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     const bool ok = m_document->load(fileName, &error);
@@ -861,6 +869,7 @@ bool MainWindow::openFile(const QString &fileName)
     rememberDirectory(fileName);
     addRecentFile(fileName);
     removeAutosave();
+    m_startedFrom.clear();
     m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
     updateTitle();
     m_canvas->fitToWindow();
@@ -1084,11 +1093,28 @@ bool MainWindow::save()
     return saveTo(m_document->fileName());
 }
 
+QString MainWindow::suggestedBaseName() const
+{
+    if (!m_document->fileName().isEmpty())
+        return QFileInfo(m_document->fileName()).completeBaseName();
+    if (!m_startedFrom.isEmpty())
+        return m_startedFrom;
+    // The text's first word, as far as it makes a file name anywhere.
+    QString word;
+    for (const QChar c : m_document->project().text()) {
+        if (c.isSpace())
+            break;
+        if (c.isLetterOrNumber() || c == QLatin1Char('-') || c == QLatin1Char('_'))
+            word += c;
+    }
+    return word.isEmpty() ? tr("Untitled") : word.left(64);
+}
+
 bool MainWindow::saveAs()
 {
     QString suggestion = m_document->fileName();
     if (suggestion.isEmpty())
-        suggestion = QDir(dialogDirectory()).filePath(tr("Untitled") + QLatin1Char('.')
+        suggestion = QDir(dialogDirectory()).filePath(suggestedBaseName() + QLatin1Char('.')
                                                       + QLatin1String(kProjectSuffix));
     QFileDialog dialog(this, tr("Save Project As"), suggestion, projectFilter());
     dialog.setAcceptMode(QFileDialog::AcceptSave);
@@ -1708,8 +1734,11 @@ bool MainWindow::segment()
 
 bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
 {
-    if (!maybeSave())
-        return false;
+    return maybeSave() && startFromImage(fileName, isContainer);
+}
+
+bool MainWindow::startFromImage(const QString &fileName, bool isContainer)
+{
     QString error;
     const std::optional<QImage> image = io::readImage(fileName, &error);
     if (!image) {
@@ -1733,6 +1762,7 @@ bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
     else
         data.sourceImage = model::normalizedPhoto(*image);
     m_document->project().assignParts(data, model::Project::Part::All);
+    m_startedFrom = QFileInfo(fileName).completeBaseName();
     rememberDirectory(fileName);
     updateTitle();
     m_canvas->fitToWindow();
@@ -1962,7 +1992,7 @@ void MainWindow::exportDrawing()
 {
     QString suggestion = m_document->fileName();
     suggestion = suggestion.isEmpty()
-        ? QDir(dialogDirectory()).filePath(tr("Untitled") + QStringLiteral(".svg"))
+        ? QDir(dialogDirectory()).filePath(suggestedBaseName() + QStringLiteral(".svg"))
         : QFileInfo(suggestion).absolutePath() + QLatin1Char('/') + QFileInfo(suggestion).completeBaseName()
             + QStringLiteral(".svg");
     QString filter;

@@ -115,6 +115,10 @@ public:
     /// Opens a project file, after asking about unsaved changes. False when cancelled or when
     /// loading failed (reported; the document is left as it was).
     bool openFile(const QString &fileName);
+    /// The file name Save As and Export suggest, without folder or suffix: the document's own,
+    /// else the photo's or container image's it was started from, else the text's first word,
+    /// else "Untitled" (issue 18).
+    QString suggestedBaseName() const;
     /// Saves the document to a file, which becomes its file. False on failure (reported).
     bool saveTo(const QString &fileName);
 
@@ -192,6 +196,10 @@ public Q_SLOTS:
     /// (a photo to segment, or a container whose dark or opaque side is inside). False when
     /// cancelled or the file is refused (reported; the document is left as it was).
     bool newFromImage(const QString &fileName, bool isContainer);
+    /// newFromImage() and openFile() once unsaved changes have been asked about (File › Open and
+    /// New from Photo ask before their file dialog, once).
+    bool startFromImage(const QString &fileName, bool isContainer);
+    bool loadFile(const QString &fileName);
     /// Step 4: warps and matches the selected letters, or all when none is selected.
     bool warpAndMatch();
     /// Step 6, Export…: asks for a file and the options, then exports.
@@ -347,6 +355,7 @@ private:
     QMenu *m_recentMenu = nullptr;
     QTimer *m_autosaveTimer = nullptr;
     QString m_autosaveFile;
+    QString m_startedFrom; ///< base name of the image a new document was started from
     std::function<bool(QWidget *, const QString &)> m_recoveryPrompt;
     QSpinBox *m_brushSize = nullptr;
     QComboBox *m_segmenterCombo = nullptr;

@@ -222,6 +222,7 @@ class TestMainWindow : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void saveAsSuggestsAName();
     void warpAndMatchNamesItsScope();
     void aFailingStyleShowsItsMessageOnTheCanvas();
     void initTestCase();
@@ -2523,6 +2524,23 @@ void TestMainWindow::warpAndMatchNamesItsScope()
     t.window.scene()->clearSelection();
     QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
     QCOMPARE(match->iconText(), QStringLiteral("Warp & Match"));
+}
+
+void TestMainWindow::saveAsSuggestsAName()
+{
+    // Issue 18: Save As and Export suggested "Untitled" for a document started from a photo.
+    TestWindow t;
+    QCOMPARE(t.window.suggestedBaseName(), QStringLiteral("Untitled"));
+    QVERIFY(t.window.newFromImage(QStringLiteral(CALLIPACK_SOURCE_DIR "/resources/sample/elephant-photo.png"), false));
+    QCOMPARE(t.window.suggestedBaseName(), QStringLiteral("elephant-photo"));
+    QVERIFY(t.window.newFile());
+    QCOMPARE(t.window.suggestedBaseName(), QStringLiteral("Untitled"));
+    QVERIFY(t.window.setWord(QStringLiteral("Café/au lait")));
+    QCOMPARE(t.window.suggestedBaseName(), QStringLiteral("Caféau")); // no '/' in a file name
+    t.prompt.answer = QMessageBox::Discard;
+    QVERIFY(t.window.openFile(kSample));
+    QCOMPARE(t.prompt.calls, 1); // asked once about the unsaved text
+    QCOMPARE(t.window.suggestedBaseName(), QStringLiteral("sample"));
 }
 
 QTEST_MAIN(TestMainWindow)
