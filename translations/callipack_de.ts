@@ -30,12 +30,12 @@
 <context>
     <name>MoveLetterTool</name>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="45"/>
+        <location filename="../app/editor/move_letter_tool.cpp" line="46"/>
         <source>Drag to scale the letter</source>
         <translation>Ziehen, um den Buchstaben zu skalieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="46"/>
+        <location filename="../app/editor/move_letter_tool.cpp" line="47"/>
         <source>Drag to turn the letter (Shift: 15° steps)</source>
         <translation>Ziehen, um den Buchstaben zu drehen (Umschalt: in 15°-Schritten)</translation>
     </message>
@@ -1969,48 +1969,48 @@
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="611"/>
-        <location filename="../app/editor/main_window.cpp" line="1321"/>
+        <location filename="../app/editor/main_window.cpp" line="615"/>
+        <location filename="../app/editor/main_window.cpp" line="1347"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1237"/>
+        <location filename="../app/editor/main_window.cpp" line="1263"/>
         <source>Blur of the object before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1247"/>
+        <location filename="../app/editor/main_window.cpp" line="1273"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1248"/>
+        <location filename="../app/editor/main_window.cpp" line="1274"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1249"/>
+        <location filename="../app/editor/main_window.cpp" line="1275"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1322"/>
+        <location filename="../app/editor/main_window.cpp" line="1348"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1425"/>
+        <location filename="../app/editor/main_window.cpp" line="1451"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1427"/>
+        <location filename="../app/editor/main_window.cpp" line="1453"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1457"/>
+        <location filename="../app/editor/main_window.cpp" line="1483"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2056,7 +2056,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="380"/>
-        <location filename="../app/editor/main_window.cpp" line="1765"/>
+        <location filename="../app/editor/main_window.cpp" line="1795"/>
         <source>Warp &amp; Match</source>
         <translation>Verzerren &amp; Zuordnen</translation>
     </message>
@@ -2166,669 +2166,668 @@
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="474"/>
+        <location filename="../app/editor/main_window.cpp" line="476"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="475"/>
-        <location filename="../app/editor/main_window.cpp" line="483"/>
+        <location filename="../app/editor/main_window.cpp" line="477"/>
+        <location filename="../app/editor/main_window.cpp" line="487"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="479"/>
+        <location filename="../app/editor/main_window.cpp" line="481"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window.cpp" line="482"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="482"/>
+        <location filename="../app/editor/main_window.cpp" line="486"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="488"/>
+        <location filename="../app/editor/main_window.cpp" line="492"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="491"/>
+        <location filename="../app/editor/main_window.cpp" line="495"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="492"/>
+        <location filename="../app/editor/main_window.cpp" line="496"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="502"/>
+        <location filename="../app/editor/main_window.cpp" line="506"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="503"/>
+        <location filename="../app/editor/main_window.cpp" line="507"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="505"/>
+        <location filename="../app/editor/main_window.cpp" line="509"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="506"/>
+        <location filename="../app/editor/main_window.cpp" line="510"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="511"/>
+        <location filename="../app/editor/main_window.cpp" line="515"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="517"/>
+        <location filename="../app/editor/main_window.cpp" line="521"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="519"/>
+        <location filename="../app/editor/main_window.cpp" line="523"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="520"/>
+        <location filename="../app/editor/main_window.cpp" line="524"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="578"/>
+        <location filename="../app/editor/main_window.cpp" line="582"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="578"/>
+        <location filename="../app/editor/main_window.cpp" line="582"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="599"/>
+        <location filename="../app/editor/main_window.cpp" line="603"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="603"/>
-        <location filename="../app/editor/main_window.cpp" line="829"/>
-        <location filename="../app/editor/main_window.cpp" line="938"/>
+        <location filename="../app/editor/main_window.cpp" line="607"/>
+        <location filename="../app/editor/main_window.cpp" line="834"/>
+        <location filename="../app/editor/main_window.cpp" line="947"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="605"/>
+        <location filename="../app/editor/main_window.cpp" line="609"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="618"/>
+        <location filename="../app/editor/main_window.cpp" line="622"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="621"/>
+        <location filename="../app/editor/main_window.cpp" line="625"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="642"/>
+        <location filename="../app/editor/main_window.cpp" line="646"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="662"/>
+        <location filename="../app/editor/main_window.cpp" line="666"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="667"/>
+        <location filename="../app/editor/main_window.cpp" line="671"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="680"/>
+        <location filename="../app/editor/main_window.cpp" line="684"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="693"/>
+        <location filename="../app/editor/main_window.cpp" line="697"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="704"/>
+        <location filename="../app/editor/main_window.cpp" line="708"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="706"/>
+        <location filename="../app/editor/main_window.cpp" line="710"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="710"/>
+        <location filename="../app/editor/main_window.cpp" line="714"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="713"/>
+        <location filename="../app/editor/main_window.cpp" line="717"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="716"/>
+        <location filename="../app/editor/main_window.cpp" line="720"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="719"/>
+        <location filename="../app/editor/main_window.cpp" line="723"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="722"/>
+        <location filename="../app/editor/main_window.cpp" line="726"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="725"/>
+        <location filename="../app/editor/main_window.cpp" line="729"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="733"/>
+        <location filename="../app/editor/main_window.cpp" line="737"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="756"/>
+        <location filename="../app/editor/main_window.cpp" line="760"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="757"/>
+        <location filename="../app/editor/main_window.cpp" line="761"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="779"/>
-        <location filename="../app/editor/main_window.cpp" line="1091"/>
-        <location filename="../app/editor/main_window.cpp" line="1965"/>
+        <location filename="../app/editor/main_window.cpp" line="783"/>
+        <location filename="../app/editor/main_window.cpp" line="1110"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="794"/>
+        <location filename="../app/editor/main_window.cpp" line="798"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="799"/>
+        <location filename="../app/editor/main_window.cpp" line="803"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="832"/>
+        <location filename="../app/editor/main_window.cpp" line="837"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="840"/>
+        <location filename="../app/editor/main_window.cpp" line="845"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="856"/>
+        <location filename="../app/editor/main_window.cpp" line="864"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="857"/>
-        <location filename="../app/editor/main_window.cpp" line="984"/>
+        <location filename="../app/editor/main_window.cpp" line="865"/>
+        <location filename="../app/editor/main_window.cpp" line="993"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="864"/>
-        <location filename="../app/editor/main_window.cpp" line="934"/>
-        <location filename="../app/editor/main_window.cpp" line="987"/>
+        <location filename="../app/editor/main_window.cpp" line="873"/>
+        <location filename="../app/editor/main_window.cpp" line="943"/>
+        <location filename="../app/editor/main_window.cpp" line="996"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="867"/>
+        <location filename="../app/editor/main_window.cpp" line="876"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="895"/>
+        <location filename="../app/editor/main_window.cpp" line="904"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="929"/>
+        <location filename="../app/editor/main_window.cpp" line="938"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="940"/>
+        <location filename="../app/editor/main_window.cpp" line="949"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="946"/>
+        <location filename="../app/editor/main_window.cpp" line="955"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="955"/>
+        <location filename="../app/editor/main_window.cpp" line="964"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="956"/>
+        <location filename="../app/editor/main_window.cpp" line="965"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="960"/>
+        <location filename="../app/editor/main_window.cpp" line="969"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="960"/>
+        <location filename="../app/editor/main_window.cpp" line="969"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="984"/>
+        <location filename="../app/editor/main_window.cpp" line="993"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="989"/>
+        <location filename="../app/editor/main_window.cpp" line="998"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1028"/>
+        <location filename="../app/editor/main_window.cpp" line="1037"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1068"/>
-        <location filename="../app/editor/main_window.cpp" line="1716"/>
+        <location filename="../app/editor/main_window.cpp" line="1077"/>
+        <location filename="../app/editor/main_window.cpp" line="1745"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1093"/>
+        <location filename="../app/editor/main_window.cpp" line="1119"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1109"/>
+        <location filename="../app/editor/main_window.cpp" line="1135"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1110"/>
+        <location filename="../app/editor/main_window.cpp" line="1136"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1117"/>
+        <location filename="../app/editor/main_window.cpp" line="1143"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1157"/>
+        <location filename="../app/editor/main_window.cpp" line="1183"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1158"/>
+        <location filename="../app/editor/main_window.cpp" line="1184"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1195"/>
+        <location filename="../app/editor/main_window.cpp" line="1221"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1200"/>
+        <location filename="../app/editor/main_window.cpp" line="1226"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1212"/>
+        <location filename="../app/editor/main_window.cpp" line="1238"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1219"/>
+        <location filename="../app/editor/main_window.cpp" line="1245"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1220"/>
+        <location filename="../app/editor/main_window.cpp" line="1246"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1226"/>
+        <location filename="../app/editor/main_window.cpp" line="1252"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1236"/>
+        <location filename="../app/editor/main_window.cpp" line="1262"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1241"/>
+        <location filename="../app/editor/main_window.cpp" line="1267"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1242"/>
+        <location filename="../app/editor/main_window.cpp" line="1268"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1292"/>
+        <location filename="../app/editor/main_window.cpp" line="1318"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1317"/>
+        <location filename="../app/editor/main_window.cpp" line="1343"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1335"/>
+        <location filename="../app/editor/main_window.cpp" line="1361"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1341"/>
+        <location filename="../app/editor/main_window.cpp" line="1367"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1345"/>
+        <location filename="../app/editor/main_window.cpp" line="1371"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1348"/>
+        <location filename="../app/editor/main_window.cpp" line="1374"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1351"/>
+        <location filename="../app/editor/main_window.cpp" line="1377"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1399"/>
+        <location filename="../app/editor/main_window.cpp" line="1425"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1406"/>
+        <location filename="../app/editor/main_window.cpp" line="1432"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1443"/>
+        <location filename="../app/editor/main_window.cpp" line="1469"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1462"/>
+        <location filename="../app/editor/main_window.cpp" line="1488"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1471"/>
+        <location filename="../app/editor/main_window.cpp" line="1497"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1473"/>
+        <location filename="../app/editor/main_window.cpp" line="1499"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1487"/>
+        <location filename="../app/editor/main_window.cpp" line="1513"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1507"/>
-        <location filename="../app/editor/main_window.cpp" line="1515"/>
+        <location filename="../app/editor/main_window.cpp" line="1533"/>
+        <location filename="../app/editor/main_window.cpp" line="1541"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1529"/>
-        <location filename="../app/editor/main_window.cpp" line="1670"/>
-        <location filename="../app/editor/main_window.cpp" line="1675"/>
+        <location filename="../app/editor/main_window.cpp" line="1555"/>
+        <location filename="../app/editor/main_window.cpp" line="1696"/>
+        <location filename="../app/editor/main_window.cpp" line="1701"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1533"/>
+        <location filename="../app/editor/main_window.cpp" line="1559"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1563"/>
+        <location filename="../app/editor/main_window.cpp" line="1589"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1583"/>
+        <location filename="../app/editor/main_window.cpp" line="1609"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1602"/>
+        <location filename="../app/editor/main_window.cpp" line="1628"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1605"/>
+        <location filename="../app/editor/main_window.cpp" line="1631"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1686"/>
+        <location filename="../app/editor/main_window.cpp" line="1712"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1690"/>
+        <location filename="../app/editor/main_window.cpp" line="1716"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1696"/>
+        <location filename="../app/editor/main_window.cpp" line="1722"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1723"/>
+        <location filename="../app/editor/main_window.cpp" line="1752"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1739"/>
+        <location filename="../app/editor/main_window.cpp" line="1769"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1740"/>
+        <location filename="../app/editor/main_window.cpp" line="1770"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1753"/>
+        <location filename="../app/editor/main_window.cpp" line="1783"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1754"/>
+        <location filename="../app/editor/main_window.cpp" line="1784"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1756"/>
+        <location filename="../app/editor/main_window.cpp" line="1786"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1757"/>
+        <location filename="../app/editor/main_window.cpp" line="1787"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1759"/>
+        <location filename="../app/editor/main_window.cpp" line="1789"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1760"/>
+        <location filename="../app/editor/main_window.cpp" line="1790"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1762"/>
+        <location filename="../app/editor/main_window.cpp" line="1792"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1763"/>
+        <location filename="../app/editor/main_window.cpp" line="1793"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1796"/>
+        <location filename="../app/editor/main_window.cpp" line="1826"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1797"/>
+        <location filename="../app/editor/main_window.cpp" line="1827"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1798"/>
+        <location filename="../app/editor/main_window.cpp" line="1828"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1799"/>
+        <location filename="../app/editor/main_window.cpp" line="1829"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1803"/>
+        <location filename="../app/editor/main_window.cpp" line="1833"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1804"/>
+        <location filename="../app/editor/main_window.cpp" line="1834"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1884"/>
+        <location filename="../app/editor/main_window.cpp" line="1914"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1891"/>
+        <location filename="../app/editor/main_window.cpp" line="1921"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1903"/>
+        <location filename="../app/editor/main_window.cpp" line="1933"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1918"/>
+        <location filename="../app/editor/main_window.cpp" line="1948"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1923"/>
+        <location filename="../app/editor/main_window.cpp" line="1953"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1930"/>
+        <location filename="../app/editor/main_window.cpp" line="1960"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1933"/>
+        <location filename="../app/editor/main_window.cpp" line="1963"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1936"/>
+        <location filename="../app/editor/main_window.cpp" line="1966"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1937"/>
+        <location filename="../app/editor/main_window.cpp" line="1967"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1943"/>
+        <location filename="../app/editor/main_window.cpp" line="1973"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1969"/>
+        <location filename="../app/editor/main_window.cpp" line="1999"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1989"/>
+        <location filename="../app/editor/main_window.cpp" line="2019"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1992"/>
+        <location filename="../app/editor/main_window.cpp" line="2022"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2001"/>
+        <location filename="../app/editor/main_window.cpp" line="2031"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2005"/>
+        <location filename="../app/editor/main_window.cpp" line="2035"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3307,147 +3306,157 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::commands</name>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="46"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="48"/>
         <source>Open photo</source>
         <translation>Foto öffnen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="57"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="59"/>
         <source>Set container</source>
         <translation>Container setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="67"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="69"/>
         <source>Add foreground stroke</source>
         <translation>Pinselstrich auf dem Objekt hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="68"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="70"/>
         <source>Add background stroke</source>
         <translation>Pinselstrich auf dem Hintergrund hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="85"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="87"/>
         <source>Remove stroke</source>
         <translation>Pinselstrich entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="106"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="108"/>
         <source>Change blur and threshold</source>
         <translation>Weichzeichnung und Schwellenwert ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="127"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="129"/>
         <source>Set text to “%1”</source>
         <translation>Text auf „%1“ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="143"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="145"/>
         <source>Change the case policy</source>
         <translation>Schreibweisenregel ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="159"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="161"/>
         <source>Set the text in columns</source>
         <translation>Text in Spalten setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="159"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="161"/>
         <source>Set the text in rows</source>
         <translation>Text in Zeilen setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="184"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="186"/>
         <source>Move letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ bewegen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="202"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="220"/>
+        <source>Nudge letter ‘%1’</source>
+        <translation>Buchstabe ‚%1‘ verrücken</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="221"/>
+        <source>Nudge %1 letters</source>
+        <translation>%1 Buchstaben verrücken</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="244"/>
         <source>Rotate letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ drehen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="220"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="262"/>
         <source>Scale letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘ skalieren</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="231"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="273"/>
         <source>Add forced cluster</source>
         <translation>Erzwungenen Cluster hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="232"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="274"/>
         <source>Add exclusion</source>
         <translation>Ausschluss hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="233"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="275"/>
         <source>Add word region</source>
         <translation>Wortbereich hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="251"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="293"/>
         <source>Remove forced cluster</source>
         <translation>Erzwungenen Cluster entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="253"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="295"/>
         <source>Remove exclusion</source>
         <translation>Ausschluss entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="254"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="296"/>
         <source>Remove word region</source>
         <translation>Wortbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="275"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="317"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="297"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="339"/>
         <source>Edit glyph of ‘%1’</source>
         <translation>Glyphe von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="313"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="355"/>
         <source>Use correspondence %1 for ‘%2’</source>
         <translation>Zuordnung %1 für ‚%2‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="316"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="358"/>
         <source>Use %1 ‘%2’ for ‘%3’</source>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="338"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="380"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="357"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="399"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="406"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="448"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="426"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="468"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="449"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="491"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="461"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="503"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>

@@ -44,6 +44,12 @@ public:
         (void)view, (void)event;
         return false;
     }
+    /// A key released while the canvas has the focus; true when taken.
+    virtual bool keyRelease(CanvasView *view, QKeyEvent *event)
+    {
+        (void)view, (void)event;
+        return false;
+    }
     /// The tool became the canvas's tool (true) or stopped being it (false).
     virtual void setActive(bool active) { (void)active; }
     /// Abandons a gesture in progress (Escape, focus loss, the tool being switched off).

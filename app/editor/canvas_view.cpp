@@ -225,6 +225,10 @@ void CanvasView::keyReleaseEvent(QKeyEvent *event)
         event->accept();
         return;
     }
+    if (m_tool && m_tool->keyRelease(this, event)) {
+        event->accept();
+        return;
+    }
     QGraphicsView::keyReleaseEvent(event);
 }
 

@@ -10,6 +10,7 @@
 
 #include <QApplication>
 #include <QGraphicsEllipseItem>
+#include <QKeyEvent>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
 #include <QMouseEvent>
@@ -211,6 +212,48 @@ bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QP
     m_dragging = false;
     view->viewport()->setCursor(m_scene->letterAt(scenePos) >= 0 ? Qt::OpenHandCursor
                                                                   : idleCursor());
+    return true;
+}
+
+namespace {
+
+QPointF arrowStep(const QKeyEvent *event)
+{
+    const double step = (event->modifiers() & Qt::ShiftModifier) ? 10.0 : 1.0;
+    switch (event->key()) {
+    case Qt::Key_Left: return {-step, 0.0};
+    case Qt::Key_Right: return {step, 0.0};
+    case Qt::Key_Up: return {0.0, -step};
+    case Qt::Key_Down: return {0.0, step};
+    default: return {};
+    }
+}
+
+} // namespace
+
+bool MoveLetterTool::keyPress(CanvasView *, QKeyEvent *event)
+{
+    const QPointF step = arrowStep(event);
+    if (step.isNull() || m_letter >= 0)
+        return false;
+    QVector<int> selected;
+    for (const LetterItem *item : m_scene->letterItems())
+        if (item->isSelected())
+            selected.append(item->index());
+    if (selected.isEmpty() || m_scene->isLayerLocked(CanvasScene::Layer::Letters))
+        return false; // nothing to nudge: the view scrolls
+    m_stack->push(new commands::NudgeLettersCommand(m_project, selected, step, false));
+    m_nudged = selected;
+    return true;
+}
+
+bool MoveLetterTool::keyRelease(CanvasView *, QKeyEvent *event)
+{
+    if (arrowStep(event).isNull() || event->isAutoRepeat() || m_nudged.isEmpty())
+        return false;
+    // The same letters, no offset, commit = true: closes the merged step.
+    m_stack->push(new commands::NudgeLettersCommand(m_project, m_nudged, QPointF(), true));
+    m_nudged.clear();
     return true;
 }
 

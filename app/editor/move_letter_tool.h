@@ -34,6 +34,10 @@ public:
     bool mousePress(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
     bool mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
     bool mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos) override;
+    /// Arrow keys nudge the selected letters by a container pixel (Shift: ten), one undo step
+    /// per press-and-hold (issue 18).
+    bool keyPress(CanvasView *view, QKeyEvent *event) override;
+    bool keyRelease(CanvasView *view, QKeyEvent *event) override;
     void cancel(CanvasView *view) override;
     bool wheel(CanvasView *view, QWheelEvent *event, const QPointF &scenePos) override;
     /// Ends a run of wheel notches: the next notch starts a new history entry.
@@ -80,6 +84,7 @@ private:
     WheelKind m_wheelKind = WheelKind::None; // the run of wheel notches in progress
     int m_wheelLetter = -1;
     QTimer *m_wheelTimer = nullptr;
+    QVector<int> m_nudged; ///< the letters the arrow key being held moves
 };
 
 } // namespace callipack::app

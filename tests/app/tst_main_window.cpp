@@ -222,6 +222,7 @@ class TestMainWindow : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void arrowKeysNudgeTheSelection();
     void saveAsSuggestsAName();
     void warpAndMatchNamesItsScope();
     void aFailingStyleShowsItsMessageOnTheCanvas();
@@ -2541,6 +2542,43 @@ void TestMainWindow::saveAsSuggestsAName()
     QVERIFY(t.window.openFile(kSample));
     QCOMPARE(t.prompt.calls, 1); // asked once about the unsaved text
     QCOMPARE(t.window.suggestedBaseName(), QStringLiteral("sample"));
+}
+
+void TestMainWindow::arrowKeysNudgeTheSelection()
+{
+    // Issue 18: arrow keys scrolled the view instead of moving the selected letters. Now each
+    // press moves them a container pixel (Shift: ten), and holding a key is one undo step.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    QVERIFY(view);
+    view->setFocus();
+    const QPointF a = t.project().letters()[1].seed.position, b = t.project().letters()[3].seed.position;
+    const QPointF c = t.project().letters()[2].seed.position;
+    t.window.scene()->letterItems()[1]->setSelected(true);
+    t.window.scene()->letterItems()[3]->setSelected(true);
+    const int steps = t.stack().count();
+    QTest::keyPress(view, Qt::Key_Right);
+    QTest::keyPress(view, Qt::Key_Right); // a held key repeats its press before one release
+    QTest::keyRelease(view, Qt::Key_Right);
+    QCOMPARE(t.project().letters()[1].seed.position, a + QPointF(2, 0));
+    QCOMPARE(t.project().letters()[3].seed.position, b + QPointF(2, 0));
+    QCOMPARE(t.project().letters()[2].seed.position, c); // not selected: not moved
+    QCOMPARE(t.stack().count(), steps + 1);
+    QCOMPARE(t.stack().undoText(), QStringLiteral("Nudge 2 letters"));
+    QTest::keyClick(view, Qt::Key_Up, Qt::ShiftModifier);
+    QCOMPARE(t.project().letters()[1].seed.position, a + QPointF(2, -10));
+    QCOMPARE(t.stack().count(), steps + 2);
+    t.stack().undo();
+    t.stack().undo();
+    QCOMPARE(t.project().letters()[1].seed.position, a);
+    QCOMPARE(t.project().letters()[3].seed.position, b);
+    // Nothing selected: the keys are the view's again, and nothing is recorded.
+    t.window.scene()->clearSelection();
+    QTest::keyClick(view, Qt::Key_Left);
+    QCOMPARE(t.project().letters()[1].seed.position, a);
+    QCOMPARE(t.stack().index(), steps);
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/commands/project_commands.h>
 
+#include <algorithm>
+
 #include <QCoreApplication>
 
 namespace callipack::commands {
@@ -188,6 +190,46 @@ MoveLetterCommand::MoveLetterCommand(Project *project, int letter, const QPointF
 void MoveLetterCommand::apply(const model::Seed &value)
 {
     m_project->setSeed(m_target, value);
+}
+
+namespace {
+
+QMap<int, QPointF> positionsOf(const Project *project, const QVector<int> &letters, const QPointF &offset)
+{
+    QMap<int, QPointF> positions;
+    for (int letter : letters)
+        if (letter >= 0 && letter < project->letters().size())
+            positions.insert(letter, project->letters()[letter].seed.position + offset);
+    return positions;
+}
+
+// The same letters nudge into one step: the target tells letter sets apart.
+int letterSetKey(const QVector<int> &letters)
+{
+    QVector<int> sorted = letters;
+    std::sort(sorted.begin(), sorted.end());
+    return int(qHashRange(sorted.cbegin(), sorted.cend()) & 0x7fffffff);
+}
+
+} // namespace
+
+NudgeLettersCommand::NudgeLettersCommand(Project *project, const QVector<int> &letters, const QPointF &offset,
+                                         bool commit, QUndoCommand *parent)
+    : ValueCommand(project, letterSetKey(letters), positionsOf(project, letters, QPointF()),
+                   positionsOf(project, letters, offset), commit, mergeId(CommandId::NudgeLetters),
+                   letters.size() == 1 ? Text::tr("Nudge letter \u2018%1\u2019").arg(letterName(project, letters.first()))
+                                       : Text::tr("Nudge %1 letters").arg(letters.size()),
+                   parent)
+{
+}
+
+void NudgeLettersCommand::apply(const QMap<int, QPointF> &value)
+{
+    for (auto it = value.constBegin(); it != value.constEnd(); ++it) {
+        model::Seed seed = seedOf(m_project, it.key());
+        seed.position = it.value();
+        m_project->setSeed(it.key(), seed);
+    }
 }
 
 RotateLetterCommand::RotateLetterCommand(Project *project, int letter, double angle, bool commit,

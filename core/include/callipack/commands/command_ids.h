@@ -15,6 +15,7 @@ enum class CommandId : int {
     StyleParameter,
     StageParameters,
     LetterStyles,
+    NudgeLetters,
 };
 
 } // namespace callipack::commands

@@ -113,6 +113,18 @@ protected:
     void apply(const model::Seed &value) override;
 };
 
+/// Moves the seeds of several letters by one offset (the arrow keys, issue 18); consecutive
+/// nudges of the same letters merge into one step until one with commit = true (the key's
+/// release) closes it.
+class CALLIPACK_CORE_EXPORT NudgeLettersCommand : public ValueCommand<QMap<int, QPointF>>
+{
+public:
+    NudgeLettersCommand(model::Project *project, const QVector<int> &letters, const QPointF &offset,
+                        bool commit = true, QUndoCommand *parent = nullptr);
+protected:
+    void apply(const QMap<int, QPointF> &value) override;
+};
+
 /// Rotates a letter's seed (degrees); drags merge.
 class CALLIPACK_CORE_EXPORT RotateLetterCommand : public ValueCommand<model::Seed>
 {
