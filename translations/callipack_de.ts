@@ -1970,47 +1970,52 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="615"/>
-        <location filename="../app/editor/main_window.cpp" line="1347"/>
+        <location filename="../app/editor/main_window.cpp" line="1365"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1263"/>
+        <location filename="../app/editor/main_window.cpp" line="707"/>
+        <source>&amp;Deselect All Letters</source>
+        <translation>A&amp;uswahl aufheben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1281"/>
         <source>Blur of the object before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1273"/>
+        <location filename="../app/editor/main_window.cpp" line="1291"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1274"/>
+        <location filename="../app/editor/main_window.cpp" line="1292"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1275"/>
+        <location filename="../app/editor/main_window.cpp" line="1293"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1348"/>
+        <location filename="../app/editor/main_window.cpp" line="1366"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1451"/>
+        <location filename="../app/editor/main_window.cpp" line="1469"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1453"/>
+        <location filename="../app/editor/main_window.cpp" line="1471"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1483"/>
+        <location filename="../app/editor/main_window.cpp" line="1501"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2056,7 +2061,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="380"/>
-        <location filename="../app/editor/main_window.cpp" line="1795"/>
+        <location filename="../app/editor/main_window.cpp" line="1813"/>
         <source>Warp &amp; Match</source>
         <translation>Verzerren &amp; Zuordnen</translation>
     </message>
@@ -2263,8 +2268,8 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="607"/>
-        <location filename="../app/editor/main_window.cpp" line="834"/>
-        <location filename="../app/editor/main_window.cpp" line="947"/>
+        <location filename="../app/editor/main_window.cpp" line="852"/>
+        <location filename="../app/editor/main_window.cpp" line="965"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
@@ -2304,530 +2309,545 @@
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="697"/>
+        <location filename="../app/editor/main_window.cpp" line="699"/>
+        <source>Select &amp;All Letters</source>
+        <translation>A&amp;lle Buchstaben auswählen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="702"/>
+        <source>Select every letter</source>
+        <translation>Jeden Buchstaben auswählen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="710"/>
+        <source>Select no letter (Warp &amp; Match then works on all)</source>
+        <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="715"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="708"/>
+        <location filename="../app/editor/main_window.cpp" line="726"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="710"/>
+        <location filename="../app/editor/main_window.cpp" line="728"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="714"/>
+        <location filename="../app/editor/main_window.cpp" line="732"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="717"/>
+        <location filename="../app/editor/main_window.cpp" line="735"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="720"/>
+        <location filename="../app/editor/main_window.cpp" line="738"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="723"/>
+        <location filename="../app/editor/main_window.cpp" line="741"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="726"/>
+        <location filename="../app/editor/main_window.cpp" line="744"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="729"/>
+        <location filename="../app/editor/main_window.cpp" line="747"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="737"/>
+        <location filename="../app/editor/main_window.cpp" line="755"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="760"/>
+        <location filename="../app/editor/main_window.cpp" line="778"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="761"/>
+        <location filename="../app/editor/main_window.cpp" line="779"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="783"/>
-        <location filename="../app/editor/main_window.cpp" line="1110"/>
+        <location filename="../app/editor/main_window.cpp" line="801"/>
+        <location filename="../app/editor/main_window.cpp" line="1128"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="798"/>
+        <location filename="../app/editor/main_window.cpp" line="816"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="803"/>
+        <location filename="../app/editor/main_window.cpp" line="821"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="837"/>
+        <location filename="../app/editor/main_window.cpp" line="855"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="845"/>
+        <location filename="../app/editor/main_window.cpp" line="863"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="864"/>
+        <location filename="../app/editor/main_window.cpp" line="882"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="865"/>
-        <location filename="../app/editor/main_window.cpp" line="993"/>
+        <location filename="../app/editor/main_window.cpp" line="883"/>
+        <location filename="../app/editor/main_window.cpp" line="1011"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="873"/>
-        <location filename="../app/editor/main_window.cpp" line="943"/>
-        <location filename="../app/editor/main_window.cpp" line="996"/>
+        <location filename="../app/editor/main_window.cpp" line="891"/>
+        <location filename="../app/editor/main_window.cpp" line="961"/>
+        <location filename="../app/editor/main_window.cpp" line="1014"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="876"/>
+        <location filename="../app/editor/main_window.cpp" line="894"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="904"/>
+        <location filename="../app/editor/main_window.cpp" line="922"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="938"/>
+        <location filename="../app/editor/main_window.cpp" line="956"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="949"/>
+        <location filename="../app/editor/main_window.cpp" line="967"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="955"/>
+        <location filename="../app/editor/main_window.cpp" line="973"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="964"/>
+        <location filename="../app/editor/main_window.cpp" line="982"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="965"/>
+        <location filename="../app/editor/main_window.cpp" line="983"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="969"/>
+        <location filename="../app/editor/main_window.cpp" line="987"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="969"/>
+        <location filename="../app/editor/main_window.cpp" line="987"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="993"/>
+        <location filename="../app/editor/main_window.cpp" line="1011"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="998"/>
+        <location filename="../app/editor/main_window.cpp" line="1016"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1037"/>
+        <location filename="../app/editor/main_window.cpp" line="1055"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1077"/>
-        <location filename="../app/editor/main_window.cpp" line="1745"/>
+        <location filename="../app/editor/main_window.cpp" line="1095"/>
+        <location filename="../app/editor/main_window.cpp" line="1763"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1119"/>
+        <location filename="../app/editor/main_window.cpp" line="1137"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1135"/>
+        <location filename="../app/editor/main_window.cpp" line="1153"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1136"/>
+        <location filename="../app/editor/main_window.cpp" line="1154"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1143"/>
+        <location filename="../app/editor/main_window.cpp" line="1161"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1183"/>
+        <location filename="../app/editor/main_window.cpp" line="1201"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1184"/>
+        <location filename="../app/editor/main_window.cpp" line="1202"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1221"/>
+        <location filename="../app/editor/main_window.cpp" line="1239"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1226"/>
+        <location filename="../app/editor/main_window.cpp" line="1244"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1238"/>
+        <location filename="../app/editor/main_window.cpp" line="1256"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1245"/>
+        <location filename="../app/editor/main_window.cpp" line="1263"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1246"/>
+        <location filename="../app/editor/main_window.cpp" line="1264"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1252"/>
+        <location filename="../app/editor/main_window.cpp" line="1270"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1262"/>
+        <location filename="../app/editor/main_window.cpp" line="1280"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1267"/>
+        <location filename="../app/editor/main_window.cpp" line="1285"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1268"/>
+        <location filename="../app/editor/main_window.cpp" line="1286"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1318"/>
+        <location filename="../app/editor/main_window.cpp" line="1336"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1343"/>
+        <location filename="../app/editor/main_window.cpp" line="1361"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1361"/>
+        <location filename="../app/editor/main_window.cpp" line="1379"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1367"/>
+        <location filename="../app/editor/main_window.cpp" line="1385"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1371"/>
+        <location filename="../app/editor/main_window.cpp" line="1389"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1374"/>
+        <location filename="../app/editor/main_window.cpp" line="1392"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1377"/>
+        <location filename="../app/editor/main_window.cpp" line="1395"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1425"/>
+        <location filename="../app/editor/main_window.cpp" line="1443"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1432"/>
+        <location filename="../app/editor/main_window.cpp" line="1450"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1469"/>
+        <location filename="../app/editor/main_window.cpp" line="1487"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1488"/>
+        <location filename="../app/editor/main_window.cpp" line="1506"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1497"/>
+        <location filename="../app/editor/main_window.cpp" line="1515"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1499"/>
+        <location filename="../app/editor/main_window.cpp" line="1517"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1513"/>
+        <location filename="../app/editor/main_window.cpp" line="1531"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1533"/>
-        <location filename="../app/editor/main_window.cpp" line="1541"/>
+        <location filename="../app/editor/main_window.cpp" line="1551"/>
+        <location filename="../app/editor/main_window.cpp" line="1559"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1555"/>
-        <location filename="../app/editor/main_window.cpp" line="1696"/>
-        <location filename="../app/editor/main_window.cpp" line="1701"/>
+        <location filename="../app/editor/main_window.cpp" line="1573"/>
+        <location filename="../app/editor/main_window.cpp" line="1714"/>
+        <location filename="../app/editor/main_window.cpp" line="1719"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1559"/>
+        <location filename="../app/editor/main_window.cpp" line="1577"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1589"/>
+        <location filename="../app/editor/main_window.cpp" line="1607"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1609"/>
+        <location filename="../app/editor/main_window.cpp" line="1627"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1628"/>
+        <location filename="../app/editor/main_window.cpp" line="1646"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1631"/>
+        <location filename="../app/editor/main_window.cpp" line="1649"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1712"/>
+        <location filename="../app/editor/main_window.cpp" line="1730"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1716"/>
+        <location filename="../app/editor/main_window.cpp" line="1734"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1722"/>
+        <location filename="../app/editor/main_window.cpp" line="1740"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1752"/>
+        <location filename="../app/editor/main_window.cpp" line="1770"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1769"/>
+        <location filename="../app/editor/main_window.cpp" line="1787"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1770"/>
+        <location filename="../app/editor/main_window.cpp" line="1788"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1783"/>
+        <location filename="../app/editor/main_window.cpp" line="1801"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1784"/>
+        <location filename="../app/editor/main_window.cpp" line="1802"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1786"/>
+        <location filename="../app/editor/main_window.cpp" line="1804"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1787"/>
+        <location filename="../app/editor/main_window.cpp" line="1805"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1789"/>
+        <location filename="../app/editor/main_window.cpp" line="1807"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1790"/>
+        <location filename="../app/editor/main_window.cpp" line="1808"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1792"/>
+        <location filename="../app/editor/main_window.cpp" line="1810"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1793"/>
+        <location filename="../app/editor/main_window.cpp" line="1811"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1826"/>
+        <location filename="../app/editor/main_window.cpp" line="1844"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1827"/>
+        <location filename="../app/editor/main_window.cpp" line="1845"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1828"/>
+        <location filename="../app/editor/main_window.cpp" line="1846"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1829"/>
+        <location filename="../app/editor/main_window.cpp" line="1847"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1833"/>
+        <location filename="../app/editor/main_window.cpp" line="1851"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1834"/>
+        <location filename="../app/editor/main_window.cpp" line="1852"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1914"/>
+        <location filename="../app/editor/main_window.cpp" line="1932"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1921"/>
+        <location filename="../app/editor/main_window.cpp" line="1939"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1933"/>
+        <location filename="../app/editor/main_window.cpp" line="1951"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1948"/>
+        <location filename="../app/editor/main_window.cpp" line="1966"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1953"/>
+        <location filename="../app/editor/main_window.cpp" line="1971"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1960"/>
+        <location filename="../app/editor/main_window.cpp" line="1978"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1963"/>
+        <location filename="../app/editor/main_window.cpp" line="1981"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1966"/>
+        <location filename="../app/editor/main_window.cpp" line="1984"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1967"/>
+        <location filename="../app/editor/main_window.cpp" line="1985"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1973"/>
+        <location filename="../app/editor/main_window.cpp" line="1991"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1999"/>
+        <location filename="../app/editor/main_window.cpp" line="2017"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2019"/>
+        <location filename="../app/editor/main_window.cpp" line="2037"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2022"/>
+        <location filename="../app/editor/main_window.cpp" line="2040"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2031"/>
+        <location filename="../app/editor/main_window.cpp" line="2049"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2035"/>
+        <location filename="../app/editor/main_window.cpp" line="2053"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

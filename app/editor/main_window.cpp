@@ -693,6 +693,24 @@ void MainWindow::createMenus()
     edit->addAction(m_wordRegionLassoAction);
     edit->addAction(m_nodeAction);
     edit->addAction(m_guideCurveAction);
+    edit->addSeparator();
+    // Select All / Select None (issue 18): the letters, on the canvas and for Warp & Match. A
+    // focused text field keeps Ctrl+A for its own text (Qt gives it the shortcut first).
+    auto *selectAll = new QAction(tr("Select &All Letters"), this);
+    selectAll->setObjectName(QStringLiteral("selectAllAction"));
+    selectAll->setShortcut(QKeySequence::SelectAll);
+    selectAll->setStatusTip(tr("Select every letter"));
+    connect(selectAll, &QAction::triggered, this, [this] {
+        for (LetterItem *item : m_scene->letterItems())
+            item->setSelected(true);
+    });
+    auto *selectNone = new QAction(tr("&Deselect All Letters"), this);
+    selectNone->setObjectName(QStringLiteral("selectNoneAction"));
+    selectNone->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
+    selectNone->setStatusTip(tr("Select no letter (Warp & Match then works on all)"));
+    connect(selectNone, &QAction::triggered, this, [this] { m_scene->clearSelection(); });
+    edit->addAction(selectAll);
+    edit->addAction(selectNone);
 
     QToolBar *toolBar = addToolBar(tr("Main Toolbar"));
     toolBar->setObjectName(QStringLiteral("mainToolBar"));

@@ -2525,6 +2525,13 @@ void TestMainWindow::warpAndMatchNamesItsScope()
     t.window.scene()->clearSelection();
     QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
     QCOMPARE(match->iconText(), QStringLiteral("Warp & Match"));
+    // Edit › Select All Letters and Select None.
+    t.window.findChild<QAction *>(QStringLiteral("selectAllAction"))->trigger();
+    QCOMPARE(t.window.selectedLetters().size(), 8);
+    QCOMPARE(match->text(), QStringLiteral("&Warp && Match 8 Selected Letters"));
+    t.window.findChild<QAction *>(QStringLiteral("selectNoneAction"))->trigger();
+    QVERIFY(t.window.selectedLetters().isEmpty());
+    QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
 }
 
 void TestMainWindow::saveAsSuggestsAName()
