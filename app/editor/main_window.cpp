@@ -61,6 +61,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QKeyEvent>
 #include <QUndoView>
 
 #include <algorithm>
@@ -598,6 +599,36 @@ void MainWindow::editCandidates()
         setCandidates(dialog.typefaces(), dialog.tryLowerCase(), dialog.tryUpperCase());
 }
 
+namespace {
+
+/// Keeps History's keyboard navigation from undoing everything by accident (issue 18): Home and
+/// a Page Up that would reach the top land on the first edit, not on the empty document above
+/// it; Up from there (or a click) still gets to it on purpose.
+class HistoryKeys : public QObject
+{
+public:
+    using QObject::QObject;
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        auto *view = qobject_cast<QUndoView *>(watched);
+        if (!view || event->type() != QEvent::KeyPress)
+            return false;
+        const auto *key = static_cast<QKeyEvent *>(event);
+        const int rows = view->model() ? view->model()->rowCount() : 0;
+        if (rows < 2 || !view->stack())
+            return false;
+        const int current = view->stack()->index();
+        const int page = std::max(1, view->viewport()->height() / std::max(1, view->sizeHintForRow(0)));
+        if (key->key() == Qt::Key_Home || (key->key() == Qt::Key_PageUp && current - page <= 0 && current > 1)) {
+            view->stack()->setIndex(1);
+            return true;
+        }
+        return false;
+    }
+};
+
+} // namespace
+
 void MainWindow::createDocks()
 {
     m_historyDock = new QDockWidget(tr("History"), this);
@@ -605,6 +636,7 @@ void MainWindow::createDocks()
     m_historyView = new QUndoView(&m_document->undoStack(), m_historyDock);
     m_historyView->setObjectName(QStringLiteral("historyView"));
     m_historyView->setEmptyLabel(tr("<New document>"));
+    m_historyView->installEventFilter(new HistoryKeys(m_historyView));
     m_historyDock->setWidget(m_historyView);
     m_stageSettingsDock = new QDockWidget(tr("Stage Settings"), this);
     m_stageSettingsDock->setObjectName(QStringLiteral("stageSettingsDock"));

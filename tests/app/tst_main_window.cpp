@@ -222,6 +222,7 @@ class TestMainWindow : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void historyHomeStopsAtTheFirstEdit();
     void arrowKeysNudgeTheSelection();
     void saveAsSuggestsAName();
     void warpAndMatchNamesItsScope();
@@ -2586,6 +2587,28 @@ void TestMainWindow::arrowKeysNudgeTheSelection()
     QTest::keyClick(view, Qt::Key_Left);
     QCOMPARE(t.project().letters()[1].seed.position, a);
     QCOMPARE(t.stack().index(), steps);
+}
+
+void TestMainWindow::historyHomeStopsAtTheFirstEdit()
+{
+    // Issue 18: Home in the History list jumped to the empty document, undoing everything.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    view->setFocus();
+    t.window.scene()->letterItems()[1]->setSelected(true);
+    for (Qt::Key key : {Qt::Key_Right, Qt::Key_Down, Qt::Key_Left})
+        QTest::keyClick(view, key); // three steps
+    QCOMPARE(t.stack().index(), 3);
+    QUndoView *history = t.window.historyView();
+    history->setFocus();
+    QTest::keyClick(history, Qt::Key_Home);
+    QCOMPARE(t.stack().index(), 1); // the first edit, not the empty document
+    QTest::keyClick(history, Qt::Key_Up);
+    QCOMPARE(t.stack().index(), 0); // on purpose: one more step up
+    QTest::keyClick(history, Qt::Key_End);
+    QCOMPARE(t.stack().index(), 3);
 }
 
 QTEST_MAIN(TestMainWindow)
