@@ -131,8 +131,7 @@ int runRender(Context &context)
     // --style and --param: checked before the project is read, as pack checks them.
     const QString forcedStyle = parser.value(styleOpt).trimmed();
     if (parser.isSet(styleOpt)) {
-        context.registry.ensureLoaded(forcedStyle);
-        if (!context.registry.renderStyle(forcedStyle))
+        if (!context.registry.renderStyle(forcedStyle)) // loads it (deferred: main.cpp)
             return fail(ExitUsage, QStringLiteral("render: ") + context.registry.unavailableMessage(plugins::Stage::RenderStyle, forcedStyle));
     }
     std::optional<QMap<QString, QVariantMap>> given = parseParams(parser.values(paramOpt), QString(), &error);

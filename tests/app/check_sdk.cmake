@@ -26,19 +26,24 @@ endforeach()
 
 # Configure and build the example against the installed prefix alone (a copy of its folder, so
 # nothing can reach back into the source tree).
+# _build_plugin(SRC BUILD WHAT): configures and builds an out-of-tree plugin folder against the
+# installed prefix alone (Ninja, Release, no package registry); WHAT names it in the errors.
+function(_build_plugin src bin what)
+  execute_process(COMMAND ${CMAKE_COMMAND} -S "${src}" -B "${bin}" -G Ninja
+                          -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+                          -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "configuring ${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build "${bin}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "building ${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+endfunction()
 file(COPY "${SOURCE_DIR}/examples/style-plugin/" DESTINATION "${WORK_DIR}/example-src")
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK_DIR}/example-src" -B "${build}" -G Ninja
-                        -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
-                        -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configuring the example failed (${rc}):\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build "${build}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "building the example failed (${rc}):\n${out}\n${err}")
-endif()
+_build_plugin("${WORK_DIR}/example-src" "${build}" "the example")
 if(NOT EXISTS "${build}/style-hatching.so")
   message(FATAL_ERROR "the example did not produce ${build}/style-hatching.so")
 endif()
@@ -114,18 +119,7 @@ _doc_block("## 2. The metadata" "json" "style_hatching.json")
 _doc_block("## 3. The code" "cpp" "hatching_style.cpp")
 _doc_block("## 4. The build" "cmake" "CMakeLists.txt")
 set(doc_build "${WORK_DIR}/doc-build")
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK_DIR}/doc-src" -B "${doc_build}" -G Ninja
-                        -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
-                        -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configuring docs/plugin-sdk.md's example failed (${rc}):\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build "${doc_build}"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "docs/plugin-sdk.md's example does not build (${rc}):\n${out}\n${err}")
-endif()
+_build_plugin("${WORK_DIR}/doc-src" "${doc_build}" "docs/plugin-sdk.md's example")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env "CALLIPACK_PLUGIN_PATH=${doc_build}" LD_LIBRARY_PATH=
                         "${cli}" render "${prefix}/share/callipack/samples/sample.callipack"
                         --style style-hatching --param style.spacing=3 --param style.cross=true
