@@ -44,6 +44,8 @@ target_sources(callipack-core PRIVATE
   src/stages/render_style.cpp
   include/callipack/stages/glyph_matching.h
   src/stages/glyph_matching.cpp
+  include/callipack/stages/locked_glyphs.h
+  src/stages/locked_glyphs.cpp
   include/callipack/stages/baseline_alignment.h
   src/stages/baseline_alignment.cpp
   include/callipack/stages/subdivision_run.h

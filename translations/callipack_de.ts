@@ -1052,62 +1052,82 @@
         <translation>%1, %2 dünne Teile aus dem Behälter gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="41"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
         <source>Subdivide (no relaxation)</source>
         <translation>Unterteilen (ohne Relaxation)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="43"/>
         <source>Subdivide (1 step)</source>
         <translation>Unterteilen (1 Schritt)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="44"/>
         <source>Subdivide (%1 steps)</source>
         <translation>Unterteilen (%1 Schritte)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="50"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="55"/>
+        <source>%1, 1 locked glyph re-fitted</source>
+        <translation>%1, 1 fixierte Glyphe neu eingepasst</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="56"/>
+        <source>%1, %2 locked glyphs re-fitted or kept</source>
+        <translation>%1, %2 fixierte Glyphen neu eingepasst oder behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="57"/>
+        <source>%1, 1 locked glyph kept</source>
+        <translation>%1, 1 fixierte Glyphe behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="57"/>
+        <source>%1, %2 locked glyphs kept</source>
+        <translation>%1, %2 fixierte Glyphen behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/stage_jobs.cpp" line="65"/>
         <source>there is no photo to segment: use File › New from Photo first</source>
         <translation>es gibt kein Foto zum Segmentieren: zuerst Datei › Neu aus Foto wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="55"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="70"/>
         <source>draw at least one foreground and one background stroke first</source>
         <translation>zuerst mindestens einen Pinselstrich auf das Objekt und einen auf den Hintergrund malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="59"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="74"/>
         <source>the segmenter returned no mask of the photo&apos;s size</source>
         <translation>die Segmentierung lieferte keine Maske in der Größe des Fotos</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="62"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="77"/>
         <source>the segmentation found no object: add foreground strokes on it</source>
         <translation>die Segmentierung fand kein Objekt: weitere Pinselstriche auf das Objekt malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="65"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="80"/>
         <source>Segment the photo</source>
         <translation>Foto segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="85"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="100"/>
         <source>Warp &amp; match 1 letter</source>
         <translation>1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="85"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="100"/>
         <source>Warp &amp; match %1 letters</source>
         <translation>%1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="88"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="103"/>
         <source>%1 (1 could not be matched)</source>
         <translation>%1 (1 Buchstabe nicht zugeordnet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="89"/>
+        <location filename="../app/editor/stage_jobs.cpp" line="104"/>
         <source>%1 (%2 could not be matched)</source>
         <translation>%1 (%2 Buchstaben nicht zugeordnet)</translation>
     </message>
@@ -1115,12 +1135,12 @@
 <context>
     <name>callipack::app::CandidatesDialog</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="385"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="398"/>
         <source>Typefaces &amp; Cases</source>
         <translation>Schriftarten &amp; Schreibweisen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="392"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="405"/>
         <source>This project&apos;s candidate typefaces (§3.4), tried in this order. Warp &amp; Match again to use them.</source>
         <translation>Die Kandidaten-Schriftarten dieses Projekts (§3.4), in dieser Reihenfolge versucht. Erneut zuordnen, um sie zu verwenden.</translation>
     </message>
@@ -1149,67 +1169,72 @@
     </message>
     <message>
         <location filename="../app/editor/canvas_scene.cpp" line="384"/>
-        <location filename="../app/editor/canvas_scene.cpp" line="477"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="507"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="467"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="475"/>
+        <source>Stale: %1</source>
+        <translation>Veraltet: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/canvas_scene.cpp" line="497"/>
         <source>Could not be matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="490"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="520"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="496"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="526"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="498"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="528"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="566"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="596"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="567"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="597"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="568"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="598"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="569"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="599"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="570"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="600"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="571"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="601"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="572"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="602"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="573"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="603"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1384,1470 +1409,1618 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="67"/>
+        <location filename="../app/editor/letters_widget.cpp" line="89"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="68"/>
+        <location filename="../app/editor/letters_widget.cpp" line="90"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="68"/>
+        <location filename="../app/editor/letters_widget.cpp" line="90"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="68"/>
+        <location filename="../app/editor/letters_widget.cpp" line="90"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="69"/>
+        <location filename="../app/editor/letters_widget.cpp" line="91"/>
         <source>The letter&apos;s word and line in the text</source>
         <translation>Wort und Zeile des Buchstabens im Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="74"/>
+        <location filename="../app/editor/letters_widget.cpp" line="96"/>
         <source>Type the text to pack: words, and lines on lines</source>
         <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="75"/>
+        <location filename="../app/editor/letters_widget.cpp" line="97"/>
         <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
         <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="78"/>
+        <location filename="../app/editor/letters_widget.cpp" line="100"/>
         <source>Set Text</source>
         <translation>Text setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="80"/>
+        <location filename="../app/editor/letters_widget.cpp" line="102"/>
         <source>Set the text typed above (Ctrl+Return)</source>
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="84"/>
+        <location filename="../app/editor/letters_widget.cpp" line="106"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="85"/>
+        <location filename="../app/editor/letters_widget.cpp" line="107"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="86"/>
+        <location filename="../app/editor/letters_widget.cpp" line="108"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="87"/>
+        <location filename="../app/editor/letters_widget.cpp" line="109"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="90"/>
+        <location filename="../app/editor/letters_widget.cpp" line="112"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="91"/>
+        <location filename="../app/editor/letters_widget.cpp" line="113"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="92"/>
+        <location filename="../app/editor/letters_widget.cpp" line="114"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="111"/>
+        <location filename="../app/editor/letters_widget.cpp" line="133"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="112"/>
+        <location filename="../app/editor/letters_widget.cpp" line="134"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="113"/>
+        <location filename="../app/editor/letters_widget.cpp" line="135"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="114"/>
+        <location filename="../app/editor/letters_widget.cpp" line="136"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="115"/>
+        <location filename="../app/editor/letters_widget.cpp" line="137"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="130"/>
+        <location filename="../app/editor/letters_widget.cpp" line="152"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="137"/>
+        <location filename="../app/editor/letters_widget.cpp" line="159"/>
         <source>&amp;Use This Correspondence</source>
         <translation>Diese &amp;Zuordnung verwenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="139"/>
+        <location filename="../app/editor/letters_widget.cpp" line="161"/>
         <source>Draw the selected candidate with the correspondence shown in the plot</source>
         <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="146"/>
+        <location filename="../app/editor/letters_widget.cpp" line="168"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="153"/>
+        <location filename="../app/editor/letters_widget.cpp" line="175"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="254"/>
+        <location filename="../app/editor/letters_widget.cpp" line="276"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="257"/>
+        <location filename="../app/editor/letters_widget.cpp" line="279"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="262"/>
+        <location filename="../app/editor/letters_widget.cpp" line="284"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="264"/>
+        <location filename="../app/editor/letters_widget.cpp" line="286"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="265"/>
+        <location filename="../app/editor/letters_widget.cpp" line="287"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="307"/>
+        <location filename="../app/editor/letters_widget.cpp" line="288"/>
+        <source> (stale)</source>
+        <translation> (veraltet)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="290"/>
+        <source>Stale: %1</source>
+        <translation>Veraltet: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="296"/>
+        <source>Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it</source>
+        <translation>Fixiert: von Hand bearbeitet. Spätere Läufe behalten sie; „Lösen und neu zuordnen“ (Kontextmenü) ersetzt sie</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="297"/>
+        <source>Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it</source>
+        <translation>Fixiert: Ihre Wahl. Spätere Läufe behalten sie; „Fixierung lösen“ oder „Lösen und neu zuordnen“ (Kontextmenü) gibt sie frei</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="340"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="313"/>
+        <location filename="../app/editor/letters_widget.cpp" line="346"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="314"/>
+        <location filename="../app/editor/letters_widget.cpp" line="347"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="320"/>
+        <location filename="../app/editor/letters_widget.cpp" line="353"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="321"/>
+        <location filename="../app/editor/letters_widget.cpp" line="354"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="322"/>
+        <location filename="../app/editor/letters_widget.cpp" line="355"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="325"/>
+        <location filename="../app/editor/letters_widget.cpp" line="358"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="328"/>
+        <location filename="../app/editor/letters_widget.cpp" line="361"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="330"/>
+        <location filename="../app/editor/letters_widget.cpp" line="363"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="330"/>
+        <location filename="../app/editor/letters_widget.cpp" line="363"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="331"/>
+        <location filename="../app/editor/letters_widget.cpp" line="364"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="332"/>
+        <location filename="../app/editor/letters_widget.cpp" line="365"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="374"/>
+        <location filename="../app/editor/letters_widget.cpp" line="407"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="380"/>
+        <location filename="../app/editor/letters_widget.cpp" line="413"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="381"/>
+        <location filename="../app/editor/letters_widget.cpp" line="414"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="386"/>
+        <location filename="../app/editor/letters_widget.cpp" line="419"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="390"/>
+        <location filename="../app/editor/letters_widget.cpp" line="423"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="392"/>
+        <location filename="../app/editor/letters_widget.cpp" line="425"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="394"/>
+        <location filename="../app/editor/letters_widget.cpp" line="427"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="456"/>
+        <location filename="../app/editor/letters_widget.cpp" line="489"/>
         <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="577"/>
+        <source>&amp;Lock Glyphs</source>
+        <translation>Glyphen &amp;fixieren</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="577"/>
+        <source>&amp;Lock Glyph</source>
+        <translation>Glyphe &amp;fixieren</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="581"/>
+        <source>U&amp;nlock Glyphs</source>
+        <translation>Fixierung der Glyphen &amp;lösen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="581"/>
+        <source>U&amp;nlock Glyph</source>
+        <translation>Fixierung &amp;lösen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="584"/>
+        <source>Later runs may change it again; a glyph edited by hand stays locked</source>
+        <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/letters_widget.cpp" line="586"/>
+        <source>Unlock and &amp;Re-match</source>
+        <translation>Lösen und &amp;neu zuordnen</translation>
     </message>
 </context>
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="103"/>
+        <location filename="../app/editor/main_window.cpp" line="107"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="103"/>
+        <location filename="../app/editor/main_window.cpp" line="107"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="104"/>
+        <location filename="../app/editor/main_window.cpp" line="108"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="105"/>
+        <location filename="../app/editor/main_window.cpp" line="109"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="106"/>
+        <location filename="../app/editor/main_window.cpp" line="110"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="111"/>
+        <location filename="../app/editor/main_window.cpp" line="115"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="112"/>
+        <location filename="../app/editor/main_window.cpp" line="116"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="276"/>
+        <location filename="../app/editor/main_window.cpp" line="130"/>
+        <source>Re-match Locked Glyphs?</source>
+        <translation>Fixierte Glyphen neu zuordnen?</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="131"/>
+        <source>The glyphs of %1 are locked: you picked, locked or edited them by hand. Warp and match them again, replacing them?</source>
+        <translation>Die Glyphen von %1 sind fixiert: Sie haben sie gewählt, fixiert oder von Hand bearbeitet. Sie erneut verzerren und zuordnen und dabei ersetzen?</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="134"/>
+        <source>Unlock and Re-match</source>
+        <translation>Lösen und neu zuordnen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="135"/>
+        <source>Keep Them</source>
+        <translation>Behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="144"/>
+        <source>Keep Your Locked Glyphs?</source>
+        <translation>Fixierte Glyphen behalten?</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="145"/>
+        <source>One glyph is locked: you picked it in the candidate browser, locked it or edited it by hand. Subdividing again makes new subregions.</source>
+        <translation>Eine Glyphe ist fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="147"/>
+        <source>%1 glyphs are locked: you picked them in the candidate browser, locked them or edited them by hand. Subdividing again makes new subregions.</source>
+        <translation>%1 Glyphen sind fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="151"/>
+        <source>Re-fit keeps each choice and fits it to its letter&apos;s new subregion (a hand edit is moved and scaled with it); Keep leaves the glyphs exactly as they are. The other glyphs are dropped: Warp &amp; Match draws them again.</source>
+        <translation>„Neu einpassen“ behält jede Wahl und passt sie in den neuen Teilbereich ihres Buchstabens ein (eine Bearbeitung von Hand wird mit ihm verschoben und skaliert); „Behalten“ lässt die Glyphen genau, wie sie sind. Die übrigen Glyphen entfallen: Verzerren &amp; Zuordnen zeichnet sie neu.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="154"/>
+        <source>Re-fit to New Subregions</source>
+        <translation>In neue Teilbereiche einpassen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="155"/>
+        <source>Keep As They Are</source>
+        <translation>Unverändert behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="157"/>
+        <source>Do not ask again (Preferences changes it)</source>
+        <translation>Nicht mehr fragen (in den Einstellungen änderbar)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="318"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="278"/>
+        <location filename="../app/editor/main_window.cpp" line="320"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="282"/>
+        <location filename="../app/editor/main_window.cpp" line="324"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="284"/>
+        <location filename="../app/editor/main_window.cpp" line="326"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="288"/>
+        <location filename="../app/editor/main_window.cpp" line="330"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="290"/>
+        <location filename="../app/editor/main_window.cpp" line="332"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="294"/>
+        <location filename="../app/editor/main_window.cpp" line="336"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="296"/>
+        <location filename="../app/editor/main_window.cpp" line="338"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="300"/>
+        <location filename="../app/editor/main_window.cpp" line="342"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="303"/>
+        <location filename="../app/editor/main_window.cpp" line="345"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="307"/>
+        <location filename="../app/editor/main_window.cpp" line="349"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="310"/>
+        <location filename="../app/editor/main_window.cpp" line="352"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="314"/>
+        <location filename="../app/editor/main_window.cpp" line="356"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="317"/>
+        <location filename="../app/editor/main_window.cpp" line="359"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="322"/>
+        <location filename="../app/editor/main_window.cpp" line="364"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="326"/>
+        <location filename="../app/editor/main_window.cpp" line="368"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="344"/>
+        <location filename="../app/editor/main_window.cpp" line="386"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="361"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="362"/>
+        <location filename="../app/editor/main_window.cpp" line="404"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="365"/>
+        <location filename="../app/editor/main_window.cpp" line="407"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="366"/>
+        <location filename="../app/editor/main_window.cpp" line="408"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="368"/>
+        <location filename="../app/editor/main_window.cpp" line="410"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="369"/>
+        <location filename="../app/editor/main_window.cpp" line="411"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="370"/>
+        <location filename="../app/editor/main_window.cpp" line="412"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="414"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="373"/>
+        <location filename="../app/editor/main_window.cpp" line="415"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="374"/>
+        <location filename="../app/editor/main_window.cpp" line="416"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="418"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="377"/>
+        <location filename="../app/editor/main_window.cpp" line="419"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="378"/>
+        <location filename="../app/editor/main_window.cpp" line="420"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window.cpp" line="424"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="386"/>
+        <location filename="../app/editor/main_window.cpp" line="428"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="387"/>
+        <location filename="../app/editor/main_window.cpp" line="429"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="388"/>
+        <location filename="../app/editor/main_window.cpp" line="430"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="389"/>
+        <location filename="../app/editor/main_window.cpp" line="431"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="390"/>
+        <location filename="../app/editor/main_window.cpp" line="432"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="391"/>
+        <location filename="../app/editor/main_window.cpp" line="433"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="392"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="393"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="394"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="395"/>
+        <location filename="../app/editor/main_window.cpp" line="437"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="396"/>
+        <location filename="../app/editor/main_window.cpp" line="438"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="397"/>
+        <location filename="../app/editor/main_window.cpp" line="439"/>
         <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
         <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="398"/>
+        <location filename="../app/editor/main_window.cpp" line="440"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="399"/>
+        <location filename="../app/editor/main_window.cpp" line="441"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="400"/>
+        <location filename="../app/editor/main_window.cpp" line="442"/>
         <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
         <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <location filename="../app/editor/main_window.cpp" line="443"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="405"/>
+        <location filename="../app/editor/main_window.cpp" line="447"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="406"/>
+        <location filename="../app/editor/main_window.cpp" line="448"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="407"/>
+        <location filename="../app/editor/main_window.cpp" line="449"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="408"/>
+        <location filename="../app/editor/main_window.cpp" line="450"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="409"/>
+        <location filename="../app/editor/main_window.cpp" line="451"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="615"/>
-        <location filename="../app/editor/main_window.cpp" line="1365"/>
+        <location filename="../app/editor/main_window.cpp" line="688"/>
+        <location filename="../app/editor/main_window.cpp" line="1459"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="707"/>
+        <location filename="../app/editor/main_window.cpp" line="801"/>
         <source>&amp;Deselect All Letters</source>
         <translation>A&amp;uswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1281"/>
+        <location filename="../app/editor/main_window.cpp" line="1375"/>
         <source>Blur of the object before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1291"/>
+        <location filename="../app/editor/main_window.cpp" line="1385"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1292"/>
+        <location filename="../app/editor/main_window.cpp" line="1386"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1293"/>
+        <location filename="../app/editor/main_window.cpp" line="1387"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1366"/>
+        <location filename="../app/editor/main_window.cpp" line="1460"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1469"/>
+        <location filename="../app/editor/main_window.cpp" line="1563"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1471"/>
+        <location filename="../app/editor/main_window.cpp" line="1565"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1501"/>
+        <location filename="../app/editor/main_window.cpp" line="1595"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="360"/>
+        <location filename="../app/editor/main_window.cpp" line="402"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="126"/>
-        <source>Re-match Hand-Edited Glyphs?</source>
-        <translation>Von Hand bearbeitete Glyphen neu zuordnen?</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="127"/>
-        <source>You edited the glyphs of %1 by hand. Warp and match them again, replacing your edits?</source>
-        <translation>Sie haben die Glyphen von %1 von Hand bearbeitet. Erneut verzerren und zuordnen und Ihre Änderungen ersetzen?</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="130"/>
-        <source>Re-match All</source>
-        <translation>Alle neu zuordnen</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="131"/>
-        <source>Keep My Edits</source>
-        <translation>Änderungen behalten</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="138"/>
+        <location filename="../app/editor/main_window.cpp" line="171"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="139"/>
+        <location filename="../app/editor/main_window.cpp" line="172"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="141"/>
+        <location filename="../app/editor/main_window.cpp" line="174"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
-        <location filename="../app/editor/main_window.cpp" line="1813"/>
+        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <location filename="../app/editor/main_window.cpp" line="2047"/>
         <source>Warp &amp; Match</source>
         <translation>Verzerren &amp; Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
+        <location filename="../app/editor/main_window.cpp" line="425"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="402"/>
+        <location filename="../app/editor/main_window.cpp" line="444"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="445"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="404"/>
+        <location filename="../app/editor/main_window.cpp" line="446"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="415"/>
+        <location filename="../app/editor/main_window.cpp" line="457"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="416"/>
+        <location filename="../app/editor/main_window.cpp" line="458"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <location filename="../app/editor/main_window.cpp" line="464"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="423"/>
+        <location filename="../app/editor/main_window.cpp" line="465"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="424"/>
+        <location filename="../app/editor/main_window.cpp" line="466"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="425"/>
+        <location filename="../app/editor/main_window.cpp" line="467"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="426"/>
+        <location filename="../app/editor/main_window.cpp" line="468"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="427"/>
+        <location filename="../app/editor/main_window.cpp" line="469"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="454"/>
+        <location filename="../app/editor/main_window.cpp" line="496"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="455"/>
+        <location filename="../app/editor/main_window.cpp" line="497"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="456"/>
+        <location filename="../app/editor/main_window.cpp" line="498"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="458"/>
+        <location filename="../app/editor/main_window.cpp" line="500"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="459"/>
+        <location filename="../app/editor/main_window.cpp" line="501"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="464"/>
+        <location filename="../app/editor/main_window.cpp" line="506"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="465"/>
+        <location filename="../app/editor/main_window.cpp" line="507"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="513"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="514"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="476"/>
+        <location filename="../app/editor/main_window.cpp" line="518"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="477"/>
-        <location filename="../app/editor/main_window.cpp" line="487"/>
+        <location filename="../app/editor/main_window.cpp" line="519"/>
+        <location filename="../app/editor/main_window.cpp" line="529"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="481"/>
+        <location filename="../app/editor/main_window.cpp" line="523"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="482"/>
+        <location filename="../app/editor/main_window.cpp" line="524"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="486"/>
+        <location filename="../app/editor/main_window.cpp" line="528"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="492"/>
+        <location filename="../app/editor/main_window.cpp" line="534"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="495"/>
+        <location filename="../app/editor/main_window.cpp" line="537"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="496"/>
+        <location filename="../app/editor/main_window.cpp" line="538"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="506"/>
+        <location filename="../app/editor/main_window.cpp" line="548"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="507"/>
+        <location filename="../app/editor/main_window.cpp" line="549"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="509"/>
+        <location filename="../app/editor/main_window.cpp" line="551"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="510"/>
+        <location filename="../app/editor/main_window.cpp" line="552"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="515"/>
+        <location filename="../app/editor/main_window.cpp" line="557"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="521"/>
+        <location filename="../app/editor/main_window.cpp" line="563"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="523"/>
+        <location filename="../app/editor/main_window.cpp" line="565"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="524"/>
+        <location filename="../app/editor/main_window.cpp" line="566"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="582"/>
+        <location filename="../app/editor/main_window.cpp" line="624"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="582"/>
+        <location filename="../app/editor/main_window.cpp" line="624"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="603"/>
+        <location filename="../app/editor/main_window.cpp" line="675"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="607"/>
-        <location filename="../app/editor/main_window.cpp" line="852"/>
-        <location filename="../app/editor/main_window.cpp" line="965"/>
+        <location filename="../app/editor/main_window.cpp" line="679"/>
+        <location filename="../app/editor/main_window.cpp" line="946"/>
+        <location filename="../app/editor/main_window.cpp" line="1059"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="609"/>
+        <location filename="../app/editor/main_window.cpp" line="682"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="622"/>
+        <location filename="../app/editor/main_window.cpp" line="695"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="625"/>
+        <location filename="../app/editor/main_window.cpp" line="719"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="646"/>
+        <location filename="../app/editor/main_window.cpp" line="740"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="666"/>
+        <location filename="../app/editor/main_window.cpp" line="760"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="671"/>
+        <location filename="../app/editor/main_window.cpp" line="765"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="684"/>
+        <location filename="../app/editor/main_window.cpp" line="778"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="699"/>
+        <location filename="../app/editor/main_window.cpp" line="793"/>
         <source>Select &amp;All Letters</source>
         <translation>A&amp;lle Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="702"/>
+        <location filename="../app/editor/main_window.cpp" line="796"/>
         <source>Select every letter</source>
         <translation>Jeden Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="710"/>
+        <location filename="../app/editor/main_window.cpp" line="804"/>
         <source>Select no letter (Warp &amp; Match then works on all)</source>
         <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="715"/>
+        <location filename="../app/editor/main_window.cpp" line="809"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="726"/>
+        <location filename="../app/editor/main_window.cpp" line="820"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="728"/>
+        <location filename="../app/editor/main_window.cpp" line="822"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="732"/>
+        <location filename="../app/editor/main_window.cpp" line="826"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="735"/>
+        <location filename="../app/editor/main_window.cpp" line="829"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="738"/>
+        <location filename="../app/editor/main_window.cpp" line="832"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="741"/>
+        <location filename="../app/editor/main_window.cpp" line="835"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="744"/>
+        <location filename="../app/editor/main_window.cpp" line="838"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="747"/>
+        <location filename="../app/editor/main_window.cpp" line="841"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="755"/>
+        <location filename="../app/editor/main_window.cpp" line="849"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="778"/>
+        <location filename="../app/editor/main_window.cpp" line="872"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="779"/>
+        <location filename="../app/editor/main_window.cpp" line="873"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="801"/>
-        <location filename="../app/editor/main_window.cpp" line="1128"/>
+        <location filename="../app/editor/main_window.cpp" line="895"/>
+        <location filename="../app/editor/main_window.cpp" line="1222"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="816"/>
+        <location filename="../app/editor/main_window.cpp" line="910"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="821"/>
+        <location filename="../app/editor/main_window.cpp" line="915"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="855"/>
+        <location filename="../app/editor/main_window.cpp" line="949"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="863"/>
+        <location filename="../app/editor/main_window.cpp" line="957"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="882"/>
+        <location filename="../app/editor/main_window.cpp" line="976"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="883"/>
-        <location filename="../app/editor/main_window.cpp" line="1011"/>
+        <location filename="../app/editor/main_window.cpp" line="977"/>
+        <location filename="../app/editor/main_window.cpp" line="1105"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="891"/>
-        <location filename="../app/editor/main_window.cpp" line="961"/>
-        <location filename="../app/editor/main_window.cpp" line="1014"/>
+        <location filename="../app/editor/main_window.cpp" line="985"/>
+        <location filename="../app/editor/main_window.cpp" line="1055"/>
+        <location filename="../app/editor/main_window.cpp" line="1108"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="894"/>
+        <location filename="../app/editor/main_window.cpp" line="988"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="922"/>
+        <location filename="../app/editor/main_window.cpp" line="1016"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="956"/>
+        <location filename="../app/editor/main_window.cpp" line="1050"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="967"/>
+        <location filename="../app/editor/main_window.cpp" line="1061"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="973"/>
+        <location filename="../app/editor/main_window.cpp" line="1067"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="982"/>
+        <location filename="../app/editor/main_window.cpp" line="1076"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="983"/>
+        <location filename="../app/editor/main_window.cpp" line="1077"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="987"/>
+        <location filename="../app/editor/main_window.cpp" line="1081"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="987"/>
+        <location filename="../app/editor/main_window.cpp" line="1081"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1011"/>
+        <location filename="../app/editor/main_window.cpp" line="1105"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1016"/>
+        <location filename="../app/editor/main_window.cpp" line="1110"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1055"/>
+        <location filename="../app/editor/main_window.cpp" line="1149"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1095"/>
-        <location filename="../app/editor/main_window.cpp" line="1763"/>
+        <location filename="../app/editor/main_window.cpp" line="1189"/>
+        <location filename="../app/editor/main_window.cpp" line="1997"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1137"/>
+        <location filename="../app/editor/main_window.cpp" line="1231"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1153"/>
+        <location filename="../app/editor/main_window.cpp" line="1247"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1154"/>
+        <location filename="../app/editor/main_window.cpp" line="1248"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1161"/>
+        <location filename="../app/editor/main_window.cpp" line="1255"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1201"/>
+        <location filename="../app/editor/main_window.cpp" line="1295"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1202"/>
+        <location filename="../app/editor/main_window.cpp" line="1296"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1239"/>
+        <location filename="../app/editor/main_window.cpp" line="1333"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1244"/>
+        <location filename="../app/editor/main_window.cpp" line="1338"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1256"/>
+        <location filename="../app/editor/main_window.cpp" line="1350"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1263"/>
+        <location filename="../app/editor/main_window.cpp" line="1357"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1264"/>
+        <location filename="../app/editor/main_window.cpp" line="1358"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1270"/>
+        <location filename="../app/editor/main_window.cpp" line="1364"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1280"/>
+        <location filename="../app/editor/main_window.cpp" line="1374"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1285"/>
+        <location filename="../app/editor/main_window.cpp" line="1379"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1286"/>
+        <location filename="../app/editor/main_window.cpp" line="1380"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1336"/>
+        <location filename="../app/editor/main_window.cpp" line="1430"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1361"/>
+        <location filename="../app/editor/main_window.cpp" line="1455"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1379"/>
+        <location filename="../app/editor/main_window.cpp" line="1473"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1385"/>
+        <location filename="../app/editor/main_window.cpp" line="1479"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1389"/>
+        <location filename="../app/editor/main_window.cpp" line="1483"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1392"/>
+        <location filename="../app/editor/main_window.cpp" line="1486"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1395"/>
+        <location filename="../app/editor/main_window.cpp" line="1489"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1443"/>
+        <location filename="../app/editor/main_window.cpp" line="1537"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1450"/>
+        <location filename="../app/editor/main_window.cpp" line="1544"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1487"/>
+        <location filename="../app/editor/main_window.cpp" line="1581"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1506"/>
+        <location filename="../app/editor/main_window.cpp" line="1600"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1515"/>
+        <location filename="../app/editor/main_window.cpp" line="1609"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1517"/>
+        <location filename="../app/editor/main_window.cpp" line="1611"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1531"/>
+        <location filename="../app/editor/main_window.cpp" line="1625"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1551"/>
-        <location filename="../app/editor/main_window.cpp" line="1559"/>
+        <location filename="../app/editor/main_window.cpp" line="1645"/>
+        <location filename="../app/editor/main_window.cpp" line="1653"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1573"/>
-        <location filename="../app/editor/main_window.cpp" line="1714"/>
-        <location filename="../app/editor/main_window.cpp" line="1719"/>
+        <location filename="../app/editor/main_window.cpp" line="1690"/>
+        <location filename="../app/editor/main_window.cpp" line="1755"/>
+        <location filename="../app/editor/main_window.cpp" line="1893"/>
+        <location filename="../app/editor/main_window.cpp" line="1899"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1577"/>
+        <location filename="../app/editor/main_window.cpp" line="1694"/>
+        <location filename="../app/editor/main_window.cpp" line="1759"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1607"/>
+        <location filename="../app/editor/main_window.cpp" line="1722"/>
+        <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
+        <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1727"/>
+        <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
+        <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1728"/>
+        <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
+        <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1736"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1627"/>
+        <location filename="../app/editor/main_window.cpp" line="1795"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1646"/>
+        <location filename="../app/editor/main_window.cpp" line="1814"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1649"/>
+        <location filename="../app/editor/main_window.cpp" line="1817"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1730"/>
+        <location filename="../app/editor/main_window.cpp" line="1854"/>
+        <source>The subregions are stale: the settings changed and some glyphs are locked. Subdivide again (step 3) when you are ready</source>
+        <translation>Die Teilbereiche sind veraltet: Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert. Erneut unterteilen (Schritt 3), wenn Sie so weit sind</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1940"/>
+        <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
+        <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1942"/>
+        <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
+        <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1953"/>
+        <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
+        <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1964"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1734"/>
+        <location filename="../app/editor/main_window.cpp" line="1968"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1740"/>
+        <location filename="../app/editor/main_window.cpp" line="1974"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1770"/>
+        <location filename="../app/editor/main_window.cpp" line="2004"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1787"/>
+        <location filename="../app/editor/main_window.cpp" line="2021"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1788"/>
+        <location filename="../app/editor/main_window.cpp" line="2022"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1801"/>
+        <location filename="../app/editor/main_window.cpp" line="2035"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1802"/>
+        <location filename="../app/editor/main_window.cpp" line="2036"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1804"/>
+        <location filename="../app/editor/main_window.cpp" line="2038"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1805"/>
+        <location filename="../app/editor/main_window.cpp" line="2039"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1807"/>
+        <location filename="../app/editor/main_window.cpp" line="2041"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1808"/>
+        <location filename="../app/editor/main_window.cpp" line="2042"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1810"/>
+        <location filename="../app/editor/main_window.cpp" line="2044"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1811"/>
+        <location filename="../app/editor/main_window.cpp" line="2045"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1844"/>
+        <location filename="../app/editor/main_window.cpp" line="2078"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1845"/>
+        <location filename="../app/editor/main_window.cpp" line="2079"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1846"/>
+        <location filename="../app/editor/main_window.cpp" line="2080"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1847"/>
+        <location filename="../app/editor/main_window.cpp" line="2081"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1851"/>
+        <location filename="../app/editor/main_window.cpp" line="2085"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1852"/>
+        <location filename="../app/editor/main_window.cpp" line="2086"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1932"/>
+        <location filename="../app/editor/main_window.cpp" line="2194"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1939"/>
+        <location filename="../app/editor/main_window.cpp" line="2201"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1951"/>
+        <location filename="../app/editor/main_window.cpp" line="2213"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1966"/>
+        <location filename="../app/editor/main_window.cpp" line="2228"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1971"/>
+        <location filename="../app/editor/main_window.cpp" line="2240"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1978"/>
+        <location filename="../app/editor/main_window.cpp" line="2243"/>
+        <location filename="../app/editor/main_window.cpp" line="2254"/>
+        <source>Done: %1; %2</source>
+        <translation>Fertig: %1; %2</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="2246"/>
+        <source>1 glyph dropped</source>
+        <translation>1 Glyphe entfallen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="2246"/>
+        <source>%1 glyphs dropped</source>
+        <translation>%1 Glyphen entfallen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="2248"/>
+        <source> (Warp &amp; Match draws them in the new subregions)</source>
+        <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="2251"/>
+        <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
+        <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="2261"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1981"/>
+        <location filename="../app/editor/main_window.cpp" line="2264"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1984"/>
+        <location filename="../app/editor/main_window.cpp" line="2267"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1985"/>
+        <location filename="../app/editor/main_window.cpp" line="2268"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1991"/>
+        <location filename="../app/editor/main_window.cpp" line="2274"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2017"/>
+        <location filename="../app/editor/main_window.cpp" line="2304"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2037"/>
+        <location filename="../app/editor/main_window.cpp" line="2324"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2040"/>
+        <location filename="../app/editor/main_window.cpp" line="2327"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2049"/>
+        <location filename="../app/editor/main_window.cpp" line="2336"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2053"/>
+        <location filename="../app/editor/main_window.cpp" line="2340"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -2870,67 +3043,67 @@
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="399"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="403"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="400"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="404"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="401"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="405"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="402"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="406"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="403"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="407"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="412"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="416"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="413"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="417"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="414"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="418"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="415"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="419"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="416"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="420"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="423"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="427"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="432"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="436"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="434"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="438"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>
@@ -3034,84 +3207,109 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::PreferencesDialog</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="219"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="220"/>
         <source>Cases tried for each letter</source>
         <translation>Für jeden Buchstaben versuchte Schreibweisen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="220"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="221"/>
         <source>&amp;Lower case</source>
         <translation>&amp;Kleinbuchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="222"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="223"/>
         <source>&amp;Upper case</source>
         <translation>&amp;Großbuchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="265"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="266"/>
         <source>Try at least one case.</source>
         <translation>Mindestens eine Schreibweise versuchen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="318"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="322"/>
         <source>Preferences</source>
         <translation>Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="319"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="323"/>
         <source>New projects</source>
         <translation>Neue Projekte</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="329"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="333"/>
         <source>Shape weight &amp;α:</source>
         <translation>Gewicht der &amp;Form α:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="330"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="334"/>
         <source>Orientation weight &amp;β:</source>
         <translation>Gewicht der &amp;Ausrichtung β:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="331"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="335"/>
         <source>Area weight &amp;γ:</source>
         <translation>Gewicht der F&amp;läche γ:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="333"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="337"/>
         <source>Candidate typefaces (§3.4), tried in this order:</source>
         <translation>Kandidaten-Schriftarten (§3.4), in dieser Reihenfolge versucht:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="335"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="339"/>
         <source>Matching cost Δ = α·Δg + β·Δo + γ·Δa:</source>
         <translation>Zuordnungskosten Δ = α·Δg + β·Δo + γ·Δa:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="338"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="342"/>
         <source>Safety</source>
         <translation>Sicherheit</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="342"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="346"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="343"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="347"/>
         <source>Off</source>
         <translation>Aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="345"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="349"/>
         <source>How often unsaved work is written to the recovery folder; 0 turns it off</source>
         <translation>Wie oft ungespeicherte Arbeit in den Wiederherstellungsordner geschrieben wird; 0 schaltet das aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="347"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="352"/>
+        <source>Ask</source>
+        <translation>Fragen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/preferences_dialog.cpp" line="353"/>
+        <source>Re-fit them to the new subregions</source>
+        <translation>In die neuen Teilbereiche einpassen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/preferences_dialog.cpp" line="354"/>
+        <source>Keep them as they are</source>
+        <translation>Unverändert behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/preferences_dialog.cpp" line="356"/>
+        <source>What Subdivide does with glyphs you picked in the candidate browser, locked or edited by hand</source>
+        <translation>Was Unterteilen mit Glyphen macht, die Sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet haben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/preferences_dialog.cpp" line="358"/>
         <source>Auto&amp;save every:</source>
         <translation>Automatisch &amp;sichern alle:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/preferences_dialog.cpp" line="359"/>
+        <source>Loc&amp;ked glyphs when subdividing again:</source>
+        <translation>Fi&amp;xierte Glyphen beim erneuten Unterteilen:</translation>
     </message>
 </context>
 <context>
@@ -3263,62 +3461,62 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::TypefaceListEditor</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="68"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="69"/>
         <source>Tried in this order; drag to reorder</source>
         <translation>In dieser Reihenfolge versucht; zum Umordnen ziehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="69"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="70"/>
         <source>&amp;Add…</source>
         <translation>&amp;Hinzufügen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="71"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="72"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="73"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="74"/>
         <source>Move U&amp;p</source>
         <translation>Nach &amp;oben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="74"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="75"/>
         <source>Move Do&amp;wn</source>
         <translation>Nach &amp;unten</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="75"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="76"/>
         <source>&amp;Paper&apos;s Four</source>
         <translation>&amp;Vier aus dem Artikel</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="77"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="78"/>
         <source>URW Bookman, Bitstream Vera Sans, Nimbus Mono PS and DejaVu Serif, bold (§3.4)</source>
         <translation>URW Bookman, Bitstream Vera Sans, Nimbus Mono PS und DejaVu Serif, fett (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="135"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="136"/>
         <source>Add at least one typeface.</source>
         <translation>Mindestens eine Schriftart hinzufügen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="139"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="140"/>
         <source>“%1” cannot be used: %2</source>
         <translation>„%1“ kann nicht verwendet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="164"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="165"/>
         <source>Add Typeface</source>
         <translation>Schriftart hinzufügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="180"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="181"/>
         <source>&amp;Family:</source>
         <translation>&amp;Familie:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="181"/>
+        <location filename="../app/editor/preferences_dialog.cpp" line="182"/>
         <source>&amp;Style:</source>
         <translation>&amp;Schnitt:</translation>
     </message>
@@ -3451,32 +3649,52 @@ Vorgabe: %2</translation>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="379"/>
+        <source>Lock glyph of ‘%1’</source>
+        <translation>Glyphe von ‚%1‘ fixieren</translation>
+    </message>
+    <message>
         <location filename="../core/src/commands/project_commands.cpp" line="380"/>
+        <source>Unlock glyph of ‘%1’</source>
+        <translation>Fixierung der Glyphe von ‚%1‘ lösen</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="381"/>
+        <source>Lock %1 glyphs</source>
+        <translation>%1 Glyphen fixieren</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="382"/>
+        <source>Unlock %1 glyphs</source>
+        <translation>Fixierung von %1 Glyphen lösen</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="417"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="399"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="436"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="448"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="485"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="468"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="505"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="491"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="528"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="503"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="540"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>

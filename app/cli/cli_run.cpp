@@ -4,6 +4,8 @@
 #include "cli.h"
 #include "cli_stage_support.h"
 
+#include <callipack/stages/locked_glyphs.h>
+
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/drawing.h>
@@ -49,7 +51,10 @@ int runRun(Context &context)
     const QCommandLineOption projectOpt(QStringLiteral("project"), QStringLiteral("Also write the resulting project (may be the project given)."), QStringLiteral("P2.callipack"));
     const QCommandLineOption placeOpt(QStringLiteral("place"), QStringLiteral("With --from subdivide: place the letters automatically first, instead of starting from the project's seeds."));
     const QCommandLineOption discardOpt(QStringLiteral("discard-edits"),
-                                        QStringLiteral("Glyphs edited by hand are matched again (--from warp) or dropped (--from subdivide); without it --from warp keeps them and --from subdivide refuses to run."));
+                                        QStringLiteral("Locked glyphs (edited by hand, or picked or locked in the editor) are matched again (--from warp) or dropped (--from subdivide); without it --from warp keeps them and --from subdivide refuses to run unless --locked is given."));
+    const QCommandLineOption lockedOpt(QStringLiteral("locked"),
+                                       QStringLiteral("With --from subdivide: what happens to the locked glyphs, keep (as they are) or refit (a picked candidate warped into its new subregion, a hand edit moved and scaled with it)."),
+                                       QStringLiteral("POLICY"));
     const QCommandLineOption paramOpt(QStringLiteral("param"),
                                       QStringLiteral("A stage parameter over the project's own, <stage>.<name>=value with stage subdivide, warp or match, or <plugin-id>.<name>=value (repeatable); the project written keeps it."),
                                       QStringLiteral("stage.name=value"));
@@ -58,7 +63,7 @@ int runRun(Context &context)
     const QCommandLineOption scaleOpt(QStringLiteral("scale"), QStringLiteral("PNG pixels per container pixel (default 1)."), QStringLiteral("S"), QStringLiteral("1"));
     const QCommandLineOption strictOpt(QStringLiteral("strict"), QStringLiteral("Fail (exit 1, nothing written) when a letter cannot be matched, instead of drawing the others with a warning."));
     const QCommandLineOption freeBaselinesOpt(QStringLiteral("no-baseline-alignment"), QStringLiteral("Leave each glyph where its warp put it, instead of moving the glyphs that leave room onto their word's baseline."));
-    parser.addOptions({fromOpt, outOpt, projectOpt, placeOpt, discardOpt, paramOpt, layersOpt, scaleOpt, strictOpt, freeBaselinesOpt});
+    parser.addOptions({fromOpt, outOpt, projectOpt, placeOpt, discardOpt, lockedOpt, paramOpt, layersOpt, scaleOpt, strictOpt, freeBaselinesOpt});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("The project file (.callipack)."));
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Runs the remaining stages on a saved project, keeping its hand edits."), 1, 1))
         return *exit;
@@ -66,6 +71,16 @@ int runRun(Context &context)
     if (from != QLatin1String("subdivide") && from != QLatin1String("warp"))
         return fail(ExitUsage, QStringLiteral("run: --from must be subdivide or warp"));
     const bool subdivide = from == QLatin1String("subdivide");
+    std::optional<stages::LockedGlyphPolicy> lockedPolicy;
+    if (parser.isSet(lockedOpt)) {
+        lockedPolicy = stages::lockedGlyphPolicyFromName(parser.value(lockedOpt));
+        if (!lockedPolicy)
+            return fail(ExitUsage, QStringLiteral("run: --locked must be keep or refit"));
+        if (!subdivide)
+            return fail(ExitUsage, QStringLiteral("run: --locked applies to --from subdivide (--from warp keeps locked glyphs)"));
+        if (parser.isSet(discardOpt))
+            return fail(ExitUsage, QStringLiteral("run: --locked and --discard-edits contradict each other"));
+    }
     if (!parser.isSet(outOpt))
         return fail(ExitUsage, QStringLiteral("run: --out is required"));
     const QString out = parser.value(outOpt);
@@ -132,14 +147,17 @@ int runRun(Context &context)
         return fail(ExitFailure, QStringLiteral("run: %1 has no container; make one in the editor or with `segment`").arg(input));
     if (data.letters.isEmpty())
         return fail(ExitFailure, QStringLiteral("run: %1 has no letters; give it a text (`new --text`)").arg(input));
+    // Locked glyphs (issue 18): edited by hand, or picked or locked in the editor.
     QVector<int> edited;
     for (const model::WarpedGlyph &g : std::as_const(data.glyphs))
-        if (g.handEdited)
+        if (g.isLocked())
             edited << g.letter;
-    if (subdivide && !edited.isEmpty() && !parser.isSet(discardOpt))
-        return fail(ExitFailure, QStringLiteral("run --from subdivide: the glyphs of %1 were edited by hand and a new subdivision "
-                                                "would discard them; run --from warp to keep them, or add --discard-edits")
+    if (subdivide && !edited.isEmpty() && !parser.isSet(discardOpt) && !lockedPolicy)
+        return fail(ExitFailure, QStringLiteral("run --from subdivide: the glyphs of %1 are locked (edited by hand, or picked in the editor) and a new subdivision "
+                                                "would discard them; add --locked refit or --locked keep to keep them, run --from warp, or add --discard-edits")
                                      .arg(letterNames(data, edited)));
+    const QVector<model::Subregion> oldSubregions = data.subregions;
+    const QVector<model::WarpedGlyph> oldGlyphs = data.glyphs;
     if (!subdivide) {
         QSet<int> withRegion;
         for (const model::Subregion &r : std::as_const(data.subregions))
@@ -193,10 +211,26 @@ int runRun(Context &context)
             settings.judge = context.registry.judge(kJudgeId);
     }
     settings.alignBaselines = !parser.isSet(freeBaselinesOpt);
-    // Hand-edited glyphs stay unless --discard-edits (after a new subdivision there are none).
+    // After a new subdivision the locked glyphs are kept or re-fitted with --locked.
+    if (subdivide && lockedPolicy && !edited.isEmpty()) {
+        stages::LockedGlyphsOutcome outcome;
+        if (!guarded(QStringLiteral("run: locked glyphs"), &error, [&] {
+                outcome = stages::restoreLockedGlyphs(data, oldSubregions, oldGlyphs, *lockedPolicy, &glyphs, &settings, progress);
+            }))
+            return fail(ExitFailure, error);
+        QTextStream(stderr) << QStringLiteral("run: %1 the locked glyphs of %2\n")
+                                   .arg(*lockedPolicy == stages::LockedGlyphPolicy::Keep ? QStringLiteral("kept") : QStringLiteral("re-fitted"),
+                                        letterNames(data, edited));
+        for (const stages::LetterFailure &f : std::as_const(outcome.failed))
+            QTextStream(stderr) << QStringLiteral("run: warning: %1 (kept as it was)\n").arg(f.message(data));
+    }
+    // Locked glyphs stay unless --discard-edits (after a new subdivision, only with --locked).
+    QSet<int> keptNow;
+    for (const model::WarpedGlyph &g : std::as_const(data.glyphs))
+        keptNow.insert(g.letter);
     QVector<int> letters;
     for (int i = 0; i < data.letters.size(); ++i)
-        if (subdivide || parser.isSet(discardOpt) || !edited.contains(i))
+        if (subdivide ? !keptNow.contains(i) : (parser.isSet(discardOpt) || !edited.contains(i)))
             letters << i;
     QVector<stages::LetterFailure> unmatched;
     if (!letters.isEmpty()) {
@@ -223,7 +257,7 @@ int runRun(Context &context)
         QTextStream(stderr) << QStringLiteral("run: warning: %1; the drawing leaves it out\n").arg(f.message(data));
     }
     if (!edited.isEmpty() && !subdivide && !parser.isSet(discardOpt))
-        QTextStream(stderr) << QStringLiteral("run: kept the hand-edited glyphs of %1\n").arg(letterNames(data, edited));
+        QTextStream(stderr) << QStringLiteral("run: kept the hand-edited or locked glyphs of %1\n").arg(letterNames(data, edited));
 
     const std::optional<io::Drawing> drawing = io::buildDrawing(data, context.registry, glyphs, &error, omitted);
     if (!drawing)

@@ -184,6 +184,7 @@ bool applyLetter(const Context &context, const QJsonObject &entry, model::Projec
         return refuse(error, where, message);
     model::WarpedGlyph next = *warped;
     next.candidates = current.candidates; // as the browser, every candidate stays on offer
+    next.locked = true;                   // as the browser, the designer's choice is a lock (issue 18)
     data.glyphs[g] = next;
     return true;
 }

@@ -419,12 +419,13 @@ void CanvasScene::updateBadges()
 
 namespace {
 
-/// A round red badge with "!" that keeps its size on screen at any zoom.
-QGraphicsItem *makeBadge(QGraphicsItem *parent, const QString &tip)
+/// A round badge with "!" that keeps its size on screen at any zoom: red for a problem, amber
+/// for a stale result (issue 18).
+QGraphicsItem *makeBadge(QGraphicsItem *parent, const QString &tip, const QColor &colour = QColor(0xc6, 0x28, 0x28))
 {
     constexpr double kRadius = 9.0;
     auto *badge = new QGraphicsEllipseItem(QRectF(-kRadius, -kRadius, 2 * kRadius, 2 * kRadius), parent);
-    badge->setBrush(QColor(0xc6, 0x28, 0x28));
+    badge->setBrush(colour);
     badge->setPen(QPen(Qt::white, 1.5));
     badge->setFlag(QGraphicsItem::ItemIgnoresTransformations, true);
     badge->setToolTip(tip);
@@ -449,7 +450,36 @@ void CanvasScene::setUnmatched(const QHash<int, QString> &reasons)
     updateBadges();
 }
 
+void CanvasScene::setStale(const QSet<int> &letters, const QString &reason)
+{
+    m_stale = letters;
+    m_staleReason = reason;
+    updateBadges();
+}
+
 void CanvasScene::updateBadge(int letter)
+{
+    updateProblemBadge(letter);
+    // A stale result (issue 18) is marked where no problem is: amber, with why.
+    if (m_badges.contains(letter) || !m_stale.contains(letter) || !m_project)
+        return;
+    const int g = m_project->glyphIndexOf(letter);
+    const int s = m_project->subregionIndexOf(letter);
+    QRectF box;
+    if (g >= 0)
+        box = m_project->glyphs()[g].outline.boundingRect();
+    else if (s >= 0)
+        box = m_project->subregions()[s].path.boundingRect();
+    else
+        return;
+    QGraphicsItem *badge = makeBadge(layerItem(Layer::Glyphs), tr("Stale: %1").arg(m_staleReason), QColor(0xe0, 0x8e, 0x0b));
+    badge->setPos(box.topRight());
+    badge->setData(0, letter);
+    badge->setData(1, QStringLiteral("stale"));
+    m_badges.insert(letter, badge);
+}
+
+void CanvasScene::updateProblemBadge(int letter)
 {
     delete m_badges.take(letter);
     if (!m_project)

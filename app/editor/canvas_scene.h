@@ -8,6 +8,7 @@
 #include <QPen>
 #include <QPolygonF>
 #include <QPointer>
+#include <QSet>
 #include <QVector>
 
 #include <optional>
@@ -110,6 +111,10 @@ public:
     /// or subregions change.
     void setUnmatched(const QHash<int, QString> &reasons);
     QString unmatchedReason(int letter) const { return m_unmatched.value(letter); }
+    /// Letters whose subregion or glyph no longer follows from the container and the settings
+    /// (issue 18), and why: each is marked with an amber badge where it has no other.
+    void setStale(const QSet<int> &letters, const QString &reason);
+    const QSet<int> &staleLetters() const { return m_stale; }
 
 Q_SIGNALS:
     /// The drawing's rectangle changed (a new photo or container): views may want to fit.
@@ -129,11 +134,14 @@ private:
     void rebuildGuides();
     void updateDrawingRect();
     void updateBadge(int letter);
+    void updateProblemBadge(int letter);
     void updateBadges();
     QGraphicsItem *layerItem(Layer layer) const;
     QPointer<const LegibilityWatcher> m_legibility;
     QHash<int, QGraphicsItem *> m_badges;
     QHash<int, QString> m_unmatched;
+    QSet<int> m_stale;
+    QString m_staleReason;
 
     const geometry::GlyphProvider *m_glyphProvider;
     const plugins::PluginRegistry *m_registry = nullptr;

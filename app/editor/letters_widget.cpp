@@ -16,6 +16,7 @@
 #include <QPushButton>
 #include <QShortcut>
 #include <QListWidget>
+#include <QMenu>
 #include <QPainter>
 #include <QPixmap>
 #include <QTreeWidget>
@@ -52,6 +53,27 @@ QString typefaceText(const QString &typeface)
         text += QLatin1Char(' ') + part;
     }
     return text;
+}
+
+/// A small padlock (issue 18: a locked glyph), drawn so it needs no icon theme.
+QIcon lockIcon()
+{
+    static const QIcon icon = [] {
+        QPixmap pixmap(16, 16);
+        pixmap.fill(Qt::transparent);
+        QPainter p(&pixmap);
+        p.setRenderHint(QPainter::Antialiasing);
+        p.setPen(QPen(QColor(0x5f, 0x63, 0x68), 1.6));
+        p.setBrush(Qt::NoBrush);
+        p.drawArc(QRectF(4.5, 1.5, 7, 9), 0, 180 * 16);
+        p.drawLine(QPointF(4.5, 6), QPointF(4.5, 8));
+        p.drawLine(QPointF(11.5, 6), QPointF(11.5, 8));
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(0x5f, 0x63, 0x68));
+        p.drawRoundedRect(QRectF(2.5, 7.5, 11, 7.5), 1.5, 1.5);
+        return QIcon(pixmap);
+    }();
+    return icon;
 }
 
 } // namespace
@@ -262,7 +284,18 @@ void LettersWidget::rebuildTable()
             item->setText(kTypefaceColumn, letters[i].isShape() ? tr("Imported shape") : typefaceText(c.fontFamily));
             item->setToolTip(kTypefaceColumn, c.fontFamily);
             item->setText(kGlyphColumn, (letters[i].isShape() ? tr("shape") : model::codePointToString(c.glyph))
-                                            + (glyph.handEdited ? tr(" (edited)") : QString()));
+                                            + (glyph.handEdited ? tr(" (edited)") : QString())
+                                            + (m_stale.contains(i) ? tr(" (stale)") : QString()));
+            if (m_stale.contains(i))
+                item->setToolTip(kGlyphColumn, tr("Stale: %1").arg(m_staleReason));
+            if (glyph.isLocked()) {
+                // Issue 18: later runs keep it until it is unlocked (context menu).
+                item->setIcon(kLetterColumn, lockIcon());
+                item->setData(kLetterColumn, Qt::UserRole + 1, true);
+                item->setToolTip(kLetterColumn, glyph.handEdited
+                                                    ? tr("Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it")
+                                                    : tr("Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it"));
+            }
             item->setText(kShiftColumn, QString::number(c.shift));
             item->setText(kShapeColumn, costText(c.costs.shape));
             item->setText(kOrientationColumn, costText(c.costs.orientation));
@@ -490,6 +523,7 @@ bool LettersWidget::chooseCorrespondence(int row, int shift, QString *error)
         return fail(message);
     model::WarpedGlyph next = *warped;
     next.candidates = current.candidates; // the browser keeps every candidate
+    next.locked = true;                   // the designer's pick: later runs keep it (issue 18)
     m_undoStack->push(new commands::ChooseCandidateCommand(m_project, g, next));
     return true;
 }
@@ -505,6 +539,55 @@ bool LettersWidget::chooseCandidate(int row, QString *error)
         return false;
     }
     return chooseCorrespondence(row, m_project->glyphs()[g].candidates[row].shift, error);
+}
+
+void LettersWidget::setStale(const QSet<int> &letters, const QString &reason)
+{
+    if (letters == m_stale && reason == m_staleReason)
+        return;
+    m_stale = letters;
+    m_staleReason = reason;
+    rebuildTable();
+}
+
+QVector<int> LettersWidget::chosenLetters() const
+{
+    QVector<int> letters;
+    for (const QTreeWidgetItem *item : m_table->selectedItems())
+        letters.append(item->data(0, Qt::UserRole).toInt());
+    if (letters.isEmpty() && currentLetter() >= 0)
+        letters.append(currentLetter());
+    std::sort(letters.begin(), letters.end());
+    return letters;
+}
+
+QMenu *LettersWidget::contextMenu(QWidget *parent)
+{
+    auto *menu = new QMenu(parent);
+    const QVector<int> letters = chosenLetters();
+    bool anyLocked = false, anyUnlocked = false, anyGlyph = false;
+    for (int letter : letters) {
+        const int g = m_project ? m_project->glyphIndexOf(letter) : -1;
+        if (g < 0)
+            continue;
+        anyGlyph = true;
+        const model::WarpedGlyph &glyph = m_project->glyphs().at(g);
+        ((glyph.isLocked()) ? anyLocked : anyUnlocked) = true;
+    }
+    QAction *lock = menu->addAction(lockIcon(), letters.size() > 1 ? tr("&Lock Glyphs") : tr("&Lock Glyph"));
+    lock->setObjectName(QStringLiteral("lockGlyphAction"));
+    lock->setEnabled(anyUnlocked);
+    connect(lock, &QAction::triggered, this, [this, letters] { Q_EMIT lockRequested(letters, true); });
+    QAction *unlock = menu->addAction(letters.size() > 1 ? tr("U&nlock Glyphs") : tr("U&nlock Glyph"));
+    unlock->setObjectName(QStringLiteral("unlockGlyphAction"));
+    unlock->setEnabled(anyLocked);
+    unlock->setToolTip(tr("Later runs may change it again; a glyph edited by hand stays locked"));
+    connect(unlock, &QAction::triggered, this, [this, letters] { Q_EMIT lockRequested(letters, false); });
+    QAction *rematch = menu->addAction(tr("Unlock and &Re-match"));
+    rematch->setObjectName(QStringLiteral("unlockAndRematchAction"));
+    rematch->setEnabled(anyGlyph);
+    connect(rematch, &QAction::triggered, this, [this, letters] { Q_EMIT unlockAndRematchRequested(letters); });
+    return menu;
 }
 
 } // namespace callipack::app

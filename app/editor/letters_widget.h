@@ -3,6 +3,7 @@
 #include <callipack/stages/glyph_matching.h>
 
 #include <QPointer>
+#include <QSet>
 #include <QWidget>
 
 #include <functional>
@@ -10,6 +11,7 @@
 
 class QComboBox;
 class QLabel;
+class QMenu;
 class QListWidget;
 class QPlainTextEdit;
 class QPushButton;
@@ -73,12 +75,23 @@ public:
     CorrespondencePlot *correspondencePlot() const { return m_plot; }
     /// "Use This Correspondence" (objectName "useCorrespondence").
     QPushButton *useCorrespondenceButton() const { return m_useShift; }
+    /// Marks stale letters (issue 18) in the table: "stale" in the Glyph column, with why.
+    void setStale(const QSet<int> &letters, const QString &reason);
+    /// The letters the table's context menu acts on: the selected rows, else the current one.
+    QVector<int> chosenLetters() const;
+    /// The table's context menu (built for the letters chosenLetters() gives; the caller runs
+    /// or deletes it): Lock Glyph / Unlock Glyph and Unlock and Re-match.
+    QMenu *contextMenu(QWidget *parent);
 
 Q_SIGNALS:
     /// Choosing a candidate failed; the message says why.
     void failed(const QString &message);
     /// The designer asked to set this text (the window checks it and pushes the command).
     void textEntered(const QString &text);
+    /// Lock Glyph / Unlock Glyph (issue 18) for these letters.
+    void lockRequested(const QVector<int> &letters, bool locked);
+    /// Unlock and Re-match (issue 18) for these letters.
+    void unlockAndRematchRequested(const QVector<int> &letters);
 
 private:
     void rebuildTable();
@@ -106,6 +119,8 @@ private:
     QComboBox *m_textFlow = nullptr;
     bool m_rebuilding = false;
     QPointer<const LegibilityWatcher> m_legibility;
+    QSet<int> m_stale;
+    QString m_staleReason;
 };
 
 } // namespace callipack::app

@@ -31,6 +31,9 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
+#include <QCheckBox>
+#include <QPushButton>
+#include <QTreeWidget>
 #include <QActionGroup>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -124,14 +127,43 @@ using StandardButton = QMessageBox::StandardButton;
 
 StandardButton askAboutHandEdits(QWidget *parent, const QStringList &letters)
 {
-    QMessageBox box(QMessageBox::Question, MainWindow::tr("Re-match Hand-Edited Glyphs?"),
-                    MainWindow::tr("You edited the glyphs of %1 by hand. Warp and match them again, "
-                                   "replacing your edits?").arg(letters.join(QStringLiteral(", "))),
+    QMessageBox box(QMessageBox::Question, MainWindow::tr("Re-match Locked Glyphs?"),
+                    MainWindow::tr("The glyphs of %1 are locked: you picked, locked or edited them by hand. "
+                                   "Warp and match them again, replacing them?").arg(letters.join(QStringLiteral(", "))),
                     QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, parent);
-    box.button(QMessageBox::Yes)->setText(MainWindow::tr("Re-match All"));
-    box.button(QMessageBox::No)->setText(MainWindow::tr("Keep My Edits"));
+    box.button(QMessageBox::Yes)->setText(MainWindow::tr("Unlock and Re-match"));
+    box.button(QMessageBox::No)->setText(MainWindow::tr("Keep Them"));
     box.setDefaultButton(QMessageBox::No);
     return StandardButton(box.exec());
+}
+
+/// Re-subdividing over locked glyphs (issue 18): re-fit them, keep them, or cancel; the
+/// check box remembers the answer (Preferences changes it back).
+std::optional<stages::LockedGlyphPolicy> askAboutLockedGlyphs(QWidget *parent, int locked, bool *remember)
+{
+    QMessageBox box(QMessageBox::Question, MainWindow::tr("Keep Your Locked Glyphs?"),
+                    locked == 1 ? MainWindow::tr("One glyph is locked: you picked it in the candidate browser, locked it "
+                                                 "or edited it by hand. Subdividing again makes new subregions.")
+                                : MainWindow::tr("%1 glyphs are locked: you picked them in the candidate browser, locked "
+                                                 "them or edited them by hand. Subdividing again makes new subregions.").arg(locked),
+                    QMessageBox::Cancel, parent);
+    box.setObjectName(QStringLiteral("lockedGlyphsBox"));
+    box.setInformativeText(MainWindow::tr("Re-fit keeps each choice and fits it to its letter's new subregion (a "
+                                          "hand edit is moved and scaled with it); Keep leaves the glyphs exactly as "
+                                          "they are. The other glyphs are dropped: Warp & Match draws them again."));
+    QPushButton *refit = box.addButton(MainWindow::tr("Re-fit to New Subregions"), QMessageBox::AcceptRole);
+    QPushButton *keep = box.addButton(MainWindow::tr("Keep As They Are"), QMessageBox::AcceptRole);
+    box.setDefaultButton(refit);
+    auto *check = new QCheckBox(MainWindow::tr("Do not ask again (Preferences changes it)"), &box);
+    box.setCheckBox(check);
+    box.exec();
+    if (remember)
+        *remember = check->isChecked();
+    if (box.clickedButton() == refit)
+        return stages::LockedGlyphPolicy::Refit;
+    if (box.clickedButton() == keep)
+        return stages::LockedGlyphPolicy::Keep;
+    return std::nullopt;
 }
 
 StandardButton askAboutUnsavedChanges(QWidget *parent, const QString &documentName)
@@ -159,6 +191,7 @@ MainWindow::MainWindow(QWidget *parent)
       m_document(std::make_unique<model::Document>()),
       m_prompt(askAboutUnsavedChanges),
       m_handEditPrompt(askAboutHandEdits),
+      m_lockedGlyphsPrompt(askAboutLockedGlyphs),
       m_errorReporter(showErrorBox)
 {
     setObjectName(QStringLiteral("mainWindow"));
@@ -222,7 +255,15 @@ MainWindow::MainWindow(QWidget *parent)
                     m_changedDuringRun = true;
                 if (parts & model::Project::Part::Letters)
                     updateWordEdit();
+                // A new, opened or reverted document: its results are taken as made from what
+                // it holds (a file records no more).
+                if (parts == model::Project::Parts(model::Project::Part::All))
+                    m_madeWith = currentMadeWith();
+                using P = model::Project::Part;
+                if (parts & (P::Container | P::StageParameters | P::Candidates | P::Subregions | P::Glyphs))
+                    updateStale();
             });
+    m_madeWith = currentMadeWith();
     updateStageActions();
     updateWordEdit();
 
@@ -653,6 +694,27 @@ void MainWindow::createDocks()
     connect(m_letters, &LettersWidget::failed, this,
             [this](const QString &message) { reportError(tr("Cannot Use This Candidate"), message); });
     connect(m_letters, &LettersWidget::textEntered, this, [this](const QString &text) { setWord(text); });
+    // Locks (issue 18): the table's context menu, on the letters selected on the canvas when
+    // the clicked one is among them, else on the clicked one.
+    connect(m_letters, &LettersWidget::lockRequested, this,
+            [this](const QVector<int> &letters, bool locked) { setGlyphsLocked(letters, locked); });
+    connect(m_letters, &LettersWidget::unlockAndRematchRequested, this,
+            [this](const QVector<int> &letters) { unlockAndRematch(letters); });
+    m_letters->letterTable()->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(m_letters->letterTable(), &QWidget::customContextMenuRequested, this, [this](const QPoint &pos) {
+        QTreeWidget *table = m_letters->letterTable();
+        if (QTreeWidgetItem *item = table->itemAt(pos))
+            table->setCurrentItem(item);
+        if (m_letters->currentLetter() < 0)
+            return;
+        QMenu *menu = m_letters->contextMenu(this);
+        menu->setObjectName(QStringLiteral("lettersMenu"));
+        if (m_canvasMenuHook)
+            m_canvasMenuHook(menu);
+        else
+            menu->exec(table->viewport()->mapToGlobal(pos));
+        delete menu;
+    });
     m_lettersDock->setWidget(m_letters);
     m_styleDock = new QDockWidget(tr("Style"), this);
     m_styleDock->setObjectName(QStringLiteral("styleDock"));
@@ -1594,10 +1656,33 @@ bool MainWindow::runSubdivision(int iterations)
     const std::optional<SubdivisionInput> input = subdivisionInput(title);
     if (!input)
         return false;
+    // The designer's choices survive new subregions (issue 18): kept or re-fitted, asked once.
+    std::optional<StageJobs::LockedGlyphs> locked;
+    const int lockedCount = stages::lockedGlyphCount(m_document->project().glyphs());
+    if (lockedCount > 0) {
+        std::optional<stages::LockedGlyphPolicy> policy = stages::lockedGlyphPolicyFromName(
+            QSettings().value(QStringLiteral("stages/lockedGlyphsOnSubdivide")).toString());
+        if (!policy) {
+            bool remember = false;
+            policy = m_lockedGlyphsPrompt(this, lockedCount, &remember);
+            if (!policy)
+                return false;
+            if (remember)
+                QSettings().setValue(QStringLiteral("stages/lockedGlyphsOnSubdivide"), stages::lockedGlyphPolicyName(*policy));
+        }
+        locked = StageJobs::LockedGlyphs{*policy, std::nullopt, m_glyphs.get(),
+                                         std::make_shared<stages::LockedGlyphsOutcome>()};
+        if (*policy == stages::LockedGlyphPolicy::Refit) {
+            QString error;
+            locked->settings = matchSettings(&error); // without them the picks are kept as they are
+        }
+        m_lockedOutcome = locked->outcome;
+    }
     using Part = model::Project::Part;
+    m_pendingMadeWith = Part::Subregions;
     return startStage(title, Part::Letters | Part::Subregions | Part::Glyphs,
                       StageJobs::subdivision(m_registry->subdivider(kSubdividerId), input->shapes,
-                                             input->parameters, iterations));
+                                             input->parameters, iterations, std::move(locked)));
 }
 
 bool MainWindow::warpAndMatch()
@@ -1615,22 +1700,34 @@ bool MainWindow::warpAndMatch()
         reportError(title, error);
         return false;
     }
-    // Glyphs edited by hand are re-matched only when the user says so.
+    // Locked glyphs (picked, locked or edited by hand, issue 18) are kept by a run over the
+    // whole text; letters selected on purpose are re-matched when the designer says so.
     const model::Project &project = m_document->project();
     QVector<int> letters = selectedLetters();
-    if (letters.isEmpty())
+    const bool wholeText = letters.isEmpty();
+    if (wholeText)
         for (int i = 0; i < project.letters().size(); ++i)
             letters.append(i);
     QVector<int> untouched;
     QStringList edited;
     for (int letter : std::as_const(letters)) {
         const int g = project.glyphIndexOf(letter);
-        if (g >= 0 && project.glyphs().at(g).handEdited)
+        if (g >= 0 && (project.glyphs().at(g).isLocked()))
             edited.append(QStringLiteral("‘%1’").arg(model::letterText(project.letters().at(letter))));
         else
             untouched.append(letter);
     }
-    if (!edited.isEmpty()) {
+    if (wholeText && !edited.isEmpty()) {
+        if (untouched.isEmpty()) {
+            statusBar()->showMessage(tr("Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)"),
+                                     kStatusMessageTimeout);
+            return false;
+        }
+        m_keptLockedMessage = edited.size() == 1
+            ? tr("1 locked glyph kept (%1); Unlock and Re-match it in the letters list").arg(edited.first())
+            : tr("%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list").arg(edited.size()).arg(edited.join(QStringLiteral(", ")));
+        letters = untouched;
+    } else if (!edited.isEmpty()) {
         switch (m_handEditPrompt(this, edited)) {
         case QMessageBox::Yes:
             break; // re-match them too
@@ -1647,8 +1744,47 @@ bool MainWindow::warpAndMatch()
         }
     }
     m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
+    if (wholeText)
+        m_pendingMadeWith = model::Project::Part::Glyphs;
     return startStage(title, model::Project::Part::Glyphs,
                       StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
+}
+
+bool MainWindow::unlockAndRematch(const QVector<int> &letters)
+{
+    const QString title = tr("Cannot Warp and Match");
+    if (m_runner->isRunning() || letters.isEmpty())
+        return false;
+    if (m_document->project().subregions().isEmpty()) {
+        reportError(title, tr("The container is not subdivided yet: run step 3 first."));
+        return false;
+    }
+    QString error;
+    const std::optional<stages::MatchSettings> settings = matchSettings(&error);
+    if (!settings) {
+        reportError(title, error);
+        return false;
+    }
+    // The fresh glyphs are not locked: every candidate is tried again.
+    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
+    return startStage(title, model::Project::Part::Glyphs,
+                      StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
+}
+
+bool MainWindow::setGlyphsLocked(const QVector<int> &letters, bool locked)
+{
+    model::Project &project = m_document->project();
+    QVector<int> changed;
+    for (int letter : letters) {
+        const int g = project.glyphIndexOf(letter);
+        // A hand edit stays locked: Unlock and Re-match replaces it.
+        if (g >= 0 && project.glyphs().at(g).locked != locked && !(project.glyphs().at(g).handEdited && !locked))
+            changed.append(letter);
+    }
+    if (changed.isEmpty())
+        return false;
+    m_document->undoStack().push(new commands::SetGlyphsLockedCommand(&project, changed, locked));
+    return true;
 }
 
 bool MainWindow::importShape(const QString &fileName)
@@ -1712,6 +1848,14 @@ void MainWindow::rerunInvalidated()
     const model::Project &project = m_document->project();
     const int pending = m_pendingRerun;
     m_pendingRerun = 0;
+    // Never re-run over the designer's choices (issue 18): with locked glyphs a subdivision
+    // setting marks the results stale (updateStale()) and waits for Subdivide.
+    if ((pending & RerunSubdivision) && !project.subregions().isEmpty() && stages::lockedGlyphCount(project.glyphs()) > 0) {
+        statusBar()->showMessage(tr("The subregions are stale: the settings changed and some glyphs are locked. "
+                                    "Subdivide again (step 3) when you are ready"),
+                                 3 * kStatusMessageTimeout);
+        return;
+    }
     if ((pending & RerunSubdivision) && !project.subregions().isEmpty()) {
         // Subdividing drops the glyphs: match again afterwards if there were any.
         m_matchAfterSubdivision = !project.glyphs().isEmpty();
@@ -1730,12 +1874,15 @@ bool MainWindow::rematchExistingGlyphs()
     const model::Project &project = m_document->project();
     QVector<int> letters;
     for (const model::WarpedGlyph &g : project.glyphs())
-        if (!g.handEdited)
+        if (!g.isLocked())
             letters.append(g.letter);
     if (m_matchAfterSubdivision) {
         letters.clear();
-        for (int i = 0; i < project.letters().size(); ++i)
-            letters.append(i);
+        for (int i = 0; i < project.letters().size(); ++i) {
+            const int g = project.glyphIndexOf(i);
+            if (g < 0 || !(project.glyphs().at(g).isLocked()))
+                letters.append(i);
+        }
     }
     m_matchAfterSubdivision = false;
     if (letters.isEmpty())
@@ -1748,6 +1895,7 @@ bool MainWindow::rematchExistingGlyphs()
     }
     std::sort(letters.begin(), letters.end());
     m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
+    m_pendingMadeWith = model::Project::Part::Glyphs;
     return startStage(tr("Cannot Warp and Match"), model::Project::Part::Glyphs,
                       StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
 }
@@ -1755,6 +1903,60 @@ bool MainWindow::rematchExistingGlyphs()
 void MainWindow::setHandEditPrompt(HandEditPrompt prompt)
 {
     m_handEditPrompt = std::move(prompt);
+}
+
+void MainWindow::setLockedGlyphsPrompt(LockedGlyphsPrompt prompt)
+{
+    m_lockedGlyphsPrompt = std::move(prompt);
+}
+
+MainWindow::MadeWith MainWindow::currentMadeWith() const
+{
+    const model::ProjectData &d = m_document->project().data();
+    MadeWith made;
+    made.subdivision = d.stageParameters.value(kSubdividerId);
+    made.container = d.container.cacheKey();
+    // Every warper's and matcher's settings (the offered spine warp's too) and the candidates.
+    for (auto it = d.stageParameters.cbegin(); it != d.stageParameters.cend(); ++it) {
+        const plugins::PluginInfo *info = m_registry->info(it.key());
+        if (info && (info->stage == plugins::Stage::Warper || info->stage == plugins::Stage::Matcher))
+            made.matching.insert(it.key(), it.value());
+    }
+    made.matching.insert(QStringLiteral("typefaces"), d.typefaces);
+    made.matching.insert(QStringLiteral("lower"), d.tryLowerCase);
+    made.matching.insert(QStringLiteral("upper"), d.tryUpperCase);
+    made.matching.insert(QStringLiteral("casePolicy"), int(d.casePolicy));
+    return made;
+}
+
+void MainWindow::updateStale()
+{
+    const model::Project &project = m_document->project();
+    const MadeWith now = currentMadeWith();
+    QString reason;
+    QSet<int> letters;
+    if (!project.subregions().isEmpty()) {
+        if (now.container != m_madeWith.container)
+            reason = tr("the container changed after the letters were subdivided: subdivide again (step 3)");
+        else if (now.subdivision != m_madeWith.subdivision)
+            reason = tr("the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)");
+        if (!reason.isEmpty())
+            for (const model::Subregion &r : project.subregions())
+                letters.insert(r.letter);
+    }
+    if (reason.isEmpty() && !project.glyphs().isEmpty() && now.matching != m_madeWith.matching) {
+        // Locked glyphs are the designer's: they are kept whatever the settings.
+        for (const model::WarpedGlyph &g : project.glyphs())
+            if (!g.isLocked())
+                letters.insert(g.letter);
+        if (!letters.isEmpty())
+            reason = tr("the Warp & Match settings or the candidates changed after matching: Warp & Match again (F7)");
+    }
+    if (reason == m_staleReason && letters == m_scene->staleLetters())
+        return;
+    m_staleReason = reason;
+    m_scene->setStale(letters, reason);
+    m_letters->setStale(letters, reason);
 }
 
 bool MainWindow::segment()
@@ -1884,6 +2086,30 @@ void MainWindow::showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos
                                          : tr("Remove this curve; subdivide again to see the change"));
         connect(remove, &QAction::triggered, this, [this, curve] { removeConstraint(curve); });
     }
+    // A letter's glyph (issue 18): lock it, unlock it, or match it afresh — the selected
+    // letters when the one under the pointer is among them.
+    const int letter = m_scene->letterAt(scenePos);
+    if (letter >= 0 && m_document->project().glyphIndexOf(letter) >= 0) {
+        QVector<int> letters = selectedLetters();
+        if (!letters.contains(letter))
+            letters = {letter};
+        m_letters->setCurrentLetter(letter);
+        std::unique_ptr<QMenu> glyphMenu(m_letters->contextMenu(this));
+        if (!menu.isEmpty())
+            menu.addSeparator();
+        for (QAction *action : glyphMenu->actions()) {
+            QAction *copy = menu.addAction(action->icon(), action->text());
+            copy->setObjectName(action->objectName());
+            copy->setEnabled(action->isEnabled());
+            const QString name = action->objectName();
+            connect(copy, &QAction::triggered, this, [this, letters, name] {
+                if (name == QLatin1String("unlockAndRematchAction"))
+                    unlockAndRematch(letters);
+                else
+                    setGlyphsLocked(letters, name == QLatin1String("lockGlyphAction"));
+            });
+        }
+    }
     if (menu.isEmpty())
         return;
     if (m_canvasMenuHook)
@@ -1954,7 +2180,11 @@ bool MainWindow::startStage(const QString &failureTitle, model::Project::Parts p
 {
     m_stageFailureTitle = failureTitle;
     m_changedDuringRun = false;
-    return m_runner->start(m_document->project().data(), parts, std::move(work));
+    m_pendingMadeWithValues = currentMadeWith();
+    const bool started = m_runner->start(m_document->project().data(), parts, std::move(work));
+    if (!started)
+        m_pendingMadeWith = {};
+    return started;
 }
 
 void MainWindow::cancelStage()
@@ -1998,10 +2228,31 @@ void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
                         tr("The project changed while “%1” ran; its result was discarded.").arg(outcome.text));
             break;
         }
+        // What the new results were made from (issue 18, stale results).
+        if (m_pendingMadeWith & model::Project::Part::Subregions) {
+            m_madeWith.subdivision = m_pendingMadeWithValues.subdivision;
+            m_madeWith.container = m_pendingMadeWithValues.container;
+        }
+        if (m_pendingMadeWith & model::Project::Part::Glyphs)
+            m_madeWith.matching = m_pendingMadeWithValues.matching;
         m_document->undoStack().push(new commands::StageRunCommand(
             &m_document->project(), outcome.text, outcome.parts, outcome.result));
         statusBar()->showMessage(tr("Done: %1").arg(outcome.text), kStatusMessageTimeout);
         applied = true;
+        if (!m_keptLockedMessage.isEmpty())
+            statusBar()->showMessage(tr("Done: %1; %2").arg(outcome.text, m_keptLockedMessage), 2 * kStatusMessageTimeout);
+        if (m_lockedOutcome) {
+            const stages::LockedGlyphsOutcome &o = *m_lockedOutcome;
+            QString said = o.dropped == 1 ? tr("1 glyph dropped") : tr("%1 glyphs dropped").arg(o.dropped);
+            if (o.dropped > 0)
+                said += tr(" (Warp & Match draws them in the new subregions)");
+            if (!o.failed.isEmpty()) {
+                const stages::LetterFailure &f = o.failed.first();
+                said += tr("; ‘%1’ could not be re-fitted and is kept as it was: %2")
+                            .arg(model::letterText(m_document->project().letters().value(f.letter)), f.reason);
+            }
+            statusBar()->showMessage(tr("Done: %1; %2").arg(outcome.text, said), 3 * kStatusMessageTimeout);
+        }
         if (m_matchFailures && !m_matchFailures->isEmpty()) {
             // Issue 15: the others are matched; these are marked on the canvas with why and
             // what to do, and the status bar names the first.
@@ -2028,6 +2279,10 @@ void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
     }
     m_changedDuringRun = false;
     m_matchFailures.reset();
+    m_lockedOutcome.reset();
+    m_keptLockedMessage.clear();
+    m_pendingMadeWith = {};
+    updateStale();
     Q_EMIT stageFinished(applied);
     // A setting change re-ran the subdivision, which dropped the glyphs: match again.
     if (m_matchAfterSubdivision) {

@@ -5,6 +5,7 @@
 
 #include <callipack/io/export.h>
 #include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/locked_glyphs.h>
 
 #include <QMainWindow>
 #include <QMessageBox>
@@ -64,6 +65,10 @@ public:
     /// Asked before Warp & Match replaces glyphs edited by hand (`letters` names them): Yes
     /// re-matches them too, No matches only the others, Cancel nothing.
     using HandEditPrompt = std::function<QMessageBox::StandardButton(QWidget *parent, const QStringList &letters)>;
+    /// Asked before Subdivide makes new subregions under `locked` locked glyphs (issue 18):
+    /// re-fit them, keep them as they are, or nullopt to cancel; *remember true to not ask again.
+    using LockedGlyphsPrompt =
+        std::function<std::optional<stages::LockedGlyphPolicy>(QWidget *parent, int locked, bool *remember)>;
     /// A window on a new, empty document; discovers the plugins.
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
@@ -109,8 +114,15 @@ public:
     void setUnsavedChangesPrompt(UnsavedChangesPrompt prompt);
     /// Replaces the hand-edit question (default: a QMessageBox).
     void setHandEditPrompt(HandEditPrompt prompt);
+    /// Replaces the locked-glyphs question (default: a QMessageBox with a "do not ask again" box).
+    void setLockedGlyphsPrompt(LockedGlyphsPrompt prompt);
     /// Replaces the error display (default: a warning QMessageBox).
     void setErrorReporter(ErrorReporter reporter);
+    /// Why the subregions or glyphs no longer follow from the container and the settings (issue
+    /// 18: a setting changed with Re-run off or over locked glyphs, the container changed after
+    /// subdividing), empty when they do. The stale letters carry a badge on the canvas and a mark
+    /// in the letters list.
+    QString staleReason() const { return m_staleReason; }
 
     /// Opens a project file, after asking about unsaved changes. False when cancelled or when
     /// loading failed (reported; the document is left as it was).
@@ -189,6 +201,12 @@ public Q_SLOTS:
     bool subdivideStep();
     /// Step 3, Run: as many relaxation steps as the subdivider's "iterations" setting.
     bool subdivideRun();
+    /// Letters list › Unlock and Re-match (issue 18): the letters' glyphs matched afresh over
+    /// every candidate, locked or edited ones included. False when no run started.
+    bool unlockAndRematch(const QVector<int> &letters);
+    /// Letters list › Lock Glyph / Unlock Glyph: one undo entry. A hand-edited glyph stays
+    /// locked (Unlock and Re-match replaces it). False when nothing changed.
+    bool setGlyphsLocked(const QVector<int> &letters, bool locked);
     /// Step 1: segments the photo with the strokes (the method chosen in the toolbar), on the
     /// worker thread; the container follows from blur σ and threshold. False when no run started.
     bool segment();
@@ -384,7 +402,25 @@ private:
 
     UnsavedChangesPrompt m_prompt;
     HandEditPrompt m_handEditPrompt;
+    LockedGlyphsPrompt m_lockedGlyphsPrompt;
     ErrorReporter m_errorReporter;
+    /// What the subregions and the glyphs were made from (issue 18, stale results): the
+    /// subdivider's settings and the container, the warp and match settings and candidates.
+    struct MadeWith {
+        QVariantMap subdivision;
+        qint64 container = 0;
+        QVariantMap matching;
+    };
+    MadeWith m_madeWith;
+    model::Project::Parts m_pendingMadeWith;   ///< what the stage run in progress makes …
+    MadeWith m_pendingMadeWithValues;          ///< … and from what (taken when it started)
+    QString m_staleReason;
+    MadeWith currentMadeWith() const;
+    void updateStale();
+    /// The locked glyphs of the subdivision in progress: how they were kept or re-fitted.
+    std::shared_ptr<stages::LockedGlyphsOutcome> m_lockedOutcome;
+    /// What the Warp & Match in progress left alone (locked glyphs), said when it is done.
+    QString m_keptLockedMessage;
     bool m_firstShow = true;
 };
 

@@ -320,10 +320,14 @@ std::optional<model::WarpedGlyph> NodeEditTool::rematch(int subregion, const QPa
 {
     if (!m_glyphs || !m_settings)
         return std::nullopt;
-    const std::optional<stages::MatchSettings> settings = m_settings(error);
+    std::optional<stages::MatchSettings> settings = m_settings(error);
     if (!settings)
         return std::nullopt;
     const int letter = m_project->subregions().at(subregion).letter;
+    // A locked glyph keeps the designer's candidate (issue 18): only it is warped anew.
+    const int g = m_project->glyphIndexOf(letter);
+    if (g >= 0 && m_project->glyphs().at(g).locked && !m_project->glyphs().at(g).handEdited)
+        settings->keptCandidates.insert(letter, m_project->glyphs().at(g).chosen);
     model::ProjectData data = m_project->data();
     data.subregions[subregion].path = path;
     QElapsedTimer timer;

@@ -3,6 +3,7 @@
 
 #include <callipack/model/project.h>
 #include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/locked_glyphs.h>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -293,6 +294,8 @@ Preferences Preferences::load(const plugins::PluginRegistry &registry)
                 *weights[i] = v->toDouble();
     }
     p.autosaveSeconds = std::clamp(settings.value(QStringLiteral("autosave/intervalSeconds"), 120).toInt(), 0, 3600);
+    const QString locked = settings.value(QStringLiteral("stages/lockedGlyphsOnSubdivide")).toString();
+    p.lockedGlyphsOnSubdivide = stages::lockedGlyphPolicyFromName(locked) ? locked : QStringLiteral("ask");
     return p;
 }
 
@@ -306,6 +309,7 @@ void Preferences::save() const
     settings.setValue(QStringLiteral("newProject/beta"), beta);
     settings.setValue(QStringLiteral("newProject/gamma"), gamma);
     settings.setValue(QStringLiteral("autosave/intervalSeconds"), autosaveSeconds);
+    settings.setValue(QStringLiteral("stages/lockedGlyphsOnSubdivide"), lockedGlyphsOnSubdivide);
 }
 
 // ---- PreferencesDialog ----
@@ -343,8 +347,16 @@ PreferencesDialog::PreferencesDialog(const Preferences &preferences, const plugi
     m_autosave->setSpecialValueText(tr("Off"));
     m_autosave->setValue(preferences.autosaveSeconds);
     m_autosave->setToolTip(tr("How often unsaved work is written to the recovery folder; 0 turns it off"));
+    m_lockedGlyphs = new QComboBox(general);
+    m_lockedGlyphs->setObjectName(QStringLiteral("lockedGlyphsOnSubdivide"));
+    m_lockedGlyphs->addItem(tr("Ask"), QStringLiteral("ask"));
+    m_lockedGlyphs->addItem(tr("Re-fit them to the new subregions"), QStringLiteral("refit"));
+    m_lockedGlyphs->addItem(tr("Keep them as they are"), QStringLiteral("keep"));
+    m_lockedGlyphs->setCurrentIndex(std::max(0, m_lockedGlyphs->findData(preferences.lockedGlyphsOnSubdivide)));
+    m_lockedGlyphs->setToolTip(tr("What Subdivide does with glyphs you picked in the candidate browser, locked or edited by hand"));
     auto *generalLayout = new QFormLayout(general);
     generalLayout->addRow(tr("Auto&save every:"), m_autosave);
+    generalLayout->addRow(tr("Loc&ked glyphs when subdividing again:"), m_lockedGlyphs);
 
     auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(box, &QDialogButtonBox::accepted, this, &PreferencesDialog::accept);
@@ -366,6 +378,7 @@ Preferences PreferencesDialog::preferences() const
     p.beta = m_beta->value();
     p.gamma = m_gamma->value();
     p.autosaveSeconds = m_autosave->value();
+    p.lockedGlyphsOnSubdivide = m_lockedGlyphs->currentData().toString();
     return p;
 }
 

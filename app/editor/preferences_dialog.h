@@ -7,6 +7,7 @@
 #include <functional>
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
@@ -81,6 +82,9 @@ struct Preferences {
     bool tryUpperCase = true;
     double alpha = 0, beta = 0, gamma = 0; ///< the matcher's defaults unless set
     int autosaveSeconds = 120;             ///< 0: off
+    /// What Subdivide does with locked glyphs (issue 18): "ask" (default), "refit" or "keep" —
+    /// the answer remembered from its question, changed back here.
+    QString lockedGlyphsOnSubdivide = QStringLiteral("ask");
 
     /// The stored preferences, defaults (the paper's typefaces, the matcher's weights) for
     /// anything not stored or unusable.
@@ -106,6 +110,7 @@ private:
     QDoubleSpinBox *m_beta = nullptr;
     QDoubleSpinBox *m_gamma = nullptr;
     QSpinBox *m_autosave = nullptr;
+    QComboBox *m_lockedGlyphs = nullptr;
 };
 
 /// Stages › Typefaces & Cases: the open project's candidate typefaces and cases.

@@ -31,15 +31,30 @@ StageRunner::Work StageJobs::placement(const stages::Subdivider *subdivider,
 
 StageRunner::Work StageJobs::subdivision(const stages::Subdivider *subdivider,
                                          QVector<QPainterPath> letterShapes, QVariantMap parameters,
-                                         int iterations)
+                                         int iterations, std::optional<LockedGlyphs> locked)
 {
     return [subdivider, shapes = std::move(letterShapes), parameters = std::move(parameters),
-            iterations](model::ProjectData &data, stages::Progress &progress) {
+            iterations, locked = std::move(locked)](model::ProjectData &data, stages::Progress &progress) {
+        const QVector<model::Subregion> oldSubregions = data.subregions;
+        const QVector<model::WarpedGlyph> oldGlyphs = data.glyphs;
         stages::subdivideInto(data, shapes, *subdivider, parameters, iterations, progress);
         data.glyphs.clear();
-        if (iterations == 0)
-            return tr("Subdivide (no relaxation)");
-        return iterations == 1 ? tr("Subdivide (1 step)") : tr("Subdivide (%1 steps)").arg(iterations);
+        const QString text = iterations == 0 ? tr("Subdivide (no relaxation)")
+            : iterations == 1                ? tr("Subdivide (1 step)")
+                                             : tr("Subdivide (%1 steps)").arg(iterations);
+        if (!locked || stages::lockedGlyphCount(oldGlyphs) == 0)
+            return text;
+        // The designer's choices survive (issue 18): kept as they were or re-fitted.
+        const stages::LockedGlyphsOutcome outcome = stages::restoreLockedGlyphs(
+            data, oldSubregions, oldGlyphs, locked->policy, locked->glyphs,
+            locked->settings ? &*locked->settings : nullptr, progress);
+        if (locked->outcome)
+            *locked->outcome = outcome;
+        const int kept = outcome.kept + outcome.refitted;
+        if (outcome.refitted > 0)
+            return kept == 1 ? tr("%1, 1 locked glyph re-fitted").arg(text)
+                             : tr("%1, %2 locked glyphs re-fitted or kept").arg(text).arg(kept);
+        return kept == 1 ? tr("%1, 1 locked glyph kept").arg(text) : tr("%1, %2 locked glyphs kept").arg(text).arg(kept);
     };
 }
 

@@ -3,11 +3,15 @@
 #include "stage_runner.h"
 
 #include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/locked_glyphs.h>
 
 #include <QCoreApplication>
 #include <QPainterPath>
 #include <QVariantMap>
 #include <QVector>
+
+#include <memory>
+#include <optional>
 
 namespace callipack::geometry { class GlyphProvider; }
 namespace callipack::stages { class Segmenter; class Subdivider; }
@@ -24,12 +28,22 @@ public:
     /// Automatic placement: new seeds for every letter (parts: Letters).
     static StageRunner::Work placement(const stages::Subdivider *subdivider,
                                        QVector<QPainterPath> letterShapes, QVariantMap parameters);
+    /// What a re-subdivision does with the locked glyphs (issue 18): the policy, and for Refit
+    /// the match settings and glyph provider that re-warp picked candidates. `outcome` is filled
+    /// on the worker thread and read after the run finishes.
+    struct LockedGlyphs {
+        stages::LockedGlyphPolicy policy = stages::LockedGlyphPolicy::Keep;
+        std::optional<stages::MatchSettings> settings;
+        const geometry::GlyphProvider *glyphs = nullptr;
+        std::shared_ptr<stages::LockedGlyphsOutcome> outcome;
+    };
     /// Subdivision from the current seeds with at most `iterations` relaxation steps: relaxed
     /// seeds and one subregion per letter; the warped glyphs, fitted to the old subregions, are
-    /// dropped (parts: Letters | Subregions | Glyphs).
+    /// dropped, but for the locked ones, which `locked` keeps or re-fits (parts: Letters |
+    /// Subregions | Glyphs).
     static StageRunner::Work subdivision(const stages::Subdivider *subdivider,
                                          QVector<QPainterPath> letterShapes, QVariantMap parameters,
-                                         int iterations);
+                                         int iterations, std::optional<LockedGlyphs> locked = std::nullopt);
     /// §3.1: the object mask from the photo and the strokes, and the container it gives with the
     /// project's blur σ and threshold (parts: ObjectMask | Container).
     static StageRunner::Work segmentation(const stages::Segmenter *segmenter, QVariantMap parameters);

@@ -3,6 +3,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/io/image_io.h>
+#include <callipack/geometry/path_utils.h>
 #include <callipack/io/project_file.h>
 
 #include <QDir>
@@ -1277,7 +1278,7 @@ void tst_Cli::runRerunsTheRemainingStages()
     const Run w = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("warp"), QStringLiteral("--out"),
                        dir.filePath(QStringLiteral("w.svg")), QStringLiteral("--project"), warped});
     QVERIFY2(w.exitCode == 0, w.err.constData());
-    QVERIFY2(w.err.contains("kept the hand-edited glyphs of letter 0 'O'"), w.err.constData());
+    QVERIFY2(w.err.contains("kept the hand-edited or locked glyphs of letter 0 'O'"), w.err.constData());
     const std::optional<callipack::model::ProjectData> afterWarp = callipack::io::loadProject(warped, &error);
     QVERIFY2(afterWarp && afterWarp->glyphs.size() == 2, qPrintable(error));
     QVERIFY(afterWarp->glyphs[0].handEdited);
@@ -1294,6 +1295,35 @@ void tst_Cli::runRerunsTheRemainingStages()
     QCOMPARE(refused.exitCode, 1);
     QVERIFY2(refused.err.contains("edited by hand") && refused.err.contains("--discard-edits"), refused.err.constData());
     QVERIFY(!QFile::exists(out));
+    QCOMPARE(readFile(project), before);
+
+    // --locked keeps them (issue 18): as they are, or re-fitted to the new subregions.
+    const QString keptProject = dir.filePath(QStringLiteral("k.callipack"));
+    const Run keep = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("subdivide"), QStringLiteral("--locked"), QStringLiteral("keep"),
+                          QStringLiteral("--param"), QStringLiteral("subdivide.iterations=2"), QStringLiteral("--out"), out,
+                          QStringLiteral("--project"), keptProject});
+    QVERIFY2(keep.exitCode == 0, keep.err.constData());
+    QVERIFY2(keep.err.contains("kept the locked glyphs of letter 0 'O'"), keep.err.constData());
+    const std::optional<callipack::model::ProjectData> afterKeep = callipack::io::loadProject(keptProject, &error);
+    QVERIFY2(afterKeep && afterKeep->glyphs.size() == 2, qPrintable(error));
+    QVERIFY(afterKeep->glyphs[0].handEdited);
+    QCOMPARE(afterKeep->glyphs[0].outline, edited);
+    QVERIFY(!afterKeep->glyphs[1].isLocked()); // matched afresh in its new subregion
+    const QString refitProject = dir.filePath(QStringLiteral("f.callipack"));
+    const Run refit = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("subdivide"), QStringLiteral("--place"),
+                           QStringLiteral("--locked"), QStringLiteral("refit"), QStringLiteral("--out"), out, QStringLiteral("--project"), refitProject});
+    QVERIFY2(refit.exitCode == 0, refit.err.constData());
+    const std::optional<callipack::model::ProjectData> afterRefit = callipack::io::loadProject(refitProject, &error);
+    QVERIFY2(afterRefit && afterRefit->glyphs.size() == 2, qPrintable(error));
+    QVERIFY(afterRefit->glyphs[0].handEdited);
+    QCOMPARE(afterRefit->glyphs[0].outline.elementCount(), edited.elementCount()); // the designer's box, carried
+    const QPainterPath region0 = afterRefit->subregions[0].letter == 0 ? afterRefit->subregions[0].path : afterRefit->subregions[1].path;
+    QVERIFY(callipack::geometry::filledArea(afterRefit->glyphs[0].outline.subtracted(region0))
+            <= 0.011 * callipack::geometry::filledArea(afterRefit->glyphs[0].outline) + 1.0);
+    const Run badPolicy = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("subdivide"), QStringLiteral("--locked"),
+                               QStringLiteral("maybe"), QStringLiteral("--out"), out});
+    QCOMPARE(badPolicy.exitCode, 2);
+    QVERIFY2(badPolicy.err.contains("--locked must be keep or refit"), badPolicy.err.constData());
     QCOMPARE(readFile(project), before);
 
     const QString redone = dir.filePath(QStringLiteral("s.callipack"));

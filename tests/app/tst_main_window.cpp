@@ -9,6 +9,7 @@
 #include "correspondence_plot.h"
 #include "letters_widget.h"
 #include "main_window.h"
+#include "stage_settings_widget.h"
 #include "layers_widget.h"
 #include "move_letter_tool.h"
 #include "node_edit_tool.h"
@@ -49,6 +50,9 @@
 #include <QUrl>
 #include <QMenu>
 #include <QSettings>
+#include <QCheckBox>
+#include <QGraphicsItem>
+#include <callipack/geometry/path_utils.h>
 #include <QDragEnterEvent>
 #include <QContextMenuEvent>
 #include <QMenu>
@@ -107,16 +111,33 @@ struct HandEditRecorder {
     }
 };
 
+// Answers "keep your locked glyphs?" (issue 18) as told and records how many were named.
+struct LockedGlyphsRecorder {
+    std::optional<callipack::stages::LockedGlyphPolicy> answer = callipack::stages::LockedGlyphPolicy::Refit;
+    bool remember = false;
+    QVector<int> asked;
+    void install(MainWindow &window)
+    {
+        window.setLockedGlyphsPrompt([this](QWidget *, int locked, bool *rememberIt) {
+            asked << locked;
+            *rememberIt = remember;
+            return answer;
+        });
+    }
+};
+
 struct TestWindow {
     MainWindow window;
     PromptRecorder prompt;
     ErrorRecorder errors;
     HandEditRecorder handEdits;
+    LockedGlyphsRecorder lockedGlyphs;
     TestWindow()
     {
         prompt.install(window);
         errors.install(window);
         handEdits.install(window);
+        lockedGlyphs.install(window);
     }
     QUndoStack &stack() { return window.document().undoStack(); }
     const callipack::model::Project &project() { return window.document().project(); }
@@ -262,6 +283,8 @@ private Q_SLOTS:
     void preferencesStartNewProjectsCandidatesEditThisOne();
     void insertDeleteAndSmoothNodesAreOneEntryEach();
     void rematchingAHandEditedGlyphAsksFirst();
+    void locksSurviveWarpAndMatchAndSubdivision();
+    void settingChangesMarkResultsStale();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -1864,7 +1887,18 @@ void TestMainWindow::rematchingAHandEditedGlyphAsksFirst()
     const auto editedGlyph = t.project().glyphs()[g];
     QSignalSpy finished(&t.window, &MainWindow::stageFinished);
 
-    // Cancel: nothing runs.
+    // A run over the whole text keeps it without asking (issue 18: a hand edit is a lock).
+    QVERIFY(t.window.warpAndMatch());
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.takeFirst().first().toBool(), true);
+    QCOMPARE(t.handEdits.asked.size(), 0);
+    QCOMPARE(t.project().glyphs()[t.project().glyphIndexOf(letter)], editedGlyph);
+    QCOMPARE(t.stack().text(t.stack().count() - 1), QStringLiteral("Warp & match %1 letters").arg(t.project().letters().size() - 1));
+    QVERIFY(t.window.statusBar()->currentMessage().contains(QStringLiteral("1 locked glyph kept")));
+
+    // Letters selected on purpose, the locked one among them: asked. Cancel: nothing runs.
+    t.window.findChild<QAction *>(QStringLiteral("selectAllAction"))->trigger();
+    QCOMPARE(t.window.selectedLetters().size(), t.project().letters().size());
     t.handEdits.answer = QMessageBox::Cancel;
     QVERIFY(!t.window.warpAndMatch());
     QCOMPARE(t.handEdits.asked.size(), 1);
@@ -1901,6 +1935,194 @@ void TestMainWindow::rematchingAHandEditedGlyphAsksFirst()
     QVERIFY(t.window.nodeTool()->insertNodeAt(path.pointAtPercent(0.37), 3.0));
     QCOMPARE(t.handEdits.asked.size(), 4);
     QCOMPARE(t.project().glyphs()[t.project().glyphIndexOf(letter)], editedGlyph);
+}
+
+void TestMainWindow::locksSurviveWarpAndMatchAndSubdivision()
+{
+    // Issue 18: a candidate picked in the browser and a glyph edited by hand are locks that
+    // Warp & Match and a new subdivision keep (re-fitted or as they are, asked once).
+    QSettings().remove(QStringLiteral("stages/lockedGlyphsOnSubdivide"));
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    StageWaiter run(t.window);
+    const auto &project = t.project();
+    QVERIFY(project.glyphs().size() >= 3);
+
+    // Pick another candidate for one letter: locked, with a lock in the letters list.
+    const int picked = 1;
+    callipack::app::LettersWidget *letters = t.window.letters();
+    letters->setCurrentLetter(picked);
+    const auto before = project.glyphs()[project.glyphIndexOf(picked)];
+    int row = -1;
+    for (int r = 1; r < before.candidates.size() && row < 0; ++r)
+        if (!before.candidates[r].torn && before.candidates[r].fontFamily != before.chosen.fontFamily)
+            row = r;
+    QVERIFY(row > 0);
+    QString error;
+    QVERIFY2(letters->chooseCandidate(row, &error), qPrintable(error));
+    const auto pickedGlyph = project.glyphs()[project.glyphIndexOf(picked)];
+    QVERIFY(pickedGlyph.locked);
+    QCOMPARE(pickedGlyph.chosen.fontFamily, before.candidates[row].fontFamily);
+    QVERIFY(letters->letterTable()->topLevelItem(picked)->data(0, Qt::UserRole + 1).toBool());
+    QVERIFY(!letters->letterTable()->topLevelItem(0)->data(0, Qt::UserRole + 1).toBool());
+
+    // A new word after it keeps the pick (the text edit keeps what was made of unchanged words).
+    const QString text = project.text();
+    QVERIFY(t.window.setWord(text + QStringLiteral(" rose")));
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(picked)], pickedGlyph);
+    t.stack().undo();
+    QCOMPARE(project.text(), text);
+
+    // Edit another by hand.
+    const int edited = 2;
+    const int ge = project.glyphIndexOf(edited);
+    const QPainterPath editedOutline = QTransform::fromTranslate(2, 1).map(project.glyphs()[ge].outline);
+    t.stack().push(new callipack::commands::EditGlyphOutlineCommand(&t.window.document().project(), ge, editedOutline, true));
+
+    // Warp & Match over the whole text: both kept as they are, no question.
+    QVERIFY(run(t.window.warpAndMatch()));
+    QCOMPARE(t.handEdits.asked.size(), 0);
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(picked)], pickedGlyph);
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(edited)].outline, editedOutline);
+    QVERIFY(t.window.statusBar()->currentMessage().contains(QStringLiteral("2 locked glyphs kept")));
+
+    // Subdivide: asked once about the two; Re-fit warps the pick into its new subregion in the
+    // same typeface and case and carries the hand edit with its subregion. The others go.
+    // (Moving their seeds first, so their new subregions differ.)
+    t.stack().push(new callipack::commands::NudgeLettersCommand(&t.window.document().project(), {picked, edited}, QPointF(9, 4)));
+    const QVector<callipack::model::Subregion> oldRegions = project.subregions();
+    const int beforeSubdivide = t.stack().count();
+    QVERIFY(run(t.window.subdivideRun()));
+    QCOMPARE(t.lockedGlyphs.asked, QVector<int>{2});
+    QCOMPARE(t.stack().count(), beforeSubdivide + 1); // one undo step for all of it
+    QVERIFY2(t.stack().text(t.stack().count() - 1).contains(QStringLiteral("locked glyphs re-fitted")),
+             qPrintable(t.stack().text(t.stack().count() - 1)));
+    QCOMPARE(project.glyphs().size(), 2);
+    const auto refitPick = project.glyphs()[project.glyphIndexOf(picked)];
+    QVERIFY(refitPick.locked);
+    QVERIFY(refitPick.chosen.sameGlyphAs(pickedGlyph.chosen));
+    const QPainterPath newRegion = project.subregions()[project.subregionIndexOf(picked)].path;
+    QVERIFY(newRegion != oldRegions[project.subregionIndexOf(picked)].path);
+    const double ink = callipack::geometry::filledArea(refitPick.outline);
+    QVERIFY(callipack::geometry::filledArea(refitPick.outline.subtracted(newRegion)) < 0.02 * ink);
+    const auto refitEdit = project.glyphs()[project.glyphIndexOf(edited)];
+    QVERIFY(refitEdit.handEdited);
+    QCOMPARE(refitEdit.outline.elementCount(), editedOutline.elementCount()); // the designer's nodes, moved
+    const QPainterPath editedRegion = project.subregions()[project.subregionIndexOf(edited)].path;
+    QVERIFY(callipack::geometry::filledArea(refitEdit.outline.subtracted(editedRegion))
+            <= 0.011 * callipack::geometry::filledArea(refitEdit.outline) + 1.0);
+    QVERIFY(t.window.statusBar()->currentMessage().contains(QStringLiteral("glyphs dropped")));
+
+    // Undo gives back everything; Keep As They Are with "do not ask again" keeps them exactly.
+    t.stack().undo();
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(picked)], pickedGlyph);
+    t.lockedGlyphs.answer = callipack::stages::LockedGlyphPolicy::Keep;
+    t.lockedGlyphs.remember = true;
+    QVERIFY(run(t.window.subdivideRun()));
+    QCOMPARE(t.lockedGlyphs.asked.size(), 2);
+    QCOMPARE(project.glyphs().size(), 2);
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(picked)].outline, pickedGlyph.outline);
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(edited)].outline, editedOutline);
+    QCOMPARE(QSettings().value(QStringLiteral("stages/lockedGlyphsOnSubdivide")).toString(), QStringLiteral("keep"));
+    // Remembered: the next run does not ask.
+    QVERIFY(run(t.window.subdivideRun()));
+    QCOMPARE(t.lockedGlyphs.asked.size(), 2);
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(edited)].outline, editedOutline);
+    QSettings().remove(QStringLiteral("stages/lockedGlyphsOnSubdivide"));
+
+    // Cancel leaves the project as it was.
+    t.lockedGlyphs.answer = std::nullopt;
+    const int count = t.stack().count();
+    QVERIFY(!t.window.subdivideRun());
+    QCOMPARE(t.stack().count(), count);
+
+    // Unlock Glyph (one undo step) lets Warp & Match change the pick; Unlock and Re-match
+    // replaces even the hand edit with a fresh, unlocked glyph.
+    QVERIFY(t.window.setGlyphsLocked({picked}, false));
+    QVERIFY(!project.glyphs()[project.glyphIndexOf(picked)].locked);
+    QCOMPARE(t.stack().text(t.stack().count() - 1), QStringLiteral("Unlock glyph of ‘%1’").arg(callipack::model::letterText(project.letters()[picked])));
+    QVERIFY(!t.window.setGlyphsLocked({edited}, false)); // a hand edit stays locked
+    QVERIFY(run(t.window.unlockAndRematch({edited})));
+    QVERIFY(!project.glyphs()[project.glyphIndexOf(edited)].isLocked());
+    t.stack().undo();
+    QVERIFY(project.glyphs()[project.glyphIndexOf(edited)].handEdited);
+
+    // The letters list's context menu offers the same.
+    letters->setCurrentLetter(edited);
+    std::unique_ptr<QMenu> menu(letters->contextMenu(nullptr));
+    QAction *lock = menu->findChild<QAction *>(QStringLiteral("lockGlyphAction"));
+    QAction *unlock = menu->findChild<QAction *>(QStringLiteral("unlockGlyphAction"));
+    QAction *rematch = menu->findChild<QAction *>(QStringLiteral("unlockAndRematchAction"));
+    QVERIFY(lock && unlock && rematch);
+    QVERIFY(!lock->isEnabled() && unlock->isEnabled() && rematch->isEnabled());
+}
+
+void TestMainWindow::settingChangesMarkResultsStale()
+{
+    // Issue 18: a Stage Settings change never re-runs over locked glyphs; the results are
+    // marked stale (canvas badge, letters list) until the stage runs again.
+    QSettings().remove(QStringLiteral("stages/lockedGlyphsOnSubdivide"));
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    StageWaiter run(t.window);
+    const auto &project = t.project();
+    QVERIFY(t.window.staleReason().isEmpty());
+    const int edited = 0;
+    const int ge = project.glyphIndexOf(edited);
+    const QPainterPath editedOutline = QTransform::fromTranslate(1, 1).map(project.glyphs()[ge].outline);
+    t.stack().push(new callipack::commands::EditGlyphOutlineCommand(&t.window.document().project(), ge, editedOutline, true));
+    QVERIFY(t.window.findChild<QAction *>(QStringLiteral("rerunAction"))->isChecked());
+
+    callipack::app::StageSettingsWidget *form = t.window.stageSettings();
+    QVERIFY(form->setCurrentPlugin(QStringLiteral("subdivide-levelset")));
+    auto *autoOrient = qobject_cast<QCheckBox *>(form->editor(QStringLiteral("autoOrient")));
+    QVERIFY(autoOrient);
+    const QVector<callipack::model::Subregion> regions = project.subregions();
+    QSignalSpy started(t.window.stageRunner(), &callipack::app::StageRunner::started);
+    autoOrient->click();
+    QTest::qWait(1000); // past the re-run pause
+    QCOMPARE(started.count(), 0); // nothing re-ran over the hand edit
+    QCOMPARE(project.subregions(), regions);
+    QCOMPARE(project.glyphs()[ge].outline, editedOutline);
+    QVERIFY2(t.window.staleReason().contains(QStringLiteral("Subdivision settings")), qPrintable(t.window.staleReason()));
+    QCOMPARE(t.window.scene()->staleLetters().size(), project.letters().size());
+    QVERIFY(t.window.letters()->letterTable()->topLevelItem(1)->text(3).contains(QStringLiteral("stale")));
+    int amber = 0;
+    for (QGraphicsItem *item : t.window.scene()->items())
+        amber += item->data(1).toString() == QLatin1String("stale") ? 1 : 0;
+    QVERIFY(amber > 0);
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // the user guide's picture
+        t.window.letters()->setCurrentLetter(edited);
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-8-locks-stale.png"));
+    }
+
+    // Undoing the setting makes them current again; redoing it, stale.
+    t.stack().undo();
+    QVERIFY(t.window.staleReason().isEmpty());
+    QVERIFY(t.window.scene()->staleLetters().isEmpty());
+    t.stack().redo();
+    QVERIFY(!t.window.staleReason().isEmpty());
+    QTest::qWait(800);
+
+    // Subdividing (Keep) makes the subregions current; the hand edit is still there.
+    t.lockedGlyphs.answer = callipack::stages::LockedGlyphPolicy::Keep;
+    QVERIFY(run(t.window.subdivideRun()));
+    QVERIFY2(t.window.staleReason().isEmpty(), qPrintable(t.window.staleReason()));
+    QCOMPARE(project.glyphs()[project.glyphIndexOf(edited)].outline, editedOutline);
+
+    // A matching setting with Re-run on re-matches the unlocked glyphs only, and nothing is
+    // stale after; with Re-run off it marks them stale.
+    QVERIFY(run(t.window.warpAndMatch()));
+    QVERIFY(t.window.staleReason().isEmpty());
+    t.window.findChild<QAction *>(QStringLiteral("rerunAction"))->setChecked(false);
+    QVERIFY(t.window.setCandidates(QStringList{project.typefaces().first()}, true, true));
+    QVERIFY2(t.window.staleReason().contains(QStringLiteral("Warp & Match")), qPrintable(t.window.staleReason()));
+    QVERIFY(!t.window.scene()->staleLetters().contains(edited)); // a lock is never stale
+    QVERIFY(run(t.window.warpAndMatch()));
+    QVERIFY(t.window.staleReason().isEmpty());
+    t.window.findChild<QAction *>(QStringLiteral("rerunAction"))->setChecked(true);
 }
 
 void TestMainWindow::rotateAndScaleHandles()

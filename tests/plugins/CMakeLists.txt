@@ -90,3 +90,9 @@ callipack_add_test(tst_warp_spine SOURCES tst_warp_spine.cpp LIBRARIES warp-spin
 add_dependencies(tst_warp_spine warp-spine)
 target_compile_definitions(tst_warp_spine PRIVATE
   CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")
+
+# Locked glyphs across a new subdivision (issue 18): kept, re-fitted with the real warper and
+# matcher, or dropped.
+callipack_add_test(tst_locked_glyphs SOURCES tst_locked_glyphs.cpp)
+add_dependencies(tst_locked_glyphs warp-meanvalue match-shapecontext)
+target_compile_definitions(tst_locked_glyphs PRIVATE CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")

@@ -367,6 +367,43 @@ void ChooseCandidateCommand::apply(const model::WarpedGlyph &value)
     m_project->setGlyph(m_target, value);
 }
 
+SetGlyphsLockedCommand::SetGlyphsLockedCommand(Project *project, const QVector<int> &letters, bool locked,
+                                               QUndoCommand *parent)
+    : QUndoCommand(parent), m_project(project), m_letters(letters), m_locked(locked)
+{
+    for (int letter : letters) {
+        const int g = project->glyphIndexOf(letter);
+        m_before.append(g >= 0 && project->glyphs().at(g).locked);
+    }
+    const QString name = letters.size() == 1 ? letterName(project, letters.first()) : QString();
+    setText(letters.size() == 1 ? (locked ? Text::tr("Lock glyph of \u2018%1\u2019").arg(name)
+                                          : Text::tr("Unlock glyph of \u2018%1\u2019").arg(name))
+                                : (locked ? Text::tr("Lock %1 glyphs").arg(letters.size())
+                                          : Text::tr("Unlock %1 glyphs").arg(letters.size())));
+}
+
+void SetGlyphsLockedCommand::apply(const QVector<bool> &locked)
+{
+    for (int i = 0; i < m_letters.size(); ++i) {
+        const int g = m_project->glyphIndexOf(m_letters[i]);
+        if (g < 0)
+            continue;
+        model::WarpedGlyph glyph = m_project->glyphs().at(g);
+        glyph.locked = locked[i];
+        m_project->setGlyph(g, glyph);
+    }
+}
+
+void SetGlyphsLockedCommand::redo()
+{
+    apply(QVector<bool>(m_letters.size(), m_locked));
+}
+
+void SetGlyphsLockedCommand::undo()
+{
+    apply(m_before);
+}
+
 SetGlyphStyleCommand::SetGlyphStyleCommand(Project *project, int letter, const QString &styleId,
                                            const QVariantMap &parameters, QUndoCommand *parent)
     : ValueCommand(project, letter, styleOf(project, letter),

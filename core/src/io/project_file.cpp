@@ -541,6 +541,7 @@ ProjectData parseRoot(const QJsonValue &rootValue)
                                                       : QStringLiteral("letter %1 is no shape: its glyph cannot be U+FFFC").arg(g.letter));
         g.outline = pathFromJson(o.required(QStringLiteral("outline")), o.pathOf(QStringLiteral("outline")));
         g.handEdited = o.boolean(QStringLiteral("handEdited"));
+        g.locked = o.has(QStringLiteral("locked")) && o.boolean(QStringLiteral("locked")); // issue 18
         const QJsonArray candidates = o.array(QStringLiteral("candidates"));
         for (qsizetype k = 0; k < candidates.size(); ++k)
             g.candidates.append(candidateFromJson(candidates[k], indexPath(o.pathOf(QStringLiteral("candidates")), k), g.sampleCount));
@@ -666,12 +667,16 @@ QByteArray serializeProject(const ProjectData &d)
         QJsonArray candidates;
         for (const GlyphCandidate &c : g.candidates)
             candidates.append(candidateToJson(c));
-        glyphs.append(QJsonObject{{QStringLiteral("letter"), g.letter},
-                                  {QStringLiteral("samples"), g.sampleCount},
-                                  {QStringLiteral("chosen"), candidateToJson(g.chosen)},
-                                  {QStringLiteral("outline"), pathToJson(g.outline)},
-                                  {QStringLiteral("handEdited"), g.handEdited},
-                                  {QStringLiteral("candidates"), candidates}});
+        QJsonObject glyph{{QStringLiteral("letter"), g.letter},
+                          {QStringLiteral("samples"), g.sampleCount},
+                          {QStringLiteral("chosen"), candidateToJson(g.chosen)},
+                          {QStringLiteral("outline"), pathToJson(g.outline)},
+                          {QStringLiteral("handEdited"), g.handEdited},
+                          {QStringLiteral("candidates"), candidates}};
+        // Written only when true, so files without locks stay as before.
+        if (g.locked)
+            glyph.insert(QStringLiteral("locked"), true);
+        glyphs.append(glyph);
     }
     root.insert(QStringLiteral("glyphs"), glyphs);
     root.insert(QStringLiteral("candidates"),

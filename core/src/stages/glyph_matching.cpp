@@ -442,7 +442,8 @@ int letterCase(char32_t glyph)
 /// of their glyphs have is kept, so the word stays in one case. A word typed in capitals (two or
 /// more, no lower case) stays in capitals.
 void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
-                        std::vector<std::vector<const Job *>> &ranked)
+                        std::vector<std::vector<const Job *>> &ranked,
+                        const QHash<int, GlyphCandidate> &keptCandidates)
 {
     struct Vote {
         int cased = 0;                    // letters being matched that have a cased candidate
@@ -454,6 +455,11 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
     QMap<int, Vote> votes;
     for (int w = 0; w < wanted.size(); ++w) {
         Vote &v = votes[project.letters[wanted[w]].word];
+        // A locked letter (issue 18) keeps its case: it counts as a glyph kept, not a vote.
+        if (const auto kept = keptCandidates.constFind(wanted[w]); kept != keptCandidates.cend()) {
+            ++v.kept[size_t(letterCase(kept->glyph))];
+            continue;
+        }
         std::array<double, 3> best{0.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
         for (const Job *job : ranked[size_t(w)]) {
             const int c = letterCase(job->candidate.glyph);
@@ -621,7 +627,8 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             wanted.append(i);
     // Typefaces are needed for the characters; shape letters bring their own outline.
     for (int i : wanted)
-        if (i >= 0 && i < project.letters.size() && !project.letters[i].isShape() && project.typefaces.isEmpty())
+        if (i >= 0 && i < project.letters.size() && !project.letters[i].isShape() && project.typefaces.isEmpty()
+            && !settings.keptCandidates.contains(i))
             return setError(QStringLiteral("no candidate typefaces are chosen"));
 
     // Regions first: a degenerate one fails the whole run before any work.
@@ -653,12 +660,20 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
 
     std::vector<Job> jobs;
     // One job per candidate and warper: the default warper's, then each alternative's.
+    // A kept candidate (issue 18) is tried alone: its typeface, glyph and warper.
+    auto keeps = [&](const Job &job, const QString &warperId) {
+        const auto kept = settings.keptCandidates.constFind(job.letter);
+        return kept == settings.keptCandidates.cend()
+            || (kept->fontFamily == job.candidate.fontFamily && kept->glyph == job.candidate.glyph && kept->warper == warperId);
+    };
     auto addJobs = [&](Job job) {
         job.warper = settings.warper;
         job.warperParameters = &settings.warperParameters;
-        jobs.push_back(job);
+        const bool any = keeps(job, QString());
+        if (any)
+            jobs.push_back(job);
         for (const AlternativeWarper &alternative : settings.alternativeWarpers) {
-            if (!alternative.warper)
+            if (!alternative.warper || !keeps(job, alternative.id))
                 continue;
             Job other = job;
             other.warper = alternative.warper;
@@ -666,6 +681,9 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             other.candidate.warper = alternative.id;
             jobs.push_back(std::move(other));
         }
+    };
+    auto jobsOf = [&](int letter) {
+        return std::count_if(jobs.begin(), jobs.end(), [&](const Job &j) { return j.letter == letter; });
     };
     for (int i : wanted) {
         const char32_t c = project.letters[i].character;
@@ -683,11 +701,17 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             continue;
         }
         bool any = false;
-        const QVector<char32_t> variants = project.casePolicy == CasePolicy::AsTyped
+        const auto kept = settings.keptCandidates.constFind(i);
+        const bool keptOne = kept != settings.keptCandidates.cend();
+        // A kept candidate is tried in its own typeface and case, even where the candidate
+        // typefaces or the case policy changed since it was chosen.
+        const QVector<char32_t> variants = keptOne ? QVector<char32_t>{kept->glyph}
+            : project.casePolicy == CasePolicy::AsTyped
             ? QVector<char32_t>{c}
             : caseVariants(c, project.tryLowerCase, project.tryUpperCase);
+        const QStringList families = keptOne ? QStringList{kept->fontFamily} : project.typefaces;
         for (char32_t variant : variants) {
-            for (const QString &family : project.typefaces) {
+            for (const QString &family : families) {
                 const geometry::GlyphText text = geometry::glyphTextOf(project.letters, i, variant);
                 if (!glyphs.hasGlyph(family, text))
                     continue;
@@ -705,8 +729,16 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
                 job.expected = geometry::glyphTopology(outline->path);
                 job.contours = glyphContours(outline->path, *job.region, settings.flattenTolerance);
                 addJobs(std::move(job));
-                any = true;
+                any = jobsOf(i) > 0;
             }
+        }
+        if (!any && keptOne) {
+            if (fail(i, QStringLiteral("its locked glyph (%1 %2%3) can no longer be drawn")
+                            .arg(kept->fontFamily, describeCodePoint(kept->glyph),
+                                 kept->warper.isEmpty() ? QString() : QStringLiteral(", %1").arg(kept->warper)),
+                     QStringLiteral("install the typeface or load the warper again, or unlock the letter and re-match it")))
+                continue;
+            return setError(failed.last().message(project));
         }
         if (!any) {
             if (fail(i, QStringLiteral("none of the candidate typefaces (%1) has a glyph for it").arg(project.typefaces.join(QStringLiteral(", "))),
@@ -760,7 +792,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     // The browser lists every candidate; the case policy only narrows what is chosen from.
     const std::vector<std::vector<const Job *>> listed = ranked;
     if (project.casePolicy == CasePolicy::PerWord)
-        keepOneCasePerWord(project, wanted, ranked);
+        keepOneCasePerWord(project, wanted, ranked, settings.keptCandidates);
     std::vector<Choice> choices(size_t(wanted.size()));
     JudgeSessions sessions(settings.judgeRerank > 0 ? settings.judge : nullptr, settings.judgeParameters,
                            threadCount(settings.threads));
@@ -788,6 +820,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         g.chosen.costs = choice.scored.costs;
         g.chosen.torn = !choice.whole;
         g.outline = choice.outline;
+        g.locked = settings.keptCandidates.contains(g.letter);
         // The browser's list: the chosen first, then the others in rank order, those drawn torn
         // after every one that was not.
         g.candidates.append(g.chosen);

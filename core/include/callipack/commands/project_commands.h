@@ -202,6 +202,23 @@ protected:
     void apply(const model::WarpedGlyph &value) override;
 };
 
+/// Locks or unlocks letters' glyphs (issue 18, "choices are locks"): a locked glyph is kept by
+/// later runs. One undo step for all of them.
+class CALLIPACK_CORE_EXPORT SetGlyphsLockedCommand : public QUndoCommand
+{
+public:
+    SetGlyphsLockedCommand(model::Project *project, const QVector<int> &letters, bool locked,
+                           QUndoCommand *parent = nullptr);
+    void undo() override;
+    void redo() override;
+private:
+    void apply(const QVector<bool> &locked);
+    model::Project *m_project;
+    QVector<int> m_letters;
+    QVector<bool> m_before;
+    bool m_locked;
+};
+
 /// Gives a letter's glyph another style (id and parameters).
 class CALLIPACK_CORE_EXPORT SetGlyphStyleCommand : public ValueCommand<model::GlyphStyle>
 {

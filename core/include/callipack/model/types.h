@@ -196,11 +196,17 @@ struct WarpedGlyph {
     int sampleCount = 100;    ///< n, samples on C_i and R_i; the correspondence is (n, chosen.shift)
     QPainterPath outline;     ///< the warped outline in the container frame (holes by odd-even)
     bool handEdited = false;  ///< the designer edited the outline by hand
+    /// The designer's choice (issue 18, "choices are locks"): a candidate picked in the browser
+    /// or a glyph locked from the letters list. Later runs keep it — Warp & Match leaves it,
+    /// re-subdividing keeps or re-fits it, a subregion edit re-warps the same candidate — until
+    /// the designer unlocks it. A hand-edited glyph is locked whatever this says (isLocked()).
+    bool locked = false;
+    bool isLocked() const { return locked || handEdited; }
     QVector<GlyphCandidate> candidates; ///< every candidate's best shift and cost, best first
     friend bool operator==(const WarpedGlyph &a, const WarpedGlyph &b)
     {
         return a.letter == b.letter && a.chosen == b.chosen && a.sampleCount == b.sampleCount
-            && a.outline == b.outline && a.handEdited == b.handEdited
+            && a.outline == b.outline && a.handEdited == b.handEdited && a.locked == b.locked
             && a.candidates == b.candidates;
     }
     friend bool operator!=(const WarpedGlyph &a, const WarpedGlyph &b) { return !(a == b); }

@@ -10,6 +10,7 @@
 #include <callipack/stages/progress.h>
 #include <callipack/stages/warper.h>
 
+#include <QHash>
 #include <QSet>
 #include <QStringList>
 #include <QVariantMap>
@@ -56,6 +57,11 @@ struct MatchSettings {
     /// After matching, glyphs that leave room in their subregions move up or down in it so that
     /// neighbouring letters of a line share a baseline (stages/baseline_alignment.h, issue 14).
     bool alignBaselines = true;
+    /// Letters whose candidate is the designer's (issue 18, a locked glyph re-fitted to a new
+    /// subregion): only the candidate of the same typeface, glyph and warper is tried for them,
+    /// at every shift, and the result is locked. A candidate no longer available (a typeface
+    /// removed, a warper not loaded) fails the letter like a missing glyph.
+    QHash<int, model::GlyphCandidate> keptCandidates;
 };
 
 /// How a correspondence ranks before its cost (lower is better): 0 unfolded and within
