@@ -66,6 +66,8 @@ target_sources(callipack-core PRIVATE
   src/geometry/path_utils.cpp
   include/callipack/geometry/trace.h
   src/geometry/trace.cpp
+  include/callipack/geometry/curve_fit.h
+  src/geometry/curve_fit.cpp
   include/callipack/geometry/topology.h
   src/geometry/topology.cpp
   # io

@@ -96,3 +96,8 @@ target_compile_definitions(tst_warp_spine PRIVATE
 callipack_add_test(tst_locked_glyphs SOURCES tst_locked_glyphs.cpp)
 add_dependencies(tst_locked_glyphs warp-meanvalue match-shapecontext)
 target_compile_definitions(tst_locked_glyphs PRIVATE CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")
+
+# Clean vectors (issue 18, item 4): Bézier-fitted glyphs from the real warper, the traced container.
+callipack_add_test(tst_clean_vectors SOURCES tst_clean_vectors.cpp)
+add_dependencies(tst_clean_vectors warp-meanvalue match-shapecontext)
+target_compile_definitions(tst_clean_vectors PRIVATE CALLIPACK_BUILT_PLUGIN_DIR="${CALLIPACK_BUILT_PLUGIN_DIR}")

@@ -3,6 +3,7 @@
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/drawing.h>
+#include <callipack/geometry/trace.h>
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QPainter>
@@ -193,51 +194,26 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
 
 QPainterPath containerPath(const QImage &container)
 {
-    // Runs of inside pixels per row, merged with identical runs of the rows below into
-    // rectangles, so a smooth shape costs about one rectangle per boundary step.
+    // The inside traced by potrace (Selinger 2003), as the subregions are: smooth Bézier curves
+    // with the container's corners kept, not pixel steps (issue 18, clean vectors). Every
+    // region and hole kept (no specks dropped), so the traced outline covers the pixels'
+    // own shape to within about half a pixel.
     QPainterPath path;
-    path.setFillRule(Qt::WindingFill);
+    path.setFillRule(Qt::OddEvenFill);
     if (container.isNull())
         return path;
     const QImage grey = normalizedContainer(container);
-    struct Run { int x0, x1, y0; };
-    QVector<Run> open;
-    auto runsOf = [&](int y) {
-        QVector<QPair<int, int>> runs;
-        const uchar *row = grey.constScanLine(y);
-        for (int x = 0; x < grey.width();) {
-            if (row[x] != 0) {
-                ++x;
-                continue;
-            }
-            const int start = x;
-            while (x < grey.width() && row[x] == 0)
-                ++x;
-            runs.append({start, x});
-        }
-        return runs;
-    };
-    for (int y = 0; y <= grey.height(); ++y) {
-        const QVector<QPair<int, int>> runs = y < grey.height() ? runsOf(y) : QVector<QPair<int, int>>();
-        QVector<Run> next;
-        for (const auto &r : runs) {
-            bool continued = false;
-            for (int k = 0; k < open.size(); ++k) {
-                if (open[k].x0 == r.first && open[k].x1 == r.second) {
-                    next.append(open[k]);
-                    open.removeAt(k);
-                    continued = true;
-                    break;
-                }
-            }
-            if (!continued)
-                next.append({r.first, r.second, y});
-        }
-        for (const Run &done : open)
-            path.addRect(QRectF(done.x0, done.y0, done.x1 - done.x0, y - done.y0));
-        open = next;
+    QImage inside(grey.size(), QImage::Format_Grayscale8);
+    for (int y = 0; y < grey.height(); ++y) {
+        const uchar *in = grey.constScanLine(y);
+        uchar *out = inside.scanLine(y);
+        for (int x = 0; x < grey.width(); ++x)
+            out[x] = in[x] == 0 ? 1 : 0;
     }
-    return path;
+    geometry::TraceSettings settings;
+    settings.turdSize = 0;
+    return geometry::traceBitmap(inside.constBits(), inside.width(), inside.height(), inside.bytesPerLine(),
+                                 QPointF(0, 0), settings);
 }
 
 void paintDrawing(QPainter &painter, const Drawing &drawing, const DrawingLayers &layers)
@@ -245,10 +221,7 @@ void paintDrawing(QPainter &painter, const Drawing &drawing, const DrawingLayers
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
     if (layers.container && !drawing.container.isNull()) {
-        painter.save();
-        painter.setRenderHint(QPainter::Antialiasing, false);
         painter.fillPath(containerPath(drawing.container), QColor(0xe0, 0xe0, 0xe0));
-        painter.restore();
     }
     if (layers.subregions) {
         for (const DrawnSubregion &s : drawing.subregions) {

@@ -97,7 +97,7 @@ QByteArray postScriptDocument(const Drawing &drawing, const ExportOptions &optio
     if (options.background.isValid())
         out += psColor(options.background) + "0 0 " + QByteArray::number(w) + ' ' + QByteArray::number(h) + " rectfill\n";
     if (options.layers.container && !drawing.container.isNull())
-        out += psColor(QColor(0xe0, 0xe0, 0xe0)) + psPath(containerPath(drawing.container)) + "fill\n";
+        out += psColor(QColor(0xe0, 0xe0, 0xe0)) + psPath(containerPath(drawing.container)) + "eofill\n";
     if (options.layers.subregions) {
         for (const DrawnSubregion &s : drawing.subregions) {
             stages::StyledPath p{s.path, QColor(0xc8, 0xdc, 0xf0), QColor(0x30, 0x70, 0xc0), 1.0, Qt::RoundCap, Qt::RoundJoin};
@@ -106,7 +106,7 @@ QByteArray postScriptDocument(const Drawing &drawing, const ExportOptions &optio
     }
     if (options.layers.glyphs) {
         if (!drawing.excluded.isEmpty())
-            out += "% excluded part of the container\n" + psColor(Qt::black) + psPath(drawing.excluded) + "fill\n";
+            out += "% excluded part of the container\n" + psColor(Qt::black) + psPath(drawing.excluded) + "eofill\n";
         for (const DrawnGlyph &g : drawing.glyphs) {
             out += "% glyph " + QByteArray::number(g.letter) + '\n';
             for (const stages::StyledPath &p : g.paths)

@@ -122,7 +122,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
         xml.writeEmptyElement(QStringLiteral("path"));
         xml.writeAttribute(QStringLiteral("class"), QStringLiteral("container"));
         xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#e0e0e0"));
-        xml.writeAttribute(QStringLiteral("shape-rendering"), QStringLiteral("crispEdges"));
+        xml.writeAttribute(QStringLiteral("fill-rule"), QStringLiteral("evenodd"));
         xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(containerPath(drawing.container))));
         xml.writeEndElement();
     }
@@ -149,7 +149,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
         xml.writeEmptyElement(QStringLiteral("path"));
         xml.writeAttribute(QStringLiteral("class"), QStringLiteral("excluded"));
         xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#000000"));
-        xml.writeAttribute(QStringLiteral("shape-rendering"), QStringLiteral("crispEdges"));
+        xml.writeAttribute(QStringLiteral("fill-rule"), QStringLiteral("evenodd"));
         xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(drawing.excluded)));
         xml.writeEndElement();
     }

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/geometry/curve_fit.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
@@ -7,6 +8,7 @@
 #include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/legibility.h>
 
+#include <QLineF>
 #include <QMap>
 #include <QSet>
 
@@ -133,6 +135,39 @@ QPainterPath cutOutline(const QVector<QPolygonF> &outline, const QPainterPath &s
     subregion.setFillRule(Qt::OddEvenFill);
     QPainterPath drawn = outlinePath(outline).intersected(subregion);
     drawn.setFillRule(Qt::OddEvenFill);
+    return drawn;
+}
+
+// Clean vectors (issue 18, item 4): the drawn outline as a few cubic Béziers within
+// kCurveTolerance px of the warp's polyline, corners kept (geometry/curve_fit.h). Kept as the
+// polyline where the curves would cross the subregion's border by more than a sliver, or change
+// the glyph's pieces and holes.
+constexpr double kCurveTolerance = 0.45;
+
+QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subregionPath)
+{
+    // Where the glyph hugs its subregion's border the curves may cross it by a sliver (at most
+    // the tolerance, between the polyline's points); more than a tenth of a pixel on average
+    // along the outline, or other pieces or holes, and a tighter fit is tried, then the
+    // polyline kept.
+    QPainterPath subregion = subregionPath;
+    subregion.setFillRule(Qt::OddEvenFill);
+    double perimeter = 0.0;
+    for (const QPolygonF &c : drawn.toSubpathPolygons())
+        for (int i = 0; i + 1 < c.size(); ++i)
+            perimeter += QLineF(c[i], c[i + 1]).length();
+    const geometry::Topology topology = geometry::pathTopology(drawn);
+    for (const double tolerance : {kCurveTolerance, 0.5 * kCurveTolerance}) {
+        geometry::CurveFitSettings fit;
+        fit.tolerance = tolerance;
+        QPainterPath fitted = geometry::fitCurves(drawn, fit);
+        fitted.setFillRule(Qt::OddEvenFill);
+        if (fitted.isEmpty() || !geometry::isFinitePath(fitted))
+            return drawn;
+        if (geometry::filledArea(fitted.subtracted(subregion)) <= 0.1 * perimeter
+            && geometry::pathTopology(fitted) == topology)
+            return fitted;
+    }
     return drawn;
 }
 
@@ -838,6 +873,9 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     // A text in columns stands on no shared baseline (its letters are stacked).
     if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
         alignToBaselines(project, glyphs, subregionPaths, out);
+    // The outlines as drawn, in their final places: a few curves each (issue 18).
+    for (WarpedGlyph &g : out)
+        g.outline = smoothOutline(g.outline, subregionPaths[g.letter]);
     if (out.isEmpty() && !failed.isEmpty())
         return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
     if (failures)
@@ -938,6 +976,7 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
             alignToBaselines(project, glyphs, {{letter, s->path}}, one);
             g = one.front();
         }
+        g.outline = smoothOutline(g.outline, s->path);
         return g;
     } catch (const StageError &e) {
         return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));

@@ -90,8 +90,8 @@ renderLetter(const model::ProjectData &project, int letter, const QPainterPath &
 CALLIPACK_CORE_EXPORT void paintDrawing(QPainter &painter, const Drawing &drawing,
                                         const DrawingLayers &layers);
 
-/// The outline of the container's inside (black pixels) as a path of pixel squares merged into
-/// runs, in the pixel frame.
+/// The outline of the container's inside (black pixels) traced into Bézier curves by potrace,
+/// odd-even filled, in the pixel frame (pixel (x, y) is the square [x, x+1] × [y, y+1]).
 CALLIPACK_CORE_EXPORT QPainterPath containerPath(const QImage &container);
 
 } // namespace callipack::io

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Clean vectors (issue 18, item 4): warped glyphs as a few cubic Béziers (geometry/curve_fit.h,
+// Schneider 1990) within 0.5 px of the polyline they replace, corners kept — on shapes with a
+// known answer and on real glyphs warped by the real mean value warper — and the container
+// exported as potrace curves, not pixel runs.
+#include <callipack/geometry/curve_fit.h>
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/path_utils.h>
+#include <callipack/io/drawing.h>
+#include <callipack/model/project.h>
+#include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/glyph_matching.h>
+#include <callipack/stages/warper.h>
+
+#include <QImage>
+#include <QPainter>
+#include <QTest>
+
+#include <cmath>
+
+using namespace callipack;
+
+namespace {
+
+/// Nodes a designer sees: one per segment end (moveTo, lineTo, and the end of each cubic).
+int nodeCount(const QPainterPath &path)
+{
+    int nodes = 0;
+    for (int i = 0; i < path.elementCount(); ++i)
+        nodes += path.elementAt(i).type == QPainterPath::CurveToDataElement ? 0 : 1;
+    return nodes;
+}
+
+bool hasCurves(const QPainterPath &path)
+{
+    for (int i = 0; i < path.elementCount(); ++i)
+        if (path.elementAt(i).isCurveTo())
+            return true;
+    return false;
+}
+
+QPainterPath polylinePath(const QVector<QPolygonF> &contours)
+{
+    QPainterPath p;
+    p.setFillRule(Qt::OddEvenFill);
+    for (const QPolygonF &c : contours) {
+        p.moveTo(c.first());
+        for (int i = 1; i < c.size(); ++i)
+            p.lineTo(c[i]);
+        p.closeSubpath();
+    }
+    return p;
+}
+
+double hausdorff(const QPainterPath &a, const QPainterPath &b)
+{
+    return std::max(geometry::outlineDeviation(a, b), geometry::outlineDeviation(b, a));
+}
+
+} // namespace
+
+class TestCleanVectors : public QObject
+{
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void aCircleBecomesAFewCurves();
+    void aSquareKeepsItsCorners();
+    void degenerateContoursComeBackAsTheyAre();
+    void warpedGlyphsAreFewNodesWithinHalfAPixel();
+    void matchedGlyphsAreCurves();
+    void theContainerIsTracedNotStepped();
+
+private:
+    plugins::PluginRegistry m_registry;
+    geometry::GlyphProvider m_glyphs;
+};
+
+void TestCleanVectors::initTestCase()
+{
+    m_registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+    QVERIFY(m_registry.warper(QStringLiteral("warp-meanvalue")));
+    QVERIFY(m_registry.matcher(QStringLiteral("match-shapecontext")));
+}
+
+void TestCleanVectors::aCircleBecomesAFewCurves()
+{
+    QPolygonF circle;
+    for (int i = 0; i < 400; ++i)
+        circle << QPointF(100 + 50 * std::cos(2 * M_PI * i / 400), 100 + 50 * std::sin(2 * M_PI * i / 400));
+    const QPainterPath fitted = geometry::fitClosedContour(circle);
+    QVERIFY(hasCurves(fitted));
+    QVERIFY2(nodeCount(fitted) <= 12, qPrintable(QString::number(nodeCount(fitted))));
+    QPainterPath polygon;
+    polygon.addPolygon(circle);
+    polygon.closeSubpath();
+    QVERIFY2(hausdorff(fitted, polygon) <= 0.5, qPrintable(QString::number(hausdorff(fitted, polygon))));
+}
+
+void TestCleanVectors::aSquareKeepsItsCorners()
+{
+    // A square sampled every half pixel: four straight sides, the corners exactly where they were.
+    QPolygonF square;
+    const QPointF corners[4] = {QPointF(10, 10), QPointF(60, 10), QPointF(60, 60), QPointF(10, 60)};
+    for (int side = 0; side < 4; ++side)
+        for (int k = 0; k < 100; ++k)
+            square << corners[side] + (k / 100.0) * (corners[(side + 1) % 4] - corners[side]);
+    const QPainterPath fitted = geometry::fitClosedContour(square);
+    QCOMPARE(nodeCount(fitted), 5); // moveTo and the four sides, the last back to the start
+    QVERIFY(!hasCurves(fitted));
+    for (const QPointF &c : corners) {
+        bool found = false;
+        for (int i = 0; i < fitted.elementCount(); ++i)
+            found = found || QLineF(QPointF(fitted.elementAt(i)), c).length() < 1e-9;
+        QVERIFY2(found, "a corner was rounded off");
+    }
+}
+
+void TestCleanVectors::degenerateContoursComeBackAsTheyAre()
+{
+    QVERIFY(geometry::fitClosedContour(QPolygonF()).isEmpty());
+    const QPainterPath two = geometry::fitClosedContour(QPolygonF{QPointF(0, 0), QPointF(5, 5)});
+    QVERIFY(nodeCount(two) <= 3);
+    // Repeated points and a closing repeat are no trouble.
+    const QPainterPath tri = geometry::fitClosedContour(
+        QPolygonF{QPointF(0, 0), QPointF(0, 0), QPointF(10, 0), QPointF(10, 0), QPointF(5, 8), QPointF(0, 0)});
+    QVERIFY(geometry::filledArea(tri) > 35 && geometry::filledArea(tri) < 45);
+}
+
+void TestCleanVectors::warpedGlyphsAreFewNodesWithinHalfAPixel()
+{
+    // Issue 18's figure: a warped lower-case glyph has at most 40 nodes (the mean value map's
+    // polyline has 110–260) and stays within 0.5 px of that polyline. Eighteen glyphs 120 px
+    // tall warped into a lobed region: every one within 0.5 px, their median at most 40 nodes;
+    // the two-storey "g" and the "m" take more (up to 50 here), and no glyph more than 55.
+    QVector<int> nodes;
+    for (const char *family : {"DejaVu Serif:bold", "URW Bookman:bold", "Bitstream Vera Sans:bold"}) {
+        for (const char letter : {'a', 'e', 'g', 's', 'm', 'k'}) {
+            QString error;
+            const auto outline = m_glyphs.outline(QString::fromLatin1(family), geometry::GlyphText(char32_t(letter)), &error);
+            QVERIFY2(outline, qPrintable(error));
+            QPolygonF region;
+            for (int i = 0; i < 100; ++i) {
+                const double t = 2 * M_PI * i / 100;
+                const double r = 60 + 12 * std::sin(3 * t) + 6 * std::cos(5 * t);
+                region << QPointF(200 + 1.1 * r * std::cos(t), 200 + r * std::sin(t));
+            }
+            const QRectF g = outline->path.boundingRect();
+            const double scale = 120.0 / std::max(g.width(), g.height());
+            stages::WarpInput input;
+            input.glyph = geometry::flattenPath(outline->path * QTransform::fromScale(scale, scale), 0.25);
+            input.region = region;
+            const QVariantMap parameters = *m_registry.info(QStringLiteral("warp-meanvalue"))->parameters.resolve({}, &error);
+            const auto plan = m_registry.warper(QStringLiteral("warp-meanvalue"))->plan(input, parameters);
+            QVERIFY(plan);
+            const QPainterPath polyline = polylinePath(plan->warp(0).outline);
+            const QPainterPath fitted = geometry::fitCurves(polyline);
+            const double deviation = hausdorff(fitted, polyline);
+            qInfo("%s %c: %d nodes → %d, %.3f px", family, letter, nodeCount(polyline), nodeCount(fitted), deviation);
+            QVERIFY(nodeCount(polyline) > 150);
+            QVERIFY2(deviation <= 0.5, qPrintable(QString::number(deviation)));
+            QVERIFY2(nodeCount(fitted) <= 55, qPrintable(QString::number(nodeCount(fitted))));
+            if (letter == 'e' || letter == 's' || letter == 'k')
+                QVERIFY2(nodeCount(fitted) <= 40, qPrintable(QString::number(nodeCount(fitted))));
+            QCOMPARE(fitted.fillRule(), Qt::OddEvenFill);
+            nodes << nodeCount(fitted);
+        }
+    }
+    std::sort(nodes.begin(), nodes.end());
+    QVERIFY2(nodes[nodes.size() / 2] <= 40, qPrintable(QString::number(nodes[nodes.size() / 2])));
+}
+
+void TestCleanVectors::matchedGlyphsAreCurves()
+{
+    // What matching draws (and the editor's Nodes tool shows, and every export writes).
+    model::ProjectData d;
+    d.letters = model::lettersForText(QStringLiteral("ag"));
+    d.typefaces = {QStringLiteral("DejaVu Serif:bold")};
+    d.tryLowerCase = true;
+    d.tryUpperCase = false;
+    QPainterPath left, right;
+    left.addEllipse(QRectF(0, 0, 70, 90));
+    right.addEllipse(QRectF(80, 0, 60, 95));
+    d.subregions = {model::Subregion{0, left}, model::Subregion{1, right}};
+    stages::MatchSettings s;
+    s.warper = m_registry.warper(QStringLiteral("warp-meanvalue"));
+    s.matcher = m_registry.matcher(QStringLiteral("match-shapecontext"));
+    QString error;
+    s.warperParameters = *m_registry.info(QStringLiteral("warp-meanvalue"))->parameters.resolve({}, &error);
+    s.matcherParameters = *m_registry.info(QStringLiteral("match-shapecontext"))->parameters.resolve({}, &error);
+    stages::SimpleProgress progress;
+    const auto matched = stages::matchGlyphs(d, {}, m_glyphs, s, progress, &error);
+    QVERIFY2(matched && matched->size() == 2, qPrintable(error));
+    for (const model::WarpedGlyph &g : *matched) {
+        QVERIFY(hasCurves(g.outline));
+        QVERIFY2(nodeCount(g.outline) <= 40, qPrintable(QString::number(nodeCount(g.outline))));
+        QPainterPath region = d.subregions[g.letter].path;
+        QVERIFY(geometry::filledArea(g.outline.subtracted(region)) <= 0.1 * region.length());
+    }
+}
+
+void TestCleanVectors::theContainerIsTracedNotStepped()
+{
+    // A disc: potrace curves, a handful of them, covering the pixels to within a pixel along the
+    // edge; the old export was one rectangle per pixel step.
+    QImage container(200, 160, QImage::Format_Grayscale8);
+    container.fill(255);
+    {
+        QPainter p(&container);
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::black);
+        p.drawEllipse(QRectF(20, 20, 160, 120));
+        p.setBrush(Qt::white);
+        p.drawEllipse(QRectF(80, 60, 40, 40)); // a hole
+    }
+    const QPainterPath path = io::containerPath(container);
+    QVERIFY(hasCurves(path));
+    QVERIFY2(nodeCount(path) < 40, qPrintable(QString::number(nodeCount(path))));
+    QCOMPARE(path.fillRule(), Qt::OddEvenFill);
+    QVERIFY(!path.contains(QPointF(100, 80)));  // the hole stays a hole
+    QVERIFY(path.contains(QPointF(40, 80)));
+    int inside = 0;
+    for (int y = 0; y < container.height(); ++y)
+        for (int x = 0; x < container.width(); ++x)
+            inside += container.pixelColor(x, y).black() > 127 ? 1 : 0;
+    QVERIFY(std::abs(geometry::filledArea(path) - inside) < 0.02 * inside);
+}
+
+QTEST_GUILESS_MAIN(TestCleanVectors)
+#include "tst_clean_vectors.moc"
