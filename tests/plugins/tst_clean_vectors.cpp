@@ -12,6 +12,7 @@
 #include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/warper.h>
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QPainter>
 #include <QTest>
@@ -224,6 +225,19 @@ void TestCleanVectors::theContainerIsTracedNotStepped()
         for (int x = 0; x < container.width(); ++x)
             inside += container.pixelColor(x, y).black() > 127 ? 1 : 0;
     QVERIFY(std::abs(geometry::filledArea(path) - inside) < 0.02 * inside);
+
+    // A checkerboard's boundary (about a million pixel sides here) is no shape to curve, and
+    // potrace would follow it for minutes: it comes as exact pixel runs, quickly.
+    QImage checker(720, 720, QImage::Format_Grayscale8);
+    for (int y = 0; y < checker.height(); ++y)
+        for (int x = 0; x < checker.width(); ++x)
+            checker.scanLine(y)[x] = (x + y) % 2 ? 255 : 0;
+    QElapsedTimer timer;
+    timer.start();
+    const QPainterPath cells = io::containerPath(checker);
+    QVERIFY2(timer.elapsed() < 20000, qPrintable(QString::number(timer.elapsed())));
+    QVERIFY(!hasCurves(cells));
+    QVERIFY(cells.contains(QPointF(0.5, 0.5)) && !cells.contains(QPointF(1.5, 0.5)));
 }
 
 QTEST_GUILESS_MAIN(TestCleanVectors)

@@ -192,24 +192,82 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
     return drawing;
 }
 
+namespace {
+
+/// The inside as pixel runs merged with identical runs of the rows below into rectangles: exact,
+/// about one rectangle per boundary step.
+QPainterPath pixelRunPath(const QImage &grey)
+{
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    struct Run { int x0, x1, y0; };
+    QVector<Run> open;
+    auto runsOf = [&](int y) {
+        QVector<QPair<int, int>> runs;
+        const uchar *row = grey.constScanLine(y);
+        for (int x = 0; x < grey.width();) {
+            if (row[x] != 0) {
+                ++x;
+                continue;
+            }
+            const int start = x;
+            while (x < grey.width() && row[x] == 0)
+                ++x;
+            runs.append({start, x});
+        }
+        return runs;
+    };
+    for (int y = 0; y <= grey.height(); ++y) {
+        const QVector<QPair<int, int>> runs = y < grey.height() ? runsOf(y) : QVector<QPair<int, int>>();
+        QVector<Run> next;
+        for (const auto &r : runs) {
+            bool continued = false;
+            for (int k = 0; k < open.size(); ++k) {
+                if (open[k].x0 == r.first && open[k].x1 == r.second) {
+                    next.append(open[k]);
+                    open.removeAt(k);
+                    continued = true;
+                    break;
+                }
+            }
+            if (!continued)
+                next.append({r.first, r.second, y});
+        }
+        for (const Run &done : open)
+            path.addRect(QRectF(done.x0, done.y0, done.x1 - done.x0, y - done.y0));
+        open = next;
+    }
+    return path;
+}
+
+} // namespace
+
 QPainterPath containerPath(const QImage &container)
 {
     // The inside traced by potrace (Selinger 2003), as the subregions are: smooth Bézier curves
     // with the container's corners kept, not pixel steps (issue 18, clean vectors). Every
-    // region and hole kept (no specks dropped), so the traced outline covers the pixels'
-    // own shape to within about half a pixel.
+    // region and hole kept (no specks dropped), so the traced outline covers the pixels' own
+    // shape to within about half a pixel.
     QPainterPath path;
     path.setFillRule(Qt::OddEvenFill);
     if (container.isNull())
         return path;
     const QImage grey = normalizedContainer(container);
     QImage inside(grey.size(), QImage::Format_Grayscale8);
+    qint64 edges = 0; // pixel sides between inside and outside: the boundary's length
     for (int y = 0; y < grey.height(); ++y) {
         const uchar *in = grey.constScanLine(y);
+        const uchar *above = y > 0 ? grey.constScanLine(y - 1) : nullptr;
         uchar *out = inside.scanLine(y);
-        for (int x = 0; x < grey.width(); ++x)
+        for (int x = 0; x < grey.width(); ++x) {
             out[x] = in[x] == 0 ? 1 : 0;
+            edges += (x > 0 && (in[x] == 0) != (in[x - 1] == 0)) + (above && (in[x] == 0) != (above[x] == 0));
+        }
     }
+    // A boundary far longer than any silhouette's (a checkerboard, a field of noise) would take
+    // potrace minutes to follow and gives no shape worth curving: drawn as exact pixel runs.
+    if (edges > kMaxTracedContainerEdges)
+        return pixelRunPath(grey);
     geometry::TraceSettings settings;
     settings.turdSize = 0;
     return geometry::traceBitmap(inside.constBits(), inside.width(), inside.height(), inside.bytesPerLine(),

@@ -90,8 +90,13 @@ renderLetter(const model::ProjectData &project, int letter, const QPainterPath &
 CALLIPACK_CORE_EXPORT void paintDrawing(QPainter &painter, const Drawing &drawing,
                                         const DrawingLayers &layers);
 
+/// Boundary length (pixel sides between inside and outside) up to which containerPath() traces.
+inline constexpr qint64 kMaxTracedContainerEdges = 400000;
+
 /// The outline of the container's inside (black pixels) traced into Bézier curves by potrace,
-/// odd-even filled, in the pixel frame (pixel (x, y) is the square [x, x+1] × [y, y+1]).
+/// odd-even filled, in the pixel frame (pixel (x, y) is the square [x, x+1] × [y, y+1]); a
+/// boundary longer than kMaxTracedContainerEdges (noise, a checkerboard) comes as exact pixel
+/// runs instead.
 CALLIPACK_CORE_EXPORT QPainterPath containerPath(const QImage &container);
 
 } // namespace callipack::io
