@@ -9,6 +9,7 @@
 #include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <algorithm>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsSimpleTextItem>
@@ -588,6 +589,49 @@ QVector<CanvasScene::Layer> CanvasScene::layersTopFirst()
 {
     return {Layer::Letters, Layer::Guides, Layer::Glyphs, Layer::Subregions, Layer::Constraints,
             Layer::Strokes, Layer::Container, Layer::Photo};
+}
+
+QString CanvasScene::layerKey(Layer layer)
+{
+    switch (layer) {
+    case Layer::Photo: return QStringLiteral("photo");
+    case Layer::Container: return QStringLiteral("container");
+    case Layer::Strokes: return QStringLiteral("strokes");
+    case Layer::Constraints: return QStringLiteral("constraints");
+    case Layer::Subregions: return QStringLiteral("subregions");
+    case Layer::Glyphs: return QStringLiteral("glyphs");
+    case Layer::Guides: return QStringLiteral("guides");
+    case Layer::Letters: return QStringLiteral("letters");
+    }
+    return {};
+}
+
+QStringList CanvasScene::hiddenLayerKeys() const
+{
+    QStringList keys;
+    for (Layer layer : layersTopFirst())
+        if (!isLayerVisible(layer))
+            keys << layerKey(layer);
+    std::sort(keys.begin(), keys.end());
+    return keys;
+}
+
+QStringList CanvasScene::lockedLayerKeys() const
+{
+    QStringList keys;
+    for (Layer layer : layersTopFirst())
+        if (isLayerLocked(layer))
+            keys << layerKey(layer);
+    std::sort(keys.begin(), keys.end());
+    return keys;
+}
+
+void CanvasScene::applyView(const QStringList &hidden, const QStringList &locked)
+{
+    for (Layer layer : layersTopFirst()) {
+        setLayerVisible(layer, !hidden.contains(layerKey(layer)));
+        setLayerLocked(layer, locked.contains(layerKey(layer)));
+    }
 }
 
 QString CanvasScene::layerName(Layer layer)

@@ -77,6 +77,14 @@ public:
     bool isLayerLocked(Layer layer) const;
     /// A layer's name as the View menu and the Layers dock show it (with a mnemonic).
     static QString layerName(Layer layer);
+    /// The name a project file stores a layer by ("photo", "subregions", …; issue 18).
+    static QString layerKey(Layer layer);
+    /// The layers hidden and locked now, by layerKey(), sorted.
+    QStringList hiddenLayerKeys() const;
+    QStringList lockedLayerKeys() const;
+    /// Shows every layer but the `hidden` ones and unlocks every one but the `locked` ones (a
+    /// document's own view, issue 18).
+    void applyView(const QStringList &hidden, const QStringList &locked);
     /// True for the layers a canvas tool edits (all but the photo).
     static bool isLockable(Layer layer) { return layer != Layer::Photo; }
 

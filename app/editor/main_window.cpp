@@ -257,8 +257,11 @@ MainWindow::MainWindow(QWidget *parent)
                     updateWordEdit();
                 // A new, opened or reverted document: its results are taken as made from what
                 // it holds (a file records no more).
-                if (parts == model::Project::Parts(model::Project::Part::All))
+                if (parts == model::Project::Parts(model::Project::Part::All)) {
                     m_madeWith = currentMadeWith();
+                    // Its own view: every layer shown but those it was saved with hidden.
+                    m_scene->applyView(m_document->project().data().hiddenLayers, m_document->project().data().lockedLayers);
+                }
                 using P = model::Project::Part;
                 if (parts & (P::Container | P::StageParameters | P::Candidates | P::Subregions | P::Glyphs))
                     updateStale();
@@ -490,7 +493,28 @@ void MainWindow::createActions()
             tool = m_curveTool.get();
         }
         m_canvas->setTool(tool);
-        statusBar()->showMessage(action->statusTip());
+        // A tool on a hidden layer would seem to do nothing (issue 18): its layer is shown.
+        using Layer = CanvasScene::Layer;
+        QVector<Layer> needed;
+        if (action == m_objectBrushAction || action == m_backgroundBrushAction)
+            needed = {Layer::Strokes};
+        else if (action == m_clusterLassoAction || action == m_exclusionLassoAction || action == m_wordRegionLassoAction)
+            needed = {Layer::Constraints};
+        else if (action == m_guideCurveAction)
+            needed = {Layer::Guides};
+        else if (action == m_nodeAction)
+            needed = {Layer::Subregions, Layer::Glyphs};
+        else if (action == m_moveToolAction)
+            needed = {Layer::Letters};
+        QStringList shown;
+        for (Layer layer : std::as_const(needed))
+            if (!m_scene->isLayerVisible(layer)) {
+                m_scene->setLayerVisible(layer, true);
+                shown << QString(CanvasScene::layerName(layer)).remove(QLatin1Char('&'));
+            }
+        statusBar()->showMessage(shown.isEmpty()      ? action->statusTip()
+                                 : shown.size() == 1 ? tr("%1 (the %2 layer was hidden: shown)").arg(action->statusTip(), shown.first())
+                                                     : tr("%1 (the %2 layers were hidden: shown)").arg(action->statusTip(), shown.join(tr(" and "))));
     });
 
     m_segmentAction = makeAction(tr("&Segment"), "segmentAction", QKeySequence(Qt::Key_F5),
@@ -1012,6 +1036,7 @@ bool MainWindow::autosaveNow()
         return false;
     QDir().mkpath(autosaveDirectory());
     QString error;
+    m_document->project().setView(m_scene->hiddenLayerKeys(), m_scene->lockedLayerKeys());
     if (!io::saveProject(m_document->project().data(), m_autosaveFile, &error)) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(error), kStatusMessageTimeout);
         return false;
@@ -1241,6 +1266,8 @@ bool MainWindow::saveTo(const QString &fileName)
 {
     QString error;
     QApplication::setOverrideCursor(Qt::WaitCursor);
+    // The layers as the designer left them are saved with the document (issue 18).
+    m_document->project().setView(m_scene->hiddenLayerKeys(), m_scene->lockedLayerKeys());
     const bool ok = m_document->save(fileName, &error);
     QApplication::restoreOverrideCursor();
     if (!ok) {

@@ -285,6 +285,7 @@ private Q_SLOTS:
     void rematchingAHandEditedGlyphAsksFirst();
     void locksSurviveWarpAndMatchAndSubdivision();
     void settingChangesMarkResultsStale();
+    void layersBelongToTheDocument();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2123,6 +2124,54 @@ void TestMainWindow::settingChangesMarkResultsStale()
     QVERIFY(run(t.window.warpAndMatch()));
     QVERIFY(t.window.staleReason().isEmpty());
     t.window.findChild<QAction *>(QStringLiteral("rerunAction"))->setChecked(true);
+}
+
+void TestMainWindow::layersBelongToTheDocument()
+{
+    // Issue 18, item 5: the layers hidden and locked are saved with the document, a new one
+    // starts with every layer shown, and a tool on a hidden layer shows it and says so.
+    using Layer = CanvasScene::Layer;
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasScene *scene = t.window.scene();
+    scene->setLayerVisible(Layer::Photo, false);
+    scene->setLayerVisible(Layer::Strokes, false);
+    scene->setLayerLocked(Layer::Container, true);
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("view.callipack"));
+    QVERIFY(t.window.saveTo(file));
+    QFile saved(file);
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    const QByteArray bytes = saved.readAll();
+    QVERIFY(bytes.contains("\"view\""));
+    QVERIFY(bytes.contains("\"photo\"") && bytes.contains("\"strokes\""));
+
+    // New: everything visible and unlocked again (the hidden photo does not carry over).
+    QVERIFY(t.window.newFile());
+    for (Layer layer : CanvasScene::layersTopFirst()) {
+        QVERIFY2(scene->isLayerVisible(layer), qPrintable(CanvasScene::layerKey(layer)));
+        QVERIFY(!scene->isLayerLocked(layer));
+    }
+    QVERIFY(t.window.layers()->item(Layer::Photo)->checkState(0) == Qt::Checked);
+
+    // Open: the document's own view.
+    QVERIFY(t.window.openFile(file));
+    QVERIFY(!scene->isLayerVisible(Layer::Photo));
+    QVERIFY(!scene->isLayerVisible(Layer::Strokes));
+    QVERIFY(scene->isLayerVisible(Layer::Glyphs));
+    QVERIFY(scene->isLayerLocked(Layer::Container));
+    QVERIFY(t.window.layers()->item(Layer::Strokes)->checkState(0) == Qt::Unchecked);
+
+    // The object brush on the hidden Strokes layer: shown, and the status bar says so.
+    t.window.findChild<QAction *>(QStringLiteral("objectBrushAction"))->trigger();
+    QVERIFY(scene->isLayerVisible(Layer::Strokes));
+    QVERIFY2(t.window.statusBar()->currentMessage().contains(QStringLiteral("was hidden: shown")),
+             qPrintable(t.window.statusBar()->currentMessage()));
+    // An older file (no view) opens with every layer shown.
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(scene->isLayerVisible(Layer::Photo));
+    QVERIFY(!scene->isLayerLocked(Layer::Container));
 }
 
 void TestMainWindow::rotateAndScaleHandles()

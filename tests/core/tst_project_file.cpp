@@ -89,6 +89,7 @@ private Q_SLOTS:
     void rejectsMalformedDocuments();
     void rejectsMalformedFields_data();
     void rejectsMalformedFields();
+    void locksAndViewRoundTrip();
     void saveIsAtomic();
     void documentTracksCleanState();
 };
@@ -232,11 +233,38 @@ void tst_ProjectFile::versionOneFileOpensUnchanged()
         QCOMPARE(l.word, 0);
         QCOMPARE(l.line, 0);
     }
-    QVERIFY(saved.contains("\"version\": 4"));
+    QVERIFY(saved.contains("\"version\": 5"));
+    QVERIFY(!saved.contains("\"view\"") && !saved.contains("\"locked\"")); // version 5's fields only when set
     QVERIFY(saved.contains("\"textFlow\": \"rows\""));
     const std::optional<ProjectData> again = io::parseProject(saved, &error);
     QVERIFY2(again, qPrintable(error));
     QVERIFY(*again == *old);
+}
+
+void tst_ProjectFile::locksAndViewRoundTrip()
+{
+    // Version 5 (issue 18): a glyph's lock and the editor's layers.
+    ProjectData d = tests::richProject();
+    d.glyphs[0].locked = true;
+    d.hiddenLayers = {QStringLiteral("strokes"), QStringLiteral("photo")};
+    d.lockedLayers = {QStringLiteral("container")};
+    const QByteArray bytes = io::serializeProject(d);
+    QVERIFY(bytes.contains("\"locked\": true"));
+    QVERIFY(bytes.contains("\"view\""));
+    QString error;
+    const std::optional<ProjectData> loaded = io::parseProject(bytes, &error);
+    QVERIFY2(loaded, qPrintable(error));
+    QVERIFY(loaded->glyphs[0].locked);
+    QCOMPARE(loaded->hiddenLayers, (QStringList{QStringLiteral("photo"), QStringLiteral("strokes")})); // sorted
+    QCOMPARE(loaded->lockedLayers, QStringList{QStringLiteral("container")});
+    QCOMPARE(io::serializeProject(*loaded), bytes);
+    // A layer the editor does not have is refused, named.
+    QJsonObject root = QJsonDocument::fromJson(bytes).object();
+    QJsonObject view = root.value(QStringLiteral("view")).toObject();
+    view.insert(QStringLiteral("hidden"), QJsonArray{QStringLiteral("photo"), QStringLiteral("sketches")});
+    root.insert(QStringLiteral("view"), view);
+    QVERIFY(!io::parseProject(QJsonDocument(root).toJson(), &error));
+    QVERIFY2(error.contains(QStringLiteral("view.hidden[1]")) && error.contains(QStringLiteral("not a layer")), qPrintable(error));
 }
 
 void tst_ProjectFile::rejectsMalformedDocuments_data()
@@ -346,7 +374,7 @@ void tst_ProjectFile::rejectsMalformedFields_data()
         curves[0] = c;
         root[QStringLiteral("constraints")] = curves;
     }) << S("constraints[0].words[1]: word 7 does not exist (the text has 1 words)");
-    QTest::newRow("version 5") << setAt({S("version")}, 5) << S("version: the file has format version 5, written by a newer Callipack; this one reads up to version 4");
+    QTest::newRow("version 6") << setAt({S("version")}, 6) << S("version: the file has format version 6, written by a newer Callipack; this one reads up to version 5");
 }
 
 void tst_ProjectFile::rejectsMalformedFields()

@@ -11,6 +11,7 @@
 #include <QRegularExpression>
 #include <QTextBoundaryFinder>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -598,6 +599,31 @@ ProjectData parseRoot(const QJsonValue &rootValue)
             fail(QStringLiteral("textFlow"),
                  QStringLiteral("expected \"rows\" or \"columns\", found \"%1\"").arg(name));
     }
+    // Version 5 (issue 18): the editor's layers hidden and locked when the file was saved.
+    if (root.has(QStringLiteral("view"))) {
+        ObjectReader o(root.required(QStringLiteral("view")), QStringLiteral("view"));
+        static const QStringList kLayers = {QStringLiteral("photo"), QStringLiteral("container"), QStringLiteral("subregions"),
+                                            QStringLiteral("glyphs"), QStringLiteral("letters"), QStringLiteral("strokes"),
+                                            QStringLiteral("constraints"), QStringLiteral("guides")};
+        auto layers = [&](const QString &key) {
+            QStringList names;
+            if (!o.has(key))
+                return names;
+            const QJsonArray array = o.array(key);
+            for (qsizetype i = 0; i < array.size(); ++i) {
+                const QString name = detail::readString(array[i], indexPath(o.pathOf(key), i));
+                if (!kLayers.contains(name))
+                    fail(indexPath(o.pathOf(key), i), QStringLiteral("\"%1\" is not a layer (%2)").arg(name, kLayers.join(QStringLiteral(", "))));
+                if (!names.contains(name))
+                    names.append(name);
+            }
+            std::sort(names.begin(), names.end());
+            return names;
+        };
+        d.hiddenLayers = layers(QStringLiteral("hidden"));
+        d.lockedLayers = layers(QStringLiteral("locked"));
+        o.finish();
+    }
     root.finish();
     return d;
 }
@@ -688,6 +714,17 @@ QByteArray serializeProject(const ProjectData &d)
     for (auto it = d.stageParameters.constBegin(); it != d.stageParameters.constEnd(); ++it)
         stage.insert(it.key(), parametersToJson(it.value()));
     root.insert(QStringLiteral("stageParameters"), stage);
+    if (!d.hiddenLayers.isEmpty() || !d.lockedLayers.isEmpty()) { // version 5; absent: all shown
+        QStringList hidden = d.hiddenLayers, locked = d.lockedLayers;
+        std::sort(hidden.begin(), hidden.end());
+        std::sort(locked.begin(), locked.end());
+        QJsonObject view;
+        if (!hidden.isEmpty())
+            view.insert(QStringLiteral("hidden"), QJsonArray::fromStringList(hidden));
+        if (!locked.isEmpty())
+            view.insert(QStringLiteral("locked"), QJsonArray::fromStringList(locked));
+        root.insert(QStringLiteral("view"), view);
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -31,7 +31,8 @@ bool operator==(const ProjectData &a, const ProjectData &b)
         && a.subregions == b.subregions && a.glyphs == b.glyphs && a.typefaces == b.typefaces
         && a.tryLowerCase == b.tryLowerCase && a.tryUpperCase == b.tryUpperCase
         && a.casePolicy == b.casePolicy && a.textFlow == b.textFlow
-        && a.stageParameters == b.stageParameters;
+        && a.stageParameters == b.stageParameters && a.hiddenLayers == b.hiddenLayers
+        && a.lockedLayers == b.lockedLayers;
 }
 
 QStringList defaultTypefaces()
@@ -378,6 +379,10 @@ void Project::assignParts(const ProjectData &data, Parts parts)
     }
     if (parts & Part::StageParameters)
         m_data.stageParameters = data.stageParameters;
+    if (parts == Parts(Part::All)) { // a whole document: its view too
+        m_data.hiddenLayers = data.hiddenLayers;
+        m_data.lockedLayers = data.lockedLayers;
+    }
     Q_EMIT changed(parts);
 }
 

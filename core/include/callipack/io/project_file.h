@@ -19,7 +19,7 @@ inline constexpr const char *ProjectFormatName = "callipack-project";
 /// Version 4 lets a letter's `character` hold a whole grapheme cluster (a base and its combining
 /// marks, NFC) and adds `textFlow` ("rows", or "columns" for vertical text); an
 /// older file's text runs in rows.
-inline constexpr int ProjectFormatVersion = 4;
+inline constexpr int ProjectFormatVersion = 5;
 
 /// The project as a `.callipack` document: indented JSON, keys sorted, images embedded as
 /// base64 PNG. Equal projects give identical bytes.

@@ -35,6 +35,12 @@ struct CALLIPACK_CORE_EXPORT ProjectData {
     /// Rows (files before version 4), or top-to-bottom columns read right to left.
     TextFlow textFlow = TextFlow::Rows;
     QMap<QString, QVariantMap> stageParameters; ///< per plugin id, values overriding defaults
+    /// The editor's view of the document (issue 18, version 5): the canvas layers hidden and
+    /// locked when it was saved, by name ("photo", "container", "subregions", "glyphs",
+    /// "letters", "strokes", "constraints", "guides"). Not an edit: no undo step changes it;
+    /// Project::setView() sets it, saving writes it, opening applies it.
+    QStringList hiddenLayers;
+    QStringList lockedLayers;
 
     ProjectData();
     /// The text the letters spell: a word's letters together, words on a line separated by one
@@ -136,6 +142,13 @@ public:
     void setData(ProjectData data);
     /// Copies the named parts from data (e.g. Letters | Subregions after a stage run) and emits
     /// changed(parts). Letters covers the letters; Candidates covers typefaces and cases.
+    /// The view state saved with the document (ProjectData::hiddenLayers, lockedLayers): not an
+    /// edit, no signal.
+    void setView(const QStringList &hiddenLayers, const QStringList &lockedLayers)
+    {
+        m_data.hiddenLayers = hiddenLayers;
+        m_data.lockedLayers = lockedLayers;
+    }
     void assignParts(const ProjectData &data, Parts parts);
 
     const QImage &sourceImage() const { return m_data.sourceImage; }
