@@ -3043,82 +3043,87 @@
 <context>
     <name>callipack::app::NodeEditTool</name>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="123"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="126"/>
         <source>A closed path keeps at least three nodes</source>
         <translation>Ein geschlossener Pfad behält mindestens drei Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="267"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="270"/>
         <source>The Warped Glyphs layer is locked (Layers dock)</source>
         <translation>Die Ebene Verzerrte Glyphen ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="268"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="271"/>
         <source>The Subregions layer is locked (Layers dock)</source>
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="403"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="381"/>
+        <source>Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)</source>
+        <translation>Am Knoten des Teilbereichs von ‚%1‘ eingerastet (Alt gedrückt halten, um frei zu ziehen)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/node_edit_tool.cpp" line="479"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="404"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="480"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="405"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="481"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="406"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="482"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="407"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="483"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="416"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="492"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="417"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="493"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="418"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="494"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="419"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="495"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="420"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="496"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="427"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="503"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="436"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="512"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="438"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="514"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>

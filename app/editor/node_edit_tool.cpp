@@ -20,6 +20,9 @@
 #include <QPen>
 #include <QUndoStack>
 
+#include <cmath>
+#include <limits>
+
 namespace callipack::app {
 
 namespace {
@@ -302,11 +305,84 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     return true;
 }
 
-bool NodeEditTool::mouseMove(CanvasView *, QMouseEvent *, const QPointF &scenePos)
+QPointF NodeEditTool::constrainedSubregionPoint(const QPointF &to, double snapRadius, bool free, int *snappedTo) const
+{
+    *snappedTo = -1;
+    QPointF p = to;
+    if (!free) {
+        double best = snapRadius;
+        const auto &regions = m_project->subregions();
+        for (int r = 0; r < regions.size(); ++r) {
+            if (r == m_index)
+                continue;
+            const QPainterPath &path = regions[r].path;
+            if (!path.boundingRect().adjusted(-snapRadius, -snapRadius, snapRadius, snapRadius).contains(to))
+                continue;
+            for (int i = 0; i < path.elementCount(); ++i) {
+                const QPainterPath::Element e = path.elementAt(i);
+                const bool onCurve = e.type == QPainterPath::MoveToElement || e.type == QPainterPath::LineToElement
+                    || (e.type == QPainterPath::CurveToDataElement && i >= 2
+                        && path.elementAt(i - 2).type == QPainterPath::CurveToElement);
+                if (!onCurve)
+                    continue;
+                const double d = QLineF(to, QPointF(e.x, e.y)).length();
+                if (d <= best) {
+                    best = d;
+                    p = QPointF(e.x, e.y);
+                    *snappedTo = regions[r].letter;
+                }
+            }
+        }
+    }
+    // Inside the container: a node outside goes to the nearest inside pixel (within 64 px;
+    // farther, it stays where it was dragged from).
+    const QImage &container = m_project->container();
+    if (container.isNull() || container.format() != QImage::Format_Grayscale8)
+        return p;
+    auto inside = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < container.width() && y < container.height() && container.constScanLine(y)[x] == 0;
+    };
+    const int px = int(std::floor(p.x())), py = int(std::floor(p.y()));
+    if (inside(px, py))
+        return p;
+    *snappedTo = -1;
+    for (int radius = 1; radius <= 64; ++radius) {
+        double best = std::numeric_limits<double>::infinity();
+        QPointF found;
+        for (int dy = -radius; dy <= radius; ++dy)
+            for (int dx = -radius; dx <= radius; ++dx) {
+                if (std::max(std::abs(dx), std::abs(dy)) != radius || !inside(px + dx, py + dy))
+                    continue;
+                const QPointF c(px + dx + 0.5, py + dy + 0.5);
+                const double d = QLineF(p, c).length();
+                if (d < best) {
+                    best = d;
+                    found = c;
+                }
+            }
+        if (std::isfinite(best))
+            return found;
+    }
+    const QPainterPath::Element start = m_dragStart.elementAt(m_dragElement);
+    return QPointF(start.x, start.y);
+}
+
+bool NodeEditTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
 {
     if (m_dragElement < 0)
         return false;
-    m_preview = moved(m_dragStart, m_dragElement, scenePos);
+    QPointF to = scenePos;
+    if (m_target == Target::Subregion) {
+        // Snapping within 6 screen pixels; Alt drags freely (still inside the container).
+        const double zoom = view ? std::max(1e-6, view->transform().m11()) : 1.0;
+        int snapped = -1;
+        to = constrainedSubregionPoint(scenePos, 6.0 / zoom, event && (event->modifiers() & Qt::AltModifier), &snapped);
+        if (snapped >= 0 && snapped != m_snappedTo && m_status && snapped < m_project->letters().size())
+            m_status(tr("Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)")
+                         .arg(model::letterText(m_project->letters().at(snapped))));
+        m_snappedTo = snapped;
+    }
+    m_preview = moved(m_dragStart, m_dragElement, to);
     if (QGraphicsPathItem *item = targetItem())
         item->setPath(m_preview);
     for (int i = 0; i < m_handles.size() && i < m_preview.elementCount(); ++i)

@@ -64,6 +64,8 @@ public:
     double lastRematchMilliseconds() const { return m_lastRematchMs; }
     /// Re-matches done live during the current or last drag.
     int liveRematches() const { return m_liveRematches; }
+    /// The letter whose subregion node the last drag step snapped to, or −1.
+    int snappedTo() const { return m_snappedTo; }
 
     /// The selected node (element index of the selected path), or -1.
     int selectedNode() const { return m_selectedNode; }
@@ -91,6 +93,11 @@ private:
     QPainterPath modelPath() const;
     void showNodes(const QPainterPath &path);
     QPainterPath moved(const QPainterPath &path, int element, const QPointF &to) const;
+    /// Where a dragged subregion node goes (issue 18, "edits keep the tiling"): onto another
+    /// subregion's node within `snapRadius` scene units (unless `free`), and never outside the
+    /// container (the nearest inside pixel's centre instead). `snappedTo` gets the letter whose
+    /// node it snapped to, or −1.
+    QPointF constrainedSubregionPoint(const QPointF &to, double snapRadius, bool free, int *snappedTo) const;
     /// The letter's glyph matched to a subregion path (timed into m_lastRematchMs), or nullopt
     /// with *error.
     std::optional<model::WarpedGlyph> rematch(int subregion, const QPainterPath &path, QString *error);
@@ -115,6 +122,7 @@ private:
     double m_liveBudget = 16.0;
     double m_lastRematchMs = -1.0;
     int m_liveRematches = 0;
+    int m_snappedTo = -1;
     /// The glyph matched live for m_livePath (reused on release when the path is final).
     std::optional<model::WarpedGlyph> m_liveGlyph;
     QPainterPath m_livePath;

@@ -286,6 +286,7 @@ private Q_SLOTS:
     void locksSurviveWarpAndMatchAndSubdivision();
     void settingChangesMarkResultsStale();
     void layersBelongToTheDocument();
+    void subregionNodesStayInsideAndSnap();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2172,6 +2173,81 @@ void TestMainWindow::layersBelongToTheDocument()
     QVERIFY(t.window.openFile(kSample));
     QVERIFY(scene->isLayerVisible(Layer::Photo));
     QVERIFY(!scene->isLayerLocked(Layer::Container));
+}
+
+void TestMainWindow::subregionNodesStayInsideAndSnap()
+{
+    // Issue 18, item 4: a subregion node dragged out of the container stops at its edge, and one
+    // dragged near a neighbouring subregion's node lands on it, so edits keep the tiling.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    const auto &project = t.project();
+    const QImage &container = project.container();
+    auto inside = [&](const QPointF &p) {
+        const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
+        return x >= 0 && y >= 0 && x < container.width() && y < container.height() && container.constScanLine(y)[x] == 0;
+    };
+    CanvasView *view = t.window.canvas();
+    const QRect area = view->viewport()->rect().adjusted(10, 10, -10, -10);
+    // A region's start node, and a point 6 px outside the container beyond it (from its centre).
+    int region = -1;
+    QPointF from, out;
+    for (int r = 0; r < project.subregions().size() && region < 0; ++r) {
+        const QPainterPath &path = project.subregions()[r].path;
+        const QPointF p(path.elementAt(0).x, path.elementAt(0).y);
+        const QLineF ray(path.boundingRect().center(), p);
+        for (double d = ray.length(); d < ray.length() + 60; d += 1.0) {
+            const QPointF q = ray.pointAt(d / ray.length());
+            if (!inside(q)) {
+                const QPointF beyond = ray.pointAt((d + 6) / ray.length());
+                if (area.contains(view->mapFromScene(p)) && area.contains(view->mapFromScene(beyond)) && !inside(beyond)) {
+                    region = r;
+                    from = p;
+                    out = beyond;
+                }
+                break;
+            }
+        }
+    }
+    QVERIFY2(region >= 0, "no subregion node near the container's edge on screen");
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Subregion, region);
+    dragScene(view, from, out);
+    const QPainterPath moved = project.subregions()[region].path;
+    const QPointF landed(moved.elementAt(0).x, moved.elementAt(0).y);
+    QVERIFY2(landed != from, "the node did not move");
+    QVERIFY2(inside(landed), qPrintable(describe(landed)));
+    QVERIFY2(QLineF(landed, out).length() < 10.0, qPrintable(describe(landed) + describe(out)));
+    t.stack().undo();
+
+    // Near a neighbour's node: onto it exactly.
+    int neighbour = -1;
+    QPointF target;
+    double best = 40.0;
+    for (int r = 0; r < project.subregions().size(); ++r) {
+        if (r == region)
+            continue;
+        const QPainterPath &path = project.subregions()[r].path;
+        for (int i = 0; i < path.elementCount(); ++i) {
+            const QPainterPath::Element e = path.elementAt(i);
+            if (e.type == QPainterPath::CurveToElement || (e.type == QPainterPath::CurveToDataElement && !(i >= 2 && path.elementAt(i - 2).type == QPainterPath::CurveToElement)))
+                continue;
+            const double d = QLineF(from, QPointF(e.x, e.y)).length();
+            if (d < best && d > 4.0 && area.contains(view->mapFromScene(QPointF(e.x, e.y)))) {
+                best = d;
+                neighbour = r;
+                target = QPointF(e.x, e.y);
+            }
+        }
+    }
+    QVERIFY2(neighbour >= 0, "no neighbouring node within 40 px");
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Subregion, region);
+    const QPointF near = target + QPointF(1.2, -1.0) / std::max(1.0, view->transform().m11());
+    dragScene(view, from, near);
+    const QPointF snapped(project.subregions()[region].path.elementAt(0).x, project.subregions()[region].path.elementAt(0).y);
+    QVERIFY2(QLineF(snapped, target).length() < 1e-9, qPrintable(describe(snapped) + describe(target)));
+    QCOMPARE(t.window.nodeTool()->snappedTo(), project.subregions()[neighbour].letter);
 }
 
 void TestMainWindow::rotateAndScaleHandles()
