@@ -1749,1293 +1749,1303 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="107"/>
+        <location filename="../app/editor/main_window.cpp" line="108"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="107"/>
+        <location filename="../app/editor/main_window.cpp" line="108"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="108"/>
+        <location filename="../app/editor/main_window.cpp" line="109"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="109"/>
+        <location filename="../app/editor/main_window.cpp" line="110"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="110"/>
+        <location filename="../app/editor/main_window.cpp" line="111"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="115"/>
+        <location filename="../app/editor/main_window.cpp" line="116"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="116"/>
+        <location filename="../app/editor/main_window.cpp" line="117"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="130"/>
+        <location filename="../app/editor/main_window.cpp" line="131"/>
         <source>Re-match Locked Glyphs?</source>
         <translation>Fixierte Glyphen neu zuordnen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="131"/>
+        <location filename="../app/editor/main_window.cpp" line="132"/>
         <source>The glyphs of %1 are locked: you picked, locked or edited them by hand. Warp and match them again, replacing them?</source>
         <translation>Die Glyphen von %1 sind fixiert: Sie haben sie gewählt, fixiert oder von Hand bearbeitet. Sie erneut verzerren und zuordnen und dabei ersetzen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="134"/>
+        <location filename="../app/editor/main_window.cpp" line="135"/>
         <source>Unlock and Re-match</source>
         <translation>Lösen und neu zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="135"/>
+        <location filename="../app/editor/main_window.cpp" line="136"/>
         <source>Keep Them</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="144"/>
+        <location filename="../app/editor/main_window.cpp" line="145"/>
         <source>Keep Your Locked Glyphs?</source>
         <translation>Fixierte Glyphen behalten?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="145"/>
+        <location filename="../app/editor/main_window.cpp" line="146"/>
         <source>One glyph is locked: you picked it in the candidate browser, locked it or edited it by hand. Subdividing again makes new subregions.</source>
         <translation>Eine Glyphe ist fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="147"/>
+        <location filename="../app/editor/main_window.cpp" line="148"/>
         <source>%1 glyphs are locked: you picked them in the candidate browser, locked them or edited them by hand. Subdividing again makes new subregions.</source>
         <translation>%1 Glyphen sind fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="151"/>
+        <location filename="../app/editor/main_window.cpp" line="152"/>
         <source>Re-fit keeps each choice and fits it to its letter&apos;s new subregion (a hand edit is moved and scaled with it); Keep leaves the glyphs exactly as they are. The other glyphs are dropped: Warp &amp; Match draws them again.</source>
         <translation>„Neu einpassen“ behält jede Wahl und passt sie in den neuen Teilbereich ihres Buchstabens ein (eine Bearbeitung von Hand wird mit ihm verschoben und skaliert); „Behalten“ lässt die Glyphen genau, wie sie sind. Die übrigen Glyphen entfallen: Verzerren &amp; Zuordnen zeichnet sie neu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="154"/>
+        <location filename="../app/editor/main_window.cpp" line="155"/>
         <source>Re-fit to New Subregions</source>
         <translation>In neue Teilbereiche einpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="155"/>
+        <location filename="../app/editor/main_window.cpp" line="156"/>
         <source>Keep As They Are</source>
         <translation>Unverändert behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="157"/>
+        <location filename="../app/editor/main_window.cpp" line="158"/>
         <source>Do not ask again (Preferences changes it)</source>
         <translation>Nicht mehr fragen (in den Einstellungen änderbar)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="321"/>
+        <location filename="../app/editor/main_window.cpp" line="322"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="323"/>
+        <location filename="../app/editor/main_window.cpp" line="324"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="327"/>
+        <location filename="../app/editor/main_window.cpp" line="328"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="329"/>
+        <location filename="../app/editor/main_window.cpp" line="330"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="333"/>
+        <location filename="../app/editor/main_window.cpp" line="334"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="335"/>
+        <location filename="../app/editor/main_window.cpp" line="336"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="339"/>
+        <location filename="../app/editor/main_window.cpp" line="340"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="341"/>
+        <location filename="../app/editor/main_window.cpp" line="342"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="345"/>
+        <location filename="../app/editor/main_window.cpp" line="346"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="348"/>
+        <location filename="../app/editor/main_window.cpp" line="349"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="352"/>
+        <location filename="../app/editor/main_window.cpp" line="353"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="355"/>
+        <location filename="../app/editor/main_window.cpp" line="356"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="359"/>
+        <location filename="../app/editor/main_window.cpp" line="360"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="362"/>
+        <location filename="../app/editor/main_window.cpp" line="363"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="367"/>
+        <location filename="../app/editor/main_window.cpp" line="368"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="371"/>
+        <location filename="../app/editor/main_window.cpp" line="372"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="389"/>
+        <location filename="../app/editor/main_window.cpp" line="390"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="406"/>
+        <location filename="../app/editor/main_window.cpp" line="407"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="407"/>
+        <location filename="../app/editor/main_window.cpp" line="408"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="410"/>
+        <location filename="../app/editor/main_window.cpp" line="411"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="411"/>
+        <location filename="../app/editor/main_window.cpp" line="412"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="413"/>
+        <location filename="../app/editor/main_window.cpp" line="414"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="414"/>
+        <location filename="../app/editor/main_window.cpp" line="415"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="415"/>
+        <location filename="../app/editor/main_window.cpp" line="416"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="417"/>
+        <location filename="../app/editor/main_window.cpp" line="418"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="418"/>
+        <location filename="../app/editor/main_window.cpp" line="419"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="419"/>
+        <location filename="../app/editor/main_window.cpp" line="420"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="421"/>
+        <location filename="../app/editor/main_window.cpp" line="422"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <location filename="../app/editor/main_window.cpp" line="423"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="423"/>
+        <location filename="../app/editor/main_window.cpp" line="424"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="427"/>
+        <location filename="../app/editor/main_window.cpp" line="428"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="431"/>
+        <location filename="../app/editor/main_window.cpp" line="432"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="432"/>
+        <location filename="../app/editor/main_window.cpp" line="433"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="434"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="435"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
+        <location filename="../app/editor/main_window.cpp" line="437"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="437"/>
+        <location filename="../app/editor/main_window.cpp" line="438"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="438"/>
+        <location filename="../app/editor/main_window.cpp" line="439"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="439"/>
+        <location filename="../app/editor/main_window.cpp" line="440"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="440"/>
+        <location filename="../app/editor/main_window.cpp" line="441"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="441"/>
+        <location filename="../app/editor/main_window.cpp" line="442"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="442"/>
+        <location filename="../app/editor/main_window.cpp" line="443"/>
         <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
         <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="443"/>
+        <location filename="../app/editor/main_window.cpp" line="444"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="444"/>
+        <location filename="../app/editor/main_window.cpp" line="445"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="445"/>
+        <location filename="../app/editor/main_window.cpp" line="446"/>
         <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
         <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="446"/>
+        <location filename="../app/editor/main_window.cpp" line="447"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="450"/>
+        <location filename="../app/editor/main_window.cpp" line="451"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="451"/>
+        <location filename="../app/editor/main_window.cpp" line="452"/>
         <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="452"/>
+        <location filename="../app/editor/main_window.cpp" line="453"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="453"/>
+        <location filename="../app/editor/main_window.cpp" line="454"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="454"/>
+        <location filename="../app/editor/main_window.cpp" line="455"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="712"/>
-        <location filename="../app/editor/main_window.cpp" line="1486"/>
+        <location filename="../app/editor/main_window.cpp" line="713"/>
+        <location filename="../app/editor/main_window.cpp" line="1497"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="825"/>
+        <location filename="../app/editor/main_window.cpp" line="833"/>
         <source>&amp;Deselect All Letters</source>
         <translation>A&amp;uswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1402"/>
+        <location filename="../app/editor/main_window.cpp" line="1413"/>
         <source>Blur of the object before the threshold (§3.1), pixels</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1412"/>
+        <location filename="../app/editor/main_window.cpp" line="1423"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1413"/>
+        <location filename="../app/editor/main_window.cpp" line="1424"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1414"/>
+        <location filename="../app/editor/main_window.cpp" line="1425"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1487"/>
+        <location filename="../app/editor/main_window.cpp" line="1498"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1590"/>
+        <location filename="../app/editor/main_window.cpp" line="1601"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1592"/>
+        <location filename="../app/editor/main_window.cpp" line="1603"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1622"/>
+        <location filename="../app/editor/main_window.cpp" line="1633"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="405"/>
+        <location filename="../app/editor/main_window.cpp" line="406"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="171"/>
+        <location filename="../app/editor/main_window.cpp" line="172"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="172"/>
+        <location filename="../app/editor/main_window.cpp" line="173"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="174"/>
+        <location filename="../app/editor/main_window.cpp" line="175"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="425"/>
-        <location filename="../app/editor/main_window.cpp" line="2074"/>
+        <location filename="../app/editor/main_window.cpp" line="426"/>
+        <location filename="../app/editor/main_window.cpp" line="2085"/>
         <source>Warp &amp; Match</source>
         <translation>Verzerren &amp; Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="428"/>
+        <location filename="../app/editor/main_window.cpp" line="429"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="447"/>
+        <location filename="../app/editor/main_window.cpp" line="448"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="448"/>
+        <location filename="../app/editor/main_window.cpp" line="449"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="449"/>
+        <location filename="../app/editor/main_window.cpp" line="450"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="460"/>
+        <location filename="../app/editor/main_window.cpp" line="461"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="461"/>
+        <location filename="../app/editor/main_window.cpp" line="462"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="467"/>
+        <location filename="../app/editor/main_window.cpp" line="468"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="468"/>
+        <location filename="../app/editor/main_window.cpp" line="469"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="469"/>
+        <location filename="../app/editor/main_window.cpp" line="470"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="470"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="473"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="516"/>
+        <location filename="../app/editor/main_window.cpp" line="517"/>
         <source>%1 (the %2 layer was hidden: shown)</source>
         <translation>%1 (die Ebene %2 war ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="517"/>
+        <location filename="../app/editor/main_window.cpp" line="518"/>
         <source>%1 (the %2 layers were hidden: shown)</source>
         <translation>%1 (die Ebenen %2 waren ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="517"/>
+        <location filename="../app/editor/main_window.cpp" line="518"/>
         <source> and </source>
         <translation> und </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="520"/>
+        <location filename="../app/editor/main_window.cpp" line="521"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="521"/>
+        <location filename="../app/editor/main_window.cpp" line="522"/>
         <source>Extract the object the strokes mark from the photo (§3.1)</source>
         <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="522"/>
+        <location filename="../app/editor/main_window.cpp" line="523"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="524"/>
+        <location filename="../app/editor/main_window.cpp" line="525"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="525"/>
+        <location filename="../app/editor/main_window.cpp" line="526"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="530"/>
+        <location filename="../app/editor/main_window.cpp" line="531"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="531"/>
+        <location filename="../app/editor/main_window.cpp" line="532"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="537"/>
+        <location filename="../app/editor/main_window.cpp" line="538"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="538"/>
+        <location filename="../app/editor/main_window.cpp" line="539"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="542"/>
+        <location filename="../app/editor/main_window.cpp" line="543"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="543"/>
-        <location filename="../app/editor/main_window.cpp" line="553"/>
+        <location filename="../app/editor/main_window.cpp" line="544"/>
+        <location filename="../app/editor/main_window.cpp" line="554"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="547"/>
+        <location filename="../app/editor/main_window.cpp" line="548"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="548"/>
+        <location filename="../app/editor/main_window.cpp" line="549"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="552"/>
+        <location filename="../app/editor/main_window.cpp" line="553"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="558"/>
+        <location filename="../app/editor/main_window.cpp" line="559"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="561"/>
+        <location filename="../app/editor/main_window.cpp" line="562"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="562"/>
+        <location filename="../app/editor/main_window.cpp" line="563"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="572"/>
+        <location filename="../app/editor/main_window.cpp" line="573"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="573"/>
+        <location filename="../app/editor/main_window.cpp" line="574"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="575"/>
+        <location filename="../app/editor/main_window.cpp" line="576"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="576"/>
+        <location filename="../app/editor/main_window.cpp" line="577"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="581"/>
+        <location filename="../app/editor/main_window.cpp" line="582"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="587"/>
+        <location filename="../app/editor/main_window.cpp" line="588"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="589"/>
+        <location filename="../app/editor/main_window.cpp" line="590"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="590"/>
+        <location filename="../app/editor/main_window.cpp" line="591"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="648"/>
+        <location filename="../app/editor/main_window.cpp" line="649"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="648"/>
+        <location filename="../app/editor/main_window.cpp" line="649"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="699"/>
+        <location filename="../app/editor/main_window.cpp" line="700"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="703"/>
-        <location filename="../app/editor/main_window.cpp" line="970"/>
-        <location filename="../app/editor/main_window.cpp" line="1084"/>
+        <location filename="../app/editor/main_window.cpp" line="704"/>
+        <location filename="../app/editor/main_window.cpp" line="981"/>
+        <location filename="../app/editor/main_window.cpp" line="1095"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="706"/>
+        <location filename="../app/editor/main_window.cpp" line="707"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="719"/>
+        <location filename="../app/editor/main_window.cpp" line="720"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="743"/>
+        <location filename="../app/editor/main_window.cpp" line="744"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="764"/>
+        <location filename="../app/editor/main_window.cpp" line="749"/>
+        <source>Transform</source>
+        <translation>Transformation</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="771"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="784"/>
+        <location filename="../app/editor/main_window.cpp" line="792"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="789"/>
+        <location filename="../app/editor/main_window.cpp" line="797"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="802"/>
+        <location filename="../app/editor/main_window.cpp" line="810"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="817"/>
+        <location filename="../app/editor/main_window.cpp" line="825"/>
         <source>Select &amp;All Letters</source>
         <translation>A&amp;lle Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="820"/>
+        <location filename="../app/editor/main_window.cpp" line="828"/>
         <source>Select every letter</source>
         <translation>Jeden Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="828"/>
+        <location filename="../app/editor/main_window.cpp" line="836"/>
         <source>Select no letter (Warp &amp; Match then works on all)</source>
         <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="833"/>
+        <location filename="../app/editor/main_window.cpp" line="841"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="844"/>
+        <location filename="../app/editor/main_window.cpp" line="852"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="846"/>
+        <location filename="../app/editor/main_window.cpp" line="854"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="850"/>
+        <location filename="../app/editor/main_window.cpp" line="858"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="853"/>
+        <location filename="../app/editor/main_window.cpp" line="861"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="856"/>
+        <location filename="../app/editor/main_window.cpp" line="864"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="859"/>
+        <location filename="../app/editor/main_window.cpp" line="867"/>
+        <source>T&amp;ransform</source>
+        <translation>Transfo&amp;rmation</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="870"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="862"/>
+        <location filename="../app/editor/main_window.cpp" line="873"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="865"/>
+        <location filename="../app/editor/main_window.cpp" line="876"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="873"/>
+        <location filename="../app/editor/main_window.cpp" line="884"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="896"/>
+        <location filename="../app/editor/main_window.cpp" line="907"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="897"/>
+        <location filename="../app/editor/main_window.cpp" line="908"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="919"/>
-        <location filename="../app/editor/main_window.cpp" line="1247"/>
+        <location filename="../app/editor/main_window.cpp" line="930"/>
+        <location filename="../app/editor/main_window.cpp" line="1258"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="934"/>
+        <location filename="../app/editor/main_window.cpp" line="945"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="939"/>
+        <location filename="../app/editor/main_window.cpp" line="950"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="973"/>
+        <location filename="../app/editor/main_window.cpp" line="984"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="981"/>
+        <location filename="../app/editor/main_window.cpp" line="992"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1000"/>
+        <location filename="../app/editor/main_window.cpp" line="1011"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1001"/>
-        <location filename="../app/editor/main_window.cpp" line="1130"/>
+        <location filename="../app/editor/main_window.cpp" line="1012"/>
+        <location filename="../app/editor/main_window.cpp" line="1141"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1009"/>
-        <location filename="../app/editor/main_window.cpp" line="1080"/>
-        <location filename="../app/editor/main_window.cpp" line="1133"/>
+        <location filename="../app/editor/main_window.cpp" line="1020"/>
+        <location filename="../app/editor/main_window.cpp" line="1091"/>
+        <location filename="../app/editor/main_window.cpp" line="1144"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1012"/>
+        <location filename="../app/editor/main_window.cpp" line="1023"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1041"/>
+        <location filename="../app/editor/main_window.cpp" line="1052"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1075"/>
+        <location filename="../app/editor/main_window.cpp" line="1086"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1086"/>
+        <location filename="../app/editor/main_window.cpp" line="1097"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1092"/>
+        <location filename="../app/editor/main_window.cpp" line="1103"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1101"/>
+        <location filename="../app/editor/main_window.cpp" line="1112"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1102"/>
+        <location filename="../app/editor/main_window.cpp" line="1113"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1106"/>
+        <location filename="../app/editor/main_window.cpp" line="1117"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1106"/>
+        <location filename="../app/editor/main_window.cpp" line="1117"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1130"/>
+        <location filename="../app/editor/main_window.cpp" line="1141"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1135"/>
+        <location filename="../app/editor/main_window.cpp" line="1146"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1174"/>
+        <location filename="../app/editor/main_window.cpp" line="1185"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1214"/>
-        <location filename="../app/editor/main_window.cpp" line="2024"/>
+        <location filename="../app/editor/main_window.cpp" line="1225"/>
+        <location filename="../app/editor/main_window.cpp" line="2035"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1256"/>
+        <location filename="../app/editor/main_window.cpp" line="1267"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1274"/>
+        <location filename="../app/editor/main_window.cpp" line="1285"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1275"/>
+        <location filename="../app/editor/main_window.cpp" line="1286"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1282"/>
+        <location filename="../app/editor/main_window.cpp" line="1293"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1322"/>
+        <location filename="../app/editor/main_window.cpp" line="1333"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1323"/>
+        <location filename="../app/editor/main_window.cpp" line="1334"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1360"/>
+        <location filename="../app/editor/main_window.cpp" line="1371"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1365"/>
+        <location filename="../app/editor/main_window.cpp" line="1376"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1377"/>
+        <location filename="../app/editor/main_window.cpp" line="1388"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1384"/>
+        <location filename="../app/editor/main_window.cpp" line="1395"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1385"/>
+        <location filename="../app/editor/main_window.cpp" line="1396"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1391"/>
+        <location filename="../app/editor/main_window.cpp" line="1402"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1401"/>
+        <location filename="../app/editor/main_window.cpp" line="1412"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1406"/>
+        <location filename="../app/editor/main_window.cpp" line="1417"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1407"/>
+        <location filename="../app/editor/main_window.cpp" line="1418"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1457"/>
+        <location filename="../app/editor/main_window.cpp" line="1468"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1482"/>
+        <location filename="../app/editor/main_window.cpp" line="1493"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1500"/>
+        <location filename="../app/editor/main_window.cpp" line="1511"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1506"/>
+        <location filename="../app/editor/main_window.cpp" line="1517"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1510"/>
+        <location filename="../app/editor/main_window.cpp" line="1521"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1513"/>
+        <location filename="../app/editor/main_window.cpp" line="1524"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1516"/>
+        <location filename="../app/editor/main_window.cpp" line="1527"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1564"/>
+        <location filename="../app/editor/main_window.cpp" line="1575"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1571"/>
+        <location filename="../app/editor/main_window.cpp" line="1582"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1608"/>
+        <location filename="../app/editor/main_window.cpp" line="1619"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1627"/>
+        <location filename="../app/editor/main_window.cpp" line="1638"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1636"/>
+        <location filename="../app/editor/main_window.cpp" line="1647"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1638"/>
+        <location filename="../app/editor/main_window.cpp" line="1649"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1652"/>
+        <location filename="../app/editor/main_window.cpp" line="1663"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1672"/>
-        <location filename="../app/editor/main_window.cpp" line="1680"/>
+        <location filename="../app/editor/main_window.cpp" line="1683"/>
+        <location filename="../app/editor/main_window.cpp" line="1691"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1717"/>
-        <location filename="../app/editor/main_window.cpp" line="1782"/>
-        <location filename="../app/editor/main_window.cpp" line="1920"/>
-        <location filename="../app/editor/main_window.cpp" line="1926"/>
+        <location filename="../app/editor/main_window.cpp" line="1728"/>
+        <location filename="../app/editor/main_window.cpp" line="1793"/>
+        <location filename="../app/editor/main_window.cpp" line="1931"/>
+        <location filename="../app/editor/main_window.cpp" line="1937"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1721"/>
-        <location filename="../app/editor/main_window.cpp" line="1786"/>
+        <location filename="../app/editor/main_window.cpp" line="1732"/>
+        <location filename="../app/editor/main_window.cpp" line="1797"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1749"/>
+        <location filename="../app/editor/main_window.cpp" line="1760"/>
         <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
         <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1754"/>
+        <location filename="../app/editor/main_window.cpp" line="1765"/>
         <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
         <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1755"/>
+        <location filename="../app/editor/main_window.cpp" line="1766"/>
         <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
         <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1763"/>
+        <location filename="../app/editor/main_window.cpp" line="1774"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1822"/>
+        <location filename="../app/editor/main_window.cpp" line="1833"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1841"/>
+        <location filename="../app/editor/main_window.cpp" line="1852"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1844"/>
+        <location filename="../app/editor/main_window.cpp" line="1855"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1881"/>
+        <location filename="../app/editor/main_window.cpp" line="1892"/>
         <source>The subregions are stale: the settings changed and some glyphs are locked. Subdivide again (step 3) when you are ready</source>
         <translation>Die Teilbereiche sind veraltet: Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert. Erneut unterteilen (Schritt 3), wenn Sie so weit sind</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1967"/>
+        <location filename="../app/editor/main_window.cpp" line="1978"/>
         <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1969"/>
+        <location filename="../app/editor/main_window.cpp" line="1980"/>
         <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1980"/>
+        <location filename="../app/editor/main_window.cpp" line="1991"/>
         <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
         <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1991"/>
+        <location filename="../app/editor/main_window.cpp" line="2002"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1995"/>
+        <location filename="../app/editor/main_window.cpp" line="2006"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2001"/>
+        <location filename="../app/editor/main_window.cpp" line="2012"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2031"/>
+        <location filename="../app/editor/main_window.cpp" line="2042"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2048"/>
+        <location filename="../app/editor/main_window.cpp" line="2059"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2049"/>
+        <location filename="../app/editor/main_window.cpp" line="2060"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2062"/>
+        <location filename="../app/editor/main_window.cpp" line="2073"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2063"/>
+        <location filename="../app/editor/main_window.cpp" line="2074"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2065"/>
+        <location filename="../app/editor/main_window.cpp" line="2076"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2066"/>
+        <location filename="../app/editor/main_window.cpp" line="2077"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2068"/>
+        <location filename="../app/editor/main_window.cpp" line="2079"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2069"/>
+        <location filename="../app/editor/main_window.cpp" line="2080"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2071"/>
+        <location filename="../app/editor/main_window.cpp" line="2082"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2072"/>
+        <location filename="../app/editor/main_window.cpp" line="2083"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2105"/>
+        <location filename="../app/editor/main_window.cpp" line="2116"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2106"/>
+        <location filename="../app/editor/main_window.cpp" line="2117"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2107"/>
+        <location filename="../app/editor/main_window.cpp" line="2118"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2108"/>
+        <location filename="../app/editor/main_window.cpp" line="2119"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2112"/>
+        <location filename="../app/editor/main_window.cpp" line="2123"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2113"/>
+        <location filename="../app/editor/main_window.cpp" line="2124"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2221"/>
+        <location filename="../app/editor/main_window.cpp" line="2232"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2228"/>
+        <location filename="../app/editor/main_window.cpp" line="2239"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2240"/>
+        <location filename="../app/editor/main_window.cpp" line="2251"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2255"/>
+        <location filename="../app/editor/main_window.cpp" line="2266"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2267"/>
+        <location filename="../app/editor/main_window.cpp" line="2278"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2270"/>
         <location filename="../app/editor/main_window.cpp" line="2281"/>
+        <location filename="../app/editor/main_window.cpp" line="2292"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2273"/>
+        <location filename="../app/editor/main_window.cpp" line="2284"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2273"/>
+        <location filename="../app/editor/main_window.cpp" line="2284"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2275"/>
+        <location filename="../app/editor/main_window.cpp" line="2286"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2278"/>
+        <location filename="../app/editor/main_window.cpp" line="2289"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2288"/>
+        <location filename="../app/editor/main_window.cpp" line="2299"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2291"/>
+        <location filename="../app/editor/main_window.cpp" line="2302"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2294"/>
+        <location filename="../app/editor/main_window.cpp" line="2305"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2295"/>
+        <location filename="../app/editor/main_window.cpp" line="2306"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2301"/>
+        <location filename="../app/editor/main_window.cpp" line="2312"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2331"/>
+        <location filename="../app/editor/main_window.cpp" line="2342"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2351"/>
+        <location filename="../app/editor/main_window.cpp" line="2362"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2354"/>
+        <location filename="../app/editor/main_window.cpp" line="2365"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2363"/>
+        <location filename="../app/editor/main_window.cpp" line="2374"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2367"/>
+        <location filename="../app/editor/main_window.cpp" line="2378"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3476,6 +3486,85 @@ Vorgabe: %2</translation>
         <location filename="../app/editor/style_widget.cpp" line="289"/>
         <source>Clear guide curves of %1</source>
         <translation>Führungskurven von %1 entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>callipack::app::TransformWidget</name>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="48"/>
+        <location filename="../app/editor/transform_widget.cpp" line="49"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="50"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="55"/>
+        <source>Where the letter&apos;s seed is, across the container, in pixels</source>
+        <translation>Wo der Startpunkt des Buchstabens liegt, waagrecht im Container, in Pixeln</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="56"/>
+        <source>Where the letter&apos;s seed is, down the container, in pixels</source>
+        <translation>Wo der Startpunkt des Buchstabens liegt, senkrecht im Container, in Pixeln</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="57"/>
+        <source>The letter&apos;s turn, in degrees clockwise (the arrows step by 15°)</source>
+        <translation>Die Drehung des Buchstabens in Grad im Uhrzeigersinn (die Pfeile gehen in 15°-Schritten)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="58"/>
+        <source>The letter&apos;s size, 1 being the size Auto Place or Subdivide gave it</source>
+        <translation>Die Größe des Buchstabens; 1 ist die Größe, die Automatisch platzieren oder Unterteilen ihm gab</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="63"/>
+        <source>&amp;X:</source>
+        <translation>&amp;X:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="64"/>
+        <source>&amp;Y:</source>
+        <translation>&amp;Y:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="65"/>
+        <source>A&amp;ngle:</source>
+        <translation>&amp;Winkel:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="66"/>
+        <source>Sc&amp;ale:</source>
+        <translation>&amp;Skalierung:</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="130"/>
+        <source>Select a letter on the canvas to place it by numbers.</source>
+        <translation>Einen Buchstaben auf der Zeichenfläche auswählen, um ihn mit Zahlen zu platzieren.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="143"/>
+        <source>Letter ‘%1’</source>
+        <translation>Buchstabe ‚%1‘</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="144"/>
+        <source>%1 letters: X and Y move them together; angle and scale set each</source>
+        <translation>%1 Buchstaben: X und Y verschieben sie gemeinsam; Winkel und Skalierung gelten für jeden</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="182"/>
+        <source>Turn %1 letters</source>
+        <translation>%1 Buchstaben drehen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="201"/>
+        <source>Scale %1 letters</source>
+        <translation>%1 Buchstaben skalieren</translation>
     </message>
 </context>
 <context>

@@ -51,6 +51,8 @@ set(window_sources
   stage_settings_widget.cpp
   style_widget.h
   style_widget.cpp
+  transform_widget.h
+  transform_widget.cpp
 )
 list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 

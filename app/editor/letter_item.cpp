@@ -138,8 +138,12 @@ void LetterItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option
     painter->drawPath(m_path);
 
     if (option->state & QStyle::State_Selected) {
-        painter->setPen(cosmeticPen(QColor(40, 120, 255), 2.0));
-        painter->setBrush(QColor(40, 120, 255, 40));
+        // An outline only, white under blue so it shows on ink and paper alike: the glyph and
+        // its style stay as they are drawn (issue 18), no tint over them.
+        painter->setBrush(Qt::NoBrush);
+        painter->setPen(cosmeticPen(QColor(255, 255, 255, 230), 3.5));
+        painter->drawPolygon(m_box);
+        painter->setPen(cosmeticPen(QColor(40, 120, 255), 1.5));
         painter->drawPolygon(m_box);
     }
     if (m_highlighted) {

@@ -18,6 +18,7 @@
 #include "stage_jobs.h"
 #include "stage_settings_widget.h"
 #include "style_widget.h"
+#include "transform_widget.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/io/container_image.h>
@@ -745,10 +746,16 @@ void MainWindow::createDocks()
     m_style = new StyleWidget(*m_registry, m_styleDock);
     m_style->setProject(&m_document->project(), &m_document->undoStack());
     m_styleDock->setWidget(m_style);
+    m_transformDock = new QDockWidget(tr("Transform"), this);
+    m_transformDock->setObjectName(QStringLiteral("transformDock"));
+    m_transform = new TransformWidget(m_transformDock);
+    m_transform->setProject(&m_document->project(), &m_document->undoStack());
+    m_transformDock->setWidget(m_transform);
     connect(m_scene, &QGraphicsScene::selectionChanged, this, [this] {
         const QVector<int> selected = selectedLetters();
         updateMatchScope();
         m_style->setSelection(selected);
+        m_transform->setSelection(selected);
         m_moveTool->updateHandles();
         // The letters dock shows the candidates of the letter picked on the canvas.
         if (selected.size() == 1)
@@ -772,6 +779,7 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, m_historyDock);
     splitDockWidget(m_stageSettingsDock, m_historyDock, Qt::Vertical);
     tabifyDockWidget(m_stageSettingsDock, m_styleDock);
+    tabifyDockWidget(m_styleDock, m_transformDock);
     tabifyDockWidget(m_historyDock, m_layersDock);
     m_stageSettingsDock->raise();
     m_historyDock->raise();
@@ -855,6 +863,9 @@ void MainWindow::createMenus()
     QAction *styleToggle = m_styleDock->toggleViewAction();
     styleToggle->setText(tr("St&yle"));
     view->addAction(styleToggle);
+    QAction *transformToggle = m_transformDock->toggleViewAction();
+    transformToggle->setText(tr("T&ransform"));
+    view->addAction(transformToggle);
     QAction *layersToggle = m_layersDock->toggleViewAction();
     layersToggle->setText(tr("Layers &Dock"));
     view->addAction(layersToggle);

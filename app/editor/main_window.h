@@ -44,6 +44,7 @@ class LegibilityWatcher;
 class LettersWidget;
 class StageSettingsWidget;
 class StyleWidget;
+class TransformWidget;
 struct Preferences;
 class LayersWidget;
 
@@ -95,6 +96,8 @@ public:
     StageSettingsWidget *stageSettings() const { return m_stageSettings; }
     /// The "Style" dock's contents (objectName "style", dock "styleDock").
     StyleWidget *styleWidget() const { return m_style; }
+    /// The "Transform" dock's contents (objectName "transform", dock "transformDock").
+    TransformWidget *transformWidget() const { return m_transform; }
     /// The "Layers" dock's contents (objectName "layers", dock "layersDock").
     LayersWidget *layers() const { return m_layers; }
     /// Runs the workflow's stages off the GUI thread, one at a time.
@@ -331,6 +334,8 @@ private:
     StageSettingsWidget *m_stageSettings = nullptr;
     QDockWidget *m_styleDock = nullptr;
     StyleWidget *m_style = nullptr;
+    QDockWidget *m_transformDock = nullptr;
+    TransformWidget *m_transform = nullptr;
     QDockWidget *m_layersDock = nullptr;
     LayersWidget *m_layers = nullptr;
     StageRunner *m_runner = nullptr;

@@ -17,6 +17,7 @@
 #include "plugins_dialog.h"
 #include "preferences_dialog.h"
 #include "style_widget.h"
+#include "transform_widget.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/io/container_image.h>
@@ -287,6 +288,7 @@ private Q_SLOTS:
     void settingChangesMarkResultsStale();
     void layersBelongToTheDocument();
     void subregionNodesStayInsideAndSnap();
+    void transformPanelPlacesByNumbers();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2248,6 +2250,66 @@ void TestMainWindow::subregionNodesStayInsideAndSnap()
     const QPointF snapped(project.subregions()[region].path.elementAt(0).x, project.subregions()[region].path.elementAt(0).y);
     QVERIFY2(QLineF(snapped, target).length() < 1e-9, qPrintable(describe(snapped) + describe(target)));
     QCOMPARE(t.window.nodeTool()->snappedTo(), project.subregions()[neighbour].letter);
+}
+
+void TestMainWindow::transformPanelPlacesByNumbers()
+{
+    // Issue 18, item 7: X, Y, angle and scale of the selected letter as numbers, one undo step
+    // per value entered, none for a value that changes nothing; a drag reads out live.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    callipack::app::TransformWidget *panel = t.window.transformWidget();
+    QVERIFY(panel);
+    QVERIFY(!panel->xBox()->isEnabled()); // nothing selected
+    const int letter = 2;
+    t.window.scene()->letterItems().at(letter)->setSelected(true);
+    QVERIFY(panel->xBox()->isEnabled());
+    const auto seed = [&] { return t.project().letters().at(letter).seed; };
+    QCOMPARE(panel->xBox()->value(), std::round(seed().position.x() * 10) / 10);
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // the user guide's picture
+        t.window.findChild<QDockWidget *>(QStringLiteral("transformDock"))->raise();
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-9-transform.png"));
+    }
+
+    // Typing "135" and Return: one step, the letter at x = 135.
+    const int before = t.stack().count();
+    panel->xBox()->setFocus();
+    panel->xBox()->selectAll();
+    QTest::keyClicks(panel->xBox(), QStringLiteral("135"));
+    QCOMPARE(t.stack().count(), before); // not while typing
+    QTest::keyClick(panel->xBox(), Qt::Key_Return);
+    QCOMPARE(t.stack().count(), before + 1);
+    QCOMPARE(seed().position.x(), 135.0);
+    // The same value again: no step.
+    panel->xBox()->setValue(135.0);
+    QCOMPARE(t.stack().count(), before + 1);
+    // Past the drawing: clamped to it.
+    panel->yBox()->setValue(1e9);
+    QCOMPARE(seed().position.y(), double(t.project().container().height()));
+    // Angles wrap to (−180, 180]; scale within [0.05, 20].
+    panel->angleBox()->setValue(200.0);
+    QCOMPARE(seed().angle, -160.0);
+    panel->scaleBox()->setValue(0.0);
+    QCOMPARE(seed().scale, 0.05);
+    QCOMPARE(t.stack().count(), before + 4);
+    t.stack().undo();
+    QVERIFY(std::abs(panel->scaleBox()->value() - seed().scale) < 1e-3); // the panel follows undo
+
+    // A drag (the Move tool's uncommitted steps): read out as it goes.
+    t.stack().push(new callipack::commands::MoveLetterCommand(&t.window.document().project(), letter, QPointF(150.5, 120.25), false));
+    QCOMPARE(panel->xBox()->value(), 150.5);
+    QCOMPARE(panel->yBox()->value(), 120.3); // one decimal shown
+    t.stack().push(new callipack::commands::MoveLetterCommand(&t.window.document().project(), letter, QPointF(151, 121), true));
+
+    // Two letters: X moves both by the same offset.
+    t.window.scene()->letterItems().at(letter + 1)->setSelected(true);
+    const QPointF a = t.project().letters().at(letter).seed.position, b = t.project().letters().at(letter + 1).seed.position;
+    panel->xBox()->setValue(panel->xBox()->value() + 10.0);
+    QVERIFY(std::abs(t.project().letters().at(letter).seed.position.x() - a.x() - 10.0) < 0.06);
+    QVERIFY(std::abs(t.project().letters().at(letter + 1).seed.position.x() - b.x() - 10.0) < 0.06);
+    QCOMPARE(t.project().letters().at(letter).seed.position.y(), a.y()); // the other axis untouched
+    QCOMPARE(t.project().letters().at(letter + 1).seed.position.y(), b.y());
 }
 
 void TestMainWindow::rotateAndScaleHandles()

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <QPointer>
+#include <QVector>
+#include <QWidget>
+
+class QDoubleSpinBox;
+class QLabel;
+class QUndoStack;
+
+namespace callipack::model { class Project; }
+
+namespace callipack::app {
+
+/// The "Transform" dock (issue 18, item 7): the selected letter's seed as numbers — X and Y in
+/// container pixels, angle in degrees, scale — each editable, one undo step per value entered
+/// (typing commits on Return or leaving the field; the arrows step), nothing when the value does
+/// not change. It follows the model live, so it reads out a drag of the Move tool as it goes.
+/// Positions are clamped to the drawing, angles wrap to (−180°, 180°], scales to [0.05, 20].
+/// With several letters selected, X and Y move them together (their seeds' centre) and angle
+/// and scale set every one.
+class TransformWidget : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit TransformWidget(QWidget *parent = nullptr);
+
+    /// Edits `project`'s seeds through `stack` (nullptr for neither).
+    void setProject(model::Project *project, QUndoStack *stack);
+    /// The letters edited: the canvas selection.
+    void setSelection(const QVector<int> &letters);
+    /// The fields (objectNames "transformX", "transformY", "transformAngle", "transformScale").
+    QDoubleSpinBox *xBox() const { return m_x; }
+    QDoubleSpinBox *yBox() const { return m_y; }
+    QDoubleSpinBox *angleBox() const { return m_angle; }
+    QDoubleSpinBox *scaleBox() const { return m_scale; }
+
+private:
+    void refresh();
+    void applyPosition(Qt::Orientation axis);
+    void applyAngle();
+    void applyScale();
+    QPointF centre() const;
+
+    QPointer<model::Project> m_project;
+    QUndoStack *m_stack = nullptr;
+    QVector<int> m_letters;
+    QDoubleSpinBox *m_x = nullptr;
+    QDoubleSpinBox *m_y = nullptr;
+    QDoubleSpinBox *m_angle = nullptr;
+    QDoubleSpinBox *m_scale = nullptr;
+    QLabel *m_hint = nullptr;
+    bool m_refreshing = false;
+};
+
+} // namespace callipack::app
