@@ -65,3 +65,18 @@ set_target_properties(callipack PROPERTIES
   CALLIPACK_WINDOW_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 install(TARGETS callipack RUNTIME DESTINATION bin)
+
+# Help › User Guide (issue 18) shows docs/user-guide.md and its pictures, installed beside the
+# other documentation; the build tree gets a copy at the same place relative to bin/.
+file(GLOB guide_images "${PROJECT_SOURCE_DIR}/docs/images/guide-*.png")
+set(guide_dir "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DOCDIR}")
+add_custom_command(OUTPUT "${guide_dir}/user-guide.md"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${guide_dir}/images"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${PROJECT_SOURCE_DIR}/docs/user-guide.md" "${guide_dir}/user-guide.md"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${guide_images} "${guide_dir}/images/"
+  DEPENDS "${PROJECT_SOURCE_DIR}/docs/user-guide.md" ${guide_images}
+  COMMENT "Copying the user guide into the build tree")
+add_custom_target(user_guide ALL DEPENDS "${guide_dir}/user-guide.md")
+add_dependencies(callipack user_guide)
+install(FILES "${PROJECT_SOURCE_DIR}/docs/user-guide.md" DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+install(FILES ${guide_images} DESTINATION "${CMAKE_INSTALL_DOCDIR}/images")

@@ -32,6 +32,9 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
+#include <QDialog>
+#include <QVBoxLayout>
+#include <QTextBrowser>
 #include <QCheckBox>
 #include <QPushButton>
 #include <QTreeWidget>
@@ -558,6 +561,9 @@ void MainWindow::createActions()
 
     m_aboutPluginsAction = new QAction(tr("About &Plugins…"), this);
     connect(m_aboutPluginsAction, &QAction::triggered, this, &MainWindow::showAboutPlugins);
+    m_userGuideAction = makeAction(tr("&User Guide"), "userGuideAction", QKeySequence::HelpContents,
+                                   tr("The user guide, with the steps, the tools and what each setting does"), {});
+    connect(m_userGuideAction, &QAction::triggered, this, [this] { showUserGuide(); });
 
     m_rerunAction = makeAction(tr("Re-run on Setting &Changes"), "rerunAction", {},
                                tr("A change in Stage Settings runs again what it makes out of date: "
@@ -882,6 +888,8 @@ void MainWindow::createMenus()
     view->addAction(m_actualSizeAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(m_userGuideAction);
+    help->addSeparator();
     help->addAction(m_aboutAction);
     help->addAction(m_aboutPluginsAction);
     edit->addSeparator();
@@ -1338,6 +1346,50 @@ void MainWindow::showAbout()
            "<i>Graphics Interface 2007</i>.</p>"
            "<p>Licensed under the GNU General Public License, version 3 or later.</p>")
             .arg(QApplication::applicationVersion()));
+}
+
+QString MainWindow::userGuideFile()
+{
+    // Installed: <prefix>/share/doc/callipack beside <prefix>/bin; the build tree has the same.
+    const QDir bin(QCoreApplication::applicationDirPath());
+    for (const QString &candidate : {bin.filePath(QStringLiteral("../share/doc/callipack/user-guide.md")),
+                                     bin.filePath(QStringLiteral("../../share/doc/callipack/user-guide.md"))}) {
+        const QFileInfo info(candidate);
+        if (info.isFile())
+            return info.canonicalFilePath();
+    }
+    return {};
+}
+
+bool MainWindow::showUserGuide()
+{
+    const QString file = userGuideFile();
+    if (file.isEmpty()) {
+        reportError(tr("No User Guide"),
+                    tr("The user guide is not installed: it is share/doc/callipack/user-guide.md beside the program's bin folder (%1).")
+                        .arg(QDir::toNativeSeparators(QCoreApplication::applicationDirPath())));
+        return false;
+    }
+    if (!m_guide) {
+        // A window of its own, beside the editor (not modal): the guide as Markdown, its
+        // pictures from its folder.
+        m_guide = new QDialog(this, Qt::Window);
+        m_guide->setObjectName(QStringLiteral("userGuide"));
+        m_guide->setWindowTitle(tr("Callipack User Guide"));
+        auto *browser = new QTextBrowser(m_guide);
+        browser->setObjectName(QStringLiteral("userGuideBrowser"));
+        browser->setOpenExternalLinks(true);
+        browser->setSearchPaths({QFileInfo(file).absolutePath()});
+        browser->setSource(QUrl::fromLocalFile(file), QTextDocument::MarkdownResource);
+        auto *layout = new QVBoxLayout(m_guide);
+        layout->setContentsMargins(0, 0, 0, 0);
+        layout->addWidget(browser);
+        m_guide->resize(900, 760);
+    }
+    m_guide->show();
+    m_guide->raise();
+    m_guide->activateWindow();
+    return true;
 }
 
 void MainWindow::showAboutPlugins()

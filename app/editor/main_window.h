@@ -10,7 +10,10 @@
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QPainterPath>
+#include <QPointer>
 #include <QVariantMap>
+
+class QDialog;
 
 #include <functional>
 #include <memory>
@@ -176,6 +179,12 @@ public:
 
     /// "Untitled" for a new document, else the file's base name.
     QString documentName() const;
+
+    /// Help › User Guide (F1): the installed guide (userGuideFile()) in a window of its own.
+    /// False, reported, when it is not installed.
+    bool showUserGuide();
+    /// The installed user guide, share/doc/callipack/user-guide.md beside bin/; empty if none.
+    static QString userGuideFile();
 
     /// Restores the window geometry and dock layout saved by writeSettings().
     void readSettings();
@@ -403,6 +412,8 @@ private:
     QAction *m_actualSizeAction = nullptr;
     QAction *m_aboutAction = nullptr;
     QAction *m_aboutPluginsAction = nullptr;
+    QAction *m_userGuideAction = nullptr;
+    QPointer<QDialog> m_guide;
     QList<QAction *> m_layerActions;
 
     UnsavedChangesPrompt m_prompt;

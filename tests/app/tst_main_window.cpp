@@ -59,6 +59,7 @@
 #include <QMenu>
 #include <QStatusBar>
 #include <QTest>
+#include <QTextBrowser>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <QUndoView>
@@ -289,6 +290,7 @@ private Q_SLOTS:
     void layersBelongToTheDocument();
     void subregionNodesStayInsideAndSnap();
     void transformPanelPlacesByNumbers();
+    void helpShowsTheUserGuide();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2310,6 +2312,35 @@ void TestMainWindow::transformPanelPlacesByNumbers()
     QVERIFY(std::abs(t.project().letters().at(letter + 1).seed.position.x() - b.x() - 10.0) < 0.06);
     QCOMPARE(t.project().letters().at(letter).seed.position.y(), a.y()); // the other axis untouched
     QCOMPARE(t.project().letters().at(letter + 1).seed.position.y(), b.y());
+}
+
+void TestMainWindow::helpShowsTheUserGuide()
+{
+    // Issue 18, item 7: Help › User Guide (F1) opens the guide the build installs beside bin/,
+    // pictures and all, in a window of its own.
+    TestWindow t;
+    QVERIFY2(!MainWindow::userGuideFile().isEmpty(), "share/doc/callipack/user-guide.md is not beside the build's bin/");
+    QAction *action = t.window.findChild<QAction *>(QStringLiteral("userGuideAction"));
+    QVERIFY(action);
+    QCOMPARE(action->shortcut(), QKeySequence(QKeySequence::HelpContents));
+    action->trigger();
+    QVERIFY(t.errors.messages.isEmpty());
+    auto *browser = t.window.findChild<QTextBrowser *>(QStringLiteral("userGuideBrowser"));
+    QVERIFY(browser);
+    QVERIFY(browser->window()->isVisible());
+    QVERIFY(browser->toPlainText().contains(QStringLiteral("Your choices are locks")));
+    const QVariant picture = browser->loadResource(QTextDocument::ImageResource, QUrl(QStringLiteral("images/guide-9-transform.png")));
+    QVERIFY(picture.isValid());
+    QImage image;
+    QVERIFY(picture.canConvert<QImage>() ? !(image = picture.value<QImage>()).isNull() : image.loadFromData(picture.toByteArray()));
+    QVERIFY(image.width() > 100);
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // for looking at it
+        browser->window()->resize(900, 700);
+        browser->window()->grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/user-guide-window.png"));
+    }
+    // Again: the same window, raised, not a second one.
+    action->trigger();
+    QCOMPARE(t.window.findChildren<QTextBrowser *>(QStringLiteral("userGuideBrowser")).size(), 1);
 }
 
 void TestMainWindow::rotateAndScaleHandles()
