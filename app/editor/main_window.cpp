@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "main_window.h"
+#include "message_bar.h"
 #include "plugin_text.h"
 
 #include "legibility_watcher.h"
@@ -181,8 +182,14 @@ StandardButton askAboutUnsavedChanges(QWidget *parent, const QString &documentNa
     return static_cast<StandardButton>(box.exec());
 }
 
+/// A mistake or failure: said in the message bar above the canvas, not in a modal box (issue 18,
+/// item 8) — the designer reads it and goes on.
 void showErrorBox(QWidget *parent, const QString &title, const QString &message)
 {
+    if (auto *window = qobject_cast<MainWindow *>(parent); window && window->messageBar()) {
+        window->messageBar()->showMessage(MessageBar::Kind::Error, title, message);
+        return;
+    }
     QMessageBox::warning(parent, title, message);
 }
 
@@ -211,7 +218,16 @@ MainWindow::MainWindow(QWidget *parent)
     m_canvas->setAcceptDrops(false);
     m_canvas->viewport()->setAcceptDrops(false);
     setAcceptDrops(true);
-    setCentralWidget(m_canvas);
+    // The message bar above the canvas (issue 18, item 8), then the canvas.
+    auto *centre = new QWidget(this);
+    centre->setObjectName(QStringLiteral("centre"));
+    m_messageBar = new MessageBar(centre);
+    auto *centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    centreLayout->addWidget(m_messageBar);
+    centreLayout->addWidget(m_canvas, 1);
+    setCentralWidget(centre);
     m_moveTool = std::make_unique<MoveLetterTool>(&m_document->project(), &m_document->undoStack(),
                                                   m_scene);
     m_canvas->setTool(m_moveTool.get());
@@ -426,7 +442,7 @@ void MainWindow::createActions()
                                tr("Warp and match the selected letters, or all when none is selected"),
                                tr("Warp and match the selected letters, or all (F7)"));
     connect(m_matchAction, &QAction::triggered, this, &MainWindow::warpAndMatch);
-    m_matchAction->setIconText(tr("Warp & Match")); // the toolbar's button stays short
+    m_matchAction->setIconText(tr("Warp && Match")); // the toolbar's button stays short
 
     m_nodeAction = makeAction(tr("Edit &Nodes"), "editNodesAction", QKeySequence(Qt::Key_N),
                               tr("Click a glyph or a subregion, then drag its nodes; double-click its outline "
@@ -1941,9 +1957,10 @@ void MainWindow::rerunInvalidated()
     // Never re-run over the designer's choices (issue 18): with locked glyphs a subdivision
     // setting marks the results stale (updateStale()) and waits for Subdivide.
     if ((pending & RerunSubdivision) && !project.subregions().isEmpty() && stages::lockedGlyphCount(project.glyphs()) > 0) {
-        statusBar()->showMessage(tr("The subregions are stale: the settings changed and some glyphs are locked. "
-                                    "Subdivide again (step 3) when you are ready"),
-                                 3 * kStatusMessageTimeout);
+        m_messageBar->showMessage(MessageBar::Kind::Warning, tr("Stale subregions."),
+                                  tr("The settings changed and some glyphs are locked, so nothing was run over them. "
+                                     "Subdivide again (step 3) when you are ready."),
+                                  tr("Subdivide Now"), [this] { subdivideRun(); });
         return;
     }
     if ((pending & RerunSubdivision) && !project.subregions().isEmpty()) {
@@ -2134,7 +2151,7 @@ void MainWindow::updateMatchScope()
         m_matchAction->setText(tr("&Warp && Match All %1 Letters").arg(all));
         m_matchAction->setToolTip(tr("Warp and match all %1 letters (F7); select letters to match only them").arg(all));
     }
-    m_matchAction->setIconText(tr("Warp & Match"));
+    m_matchAction->setIconText(tr("Warp && Match"));
 }
 
 void MainWindow::updateContainerControls()

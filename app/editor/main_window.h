@@ -48,6 +48,7 @@ class LettersWidget;
 class StageSettingsWidget;
 class StyleWidget;
 class TransformWidget;
+class MessageBar;
 struct Preferences;
 class LayersWidget;
 
@@ -99,6 +100,8 @@ public:
     StageSettingsWidget *stageSettings() const { return m_stageSettings; }
     /// The "Style" dock's contents (objectName "style", dock "styleDock").
     StyleWidget *styleWidget() const { return m_style; }
+    /// The strip above the canvas where mistakes and warnings are said (objectName "messageBar").
+    MessageBar *messageBar() const { return m_messageBar; }
     /// The "Transform" dock's contents (objectName "transform", dock "transformDock").
     TransformWidget *transformWidget() const { return m_transform; }
     /// The "Layers" dock's contents (objectName "layers", dock "layersDock").
@@ -344,6 +347,7 @@ private:
     QDockWidget *m_styleDock = nullptr;
     StyleWidget *m_style = nullptr;
     QDockWidget *m_transformDock = nullptr;
+    MessageBar *m_messageBar = nullptr;
     TransformWidget *m_transform = nullptr;
     QDockWidget *m_layersDock = nullptr;
     LayersWidget *m_layers = nullptr;

@@ -9,6 +9,7 @@
 #include "correspondence_plot.h"
 #include "letters_widget.h"
 #include "main_window.h"
+#include "message_bar.h"
 #include "stage_settings_widget.h"
 #include "layers_widget.h"
 #include "move_letter_tool.h"
@@ -59,6 +60,7 @@
 #include <QMenu>
 #include <QStatusBar>
 #include <QTest>
+#include <QTimer>
 #include <QTextBrowser>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -291,6 +293,7 @@ private Q_SLOTS:
     void subregionNodesStayInsideAndSnap();
     void transformPanelPlacesByNumbers();
     void helpShowsTheUserGuide();
+    void mistakesGoToTheMessageBar();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2343,6 +2346,45 @@ void TestMainWindow::helpShowsTheUserGuide()
     QCOMPARE(t.window.findChildren<QTextBrowser *>(QStringLiteral("userGuideBrowser")).size(), 1);
 }
 
+void TestMainWindow::mistakesGoToTheMessageBar()
+{
+    // Issue 18, item 8: with the window's own error display (no recorder), a mistake is said in
+    // the bar above the canvas, not in a modal box; the bar closes, and an action runs.
+    MainWindow window;
+    PromptRecorder prompt;
+    prompt.install(window);
+    QVERIFY(showAndWait(window));
+    bool modal = false;
+    QTimer guard; // a modal box would block: note it and close it
+    connect(&guard, &QTimer::timeout, [&] {
+        if (QWidget *m = QApplication::activeModalWidget()) {
+            modal = true;
+            m->close();
+        }
+    });
+    guard.start(50);
+    callipack::app::MessageBar *bar = window.messageBar();
+    QVERIFY(bar && !bar->isVisible());
+    QVERIFY(!window.openFile(QStringLiteral("/no/such/file.callipack")));
+    QVERIFY(!modal);
+    QVERIFY(bar->isVisible());
+    QCOMPARE(bar->kind(), callipack::app::MessageBar::Kind::Error);
+    QVERIFY2(bar->text().contains(QStringLiteral("file.callipack")), qPrintable(bar->text()));
+    QVERIFY(bar->geometry().bottom() <= window.canvas()->geometry().top()); // above the canvas
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // for looking at it
+        window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/message-bar.png"));
+    bar->closeButton()->click();
+    QVERIFY(!bar->isVisible());
+    // An action button runs what helps and closes the bar.
+    int ran = 0;
+    bar->showMessage(callipack::app::MessageBar::Kind::Warning, QStringLiteral("Stale."), QStringLiteral("Run it?"),
+                     QStringLiteral("Run"), [&] { ++ran; });
+    QVERIFY(bar->actionButton()->isVisible());
+    bar->actionButton()->click();
+    QCOMPARE(ran, 1);
+    QVERIFY(!bar->isVisible());
+}
+
 void TestMainWindow::rotateAndScaleHandles()
 {
     TestWindow t;
@@ -2956,7 +2998,7 @@ void TestMainWindow::warpAndMatchNamesItsScope()
     QVERIFY(match);
     QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
     QVERIFY(match->toolTip().startsWith(QStringLiteral("Warp and match all 8 letters")));
-    QCOMPARE(match->iconText(), QStringLiteral("Warp & Match"));
+    QCOMPARE(match->iconText(), QStringLiteral("Warp && Match"));
     t.window.scene()->letterItems()[1]->setSelected(true);
     t.window.scene()->letterItems()[4]->setSelected(true);
     QCOMPARE(match->text(), QStringLiteral("&Warp && Match 2 Selected Letters"));
@@ -2965,7 +3007,7 @@ void TestMainWindow::warpAndMatchNamesItsScope()
     QCOMPARE(match->text(), QStringLiteral("&Warp && Match the Selected Letter"));
     t.window.scene()->clearSelection();
     QCOMPARE(match->text(), QStringLiteral("&Warp && Match All 8 Letters"));
-    QCOMPARE(match->iconText(), QStringLiteral("Warp & Match"));
+    QCOMPARE(match->iconText(), QStringLiteral("Warp && Match"));
     // Edit › Select All Letters and Select None.
     t.window.findChild<QAction *>(QStringLiteral("selectAllAction"))->trigger();
     QCOMPARE(t.window.selectedLetters().size(), 8);
