@@ -1409,339 +1409,339 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="89"/>
+        <location filename="../app/editor/letters_widget.cpp" line="103"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="90"/>
+        <location filename="../app/editor/letters_widget.cpp" line="104"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="90"/>
+        <location filename="../app/editor/letters_widget.cpp" line="104"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="90"/>
+        <location filename="../app/editor/letters_widget.cpp" line="104"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="91"/>
+        <location filename="../app/editor/letters_widget.cpp" line="105"/>
         <source>The letter&apos;s word and line in the text</source>
         <translation>Wort und Zeile des Buchstabens im Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="96"/>
+        <location filename="../app/editor/letters_widget.cpp" line="110"/>
         <source>Type the text to pack: words, and lines on lines</source>
         <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="97"/>
+        <location filename="../app/editor/letters_widget.cpp" line="111"/>
         <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
         <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="100"/>
+        <location filename="../app/editor/letters_widget.cpp" line="114"/>
         <source>Set Text</source>
         <translation>Text setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="102"/>
+        <location filename="../app/editor/letters_widget.cpp" line="116"/>
         <source>Set the text typed above (Ctrl+Return)</source>
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="106"/>
+        <location filename="../app/editor/letters_widget.cpp" line="120"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="107"/>
+        <location filename="../app/editor/letters_widget.cpp" line="121"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="108"/>
+        <location filename="../app/editor/letters_widget.cpp" line="122"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="109"/>
+        <location filename="../app/editor/letters_widget.cpp" line="123"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="112"/>
+        <location filename="../app/editor/letters_widget.cpp" line="126"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="113"/>
+        <location filename="../app/editor/letters_widget.cpp" line="127"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="114"/>
+        <location filename="../app/editor/letters_widget.cpp" line="128"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="133"/>
+        <location filename="../app/editor/letters_widget.cpp" line="147"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="134"/>
+        <location filename="../app/editor/letters_widget.cpp" line="148"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="135"/>
+        <location filename="../app/editor/letters_widget.cpp" line="149"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="136"/>
+        <location filename="../app/editor/letters_widget.cpp" line="150"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="137"/>
+        <location filename="../app/editor/letters_widget.cpp" line="151"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="152"/>
+        <location filename="../app/editor/letters_widget.cpp" line="166"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="159"/>
+        <location filename="../app/editor/letters_widget.cpp" line="173"/>
         <source>&amp;Use This Correspondence</source>
         <translation>Diese &amp;Zuordnung verwenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="161"/>
+        <location filename="../app/editor/letters_widget.cpp" line="175"/>
         <source>Draw the selected candidate with the correspondence shown in the plot</source>
         <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="168"/>
+        <location filename="../app/editor/letters_widget.cpp" line="182"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="175"/>
+        <location filename="../app/editor/letters_widget.cpp" line="189"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="276"/>
+        <location filename="../app/editor/letters_widget.cpp" line="307"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="279"/>
+        <location filename="../app/editor/letters_widget.cpp" line="310"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="284"/>
+        <location filename="../app/editor/letters_widget.cpp" line="315"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="286"/>
+        <location filename="../app/editor/letters_widget.cpp" line="317"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="287"/>
+        <location filename="../app/editor/letters_widget.cpp" line="318"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="288"/>
+        <location filename="../app/editor/letters_widget.cpp" line="319"/>
         <source> (stale)</source>
         <translation> (veraltet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="290"/>
+        <location filename="../app/editor/letters_widget.cpp" line="321"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="296"/>
+        <location filename="../app/editor/letters_widget.cpp" line="327"/>
         <source>Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it</source>
         <translation>Fixiert: von Hand bearbeitet. Spätere Läufe behalten sie; „Lösen und neu zuordnen“ (Kontextmenü) ersetzt sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="297"/>
+        <location filename="../app/editor/letters_widget.cpp" line="328"/>
         <source>Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it</source>
         <translation>Fixiert: Ihre Wahl. Spätere Läufe behalten sie; „Fixierung lösen“ oder „Lösen und neu zuordnen“ (Kontextmenü) gibt sie frei</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="340"/>
+        <location filename="../app/editor/letters_widget.cpp" line="373"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="346"/>
+        <location filename="../app/editor/letters_widget.cpp" line="379"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="347"/>
+        <location filename="../app/editor/letters_widget.cpp" line="380"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="353"/>
+        <location filename="../app/editor/letters_widget.cpp" line="386"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="354"/>
+        <location filename="../app/editor/letters_widget.cpp" line="387"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="355"/>
+        <location filename="../app/editor/letters_widget.cpp" line="388"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="358"/>
+        <location filename="../app/editor/letters_widget.cpp" line="391"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="361"/>
+        <location filename="../app/editor/letters_widget.cpp" line="394"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="363"/>
+        <location filename="../app/editor/letters_widget.cpp" line="396"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="363"/>
+        <location filename="../app/editor/letters_widget.cpp" line="396"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="364"/>
+        <location filename="../app/editor/letters_widget.cpp" line="397"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="365"/>
+        <location filename="../app/editor/letters_widget.cpp" line="398"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="407"/>
+        <location filename="../app/editor/letters_widget.cpp" line="440"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="413"/>
+        <location filename="../app/editor/letters_widget.cpp" line="446"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="414"/>
+        <location filename="../app/editor/letters_widget.cpp" line="447"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="419"/>
+        <location filename="../app/editor/letters_widget.cpp" line="452"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="423"/>
+        <location filename="../app/editor/letters_widget.cpp" line="456"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="425"/>
+        <location filename="../app/editor/letters_widget.cpp" line="458"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="427"/>
+        <location filename="../app/editor/letters_widget.cpp" line="460"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="489"/>
+        <location filename="../app/editor/letters_widget.cpp" line="522"/>
         <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="577"/>
+        <location filename="../app/editor/letters_widget.cpp" line="610"/>
         <source>&amp;Lock Glyphs</source>
         <translation>Glyphen &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="577"/>
+        <location filename="../app/editor/letters_widget.cpp" line="610"/>
         <source>&amp;Lock Glyph</source>
         <translation>Glyphe &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="581"/>
+        <location filename="../app/editor/letters_widget.cpp" line="614"/>
         <source>U&amp;nlock Glyphs</source>
         <translation>Fixierung der Glyphen &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="581"/>
+        <location filename="../app/editor/letters_widget.cpp" line="614"/>
         <source>U&amp;nlock Glyph</source>
         <translation>Fixierung &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="584"/>
+        <location filename="../app/editor/letters_widget.cpp" line="617"/>
         <source>Later runs may change it again; a glyph edited by hand stays locked</source>
         <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="586"/>
+        <location filename="../app/editor/letters_widget.cpp" line="619"/>
         <source>Unlock and &amp;Re-match</source>
         <translation>Lösen und &amp;neu zuordnen</translation>
     </message>
@@ -1749,1338 +1749,1338 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="112"/>
+        <location filename="../app/editor/main_window.cpp" line="113"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="112"/>
+        <location filename="../app/editor/main_window.cpp" line="113"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="113"/>
+        <location filename="../app/editor/main_window.cpp" line="114"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="114"/>
+        <location filename="../app/editor/main_window.cpp" line="115"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="115"/>
+        <location filename="../app/editor/main_window.cpp" line="116"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="120"/>
+        <location filename="../app/editor/main_window.cpp" line="121"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="121"/>
+        <location filename="../app/editor/main_window.cpp" line="122"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="135"/>
+        <location filename="../app/editor/main_window.cpp" line="136"/>
         <source>Re-match Locked Glyphs?</source>
         <translation>Fixierte Glyphen neu zuordnen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="136"/>
+        <location filename="../app/editor/main_window.cpp" line="137"/>
         <source>The glyphs of %1 are locked: you picked, locked or edited them by hand. Warp and match them again, replacing them?</source>
         <translation>Die Glyphen von %1 sind fixiert: Sie haben sie gewählt, fixiert oder von Hand bearbeitet. Sie erneut verzerren und zuordnen und dabei ersetzen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="139"/>
+        <location filename="../app/editor/main_window.cpp" line="140"/>
         <source>Unlock and Re-match</source>
         <translation>Lösen und neu zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="140"/>
+        <location filename="../app/editor/main_window.cpp" line="141"/>
         <source>Keep Them</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="149"/>
+        <location filename="../app/editor/main_window.cpp" line="150"/>
         <source>Keep Your Locked Glyphs?</source>
         <translation>Fixierte Glyphen behalten?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="150"/>
+        <location filename="../app/editor/main_window.cpp" line="151"/>
         <source>One glyph is locked: you picked it in the candidate browser, locked it or edited it by hand. Subdividing again makes new subregions.</source>
         <translation>Eine Glyphe ist fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="152"/>
+        <location filename="../app/editor/main_window.cpp" line="153"/>
         <source>%1 glyphs are locked: you picked them in the candidate browser, locked them or edited them by hand. Subdividing again makes new subregions.</source>
         <translation>%1 Glyphen sind fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="156"/>
+        <location filename="../app/editor/main_window.cpp" line="157"/>
         <source>Re-fit keeps each choice and fits it to its letter&apos;s new subregion (a hand edit is moved and scaled with it); Keep leaves the glyphs exactly as they are. The other glyphs are dropped: Warp &amp; Match draws them again.</source>
         <translation>„Neu einpassen“ behält jede Wahl und passt sie in den neuen Teilbereich ihres Buchstabens ein (eine Bearbeitung von Hand wird mit ihm verschoben und skaliert); „Behalten“ lässt die Glyphen genau, wie sie sind. Die übrigen Glyphen entfallen: Verzerren &amp; Zuordnen zeichnet sie neu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="159"/>
+        <location filename="../app/editor/main_window.cpp" line="160"/>
         <source>Re-fit to New Subregions</source>
         <translation>In neue Teilbereiche einpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="160"/>
+        <location filename="../app/editor/main_window.cpp" line="161"/>
         <source>Keep As They Are</source>
         <translation>Unverändert behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="162"/>
+        <location filename="../app/editor/main_window.cpp" line="163"/>
         <source>Do not ask again (Preferences changes it)</source>
         <translation>Nicht mehr fragen (in den Einstellungen änderbar)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="341"/>
+        <location filename="../app/editor/main_window.cpp" line="342"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="343"/>
+        <location filename="../app/editor/main_window.cpp" line="344"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="347"/>
+        <location filename="../app/editor/main_window.cpp" line="348"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="349"/>
+        <location filename="../app/editor/main_window.cpp" line="350"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="353"/>
+        <location filename="../app/editor/main_window.cpp" line="354"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="355"/>
+        <location filename="../app/editor/main_window.cpp" line="356"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="359"/>
+        <location filename="../app/editor/main_window.cpp" line="360"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="361"/>
+        <location filename="../app/editor/main_window.cpp" line="362"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="365"/>
+        <location filename="../app/editor/main_window.cpp" line="366"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="368"/>
+        <location filename="../app/editor/main_window.cpp" line="369"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="373"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="375"/>
+        <location filename="../app/editor/main_window.cpp" line="376"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="379"/>
+        <location filename="../app/editor/main_window.cpp" line="380"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window.cpp" line="383"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="387"/>
+        <location filename="../app/editor/main_window.cpp" line="388"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="391"/>
+        <location filename="../app/editor/main_window.cpp" line="392"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="409"/>
+        <location filename="../app/editor/main_window.cpp" line="410"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="426"/>
+        <location filename="../app/editor/main_window.cpp" line="427"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="427"/>
+        <location filename="../app/editor/main_window.cpp" line="428"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="430"/>
+        <location filename="../app/editor/main_window.cpp" line="431"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="431"/>
+        <location filename="../app/editor/main_window.cpp" line="432"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="434"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="435"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="437"/>
+        <location filename="../app/editor/main_window.cpp" line="438"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="438"/>
+        <location filename="../app/editor/main_window.cpp" line="439"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="439"/>
+        <location filename="../app/editor/main_window.cpp" line="440"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="441"/>
+        <location filename="../app/editor/main_window.cpp" line="442"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="442"/>
+        <location filename="../app/editor/main_window.cpp" line="443"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="443"/>
+        <location filename="../app/editor/main_window.cpp" line="444"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="445"/>
-        <location filename="../app/editor/main_window.cpp" line="2154"/>
+        <location filename="../app/editor/main_window.cpp" line="446"/>
+        <location filename="../app/editor/main_window.cpp" line="2164"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="447"/>
+        <location filename="../app/editor/main_window.cpp" line="448"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="451"/>
+        <location filename="../app/editor/main_window.cpp" line="452"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="452"/>
+        <location filename="../app/editor/main_window.cpp" line="453"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="453"/>
+        <location filename="../app/editor/main_window.cpp" line="454"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="454"/>
+        <location filename="../app/editor/main_window.cpp" line="455"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="455"/>
+        <location filename="../app/editor/main_window.cpp" line="456"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="456"/>
+        <location filename="../app/editor/main_window.cpp" line="457"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="457"/>
+        <location filename="../app/editor/main_window.cpp" line="458"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="458"/>
+        <location filename="../app/editor/main_window.cpp" line="459"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="459"/>
+        <location filename="../app/editor/main_window.cpp" line="460"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="460"/>
+        <location filename="../app/editor/main_window.cpp" line="461"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="461"/>
+        <location filename="../app/editor/main_window.cpp" line="462"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="462"/>
-        <source>Draw round an area one letter must take whole (§3.2, forced cluster)</source>
-        <translation>Einen Bereich umranden, den ein Buchstabe ganz erhalten muss (§3.2, erzwungener Cluster)</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="463"/>
+        <location filename="../app/editor/main_window.cpp" line="464"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="464"/>
+        <location filename="../app/editor/main_window.cpp" line="465"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="465"/>
-        <source>Draw round an area no letter may enter; it is drawn solid (§3.2)</source>
-        <translation>Einen Bereich umranden, den kein Buchstabe betreten darf; er wird gefüllt gezeichnet (§3.2)</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="466"/>
+        <location filename="../app/editor/main_window.cpp" line="467"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="470"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
-        <source>Drag across a glyph along the direction its strokes should follow (§4)</source>
-        <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (§4)</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="473"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="473"/>
+        <location filename="../app/editor/main_window.cpp" line="474"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="474"/>
+        <location filename="../app/editor/main_window.cpp" line="475"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="735"/>
-        <location filename="../app/editor/main_window.cpp" line="1565"/>
+        <location filename="../app/editor/main_window.cpp" line="542"/>
+        <source>Cut the object your brush strokes mark out of the photo: it becomes the container</source>
+        <translation>Das Objekt, das Ihre Pinselstriche markieren, aus dem Foto lösen: Es wird zum Container</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="736"/>
+        <location filename="../app/editor/main_window.cpp" line="1575"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="855"/>
+        <location filename="../app/editor/main_window.cpp" line="865"/>
         <source>&amp;Deselect All Letters</source>
         <translation>A&amp;uswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1481"/>
-        <source>Blur of the object before the threshold (§3.1), pixels</source>
-        <translation>Weichzeichnung des Objekts vor dem Schwellwert (§3.1), Pixel</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="1491"/>
+        <location filename="../app/editor/main_window.cpp" line="1501"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1492"/>
+        <location filename="../app/editor/main_window.cpp" line="1502"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1493"/>
+        <location filename="../app/editor/main_window.cpp" line="1503"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1566"/>
+        <location filename="../app/editor/main_window.cpp" line="1576"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1669"/>
+        <location filename="../app/editor/main_window.cpp" line="1679"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1671"/>
+        <location filename="../app/editor/main_window.cpp" line="1681"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1701"/>
+        <location filename="../app/editor/main_window.cpp" line="1711"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="425"/>
+        <location filename="../app/editor/main_window.cpp" line="426"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="176"/>
+        <location filename="../app/editor/main_window.cpp" line="177"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="177"/>
+        <location filename="../app/editor/main_window.cpp" line="178"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="179"/>
+        <location filename="../app/editor/main_window.cpp" line="180"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="448"/>
+        <location filename="../app/editor/main_window.cpp" line="449"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="467"/>
+        <location filename="../app/editor/main_window.cpp" line="463"/>
+        <source>Draw round an area one letter must take whole (a forced cluster)</source>
+        <translation>Um einen Bereich zeichnen, den ein Buchstabe ganz einnehmen muss (ein erzwungener Cluster)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="466"/>
+        <source>Draw round an area no letter may enter; it is drawn solid from the container</source>
+        <translation>Um einen Bereich zeichnen, den kein Buchstabe betreten darf; er wird voll aus dem Container gezeichnet</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="468"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="468"/>
+        <location filename="../app/editor/main_window.cpp" line="469"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="469"/>
+        <location filename="../app/editor/main_window.cpp" line="470"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <source>Drag across a glyph along the direction its strokes should follow (Streamlines style)</source>
+        <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (Stil Stromlinien)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="481"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="481"/>
+        <location filename="../app/editor/main_window.cpp" line="482"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="487"/>
+        <location filename="../app/editor/main_window.cpp" line="488"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="488"/>
+        <location filename="../app/editor/main_window.cpp" line="489"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="489"/>
+        <location filename="../app/editor/main_window.cpp" line="490"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="490"/>
+        <location filename="../app/editor/main_window.cpp" line="491"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="491"/>
+        <location filename="../app/editor/main_window.cpp" line="492"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="492"/>
+        <location filename="../app/editor/main_window.cpp" line="493"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="536"/>
+        <location filename="../app/editor/main_window.cpp" line="537"/>
         <source>%1 (the %2 layer was hidden: shown)</source>
         <translation>%1 (die Ebene %2 war ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="537"/>
+        <location filename="../app/editor/main_window.cpp" line="538"/>
         <source>%1 (the %2 layers were hidden: shown)</source>
         <translation>%1 (die Ebenen %2 waren ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="537"/>
+        <location filename="../app/editor/main_window.cpp" line="538"/>
         <source> and </source>
         <translation> und </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="540"/>
+        <location filename="../app/editor/main_window.cpp" line="541"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="541"/>
-        <source>Extract the object the strokes mark from the photo (§3.1)</source>
-        <translation>Das mit den Pinselstrichen markierte Objekt aus dem Foto freistellen (§3.1)</translation>
-    </message>
-    <message>
-        <location filename="../app/editor/main_window.cpp" line="542"/>
+        <location filename="../app/editor/main_window.cpp" line="543"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="544"/>
+        <location filename="../app/editor/main_window.cpp" line="545"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="545"/>
+        <location filename="../app/editor/main_window.cpp" line="546"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="550"/>
+        <location filename="../app/editor/main_window.cpp" line="551"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="551"/>
+        <location filename="../app/editor/main_window.cpp" line="552"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="557"/>
+        <location filename="../app/editor/main_window.cpp" line="558"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="558"/>
+        <location filename="../app/editor/main_window.cpp" line="559"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="562"/>
+        <location filename="../app/editor/main_window.cpp" line="563"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="563"/>
-        <location filename="../app/editor/main_window.cpp" line="573"/>
+        <location filename="../app/editor/main_window.cpp" line="564"/>
+        <location filename="../app/editor/main_window.cpp" line="574"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="567"/>
+        <location filename="../app/editor/main_window.cpp" line="568"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="568"/>
+        <location filename="../app/editor/main_window.cpp" line="569"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="572"/>
+        <location filename="../app/editor/main_window.cpp" line="573"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="578"/>
+        <location filename="../app/editor/main_window.cpp" line="579"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="580"/>
+        <location filename="../app/editor/main_window.cpp" line="581"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="581"/>
+        <location filename="../app/editor/main_window.cpp" line="582"/>
         <source>The user guide, with the steps, the tools and what each setting does</source>
         <translation>Das Benutzerhandbuch: die Schritte, die Werkzeuge und was jede Einstellung bewirkt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="584"/>
+        <location filename="../app/editor/main_window.cpp" line="585"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="585"/>
+        <location filename="../app/editor/main_window.cpp" line="586"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="595"/>
+        <location filename="../app/editor/main_window.cpp" line="596"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="596"/>
+        <location filename="../app/editor/main_window.cpp" line="597"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="598"/>
+        <location filename="../app/editor/main_window.cpp" line="599"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="599"/>
+        <location filename="../app/editor/main_window.cpp" line="600"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="604"/>
+        <location filename="../app/editor/main_window.cpp" line="605"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="610"/>
+        <location filename="../app/editor/main_window.cpp" line="611"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="612"/>
+        <location filename="../app/editor/main_window.cpp" line="613"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="613"/>
+        <location filename="../app/editor/main_window.cpp" line="614"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="671"/>
+        <location filename="../app/editor/main_window.cpp" line="672"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="671"/>
+        <location filename="../app/editor/main_window.cpp" line="672"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="722"/>
+        <location filename="../app/editor/main_window.cpp" line="723"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="726"/>
-        <location filename="../app/editor/main_window.cpp" line="1005"/>
-        <location filename="../app/editor/main_window.cpp" line="1119"/>
+        <location filename="../app/editor/main_window.cpp" line="727"/>
+        <location filename="../app/editor/main_window.cpp" line="1015"/>
+        <location filename="../app/editor/main_window.cpp" line="1129"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="729"/>
+        <location filename="../app/editor/main_window.cpp" line="730"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="742"/>
+        <location filename="../app/editor/main_window.cpp" line="743"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="766"/>
+        <location filename="../app/editor/main_window.cpp" line="775"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="771"/>
+        <location filename="../app/editor/main_window.cpp" line="780"/>
         <source>Transform</source>
         <translation>Transformation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="793"/>
+        <location filename="../app/editor/main_window.cpp" line="803"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="814"/>
+        <location filename="../app/editor/main_window.cpp" line="824"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="819"/>
+        <location filename="../app/editor/main_window.cpp" line="829"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="832"/>
+        <location filename="../app/editor/main_window.cpp" line="842"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="847"/>
+        <location filename="../app/editor/main_window.cpp" line="857"/>
         <source>Select &amp;All Letters</source>
         <translation>A&amp;lle Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="850"/>
+        <location filename="../app/editor/main_window.cpp" line="860"/>
         <source>Select every letter</source>
         <translation>Jeden Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="858"/>
+        <location filename="../app/editor/main_window.cpp" line="868"/>
         <source>Select no letter (Warp &amp; Match then works on all)</source>
         <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="863"/>
+        <location filename="../app/editor/main_window.cpp" line="873"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="874"/>
+        <location filename="../app/editor/main_window.cpp" line="884"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="876"/>
+        <location filename="../app/editor/main_window.cpp" line="886"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="880"/>
+        <location filename="../app/editor/main_window.cpp" line="890"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="883"/>
+        <location filename="../app/editor/main_window.cpp" line="893"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="886"/>
+        <location filename="../app/editor/main_window.cpp" line="896"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="889"/>
+        <location filename="../app/editor/main_window.cpp" line="899"/>
         <source>T&amp;ransform</source>
         <translation>Transfo&amp;rmation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="892"/>
+        <location filename="../app/editor/main_window.cpp" line="902"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="895"/>
+        <location filename="../app/editor/main_window.cpp" line="905"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="898"/>
+        <location filename="../app/editor/main_window.cpp" line="908"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="906"/>
+        <location filename="../app/editor/main_window.cpp" line="916"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="931"/>
+        <location filename="../app/editor/main_window.cpp" line="941"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="932"/>
+        <location filename="../app/editor/main_window.cpp" line="942"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="954"/>
-        <location filename="../app/editor/main_window.cpp" line="1282"/>
+        <location filename="../app/editor/main_window.cpp" line="964"/>
+        <location filename="../app/editor/main_window.cpp" line="1292"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="969"/>
+        <location filename="../app/editor/main_window.cpp" line="979"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="974"/>
+        <location filename="../app/editor/main_window.cpp" line="984"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1008"/>
+        <location filename="../app/editor/main_window.cpp" line="1018"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1016"/>
+        <location filename="../app/editor/main_window.cpp" line="1026"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1035"/>
+        <location filename="../app/editor/main_window.cpp" line="1045"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1036"/>
-        <location filename="../app/editor/main_window.cpp" line="1165"/>
+        <location filename="../app/editor/main_window.cpp" line="1046"/>
+        <location filename="../app/editor/main_window.cpp" line="1175"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1044"/>
-        <location filename="../app/editor/main_window.cpp" line="1115"/>
-        <location filename="../app/editor/main_window.cpp" line="1168"/>
+        <location filename="../app/editor/main_window.cpp" line="1054"/>
+        <location filename="../app/editor/main_window.cpp" line="1125"/>
+        <location filename="../app/editor/main_window.cpp" line="1178"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1047"/>
+        <location filename="../app/editor/main_window.cpp" line="1057"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1076"/>
+        <location filename="../app/editor/main_window.cpp" line="1086"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1110"/>
+        <location filename="../app/editor/main_window.cpp" line="1120"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1121"/>
+        <location filename="../app/editor/main_window.cpp" line="1131"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1127"/>
+        <location filename="../app/editor/main_window.cpp" line="1137"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1136"/>
+        <location filename="../app/editor/main_window.cpp" line="1146"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1137"/>
+        <location filename="../app/editor/main_window.cpp" line="1147"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1141"/>
+        <location filename="../app/editor/main_window.cpp" line="1151"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1141"/>
+        <location filename="../app/editor/main_window.cpp" line="1151"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1165"/>
+        <location filename="../app/editor/main_window.cpp" line="1175"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1170"/>
+        <location filename="../app/editor/main_window.cpp" line="1180"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1209"/>
+        <location filename="../app/editor/main_window.cpp" line="1219"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1249"/>
-        <location filename="../app/editor/main_window.cpp" line="2104"/>
+        <location filename="../app/editor/main_window.cpp" line="1259"/>
+        <location filename="../app/editor/main_window.cpp" line="2114"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1291"/>
+        <location filename="../app/editor/main_window.cpp" line="1301"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1309"/>
+        <location filename="../app/editor/main_window.cpp" line="1319"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1310"/>
+        <location filename="../app/editor/main_window.cpp" line="1320"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1317"/>
+        <location filename="../app/editor/main_window.cpp" line="1327"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1357"/>
+        <location filename="../app/editor/main_window.cpp" line="1367"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1358"/>
+        <location filename="../app/editor/main_window.cpp" line="1368"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1384"/>
+        <location filename="../app/editor/main_window.cpp" line="1394"/>
         <source>No User Guide</source>
         <translation>Kein Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1385"/>
+        <location filename="../app/editor/main_window.cpp" line="1395"/>
         <source>The user guide is not installed: it is share/doc/callipack/user-guide.md beside the program&apos;s bin folder (%1).</source>
         <translation>Das Benutzerhandbuch ist nicht installiert: Es liegt als share/doc/callipack/user-guide.md neben dem bin-Ordner des Programms (%1).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1394"/>
+        <location filename="../app/editor/main_window.cpp" line="1404"/>
         <source>Callipack User Guide</source>
         <translation>Callipack-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1439"/>
+        <location filename="../app/editor/main_window.cpp" line="1449"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1444"/>
+        <location filename="../app/editor/main_window.cpp" line="1454"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1456"/>
+        <location filename="../app/editor/main_window.cpp" line="1466"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1463"/>
+        <location filename="../app/editor/main_window.cpp" line="1473"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1464"/>
+        <location filename="../app/editor/main_window.cpp" line="1474"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1470"/>
+        <location filename="../app/editor/main_window.cpp" line="1480"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1480"/>
+        <location filename="../app/editor/main_window.cpp" line="1490"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1485"/>
+        <location filename="../app/editor/main_window.cpp" line="1491"/>
+        <source>Blur of the object before the threshold, in pixels: more smooths the container&apos;s outline</source>
+        <translation>Weichzeichnung des Objekts vor dem Schwellenwert, in Pixeln: mehr glättet den Umriss des Containers</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="1495"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1486"/>
+        <location filename="../app/editor/main_window.cpp" line="1496"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1536"/>
+        <location filename="../app/editor/main_window.cpp" line="1546"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1561"/>
+        <location filename="../app/editor/main_window.cpp" line="1571"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1579"/>
+        <location filename="../app/editor/main_window.cpp" line="1589"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1585"/>
+        <location filename="../app/editor/main_window.cpp" line="1595"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1589"/>
+        <location filename="../app/editor/main_window.cpp" line="1599"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1592"/>
+        <location filename="../app/editor/main_window.cpp" line="1602"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1595"/>
+        <location filename="../app/editor/main_window.cpp" line="1605"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1643"/>
+        <location filename="../app/editor/main_window.cpp" line="1653"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1650"/>
+        <location filename="../app/editor/main_window.cpp" line="1660"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1687"/>
+        <location filename="../app/editor/main_window.cpp" line="1697"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1706"/>
+        <location filename="../app/editor/main_window.cpp" line="1716"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1715"/>
+        <location filename="../app/editor/main_window.cpp" line="1725"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1717"/>
+        <location filename="../app/editor/main_window.cpp" line="1727"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1731"/>
+        <location filename="../app/editor/main_window.cpp" line="1741"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1751"/>
-        <location filename="../app/editor/main_window.cpp" line="1759"/>
+        <location filename="../app/editor/main_window.cpp" line="1761"/>
+        <location filename="../app/editor/main_window.cpp" line="1769"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1796"/>
-        <location filename="../app/editor/main_window.cpp" line="1861"/>
-        <location filename="../app/editor/main_window.cpp" line="2000"/>
-        <location filename="../app/editor/main_window.cpp" line="2006"/>
+        <location filename="../app/editor/main_window.cpp" line="1806"/>
+        <location filename="../app/editor/main_window.cpp" line="1871"/>
+        <location filename="../app/editor/main_window.cpp" line="2010"/>
+        <location filename="../app/editor/main_window.cpp" line="2016"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1800"/>
-        <location filename="../app/editor/main_window.cpp" line="1865"/>
+        <location filename="../app/editor/main_window.cpp" line="1810"/>
+        <location filename="../app/editor/main_window.cpp" line="1875"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1828"/>
+        <location filename="../app/editor/main_window.cpp" line="1838"/>
         <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
         <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1833"/>
+        <location filename="../app/editor/main_window.cpp" line="1843"/>
         <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
         <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1834"/>
+        <location filename="../app/editor/main_window.cpp" line="1844"/>
         <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
         <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1842"/>
+        <location filename="../app/editor/main_window.cpp" line="1852"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1901"/>
+        <location filename="../app/editor/main_window.cpp" line="1911"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1920"/>
+        <location filename="../app/editor/main_window.cpp" line="1930"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1923"/>
+        <location filename="../app/editor/main_window.cpp" line="1933"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1960"/>
+        <location filename="../app/editor/main_window.cpp" line="1970"/>
         <source>Stale subregions.</source>
         <translation>Veraltete Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1961"/>
+        <location filename="../app/editor/main_window.cpp" line="1971"/>
         <source>The settings changed and some glyphs are locked, so nothing was run over them. Subdivide again (step 3) when you are ready.</source>
         <translation>Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert; deshalb wurde nichts über sie hinweg berechnet. Erneut unterteilen (Schritt 3), wenn Sie so weit sind.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1963"/>
+        <location filename="../app/editor/main_window.cpp" line="1973"/>
         <source>Subdivide Now</source>
         <translation>Jetzt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2047"/>
+        <location filename="../app/editor/main_window.cpp" line="2057"/>
         <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2049"/>
+        <location filename="../app/editor/main_window.cpp" line="2059"/>
         <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2060"/>
+        <location filename="../app/editor/main_window.cpp" line="2070"/>
         <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
         <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2071"/>
+        <location filename="../app/editor/main_window.cpp" line="2081"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2075"/>
+        <location filename="../app/editor/main_window.cpp" line="2085"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2081"/>
+        <location filename="../app/editor/main_window.cpp" line="2091"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2111"/>
+        <location filename="../app/editor/main_window.cpp" line="2121"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2128"/>
+        <location filename="../app/editor/main_window.cpp" line="2138"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2129"/>
+        <location filename="../app/editor/main_window.cpp" line="2139"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2142"/>
+        <location filename="../app/editor/main_window.cpp" line="2152"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2143"/>
+        <location filename="../app/editor/main_window.cpp" line="2153"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2145"/>
+        <location filename="../app/editor/main_window.cpp" line="2155"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2146"/>
+        <location filename="../app/editor/main_window.cpp" line="2156"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2148"/>
+        <location filename="../app/editor/main_window.cpp" line="2158"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2149"/>
+        <location filename="../app/editor/main_window.cpp" line="2159"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2151"/>
+        <location filename="../app/editor/main_window.cpp" line="2161"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2152"/>
+        <location filename="../app/editor/main_window.cpp" line="2162"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2185"/>
+        <location filename="../app/editor/main_window.cpp" line="2195"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2186"/>
+        <location filename="../app/editor/main_window.cpp" line="2196"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2187"/>
+        <location filename="../app/editor/main_window.cpp" line="2197"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2188"/>
+        <location filename="../app/editor/main_window.cpp" line="2198"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2192"/>
+        <location filename="../app/editor/main_window.cpp" line="2202"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2193"/>
+        <location filename="../app/editor/main_window.cpp" line="2203"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2301"/>
+        <location filename="../app/editor/main_window.cpp" line="2311"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2308"/>
+        <location filename="../app/editor/main_window.cpp" line="2318"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2320"/>
+        <location filename="../app/editor/main_window.cpp" line="2330"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2335"/>
+        <location filename="../app/editor/main_window.cpp" line="2345"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2347"/>
+        <location filename="../app/editor/main_window.cpp" line="2357"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2350"/>
-        <location filename="../app/editor/main_window.cpp" line="2361"/>
+        <location filename="../app/editor/main_window.cpp" line="2360"/>
+        <location filename="../app/editor/main_window.cpp" line="2371"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2353"/>
+        <location filename="../app/editor/main_window.cpp" line="2363"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2353"/>
+        <location filename="../app/editor/main_window.cpp" line="2363"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2355"/>
+        <location filename="../app/editor/main_window.cpp" line="2365"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2358"/>
+        <location filename="../app/editor/main_window.cpp" line="2368"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2368"/>
+        <location filename="../app/editor/main_window.cpp" line="2378"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2371"/>
+        <location filename="../app/editor/main_window.cpp" line="2381"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2374"/>
+        <location filename="../app/editor/main_window.cpp" line="2384"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2375"/>
+        <location filename="../app/editor/main_window.cpp" line="2385"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2381"/>
+        <location filename="../app/editor/main_window.cpp" line="2391"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2411"/>
+        <location filename="../app/editor/main_window.cpp" line="2421"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2431"/>
+        <location filename="../app/editor/main_window.cpp" line="2441"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2434"/>
+        <location filename="../app/editor/main_window.cpp" line="2444"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2443"/>
+        <location filename="../app/editor/main_window.cpp" line="2453"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2447"/>
+        <location filename="../app/editor/main_window.cpp" line="2457"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

@@ -8,7 +8,9 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/model/project.h>
 
+#include <QAbstractItemView>
 #include <QComboBox>
+#include <QItemSelectionModel>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -86,6 +88,18 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_table->setRootIsDecorated(false);
     m_table->setUniformRowHeights(true);
     m_table->setAlternatingRowColors(true);
+    // The rows selected are the letters selected on the canvas, both ways (issue 18, item 3).
+    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    connect(m_table, &QTreeWidget::itemSelectionChanged, this, [this] {
+        if (m_rebuilding || m_settingSelection)
+            return;
+        QVector<int> letters;
+        for (const QTreeWidgetItem *item : m_table->selectedItems())
+            letters.append(item->data(0, Qt::UserRole).toInt());
+        std::sort(letters.begin(), letters.end());
+        m_selection = letters;
+        Q_EMIT selectionEdited(letters);
+    });
     m_table->setHeaderLabels({tr("Letter"), tr("Reads"), tr("Typeface"), tr("Glyph"), tr("Shift"), tr("Δg"), tr("Δo"),
                               tr("Δa"), tr("Δ"), tr("Word")});
     m_table->headerItem()->setToolTip(kWordColumn, tr("The letter's word and line in the text"));
@@ -254,8 +268,25 @@ int LettersWidget::currentLetter() const
 
 void LettersWidget::setCurrentLetter(int letter)
 {
-    if (letter >= 0 && letter < m_table->topLevelItemCount())
-        m_table->setCurrentItem(m_table->topLevelItem(letter));
+    if (letter < 0 || letter >= m_table->topLevelItemCount())
+        return;
+    m_settingSelection = true;
+    m_table->setCurrentItem(m_table->topLevelItem(letter), 0, QItemSelectionModel::NoUpdate);
+    m_settingSelection = false;
+}
+
+void LettersWidget::setSelectedLetters(const QVector<int> &letters)
+{
+    m_selection = letters;
+    applySelection();
+}
+
+void LettersWidget::applySelection()
+{
+    m_settingSelection = true;
+    for (int i = 0; i < m_table->topLevelItemCount(); ++i)
+        m_table->topLevelItem(i)->setSelected(m_selection.contains(i));
+    m_settingSelection = false;
 }
 
 void LettersWidget::rebuildTable()
@@ -306,7 +337,9 @@ void LettersWidget::rebuildTable()
         }
     }
     if (m_table->topLevelItemCount() > 0)
-        m_table->setCurrentItem(m_table->topLevelItem(std::min(current, m_table->topLevelItemCount() - 1)));
+        m_table->setCurrentItem(m_table->topLevelItem(std::min(current, m_table->topLevelItemCount() - 1)), 0,
+                                QItemSelectionModel::NoUpdate);
+    applySelection();
     for (int i = 0; i < m_table->topLevelItemCount(); ++i)
         updateReading(i);
     m_rebuilding = false;

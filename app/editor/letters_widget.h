@@ -77,6 +77,8 @@ public:
     QPushButton *useCorrespondenceButton() const { return m_useShift; }
     /// Marks stale letters (issue 18) in the table: "stale" in the Glyph column, with why.
     void setStale(const QSet<int> &letters, const QString &reason);
+    /// Selects the rows of these letters (the canvas selection), without selectionEdited().
+    void setSelectedLetters(const QVector<int> &letters);
     /// The letters the table's context menu acts on: the selected rows, else the current one.
     QVector<int> chosenLetters() const;
     /// The table's context menu (built for the letters chosenLetters() gives; the caller runs
@@ -92,6 +94,8 @@ Q_SIGNALS:
     void lockRequested(const QVector<int> &letters, bool locked);
     /// Unlock and Re-match (issue 18) for these letters.
     void unlockAndRematchRequested(const QVector<int> &letters);
+    /// The designer selected these rows (issue 18: the canvas selection follows).
+    void selectionEdited(const QVector<int> &letters);
 
 private:
     void rebuildTable();
@@ -120,6 +124,9 @@ private:
     bool m_rebuilding = false;
     QPointer<const LegibilityWatcher> m_legibility;
     QSet<int> m_stale;
+    QVector<int> m_selection;
+    bool m_settingSelection = false;
+    void applySelection();
     QString m_staleReason;
 };
 

@@ -38,6 +38,7 @@
 #include <QTextBrowser>
 #include <QCheckBox>
 #include <QPushButton>
+#include <QItemSelectionModel>
 #include <QTreeWidget>
 #include <QActionGroup>
 #include <QDragEnterEvent>
@@ -459,16 +460,16 @@ void MainWindow::createActions()
                                          tr("Paint over the background around the object (blue strokes)"),
                                          tr("Mark the background on the photo (B)"), true);
     m_clusterLassoAction = makeAction(tr("&Cluster Lasso"), "clusterLassoAction", QKeySequence(Qt::Key_C),
-                                      tr("Draw round an area one letter must take whole (§3.2, forced cluster)"),
+                                      tr("Draw round an area one letter must take whole (a forced cluster)"),
                                       tr("Force an area into one letter's subregion (C)"), true);
     m_exclusionLassoAction = makeAction(tr("E&xclusion Lasso"), "exclusionLassoAction", QKeySequence(Qt::Key_X),
-                                        tr("Draw round an area no letter may enter; it is drawn solid (§3.2)"),
+                                        tr("Draw round an area no letter may enter; it is drawn solid from the container"),
                                         tr("Keep letters out of an area (X)"), true);
     m_wordRegionLassoAction = makeAction(tr("&Word Region Lasso"), "wordRegionLassoAction", QKeySequence(Qt::Key_W),
                                          tr("Draw round the letters of one or more words: they are packed in that part of the figure, and only they"),
                                          tr("Give words a part of the figure of their own (W)"), true);
     m_guideCurveAction = makeAction(tr("&Guide Curve"), "guideCurveAction", QKeySequence(Qt::Key_G),
-                                    tr("Drag across a glyph along the direction its strokes should follow (§4)"),
+                                    tr("Drag across a glyph along the direction its strokes should follow (Streamlines style)"),
                                     tr("Steer the strokes of a glyph's style (G)"), true);
     m_clearConstraintsAction = makeAction(tr("Clear Constraint C&urves"), "clearConstraintsAction", {},
                                           tr("Remove every forced-cluster and exclusion curve"), {});
@@ -538,7 +539,7 @@ void MainWindow::createActions()
     });
 
     m_segmentAction = makeAction(tr("&Segment"), "segmentAction", QKeySequence(Qt::Key_F5),
-                                 tr("Extract the object the strokes mark from the photo (§3.1)"),
+                                 tr("Cut the object your brush strokes mark out of the photo: it becomes the container"),
                                  tr("Segment the photo with the chosen method (F5)"));
     connect(m_segmentAction, &QAction::triggered, this, &MainWindow::segment);
     m_revertAction = makeAction(tr("Re&vert"), "revertAction", {},
@@ -747,11 +748,19 @@ void MainWindow::createDocks()
             [this](const QVector<int> &letters, bool locked) { setGlyphsLocked(letters, locked); });
     connect(m_letters, &LettersWidget::unlockAndRematchRequested, this,
             [this](const QVector<int> &letters) { unlockAndRematch(letters); });
+    // Rows selected in the letters list select those letters on the canvas (issue 18, item 3).
+    connect(m_letters, &LettersWidget::selectionEdited, this, [this](const QVector<int> &letters) {
+        const QSignalBlocker block(m_scene);
+        for (LetterItem *item : m_scene->letterItems())
+            item->setSelected(letters.contains(item->index()));
+        Q_EMIT m_scene->selectionChanged(); // once, for the docks and the scope
+    });
     m_letters->letterTable()->setContextMenuPolicy(Qt::CustomContextMenu);
     connect(m_letters->letterTable(), &QWidget::customContextMenuRequested, this, [this](const QPoint &pos) {
         QTreeWidget *table = m_letters->letterTable();
+        // A row outside the selection becomes the selection; within it, the selection stays.
         if (QTreeWidgetItem *item = table->itemAt(pos))
-            table->setCurrentItem(item);
+            table->setCurrentItem(item, 0, item->isSelected() ? QItemSelectionModel::NoUpdate : QItemSelectionModel::ClearAndSelect);
         if (m_letters->currentLetter() < 0)
             return;
         QMenu *menu = m_letters->contextMenu(this);
@@ -778,6 +787,7 @@ void MainWindow::createDocks()
         updateMatchScope();
         m_style->setSelection(selected);
         m_transform->setSelection(selected);
+        m_letters->setSelectedLetters(selected);
         m_moveTool->updateHandles();
         // The letters dock shows the candidates of the letter picked on the canvas.
         if (selected.size() == 1)
@@ -1478,7 +1488,7 @@ void MainWindow::createWorkflowToolBar()
     m_blurSigma->setDecimals(1);
     m_blurSigma->setSingleStep(0.5);
     m_blurSigma->setPrefix(tr("σ "));
-    m_blurSigma->setToolTip(tr("Blur of the object before the threshold (§3.1), pixels"));
+    m_blurSigma->setToolTip(tr("Blur of the object before the threshold, in pixels: more smooths the container's outline"));
     m_threshold = new QSpinBox(bar);
     m_threshold->setObjectName(QStringLiteral("threshold"));
     m_threshold->setRange(1, 255);

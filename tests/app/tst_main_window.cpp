@@ -294,6 +294,7 @@ private Q_SLOTS:
     void transformPanelPlacesByNumbers();
     void helpShowsTheUserGuide();
     void mistakesGoToTheMessageBar();
+    void lettersListAndCanvasSelectTogether();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2383,6 +2384,39 @@ void TestMainWindow::mistakesGoToTheMessageBar()
     bar->actionButton()->click();
     QCOMPARE(ran, 1);
     QVERIFY(!bar->isVisible());
+}
+
+void TestMainWindow::lettersListAndCanvasSelectTogether()
+{
+    // Issue 18, item 3: the selection is shown in the letters list and follows the canvas, both
+    // ways; Warp & Match names it.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QTreeWidget *table = t.window.letters()->letterTable();
+    const auto selectedRows = [&] {
+        QVector<int> rows;
+        for (QTreeWidgetItem *item : table->selectedItems())
+            rows.append(item->data(0, Qt::UserRole).toInt());
+        std::sort(rows.begin(), rows.end());
+        return rows;
+    };
+    // Canvas → list.
+    t.window.scene()->letterItems().at(1)->setSelected(true);
+    t.window.scene()->letterItems().at(4)->setSelected(true);
+    QCOMPARE(selectedRows(), (QVector<int>{1, 4}));
+    // List → canvas: a click on a row selects that letter alone, Ctrl+click adds one.
+    const QRect row3 = table->visualItemRect(table->topLevelItem(3));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, row3.center());
+    QCOMPARE(t.window.selectedLetters(), QVector<int>{3});
+    const QRect row0 = table->visualItemRect(table->topLevelItem(0));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::ControlModifier, row0.center());
+    QCOMPARE(t.window.selectedLetters(), (QVector<int>{0, 3}));
+    QVERIFY(t.window.findChild<QAction *>(QStringLiteral("warpMatchAction"))->text().contains(QStringLiteral("2 Selected Letters")));
+    QCOMPARE(t.window.transformWidget()->xBox()->isEnabled(), true);
+    // Deselect All on the canvas clears the list too.
+    t.window.findChild<QAction *>(QStringLiteral("selectNoneAction"))->trigger();
+    QVERIFY(selectedRows().isEmpty());
 }
 
 void TestMainWindow::rotateAndScaleHandles()
