@@ -121,10 +121,16 @@ void ParameterForm::setValues(const QVariantMap &values, const QSet<QString> &ov
             continue;
         const QSignalBlocker blocker(editor);
         const QVariant value = shownValue(spec.name);
-        if (auto *spin = qobject_cast<QSpinBox *>(editor))
-            spin->setValue(value.toInt());
-        else if (auto *dspin = qobject_cast<QDoubleSpinBox *>(editor))
-            dspin->setValue(value.toDouble());
+        // The field being typed in keeps its text while the value it shows is the model's: the
+        // refresh after "7" must not rewrite it to "7.00" before ".5" comes (issue 18).
+        const bool typing = spec.name == m_editing;
+        if (auto *spin = qobject_cast<QSpinBox *>(editor)) {
+            if (!(typing && spin->value() == value.toInt()))
+                spin->setValue(value.toInt());
+        } else if (auto *dspin = qobject_cast<QDoubleSpinBox *>(editor)) {
+            if (!(typing && dspin->value() == dspin->valueFromText(dspin->textFromValue(value.toDouble()))))
+                dspin->setValue(value.toDouble());
+        }
         else if (auto *check = qobject_cast<QCheckBox *>(editor))
             check->setChecked(value.toBool());
         else if (auto *combo = qobject_cast<QComboBox *>(editor))
@@ -148,7 +154,11 @@ QWidget *ParameterForm::createEditor(const ParameterSpec &spec)
     const QString name = spec.name;
     auto edited = [this, name](const QVariant &v, bool commit) {
         m_values.insert(name, v);
+        // The refresh this edit causes leaves the field being edited as it is (below).
+        const QString outer = m_editing;
+        m_editing = name;
         Q_EMIT valueEdited(name, v, commit);
+        m_editing = outer;
     };
     switch (spec.type) {
     case ParameterSpec::Type::Int: {

@@ -52,6 +52,7 @@ private:
     QHash<QString, QWidget *> m_editors;
     QHash<QString, QLabel *> m_labels;
     QVariantMap m_values;
+    QString m_editing; ///< the parameter whose edit is being applied, during valueEdited()
 };
 
 } // namespace callipack::app

@@ -89,6 +89,7 @@ StyleWidget::~StyleWidget()
 
 void StyleWidget::setProject(model::Project *project, QUndoStack *stack)
 {
+    m_gestureOpen = false;
     for (const auto &c : std::as_const(m_connections))
         disconnect(c);
     m_connections.clear();
@@ -107,6 +108,7 @@ void StyleWidget::setProject(model::Project *project, QUndoStack *stack)
 
 void StyleWidget::setSelection(const QVector<int> &letters)
 {
+    m_gestureOpen = false;
     // Element by element: QList's operator== hands memcmp a null pointer for two empty lists,
     // which UBSan (the asan preset) rightly rejects.
     if (std::equal(letters.begin(), letters.end(), m_selection.begin(), m_selection.end()))
@@ -211,10 +213,18 @@ bool StyleWidget::apply(const std::function<bool(model::GlyphStyle &)> &change,
     }
     if (after.isEmpty())
         return false;
+    // No entry for an edit that changes nothing (leaving a field, Return after the last key),
+    // unless it ends a gesture still open (issue 18, item 6).
+    bool changed = false;
+    for (auto it = after.cbegin(); it != after.cend() && !changed; ++it)
+        changed = it.value() != m_project->letters()[it.key()].style;
+    if (!changed && !(commit && m_gestureOpen))
+        return false;
     m_pushing = true;
     m_stack->push(new commands::SetLetterStylesCommand(m_project, after, text(describeTargets(after.keys().toVector())),
                                                        gestureKey, commit));
     m_pushing = false;
+    m_gestureOpen = !commit;
     refresh();
     return true;
 }

@@ -81,6 +81,7 @@ private:
     QLabel *m_guidesLabel = nullptr;
     QPushButton *m_clearGuidesButton = nullptr;
     bool m_pushing = false;
+    bool m_gestureOpen = false; ///< a spin-box drag or typing not yet ended by a commit
 };
 
 } // namespace callipack::app

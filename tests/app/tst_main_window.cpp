@@ -295,6 +295,7 @@ private Q_SLOTS:
     void helpShowsTheUserGuide();
     void mistakesGoToTheMessageBar();
     void lettersListAndCanvasSelectTogether();
+    void styleFieldsMakeOneStepPerValue();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2417,6 +2418,44 @@ void TestMainWindow::lettersListAndCanvasSelectTogether()
     // Deselect All on the canvas clears the list too.
     t.window.findChild<QAction *>(QStringLiteral("selectNoneAction"))->trigger();
     QVERIFY(selectedRows().isEmpty());
+}
+
+void TestMainWindow::styleFieldsMakeOneStepPerValue()
+{
+    // Issue 18, item 6: typing a value in a Style field and pressing Return is one undo entry;
+    // leaving the field after it, or tabbing through a field without changing it, is none.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    callipack::app::StyleWidget *style = t.window.styleWidget();
+    t.window.findChild<QDockWidget *>(QStringLiteral("styleDock"))->raise();
+    QVERIFY(style->setStyle(QStringLiteral("style-rough")));
+    const int start = t.stack().count();
+    auto *amplitude = qobject_cast<QDoubleSpinBox *>(style->form()->editor(QStringLiteral("amplitude")));
+    QVERIFY(amplitude);
+    auto *wavelength = style->form()->editor(QStringLiteral("wavelength"));
+    QVERIFY(wavelength);
+    amplitude->setFocus();
+    amplitude->selectAll();
+    // "7", "7." and "7.5" (not the default, 2.5) one after the other: the field keeps what is typed
+    QTest::keyClicks(amplitude, amplitude->locale().toString(7.5));
+    QTest::keyClick(amplitude, Qt::Key_Return);
+    QCOMPARE(t.stack().count(), start + 1);
+    wavelength->setFocus(); // leaves the amplitude field: editingFinished again, same value
+    QCOMPARE(t.stack().count(), start + 1);
+    amplitude->setFocus(); // in and out of a field, nothing typed
+    wavelength->setFocus();
+    QCOMPARE(t.stack().count(), start + 1);
+    QCOMPARE(t.project().letters().first().style.parameters.value(QStringLiteral("amplitude")).toDouble(), 7.5);
+    // The next value is a step of its own.
+    amplitude->setFocus();
+    amplitude->selectAll();
+    QTest::keyClicks(amplitude, QStringLiteral("9"));
+    QTest::keyClick(amplitude, Qt::Key_Return);
+    QCOMPARE(t.stack().count(), start + 2);
+    QCOMPARE(t.project().letters().first().style.parameters.value(QStringLiteral("amplitude")).toDouble(), 9.0);
+    t.stack().undo();
+    QCOMPARE(t.project().letters().first().style.parameters.value(QStringLiteral("amplitude")).toDouble(), 7.5);
 }
 
 void TestMainWindow::rotateAndScaleHandles()
