@@ -179,9 +179,36 @@ bool MoveLetterTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPoin
             return true;
         m_dragging = true;
     }
-    m_lastPosition = m_startSeed + (scenePos - m_pressScenePos);
+    m_lastPosition = aligned(m_startSeed + (scenePos - m_pressScenePos), view, event->modifiers() & Qt::AltModifier);
     push(m_lastPosition, false);
     return true;
+}
+
+QPointF MoveLetterTool::aligned(const QPointF &position, const CanvasView *view, bool free)
+{
+    m_alignedWith = {-1, -1};
+    if (free)
+        return position;
+    const double radius = 6.0 / std::max(1e-6, view ? view->transform().m11() : 1.0);
+    QPointF p = position;
+    double bestX = radius, bestY = radius;
+    const auto &letters = m_project->letters();
+    for (int i = 0; i < letters.size(); ++i) {
+        if (i == m_letter)
+            continue;
+        const QPointF q = letters[i].seed.position;
+        if (std::abs(q.x() - position.x()) <= bestX) {
+            bestX = std::abs(q.x() - position.x());
+            p.setX(q.x());
+            m_alignedWith.first = i;
+        }
+        if (std::abs(q.y() - position.y()) <= bestY) {
+            bestY = std::abs(q.y() - position.y());
+            p.setY(q.y());
+            m_alignedWith.second = i;
+        }
+    }
+    return p;
 }
 
 bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
@@ -197,7 +224,7 @@ bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QP
         return true;
     }
     if (m_dragging) {
-        push(m_startSeed + (scenePos - m_pressScenePos), true);
+        push(aligned(m_startSeed + (scenePos - m_pressScenePos), view, event->modifiers() & Qt::AltModifier), true);
     } else if (m_letter < m_scene->letterItems().size()) {
         // A click selects the letter (Ctrl toggles it): Warp & match then works on the selection.
         LetterItem *item = m_scene->letterItems().at(m_letter);

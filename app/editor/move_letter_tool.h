@@ -54,8 +54,15 @@ public:
     QPointF scaleHandlePos() const;
     QPointF rotateHandlePos() const;
 
+    /// The letters the last drag step lined the moved seed up with (issue 18, snapping): the
+    /// one whose x it took, the one whose y, −1 for none.
+    QPair<int, int> alignedWith() const { return m_alignedWith; }
+
 private:
     void push(const QPointF &position, bool commit);
+    /// A dragged seed lined up with other letters' seeds: its x onto one within 6 screen pixels,
+    /// its y likewise (so letters share a column or a line); Alt drags freely.
+    QPointF aligned(const QPointF &position, const CanvasView *view, bool free);
     void pushSeedChange(const model::Seed &seed, bool commit);
     int selectedLetter() const;
     void setHovered(int letter);
@@ -71,6 +78,7 @@ private:
     QPointF m_pressScenePos;
     QPointF m_startSeed;
     QPointF m_lastPosition;
+    QPair<int, int> m_alignedWith{-1, -1};
 
     enum class HandleDrag { None, Scale, Rotate };
     HandleDrag m_handleDrag = HandleDrag::None;

@@ -296,6 +296,7 @@ private Q_SLOTS:
     void mistakesGoToTheMessageBar();
     void lettersListAndCanvasSelectTogether();
     void styleFieldsMakeOneStepPerValue();
+    void movedLettersLineUp();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2456,6 +2457,49 @@ void TestMainWindow::styleFieldsMakeOneStepPerValue()
     QCOMPARE(t.project().letters().first().style.parameters.value(QStringLiteral("amplitude")).toDouble(), 9.0);
     t.stack().undo();
     QCOMPARE(t.project().letters().first().style.parameters.value(QStringLiteral("amplitude")).toDouble(), 7.5);
+}
+
+void TestMainWindow::movedLettersLineUp()
+{
+    // Issue 18, item 7: a letter dragged to within 6 screen pixels of another's line or column
+    // takes it exactly; Alt drags freely.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    QPoint grab;
+    const int letter = grabbableLetter(t.window, QPoint(0, 0), &grab);
+    QVERIFY(letter >= 0);
+    const auto &letters = t.project().letters();
+    // Another letter on a different line: its seed's y, 3 screen px off, is where ours goes.
+    int other = -1;
+    for (int i = 0; i < letters.size(); ++i)
+        if (i != letter && std::abs(letters[i].seed.position.y() - letters[letter].seed.position.y()) > 30
+            && std::abs(letters[i].seed.position.x() - letters[letter].seed.position.x()) > 30)
+            other = i;
+    QVERIFY(other >= 0);
+    const QPoint otherOnScreen = view->mapFromScene(letters[other].seed.position);
+    const QPoint travel(0, otherOnScreen.y() + 3 - grab.y());
+    if (!view->viewport()->rect().contains(grab + travel))
+        QSKIP("the other letter's line is off screen");
+    // No column of anyone else within reach of ours, so only y lines up.
+    dragOnViewport(view->viewport(), grab, travel, 6);
+    QCOMPARE(letters[letter].seed.position.y(), letters[other].seed.position.y());
+    QCOMPARE(t.window.moveTool()->alignedWith().second, other);
+    t.stack().undo();
+    // With Alt: where the pointer put it.
+    const double before = letters[letter].seed.position.y();
+    hover(view->viewport(), grab);
+    QTest::mousePress(view->viewport(), Qt::LeftButton, Qt::AltModifier, grab);
+    for (int s = 1; s <= 6; ++s) {
+        const QPoint p = grab + travel * s / 6;
+        QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
+                         Qt::LeftButton, Qt::AltModifier);
+        QApplication::sendEvent(view->viewport(), &move);
+    }
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::AltModifier, grab + travel);
+    QVERIFY(letters[letter].seed.position.y() != letters[other].seed.position.y());
+    QVERIFY(std::abs(letters[letter].seed.position.y() - before) > 1.0);
 }
 
 void TestMainWindow::rotateAndScaleHandles()
