@@ -594,10 +594,9 @@ QVector<int> LettersWidget::chosenLetters() const
     return letters;
 }
 
-QMenu *LettersWidget::contextMenu(QWidget *parent)
+QMenu *LettersWidget::contextMenu(QWidget *parent, const QVector<int> &letters)
 {
     auto *menu = new QMenu(parent);
-    const QVector<int> letters = chosenLetters();
     bool anyLocked = false, anyUnlocked = false, anyGlyph = false;
     for (int letter : letters) {
         const int g = m_project ? m_project->glyphIndexOf(letter) : -1;

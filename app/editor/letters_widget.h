@@ -81,9 +81,9 @@ public:
     void setSelectedLetters(const QVector<int> &letters);
     /// The letters the table's context menu acts on: the selected rows, else the current one.
     QVector<int> chosenLetters() const;
-    /// The table's context menu (built for the letters chosenLetters() gives; the caller runs
-    /// or deletes it): Lock Glyph / Unlock Glyph and Unlock and Re-match.
-    QMenu *contextMenu(QWidget *parent);
+    /// The glyph menu for `letters` (the caller runs or deletes it): Lock Glyph / Unlock Glyph
+    /// and Unlock and Re-match, which emit lockRequested() and unlockAndRematchRequested().
+    QMenu *contextMenu(QWidget *parent, const QVector<int> &letters);
 
 Q_SIGNALS:
     /// Choosing a candidate failed; the message says why.

@@ -763,7 +763,7 @@ void MainWindow::createDocks()
             table->setCurrentItem(item, 0, item->isSelected() ? QItemSelectionModel::NoUpdate : QItemSelectionModel::ClearAndSelect);
         if (m_letters->currentLetter() < 0)
             return;
-        QMenu *menu = m_letters->contextMenu(this);
+        QMenu *menu = m_letters->contextMenu(this, m_letters->chosenLetters());
         menu->setObjectName(QStringLiteral("lettersMenu"));
         if (m_canvasMenuHook)
             m_canvasMenuHook(menu);
@@ -1801,21 +1801,35 @@ bool MainWindow::runSubdivision(int iterations)
                                              input->parameters, iterations, std::move(locked)));
 }
 
-bool MainWindow::warpAndMatch()
+std::optional<stages::MatchSettings> MainWindow::readyToMatch()
 {
-    const QString title = tr("Cannot Warp and Match");
-    if (m_runner->isRunning() || !m_matchAction->isEnabled())
-        return false;
     if (m_document->project().subregions().isEmpty()) {
-        reportError(title, tr("The container is not subdivided yet: run step 3 first."));
-        return false;
+        reportError(tr("Cannot Warp and Match"), tr("The container is not subdivided yet: run step 3 first."));
+        return std::nullopt;
     }
     QString error;
-    const std::optional<stages::MatchSettings> settings = matchSettings(&error);
-    if (!settings) {
-        reportError(title, error);
+    std::optional<stages::MatchSettings> settings = matchSettings(&error);
+    if (!settings)
+        reportError(tr("Cannot Warp and Match"), error);
+    return settings;
+}
+
+bool MainWindow::startMatching(const stages::MatchSettings &settings, const QVector<int> &letters, bool wholeText)
+{
+    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
+    if (wholeText) // what the glyphs are made from (stale results)
+        m_pendingMadeWith = model::Project::Part::Glyphs;
+    return startStage(tr("Cannot Warp and Match"), model::Project::Part::Glyphs,
+                      StageJobs::matching(settings, m_glyphs.get(), letters, m_matchFailures));
+}
+
+bool MainWindow::warpAndMatch()
+{
+    if (m_runner->isRunning() || !m_matchAction->isEnabled())
         return false;
-    }
+    const std::optional<stages::MatchSettings> settings = readyToMatch();
+    if (!settings)
+        return false;
     // Locked glyphs (picked, locked or edited by hand, issue 18) are kept by a run over the
     // whole text; letters selected on purpose are re-matched when the designer says so.
     const model::Project &project = m_document->project();
@@ -1859,32 +1873,16 @@ bool MainWindow::warpAndMatch()
             return false;
         }
     }
-    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
-    if (wholeText)
-        m_pendingMadeWith = model::Project::Part::Glyphs;
-    return startStage(title, model::Project::Part::Glyphs,
-                      StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
+    return startMatching(*settings, letters, wholeText);
 }
 
 bool MainWindow::unlockAndRematch(const QVector<int> &letters)
 {
-    const QString title = tr("Cannot Warp and Match");
     if (m_runner->isRunning() || letters.isEmpty())
         return false;
-    if (m_document->project().subregions().isEmpty()) {
-        reportError(title, tr("The container is not subdivided yet: run step 3 first."));
-        return false;
-    }
-    QString error;
-    const std::optional<stages::MatchSettings> settings = matchSettings(&error);
-    if (!settings) {
-        reportError(title, error);
-        return false;
-    }
+    const std::optional<stages::MatchSettings> settings = readyToMatch();
     // The fresh glyphs are not locked: every candidate is tried again.
-    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
-    return startStage(title, model::Project::Part::Glyphs,
-                      StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
+    return settings && startMatching(*settings, letters, false);
 }
 
 bool MainWindow::setGlyphsLocked(const QVector<int> &letters, bool locked)
@@ -2004,17 +2002,11 @@ bool MainWindow::rematchExistingGlyphs()
     m_matchAfterSubdivision = false;
     if (letters.isEmpty())
         return false;
-    QString error;
-    const std::optional<stages::MatchSettings> settings = matchSettings(&error);
-    if (!settings) {
-        reportError(tr("Cannot Warp and Match"), error);
+    const std::optional<stages::MatchSettings> settings = readyToMatch();
+    if (!settings)
         return false;
-    }
     std::sort(letters.begin(), letters.end());
-    m_matchFailures = std::make_shared<QVector<stages::LetterFailure>>();
-    m_pendingMadeWith = model::Project::Part::Glyphs;
-    return startStage(tr("Cannot Warp and Match"), model::Project::Part::Glyphs,
-                      StageJobs::matching(*settings, m_glyphs.get(), letters, m_matchFailures));
+    return startMatching(*settings, letters, true);
 }
 
 void MainWindow::setHandEditPrompt(HandEditPrompt prompt)
@@ -2206,26 +2198,16 @@ void MainWindow::showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos
     // A letter's glyph (issue 18): lock it, unlock it, or match it afresh — the selected
     // letters when the one under the pointer is among them.
     const int letter = m_scene->letterAt(scenePos);
+    std::unique_ptr<QMenu> glyphMenu;
     if (letter >= 0 && m_document->project().glyphIndexOf(letter) >= 0) {
         QVector<int> letters = selectedLetters();
         if (!letters.contains(letter))
             letters = {letter};
         m_letters->setCurrentLetter(letter);
-        std::unique_ptr<QMenu> glyphMenu(m_letters->contextMenu(this));
+        glyphMenu.reset(m_letters->contextMenu(this, letters)); // its actions, alive while the menu is
         if (!menu.isEmpty())
             menu.addSeparator();
-        for (QAction *action : glyphMenu->actions()) {
-            QAction *copy = menu.addAction(action->icon(), action->text());
-            copy->setObjectName(action->objectName());
-            copy->setEnabled(action->isEnabled());
-            const QString name = action->objectName();
-            connect(copy, &QAction::triggered, this, [this, letters, name] {
-                if (name == QLatin1String("unlockAndRematchAction"))
-                    unlockAndRematch(letters);
-                else
-                    setGlyphsLocked(letters, name == QLatin1String("lockGlyphAction"));
-            });
-        }
+        menu.addActions(glyphMenu->actions());
     }
     if (menu.isEmpty())
         return;

@@ -436,6 +436,12 @@ private:
     MadeWith m_pendingMadeWithValues;          ///< … and from what (taken when it started)
     QString m_staleReason;
     MadeWith currentMadeWith() const;
+    /// The match settings when the project can be matched (subdivided, settings usable), else
+    /// nullopt with the reason reported.
+    std::optional<stages::MatchSettings> readyToMatch();
+    /// Warp & Match of `letters` on the worker; `wholeText`: the run makes every unlocked glyph,
+    /// so its settings are what the glyphs are made from.
+    bool startMatching(const stages::MatchSettings &settings, const QVector<int> &letters, bool wholeText);
     void updateStale();
     /// The locked glyphs of the subdivision in progress: how they were kept or re-fitted.
     std::shared_ptr<stages::LockedGlyphsOutcome> m_lockedOutcome;

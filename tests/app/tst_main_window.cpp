@@ -2062,7 +2062,7 @@ void TestMainWindow::locksSurviveWarpAndMatchAndSubdivision()
 
     // The letters list's context menu offers the same.
     letters->setCurrentLetter(edited);
-    std::unique_ptr<QMenu> menu(letters->contextMenu(nullptr));
+    std::unique_ptr<QMenu> menu(letters->contextMenu(nullptr, letters->chosenLetters()));
     QAction *lock = menu->findChild<QAction *>(QStringLiteral("lockGlyphAction"));
     QAction *unlock = menu->findChild<QAction *>(QStringLiteral("unlockGlyphAction"));
     QAction *rematch = menu->findChild<QAction *>(QStringLiteral("unlockAndRematchAction"));
