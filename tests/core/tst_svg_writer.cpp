@@ -6,6 +6,7 @@
 #include <callipack/io/image_io.h>
 #include <callipack/io/svg_writer.h>
 
+#include <QFile>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -25,6 +26,7 @@ private Q_SLOTS:
     void layersAreOptional();
     void rendersInRsvgConvert();
     void excludedPartIsDrawnSolid();
+    void excludedPartIsTheContainerClippedToTheCurves();
 };
 
 void tst_SvgWriter::pathData_data()
@@ -33,19 +35,25 @@ void tst_SvgWriter::pathData_data()
     QTest::addColumn<QByteArray>("expected");
     QPainterPath square;
     square.addRect(0, 0, 2, 1.5);
-    QTest::newRow("closed rectangle") << square << QByteArray("M 0 0 L 2 0 L 2 1.5 L 0 1.5 L 0 0 Z");
+    QTest::newRow("closed rectangle") << square << QByteArray("M0 0L2 0 2 1.5 0 1.5Z");
     QPainterPath open(QPointF(1, 2));
     open.lineTo(3.14159, 4);
-    QTest::newRow("open polyline stays open") << open << QByteArray("M 1 2 L 3.142 4");
+    QTest::newRow("open polyline stays open, two decimals") << open << QByteArray("M1 2L3.14 4");
     QPainterPath curve(QPointF(0, 0));
     curve.cubicTo(1, 0, 2, 1, 2, 2);
     curve.closeSubpath();
-    QTest::newRow("closed cubic") << curve << QByteArray("M 0 0 C 1 0 2 1 2 2 L 0 0 Z");
+    QTest::newRow("closed cubic") << curve << QByteArray("M0 0C1 0 2 1 2 2Z");
     QPainterPath two;
     two.addRect(0, 0, 1, 1);
     two.moveTo(5, 5);
     two.lineTo(6, -0.0001);
-    QTest::newRow("closed then open, no negative zero") << two << QByteArray("M 0 0 L 1 0 L 1 1 L 0 1 L 0 0 Z M 5 5 L 6 0");
+    QTest::newRow("closed then open, no negative zero") << two << QByteArray("M0 0L1 0 1 1 0 1ZM5 5L6 0");
+    QPainterPath negative(QPointF(-1.5, 2));
+    negative.cubicTo(-2, -3.004, 4.5, -0.25, 1, 1);
+    negative.cubicTo(2, 2, 3, 3, -1.5, 2);
+    negative.closeSubpath();
+    QTest::newRow("minus signs separate, repeated command omitted, closing point dropped")
+        << negative << QByteArray("M-1.5 2C-2-3 4.5-0.25 1 1 2 2 3 3-1.5 2Z");
     QTest::newRow("empty") << QPainterPath() << QByteArray();
 }
 
@@ -142,6 +150,49 @@ void tst_SvgWriter::excludedPartIsDrawnSolid()
     io::SvgOptions noGlyphs;
     noGlyphs.layers.glyphs = false;
     QVERIFY(!io::svgDocument(d, noGlyphs).contains("class=\"excluded\""));
+}
+
+void tst_SvgWriter::excludedPartIsTheContainerClippedToTheCurves()
+{
+    // The excluded part refers to the container outline, clipped to the exclusion curves,
+    // rather than tracing the container's boundary a second time (issue 18, smaller exports);
+    // with the container layer off the outline moves to <defs>. rsvg-convert draws both alike.
+    const QString rsvg = QStandardPaths::findExecutable(QStringLiteral("rsvg-convert"));
+    QVERIFY2(!rsvg.isEmpty(), "rsvg-convert (librsvg2-bin) must be installed by packaging/debian-packages.txt");
+    io::Drawing d = tests::sampleDrawing();
+    d.glyphs.clear();
+    // A curve crossing the ellipse's right end: inside the container it is ink, outside nothing.
+    const QPolygonF curve({QPointF(52, 14), QPointF(70, 14), QPointF(70, 34), QPointF(52, 34)});
+    d.exclusionAreas = {curve};
+    d.excluded.addRect(52, 14, 8, 20); // what buildDrawing traces; only its emptiness matters here
+    for (const bool containerLayer : {true, false}) {
+        io::SvgOptions options;
+        options.layers.container = containerLayer;
+        const QByteArray svg = io::svgDocument(d, options);
+        QCOMPARE(svg.count("id=\"container-outline\""), 1);
+        QVERIFY(svg.contains("<clipPath id=\"exclusion-curves\""));
+        QVERIFY(svg.contains("xlink:href=\"#container-outline\""));
+        QCOMPARE(svg.contains("<g id=\"container\""), containerLayer);
+        QTemporaryDir dir;
+        const QString svgPath = dir.filePath(QStringLiteral("d.svg"));
+        const QString pngPath = dir.filePath(QStringLiteral("d.png"));
+        QFile f(svgPath);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(svg);
+        f.close();
+        QProcess p;
+        p.start(rsvg, {svgPath, QStringLiteral("-o"), pngPath});
+        QVERIFY(p.waitForFinished(30000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        QString error;
+        const std::optional<QImage> image = io::readImage(pngPath, &error);
+        QVERIFY2(image, qPrintable(error));
+        auto grey = [&](int x, int y) { return qGray(image->pixel(x, y)); };
+        QVERIFY2(grey(56, 24) < 30, "the container inside the curve is ink");
+        QVERIFY2(grey(62, 24) > 250, "outside the container the curve draws nothing");
+        QCOMPARE(grey(30, 24) < 250, containerLayer); // the rest of the container: light grey or absent
+        QVERIFY(grey(30, 24) > 180);
+    }
 }
 
 QTEST_GUILESS_MAIN(tst_SvgWriter)

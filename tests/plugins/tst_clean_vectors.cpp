@@ -6,6 +6,7 @@
 #include <callipack/geometry/curve_fit.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
+#include <callipack/geometry/trace.h>
 #include <callipack/io/drawing.h>
 #include <callipack/model/project.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -71,6 +72,7 @@ private slots:
     void warpedGlyphsAreFewNodesWithinHalfAPixel();
     void matchedGlyphsAreCurves();
     void theContainerIsTracedNotStepped();
+    void aSteppedContainerGetsFewNodes();
 
 private:
     plugins::PluginRegistry m_registry;
@@ -238,6 +240,52 @@ void TestCleanVectors::theContainerIsTracedNotStepped()
     QVERIFY2(timer.elapsed() < 20000, qPrintable(QString::number(timer.elapsed())));
     QVERIFY(!hasCurves(cells));
     QVERIFY(cells.contains(QPointF(0.5, 0.5)) && !cells.contains(QPointF(1.5, 0.5)));
+}
+
+void TestCleanVectors::aSteppedContainerGetsFewNodes()
+{
+    // A scanned silhouette blown up to a photo's size steps like a staircase; potrace follows
+    // every step (about 650 nodes on this heart). Refitted, the outline has a tenth of them and
+    // stays on the pixels: within a pixel of potrace's curve, within half a pixel of the pixels'
+    // edge on average (area between them over the boundary length).
+    QImage heart(QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/Heart-1.png"));
+    QVERIFY(!heart.isNull());
+    heart = heart.convertToFormat(QImage::Format_Grayscale8).scaled(heart.size() * 2); // nearest neighbour
+    QImage container(heart.size(), QImage::Format_Grayscale8); // white object on black: inverted
+    QImage inside(heart.size(), QImage::Format_Grayscale8);
+    qint64 edges = 0;
+    for (int y = 0; y < heart.height(); ++y)
+        for (int x = 0; x < heart.width(); ++x) {
+            const bool in = heart.constScanLine(y)[x] > 127;
+            container.scanLine(y)[x] = in ? 0 : 255;
+            inside.scanLine(y)[x] = in ? 1 : 0;
+            edges += (x > 0 && in != (heart.constScanLine(y)[x - 1] > 127)) + (y > 0 && in != (heart.constScanLine(y - 1)[x] > 127));
+        }
+    geometry::TraceSettings raw;
+    raw.turdSize = 0;
+    const QPainterPath traced = geometry::traceBitmap(inside.constBits(), inside.width(), inside.height(),
+                                                      inside.bytesPerLine(), QPointF(), raw);
+    const QPainterPath path = io::containerPath(container);
+    QVERIFY2(nodeCount(traced) > 400, qPrintable(QString::number(nodeCount(traced))));
+    QVERIFY2(nodeCount(path) <= 120, qPrintable(QString::number(nodeCount(path))));
+    QVERIFY2(geometry::outlineDeviation(path, traced) <= io::kContainerFitTolerance + 0.1,
+             qPrintable(QString::number(geometry::outlineDeviation(path, traced))));
+    // The area between the outline and the pixels, counted on a 4x grid.
+    const int s = 4;
+    QImage drawn(heart.size() * s, QImage::Format_Grayscale8);
+    drawn.fill(0);
+    QPainter p(&drawn);
+    p.scale(s, s);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::white);
+    p.drawPath(path);
+    p.end();
+    qint64 differ = 0;
+    for (int y = 0; y < drawn.height(); ++y)
+        for (int x = 0; x < drawn.width(); ++x)
+            differ += (drawn.constScanLine(y)[x] > 127) != (inside.constScanLine(y / s)[x / s] != 0);
+    const double meanDeviation = double(differ) / (s * s) / double(edges);
+    QVERIFY2(meanDeviation < 0.5, qPrintable(QString::number(meanDeviation)));
 }
 
 QTEST_GUILESS_MAIN(TestCleanVectors)

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <callipack/geometry/curve_fit.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
@@ -122,9 +123,11 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(0, 0, 0));
         bool any = false;
+        QVector<QPolygonF> exclusionAreas;
         for (const ConstraintCurve &c : project.constraints) {
             if (c.kind == ConstraintCurve::Kind::Exclusion) {
                 p.drawPolygon(c.polygon);
+                exclusionAreas.append(c.polygon);
                 any = true;
             }
         }
@@ -138,6 +141,8 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
                     m[x] = (m[x] == 0 && c[x] == 0) ? 0 : 255;
             }
             drawing.excluded = containerPath(mask);
+            if (!drawing.excluded.isEmpty())
+                drawing.exclusionAreas = exclusionAreas;
         }
     }
 
@@ -270,8 +275,16 @@ QPainterPath containerPath(const QImage &container)
         return pixelRunPath(grey);
     geometry::TraceSettings settings;
     settings.turdSize = 0;
-    return geometry::traceBitmap(inside.constBits(), inside.width(), inside.height(), inside.bytesPerLine(),
-                                 QPointF(0, 0), settings);
+    const QPainterPath traced = geometry::traceBitmap(inside.constBits(), inside.width(), inside.height(),
+                                                      inside.bytesPerLine(), QPointF(0, 0), settings);
+    // Potrace follows every step of a photo mask's or a scanned silhouette's staircase edge (a
+    // heart of 928 x 768 px: 653 nodes). Refitted as the glyphs are (geometry/curve_fit.h) within
+    // a pixel of potrace's curve, the same heart has 78 nodes, the beetle of the shared set 247
+    // instead of 535, corners kept, the outline on average 0.42 px from the pixels' edge at most
+    // (potrace: 0.24). docs/architecture.md, "Vectors".
+    geometry::CurveFitSettings fit;
+    fit.tolerance = kContainerFitTolerance;
+    return geometry::fitCurves(traced, fit);
 }
 
 void paintDrawing(QPainter &painter, const Drawing &drawing, const DrawingLayers &layers)

@@ -4,6 +4,8 @@
 
 #include <QXmlStreamWriter>
 
+#include <optional>
+
 #include "path_text.h"
 
 namespace callipack::io {
@@ -52,35 +54,75 @@ void writeGlyphAttributes(QXmlStreamWriter &xml, const DrawnGlyph &g)
     xml.writeAttribute(QStringLiteral("data-warped"), g.warped ? QStringLiteral("true") : QStringLiteral("false"));
 }
 
+/// A path coordinate: two decimals, trailing zeros trimmed, never "-0".
+QByteArray formatPathNumber(double v)
+{
+    QByteArray s = QByteArray::number(v, 'f', 2);
+    while (s.endsWith('0') && s.contains('.'))
+        s.chop(1);
+    if (s.endsWith('.'))
+        s.chop(1);
+    if (s == "-0")
+        s = "0";
+    return s;
+}
+
 } // namespace
 
 QByteArray svgPathData(const QPainterPath &path)
 {
+    // Compact but plain absolute path data, as Inkscape's own "optimised" output minus the
+    // relative coordinates: absolute x y pairs (a reader that only collects numbers still gets
+    // the points), two decimals (a hundredth of a container pixel), a command letter only when
+    // the command changes, no space next to a letter or before a minus sign, and no closing line
+    // segment that Z draws anyway (issue 18: exports at least 3 times smaller).
     QByteArray d;
-    auto point = [&](QPointF p) {
-        d += detail::formatNumber(p.x());
-        d += ' ';
-        d += detail::formatNumber(p.y());
+    char command = 0;
+    auto number = [&](double v) {
+        const QByteArray n = formatPathNumber(v);
+        if (!d.isEmpty() && !n.startsWith('-') && d.back() != command)
+            d += ' ';
+        d += n;
+    };
+    auto put = [&](char c, std::initializer_list<QPointF> points) {
+        if (c != command || c == 'M') {
+            d += c;
+            command = c;
+        }
+        for (QPointF p : points) {
+            number(p.x());
+            number(p.y());
+        }
+    };
+    QPointF start;
+    std::optional<QPointF> pendingLine; // held back: dropped if the subpath closes on it
+    auto flushLine = [&] {
+        if (pendingLine)
+            put('L', {*pendingLine});
+        pendingLine.reset();
     };
     detail::visitPath(path, {[&](QPointF p) {
-                                 if (!d.isEmpty())
-                                     d += ' ';
-                                 d += "M ";
-                                 point(p);
+                                 flushLine();
+                                 put('M', {p});
+                                 start = p;
                              },
                              [&](QPointF p) {
-                                 d += " L ";
-                                 point(p);
+                                 flushLine();
+                                 pendingLine = p;
                              },
                              [&](QPointF c1, QPointF c2, QPointF p) {
-                                 d += " C ";
-                                 point(c1);
-                                 d += ' ';
-                                 point(c2);
-                                 d += ' ';
-                                 point(p);
+                                 flushLine();
+                                 put('C', {c1, c2, p});
                              },
-                             [&] { d += " Z"; }});
+                             [&] {
+                                 if (pendingLine && formatPathNumber(pendingLine->x()) == formatPathNumber(start.x())
+                                     && formatPathNumber(pendingLine->y()) == formatPathNumber(start.y()))
+                                     pendingLine.reset();
+                                 flushLine();
+                                 d += 'Z';
+                                 command = 'Z';
+                             }});
+    flushLine();
     return d;
 }
 
@@ -95,6 +137,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
     const QString h = QString::number(drawing.size.height());
     xml.writeStartElement(QStringLiteral("svg"));
     xml.writeDefaultNamespace(QStringLiteral("http://www.w3.org/2000/svg"));
+    xml.writeNamespace(QStringLiteral("http://www.w3.org/1999/xlink"), QStringLiteral("xlink"));
     xml.writeAttribute(QStringLiteral("version"), QStringLiteral("1.1"));
     xml.writeAttribute(QStringLiteral("width"), w);
     xml.writeAttribute(QStringLiteral("height"), h);
@@ -116,14 +159,45 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
         xml.writeAttribute(QStringLiteral("height"), h);
         xml.writeAttribute(QStringLiteral("fill"), colorName(options.background));
     }
-    if (options.layers.container && !drawing.container.isNull()) {
+    // The excluded part (the container inside the exclusion curves) is the container's own
+    // outline clipped to those curves: the outline is written once, the excluded part refers
+    // to it (a clone in Inkscape and Illustrator) instead of tracing the same legs again.
+    const bool containerLayer = options.layers.container && !drawing.container.isNull();
+    const bool excludedLayer = options.layers.glyphs && !drawing.excluded.isEmpty();
+    const bool clipExcluded = excludedLayer && !drawing.exclusionAreas.isEmpty() && !drawing.container.isNull();
+    const QString outline = clipExcluded || containerLayer ? QString::fromLatin1(svgPathData(containerPath(drawing.container)))
+                                                           : QString();
+    if (clipExcluded) {
+        xml.writeStartElement(QStringLiteral("defs"));
+        xml.writeStartElement(QStringLiteral("clipPath"));
+        xml.writeAttribute(QStringLiteral("id"), QStringLiteral("exclusion-curves"));
+        xml.writeAttribute(QStringLiteral("clipPathUnits"), QStringLiteral("userSpaceOnUse"));
+        for (const QPolygonF &polygon : drawing.exclusionAreas) {
+            QPainterPath area;
+            area.addPolygon(polygon);
+            area.closeSubpath();
+            xml.writeEmptyElement(QStringLiteral("path"));
+            xml.writeAttribute(QStringLiteral("clip-rule"), QStringLiteral("evenodd"));
+            xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(area)));
+        }
+        xml.writeEndElement(); // clipPath
+        if (!containerLayer) {
+            xml.writeEmptyElement(QStringLiteral("path"));
+            xml.writeAttribute(QStringLiteral("id"), QStringLiteral("container-outline"));
+            xml.writeAttribute(QStringLiteral("fill-rule"), QStringLiteral("evenodd"));
+            xml.writeAttribute(QStringLiteral("d"), outline);
+        }
+        xml.writeEndElement(); // defs
+    }
+    if (containerLayer) {
         xml.writeStartElement(QStringLiteral("g"));
         xml.writeAttribute(QStringLiteral("id"), QStringLiteral("container"));
-        xml.writeEmptyElement(QStringLiteral("path"));
-        xml.writeAttribute(QStringLiteral("class"), QStringLiteral("container"));
         xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#e0e0e0"));
+        xml.writeEmptyElement(QStringLiteral("path"));
+        xml.writeAttribute(QStringLiteral("id"), QStringLiteral("container-outline"));
+        xml.writeAttribute(QStringLiteral("class"), QStringLiteral("container"));
         xml.writeAttribute(QStringLiteral("fill-rule"), QStringLiteral("evenodd"));
-        xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(containerPath(drawing.container))));
+        xml.writeAttribute(QStringLiteral("d"), outline);
         xml.writeEndElement();
     }
     if (options.layers.subregions && !drawing.subregions.isEmpty()) {
@@ -143,14 +217,22 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
         }
         xml.writeEndElement();
     }
-    if (options.layers.glyphs && !drawing.excluded.isEmpty()) {
+    if (excludedLayer) {
         xml.writeStartElement(QStringLiteral("g"));
         xml.writeAttribute(QStringLiteral("id"), QStringLiteral("excluded"));
-        xml.writeEmptyElement(QStringLiteral("path"));
-        xml.writeAttribute(QStringLiteral("class"), QStringLiteral("excluded"));
-        xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#000000"));
-        xml.writeAttribute(QStringLiteral("fill-rule"), QStringLiteral("evenodd"));
-        xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(drawing.excluded)));
+        if (clipExcluded) {
+            xml.writeEmptyElement(QStringLiteral("use"));
+            xml.writeAttribute(QStringLiteral("class"), QStringLiteral("excluded"));
+            xml.writeAttribute(QStringLiteral("http://www.w3.org/1999/xlink"), QStringLiteral("href"), QStringLiteral("#container-outline"));
+            xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#000000"));
+            xml.writeAttribute(QStringLiteral("clip-path"), QStringLiteral("url(#exclusion-curves)"));
+        } else {
+            xml.writeEmptyElement(QStringLiteral("path"));
+            xml.writeAttribute(QStringLiteral("class"), QStringLiteral("excluded"));
+            xml.writeAttribute(QStringLiteral("fill"), QStringLiteral("#000000"));
+            xml.writeAttribute(QStringLiteral("fill-rule"), QStringLiteral("evenodd"));
+            xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(drawing.excluded)));
+        }
         xml.writeEndElement();
     }
     if (options.layers.glyphs) {

@@ -49,6 +49,10 @@ struct Drawing {
     /// The container inside the exclusion curves: no letter goes there, so it is drawn solid
     /// from the container itself, in the glyph layer (§3.2, Fig. 6 and 11).
     QPainterPath excluded;
+    /// The exclusion curves themselves (each polygon filled even-odd, the polygons united), the
+    /// area `excluded` is the container inside of: lets the SVG writer draw the excluded part as
+    /// the container's own outline clipped to them instead of tracing its boundary a second time.
+    QVector<QPolygonF> exclusionAreas;
 };
 
 /// Which layers to draw.
@@ -92,9 +96,12 @@ CALLIPACK_CORE_EXPORT void paintDrawing(QPainter &painter, const Drawing &drawin
 
 /// Boundary length (pixel sides between inside and outside) up to which containerPath() traces.
 inline constexpr qint64 kMaxTracedContainerEdges = 400000;
+/// px: how far containerPath()'s refitted curves may stray from potrace's.
+inline constexpr double kContainerFitTolerance = 1.0;
 
-/// The outline of the container's inside (black pixels) traced into Bézier curves by potrace,
-/// odd-even filled, in the pixel frame (pixel (x, y) is the square [x, x+1] × [y, y+1]); a
+/// The outline of the container's inside (black pixels) traced into Bézier curves by potrace and
+/// refitted with few nodes (geometry::fitCurves, within kContainerFitTolerance of potrace's
+/// curve), odd-even filled, in the pixel frame (pixel (x, y) is the square [x, x+1] × [y, y+1]); a
 /// boundary longer than kMaxTracedContainerEdges (noise, a checkerboard) comes as exact pixel
 /// runs instead.
 CALLIPACK_CORE_EXPORT QPainterPath containerPath(const QImage &container);

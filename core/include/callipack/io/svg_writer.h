@@ -16,11 +16,14 @@ struct SvgOptions {
 };
 
 /// An SVG document with viewBox "0 0 W H" (the container's pixel frame): the container layer
-/// `<g id="container">`, subregions as `<path class="subregion" data-index="i">` in
+/// `<g id="container">` holding `<path id="container-outline">`; the excluded part
+/// `<g id="excluded">`, a `<use>` of that outline clipped to the exclusion curves
+/// (`<clipPath id="exclusion-curves">`); subregions as `<path class="subregion" data-index="i">` in
 /// `<g id="subregions">`, and glyphs in `<g id="glyphs">`, one
 /// `<g class="glyph" data-index data-letter data-glyph data-font>` per letter holding its paths.
 CALLIPACK_CORE_EXPORT QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options);
-/// SVG path data for a path ("M x y L … C … Z"), numbers with at most 3 decimals.
+/// SVG path data for a path, absolute coordinates with at most 2 decimals, a command letter
+/// only where the command changes ("M0 0L2 0 2 1.5 0 1.5Z", "M0 0C1 0 2 1 2 2Z").
 CALLIPACK_CORE_EXPORT QByteArray svgPathData(const QPainterPath &path);
 /// Writes svgDocument() atomically.
 CALLIPACK_CORE_EXPORT bool writeSvg(const Drawing &drawing, const SvgOptions &options,
