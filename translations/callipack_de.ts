@@ -30,14 +30,39 @@
 <context>
     <name>MoveLetterTool</name>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="46"/>
+        <location filename="../app/editor/move_letter_tool.cpp" line="49"/>
         <source>Drag to scale the letter</source>
         <translation>Ziehen, um den Buchstaben zu skalieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="47"/>
+        <location filename="../app/editor/move_letter_tool.cpp" line="50"/>
         <source>Drag to turn the letter (Shift: 15° steps)</source>
         <translation>Ziehen, um den Buchstaben zu drehen (Umschalt: in 15°-Schritten)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/move_letter_tool.cpp" line="186"/>
+        <source>scale %1</source>
+        <translation>Skalierung %1</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/move_letter_tool.cpp" line="187"/>
+        <source>turn %1°</source>
+        <translation>Drehung %1°</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/move_letter_tool.cpp" line="200"/>
+        <source>x %1  y %2</source>
+        <translation>x %1  y %2</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/move_letter_tool.cpp" line="206"/>
+        <source>  · lined up with ‘%1’</source>
+        <translation>  · ausgerichtet an „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/move_letter_tool.cpp" line="209"/>
+        <source>  · on the container&apos;s edge</source>
+        <translation>  · am Rand des Containers</translation>
     </message>
 </context>
 <context>
@@ -1716,32 +1741,32 @@
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="610"/>
+        <location filename="../app/editor/letters_widget.cpp" line="609"/>
         <source>&amp;Lock Glyphs</source>
         <translation>Glyphen &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="610"/>
+        <location filename="../app/editor/letters_widget.cpp" line="609"/>
         <source>&amp;Lock Glyph</source>
         <translation>Glyphe &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="614"/>
+        <location filename="../app/editor/letters_widget.cpp" line="613"/>
         <source>U&amp;nlock Glyphs</source>
         <translation>Fixierung der Glyphen &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="614"/>
+        <location filename="../app/editor/letters_widget.cpp" line="613"/>
         <source>U&amp;nlock Glyph</source>
         <translation>Fixierung &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="617"/>
+        <location filename="../app/editor/letters_widget.cpp" line="616"/>
         <source>Later runs may change it again; a glyph edited by hand stays locked</source>
         <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="619"/>
+        <location filename="../app/editor/letters_widget.cpp" line="618"/>
         <source>Unlock and &amp;Re-match</source>
         <translation>Lösen und &amp;neu zuordnen</translation>
     </message>
@@ -1990,7 +2015,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="446"/>
-        <location filename="../app/editor/main_window.cpp" line="2164"/>
+        <location filename="../app/editor/main_window.cpp" line="2156"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
     </message>
@@ -2629,7 +2654,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window.cpp" line="1259"/>
-        <location filename="../app/editor/main_window.cpp" line="2114"/>
+        <location filename="../app/editor/main_window.cpp" line="2106"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
@@ -2805,282 +2830,280 @@
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1806"/>
-        <location filename="../app/editor/main_window.cpp" line="1871"/>
-        <location filename="../app/editor/main_window.cpp" line="2010"/>
-        <location filename="../app/editor/main_window.cpp" line="2016"/>
+        <location filename="../app/editor/main_window.cpp" line="1807"/>
+        <location filename="../app/editor/main_window.cpp" line="1813"/>
+        <location filename="../app/editor/main_window.cpp" line="1822"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1810"/>
-        <location filename="../app/editor/main_window.cpp" line="1875"/>
+        <location filename="../app/editor/main_window.cpp" line="1807"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1838"/>
+        <location filename="../app/editor/main_window.cpp" line="1852"/>
         <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
         <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1843"/>
+        <location filename="../app/editor/main_window.cpp" line="1857"/>
         <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
         <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1844"/>
+        <location filename="../app/editor/main_window.cpp" line="1858"/>
         <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
         <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1852"/>
+        <location filename="../app/editor/main_window.cpp" line="1866"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1911"/>
+        <location filename="../app/editor/main_window.cpp" line="1909"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1930"/>
+        <location filename="../app/editor/main_window.cpp" line="1928"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1933"/>
+        <location filename="../app/editor/main_window.cpp" line="1931"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1970"/>
+        <location filename="../app/editor/main_window.cpp" line="1968"/>
         <source>Stale subregions.</source>
         <translation>Veraltete Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1971"/>
+        <location filename="../app/editor/main_window.cpp" line="1969"/>
         <source>The settings changed and some glyphs are locked, so nothing was run over them. Subdivide again (step 3) when you are ready.</source>
         <translation>Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert; deshalb wurde nichts über sie hinweg berechnet. Erneut unterteilen (Schritt 3), wenn Sie so weit sind.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1973"/>
+        <location filename="../app/editor/main_window.cpp" line="1971"/>
         <source>Subdivide Now</source>
         <translation>Jetzt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2057"/>
+        <location filename="../app/editor/main_window.cpp" line="2049"/>
         <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2059"/>
+        <location filename="../app/editor/main_window.cpp" line="2051"/>
         <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2070"/>
+        <location filename="../app/editor/main_window.cpp" line="2062"/>
         <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
         <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2081"/>
+        <location filename="../app/editor/main_window.cpp" line="2073"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2085"/>
+        <location filename="../app/editor/main_window.cpp" line="2077"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2091"/>
+        <location filename="../app/editor/main_window.cpp" line="2083"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2121"/>
+        <location filename="../app/editor/main_window.cpp" line="2113"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2138"/>
+        <location filename="../app/editor/main_window.cpp" line="2130"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2139"/>
+        <location filename="../app/editor/main_window.cpp" line="2131"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2152"/>
+        <location filename="../app/editor/main_window.cpp" line="2144"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2153"/>
+        <location filename="../app/editor/main_window.cpp" line="2145"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2155"/>
+        <location filename="../app/editor/main_window.cpp" line="2147"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2156"/>
+        <location filename="../app/editor/main_window.cpp" line="2148"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2158"/>
+        <location filename="../app/editor/main_window.cpp" line="2150"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2159"/>
+        <location filename="../app/editor/main_window.cpp" line="2151"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2161"/>
+        <location filename="../app/editor/main_window.cpp" line="2153"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2162"/>
+        <location filename="../app/editor/main_window.cpp" line="2154"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2195"/>
+        <location filename="../app/editor/main_window.cpp" line="2187"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2196"/>
+        <location filename="../app/editor/main_window.cpp" line="2188"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2197"/>
+        <location filename="../app/editor/main_window.cpp" line="2189"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2198"/>
+        <location filename="../app/editor/main_window.cpp" line="2190"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2202"/>
+        <location filename="../app/editor/main_window.cpp" line="2194"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2203"/>
+        <location filename="../app/editor/main_window.cpp" line="2195"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2311"/>
+        <location filename="../app/editor/main_window.cpp" line="2293"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2318"/>
+        <location filename="../app/editor/main_window.cpp" line="2300"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2330"/>
+        <location filename="../app/editor/main_window.cpp" line="2312"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2345"/>
+        <location filename="../app/editor/main_window.cpp" line="2327"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2357"/>
+        <location filename="../app/editor/main_window.cpp" line="2339"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2360"/>
-        <location filename="../app/editor/main_window.cpp" line="2371"/>
+        <location filename="../app/editor/main_window.cpp" line="2342"/>
+        <location filename="../app/editor/main_window.cpp" line="2353"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2363"/>
+        <location filename="../app/editor/main_window.cpp" line="2345"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2363"/>
+        <location filename="../app/editor/main_window.cpp" line="2345"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2365"/>
+        <location filename="../app/editor/main_window.cpp" line="2347"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2368"/>
+        <location filename="../app/editor/main_window.cpp" line="2350"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2378"/>
+        <location filename="../app/editor/main_window.cpp" line="2360"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2381"/>
+        <location filename="../app/editor/main_window.cpp" line="2363"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2384"/>
+        <location filename="../app/editor/main_window.cpp" line="2366"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2385"/>
+        <location filename="../app/editor/main_window.cpp" line="2367"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2391"/>
+        <location filename="../app/editor/main_window.cpp" line="2373"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2421"/>
+        <location filename="../app/editor/main_window.cpp" line="2403"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2441"/>
+        <location filename="../app/editor/main_window.cpp" line="2423"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2444"/>
+        <location filename="../app/editor/main_window.cpp" line="2426"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2453"/>
+        <location filename="../app/editor/main_window.cpp" line="2435"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2457"/>
+        <location filename="../app/editor/main_window.cpp" line="2439"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3116,72 +3139,72 @@
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="381"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="360"/>
         <source>Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)</source>
         <translation>Am Knoten des Teilbereichs von ‚%1‘ eingerastet (Alt gedrückt halten, um frei zu ziehen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="479"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="458"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="480"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="459"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="481"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="460"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="482"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="461"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="483"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="462"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="492"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="471"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="493"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="472"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="494"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="473"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="495"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="474"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="496"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="475"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="503"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="482"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="512"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="491"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="514"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="493"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>
@@ -3216,7 +3239,7 @@ Vorgabe: %2</translation>
         <translation>Dieses Plugin hat keine Einstellungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="206"/>
+        <location filename="../app/editor/parameter_form.cpp" line="216"/>
         <source>Choose %1</source>
         <translation>%1 wählen</translation>
     </message>
@@ -3476,62 +3499,62 @@ Vorgabe: %2</translation>
         <translation>Die Führungskurven dieser Buchstaben entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="137"/>
+        <location filename="../app/editor/style_widget.cpp" line="139"/>
         <source>%1 letters</source>
         <translation>%1 Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="195"/>
+        <location filename="../app/editor/style_widget.cpp" line="197"/>
         <source>No guide curves (Guide tool, G)</source>
         <translation>Keine Führungskurven (Führung, G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="196"/>
+        <location filename="../app/editor/style_widget.cpp" line="198"/>
         <source>1 guide curve</source>
         <translation>1 Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="196"/>
+        <location filename="../app/editor/style_widget.cpp" line="198"/>
         <source>%1 guide curves</source>
         <translation>%1 Führungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="157"/>
+        <location filename="../app/editor/style_widget.cpp" line="159"/>
         <source>No letters: type a word first.</source>
         <translation>Keine Buchstaben: zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="159"/>
+        <location filename="../app/editor/style_widget.cpp" line="161"/>
         <source>All letters (select letters on the canvas to style only those)</source>
         <translation>Alle Buchstaben (Buchstaben auf der Zeichenfläche auswählen, um nur diese zu gestalten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="161"/>
+        <location filename="../app/editor/style_widget.cpp" line="163"/>
         <source>Selected: %1</source>
         <translation>Ausgewählt: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="180"/>
+        <location filename="../app/editor/style_widget.cpp" line="182"/>
         <source>The style “%1” is not loaded; the letters draw as plain ink.</source>
         <translation>Der Stil „%1“ ist nicht geladen; die Buchstaben werden als einfache Tinte gezeichnet.</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="236"/>
+        <location filename="../app/editor/style_widget.cpp" line="246"/>
         <source>Draw %1 with %2</source>
         <translation>%1 mit %2 zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="265"/>
+        <location filename="../app/editor/style_widget.cpp" line="275"/>
         <source>Set %1 of %2</source>
         <translation>%1 von %2 setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="277"/>
+        <location filename="../app/editor/style_widget.cpp" line="287"/>
         <source>Reset style settings of %1</source>
         <translation>Stileinstellungen von %1 zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="289"/>
+        <location filename="../app/editor/style_widget.cpp" line="299"/>
         <source>Clear guide curves of %1</source>
         <translation>Führungskurven von %1 entfernen</translation>
     </message>
@@ -3539,78 +3562,88 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::TransformWidget</name>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="48"/>
-        <location filename="../app/editor/transform_widget.cpp" line="49"/>
+        <location filename="../app/editor/transform_widget.cpp" line="50"/>
+        <location filename="../app/editor/transform_widget.cpp" line="51"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="50"/>
+        <location filename="../app/editor/transform_widget.cpp" line="52"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="55"/>
+        <location filename="../app/editor/transform_widget.cpp" line="57"/>
         <source>Where the letter&apos;s seed is, across the container, in pixels</source>
         <translation>Wo der Startpunkt des Buchstabens liegt, waagrecht im Container, in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="56"/>
+        <location filename="../app/editor/transform_widget.cpp" line="58"/>
         <source>Where the letter&apos;s seed is, down the container, in pixels</source>
         <translation>Wo der Startpunkt des Buchstabens liegt, senkrecht im Container, in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="57"/>
+        <location filename="../app/editor/transform_widget.cpp" line="59"/>
         <source>The letter&apos;s turn, in degrees clockwise (the arrows step by 15°)</source>
         <translation>Die Drehung des Buchstabens in Grad im Uhrzeigersinn (die Pfeile gehen in 15°-Schritten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="58"/>
+        <location filename="../app/editor/transform_widget.cpp" line="60"/>
         <source>The letter&apos;s size, 1 being the size Auto Place or Subdivide gave it</source>
         <translation>Die Größe des Buchstabens; 1 ist die Größe, die Automatisch platzieren oder Unterteilen ihm gab</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="63"/>
+        <location filename="../app/editor/transform_widget.cpp" line="71"/>
         <source>&amp;X:</source>
         <translation>&amp;X:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="64"/>
+        <location filename="../app/editor/transform_widget.cpp" line="72"/>
         <source>&amp;Y:</source>
         <translation>&amp;Y:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="65"/>
+        <location filename="../app/editor/transform_widget.cpp" line="73"/>
         <source>A&amp;ngle:</source>
         <translation>&amp;Winkel:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="66"/>
+        <location filename="../app/editor/transform_widget.cpp" line="74"/>
         <source>Sc&amp;ale:</source>
         <translation>&amp;Skalierung:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="130"/>
+        <location filename="../app/editor/transform_widget.cpp" line="141"/>
         <source>Select a letter on the canvas to place it by numbers.</source>
         <translation>Einen Buchstaben auf der Zeichenfläche auswählen, um ihn mit Zahlen zu platzieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="143"/>
+        <location filename="../app/editor/transform_widget.cpp" line="154"/>
         <source>Letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="144"/>
+        <location filename="../app/editor/transform_widget.cpp" line="155"/>
         <source>%1 letters: X and Y move them together; angle and scale set each</source>
         <translation>%1 Buchstaben: X und Y verschieben sie gemeinsam; Winkel und Skalierung gelten für jeden</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="182"/>
+        <location filename="../app/editor/transform_widget.cpp" line="176"/>
+        <source>(%1, %2) is outside the container: the letter went to the nearest point inside, (%3, %4).</source>
+        <translation>(%1, %2) liegt außerhalb des Containers: Der Buchstabe steht jetzt am nächsten Punkt darin, (%3, %4).</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="186"/>
+        <source>That would move ‘%1’ outside the container: nothing moved.</source>
+        <translation>Damit läge „%1“ außerhalb des Containers: Nichts wurde verschoben.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/transform_widget.cpp" line="230"/>
         <source>Turn %1 letters</source>
         <translation>%1 Buchstaben drehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="201"/>
+        <location filename="../app/editor/transform_widget.cpp" line="249"/>
         <source>Scale %1 letters</source>
         <translation>%1 Buchstaben skalieren</translation>
     </message>

@@ -13,6 +13,8 @@
 #include <QKeyEvent>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
+#include <QGraphicsSimpleTextItem>
+#include <QImage>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QUndoStack>
@@ -20,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace callipack::app {
 
@@ -52,6 +55,16 @@ MoveLetterTool::MoveLetterTool(model::Project *project, QUndoStack *stack, Canva
         h->setVisible(false);
         scene->addItem(h); // owned by the scene
     }
+    m_readout = new QGraphicsRectItem;
+    m_readout->setPen(QPen(QColor(20, 90, 200), 0));
+    m_readout->setBrush(QColor(255, 255, 255, 235));
+    m_readout->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    m_readout->setZValue(1001);
+    m_readout->setAcceptedMouseButtons(Qt::NoButton);
+    m_readout->setVisible(false);
+    m_readoutText = new QGraphicsSimpleTextItem(m_readout);
+    m_readoutText->setBrush(QColor(20, 40, 90));
+    scene->addItem(m_readout);
     m_wheelTimer = new QTimer(scene);
     m_wheelTimer->setSingleShot(true);
     m_wheelTimer->setInterval(500);
@@ -169,6 +182,9 @@ bool MoveLetterTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPoin
         }
         m_dragging = true;
         pushSeedChange(seed, false);
+        showReadout(m_handleDrag == HandleDrag::Scale
+                        ? QCoreApplication::translate("MoveLetterTool", "scale %1").arg(seed.scale, 0, 'f', 3)
+                        : QCoreApplication::translate("MoveLetterTool", "turn %1°").arg(seed.angle, 0, 'f', 1));
         return true;
     }
     if (!m_dragging) {
@@ -181,12 +197,100 @@ bool MoveLetterTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPoin
     }
     m_lastPosition = aligned(m_startSeed + (scenePos - m_pressScenePos), view, event->modifiers() & Qt::AltModifier);
     push(m_lastPosition, false);
+    QString text = QCoreApplication::translate("MoveLetterTool", "x %1  y %2")
+                       .arg(m_lastPosition.x(), 0, 'f', 1)
+                       .arg(m_lastPosition.y(), 0, 'f', 1);
+    const auto &letters = m_project->letters();
+    if (m_alignedWith.first >= 0 || m_alignedWith.second >= 0) {
+        const int with = m_alignedWith.first >= 0 ? m_alignedWith.first : m_alignedWith.second;
+        text += QCoreApplication::translate("MoveLetterTool", "  · lined up with ‘%1’").arg(model::letterText(letters.at(with)));
+    }
+    if (m_onEdge.first || m_onEdge.second)
+        text += QCoreApplication::translate("MoveLetterTool", "  · on the container's edge");
+    showReadout(text);
     return true;
+}
+
+namespace {
+
+enum class Side { Left, Right, Top, Bottom };
+
+/// How far the box must move along its side's axis so that side lies on the container's edge,
+/// the inside beyond it, on every one of nine lines across the box that meets such an edge
+/// within `radius` of the side; nullopt when none does, or the move is longer than `radius`.
+std::optional<double> edgeShift(const QImage &container, const QRectF &box, double radius, Side side)
+{
+    if (container.isNull() || container.format() != QImage::Format_Grayscale8 || box.isEmpty())
+        return std::nullopt;
+    const bool across = side == Side::Left || side == Side::Right; // moves in x, looks along rows
+    const double at = side == Side::Left ? box.left() : side == Side::Right ? box.right()
+                    : side == Side::Top  ? box.top()
+                                         : box.bottom();
+    const int limit = across ? container.width() : container.height();
+    const int lines = across ? container.height() : container.width();
+    auto inside = [&](int along, int line) {
+        if (along < 0 || along >= limit)
+            return false;
+        return across ? container.constScanLine(line)[along] == 0 : container.constScanLine(along)[line] == 0;
+    };
+    // The inside beyond the side: to the right of a left side, below a top one.
+    const bool insideAfter = side == Side::Left || side == Side::Top;
+    std::optional<double> shift;
+    for (int k = 0; k < 9; ++k) {
+        const double t = (k + 0.5) / 9.0;
+        const int line = int(std::floor(across ? box.top() + t * box.height() : box.left() + t * box.width()));
+        if (line < 0 || line >= lines)
+            continue;
+        std::optional<double> nearest;
+        for (int e = int(std::floor(at - radius)); e <= int(std::ceil(at + radius)); ++e) {
+            // The pixel edge e lies between pixels e − 1 and e.
+            const bool before = inside(e - 1, line), after = inside(e, line);
+            if (before == after || after != insideAfter)
+                continue;
+            if (!nearest || std::abs(e - at) < std::abs(*nearest - at))
+                nearest = e;
+        }
+        if (!nearest)
+            continue;
+        const double d = *nearest - at;
+        // Every line's edge cleared: the side goes past the farthest one.
+        if (!shift)
+            shift = d;
+        else
+            shift = insideAfter ? std::max(*shift, d) : std::min(*shift, d);
+    }
+    if (!shift || std::abs(*shift) > radius)
+        return std::nullopt;
+    return shift;
+}
+
+} // namespace
+
+void MoveLetterTool::showReadout(const QString &text)
+{
+    if (text.isEmpty() || m_letter < 0 || m_letter >= m_scene->letterItems().size()) {
+        m_readout->setVisible(false);
+        return;
+    }
+    m_readoutText->setText(text);
+    const QRectF r = m_readoutText->boundingRect();
+    m_readoutText->setPos(4, 2);
+    m_readout->setRect(QRectF(0, 0, r.width() + 8, r.height() + 4));
+    // Below the letter's box, at its left: out of the way of the pointer and the letter.
+    const QRectF box = m_scene->letterItems().at(m_letter)->box().boundingRect();
+    m_readout->setPos(box.left(), box.bottom());
+    m_readout->setVisible(true);
+}
+
+QString MoveLetterTool::readout() const
+{
+    return m_readout->isVisible() ? m_readoutText->text() : QString();
 }
 
 QPointF MoveLetterTool::aligned(const QPointF &position, const CanvasView *view, bool free)
 {
     m_alignedWith = {-1, -1};
+    m_onEdge = {false, false};
     if (free)
         return position;
     const double radius = 6.0 / std::max(1e-6, view ? view->transform().m11() : 1.0);
@@ -208,6 +312,31 @@ QPointF MoveLetterTool::aligned(const QPointF &position, const CanvasView *view,
             m_alignedWith.second = i;
         }
     }
+    // The box's sides onto the container's edge, where that is nearer than another letter's line.
+    if (m_letter >= 0 && m_letter < m_scene->letterItems().size() && m_letter < letters.size()) {
+        const QPointF shift = position - letters[m_letter].seed.position;
+        const QRectF box = m_scene->letterItems().at(m_letter)->box().boundingRect().translated(shift);
+        const QImage &container = m_project->container();
+        for (const Side side : {Side::Left, Side::Right, Side::Top, Side::Bottom}) {
+            const std::optional<double> d = edgeShift(container, box, radius, side);
+            if (!d)
+                continue;
+            const bool across = side == Side::Left || side == Side::Right;
+            double &best = across ? bestX : bestY;
+            if (std::abs(*d) >= best)
+                continue;
+            best = std::abs(*d);
+            if (across) {
+                p.setX(position.x() + *d);
+                m_alignedWith.first = -1;
+                m_onEdge.first = true;
+            } else {
+                p.setY(position.y() + *d);
+                m_alignedWith.second = -1;
+                m_onEdge.second = true;
+            }
+        }
+    }
     return p;
 }
 
@@ -215,6 +344,7 @@ bool MoveLetterTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QP
 {
     if (m_letter < 0 || event->button() != Qt::LeftButton)
         return false;
+    m_readout->setVisible(false);
     if (m_handleDrag != HandleDrag::None) {
         if (m_dragging) // the same value with commit = true closes the merged command
             pushSeedChange(m_project->letters().at(m_letter).seed, true);
@@ -345,6 +475,7 @@ void MoveLetterTool::pushSeedChange(const model::Seed &seed, bool commit)
 
 void MoveLetterTool::cancel(CanvasView *view)
 {
+    m_readout->setVisible(false);
     if (m_letter >= 0 && m_handleDrag != HandleDrag::None) {
         pushSeedChange(m_handleStart, true); // back where it began
         m_handleDrag = HandleDrag::None;

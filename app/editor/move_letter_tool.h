@@ -8,6 +8,7 @@
 class QGraphicsEllipseItem;
 class QGraphicsLineItem;
 class QGraphicsRectItem;
+class QGraphicsSimpleTextItem;
 class QTimer;
 class QUndoStack;
 
@@ -57,12 +58,21 @@ public:
     /// The letters the last drag step lined the moved seed up with (issue 18, snapping): the
     /// one whose x it took, the one whose y, −1 for none.
     QPair<int, int> alignedWith() const { return m_alignedWith; }
+    /// Whether the last drag step put the letter's box on the container's edge across (first)
+    /// and down (second).
+    QPair<bool, bool> onContainerEdge() const { return m_onEdge; }
+    /// The readout drawn beside the letter while a drag, a scale or a turn goes on ("x 120.5
+    /// y 88.0", "scale 1.25", "turn −30°"); empty when none is shown.
+    QString readout() const;
 
 private:
     void push(const QPointF &position, bool commit);
     /// A dragged seed lined up with other letters' seeds: its x onto one within 6 screen pixels,
-    /// its y likewise (so letters share a column or a line); Alt drags freely.
+    /// its y likewise (so letters share a column or a line), or its box's side onto the
+    /// container's edge within the same distance, whichever is nearer; Alt drags freely.
     QPointF aligned(const QPointF &position, const CanvasView *view, bool free);
+    /// Shows `text` beside the dragged letter (nothing for an empty text).
+    void showReadout(const QString &text);
     void pushSeedChange(const model::Seed &seed, bool commit);
     int selectedLetter() const;
     void setHovered(int letter);
@@ -79,6 +89,9 @@ private:
     QPointF m_startSeed;
     QPointF m_lastPosition;
     QPair<int, int> m_alignedWith{-1, -1};
+    QPair<bool, bool> m_onEdge{false, false};
+    QGraphicsRectItem *m_readout = nullptr; ///< the readout's box, holding its text
+    QGraphicsSimpleTextItem *m_readoutText = nullptr;
 
     enum class HandleDrag { None, Scale, Rotate };
     HandleDrag m_handleDrag = HandleDrag::None;

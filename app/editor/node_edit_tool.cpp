@@ -337,32 +337,11 @@ QPointF NodeEditTool::constrainedSubregionPoint(const QPointF &to, double snapRa
     // Inside the container: a node outside goes to the nearest inside pixel (within 64 px;
     // farther, it stays where it was dragged from).
     const QImage &container = m_project->container();
-    if (container.isNull() || container.format() != QImage::Format_Grayscale8)
-        return p;
-    auto inside = [&](int x, int y) {
-        return x >= 0 && y >= 0 && x < container.width() && y < container.height() && container.constScanLine(y)[x] == 0;
-    };
-    const int px = int(std::floor(p.x())), py = int(std::floor(p.y()));
-    if (inside(px, py))
+    if (container.isNull() || container.format() != QImage::Format_Grayscale8 || model::isInsideContainer(container, p))
         return p;
     *snappedTo = -1;
-    for (int radius = 1; radius <= 64; ++radius) {
-        double best = std::numeric_limits<double>::infinity();
-        QPointF found;
-        for (int dy = -radius; dy <= radius; ++dy)
-            for (int dx = -radius; dx <= radius; ++dx) {
-                if (std::max(std::abs(dx), std::abs(dy)) != radius || !inside(px + dx, py + dy))
-                    continue;
-                const QPointF c(px + dx + 0.5, py + dy + 0.5);
-                const double d = QLineF(p, c).length();
-                if (d < best) {
-                    best = d;
-                    found = c;
-                }
-            }
-        if (std::isfinite(best))
-            return found;
-    }
+    if (const std::optional<QPointF> inside = model::nearestInsidePoint(container, p, 64))
+        return *inside;
     const QPainterPath::Element start = m_dragStart.elementAt(m_dragElement);
     return QPointF(start.x, start.y);
 }

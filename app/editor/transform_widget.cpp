@@ -7,11 +7,13 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QPalette>
 #include <QSignalBlocker>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <optional>
 
 namespace callipack::app {
 
@@ -59,6 +61,12 @@ TransformWidget::TransformWidget(QWidget *parent) : QWidget(parent)
     m_hint = new QLabel(this);
     m_hint->setObjectName(QStringLiteral("transformHint"));
     m_hint->setWordWrap(true);
+    // What a value entered led to when it was not taken as it was (outside the container).
+    m_notice = new QLabel(this);
+    m_notice->setObjectName(QStringLiteral("transformNotice"));
+    m_notice->setWordWrap(true);
+    m_notice->setForegroundRole(QPalette::Link);
+    m_notice->setVisible(false);
     auto *form = new QFormLayout;
     form->addRow(tr("&X:"), m_x);
     form->addRow(tr("&Y:"), m_y);
@@ -67,6 +75,7 @@ TransformWidget::TransformWidget(QWidget *parent) : QWidget(parent)
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_hint);
     layout->addLayout(form);
+    layout->addWidget(m_notice);
     layout->addStretch(1);
     connect(m_x, &QDoubleSpinBox::valueChanged, this, [this] { applyPosition(Qt::Horizontal); });
     connect(m_y, &QDoubleSpinBox::valueChanged, this, [this] { applyPosition(Qt::Vertical); });
@@ -97,6 +106,8 @@ void TransformWidget::setProject(model::Project *project, QUndoStack *stack)
 
 void TransformWidget::setSelection(const QVector<int> &letters)
 {
+    if (letters != m_letters)
+        setNotice(QString());
     m_letters = letters;
     refresh();
 }
@@ -157,14 +168,51 @@ void TransformWidget::applyPosition(Qt::Orientation axis)
         target.setX(m_x->value());
     else
         target.setY(m_y->value());
+    // A seed belongs inside the container: a single letter goes to the nearest point inside,
+    // several letters are not moved at all if one of them would leave it.
+    const QImage &container = m_project->container();
+    if (!container.isNull() && m_letters.size() == 1 && !model::isInsideContainer(container, target)) {
+        if (const std::optional<QPointF> inside = model::nearestInsidePoint(container, target, -1)) {
+            setNotice(tr("(%1, %2) is outside the container: the letter went to the nearest point inside, (%3, %4).")
+                          .arg(target.x(), 0, 'f', 1).arg(target.y(), 0, 'f', 1)
+                          .arg(inside->x(), 0, 'f', 1).arg(inside->y(), 0, 'f', 1));
+            target = *inside;
+        }
+    } else if (!container.isNull() && m_letters.size() > 1) {
+        for (int i : std::as_const(m_letters)) {
+            const model::Letter &l = m_project->letters().at(i);
+            const QPointF moved = l.seed.position + (target - from);
+            if (model::isInsideContainer(container, l.seed.position) && !model::isInsideContainer(container, moved)) {
+                setNotice(tr("That would move ‘%1’ outside the container: nothing moved.").arg(model::letterText(l)));
+                refresh(); // the fields show where the letters still are
+                return;
+            }
+        }
+        setNotice(QString());
+    } else {
+        setNotice(QString());
+    }
     const QPointF offset = target - from;
-    if (std::abs(offset.x()) < 1e-9 && std::abs(offset.y()) < 1e-9)
+    if (std::abs(offset.x()) < 1e-9 && std::abs(offset.y()) < 1e-9) {
+        refresh();
         return; // no step for a value that changes nothing
+    }
     if (m_letters.size() == 1) {
         m_stack->push(new commands::MoveLetterCommand(m_project, m_letters.first(), target, true));
     } else {
         m_stack->push(new commands::NudgeLettersCommand(m_project, m_letters, offset, true));
     }
+}
+
+void TransformWidget::setNotice(const QString &text)
+{
+    m_notice->setText(text);
+    m_notice->setVisible(!text.isEmpty());
+}
+
+QString TransformWidget::notice() const
+{
+    return m_notice->text();
 }
 
 void TransformWidget::applyAngle()

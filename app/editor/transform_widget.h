@@ -16,9 +16,11 @@ namespace callipack::app {
 /// container pixels, angle in degrees, scale — each editable, one undo step per value entered
 /// (typing commits on Return or leaving the field; the arrows step), nothing when the value does
 /// not change. It follows the model live, so it reads out a drag of the Move tool as it goes.
-/// Positions are clamped to the drawing, angles wrap to (−180°, 180°], scales to [0.05, 20].
-/// With several letters selected, X and Y move them together (their seeds' centre) and angle
-/// and scale set every one.
+/// Positions are clamped to the drawing and then into the container (a single letter given a
+/// point outside goes to the nearest inside one; several letters that one of them would leave
+/// it are not moved), said in a notice under the fields; angles wrap to (−180°, 180°], scales
+/// to [0.05, 20]. With several letters selected, X and Y move them together (their seeds'
+/// centre) and angle and scale set every one.
 class TransformWidget : public QWidget
 {
     Q_OBJECT
@@ -34,6 +36,8 @@ public:
     QDoubleSpinBox *yBox() const { return m_y; }
     QDoubleSpinBox *angleBox() const { return m_angle; }
     QDoubleSpinBox *scaleBox() const { return m_scale; }
+    /// The notice under the fields (objectName "transformNotice"), empty when none is shown.
+    QString notice() const;
 
 private:
     void refresh();
@@ -41,6 +45,7 @@ private:
     void applyAngle();
     void applyScale();
     QPointF centre() const;
+    void setNotice(const QString &text);
 
     QPointer<model::Project> m_project;
     QUndoStack *m_stack = nullptr;
@@ -50,6 +55,7 @@ private:
     QDoubleSpinBox *m_angle = nullptr;
     QDoubleSpinBox *m_scale = nullptr;
     QLabel *m_hint = nullptr;
+    QLabel *m_notice = nullptr;
     bool m_refreshing = false;
 };
 

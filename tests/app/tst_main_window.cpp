@@ -297,6 +297,7 @@ private Q_SLOTS:
     void lettersListAndCanvasSelectTogether();
     void styleFieldsMakeOneStepPerValue();
     void movedLettersLineUp();
+    void movedLetterSnapsToTheContainerEdge();
     void rotateAndScaleHandles();
     void importedShapeIsPackedAsALetter();
     void hostileFilesThroughTheEditor_data();
@@ -2270,6 +2271,8 @@ void TestMainWindow::transformPanelPlacesByNumbers()
     callipack::app::TransformWidget *panel = t.window.transformWidget();
     QVERIFY(panel);
     QVERIFY(!panel->xBox()->isEnabled()); // nothing selected
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's first picture: the sample as it opens
+        guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-0-sample.png"));
     const int letter = 2;
     t.window.scene()->letterItems().at(letter)->setSelected(true);
     QVERIFY(panel->xBox()->isEnabled());
@@ -2292,9 +2295,18 @@ void TestMainWindow::transformPanelPlacesByNumbers()
     // The same value again: no step.
     panel->xBox()->setValue(135.0);
     QCOMPARE(t.stack().count(), before + 1);
-    // Past the drawing: clamped to it.
+    // Past the drawing, and so outside the container: to the nearest point inside it, said
+    // under the fields; one step.
+    QVERIFY(panel->notice().isEmpty());
     panel->yBox()->setValue(1e9);
-    QCOMPARE(seed().position.y(), double(t.project().container().height()));
+    QCOMPARE(t.stack().count(), before + 2);
+    QVERIFY2(callipack::model::isInsideContainer(t.project().container(), seed().position), qPrintable(describe(seed().position)));
+    QVERIFY(seed().position.y() > 0.5 * t.project().container().height()); // it went down, as far as the container goes
+    QVERIFY2(panel->notice().contains(QStringLiteral("outside the container")), qPrintable(panel->notice()));
+    QVERIFY(panel->findChild<QLabel *>(QStringLiteral("transformNotice"))->isVisible());
+    panel->yBox()->setValue(panel->yBox()->value() - 1.0); // an ordinary value clears the notice
+    QVERIFY(panel->notice().isEmpty());
+    t.stack().undo();
     // Angles wrap to (−180, 180]; scale within [0.05, 20].
     panel->angleBox()->setValue(200.0);
     QCOMPARE(seed().angle, -160.0);
@@ -2318,6 +2330,18 @@ void TestMainWindow::transformPanelPlacesByNumbers()
     QVERIFY(std::abs(t.project().letters().at(letter + 1).seed.position.x() - b.x() - 10.0) < 0.06);
     QCOMPARE(t.project().letters().at(letter).seed.position.y(), a.y()); // the other axis untouched
     QCOMPARE(t.project().letters().at(letter + 1).seed.position.y(), b.y());
+    // Both past the container's edge: refused, nothing moved, no step, the fields put back.
+    const int steps = t.stack().count();
+    const QPointF a2 = t.project().letters().at(letter).seed.position, b2 = t.project().letters().at(letter + 1).seed.position;
+    panel->xBox()->setValue(0.0);
+    QCOMPARE(t.stack().count(), steps);
+    QCOMPARE(t.project().letters().at(letter).seed.position, a2);
+    QCOMPARE(t.project().letters().at(letter + 1).seed.position, b2);
+    QVERIFY2(panel->notice().contains(QStringLiteral("nothing moved")), qPrintable(panel->notice()));
+    QVERIFY(std::abs(panel->xBox()->value() - (a2.x() + b2.x()) / 2) < 0.06);
+    // Another selection: the notice goes.
+    t.window.scene()->clearSelection();
+    QVERIFY(panel->notice().isEmpty());
 }
 
 void TestMainWindow::helpShowsTheUserGuide()
@@ -2500,6 +2524,89 @@ void TestMainWindow::movedLettersLineUp()
     QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::AltModifier, grab + travel);
     QVERIFY(letters[letter].seed.position.y() != letters[other].seed.position.y());
     QVERIFY(std::abs(letters[letter].seed.position.y() - before) > 1.0);
+}
+
+void TestMainWindow::movedLetterSnapsToTheContainerEdge()
+{
+    // Issue 18, item 7: a letter dragged with its box's side to within 6 screen pixels of the
+    // container's edge puts that side on the edge (a pixel boundary); a readout beside it says
+    // where it is as it goes and goes away on release; Alt drags freely.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    CanvasView *view = t.window.canvas();
+    const double scale = view->transform().m11();
+    const QImage &container = t.project().container();
+    const auto &letters = t.project().letters();
+    auto inside = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < container.width() && y < container.height() && container.constScanLine(y)[x] == 0;
+    };
+    // A letter well inside, with the container's left edge some way to the left of its box.
+    int letter = -1;
+    QPoint grab;
+    QPoint travel;
+    for (int i = 0; i < letters.size() && letter < 0; ++i) {
+        const QRectF box = t.window.scene()->letterItems().at(i)->box().boundingRect();
+        const int row = int(box.center().y());
+        int x = int(std::floor(box.left()));
+        while (x > 0 && inside(x - 1, row))
+            --x;
+        if (box.left() - x < 20.0)
+            continue;
+        // Drop the box's left side 3 screen px inside the edge, its seed in nobody's column.
+        const double dx = x + 3.0 / scale - box.left();
+        const double seedX = letters[i].seed.position.x() + dx;
+        bool free = true;
+        for (int j = 0; j < letters.size(); ++j)
+            free = free && (j == i || std::abs(letters[j].seed.position.x() - seedX) * scale > 9.0);
+        const QPoint at = view->mapFromScene(letters[i].seed.position);
+        const QPoint move(int(std::lround(dx * scale)), 0);
+        if (!free || t.window.scene()->letterAt(view->mapToScene(at)) != i || !view->viewport()->rect().contains(at + move))
+            continue;
+        letter = i;
+        grab = at;
+        travel = move;
+    }
+    if (letter < 0)
+        QSKIP("no letter of the sample has room to its left on screen");
+    callipack::app::MoveLetterTool *tool = t.window.moveTool();
+    auto drag = [&](Qt::KeyboardModifiers modifiers, QString *readout) {
+        hover(view->viewport(), grab);
+        QTest::mousePress(view->viewport(), Qt::LeftButton, modifiers, grab);
+        for (int s = 1; s <= 6; ++s) {
+            const QPoint p = grab + travel * s / 6;
+            QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
+                             Qt::LeftButton, modifiers);
+            QApplication::sendEvent(view->viewport(), &move);
+        }
+        *readout = tool->readout();
+        if (modifiers == Qt::NoModifier && qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the guide's picture
+            guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-10-snap-readout.png"));
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, modifiers, grab + travel);
+    };
+    QString readout;
+    drag(Qt::NoModifier, &readout);
+    const QRectF snapped = t.window.scene()->letterItems().at(letter)->box().boundingRect();
+    QVERIFY(tool->onContainerEdge().first);
+    QVERIFY2(std::abs(snapped.left() - std::round(snapped.left())) < 1e-6, qPrintable(QString::number(snapped.left(), 'f', 4)));
+    // … an edge of the container on one of the lines across the box: outside left of it, inside right.
+    const int edge = int(std::round(snapped.left()));
+    bool onSomeLine = false;
+    for (int k = 0; k < 9; ++k) {
+        const int row = int(std::floor(snapped.top() + (k + 0.5) / 9.0 * snapped.height()));
+        onSomeLine = onSomeLine || (!inside(edge - 1, row) && inside(edge, row));
+    }
+    QVERIFY(onSomeLine);
+    QVERIFY2(readout.contains(QStringLiteral("on the container's edge")), qPrintable(readout));
+    QVERIFY2(readout.startsWith(QStringLiteral("x ")), qPrintable(readout));
+    QVERIFY(tool->readout().isEmpty()); // gone on release
+    t.stack().undo();
+    // With Alt: not on the edge.
+    drag(Qt::AltModifier, &readout);
+    QVERIFY(!tool->onContainerEdge().first);
+    QVERIFY(!readout.contains(QStringLiteral("edge")));
+    const QRectF unsnapped = t.window.scene()->letterItems().at(letter)->box().boundingRect();
+    QVERIFY(std::abs(unsnapped.left() - snapped.left()) > 0.5 / scale);
 }
 
 void TestMainWindow::rotateAndScaleHandles()

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/model/project.h>
 
+#include <QLineF>
 #include <QTextBoundaryFinder>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 namespace callipack::model {
@@ -313,6 +316,74 @@ QImage normalizedMask(const QImage &image)
         return {};
     return image.format() == QImage::Format_Grayscale8 ? image
                                                        : image.convertToFormat(QImage::Format_Grayscale8);
+}
+
+bool isInsideContainer(const QImage &container, const QPointF &p)
+{
+    if (container.isNull() || container.format() != QImage::Format_Grayscale8 || !std::isfinite(p.x())
+        || !std::isfinite(p.y()))
+        return false;
+    const double x = std::floor(p.x()), y = std::floor(p.y());
+    return x >= 0 && y >= 0 && x < container.width() && y < container.height()
+        && container.constScanLine(int(y))[int(x)] == 0;
+}
+
+std::optional<QPointF> nearestInsidePoint(const QImage &container, const QPointF &p, int maxRadius)
+{
+    if (container.isNull() || container.format() != QImage::Format_Grayscale8 || !std::isfinite(p.x())
+        || !std::isfinite(p.y()))
+        return std::nullopt;
+    if (isInsideContainer(container, p))
+        return p;
+    if (maxRadius < 0) {
+        double best = std::numeric_limits<double>::infinity();
+        QPointF found;
+        for (int y = 0; y < container.height(); ++y) {
+            const uchar *row = container.constScanLine(y);
+            const double dy = y + 0.5 - p.y();
+            if (dy * dy >= best)
+                continue;
+            for (int x = 0; x < container.width(); ++x) {
+                if (row[x] != 0)
+                    continue;
+                const double dx = x + 0.5 - p.x();
+                const double d = dx * dx + dy * dy;
+                if (d < best) {
+                    best = d;
+                    found = QPointF(x + 0.5, y + 0.5);
+                }
+            }
+        }
+        if (std::isfinite(best))
+            return found;
+        return std::nullopt;
+    }
+    // Rings around the pixel under p, clamped into the image first so a point far outside it
+    // searches from the nearest edge pixel.
+    const double fx = std::clamp(std::floor(p.x()), -1.0, double(container.width()));
+    const double fy = std::clamp(std::floor(p.y()), -1.0, double(container.height()));
+    const int px = int(fx), py = int(fy);
+    auto inside = [&](int x, int y) {
+        return x >= 0 && y >= 0 && x < container.width() && y < container.height() && container.constScanLine(y)[x] == 0;
+    };
+    for (int radius = 1; radius <= maxRadius; ++radius) {
+        double best = std::numeric_limits<double>::infinity();
+        QPointF found;
+        for (int dy = -radius; dy <= radius; ++dy)
+            for (int dx = -radius; dx <= radius; ++dx) {
+                if (std::max(std::abs(dx), std::abs(dy)) != radius || !inside(px + dx, py + dy))
+                    continue;
+                const QPointF c(px + dx + 0.5, py + dy + 0.5);
+                const double d = QLineF(p, c).length();
+                if (d < best) {
+                    best = d;
+                    found = c;
+                }
+            }
+        if (std::isfinite(best))
+            return found;
+    }
+    return std::nullopt;
 }
 
 QImage normalizedContainer(const QImage &image)

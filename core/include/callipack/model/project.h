@@ -8,6 +8,8 @@
 #include <QObject>
 #include <QStringList>
 
+#include <optional>
+
 namespace callipack::model {
 
 /// Everything a Callipack document holds, as one value (what a project file stores).
@@ -110,6 +112,15 @@ CALLIPACK_CORE_EXPORT QImage normalizedPhoto(const QImage &image);
 CALLIPACK_CORE_EXPORT QImage normalizedContainer(const QImage &image);
 /// 8-bit grey.
 CALLIPACK_CORE_EXPORT QImage normalizedMask(const QImage &image);
+
+/// Whether `p` (container pixel frame) lies on an inside pixel of a normalised container.
+CALLIPACK_CORE_EXPORT bool isInsideContainer(const QImage &container, const QPointF &p);
+/// `p` itself when it lies inside the container, else the centre of the nearest inside pixel
+/// within `maxRadius` pixels (square rings, the nearest by distance in the first ring that has
+/// one), or anywhere for a negative `maxRadius` (every pixel looked at); nullopt when there is
+/// none (that near), or the container is null.
+CALLIPACK_CORE_EXPORT std::optional<QPointF> nearestInsidePoint(const QImage &container, const QPointF &p,
+                                                               int maxRadius = 64);
 
 /// The document: owns a ProjectData and tells views what changed. Edits from the user go through
 /// the commands in callipack/commands; this class only applies them and emits signals.
