@@ -30,6 +30,8 @@ set(window_sources
   letter_item.cpp
   main_window.h
   main_window.cpp
+  guide_browser.h
+  guide_browser.cpp
   message_bar.h
   message_bar.cpp
   move_letter_tool.h

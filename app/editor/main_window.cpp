@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "main_window.h"
+#include "guide_browser.h"
 #include "message_bar.h"
 #include "plugin_text.h"
 
@@ -1402,15 +1403,13 @@ bool MainWindow::showUserGuide()
         m_guide = new QDialog(this, Qt::Window);
         m_guide->setObjectName(QStringLiteral("userGuide"));
         m_guide->setWindowTitle(tr("Callipack User Guide"));
-        auto *browser = new QTextBrowser(m_guide);
+        auto *browser = new GuideBrowser(m_guide);
         browser->setObjectName(QStringLiteral("userGuideBrowser"));
-        browser->setOpenExternalLinks(true);
-        browser->setSearchPaths({QFileInfo(file).absolutePath()});
-        browser->setSource(QUrl::fromLocalFile(file), QTextDocument::MarkdownResource);
         auto *layout = new QVBoxLayout(m_guide);
         layout->setContentsMargins(0, 0, 0, 0);
         layout->addWidget(browser);
         m_guide->resize(900, 760);
+        browser->openGuide(file);
     }
     m_guide->show();
     m_guide->raise();

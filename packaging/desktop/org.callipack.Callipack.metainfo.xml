@@ -32,19 +32,19 @@
   <screenshots>
     <screenshot type="default">
       <caption>The bundled sample: the word "elephant" packed into an elephant</caption>
-      <image type="source" width="1200" height="800">https://callipack.invalid/images/guide-0-sample.png</image>
+      <image type="source" width="960" height="640">https://callipack.invalid/images/guide-0-sample.png</image>
     </screenshot>
     <screenshot>
       <caption>Extracting the container from a photo with object and background strokes</caption>
-      <image type="source" width="1200" height="800">https://callipack.invalid/images/guide-2-segmented.png</image>
+      <image type="source" width="960" height="640">https://callipack.invalid/images/guide-2-segmented.png</image>
     </screenshot>
     <screenshot>
       <caption>The container divided among the letters</caption>
-      <image type="source" width="1200" height="800">https://callipack.invalid/images/guide-3-subdivided.png</image>
+      <image type="source" width="960" height="640">https://callipack.invalid/images/guide-3-subdivided.png</image>
     </screenshot>
     <screenshot>
       <caption>The letters warped and matched to the typefaces that fit best</caption>
-      <image type="source" width="1200" height="800">https://callipack.invalid/images/guide-4-packed.png</image>
+      <image type="source" width="960" height="640">https://callipack.invalid/images/guide-4-packed.png</image>
     </screenshot>
   </screenshots>
   <provides>

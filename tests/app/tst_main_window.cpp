@@ -40,6 +40,8 @@
 #include <QFile>
 #include <QGraphicsPixmapItem>
 #include <QLabel>
+#include <QTextBlock>
+#include <QTextImageFormat>
 #include <QListWidget>
 #include <QTreeWidget>
 #include <QScrollBar>
@@ -2364,8 +2366,33 @@ void TestMainWindow::helpShowsTheUserGuide()
     QImage image;
     QVERIFY(picture.canConvert<QImage>() ? !(image = picture.value<QImage>()).isNull() : image.loadFromData(picture.toByteArray()));
     QVERIFY(image.width() > 100);
+    // Every picture drawn within the page (the screenshots are 960 px, the window narrower),
+    // in proportion, and at its own size again in a window wide enough.
+    auto pictureWidths = [&] {
+        QVector<QSizeF> sizes;
+        for (QTextBlock block = browser->document()->begin(); block.isValid(); block = block.next())
+            for (auto it = block.begin(); !it.atEnd(); ++it)
+                if (it.fragment().charFormat().isImageFormat()) {
+                    const QTextImageFormat f = it.fragment().charFormat().toImageFormat();
+                    sizes.append(QSizeF(f.width(), f.height()));
+                }
+        return sizes;
+    };
+    browser->window()->resize(700, 600);
+    QCoreApplication::processEvents();
+    QVector<QSizeF> sizes = pictureWidths();
+    QVERIFY(sizes.size() >= 10);
+    for (const QSizeF &size : std::as_const(sizes)) {
+        QVERIFY2(size.width() > 100 && size.width() <= browser->viewport()->width(), qPrintable(QString::number(size.width())));
+        QVERIFY(size.height() > 0);
+    }
+    QVERIFY(std::abs(sizes.first().height() / sizes.first().width() - image.height() / double(image.width())) < 0.01);
+    browser->window()->resize(1300, 800);
+    QCoreApplication::processEvents();
+    QCOMPARE(pictureWidths().first().width(), double(image.width()));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) { // for looking at it
         browser->window()->resize(900, 700);
+        QCoreApplication::processEvents();
         browser->window()->grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/user-guide-window.png"));
     }
     // Again: the same window, raised, not a second one.
