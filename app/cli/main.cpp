@@ -5,6 +5,7 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QCoreApplication>
+#include <QStringDecoder>
 #include <QTextStream>
 
 #include <cstdio>
@@ -59,6 +60,17 @@ int main(int argc, char *argv[])
     QCoreApplication::setApplicationName(QStringLiteral("callipack"));
     QCoreApplication::setApplicationVersion(QStringLiteral(CALLIPACK_VERSION));
 
+    // Arguments are UTF-8 text: a byte sequence that is not would be packed as U+FFFD (a text)
+    // or name no file (a path); refused instead, naming the argument (issue 19, item 9).
+    for (int i = 1; i < argc; ++i) {
+        QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+        const QString decoded = utf8(QByteArrayView(argv[i]));
+        if (utf8.hasError()) {
+            QTextStream(stderr) << "callipack-cli: argument " << i << " is not valid UTF-8 text (\""
+                                << decoded.left(40) << "\"); give texts and paths in UTF-8\n";
+            return callipack::cli::ExitUsage;
+        }
+    }
     QStringList args = QCoreApplication::arguments();
     if (args.size() < 2 || args[1] == QLatin1String("help") || args[1] == QLatin1String("--help")
         || args[1] == QLatin1String("-h")) {

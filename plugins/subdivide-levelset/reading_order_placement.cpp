@@ -388,8 +388,11 @@ std::vector<int> sweepSites(const Grid &grid, std::vector<int> members,
                      [&](int a, int b) { return key[size_t(a)] < key[size_t(b)]; });
     std::vector<int> sites;
     const size_t m = members.size();
-    for (int j = 0; j < k; ++j) {
-        const size_t from = m * size_t(j) / size_t(k), to = m * size_t(j + 1) / size_t(k);
+    // A part with fewer cells than letters (a speck that took the letters no part had room for)
+    // gives one site a cell; the caller fills the rest from free cells. Never an empty band.
+    const size_t bands = std::min(m, size_t(std::max(k, 0)));
+    for (size_t j = 0; j < bands; ++j) {
+        const size_t from = m * j / bands, to = m * (j + 1) / bands;
         sites.push_back(nearestToMean(grid, std::vector<int>(members.begin() + long(from),
                                                              members.begin() + long(to))));
     }
@@ -432,7 +435,7 @@ std::vector<int> farthestSites(const Grid &grid, const std::vector<int> &members
         for (const int p : members)
             if (best < 0 || dist[size_t(p)] > dist[size_t(best)])
                 best = p;
-        if (dist[size_t(best)] == 0)
+        if (best < 0 || dist[size_t(best)] == 0)
             break;
         sites.push_back(best);
         grid.addSource(best, int(sites.size()) - 1, label, dist);
@@ -1233,6 +1236,30 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
                 .arg(usable)
                 .arg(kMinPixelsPerLetter)
                 .arg(n));
+    {
+        // Room counts only in parts a letter fits in: a field of specks (40,000 one-pixel dots)
+        // has usable pixels enough but no place for a single letter (issue 19, item 1).
+        cv::Mat labels, stats, centroids;
+        const int parts = cv::connectedComponentsWithStats(room.inside, labels, stats, centroids, 8, CV_32S);
+        int roomy = 0, largest = 0;
+        for (int c = 1; c < parts; ++c) {
+            const int area = stats.at<int>(c, cv::CC_STAT_AREA);
+            largest = std::max(largest, area);
+            if (area >= kMinPixelsPerLetter)
+                roomy += area;
+        }
+        if (roomy < n * kMinPixelsPerLetter)
+            throw stages::StageError(
+                QStringLiteral("The container has room for at most %1 letters: its %2 usable pixels lie in %3 "
+                               "parts, the largest of %4 pixels, and a letter needs about %5 in one part; "
+                               "the text has %6.")
+                    .arg(roomy / kMinPixelsPerLetter)
+                    .arg(usable)
+                    .arg(parts - 1)
+                    .arg(largest)
+                    .arg(kMinPixelsPerLetter)
+                    .arg(n));
+    }
     const QString message = QStringLiteral("Placing letters in reading order");
     progress.report(0.0, message);
 

@@ -109,6 +109,7 @@ private Q_SLOTS:
     void renderBundledSample();
     void badInputFailsCleanly_data();
     void badInputFailsCleanly();
+    void argumentsThatAreNotUtf8AreRefused();
     void subdivideWritesEveryOutput();
     void wholeFrameContainerPacks();
     void packAndRenderAgree();
@@ -337,6 +338,12 @@ void tst_Cli::badInputFailsCleanly_data()
                                              << 1 << QStringLiteral("truncated.png");
     QTest::newRow("1x1 container") << QStringList{QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral("@ONE@"), QStringLiteral("--inside"), QStringLiteral("dark"), QStringLiteral("--text"), QStringLiteral("ab"), QStringLiteral("--out"), QStringLiteral("@OUTSVG@")}
                                    << 1 << QStringLiteral("callipack-cli: ");
+    // Issue 19, item 1: 40,000 one-pixel specks have pixels enough but room for no letter; this
+    // crashed placement (SIGSEGV) when the largest speck was given every letter.
+    for (const char *command : {"pack", "subdivide"})
+        QTest::addRow("a field of specks (%s)", command)
+            << QStringList{QString::fromLatin1(command), QStringLiteral("--container"), QStringLiteral("@SPECKS@"), QStringLiteral("--text"), QStringLiteral("hello"), QStringLiteral("--out"), QStringLiteral("@OUTSVG@")}
+            << 1 << QStringLiteral("the largest of 1 pixels");
 }
 
 void tst_Cli::badInputFailsCleanly()
@@ -365,6 +372,12 @@ void tst_Cli::badInputFailsCleanly()
         QImage one(1, 1, QImage::Format_RGB32);
         one.fill(Qt::black);
         one.save(dir.filePath(QStringLiteral("one.png")));
+        QImage specks(800, 800, QImage::Format_Grayscale8);
+        specks.fill(255);
+        for (int y = 0; y < specks.height(); y += 4)
+            for (int x = 0; x < specks.width(); x += 4)
+                specks.scanLine(y)[x] = 0;
+        specks.save(dir.filePath(QStringLiteral("specks.png")));
     }
     for (QString &a : args) {
         a.replace(QStringLiteral("@OUT@"), out);
@@ -376,6 +389,7 @@ void tst_Cli::badInputFailsCleanly()
         a.replace(QStringLiteral("@ZERO@"), writeFile(dir.filePath(QStringLiteral("zero.png")), ""));
         a.replace(QStringLiteral("@TRUNCATED@"), dir.filePath(QStringLiteral("truncated.png")));
         a.replace(QStringLiteral("@ONE@"), dir.filePath(QStringLiteral("one.png")));
+        a.replace(QStringLiteral("@SPECKS@"), dir.filePath(QStringLiteral("specks.png")));
         a.replace(QStringLiteral("@LATIN1@"), writeFile(dir.filePath(QStringLiteral("latin1.txt")), "caf\xe9 cr\xe8me\n"));
     }
     const Run r = cli(args);
@@ -386,6 +400,24 @@ void tst_Cli::badInputFailsCleanly()
     QCOMPARE(err.count(QLatin1Char('\n')), 1); // one line
     QCOMPARE(readFile(out), QByteArray("previous contents"));
     QCOMPARE(readFile(outSvg), QByteArray("previous contents"));
+}
+
+void tst_Cli::argumentsThatAreNotUtf8AreRefused()
+{
+    // Issue 19, item 9: a text of invalid UTF-8 was packed as U+FFFD. QProcess can only pass
+    // valid text, so the bytes go through the shell's printf.
+    QTemporaryDir dir;
+    const QString out = writeFile(dir.filePath(QStringLiteral("out.svg")), "previous contents");
+    QProcess p;
+    p.start(QStringLiteral("/bin/sh"),
+            {QStringLiteral("-c"), QStringLiteral("exec \"$0\" pack --container \"$1\" --text \"$(printf 'a\\377b')\" --out \"$2\""),
+             QStringLiteral(CALLIPACK_CLI), discContainer(dir), out});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 2);
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QVERIFY2(err.startsWith(QStringLiteral("callipack-cli: argument 5 is not valid UTF-8")), qPrintable(err));
+    QCOMPARE(readFile(out), QByteArray("previous contents"));
 }
 
 void tst_Cli::subdivideWritesEveryOutput()

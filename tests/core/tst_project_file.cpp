@@ -89,6 +89,8 @@ private Q_SLOTS:
     void rejectsMalformedDocuments();
     void rejectsMalformedFields_data();
     void rejectsMalformedFields();
+    void rejectsStringsNoFileCanHold_data();
+    void rejectsStringsNoFileCanHold();
     void locksAndViewRoundTrip();
     void saveIsAtomic();
     void documentTracksCleanState();
@@ -387,6 +389,42 @@ void tst_ProjectFile::rejectsMalformedFields()
     const std::optional<ProjectData> loaded = io::parseProject(QJsonDocument(root).toJson(), &error);
     QVERIFY2(!loaded, "a malformed project was accepted");
     QVERIFY2(error.startsWith(message), qPrintable(QStringLiteral("got: ") + error));
+}
+
+void tst_ProjectFile::rejectsStringsNoFileCanHold_data()
+{
+    // Issue 19, item 9: a typeface name with a lone surrogate became broken SVG attributes, and
+    // control characters were dropped silently; such strings are refused on reading, naming
+    // the field. Written as JSON escapes, as a hostile file would hold them.
+    QTest::addColumn<QByteArray>("from");
+    QTest::addColumn<QByteArray>("to");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("lone surrogate") << QByteArray("\"DejaVu Serif\"") << QByteArray("\"x\\udc00y\"")
+                                    << QStringLiteral("candidates.typefaces[0]: the string holds an unpaired surrogate (U+DC00 at character 1)");
+    QTest::newRow("control character") << QByteArray("\"DejaVu Serif\"") << QByteArray("\"x\\u0001y\"")
+                                       << QStringLiteral("candidates.typefaces[0]: the string holds the control character U+0001 at character 1");
+    QTest::newRow("NUL") << QByteArray("\"DejaVu Serif\"") << QByteArray("\"x\\u0000\"")
+                         << QStringLiteral("candidates.typefaces[0]: the string holds the control character U+0000");
+    QTest::newRow("non-character") << QByteArray("\"DejaVu Serif\"") << QByteArray("\"x\\uffff\"")
+                                   << QStringLiteral("candidates.typefaces[0]: the string holds the non-character U+FFFF");
+}
+
+void tst_ProjectFile::rejectsStringsNoFileCanHold()
+{
+    QFETCH(QByteArray, from);
+    QFETCH(QByteArray, to);
+    QFETCH(QString, message);
+    QByteArray json = io::serializeProject(tests::richProject());
+    const qsizetype at = json.indexOf(from);
+    QVERIFY(at >= 0);
+    json.replace(at, from.size(), to);
+    QString error;
+    QVERIFY2(!io::parseProject(json, &error), "a project with an unwritable string was accepted");
+    QVERIFY2(error.startsWith(message), qPrintable(QStringLiteral("got: ") + error));
+    // Tab and line breaks are text, not refused.
+    json = io::serializeProject(tests::richProject());
+    json.replace(json.indexOf(from), from.size(), QByteArray("\"Deja\\tVu\\nSerif\""));
+    QVERIFY2(io::parseProject(json, &error), qPrintable(error));
 }
 
 void tst_ProjectFile::saveIsAtomic()

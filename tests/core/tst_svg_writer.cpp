@@ -27,6 +27,7 @@ private Q_SLOTS:
     void rendersInRsvgConvert();
     void excludedPartIsDrawnSolid();
     void excludedPartIsTheContainerClippedToTheCurves();
+    void unwritableCharactersNeverBreakTheXml();
 };
 
 void tst_SvgWriter::pathData_data()
@@ -193,6 +194,31 @@ void tst_SvgWriter::excludedPartIsTheContainerClippedToTheCurves()
         QCOMPARE(grey(30, 24) < 250, containerLayer); // the rest of the container: light grey or absent
         QVERIFY(grey(30, 24) > 180);
     }
+}
+
+void tst_SvgWriter::unwritableCharactersNeverBreakTheXml()
+{
+    // Issue 19, item 9: whatever a font name or a plugin hands over, the export is well-formed
+    // XML; what XML cannot hold becomes U+FFFD (the readers refuse such text with a message).
+    io::Drawing d = tests::sampleDrawing();
+    d.glyphs[0].fontFamily = QStringLiteral("x") + QChar(0xDC00) + QStringLiteral("y") + QChar(0x0001) + QChar(0xFFFE)
+        + QChar(0x0000) + QStringLiteral("\U0001D49C"); // a lone surrogate, controls, a non-character, then a valid pair
+    d.glyphs[1].marks = QString(QChar(0x0007));
+    const QByteArray svg = io::svgDocument(d, io::SvgOptions());
+    QXmlStreamReader xml(svg);
+    QString font, letter;
+    while (!xml.atEnd()) {
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.attributes().value(QStringLiteral("class")) == QLatin1String("glyph")) {
+            if (xml.attributes().value(QStringLiteral("data-index")) == QLatin1String("0"))
+                font = xml.attributes().value(QStringLiteral("data-font")).toString();
+            if (xml.attributes().value(QStringLiteral("data-index")) == QLatin1String("1"))
+                letter = xml.attributes().value(QStringLiteral("data-letter")).toString();
+        }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    const QChar r(QChar::ReplacementCharacter);
+    QCOMPARE(font, QStringLiteral("x") + r + QStringLiteral("y") + r + r + r + QStringLiteral("\U0001D49C"));
+    QCOMPARE(letter, QStringLiteral("&") + r);
 }
 
 QTEST_GUILESS_MAIN(tst_SvgWriter)

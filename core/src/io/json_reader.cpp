@@ -67,11 +67,42 @@ bool readBool(const QJsonValue &value, const QString &path)
     return value.toBool();
 }
 
+QString stringProblem(const QString &text)
+{
+    // What XML 1.0 (every SVG, the metadata of PDF and PostScript exports) cannot hold, and what
+    // no encoding writes: an unpaired surrogate, a control character other than tab and line
+    // breaks, the non-characters U+FFFE and U+FFFF (issue 19, item 9).
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const char16_t c = text.at(i).unicode();
+        if (QChar::isHighSurrogate(c) && i + 1 < text.size() && QChar::isLowSurrogate(text.at(i + 1).unicode())) {
+            ++i;
+            continue;
+        }
+        if (QChar::isSurrogate(c))
+            return QStringLiteral("holds an unpaired surrogate (U+%1 at character %2): not valid Unicode text")
+                .arg(QString::number(c, 16).toUpper())
+                .arg(i);
+        if ((c < 0x20 && c != u'\t' && c != u'\n' && c != u'\r') || c == 0x7F)
+            return QStringLiteral("holds the control character U+%1 at character %2, which no exported file can hold")
+                .arg(QString::number(c, 16).toUpper().rightJustified(4, QLatin1Char('0')))
+                .arg(i);
+        if (c == 0xFFFE || c == 0xFFFF)
+            return QStringLiteral("holds the non-character U+%1 at character %2")
+                .arg(QString::number(c, 16).toUpper())
+                .arg(i);
+    }
+    return {};
+}
+
 QString readString(const QJsonValue &value, const QString &path)
 {
     if (!value.isString())
         fail(path, QStringLiteral("expected a string, found %1").arg(describeJsonType(value)));
-    return value.toString();
+    const QString text = value.toString();
+    const QString problem = stringProblem(text);
+    if (!problem.isEmpty())
+        fail(path, QStringLiteral("the string ") + problem);
+    return text;
 }
 
 QJsonArray readArray(const QJsonValue &value, const QString &path)

@@ -30,7 +30,11 @@ double readNumber(const QJsonValue &value, const QString &path,
 /// Reads an integer in [min, max].
 int readInt(const QJsonValue &value, const QString &path, int min, int max);
 bool readBool(const QJsonValue &value, const QString &path);
+/// Reads a string; refuses one stringProblem() finds fault with.
 QString readString(const QJsonValue &value, const QString &path);
+/// Why `text` cannot be stored or written (an unpaired surrogate, a control character other
+/// than tab, LF and CR, U+FFFE or U+FFFF), or empty when it can.
+QString stringProblem(const QString &text);
 QJsonArray readArray(const QJsonValue &value, const QString &path);
 
 /// A JSON object read strictly: every field is asked for by name, and finish() refuses fields

@@ -328,9 +328,13 @@ QVariantMap parametersFromJson(const QJsonValue &value, const QString &path)
         const QJsonValue v = o.required(it.key());
         if (it.key().isEmpty())
             fail(p, QStringLiteral("parameter names must not be empty"));
+        if (const QString problem = detail::stringProblem(it.key()); !problem.isEmpty())
+            fail(p, QStringLiteral("the parameter name ") + problem);
         if (v.isDouble())
             out.insert(it.key(), detail::readNumber(v, p));
-        else if (v.isBool() || v.isString())
+        else if (v.isString())
+            out.insert(it.key(), detail::readString(v, p));
+        else if (v.isBool())
             out.insert(it.key(), v.toVariant());
         else
             fail(p, QStringLiteral("a parameter value must be a number, a boolean or a string, found %1")

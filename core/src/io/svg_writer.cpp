@@ -42,15 +42,38 @@ void writePaintAttributes(QXmlStreamWriter &xml, const stages::StyledPath &p)
     }
 }
 
+/// `text` with what XML 1.0 cannot hold (unpaired surrogates, control characters other than
+/// tab and line breaks, U+FFFE, U+FFFF) replaced by U+FFFD: the last line that keeps an export
+/// well-formed whatever a font name or a plugin hands over (issue 19, item 9; the readers
+/// refuse such text earlier with a message).
+QString xmlSafe(const QString &text)
+{
+    QString out;
+    out.reserve(text.size());
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const char16_t c = text.at(i).unicode();
+        if (QChar::isHighSurrogate(c) && i + 1 < text.size() && QChar::isLowSurrogate(text.at(i + 1).unicode())) {
+            out += text.at(i);
+            out += text.at(++i);
+        } else if (QChar::isSurrogate(c) || (c < 0x20 && c != u'\t' && c != u'\n' && c != u'\r') || c == 0xFFFE
+                   || c == 0xFFFF) {
+            out += QChar(QChar::ReplacementCharacter);
+        } else {
+            out += text.at(i);
+        }
+    }
+    return out;
+}
+
 void writeGlyphAttributes(QXmlStreamWriter &xml, const DrawnGlyph &g)
 {
     xml.writeAttribute(QStringLiteral("class"), QStringLiteral("glyph"));
     xml.writeAttribute(QStringLiteral("data-index"), QString::number(g.letter));
-    xml.writeAttribute(QStringLiteral("data-letter"), model::codePointToString(g.letterCharacter) + g.marks);
+    xml.writeAttribute(QStringLiteral("data-letter"), xmlSafe(model::codePointToString(g.letterCharacter) + g.marks));
     xml.writeAttribute(QStringLiteral("data-word"), QString::number(g.word));
     xml.writeAttribute(QStringLiteral("data-line"), QString::number(g.line));
-    xml.writeAttribute(QStringLiteral("data-glyph"), model::codePointToString(g.glyphCharacter) + g.marks);
-    xml.writeAttribute(QStringLiteral("data-font"), g.fontFamily);
+    xml.writeAttribute(QStringLiteral("data-glyph"), xmlSafe(model::codePointToString(g.glyphCharacter) + g.marks));
+    xml.writeAttribute(QStringLiteral("data-font"), xmlSafe(g.fontFamily));
     xml.writeAttribute(QStringLiteral("data-warped"), g.warped ? QStringLiteral("true") : QStringLiteral("false"));
 }
 
@@ -149,7 +172,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
             word += QLatin1Char(' ');
         word += model::codePointToString(g.letterCharacter) + g.marks;
     }
-    xml.writeTextElement(QStringLiteral("title"), QStringLiteral("Calligraphic packing of \u201c%1\u201d").arg(word));
+    xml.writeTextElement(QStringLiteral("title"), QStringLiteral("Calligraphic packing of \u201c%1\u201d").arg(xmlSafe(word)));
     xml.writeTextElement(QStringLiteral("desc"), QStringLiteral("Made with Callipack"));
 
     if (options.background.isValid()) {
@@ -211,7 +234,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
             xml.writeAttribute(QStringLiteral("class"), QStringLiteral("subregion"));
             xml.writeAttribute(QStringLiteral("data-index"), QString::number(s.letter));
             if (s.letterCharacter)
-                xml.writeAttribute(QStringLiteral("data-letter"), model::codePointToString(s.letterCharacter));
+                xml.writeAttribute(QStringLiteral("data-letter"), xmlSafe(model::codePointToString(s.letterCharacter)));
             xml.writeAttribute(QStringLiteral("fill-rule"), s.path.fillRule() == Qt::OddEvenFill ? QStringLiteral("evenodd") : QStringLiteral("nonzero"));
             xml.writeAttribute(QStringLiteral("d"), QString::fromLatin1(svgPathData(s.path)));
         }
