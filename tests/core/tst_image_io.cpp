@@ -86,6 +86,8 @@ private Q_SLOTS:
     void badFilesGiveClearErrors_data();
     void badFilesGiveClearErrors();
     void onePixelImageIsRead();
+    void svgWithinItselfIsRead();
+    void projectImagesArePngOnly();
     void pngEncodingIsDeterministic();
     void writeImageIsAtomic();
     void containerPolarity_data();
@@ -106,6 +108,36 @@ void tst_ImageIo::badFilesGiveClearErrors_data()
     QTest::newRow("truncated png") << png.left(png.size() / 2) << QStringLiteral("cannot decode the image");
     QTest::newRow("claims 40000x40000") << pngClaiming(40000, 40000) << QStringLiteral("40000×40000 pixels is too large");
     QTest::newRow("claims 20000x100") << pngClaiming(20000, 100) << QStringLiteral("20000×100 pixels is too large");
+    // Issue 19, items 2 and 3: decompression bombs, compressed data, SVG that reaches outside.
+    {
+        // A 35-byte GIF declaring 16000 × 4000 pixels (took 40 s and 2.4 GB through pack).
+        QByteArray gif("GIF89a");
+        auto le16 = [](QByteArray &b, int v) { b.append(char(v & 0xff)).append(char(v >> 8)); };
+        le16(gif, 16000);
+        le16(gif, 4000);
+        gif.append("\x80\x00\x00\x00\x00\x00\xff\xff\xff", 9);
+        gif.append(',');
+        le16(gif, 0);
+        le16(gif, 0);
+        le16(gif, 16000);
+        le16(gif, 4000);
+        gif.append("\x00\x02\x02\x44\x01\x00;", 7);
+        QTest::newRow("GIF bomb") << gif << QStringLiteral("declares 16000×4000 pixels in 35 bytes");
+    }
+    QTest::newRow("gzip data") << QByteArray("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03", 10) << QStringLiteral("gzip-compressed data");
+    const QByteArray head("<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"40\" height=\"30\">");
+    QTest::newRow("SVG image of a local file") << head + "<image xlink:href=\"/etc/hostname\" width=\"40\" height=\"30\"/></svg>"
+                                               << QStringLiteral("holds an <image> element");
+    QTest::newRow("SVG use of another file") << head + "<use xlink:href=\"file:///tmp/other.svg#x\"/></svg>"
+                                             << QStringLiteral("refers to \u201cfile:///tmp/other.svg#x\u201d outside itself (xlink:href)");
+    QTest::newRow("SVG 2 href") << head + "<use href=\"other.svg#x\"/></svg>" << QStringLiteral("refers to \u201cother.svg#x\u201d outside itself");
+    QTest::newRow("SVG CSS url") << head + "<rect width=\"9\" height=\"9\" style=\"fill:url(file:///etc/x)\"/></svg>"
+                                 << QStringLiteral("(a CSS url())");
+    QTest::newRow("SVG style sheet import") << head + "<style>@import 'http://example.invalid/a.css';</style></svg>"
+                                            << QStringLiteral("imports another (@import)");
+    QTest::newRow("SVG entities") << QByteArray("<?xml version=\"1.0\"?><!DOCTYPE svg [<!ENTITY a \"aaaaaaaaaa\">]>") + head + "<title>&a;</title></svg>"
+                                  << QStringLiteral("declares entities");
+    QTest::newRow("SVG not well-formed") << head + "<rect></svg>" << QStringLiteral("not well-formed XML");
 }
 
 void tst_ImageIo::badFilesGiveClearErrors()
@@ -136,6 +168,40 @@ void tst_ImageIo::onePixelImageIsRead()
     QCOMPARE(QColor(read->pixel(0, 0)), QColor(Qt::blue));
     QVERIFY(!io::readImage(dir.filePath(QStringLiteral("missing.png")), &error));
     QVERIFY(error.endsWith(QStringLiteral("no such file")));
+}
+
+void tst_ImageIo::svgWithinItselfIsRead()
+{
+    // References to the document's own elements are fine, and a flat PNG of a real size is no bomb.
+    const QByteArray svg("<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"40\" height=\"30\">"
+                         "<defs><linearGradient id=\"g\"><stop offset=\"0\" stop-color=\"#000\"/></linearGradient>"
+                         "<rect id=\"r\" width=\"20\" height=\"20\"/></defs>"
+                         "<use xlink:href=\"#r\" fill=\"url(#g)\"/><use href=\" #r\" x=\"20\"/></svg>");
+    QCOMPARE(io::svgProblem(svg), QString());
+    QString error;
+    const std::optional<QImage> image = io::decodeImage(svg, QStringLiteral("drawing"), &error);
+    QVERIFY2(image, qPrintable(error));
+    QCOMPARE(image->size(), QSize(40, 30));
+    QImage white(4000, 3000, QImage::Format_Grayscale8);
+    white.fill(255);
+    QVERIFY2(io::decodeImage(io::encodePng(white), QStringLiteral("white"), &error), qPrintable(error));
+}
+
+void tst_ImageIo::projectImagesArePngOnly()
+{
+    // A project says its images are PNG; an SVG (or anything else) there is refused.
+    QImage img(20, 20, QImage::Format_RGB32);
+    img.fill(Qt::red);
+    QString error;
+    QVERIFY2(io::decodeImage(io::encodePng(img), QStringLiteral("photo"), &error, true), qPrintable(error));
+    QByteArray jpeg;
+    QBuffer buffer(&jpeg);
+    buffer.open(QIODevice::WriteOnly);
+    img.save(&buffer, "JPEG");
+    QVERIFY(io::decodeImage(jpeg, QStringLiteral("photo"), &error)); // as a file, fine
+    QVERIFY(!io::decodeImage(jpeg, QStringLiteral("photo"), &error, true));
+    QCOMPARE(error, QStringLiteral("photo: not PNG data (a project holds its images as PNG)"));
+    QVERIFY(!io::decodeImage("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"4\" height=\"4\"/>", QStringLiteral("photo"), &error, true));
 }
 
 void tst_ImageIo::pngEncodingIsDeterministic()

@@ -332,7 +332,10 @@ void tst_ProjectFile::rejectsMalformedFields_data()
         root[QStringLiteral("container")] = c;
     }) << S("container.image: cannot decode the image");
     QTest::newRow("image not base64") << setAt({S("photo")}, S("@@@@")) << S("photo: not valid base64 image data");
-    QTest::newRow("image not an image") << setAt({S("photo")}, S("aGVsbG8gd29ybGQ=")) << S("photo: not an image Callipack can read");
+    QTest::newRow("image not an image") << setAt({S("photo")}, S("aGVsbG8gd29ybGQ=")) << S("photo: not PNG data (a project holds its images as PNG)");
+    // Issue 19, item 2: an SVG (which could show a local file) where the format says PNG.
+    QTest::newRow("photo an SVG") << setAt({S("photo")}, QString::fromLatin1(QByteArray("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"64\" height=\"48\"/>").toBase64()))
+                                  << S("photo: not PNG data");
     QTest::newRow("mask size mismatch") << Mutate([](QJsonObject &root) {
         QImage small(8, 8, QImage::Format_Grayscale8);
         small.fill(0);

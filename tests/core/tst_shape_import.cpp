@@ -74,6 +74,16 @@ void TestShapeImport::badFilesAreRefused_data()
         << QStringLiteral("inks nothing");
     QTest::newRow("a speck") << QByteArray("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1000 1000\"><rect x=\"500\" y=\"500\" width=\"0.1\" height=\"0.1\"/></svg>")
                              << QStringLiteral("nothing");
+    // Issue 19, items 2 and 3: a picture of a local file, a reference to another file, gzip.
+    QTest::newRow("image of a local file")
+        << QByteArray("<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" viewBox=\"0 0 10 10\">"
+                      "<image xlink:href=\"/usr/share/pixmaps/debian-logo.png\" width=\"10\" height=\"10\"/></svg>")
+        << QStringLiteral("holds an <image> element");
+    QTest::newRow("use of another file")
+        << QByteArray("<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" viewBox=\"0 0 10 10\">"
+                      "<use xlink:href=\"shapes.svg#star\"/></svg>")
+        << QStringLiteral("outside itself");
+    QTest::newRow("gzip (svgz)") << qCompress(QByteArray("<svg/>")).prepend("\x1f\x8b\x08\x00", 4) << QStringLiteral("gzip-compressed SVG");
 }
 
 void TestShapeImport::badFilesAreRefused()

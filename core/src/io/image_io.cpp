@@ -2,10 +2,14 @@
 #include <callipack/io/image_io.h>
 
 #include <QBuffer>
+#include <QFile>
 #include <QFileInfo>
 #include <QImageReader>
 #include <QImageWriter>
 #include <QSaveFile>
+#include <QXmlStreamReader>
+
+#include <algorithm>
 
 namespace callipack::io {
 
@@ -14,7 +18,21 @@ namespace {
 // Qt refuses to allocate more than this for one decode; our own limits are checked first.
 constexpr int allocationLimitMiB = 1100;
 
-std::optional<QImage> readFrom(QImageReader &reader, const QString &what, QString *error)
+bool isGzip(const QByteArray &head)
+{
+    return head.size() >= 2 && uchar(head[0]) == 0x1f && uchar(head[1]) == 0x8b;
+}
+
+/// Whether bytes begin like an XML document or an SVG element (after a BOM and white space).
+bool looksLikeXml(const QByteArray &head)
+{
+    qsizetype i = head.startsWith("\xEF\xBB\xBF") ? 3 : 0;
+    while (i < head.size() && (head[i] == ' ' || head[i] == '\t' || head[i] == '\n' || head[i] == '\r'))
+        ++i;
+    return head.mid(i).startsWith("<");
+}
+
+std::optional<QImage> readFrom(QImageReader &reader, const QString &what, QString *error, qint64 bytes)
 {
     auto setError = [&](const QString &message) {
         if (error)
@@ -37,6 +55,16 @@ std::optional<QImage> readFrom(QImageReader &reader, const QString &what, QStrin
                                 .arg(ImageLimits::maxPixels / (1024 * 1024)));
         if (size.isEmpty())
             return setError(QStringLiteral("the image has no pixels"));
+        // Vector formats (SVG) have no pixels of their own: their size is chosen, not stored.
+        if (bytes > 0 && reader.format() != "svg" && reader.format() != "svgz"
+            && qint64(size.width()) * size.height() > bytes * ImageLimits::maxPixelsPerByte)
+            return setError(QStringLiteral("declares %1×%2 pixels in %3 bytes, far more than any picture "
+                                           "compresses to (at most %4 pixels a byte): refused as a "
+                                           "decompression bomb")
+                                .arg(size.width())
+                                .arg(size.height())
+                                .arg(bytes)
+                                .arg(ImageLimits::maxPixelsPerByte));
     }
     QImage image;
     if (!reader.read(&image) || image.isNull())
@@ -67,24 +95,130 @@ std::optional<QImage> readImage(const QString &fileName, QString *error)
             *error = fileName + QStringLiteral(": the file is empty");
         return std::nullopt;
     }
-    QImageReader reader(fileName);
+    QFile file(fileName);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error)
+            *error = fileName + QStringLiteral(": cannot open (%1)").arg(file.errorString());
+        return std::nullopt;
+    }
+    const QByteArray head = file.peek(1024);
+    if (isGzip(head) || looksLikeXml(head)) {
+        // Compressed data and drawings are checked whole before any decoder sees them.
+        if (info.size() > ImageLimits::maxSvgBytes && !isGzip(head)) {
+            if (error)
+                *error = fileName + QStringLiteral(": an SVG larger than %1 MB is not read").arg(ImageLimits::maxSvgBytes / (1024 * 1024));
+            return std::nullopt;
+        }
+        return decodeImage(isGzip(head) ? head : file.readAll(), fileName, error);
+    }
+    QImageReader reader(&file);
     reader.setDecideFormatFromContent(true);
-    return readFrom(reader, fileName, error);
+    return readFrom(reader, fileName, error, info.size());
 }
 
-std::optional<QImage> decodeImage(const QByteArray &data, const QString &what, QString *error)
+std::optional<QImage> decodeImage(const QByteArray &data, const QString &what, QString *error, bool pngOnly)
 {
-    if (data.isEmpty()) {
+    auto setError = [&](const QString &message) {
         if (error)
-            *error = what + QStringLiteral(": the image data is empty");
+            *error = what + QStringLiteral(": ") + message;
         return std::nullopt;
+    };
+    if (data.isEmpty())
+        return setError(QStringLiteral("the image data is empty"));
+    if (pngOnly && !data.startsWith("\x89PNG\r\n\x1a\n"))
+        return setError(QStringLiteral("not PNG data (a project holds its images as PNG)"));
+    if (isGzip(data))
+        return setError(QStringLiteral("gzip-compressed data (an .svgz?) is not read: its size is not known "
+                                       "before it is inflated; decompress it first"));
+    if (looksLikeXml(data.left(1024))) {
+        const QString problem = svgProblem(data);
+        if (!problem.isEmpty())
+            return setError(problem);
     }
     QBuffer buffer;
     buffer.setData(data);
     buffer.open(QIODevice::ReadOnly);
     QImageReader reader(&buffer);
     reader.setDecideFormatFromContent(true);
-    return readFrom(reader, what, error);
+    return readFrom(reader, what, error, data.size());
+}
+
+QString svgProblem(const QByteArray &svg)
+{
+    if (isGzip(svg))
+        return QStringLiteral("gzip-compressed SVG (.svgz) is not read: its size is not known before it is "
+                              "inflated; decompress it first");
+    if (svg.size() > ImageLimits::maxSvgBytes)
+        return QStringLiteral("an SVG larger than %1 MB is not read").arg(ImageLimits::maxSvgBytes / (1024 * 1024));
+    auto external = [](QStringView value) {
+        const QStringView v = value.trimmed();
+        return !v.startsWith(u'#');
+    };
+    // A CSS url(…) that is not url(#id): in style attributes and <style> elements.
+    auto externalUrl = [](QStringView css) -> QString {
+        for (qsizetype at = css.indexOf(u"url(", 0, Qt::CaseInsensitive); at >= 0;
+             at = css.indexOf(u"url(", at + 4, Qt::CaseInsensitive)) {
+            QStringView rest = css.mid(at + 4).trimmed();
+            if (rest.startsWith(u'"') || rest.startsWith(u'\''))
+                rest = rest.mid(1);
+            if (!rest.startsWith(u'#'))
+                return rest.left(rest.indexOf(u')') < 0 ? 40 : std::min<qsizetype>(40, rest.indexOf(u')'))).toString();
+        }
+        return {};
+    };
+    QXmlStreamReader xml(svg);
+    bool inStyle = false;
+    while (!xml.atEnd()) {
+        switch (xml.readNext()) {
+        case QXmlStreamReader::DTD:
+            if (xml.text().contains(QLatin1String("<!ENTITY")) || !xml.entityDeclarations().isEmpty())
+                return QStringLiteral("the SVG declares entities (<!ENTITY>), which Callipack does not read");
+            break;
+        case QXmlStreamReader::StartElement: {
+            const QStringView name = xml.name();
+            if (name == QLatin1String("image") || name == QLatin1String("feImage"))
+                return QStringLiteral("the SVG holds an <%1> element (a picture that may come from another "
+                                      "file); Callipack reads drawings without pictures in them")
+                    .arg(name.toString());
+            for (const QXmlStreamAttribute &a : xml.attributes()) {
+                if (a.name() == QLatin1String("href") && external(a.value()))
+                    return QStringLiteral("the SVG refers to \u201c%1\u201d outside itself (%2); only references "
+                                          "within the document (\u201c#id\u201d) are read")
+                        .arg(a.value().left(80).toString(), a.qualifiedName().toString());
+                if (a.name() == QLatin1String("style") || a.value().contains(QLatin1String("url("), Qt::CaseInsensitive)) {
+                    const QString url = externalUrl(a.value());
+                    if (!url.isEmpty())
+                        return QStringLiteral("the SVG refers to \u201c%1\u201d outside itself (a CSS url()); only "
+                                              "url(#id) is read")
+                            .arg(url);
+                }
+            }
+            inStyle = name == QLatin1String("style");
+            break;
+        }
+        case QXmlStreamReader::Characters:
+            if (inStyle) {
+                const QString url = externalUrl(xml.text());
+                if (!url.isEmpty())
+                    return QStringLiteral("the SVG refers to \u201c%1\u201d outside itself (a CSS url() or "
+                                          "@import); only url(#id) is read")
+                        .arg(url);
+                if (xml.text().contains(QLatin1String("@import"), Qt::CaseInsensitive))
+                    return QStringLiteral("the SVG's style sheet imports another (@import), which Callipack does not read");
+            }
+            break;
+        case QXmlStreamReader::EndElement:
+            inStyle = false;
+            break;
+        default:
+            break;
+        }
+    }
+    if (xml.hasError())
+        return QStringLiteral("not an SVG drawing Qt can read (not well-formed XML, line %1: %2)")
+            .arg(xml.lineNumber())
+            .arg(xml.errorString());
+    return {};
 }
 
 QByteArray encodePng(const QImage &image)

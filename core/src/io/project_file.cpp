@@ -148,7 +148,7 @@ QImage imageFromJson(const QJsonValue &value, const QString &path)
     if (!decoded)
         fail(path, QStringLiteral("not valid base64 image data"));
     QString error;
-    std::optional<QImage> image = decodeImage(*decoded, path, &error);
+    std::optional<QImage> image = decodeImage(*decoded, path, &error, /*pngOnly=*/true);
     if (!image)
         throw JsonError{QString(), error};
     return *image;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/geometry/trace.h>
+#include <callipack/io/image_io.h>
 #include <callipack/io/shape_import.h>
 
 #include <QFile>
@@ -30,6 +31,9 @@ std::optional<QPainterPath> shapeFromSvgData(const QByteArray &svg, const QStrin
 {
     if (svg.size() > kMaxShapeFileSize)
         return fail(error, QStringLiteral("%1: larger than %2 MB").arg(name).arg(kMaxShapeFileSize / (1024 * 1024)));
+    // No gzip (QSvgRenderer would inflate it unbounded), no file references (issue 19, item 2).
+    if (const QString problem = svgProblem(svg); !problem.isEmpty())
+        return fail(error, name + QStringLiteral(": ") + problem);
     QSvgRenderer renderer;
     if (svg.trimmed().isEmpty() || !renderer.load(svg) || !renderer.isValid())
         return fail(error, QStringLiteral("%1: not an SVG drawing Qt can read").arg(name));

@@ -15,14 +15,27 @@ namespace callipack::io {
 struct ImageLimits {
     static constexpr int maxSide = 16384;
     static constexpr qint64 maxPixels = 64LL * 1024 * 1024;
+    /// Pixels a file may declare per byte it holds. A real picture compresses less (a 24 MP
+    /// silhouette: JPEG 150, PNG 1,200, lossless WebP 8,700 pixels a byte); a 35-byte GIF that
+    /// declares 16000 × 4000 pixels (1.8 million a byte) is a decompression bomb.
+    static constexpr qint64 maxPixelsPerByte = 100000;
+    /// The largest SVG read as an image or a shape (after any decompression: gzip is refused).
+    static constexpr qint64 maxSvgBytes = 16LL * 1024 * 1024;
 };
 
 /// Reads an image file (any format Qt reads), refusing missing, empty, corrupt and oversized
-/// files with a one-line message naming the file.
+/// files, decompression bombs, gzip-compressed data and SVG that refers to anything outside
+/// itself (svgProblem), with a one-line message naming the file.
 CALLIPACK_CORE_EXPORT std::optional<QImage> readImage(const QString &fileName, QString *error);
-/// Decodes image bytes; `what` names the data in messages (a file name or a project field).
+/// Decodes image bytes as readImage() does; `what` names the data in messages (a file name or a
+/// project field). With `pngOnly`, anything but PNG data is refused (a project's images).
 CALLIPACK_CORE_EXPORT std::optional<QImage> decodeImage(const QByteArray &data, const QString &what,
-                                                        QString *error);
+                                                        QString *error, bool pngOnly = false);
+/// Why SVG bytes are not read, or empty when they may be (issue 19, item 2): not well-formed
+/// XML, gzip-compressed (its size is not known before inflating), larger than
+/// ImageLimits::maxSvgBytes, an entity declaration, an `<image>` or `<feImage>` element, an
+/// `href` that is not a fragment of the document itself ("#id"), or a CSS `url()` that is not.
+CALLIPACK_CORE_EXPORT QString svgProblem(const QByteArray &svg);
 /// PNG bytes of an image (deterministic for equal images).
 CALLIPACK_CORE_EXPORT QByteArray encodePng(const QImage &image);
 /// Writes bytes atomically (QSaveFile): on failure the file at fileName is untouched.
