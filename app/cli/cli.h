@@ -51,6 +51,13 @@ int fail(int code, const QString &message);
 std::optional<int> parseOrExit(QCommandLineParser &parser, const Context &context,
                                const QString &description, int minPositional = 0,
                                int maxPositional = 0);
+/// Refuses (an error, ExitUsage) an output that is written over an input or over another output
+/// (issue 19, item 7: `--out` equal to `--project` replaced the project with SVG). `outputs` are
+/// the option names that write files; every other option's value and every positional argument
+/// that names an existing file is an input, except that the positional arguments may be written
+/// back to when `positionalUpdatable` (a project changed in place). nullopt when all is well.
+std::optional<int> refuseClashingOutputs(const QCommandLineParser &parser, const QStringList &outputs,
+                                         const QString &command, bool positionalUpdatable = false);
 /// Reads `--param name=value` options into plugin-id → values, where names are
 /// "<plugin-id>.<name>" or, for a single plugin, a bare name for `defaultPlugin`.
 std::optional<QMap<QString, QVariantMap>> parseParams(const QStringList &params,

@@ -67,6 +67,52 @@ std::optional<int> parseOrExit(QCommandLineParser &parser, const Context &contex
     return std::nullopt;
 }
 
+std::optional<int> refuseClashingOutputs(const QCommandLineParser &parser, const QStringList &outputs,
+                                         const QString &command, bool positionalUpdatable)
+{
+    // One key per file: the real path of what exists (symbolic links followed), else the
+    // absolute path it would get.
+    auto key = [](const QString &path) -> QString {
+        const QFileInfo info(path);
+        if (info.exists())
+            return info.canonicalFilePath();
+        const QString dir = QFileInfo(info.absolutePath()).canonicalFilePath();
+        return (dir.isEmpty() ? info.absolutePath() : dir) + QLatin1Char('/') + info.fileName();
+    };
+    QMap<QString, QString> written; // key → the option writing it
+    for (const QString &name : outputs) {
+        if (!parser.isSet(name))
+            continue;
+        const QString path = parser.value(name);
+        const QString k = key(path);
+        if (written.contains(k))
+            return fail(ExitUsage, QStringLiteral("%1: --%2 and --%3 name the same file, %4; give each output its own")
+                                       .arg(command, written.value(k), name, path));
+        written.insert(k, name);
+    }
+    auto check = [&](const QString &what, const QString &path) -> std::optional<int> {
+        if (path.isEmpty() || !QFileInfo(path).isFile())
+            return std::nullopt;
+        const QString k = key(path);
+        if (written.contains(k))
+            return fail(ExitUsage, QStringLiteral("%1: --%2 would write over %3, the %4; give the output another name")
+                                       .arg(command, written.value(k), path, what));
+        return std::nullopt;
+    };
+    for (const QString &name : parser.optionNames()) {
+        if (outputs.contains(name) || name == QLatin1String("text") || name == QLatin1String("param"))
+            continue;
+        for (const QString &value : parser.values(name))
+            if (const std::optional<int> exit = check(QStringLiteral("--%1 input").arg(name), value))
+                return exit;
+    }
+    if (!positionalUpdatable)
+        for (const QString &value : parser.positionalArguments())
+            if (const std::optional<int> exit = check(QStringLiteral("input"), value))
+                return exit;
+    return std::nullopt;
+}
+
 std::optional<QMap<QString, QVariantMap>> parseParams(const QStringList &params,
                                                       const QString &defaultPlugin, QString *error)
 {

@@ -37,6 +37,8 @@ int runNew(Context &context)
     parser.addOptions({containerOpt, photoOpt, insideOpt, textOpts.text, textOpts.file, textOpts.casePolicy, textOpts.columns, textOpts.shape, seedsOpt, outOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Makes a project from a container or photo and a text.")))
         return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out")}, QStringLiteral("new")))
+        return *exit;
     if (!parser.isSet(outOpt))
         return fail(ExitUsage, QStringLiteral("new: --out is required"));
     if (!parser.isSet(containerOpt) && !parser.isSet(photoOpt))
@@ -104,6 +106,8 @@ int runRender(Context &context)
     parser.addOptions({outOpt, layersOpt, backgroundOpt, scaleOpt, styleOpt, paramOpt});
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("The project file (.callipack)."));
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Draws a project with its glyph styles."), 1, 1))
+        return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out")}, QStringLiteral("render")))
         return *exit;
     if (!parser.isSet(outOpt))
         return fail(ExitUsage, QStringLiteral("render: --out is required"));

@@ -67,6 +67,8 @@ int runRun(Context &context)
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("The project file (.callipack)."));
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Runs the remaining stages on a saved project, keeping its hand edits."), 1, 1))
         return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out"), QStringLiteral("project")}, QStringLiteral("run"), true))
+        return *exit;
     const QString from = parser.value(fromOpt);
     if (from != QLatin1String("subdivide") && from != QLatin1String("warp"))
         return fail(ExitUsage, QStringLiteral("run: --from must be subdivide or warp"));
@@ -265,9 +267,11 @@ int runRun(Context &context)
     const std::optional<QByteArray> bytes = io::exportBytes(*drawing, QFileInfo(out).suffix(), exportOptions, &error);
     if (!bytes)
         return fail(ExitFailure, QStringLiteral("run: ") + error);
-    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
-        return fail(ExitFailure, error);
-    if (!io::writeFileAtomically(out, *bytes, &error))
+    io::OutputBatch outputs; // every output written, or none (issue 19, item 7)
+    if (parser.isSet(projectOpt))
+        outputs.add(parser.value(projectOpt), io::serializeProject(data));
+    outputs.add(out, *bytes);
+    if (!outputs.commit(&error))
         return fail(ExitFailure, error);
     QTextStream(stdout) << QFileInfo(out).absoluteFilePath() << '\n';
     return ExitOk;

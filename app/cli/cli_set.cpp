@@ -202,6 +202,8 @@ int runSet(Context &context)
     parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("The project file (.callipack)."));
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Changes letters' styles, guide curves and glyph candidates, and stage parameters, from a JSON patch."), 1, 1))
         return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out")}, QStringLiteral("set"), true))
+        return *exit;
     if (!parser.isSet(patchOpt))
         return fail(ExitUsage, QStringLiteral("set: --patch is required"));
     const QString input = parser.positionalArguments().first();

@@ -231,6 +231,8 @@ int runSegment(Context &context)
     parser.addOptions({paramOpt, outOpt, projectOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Extracts a container from a photo and strokes (§3.1).")))
         return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out"), QStringLiteral("project")}, QStringLiteral("segment")))
+        return *exit;
     const QString method = segmenterId(parser.value(photo.method));
     if (auto exit = requirePlugins(context, QStringLiteral("segment"), {{plugins::Stage::Segmenter, method}}))
         return *exit;
@@ -251,10 +253,15 @@ int runSegment(Context &context)
     if (const std::optional<int> exit = segmentPhoto(context, parser, photo, method, *parameters,
                                                      QStringLiteral("segment"), data))
         return *exit;
-    // Everything is computed; write the mask last so that its presence means success.
-    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
+    // Everything is computed; every output is written, or none (issue 19, item 7).
+    const std::optional<QByteArray> mask = io::encodeImage(data.container, parser.value(outOpt), &error);
+    if (!mask)
         return fail(ExitFailure, error);
-    if (!io::writeImage(data.container, parser.value(outOpt), &error))
+    io::OutputBatch outputs;
+    if (parser.isSet(projectOpt))
+        outputs.add(parser.value(projectOpt), io::serializeProject(data));
+    outputs.add(parser.value(outOpt), *mask);
+    if (!outputs.commit(&error))
         return fail(ExitFailure, error);
     QTextStream(stdout) << QFileInfo(parser.value(outOpt)).absoluteFilePath() << '\n';
     return ExitOk;
@@ -278,6 +285,8 @@ int runSubdivide(Context &context)
                                             QStringLiteral("FILE"));
     parser.addOptions({containerOpt, insideOpt, textOpts.text, textOpts.file, textOpts.columns, textOpts.shape, seedsOpt, methodOpt, paramOpt, outOpt, labelsOpt, projectOpt, seedsOutOpt, constraintsOpt});
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Divides a container among the letters of a text (§3.2).")))
+        return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out"), QStringLiteral("project"), QStringLiteral("labels"), QStringLiteral("seeds-out")}, QStringLiteral("subdivide")))
         return *exit;
     const QString method = parser.value(methodOpt);
     if (auto exit = requirePlugins(context, QStringLiteral("subdivide"), {{plugins::Stage::Subdivider, method}}))
@@ -330,18 +339,22 @@ int runSubdivide(Context &context)
         return fail(ExitFailure, error);
     printNotes(result.notes);
 
-    // Everything is computed; now write, the SVG last so that its presence means success.
-    if (parser.isSet(labelsOpt) && !io::writeImage(result.labels, parser.value(labelsOpt), &error))
-        return fail(ExitFailure, error);
+    // Everything is computed; every output is written, or none (issue 19, item 7).
+    io::OutputBatch outputs;
+    if (parser.isSet(labelsOpt)) {
+        const std::optional<QByteArray> labels = io::encodeImage(result.labels, parser.value(labelsOpt), &error);
+        if (!labels)
+            return fail(ExitFailure, error);
+        outputs.add(parser.value(labelsOpt), *labels);
+    }
     if (parser.isSet(seedsOutOpt)) {
         QVector<model::Seed> seeds;
         for (const model::Letter &l : data.letters)
             seeds.append(l.seed);
-        if (!io::writeFileAtomically(parser.value(seedsOutOpt), io::serializeSeeds(seeds), &error))
-            return fail(ExitFailure, error);
+        outputs.add(parser.value(seedsOutOpt), io::serializeSeeds(seeds));
     }
-    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
-        return fail(ExitFailure, error);
+    if (parser.isSet(projectOpt))
+        outputs.add(parser.value(projectOpt), io::serializeProject(data));
     io::SvgOptions options;
     options.layers = {true, true, true};
     io::Drawing drawing;
@@ -357,7 +370,8 @@ int runSubdivide(Context &context)
             drawing.subregions.append({s.letter, data.letters[s.letter].character, s.path});
         options.layers.glyphs = false;
     }
-    if (!io::writeSvg(drawing, options, parser.value(outOpt), &error))
+    outputs.add(parser.value(outOpt), io::svgDocument(drawing, options));
+    if (!outputs.commit(&error))
         return fail(ExitFailure, error);
     QTextStream(stdout) << QFileInfo(parser.value(outOpt)).absoluteFilePath() << '\n';
     return ExitOk;
@@ -390,6 +404,8 @@ int runPack(Context &context)
     const PhotoOptions photo; // §3.1 in place of --container: segment.<name>=value parameters
     photo.addTo(parser);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Packs a text into a container: placement, subdivision, warping and matching, style (§3.2–§4).")))
+        return *exit;
+    if (auto exit = refuseClashingOutputs(parser, {QStringLiteral("out"), QStringLiteral("project"), QStringLiteral("report")}, QStringLiteral("pack")))
         return *exit;
     const QString subdividerId = QStringLiteral("subdivide-levelset");
     // The hull warp alone by default (it reads better than with the spine warp beside it:
@@ -610,8 +626,9 @@ int runPack(Context &context)
         return fail(ExitFailure, QStringLiteral("pack: ") + error);
     lap("render");
 
-    if (parser.isSet(projectOpt) && !io::saveProject(data, parser.value(projectOpt), &error))
-        return fail(ExitFailure, error);
+    io::OutputBatch outputs; // every output written, or none (issue 19, item 7)
+    if (parser.isSet(projectOpt))
+        outputs.add(parser.value(projectOpt), io::serializeProject(data));
     if (parser.isSet(reportOpt)) {
         // Every glyph's topology, and what the judge reads it as (one session: the report is
         // written once).
@@ -751,10 +768,10 @@ int runPack(Context &context)
                                  {QStringLiteral("seconds"), times},
                                  {QStringLiteral("unmatched"), unmatchedRows},
                                  {QStringLiteral("notes"), QJsonArray::fromStringList(subdivision.notes + matchNotes)}};
-        if (!io::writeFileAtomically(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented), &error))
-            return fail(ExitFailure, error);
+        outputs.add(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented));
     }
-    if (!io::writeFileAtomically(out, *bytes, &error))
+    outputs.add(out, *bytes);
+    if (!outputs.commit(&error))
         return fail(ExitFailure, error);
     QTextStream(stdout) << QFileInfo(out).absoluteFilePath() << '\n';
     return ExitOk;

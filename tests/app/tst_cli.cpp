@@ -110,6 +110,8 @@ private Q_SLOTS:
     void badInputFailsCleanly_data();
     void badInputFailsCleanly();
     void argumentsThatAreNotUtf8AreRefused();
+    void failedOutputsLeaveEveryPathAsItWas();
+    void outputsThatClashAreRefused();
     void subdivideWritesEveryOutput();
     void wholeFrameContainerPacks();
     void packAndRenderAgree();
@@ -418,6 +420,76 @@ void tst_Cli::argumentsThatAreNotUtf8AreRefused()
     const QString err = QString::fromUtf8(p.readAllStandardError());
     QVERIFY2(err.startsWith(QStringLiteral("callipack-cli: argument 5 is not valid UTF-8")), qPrintable(err));
     QCOMPARE(readFile(out), QByteArray("previous contents"));
+}
+
+void tst_Cli::failedOutputsLeaveEveryPathAsItWas()
+{
+    // Issue 19, item 7: when the main output cannot be written, pack had already replaced
+    // --project and --report, subdivide its --labels, --seeds-out and --project. Now every
+    // output is written, or none, and the message names the cause.
+    QTemporaryDir dir;
+    const QString project = writeFile(dir.filePath(QStringLiteral("p.callipack")), "previous project");
+    const QString report = writeFile(dir.filePath(QStringLiteral("r.json")), "previous report");
+    const QString labels = writeFile(dir.filePath(QStringLiteral("labels.png")), "previous labels");
+    const QString seeds = writeFile(dir.filePath(QStringLiteral("seeds.json")), "previous seeds");
+    const QString unwritable = dir.filePath(QStringLiteral("no-such-folder/out.svg"));
+    Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab"),
+                 QStringLiteral("--project"), project, QStringLiteral("--report"), report, QStringLiteral("--judge"), QStringLiteral("none"),
+                 QStringLiteral("--out"), unwritable});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(QString::fromUtf8(r.err).contains(QStringLiteral("the folder ") + dir.filePath(QStringLiteral("no-such-folder")) + QStringLiteral(" does not exist")),
+             r.err.constData());
+    QCOMPARE(readFile(project), QByteArray("previous project"));
+    QCOMPARE(readFile(report), QByteArray("previous report"));
+    r = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab"),
+             QStringLiteral("--project"), project, QStringLiteral("--labels"), labels, QStringLiteral("--seeds-out"), seeds,
+             QStringLiteral("--out"), unwritable});
+    QCOMPARE(r.exitCode, 1);
+    QCOMPARE(readFile(project), QByteArray("previous project"));
+    QCOMPARE(readFile(labels), QByteArray("previous labels"));
+    QCOMPARE(readFile(seeds), QByteArray("previous seeds"));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 5); // no temporaries left: the four and the disc
+    // And when all can be written, all are.
+    const QString out = dir.filePath(QStringLiteral("out.svg"));
+    r = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"), QStringLiteral("ab"),
+             QStringLiteral("--project"), project, QStringLiteral("--labels"), labels, QStringLiteral("--seeds-out"), seeds,
+             QStringLiteral("--out"), out});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(readFile(project).startsWith("{"));
+    QVERIFY(readFile(labels).startsWith("\x89PNG"));
+    QVERIFY(readFile(seeds).startsWith("["));
+    QVERIFY(readFile(out).contains("<svg"));
+}
+
+void tst_Cli::outputsThatClashAreRefused()
+{
+    // `--out` equal to `--project` replaced the project with SVG; an output over an input lost it.
+    QTemporaryDir dir;
+    const QString disc = discContainer(dir);
+    const QByteArray discBytes = readFile(disc);
+    const QString same = writeFile(dir.filePath(QStringLiteral("x.svg")), "previous");
+    Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), disc, QStringLiteral("--text"), QStringLiteral("ab"),
+                 QStringLiteral("--project"), same, QStringLiteral("--out"), same});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--out and --project name the same file"), r.err.constData());
+    QCOMPARE(readFile(same), QByteArray("previous"));
+    // Through another spelling of the same path.
+    r = cli({QStringLiteral("segment"), QStringLiteral("--image"), disc, QStringLiteral("--mask"), disc,
+             QStringLiteral("--out"), dir.path() + QStringLiteral("/./") + QFileInfo(disc).fileName()});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("would write over"), r.err.constData());
+    r = cli({QStringLiteral("subdivide"), QStringLiteral("--container"), disc, QStringLiteral("--text"), QStringLiteral("ab"),
+             QStringLiteral("--labels"), disc, QStringLiteral("--out"), dir.filePath(QStringLiteral("r.svg"))});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--labels would write over") && r.err.contains("the --container input"), r.err.constData());
+    QCOMPARE(readFile(disc), discBytes);
+    // A project changed in place stays allowed (set without --out, run --project P).
+    const QString project = dir.filePath(QStringLiteral("p.callipack"));
+    QCOMPARE(cli({QStringLiteral("pack"), QStringLiteral("--container"), disc, QStringLiteral("--text"), QStringLiteral("ab"),
+                  QStringLiteral("--project"), project, QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg"))}).exitCode, 0);
+    r = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("warp"), QStringLiteral("--project"), project,
+             QStringLiteral("--out"), dir.filePath(QStringLiteral("q.svg"))});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
 }
 
 void tst_Cli::subdivideWritesEveryOutput()

@@ -6,10 +6,14 @@
 #include <QFileInfo>
 #include <QImageReader>
 #include <QImageWriter>
+#include <QLocale>
 #include <QSaveFile>
+#include <QStorageInfo>
 #include <QXmlStreamReader>
 
 #include <algorithm>
+#include <memory>
+#include <vector>
 
 namespace callipack::io {
 
@@ -244,29 +248,80 @@ QByteArray encodePng(const QImage &image)
     return bytes;
 }
 
+QString writeFailure(const QString &fileName, qint64 bytes, const QString &errorString, qint64 freeBefore)
+{
+    const QFileInfo info(fileName);
+    const QStorageInfo storage(info.absolutePath());
+    auto size = [](qint64 n) { return QLocale::c().formattedDataSize(n, 1, QLocale::DataSizeTraditionalFormat); };
+    const qint64 free = freeBefore >= 0 ? freeBefore : storage.isValid() ? storage.bytesAvailable() : -1;
+    if (free >= 0 && free < bytes + 4096)
+        return fileName + QStringLiteral(": cannot write: the disk is full (%1 free, %2 needed)")
+            .arg(size(free), size(bytes));
+    if (storage.isValid() && storage.isReadOnly())
+        return fileName + QStringLiteral(": cannot write: %1 is on a read-only file system").arg(info.absolutePath());
+    const QFileInfo dir(info.absolutePath());
+    if (!dir.exists())
+        return fileName + QStringLiteral(": cannot write: the folder %1 does not exist").arg(info.absolutePath());
+    if (!dir.isDir())
+        return fileName + QStringLiteral(": cannot write: %1 is not a folder").arg(info.absolutePath());
+    if (!dir.isWritable())
+        return fileName + QStringLiteral(": cannot write: no permission to write in %1").arg(info.absolutePath());
+    if (info.exists() && info.isDir())
+        return fileName + QStringLiteral(": cannot write: it is a folder");
+    return fileName + QStringLiteral(": cannot write (%1)").arg(errorString);
+}
+
 bool writeFileAtomically(const QString &fileName, const QByteArray &bytes, QString *error)
 {
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly)) {
+    OutputBatch batch;
+    batch.add(fileName, bytes);
+    return batch.commit(error);
+}
+
+void OutputBatch::add(const QString &fileName, const QByteArray &bytes)
+{
+    m_files.append({fileName, bytes});
+}
+
+bool OutputBatch::commit(QString *error)
+{
+    auto setError = [&](const QString &message) {
         if (error)
-            *error = fileName + QStringLiteral(": cannot write (%1)").arg(file.errorString());
+            *error = message;
         return false;
+    };
+    for (qsizetype i = 0; i < m_files.size(); ++i)
+        for (qsizetype j = 0; j < i; ++j)
+            if (QFileInfo(m_files[i].first).absoluteFilePath() == QFileInfo(m_files[j].first).absoluteFilePath())
+                return setError(m_files[i].first + QStringLiteral(": given for two outputs; give each its own file"));
+    // Every temporary written and flushed first; any failure discards them all (QSaveFile's
+    // destructor), so no path changes.
+    std::vector<std::unique_ptr<QSaveFile>> files;
+    // The space free is taken before anything is written: a failed write's own temporaries
+    // would make it look smaller than it is.
+    std::vector<qint64> free;
+    for (const auto &[name, bytes] : std::as_const(m_files)) {
+        const QStorageInfo storage(QFileInfo(name).absolutePath());
+        free.push_back(storage.isValid() ? storage.bytesAvailable() : -1);
     }
-    if (file.write(bytes) != bytes.size()) {
-        if (error)
-            *error = fileName + QStringLiteral(": cannot write (%1)").arg(file.errorString());
-        file.cancelWriting();
-        return false;
+    for (const auto &[name, bytes] : std::as_const(m_files)) {
+        const qint64 freeBefore = free[files.size()];
+        auto file = std::make_unique<QSaveFile>(name);
+        if (!file->open(QIODevice::WriteOnly))
+            return setError(writeFailure(name, bytes.size(), file->errorString(), freeBefore));
+        if (file->write(bytes) != bytes.size() || !file->flush())
+            return setError(writeFailure(name, bytes.size(), file->errorString(), freeBefore));
+        files.push_back(std::move(file));
     }
-    if (!file.commit()) {
-        if (error)
-            *error = fileName + QStringLiteral(": cannot write (%1)").arg(file.errorString());
-        return false;
-    }
+    for (size_t i = 0; i < files.size(); ++i)
+        if (!files[i]->commit())
+            return setError(writeFailure(m_files[qsizetype(i)].first, m_files[qsizetype(i)].second.size(),
+                                         files[i]->errorString(), free[i]));
+    m_files.clear();
     return true;
 }
 
-bool writeImage(const QImage &image, const QString &fileName, QString *error)
+std::optional<QByteArray> encodeImage(const QImage &image, const QString &fileName, QString *error)
 {
     const QByteArray suffix = QFileInfo(fileName).suffix().toLower().toLatin1();
     QByteArray bytes;
@@ -279,15 +334,21 @@ bool writeImage(const QImage &image, const QString &fileName, QString *error)
         if (!writer.write(image)) {
             if (error)
                 *error = fileName + QStringLiteral(": cannot encode the image (%1)").arg(writer.errorString());
-            return false;
+            return std::nullopt;
         }
     }
     if (bytes.isEmpty()) {
         if (error)
             *error = fileName + QStringLiteral(": cannot encode an empty image");
-        return false;
+        return std::nullopt;
     }
-    return writeFileAtomically(fileName, bytes, error);
+    return bytes;
+}
+
+bool writeImage(const QImage &image, const QString &fileName, QString *error)
+{
+    const std::optional<QByteArray> bytes = encodeImage(image, fileName, error);
+    return bytes && writeFileAtomically(fileName, *bytes, error);
 }
 
 } // namespace callipack::io

@@ -4,7 +4,9 @@
 
 #include <QByteArray>
 #include <QImage>
+#include <QPair>
 #include <QString>
+#include <QVector>
 
 #include <optional>
 
@@ -43,5 +45,32 @@ CALLIPACK_CORE_EXPORT bool writeFileAtomically(const QString &fileName, const QB
                                                QString *error);
 /// Writes an image atomically in the format its suffix names (png, jpg, …).
 CALLIPACK_CORE_EXPORT bool writeImage(const QImage &image, const QString &fileName, QString *error);
+/// The bytes writeImage() would write for `fileName`'s suffix; nullopt with *error when the
+/// image cannot be encoded so.
+CALLIPACK_CORE_EXPORT std::optional<QByteArray> encodeImage(const QImage &image, const QString &fileName,
+                                                            QString *error);
+
+/// Several files written as one (issue 19, item 7): each goes to a temporary file beside its
+/// path, and only when every one is written in full are they renamed into place; if one fails,
+/// every path is left as it was, and the error names the file and the cause (a full disk with
+/// the space free and needed, a permission, …). Two outputs to one path are refused.
+class CALLIPACK_CORE_EXPORT OutputBatch
+{
+public:
+    /// Adds a file to write; the bytes are kept until commit().
+    void add(const QString &fileName, const QByteArray &bytes);
+    /// Writes them all or none.
+    bool commit(QString *error);
+
+private:
+    QVector<QPair<QString, QByteArray>> m_files;
+};
+
+/// Why a write of `bytes` bytes to `fileName` failed, from the file's error string and the
+/// space free where it goes (`freeBefore`, measured before writing, or now when negative):
+/// "the disk is full (10 kB free, 2 MB needed)", a read-only file system, a missing folder, no
+/// permission.
+CALLIPACK_CORE_EXPORT QString writeFailure(const QString &fileName, qint64 bytes, const QString &errorString,
+                                           qint64 freeBefore = -1);
 
 } // namespace callipack::io
