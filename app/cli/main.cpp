@@ -42,8 +42,14 @@ void printUsage(FILE *to)
 // Qt's and its image plugins' own warnings ("libpng error: Read Error") would add lines to the
 // one-line error a failed run prints: the CLI keeps them out of stderr unless asked for
 // (CALLIPACK_QT_WARNINGS=1). Critical and fatal messages always show.
-void messageHandler(QtMsgType type, const QMessageLogContext &, const QString &message)
+void messageHandler(QtMsgType type, const QMessageLogContext &context, const QString &message)
 {
+    // Warnings about plugin folders and files (a relative or world-writable folder, a plugin
+    // disabled) always reach stderr (issue 19, item 8); Qt's own chatter only on request.
+    if (type == QtWarningMsg && context.category && qstrcmp(context.category, "callipack.plugins") == 0) {
+        QTextStream(stderr) << "callipack-cli: warning: " << message << '\n';
+        return;
+    }
     static const bool verbose = qEnvironmentVariableIntValue("CALLIPACK_QT_WARNINGS") != 0;
     if (!verbose && (type == QtDebugMsg || type == QtInfoMsg || type == QtWarningMsg))
         return;

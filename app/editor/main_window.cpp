@@ -208,6 +208,9 @@ MainWindow::MainWindow(QWidget *parent)
       m_errorReporter(showErrorBox)
 {
     setObjectName(QStringLiteral("mainWindow"));
+    // A plugin that kills the editor while loading is disabled at the next start (issue 19).
+    if (const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation); !data.isEmpty())
+        m_registry->setCrashGuard(data + QStringLiteral("/plugin-loading"));
     m_registry->discover();
     // The first document starts like every New: with the preferred typefaces and weights.
     m_document->clear(newProjectTemplate());

@@ -123,9 +123,11 @@ LevelSetGrowth::LevelSetGrowth(const QImage &container,
     std::vector<int32_t> curveParent(static_cast<size_t>(curves));
     std::iota(curveParent.begin(), curveParent.end(), 0);
     for (int k = 0; k < curves; ++k) {
-        for (int y = 0; y < m_height; ++y) {
-            const uchar *f = masks.forced[size_t(k)].ptr<uchar>(y);
-            for (int x = 0; x < m_width; ++x) {
+        const BoxedMask &forced = masks.forced[size_t(k)];
+        for (int by = 0; by < forced.box.height; ++by) {
+            const int y = forced.box.y + by;
+            const uchar *f = forced.mask.ptr<uchar>(by) - forced.box.x; // indexed by frame x
+            for (int x = forced.box.x; x < forced.box.x + forced.box.width; ++x) {
                 const size_t idx = size_t(y + kPad) * m_stride + kPad + x;
                 if (!f[x] || !(m_cells[idx].flags & kUsable))
                     continue;

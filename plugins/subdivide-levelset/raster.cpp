@@ -2,8 +2,12 @@
 #include "raster.h"
 
 #include <callipack/geometry/path_utils.h>
+#include <callipack/stages/stage_error.h>
 
 #include <QPainter>
+
+#include <algorithm>
+#include <cmath>
 
 namespace callipack::subdivide {
 
@@ -58,12 +62,33 @@ ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, c
 {
     ConstraintMasks masks;
     masks.excluded = cv::Mat1b::zeros(size);
+    const qsizetype forced = std::count_if(curves.begin(), curves.end(), [](const model::ConstraintCurve &c) {
+        return c.kind == model::ConstraintCurve::Kind::ForcedCluster;
+    });
+    if (forced > kMaxForcedClusterCurves)
+        throw stages::StageError(QStringLiteral("%1 forced-cluster curves; a subdivision takes at most %2")
+                                     .arg(forced)
+                                     .arg(kMaxForcedClusterCurves));
     for (const model::ConstraintCurve &c : curves) {
+        if (c.kind == model::ConstraintCurve::Kind::ForcedCluster) {
+            // Only its bounding box (within the frame) is kept.
+            const QRectF bounds = c.polygon.boundingRect();
+            const cv::Rect box = cv::Rect(int(std::floor(bounds.left())), int(std::floor(bounds.top())),
+                                          int(std::ceil(bounds.right()) - std::floor(bounds.left())) + 1,
+                                          int(std::ceil(bounds.bottom()) - std::floor(bounds.top())) + 1)
+                & cv::Rect(0, 0, size.width, size.height);
+            if (box.area() <= 0)
+                continue;
+            QPainterPath path;
+            path.addPolygon(c.polygon);
+            path.closeSubpath();
+            path.setFillRule(Qt::WindingFill);
+            masks.forced.push_back({box, rasterizePath(path, QTransform::fromTranslate(-box.x, -box.y), box.size())});
+            continue;
+        }
         const cv::Mat1b m = rasterizePolygon(c.polygon, size);
         if (c.kind == model::ConstraintCurve::Kind::Exclusion)
             masks.excluded |= m;
-        else if (c.kind == model::ConstraintCurve::Kind::ForcedCluster)
-            masks.forced.push_back(m);
         else
             masks.wordRegions.push_back(m);
     }

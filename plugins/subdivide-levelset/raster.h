@@ -27,13 +27,24 @@ QTransform letterTransform(const QPainterPath &shape, const model::Seed &seed);
 /// Number of set pixels.
 int countSet(const cv::Mat1b &mask);
 
+/// A mask of part of the frame: `mask` covers `box` (within the frame) only.
+struct BoxedMask {
+    cv::Rect box;
+    cv::Mat1b mask;
+};
+
+/// At most this many forced-cluster curves take part in one subdivision (issue 19, item 5: 2.8 MB
+/// of them reached 3.78 GB when each was a full-frame mask); more is a stage error.
+inline constexpr int kMaxForcedClusterCurves = 256;
+
 /// The prepared constraint masks of a subdivision.
 struct ConstraintMasks {
     cv::Mat1b excluded;                 ///< union of exclusion curves
-    std::vector<cv::Mat1b> forced;      ///< one per forced-cluster curve, inside the container
+    std::vector<BoxedMask> forced;      ///< one per forced-cluster curve, its bounding box only
     std::vector<cv::Mat1b> wordRegions; ///< one per word region (issue 14), in curve order
 };
-/// Rasterises the constraint curves.
+/// Rasterises the constraint curves; throws stages::StageError for more than
+/// kMaxForcedClusterCurves forced-cluster curves.
 ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, cv::Size size);
 
 } // namespace callipack::subdivide

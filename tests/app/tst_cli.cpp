@@ -112,6 +112,7 @@ private Q_SLOTS:
     void argumentsThatAreNotUtf8AreRefused();
     void failedOutputsLeaveEveryPathAsItWas();
     void outputsThatClashAreRefused();
+    void pluginPathWarningsReachStderr();
     void subdivideWritesEveryOutput();
     void wholeFrameContainerPacks();
     void packAndRenderAgree();
@@ -490,6 +491,25 @@ void tst_Cli::outputsThatClashAreRefused()
     r = cli({QStringLiteral("run"), project, QStringLiteral("--from"), QStringLiteral("warp"), QStringLiteral("--project"), project,
              QStringLiteral("--out"), dir.filePath(QStringLiteral("q.svg"))});
     QVERIFY2(r.exitCode == 0, r.err.constData());
+}
+
+void tst_Cli::pluginPathWarningsReachStderr()
+{
+    // Issue 19, item 8: the warning for a relative CALLIPACK_PLUGIN_PATH entry was swallowed
+    // (the CLI quiets Qt's warnings); warnings about plugin folders always reach stderr.
+    QTemporaryDir dir;
+    const QString open = dir.filePath(QStringLiteral("open"));
+    QVERIFY(QDir().mkpath(open));
+    QVERIFY(QFile::setPermissions(open, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner
+                                            | QFileDevice::ReadOther | QFileDevice::WriteOther | QFileDevice::ExeOther));
+    const Run r = cli({QStringLiteral("plugins")}, QStringLiteral("relative/folder:") + open);
+    QCOMPARE(r.exitCode, 0);
+    const QString err = QString::fromUtf8(r.err);
+    QVERIFY2(err.contains(QStringLiteral("callipack-cli: warning: CALLIPACK_PLUGIN_PATH: ignoring the relative folder \"relative/folder\"")),
+             qPrintable(err));
+    QVERIFY2(err.contains(QStringLiteral("callipack-cli: warning: ignoring the plugin folder \"") + QFileInfo(open).canonicalFilePath()
+                          + QStringLiteral("\": anyone may write to it")),
+             qPrintable(err));
 }
 
 void tst_Cli::subdivideWritesEveryOutput()

@@ -4,6 +4,7 @@
 #include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QRandomGenerator>
@@ -79,6 +80,9 @@ private slots:
     void deferredLoadingLoadsOnFirstUse();
     void aHostileStyleFailsItsGlyphWithAMessage_data();
     void aHostileStyleFailsItsGlyphWithAMessage();
+    void aGlyphFarLargerThanTheDrawingIsNotStyled();
+    void aPluginThatDiedWhileLoadingIsDisabled();
+    void worldWritablePluginsAreRefused();
     void everyFileGetsOneInfo();
     void refusesFilesThatAreNoPlugins();
     void staticPluginComesFirst();
@@ -310,6 +314,113 @@ void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage()
     }
     QVERIFY(!paths);
     QVERIFY2(error.startsWith(message), qPrintable(error));
+}
+
+void TestPluginRegistry::aGlyphFarLargerThanTheDrawingIsNotStyled()
+{
+    // Issue 19, item 4: a project whose outline spanned 2,000,000 px kept style-streamlines
+    // filling a mask of its box for minutes; the host refuses such a glyph before a style sees it.
+    PluginRegistry registry;
+    registry.discover({kFolderC}, false);
+    QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
+    callipack::model::ProjectData project;
+    project.container = QImage(400, 300, QImage::Format_Grayscale8);
+    project.container.fill(0);
+    callipack::model::Letter letter;
+    letter.character = U'a';
+    letter.style.styleId = QStringLiteral("fixture-hostile-style");
+    letter.style.parameters.insert(QStringLiteral("mode"), QStringLiteral("fill"));
+    project.letters.append(letter);
+    QPainterPath huge;
+    huge.addRect(0, 0, 2000000, 30);
+    QString error;
+    QVERIFY(!callipack::io::renderLetter(project, 0, huge, registry, &error));
+    QVERIFY2(error.contains(QStringLiteral("its glyph spans 2000000×30 px, more than 4 times the 400×300 px drawing")), qPrintable(error));
+    // Four times the drawing is still drawn.
+    QPainterPath large;
+    large.addRect(-200, -200, 1600, 1200);
+    QVERIFY2(callipack::io::renderLetter(project, 0, large, registry, &error), qPrintable(error));
+}
+
+void TestPluginRegistry::aPluginThatDiedWhileLoadingIsDisabled()
+{
+    // Issue 19, item 8: the crash guard's marker names a plugin while its code first runs; one
+    // left behind (the process died there) disables that plugin at the next discovery, with
+    // the reason, until its file changes.
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("plugins"));
+    QVERIFY(QDir().mkpath(folder));
+    QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    const QString source = fixturePath(kFolderA, QStringLiteral("fixture-good"));
+    const QString plugin = folder + QLatin1Char('/') + QFileInfo(source).fileName();
+    QVERIFY(QFile::copy(source, plugin));
+    const QString marker = dir.filePath(QStringLiteral("state/plugin-loading"));
+    {
+        // A normal start loads it and leaves no marker.
+        PluginRegistry registry;
+        registry.setCrashGuard(marker);
+        registry.discover({folder}, false);
+        QVERIFY(registry.info(QStringLiteral("fixture-good")));
+        QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Loaded);
+        QVERIFY(!QFile::exists(marker));
+    }
+    {
+        // The process died while loading it: the marker stays behind.
+        QFile m(marker);
+        QVERIFY(m.open(QIODevice::WriteOnly));
+        m.write(QFileInfo(plugin).canonicalFilePath().toUtf8());
+    }
+    for (int start = 0; start < 2; ++start) { // disabled at the next start, and the one after
+        PluginRegistry registry;
+        registry.setCrashGuard(marker);
+        registry.discover({folder}, false);
+        QCOMPARE(registry.plugins().size(), 1);
+        QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Error);
+        QVERIFY2(registry.plugins().first().error.startsWith(QStringLiteral("disabled: Callipack stopped while loading it")),
+                 qPrintable(registry.plugins().first().error));
+        QVERIFY(!registry.info(QStringLiteral("fixture-good")));
+        QCOMPARE(registry.warnings().size(), start == 0 ? 1 : 0); // said once, when found
+        QVERIFY(!QFile::exists(marker));
+    }
+    // A new build of it (another time on the file) is tried again.
+    QFile file(plugin);
+    QVERIFY(file.open(QIODevice::ReadWrite));
+    QVERIFY(file.setFileTime(QDateTime::currentDateTime().addSecs(60), QFileDevice::FileModificationTime));
+    file.close();
+    PluginRegistry registry;
+    registry.setCrashGuard(marker);
+    registry.discover({folder}, false);
+    QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Loaded);
+    QVERIFY(registry.info(QStringLiteral("fixture-good")));
+}
+
+void TestPluginRegistry::worldWritablePluginsAreRefused()
+{
+    // Issue 19, item 8: code anyone may replace is not loaded; the reason is said.
+    QTemporaryDir dir;
+    const QString source = fixturePath(kFolderA, QStringLiteral("fixture-good"));
+    const QString open = dir.filePath(QStringLiteral("open"));
+    QVERIFY(QDir().mkpath(open));
+    QVERIFY(QFile::copy(source, open + QStringLiteral("/a.so")));
+    QVERIFY(QFile::setPermissions(open, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner
+                                            | QFileDevice::ReadOther | QFileDevice::WriteOther | QFileDevice::ExeOther));
+    PluginRegistry registry;
+    registry.discover({open}, false);
+    QVERIFY(registry.plugins().isEmpty());
+    QCOMPARE(registry.warnings().size(), 1);
+    QVERIFY2(registry.warnings().first().contains(QStringLiteral("anyone may write to it")), qPrintable(registry.warnings().first()));
+
+    const QString closed = dir.filePath(QStringLiteral("closed"));
+    QVERIFY(QDir().mkpath(closed));
+    QFile::setPermissions(closed, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    const QString plugin = closed + QStringLiteral("/a.so");
+    QVERIFY(QFile::copy(source, plugin));
+    QVERIFY(QFile::setPermissions(plugin, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadOther
+                                              | QFileDevice::WriteOther));
+    registry.discover({closed}, false);
+    QCOMPARE(registry.plugins().size(), 1);
+    QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Error);
+    QCOMPARE(registry.plugins().first().error, QStringLiteral("refused: anyone may write to the file"));
 }
 
 void TestPluginRegistry::refusesTheDuplicate()

@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -91,6 +92,7 @@ private Q_SLOTS:
     void rejectsMalformedFields();
     void rejectsStringsNoFileCanHold_data();
     void rejectsStringsNoFileCanHold();
+    void millionsOfTinyValuesAreRefusedBeforeParsing();
     void locksAndViewRoundTrip();
     void saveIsAtomic();
     void documentTracksCleanState();
@@ -363,6 +365,29 @@ void tst_ProjectFile::rejectsMalformedFields_data()
     QTest::newRow("stage plugin id") << setAt({S("stageParameters"), S("Bad Id")}, QJsonObject()) << S("stageParameters.Bad Id: \"Bad Id\" is not a plugin id");
     QTest::newRow("constraint two points") << setAt({S("constraints"), S("0"), S("points")}, QJsonArray{1, 2, 3, 4}) << S("constraints[0].points: needs at least 3 points, found 2");
     QTest::newRow("top-level unknown") << setAt({S("extra")}, true) << S("extra: unknown field");
+    // Issue 19, item 5: budgets, named with the count, before the editor or a stage meets them.
+    auto repeated = [](const QStringList &path, int copies) {
+        return Mutate([=](QJsonObject &root) {
+            edit(root, path, [&](QJsonValueRef ref) {
+                const QJsonArray one = ref.toArray();
+                QJsonArray many;
+                for (int i = 0; i < copies; ++i)
+                    many.append(one.first());
+                ref = many;
+            });
+        });
+    };
+    QTest::newRow("2001 constraint curves") << repeated({S("constraints")}, 2001) << S("constraints: 2001 constraint curves; a project holds at most 2000");
+    QTest::newRow("257 candidates") << repeated({S("glyphs"), S("0"), S("candidates")}, 257) << S("glyphs[0].candidates: 257 candidates; a project holds at most 256");
+    QTest::newRow("65 typefaces") << repeated({S("candidates"), S("typefaces")}, 65) << S("candidates.typefaces: 65 typefaces");
+    QTest::newRow("101 guide curves") << repeated({S("letters"), S("2"), S("style"), S("guideCurves")}, 101) << S("letters[2].style.guideCurves: 101 guide curves");
+    {
+        QJsonArray points;
+        for (int i = 0; i < 250001; ++i)
+            points << 1 << 2;
+        QTest::newRow("250001 stroke points") << setAt({S("strokes"), S("0"), S("points")}, points)
+                                               << S("strokes[0].points: 250001 stroke points so far; a project holds at most 250000");
+    }
     QTest::newRow("automatic not a boolean") << setAt({S("constraints"), S("2"), S("automatic")}, S("yes")) << S("constraints[2].automatic: expected true or false, found a string");
     QTest::newRow("torn not a boolean") << setAt({S("glyphs"), S("0"), S("candidates"), S("1"), S("torn")}, 1) << S("glyphs[0].candidates[1].torn: expected true or false, found a number");
     QTest::newRow("word skips") << setAt({S("letters"), S("1"), S("word")}, 2) << S("letters[1].word: must be 0 or 1 (the previous letter's word or the next one), found 2");
@@ -428,6 +453,20 @@ void tst_ProjectFile::rejectsStringsNoFileCanHold()
     json = io::serializeProject(tests::richProject());
     json.replace(json.indexOf(from), from.size(), QByteArray("\"Deja\\tVu\\nSerif\""));
     QVERIFY2(io::parseProject(json, &error), qPrintable(error));
+}
+
+void tst_ProjectFile::millionsOfTinyValuesAreRefusedBeforeParsing()
+{
+    // 24 MB of "0," would cost Qt's JSON parser about 400 MB: refused by counting separators.
+    QByteArray json("{\"letters\": [");
+    json += QByteArray(24'000'001, ',');
+    json += "]}";
+    QElapsedTimer timer;
+    timer.start();
+    QString error;
+    QVERIFY(!io::parseProject(json, &error));
+    QVERIFY2(error.startsWith(QStringLiteral("holds over 24000000 JSON values")), qPrintable(error));
+    QVERIFY2(timer.elapsed() < 2000, qPrintable(QString::number(timer.elapsed())));
 }
 
 void tst_ProjectFile::saveIsAtomic()

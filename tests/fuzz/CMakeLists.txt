@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# libFuzzer targets for the two loaders of untrusted bytes (docs/reliability.md, "Fuzzing").
+# libFuzzer targets for the loaders of untrusted bytes (docs/reliability.md, "Fuzzing").
 # A separate small project because the targets need clang (-fsanitize=fuzzer) while the main
 # build uses g++: it compiles the few core sources the loaders need straight into each target.
 #   cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ && ninja -C build-fuzz
 #   build-fuzz/fuzz_project -max_total_time=600 tests/fuzz/corpus/project
 #   build-fuzz/fuzz_image   -max_total_time=600 tests/fuzz/corpus/image
+#   build-fuzz/fuzz_side_files -max_total_time=600 tests/fuzz/corpus/side
+#   build-fuzz/fuzz_shape   -max_total_time=600 tests/fuzz/corpus/shape
 cmake_minimum_required(VERSION 3.25)
 project(CallipackFuzz LANGUAGES CXX)
 
@@ -19,7 +21,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Svg)
 set(CMAKE_AUTOMOC ON)
 
 get_filename_component(CALLIPACK_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
@@ -35,6 +37,7 @@ add_library(callipack-fuzz-core OBJECT
   ${CORE}/src/io/path_text.cpp
   ${CORE}/src/io/image_io.cpp
   ${CORE}/src/io/container_image.cpp
+  ${CORE}/src/io/seeds_file.cpp
   ${CORE}/src/model/types.cpp
   ${CORE}/src/model/project.cpp
   ${CORE}/include/callipack/model/project.h) # Q_OBJECT: moc'd
@@ -48,9 +51,15 @@ target_compile_options(callipack-fuzz-core PRIVATE -fsanitize=fuzzer-no-link,add
   -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 set_target_properties(callipack-fuzz-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-foreach(target fuzz_project fuzz_image)
+foreach(target fuzz_project fuzz_image fuzz_side_files fuzz_shape)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE callipack-fuzz-core)
   target_compile_options(${target} PRIVATE ${FUZZ_FLAGS})
   target_link_options(${target} PRIVATE ${FUZZ_FLAGS})
 endforeach()
+# The shape import: Qt SVG's renderer and potrace besides the loaders.
+find_library(POTRACE_LIBRARY NAMES potrace REQUIRED)
+find_path(POTRACE_INCLUDE_DIR potracelib.h REQUIRED)
+target_sources(fuzz_shape PRIVATE ${CORE}/src/io/shape_import.cpp ${CORE}/src/geometry/trace.cpp)
+target_include_directories(fuzz_shape PRIVATE ${POTRACE_INCLUDE_DIR})
+target_link_libraries(fuzz_shape PRIVATE Qt6::Svg ${POTRACE_LIBRARY})

@@ -42,7 +42,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the fuzz targets failed (${rc})")
 endif()
 
-foreach(pair "fuzz_project;project" "fuzz_image;image")
+foreach(pair "fuzz_project;project" "fuzz_image;image" "fuzz_side_files;side" "fuzz_shape;shape")
   list(GET pair 0 target)
   list(GET pair 1 corpus)
   # New inputs go to a scratch folder, emptied each run, so the seed corpus stays untouched.

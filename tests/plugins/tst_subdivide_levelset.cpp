@@ -7,6 +7,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/io/container_image.h>
 #include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/stage_error.h>
 #include <callipack/stages/subdivider.h>
 
 #include <QFile>
@@ -609,6 +610,17 @@ void TestSubdivideLevelSet::forcedClusterIsOneLabel()
                 inMask.insert(labels(y, x));
     QCOMPARE(inMask.size(), 1);
     QVERIFY(partitionProblem(input, relaxed).isEmpty());
+
+    // A curve reaching past the frame keeps only its box inside it (issue 19, item 5: each
+    // curve is a mask of its box, no longer of the whole frame) and still joins its pixels.
+    input.iterations = 0;
+    input.constraints.first().polygon = QPolygonF({QPointF(160, -50), QPointF(260, -50), QPointF(260, 210), QPointF(160, 210)});
+    const SubdivisionResult past = run(input);
+    QCOMPARE(labelsInSquare(past).size(), 1);
+    // More forced-cluster curves than a subdivision takes: a stage error, not gigabytes.
+    QVector<ConstraintCurve> many(sub::kMaxForcedClusterCurves + 1, input.constraints.first());
+    input.constraints = many;
+    QVERIFY_THROWS_EXCEPTION(callipack::stages::StageError, run(input));
 }
 
 void TestSubdivideLevelSet::forcedClusterWithTwoStartsGoesToTheLarger()

@@ -49,6 +49,26 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
         return fail(QStringLiteral("letter %1 %2: style %3: %4")
                         .arg(letterIndex)
                         .arg(describeLetter(letter), styleId, message));
+    // A style works over its glyph's box (streamlines fill a mask of it): a glyph far larger
+    // than the drawing (a hostile project's 2,000,000 px outline kept style-streamlines busy for
+    // minutes) is refused before any style sees it (issue 19, item 4).
+    {
+        const QSize frame = !project.container.isNull() ? project.container.size()
+            : !project.sourceImage.isNull()             ? project.sourceImage.size()
+                                                        : QSize(800, 600);
+        const double limit = kMaxStyleGlyphExtent * std::max(frame.width(), frame.height());
+        const QRectF box = outline.controlPointRect();
+        if (!(box.width() <= limit && box.height() <= limit))
+            return fail(QStringLiteral("letter %1 %2: its glyph spans %3×%4 px, more than %5 times the %6×%7 px "
+                                       "drawing; it is not drawn")
+                            .arg(letterIndex)
+                            .arg(describeLetter(letter))
+                            .arg(qRound64(std::min(box.width(), 1e12)))
+                            .arg(qRound64(std::min(box.height(), 1e12)))
+                            .arg(kMaxStyleGlyphExtent)
+                            .arg(frame.width())
+                            .arg(frame.height()));
+    }
     stages::StyleInput input;
     input.glyph = outline;
     input.guideCurves = letter.style.guideCurves;

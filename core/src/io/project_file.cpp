@@ -27,8 +27,26 @@ namespace {
 
 // Bounds that keep every later stage's arithmetic sane; far beyond any real project.
 constexpr double maxCoordinate = 1e6;
-constexpr int maxPoints = 1'000'000;
-constexpr qint64 maxFileBytes = 1024LL * 1024 * 1024;
+constexpr int maxPoints = 1'000'000; // in one point list or path
+constexpr qint64 maxFileBytes = ProjectLimits::fileBytes;
+
+/// The points read so far from the project being parsed (one parse per thread at a time).
+thread_local qint64 g_pointsRead = 0;
+
+void countPoints(qsizetype n, const QString &path)
+{
+    g_pointsRead += n;
+    if (g_pointsRead > ProjectLimits::points)
+        throw detail::JsonError{path, QStringLiteral("the project holds more than %1 points in all (curves, strokes, "
+                                                     "paths and glyphs together)")
+                                          .arg(ProjectLimits::points)};
+}
+
+void checkCount(qsizetype n, qint64 limit, const QString &path, const QString &what)
+{
+    if (n > limit)
+        throw detail::JsonError{path, QStringLiteral("%1 %2; a project holds at most %3").arg(n).arg(what).arg(limit)};
+}
 
 const QString kForeground = QStringLiteral("foreground");
 const QString kBackground = QStringLiteral("background");
@@ -168,6 +186,7 @@ QPolygonF pointsFromJson(const QJsonValue &value, const QString &path, int minPo
         fail(path, QStringLiteral("needs at least %1 points, found %2").arg(minPoints).arg(a.size() / 2));
     if (a.size() / 2 > maxPoints)
         fail(path, QStringLiteral("has more than %1 points").arg(maxPoints));
+    countPoints(a.size() / 2, path);
     QPolygonF points;
     points.reserve(a.size() / 2);
     for (qsizetype i = 0; i < a.size(); i += 2)
@@ -190,6 +209,7 @@ QPainterPath pathFromJson(const QJsonValue &value, const QString &path)
     const QString ePath = o.pathOf(QStringLiteral("elements"));
     if (elements.size() > maxPoints)
         fail(ePath, QStringLiteral("has more than %1 elements").arg(maxPoints));
+    countPoints(elements.size(), ePath);
     for (qsizetype i = 0; i < elements.size(); ++i) {
         const QString p = indexPath(ePath, i);
         const QJsonArray e = detail::readArray(elements[i], p);
@@ -353,6 +373,7 @@ GlyphStyle styleFromJson(const QJsonValue &value, const QString &path)
         fail(o.pathOf(QStringLiteral("id")), QStringLiteral("\"%1\" is not a plugin id (lower-case letters, digits and '-')").arg(s.styleId));
     s.parameters = parametersFromJson(o.required(QStringLiteral("parameters")), o.pathOf(QStringLiteral("parameters")));
     const QJsonArray curves = o.array(QStringLiteral("guideCurves"));
+    checkCount(curves.size(), ProjectLimits::guideCurvesPerLetter, o.pathOf(QStringLiteral("guideCurves")), QStringLiteral("guide curves"));
     for (qsizetype i = 0; i < curves.size(); ++i)
         s.guideCurves.append(pointsFromJson(curves[i], indexPath(o.pathOf(QStringLiteral("guideCurves")), i), 2));
     o.finish();
@@ -386,6 +407,8 @@ ProjectData parseRoot(const QJsonValue &rootValue)
     d.sourceImage = normalizedPhoto(imageFromJson(root.required(QStringLiteral("photo")), QStringLiteral("photo")));
 
     const QJsonArray strokes = root.array(QStringLiteral("strokes"));
+    checkCount(strokes.size(), ProjectLimits::strokes, QStringLiteral("strokes"), QStringLiteral("strokes"));
+    qint64 strokePoints = 0;
     for (qsizetype i = 0; i < strokes.size(); ++i) {
         ObjectReader o(strokes[i], indexPath(QStringLiteral("strokes"), i));
         Stroke s;
@@ -398,6 +421,8 @@ ProjectData parseRoot(const QJsonValue &rootValue)
             fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"foreground\" or \"background\", found \"%1\"").arg(kind));
         s.width = o.number(QStringLiteral("width"), 0.1, 1000);
         s.points = pointsFromJson(o.required(QStringLiteral("points")), o.pathOf(QStringLiteral("points")), 1);
+        strokePoints += s.points.size();
+        checkCount(strokePoints, ProjectLimits::strokePoints, o.pathOf(QStringLiteral("points")), QStringLiteral("stroke points so far"));
         o.finish();
         d.strokes.append(s);
     }
@@ -425,8 +450,8 @@ ProjectData parseRoot(const QJsonValue &rootValue)
     }
 
     const QJsonArray letters = root.array(QStringLiteral("letters"));
-    if (letters.size() > 10000)
-        fail(QStringLiteral("letters"), QStringLiteral("more than 10000 letters"));
+    if (letters.size() > ProjectLimits::letters)
+        fail(QStringLiteral("letters"), QStringLiteral("more than %1 letters").arg(ProjectLimits::letters));
     for (qsizetype i = 0; i < letters.size(); ++i) {
         ObjectReader o(letters[i], indexPath(QStringLiteral("letters"), i));
         Letter l;
@@ -462,6 +487,9 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         // A shape letter (optional fields): its outline and name; its character is U+FFFC.
         if (o.has(QStringLiteral("shape"))) {
             l.shape = pathFromJson(o.required(QStringLiteral("shape")), o.pathOf(QStringLiteral("shape")));
+            // An imported shape is traced at 600 px: a few thousand elements (a million hung the editor).
+            checkCount(l.shape.elementCount(), ProjectLimits::shapeElements, o.pathOf(QStringLiteral("shape")),
+                       QStringLiteral("shape elements"));
             if (l.shape.isEmpty())
                 fail(o.pathOf(QStringLiteral("shape")), QStringLiteral("must not be empty"));
             if (l.character != kShapeCharacter)
@@ -476,6 +504,8 @@ ProjectData parseRoot(const QJsonValue &rootValue)
     const int n = d.letters.size();
 
     const QJsonArray constraints = root.array(QStringLiteral("constraints"));
+    checkCount(constraints.size(), ProjectLimits::constraintCurves, QStringLiteral("constraints"), QStringLiteral("constraint curves"));
+    qint64 constraintPoints = 0;
     for (qsizetype i = 0; i < constraints.size(); ++i) {
         ObjectReader o(constraints[i], indexPath(QStringLiteral("constraints"), i));
         ConstraintCurve c;
@@ -489,6 +519,8 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         else
             fail(o.pathOf(QStringLiteral("kind")), QStringLiteral("expected \"forced-cluster\", \"exclusion\" or \"words\", found \"%1\"").arg(kind));
         c.polygon = pointsFromJson(o.required(QStringLiteral("points")), o.pathOf(QStringLiteral("points")), 3);
+        constraintPoints += c.polygon.size();
+        checkCount(constraintPoints, ProjectLimits::constraintPoints, o.pathOf(QStringLiteral("points")), QStringLiteral("constraint curve points so far"));
         if (c.kind == ConstraintCurve::Kind::WordRegion) {
             const QJsonArray words = o.array(QStringLiteral("words"));
             const QString path = o.pathOf(QStringLiteral("words"));
@@ -548,6 +580,7 @@ ProjectData parseRoot(const QJsonValue &rootValue)
         g.handEdited = o.boolean(QStringLiteral("handEdited"));
         g.locked = o.has(QStringLiteral("locked")) && o.boolean(QStringLiteral("locked")); // issue 18
         const QJsonArray candidates = o.array(QStringLiteral("candidates"));
+        checkCount(candidates.size(), ProjectLimits::candidatesPerGlyph, o.pathOf(QStringLiteral("candidates")), QStringLiteral("candidates"));
         for (qsizetype k = 0; k < candidates.size(); ++k)
             g.candidates.append(candidateFromJson(candidates[k], indexPath(o.pathOf(QStringLiteral("candidates")), k), g.sampleCount));
         o.finish();
@@ -557,6 +590,7 @@ ProjectData parseRoot(const QJsonValue &rootValue)
     {
         ObjectReader o = root.object(QStringLiteral("candidates"));
         const QJsonArray faces = o.array(QStringLiteral("typefaces"));
+        checkCount(faces.size(), ProjectLimits::typefaces, o.pathOf(QStringLiteral("typefaces")), QStringLiteral("typefaces"));
         d.typefaces.clear();
         for (qsizetype i = 0; i < faces.size(); ++i) {
             const QString p = indexPath(o.pathOf(QStringLiteral("typefaces")), i);
@@ -741,12 +775,24 @@ std::optional<ProjectData> parseProject(const QByteArray &bytes, QString *error)
     };
     if (bytes.isEmpty())
         return setError(QStringLiteral("the file is empty"));
+    if (bytes.size() > maxFileBytes)
+        return setError(QStringLiteral("larger than %1 MB (ProjectLimits::fileBytes)").arg(maxFileBytes / (1024 * 1024)));
+    // JSON values cost Qt about 16 bytes each however short they are written: a file of millions
+    // of tiny numbers is refused by counting its separators before it is parsed (the budget of
+    // points allows 4 million points, 8 million numbers, and the elements around them).
+    constexpr qsizetype kMaxValues = 24'000'000;
+    if (const qsizetype values = bytes.count(','); values > kMaxValues)
+        return setError(QStringLiteral("holds over %1 JSON values (%2); a project holds at most %3 points")
+                            .arg(kMaxValues)
+                            .arg(values)
+                            .arg(ProjectLimits::points));
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError)
         return setError(QStringLiteral("not valid JSON at byte %1: %2").arg(parseError.offset).arg(parseError.errorString()));
     if (!doc.isObject())
         return setError(QStringLiteral("expected a JSON object at the top level"));
+    g_pointsRead = 0;
     try {
         return parseRoot(doc.object());
     } catch (const JsonError &e) {
@@ -772,7 +818,7 @@ std::optional<ProjectData> loadProject(const QString &fileName, QString *error)
     if (!file.open(QIODevice::ReadOnly))
         return setError(QStringLiteral("cannot open (%1)").arg(file.errorString()));
     if (file.size() > maxFileBytes)
-        return setError(QStringLiteral("the file is larger than 1 GiB"));
+        return setError(QStringLiteral("the file is larger than %1 MB (ProjectLimits::fileBytes)").arg(maxFileBytes / (1024 * 1024)));
     const QByteArray bytes = file.readAll();
     QString message;
     std::optional<ProjectData> data = parseProject(bytes, &message);

@@ -2,14 +2,19 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
 #include <QLibrary>
 #include <QLoggingCategory>
 #include <QPluginLoader>
+#include <QSaveFile>
 #include <QStandardPaths>
 
 #include <algorithm>
+#include <cmath>
 
 #ifndef CALLIPACK_PLUGIN_SUBDIR
 #define CALLIPACK_PLUGIN_SUBDIR "lib/callipack/plugins"
@@ -116,9 +121,53 @@ void PluginRegistry::discover()
         qCWarning(lcPlugins).noquote() << warning;
 }
 
+void PluginRegistry::readCrashGuard()
+{
+    m_disabled = {};
+    if (m_crashMarker.isEmpty())
+        return;
+    QFile list(m_crashMarker + QStringLiteral(".disabled"));
+    if (list.open(QIODevice::ReadOnly) && list.size() < (1 << 20))
+        m_disabled = QJsonDocument::fromJson(list.readAll()).object();
+    QFile marker(m_crashMarker);
+    if (!marker.exists())
+        return;
+    QString path;
+    if (marker.open(QIODevice::ReadOnly) && marker.size() < 8192)
+        path = QString::fromUtf8(marker.readAll()).trimmed();
+    marker.close();
+    marker.remove();
+    const QFileInfo file(path);
+    if (path.isEmpty() || !file.isFile())
+        return;
+    m_disabled.insert(path, QJsonObject{{QStringLiteral("size"), double(file.size())},
+                                        {QStringLiteral("modified"), file.lastModified().toMSecsSinceEpoch() / 1000.0},
+                                        {QStringLiteral("reason"),
+                                         QStringLiteral("disabled: Callipack stopped while loading it (%1); it is "
+                                                        "tried again once its file changes")
+                                             .arg(QDateTime::currentDateTime().toString(Qt::ISODate))}});
+    writeDisabled();
+    const QString warning = QStringLiteral("%1 made Callipack stop while loading it last time: disabled until the file changes").arg(path);
+    m_warnings << warning;
+    qCWarning(lcPlugins).noquote() << warning;
+}
+
+void PluginRegistry::writeDisabled() const
+{
+    if (m_crashMarker.isEmpty())
+        return;
+    QSaveFile list(m_crashMarker + QStringLiteral(".disabled"));
+    QDir().mkpath(QFileInfo(list.fileName()).absolutePath());
+    if (list.open(QIODevice::WriteOnly)) {
+        list.write(QJsonDocument(m_disabled).toJson());
+        list.commit();
+    }
+}
+
 void PluginRegistry::discover(const QStringList &folders, bool includeStatic)
 {
     clear();
+    readCrashGuard();
     if (includeStatic)
         addStatic();
     for (const QString &folder : folders) {
@@ -191,6 +240,13 @@ void PluginRegistry::addFolder(const QString &folder)
     if (m_seenPaths.contains(canonicalFolder))
         return;
     m_seenPaths.insert(canonicalFolder);
+    // Anyone could put code there (issue 19, item 8).
+    if (folderInfo.permissions() & QFileDevice::WriteOther) {
+        const QString warning = QStringLiteral("ignoring the plugin folder %1: anyone may write to it").arg(quoted(canonicalFolder));
+        m_warnings << warning;
+        qCWarning(lcPlugins).noquote() << warning;
+        return;
+    }
 
     QStringList names = QDir(canonicalFolder).entryList(QDir::Files | QDir::Readable);
     std::sort(names.begin(), names.end());
@@ -206,7 +262,23 @@ void PluginRegistry::addFolder(const QString &folder)
 
         PluginInfo info;
         info.path = path;
-        if (QFileInfo(path).size() == 0) { // Qt would only warn that it cannot map it
+        const QFileInfo file(path);
+        if (file.permissions() & QFileDevice::WriteOther) {
+            info.error = QStringLiteral("refused: anyone may write to the file");
+            append(std::move(info), nullptr);
+            continue;
+        }
+        if (const QJsonObject disabled = m_disabled.value(path).toObject(); !disabled.isEmpty()) {
+            if (qint64(disabled.value(QStringLiteral("size")).toDouble()) == file.size()
+                && std::abs(disabled.value(QStringLiteral("modified")).toDouble() - file.lastModified().toMSecsSinceEpoch() / 1000.0) < 1e-3) {
+                info.error = disabled.value(QStringLiteral("reason")).toString();
+                append(std::move(info), nullptr);
+                continue;
+            }
+            m_disabled.remove(path); // a new build of it: tried again
+            writeDisabled();
+        }
+        if (file.size() == 0) { // Qt would only warn that it cannot map it
             info.error = QStringLiteral("not a Qt plugin: the file is empty");
             append(std::move(info), nullptr);
             continue;
@@ -291,7 +363,19 @@ bool PluginRegistry::load(qsizetype index) const
     entry->deferred = false;
     QObject *object = nullptr;
     if (entry->loader) {
+        // The crash guard's marker names the plugin while its code runs for the first time.
+        QFile marker(m_crashMarker);
+        if (!m_crashMarker.isEmpty()) {
+            QDir().mkpath(QFileInfo(m_crashMarker).absolutePath());
+            if (marker.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+                marker.write(info.path.toUtf8());
+                marker.flush();
+                marker.close();
+            }
+        }
         object = entry->loader->instance();
+        if (!m_crashMarker.isEmpty())
+            marker.remove();
         if (!object) {
             info.status = PluginInfo::Status::Error;
             info.error = QStringLiteral("could not load: ") + entry->loader->errorString();

@@ -80,6 +80,9 @@ inline constexpr qsizetype kMaxStyleElementsPerGlyph = 1000000;
 inline constexpr qsizetype kMaxStyleElementsPerDrawing = 8000000;
 /// The widest stroke a style may ask for, in container pixels.
 inline constexpr double kMaxStyleStrokeWidth = 10000.0;
+/// The largest glyph a style is handed, as a multiple of the drawing's longer side (issue 19,
+/// item 4): a glyph's box beyond it fails that letter.
+inline constexpr double kMaxStyleGlyphExtent = 4.0;
 
 /// One letter's glyph `outline` as its style plugin draws it: the style's defaults overridden by
 /// the project's settings for that style (`stageParameters`, all letters) and then by the

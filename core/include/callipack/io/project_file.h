@@ -21,6 +21,25 @@ inline constexpr const char *ProjectFormatName = "callipack-project";
 /// older file's text runs in rows.
 inline constexpr int ProjectFormatVersion = 5;
 
+/// What a project file may hold (issue 19, item 5; docs/reliability.md § Limits): more is refused
+/// on reading with the budget and the count named, before the editor or a stage meets it. A
+/// project of the largest photo Callipack reads (64 MP) with a full packing stays well inside.
+struct ProjectLimits {
+    static constexpr qint64 fileBytes = 256LL * 1024 * 1024;
+    static constexpr int letters = 10000;
+    /// Points of all point lists and path elements together (strokes, curves, paths, glyphs).
+    static constexpr qint64 points = 4000000;
+    static constexpr int strokes = 10000;
+    static constexpr qint64 strokePoints = 250000;
+    static constexpr int constraintCurves = 2000;
+    static constexpr qint64 constraintPoints = 200000;
+    static constexpr int guideCurvesPerLetter = 100;
+    static constexpr int candidatesPerGlyph = 256;
+    static constexpr int typefaces = 64;
+    /// Path elements of one shape letter (an imported SVG, traced at 600 px).
+    static constexpr int shapeElements = 100000;
+};
+
 /// The project as a `.callipack` document: indented JSON, keys sorted, images embedded as
 /// base64 PNG. Equal projects give identical bytes.
 CALLIPACK_CORE_EXPORT QByteArray serializeProject(const model::ProjectData &project);

@@ -52,6 +52,12 @@ public:
     /// needs the Tesseract judge does not map Tesseract. Off by default: the editor loads every
     /// plugin at once for its menus and About Plugins. Set it before discover().
     void setDeferredLoading(bool deferred) { m_deferred = deferred; }
+    /// Crash guard (issue 19, item 8; the editor sets it): loading a plugin file's code first
+    /// writes its path to `markerFile` and removes the marker after. A process that dies while
+    /// loading leaves the marker; the next discover() then disables that plugin — Status::Error
+    /// with the reason, as About Plugins shows it — until its file changes (size or time). The
+    /// disabled plugins are kept in `markerFile` + ".disabled" (JSON). Set it before discover().
+    void setCrashGuard(const QString &markerFile) { m_crashMarker = markerFile; }
     /// Loads the plugin with this id now when its loading was deferred; true when it is loaded.
     bool ensureLoaded(const QString &id) const;
     /// Loads every deferred plugin (for a list of what loads and what does not).
@@ -92,6 +98,9 @@ private:
     void addFolder(const QString &folder);
     void addCandidate(PluginInfo info, const QJsonObject &metaData, std::unique_ptr<Entry> entry);
     void append(PluginInfo info, std::unique_ptr<Entry> entry);
+    /// Reads the disabled list and turns a marker left by a crash into an entry of it.
+    void readCrashGuard();
+    void writeDisabled() const;
     /// Runs the plugin's code (its root object) and checks it implements its stage; on failure
     /// the info turns to Status::Error and the entry is dropped. Under m_loadMutex.
     bool load(qsizetype index) const;
@@ -102,6 +111,8 @@ private:
     mutable std::vector<std::unique_ptr<Entry>> m_entries; // parallel to m_infos
     mutable std::recursive_mutex m_loadMutex;
     bool m_deferred = false;
+    QString m_crashMarker;  ///< setCrashGuard(); empty: no guard
+    QJsonObject m_disabled; ///< path → {size, modified, reason}: plugins that crashed while loading
     QStringList m_warnings;
     QSet<QString> m_seenPaths; // canonical folders and files searched by the current discover()
 };
