@@ -5,10 +5,13 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QCoreApplication>
+#include <QStandardPaths>
 #include <QStringDecoder>
 #include <QTextStream>
 
 #include <cstdio>
+#include <exception>
+#include <new>
 
 namespace {
 
@@ -95,11 +98,29 @@ int main(int argc, char *argv[])
         // Only the plugins a subcommand asks for are loaded (a pack without --report never maps
         // Tesseract): `plugins` loads them all to say which load (docs/plugins.md).
         registry.setDeferredLoading(true);
+        // A plugin that kills the process while loading is disabled the next time (issue 19).
+        if (const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation); !data.isEmpty())
+            registry.setCrashGuard(data + QStringLiteral("/plugin-loading"));
         registry.discover();
         args.removeAt(1);
         args[0] = QStringLiteral("callipack-cli ") + name;
         callipack::cli::Context context{args, registry};
-        return s.run(context);
+        // The last line (issue 19): the stages catch what they throw; anything that still gets
+        // here (an allocation failing while writing, a plugin's stray exception) is one message
+        // and exit 1, never an abort. Outputs are written all at once at the end, so none is
+        // half-written.
+        try {
+            return s.run(context);
+        } catch (const std::bad_alloc &) {
+            return callipack::cli::fail(callipack::cli::ExitFailure,
+                                        QStringLiteral("%1: out of memory (nothing written)").arg(name));
+        } catch (const std::exception &e) {
+            return callipack::cli::fail(callipack::cli::ExitFailure,
+                                        QStringLiteral("%1: %2 (nothing written)").arg(name, QString::fromLocal8Bit(e.what())));
+        } catch (...) {
+            return callipack::cli::fail(callipack::cli::ExitFailure,
+                                        QStringLiteral("%1: an unknown error (nothing written)").arg(name));
+        }
     }
     callipack::cli::fail(callipack::cli::ExitUsage,
                          QStringLiteral("unknown subcommand '%1' (see callipack-cli help)").arg(name));

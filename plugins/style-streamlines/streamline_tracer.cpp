@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "streamline_tracer.h"
 
+#include <callipack/stages/stage_error.h>
+
 #include <QHash>
 #include <QPainter>
 
@@ -146,7 +148,15 @@ QVector<QPolygonF> traceStreamlines(const DirectionField &field, const Streamlin
     const int maxSteps = int(std::min(200000.0, 20.0 * (bounds.width() + bounds.height()) / h));
     PointGrid grid(bounds.topLeft(), dSep);
 
+    // The host's deadline, looked at every 256 lines traced (a line is short work).
+    int traced = 0;
+    const auto checkDeadline = [&] {
+        if ((++traced & 255) == 0 && std::chrono::steady_clock::now() > settings.deadline)
+            throw stages::StageError(QStringLiteral("style-streamlines: the glyph takes longer than the time a glyph "
+                                                    "may take; use a larger d_sep"));
+    };
     const auto trace = [&](const QPointF &seed, int id) {
+        checkDeadline();
         QPolygonF line;
         if (!domain.contains(seed) || grid.near(seed, dTest))
             return line;
@@ -196,10 +206,12 @@ QVector<QPolygonF> traceStreamlines(const DirectionField &field, const Streamlin
     // through the glyph's body and small parts (the dot of an i) still get lines.
     QVector<QPointF> lattice;
     const double spacing = dSep / 2;
-    for (double y = bounds.top() + spacing / 2; y < bounds.bottom(); y += spacing)
+    for (double y = bounds.top() + spacing / 2; y < bounds.bottom(); y += spacing) {
+        checkDeadline();
         for (double x = bounds.left() + spacing / 2; x < bounds.right(); x += spacing)
             if (domain.contains(QPointF(x, y)))
                 lattice << QPointF(x, y);
+    }
     const QPointF centre = bounds.center();
     std::stable_sort(lattice.begin(), lattice.end(), [&](const QPointF &a, const QPointF &b) {
         return QLineF(a, centre).length() < QLineF(b, centre).length();

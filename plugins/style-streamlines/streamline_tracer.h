@@ -7,6 +7,8 @@
 #include <QPolygonF>
 #include <QVector>
 
+#include <chrono>
+
 namespace callipack::style {
 
 /// Settings of Jobard–Lefer evenly-spaced streamline placement (all lengths in px).
@@ -17,6 +19,9 @@ struct StreamlineSettings {
     double margin = 0.75;       ///< keep-out band along the boundary (half the stroke width)
     double minLength = 8.0;     ///< shorter lines are dropped
     bool rk4 = true;            ///< RK4, or RK2 (midpoint) when false
+    /// The host's deadline for the glyph (StyleInput::deadline): tracing throws StageError once
+    /// it has passed.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Where streamlines may run: the glyph (odd-even) ∩ subregion (when not empty), eroded by a

@@ -71,6 +71,7 @@ QVector<stages::StyledPath> StreamlinesStyle::render(const stages::StyleInput &i
                                    {QStringLiteral("rk2"), QStringLiteral("rk4")})
         == QLatin1String("rk4");
     settings.margin = width / 2;
+    settings.deadline = input.deadline;
     const double taper = numberParameter(parameters, QStringLiteral("taper"), 6.0, 0.0, 200.0);
     const RbfKernel kernel = *rbfKernelFromName(choiceParameter(
         parameters, QStringLiteral("kernel"), QStringLiteral("thin-plate"),

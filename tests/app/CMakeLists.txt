@@ -33,9 +33,10 @@ endif()
 
 # callipack-cli driven as a real process.
 callipack_add_test(tst_cli SOURCES tst_cli.cpp LABELS app cli)
-add_dependencies(tst_cli callipack-cli style-solid)
+add_dependencies(tst_cli callipack-cli style-solid fixture-crash-on-load)
 target_compile_definitions(tst_cli PRIVATE
   CALLIPACK_CLI="$<TARGET_FILE:callipack-cli>"
+  CALLIPACK_FIXTURE_PLUGIN_DIR="${CALLIPACK_FIXTURE_PLUGIN_DIR}"
   CALLIPACK_SAMPLE="${PROJECT_BINARY_DIR}/share/callipack/samples/sample.callipack")
 
 # The gallery (examples/figures/): rebuilt with the real CLI and checked against its pictures.

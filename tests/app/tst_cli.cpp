@@ -20,6 +20,8 @@
 #include <QBuffer>
 #include <QTest>
 
+#include <tuple>
+
 using namespace callipack;
 
 namespace {
@@ -113,6 +115,7 @@ private Q_SLOTS:
     void failedOutputsLeaveEveryPathAsItWas();
     void outputsThatClashAreRefused();
     void pluginPathWarningsReachStderr();
+    void aPluginThatCrashesWhileLoadingIsDisabledNextTime();
     void subdivideWritesEveryOutput();
     void wholeFrameContainerPacks();
     void packAndRenderAgree();
@@ -510,6 +513,38 @@ void tst_Cli::pluginPathWarningsReachStderr()
     QVERIFY2(err.contains(QStringLiteral("callipack-cli: warning: ignoring the plugin folder \"") + QFileInfo(open).canonicalFilePath()
                           + QStringLiteral("\": anyone may write to it")),
              qPrintable(err));
+}
+
+void tst_Cli::aPluginThatCrashesWhileLoadingIsDisabledNextTime()
+{
+    // Issue 19, item 8: a plugin whose library crashes as it loads made every `plugins` die
+    // with SIGSEGV. The crash guard's marker outlives the process, and the next run disables the
+    // plugin with the reason (a real crash: the fixture raises SIGSEGV in a static constructor).
+    QTemporaryDir home;
+    auto plugins = [&] {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), QStringLiteral(CALLIPACK_FIXTURE_PLUGIN_DIR "/d"));
+        env.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(CALLIPACK_CLI), {QStringLiteral("plugins")});
+        p.waitForFinished(60000);
+        return std::make_tuple(p.exitStatus(), p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
+                               QString::fromUtf8(p.readAllStandardError()));
+    };
+    const auto [status1, code1, out1, err1] = plugins();
+    QCOMPARE(status1, QProcess::CrashExit); // so this test can fail: the fixture does crash
+    const auto [status2, code2, out2, err2] = plugins();
+    QCOMPARE(status2, QProcess::NormalExit);
+    QCOMPARE(code2, 0);
+    QVERIFY2(out2.contains(QStringLiteral("disabled: Callipack stopped while loading it")), qPrintable(out2));
+    QVERIFY2(err2.contains(QStringLiteral("callipack-cli: warning: ")) && err2.contains(QStringLiteral("disabled until the file changes")),
+             qPrintable(err2));
+    // And the time after: still disabled, said in the list only.
+    const auto [status3, code3, out3, err3] = plugins();
+    QCOMPARE(code3, 0);
+    QVERIFY(out3.contains(QStringLiteral("disabled: Callipack stopped while loading it")));
+    QVERIFY2(!err3.contains(QStringLiteral("disabled until")), qPrintable(err3));
 }
 
 void tst_Cli::subdivideWritesEveryOutput()

@@ -6,12 +6,15 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QRandomGenerator>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtPlugin>
 #include <QtTest>
+
+#include <unistd.h>
 
 // qt_add_plugin(STATIC) already links an import in; the explicit one is what a build without
 // that help writes, and the registry must list the plugin once all the same.
@@ -285,6 +288,9 @@ void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage_data()
     QTest::newRow("enormous stroke") << "wide" << "style fixture-hostile-style asked for a stroke 20000 px wide for letter 'a' (U+0061) (at most 10000)";
     QTest::newRow("too many paths") << "many-paths" << "style fixture-hostile-style drew 50001 paths for letter 'a' (U+0061), more than the 50000 a glyph may have";
     QTest::newRow("too many points") << "many-points" << "style fixture-hostile-style drew more than 1000000 path points for letter 'a' (U+0061) (the limit of a glyph)";
+    // Issue 19: a style's wall time (the budget is 0.3 s in this test).
+    QTest::newRow("stops at the deadline") << "spin" << "style fixture-hostile-style failed on letter 'a' (U+0061): fixture-hostile-style: stopped at the deadline";
+    QTest::newRow("returns after it") << "slow" << "style fixture-hostile-style took ";
 }
 
 void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage()
@@ -306,7 +312,13 @@ void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage()
     QPainterPath outline;
     outline.addRect(0, 0, 20, 30);
     QString error;
+    const int budget = callipack::io::styleTimeBudgetMs();
+    callipack::io::setStyleTimeBudgetMs(300);
+    QElapsedTimer timer;
+    timer.start();
     const auto paths = callipack::io::renderLetter(project, 0, outline, registry, &error);
+    callipack::io::setStyleTimeBudgetMs(budget);
+    QVERIFY2(timer.elapsed() < 2000, qPrintable(QString::number(timer.elapsed())));
     if (message.isEmpty()) {
         QVERIFY2(paths, qPrintable(error));
         QCOMPARE(paths->size(), 1);
@@ -314,6 +326,8 @@ void TestPluginRegistry::aHostileStyleFailsItsGlyphWithAMessage()
     }
     QVERIFY(!paths);
     QVERIFY2(error.startsWith(message), qPrintable(error));
+    if (mode == QLatin1String("slow"))
+        QVERIFY2(error.endsWith(QStringLiteral(" s on letter 'a' (U+0061), more than the 0.3 s a glyph may take")), qPrintable(error));
 }
 
 void TestPluginRegistry::aGlyphFarLargerThanTheDrawingIsNotStyled()
@@ -362,11 +376,27 @@ void TestPluginRegistry::aPluginThatDiedWhileLoadingIsDisabled()
         registry.discover({folder}, false);
         QVERIFY(registry.info(QStringLiteral("fixture-good")));
         QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Loaded);
-        QVERIFY(!QFile::exists(marker));
+        QVERIFY(QFileInfo::exists(QFileInfo(marker).absolutePath())); // the guard did write there
+        QVERIFY(QDir(QFileInfo(marker).absolutePath()).entryList({QStringLiteral("plugin-loading.*")}, QDir::Files).isEmpty());
     }
     {
-        // The process died while loading it: the marker stays behind.
-        QFile m(marker);
+        // Another process loading it right now (its marker, its pid alive: this test's parent
+        // here) is no crash.
+        QFile m(marker + QLatin1Char('.') + QString::number(::getppid()));
+        QVERIFY(m.open(QIODevice::WriteOnly));
+        m.write(QFileInfo(plugin).canonicalFilePath().toUtf8());
+        m.close();
+        PluginRegistry registry;
+        registry.setCrashGuard(marker);
+        registry.discover({folder}, false);
+        QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Loaded);
+        QVERIFY(m.exists());
+        m.remove();
+    }
+    {
+        // A process died while loading it: its marker stays behind. (Pid 2^22 + 1 is beyond
+        // Linux's pid_max, so no process has it.)
+        QFile m(marker + QStringLiteral(".4194305"));
         QVERIFY(m.open(QIODevice::WriteOnly));
         m.write(QFileInfo(plugin).canonicalFilePath().toUtf8());
     }
@@ -378,9 +408,10 @@ void TestPluginRegistry::aPluginThatDiedWhileLoadingIsDisabled()
         QCOMPARE(registry.plugins().first().status, PluginInfo::Status::Error);
         QVERIFY2(registry.plugins().first().error.startsWith(QStringLiteral("disabled: Callipack stopped while loading it")),
                  qPrintable(registry.plugins().first().error));
-        QVERIFY(!registry.info(QStringLiteral("fixture-good")));
+        QVERIFY(!registry.renderStyle(QStringLiteral("fixture-good")));
+        QCOMPARE(registry.plugins().first().id, QStringLiteral("fixture-good")); // named from its metadata
         QCOMPARE(registry.warnings().size(), start == 0 ? 1 : 0); // said once, when found
-        QVERIFY(!QFile::exists(marker));
+        QVERIFY(!QFile::exists(marker + QStringLiteral(".4194305")));
     }
     // A new build of it (another time on the file) is tried again.
     QFile file(plugin);

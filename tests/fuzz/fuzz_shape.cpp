@@ -12,6 +12,13 @@
 #include <cstdint>
 #include <cstdlib>
 
+// fontconfig (not instrumented) keeps its caches until exit: LeakSanitizer reported them once
+// the 10-minute campaign ended (56 kB in 1,652 allocations, all inside libfontconfig).
+extern "C" const char *__lsan_default_suppressions()
+{
+    return "leak:libfontconfig\n";
+}
+
 extern "C" int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     qInstallMessageHandler([](QtMsgType, const QMessageLogContext &, const QString &) {});

@@ -8,7 +8,9 @@
 #include <callipack/io/export.h>
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/render_style.h>
+#include <callipack/stages/stage_error.h>
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
 #include <QPainter>
@@ -127,6 +129,7 @@ private slots:
     void refusesBadParameters_data();
     void refusesBadParameters();
     void svgAndPdfInkInsideTheGlyph();
+    void stopsAtTheHostsDeadline();
 
 private:
     QVector<StyledPath> render(const StyleInput &input, const QVariantMap &parameters = {}) const;
@@ -498,6 +501,24 @@ void TestStyleStreamlines::svgAndPdfInkInsideTheGlyph()
         QVERIFY2(inked > 3000, qPrintable(raster.program + QString::number(inked)));
         QVERIFY2(outside == 0, qPrintable(raster.program + QStringLiteral(": %1 dark pixels outside").arg(outside)));
     }
+}
+
+void TestStyleStreamlines::stopsAtTheHostsDeadline()
+{
+    // Issue 19: a glyph the style would spend minutes on (a 3000 px square at d_sep 0.5) stops
+    // when the host's deadline passes, with a StageError saying what to change.
+    StyleInput input;
+    input.glyph.addRect(0, 0, 3000, 3000);
+    input.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+    QElapsedTimer timer;
+    timer.start();
+    QVERIFY_THROWS_EXCEPTION(callipack::stages::StageError,
+                             render(input, {{QStringLiteral("d_sep"), 0.5}, {QStringLiteral("step"), 0.1}}));
+    QVERIFY2(timer.elapsed() < 3000, qPrintable(QString::number(timer.elapsed())));
+    // The same style, a normal glyph and the default (no) deadline: drawn.
+    StyleInput normal;
+    normal.glyph.addRect(0, 0, 40, 60);
+    QVERIFY(!render(normal).isEmpty());
 }
 
 QTEST_GUILESS_MAIN(TestStyleStreamlines)

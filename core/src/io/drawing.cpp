@@ -10,6 +10,8 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 
@@ -21,6 +23,20 @@ namespace {
 
 
 } // namespace
+
+namespace {
+std::atomic<int> g_styleTimeBudgetMs{5000};
+} // namespace
+
+int styleTimeBudgetMs()
+{
+    return g_styleTimeBudgetMs.load();
+}
+
+void setStyleTimeBudgetMs(int milliseconds)
+{
+    g_styleTimeBudgetMs.store(std::max(1, milliseconds));
+}
 
 std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &project, int letterIndex,
                                                         const QPainterPath &outline,
@@ -77,6 +93,9 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
         if (s.letter == letterIndex)
             input.subregion = s.path;
     QVector<stages::StyledPath> paths;
+    const int budget = styleTimeBudgetMs();
+    const auto started = std::chrono::steady_clock::now();
+    input.deadline = started + std::chrono::milliseconds(budget);
     try {
         paths = style->render(input, *parameters);
     } catch (const stages::StageError &e) {
@@ -89,6 +108,12 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
         return fail(QStringLiteral("style %1 failed on letter %2 with an unknown error")
                         .arg(styleId, describeLetter(letter)));
     }
+    if (const auto took = std::chrono::steady_clock::now() - started; took > std::chrono::milliseconds(budget))
+        return fail(QStringLiteral("style %1 took %2 s on letter %3, more than the %4 s a glyph may take")
+                        .arg(styleId)
+                        .arg(std::chrono::duration<double>(took).count(), 0, 'f', 1)
+                        .arg(describeLetter(letter))
+                        .arg(budget / 1000.0, 0, 'g', 3));
     if (paths.size() > kMaxStylePathsPerGlyph)
         return fail(QStringLiteral("style %1 drew %2 paths for letter %3, more than the %4 a glyph may have")
                         .arg(styleId).arg(paths.size()).arg(describeLetter(letter)).arg(kMaxStylePathsPerGlyph));

@@ -13,7 +13,10 @@
 #include <QSaveFile>
 #include <QStandardPaths>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 
 #ifndef CALLIPACK_PLUGIN_SUBDIR
@@ -121,6 +124,11 @@ void PluginRegistry::discover()
         qCWarning(lcPlugins).noquote() << warning;
 }
 
+QString PluginRegistry::crashMarkerOfThisProcess() const
+{
+    return m_crashMarker + QLatin1Char('.') + QString::number(QCoreApplication::applicationPid());
+}
+
 void PluginRegistry::readCrashGuard()
 {
     m_disabled = {};
@@ -129,27 +137,40 @@ void PluginRegistry::readCrashGuard()
     QFile list(m_crashMarker + QStringLiteral(".disabled"));
     if (list.open(QIODevice::ReadOnly) && list.size() < (1 << 20))
         m_disabled = QJsonDocument::fromJson(list.readAll()).object();
-    QFile marker(m_crashMarker);
-    if (!marker.exists())
-        return;
-    QString path;
-    if (marker.open(QIODevice::ReadOnly) && marker.size() < 8192)
-        path = QString::fromUtf8(marker.readAll()).trimmed();
-    marker.close();
-    marker.remove();
-    const QFileInfo file(path);
-    if (path.isEmpty() || !file.isFile())
-        return;
-    m_disabled.insert(path, QJsonObject{{QStringLiteral("size"), double(file.size())},
-                                        {QStringLiteral("modified"), file.lastModified().toMSecsSinceEpoch() / 1000.0},
-                                        {QStringLiteral("reason"),
-                                         QStringLiteral("disabled: Callipack stopped while loading it (%1); it is "
-                                                        "tried again once its file changes")
-                                             .arg(QDateTime::currentDateTime().toString(Qt::ISODate))}});
-    writeDisabled();
-    const QString warning = QStringLiteral("%1 made Callipack stop while loading it last time: disabled until the file changes").arg(path);
-    m_warnings << warning;
-    qCWarning(lcPlugins).noquote() << warning;
+    // Each process marks its own loads (<marker>.<pid>): another editor loading a plugin right
+    // now is no crash. A marker whose process is gone is one.
+    const QFileInfo base(m_crashMarker);
+    const QStringList markers = QDir(base.absolutePath()).entryList({base.fileName() + QStringLiteral(".*")}, QDir::Files);
+    bool changed = false;
+    for (const QString &name : markers) {
+        bool isPid = false;
+        const qint64 pid = name.mid(base.fileName().size() + 1).toLongLong(&isPid);
+        if (!isPid || pid <= 0)
+            continue;
+        if (pid != QCoreApplication::applicationPid() && (::kill(pid_t(pid), 0) == 0 || errno == EPERM))
+            continue; // still running
+        QFile marker(base.absolutePath() + QLatin1Char('/') + name);
+        QString path;
+        if (marker.open(QIODevice::ReadOnly) && marker.size() < 8192)
+            path = QString::fromUtf8(marker.readAll()).trimmed();
+        marker.close();
+        marker.remove();
+        const QFileInfo file(path);
+        if (path.isEmpty() || !file.isFile())
+            continue;
+        m_disabled.insert(path, QJsonObject{{QStringLiteral("size"), double(file.size())},
+                                            {QStringLiteral("modified"), file.lastModified().toMSecsSinceEpoch() / 1000.0},
+                                            {QStringLiteral("reason"),
+                                             QStringLiteral("disabled: Callipack stopped while loading it (%1); it is "
+                                                            "tried again once its file changes")
+                                                 .arg(QDateTime::currentDateTime().toString(Qt::ISODate))}});
+        changed = true;
+        const QString warning = QStringLiteral("%1 made Callipack stop while loading it last time: disabled until the file changes").arg(path);
+        m_warnings << warning;
+        qCWarning(lcPlugins).noquote() << warning;
+    }
+    if (changed)
+        writeDisabled();
 }
 
 void PluginRegistry::writeDisabled() const
@@ -268,15 +289,15 @@ void PluginRegistry::addFolder(const QString &folder)
             append(std::move(info), nullptr);
             continue;
         }
+        QString disabledBecause;
         if (const QJsonObject disabled = m_disabled.value(path).toObject(); !disabled.isEmpty()) {
             if (qint64(disabled.value(QStringLiteral("size")).toDouble()) == file.size()
                 && std::abs(disabled.value(QStringLiteral("modified")).toDouble() - file.lastModified().toMSecsSinceEpoch() / 1000.0) < 1e-3) {
-                info.error = disabled.value(QStringLiteral("reason")).toString();
-                append(std::move(info), nullptr);
-                continue;
+                disabledBecause = disabled.value(QStringLiteral("reason")).toString();
+            } else {
+                m_disabled.remove(path); // a new build of it: tried again
+                writeDisabled();
             }
-            m_disabled.remove(path); // a new build of it: tried again
-            writeDisabled();
         }
         if (file.size() == 0) { // Qt would only warn that it cannot map it
             info.error = QStringLiteral("not a Qt plugin: the file is empty");
@@ -292,6 +313,15 @@ void PluginRegistry::addFolder(const QString &folder)
             if (reason.isEmpty() || reason == QLatin1String("Unknown error"))
                 reason = QStringLiteral("no Qt plugin metadata found");
             info.error = QStringLiteral("not a Qt plugin: ") + reason;
+            append(std::move(info), nullptr);
+            continue;
+        }
+        if (!disabledBecause.isEmpty()) {
+            // Named as its metadata names it (read without running its code), never loaded.
+            info.iid = metaData.value(QStringLiteral("IID")).toString();
+            readPluginMetaData(metaData.value(QStringLiteral("MetaData")).toObject(), &info);
+            info.status = PluginInfo::Status::Error;
+            info.error = disabledBecause;
             append(std::move(info), nullptr);
             continue;
         }
@@ -364,7 +394,7 @@ bool PluginRegistry::load(qsizetype index) const
     QObject *object = nullptr;
     if (entry->loader) {
         // The crash guard's marker names the plugin while its code runs for the first time.
-        QFile marker(m_crashMarker);
+        QFile marker(m_crashMarker.isEmpty() ? QString() : crashMarkerOfThisProcess());
         if (!m_crashMarker.isEmpty()) {
             QDir().mkpath(QFileInfo(m_crashMarker).absolutePath());
             if (marker.open(QIODevice::WriteOnly | QIODevice::Truncate)) {

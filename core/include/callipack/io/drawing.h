@@ -83,6 +83,10 @@ inline constexpr double kMaxStyleStrokeWidth = 10000.0;
 /// The largest glyph a style is handed, as a multiple of the drawing's longer side (issue 19,
 /// item 4): a glyph's box beyond it fails that letter.
 inline constexpr double kMaxStyleGlyphExtent = 4.0;
+/// How long one glyph's style may take (StyleInput::deadline), in milliseconds: 5 s unless set
+/// otherwise (tests). A style that runs longer fails that glyph with a message.
+CALLIPACK_CORE_EXPORT int styleTimeBudgetMs();
+CALLIPACK_CORE_EXPORT void setStyleTimeBudgetMs(int milliseconds);
 
 /// One letter's glyph `outline` as its style plugin draws it: the style's defaults overridden by
 /// the project's settings for that style (`stageParameters`, all letters) and then by the

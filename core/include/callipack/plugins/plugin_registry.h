@@ -53,10 +53,12 @@ public:
     /// plugin at once for its menus and About Plugins. Set it before discover().
     void setDeferredLoading(bool deferred) { m_deferred = deferred; }
     /// Crash guard (issue 19, item 8; the editor sets it): loading a plugin file's code first
-    /// writes its path to `markerFile` and removes the marker after. A process that dies while
-    /// loading leaves the marker; the next discover() then disables that plugin — Status::Error
-    /// with the reason, as About Plugins shows it — until its file changes (size or time). The
-    /// disabled plugins are kept in `markerFile` + ".disabled" (JSON). Set it before discover().
+    /// writes its path to `markerFile` + "." + the process id and removes that marker after. A
+    /// process that dies while loading leaves its marker; the next discover() (in any process)
+    /// finds a marker whose process is gone and disables that plugin — Status::Error with the
+    /// reason, as About Plugins shows it — until its file changes (size or time). Markers of
+    /// running processes (another editor loading now) are left alone. The disabled plugins are
+    /// kept in `markerFile` + ".disabled" (JSON). Set it before discover().
     void setCrashGuard(const QString &markerFile) { m_crashMarker = markerFile; }
     /// Loads the plugin with this id now when its loading was deferred; true when it is loaded.
     bool ensureLoaded(const QString &id) const;
@@ -100,6 +102,7 @@ private:
     void append(PluginInfo info, std::unique_ptr<Entry> entry);
     /// Reads the disabled list and turns a marker left by a crash into an entry of it.
     void readCrashGuard();
+    QString crashMarkerOfThisProcess() const;
     void writeDisabled() const;
     /// Runs the plugin's code (its root object) and checks it implements its stage; on failure
     /// the info turns to Status::Error and the entry is dropped. Under m_loadMutex.

@@ -10,6 +10,8 @@
 #include <QVector>
 #include <QtPlugin>
 
+#include <chrono>
+
 class QPainter;
 
 namespace callipack::stages {
@@ -20,6 +22,12 @@ struct StyleInput {
     QPainterPath subregion;          ///< the glyph's subregion; ink must stay inside it
     QVector<QPolygonF> guideCurves;  ///< stroke-direction curves the designer drew
     quint32 seed = 0;                ///< for deterministic randomness
+    /// When the host stops waiting for this glyph (issue 19: a style's wall time is bounded).
+    /// A style with long loops checks expired() in them and throws StageError when it is; the
+    /// host fails a glyph whose style returns after the deadline anyway. Appended last, so a
+    /// style built against an older header still reads the fields above.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    bool expired() const { return std::chrono::steady_clock::now() > deadline; }
 };
 
 /// One drawn path. No fill when `fill` is invalid, no stroke when `stroke` is invalid.
