@@ -533,7 +533,9 @@ void tst_Cli::aPluginThatCrashesWhileLoadingIsDisabledNextTime()
                                QString::fromUtf8(p.readAllStandardError()));
     };
     const auto [status1, code1, out1, err1] = plugins();
-    QCOMPARE(status1, QProcess::CrashExit); // so this test can fail: the fixture does crash
+    // The fixture does crash (so this test can fail): killed by SIGSEGV, or, under
+    // AddressSanitizer, which reports the signal and exits 1.
+    QVERIFY2(status1 == QProcess::CrashExit || code1 != 0, qPrintable(err1));
     const auto [status2, code2, out2, err2] = plugins();
     QCOMPARE(status2, QProcess::NormalExit);
     QCOMPARE(code2, 0);
