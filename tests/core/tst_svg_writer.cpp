@@ -22,6 +22,7 @@ class tst_SvgWriter : public QObject
 private Q_SLOTS:
     void pathData_data();
     void pathData();
+    void axisLinesForTheContainer();
     void documentStructure();
     void layersAreOptional();
     void rendersInRsvgConvert();
@@ -63,6 +64,17 @@ void tst_SvgWriter::pathData()
     QFETCH(QPainterPath, path);
     QFETCH(QByteArray, expected);
     QCOMPARE(io::svgPathData(path), expected);
+}
+
+void tst_SvgWriter::axisLinesForTheContainer()
+{
+    // The container's pixel runs (a checkerboard's thousands of squares) as H and V.
+    QPainterPath runs;
+    runs.addRect(0, 0, 2, 1.5);
+    runs.addRect(3, 4, 1, 1);
+    runs.moveTo(5, 5);
+    runs.lineTo(6, 7); // a slanted line stays a pair
+    QCOMPARE(io::svgPathData(runs, true), QByteArray("M0 0H2V1.5H0ZM3 4H4V5H3ZM5 5L6 7"));
 }
 
 void tst_SvgWriter::documentStructure()

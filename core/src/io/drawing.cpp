@@ -269,22 +269,24 @@ QPainterPath pixelRunPath(const QImage &grey)
     };
     for (int y = 0; y <= grey.height(); ++y) {
         const QVector<QPair<int, int>> runs = y < grey.height() ? runsOf(y) : QVector<QPair<int, int>>();
+        // Both lists are sorted by x and disjoint: one pass pairs a run with the open one of the
+        // same span (a linear merge; searching the open list for each run made a checkerboard
+        // quadratic per row, 2048 x 2048 in 10 s).
         QVector<Run> next;
+        next.reserve(runs.size());
+        qsizetype k = 0;
         for (const auto &r : runs) {
-            bool continued = false;
-            for (int k = 0; k < open.size(); ++k) {
-                if (open[k].x0 == r.first && open[k].x1 == r.second) {
-                    next.append(open[k]);
-                    open.removeAt(k);
-                    continued = true;
-                    break;
-                }
+            while (k < open.size() && open[k].x0 < r.first) {
+                const Run &done = open[k++];
+                path.addRect(QRectF(done.x0, done.y0, done.x1 - done.x0, y - done.y0));
             }
-            if (!continued)
+            if (k < open.size() && open[k].x0 == r.first && open[k].x1 == r.second)
+                next.append(open[k++]);
+            else
                 next.append({r.first, r.second, y});
         }
-        for (const Run &done : open)
-            path.addRect(QRectF(done.x0, done.y0, done.x1 - done.x0, y - done.y0));
+        for (; k < open.size(); ++k)
+            path.addRect(QRectF(open[k].x0, open[k].y0, open[k].x1 - open[k].x0, y - open[k].y0));
         open = next;
     }
     return path;

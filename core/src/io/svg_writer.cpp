@@ -92,36 +92,54 @@ QByteArray formatPathNumber(double v)
 
 } // namespace
 
-QByteArray svgPathData(const QPainterPath &path)
+QByteArray svgPathData(const QPainterPath &path, bool axisLines)
 {
     // Compact but plain absolute path data, as Inkscape's own "optimised" output minus the
     // relative coordinates: absolute x y pairs (a reader that only collects numbers still gets
     // the points), two decimals (a hundredth of a container pixel), a command letter only when
     // the command changes, no space next to a letter or before a minus sign, and no closing line
-    // segment that Z draws anyway (issue 18: exports at least 3 times smaller).
+    // segment that Z draws anyway (issue 18: exports at least 3 times smaller). With
+    // `axisLines`, a horizontal or vertical line is H x or V y (the container's pixel runs).
     QByteArray d;
     char command = 0;
-    auto number = [&](double v) {
-        const QByteArray n = formatPathNumber(v);
+    QByteArray atX, atY; // the current point as written
+    auto number = [&](const QByteArray &n) {
         if (!d.isEmpty() && !n.startsWith('-') && d.back() != command)
             d += ' ';
         d += n;
     };
-    auto put = [&](char c, std::initializer_list<QPointF> points) {
+    auto letter = [&](char c) {
         if (c != command || c == 'M') {
             d += c;
             command = c;
         }
+    };
+    auto put = [&](char c, std::initializer_list<QPointF> points) {
+        letter(c);
         for (QPointF p : points) {
-            number(p.x());
-            number(p.y());
+            atX = formatPathNumber(p.x());
+            atY = formatPathNumber(p.y());
+            number(atX);
+            number(atY);
         }
     };
     QPointF start;
     std::optional<QPointF> pendingLine; // held back: dropped if the subpath closes on it
     auto flushLine = [&] {
-        if (pendingLine)
-            put('L', {*pendingLine});
+        if (pendingLine) {
+            const QByteArray x = formatPathNumber(pendingLine->x()), y = formatPathNumber(pendingLine->y());
+            if (axisLines && y == atY) {
+                letter('H');
+                number(x);
+                atX = x;
+            } else if (axisLines && x == atX) {
+                letter('V');
+                number(y);
+                atY = y;
+            } else {
+                put('L', {*pendingLine});
+            }
+        }
         pendingLine.reset();
     };
     detail::visitPath(path, {[&](QPointF p) {
@@ -144,6 +162,8 @@ QByteArray svgPathData(const QPainterPath &path)
                                  flushLine();
                                  d += 'Z';
                                  command = 'Z';
+                                 atX = formatPathNumber(start.x());
+                                 atY = formatPathNumber(start.y());
                              }});
     flushLine();
     return d;
@@ -188,7 +208,7 @@ QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options)
     const bool containerLayer = options.layers.container && !drawing.container.isNull();
     const bool excludedLayer = options.layers.glyphs && !drawing.excluded.isEmpty();
     const bool clipExcluded = excludedLayer && !drawing.exclusionAreas.isEmpty() && !drawing.container.isNull();
-    const QString outline = clipExcluded || containerLayer ? QString::fromLatin1(svgPathData(containerPath(drawing.container)))
+    const QString outline = clipExcluded || containerLayer ? QString::fromLatin1(svgPathData(containerPath(drawing.container), true))
                                                            : QString();
     if (clipExcluded) {
         xml.writeStartElement(QStringLiteral("defs"));

@@ -23,8 +23,10 @@ struct SvgOptions {
 /// `<g class="glyph" data-index data-letter data-glyph data-font>` per letter holding its paths.
 CALLIPACK_CORE_EXPORT QByteArray svgDocument(const Drawing &drawing, const SvgOptions &options);
 /// SVG path data for a path, absolute coordinates with at most 2 decimals, a command letter
-/// only where the command changes ("M0 0L2 0 2 1.5 0 1.5Z", "M0 0C1 0 2 1 2 2Z").
-CALLIPACK_CORE_EXPORT QByteArray svgPathData(const QPainterPath &path);
+/// only where the command changes ("M0 0L2 0 2 1.5 0 1.5Z", "M0 0C1 0 2 1 2 2Z"); with
+/// `axisLines`, horizontal and vertical lines as H and V ("M0 0H2V1.5H0Z": the container's
+/// outline; glyphs keep x y pairs for readers that collect points).
+CALLIPACK_CORE_EXPORT QByteArray svgPathData(const QPainterPath &path, bool axisLines = false);
 /// Writes svgDocument() atomically.
 CALLIPACK_CORE_EXPORT bool writeSvg(const Drawing &drawing, const SvgOptions &options,
                                     const QString &fileName, QString *error);
