@@ -320,6 +320,11 @@ MainWindow::MainWindow(QWidget *parent)
 
 MainWindow::~MainWindow()
 {
+    // Child widgets are deleted by ~QWidget, after this object stopped being a MainWindow; a
+    // signal they emit then (the text field's editingFinished as it loses focus) must not reach
+    // the lambdas that use `this` (UBSan: member access of a destroyed MainWindow).
+    for (QObject *child : findChildren<QObject *>())
+        disconnect(child, nullptr, this, nullptr);
     // The worker may use the plugins and the glyph provider, members destroyed before the
     // children: stop it first. Then detach the child widgets from the document.
     m_runner->shutdown();

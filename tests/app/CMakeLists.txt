@@ -32,7 +32,8 @@ if(TARGET callipack)
 endif()
 
 # callipack-cli driven as a real process.
-callipack_add_test(tst_cli SOURCES tst_cli.cpp LABELS app cli)
+# 18 s in Release; about 2.5 minutes under the asan preset.
+callipack_add_test(tst_cli SOURCES tst_cli.cpp LABELS app cli TIMEOUT 400)
 add_dependencies(tst_cli callipack-cli style-solid fixture-crash-on-load)
 target_compile_definitions(tst_cli PRIVATE
   CALLIPACK_CLI="$<TARGET_FILE:callipack-cli>"
