@@ -12,17 +12,17 @@
 <context>
     <name>LevelSetGrowth</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="352"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="354"/>
         <source>Letters %1 and %2 start inside the same forced-cluster area; it goes to letter %1, which has the most of its outline inside, and the others grow from outside it (a documented correction).</source>
         <translation>Die Buchstaben %1 und %2 beginnen im selben erzwungenen Cluster; er geht an Buchstabe %1, dessen Umriss am meisten darin liegt, und die anderen wachsen von außerhalb (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="455"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="457"/>
         <source>The forced-cluster curves leave letter %1 no pixel to grow from.</source>
         <translation>Die Kurven der erzwungenen Cluster lassen Buchstabe %1 kein Pixel zum Wachsen.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="457"/>
+        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="459"/>
         <source>Letter %1 has no free pixel under its outline; its cluster grows from the nearest free pixel to its seed instead (a documented correction).</source>
         <translation>Buchstabe %1 hat kein freies Pixel unter seinem Umriss; sein Cluster wächst stattdessen vom freien Pixel aus, das seinem Startpunkt am nächsten liegt (eine dokumentierte Korrektur).</translation>
     </message>
@@ -1774,1336 +1774,1336 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="113"/>
+        <location filename="../app/editor/main_window.cpp" line="114"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="113"/>
+        <location filename="../app/editor/main_window.cpp" line="114"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="114"/>
+        <location filename="../app/editor/main_window.cpp" line="115"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="115"/>
+        <location filename="../app/editor/main_window.cpp" line="116"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="116"/>
+        <location filename="../app/editor/main_window.cpp" line="117"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="121"/>
+        <location filename="../app/editor/main_window.cpp" line="122"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="122"/>
+        <location filename="../app/editor/main_window.cpp" line="123"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="136"/>
+        <location filename="../app/editor/main_window.cpp" line="137"/>
         <source>Re-match Locked Glyphs?</source>
         <translation>Fixierte Glyphen neu zuordnen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="137"/>
+        <location filename="../app/editor/main_window.cpp" line="138"/>
         <source>The glyphs of %1 are locked: you picked, locked or edited them by hand. Warp and match them again, replacing them?</source>
         <translation>Die Glyphen von %1 sind fixiert: Sie haben sie gewählt, fixiert oder von Hand bearbeitet. Sie erneut verzerren und zuordnen und dabei ersetzen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="140"/>
+        <location filename="../app/editor/main_window.cpp" line="141"/>
         <source>Unlock and Re-match</source>
         <translation>Lösen und neu zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="141"/>
+        <location filename="../app/editor/main_window.cpp" line="142"/>
         <source>Keep Them</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="150"/>
+        <location filename="../app/editor/main_window.cpp" line="151"/>
         <source>Keep Your Locked Glyphs?</source>
         <translation>Fixierte Glyphen behalten?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="151"/>
+        <location filename="../app/editor/main_window.cpp" line="152"/>
         <source>One glyph is locked: you picked it in the candidate browser, locked it or edited it by hand. Subdividing again makes new subregions.</source>
         <translation>Eine Glyphe ist fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="153"/>
+        <location filename="../app/editor/main_window.cpp" line="154"/>
         <source>%1 glyphs are locked: you picked them in the candidate browser, locked them or edited them by hand. Subdividing again makes new subregions.</source>
         <translation>%1 Glyphen sind fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="157"/>
+        <location filename="../app/editor/main_window.cpp" line="158"/>
         <source>Re-fit keeps each choice and fits it to its letter&apos;s new subregion (a hand edit is moved and scaled with it); Keep leaves the glyphs exactly as they are. The other glyphs are dropped: Warp &amp; Match draws them again.</source>
         <translation>„Neu einpassen“ behält jede Wahl und passt sie in den neuen Teilbereich ihres Buchstabens ein (eine Bearbeitung von Hand wird mit ihm verschoben und skaliert); „Behalten“ lässt die Glyphen genau, wie sie sind. Die übrigen Glyphen entfallen: Verzerren &amp; Zuordnen zeichnet sie neu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="160"/>
+        <location filename="../app/editor/main_window.cpp" line="161"/>
         <source>Re-fit to New Subregions</source>
         <translation>In neue Teilbereiche einpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="161"/>
+        <location filename="../app/editor/main_window.cpp" line="162"/>
         <source>Keep As They Are</source>
         <translation>Unverändert behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="163"/>
+        <location filename="../app/editor/main_window.cpp" line="164"/>
         <source>Do not ask again (Preferences changes it)</source>
         <translation>Nicht mehr fragen (in den Einstellungen änderbar)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="342"/>
+        <location filename="../app/editor/main_window.cpp" line="351"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="344"/>
+        <location filename="../app/editor/main_window.cpp" line="353"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="348"/>
+        <location filename="../app/editor/main_window.cpp" line="357"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="350"/>
+        <location filename="../app/editor/main_window.cpp" line="359"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="354"/>
+        <location filename="../app/editor/main_window.cpp" line="363"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="356"/>
+        <location filename="../app/editor/main_window.cpp" line="365"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="360"/>
+        <location filename="../app/editor/main_window.cpp" line="369"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="362"/>
+        <location filename="../app/editor/main_window.cpp" line="371"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="366"/>
+        <location filename="../app/editor/main_window.cpp" line="375"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="369"/>
+        <location filename="../app/editor/main_window.cpp" line="378"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="373"/>
+        <location filename="../app/editor/main_window.cpp" line="382"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="385"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="389"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
+        <location filename="../app/editor/main_window.cpp" line="392"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="388"/>
+        <location filename="../app/editor/main_window.cpp" line="397"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="392"/>
+        <location filename="../app/editor/main_window.cpp" line="401"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="410"/>
+        <location filename="../app/editor/main_window.cpp" line="419"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="427"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="428"/>
+        <location filename="../app/editor/main_window.cpp" line="437"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="431"/>
+        <location filename="../app/editor/main_window.cpp" line="440"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="432"/>
+        <location filename="../app/editor/main_window.cpp" line="441"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="434"/>
+        <location filename="../app/editor/main_window.cpp" line="443"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="435"/>
+        <location filename="../app/editor/main_window.cpp" line="444"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
+        <location filename="../app/editor/main_window.cpp" line="445"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="438"/>
+        <location filename="../app/editor/main_window.cpp" line="447"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="439"/>
+        <location filename="../app/editor/main_window.cpp" line="448"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="440"/>
+        <location filename="../app/editor/main_window.cpp" line="449"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="442"/>
+        <location filename="../app/editor/main_window.cpp" line="451"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="443"/>
+        <location filename="../app/editor/main_window.cpp" line="452"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="444"/>
+        <location filename="../app/editor/main_window.cpp" line="453"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="446"/>
-        <location filename="../app/editor/main_window.cpp" line="2156"/>
+        <location filename="../app/editor/main_window.cpp" line="455"/>
+        <location filename="../app/editor/main_window.cpp" line="2163"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="448"/>
+        <location filename="../app/editor/main_window.cpp" line="457"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="452"/>
+        <location filename="../app/editor/main_window.cpp" line="461"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="453"/>
+        <location filename="../app/editor/main_window.cpp" line="462"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="454"/>
+        <location filename="../app/editor/main_window.cpp" line="463"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="455"/>
+        <location filename="../app/editor/main_window.cpp" line="464"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="456"/>
+        <location filename="../app/editor/main_window.cpp" line="465"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="457"/>
+        <location filename="../app/editor/main_window.cpp" line="466"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="458"/>
+        <location filename="../app/editor/main_window.cpp" line="467"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="459"/>
+        <location filename="../app/editor/main_window.cpp" line="468"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="460"/>
+        <location filename="../app/editor/main_window.cpp" line="469"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="461"/>
+        <location filename="../app/editor/main_window.cpp" line="470"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="462"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="464"/>
+        <location filename="../app/editor/main_window.cpp" line="473"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="465"/>
+        <location filename="../app/editor/main_window.cpp" line="474"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="467"/>
+        <location filename="../app/editor/main_window.cpp" line="476"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="480"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="473"/>
+        <location filename="../app/editor/main_window.cpp" line="482"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="474"/>
+        <location filename="../app/editor/main_window.cpp" line="483"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="475"/>
+        <location filename="../app/editor/main_window.cpp" line="484"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="542"/>
+        <location filename="../app/editor/main_window.cpp" line="551"/>
         <source>Cut the object your brush strokes mark out of the photo: it becomes the container</source>
         <translation>Das Objekt, das Ihre Pinselstriche markieren, aus dem Foto lösen: Es wird zum Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="736"/>
-        <location filename="../app/editor/main_window.cpp" line="1575"/>
+        <location filename="../app/editor/main_window.cpp" line="745"/>
+        <location filename="../app/editor/main_window.cpp" line="1582"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="865"/>
+        <location filename="../app/editor/main_window.cpp" line="874"/>
         <source>&amp;Deselect All Letters</source>
         <translation>A&amp;uswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1501"/>
+        <location filename="../app/editor/main_window.cpp" line="1508"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1502"/>
+        <location filename="../app/editor/main_window.cpp" line="1509"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1503"/>
+        <location filename="../app/editor/main_window.cpp" line="1510"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1576"/>
+        <location filename="../app/editor/main_window.cpp" line="1583"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1679"/>
+        <location filename="../app/editor/main_window.cpp" line="1686"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1681"/>
+        <location filename="../app/editor/main_window.cpp" line="1688"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1711"/>
+        <location filename="../app/editor/main_window.cpp" line="1718"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="426"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="177"/>
+        <location filename="../app/editor/main_window.cpp" line="178"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="178"/>
+        <location filename="../app/editor/main_window.cpp" line="179"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="180"/>
+        <location filename="../app/editor/main_window.cpp" line="181"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="449"/>
+        <location filename="../app/editor/main_window.cpp" line="458"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="463"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
         <source>Draw round an area one letter must take whole (a forced cluster)</source>
         <translation>Um einen Bereich zeichnen, den ein Buchstabe ganz einnehmen muss (ein erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="466"/>
+        <location filename="../app/editor/main_window.cpp" line="475"/>
         <source>Draw round an area no letter may enter; it is drawn solid from the container</source>
         <translation>Um einen Bereich zeichnen, den kein Buchstabe betreten darf; er wird voll aus dem Container gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="468"/>
+        <location filename="../app/editor/main_window.cpp" line="477"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="469"/>
+        <location filename="../app/editor/main_window.cpp" line="478"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="470"/>
+        <location filename="../app/editor/main_window.cpp" line="479"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="481"/>
         <source>Drag across a glyph along the direction its strokes should follow (Streamlines style)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (Stil Stromlinien)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="481"/>
+        <location filename="../app/editor/main_window.cpp" line="490"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="482"/>
+        <location filename="../app/editor/main_window.cpp" line="491"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="488"/>
+        <location filename="../app/editor/main_window.cpp" line="497"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="489"/>
+        <location filename="../app/editor/main_window.cpp" line="498"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="490"/>
+        <location filename="../app/editor/main_window.cpp" line="499"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="491"/>
+        <location filename="../app/editor/main_window.cpp" line="500"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="492"/>
+        <location filename="../app/editor/main_window.cpp" line="501"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="493"/>
+        <location filename="../app/editor/main_window.cpp" line="502"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="537"/>
+        <location filename="../app/editor/main_window.cpp" line="546"/>
         <source>%1 (the %2 layer was hidden: shown)</source>
         <translation>%1 (die Ebene %2 war ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="538"/>
+        <location filename="../app/editor/main_window.cpp" line="547"/>
         <source>%1 (the %2 layers were hidden: shown)</source>
         <translation>%1 (die Ebenen %2 waren ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="538"/>
+        <location filename="../app/editor/main_window.cpp" line="547"/>
         <source> and </source>
         <translation> und </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="541"/>
+        <location filename="../app/editor/main_window.cpp" line="550"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="543"/>
+        <location filename="../app/editor/main_window.cpp" line="552"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="545"/>
+        <location filename="../app/editor/main_window.cpp" line="554"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="546"/>
+        <location filename="../app/editor/main_window.cpp" line="555"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="551"/>
+        <location filename="../app/editor/main_window.cpp" line="560"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="552"/>
+        <location filename="../app/editor/main_window.cpp" line="561"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="558"/>
+        <location filename="../app/editor/main_window.cpp" line="567"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="559"/>
+        <location filename="../app/editor/main_window.cpp" line="568"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="563"/>
+        <location filename="../app/editor/main_window.cpp" line="572"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="564"/>
-        <location filename="../app/editor/main_window.cpp" line="574"/>
+        <location filename="../app/editor/main_window.cpp" line="573"/>
+        <location filename="../app/editor/main_window.cpp" line="583"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="568"/>
+        <location filename="../app/editor/main_window.cpp" line="577"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="569"/>
+        <location filename="../app/editor/main_window.cpp" line="578"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="573"/>
+        <location filename="../app/editor/main_window.cpp" line="582"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="579"/>
+        <location filename="../app/editor/main_window.cpp" line="588"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="581"/>
+        <location filename="../app/editor/main_window.cpp" line="590"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="582"/>
+        <location filename="../app/editor/main_window.cpp" line="591"/>
         <source>The user guide, with the steps, the tools and what each setting does</source>
         <translation>Das Benutzerhandbuch: die Schritte, die Werkzeuge und was jede Einstellung bewirkt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="585"/>
+        <location filename="../app/editor/main_window.cpp" line="594"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="586"/>
+        <location filename="../app/editor/main_window.cpp" line="595"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="596"/>
+        <location filename="../app/editor/main_window.cpp" line="605"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="597"/>
+        <location filename="../app/editor/main_window.cpp" line="606"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="599"/>
+        <location filename="../app/editor/main_window.cpp" line="608"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="600"/>
+        <location filename="../app/editor/main_window.cpp" line="609"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="605"/>
+        <location filename="../app/editor/main_window.cpp" line="614"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="611"/>
+        <location filename="../app/editor/main_window.cpp" line="620"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="613"/>
+        <location filename="../app/editor/main_window.cpp" line="622"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="614"/>
+        <location filename="../app/editor/main_window.cpp" line="623"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="672"/>
+        <location filename="../app/editor/main_window.cpp" line="681"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="672"/>
+        <location filename="../app/editor/main_window.cpp" line="681"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="723"/>
+        <location filename="../app/editor/main_window.cpp" line="732"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="727"/>
-        <location filename="../app/editor/main_window.cpp" line="1015"/>
-        <location filename="../app/editor/main_window.cpp" line="1129"/>
+        <location filename="../app/editor/main_window.cpp" line="736"/>
+        <location filename="../app/editor/main_window.cpp" line="1024"/>
+        <location filename="../app/editor/main_window.cpp" line="1138"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="730"/>
+        <location filename="../app/editor/main_window.cpp" line="739"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="743"/>
+        <location filename="../app/editor/main_window.cpp" line="752"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="775"/>
+        <location filename="../app/editor/main_window.cpp" line="784"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="780"/>
+        <location filename="../app/editor/main_window.cpp" line="789"/>
         <source>Transform</source>
         <translation>Transformation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="803"/>
+        <location filename="../app/editor/main_window.cpp" line="812"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="824"/>
+        <location filename="../app/editor/main_window.cpp" line="833"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="829"/>
+        <location filename="../app/editor/main_window.cpp" line="838"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="842"/>
+        <location filename="../app/editor/main_window.cpp" line="851"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="857"/>
+        <location filename="../app/editor/main_window.cpp" line="866"/>
         <source>Select &amp;All Letters</source>
         <translation>A&amp;lle Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="860"/>
+        <location filename="../app/editor/main_window.cpp" line="869"/>
         <source>Select every letter</source>
         <translation>Jeden Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="868"/>
+        <location filename="../app/editor/main_window.cpp" line="877"/>
         <source>Select no letter (Warp &amp; Match then works on all)</source>
         <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="873"/>
+        <location filename="../app/editor/main_window.cpp" line="882"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="884"/>
+        <location filename="../app/editor/main_window.cpp" line="893"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="886"/>
+        <location filename="../app/editor/main_window.cpp" line="895"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="890"/>
+        <location filename="../app/editor/main_window.cpp" line="899"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="893"/>
+        <location filename="../app/editor/main_window.cpp" line="902"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="896"/>
+        <location filename="../app/editor/main_window.cpp" line="905"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="899"/>
+        <location filename="../app/editor/main_window.cpp" line="908"/>
         <source>T&amp;ransform</source>
         <translation>Transfo&amp;rmation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="902"/>
+        <location filename="../app/editor/main_window.cpp" line="911"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="905"/>
+        <location filename="../app/editor/main_window.cpp" line="914"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="908"/>
+        <location filename="../app/editor/main_window.cpp" line="917"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="916"/>
+        <location filename="../app/editor/main_window.cpp" line="925"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="941"/>
+        <location filename="../app/editor/main_window.cpp" line="950"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="942"/>
+        <location filename="../app/editor/main_window.cpp" line="951"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="964"/>
-        <location filename="../app/editor/main_window.cpp" line="1292"/>
+        <location filename="../app/editor/main_window.cpp" line="973"/>
+        <location filename="../app/editor/main_window.cpp" line="1301"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="979"/>
+        <location filename="../app/editor/main_window.cpp" line="988"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="984"/>
+        <location filename="../app/editor/main_window.cpp" line="993"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1018"/>
+        <location filename="../app/editor/main_window.cpp" line="1027"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1026"/>
+        <location filename="../app/editor/main_window.cpp" line="1035"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1045"/>
+        <location filename="../app/editor/main_window.cpp" line="1054"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1046"/>
-        <location filename="../app/editor/main_window.cpp" line="1175"/>
+        <location filename="../app/editor/main_window.cpp" line="1055"/>
+        <location filename="../app/editor/main_window.cpp" line="1184"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1054"/>
-        <location filename="../app/editor/main_window.cpp" line="1125"/>
-        <location filename="../app/editor/main_window.cpp" line="1178"/>
+        <location filename="../app/editor/main_window.cpp" line="1063"/>
+        <location filename="../app/editor/main_window.cpp" line="1134"/>
+        <location filename="../app/editor/main_window.cpp" line="1187"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1057"/>
+        <location filename="../app/editor/main_window.cpp" line="1066"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1086"/>
+        <location filename="../app/editor/main_window.cpp" line="1095"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1120"/>
+        <location filename="../app/editor/main_window.cpp" line="1129"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1131"/>
+        <location filename="../app/editor/main_window.cpp" line="1140"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1137"/>
+        <location filename="../app/editor/main_window.cpp" line="1146"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1146"/>
+        <location filename="../app/editor/main_window.cpp" line="1155"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1147"/>
+        <location filename="../app/editor/main_window.cpp" line="1156"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1151"/>
+        <location filename="../app/editor/main_window.cpp" line="1160"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1151"/>
+        <location filename="../app/editor/main_window.cpp" line="1160"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1175"/>
+        <location filename="../app/editor/main_window.cpp" line="1184"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1180"/>
+        <location filename="../app/editor/main_window.cpp" line="1189"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1219"/>
+        <location filename="../app/editor/main_window.cpp" line="1228"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1259"/>
-        <location filename="../app/editor/main_window.cpp" line="2106"/>
+        <location filename="../app/editor/main_window.cpp" line="1268"/>
+        <location filename="../app/editor/main_window.cpp" line="2113"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1301"/>
+        <location filename="../app/editor/main_window.cpp" line="1310"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1319"/>
+        <location filename="../app/editor/main_window.cpp" line="1328"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1320"/>
+        <location filename="../app/editor/main_window.cpp" line="1329"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1327"/>
+        <location filename="../app/editor/main_window.cpp" line="1336"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1367"/>
+        <location filename="../app/editor/main_window.cpp" line="1376"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1368"/>
+        <location filename="../app/editor/main_window.cpp" line="1377"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1394"/>
+        <location filename="../app/editor/main_window.cpp" line="1403"/>
         <source>No User Guide</source>
         <translation>Kein Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1395"/>
+        <location filename="../app/editor/main_window.cpp" line="1404"/>
         <source>The user guide is not installed: it is share/doc/callipack/user-guide.md beside the program&apos;s bin folder (%1).</source>
         <translation>Das Benutzerhandbuch ist nicht installiert: Es liegt als share/doc/callipack/user-guide.md neben dem bin-Ordner des Programms (%1).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1404"/>
+        <location filename="../app/editor/main_window.cpp" line="1413"/>
         <source>Callipack User Guide</source>
         <translation>Callipack-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1449"/>
+        <location filename="../app/editor/main_window.cpp" line="1456"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1454"/>
+        <location filename="../app/editor/main_window.cpp" line="1461"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1466"/>
+        <location filename="../app/editor/main_window.cpp" line="1473"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1473"/>
+        <location filename="../app/editor/main_window.cpp" line="1480"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1474"/>
+        <location filename="../app/editor/main_window.cpp" line="1481"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1480"/>
+        <location filename="../app/editor/main_window.cpp" line="1487"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1490"/>
+        <location filename="../app/editor/main_window.cpp" line="1497"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1491"/>
+        <location filename="../app/editor/main_window.cpp" line="1498"/>
         <source>Blur of the object before the threshold, in pixels: more smooths the container&apos;s outline</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellenwert, in Pixeln: mehr glättet den Umriss des Containers</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1495"/>
+        <location filename="../app/editor/main_window.cpp" line="1502"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1496"/>
+        <location filename="../app/editor/main_window.cpp" line="1503"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1546"/>
+        <location filename="../app/editor/main_window.cpp" line="1553"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1571"/>
+        <location filename="../app/editor/main_window.cpp" line="1578"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1589"/>
+        <location filename="../app/editor/main_window.cpp" line="1596"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1595"/>
+        <location filename="../app/editor/main_window.cpp" line="1602"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1599"/>
+        <location filename="../app/editor/main_window.cpp" line="1606"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1602"/>
+        <location filename="../app/editor/main_window.cpp" line="1609"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1605"/>
+        <location filename="../app/editor/main_window.cpp" line="1612"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1653"/>
+        <location filename="../app/editor/main_window.cpp" line="1660"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1660"/>
+        <location filename="../app/editor/main_window.cpp" line="1667"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1697"/>
+        <location filename="../app/editor/main_window.cpp" line="1704"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1716"/>
+        <location filename="../app/editor/main_window.cpp" line="1723"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1725"/>
+        <location filename="../app/editor/main_window.cpp" line="1732"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1727"/>
+        <location filename="../app/editor/main_window.cpp" line="1734"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1741"/>
+        <location filename="../app/editor/main_window.cpp" line="1748"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1761"/>
-        <location filename="../app/editor/main_window.cpp" line="1769"/>
+        <location filename="../app/editor/main_window.cpp" line="1768"/>
+        <location filename="../app/editor/main_window.cpp" line="1776"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1807"/>
-        <location filename="../app/editor/main_window.cpp" line="1813"/>
-        <location filename="../app/editor/main_window.cpp" line="1822"/>
+        <location filename="../app/editor/main_window.cpp" line="1814"/>
+        <location filename="../app/editor/main_window.cpp" line="1820"/>
+        <location filename="../app/editor/main_window.cpp" line="1829"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1807"/>
+        <location filename="../app/editor/main_window.cpp" line="1814"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1852"/>
+        <location filename="../app/editor/main_window.cpp" line="1859"/>
         <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
         <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1857"/>
+        <location filename="../app/editor/main_window.cpp" line="1864"/>
         <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
         <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1858"/>
+        <location filename="../app/editor/main_window.cpp" line="1865"/>
         <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
         <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1866"/>
+        <location filename="../app/editor/main_window.cpp" line="1873"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1909"/>
+        <location filename="../app/editor/main_window.cpp" line="1916"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1928"/>
+        <location filename="../app/editor/main_window.cpp" line="1935"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1931"/>
+        <location filename="../app/editor/main_window.cpp" line="1938"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1968"/>
+        <location filename="../app/editor/main_window.cpp" line="1975"/>
         <source>Stale subregions.</source>
         <translation>Veraltete Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1969"/>
+        <location filename="../app/editor/main_window.cpp" line="1976"/>
         <source>The settings changed and some glyphs are locked, so nothing was run over them. Subdivide again (step 3) when you are ready.</source>
         <translation>Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert; deshalb wurde nichts über sie hinweg berechnet. Erneut unterteilen (Schritt 3), wenn Sie so weit sind.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1971"/>
+        <location filename="../app/editor/main_window.cpp" line="1978"/>
         <source>Subdivide Now</source>
         <translation>Jetzt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2049"/>
+        <location filename="../app/editor/main_window.cpp" line="2056"/>
         <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2051"/>
+        <location filename="../app/editor/main_window.cpp" line="2058"/>
         <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2062"/>
+        <location filename="../app/editor/main_window.cpp" line="2069"/>
         <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
         <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2073"/>
+        <location filename="../app/editor/main_window.cpp" line="2080"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2077"/>
+        <location filename="../app/editor/main_window.cpp" line="2084"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2083"/>
+        <location filename="../app/editor/main_window.cpp" line="2090"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2113"/>
+        <location filename="../app/editor/main_window.cpp" line="2120"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2130"/>
+        <location filename="../app/editor/main_window.cpp" line="2137"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2131"/>
+        <location filename="../app/editor/main_window.cpp" line="2138"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2144"/>
+        <location filename="../app/editor/main_window.cpp" line="2151"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2145"/>
+        <location filename="../app/editor/main_window.cpp" line="2152"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2147"/>
+        <location filename="../app/editor/main_window.cpp" line="2154"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2148"/>
+        <location filename="../app/editor/main_window.cpp" line="2155"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2150"/>
+        <location filename="../app/editor/main_window.cpp" line="2157"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2151"/>
+        <location filename="../app/editor/main_window.cpp" line="2158"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2153"/>
+        <location filename="../app/editor/main_window.cpp" line="2160"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2154"/>
+        <location filename="../app/editor/main_window.cpp" line="2161"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2187"/>
+        <location filename="../app/editor/main_window.cpp" line="2194"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2188"/>
+        <location filename="../app/editor/main_window.cpp" line="2195"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2189"/>
+        <location filename="../app/editor/main_window.cpp" line="2196"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2190"/>
+        <location filename="../app/editor/main_window.cpp" line="2197"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2194"/>
+        <location filename="../app/editor/main_window.cpp" line="2201"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2195"/>
+        <location filename="../app/editor/main_window.cpp" line="2202"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2293"/>
+        <location filename="../app/editor/main_window.cpp" line="2300"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2300"/>
+        <location filename="../app/editor/main_window.cpp" line="2307"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2312"/>
+        <location filename="../app/editor/main_window.cpp" line="2319"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2327"/>
+        <location filename="../app/editor/main_window.cpp" line="2334"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2339"/>
+        <location filename="../app/editor/main_window.cpp" line="2346"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2342"/>
-        <location filename="../app/editor/main_window.cpp" line="2353"/>
+        <location filename="../app/editor/main_window.cpp" line="2349"/>
+        <location filename="../app/editor/main_window.cpp" line="2360"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2345"/>
+        <location filename="../app/editor/main_window.cpp" line="2352"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2345"/>
+        <location filename="../app/editor/main_window.cpp" line="2352"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2347"/>
+        <location filename="../app/editor/main_window.cpp" line="2354"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2350"/>
+        <location filename="../app/editor/main_window.cpp" line="2357"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2360"/>
+        <location filename="../app/editor/main_window.cpp" line="2367"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2363"/>
+        <location filename="../app/editor/main_window.cpp" line="2370"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2366"/>
+        <location filename="../app/editor/main_window.cpp" line="2373"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2367"/>
+        <location filename="../app/editor/main_window.cpp" line="2374"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2373"/>
+        <location filename="../app/editor/main_window.cpp" line="2380"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2403"/>
+        <location filename="../app/editor/main_window.cpp" line="2410"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2423"/>
+        <location filename="../app/editor/main_window.cpp" line="2430"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2426"/>
+        <location filename="../app/editor/main_window.cpp" line="2433"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2435"/>
+        <location filename="../app/editor/main_window.cpp" line="2442"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="2439"/>
+        <location filename="../app/editor/main_window.cpp" line="2446"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3562,88 +3562,88 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::TransformWidget</name>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="50"/>
         <location filename="../app/editor/transform_widget.cpp" line="51"/>
+        <location filename="../app/editor/transform_widget.cpp" line="52"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="52"/>
+        <location filename="../app/editor/transform_widget.cpp" line="53"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="57"/>
+        <location filename="../app/editor/transform_widget.cpp" line="58"/>
         <source>Where the letter&apos;s seed is, across the container, in pixels</source>
         <translation>Wo der Startpunkt des Buchstabens liegt, waagrecht im Container, in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="58"/>
+        <location filename="../app/editor/transform_widget.cpp" line="59"/>
         <source>Where the letter&apos;s seed is, down the container, in pixels</source>
         <translation>Wo der Startpunkt des Buchstabens liegt, senkrecht im Container, in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="59"/>
+        <location filename="../app/editor/transform_widget.cpp" line="60"/>
         <source>The letter&apos;s turn, in degrees clockwise (the arrows step by 15°)</source>
         <translation>Die Drehung des Buchstabens in Grad im Uhrzeigersinn (die Pfeile gehen in 15°-Schritten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="60"/>
+        <location filename="../app/editor/transform_widget.cpp" line="61"/>
         <source>The letter&apos;s size, 1 being the size Auto Place or Subdivide gave it</source>
         <translation>Die Größe des Buchstabens; 1 ist die Größe, die Automatisch platzieren oder Unterteilen ihm gab</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="71"/>
+        <location filename="../app/editor/transform_widget.cpp" line="72"/>
         <source>&amp;X:</source>
         <translation>&amp;X:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="72"/>
+        <location filename="../app/editor/transform_widget.cpp" line="73"/>
         <source>&amp;Y:</source>
         <translation>&amp;Y:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="73"/>
+        <location filename="../app/editor/transform_widget.cpp" line="74"/>
         <source>A&amp;ngle:</source>
         <translation>&amp;Winkel:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="74"/>
+        <location filename="../app/editor/transform_widget.cpp" line="75"/>
         <source>Sc&amp;ale:</source>
         <translation>&amp;Skalierung:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="141"/>
+        <location filename="../app/editor/transform_widget.cpp" line="142"/>
         <source>Select a letter on the canvas to place it by numbers.</source>
         <translation>Einen Buchstaben auf der Zeichenfläche auswählen, um ihn mit Zahlen zu platzieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="154"/>
+        <location filename="../app/editor/transform_widget.cpp" line="155"/>
         <source>Letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="155"/>
+        <location filename="../app/editor/transform_widget.cpp" line="156"/>
         <source>%1 letters: X and Y move them together; angle and scale set each</source>
         <translation>%1 Buchstaben: X und Y verschieben sie gemeinsam; Winkel und Skalierung gelten für jeden</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="176"/>
+        <location filename="../app/editor/transform_widget.cpp" line="177"/>
         <source>(%1, %2) is outside the container: the letter went to the nearest point inside, (%3, %4).</source>
         <translation>(%1, %2) liegt außerhalb des Containers: Der Buchstabe steht jetzt am nächsten Punkt darin, (%3, %4).</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="186"/>
+        <location filename="../app/editor/transform_widget.cpp" line="187"/>
         <source>That would move ‘%1’ outside the container: nothing moved.</source>
         <translation>Damit läge „%1“ außerhalb des Containers: Nichts wurde verschoben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="230"/>
+        <location filename="../app/editor/transform_widget.cpp" line="243"/>
         <source>Turn %1 letters</source>
         <translation>%1 Buchstaben drehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="249"/>
+        <location filename="../app/editor/transform_widget.cpp" line="253"/>
         <source>Scale %1 letters</source>
         <translation>%1 Buchstaben skalieren</translation>
     </message>

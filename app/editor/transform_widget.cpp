@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <functional>
 #include <optional>
 
 namespace callipack::app {
@@ -215,23 +216,32 @@ QString TransformWidget::notice() const
     return m_notice->text();
 }
 
+void TransformWidget::setEach(const std::function<bool(const model::Seed &)> &differs, const QString &several,
+                              const std::function<QUndoCommand *(int)> &command)
+{
+    // One step per letter whose value changes, one history entry for several; none for none.
+    QVector<int> changed;
+    for (int i : std::as_const(m_letters))
+        if (differs(m_project->letters().at(i).seed))
+            changed.append(i);
+    if (changed.isEmpty())
+        return;
+    if (changed.size() > 1)
+        m_stack->beginMacro(several.arg(changed.size()));
+    for (int i : std::as_const(changed))
+        m_stack->push(command(i));
+    if (changed.size() > 1)
+        m_stack->endMacro();
+}
+
 void TransformWidget::applyAngle()
 {
     if (m_refreshing || !m_project || !m_stack || m_letters.isEmpty())
         return;
     const double angle = wrapped(m_angle->value());
-    QVector<int> changed;
-    for (int i : std::as_const(m_letters))
-        if (std::abs(wrapped(m_project->letters().at(i).seed.angle) - angle) > 1e-9)
-            changed.append(i);
-    if (changed.isEmpty())
-        return;
-    if (changed.size() > 1)
-        m_stack->beginMacro(tr("Turn %1 letters").arg(changed.size()));
-    for (int i : std::as_const(changed))
-        m_stack->push(new commands::RotateLetterCommand(m_project, i, angle, true));
-    if (changed.size() > 1)
-        m_stack->endMacro();
+    setEach([&](const model::Seed &seed) { return std::abs(wrapped(seed.angle) - angle) > 1e-9; },
+            tr("Turn %1 letters"),
+            [&](int i) { return new commands::RotateLetterCommand(m_project, i, angle, true); });
 }
 
 void TransformWidget::applyScale()
@@ -239,18 +249,9 @@ void TransformWidget::applyScale()
     if (m_refreshing || !m_project || !m_stack || m_letters.isEmpty())
         return;
     const double scale = m_scale->value();
-    QVector<int> changed;
-    for (int i : std::as_const(m_letters))
-        if (std::abs(m_project->letters().at(i).seed.scale - scale) > 1e-9)
-            changed.append(i);
-    if (changed.isEmpty())
-        return;
-    if (changed.size() > 1)
-        m_stack->beginMacro(tr("Scale %1 letters").arg(changed.size()));
-    for (int i : std::as_const(changed))
-        m_stack->push(new commands::ScaleLetterCommand(m_project, i, scale, true));
-    if (changed.size() > 1)
-        m_stack->endMacro();
+    setEach([&](const model::Seed &seed) { return std::abs(seed.scale - scale) > 1e-9; },
+            tr("Scale %1 letters"),
+            [&](int i) { return new commands::ScaleLetterCommand(m_project, i, scale, true); });
 }
 
 } // namespace callipack::app

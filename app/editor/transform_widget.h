@@ -4,11 +4,14 @@
 #include <QVector>
 #include <QWidget>
 
+#include <functional>
+
 class QDoubleSpinBox;
 class QLabel;
+class QUndoCommand;
 class QUndoStack;
 
-namespace callipack::model { class Project; }
+namespace callipack::model { class Project; struct Seed; }
 
 namespace callipack::app {
 
@@ -44,6 +47,10 @@ private:
     void applyPosition(Qt::Orientation axis);
     void applyAngle();
     void applyScale();
+    /// Pushes `command(i)` for each edited letter whose seed `differs` (a macro named `several`,
+    /// "%1" the count, when more than one).
+    void setEach(const std::function<bool(const model::Seed &)> &differs, const QString &several,
+                 const std::function<QUndoCommand *(int)> &command);
     QPointF centre() const;
     void setNotice(const QString &text);
 

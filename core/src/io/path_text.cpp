@@ -3,10 +3,10 @@
 
 namespace callipack::io::detail {
 
-QByteArray formatNumber(double v)
+QByteArray formatNumber(double v, int decimals)
 {
-    QByteArray s = QByteArray::number(v, 'f', 3);
-    while (s.endsWith('0'))
+    QByteArray s = QByteArray::number(v, 'f', decimals);
+    while (s.contains('.') && s.endsWith('0'))
         s.chop(1);
     if (s.endsWith('.'))
         s.chop(1);

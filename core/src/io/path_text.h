@@ -8,9 +8,9 @@
 
 namespace callipack::io::detail {
 
-/// A coordinate with at most three decimals (a thousandth of a container pixel), trailing
-/// zeros trimmed, never "-0".
-QByteArray formatNumber(double v);
+/// A number with at most `decimals` decimals (three: a thousandth of a container pixel),
+/// trailing zeros trimmed, never "-0".
+QByteArray formatNumber(double v, int decimals = 3);
 
 /// What a path is made of, one call per segment. `close` follows the last segment of a subpath
 /// that ends where it began (a closed outline); open subpaths (strokes) get none.

@@ -77,17 +77,10 @@ void writeGlyphAttributes(QXmlStreamWriter &xml, const DrawnGlyph &g)
     xml.writeAttribute(QStringLiteral("data-warped"), g.warped ? QStringLiteral("true") : QStringLiteral("false"));
 }
 
-/// A path coordinate: two decimals, trailing zeros trimmed, never "-0".
+/// A path coordinate: two decimals (a hundredth of a container pixel).
 QByteArray formatPathNumber(double v)
 {
-    QByteArray s = QByteArray::number(v, 'f', 2);
-    while (s.endsWith('0') && s.contains('.'))
-        s.chop(1);
-    if (s.endsWith('.'))
-        s.chop(1);
-    if (s == "-0")
-        s = "0";
-    return s;
+    return detail::formatNumber(v, 2);
 }
 
 } // namespace
