@@ -9,11 +9,21 @@
 // (cost: squeeze or stretch per letter, a run left empty, a word broken across a gap or a line).
 // Forced line breaks of the text start a new band. The cheapest line counts are returned, their
 // sites along the middle of each run.
+//
+// One line need not span the shape's whole height: a word along a horse's body would otherwise be
+// measured against the band from the ears to the belly, whose runs are only the body's columns,
+// and lose to two ragged lines ("hor" over "se", read as "sheor"). So a single line also tries
+// shorter bands (kBlockHeights of the height, every kBlockStep down the shape), each paying for
+// the inside pixels it leaves out (kUncoveredCost per letter's area at the band's height); the
+// cheapest is that line count's setting. Beyond the paper; measured in docs/placement.md
+// ("One line along the body").
 #include "text_lines.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 namespace callipack::subdivide {
 namespace {
@@ -28,6 +38,9 @@ constexpr double kSplitOnlyWord = 2.0;     // … of a one-word text (its only w
 constexpr double kUnevenLines = 0.3;       // per letter, × squared log of the line-fill spread
 constexpr double kLevel = 1.0;             // sites on the band's middle (1) or the run's (0)
 constexpr int kMaxSkip = 8;                // empty runs at most between two used ones
+constexpr double kBlockHeights[] = {0.85, 0.7, 0.55}; // a single line's shorter bands, × the height
+constexpr double kBlockStep = 0.15;        // … tried every this × the height from the top
+constexpr double kUncoveredCost = 1.0;     // per letter's area of inside pixels a band leaves out
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Run {
@@ -143,15 +156,23 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
     const bool oneWord = wordBreaks[size_t(n)] == 0;
     const double meanWidth = width[size_t(n)] / n; // in band heights
 
-    const int most = std::min(n, std::max(textLines + 2, int(2.0 * std::sqrt(double(n))) + 2));
-    for (int lines = textLines; lines <= most; ++lines) {
-        const double bh = height / lines;
+    // Inside pixels of the rows above a row, for what a shorter band leaves out.
+    std::vector<double> rowsAbove(size_t(mask.rows + 1), 0.0);
+    for (int y = 0; y < mask.rows; ++y)
+        rowsAbove[size_t(y + 1)] = rowsAbove[size_t(y)] + cv::countNonZero(mask.row(y));
+
+    // The setting of the text in `lines` bands over the rows [blockTop, blockEnd), if any.
+    auto settingIn = [&](int lines, int blockTop, int blockEnd) -> std::optional<TextSetting> {
+        const double bh = double(blockEnd - blockTop) / lines;
         if (bh < 2.0)
-            break;
-        const std::vector<Run> runs = runsOf(mask, top, bh, lines, text.rightToLeft);
+            return std::nullopt;
+        const std::vector<Run> runs = runsOf(mask, blockTop, bh, lines, text.rightToLeft);
         const int R = int(runs.size());
         if (R == 0)
-            continue;
+            return std::nullopt;
+        const double uncovered = kUncoveredCost
+            * (rowsAbove[size_t(blockTop)] + rowsAbove[size_t(mask.rows)] - rowsAbove[size_t(blockEnd)])
+            / (meanWidth * bh * bh);
         std::vector<double> emptyPrefix(size_t(R + 1), 0.0);
         for (int r = 0; r < R; ++r)
             emptyPrefix[size_t(r + 1)] = emptyPrefix[size_t(r)] + kEmptyCost * runs[size_t(r)].length() / (meanWidth * bh);
@@ -222,7 +243,7 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
             }
         }
         if (last < 0)
-            continue;
+            return std::nullopt;
 
         // Back along the choices: each used run and its letters.
         std::vector<std::pair<int, std::pair<int, int>>> used; // run, [j, k)
@@ -246,7 +267,7 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
 
         TextSetting setting;
         setting.lines = lines;
-        setting.cost = (best + kUnevenLines * n * spread) / n;
+        setting.cost = (best + uncovered + kUnevenLines * n * spread) / n;
         setting.sites.resize(size_t(n));
         for (const auto &[r, range] : used) {
             const Run &run = runs[size_t(r)];
@@ -263,12 +284,32 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
                 // On the band's middle row, so a line's letters share one height (a reader
                 // follows a level line; one that climbs reads as going back).
                 const int column = std::clamp(int(x), run.x0, run.x1 - 1);
-                const double y = top + (run.band + 0.5) * bh;
+                const double y = blockTop + (run.band + 0.5) * bh;
                 const double along = run.middle[size_t(column - run.x0)];
                 setting.sites[size_t(i)] = nearestUsable(mask, cv::Point(column, int(std::lround(kLevel * y + (1.0 - kLevel) * along))));
             }
         }
-        out.push_back(std::move(setting));
+        return setting;
+    };
+
+    const int most = std::min(n, std::max(textLines + 2, int(2.0 * std::sqrt(double(n))) + 2));
+    for (int lines = textLines; lines <= most; ++lines) {
+        if (height / lines < 2.0)
+            break;
+        // The bands' rows [from, to): the whole height, and for one line shorter bands too.
+        std::vector<std::pair<int, int>> blocks{{top, bottom + 1}};
+        if (lines == 1)
+            for (const double share : kBlockHeights)
+                for (double from = top; from + share * height <= top + height + 0.5; from += kBlockStep * height)
+                    blocks.push_back({int(std::lround(from)), std::min(bottom + 1, int(std::lround(from + share * height)))});
+        std::optional<TextSetting> cheapest;
+        for (const auto &[blockTop, blockEnd] : blocks) {
+            std::optional<TextSetting> setting = settingIn(lines, blockTop, blockEnd);
+            if (setting && (!cheapest || setting->cost < cheapest->cost))
+                cheapest = std::move(setting);
+        }
+        if (cheapest)
+            out.push_back(std::move(*cheapest));
     }
     std::stable_sort(out.begin(), out.end(), [](const TextSetting &a, const TextSetting &b) { return a.cost < b.cost; });
     if (int(out.size()) > options.best)

@@ -255,6 +255,7 @@ private slots:
     void protrusionsReceiveLetters();
     void readsAlongBars_data();
     void readsAlongBars();
+    void aWordAlongABodyReadsInOneLine();
     void readsRowsTopToBottom();
     void lineBreaksReadRowsLikeText();
     void spreadsOverSeparateParts();
@@ -562,6 +563,32 @@ void TestReadingOrderPlacement::readsAlongBars()
         else
             QVERIFY2((step.x() > 0 && std::abs(step.y()) < 20) || (step.y() > 40 && step.x() < 0),
                      qPrintable(QString::number(i)));
+    }
+}
+
+void TestReadingOrderPlacement::aWordAlongABodyReadsInOneLine()
+{
+    // A horse-like body with a neck and head rising high on the right (docs/placement.md, "One
+    // line along the body"): measured against a band from the ears to the belly, one line lost to
+    // two ("hor" over "se", read as "sheor"). The word is set in one line along the body: every
+    // step goes right and stays level, and every letter is in the body.
+    const QImage container = drawnContainer(QSize(640, 360), [](QPainter &p) {
+        p.drawRect(QRect(60, 150, 420, 130));  // body
+        p.drawRect(QRect(430, 70, 60, 100));   // neck
+        p.drawRect(QRect(430, 30, 160, 60));   // head
+    });
+    const QVector<QPainterPath> letters = shapes(QStringLiteral("horse"));
+    const QVector<Seed> seeds = place(container, letters);
+    checkSeeds(container, seeds, letters);
+    for (int i = 0; i < seeds.size(); ++i) {
+        const QPointF at = seeds[i].position;
+        QVERIFY2(at.y() > 150 && at.y() < 280,
+                 qPrintable(QStringLiteral("letter %1 at (%2, %3), not in the body").arg(i).arg(at.x()).arg(at.y())));
+        if (i == 0)
+            continue;
+        const QPointF step = at - seeds[i - 1].position;
+        QVERIFY2(step.x() > 0 && std::abs(step.y()) < 25,
+                 qPrintable(QStringLiteral("step %1: (%2, %3)").arg(i).arg(step.x()).arg(step.y())));
     }
 }
 
