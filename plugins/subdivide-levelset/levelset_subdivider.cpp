@@ -280,10 +280,19 @@ std::vector<int> zonesAround(const QVector<model::Seed> &seeds, const std::vecto
     return zone;
 }
 
+/// The height over which two words' clusters touch counts this much towards the letter height a
+/// word gap is measured in: the seeds' letters are often far smaller than the glyphs fitted to
+/// the clusters later, and a gap sized by them vanished ("like a bird" in Heart-1 read "likea":
+/// 11 px between glyphs 106 px tall). docs/placement.md, § Texts, has the measurements.
+constexpr double kGapContactShare = 1.0;
+/// … and takes at most this share of either cluster (0.1 left the heart's gap at 0.19 letter
+/// heights; 0.25 let the guitar's "a" be pushed up its neck).
+constexpr double kMostGapShare = 0.15;
+
 /// Opens the space between words (issue 14): where the last letter of a word and the first of
 /// the next on the same line have touching clusters, the pixels of each within half the gap of
 /// the other leave both, so the warped glyphs keep a visible space between them. The gap is
-/// `wordGap` × the two letters' mean height. Returns the pairs opened.
+/// `wordGap` × the two letters' mean height (see kGapContactShare). Returns the pairs opened.
 int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVector<QPainterPath> &shapes,
                  const stages::TextLayout &text, double wordGap)
 {
@@ -304,10 +313,6 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
     for (int i = 0; i + 1 < n; ++i) {
         if (text.word(i) == text.word(i + 1) || text.line(i) != text.line(i + 1))
             continue;
-        auto height = [&](int k) { return letterBox(shapes, seeds, k).height(); };
-        const double half = 0.25 * wordGap * (height(i) + height(i + 1));
-        if (half < 0.5)
-            continue;
         const ushort a = ushort(i + 1), b = ushort(i + 2);
         if (boxes[a].empty() || boxes[b].empty())
             continue;
@@ -319,6 +324,64 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
         cv::Mat1f toA, toB;
         cv::distanceTransform(notA, toA, cv::DIST_L2, cv::DIST_MASK_5);
         cv::distanceTransform(notB, toB, cv::DIST_L2, cv::DIST_MASK_5);
+        // The rows over which the two clusters touch: about the height of the line there.
+        int contactTop = sub.rows, contactBottom = -1;
+        for (int y = 0; y < sub.rows; ++y)
+            for (int x = 0; x < sub.cols; ++x)
+                if (sub(y, x) == a && toB(y, x) <= 1.5f) {
+                    contactTop = std::min(contactTop, y);
+                    contactBottom = std::max(contactBottom, y);
+                }
+        const double contact = contactBottom >= contactTop ? double(contactBottom - contactTop + 1) : 0.0;
+        // The glyphs drawn later fill their clusters, so the gap is measured against the larger
+        // of the seeds' letters and kGapContactShare of the contact's height — but it does not
+        // reach into either seed's letter (a cluster that runs far along the other, as a plane's
+        // wings along its fuselage, would lose the part its letter stands in).
+        auto seedHeight = [&](int k) { return letterBox(shapes, seeds, k).height(); };
+        const double least = 0.25 * wordGap * (seedHeight(i) + seedHeight(i + 1));
+        double half = 0.25 * wordGap * (std::max(seedHeight(i), kGapContactShare * contact)
+                                         + std::max(seedHeight(i + 1), kGapContactShare * contact));
+        auto clearance = [&](int k, ushort self, const cv::Mat1f &toOther) {
+            const QSizeF size = letterBox(shapes, seeds, k);
+            const QPointF centre = seeds[k].position - QPointF(box.x, box.y);
+            const QRectF letter(centre - QPointF(0.5 * size.width(), 0.5 * size.height()), size);
+            float d = std::numeric_limits<float>::infinity();
+            const int y0 = std::max(0, int(std::floor(letter.top()))), y1 = std::min(sub.rows, int(std::ceil(letter.bottom())));
+            const int x0 = std::max(0, int(std::floor(letter.left()))), x1 = std::min(sub.cols, int(std::ceil(letter.right())));
+            for (int y = y0; y < y1; ++y)
+                for (int x = x0; x < x1; ++x)
+                    if (sub(y, x) == self)
+                        d = std::min(d, toOther(y, x));
+            return double(d);
+        };
+        half = std::max(least, std::min({half, clearance(i, a, toB), clearance(i + 1, b, toA)}));
+        // Nor does it take more than kMostGapShare of either cluster, so neither glyph is pushed
+        // into a far part of its cluster (the guitar's neck).
+        int areaA = 0, areaB = 0;
+        for (int y = 0; y < sub.rows; ++y)
+            for (int x = 0; x < sub.cols; ++x) {
+                areaA += sub(y, x) == a;
+                areaB += sub(y, x) == b;
+            }
+        auto takesTooMuch = [&](double h) {
+            int fromA = 0, fromB = 0;
+            for (int y = 0; y < sub.rows; ++y)
+                for (int x = 0; x < sub.cols; ++x) {
+                    fromA += sub(y, x) == a && toB(y, x) <= h;
+                    fromB += sub(y, x) == b && toA(y, x) <= h;
+                }
+            return fromA > kMostGapShare * areaA || fromB > kMostGapShare * areaB;
+        };
+        if (half > least && takesTooMuch(half)) {
+            double lo = least, hi = half;
+            for (int step = 0; step < 6; ++step) {
+                const double mid = 0.5 * (lo + hi);
+                (takesTooMuch(mid) ? hi : lo) = mid;
+            }
+            half = lo;
+        }
+        if (half < 0.5)
+            continue;
         bool touched = false;
         cv::Mat1w target = labels(box);
         for (int y = 0; y < sub.rows; ++y)

@@ -135,6 +135,7 @@ private Q_SLOTS:
     void segmentBadInput();
     void packFromPhoto();
     void packText();
+    void wordsOnALineKeepAVisibleGap();
     void packWordRegions();
     void perWordCaseKeepsWordsInOneCase();
     void wordsStandOnOneBaseline();
@@ -1308,6 +1309,30 @@ void tst_Cli::wordsStandOnOneBaseline()
     // Nothing left its subregion or shrank below 0.85 of its size.
     for (int i = 0; i < 8; ++i)
         QVERIFY(aligned[i].height() >= 0.85 * free[i].height() - 0.5);
+}
+
+void tst_Cli::wordsOnALineKeepAVisibleGap()
+{
+    // Issue 14: "like a bird" in the heart (tests/data) sets "like a" on the first line; the gap
+    // between "e" and "a" is measured against the glyphs' size, not the seeds' smaller letters,
+    // so it stays visible (it was 11 px between glyphs 106 px tall: "likea").
+    QTemporaryDir dir;
+    const QString projectFile = dir.filePath(QStringLiteral("g.callipack"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/Heart-1.png"),
+                       QStringLiteral("--text"), QStringLiteral("like a bird"), QStringLiteral("--judge"), QStringLiteral("none"),
+                       QStringLiteral("--out"), dir.filePath(QStringLiteral("g.svg")), QStringLiteral("--project"), projectFile});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QString error;
+    const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+    QVERIFY2(project, qPrintable(error));
+    QCOMPARE(project->glyphs.size(), 9);
+    QRectF box[9];
+    for (const model::WarpedGlyph &g : project->glyphs)
+        box[g.letter] = g.outline.boundingRect();
+    const QRectF e = box[3], a = box[4];
+    QVERIFY2(std::abs(e.center().y() - a.center().y()) < 0.5 * e.height(), "\"e\" and \"a\" are not on one line");
+    const double gap = a.left() - e.right(), height = 0.5 * (e.height() + a.height());
+    QVERIFY2(gap >= 0.25 * height, qPrintable(QStringLiteral("gap %1 px between glyphs %2 px tall").arg(gap).arg(height)));
 }
 
 void tst_Cli::columnsAndRightToLeft()
