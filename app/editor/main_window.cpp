@@ -1582,7 +1582,11 @@ void MainWindow::createWorkflowToolBar()
     m_wordEdit->setPlaceholderText(tr("Text"));
     m_wordEdit->setToolTip(tr("The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines)."));
     m_wordEdit->setClearButtonEnabled(true);
-    m_wordEdit->setMaximumWidth(160);
+    // Wide enough for a word and the clear button however crowded the toolbar is (it was
+    // squeezed to "phant" for "elephant"); longer texts scroll, the Text dock shows them whole.
+    m_wordEdit->setMinimumWidth(m_wordEdit->fontMetrics().horizontalAdvance(QStringLiteral("elephants"))
+                                + m_wordEdit->style()->pixelMetric(QStyle::PM_SmallIconSize) + 12);
+    m_wordEdit->setMaximumWidth(std::max(160, m_wordEdit->minimumWidth()));
     connect(m_wordEdit, &QLineEdit::editingFinished, this, [this] {
         QString text = m_wordEdit->text();
         text.replace(QStringLiteral(" \u21B5 "), QStringLiteral("\n")).replace(QChar(0x21B5), QLatin1Char('\n'));

@@ -25,6 +25,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QStyle>
 #include <QTest>
 #include <QToolButton>
 #include <QUndoStack>
@@ -87,6 +88,7 @@ private Q_SLOTS:
 
     void subdivideStepIsOneUndoEntry();
     void newWordToGlyphs();
+    void theTextFieldShowsTheWholeWord();
     void subdivideRunTakesTheIterationsSetting();
     void warpAndMatchAllLetters();
     void warpAndMatchSelectedLetter();
@@ -234,6 +236,23 @@ void TestStageRuns::warpAndMatchAllLetters()
     w.stack().undo();
     QCOMPARE(w.bytes(), before);
     QVERIFY(w.window.scene()->glyphItems().isEmpty());
+}
+
+void TestStageRuns::theTextFieldShowsTheWholeWord()
+{
+    // The toolbar's text field keeps room for a word however crowded the toolbar is: in a
+    // 1200 px window it showed "phant" of "elephant".
+    SampleWindow w;
+    w.window.resize(1200, 800);
+    w.window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w.window));
+    QVERIFY(w.open());
+    auto *word = w.window.findChild<QLineEdit *>(QStringLiteral("wordEdit"));
+    QVERIFY(word);
+    QCOMPARE(word->text(), QStringLiteral("elephant"));
+    const int textRoom = word->width() - word->style()->pixelMetric(QStyle::PM_SmallIconSize); // the clear button
+    QVERIFY2(textRoom >= word->fontMetrics().horizontalAdvance(word->text()),
+             qPrintable(QStringLiteral("%1 px for a word %2 px wide").arg(textRoom).arg(word->fontMetrics().horizontalAdvance(word->text()))));
 }
 
 void TestStageRuns::warpAndMatchSelectedLetter()
