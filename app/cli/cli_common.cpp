@@ -8,6 +8,7 @@
 #include <callipack/io/seeds_file.h>
 #include <callipack/io/shape_import.h>
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QStringDecoder>
@@ -55,7 +56,13 @@ std::optional<int> parseOrExit(QCommandLineParser &parser, const Context &contex
     if (!parser.parse(context.arguments))
         return fail(ExitUsage, parser.errorText() + QStringLiteral(" (see --help)"));
     if (parser.isSet(help)) {
-        QTextStream(stdout) << parser.helpText();
+        // Qt names the program by the path it was started as ("Usage: build/bin/callipack-cli
+        // [options]"); the usage line names the command instead ("callipack-cli pack").
+        QString text = parser.helpText();
+        const QString started = QStringLiteral("Usage: ") + QCoreApplication::arguments().value(0);
+        if (text.startsWith(started) && !context.arguments.isEmpty())
+            text.replace(0, started.size(), QStringLiteral("Usage: ") + context.arguments.first());
+        QTextStream(stdout) << text;
         return ExitOk;
     }
     const int n = int(parser.positionalArguments().size());

@@ -167,6 +167,8 @@ void tst_Cli::helpAndUnknownSubcommand()
     r = cli({QStringLiteral("render"), QStringLiteral("--help")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains("--layers"));
+    // The usage line names the command, not the path the program was started as.
+    QVERIFY2(r.out.startsWith("Usage: callipack-cli render [options] project"), r.out.left(80).constData());
 }
 
 void tst_Cli::pluginsJsonListsStyleSolid()
