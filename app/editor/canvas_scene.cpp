@@ -10,6 +10,7 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <algorithm>
+#include <QElapsedTimer>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
 #include <QGraphicsSimpleTextItem>
@@ -43,6 +44,9 @@ QPen cosmeticPen(const QColor &colour, double width, Qt::PenStyle style = Qt::So
 }
 
 constexpr QSizeF kEmptyDrawingSize(800, 600);
+/// How long one rebuild draws styles on the spot before it hands the other glyphs to a worker:
+/// the bundled styles draw the sample's eight glyphs well within it, so they appear at once.
+constexpr qint64 kStyleOnTheSpotMs = 40;
 
 // A warped glyph: its outline is what node editing moves and what hit tests see; it is drawn
 // as its style plugin renders it (the paths every exporter writes). While the outline differs
@@ -135,6 +139,61 @@ CanvasScene::~CanvasScene()
 {
     for (const auto &c : std::as_const(m_connections))
         disconnect(c);
+    stopStyles();
+}
+
+void CanvasScene::stopStyles()
+{
+    m_stylePool.clear();
+    m_stylePool.waitForDone();
+    if (!m_styleJobs.isEmpty()) {
+        m_styleJobs.clear();
+        Q_EMIT stylesPendingChanged(0);
+    }
+}
+
+void CanvasScene::cancelStyles()
+{
+    if (m_styleJobs.isEmpty())
+        return;
+    m_stylePool.clear(); // those not begun; one under way ends at its deadline, its result dropped
+    const QList<int> letters = m_styleJobs.keys();
+    m_styleJobs.clear();
+    for (const int letter : letters) {
+        StyledGlyph &cached = m_styled[letter];
+        cached.paths.reset();
+        cached.error = tr("drawing its style was cancelled; it is drawn again when its style, glyph or "
+                          "subregion changes");
+    }
+    rebuildGlyphs();
+    Q_EMIT stylesPendingChanged(0);
+}
+
+void CanvasScene::styleDrawn(int letter, quint64 job, const std::optional<QVector<stages::StyledPath>> &paths,
+                             const QString &error)
+{
+    if (m_styleJobs.value(letter) != job)
+        return; // superseded by a newer drawing, or cancelled
+    m_styleJobs.remove(letter);
+    StyledGlyph &cached = m_styled[letter];
+    cached.paths = paths;
+    cached.error = error;
+    if (m_project) {
+        const QVector<model::WarpedGlyph> &glyphs = m_project->glyphs();
+        for (int g = 0; g < glyphs.size() && g < m_glyphs.size(); ++g) {
+            if (glyphs[g].letter != letter)
+                continue;
+            auto *item = static_cast<GlyphItem *>(m_glyphs[g]);
+            if (cached.paths) {
+                item->setStyled(*cached.paths);
+                item->setToolTip(QString());
+            } else {
+                item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
+            }
+        }
+        updateBadge(letter);
+    }
+    Q_EMIT stylesPendingChanged(int(m_styleJobs.size()));
 }
 
 void CanvasScene::setProject(const model::Project *project)
@@ -355,6 +414,9 @@ void CanvasScene::rebuildGlyphs()
         updateBadges();
         return;
     }
+    const int pendingBefore = int(m_styleJobs.size());
+    QElapsedTimer onTheSpot;
+    onTheSpot.start();
     for (const model::WarpedGlyph &glyph : m_project->glyphs()) {
         QPainterPath outline = glyph.outline;
         outline.setFillRule(Qt::OddEvenFill);
@@ -370,21 +432,48 @@ void CanvasScene::rebuildGlyphs()
                 subregion = s.path;
         const QVariantMap projectValues = data.stageParameters.value(style.styleId);
         StyledGlyph &cached = m_styled[glyph.letter];
-        if (cached.style != style || cached.projectValues != projectValues || cached.outline != outline
-            || cached.subregion != subregion || (!cached.paths && cached.error.isEmpty())) {
+        const bool changed = cached.style != style || cached.projectValues != projectValues
+            || cached.outline != outline || cached.subregion != subregion;
+        if (changed || (!cached.paths && cached.error.isEmpty() && !m_styleJobs.contains(glyph.letter))) {
             cached.style = style;
             cached.projectValues = projectValues;
             cached.outline = outline;
             cached.subregion = subregion;
             cached.error.clear();
-            cached.paths = io::renderLetter(data, glyph.letter, outline, *m_registry, &cached.error);
+            cached.paths.reset();
+            m_styleJobs.remove(glyph.letter); // a drawing under way for the old input is dropped
+            if (onTheSpot.elapsed() < kStyleOnTheSpotMs && !m_slowStyles.contains(style.styleId)) {
+                QElapsedTimer took;
+                took.start();
+                cached.paths = io::renderLetter(data, glyph.letter, outline, *m_registry, &cached.error);
+                if (took.elapsed() >= kStyleOnTheSpotMs)
+                    m_slowStyles.insert(style.styleId); // from now on drawn on the worker only
+            } else {
+                // On a worker (render() may run on one: docs/plugin-sdk.md), with a copy of the
+                // project (implicitly shared) and the result handed back to this thread.
+                const quint64 job = ++m_lastStyleJob;
+                m_styleJobs.insert(glyph.letter, job);
+                const int letter = glyph.letter;
+                const plugins::PluginRegistry *registry = m_registry;
+                m_stylePool.start([this, data, letter, outline, registry, job] {
+                    QString error;
+                    std::optional<QVector<stages::StyledPath>> paths = io::renderLetter(data, letter, outline, *registry, &error);
+                    QMetaObject::invokeMethod(
+                        this, [this, letter, job, paths, error] { styleDrawn(letter, job, paths, error); },
+                        Qt::QueuedConnection);
+                });
+            }
         }
         if (cached.paths)
             item->setStyled(*cached.paths);
+        else if (m_styleJobs.contains(glyph.letter))
+            item->setToolTip(tr("Its style is being drawn"));
         else
             item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
     }
     updateBadges(); // where the glyphs are now, as far as they are known to read
+    if (int(m_styleJobs.size()) != pendingBefore)
+        Q_EMIT stylesPendingChanged(int(m_styleJobs.size()));
 }
 
 int CanvasScene::constraintAt(const QPointF &scenePos) const
@@ -536,6 +625,7 @@ void CanvasScene::updateProblemBadge(int letter)
 
 void CanvasScene::setStyleRegistry(const plugins::PluginRegistry *registry)
 {
+    stopStyles(); // drawings under way use the registry being replaced
     m_registry = registry;
     rebuildGlyphs();
 }

@@ -8,6 +8,7 @@
 #include <QPen>
 #include <QPolygonF>
 #include <QPointer>
+#include <QThreadPool>
 #include <QSet>
 #include <QVector>
 
@@ -124,7 +125,20 @@ public:
     void setStale(const QSet<int> &letters, const QString &reason);
     const QSet<int> &staleLetters() const { return m_stale; }
 
+    /// Glyphs whose style is being drawn in the background: a rebuild draws styles on the spot
+    /// for kStyleOnTheSpotMs, the rest on a worker thread (a slow style must not freeze the
+    /// editor; issue 19), each shown as plain ink until its paths arrive.
+    int stylesPending() const { return int(m_styleJobs.size()); }
+    /// Stops waiting for the styles still being drawn: those glyphs stay plain ink, with a badge
+    /// saying so, until their style, outline or subregion next changes.
+    void cancelStyles();
+    /// Waits for the style drawings under way (which use the registry) and drops those not
+    /// begun; the owner calls it before the registry goes.
+    void stopStyles();
+
 Q_SIGNALS:
+    /// The number of glyphs whose style is being drawn in the background changed.
+    void stylesPendingChanged(int pending);
     /// The drawing's rectangle changed (a new photo or container): views may want to fit.
     void drawingRectChanged(const QRectF &rect);
     /// A layer was shown, hidden, locked or unlocked.
@@ -137,6 +151,8 @@ private:
     void syncLetters();
     void rebuildSubregions();
     void rebuildGlyphs();
+    void styleDrawn(int letter, quint64 job, const std::optional<QVector<stages::StyledPath>> &paths,
+                    const QString &error);
     void rebuildStrokes();
     void rebuildConstraints();
     void rebuildGuides();
@@ -164,6 +180,12 @@ private:
         QString error;
     };
     QHash<int, StyledGlyph> m_styled;
+    /// Letters whose style is being drawn in the background, and the job that draws it (a
+    /// result whose job is not the letter's current one is dropped: superseded or cancelled).
+    QHash<int, quint64> m_styleJobs;
+    quint64 m_lastStyleJob = 0;
+    QSet<QString> m_slowStyles; ///< styles that took a rebuild's whole on-the-spot time for one glyph
+    QThreadPool m_stylePool;
     /// The letters' styles the glyph and guide layers show (rebuildGuides() records them).
     QHash<int, model::GlyphStyle> m_shownStyles;
     QPointer<const model::Project> m_project;

@@ -328,6 +328,7 @@ MainWindow::~MainWindow()
     // The worker may use the plugins and the glyph provider, members destroyed before the
     // children: stop it first. Then detach the child widgets from the document.
     m_runner->shutdown();
+    m_scene->stopStyles(); // style drawings under way use the plugins too
     // The document outlives some members (it is declared first): its stack and project must not
     // call back into a window being torn down (the undo stack emits cleanChanged as it dies).
     disconnect(&m_document->undoStack(), nullptr, this, nullptr);
@@ -951,6 +952,26 @@ void MainWindow::createStatusBar()
     m_stageCancelButton->setToolTip(tr("Stop the running stage; the project stays as it was"));
     m_stageCancelButton->setVisible(false);
     connect(m_stageCancelButton, &QToolButton::clicked, this, &MainWindow::cancelStage);
+    // Styles drawn in the background (a slow style, issue 19): how many are left, and a way to
+    // stop waiting for them.
+    m_stylesLabel = new QLabel(this);
+    m_stylesLabel->setObjectName(QStringLiteral("stylesPendingLabel"));
+    m_stylesLabel->setVisible(false);
+    m_stylesCancelButton = new QToolButton(this);
+    m_stylesCancelButton->setObjectName(QStringLiteral("stylesCancelButton"));
+    m_stylesCancelButton->setText(tr("Stop Drawing Styles"));
+    m_stylesCancelButton->setToolTip(tr("Show the glyphs still being styled as plain ink; each is styled again when "
+                                        "its style, glyph or subregion changes"));
+    m_stylesCancelButton->setVisible(false);
+    connect(m_stylesCancelButton, &QToolButton::clicked, m_scene, &CanvasScene::cancelStyles);
+    connect(m_scene, &CanvasScene::stylesPendingChanged, this, [this](int pending) {
+        m_stylesLabel->setText(pending == 1 ? tr("Drawing the style of 1 glyph…")
+                                            : tr("Drawing the style of %1 glyphs…").arg(pending));
+        m_stylesLabel->setVisible(pending > 0);
+        m_stylesCancelButton->setVisible(pending > 0);
+    });
+    statusBar()->addPermanentWidget(m_stylesLabel);
+    statusBar()->addPermanentWidget(m_stylesCancelButton);
     statusBar()->addPermanentWidget(m_stageProgress);
     statusBar()->addPermanentWidget(m_stageCancelButton);
     statusBar()->addPermanentWidget(m_positionLabel);

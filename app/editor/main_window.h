@@ -360,6 +360,8 @@ private:
     qint64 m_containerMaskKey = 0;
     QProgressBar *m_stageProgress = nullptr;
     QToolButton *m_stageCancelButton = nullptr;
+    QLabel *m_stylesLabel = nullptr;
+    QToolButton *m_stylesCancelButton = nullptr;
     QLineEdit *m_wordEdit = nullptr;
     QAction *m_autoPlaceAction = nullptr;
     QAction *m_stepAction = nullptr;

@@ -40,6 +40,10 @@
 #include <QFile>
 #include <QGraphicsPixmapItem>
 #include <QLabel>
+#include <callipack/io/drawing.h>
+#include <QToolButton>
+#include <QElapsedTimer>
+#include <QScopeGuard>
 #include <QTextBlock>
 #include <QTextImageFormat>
 #include <QListWidget>
@@ -254,6 +258,7 @@ private Q_SLOTS:
     void saveAsSuggestsAName();
     void warpAndMatchNamesItsScope();
     void aFailingStyleShowsItsMessageOnTheCanvas();
+    void aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped();
     void initTestCase();
 
     void newWindowIsUntitled();
@@ -3237,6 +3242,79 @@ void TestMainWindow::aFailingStyleShowsItsMessageOnTheCanvas()
     QVERIFY2(badge->toolTip().contains(QStringLiteral("told to fail")), qPrintable(badge->toolTip()));
     t.stack().undo(); // the style back: no such badge
     QVERIFY(!t.window.scene()->legibilityBadge(2) || !t.window.scene()->legibilityBadge(2)->toolTip().startsWith(QStringLiteral("Drawn as plain ink")));
+}
+
+void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
+{
+    // Issue 19: a style that takes its whole time on every glyph (the fixture's "spin", here with
+    // a 400 ms budget) used to freeze the editor for 8 × its time; now one glyph is drawn on the
+    // spot, the others on a worker while the designer goes on, and Stop Drawing Styles in the
+    // status bar stops waiting for them.
+    callipack::plugins::PluginRegistry registry; // outlives the window that points at it
+    registry.discover({QStringLiteral(CALLIPACK_BINARY_DIR "/lib/callipack/plugins"),
+                       QStringLiteral(CALLIPACK_BINARY_DIR "/tests/fixture-plugins/c")},
+                      false);
+    QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
+    const int budget = callipack::io::styleTimeBudgetMs();
+    callipack::io::setStyleTimeBudgetMs(400);
+    const auto restore = qScopeGuard([budget] { callipack::io::setStyleTimeBudgetMs(budget); });
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    callipack::app::CanvasScene *scene = t.window.scene();
+    scene->setStyleRegistry(&registry);
+    auto *label = t.window.findChild<QLabel *>(QStringLiteral("stylesPendingLabel"));
+    auto *stop = t.window.findChild<QToolButton *>(QStringLiteral("stylesCancelButton"));
+    QVERIFY(label && stop);
+    QVERIFY(stop->isHidden());
+
+    auto spinEverywhere = [&] {
+        QMap<int, callipack::model::GlyphStyle> styles;
+        for (int i = 0; i < t.project().letters().size(); ++i) {
+            callipack::model::GlyphStyle spin = t.project().letters()[i].style;
+            spin.styleId = QStringLiteral("fixture-hostile-style");
+            spin.parameters = {{QStringLiteral("mode"), QStringLiteral("spin")}};
+            styles.insert(i, spin);
+        }
+        return styles;
+    };
+    QElapsedTimer clock;
+    clock.start();
+    t.stack().push(new callipack::commands::SetLetterStylesCommand(&t.window.document().project(), spinEverywhere(),
+                                                                   QStringLiteral("slow style")));
+    const qint64 took = clock.elapsed();
+    QVERIFY2(took < 2000, qPrintable(QStringLiteral("the edit took %1 ms").arg(took))); // was 8 × 400 ms
+    const int glyphs = int(t.project().glyphs().size());
+    QCOMPARE(scene->stylesPending(), glyphs - 1);
+    QVERIFY(stop->isVisible() && label->isVisible());
+    QCOMPARE(label->text(), QStringLiteral("Drawing the style of %1 glyphs…").arg(glyphs - 1));
+    if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR"))
+        t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/styles-pending.png"));
+
+    // Stop waiting: the glyphs still pending are plain ink, their badges say why; nothing else moved.
+    const callipack::model::ProjectData before = t.project().data();
+    QTest::mouseClick(stop, Qt::LeftButton);
+    QCOMPARE(scene->stylesPending(), 0);
+    QVERIFY(stop->isHidden() && label->isHidden());
+    int cancelled = 0;
+    for (const auto &g : t.project().glyphs())
+        if (QGraphicsItem *badge = scene->legibilityBadge(g.letter))
+            cancelled += badge->toolTip().contains(QStringLiteral("drawing its style was cancelled")) ? 1 : 0;
+    QCOMPARE(cancelled, glyphs - 1);
+    QVERIFY(t.project().data() == before);
+
+    // Undo brings the solid style back at once; redo draws the slow one in the background to the end.
+    t.stack().undo();
+    QCOMPARE(scene->stylesPending(), 0);
+    t.stack().redo();
+    QCOMPARE(scene->stylesPending(), glyphs); // the style is known to be slow now: all on the worker
+    QTRY_COMPARE_WITH_TIMEOUT(scene->stylesPending(), 0, 20000);
+    QVERIFY(stop->isHidden());
+    for (const auto &g : t.project().glyphs()) {
+        QGraphicsItem *badge = scene->legibilityBadge(g.letter);
+        QVERIFY(badge);
+        QVERIFY2(badge->toolTip().contains(QStringLiteral("stopped at the deadline")), qPrintable(badge->toolTip()));
+    }
 }
 
 void TestMainWindow::warpAndMatchNamesItsScope()
