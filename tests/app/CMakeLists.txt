@@ -4,10 +4,12 @@
 if(TARGET callipack)
   get_target_property(callipack_window_sources callipack CALLIPACK_WINDOW_SOURCES)
   get_target_property(callipack_window_include callipack CALLIPACK_WINDOW_INCLUDE_DIR)
+  # 32 s in the Release build; about 120 s under the sanitizers (the asan preset), hence 300.
   callipack_add_test(tst_main_window
     SOURCES tst_main_window.cpp ${callipack_window_sources}
     LIBRARIES Qt6::Widgets
-    LABELS app gui)
+    LABELS app gui
+    TIMEOUT 300)
   target_include_directories(tst_main_window PRIVATE ${callipack_window_include})
   add_dependencies(tst_main_window fixture-hostile-style)
   # The Edit Nodes tool's path edits, on their own.
