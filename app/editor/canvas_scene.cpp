@@ -169,6 +169,20 @@ void CanvasScene::cancelStyles()
     Q_EMIT stylesPendingChanged(0);
 }
 
+void CanvasScene::showStyled(QGraphicsPathItem *glyphItem, int letter) const
+{
+    auto *item = static_cast<GlyphItem *>(glyphItem);
+    const StyledGlyph &cached = m_styled[letter];
+    if (cached.paths) {
+        item->setStyled(*cached.paths);
+        item->setToolTip(QString());
+    } else if (m_styleJobs.contains(letter)) {
+        item->setToolTip(tr("Its style is being drawn"));
+    } else {
+        item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
+    }
+}
+
 void CanvasScene::styleDrawn(int letter, quint64 job, const std::optional<QVector<stages::StyledPath>> &paths,
                              const QString &error)
 {
@@ -183,13 +197,7 @@ void CanvasScene::styleDrawn(int letter, quint64 job, const std::optional<QVecto
         for (int g = 0; g < glyphs.size() && g < m_glyphs.size(); ++g) {
             if (glyphs[g].letter != letter)
                 continue;
-            auto *item = static_cast<GlyphItem *>(m_glyphs[g]);
-            if (cached.paths) {
-                item->setStyled(*cached.paths);
-                item->setToolTip(QString());
-            } else {
-                item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
-            }
+            showStyled(static_cast<GlyphItem *>(m_glyphs[g]), letter);
         }
         updateBadge(letter);
     }
@@ -464,12 +472,7 @@ void CanvasScene::rebuildGlyphs()
                 });
             }
         }
-        if (cached.paths)
-            item->setStyled(*cached.paths);
-        else if (m_styleJobs.contains(glyph.letter))
-            item->setToolTip(tr("Its style is being drawn"));
-        else
-            item->setToolTip(tr("Drawn as plain ink: %1").arg(cached.error));
+        showStyled(item, glyph.letter);
     }
     updateBadges(); // where the glyphs are now, as far as they are known to read
     if (int(m_styleJobs.size()) != pendingBefore)

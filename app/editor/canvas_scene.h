@@ -151,6 +151,8 @@ private:
     void syncLetters();
     void rebuildSubregions();
     void rebuildGlyphs();
+    /// A glyph item drawn as its letter's style left it: styled, being drawn, or plain ink and why.
+    void showStyled(QGraphicsPathItem *item, int letter) const;
     void styleDrawn(int letter, quint64 job, const std::optional<QVector<stages::StyledPath>> &paths,
                     const QString &error);
     void rebuildStrokes();

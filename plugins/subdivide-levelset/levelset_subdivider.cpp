@@ -324,14 +324,18 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
         cv::Mat1f toA, toB;
         cv::distanceTransform(notA, toA, cv::DIST_L2, cv::DIST_MASK_5);
         cv::distanceTransform(notB, toB, cv::DIST_L2, cv::DIST_MASK_5);
-        // The rows over which the two clusters touch: about the height of the line there.
-        int contactTop = sub.rows, contactBottom = -1;
+        // The rows over which the two clusters touch (about the height of the line there), and
+        // the clusters' areas.
+        int contactTop = sub.rows, contactBottom = -1, areaA = 0, areaB = 0;
         for (int y = 0; y < sub.rows; ++y)
-            for (int x = 0; x < sub.cols; ++x)
+            for (int x = 0; x < sub.cols; ++x) {
+                areaA += sub(y, x) == a;
+                areaB += sub(y, x) == b;
                 if (sub(y, x) == a && toB(y, x) <= 1.5f) {
                     contactTop = std::min(contactTop, y);
                     contactBottom = std::max(contactBottom, y);
                 }
+            }
         const double contact = contactBottom >= contactTop ? double(contactBottom - contactTop + 1) : 0.0;
         // The glyphs drawn later fill their clusters, so the gap is measured against the larger
         // of the seeds' letters and kGapContactShare of the contact's height — but it does not
@@ -357,12 +361,6 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
         half = std::max(least, std::min({half, clearance(i, a, toB), clearance(i + 1, b, toA)}));
         // Nor does it take more than kMostGapShare of either cluster, so neither glyph is pushed
         // into a far part of its cluster (the guitar's neck).
-        int areaA = 0, areaB = 0;
-        for (int y = 0; y < sub.rows; ++y)
-            for (int x = 0; x < sub.cols; ++x) {
-                areaA += sub(y, x) == a;
-                areaB += sub(y, x) == b;
-            }
         auto takesTooMuch = [&](double h) {
             int fromA = 0, fromB = 0;
             for (int y = 0; y < sub.rows; ++y)

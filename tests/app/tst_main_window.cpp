@@ -3217,14 +3217,22 @@ void TestMainWindow::automaticExclusionCanBePackedAfterAll()
     QVERIFY(offered.isEmpty());
 }
 
+namespace {
+/// The built plugins and tests/fixtures/c (fixture-hostile-style, whose "mode" misbehaves).
+void discoverWithHostileStyle(callipack::plugins::PluginRegistry &registry)
+{
+    registry.discover({QStringLiteral(CALLIPACK_BINARY_DIR "/lib/callipack/plugins"),
+                       QStringLiteral(CALLIPACK_BINARY_DIR "/tests/fixture-plugins/c")},
+                      false);
+}
+} // namespace
+
 void TestMainWindow::aFailingStyleShowsItsMessageOnTheCanvas()
 {
     // Issue 17: a style plugin that throws on a glyph leaves it drawn as plain ink, with a badge
     // on the canvas that says why — a real plugin (tests/fixtures/c), not a blank glyph.
     callipack::plugins::PluginRegistry registry; // outlives the window that points at it
-    registry.discover({QStringLiteral(CALLIPACK_BINARY_DIR "/lib/callipack/plugins"),
-                       QStringLiteral(CALLIPACK_BINARY_DIR "/tests/fixture-plugins/c")},
-                      false);
+    discoverWithHostileStyle(registry);
     QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
     TestWindow t;
     QVERIFY(t.window.openFile(kSample));
@@ -3251,9 +3259,7 @@ void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
     // spot, the others on a worker while the designer goes on, and Stop Drawing Styles in the
     // status bar stops waiting for them.
     callipack::plugins::PluginRegistry registry; // outlives the window that points at it
-    registry.discover({QStringLiteral(CALLIPACK_BINARY_DIR "/lib/callipack/plugins"),
-                       QStringLiteral(CALLIPACK_BINARY_DIR "/tests/fixture-plugins/c")},
-                      false);
+    discoverWithHostileStyle(registry);
     QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
     const int budget = callipack::io::styleTimeBudgetMs();
     callipack::io::setStyleTimeBudgetMs(400);
