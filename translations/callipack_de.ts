@@ -843,204 +843,216 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="266"/>
+        <source>Working pixels per letter</source>
+        <extracomment>subdivide-levelset workingPixels label</extracomment>
+        <translation>Arbeitspixel je Buchstabe</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="268"/>
+        <source>Growth and relaxation run on a copy of a large container scaled to about this many inside pixels per letter (counting at least 10 letters), then the clusters are put back at full resolution; 0 works at full resolution throughout.</source>
+        <extracomment>subdivide-levelset workingPixels description</extracomment>
+        <translation>Wachstum und Relaxation laufen auf einer Kopie eines großen Containers, skaliert auf etwa so viele Innenpixel je Buchstabe (mindestens 10 Buchstaben gezählt); danach werden die Cluster in voller Auflösung zurückgesetzt. 0 arbeitet durchgehend in voller Auflösung.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="270"/>
         <source>Placement: line breaks</source>
         <extracomment>subdivide-levelset placementLineBreaks label</extracomment>
         <translation>Verteilen: Zeilenumbrüche</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="268"/>
+        <location filename="plugin_metadata_strings.cpp" line="272"/>
         <source>Automatic placement without &quot;set as text&quot;: read in rows left to right like text, jumping back at each row&apos;s end; off snakes through the shape so consecutive letters always touch.</source>
         <extracomment>subdivide-levelset placementLineBreaks description</extracomment>
         <translation>Automatische Platzierung ohne „als Text setzen“: in Zeilen von links nach rechts wie Text lesen und am Zeilenende zurückspringen; aus schlängelt sich durch die Form, sodass aufeinanderfolgende Buchstaben sich immer berühren.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="270"/>
+        <location filename="plugin_metadata_strings.cpp" line="274"/>
         <source>Mean value warp</source>
         <extracomment>warp-meanvalue name</extracomment>
         <translation>Mittelwert-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="272"/>
+        <location filename="plugin_metadata_strings.cpp" line="276"/>
         <source>Warps a glyph into its subregion after Xu &amp; Kaplan 2007, §3.3: samples around the glyph&apos;s convex hull and around the region, Greene&apos;s convex partition of the region carried back onto the hull, and Hormann–Floater mean value coordinates inside each convex piece. The correspondence is either the paper&apos;s cyclic shift of arc-length samples or (default) one fitted to the region: a moment fit of the glyph, region samples carried back onto the hull radially, and the drawn outline blended towards the fit as far as the region allows.</source>
         <extracomment>warp-meanvalue description</extracomment>
         <translation>Verzerrt eine Glyphe in ihren Teilbereich nach Xu &amp; Kaplan 2007, §3.3: Abtastpunkte rund um die konvexe Hülle der Glyphe und rund um den Bereich, die konvexe Zerlegung des Bereichs nach Greene, zurück auf die Hülle übertragen, und Mittelwertkoordinaten nach Hormann–Floater in jedem konvexen Teilstück. Die Korrespondenz ist entweder die zyklische Verschiebung von Bogenlängen-Abtastpunkten aus dem Artikel oder (Vorgabe) eine an den Bereich angepasste: eine Momentenanpassung der Glyphe, radial zurück auf die Hülle übertragene Abtastpunkte des Bereichs und der gezeichnete Umriss, so weit der Bereich es zulässt, zur Anpassung hin überblendet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="274"/>
+        <location filename="plugin_metadata_strings.cpp" line="278"/>
         <source>Match points</source>
         <extracomment>warp-meanvalue matchPoints label</extracomment>
         <translation>Zuordnungspunkte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="276"/>
+        <location filename="plugin_metadata_strings.cpp" line="280"/>
         <source>How many points v_i are placed evenly by arc length along the glyph&apos;s outline (all contours, in proportion to their lengths) and warped to w_i for the matcher.</source>
         <extracomment>warp-meanvalue matchPoints description</extracomment>
         <translation>Wie viele Punkte v_i gleichmäßig nach Bogenlänge entlang des Umrisses der Glyphe verteilt (alle Konturen, im Verhältnis ihrer Längen) und für die Zuordnung zu w_i verzerrt werden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="278"/>
+        <location filename="plugin_metadata_strings.cpp" line="282"/>
         <source>Longest glyph edge</source>
         <extracomment>warp-meanvalue maxEdge label</extracomment>
         <translation>Längste Glyphenkante</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="280"/>
+        <location filename="plugin_metadata_strings.cpp" line="284"/>
         <source>Glyph edges longer than this fraction of the convex hull&apos;s diagonal are subdivided before warping, so straight strokes bend smoothly with the warp.</source>
         <extracomment>warp-meanvalue maxEdge description</extracomment>
         <translation>Glyphenkanten, die länger als dieser Bruchteil der Diagonale der konvexen Hülle sind, werden vor dem Verzerren unterteilt, sodass sich gerade Striche mit der Verzerrung glatt biegen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="282"/>
+        <location filename="plugin_metadata_strings.cpp" line="286"/>
         <source>Smoothing across pieces</source>
         <extracomment>warp-meanvalue smoothing label</extracomment>
         <translation>Glättung über Teilstücke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="284"/>
+        <location filename="plugin_metadata_strings.cpp" line="288"/>
         <source>σ of a Gaussian, as a fraction of the convex hull&apos;s diagonal, that smooths the outline&apos;s displacement along each contour, rounding the corners the piecewise map draws where a stroke crosses from one convex piece into the next. 0 draws the piecewise map as it is.</source>
         <extracomment>warp-meanvalue smoothing description</extracomment>
         <translation>σ einer Gauß-Funktion, als Bruchteil der Diagonale der konvexen Hülle, die die Verschiebung des Umrisses entlang jeder Kontur glättet und so die Ecken abrundet, die die stückweise Abbildung dort zeichnet, wo ein Strich von einem konvexen Teilstück ins nächste übergeht. 0 zeichnet die stückweise Abbildung unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="286"/>
+        <location filename="plugin_metadata_strings.cpp" line="290"/>
         <source>Correspondence</source>
         <extracomment>warp-meanvalue correspondence label</extracomment>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="288"/>
+        <location filename="plugin_metadata_strings.cpp" line="292"/>
         <source>arclength: the paper&apos;s — n samples evenly around hull and region, paired by a cyclic shift. fitted: shift k turns the glyph by 2πk/n, fits its area moments to the region&apos;s, and carries each region sample back onto the hull along the ray from the hull&apos;s centroid; the hull is then only bent where the region differs from the fitted glyph.</source>
         <extracomment>warp-meanvalue correspondence description</extracomment>
         <translation>arclength: die des Artikels — n Abtastpunkte gleichmäßig rund um Hülle und Bereich, gepaart durch eine zyklische Verschiebung. fitted: Verschiebung k dreht die Glyphe um 2πk/n, passt ihre Flächenmomente an die des Bereichs an und überträgt jeden Abtastpunkt des Bereichs entlang des Strahls vom Schwerpunkt der Hülle zurück auf die Hülle; die Hülle wird dann nur dort gebogen, wo der Bereich von der angepassten Glyphe abweicht.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="290"/>
+        <location filename="plugin_metadata_strings.cpp" line="294"/>
         <source>Largest stretch ratio</source>
         <extracomment>warp-meanvalue maxStretch label</extracomment>
         <translation>Größte Streckung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="292"/>
+        <location filename="plugin_metadata_strings.cpp" line="296"/>
         <source>Fitted correspondence: the largest ratio between the moment fit&apos;s stretches along the region&apos;s two principal axes. 1 keeps the glyph&apos;s proportions (a similarity).</source>
         <extracomment>warp-meanvalue maxStretch description</extracomment>
         <translation>Korrespondenz „fitted“: das größte Verhältnis zwischen den Streckungen der Momentenanpassung entlang der beiden Hauptachsen des Bereichs. 1 erhält die Proportionen der Glyphe (eine Ähnlichkeitsabbildung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="294"/>
+        <location filename="plugin_metadata_strings.cpp" line="298"/>
         <source>Fill</source>
         <extracomment>warp-meanvalue fill label</extracomment>
         <translation>Füllgrad</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="296"/>
+        <location filename="plugin_metadata_strings.cpp" line="300"/>
         <source>Fitted correspondence: how far the drawn glyph follows the warp into every part of its subregion (1) rather than keeping the moment fit&apos;s undistorted shape (0). Points stay inside the subregion either way: where the fit sticks out, the glyph keeps the warp&apos;s shape.</source>
         <extracomment>warp-meanvalue fill description</extracomment>
         <translation>Korrespondenz „fitted“: wie weit die gezeichnete Glyphe der Verzerrung in jeden Teil ihres Teilbereichs folgt (1), statt die unverzerrte Form der Momentenanpassung zu behalten (0). Die Punkte bleiben in jedem Fall im Teilbereich: Wo die Anpassung herausragt, behält die Glyphe die Form der Verzerrung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="298"/>
+        <location filename="plugin_metadata_strings.cpp" line="302"/>
         <source>Keep inside</source>
         <extracomment>warp-meanvalue inscribe label</extracomment>
         <translation>Innen halten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="300"/>
+        <location filename="plugin_metadata_strings.cpp" line="304"/>
         <source>Fitted correspondence: the glyph&apos;s moment fit is shrunk until at least this share of its outline lies inside the subregion, so the letter keeps its own shape instead of being flattened where it would stick out. 0 keeps the moment fit&apos;s size.</source>
         <extracomment>warp-meanvalue inscribe description</extracomment>
         <translation>Angepasste Zuordnung: Die Momentanpassung der Glyphe wird verkleinert, bis mindestens dieser Anteil ihres Umrisses im Teilbereich liegt, damit der Buchstabe seine eigene Form behält, statt dort abgeflacht zu werden, wo er herausragen würde. 0 behält die Größe der Momentanpassung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="302"/>
+        <location filename="plugin_metadata_strings.cpp" line="306"/>
         <source>Largest turn (degrees)</source>
         <extracomment>warp-meanvalue maxTurn label</extracomment>
         <translation>Größte Drehung (Grad)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="304"/>
+        <location filename="plugin_metadata_strings.cpp" line="308"/>
         <source>Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher&apos;s rotation gate admits 45° by default; 180 tries every turn.</source>
         <extracomment>warp-meanvalue maxTurn description</extracomment>
         <translation>Korrespondenz „fitted“: Die Glyphe wird um 0, ±360°/n, ±2·360°/n, … bis zu diesem Winkel in beide Richtungen gedreht versucht (jede Drehung ist eine Verschiebung). Die Drehgrenze der Zuordnung lässt in der Vorgabe 45° zu; 180 versucht jede Drehung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="306"/>
+        <location filename="plugin_metadata_strings.cpp" line="310"/>
         <source>Scoring outline stride</source>
         <extracomment>warp-meanvalue scoringStride label</extracomment>
         <translation>Schrittweite des Bewertungsumrisses</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <location filename="plugin_metadata_strings.cpp" line="312"/>
         <source>Fitted correspondence: the turns are ranked on every k-th point of the glyph&apos;s outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower).</source>
         <extracomment>warp-meanvalue scoringStride description</extracomment>
         <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Punkt des Glyphenumrisses gereiht (seine Fläche um die Sehnen berichtigt); die drei günstigsten und die gezeichnete Glyphe verwenden jeden Punkt. 1 reiht am ganzen Umriss (langsamer).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="310"/>
+        <location filename="plugin_metadata_strings.cpp" line="314"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="312"/>
+        <location filename="plugin_metadata_strings.cpp" line="316"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="314"/>
+        <location filename="plugin_metadata_strings.cpp" line="318"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="316"/>
+        <location filename="plugin_metadata_strings.cpp" line="320"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="318"/>
+        <location filename="plugin_metadata_strings.cpp" line="322"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="320"/>
+        <location filename="plugin_metadata_strings.cpp" line="324"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="322"/>
+        <location filename="plugin_metadata_strings.cpp" line="326"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="324"/>
+        <location filename="plugin_metadata_strings.cpp" line="328"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="326"/>
+        <location filename="plugin_metadata_strings.cpp" line="330"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="328"/>
+        <location filename="plugin_metadata_strings.cpp" line="332"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="330"/>
+        <location filename="plugin_metadata_strings.cpp" line="334"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="332"/>
+        <location filename="plugin_metadata_strings.cpp" line="336"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -1173,29 +1185,28 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="374"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="382"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="381"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="389"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="383"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="391"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="384"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="392"/>
         <source>Word region: words %1 of the text are packed here, and only they</source>
         <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="191"/>
-        <location filename="../app/editor/canvas_scene.cpp" line="472"/>
-        <location filename="../app/editor/canvas_scene.cpp" line="597"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="182"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="600"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
@@ -1205,72 +1216,72 @@
         <translation>das Zeichnen seines Stils wurde abgebrochen; er wird wieder gezeichnet, sobald sich Stil, Glyphe oder Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="470"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="180"/>
         <source>Its style is being drawn</source>
         <translation>Sein Stil wird gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="565"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="568"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="587"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="590"/>
         <source>Could not be matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="610"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="613"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="616"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="619"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="618"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="621"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="730"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="733"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="731"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="734"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="732"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="735"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="733"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="736"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="734"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="737"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="735"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="738"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="736"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="739"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="737"/>
+        <location filename="../app/editor/canvas_scene.cpp" line="740"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -3923,73 +3934,78 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::subdivide::LevelSetSubdivider</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="414"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="413"/>
         <source>Parameter %1 must be a number, not &quot;%2&quot;.</source>
         <translation>Der Parameter %1 muss eine Zahl sein, nicht „%2“.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="452"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="481"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="451"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="486"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="455"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="454"/>
         <source>There are no letters to divide the container among.</source>
         <translation>Es gibt keine Buchstaben, auf die der Container aufgeteilt werden kann.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="457"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="456"/>
         <source>%1 seeds were given for %2 letters; every letter needs exactly one seed.</source>
         <translation>Für %2 Buchstaben wurden %1 Startpunkte angegeben; jeder Buchstabe braucht genau einen Startpunkt.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="462"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="461"/>
         <source>At most 65534 letters can be subdivided, not %1.</source>
         <translation>Höchstens 65534 Buchstaben lassen sich unterteilen, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="478"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="477"/>
         <source>Preparing the container</source>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="483"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="488"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="486"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="491"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="500"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="503"/>
+        <source>The container has room for at most %1 letters of the %2 given.</source>
+        <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben.</translation>
+    </message>
+    <message>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="515"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="511"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="527"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="515"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="531"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="564"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="582"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="576"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="594"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="608"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="648"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -3997,12 +4013,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="616"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="656"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="627"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="666"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

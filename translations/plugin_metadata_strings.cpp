@@ -262,6 +262,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Space between words"),
     //: subdivide-levelset wordGap description
     QT_TRANSLATE_NOOP("PluginMetadata", "The gap left between two words on a line, as a fraction of the letter height: placement keeps it free and the subregions stop short of it."),
+    //: subdivide-levelset workingPixels label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Working pixels per letter"),
+    //: subdivide-levelset workingPixels description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Growth and relaxation run on a copy of a large container scaled to about this many inside pixels per letter (counting at least 10 letters), then the clusters are put back at full resolution; 0 works at full resolution throughout."),
     //: subdivide-levelset placementLineBreaks label
     QT_TRANSLATE_NOOP("PluginMetadata", "Placement: line breaks"),
     //: subdivide-levelset placementLineBreaks description

@@ -21,4 +21,6 @@ callipack_add_plugin(subdivide-levelset
     thin_parts.cpp
     text_lines.h
     text_lines.cpp
+    working_grid.h
+    working_grid.cpp
   LIBRARIES Callipack::OpenCV Callipack::Potrace)

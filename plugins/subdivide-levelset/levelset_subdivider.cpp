@@ -5,6 +5,7 @@
 #include "reading_order_placement.h"
 #include "region_paths.h"
 #include "relaxation.h"
+#include "working_grid.h"
 
 #include <callipack/stages/stage_error.h>
 
@@ -474,19 +475,35 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     const int iterations = std::max(0, input.iterations);
 
     progress.report(0.0, tr("Preparing the container"));
-    LevelSetGrowth growth(input.container, input.constraints);
-    if (growth.insideCount() == 0)
+    // The container's usable pixels at full resolution; the growth and relaxation run on the
+    // working grid (working_grid.h, issue 16), which is the container itself unless it is large.
+    const cv::Mat1b inside = insideMask(input.container);
+    const ConstraintMasks masks = constraintMasks(input.constraints, inside.size());
+    cv::Mat1b usable = inside.clone();
+    usable.setTo(0, masks.excluded);
+    const int usableCount = countSet(usable);
+    if (countSet(inside) == 0)
         throw stages::StageError(tr("The container is empty."));
-    if (growth.usableCount() == 0)
+    if (usableCount == 0)
         throw stages::StageError(tr("The exclusion curves cover the whole container."));
-    const int room = growth.usableCount() / kMinPixelsPerLetter;
+    const int room = usableCount / kMinPixelsPerLetter;
     if (n > room)
         throw stages::StageError(tr("The container has room for at most %1 letters of the %2 "
                                     "given (%3 usable pixels; each letter needs about %4).")
                                      .arg(room)
                                      .arg(n)
-                                     .arg(growth.usableCount())
+                                     .arg(usableCount)
                                      .arg(kMinPixelsPerLetter));
+    const WorkingGrid grid =
+        workingGrid(input.container, input.constraints, usable, n,
+                    intParameter(parameters, QStringLiteral("workingPixels"), kWorkingPixelsPerLetter,
+                                 0, 100000000));
+    LevelSetGrowth growth(grid.container, grid.constraints);
+    if (growth.usableCount() < n)
+        throw stages::StageError(tr("The container has room for at most %1 letters of the %2 "
+                                    "given.")
+                                     .arg(growth.usableCount())
+                                     .arg(n));
 
     stages::SubdivisionResult result;
     QVector<model::Seed> seeds = input.seeds;
@@ -500,6 +517,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
                                 .arg(i + 1);
             seed.scale = 1.0;
         }
+        seed = grid.toWorking(seed);
         const QPointF p = seed.position;
         const bool finite = std::isfinite(p.x()) && std::isfinite(p.y());
         if (finite && growth.isUsable(int(std::floor(p.x())), int(std::floor(p.y()))))
@@ -510,8 +528,8 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
                            "curve; it was moved to the nearest usable pixel %3 (a documented "
                            "correction).")
                             .arg(i + 1)
-                            .arg(finite ? pointText(p) : tr("(not a number)"))
-                            .arg(pointText(seed.position));
+                            .arg(finite ? pointText(input.seeds[i].position) : tr("(not a number)"))
+                            .arg(pointText(grid.toContainer(seed).position));
     }
 
     // §3.2: grow, then "move each letter to the centroid of its cluster", rescale and regrow
@@ -521,6 +539,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     // Letters set in lines (issue 14) keep their lines through the run: the seeds given are read
     // as lines once, and each growth keeps every line in the band around its seeds' middle.
     // Word regions (issue 14): each letter grows in its word's region, or outside them all.
+    std::vector<int> letterArea;
     if (growth.wordRegionCount() > 0) {
         std::vector<int> area(size_t(n), 0);
         int k = 0;
@@ -532,6 +551,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
                 if (c.words.contains(input.text.word(i)) && area[size_t(i)] == 0)
                     area[size_t(i)] = k;
         }
+        letterArea = area;
         growth.setLetterAreas(std::move(area));
     }
     const LineZones lines = parameters.value(QStringLiteral("lineZones"), true).toBool() && growth.wordRegionCount() == 0
@@ -573,7 +593,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         progress.checkCanceled();
         progress.report(step / steps, tr("Relaxation step %1 of at most %2").arg(step).arg(iterations));
         const RelaxationStep relaxed = relaxSeeds(grown.labels, input.letterShapes, seeds, relax);
-        double movement = relaxed.movement;
+        double movement = relaxed.movement; // working pixels
         if (keepOrder && misreadSteps(seeds, input.letterShapes, input.text) <= kInOrder) {
             const QVector<model::Seed> kept = keepReadingOrder(seeds, relaxed.seeds, input.letterShapes, input.text);
             movement = 0.0;
@@ -583,6 +603,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         } else {
             seeds = relaxed.seeds;
         }
+        movement = grid.toContainerLength(movement);
         result.lastMovement = movement;
         result.iterationsRun = step;
         const bool last = step == iterations || movement < tolerance;
@@ -602,12 +623,33 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
         grown = best;
         seeds = bestSeeds;
     }
-    if (grown.unreachable > 0)
+    // Back in the container's frame: the seeds, and the clusters by one full-resolution pass.
+    for (model::Seed &seed : seeds)
+        seed = grid.toContainer(seed);
+    cv::Mat1w labels = grown.labels;
+    int unreachable = grown.unreachable;
+    if (grid.scaled()) {
+        std::vector<uint8_t> pixelArea;
+        if (!letterArea.empty()) {
+            pixelArea.assign(size_t(usable.rows) * size_t(usable.cols), 0);
+            for (int k = int(std::min<size_t>(masks.wordRegions.size(), 254)) - 1; k >= 0; --k)
+                for (int y = 0; y < usable.rows; ++y) {
+                    const uchar *w = masks.wordRegions[size_t(k)].ptr<uchar>(y);
+                    for (int x = 0; x < usable.cols; ++x)
+                        if (w[x])
+                            pixelArea[size_t(y) * size_t(usable.cols) + size_t(x)] = uint8_t(k + 1);
+                }
+        }
+        const int band = int(std::ceil(1.5 / std::min(grid.sx, grid.sy))) + 2;
+        labels = upsampleLabels(grown.labels, grid, usable, band, pixelArea, letterArea, masks.forced);
+        unreachable = usableCount - cv::countNonZero(labels);
+    }
+    if (unreachable > 0)
         result.notes << tr("%n container pixel(s) cannot be reached from any letter (a part of "
                            "the container with no letter in it) and stay unassigned.",
-                           nullptr, grown.unreachable);
+                           nullptr, unreachable);
 
-    openWordGaps(grown.labels, seeds, input.letterShapes, input.text,
+    openWordGaps(labels, seeds, input.letterShapes, input.text,
                  doubleParameter(parameters, QStringLiteral("wordGap"), 0.35, 0.0, 2.0));
 
     progress.checkCanceled();
@@ -617,10 +659,9 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     for (const model::Seed &seed : seeds)
         positions << seed.position;
     QStringList traceNotes;
-    result.subregions =
-        regionPaths(grown.labels, growth.usableMask(), positions, trace, &traceNotes, &progress);
+    result.subregions = regionPaths(labels, usable, positions, trace, &traceNotes, &progress);
     addNotes(result.notes, traceNotes);
-    result.labels = labelImage(grown.labels);
+    result.labels = labelImage(labels);
     result.seeds = seeds;
     progress.report(1.0, tr("Subdivided"));
     return result;

@@ -14,11 +14,12 @@ namespace callipack::subdivide {
 cv::Mat1b insideMask(const QImage &container)
 {
     const QImage grey = container.convertToFormat(QImage::Format_Grayscale8);
-    cv::Mat1b mask(grey.height(), grey.width());
-    for (int y = 0; y < grey.height(); ++y) {
+    const int width = grey.width(), height = grey.height();
+    cv::Mat1b mask(height, width);
+    for (int y = 0; y < height; ++y) {
         const uchar *in = grey.constScanLine(y);
         uchar *out = mask.ptr<uchar>(y);
-        for (int x = 0; x < grey.width(); ++x)
+        for (int x = 0; x < width; ++x)
             out[x] = in[x] < 128 ? 255 : 0;
     }
     return mask;

@@ -22,6 +22,7 @@
 
 #include "text_lines.h"
 #include "thin_parts.h"
+#include "working_grid.h"
 
 #include "raster.h"
 
@@ -91,6 +92,7 @@ struct Parameters {
     double thinParts = 0.5;
     bool asText = true;
     double wordGap = 0.35;
+    int workingPixels = kWorkingPixelsPerLetter;
 };
 
 bool boolean(const QVariantMap &parameters, const QString &name, bool fallback)
@@ -134,6 +136,8 @@ Parameters readParameters(const QVariantMap &parameters)
     p.lineBreaks = boolean(parameters, QStringLiteral("placementLineBreaks"), p.lineBreaks);
     p.asText = boolean(parameters, QStringLiteral("placementAsText"), p.asText);
     p.wordGap = number(parameters, QStringLiteral("wordGap"), p.wordGap, 0.0, 2.0, false);
+    p.workingPixels = int(number(parameters, QStringLiteral("workingPixels"), p.workingPixels, 0,
+                                 100000000, true));
     return p;
 }
 
@@ -868,6 +872,8 @@ Layout balanceSites(const Grid &grid, Layout layout, const stages::Progress &pro
 struct Room {
     cv::Mat1b inside;    // full resolution, 255 usable
     cv::Size size;
+    cv::Mat1b fit;       // where letters are fitted to their regions: inside, or for a large
+    double k = 1;        // container its copy on the subdivision's working grid (fit = full × k)
     cv::Mat1b low;       // working grid mask (unpadded)
     double fx = 1, fy = 1; // low = full × f
     double h = 1;        // letter spacing on the grid, sqrt(usable / n)
@@ -879,17 +885,18 @@ struct Room {
 void fullResolutionRegions(const Room &room, const Grid &grid, const std::vector<int> &label,
                            size_t n, cv::Mat1i &labels, std::vector<cv::Rect> &boxes)
 {
-    labels.create(room.size);
+    labels.create(room.fit.size());
     labels.setTo(-1);
     boxes.assign(n, cv::Rect());
-    for (int y = 0; y < room.size.height; ++y) {
-        const uchar *in = room.inside.ptr<uchar>(y);
+    const double fx = room.fx / room.k, fy = room.fy / room.k;
+    for (int y = 0; y < room.fit.rows; ++y) {
+        const uchar *in = room.fit.ptr<uchar>(y);
         int *out = labels.ptr<int>(y);
-        const int ly = std::min(room.low.rows - 1, int((y + 0.5) * room.fy));
-        for (int x = 0; x < room.size.width; ++x) {
+        const int ly = std::min(room.low.rows - 1, int((y + 0.5) * fy));
+        for (int x = 0; x < room.fit.cols; ++x) {
             if (!in[x])
                 continue;
-            const int lx = std::min(room.low.cols - 1, int((x + 0.5) * room.fx));
+            const int lx = std::min(room.low.cols - 1, int((x + 0.5) * fx));
             const int r = label[size_t(grid.index(lx, ly))];
             if (r < 0)
                 continue;
@@ -1047,8 +1054,10 @@ Placement placeIntoLayout(const Room &room, const Grid &grid, const Layout &layo
             seeds[i].scale = 0.05;
         } else {
             // A text's letters stay near their line's middle; free sites may drift inwards.
-            seeds[i] = fitLetter(shapes[i], labels, region, boxes[size_t(region)], site, fill,
+            seeds[i] = fitLetter(shapes[i], labels, region, boxes[size_t(region)], site * room.k, fill,
                                  layout.text ? kTextPull : kFreePull);
+            seeds[i].position /= room.k;
+            seeds[i].scale /= room.k;
         }
         largest[size_t(i)] = seeds[i].scale;
     }
@@ -1205,7 +1214,7 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     if (n > 0 && countSet(room.inside) >= n * kMinPixelsPerLetter) {
         // Thin parts are drawn from the container, not packed (issue 13): left out before the
         // letters are placed, so no letter is placed into a leg and no region spans two.
-        const ThinParts thin = findThinParts(room.inside, n, params.thinParts);
+        const ThinParts thin = findThinParts(room.inside, n, params.thinParts, params.workingPixels);
         if (!thin.curves.isEmpty() && thin.usableAfter >= n * kMinPixelsPerLetter) {
             room.inside.setTo(0, thin.excluded);
             result.exclusions = thin.curves;
@@ -1280,6 +1289,20 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     }
     room.fx = double(room.low.cols) / size.width;
     room.fy = double(room.low.rows) / size.height;
+    // Letters are fitted to their regions on the subdivision's working grid (working_grid.h,
+    // issue 16): the regions are cells of the placement's grid either way, and a 16 MP
+    // container's full-resolution copy of them cost more than the rest of the placement.
+    const double target = workingTarget(n, params.workingPixels);
+    if (params.workingPixels > 0 && usable > target) {
+        room.k = std::sqrt(target / usable);
+        cv::resize(room.inside, room.fit,
+                   cv::Size(std::max(1, int(std::lround(size.width * room.k))),
+                            std::max(1, int(std::lround(size.height * room.k)))),
+                   0, 0, cv::INTER_AREA);
+        cv::threshold(room.fit, room.fit, 127, 255, cv::THRESH_BINARY);
+    } else {
+        room.fit = room.inside;
+    }
     const Grid grid(room.low);
     room.h = std::sqrt(double(grid.pixels().size()) / n);
     room.nearGap = kNearGapFraction * std::max(room.low.cols, room.low.rows);

@@ -2,6 +2,7 @@
 #include "thin_parts.h"
 
 #include "raster.h"
+#include "working_grid.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -33,9 +34,60 @@ cv::Mat1f distanceToZero(const cv::Mat1b &mask)
     return d;
 }
 
+/// The curve's pixels (at pixel centres) within the frame, or-ed into mask, only over its box.
+void addPolygon(cv::Mat1b &mask, const QPolygonF &polygon, const cv::Mat1b &within)
+{
+    const QRectF bounds = polygon.boundingRect();
+    const cv::Rect box = cv::Rect(int(std::floor(bounds.left())) - 1, int(std::floor(bounds.top())) - 1,
+                                  int(std::ceil(bounds.width())) + 3, int(std::ceil(bounds.height())) + 3)
+        & cv::Rect(0, 0, mask.cols, mask.rows);
+    if (box.area() <= 0)
+        return;
+    QPainterPath path;
+    path.addPolygon(polygon);
+    path.closeSubpath();
+    path.setFillRule(Qt::WindingFill);
+    const cv::Mat1b part = rasterizePath(path, QTransform::fromTranslate(-box.x, -box.y), box.size());
+    cv::Mat1b target = mask(box);
+    target |= part & within(box);
+}
+
+ThinParts thinPartsOnThisGrid(const cv::Mat1b &usable, int letters, double fraction);
+
 } // namespace
 
-ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction)
+ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction, int workingPixels)
+{
+    // A large container is looked at on a working grid (working_grid.h; issue 16): the parts are
+    // found there and their curves scaled back, so the cost does not grow with the photograph.
+    const int usableCount = countSet(usable);
+    const double target = workingTarget(letters, workingPixels);
+    if (letters > 0 && fraction > 0.0 && workingPixels > 0 && usableCount > target) {
+        const double s = std::sqrt(target / usableCount);
+        const cv::Size size(std::max(1, int(std::lround(usable.cols * s))), std::max(1, int(std::lround(usable.rows * s))));
+        cv::Mat1b small;
+        cv::resize(usable, small, size, 0, 0, cv::INTER_AREA);
+        cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
+        const double sx = double(size.width) / usable.cols, sy = double(size.height) / usable.rows;
+        ThinParts out = thinPartsOnThisGrid(small, letters, fraction);
+        out.letterHeight /= std::sqrt(sx * sy);
+        out.width /= std::sqrt(sx * sy);
+        out.excluded = cv::Mat1b::zeros(usable.size());
+        for (QPolygonF &c : out.curves) {
+            for (QPointF &p : c)
+                p = QPointF(p.x() / sx, p.y() / sy);
+            addPolygon(out.excluded, c, usable);
+        }
+        out.usableBefore = usableCount;
+        out.usableAfter = out.curves.isEmpty() ? usableCount : cv::countNonZero(usable & ~out.excluded);
+        return out;
+    }
+    return thinPartsOnThisGrid(usable, letters, fraction);
+}
+
+namespace {
+
+ThinParts thinPartsOnThisGrid(const cv::Mat1b &usable, int letters, double fraction)
 {
     ThinParts out;
     out.excluded = cv::Mat1b::zeros(usable.size());
@@ -122,9 +174,11 @@ ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction)
     // What the curves cover is what is excluded (the subdivision rasterises them the same way).
     out.excluded.setTo(0);
     for (const QPolygonF &c : out.curves)
-        out.excluded |= rasterizePolygon(c, usable.size()) & usable;
+        addPolygon(out.excluded, c, usable);
     out.usableAfter = cv::countNonZero(usable & ~out.excluded);
     return out;
 }
+
+} // namespace
 
 } // namespace callipack::subdivide

@@ -26,7 +26,10 @@ struct ThinParts {
 /// letter height removes and that reaches out from what remains by more than 1.5 radii (not a
 /// rounded corner), and every remaining piece too small for a letter. The letter height is
 /// that of a letter whose box covers half of its share of the shape. Nothing when `fraction` is 0,
-/// or when leaving the parts out would take more than half of the shape.
-ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction);
+/// or when leaving the parts out would take more than half of the shape. A container with more
+/// usable pixels than workingTarget(letters, workingPixels) is looked at on a working grid of
+/// that size (working_grid.h), the curves scaled back.
+ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction,
+                        int workingPixels);
 
 } // namespace callipack::subdivide

@@ -107,6 +107,39 @@ void BM_Subdivide10Steps(benchmark::State &state)
 }
 BENCHMARK(BM_Subdivide10Steps)->Apply(sizes)->Unit(benchmark::kMillisecond);
 
+/// A photograph-sized container (issue 16, item 2): 8 letters in a side² ellipse, 10 steps, on
+/// the working grid (the default, range(1) = 1) or at full resolution throughout (0).
+void BM_SubdivideLarge(benchmark::State &state)
+{
+    static plugins::PluginRegistry registry;
+    static const bool discovered = [] {
+        registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+        return true;
+    }();
+    Q_UNUSED(discovered);
+    stages::Subdivider *subdivider = registry.subdivider(QStringLiteral("subdivide-levelset"));
+    if (!subdivider) {
+        state.SkipWithError("subdivide-levelset is not loaded");
+        return;
+    }
+    stages::SubdivisionInput in = input(int(state.range(0)), 8);
+    in.iterations = 10;
+    QVariantMap parameters = registry.info(QStringLiteral("subdivide-levelset"))->parameters.defaults();
+    parameters[QStringLiteral("tolerance")] = 0.0; // always all 10 steps
+    if (state.range(1) == 0)
+        parameters[QStringLiteral("workingPixels")] = 0;
+    stages::SimpleProgress progress;
+    for (auto _ : state) {
+        const stages::SubdivisionResult result = subdivider->subdivide(in, parameters, progress);
+        benchmark::DoNotOptimize(result.subregions.data());
+    }
+    state.counters["megapixels"] = double(state.range(0)) * double(state.range(0)) / 1e6;
+}
+BENCHMARK(BM_SubdivideLarge)
+    ->ArgsProduct({{1000, 2000, 4000}, {1, 0}})
+    ->ArgNames({"side", "working"})
+    ->Unit(benchmark::kMillisecond);
+
 } // namespace
 
 // main(): bench_main.cpp

@@ -10,9 +10,10 @@ target_compile_definitions(tst_style_solid PRIVATE
   CALLIPACK_STYLE_SOLID_JSON="${PROJECT_SOURCE_DIR}/plugins/style-solid/style_solid.json")
 
 # subdivide-levelset: the built module through the registry; the plugin's raster helpers are
-# compiled in to rasterise paths back for the checks.
+# compiled in to rasterise paths back for the checks, and its working grid to test it alone.
 callipack_add_test(tst_subdivide_levelset
   SOURCES tst_subdivide_levelset.cpp ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/raster.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/working_grid.cpp
   LIBRARIES Callipack::OpenCV)
 add_dependencies(tst_subdivide_levelset subdivide-levelset)
 target_include_directories(tst_subdivide_levelset PRIVATE ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset)

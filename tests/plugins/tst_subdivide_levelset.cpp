@@ -3,6 +3,7 @@
 // module, found and loaded by the registry, on a synthetic ellipse and on real MPEG-7
 // silhouettes copied into tests/data/silhouettes.
 #include "raster.h"
+#include "working_grid.h"
 
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/io/container_image.h>
@@ -332,6 +333,9 @@ private slots:
     void cancelThrowsCanceled();
     void isDeterministic();
     void relaxationKeepsTheDesignersOrder();
+    void aLargeContainerGrowsOnAWorkingGrid();
+    void aContainerOfSpecksStaysAtFullResolution();
+    void upsampledLabelsReachTheFullResolutionEdge();
 
 private:
     SubdivisionResult run(const SubdivisionInput &input, const QVariantMap &values = {}) const;
@@ -1100,6 +1104,126 @@ void TestSubdivideLevelSet::relaxationKeepsTheDesignersOrder()
             }
         QVERIFY2(touch, qPrintable(QStringLiteral("letters %1 and %2 do not touch").arg(i).arg(i + 1)));
     }
+}
+
+// Issue 16, item 2: growth and relaxation on a grid sized by the letter count, the clusters put
+// back at full resolution — the same regions as growing at full resolution (IoU ≥ 0.95 each).
+void TestSubdivideLevelSet::aLargeContainerGrowsOnAWorkingGrid()
+{
+    SubdivisionInput input;
+    input.container = namedContainer(QStringLiteral("teddy"));
+    const int n = 6;
+    input.letterShapes = letters(n);
+    input.seeds = spreadSeeds(input.container, n, 0.4);
+    input.iterations = 10;
+    const cv::Rect box = cv::boundingRect(usableMask(input.container));
+    const QPointF c(box.x + 0.5 * box.width, box.y + 0.5 * box.height);
+    ConstraintCurve exclusion;
+    exclusion.kind = ConstraintCurve::Kind::Exclusion;
+    exclusion.polygon = QPolygonF({c + QPointF(-20, -20), c + QPointF(20, -20), c + QPointF(20, 20), c + QPointF(-20, 20)});
+    ConstraintCurve forced;
+    forced.kind = ConstraintCurve::Kind::ForcedCluster;
+    forced.polygon = QPolygonF({c + QPointF(-60, 40), c + QPointF(0, 40), c + QPointF(0, 80), c + QPointF(-60, 80)});
+    input.constraints = {exclusion, forced};
+    const cv::Mat1b usable = usableMask(input.container, input.constraints);
+
+    // 4,000 working pixels a letter (counting 10) is a grid of about 0.6 of the container's side.
+    const QVariantMap small{{QStringLiteral("workingPixels"), 4000}};
+    const sub::WorkingGrid grid = sub::workingGrid(input.container, input.constraints, usable, n, 4000);
+    QVERIFY(grid.scaled());
+    QVERIFY2(grid.sx < 0.75 && grid.sy < 0.75, qPrintable(QString::number(grid.sx)));
+    // The default leaves a container this small as it is: the same result as full resolution.
+    const SubdivisionResult full = run(input, {{QStringLiteral("workingPixels"), 0}});
+    QCOMPARE(run(input).labels, full.labels);
+
+    const SubdivisionResult working = run(input, small);
+    dump(QStringLiteral("working grid"), input, working);
+    QCOMPARE(working.labels.size(), full.labels.size());
+    QCOMPARE(working.seeds.size(), n);
+    const cv::Mat1w a = labelsOf(full), b = labelsOf(working);
+    const cv::Mat1b forcedMask = sub::rasterizePolygon(forced.polygon, usable.size()) & usable;
+    QSet<int> inForced;
+    for (int y = 0; y < b.rows; ++y)
+        for (int x = 0; x < b.cols; ++x) {
+            if (!usable(y, x))
+                QCOMPARE(int(b(y, x)), 0); // outside, and the exclusion, at full resolution
+            else
+                QVERIFY2(b(y, x) != 0, qPrintable(QStringLiteral("(%1, %2) unlabelled").arg(x).arg(y)));
+            if (forcedMask(y, x))
+                inForced.insert(b(y, x));
+        }
+    QCOMPARE(inForced.size(), 1);
+    for (int i = 1; i <= n; ++i) {
+        const int both = cv::countNonZero((a == i) & (b == i));
+        const int either = cv::countNonZero((a == i) | (b == i));
+        QVERIFY2(both >= 0.95 * either,
+                 qPrintable(QStringLiteral("letter %1: IoU %2").arg(i).arg(double(both) / either)));
+        // The seeds come back in the container's frame.
+        QVERIFY(QLineF(full.seeds[i - 1].position, working.seeds[i - 1].position).length() < 10.0);
+        QVERIFY(std::abs(working.seeds[i - 1].scale / full.seeds[i - 1].scale - 1.0) < 0.1);
+    }
+    QCOMPARE(working.subregions.size(), n);
+    for (const QPainterPath &path : working.subregions) {
+        const cv::Mat1b raster = sub::rasterizePath(path, QTransform(), usable.size());
+        QVERIFY(cv::countNonZero(raster) > 0);
+        QVERIFY(cv::countNonZero(raster & ~usable) <= 0.01 * cv::countNonZero(raster));
+    }
+}
+
+void TestSubdivideLevelSet::aContainerOfSpecksStaysAtFullResolution()
+{
+    // One-pixel dots three pixels apart vanish on any coarser grid: the container is used as it is.
+    QImage container(600, 600, QImage::Format_Grayscale8);
+    container.fill(255);
+    for (int y = 1; y < 600; y += 3)
+        for (int x = 1; x < 600; x += 3)
+            container.scanLine(y)[x] = 0;
+    const cv::Mat1b usable = usableMask(container);
+    QVERIFY(!sub::workingGrid(container, {}, usable, 4, 1000).scaled());
+    // A filled disc of the same size does get one (so the check above can fail).
+    const QImage disc = ellipseContainer(QSize(600, 600), QRectF(0, 0, 600, 600));
+    QVERIFY(sub::workingGrid(disc, {}, usableMask(disc), 4, 1000).scaled());
+}
+
+void TestSubdivideLevelSet::upsampledLabelsReachTheFullResolutionEdge()
+{
+    // A 10 × 10 working grid, letter 1 on the left half and letter 2 on the right, its outer
+    // ring unlabelled; the container at 3× is a disc reaching beyond the labelled square.
+    cv::Mat1w working = cv::Mat1w::zeros(10, 10);
+    working(cv::Rect(1, 1, 4, 8)).setTo(1);
+    working(cv::Rect(5, 1, 4, 8)).setTo(2);
+    sub::WorkingGrid grid;
+    grid.sx = grid.sy = 1.0 / 3.0;
+    const QImage disc = ellipseContainer(QSize(30, 30), QRectF(1, 1, 28, 28));
+    const cv::Mat1b usable = usableMask(disc);
+    const cv::Mat1w labels = sub::upsampleLabels(working, grid, usable, 6, {}, {}, {});
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 30; ++x) {
+            if (!usable(y, x)) {
+                QCOMPARE(int(labels(y, x)), 0);
+                continue;
+            }
+            // Every usable pixel is labelled, the left half 1 and the right half 2.
+            QCOMPARE(int(labels(y, x)), x < 15 ? 1 : 2);
+        }
+    // With word regions: pixels from x = 20 on are area 1, the only area of letter 1 (label 2);
+    // the rest is area 0, letter 0's (label 1), which then reaches x = 20 by the band.
+    std::vector<uint8_t> area(30 * 30, 0);
+    for (int y = 0; y < 30; ++y)
+        for (int x = 20; x < 30; ++x)
+            area[size_t(y * 30 + x)] = 1;
+    const cv::Mat1w regions = sub::upsampleLabels(working, grid, usable, 6, area, {0, 1}, {});
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 30; ++x)
+            if (usable(y, x))
+                QCOMPARE(int(regions(y, x)), x < 20 ? 1 : 2);
+    // A forced-cluster mask across the two ends in the cluster holding most of it.
+    sub::BoxedMask f{cv::Rect(8, 10, 12, 6), cv::Mat1b(6, 12, uchar(255))};
+    const cv::Mat1w joined = sub::upsampleLabels(working, grid, usable, 6, {}, {}, {f});
+    for (int y = 10; y < 16; ++y)
+        for (int x = 8; x < 20; ++x)
+            QCOMPARE(int(joined(y, x)), 1);
+    QCOMPARE(int(joined(12, 20)), 2);
 }
 
 QTEST_GUILESS_MAIN(TestSubdivideLevelSet)
