@@ -3166,87 +3166,87 @@
 <context>
     <name>callipack::app::NodeEditTool</name>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="126"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="131"/>
         <source>A closed path keeps at least three nodes</source>
         <translation>Ein geschlossener Pfad behält mindestens drei Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="270"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="275"/>
         <source>The Warped Glyphs layer is locked (Layers dock)</source>
         <translation>Die Ebene Verzerrte Glyphen ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="271"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="276"/>
         <source>The Subregions layer is locked (Layers dock)</source>
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="360"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="367"/>
         <source>Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)</source>
         <translation>Am Knoten des Teilbereichs von ‚%1‘ eingerastet (Alt gedrückt halten, um frei zu ziehen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="458"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="526"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="459"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="527"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="460"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="528"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="461"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="529"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="462"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="530"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="471"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="539"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="472"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="540"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="473"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="541"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="474"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="542"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="475"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="543"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="482"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="550"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="491"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="559"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="493"/>
+        <location filename="../app/editor/node_edit_tool.cpp" line="561"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>

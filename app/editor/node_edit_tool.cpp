@@ -41,12 +41,17 @@ QString tr(const char *text)
 NodeEditTool::NodeEditTool(model::Project *project, QUndoStack *stack, CanvasScene *scene,
                            const geometry::GlyphProvider *glyphs, SettingsProvider settings, Reporter status)
     : m_project(project), m_stack(stack), m_scene(scene), m_glyphs(glyphs), m_settings(std::move(settings)),
-      m_status(std::move(status))
+      m_status(std::move(status)), m_liveContext(std::make_unique<QObject>())
 {
+    m_livePool.setMaxThreadCount(1);
 }
 
 NodeEditTool::~NodeEditTool()
 {
+    // A live re-match under way uses the glyph provider and the plugins, which outlive the tool:
+    // wait for it; its queued result goes with m_liveContext.
+    m_livePool.clear();
+    m_livePool.waitForDone();
     clearSelection();
 }
 
@@ -274,7 +279,9 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     if (best >= 0) {
         m_selectedNode = best;
         m_dragElement = best;
+        ++m_drag;
         m_liveRematches = 0;
+        m_liveHasWanted = false;
         m_liveGlyph.reset();
         m_dragStart = modelPath();
         m_preview = m_dragStart;
@@ -398,31 +405,91 @@ std::optional<model::WarpedGlyph> NodeEditTool::rematch(int subregion, const QPa
 
 void NodeEditTool::livePreview()
 {
-    // Only when a re-match fits in the budget (unknown yet: try once, which measures it).
-    if (m_liveBudget <= 0 || (m_lastRematchMs >= 0 && m_lastRematchMs > m_liveBudget))
+    if (!m_liveOn || m_releasing || !m_glyphs || !m_settings)
         return;
     const int letter = m_project->subregions().at(m_index).letter;
     const int g = m_project->glyphIndexOf(letter);
     if (g < 0 || m_project->glyphs().at(g).handEdited || g >= m_scene->glyphItems().size())
         return;
+    m_liveWanted = m_preview;
+    m_liveHasWanted = true;
+    if (!m_liveBusy)
+        startLiveRematch();
+}
+
+void NodeEditTool::startLiveRematch()
+{
+    m_liveHasWanted = false;
     QString error;
-    m_liveGlyph = rematch(m_index, m_preview, &error);
-    m_livePath = m_preview;
-    if (!m_liveGlyph)
+    std::optional<stages::MatchSettings> settings = m_settings(&error);
+    if (!settings)
         return;
-    ++m_liveRematches;
-    QPainterPath outline = m_liveGlyph->outline;
-    outline.setFillRule(Qt::OddEvenFill);
-    m_scene->glyphItems().at(g)->setPath(outline); // drawn as plain ink until the release
+    const int index = m_index;
+    const int letter = m_project->subregions().at(index).letter;
+    const int g = m_project->glyphIndexOf(letter);
+    if (g >= 0 && m_project->glyphs().at(g).locked && !m_project->glyphs().at(g).handEdited)
+        settings->keptCandidates.insert(letter, m_project->glyphs().at(g).chosen);
+    model::ProjectData data = m_project->data();
+    data.subregions[index].path = m_liveWanted;
+    m_liveBusy = true;
+    const int drag = m_drag;
+    const QPainterPath path = m_liveWanted;
+    const geometry::GlyphProvider *glyphs = m_glyphs;
+    QObject *context = m_liveContext.get();
+    m_livePool.start([this, context, drag, index, letter, path, glyphs, data = std::move(data),
+                      settings = std::move(*settings)] {
+        QElapsedTimer timer;
+        timer.start();
+        std::optional<model::WarpedGlyph> glyph;
+        try {
+            stages::SimpleProgress progress;
+            QString failure;
+            const std::optional<QVector<model::WarpedGlyph>> matched =
+                stages::matchGlyphs(data, {letter}, *glyphs, settings, progress, &failure);
+            if (matched && matched->size() == 1)
+                glyph = matched->first();
+        } catch (...) {
+            // A live preview that fails shows nothing; the release matches again and reports.
+        }
+        const double ms = double(timer.nsecsElapsed()) / 1e6;
+        QMetaObject::invokeMethod(
+            context, [this, drag, index, path, glyph, ms] { liveRematchDone(drag, index, path, glyph, ms); },
+            Qt::QueuedConnection);
+    });
+}
+
+void NodeEditTool::liveRematchDone(int drag, int index, const QPainterPath &path,
+                                   const std::optional<model::WarpedGlyph> &glyph, double milliseconds)
+{
+    m_liveBusy = false;
+    m_lastRematchMs = milliseconds;
+    const bool current = drag == m_drag && m_dragElement >= 0 && m_target == Target::Subregion && index == m_index;
+    // A result for a drag that ended, or for another path, is stale: dropped.
+    if (current && glyph) {
+        const int g = m_project->glyphIndexOf(m_project->subregions().at(index).letter);
+        if (g >= 0 && g < m_scene->glyphItems().size()) {
+            m_liveGlyph = glyph;
+            m_livePath = path;
+            ++m_liveRematches;
+            QPainterPath outline = glyph->outline;
+            outline.setFillRule(Qt::OddEvenFill);
+            m_scene->glyphItems().at(g)->setPath(outline); // drawn as plain ink until the release
+        }
+    }
+    if (m_liveHasWanted && m_dragElement >= 0 && m_target == Target::Subregion)
+        startLiveRematch(); // the newest path moved to while this one was matched
 }
 
 bool NodeEditTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QPointF &scenePos)
 {
     if (m_dragElement < 0 || event->button() != Qt::LeftButton)
         return false;
+    m_releasing = true; // the final path is matched below, not on the worker
     mouseMove(view, event, scenePos);
+    m_releasing = false;
     const QPainterPath path = m_preview;
     m_dragElement = -1;
+    m_liveHasWanted = false;
     if (path != m_dragStart)
         commit(path);
     return true;
@@ -433,6 +500,7 @@ void NodeEditTool::cancel(CanvasView *)
     if (m_dragElement < 0)
         return;
     m_dragElement = -1;
+    m_liveHasWanted = false;
     if (QGraphicsPathItem *item = targetItem())
         item->setPath(m_dragStart);
     if (m_target == Target::Subregion && m_liveGlyph) {

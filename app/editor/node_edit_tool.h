@@ -4,12 +4,15 @@
 
 #include <callipack/stages/glyph_matching.h>
 
+#include <QObject>
 #include <QPainterPath>
 #include <QPointF>
 #include <QString>
+#include <QThreadPool>
 #include <QVector>
 
 #include <functional>
+#include <memory>
 #include <optional>
 
 class QGraphicsItem;
@@ -56,13 +59,19 @@ public:
     /// true replaces the glyph, false keeps it. Without one the glyph is kept.
     void setHandEditQuestion(std::function<bool(const QString &letter)> question) { m_askHandEdit = std::move(question); }
 
-    /// Live re-matching while a subregion node is dragged (§3.3–3.4 on the region as it is):
-    /// done on each move while the last re-match of a letter took at most `milliseconds`
-    /// (default 16, a frame), else only on release. 0 turns it off; a large value forces it.
-    void setLiveRematchBudget(double milliseconds) { m_liveBudget = milliseconds; }
+    /// Live re-matching while a subregion node is dragged (§3.3–3.4 on the region as it is; issue
+    /// 16, item 3): on each move the letter is matched to the path as it is on a worker thread,
+    /// the glyph on the canvas following as results arrive; moves made while one is under way
+    /// are folded into the newest path, and a result for a drag that ended is dropped. The
+    /// release matches the final path (or keeps the live match of exactly that path). Off, the
+    /// letter is re-matched on release only.
+    void setLiveRematching(bool on) { m_liveOn = on; }
+    bool isLiveRematching() const { return m_liveOn; }
+    /// Whether a live re-match is under way on the worker.
+    bool liveRematchPending() const { return m_liveBusy; }
     /// How long the last re-match of one letter took (ms), or -1 before the first.
     double lastRematchMilliseconds() const { return m_lastRematchMs; }
-    /// Re-matches done live during the current or last drag.
+    /// Live re-matches shown during the current or last drag.
     int liveRematches() const { return m_liveRematches; }
     /// The letter whose subregion node the last drag step snapped to, or −1.
     int snappedTo() const { return m_snappedTo; }
@@ -102,6 +111,11 @@ private:
     /// with *error.
     std::optional<model::WarpedGlyph> rematch(int subregion, const QPainterPath &path, QString *error);
     void livePreview();
+    /// Starts the worker on the newest path wanted (m_liveWanted).
+    void startLiveRematch();
+    /// A worker's result, on the GUI thread: shown when its drag is still under way.
+    void liveRematchDone(int drag, int index, const QPainterPath &path,
+                         const std::optional<model::WarpedGlyph> &glyph, double milliseconds);
     enum class Edit { Move, Insert, Delete, Smooth, Corner };
     void commit(const QPainterPath &path, Edit edit = Edit::Move);
     bool locked() const;
@@ -119,9 +133,16 @@ private:
     QVector<QGraphicsItem *> m_handles;
     int m_dragElement = -1;
     int m_selectedNode = -1;
-    double m_liveBudget = 16.0;
+    bool m_liveOn = true;
     double m_lastRematchMs = -1.0;
     int m_liveRematches = 0;
+    int m_drag = 0;              // counts drags, so a result knows whether its drag is over
+    bool m_releasing = false;    // the release's last move: matched on the GUI thread
+    bool m_liveBusy = false;     // a live re-match is on the worker
+    bool m_liveHasWanted = false;
+    QPainterPath m_liveWanted;   // the newest path a live re-match is wanted for
+    QThreadPool m_livePool;      // one thread
+    std::unique_ptr<QObject> m_liveContext; // receives the worker's results (the destructor waits for the worker first)
     int m_snappedTo = -1;
     /// The glyph matched live for m_livePath (reused on release when the path is final).
     std::optional<model::WarpedGlyph> m_liveGlyph;

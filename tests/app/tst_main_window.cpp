@@ -998,6 +998,22 @@ void dragScene(CanvasView *view, const QPointF &from, const QPointF &to)
     QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, b);
 }
 
+// The same drag, each move waiting until the node tool's live re-match of it has arrived.
+void dragSceneWaitingForLiveMatches(CanvasView *view, callipack::app::NodeEditTool *tool, const QPointF &from,
+                                    const QPointF &to)
+{
+    const QPoint a = view->mapFromScene(from), b = view->mapFromScene(to);
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, a);
+    for (int step = 1; step <= 4; ++step) {
+        const QPoint p = a + (b - a) * step / 4;
+        QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(view->viewport(), &move);
+        QTRY_VERIFY_WITH_TIMEOUT(!tool->liveRematchPending(), 20000);
+    }
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, b);
+}
+
 // An on-curve node of a path that can be dragged `inward` px towards the path's centre and stays
 // on screen: its element index, or -1.
 int onCurveNode(const QPainterPath &path, CanvasView *view, double inward, QPointF *from, QPointF *to)
@@ -1086,11 +1102,11 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     QCOMPARE(t.window.nodeTool()->nodePositions().size(), regionsBefore[region].path.elementCount());
     QCOMPARE(t.stack().count(), 0); // selecting is no edit
 
-    // Live re-matching forced on (this machine may be slower than a frame): the glyph follows
-    // during the drag, and the release keeps the last live match of the final path.
-    t.window.nodeTool()->setLiveRematchBudget(1e9);
-    dragScene(t.window.canvas(), from, to);
-    QVERIFY(t.window.nodeTool()->liveRematches() >= 4);
+    // Live re-matching (issue 16, item 3): the glyph follows during the drag, matched on the
+    // worker, and the release keeps the last live match of the final path.
+    QVERIFY(t.window.nodeTool()->isLiveRematching());
+    dragSceneWaitingForLiveMatches(t.window.canvas(), t.window.nodeTool(), from, to);
+    QCOMPARE(t.window.nodeTool()->liveRematches(), 4);
     QVERIFY(t.window.nodeTool()->lastRematchMilliseconds() > 0);
     qInfo("re-match of one letter during the drag: %.1f ms", t.window.nodeTool()->lastRematchMilliseconds());
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
@@ -1120,14 +1136,33 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     QCOMPARE(project.subregions(), regionsAfter);
     QCOMPARE(project.glyphs(), glyphsAfter);
 
+    // A quick drag, released before the worker's results come: they are dropped, and the
+    // glyph on the canvas is the one matched on release.
+    t.stack().undo();
+    t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Subregion, region);
+    dragScene(t.window.canvas(), from, to);
+    QTRY_VERIFY_WITH_TIMEOUT(!t.window.nodeTool()->liveRematchPending(), 20000);
+    QTest::qWait(50); // any queued result delivered
+    QCOMPARE(project.subregions(), regionsAfter);
+    QCOMPARE(project.glyphs(), glyphsAfter);
+    {
+        QPainterPath shown = t.window.scene()->glyphItems().at(g)->path();
+        QPainterPath model = project.glyphs()[g].outline;
+        shown.setFillRule(Qt::OddEvenFill);
+        model.setFillRule(Qt::OddEvenFill);
+        QCOMPARE(shown, model);
+    }
+
     // The same drag with live re-matching off gives the same result, matched on release.
     t.stack().undo();
-    t.window.nodeTool()->setLiveRematchBudget(0);
+    t.window.nodeTool()->setLiveRematching(false);
     t.window.nodeTool()->select(callipack::app::NodeEditTool::Target::Subregion, region);
     dragScene(t.window.canvas(), from, to);
     QCOMPARE(t.window.nodeTool()->liveRematches(), 0);
+    QVERIFY(!t.window.nodeTool()->liveRematchPending());
     QCOMPARE(project.subregions(), regionsAfter);
     QCOMPARE(project.glyphs(), glyphsAfter);
+    t.window.nodeTool()->setLiveRematching(true);
 }
 
 void TestMainWindow::dragGlyphNodeMarksItHandEdited()

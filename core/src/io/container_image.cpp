@@ -28,9 +28,9 @@ namespace {
 
 bool hasTransparency(const QImage &argb)
 {
-    for (int y = 0; y < argb.height(); ++y) {
+    for (int y = 0, rows = argb.height(); y < rows; ++y) {
         const QRgb *row = reinterpret_cast<const QRgb *>(argb.constScanLine(y));
-        for (int x = 0; x < argb.width(); ++x)
+        for (int x = 0, columns = argb.width(); x < columns; ++x)
             if (qAlpha(row[x]) < 255)
                 return true;
     }
@@ -107,9 +107,9 @@ std::optional<QImage> containerFromImage(const QImage &image, InsideMode mode, Q
 qint64 insidePixelCount(const QImage &container)
 {
     qint64 n = 0;
-    for (int y = 0; y < container.height(); ++y) {
+    for (int y = 0, rows = container.height(); y < rows; ++y) {
         const uchar *row = container.constScanLine(y);
-        for (int x = 0; x < container.width(); ++x)
+        for (int x = 0, columns = container.width(); x < columns; ++x)
             n += row[x] == 0;
     }
     return n;

@@ -179,10 +179,10 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         p.end();
         if (any) {
             // Inside both: dark in the container and dark in the mask.
-            for (int y = 0; y < mask.height(); ++y) {
+            for (int y = 0, rows = mask.height(); y < rows; ++y) {
                 uchar *m = mask.scanLine(y);
                 const uchar *c = project.container.constScanLine(y);
-                for (int x = 0; x < mask.width(); ++x)
+                for (int x = 0, columns = mask.width(); x < columns; ++x)
                     m[x] = (m[x] == 0 && c[x] == 0) ? 0 : 255;
             }
             drawing.excluded = containerPath(mask);
@@ -307,11 +307,11 @@ QPainterPath containerPath(const QImage &container)
     const QImage grey = normalizedContainer(container);
     QImage inside(grey.size(), QImage::Format_Grayscale8);
     qint64 edges = 0; // pixel sides between inside and outside: the boundary's length
-    for (int y = 0; y < grey.height(); ++y) {
+    for (int y = 0, rows = grey.height(); y < rows; ++y) {
         const uchar *in = grey.constScanLine(y);
         const uchar *above = y > 0 ? grey.constScanLine(y - 1) : nullptr;
         uchar *out = inside.scanLine(y);
-        for (int x = 0; x < grey.width(); ++x) {
+        for (int x = 0, columns = grey.width(); x < columns; ++x) {
             out[x] = in[x] == 0 ? 1 : 0;
             edges += (x > 0 && (in[x] == 0) != (in[x - 1] == 0)) + (above && (in[x] == 0) != (above[x] == 0));
         }

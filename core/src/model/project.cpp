@@ -338,12 +338,12 @@ std::optional<QPointF> nearestInsidePoint(const QImage &container, const QPointF
     if (maxRadius < 0) {
         double best = std::numeric_limits<double>::infinity();
         QPointF found;
-        for (int y = 0; y < container.height(); ++y) {
+        for (int y = 0, rows = container.height(); y < rows; ++y) {
             const uchar *row = container.constScanLine(y);
             const double dy = y + 0.5 - p.y();
             if (dy * dy >= best)
                 continue;
-            for (int x = 0; x < container.width(); ++x) {
+            for (int x = 0, columns = container.width(); x < columns; ++x) {
                 if (row[x] != 0)
                     continue;
                 const double dx = x + 0.5 - p.x();
@@ -392,9 +392,9 @@ QImage normalizedContainer(const QImage &image)
         return {};
     QImage grey = normalizedMask(image);
     bool bilevel = true;
-    for (int y = 0; y < grey.height() && bilevel; ++y) {
+    for (int y = 0, rows = grey.height(); y < rows && bilevel; ++y) {
         const uchar *row = grey.constScanLine(y);
-        for (int x = 0; x < grey.width(); ++x) {
+        for (int x = 0, columns = grey.width(); x < columns; ++x) {
             if (row[x] != 0 && row[x] != 255) {
                 bilevel = false;
                 break;
@@ -404,9 +404,9 @@ QImage normalizedContainer(const QImage &image)
     if (bilevel)
         return grey;
     grey.detach();
-    for (int y = 0; y < grey.height(); ++y) {
+    for (int y = 0, rows = grey.height(); y < rows; ++y) {
         uchar *row = grey.scanLine(y);
-        for (int x = 0; x < grey.width(); ++x)
+        for (int x = 0, columns = grey.width(); x < columns; ++x)
             row[x] = row[x] < 128 ? 0 : 255;
     }
     return grey;

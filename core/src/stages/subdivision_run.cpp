@@ -66,9 +66,9 @@ private:
         // turning back is a quarter turn clockwise.
         QImage out(image.height(), image.width(), image.format());
         const int bytes = image.depth() / 8;
-        for (int y = 0; y < image.height(); ++y) {
+        for (int y = 0, rows = image.height(); y < rows; ++y) {
             const uchar *row = image.constScanLine(y);
-            for (int x = 0; x < image.width(); ++x) {
+            for (int x = 0, columns = image.width(); x < columns; ++x) {
                 // to work: (x, y) → (y, W − 1 − x); back: (u, v) → (H' − 1 − v, u) with H' the
                 // working image's height, which is the original width.
                 const int ox = toWork ? y : image.height() - 1 - y;
