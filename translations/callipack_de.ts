@@ -4,7 +4,7 @@
 <context>
     <name>LetterItem</name>
     <message>
-        <location filename="../app/editor/letter_item.cpp" line="98"/>
+        <location filename="../app/editor/canvas/letter_item.cpp" line="98"/>
         <source>Letter %1 of the word: %2%3</source>
         <translation>Buchstabe %1 des Worts: %2%3</translation>
     </message>
@@ -30,37 +30,37 @@
 <context>
     <name>MoveLetterTool</name>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="49"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="49"/>
         <source>Drag to scale the letter</source>
         <translation>Ziehen, um den Buchstaben zu skalieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="50"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="50"/>
         <source>Drag to turn the letter (Shift: 15° steps)</source>
         <translation>Ziehen, um den Buchstaben zu drehen (Umschalt: in 15°-Schritten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="186"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="186"/>
         <source>scale %1</source>
         <translation>Skalierung %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="187"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="187"/>
         <source>turn %1°</source>
         <translation>Drehung %1°</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="200"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="200"/>
         <source>x %1  y %2</source>
         <translation>x %1  y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="206"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="206"/>
         <source>  · lined up with ‘%1’</source>
         <translation>  · ausgerichtet an „%1“</translation>
     </message>
     <message>
-        <location filename="../app/editor/move_letter_tool.cpp" line="209"/>
+        <location filename="../app/editor/tools/move_letter_tool.cpp" line="209"/>
         <source>  · on the container&apos;s edge</source>
         <translation>  · am Rand des Containers</translation>
     </message>
@@ -1069,102 +1069,102 @@
 <context>
     <name>StageJobs</name>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="22"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="22"/>
         <source>Auto place 1 letter</source>
         <translation>1 Buchstaben verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="22"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="22"/>
         <source>Auto place %1 letters</source>
         <translation>%1 Buchstaben verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="27"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="27"/>
         <source>%1, 1 thin part drawn from the container</source>
         <translation>%1, 1 dünner Teil aus dem Behälter gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="28"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="28"/>
         <source>%1, %2 thin parts drawn from the container</source>
         <translation>%1, %2 dünne Teile aus dem Behälter gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="42"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="42"/>
         <source>Subdivide (no relaxation)</source>
         <translation>Unterteilen (ohne Relaxation)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="43"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="43"/>
         <source>Subdivide (1 step)</source>
         <translation>Unterteilen (1 Schritt)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="44"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="44"/>
         <source>Subdivide (%1 steps)</source>
         <translation>Unterteilen (%1 Schritte)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="55"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="55"/>
         <source>%1, 1 locked glyph re-fitted</source>
         <translation>%1, 1 fixierte Glyphe neu eingepasst</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="56"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="56"/>
         <source>%1, %2 locked glyphs re-fitted or kept</source>
         <translation>%1, %2 fixierte Glyphen neu eingepasst oder behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="57"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="57"/>
         <source>%1, 1 locked glyph kept</source>
         <translation>%1, 1 fixierte Glyphe behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="57"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="57"/>
         <source>%1, %2 locked glyphs kept</source>
         <translation>%1, %2 fixierte Glyphen behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="65"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="65"/>
         <source>there is no photo to segment: use File › New from Photo first</source>
         <translation>es gibt kein Foto zum Segmentieren: zuerst Datei › Neu aus Foto wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="70"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="70"/>
         <source>draw at least one foreground and one background stroke first</source>
         <translation>zuerst mindestens einen Pinselstrich auf das Objekt und einen auf den Hintergrund malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="74"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="74"/>
         <source>the segmenter returned no mask of the photo&apos;s size</source>
         <translation>die Segmentierung lieferte keine Maske in der Größe des Fotos</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="77"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="77"/>
         <source>the segmentation found no object: add foreground strokes on it</source>
         <translation>die Segmentierung fand kein Objekt: weitere Pinselstriche auf das Objekt malen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="80"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="80"/>
         <source>Segment the photo</source>
         <translation>Foto segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="100"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="100"/>
         <source>Warp &amp; match 1 letter</source>
         <translation>1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="100"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="100"/>
         <source>Warp &amp; match %1 letters</source>
         <translation>%1 Buchstaben verzerren &amp; zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="103"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="103"/>
         <source>%1 (1 could not be matched)</source>
         <translation>%1 (1 Buchstabe nicht zugeordnet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_jobs.cpp" line="104"/>
+        <location filename="../app/editor/jobs/stage_jobs.cpp" line="104"/>
         <source>%1 (%2 could not be matched)</source>
         <translation>%1 (%2 Buchstaben nicht zugeordnet)</translation>
     </message>
@@ -1172,12 +1172,12 @@
 <context>
     <name>callipack::app::CandidatesDialog</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="398"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="398"/>
         <source>Typefaces &amp; Cases</source>
         <translation>Schriftarten &amp; Schreibweisen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="405"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="405"/>
         <source>This project&apos;s candidate typefaces (§3.4), tried in this order. Warp &amp; Match again to use them.</source>
         <translation>Die Kandidaten-Schriftarten dieses Projekts (§3.4), in dieser Reihenfolge versucht. Erneut zuordnen, um sie zu verwenden.</translation>
     </message>
@@ -1185,103 +1185,103 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="382"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="382"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="389"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="389"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="391"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="391"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="392"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="392"/>
         <source>Word region: words %1 of the text are packed here, and only they</source>
         <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="182"/>
-        <location filename="../app/editor/canvas_scene.cpp" line="600"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="182"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="600"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="165"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="165"/>
         <source>drawing its style was cancelled; it is drawn again when its style, glyph or subregion changes</source>
         <translation>das Zeichnen seines Stils wurde abgebrochen; er wird wieder gezeichnet, sobald sich Stil, Glyphe oder Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="180"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="180"/>
         <source>Its style is being drawn</source>
         <translation>Sein Stil wird gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="568"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="568"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="590"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="590"/>
         <source>Could not be matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="613"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="613"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="619"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="619"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="621"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="621"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="733"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="733"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="734"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="734"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="735"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="735"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="736"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="736"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="737"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="737"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="738"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="738"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="739"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="739"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas_scene.cpp" line="740"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="740"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1289,22 +1289,22 @@
 <context>
     <name>callipack::app::CorrespondencePlot</name>
     <message>
-        <location filename="../app/editor/correspondence_plot.cpp" line="19"/>
+        <location filename="../app/editor/docks/correspondence_plot.cpp" line="19"/>
         <source>Δ over every correspondence of this candidate (Xu &amp; Kaplan, Fig. 9): click or use the arrow keys to see another</source>
         <translation>Δ über jede Zuordnung dieses Kandidaten (Xu &amp; Kaplan, Abb. 9): klicken oder mit den Pfeiltasten eine andere ansehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/correspondence_plot.cpp" line="63"/>
+        <location filename="../app/editor/docks/correspondence_plot.cpp" line="63"/>
         <source>Match again to see this candidate&apos;s correspondences</source>
         <translation>Erneut zuordnen, um die Zuordnungen dieses Kandidaten zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/correspondence_plot.cpp" line="117"/>
+        <location filename="../app/editor/docks/correspondence_plot.cpp" line="117"/>
         <source>not scored</source>
         <translation>nicht bewertet</translation>
     </message>
     <message>
-        <location filename="../app/editor/correspondence_plot.cpp" line="119"/>
+        <location filename="../app/editor/docks/correspondence_plot.cpp" line="119"/>
         <source>shift %1 of %2 · Δ %3</source>
         <translation>Verschiebung %1 von %2 · Δ %3</translation>
     </message>
@@ -1312,42 +1312,42 @@
 <context>
     <name>callipack::app::CurveTool</name>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="95"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="95"/>
         <source>The %1 layer is hidden or locked (Layers dock)</source>
         <translation>Die Ebene „%1“ ist ausgeblendet oder gesperrt (Ebenen-Dock)</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="109"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="109"/>
         <source>Constraint curves need a container: segment the photo or open a container image first.</source>
         <translation>Vorgabekurven brauchen einen Container: Segmentieren Sie zuerst das Foto oder öffnen Sie ein Container-Bild.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="116"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="116"/>
         <source>Start a guide curve on a glyph: it steers that glyph&apos;s strokes.</source>
         <translation>Beginnen Sie eine Führungskurve auf einer Glyphe: Sie lenkt deren Striche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="172"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="172"/>
         <source>Draw round the area: the lasso closes itself where you let go.</source>
         <translation>Umfahren Sie den Bereich: Das Lasso schließt sich, wo Sie loslassen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="184"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="184"/>
         <source>Draw round the words: the lasso closes itself where you let go.</source>
         <translation>Um die Wörter herum zeichnen: Das Lasso schließt sich, wo Sie loslassen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="200"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="200"/>
         <source>Draw the word region round the letters of its words, or select them first.</source>
         <translation>Den Wortbereich um die Buchstaben seiner Wörter zeichnen oder diese zuerst auswählen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="211"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="211"/>
         <source>Word %1 already has a word region: delete that one first (right-click it).</source>
         <translation>Wort %1 hat schon einen Wortbereich: diesen zuerst löschen (Rechtsklick darauf).</translation>
     </message>
     <message>
-        <location filename="../app/editor/curve_tool.cpp" line="220"/>
+        <location filename="../app/editor/tools/curve_tool.cpp" line="220"/>
         <source>Drag along the direction the strokes should follow.</source>
         <translation>Ziehen Sie in der Richtung, der die Striche folgen sollen.</translation>
     </message>
@@ -1355,67 +1355,67 @@
 <context>
     <name>callipack::app::ExportDialog</name>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="23"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="23"/>
         <source>Export Options</source>
         <translation>Exportoptionen</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="25"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="25"/>
         <source>Export to &lt;b&gt;%1&lt;/b&gt; (%2)</source>
         <translation>Export nach &lt;b&gt;%1&lt;/b&gt; (%2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="30"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="30"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="31"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="31"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="33"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="33"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="35"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="35"/>
         <source>&amp;Glyphs</source>
         <translation>&amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="42"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="42"/>
         <source>&amp;Transparent background</source>
         <translation>Transparenter &amp;Hintergrund</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="44"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="44"/>
         <source>No white page behind the drawing</source>
         <translation>Keine weiße Seite hinter der Zeichnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="51"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="51"/>
         <source> ×</source>
         <translation> ×</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="52"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="52"/>
         <source>Output pixels per container pixel</source>
         <translation>Ausgabepixel je Container-Pixel</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="60"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="60"/>
         <source>&amp;Scale (PNG):</source>
         <translation>&amp;Skalierung (PNG):</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="64"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="64"/>
         <source>&amp;Export</source>
         <translation>&amp;Exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/export_dialog.cpp" line="119"/>
+        <location filename="../app/editor/dialogs/export_dialog.cpp" line="119"/>
         <source>%1 × %2 pixels</source>
         <translation>%1 × %2 Pixel</translation>
     </message>
@@ -1423,32 +1423,32 @@
 <context>
     <name>callipack::app::LayersWidget</name>
     <message>
-        <location filename="../app/editor/layers_widget.cpp" line="32"/>
+        <location filename="../app/editor/docks/layers_widget.cpp" line="32"/>
         <source>Layer</source>
         <translation>Ebene</translation>
     </message>
     <message>
-        <location filename="../app/editor/layers_widget.cpp" line="32"/>
+        <location filename="../app/editor/docks/layers_widget.cpp" line="32"/>
         <source>Lock</source>
         <translation>Sperre</translation>
     </message>
     <message>
-        <location filename="../app/editor/layers_widget.cpp" line="36"/>
+        <location filename="../app/editor/docks/layers_widget.cpp" line="36"/>
         <source>Tick to show a layer; lock it to keep the canvas tools off it</source>
         <translation>Ankreuzen, um eine Ebene zu zeigen; sperren, damit die Werkzeuge sie nicht ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/layers_widget.cpp" line="44"/>
+        <location filename="../app/editor/docks/layers_widget.cpp" line="44"/>
         <source>Nothing on the canvas edits this layer</source>
         <translation>Kein Werkzeug auf der Zeichenfläche bearbeitet diese Ebene</translation>
     </message>
     <message>
-        <location filename="../app/editor/layers_widget.cpp" line="72"/>
+        <location filename="../app/editor/docks/layers_widget.cpp" line="72"/>
         <source>Locked: the canvas tools leave it alone</source>
         <translation>Gesperrt: Die Werkzeuge lassen sie unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/layers_widget.cpp" line="72"/>
+        <location filename="../app/editor/docks/layers_widget.cpp" line="72"/>
         <source>Unlocked</source>
         <translation>Entsperrt</translation>
     </message>
@@ -1456,339 +1456,339 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="104"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="104"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="104"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="104"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="104"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="104"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="105"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="105"/>
         <source>The letter&apos;s word and line in the text</source>
         <translation>Wort und Zeile des Buchstabens im Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="110"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="110"/>
         <source>Type the text to pack: words, and lines on lines</source>
         <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="111"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="111"/>
         <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
         <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="114"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="114"/>
         <source>Set Text</source>
         <translation>Text setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="116"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="116"/>
         <source>Set the text typed above (Ctrl+Return)</source>
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="120"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="120"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="121"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="121"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="122"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="122"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="123"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="123"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="126"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="126"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="127"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="127"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="128"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="128"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="147"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="147"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="148"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="148"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="149"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="149"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="150"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="150"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="151"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="151"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="166"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="166"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="173"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="173"/>
         <source>&amp;Use This Correspondence</source>
         <translation>Diese &amp;Zuordnung verwenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="175"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="175"/>
         <source>Draw the selected candidate with the correspondence shown in the plot</source>
         <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="182"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="182"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="189"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="189"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="307"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="307"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="310"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="310"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="315"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="315"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="317"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="317"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="318"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="318"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="319"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="319"/>
         <source> (stale)</source>
         <translation> (veraltet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="321"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="321"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="327"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="327"/>
         <source>Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it</source>
         <translation>Fixiert: von Hand bearbeitet. Spätere Läufe behalten sie; „Lösen und neu zuordnen“ (Kontextmenü) ersetzt sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="328"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="328"/>
         <source>Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it</source>
         <translation>Fixiert: Ihre Wahl. Spätere Läufe behalten sie; „Fixierung lösen“ oder „Lösen und neu zuordnen“ (Kontextmenü) gibt sie frei</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="373"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="373"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="379"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="379"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="380"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="380"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="386"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="386"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="387"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="387"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="388"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="388"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="391"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="391"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="394"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="394"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="396"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="396"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="396"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="396"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="397"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="397"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="398"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="398"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="440"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="440"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="446"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="446"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="447"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="447"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="452"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="452"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="456"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="456"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="458"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="458"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="460"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="460"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="522"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="522"/>
         <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="609"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="609"/>
         <source>&amp;Lock Glyphs</source>
         <translation>Glyphen &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="609"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="609"/>
         <source>&amp;Lock Glyph</source>
         <translation>Glyphe &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="613"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="613"/>
         <source>U&amp;nlock Glyphs</source>
         <translation>Fixierung der Glyphen &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="613"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="613"/>
         <source>U&amp;nlock Glyph</source>
         <translation>Fixierung &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="616"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="616"/>
         <source>Later runs may change it again; a glyph edited by hand stays locked</source>
         <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/letters_widget.cpp" line="618"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="618"/>
         <source>Unlock and &amp;Re-match</source>
         <translation>Lösen und &amp;neu zuordnen</translation>
     </message>
@@ -3166,87 +3166,87 @@
 <context>
     <name>callipack::app::NodeEditTool</name>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="131"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="131"/>
         <source>A closed path keeps at least three nodes</source>
         <translation>Ein geschlossener Pfad behält mindestens drei Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="275"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="275"/>
         <source>The Warped Glyphs layer is locked (Layers dock)</source>
         <translation>Die Ebene Verzerrte Glyphen ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="276"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="276"/>
         <source>The Subregions layer is locked (Layers dock)</source>
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="367"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="367"/>
         <source>Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)</source>
         <translation>Am Knoten des Teilbereichs von ‚%1‘ eingerastet (Alt gedrückt halten, um frei zu ziehen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="526"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="526"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="527"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="527"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="528"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="528"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="529"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="529"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="530"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="530"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="539"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="539"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="540"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="540"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="541"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="541"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="542"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="542"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="543"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="543"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="550"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="550"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="559"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="559"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/node_edit_tool.cpp" line="561"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="561"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>
@@ -3254,34 +3254,34 @@
 <context>
     <name>callipack::app::ParameterForm</name>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="71"/>
+        <location filename="../app/editor/docks/parameter_form.cpp" line="71"/>
         <source>on</source>
         <translation>ein</translation>
     </message>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="71"/>
+        <location filename="../app/editor/docks/parameter_form.cpp" line="71"/>
         <source>off</source>
         <translation>aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="89"/>
+        <location filename="../app/editor/docks/parameter_form.cpp" line="89"/>
         <source>Default: %1</source>
         <translation>Vorgabe: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="90"/>
+        <location filename="../app/editor/docks/parameter_form.cpp" line="90"/>
         <source>%1
 Default: %2</source>
         <translation>%1
 Vorgabe: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="98"/>
+        <location filename="../app/editor/docks/parameter_form.cpp" line="98"/>
         <source>This plugin has no settings.</source>
         <translation>Dieses Plugin hat keine Einstellungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/parameter_form.cpp" line="216"/>
+        <location filename="../app/editor/docks/parameter_form.cpp" line="216"/>
         <source>Choose %1</source>
         <translation>%1 wählen</translation>
     </message>
@@ -3289,12 +3289,12 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::PluginsDialog</name>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="25"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="25"/>
         <source>About Plugins</source>
         <translation>Über Plugins</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/editor/plugins_dialog.cpp" line="32"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="32"/>
         <source>%n plugin(s) found, %1 loaded.</source>
         <translation>
             <numerusform>%n Plugin gefunden, %1 geladen.</numerusform>
@@ -3302,47 +3302,47 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="36"/>
         <source>Id</source>
         <translation>Kennung</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="36"/>
         <source>Name</source>
         <translation>Name</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="36"/>
         <source>Version</source>
         <translation>Version</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="36"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="36"/>
         <source>Stage</source>
         <translation>Stufe</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="37"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="37"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="37"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="37"/>
         <source>Error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="37"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="37"/>
         <source>Path</source>
         <translation>Pfad</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="48"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="48"/>
         <source>loaded</source>
         <translation>geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/plugins_dialog.cpp" line="48"/>
+        <location filename="../app/editor/dialogs/plugins_dialog.cpp" line="48"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
@@ -3350,107 +3350,107 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::PreferencesDialog</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="220"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="220"/>
         <source>Cases tried for each letter</source>
         <translation>Für jeden Buchstaben versuchte Schreibweisen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="221"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="221"/>
         <source>&amp;Lower case</source>
         <translation>&amp;Kleinbuchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="223"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="223"/>
         <source>&amp;Upper case</source>
         <translation>&amp;Großbuchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="266"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="266"/>
         <source>Try at least one case.</source>
         <translation>Mindestens eine Schreibweise versuchen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="322"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="322"/>
         <source>Preferences</source>
         <translation>Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="323"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="323"/>
         <source>New projects</source>
         <translation>Neue Projekte</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="333"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="333"/>
         <source>Shape weight &amp;α:</source>
         <translation>Gewicht der &amp;Form α:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="334"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="334"/>
         <source>Orientation weight &amp;β:</source>
         <translation>Gewicht der &amp;Ausrichtung β:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="335"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="335"/>
         <source>Area weight &amp;γ:</source>
         <translation>Gewicht der F&amp;läche γ:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="337"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="337"/>
         <source>Candidate typefaces (§3.4), tried in this order:</source>
         <translation>Kandidaten-Schriftarten (§3.4), in dieser Reihenfolge versucht:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="339"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="339"/>
         <source>Matching cost Δ = α·Δg + β·Δo + γ·Δa:</source>
         <translation>Zuordnungskosten Δ = α·Δg + β·Δo + γ·Δa:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="342"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="342"/>
         <source>Safety</source>
         <translation>Sicherheit</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="346"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="346"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="347"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="347"/>
         <source>Off</source>
         <translation>Aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="349"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="349"/>
         <source>How often unsaved work is written to the recovery folder; 0 turns it off</source>
         <translation>Wie oft ungespeicherte Arbeit in den Wiederherstellungsordner geschrieben wird; 0 schaltet das aus</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="352"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="352"/>
         <source>Ask</source>
         <translation>Fragen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="353"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="353"/>
         <source>Re-fit them to the new subregions</source>
         <translation>In die neuen Teilbereiche einpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="354"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="354"/>
         <source>Keep them as they are</source>
         <translation>Unverändert behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="356"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="356"/>
         <source>What Subdivide does with glyphs you picked in the candidate browser, locked or edited by hand</source>
         <translation>Was Unterteilen mit Glyphen macht, die Sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet haben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="358"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="358"/>
         <source>Auto&amp;save every:</source>
         <translation>Automatisch &amp;sichern alle:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="359"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="359"/>
         <source>Loc&amp;ked glyphs when subdividing again:</source>
         <translation>Fi&amp;xierte Glyphen beim erneuten Unterteilen:</translation>
     </message>
@@ -3458,57 +3458,57 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::StageSettingsWidget</name>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="27"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="27"/>
         <source>Subdivide</source>
         <translation>Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="28"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="28"/>
         <source>Warp</source>
         <translation>Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="29"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="29"/>
         <source>Match</source>
         <translation>Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="30"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="30"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="31"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="31"/>
         <source>Segment</source>
         <translation>Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="32"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="32"/>
         <source>Judge</source>
         <translation>Prüfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="45"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="45"/>
         <source>The stage plugin whose settings the form shows</source>
         <translation>Das Stufen-Plugin, dessen Einstellungen das Formular zeigt</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="50"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="50"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="55"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="55"/>
         <source>No stage plugin is loaded</source>
         <translation>Kein Stufen-Plugin geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="71"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="71"/>
         <source>Reset to Defaults</source>
         <translation>Auf Vorgaben zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/stage_settings_widget.cpp" line="73"/>
+        <location filename="../app/editor/docks/stage_settings_widget.cpp" line="73"/>
         <source>Drop this plugin&apos;s settings saved in the project</source>
         <translation>Die im Projekt gespeicherten Einstellungen dieses Plugins verwerfen</translation>
     </message>
@@ -3516,87 +3516,87 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::StyleWidget</name>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="34"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="34"/>
         <source>How the glyphs are drawn: the loaded style plugins</source>
         <translation>Wie die Glyphen gezeichnet werden: die geladenen Stil-Plugins</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="56"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="56"/>
         <source>Reset Letter Settings</source>
         <translation>Buchstabeneinstellungen zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="58"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="58"/>
         <source>Drop these letters&apos; own values: they follow Stage Settings › Style again</source>
         <translation>Die eigenen Werte dieser Buchstaben verwerfen: Sie folgen wieder Stufeneinstellungen › Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="63"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="63"/>
         <source>Clear Guides</source>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="65"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="65"/>
         <source>Remove these letters&apos; guide curves</source>
         <translation>Die Führungskurven dieser Buchstaben entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="139"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="139"/>
         <source>%1 letters</source>
         <translation>%1 Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="197"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="197"/>
         <source>No guide curves (Guide tool, G)</source>
         <translation>Keine Führungskurven (Führung, G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="198"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="198"/>
         <source>1 guide curve</source>
         <translation>1 Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="198"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="198"/>
         <source>%1 guide curves</source>
         <translation>%1 Führungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="159"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="159"/>
         <source>No letters: type a word first.</source>
         <translation>Keine Buchstaben: zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="161"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="161"/>
         <source>All letters (select letters on the canvas to style only those)</source>
         <translation>Alle Buchstaben (Buchstaben auf der Zeichenfläche auswählen, um nur diese zu gestalten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="163"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="163"/>
         <source>Selected: %1</source>
         <translation>Ausgewählt: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="182"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="182"/>
         <source>The style “%1” is not loaded; the letters draw as plain ink.</source>
         <translation>Der Stil „%1“ ist nicht geladen; die Buchstaben werden als einfache Tinte gezeichnet.</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="246"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="246"/>
         <source>Draw %1 with %2</source>
         <translation>%1 mit %2 zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="275"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="275"/>
         <source>Set %1 of %2</source>
         <translation>%1 von %2 setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="287"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="287"/>
         <source>Reset style settings of %1</source>
         <translation>Stileinstellungen von %1 zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/style_widget.cpp" line="299"/>
+        <location filename="../app/editor/docks/style_widget.cpp" line="299"/>
         <source>Clear guide curves of %1</source>
         <translation>Führungskurven von %1 entfernen</translation>
     </message>
@@ -3604,88 +3604,88 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::TransformWidget</name>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="51"/>
-        <location filename="../app/editor/transform_widget.cpp" line="52"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="51"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="52"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="53"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="53"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="58"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="58"/>
         <source>Where the letter&apos;s seed is, across the container, in pixels</source>
         <translation>Wo der Startpunkt des Buchstabens liegt, waagrecht im Container, in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="59"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="59"/>
         <source>Where the letter&apos;s seed is, down the container, in pixels</source>
         <translation>Wo der Startpunkt des Buchstabens liegt, senkrecht im Container, in Pixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="60"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="60"/>
         <source>The letter&apos;s turn, in degrees clockwise (the arrows step by 15°)</source>
         <translation>Die Drehung des Buchstabens in Grad im Uhrzeigersinn (die Pfeile gehen in 15°-Schritten)</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="61"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="61"/>
         <source>The letter&apos;s size, 1 being the size Auto Place or Subdivide gave it</source>
         <translation>Die Größe des Buchstabens; 1 ist die Größe, die Automatisch platzieren oder Unterteilen ihm gab</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="72"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="72"/>
         <source>&amp;X:</source>
         <translation>&amp;X:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="73"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="73"/>
         <source>&amp;Y:</source>
         <translation>&amp;Y:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="74"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="74"/>
         <source>A&amp;ngle:</source>
         <translation>&amp;Winkel:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="75"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="75"/>
         <source>Sc&amp;ale:</source>
         <translation>&amp;Skalierung:</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="142"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="142"/>
         <source>Select a letter on the canvas to place it by numbers.</source>
         <translation>Einen Buchstaben auf der Zeichenfläche auswählen, um ihn mit Zahlen zu platzieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="155"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="155"/>
         <source>Letter ‘%1’</source>
         <translation>Buchstabe ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="156"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="156"/>
         <source>%1 letters: X and Y move them together; angle and scale set each</source>
         <translation>%1 Buchstaben: X und Y verschieben sie gemeinsam; Winkel und Skalierung gelten für jeden</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="177"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="177"/>
         <source>(%1, %2) is outside the container: the letter went to the nearest point inside, (%3, %4).</source>
         <translation>(%1, %2) liegt außerhalb des Containers: Der Buchstabe steht jetzt am nächsten Punkt darin, (%3, %4).</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="187"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="187"/>
         <source>That would move ‘%1’ outside the container: nothing moved.</source>
         <translation>Damit läge „%1“ außerhalb des Containers: Nichts wurde verschoben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="243"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="243"/>
         <source>Turn %1 letters</source>
         <translation>%1 Buchstaben drehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/transform_widget.cpp" line="253"/>
+        <location filename="../app/editor/docks/transform_widget.cpp" line="253"/>
         <source>Scale %1 letters</source>
         <translation>%1 Buchstaben skalieren</translation>
     </message>
@@ -3693,62 +3693,62 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::app::TypefaceListEditor</name>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="69"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="69"/>
         <source>Tried in this order; drag to reorder</source>
         <translation>In dieser Reihenfolge versucht; zum Umordnen ziehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="70"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="70"/>
         <source>&amp;Add…</source>
         <translation>&amp;Hinzufügen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="72"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="72"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="74"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="74"/>
         <source>Move U&amp;p</source>
         <translation>Nach &amp;oben</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="75"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="75"/>
         <source>Move Do&amp;wn</source>
         <translation>Nach &amp;unten</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="76"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="76"/>
         <source>&amp;Paper&apos;s Four</source>
         <translation>&amp;Vier aus dem Artikel</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="78"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="78"/>
         <source>URW Bookman, Bitstream Vera Sans, Nimbus Mono PS and DejaVu Serif, bold (§3.4)</source>
         <translation>URW Bookman, Bitstream Vera Sans, Nimbus Mono PS und DejaVu Serif, fett (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="136"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="136"/>
         <source>Add at least one typeface.</source>
         <translation>Mindestens eine Schriftart hinzufügen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="140"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="140"/>
         <source>“%1” cannot be used: %2</source>
         <translation>„%1“ kann nicht verwendet werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="165"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="165"/>
         <source>Add Typeface</source>
         <translation>Schriftart hinzufügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="181"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="181"/>
         <source>&amp;Family:</source>
         <translation>&amp;Familie:</translation>
     </message>
     <message>
-        <location filename="../app/editor/preferences_dialog.cpp" line="182"/>
+        <location filename="../app/editor/dialogs/preferences_dialog.cpp" line="182"/>
         <source>&amp;Style:</source>
         <translation>&amp;Schnitt:</translation>
     </message>

@@ -1,66 +1,75 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# callipack: the Qt Widgets editor (main window, canvas, tools, docks).
+# callipack: the Qt Widgets editor — the main window here, and its rooms: canvas/, tools/,
+# docks/, dialogs/, jobs/ (docs/architecture.md).
 
 # Everything but main.cpp: tests/app compiles the window from these same sources (one target
 # per folder, so no library target here). Read them with
 #   get_target_property(<var> callipack CALLIPACK_WINDOW_SOURCES)
 set(window_sources
-  canvas_scene.h
-  canvas_scene.cpp
-  canvas_tool.h
-  canvas_view.h
-  canvas_view.cpp
-  container_job.h
-  container_job.cpp
-  container_overlay.h
-  container_overlay.cpp
-  correspondence_plot.h
-  correspondence_plot.cpp
-  curve_tool.h
-  curve_tool.cpp
-  export_dialog.h
-  export_dialog.cpp
-  layers_widget.h
-  layers_widget.cpp
-  legibility_watcher.h
-  legibility_watcher.cpp
-  letter_item.h
-  letters_widget.h
-  letters_widget.cpp
-  letter_item.cpp
+  # the main window and what it shows above the canvas
   main_window.h
   main_window.cpp
-  guide_browser.h
-  guide_browser.cpp
   message_bar.h
   message_bar.cpp
-  move_letter_tool.h
-  move_letter_tool.cpp
-  node_edit_tool.h
-  node_edit_tool.cpp
-  parameter_form.h
-  path_nodes.h
-  path_nodes.cpp
-  parameter_form.cpp
   plugin_text.h
-  plugins_dialog.h
-  plugins_dialog.cpp
-  preferences_dialog.h
-  preferences_dialog.cpp
-  stage_jobs.h
-  stage_jobs.cpp
-  stage_runner.h
-  stage_runner.cpp
-  stage_settings_widget.h
-  stage_settings_widget.cpp
-  style_widget.h
-  style_widget.cpp
-  transform_widget.h
-  transform_widget.cpp
+  # canvas/: the scene, the view, its items and overlays
+  canvas/canvas_scene.h
+  canvas/canvas_scene.cpp
+  canvas/canvas_view.h
+  canvas/canvas_view.cpp
+  canvas/container_overlay.h
+  canvas/container_overlay.cpp
+  canvas/letter_item.h
+  canvas/letter_item.cpp
+  # tools/: the canvas tools and node editing
+  tools/canvas_tool.h
+  tools/curve_tool.h
+  tools/curve_tool.cpp
+  tools/move_letter_tool.h
+  tools/move_letter_tool.cpp
+  tools/node_edit_tool.h
+  tools/node_edit_tool.cpp
+  tools/path_nodes.h
+  tools/path_nodes.cpp
+  # docks/: the dock widgets and the forms inside them
+  docks/correspondence_plot.h
+  docks/correspondence_plot.cpp
+  docks/layers_widget.h
+  docks/layers_widget.cpp
+  docks/letters_widget.h
+  docks/letters_widget.cpp
+  docks/parameter_form.h
+  docks/parameter_form.cpp
+  docks/stage_settings_widget.h
+  docks/stage_settings_widget.cpp
+  docks/style_widget.h
+  docks/style_widget.cpp
+  docks/transform_widget.h
+  docks/transform_widget.cpp
+  # dialogs/: dialogs and the user guide window
+  dialogs/export_dialog.h
+  dialogs/export_dialog.cpp
+  dialogs/guide_browser.h
+  dialogs/guide_browser.cpp
+  dialogs/plugins_dialog.h
+  dialogs/plugins_dialog.cpp
+  dialogs/preferences_dialog.h
+  dialogs/preferences_dialog.cpp
+  # jobs/: the stage runner and the background jobs
+  jobs/container_job.h
+  jobs/container_job.cpp
+  jobs/legibility_watcher.h
+  jobs/legibility_watcher.cpp
+  jobs/stage_jobs.h
+  jobs/stage_jobs.cpp
+  jobs/stage_runner.h
+  jobs/stage_runner.cpp
 )
 list(TRANSFORM window_sources PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 
 add_executable(callipack main.cpp ${window_sources})
+# Sources include each other by room ("canvas/canvas_scene.h"), from this folder.
+target_include_directories(callipack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(callipack PRIVATE Callipack::Core Qt6::Widgets)
 target_compile_definitions(callipack PRIVATE CALLIPACK_VERSION="${PROJECT_VERSION}")
 callipack_set_warnings(callipack)

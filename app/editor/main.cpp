@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // callipack: the calligraphic packing editor.
-#include "canvas_view.h"
-#include "legibility_watcher.h"
+#include "canvas/canvas_view.h"
+#include "jobs/legibility_watcher.h"
 #include "main_window.h"
 
 #include <callipack/i18n/translations.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include "container_job.h"
-#include "stage_runner.h"
+#include "jobs/container_job.h"
+#include "jobs/stage_runner.h"
 
 #include <callipack/io/export.h>
 #include <callipack/stages/glyph_matching.h>

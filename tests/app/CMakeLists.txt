@@ -14,7 +14,7 @@ if(TARGET callipack)
   add_dependencies(tst_main_window fixture-hostile-style)
   # The Edit Nodes tool's path edits, on their own.
   callipack_add_test(tst_path_nodes
-    SOURCES tst_path_nodes.cpp ${callipack_window_include}/path_nodes.cpp
+    SOURCES tst_path_nodes.cpp ${callipack_window_include}/tools/path_nodes.cpp
     LABELS app)
   target_include_directories(tst_path_nodes PRIVATE ${callipack_window_include})
   # The workflow's stage runs load the real plugins through the default discovery.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The node edits of the Edit Nodes tool: inserting a node keeps the shape, deleting joins the
 // two segments, smooth/corner toggles the handles; refused where they do not apply.
-#include "path_nodes.h"
+#include "tools/path_nodes.h"
 
 #include <QImage>
 #include <QPainter>

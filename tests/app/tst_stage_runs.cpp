@@ -2,12 +2,12 @@
 // The editor's workflow: stage runs on the worker thread (one undo entry each, undo restores
 // the bytes, cancel changes nothing, one run at a time, errors reported), the Stage settings
 // form generated from a plugin's schema, and export.
-#include "canvas_scene.h"
-#include "canvas_view.h"
-#include "export_dialog.h"
-#include "letter_item.h"
+#include "canvas/canvas_scene.h"
+#include "canvas/canvas_view.h"
+#include "dialogs/export_dialog.h"
+#include "canvas/letter_item.h"
 #include "main_window.h"
-#include "stage_settings_widget.h"
+#include "docks/stage_settings_widget.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/io/project_file.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "preferences_dialog.h"
+#include "dialogs/preferences_dialog.h"
 
 #include <callipack/model/project.h>
 #include <callipack/plugins/plugin_registry.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "transform_widget.h"
+#include "docks/transform_widget.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/project.h>

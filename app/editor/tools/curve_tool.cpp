@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "curve_tool.h"
+#include "tools/curve_tool.h"
 
-#include "canvas_scene.h"
-#include "letter_item.h"
+#include "canvas/canvas_scene.h"
+#include "canvas/letter_item.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/project.h>

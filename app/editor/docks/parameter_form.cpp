@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "parameter_form.h"
+#include "docks/parameter_form.h"
 #include "plugin_text.h"
 
 #include <QCheckBox>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include "canvas_scene.h"
+#include "canvas/canvas_scene.h"
 
 #include <QWidget>
 

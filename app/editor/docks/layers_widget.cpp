@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "layers_widget.h"
+#include "docks/layers_widget.h"
 
 #include <QHeaderView>
 #include <QTreeWidget>

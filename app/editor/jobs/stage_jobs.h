@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include "stage_runner.h"
+#include "jobs/stage_runner.h"
 
 #include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/locked_glyphs.h>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "move_letter_tool.h"
+#include "tools/move_letter_tool.h"
 
-#include "canvas_scene.h"
-#include "canvas_view.h"
-#include "letter_item.h"
+#include "canvas/canvas_scene.h"
+#include "canvas/canvas_view.h"
+#include "canvas/letter_item.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/project.h>

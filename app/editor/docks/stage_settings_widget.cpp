@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "stage_settings_widget.h"
+#include "docks/stage_settings_widget.h"
 #include "plugin_text.h"
 
-#include "parameter_form.h"
+#include "docks/parameter_form.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/plugins/plugin_registry.h>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "canvas_view.h"
+#include "canvas/canvas_view.h"
 
 #include <QContextMenuEvent>
 
-#include "canvas_scene.h"
-#include "canvas_tool.h"
+#include "canvas/canvas_scene.h"
+#include "tools/canvas_tool.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

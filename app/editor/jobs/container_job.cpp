@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "container_job.h"
+#include "jobs/container_job.h"
 
 #include <callipack/io/container_image.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "container_overlay.h"
+#include "canvas/container_overlay.h"
 
 namespace callipack::app {
 

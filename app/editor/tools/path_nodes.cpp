@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "path_nodes.h"
+#include "tools/path_nodes.h"
 
 #include <QLineF>
 #include <QVector>

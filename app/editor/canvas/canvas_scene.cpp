@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "canvas_scene.h"
+#include "canvas/canvas_scene.h"
 
-#include "legibility_watcher.h"
+#include "jobs/legibility_watcher.h"
 
-#include "container_overlay.h"
-#include "letter_item.h"
+#include "canvas/container_overlay.h"
+#include "canvas/letter_item.h"
 
 #include <callipack/io/drawing.h>
 #include <callipack/plugins/plugin_registry.h>

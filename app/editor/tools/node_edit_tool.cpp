@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "node_edit_tool.h"
+#include "tools/node_edit_tool.h"
 
-#include "canvas_scene.h"
-#include "canvas_view.h"
-#include "path_nodes.h"
+#include "canvas/canvas_scene.h"
+#include "canvas/canvas_view.h"
+#include "tools/path_nodes.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/project.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "correspondence_plot.h"
+#include "docks/correspondence_plot.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "plugins_dialog.h"
+#include "dialogs/plugins_dialog.h"
 
 #include "plugin_text.h"
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "letters_widget.h"
+#include "docks/letters_widget.h"
 
-#include "correspondence_plot.h"
-#include "legibility_watcher.h"
+#include "docks/correspondence_plot.h"
+#include "jobs/legibility_watcher.h"
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/geometry/glyph_provider.h>

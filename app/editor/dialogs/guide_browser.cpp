@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "guide_browser.h"
+#include "dialogs/guide_browser.h"
 
 #include <QFileInfo>
 #include <QImage>

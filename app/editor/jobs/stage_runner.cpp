@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "stage_runner.h"
+#include "jobs/stage_runner.h"
 
 #include <callipack/stages/stage_error.h>
 

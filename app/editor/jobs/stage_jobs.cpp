@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "stage_jobs.h"
+#include "jobs/stage_jobs.h"
 
 #include <callipack/io/container_image.h>
 #include <callipack/stages/segmenter.h>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include "canvas_tool.h"
+#include "tools/canvas_tool.h"
 
 #include <callipack/stages/glyph_matching.h>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <callipack/model/types.h>
-#include "canvas_tool.h"
+#include "tools/canvas_tool.h"
 
 #include <QPoint>
 
