@@ -987,72 +987,84 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="314"/>
+        <source>Search turns coarse to fine</source>
+        <extracomment>warp-meanvalue coarseTurns label</extracomment>
+        <translation>Drehungen grob bis fein suchen</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="316"/>
+        <source>Fitted correspondence: every third turn is scored first, then the turns around the cheapest two; off scores every turn (slower, the same choice on every shape measured).</source>
+        <extracomment>warp-meanvalue coarseTurns description</extracomment>
+        <translation>Angepasste Korrespondenz: zuerst wird jede dritte Drehung bewertet, dann die Drehungen um die zwei günstigsten; aus bewertet jede Drehung (langsamer, dieselbe Wahl auf jeder gemessenen Form).</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="318"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="316"/>
+        <location filename="plugin_metadata_strings.cpp" line="320"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="318"/>
+        <location filename="plugin_metadata_strings.cpp" line="322"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="320"/>
+        <location filename="plugin_metadata_strings.cpp" line="324"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="322"/>
+        <location filename="plugin_metadata_strings.cpp" line="326"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="324"/>
+        <location filename="plugin_metadata_strings.cpp" line="328"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="326"/>
+        <location filename="plugin_metadata_strings.cpp" line="330"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="328"/>
+        <location filename="plugin_metadata_strings.cpp" line="332"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="330"/>
+        <location filename="plugin_metadata_strings.cpp" line="334"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="332"/>
+        <location filename="plugin_metadata_strings.cpp" line="336"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="334"/>
+        <location filename="plugin_metadata_strings.cpp" line="338"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="336"/>
+        <location filename="plugin_metadata_strings.cpp" line="340"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -1299,12 +1311,12 @@
         <translation>Erneut zuordnen, um die Zuordnungen dieses Kandidaten zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/correspondence_plot.cpp" line="117"/>
+        <location filename="../app/editor/docks/correspondence_plot.cpp" line="119"/>
         <source>not scored</source>
         <translation>nicht bewertet</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/correspondence_plot.cpp" line="119"/>
+        <location filename="../app/editor/docks/correspondence_plot.cpp" line="121"/>
         <source>shift %1 of %2 · Δ %3</source>
         <translation>Verschiebung %1 von %2 · Δ %3</translation>
     </message>

@@ -310,6 +310,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Scoring outline stride"),
     //: warp-meanvalue scoringStride description
     QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th point of the glyph's outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower)."),
+    //: warp-meanvalue coarseTurns label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Search turns coarse to fine"),
+    //: warp-meanvalue coarseTurns description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: every third turn is scored first, then the turns around the cheapest two; off scores every turn (slower, the same choice on every shape measured)."),
     //: warp-spine name
     QT_TRANSLATE_NOOP("PluginMetadata", "Spine warp"),
     //: warp-spine description

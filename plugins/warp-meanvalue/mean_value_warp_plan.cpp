@@ -194,6 +194,7 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     }
     if (options.fitted && options.scoringStride > 1)
         prepareScoring(dense, options.scoringStride);
+    m_coarseTurns = options.fitted && options.coarseTurns;
 }
 
 void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int stride)
@@ -218,6 +219,18 @@ void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int s
     }
     for (int i = m_contourPoints; i < int(m_px.size()); ++i)
         m_scoringPoints.push_back(i);
+}
+
+std::vector<int> MeanValueWarpPlan::shiftOrder() const
+{
+    std::vector<int> order;
+    if (!m_coarseTurns || m_fx.empty())
+        return order;
+    for (int k = m_positive + 1; k < m_shifts; ++k) // −2π(m_shifts − k)/n, ascending
+        order.push_back(k);
+    for (int k = 0; k <= m_positive && k < m_shifts; ++k)
+        order.push_back(k);
+    return order;
 }
 
 stages::WarpOutput MeanValueWarpPlan::warpForScoring(int shift) const
@@ -782,6 +795,7 @@ void MeanValueWarpPlan::buildFitted(double maxStretch, double maxTurn)
     const int turns = int(std::floor(std::max(0.0, maxTurn) / (2.0 * 3.14159265358979323846 / n) + 1e-9));
     m_shifts = std::min(n, 2 * turns + 1);
     const int positive = m_shifts == n ? n / 2 : turns;
+    m_positive = positive;
     m_fx.resize(size_t(m_shifts) * size_t(n));
     m_fy.resize(size_t(m_shifts) * size_t(n));
     const size_t diagonals = m_diagonals.size();

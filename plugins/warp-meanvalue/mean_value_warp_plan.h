@@ -43,6 +43,9 @@ struct PlanOptions {
     /// area corrected by the ratio of the unwarped contour's area to its thinned one's); the
     /// outlines that are drawn use every point. 1 scores on the whole outline.
     int scoringStride = 1;
+    /// Fitted only: offer the turns in angle order (WarpPlan::shiftOrder), so the host searches
+    /// them coarse to fine; false: every turn is scored.
+    bool coarseTurns = false;
     /// The points v_i warped for the matcher in place of matchPoints points along the outline
     /// (the spine warp's centre line); empty: along the outline.
     QPolygonF explicitMatchPoints;
@@ -95,6 +98,9 @@ public:
     /// within a fraction of a percent, the outline thinned); otherwise warp(shift).
     stages::WarpOutput warpForScoring(int shift) const override;
     bool scoresThinned() const override { return !m_scoringPoints.empty() && !m_fx.empty(); }
+    /// With coarseTurns and the fitted correspondence: the turns from the most negative angle to
+    /// the most positive (the inscribed shifts are left out, so always scored); else empty.
+    std::vector<int> shiftOrder() const override;
 
     /// C_i, the glyph's convex hull (positive area, no collinear vertices).
     const QPolygonF &hull() const { return m_hull; }
@@ -149,6 +155,8 @@ private:
                          const double *ry, std::vector<double> &tangents) const;
 
     int m_n = 0;
+    int m_positive = 0; ///< fitted: turns 0 … m_positive turn by +2πk/n, the rest negatively
+    bool m_coarseTurns = false;
     int m_shifts = 0; ///< n for the cyclic shifts; the turns tried for the fitted correspondence
     double m_eps = 0.0; ///< lengths in glyph space below this count as zero
     QPolygonF m_hull, m_hullSamples, m_regionSamples;

@@ -88,6 +88,14 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"scoringStride\" must be an integer in [1, 16], "
                                "not \"%1\"").arg(value.toString()));
     }
+    if (parameters.contains(QStringLiteral("coarseTurns"))) {
+        const QVariant value = parameters.value(QStringLiteral("coarseTurns"));
+        const QString text = value.toString().trimmed().toLower();
+        if (value.typeId() != QMetaType::Bool && text != QLatin1String("true") && text != QLatin1String("false"))
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"coarseTurns\" must be true or false, not \"%1\"").arg(value.toString()));
+        options.coarseTurns = value.typeId() == QMetaType::Bool ? value.toBool() : text == QLatin1String("true");
+    }
     return std::make_unique<MeanValueWarpPlan>(input, options);
 }
 

@@ -1756,9 +1756,10 @@ void tst_Cli::shapeLettersAndGivenMasks()
 void tst_Cli::thinnedScoringChoosesAsTheExhaustiveSearch()
 {
     // Issue 16: ranking the turns on a thinned outline (warp-meanvalue's scoringStride 3, the
-    // default) with the cheapest three scored again on the whole one picks what the exhaustive
-    // search (scoringStride 1) picks — typeface, case, shift and Δ of every glyph — on shared
-    // silhouettes, among them the three where the thinned Δ alone picked another near-tie.
+    // default) with the cheapest three scored again on the whole one, and searching the turns
+    // coarse to fine (coarseTurns, the default), picks what the exhaustive search (scoringStride
+    // 1, every turn) picks — typeface, case, shift and Δ of every glyph — on shared silhouettes,
+    // among them the three where the thinned Δ alone picked another near-tie.
     QTemporaryDir dir;
     for (const char *shape : {"Heart-2", "cattle-2", "teddy-2", "key-1", "guitar-1", "bell-2"}) {
         const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/%1.png").arg(QLatin1String(shape));
@@ -1768,8 +1769,9 @@ void tst_Cli::thinnedScoringChoosesAsTheExhaustiveSearch()
             const QString report = dir.filePath(QStringLiteral("%1-%2.json").arg(QLatin1String(shape)).arg(stride));
             const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), word,
                                QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--param"),
-                               QStringLiteral("warp.scoringStride=%1").arg(stride), QStringLiteral("--out"),
-                               dir.filePath(QStringLiteral("p.svg")), QStringLiteral("--report"), report});
+                               QStringLiteral("warp.scoringStride=%1").arg(stride), QStringLiteral("--param"),
+                               QStringLiteral("warp.coarseTurns=%1").arg(stride == 3 ? QStringLiteral("true") : QStringLiteral("false")),
+                               QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg")), QStringLiteral("--report"), report});
             QVERIFY2(r.exitCode == 0, r.err.constData());
             rows[stride == 3] = QJsonDocument::fromJson(readFile(report)).object().value(QStringLiteral("glyphs")).toArray();
         }

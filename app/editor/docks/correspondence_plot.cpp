@@ -94,7 +94,9 @@ void CorrespondencePlot::paintEvent(QPaintEvent *)
         QPainterPath path;
         bool open = false;
         for (int k = 0; k < n; ++k) {
-            if (m_ranks[k] != rank || !std::isfinite(m_costs[k])) {
+            if (!std::isfinite(m_costs[k]))
+                continue; // not scored (the coarse-to-fine search skipped it): the run goes on
+            if (m_ranks[k] != rank) {
                 open = false;
                 continue;
             }

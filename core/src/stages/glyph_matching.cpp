@@ -71,6 +71,13 @@ constexpr int kTopologyChecks = 4;
 /// With a thinned scoring outline (WarpPlan::scoresThinned), how many of a candidate's cheapest
 /// correspondences are scored again on the whole outline.
 constexpr int kExactRescores = 3;
+/// Coarse to fine along a warper's shift order (WarpPlan::shiftOrder, issue 16): every
+/// kCoarseStep-th shift, then all within kCoarseStep − 1 of the cheapest kRefineAround of them.
+/// On the shared silhouettes (their class names, "freedom and slavery" in each, a 200-letter text
+/// in the elephant: 5,104 candidates) this finds the exhaustive search's shift for every one,
+/// scoring 62 % of the turns (docs/warping-and-matching.md).
+constexpr int kCoarseStep = 3;
+constexpr int kRefineAround = 2;
 /// How many candidates of a letter, cheapest first, are drawn and checked before the cheapest
 /// one is taken torn.
 constexpr int kCandidatesChecked = 4;
@@ -171,8 +178,25 @@ QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subreg
     return drawn;
 }
 
-// Every shift of one candidate (§3.4: "We compute Δ for every possible correspondence"); the
-// job keeps its cheapest few, best first.
+/// The warper's shift order if it is usable (distinct shifts in range, enough of them to save
+/// anything), else empty: every shift is scored.
+std::vector<int> searchOrder(const WarpPlan &plan, int shifts)
+{
+    std::vector<int> order = plan.shiftOrder();
+    if (int(order.size()) < 3 * kCoarseStep)
+        return {};
+    std::vector<char> seen(size_t(shifts), 0);
+    for (const int k : order) {
+        if (k < 0 || k >= shifts || seen[size_t(k)])
+            return {}; // a plugin's bad order: no shortcut
+        seen[size_t(k)] = 1;
+    }
+    return order;
+}
+
+// Every shift of one candidate (§3.4: "We compute Δ for every possible correspondence"), or,
+// along a warper's shift order, those a coarse-to-fine search reaches; the job keeps its
+// cheapest few, best first.
 void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
 {
     try {
@@ -193,24 +217,63 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         // Fig. 9: the cost over every correspondence, for the candidate browser's plot.
         job.candidate.shiftCosts = QVector<double>(shifts, std::numeric_limits<double>::quiet_NaN());
         job.candidate.shiftRanks = QByteArray(shifts, '3');
-        for (int k = 0; k < shifts; ++k) {
-            if ((k & 15) == 0)
+        int scored = 0;
+        auto score = [&](int k) {
+            if ((scored++ & 15) == 0)
                 progress.checkCanceled();
             const WarpOutput out = k == 0 ? first : plan->warpForScoring(k);
             if (out.folded && bestRank < 2)
-                continue; // cannot win: skip the matcher
+                return; // cannot win: skip the matcher
             if (!geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea)
                 || !std::isfinite(out.regionArea))
-                continue; // a warper's garbage is no correspondence
+                return; // a warper's garbage is no correspondence
             const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
             if (!std::isfinite(c.total) || !std::isfinite(c.shape) || !std::isfinite(c.orientation)
                 || !std::isfinite(c.area))
-                continue;
+                return;
             const int rank = correspondenceRank(out.folded, c, settings.maxRotation);
             order.push_back({k, rank, c});
             job.candidate.shiftCosts[k] = std::round(c.total * 1e4) / 1e4;
             job.candidate.shiftRanks[k] = char('0' + rank);
             bestRank = std::min(bestRank, rank);
+        };
+        const std::vector<int> along = searchOrder(*plan, shifts);
+        if (along.empty()) {
+            for (int k = 0; k < shifts; ++k)
+                score(k);
+        } else {
+            // Coarse to fine along the warper's order (issue 16): the shifts it does not order,
+            // every kCoarseStep-th of those it does, then the neighbours of the cheapest
+            // kRefineAround of those. Shifts not scored keep a NaN cost (Fig. 9 skips them).
+            std::vector<char> done(size_t(shifts), 0);
+            std::vector<int> position(size_t(shifts), -1);
+            for (int i = 0; i < int(along.size()); ++i)
+                position[size_t(along[size_t(i)])] = i;
+            auto scoreOnce = [&](int k) {
+                if (!done[size_t(k)]) {
+                    done[size_t(k)] = 1;
+                    score(k);
+                }
+            };
+            for (int k = 0; k < shifts; ++k)
+                if (position[size_t(k)] < 0)
+                    scoreOnce(k);
+            const int last = int(along.size()) - 1;
+            for (int i = 0; i <= last; i += kCoarseStep)
+                scoreOnce(along[size_t(i)]);
+            scoreOnce(along[size_t(last)]);
+            std::vector<Scored> coarse;
+            for (const Scored &s : order)
+                if (position[size_t(s.shift)] >= 0)
+                    coarse.push_back(s);
+            std::stable_sort(coarse.begin(), coarse.end(), [](const Scored &a, const Scored &b) {
+                return a.rank != b.rank ? a.rank < b.rank : a.costs.total < b.costs.total;
+            });
+            for (size_t c = 0; c < coarse.size() && c < size_t(kRefineAround); ++c) {
+                const int i = position[size_t(coarse[c].shift)];
+                for (int j = std::max(0, i - kCoarseStep + 1); j <= std::min(last, i + kCoarseStep - 1); ++j)
+                    scoreOnce(along[size_t(j)]);
+            }
         }
         if (order.empty())
             throw StageError(QStringLiteral("no correspondence gave a finite cost"));

@@ -59,7 +59,7 @@ struct MatchSettings {
     bool alignBaselines = true;
     /// Letters whose candidate is the designer's (issue 18, a locked glyph re-fitted to a new
     /// subregion): only the candidate of the same typeface, glyph and warper is tried for them,
-    /// at every shift, and the result is locked. A candidate no longer available (a typeface
+    /// over its shifts, and the result is locked. A candidate no longer available (a typeface
     /// removed, a warper not loaded) fails the letter like a missing glyph.
     QHash<int, model::GlyphCandidate> keptCandidates;
 };

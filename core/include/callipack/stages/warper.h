@@ -8,6 +8,7 @@
 #include <QtPlugin>
 
 #include <memory>
+#include <vector>
 
 namespace callipack::stages {
 
@@ -49,6 +50,12 @@ public:
     /// outline — so the host scores the cheapest few correspondences again with warp(). The
     /// default, false: warpForScoring() gives warp()'s figures.
     virtual bool scoresThinned() const { return false; }
+    /// Shifts in the order of what they vary — a turn's angle, say — so that neighbours in it
+    /// warp alike (Warper 2.2, issue 16): the host searches them coarse to fine, every third
+    /// first and then around the cheapest two, instead of scoring every one; shifts not listed
+    /// are always scored. Distinct shifts in [0, shiftCount()); empty (the default) scores every
+    /// shift.
+    virtual std::vector<int> shiftOrder() const { return {}; }
 };
 
 /// Warps glyphs into subregions (convex partition + mean value coordinates, …).
@@ -64,5 +71,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_WARPER_IID "org.callipack.Warper/2.1"
+#define CALLIPACK_WARPER_IID "org.callipack.Warper/2.2"
 Q_DECLARE_INTERFACE(callipack::stages::Warper, CALLIPACK_WARPER_IID)
