@@ -910,6 +910,13 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
     const double *fit = m_fits.data() + size_t(shift) * 6;
     const char *empty = m_fittedEmpty.data() + size_t(shift) * m_pieces.size();
     std::vector<double> scratch;
+    // The hull chords' lengths, once per warp rather than once per point and chord.
+    std::vector<double> chordLength(n);
+    for (size_t a = 0; a < n; ++a) {
+        const size_t b = (a + 1) % n;
+        const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
+        chordLength[a] = std::sqrt(ex * ex + ey * ey);
+    }
     stages::WarpOutput output;
     output.regionArea = m_regionArea;
     output.folded = m_whole;
@@ -935,7 +942,7 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
                 if (b != (a + 1) % m_n)
                     continue; // a diagonal
                 const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
-                const double length = std::sqrt(ex * ex + ey * ey);
+                const double length = chordLength[size_t(a)];
                 if (!(length > m_eps))
                     continue;
                 const double distance = (ex * (py - hy[a]) - ey * (px - hx[a])) / length;
