@@ -7,6 +7,8 @@
 #   get_target_property(<var> callipack CALLIPACK_WINDOW_SOURCES)
 set(window_sources
   # the main window and what it shows above the canvas
+  document_lifecycle.h
+  document_lifecycle.cpp
   main_window.h
   main_window.cpp
   message_bar.h

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "main_window.h"
+#include "document_lifecycle.h"
 #include "dialogs/guide_browser.h"
 #include "message_bar.h"
 #include "plugin_text.h"
@@ -81,24 +82,11 @@ namespace callipack::app {
 
 namespace {
 
-QString autosaveDirectory()
-{
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
-}
-
-// autosave-<pid>-<n>.callipack, with <same>.origin holding the file it belongs to (may be empty).
-QString originOf(const QString &autosave)
-{
-    QFile file(autosave + QStringLiteral(".origin"));
-    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
-}
-
 } // namespace
 
 
 namespace {
 
-constexpr const char *kProjectSuffix = "callipack";
 constexpr int kStatusMessageTimeout = 4000;
 // The stage plugins the workflow runs (the CLI's defaults).
 const QString kSubdividerId = QStringLiteral("subdivide-levelset");
@@ -115,12 +103,6 @@ QString exportFilter()
         + QStringLiteral(";;") + MainWindow::tr("PostScript (*.ps)") + QStringLiteral(";;")
         + MainWindow::tr("Encapsulated PostScript (*.eps)") + QStringLiteral(";;")
         + MainWindow::tr("PNG image (*.png)");
-}
-
-QString projectFilter()
-{
-    return MainWindow::tr("Callipack projects (*.callipack)") + QStringLiteral(";;")
-        + MainWindow::tr("All files (*)");
 }
 
 QIcon themeIcon(const char *name, QStyle::StandardPixmap fallback, const QStyle *style)
@@ -173,17 +155,6 @@ std::optional<stages::LockedGlyphPolicy> askAboutLockedGlyphs(QWidget *parent, i
     return std::nullopt;
 }
 
-StandardButton askAboutUnsavedChanges(QWidget *parent, const QString &documentName)
-{
-    QMessageBox box(QMessageBox::Warning, MainWindow::tr("Unsaved Changes"),
-                    MainWindow::tr("The document “%1” has unsaved changes.").arg(documentName),
-                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, parent);
-    box.setInformativeText(MainWindow::tr("Do you want to save your changes?"));
-    box.setDefaultButton(QMessageBox::Save);
-    box.setObjectName(QStringLiteral("unsavedChangesBox"));
-    return static_cast<StandardButton>(box.exec());
-}
-
 /// A mistake or failure: said in the message bar above the canvas, not in a modal box (issue 18,
 /// item 8) — the designer reads it and goes on.
 void showErrorBox(QWidget *parent, const QString &title, const QString &message)
@@ -202,7 +173,12 @@ MainWindow::MainWindow(QWidget *parent)
       m_registry(std::make_unique<plugins::PluginRegistry>()),
       m_glyphs(std::make_unique<geometry::GlyphProvider>()),
       m_document(std::make_unique<model::Document>()),
-      m_prompt(askAboutUnsavedChanges),
+      m_lifecycle(std::make_unique<DocumentLifecycle>(
+          m_document.get(),
+          DocumentLifecycle::Host{
+              this, [this](const QString &title, const QString &message) { reportError(title, message); },
+              [this] { m_document->project().setView(m_scene->hiddenLayerKeys(), m_scene->lockedLayerKeys()); },
+              [this] { return newProjectTemplate(); }})),
       m_handEditPrompt(askAboutHandEdits),
       m_lockedGlyphsPrompt(askAboutLockedGlyphs),
       m_errorReporter(showErrorBox)
@@ -296,22 +272,20 @@ MainWindow::MainWindow(QWidget *parent)
     updateWordEdit();
 
     connect(m_document.get(), &model::Document::stateChanged, this, &MainWindow::updateTitle);
+    // What the document's lifecycle (New, Open, Save, Revert, Recover) says, shown here.
+    connect(m_lifecycle.get(), &DocumentLifecycle::titleChanged, this, &MainWindow::updateTitle);
+    connect(m_lifecycle.get(), &DocumentLifecycle::status, this,
+            [this](const QString &message) { statusBar()->showMessage(message, kStatusMessageTimeout); });
+    connect(m_lifecycle.get(), &DocumentLifecycle::replaced, this, [this](const QString &historyLabel, bool fit) {
+        if (!historyLabel.isNull())
+            m_historyView->setEmptyLabel(historyLabel);
+        if (fit)
+            m_canvas->fitToWindow();
+    });
     connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
     connect(m_canvas, &CanvasView::zoomChanged, this, &MainWindow::updateZoomLabel);
     connect(m_canvas, &CanvasView::cursorMoved, this, &MainWindow::showCursorPosition);
     connect(m_canvas, &CanvasView::cursorLeft, m_positionLabel, &QLabel::clear);
-
-    static int windows = 0;
-    m_autosaveFile = autosaveDirectory()
-        + QStringLiteral("/autosave-%1-%2.callipack").arg(QCoreApplication::applicationPid()).arg(++windows);
-    m_autosaveTimer = new QTimer(this);
-    connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
-    setAutosaveInterval(QSettings().value(QStringLiteral("autosave/intervalSeconds"), 120).toInt());
-    // A document back at its saved state needs no autosave.
-    connect(&m_document->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
-        if (clean)
-            removeAutosave();
-    });
 
     resize(1200, 800);
     updateTitle();
@@ -836,9 +810,9 @@ void MainWindow::createMenus()
     file->addAction(m_newFromPhotoAction);
     file->addAction(m_newFromContainerAction);
     file->addAction(m_openAction);
-    m_recentMenu = file->addMenu(tr("Open &Recent"));
-    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
-    rebuildRecentMenu();
+    QMenu *recent = file->addMenu(tr("Open &Recent"));
+    recent->setObjectName(QStringLiteral("recentMenu"));
+    m_lifecycle->setRecentMenu(recent);
     file->addSeparator();
     file->addAction(m_saveAction);
     file->addAction(m_saveAsAction);
@@ -980,7 +954,7 @@ void MainWindow::createStatusBar()
 
 void MainWindow::setUnsavedChangesPrompt(UnsavedChangesPrompt prompt)
 {
-    m_prompt = prompt ? std::move(prompt) : UnsavedChangesPrompt(askAboutUnsavedChanges);
+    m_lifecycle->setUnsavedChangesPrompt(std::move(prompt));
 }
 
 void MainWindow::setErrorReporter(ErrorReporter reporter)
@@ -990,8 +964,7 @@ void MainWindow::setErrorReporter(ErrorReporter reporter)
 
 QString MainWindow::documentName() const
 {
-    const QString fileName = m_document->fileName();
-    return fileName.isEmpty() ? tr("Untitled") : QFileInfo(fileName).completeBaseName();
+    return m_lifecycle->documentName();
 }
 
 void MainWindow::updateTitle()
@@ -1023,237 +996,77 @@ void MainWindow::reportError(const QString &title, const QString &message)
 
 bool MainWindow::maybeSave()
 {
-    if (!m_document->isModified())
-        return true;
-    switch (m_prompt(this, documentName())) {
-    case QMessageBox::Save:
-        return save();
-    case QMessageBox::Discard:
-        return true;
-    default:
-        return false;
-    }
+    return m_lifecycle->maybeSave();
 }
 
 bool MainWindow::newFile()
 {
-    if (!maybeSave())
-        return false;
-    m_document->clear(newProjectTemplate());
-    removeAutosave();
-    m_startedFrom.clear();
-    m_historyView->setEmptyLabel(tr("<New document>"));
-    updateTitle();
-    m_canvas->fitToWindow();
-    statusBar()->showMessage(tr("New project"), kStatusMessageTimeout);
-    return true;
+    return m_lifecycle->newFile();
 }
 
 void MainWindow::open()
 {
-    if (!maybeSave()) // asked once, before the dialog
-        return;
-    const QString fileName = QFileDialog::getOpenFileName(this, tr("Open Project"),
-                                                          dialogDirectory(), projectFilter());
-    if (fileName.isEmpty())
-        return;
-    loadFile(fileName);
+    m_lifecycle->open();
 }
 
 bool MainWindow::openFile(const QString &fileName)
 {
-    return maybeSave() && loadFile(fileName);
+    return m_lifecycle->openFile(fileName);
 }
 
 bool MainWindow::loadFile(const QString &fileName)
 {
-    QString error;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const bool ok = m_document->load(fileName, &error);
-    QApplication::restoreOverrideCursor();
-    if (!ok) {
-        reportError(tr("Cannot Open Project"),
-                    error.isEmpty() ? tr("Cannot open “%1”.").arg(QDir::toNativeSeparators(fileName))
-                                    : error);
-        return false;
-    }
-    rememberDirectory(fileName);
-    addRecentFile(fileName);
-    removeAutosave();
-    m_startedFrom.clear();
-    m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
-    updateTitle();
-    m_canvas->fitToWindow();
-    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(fileName)),
-                             kStatusMessageTimeout);
-    return true;
+    return m_lifecycle->loadFile(fileName);
 }
 
 
 void MainWindow::setAutosaveInterval(int seconds)
 {
-    if (seconds <= 0) {
-        m_autosaveTimer->stop();
-        m_autosaveTimer->setInterval(0);
-        return;
-    }
-    m_autosaveTimer->start(seconds * 1000);
+    m_lifecycle->setAutosaveInterval(seconds);
 }
 
 int MainWindow::autosaveInterval() const
 {
-    return m_autosaveTimer->isActive() ? m_autosaveTimer->interval() / 1000 : 0;
+    return m_lifecycle->autosaveInterval();
 }
 
 bool MainWindow::autosaveNow()
 {
-    if (!m_document->isModified())
-        return false;
-    QDir().mkpath(autosaveDirectory());
-    QString error;
-    m_document->project().setView(m_scene->hiddenLayerKeys(), m_scene->lockedLayerKeys());
-    if (!io::saveProject(m_document->project().data(), m_autosaveFile, &error)) {
-        statusBar()->showMessage(tr("Autosave failed: %1").arg(error), kStatusMessageTimeout);
-        return false;
-    }
-    io::writeFileAtomically(m_autosaveFile + QStringLiteral(".origin"), m_document->fileName().toUtf8(), &error);
-    return true;
+    return m_lifecycle->autosaveNow();
 }
 
-void MainWindow::removeAutosave()
-{
-    QFile::remove(m_autosaveFile);
-    QFile::remove(m_autosaveFile + QStringLiteral(".origin"));
-}
 
 QStringList MainWindow::orphanedAutosaves()
 {
-    QDir dir(autosaveDirectory());
-    QFileInfoList files = dir.entryInfoList({QStringLiteral("autosave-*.callipack")}, QDir::Files, QDir::Time);
-    QStringList out;
-    const QString self = QString::number(QCoreApplication::applicationPid());
-    for (const QFileInfo &info : files) {
-        const QString pid = info.fileName().section(QLatin1Char('-'), 1, 1);
-        // A process that is still running (another window of this one included) owns its file.
-        if (pid == self || QFileInfo::exists(QStringLiteral("/proc/") + pid))
-            continue;
-        out << info.absoluteFilePath();
-    }
-    return out;
+    return DocumentLifecycle::orphanedAutosaves();
 }
 
 bool MainWindow::recoverAutosave(const QString &autosave)
 {
-    QString error;
-    const std::optional<model::ProjectData> recovered = io::loadProject(autosave, &error);
-    if (!recovered) {
-        reportError(tr("Cannot Recover"), error);
-        return false;
-    }
-    const QString origin = originOf(autosave);
-    if (!origin.isEmpty() && QFileInfo::exists(origin) && m_document->load(origin, &error)) {
-        m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
-        addRecentFile(origin);
-    } else {
-        m_document->clear();
-        m_historyView->setEmptyLabel(tr("<New document>"));
-    }
-    m_document->undoStack().push(new commands::StageRunCommand(&m_document->project(), tr("Recover unsaved changes"),
-                                                               model::Project::Part::All, *recovered));
-    QFile::remove(autosave);
-    QFile::remove(autosave + QStringLiteral(".origin"));
-    updateTitle();
-    m_canvas->fitToWindow();
-    statusBar()->showMessage(tr("Recovered unsaved changes"), kStatusMessageTimeout);
-    autosaveNow(); // under this window's name now
-    return true;
+    return m_lifecycle->recoverAutosave(autosave);
 }
 
 void MainWindow::offerRecovery()
 {
-    for (const QString &autosave : orphanedAutosaves()) {
-        const QString origin = originOf(autosave);
-        const QString description = tr("Callipack did not close normally. Unsaved changes to %1 from %2 were kept.")
-                                        .arg(origin.isEmpty() ? tr("an untitled project") : QDir::toNativeSeparators(origin),
-                                             QLocale().toString(QFileInfo(autosave).lastModified(), QLocale::ShortFormat));
-        const bool recover = m_recoveryPrompt
-            ? m_recoveryPrompt(this, description)
-            : QMessageBox::question(this, tr("Recover Unsaved Changes"), description + QLatin1Char('\n') + tr("Recover them?"),
-                                    QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes)
-                  == QMessageBox::Yes;
-        if (recover) {
-            recoverAutosave(autosave);
-            return; // one document per window
-        }
-        QFile::remove(autosave);
-        QFile::remove(autosave + QStringLiteral(".origin"));
-    }
+    m_lifecycle->offerRecovery();
 }
 
 void MainWindow::setRecoveryPrompt(std::function<bool(QWidget *, const QString &)> prompt)
 {
-    m_recoveryPrompt = std::move(prompt);
+    m_lifecycle->setRecoveryPrompt(std::move(prompt));
 }
 
 bool MainWindow::revertToSaved()
 {
-    const QString fileName = m_document->fileName();
-    if (fileName.isEmpty())
-        return false;
-    QString error;
-    if (!m_document->load(fileName, &error)) {
-        reportError(tr("Cannot Revert"), error.isEmpty() ? tr("Cannot open “%1”.").arg(QDir::toNativeSeparators(fileName)) : error);
-        return false;
-    }
-    m_historyView->setEmptyLabel(tr("<Opened %1>").arg(documentName()));
-    updateTitle();
-    statusBar()->showMessage(tr("Reverted to %1").arg(QDir::toNativeSeparators(fileName)), kStatusMessageTimeout);
-    return true;
+    return m_lifecycle->revertToSaved();
 }
 
 QStringList MainWindow::recentFiles() const
 {
-    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    return m_lifecycle->recentFiles();
 }
 
-void MainWindow::addRecentFile(const QString &fileName)
-{
-    QStringList files = recentFiles();
-    const QString path = QFileInfo(fileName).absoluteFilePath();
-    files.removeAll(path);
-    files.prepend(path);
-    while (files.size() > 8)
-        files.removeLast();
-    QSettings().setValue(QStringLiteral("recentFiles"), files);
-    rebuildRecentMenu();
-}
 
-void MainWindow::rebuildRecentMenu()
-{
-    if (!m_recentMenu)
-        return;
-    m_recentMenu->clear();
-    const QStringList files = recentFiles();
-    int shown = 0;
-    for (const QString &file : files) {
-        if (!QFileInfo::exists(file))
-            continue;
-        ++shown;
-        QAction *action = m_recentMenu->addAction(
-            shown < 10 ? QStringLiteral("&%1 %2").arg(shown).arg(QFileInfo(file).fileName()) : QFileInfo(file).fileName());
-        action->setToolTip(QDir::toNativeSeparators(file));
-        action->setStatusTip(QDir::toNativeSeparators(file));
-        connect(action, &QAction::triggered, this, [this, file] { openFile(file); });
-    }
-    m_recentMenu->addSeparator();
-    QAction *clear = m_recentMenu->addAction(tr("&Clear Menu"));
-    clear->setEnabled(shown > 0);
-    connect(clear, &QAction::triggered, this, [this] {
-        QSettings().remove(QStringLiteral("recentFiles"));
-        rebuildRecentMenu();
-    });
-    m_recentMenu->setEnabled(true);
-}
 
 void MainWindow::dragEnterEvent(QDragEnterEvent *event)
 {
@@ -1300,80 +1113,29 @@ void MainWindow::dropEvent(QDropEvent *event)
 
 bool MainWindow::save()
 {
-    if (m_document->fileName().isEmpty())
-        return saveAs();
-    return saveTo(m_document->fileName());
+    return m_lifecycle->save();
 }
 
 QString MainWindow::suggestedBaseName() const
 {
-    if (!m_document->fileName().isEmpty())
-        return QFileInfo(m_document->fileName()).completeBaseName();
-    if (!m_startedFrom.isEmpty())
-        return m_startedFrom;
-    // The text's first word, as far as it makes a file name anywhere.
-    QString word;
-    for (const QChar c : m_document->project().text()) {
-        if (c.isSpace())
-            break;
-        if (c.isLetterOrNumber() || c == QLatin1Char('-') || c == QLatin1Char('_'))
-            word += c;
-    }
-    return word.isEmpty() ? tr("Untitled") : word.left(64);
+    return m_lifecycle->suggestedBaseName();
 }
 
 bool MainWindow::saveAs()
 {
-    QString suggestion = m_document->fileName();
-    if (suggestion.isEmpty())
-        suggestion = QDir(dialogDirectory()).filePath(suggestedBaseName() + QLatin1Char('.')
-                                                      + QLatin1String(kProjectSuffix));
-    QFileDialog dialog(this, tr("Save Project As"), suggestion, projectFilter());
-    dialog.setAcceptMode(QFileDialog::AcceptSave);
-    dialog.setDefaultSuffix(QLatin1String(kProjectSuffix));
-    dialog.selectFile(suggestion);
-    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
-        return false;
-    return saveTo(dialog.selectedFiles().constFirst());
+    return m_lifecycle->saveAs();
 }
 
 bool MainWindow::saveTo(const QString &fileName)
 {
-    QString error;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    // The layers as the designer left them are saved with the document (issue 18).
-    m_document->project().setView(m_scene->hiddenLayerKeys(), m_scene->lockedLayerKeys());
-    const bool ok = m_document->save(fileName, &error);
-    QApplication::restoreOverrideCursor();
-    if (!ok) {
-        reportError(tr("Cannot Save Project"),
-                    error.isEmpty() ? tr("Cannot save “%1”.").arg(QDir::toNativeSeparators(fileName))
-                                    : error);
-        return false;
-    }
-    rememberDirectory(fileName);
-    addRecentFile(fileName);
-    updateTitle();
-    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(fileName)),
-                             kStatusMessageTimeout);
-    return true;
+    return m_lifecycle->saveTo(fileName);
 }
 
 QString MainWindow::dialogDirectory() const
 {
-    const QString fileName = m_document->fileName();
-    if (!fileName.isEmpty())
-        return QFileInfo(fileName).absolutePath();
-    const QString last = QSettings().value(QStringLiteral("files/lastDirectory")).toString();
-    if (!last.isEmpty() && QFileInfo(last).isDir())
-        return last;
-    return QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return m_lifecycle->dialogDirectory();
 }
 
-void MainWindow::rememberDirectory(const QString &fileName)
-{
-    QSettings().setValue(QStringLiteral("files/lastDirectory"), QFileInfo(fileName).absolutePath());
-}
 
 void MainWindow::readSettings()
 {
@@ -1454,12 +1216,10 @@ void MainWindow::showAboutPlugins()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (maybeSave()) {
-        removeAutosave(); // a normal close: saved or discarded on purpose
+    if (m_lifecycle->close())
         event->accept();
-    } else {
+    else
         event->ignore();
-    }
 }
 
 void MainWindow::showEvent(QShowEvent *event)
@@ -1959,7 +1719,7 @@ bool MainWindow::importShape(const QString &fileName)
     auto *command = new commands::SetTextCommand(&m_document->project(), letters);
     command->setText(tr("Import shape ‘%1’").arg(letter.shapeName));
     m_document->undoStack().push(command);
-    rememberDirectory(fileName);
+    DocumentLifecycle::rememberDirectory(fileName);
     statusBar()->showMessage(tr("Imported “%1” as the word's last letter: place it, then subdivide").arg(letter.shapeName),
                              kStatusMessageTimeout);
     return true;
@@ -2147,7 +1907,7 @@ bool MainWindow::startFromImage(const QString &fileName, bool isContainer)
         }
     }
     m_document->clear(newProjectTemplate());
-    removeAutosave();
+    m_lifecycle->removeAutosave();
     // The image is the document's starting point, not an edit to undo.
     model::ProjectData data = m_document->project().data();
     if (isContainer)
@@ -2155,8 +1915,8 @@ bool MainWindow::startFromImage(const QString &fileName, bool isContainer)
     else
         data.sourceImage = model::normalizedPhoto(*image);
     m_document->project().assignParts(data, model::Project::Part::All);
-    m_startedFrom = QFileInfo(fileName).completeBaseName();
-    rememberDirectory(fileName);
+    m_lifecycle->setStartedFrom(QFileInfo(fileName).completeBaseName());
+    DocumentLifecycle::rememberDirectory(fileName);
     updateTitle();
     m_canvas->fitToWindow();
     statusBar()->showMessage(isContainer ? tr("New project from the container %1").arg(QFileInfo(fileName).fileName())

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include "document_lifecycle.h"
 #include "jobs/container_job.h"
 #include "jobs/stage_runner.h"
 
@@ -61,8 +62,7 @@ class MainWindow : public QMainWindow
 public:
     /// Asked when unsaved changes would be lost; answers Save, Discard or Cancel.
     /// `documentName` is what the title shows ("Untitled" or the file's base name).
-    using UnsavedChangesPrompt =
-        std::function<QMessageBox::StandardButton(QWidget *parent, const QString &documentName)>;
+    using UnsavedChangesPrompt = DocumentLifecycle::UnsavedChangesPrompt;
     /// Shows a failure to the user.
     using ErrorReporter =
         std::function<void(QWidget *parent, const QString &title, const QString &message)>;
@@ -154,7 +154,7 @@ public:
     /// Writes the autosave now if the document is modified. False when nothing was written.
     bool autosaveNow();
     /// This window's autosave file (it need not exist).
-    QString autosaveFile() const { return m_autosaveFile; }
+    QString autosaveFile() const { return m_lifecycle->autosaveFile(); }
     /// Autosaves left behind by windows that did not close normally (a crash, a kill), newest
     /// first; those of other running processes are not listed.
     static QStringList orphanedAutosaves();
@@ -309,9 +309,6 @@ private:
     void updateContainerControls();
     /// Warp & Match names what it will do: all the letters, or the selected ones (issue 18).
     void updateMatchScope();
-    void addRecentFile(const QString &fileName);
-    void removeAutosave();
-    void rebuildRecentMenu();
     /// True when it is fine to drop the document (saved, discarded or unmodified).
     bool maybeSave();
     void updateTitle();
@@ -319,11 +316,11 @@ private:
     void showCursorPosition(const QPointF &scenePos);
     void reportError(const QString &title, const QString &message);
     QString dialogDirectory() const;
-    void rememberDirectory(const QString &fileName);
 
     std::unique_ptr<plugins::PluginRegistry> m_registry;
     std::unique_ptr<geometry::GlyphProvider> m_glyphs;
     std::unique_ptr<model::Document> m_document;
+    std::unique_ptr<DocumentLifecycle> m_lifecycle; ///< New, Open, Save, Revert, autosave, recovery
     /// How each glyph reads (badges on the canvas, the letters dock): after the document, so it
     /// stops watching before the document goes.
     std::unique_ptr<LegibilityWatcher> m_legibility;
@@ -390,11 +387,6 @@ private:
     QAction *m_newFromPhotoAction = nullptr;
     QAction *m_newFromContainerAction = nullptr;
     QAction *m_revertAction = nullptr;
-    QMenu *m_recentMenu = nullptr;
-    QTimer *m_autosaveTimer = nullptr;
-    QString m_autosaveFile;
-    QString m_startedFrom; ///< base name of the image a new document was started from
-    std::function<bool(QWidget *, const QString &)> m_recoveryPrompt;
     QSpinBox *m_brushSize = nullptr;
     QComboBox *m_segmenterCombo = nullptr;
     QDoubleSpinBox *m_blurSigma = nullptr;
@@ -422,7 +414,6 @@ private:
     QPointer<QDialog> m_guide;
     QList<QAction *> m_layerActions;
 
-    UnsavedChangesPrompt m_prompt;
     HandEditPrompt m_handEditPrompt;
     LockedGlyphsPrompt m_lockedGlyphsPrompt;
     ErrorReporter m_errorReporter;

@@ -312,7 +312,7 @@ void TestTranslation::stringsTranslateInTheirRuntimeContexts_data()
     row("callipack::commands", "Set container");
     // Once filed under another context by lupdate (a qualified return type, a file-local tr()
     // wrapper, a wrapper lupdate does not know): kept as regression rows.
-    row("callipack::app::MainWindow", "Do you want to save your changes?");
+    row("callipack::app::DocumentLifecycle", "Do you want to save your changes?");
     row("callipack::app::NodeEditTool", "Re-matched \u2018%1\u2019");
     row("callipack::app::CurveTool", "Drag along the direction the strokes should follow.");
 }
