@@ -11,6 +11,7 @@ set(window_sources
   document_lifecycle.cpp
   main_window.h
   main_window.cpp
+  main_window_actions.cpp
   message_bar.h
   message_bar.cpp
   plugin_text.h

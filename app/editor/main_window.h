@@ -262,7 +262,9 @@ protected:
     void dropEvent(QDropEvent *event) override;
 
 private:
-    void createActions();
+    void createActions(); // main_window_actions.cpp: the table of actions
+    /// A tool chosen (the tool group's action): the canvas uses it, and its layer is shown.
+    void useTool(QAction *action);
     void createMenus();
     void createDocks();
     void createStatusBar();
