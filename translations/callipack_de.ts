@@ -1956,1214 +1956,1214 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="102"/>
+        <location filename="../app/editor/main_window.cpp" line="95"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="102"/>
+        <location filename="../app/editor/main_window.cpp" line="95"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="103"/>
+        <location filename="../app/editor/main_window.cpp" line="96"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="104"/>
+        <location filename="../app/editor/main_window.cpp" line="97"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="105"/>
+        <location filename="../app/editor/main_window.cpp" line="98"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="114"/>
+        <location filename="../app/editor/main_window.cpp" line="107"/>
         <source>Re-match Locked Glyphs?</source>
         <translation>Fixierte Glyphen neu zuordnen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="115"/>
+        <location filename="../app/editor/main_window.cpp" line="108"/>
         <source>The glyphs of %1 are locked: you picked, locked or edited them by hand. Warp and match them again, replacing them?</source>
         <translation>Die Glyphen von %1 sind fixiert: Sie haben sie gewählt, fixiert oder von Hand bearbeitet. Sie erneut verzerren und zuordnen und dabei ersetzen?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="118"/>
+        <location filename="../app/editor/main_window.cpp" line="111"/>
         <source>Unlock and Re-match</source>
         <translation>Lösen und neu zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="119"/>
+        <location filename="../app/editor/main_window.cpp" line="112"/>
         <source>Keep Them</source>
         <translation>Behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="128"/>
+        <location filename="../app/editor/main_window.cpp" line="121"/>
         <source>Keep Your Locked Glyphs?</source>
         <translation>Fixierte Glyphen behalten?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="129"/>
+        <location filename="../app/editor/main_window.cpp" line="122"/>
         <source>One glyph is locked: you picked it in the candidate browser, locked it or edited it by hand. Subdividing again makes new subregions.</source>
         <translation>Eine Glyphe ist fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="131"/>
+        <location filename="../app/editor/main_window.cpp" line="124"/>
         <source>%1 glyphs are locked: you picked them in the candidate browser, locked them or edited them by hand. Subdividing again makes new subregions.</source>
         <translation>%1 Glyphen sind fixiert: Sie haben sie in der Kandidatenliste gewählt, fixiert oder von Hand bearbeitet. Erneutes Unterteilen erzeugt neue Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="135"/>
+        <location filename="../app/editor/main_window.cpp" line="128"/>
         <source>Re-fit keeps each choice and fits it to its letter&apos;s new subregion (a hand edit is moved and scaled with it); Keep leaves the glyphs exactly as they are. The other glyphs are dropped: Warp &amp; Match draws them again.</source>
         <translation>„Neu einpassen“ behält jede Wahl und passt sie in den neuen Teilbereich ihres Buchstabens ein (eine Bearbeitung von Hand wird mit ihm verschoben und skaliert); „Behalten“ lässt die Glyphen genau, wie sie sind. Die übrigen Glyphen entfallen: Verzerren &amp; Zuordnen zeichnet sie neu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="138"/>
+        <location filename="../app/editor/main_window.cpp" line="131"/>
         <source>Re-fit to New Subregions</source>
         <translation>In neue Teilbereiche einpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="139"/>
+        <location filename="../app/editor/main_window.cpp" line="132"/>
         <source>Keep As They Are</source>
         <translation>Unverändert behalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="141"/>
+        <location filename="../app/editor/main_window.cpp" line="134"/>
         <source>Do not ask again (Preferences changes it)</source>
         <translation>Nicht mehr fragen (in den Einstellungen änderbar)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="65"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="68"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="65"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="68"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="73"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="76"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="73"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="76"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="75"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="78"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="75"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="78"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="77"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="80"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="78"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="81"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="105"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="108"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="105"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="108"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="213"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="216"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="216"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="219"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="128"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="131"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="130"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="133"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="132"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="135"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="134"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="137"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="188"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="191"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="103"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="106"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="103"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="106"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="141"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="144"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="142"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="145"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="144"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="147"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="145"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="148"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="145"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="148"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="147"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="150"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="148"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="151"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="149"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="152"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="151"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="154"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="152"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="155"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="153"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="156"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1664"/>
-        <location filename="../app/editor/main_window_actions.cpp" line="154"/>
+        <location filename="../app/editor/main_window.cpp" line="812"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="157"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="165"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="168"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="169"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="172"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="156"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="159"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="157"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="160"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="158"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="161"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="159"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="162"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="160"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="163"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="160"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="163"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="162"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="165"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="163"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="166"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="163"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="166"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="170"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="173"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="172"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="175"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="173"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="176"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="175"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="178"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="179"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="182"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="184"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="114"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="117"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="115"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="118"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="138"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="141"/>
         <source>Cut the object your brush strokes mark out of the photo: it becomes the container</source>
         <translation>Das Objekt, das Ihre Pinselstriche markieren, aus dem Foto lösen: Es wird zum Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
-        <location filename="../app/editor/main_window.cpp" line="1079"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="133"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="497"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="565"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="262"/>
         <source>&amp;Deselect All Letters</source>
         <translation>A&amp;uswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1005"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="423"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1006"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="424"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1007"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="425"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1080"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="498"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1187"/>
+        <location filename="../app/editor/main_window.cpp" line="669"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1189"/>
+        <location filename="../app/editor/main_window.cpp" line="671"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1219"/>
+        <location filename="../app/editor/main_window.cpp" line="701"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="102"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="105"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="166"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="169"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="171"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="174"/>
         <source>Draw round an area one letter must take whole (a forced cluster)</source>
         <translation>Um einen Bereich zeichnen, den ein Buchstabe ganz einnehmen muss (ein erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="174"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="177"/>
         <source>Draw round an area no letter may enter; it is drawn solid from the container</source>
         <translation>Um einen Bereich zeichnen, den kein Buchstabe betreten darf; er wird voll aus dem Container gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="176"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="179"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="177"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="180"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="178"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="180"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="183"/>
         <source>Drag across a glyph along the direction its strokes should follow (Streamlines style)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (Stil Stromlinien)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="121"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="124"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="122"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="125"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="158"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="161"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="172"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="175"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="175"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="178"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="178"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="169"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="172"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="184"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="295"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="298"/>
         <source>%1 (the %2 layer was hidden: shown)</source>
         <translation>%1 (die Ebene %2 war ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="296"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="299"/>
         <source>%1 (the %2 layers were hidden: shown)</source>
         <translation>%1 (die Ebenen %2 waren ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="296"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="299"/>
         <source> and </source>
         <translation> und </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="137"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="140"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="139"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="142"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="80"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="83"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="81"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="84"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="86"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="89"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="87"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="90"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="67"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="70"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="68"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="71"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="69"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="72"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="55"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="58"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="70"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="73"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="71"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="74"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="72"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="75"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="186"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="189"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="183"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="186"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="184"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="187"/>
         <source>The user guide, with the steps, the tools and what each setting does</source>
         <translation>Das Benutzerhandbuch: die Schritte, die Werkzeuge und was jede Einstellung bewirkt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="242"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="245"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="244"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="247"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="93"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="96"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="94"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="97"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="97"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="100"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="98"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="101"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="108"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="111"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="109"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="112"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="111"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="114"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="112"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="115"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="365"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="365"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="423"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="120"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="427"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="124"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="430"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="127"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="443"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="140"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="475"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="172"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="480"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="177"/>
         <source>Transform</source>
         <translation>Transformation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="503"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="200"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="524"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="221"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="529"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="226"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="542"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="239"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="557"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="254"/>
         <source>Select &amp;All Letters</source>
         <translation>A&amp;lle Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="560"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="257"/>
         <source>Select every letter</source>
         <translation>Jeden Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="568"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="265"/>
         <source>Select no letter (Warp &amp; Match then works on all)</source>
         <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="573"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="270"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="584"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="281"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="586"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="283"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="590"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="287"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="593"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="290"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="596"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="293"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="599"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="296"/>
         <source>T&amp;ransform</source>
         <translation>Transfo&amp;rmation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="602"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="299"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="605"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="302"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="608"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="305"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="616"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="313"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="641"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="338"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="642"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="339"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="652"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="349"/>
         <source>Stop Drawing Styles</source>
         <translation>Stile nicht weiter zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="653"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="350"/>
         <source>Show the glyphs still being styled as plain ink; each is styled again when its style, glyph or subregion changes</source>
         <translation>Die Glyphen, deren Stil noch gezeichnet wird, als schlichte Tinte zeigen; jede wird wieder gestaltet, sobald sich ihr Stil, ihre Glyphe oder ihr Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="658"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="355"/>
         <source>Drawing the style of 1 glyph…</source>
         <translation>Der Stil von 1 Glyphe wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="659"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="356"/>
         <source>Drawing the style of %1 glyphs…</source>
         <translation>Der Stil von %1 Glyphen wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="698"/>
+        <location filename="../app/editor/main_window.cpp" line="412"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="703"/>
+        <location filename="../app/editor/main_window.cpp" line="417"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="818"/>
-        <location filename="../app/editor/main_window.cpp" line="1614"/>
+        <location filename="../app/editor/main_window.cpp" line="532"/>
+        <location filename="../app/editor/main_window.cpp" line="762"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="875"/>
+        <location filename="../app/editor/main_window.cpp" line="573"/>
         <source>About Callipack</source>
         <translation>Über Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="876"/>
+        <location filename="../app/editor/main_window.cpp" line="574"/>
         <source>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;An editor for calligraphic packings: the letters of a word, warped so that together they fill a shape.&lt;/p&gt;&lt;p&gt;After J. Xu and C. S. Kaplan, “Calligraphic Packing”, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Licensed under the GNU General Public License, version 3 or later.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Callipack %1&lt;/h3&gt;&lt;p&gt;Ein Editor für kalligrafische Packungen: die Buchstaben eines Worts, so verzerrt, dass sie zusammen eine Form füllen.&lt;/p&gt;&lt;p&gt;Nach J. Xu und C. S. Kaplan, „Calligraphic Packing“, &lt;i&gt;Graphics Interface 2007&lt;/i&gt;.&lt;/p&gt;&lt;p&gt;Lizenziert unter der GNU General Public License, Version 3 oder später.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="902"/>
+        <location filename="../app/editor/main_window.cpp" line="600"/>
         <source>No User Guide</source>
         <translation>Kein Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="903"/>
+        <location filename="../app/editor/main_window.cpp" line="601"/>
         <source>The user guide is not installed: it is share/doc/callipack/user-guide.md beside the program&apos;s bin folder (%1).</source>
         <translation>Das Benutzerhandbuch ist nicht installiert: Es liegt als share/doc/callipack/user-guide.md neben dem bin-Ordner des Programms (%1).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="912"/>
+        <location filename="../app/editor/main_window.cpp" line="610"/>
         <source>Callipack User Guide</source>
         <translation>Callipack-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="953"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="371"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="958"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="376"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="970"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="388"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="977"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="395"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="978"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="396"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="984"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="402"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="994"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="412"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="995"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="413"/>
         <source>Blur of the object before the threshold, in pixels: more smooths the container&apos;s outline</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellenwert, in Pixeln: mehr glättet den Umriss des Containers</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="999"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="417"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1000"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="418"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1050"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="468"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1075"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="493"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1097"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="515"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1103"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="521"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1107"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="525"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1110"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="528"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1113"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="531"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1161"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="112"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1168"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="119"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1205"/>
+        <location filename="../app/editor/main_window.cpp" line="687"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1224"/>
+        <location filename="../app/editor/main_window.cpp" line="706"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1233"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="128"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1235"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="130"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1249"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="144"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1269"/>
-        <location filename="../app/editor/main_window.cpp" line="1277"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="164"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="172"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1315"/>
-        <location filename="../app/editor/main_window.cpp" line="1321"/>
-        <location filename="../app/editor/main_window.cpp" line="1330"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="210"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="216"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="225"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1315"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="210"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1360"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="255"/>
         <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
         <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1365"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="260"/>
         <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
         <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1366"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="261"/>
         <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
         <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1374"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="269"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1417"/>
+        <location filename="../app/editor/main_window.cpp" line="715"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1436"/>
+        <location filename="../app/editor/main_window.cpp" line="734"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1439"/>
+        <location filename="../app/editor/main_window.cpp" line="737"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1476"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="339"/>
         <source>Stale subregions.</source>
         <translation>Veraltete Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1477"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="340"/>
         <source>The settings changed and some glyphs are locked, so nothing was run over them. Subdivide again (step 3) when you are ready.</source>
         <translation>Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert; deshalb wurde nichts über sie hinweg berechnet. Erneut unterteilen (Schritt 3), wenn Sie so weit sind.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1479"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="342"/>
         <source>Subdivide Now</source>
         <translation>Jetzt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1557"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="410"/>
         <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1559"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="412"/>
         <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1570"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="423"/>
         <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
         <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1581"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="434"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1585"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="438"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1591"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="444"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1621"/>
+        <location filename="../app/editor/main_window.cpp" line="769"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1638"/>
+        <location filename="../app/editor/main_window.cpp" line="786"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1639"/>
+        <location filename="../app/editor/main_window.cpp" line="787"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1652"/>
+        <location filename="../app/editor/main_window.cpp" line="800"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1653"/>
+        <location filename="../app/editor/main_window.cpp" line="801"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1655"/>
+        <location filename="../app/editor/main_window.cpp" line="803"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1656"/>
+        <location filename="../app/editor/main_window.cpp" line="804"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1658"/>
+        <location filename="../app/editor/main_window.cpp" line="806"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1659"/>
+        <location filename="../app/editor/main_window.cpp" line="807"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1661"/>
+        <location filename="../app/editor/main_window.cpp" line="809"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1662"/>
+        <location filename="../app/editor/main_window.cpp" line="810"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1695"/>
+        <location filename="../app/editor/main_window.cpp" line="843"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1696"/>
+        <location filename="../app/editor/main_window.cpp" line="844"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1697"/>
+        <location filename="../app/editor/main_window.cpp" line="845"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1698"/>
+        <location filename="../app/editor/main_window.cpp" line="846"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1702"/>
+        <location filename="../app/editor/main_window.cpp" line="850"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1703"/>
+        <location filename="../app/editor/main_window.cpp" line="851"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1801"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="522"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1808"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="529"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1820"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="541"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1835"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="556"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1847"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="568"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1850"/>
-        <location filename="../app/editor/main_window.cpp" line="1861"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="571"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="582"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1853"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="574"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1853"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="574"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1855"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="576"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1858"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="579"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1868"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="589"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1871"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="592"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1874"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="595"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1875"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="596"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1881"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="602"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1911"/>
+        <location filename="../app/editor/main_window.cpp" line="892"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1931"/>
+        <location filename="../app/editor/main_window.cpp" line="912"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1934"/>
+        <location filename="../app/editor/main_window.cpp" line="915"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1943"/>
+        <location filename="../app/editor/main_window.cpp" line="924"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="1947"/>
+        <location filename="../app/editor/main_window.cpp" line="928"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>

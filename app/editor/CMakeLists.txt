@@ -12,6 +12,9 @@ set(window_sources
   main_window.h
   main_window.cpp
   main_window_actions.cpp
+  main_window_common.h
+  main_window_frame.cpp
+  main_window_stages.cpp
   message_bar.h
   message_bar.cpp
   plugin_text.h

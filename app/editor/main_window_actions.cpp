@@ -4,6 +4,7 @@
 // made from it; after the table, what a table row does not say (undo and redo from the stack,
 // the layer toggles, the tool group, the settings an action remembers).
 #include "main_window.h"
+#include "main_window_common.h"
 
 #include "canvas/canvas_scene.h"
 #include "canvas/canvas_view.h"
@@ -26,6 +27,8 @@
 #include <utility>
 
 namespace callipack::app {
+
+using namespace window;
 
 namespace {
 
