@@ -72,6 +72,8 @@
 #include <QWheelEvent>
 #include <QUndoView>
 
+#include <functional>
+
 using callipack::app::CanvasScene;
 using callipack::app::CanvasView;
 using callipack::app::LetterItem;
@@ -985,7 +987,7 @@ void TestMainWindow::ctrlWheelScalesAndTurnsALetter()
 
 namespace {
 // Drags with the real view's mouse events from one scene point to another.
-void dragScene(CanvasView *view, const QPointF &from, const QPointF &to)
+void dragScene(CanvasView *view, const QPointF &from, const QPointF &to, const std::function<void()> &afterEachMove = {})
 {
     const QPoint a = view->mapFromScene(from), b = view->mapFromScene(to);
     QTest::mousePress(view->viewport(), Qt::LeftButton, {}, a);
@@ -994,22 +996,8 @@ void dragScene(CanvasView *view, const QPointF &from, const QPointF &to)
         QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
                          Qt::LeftButton, Qt::NoModifier);
         QApplication::sendEvent(view->viewport(), &move);
-    }
-    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, b);
-}
-
-// The same drag, each move waiting until the node tool's live re-match of it has arrived.
-void dragSceneWaitingForLiveMatches(CanvasView *view, callipack::app::NodeEditTool *tool, const QPointF &from,
-                                    const QPointF &to)
-{
-    const QPoint a = view->mapFromScene(from), b = view->mapFromScene(to);
-    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, a);
-    for (int step = 1; step <= 4; ++step) {
-        const QPoint p = a + (b - a) * step / 4;
-        QMouseEvent move(QEvent::MouseMove, QPointF(p), QPointF(view->viewport()->mapToGlobal(p)), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(view->viewport(), &move);
-        QTRY_VERIFY_WITH_TIMEOUT(!tool->liveRematchPending(), 20000);
+        if (afterEachMove)
+            afterEachMove();
     }
     QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, b);
 }
@@ -1105,7 +1093,9 @@ void TestMainWindow::dragSubregionNodeRematchesOnlyThatLetter()
     // Live re-matching (issue 16, item 3): the glyph follows during the drag, matched on the
     // worker, and the release keeps the last live match of the final path.
     QVERIFY(t.window.nodeTool()->isLiveRematching());
-    dragSceneWaitingForLiveMatches(t.window.canvas(), t.window.nodeTool(), from, to);
+    // Each move waits until the node tool's live re-match of it has arrived.
+    callipack::app::NodeEditTool *tool = t.window.nodeTool();
+    dragScene(t.window.canvas(), from, to, [tool] { QTRY_VERIFY_WITH_TIMEOUT(!tool->liveRematchPending(), 20000); });
     QCOMPARE(t.window.nodeTool()->liveRematches(), 4);
     QVERIFY(t.window.nodeTool()->lastRematchMilliseconds() > 0);
     qInfo("re-match of one letter during the drag: %.1f ms", t.window.nodeTool()->lastRematchMilliseconds());

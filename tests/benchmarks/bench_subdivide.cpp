@@ -79,22 +79,34 @@ void BM_Growth(benchmark::State &state)
 }
 BENCHMARK(BM_Growth)->Apply(sizes)->Unit(benchmark::kMillisecond);
 
-void BM_Subdivide10Steps(benchmark::State &state)
+/// The built subdivide-levelset module, loaded once, and its default parameters.
+plugins::PluginRegistry &registry()
 {
-    static plugins::PluginRegistry registry;
+    static plugins::PluginRegistry r;
     static const bool discovered = [] {
-        registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
+        r.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
         return true;
     }();
     Q_UNUSED(discovered);
-    stages::Subdivider *subdivider = registry.subdivider(QStringLiteral("subdivide-levelset"));
-    if (!subdivider) {
+    return r;
+}
+
+stages::Subdivider *subdividerOrSkip(benchmark::State &state)
+{
+    stages::Subdivider *subdivider = registry().subdivider(QStringLiteral("subdivide-levelset"));
+    if (!subdivider)
         state.SkipWithError("subdivide-levelset is not loaded");
+    return subdivider;
+}
+
+void BM_Subdivide10Steps(benchmark::State &state)
+{
+    stages::Subdivider *subdivider = subdividerOrSkip(state);
+    if (!subdivider)
         return;
-    }
     stages::SubdivisionInput in = input(int(state.range(0)), int(state.range(1)));
     in.iterations = 10;
-    QVariantMap parameters = registry.info(QStringLiteral("subdivide-levelset"))->parameters.defaults();
+    QVariantMap parameters = registry().info(QStringLiteral("subdivide-levelset"))->parameters.defaults();
     parameters[QStringLiteral("tolerance")] = 0.0; // always all 10 steps
     stages::SimpleProgress progress;
     int steps = 0;
@@ -111,20 +123,12 @@ BENCHMARK(BM_Subdivide10Steps)->Apply(sizes)->Unit(benchmark::kMillisecond);
 /// the working grid (the default, range(1) = 1) or at full resolution throughout (0).
 void BM_SubdivideLarge(benchmark::State &state)
 {
-    static plugins::PluginRegistry registry;
-    static const bool discovered = [] {
-        registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
-        return true;
-    }();
-    Q_UNUSED(discovered);
-    stages::Subdivider *subdivider = registry.subdivider(QStringLiteral("subdivide-levelset"));
-    if (!subdivider) {
-        state.SkipWithError("subdivide-levelset is not loaded");
+    stages::Subdivider *subdivider = subdividerOrSkip(state);
+    if (!subdivider)
         return;
-    }
     stages::SubdivisionInput in = input(int(state.range(0)), 8);
     in.iterations = 10;
-    QVariantMap parameters = registry.info(QStringLiteral("subdivide-levelset"))->parameters.defaults();
+    QVariantMap parameters = registry().info(QStringLiteral("subdivide-levelset"))->parameters.defaults();
     parameters[QStringLiteral("tolerance")] = 0.0; // always all 10 steps
     if (state.range(1) == 0)
         parameters[QStringLiteral("workingPixels")] = 0;
