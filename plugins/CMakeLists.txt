@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One folder per plugin, named <stage>-<method>; each builds with callipack_add_plugin().
+# common/ holds what several plugins share (static libraries).
+add_subdirectory(common)
 add_subdirectory(judge-tesseract)
 add_subdirectory(match-shapecontext)
 add_subdirectory(segment-grabcut)

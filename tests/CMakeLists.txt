@@ -1,14 +1,32 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # callipack_add_test(<name> SOURCES <files…> [LIBRARIES <libs…>] [LABELS <labels…>])
 # One Qt Test executable per tst_<unit>.cpp, registered with ctest. Widget tests run offscreen.
+# callipack_add_test(<name> SOURCES <files…> [LIBRARIES <libs…>] [PLUGINS <plugin targets…>]
+#                    [LABELS …] [ENVIRONMENT …] [TIMEOUT s])
+# One Qt Test executable in <build>/tests registered with ctest. PLUGINS: the plugins it loads are
+# built first, CALLIPACK_BUILT_PLUGIN_DIR names the folder they are built into, and each one's
+# metadata file is CALLIPACK_<ID>_JSON (style-solid: CALLIPACK_STYLE_SOLID_JSON).
 function(callipack_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;PLUGINS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test Callipack::Core ${ARG_LIBRARIES})
   target_compile_definitions(${name} PRIVATE
     CALLIPACK_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
     CALLIPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CALLIPACK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(ARG_PLUGINS)
+    add_dependencies(${name} ${ARG_PLUGINS})
+    target_compile_definitions(${name} PRIVATE
+      CALLIPACK_BUILT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/${CALLIPACK_PLUGIN_SUBDIR}")
+    foreach(plugin IN LISTS ARG_PLUGINS)
+      string(REPLACE "-" "_" file "${plugin}")
+      set(json "${PROJECT_SOURCE_DIR}/plugins/${plugin}/${file}.json")
+      if(EXISTS "${json}")
+        string(TOUPPER "${file}" macro)
+        target_compile_definitions(${name} PRIVATE CALLIPACK_${macro}_JSON="${json}")
+      endif()
+    endforeach()
+  endif()
   callipack_set_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME ${name} COMMAND ${name})
