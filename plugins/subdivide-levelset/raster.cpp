@@ -6,6 +6,8 @@
 
 #include <QPainter>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -47,6 +49,16 @@ cv::Mat1b rasterizePolygon(const QPolygonF &polygon, cv::Size size)
     path.closeSubpath();
     path.setFillRule(Qt::WindingFill);
     return rasterizePath(path, QTransform(), size);
+}
+
+cv::Mat1b downscaledMask(const cv::Mat1b &mask, double scale)
+{
+    cv::Mat1b small;
+    cv::resize(mask, small,
+               cv::Size(std::max(1, int(std::lround(mask.cols * scale))), std::max(1, int(std::lround(mask.rows * scale)))),
+               0, 0, cv::INTER_AREA);
+    cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
+    return small;
 }
 
 QTransform letterTransform(const QPainterPath &shape, const model::Seed &seed)

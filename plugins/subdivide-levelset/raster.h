@@ -26,6 +26,9 @@ cv::Mat1b rasterizePolygon(const QPolygonF &polygon, cv::Size size);
 QTransform letterTransform(const QPainterPath &shape, const model::Seed &seed);
 /// Number of set pixels.
 int countSet(const cv::Mat1b &mask);
+/// The mask on a grid `scale` times as fine (each side rounded, at least 1): the area average,
+/// set where at least half of it was, so the shape keeps its area and its edge to half a pixel.
+cv::Mat1b downscaledMask(const cv::Mat1b &mask, double scale);
 
 /// A mask of part of the frame: `mask` covers `box` (within the frame) only.
 struct BoxedMask {

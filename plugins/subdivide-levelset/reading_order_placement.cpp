@@ -1277,11 +1277,7 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     double factor = std::min(1.0, params.resolution / double(std::max(size.width, size.height)));
     factor = std::min(1.0, std::max(factor, std::sqrt(double(n) * kMinLowPixelsPerLetter / usable)));
     if (factor < 1.0) {
-        cv::resize(room.inside, room.low,
-                   cv::Size(std::max(1, int(std::lround(size.width * factor))),
-                            std::max(1, int(std::lround(size.height * factor)))),
-                   0, 0, cv::INTER_AREA);
-        cv::threshold(room.low, room.low, 127, 255, cv::THRESH_BINARY);
+        room.low = downscaledMask(room.inside, factor);
         if (countSet(room.low) < n * 4) // downscaling lost too much: work at full resolution
             room.low = room.inside.clone();
     } else {
@@ -1295,11 +1291,7 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     const double target = workingTarget(n, params.workingPixels);
     if (params.workingPixels > 0 && usable > target) {
         room.k = std::sqrt(target / usable);
-        cv::resize(room.inside, room.fit,
-                   cv::Size(std::max(1, int(std::lround(size.width * room.k))),
-                            std::max(1, int(std::lround(size.height * room.k)))),
-                   0, 0, cv::INTER_AREA);
-        cv::threshold(room.fit, room.fit, 127, 255, cv::THRESH_BINARY);
+        room.fit = downscaledMask(room.inside, room.k);
     } else {
         room.fit = room.inside;
     }

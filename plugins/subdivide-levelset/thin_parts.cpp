@@ -63,12 +63,8 @@ ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction, i
     const int usableCount = countSet(usable);
     const double target = workingTarget(letters, workingPixels);
     if (letters > 0 && fraction > 0.0 && workingPixels > 0 && usableCount > target) {
-        const double s = std::sqrt(target / usableCount);
-        const cv::Size size(std::max(1, int(std::lround(usable.cols * s))), std::max(1, int(std::lround(usable.rows * s))));
-        cv::Mat1b small;
-        cv::resize(usable, small, size, 0, 0, cv::INTER_AREA);
-        cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
-        const double sx = double(size.width) / usable.cols, sy = double(size.height) / usable.rows;
+        const cv::Mat1b small = downscaledMask(usable, std::sqrt(target / usableCount));
+        const double sx = double(small.cols) / usable.cols, sy = double(small.rows) / usable.rows;
         ThinParts out = thinPartsOnThisGrid(small, letters, fraction);
         out.letterHeight /= std::sqrt(sx * sy);
         out.width /= std::sqrt(sx * sy);

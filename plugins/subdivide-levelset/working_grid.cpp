@@ -49,22 +49,17 @@ WorkingGrid workingGrid(const QImage &container, const QVector<model::Constraint
     const double target = workingTarget(letters, pixelsPerLetter);
     if (usableCount <= target)
         return same;
-    const double s = std::sqrt(target / usableCount);
-    const cv::Size size(std::max(1, int(std::lround(container.width() * s))),
-                        std::max(1, int(std::lround(container.height() * s))));
+    const cv::Mat1b inside = downscaledMask(insideMask(container), std::sqrt(target / usableCount));
+    const cv::Size size = inside.size();
     WorkingGrid grid;
     grid.sx = double(size.width) / container.width();
     grid.sy = double(size.height) / container.height();
-    // The inside's area average, thresholded at one half: the working container keeps the
-    // shape's area and its edge to within half a working pixel.
-    cv::Mat1b inside;
-    cv::resize(insideMask(container), inside, size, 0, 0, cv::INTER_AREA);
     QImage small(size.width, size.height, QImage::Format_Grayscale8);
     for (int y = 0; y < size.height; ++y) {
         const uchar *in = inside.ptr<uchar>(y);
         uchar *out = small.scanLine(y);
         for (int x = 0; x < size.width; ++x)
-            out[x] = in[x] >= 128 ? 0 : 255;
+            out[x] = in[x] ? 0 : 255;
     }
     grid.container = small;
     grid.constraints = constraints;
@@ -72,7 +67,7 @@ WorkingGrid workingGrid(const QImage &container, const QVector<model::Constraint
         for (QPointF &p : c.polygon)
             p = QPointF(p.x() * grid.sx, p.y() * grid.sy);
     // What the working grid can use, against the container's usable pixels.
-    cv::Mat1b workingUsable = insideMask(small);
+    cv::Mat1b workingUsable = inside.clone();
     workingUsable.setTo(0, constraintMasks(grid.constraints, size).excluded);
     const double kept = countSet(workingUsable) / (grid.sx * grid.sy);
     if (kept < (1.0 - kMostLostShare) * usableCount)

@@ -378,29 +378,44 @@ bool NodeEditTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPointF
     return true;
 }
 
-std::optional<model::WarpedGlyph> NodeEditTool::rematch(int subregion, const QPainterPath &path, QString *error)
+std::optional<NodeEditTool::RematchJob> NodeEditTool::rematchJob(int subregion, const QPainterPath &path,
+                                                                 QString *error) const
 {
     if (!m_glyphs || !m_settings)
         return std::nullopt;
     std::optional<stages::MatchSettings> settings = m_settings(error);
     if (!settings)
         return std::nullopt;
-    const int letter = m_project->subregions().at(subregion).letter;
+    RematchJob job{m_project->subregions().at(subregion).letter, m_project->data(), std::move(*settings)};
     // A locked glyph keeps the designer's candidate (issue 18): only it is warped anew.
-    const int g = m_project->glyphIndexOf(letter);
+    const int g = m_project->glyphIndexOf(job.letter);
     if (g >= 0 && m_project->glyphs().at(g).locked && !m_project->glyphs().at(g).handEdited)
-        settings->keptCandidates.insert(letter, m_project->glyphs().at(g).chosen);
-    model::ProjectData data = m_project->data();
-    data.subregions[subregion].path = path;
-    QElapsedTimer timer;
-    timer.start();
+        job.settings.keptCandidates.insert(job.letter, m_project->glyphs().at(g).chosen);
+    job.data.subregions[subregion].path = path;
+    return job;
+}
+
+std::optional<model::WarpedGlyph> NodeEditTool::runRematch(const RematchJob &job, const geometry::GlyphProvider &glyphs,
+                                                           QString *error)
+{
     stages::SimpleProgress progress;
     const std::optional<QVector<model::WarpedGlyph>> matched =
-        stages::matchGlyphs(data, {letter}, *m_glyphs, *settings, progress, error);
-    m_lastRematchMs = double(timer.nsecsElapsed()) / 1e6;
+        stages::matchGlyphs(job.data, {job.letter}, glyphs, job.settings, progress, error);
     if (!matched || matched->size() != 1)
         return std::nullopt;
     return matched->first();
+}
+
+std::optional<model::WarpedGlyph> NodeEditTool::rematch(int subregion, const QPainterPath &path, QString *error)
+{
+    const std::optional<RematchJob> job = rematchJob(subregion, path, error);
+    if (!job)
+        return std::nullopt;
+    QElapsedTimer timer;
+    timer.start();
+    std::optional<model::WarpedGlyph> glyph = runRematch(*job, *m_glyphs, error);
+    m_lastRematchMs = double(timer.nsecsElapsed()) / 1e6;
+    return glyph;
 }
 
 void NodeEditTool::livePreview()
@@ -421,33 +436,22 @@ void NodeEditTool::startLiveRematch()
 {
     m_liveHasWanted = false;
     QString error;
-    std::optional<stages::MatchSettings> settings = m_settings(&error);
-    if (!settings)
+    std::optional<RematchJob> job = rematchJob(m_index, m_liveWanted, &error);
+    if (!job)
         return;
-    const int index = m_index;
-    const int letter = m_project->subregions().at(index).letter;
-    const int g = m_project->glyphIndexOf(letter);
-    if (g >= 0 && m_project->glyphs().at(g).locked && !m_project->glyphs().at(g).handEdited)
-        settings->keptCandidates.insert(letter, m_project->glyphs().at(g).chosen);
-    model::ProjectData data = m_project->data();
-    data.subregions[index].path = m_liveWanted;
     m_liveBusy = true;
     const int drag = m_drag;
+    const int index = m_index;
     const QPainterPath path = m_liveWanted;
     const geometry::GlyphProvider *glyphs = m_glyphs;
     QObject *context = m_liveContext.get();
-    m_livePool.start([this, context, drag, index, letter, path, glyphs, data = std::move(data),
-                      settings = std::move(*settings)] {
+    m_livePool.start([this, context, drag, index, path, glyphs, job = std::move(*job)] {
         QElapsedTimer timer;
         timer.start();
         std::optional<model::WarpedGlyph> glyph;
         try {
-            stages::SimpleProgress progress;
             QString failure;
-            const std::optional<QVector<model::WarpedGlyph>> matched =
-                stages::matchGlyphs(data, {letter}, *glyphs, settings, progress, &failure);
-            if (matched && matched->size() == 1)
-                glyph = matched->first();
+            glyph = runRematch(job, *glyphs, &failure);
         } catch (...) {
             // A live preview that fails shows nothing; the release matches again and reports.
         }

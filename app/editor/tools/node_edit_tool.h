@@ -110,6 +110,17 @@ private:
     /// The letter's glyph matched to a subregion path (timed into m_lastRematchMs), or nullopt
     /// with *error.
     std::optional<model::WarpedGlyph> rematch(int subregion, const QPainterPath &path, QString *error);
+    /// What re-matching a subregion's letter to a path takes: the project with that path, the
+    /// settings (a locked glyph's candidate kept), the letter. nullopt with *error.
+    struct RematchJob {
+        int letter = -1;
+        model::ProjectData data;
+        stages::MatchSettings settings;
+    };
+    std::optional<RematchJob> rematchJob(int subregion, const QPainterPath &path, QString *error) const;
+    /// Runs a job (on any thread: it reads only the job and the provider).
+    static std::optional<model::WarpedGlyph> runRematch(const RematchJob &job, const geometry::GlyphProvider &glyphs,
+                                                        QString *error);
     void livePreview();
     /// Starts the worker on the newest path wanted (m_liveWanted).
     void startLiveRematch();
