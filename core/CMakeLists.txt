@@ -42,6 +42,8 @@ target_sources(callipack-core PRIVATE
   src/stages/parameters.cpp
   src/stages/stage_error.cpp
   src/stages/render_style.cpp
+  include/callipack/stages/style_helpers.h
+  src/stages/style_helpers.cpp
   include/callipack/stages/glyph_matching.h
   src/stages/glyph_matching.cpp
   include/callipack/stages/locked_glyphs.h

@@ -1,15 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# callipack_add_test(<name> SOURCES <files…> [LIBRARIES <libs…>] [LABELS <labels…>])
-# One Qt Test executable per tst_<unit>.cpp, registered with ctest. Widget tests run offscreen.
 # callipack_add_test(<name> SOURCES <files…> [LIBRARIES <libs…>] [PLUGINS <plugin targets…>]
 #                    [LABELS …] [ENVIRONMENT …] [TIMEOUT s])
-# One Qt Test executable in <build>/tests registered with ctest. PLUGINS: the plugins it loads are
+# One Qt Test executable in <build>/tests registered with ctest (widget tests offscreen), linked with tests/support
+# (<support/…> headers: shared helpers). PLUGINS: the plugins it loads are
 # built first, CALLIPACK_BUILT_PLUGIN_DIR names the folder they are built into, and each one's
 # metadata file is CALLIPACK_<ID>_JSON (style-solid: CALLIPACK_STYLE_SOLID_JSON).
 function(callipack_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;PLUGINS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE Qt6::Test Callipack::Core ${ARG_LIBRARIES})
+  target_link_libraries(${name} PRIVATE Qt6::Test Callipack::Core callipack-test-support ${ARG_LIBRARIES})
   target_compile_definitions(${name} PRIVATE
     CALLIPACK_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
     CALLIPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -39,6 +38,7 @@ function(callipack_add_test name)
     LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(fixtures)
 add_subdirectory(core)
 add_subdirectory(plugins)

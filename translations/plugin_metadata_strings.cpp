@@ -108,14 +108,46 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Cluster the colours of all pixels colour-geodesically nearer to each side's strokes, not only the stroke pixels (few strokes rarely show all of the object's colours)."),
     //: segment-lazysnapping iterations description
     QT_TRANSLATE_NOOP("PluginMetadata", "Region graph cuts; each after the first re-clusters the colours of the last cut's two sides, as GrabCut does."),
+    //: style-engraving name
+    QT_TRANSLATE_NOOP("PluginMetadata", "Engraving"),
+    //: style-engraving description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fills each glyph with hatch lines, cross-hatching or stipple dots, as an engraver or a pen drawing would, with an optional outline band so the letter keeps its edge; ink stays inside the glyph and its subregion."),
+    //: style-engraving color label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Colour"),
+    //: style-engraving color description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Ink colour, #rrggbb or #rrggbbaa."),
+    //: style-engraving pattern label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Pattern"),
+    //: style-engraving pattern description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Parallel lines, two crossing sets of lines, or dots."),
+    //: style-engraving spacing label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Spacing (px)"),
+    //: style-engraving spacing description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Distance between hatch lines, or the least distance between dots' centres."),
+    //: style-engraving angle label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Angle (°)"),
+    //: style-engraving angle description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Direction of the hatch lines, counter-clockwise from horizontal; cross-hatching adds the lines at right angles."),
+    //: style-engraving width label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Width (px)"),
+    //: style-engraving width description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Width of the hatch lines and of the outline band, or the diameter of the dots."),
+    //: style-engraving jitter label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Jitter"),
+    //: style-engraving jitter description
+    QT_TRANSLATE_NOOP("PluginMetadata", "How much each glyph varies, as by hand: the hatching's angle (up to ±7.5° at 1) and the dots' sizes (up to ±50 %); 0 draws every glyph alike."),
+    //: style-engraving outline label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Outline"),
+    //: style-engraving outline description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Also draw a band one width wide along the inside of the glyph's edge, so thin hatching still reads as the letter."),
+    //: style-engraving seed label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Seed"),
+    //: style-engraving seed description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Random seed, combined with the glyph's own seed; the same seed draws the same marks."),
     //: style-rough name
     QT_TRANSLATE_NOOP("PluginMetadata", "Rough outline"),
     //: style-rough description
     QT_TRANSLATE_NOOP("PluginMetadata", "Perturbs each glyph's boundary along its normal with smooth noise along the arc length, then fills it (holes kept); ink stays inside the glyph's subregion."),
-    //: style-rough color label
-    QT_TRANSLATE_NOOP("PluginMetadata", "Colour"),
-    //: style-rough color description
-    QT_TRANSLATE_NOOP("PluginMetadata", "Ink colour, #rrggbb or #rrggbbaa."),
     //: style-rough amplitude label
     QT_TRANSLATE_NOOP("PluginMetadata", "Amplitude (px)"),
     //: style-rough amplitude description
@@ -128,8 +160,6 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Octaves"),
     //: style-rough octaves description
     QT_TRANSLATE_NOOP("PluginMetadata", "Layers of noise, each at half the wavelength and half the amplitude of the one before."),
-    //: style-rough seed label
-    QT_TRANSLATE_NOOP("PluginMetadata", "Seed"),
     //: style-rough seed description
     QT_TRANSLATE_NOOP("PluginMetadata", "Random seed, combined with the glyph's own seed; the same seed draws the same outline."),
     //: style-solid name

@@ -113,28 +113,39 @@ function(_doc_block heading lang file)
   string(SUBSTRING "${rest}" ${begin} -1 rest)
   string(FIND "${rest}" "\n```" close)
   string(SUBSTRING "${rest}" 0 ${close} block)
-  file(WRITE "${WORK_DIR}/doc-src/${file}" "${block}\n")
+  file(WRITE "${file}" "${block}\n")
 endfunction()
-_doc_block("## 2. The metadata" "json" "style_hatching.json")
-_doc_block("## 3. The code" "cpp" "hatching_style.cpp")
-_doc_block("## 4. The build" "cmake" "CMakeLists.txt")
-set(doc_build "${WORK_DIR}/doc-build")
-_build_plugin("${WORK_DIR}/doc-src" "${doc_build}" "docs/plugin-sdk.md's example")
-execute_process(COMMAND ${CMAKE_COMMAND} -E env "CALLIPACK_PLUGIN_PATH=${doc_build}" LD_LIBRARY_PATH=
-                        "${cli}" render "${prefix}/share/callipack/samples/sample.callipack"
-                        --style style-hatching --param style.spacing=3 --param style.cross=true
-                        --out "${WORK_DIR}/doc-hatched.svg"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/doc-hatched.svg")
-  message(FATAL_ERROR "render --style style-hatching (docs/plugin-sdk.md's plugin) failed (${rc}):\n${out}\n${err}")
+# _doc_plugin(HEADING NAME): the page's JSON (section 2), the C++ block after HEADING and the CMake
+# (section 4) built in WORK_DIR/NAME-src, then the installed CLI draws the installed sample with it.
+function(_doc_plugin heading name)
+  set(src "${WORK_DIR}/${name}-src")
+  _doc_block("## 2. The metadata" "json" "${src}/style_hatching.json")
+  _doc_block("${heading}" "cpp" "${src}/hatching_style.cpp")
+  _doc_block("## 4. The build" "cmake" "${src}/CMakeLists.txt")
+  _build_plugin("${src}" "${WORK_DIR}/${name}-build" "docs/plugin-sdk.md's ${name}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env "CALLIPACK_PLUGIN_PATH=${WORK_DIR}/${name}-build" LD_LIBRARY_PATH=
+                          "${cli}" render "${prefix}/share/callipack/samples/sample.callipack"
+                          --style style-hatching --param style.spacing=3 --param style.cross=true
+                          --out "${WORK_DIR}/${name}.svg"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/${name}.svg")
+    message(FATAL_ERROR "render --style style-hatching (docs/plugin-sdk.md's ${name}) failed (${rc}):\n${out}\n${err}")
+  endif()
+  file(READ "${WORK_DIR}/${name}.svg" svg)
+  string(REGEX MATCHALL "class=\"glyph\"" glyphs "${svg}")
+  list(LENGTH glyphs glyph_count)
+  if(glyph_count LESS 8)
+    message(FATAL_ERROR "docs/plugin-sdk.md's ${name} drew ${glyph_count} glyphs of the sample's 8")
+  endif()
+  message(STATUS "docs/plugin-sdk.md's ${name} built from the page and drew the sample's ${glyph_count} glyphs")
+endfunction()
+_doc_plugin("## 3. The code" "style")
+# The helpers' version (section 3's "Helpers for styles"): stroked hatch lines.
+_doc_plugin("### Helpers for styles" "helpers-style")
+file(READ "${WORK_DIR}/helpers-style.svg" svg)
+if(NOT svg MATCHES "stroke-width=\"[0-9.]+\"")
+  message(FATAL_ERROR "docs/plugin-sdk.md's helpers-style drew no stroked lines")
 endif()
-file(READ "${WORK_DIR}/doc-hatched.svg" svg)
-string(REGEX MATCHALL "class=\"glyph\"" glyphs "${svg}")
-list(LENGTH glyphs glyph_count)
-if(glyph_count LESS 8)
-  message(FATAL_ERROR "docs/plugin-sdk.md's style drew ${glyph_count} glyphs of the sample's 8")
-endif()
-message(STATUS "docs/plugin-sdk.md's style built from the page and drew the sample's ${glyph_count} glyphs")
 if(NOT KEEP) # -DKEEP=1 leaves the builds and pictures to look at
   file(REMOVE_RECURSE "${WORK_DIR}")
 endif()

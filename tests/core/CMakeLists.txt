@@ -6,6 +6,7 @@ callipack_add_test(tst_commands SOURCES tst_commands.cpp test_projects.h)
 callipack_add_test(tst_project_file SOURCES tst_project_file.cpp test_projects.h)
 # The text of issue 14: grapheme clusters, words, lines.
 callipack_add_test(tst_text SOURCES tst_text.cpp)
+callipack_add_test(tst_style_helpers SOURCES tst_style_helpers.cpp)
 # A text in columns: the subdivider works on the container turned a quarter turn.
 callipack_add_test(tst_text_flow SOURCES tst_text_flow.cpp)
 callipack_add_test(tst_image_io SOURCES tst_image_io.cpp)

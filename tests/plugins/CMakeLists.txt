@@ -33,6 +33,10 @@ callipack_add_test(tst_warp_meanvalue SOURCES tst_warp_meanvalue.cpp
 callipack_add_test(tst_reading_order_placement SOURCES tst_reading_order_placement.cpp TIMEOUT 300
   PLUGINS subdivide-levelset)
 
+# style-engraving: the built module through the registry (the SDK's style helpers in use).
+callipack_add_test(tst_style_engraving SOURCES tst_style_engraving.cpp
+  PLUGINS style-engraving)
+
 # style-rough: the built module through the registry.
 callipack_add_test(tst_style_rough SOURCES tst_style_rough.cpp
   PLUGINS style-rough)

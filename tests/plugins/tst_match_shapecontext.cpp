@@ -4,6 +4,8 @@
 // helpers are compiled in as well, to test the histograms themselves.
 #include "shape_context.h"
 
+#include <support/plugin_test_support.h>
+
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -264,13 +266,9 @@ void TestMatchShapeContext::declaresItsParameters()
     QCOMPARE(schema.find(QStringLiteral("rotationInvariant"))->type, ParameterSpec::Type::Bool);
 
     // The schema the module carries is the one in the source tree.
-    QFile file(QStringLiteral(CALLIPACK_MATCH_SHAPECONTEXT_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
-    QCOMPARE(fromSource.id, QStringLiteral("match-shapecontext"));
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("match-shapecontext"), QStringLiteral(CALLIPACK_MATCH_SHAPECONTEXT_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 
     // The built-in defaults of plan() are the schema's.
     const QPolygonF v = glyphPoints(U'a');

@@ -8,6 +8,8 @@
 //
 // Set CALLIPACK_PLACEMENT_RENDER_DIR to a folder to get a picture of every placement there
 // (container grey, clusters coloured, letters drawn, the reading path in red, numbers in blue).
+#include <support/plugin_test_support.h>
+
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/container_image.h>
@@ -423,12 +425,9 @@ void TestReadingOrderPlacement::declaresPlacementParameters()
     QCOMPARE(lineBreaks->defaultValue, QVariant(false));
 
     // The schema the module carries is the one in the source tree.
-    QFile file(QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("subdivide-levelset"), QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 }
 
 void TestReadingOrderPlacement::realSilhouettes_data()

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // style-rough through the registry, as the application uses it: the built module.
+#include <support/plugin_test_support.h>
+#include <support/style_test_support.h>
+
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/render_style.h>
 
@@ -12,6 +15,7 @@ using callipack::plugins::PluginInfo;
 using callipack::plugins::PluginRegistry;
 using callipack::stages::StyledPath;
 using callipack::stages::StyleInput;
+using namespace callipack::testing;
 
 namespace {
 
@@ -24,42 +28,6 @@ StyleInput ring()
     input.glyph.setFillRule(Qt::OddEvenFill);
     input.seed = 7;
     return input;
-}
-
-/// Paints paths into a 200×200 mask: true where ink (alpha > half).
-QImage paint(const QVector<StyledPath> &paths)
-{
-    QImage image(200, 200, QImage::Format_ARGB32);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    callipack::stages::paintStyledPaths(painter, paths); // no antialiasing: crisp masks
-    painter.end();
-    return image;
-}
-
-QImage fillOf(const QPainterPath &path)
-{
-    StyledPath styled;
-    styled.path = path;
-    styled.fill = Qt::black;
-    return paint({styled});
-}
-
-bool ink(const QImage &image, int x, int y) { return qRed(image.pixel(x, y)) < 128; }
-
-/// Pixels inked in a, in b, and in both.
-struct Overlap { int a = 0, b = 0, both = 0; };
-Overlap overlap(const QImage &a, const QImage &b)
-{
-    Overlap o;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const bool ia = ink(a, x, y), ib = ink(b, x, y);
-            o.a += ia;
-            o.b += ib;
-            o.both += ia && ib;
-        }
-    return o;
 }
 
 } // namespace
@@ -103,12 +71,7 @@ void TestStyleRough::initTestCase()
 QVector<StyledPath> TestStyleRough::render(const StyleInput &input,
                                            const QVariantMap &parameters) const
 {
-    QString error;
-    const auto resolved =
-        m_registry.info(QStringLiteral("style-rough"))->parameters.resolve(parameters, &error);
-    if (!resolved)
-        qFatal("parameters refused: %s", qPrintable(error));
-    return m_style->render(input, *resolved);
+    return callipack::testing::renderWithSchema(m_registry, QStringLiteral("style-rough"), input, parameters);
 }
 
 void TestStyleRough::declaresItsParameters()
@@ -116,12 +79,9 @@ void TestStyleRough::declaresItsParameters()
     const auto &schema = m_registry.info(QStringLiteral("style-rough"))->parameters;
     for (const char *name : {"color", "amplitude", "wavelength", "octaves", "seed"})
         QVERIFY2(schema.find(QString::fromLatin1(name)), name);
-    QFile file(QStringLiteral(CALLIPACK_STYLE_ROUGH_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("style-rough"), QStringLiteral(CALLIPACK_STYLE_ROUGH_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 }
 
 void TestStyleRough::sameSeedSamePaths()
@@ -131,7 +91,7 @@ void TestStyleRough::sameSeedSamePaths()
     const auto b = render(ring(), parameters);
     QCOMPARE(a.size(), 1);
     QCOMPARE(a, b);
-    QCOMPARE(paint(a), paint(b));
+    QCOMPARE(paintPaths(a), paintPaths(b));
 }
 
 void TestStyleRough::differentSeedDifferentPaths_data()
@@ -154,7 +114,7 @@ void TestStyleRough::differentSeedDifferentPaths()
     const auto a = render(ring(), base);
     const auto b = render(input, other);
     QVERIFY(a.first().path != b.first().path);
-    const Overlap o = overlap(paint(a), paint(b));
+    const InkOverlap o = inkOverlap(paintPaths(a), paintPaths(b));
     QVERIFY2(o.a + o.b - 2 * o.both > 200, qPrintable(QString::number(o.a + o.b - 2 * o.both)));
 }
 
@@ -163,7 +123,7 @@ void TestStyleRough::amplitudeZeroIsTheGlyph()
     const auto paths = render(ring(), {{QStringLiteral("amplitude"), 0.0}});
     QCOMPARE(paths.size(), 1);
     QCOMPARE(paths.first().fill, QColor(Qt::black));
-    const Overlap o = overlap(paint(paths), fillOf(ring().glyph));
+    const InkOverlap o = inkOverlap(paintPaths(paths), paintFill(ring().glyph));
     const double iou = double(o.both) / (o.a + o.b - o.both);
     QVERIFY2(iou > 0.995, qPrintable(QString::number(iou)));
 }
@@ -172,7 +132,7 @@ void TestStyleRough::boundaryIsPerturbed()
 {
     // The default amplitude moves the edge visibly, but the shape stays the glyph's.
     const auto paths = render(ring(), {{QStringLiteral("amplitude"), 4.0}});
-    const Overlap o = overlap(paint(paths), fillOf(ring().glyph));
+    const InkOverlap o = inkOverlap(paintPaths(paths), paintFill(ring().glyph));
     const double iou = double(o.both) / (o.a + o.b - o.both);
     QVERIFY2(iou < 0.97 && iou > 0.8, qPrintable(QString::number(iou)));
 }
@@ -184,15 +144,15 @@ void TestStyleRough::inkStaysInsideTheSubregion()
     input.subregion.addEllipse(QPointF(100, 100), 61, 61);
     input.subregion.addRect(QRectF(90, 0, 20, 200)); // overlapping parts, winding rule
     input.subregion.setFillRule(Qt::WindingFill);
-    const QImage styled = paint(render(input, {{QStringLiteral("amplitude"), 6.0}}));
-    const QImage region = fillOf(input.subregion);
-    const QImage unclipped = paint(render(ring(), {{QStringLiteral("amplitude"), 6.0}}));
+    const QImage styled = paintPaths(render(input, {{QStringLiteral("amplitude"), 6.0}}));
+    const QImage region = paintFill(input.subregion);
+    const QImage unclipped = paintPaths(render(ring(), {{QStringLiteral("amplitude"), 6.0}}));
     int outside = 0, outsideUnclipped = 0, inked = 0;
     for (int y = 0; y < 200; ++y)
         for (int x = 0; x < 200; ++x) {
-            inked += ink(styled, x, y);
-            outside += ink(styled, x, y) && !ink(region, x, y);
-            outsideUnclipped += ink(unclipped, x, y) && !ink(region, x, y);
+            inked += isInk(styled, x, y);
+            outside += isInk(styled, x, y) && !isInk(region, x, y);
+            outsideUnclipped += isInk(unclipped, x, y) && !isInk(region, x, y);
         }
     QVERIFY(inked > 5000);
     QVERIFY2(outsideUnclipped > 50, "the test needs a subregion the rough edge crosses");
@@ -210,12 +170,12 @@ void TestStyleRough::holesAreKept()
         for (const StyleInput &in : {ring(), input}) {
             const auto paths = render(in, parameters);
             QCOMPARE(paths.first().path.fillRule(), Qt::OddEvenFill);
-            const QImage image = paint(paths);
-            QVERIFY(!ink(image, 100, 100)); // the counter
-            QVERIFY(!ink(image, 110, 95));
-            QVERIFY(ink(image, 100, 58));   // the ring itself
-            QVERIFY(ink(image, 142, 100));
-            QVERIFY(!ink(image, 5, 5));
+            const QImage image = paintPaths(paths);
+            QVERIFY(!isInk(image, 100, 100)); // the counter
+            QVERIFY(!isInk(image, 110, 95));
+            QVERIFY(isInk(image, 100, 58));   // the ring itself
+            QVERIFY(isInk(image, 142, 100));
+            QVERIFY(!isInk(image, 5, 5));
         }
     }
 }

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // style-solid as the application uses it: the built module, found and loaded by the registry.
+#include <support/plugin_test_support.h>
+#include <support/style_test_support.h>
+
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/render_style.h>
 
@@ -25,17 +28,6 @@ StyleInput ring()
     input.glyph.addEllipse(QPointF(50, 50), 20, 20);
     input.glyph.setFillRule(Qt::WindingFill);
     return input;
-}
-
-QImage paint(const QVector<StyledPath> &paths)
-{
-    QImage image(100, 100, QImage::Format_ARGB32);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing);
-    callipack::stages::paintStyledPaths(painter, paths);
-    painter.end();
-    return image;
 }
 
 bool near(QRgb actual, QColor expected, int tolerance = 2)
@@ -128,13 +120,9 @@ void TestStyleSolid::declaresItsParameters()
     QCOMPARE(opacity->maximum, QVariant(1.0));
 
     // The schema the module carries is the one in the source tree.
-    QFile file(QStringLiteral(CALLIPACK_STYLE_SOLID_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
-    QCOMPARE(fromSource.id, QStringLiteral("style-solid"));
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("style-solid"), QStringLiteral(CALLIPACK_STYLE_SOLID_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 }
 
 void TestStyleSolid::ringHasInkAndAHole()
@@ -146,7 +134,7 @@ void TestStyleSolid::ringHasInkAndAHole()
     QCOMPARE(paths.first().fill, QColor(Qt::black));
     QCOMPARE(render({}), paths); // the same through the schema's defaults
 
-    const QImage image = paint(paths);
+    const QImage image = callipack::testing::paintPaths(paths, QSize(100, 100), true);
     for (const QPoint ink : {QPoint(50, 20), QPoint(50, 80), QPoint(20, 50), QPoint(80, 50),
                              QPoint(28, 28)})
         QVERIFY2(near(image.pixel(ink), Qt::black), describe(image.pixel(ink)));
@@ -167,7 +155,7 @@ void TestStyleSolid::colourIsRespected()
 {
     QFETCH(QString, color);
     QFETCH(QColor, expected);
-    const QImage image = paint(render({{QStringLiteral("color"), color}}));
+    const QImage image = callipack::testing::paintPaths(render({{QStringLiteral("color"), color}}), QSize(100, 100), true);
     QVERIFY2(near(image.pixel(50, 20), expected), describe(image.pixel(50, 20)));
     QVERIFY2(near(image.pixel(50, 50), Qt::white), describe(image.pixel(50, 50)));
 }
@@ -176,10 +164,10 @@ void TestStyleSolid::opacityBlends()
 {
     const QVector<StyledPath> paths = render({{QStringLiteral("opacity"), QStringLiteral("0.5")}});
     QCOMPARE(paths.first().fill.alpha(), 128);
-    const QImage image = paint(paths);
+    const QImage image = callipack::testing::paintPaths(paths, QSize(100, 100), true);
     QVERIFY2(near(image.pixel(50, 20), QColor(127, 127, 127)), describe(image.pixel(50, 20)));
 
-    const QImage invisible = paint(render({{QStringLiteral("opacity"), 0.0}}));
+    const QImage invisible = callipack::testing::paintPaths(render({{QStringLiteral("opacity"), 0.0}}), QSize(100, 100), true);
     QVERIFY2(near(invisible.pixel(50, 20), Qt::white), describe(invisible.pixel(50, 20)));
 }
 
@@ -209,7 +197,7 @@ void TestStyleSolid::isDeterministic()
 {
     const QVariantMap parameters{{QStringLiteral("color"), QStringLiteral("#336699")}};
     QCOMPARE(render(parameters), render(parameters));
-    QCOMPARE(paint(render(parameters)), paint(render(parameters)));
+    QCOMPARE(callipack::testing::paintPaths(render(parameters), QSize(100, 100), true), callipack::testing::paintPaths(render(parameters), QSize(100, 100), true));
 }
 
 QTEST_GUILESS_MAIN(TestStyleSolid)

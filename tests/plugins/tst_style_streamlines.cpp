@@ -4,6 +4,9 @@
 #include "direction_field.h"
 #include "streamline_tracer.h"
 
+#include <support/plugin_test_support.h>
+#include <support/style_test_support.h>
+
 #include <callipack/io/drawing.h>
 #include <callipack/io/export.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -151,12 +154,7 @@ void TestStyleStreamlines::initTestCase()
 QVector<StyledPath> TestStyleStreamlines::render(const StyleInput &input,
                                                  const QVariantMap &parameters) const
 {
-    QString error;
-    const auto resolved = m_registry.info(QStringLiteral("style-streamlines"))
-                              ->parameters.resolve(parameters, &error);
-    if (!resolved)
-        qFatal("parameters refused: %s", qPrintable(error));
-    return m_style->render(input, *resolved);
+    return callipack::testing::renderWithSchema(m_registry, QStringLiteral("style-streamlines"), input, parameters);
 }
 
 void TestStyleStreamlines::declaresItsParameters()
@@ -168,12 +166,9 @@ void TestStyleStreamlines::declaresItsParameters()
     QCOMPARE(schema.find(QStringLiteral("kernel"))->choices,
              QStringList({QStringLiteral("gaussian"), QStringLiteral("thin-plate"),
                           QStringLiteral("multiquadric")}));
-    QFile file(QStringLiteral(CALLIPACK_STYLE_STREAMLINES_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("style-streamlines"), QStringLiteral(CALLIPACK_STYLE_STREAMLINES_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 }
 
 void TestStyleStreamlines::straightGuideGivesParallelLines_data()

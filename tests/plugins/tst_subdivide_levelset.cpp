@@ -5,6 +5,8 @@
 #include "raster.h"
 #include "working_grid.h"
 
+#include <support/plugin_test_support.h>
+
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/io/container_image.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -381,12 +383,9 @@ void TestSubdivideLevelSet::declaresItsParameters()
     for (const char *name : {"iterations", "tolerance", "snugness", "autoOrient", "smoothIterations",
                              "smoothKernel", "gapKernel", "curveTolerance", "cornerThreshold"})
         QVERIFY2(schema.find(QLatin1String(name)), name);
-    QFile file(QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("subdivide-levelset"), QStringLiteral(CALLIPACK_SUBDIVIDE_LEVELSET_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 }
 
 void TestSubdivideLevelSet::regionsPartitionTheContainer_data()

@@ -10,6 +10,8 @@
 #include "mean_value_warp_plan.h"
 #include "warp_geometry.h"
 
+#include <support/plugin_test_support.h>
+
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/plugins/plugin_registry.h>
@@ -364,13 +366,9 @@ void TestWarpMeanValue::declaresItsParameters()
     QCOMPARE(smoothing->type, ParameterSpec::Type::Double);
     QCOMPARE(smoothing->defaultValue, QVariant(0.0)); // the paper's piecewise map by default
 
-    QFile file(QStringLiteral(CALLIPACK_WARP_MEANVALUE_JSON));
-    QVERIFY(file.open(QIODevice::ReadOnly));
-    PluginInfo fromSource;
-    QVERIFY2(callipack::plugins::readPluginMetaDataFile(file.readAll(), &fromSource),
-             qPrintable(fromSource.error));
-    QCOMPARE(fromSource.parameters.specs(), schema.specs());
-    QCOMPARE(fromSource.id, QStringLiteral("warp-meanvalue"));
+    const QString mismatch = callipack::testing::schemaMatchesSource(
+        m_registry, QStringLiteral("warp-meanvalue"), QStringLiteral(CALLIPACK_WARP_MEANVALUE_JSON));
+    QVERIFY2(mismatch.isEmpty(), qPrintable(mismatch));
 }
 
 void TestWarpMeanValue::sampleByArcLengthSpacesEvenly_data()
