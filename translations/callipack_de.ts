@@ -380,13 +380,13 @@
         <translation>Graph-Cuts über die Regionen; jeder nach dem ersten clustert die Farben der beiden Seiten des vorigen Cuts neu, wie es GrabCut tut.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="148"/>
+        <location filename="plugin_metadata_strings.cpp" line="152"/>
         <source>Rough outline</source>
         <extracomment>style-rough name</extracomment>
         <translation>Rauer Umriss</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="150"/>
+        <location filename="plugin_metadata_strings.cpp" line="154"/>
         <source>Perturbs each glyph&apos;s boundary along its normal with smooth noise along the arc length, then fills it (holes kept); ink stays inside the glyph&apos;s subregion.</source>
         <extracomment>style-rough description</extracomment>
         <translation>Verschiebt den Umriss jeder Glyphe entlang seiner Normalen mit glattem Rauschen entlang der Bogenlänge und füllt ihn dann (Löcher bleiben erhalten); die Tinte bleibt im Teilbereich der Glyphe.</translation>
@@ -404,43 +404,43 @@
         <translation>Farbe der Tinte, #rrggbb oder #rrggbbaa.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="152"/>
+        <location filename="plugin_metadata_strings.cpp" line="156"/>
         <source>Amplitude (px)</source>
         <extracomment>style-rough amplitude label</extracomment>
         <translation>Amplitude (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="154"/>
+        <location filename="plugin_metadata_strings.cpp" line="158"/>
         <source>Largest displacement of the boundary along its normal; 0 draws the glyph unchanged.</source>
         <extracomment>style-rough amplitude description</extracomment>
         <translation>Größte Verschiebung des Umrisses entlang seiner Normalen; 0 zeichnet die Glyphe unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="156"/>
+        <location filename="plugin_metadata_strings.cpp" line="160"/>
         <source>Wavelength (px)</source>
         <extracomment>style-rough wavelength label</extracomment>
         <translation>Wellenlänge (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="158"/>
+        <location filename="plugin_metadata_strings.cpp" line="162"/>
         <source>Arc length between the noise&apos;s lattice points: small values give a ragged edge, large ones a gentle wobble.</source>
         <extracomment>style-rough wavelength description</extracomment>
         <translation>Bogenlänge zwischen den Gitterpunkten des Rauschens: Kleine Werte ergeben eine ausgefranste Kante, große eine sanfte Welligkeit.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="160"/>
+        <location filename="plugin_metadata_strings.cpp" line="164"/>
         <source>Octaves</source>
         <extracomment>style-rough octaves label</extracomment>
         <translation>Oktaven</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="162"/>
+        <location filename="plugin_metadata_strings.cpp" line="166"/>
         <source>Layers of noise, each at half the wavelength and half the amplitude of the one before.</source>
         <extracomment>style-rough octaves description</extracomment>
         <translation>Schichten von Rauschen, jede mit der halben Wellenlänge und der halben Amplitude der vorigen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="144"/>
+        <location filename="plugin_metadata_strings.cpp" line="148"/>
         <source>Seed</source>
         <extracomment>style-engraving seed label</extracomment>
         <translation>Startwert</translation>
@@ -519,642 +519,654 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="140"/>
+        <source>Wave</source>
+        <extracomment>style-engraving wave label</extracomment>
+        <translation>Welle</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="142"/>
+        <source>Hatch lines as waves, as in an engraved banknote: 0 straight, 1 a wave two spacings high; the waves of neighbouring glyphs continue each other.</source>
+        <extracomment>style-engraving wave description</extracomment>
+        <translation>Schraffurlinien als Wellen, wie auf einer gestochenen Banknote: 0 gerade, 1 eine Welle von zwei Abständen Höhe; die Wellen benachbarter Glyphen setzen einander fort.</translation>
+    </message>
+    <message>
+        <location filename="plugin_metadata_strings.cpp" line="144"/>
         <source>Outline</source>
         <extracomment>style-engraving outline label</extracomment>
         <translation>Umriss</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="142"/>
+        <location filename="plugin_metadata_strings.cpp" line="146"/>
         <source>Also draw a band one width wide along the inside of the glyph&apos;s edge, so thin hatching still reads as the letter.</source>
         <extracomment>style-engraving outline description</extracomment>
         <translation>Zeichnet zusätzlich ein Band von einer Breite entlang der Innenseite der Glyphenkante, damit auch feine Schraffur als Buchstabe lesbar bleibt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="146"/>
+        <location filename="plugin_metadata_strings.cpp" line="150"/>
         <source>Random seed, combined with the glyph&apos;s own seed; the same seed draws the same marks.</source>
         <extracomment>style-engraving seed description</extracomment>
         <translation>Zufallsstartwert, kombiniert mit dem eigenen Startwert der Glyphe; derselbe Startwert zeichnet dieselben Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="164"/>
+        <location filename="plugin_metadata_strings.cpp" line="168"/>
         <source>Random seed, combined with the glyph&apos;s own seed; the same seed draws the same outline.</source>
         <extracomment>style-rough seed description</extracomment>
         <translation>Zufallsstartwert, kombiniert mit dem eigenen Startwert der Glyphe; derselbe Startwert zeichnet denselben Umriss.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="166"/>
+        <location filename="plugin_metadata_strings.cpp" line="170"/>
         <source>Solid fill</source>
         <extracomment>style-solid name</extracomment>
         <translation>Einfarbige Füllung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="168"/>
+        <location filename="plugin_metadata_strings.cpp" line="172"/>
         <source>Fills each warped glyph with one flat colour; holes (counters) stay empty.</source>
         <extracomment>style-solid description</extracomment>
         <translation>Füllt jede verzerrte Glyphe mit einer einzigen flachen Farbe; Löcher (Punzen) bleiben leer.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="170"/>
+        <location filename="plugin_metadata_strings.cpp" line="174"/>
         <source>Opacity</source>
         <extracomment>style-solid opacity label</extracomment>
         <translation>Deckkraft</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="172"/>
+        <location filename="plugin_metadata_strings.cpp" line="176"/>
         <source>Multiplies the colour&apos;s alpha: 0 is invisible, 1 is the colour as given.</source>
         <extracomment>style-solid opacity description</extracomment>
         <translation>Multipliziert den Alphawert der Farbe: 0 ist unsichtbar, 1 ist die Farbe wie angegeben.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="174"/>
+        <location filename="plugin_metadata_strings.cpp" line="178"/>
         <source>Streamlines</source>
         <extracomment>style-streamlines name</extracomment>
         <translation>Stromlinien</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="176"/>
+        <location filename="plugin_metadata_strings.cpp" line="180"/>
         <source>Fills each glyph with long curved strokes following a direction field interpolated (radial basis functions, doubled angle) from the glyph&apos;s guide curves, or along its principal axis without them; evenly spaced after Jobard and Lefer, tapered at the ends, clipped to the glyph.</source>
         <extracomment>style-streamlines description</extracomment>
         <translation>Füllt jede Glyphe mit langen, gebogenen Strichen, die einem Richtungsfeld folgen, das aus den Führungskurven der Glyphe interpoliert wird (radiale Basisfunktionen, verdoppelter Winkel), ohne Führungskurven entlang ihrer Hauptachse; gleichmäßig verteilt nach Jobard und Lefer, an den Enden verjüngt, auf die Glyphe beschnitten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="178"/>
+        <location filename="plugin_metadata_strings.cpp" line="182"/>
         <source>Stroke colour, #rrggbb or #rrggbbaa.</source>
         <extracomment>style-streamlines color description</extracomment>
         <translation>Farbe der Striche, #rrggbb oder #rrggbbaa.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="180"/>
+        <location filename="plugin_metadata_strings.cpp" line="184"/>
         <source>Stroke width (px)</source>
         <extracomment>style-streamlines width label</extracomment>
         <translation>Strichbreite (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="182"/>
+        <location filename="plugin_metadata_strings.cpp" line="186"/>
         <source>Width of each streamline away from its tapered ends.</source>
         <extracomment>style-streamlines width description</extracomment>
         <translation>Breite jeder Stromlinie abseits ihrer verjüngten Enden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="184"/>
+        <location filename="plugin_metadata_strings.cpp" line="188"/>
         <source>Separation (px)</source>
         <extracomment>style-streamlines d_sep label</extracomment>
         <translation>Abstand (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="186"/>
+        <location filename="plugin_metadata_strings.cpp" line="190"/>
         <source>Jobard–Lefer d_sep: the distance between neighbouring streamlines.</source>
         <extracomment>style-streamlines d_sep description</extracomment>
         <translation>Jobard–Lefer d_sep: der Abstand zwischen benachbarten Stromlinien.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="188"/>
+        <location filename="plugin_metadata_strings.cpp" line="192"/>
         <source>Stop distance (× separation)</source>
         <extracomment>style-streamlines d_test label</extracomment>
         <translation>Stoppabstand (× Abstand)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="190"/>
+        <location filename="plugin_metadata_strings.cpp" line="194"/>
         <source>Jobard–Lefer d_test as a fraction of d_sep: a line stops when it comes this close to another.</source>
         <extracomment>style-streamlines d_test description</extracomment>
         <translation>Jobard–Lefer d_test als Bruchteil von d_sep: Eine Linie endet, wenn sie einer anderen so nahe kommt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="192"/>
+        <location filename="plugin_metadata_strings.cpp" line="196"/>
         <source>Integration step (px)</source>
         <extracomment>style-streamlines step label</extracomment>
         <translation>Integrationsschritt (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="194"/>
+        <location filename="plugin_metadata_strings.cpp" line="198"/>
         <source>Step of the Runge–Kutta integration; capped at half of d_test.</source>
         <extracomment>style-streamlines step description</extracomment>
         <translation>Schrittweite der Runge–Kutta-Integration; höchstens die Hälfte von d_test.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="196"/>
+        <location filename="plugin_metadata_strings.cpp" line="200"/>
         <source>Integrator</source>
         <extracomment>style-streamlines integrator label</extracomment>
         <translation>Integrator</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="198"/>
+        <location filename="plugin_metadata_strings.cpp" line="202"/>
         <source>Runge–Kutta order: rk2 (midpoint) or rk4.</source>
         <extracomment>style-streamlines integrator description</extracomment>
         <translation>Ordnung des Runge–Kutta-Verfahrens: rk2 (Mittelpunktregel) oder rk4.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="200"/>
+        <location filename="plugin_metadata_strings.cpp" line="204"/>
         <source>End taper (px)</source>
         <extracomment>style-streamlines taper label</extracomment>
         <translation>Endverjüngung (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="202"/>
+        <location filename="plugin_metadata_strings.cpp" line="206"/>
         <source>Length over which each end narrows to a point; 0 for blunt ends.</source>
         <extracomment>style-streamlines taper description</extracomment>
         <translation>Länge, über die sich jedes Ende zu einer Spitze verjüngt; 0 für stumpfe Enden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="204"/>
+        <location filename="plugin_metadata_strings.cpp" line="208"/>
         <source>Shortest line (px)</source>
         <extracomment>style-streamlines min_length label</extracomment>
         <translation>Kürzeste Linie (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="206"/>
+        <location filename="plugin_metadata_strings.cpp" line="210"/>
         <source>Streamlines shorter than this are dropped.</source>
         <extracomment>style-streamlines min_length description</extracomment>
         <translation>Kürzere Stromlinien werden verworfen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="208"/>
+        <location filename="plugin_metadata_strings.cpp" line="212"/>
         <source>RBF kernel</source>
         <extracomment>style-streamlines kernel label</extracomment>
         <translation>RBF-Kern</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="210"/>
+        <location filename="plugin_metadata_strings.cpp" line="214"/>
         <source>Radial basis function interpolating the guide curves&apos; directions.</source>
         <extracomment>style-streamlines kernel description</extracomment>
         <translation>Radiale Basisfunktion, die die Richtungen der Führungskurven interpoliert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="212"/>
+        <location filename="plugin_metadata_strings.cpp" line="216"/>
         <source>Kernel scale (px)</source>
         <extracomment>style-streamlines kernel_scale label</extracomment>
         <translation>Kerngröße (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="214"/>
+        <location filename="plugin_metadata_strings.cpp" line="218"/>
         <source>Width of the Gaussian, offset of the multiquadric; unused by thin-plate.</source>
         <extracomment>style-streamlines kernel_scale description</extracomment>
         <translation>Breite der Gauß-Funktion (gaussian), Versatz der Multiquadrik (multiquadric); bei thin-plate ohne Wirkung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="216"/>
+        <location filename="plugin_metadata_strings.cpp" line="220"/>
         <source>Level-set subdivision</source>
         <extracomment>subdivide-levelset name</extracomment>
         <translation>Level-Set-Unterteilung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="218"/>
+        <location filename="plugin_metadata_strings.cpp" line="222"/>
         <source>Grows one cluster per letter from its rasterised outline at a constant rate until the container is consumed, relaxes the letters to their clusters&apos; centroids (Lloyd), and traces each cluster into an editable Bézier path with potrace (Xu &amp; Kaplan 2007, §3.2). Places letters in reading order when none are given.</source>
         <extracomment>subdivide-levelset description</extracomment>
         <translation>Lässt von jedem Buchstaben aus, ausgehend von seinem gerasterten Umriss, mit konstanter Geschwindigkeit einen Cluster wachsen, bis der Container aufgebraucht ist, relaxiert die Buchstaben zu den Schwerpunkten ihrer Cluster (Lloyd) und zeichnet jeden Cluster mit potrace als bearbeitbaren Bézierpfad nach (Xu &amp; Kaplan 2007, §3.2). Verteilt die Buchstaben in Lesereihenfolge, wenn keine Positionen vorgegeben sind.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="220"/>
+        <location filename="plugin_metadata_strings.cpp" line="224"/>
         <source>Relaxation steps</source>
         <extracomment>subdivide-levelset iterations label</extracomment>
         <translation>Relaxationsschritte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="222"/>
+        <location filename="plugin_metadata_strings.cpp" line="226"/>
         <source>Lloyd steps run at most by one Run; the editor&apos;s Step runs one.</source>
         <extracomment>subdivide-levelset iterations description</extracomment>
         <translation>Lloyd-Schritte, die „Ausführen“ höchstens durchläuft; „Schritt“ im Editor führt einen aus.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="224"/>
+        <location filename="plugin_metadata_strings.cpp" line="228"/>
         <source>Settled below (px)</source>
         <extracomment>subdivide-levelset tolerance label</extracomment>
         <translation>Ruhe unter (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="226"/>
+        <location filename="plugin_metadata_strings.cpp" line="230"/>
         <source>Relaxation stops when no letter moves more than this.</source>
         <extracomment>subdivide-levelset tolerance description</extracomment>
         <translation>Die Relaxation endet, wenn sich kein Buchstabe weiter als diesen Wert bewegt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="228"/>
+        <location filename="plugin_metadata_strings.cpp" line="232"/>
         <source>Snugness</source>
         <extracomment>subdivide-levelset snugness label</extracomment>
         <translation>Passgenauigkeit</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="230"/>
+        <location filename="plugin_metadata_strings.cpp" line="234"/>
         <source>How much of its cluster a letter&apos;s outline may span when rescaled (1 = touching the cluster&apos;s edge).</source>
         <extracomment>subdivide-levelset snugness description</extracomment>
         <translation>Wie viel seines Clusters der Umriss eines Buchstabens beim Skalieren überspannen darf (1 = berührt den Rand des Clusters).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="232"/>
+        <location filename="plugin_metadata_strings.cpp" line="236"/>
         <source>Auto-orient</source>
         <extracomment>subdivide-levelset autoOrient label</extracomment>
         <translation>Automatisch ausrichten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="234"/>
+        <location filename="plugin_metadata_strings.cpp" line="238"/>
         <source>Turn each letter to its cluster&apos;s principal axis; off keeps the designer&apos;s angles.</source>
         <extracomment>subdivide-levelset autoOrient description</extracomment>
         <translation>Jeden Buchstaben zur Hauptachse seines Clusters drehen; aus: Die von Hand gesetzten Winkel bleiben erhalten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="236"/>
+        <location filename="plugin_metadata_strings.cpp" line="240"/>
         <source>Keep the most even</source>
         <extracomment>subdivide-levelset keepBest label</extracomment>
         <translation>Gleichmäßigste behalten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="238"/>
+        <location filename="plugin_metadata_strings.cpp" line="242"/>
         <source>A run of several steps returns the most even subdivision it met (area spread plus consecutive letters apart), not the last; a single step is always taken.</source>
         <extracomment>subdivide-levelset keepBest description</extracomment>
         <translation>Ein Lauf über mehrere Schritte liefert die gleichmäßigste Unterteilung, die er erreicht hat (Streuung der Flächen plus getrennt liegende aufeinanderfolgende Buchstaben), nicht die letzte; ein einzelner Schritt wird immer übernommen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="240"/>
+        <location filename="plugin_metadata_strings.cpp" line="244"/>
         <source>Keep the reading order</source>
         <extracomment>subdivide-levelset keepOrder label</extracomment>
         <translation>Lesereihenfolge beibehalten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="242"/>
+        <location filename="plugin_metadata_strings.cpp" line="246"/>
         <source>When the seeds read in order (a designer&apos;s or the automatic placement&apos;s), relaxation moves a letter less, or not at all, where its move would change its place in the reading order; off, every letter goes to its cluster&apos;s centroid.</source>
         <extracomment>subdivide-levelset keepOrder description</extracomment>
         <translation>Wenn die Startpunkte in Lesereihenfolge stehen (von Hand oder von der automatischen Platzierung gesetzt), bewegt die Relaxation einen Buchstaben weniger oder gar nicht, wo er sonst seinen Platz in der Lesereihenfolge verlöre; aus: jeder Buchstabe geht zum Schwerpunkt seines Clusters.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="244"/>
+        <location filename="plugin_metadata_strings.cpp" line="248"/>
         <source>One type size</source>
         <extracomment>subdivide-levelset oneTypeSize label</extracomment>
         <translation>Eine Schriftgröße</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="246"/>
+        <location filename="plugin_metadata_strings.cpp" line="250"/>
         <source>No letter grows beyond the word&apos;s median fitting size when relaxing, so big clusters do not breed bigger letters; off gives every letter its own snug fit, as in the paper.</source>
         <extracomment>subdivide-levelset oneTypeSize description</extracomment>
         <translation>Beim Relaxieren wächst kein Buchstabe über den Median der Passgrößen des Worts hinaus, sodass große Cluster keine größeren Buchstaben hervorbringen; aus: Jeder Buchstabe bekommt seine eigene enge Passung, wie im Artikel.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="248"/>
+        <location filename="plugin_metadata_strings.cpp" line="252"/>
         <source>Smoothing passes</source>
         <extracomment>subdivide-levelset smoothIterations label</extracomment>
         <translation>Glättungsdurchgänge</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="250"/>
+        <location filename="plugin_metadata_strings.cpp" line="254"/>
         <source>Open and close passes that smooth each region&apos;s boundary.</source>
         <extracomment>subdivide-levelset smoothIterations description</extracomment>
         <translation>Durchgänge aus Öffnen und Schließen, die den Rand jedes Bereichs glätten.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="252"/>
+        <location filename="plugin_metadata_strings.cpp" line="256"/>
         <source>Smoothing kernel (px)</source>
         <extracomment>subdivide-levelset smoothKernel label</extracomment>
         <translation>Glättungskern (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="254"/>
+        <location filename="plugin_metadata_strings.cpp" line="258"/>
         <source>Diameter of the elliptical kernel of the smoothing passes.</source>
         <extracomment>subdivide-levelset smoothKernel description</extracomment>
         <translation>Durchmesser des elliptischen Kerns der Glättungsdurchgänge.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="256"/>
+        <location filename="plugin_metadata_strings.cpp" line="260"/>
         <source>Gap kernel (px)</source>
         <extracomment>subdivide-levelset gapKernel label</extracomment>
         <translation>Lückenkern (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="258"/>
+        <location filename="plugin_metadata_strings.cpp" line="262"/>
         <source>Diameter of the kernel of the three final opens that shrink the regions and make gaps between them.</source>
         <extracomment>subdivide-levelset gapKernel description</extracomment>
         <translation>Durchmesser des Kerns der drei abschließenden Öffnungen, die die Bereiche verkleinern und Lücken zwischen ihnen schaffen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="260"/>
+        <location filename="plugin_metadata_strings.cpp" line="264"/>
         <source>Curve fit tolerance</source>
         <extracomment>subdivide-levelset curveTolerance label</extracomment>
         <translation>Kurventoleranz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="262"/>
+        <location filename="plugin_metadata_strings.cpp" line="266"/>
         <source>potrace&apos;s optimisation tolerance: larger merges more curve segments.</source>
         <extracomment>subdivide-levelset curveTolerance description</extracomment>
         <translation>Optimierungstoleranz von potrace: Größere Werte fassen mehr Kurvensegmente zusammen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="264"/>
+        <location filename="plugin_metadata_strings.cpp" line="268"/>
         <source>Corner threshold</source>
         <extracomment>subdivide-levelset cornerThreshold label</extracomment>
         <translation>Eckenschwelle</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="266"/>
+        <location filename="plugin_metadata_strings.cpp" line="270"/>
         <source>potrace&apos;s alphamax: smaller keeps more corners.</source>
         <extracomment>subdivide-levelset cornerThreshold description</extracomment>
         <translation>alphamax von potrace: Kleinere Werte behalten mehr Ecken.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="268"/>
+        <location filename="plugin_metadata_strings.cpp" line="272"/>
         <source>Placement: Lloyd steps</source>
         <extracomment>subdivide-levelset placementIterations label</extracomment>
         <translation>Verteilen: Lloyd-Schritte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="270"/>
+        <location filename="plugin_metadata_strings.cpp" line="274"/>
         <source>Automatic placement: geodesic Lloyd steps at most for each starting layout of the letters (docs/placement.md).</source>
         <extracomment>subdivide-levelset placementIterations description</extracomment>
         <translation>Automatisches Verteilen: höchstens so viele geodätische Lloyd-Schritte für jede Startanordnung der Buchstaben (docs/placement.md).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="272"/>
+        <location filename="plugin_metadata_strings.cpp" line="276"/>
         <source>Placement: grid size (px)</source>
         <extracomment>subdivide-levelset placementResolution label</extracomment>
         <translation>Verteilen: Rastergröße (px)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="274"/>
+        <location filename="plugin_metadata_strings.cpp" line="278"/>
         <source>Automatic placement works on the container scaled so its longer side has about this many pixels (finer when there are many letters).</source>
         <extracomment>subdivide-levelset placementResolution description</extracomment>
         <translation>Das automatische Verteilen arbeitet auf dem Container, so skaliert, dass seine längere Seite etwa so viele Pixel hat (feiner bei vielen Buchstaben).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="276"/>
+        <location filename="plugin_metadata_strings.cpp" line="280"/>
         <source>Placement: letter size</source>
         <extracomment>subdivide-levelset placementFill label</extracomment>
         <translation>Verteilen: Buchstabengröße</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="278"/>
+        <location filename="plugin_metadata_strings.cpp" line="282"/>
         <source>Automatic placement: largest share of its region a letter&apos;s bounding box may cover; letters are also kept inside their regions and in one type size.</source>
         <extracomment>subdivide-levelset placementFill description</extracomment>
         <translation>Automatisches Verteilen: größter Anteil seines Bereichs, den das umschließende Rechteck eines Buchstabens bedecken darf; die Buchstaben bleiben außerdem in ihren Bereichen und in einer Schriftgröße.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="280"/>
+        <location filename="plugin_metadata_strings.cpp" line="284"/>
         <source>Placement: thin parts</source>
         <extracomment>subdivide-levelset thinParts label</extracomment>
         <translation>Verteilen: dünne Teile</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="282"/>
+        <location filename="plugin_metadata_strings.cpp" line="286"/>
         <source>Automatic placement leaves out parts of the shape narrower than this fraction of the letter height (legs, tails, antennae) as exclusion curves: they are drawn from the container instead of receiving a letter that would tear in them. 0 packs every part.</source>
         <extracomment>subdivide-levelset thinParts description</extracomment>
         <translation>Das automatische Verteilen lässt Teile der Form, die schmaler als dieser Bruchteil der Buchstabenhöhe sind (Beine, Schwänze, Fühler), als Ausschlusskurven aus: Sie werden aus dem Behälter gezeichnet, statt einen Buchstaben zu bekommen, der in ihnen zerrissen würde. 0 füllt jeden Teil.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="284"/>
+        <location filename="plugin_metadata_strings.cpp" line="288"/>
         <source>Keep lines level</source>
         <extracomment>subdivide-levelset lineZones label</extracomment>
         <translation>Zeilen waagerecht halten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="286"/>
+        <location filename="plugin_metadata_strings.cpp" line="290"/>
         <source>When the letters are set in lines, each line&apos;s clusters grow within the band of rows between its neighbours first, so a line&apos;s glyphs share one height; the rest of the shape then goes to the nearest cluster.</source>
         <extracomment>subdivide-levelset lineZones description</extracomment>
         <translation>Sind die Buchstaben in Zeilen gesetzt, wachsen die Cluster jeder Zeile zuerst im Streifen zwischen ihren Nachbarzeilen, sodass die Glyphen einer Zeile eine Höhe teilen; der Rest der Form geht dann an den nächsten Cluster.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="288"/>
+        <location filename="plugin_metadata_strings.cpp" line="292"/>
         <source>Placement: set as text</source>
         <extracomment>subdivide-levelset placementAsText label</extracomment>
         <translation>Platzierung: als Text setzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="290"/>
+        <location filename="plugin_metadata_strings.cpp" line="294"/>
         <source>Automatic placement sets the text in lines inside the shape, as a typographer sets a shaped column: lines from the top, each read left to right (right to left for Hebrew and Arabic), broken at word boundaries where the shape allows. Off spreads the letters freely and finds a reading path through them (one word only).</source>
         <extracomment>subdivide-levelset placementAsText description</extracomment>
         <translation>Die automatische Platzierung setzt den Text in Zeilen in die Form, wie ein Setzer eine geformte Spalte setzt: Zeilen von oben, jede von links nach rechts gelesen (bei Hebräisch und Arabisch von rechts nach links), an Wortgrenzen umbrochen, wo die Form es erlaubt. Aus verteilt die Buchstaben frei und sucht einen Lesepfad durch sie (nur ein Wort).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="292"/>
+        <location filename="plugin_metadata_strings.cpp" line="296"/>
         <source>Space between words</source>
         <extracomment>subdivide-levelset wordGap label</extracomment>
         <translation>Abstand zwischen Wörtern</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="294"/>
+        <location filename="plugin_metadata_strings.cpp" line="298"/>
         <source>The gap left between two words on a line, as a fraction of the letter height: placement keeps it free and the subregions stop short of it.</source>
         <extracomment>subdivide-levelset wordGap description</extracomment>
         <translation>Der Abstand zwischen zwei Wörtern einer Zeile, als Anteil der Buchstabenhöhe: Die Platzierung hält ihn frei, und die Teilbereiche enden davor.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="296"/>
+        <location filename="plugin_metadata_strings.cpp" line="300"/>
         <source>Working pixels per letter</source>
         <extracomment>subdivide-levelset workingPixels label</extracomment>
         <translation>Arbeitspixel je Buchstabe</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="298"/>
+        <location filename="plugin_metadata_strings.cpp" line="302"/>
         <source>Growth and relaxation run on a copy of a large container scaled to about this many inside pixels per letter (counting at least 10 letters), then the clusters are put back at full resolution; 0 works at full resolution throughout.</source>
         <extracomment>subdivide-levelset workingPixels description</extracomment>
         <translation>Wachstum und Relaxation laufen auf einer Kopie eines großen Containers, skaliert auf etwa so viele Innenpixel je Buchstabe (mindestens 10 Buchstaben gezählt); danach werden die Cluster in voller Auflösung zurückgesetzt. 0 arbeitet durchgehend in voller Auflösung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="300"/>
+        <location filename="plugin_metadata_strings.cpp" line="304"/>
         <source>Placement: line breaks</source>
         <extracomment>subdivide-levelset placementLineBreaks label</extracomment>
         <translation>Verteilen: Zeilenumbrüche</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="302"/>
+        <location filename="plugin_metadata_strings.cpp" line="306"/>
         <source>Automatic placement without &quot;set as text&quot;: read in rows left to right like text, jumping back at each row&apos;s end; off snakes through the shape so consecutive letters always touch.</source>
         <extracomment>subdivide-levelset placementLineBreaks description</extracomment>
         <translation>Automatische Platzierung ohne „als Text setzen“: in Zeilen von links nach rechts wie Text lesen und am Zeilenende zurückspringen; aus schlängelt sich durch die Form, sodass aufeinanderfolgende Buchstaben sich immer berühren.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="304"/>
+        <location filename="plugin_metadata_strings.cpp" line="308"/>
         <source>Mean value warp</source>
         <extracomment>warp-meanvalue name</extracomment>
         <translation>Mittelwert-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="306"/>
+        <location filename="plugin_metadata_strings.cpp" line="310"/>
         <source>Warps a glyph into its subregion after Xu &amp; Kaplan 2007, §3.3: samples around the glyph&apos;s convex hull and around the region, Greene&apos;s convex partition of the region carried back onto the hull, and Hormann–Floater mean value coordinates inside each convex piece. The correspondence is either the paper&apos;s cyclic shift of arc-length samples or (default) one fitted to the region: a moment fit of the glyph, region samples carried back onto the hull radially, and the drawn outline blended towards the fit as far as the region allows.</source>
         <extracomment>warp-meanvalue description</extracomment>
         <translation>Verzerrt eine Glyphe in ihren Teilbereich nach Xu &amp; Kaplan 2007, §3.3: Abtastpunkte rund um die konvexe Hülle der Glyphe und rund um den Bereich, die konvexe Zerlegung des Bereichs nach Greene, zurück auf die Hülle übertragen, und Mittelwertkoordinaten nach Hormann–Floater in jedem konvexen Teilstück. Die Korrespondenz ist entweder die zyklische Verschiebung von Bogenlängen-Abtastpunkten aus dem Artikel oder (Vorgabe) eine an den Bereich angepasste: eine Momentenanpassung der Glyphe, radial zurück auf die Hülle übertragene Abtastpunkte des Bereichs und der gezeichnete Umriss, so weit der Bereich es zulässt, zur Anpassung hin überblendet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="308"/>
+        <location filename="plugin_metadata_strings.cpp" line="312"/>
         <source>Match points</source>
         <extracomment>warp-meanvalue matchPoints label</extracomment>
         <translation>Zuordnungspunkte</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="310"/>
+        <location filename="plugin_metadata_strings.cpp" line="314"/>
         <source>How many points v_i are placed evenly by arc length along the glyph&apos;s outline (all contours, in proportion to their lengths) and warped to w_i for the matcher.</source>
         <extracomment>warp-meanvalue matchPoints description</extracomment>
         <translation>Wie viele Punkte v_i gleichmäßig nach Bogenlänge entlang des Umrisses der Glyphe verteilt (alle Konturen, im Verhältnis ihrer Längen) und für die Zuordnung zu w_i verzerrt werden.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="312"/>
+        <location filename="plugin_metadata_strings.cpp" line="316"/>
         <source>Longest glyph edge</source>
         <extracomment>warp-meanvalue maxEdge label</extracomment>
         <translation>Längste Glyphenkante</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="314"/>
+        <location filename="plugin_metadata_strings.cpp" line="318"/>
         <source>Glyph edges longer than this fraction of the convex hull&apos;s diagonal are subdivided before warping, so straight strokes bend smoothly with the warp.</source>
         <extracomment>warp-meanvalue maxEdge description</extracomment>
         <translation>Glyphenkanten, die länger als dieser Bruchteil der Diagonale der konvexen Hülle sind, werden vor dem Verzerren unterteilt, sodass sich gerade Striche mit der Verzerrung glatt biegen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="316"/>
+        <location filename="plugin_metadata_strings.cpp" line="320"/>
         <source>Smoothing across pieces</source>
         <extracomment>warp-meanvalue smoothing label</extracomment>
         <translation>Glättung über Teilstücke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="318"/>
+        <location filename="plugin_metadata_strings.cpp" line="322"/>
         <source>σ of a Gaussian, as a fraction of the convex hull&apos;s diagonal, that smooths the outline&apos;s displacement along each contour, rounding the corners the piecewise map draws where a stroke crosses from one convex piece into the next. 0 draws the piecewise map as it is.</source>
         <extracomment>warp-meanvalue smoothing description</extracomment>
         <translation>σ einer Gauß-Funktion, als Bruchteil der Diagonale der konvexen Hülle, die die Verschiebung des Umrisses entlang jeder Kontur glättet und so die Ecken abrundet, die die stückweise Abbildung dort zeichnet, wo ein Strich von einem konvexen Teilstück ins nächste übergeht. 0 zeichnet die stückweise Abbildung unverändert.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="320"/>
+        <location filename="plugin_metadata_strings.cpp" line="324"/>
         <source>Correspondence</source>
         <extracomment>warp-meanvalue correspondence label</extracomment>
         <translation>Korrespondenz</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="322"/>
+        <location filename="plugin_metadata_strings.cpp" line="326"/>
         <source>arclength: the paper&apos;s — n samples evenly around hull and region, paired by a cyclic shift. fitted: shift k turns the glyph by 2πk/n, fits its area moments to the region&apos;s, and carries each region sample back onto the hull along the ray from the hull&apos;s centroid; the hull is then only bent where the region differs from the fitted glyph.</source>
         <extracomment>warp-meanvalue correspondence description</extracomment>
         <translation>arclength: die des Artikels — n Abtastpunkte gleichmäßig rund um Hülle und Bereich, gepaart durch eine zyklische Verschiebung. fitted: Verschiebung k dreht die Glyphe um 2πk/n, passt ihre Flächenmomente an die des Bereichs an und überträgt jeden Abtastpunkt des Bereichs entlang des Strahls vom Schwerpunkt der Hülle zurück auf die Hülle; die Hülle wird dann nur dort gebogen, wo der Bereich von der angepassten Glyphe abweicht.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="324"/>
+        <location filename="plugin_metadata_strings.cpp" line="328"/>
         <source>Largest stretch ratio</source>
         <extracomment>warp-meanvalue maxStretch label</extracomment>
         <translation>Größte Streckung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="326"/>
+        <location filename="plugin_metadata_strings.cpp" line="330"/>
         <source>Fitted correspondence: the largest ratio between the moment fit&apos;s stretches along the region&apos;s two principal axes. 1 keeps the glyph&apos;s proportions (a similarity).</source>
         <extracomment>warp-meanvalue maxStretch description</extracomment>
         <translation>Korrespondenz „fitted“: das größte Verhältnis zwischen den Streckungen der Momentenanpassung entlang der beiden Hauptachsen des Bereichs. 1 erhält die Proportionen der Glyphe (eine Ähnlichkeitsabbildung).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="328"/>
+        <location filename="plugin_metadata_strings.cpp" line="332"/>
         <source>Fill</source>
         <extracomment>warp-meanvalue fill label</extracomment>
         <translation>Füllgrad</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="330"/>
+        <location filename="plugin_metadata_strings.cpp" line="334"/>
         <source>Fitted correspondence: how far the drawn glyph follows the warp into every part of its subregion (1) rather than keeping the moment fit&apos;s undistorted shape (0). Points stay inside the subregion either way: where the fit sticks out, the glyph keeps the warp&apos;s shape.</source>
         <extracomment>warp-meanvalue fill description</extracomment>
         <translation>Korrespondenz „fitted“: wie weit die gezeichnete Glyphe der Verzerrung in jeden Teil ihres Teilbereichs folgt (1), statt die unverzerrte Form der Momentenanpassung zu behalten (0). Die Punkte bleiben in jedem Fall im Teilbereich: Wo die Anpassung herausragt, behält die Glyphe die Form der Verzerrung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="332"/>
+        <location filename="plugin_metadata_strings.cpp" line="336"/>
         <source>Keep inside</source>
         <extracomment>warp-meanvalue inscribe label</extracomment>
         <translation>Innen halten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="334"/>
+        <location filename="plugin_metadata_strings.cpp" line="338"/>
         <source>Fitted correspondence: the glyph&apos;s moment fit is shrunk until at least this share of its outline lies inside the subregion, so the letter keeps its own shape instead of being flattened where it would stick out. 0 keeps the moment fit&apos;s size.</source>
         <extracomment>warp-meanvalue inscribe description</extracomment>
         <translation>Angepasste Zuordnung: Die Momentanpassung der Glyphe wird verkleinert, bis mindestens dieser Anteil ihres Umrisses im Teilbereich liegt, damit der Buchstabe seine eigene Form behält, statt dort abgeflacht zu werden, wo er herausragen würde. 0 behält die Größe der Momentanpassung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="336"/>
+        <location filename="plugin_metadata_strings.cpp" line="340"/>
         <source>Largest turn (degrees)</source>
         <extracomment>warp-meanvalue maxTurn label</extracomment>
         <translation>Größte Drehung (Grad)</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="338"/>
+        <location filename="plugin_metadata_strings.cpp" line="342"/>
         <source>Fitted correspondence: the glyph is tried turned by 0, ±360°/n, ±2·360°/n, … up to this angle either way (each turn is one shift). The matcher&apos;s rotation gate admits 45° by default; 180 tries every turn.</source>
         <extracomment>warp-meanvalue maxTurn description</extracomment>
         <translation>Korrespondenz „fitted“: Die Glyphe wird um 0, ±360°/n, ±2·360°/n, … bis zu diesem Winkel in beide Richtungen gedreht versucht (jede Drehung ist eine Verschiebung). Die Drehgrenze der Zuordnung lässt in der Vorgabe 45° zu; 180 versucht jede Drehung.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="340"/>
+        <location filename="plugin_metadata_strings.cpp" line="344"/>
         <source>Scoring outline stride</source>
         <extracomment>warp-meanvalue scoringStride label</extracomment>
         <translation>Schrittweite des Bewertungsumrisses</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="342"/>
+        <location filename="plugin_metadata_strings.cpp" line="346"/>
         <source>Fitted correspondence: the turns are ranked on every k-th point of the glyph&apos;s outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower).</source>
         <extracomment>warp-meanvalue scoringStride description</extracomment>
         <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Punkt des Glyphenumrisses gereiht (seine Fläche um die Sehnen berichtigt); die drei günstigsten und die gezeichnete Glyphe verwenden jeden Punkt. 1 reiht am ganzen Umriss (langsamer).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="344"/>
+        <location filename="plugin_metadata_strings.cpp" line="348"/>
         <source>Search turns coarse to fine</source>
         <extracomment>warp-meanvalue coarseTurns label</extracomment>
         <translation>Drehungen grob bis fein suchen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="346"/>
+        <location filename="plugin_metadata_strings.cpp" line="350"/>
         <source>Fitted correspondence: every third turn is scored first, then the turns around the cheapest two; off scores every turn (slower, the same choice on every shape measured).</source>
         <extracomment>warp-meanvalue coarseTurns description</extracomment>
         <translation>Angepasste Korrespondenz: zuerst wird jede dritte Drehung bewertet, dann die Drehungen um die zwei günstigsten; aus bewertet jede Drehung (langsamer, dieselbe Wahl auf jeder gemessenen Form).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="348"/>
+        <location filename="plugin_metadata_strings.cpp" line="352"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="350"/>
+        <location filename="plugin_metadata_strings.cpp" line="354"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="352"/>
+        <location filename="plugin_metadata_strings.cpp" line="356"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="354"/>
+        <location filename="plugin_metadata_strings.cpp" line="358"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="356"/>
+        <location filename="plugin_metadata_strings.cpp" line="360"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="358"/>
+        <location filename="plugin_metadata_strings.cpp" line="362"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="360"/>
+        <location filename="plugin_metadata_strings.cpp" line="364"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="362"/>
+        <location filename="plugin_metadata_strings.cpp" line="366"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="364"/>
+        <location filename="plugin_metadata_strings.cpp" line="368"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="366"/>
+        <location filename="plugin_metadata_strings.cpp" line="370"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="368"/>
+        <location filename="plugin_metadata_strings.cpp" line="372"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="370"/>
+        <location filename="plugin_metadata_strings.cpp" line="374"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -4047,12 +4059,12 @@ Vorgabe: %2</translation>
         <translation>%1: Der Abstand muss eine positive Zahl von Pixeln sein, nicht %2</translation>
     </message>
     <message>
-        <location filename="../core/src/stages/style_helpers.cpp" line="294"/>
+        <location filename="../core/src/stages/style_helpers.cpp" line="307"/>
         <source>hatchLines: a spacing of %1 px would need %2 lines across this glyph, more than %3</source>
         <translation>hatchLines: Ein Abstand von %1 px bräuchte %2 Linien über diese Glyphe, mehr als %3</translation>
     </message>
     <message>
-        <location filename="../core/src/stages/style_helpers.cpp" line="319"/>
+        <location filename="../core/src/stages/style_helpers.cpp" line="332"/>
         <source>samplePointsInside: a spacing of %1 px would put about %2 points in this glyph, more than %3</source>
         <translation>samplePointsInside: Ein Abstand von %1 px würde etwa %2 Punkte in diese Glyphe setzen, mehr als %3</translation>
     </message>

@@ -136,6 +136,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Jitter"),
     //: style-engraving jitter description
     QT_TRANSLATE_NOOP("PluginMetadata", "How much each glyph varies, as by hand: the hatching's angle (up to ±7.5° at 1) and the dots' sizes (up to ±50 %); 0 draws every glyph alike."),
+    //: style-engraving wave label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Wave"),
+    //: style-engraving wave description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Hatch lines as waves, as in an engraved banknote: 0 straight, 1 a wave two spacings high; the waves of neighbouring glyphs continue each other."),
     //: style-engraving outline label
     QT_TRANSLATE_NOOP("PluginMetadata", "Outline"),
     //: style-engraving outline description

@@ -5,6 +5,8 @@
 #include <callipack/stages/stage_error.h>
 #include <callipack/stages/style_helpers.h>
 
+#include <cmath>
+
 namespace callipack::style {
 
 namespace {
@@ -20,22 +22,66 @@ double number(const QVariantMap &parameters, const QString &name, double fallbac
     return stages::numberParameter(parameters, name, fallback, minimum, maximum, kId);
 }
 
+/// Points a glyph's wavy hatch lines may have at most, well under the host's 1,000,000 path
+/// elements a glyph (io/drawing.h).
+constexpr double kMaxWavePoints = 400000;
+
 /// One stroked path of the hatch lines of `area` (the glyph's area already shrunk by half the
-/// width) at `angle`, drawn `width` wide.
+/// width) at `angle`, drawn `width` wide. With `wave` > 0 the lines are sine waves across the
+/// hatching direction (amplitude wave × 2 spacings, wavelength 10 spacings, in phase with the
+/// drawing so neighbouring glyphs' waves continue and no two lines cross), cut to the area.
 stages::StyledPath hatching(const QPainterPath &area, double spacing, double angle, double width, double phase,
-                            const QColor &color)
+                            double wave, const QColor &color)
 {
     stages::StyledPath lines;
-    for (const QLineF &line : stages::hatchLines(area, spacing, angle, phase)) {
-        if (line.length() < 0.5 * width)
-            continue; // a crumb where a line grazes a corner
-        lines.path.moveTo(line.p1());
-        lines.path.lineTo(line.p2());
-    }
     lines.stroke = color;
     lines.strokeWidth = width;
     lines.cap = Qt::FlatCap;
-    lines.join = Qt::MiterJoin;
+    lines.join = Qt::RoundJoin;
+    if (wave <= 0.0) {
+        for (const QLineF &line : stages::hatchLines(area, spacing, angle, phase)) {
+            if (line.length() < 0.5 * width)
+                continue; // a crumb where a line grazes a corner
+            lines.path.moveTo(line.p1());
+            lines.path.lineTo(line.p2());
+        }
+        return lines;
+    }
+    const double amplitude = 2.0 * wave * spacing, wavelength = 10.0 * spacing;
+    const double step = std::max(0.5, wavelength / 24.0);
+    // Straight lines across the whole box, a wave's height beyond it, then waved and cut.
+    const QRectF box = area.boundingRect().adjusted(-amplitude - 1, -amplitude - 1, amplitude + 1, amplitude + 1);
+    QPainterPath extent;
+    extent.addRect(box);
+    const QVector<QLineF> straight = stages::hatchLines(extent, spacing, angle, phase);
+    double points = 0.0;
+    for (const QLineF &line : straight)
+        points += line.length() / step;
+    if (points > kMaxWavePoints)
+        throw stages::StageError(QStringLiteral("a wave of %1 at a spacing of %2 px needs about %3 points in this glyph, more than %4")
+                                     .arg(wave).arg(spacing).arg(points, 0, 'f', 0).arg(kMaxWavePoints, 0, 'f', 0));
+    constexpr double kTau = 6.28318530717958647692;
+    QVector<QPolygonF> waves;
+    waves.reserve(straight.size());
+    for (const QLineF &line : straight) {
+        const QPointF d = (line.p2() - line.p1()) / line.length();
+        const QPointF n(-d.y(), d.x());
+        QPolygonF w;
+        const int count = int(std::ceil(line.length() / step));
+        for (int k = 0; k <= count; ++k) {
+            const QPointF p = line.p1() + d * (line.length() * k / count);
+            w << p + n * (amplitude * std::sin(kTau * QPointF::dotProduct(p, d) / wavelength));
+        }
+        waves << w;
+    }
+    for (const QPolygonF &piece : stages::clipPolylines(waves, area)) {
+        double length = 0.0;
+        for (int i = 0; i + 1 < piece.size(); ++i)
+            length += QLineF(piece[i], piece[i + 1]).length();
+        if (length < 0.5 * width)
+            continue;
+        lines.path.addPolygon(piece);
+    }
     return lines;
 }
 
@@ -51,6 +97,7 @@ QVector<stages::StyledPath> EngravingStyle::render(const stages::StyleInput &inp
     const double angle = number(parameters, QStringLiteral("angle"), 45.0, -180.0, 180.0);
     const double width = number(parameters, QStringLiteral("width"), 1.2, 0.1, 50.0);
     const double jitter = number(parameters, QStringLiteral("jitter"), 0.3, 0.0, 1.0);
+    const double wave = number(parameters, QStringLiteral("wave"), 0.0, 0.0, 1.0);
     const bool outline = parameters.value(QStringLiteral("outline"), true).toBool();
     const quint32 seed = quint32(qint64(number(parameters, QStringLiteral("seed"), 0, 0, 2147483647.0)));
 
@@ -101,7 +148,7 @@ QVector<stages::StyledPath> EngravingStyle::render(const stages::StyleInput &inp
                 // the drawing).
                 const double turned = a + 7.5 * jitter * hatchRandom.uniform(-1.0, 1.0);
                 const double phase = 0.5 + 0.5 * jitter * hatchRandom.uniform(-1.0, 1.0);
-                const stages::StyledPath lines = hatching(inner, spacing, turned, width, phase, color);
+                const stages::StyledPath lines = hatching(inner, spacing, turned, width, phase, wave, color);
                 if (!lines.path.isEmpty())
                     out << lines;
             }

@@ -82,6 +82,7 @@ private slots:
     void inkStaysInsideTheSubregion_data();
     void inkStaysInsideTheSubregion();
     void crossHatchingInksMoreThanHatching();
+    void wavesBendTheLines();
     void sameSeedSameMarks();
     void anotherSeedOtherMarks();
     void outlineDoesNotMoveTheMarks();
@@ -113,7 +114,7 @@ QVector<StyledPath> TestStyleEngraving::render(const StyleInput &input, const QV
 void TestStyleEngraving::declaresItsParameters()
 {
     const auto &schema = m_registry.info(kId)->parameters;
-    for (const char *name : {"color", "pattern", "spacing", "angle", "width", "jitter", "outline", "seed"})
+    for (const char *name : {"color", "pattern", "spacing", "angle", "width", "jitter", "wave", "outline", "seed"})
         QVERIFY2(schema.find(QString::fromLatin1(name)), name);
     QCOMPARE(schema.find(QStringLiteral("pattern"))->choices,
              QStringList({QStringLiteral("hatch"), QStringLiteral("cross-hatch"), QStringLiteral("stipple")}));
@@ -156,18 +157,22 @@ void TestStyleEngraving::patternsInkTheGlyphAndLeaveTheCounter()
 void TestStyleEngraving::inkStaysInsideTheSubregion_data()
 {
     QTest::addColumn<QString>("pattern");
-    QTest::newRow("hatch") << "hatch";
-    QTest::newRow("cross-hatch") << "cross-hatch";
-    QTest::newRow("stipple") << "stipple";
+    QTest::addColumn<double>("wave");
+    QTest::newRow("hatch") << "hatch" << 0.0;
+    QTest::newRow("wavy hatch") << "hatch" << 1.0; // polylines cut by clipPolylines
+    QTest::newRow("cross-hatch") << "cross-hatch" << 0.0;
+    QTest::newRow("wavy cross-hatch") << "cross-hatch" << 0.5;
+    QTest::newRow("stipple") << "stipple" << 0.0;
 }
 
 void TestStyleEngraving::inkStaysInsideTheSubregion()
 {
     QFETCH(QString, pattern);
+    QFETCH(double, wave);
     StyleInput input = ring();
     input.subregion.addRect(QRectF(0, 0, 120, 200)); // cuts the ring's right side off
     const QVariantMap parameters{{QStringLiteral("pattern"), pattern}, {QStringLiteral("width"), 3.0},
-                                 {QStringLiteral("spacing"), 5.0}};
+                                 {QStringLiteral("spacing"), 5.0}, {QStringLiteral("wave"), wave}};
     const QImage styled = paintPaths(render(input, parameters), QSize(200, 200), true);
     QPainterPath allowed = oddEven(input.glyph).intersected(input.subregion);
     const QImage area = paintFill(allowed);
@@ -195,6 +200,21 @@ void TestStyleEngraving::crossHatchingInksMoreThanHatching()
     const double one = inkIn(paintPaths(render(ring(), hatch)), area).share();
     const double two = inkIn(paintPaths(render(ring(), cross)), area).share();
     QVERIFY2(two > 1.3 * one, qPrintable(QStringLiteral("%1 vs %2").arg(two).arg(one)));
+}
+
+void TestStyleEngraving::wavesBendTheLines()
+{
+    const QVariantMap straight{{QStringLiteral("outline"), false}, {QStringLiteral("jitter"), 0.0}};
+    QVariantMap wavy = straight;
+    wavy[QStringLiteral("wave")] = 1.0;
+    const QImage area = paintFill(oddEven(ring().glyph));
+    const QVector<StyledPath> a = render(ring(), straight), b = render(ring(), wavy);
+    QCOMPARE(b.size(), 1);
+    // More points than straight lines' two a line, and about as much ink over the glyph.
+    QVERIFY(b.first().path.elementCount() > 5 * a.first().path.elementCount());
+    const double one = inkIn(paintPaths(a), area).share(), two = inkIn(paintPaths(b), area).share();
+    QVERIFY2(two > 0.7 * one && two < 1.5 * one, qPrintable(QStringLiteral("%1 vs %2").arg(two).arg(one)));
+    QVERIFY(inkOverlap(paintPaths(a), paintPaths(b)).iou() < 0.8);
 }
 
 void TestStyleEngraving::sameSeedSameMarks()

@@ -44,19 +44,16 @@ quint64 mix64(quint64 z)
 
 double cross(QPointF a, QPointF b) { return a.x() * b.y() - a.y() * b.x(); }
 
-/// Odd-even point-in-area test over flattened contours, edges bucketed by rows so a test looks
-/// at the edges near its row only.
-class InsideTest
+/// The flattened contours' edges bucketed by rows, so a point test or a segment's crossings look
+/// at the edges near its rows only: the odd-even inside test and the cuts of an open polyline.
+class EdgeIndex
 {
 public:
-    explicit InsideTest(const QVector<QPolygonF> &contours)
+    explicit EdgeIndex(const QVector<QPolygonF> &contours)
     {
         for (const QPolygonF &c : contours)
-            for (int i = 0; i < c.size(); ++i) {
-                const QPointF a = c[i], b = c[(i + 1) % c.size()];
-                if (a.y() != b.y())
-                    m_edges.push_back({a, b});
-            }
+            for (int i = 0; i < c.size(); ++i)
+                m_edges.push_back({c[i], c[(i + 1) % c.size()]});
         if (m_edges.empty())
             return;
         m_top = m_edges.front().a.y();
@@ -70,30 +67,51 @@ public:
         m_buckets.resize(size_t(buckets));
         for (int i = 0; i < int(m_edges.size()); ++i) {
             const Edge &e = m_edges[size_t(i)];
-            const int from = bucketOf(std::min(e.a.y(), e.b.y()));
-            const int to = bucketOf(std::max(e.a.y(), e.b.y()));
-            for (int k = from; k <= to; ++k)
+            for (int k = bucketOf(std::min(e.a.y(), e.b.y())); k <= bucketOf(std::max(e.a.y(), e.b.y())); ++k)
                 m_buckets[size_t(k)].push_back(i);
         }
     }
 
+    /// Odd-even: whether p is inside the contours.
     bool contains(QPointF p) const
     {
-        if (m_buckets.empty())
-            return false;
-        const double fy = (p.y() - m_top) / m_height;
-        if (fy < 0.0 || fy > double(m_buckets.size()))
+        if (m_buckets.empty() || p.y() < m_top || p.y() > m_top + m_height * double(m_buckets.size()))
             return false;
         bool inside = false;
         for (const int i : m_buckets[size_t(bucketOf(p.y()))]) {
             const Edge &e = m_edges[size_t(i)];
             if ((e.a.y() > p.y()) == (e.b.y() > p.y()))
-                continue;
+                continue; // also every horizontal edge
             const double x = e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
             if (x > p.x())
                 inside = !inside;
         }
         return inside;
+    }
+
+    /// The parameters t in (0, 1) where the segment p + t·r crosses an edge, unsorted (an edge in
+    /// several of the segment's buckets may give its crossing twice).
+    void crossings(QPointF p, QPointF r, std::vector<double> &out) const
+    {
+        if (m_buckets.empty())
+            return;
+        const QRectF box = QRectF(p, p + r).normalized();
+        if (box.bottom() < m_top || box.top() > m_top + m_height * double(m_buckets.size()))
+            return;
+        for (int k = bucketOf(box.top()); k <= bucketOf(box.bottom()); ++k)
+            for (const int i : m_buckets[size_t(k)]) {
+                const Edge &edge = m_edges[size_t(i)];
+                const QPointF q = edge.a, e = edge.b - edge.a;
+                if (std::max(q.x(), edge.b.x()) < box.left() || std::min(q.x(), edge.b.x()) > box.right()
+                    || std::max(q.y(), edge.b.y()) < box.top() || std::min(q.y(), edge.b.y()) > box.bottom())
+                    continue;
+                const double denominator = cross(r, e);
+                if (std::abs(denominator) < 1e-12)
+                    continue; // parallel: no single crossing
+                const double t = cross(q - p, e) / denominator, u = cross(q - p, r) / denominator;
+                if (t > 0.0 && t < 1.0 && u >= 0.0 && u < 1.0)
+                    out.push_back(t);
+            }
     }
 
 private:
@@ -220,54 +238,49 @@ QVector<QPair<double, double>> insideSpans(const QVector<QPolygonF> &contours, Q
     return spans;
 }
 
-QVector<QPolygonF> clipPolyline(const QPolygonF &line, const QPainterPath &area)
+QVector<QPolygonF> clipPolylines(const QVector<QPolygonF> &lines, const QPainterPath &area)
 {
     QVector<QPolygonF> pieces;
     const QVector<QPolygonF> contours = contoursOf(area);
-    if (line.size() < 2 || contours.isEmpty())
+    if (contours.isEmpty())
         return pieces;
-    const InsideTest inside(contours);
-    QPolygonF current;
-    auto finish = [&] {
-        if (current.size() >= 2)
-            pieces << current;
-        current.clear();
-    };
-    for (int s = 0; s + 1 < line.size(); ++s) {
-        const QPointF p = line[s], r = line[s + 1] - line[s];
-        if (r.isNull())
-            continue;
-        const QRectF box = QRectF(p, line[s + 1]).normalized();
-        std::vector<double> cuts{0.0, 1.0};
-        for (const QPolygonF &c : contours)
-            for (int i = 0; i < c.size(); ++i) {
-                const QPointF q = c[i], e = c[(i + 1) % c.size()] - c[i];
-                if (std::max(q.x(), q.x() + e.x()) < box.left() || std::min(q.x(), q.x() + e.x()) > box.right()
-                    || std::max(q.y(), q.y() + e.y()) < box.top() || std::min(q.y(), q.y() + e.y()) > box.bottom())
-                    continue;
-                const double denominator = cross(r, e);
-                if (std::abs(denominator) < 1e-12)
-                    continue; // parallel: no single crossing
-                const double t = cross(q - p, e) / denominator, u = cross(q - p, r) / denominator;
-                if (t > 0.0 && t < 1.0 && u >= 0.0 && u < 1.0)
-                    cuts.push_back(t);
-            }
-        std::sort(cuts.begin(), cuts.end());
-        for (size_t k = 0; k + 1 < cuts.size(); ++k) {
-            const double t0 = cuts[k], t1 = cuts[k + 1];
-            if (t1 - t0 < 1e-12)
+    const EdgeIndex edges(contours);
+    std::vector<double> cuts;
+    for (const QPolygonF &line : lines) {
+        QPolygonF current;
+        auto finish = [&] {
+            if (current.size() >= 2)
+                pieces << current;
+            current.clear();
+        };
+        for (int s = 0; s + 1 < line.size(); ++s) {
+            const QPointF p = line[s], r = line[s + 1] - line[s];
+            if (r.isNull())
                 continue;
-            if (inside.contains(p + r * (0.5 * (t0 + t1)))) {
-                if (current.isEmpty())
-                    current << p + r * t0;
-                current << p + r * t1;
-            } else {
-                finish();
+            cuts.assign({0.0, 1.0});
+            edges.crossings(p, r, cuts);
+            std::sort(cuts.begin(), cuts.end());
+            for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+                const double t0 = cuts[k], t1 = cuts[k + 1];
+                if (t1 - t0 < 1e-12)
+                    continue;
+                if (edges.contains(p + r * (0.5 * (t0 + t1)))) {
+                    if (current.isEmpty())
+                        current << p + r * t0;
+                    current << p + r * t1;
+                } else {
+                    finish();
+                }
             }
         }
+        finish();
     }
-    finish();
     return pieces;
+}
+
+QVector<QPolygonF> clipPolyline(const QPolygonF &line, const QPainterPath &area)
+{
+    return clipPolylines({line}, area);
 }
 
 QVector<QLineF> hatchLines(const QPainterPath &area, double spacing, double angleDegrees, double phase)
@@ -322,7 +335,7 @@ QVector<QPointF> samplePointsInside(const QPainterPath &area, double spacing, St
     // Dart throwing keeps about 0.7 points a spacing², a sixth of the candidates.
     if (columns * rows > 64.0 * maxPoints)
         throw tooMany(0.18 * columns * rows);
-    const InsideTest inside(contours);
+    const EdgeIndex inside(contours);
     std::vector<QPointF> candidates;
     for (int j = 0; j < int(rows); ++j)
         for (int i = 0; i < int(columns); ++i) {

@@ -57,6 +57,9 @@ CALLIPACK_CORE_EXPORT QVector<QPair<double, double>> insideSpans(const QVector<Q
 /// order along the line, each cut exactly where it crosses the boundary. A stroke of width w
 /// clipped to insetArea(area, w / 2) keeps its ink inside `area`.
 CALLIPACK_CORE_EXPORT QVector<QPolygonF> clipPolyline(const QPolygonF &line, const QPainterPath &area);
+/// Many polylines clipped to one `area` (its outline flattened and indexed once): the pieces of
+/// each line in turn.
+CALLIPACK_CORE_EXPORT QVector<QPolygonF> clipPolylines(const QVector<QPolygonF> &lines, const QPainterPath &area);
 
 /// A filled path clipped to `area`: their intersection, odd-even (QPainterPath::intersected
 /// with the fill rules set so a glyph's counters stay holes).
