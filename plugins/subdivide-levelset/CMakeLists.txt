@@ -17,6 +17,14 @@ callipack_add_plugin(subdivide-levelset
     region_paths.cpp
     reading_order_placement.h
     reading_order_placement.cpp
+    geodesic_grid.h
+    geodesic_grid.cpp
+    placement_layouts.h
+    placement_layouts.cpp
+    reading_path.h
+    reading_path.cpp
+    letter_fitting.h
+    letter_fitting.cpp
     thin_parts.h
     thin_parts.cpp
     text_lines.h
