@@ -15,7 +15,10 @@ add_library(warp-meanvalue-geometry STATIC
   convex_partition.h
   convex_partition.cpp
   mean_value_warp_plan.h
-  mean_value_warp_plan.cpp)
+  mean_value_warp_plan.cpp
+  mean_value_warp_plan_warp.cpp
+  mean_value_warp_plan_fitted.cpp
+  plan_indices.h)
 target_include_directories(warp-meanvalue-geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(warp-meanvalue-geometry PUBLIC Callipack::Core PRIVATE CGAL::CGAL)
 set_target_properties(warp-meanvalue-geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
