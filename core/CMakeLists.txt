@@ -46,6 +46,9 @@ target_sources(callipack-core PRIVATE
   src/stages/style_helpers.cpp
   include/callipack/stages/glyph_matching.h
   src/stages/glyph_matching.cpp
+  src/stages/matching_internal.h
+  src/stages/matching_search.cpp
+  src/stages/matching_words.cpp
   include/callipack/stages/locked_glyphs.h
   src/stages/locked_glyphs.cpp
   include/callipack/stages/baseline_alignment.h

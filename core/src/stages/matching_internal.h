@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Matching's parts (glyph_matching.cpp composes them; not installed): the search of one letter's
+// candidates — every correspondence scored (§3.4), the choice of a whole glyph among the
+// cheapest (issue 13) — in matching_search.cpp, and what a word asks of its letters — one case
+// per word, baselines kept (issue 14) — in matching_words.cpp.
+#include <callipack/geometry/topology.h>
+#include <callipack/stages/glyph_matching.h>
+
+#include <QHash>
+#include <QPainterPath>
+#include <QPolygonF>
+#include <QString>
+#include <QVector>
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+namespace callipack::stages::matching {
+
+using model::GlyphCandidate;
+using model::MatchCosts;
+using model::ProjectData;
+using model::WarpedGlyph;
+
+/// A correspondence of one candidate with its rank and costs.
+struct Scored {
+    int shift = 0;
+    int rank = 2;
+    MatchCosts costs;
+};
+
+struct Job {
+    int letter = 0;                 // index into project.letters
+    const Warper *warper = nullptr; // the warper this job tries (candidate.warper names it)
+    const QVariantMap *warperParameters = nullptr;
+    GlyphCandidate candidate;       // costs and shift filled in by the job
+    QVector<QPolygonF> contours;    // the glyph, flattened at the region's scale
+    const QPolygonF *region = nullptr;
+    const QVector<QPolygonF> *regionContours = nullptr;
+    const QPainterPath *subregion = nullptr;
+    geometry::Topology expected;    // the letter's own pieces and holes
+    QString error;
+    bool done = false;
+    int rank = 2;                   // correspondenceRank() of the best shift
+    std::vector<Scored> best;       // the cheapest few correspondences of the best rank
+    std::vector<Scored> rest;       // every other correspondence, in (rank, Δ) order
+};
+
+// The glyph in em units scaled so its size matches the region's, so that one flattening
+// tolerance in pixels suits both (the warp itself is scale-free: it maps C_i onto R_i).
+QVector<QPolygonF> glyphContours(const QPainterPath &em, const QPolygonF &region, double tolerance);
+
+// The glyph as drawn: the warp's outline cut at its subregion, so that no ink leaves it (a chord
+// of R_i's samples may cut across a notch or a thin neck).
+QPainterPath cutOutline(const QVector<QPolygonF> &outline, const QPainterPath &subregionPath);
+
+/// The drawn outline as a few cubic Béziers (issue 18, item 4), or the polyline where curves would
+/// leave the subregion or change the glyph's pieces and holes.
+QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subregionPath);
+
+// Every shift of one candidate (§3.4: "We compute Δ for every possible correspondence"), or,
+// along a warper's shift order, those a coarse-to-fine search reaches; the job keeps its
+// cheapest few, best first.
+void evaluate(Job &job, const MatchSettings &settings, const Progress &progress);
+
+/// `threads`, or the machine's hardware threads when it is 0 or less.
+int threadCount(int threads);
+
+/// Runs body(i, thread) for i in [0, count) on up to `threads` threads (thread in [0, threads));
+/// the first exception thrown stops the others from starting more and is rethrown.
+template <typename Body>
+void parallelFor(size_t count, int threads, Body &&body)
+{
+    threads = threadCount(threads);
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    auto worker = [&](int thread) {
+        for (size_t i = next++; i < count; i = next++) {
+            try {
+                body(i, thread);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(failureMutex);
+                if (!failure)
+                    failure = std::current_exception();
+                next = count;
+                return;
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::min<int>(threads, int(count)); ++t)
+        pool.emplace_back(worker, t);
+    worker(0);
+    for (std::thread &t : pool)
+        t.join();
+    if (failure)
+        std::rethrow_exception(failure);
+}
+
+/// What the choice among a letter's candidates found.
+struct Choice {
+    const Job *job = nullptr;
+    Scored scored;
+    QPainterPath outline; ///< as drawn: cut at the subregion
+    bool whole = false;
+    QVector<const Job *> torn; ///< candidates whose best correspondences were all drawn torn
+    std::optional<Verdict> verdict; ///< the judge's, when it read the chosen one
+    int judged = 0;       ///< glyphs the judge read for this letter
+    QString error;
+};
+
+// The choice for one letter (issue 13): candidates in (rank, Δ) order, and of each its cheapest
+// correspondences, until one draws a glyph with the letter's own pieces and holes — a stroke cut
+// where the warp crosses the subregion's border, or a fold, tears a letter into something else.
+// When none of the first few candidates is whole, the cheapest one stands, marked torn. With a
+// judge that re-ranks, the first whole glyph of each of the cheapest `rerank` candidates is read,
+// and the cheapest one that reads as its letter wins (else the cheapest whole one).
+Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &settings, JudgeSession *judge,
+              const Progress &progress);
+
+/// The per-word case policy (issue 14): each word's letters keep only the candidates of one
+/// case, the one every cased letter of the word can take whose best candidates cost least summed
+/// over the word (Δ, plus one per rank below upright and unfolded); caseless letters keep theirs.
+/// When some of the word's letters are not matched now (re-matching one letter), the case most
+/// of their glyphs have is kept, so the word stays in one case. A word typed in capitals (two or
+/// more, no lower case) stays in capitals.
+void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
+                        std::vector<std::vector<const Job *>> &ranked,
+                        const QHash<int, GlyphCandidate> &keptCandidates);
+
+/// The newly matched glyphs that leave room in their subregions moved onto their neighbours'
+/// baselines (stages/baseline_alignment.h); the project's other glyphs, torn ones and hand
+/// edits hold still and are what the new ones align to.
+void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider &glyphs,
+                      const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched);
+
+} // namespace callipack::stages::matching

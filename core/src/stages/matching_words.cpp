@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What a word asks of its letters when they are matched (matching_internal.h): one case per word
+// (issue 14, the per-word case policy) and glyphs moved onto their neighbours' baselines.
+#include "matching_internal.h"
+
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
+#include <callipack/geometry/path_utils.h>
+#include <callipack/stages/baseline_alignment.h>
+
+#include <QMap>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace callipack::stages::matching {
+
+using namespace callipack::model;
+
+namespace {
+
+/// 0 for a caseless glyph (a digit, a mark, a CJK character), 1 lower case, 2 upper case.
+int letterCase(char32_t glyph)
+{
+    if (QChar::toLower(glyph) == QChar::toUpper(glyph))
+        return 0;
+    return glyph == QChar::toUpper(glyph) ? 2 : 1;
+}
+
+/// Where a drawn glyph's baseline is: the unwarped glyph's baseline at the same share of its
+/// height (exact for an upright copy, an estimate for a warped one). nullopt for a shape letter
+/// or a glyph the typefaces no longer have.
+std::optional<double> drawnBaseline(const ProjectData &project, const WarpedGlyph &g,
+                                    const geometry::GlyphProvider &glyphs)
+{
+    if (g.letter < 0 || g.letter >= project.letters.size() || project.letters[g.letter].isShape()
+        || g.chosen.fontFamily.isEmpty())
+        return std::nullopt;
+    const std::optional<geometry::GlyphOutline> outline =
+        glyphs.outline(g.chosen.fontFamily, geometry::glyphTextOf(project.letters, g.letter, g.chosen.glyph));
+    if (!outline)
+        return std::nullopt;
+    const QRectF em = outline->path.boundingRect(), drawn = g.outline.boundingRect();
+    if (!(em.height() > 0.0) || !(drawn.height() > 0.0))
+        return std::nullopt;
+    // Em units run down from the baseline at y = 0 (a descender is below it).
+    return drawn.top() + drawn.height() * (0.0 - em.top()) / em.height();
+}
+
+
+} // namespace
+
+void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
+                        std::vector<std::vector<const Job *>> &ranked,
+                        const QHash<int, GlyphCandidate> &keptCandidates)
+{
+    struct Vote {
+        int cased = 0;                    // letters being matched that have a cased candidate
+        std::array<int, 3> able{};        // … that have one of that case
+        std::array<double, 3> sum{};      // summed best cost of that case
+        std::array<int, 3> kept{};        // glyphs of the word not matched now, by case
+        int typedLower = 0, typedUpper = 0; // the word's letters as typed
+    };
+    QMap<int, Vote> votes;
+    for (int w = 0; w < wanted.size(); ++w) {
+        Vote &v = votes[project.letters[wanted[w]].word];
+        // A locked letter (issue 18) keeps its case: it counts as a glyph kept, not a vote.
+        if (const auto kept = keptCandidates.constFind(wanted[w]); kept != keptCandidates.cend()) {
+            ++v.kept[size_t(letterCase(kept->glyph))];
+            continue;
+        }
+        std::array<double, 3> best{0.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+        for (const Job *job : ranked[size_t(w)]) {
+            const int c = letterCase(job->candidate.glyph);
+            if (c > 0)
+                best[size_t(c)] = std::min(best[size_t(c)], job->candidate.costs.total + job->rank);
+        }
+        if (std::isfinite(best[1]) || std::isfinite(best[2]))
+            ++v.cased;
+        for (size_t c = 1; c <= 2; ++c)
+            if (std::isfinite(best[c])) {
+                ++v.able[c];
+                v.sum[c] += best[c];
+            }
+    }
+    for (auto it = votes.begin(); it != votes.end(); ++it)
+        for (const Letter &l : project.letters)
+            if (l.word == it.key() && !l.isShape()) {
+                it->typedLower += letterCase(l.character) == 1 ? 1 : 0;
+                it->typedUpper += letterCase(l.character) == 2 ? 1 : 0;
+            }
+    for (const WarpedGlyph &g : project.glyphs)
+        if (g.letter >= 0 && g.letter < project.letters.size() && !wanted.contains(g.letter)) {
+            auto it = votes.find(project.letters[g.letter].word);
+            if (it != votes.end())
+                ++it->kept[size_t(letterCase(g.chosen.glyph))];
+        }
+    QMap<int, int> keep; // per word: the case kept, 0 for no restriction
+    for (auto it = votes.cbegin(); it != votes.cend(); ++it) {
+        const Vote &v = it.value();
+        int c = 0;
+        for (int k = 1; k <= 2; ++k) {
+            if (v.cased == 0 || v.able[size_t(k)] < v.cased)
+                continue; // a letter of the word has no glyph of this case
+            if (c == 0)
+                c = k;
+            else if (v.kept[size_t(k)] != v.kept[size_t(c)] ? v.kept[size_t(k)] > v.kept[size_t(c)]
+                                                             : v.sum[size_t(k)] < v.sum[size_t(c)])
+                c = k;
+        }
+        // A word typed in capitals ("GI", "NASA") is an acronym: it stays in capitals.
+        if (v.typedUpper >= 2 && v.typedLower == 0 && v.cased > 0 && v.able[2] == v.cased)
+            c = 2;
+        keep.insert(it.key(), c);
+    }
+    for (int w = 0; w < wanted.size(); ++w) {
+        const int c = keep.value(project.letters[wanted[w]].word);
+        if (c == 0)
+            continue;
+        std::vector<const Job *> kept;
+        for (const Job *job : ranked[size_t(w)])
+            if (letterCase(job->candidate.glyph) == 0 || letterCase(job->candidate.glyph) == c)
+                kept.push_back(job);
+        if (!kept.empty())
+            ranked[size_t(w)] = std::move(kept);
+    }
+}
+
+void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider &glyphs,
+                      const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched)
+{
+    QMap<int, int> fresh; // letter → index in `matched`
+    for (int m = 0; m < matched.size(); ++m)
+        fresh.insert(matched[m].letter, m);
+    QMap<int, const WarpedGlyph *> byLetter;
+    for (const WarpedGlyph &g : project.glyphs)
+        if (!fresh.contains(g.letter))
+            byLetter.insert(g.letter, &g);
+    for (const WarpedGlyph &g : matched)
+        byLetter.insert(g.letter, &g);
+    QVector<BaselineSlot> items;
+    QVector<int> itemGlyph; // index in `matched`, or −1 for a glyph that holds still
+    std::vector<std::unique_ptr<BaselineRoom>> rooms;
+    for (auto it = byLetter.cbegin(); it != byLetter.cend(); ++it) {
+        const WarpedGlyph &g = **it;
+        const std::optional<double> baseline = drawnBaseline(project, g, glyphs);
+        if (!baseline)
+            continue;
+        BaselineSlot slot;
+        slot.letter = g.letter;
+        slot.line = project.letters[g.letter].line;
+        slot.word = project.letters[g.letter].word;
+        slot.box = g.outline.boundingRect();
+        slot.baseline = *baseline;
+        const int m = fresh.value(g.letter, -1);
+        if (m >= 0 && !g.chosen.torn && !g.handEdited && subregions.contains(g.letter)) {
+            rooms.push_back(std::make_unique<BaselineRoom>(g.outline, *baseline, subregions.value(g.letter)));
+            slot.room = rooms.back().get();
+        }
+        items.append(slot);
+        itemGlyph.append(m);
+    }
+    const QVector<BaselineMove> moves = alignBaselines(items);
+    for (int i = 0; i < items.size(); ++i) {
+        if (itemGlyph[i] < 0 || moves[i].transform.isIdentity())
+            continue;
+        WarpedGlyph &g = matched[itemGlyph[i]];
+        // The move keeps the drawing; cut at the subregion as every glyph is, it must lose
+        // nothing visible (the raster's rounding at most) and keep its pieces and holes, or the
+        // glyph stays where it was.
+        const QPainterPath moved = moves[i].transform.map(g.outline);
+        const QPainterPath cut = cutOutline(geometry::flattenPath(moved, 0.25), subregions.value(g.letter));
+        const double before = geometry::filledArea(moved), after = geometry::filledArea(cut);
+        if (before > 0.0 && after >= 0.995 * before && geometry::pathTopology(cut) == geometry::pathTopology(g.outline))
+            g.outline = cut;
+    }
+}
+
+} // namespace callipack::stages::matching
