@@ -11,6 +11,8 @@ set(window_sources
   document_lifecycle.cpp
   main_window.h
   main_window.cpp
+  main_window_dialogs.cpp
+  main_window_files.cpp
   main_window_actions.cpp
   main_window_common.h
   main_window_frame.cpp

@@ -2,9 +2,7 @@
 #include "main_window.h"
 #include "main_window_common.h"
 #include "document_lifecycle.h"
-#include "dialogs/guide_browser.h"
 #include "message_bar.h"
-#include "plugin_text.h"
 
 #include "jobs/legibility_watcher.h"
 #include "docks/letters_widget.h"
@@ -13,68 +11,33 @@
 #include "canvas/canvas_scene.h"
 #include "canvas/canvas_view.h"
 #include "tools/curve_tool.h"
-#include "dialogs/export_dialog.h"
-#include "docks/layers_widget.h"
 #include "canvas/letter_item.h"
 #include "tools/move_letter_tool.h"
-#include "dialogs/plugins_dialog.h"
 #include "dialogs/preferences_dialog.h"
 #include "jobs/stage_jobs.h"
 #include "docks/stage_settings_widget.h"
 #include "docks/style_widget.h"
-#include "docks/transform_widget.h"
 
 #include <callipack/commands/project_commands.h>
-#include <callipack/io/container_image.h>
-#include <callipack/io/image_io.h>
-#include <callipack/io/project_file.h>
-#include <callipack/io/shape_import.h>
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
-#include <callipack/io/drawing.h>
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
-#include <QDialog>
-#include <QVBoxLayout>
-#include <QTextBrowser>
-#include <QCheckBox>
-#include <QPushButton>
-#include <QItemSelectionModel>
-#include <QTreeWidget>
-#include <QActionGroup>
-#include <QDragEnterEvent>
-#include <QDropEvent>
-#include <QMimeData>
-#include <QSet>
-#include <QUrl>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QSignalBlocker>
-#include <QSpinBox>
-#include <QApplication>
-#include <QCloseEvent>
-#include <QDir>
-#include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QLabel>
-#include <QLocale>
 #include <QLineEdit>
 #include <QMenu>
-#include <QMenuBar>
-#include <QProgressBar>
-#include <QSettings>
+#include <QSignalBlocker>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
-#include <QStyle>
-#include <QTimer>
-#include <QToolBar>
-#include <QToolButton>
 #include <QUndoStack>
-#include <QKeyEvent>
 #include <QUndoView>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -82,79 +45,6 @@
 namespace callipack::app {
 
 using namespace window;
-
-namespace {
-
-} // namespace
-
-
-namespace {
-
-QString exportFilter()
-{
-    return MainWindow::tr("SVG (*.svg)") + QStringLiteral(";;") + MainWindow::tr("PDF (*.pdf)")
-        + QStringLiteral(";;") + MainWindow::tr("PostScript (*.ps)") + QStringLiteral(";;")
-        + MainWindow::tr("Encapsulated PostScript (*.eps)") + QStringLiteral(";;")
-        + MainWindow::tr("PNG image (*.png)");
-}
-
-// A plain type name in the signature: lupdate files the tr() calls below under MainWindow's
-// context only then (a qualified QMessageBox::StandardButton misleads it).
-using StandardButton = QMessageBox::StandardButton;
-
-StandardButton askAboutHandEdits(QWidget *parent, const QStringList &letters)
-{
-    QMessageBox box(QMessageBox::Question, MainWindow::tr("Re-match Locked Glyphs?"),
-                    MainWindow::tr("The glyphs of %1 are locked: you picked, locked or edited them by hand. "
-                                   "Warp and match them again, replacing them?").arg(letters.join(QStringLiteral(", "))),
-                    QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, parent);
-    box.button(QMessageBox::Yes)->setText(MainWindow::tr("Unlock and Re-match"));
-    box.button(QMessageBox::No)->setText(MainWindow::tr("Keep Them"));
-    box.setDefaultButton(QMessageBox::No);
-    return StandardButton(box.exec());
-}
-
-/// Re-subdividing over locked glyphs (issue 18): re-fit them, keep them, or cancel; the
-/// check box remembers the answer (Preferences changes it back).
-std::optional<stages::LockedGlyphPolicy> askAboutLockedGlyphs(QWidget *parent, int locked, bool *remember)
-{
-    QMessageBox box(QMessageBox::Question, MainWindow::tr("Keep Your Locked Glyphs?"),
-                    locked == 1 ? MainWindow::tr("One glyph is locked: you picked it in the candidate browser, locked it "
-                                                 "or edited it by hand. Subdividing again makes new subregions.")
-                                : MainWindow::tr("%1 glyphs are locked: you picked them in the candidate browser, locked "
-                                                 "them or edited them by hand. Subdividing again makes new subregions.").arg(locked),
-                    QMessageBox::Cancel, parent);
-    box.setObjectName(QStringLiteral("lockedGlyphsBox"));
-    box.setInformativeText(MainWindow::tr("Re-fit keeps each choice and fits it to its letter's new subregion (a "
-                                          "hand edit is moved and scaled with it); Keep leaves the glyphs exactly as "
-                                          "they are. The other glyphs are dropped: Warp & Match draws them again."));
-    QPushButton *refit = box.addButton(MainWindow::tr("Re-fit to New Subregions"), QMessageBox::AcceptRole);
-    QPushButton *keep = box.addButton(MainWindow::tr("Keep As They Are"), QMessageBox::AcceptRole);
-    box.setDefaultButton(refit);
-    auto *check = new QCheckBox(MainWindow::tr("Do not ask again (Preferences changes it)"), &box);
-    box.setCheckBox(check);
-    box.exec();
-    if (remember)
-        *remember = check->isChecked();
-    if (box.clickedButton() == refit)
-        return stages::LockedGlyphPolicy::Refit;
-    if (box.clickedButton() == keep)
-        return stages::LockedGlyphPolicy::Keep;
-    return std::nullopt;
-}
-
-/// A mistake or failure: said in the message bar above the canvas, not in a modal box (issue 18,
-/// item 8) — the designer reads it and goes on.
-void showErrorBox(QWidget *parent, const QString &title, const QString &message)
-{
-    if (auto *window = qobject_cast<MainWindow *>(parent); window && window->messageBar()) {
-        window->messageBar()->showMessage(MessageBar::Kind::Error, title, message);
-        return;
-    }
-    QMessageBox::warning(parent, title, message);
-}
-
-} // namespace
 
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent),
@@ -348,14 +238,6 @@ void MainWindow::applyPreferences(const Preferences &preferences)
     setAutosaveInterval(preferences.autosaveSeconds);
 }
 
-void MainWindow::showPreferences()
-{
-    PreferencesDialog dialog(Preferences::load(*m_registry), *m_registry,
-                             [this](const QString &t) { return typefaceProblem(t); }, this);
-    if (dialog.exec() == QDialog::Accepted)
-        applyPreferences(dialog.preferences());
-}
-
 bool MainWindow::setCandidates(const QStringList &typefaces, bool lower, bool upper)
 {
     const model::Project &project = m_document->project();
@@ -371,26 +253,6 @@ bool MainWindow::setCandidates(const QStringList &typefaces, bool lower, bool up
     m_document->undoStack().push(
         new commands::SetCandidateSettingsCommand(&m_document->project(), typefaces, lower, upper));
     return true;
-}
-
-void MainWindow::editCandidates()
-{
-    const model::Project &project = m_document->project();
-    CandidatesDialog dialog(project.typefaces(), project.data().tryLowerCase, project.data().tryUpperCase,
-                            [this](const QString &t) { return typefaceProblem(t); }, this);
-    if (dialog.exec() == QDialog::Accepted)
-        setCandidates(dialog.typefaces(), dialog.tryLowerCase(), dialog.tryUpperCase());
-}
-
-
-void MainWindow::setUnsavedChangesPrompt(UnsavedChangesPrompt prompt)
-{
-    m_lifecycle->setUnsavedChangesPrompt(std::move(prompt));
-}
-
-void MainWindow::setErrorReporter(ErrorReporter reporter)
-{
-    m_errorReporter = reporter ? std::move(reporter) : ErrorReporter(showErrorBox);
 }
 
 QString MainWindow::documentName() const
@@ -418,215 +280,6 @@ void MainWindow::showCursorPosition(const QPointF &scenePos)
     m_positionLabel->setText(tr("x %1, y %2")
                                  .arg(int(std::floor(scenePos.x())))
                                  .arg(int(std::floor(scenePos.y()))));
-}
-
-void MainWindow::reportError(const QString &title, const QString &message)
-{
-    m_errorReporter(this, title, message);
-}
-
-bool MainWindow::maybeSave()
-{
-    return m_lifecycle->maybeSave();
-}
-
-bool MainWindow::newFile()
-{
-    return m_lifecycle->newFile();
-}
-
-void MainWindow::open()
-{
-    m_lifecycle->open();
-}
-
-bool MainWindow::openFile(const QString &fileName)
-{
-    return m_lifecycle->openFile(fileName);
-}
-
-bool MainWindow::loadFile(const QString &fileName)
-{
-    return m_lifecycle->loadFile(fileName);
-}
-
-
-void MainWindow::setAutosaveInterval(int seconds)
-{
-    m_lifecycle->setAutosaveInterval(seconds);
-}
-
-int MainWindow::autosaveInterval() const
-{
-    return m_lifecycle->autosaveInterval();
-}
-
-bool MainWindow::autosaveNow()
-{
-    return m_lifecycle->autosaveNow();
-}
-
-
-QStringList MainWindow::orphanedAutosaves()
-{
-    return DocumentLifecycle::orphanedAutosaves();
-}
-
-bool MainWindow::recoverAutosave(const QString &autosave)
-{
-    return m_lifecycle->recoverAutosave(autosave);
-}
-
-void MainWindow::offerRecovery()
-{
-    m_lifecycle->offerRecovery();
-}
-
-void MainWindow::setRecoveryPrompt(std::function<bool(QWidget *, const QString &)> prompt)
-{
-    m_lifecycle->setRecoveryPrompt(std::move(prompt));
-}
-
-bool MainWindow::revertToSaved()
-{
-    return m_lifecycle->revertToSaved();
-}
-
-QStringList MainWindow::recentFiles() const
-{
-    return m_lifecycle->recentFiles();
-}
-
-
-
-void MainWindow::dragEnterEvent(QDragEnterEvent *event)
-{
-    const QList<QUrl> urls = event->mimeData()->urls();
-    if (urls.size() == 1 && urls.first().isLocalFile()) {
-        const QString suffix = QFileInfo(urls.first().toLocalFile()).suffix().toLower();
-        static const QStringList accepted{QStringLiteral("callipack"), QStringLiteral("png"), QStringLiteral("jpg"),
-                                          QStringLiteral("jpeg"), QStringLiteral("bmp"), QStringLiteral("tif"),
-                                          QStringLiteral("tiff"), QStringLiteral("webp")};
-        if (accepted.contains(suffix)) {
-            event->acceptProposedAction();
-            return;
-        }
-    }
-    event->ignore();
-}
-
-void MainWindow::dropEvent(QDropEvent *event)
-{
-    const QList<QUrl> urls = event->mimeData()->urls();
-    if (urls.size() != 1 || !urls.first().isLocalFile())
-        return;
-    const QString file = urls.first().toLocalFile();
-    event->acceptProposedAction();
-    if (QFileInfo(file).suffix().compare(QLatin1String("callipack"), Qt::CaseInsensitive) == 0) {
-        openFile(file);
-        return;
-    }
-    // Two grey levels (or two alpha levels) is a silhouette: the container; else a photo.
-    QString error;
-    const std::optional<QImage> image = io::readImage(file, &error);
-    if (!image) {
-        reportError(tr("Cannot Open Image"), error);
-        return;
-    }
-    const QImage probe = image->scaled(std::min(image->width(), 256), std::min(image->height(), 256))
-                             .convertToFormat(QImage::Format_ARGB32);
-    QSet<QRgb> levels;
-    for (int y = 0; y < probe.height() && levels.size() <= 2; ++y)
-        for (int x = 0; x < probe.width() && levels.size() <= 2; ++x)
-            levels.insert(probe.pixel(x, y));
-    newFromImage(file, levels.size() <= 2);
-}
-
-bool MainWindow::save()
-{
-    return m_lifecycle->save();
-}
-
-QString MainWindow::suggestedBaseName() const
-{
-    return m_lifecycle->suggestedBaseName();
-}
-
-bool MainWindow::saveAs()
-{
-    return m_lifecycle->saveAs();
-}
-
-bool MainWindow::saveTo(const QString &fileName)
-{
-    return m_lifecycle->saveTo(fileName);
-}
-
-QString MainWindow::dialogDirectory() const
-{
-    return m_lifecycle->dialogDirectory();
-}
-
-
-void MainWindow::showAbout()
-{
-    QMessageBox::about(
-        this, tr("About Callipack"),
-        tr("<h3>Callipack %1</h3>"
-           "<p>An editor for calligraphic packings: the letters of a word, warped so that "
-           "together they fill a shape.</p>"
-           "<p>After J. Xu and C. S. Kaplan, “Calligraphic Packing”, "
-           "<i>Graphics Interface 2007</i>.</p>"
-           "<p>Licensed under the GNU General Public License, version 3 or later.</p>")
-            .arg(QApplication::applicationVersion()));
-}
-
-QString MainWindow::userGuideFile()
-{
-    // Installed: <prefix>/share/doc/callipack beside <prefix>/bin; the build tree has the same.
-    const QDir bin(QCoreApplication::applicationDirPath());
-    for (const QString &candidate : {bin.filePath(QStringLiteral("../share/doc/callipack/user-guide.md")),
-                                     bin.filePath(QStringLiteral("../../share/doc/callipack/user-guide.md"))}) {
-        const QFileInfo info(candidate);
-        if (info.isFile())
-            return info.canonicalFilePath();
-    }
-    return {};
-}
-
-bool MainWindow::showUserGuide()
-{
-    const QString file = userGuideFile();
-    if (file.isEmpty()) {
-        reportError(tr("No User Guide"),
-                    tr("The user guide is not installed: it is share/doc/callipack/user-guide.md beside the program's bin folder (%1).")
-                        .arg(QDir::toNativeSeparators(QCoreApplication::applicationDirPath())));
-        return false;
-    }
-    if (!m_guide) {
-        // A window of its own, beside the editor (not modal): the guide as Markdown, its
-        // pictures from its folder.
-        m_guide = new QDialog(this, Qt::Window);
-        m_guide->setObjectName(QStringLiteral("userGuide"));
-        m_guide->setWindowTitle(tr("Callipack User Guide"));
-        auto *browser = new GuideBrowser(m_guide);
-        browser->setObjectName(QStringLiteral("userGuideBrowser"));
-        auto *layout = new QVBoxLayout(m_guide);
-        layout->setContentsMargins(0, 0, 0, 0);
-        layout->addWidget(browser);
-        m_guide->resize(900, 760);
-        browser->openGuide(file);
-    }
-    m_guide->show();
-    m_guide->raise();
-    m_guide->activateWindow();
-    return true;
-}
-
-void MainWindow::showAboutPlugins()
-{
-    PluginsDialog dialog(*m_registry, this);
-    dialog.exec();
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
@@ -705,89 +358,6 @@ bool MainWindow::setWord(const QString &word)
     }
     m_document->undoStack().push(new commands::SetTextCommand(&m_document->project(), letters));
     statusBar()->showMessage(tr("Now place the letters: drag them, or Auto Place"), kStatusMessageTimeout);
-    return true;
-}
-
-bool MainWindow::importShape(const QString &fileName)
-{
-    QString error;
-    const std::optional<QPainterPath> shape = io::shapeFromSvg(fileName, &error);
-    if (!shape) {
-        reportError(tr("Cannot Import the Shape"), error);
-        return false;
-    }
-    const model::Project &project = m_document->project();
-    QVector<model::Letter> letters = project.letters();
-    model::Letter letter;
-    letter.character = model::kShapeCharacter;
-    letter.shape = *shape;
-    letter.shapeName = QFileInfo(fileName).completeBaseName();
-    // After the word's last letter, as a typed letter would go; alone, in the drawing's middle.
-    letter.seed.position = letters.isEmpty() ? m_scene->drawingRect().center()
-                                             : letters.last().seed.position + QPointF(80.0, 0.0);
-    // Part of the text's last word (a letter's word and line never go back: model::Letter).
-    if (!letters.isEmpty()) {
-        letter.word = letters.last().word;
-        letter.line = letters.last().line;
-    }
-    letters.append(letter);
-    auto *command = new commands::SetTextCommand(&m_document->project(), letters);
-    command->setText(tr("Import shape ‘%1’").arg(letter.shapeName));
-    m_document->undoStack().push(command);
-    DocumentLifecycle::rememberDirectory(fileName);
-    statusBar()->showMessage(tr("Imported “%1” as the word's last letter: place it, then subdivide").arg(letter.shapeName),
-                             kStatusMessageTimeout);
-    return true;
-}
-
-void MainWindow::setHandEditPrompt(HandEditPrompt prompt)
-{
-    m_handEditPrompt = std::move(prompt);
-}
-
-void MainWindow::setLockedGlyphsPrompt(LockedGlyphsPrompt prompt)
-{
-    m_lockedGlyphsPrompt = std::move(prompt);
-}
-
-bool MainWindow::newFromImage(const QString &fileName, bool isContainer)
-{
-    return maybeSave() && startFromImage(fileName, isContainer);
-}
-
-bool MainWindow::startFromImage(const QString &fileName, bool isContainer)
-{
-    QString error;
-    const std::optional<QImage> image = io::readImage(fileName, &error);
-    if (!image) {
-        reportError(tr("Cannot Open Image"), error);
-        return false;
-    }
-    std::optional<QImage> container;
-    if (isContainer) {
-        container = io::containerFromImage(*image, io::InsideMode::Automatic, &error);
-        if (!container) {
-            reportError(tr("Cannot Use as Container"), QStringLiteral("%1: %2").arg(fileName, error));
-            return false;
-        }
-    }
-    m_document->clear(newProjectTemplate());
-    m_lifecycle->removeAutosave();
-    // The image is the document's starting point, not an edit to undo.
-    model::ProjectData data = m_document->project().data();
-    if (isContainer)
-        data.container = model::normalizedContainer(*container);
-    else
-        data.sourceImage = model::normalizedPhoto(*image);
-    m_document->project().assignParts(data, model::Project::Part::All);
-    m_lifecycle->setStartedFrom(QFileInfo(fileName).completeBaseName());
-    DocumentLifecycle::rememberDirectory(fileName);
-    updateTitle();
-    m_canvas->fitToWindow();
-    statusBar()->showMessage(isContainer ? tr("New project from the container %1").arg(QFileInfo(fileName).fileName())
-                                         : tr("New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)")
-                                               .arg(QFileInfo(fileName).fileName()),
-                             kStatusMessageTimeout);
     return true;
 }
 
@@ -880,55 +450,6 @@ void MainWindow::removeConstraint(int index)
     if (index < 0 || index >= project.constraints().size())
         return;
     m_document->undoStack().push(new commands::RemoveConstraintCommand(&project, index));
-}
-
-void MainWindow::exportDrawing()
-{
-    QString suggestion = m_document->fileName();
-    suggestion = suggestion.isEmpty()
-        ? QDir(dialogDirectory()).filePath(suggestedBaseName() + QStringLiteral(".svg"))
-        : QFileInfo(suggestion).absolutePath() + QLatin1Char('/') + QFileInfo(suggestion).completeBaseName()
-            + QStringLiteral(".svg");
-    QString filter;
-    QString fileName = QFileDialog::getSaveFileName(this, tr("Export Drawing"), suggestion,
-                                                    exportFilter(), &filter);
-    if (fileName.isEmpty())
-        return;
-    if (!io::isExportFileName(fileName)) {
-        // The chosen filter names the format: "PNG image (*.png)" → ".png".
-        const int star = filter.indexOf(QStringLiteral("*."));
-        fileName += filter.mid(star + 1, filter.indexOf(QLatin1Char(')'), star) - star - 1);
-    }
-    ExportDialog dialog(fileName, this);
-    dialog.setOptions(m_exportOptions);
-    dialog.setDrawingSize(m_scene->drawingRect().size().toSize());
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    m_exportOptions = dialog.options();
-    exportTo(fileName, m_exportOptions);
-}
-
-bool MainWindow::exportTo(const QString &fileName, const io::ExportOptions &options)
-{
-    const QString title = tr("Cannot Export");
-    const model::Project &project = m_document->project();
-    if (project.container().isNull() && project.letters().isEmpty()) {
-        reportError(title, tr("There is nothing to export yet."));
-        return false;
-    }
-    QString error;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const std::optional<io::Drawing> drawing = io::buildDrawing(project.data(), *m_registry, *m_glyphs, &error);
-    const bool ok = drawing && io::exportDrawing(*drawing, fileName, options, &error);
-    QApplication::restoreOverrideCursor();
-    if (!ok) {
-        reportError(title, error.isEmpty() ? tr("Cannot write “%1”.").arg(QDir::toNativeSeparators(fileName))
-                                           : error);
-        return false;
-    }
-    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(fileName)),
-                             kStatusMessageTimeout);
-    return true;
 }
 
 } // namespace callipack::app
