@@ -92,6 +92,8 @@ target_sources(callipack-core PRIVATE
   src/io/image_io.cpp
   src/io/json_reader.cpp
   src/io/project_file.cpp
+  src/io/project_json.h
+  src/io/project_json.cpp
   src/io/drawing.cpp
   src/io/svg_writer.cpp
   include/callipack/io/shape_import.h

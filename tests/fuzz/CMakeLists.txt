@@ -33,6 +33,7 @@ set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefin
 # The loader sources shared by both targets (no FreeType, no fontconfig, no QtWidgets).
 add_library(callipack-fuzz-core OBJECT
   ${CORE}/src/io/project_file.cpp
+  ${CORE}/src/io/project_json.cpp
   ${CORE}/src/io/json_reader.cpp
   ${CORE}/src/io/path_text.cpp
   ${CORE}/src/io/image_io.cpp
