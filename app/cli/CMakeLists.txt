@@ -8,7 +8,8 @@ add_executable(callipack-cli
   cli_project.cpp
   cli_run.cpp
   cli_set.cpp
-  cli_stages.cpp)
+  cli_stages.cpp
+  cli_pack.cpp)
 target_link_libraries(callipack-cli PRIVATE Callipack::Core)
 target_compile_definitions(callipack-cli PRIVATE CALLIPACK_VERSION="${PROJECT_VERSION}")
 callipack_set_warnings(callipack-cli)
