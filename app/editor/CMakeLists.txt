@@ -23,6 +23,8 @@ set(window_sources
   # canvas/: the scene, the view, its items and overlays
   canvas/canvas_scene.h
   canvas/canvas_scene.cpp
+  canvas/canvas_scene_badges.cpp
+  canvas/canvas_scene_layers.cpp
   canvas/canvas_view.h
   canvas/canvas_view.cpp
   canvas/container_overlay.h
