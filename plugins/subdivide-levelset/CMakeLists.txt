@@ -7,10 +7,14 @@ callipack_add_plugin(subdivide-levelset
     subdivide_levelset.json
     levelset_subdivider.h
     levelset_subdivider.cpp
+    text_order.h
+    text_order.cpp
     raster.h
     raster.cpp
     level_set_growth.h
     level_set_growth.cpp
+    level_set_seeding.cpp
+    level_set_moves.h
     relaxation.h
     relaxation.cpp
     region_paths.h

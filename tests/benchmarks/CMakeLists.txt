@@ -32,6 +32,7 @@ callipack_add_benchmark(bench_match SOURCES bench_match.cpp PLUGINS match-shapec
 callipack_add_benchmark(bench_subdivide
   SOURCES bench_subdivide.cpp
     ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/level_set_growth.cpp
+    ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/level_set_seeding.cpp
     ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/raster.cpp
   LIBRARIES Callipack::OpenCV
   PLUGINS subdivide-levelset)
