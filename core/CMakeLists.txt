@@ -23,6 +23,8 @@ target_sources(callipack-core PRIVATE
   src/model/document.cpp
   src/model/types.cpp
   src/model/project.cpp
+  src/model/project_text.cpp
+  src/model/project_images.cpp
   # commands
   include/callipack/commands/command_ids.h
   include/callipack/commands/value_command.h

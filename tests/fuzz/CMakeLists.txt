@@ -41,6 +41,8 @@ add_library(callipack-fuzz-core OBJECT
   ${CORE}/src/io/seeds_file.cpp
   ${CORE}/src/model/types.cpp
   ${CORE}/src/model/project.cpp
+  ${CORE}/src/model/project_text.cpp
+  ${CORE}/src/model/project_images.cpp
   ${CORE}/include/callipack/model/project.h) # Q_OBJECT: moc'd
 target_include_directories(callipack-fuzz-core PUBLIC ${CORE}/include ${CORE}/src/io)
 # Compiled into the executable, so the export macro must not mean "import".
