@@ -48,6 +48,8 @@ set(window_sources
   docks/layers_widget.cpp
   docks/letters_widget.h
   docks/letters_widget.cpp
+  docks/letters_widget_candidates.cpp
+  docks/letters_widget_text.h
   docks/parameter_form.h
   docks/parameter_form.cpp
   docks/stage_settings_widget.h
