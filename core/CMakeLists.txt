@@ -70,6 +70,8 @@ target_sources(callipack-core PRIVATE
   include/callipack/geometry/letter_shapes.h
   src/geometry/letter_shapes.cpp
   src/geometry/glyph_provider.cpp
+  src/geometry/font_lookup.h
+  src/geometry/font_lookup.cpp
   src/geometry/path_utils.cpp
   include/callipack/geometry/trace.h
   src/geometry/trace.cpp
