@@ -266,8 +266,7 @@ void MainWindow::updateTitle()
     setWindowTitle(documentName() + QStringLiteral("[*]"));
     setWindowModified(m_document->isModified());
     setWindowFilePath(m_document->fileName());
-    if (m_revertAction)
-        m_revertAction->setEnabled(!m_document->fileName().isEmpty() && m_document->isModified());
+    updateActionStates(); // Revert's rule: a saved file with changes since
 }
 
 void MainWindow::updateZoomLabel(double zoom)
@@ -400,8 +399,7 @@ void MainWindow::updateContainerControls()
     m_blurSigma->setEnabled(hasMask && unlocked);
     m_threshold->setEnabled(hasMask && unlocked);
     m_containerMode->setEnabled(hasMask && unlocked);
-    m_segmentAction->setEnabled(!project.sourceImage().isNull() && m_segmenterCombo->count() > 0
-                                && !m_runner->isRunning() && unlocked);
+    updateActionStates(); // Segment's rule reads the photo and the container layer's lock
 }
 
 void MainWindow::showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos)

@@ -53,6 +53,14 @@ class MessageBar;
 struct Preferences;
 class LayersWidget;
 
+/// Whether one of the main window's actions can be used now, and why not when that is worth its
+/// tooltip (a missing plugin); each action's rule is its row of the action table
+/// (main_window_actions.cpp).
+struct ActionState {
+    bool enabled = true;
+    QString reason;
+};
+
 /// The editor's main window: one document, its canvas, the history dock, menus and status bar.
 /// Every path that would drop unsaved changes (New, Open, closing) asks first; file errors are
 /// reported in a message box. Both go through replaceable hooks so tests need no modal dialog.
@@ -274,7 +282,12 @@ private:
     void onStageStarted();
     void onStageProgress(double fraction, const QString &message);
     void onStageFinished(const StageRunner::Outcome &outcome);
+    /// The stage actions' states after a run starts or ends: the actions' rules and the
+    /// container's controls.
     void updateStageActions();
+    /// Evaluates every action's enabled-when rule again.
+    void updateActionStates();
+    std::vector<std::pair<QAction *, std::function<ActionState()>>> m_enabledWhen;
     /// What warping and matching use now (the stage plugins and their resolved parameters), or
     /// nullopt with *error.
     std::optional<stages::MatchSettings> matchSettings(QString *error) const;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's actions (issue 17): declared in one table — the member that keeps each,
-// its object name (tests and --run find it by it), text, shortcut, icon, tips and handler — and
-// made from it; after the table, what a table row does not say (undo and redo from the stack,
+// its object name (tests and --run find it by it), text, shortcut, icon, tips, handler and
+// enabled-when rule — and made from it; after the table, what a table row does not say (undo and redo from the stack,
 // the layer toggles, the tool group, the settings an action remembers).
 #include "main_window.h"
 #include "main_window_common.h"
@@ -14,9 +14,11 @@
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/model/document.h>
+#include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
 #include <QActionGroup>
+#include <QComboBox>
 #include <QFileDialog>
 #include <QSettings>
 #include <QStatusBar>
@@ -46,6 +48,7 @@ struct ActionSpec {
     std::function<void()> handler = {};  ///< on triggered (tools: the group's handler)
     QString iconText = {};               ///< the workflow toolbar's short name, or the text
     QAction::MenuRole role = QAction::NoRole;
+    std::function<ActionState()> enabledWhen = {}; ///< none: always enabled
 };
 
 } // namespace
@@ -62,6 +65,32 @@ void MainWindow::createActions()
         const QString file = QFileDialog::getOpenFileName(this, title, dialogDirectory(), images);
         if (!file.isEmpty())
             startFromImage(file, isContainer);
+    };
+    // Enabled-when rules (updateActionStates() evaluates them): a stage needs its plugins and no
+    // other run under way; what is missing is the action's tooltip.
+    auto stageRule = [this](std::function<QString()> missing) {
+        return [this, missing] {
+            const QString why = missing();
+            return ActionState{!m_runner->isRunning() && why.isEmpty(), why};
+        };
+    };
+    const auto subdivider = stageRule(
+        [this] { return m_registry->unavailableMessage(plugins::Stage::Subdivider, kSubdividerId); });
+    const auto matching = stageRule([this] {
+        const QString warper = m_registry->unavailableMessage(plugins::Stage::Warper, kWarperId);
+        return warper.isEmpty() ? m_registry->unavailableMessage(plugins::Stage::Matcher, kMatcherId) : warper;
+    });
+    const auto notRunning = [this] { return ActionState{!m_runner->isRunning(), {}}; };
+    // Segment: a photo, a segmenter, no run, and the container layer unlocked (a locked layer keeps
+    // its container).
+    const auto segmentable = [this] {
+        return ActionState{!m_document->project().sourceImage().isNull() && m_segmenterCombo
+                               && m_segmenterCombo->count() > 0 && !m_runner->isRunning()
+                               && !m_scene->isLayerLocked(CanvasScene::Layer::Container),
+                           {}};
+    };
+    const auto revertible = [this] {
+        return ActionState{!m_document->fileName().isEmpty() && m_document->isModified(), {}};
     };
     const ActionSpec table[] = {
         // File
@@ -92,7 +121,7 @@ void MainWindow::createActions()
                         != QMessageBox::Discard)
                  return;
              revertToSaved();
-         }},
+         }, {}, QAction::NoRole, revertible},
         {&MainWindow::m_importShapeAction, "importShapeAction", tr("&Import Shape as Letter…"), {},
          tr("Add an SVG drawing (a symbol, a seal character) to the word as a letter"), {}, nullptr,
          QStyle::SP_CustomBase, false,
@@ -104,7 +133,7 @@ void MainWindow::createActions()
          }},
         {&MainWindow::m_exportAction, "exportAction", tr("&Export…"), QKeySequence(Qt::CTRL | Qt::Key_E),
          tr("Export the drawing as SVG, PDF, PostScript, EPS or PNG"), tr("Export the drawing (Ctrl+E)"), nullptr,
-         QStyle::SP_CustomBase, false, [this] { exportDrawing(); }},
+         QStyle::SP_CustomBase, false, [this] { exportDrawing(); }, {}, QAction::NoRole, notRunning},
         {&MainWindow::m_quitAction, "quitAction", tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), tr("Quit Callipack"), {},
          "application-exit", QStyle::SP_DialogCloseButton, false, [this] { close(); }, {}, QAction::QuitRole},
         // Edit and Stages
@@ -140,21 +169,21 @@ void MainWindow::createActions()
         {&MainWindow::m_segmentAction, "segmentAction", tr("&Segment"), QKeySequence(Qt::Key_F5),
          tr("Cut the object your brush strokes mark out of the photo: it becomes the container"),
          tr("Segment the photo with the chosen method (F5)"), nullptr, QStyle::SP_CustomBase, false,
-         [this] { segment(); }},
+         [this] { segment(); }, {}, QAction::NoRole, segmentable},
         {&MainWindow::m_autoPlaceAction, "autoPlaceAction", tr("Auto &Place"), {},
          tr("Spread the letters over the container in reading order"), {}, nullptr, QStyle::SP_CustomBase, false,
-         [this] { autoPlaceLetters(); }},
+         [this] { autoPlaceLetters(); }, {}, QAction::NoRole, subdivider},
         {&MainWindow::m_stepAction, "subdivideStepAction", tr("S&tep"), QKeySequence(Qt::Key_F6),
          tr("Subdivide the container with one relaxation step"), tr("Subdivide with one relaxation step (F6)"),
-         nullptr, QStyle::SP_CustomBase, false, [this] { subdivideStep(); }},
+         nullptr, QStyle::SP_CustomBase, false, [this] { subdivideStep(); }, {}, QAction::NoRole, subdivider},
         {&MainWindow::m_runAction, "subdivideRunAction", tr("&Run"), QKeySequence(Qt::SHIFT | Qt::Key_F6),
          tr("Subdivide, relaxing until the letters settle"),
          tr("Subdivide, relaxing until the letters settle (Shift+F6)"), nullptr, QStyle::SP_CustomBase, false,
-         [this] { subdivideRun(); }},
+         [this] { subdivideRun(); }, {}, QAction::NoRole, subdivider},
         {&MainWindow::m_matchAction, "warpMatchAction", tr("&Warp && Match"), QKeySequence(Qt::Key_F7),
          tr("Warp and match the selected letters, or all when none is selected"),
          tr("Warp and match the selected letters, or all (F7)"), nullptr, QStyle::SP_CustomBase, false,
-         [this] { warpAndMatch(); }, tr("Warp && Match")},
+         [this] { warpAndMatch(); }, tr("Warp && Match"), QAction::NoRole, matching},
         // The tools (one checked at a time)
         {&MainWindow::m_moveToolAction, "moveToolAction", tr("&Move Letters"), QKeySequence(Qt::Key_V),
          tr("Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns"),
@@ -209,6 +238,8 @@ void MainWindow::createActions()
         if (spec.handler)
             connect(action, &QAction::triggered, this, [handler = spec.handler] { handler(); });
         this->*spec.member = action;
+        if (spec.enabledWhen)
+            m_enabledWhen.emplace_back(action, spec.enabledWhen);
     }
 
     // Undo and redo come from the stack, which keeps their text and state.

@@ -36,22 +36,19 @@ using namespace window;
 
 void MainWindow::updateStageActions()
 {
-    const bool running = m_runner->isRunning();
-    const QString subdivider = m_registry->unavailableMessage(plugins::Stage::Subdivider, kSubdividerId);
-    QString matching = m_registry->unavailableMessage(plugins::Stage::Warper, kWarperId);
-    if (matching.isEmpty())
-        matching = m_registry->unavailableMessage(plugins::Stage::Matcher, kMatcherId);
-    const std::pair<QAction *, QString> actions[] = {
-        {m_autoPlaceAction, subdivider}, {m_stepAction, subdivider},
-        {m_runAction, subdivider}, {m_matchAction, matching}};
-    for (const auto &[action, missing] : actions) {
-        action->setEnabled(!running && missing.isEmpty());
-        // The reason a stage cannot run is what its tooltip says.
-        if (!missing.isEmpty())
-            action->setToolTip(missing);
-    }
-    m_exportAction->setEnabled(!running);
+    updateActionStates();
     updateContainerControls();
+}
+
+void MainWindow::updateActionStates()
+{
+    for (const auto &[action, rule] : m_enabledWhen) {
+        const ActionState state = rule();
+        action->setEnabled(state.enabled);
+        // The reason an action cannot be used (a missing plugin) is what its tooltip says.
+        if (!state.reason.isEmpty())
+            action->setToolTip(state.reason);
+    }
 }
 
 std::optional<QVariantMap> MainWindow::resolvedParameters(const QString &pluginId, QString *error) const

@@ -325,14 +325,18 @@ void TestStageRuns::secondRunIsRefused()
     QVERIFY(w.open());
     QSignalSpy finished(&w.window, &MainWindow::stageFinished);
     QVERIFY(w.window.subdivideStep());
-    for (const char *name : {"autoPlaceAction", "subdivideStepAction", "subdivideRunAction", "warpMatchAction"})
+    // The action table's enabled-when rules (issue 17): no stage and no export while one runs.
+    const char *const stageActions[] = {"autoPlaceAction", "subdivideStepAction", "subdivideRunAction",
+                                        "warpMatchAction", "exportAction"};
+    for (const char *name : stageActions)
         QVERIFY2(!w.action(name)->isEnabled(), name);
     QVERIFY(!w.window.subdivideRun());
     QVERIFY(!w.window.warpAndMatch());
     QVERIFY(finished.wait(kStageTimeout));
     QCOMPARE(finished.size(), 1);
     QCOMPARE(w.stack().count(), 1);
-    QVERIFY(w.action("warpMatchAction")->isEnabled());
+    for (const char *name : stageActions)
+        QVERIFY2(w.action(name)->isEnabled(), name);
 }
 
 void TestStageRuns::failuresAreReported()
