@@ -12,17 +12,17 @@
 <context>
     <name>LevelSetGrowth</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="354"/>
+        <location filename="../plugins/subdivide-levelset/level_set_seeding.cpp" line="97"/>
         <source>Letters %1 and %2 start inside the same forced-cluster area; it goes to letter %1, which has the most of its outline inside, and the others grow from outside it (a documented correction).</source>
         <translation>Die Buchstaben %1 und %2 beginnen im selben erzwungenen Cluster; er geht an Buchstabe %1, dessen Umriss am meisten darin liegt, und die anderen wachsen von außerhalb (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="457"/>
+        <location filename="../plugins/subdivide-levelset/level_set_seeding.cpp" line="200"/>
         <source>The forced-cluster curves leave letter %1 no pixel to grow from.</source>
         <translation>Die Kurven der erzwungenen Cluster lassen Buchstabe %1 kein Pixel zum Wachsen.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/level_set_growth.cpp" line="459"/>
+        <location filename="../plugins/subdivide-levelset/level_set_seeding.cpp" line="202"/>
         <source>Letter %1 has no free pixel under its outline; its cluster grows from the nearest free pixel to its seed instead (a documented correction).</source>
         <translation>Buchstabe %1 hat kein freies Pixel unter seinem Umriss; sein Cluster wächst stattdessen vom freien Pixel aus, das seinem Startpunkt am nächsten liegt (eine dokumentierte Korrektur).</translation>
     </message>
@@ -1299,103 +1299,103 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="382"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="381"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="389"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="388"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="391"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="390"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="392"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="391"/>
         <source>Word region: words %1 of the text are packed here, and only they</source>
         <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="182"/>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="600"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="181"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="122"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="165"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="164"/>
         <source>drawing its style was cancelled; it is drawn again when its style, glyph or subregion changes</source>
         <translation>das Zeichnen seines Stils wurde abgebrochen; er wird wieder gezeichnet, sobald sich Stil, Glyphe oder Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="180"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="179"/>
         <source>Its style is being drawn</source>
         <translation>Sein Stil wird gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="568"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="90"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="590"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="112"/>
         <source>Could not be matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="613"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="135"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="619"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="141"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="621"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="143"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="733"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="88"/>
         <source>&amp;Photo</source>
         <translation>&amp;Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="734"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="89"/>
         <source>&amp;Container</source>
         <translation>&amp;Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="735"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="90"/>
         <source>S&amp;trokes</source>
         <translation>&amp;Pinselstriche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="736"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="91"/>
         <source>C&amp;onstraint Curves</source>
         <translation>&amp;Vorgabekurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="737"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="92"/>
         <source>&amp;Subregions</source>
         <translation>&amp;Teilbereiche</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="738"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="93"/>
         <source>&amp;Warped Glyphs</source>
         <translation>Verzerrte &amp;Glyphen</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="739"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="94"/>
         <source>&amp;Guide Curves</source>
         <translation>Füh&amp;rungskurven</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="740"/>
+        <location filename="../app/editor/canvas/canvas_scene_layers.cpp" line="95"/>
         <source>&amp;Letters</source>
         <translation>&amp;Buchstaben</translation>
     </message>
@@ -1718,339 +1718,339 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="104"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="84"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="104"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="84"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="104"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="84"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="105"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="85"/>
         <source>The letter&apos;s word and line in the text</source>
         <translation>Wort und Zeile des Buchstabens im Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="110"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="90"/>
         <source>Type the text to pack: words, and lines on lines</source>
         <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="111"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="91"/>
         <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
         <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="114"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="94"/>
         <source>Set Text</source>
         <translation>Text setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="116"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="96"/>
         <source>Set the text typed above (Ctrl+Return)</source>
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="120"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="100"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="121"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="101"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="122"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="102"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="123"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="126"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="106"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="127"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="107"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="128"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="108"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="147"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="127"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="148"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="128"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="149"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="129"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="150"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="130"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="151"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="131"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="166"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="146"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="173"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="153"/>
         <source>&amp;Use This Correspondence</source>
         <translation>Diese &amp;Zuordnung verwenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="175"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="155"/>
         <source>Draw the selected candidate with the correspondence shown in the plot</source>
         <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="182"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="162"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="189"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="169"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="307"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="287"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="310"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="290"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="315"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="295"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="317"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="297"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="318"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="298"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="319"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="299"/>
         <source> (stale)</source>
         <translation> (veraltet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="321"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="301"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="327"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="307"/>
         <source>Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it</source>
         <translation>Fixiert: von Hand bearbeitet. Spätere Läufe behalten sie; „Lösen und neu zuordnen“ (Kontextmenü) ersetzt sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="328"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="308"/>
         <source>Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it</source>
         <translation>Fixiert: Ihre Wahl. Spätere Läufe behalten sie; „Fixierung lösen“ oder „Lösen und neu zuordnen“ (Kontextmenü) gibt sie frei</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="373"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="353"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="379"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="359"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="380"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="360"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="386"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="366"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="387"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="367"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="388"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="368"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="391"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="371"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="394"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="374"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="396"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="376"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="396"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="376"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="397"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="377"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="398"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="378"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="440"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="57"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="446"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="63"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="447"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="64"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="452"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="69"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="456"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="73"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="458"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="75"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="460"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="77"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="522"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="139"/>
         <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="609"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="421"/>
         <source>&amp;Lock Glyphs</source>
         <translation>Glyphen &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="609"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="421"/>
         <source>&amp;Lock Glyph</source>
         <translation>Glyphe &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="613"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="425"/>
         <source>U&amp;nlock Glyphs</source>
         <translation>Fixierung der Glyphen &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="613"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="425"/>
         <source>U&amp;nlock Glyph</source>
         <translation>Fixierung &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="616"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="428"/>
         <source>Later runs may change it again; a glyph edited by hand stays locked</source>
         <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="618"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="430"/>
         <source>Unlock and &amp;Re-match</source>
         <translation>Lösen und &amp;neu zuordnen</translation>
     </message>
@@ -2138,529 +2138,529 @@
         <translation>Nicht mehr fragen (in den Einstellungen änderbar)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="68"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="97"/>
         <source>&amp;New</source>
         <translation>&amp;Neu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="68"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="97"/>
         <source>Start a new project</source>
         <translation>Ein neues Projekt beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="76"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="105"/>
         <source>&amp;Open…</source>
         <translation>Ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="76"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="105"/>
         <source>Open a project file</source>
         <translation>Eine Projektdatei öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="78"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="107"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="78"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="107"/>
         <source>Save the project</source>
         <translation>Das Projekt speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="80"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="109"/>
         <source>Save &amp;As…</source>
         <translation>Speichern &amp;unter…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="81"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="110"/>
         <source>Save the project under a new name</source>
         <translation>Das Projekt unter einem neuen Namen speichern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="108"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="137"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="108"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="137"/>
         <source>Quit Callipack</source>
         <translation>Callipack beenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="216"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="247"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="219"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="250"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="131"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="160"/>
         <source>Zoom &amp;In</source>
         <translation>Ver&amp;größern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="133"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="162"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="135"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="164"/>
         <source>&amp;Fit to Window</source>
         <translation>An Fenster &amp;anpassen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="137"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="166"/>
         <source>&amp;Actual Size (100%)</source>
         <translation>&amp;Originalgröße (100 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="191"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="220"/>
         <source>&amp;About Callipack</source>
         <translation>Über &amp;Callipack</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="106"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="135"/>
         <source>Export the drawing as SVG, PDF, PostScript, EPS or PNG</source>
         <translation>Die Zeichnung als SVG, PDF, PostScript, EPS oder PNG exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="106"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="135"/>
         <source>Export the drawing (Ctrl+E)</source>
         <translation>Die Zeichnung exportieren (Strg+E)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="144"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="173"/>
         <source>Auto &amp;Place</source>
         <translation>&amp;Verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="145"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="174"/>
         <source>Spread the letters over the container in reading order</source>
         <translation>Die Buchstaben in Leserichtung über den Container verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="147"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="176"/>
         <source>S&amp;tep</source>
         <translation>&amp;Schritt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="148"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="177"/>
         <source>Subdivide the container with one relaxation step</source>
         <translation>Den Container mit einem Relaxationsschritt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="148"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="177"/>
         <source>Subdivide with one relaxation step (F6)</source>
         <translation>Mit einem Relaxationsschritt unterteilen (F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="150"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="179"/>
         <source>&amp;Run</source>
         <translation>Aus&amp;führen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="151"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="180"/>
         <source>Subdivide, relaxing until the letters settle</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben zur Ruhe kommen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="152"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
         <source>Subdivide, relaxing until the letters settle (Shift+F6)</source>
         <translation>Unterteilen und relaxieren, bis die Buchstaben ruhen (Umschalt+F6)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="154"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="183"/>
         <source>&amp;Warp &amp;&amp; Match</source>
         <translation>&amp;Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="155"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="184"/>
         <source>Warp and match the selected letters, or all when none is selected</source>
         <translation>Die ausgewählten Buchstaben verzerren und zuordnen, oder alle, wenn keiner ausgewählt ist</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="156"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="185"/>
         <source>Warp and match the selected letters, or all (F7)</source>
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
-        <location filename="../app/editor/main_window_actions.cpp" line="157"/>
+        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="186"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="168"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="197"/>
         <source>Edit &amp;Nodes</source>
         <translation>&amp;Knoten bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="172"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="201"/>
         <source>Edit the nodes of subregions and glyphs (N)</source>
         <translation>Die Knoten von Teilbereichen und Glyphen bearbeiten (N)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="159"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="188"/>
         <source>&amp;Move Letters</source>
         <translation>Buchstaben &amp;bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="160"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="189"/>
         <source>Drag letters to move them; Ctrl+wheel scales, Ctrl+Shift+wheel turns</source>
         <translation>Buchstaben ziehen, um sie zu bewegen; Strg+Mausrad skaliert, Strg+Umschalt+Mausrad dreht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="161"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="190"/>
         <source>Move, scale and turn letters (V)</source>
         <translation>Buchstaben bewegen, skalieren und drehen (V)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="162"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="191"/>
         <source>&amp;Object Brush</source>
         <translation>&amp;Objektpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="163"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="192"/>
         <source>Paint over the object to extract (red strokes)</source>
         <translation>Über das freizustellende Objekt malen (rote Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="163"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="192"/>
         <source>Mark the object on the photo (F)</source>
         <translation>Das Objekt auf dem Foto markieren (F)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="165"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="194"/>
         <source>&amp;Background Brush</source>
         <translation>&amp;Hintergrundpinsel</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="166"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="195"/>
         <source>Paint over the background around the object (blue strokes)</source>
         <translation>Über den Hintergrund um das Objekt malen (blaue Pinselstriche)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="166"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="195"/>
         <source>Mark the background on the photo (B)</source>
         <translation>Den Hintergrund auf dem Foto markieren (B)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="173"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="202"/>
         <source>&amp;Cluster Lasso</source>
         <translation>&amp;Cluster-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="175"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="204"/>
         <source>Force an area into one letter&apos;s subregion (C)</source>
         <translation>Einen Bereich dem Teilbereich eines Buchstabens zuweisen (C)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="176"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="205"/>
         <source>E&amp;xclusion Lasso</source>
         <translation>&amp;Ausschluss-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="178"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="207"/>
         <source>Keep letters out of an area (X)</source>
         <translation>Buchstaben aus einem Bereich fernhalten (X)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="182"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="211"/>
         <source>&amp;Guide Curve</source>
         <translation>&amp;Führungskurve</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="184"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="213"/>
         <source>Steer the strokes of a glyph&apos;s style (G)</source>
         <translation>Die Striche des Glyphenstils lenken (G)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="117"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="146"/>
         <source>Clear Constraint C&amp;urves</source>
         <translation>Vorgabekurven &amp;entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="118"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="147"/>
         <source>Remove every forced-cluster and exclusion curve</source>
         <translation>Alle Kurven für erzwungene Cluster und Ausschlüsse entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="141"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="170"/>
         <source>Cut the object your brush strokes mark out of the photo: it becomes the container</source>
         <translation>Das Objekt, das Ihre Pinselstriche markieren, aus dem Foto lösen: Es wird zum Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="133"/>
-        <location filename="../app/editor/main_window_frame.cpp" line="497"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="103"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="467"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="262"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="232"/>
         <source>&amp;Deselect All Letters</source>
         <translation>A&amp;uswahl aufheben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="423"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="393"/>
         <source>Silhouette</source>
         <translation>Silhouette</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="424"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="394"/>
         <source>Brightness</source>
         <translation>Helligkeit</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="425"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="395"/>
         <source>Silhouette: the blurred object mask. Brightness: the blurred object thresholded by how dark it is, so lighter parts inside it become holes (Xu &amp; Kaplan, Fig. 3)</source>
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="498"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="468"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="323"/>
+        <location filename="../app/editor/main_window.cpp" line="322"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="325"/>
+        <location filename="../app/editor/main_window.cpp" line="324"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="355"/>
+        <location filename="../app/editor/main_window.cpp" line="354"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="105"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="134"/>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="169"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="198"/>
         <source>Click a glyph or a subregion, then drag its nodes; double-click its outline to add a node, Delete removes one, S makes it smooth or a corner; editing a subregion re-matches its letter</source>
         <translation>Eine Glyphe oder einen Teilbereich anklicken und seine Knoten ziehen; Doppelklick auf den Umriss fügt einen Knoten ein, Entf löscht einen, S macht ihn glatt oder zur Ecke; ein bearbeiteter Teilbereich ordnet seinen Buchstaben neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="174"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="203"/>
         <source>Draw round an area one letter must take whole (a forced cluster)</source>
         <translation>Um einen Bereich zeichnen, den ein Buchstabe ganz einnehmen muss (ein erzwungener Cluster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="177"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="206"/>
         <source>Draw round an area no letter may enter; it is drawn solid from the container</source>
         <translation>Um einen Bereich zeichnen, den kein Buchstabe betreten darf; er wird voll aus dem Container gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="179"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="208"/>
         <source>&amp;Word Region Lasso</source>
         <translation>Wortbere&amp;ich-Lasso</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="180"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="209"/>
         <source>Draw round the letters of one or more words: they are packed in that part of the figure, and only they</source>
         <translation>Um die Buchstaben eines oder mehrerer Wörter zeichnen: Sie werden in diesem Teil der Figur gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="210"/>
         <source>Give words a part of the figure of their own (W)</source>
         <translation>Wörtern einen eigenen Teil der Figur geben (W)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="183"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="212"/>
         <source>Drag across a glyph along the direction its strokes should follow (Streamlines style)</source>
         <translation>Über eine Glyphe in der Richtung ziehen, der ihre Striche folgen sollen (Stil Stromlinien)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="124"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="153"/>
         <source>Clear 1 constraint curve</source>
         <translation>1 Vorgabekurve entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="125"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="154"/>
         <source>Clear %1 constraint curves</source>
         <translation>%1 Vorgabekurven entfernen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="161"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="190"/>
         <source>Move</source>
         <translation>Bewegen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="175"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="204"/>
         <source>Cluster</source>
         <translation>Cluster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="178"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="207"/>
         <source>Exclude</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="181"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="210"/>
         <source>Words</source>
         <translation>Wörter</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="172"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="201"/>
         <source>Nodes</source>
         <translation>Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="184"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="213"/>
         <source>Guide</source>
         <translation>Führung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="298"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="329"/>
         <source>%1 (the %2 layer was hidden: shown)</source>
         <translation>%1 (die Ebene %2 war ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="299"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="330"/>
         <source>%1 (the %2 layers were hidden: shown)</source>
         <translation>%1 (die Ebenen %2 waren ausgeblendet: eingeblendet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="299"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="330"/>
         <source> and </source>
         <translation> und </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="140"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="169"/>
         <source>&amp;Segment</source>
         <translation>&amp;Segmentieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="142"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="171"/>
         <source>Segment the photo with the chosen method (F5)</source>
         <translation>Das Foto mit der gewählten Methode segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="83"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="112"/>
         <source>Re&amp;vert</source>
         <translation>Neu &amp;laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="84"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="113"/>
         <source>Reload the saved file, dropping the unsaved changes</source>
         <translation>Die gespeicherte Datei neu laden und die ungespeicherten Änderungen verwerfen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="89"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="118"/>
         <source>Revert</source>
         <translation>Neu laden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="90"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="119"/>
         <source>Drop the unsaved changes and reload “%1”?</source>
         <translation>Die ungespeicherten Änderungen verwerfen und „%1“ neu laden?</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="70"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="99"/>
         <source>New from &amp;Photo…</source>
         <translation>Neu aus F&amp;oto…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="71"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="100"/>
         <source>Start a project from a photo to segment</source>
         <translation>Ein Projekt aus einem zu segmentierenden Foto beginnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="72"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="101"/>
         <source>New from Photo</source>
         <translation>Neu aus Foto</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="58"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="61"/>
         <source>Images (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</source>
         <translation>Bilder (*.png *.jpg *.jpeg *.bmp *.tif *.tiff *.webp)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="73"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="102"/>
         <source>New from &amp;Container Image…</source>
         <translation>Neu aus &amp;Container-Bild…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="74"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="103"/>
         <source>Start a project from a silhouette (dark or opaque inside)</source>
         <translation>Ein Projekt aus einer Silhouette beginnen (innen dunkel oder deckend)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="75"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="104"/>
         <source>New from Container Image</source>
         <translation>Neu aus Container-Bild</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="189"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="218"/>
         <source>About &amp;Plugins…</source>
         <translation>Über &amp;Plugins…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="186"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="215"/>
         <source>&amp;User Guide</source>
         <translation>&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="187"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="216"/>
         <source>The user guide, with the steps, the tools and what each setting does</source>
         <translation>Das Benutzerhandbuch: die Schritte, die Werkzeuge und was jede Einstellung bewirkt</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="245"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="276"/>
         <source>Re-run on Setting &amp;Changes</source>
         <translation>Bei &amp;Änderungen neu berechnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="247"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="278"/>
         <source>A change in Stage Settings runs again what it makes out of date: the subdivision and the matching, or the matching</source>
         <translation>Eine Änderung der Stufeneinstellungen berechnet neu, was sie veraltet: die Unterteilung und die Zuordnung oder nur die Zuordnung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="96"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="125"/>
         <source>&amp;Import Shape as Letter…</source>
         <translation>Form als Buchstaben &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="97"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="126"/>
         <source>Add an SVG drawing (a symbol, a seal character) to the word as a letter</source>
         <translation>Eine SVG-Zeichnung (ein Symbol, ein Siegelzeichen) als Buchstaben an das Wort anfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="100"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="129"/>
         <source>Import Shape as Letter</source>
         <translation>Form als Buchstaben importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="101"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="130"/>
         <source>SVG drawings (*.svg)</source>
         <translation>SVG-Zeichnungen (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="111"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="140"/>
         <source>Pre&amp;ferences…</source>
         <translation>&amp;Einstellungen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="112"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="141"/>
         <source>Typefaces and matching weights for new projects, autosave</source>
         <translation>Schriftarten und Zuordnungsgewichte für neue Projekte, automatische Sicherung</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="114"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="143"/>
         <source>&amp;Typefaces &amp;&amp; Cases…</source>
         <translation>Schrif&amp;tarten &amp;&amp; Schreibweisen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_actions.cpp" line="115"/>
+        <location filename="../app/editor/main_window_actions.cpp" line="144"/>
         <source>The typefaces and cases this project&apos;s letters are matched with</source>
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
@@ -2675,162 +2675,162 @@
         <translation>„%1“: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="120"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="90"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="124"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="94"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="127"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="97"/>
         <source>Stage Settings</source>
         <translation>Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="140"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="110"/>
         <source>Cannot Use This Candidate</source>
         <translation>Kandidat nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="172"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="142"/>
         <source>Style</source>
         <translation>Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="177"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="147"/>
         <source>Transform</source>
         <translation>Transformation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="200"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="170"/>
         <source>Layers</source>
         <translation>Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="221"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="191"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="226"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="196"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="239"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="209"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="254"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="224"/>
         <source>Select &amp;All Letters</source>
         <translation>A&amp;lle Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="257"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="227"/>
         <source>Select every letter</source>
         <translation>Jeden Buchstaben auswählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="265"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="235"/>
         <source>Select no letter (Warp &amp; Match then works on all)</source>
         <translation>Keinen Buchstaben auswählen (Verzerren &amp; Zuordnen arbeitet dann mit allen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="270"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="240"/>
         <source>Main Toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="281"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="251"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="283"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="253"/>
         <source>&amp;History</source>
         <translation>&amp;Verlauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="287"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="257"/>
         <source>&amp;Stage Settings</source>
         <translation>&amp;Stufeneinstellungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="290"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="260"/>
         <source>&amp;Word &amp;&amp; Letters</source>
         <translation>&amp;Wort &amp;&amp; Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="293"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="263"/>
         <source>St&amp;yle</source>
         <translation>S&amp;til</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="296"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="266"/>
         <source>T&amp;ransform</source>
         <translation>Transfo&amp;rmation</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="299"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="269"/>
         <source>Layers &amp;Dock</source>
         <translation>Ebenen&amp;fenster</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="302"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="272"/>
         <source>&amp;Toolbar</source>
         <translation>Werkzeug&amp;leiste</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="305"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="275"/>
         <source>&amp;Layers</source>
         <translation>&amp;Ebenen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="313"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="283"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="338"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="308"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="339"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="309"/>
         <source>Stop the running stage; the project stays as it was</source>
         <translation>Die laufende Stufe abbrechen; das Projekt bleibt unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="349"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="319"/>
         <source>Stop Drawing Styles</source>
         <translation>Stile nicht weiter zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="350"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="320"/>
         <source>Show the glyphs still being styled as plain ink; each is styled again when its style, glyph or subregion changes</source>
         <translation>Die Glyphen, deren Stil noch gezeichnet wird, als schlichte Tinte zeigen; jede wird wieder gestaltet, sobald sich ihr Stil, ihre Glyphe oder ihr Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="355"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="325"/>
         <source>Drawing the style of 1 glyph…</source>
         <translation>Der Stil von 1 Glyphe wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="356"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="326"/>
         <source>Drawing the style of %1 glyphs…</source>
         <translation>Der Stil von %1 Glyphen wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="275"/>
+        <location filename="../app/editor/main_window.cpp" line="274"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="280"/>
+        <location filename="../app/editor/main_window.cpp" line="279"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
@@ -2866,160 +2866,160 @@
         <translation>Callipack-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="371"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="341"/>
         <source>Container</source>
         <translation>Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="376"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="346"/>
         <source>Workflow</source>
         <translation>Arbeitsablauf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="388"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="358"/>
         <source>1 Container</source>
         <translation>1 Container</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="395"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="365"/>
         <source> px</source>
         <translation> px</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="396"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="366"/>
         <source>Brush size, in photo pixels</source>
         <translation>Pinselgröße in Fotopixeln</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="402"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="372"/>
         <source>The segmentation method</source>
         <translation>Die Segmentierungsmethode</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="412"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="382"/>
         <source>σ </source>
         <translation>σ </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="413"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="383"/>
         <source>Blur of the object before the threshold, in pixels: more smooths the container&apos;s outline</source>
         <translation>Weichzeichnung des Objekts vor dem Schwellenwert, in Pixeln: mehr glättet den Umriss des Containers</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="417"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="387"/>
         <source>threshold </source>
         <translation>Schwelle </translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="418"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="388"/>
         <source>Lower grows the container, higher shrinks it (128 keeps the mask&apos;s edge)</source>
         <translation>Niedriger vergrößert den Container, höher verkleinert ihn (128 behält den Rand der Maske)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="468"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="438"/>
         <source>That would leave the container empty</source>
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="493"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="463"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="515"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="485"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="521"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="491"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="525"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="495"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="528"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="498"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="531"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="501"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="112"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="58"/>
         <source>no plugin &apos;%1&apos; is loaded</source>
         <translation>kein Plugin „%1“ geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="119"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="65"/>
         <source>The settings of %1 are not valid: %2</source>
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="341"/>
+        <location filename="../app/editor/main_window.cpp" line="340"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="360"/>
+        <location filename="../app/editor/main_window.cpp" line="359"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="128"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="74"/>
         <source>The project has no container yet.</source>
         <translation>Das Projekt hat noch keinen Container.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="130"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="76"/>
         <source>Type a word first.</source>
         <translation>Zuerst ein Wort eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="144"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="90"/>
         <source>Cannot Place the Letters</source>
         <translation>Buchstaben können nicht platziert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="164"/>
-        <location filename="../app/editor/main_window_stages.cpp" line="172"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="110"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="118"/>
         <source>Cannot Subdivide</source>
         <translation>Unterteilen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="210"/>
-        <location filename="../app/editor/main_window_stages.cpp" line="216"/>
-        <location filename="../app/editor/main_window_stages.cpp" line="225"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="156"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="162"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="171"/>
         <source>Cannot Warp and Match</source>
         <translation>Verzerren und Zuordnen nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="210"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="156"/>
         <source>The container is not subdivided yet: run step 3 first.</source>
         <translation>Der Container ist noch nicht unterteilt: zuerst Schritt 3 ausführen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="255"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="201"/>
         <source>Nothing to match: every glyph is locked (Unlock and Re-match in the letters list)</source>
         <translation>Nichts zuzuordnen: Jede Glyphe ist fixiert („Lösen und neu zuordnen“ in der Buchstabenliste)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="260"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="206"/>
         <source>1 locked glyph kept (%1); Unlock and Re-match it in the letters list</source>
         <translation>1 fixierte Glyphe behalten (%1); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="261"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="207"/>
         <source>%1 locked glyphs kept (%2); Unlock and Re-match them in the letters list</source>
         <translation>%1 fixierte Glyphen behalten (%2); „Lösen und neu zuordnen“ in der Buchstabenliste ordnet sie neu zu</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="269"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="215"/>
         <source>Nothing to match: every chosen glyph was edited by hand</source>
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
@@ -3039,47 +3039,47 @@
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="339"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="285"/>
         <source>Stale subregions.</source>
         <translation>Veraltete Teilbereiche.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="340"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="286"/>
         <source>The settings changed and some glyphs are locked, so nothing was run over them. Subdivide again (step 3) when you are ready.</source>
         <translation>Die Einstellungen haben sich geändert, und einige Glyphen sind fixiert; deshalb wurde nichts über sie hinweg berechnet. Erneut unterteilen (Schritt 3), wenn Sie so weit sind.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="342"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="288"/>
         <source>Subdivide Now</source>
         <translation>Jetzt unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="410"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="356"/>
         <source>the container changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>der Container hat sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="412"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="358"/>
         <source>the Subdivision settings changed after the letters were subdivided: subdivide again (step 3)</source>
         <translation>die Einstellungen der Unterteilung haben sich nach dem Unterteilen geändert: erneut unterteilen (Schritt 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="423"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="369"/>
         <source>the Warp &amp; Match settings or the candidates changed after matching: Warp &amp; Match again (F7)</source>
         <translation>die Einstellungen von Verzerren &amp; Zuordnen oder die Kandidaten haben sich nach dem Zuordnen geändert: erneut verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="434"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="380"/>
         <source>Cannot Segment</source>
         <translation>Segmentieren nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="438"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="384"/>
         <source>The Container layer is locked (Layers dock)</source>
         <translation>Die Ebene Container ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="444"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="390"/>
         <source>No segmentation plugin is loaded (see Help › About Plugins).</source>
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
@@ -3099,148 +3099,148 @@
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="371"/>
+        <location filename="../app/editor/main_window.cpp" line="370"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="372"/>
+        <location filename="../app/editor/main_window.cpp" line="371"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="374"/>
+        <location filename="../app/editor/main_window.cpp" line="373"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="375"/>
+        <location filename="../app/editor/main_window.cpp" line="374"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="377"/>
+        <location filename="../app/editor/main_window.cpp" line="376"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="378"/>
+        <location filename="../app/editor/main_window.cpp" line="377"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="379"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="381"/>
+        <location filename="../app/editor/main_window.cpp" line="380"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="414"/>
+        <location filename="../app/editor/main_window.cpp" line="412"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="415"/>
+        <location filename="../app/editor/main_window.cpp" line="413"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="416"/>
+        <location filename="../app/editor/main_window.cpp" line="414"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="417"/>
+        <location filename="../app/editor/main_window.cpp" line="415"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="421"/>
+        <location filename="../app/editor/main_window.cpp" line="419"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="422"/>
+        <location filename="../app/editor/main_window.cpp" line="420"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="522"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="468"/>
         <source>Canceling…</source>
         <translation>Wird abgebrochen…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="529"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="475"/>
         <source>Working… %p%</source>
         <translation>Läuft… %p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="541"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="487"/>
         <source>%p%</source>
         <translation>%p %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="556"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="502"/>
         <source>The project changed while “%1” ran; its result was discarded.</source>
         <translation>Das Projekt hat sich geändert, während „%1“ lief; das Ergebnis wurde verworfen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="568"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="514"/>
         <source>Done: %1</source>
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="571"/>
-        <location filename="../app/editor/main_window_stages.cpp" line="582"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="517"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="528"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="574"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="520"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="574"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="520"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="576"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="522"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="579"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="525"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="589"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="535"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="592"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="538"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="595"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="541"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="596"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="542"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="602"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="548"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
@@ -3273,12 +3273,12 @@
 <context>
     <name>callipack::app::MessageBar</name>
     <message>
-        <location filename="../app/editor/message_bar.cpp" line="29"/>
+        <location filename="../app/editor/dialogs/message_bar.cpp" line="29"/>
         <source>Close this message</source>
         <translation>Diese Meldung schließen</translation>
     </message>
     <message>
-        <location filename="../app/editor/message_bar.cpp" line="30"/>
+        <location filename="../app/editor/dialogs/message_bar.cpp" line="30"/>
         <source>Close</source>
         <translation>Schließen</translation>
     </message>
@@ -4072,78 +4072,78 @@ Vorgabe: %2</translation>
 <context>
     <name>callipack::subdivide::LevelSetSubdivider</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="413"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="102"/>
         <source>Parameter %1 must be a number, not &quot;%2&quot;.</source>
         <translation>Der Parameter %1 muss eine Zahl sein, nicht „%2“.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="451"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="486"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="140"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="175"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="454"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="143"/>
         <source>There are no letters to divide the container among.</source>
         <translation>Es gibt keine Buchstaben, auf die der Container aufgeteilt werden kann.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="456"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="145"/>
         <source>%1 seeds were given for %2 letters; every letter needs exactly one seed.</source>
         <translation>Für %2 Buchstaben wurden %1 Startpunkte angegeben; jeder Buchstabe braucht genau einen Startpunkt.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="461"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="150"/>
         <source>At most 65534 letters can be subdivided, not %1.</source>
         <translation>Höchstens 65534 Buchstaben lassen sich unterteilen, nicht %1.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="477"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="166"/>
         <source>Preparing the container</source>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="488"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="177"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="491"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="180"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="503"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="192"/>
         <source>The container has room for at most %1 letters of the %2 given.</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="515"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="204"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="527"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="216"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="531"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="220"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="582"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="271"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="594"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="283"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="648"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="337"/>
         <source>%n container pixel(s) cannot be reached from any letter (a part of the container with no letter in it) and stay unassigned.</source>
         <translation>
             <numerusform>%n Container-Pixel ist von keinem Buchstaben aus erreichbar (ein Teil des Containers ohne Buchstaben) und bleibt unzugeordnet.</numerusform>
@@ -4151,12 +4151,12 @@ Vorgabe: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="656"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="345"/>
         <source>Tracing subregions</source>
         <translation>Teilbereiche werden nachgezeichnet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="666"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="355"/>
         <source>Subdivided</source>
         <translation>Unterteilt</translation>
     </message>

@@ -17,8 +17,8 @@ set(window_sources
   main_window_common.h
   main_window_frame.cpp
   main_window_stages.cpp
-  message_bar.h
-  message_bar.cpp
+  dialogs/message_bar.h
+  dialogs/message_bar.cpp
   plugin_text.h
   # canvas/: the scene, the view, its items and overlays
   canvas/canvas_scene.h

@@ -2,7 +2,7 @@
 #include "main_window.h"
 #include "main_window_common.h"
 #include "document_lifecycle.h"
-#include "message_bar.h"
+#include "dialogs/message_bar.h"
 
 #include "jobs/legibility_watcher.h"
 #include "docks/letters_widget.h"

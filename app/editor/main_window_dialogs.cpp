@@ -6,7 +6,7 @@
 #include "main_window_common.h"
 #include "document_lifecycle.h"
 #include "dialogs/guide_browser.h"
-#include "message_bar.h"
+#include "dialogs/message_bar.h"
 
 #include "dialogs/plugins_dialog.h"
 #include "dialogs/preferences_dialog.h"

@@ -3,7 +3,7 @@
 // the settings and inputs it takes, what a finished run leaves, and what a change makes stale.
 #include "main_window.h"
 #include "main_window_common.h"
-#include "message_bar.h"
+#include "dialogs/message_bar.h"
 #include "plugin_text.h"
 
 #include "jobs/legibility_watcher.h"

@@ -9,7 +9,7 @@
 #include "docks/correspondence_plot.h"
 #include "docks/letters_widget.h"
 #include "main_window.h"
-#include "message_bar.h"
+#include "dialogs/message_bar.h"
 #include "docks/stage_settings_widget.h"
 #include "docks/layers_widget.h"
 #include "tools/move_letter_tool.h"
