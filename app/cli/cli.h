@@ -14,6 +14,7 @@
 
 #include <callipack/io/drawing.h>
 #include <callipack/io/export.h>
+#include <callipack/io/image_io.h>
 #include <callipack/model/project.h>
 
 namespace callipack::plugins { class PluginRegistry; }
@@ -46,6 +47,9 @@ void withQuietDecoders(const std::function<void()> &read);
 
 /// Prints "callipack-cli: message" to stderr and returns code.
 int fail(int code, const QString &message);
+/// Writes every output of a run at once (all or none, issue 19 item 7) and prints the main
+/// output's absolute path: ExitOk, or ExitFailure with the error printed.
+int commitOutputs(io::OutputBatch &outputs, const QString &mainOutput);
 /// Parses arguments with the subcommand's options; on --help prints help and returns ExitOk, on
 /// an error prints it and returns ExitUsage; nullopt when parsing succeeded.
 std::optional<int> parseOrExit(QCommandLineParser &parser, const Context &context,

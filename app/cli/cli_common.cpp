@@ -48,6 +48,15 @@ int fail(int code, const QString &message)
     return code;
 }
 
+int commitOutputs(io::OutputBatch &outputs, const QString &mainOutput)
+{
+    QString error;
+    if (!outputs.commit(&error))
+        return fail(ExitFailure, error);
+    QTextStream(stdout) << QFileInfo(mainOutput).absoluteFilePath() << '\n';
+    return ExitOk;
+}
+
 std::optional<int> parseOrExit(QCommandLineParser &parser, const Context &context,
                                const QString &description, int minPositional, int maxPositional)
 {

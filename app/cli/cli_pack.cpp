@@ -34,10 +34,10 @@ namespace callipack::cli {
 int runPack(Context &context)
 {
     QCommandLineParser parser;
-    const QCommandLineOption containerOpt(QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE"));
-    const QCommandLineOption insideOpt(QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto"));
+    const ContainerOptions containerOpts;
+    const QCommandLineOption &containerOpt = containerOpts.container, &insideOpt = containerOpts.inside,
+                             &seedsOpt = containerOpts.seeds;
     const TextOptions textOpts;
-    const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
     const QCommandLineOption constraintsOpt(QStringLiteral("constraints"),
                                             QStringLiteral("Forced-cluster and exclusion curves and word regions: [{\"kind\": \"forced-cluster\"|\"exclusion\", \"points\": [x0, y0, …]} or {\"kind\": \"words\", \"words\": [i, …], \"points\": […]}, …]."),
                                             QStringLiteral("FILE"));
@@ -425,10 +425,7 @@ int runPack(Context &context)
         outputs.add(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented));
     }
     outputs.add(out, *bytes);
-    if (!outputs.commit(&error))
-        return fail(ExitFailure, error);
-    QTextStream(stdout) << QFileInfo(out).absoluteFilePath() << '\n';
-    return ExitOk;
+    return commitOutputs(outputs, out);
 }
 
 } // namespace callipack::cli

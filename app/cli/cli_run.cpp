@@ -271,10 +271,7 @@ int runRun(Context &context)
     if (parser.isSet(projectOpt))
         outputs.add(parser.value(projectOpt), io::serializeProject(data));
     outputs.add(out, *bytes);
-    if (!outputs.commit(&error))
-        return fail(ExitFailure, error);
-    QTextStream(stdout) << QFileInfo(out).absoluteFilePath() << '\n';
-    return ExitOk;
+    return commitOutputs(outputs, out);
 }
 
 } // namespace callipack::cli

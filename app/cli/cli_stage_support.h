@@ -52,6 +52,13 @@ stages::SubdivisionResult subdivideProject(model::ProjectData &data, const QVect
                                            const stages::Subdivider &subdivider, const QVariantMap &parameters,
                                            bool place, stages::Progress &progress);
 
+/// The options that give a container image and the letters' seeds: `subdivide`'s and `pack`'s.
+struct ContainerOptions {
+    QCommandLineOption container{QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE")};
+    QCommandLineOption inside{QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto")};
+    QCommandLineOption seeds{QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE")};
+};
+
 /// The segmenter plugin for a `--method` value: lazy-snapping, grabcut, or any plugin id.
 QString segmenterId(const QString &method);
 

@@ -218,19 +218,16 @@ int runSegment(Context &context)
     if (parser.isSet(projectOpt))
         outputs.add(parser.value(projectOpt), io::serializeProject(data));
     outputs.add(parser.value(outOpt), *mask);
-    if (!outputs.commit(&error))
-        return fail(ExitFailure, error);
-    QTextStream(stdout) << QFileInfo(parser.value(outOpt)).absoluteFilePath() << '\n';
-    return ExitOk;
+    return commitOutputs(outputs, parser.value(outOpt));
 }
 
 int runSubdivide(Context &context)
 {
     QCommandLineParser parser;
-    const QCommandLineOption containerOpt(QStringLiteral("container"), QStringLiteral("The container image (any polarity; see --inside)."), QStringLiteral("IMAGE"));
-    const QCommandLineOption insideOpt(QStringLiteral("inside"), QStringLiteral("Which side is inside: auto (default), dark, light, alpha."), QStringLiteral("MODE"), QStringLiteral("auto"));
+    const ContainerOptions containerOpts;
+    const QCommandLineOption &containerOpt = containerOpts.container, &insideOpt = containerOpts.inside,
+                             &seedsOpt = containerOpts.seeds;
     const TextOptions textOpts;
-    const QCommandLineOption seedsOpt(QStringLiteral("seeds"), QStringLiteral("Letter seeds (JSON, one per letter); placed automatically in reading order when absent."), QStringLiteral("FILE"));
     const QCommandLineOption methodOpt(QStringLiteral("method"), QStringLiteral("Subdivider plugin id (default subdivide-levelset)."), QStringLiteral("ID"), QStringLiteral("subdivide-levelset"));
     const QCommandLineOption paramOpt(QStringLiteral("param"), QStringLiteral("A subdivider parameter, name=value (repeatable); see `callipack-cli plugins`."), QStringLiteral("name=value"));
     const QCommandLineOption outOpt(QStringLiteral("out"), QStringLiteral("The subregions as SVG (viewBox = the container's pixels)."), QStringLiteral("regions.svg"));
@@ -328,10 +325,7 @@ int runSubdivide(Context &context)
         options.layers.glyphs = false;
     }
     outputs.add(parser.value(outOpt), io::svgDocument(drawing, options));
-    if (!outputs.commit(&error))
-        return fail(ExitFailure, error);
-    QTextStream(stdout) << QFileInfo(parser.value(outOpt)).absoluteFilePath() << '\n';
-    return ExitOk;
+    return commitOutputs(outputs, parser.value(outOpt));
 }
 
 } // namespace callipack::cli

@@ -145,6 +145,19 @@ private:
     QPointF warpInPiece(int piece, const double *hx, const double *hy, double px, double py,
                         std::vector<double> &scratch) const;
     void finish(stages::WarpOutput &output, bool thinned = false) const;
+    /// Puts glyph point i's warped place `w` where it belongs: on its contour of the outline
+    /// (`contour` follows the points along it), or among the correspondence samples.
+    void place(stages::WarpOutput &output, int i, int &contour, QPointF w) const
+    {
+        if (i < m_contourPoints) {
+            while (i >= m_contourEnd[size_t(contour)])
+                ++contour;
+            output.outline[contour].append(w);
+        } else {
+            output.sourcePoints.append(QPointF(m_px[size_t(i)], m_py[size_t(i)]));
+            output.warpedPoints.append(w);
+        }
+    }
     void buildShifts();
     void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
     void prepareSmoothing(const QVector<QPolygonF> &contours, double sigma);

@@ -258,14 +258,7 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
             }
             w = m_regionSamples[int(nearest)];
         }
-        if (i < m_contourPoints) {
-            while (i >= m_contourEnd[size_t(contour)])
-                ++contour;
-            output.outline[contour].append(w);
-        } else {
-            output.sourcePoints.append(QPointF(px, py));
-            output.warpedPoints.append(w);
-        }
+        place(output, i, contour, w);
     }
     output.folded = output.folded || !finite;
     blendTowardsFit(output, fit, subset);
@@ -417,14 +410,7 @@ stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which) const
     for (int i = 0; i < int(m_px.size()); ++i) {
         const double px = m_px[size_t(i)], py = m_py[size_t(i)];
         const QPointF w(a[0] * px + a[1] * py + a[4], a[2] * px + a[3] * py + a[5]);
-        if (i < m_contourPoints) {
-            while (i >= m_contourEnd[size_t(contour)])
-                ++contour;
-            output.outline[contour].append(w);
-        } else {
-            output.sourcePoints.append(QPointF(px, py));
-            output.warpedPoints.append(w);
-        }
+        place(output, i, contour, w);
     }
     finish(output);
     return output;

@@ -218,14 +218,7 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
             const int nearest = int(std::max_element(invR, invR + m_n) - invR);
             w = m_regionSamples[wrapOnce(nearest + shift, m_n)];
         }
-        if (i < m_contourPoints) {
-            while (i >= m_contourEnd[size_t(contour)])
-                ++contour;
-            output.outline[contour].append(w);
-        } else {
-            output.sourcePoints.append(QPointF(m_px[size_t(i)], m_py[size_t(i)]));
-            output.warpedPoints.append(w);
-        }
+        place(output, i, contour, w);
     }
 
     output.folded = output.folded || !finite;
