@@ -37,12 +37,10 @@ QImage GrabCutSegmenter::segment(const stages::SegmentationInput &input, const Q
     const bool geodesicInit = parameters.value(QStringLiteral("geodesicInit"), true).toBool();
     const bool keepStroked = parameters.value(QStringLiteral("keepStroked"), true).toBool();
 
-    progress.report(0.0, QStringLiteral("Reading the strokes"));
-    SegmentationImages full = checkedImages(input, Plugin);
-    const double scale = workingScale(full.photo.size(), workingPixels);
-    const SegmentationImages work = scaledImages(full, scale);
-    if (cv::countNonZero(work.foreground) == 0 || cv::countNonZero(work.background) == 0)
-        throw stages::StageError(Plugin + QStringLiteral(": the strokes vanish at the working size; draw them wider"));
+    WorkingImages images = workingImages(input, workingPixels, Plugin, progress);
+    SegmentationImages &full = images.full;
+    const double scale = images.scale;
+    const SegmentationImages &work = images.work;
     progress.checkCanceled();
 
     // Strokes are definite; the rest starts on the side whose strokes are nearer.

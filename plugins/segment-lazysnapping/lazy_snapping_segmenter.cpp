@@ -84,12 +84,10 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
     const bool modelSpread = parameters.value(QStringLiteral("modelSpread"), false).toBool();
     const int iterations = int(numberParameter(parameters, QStringLiteral("iterations"), 2, 1, 10, Plugin));
 
-    progress.report(0.0, QStringLiteral("Reading the strokes"));
-    SegmentationImages full = checkedImages(input, Plugin);
-    const double scale = workingScale(full.photo.size(), workingPixels);
-    const SegmentationImages work = scaledImages(full, scale);
-    if (cv::countNonZero(work.foreground) == 0 || cv::countNonZero(work.background) == 0)
-        throw stages::StageError(Plugin + QStringLiteral(": the strokes vanish at the working size; draw them wider"));
+    WorkingImages images = workingImages(input, workingPixels, Plugin, progress);
+    SegmentationImages &full = images.full;
+    const double scale = images.scale;
+    const SegmentationImages &work = images.work;
     cv::Mat lab;
     cv::cvtColor(work.photo, lab, cv::COLOR_BGR2Lab);
     progress.checkCanceled();

@@ -95,6 +95,19 @@ SegmentationImages scaledImages(const SegmentationImages &images, double scale)
     return out;
 }
 
+WorkingImages workingImages(const stages::SegmentationInput &input, double workingPixels, const QString &plugin,
+                            stages::Progress &progress)
+{
+    progress.report(0.0, QStringLiteral("Reading the strokes"));
+    WorkingImages images;
+    images.full = checkedImages(input, plugin);
+    images.scale = workingScale(images.full.photo.size(), workingPixels);
+    images.work = scaledImages(images.full, images.scale);
+    if (cv::countNonZero(images.work.foreground) == 0 || cv::countNonZero(images.work.background) == 0)
+        throw stages::StageError(plugin + QStringLiteral(": the strokes vanish at the working size; draw them wider"));
+    return images;
+}
+
 QImage toQImage(const cv::Mat &mask)
 {
     QImage out(mask.cols, mask.rows, QImage::Format_Grayscale8);

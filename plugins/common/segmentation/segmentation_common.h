@@ -35,6 +35,18 @@ double workingScale(const cv::Size &size, double maxPixels);
 /// part of a working pixel).
 SegmentationImages scaledImages(const SegmentationImages &images, double scale);
 
+/// What both segmenters start from: the input checked (checkedImages), and its copy scaled to
+/// about `workingPixels`.
+struct WorkingImages {
+    SegmentationImages full;
+    double scale = 1.0; ///< work = full × scale
+    SegmentationImages work;
+};
+/// Reports "Reading the strokes", checks the input and scales it; StageError, prefixed with
+/// `plugin`, when it is refused or when the strokes vanish at the working size.
+WorkingImages workingImages(const stages::SegmentationInput &input, double workingPixels, const QString &plugin,
+                            stages::Progress &progress);
+
 /// A mask (8UC1, 255 object) as a Grayscale8 QImage.
 QImage toQImage(const cv::Mat &mask);
 
