@@ -8,6 +8,7 @@
 //
 // Set CALLIPACK_PLACEMENT_RENDER_DIR to a folder to get a picture of every placement there
 // (container grey, clusters coloured, letters drawn, the reading path in red, numbers in blue).
+#include <support/container_test_support.h>
 #include <support/plugin_test_support.h>
 
 #include <callipack/geometry/glyph_provider.h>
@@ -36,38 +37,15 @@ using callipack::plugins::PluginRegistry;
 using callipack::stages::PlacementInput;
 using callipack::stages::SubdivisionInput;
 
+using callipack::testing::drawnContainer;
+using callipack::testing::silhouetteContainer;
+
 namespace {
 
 const QString kPluginId = QStringLiteral("subdivide-levelset");
 const QString kFamily = QStringLiteral("DejaVu Sans");
 
-/// A copied MPEG-7 silhouette (white object on black) as a model container.
-QImage silhouette(const QString &file)
-{
-    const QImage image(QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/") + file);
-    if (image.isNull())
-        qFatal("missing test image %s", qPrintable(file));
-    QString error;
-    const std::optional<QImage> container =
-        callipack::io::containerFromImage(image, callipack::io::InsideMode::Automatic, &error);
-    if (!container)
-        qFatal("%s: %s", qPrintable(file), qPrintable(error));
-    return *container;
-}
 
-/// A model container (Grayscale8, 0 inside) drawn by a painter function in black on white.
-template<typename Draw>
-QImage drawnContainer(QSize size, Draw draw)
-{
-    QImage image(size, QImage::Format_Grayscale8);
-    image.fill(255);
-    QPainter painter(&image);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(0, 0, 0));
-    draw(painter);
-    painter.end();
-    return image;
-}
 
 /// A 700 × 700 elephant: body, head, ear, a trunk hanging down, four legs and a thin tail.
 QImage elephant()
@@ -448,7 +426,7 @@ void TestReadingOrderPlacement::realSilhouettes()
 {
     QFETCH(QString, file);
     QFETCH(QString, word);
-    const QImage container = silhouette(file);
+    const QImage container = silhouetteContainer(file);
     const QVector<QPainterPath> letters = shapes(word);
 
     QElapsedTimer timer;
@@ -750,7 +728,7 @@ void TestReadingOrderPlacement::thinPartsAreDrawnFromTheContainer()
 void TestReadingOrderPlacement::thinPartsOfARealSilhouette()
 {
     // cattle-2's legs are thin; whatever is left out, no letter stands in it.
-    const QImage container = silhouette(QStringLiteral("cattle-2.png"));
+    const QImage container = silhouetteContainer(QStringLiteral("cattle-2.png"));
     const QVector<QPainterPath> letters = shapes(QStringLiteral("cattle"));
     const callipack::stages::PlacementResult result = placeWhole(container, letters);
     QVERIFY(!result.exclusions.isEmpty());
@@ -828,7 +806,7 @@ void TestReadingOrderPlacement::earlierAutomaticExclusionsAreReplaced()
 
 void TestReadingOrderPlacement::isDeterministic()
 {
-    const QImage container = silhouette(QStringLiteral("cattle-2.png"));
+    const QImage container = silhouetteContainer(QStringLiteral("cattle-2.png"));
     const QVector<QPainterPath> letters = shapes(QStringLiteral("cattle"));
     QCOMPARE(place(container, letters), place(container, letters));
 }
@@ -880,7 +858,7 @@ void TestReadingOrderPlacement::noLettersNoSeeds()
 void TestReadingOrderPlacement::honoursCancel()
 {
     PlacementInput input;
-    input.container = silhouette(QStringLiteral("cattle-2.png"));
+    input.container = silhouetteContainer(QStringLiteral("cattle-2.png"));
     input.letterShapes = shapes(QStringLiteral("cattle"));
     callipack::stages::SimpleProgress progress;
     progress.cancel();

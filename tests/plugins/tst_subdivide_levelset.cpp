@@ -5,6 +5,7 @@
 #include "raster.h"
 #include "working_grid.h"
 
+#include <support/container_test_support.h>
 #include <support/plugin_test_support.h>
 
 #include <callipack/geometry/glyph_provider.h>
@@ -31,66 +32,32 @@ using callipack::stages::SubdivisionInput;
 using callipack::stages::SubdivisionResult;
 namespace sub = callipack::subdivide;
 
+using callipack::testing::coefficientOfVariation;
+using callipack::testing::ellipseContainer;
+using callipack::testing::polygonContainer;
+using callipack::testing::silhouetteContainer;
+
 namespace {
 
 const QString kPluginId = QStringLiteral("subdivide-levelset");
 // Letters without dots or separate pieces, so each outline rasterises to one piece.
 const char32_t kLetters[] = U"ABCDEFGHKLMNOPRSTUVWXYZ";
 
-/// A model container (Grayscale8, 0 inside) holding a filled ellipse.
-QImage ellipseContainer(QSize size, const QRectF &ellipse)
-{
-    QImage image(size, QImage::Format_Grayscale8);
-    image.fill(255);
-    QPainter painter(&image);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(0, 0, 0));
-    painter.drawEllipse(ellipse);
-    painter.end();
-    return image;
-}
 
-/// A model container holding a filled polygon.
-QImage polygonContainer(QSize size, const QPolygonF &polygon)
-{
-    QImage image(size, QImage::Format_Grayscale8);
-    image.fill(255);
-    QPainter painter(&image);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(0, 0, 0));
-    painter.drawPolygon(polygon);
-    painter.end();
-    return image;
-}
 
-/// A copied MPEG-7 silhouette (white object on black), scaled by factor, as a model container.
-QImage silhouette(const QString &name, double factor = 1.0)
-{
-    QImage image(QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/") + name);
-    if (image.isNull())
-        qFatal("missing test image %s", qPrintable(name));
-    if (factor != 1.0)
-        image = image.scaled(image.size() * factor, Qt::IgnoreAspectRatio, Qt::FastTransformation);
-    QString error;
-    const std::optional<QImage> container =
-        callipack::io::containerFromImage(image, callipack::io::InsideMode::Automatic, &error);
-    if (!container)
-        qFatal("%s: %s", qPrintable(name), qPrintable(error));
-    return *container;
-}
 
 QImage namedContainer(const QString &name)
 {
     if (name == QLatin1String("ellipse"))
         return ellipseContainer(QSize(420, 320), QRectF(10, 10, 400, 300));
     if (name == QLatin1String("heart"))
-        return silhouette(QStringLiteral("Heart-1.png"), 1.25);
+        return silhouetteContainer(QStringLiteral("Heart-1.png"), 1.25);
     if (name == QLatin1String("teddy"))
-        return silhouette(QStringLiteral("teddy-1.png"), 1.6);
+        return silhouetteContainer(QStringLiteral("teddy-1.png"), 1.6);
     if (name == QLatin1String("key"))
-        return silhouette(QStringLiteral("key-1.png"), 1.25);
+        return silhouetteContainer(QStringLiteral("key-1.png"), 1.25);
     if (name == QLatin1String("beetle"))
-        return silhouette(QStringLiteral("beetle-1.png"), 1.0);
+        return silhouetteContainer(QStringLiteral("beetle-1.png"), 1.0);
     qFatal("unknown container %s", qPrintable(name));
 }
 
@@ -165,17 +132,6 @@ std::vector<int> areasOf(const cv::Mat1w &labels, int n)
     return areas;
 }
 
-double coefficientOfVariation(const std::vector<int> &areas)
-{
-    double mean = 0;
-    for (int a : areas)
-        mean += a;
-    mean /= double(areas.size());
-    double var = 0;
-    for (int a : areas)
-        var += (a - mean) * (a - mean);
-    return std::sqrt(var / double(areas.size())) / mean;
-}
 
 cv::Mat1b letterRaster(const QPainterPath &shape, const Seed &seed, cv::Size size)
 {
