@@ -112,8 +112,13 @@ QVector<stages::StyledPath> EngravingStyle::render(const stages::StyleInput &inp
     // the outline is that shrunk area's edge stroked one width wide (its ink from the glyph's
     // edge inwards), which needs no boolean operation on the dense warped outline.
     const QPainterPath inner = stages::insetArea(area, width / 2.0);
-    if (inner.isEmpty())
-        return out;
+    if (inner.isEmpty()) {
+        // A glyph thinner than one mark is all edge: filled, so no letter vanishes.
+        stages::StyledPath solid;
+        solid.path = area;
+        solid.fill = color;
+        return {solid};
+    }
     if (outline) {
         stages::StyledPath band;
         band.path = inner;

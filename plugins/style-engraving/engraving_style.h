@@ -16,8 +16,8 @@ class EngravingStyle : public QObject, public stages::RenderStyle
     Q_INTERFACES(callipack::stages::RenderStyle)
 
 public:
-    /// Up to three paths: the outline band (filled), the hatch lines (stroked, flat caps) or the
-    /// dots (filled). Every mark keeps its whole ink inside the glyph ∩ subregion. Values outside
+    /// Up to three paths: the outline band (stroked), the hatch lines (stroked, flat caps) or the
+    /// dots (filled); a glyph thinner than one mark is filled instead. Every mark keeps its whole ink inside the glyph ∩ subregion. Values outside
     /// the schema, and a spacing that would need too many marks, throw StageError.
     QVector<stages::StyledPath> render(const stages::StyleInput &input,
                                        const QVariantMap &parameters) const override;

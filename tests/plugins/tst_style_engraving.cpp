@@ -89,6 +89,7 @@ private slots:
     void refusesBadParameters_data();
     void refusesBadParameters();
     void tooFineASpacingFailsWithAMessage();
+    void aGlyphThinnerThanAMarkIsFilled();
     void emptyGlyphDrawsNothing();
 
 private:
@@ -285,6 +286,19 @@ void TestStyleEngraving::tooFineASpacingFailsWithAMessage()
     } catch (const callipack::stages::StageError &e) {
         QVERIFY2(e.message().startsWith(kId) && e.message().contains(QStringLiteral("larger spacing")), qPrintable(e.message()));
     }
+}
+
+void TestStyleEngraving::aGlyphThinnerThanAMarkIsFilled()
+{
+    // Strokes 2 px wide, marks 3 px: nothing would fit inside, so the glyph is filled, not lost.
+    StyleInput thin;
+    thin.glyph.addRect(QRectF(50, 20, 2, 150));
+    const QVector<StyledPath> paths = render(thin, {{QStringLiteral("width"), 3.0}});
+    QCOMPARE(paths.size(), 1);
+    QVERIFY(paths.first().fill.isValid());
+    const InkIn ink = inkIn(paintPaths(paths), paintFill(thin.glyph));
+    QVERIFY2(ink.share() > 0.9, qPrintable(QString::number(ink.share())));
+    QCOMPARE(ink.outside, 0);
 }
 
 void TestStyleEngraving::emptyGlyphDrawsNothing()
