@@ -59,11 +59,10 @@ private:
 
 void TestStyleRough::initTestCase()
 {
-    m_registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
-    const PluginInfo *info = m_registry.info(QStringLiteral("style-rough"));
-    QVERIFY2(info, CALLIPACK_BUILT_PLUGIN_DIR);
-    QVERIFY2(info->status == PluginInfo::Status::Loaded, qPrintable(info->error));
-    QCOMPARE(info->stage, std::optional(callipack::plugins::Stage::RenderStyle));
+    const QString error = callipack::testing::loadBuiltPlugin(m_registry, QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR),
+                                                              QStringLiteral("style-rough"));
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QCOMPARE(m_registry.info(QStringLiteral("style-rough"))->stage, std::optional(callipack::plugins::Stage::RenderStyle));
     m_style = m_registry.renderStyle(QStringLiteral("style-rough"));
     QVERIFY(m_style);
 }

@@ -70,10 +70,9 @@ private:
 
 void TestStyleSolid::initTestCase()
 {
-    m_registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
-    const PluginInfo *info = m_registry.info(QStringLiteral("style-solid"));
-    QVERIFY2(info, CALLIPACK_BUILT_PLUGIN_DIR);
-    QVERIFY2(info->status == PluginInfo::Status::Loaded, qPrintable(info->error));
+    const QString error = callipack::testing::loadBuiltPlugin(m_registry, QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR),
+                                                              QStringLiteral("style-solid"));
+    QVERIFY2(error.isEmpty(), qPrintable(error));
     m_style = m_registry.renderStyle(QStringLiteral("style-solid"));
     QVERIFY(m_style);
 }
@@ -95,7 +94,7 @@ void TestStyleSolid::isLoadedFromTheBuildTree()
     QCOMPARE(info->path, QFileInfo(QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR "/style-solid.so"))
                              .canonicalFilePath());
     QVERIFY(!info->isStatic);
-    QCOMPARE(info->stage, std::optional(callipack::plugins::Stage::RenderStyle));
+    QCOMPARE(m_registry.info(QStringLiteral("style-solid"))->stage, std::optional(callipack::plugins::Stage::RenderStyle));
     QCOMPARE(info->iid, QStringLiteral(CALLIPACK_RENDERSTYLE_IID));
     QVERIFY(!info->name.isEmpty());
     QCOMPARE(info->licence, QStringLiteral("GPL-3.0-or-later"));

@@ -143,10 +143,9 @@ private:
 
 void TestStyleStreamlines::initTestCase()
 {
-    m_registry.discover({QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR)}, false);
-    const PluginInfo *info = m_registry.info(QStringLiteral("style-streamlines"));
-    QVERIFY2(info, CALLIPACK_BUILT_PLUGIN_DIR);
-    QVERIFY2(info->status == PluginInfo::Status::Loaded, qPrintable(info->error));
+    const QString error = callipack::testing::loadBuiltPlugin(m_registry, QStringLiteral(CALLIPACK_BUILT_PLUGIN_DIR),
+                                                              QStringLiteral("style-streamlines"));
+    QVERIFY2(error.isEmpty(), qPrintable(error));
     m_style = m_registry.renderStyle(QStringLiteral("style-streamlines"));
     QVERIFY(m_style);
 }
