@@ -16,9 +16,10 @@
 
 namespace callipack::stages {
 
-/// Random numbers for one glyph: the same seeds give the same sequence on every platform and
-/// compiler (SplitMix64, Steele et al. 2014, with its own uniform and normal transforms — not
-/// <random>'s distributions, whose output the C++ standard leaves to each library).
+/// Random numbers for one glyph: the same seeds give the same next(), uniform() and below() on
+/// every platform and compiler (SplitMix64, Steele et al. 2014, with its own transforms — not
+/// <random>'s distributions, whose output the C++ standard leaves to each library); normal() is
+/// as exact as the platform's log and cos.
 class CALLIPACK_CORE_EXPORT StyleRandom
 {
 public:
