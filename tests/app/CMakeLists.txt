@@ -11,7 +11,7 @@ if(TARGET callipack)
     LABELS app gui
     TIMEOUT 300)
   target_include_directories(tst_main_window PRIVATE ${callipack_window_include})
-  add_dependencies(tst_main_window fixture-hostile-style)
+  add_dependencies(tst_main_window fixture-hostile-style style-engraving style-rough style-streamlines)
   # The Edit Nodes tool's path edits, on their own.
   callipack_add_test(tst_path_nodes
     SOURCES tst_path_nodes.cpp ${callipack_window_include}/tools/path_nodes.cpp

@@ -1721,6 +1721,23 @@ void TestMainWindow::styleDockStylesTheSelectionOrAll()
         guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-6-style.png"));
     }
 
+    // A style's enum parameter is a combo box of its choices: style-engraving's pattern, whose
+    // change is one entry and redraws the glyphs (issue 17: a bundled style on the SDK's helpers).
+    const QImage streamlined = renderScene(t.window.scene(), elsewhere);
+    QVERIFY(style->setStyle(QStringLiteral("style-engraving")));
+    QCOMPARE(t.stack().count(), entries + 3);
+    QTest::qWait(50); // the form's new editors show from the event loop
+    auto *pattern = qobject_cast<QComboBox *>(style->form()->editor(QStringLiteral("pattern")));
+    QVERIFY(pattern);
+    QCOMPARE(pattern->count(), 3);
+    const QImage hatched = renderScene(t.window.scene(), elsewhere);
+    QVERIFY(hatched != streamlined);
+    pattern->setCurrentIndex(pattern->findText(QStringLiteral("stipple")));
+    QCOMPARE(t.stack().count(), entries + 4);
+    for (const auto &l : t.project().letters())
+        QCOMPARE(l.style.parameters.value(QStringLiteral("pattern")).toString(), QStringLiteral("stipple"));
+    QVERIFY(renderScene(t.window.scene(), elsewhere) != hatched);
+
     while (t.stack().canUndo())
         t.stack().undo();
     QVERIFY(t.project().data() == start);
