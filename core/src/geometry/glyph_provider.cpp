@@ -6,7 +6,6 @@
 #include <callipack/model/project.h>
 #include <callipack/model/types.h>
 
-#include <fontconfig/fontconfig.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
