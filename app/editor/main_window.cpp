@@ -399,7 +399,6 @@ void MainWindow::updateContainerControls()
     m_blurSigma->setEnabled(hasMask && unlocked);
     m_threshold->setEnabled(hasMask && unlocked);
     m_containerMode->setEnabled(hasMask && unlocked);
-    updateActionStates(); // Segment's rule reads the photo and the container layer's lock
 }
 
 void MainWindow::showCanvasMenu(const QPointF &scenePos, const QPoint &globalPos)

@@ -456,8 +456,9 @@ void MainWindow::createWorkflowToolBar()
     bar->addWidget(m_containerMode);
     bar->addWidget(m_blurSigma);
     bar->addWidget(m_threshold);
-    connect(&m_document->project(), &model::Project::changed, this, [this] { updateContainerControls(); });
-    connect(m_scene, &CanvasScene::layerStateChanged, this, [this] { updateContainerControls(); });
+    // A new photo or a locked container layer changes what Segment may do, too.
+    connect(&m_document->project(), &model::Project::changed, this, [this] { updateStageActions(); });
+    connect(m_scene, &CanvasScene::layerStateChanged, this, [this] { updateStageActions(); });
     updateContainerControls();
     bar = workflow;
     stepLabel(tr("2 Letters"), "lettersStepLabel");

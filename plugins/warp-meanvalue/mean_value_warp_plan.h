@@ -146,8 +146,9 @@ private:
                         std::vector<double> &scratch) const;
     void finish(stages::WarpOutput &output, bool thinned = false) const;
     /// Puts glyph point i's warped place `w` where it belongs: on its contour of the outline
-    /// (`contour` follows the points along it), or among the correspondence samples.
-    void place(stages::WarpOutput &output, int i, int &contour, QPointF w) const
+    /// (`contour` follows the points along it), or among the correspondence samples. Inlined: it
+    /// runs once per glyph point in every warp, as the code it folds did.
+    Q_ALWAYS_INLINE void place(stages::WarpOutput &output, int i, int &contour, QPointF w) const
     {
         if (i < m_contourPoints) {
             while (i >= m_contourEnd[size_t(contour)])
