@@ -3297,9 +3297,9 @@ void TestMainWindow::aFailingStyleShowsItsMessageOnTheCanvas()
 void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
 {
     // Issue 19: a style that takes its whole time on every glyph (the fixture's "spin", here with
-    // a 400 ms budget) used to freeze the editor for 8 × its time; now one glyph is drawn on the
-    // spot, the others on a worker while the designer goes on, and Stop Drawing Styles in the
-    // status bar stops waiting for them.
+    // a 400 ms budget) used to freeze the editor for 8 × its time, then for the first glyph's;
+    // now every glyph is drawn on a worker, the edit returns before even one of them is done,
+    // and Stop Drawing Styles in the status bar stops waiting for them.
     callipack::plugins::PluginRegistry registry; // outlives the window that points at it
     discoverWithHostileStyle(registry);
     QVERIFY(registry.renderStyle(QStringLiteral("fixture-hostile-style")));
@@ -3332,12 +3332,12 @@ void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
                                                                    QStringLiteral("slow style")));
     const qint64 took = clock.elapsed();
     const int glyphs = int(t.project().glyphs().size());
-    // Drawn on the spot, every glyph would have taken its 400 ms (3.2 s); allow the sanitizer
-    // build's slower rebuild of the scene around the one glyph drawn at once.
-    QVERIFY2(took < 400 * (glyphs - 1), qPrintable(QStringLiteral("the edit took %1 ms").arg(took)));
-    QCOMPARE(scene->stylesPending(), glyphs - 1);
+    // Drawn on the spot, every glyph would have taken its 400 ms (3.2 s); the rebuild waits for
+    // the workers 40 ms at most.
+    QVERIFY2(took < 400, qPrintable(QStringLiteral("the edit took %1 ms").arg(took)));
+    QCOMPARE(scene->stylesPending(), glyphs);
     QVERIFY(stop->isVisible() && label->isVisible());
-    QCOMPARE(label->text(), QStringLiteral("Drawing the style of %1 glyphs…").arg(glyphs - 1));
+    QCOMPARE(label->text(), QStringLiteral("Drawing the style of %1 glyphs…").arg(glyphs));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR"))
         t.window.grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/styles-pending.png"));
 
@@ -3350,14 +3350,14 @@ void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
     for (const auto &g : t.project().glyphs())
         if (QGraphicsItem *badge = scene->legibilityBadge(g.letter))
             cancelled += badge->toolTip().contains(QStringLiteral("drawing its style was cancelled")) ? 1 : 0;
-    QCOMPARE(cancelled, glyphs - 1);
+    QCOMPARE(cancelled, glyphs);
     QVERIFY(t.project().data() == before);
 
     // Undo brings the solid style back at once; redo draws the slow one in the background to the end.
     t.stack().undo();
     QCOMPARE(scene->stylesPending(), 0);
     t.stack().redo();
-    QCOMPARE(scene->stylesPending(), glyphs); // the style is known to be slow now: all on the worker
+    QCOMPARE(scene->stylesPending(), glyphs);
     QTRY_COMPARE_WITH_TIMEOUT(scene->stylesPending(), 0, 20000);
     QVERIFY(stop->isHidden());
     for (const auto &g : t.project().glyphs()) {

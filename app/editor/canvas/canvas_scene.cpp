@@ -12,8 +12,8 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <algorithm>
-#include <QElapsedTimer>
 #include <QGraphicsPathItem>
+#include <QThread>
 #include <QGraphicsPixmapItem>
 #include <QPainter>
 #include <QPen>
@@ -43,9 +43,10 @@ QPen cosmeticPen(const QColor &colour, double width, Qt::PenStyle style = Qt::So
 }
 
 constexpr QSizeF kEmptyDrawingSize(800, 600);
-/// How long one rebuild draws styles on the spot before it hands the other glyphs to a worker:
-/// the bundled styles draw the sample's eight glyphs well within it, so they appear at once.
-constexpr qint64 kStyleOnTheSpotMs = 40;
+/// How long one rebuild waits for the style workers before it shows the glyphs not drawn yet as
+/// plain ink: the bundled styles draw the sample's eight glyphs well within it, so they appear
+/// at once, and no style, however slow, holds the editor longer.
+constexpr qint64 kStyleWaitMs = 40;
 
 // A warped glyph: its outline is what node editing moves and what hit tests see; it is drawn
 // as its style plugin renders it (the paths every exporter writes). While the outline differs
@@ -116,6 +117,11 @@ CanvasScene::CanvasScene(const geometry::GlyphProvider *glyphs, QObject *parent)
 {
     m_paper = addRect(QRectF(), Qt::NoPen, Qt::white);
     m_paper->setZValue(-1);
+    // Styles are drawn on all cores but one: a style that computes to its deadline on every core
+    // would leave the editor itself a third of a core (2 cores: a restyle's rebuild took 0.46 s
+    // instead of 40 ms).
+    m_styleThreads = std::max(1, QThread::idealThreadCount() - 1);
+    m_stylePool.setMaxThreadCount(m_styleThreads);
     // z by Layer: photo 0, container 1, strokes 1.5 (over the container's tint), constraint
     // curves 1.7, subregions 2, glyphs 3, guide curves 3.5 (over the ink they steer), letters 4.
     static const double z[kLayerCount] = {0, 1, 2, 3, 4, 1.5, 1.7, 3.5};
@@ -145,6 +151,10 @@ void CanvasScene::stopStyles()
 {
     m_stylePool.clear();
     m_stylePool.waitForDone();
+    {
+        QMutexLocker lock(&m_drawnMutex);
+        m_drawn.clear();
+    }
     if (!m_styleJobs.isEmpty()) {
         m_styleJobs.clear();
         Q_EMIT stylesPendingChanged(0);
@@ -164,8 +174,23 @@ void CanvasScene::cancelStyles()
         cached.error = tr("drawing its style was cancelled; it is drawn again when its style, glyph or "
                           "subregion changes");
     }
+    updateStyleThreads();
     rebuildGlyphs();
     Q_EMIT stylesPendingChanged(0);
+}
+
+void CanvasScene::updateStyleThreads()
+{
+    QSet<quint64> wanted;
+    for (const quint64 job : std::as_const(m_styleJobs))
+        wanted.insert(job);
+    int unwanted = 0;
+    {
+        QMutexLocker lock(&m_drawnMutex);
+        for (const quint64 job : std::as_const(m_drawing))
+            unwanted += wanted.contains(job) ? 0 : 1;
+    }
+    m_stylePool.setMaxThreadCount(m_styleThreads + unwanted);
 }
 
 void CanvasScene::showStyled(QGraphicsPathItem *glyphItem, int letter) const
@@ -182,25 +207,36 @@ void CanvasScene::showStyled(QGraphicsPathItem *glyphItem, int letter) const
     }
 }
 
-void CanvasScene::styleDrawn(int letter, quint64 job, const std::optional<QVector<stages::StyledPath>> &paths,
-                             const QString &error)
+bool CanvasScene::takeDrawnStyles(const QDeadlineTimer &until)
 {
-    if (m_styleJobs.value(letter) != job)
-        return; // superseded by a newer drawing, or cancelled
-    m_styleJobs.remove(letter);
-    StyledGlyph &cached = m_styled[letter];
-    cached.paths = paths;
-    cached.error = error;
-    if (m_project) {
-        const QVector<model::WarpedGlyph> &glyphs = m_project->glyphs();
-        for (int g = 0; g < glyphs.size() && g < m_glyphs.size(); ++g) {
-            if (glyphs[g].letter != letter)
-                continue;
-            showStyled(static_cast<GlyphItem *>(m_glyphs[g]), letter);
-        }
-        updateBadge(letter);
+    QHash<quint64, DrawnStyle> drawn;
+    {
+        QMutexLocker lock(&m_drawnMutex);
+        while (m_drawn.isEmpty() && !until.hasExpired())
+            m_drawnReady.wait(&m_drawnMutex, until);
+        drawn.swap(m_drawn);
     }
-    Q_EMIT stylesPendingChanged(int(m_styleJobs.size()));
+    if (!drawn.isEmpty())
+        updateStyleThreads(); // a drawing nobody wanted may have ended
+    bool shown = false;
+    for (auto it = drawn.begin(); it != drawn.end(); ++it) {
+        const int letter = it->letter;
+        if (m_styleJobs.value(letter) != it.key())
+            continue; // superseded by a newer drawing, or cancelled
+        m_styleJobs.remove(letter);
+        StyledGlyph &cached = m_styled[letter];
+        cached.paths = std::move(it->paths);
+        cached.error = it->error;
+        shown = true;
+        if (m_project) {
+            const QVector<model::WarpedGlyph> &glyphs = m_project->glyphs();
+            for (int g = 0; g < glyphs.size() && g < m_glyphs.size(); ++g)
+                if (glyphs[g].letter == letter)
+                    showStyled(static_cast<GlyphItem *>(m_glyphs[g]), letter);
+            updateBadge(letter);
+        }
+    }
+    return shown;
 }
 
 void CanvasScene::setProject(const model::Project *project)
@@ -422,8 +458,7 @@ void CanvasScene::rebuildGlyphs()
         return;
     }
     const int pendingBefore = int(m_styleJobs.size());
-    QElapsedTimer onTheSpot;
-    onTheSpot.start();
+    QHash<int, QString> started; // letter → style, of the jobs this rebuild starts
     for (const model::WarpedGlyph &glyph : m_project->glyphs()) {
         QPainterPath outline = glyph.outline;
         outline.setFillRule(Qt::OddEvenFill);
@@ -448,33 +483,64 @@ void CanvasScene::rebuildGlyphs()
             cached.subregion = subregion;
             cached.error.clear();
             cached.paths.reset();
-            m_styleJobs.remove(glyph.letter); // a drawing under way for the old input is dropped
-            if (onTheSpot.elapsed() < kStyleOnTheSpotMs && !m_slowStyles.contains(style.styleId)) {
-                QElapsedTimer took;
-                took.start();
-                cached.paths = io::renderLetter(data, glyph.letter, outline, *m_registry, &cached.error);
-                if (took.elapsed() >= kStyleOnTheSpotMs)
-                    m_slowStyles.insert(style.styleId); // from now on drawn on the worker only
-            } else {
-                // On a worker (render() may run on one: docs/plugin-sdk.md), with a copy of the
-                // project (implicitly shared) and the result handed back to this thread.
-                const quint64 job = ++m_lastStyleJob;
-                m_styleJobs.insert(glyph.letter, job);
-                const int letter = glyph.letter;
-                const plugins::PluginRegistry *registry = m_registry;
-                m_stylePool.start([this, data, letter, outline, registry, job] {
-                    QString error;
-                    std::optional<QVector<stages::StyledPath>> paths = io::renderLetter(data, letter, outline, *registry, &error);
-                    QMetaObject::invokeMethod(
-                        this, [this, letter, job, paths, error] { styleDrawn(letter, job, paths, error); },
-                        Qt::QueuedConnection);
-                });
-            }
+            // Every style is drawn on a worker (render() may run on one: docs/plugin-sdk.md),
+            // with a copy of the project (implicitly shared); the result comes back through
+            // m_drawn, taken below while this rebuild waits, or later on this thread. A drawing
+            // under way for the old input is dropped when it arrives (its job is not the
+            // letter's any more).
+            const quint64 job = ++m_lastStyleJob;
+            m_styleJobs.insert(glyph.letter, job);
+            started.insert(glyph.letter, style.styleId);
+            const int letter = glyph.letter;
+            const plugins::PluginRegistry *registry = m_registry;
+            const int priority = m_slowStyles.contains(style.styleId) ? 0 : 1; // slow ones last
+            m_stylePool.start([this, data, letter, outline, registry, job] {
+                {
+                    QMutexLocker lock(&m_drawnMutex);
+                    m_drawing.insert(job);
+                }
+                DrawnStyle drawn;
+                drawn.letter = letter;
+                drawn.paths = io::renderLetter(data, letter, outline, *registry, &drawn.error);
+                {
+                    QMutexLocker lock(&m_drawnMutex);
+                    m_drawing.remove(job);
+                    m_drawn.insert(job, std::move(drawn));
+                    m_drawnReady.wakeAll();
+                }
+                QMetaObject::invokeMethod(
+                    this, [this] {
+                        if (takeDrawnStyles(QDeadlineTimer(0)))
+                            Q_EMIT stylesPendingChanged(int(m_styleJobs.size()));
+                    },
+                    Qt::QueuedConnection);
+            }, priority);
         }
         showStyled(item, glyph.letter);
     }
+    updateStyleThreads(); // drawings this rebuild superseded must not hold up its own
+    // Wait a moment for what the workers draw quickly (the bundled styles: all of it), so that
+    // a rebuild does not flash plain ink; a slow style's glyphs stay plain ink until they arrive.
+    // Only this rebuild's own jobs are waited for, and not those of a style found slow before
+    // (one that did not finish within a wait): a slow glyph must not make every rebuild — one
+    // for each letter a command restyles, a node drag's — wait its whole time.
+    auto waitFor = [&](int letter) {
+        return started.contains(letter) && !m_slowStyles.contains(started.value(letter));
+    };
+    auto anyWaited = [&] {
+        for (auto it = m_styleJobs.cbegin(); it != m_styleJobs.cend(); ++it)
+            if (waitFor(it.key()))
+                return true;
+        return false;
+    };
+    const QDeadlineTimer until(kStyleWaitMs);
+    while (anyWaited() && !until.hasExpired())
+        takeDrawnStyles(until);
+    for (auto it = m_styleJobs.cbegin(); it != m_styleJobs.cend(); ++it)
+        if (waitFor(it.key()))
+            m_slowStyles.insert(started.value(it.key()));
     updateBadges(); // where the glyphs are now, as far as they are known to read
-    if (int(m_styleJobs.size()) != pendingBefore)
+    if (!started.isEmpty() || int(m_styleJobs.size()) != pendingBefore)
         Q_EMIT stylesPendingChanged(int(m_styleJobs.size()));
 }
 

@@ -8,7 +8,10 @@
 #include <QPen>
 #include <QPolygonF>
 #include <QPointer>
+#include <QDeadlineTimer>
+#include <QMutex>
 #include <QThreadPool>
+#include <QWaitCondition>
 #include <QSet>
 #include <QVector>
 
@@ -125,9 +128,10 @@ public:
     void setStale(const QSet<int> &letters, const QString &reason);
     const QSet<int> &staleLetters() const { return m_stale; }
 
-    /// Glyphs whose style is being drawn in the background: a rebuild draws styles on the spot
-    /// for kStyleOnTheSpotMs, the rest on a worker thread (a slow style must not freeze the
-    /// editor; issue 19), each shown as plain ink until its paths arrive.
+    /// Glyphs whose style is being drawn in the background: a rebuild hands every glyph whose
+    /// style must be drawn to the worker threads and waits for them at most kStyleWaitMs (a slow
+    /// style must not freeze the editor, not even for its first glyph; issue 19); the glyphs not
+    /// drawn by then are shown as plain ink until their paths arrive.
     int stylesPending() const { return int(m_styleJobs.size()); }
     /// Stops waiting for the styles still being drawn: those glyphs stay plain ink, with a badge
     /// saying so, until their style, outline or subregion next changes.
@@ -153,8 +157,9 @@ private:
     void rebuildGlyphs();
     /// A glyph item drawn as its letter's style left it: styled, being drawn, or plain ink and why.
     void showStyled(QGraphicsPathItem *item, int letter) const;
-    void styleDrawn(int letter, quint64 job, const std::optional<QVector<stages::StyledPath>> &paths,
-                    const QString &error);
+    /// Takes the styles the workers finished (waiting for one until `until` when none has) and
+    /// shows those still wanted; the others are dropped. Whether any was shown.
+    bool takeDrawnStyles(const QDeadlineTimer &until);
     void rebuildStrokes();
     void rebuildConstraints();
     void rebuildGuides();
@@ -186,7 +191,22 @@ private:
     /// result whose job is not the letter's current one is dropped: superseded or cancelled).
     QHash<int, quint64> m_styleJobs;
     quint64 m_lastStyleJob = 0;
-    QSet<QString> m_slowStyles; ///< styles that took a rebuild's whole on-the-spot time for one glyph
+    /// What the style workers finished, by job, until the GUI thread takes it.
+    struct DrawnStyle {
+        int letter = -1;
+        std::optional<QVector<stages::StyledPath>> paths;
+        QString error;
+    };
+    QSet<QString> m_slowStyles; ///< styles whose glyphs a rebuild's wait did not see finish
+    QMutex m_drawnMutex;
+    QWaitCondition m_drawnReady;
+    QHash<quint64, DrawnStyle> m_drawn;
+    QSet<quint64> m_drawing; ///< jobs a worker is drawing now (under m_drawnMutex)
+    int m_styleThreads = 1;  ///< the workers for wanted drawings (all cores but one)
+    /// Gives the pool one more thread for each drawing under way that nobody wants any more
+    /// (superseded or cancelled: a style cannot be stopped before its deadline), so that it
+    /// holds up no other glyph's style.
+    void updateStyleThreads();
     QThreadPool m_stylePool;
     /// The letters' styles the glyph and guide layers show (rebuildGuides() records them).
     QHash<int, model::GlyphStyle> m_shownStyles;

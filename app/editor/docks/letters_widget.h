@@ -106,6 +106,13 @@ private:
     void updateCorrespondence();
     void showShift(int shift);
     QIcon thumbnail(const QPainterPath &outline) const;
+    /// What the candidate list was last filled from: the letter and the project without what
+    /// its thumbnails do not depend on (the letters' styles, the view). A style edit or a row
+    /// update of the table then keeps the list instead of warping every candidate again (it did,
+    /// 25 ms for each restyled letter of the sample: a restyle of 8 letters took 0.2 s).
+    static model::ProjectData candidateInputs(const model::ProjectData &data);
+    int m_candidatesLetter = -1;
+    std::optional<model::ProjectData> m_candidatesFrom;
 
     const geometry::GlyphProvider &m_glyphs;
     SettingsProvider m_settings;

@@ -41,8 +41,26 @@ QIcon LettersWidget::thumbnail(const QPainterPath &outline) const
     return QIcon(pixmap);
 }
 
+model::ProjectData LettersWidget::candidateInputs(const model::ProjectData &data)
+{
+    model::ProjectData inputs = data;
+    for (model::Letter &letter : inputs.letters)
+        letter.style = model::GlyphStyle();
+    inputs.hiddenLayers.clear();
+    inputs.lockedLayers.clear();
+    return inputs;
+}
+
 void LettersWidget::rebuildCandidates()
 {
+    const int letter = currentLetter();
+    std::optional<model::ProjectData> inputs;
+    if (m_project)
+        inputs = candidateInputs(m_project->data());
+    if (letter == m_candidatesLetter && inputs && m_candidatesFrom && *inputs == *m_candidatesFrom)
+        return; // the same candidates, thumbnails and correspondence would be drawn again
+    m_candidatesLetter = letter;
+    m_candidatesFrom = std::move(inputs);
     fillCandidates();
     updateCorrespondence();
 }
