@@ -1299,38 +1299,38 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="381"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="419"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="388"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="426"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="390"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="428"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="391"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="429"/>
         <source>Word region: words %1 of the text are packed here, and only they</source>
         <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="181"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="208"/>
         <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="122"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="164"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="176"/>
         <source>drawing its style was cancelled; it is drawn again when its style, glyph or subregion changes</source>
         <translation>das Zeichnen seines Stils wurde abgebrochen; er wird wieder gezeichnet, sobald sich Stil, Glyphe oder Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="179"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="206"/>
         <source>Its style is being drawn</source>
         <translation>Sein Stil wird gezeichnet</translation>
     </message>
@@ -1983,44 +1983,44 @@
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="57"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="75"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="63"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="81"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="64"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="82"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="69"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="87"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="73"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="91"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="75"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="93"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="77"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="95"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="139"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="157"/>
         <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
@@ -2058,27 +2058,27 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="45"/>
+        <location filename="../app/editor/main_window_files.cpp" line="54"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="45"/>
+        <location filename="../app/editor/main_window_files.cpp" line="54"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="46"/>
+        <location filename="../app/editor/main_window_files.cpp" line="55"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="47"/>
+        <location filename="../app/editor/main_window_files.cpp" line="56"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="48"/>
+        <location filename="../app/editor/main_window_files.cpp" line="57"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
@@ -2288,7 +2288,7 @@
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="382"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <location filename="../app/editor/main_window_actions.cpp" line="186"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
@@ -2395,7 +2395,7 @@
     </message>
     <message>
         <location filename="../app/editor/main_window_frame.cpp" line="103"/>
-        <location filename="../app/editor/main_window_frame.cpp" line="467"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="468"/>
         <source>Text</source>
         <translation>Text</translation>
     </message>
@@ -2420,22 +2420,22 @@
         <translation>Silhouette: die weichgezeichnete Objektmaske. Helligkeit: das weichgezeichnete Objekt nach seiner Dunkelheit geschwellt, sodass hellere Stellen darin zu Löchern werden (Xu &amp; Kaplan, Abb. 3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="468"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="469"/>
         <source>The text to pack; Enter sets it. “↵” separates lines (the Text dock edits them as lines).</source>
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="322"/>
+        <location filename="../app/editor/main_window.cpp" line="343"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="324"/>
+        <location filename="../app/editor/main_window.cpp" line="345"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="354"/>
+        <location filename="../app/editor/main_window.cpp" line="375"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2665,12 +2665,12 @@
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="248"/>
+        <location filename="../app/editor/main_window.cpp" line="249"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="248"/>
+        <location filename="../app/editor/main_window.cpp" line="249"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
@@ -2795,6 +2795,7 @@
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
+        <location filename="../app/editor/main_window_files.cpp" line="390"/>
         <location filename="../app/editor/main_window_frame.cpp" line="308"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
@@ -2825,18 +2826,18 @@
         <translation>Der Stil von %1 Glyphen wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="274"/>
+        <location filename="../app/editor/main_window.cpp" line="275"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="279"/>
+        <location filename="../app/editor/main_window.cpp" line="280"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="149"/>
-        <location filename="../app/editor/main_window_files.cpp" line="228"/>
+        <location filename="../app/editor/main_window_files.cpp" line="158"/>
+        <location filename="../app/editor/main_window_files.cpp" line="237"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
@@ -2921,32 +2922,32 @@
         <translation>Damit bliebe der Container leer</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="463"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="464"/>
         <source>2 Letters</source>
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="485"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="486"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="491"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="492"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="495"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="496"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="498"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="499"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="501"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="502"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
@@ -2961,12 +2962,12 @@
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="340"/>
+        <location filename="../app/editor/main_window.cpp" line="361"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="359"/>
+        <location filename="../app/editor/main_window.cpp" line="380"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
@@ -3024,17 +3025,17 @@
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="191"/>
+        <location filename="../app/editor/main_window_files.cpp" line="200"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="210"/>
+        <location filename="../app/editor/main_window_files.cpp" line="219"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="213"/>
+        <location filename="../app/editor/main_window_files.cpp" line="222"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
@@ -3084,87 +3085,97 @@
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="235"/>
+        <location filename="../app/editor/main_window_files.cpp" line="244"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="252"/>
+        <location filename="../app/editor/main_window_files.cpp" line="261"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="253"/>
+        <location filename="../app/editor/main_window_files.cpp" line="262"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="370"/>
+        <location filename="../app/editor/main_window.cpp" line="290"/>
+        <source>a stage plugin</source>
+        <translation>ein Stufen-Plugin</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="295"/>
+        <source>a style plugin</source>
+        <translation>ein Stil-Plugin</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window.cpp" line="391"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="371"/>
+        <location filename="../app/editor/main_window.cpp" line="392"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="373"/>
+        <location filename="../app/editor/main_window.cpp" line="394"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="374"/>
+        <location filename="../app/editor/main_window.cpp" line="395"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="397"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="377"/>
+        <location filename="../app/editor/main_window.cpp" line="398"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="379"/>
+        <location filename="../app/editor/main_window.cpp" line="400"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="401"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="412"/>
+        <location filename="../app/editor/main_window.cpp" line="432"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="413"/>
+        <location filename="../app/editor/main_window.cpp" line="433"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="414"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="415"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="419"/>
+        <location filename="../app/editor/main_window.cpp" line="439"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="420"/>
+        <location filename="../app/editor/main_window.cpp" line="440"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
@@ -3245,27 +3256,67 @@
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="267"/>
+        <location filename="../app/editor/main_window_files.cpp" line="276"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="287"/>
+        <location filename="../app/editor/main_window_files.cpp" line="346"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="290"/>
+        <location filename="../app/editor/main_window_files.cpp" line="349"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="299"/>
+        <location filename="../app/editor/main_window_files.cpp" line="382"/>
+        <source>There is not enough memory to export this drawing.</source>
+        <translation>Für den Export dieser Zeichnung reicht der Speicher nicht.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="386"/>
+        <source>The export failed with an unknown error.</source>
+        <translation>Der Export ist mit einem unbekannten Fehler gescheitert.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="390"/>
+        <source>Drawing the styles…</source>
+        <translation>Die Stile werden gezeichnet…</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="392"/>
+        <source>Exporting “%1”</source>
+        <translation>„%1“ wird exportiert</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="400"/>
+        <source>Stopping after the glyph being drawn…</source>
+        <translation>Nach der Glyphe, die gerade gezeichnet wird, wird angehalten…</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="407"/>
+        <source>Drawing the style of letter %1 of %2…</source>
+        <translation>Stil von Buchstabe %1 von %2 wird gezeichnet…</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="408"/>
+        <source>Writing the file…</source>
+        <translation>Die Datei wird geschrieben…</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="425"/>
+        <source>Export cancelled: “%1” was not written</source>
+        <translation>Export abgebrochen: „%1“ wurde nicht geschrieben</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="430"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="303"/>
+        <location filename="../app/editor/main_window_files.cpp" line="434"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -4164,32 +4215,32 @@ Vorgabe: %2</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/editor/main.cpp" line="36"/>
+        <location filename="../app/editor/main.cpp" line="37"/>
         <source>Calligraphic packing editor.</source>
         <translation>Editor für kalligrafische Packungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="40"/>
+        <location filename="../app/editor/main.cpp" line="41"/>
         <source>A project file to open.</source>
         <translation>Eine zu öffnende Projektdatei.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="45"/>
+        <location filename="../app/editor/main.cpp" line="46"/>
         <source>Save a picture of the window to &lt;file&gt; and quit.</source>
         <translation>Ein Bild des Fensters in &lt;file&gt; speichern und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="53"/>
+        <location filename="../app/editor/main.cpp" line="54"/>
         <source>Trigger these workflow actions in turn (comma-separated).</source>
         <translation>Diese Aktionen des Arbeitsablaufs nacheinander auslösen (durch Kommas getrennt).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="60"/>
+        <location filename="../app/editor/main.cpp" line="61"/>
         <source>Take the screenshot while the last stage runs.</source>
         <translation>Das Bildschirmfoto aufnehmen, während die letzte Stufe läuft.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="66"/>
+        <location filename="../app/editor/main.cpp" line="67"/>
         <source>Recover the newest unsaved work a crash left, without asking.</source>
         <translation>Die neueste nach einem Absturz ungespeicherte Arbeit ohne Rückfrage wiederherstellen.</translation>
     </message>

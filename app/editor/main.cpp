@@ -16,6 +16,7 @@
 #include <functional>
 
 #include <cstdio>
+#include <cstdlib>
 
 int main(int argc, char *argv[])
 {
@@ -141,5 +142,17 @@ int main(int argc, char *argv[])
         QObject::connect(&app, &QApplication::aboutToQuit, &window,
                          [&window] { window.writeSettings(); });
     }
-    return QApplication::exec();
+    const int status = QApplication::exec();
+    // Every document is closed by now (closing asked about unsaved work) and the settings are
+    // written. A plugin that ignores its deadline and the cancel request keeps its worker
+    // thread, and the window's destructor would wait for it for ever (issue 19): after 3 s the
+    // editor ends without waiting — nothing of the designer's is left to lose.
+    QString who;
+    if (!window.finishWorkers(3000, &who)) {
+        std::fprintf(stderr, "callipack: %s is still running after its deadline; quitting without waiting for it\n",
+                     qPrintable(who));
+        std::fflush(stderr);
+        std::_Exit(status);
+    }
+    return status;
 }

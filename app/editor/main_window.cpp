@@ -26,6 +26,7 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDeadlineTimer>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -281,8 +282,28 @@ void MainWindow::showCursorPosition(const QPointF &scenePos)
                                  .arg(int(std::floor(scenePos.y()))));
 }
 
+bool MainWindow::finishWorkers(int milliseconds, QString *who)
+{
+    const QDeadlineTimer until(milliseconds);
+    if (!m_runner->cancelAndWait(int(std::max<qint64>(0, until.remainingTime())))) {
+        if (who)
+            *who = tr("a stage plugin");
+        return false;
+    }
+    if (!m_scene->stopStyles(int(std::max<qint64>(0, until.remainingTime())))) {
+        if (who)
+            *who = tr("a style plugin");
+        return false;
+    }
+    return true;
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    if (m_exporting) { // its progress dialog offers Cancel; the worker uses this window's plugins
+        event->ignore();
+        return;
+    }
     if (m_lifecycle->close())
         event->accept();
     else

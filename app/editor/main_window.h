@@ -118,6 +118,11 @@ public:
     StageRunner *stageRunner() const { return m_runner; }
     /// True while a stage runs (the stage actions are disabled meanwhile).
     bool isStageRunning() const { return m_runner->isRunning(); }
+    /// Cancels a stage run and the style drawings under way and waits for their threads at most
+    /// `milliseconds` in all: false when a plugin is still running then (it ignores its
+    /// deadline and the cancel request; the host cannot stop a thread it does not own), which
+    /// `*who` then names. The editor's exit asks this before the window goes (main.cpp).
+    bool finishWorkers(int milliseconds, QString *who = nullptr);
     /// Derives the container off the GUI thread while σ, the threshold or the mode move.
     ContainerJob *containerJob() const { return m_containerJob; }
     /// The letters selected on the canvas, in letter order.
@@ -456,6 +461,7 @@ private:
     /// What the Warp & Match in progress left alone (locked glyphs), said when it is done.
     QString m_keptLockedMessage;
     bool m_firstShow = true;
+    bool m_exporting = false; ///< an export's worker is drawing (exportTo() waits for it)
 };
 
 } // namespace callipack::app

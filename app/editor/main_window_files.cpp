@@ -29,9 +29,18 @@
 #include <QMimeData>
 #include <QSet>
 #include <QStatusBar>
+#include <QEventLoop>
+#include <QPointer>
+#include <QProgressDialog>
+#include <QScopeGuard>
+#include <QTimer>
 #include <QUrl>
+#include <QWindow>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
+#include <thread>
 #include <cmath>
 
 namespace callipack::app {
@@ -282,6 +291,56 @@ void MainWindow::exportDrawing()
     exportTo(fileName, m_exportOptions);
 }
 
+namespace {
+
+/// While an export runs on its worker, the window takes no input (its progress dialog does):
+/// the export draws a copy of the project, but the plugins and fonts it uses belong to the
+/// window, which must not be closed or reconfigured under it. Paint, timers and the worker's
+/// messages still run, so the editor never looks frozen.
+class InputBlocker : public QObject
+{
+public:
+    explicit InputBlocker(QWidget *allowed) : m_allowed(allowed) { qApp->installEventFilter(this); }
+    ~InputBlocker() override { qApp->removeEventFilter(this); }
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        switch (event->type()) {
+        case QEvent::MouseButtonPress:
+        case QEvent::MouseButtonRelease:
+        case QEvent::MouseButtonDblClick:
+        case QEvent::MouseMove:
+        case QEvent::Wheel:
+        case QEvent::KeyPress:
+        case QEvent::KeyRelease:
+        case QEvent::Shortcut:
+        case QEvent::ShortcutOverride:
+        case QEvent::DragEnter:
+        case QEvent::Drop:
+        case QEvent::TouchBegin:
+        case QEvent::ContextMenu:
+            break;
+        default:
+            return false;
+        }
+        auto *widget = qobject_cast<QWidget *>(watched);
+        auto *window = qobject_cast<QWindow *>(watched);
+        if (!widget && !window)
+            return false;
+        if (widget && m_allowed && (widget == m_allowed.data() || m_allowed->isAncestorOf(widget)))
+            return false;
+        if (window && m_allowed && m_allowed->windowHandle() == window)
+            return false;
+        return true;
+    }
+
+private:
+    QPointer<QWidget> m_allowed;
+};
+
+} // namespace
+
 bool MainWindow::exportTo(const QString &fileName, const io::ExportOptions &options)
 {
     const QString title = tr("Cannot Export");
@@ -290,11 +349,83 @@ bool MainWindow::exportTo(const QString &fileName, const io::ExportOptions &opti
         reportError(title, tr("There is nothing to export yet."));
         return false;
     }
+    if (m_exporting)
+        return false;
+    // Issue 19: the styles are drawn and the file written on a worker thread, from a copy of
+    // the project, while a progress dialog (after 0.3 s) counts the letters and can cancel
+    // between two of them; the window stays painted meanwhile instead of freezing for as long
+    // as the styles take (up to 5 s a glyph).
+    struct Shared {
+        std::atomic<bool> cancel{false};
+        std::atomic<int> done{0};
+        std::atomic<int> total{0};
+    };
+    const auto shared = std::make_shared<Shared>();
+    const model::ProjectData data = project.data();
+    const plugins::PluginRegistry *registry = m_registry.get();
+    const geometry::GlyphProvider *glyphs = m_glyphs.get();
     QString error;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const std::optional<io::Drawing> drawing = io::buildDrawing(project.data(), *m_registry, *m_glyphs, &error);
-    const bool ok = drawing && io::exportDrawing(*drawing, fileName, options, &error);
-    QApplication::restoreOverrideCursor();
+    bool ok = false;
+    QEventLoop loop;
+    m_exporting = true;
+    const auto exporting = qScopeGuard([this] { m_exporting = false; });
+    std::thread worker([&, shared] {
+        try {
+            const std::optional<io::Drawing> drawing = io::buildDrawing(
+                data, *registry, *glyphs, &error, {}, [shared](int done, int total) {
+                    shared->done = done;
+                    shared->total = total;
+                    return !shared->cancel.load();
+                });
+            ok = drawing && !shared->cancel && io::exportDrawing(*drawing, fileName, options, &error);
+        } catch (const std::bad_alloc &) {
+            error = tr("There is not enough memory to export this drawing.");
+        } catch (const std::exception &e) {
+            error = QString::fromLocal8Bit(e.what());
+        } catch (...) {
+            error = tr("The export failed with an unknown error.");
+        }
+        QMetaObject::invokeMethod(&loop, &QEventLoop::quit, Qt::QueuedConnection);
+    });
+    QProgressDialog progress(tr("Drawing the styles…"), tr("Cancel"), 0, 0, this);
+    progress.setObjectName(QStringLiteral("exportProgress"));
+    progress.setWindowTitle(tr("Exporting “%1”").arg(QFileInfo(fileName).fileName()));
+    progress.setMinimumWidth(420);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    progress.setAutoReset(false);
+    progress.setAutoClose(false);
+    connect(&progress, &QProgressDialog::canceled, &progress, [shared, &progress] {
+        shared->cancel = true;
+        progress.setLabelText(tr("Stopping after the glyph being drawn…"));
+    });
+    QTimer poll;
+    connect(&poll, &QTimer::timeout, &progress, [shared, &progress] {
+        const int total = shared->total, done = shared->done;
+        if (total > 0 && !shared->cancel) {
+            progress.setMaximum(total);
+            progress.setLabelText(done < total ? tr("Drawing the style of letter %1 of %2…").arg(done + 1).arg(total)
+                                               : tr("Writing the file…"));
+        }
+        progress.setValue(std::min(done, std::max(total, 0)));
+    });
+    poll.start(50);
+    {
+        const InputBlocker blocker(&progress);
+        QApplication::setOverrideCursor(Qt::BusyCursor);
+        loop.exec();
+        QApplication::restoreOverrideCursor();
+    }
+    worker.join();
+    poll.stop();
+    const bool cancelled = shared->cancel;
+    progress.disconnect(); // closing a QProgressDialog says "canceled"
+    progress.close();
+    if (cancelled) {
+        statusBar()->showMessage(tr("Export cancelled: “%1” was not written").arg(QDir::toNativeSeparators(fileName)),
+                                 kStatusMessageTimeout);
+        return false;
+    }
     if (!ok) {
         reportError(title, error.isEmpty() ? tr("Cannot write “%1”.").arg(QDir::toNativeSeparators(fileName))
                                            : error);

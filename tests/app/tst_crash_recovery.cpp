@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The editor as a real process, killed with SIGKILL mid-edit: the next start recovers the work,
-// with at most one autosave interval lost (issue 8, crash safety).
+// with at most one autosave interval lost (issue 8, crash safety); and one whose style plugin
+// never returns still quits (issue 19).
 #include <callipack/io/project_file.h>
 
 #include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
 #include <QProcess>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -18,6 +21,7 @@ class TestCrashRecovery : public QObject
     Q_OBJECT
 private Q_SLOTS:
     void killedEditorIsRecoveredOnNextStart();
+    void anEditorWithAHungStyleStillQuits();
 };
 
 namespace {
@@ -89,6 +93,48 @@ void TestCrashRecovery::killedEditorIsRecoveredOnNextStart()
         io::loadProject(data + QStringLiteral("/Callipack/callipack/autosave/") + now.first(), &error);
     QVERIFY2(again, qPrintable(error));
     QVERIFY(*again == *autosaved);
+}
+
+void TestCrashRecovery::anEditorWithAHungStyleStillQuits()
+{
+    // Every letter drawn by the fixture style in its "hang" mode (it sleeps an hour, ignoring
+    // its 5 s deadline): the editor opens the project, takes its screenshot and quits. Before,
+    // its exit waited for the style's worker thread — an hour.
+    QTemporaryDir home, work;
+    QVERIFY(home.isValid() && work.isValid());
+    QString error;
+    std::optional<model::ProjectData> sample = io::loadProject(QStringLiteral(CALLIPACK_SAMPLE), &error);
+    QVERIFY2(sample, qPrintable(error));
+    for (model::Letter &letter : sample->letters) {
+        letter.style.styleId = QStringLiteral("fixture-hostile-style");
+        letter.style.parameters = {{QStringLiteral("mode"), QStringLiteral("hang")}};
+    }
+    const QString project = work.filePath(QStringLiteral("hung.callipack"));
+    QVERIFY2(io::saveProject(*sample, project, &error), qPrintable(error));
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), QStringLiteral(CALLIPACK_FIXTURE_STYLES));
+    const QString shot = work.filePath(QStringLiteral("hung.png"));
+    QProcess editor;
+    editor.setProcessEnvironment(env);
+    QElapsedTimer clock;
+    clock.start();
+    editor.start(QStringLiteral(CALLIPACK_EDITOR), {project, QStringLiteral("--screenshot"), shot});
+    QVERIFY(editor.waitForStarted(10000));
+    const bool ended = editor.waitForFinished(30000);
+    if (!ended) {
+        editor.kill();
+        editor.waitForFinished(5000);
+    }
+    const QString stderrText = QString::fromUtf8(editor.readAllStandardError());
+    QVERIFY2(ended, qPrintable(QStringLiteral("still running after 30 s; stderr: ") + stderrText));
+    QCOMPARE(editor.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(editor.exitCode(), 0);
+    QVERIFY(QFile::exists(shot));
+    QVERIFY2(stderrText.contains(QStringLiteral("a style plugin is still running after its deadline")), qPrintable(stderrText));
+    QVERIFY2(clock.elapsed() < 20000, qPrintable(QString::number(clock.elapsed())));
 }
 
 QTEST_GUILESS_MAIN(TestCrashRecovery)

@@ -29,6 +29,8 @@
 #include <QAction>
 #include <QComboBox>
 #include <QPushButton>
+#include <QProgressDialog>
+#include <QXmlStreamReader>
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QToolBar>
@@ -261,6 +263,7 @@ private Q_SLOTS:
     void warpAndMatchNamesItsScope();
     void aFailingStyleShowsItsMessageOnTheCanvas();
     void aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped();
+    void exportsDrawOnAWorkerAndCanBeCancelled();
     void initTestCase();
 
     void newWindowIsUntitled();
@@ -3365,6 +3368,86 @@ void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
         QVERIFY(badge);
         QVERIFY2(badge->toolTip().contains(QStringLiteral("stopped at the deadline")), qPrintable(badge->toolTip()));
     }
+}
+
+void TestMainWindow::exportsDrawOnAWorkerAndCanBeCancelled()
+{
+    // Issue 19: an export drew every glyph's style on the GUI thread, so a slow style froze the
+    // editor for the whole export. Now it draws on a worker: the window keeps running its event
+    // loop (timers fire, it repaints), a progress dialog can cancel, and a cancelled export writes
+    // nothing. The window's own registry must know the fixture style: its folder goes on the
+    // plugin path before the window discovers its plugins.
+    const QByteArray oldPath = qgetenv("CALLIPACK_PLUGIN_PATH");
+    qputenv("CALLIPACK_PLUGIN_PATH", QByteArray(CALLIPACK_BINARY_DIR "/tests/fixture-plugins/c"));
+    const auto restorePath = qScopeGuard([oldPath] {
+        if (oldPath.isEmpty())
+            qunsetenv("CALLIPACK_PLUGIN_PATH");
+        else
+            qputenv("CALLIPACK_PLUGIN_PATH", oldPath);
+    });
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QMap<int, callipack::model::GlyphStyle> styles;
+    for (int i = 0; i < t.project().letters().size(); ++i) {
+        callipack::model::GlyphStyle patient = t.project().letters()[i].style;
+        patient.styleId = QStringLiteral("fixture-hostile-style");
+        patient.parameters = {{QStringLiteral("mode"), QStringLiteral("patient")}}; // 150 ms a glyph
+        styles.insert(i, patient);
+    }
+    t.stack().push(new callipack::commands::SetLetterStylesCommand(&t.window.document().project(), styles,
+                                                                   QStringLiteral("patient style")));
+    const int letters = int(t.project().letters().size());
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("patient.svg"));
+
+    // The whole export: 8 × 150 ms on the worker while the window's timers keep firing.
+    int ticks = 0;
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, &tick, [&ticks] { ++ticks; });
+    tick.start(20);
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY2(t.window.exportTo(svg, {}), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+    const qint64 took = clock.elapsed();
+    tick.stop();
+    QVERIFY2(took >= 150 * letters, qPrintable(QString::number(took)));
+    QVERIFY2(ticks >= int(took / 20) / 2, qPrintable(QStringLiteral("%1 ticks in %2 ms").arg(ticks).arg(took)));
+    QFile written(svg);
+    QVERIFY(written.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&written);
+    int glyphs = 0;
+    while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.attributes().hasAttribute(QStringLiteral("data-letter")))
+            ++glyphs;
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QCOMPARE(glyphs, letters);
+
+    // Cancel from the progress dialog a moment in: nothing written, no error, the project as it was.
+    const QString cancelled = dir.filePath(QStringLiteral("cancelled.svg"));
+    const callipack::model::ProjectData before = t.project().data();
+    bool clicked = false;
+    QTimer::singleShot(450, &t.window, [&] {
+        auto *progress = t.window.findChild<QProgressDialog *>(QStringLiteral("exportProgress"));
+        QVERIFY(progress);
+        QVERIFY(progress->isVisible()); // shown after 0.3 s
+        if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR"))
+            progress->grab().save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/export-progress.png"));
+        auto *cancel = progress->findChild<QPushButton *>();
+        QVERIFY(cancel);
+        QTest::mouseClick(cancel, Qt::LeftButton);
+        clicked = true;
+    });
+    clock.restart();
+    QVERIFY(!t.window.exportTo(cancelled, {}));
+    QVERIFY(clicked);
+    QVERIFY2(clock.elapsed() < 150 * letters, qPrintable(QString::number(clock.elapsed())));
+    QVERIFY(!QFile::exists(cancelled));
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files) == QStringList{QStringLiteral("patient.svg")}); // no temporary left
+    QVERIFY(t.errors.messages.isEmpty());
+    QVERIFY(t.window.statusBar()->currentMessage().startsWith(QStringLiteral("Export cancelled")));
+    QVERIFY(t.project().data() == before);
+    QVERIFY(!t.window.findChild<QProgressDialog *>(QStringLiteral("exportProgress")));
 }
 
 void TestMainWindow::warpAndMatchNamesItsScope()

@@ -63,7 +63,7 @@ inline model::ProjectData richProject()
     d.subregions[1].path.closeSubpath();
     WarpedGlyph g;
     g.letter = 1;
-    g.chosen = GlyphCandidate{QStringLiteral("DejaVu Serif"), U'Ñ', 17, MatchCosts{0.25, 0.125, 0.5, 0.275}, false, QString()};
+    g.chosen = GlyphCandidate{QStringLiteral("DejaVu Serif"), U'Ñ', 17, MatchCosts{0.25, 0.125, 0.5, 0.275}, false, QString(), {}, {}};
     g.sampleCount = 100;
     QPainterPath outline;
     outline.addEllipse(QRectF(20, 10, 10, 12));
@@ -71,7 +71,7 @@ inline model::ProjectData richProject()
     outline.setFillRule(Qt::OddEvenFill);
     g.outline = outline;
     g.handEdited = true;
-    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}, true, QStringLiteral("warp-spine")}};
+    g.candidates = {g.chosen, GlyphCandidate{QStringLiteral("URW Bookman"), U'ñ', 3, MatchCosts{0.3, 0.2, 0.6, 0.34}, true, QStringLiteral("warp-spine"), {}, {}}};
     // Δ over every shift (Fig. 9, version 4): one shift folded and not scored.
     for (int k = 0; k < g.sampleCount; ++k) {
         g.candidates[1].shiftCosts.append(k == 40 ? std::numeric_limits<double>::quiet_NaN() : 0.34 + 0.001 * ((k * 37) % 100));

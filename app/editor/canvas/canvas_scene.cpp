@@ -147,10 +147,11 @@ CanvasScene::~CanvasScene()
     stopStyles();
 }
 
-void CanvasScene::stopStyles()
+bool CanvasScene::stopStyles(int milliseconds)
 {
     m_stylePool.clear();
-    m_stylePool.waitForDone();
+    if (!m_stylePool.waitForDone(milliseconds))
+        return false;
     {
         QMutexLocker lock(&m_drawnMutex);
         m_drawn.clear();
@@ -159,6 +160,7 @@ void CanvasScene::stopStyles()
         m_styleJobs.clear();
         Q_EMIT stylesPendingChanged(0);
     }
+    return true;
 }
 
 void CanvasScene::cancelStyles()

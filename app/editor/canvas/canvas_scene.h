@@ -137,8 +137,9 @@ public:
     /// saying so, until their style, outline or subregion next changes.
     void cancelStyles();
     /// Waits for the style drawings under way (which use the registry) and drops those not
-    /// begun; the owner calls it before the registry goes.
-    void stopStyles();
+    /// begun; the owner calls it before the registry goes. With a time limit, false when a
+    /// drawing is still under way then (a style that ignores its deadline).
+    bool stopStyles(int milliseconds = -1);
 
 Q_SIGNALS:
     /// The number of glyphs whose style is being drawn in the background changed.

@@ -3,9 +3,13 @@
 
 #include <callipack/stages/stage_error.h>
 
+#include <QDeadlineTimer>
 #include <QMetaObject>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -43,6 +47,7 @@ struct StageRunner::Shared {
     std::mutex mutex;
     int lastPermille = -1;
     QString lastMessage;
+    std::atomic<bool> ended{false}; ///< the worker's function has returned
 };
 
 StageRunner::StageRunner(QObject *parent) : QObject(parent)
@@ -86,6 +91,7 @@ bool StageRunner::start(model::ProjectData input, model::Project::Parts parts, W
         // Dropped unheard when the runner is destroyed first (its destructor joins this thread).
         QMetaObject::invokeMethod(this, [this, outcome] { onWorkerDone(outcome); },
                                   Qt::QueuedConnection);
+        shared->ended = true;
     });
     Q_EMIT started();
     return true;
@@ -95,6 +101,17 @@ void StageRunner::cancel()
 {
     if (m_running && m_shared)
         m_shared->progress.cancel();
+}
+
+bool StageRunner::cancelAndWait(int milliseconds)
+{
+    if (!m_thread.joinable() || !m_shared)
+        return true;
+    cancel();
+    const QDeadlineTimer until(milliseconds);
+    while (!m_shared->ended && !until.hasExpired())
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return m_shared->ended;
 }
 
 void StageRunner::shutdown()

@@ -50,6 +50,9 @@ public:
     void cancel();
     /// Cancels and waits for the worker thread (for shutdown); no finished() follows.
     void shutdown();
+    /// Cancels a run and waits at most `milliseconds` for its worker to end; false when it is
+    /// still running then (a stage plugin that ignores the request). Then shutdown() joins it.
+    bool cancelAndWait(int milliseconds);
 
 Q_SIGNALS:
     /// A run started.

@@ -144,7 +144,8 @@ std::optional<QVector<stages::StyledPath>> renderLetter(const ProjectData &proje
 }
 
 std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::PluginRegistry &registry,
-                                    const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted)
+                                    const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted,
+                                    const DrawingProgress &progress)
 {
     auto setError = [&](const QString &message) {
         if (error)
@@ -196,7 +197,10 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         warped.insert(g.letter, &g);
     qsizetype drawingElements = 0;
 
-    for (int i = 0; i < project.letters.size(); ++i) {
+    const int letterCount = int(project.letters.size());
+    for (int i = 0; i < letterCount; ++i) {
+        if (progress && !progress(i, letterCount))
+            return setError(QStringLiteral("cancelled"));
         if (omitted.contains(i) && !warped.contains(i))
             continue;
         const Letter &letter = project.letters[i];
@@ -239,6 +243,8 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
         drawn.paths = std::move(*paths);
         drawing.glyphs.append(std::move(drawn));
     }
+    if (progress && !progress(letterCount, letterCount))
+        return setError(QStringLiteral("cancelled"));
     return drawing;
 }
 

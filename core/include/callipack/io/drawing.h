@@ -11,6 +11,7 @@
 #include <QStringList>
 #include <QVector>
 
+#include <functional>
 #include <optional>
 
 class QPainter;
@@ -62,14 +63,21 @@ struct DrawingLayers {
     bool glyphs = true;
 };
 
+/// Told how far buildDrawing() is (letters drawn, letters in all) before each letter and once at
+/// the end; returning false stops it (it returns nullopt with *error "cancelled"). Called on the
+/// thread buildDrawing() runs on.
+using DrawingProgress = std::function<bool(int done, int total)>;
+
 /// Builds the drawing of a project: each letter's warped glyph (or, before matching, its glyph
 /// at its seed in the first candidate typeface that has it) rendered by the letter's style
 /// plugin. nullopt with *error when a style plugin is missing or fails, or a character has no
 /// glyph in any candidate typeface. Letters in `omitted` (letters matching could not warp:
-/// their subregions stay empty) are left out.
+/// their subregions stay empty) are left out. It may run on any thread (the editor exports on
+/// a worker): the registry and the glyph provider are thread-safe.
 CALLIPACK_CORE_EXPORT std::optional<Drawing>
 buildDrawing(const model::ProjectData &project, const plugins::PluginRegistry &registry,
-             const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted = {});
+             const geometry::GlyphProvider &glyphs, QString *error, const QSet<int> &omitted = {},
+             const DrawingProgress &progress = {});
 
 /// What a style plugin may hand the host (issue 17; docs/plugin-sdk.md § Limits): more paths or
 /// path elements (moveTo, lineTo, each curve's points) for one glyph, or more elements for a
