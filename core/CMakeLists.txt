@@ -61,8 +61,10 @@ target_sources(callipack-core PRIVATE
   src/stages/legibility.cpp
   # plugins
   include/callipack/plugins/plugin_info.h
+  include/callipack/plugins/plugin_probe.h
   include/callipack/plugins/plugin_registry.h
   src/plugins/plugin_info.cpp
+  src/plugins/plugin_probe.cpp
   src/plugins/plugin_registry.cpp
   # geometry
   include/callipack/geometry/glyph_provider.h

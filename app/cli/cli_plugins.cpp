@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli.h"
 
+#include <callipack/plugins/plugin_probe.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
+
 
 namespace callipack::cli {
 
@@ -16,9 +19,18 @@ int runPlugins(Context &context)
     const QCommandLineOption json(QStringLiteral("json"),
                                   QStringLiteral("Print a JSON array of {id, name, stage, interface, version, licence, description, static, status, path, error, parameters: [{name, type, default, min, max, choices, label, description}]}."));
     parser.addOption(json);
+    QCommandLineOption probe(QStringLiteral("probe"), QStringLiteral("(internal) load every plugin, printing each path."));
+    probe.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(probe);
     if (auto exit = parseOrExit(parser, context, QStringLiteral("Lists the stage plugins found, in discovery order.")))
         return *exit;
 
+    // A plugin whose code crashes, hangs or ends the process while it loads is found in a
+    // child first and listed as disabled (issue 19, item 8; plugin_probe.h).
+    if (parser.isSet(probe))
+        return plugins::probeHere(context.registry);
+    plugins::probeInChildren(context.registry, QCoreApplication::applicationFilePath(),
+                             {QStringLiteral("plugins"), QStringLiteral("--probe")});
     context.registry.loadAll(); // loading was deferred (main.cpp): the list says what loads
     const auto &plugins = context.registry.plugins();
     QTextStream out(stdout);

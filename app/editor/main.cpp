@@ -5,6 +5,8 @@
 #include "main_window.h"
 
 #include <callipack/i18n/translations.h>
+#include <callipack/plugins/plugin_probe.h>
+#include <callipack/plugins/plugin_registry.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -17,9 +19,25 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 int main(int argc, char *argv[])
 {
+    // The plugin probe (issue 19; MainWindow::setPluginProbe): a child with no window that loads
+    // the plugins' code as the editor would, so that one crashing while it loads kills the child.
+    if (argc == 2 && std::strcmp(argv[1], "--probe-plugins") == 0) {
+        QCoreApplication probe(argc, argv);
+        QCoreApplication::setOrganizationName(QStringLiteral("Callipack"));
+        QCoreApplication::setApplicationName(QStringLiteral("callipack"));
+        callipack::plugins::PluginRegistry registry;
+        const QString guard = callipack::app::MainWindow::pluginCrashGuardFile();
+        if (guard.isEmpty())
+            return 1;
+        registry.setCrashGuard(guard);
+        registry.setDeferredLoading(true);
+        registry.discover();
+        return callipack::plugins::probeHere(registry, guard + QStringLiteral(".probed"));
+    }
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("Callipack"));
     QApplication::setApplicationName(QStringLiteral("callipack"));
@@ -74,9 +92,19 @@ int main(int argc, char *argv[])
         parser.showHelp(1);
     const QString screenshot = parser.value(screenshotOption);
 
+    callipack::app::MainWindow::setPluginProbe(QCoreApplication::applicationFilePath(), {QStringLiteral("--probe-plugins")});
     callipack::app::MainWindow window;
     if (screenshot.isEmpty())
         window.readSettings();
+    // Scripted (documentation, checks): an error goes to stderr instead of a message box nobody
+    // will close, and the run ends with status 1 after its screenshot.
+    bool reportedError = false;
+    if (!screenshot.isEmpty()) {
+        window.setErrorReporter([&reportedError](QWidget *, const QString &title, const QString &message) {
+            reportedError = true;
+            std::fprintf(stderr, "callipack: %s: %s\n", qPrintable(title), qPrintable(message));
+        });
+    }
     // A file that cannot be opened is reported by the window, which stays on an empty document.
     if (!positional.isEmpty()) {
         const QString fileName = QDir::current().absoluteFilePath(positional.constFirst());
@@ -94,7 +122,7 @@ int main(int argc, char *argv[])
 
     QStringList pending = parser.value(runOption).split(QLatin1Char(','), Qt::SkipEmptyParts);
     const bool duringRun = parser.isSet(duringOption);
-    auto takeScreenshot = [&window, &screenshot] {
+    auto takeScreenshot = [&window, &screenshot, &reportedError] {
         if (screenshot.isEmpty())
             return;
         // The picture shows what the glyphs read as (the Reads column, the badges), as a
@@ -105,7 +133,7 @@ int main(int argc, char *argv[])
         const bool ok = window.grab().save(screenshot);
         if (!ok)
             std::fprintf(stderr, "callipack: cannot write %s\n", qPrintable(screenshot));
-        QApplication::exit(ok ? 0 : 1);
+        QApplication::exit(ok && !reportedError ? 0 : 1);
     };
     // Triggers the next pending action; the screenshot once none is left.
     std::function<void()> runNext = [&] {

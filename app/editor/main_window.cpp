@@ -22,6 +22,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/model/document.h>
+#include <callipack/plugins/plugin_probe.h>
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
@@ -47,6 +48,18 @@ namespace callipack::app {
 
 using namespace window;
 
+namespace {
+struct PluginProbe {
+    QString program;
+    QStringList arguments;
+};
+PluginProbe &pluginProbe()
+{
+    static PluginProbe probe;
+    return probe;
+}
+} // namespace
+
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent),
       m_registry(std::make_unique<plugins::PluginRegistry>()),
@@ -63,10 +76,19 @@ MainWindow::MainWindow(QWidget *parent)
       m_errorReporter(showErrorBox)
 {
     setObjectName(QStringLiteral("mainWindow"));
-    // A plugin that kills the editor while loading is disabled at the next start (issue 19).
-    if (const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation); !data.isEmpty())
-        m_registry->setCrashGuard(data + QStringLiteral("/plugin-loading"));
-    m_registry->discover();
+    // A plugin that kills the editor while loading is disabled at the next start (issue 19),
+    // and with a probe (the editor's own process, main.cpp) it is found in a child first.
+    if (const QString guard = pluginCrashGuardFile(); !guard.isEmpty())
+        m_registry->setCrashGuard(guard);
+    if (!pluginProbe().program.isEmpty()) {
+        m_registry->setDeferredLoading(true);
+        m_registry->discover();
+        plugins::probeInChildren(*m_registry, pluginProbe().program, pluginProbe().arguments,
+                                 pluginCrashGuardFile() + QStringLiteral(".probed"));
+        m_registry->loadAll(); // the menus and About Plugins list every plugin
+    } else {
+        m_registry->discover();
+    }
     // The first document starts like every New: with the preferred typefaces and weights.
     m_document->clear(newProjectTemplate());
 
@@ -280,6 +302,17 @@ void MainWindow::showCursorPosition(const QPointF &scenePos)
     m_positionLabel->setText(tr("x %1, y %2")
                                  .arg(int(std::floor(scenePos.x())))
                                  .arg(int(std::floor(scenePos.y()))));
+}
+
+void MainWindow::setPluginProbe(const QString &program, const QStringList &arguments)
+{
+    pluginProbe() = {program, arguments};
+}
+
+QString MainWindow::pluginCrashGuardFile()
+{
+    const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    return data.isEmpty() ? QString() : data + QStringLiteral("/plugin-loading");
 }
 
 bool MainWindow::finishWorkers(int milliseconds, QString *who)

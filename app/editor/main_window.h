@@ -171,6 +171,15 @@ public:
     /// Autosaves left behind by windows that did not close normally (a crash, a kill), newest
     /// first; those of other running processes are not listed.
     static QStringList orphanedAutosaves();
+    /// Windows made after this load their plugins' code in a child process first (`program`
+    /// with `arguments`, which runs plugins::probeHere(): main.cpp's --probe-plugins), so a plugin
+    /// that crashes or hangs while loading is disabled instead of killing the editor (issue 19;
+    /// plugin_probe.h). Files that loaded before are not probed again until they change. Off
+    /// unless set (tests construct windows in their own process).
+    static void setPluginProbe(const QString &program, const QStringList &arguments);
+    /// The crash guard's marker file of the plugins (in the per-user data folder); empty when
+    /// there is no such folder.
+    static QString pluginCrashGuardFile();
     /// Opens an orphaned autosave as unsaved work: the file it belongs to (if any) is loaded and
     /// the autosaved state pushed as one undo entry "Recover unsaved changes", so undo shows the
     /// saved file and Save writes the recovered work there. The autosave is then removed.

@@ -27,10 +27,11 @@ if(TARGET callipack)
   add_dependencies(tst_stage_runs subdivide-levelset warp-meanvalue match-shapecontext style-solid)
   # The editor as a real process killed with SIGKILL, then recovered (~5 s).
   callipack_add_test(tst_crash_recovery SOURCES tst_crash_recovery.cpp LABELS app gui TIMEOUT 120)
-  add_dependencies(tst_crash_recovery callipack subdivide-levelset style-solid fixture-hostile-style)
+  add_dependencies(tst_crash_recovery callipack subdivide-levelset style-solid fixture-hostile-style fixture-crash-on-load)
   target_compile_definitions(tst_crash_recovery PRIVATE
     CALLIPACK_EDITOR="$<TARGET_FILE:callipack>"
     CALLIPACK_FIXTURE_STYLES="${PROJECT_BINARY_DIR}/tests/fixture-plugins/c"
+    CALLIPACK_FIXTURE_CRASHING="${PROJECT_BINARY_DIR}/tests/fixture-plugins/d"
     CALLIPACK_SAMPLE="${PROJECT_SOURCE_DIR}/resources/sample/sample.callipack")
 endif()
 

@@ -521,35 +521,49 @@ void tst_Cli::pluginPathWarningsReachStderr()
 void tst_Cli::aPluginThatCrashesWhileLoadingIsDisabledNextTime()
 {
     // Issue 19, item 8: a plugin whose library crashes as it loads made every `plugins` die
-    // with SIGSEGV. The crash guard's marker outlives the process, and the next run disables the
-    // plugin with the reason (a real crash: the fixture raises SIGSEGV in a static constructor).
+    // with SIGSEGV. `plugins` now loads the plugins' code in a child first: the child dies, its
+    // crash guard marker disables the plugin, and `plugins` itself lists it as disabled with the
+    // reason (a real crash: the fixture raises SIGSEGV in a static constructor). Later runs keep
+    // it disabled, said in the list only.
     QTemporaryDir home;
-    auto plugins = [&] {
+    auto plugins = [&](const QStringList &extra = {}) {
         QProcess p;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), QStringLiteral(CALLIPACK_FIXTURE_PLUGIN_DIR "/d"));
         env.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
         p.setProcessEnvironment(env);
-        p.start(QStringLiteral(CALLIPACK_CLI), {QStringLiteral("plugins")});
+        p.start(QStringLiteral(CALLIPACK_CLI), QStringList{QStringLiteral("plugins")} + extra);
         p.waitForFinished(60000);
         return std::make_tuple(p.exitStatus(), p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
                                QString::fromUtf8(p.readAllStandardError()));
     };
+    // The fixture does crash (so this test can fail): the probe that loads it in this process is
+    // killed by SIGSEGV, or, under AddressSanitizer, which reports the signal, exits 1. (It
+    // leaves a marker too: this HOME is used for that only.)
+    {
+        QTemporaryDir probeHome;
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), QStringLiteral(CALLIPACK_FIXTURE_PLUGIN_DIR "/d"));
+        env.insert(QStringLiteral("XDG_DATA_HOME"), probeHome.path());
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(CALLIPACK_CLI), {QStringLiteral("plugins"), QStringLiteral("--probe")});
+        p.waitForFinished(60000);
+        QVERIFY(p.exitStatus() == QProcess::CrashExit || p.exitCode() != 0);
+    }
     const auto [status1, code1, out1, err1] = plugins();
-    // The fixture does crash (so this test can fail): killed by SIGSEGV, or, under
-    // AddressSanitizer, which reports the signal and exits 1.
-    QVERIFY2(status1 == QProcess::CrashExit || code1 != 0, qPrintable(err1));
-    const auto [status2, code2, out2, err2] = plugins();
+    QCOMPARE(status1, QProcess::NormalExit);
+    QVERIFY2(code1 == 0, qPrintable(err1));
+    QVERIFY2(out1.contains(QStringLiteral("disabled: Callipack stopped while loading it")), qPrintable(out1));
+    QVERIFY2(out1.contains(QStringLiteral("style-solid")) && out1.contains(QStringLiteral("loaded")), qPrintable(out1));
+    QVERIFY2(err1.contains(QStringLiteral("callipack-cli: warning: ")) && err1.contains(QStringLiteral("disabled until the file changes")),
+             qPrintable(err1));
+    // And the time after: still disabled, said in the list only.
+    const auto [status2, code2, out2, err2] = plugins({QStringLiteral("--json")});
     QCOMPARE(status2, QProcess::NormalExit);
     QCOMPARE(code2, 0);
-    QVERIFY2(out2.contains(QStringLiteral("disabled: Callipack stopped while loading it")), qPrintable(out2));
-    QVERIFY2(err2.contains(QStringLiteral("callipack-cli: warning: ")) && err2.contains(QStringLiteral("disabled until the file changes")),
-             qPrintable(err2));
-    // And the time after: still disabled, said in the list only.
-    const auto [status3, code3, out3, err3] = plugins();
-    QCOMPARE(code3, 0);
-    QVERIFY(out3.contains(QStringLiteral("disabled: Callipack stopped while loading it")));
-    QVERIFY2(!err3.contains(QStringLiteral("disabled until")), qPrintable(err3));
+    QVERIFY(out2.contains(QStringLiteral("disabled: Callipack stopped while loading it")));
+    QVERIFY2(!err2.contains(QStringLiteral("disabled until")), qPrintable(err2));
 }
 
 void tst_Cli::subdivideWritesEveryOutput()

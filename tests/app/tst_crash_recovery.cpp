@@ -22,6 +22,7 @@ class TestCrashRecovery : public QObject
 private Q_SLOTS:
     void killedEditorIsRecoveredOnNextStart();
     void anEditorWithAHungStyleStillQuits();
+    void aPluginThatCrashesWhileLoadingDoesNotKillTheEditor();
 };
 
 namespace {
@@ -135,6 +136,34 @@ void TestCrashRecovery::anEditorWithAHungStyleStillQuits()
     QVERIFY(QFile::exists(shot));
     QVERIFY2(stderrText.contains(QStringLiteral("a style plugin is still running after its deadline")), qPrintable(stderrText));
     QVERIFY2(clock.elapsed() < 20000, qPrintable(QString::number(clock.elapsed())));
+}
+
+void TestCrashRecovery::aPluginThatCrashesWhileLoadingDoesNotKillTheEditor()
+{
+    // Issue 19, item 8: a plugin whose library crashes as it loads (a SIGSEGV in a static
+    // constructor) killed the editor at its first start, and only the next start disabled it.
+    // The editor now loads new plugin files in a child process first: the child dies, the
+    // plugin is disabled, and the editor starts at once, saying so.
+    QTemporaryDir home, work;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), home.filePath(QStringLiteral("config")));
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), QStringLiteral(CALLIPACK_FIXTURE_CRASHING));
+    for (int start = 0; start < 2; ++start) {
+        const QString shot = work.filePath(QStringLiteral("start%1.png").arg(start));
+        QProcess editor;
+        editor.setProcessEnvironment(env);
+        editor.start(QStringLiteral(CALLIPACK_EDITOR), {QStringLiteral("--screenshot"), shot});
+        QVERIFY(editor.waitForFinished(60000));
+        const QString err = QString::fromUtf8(editor.readAllStandardError());
+        QCOMPARE(editor.exitStatus(), QProcess::NormalExit);
+        QVERIFY2(editor.exitCode() == 0, qPrintable(err));
+        QVERIFY(QFile::exists(shot));
+        // The first start says why the plugin is off; the second only lists it in About Plugins.
+        QCOMPARE(err.contains(QStringLiteral("fixture-crash-on-load.so made Callipack stop while loading it")), start == 0);
+    }
+    QVERIFY(QFile::exists(home.filePath(QStringLiteral("data/Callipack/callipack/plugin-loading.disabled"))));
 }
 
 QTEST_GUILESS_MAIN(TestCrashRecovery)

@@ -60,6 +60,7 @@ public:
     /// running processes (another editor loading now) are left alone. The disabled plugins are
     /// kept in `markerFile` + ".disabled" (JSON). Set it before discover().
     void setCrashGuard(const QString &markerFile) { m_crashMarker = markerFile; }
+    bool hasCrashGuard() const { return !m_crashMarker.isEmpty(); }
     /// Loads the plugin with this id now when its loading was deferred; true when it is loaded.
     bool ensureLoaded(const QString &id) const;
     /// Loads every deferred plugin (for a list of what loads and what does not).
