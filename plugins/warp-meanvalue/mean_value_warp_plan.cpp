@@ -19,6 +19,11 @@
 
 namespace callipack::warp {
 
+namespace {
+/// The longest side of a plan's raster of R_i, in cells.
+constexpr double kMaxMaskSide = 1024.0;
+} // namespace
+
 using stages::StageError;
 
 MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanOptions &options)
@@ -104,8 +109,12 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     m_fill = options.fill;
     if (options.fitted) {
         const QRectF box = region.boundingRect();
-        // At least one cell per container pixel (thin subregions are a few pixels wide).
-        const double scale = std::clamp(256.0 / std::max(1.0, std::max(box.width(), box.height())), 1.0, 8.0);
+        // At least one cell per container pixel (thin subregions are a few pixels wide), but at
+        // most kMaxMaskSide cells a side: a subregion of a 24-megapixel container is thousands
+        // of pixels wide, and every search on this raster (the inscribed copy, the blend's
+        // march) would grow with it (issue 16; the shared silhouettes' regions stay below it).
+        const double side = std::max(1.0, std::max(box.width(), box.height()));
+        const double scale = std::min(std::clamp(256.0 / side, 1.0, 8.0), kMaxMaskSide / side);
         m_toMask = QTransform::fromTranslate(-box.left(), -box.top()) * QTransform::fromScale(scale, scale);
         m_regionMask = QImage(int(std::ceil(box.width() * scale)) + 1, int(std::ceil(box.height() * scale)) + 1,
                               QImage::Format_Grayscale8);
