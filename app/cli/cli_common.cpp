@@ -312,7 +312,7 @@ std::optional<QVector<model::Letter>> lettersForWord(const QString &text, const 
             }
             continue;
         }
-        if (!glyphs.firstFamilyWith(typefaces, geometry::glyphTextOf(letters, i), error))
+        if (!glyphs.familyFor(typefaces, geometry::glyphTextOf(letters, i), error))
             return std::nullopt;
     }
     return letters;

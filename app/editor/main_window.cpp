@@ -401,7 +401,7 @@ bool MainWindow::setWord(const QString &word)
             continue;
         }
         QString message;
-        if (!m_glyphs->firstFamilyWith(project.typefaces(), geometry::glyphTextOf(letters, i), &message))
+        if (!m_glyphs->familyFor(project.typefaces(), geometry::glyphTextOf(letters, i), &message))
             error = message;
     }
     if (!error.isEmpty()) {

@@ -17,6 +17,7 @@
 #include <QSet>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QXmlStreamReader>
 #include <QBuffer>
 #include <QTest>
 
@@ -140,6 +141,7 @@ private Q_SLOTS:
     void perWordCaseKeepsWordsInOneCase();
     void wordsStandOnOneBaseline();
     void columnsAndRightToLeft();
+    void aLetterNoTypefaceHasIsDrawnInOneThatHasIt();
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
     void runRefusesWhatItCannotDo();
@@ -314,8 +316,10 @@ void tst_Cli::badInputFailsCleanly_data()
                                      << 1 << QStringLiteral("the container is empty");
     QTest::newRow("text as container") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@TEXT@"), QStringLiteral("--text"), QStringLiteral("a"), QStringLiteral("--out"), out}
                                        << 1 << QStringLiteral("not an image Callipack can read");
-    QTest::newRow("character no font has") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QString(QChar(0x4E00)), QStringLiteral("--out"), out}
-                                           << 1 << QStringLiteral("U+4E00");
+    // (A private-use code point: a CJK letter is drawn in an installed family that has it.)
+    const char32_t privateUse = 0x10FFFD;
+    QTest::newRow("character no font has") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QString::fromUcs4(&privateUse, 1), QStringLiteral("--out"), out}
+                                           << 1 << QStringLiteral("U+10FFFD");
     QTest::newRow("empty text") << QStringList{QStringLiteral("new"), QStringLiteral("--container"), QStringLiteral("@DISC@"), QStringLiteral("--text"), QString(), QStringLiteral("--out"), out}
                                 << 1 << QStringLiteral("the text has no letters");
     // Texts (issue 14): what a text may not be.
@@ -1349,6 +1353,34 @@ void tst_Cli::wordsOnALineKeepAVisibleGap()
     QVERIFY2(std::abs(e.center().y() - a.center().y()) < 0.5 * e.height(), "\"e\" and \"a\" are not on one line");
     const double gap = a.left() - e.right(), height = 0.5 * (e.height() + a.height());
     QVERIFY2(gap >= 0.25 * height, qPrintable(QStringLiteral("gap %1 px between glyphs %2 px tall").arg(gap).arg(height)));
+}
+
+void tst_Cli::aLetterNoTypefaceHasIsDrawnInOneThatHasIt()
+{
+    // Font fallback (issue 14, item 5): "go 鳥" with the default (Latin) typefaces was refused
+    // ("none of the families … has a glyph for '鳥'; the installed family 'WenQuanYi Micro Hei'
+    // has it: add it"). Now the bird is drawn in that family, said in a note, and the Latin
+    // letters keep the candidate typefaces.
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("bird.svg"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/Heart-1.png"),
+                       QStringLiteral("--text"), QStringLiteral("go 鳥"), QStringLiteral("--judge"), QStringLiteral("none"),
+                       QStringLiteral("--out"), svg});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("U+9CE5) is in none of the candidate typefaces; it is drawn in WenQuanYi Micro Hei"), r.err.constData());
+    QFile file(svg);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&file);
+    QMap<QString, QString> fonts;
+    while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.attributes().hasAttribute(QStringLiteral("data-font")))
+            fonts.insert(xml.attributes().value(QStringLiteral("data-letter")).toString(),
+                         xml.attributes().value(QStringLiteral("data-font")).toString());
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QCOMPARE(fonts.size(), 3);
+    QCOMPARE(fonts.value(QStringLiteral("鳥")), QStringLiteral("WenQuanYi Micro Hei"));
+    for (const QString &latin : {QStringLiteral("g"), QStringLiteral("o")})
+        QVERIFY2(model::defaultTypefaces().contains(fonts.value(latin)), qPrintable(fonts.value(latin)));
 }
 
 void tst_Cli::columnsAndRightToLeft()

@@ -79,6 +79,7 @@ private slots:
     void firstFamilyWith_data();
     void firstFamilyWith();
     void firstFamilyWithNoneErrorNamesEverything();
+    void familyForFallsBackToAnInstalledFamily();
     void cachingReturnsIdenticalOutlines();
     void concurrentCallsAgree();
     void joiningNeighbours();
@@ -407,6 +408,27 @@ void TestGlyphProvider::firstFamilyWithNoneErrorNamesEverything()
     // (packaging/debian-packages.txt installs WenQuanYi Micro Hei).
     QVERIFY(!provider.firstFamilyWith(paperFamilies(), U'\u9CE5', &error));
     QVERIFY2(error.contains(QLatin1String("the installed family 'WenQuanYi Micro Hei' has it")), qPrintable(error));
+}
+
+void TestGlyphProvider::familyForFallsBackToAnInstalledFamily()
+{
+    // Font fallback: a letter none of the candidate typefaces has is drawn in the installed
+    // family fontconfig finds for it; one that they have comes from them, and one that no
+    // installed family has is still an error naming the families tried.
+    GlyphProvider provider;
+    bool fellBack = true;
+    QString error;
+    std::optional<QString> family = provider.familyFor(paperFamilies(), U'a', &error, &fellBack);
+    QVERIFY2(family, qPrintable(error));
+    QCOMPARE(*family, kBookman);
+    QVERIFY(!fellBack);
+    family = provider.familyFor(paperFamilies(), U'\u9CE5', &error, &fellBack);
+    QVERIFY2(family, qPrintable(error));
+    QCOMPARE(*family, QStringLiteral("WenQuanYi Micro Hei")); // packaging/debian-packages.txt installs it
+    QVERIFY(fellBack);
+    QVERIFY(provider.hasGlyph(*family, U'\u9CE5'));
+    QVERIFY(!provider.familyFor(paperFamilies(), kPrivateUse, &error, &fellBack));
+    QVERIFY2(error.contains(QLatin1String("U+10FFFD")) && error.contains(kBookman), qPrintable(error));
 }
 
 void TestGlyphProvider::cachingReturnsIdenticalOutlines()

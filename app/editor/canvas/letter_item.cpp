@@ -51,7 +51,7 @@ void LetterItem::loadOutline(const geometry::GlyphText &text, const QStringList 
     m_family.clear();
     m_emPath = QPainterPath();
     if (m_glyphs) {
-        if (const auto family = m_glyphs->firstFamilyWith(families, text)) {
+        if (const auto family = m_glyphs->familyFor(families, text)) {
             if (const auto outline = m_glyphs->outline(*family, text)) {
                 m_family = *family;
                 m_emPath = outline->path;

@@ -414,4 +414,23 @@ std::optional<QString> GlyphProvider::firstFamilyWith(const QStringList &familie
     return std::nullopt;
 }
 
+std::optional<QString> GlyphProvider::familyFor(const QStringList &families, const GlyphText &text, QString *error,
+                                                bool *fellBack) const
+{
+    if (fellBack)
+        *fellBack = false;
+    QString message;
+    if (std::optional<QString> family = firstFamilyWith(families, text, &message))
+        return family;
+    const QString other = familyCovering(text);
+    if (!other.isEmpty() && hasGlyph(other, text)) {
+        if (fellBack)
+            *fellBack = true;
+        return other;
+    }
+    if (error)
+        *error = message;
+    return std::nullopt;
+}
+
 } // namespace callipack::geometry

@@ -23,7 +23,9 @@ GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i)
 std::optional<LetterShape> letterShape(const QStringList &typefaces, const GlyphText &text,
                                        const GlyphProvider &glyphs, QString *error)
 {
-    const std::optional<QString> family = glyphs.firstFamilyWith(typefaces, text, error);
+    // A letter none of the typefaces has is drawn in an installed family that has it (font
+    // fallback), as matching does.
+    const std::optional<QString> family = glyphs.familyFor(typefaces, text, error);
     if (!family)
         return std::nullopt;
     const std::optional<GlyphOutline> outline = glyphs.outline(*family, text, error);

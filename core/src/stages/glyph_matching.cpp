@@ -197,7 +197,27 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             : project.casePolicy == CasePolicy::AsTyped
             ? QVector<char32_t>{c}
             : caseVariants(c, project.tryLowerCase, project.tryUpperCase);
-        const QStringList families = keptOne ? QStringList{kept->fontFamily} : project.typefaces;
+        QStringList families = keptOne ? QStringList{kept->fontFamily} : project.typefaces;
+        if (!keptOne) {
+            // Font fallback: a letter none of the candidate typefaces has (a CJK or Hebrew letter
+            // in a text set in the paper's Latin faces) is matched in the installed family that
+            // has it, said once per character, instead of failing the letter.
+            bool covered = false;
+            for (char32_t variant : variants)
+                for (const QString &family : families)
+                    covered = covered || glyphs.hasGlyph(family, geometry::glyphTextOf(project.letters, i, variant));
+            bool fellBack = false;
+            const std::optional<QString> fallback = covered ? std::nullopt
+                : glyphs.familyFor(families, geometry::glyphTextOf(project.letters, i), nullptr, &fellBack);
+            if (fallback && fellBack) {
+                families = {*fallback};
+                const QString note = QStringLiteral("%1 is in none of the candidate typefaces; it is drawn in %2, an "
+                                                    "installed family that has it (add a typeface to choose another)")
+                                         .arg(describeCodePoint(c), *fallback);
+                if (notes && !notes->contains(note))
+                    notes->append(note);
+            }
+        }
         for (char32_t variant : variants) {
             for (const QString &family : families) {
                 const geometry::GlyphText text = geometry::glyphTextOf(project.letters, i, variant);

@@ -87,6 +87,12 @@ public:
     /// naming the character and the families tried.
     std::optional<QString> firstFamilyWith(const QStringList &families, const GlyphText &text,
                                            QString *error = nullptr) const;
+    /// firstFamilyWith(), or, when none of the families has the glyph, the installed family
+    /// fontconfig finds for it (font fallback, as every text tool does: a CJK or Hebrew letter in a
+    /// text set in Latin typefaces); nullopt with firstFamilyWith()'s *error when no installed
+    /// family has it. *fellBack tells which it was.
+    std::optional<QString> familyFor(const QStringList &families, const GlyphText &text,
+                                     QString *error = nullptr, bool *fellBack = nullptr) const;
 
 private:
     struct Private;
