@@ -2934,10 +2934,11 @@ void TestMainWindow::hostileWordsAndExportsThroughTheEditor()
     TestWindow t;
     QVERIFY(t.window.openFile(kSample));
     const callipack::model::ProjectData before = t.project().data();
-    // Empty text, only spaces, a control character, a letter with a mark no candidate typeface
-    // has (U+1AB0), a character no installed font has: refused, the text kept.
+    // Empty text, only spaces, a control character, a character no installed font has: refused,
+    // the text kept. (A letter only another installed family has — a mark no candidate typeface
+    // has, a CJK letter — is drawn in that family: font fallback.)
     for (const QString &word : {QString(), QStringLiteral("   \n "), QStringLiteral("two\u001Bwords"),
-                                QStringLiteral("q\u1AB0"), QString::fromUcs4(U"a\U0010FFFD")}) {
+                                QString::fromUcs4(U"a\U0010FFFD")}) {
         const int errors = int(t.errors.messages.size());
         QVERIFY(!t.window.setWord(word));
         QCOMPARE(t.errors.messages.size(), errors + 1);
