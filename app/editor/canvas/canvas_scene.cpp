@@ -155,6 +155,7 @@ bool CanvasScene::stopStyles(int milliseconds)
     {
         QMutexLocker lock(&m_drawnMutex);
         m_drawn.clear();
+        m_wantedJobs.clear();
     }
     if (!m_styleJobs.isEmpty()) {
         m_styleJobs.clear();
@@ -168,6 +169,10 @@ void CanvasScene::cancelStyles()
     if (m_styleJobs.isEmpty())
         return;
     m_stylePool.clear(); // those not begun; one under way ends at its deadline, its result dropped
+    {
+        QMutexLocker lock(&m_drawnMutex);
+        m_wantedJobs.clear();
+    }
     const QList<int> letters = m_styleJobs.keys();
     m_styleJobs.clear();
     for (const int letter : letters) {
@@ -496,9 +501,15 @@ void CanvasScene::rebuildGlyphs()
             const int letter = glyph.letter;
             const plugins::PluginRegistry *registry = m_registry;
             const int priority = m_slowStyles.contains(style.styleId) ? 0 : 1; // slow ones last
+            {
+                QMutexLocker lock(&m_drawnMutex);
+                m_wantedJobs.insert(letter, job);
+            }
             m_stylePool.start([this, data, letter, outline, registry, job] {
                 {
                     QMutexLocker lock(&m_drawnMutex);
+                    if (m_wantedJobs.value(letter) != job)
+                        return; // superseded or cancelled before its turn
                     m_drawing.insert(job);
                 }
                 DrawnStyle drawn;

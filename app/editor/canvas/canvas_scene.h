@@ -203,6 +203,10 @@ private:
     QWaitCondition m_drawnReady;
     QHash<quint64, DrawnStyle> m_drawn;
     QSet<quint64> m_drawing; ///< jobs a worker is drawing now (under m_drawnMutex)
+    /// Each letter's wanted job, as m_styleJobs, for the workers (under m_drawnMutex): a queued
+    /// job that is no longer wanted when its turn comes is skipped, so a node drag over a slow
+    /// style does not pile up drawings nobody will see.
+    QHash<int, quint64> m_wantedJobs;
     int m_styleThreads = 1;  ///< the workers for wanted drawings (all cores but one)
     /// Gives the pool one more thread for each drawing under way that nobody wants any more
     /// (superseded or cancelled: a style cannot be stopped before its deadline), so that it
