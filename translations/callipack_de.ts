@@ -1299,38 +1299,38 @@
 <context>
     <name>callipack::app::CanvasScene</name>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="419"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="424"/>
         <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
         <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="426"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="431"/>
         <source>Forced cluster: the first letter to reach it takes all of it</source>
         <translation>Erzwungener Cluster: Der erste Buchstabe, der ihn erreicht, bekommt ihn ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="428"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="433"/>
         <source>Exclusion: no letter goes here</source>
         <translation>Ausschluss: Hier liegt kein Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="429"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="434"/>
         <source>Word region: words %1 of the text are packed here, and only they</source>
         <translation>Wortbereich: Die Wörter %1 des Texts werden hier gepackt, und nur sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="208"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="213"/>
         <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="122"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="176"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="181"/>
         <source>drawing its style was cancelled; it is drawn again when its style, glyph or subregion changes</source>
         <translation>das Zeichnen seines Stils wurde abgebrochen; er wird wieder gezeichnet, sobald sich Stil, Glyphe oder Teilgebiet ändern</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene.cpp" line="206"/>
+        <location filename="../app/editor/canvas/canvas_scene.cpp" line="211"/>
         <source>Its style is being drawn</source>
         <translation>Sein Stil wird gezeichnet</translation>
     </message>
@@ -2288,7 +2288,7 @@
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="403"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <location filename="../app/editor/main_window_actions.cpp" line="186"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
@@ -2425,17 +2425,17 @@
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="343"/>
+        <location filename="../app/editor/main_window.cpp" line="376"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="345"/>
+        <location filename="../app/editor/main_window.cpp" line="378"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="375"/>
+        <location filename="../app/editor/main_window.cpp" line="408"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2665,12 +2665,12 @@
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="249"/>
+        <location filename="../app/editor/main_window.cpp" line="271"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="249"/>
+        <location filename="../app/editor/main_window.cpp" line="271"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
@@ -2826,12 +2826,12 @@
         <translation>Der Stil von %1 Glyphen wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="275"/>
+        <location filename="../app/editor/main_window.cpp" line="297"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="280"/>
+        <location filename="../app/editor/main_window.cpp" line="302"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
@@ -2962,12 +2962,12 @@
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="361"/>
+        <location filename="../app/editor/main_window.cpp" line="394"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="380"/>
+        <location filename="../app/editor/main_window.cpp" line="413"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
@@ -3100,82 +3100,82 @@
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="290"/>
+        <location filename="../app/editor/main_window.cpp" line="323"/>
         <source>a stage plugin</source>
         <translation>ein Stufen-Plugin</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="295"/>
+        <location filename="../app/editor/main_window.cpp" line="328"/>
         <source>a style plugin</source>
         <translation>ein Stil-Plugin</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="391"/>
+        <location filename="../app/editor/main_window.cpp" line="424"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="392"/>
+        <location filename="../app/editor/main_window.cpp" line="425"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="394"/>
+        <location filename="../app/editor/main_window.cpp" line="427"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="395"/>
+        <location filename="../app/editor/main_window.cpp" line="428"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="397"/>
+        <location filename="../app/editor/main_window.cpp" line="430"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="398"/>
+        <location filename="../app/editor/main_window.cpp" line="431"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="400"/>
+        <location filename="../app/editor/main_window.cpp" line="433"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="401"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="432"/>
+        <location filename="../app/editor/main_window.cpp" line="465"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="466"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="434"/>
+        <location filename="../app/editor/main_window.cpp" line="467"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="435"/>
+        <location filename="../app/editor/main_window.cpp" line="468"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="439"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="440"/>
+        <location filename="../app/editor/main_window.cpp" line="473"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
@@ -3337,87 +3337,132 @@
 <context>
     <name>callipack::app::NodeEditTool</name>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="131"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="141"/>
         <source>A closed path keeps at least three nodes</source>
         <translation>Ein geschlossener Pfad behält mindestens drei Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="275"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="285"/>
         <source>The Warped Glyphs layer is locked (Layers dock)</source>
         <translation>Die Ebene Verzerrte Glyphen ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="276"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="286"/>
         <source>The Subregions layer is locked (Layers dock)</source>
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="367"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="287"/>
+        <source>The Constraint Curves layer is locked (Layers dock)</source>
+        <translation>Die Ebene „Vorgabekurven“ ist gesperrt (Dock „Ebenen“)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="402"/>
         <source>Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)</source>
         <translation>Am Knoten des Teilbereichs von ‚%1‘ eingerastet (Alt gedrückt halten, um frei zu ziehen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="530"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="569"/>
+        <source>A curve needs at least three nodes</source>
+        <translation>Eine Kurve braucht mindestens drei Knoten</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="576"/>
+        <source>forced cluster</source>
+        <translation>erzwungene Gruppe</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="577"/>
+        <source>exclusion</source>
+        <translation>Ausschluss</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="578"/>
+        <source>word region</source>
+        <translation>Wortbereich</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="580"/>
+        <source>Insert node in %1</source>
+        <translation>Knoten einfügen (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="582"/>
+        <source>Delete node of %1</source>
+        <translation>Knoten löschen (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="585"/>
+        <source>This thin part&apos;s exclusion is yours now: Auto Place keeps it; subdivide again to see the change</source>
+        <translation>Der Ausschluss dieses dünnen Teils gehört jetzt Ihnen: „Automatisch platzieren“ behält ihn; unterteilen Sie erneut, um die Änderung zu sehen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="586"/>
+        <source>Subdivide again to see the change</source>
+        <translation>Unterteilen Sie erneut, um die Änderung zu sehen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="593"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="531"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="594"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="532"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="595"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="533"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="596"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="534"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="597"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="543"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="606"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="544"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="607"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="545"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="608"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="546"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="609"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="547"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="610"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="554"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="617"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="563"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="626"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="565"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="628"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>
@@ -4032,72 +4077,87 @@ Vorgabe: %2</translation>
         <translation>Wortbereich entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="317"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="326"/>
+        <source>Edit forced cluster</source>
+        <translation>Erzwungene Gruppe bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="328"/>
+        <source>Edit exclusion</source>
+        <translation>Ausschluss bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="329"/>
+        <source>Edit word region</source>
+        <translation>Wortbereich bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../core/src/commands/project_commands.cpp" line="348"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="339"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="370"/>
         <source>Edit glyph of ‘%1’</source>
         <translation>Glyphe von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="355"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="386"/>
         <source>Use correspondence %1 for ‘%2’</source>
         <translation>Zuordnung %1 für ‚%2‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="358"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="389"/>
         <source>Use %1 ‘%2’ for ‘%3’</source>
         <translation>%1 ‚%2‘ für ‚%3‘ verwenden</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="379"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="410"/>
         <source>Lock glyph of ‘%1’</source>
         <translation>Glyphe von ‚%1‘ fixieren</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="380"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="411"/>
         <source>Unlock glyph of ‘%1’</source>
         <translation>Fixierung der Glyphe von ‚%1‘ lösen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="381"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="412"/>
         <source>Lock %1 glyphs</source>
         <translation>%1 Glyphen fixieren</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="382"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="413"/>
         <source>Unlock %1 glyphs</source>
         <translation>Fixierung von %1 Glyphen lösen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="417"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="448"/>
         <source>Style ‘%1’ with %2</source>
         <translation>‚%1‘ mit %2 gestalten</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="436"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="467"/>
         <source>Set %1 of ‘%2’</source>
         <translation>%1 von ‚%2‘ setzen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="485"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="516"/>
         <source>Add guide curve to ‘%1’</source>
         <translation>Führungskurve zu ‚%1‘ hinzufügen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="505"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="536"/>
         <source>Remove guide curve from ‘%1’</source>
         <translation>Führungskurve von ‚%1‘ entfernen</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="528"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="559"/>
         <source>Change %1 settings</source>
         <translation>Einstellungen von %1 ändern</translation>
     </message>
     <message>
-        <location filename="../core/src/commands/project_commands.cpp" line="540"/>
+        <location filename="../core/src/commands/project_commands.cpp" line="571"/>
         <source>Change candidate typefaces</source>
         <translation>Kandidaten-Schriftarten ändern</translation>
     </message>
@@ -4215,32 +4275,32 @@ Vorgabe: %2</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/editor/main.cpp" line="37"/>
+        <location filename="../app/editor/main.cpp" line="55"/>
         <source>Calligraphic packing editor.</source>
         <translation>Editor für kalligrafische Packungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="41"/>
+        <location filename="../app/editor/main.cpp" line="59"/>
         <source>A project file to open.</source>
         <translation>Eine zu öffnende Projektdatei.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="46"/>
+        <location filename="../app/editor/main.cpp" line="64"/>
         <source>Save a picture of the window to &lt;file&gt; and quit.</source>
         <translation>Ein Bild des Fensters in &lt;file&gt; speichern und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="54"/>
+        <location filename="../app/editor/main.cpp" line="72"/>
         <source>Trigger these workflow actions in turn (comma-separated).</source>
         <translation>Diese Aktionen des Arbeitsablaufs nacheinander auslösen (durch Kommas getrennt).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="61"/>
+        <location filename="../app/editor/main.cpp" line="79"/>
         <source>Take the screenshot while the last stage runs.</source>
         <translation>Das Bildschirmfoto aufnehmen, während die letzte Stufe läuft.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="67"/>
+        <location filename="../app/editor/main.cpp" line="85"/>
         <source>Recover the newest unsaved work a crash left, without asking.</source>
         <translation>Die neueste nach einem Absturz ungespeicherte Arbeit ohne Rückfrage wiederherstellen.</translation>
     </message>

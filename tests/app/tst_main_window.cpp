@@ -298,6 +298,7 @@ private Q_SLOTS:
     void layersDockHidesAndLocks();
     void preferencesStartNewProjectsCandidatesEditThisOne();
     void insertDeleteAndSmoothNodesAreOneEntryEach();
+    void constraintCurvesAreNodeEdited();
     void rematchingAHandEditedGlyphAsksFirst();
     void locksSurviveWarpAndMatchAndSubdivision();
     void settingChangesMarkResultsStale();
@@ -1872,6 +1873,96 @@ void TestMainWindow::preferencesStartNewProjectsCandidatesEditThisOne()
 
     QSettings().remove(QStringLiteral("newProject"));
     QSettings().remove(QStringLiteral("autosave"));
+}
+
+void TestMainWindow::constraintCurvesAreNodeEdited()
+{
+    // Issue 13, item 2 (b): the exclusions Auto Place draws round thin parts are "editable
+    // exclusion curves" — they could only be deleted. The Nodes tool edits any constraint curve
+    // now: a click inside the sample's automatic exclusion (the trunk, where no subregion is)
+    // selects it, a node drag is one undo entry, and the curve becomes the designer's.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QCOMPARE(t.project().constraints().size(), 1);
+    const callipack::model::ConstraintCurve before = t.project().constraints()[0];
+    QVERIFY(before.automatic);
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    callipack::app::NodeEditTool *tool = t.window.nodeTool();
+    CanvasView *view = t.window.canvas();
+    const double zoom = view->transform().m11();
+
+    // A point inside the curve, off its outline, in no subregion and no glyph.
+    QPainterPath taken;
+    for (const auto &r : t.project().subregions())
+        taken.addPath(r.path);
+    for (const auto &g : t.project().glyphs())
+        taken.addPath(g.outline);
+    const QPainterPath curvePath = callipack::app::constraintDrawingPath(before.polygon);
+    QPainterPathStroker near;
+    near.setWidth(24 / zoom);
+    const QPainterPath nearOutline = near.createStroke(curvePath);
+    QPointF inside;
+    bool found = false;
+    const QRectF box = curvePath.boundingRect();
+    for (double y = box.top(); y < box.bottom() && !found; y += 1.0)
+        for (double x = box.left(); x < box.right() && !found; x += 1.0) {
+            const QPointF p(x, y);
+            if (curvePath.contains(p) && !taken.contains(p) && !nearOutline.contains(p)) {
+                inside = p;
+                found = true;
+            }
+        }
+    QVERIFY(found);
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->mapFromScene(inside));
+    QCOMPARE(tool->selectedTarget(), callipack::app::NodeEditTool::Target::Constraint);
+    QCOMPARE(tool->selectedIndex(), 0);
+    QCOMPARE(tool->nodePositions().size(), curvePath.elementCount());
+
+    // Drag its first node 12 screen pixels right: one entry, that node moved, the others not.
+    const QPointF node = before.polygon.first();
+    const QPoint from = view->mapFromScene(node);
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+    QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(12, 0)), view->viewport()->mapToGlobal(QPointF(from + QPoint(12, 0))),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view->viewport(), &move);
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, from + QPoint(12, 0));
+    QCOMPARE(t.stack().count(), 1);
+    QCOMPARE(t.stack().text(0), QStringLiteral("Edit exclusion"));
+    const callipack::model::ConstraintCurve edited = t.project().constraints()[0];
+    QVERIFY(!edited.automatic); // the designer's now: Auto Place keeps it
+    QCOMPARE(edited.kind, before.kind);
+    QCOMPARE(edited.polygon.size(), before.polygon.size());
+    QVERIFY2(std::abs(edited.polygon.first().x() - node.x() - 12 / zoom) < 1.5 / zoom,
+             qPrintable(QStringLiteral("%1 → %2").arg(node.x()).arg(edited.polygon.first().x())));
+    for (int i = 1; i < before.polygon.size(); ++i)
+        QCOMPARE(edited.polygon[i], before.polygon[i]);
+
+    // Delete a node (selected by a click on it): one entry, one node fewer.
+    const QPoint second = view->mapFromScene(edited.polygon[before.polygon.size() / 2]);
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, second);
+    QVERIFY(tool->selectedNode() >= 0);
+    view->setFocus();
+    QTest::keyClick(view, Qt::Key_Delete);
+    QCOMPARE(t.stack().count(), 2);
+    QCOMPARE(t.stack().text(1), QStringLiteral("Delete node of exclusion"));
+    QCOMPARE(t.project().constraints()[0].polygon.size(), before.polygon.size() - 1);
+    // S does nothing on a polygon.
+    QTest::keyClick(view, Qt::Key_S);
+    QCOMPARE(t.stack().count(), 2);
+
+    // Undo puts the automatic curve back exactly.
+    t.stack().undo();
+    t.stack().undo();
+    QCOMPARE(t.project().constraints()[0], before);
+
+    // A locked Constraint Curves layer: no edit.
+    t.window.scene()->setLayerLocked(callipack::app::CanvasScene::Layer::Constraints, true);
+    tool->select(callipack::app::NodeEditTool::Target::Constraint, 0);
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, from + QPoint(12, 0));
+    QCOMPARE(t.stack().index(), 0);
+    QCOMPARE(t.project().constraints()[0], before);
 }
 
 void TestMainWindow::insertDeleteAndSmoothNodesAreOneEntryEach()

@@ -26,6 +26,11 @@
 namespace callipack::app {
 
 namespace {
+/// Screen pixels the pointer moves before a pressed node follows it.
+constexpr int kDragThreshold = 2;
+} // namespace
+
+namespace {
 
 constexpr double kHandle = 7.0;    // px on screen
 constexpr double kPickRadius = 8.0; // px on screen
@@ -61,6 +66,8 @@ QGraphicsPathItem *NodeEditTool::targetItem() const
         return m_scene->subregionItems().at(m_index);
     if (m_target == Target::Glyph && m_index >= 0 && m_index < m_scene->glyphItems().size())
         return m_scene->glyphItems().at(m_index);
+    if (m_target == Target::Constraint && m_index >= 0 && m_index < m_scene->constraintItems().size())
+        return m_scene->constraintItems().at(m_index);
     return nullptr;
 }
 
@@ -70,6 +77,8 @@ QPainterPath NodeEditTool::modelPath() const
         return m_project->subregions().at(m_index).path;
     if (m_target == Target::Glyph && m_index >= 0 && m_index < m_project->glyphs().size())
         return m_project->glyphs().at(m_index).outline;
+    if (m_target == Target::Constraint && m_index >= 0 && m_index < m_project->constraints().size())
+        return constraintDrawingPath(m_project->constraints().at(m_index).polygon);
     return {};
 }
 
@@ -106,7 +115,8 @@ void NodeEditTool::selectNode(int element)
 bool NodeEditTool::locked() const
 {
     return (m_target == Target::Glyph && m_scene->isLayerLocked(CanvasScene::Layer::Glyphs))
-        || (m_target == Target::Subregion && m_scene->isLayerLocked(CanvasScene::Layer::Subregions));
+        || (m_target == Target::Subregion && m_scene->isLayerLocked(CanvasScene::Layer::Subregions))
+        || (m_target == Target::Constraint && m_scene->isLayerLocked(CanvasScene::Layer::Constraints));
 }
 
 bool NodeEditTool::insertNodeAt(const QPointF &scenePos, double tolerance)
@@ -138,8 +148,8 @@ bool NodeEditTool::deleteSelectedNode()
 
 bool NodeEditTool::toggleSelectedNodeSmooth()
 {
-    if (m_target == Target::None || m_selectedNode < 0 || locked())
-        return false;
+    if (m_target == Target::None || m_target == Target::Constraint || m_selectedNode < 0 || locked())
+        return false; // a constraint curve is a polygon: its nodes are corners
     const bool wasSmooth = isSmoothNode(modelPath(), m_selectedNode);
     const std::optional<NodeEdit> edit = toggleSmooth(modelPath(), m_selectedNode);
     if (!edit)
@@ -269,11 +279,12 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     }
     const bool glyphsLocked = m_scene->isLayerLocked(CanvasScene::Layer::Glyphs);
     const bool subregionsLocked = m_scene->isLayerLocked(CanvasScene::Layer::Subregions);
-    if (best >= 0 && ((m_target == Target::Glyph && glyphsLocked)
-                      || (m_target == Target::Subregion && subregionsLocked))) {
+    const bool curvesLocked = m_scene->isLayerLocked(CanvasScene::Layer::Constraints);
+    if (best >= 0 && locked()) {
         if (m_status)
-            m_status(m_target == Target::Glyph ? tr("The Warped Glyphs layer is locked (Layers dock)")
-                                               : tr("The Subregions layer is locked (Layers dock)"));
+            m_status(m_target == Target::Glyph       ? tr("The Warped Glyphs layer is locked (Layers dock)")
+                     : m_target == Target::Subregion ? tr("The Subregions layer is locked (Layers dock)")
+                                                     : tr("The Constraint Curves layer is locked (Layers dock)"));
         return true;
     }
     if (best >= 0) {
@@ -285,6 +296,8 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
         m_liveGlyph.reset();
         m_dragStart = modelPath();
         m_preview = m_dragStart;
+        m_pressPos = event->position().toPoint();
+        m_dragMoved = false;
         showNodes(m_dragStart);
         return true;
     }
@@ -295,17 +308,32 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
         if (stroker.createStroke(modelPath()).contains(scenePos))
             return true;
     }
-    // Otherwise select what is under the cursor: a glyph first, then a subregion.
+    // Otherwise select what is under the cursor: a glyph first, then a constraint curve's
+    // outline, a subregion, and the inside of a constraint curve (an exclusion has no
+    // subregion under it).
     const auto &glyphs = m_scene->glyphItems();
     for (int i = int(glyphs.size()) - 1; !glyphsLocked && i >= 0; --i)
         if (glyphs[i]->isVisible() && glyphs[i]->path().contains(scenePos)) {
             select(Target::Glyph, i);
             return true;
         }
+    const auto &curves = m_scene->constraintItems();
+    QPainterPathStroker outline;
+    outline.setWidth(2 * radius);
+    for (int i = int(curves.size()) - 1; !curvesLocked && i >= 0; --i)
+        if (curves[i]->isVisible() && outline.createStroke(curves[i]->path()).contains(scenePos)) {
+            select(Target::Constraint, i);
+            return true;
+        }
     const auto &regions = m_scene->subregionItems();
     for (int i = int(regions.size()) - 1; !subregionsLocked && i >= 0; --i)
         if (regions[i]->isVisible() && regions[i]->path().contains(scenePos)) {
             select(Target::Subregion, i);
+            return true;
+        }
+    for (int i = int(curves.size()) - 1; !curvesLocked && i >= 0; --i)
+        if (curves[i]->isVisible() && curves[i]->path().contains(scenePos)) {
+            select(Target::Constraint, i);
             return true;
         }
     clearSelection();
@@ -357,6 +385,13 @@ bool NodeEditTool::mouseMove(CanvasView *view, QMouseEvent *event, const QPointF
 {
     if (m_dragElement < 0)
         return false;
+    // A click on a node selects it: the pointer must move kDragThreshold screen pixels before
+    // the node does (the click's rounding used to move it a fraction and push an entry).
+    if (!m_dragMoved) {
+        if (event && (event->position().toPoint() - m_pressPos).manhattanLength() < kDragThreshold)
+            return true;
+        m_dragMoved = true;
+    }
     QPointF to = scenePos;
     if (m_target == Target::Subregion) {
         // Snapping within 6 screen pixels; Alt drags freely (still inside the container).
@@ -494,7 +529,7 @@ bool NodeEditTool::mouseRelease(CanvasView *view, QMouseEvent *event, const QPoi
     const QPainterPath path = m_preview;
     m_dragElement = -1;
     m_liveHasWanted = false;
-    if (path != m_dragStart)
+    if (m_dragMoved && path != m_dragStart)
         commit(path);
     return true;
 }
@@ -524,6 +559,34 @@ void NodeEditTool::commit(const QPainterPath &path, Edit kind)
 {
     const Target target = m_target;
     const int index = m_index;
+    if (target == Target::Constraint) {
+        const QList<QPolygonF> polygons = path.toSubpathPolygons();
+        QPolygonF polygon = polygons.isEmpty() ? QPolygonF() : polygons.first();
+        if (polygon.size() >= 2 && polygon.first() == polygon.last())
+            polygon.removeLast(); // the model keeps the polygon open; the drawing closes it
+        if (polygon.size() < 3) {
+            if (m_status)
+                m_status(tr("A curve needs at least three nodes"));
+            select(target, index);
+            return;
+        }
+        const bool wasAutomatic = m_project->constraints().at(index).automatic;
+        auto *edit = new commands::EditConstraintCurveCommand(m_project, index, polygon);
+        const model::ConstraintCurve::Kind curveKind = m_project->constraints().at(index).kind;
+        const QString what = curveKind == model::ConstraintCurve::Kind::ForcedCluster ? tr("forced cluster")
+            : curveKind == model::ConstraintCurve::Kind::Exclusion                     ? tr("exclusion")
+                                                                                      : tr("word region");
+        if (kind == Edit::Insert)
+            edit->setText(tr("Insert node in %1").arg(what));
+        else if (kind == Edit::Delete)
+            edit->setText(tr("Delete node of %1").arg(what));
+        m_stack->push(edit);
+        if (m_status)
+            m_status(wasAutomatic ? tr("This thin part's exclusion is yours now: Auto Place keeps it; subdivide again to see the change")
+                                  : tr("Subdivide again to see the change"));
+        select(target, index);
+        return;
+    }
     if (target == Target::Glyph) {
         const QString name = model::letterText(m_project->letters().at(m_project->glyphs().at(index).letter));
         auto *edit = new commands::EditGlyphOutlineCommand(m_project, index, path, true);

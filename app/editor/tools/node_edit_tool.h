@@ -36,10 +36,15 @@ class CanvasScene;
 /// A click on a node selects it (drawn filled); Delete or Backspace removes it, S toggles it
 /// between smooth and corner; a double click on the path's outline inserts a node there (the
 /// shape unchanged). Each is one undo entry like a drag, with the same re-match.
+/// Constraint curves (exclusions, forced clusters, word regions, and the exclusions Auto Place
+/// draws round thin parts) are edited alike: a click on one's outline, or inside one where no
+/// glyph or subregion is, selects it; a node drag, insert or delete is one entry ("Edit
+/// exclusion"), after which the curve is the designer's (Auto Place keeps it). Their nodes are
+/// corners: S does nothing.
 class NodeEditTool : public CanvasTool
 {
 public:
-    enum class Target { None, Subregion, Glyph };
+    enum class Target { None, Subregion, Glyph, Constraint };
     using SettingsProvider = std::function<std::optional<stages::MatchSettings>(QString *error)>;
     using Reporter = std::function<void(const QString &message)>;
 
@@ -88,7 +93,7 @@ public:
     /// Toggles the selected on-curve node between smooth and corner.
     bool toggleSelectedNodeSmooth();
 
-    /// Selects a path (index into subregions() or glyphs()) and shows its nodes.
+    /// Selects a path (index into subregions(), glyphs() or constraints()) and shows its nodes.
     void select(Target target, int index);
     Target selectedTarget() const { return m_target; }
     int selectedIndex() const { return m_index; }
@@ -155,6 +160,8 @@ private:
     QThreadPool m_livePool;      // one thread
     std::unique_ptr<QObject> m_liveContext; // receives the worker's results (the destructor waits for the worker first)
     int m_snappedTo = -1;
+    QPoint m_pressPos;        // where a node was pressed (view pixels)
+    bool m_dragMoved = false; // the pointer has moved past the threshold since
     /// The glyph matched live for m_livePath (reused on release when the path is final).
     std::optional<model::WarpedGlyph> m_liveGlyph;
     QPainterPath m_livePath;

@@ -309,6 +309,37 @@ void RemoveConstraintCommand::redo()
     m_project->removeConstraint(m_index);
 }
 
+namespace {
+model::ConstraintCurve editedCurve(const Project *project, int index, const QPolygonF &polygon)
+{
+    model::ConstraintCurve curve = project->constraints().at(index);
+    curve.polygon = polygon;
+    curve.automatic = false; // the designer's now
+    return curve;
+}
+} // namespace
+
+EditConstraintCurveCommand::EditConstraintCurveCommand(Project *project, int index, const QPolygonF &polygon,
+                                                       QUndoCommand *parent)
+    : ValueCommand(project, index, project->constraints().at(index), editedCurve(project, index, polygon), true, -1,
+                   project->constraints().at(index).kind == model::ConstraintCurve::Kind::ForcedCluster
+                       ? Text::tr("Edit forced cluster")
+                   : project->constraints().at(index).kind == model::ConstraintCurve::Kind::Exclusion
+                       ? Text::tr("Edit exclusion")
+                       : Text::tr("Edit word region"),
+                   parent)
+{
+}
+
+void EditConstraintCurveCommand::apply(const model::ConstraintCurve &value)
+{
+    QVector<model::ConstraintCurve> curves = m_project->constraints();
+    if (m_target < 0 || m_target >= curves.size())
+        return;
+    curves[m_target] = value;
+    m_project->setConstraints(curves);
+}
+
 EditSubregionPathCommand::EditSubregionPathCommand(Project *project, int index,
                                                    const QPainterPath &path, bool commit,
                                                    QUndoCommand *parent)

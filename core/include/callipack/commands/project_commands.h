@@ -172,6 +172,17 @@ private:
     int m_index;
 };
 
+/// Hand-edits a constraint curve's polygon (index into constraints(); the Nodes tool). The curve
+/// becomes the designer's: an automatic exclusion edited by hand is kept by later placements.
+class CALLIPACK_CORE_EXPORT EditConstraintCurveCommand : public ValueCommand<model::ConstraintCurve>
+{
+public:
+    EditConstraintCurveCommand(model::Project *project, int index, const QPolygonF &polygon,
+                               QUndoCommand *parent = nullptr);
+protected:
+    void apply(const model::ConstraintCurve &value) override;
+};
+
 /// Hand-edits a subregion's path (index into subregions()); node drags merge.
 class CALLIPACK_CORE_EXPORT EditSubregionPathCommand : public ValueCommand<QPainterPath>
 {
