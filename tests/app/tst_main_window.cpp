@@ -3411,25 +3411,36 @@ void TestMainWindow::aSlowStyleIsDrawnInTheBackgroundAndCanBeStopped()
     QVERIFY(label && stop);
     QVERIFY(stop->isHidden());
 
-    auto spinEverywhere = [&] {
+    auto everywhere = [&](const QString &mode) {
         QMap<int, callipack::model::GlyphStyle> styles;
         for (int i = 0; i < t.project().letters().size(); ++i) {
             callipack::model::GlyphStyle spin = t.project().letters()[i].style;
             spin.styleId = QStringLiteral("fixture-hostile-style");
-            spin.parameters = {{QStringLiteral("mode"), QStringLiteral("spin")}};
+            spin.parameters = {{QStringLiteral("mode"), mode}};
             styles.insert(i, spin);
         }
         return styles;
     };
+    auto spinEverywhere = [&] { return everywhere(QStringLiteral("spin")); };
     QElapsedTimer clock;
+    // What the restyle itself costs the editor (8 letters changed, the canvas and the docks
+    // rebuilt: a few ms, a few hundred under the sanitizers), with the fixture's fast fill.
     clock.start();
+    t.stack().push(new callipack::commands::SetLetterStylesCommand(&t.window.document().project(),
+                                                                   everywhere(QStringLiteral("fill")), QStringLiteral("fast style")));
+    const qint64 fast = clock.elapsed();
+    QTRY_COMPARE(scene->stylesPending(), 0);
+    t.stack().undo();
+    QTRY_COMPARE(scene->stylesPending(), 0);
+    clock.restart();
     t.stack().push(new callipack::commands::SetLetterStylesCommand(&t.window.document().project(), spinEverywhere(),
                                                                    QStringLiteral("slow style")));
     const qint64 took = clock.elapsed();
     const int glyphs = int(t.project().glyphs().size());
     // Drawn on the spot, every glyph would have taken its 400 ms (3.2 s); the rebuild waits for
-    // the workers 40 ms at most.
-    QVERIFY2(took < 400, qPrintable(QStringLiteral("the edit took %1 ms").arg(took)));
+    // the workers 40 ms at most: the slow restyle costs the editor less than one glyph's time
+    // more than the fast one.
+    QVERIFY2(took < fast + 300, qPrintable(QStringLiteral("the edit took %1 ms, %2 ms with a fast style").arg(took).arg(fast)));
     QCOMPARE(scene->stylesPending(), glyphs);
     QVERIFY(stop->isVisible() && label->isVisible());
     QCOMPARE(label->text(), QStringLiteral("Drawing the style of %1 glyphs…").arg(glyphs));
