@@ -203,6 +203,13 @@ int openWordGaps(cv::Mat1w &labels, const QVector<model::Seed> &seeds, const QVe
     const int n = int(seeds.size());
     if (wordGap <= 0 || n < 2)
         return 0;
+    // Only two words side by side on a line have a gap to open: a single word (or one word a
+    // line) skips the pass over the labels (85 ms of a 24-megapixel container's subdivision).
+    bool anyPair = false;
+    for (int i = 0; i + 1 < n && !anyPair; ++i)
+        anyPair = text.word(i) != text.word(i + 1) && text.line(i) == text.line(i + 1);
+    if (!anyPair)
+        return 0;
     // Each cluster's bounding box, in one pass over the labels.
     std::vector<cv::Rect> boxes(size_t(n) + 1);
     for (int y = 0; y < labels.rows; ++y) {
