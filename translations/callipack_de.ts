@@ -1300,8 +1300,8 @@
     <name>callipack::app::CanvasScene</name>
     <message>
         <location filename="../app/editor/canvas/canvas_scene.cpp" line="424"/>
-        <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too.</source>
-        <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen.</translation>
+        <source>Thin part, drawn from the container: Auto Place left it out of the packing (too narrow for a letter). Right-click to pack it too; edit its outline with the Nodes tool (N).</source>
+        <translation>Dünner Teil, aus dem Container gezeichnet: Das automatische Verteilen hat ihn ausgelassen (zu schmal für einen Buchstaben). Rechtsklick, um ihn auch zu packen; seinen Umriss bearbeiten Sie mit dem Knoten-Werkzeug (N).</translation>
     </message>
     <message>
         <location filename="../app/editor/canvas/canvas_scene.cpp" line="431"/>

@@ -422,7 +422,7 @@ void CanvasScene::rebuildConstraints()
             // Auto Place's: a lighter hatch, the same red, so the designer's own stand out.
             item->setBrush(QBrush(QColor(200, 30, 60, 70), Qt::FDiagPattern));
             item->setToolTip(tr("Thin part, drawn from the container: Auto Place left it out of the packing (too narrow "
-                                "for a letter). Right-click to pack it too."));
+                                "for a letter). Right-click to pack it too; edit its outline with the Nodes tool (N)."));
         } else {
             QStringList words;
             for (const int w : curve.words)
