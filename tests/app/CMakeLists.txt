@@ -38,7 +38,7 @@ endif()
 # callipack-cli driven as a real process.
 # 18 s in Release; about 2.5 minutes under the asan preset.
 callipack_add_test(tst_cli SOURCES tst_cli.cpp LABELS app cli TIMEOUT 400)
-add_dependencies(tst_cli callipack-cli style-solid fixture-crash-on-load)
+add_dependencies(tst_cli callipack-cli style-solid fixture-crash-on-load fixture-hang-on-load fixture-exit-on-load)
 target_compile_definitions(tst_cli PRIVATE
   CALLIPACK_CLI="$<TARGET_FILE:callipack-cli>"
   CALLIPACK_FIXTURE_PLUGIN_DIR="${CALLIPACK_FIXTURE_PLUGIN_DIR}"

@@ -16,6 +16,7 @@
 #include <QRegularExpression>
 #include <QSet>
 #include <QStandardPaths>
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QBuffer>
@@ -117,6 +118,7 @@ private Q_SLOTS:
     void outputsThatClashAreRefused();
     void pluginPathWarningsReachStderr();
     void aPluginThatCrashesWhileLoadingIsDisabledNextTime();
+    void aPluginThatHangsOrExitsWhileLoadingIsDisabled();
     void subdivideWritesEveryOutput();
     void wholeFrameContainerPacks();
     void packAndRenderAgree();
@@ -568,6 +570,36 @@ void tst_Cli::aPluginThatCrashesWhileLoadingIsDisabledNextTime()
     QCOMPARE(code2, 0);
     QVERIFY(out2.contains(QStringLiteral("disabled: Callipack stopped while loading it")));
     QVERIFY2(!err2.contains(QStringLiteral("disabled until")), qPrintable(err2));
+}
+
+void tst_Cli::aPluginThatHangsOrExitsWhileLoadingIsDisabled()
+{
+    // Issue 19, item 8: a plugin whose library hangs as it loads hung `plugins`; one that ends
+    // the process with status 0 made it "succeed" with no output. The probe children meet both:
+    // the one that ends early had not said "probed", the one that hangs is killed after the
+    // probe's time (1 s here), and both are listed disabled by a `plugins` that exits 0.
+    QTemporaryDir home;
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), QStringLiteral(CALLIPACK_FIXTURE_PLUGIN_DIR "/e"));
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.path());
+    env.insert(QStringLiteral("CALLIPACK_PLUGIN_PROBE_MS"), QStringLiteral("1000"));
+    p.setProcessEnvironment(env);
+    QElapsedTimer clock;
+    clock.start();
+    p.start(QStringLiteral(CALLIPACK_CLI), {QStringLiteral("plugins")});
+    QVERIFY(p.waitForFinished(60000));
+    const QString out = QString::fromUtf8(p.readAllStandardOutput()), err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QVERIFY2(p.exitCode() == 0, qPrintable(err));
+    QVERIFY2(clock.elapsed() < 20000, qPrintable(QString::number(clock.elapsed())));
+    for (const QString &id : {QStringLiteral("fixture-hang-on-load"), QStringLiteral("fixture-exit-on-load")}) {
+        const int at = out.indexOf(id);
+        QVERIFY2(at >= 0, qPrintable(out));
+        const int next = out.indexOf(QLatin1Char('\n'), out.indexOf(QLatin1Char('\n'), at) + 1);
+        QVERIFY2(out.mid(at, next - at).contains(QStringLiteral("disabled: Callipack stopped while loading it")), qPrintable(out));
+    }
+    QVERIFY2(out.contains(QStringLiteral("style-solid")), qPrintable(out)); // the others load
 }
 
 void tst_Cli::subdivideWritesEveryOutput()

@@ -52,6 +52,13 @@ QStringList toProbe(const PluginRegistry &registry, const QJsonObject &known)
 
 } // namespace
 
+int probeMilliseconds()
+{
+    bool ok = false;
+    const int ms = qEnvironmentVariableIntValue("CALLIPACK_PLUGIN_PROBE_MS", &ok);
+    return ok ? std::clamp(ms, 100, 600000) : kProbeMilliseconds;
+}
+
 int probeHere(const PluginRegistry &registry, const QString &knownGood)
 {
     const QJsonObject known = readKnownGood(knownGood);
@@ -83,16 +90,17 @@ void probeInChildren(PluginRegistry &registry, const QString &program, const QSt
         child.setStandardInputFile(QProcess::nullDevice());
         child.setStandardErrorFile(QProcess::nullDevice()); // its warnings are this process's own
         child.start(program, arguments);
-        if (!child.waitForStarted(kProbeMilliseconds))
+        if (!child.waitForStarted(probeMilliseconds()))
             break; // cannot probe: the caller loads them as before
         QByteArray out;
-        QDeadlineTimer until(kProbeMilliseconds);
+        const int limit = probeMilliseconds();
+        QDeadlineTimer until(limit);
         bool finished = false;
         while (!finished) {
             finished = child.waitForFinished(int(std::clamp<qint64>(until.remainingTime(), 1, 200)));
             const QByteArray more = child.readAllStandardOutput();
             if (more.contains('\n'))
-                until.setRemainingTime(kProbeMilliseconds); // it got one further
+                until.setRemainingTime(limit); // it got one further
             out += more;
             if (!finished && until.hasExpired()) {
                 child.kill(); // hangs while loading: its marker stays

@@ -25,6 +25,9 @@ class PluginRegistry;
 /// recorded and nothing is probed. The registry's plugins are still to be loaded afterwards
 /// (loadAll()), here, where they now load safely.
 inline constexpr int kProbeMilliseconds = 10000;
+/// The time a probe child may take to get one plugin further: kProbeMilliseconds, or the
+/// environment's CALLIPACK_PLUGIN_PROBE_MS (100 ms to 10 minutes; for tests).
+CALLIPACK_CORE_EXPORT int probeMilliseconds();
 CALLIPACK_CORE_EXPORT void probeInChildren(PluginRegistry &registry, const QString &program,
                                            const QStringList &arguments, const QString &knownGood = {});
 /// The child's side: loads every plugin not in `knownGood`, printing each path to stdout once
