@@ -116,8 +116,8 @@ void probeInChildren(PluginRegistry &registry, const QString &program, const QSt
                 learned = true;
             }
         }
-        if (child.exitStatus() == QProcess::NormalExit && child.exitCode() == 0 && out.endsWith("probed\n"))
-            break;
+        if (out.endsWith("probed\n"))
+            break; // every plugin loaded (how the child then ended is not a loading matter)
         // One died while loading: discovering again turns its marker into a disabled entry.
         registry.discover();
     }
