@@ -24,6 +24,7 @@ target_sources(callipack-core PRIVATE
   src/model/types.cpp
   src/model/project.cpp
   src/model/project_text.cpp
+  src/model/bidi.cpp
   src/model/project_images.cpp
   # commands
   include/callipack/commands/command_ids.h

@@ -187,6 +187,8 @@ stages::PlacementResult placeWithWordRegions(const stages::PlacementInput &input
             sub.letterShapes.append(input.letterShapes[i]);
             sub.text.words.append(input.text.word(i));
             sub.text.lines.append(input.text.line(i));
+            if (!input.text.visual.isEmpty())
+                sub.text.visual.append(input.text.visual[i]); // the order along a line is kept
         }
         stages::PlacementResult placed;
         try {

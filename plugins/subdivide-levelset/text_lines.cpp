@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <utility>
 
@@ -273,14 +274,22 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
             const Run &run = runs[size_t(r)];
             const auto [j, k] = range;
             const double f = run.length() / need(j, k);
+            // Along the run in the text's direction, or where a line mixes directions, left to
+            // right in its visual order ("2007" in a Hebrew line).
+            std::vector<int> along(size_t(k - j));
+            std::iota(along.begin(), along.end(), j);
+            const bool visual = !text.visual.isEmpty();
+            if (visual)
+                std::stable_sort(along.begin(), along.end(), [&](int a, int b) { return text.visual[a] < text.visual[b]; });
             double cursor = 0.0;
-            for (int i = j; i < k; ++i) {
-                if (i > j && text.word(i) != text.word(i - 1))
+            for (size_t a = 0; a < along.size(); ++a) {
+                const int i = along[a];
+                if (a > 0 && text.word(i) != text.word(along[a - 1]))
                     cursor += f * options.wordGap * bh;
                 const double w = f * bh * (width[size_t(i + 1)] - width[size_t(i)]);
                 const double centre = cursor + 0.5 * w;
                 cursor += w;
-                const double x = text.rightToLeft ? run.x1 - centre : run.x0 + centre;
+                const double x = text.rightToLeft && !visual ? run.x1 - centre : run.x0 + centre;
                 // On the band's middle row, so a line's letters share one height (a reader
                 // follows a level line; one that climbs reads as going back).
                 const int column = std::clamp(int(x), run.x0, run.x1 - 1);

@@ -40,7 +40,7 @@ std::vector<double> stepCosts(const QVector<model::Seed> &seeds, const QVector<Q
         const double w = 0.5 * (a.width() + b.width()), h = 0.5 * (a.height() + b.height());
         double dx = seeds[i + 1].position.x() - seeds[i].position.x();
         const double dy = seeds[i + 1].position.y() - seeds[i].position.y();
-        if (text.rightToLeft)
+        if (text.leftward(i))
             dx = -dx;
         if (dx > 0.2 * w && std::abs(dy) <= 0.5 * h)
             continue; // right
@@ -136,7 +136,7 @@ LineZones lineZones(const QVector<model::Seed> &seeds, const QVector<QPainterPat
         const double h = 0.5 * (letterHeight(i) + letterHeight(i - 1));
         double dx = seeds[i].position.x() - seeds[i - 1].position.x();
         const double dy = seeds[i].position.y() - seeds[i - 1].position.y();
-        if (text.rightToLeft)
+        if (text.leftward(i - 1))
             dx = -dx;
         const bool newLine = dy >= 0.35 * h && dx < 0;
         line[size_t(i)] = line[size_t(i - 1)] + (newLine ? 1 : 0);

@@ -143,6 +143,7 @@ private Q_SLOTS:
     void perWordCaseKeepsWordsInOneCase();
     void wordsStandOnOneBaseline();
     void columnsAndRightToLeft();
+    void aNumberInAHebrewLineReadsLeftToRight();
     void aLetterNoTypefaceHasIsDrawnInOneThatHasIt();
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
@@ -1469,6 +1470,47 @@ void tst_Cli::columnsAndRightToLeft()
     const std::optional<geometry::GlyphOutline> isolated = glyphs.outline(QStringLiteral("DejaVu Sans"), U'\u0633');
     QVERIFY(initial && isolated);
     QVERIFY(initial->path.boundingRect().width() < 0.9 * isolated->path.boundingRect().width());
+}
+
+void tst_Cli::aNumberInAHebrewLineReadsLeftToRight()
+{
+    // Issue 14, mixed directions (UAX #9): in "שנת 2007" ("the year 2007") the Hebrew word runs
+    // right to left and the number left to right, "2007" not "7002"; before, the whole text took
+    // the Hebrew direction.
+    QTemporaryDir dir;
+    const QString projectFile = dir.filePath(QStringLiteral("m.callipack"));
+    const QString svg = dir.filePath(QStringLiteral("m.svg"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"),
+                       QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/cattle-1.png"), QStringLiteral("--text"),
+                       QStringLiteral("\u05e9\u05e0\u05ea 2007"), QStringLiteral("--fonts"), QStringLiteral("DejaVu Sans:bold"),
+                       QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), svg,
+                       QStringLiteral("--project"), projectFile});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QString error;
+    const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+    QVERIFY2(project, qPrintable(error));
+    QCOMPARE(project->glyphs.size(), 7);
+    // Each glyph's centre; steps between letters on about one line go the way they are read.
+    QVector<QPointF> centre(7);
+    QVector<double> height(7);
+    for (const model::WarpedGlyph &g : project->glyphs) {
+        centre[g.letter] = g.outline.boundingRect().center();
+        height[g.letter] = g.outline.boundingRect().height();
+    }
+    int steps = 0;
+    for (int i = 0; i + 1 < 7; ++i) {
+        if (std::abs(centre[i + 1].y() - centre[i].y()) > 0.5 * std::max(height[i], height[i + 1]))
+            continue; // a new line
+        const bool hebrew = i + 1 <= 2, digits = i >= 3;
+        if (!hebrew && !digits)
+            continue; // from the word to the number: where the number starts depends on its line
+        ++steps;
+        if (hebrew)
+            QVERIFY2(centre[i + 1].x() < centre[i].x(), qPrintable(QStringLiteral("letter %1 is not left of letter %2").arg(i + 1).arg(i)));
+        else
+            QVERIFY2(centre[i + 1].x() > centre[i].x(), qPrintable(QStringLiteral("digit %1 is not right of digit %2").arg(i + 1).arg(i)));
+    }
+    QVERIFY2(steps >= 4, "the word and the number each run along a line");
 }
 
 void tst_Cli::unmatchedLetterIsLeftOutOrFailsStrict()

@@ -8,7 +8,8 @@
 # Scripts over the 20 shared silhouettes: pack each text, measure coverage/outside/overlap
 # (callipack-measure pack --no-ocr) and reading (mirrored for RTL; for columns the boxes are
 # turned a quarter turn, (x, y) -> (y, -x), so a column read top to bottom, right to left, is a
-# line read left to right).
+# line read left to right; for a right-to-left text holding a number or a Latin word, each step
+# judged the way the eye goes: right between two left-to-right letters, left otherwise).
 import sys, os, json, glob, subprocess, statistics as st
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../../shared/tools"))
 import callipack_measure as cm
@@ -16,7 +17,9 @@ cli = sys.argv[1]; out = sys.argv[2]
 cases = [("hebrew", "שלום עולם", ["--fonts", "DejaVu Sans"], "rtl"),
          ("arabic", "سلام عليكم", ["--fonts", "DejaVu Sans"], "rtl"),
          ("cjk-rows", "鳥鳥鳥 山水花", ["--fonts", "WenQuanYi Micro Hei"], "ltr"),
-         ("cjk-columns", "鳥鳥鳥 山水花", ["--fonts", "WenQuanYi Micro Hei", "--columns"], "columns")]
+         ("cjk-columns", "鳥鳥鳥 山水花", ["--fonts", "WenQuanYi Micro Hei", "--columns"], "columns"),
+         ("hebrew-number", "שנת 2007", ["--fonts", "DejaVu Sans"], "bidi"),
+         ("hebrew-english", "שלום world עולם", ["--fonts", "DejaVu Sans"], "bidi")]
 only = sys.argv[3:] 
 os.makedirs(out, exist_ok=True)
 for name, text, extra, mode in cases:
@@ -33,7 +36,16 @@ for name, text, extra, mode in cases:
         boxes = cm.glyph_boxes(svg)
         if mode == "columns":
             boxes = [(y0, -x1, y1, -x0, cy, -cx) for (x0, y0, x1, y1, cx, cy) in boxes]
-        k = cm.reading_steps(boxes, mode == "rtl")
+        if mode == "bidi":
+            # A right-to-left text with left-to-right runs (digits, Latin): each step is judged in
+            # the direction a reader's eye goes — right between two left-to-right letters, left
+            # otherwise (within Hebrew, and the jumps between runs, which go the line's way).
+            letters = [c for c in text if not c.isspace()]
+            ltr = [c.isdigit() or c.isascii() for c in letters]
+            mirrored, straight = cm.reading_steps(boxes, True), cm.reading_steps(boxes, False)
+            k = [straight[i] if ltr[i] and ltr[i + 1] else mirrored[i] for i in range(len(letters) - 1)]
+        else:
+            k = cm.reading_steps(boxes, mode == "rtl")
         score = (k.count("right") + k.count("return") + 0.5 * k.count("down")) / len(k)
         rows.append({"case": case, "reading": score, "coverage": fig["coverage"], "outside": fig["outside"],
                      "overlap": fig["overlap"], "glyphs": fig["glyphs"], "torn": len(fig["torn"])})

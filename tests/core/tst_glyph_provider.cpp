@@ -2,6 +2,8 @@
 // GlyphProvider against the paper's four typefaces, installed from Debian packages
 // (fonts-urw-base35, ttf-bitstream-vera, fonts-dejavu-core); no font is bundled.
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
+#include <callipack/model/project.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/geometry/topology.h>
 
@@ -84,6 +86,7 @@ private slots:
     void concurrentCallsAgree();
     void joiningNeighbours();
     void arabicContextualForms();
+    void verticalFormsInColumns();
     void clusterIsOneOutlineWithItsMarks();
     void clusterWithoutMarkGlyph();
 };
@@ -541,6 +544,38 @@ void TestGlyphProvider::arabicContextualForms()
             QVERIFY2(paths[i] != paths[j], qPrintable(QStringLiteral("forms %1 and %2 are the same").arg(i).arg(j)));
     // The initial form is narrower than the isolated one (its tail is the join).
     QVERIFY(paths[1].boundingRect().width() < paths[0].boundingRect().width());
+}
+
+void TestGlyphProvider::verticalFormsInColumns()
+{
+    // Issue 14, columns: a corner bracket and a parenthesis shaped top to bottom take the font's
+    // vertical forms (OpenType vert in WenQuanYi Micro Hei): the parenthesis lies on its side
+    // (wider than tall, where the upright one is taller than wide). An ideograph is unchanged,
+    // and glyphTextOf marks only punctuation, and only in columns.
+    GlyphProvider provider;
+    const QString family = QStringLiteral("WenQuanYi Micro Hei");
+    QString error;
+    for (const char32_t c : {U'\uff08', U'\u300c'}) {
+        GlyphText upright(c), vertical(c);
+        vertical.vertical = true;
+        const std::optional<GlyphOutline> a = provider.outline(family, upright, &error);
+        const std::optional<GlyphOutline> b = provider.outline(family, vertical, &error);
+        QVERIFY2(a && b, qPrintable(error));
+        const QRectF ra = a->path.boundingRect(), rb = b->path.boundingRect();
+        QVERIFY2(ra.height() > ra.width() && rb.width() > rb.height(),
+                 qPrintable(QStringLiteral("U+%1: %2 x %3 upright, %4 x %5 in a column").arg(uint(c), 4, 16)
+                                .arg(ra.width()).arg(ra.height()).arg(rb.width()).arg(rb.height())));
+        QVERIFY(b->advance > 0.5);
+    }
+    GlyphText bird(U'\u9ce5');
+    bird.vertical = true;
+    QCOMPARE(provider.outline(family, bird, &error)->path, provider.outline(family, GlyphText(U'\u9ce5'), &error)->path);
+
+    using callipack::model::TextFlow;
+    const QVector<callipack::model::Letter> letters = callipack::model::lettersForText(QStringLiteral("\u300c\u9ce5\u300d"));
+    QVERIFY(callipack::geometry::glyphTextOf(letters, 0, TextFlow::Columns).vertical);
+    QVERIFY(!callipack::geometry::glyphTextOf(letters, 1, TextFlow::Columns).vertical);
+    QVERIFY(!callipack::geometry::glyphTextOf(letters, 0, TextFlow::Rows).vertical);
 }
 
 void TestGlyphProvider::clusterIsOneOutlineWithItsMarks()

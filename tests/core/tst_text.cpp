@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The text model of issue 14: letters as grapheme clusters of the NFC text, each knowing its
 // word and line; what a text may not hold.
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/model/project.h>
+#include <callipack/stages/subdivider.h>
 
 #include <QTest>
 
@@ -22,6 +25,10 @@ private slots:
     void renumberMakesIndicesValid();
     void retextKeepsTheLettersThatStay();
     void retextKeepsOnlyTheSameGlyph();
+    void bidiVisualOrder_data();
+    void bidiVisualOrder();
+    void mixedLinesGiveTheirVisualOrderToPlacement();
+    void bracketsInRightToLeftRunsAreMirrored();
 };
 
 namespace {
@@ -217,6 +224,88 @@ void tst_Text::retextKeepsOnlyTheSameGlyph()
     QVERIFY(joiningOf(beh, 1) == (Joining{true, true}));
     QVERIFY(joiningOf(beh, 2) == (Joining{true, false})); // the next word does not join it
     QVERIFY(joiningOf(beh, 3) == (Joining{false, false}));
+}
+
+void tst_Text::bidiVisualOrder_data()
+{
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<bool>("rightToLeft");
+    QTest::addColumn<QString>("visual"); // each line's letters left to right, lines by '|'
+    QTest::newRow("latin") << QStringLiteral("abc def") << false << QStringLiteral("abcdef");
+    QTest::newRow("hebrew") << QStringLiteral("\u05e9\u05dc\u05d5\u05dd") << true << QStringLiteral("\u05dd\u05d5\u05dc\u05e9");
+    // "the year 2007": the number reads left to right inside the right-to-left line.
+    QTest::newRow("hebrew and a number") << QStringLiteral("\u05e9\u05e0\u05ea 2007") << true
+                                         << QStringLiteral("2007\u05ea\u05e0\u05e9");
+    QTest::newRow("an English word in Hebrew")
+        << QStringLiteral("\u05e9\u05dc\u05d5\u05dd world \u05e2\u05d5\u05dc\u05dd") << true
+        << QStringLiteral("\u05dd\u05dc\u05d5\u05e2world\u05dd\u05d5\u05dc\u05e9");
+    QTest::newRow("a Hebrew word in English") << QStringLiteral("see \u05e9\u05dc\u05d5\u05dd now") << false
+                                              << QStringLiteral("see\u05dd\u05d5\u05dc\u05e9now");
+    // W2: a number after Arabic letters is an Arabic number, still drawn left to right.
+    QTest::newRow("arabic and a number") << QStringLiteral("\u0633\u0646\u0629 2007") << true
+                                         << QStringLiteral("2007\u0629\u0646\u0633");
+    // W5 and W4: a percent sign and a thousands separator belong to their number.
+    QTest::newRow("percent") << QStringLiteral("\u05de\u05d7\u05d9\u05e8 10% \u05d4\u05d9\u05d5\u05dd") << true
+                             << QStringLiteral("\u05dd\u05d5\u05d9\u05d410%\u05e8\u05d9\u05d7\u05de");
+    QTest::newRow("thousands") << QStringLiteral("\u05e2\u05d3 1,000") << true << QStringLiteral("1,000\u05d3\u05e2");
+    QTest::newRow("latin number and percent") << QStringLiteral("abc 12% def") << false << QStringLiteral("abc12%def");
+    // N1: brackets between two right-to-left letters are right to left.
+    QTest::newRow("brackets") << QStringLiteral("(\u05d0\u05d1)") << true << QStringLiteral(")\u05d1\u05d0(");
+    QTest::newRow("two lines") << QStringLiteral("\u05d0\u05d1 12\n\u05d2\u05d3") << true
+                               << QStringLiteral("12\u05d1\u05d0|\u05d3\u05d2");
+}
+
+void tst_Text::bidiVisualOrder()
+{
+    QFETCH(QString, text);
+    QFETCH(bool, rightToLeft);
+    QFETCH(QString, visual);
+    const QVector<Letter> ls = lettersForText(text);
+    QCOMPARE(readsRightToLeft(ls), rightToLeft);
+    const QVector<int> ranks = visualRanks(ls, rightToLeft);
+    QStringList lines;
+    for (int line = 0; line < lineCount(ls); ++line) {
+        QVector<QString> at;
+        for (int i = 0; i < ls.size(); ++i)
+            if (ls[i].line == line) {
+                if (at.size() <= ranks[i])
+                    at.resize(ranks[i] + 1);
+                QVERIFY2(at[ranks[i]].isEmpty(), "two letters at one place");
+                at[ranks[i]] = codePointToString(ls[i].character);
+            }
+        lines << QStringList(at.begin(), at.end()).join(QString());
+    }
+    QCOMPARE(lines.join(QLatin1Char('|')), visual);
+}
+
+void tst_Text::mixedLinesGiveTheirVisualOrderToPlacement()
+{
+    using callipack::stages::textLayoutOf;
+    // One direction: the placement needs no visual order.
+    QVERIFY(textLayoutOf(lettersForText(QStringLiteral("abc def"))).visual.isEmpty());
+    const auto hebrew = textLayoutOf(lettersForText(QStringLiteral("\u05e9\u05dc\u05d5\u05dd")));
+    QVERIFY(hebrew.rightToLeft);
+    QVERIFY(hebrew.visual.isEmpty());
+    QVERIFY(hebrew.leftward(0));
+    // "שנת 2007": leftwards through the word, leftwards to the number's first digit, then right.
+    const auto mixed = textLayoutOf(lettersForText(QStringLiteral("\u05e9\u05e0\u05ea 2007")));
+    QVERIFY(mixed.rightToLeft);
+    QCOMPARE(mixed.visual.size(), 7);
+    QVERIFY(mixed.leftward(0));
+    QVERIFY(mixed.leftward(2));
+    QVERIFY(!mixed.leftward(3));
+    QVERIFY(!mixed.leftward(5));
+}
+
+void tst_Text::bracketsInRightToLeftRunsAreMirrored()
+{
+    using callipack::geometry::glyphTextOf;
+    const QVector<Letter> rtl = lettersForText(QStringLiteral("(\u05d0\u05d1)"));
+    QCOMPARE(glyphTextOf(rtl, 0).character, char32_t(U')'));
+    QCOMPARE(glyphTextOf(rtl, 3).character, char32_t(U'('));
+    QCOMPARE(glyphTextOf(rtl, 1).character, char32_t(U'\u05d0'));
+    const QVector<Letter> ltr = lettersForText(QStringLiteral("(ab)"));
+    QCOMPARE(glyphTextOf(ltr, 0).character, char32_t(U'('));
 }
 
 QTEST_APPLESS_MAIN(tst_Text)

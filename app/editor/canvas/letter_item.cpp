@@ -79,7 +79,7 @@ void LetterItem::refresh()
             m_families.clear();
             m_family.clear();
         }
-    } else if (const geometry::GlyphText text = geometry::glyphTextOf(m_project->letters(), m_index);
+    } else if (const geometry::GlyphText text = geometry::glyphTextOf(m_project->letters(), m_index, m_project->textFlow());
                m_emPath.isEmpty() || text != m_text || families != m_families) {
         loadOutline(text, families);
     }

@@ -126,8 +126,8 @@ LegibilityWatcher::Key LegibilityWatcher::keyOf(int letter) const
     QDataStream out(&key.bytes, QIODevice::WriteOnly);
     const geometry::GlyphText text = m_project->letters()[letter].isShape()
         ? geometry::GlyphText(glyph.chosen.glyph)
-        : geometry::glyphTextOf(m_project->letters(), letter, glyph.chosen.glyph);
-    out << glyph.outline << uint(text.character) << text.marks << text.joinsBefore << text.joinsAfter
+        : geometry::glyphTextOf(m_project->letters(), letter, glyph.chosen.glyph, m_project->textFlow());
+    out << glyph.outline << uint(text.character) << text.marks << text.joinsBefore << text.joinsAfter << text.vertical
         << glyph.chosen.fontFamily << m_project->letters()[letter].shape;
     return key;
 }
@@ -169,7 +169,7 @@ void LegibilityWatcher::submit()
             [worker, generation = m_generation, letter, bytes = key.bytes, outline = glyph.outline,
              text = m_project->letters()[letter].isShape()
                  ? geometry::GlyphText(glyph.chosen.glyph)
-                 : geometry::glyphTextOf(m_project->letters(), letter, glyph.chosen.glyph),
+                 : geometry::glyphTextOf(m_project->letters(), letter, glyph.chosen.glyph, m_project->textFlow()),
              family = glyph.chosen.fontFamily, shape = m_project->letters()[letter].shape] {
                 worker->work(generation, letter, bytes, outline, text, family, shape);
             },

@@ -260,6 +260,8 @@ struct GlyphProvider::Private {
         hb_buffer_add_utf16(buffer, reinterpret_cast<const uint16_t *>(all.utf16()), int(all.size()),
                             unsigned(offset), int(cluster.size()));
         hb_buffer_guess_segment_properties(buffer);
+        if (text.vertical)
+            hb_buffer_set_direction(buffer, HB_DIRECTION_TTB); // the vertical forms (vert, vrt2)
         hb_shape(hbFont(ftFace), buffer, nullptr, 0);
         unsigned count = 0;
         const hb_glyph_info_t *infos = hb_buffer_get_glyph_infos(buffer, &count);
@@ -275,9 +277,12 @@ struct GlyphProvider::Private {
                 ok = false;
                 break;
             }
+            // Top to bottom, the offsets are from the glyph's vertical origin: the glyphs are
+            // drawn as a horizontal run instead (one glyph, in practice: a bracket or a dash).
+            const double dx = text.vertical ? 0.0 : positions[g].x_offset;
+            const double dy = text.vertical ? 0.0 : positions[g].y_offset;
             const std::optional<QPainterPath> piece =
-                glyphPath(ftFace, infos[g].codepoint, pen + positions[g].x_offset, positions[g].y_offset,
-                          what, familyName, error);
+                glyphPath(ftFace, infos[g].codepoint, pen + dx, dy, what, familyName, error);
             if (!piece) {
                 ok = false;
                 break;
@@ -289,7 +294,8 @@ struct GlyphProvider::Private {
             } else {
                 path.addPath(*piece);
             }
-            pen += positions[g].x_advance;
+            pen += text.vertical ? hb_font_get_glyph_h_advance(hbFont(ftFace), infos[g].codepoint)
+                                 : positions[g].x_advance;
         }
         hb_buffer_destroy(buffer);
         if (!ok)

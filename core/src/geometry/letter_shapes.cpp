@@ -2,22 +2,29 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 
+#include <QChar>
+
 namespace callipack::geometry {
 
-GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i, char32_t drawn)
+GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i, char32_t drawn, model::TextFlow flow)
 {
     // The joining is the letter's as typed: case variants exist only in scripts that do not join.
     const model::Joining joins = model::joiningOf(letters, i);
+    // A bracket in a right-to-left run is drawn mirrored (UAX #9, L4): "(" opens to the left.
+    if (drawn == letters[i].character && QChar::hasMirrored(drawn)
+        && model::bidiLevels(letters, model::readsRightToLeft(letters))[i] % 2)
+        drawn = QChar::mirroredChar(drawn);
     GlyphText t(drawn);
     t.marks = letters[i].marks;
     t.joinsBefore = joins.before;
     t.joinsAfter = joins.after;
+    t.vertical = flow == model::TextFlow::Columns && (QChar::isPunct(drawn) || QChar::isSymbol(drawn));
     return t;
 }
 
-GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i)
+GlyphText glyphTextOf(const QVector<model::Letter> &letters, int i, model::TextFlow flow)
 {
-    return glyphTextOf(letters, i, letters[i].character);
+    return glyphTextOf(letters, i, letters[i].character, flow);
 }
 
 std::optional<LetterShape> letterShape(const QStringList &typefaces, const GlyphText &text,
@@ -37,11 +44,11 @@ std::optional<LetterShape> letterShape(const QStringList &typefaces, const Glyph
 }
 
 std::optional<LetterShape> letterShape(const QVector<model::Letter> &letters, int i, const QStringList &typefaces,
-                                       const GlyphProvider &glyphs, QString *error)
+                                       const GlyphProvider &glyphs, QString *error, model::TextFlow flow)
 {
     if (letters[i].isShape())
         return LetterShape{QString(), letters[i].shape};
-    return letterShape(typefaces, glyphTextOf(letters, i), glyphs, error);
+    return letterShape(typefaces, glyphTextOf(letters, i, flow), glyphs, error);
 }
 
 std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &project, const GlyphProvider &glyphs,
@@ -50,7 +57,8 @@ std::optional<QVector<QPainterPath>> letterShapes(const model::ProjectData &proj
     QVector<QPainterPath> shapes;
     shapes.reserve(project.letters.size());
     for (int i = 0; i < project.letters.size(); ++i) {
-        const std::optional<LetterShape> shape = letterShape(project.letters, i, project.typefaces, glyphs, error);
+        const std::optional<LetterShape> shape =
+            letterShape(project.letters, i, project.typefaces, glyphs, error, project.textFlow);
         if (!shape)
             return std::nullopt;
         shapes.append(shape->path);

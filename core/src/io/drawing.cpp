@@ -221,7 +221,7 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
             // that has it.
             QString message;
             const std::optional<geometry::LetterShape> shape =
-                geometry::letterShape(project.letters, i, project.typefaces, glyphs, &message);
+                geometry::letterShape(project.letters, i, project.typefaces, glyphs, &message, project.textFlow);
             if (!shape)
                 return setError(message);
             drawn.glyphCharacter = letter.character;

@@ -205,10 +205,10 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             bool covered = false;
             for (char32_t variant : variants)
                 for (const QString &family : families)
-                    covered = covered || glyphs.hasGlyph(family, geometry::glyphTextOf(project.letters, i, variant));
+                    covered = covered || glyphs.hasGlyph(family, geometry::glyphTextOf(project.letters, i, variant, project.textFlow));
             bool fellBack = false;
             const std::optional<QString> fallback = covered ? std::nullopt
-                : glyphs.familyFor(families, geometry::glyphTextOf(project.letters, i), nullptr, &fellBack);
+                : glyphs.familyFor(families, geometry::glyphTextOf(project.letters, i, project.textFlow), nullptr, &fellBack);
             if (fallback && fellBack) {
                 families = {*fallback};
                 const QString note = QStringLiteral("%1 is in none of the candidate typefaces; it is drawn in %2, an "
@@ -220,7 +220,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         }
         for (char32_t variant : variants) {
             for (const QString &family : families) {
-                const geometry::GlyphText text = geometry::glyphTextOf(project.letters, i, variant);
+                const geometry::GlyphText text = geometry::glyphTextOf(project.letters, i, variant, project.textFlow);
                 if (!glyphs.hasGlyph(family, text))
                     continue;
                 QString message;
@@ -393,7 +393,7 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         source = project.letters[letter].shape;
     } else {
         const std::optional<geometry::GlyphOutline> outline =
-            glyphs.outline(candidate.fontFamily, geometry::glyphTextOf(project.letters, letter, candidate.glyph), &message);
+            glyphs.outline(candidate.fontFamily, geometry::glyphTextOf(project.letters, letter, candidate.glyph, project.textFlow), &message);
         if (!outline)
             return setError(message);
         source = outline->path;

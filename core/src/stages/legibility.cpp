@@ -115,7 +115,7 @@ std::optional<GlyphCheck> checkGlyph(const model::ProjectData &project, const mo
     if (letter.isShape()) {
         source = letter.shape;
     } else {
-        const std::optional<geometry::GlyphOutline> outline = glyphs.outline(glyph.chosen.fontFamily, geometry::glyphTextOf(project.letters, glyph.letter, glyph.chosen.glyph), nullptr);
+        const std::optional<geometry::GlyphOutline> outline = glyphs.outline(glyph.chosen.fontFamily, geometry::glyphTextOf(project.letters, glyph.letter, glyph.chosen.glyph, project.textFlow), nullptr);
         if (!outline)
             return std::nullopt;
         source = outline->path;

@@ -39,7 +39,7 @@ std::optional<double> drawnBaseline(const ProjectData &project, const WarpedGlyp
         || g.chosen.fontFamily.isEmpty())
         return std::nullopt;
     const std::optional<geometry::GlyphOutline> outline =
-        glyphs.outline(g.chosen.fontFamily, geometry::glyphTextOf(project.letters, g.letter, g.chosen.glyph));
+        glyphs.outline(g.chosen.fontFamily, geometry::glyphTextOf(project.letters, g.letter, g.chosen.glyph, project.textFlow));
     if (!outline)
         return std::nullopt;
     const QRectF em = outline->path.boundingRect(), drawn = g.outline.boundingRect();

@@ -156,18 +156,18 @@ QString wordRegionProblem(const model::ProjectData &data)
 TextLayout textLayoutOf(const QVector<model::Letter> &letters)
 {
     TextLayout t;
-    int rtl = 0, ltr = 0;
     for (const model::Letter &l : letters) {
         t.words.append(l.word);
         t.lines.append(l.line);
-        switch (QChar::direction(l.character)) {
-        case QChar::DirR:
-        case QChar::DirAL: ++rtl; break;
-        case QChar::DirL: ++ltr; break;
-        default: break;
-        }
     }
-    t.rightToLeft = rtl > ltr;
+    t.rightToLeft = model::readsRightToLeft(letters);
+    // The visual order only where a line mixes directions; otherwise the direction says it all.
+    const QVector<int> ranks = model::visualRanks(letters, t.rightToLeft);
+    for (int i = 0; i + 1 < letters.size(); ++i)
+        if (letters[i].line == letters[i + 1].line && (ranks[i + 1] < ranks[i]) != t.rightToLeft) {
+            t.visual = ranks;
+            break;
+        }
     return t;
 }
 

@@ -37,6 +37,10 @@ struct CALLIPACK_CORE_EXPORT GlyphText {
     QString marks;          ///< the cluster's other code points (combining marks, …)
     bool joinsBefore = false; ///< the previous letter of the word joins this one
     bool joinsAfter = false;  ///< the next letter of the word joins this one
+    /// The letter stands in a column (model::TextFlow::Columns): shaped top to bottom, so
+    /// brackets, dashes and the like take the font's vertical forms (OpenType `vert`: "「" drawn
+    /// as "﹁"). Only punctuation and symbols are so marked; letters and ideographs stay upright.
+    bool vertical = false;
 
     GlyphText() = default;
     /// A lone code point (no marks, no neighbours).
@@ -48,17 +52,17 @@ struct CALLIPACK_CORE_EXPORT GlyphText {
     /// The cluster as a string.
     QString text() const;
     /// One code point in its nominal form: no shaping needed.
-    bool nominal() const { return marks.isEmpty() && !joinsBefore && !joinsAfter; }
+    bool nominal() const { return marks.isEmpty() && !joinsBefore && !joinsAfter && !vertical; }
     friend bool operator==(const GlyphText &a, const GlyphText &b)
     {
         return a.character == b.character && a.marks == b.marks && a.joinsBefore == b.joinsBefore
-            && a.joinsAfter == b.joinsAfter;
+            && a.joinsAfter == b.joinsAfter && a.vertical == b.vertical;
     }
     friend bool operator!=(const GlyphText &a, const GlyphText &b) { return !(a == b); }
     friend bool operator<(const GlyphText &a, const GlyphText &b)
     {
-        return std::tie(a.character, a.marks, a.joinsBefore, a.joinsAfter)
-            < std::tie(b.character, b.marks, b.joinsBefore, b.joinsAfter);
+        return std::tie(a.character, a.marks, a.joinsBefore, a.joinsAfter, a.vertical)
+            < std::tie(b.character, b.marks, b.joinsBefore, b.joinsAfter, b.vertical);
     }
 };
 

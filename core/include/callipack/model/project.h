@@ -88,6 +88,20 @@ CALLIPACK_CORE_EXPORT Joining joiningOf(char32_t character, char32_t before, cha
 /// nothing).
 CALLIPACK_CORE_EXPORT Joining joiningOf(const QVector<Letter> &letters, int i);
 
+/// Bidirectional text (issue 14; Unicode's bidi algorithm, UAX #9, for text without explicit
+/// embeddings). A text reads right to left when more of its letters are of right-to-left
+/// scripts (Hebrew, Arabic: bidi classes R and AL) than of left-to-right ones; that direction is
+/// every line's paragraph direction, so a Hebrew line that starts with an English word still
+/// runs from the right.
+CALLIPACK_CORE_EXPORT bool readsRightToLeft(const QVector<Letter> &letters);
+/// The embedding level of each letter (0, 1, 2: even runs left to right, odd right to left), each
+/// line resolved as a paragraph of the given direction with a space between words (rules W1–W7,
+/// N1–N2, I1–I2): "2007" in a Hebrew line is at level 2, the Hebrew at 1.
+CALLIPACK_CORE_EXPORT QVector<int> bidiLevels(const QVector<Letter> &letters, bool rightToLeft);
+/// Where each letter is drawn along its line, left to right (0 the leftmost letter of its line;
+/// rule L2 on the levels): the visual order a reader sees.
+CALLIPACK_CORE_EXPORT QVector<int> visualRanks(const QVector<Letter> &letters, bool rightToLeft);
+
 /// The project with a new text (issue 14): `letters` replace the old ones, and each letter
 /// that stays keeps its seed, style and shape, its subregion and its glyph (hand edits
 /// included), renumbered. What stays: the unchanged words (longest common subsequence of the

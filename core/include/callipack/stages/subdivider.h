@@ -18,13 +18,26 @@ struct TextLayout {
     QVector<int> words;                   ///< per letter; empty: all letters are one word
     QVector<int> lines;                   ///< per letter; empty: one line
     bool rightToLeft = false;             ///< the text reads right to left (Hebrew, Arabic)
+    /// Per letter, where it stands along its line, left to right (model::visualRanks), when a
+    /// line mixes directions ("2007" in a Hebrew line reads left to right); empty when every
+    /// line runs one way, the text's.
+    QVector<int> visual;
     /// word / line of letter i (0 when not given)
     int word(int i) const { return i < words.size() ? words[i] : 0; }
     int line(int i) const { return i < lines.size() ? lines[i] : 0; }
+    /// Whether the reader's eye goes left from letter i to letter i + 1 on one line: the text's
+    /// direction, or in a line that mixes directions, where the two are drawn.
+    bool leftward(int i) const
+    {
+        if (i >= 0 && i + 1 < visual.size() && line(i) == line(i + 1))
+            return visual[i + 1] < visual[i];
+        return rightToLeft;
+    }
 };
 
-/// The text layout of a project's letters (words, lines, and right to left when most of its
-/// letters are of a right-to-left script).
+/// The text layout of a project's letters (words, lines, the direction: right to left when
+/// most of its letters are of a right-to-left script, and the visual order of lines that mix
+/// directions).
 CALLIPACK_CORE_EXPORT TextLayout textLayoutOf(const QVector<model::Letter> &letters);
 
 /// What automatic letter placement works on.
@@ -91,5 +104,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/3.0"
+#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/3.1"
 Q_DECLARE_INTERFACE(callipack::stages::Subdivider, CALLIPACK_SUBDIVIDER_IID)
