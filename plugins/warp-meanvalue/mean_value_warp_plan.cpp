@@ -85,54 +85,62 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
 
     // §3.3: "we place the same number of sample points evenly around both C_i and R_i".
     m_hullSamples = sampleByArcLength(m_hull, m_n, topmostVertex(m_hull, m_eps));
-    m_regionSamples = sampleByArcLength(region, m_n, topmostVertex(region, 1e-9 * diagonal(region)));
+    // What depends on R_i alone — its samples, their convex partition and pieces, its raster —
+    // is the same for every candidate of a letter (typefaces × cases, and the plans the host
+    // makes again to draw the cheapest): built once and shared (issue 16).
+    const RegionKey key{input.region, input.regionContours, m_n, options.fitted};
+    if (const std::shared_ptr<const RegionParts> parts = regionParts().find(key)) {
+        m_regionSamples = parts->samples;
+        m_rx = parts->rx;
+        m_ry = parts->ry;
+        m_partition = parts->partition;
+        m_whole = parts->whole;
+        m_chains = parts->chains;
+        m_edges = parts->edges;
+        m_pieces = parts->pieces;
+        m_diagonals = parts->diagonals;
+        m_toMask = parts->toMask;
+        m_regionMask = parts->mask;
+    } else {
+        m_regionSamples = sampleByArcLength(region, m_n, topmostVertex(region, 1e-9 * diagonal(region)));
+        m_rx.resize(size_t(2 * m_n));
+        m_ry.resize(size_t(2 * m_n));
+        for (int j = 0; j < m_n; ++j) {
+            m_rx[size_t(j)] = m_rx[size_t(j + m_n)] = m_regionSamples[j].x();
+            m_ry[size_t(j)] = m_ry[size_t(j + m_n)] = m_regionSamples[j].y();
+        }
+        // §3.3: "we partition R_i into convex pieces using the approximation algorithm of Greene".
+        m_partition = convexPartition(m_regionSamples);
+        m_whole = m_partition.method == ConvexPartition::Method::Whole;
+        buildPieces();
+        if (options.fitted)
+            buildRegionMask(region, input.regionContours);
+        auto made = std::make_shared<RegionParts>();
+        made->samples = m_regionSamples;
+        made->rx = m_rx;
+        made->ry = m_ry;
+        made->partition = m_partition;
+        made->whole = m_whole;
+        made->chains = m_chains;
+        made->edges = m_edges;
+        made->pieces = m_pieces;
+        made->diagonals = m_diagonals;
+        made->toMask = m_toMask;
+        made->mask = m_regionMask;
+        regionParts().insert(key, std::move(made));
+    }
     m_hx.resize(size_t(m_n));
     m_hy.resize(size_t(m_n));
-    m_rx.resize(size_t(2 * m_n));
-    m_ry.resize(size_t(2 * m_n));
     for (int j = 0; j < m_n; ++j) {
         m_hx[size_t(j)] = m_hullSamples[j].x();
         m_hy[size_t(j)] = m_hullSamples[j].y();
-        m_rx[size_t(j)] = m_rx[size_t(j + m_n)] = m_regionSamples[j].x();
-        m_ry[size_t(j)] = m_ry[size_t(j + m_n)] = m_regionSamples[j].y();
     }
-
-    // §3.3: "we partition R_i into convex pieces using the approximation algorithm of Greene".
-    m_partition = convexPartition(m_regionSamples);
-    m_whole = m_partition.method == ConvexPartition::Method::Whole;
-    buildPieces();
     m_shifts = m_n;
     if (options.fitted)
         buildFitted(options.maxStretch, options.maxTurn);
     else
         buildShifts();
     m_fill = options.fill;
-    if (options.fitted) {
-        const QRectF box = region.boundingRect();
-        // At least one cell per container pixel (thin subregions are a few pixels wide), but at
-        // most kMaxMaskSide cells a side: a subregion of a 24-megapixel container is thousands
-        // of pixels wide, and every search on this raster (the inscribed copy, the blend's
-        // march) would grow with it (issue 16; the shared silhouettes' regions stay below it).
-        const double side = std::max(1.0, std::max(box.width(), box.height()));
-        const double scale = std::min(std::clamp(256.0 / side, 1.0, 8.0), kMaxMaskSide / side);
-        m_toMask = QTransform::fromTranslate(-box.left(), -box.top()) * QTransform::fromScale(scale, scale);
-        m_regionMask = QImage(int(std::ceil(box.width() * scale)) + 1, int(std::ceil(box.height() * scale)) + 1,
-                              QImage::Format_Grayscale8);
-        m_regionMask.fill(0);
-        QPainter painter(&m_regionMask);
-        painter.setTransform(m_toMask);
-        QPainterPath inside;
-        inside.setFillRule(Qt::OddEvenFill);
-        for (const QPolygonF &contour : input.regionContours)
-            if (contour.size() >= 3 && isFinite(contour))
-                inside.addPolygon(contour), inside.closeSubpath();
-        if (inside.isEmpty())
-            inside.addPolygon(region);
-        painter.fillPath(inside, Qt::white);
-        // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
-        // inside (the host cuts the final outline at the subregion's exact boundary).
-        painter.strokePath(inside, QPen(Qt::white, 2.0 / scale));
-    }
 
     // §3.3: the outlines "are approximated by piecewise-linear paths"; long straight edges are
     // split so that they bend with the warp instead of staying straight chords.
@@ -157,6 +165,63 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     if (options.fitted && options.scoringStride > 1)
         prepareScoring(dense, options.scoringStride);
     m_coarseTurns = options.fitted && options.coarseTurns;
+}
+
+void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours)
+{
+    const QRectF box = region.boundingRect();
+    // At least one cell per container pixel (thin subregions are a few pixels wide), but at
+    // most kMaxMaskSide cells a side: a subregion of a 24-megapixel container is thousands of
+    // pixels wide, and every search on this raster (the inscribed copy, the blend's march)
+    // would grow with it (issue 16; the shared silhouettes' regions stay below it).
+    const double side = std::max(1.0, std::max(box.width(), box.height()));
+    const double scale = std::min(std::clamp(256.0 / side, 1.0, 8.0), kMaxMaskSide / side);
+    m_toMask = QTransform::fromTranslate(-box.left(), -box.top()) * QTransform::fromScale(scale, scale);
+    m_regionMask = QImage(int(std::ceil(box.width() * scale)) + 1, int(std::ceil(box.height() * scale)) + 1,
+                          QImage::Format_Grayscale8);
+    m_regionMask.fill(0);
+    QPainter painter(&m_regionMask);
+    painter.setTransform(m_toMask);
+    QPainterPath inside;
+    inside.setFillRule(Qt::OddEvenFill);
+    for (const QPolygonF &contour : regionContours)
+        if (contour.size() >= 3 && isFinite(contour))
+            inside.addPolygon(contour), inside.closeSubpath();
+    if (inside.isEmpty())
+        inside.addPolygon(region);
+    painter.fillPath(inside, Qt::white);
+    // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
+    // inside (the host cuts the final outline at the subregion's exact boundary).
+    painter.strokePath(inside, QPen(Qt::white, 2.0 / scale));
+}
+
+MeanValueWarpPlan::RegionCache &MeanValueWarpPlan::regionParts()
+{
+    static RegionCache cache;
+    return cache;
+}
+
+std::shared_ptr<const MeanValueWarpPlan::RegionParts> MeanValueWarpPlan::RegionCache::find(const RegionKey &key)
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    for (auto it = m_entries.begin(); it != m_entries.end(); ++it)
+        if (it->first == key) {
+            std::shared_ptr<const RegionParts> found = it->second;
+            m_entries.splice(m_entries.begin(), m_entries, it); // most recently used first
+            return found;
+        }
+    return nullptr;
+}
+
+void MeanValueWarpPlan::RegionCache::insert(const RegionKey &key, std::shared_ptr<const RegionParts> parts)
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    for (const auto &entry : m_entries)
+        if (entry.first == key)
+            return; // another thread built it meanwhile
+    m_entries.emplace_front(key, std::move(parts));
+    while (m_entries.size() > kEntries)
+        m_entries.pop_back();
 }
 
 void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int stride)

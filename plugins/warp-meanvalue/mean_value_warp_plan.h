@@ -10,6 +10,9 @@
 #include <QVector>
 
 #include <array>
+#include <list>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace callipack::warp {
@@ -137,13 +140,54 @@ private:
         bool closed = false;              ///< the whole sample polygon: one chain, no diagonals
     };
 
+    /// What a plan takes from R_i alone (issue 16): the same for every candidate of a letter.
+    struct RegionKey {
+        QPolygonF region;
+        QVector<QPolygonF> contours;
+        int samples = 0;
+        bool fitted = false;
+        friend bool operator==(const RegionKey &a, const RegionKey &b)
+        {
+            return a.samples == b.samples && a.fitted == b.fitted && a.region == b.region && a.contours == b.contours;
+        }
+    };
+    struct RegionParts {
+        QPolygonF samples;
+        std::vector<double> rx, ry;
+        ConvexPartition partition;
+        bool whole = false;
+        std::vector<Chain> chains;
+        std::vector<Edge> edges;
+        std::vector<Piece> pieces;
+        std::vector<std::pair<int, int>> diagonals;
+        QTransform toMask;
+        QImage mask;
+    };
+    /// The regions of the last few plans, most recently used first (thread-safe). A rematch or
+    /// a pack matches one letter's candidates together, so a handful is enough.
+    class RegionCache
+    {
+    public:
+        std::shared_ptr<const RegionParts> find(const RegionKey &key);
+        void insert(const RegionKey &key, std::shared_ptr<const RegionParts> parts);
+
+    private:
+        static constexpr size_t kEntries = 8;
+        std::mutex m_mutex;
+        std::list<std::pair<RegionKey, std::shared_ptr<const RegionParts>>> m_entries;
+    };
+    static RegionCache &regionParts();
+
     void buildPieces();
+    void buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours);
     void buildFitted(double maxStretch, double maxTurn);
     /// `subset`: the point indices to warp (thinned contours, then every match point), or null
     /// for all of them.
     stages::WarpOutput warpFitted(int shift, const std::vector<int> *subset = nullptr) const;
-    QPointF warpInPiece(int piece, const double *hx, const double *hy, double px, double py,
-                        std::vector<double> &scratch) const;
+    /// p warped by the mean value coordinates of a piece: its `size` corners on C_i (hx, hy) and
+    /// on R_i (qx, qy), contiguous.
+    QPointF warpInPiece(const double *hx, const double *hy, const double *qx, const double *qy, int size,
+                        double px, double py, std::vector<double> &scratch) const;
     void finish(stages::WarpOutput &output, bool thinned = false) const;
     /// Puts glyph point i's warped place `w` where it belongs: on its contour of the outline
     /// (`contour` follows the points along it), or among the correspondence samples. Inlined: it

@@ -130,23 +130,19 @@ void MeanValueWarpPlan::buildFitted(double maxStretch, double maxTurn)
     }
 }
 
-QPointF MeanValueWarpPlan::warpInPiece(int piece, const double *hx, const double *hy, double px,
-                                       double py, std::vector<double> &scratch) const
+QPointF MeanValueWarpPlan::warpInPiece(const double *hx, const double *hy, const double *qx, const double *qy,
+                                       int size, double px, double py, std::vector<double> &scratch) const
 {
     // Hormann–Floater mean value coordinates of p in the hull piece, applied to the region
-    // piece's corners (§3.3). Written as plain loops over arrays so that they vectorise; the
+    // piece's corners (§3.3). Written as plain loops over arrays so that they vectorise (the
+    // piece's corners come contiguous, gathered once per warp rather than once per point); the
     // rare special cases (p on a corner or an edge) are checked after the fact.
-    const QVector<int> &indices = m_partition.pieces.at(piece);
-    const int size = int(indices.size());
-    scratch.resize(size_t(7 * (size + 1)));
+    scratch.resize(size_t(5 * (size + 1)));
     double *dx = scratch.data(), *dy = dx + size + 1, *r = dy + size + 1, *tan = r + size + 1;
-    double *qx = tan + size + 1, *qy = qx + size + 1, *cross = qy + size + 1;
+    double *cross = tan + size + 1;
     for (int i = 0; i < size; ++i) {
-        const int v = indices[i];
-        dx[i] = hx[v] - px;
-        dy[i] = hy[v] - py;
-        qx[i] = m_regionSamples[v].x();
-        qy[i] = m_regionSamples[v].y();
+        dx[i] = hx[i] - px;
+        dy[i] = hy[i] - py;
     }
     dx[size] = dx[0];
     dy[size] = dy[0];
@@ -197,6 +193,24 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
     const double *fit = m_fits.data() + size_t(shift) * 6;
     const char *empty = m_fittedEmpty.data() + size_t(shift) * m_pieces.size();
     std::vector<double> scratch;
+    // Each piece's corners on C_i (this shift) and on R_i, contiguous, once per warp.
+    const QVector<QVector<int>> &pieces = m_partition.pieces;
+    std::vector<size_t> cornerStart(size_t(pieces.size()) + 1, 0);
+    for (int p = 0; p < pieces.size(); ++p)
+        cornerStart[size_t(p) + 1] = cornerStart[size_t(p)] + size_t(pieces[p].size());
+    std::vector<double> corners(4 * cornerStart.back());
+    double *cornerHx = corners.data(), *cornerHy = cornerHx + cornerStart.back();
+    double *cornerRx = cornerHy + cornerStart.back(), *cornerRy = cornerRx + cornerStart.back();
+    for (int p = 0; p < pieces.size(); ++p) {
+        size_t at = cornerStart[size_t(p)];
+        for (const int v : pieces[p]) {
+            cornerHx[at] = hx[v];
+            cornerHy[at] = hy[v];
+            cornerRx[at] = m_regionSamples[v].x();
+            cornerRy[at] = m_regionSamples[v].y();
+            ++at;
+        }
+    }
     // The hull chords' lengths, once per warp rather than once per point and chord.
     std::vector<double> chordLength(n);
     for (size_t a = 0; a < n; ++a) {
@@ -215,7 +229,9 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
         const int i = subset ? (*subset)[size_t(k)] : k;
         const double px = m_px[size_t(i)], py = m_py[size_t(i)];
         piece = locateFitted(px, py, piece, lines, empty);
-        QPointF w = warpInPiece(piece, hx, hy, px, py, scratch);
+        const size_t at = cornerStart[size_t(piece)];
+        QPointF w = warpInPiece(cornerHx + at, cornerHy + at, cornerRx + at, cornerRy + at,
+                                int(cornerStart[size_t(piece) + 1] - at), px, py, scratch);
         // A point of C_i between two hull points lies outside their chord, where mean value
         // coordinates extrapolate badly: it goes to the region's chord, where its foot on the
         // hull chord goes (the sliver between chord and hull is flattened onto R_i's boundary).

@@ -84,16 +84,22 @@ BENCHMARK(BM_MatchAllLetters)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_RematchOneLetter(benchmark::State &state)
 {
     // A hand edit: letter 3's subregion moves by a pixel, and only that letter is matched again.
+    // Each run moves it a little further, as a drag does, so that nothing the warper keeps
+    // from one region (its parts shared by a letter's candidates) serves the next.
     Fixture &f = fixture();
-    model::ProjectData edited = f.sample;
     const int index = 3;
-    for (model::Subregion &s : edited.subregions)
-        if (s.letter == index)
-            s.path.translate(1.0, 0.5);
+    std::vector<model::ProjectData> drags;
+    for (int k = 0; k < 32; ++k) {
+        drags.push_back(f.sample);
+        for (model::Subregion &s : drags.back().subregions)
+            if (s.letter == index)
+                s.path.translate(1.0 + 0.01 * k, 0.5);
+    }
     stages::SimpleProgress progress;
     QString error;
+    size_t k = 0;
     for (auto _ : state)
-        benchmark::DoNotOptimize(stages::matchGlyphs(edited, {index}, f.glyphs, f.settings, progress, &error));
+        benchmark::DoNotOptimize(stages::matchGlyphs(drags[k++ % drags.size()], {index}, f.glyphs, f.settings, progress, &error));
 }
 BENCHMARK(BM_RematchOneLetter)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -287,6 +287,7 @@ private slots:
     void fittedKeepsTheGlyphsProportions();
     void fittedStaysInsideTheRegion();
     void thinnedScoringKeepsWhatTheMatcherSees();
+    void regionPartsAreSharedOnlyByTheSameRegion();
     void inscribedCopyIsTheGlyphUnwarpedInside();
     void inscribedCopyFindsTheLargestPlace();
     void warpStaysInsideTheRegion_data();
@@ -931,6 +932,31 @@ void TestWarpMeanValue::fittedStaysInsideTheRegion()
         const int outside = outlinePointsOutside(out, region, &total);
         QVERIFY2(outside == 0, qPrintable(QStringLiteral("shift %1: %2 of %3 points outside").arg(k).arg(outside).arg(total)));
     }
+}
+
+void TestWarpMeanValue::regionPartsAreSharedOnlyByTheSameRegion()
+{
+    // Issue 16: what a plan takes from R_i alone (samples, convex partition, raster) is built
+    // once and shared by the plans of the same region — a letter's candidates. A plan that
+    // shares them warps exactly as one that built them, and a plan of another region (or
+    // another sample count) never gets them.
+    const QVariantMap fitted{{QStringLiteral("correspondence"), QStringLiteral("fitted")}};
+    const QPolygonF l = lShape(200);
+    for (int k = 0; k < 12; ++k) // other regions: L's parts are no longer kept
+        plan({glyph(U'o'), ellipse(QPointF(100, 80), 50 + k, 60, 90), 100, {}}, fitted);
+    auto outlines = [](const callipack::stages::WarpPlan &p) {
+        QVector<QVector<QPolygonF>> out;
+        for (int k = 0; k < p.shiftCount(); ++k)
+            out.append(p.warp(k).outline);
+        return out;
+    };
+    const QVector<QVector<QPolygonF>> built = outlines(*plan({glyph(U'a'), l, 100, {l}}, fitted));
+    plan({glyph(U'b'), l, 100, {l}}, fitted); // another candidate of the same letter
+    const QVector<QVector<QPolygonF>> shared = outlines(*plan({glyph(U'a'), l, 100, {l}}, fitted));
+    QVERIFY(built == shared);
+    const QPolygonF e = ellipse(QPointF(100, 80), 90, 60, 90);
+    QVERIFY(outlines(*plan({glyph(U'a'), e, 100, {e}}, fitted)) != built);
+    QVERIFY(outlines(*plan({glyph(U'a'), l, 60, {l}}, fitted)) != built);
 }
 
 void TestWarpMeanValue::thinnedScoringKeepsWhatTheMatcherSees()
