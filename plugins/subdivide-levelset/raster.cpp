@@ -82,7 +82,25 @@ ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, c
         throw stages::StageError(QStringLiteral("%1 forced-cluster curves; a subdivision takes at most %2")
                                      .arg(forced)
                                      .arg(kMaxForcedClusterCurves));
+    // The exclusions drawn one after the other into one mask (their union, pixel for pixel as
+    // each alone): no frame-sized mask per curve (4 × 24 MB for a 24-megapixel elephant's legs).
+    QImage excluded(masks.excluded.data, size.width, size.height, int(masks.excluded.step), QImage::Format_Grayscale8);
+    QPainter painter;
     for (const model::ConstraintCurve &c : curves) {
+        if (c.kind == model::ConstraintCurve::Kind::Exclusion) {
+            if (!painter.isActive()) {
+                painter.begin(&excluded);
+                painter.setRenderHint(QPainter::Antialiasing, false);
+                painter.setPen(Qt::NoPen);
+                painter.setBrush(QColor(255, 255, 255));
+            }
+            QPainterPath path;
+            path.addPolygon(c.polygon);
+            path.closeSubpath();
+            path.setFillRule(Qt::WindingFill);
+            painter.drawPath(path);
+            continue;
+        }
         if (c.kind == model::ConstraintCurve::Kind::ForcedCluster) {
             // Only its bounding box (within the frame) is kept.
             const QRectF bounds = c.polygon.boundingRect();
@@ -99,13 +117,66 @@ ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, c
             masks.forced.push_back({box, rasterizePath(path, QTransform::fromTranslate(-box.x, -box.y), box.size())});
             continue;
         }
-        const cv::Mat1b m = rasterizePolygon(c.polygon, size);
-        if (c.kind == model::ConstraintCurve::Kind::Exclusion)
-            masks.excluded |= m;
-        else
-            masks.wordRegions.push_back(m);
+        masks.wordRegions.push_back(rasterizePolygon(c.polygon, size));
     }
+    if (painter.isActive())
+        painter.end();
     return masks;
+}
+
+std::vector<int> componentAreas(const cv::Mat1b &mask)
+{
+    struct Run {
+        int x0, x1; // [x0, x1)
+    };
+    std::vector<int> parent, area;
+    auto find = [&](int r) {
+        while (parent[size_t(r)] != r) {
+            parent[size_t(r)] = parent[size_t(parent[size_t(r)])];
+            r = parent[size_t(r)];
+        }
+        return r;
+    };
+    std::vector<Run> above, here;
+    int aboveFirst = 0; // index of above[0] among all runs
+    for (int y = 0; y < mask.rows; ++y) {
+        const uchar *row = mask.ptr<uchar>(y);
+        here.clear();
+        for (int x = 0; x < mask.cols;) {
+            if (!row[x]) {
+                ++x;
+                continue;
+            }
+            const int x0 = x;
+            while (x < mask.cols && row[x])
+                ++x;
+            here.push_back({x0, x});
+        }
+        const int first = int(parent.size());
+        size_t a = 0;
+        for (size_t h = 0; h < here.size(); ++h) {
+            const int id = first + int(h);
+            parent.push_back(id);
+            area.push_back(here[h].x1 - here[h].x0);
+            // Runs above that touch it, diagonals included: [x0 − 1, x1] overlaps.
+            while (a < above.size() && above[a].x1 < here[h].x0)
+                ++a;
+            for (size_t b = a; b < above.size() && above[b].x0 <= here[h].x1; ++b) {
+                const int ra = find(aboveFirst + int(b)), rh = find(id);
+                if (ra != rh) {
+                    parent[size_t(rh)] = ra;
+                    area[size_t(ra)] += area[size_t(rh)];
+                }
+            }
+        }
+        above.swap(here);
+        aboveFirst = first;
+    }
+    std::vector<int> areas;
+    for (int r = 0; r < int(parent.size()); ++r)
+        if (parent[size_t(r)] == r)
+            areas.push_back(area[size_t(r)]);
+    return areas;
 }
 
 } // namespace callipack::subdivide

@@ -266,11 +266,10 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     {
         // Room counts only in parts a letter fits in: a field of specks (40,000 one-pixel dots)
         // has usable pixels enough but no place for a single letter (issue 19, item 1).
-        cv::Mat labels, stats, centroids;
-        const int parts = cv::connectedComponentsWithStats(room.inside, labels, stats, centroids, 8, CV_32S);
+        const std::vector<int> areas = componentAreas(room.inside);
+        const int parts = int(areas.size()) + 1;
         int roomy = 0, largest = 0;
-        for (int c = 1; c < parts; ++c) {
-            const int area = stats.at<int>(c, cv::CC_STAT_AREA);
+        for (const int area : areas) {
             largest = std::max(largest, area);
             if (area >= kMinPixelsPerLetter)
                 roomy += area;

@@ -21,6 +21,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <random>
+
 #include <cmath>
 #include <numeric>
 
@@ -263,6 +265,7 @@ class TestSubdivideLevelSet : public QObject
 private slots:
     void initTestCase();
     void isLoadedFromTheBuildTree();
+    void componentAreasAgreeWithOpenCv();
     void declaresItsParameters();
     void regionsPartitionTheContainer_data();
     void regionsPartitionTheContainer();
@@ -1179,6 +1182,39 @@ void TestSubdivideLevelSet::upsampledLabelsReachTheFullResolutionEdge()
         for (int x = 8; x < 20; ++x)
             QCOMPARE(int(joined(y, x)), 1);
     QCOMPARE(int(joined(12, 20)), 2);
+}
+
+void TestSubdivideLevelSet::componentAreasAgreeWithOpenCv()
+{
+    // Issue 16: the placement's room check counts 8-connected parts from row runs (no label
+    // image); the areas are OpenCV's, on specks, diagonal chains, nested rings and noise.
+    std::mt19937 random(7);
+    for (int trial = 0; trial < 40; ++trial) {
+        cv::Mat1b mask(37 + trial, 53, uchar(0));
+        const double density = 0.05 + 0.02 * trial;
+        std::bernoulli_distribution set(std::min(0.9, density));
+        for (int y = 0; y < mask.rows; ++y)
+            for (int x = 0; x < mask.cols; ++x)
+                mask(y, x) = set(random) ? 255 : 0;
+        if (trial % 5 == 0) {
+            mask.setTo(0);
+            cv::circle(mask, {26, 18}, 12, 255, 2);
+            cv::circle(mask, {26, 18}, 5, 255, -1);
+            for (int k = 0; k < 10; ++k)
+                mask(30 + k % 5, k) = 255; // a diagonal zig-zag: one part by 8-connectivity
+        }
+        cv::Mat labels, stats, centroids;
+        const int parts = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+        std::vector<int> expected;
+        for (int c = 1; c < parts; ++c)
+            expected.push_back(stats.at<int>(c, cv::CC_STAT_AREA));
+        std::vector<int> areas = callipack::subdivide::componentAreas(mask);
+        std::sort(expected.begin(), expected.end());
+        std::sort(areas.begin(), areas.end());
+        QVERIFY2(areas == expected, qPrintable(QStringLiteral("trial %1: %2 parts, OpenCV %3").arg(trial).arg(areas.size()).arg(expected.size())));
+    }
+    QVERIFY(callipack::subdivide::componentAreas(cv::Mat1b(5, 5, uchar(0))).empty());
+    QCOMPARE(callipack::subdivide::componentAreas(cv::Mat1b(5, 7, uchar(255))), std::vector<int>{35});
 }
 
 QTEST_GUILESS_MAIN(TestSubdivideLevelSet)

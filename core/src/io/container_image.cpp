@@ -5,6 +5,7 @@
 #include <QPen>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -46,28 +47,60 @@ std::optional<QImage> containerFromImage(const QImage &image, InsideMode mode, Q
             *error = QStringLiteral("the container image is empty");
         return std::nullopt;
     }
-    const QImage argb = image.convertToFormat(QImage::Format_ARGB32);
-    if (mode == InsideMode::Automatic && argb.hasAlphaChannel() && hasTransparency(argb))
-        mode = InsideMode::Alpha;
-
-    const int w = argb.width();
-    const int h = argb.height();
+    // Whether a colour is a candidate inside pixel: dark, or opaque in alpha mode.
+    auto insideColour = [](QRgb c, InsideMode m) {
+        if (m == InsideMode::Alpha)
+            return qAlpha(c) >= 128;
+        // Transparent pixels count as white paper.
+        const int a = qAlpha(c);
+        const int grey = (qGray(c) * a + 255 * (255 - a)) / 255;
+        return grey < 128; // dark
+    };
+    const int w = image.width();
+    const int h = image.height();
     QImage out(w, h, QImage::Format_Grayscale8);
-    // First pass: "dark" classification (or alpha) into out, 0 = candidate inside.
-    for (int y = 0; y < h; ++y) {
-        const QRgb *row = reinterpret_cast<const QRgb *>(argb.constScanLine(y));
-        uchar *o = out.scanLine(y);
-        for (int x = 0; x < w; ++x) {
-            bool inside;
-            if (mode == InsideMode::Alpha) {
-                inside = qAlpha(row[x]) >= 128;
-            } else {
-                // Transparent pixels count as white paper.
-                const int a = qAlpha(row[x]);
-                const int grey = (qGray(row[x]) * a + 255 * (255 - a)) / 255;
-                inside = grey < 128; // dark
-            }
-            o[x] = inside ? 0 : 255;
+    const bool onePerByte = image.format() == QImage::Format_Grayscale8 || image.format() == QImage::Format_Indexed8
+        || image.format() == QImage::Format_Mono || image.format() == QImage::Format_MonoLSB;
+    if (onePerByte) {
+        // A grey or palette image (a silhouette is usually one: a 24-megapixel 1-bit PNG): each
+        // of at most 256 values classified once, with the same rule as below, and no 32-bit copy
+        // of the image (96 MB at 24 megapixels; issue 16).
+        const QImage bytes = image.format() == QImage::Format_Mono || image.format() == QImage::Format_MonoLSB
+            ? image.convertToFormat(QImage::Format_Indexed8)
+            : image;
+        const bool grey = bytes.format() == QImage::Format_Grayscale8;
+        const QVector<QRgb> table = bytes.colorTable();
+        auto colour = [&](int v) { return grey ? qRgb(v, v, v) : (v < table.size() ? table[v] : qRgb(0, 0, 0)); };
+        std::array<bool, 256> used{};
+        for (int y = 0; y < h; ++y) {
+            const uchar *row = bytes.constScanLine(y);
+            for (int x = 0; x < w; ++x)
+                used[row[x]] = true;
+        }
+        bool transparent = false;
+        for (int v = 0; v < 256; ++v)
+            transparent = transparent || (used[size_t(v)] && qAlpha(colour(v)) < 255);
+        if (mode == InsideMode::Automatic && transparent)
+            mode = InsideMode::Alpha;
+        std::array<uchar, 256> value{};
+        for (int v = 0; v < 256; ++v)
+            value[size_t(v)] = insideColour(colour(v), mode) ? 0 : 255;
+        for (int y = 0; y < h; ++y) {
+            const uchar *row = bytes.constScanLine(y);
+            uchar *o = out.scanLine(y);
+            for (int x = 0; x < w; ++x)
+                o[x] = value[row[x]];
+        }
+    } else {
+        const QImage argb = image.convertToFormat(QImage::Format_ARGB32);
+        if (mode == InsideMode::Automatic && argb.hasAlphaChannel() && hasTransparency(argb))
+            mode = InsideMode::Alpha;
+        // First pass: "dark" classification (or alpha) into out, 0 = candidate inside.
+        for (int y = 0; y < h; ++y) {
+            const QRgb *row = reinterpret_cast<const QRgb *>(argb.constScanLine(y));
+            uchar *o = out.scanLine(y);
+            for (int x = 0; x < w; ++x)
+                o[x] = insideColour(row[x], mode) ? 0 : 255;
         }
     }
     bool invert = mode == InsideMode::Light;
