@@ -1303,6 +1303,23 @@ void tst_Cli::perWordCaseKeepsWordsInOneCase()
     QVERIFY2(drawn.startsWith(QStringLiteral("GI")), qPrintable(drawn));
     QCOMPARE(cowCases.size(), 1);
     QVERIFY(drawn.endsWith(QLatin1Char('7')));
+
+    // A word typed as a name keeps its capital: "Da Vinci Code" is set with capital D, V and C
+    // (or a word in capitals), never "da vinci code" — which the cattle (tests/data) got before,
+    // the lower-case glyphs costing less.
+    const Run names = cli({QStringLiteral("pack"), QStringLiteral("--container"),
+                           QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/cattle-2.png"), QStringLiteral("--text"),
+                           QStringLiteral("Da Vinci Code"), QStringLiteral("--judge"), QStringLiteral("none"),
+                           QStringLiteral("--out"), dir.filePath(QStringLiteral("n.svg")), QStringLiteral("--report"), report});
+    QVERIFY2(names.exitCode == 0, names.err.constData());
+    QMap<int, QString> words;
+    for (const QJsonValue &g : QJsonDocument::fromJson(readFile(report)).object().value(QStringLiteral("glyphs")).toArray())
+        words[g.toObject().value(QStringLiteral("word")).toInt()] += g.toObject().value(QStringLiteral("glyph")).toString();
+    QCOMPARE(words.size(), 3);
+    for (const QString &word : std::as_const(words)) {
+        QVERIFY2(word.at(0).isUpper(), qPrintable(word));
+        QVERIFY2(word.mid(1) == word.mid(1).toLower() || word == word.toUpper(), qPrintable(word)); // as typed, or capitals
+    }
 }
 
 void tst_Cli::wordsStandOnOneBaseline()

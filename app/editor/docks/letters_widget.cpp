@@ -8,6 +8,8 @@
 #include "jobs/legibility_watcher.h"
 
 #include <callipack/commands/project_commands.h>
+#include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/model/project.h>
 
 #include <QAbstractItemView>
@@ -294,7 +296,9 @@ void LettersWidget::rebuildTable()
             const model::GlyphCandidate &c = glyph.chosen;
             item->setText(kTypefaceColumn, letters[i].isShape() ? tr("Imported shape") : typefaceText(c.fontFamily));
             item->setToolTip(kTypefaceColumn, c.fontFamily);
-            item->setText(kGlyphColumn, (letters[i].isShape() ? tr("shape") : model::codePointToString(c.glyph))
+            // The character drawn: a bracket of a right-to-left run is mirrored.
+            item->setText(kGlyphColumn, (letters[i].isShape() ? tr("shape")
+                                                              : model::codePointToString(geometry::glyphTextOf(letters, i, c.glyph).character))
                                             + (glyph.handEdited ? tr(" (edited)") : QString())
                                             + (m_stale.contains(i) ? tr(" (stale)") : QString()));
             if (m_stale.contains(i))

@@ -9,6 +9,7 @@
 
 #include <callipack/commands/project_commands.h>
 #include <callipack/geometry/glyph_provider.h>
+#include <callipack/geometry/letter_shapes.h>
 #include <callipack/model/project.h>
 
 #include <QLabel>
@@ -85,7 +86,10 @@ void LettersWidget::fillCandidates()
     for (const model::GlyphCandidate &c : glyph.candidates) {
         auto *item = new QListWidgetItem(m_candidates);
         const QString face = shown.isShape() ? tr("Shape") : typefaceText(c.fontFamily);
-        const QString glyphName = shown.isShape() ? model::letterText(shown) : model::codePointToString(c.glyph);
+        // The character drawn: a bracket of a right-to-left run is mirrored.
+        const QString glyphName = shown.isShape()
+            ? model::letterText(shown)
+            : model::codePointToString(geometry::glyphTextOf(m_project->letters(), letter, c.glyph).character);
         QString label = QStringLiteral("%1 ‘%2’\nΔ %3").arg(face, glyphName, costText(c.costs.total));
         if (!c.warper.isEmpty())
             label += c.warper == QLatin1String("warp-spine") ? tr(" · spine") : QStringLiteral(" · ") + c.warper;

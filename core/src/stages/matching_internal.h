@@ -129,7 +129,8 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
 /// over the word (Δ, plus one per rank below upright and unfolded); caseless letters keep theirs.
 /// When some of the word's letters are not matched now (re-matching one letter), the case most
 /// of their glyphs have is kept, so the word stays in one case. A word typed in capitals (two or
-/// more, no lower case) stays in capitals.
+/// more, no lower case) stays in capitals; a word typed as a name (a capital, then lower case)
+/// is set as typed or in capitals, never all in lower case.
 void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                         std::vector<std::vector<const Job *>> &ranked,
                         const QHash<int, GlyphCandidate> &keptCandidates);

@@ -62,6 +62,10 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
         std::array<double, 3> sum{};      // summed best cost of that case
         std::array<int, 3> kept{};        // glyphs of the word not matched now, by case
         int typedLower = 0, typedUpper = 0; // the word's letters as typed
+        bool title = false;               // typed as a name: a capital, then lower case only
+        int ableTyped = 0;                // letters being matched with a candidate of their typed case
+        double sumTyped = 0.0;            // … their summed best cost
+        int keptTyped = 0, keptCased = 0; // kept glyphs in their typed case, and kept cased glyphs
     };
     QMap<int, Vote> votes;
     for (int w = 0; w < wanted.size(); ++w) {
@@ -84,18 +88,41 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                 ++v.able[c];
                 v.sum[c] += best[c];
             }
+        const int typed = letterCase(project.letters[wanted[w]].character);
+        if (typed > 0 && std::isfinite(best[size_t(typed)])) {
+            ++v.ableTyped;
+            v.sumTyped += best[size_t(typed)];
+        }
     }
-    for (auto it = votes.begin(); it != votes.end(); ++it)
+    for (auto it = votes.begin(); it != votes.end(); ++it) {
+        int cased = 0;
+        bool capitalFirst = false, lowerAfter = true;
         for (const Letter &l : project.letters)
             if (l.word == it.key() && !l.isShape()) {
-                it->typedLower += letterCase(l.character) == 1 ? 1 : 0;
-                it->typedUpper += letterCase(l.character) == 2 ? 1 : 0;
+                const int typed = letterCase(l.character);
+                it->typedLower += typed == 1 ? 1 : 0;
+                it->typedUpper += typed == 2 ? 1 : 0;
+                if (typed > 0) {
+                    if (cased == 0)
+                        capitalFirst = typed == 2;
+                    else
+                        lowerAfter = lowerAfter && typed == 1;
+                    ++cased;
+                }
             }
+        it->title = cased >= 2 && capitalFirst && lowerAfter;
+    }
     for (const WarpedGlyph &g : project.glyphs)
         if (g.letter >= 0 && g.letter < project.letters.size() && !wanted.contains(g.letter)) {
             auto it = votes.find(project.letters[g.letter].word);
-            if (it != votes.end())
-                ++it->kept[size_t(letterCase(g.chosen.glyph))];
+            if (it == votes.end())
+                continue;
+            const int drawn = letterCase(g.chosen.glyph);
+            ++it->kept[size_t(drawn)];
+            if (drawn > 0) {
+                ++it->keptCased;
+                it->keptTyped += drawn == letterCase(project.letters[g.letter].character) ? 1 : 0;
+            }
         }
     QMap<int, int> keep; // per word: the case kept, 0 for no restriction
     for (auto it = votes.cbegin(); it != votes.cend(); ++it) {
@@ -113,10 +140,27 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
         // A word typed in capitals ("GI", "NASA") is an acronym: it stays in capitals.
         if (v.typedUpper >= 2 && v.typedLower == 0 && v.cased > 0 && v.able[2] == v.cased)
             c = 2;
+        // A word typed as a name ("Mona", "Vinci") keeps its capital: it is set as typed or in
+        // capitals, whichever costs less (or whichever its glyphs kept from before are in), never
+        // all in lower case ("da VINCI code" for "Da Vinci Code").
+        if (v.title && v.cased > 0) {
+            const bool typedOk = v.ableTyped == v.cased, upperOk = v.able[2] == v.cased;
+            const bool keptTyped = v.keptCased > 0 && v.keptTyped == v.keptCased;
+            const bool keptUpper = v.keptCased > 0 && v.kept[2] == v.keptCased;
+            if (typedOk && (!upperOk || (keptTyped && !keptUpper)
+                            || (keptTyped == keptUpper && v.sumTyped <= v.sum[2])))
+                c = 3;
+            else if (upperOk)
+                c = 2;
+        }
         keep.insert(it.key(), c);
     }
     for (int w = 0; w < wanted.size(); ++w) {
-        const int c = keep.value(project.letters[wanted[w]].word);
+        int c = keep.value(project.letters[wanted[w]].word);
+        if (c == 0)
+            continue;
+        if (c == 3) // as typed
+            c = letterCase(project.letters[wanted[w]].character);
         if (c == 0)
             continue;
         std::vector<const Job *> kept;
