@@ -38,6 +38,9 @@ constexpr double kSplitWordNewLine = 8.0;  // a word of a text broken at the end
 constexpr double kSplitOnlyWord = 2.0;     // … of a one-word text (its only way onto lines)
 constexpr double kUnevenLines = 0.3;       // per letter, × squared log of the line-fill spread
 constexpr double kLevel = 1.0;             // sites on the band's middle (1) or the run's (0)
+constexpr double kSqueezeFloor = 0.5;      // letters squeezed below this share of their width …
+constexpr double kDeepSqueeze = 4.0;       // … cost this much more per squared log below it
+                                           // (docs/placement.md, "Narrow shapes")
 constexpr int kMaxSkip = 8;                // empty runs at most between two used ones
 constexpr double kBlockHeights[] = {0.85, 0.7, 0.55}; // a single line's shorter bands, × the height
 constexpr double kBlockStep = 0.15;        // … tried every this × the height from the top
@@ -188,7 +191,10 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
                 return kInfinity; // a forced line break inside one run
             const double ratio = runs[size_t(r)].length() / need(j, k);
             const double l = std::log(ratio);
-            return (k - j) * l * l;
+            // A letter cannot be squeezed, only made smaller: squeezed to a share s of its width
+            // it is drawn at s of the band's height, and the band is the wrong size for it.
+            const double deep = ratio < kSqueezeFloor ? std::log(kSqueezeFloor / ratio) : 0.0;
+            return (k - j) * (l * l + kDeepSqueeze * deep * deep);
         };
         auto breakCost = [&](int j, int from, int to) {
             // Letter j - 1 is in run `from`, letter j in run `to`.

@@ -144,6 +144,7 @@ private Q_SLOTS:
     void wordsStandOnOneBaseline();
     void columnsAndRightToLeft();
     void aNumberInAHebrewLineReadsLeftToRight();
+    void aNarrowShapeTakesMoreLinesThanSqueezedOnes();
     void aLetterNoTypefaceHasIsDrawnInOneThatHasIt();
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
@@ -1324,13 +1325,14 @@ void tst_Cli::perWordCaseKeepsWordsInOneCase()
 
 void tst_Cli::wordsStandOnOneBaseline()
 {
-    // Issue 14: in the teddy (tests/data/silhouettes) "Mona Lisa" gets tall subregions in which
+    // Issue 14: in the bell (tests/data/silhouettes) "Mona Lisa" gets tall subregions in which
     // the upright glyphs have room; the glyphs of a word come to one baseline as far as their
     // subregions allow. None of these letters has a descender, so a baseline is a glyph's foot.
-    // Without the alignment the "o" of "Mona" stands at the foot of its subregion, far below the
-    // "m", and "Lisa" is ragged.
+    // Without the alignment the glyphs stand wherever their subregions let them grow largest,
+    // up to two letter heights apart, and "Lisa" is ragged. (The teddy was this test's shape
+    // until its "Mona" went on two lines, 2026-12-24: docs/placement.md, Narrow shapes.)
     QTemporaryDir dir;
-    const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/teddy-1.png");
+    const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/bell-2.png");
     auto feet = [&](const QStringList &extra, QVector<QRectF> *boxes) {
         const QString projectFile = dir.filePath(QStringLiteral("b%1.callipack").arg(extra.size()));
         const Run r = cli(QStringList{QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"),
@@ -1369,8 +1371,7 @@ void tst_Cli::wordsStandOnOneBaseline()
     const QString figures = QStringLiteral("largest step %1 → %2, mean %3 → %4").arg(freeWorst).arg(alignedWorst).arg(freeMean).arg(alignedMean);
     qInfo("%s", qPrintable(figures));
     QVERIFY2(freeWorst > 1.0, qPrintable(figures));
-    // The "o" of "Mona" climbs as far as 0.85 of its size allows (its subregion narrows above
-    // it); "Lisa" comes to one baseline.
+    // The words come to their baselines as far as 0.85 of each glyph's size allows.
     QVERIFY2(alignedWorst < 0.8 * freeWorst, qPrintable(figures));
     QVERIFY2(alignedMean < 0.8 * freeMean, qPrintable(figures));
     for (int i = 4; i < 7; ++i)
@@ -1528,6 +1529,37 @@ void tst_Cli::aNumberInAHebrewLineReadsLeftToRight()
             QVERIFY2(centre[i + 1].x() > centre[i].x(), qPrintable(QStringLiteral("digit %1 is not right of digit %2").arg(i + 1).arg(i)));
     }
     QVERIFY2(steps >= 4, "the word and the number each run along a line");
+}
+
+void tst_Cli::aNarrowShapeTakesMoreLinesThanSqueezedOnes()
+{
+    // Issue 14: a letter cannot be squeezed, only made smaller, so a setting whose letters are
+    // squeezed to a fraction of their width at the band's height is the wrong size. In the bell
+    // (tests/data) "Mona Lisa" was set in two bands with "Mona" squeezed into the narrow top
+    // and scrambled ("On M a"); now each word runs along one line, left to right.
+    QTemporaryDir dir;
+    const QString projectFile = dir.filePath(QStringLiteral("b.callipack"));
+    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"),
+                       QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/bell-2.png"), QStringLiteral("--text"),
+                       QStringLiteral("Mona Lisa"), QStringLiteral("--judge"), QStringLiteral("none"),
+                       QStringLiteral("--out"), dir.filePath(QStringLiteral("b.svg")), QStringLiteral("--project"), projectFile});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QString error;
+    const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+    QVERIFY2(project, qPrintable(error));
+    QCOMPARE(project->glyphs.size(), 8);
+    QVector<QRectF> box(8);
+    for (const model::WarpedGlyph &g : project->glyphs)
+        box[g.letter] = g.outline.boundingRect();
+    for (int i = 0; i + 1 < 8; ++i) {
+        if (project->letters[i].word != project->letters[i + 1].word)
+            continue;
+        const double h = 0.5 * (box[i].height() + box[i + 1].height());
+        QVERIFY2(std::abs(box[i + 1].center().y() - box[i].center().y()) < 0.5 * h,
+                 qPrintable(QStringLiteral("letter %1 is not on the line of letter %2").arg(i + 1).arg(i)));
+        QVERIFY2(box[i + 1].center().x() > box[i].center().x(),
+                 qPrintable(QStringLiteral("letter %1 is not right of letter %2").arg(i + 1).arg(i)));
+    }
 }
 
 void tst_Cli::unmatchedLetterIsLeftOutOrFailsStrict()
