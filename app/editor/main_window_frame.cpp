@@ -473,6 +473,11 @@ void MainWindow::createWorkflowToolBar()
     m_wordEdit->setMinimumWidth(m_wordEdit->fontMetrics().horizontalAdvance(QStringLiteral("elephants"))
                                 + m_wordEdit->style()->pixelMetric(QStyle::PM_SmallIconSize) + 12);
     m_wordEdit->setMaximumWidth(std::max(160, m_wordEdit->minimumWidth()));
+    // A right-to-left text starts at the right: the clear button goes to the left, where it does
+    // not cover the text's first letters.
+    connect(m_wordEdit, &QLineEdit::textChanged, this, [this](const QString &text) {
+        m_wordEdit->setLayoutDirection(text.isRightToLeft() ? Qt::RightToLeft : Qt::LeftToRight);
+    });
     connect(m_wordEdit, &QLineEdit::editingFinished, this, [this] {
         QString text = m_wordEdit->text();
         text.replace(QStringLiteral(" \u21B5 "), QStringLiteral("\n")).replace(QChar(0x21B5), QLatin1Char('\n'));

@@ -31,7 +31,10 @@
 #include <QPushButton>
 #include <QProgressDialog>
 #include <QXmlStreamReader>
+#include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QTextDocument>
+#include <QTextOption>
 #include <QProcess>
 #include <QToolBar>
 #include <QDoubleSpinBox>
@@ -320,6 +323,7 @@ private Q_SLOTS:
     void windowLayoutIsRestored();
     void glyphsThatDoNotReadAreMarked();
     void textDockKeepsTheWorkOfUnchangedWords();
+    void rightToLeftTextRunsFromTheRightInTheTextFields();
     void automaticExclusionCanBePackedAfterAll();
 };
 
@@ -3149,6 +3153,29 @@ bool runStage(MainWindow &window, const char *name)
 }
 
 } // namespace
+
+void TestMainWindow::rightToLeftTextRunsFromTheRightInTheTextFields()
+{
+    // A Hebrew text in the Text dock runs from the right, and in the toolbar's text field the
+    // clear button moves to the left, where it does not cover the text's first letters (it hid
+    // the "ש" of "שלום" before); a Latin text puts both back.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QPlainTextEdit *text = t.window.letters()->textEdit();
+    auto *word = t.window.findChild<QLineEdit *>(QStringLiteral("wordEdit"));
+    QVERIFY(word);
+    QCOMPARE(word->layoutDirection(), Qt::LeftToRight);
+    text->setPlainText(QStringLiteral("\u05e9\u05dc\u05d5\u05dd world"));
+    QCOMPARE(text->document()->defaultTextOption().textDirection(), Qt::RightToLeft);
+    QVERIFY(text->document()->defaultTextOption().alignment() & Qt::AlignRight);
+    word->setText(QStringLiteral("\u05e9\u05dc\u05d5\u05dd world"));
+    QCOMPARE(word->layoutDirection(), Qt::RightToLeft);
+    text->setPlainText(QStringLiteral("elephant"));
+    QCOMPARE(text->document()->defaultTextOption().textDirection(), Qt::LeftToRight);
+    word->setText(QStringLiteral("elephant"));
+    QCOMPARE(word->layoutDirection(), Qt::LeftToRight);
+}
 
 void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
 {

@@ -19,6 +19,8 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QTextDocument>
+#include <QTextOption>
 #include <QPushButton>
 #include <QShortcut>
 #include <QListWidget>
@@ -93,6 +95,7 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_text->setToolTip(tr("The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs."));
     m_text->setTabChangesFocus(true);
     m_text->setFixedHeight(m_text->fontMetrics().lineSpacing() * 4 + 12);
+
     m_setText = new QPushButton(tr("Set Text"), this);
     m_setText->setObjectName(QStringLiteral("setText"));
     m_setText->setToolTip(tr("Set the text typed above (Ctrl+Return)"));
@@ -111,6 +114,15 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
                               "the first on the right (traditional vertical Chinese and Japanese)"));
     connect(m_text, &QPlainTextEdit::textChanged, this, [this] {
         m_setText->setEnabled(m_project && m_text->toPlainText() != m_project->text());
+        // A Hebrew or Arabic text runs from the right, as it reads.
+        const Qt::LayoutDirection direction = m_text->toPlainText().isRightToLeft() ? Qt::RightToLeft : Qt::LeftToRight;
+        QTextOption option = m_text->document()->defaultTextOption();
+        if (option.textDirection() != direction) {
+            option.setTextDirection(direction);
+            option.setAlignment(direction == Qt::RightToLeft ? Qt::AlignRight | Qt::AlignAbsolute : Qt::AlignLeft | Qt::AlignAbsolute);
+            m_text->document()->setDefaultTextOption(option);
+            m_text->setLayoutDirection(direction);
+        }
     });
     connect(m_setText, &QPushButton::clicked, this, [this] { Q_EMIT textEntered(m_text->toPlainText()); });
     auto *enter = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return), m_text);
