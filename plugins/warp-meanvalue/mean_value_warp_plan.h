@@ -146,9 +146,26 @@ private:
         QVector<QPolygonF> contours;
         int samples = 0;
         bool fitted = false;
+        /// Exactly the same points (QPointF's own == is fuzzy: a region moved by 1e-13 px would
+        /// share another's parts, and a plan would depend on what was planned before it).
+        static bool same(const QPolygonF &a, const QPolygonF &b)
+        {
+            if (a.size() != b.size())
+                return false;
+            for (qsizetype i = 0; i < a.size(); ++i)
+                if (a[i].x() != b[i].x() || a[i].y() != b[i].y())
+                    return false;
+            return true;
+        }
         friend bool operator==(const RegionKey &a, const RegionKey &b)
         {
-            return a.samples == b.samples && a.fitted == b.fitted && a.region == b.region && a.contours == b.contours;
+            if (a.samples != b.samples || a.fitted != b.fitted || !same(a.region, b.region)
+                || a.contours.size() != b.contours.size())
+                return false;
+            for (qsizetype c = 0; c < a.contours.size(); ++c)
+                if (!same(a.contours[c], b.contours[c]))
+                    return false;
+            return true;
         }
     };
     struct RegionParts {
