@@ -45,17 +45,18 @@ SegmentationImages checkedImages(const stages::SegmentationInput &input, const Q
     checkSize(input.background, "background");
 
     SegmentationImages out;
-    const QImage rgb = input.photo.convertToFormat(QImage::Format_RGB32);
-    out.photo.create(rgb.height(), rgb.width(), CV_8UC3);
+    // The photo's own 32-bit pixels, B G R x in memory (QImage::Format_RGB32 on a little-endian
+    // machine; converted when the photo is in another format), seen as a 4-channel Mat.
+    static_assert(Q_BYTE_ORDER == Q_LITTLE_ENDIAN, "RGB32 is B G R x in memory only on little-endian machines");
+    out.pixels = input.photo.convertToFormat(QImage::Format_RGB32);
+    const QImage &rgb = out.pixels;
+    out.photo = cv::Mat(rgb.height(), rgb.width(), CV_8UC4, const_cast<uchar *>(rgb.constBits()), size_t(rgb.bytesPerLine()));
     bool oneColour = true;
     const QRgb first = rgb.pixel(0, 0) & 0xffffff;
-    for (int y = 0; y < rgb.height(); ++y) {
+    for (int y = 0; y < rgb.height() && oneColour; ++y) {
         const QRgb *src = reinterpret_cast<const QRgb *>(rgb.constScanLine(y));
-        cv::Vec3b *dst = out.photo.ptr<cv::Vec3b>(y);
-        for (int x = 0; x < rgb.width(); ++x) {
-            dst[x] = cv::Vec3b(uchar(qBlue(src[x])), uchar(qGreen(src[x])), uchar(qRed(src[x])));
+        for (int x = 0; x < rgb.width(); ++x)
             oneColour = oneColour && (src[x] & 0xffffff) == first;
-        }
     }
     if (oneColour)
         throw error(QStringLiteral("the photo is all one colour; there is nothing to tell the object from"));
@@ -79,12 +80,26 @@ double workingScale(const cv::Size &size, double maxPixels)
 
 SegmentationImages scaledImages(const SegmentationImages &images, double scale)
 {
-    if (scale >= 1.0)
-        return images;
+    // The working images are BGR (cv::grabCut takes three channels only).
+    auto bgr = [](const cv::Mat &photo) {
+        if (photo.channels() == 3)
+            return photo;
+        cv::Mat out;
+        cv::cvtColor(photo, out, cv::COLOR_BGRA2BGR);
+        return out;
+    };
+    if (scale >= 1.0) {
+        SegmentationImages out = images;
+        out.photo = bgr(images.photo);
+        out.pixels = QImage();
+        return out;
+    }
     const cv::Size size(std::max(1, int(std::lround(images.photo.cols * scale))),
                         std::max(1, int(std::lround(images.photo.rows * scale))));
     SegmentationImages out;
-    cv::resize(images.photo, out.photo, size, 0, 0, cv::INTER_AREA);
+    cv::Mat small;
+    cv::resize(images.photo, small, size, 0, 0, cv::INTER_AREA);
+    out.photo = bgr(small);
     cv::resize(images.foreground, out.foreground, size, 0, 0, cv::INTER_AREA);
     cv::resize(images.background, out.background, size, 0, 0, cv::INTER_AREA);
     // Marked wherever a stroke covers part of the working pixel, unless both do.
@@ -280,7 +295,13 @@ void refineTile(const cv::Mat &bgr, cv::Mat &mask, const cv::Mat &band, const cv
     // The tile plus a one-pixel frame, so that every band pixel sees its neighbours.
     const cv::Rect frame = (tile + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, mask.cols, mask.rows);
     cv::Mat lab;
-    cv::cvtColor(bgr(frame), lab, cv::COLOR_BGR2Lab);
+    if (bgr.channels() == 4) { // the full-size photo, B G R x (checkedImages)
+        cv::Mat three;
+        cv::cvtColor(bgr(frame), three, cv::COLOR_BGRA2BGR);
+        cv::cvtColor(three, lab, cv::COLOR_BGR2Lab);
+    } else {
+        cv::cvtColor(bgr(frame), lab, cv::COLOR_BGR2Lab);
+    }
     cv::Mat index(frame.size(), CV_32S, cv::Scalar(-1));
     int nodes = 0;
     for (int y = tile.y; y < tile.y + tile.height; ++y)

@@ -19,9 +19,12 @@ namespace callipack::segment {
 /// The photo and strokes as OpenCV images: BGR 8UC3 and two 8UC1 masks (255 = marked). A pixel
 /// marked both foreground and background is left unmarked.
 struct SegmentationImages {
+    /// CV_8UC3 (BGR), or for the full-size photo from checkedImages CV_8UC4 (BGRx) over the
+    /// photo's own pixels, `pixels` (no copy: 72 MB of a 24-megapixel photo; issue 16).
     cv::Mat photo;
     cv::Mat foreground;
     cv::Mat background;
+    QImage pixels; ///< what a CV_8UC4 `photo` points into
 };
 
 /// Checks the input (photo present, stroke masks of the photo's size, some foreground and some
