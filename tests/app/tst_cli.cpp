@@ -70,6 +70,34 @@ QJsonObject pluginById(const QJsonArray &list, const QString &key, const QString
     return {};
 }
 
+/// `pack` of a text into a container of tests/data with the judge off, and the project it
+/// saved (nullopt, *error saying why, when either failed).
+std::optional<model::ProjectData> packed(const QTemporaryDir &dir, const QString &silhouette, const QString &text,
+                                         const QStringList &extra, QString *error)
+{
+    const QString projectFile = dir.filePath(QStringLiteral("packed.callipack"));
+    const Run r = cli(QStringList{QStringLiteral("pack"), QStringLiteral("--container"),
+                                  QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/") + silhouette, QStringLiteral("--text"), text,
+                                  QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"),
+                                  dir.filePath(QStringLiteral("packed.svg")), QStringLiteral("--project"), projectFile}
+                      + extra);
+    if (r.exitCode != 0) {
+        *error = QString::fromUtf8(r.err);
+        return std::nullopt;
+    }
+    return io::loadProject(projectFile, error);
+}
+
+/// Each letter's glyph box (empty for a letter with no glyph).
+QVector<QRectF> glyphBoxes(const model::ProjectData &project)
+{
+    QVector<QRectF> boxes(project.letters.size());
+    for (const model::WarpedGlyph &g : project.glyphs)
+        if (g.letter >= 0 && g.letter < boxes.size())
+            boxes[g.letter] = g.outline.boundingRect();
+    return boxes;
+}
+
 QString discContainer(const QTemporaryDir &dir)
 {
     QImage img(120, 80, QImage::Format_RGB32);
@@ -1332,21 +1360,12 @@ void tst_Cli::wordsStandOnOneBaseline()
     // up to two letter heights apart, and "Lisa" is ragged. (The teddy was this test's shape
     // until its "Mona" went on two lines, 2026-12-24: docs/placement.md, Narrow shapes.)
     QTemporaryDir dir;
-    const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/bell-2.png");
     auto feet = [&](const QStringList &extra, QVector<QRectF> *boxes) {
-        const QString projectFile = dir.filePath(QStringLiteral("b%1.callipack").arg(extra.size()));
-        const Run r = cli(QStringList{QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"),
-                                      QStringLiteral("Mona Lisa"), QStringLiteral("--judge"), QStringLiteral("none"),
-                                      QStringLiteral("--out"), dir.filePath(QStringLiteral("b.svg")),
-                                      QStringLiteral("--project"), projectFile} + extra);
-        QVERIFY2(r.exitCode == 0, r.err.constData());
         QString error;
-        const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+        const std::optional<model::ProjectData> project = packed(dir, QStringLiteral("bell-2.png"), QStringLiteral("Mona Lisa"), extra, &error);
         QVERIFY2(project, qPrintable(error));
         QCOMPARE(project->glyphs.size(), 8);
-        boxes->resize(8);
-        for (const model::WarpedGlyph &g : project->glyphs)
-            (*boxes)[g.letter] = g.outline.boundingRect();
+        *boxes = glyphBoxes(*project);
     };
     // The steps between neighbours' feet within a word, in their mean height: the largest and
     // the mean.
@@ -1496,24 +1515,19 @@ void tst_Cli::aNumberInAHebrewLineReadsLeftToRight()
     // right to left and the number left to right, "2007" not "7002"; before, the whole text took
     // the Hebrew direction.
     QTemporaryDir dir;
-    const QString projectFile = dir.filePath(QStringLiteral("m.callipack"));
-    const QString svg = dir.filePath(QStringLiteral("m.svg"));
-    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"),
-                       QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/cattle-1.png"), QStringLiteral("--text"),
-                       QStringLiteral("\u05e9\u05e0\u05ea 2007"), QStringLiteral("--fonts"), QStringLiteral("DejaVu Sans:bold"),
-                       QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), svg,
-                       QStringLiteral("--project"), projectFile});
-    QVERIFY2(r.exitCode == 0, r.err.constData());
     QString error;
-    const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+    const std::optional<model::ProjectData> project =
+        packed(dir, QStringLiteral("cattle-1.png"), QStringLiteral("\u05e9\u05e0\u05ea 2007"),
+               {QStringLiteral("--fonts"), QStringLiteral("DejaVu Sans:bold")}, &error);
     QVERIFY2(project, qPrintable(error));
     QCOMPARE(project->glyphs.size(), 7);
     // Each glyph's centre; steps between letters on about one line go the way they are read.
+    const QVector<QRectF> box = glyphBoxes(*project);
     QVector<QPointF> centre(7);
     QVector<double> height(7);
-    for (const model::WarpedGlyph &g : project->glyphs) {
-        centre[g.letter] = g.outline.boundingRect().center();
-        height[g.letter] = g.outline.boundingRect().height();
+    for (int i = 0; i < 7; ++i) {
+        centre[i] = box[i].center();
+        height[i] = box[i].height();
     }
     int steps = 0;
     for (int i = 0; i + 1 < 7; ++i) {
@@ -1538,19 +1552,12 @@ void tst_Cli::aNarrowShapeTakesMoreLinesThanSqueezedOnes()
     // (tests/data) "Mona Lisa" was set in two bands with "Mona" squeezed into the narrow top
     // and scrambled ("On M a"); now each word runs along one line, left to right.
     QTemporaryDir dir;
-    const QString projectFile = dir.filePath(QStringLiteral("b.callipack"));
-    const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"),
-                       QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/bell-2.png"), QStringLiteral("--text"),
-                       QStringLiteral("Mona Lisa"), QStringLiteral("--judge"), QStringLiteral("none"),
-                       QStringLiteral("--out"), dir.filePath(QStringLiteral("b.svg")), QStringLiteral("--project"), projectFile});
-    QVERIFY2(r.exitCode == 0, r.err.constData());
     QString error;
-    const std::optional<model::ProjectData> project = io::loadProject(projectFile, &error);
+    const std::optional<model::ProjectData> project =
+        packed(dir, QStringLiteral("bell-2.png"), QStringLiteral("Mona Lisa"), {}, &error);
     QVERIFY2(project, qPrintable(error));
     QCOMPARE(project->glyphs.size(), 8);
-    QVector<QRectF> box(8);
-    for (const model::WarpedGlyph &g : project->glyphs)
-        box[g.letter] = g.outline.boundingRect();
+    const QVector<QRectF> box = glyphBoxes(*project);
     for (int i = 0; i + 1 < 8; ++i) {
         if (project->letters[i].word != project->letters[i + 1].word)
             continue;
