@@ -355,10 +355,15 @@ void MeanValueWarpPlan::buildInscribed()
     }
     const int allowed = int(kInscribedOutside * double(ux.size()));
     for (const double aspect : kInscribedAspects) {
+        // m_toMask is a scale and a shift: mapped as QTransform::map does it, inline (the
+        // copies' search makes ~10^6 of these per candidate).
+        const bool scaleOnly = m_toMask.type() <= QTransform::TxScale;
+        const double m11 = m_toMask.m11(), m22 = m_toMask.m22(), dx = m_toMask.dx(), dy = m_toMask.dy();
         auto fits = [&](double cx, double cy, double s) {
             int outside = 0;
             for (size_t i = 0; i < ux.size(); ++i) {
-                const QPointF q = m_toMask.map(QPointF(cx + s * ux[i], cy + s * aspect * uy[i]));
+                const double x = cx + s * ux[i], y = cy + s * aspect * uy[i];
+                const QPointF q = scaleOnly ? QPointF(m11 * x + dx, m22 * y + dy) : m_toMask.map(QPointF(x, y));
                 const int ix = int(std::floor(q.x())), iy = int(std::floor(q.y()));
                 if (!(ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127)
                     && ++outside > allowed)
@@ -456,16 +461,42 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
         const int ix = int(std::floor(x)), iy = int(std::floor(y));
         return ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127;
     };
+    // Where a step lands in a cell with room r, the next steps less than r − 1 cells from it along
+    // both axes are inside for sure (m_room) and are not looked at: the same first step outside
+    // as testing each (a mask cell and its room agree on inside), found in a few lookups
+    // instead of ~9 (issue 16).
+    const uint8_t *room = m_room.size() == size_t(width) * size_t(height) ? m_room.data() : nullptr;
+    auto roomAt = [&](double x, double y) -> int {
+        const int ix = int(std::floor(x)), iy = int(std::floor(y));
+        return ix >= 0 && iy >= 0 && ix < width && iy < height ? room[size_t(iy) * size_t(width) + size_t(ix)] : 0;
+    };
     auto blended = [&](const QPointF &w, const QPointF &a) {
         const QPointF d = keep * (a - w);
         const QPointF q0 = m_toMask.map(w);
         const QPointF qd = m_toMask.map(w + d) - q0;
-        const double length = std::hypot(qd.x(), qd.y());
+        // √(x² + y²) rather than std::hypot (5 % of a re-match), unless it lies so near a
+        // whole number of steps that the two could round to different counts.
+        double length = std::sqrt(qd.x() * qd.x() + qd.y() * qd.y());
+        if (!std::isfinite(length) || std::abs(length / cell - std::round(length / cell)) < 1e-9 * (1.0 + length))
+            length = std::hypot(qd.x(), qd.y());
         const int steps = std::max(1, int(std::ceil(length / cell)));
+        // One step's reach along the wider axis, in cells.
+        const double reach = std::max(std::abs(qd.x()), std::abs(qd.y())) / steps;
         double lo = 0.0;
+        int known = 0; // steps 1 … known are inside
+        if (room) {
+            const int r = roomAt(q0.x(), q0.y());
+            if (r > 1)
+                known = reach > 0.0 ? int(std::min(double(steps), std::floor((r - 1 - 1e-6) / reach))) : steps;
+        }
         for (int step = 1; step <= steps; ++step) {
             const double t = double(step) / steps;
-            if (!inside(q0.x() + t * qd.x(), q0.y() + t * qd.y())) {
+            if (step <= known) {
+                lo = t;
+                continue;
+            }
+            const double x = q0.x() + t * qd.x(), y = q0.y() + t * qd.y();
+            if (!inside(x, y)) {
                 double hi = t;
                 for (int refine = 0; refine < 5; ++refine) {
                     const double mid = 0.5 * (lo + hi);
@@ -474,6 +505,11 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
                 return w + lo * d;
             }
             lo = t;
+            if (room) {
+                const int r = roomAt(x, y);
+                if (r > 1)
+                    known = step + (reach > 0.0 ? int(std::min(double(steps), std::floor((r - 1 - 1e-6) / reach))) : steps);
+            }
         }
         return w + d;
     };

@@ -24,8 +24,13 @@ endfunction()
 # Project files, glyph outlines, drawing and SVG export of the bundled sample.
 callipack_add_benchmark(bench_core SOURCES bench_core.cpp PLUGINS style-solid)
 
-# match-shapecontext: plan() and cost() of §3.4 for m = 100, through the built module.
-callipack_add_benchmark(bench_match SOURCES bench_match.cpp PLUGINS match-shapecontext)
+# match-shapecontext: plan() and cost() of §3.4 for m = 100, through the built module, and the
+# reference issue 16 names: OpenCV's ShapeContextDistanceExtractor on two 100-point contours
+# (libopencv-shape-dev, packaging/debian-packages.txt).
+find_library(CALLIPACK_OPENCV_SHAPE opencv_shape REQUIRED)
+callipack_add_benchmark(bench_match SOURCES bench_match.cpp
+  LIBRARIES Callipack::OpenCV ${CALLIPACK_OPENCV_SHAPE}
+  PLUGINS match-shapecontext)
 
 # subdivide-levelset: one growth (the plugin's growth sources compiled in) and a whole subdivide()
 # call through the built module, against container size and letter count.

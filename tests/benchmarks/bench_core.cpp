@@ -2,6 +2,7 @@
 // Core figures: project files, glyph outlines, drawing and SVG export of the bundled sample.
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
+#include <callipack/geometry/topology.h>
 #include <callipack/io/drawing.h>
 #include <callipack/io/project_file.h>
 #include <callipack/io/svg_writer.h>
@@ -79,6 +80,17 @@ void BM_FlattenGlyph(benchmark::State &state)
         benchmark::DoNotOptimize(geometry::flattenPath(path, 0.25));
 }
 BENCHMARK(BM_FlattenGlyph)->Unit(benchmark::kMicrosecond);
+
+void BM_GlyphTopology(benchmark::State &state)
+{
+    // The check matching makes of every drawn glyph (issue 13): a "g" 120 px tall, the size of
+    // the bundled elephant's letters, filled and its pieces and holes counted.
+    geometry::GlyphProvider provider;
+    const QPainterPath path = provider.outline(QStringLiteral("URW Bookman"), U'g')->path * QTransform::fromScale(120, 120);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(geometry::pathTopology(path));
+}
+BENCHMARK(BM_GlyphTopology)->Unit(benchmark::kMicrosecond);
 
 void BM_DrawAndExportSample(benchmark::State &state)
 {

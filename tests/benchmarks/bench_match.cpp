@@ -12,6 +12,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <opencv2/shape/shape_distance.hpp>
+
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -133,6 +135,24 @@ void BM_MatchCandidateAllShifts(benchmark::State &state)
     state.SetItemsProcessed(int64_t(state.iterations()) * kSamples);
 }
 BENCHMARK(BM_MatchCandidateAllShifts)->Unit(benchmark::kMillisecond);
+
+/// The reference issue 16 measures a one-letter re-match against (BM_RematchOneLetter in
+/// bench_pack): OpenCV's shape context distance between two 100-point contours, with its
+/// defaults (shape contexts, Hungarian matching, a thin plate spline, 3 iterations).
+void BM_OpenCVShapeContextDistance(benchmark::State &state)
+{
+    const QPolygonF v = glyphPoints(kSamples);
+    const QPolygonF w = warped(v, 2);
+    std::vector<cv::Point2f> a, b;
+    for (const QPointF &p : v)
+        a.emplace_back(float(p.x()), float(p.y()));
+    for (const QPointF &p : w)
+        b.emplace_back(float(p.x()), float(p.y()));
+    const cv::Ptr<cv::ShapeContextDistanceExtractor> extractor = cv::createShapeContextDistanceExtractor();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(extractor->computeDistance(a, b));
+}
+BENCHMARK(BM_OpenCVShapeContextDistance)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 

@@ -5,6 +5,7 @@
 #include <callipack/geometry/topology.h>
 #include <callipack/stages/legibility.h>
 
+#include <QPainter>
 #include <QTest>
 
 #include <cmath>
@@ -29,6 +30,7 @@ private slots:
     void judgeImageIsDarkOnWhite();
     void checkGlyphComparesWithTheLetter();
     void openAndSelfIntersectingContours();
+    void agreesWithAnAntialiasedFill();
 
 private:
     GlyphProvider m_glyphs;
@@ -257,6 +259,61 @@ void TestTopology::openAndSelfIntersectingContours()
     hairline.lineTo(0, 0);
     QCOMPARE(pathTopology(hairline), (Topology{0, 0}));
     QCOMPARE(glyphTopology(hairline), (Topology{0, 0}));
+}
+
+void TestTopology::agreesWithAnAntialiasedFill()
+{
+    // rasterizeFilled() is its own exact-area fill, not QPainter's (issue 16: Qt's fills wake its
+    // thread pool). It must see what an antialiased QPainter fill covers by more than half: on
+    // letters of three typefaces, small and large, turned and sheared, in both fill rules, the
+    // same pieces and holes, and all but a sliver of the pixels (those covered within a few
+    // percent of one half).
+    long long ink = 0, differ = 0;
+    int shapes = 0;
+    for (const QString &family : {QStringLiteral("DejaVu Serif:bold"), QStringLiteral("Bitstream Vera Sans:bold"),
+                                  QStringLiteral("URW Bookman")}) {
+        for (const char32_t c : U"aBegkmoQRsw&8") {
+            if (c == 0)
+                continue;
+            QString error;
+            const auto glyph = m_glyphs.outline(family, c, &error);
+            QVERIFY2(glyph, qPrintable(error));
+            for (const double size : {30.0, 140.0}) {
+                for (int turn = 0; turn < 3; ++turn) {
+                    QPainterPath path = glyph->path * QTransform().rotate(31.0 * turn).shear(0.2 * turn, 0.0).scale(size, size);
+                    path.setFillRule(turn == 1 ? Qt::OddEvenFill : Qt::WindingFill);
+                    const QImage ours = rasterizeFilled(path, 1.0);
+                    QVERIFY(!ours.isNull());
+                    QImage theirs(ours.size(), QImage::Format_Alpha8);
+                    theirs.fill(0);
+                    QPainter painter(&theirs);
+                    painter.setRenderHint(QPainter::Antialiasing, true);
+                    painter.setPen(Qt::NoPen);
+                    painter.setBrush(Qt::black);
+                    painter.translate(2, 2); // rasterizeFilled's margin
+                    painter.translate(-path.boundingRect().topLeft());
+                    painter.drawPath(path);
+                    painter.end();
+                    for (int y = 0; y < ours.height(); ++y)
+                        for (int x = 0; x < ours.width(); ++x) {
+                            const bool a = ours.constScanLine(y)[x] != 0, b = theirs.constScanLine(y)[x] > 127;
+                            ink += b;
+                            differ += a != b;
+                            if (b)
+                                theirs.scanLine(y)[x] = 255;
+                            else
+                                theirs.scanLine(y)[x] = 0;
+                        }
+                    const Topology expected = rasterTopology(theirs.constBits(), theirs.width(), theirs.height(), theirs.bytesPerLine());
+                    QCOMPARE(pathTopology(path), expected);
+                    ++shapes;
+                }
+            }
+        }
+    }
+    QCOMPARE(shapes, 3 * 13 * 2 * 3);
+    QVERIFY2(ink > 100000, qPrintable(QString::number(ink)));
+    QVERIFY2(double(differ) <= 0.005 * double(ink), qPrintable(QStringLiteral("%1 of %2 ink pixels differ").arg(differ).arg(ink)));
 }
 
 QTEST_MAIN(TestTopology)

@@ -5,10 +5,12 @@
 // definitions on known letters).
 #include <callipack/geometry/topology.h>
 
-#include <QPainter>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <list>
+#include <mutex>
 #include <vector>
 
 namespace callipack::geometry {
@@ -87,6 +89,70 @@ Topology rasterTopology(const uchar *bits, int width, int height, qsizetype byte
     return t;
 }
 
+namespace {
+
+/// Adds the signed area a line segment (in raster coordinates) sweeps to the left of it, cell by
+/// cell, to `acc` (rows of width + 2 cells): the exact-area accumulation of font-rs and
+/// stb_truetype's second rasterizer. A row's running sum is then the winding number integrated
+/// over each pixel: its coverage.
+void accumulateLine(std::vector<float> &acc, int width, int height, QPointF p0, QPointF p1)
+{
+    if (!(p0.y() != p1.y()) || !std::isfinite(p0.x()) || !std::isfinite(p1.x()))
+        return;
+    double direction = 1.0;
+    if (p0.y() > p1.y()) {
+        std::swap(p0, p1);
+        direction = -1.0;
+    }
+    const int stride = width + 2;
+    const double dxdy = (p1.x() - p0.x()) / (p1.y() - p0.y());
+    double x = p0.x();
+    int first = int(std::floor(p0.y()));
+    if (first < 0) {
+        x -= p0.y() * dxdy;
+        first = 0;
+    }
+    const int last = std::min(height, int(std::ceil(p1.y())));
+    for (int y = first; y < last; ++y) {
+        float *row = acc.data() + size_t(y) * size_t(stride);
+        const double dy = std::min(double(y + 1), p1.y()) - std::max(double(y), p0.y());
+        const double next = x + dxdy * dy;
+        const double d = dy * direction;
+        const double x0 = std::clamp(std::min(x, next), 0.0, double(width));
+        const double x1 = std::clamp(std::max(x, next), 0.0, double(width));
+        const double x0floor = std::floor(x0);
+        const int x0i = int(x0floor);
+        const double x1ceil = std::ceil(x1);
+        const int x1i = int(x1ceil);
+        if (x1i <= x0i + 1) {
+            const double middle = 0.5 * (x0 + x1) - x0floor;
+            row[x0i] += float(d - d * middle);
+            row[x0i + 1] += float(d * middle);
+        } else {
+            const double s = 1.0 / (x1 - x0);
+            const double x0f = x0 - x0floor;
+            const double a0 = 0.5 * s * (1.0 - x0f) * (1.0 - x0f);
+            const double x1f = x1 - x1ceil + 1.0;
+            const double am = 0.5 * s * x1f * x1f;
+            row[x0i] += float(d * a0);
+            if (x1i == x0i + 2) {
+                row[x0i + 1] += float(d * (1.0 - a0 - am));
+            } else {
+                const double a1 = s * (1.5 - x0f);
+                row[x0i + 1] += float(d * (a1 - a0));
+                for (int xi = x0i + 2; xi < x1i - 1; ++xi)
+                    row[xi] += float(d * s);
+                const double a2 = a1 + double(x1i - x0i - 3) * s;
+                row[x1i - 1] += float(d * (1.0 - a2 - am));
+            }
+            row[x1i] += float(d * am);
+        }
+        x = next;
+    }
+}
+
+} // namespace
+
 QImage rasterizeFilled(const QPainterPath &path, double pixelsPerUnit, int maxSide)
 {
     const QRectF box = path.boundingRect();
@@ -101,21 +167,36 @@ QImage rasterizeFilled(const QPainterPath &path, double pixelsPerUnit, int maxSi
         scale *= (maxSide - 2 * kMargin - 1) / side; // one pixel spare for the rounding up
     const int w = std::max(1, int(std::ceil(box.width() * scale)) + 2 * kMargin);
     const int h = std::max(1, int(std::ceil(box.height() * scale)) + 2 * kMargin);
+    // Not QPainter (issue 16): Qt 6.4's raster engine hands the spans of every fill of more
+    // than a few rows to its global thread pool and waits, which made a 120-pixel glyph cost
+    // 0.23 ms, mostly waking threads; this exact-area fill costs a tenth of it and agrees with
+    // the antialiased one on all but pixels covered within a few percent of one half
+    // (tst_topology::agreesWithAnAntialiasedFill).
+    std::vector<float> acc(size_t(w + 2) * size_t(h), 0.0f);
+    // Curves flattened four times finer than Qt's default, in raster pixels.
+    constexpr double kFiner = 4.0;
+    const QTransform toRaster = QTransform::fromTranslate(-box.left(), -box.top()) * QTransform::fromScale(scale, scale)
+        * QTransform::fromTranslate(kMargin, kMargin) * QTransform::fromScale(kFiner, kFiner);
+    for (const QPolygonF &polygon : path.toSubpathPolygons(toRaster)) {
+        for (int i = 0; i + 1 < polygon.size(); ++i)
+            accumulateLine(acc, w, h, polygon[i] / kFiner, polygon[i + 1] / kFiner);
+        if (polygon.size() > 2 && polygon.first() != polygon.last()) // an open subpath closes
+            accumulateLine(acc, w, h, polygon.last() / kFiner, polygon.first() / kFiner);
+    }
+    const bool oddEven = path.fillRule() == Qt::OddEvenFill;
     QImage image(w, h, QImage::Format_Alpha8);
-    image.fill(0);
-    QPainter painter(&image);
-    painter.setRenderHint(QPainter::Antialiasing, true);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(Qt::black);
-    painter.translate(kMargin, kMargin);
-    painter.scale(scale, scale);
-    painter.translate(-box.topLeft());
-    painter.drawPath(path);
-    painter.end();
     for (int y = 0; y < h; ++y) {
+        const float *cells = acc.data() + size_t(y) * size_t(w + 2);
         uchar *row = image.scanLine(y);
-        for (int x = 0; x < w; ++x)
-            row[x] = row[x] > 127 ? 255 : 0;
+        double winding = 0.0;
+        for (int x = 0; x < w; ++x) {
+            winding += cells[x];
+            // Odd-even: the distance to the nearest even winding (a pixel half in winding 1,
+            // half in 2 is half covered); non-zero: the winding's size, at most 1.
+            const double coverage = oddEven ? std::abs(winding - 2.0 * std::round(0.5 * winding))
+                                            : std::min(1.0, std::abs(winding));
+            row[x] = coverage > 0.5 ? 255 : 0;
+        }
     }
     return image;
 }
@@ -133,7 +214,45 @@ Topology pathTopology(const QPainterPath &path, double pixelsPerUnit, double spe
 
 Topology glyphTopology(const QPainterPath &emOutline, double speck)
 {
-    return pathTopology(emOutline, 150.0, speck);
+    // Remembered for the last few outlines (issue 16: re-matching one letter asks it of the same
+    // eight candidate glyphs on every mouse move, 0.3 ms each). The key is the outline's exact
+    // elements and fill rule: QPainterPath's == is fuzzy.
+    struct Entry {
+        std::vector<double> key;
+        Topology topology;
+    };
+    static std::mutex mutex;
+    static std::list<Entry> recent;
+    constexpr size_t kRemembered = 256;
+    std::vector<double> key;
+    key.reserve(size_t(emOutline.elementCount()) * 3 + 2);
+    key.push_back(speck);
+    key.push_back(double(emOutline.fillRule()));
+    for (int i = 0; i < emOutline.elementCount(); ++i) {
+        const QPainterPath::Element e = emOutline.elementAt(i);
+        key.push_back(double(e.type));
+        key.push_back(e.x);
+        key.push_back(e.y);
+    }
+    auto same = [&](const Entry &entry) {
+        return entry.key.size() == key.size() && std::memcmp(entry.key.data(), key.data(), key.size() * sizeof(double)) == 0;
+    };
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        for (auto it = recent.begin(); it != recent.end(); ++it)
+            if (same(*it)) {
+                recent.splice(recent.begin(), recent, it);
+                return it->topology;
+            }
+    }
+    const Topology topology = pathTopology(emOutline, 150.0, speck);
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (std::none_of(recent.begin(), recent.end(), same)) {
+        recent.push_front({std::move(key), topology});
+        if (recent.size() > kRemembered)
+            recent.pop_back();
+    }
+    return topology;
 }
 
 } // namespace callipack::geometry

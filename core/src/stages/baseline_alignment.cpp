@@ -69,31 +69,31 @@ bool BaselineRoom::fits(double y, double s, double *x) const
     const int width = m_mask.width(), height = m_mask.height();
     const double a = m_cellsPerUnit;
     const QPointF origin = m_toMask.map(QPointF(0.0, y));
-    std::vector<char> free(size_t(width), 1);
-    int left = width;
-    for (size_t k = 0; k < m_x.size() && left > 0; ++k) {
+    // The columns still free, in order: each point looks only at those (issue 16: most are
+    // ruled out by the first few points).
+    std::vector<int> columns(static_cast<size_t>(width));
+    for (int c = 0; c < width; ++c)
+        columns[size_t(c)] = c;
+    for (size_t k = 0; k < m_x.size() && !columns.empty(); ++k) {
         const int row = int(std::floor(origin.y() + a * s * m_y[k]));
         if (row < 0 || row >= height)
             return false;
         const uchar *cells = m_mask.constScanLine(row);
         const double offset = a * s * m_x[k];
-        for (int c = 0; c < width; ++c) {
-            if (!free[size_t(c)])
-                continue;
-            const int column = int(std::floor(c + 0.5 + offset));
-            if (column < 0 || column >= width || cells[column] <= 200) {
-                free[size_t(c)] = 0;
-                --left;
-            }
-        }
+        columns.erase(std::remove_if(columns.begin(), columns.end(),
+                                     [&](int c) {
+                                         const int column = int(std::floor(c + 0.5 + offset));
+                                         return column < 0 || column >= width || cells[column] <= 200;
+                                     }),
+                      columns.end());
     }
-    if (left <= 0)
+    if (columns.empty())
         return false;
     // The free column nearest the glyph's own.
     const double own = m_toMask.map(QPointF(m_anchorX, y)).x() - 0.5;
     int best = -1;
-    for (int c = 0; c < width; ++c)
-        if (free[size_t(c)] && (best < 0 || std::abs(c - own) < std::abs(best - own)))
+    for (const int c : columns)
+        if (best < 0 || std::abs(c - own) < std::abs(best - own))
             best = c;
     // Back to the container frame: the mask is the frame scaled by a and shifted.
     *x = m_anchorX + (best - own) / a;

@@ -259,6 +259,8 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     if (wanted.isEmpty())
         return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
 
+    for (Job &job : jobs)
+        job.keepPlan = jobs.size() <= kJobsKeepingPlans;
     progress.report(0.0, QStringLiteral("Matching %1 candidate glyphs").arg(jobs.size()));
     parallelFor(jobs.size(), settings.threads, [&](size_t j, int) { evaluate(jobs[j], settings, progress); });
 

@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -49,7 +50,14 @@ struct Job {
     int rank = 2;                   // correspondenceRank() of the best shift
     std::vector<Scored> best;       // the cheapest few correspondences of the best rank
     std::vector<Scored> rest;       // every other correspondence, in (rank, Δ) order
+    /// The plan the search made, kept for the choice when few candidates are matched (a
+    /// re-match: issue 16), else made again there so that memory does not grow with letters.
+    bool keepPlan = false;
+    std::shared_ptr<WarpPlan> plan;
 };
+
+/// Up to this many jobs in one matching keep their plans from the search for the choice.
+inline constexpr size_t kJobsKeepingPlans = 16;
 
 // The glyph in em units scaled so its size matches the region's, so that one flattening
 // tolerance in pixels suits both (the warp itself is scale-free: it maps C_i onto R_i).

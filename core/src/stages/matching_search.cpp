@@ -127,7 +127,7 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
 {
     try {
         WarpInput input{job.contours, *job.region, settings.samples, *job.regionContours};
-        const std::unique_ptr<WarpPlan> plan = job.warper->plan(input, *job.warperParameters);
+        const std::shared_ptr<WarpPlan> plan = job.warper->plan(input, *job.warperParameters);
         const int shifts = plan->shiftCount();
         if (shifts <= 0)
             throw StageError(QStringLiteral("the warper offers no correspondence"));
@@ -239,6 +239,8 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         job.candidate.shift = job.best.front().shift;
         job.candidate.costs = job.best.front().costs;
         job.rank = job.best.front().rank;
+        if (job.keepPlan)
+            job.plan = plan;
         job.done = true;
     } catch (const Canceled &) {
         throw;
@@ -320,7 +322,9 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
         }
         return false;
     };
-    auto planOf = [&](const Job *job) -> std::unique_ptr<WarpPlan> {
+    auto planOf = [&](const Job *job) -> std::shared_ptr<WarpPlan> {
+        if (job->plan)
+            return job->plan;
         try {
             return job->warper->plan({job->contours, *job->region, settings.samples, *job->regionContours},
                                      *job->warperParameters);
@@ -336,7 +340,7 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
         progress.checkCanceled();
         tried.push_back(job);
         budget = std::max(budget, int(job->best.size())); // the cheapest few are always drawn
-        const std::unique_ptr<WarpPlan> plan = planOf(job);
+        const std::shared_ptr<WarpPlan> plan = planOf(job);
         if (plan && !firstWhole(job, job->best, *plan))
             choice.torn.append(job);
         else if (!plan)
@@ -349,7 +353,7 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
         budget = kFallbackDrawings;
         for (const Job *job : tried) {
             progress.checkCanceled();
-            const std::unique_ptr<WarpPlan> plan = planOf(job);
+            const std::shared_ptr<WarpPlan> plan = planOf(job);
             if (plan && firstWhole(job, job->rest, *plan)) {
                 choice.torn.removeAll(job);
                 break;

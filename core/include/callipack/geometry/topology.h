@@ -29,9 +29,11 @@ inline constexpr double kTopologySpeck = 0.01;
 CALLIPACK_CORE_EXPORT Topology rasterTopology(const uchar *bits, int width, int height, qsizetype bytesPerLine,
                                               double speck = kTopologySpeck);
 
-/// The path filled (its own fill rule) with antialiasing at `pixelsPerUnit`, ink where coverage
-/// is above one half, in an Alpha8 image framed on the path's bounding box with a 2-pixel
-/// margin. At most `maxSide` pixels a side: a larger shape is drawn at a smaller scale.
+/// The path filled (its own fill rule) at `pixelsPerUnit`, ink (255) where the exact area it
+/// covers of a pixel is above one half, in an Alpha8 image framed on the path's bounding box with
+/// a 2-pixel margin. At most `maxSide` pixels a side: a larger shape is drawn at a smaller scale.
+/// Our own fill, not QPainter's (whose fills wake Qt's thread pool): it agrees with an
+/// antialiased QPainter fill on all but pixels covered within a few percent of one half.
 CALLIPACK_CORE_EXPORT QImage rasterizeFilled(const QPainterPath &path, double pixelsPerUnit, int maxSide = 2048);
 
 /// Topology of a filled path drawn at `pixelsPerUnit` (rasterizeFilled()).
