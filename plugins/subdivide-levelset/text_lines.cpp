@@ -158,6 +158,9 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
     }
     const int textLines = lineBreaks[size_t(n)] + 1;
     const bool oneWord = wordBreaks[size_t(n)] == 0;
+    bool anyBreakable = false;
+    for (int i = 1; i < n; ++i)
+        anyBreakable = anyBreakable || (text.word(i) == text.word(i - 1) && text.mayBreakBefore(i));
     const double meanWidth = width[size_t(n)] / n; // in band heights
 
     // Inside pixels of the rows above a row, for what a shorter band leaves out.
@@ -203,7 +206,12 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
                 return sameBand ? kInfinity : 0.0;
             if (text.word(j) != text.word(j - 1))
                 return 0.0;
-            return sameBand ? kSplitWordSameLine : oneWord ? kSplitOnlyWord : kSplitWordNewLine;
+            // Where Unicode lets a line break inside a word (between CJK characters), it costs
+            // what a break between words does; elsewhere in a text that has such places (before
+            // 。 or 」, kinsoku) as much as breaking a word of a Latin text.
+            if (text.mayBreakBefore(j))
+                return 0.0;
+            return sameBand ? kSplitWordSameLine : oneWord && !anyBreakable ? kSplitOnlyWord : kSplitWordNewLine;
         };
 
         // F[r][k]: letters [0, k) set, letter k - 1 the last of run r.

@@ -173,6 +173,7 @@ private Q_SLOTS:
     void columnsAndRightToLeft();
     void aNumberInAHebrewLineReadsLeftToRight();
     void aNarrowShapeTakesMoreLinesThanSqueezedOnes();
+    void aJapaneseLineNeverStartsWithAStopOrAClosingBracket();
     void aLetterNoTypefaceHasIsDrawnInOneThatHasIt();
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
@@ -1455,9 +1456,10 @@ void tst_Cli::aLetterNoTypefaceHasIsDrawnInOneThatHasIt()
 
 void tst_Cli::columnsAndRightToLeft()
 {
-    // Issue 14, scripts: "鳥鳥鳥 山水花" with --columns runs down the heart (tests/data) in two
-    // columns, the first on the right; in rows (the default) it runs left to right. An Arabic
-    // text runs right to left and its letters are drawn in their contextual forms.
+    // Issue 14, scripts: "鳥鳥鳥 山水花" with --columns runs down the heart (tests/data) in
+    // columns, the first on the right; in rows (the default) it runs left to right (a CJK line
+    // or column may break between any two of its characters, so a word may go on in the next).
+    // An Arabic text runs right to left and its letters are drawn in their contextual forms.
     QTemporaryDir dir;
     const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/Heart-1.png");
     auto seeds = [&](const QString &text, const QString &font, const QStringList &extra, model::ProjectData *out) {
@@ -1481,17 +1483,21 @@ void tst_Cli::columnsAndRightToLeft()
     QCOMPARE(rows.textFlow, model::TextFlow::Rows);
     QCOMPARE(columns.glyphs.size(), 6);
     auto at = [](const model::ProjectData &d, int i) { return d.letters[i].seed.position; };
-    for (const int first : {0, 3}) {
-        for (int i = first; i < first + 2; ++i) {
-            // Down the column: below the one before, about as far left or right as it is tall.
-            QVERIFY2(at(columns, i + 1).y() > at(columns, i).y(), qPrintable(QStringLiteral("letter %1").arg(i + 1)));
-            QVERIFY(std::abs(at(columns, i + 1).x() - at(columns, i).x()) < at(columns, i + 1).y() - at(columns, i).y());
-            // In rows: to the right of the one before.
-            QVERIFY(at(rows, i + 1).x() > at(rows, i).x());
-        }
+    int columnsStarted = 0;
+    for (int i = 0; i + 1 < 6; ++i) {
+        // Down the column (further down than sideways), or on to the next column on the left
+        // (further left than down).
+        const QPointF c = at(columns, i + 1) - at(columns, i);
+        const bool down = c.y() > std::abs(c.x()), next = -c.x() > c.y();
+        QVERIFY2(down || next, qPrintable(QStringLiteral("letter %1 in columns").arg(i + 1)));
+        columnsStarted += next;
+        // In rows: on to the right (further than up or down), or back to a line below on the left.
+        const QPointF r = at(rows, i + 1) - at(rows, i);
+        QVERIFY2(r.x() > std::abs(r.y()) || (r.y() > 0 && r.x() < 0), qPrintable(QStringLiteral("letter %1 in rows").arg(i + 1)));
     }
-    for (int i = 0; i < 3; ++i)
-        QVERIFY2(at(columns, i).x() > at(columns, i + 3).x(), "the first column is on the right");
+    QVERIFY(columnsStarted >= 1);
+    QVERIFY2(at(columns, 0).x() > at(columns, 5).x(), "the first column is on the right");
+
 
     // Arabic: right to left on each line, and "س" (initial form, joined to the "ل" after it) is not
     // drawn as the isolated letter: its unwarped shape is narrower.
@@ -1567,6 +1573,41 @@ void tst_Cli::aNarrowShapeTakesMoreLinesThanSqueezedOnes()
         QVERIFY2(box[i + 1].center().x() > box[i].center().x(),
                  qPrintable(QStringLiteral("letter %1 is not right of letter %2").arg(i + 1).arg(i)));
     }
+}
+
+void tst_Cli::aJapaneseLineNeverStartsWithAStopOrAClosingBracket()
+{
+    // Issue 14, kinsoku: a Japanese text has no spaces, and its lines may break between most of
+    // its characters (Unicode's line-breaking rules, TextLayout::breakable) but never before
+    // 」、。 nor after 「. In the shoe (tests/data) the setting used to start its second line
+    // with 」; now every such letter stands on the line of the letter before it.
+    QTemporaryDir dir;
+    QString error;
+    const QString text = QStringLiteral("「春の海」ひねもす、のたりのたりかな。");
+    const std::optional<model::ProjectData> project =
+        packed(dir, QStringLiteral("shoe-2.png"), text, {QStringLiteral("--fonts"), QStringLiteral("WenQuanYi Micro Hei")}, &error);
+    QVERIFY2(project, qPrintable(error));
+    const int n = int(project->letters.size());
+    QCOMPARE(n, int(text.size()));
+    const QVector<QRectF> box = glyphBoxes(*project);
+    auto sameLine = [&](int a, int b) { // letter b follows letter a on its line
+        const double h = std::max(box[a].height(), box[b].height());
+        return std::abs(box[b].center().y() - box[a].center().y()) < 0.5 * h && box[b].center().x() > box[a].center().x();
+    };
+    const QString noStart = QStringLiteral("」、。"), noEnd = QStringLiteral("「");
+    int checked = 0;
+    for (int i = 0; i < n; ++i) {
+        const QChar c(char16_t(project->letters[i].character));
+        if (i > 0 && noStart.contains(c)) {
+            QVERIFY2(sameLine(i - 1, i), qPrintable(QStringLiteral("letter %1 %2 starts a line").arg(i).arg(c)));
+            ++checked;
+        }
+        if (i + 1 < n && noEnd.contains(c)) {
+            QVERIFY2(sameLine(i, i + 1), qPrintable(QStringLiteral("letter %1 %2 ends a line").arg(i).arg(c)));
+            ++checked;
+        }
+    }
+    QCOMPARE(checked, 4);
 }
 
 void tst_Cli::unmatchedLetterIsLeftOutOrFailsStrict()

@@ -18,9 +18,14 @@ cases = [("hebrew", "שלום עולם", ["--fonts", "DejaVu Sans"], "rtl"),
          ("arabic", "سلام عليكم", ["--fonts", "DejaVu Sans"], "rtl"),
          ("cjk-rows", "鳥鳥鳥 山水花", ["--fonts", "WenQuanYi Micro Hei"], "ltr"),
          ("cjk-columns", "鳥鳥鳥 山水花", ["--fonts", "WenQuanYi Micro Hei", "--columns"], "columns"),
+         ("cjk-sentence", "「春の海」ひねもす、のたりのたりかな。", ["--fonts", "WenQuanYi Micro Hei"], "ltr"),
+         ("cjk-sentence-columns", "「春の海」ひねもす、のたりのたりかな。", ["--fonts", "WenQuanYi Micro Hei", "--columns"], "columns"),
+         ("chinese-sentence", "（中文）测试，句子。好吗？", ["--fonts", "WenQuanYi Micro Hei"], "ltr"),
          ("hebrew-number", "שנת 2007", ["--fonts", "DejaVu Sans"], "bidi"),
          ("hebrew-english", "שלום world עולם", ["--fonts", "DejaVu Sans"], "bidi")]
-only = sys.argv[3:] 
+only = sys.argv[3:]
+NO_START = set("、。，．・：；？！」』）〕】〉》ー")
+NO_END = set("「『（〔【〈《")
 os.makedirs(out, exist_ok=True)
 for name, text, extra, mode in cases:
     if only and name not in only: continue
@@ -47,7 +52,12 @@ for name, text, extra, mode in cases:
         else:
             k = cm.reading_steps(boxes, mode == "rtl")
         score = (k.count("right") + k.count("return") + 0.5 * k.count("down")) / len(k)
-        rows.append({"case": case, "reading": score, "coverage": fig["coverage"], "outside": fig["outside"],
+        # Kinsoku (CJK line breaking): a line (or column) that starts with a closing bracket or
+        # a stop, or ends with an opening bracket — a "return" step onto or off such a letter.
+        letters = [c for c in text if not c.isspace()]
+        kinsoku = sum(1 for i, step in enumerate(k) if step == "return"
+                      and (letters[i + 1] in NO_START or letters[i] in NO_END))
+        rows.append({"case": case, "reading": score, "kinsoku": kinsoku, "coverage": fig["coverage"], "outside": fig["outside"],
                      "overlap": fig["overlap"], "glyphs": fig["glyphs"], "torn": len(fig["torn"])})
     ok = [r for r in rows if "error" not in r]
     print(json.dumps({"text": name, "cases": len(rows), "failed": len(rows) - len(ok),
@@ -56,4 +66,5 @@ for name, text, extra, mode in cases:
                       "outside_max": round(max(r["outside"] for r in ok), 4),
                       "overlap_max": round(max(r["overlap"] for r in ok), 4),
                       "torn": sum(r["torn"] for r in ok), "glyphs": sum(r["glyphs"] for r in ok),
+                      "kinsoku": sum(r["kinsoku"] for r in ok),
                       "errors": [r for r in rows if "error" in r][:2]}, ensure_ascii=False))

@@ -125,8 +125,9 @@ void TestPluginRegistry::stageNames()
     const char *interfaces[] = {"Segmenter", "Subdivider", "Warper", "Matcher", "RenderStyle", "Judge"};
     // Subdivider 2.0: placeLetters() answers a PlacementResult (automatic exclusions); Warper
     // 2.0: warpForScoring(); 2.1: scoresThinned(); 2.2: shiftOrder(). Subdivider 3.1:
-    // TextLayout::visual (lines that mix directions).
-    const char *versions[] = {"1.0", "3.1", "2.2", "1.0", "1.0", "1.0"};
+    // TextLayout::visual (lines that mix directions); 3.2: TextLayout::breakable (where a line
+    // may break inside a word).
+    const char *versions[] = {"1.0", "3.2", "2.2", "1.0", "1.0", "1.0"};
     for (int i = 0; i < 6; ++i) {
         QCOMPARE(stageName(all[i]), QString::fromLatin1(names[i]));
         QCOMPARE(stageFromName(QString::fromLatin1(names[i])), std::optional<Stage>(all[i]));
@@ -191,7 +192,7 @@ void TestPluginRegistry::refusesBrokenFixtures_data()
     QTest::newRow("foreign IID")
         << "fixture-wrong-iid" << "fixture-wrong-iid"
         << "unknown interface \"org.example.Foo/1.0\"; a Callipack plugin declares one of "
-           "org.callipack.Segmenter/1.0, org.callipack.Subdivider/3.1, org.callipack.Warper/2.2, "
+           "org.callipack.Segmenter/1.0, org.callipack.Subdivider/3.2, org.callipack.Warper/2.2, "
            "org.callipack.Matcher/1.0, org.callipack.RenderStyle/1.0, org.callipack.Judge/1.0";
     QTest::newRow("stage does not match IID")
         << "fixture-stage-mismatch" << "fixture-stage-mismatch"
@@ -664,7 +665,7 @@ void TestPluginRegistry::stageForIid_data()
     QTest::addColumn<int>("stage"); // -1: refused
     QTest::addColumn<QString>("errorStart");
     QTest::newRow("segmenter") << "org.callipack.Segmenter/1.0" << int(Stage::Segmenter) << "";
-    QTest::newRow("subdivider") << "org.callipack.Subdivider/3.1" << int(Stage::Subdivider) << "";
+    QTest::newRow("subdivider") << "org.callipack.Subdivider/3.2" << int(Stage::Subdivider) << "";
     QTest::newRow("warper") << "org.callipack.Warper/2.2" << int(Stage::Warper) << "";
     QTest::newRow("warper 2.0 (before scoresThinned)")
         << "org.callipack.Warper/2.0" << -1
@@ -672,7 +673,7 @@ void TestPluginRegistry::stageForIid_data()
     QTest::newRow("judge") << "org.callipack.Judge/1.0" << int(Stage::Judge) << "";
     QTest::newRow("subdivider 1.0 (before automatic exclusions)")
         << "org.callipack.Subdivider/1.0" << -1
-        << "built for org.callipack.Subdivider/1.0; this Callipack provides org.callipack.Subdivider/3.1 (the plugin is older";
+        << "built for org.callipack.Subdivider/1.0; this Callipack provides org.callipack.Subdivider/3.2 (the plugin is older";
     QTest::newRow("matcher") << "org.callipack.Matcher/1.0" << int(Stage::Matcher) << "";
     QTest::newRow("style") << "org.callipack.RenderStyle/1.0" << int(Stage::RenderStyle) << "";
     QTest::newRow("newer minor") << "org.callipack.Warper/2.3" << -1

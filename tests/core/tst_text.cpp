@@ -28,6 +28,7 @@ private slots:
     void bidiVisualOrder_data();
     void bidiVisualOrder();
     void mixedLinesGiveTheirVisualOrderToPlacement();
+    void linesBreakInsideWordsWhereUnicodeAllows();
     void bracketsInRightToLeftRunsAreMirrored();
 };
 
@@ -295,6 +296,34 @@ void tst_Text::mixedLinesGiveTheirVisualOrderToPlacement()
     QVERIFY(mixed.leftward(2));
     QVERIFY(!mixed.leftward(3));
     QVERIFY(!mixed.leftward(5));
+}
+
+void tst_Text::linesBreakInsideWordsWhereUnicodeAllows()
+{
+    using callipack::stages::textLayoutOf;
+    // Per letter, '|' where a line may break before it inside its word (UAX #14): never inside
+    // a Latin word, after a hyphen, between CJK characters but not before a stop or a closing
+    // bracket nor after an opening one (kinsoku), not across a new word (that is a word gap).
+    auto marks = [](const QString &text) {
+        const QVector<callipack::model::Letter> letters = lettersForText(text);
+        const callipack::stages::TextLayout layout = textLayoutOf(letters);
+        QString out;
+        for (int i = 0; i < letters.size(); ++i) {
+            if (i > 0 && letters[i].word != letters[i - 1].word)
+                out += QLatin1Char(' ');
+            if (layout.mayBreakBefore(i))
+                out += QLatin1Char('|');
+            out += codePointToString(letters[i].character);
+        }
+        return out;
+    };
+    QCOMPARE(marks(QStringLiteral("elephant")), QStringLiteral("elephant"));
+    QCOMPARE(marks(QStringLiteral("well-known fact")), QStringLiteral("well-|known fact"));
+    QCOMPARE(marks(QStringLiteral("鳥鳥鳥")), QStringLiteral("鳥|鳥|鳥"));
+    // 「春の海」ひねもす、の
+    QCOMPARE(marks(QStringLiteral("「春の海」ひねもす、の")),
+             QStringLiteral("「春|の|海」|ひ|ね|も|す、|の"));
+    QCOMPARE(marks(QStringLiteral("鳥鳥 山")), QStringLiteral("鳥|鳥 山"));
 }
 
 void tst_Text::bracketsInRightToLeftRunsAreMirrored()

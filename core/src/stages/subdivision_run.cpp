@@ -2,6 +2,7 @@
 #include <callipack/geometry/path_utils.h>
 #include <callipack/stages/subdivision_run.h>
 
+#include <QTextBoundaryFinder>
 #include <QTransform>
 
 #include <cmath>
@@ -161,6 +162,28 @@ TextLayout textLayoutOf(const QVector<model::Letter> &letters)
         t.lines.append(l.line);
     }
     t.rightToLeft = model::readsRightToLeft(letters);
+    // Line-breaking opportunities inside each word (UAX #14): a CJK text has no spaces, and a
+    // line of it may end between most of its characters but not before 」、。 (kinsoku).
+    t.breakable = QVector<bool>(letters.size(), false);
+    for (int first = 0; first < letters.size();) {
+        int end = first;
+        QString word;
+        QVector<int> starts; // each letter's offset in `word`
+        while (end < letters.size() && letters[end].word == letters[first].word && letters[end].line == letters[first].line) {
+            starts.append(int(word.size()));
+            if (!letters[end].isShape())
+                word += QString::fromUcs4(&letters[end].character, 1) + letters[end].marks;
+            else
+                word += QChar(0xFFFC); // an object: UAX #14 class CB
+            ++end;
+        }
+        QTextBoundaryFinder finder(QTextBoundaryFinder::Line, word);
+        for (int k = 1; k < int(starts.size()); ++k) {
+            finder.setPosition(starts[k]);
+            t.breakable[first + k] = finder.isAtBoundary();
+        }
+        first = end;
+    }
     // The visual order only where a line mixes directions; otherwise the direction says it all.
     const QVector<int> ranks = model::visualRanks(letters, t.rightToLeft);
     for (int i = 0; i + 1 < letters.size(); ++i)

@@ -22,9 +22,16 @@ struct TextLayout {
     /// line mixes directions ("2007" in a Hebrew line reads left to right); empty when every
     /// line runs one way, the text's.
     QVector<int> visual;
+    /// Per letter, whether a line may end before it inside its word: Unicode's line-breaking
+    /// opportunities (UAX #14, QTextBoundaryFinder::Line) — between most CJK characters, not
+    /// before a closing bracket, 、 or 。 nor after an opening bracket (kinsoku), after a hyphen;
+    /// never inside a Latin word. Empty: only between words.
+    QVector<bool> breakable;
     /// word / line of letter i (0 when not given)
     int word(int i) const { return i < words.size() ? words[i] : 0; }
     int line(int i) const { return i < lines.size() ? lines[i] : 0; }
+    /// Whether a line may end between letters i − 1 and i of one word (`breakable`).
+    bool mayBreakBefore(int i) const { return i >= 0 && i < breakable.size() && breakable[i]; }
     /// Whether the reader's eye goes left from letter i to letter i + 1 on one line: the text's
     /// direction, or in a line that mixes directions, where the two are drawn.
     bool leftward(int i) const
@@ -36,8 +43,8 @@ struct TextLayout {
 };
 
 /// The text layout of a project's letters (words, lines, the direction: right to left when
-/// most of its letters are of a right-to-left script, and the visual order of lines that mix
-/// directions).
+/// most of its letters are of a right-to-left script, the visual order of lines that mix
+/// directions, and where a line may break inside a word).
 CALLIPACK_CORE_EXPORT TextLayout textLayoutOf(const QVector<model::Letter> &letters);
 
 /// What automatic letter placement works on.
@@ -104,5 +111,5 @@ public:
 
 } // namespace callipack::stages
 
-#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/3.1"
+#define CALLIPACK_SUBDIVIDER_IID "org.callipack.Subdivider/3.2"
 Q_DECLARE_INTERFACE(callipack::stages::Subdivider, CALLIPACK_SUBDIVIDER_IID)
