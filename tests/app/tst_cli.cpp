@@ -174,6 +174,7 @@ private Q_SLOTS:
     void aNumberInAHebrewLineReadsLeftToRight();
     void aNarrowShapeTakesMoreLinesThanSqueezedOnes();
     void aJapaneseLineNeverStartsWithAStopOrAClosingBracket();
+    void punctuationIsDrawnAtTheSizeOfTheText();
     void aLetterNoTypefaceHasIsDrawnInOneThatHasIt();
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
@@ -1608,6 +1609,43 @@ void tst_Cli::aJapaneseLineNeverStartsWithAStopOrAClosingBracket()
         }
     }
     QCOMPARE(checked, 4);
+}
+
+void tst_Cli::punctuationIsDrawnAtTheSizeOfTheText()
+{
+    // Issue 14: a comma or a stop is a letter with a subregion of its own, and the warp grew it
+    // to fill it: 、 as a stroke as tall as the letters, 。 as a ring larger than them, "," as a
+    // blot. Now each mark is drawn unwarped at the size of the letters beside it, at the foot of
+    // its line, as a typesetter sets it.
+    for (const auto &[text, font, marks] : {std::tuple{QStringLiteral("「春の海」ひねもす、のたりのたりかな。"), QStringLiteral("WenQuanYi Micro Hei"), QStringLiteral("、。")},
+                                            std::tuple{QStringLiteral("Hello, world."), QStringLiteral("URW Bookman"), QStringLiteral(",.")}}) {
+        QTemporaryDir dir;
+        QString error;
+        const std::optional<model::ProjectData> project =
+            packed(dir, QStringLiteral("shoe-2.png"), text, {QStringLiteral("--fonts"), font}, &error);
+        QVERIFY2(project, qPrintable(error));
+        const QVector<QRectF> box = glyphBoxes(*project);
+        std::vector<double> heights;
+        for (int i = 0; i < project->letters.size(); ++i)
+            if (!QChar::isPunct(project->letters[i].character) && !box[i].isEmpty())
+                heights.push_back(box[i].height());
+        QVERIFY(heights.size() >= 8);
+        std::sort(heights.begin(), heights.end());
+        const double letterHeight = heights[heights.size() / 2];
+        int checked = 0;
+        for (int i = 1; i < project->letters.size(); ++i) {
+            const QChar c(char16_t(project->letters[i].character));
+            if (!marks.contains(c))
+                continue;
+            QVERIFY2(!box[i].isEmpty(), qPrintable(QStringLiteral("%1 has no glyph").arg(c)));
+            QVERIFY2(box[i].height() < 0.5 * letterHeight,
+                     qPrintable(QStringLiteral("%1 is %2 px tall, the letters %3 px").arg(c).arg(box[i].height()).arg(letterHeight)));
+            QVERIFY2(box[i].center().y() > box[i - 1].center().y(),
+                     qPrintable(QStringLiteral("%1 stands higher than the letter before it").arg(c)));
+            ++checked;
+        }
+        QCOMPARE(checked, 2);
+    }
 }
 
 void tst_Cli::unmatchedLetterIsLeftOutOrFailsStrict()

@@ -345,6 +345,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         g.candidates += tornOnes;
         out.append(g);
     }
+    punctuationAtTextSize(project, glyphs, subregionPaths, out);
     // A text in columns stands on no shared baseline (its letters are stacked).
     if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
         alignToBaselines(project, glyphs, subregionPaths, out);

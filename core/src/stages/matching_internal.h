@@ -143,6 +143,18 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                         std::vector<std::vector<const Job *>> &ranked,
                         const QHash<int, GlyphCandidate> &keptCandidates);
 
+/// A punctuation mark (Unicode's P categories: . , 、 。 「 」 - …), which a reader expects at the
+/// size of the text around it, not grown to fill a letter's place.
+bool isPunctuation(const model::Letter &letter);
+
+/// The newly matched punctuation marks that the warp drew larger than the letters beside them on
+/// their line drawn unwarped at those letters' size (their median pixels per em) instead: in rows
+/// on the baseline of the letters just before and after (or the nearest one up or down where
+/// they fit, a little smaller at worst), in columns centred; kept as warped where no letter of
+/// the line gives a size or the mark does not fit whole. The number changed.
+int punctuationAtTextSize(const ProjectData &project, const geometry::GlyphProvider &glyphs,
+                          const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched);
+
 /// The newly matched glyphs that leave room in their subregions moved onto their neighbours'
 /// baselines (stages/baseline_alignment.h); the project's other glyphs, torn ones and hand
 /// edits hold still and are what the new ones align to.

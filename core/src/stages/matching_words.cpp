@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What a word asks of its letters when they are matched (matching_internal.h): one case per word
-// (issue 14, the per-word case policy) and glyphs moved onto their neighbours' baselines.
+// (issue 14, the per-word case policy), punctuation at the size of the text, and glyphs moved
+// onto their neighbours' baselines.
 #include "matching_internal.h"
 
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
+#include <callipack/geometry/topology.h>
 #include <callipack/stages/baseline_alignment.h>
 
 #include <QMap>
+#include <QSet>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace callipack::stages::matching {
 
@@ -220,6 +224,120 @@ void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider 
         if (before > 0.0 && after >= 0.995 * before && geometry::pathTopology(cut) == geometry::pathTopology(g.outline))
             g.outline = cut;
     }
+}
+
+bool isPunctuation(const model::Letter &letter)
+{
+    if (letter.isShape() || !letter.marks.isEmpty())
+        return false;
+    switch (QChar::category(letter.character)) {
+    case QChar::Punctuation_Connector:
+    case QChar::Punctuation_Dash:
+    case QChar::Punctuation_Open:
+    case QChar::Punctuation_Close:
+    case QChar::Punctuation_InitialQuote:
+    case QChar::Punctuation_FinalQuote:
+    case QChar::Punctuation_Other:
+        return true;
+    default:
+        return false;
+    }
+}
+
+int punctuationAtTextSize(const ProjectData &project, const geometry::GlyphProvider &glyphs,
+                          const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched)
+{
+    // What the line's letters are drawn at: per glyph, its drawn height over its unwarped
+    // height (pixels per em) and its baseline.
+    QMap<int, const WarpedGlyph *> byLetter;
+    QSet<int> fresh;
+    for (const WarpedGlyph &g : matched)
+        fresh.insert(g.letter);
+    for (const WarpedGlyph &g : project.glyphs)
+        if (!fresh.contains(g.letter))
+            byLetter.insert(g.letter, &g);
+    for (const WarpedGlyph &g : matched)
+        byLetter.insert(g.letter, &g);
+    struct Size {
+        double perEm = 0.0, baseline = 0.0;
+    };
+    QMap<int, Size> sizes; // letters, not punctuation, with a glyph drawn whole
+    for (auto it = byLetter.cbegin(); it != byLetter.cend(); ++it) {
+        const WarpedGlyph &g = **it;
+        if (g.chosen.torn || isPunctuation(project.letters[g.letter]))
+            continue;
+        const std::optional<double> baseline = drawnBaseline(project, g, glyphs);
+        const std::optional<geometry::GlyphOutline> em =
+            glyphs.outline(g.chosen.fontFamily, geometry::glyphTextOf(project.letters, g.letter, g.chosen.glyph, project.textFlow));
+        if (!baseline || !em || !(em->path.boundingRect().height() > 0.0))
+            continue;
+        sizes.insert(g.letter, {g.outline.boundingRect().height() / em->path.boundingRect().height(), *baseline});
+    }
+    const bool rows = project.textFlow == TextFlow::Rows;
+    int changed = 0;
+    for (WarpedGlyph &g : matched) {
+        const model::Letter &letter = project.letters[g.letter];
+        if (!isPunctuation(letter) || g.handEdited || !subregions.contains(g.letter))
+            continue;
+        // The nearest letters of its line, two each side at most, in text order.
+        std::vector<double> perEm;
+        std::vector<double> baselines; // of the letters just before and after it
+        for (int step : {-1, 1}) {
+            int found = 0;
+            for (int i = g.letter + step; i >= 0 && i < project.letters.size() && found < 2; i += step) {
+                if (project.letters[i].line != letter.line)
+                    break;
+                const auto size = sizes.constFind(i);
+                if (size == sizes.cend())
+                    continue;
+                perEm.push_back(size->perEm);
+                if (found == 0)
+                    baselines.push_back(size->baseline);
+                ++found;
+            }
+        }
+        if (perEm.empty())
+            continue; // no letter beside it to take the size from
+        std::sort(perEm.begin(), perEm.end());
+        const double scale = perEm[perEm.size() / 2];
+        const std::optional<geometry::GlyphOutline> em =
+            glyphs.outline(g.chosen.fontFamily, geometry::glyphTextOf(project.letters, g.letter, g.chosen.glyph, project.textFlow));
+        if (!em || em->path.isEmpty() || !(scale > 0.0) || !std::isfinite(scale))
+            continue;
+        const QPainterPath subregion = subregions.value(g.letter);
+        const QRectF region = subregion.boundingRect();
+        QPainterPath sized = em->path * QTransform::fromScale(scale, scale);
+        const QRectF box = sized.boundingRect();
+        const QRectF drawn = g.outline.boundingRect();
+        // Only where the warp made it larger than the text is: a stop filling a letter's place.
+        if (!(box.height() < 0.9 * drawn.height()) && !(box.width() < 0.9 * drawn.width()))
+            continue;
+        // In rows on the baseline of the letters beside it, else (columns, or no baseline)
+        // centred in its subregion; across, centred.
+        double baseline = region.center().y() - box.center().y();
+        if (rows && !baselines.empty())
+            baseline = std::accumulate(baselines.begin(), baselines.end(), 0.0) / double(baselines.size());
+        sized.translate(region.center().x() - box.center().x(), baseline);
+        const BaselineRoom room(sized, baseline, subregion);
+        QTransform moved;
+        double fit = room.fitAt(baseline, 0.5, &moved);
+        // Where it does not fit on that baseline, the nearest one up or down where it does.
+        for (int k = 1; !(fit > 0.0) && k <= 16; ++k)
+            for (const double y : {baseline + k * room.reach() / 16.0, baseline - k * room.reach() / 16.0})
+                if (!(fit > 0.0))
+                    fit = room.fitAt(y, 0.5, &moved);
+        if (!(fit > 0.0))
+            continue;
+        const QPainterPath placed = moved.map(sized);
+        const QPainterPath cut = cutOutline(geometry::flattenPath(placed, 0.25), subregion);
+        const double before = geometry::filledArea(placed), after = geometry::filledArea(cut);
+        if (!(before > 0.0) || after < 0.995 * before || geometry::pathTopology(cut) != geometry::glyphTopology(em->path))
+            continue;
+        g.outline = cut;
+        g.chosen.torn = false;
+        ++changed;
+    }
+    return changed;
 }
 
 } // namespace callipack::stages::matching
