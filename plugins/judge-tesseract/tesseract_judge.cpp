@@ -28,6 +28,14 @@ QString folded(const QString &s)
     return s.toCaseFolded();
 }
 
+/// Whether `read` is a reading of `want`: the same letter in either case, or "l" and "I", which
+/// a sans face draws as one bar and a reader tells apart only by the word.
+bool readsAs(const QString &read, const QString &want)
+{
+    const QString a = folded(read), b = folded(want);
+    return a == b || (a == QLatin1String("l") && b == QLatin1String("i")) || (a == QLatin1String("i") && b == QLatin1String("l"));
+}
+
 class TesseractSession final : public stages::JudgeSession
 {
 public:
@@ -40,7 +48,6 @@ public:
                 QStringLiteral("judge-tesseract: cannot load the Tesseract language data '%1' (install its traineddata, "
                                "e.g. the Debian package tesseract-ocr-%1, under /usr/share/tesseract-ocr/5/tessdata)")
                     .arg(language));
-        m_api.SetPageSegMode(tesseract::PSM_SINGLE_CHAR);
     }
     ~TesseractSession() override { m_api.End(); }
 
@@ -73,21 +80,51 @@ public:
             : want.at(0).isDigit()    ? "0123456789"
                                       : "";
         m_api.SetVariable("tessedit_char_whitelist", whitelist);
-        m_api.SetImage(page.constBits(), page.width(), page.height(), 1, int(page.bytesPerLine()));
-        m_api.SetSourceResolution(300);
-        if (m_api.Recognize(nullptr) != 0)
-            return verdict;
-        std::unique_ptr<tesseract::ResultIterator> it(m_api.GetIterator());
-        if (it && !it->Empty(tesseract::RIL_SYMBOL)) {
-            std::unique_ptr<char[]> text(it->GetUTF8Text(tesseract::RIL_SYMBOL));
-            if (text) {
-                verdict.read = QString::fromUtf8(text.get()).trimmed();
-                verdict.confidence = std::clamp(double(it->Confidence(tesseract::RIL_SYMBOL)) / 100.0, 0.0, 1.0);
+        // Read as a single character (as callipack-measure reads it), and where that does not
+        // read it right, as a word of one letter: Tesseract's single-character mode often reads
+        // nothing at all from a plain letter framed in white (the bundled sample's bold "e"; 36
+        // of the 98 unwarped letters of the shared packings), while reading the same image as a
+        // word finds it (docs/legibility.md, § Judge). A reading of more than one character is no
+        // reading of the letter.
+        for (const tesseract::PageSegMode mode : {tesseract::PSM_SINGLE_CHAR, tesseract::PSM_SINGLE_WORD}) {
+            m_api.SetPageSegMode(mode);
+            m_api.SetImage(page.constBits(), page.width(), page.height(), 1, int(page.bytesPerLine()));
+            m_api.SetSourceResolution(300);
+            if (m_api.Recognize(nullptr) != 0) {
+                m_api.Clear();
+                continue;
+            }
+            QString read, first;
+            double confidence = 0.0;
+            int symbols = 0;
+            std::unique_ptr<tesseract::ResultIterator> it(m_api.GetIterator());
+            if (it && !it->Empty(tesseract::RIL_SYMBOL)) {
+                do {
+                    std::unique_ptr<char[]> text(it->GetUTF8Text(tesseract::RIL_SYMBOL));
+                    const QString symbol = text ? QString::fromUtf8(text.get()).trimmed() : QString();
+                    if (symbol.isEmpty())
+                        continue;
+                    if (++symbols == 1) {
+                        read = first = symbol;
+                        confidence = std::clamp(double(it->Confidence(tesseract::RIL_SYMBOL)) / 100.0, 0.0, 1.0);
+                    } else {
+                        read += symbol;
+                    }
+                } while (it->Next(tesseract::RIL_SYMBOL));
+            }
+            m_api.Clear();
+            // One character: its first symbol; one word: all of it, and only one symbol.
+            const bool single = mode == tesseract::PSM_SINGLE_CHAR;
+            const bool right = single ? !first.isEmpty() && readsAs(first, want) : symbols == 1 && readsAs(read, want);
+            if (single || right || verdict.read.isEmpty()) {
+                verdict.read = single ? first : read;
+                verdict.confidence = confidence;
+            }
+            if (right) {
+                verdict.reading = stages::Verdict::Reading::Right;
+                break;
             }
         }
-        m_api.Clear();
-        if (!verdict.read.isEmpty() && folded(verdict.read) == folded(want))
-            verdict.reading = stages::Verdict::Reading::Right;
         return verdict;
     }
 

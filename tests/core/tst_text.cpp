@@ -320,10 +320,16 @@ void tst_Text::linesBreakInsideWordsWhereUnicodeAllows()
     QCOMPARE(marks(QStringLiteral("elephant")), QStringLiteral("elephant"));
     QCOMPARE(marks(QStringLiteral("well-known fact")), QStringLiteral("well-|known fact"));
     QCOMPARE(marks(QStringLiteral("鳥鳥鳥")), QStringLiteral("鳥|鳥|鳥"));
-    // 「春の海」ひねもす、の
     QCOMPARE(marks(QStringLiteral("「春の海」ひねもす、の")),
              QStringLiteral("「春|の|海」|ひ|ね|も|す、|の"));
     QCOMPARE(marks(QStringLiteral("鳥鳥 山")), QStringLiteral("鳥|鳥 山"));
+    // A shape letter (the paper's musical note) at the end of a word is a letter of it, not a
+    // place to break (it once made every other break of the word dearer).
+    QVector<callipack::model::Letter> note = lettersForText(QStringLiteral("elephantx"));
+    note.last().shape.addEllipse(QPointF(0.3, -0.3), 0.3, 0.3);
+    const callipack::stages::TextLayout layout = textLayoutOf(note);
+    for (int i = 0; i < note.size(); ++i)
+        QVERIFY2(!layout.mayBreakBefore(i), qPrintable(QString::number(i)));
 }
 
 void tst_Text::bracketsInRightToLeftRunsAreMirrored()

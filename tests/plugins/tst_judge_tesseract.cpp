@@ -24,6 +24,7 @@ private slots:
     void readsCleanLetters_data();
     void readsCleanLetters();
     void caseIsIgnored();
+    void aSansLAndICanOnlyBeToldApartByTheWord();
     void wrongLettersAreWrong_data();
     void wrongLettersAreWrong();
     void scriptsWithoutDataAreUnknown();
@@ -87,6 +88,9 @@ void TestJudgeTesseract::readsCleanLetters_data()
     for (const char32_t c : {U'a', U'k', U'E', U'w', U'G', U'T'})
         QTest::addRow("%s", QString::fromUcs4(&c, 1).toUtf8().constData()) << sans << uint(c);
     QTest::addRow("Bookman h") << QStringLiteral("URW Bookman:bold") << uint(U'h');
+    // Tesseract reads nothing from these as a single character; as a word of one letter it does.
+    QTest::addRow("Bookman e") << QStringLiteral("URW Bookman:bold") << uint(U'e');
+    QTest::addRow("Vera e") << QStringLiteral("Bitstream Vera Sans:bold") << uint(U'e');
 }
 
 void TestJudgeTesseract::readsCleanLetters()
@@ -107,6 +111,19 @@ void TestJudgeTesseract::caseIsIgnored()
     const auto session = open();
     QCOMPARE(session->judge(glyphImage(QStringLiteral("DejaVu Sans:bold"), U'K'), U'k').reading,
              Verdict::Reading::Right);
+}
+
+void TestJudgeTesseract::aSansLAndICanOnlyBeToldApartByTheWord()
+{
+    // In a sans face "l" and "I" are one bar: read either way it is right (a reader tells them
+    // apart by the word; the judge sees the glyph alone, so it takes either for either). Any
+    // other letter read for it is still wrong.
+    const auto session = open();
+    for (const char32_t c : {U'l', U'I'}) {
+        const Verdict v = session->judge(glyphImage(QStringLiteral("Bitstream Vera Sans:bold"), c), c == U'l' ? U'l' : U'i');
+        QVERIFY2(v.reading == Verdict::Reading::Right, qPrintable(QStringLiteral("read \"%1\"").arg(v.read)));
+    }
+    QCOMPARE(session->judge(glyphImage(QStringLiteral("DejaVu Sans:bold"), U'I'), U'x').reading, Verdict::Reading::Wrong);
 }
 
 void TestJudgeTesseract::wrongLettersAreWrong_data()

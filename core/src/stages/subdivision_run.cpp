@@ -171,10 +171,12 @@ TextLayout textLayoutOf(const QVector<model::Letter> &letters)
         QVector<int> starts; // each letter's offset in `word`
         while (end < letters.size() && letters[end].word == letters[first].word && letters[end].line == letters[first].line) {
             starts.append(int(word.size()));
+            // A shape letter (a musical note, a seal character) stands in the word as a letter
+            // does: no break before or after it that the letters beside it would not have.
             if (!letters[end].isShape())
                 word += QString::fromUcs4(&letters[end].character, 1) + letters[end].marks;
             else
-                word += QChar(0xFFFC); // an object: UAX #14 class CB
+                word += QLatin1Char('a');
             ++end;
         }
         QTextBoundaryFinder finder(QTextBoundaryFinder::Line, word);
