@@ -175,6 +175,7 @@ private Q_SLOTS:
     void aNarrowShapeTakesMoreLinesThanSqueezedOnes();
     void aJapaneseLineNeverStartsWithAStopOrAClosingBracket();
     void punctuationIsDrawnAtTheSizeOfTheText();
+    void aLetterThatDroppedOutOfItsLineRejoinsIt();
     void aLetterNoTypefaceHasIsDrawnInOneThatHasIt();
     void unmatchedLetterIsLeftOutOrFailsStrict();
     void runRerunsTheRemainingStages();
@@ -1645,6 +1646,27 @@ void tst_Cli::punctuationIsDrawnAtTheSizeOfTheText()
             ++checked;
         }
         QCOMPARE(checked, 2);
+    }
+}
+
+void tst_Cli::aLetterThatDroppedOutOfItsLineRejoinsIt()
+{
+    // Issue 14, baselines: in the tree (tests/data) the "o" of "world" got the trunk with its
+    // place on the second line, and its glyph, largest in the trunk, stood two lines below its
+    // word ("w rld! / o"). A glyph that far from its line's baseline may now shrink to half its
+    // size to stand on it.
+    QTemporaryDir dir;
+    QString error;
+    const std::optional<model::ProjectData> project =
+        packed(dir, QStringLiteral("tree-1.png"), QStringLiteral("Hello, world!"), {}, &error);
+    QVERIFY2(project, qPrintable(error));
+    const QVector<QRectF> box = glyphBoxes(*project);
+    QCOMPARE(project->letters[7].character, U'o');
+    for (const int neighbour : {6, 8}) {
+        const double h = std::max(box[7].height(), box[neighbour].height());
+        QVERIFY2(std::abs(box[7].bottom() - box[neighbour].bottom()) < 0.5 * h,
+                 qPrintable(QStringLiteral("the o stands %1 px below letter %2, whose height is %3 px")
+                                .arg(box[7].bottom() - box[neighbour].bottom()).arg(neighbour).arg(h)));
     }
 }
 

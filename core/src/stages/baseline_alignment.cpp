@@ -164,6 +164,11 @@ QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items)
     // smaller glyphs read in order but leave the shape emptier.
     constexpr double kLeastScale = 0.85;
     constexpr double kShrink = 0.5;
+    // A glyph that has dropped out of its line (an "o" grown into a tree's trunk below its word)
+    // may shrink further, to half its size, to stand on a neighbour's baseline: at ½ the place
+    // costs 0.375, less than staying a line height (cost 1) away from it, more than staying
+    // within 0.6 of one (docs/placement.md, § Baselines).
+    constexpr double kDroppedScale = 0.5;
     struct Place {
         double y = 0.0, scale = 0.0;
         QTransform transform;
@@ -186,12 +191,16 @@ QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items)
             for (int k = -kPlaces; k <= kPlaces; ++k)
                 if (k != 0)
                     tries.push_back(s.baseline + reach * double(k) / kPlaces);
-            for (const double y : tries) {
+            const size_t neighbours = run.size() - 1; // the first tries are their baselines
+            for (size_t k = 0; k < tries.size(); ++k) {
+                const double y = tries[k];
                 if (std::abs(y - s.baseline) > reach || std::abs(y - s.baseline) < 1e-9)
                     continue;
                 Place p;
                 p.y = y;
                 p.scale = s.room->fitAt(p.y, kLeastScale, &p.transform);
+                if (!(p.scale > 0.0) && k < neighbours)
+                    p.scale = s.room->fitAt(p.y, kDroppedScale, &p.transform);
                 if (p.scale > 0.0)
                     places[size_t(i)].push_back(p);
             }
