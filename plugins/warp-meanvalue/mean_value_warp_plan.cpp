@@ -101,7 +101,6 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         m_diagonals = parts->diagonals;
         m_toMask = parts->toMask;
         m_regionMask = parts->mask;
-        m_room = parts->room;
     } else {
         m_regionSamples = sampleByArcLength(region, m_n, topmostVertex(region, 1e-9 * diagonal(region)));
         m_rx.resize(size_t(2 * m_n));
@@ -128,7 +127,6 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         made->diagonals = m_diagonals;
         made->toMask = m_toMask;
         made->mask = m_regionMask;
-        made->room = m_room;
         regionParts().insert(key, std::move(made));
     }
     m_hx.resize(size_t(m_n));
@@ -195,39 +193,6 @@ void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<Q
     // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
     // inside (the host cuts the final outline at the subregion's exact boundary).
     painter.strokePath(inside, QPen(Qt::white, 2.0 / scale));
-    painter.end();
-    buildRoom();
-}
-
-void MeanValueWarpPlan::buildRoom()
-{
-    // Chessboard distance in two passes (Rosenfeld and Pfaltz), on a grid with a ring of outside
-    // cells round the mask: a lower bound of the Euclidean one, so a cell less than room − 1
-    // from a point's cell along both axes is inside for sure.
-    const int width = m_regionMask.width(), height = m_regionMask.height();
-    const uchar *mask = m_regionMask.constBits();
-    const qsizetype stride = m_regionMask.bytesPerLine();
-    const int w = width + 2;
-    std::vector<uint8_t> grid(size_t(w) * size_t(height + 2), 0);
-    auto least = [](int a, int b, int c, int d) { return std::min(std::min(a, b), std::min(c, d)); };
-    for (int y = 0; y < height; ++y) {
-        const uchar *in = mask + y * stride;
-        uint8_t *row = grid.data() + size_t(y + 1) * size_t(w) + 1;
-        const uint8_t *above = row - w;
-        for (int x = 0; x < width; ++x)
-            if (in[x] > 127)
-                row[x] = uint8_t(std::min(255, 1 + least(row[x - 1], above[x - 1], above[x], above[x + 1])));
-    }
-    for (int y = height - 1; y >= 0; --y) {
-        uint8_t *row = grid.data() + size_t(y + 1) * size_t(w) + 1;
-        const uint8_t *below = row + w;
-        for (int x = width - 1; x >= 0; --x)
-            if (row[x])
-                row[x] = uint8_t(std::min(int(row[x]), 1 + least(row[x + 1], below[x + 1], below[x], below[x - 1])));
-    }
-    m_room.resize(size_t(width) * size_t(height));
-    for (int y = 0; y < height; ++y)
-        std::copy_n(grid.data() + size_t(y + 1) * size_t(w) + 1, width, m_room.data() + size_t(y) * size_t(width));
 }
 
 MeanValueWarpPlan::RegionCache &MeanValueWarpPlan::regionParts()

@@ -179,7 +179,6 @@ private:
         std::vector<std::pair<int, int>> diagonals;
         QTransform toMask;
         QImage mask;
-        std::vector<uint8_t> room;
     };
     /// The regions of the last few plans, most recently used first (thread-safe). A rematch or
     /// a pack matches one letter's candidates together, so a handful is enough.
@@ -198,7 +197,6 @@ private:
 
     void buildPieces();
     void buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours);
-    void buildRoom();
     void buildFitted(double maxStretch, double maxTurn);
     /// `subset`: the point indices to warp (thinned contours, then every match point), or null
     /// for all of them.
@@ -259,10 +257,6 @@ private:
     double m_fill = 1.0;
     QImage m_regionMask;          ///< R_i rasterised, for the fill blend's inside test
     QTransform m_toMask;
-    /// Per mask cell, how many cells (chessboard steps, at most 255) it is from the nearest cell
-    /// outside R_i or beyond the mask; 0 outside. Every cell nearer than that is inside, so the
-    /// blend's march skips the steps it would find inside anyway.
-    std::vector<uint8_t> m_room;
 
     /// Moves the warped outline and match points towards `fit` (one shift's moment fit:
     /// m00 m01 m10 m11 tx ty, p ↦ M·p + t) as far as each stays inside R_i.

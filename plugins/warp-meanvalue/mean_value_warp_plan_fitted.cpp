@@ -461,15 +461,6 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
         const int ix = int(std::floor(x)), iy = int(std::floor(y));
         return ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127;
     };
-    // Where a step lands in a cell with room r, the next steps less than r − 1 cells from it along
-    // both axes are inside for sure (m_room) and are not looked at: the same first step outside
-    // as testing each (a mask cell and its room agree on inside), found in a few lookups
-    // instead of ~9 (issue 16).
-    const uint8_t *room = m_room.size() == size_t(width) * size_t(height) ? m_room.data() : nullptr;
-    auto roomAt = [&](double x, double y) -> int {
-        const int ix = int(std::floor(x)), iy = int(std::floor(y));
-        return ix >= 0 && iy >= 0 && ix < width && iy < height ? room[size_t(iy) * size_t(width) + size_t(ix)] : 0;
-    };
     auto blended = [&](const QPointF &w, const QPointF &a) {
         const QPointF d = keep * (a - w);
         const QPointF q0 = m_toMask.map(w);
@@ -480,23 +471,10 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
         if (!std::isfinite(length) || std::abs(length / cell - std::round(length / cell)) < 1e-9 * (1.0 + length))
             length = std::hypot(qd.x(), qd.y());
         const int steps = std::max(1, int(std::ceil(length / cell)));
-        // One step's reach along the wider axis, in cells.
-        const double reach = std::max(std::abs(qd.x()), std::abs(qd.y())) / steps;
         double lo = 0.0;
-        int known = 0; // steps 1 … known are inside
-        if (room) {
-            const int r = roomAt(q0.x(), q0.y());
-            if (r > 1)
-                known = reach > 0.0 ? int(std::min(double(steps), std::floor((r - 1 - 1e-6) / reach))) : steps;
-        }
         for (int step = 1; step <= steps; ++step) {
             const double t = double(step) / steps;
-            if (step <= known) {
-                lo = t;
-                continue;
-            }
-            const double x = q0.x() + t * qd.x(), y = q0.y() + t * qd.y();
-            if (!inside(x, y)) {
+            if (!inside(q0.x() + t * qd.x(), q0.y() + t * qd.y())) {
                 double hi = t;
                 for (int refine = 0; refine < 5; ++refine) {
                     const double mid = 0.5 * (lo + hi);
@@ -505,11 +483,6 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
                 return w + lo * d;
             }
             lo = t;
-            if (room) {
-                const int r = roomAt(x, y);
-                if (r > 1)
-                    known = step + (reach > 0.0 ? int(std::min(double(steps), std::floor((r - 1 - 1e-6) / reach))) : steps);
-            }
         }
         return w + d;
     };

@@ -203,10 +203,10 @@ QImage rasterizeFilled(const QPainterPath &path, double pixelsPerUnit, int maxSi
 
 Topology pathTopology(const QPainterPath &path, double pixelsPerUnit, double speck)
 {
-    // At most 1024 pixels a side: a glyph of a 24-megapixel container is 2,000 px tall, and
+    // At most 512 pixels a side: a glyph of a 24-megapixel container is 2,000 px tall, and
     // pieces and holes under 1 % of the ink are ignored anyway (issue 16: matching checks up to
     // a dozen drawings a letter; the shared silhouettes' glyphs stay far below it).
-    const QImage image = rasterizeFilled(path, pixelsPerUnit, 1024);
+    const QImage image = rasterizeFilled(path, pixelsPerUnit, 512);
     if (image.isNull())
         return {};
     return rasterTopology(image.constBits(), image.width(), image.height(), image.bytesPerLine(), speck);
