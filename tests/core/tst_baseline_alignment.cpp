@@ -29,6 +29,7 @@ private slots:
     void onlyNeighboursOfOneWordAndLineAlign();
     void aGlyphWithoutRoomStays();
     void matchingAndTheCandidateBrowserAlign();
+    void punctuationIsSetAtTheSizeOfItsWord();
     void aLetterThatCannotBeMatchedDoesNotBlockTheOthers();
 };
 
@@ -279,6 +280,27 @@ void TestBaselineAlignment::matchingAndTheCandidateBrowserAlign()
     const auto chosenAgain = stages::warpCandidate(d, 0, aligned->at(0).chosen, rig.glyphs, settings, &error);
     QVERIFY2(chosenAgain, qPrintable(error));
     QVERIFY(std::abs(chosenAgain->outline.boundingRect().bottom() - a.bottom()) < 0.5);
+}
+
+void TestBaselineAlignment::punctuationIsSetAtTheSizeOfItsWord()
+{
+    // "ab." in three equal columns: warped, the stop would fill its column as the letters do;
+    // it is drawn at the letters' size instead, standing on their baseline, and the candidate
+    // browser's warp of its chosen candidate is that same glyph.
+    MatchRig rig(QStringLiteral("ab."), {rect(2, 2, 20, 40), rect(22, 2, 20, 40), rect(42, 2, 20, 40)});
+    QString &error = rig.error;
+    const auto matched = rig.match();
+    QVERIFY2(matched, qPrintable(error));
+    QCOMPARE(matched->size(), 3);
+    const QRectF a = matched->at(0).outline.boundingRect(), stop = matched->at(2).outline.boundingRect();
+    QVERIFY2(stop.height() < 0.5 * a.height(), qPrintable(QStringLiteral("%1 against %2").arg(stop.height()).arg(a.height())));
+    QVERIFY2(std::abs(stop.bottom() - a.bottom()) < 0.2 * a.height(), qPrintable(QStringLiteral("%1 against %2").arg(stop.bottom()).arg(a.bottom())));
+    rig.d.glyphs = *matched;
+    const auto chosenAgain = stages::warpCandidate(rig.d, 2, matched->at(2).chosen, rig.glyphs, rig.settings, &error);
+    QVERIFY2(chosenAgain, qPrintable(error));
+    const QRectF again = chosenAgain->outline.boundingRect();
+    QVERIFY2(std::abs(again.height() - stop.height()) < 0.5 && std::abs(again.bottom() - stop.bottom()) < 0.5,
+             qPrintable(QStringLiteral("%1 %2 against %3 %4").arg(again.height()).arg(again.bottom()).arg(stop.height()).arg(stop.bottom())));
 }
 
 void TestBaselineAlignment::aLetterThatCannotBeMatchedDoesNotBlockTheOthers()

@@ -445,13 +445,14 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
         // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
         g.outline = cutOutline(out.outline, s->path);
-        // Drawn as matching draws it: on its word's baseline, the other glyphs holding still,
-        // so that choosing a letter's own candidate again gives back the glyph it had.
-        if (settings.alignBaselines && project.textFlow == TextFlow::Rows) {
-            QVector<WarpedGlyph> one{g};
+        // Drawn as matching draws it — a punctuation mark at the size of the text, on its word's
+        // baseline, the other glyphs holding still — so that choosing a letter's own candidate
+        // again gives back the glyph it had.
+        QVector<WarpedGlyph> one{g};
+        punctuationAtTextSize(project, glyphs, {{letter, s->path}}, one);
+        if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
             alignToBaselines(project, glyphs, {{letter, s->path}}, one);
-            g = one.front();
-        }
+        g = one.front();
         g.outline = smoothOutline(g.outline, s->path);
         return g;
     } catch (const StageError &e) {
