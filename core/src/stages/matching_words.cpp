@@ -247,6 +247,10 @@ bool isPunctuation(const model::Letter &letter)
 int punctuationAtTextSize(const ProjectData &project, const geometry::GlyphProvider &glyphs,
                           const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched)
 {
+    // Most matchings have no punctuation to set: nothing to measure then.
+    if (std::none_of(matched.cbegin(), matched.cend(),
+                     [&](const WarpedGlyph &g) { return isPunctuation(project.letters[g.letter]); }))
+        return 0;
     // What the line's letters are drawn at: per glyph, its drawn height over its unwarped
     // height (pixels per em) and its baseline.
     QMap<int, const WarpedGlyph *> byLetter;
