@@ -11,6 +11,21 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+/// std::remainder(x, 2π), exactly, for the angles a correspondence sums (|x| ≤ 4π): x − 2π for
+/// x in [π, 4π] is exact (Sterbenz), and libm's remainder was 2 % of a re-match. Only a tie at
+/// exactly 3π would round the other way.
+double remainderTwoPi(double x)
+{
+    constexpr double twoPi = 2.0 * kPi;
+    if (!(std::abs(x) <= 2.0 * twoPi))
+        return std::remainder(x, twoPi);
+    while (x > kPi)
+        x -= twoPi;
+    while (x < -kPi)
+        x += twoPi;
+    return x;
+}
+
 /// Least-squares nondecreasing fit of a sequence (pool adjacent violators), in place.
 void isotonic(std::vector<double> &values)
 {
@@ -126,8 +141,7 @@ bool radialCorrespondence(const QPolygonF &convex, const QPointF &centre, const 
             phi[0] = previous = a;
             continue;
         }
-        double step = a - std::remainder(previous, 2.0 * kPi);
-        step = std::remainder(step, 2.0 * kPi);
+        const double step = remainderTwoPi(a - remainderTwoPi(previous));
         previous += step;
         phi[size_t(j)] = previous;
     }

@@ -167,6 +167,11 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
     m_coarseTurns = options.fitted && options.coarseTurns;
 }
 
+namespace {
+/// Rows filled at a time (buildRegionMask).
+constexpr int kFillBand = 32;
+} // namespace
+
 void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours)
 {
     const QRectF box = region.boundingRect();
@@ -189,10 +194,19 @@ void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<Q
             inside.addPolygon(contour), inside.closeSubpath();
     if (inside.isEmpty())
         inside.addPolygon(region);
-    painter.fillPath(inside, Qt::white);
-    // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
-    // inside (the host cuts the final outline at the subregion's exact boundary).
-    painter.strokePath(inside, QPen(Qt::white, 2.0 / scale));
+    // Band by band: Qt 6.4's raster engine hands a fill of more than about 96 spans to its
+    // global thread pool and waits for it, which cost more than the fill (issue 16); a clip of
+    // whole rows leaves every pixel as the one fill draws it.
+    const QPen pen(Qt::white, 2.0 / scale);
+    for (int top = 0; top < m_regionMask.height(); top += kFillBand) {
+        painter.resetTransform();
+        painter.setClipRect(QRect(0, top, m_regionMask.width(), kFillBand));
+        painter.setTransform(m_toMask);
+        painter.fillPath(inside, Qt::white);
+        // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
+        // inside (the host cuts the final outline at the subregion's exact boundary).
+        painter.strokePath(inside, pen);
+    }
 }
 
 MeanValueWarpPlan::RegionCache &MeanValueWarpPlan::regionParts()
@@ -532,6 +546,7 @@ QPolygonF MeanValueWarpPlan::hullPiece(int piece, int shift) const
 {
     QPolygonF polygon;
     if (!m_fx.empty()) {
+        ensureTurn(shift);
         const size_t offset = size_t(shift) * size_t(m_n);
         for (const int v : m_partition.pieces.at(piece))
             polygon.append(QPointF(m_fx[offset + size_t(v)], m_fy[offset + size_t(v)]));

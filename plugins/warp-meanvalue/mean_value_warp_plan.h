@@ -198,6 +198,9 @@ private:
     void buildPieces();
     void buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours);
     void buildFitted(double maxStretch, double maxTurn);
+    /// Builds turn k's fitted correspondence (m_fx, m_fy, its lines and empty pieces).
+    void buildTurn(int k) const;
+    void ensureTurn(int k) const { std::call_once(m_turnBuilt[size_t(k)], [this, k] { buildTurn(k); }); }
     /// `subset`: the point indices to warp (thinned contours, then every match point), or null
     /// for all of them.
     stages::WarpOutput warpFitted(int shift, const std::vector<int> *subset = nullptr) const;
@@ -250,10 +253,16 @@ private:
 
     // The fitted correspondence (empty: the paper's cyclic shifts). Per shift k, n hull points
     // (the one for region sample j at k·n + j) and the diagonals' lines through them.
-    std::vector<double> m_fx, m_fy;
-    std::vector<double> m_fittedLines;
-    std::vector<char> m_fittedEmpty; ///< per shift, per piece: the hull piece has no area
+    // Each turn's correspondence is built when it is first warped (ensureTurn): a coarse-to-fine
+    // search warps about two thirds of the turns. Written once per turn, under its once-flag.
+    mutable std::vector<double> m_fx, m_fy;
+    mutable std::vector<double> m_fittedLines;
+    mutable std::vector<char> m_fittedEmpty; ///< per shift, per piece: the hull piece has no area
     std::vector<double> m_fits;
+    std::vector<std::array<double, 8>> m_turnFits; ///< per shift: its moment fit (AffineFit's fields), before inscribeFits
+    std::unique_ptr<std::once_flag[]> m_turnBuilt;
+    double m_glyphArea = 0.0;
+    QPointF m_glyphCentre;
     double m_fill = 1.0;
     QImage m_regionMask;          ///< R_i rasterised, for the fill blend's inside test
     QTransform m_toMask;

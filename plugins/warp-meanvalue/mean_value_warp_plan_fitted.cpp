@@ -9,6 +9,7 @@
 #include "warp_geometry.h"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <limits>
 
@@ -72,12 +73,13 @@ int MeanValueWarpPlan::locateFitted(double px, double py, int start, const doubl
 void MeanValueWarpPlan::buildFitted(double maxStretch, double maxTurn)
 {
     // Shift k turns the glyph by θ_k = 2πk/n (k > n/2: negative), fits the moments, and carries
-    // every region sample back onto C_i radially (fitted_correspondence.h). A shift for which
-    // that fails keeps the paper's cyclic-shift hull samples.
+    // every region sample back onto C_i radially (fitted_correspondence.h, buildTurn). A shift
+    // for which that fails keeps the paper's cyclic-shift hull samples.
     const int n = m_n;
     const AreaMoments glyph = areaMoments(m_hull);
     const AreaMoments region = areaMoments(m_regionSamples);
-    const QPointF centre(glyph.cx, glyph.cy);
+    m_glyphCentre = QPointF(glyph.cx, glyph.cy);
+    m_glyphArea = glyph.area;
     // Shifts 0 … turns turn by +2πk/n, the rest by −2π(m_shifts − k)/n.
     const int turns = int(std::floor(std::max(0.0, maxTurn) / (2.0 * 3.14159265358979323846 / n) + 1e-9));
     m_shifts = std::min(n, 2 * turns + 1);
@@ -85,48 +87,67 @@ void MeanValueWarpPlan::buildFitted(double maxStretch, double maxTurn)
     m_positive = positive;
     m_fx.resize(size_t(m_shifts) * size_t(n));
     m_fy.resize(size_t(m_shifts) * size_t(n));
-    const size_t diagonals = m_diagonals.size();
-    m_fittedLines.assign(size_t(m_shifts) * diagonals * 3, 0.0);
+    m_fittedLines.assign(size_t(m_shifts) * m_diagonals.size() * 3, 0.0);
+    m_fittedEmpty.assign(size_t(m_shifts) * size_t(m_partition.pieces.size()), 0);
     m_degenerate.assign(size_t(m_shifts), 0); // collapsed hull pieces are expected here
-    QPolygonF points;
+    m_turnBuilt.reset(new std::once_flag[size_t(m_shifts)]);
     for (int k = 0; k < m_shifts; ++k) {
         const double theta = 2.0 * 3.14159265358979323846 * (k <= positive ? k : k - m_shifts) / n;
         const AffineFit fit = momentFit(glyph, region, theta, maxStretch);
         const QPointF t = fit.map(QPointF(0.0, 0.0));
         m_fits.insert(m_fits.end(), {fit.m00, fit.m01, fit.m10, fit.m11, t.x(), t.y()});
-        double *fx = m_fx.data() + size_t(k) * size_t(n);
-        double *fy = m_fy.data() + size_t(k) * size_t(n);
-        if (radialCorrespondence(m_hull, centre, m_regionSamples, fit, &points)) {
-            for (int j = 0; j < n; ++j) {
-                fx[j] = points[j].x();
-                fy[j] = points[j].y();
-            }
-        } else {
-            for (int j = 0; j < n; ++j) {
-                fx[j] = m_hx[size_t(wrap(j - k, n))];
-                fy[j] = m_hy[size_t(wrap(j - k, n))];
-            }
+        m_turnFits.push_back({fit.m00, fit.m01, fit.m10, fit.m11, fit.fromX, fit.fromY, fit.toX, fit.toY});
+    }
+}
+
+void MeanValueWarpPlan::buildTurn(int k) const
+{
+    const int n = m_n;
+    const std::array<double, 8> &f = m_turnFits[size_t(k)];
+    AffineFit fit;
+    fit.m00 = f[0];
+    fit.m01 = f[1];
+    fit.m10 = f[2];
+    fit.m11 = f[3];
+    fit.fromX = f[4];
+    fit.fromY = f[5];
+    fit.toX = f[6];
+    fit.toY = f[7];
+    double *fx = m_fx.data() + size_t(k) * size_t(n);
+    double *fy = m_fy.data() + size_t(k) * size_t(n);
+    QPolygonF points;
+    if (radialCorrespondence(m_hull, m_glyphCentre, m_regionSamples, fit, &points)) {
+        for (int j = 0; j < n; ++j) {
+            fx[j] = points[j].x();
+            fy[j] = points[j].y();
         }
-        for (const QVector<int> &indices : m_partition.pieces) {
-            double twice = 0.0;
-            for (int i = 0, size = int(indices.size()); i < size; ++i) {
-                const int a = indices[i], b = indices[i + 1 < size ? i + 1 : 0];
-                twice += fx[a] * fy[b] - fy[a] * fx[b];
-            }
-            m_fittedEmpty.push_back(twice / 2.0 <= 1e-9 * std::abs(glyph.area) ? 1 : 0);
+    } else {
+        for (int j = 0; j < n; ++j) {
+            fx[j] = m_hx[size_t(wrap(j - k, n))];
+            fy[j] = m_hy[size_t(wrap(j - k, n))];
         }
-        double *lines = m_fittedLines.data() + size_t(k) * diagonals * 3;
-        for (size_t d = 0; d < diagonals; ++d) {
-            const int a = m_diagonals[d].first, b = m_diagonals[d].second;
-            const double dx = fx[b] - fx[a], dy = fy[b] - fy[a];
-            const double length = std::sqrt(dx * dx + dy * dy);
-            if (!(length > m_eps))
-                continue; // collapsed: (0, 0, 0) is never crossed
-            const double nx = -dy / length, ny = dx / length;
-            lines[3 * d] = nx;
-            lines[3 * d + 1] = ny;
-            lines[3 * d + 2] = nx * fx[a] + ny * fy[a];
+    }
+    char *empty = m_fittedEmpty.data() + size_t(k) * size_t(m_partition.pieces.size());
+    for (const QVector<int> &indices : m_partition.pieces) {
+        double twice = 0.0;
+        for (int i = 0, size = int(indices.size()); i < size; ++i) {
+            const int a = indices[i], b = indices[i + 1 < size ? i + 1 : 0];
+            twice += fx[a] * fy[b] - fy[a] * fx[b];
         }
+        *empty++ = twice / 2.0 <= 1e-9 * std::abs(m_glyphArea) ? 1 : 0;
+    }
+    const size_t diagonals = m_diagonals.size();
+    double *lines = m_fittedLines.data() + size_t(k) * diagonals * 3;
+    for (size_t d = 0; d < diagonals; ++d) {
+        const int a = m_diagonals[d].first, b = m_diagonals[d].second;
+        const double dx = fx[b] - fx[a], dy = fy[b] - fy[a];
+        const double length = std::sqrt(dx * dx + dy * dy);
+        if (!(length > m_eps))
+            continue; // collapsed: (0, 0, 0) is never crossed
+        const double nx = -dy / length, ny = dx / length;
+        lines[3 * d] = nx;
+        lines[3 * d + 1] = ny;
+        lines[3 * d + 2] = nx * fx[a] + ny * fy[a];
     }
 }
 
@@ -187,6 +208,7 @@ QPointF MeanValueWarpPlan::warpInPiece(const double *hx, const double *hy, const
 
 stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<int> *subset) const
 {
+    ensureTurn(shift);
     const size_t n = size_t(m_n);
     const double *hx = m_fx.data() + size_t(shift) * n, *hy = m_fy.data() + size_t(shift) * n;
     const double *lines = m_fittedLines.data() + size_t(shift) * m_diagonals.size() * 3;
@@ -352,6 +374,23 @@ void MeanValueWarpPlan::buildInscribed()
     for (int i = 0; i < count; i += step) {
         ux.push_back(unit * (m_px[size_t(i)] - glyph.cx));
         uy.push_back(unit * (m_py[size_t(i)] - glyph.cy));
+    }
+    // Farthest from the centroid first: a copy that does not fit leaves R_i there first, so
+    // fits() below stops after a few points (it counts every point outside, so the order does
+    // not change what it answers).
+    {
+        std::vector<size_t> byRadius(ux.size());
+        std::iota(byRadius.begin(), byRadius.end(), size_t(0));
+        std::stable_sort(byRadius.begin(), byRadius.end(), [&](size_t a, size_t b) {
+            return ux[a] * ux[a] + uy[a] * uy[a] > ux[b] * ux[b] + uy[b] * uy[b];
+        });
+        std::vector<double> sx(ux.size()), sy(uy.size());
+        for (size_t i = 0; i < byRadius.size(); ++i) {
+            sx[i] = ux[byRadius[i]];
+            sy[i] = uy[byRadius[i]];
+        }
+        ux.swap(sx);
+        uy.swap(sy);
     }
     const int allowed = int(kInscribedOutside * double(ux.size()));
     for (const double aspect : kInscribedAspects) {

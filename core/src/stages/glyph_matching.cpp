@@ -349,9 +349,14 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     // A text in columns stands on no shared baseline (its letters are stacked).
     if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
         alignToBaselines(project, glyphs, subregionPaths, out);
-    // The outlines as drawn, in their final places: a few curves each (issue 18).
-    for (WarpedGlyph &g : out)
-        g.outline = smoothOutline(g.outline, subregionPaths[g.letter]);
+    // The outlines as drawn, in their final places: a few curves each (issue 18), glyph by
+    // glyph on every thread (each glyph in its own subregion).
+    const QHash<int, QPainterPath> &paths = subregionPaths;
+    WarpedGlyph *const drawn = out.data();
+    parallelFor(size_t(out.size()), settings.threads, [&](size_t i, int) {
+        WarpedGlyph &g = drawn[i];
+        g.outline = smoothOutline(g.outline, paths.value(g.letter));
+    });
     if (out.isEmpty() && !failed.isEmpty())
         return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
     if (failures)
