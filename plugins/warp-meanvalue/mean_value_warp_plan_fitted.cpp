@@ -500,10 +500,17 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
         const int ix = int(std::floor(x)), iy = int(std::floor(y));
         return ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127;
     };
+    // m_toMask is a scale and a shift: mapped as QTransform::map does it, inline (twice per
+    // point of every scoring warp).
+    const bool scaleOnly = m_toMask.type() <= QTransform::TxScale;
+    const double m11 = m_toMask.m11(), m22 = m_toMask.m22(), dx = m_toMask.dx(), dy = m_toMask.dy();
+    auto toMask = [&](const QPointF &p) {
+        return scaleOnly ? QPointF(m11 * p.x() + dx, m22 * p.y() + dy) : m_toMask.map(p);
+    };
     auto blended = [&](const QPointF &w, const QPointF &a) {
         const QPointF d = keep * (a - w);
-        const QPointF q0 = m_toMask.map(w);
-        const QPointF qd = m_toMask.map(w + d) - q0;
+        const QPointF q0 = toMask(w);
+        const QPointF qd = toMask(w + d) - q0;
         // √(x² + y²) rather than std::hypot (5 % of a re-match), unless it lies so near a
         // whole number of steps that the two could round to different counts.
         double length = std::sqrt(qd.x() * qd.x() + qd.y() * qd.y());

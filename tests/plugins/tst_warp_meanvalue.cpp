@@ -300,6 +300,7 @@ private slots:
     void refusesBadParameters_data();
     void refusesBadParameters();
     void shiftOutOfRangeThrows();
+    void warpIsThreadSafe_data();
     void warpIsThreadSafe();
     void writesPicture();
 
@@ -1265,25 +1266,46 @@ void TestWarpMeanValue::shiftOutOfRangeThrows()
     QVERIFY_THROWS_EXCEPTION(StageError, warpPlan->warp(-1));
 }
 
+void TestWarpMeanValue::warpIsThreadSafe_data()
+{
+    QTest::addColumn<QString>("correspondence");
+    QTest::newRow("arclength") << QStringLiteral("arclength");
+    // The fitted correspondence builds each turn when it is first warped: two threads warp a
+    // plan nothing has warped yet, so they race for every turn.
+    QTest::newRow("fitted") << QStringLiteral("fitted");
+}
+
 void TestWarpMeanValue::warpIsThreadSafe()
 {
-    const auto warpPlan = plan({glyph(U'a'), sampleByArcLength(lShape(200), 400), 100, {}});
-    const int n = warpPlan->shiftCount();
+    QFETCH(QString, correspondence);
+    const WarpInput input{glyph(U'a'), sampleByArcLength(lShape(200), 400), 100, {}};
+    const QVariantMap parameters{{QStringLiteral("correspondence"), correspondence}};
+    const auto reference = plan(input, parameters);
+    const int n = reference->shiftCount();
+    QVERIFY(n > 1);
     std::vector<WarpOutput> serial;
     for (int k = 0; k < n; ++k)
-        serial.push_back(warpPlan->warp(k));
-    std::vector<WarpOutput> parallel(static_cast<size_t>(n));
-    auto work = [&](int first) {
-        for (int round = 0; round < 3; ++round)
-            for (int k = first; k < n; k += 2)
-                parallel[size_t(k)] = warpPlan->warp(k);
-    };
-    std::thread even(work, 0), odd(work, 1);
-    even.join();
-    odd.join();
-    for (int k = 0; k < n; ++k)
-        QVERIFY2(sameOutput(serial[size_t(k)], parallel[size_t(k)]),
-                 qPrintable(QStringLiteral("shift %1 differs").arg(k)));
+        serial.push_back(reference->warp(k));
+    const auto warpPlan = plan(input, parameters);
+    QCOMPARE(warpPlan->shiftCount(), n);
+    // One thread scores every shift in order while the other draws them from the last: they meet
+    // and race in the middle, and turns are built in another order than the reference's.
+    std::vector<WarpOutput> drawn(static_cast<size_t>(n)), scored(static_cast<size_t>(n));
+    std::thread scoring([&] {
+        for (int k = 0; k < n; ++k)
+            scored[size_t(k)] = warpPlan->warpForScoring(k);
+    });
+    std::thread drawing([&] {
+        for (int k = n - 1; k >= 0; --k)
+            drawn[size_t(k)] = warpPlan->warp(k);
+    });
+    scoring.join();
+    drawing.join();
+    for (int k = 0; k < n; ++k) {
+        QVERIFY2(sameOutput(serial[size_t(k)], drawn[size_t(k)]), qPrintable(QStringLiteral("shift %1 differs").arg(k)));
+        QVERIFY2(scored[size_t(k)].warpedPoints == reference->warpForScoring(k).warpedPoints,
+                 qPrintable(QStringLiteral("shift %1 scores differently").arg(k)));
+    }
 }
 
 void TestWarpMeanValue::writesPicture()
