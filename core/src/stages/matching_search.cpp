@@ -24,15 +24,19 @@ namespace {
 /// topology before the cheapest one is taken torn.
 constexpr int kTopologyChecks = 4;
 /// With a thinned scoring outline (WarpPlan::scoresThinned), how many of a candidate's cheapest
-/// correspondences are scored again on the whole outline.
-constexpr int kExactRescores = 3;
+/// correspondences are scored again on the whole outline (3 until 2026-12-24; 2 gives the same
+/// glyphs on 165 packings, 1 changes the 200-letter text's: docs/warping-and-matching.md).
+constexpr int kExactRescores = 2;
 /// Coarse to fine along a warper's shift order (WarpPlan::shiftOrder, issue 16): every
-/// kCoarseStep-th shift, then all within kCoarseStep − 1 of the cheapest kRefineAround of them.
+/// kCoarseStep-th shift, then all within kCoarseStep − 1 of the cheapest kRefineAround of them,
+/// each after the first only when its Δ is within kSecondStart of the first's (and of its rank).
 /// On the shared silhouettes (their class names, "freedom and slavery" in each, a 200-letter text
 /// in the elephant: 5,104 candidates) this finds the exhaustive search's shift for every one,
-/// scoring 62 % of the turns (docs/warping-and-matching.md).
+/// scoring 62 % of the turns, 54 % with kSecondStart (6,688 candidates, "like a bird" in 22
+/// other silhouettes with them; docs/warping-and-matching.md).
 constexpr int kCoarseStep = 3;
 constexpr int kRefineAround = 2;
+constexpr double kSecondStart = 0.1;
 /// How many candidates of a letter, cheapest first, are drawn and checked before the cheapest
 /// one is taken torn.
 constexpr int kCandidatesChecked = 4;
@@ -170,7 +174,8 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         } else {
             // Coarse to fine along the warper's order (issue 16): the shifts it does not order,
             // every kCoarseStep-th of those it does, then the neighbours of the cheapest
-            // kRefineAround of those. Shifts not scored keep a NaN cost (Fig. 9 skips them).
+            // kRefineAround of those (the second only when it is nearly as cheap: kSecondStart).
+            // Shifts not scored keep a NaN cost (Fig. 9 skips them).
             std::vector<char> done(size_t(shifts), 0);
             std::vector<int> position(size_t(shifts), -1);
             for (int i = 0; i < int(along.size()); ++i)
@@ -196,6 +201,9 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
                 return a.rank != b.rank ? a.rank < b.rank : a.costs.total < b.costs.total;
             });
             for (size_t c = 0; c < coarse.size() && c < size_t(kRefineAround); ++c) {
+                if (c > 0 && !(coarse[c].rank == coarse[0].rank
+                               && coarse[c].costs.total <= coarse[0].costs.total * (1.0 + kSecondStart)))
+                    continue;
                 const int i = position[size_t(coarse[c].shift)];
                 for (int j = std::max(0, i - kCoarseStep + 1); j <= std::min(last, i + kCoarseStep - 1); ++j)
                     scoreOnce(along[size_t(j)]);
