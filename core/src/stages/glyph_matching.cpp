@@ -355,7 +355,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     WarpedGlyph *const drawn = out.data();
     parallelFor(size_t(out.size()), settings.threads, [&](size_t i, int) {
         WarpedGlyph &g = drawn[i];
-        g.outline = smoothOutline(g.outline, paths.value(g.letter));
+        g.outline = smoothOutline(g.outline, paths.value(g.letter), out.size() == 1 && threadCount(settings.threads) > 1);
     });
     if (out.isEmpty() && !failed.isEmpty())
         return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));

@@ -69,7 +69,8 @@ QPainterPath cutOutline(const QVector<QPolygonF> &outline, const QPainterPath &s
 
 /// The drawn outline as a few cubic Béziers (issue 18, item 4), or the polyline where curves would
 /// leave the subregion or change the glyph's pieces and holes.
-QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subregionPath);
+/// `spareThread`: counts pieces and holes on a second thread beside the fit (one glyph).
+QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subregionPath, bool spareThread = false);
 
 // Every shift of one candidate (§3.4: "We compute Δ for every possible correspondence"), or,
 // along a warper's shift order, those a coarse-to-fine search reaches; the job keeps its

@@ -9,6 +9,8 @@
 #include <callipack/stages/legibility.h>
 
 #include <algorithm>
+#include <future>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -100,7 +102,7 @@ QPainterPath cutOutline(const QVector<QPolygonF> &outline, const QPainterPath &s
     return drawn;
 }
 
-QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subregionPath)
+QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subregionPath, bool spareThread)
 {
     // Where the glyph hugs its subregion's border the curves may cross it by a sliver (at most
     // the tolerance, between the polyline's points); more than a tenth of a pixel on average
@@ -112,7 +114,19 @@ QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subreg
     for (const QPolygonF &c : drawn.toSubpathPolygons())
         for (int i = 0; i + 1 < c.size(); ++i)
             perimeter += QLineF(c[i], c[i + 1]).length();
-    const geometry::Topology topology = geometry::pathTopology(drawn);
+    // With a thread to spare (one glyph, a re-match), the polyline's pieces and holes are
+    // counted beside the first fit, and the fit's beside its border test, each on a copy of its
+    // own (a QPainterPath caches its bounds in its shared data).
+    auto ownCopy = [](const QPainterPath &path) {
+        QPainterPath copy;
+        copy.addPath(path);
+        copy.setFillRule(path.fillRule());
+        return copy;
+    };
+    std::future<geometry::Topology> counted;
+    if (spareThread)
+        counted = std::async(std::launch::async, [copy = ownCopy(drawn)] { return geometry::pathTopology(copy); });
+    std::optional<geometry::Topology> topology;
     for (const double tolerance : {kCurveTolerance, 0.5 * kCurveTolerance}) {
         geometry::CurveFitSettings fit;
         fit.tolerance = tolerance;
@@ -120,8 +134,13 @@ QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subreg
         fitted.setFillRule(Qt::OddEvenFill);
         if (fitted.isEmpty() || !geometry::isFinitePath(fitted))
             return drawn;
-        if (geometry::filledArea(fitted.subtracted(subregion)) <= 0.1 * perimeter
-            && geometry::pathTopology(fitted) == topology)
+        std::future<geometry::Topology> fittedCount;
+        if (spareThread)
+            fittedCount = std::async(std::launch::async, [copy = ownCopy(fitted)] { return geometry::pathTopology(copy); });
+        const bool inside = geometry::filledArea(fitted.subtracted(subregion)) <= 0.1 * perimeter;
+        if (!topology)
+            topology = counted.valid() ? counted.get() : geometry::pathTopology(drawn);
+        if (inside && (fittedCount.valid() ? fittedCount.get() : geometry::pathTopology(fitted)) == *topology)
             return fitted;
     }
     return drawn;
