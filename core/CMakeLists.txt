@@ -54,6 +54,8 @@ target_sources(callipack-core PRIVATE
   src/stages/matching_words.cpp
   include/callipack/stages/locked_glyphs.h
   src/stages/locked_glyphs.cpp
+  include/callipack/stages/allocator.h
+  src/stages/allocator.cpp
   include/callipack/stages/baseline_alignment.h
   src/stages/baseline_alignment.cpp
   include/callipack/stages/subdivision_run.h

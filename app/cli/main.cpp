@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/allocator.h>
 
 #include <QCoreApplication>
 #include <QStandardPaths>
@@ -63,6 +64,7 @@ void messageHandler(QtMsgType type, const QMessageLogContext &context, const QSt
 
 int main(int argc, char *argv[])
 {
+    callipack::stages::keepLargeBuffersInTheHeap();
     qInstallMessageHandler(messageHandler);
     QCoreApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("Callipack"));

@@ -7,6 +7,7 @@
 #include <callipack/i18n/translations.h>
 #include <callipack/plugins/plugin_probe.h>
 #include <callipack/plugins/plugin_registry.h>
+#include <callipack/stages/allocator.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -23,6 +24,7 @@
 
 int main(int argc, char *argv[])
 {
+    callipack::stages::keepLargeBuffersInTheHeap();
     // The plugin probe (issue 19; MainWindow::setPluginProbe): a child with no window that loads
     // the plugins' code as the editor would, so that one crashing while it loads kills the child.
     if (argc == 2 && std::strcmp(argv[1], "--probe-plugins") == 0) {

@@ -25,6 +25,8 @@ callipack_add_test(tst_path_utils SOURCES tst_path_utils.cpp)
 callipack_add_test(tst_topology SOURCES tst_topology.cpp)
 # A word's glyphs moved onto one baseline after matching (issue 14).
 callipack_add_test(tst_baseline_alignment SOURCES tst_baseline_alignment.cpp)
+# The allocator keeps freed rasters for reuse (issue 16).
+callipack_add_test(tst_allocator SOURCES tst_allocator.cpp)
 # Stage plugins that throw or answer garbage: an error, never the model (issue 8, item 8).
 callipack_add_test(tst_hostile_stages SOURCES tst_hostile_stages.cpp)
 # --- stages and plugins (parameters, registry)
