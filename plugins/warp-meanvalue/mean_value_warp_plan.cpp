@@ -168,8 +168,9 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
 }
 
 namespace {
-/// Rows filled at a time (buildRegionMask).
+/// Rows filled at a time (buildRegionMask), for rasters of at most kFillBands bands.
 constexpr int kFillBand = 32;
+constexpr int kFillBands = 16;
 } // namespace
 
 void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours)
@@ -198,9 +199,11 @@ void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<Q
     // global thread pool and waits for it, which cost more than the fill (issue 16); a clip of
     // whole rows leaves every pixel as the one fill draws it.
     const QPen pen(Qt::white, 2.0 / scale);
-    for (int top = 0; top < m_regionMask.height(); top += kFillBand) {
+    // A raster of many rows is one fill (each band would rasterise the whole outline again).
+    const int band = m_regionMask.height() <= kFillBands * kFillBand ? kFillBand : m_regionMask.height();
+    for (int top = 0; top < m_regionMask.height(); top += band) {
         painter.resetTransform();
-        painter.setClipRect(QRect(0, top, m_regionMask.width(), kFillBand));
+        painter.setClipRect(QRect(0, top, m_regionMask.width(), band));
         painter.setTransform(m_toMask);
         painter.fillPath(inside, Qt::white);
         // Dilated by about one cell, so that a point the warp put on R_i's boundary counts as
