@@ -8,12 +8,8 @@
 #include <callipack/geometry/trace.h>
 
 #include <algorithm>
-#include <atomic>
 #include <climits>
-#include <exception>
 #include <memory>
-#include <mutex>
-#include <thread>
 #include <vector>
 
 namespace callipack::subdivide {
@@ -122,12 +118,8 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
     const int pad = std::max({settings.smoothKernel, settings.gapKernel, 1}) + 2;
     const cv::Rect image(0, 0, labels.cols, labels.rows);
 
-    // Each region on its own crop, so the regions are smoothed and traced on every thread (each
-    // region's work is OpenCV's and potrace's on its own buffers); notes are kept in order.
     QVector<QPainterPath> paths(n);
-    QPainterPath *const traced = paths.data(); // detached once, before the threads
-    std::vector<QString> regionNotes(static_cast<size_t>(n));
-    auto traceRegion = [&](int i) {
+    for (int i = 0; i < n; ++i) {
         if (progress)
             progress->checkCanceled();
         const ushort label = ushort(i + 1);
@@ -136,8 +128,8 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
             // No pixel at all (cannot happen after a growth; kept so every letter has a path).
             QPainterPath dot;
             dot.addRect(QRectF(std::floor(seed.x()), std::floor(seed.y()), 1, 1));
-            traced[i] = dot;
-            return;
+            paths[i] = dot;
+            continue;
         }
         const cv::Rect crop(x0[size_t(i)] - pad, y0[size_t(i)] - pad,
                             x1[size_t(i)] - x0[size_t(i)] + 1 + 2 * pad,
@@ -159,9 +151,10 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
             path = traceMask(keepOnePiece(region, seedInCrop), offset, settings.curveTolerance,
                              settings.cornerThreshold);
         if (path.isEmpty()) {
-            regionNotes[size_t(i)] = Text::tr("Letter %1's subregion is too small to survive smoothing; its "
-                                              "unsmoothed region is traced instead.")
-                                         .arg(i + 1);
+            if (notes)
+                *notes << Text::tr("Letter %1's subregion is too small to survive smoothing; its "
+                                   "unsmoothed region is traced instead.")
+                              .arg(i + 1);
             path = traceMask(keepOnePiece(raw, seedInCrop), offset, settings.curveTolerance,
                              settings.cornerThreshold, 0);
         }
@@ -169,37 +162,8 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
             path.addRect(QRectF(std::floor(seed.x()), std::floor(seed.y()), 1, 1));
             path.setFillRule(Qt::OddEvenFill);
         }
-        traced[i] = path;
-    };
-    std::atomic<int> next{0};
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto worker = [&] {
-        for (int i = next++; i < n; i = next++) {
-            try {
-                traceRegion(i);
-            } catch (...) {
-                const std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure)
-                    failure = std::current_exception();
-                next = n;
-                return;
-            }
-        }
-    };
-    const int threads = std::min(n, int(std::max(1u, std::thread::hardware_concurrency())));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker);
-    worker();
-    for (std::thread &t : pool)
-        t.join();
-    if (failure)
-        std::rethrow_exception(failure);
-    if (notes)
-        for (const QString &note : regionNotes)
-            if (!note.isEmpty())
-                *notes << note;
+        paths[i] = path;
+    }
     return paths;
 }
 
