@@ -195,9 +195,10 @@ void MeanValueWarpPlan::buildRegionMask(const QPolygonF &region, const QVector<Q
             inside.addPolygon(contour), inside.closeSubpath();
     if (inside.isEmpty())
         inside.addPolygon(region);
-    // Band by band: Qt 6.4's raster engine hands a fill of more than about 96 spans to its
-    // global thread pool and waits for it, which cost more than the fill (issue 16); a clip of
-    // whole rows leaves every pixel as the one fill draws it.
+    // Band by band: Qt 6.4's raster engine hands a fill of more than about a hundred spans to
+    // its global thread pool and waits for it, which cost more than the fill (issue 16; bands of
+    // 48 rows were handed over, of 40 not); a clip of whole rows leaves every pixel as the one
+    // fill draws it.
     const QPen pen(Qt::white, 2.0 / scale);
     // A raster of many rows is one fill (each band would rasterise the whole outline again).
     const int band = m_regionMask.height() <= kFillBands * kFillBand ? kFillBand : m_regionMask.height();

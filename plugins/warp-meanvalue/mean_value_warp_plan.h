@@ -254,7 +254,7 @@ private:
     // The fitted correspondence (empty: the paper's cyclic shifts). Per shift k, n hull points
     // (the one for region sample j at k·n + j) and the diagonals' lines through them.
     // Each turn's correspondence is built when it is first warped (ensureTurn): a coarse-to-fine
-    // search warps about two thirds of the turns. Written once per turn, under its once-flag.
+    // search warps about half of the turns. Written once per turn, under its once-flag.
     mutable std::vector<double> m_fx, m_fy;
     mutable std::vector<double> m_fittedLines;
     mutable std::vector<char> m_fittedEmpty; ///< per shift, per piece: the hull piece has no area

@@ -27,7 +27,7 @@ namespace {
 constexpr int kTopologyChecks = 4;
 /// With a thinned scoring outline (WarpPlan::scoresThinned), how many of a candidate's cheapest
 /// correspondences are scored again on the whole outline (3 until 2026-12-24; 2 gives the same
-/// glyphs on 165 packings, 1 changes the 200-letter text's: docs/warping-and-matching.md).
+/// glyphs on 145 packings, 1 changes the 200-letter text's: docs/warping-and-matching.md).
 constexpr int kExactRescores = 2;
 /// Coarse to fine along a warper's shift order (WarpPlan::shiftOrder, issue 16): every
 /// kCoarseStep-th shift, then all within kCoarseStep − 1 of the cheapest kRefineAround of them,
