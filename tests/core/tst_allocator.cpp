@@ -44,6 +44,9 @@ void TestAllocator::aFreedRasterIsReusedWithoutPageFaults()
 #if !defined(__GLIBC__)
     QSKIP("glibc's allocator only");
 #endif
+#if defined(__SANITIZE_ADDRESS__)
+    QSKIP("AddressSanitizer's allocator, not glibc's, serves this build");
+#endif
     if (std::getenv("GLIBC_TUNABLES"))
         QSKIP("GLIBC_TUNABLES is set: the allocator's settings are the caller's");
     QVERIFY(callipack::stages::keepLargeBuffersInTheHeap());
