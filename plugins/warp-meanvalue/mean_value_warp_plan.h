@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include "convex_partition.h"
+#include "fitted_correspondence.h"
 
 #include <callipack/stages/warper.h>
 
@@ -259,7 +260,7 @@ private:
     mutable std::vector<double> m_fittedLines;
     mutable std::vector<char> m_fittedEmpty; ///< per shift, per piece: the hull piece has no area
     std::vector<double> m_fits;
-    std::vector<std::array<double, 8>> m_turnFits; ///< per shift: its moment fit (AffineFit's fields), before inscribeFits
+    std::vector<AffineFit> m_turnFits; ///< per shift: its moment fit, before inscribeFits shrinks m_fits
     std::unique_ptr<std::once_flag[]> m_turnBuilt;
     double m_glyphArea = 0.0;
     QPointF m_glyphCentre;

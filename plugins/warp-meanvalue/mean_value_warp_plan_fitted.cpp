@@ -96,23 +96,14 @@ void MeanValueWarpPlan::buildFitted(double maxStretch, double maxTurn)
         const AffineFit fit = momentFit(glyph, region, theta, maxStretch);
         const QPointF t = fit.map(QPointF(0.0, 0.0));
         m_fits.insert(m_fits.end(), {fit.m00, fit.m01, fit.m10, fit.m11, t.x(), t.y()});
-        m_turnFits.push_back({fit.m00, fit.m01, fit.m10, fit.m11, fit.fromX, fit.fromY, fit.toX, fit.toY});
+        m_turnFits.push_back(fit);
     }
 }
 
 void MeanValueWarpPlan::buildTurn(int k) const
 {
     const int n = m_n;
-    const std::array<double, 8> &f = m_turnFits[size_t(k)];
-    AffineFit fit;
-    fit.m00 = f[0];
-    fit.m01 = f[1];
-    fit.m10 = f[2];
-    fit.m11 = f[3];
-    fit.fromX = f[4];
-    fit.fromY = f[5];
-    fit.toX = f[6];
-    fit.toY = f[7];
+    const AffineFit &fit = m_turnFits[size_t(k)];
     double *fx = m_fx.data() + size_t(k) * size_t(n);
     double *fy = m_fy.data() + size_t(k) * size_t(n);
     QPolygonF points;
