@@ -6,7 +6,8 @@
 // band by band from the top and left to right within a band, are the text's line pieces; a
 // dynamic programme gives each run a consecutive stretch of letters (possibly none) so that the
 // letters' natural widths at the band's height, with a gap between words, fill the run's length
-// (cost: squeeze or stretch per letter, a run left empty, a word broken across a gap or a line).
+// (cost: squeeze or stretch per letter, a run left empty, a word broken across a gap or a line,
+// a line that ends where the line above it begins and so reads as its start).
 // Forced line breaks of the text start a new band. The cheapest line counts are returned, their
 // sites along the middle of each run.
 //
@@ -34,6 +35,7 @@ constexpr double kMinRun = 0.3;            // runs shorter than this many band h
 constexpr double kLetterSpacing = 0.08;    // em added to each letter's box width
 constexpr double kEmptyCost = 3.0;         // per natural letter width of a run left empty
 constexpr double kSplitWordSameLine = 1.0; // a word continued across a gap of its line
+constexpr double kSplitGap = 1.0;          // … and per letter width of the gap it crosses
 constexpr double kSplitWordNewLine = 8.0;  // a word of a text broken at the end of a line
 constexpr double kSplitOnlyWord = 2.0;     // … of a one-word text (its only way onto lines)
 constexpr double kUnevenLines = 0.3;       // per letter, × squared log of the line-fill spread
@@ -41,6 +43,8 @@ constexpr double kLevel = 1.0;             // sites on the band's middle (1) or 
 constexpr double kSqueezeFloor = 0.5;      // letters squeezed below this share of their width …
 constexpr double kDeepSqueeze = 4.0;       // … cost this much more per squared log below it
                                            // (docs/placement.md, "Narrow shapes")
+constexpr double kStaircase = 10.0;        // a line that ends where the line above begins …
+constexpr double kStairOverlap = 0.5;      // … overlapping it by less than this × the band height
 constexpr int kMaxSkip = 8;                // empty runs at most between two used ones
 constexpr double kBlockHeights[] = {0.85, 0.7, 0.55}; // a single line's shorter bands, × the height
 constexpr double kBlockStep = 0.15;        // … tried every this × the height from the top
@@ -199,6 +203,24 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
             const double deep = ratio < kSqueezeFloor ? std::log(kSqueezeFloor / ratio) : 0.0;
             return (k - j) * (l * l + kDeepSqueeze * deep * deep);
         };
+        // A line wholly before the line above it in the reading direction — the giraffe's
+        // "edom" along its neck ending where "fre" in the head begins — continues that line for
+        // a reader, who reads "edomfre": a step from run `from` to a run of a later band that
+        // ends before the first run of `from`'s band begins (overlapping it by less than
+        // kStairOverlap band heights). Texts of more than one word only: a single word's pieces
+        // are read top down ("G" in the giraffe's head, "IRA" and "FFE" below it), and there
+        // the cost scrambled more words than it mended (docs/placement.md, "Staircases").
+        std::vector<int> bandFirst(size_t(lines), -1);
+        for (int r = R - 1; r >= 0; --r)
+            bandFirst[size_t(runs[size_t(r)].band)] = r;
+        auto staircase = [&](int from, int to) {
+            const Run &above = runs[size_t(bandFirst[size_t(runs[size_t(from)].band)])], &next = runs[size_t(to)];
+            if (oneWord || next.band == above.band)
+                return 0.0;
+            const double overlap = kStairOverlap * bh;
+            const bool before = text.rightToLeft ? next.x0 >= above.x1 - overlap : next.x1 <= above.x0 + overlap;
+            return before ? kStaircase : 0.0;
+        };
         auto breakCost = [&](int j, int from, int to) {
             // Letter j - 1 is in run `from`, letter j in run `to`.
             const bool sameBand = runs[size_t(from)].band == runs[size_t(to)].band;
@@ -211,7 +233,15 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
             // 。 or 」, kinsoku) as much as breaking a word of a Latin text.
             if (text.mayBreakBefore(j))
                 return 0.0;
-            return sameBand ? kSplitWordSameLine : oneWord && !anyBreakable ? kSplitOnlyWord : kSplitWordNewLine;
+            if (sameBand) {
+                // A word continued across a gap of its line reads as one across a narrow gap,
+                // as two pieces across a wide one ("FREEDO" along a giraffe's neck, its "M" in
+                // the head).
+                const Run &a = runs[size_t(from)], &b = runs[size_t(to)];
+                const double gap = std::max(0, text.rightToLeft ? a.x0 - b.x1 : b.x0 - a.x1) / (meanWidth * bh);
+                return kSplitWordSameLine + (oneWord ? 0.0 : kSplitGap * gap);
+            }
+            return oneWord && !anyBreakable ? kSplitOnlyWord : kSplitWordNewLine;
         };
 
         // F[r][k]: letters [0, k) set, letter k - 1 the last of run r.
@@ -237,7 +267,7 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
                     for (int p = std::max(0, r - 1 - kMaxSkip); p < r; ++p) {
                         if (!std::isfinite(F[size_t(p)][size_t(j)]))
                             continue;
-                        const double c = F[size_t(p)][size_t(j)] + empty(p + 1, r) + seg + breakCost(j, p, r);
+                        const double c = F[size_t(p)][size_t(j)] + empty(p + 1, r) + seg + breakCost(j, p, r) + staircase(p, r);
                         if (c < best) {
                             best = c;
                             arg = {p, j};

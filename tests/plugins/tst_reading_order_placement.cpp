@@ -14,6 +14,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/container_image.h>
+#include <callipack/model/project.h>
 #include <callipack/plugins/plugin_registry.h>
 #include <callipack/stages/subdivision_run.h>
 #include <callipack/stages/subdivider.h>
@@ -237,6 +238,7 @@ private slots:
     void readsAlongBars();
     void aWordAlongABodyReadsInOneLine();
     void readsRowsTopToBottom();
+    void noLineEndsWhereTheLineAboveBegins();
     void lineBreaksReadRowsLikeText();
     void spreadsOverSeparateParts();
     void avoidsExclusions();
@@ -257,7 +259,8 @@ private:
     QVector<QPainterPath> shapes(const QString &word) const;
     QVector<Seed> place(const QImage &container, const QVector<QPainterPath> &letters,
                         const QVector<ConstraintCurve> &constraints = {},
-                        const QVariantMap &parameters = {}) const;
+                        const QVariantMap &parameters = {},
+                        const callipack::stages::TextLayout &text = {}) const;
     /// The placement with the plugin's defaults (thin parts left out).
     callipack::stages::PlacementResult placeWhole(const QImage &container, const QVector<QPainterPath> &letters,
                                                   const QVariantMap &parameters = {}) const;
@@ -307,7 +310,8 @@ QVector<QPainterPath> TestReadingOrderPlacement::shapes(const QString &word) con
 QVector<Seed> TestReadingOrderPlacement::place(const QImage &container,
                                                const QVector<QPainterPath> &letters,
                                                const QVector<ConstraintCurve> &constraints,
-                                               const QVariantMap &parameters) const
+                                               const QVariantMap &parameters,
+                                               const callipack::stages::TextLayout &text) const
 {
     // As the application does: the schema's defaults overridden by the given values.
     // The placement itself is tested on the whole shape: thin parts are left in unless a test
@@ -323,6 +327,7 @@ QVector<Seed> TestReadingOrderPlacement::place(const QImage &container,
     input.container = container;
     input.letterShapes = letters;
     input.constraints = constraints;
+    input.text = text;
     callipack::stages::SimpleProgress progress;
     return m_subdivider->placeLetters(input, *resolved, progress).seeds;
 }
@@ -567,6 +572,45 @@ void TestReadingOrderPlacement::aWordAlongABodyReadsInOneLine()
         QVERIFY2(step.x() > 0 && std::abs(step.y()) < 25,
                  qPrintable(QStringLiteral("step %1: (%2, %3)").arg(i).arg(step.x()).arg(step.y())));
     }
+}
+
+void TestReadingOrderPlacement::noLineEndsWhereTheLineAboveBegins()
+{
+    // A giraffe-like staircase: the head high on the right, the neck below it to its left, the
+    // body below both. "fre" in the head and "edom" along the neck read "edomfre" — the neck's
+    // line ends where the head's begins and continues it for a reader (docs/placement.md,
+    // "Staircases"). Every line of the setting (seeds stepping back against the reading
+    // direction begin one) reaches under the line above it.
+    const QImage container = drawnContainer(QSize(640, 380), [](QPainter &p) {
+        p.drawRect(QRect(420, 20, 170, 70));  // head
+        p.drawRect(QRect(230, 85, 200, 80));  // neck
+        p.drawRect(QRect(40, 160, 420, 190)); // body
+    });
+    const QString text = QStringLiteral("freedom and slavery");
+    const QVector<callipack::model::Letter> letters = callipack::model::lettersForText(text);
+    const callipack::stages::TextLayout layout = callipack::stages::textLayoutOf(letters);
+    QString word;
+    for (const callipack::model::Letter &l : letters)
+        word.append(QChar(char16_t(l.character)));
+    const QVector<QPainterPath> shapesOf = shapes(word);
+    const QVector<Seed> seeds = place(container, shapesOf, {}, {}, layout);
+    checkSeeds(container, seeds, shapesOf);
+    std::vector<std::pair<double, double>> lines; // each line's leftmost and rightmost seed
+    QString read;
+    for (int i = 0; i < seeds.size(); ++i) {
+        const double x = seeds[i].position.x();
+        if (i == 0 || x < seeds[i - 1].position.x()) {
+            lines.push_back({x, x});
+            read += QLatin1Char('/');
+        }
+        lines.back().first = std::min(lines.back().first, x);
+        lines.back().second = std::max(lines.back().second, x);
+        read += word[i];
+    }
+    for (size_t k = 1; k < lines.size(); ++k)
+        QVERIFY2(lines[k].second > lines[k - 1].first,
+                 qPrintable(QStringLiteral("line %1 ends at x %2, before line %3 begins at %4: %5")
+                                .arg(k).arg(lines[k].second).arg(k - 1).arg(lines[k - 1].first).arg(read)));
 }
 
 void TestReadingOrderPlacement::readsRowsTopToBottom()
