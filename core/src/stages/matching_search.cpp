@@ -9,12 +9,12 @@
 #include <callipack/stages/legibility.h>
 
 #include <algorithm>
-#include <future>
-#include <optional>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace callipack::stages::matching {
 
