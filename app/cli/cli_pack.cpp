@@ -200,6 +200,12 @@ int runPack(Context &context)
         if (const std::optional<int> exit = segmentPhoto(context, parser, photo, segmenter, parameters[segmenter],
                                                          QStringLiteral("pack"), data))
             return *exit;
+        // Past the container no stage reads the photo or the object mask; unless the project
+        // is written (it holds both), they go: 120 MB of a 24-megapixel photo (issue 16).
+        if (!parser.isSet(projectOpt)) {
+            data.sourceImage = QImage();
+            data.objectMask = QImage();
+        }
         lap("segment");
     } else {
         const std::optional<QImage> container = readContainer(parser.value(containerOpt), parser.value(insideOpt), &error);

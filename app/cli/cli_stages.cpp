@@ -17,6 +17,7 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QFileInfo>
+#include <algorithm>
 #include <QTextStream>
 
 
@@ -103,13 +104,19 @@ std::optional<QImage> readStrokes(const QString &fileName, const QSize &photoSiz
                      .arg(photoSize.width()).arg(photoSize.height());
         return std::nullopt;
     }
-    const QImage argb = image->convertToFormat(QImage::Format_ARGB32);
-    QImage mask(argb.size(), QImage::Format_Grayscale8);
-    for (int y = 0; y < argb.height(); ++y) {
-        const QRgb *src = reinterpret_cast<const QRgb *>(argb.constScanLine(y));
-        uchar *dst = mask.scanLine(y);
-        for (int x = 0; x < argb.width(); ++x)
-            dst[x] = (qAlpha(src[x]) >= 128 && (src[x] & 0xffffff) != 0) ? 255 : 0;
+    // Marked: opaque enough and not black. Converted a strip of rows at a time, so a 24-megapixel
+    // stroke image costs no 96 MB ARGB copy (issue 16).
+    QImage mask(image->size(), QImage::Format_Grayscale8);
+    constexpr int stripRows = 64;
+    for (int y0 = 0; y0 < image->height(); y0 += stripRows) {
+        const int rows = std::min(stripRows, image->height() - y0);
+        const QImage argb = image->copy(0, y0, image->width(), rows).convertToFormat(QImage::Format_ARGB32);
+        for (int y = 0; y < rows; ++y) {
+            const QRgb *src = reinterpret_cast<const QRgb *>(argb.constScanLine(y));
+            uchar *dst = mask.scanLine(y0 + y);
+            for (int x = 0; x < argb.width(); ++x)
+                dst[x] = (qAlpha(src[x]) >= 128 && (src[x] & 0xffffff) != 0) ? 255 : 0;
+        }
     }
     return mask;
 }

@@ -38,6 +38,7 @@ QImage GrabCutSegmenter::segment(const stages::SegmentationInput &input, const Q
     const bool keepStroked = parameters.value(QStringLiteral("keepStroked"), true).toBool();
 
     WorkingImages images = workingImages(input, workingPixels, Plugin, progress);
+    QImage result; // the full-resolution mask's pixels, once there is one (upscaledMask)
     SegmentationImages &full = images.full;
     const double scale = images.scale;
     const SegmentationImages &work = images.work;
@@ -69,9 +70,7 @@ QImage GrabCutSegmenter::segment(const stages::SegmentationInput &input, const Q
         cv::cvtColor(work.photo, lab, cv::COLOR_BGR2Lab);
         const cv::Mat fgCentres = strokeClusters(lab, mask, 32);
         const cv::Mat bgCentres = strokeClusters(lab, mask == 0, 32);
-        cv::Mat up;
-        cv::resize(mask, up, full.photo.size(), 0, 0, cv::INTER_LINEAR);
-        mask = up >= 128;
+        mask = upscaledMask(mask, full.photo.size(), result);
         progress.checkCanceled();
         BandRefinement band;
         band.radius = int(std::ceil(1.5 / scale)) + 2;
@@ -83,7 +82,7 @@ QImage GrabCutSegmenter::segment(const stages::SegmentationInput &input, const Q
     if (cv::countNonZero(mask) == 0)
         throw stages::StageError(Plugin + QStringLiteral(": the segmentation found no object"));
     progress.report(1.0, QStringLiteral("Done"));
-    return toQImage(mask);
+    return toQImage(mask, result);
 }
 
 } // namespace callipack::segment

@@ -85,6 +85,7 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
     const int iterations = int(numberParameter(parameters, QStringLiteral("iterations"), 2, 1, 10, Plugin));
 
     WorkingImages images = workingImages(input, workingPixels, Plugin, progress);
+    QImage result; // the full-resolution mask's pixels, once there is one (upscaledMask)
     SegmentationImages &full = images.full;
     const double scale = images.scale;
     const SegmentationImages &work = images.work;
@@ -219,9 +220,7 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
     }
     if (scale < 1.0) {
         progress.report(0.85, QStringLiteral("Refining at full resolution"));
-        cv::Mat up;
-        cv::resize(mask, up, full.photo.size(), 0, 0, cv::INTER_LINEAR);
-        mask = up >= 128;
+        mask = upscaledMask(mask, full.photo.size(), result);
         band.radius = int(std::ceil(1.5 / scale)) + 2;
         refineBand(full.photo, mask, full.foreground, full.background, fgCentres, bgCentres, band);
     }
@@ -230,7 +229,7 @@ QImage LazySnappingSegmenter::segment(const stages::SegmentationInput &input, co
     if (cv::countNonZero(mask) == 0)
         throw stages::StageError(Plugin + QStringLiteral(": the segmentation found no object"));
     progress.report(1.0, QStringLiteral("Done"));
-    return toQImage(mask);
+    return toQImage(mask, result);
 }
 
 } // namespace callipack::segment

@@ -48,10 +48,10 @@ LevelSetGrowth::LevelSetGrowth(const QImage &container,
     const ConstraintMasks masks = constraintMasks(constraints, inside.size());
     for (int y = 0; y < m_height; ++y) {
         const uchar *in = inside.ptr<uchar>(y);
-        const uchar *ex = masks.excluded.ptr<uchar>(y);
+        const uchar *ex = masks.excluded.empty() ? nullptr : masks.excluded.ptr<uchar>(y);
         Cell *out = &m_cells[size_t(y + kPad) * m_stride + kPad];
         for (int x = 0; x < m_width; ++x)
-            out[x].flags = (in[x] && !ex[x]) ? kUsable : 0;
+            out[x].flags = (in[x] && !(ex && ex[x])) ? kUsable : 0;
     }
 
     // Word regions (issue 14): the area each pixel belongs to (the first region holding it).

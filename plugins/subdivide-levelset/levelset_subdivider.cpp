@@ -166,13 +166,12 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     progress.report(0.0, tr("Preparing the container"));
     // The container's usable pixels at full resolution; the growth and relaxation run on the
     // working grid (working_grid.h, issue 16), which is the container itself unless it is large.
-    const cv::Mat1b inside = insideMask(input.container);
-    const ConstraintMasks masks = constraintMasks(input.constraints, inside.size());
-    cv::Mat1b usable = inside.clone();
-    usable.setTo(0, masks.excluded);
-    const int usableCount = countSet(usable);
-    if (countSet(inside) == 0)
+    cv::Mat1b usable = insideMask(input.container);
+    const ConstraintMasks masks = constraintMasks(input.constraints, usable.size());
+    if (countSet(usable) == 0)
         throw stages::StageError(tr("The container is empty."));
+    clearExcluded(usable, masks.excluded);
+    const int usableCount = countSet(usable);
     if (usableCount == 0)
         throw stages::StageError(tr("The exclusion curves cover the whole container."));
     const int room = usableCount / kMinPixelsPerLetter;
@@ -316,6 +315,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     for (model::Seed &seed : seeds)
         seed = grid.toContainer(seed);
     cv::Mat1w labels = grown.labels;
+    QImage labelPixels; // what `labels` points into when they are upsampled (no copy at the end)
     int unreachable = grown.unreachable;
     if (grid.scaled()) {
         std::vector<uint8_t> pixelArea;
@@ -330,7 +330,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
                 }
         }
         const int band = int(std::ceil(1.5 / std::min(grid.sx, grid.sy))) + 2;
-        labels = upsampleLabels(grown.labels, grid, usable, band, pixelArea, letterArea, masks.forced);
+        labels = upsampleLabels(grown.labels, grid, usable, band, pixelArea, letterArea, masks.forced, &labelPixels);
         unreachable = usableCount - cv::countNonZero(labels);
     }
     if (unreachable > 0)
@@ -350,7 +350,7 @@ stages::SubdivisionResult LevelSetSubdivider::subdivide(const stages::Subdivisio
     QStringList traceNotes;
     result.subregions = regionPaths(labels, usable, positions, trace, &traceNotes, &progress);
     addNotes(result.notes, traceNotes);
-    result.labels = labelImage(labels);
+    result.labels = !labelPixels.isNull() && labels.data == labelPixels.constBits() ? labelPixels : labelImage(labels);
     result.seeds = seeds;
     progress.report(1.0, tr("Subdivided"));
     return result;

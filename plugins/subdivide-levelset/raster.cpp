@@ -71,10 +71,15 @@ int countSet(const cv::Mat1b &mask)
     return cv::countNonZero(mask);
 }
 
+void clearExcluded(cv::Mat1b &mask, const cv::Mat1b &excluded)
+{
+    if (!excluded.empty()) // an empty mask given to setTo would clear every pixel
+        mask.setTo(0, excluded);
+}
+
 ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, cv::Size size)
 {
     ConstraintMasks masks;
-    masks.excluded = cv::Mat1b::zeros(size);
     const qsizetype forced = std::count_if(curves.begin(), curves.end(), [](const model::ConstraintCurve &c) {
         return c.kind == model::ConstraintCurve::Kind::ForcedCluster;
     });
@@ -83,12 +88,16 @@ ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, c
                                      .arg(forced)
                                      .arg(kMaxForcedClusterCurves));
     // The exclusions drawn one after the other into one mask (their union, pixel for pixel as
-    // each alone): no frame-sized mask per curve (4 × 24 MB for a 24-megapixel elephant's legs).
-    QImage excluded(masks.excluded.data, size.width, size.height, int(masks.excluded.step), QImage::Format_Grayscale8);
+    // each alone): no frame-sized mask per curve (4 × 24 MB for a 24-megapixel elephant's legs),
+    // and none at all without an exclusion curve.
+    QImage excluded;
     QPainter painter;
     for (const model::ConstraintCurve &c : curves) {
         if (c.kind == model::ConstraintCurve::Kind::Exclusion) {
             if (!painter.isActive()) {
+                masks.excluded = cv::Mat1b::zeros(size);
+                excluded = QImage(masks.excluded.data, size.width, size.height, int(masks.excluded.step),
+                                  QImage::Format_Grayscale8);
                 painter.begin(&excluded);
                 painter.setRenderHint(QPainter::Antialiasing, false);
                 painter.setPen(Qt::NoPen);

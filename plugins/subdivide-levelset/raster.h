@@ -47,12 +47,14 @@ inline constexpr int kMaxForcedClusterCurves = 256;
 
 /// The prepared constraint masks of a subdivision.
 struct ConstraintMasks {
-    cv::Mat1b excluded;                 ///< union of exclusion curves
+    cv::Mat1b excluded;                 ///< union of exclusion curves; empty when there is none
     std::vector<BoxedMask> forced;      ///< one per forced-cluster curve, its bounding box only
     std::vector<cv::Mat1b> wordRegions; ///< one per word region (issue 14), in curve order
 };
 /// Rasterises the constraint curves; throws stages::StageError for more than
 /// kMaxForcedClusterCurves forced-cluster curves.
 ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, cv::Size size);
+/// Clears in `mask` the pixels `excluded` marks (a ConstraintMasks::excluded, perhaps empty).
+void clearExcluded(cv::Mat1b &mask, const cv::Mat1b &excluded);
 
 } // namespace callipack::subdivide

@@ -227,7 +227,7 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     room.lineBreaks = params.lineBreaks;
     room.inside = insideMask(input.container);
     room.size = room.inside.size();
-    room.inside.setTo(0, constraintMasks(input.constraints, room.size).excluded);
+    clearExcluded(room.inside, constraintMasks(input.constraints, room.size).excluded);
     stages::PlacementResult result;
     if (n > 0 && countSet(room.inside) >= n * kMinPixelsPerLetter) {
         // Thin parts are drawn from the container, not packed (issue 13): left out before the

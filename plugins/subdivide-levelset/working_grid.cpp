@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 namespace callipack::subdivide {
 
@@ -68,7 +69,7 @@ WorkingGrid workingGrid(const QImage &container, const QVector<model::Constraint
             p = QPointF(p.x() * grid.sx, p.y() * grid.sy);
     // What the working grid can use, against the container's usable pixels.
     cv::Mat1b workingUsable = inside.clone();
-    workingUsable.setTo(0, constraintMasks(grid.constraints, size).excluded);
+    clearExcluded(workingUsable, constraintMasks(grid.constraints, size).excluded);
     const double kept = countSet(workingUsable) / (grid.sx * grid.sy);
     if (kept < (1.0 - kMostLostShare) * usableCount)
         return same;
@@ -77,11 +78,20 @@ WorkingGrid workingGrid(const QImage &container, const QVector<model::Constraint
 
 cv::Mat1w upsampleLabels(const cv::Mat1w &working, const WorkingGrid &grid, const cv::Mat1b &usable,
                          int band, const std::vector<uint8_t> &pixelArea,
-                         const std::vector<int> &letterArea, const std::vector<BoxedMask> &forced)
+                         const std::vector<int> &letterArea, const std::vector<BoxedMask> &forced, QImage *storage)
 {
     const int width = usable.cols, height = usable.rows;
     const int ww = working.cols, wh = working.rows;
-    cv::Mat1w labels = cv::Mat1w::zeros(height, width);
+    cv::Mat1w labels;
+    if (storage) {
+        *storage = QImage(width, height, QImage::Format_Grayscale16);
+        if (storage->isNull())
+            throw std::bad_alloc();
+        storage->fill(0);
+        labels = cv::Mat1w(height, width, reinterpret_cast<ushort *>(storage->bits()), size_t(storage->bytesPerLine()));
+    } else {
+        labels = cv::Mat1w::zeros(height, width);
+    }
     if (working.empty() || width == 0 || height == 0)
         return labels;
     const bool areas = !pixelArea.empty() && !letterArea.empty();

@@ -62,9 +62,12 @@ WorkingGrid workingGrid(const QImage &container, const QVector<model::Constraint
 /// clusters reach the container's full-resolution edge. With pixelArea non-empty (word regions:
 /// the area of each pixel, row-major) and letterArea (per letter), a pixel takes only a label of
 /// its own area. Forced-cluster masks (container frame, boxed) each end in one cluster, the one
-/// holding most of their pixels.
+/// holding most of their pixels. With `storage` the labels are written into the pixels of a new
+/// Grayscale16 image there (what the subdivision returns, so a 24-megapixel container's 48 MB of
+/// labels are not copied; issue 16); std::bad_alloc when it cannot be had.
 cv::Mat1w upsampleLabels(const cv::Mat1w &working, const WorkingGrid &grid, const cv::Mat1b &usable,
                          int band, const std::vector<uint8_t> &pixelArea,
-                         const std::vector<int> &letterArea, const std::vector<BoxedMask> &forced);
+                         const std::vector<int> &letterArea, const std::vector<BoxedMask> &forced,
+                         QImage *storage = nullptr);
 
 } // namespace callipack::subdivide

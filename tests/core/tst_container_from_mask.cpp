@@ -40,6 +40,40 @@ QImage squareWithSpike()
     return mask;
 }
 
+/// The container by the definition containerFromObjectMask documents, one pixel at a time:
+/// the object as 0/255, a separable Gaussian (radius ⌈3σ⌉, taps normalised in double, used as
+/// float) with 0 beyond the image, each pass adding its taps inside the image in order, then
+/// inside where the value rounds to the threshold or more.
+QImage referenceContainer(const QImage &mask, double sigma, int threshold)
+{
+    const int w = mask.width(), h = mask.height();
+    const int r = std::max(1, int(std::ceil(3.0 * sigma)));
+    std::vector<float> k(size_t(2 * r + 1));
+    double sum = 0.0;
+    for (int i = -r; i <= r; ++i)
+        sum += std::exp(-0.5 * double(i) * i / (sigma * sigma));
+    for (int i = -r; i <= r; ++i)
+        k[size_t(i + r)] = float(std::exp(-0.5 * double(i) * i / (sigma * sigma)) / sum);
+    std::vector<float> horizontal(size_t(w) * size_t(h));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float a = 0.0f;
+            for (int j = -r; j <= r; ++j)
+                if (x + j >= 0 && x + j < w)
+                    a += k[size_t(j + r)] * (mask.constScanLine(y)[x + j] ? 1.0f : 0.0f);
+            horizontal[size_t(y) * size_t(w) + size_t(x)] = a * 255.0f;
+        }
+    QImage out(w, h, QImage::Format_Grayscale8);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float v = 0.0f;
+            for (int yy = std::max(0, y - r); yy <= std::min(h - 1, y + r); ++yy)
+                v += k[size_t(yy - y + r)] * horizontal[size_t(yy) * size_t(w) + size_t(x)];
+            out.scanLine(y)[x] = std::lround(v) >= threshold ? 0 : 255;
+        }
+    return out;
+}
+
 } // namespace
 
 class TestContainerFromMask : public QObject
@@ -55,6 +89,8 @@ private slots:
     void nullMaskGivesNull();
     void objectTouchingTheBorderStaysInside();
     void isDeterministic();
+    void streamedBlurIsThePixelByPixelBlur_data();
+    void streamedBlurIsThePixelByPixelBlur();
     void strokeMasksSeparateTheKinds();
     void strokeWidthIsRespected();
     void emptyStrokesGiveEmptyMasks();
@@ -131,6 +167,48 @@ void TestContainerFromMask::objectTouchingTheBorderStaysInside()
 void TestContainerFromMask::isDeterministic()
 {
     QCOMPARE(containerFromObjectMask(disc(37), 2.5, 100), containerFromObjectMask(disc(37), 2.5, 100));
+}
+
+void TestContainerFromMask::streamedBlurIsThePixelByPixelBlur_data()
+{
+    QTest::addColumn<QSize>("size");
+    QTest::addColumn<double>("sigma");
+    QTest::addColumn<int>("threshold");
+    QTest::newRow("small, one slice") << QSize(61, 47) << 2.0 << 128;
+    // Large enough to be cut into row slices on threads, each streaming its own rows.
+    QTest::newRow("sliced, sigma 2") << QSize(640, 480) << 2.0 << 128;
+    QTest::newRow("sliced, wide kernel") << QSize(500, 420) << 7.5 << 40;
+    QTest::newRow("fewer rows than taps") << QSize(900, 9) << 1.5 << 60;
+}
+
+void TestContainerFromMask::streamedBlurIsThePixelByPixelBlur()
+{
+    // The container is streamed row by row, each slice keeping only the rows its kernel needs
+    // (issue 16: no two 96 MB float images for a 24-megapixel photo); it must be, bit for bit,
+    // the blur it documents.
+    QFETCH(QSize, size);
+    QFETCH(double, sigma);
+    QFETCH(int, threshold);
+    QImage mask(size, QImage::Format_Grayscale8);
+    mask.fill(0);
+    quint32 state = 12345;
+    for (int y = 0; y < size.height(); ++y)
+        for (int x = 0; x < size.width(); ++x) {
+            state = state * 1664525u + 1013904223u;
+            const bool blob = std::hypot(x - size.width() / 2.0, y - size.height() / 2.0) < size.height() / 3.0;
+            mask.scanLine(y)[x] = (blob != ((state >> 24) < 40)) ? 255 : 0; // a disc with noise
+        }
+    const QImage ours = containerFromObjectMask(mask, sigma, threshold);
+    const QImage reference = referenceContainer(mask, sigma, threshold);
+    QCOMPARE(ours.size(), size);
+    int differ = 0, inside = 0;
+    for (int y = 0; y < size.height(); ++y)
+        for (int x = 0; x < size.width(); ++x) {
+            differ += ours.constScanLine(y)[x] != reference.constScanLine(y)[x];
+            inside += ours.constScanLine(y)[x] == 0;
+        }
+    QCOMPARE(differ, 0);
+    QVERIFY(inside > 0 && inside < size.width() * size.height());
 }
 
 void TestContainerFromMask::strokeMasksSeparateTheKinds()

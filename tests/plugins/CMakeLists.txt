@@ -50,6 +50,10 @@ foreach(_segmenter grabcut lazysnapping)
   target_compile_definitions(tst_segment_${_segmenter} PRIVATE SEGMENTER_ID="segment-${_segmenter}")
 endforeach()
 
+# segment-common, what both segmenters share: the stroked parts, the min cut, the images that
+# must not be copied (issue 16).
+callipack_add_test(tst_segmentation_common SOURCES tst_segmentation_common.cpp LIBRARIES segment-common)
+
 # style-streamlines: the built module through the registry; its direction field and tracer are
 # compiled in to test them directly.
 callipack_add_test(tst_style_streamlines

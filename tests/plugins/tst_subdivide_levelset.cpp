@@ -85,7 +85,7 @@ cv::Mat1b usableMask(const QImage &container, const QVector<ConstraintCurve> &co
 {
     const cv::Mat1b inside = sub::insideMask(container);
     const sub::ConstraintMasks masks = sub::constraintMasks(constraints, inside.size());
-    return inside & ~masks.excluded;
+    return masks.excluded.empty() ? inside : cv::Mat1b(inside & ~masks.excluded);
 }
 
 /// n seeds spread over the inside on a regular grid (deterministic), letters of the given scale.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -191,27 +192,54 @@ void forRowSlices(int n, qint64 work, const Body &body)
         t.join();
 }
 
-/// Separable Gaussian blur of a w×h image in place (radius ⌈3σ⌉); outside the image counts as
-/// 0 (edge pixels are not replicated, so an object touching the border is not extended beyond
-/// it). Each horizontal sum is multiplied by `scale` before the vertical pass.
+/// Fills `row` (w floats) with the unblurred values of row y.
+using RowSource = std::function<void(int y, float *row)>;
+
+/// The model container (Grayscale8, 0 inside) where the separable Gaussian blur (radius ⌈3σ⌉) of
+/// the values `source` gives rounds to `threshold` or more; without a blur (σ < 0.05) where the
+/// value itself does. Outside the image counts as 0 (edge pixels are not replicated, so an object
+/// touching the border is not extended beyond it). Each horizontal sum is multiplied by `scale`
+/// before the vertical pass.
 ///
 /// Both passes add the taps in the same order for every pixel, tap by tap over a whole row (the
 /// horizontal one over a zero-padded copy of the row), so the compiler vectorises the inner
 /// loops; a tap that falls outside the image adds an exact 0, so the sums are those of a
-/// pixel-by-pixel loop over the taps inside it, bit for bit.
-void blurInPlace(std::vector<float> &values, int w, int h, double sigma, float scale)
+/// pixel-by-pixel loop over the taps inside it, bit for bit. The image is streamed: each slice of
+/// rows keeps only the 2⌈3σ⌉ + 1 horizontally blurred rows its current row needs, so a
+/// 24-megapixel container costs a few hundred kilobytes here, not two 96 MB float images (issue 16).
+QImage blurredThreshold(const RowSource &source, int w, int h, double sigma, float scale, int threshold)
 {
+    QImage out(w, h, QImage::Format_Grayscale8);
+    if (out.isNull())
+        return out;
+    uchar *const bits = out.bits(); // detached here, before any slice's thread writes its rows
+    const qsizetype bytesPerLine = out.bytesPerLine();
+    auto store = [&](int y, const float *v) {
+        uchar *o = bits + qsizetype(y) * bytesPerLine;
+        for (int x = 0; x < w; ++x)
+            o[x] = std::lround(v[x]) >= threshold ? 0 : 255;
+    };
+    if (!(sigma >= 0.05)) {
+        std::vector<float> row(static_cast<size_t>(w));
+        for (int y = 0; y < h; ++y) {
+            source(y, row.data());
+            for (float &v : row)
+                v *= scale;
+            store(y, row.data());
+        }
+        return out;
+    }
     const std::vector<float> k = gaussianKernel(sigma);
     const int r = int(k.size() / 2);
     const int taps = int(k.size());
-    std::vector<float> horizontal(values.size());
     const qint64 work = qint64(w) * h * taps;
     forRowSlices(h, work, [&](int first, int last) {
         std::vector<float> padded(size_t(w) + size_t(2 * r), 0.0f);
         std::vector<float> acc(static_cast<size_t>(w));
-        for (int y = first; y < last; ++y) {
-            const float *src = values.data() + size_t(y) * size_t(w);
-            std::copy(src, src + w, padded.begin() + r);
+        // ring[yy % taps] holds the horizontal pass of row yy, for yy in [y − r, y + r].
+        std::vector<float> ring(size_t(taps) * size_t(w));
+        auto horizontal = [&](int yy) {
+            source(yy, padded.data() + r);
             std::fill(acc.begin(), acc.end(), 0.0f);
             for (int j = 0; j < taps; ++j) {
                 const float weight = k[size_t(j)];
@@ -220,37 +248,26 @@ void blurInPlace(std::vector<float> &values, int w, int h, double sigma, float s
                 for (int x = 0; x < w; ++x)
                     a[x] += weight * p[x];
             }
-            float *dst = horizontal.data() + size_t(y) * size_t(w);
+            float *dst = ring.data() + size_t(yy % taps) * size_t(w);
             for (int x = 0; x < w; ++x)
                 dst[x] = acc[size_t(x)] * scale;
-        }
-    });
-    forRowSlices(h, work, [&](int first, int last) {
+        };
         std::vector<float> column(static_cast<size_t>(w));
+        int next = std::max(0, first - r); // the next row whose horizontal pass is due
         for (int y = first; y < last; ++y) {
-            std::fill(column.begin(), column.end(), 0.0f);
             const int lo = std::max(0, y - r), hi = std::min(h - 1, y + r);
+            for (; next <= hi; ++next)
+                horizontal(next);
+            std::fill(column.begin(), column.end(), 0.0f);
             for (int yy = lo; yy <= hi; ++yy) {
                 const float weight = k[size_t(yy - y + r)];
-                const float *src = horizontal.data() + size_t(yy) * size_t(w);
+                const float *src = ring.data() + size_t(yy % taps) * size_t(w);
                 for (int x = 0; x < w; ++x)
                     column[size_t(x)] += weight * src[x];
             }
-            std::copy(column.begin(), column.end(), values.begin() + std::ptrdiff_t(y) * w);
+            store(y, column.data());
         }
     });
-}
-
-/// The model container (Grayscale8, 0 inside) where a value rounds to `threshold` or more.
-QImage thresholded(const std::vector<float> &values, int w, int h, int threshold)
-{
-    QImage out(w, h, QImage::Format_Grayscale8);
-    for (int y = 0; y < h; ++y) {
-        const float *v = values.data() + size_t(y) * size_t(w);
-        uchar *o = out.scanLine(y);
-        for (int x = 0; x < w; ++x)
-            o[x] = std::lround(v[x]) >= threshold ? 0 : 255;
-    }
     return out;
 }
 
@@ -266,19 +283,13 @@ QImage containerFromObjectMask(const QImage &objectMask, double sigma, int thres
     threshold = std::clamp(threshold, 1, 255);
     sigma = std::isfinite(sigma) ? std::clamp(sigma, 0.0, 256.0) : 0.0;
     // The object as 1, the background as 0; blurred (or not: the object itself) and scaled to 0..255.
-    std::vector<float> object(size_t(w) * size_t(h));
-    for (int y = 0; y < h; ++y) {
-        const uchar *m = mask.constScanLine(y);
-        float *o = object.data() + size_t(y) * size_t(w);
-        for (int x = 0; x < w; ++x)
-            o[x] = m[x] ? 1.0f : 0.0f;
-    }
-    if (sigma >= 0.05)
-        blurInPlace(object, w, h, sigma, 255.0f);
-    else
-        for (float &v : object)
-            v *= 255.0f;
-    return thresholded(object, w, h, threshold);
+    return blurredThreshold(
+        [&](int y, float *o) {
+            const uchar *m = mask.constScanLine(y);
+            for (int x = 0; x < w; ++x)
+                o[x] = m[x] ? 1.0f : 0.0f;
+        },
+        w, h, sigma, 255.0f, threshold);
 }
 
 QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, double sigma, int threshold)
@@ -294,17 +305,14 @@ QImage containerFromBrightness(const QImage &photo, const QImage &objectMask, do
     // The extracted object (Fig. 3b) as darkness: 255 − its grey inside the mask, 0 (white) on
     // the background and beyond the image's edge; Fig. 3c: blurred; Fig. 3d: thresholded by
     // brightness — dark enough is inside.
-    std::vector<float> dark(size_t(w) * size_t(h));
-    for (int y = 0; y < h; ++y) {
-        const uchar *m = mask.constScanLine(y);
-        const uchar *g = grey.constScanLine(y);
-        float *d = dark.data() + size_t(y) * size_t(w);
-        for (int x = 0; x < w; ++x)
-            d[x] = m[x] ? float(255 - g[x]) : 0.0f;
-    }
-    if (sigma >= 0.05)
-        blurInPlace(dark, w, h, sigma, 1.0f);
-    return thresholded(dark, w, h, threshold);
+    return blurredThreshold(
+        [&](int y, float *d) {
+            const uchar *m = mask.constScanLine(y);
+            const uchar *g = grey.constScanLine(y);
+            for (int x = 0; x < w; ++x)
+                d[x] = m[x] ? float(255 - g[x]) : 0.0f;
+        },
+        w, h, sigma, 1.0f, threshold);
 }
 
 QImage containerFromObject(const QImage &photo, const QImage &objectMask, const model::ContainerSettings &settings)

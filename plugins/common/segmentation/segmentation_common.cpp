@@ -1,21 +1,39 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "segmentation_common.h"
 
-#include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <new>
 
 namespace callipack::segment {
 
 namespace {
 
-/// A stroke image as 0/255, any non-zero pixel marked.
-cv::Mat strokeMat(const QImage &image)
+/// A stroke image as 0/255, any non-zero pixel marked: a view of the image's own bytes when it
+/// is Grayscale8 holding only 0 and 255 already (what the command line and the editor pass:
+/// no 24 MB copy of each stroke image of a 24-megapixel photo, issue 16), a converted copy
+/// otherwise. `storage` keeps the viewed pixels alive.
+cv::Mat strokeMat(const QImage &image, QImage &storage)
 {
+    if (image.format() == QImage::Format_Grayscale8) {
+        bool binary = true;
+        for (int y = 0; y < image.height() && binary; ++y) {
+            const uchar *src = image.constScanLine(y);
+            for (int x = 0; x < image.width(); ++x)
+                binary = binary && (src[x] == 0 || src[x] == 255);
+        }
+        if (binary) {
+            storage = image;
+            return cv::Mat(storage.height(), storage.width(), CV_8UC1, const_cast<uchar *>(storage.constBits()),
+                           size_t(storage.bytesPerLine()));
+        }
+    }
     const QImage grey = image.convertToFormat(QImage::Format_Grayscale8);
     cv::Mat out(grey.height(), grey.width(), CV_8UC1);
     for (int y = 0; y < grey.height(); ++y) {
@@ -25,6 +43,18 @@ cv::Mat strokeMat(const QImage &image)
             dst[x] = src[x] ? 255 : 0;
     }
     return out;
+}
+
+/// Whether some pixel is marked in both 0/255 masks of one size.
+bool overlap(const cv::Mat &a, const cv::Mat &b)
+{
+    for (int y = 0; y < a.rows; ++y) {
+        const uchar *p = a.ptr<uchar>(y), *q = b.ptr<uchar>(y);
+        for (int x = 0; x < a.cols; ++x)
+            if (p[x] & q[x])
+                return true;
+    }
+    return false;
 }
 
 } // namespace
@@ -60,11 +90,17 @@ SegmentationImages checkedImages(const stages::SegmentationInput &input, const Q
     }
     if (oneColour)
         throw error(QStringLiteral("the photo is all one colour; there is nothing to tell the object from"));
-    out.foreground = strokeMat(input.foreground);
-    out.background = strokeMat(input.background);
-    const cv::Mat both = out.foreground & out.background;
-    out.foreground.setTo(0, both);
-    out.background.setTo(0, both);
+    out.foreground = strokeMat(input.foreground, out.foregroundPixels);
+    out.background = strokeMat(input.background, out.backgroundPixels);
+    if (overlap(out.foreground, out.background)) { // unmark what both mark, on copies of our own
+        const cv::Mat both = out.foreground & out.background;
+        out.foreground = out.foreground.clone();
+        out.background = out.background.clone();
+        out.foreground.setTo(0, both);
+        out.background.setTo(0, both);
+        out.foregroundPixels = QImage();
+        out.backgroundPixels = QImage();
+    }
     if (cv::countNonZero(out.foreground) == 0)
         throw error(QStringLiteral("no foreground strokes: mark some of the object"));
     if (cv::countNonZero(out.background) == 0)
@@ -123,8 +159,21 @@ WorkingImages workingImages(const stages::SegmentationInput &input, double worki
     return images;
 }
 
-QImage toQImage(const cv::Mat &mask)
+cv::Mat upscaledMask(const cv::Mat &mask, const cv::Size &size, QImage &storage)
 {
+    storage = QImage(size.width, size.height, QImage::Format_Grayscale8);
+    if (storage.isNull())
+        throw std::bad_alloc();
+    cv::Mat out(size, CV_8UC1, storage.bits(), size_t(storage.bytesPerLine()));
+    cv::resize(mask, out, size, 0, 0, cv::INTER_LINEAR); // into storage's pixels: same size and type
+    cv::threshold(out, out, 127, 255, cv::THRESH_BINARY); // ≥ 128 is object
+    return out;
+}
+
+QImage toQImage(const cv::Mat &mask, const QImage &storage)
+{
+    if (!storage.isNull() && mask.data == storage.constBits() && mask.cols == storage.width() && mask.rows == storage.height())
+        return storage; // already 0/255 in the image's own pixels
     QImage out(mask.cols, mask.rows, QImage::Format_Grayscale8);
     for (int y = 0; y < mask.rows; ++y) {
         const uchar *src = mask.ptr<uchar>(y);
@@ -135,49 +184,119 @@ QImage toQImage(const cv::Mat &mask)
     return out;
 }
 
+namespace {
+
+/// The connected parts of a binary image, as runs of pixels along its rows joined by a
+/// union–find: memory in proportion to the runs (a few per row of a segmentation mask), not a
+/// 32-bit label per pixel (96 MB on a 24-megapixel photo, issue 16).
+class RowRunParts
+{
+public:
+    struct Run {
+        int y, x0, x1; ///< pixels [x0, x1) of row y
+    };
+    /// The runs of pixels that are non-zero (`set`) or zero (!`set`) in `mask`; 8- or
+    /// 4-connected parts.
+    RowRunParts(const cv::Mat &mask, bool set, bool eightConnected)
+    {
+        std::vector<size_t> previous, current; // the runs of the row above and of this row
+        for (int y = 0; y < mask.rows; ++y) {
+            const uchar *m = mask.ptr<uchar>(y);
+            current.clear();
+            for (int x = 0; x < mask.cols;) {
+                if ((m[x] != 0) != set) {
+                    ++x;
+                    continue;
+                }
+                const int x0 = x;
+                while (x < mask.cols && (m[x] != 0) == set)
+                    ++x;
+                current.push_back(m_runs.size());
+                m_runs.push_back({y, x0, x});
+                m_parent.push_back(m_parent.size());
+            }
+            // Join each run with the runs above it that touch it (side by side, or also
+            // corner to corner when 8-connected); both lists are in x order.
+            const int reach = eightConnected ? 1 : 0;
+            size_t j = 0;
+            for (const size_t i : current) {
+                const Run &r = m_runs[i];
+                while (j < previous.size() && m_runs[previous[j]].x1 + reach <= r.x0)
+                    ++j;
+                for (size_t k = j; k < previous.size() && m_runs[previous[k]].x0 < r.x1 + reach; ++k)
+                    join(i, previous[k]);
+            }
+            std::swap(previous, current);
+        }
+    }
+    const std::vector<Run> &runs() const { return m_runs; }
+    /// The part of run i, as the index of its part's representative run.
+    size_t part(size_t i)
+    {
+        while (m_parent[i] != i) {
+            m_parent[i] = m_parent[m_parent[i]];
+            i = m_parent[i];
+        }
+        return i;
+    }
+
+private:
+    void join(size_t a, size_t b)
+    {
+        a = part(a);
+        b = part(b);
+        if (a != b)
+            m_parent[std::max(a, b)] = std::min(a, b);
+    }
+    std::vector<Run> m_runs;
+    std::vector<size_t> m_parent;
+};
+
+/// Whether a 0/255 mask marks any pixel of a run.
+bool marks(const cv::Mat &strokes, const RowRunParts::Run &r)
+{
+    const uchar *s = strokes.ptr<uchar>(r.y);
+    for (int x = r.x0; x < r.x1; ++x)
+        if (s[x])
+            return true;
+    return false;
+}
+
+} // namespace
+
 void keepStrokedComponents(cv::Mat &mask, const cv::Mat &foreground, const cv::Mat &background,
                            double maxHoleArea)
 {
-    cv::Mat labels;
-    const int n = cv::connectedComponents(mask, labels, 8, CV_32S);
-    std::vector<bool> keep(size_t(n), false);
-    for (int y = 0; y < mask.rows; ++y) {
-        const int *l = labels.ptr<int>(y);
-        const uchar *f = foreground.ptr<uchar>(y);
-        for (int x = 0; x < mask.cols; ++x)
-            if (f[x] && l[x] > 0)
-                keep[size_t(l[x])] = true;
+    {
+        RowRunParts object(mask, true, true);
+        const std::vector<RowRunParts::Run> &runs = object.runs();
+        std::vector<bool> keep(runs.size(), false);
+        for (size_t i = 0; i < runs.size(); ++i)
+            if (marks(foreground, runs[i]))
+                keep[object.part(i)] = true;
+        for (size_t i = 0; i < runs.size(); ++i) {
+            uchar *m = mask.ptr<uchar>(runs[i].y);
+            std::fill(m + runs[i].x0, m + runs[i].x1, keep[object.part(i)] ? 255 : 0);
+        }
     }
-    for (int y = 0; y < mask.rows; ++y) {
-        const int *l = labels.ptr<int>(y);
-        uchar *m = mask.ptr<uchar>(y);
-        for (int x = 0; x < mask.cols; ++x)
-            m[x] = (l[x] > 0 && keep[size_t(l[x])]) ? 255 : 0;
+    // Holes: background parts (4-connected) not touching the border, small and unmarked.
+    RowRunParts holes(mask, false, false);
+    const std::vector<RowRunParts::Run> &runs = holes.runs();
+    std::vector<double> area(runs.size(), 0.0);
+    std::vector<bool> keepOpen(runs.size(), false); // touches the border or holds a background stroke
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const RowRunParts::Run &r = runs[i];
+        const size_t p = holes.part(i);
+        area[p] += double(r.x1 - r.x0);
+        if (r.y == 0 || r.y == mask.rows - 1 || r.x0 == 0 || r.x1 == mask.cols || marks(background, r))
+            keepOpen[p] = true;
     }
-    // Holes: background components (4-connected) not touching the border, small and unmarked.
-    cv::Mat holes = mask == 0;
-    cv::Mat stats, centroids;
-    const int h = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 4, CV_32S);
-    std::vector<bool> fill(size_t(h), false);
-    for (int i = 1; i < h; ++i) {
-        const int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
-        const int w = stats.at<int>(i, cv::CC_STAT_WIDTH), hh = stats.at<int>(i, cv::CC_STAT_HEIGHT);
-        const bool border = x == 0 || y == 0 || x + w == mask.cols || y + hh == mask.rows;
-        fill[size_t(i)] = !border && stats.at<int>(i, cv::CC_STAT_AREA) <= maxHoleArea;
-    }
-    for (int y = 0; y < mask.rows; ++y) {
-        const int *l = labels.ptr<int>(y);
-        const uchar *b = background.ptr<uchar>(y);
-        for (int x = 0; x < mask.cols; ++x)
-            if (l[x] > 0 && b[x])
-                fill[size_t(l[x])] = false;
-    }
-    for (int y = 0; y < mask.rows; ++y) {
-        const int *l = labels.ptr<int>(y);
-        uchar *m = mask.ptr<uchar>(y);
-        for (int x = 0; x < mask.cols; ++x)
-            if (l[x] > 0 && fill[size_t(l[x])])
-                m[x] = 255;
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const size_t p = holes.part(i);
+        if (!keepOpen[p] && area[p] <= maxHoleArea) {
+            uchar *m = mask.ptr<uchar>(runs[i].y);
+            std::fill(m + runs[i].x0, m + runs[i].x1, uchar(255));
+        }
     }
 }
 
@@ -224,6 +343,11 @@ void MinCut::addTerminal(int node, double toSource, double toSink)
     m_sink[size_t(node)] += toSink;
 }
 
+void MinCut::reserveEdges(size_t edges)
+{
+    m_edges.reserve(edges);
+}
+
 void MinCut::addEdge(int a, int b, double capacity)
 {
     if (capacity > 0.0 && a != b)
@@ -237,48 +361,82 @@ void MinCut::addEdge(int a, int b, double capacity)
 #endif
 std::vector<bool> MinCut::solve()
 {
-    using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+    // A compressed sparse row graph: its edges' properties in one array, not one heap block per
+    // edge as in an adjacency_list (70 MB → about a third of it for a 1024² tile of a
+    // 24-megapixel photo's band, issue 16). The edges are laid out as an adjacency_list would
+    // hold them — grouped by source, each source's in the order they are added (terminal links
+    // first, then the neighbour pairs) — so the max-flow search visits them in the same order
+    // and finds the same cut.
+    using Vertex = std::uint32_t;
+    using Graph0 = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                                      boost::no_property, Vertex, Vertex>;
+    using EdgeDescriptor = boost::graph_traits<Graph0>::edge_descriptor;
     struct VertexData {
         boost::default_color_type color;
         long distance;
-        Traits::edge_descriptor predecessor;
+        EdgeDescriptor predecessor;
     };
     struct EdgeData {
         double capacity;
         double residual;
-        Traits::edge_descriptor reverse;
+        EdgeDescriptor reverse;
     };
-    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, VertexData, EdgeData>;
-    const int source = m_nodes;
-    const int sink = m_nodes + 1;
-    Graph g(size_t(m_nodes + 2));
-    auto link = [&](int a, int b, double ab, double ba) {
-        const auto e = boost::add_edge(a, b, g).first;
-        const auto r = boost::add_edge(b, a, g).first;
-        g[e].capacity = ab;
-        g[r].capacity = ba;
-        g[e].reverse = r;
-        g[r].reverse = e;
+    using Graph = boost::compressed_sparse_row_graph<boost::directedS, VertexData, EdgeData, boost::no_property,
+                                                     Vertex, Vertex>;
+    const Vertex source = Vertex(m_nodes);
+    const Vertex sink = Vertex(m_nodes + 1);
+    const size_t vertices = size_t(m_nodes) + 2;
+
+    // The links in the order they are added (each a directed edge and its reverse): terminal
+    // links first — only the excess of one terminal weight over the other matters for the cut —
+    // then the neighbour pairs.
+    auto forEachLink = [&](const auto &link) {
+        for (int i = 0; i < m_nodes; ++i) {
+            const double common = std::min(m_source[size_t(i)], m_sink[size_t(i)]);
+            const double s = m_source[size_t(i)] - common;
+            const double t = m_sink[size_t(i)] - common;
+            if (s > 0.0)
+                link(source, Vertex(i), s, 0.0);
+            if (t > 0.0)
+                link(Vertex(i), sink, t, 0.0);
+        }
+        for (const Edge &e : m_edges)
+            link(Vertex(e.a), Vertex(e.b), e.capacity, e.capacity);
     };
-    for (int i = 0; i < m_nodes; ++i) {
-        // Only the excess of one terminal weight over the other matters for the cut.
-        const double common = std::min(m_source[size_t(i)], m_sink[size_t(i)]);
-        const double s = m_source[size_t(i)] - common;
-        const double t = m_sink[size_t(i)] - common;
-        if (s > 0.0)
-            link(source, i, s, 0.0);
-        if (t > 0.0)
-            link(i, sink, t, 0.0);
-    }
-    for (const Edge &e : m_edges)
-        link(e.a, e.b, e.capacity, e.capacity);
+    // A stable counting sort of the directed edges by source, written straight into the arrays
+    // the graph takes over (already sorted, its in-place sort moves nothing).
+    std::vector<Vertex> next(vertices + 1, 0);
+    forEachLink([&](Vertex a, Vertex b, double, double) {
+        ++next[a + 1];
+        ++next[b + 1];
+    });
+    for (size_t v = 0; v < vertices; ++v)
+        next[v + 1] += next[v];
+    const size_t directed = size_t(next[vertices]);
+    std::vector<Vertex> sources(directed), targets(directed);
+    std::vector<EdgeData> data(directed);
+    forEachLink([&](Vertex a, Vertex b, double ab, double ba) {
+        const Vertex e = next[a]++;
+        const Vertex r = next[b]++;
+        sources[e] = a;
+        targets[e] = b;
+        sources[r] = b;
+        targets[r] = a;
+        data[e] = {ab, 0.0, EdgeDescriptor(b, r)};
+        data[r] = {ba, 0.0, EdgeDescriptor(a, e)};
+    });
+    std::vector<Vertex>().swap(next);
+    std::vector<Edge>().swap(m_edges);
+    Graph g(boost::construct_inplace_from_sources_and_targets, sources, targets, data, vertices);
+    std::vector<Vertex>().swap(sources);
+
     boost::boykov_kolmogorov_max_flow(g, boost::get(&EdgeData::capacity, g), boost::get(&EdgeData::residual, g),
                                       boost::get(&EdgeData::reverse, g), boost::get(&VertexData::predecessor, g),
                                       boost::get(&VertexData::color, g), boost::get(&VertexData::distance, g),
                                       boost::get(boost::vertex_index, g), source, sink);
     std::vector<bool> out(static_cast<size_t>(m_nodes));
     for (int i = 0; i < m_nodes; ++i)
-        out[size_t(i)] = g[size_t(i)].color == boost::black_color; // the source tree
+        out[size_t(i)] = g[Vertex(i)].color == boost::black_color; // the source tree
     return out;
 }
 #if defined(__GNUC__) && !defined(__clang__)
@@ -332,6 +490,7 @@ void refineTile(const cv::Mat &bgr, cv::Mat &mask, const cv::Mat &band, const cv
     const double meanDiff = count ? std::max(1.0, sum / double(count)) : 1.0;
 
     MinCut cut(nodes);
+    cut.reserveEdges(size_t(nodes) * 4); // each pixel's pairs with 4 of its 8 neighbours
     for (int y = 0; y < frame.height; ++y)
         for (int x = 0; x < frame.width; ++x) {
             const int i = index.at<int>(y, x);
@@ -383,12 +542,17 @@ void refineBand(const cv::Mat &bgr, cv::Mat &mask, const cv::Mat &foreground, co
                 const cv::Mat &fgCentres, const cv::Mat &bgCentres, const BandRefinement &settings)
 {
     // The boundary: object pixels with a background 4-neighbour and vice versa, then widened.
-    cv::Mat eroded, dilated;
-    cv::erode(mask, eroded, cv::Mat());
-    cv::dilate(mask, dilated, cv::Mat());
-    cv::Mat band = dilated != eroded;
-    const int r = std::max(1, settings.radius);
-    cv::dilate(band, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
+    cv::Mat band;
+    {
+        cv::Mat eroded, dilated; // freed before the band is widened and the tiles are cut
+        cv::erode(mask, eroded, cv::Mat());
+        cv::dilate(mask, dilated, cv::Mat());
+        cv::compare(dilated, eroded, band, cv::CMP_NE);
+        eroded.release();
+        const int r = std::max(1, settings.radius);
+        cv::dilate(band, dilated, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
+        band = dilated;
+    }
     constexpr int tileSize = 1024; // bounds the graph's memory on large photos
     for (int y = 0; y < mask.rows; y += tileSize)
         for (int x = 0; x < mask.cols; x += tileSize) {

@@ -22,9 +22,11 @@ struct SegmentationImages {
     /// CV_8UC3 (BGR), or for the full-size photo from checkedImages CV_8UC4 (BGRx) over the
     /// photo's own pixels, `pixels` (no copy: 72 MB of a 24-megapixel photo; issue 16).
     cv::Mat photo;
-    cv::Mat foreground;
-    cv::Mat background;
+    cv::Mat foreground; ///< read-only: may be a view of the caller's stroke image
+    cv::Mat background; ///< read-only, likewise
     QImage pixels; ///< what a CV_8UC4 `photo` points into
+    QImage foregroundPixels; ///< what `foreground` points into, when it is a view
+    QImage backgroundPixels; ///< what `background` points into, when it is a view
 };
 
 /// Checks the input (photo present, stroke masks of the photo's size, some foreground and some
@@ -50,8 +52,14 @@ struct WorkingImages {
 WorkingImages workingImages(const stages::SegmentationInput &input, double workingPixels, const QString &plugin,
                             stages::Progress &progress);
 
-/// A mask (8UC1, 255 object) as a Grayscale8 QImage.
-QImage toQImage(const cv::Mat &mask);
+/// A working mask (8UC1, 255 object) scaled up to `size`, bilinear, then 255 where it is ≥ 128
+/// and 0 elsewhere, written into the pixels of a new Grayscale8 image `storage` (so that the
+/// full-resolution result is never copied; toQImage). std::bad_alloc when that cannot be had.
+cv::Mat upscaledMask(const cv::Mat &mask, const cv::Size &size, QImage &storage);
+
+/// A mask (8UC1, 255 object; any non-zero counts) as a Grayscale8 QImage: `storage` itself when
+/// `mask` is a view of all of it (upscaledMask; its values are 0/255 then), a copy otherwise.
+QImage toQImage(const cv::Mat &mask, const QImage &storage = QImage());
 
 /// Keeps only the connected parts (8-connected) of the object mask that touch a foreground
 /// stroke, and fills holes that hold no background stroke and are smaller than `maxHoleArea`.
@@ -72,6 +80,8 @@ public:
     explicit MinCut(int nodes);
     /// Adds capacities from the source (object side) and to the sink (background side).
     void addTerminal(int node, double toSource, double toSink);
+    /// Makes room for this many undirected edges.
+    void reserveEdges(size_t edges);
     /// Adds an undirected edge of the given capacity.
     void addEdge(int a, int b, double capacity);
     /// Solves; true for nodes on the source (object) side.
