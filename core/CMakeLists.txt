@@ -84,6 +84,8 @@ target_sources(callipack-core PRIVATE
   src/geometry/curve_fit.cpp
   include/callipack/geometry/topology.h
   src/geometry/topology.cpp
+  include/callipack/geometry/row_runs.h
+  src/geometry/row_runs.cpp
   # io
   include/callipack/io/image_io.h
   src/io/json_reader.h

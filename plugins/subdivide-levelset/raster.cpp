@@ -2,6 +2,7 @@
 #include "raster.h"
 
 #include <callipack/geometry/path_utils.h>
+#include <callipack/geometry/row_runs.h>
 #include <callipack/stages/stage_error.h>
 
 #include <QPainter>
@@ -135,56 +136,12 @@ ConstraintMasks constraintMasks(const QVector<model::ConstraintCurve> &curves, c
 
 std::vector<int> componentAreas(const cv::Mat1b &mask)
 {
-    struct Run {
-        int x0, x1; // [x0, x1)
-    };
-    std::vector<int> parent, area;
-    auto find = [&](int r) {
-        while (parent[size_t(r)] != r) {
-            parent[size_t(r)] = parent[size_t(parent[size_t(r)])];
-            r = parent[size_t(r)];
-        }
-        return r;
-    };
-    std::vector<Run> above, here;
-    int aboveFirst = 0; // index of above[0] among all runs
-    for (int y = 0; y < mask.rows; ++y) {
-        const uchar *row = mask.ptr<uchar>(y);
-        here.clear();
-        for (int x = 0; x < mask.cols;) {
-            if (!row[x]) {
-                ++x;
-                continue;
-            }
-            const int x0 = x;
-            while (x < mask.cols && row[x])
-                ++x;
-            here.push_back({x0, x});
-        }
-        const int first = int(parent.size());
-        size_t a = 0;
-        for (size_t h = 0; h < here.size(); ++h) {
-            const int id = first + int(h);
-            parent.push_back(id);
-            area.push_back(here[h].x1 - here[h].x0);
-            // Runs above that touch it, diagonals included: [x0 − 1, x1] overlaps.
-            while (a < above.size() && above[a].x1 < here[h].x0)
-                ++a;
-            for (size_t b = a; b < above.size() && above[b].x0 <= here[h].x1; ++b) {
-                const int ra = find(aboveFirst + int(b)), rh = find(id);
-                if (ra != rh) {
-                    parent[size_t(rh)] = ra;
-                    area[size_t(ra)] += area[size_t(rh)];
-                }
-            }
-        }
-        above.swap(here);
-        aboveFirst = first;
-    }
+    const geometry::RowRunParts parts(mask.empty() ? nullptr : mask.ptr<uchar>(0), mask.cols, mask.rows,
+                                      qsizetype(mask.step[0]), true, geometry::RowRunParts::Connectivity::Eight);
+    const std::vector<long long> area = parts.areas();
     std::vector<int> areas;
-    for (int r = 0; r < int(parent.size()); ++r)
-        if (parent[size_t(r)] == r)
-            areas.push_back(area[size_t(r)]);
+    for (const std::size_t first : parts.parts())
+        areas.push_back(int(area[first]));
     return areas;
 }
 

@@ -30,9 +30,10 @@ int countSet(const cv::Mat1b &mask);
 /// set where at least half of it was, so the shape keeps its area and its edge to half a pixel.
 cv::Mat1b downscaledMask(const cv::Mat1b &mask, double scale);
 
-/// The areas of the 8-connected components of a mask's set pixels, in no particular order: the
-/// same as cv::connectedComponentsWithStats's CC_STAT_AREA, found by joining each row's runs with
-/// the runs above them, so that no label image is needed (96 MB at 24 megapixels; issue 16).
+/// The areas of the 8-connected components of a mask's set pixels, in the order a raster scan
+/// first meets them: the same as cv::connectedComponentsWithStats's CC_STAT_AREA, found on the
+/// rows' runs (geometry::RowRunParts), so that no label image is needed (96 MB at 24 megapixels;
+/// issue 16).
 std::vector<int> componentAreas(const cv::Mat1b &mask);
 
 /// A mask of part of the frame: `mask` covers `box` (within the frame) only.

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <callipack/geometry/row_runs.h>
 #include <callipack/geometry/trace.h>
 
 #include <algorithm>
@@ -56,7 +57,11 @@ void smoothRegion(cv::Mat1b &mask, const cv::Mat1b &allowed, const RegionPathSet
     cv::erode(mask, mask, ellipse(settings.gapKernel), anchor, 1, cv::BORDER_CONSTANT, clear);
 }
 
-cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)
+namespace {
+
+/// keepOnePiece by OpenCV's labelling: what it was before issue 16, kept for the rare region
+/// whose two largest pieces are exactly as large (the tie goes to OpenCV's first label).
+cv::Mat1b keepOnePieceByLabels(const cv::Mat1b &mask, cv::Point seed)
 {
     cv::Mat1i pieces;
     cv::Mat stats;
@@ -78,6 +83,51 @@ cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)
     }
     cv::Mat1b kept;
     cv::compare(pieces, chosen, kept, cv::CMP_EQ);
+    return kept;
+}
+
+} // namespace
+
+cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)
+{
+    // The pieces on the rows' runs (geometry::RowRunParts): a region of a 24-megapixel
+    // container is a few runs a row, and a 32-bit label per pixel cost more than the tracing.
+    const geometry::RowRunParts parts(mask.empty() ? nullptr : mask.ptr<uchar>(0), mask.cols, mask.rows,
+                                      qsizetype(mask.step[0]), true, geometry::RowRunParts::Connectivity::Four);
+    const std::vector<std::size_t> firsts = parts.parts();
+    if (firsts.size() <= 1)
+        return mask.clone();
+    const std::vector<long long> area = parts.areas();
+    std::size_t largest = firsts.front();
+    int tied = 0;
+    for (const std::size_t p : firsts) {
+        if (area[p] > area[largest]) {
+            largest = p;
+            tied = 0;
+        } else if (p != largest && area[p] == area[largest]) {
+            ++tied;
+        }
+    }
+    if (tied > 0)
+        return keepOnePieceByLabels(mask, seed);
+    std::size_t chosen = largest;
+    if (seed.x >= 0 && seed.y >= 0 && seed.x < mask.cols && seed.y < mask.rows && mask(seed.y, seed.x)) {
+        // The piece the letter sits on, unless it is a sliver next to the region's body.
+        const std::vector<geometry::RowRunParts::Run> &runs = parts.runs();
+        const auto row = std::lower_bound(runs.begin(), runs.end(), seed, [](const geometry::RowRunParts::Run &r, cv::Point p) {
+            return r.y < p.y || (r.y == p.y && r.x1 <= p.x);
+        });
+        const std::size_t atSeed = parts.part(std::size_t(row - runs.begin()));
+        if (2 * area[atSeed] >= area[largest])
+            chosen = atSeed;
+    }
+    cv::Mat1b kept = cv::Mat1b::zeros(mask.size());
+    const std::vector<geometry::RowRunParts::Run> &runs = parts.runs();
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        if (parts.part(i) == chosen) {
+            uchar *k = kept.ptr<uchar>(runs[i].y);
+            std::fill(k + runs[i].x0, k + runs[i].x1, uchar(255));
+        }
     return kept;
 }
 

@@ -75,7 +75,8 @@ ThinParts findThinParts(const cv::Mat1b &usable, int letters, double fraction, i
             addPolygon(out.excluded, c, usable);
         }
         out.usableBefore = usableCount;
-        out.usableAfter = out.curves.isEmpty() ? usableCount : cv::countNonZero(usable & ~out.excluded);
+        // addPolygon marks only usable pixels: what is left is the usable count less the marked.
+        out.usableAfter = usableCount - countSet(out.excluded);
         return out;
     }
     return thinPartsOnThisGrid(usable, letters, fraction);
@@ -171,7 +172,7 @@ ThinParts thinPartsOnThisGrid(const cv::Mat1b &usable, int letters, double fract
     out.excluded.setTo(0);
     for (const QPolygonF &c : out.curves)
         addPolygon(out.excluded, c, usable);
-    out.usableAfter = cv::countNonZero(usable & ~out.excluded);
+    out.usableAfter = out.usableBefore - countSet(out.excluded); // addPolygon marks only usable pixels
     return out;
 }
 

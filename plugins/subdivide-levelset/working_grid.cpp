@@ -50,7 +50,11 @@ WorkingGrid workingGrid(const QImage &container, const QVector<model::Constraint
     const double target = workingTarget(letters, pixelsPerLetter);
     if (usableCount <= target)
         return same;
-    const cv::Mat1b inside = downscaledMask(insideMask(container), std::sqrt(target / usableCount));
+    // The container's inside is the usable mask itself unless exclusion curves took from it.
+    const bool exclusions = std::any_of(constraints.begin(), constraints.end(), [](const model::ConstraintCurve &c) {
+        return c.kind == model::ConstraintCurve::Kind::Exclusion;
+    });
+    const cv::Mat1b inside = downscaledMask(exclusions ? insideMask(container) : usable, std::sqrt(target / usableCount));
     const cv::Size size = inside.size();
     WorkingGrid grid;
     grid.sx = double(size.width) / container.width();

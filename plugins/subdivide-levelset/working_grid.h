@@ -48,7 +48,8 @@ struct WorkingGrid {
     double toContainerLength(double length) const;
 };
 
-/// The working grid of a container whose usable pixels are `usable`, for `letters` letters and
+/// The working grid of a container whose usable pixels are `usable` (its inside less the
+/// exclusion curves among `constraints`, insideMask and constraintMasks), for `letters` letters and
 /// workingTarget(letters, pixelsPerLetter) working pixels (0: full resolution). Not scaled when
 /// the container has no more usable pixels than that, or when scaling would lose more than
 /// 2 % of the usable pixels (a container of many specks or hairlines).

@@ -23,6 +23,8 @@ callipack_add_test(tst_glyph_provider SOURCES tst_glyph_provider.cpp)
 callipack_add_test(tst_path_utils SOURCES tst_path_utils.cpp)
 # Pieces and holes of drawn glyphs, the judge's image (issue 13).
 callipack_add_test(tst_topology SOURCES tst_topology.cpp)
+# Connected parts on row runs, the segmenters' and the subdivision's (issue 16).
+callipack_add_test(tst_row_runs SOURCES tst_row_runs.cpp)
 # A word's glyphs moved onto one baseline after matching (issue 14).
 callipack_add_test(tst_baseline_alignment SOURCES tst_baseline_alignment.cpp)
 # The allocator keeps freed rasters for reuse (issue 16).

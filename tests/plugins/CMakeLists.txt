@@ -6,10 +6,12 @@ callipack_add_test(tst_style_solid SOURCES tst_style_solid.cpp
   PLUGINS style-solid)
 
 # subdivide-levelset: the built module through the registry; the plugin's raster helpers are
-# compiled in to rasterise paths back for the checks, and its working grid to test it alone.
+# compiled in to rasterise paths back for the checks, its working grid and region tracing to
+# test them alone.
 callipack_add_test(tst_subdivide_levelset
   SOURCES tst_subdivide_levelset.cpp ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/raster.cpp
           ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/working_grid.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset/region_paths.cpp
   LIBRARIES Callipack::OpenCV
   PLUGINS subdivide-levelset)
 target_include_directories(tst_subdivide_levelset PRIVATE ${PROJECT_SOURCE_DIR}/plugins/subdivide-levelset)

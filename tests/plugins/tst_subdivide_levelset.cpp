@@ -3,6 +3,7 @@
 // module, found and loaded by the registry, on a synthetic ellipse and on real MPEG-7
 // silhouettes copied into tests/data/silhouettes.
 #include "raster.h"
+#include "region_paths.h"
 #include "working_grid.h"
 
 #include <support/container_test_support.h>
@@ -266,6 +267,7 @@ private slots:
     void initTestCase();
     void isLoadedFromTheBuildTree();
     void componentAreasAgreeWithOpenCv();
+    void keepOnePieceAgreesWithOpenCv();
     void declaresItsParameters();
     void regionsPartitionTheContainer_data();
     void regionsPartitionTheContainer();
@@ -1215,6 +1217,70 @@ void TestSubdivideLevelSet::componentAreasAgreeWithOpenCv()
     }
     QVERIFY(callipack::subdivide::componentAreas(cv::Mat1b(5, 5, uchar(0))).empty());
     QCOMPARE(callipack::subdivide::componentAreas(cv::Mat1b(5, 7, uchar(255))), std::vector<int>{35});
+}
+
+void TestSubdivideLevelSet::keepOnePieceAgreesWithOpenCv()
+{
+    // Issue 16: a region's pieces are found on row runs; the piece kept is the one OpenCV's
+    // labelling kept (the seed's piece unless one more than twice its size exists, else the
+    // largest, ties to the first met), on blobs, slivers, equal twins and noise.
+    auto reference = [](const cv::Mat1b &mask, cv::Point seed) {
+        cv::Mat1i pieces;
+        cv::Mat stats, centroids;
+        const int count = cv::connectedComponentsWithStats(mask, pieces, stats, centroids, 4, CV_32S);
+        if (count <= 2)
+            return cv::Mat1b(mask.clone());
+        int largest = 1;
+        for (int c = 2; c < count; ++c)
+            if (stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))
+                largest = c;
+        int chosen = largest;
+        if (seed.x >= 0 && seed.y >= 0 && seed.x < mask.cols && seed.y < mask.rows) {
+            const int atSeed = pieces(seed.y, seed.x);
+            if (atSeed > 0 && 2 * stats.at<int>(atSeed, cv::CC_STAT_AREA) >= stats.at<int>(largest, cv::CC_STAT_AREA))
+                chosen = atSeed;
+        }
+        cv::Mat1b kept;
+        cv::compare(pieces, chosen, kept, cv::CMP_EQ);
+        return kept;
+    };
+    std::mt19937 random(25);
+    int seedPieces = 0;
+    for (int trial = 0; trial < 80; ++trial) {
+        cv::Mat1b mask(30 + trial % 40, 45 + trial % 23, uchar(0));
+        std::uniform_int_distribution<int> px(0, mask.cols - 1), py(0, mask.rows - 1);
+        if (trial % 4 == 3) { // twins: two equal squares, the tie
+            mask(cv::Rect(2, 2, 8, 8)).setTo(255);
+            mask(cv::Rect(20, 15, 8, 8)).setTo(255);
+        } else {
+            for (int k = 0; k < 2 + trial % 6; ++k)
+                cv::circle(mask, {px(random), py(random)}, 1 + int(random() % 9), 255, -1);
+            std::bernoulli_distribution speck(0.02 * (trial % 3));
+            for (int y = 0; y < mask.rows; ++y)
+                for (int x = 0; x < mask.cols; ++x)
+                    if (speck(random))
+                        mask(y, x) = 255;
+        }
+        std::vector<cv::Point> set;
+        cv::findNonZero(mask, set);
+        cv::Point seed(px(random), py(random)); // anywhere, often on no piece
+        if (trial % 5 == 4)
+            seed = cv::Point(-1, -1);
+        else if (trial % 2 == 0 && !set.empty())
+            seed = set[random() % set.size()]; // on a piece, often a small one
+
+        seedPieces += seed.x >= 0 && mask(seed.y, seed.x) != 0;
+        const cv::Mat1b ours = sub::keepOnePiece(mask, seed), theirs = reference(mask, seed);
+        QVERIFY2(cv::countNonZero(ours != theirs) == 0, qPrintable(QStringLiteral("trial %1").arg(trial)));
+    }
+    QVERIFY(seedPieces > 10); // the seed's piece was asked for often enough to be tested
+    // The seed's piece exactly half the largest is still the seed's; a pixel less, and not.
+    cv::Mat1b halves(20, 40, uchar(0));
+    halves(cv::Rect(1, 1, 8, 8)).setTo(255);   // 64 pixels
+    halves(cv::Rect(20, 1, 4, 8)).setTo(255);  // 32, the seed's
+    QCOMPARE(cv::countNonZero(sub::keepOnePiece(halves, {21, 2})), 32);
+    halves(1, 20) = 0;
+    QCOMPARE(cv::countNonZero(sub::keepOnePiece(halves, {21, 2})), 64);
 }
 
 QTEST_GUILESS_MAIN(TestSubdivideLevelSet)

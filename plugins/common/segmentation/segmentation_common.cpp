@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "segmentation_common.h"
 
+#include <callipack/geometry/row_runs.h>
+
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 
@@ -186,71 +188,14 @@ QImage toQImage(const cv::Mat &mask, const QImage &storage)
 
 namespace {
 
-/// The connected parts of a binary image, as runs of pixels along its rows joined by a
-/// union–find: memory in proportion to the runs (a few per row of a segmentation mask), not a
-/// 32-bit label per pixel (96 MB on a 24-megapixel photo, issue 16).
-class RowRunParts
-{
-public:
-    struct Run {
-        int y, x0, x1; ///< pixels [x0, x1) of row y
-    };
-    /// The runs of pixels that are non-zero (`set`) or zero (!`set`) in `mask`; 8- or
-    /// 4-connected parts.
-    RowRunParts(const cv::Mat &mask, bool set, bool eightConnected)
-    {
-        std::vector<size_t> previous, current; // the runs of the row above and of this row
-        for (int y = 0; y < mask.rows; ++y) {
-            const uchar *m = mask.ptr<uchar>(y);
-            current.clear();
-            for (int x = 0; x < mask.cols;) {
-                if ((m[x] != 0) != set) {
-                    ++x;
-                    continue;
-                }
-                const int x0 = x;
-                while (x < mask.cols && (m[x] != 0) == set)
-                    ++x;
-                current.push_back(m_runs.size());
-                m_runs.push_back({y, x0, x});
-                m_parent.push_back(m_parent.size());
-            }
-            // Join each run with the runs above it that touch it (side by side, or also
-            // corner to corner when 8-connected); both lists are in x order.
-            const int reach = eightConnected ? 1 : 0;
-            size_t j = 0;
-            for (const size_t i : current) {
-                const Run &r = m_runs[i];
-                while (j < previous.size() && m_runs[previous[j]].x1 + reach <= r.x0)
-                    ++j;
-                for (size_t k = j; k < previous.size() && m_runs[previous[k]].x0 < r.x1 + reach; ++k)
-                    join(i, previous[k]);
-            }
-            std::swap(previous, current);
-        }
-    }
-    const std::vector<Run> &runs() const { return m_runs; }
-    /// The part of run i, as the index of its part's representative run.
-    size_t part(size_t i)
-    {
-        while (m_parent[i] != i) {
-            m_parent[i] = m_parent[m_parent[i]];
-            i = m_parent[i];
-        }
-        return i;
-    }
+using geometry::RowRunParts;
 
-private:
-    void join(size_t a, size_t b)
-    {
-        a = part(a);
-        b = part(b);
-        if (a != b)
-            m_parent[std::max(a, b)] = std::min(a, b);
-    }
-    std::vector<Run> m_runs;
-    std::vector<size_t> m_parent;
-};
+/// The parts of a 0/255 mask's pixels that are set (or not), on row runs.
+RowRunParts partsOf(const cv::Mat &mask, bool set, RowRunParts::Connectivity connectivity)
+{
+    return RowRunParts(mask.empty() ? nullptr : mask.ptr<uchar>(0), mask.cols, mask.rows, qsizetype(mask.step[0]), set,
+                       connectivity);
+}
 
 /// Whether a 0/255 mask marks any pixel of a run.
 bool marks(const cv::Mat &strokes, const RowRunParts::Run &r)
@@ -268,7 +213,7 @@ void keepStrokedComponents(cv::Mat &mask, const cv::Mat &foreground, const cv::M
                            double maxHoleArea)
 {
     {
-        RowRunParts object(mask, true, true);
+        const RowRunParts object = partsOf(mask, true, RowRunParts::Connectivity::Eight);
         const std::vector<RowRunParts::Run> &runs = object.runs();
         std::vector<bool> keep(runs.size(), false);
         for (size_t i = 0; i < runs.size(); ++i)
@@ -280,7 +225,7 @@ void keepStrokedComponents(cv::Mat &mask, const cv::Mat &foreground, const cv::M
         }
     }
     // Holes: background parts (4-connected) not touching the border, small and unmarked.
-    RowRunParts holes(mask, false, false);
+    const RowRunParts holes = partsOf(mask, false, RowRunParts::Connectivity::Four);
     const std::vector<RowRunParts::Run> &runs = holes.runs();
     std::vector<double> area(runs.size(), 0.0);
     std::vector<bool> keepOpen(runs.size(), false); // touches the border or holds a background stroke
