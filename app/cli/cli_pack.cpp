@@ -9,6 +9,7 @@
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
 #include <callipack/io/export.h>
+#include <callipack/stages/allocator.h>
 #include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/legibility.h>
 #include <callipack/stages/subdivision_run.h>
@@ -426,6 +427,7 @@ int runPack(Context &context)
                                  {QStringLiteral("glyphs"), glyphRows},
                                  {QStringLiteral("legibility"), summary},
                                  {QStringLiteral("seconds"), times},
+                                 {QStringLiteral("hugePages"), stages::heapUsesHugePages()},
                                  {QStringLiteral("unmatched"), unmatchedRows},
                                  {QStringLiteral("notes"), QJsonArray::fromStringList(subdivision.notes + matchNotes)}};
         outputs.add(parser.value(reportOpt), QJsonDocument(report).toJson(QJsonDocument::Indented));

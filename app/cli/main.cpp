@@ -6,13 +6,16 @@
 #include <callipack/stages/allocator.h>
 
 #include <QCoreApplication>
+#include <QImageReader>
 #include <QStandardPaths>
 #include <QStringDecoder>
 #include <QTextStream>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <vector>
 
 namespace {
 
@@ -60,12 +63,41 @@ void messageHandler(QtMsgType type, const QMessageLogContext &context, const QSt
     QTextStream(stderr) << message << '\n';
 }
 
+/// The most pixels an image named by --container or --image has (its header read only), or 0.
+qint64 largestInputImage(const std::vector<char *> &argv)
+{
+    qint64 most = 0;
+    for (size_t i = 1; i < argv.size() && argv[i]; ++i) {
+        const QByteArray arg(argv[i]);
+        QByteArray path;
+        for (const char *option : {"--container", "--image"}) {
+            const QByteArray withValue = QByteArray(option) + '=';
+            if (arg == option && i + 1 < argv.size() && argv[i + 1])
+                path = argv[i + 1];
+            else if (arg.startsWith(withValue))
+                path = arg.mid(withValue.size());
+        }
+        if (path.isEmpty())
+            continue;
+        const QSize size = QImageReader(QString::fromUtf8(path)).size();
+        if (size.isValid())
+            most = std::max(most, qint64(size.width()) * size.height());
+    }
+    return most;
+}
+
+/// From this many pixels a container or photo pays for starting again with huge pages
+/// (stages::restartWithHugePages): the elephant at 1 MP packs in 0.566 s so against 0.572 s
+/// without (even), at 24 MP in 1.18 s against 1.45 s (docs/figures.md).
+constexpr qint64 kHugePagesFrom = 2000000;
+
 } // namespace
 
 int main(int argc, char *argv[])
 {
     callipack::stages::keepLargeBuffersInTheHeap();
     qInstallMessageHandler(messageHandler);
+    const std::vector<char *> arguments(argv, argv + argc + 1); // as given (and null-ended), for a restart
     QCoreApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("Callipack"));
     QCoreApplication::setApplicationName(QStringLiteral("callipack"));
@@ -82,6 +114,9 @@ int main(int argc, char *argv[])
             return callipack::cli::ExitUsage;
         }
     }
+    // A large image: the heap on huge pages, by starting again (issue 16).
+    if (!callipack::stages::heapUsesHugePages() && largestInputImage(arguments) >= kHugePagesFrom)
+        callipack::stages::restartWithHugePages(const_cast<char **>(arguments.data()));
     QStringList args = QCoreApplication::arguments();
     if (args.size() < 2 || args[1] == QLatin1String("help") || args[1] == QLatin1String("--help")
         || args[1] == QLatin1String("-h")) {

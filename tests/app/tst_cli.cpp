@@ -34,12 +34,14 @@ struct Run {
     QByteArray err;
 };
 
-Run cli(const QStringList &args, const QString &pluginPath = QString())
+Run cli(const QStringList &args, const QString &pluginPath = QString(), const QMap<QString, QString> &extraEnvironment = {})
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("CALLIPACK_PLUGIN_PATH"), pluginPath);
     env.insert(QStringLiteral("XDG_DATA_HOME"), QStringLiteral("/nonexistent-callipack-test"));
+    for (auto it = extraEnvironment.cbegin(); it != extraEnvironment.cend(); ++it)
+        env.insert(it.key(), it.value());
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(CALLIPACK_CLI), args);
     if (!p.waitForFinished(60000))
@@ -154,6 +156,7 @@ private Q_SLOTS:
     void thinLeggedShapeKeepsEveryGlyphWhole();
     void pinchedRegionKeepsTheGlyphWhole();
     void reportReadsEveryGlyph();
+    void largeImagesRunOnHugePages();
     void judgeOption_data();
     void judgeOption();
     void packFormats_data();
@@ -819,6 +822,46 @@ void tst_Cli::reportReadsEveryGlyph()
     const QJsonObject summary = rep.value(QStringLiteral("legibility")).toObject();
     QCOMPARE(summary.value(QStringLiteral("judge")).toString(), QStringLiteral("judge-tesseract"));
     QCOMPARE(summary.value(QStringLiteral("judged")).toInt(), 2);
+}
+
+void tst_Cli::largeImagesRunOnHugePages()
+{
+    // Issue 16: from two megapixels on, the CLI starts again with glibc's heap on transparent huge
+    // pages (where the kernel offers them on request); small images do not pay for the restart,
+    // a GLIBC_TUNABLES of the user's that names the setting is left alone, and the packing is
+    // the same either way.
+    QTemporaryDir dir;
+    QImage img(1600, 1300, QImage::Format_Grayscale8);
+    img.fill(255);
+    QPainter p(&img);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::black);
+    p.drawEllipse(QRect(50, 50, 1500, 1200));
+    p.end();
+    const QString large = dir.filePath(QStringLiteral("large.png"));
+    QVERIFY(img.save(large));
+    QFile mode(QStringLiteral("/sys/kernel/mm/transparent_hugepage/enabled"));
+    const bool offered = mode.open(QIODevice::ReadOnly) && !mode.readAll().contains("[never]");
+    const bool userSet = qEnvironmentVariable("GLIBC_TUNABLES").contains(QLatin1String("glibc.malloc.hugetlb"));
+    auto pack = [&](const QString &container, const QString &name, const QMap<QString, QString> &env) {
+        const QString svg = dir.filePath(name + QStringLiteral(".svg")), report = dir.filePath(name + QStringLiteral(".json"));
+        const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), QStringLiteral("ox"),
+                           QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--out"), svg, QStringLiteral("--report"), report},
+                          QString(), env);
+        return std::make_pair(r.exitCode, std::make_pair(readFile(svg), QJsonDocument::fromJson(readFile(report)).object()));
+    };
+    const auto restarted = pack(large, QStringLiteral("restarted"), {});
+    QCOMPARE(restarted.first, 0);
+    if (!userSet)
+        QCOMPARE(restarted.second.second.value(QStringLiteral("hugePages")).toBool(), offered);
+    const auto asGiven = pack(large, QStringLiteral("as-given"), {{QStringLiteral("GLIBC_TUNABLES"), QStringLiteral("glibc.malloc.hugetlb=0")}});
+    QCOMPARE(asGiven.first, 0);
+    QCOMPARE(asGiven.second.second.value(QStringLiteral("hugePages")).toBool(), false);
+    QCOMPARE(asGiven.second.first, restarted.second.first); // the same packing
+    const auto small = pack(discContainer(dir), QStringLiteral("small"), {});
+    QCOMPARE(small.first, 0);
+    if (!userSet)
+        QCOMPARE(small.second.second.value(QStringLiteral("hugePages")).toBool(), false);
 }
 
 void tst_Cli::judgeOption_data()

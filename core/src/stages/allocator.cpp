@@ -3,9 +3,12 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <unistd.h>
 #endif
 
 namespace callipack::stages {
@@ -26,6 +29,44 @@ bool keepLargeBuffersInTheHeap()
     return mmap && trim;
 #else
     return false;
+#endif
+}
+
+bool heapUsesHugePages()
+{
+#if defined(__GLIBC__)
+    const char *tunables = std::getenv("GLIBC_TUNABLES");
+    if (!tunables)
+        return false;
+    const char *at = std::strstr(tunables, "glibc.malloc.hugetlb=");
+    return at && at[std::strlen("glibc.malloc.hugetlb=")] != '0';
+#else
+    return false;
+#endif
+}
+
+void restartWithHugePages(char *argv[])
+{
+#if defined(__GLIBC__) && defined(__linux__)
+    const char *tunables = std::getenv("GLIBC_TUNABLES");
+    if (!argv || !argv[0] || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")))
+        return; // set already (by us, before this restart, or by the user)
+    std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    if (!std::getline(mode, line) || line.find("[never]") != std::string::npos)
+        return;
+    std::string value = tunables && *tunables ? std::string(tunables) + ":" : std::string();
+    value += "glibc.malloc.hugetlb=1";
+    if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+        return;
+    execv("/proc/self/exe", argv);
+    // Still here: the exec failed; go on as we are, without the setting.
+    if (tunables)
+        setenv("GLIBC_TUNABLES", tunables, 1);
+    else
+        unsetenv("GLIBC_TUNABLES");
+#else
+    (void)argv;
 #endif
 }
 

@@ -16,4 +16,18 @@ namespace callipack::stages {
 /// Returns whether it changed anything.
 CALLIPACK_CORE_EXPORT bool keepLargeBuffersInTheHeap();
 
+/// Whether glibc backs this process's heap with transparent huge pages (the tunable
+/// glibc.malloc.hugetlb=1 in GLIBC_TUNABLES, read when the process started).
+CALLIPACK_CORE_EXPORT bool heapUsesHugePages();
+
+/// Starts this program again, the same arguments and environment, with glibc.malloc.hugetlb=1
+/// added to GLIBC_TUNABLES, so that the heap is backed by 2 MB pages (issue 16): a
+/// 24-megapixel container's rasters are otherwise faulted in 4 KiB at a time, and in a virtual
+/// machine each fault is dear — the elephant scaled to 24 MP packs in 1.18 s instead of 1.45 s,
+/// at the same peak (docs/figures.md). glibc reads its tunables only when a process starts, hence
+/// the restart; it costs what starting does (about 0.02 s), so the caller asks for it only for
+/// large images. Returns (having done nothing) when the heap has them already, when the kernel
+/// offers none (transparent_hugepage "never"), off glibc or Linux, or when the exec fails.
+CALLIPACK_CORE_EXPORT void restartWithHugePages(char *argv[]);
+
 } // namespace callipack::stages
