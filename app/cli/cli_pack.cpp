@@ -8,6 +8,7 @@
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/letter_shapes.h>
 #include <callipack/geometry/path_utils.h>
+#include <callipack/io/drawing.h>
 #include <callipack/io/export.h>
 #include <callipack/stages/allocator.h>
 #include <callipack/stages/glyph_matching.h>
@@ -214,6 +215,7 @@ int runPack(Context &context)
             return fail(ExitFailure, error);
         data.container = *container;
     }
+    io::traceContainerAhead(data.container); // for the drawing at the end, beside the stages
     std::optional<QVector<model::Letter>> letters = lettersForWord(*text, data.typefaces, glyphs, &error, parser.values(textOpts.shape));
     if (!letters)
         return fail(ExitFailure, error);

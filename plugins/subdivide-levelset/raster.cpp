@@ -17,14 +17,11 @@ namespace callipack::subdivide {
 cv::Mat1b insideMask(const QImage &container)
 {
     const QImage grey = container.convertToFormat(QImage::Format_Grayscale8);
-    const int width = grey.width(), height = grey.height();
-    cv::Mat1b mask(height, width);
-    for (int y = 0; y < height; ++y) {
-        const uchar *in = grey.constScanLine(y);
-        uchar *out = mask.ptr<uchar>(y);
-        for (int x = 0; x < width; ++x)
-            out[x] = in[x] < 128 ? 255 : 0;
-    }
+    // Dark (< 128) is inside: OpenCV's comparison, vectorised and on every core, over a view of
+    // the image's own pixels (issue 16: the plain loop took 45 ms of a 24-megapixel container).
+    const cv::Mat view(grey.height(), grey.width(), CV_8UC1, const_cast<uchar *>(grey.constBits()), size_t(grey.bytesPerLine()));
+    cv::Mat1b mask;
+    cv::compare(view, 128, mask, cv::CMP_LT);
     return mask;
 }
 

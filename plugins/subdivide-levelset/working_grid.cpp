@@ -6,10 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
+#include <thread>
 
 namespace callipack::subdivide {
 
 namespace {
+
+/// From this many container pixels the labels are upsampled on two threads.
+constexpr qint64 kTwoThreadPixels = 2000000;
 
 // Scaling may lose at most this share of the usable pixels (thresholding a shape's area average
 // keeps its area to well under 1 %; specks and hairlines vanish).
@@ -121,38 +125,48 @@ cv::Mat1w upsampleLabels(const cv::Mat1w &working, const WorkingGrid &grid, cons
         return t;
     };
     const std::vector<Tap> across = taps(width, ww, grid.sx), down = taps(height, wh, grid.sy);
-    for (int y = 0; y < height; ++y) {
-        const Tap &ty = down[size_t(y)];
-        const ushort *r0 = working.ptr<ushort>(ty.i0), *r1 = working.ptr<ushort>(ty.i1);
-        const uchar *u = usable.ptr<uchar>(y);
-        ushort *out = labels.ptr<ushort>(y);
-        for (int x = 0; x < width; ++x) {
-            if (!u[x])
-                continue;
-            const size_t idx = size_t(y) * size_t(width) + size_t(x);
-            const Tap &tx = across[size_t(x)];
-            const ushort l[4] = {r0[tx.i0], r0[tx.i1], r1[tx.i0], r1[tx.i1]};
-            if (l[0] == l[1] && l[0] == l[2] && l[0] == l[3]) {
-                out[x] = allowed(l[0], idx) ? l[0] : 0;
-                continue;
-            }
-            const float w[4] = {(1 - tx.f) * (1 - ty.f), tx.f * (1 - ty.f), (1 - tx.f) * ty.f,
-                                tx.f * ty.f};
-            ushort best = 0;
-            float bestWeight = 0.0f;
-            for (int k = 0; k < 4; ++k) {
-                if (!allowed(l[k], idx))
+    // Each row on its own: a large container's rows split between two threads (issue 16).
+    auto vote = [&](int firstRow, int endRow) {
+        for (int y = firstRow; y < endRow; ++y) {
+            const Tap &ty = down[size_t(y)];
+            const ushort *r0 = working.ptr<ushort>(ty.i0), *r1 = working.ptr<ushort>(ty.i1);
+            const uchar *u = usable.ptr<uchar>(y);
+            ushort *out = labels.ptr<ushort>(y);
+            for (int x = 0; x < width; ++x) {
+                if (!u[x])
                     continue;
-                float sum = 0.0f;
-                for (int j = 0; j < 4; ++j)
-                    sum += l[j] == l[k] ? w[j] : 0.0f;
-                if (sum > bestWeight) {
-                    bestWeight = sum;
-                    best = l[k];
+                const size_t idx = size_t(y) * size_t(width) + size_t(x);
+                const Tap &tx = across[size_t(x)];
+                const ushort l[4] = {r0[tx.i0], r0[tx.i1], r1[tx.i0], r1[tx.i1]};
+                if (l[0] == l[1] && l[0] == l[2] && l[0] == l[3]) {
+                    out[x] = allowed(l[0], idx) ? l[0] : 0;
+                    continue;
                 }
+                const float w[4] = {(1 - tx.f) * (1 - ty.f), tx.f * (1 - ty.f), (1 - tx.f) * ty.f,
+                                    tx.f * ty.f};
+                ushort best = 0;
+                float bestWeight = 0.0f;
+                for (int k = 0; k < 4; ++k) {
+                    if (!allowed(l[k], idx))
+                        continue;
+                    float sum = 0.0f;
+                    for (int j = 0; j < 4; ++j)
+                        sum += l[j] == l[k] ? w[j] : 0.0f;
+                    if (sum > bestWeight) {
+                        bestWeight = sum;
+                        best = l[k];
+                    }
+                }
+                out[x] = best;
             }
-            out[x] = best;
         }
+    };
+    if (qint64(width) * height >= kTwoThreadPixels && std::thread::hardware_concurrency() > 1) {
+        std::thread other(vote, height / 2, height);
+        vote(0, height / 2);
+        other.join();
+    } else {
+        vote(0, height);
     }
 
     // The band at the container's full-resolution edge: usable pixels no working pixel around

@@ -74,6 +74,8 @@ private slots:
     void matchedGlyphsAreCurves();
     void theContainerIsTracedNotStepped();
     void aSteppedContainerGetsFewNodes();
+    void aContainerIsTracedOnceAndAgainWhenItChanges();
+    void theExcludedPartIsTheFramesTracing();
 
 private:
     plugins::PluginRegistry m_registry;
@@ -303,6 +305,88 @@ void TestCleanVectors::aSteppedContainerGetsFewNodes()
             differ += (drawn.constScanLine(y)[x] > 127) != (inside.constScanLine(y / s)[x / s] != 0);
     const double meanDeviation = double(differ) / (s * s) / double(edges);
     QVERIFY2(meanDeviation < 0.5, qPrintable(QString::number(meanDeviation)));
+}
+
+namespace {
+
+QImage discContainer(QSize size)
+{
+    QImage container(size, QImage::Format_Grayscale8);
+    container.fill(255);
+    QPainter p(&container);
+    p.setPen(Qt::NoPen);
+    p.setBrush(Qt::black);
+    p.drawEllipse(QRectF(QPointF(10, 10), QSizeF(size) - QSizeF(20, 20)));
+    return container;
+}
+
+bool samePath(const QPainterPath &a, const QPainterPath &b)
+{
+    if (a.elementCount() != b.elementCount() || a.fillRule() != b.fillRule())
+        return false;
+    for (int i = 0; i < a.elementCount(); ++i) {
+        const QPainterPath::Element e = a.elementAt(i), f = b.elementAt(i);
+        if (e.type != f.type || e.x != f.x || e.y != f.y)
+            return false;
+    }
+    return true;
+}
+
+} // namespace
+
+void TestCleanVectors::aContainerIsTracedOnceAndAgainWhenItChanges()
+{
+    // Issue 16: the outline is remembered by the image's cache key (traced ahead on a thread of
+    // its own by the command line); the same pixels give the same outline, and an image whose
+    // pixels changed is traced again.
+    QImage container = discContainer(QSize(300, 200));
+    const QImage same = container.copy(); // the same pixels, another image: traced by itself
+    io::traceContainerAhead(container);
+    const QPainterPath ahead = io::containerPath(container);
+    QVERIFY(samePath(ahead, io::containerPath(same)));
+    QVERIFY(samePath(ahead, io::containerPath(container))); // remembered
+    {
+        QPainter p(&container); // a hole: the cache key changes
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::white);
+        p.drawRect(QRectF(140, 90, 20, 20));
+    }
+    const QPainterPath changed = io::containerPath(container);
+    QVERIFY(!samePath(ahead, changed));
+    QVERIFY(!changed.contains(QPointF(150, 100)));
+    QVERIFY(ahead.contains(QPointF(150, 100)));
+}
+
+void TestCleanVectors::theExcludedPartIsTheFramesTracing()
+{
+    // The part of the container inside an exclusion curve is traced on the curves' box only: the
+    // same outline as tracing the whole frame, moved to where the box is.
+    model::ProjectData project;
+    project.container = discContainer(QSize(400, 300));
+    model::ConstraintCurve leg;
+    leg.kind = model::ConstraintCurve::Kind::Exclusion;
+    leg.polygon = QPolygonF({QPointF(250.3, 120.7), QPointF(395, 100), QPointF(395, 260.2), QPointF(240, 250)});
+    project.constraints = {leg};
+    QString error;
+    const std::optional<io::Drawing> drawing = io::buildDrawing(project, m_registry, m_glyphs, &error);
+    QVERIFY2(drawing, qPrintable(error));
+    QImage frame(project.container.size(), QImage::Format_Grayscale8);
+    frame.fill(255);
+    {
+        QPainter p(&frame);
+        p.setPen(Qt::NoPen);
+        p.setBrush(Qt::black);
+        p.drawPolygon(leg.polygon);
+    }
+    for (int y = 0; y < frame.height(); ++y)
+        for (int x = 0; x < frame.width(); ++x)
+            frame.scanLine(y)[x] = frame.constScanLine(y)[x] == 0 && project.container.constScanLine(y)[x] == 0 ? 0 : 255;
+    const QPainterPath whole = io::containerPath(frame);
+    QVERIFY(!whole.isEmpty());
+    QCOMPARE(drawing->excluded.elementCount(), whole.elementCount());
+    QVERIFY(geometry::outlineDeviation(drawing->excluded, whole) < 1e-6);
+    QVERIFY(geometry::outlineDeviation(whole, drawing->excluded) < 1e-6);
+    QCOMPARE(drawing->exclusionAreas.size(), 1);
 }
 
 QTEST_GUILESS_MAIN(TestCleanVectors)

@@ -14,6 +14,11 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <future>
+#include <list>
+#include <mutex>
+#include <system_error>
+#include <utility>
 
 namespace callipack::io {
 
@@ -163,30 +168,37 @@ std::optional<Drawing> buildDrawing(const ProjectData &project, const plugins::P
                                    s.path});
 
     if (!project.container.isNull()) {
-        QImage mask(project.container.size(), QImage::Format_Grayscale8);
-        mask.fill(255);
-        QPainter p(&mask);
-        p.setPen(Qt::NoPen);
-        p.setBrush(QColor(0, 0, 0));
-        bool any = false;
+        // The excluded part of the container, traced on a raster of the exclusion curves' box
+        // only (a 24-megapixel container's frame-sized mask took most of the drawing's time;
+        // issue 16).
         QVector<QPolygonF> exclusionAreas;
-        for (const ConstraintCurve &c : project.constraints) {
+        QRectF bounds;
+        for (const ConstraintCurve &c : project.constraints)
             if (c.kind == ConstraintCurve::Kind::Exclusion) {
-                p.drawPolygon(c.polygon);
                 exclusionAreas.append(c.polygon);
-                any = true;
+                bounds = bounds.united(c.polygon.boundingRect());
             }
-        }
-        p.end();
-        if (any) {
+        const QRect box = QRect(QPoint(int(std::floor(bounds.left())) - 2, int(std::floor(bounds.top())) - 2),
+                                QPoint(int(std::ceil(bounds.right())) + 2, int(std::ceil(bounds.bottom())) + 2))
+                              .intersected(QRect(QPoint(0, 0), project.container.size()));
+        if (!exclusionAreas.isEmpty() && !box.isEmpty()) {
+            QImage mask(box.size(), QImage::Format_Grayscale8);
+            mask.fill(255);
+            QPainter p(&mask);
+            p.setPen(Qt::NoPen);
+            p.setBrush(QColor(0, 0, 0));
+            p.translate(-box.topLeft());
+            for (const QPolygonF &area : exclusionAreas)
+                p.drawPolygon(area);
+            p.end();
             // Inside both: dark in the container and dark in the mask.
             for (int y = 0, rows = mask.height(); y < rows; ++y) {
                 uchar *m = mask.scanLine(y);
-                const uchar *c = project.container.constScanLine(y);
+                const uchar *c = project.container.constScanLine(box.y() + y) + box.x();
                 for (int x = 0, columns = mask.width(); x < columns; ++x)
                     m[x] = (m[x] == 0 && c[x] == 0) ? 0 : 255;
             }
-            drawing.excluded = containerPath(mask);
+            drawing.excluded = containerPath(mask).translated(box.topLeft());
             if (!drawing.excluded.isEmpty())
                 drawing.exclusionAreas = exclusionAreas;
         }
@@ -298,9 +310,7 @@ QPainterPath pixelRunPath(const QImage &grey)
     return path;
 }
 
-} // namespace
-
-QPainterPath containerPath(const QImage &container)
+QPainterPath traceContainer(const QImage &container)
 {
     // The inside traced by potrace (Selinger 2003), as the subregions are: smooth Bézier curves
     // with the container's corners kept, not pixel steps (issue 18, clean vectors). Every
@@ -338,6 +348,69 @@ QPainterPath containerPath(const QImage &container)
     geometry::CurveFitSettings fit;
     fit.tolerance = kContainerFitTolerance;
     return geometry::fitCurves(traced, fit);
+}
+
+/// The last few containers traced, or being traced, by their image's cache key (which changes
+/// whenever the image's pixels may have: QImage::cacheKey).
+class TracedContainers
+{
+public:
+    std::shared_future<QPainterPath> find(qint64 key)
+    {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        for (const auto &entry : m_entries)
+            if (entry.first == key)
+                return entry.second;
+        return {};
+    }
+    void insert(qint64 key, std::shared_future<QPainterPath> path)
+    {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        m_entries.emplace_front(key, std::move(path));
+        if (m_entries.size() > kKept)
+            m_entries.pop_back();
+    }
+
+private:
+    static constexpr size_t kKept = 4;
+    std::mutex m_mutex;
+    std::list<std::pair<qint64, std::shared_future<QPainterPath>>> m_entries;
+};
+
+TracedContainers &tracedContainers()
+{
+    static TracedContainers traced;
+    return traced;
+}
+
+} // namespace
+
+QPainterPath containerPath(const QImage &container)
+{
+    if (container.isNull()) {
+        QPainterPath path;
+        path.setFillRule(Qt::OddEvenFill);
+        return path;
+    }
+    if (const std::shared_future<QPainterPath> traced = tracedContainers().find(container.cacheKey()); traced.valid())
+        return traced.get();
+    QPainterPath path = traceContainer(container);
+    std::promise<QPainterPath> done;
+    done.set_value(path);
+    tracedContainers().insert(container.cacheKey(), done.get_future().share());
+    return path;
+}
+
+void traceContainerAhead(const QImage &container)
+{
+    if (container.isNull() || tracedContainers().find(container.cacheKey()).valid())
+        return;
+    try {
+        tracedContainers().insert(container.cacheKey(),
+                                  std::async(std::launch::async, [copy = container] { return traceContainer(copy); }).share());
+    } catch (const std::system_error &) {
+        // No thread to be had: containerPath traces it when asked.
+    }
 }
 
 void paintDrawing(QPainter &painter, const Drawing &drawing, const DrawingLayers &layers)

@@ -119,6 +119,13 @@ inline constexpr double kContainerFitTolerance = 1.0;
 /// curve), odd-even filled, in the pixel frame (pixel (x, y) is the square [x, x+1] × [y, y+1]); a
 /// boundary longer than kMaxTracedContainerEdges (noise, a checkerboard) comes as exact pixel
 /// runs instead.
+/// The last few outlines are remembered by the image's QImage::cacheKey, so a container drawn
+/// again (every export of one packing, the editor's repaints) is traced once.
 CALLIPACK_CORE_EXPORT QPainterPath containerPath(const QImage &container);
+
+/// Starts tracing the container's outline on a thread of its own, for a containerPath() to come
+/// (the command line does it as soon as it has the container, and the trace of a 24-megapixel
+/// one, 0.14 s, runs beside the subdivision instead of after the matching; issue 16).
+CALLIPACK_CORE_EXPORT void traceContainerAhead(const QImage &container);
 
 } // namespace callipack::io
