@@ -1083,9 +1083,9 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="346"/>
-        <source>Fitted correspondence: the turns are ranked on every k-th point of the glyph&apos;s outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower).</source>
+        <source>Fitted correspondence: the turns are ranked on every k-th point of the glyph&apos;s outline (its area corrected for the chords); the two cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower).</source>
         <extracomment>warp-meanvalue scoringStride description</extracomment>
-        <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Punkt des Glyphenumrisses gereiht (seine Fläche um die Sehnen berichtigt); die drei günstigsten und die gezeichnete Glyphe verwenden jeden Punkt. 1 reiht am ganzen Umriss (langsamer).</translation>
+        <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Punkt des Glyphenumrisses gereiht (seine Fläche um die Sehnen berichtigt); die zwei günstigsten und die gezeichnete Glyphe verwenden jeden Punkt. 1 reiht am ganzen Umriss (langsamer).</translation>
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="348"/>

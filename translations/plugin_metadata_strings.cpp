@@ -343,7 +343,7 @@ static const char *const kPluginMetadataStrings[] = {
     //: warp-meanvalue scoringStride label
     QT_TRANSLATE_NOOP("PluginMetadata", "Scoring outline stride"),
     //: warp-meanvalue scoringStride description
-    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th point of the glyph's outline (its area corrected for the chords); the three cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower)."),
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th point of the glyph's outline (its area corrected for the chords); the two cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower)."),
     //: warp-meanvalue coarseTurns label
     QT_TRANSLATE_NOOP("PluginMetadata", "Search turns coarse to fine"),
     //: warp-meanvalue coarseTurns description

@@ -2075,7 +2075,7 @@ void tst_Cli::shapeLettersAndGivenMasks()
 
 void tst_Cli::thinnedScoringChoosesAsTheExhaustiveSearch()
 {
-    // Issue 16: ranking the turns on a thinned outline (warp-meanvalue's scoringStride 3, the
+    // Issue 16: ranking the turns on a thinned outline (warp-meanvalue's scoringStride 5, the
     // default) with the cheapest three scored again on the whole one, and searching the turns
     // coarse to fine (coarseTurns, the default), picks what the exhaustive search (scoringStride
     // 1, every turn) picks — typeface, case, shift and Δ of every glyph — on shared silhouettes,
@@ -2085,15 +2085,15 @@ void tst_Cli::thinnedScoringChoosesAsTheExhaustiveSearch()
         const QString container = QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/%1.png").arg(QLatin1String(shape));
         const QString word = QString::fromLatin1(shape).section(QLatin1Char('-'), 0, 0).toLower();
         QJsonArray rows[2];
-        for (int stride : {1, 3}) {
+        for (int stride : {1, 5}) {
             const QString report = dir.filePath(QStringLiteral("%1-%2.json").arg(QLatin1String(shape)).arg(stride));
             const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), container, QStringLiteral("--text"), word,
                                QStringLiteral("--judge"), QStringLiteral("none"), QStringLiteral("--param"),
                                QStringLiteral("warp.scoringStride=%1").arg(stride), QStringLiteral("--param"),
-                               QStringLiteral("warp.coarseTurns=%1").arg(stride == 3 ? QStringLiteral("true") : QStringLiteral("false")),
+                               QStringLiteral("warp.coarseTurns=%1").arg(stride > 1 ? QStringLiteral("true") : QStringLiteral("false")),
                                QStringLiteral("--out"), dir.filePath(QStringLiteral("p.svg")), QStringLiteral("--report"), report});
             QVERIFY2(r.exitCode == 0, r.err.constData());
-            rows[stride == 3] = QJsonDocument::fromJson(readFile(report)).object().value(QStringLiteral("glyphs")).toArray();
+            rows[stride > 1] = QJsonDocument::fromJson(readFile(report)).object().value(QStringLiteral("glyphs")).toArray();
         }
         QCOMPARE(rows[1].size(), rows[0].size());
         for (int i = 0; i < rows[0].size(); ++i) {

@@ -282,7 +282,9 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
 
 int threadCount(int threads)
 {
-    return threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    // Asked once: glibc reads /sys for it on every call (0.8 % of a one-letter re-match).
+    static const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
+    return threads > 0 ? threads : hardware;
 }
 
 Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &settings, JudgeSession *judge,
