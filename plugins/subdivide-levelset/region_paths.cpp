@@ -57,10 +57,6 @@ void smoothRegion(cv::Mat1b &mask, const cv::Mat1b &allowed, const RegionPathSet
     cv::erode(mask, mask, ellipse(settings.gapKernel), anchor, 1, cv::BORDER_CONSTANT, clear);
 }
 
-namespace {
-
-/// keepOnePiece by OpenCV's labelling: what it was before issue 16, kept for the rare region
-/// whose two largest pieces are exactly as large (the tie goes to OpenCV's first label).
 cv::Mat1b keepOnePieceByLabels(const cv::Mat1b &mask, cv::Point seed)
 {
     cv::Mat1i pieces;
@@ -85,8 +81,6 @@ cv::Mat1b keepOnePieceByLabels(const cv::Mat1b &mask, cv::Point seed)
     cv::compare(pieces, chosen, kept, cv::CMP_EQ);
     return kept;
 }
-
-} // namespace
 
 cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed)
 {

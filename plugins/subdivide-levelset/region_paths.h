@@ -41,6 +41,9 @@ void smoothRegion(cv::Mat1b &mask, const cv::Mat1b &allowed, const RegionPathSet
 /// The 4-connected piece of mask holding pixel seed, unless a piece more than twice its size
 /// exists; otherwise (or when seed is on no piece) the largest piece. Empty mask stays empty.
 cv::Mat1b keepOnePiece(const cv::Mat1b &mask, cv::Point seed);
+/// keepOnePiece by OpenCV's labelling, as it was before issue 16: what keepOnePiece (on row
+/// runs) falls back to when the two largest pieces are exactly as large, and its reference.
+cv::Mat1b keepOnePieceByLabels(const cv::Mat1b &mask, cv::Point seed);
 
 /// Traces a mask (255 = ink) with potrace into a closed odd-even path, shifted by offset (the
 /// mask's top-left corner in the target frame, y down). Empty when potrace finds no outline.

@@ -100,18 +100,24 @@ QVector<QRectF> glyphBoxes(const model::ProjectData &project)
     return boxes;
 }
 
-QString discContainer(const QTemporaryDir &dir)
+/// A black ellipse 10 px inside a white image of the given size, saved in `dir` as `name`.
+QString ellipseContainer(const QTemporaryDir &dir, QSize size, const QString &name)
 {
-    QImage img(120, 80, QImage::Format_RGB32);
+    QImage img(size, QImage::Format_RGB32);
     img.fill(Qt::white);
     QPainter p(&img);
     p.setPen(Qt::NoPen);
     p.setBrush(Qt::black);
-    p.drawEllipse(QRect(10, 10, 100, 60));
+    p.drawEllipse(QRect(QPoint(10, 10), size - QSize(20, 20)));
     p.end();
-    const QString path = dir.filePath(QStringLiteral("disc.png"));
+    const QString path = dir.filePath(name);
     img.save(path);
     return path;
+}
+
+QString discContainer(const QTemporaryDir &dir)
+{
+    return ellipseContainer(dir, QSize(120, 80), QStringLiteral("disc.png"));
 }
 
 /// A 360×240 image holding a black 340×220 rectangle: room for a text of a few lines.
@@ -831,15 +837,8 @@ void tst_Cli::largeImagesRunOnHugePages()
     // a GLIBC_TUNABLES of the user's that names the setting is left alone, and the packing is
     // the same either way.
     QTemporaryDir dir;
-    QImage img(1600, 1300, QImage::Format_Grayscale8);
-    img.fill(255);
-    QPainter p(&img);
-    p.setPen(Qt::NoPen);
-    p.setBrush(Qt::black);
-    p.drawEllipse(QRect(50, 50, 1500, 1200));
-    p.end();
-    const QString large = dir.filePath(QStringLiteral("large.png"));
-    QVERIFY(img.save(large));
+    const QString large = ellipseContainer(dir, QSize(1600, 1300), QStringLiteral("large.png"));
+    QVERIFY(QFile::exists(large));
     QFile mode(QStringLiteral("/sys/kernel/mm/transparent_hugepage/enabled"));
     const bool offered = mode.open(QIODevice::ReadOnly) && !mode.readAll().contains("[never]");
     const bool userSet = qEnvironmentVariable("GLIBC_TUNABLES").contains(QLatin1String("glibc.malloc.hugetlb"));

@@ -1224,26 +1224,6 @@ void TestSubdivideLevelSet::keepOnePieceAgreesWithOpenCv()
     // Issue 16: a region's pieces are found on row runs; the piece kept is the one OpenCV's
     // labelling kept (the seed's piece unless one more than twice its size exists, else the
     // largest, ties to the first met), on blobs, slivers, equal twins and noise.
-    auto reference = [](const cv::Mat1b &mask, cv::Point seed) {
-        cv::Mat1i pieces;
-        cv::Mat stats, centroids;
-        const int count = cv::connectedComponentsWithStats(mask, pieces, stats, centroids, 4, CV_32S);
-        if (count <= 2)
-            return cv::Mat1b(mask.clone());
-        int largest = 1;
-        for (int c = 2; c < count; ++c)
-            if (stats.at<int>(c, cv::CC_STAT_AREA) > stats.at<int>(largest, cv::CC_STAT_AREA))
-                largest = c;
-        int chosen = largest;
-        if (seed.x >= 0 && seed.y >= 0 && seed.x < mask.cols && seed.y < mask.rows) {
-            const int atSeed = pieces(seed.y, seed.x);
-            if (atSeed > 0 && 2 * stats.at<int>(atSeed, cv::CC_STAT_AREA) >= stats.at<int>(largest, cv::CC_STAT_AREA))
-                chosen = atSeed;
-        }
-        cv::Mat1b kept;
-        cv::compare(pieces, chosen, kept, cv::CMP_EQ);
-        return kept;
-    };
     std::mt19937 random(25);
     int seedPieces = 0;
     for (int trial = 0; trial < 80; ++trial) {
@@ -1270,7 +1250,7 @@ void TestSubdivideLevelSet::keepOnePieceAgreesWithOpenCv()
             seed = set[random() % set.size()]; // on a piece, often a small one
 
         seedPieces += seed.x >= 0 && mask(seed.y, seed.x) != 0;
-        const cv::Mat1b ours = sub::keepOnePiece(mask, seed), theirs = reference(mask, seed);
+        const cv::Mat1b ours = sub::keepOnePiece(mask, seed), theirs = sub::keepOnePieceByLabels(mask, seed);
         QVERIFY2(cv::countNonZero(ours != theirs) == 0, qPrintable(QStringLiteral("trial %1").arg(trial)));
     }
     QVERIFY(seedPieces > 10); // the seed's piece was asked for often enough to be tested
