@@ -87,8 +87,8 @@ qint64 largestInputImage(const std::vector<char *> &argv)
 }
 
 /// From this many pixels a container or photo pays for starting again with huge pages
-/// (stages::restartWithHugePages): the elephant at 1 MP packs in 0.566 s so against 0.572 s
-/// without (even), at 24 MP in 1.18 s against 1.45 s (docs/figures.md).
+/// (stages::restartWithHugePages): the elephant at 1 MP packs in 0.566 s against 0.572 s without
+/// (even), at 24 MP in 1.18 s against 1.45 s (docs/figures.md).
 constexpr qint64 kHugePagesFrom = 2000000;
 
 } // namespace

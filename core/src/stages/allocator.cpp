@@ -48,21 +48,22 @@ bool heapUsesHugePages()
 void restartWithHugePages(char *argv[])
 {
 #if defined(__GLIBC__) && defined(__linux__)
-    const char *tunables = std::getenv("GLIBC_TUNABLES");
-    if (!argv || !argv[0] || (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")))
+    const char *given = std::getenv("GLIBC_TUNABLES");
+    if (!argv || !argv[0] || (given && std::strstr(given, "glibc.malloc.hugetlb")))
         return; // set already (by us, before this restart, or by the user)
     std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
     std::string line;
     if (!std::getline(mode, line) || line.find("[never]") != std::string::npos)
         return;
-    std::string value = tunables && *tunables ? std::string(tunables) + ":" : std::string();
-    value += "glibc.malloc.hugetlb=1";
+    const bool hadTunables = given != nullptr;
+    const std::string tunables = given ? given : ""; // setenv below may free what getenv gave
+    const std::string value = (tunables.empty() ? std::string() : tunables + ":") + "glibc.malloc.hugetlb=1";
     if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
         return;
     execv("/proc/self/exe", argv);
     // Still here: the exec failed; go on as we are, without the setting.
-    if (tunables)
-        setenv("GLIBC_TUNABLES", tunables, 1);
+    if (hadTunables)
+        setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
     else
         unsetenv("GLIBC_TUNABLES");
 #else
