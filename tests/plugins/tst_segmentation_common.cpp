@@ -76,6 +76,19 @@ cv::Mat sparseStrokes(std::mt19937 &rng, cv::Size size, int count)
     return s;
 }
 
+/// A photo of one colour but one pixel, with empty Grayscale8 stroke images, all `size`.
+stages::SegmentationInput blankInput(QSize size)
+{
+    stages::SegmentationInput input;
+    input.photo = QImage(size, QImage::Format_RGB32);
+    input.photo.fill(qRgb(20, 30, 40));
+    input.photo.setPixel(1, 1, qRgb(200, 0, 0));
+    input.foreground = QImage(size, QImage::Format_Grayscale8);
+    input.foreground.fill(0);
+    input.background = input.foreground.copy();
+    return input;
+}
+
 int differing(const cv::Mat &a, const cv::Mat &b)
 {
     return cv::countNonZero(a != b);
@@ -216,15 +229,8 @@ void TestSegmentationCommon::strokesAreViewedNotCopied()
 {
     // Grayscale8 0/255 strokes (what the command line and the editor pass) are used in place: a
     // 24-megapixel photo's two stroke images would otherwise be copied (48 MB, issue 16).
-    stages::SegmentationInput input;
-    input.photo = QImage(64, 48, QImage::Format_RGB32);
-    input.photo.fill(qRgb(20, 30, 40));
-    input.photo.setPixel(5, 5, qRgb(200, 0, 0));
-    input.foreground = QImage(64, 48, QImage::Format_Grayscale8);
-    input.foreground.fill(0);
+    stages::SegmentationInput input = blankInput(QSize(64, 48));
     input.foreground.scanLine(10)[10] = 255;
-    input.background = QImage(64, 48, QImage::Format_Grayscale8);
-    input.background.fill(0);
     input.background.scanLine(40)[60] = 255;
     const SegmentationImages images = checkedImages(input, QStringLiteral("test"));
     QCOMPARE(static_cast<const void *>(images.foreground.data), static_cast<const void *>(input.foreground.constBits()));
@@ -241,13 +247,7 @@ void TestSegmentationCommon::strokesAreViewedNotCopied()
 
 void TestSegmentationCommon::overlappingStrokesAreUnmarkedOnCopies()
 {
-    stages::SegmentationInput input;
-    input.photo = QImage(32, 32, QImage::Format_RGB32);
-    input.photo.fill(qRgb(20, 30, 40));
-    input.photo.setPixel(1, 1, qRgb(200, 0, 0));
-    input.foreground = QImage(32, 32, QImage::Format_Grayscale8);
-    input.foreground.fill(0);
-    input.background = input.foreground.copy();
+    stages::SegmentationInput input = blankInput(QSize(32, 32));
     for (int x = 0; x < 8; ++x) {
         input.foreground.scanLine(4)[x] = 255;
         input.background.scanLine(4)[x + 4] = 255; // x 4..7 marked both ways

@@ -84,7 +84,8 @@ public:
     void reserveEdges(size_t edges);
     /// Adds an undirected edge of the given capacity.
     void addEdge(int a, int b, double capacity);
-    /// Solves; true for nodes on the source (object) side.
+    /// Solves; true for nodes on the source (object) side. Once: the edges are handed to the
+    /// graph and freed as it is built (a large tile's edge list would otherwise be held twice).
     std::vector<bool> solve();
 
 private:
