@@ -18,6 +18,8 @@ add_library(warp-meanvalue-geometry STATIC
   mean_value_warp_plan.cpp
   mean_value_warp_plan_warp.cpp
   mean_value_warp_plan_fitted.cpp
+  mean_value_kernel.h
+  mean_value_kernel.cpp
   plan_indices.h)
 target_include_directories(warp-meanvalue-geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(warp-meanvalue-geometry PUBLIC Callipack::Core PRIVATE CGAL::CGAL)
@@ -26,6 +28,12 @@ set_target_properties(warp-meanvalue-geometry PROPERTIES POSITION_INDEPENDENT_CO
 # sqrt without errno vectorises too; nothing here reads errno.
 target_compile_options(warp-meanvalue-geometry PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -fopenmp-simd>)
+# CGAL's -frounding-math (its interval arithmetic needs it) makes GCC treat sqrt as reading the
+# rounding mode, and the default -ftrapping-math keeps it from if-converting selects of doubles:
+# either stops the mean value kernel's loops from vectorising. The kernel uses no CGAL, and
+# neither flag changes a computed value (rounding is always to nearest here).
+set_source_files_properties(mean_value_kernel.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-rounding-math;-fno-trapping-math>")
 callipack_set_warnings(warp-meanvalue-geometry)
 
 callipack_add_plugin(warp-meanvalue

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace callipack::warp {
@@ -411,8 +412,30 @@ void MeanValueWarpPlan::preparePoints(const QVector<QPolygonF> &contours,
         m_px.push_back(p.x());
         m_py.push_back(p.y());
     }
-    if (!m_fx.empty())
-        return; // the fitted warp computes its weights per piece and shift (warpFitted)
+    if (!m_fx.empty()) {
+        // The fitted warp computes its weights per piece and shift (warpFitted); it needs each
+        // point's depth in C_i (the distance to C_i's nearest edge line; ≤ 0 outside), which
+        // tells it which points cannot lie beyond a hull chord.
+        const int h = int(m_hull.size());
+        double twiceArea = 0.0;
+        for (int a = 0; a < h; ++a) {
+            const QPointF &u = m_hull[a], &v = m_hull[(a + 1) % h];
+            twiceArea += u.x() * v.y() - v.x() * u.y();
+        }
+        const double inward = twiceArea >= 0.0 ? 1.0 : -1.0;
+        m_hullDepth.assign(m_px.size(), std::numeric_limits<double>::infinity());
+        for (int a = 0; a < h; ++a) {
+            const QPointF &u = m_hull[a], &v = m_hull[(a + 1) % h];
+            const double ex = v.x() - u.x(), ey = v.y() - u.y();
+            const double length = std::sqrt(ex * ex + ey * ey);
+            if (!(length > 0.0))
+                continue;
+            const double nx = -inward * ey / length, ny = inward * ex / length;
+            for (size_t i = 0; i < m_px.size(); ++i)
+                m_hullDepth[i] = std::min(m_hullDepth[i], nx * (m_px[i] - u.x()) + ny * (m_py[i] - u.y()));
+        }
+        return;
+    }
 
     const int n = m_n;
     const size_t count = m_px.size();

@@ -289,6 +289,8 @@ private:
     // thinned unwarped area (the warped thinned area is scaled by it).
     std::vector<int> m_scoringPoints;
     std::vector<double> m_areaCorrection;
+    /// Fitted only: per point, its distance to the nearest edge line of C_i (≤ 0 outside it).
+    std::vector<double> m_hullDepth;
     std::vector<int> m_boundaryEdge; ///< hull sample edge a point lies on, or −1
     std::vector<double> m_boundaryT; ///< its position along that edge
     std::vector<int> m_interior;     ///< row of a point off the boundary in m_tan / m_invR, or −1

@@ -5,6 +5,7 @@
 #include "mean_value_warp_plan.h"
 
 #include "fitted_correspondence.h"
+#include "mean_value_kernel.h"
 #include "plan_indices.h"
 #include "warp_geometry.h"
 
@@ -146,55 +147,31 @@ QPointF MeanValueWarpPlan::warpInPiece(const double *hx, const double *hy, const
                                        int size, double px, double py, std::vector<double> &scratch) const
 {
     // Hormann–Floater mean value coordinates of p in the hull piece, applied to the region
-    // piece's corners (§3.3). Written as plain loops over arrays so that they vectorise (the
-    // piece's corners come contiguous, gathered once per warp rather than once per point); the
-    // rare special cases (p on a corner or an edge) are checked after the fact.
+    // piece's corners (§3.3; meanValueInPiece). The piece's corners come contiguous, gathered once
+    // per warp rather than once per point; the rare special cases (p on a corner or an edge)
+    // are checked after the fact.
     scratch.resize(size_t(5 * (size + 1)));
-    double *dx = scratch.data(), *dy = dx + size + 1, *r = dy + size + 1, *tan = r + size + 1;
-    double *cross = tan + size + 1;
+    static const MeanValueKernel kernel = bestMeanValueKernel();
+    double out[2];
+    if (meanValueInPiece(kernel, hx, hy, qx, qy, size, px, py, m_eps, false, scratch.data(), out))
+        return {out[0], out[1]};
+    double *dx = scratch.data(), *dy = dx + size + 1, *r = dy + size + 1;
+    for (int i = 0; i < size; ++i)
+        if (r[i] <= m_eps)
+            return {qx[i], qy[i]};
     for (int i = 0; i < size; ++i) {
-        dx[i] = hx[i] - px;
-        dy[i] = hy[i] - py;
-    }
-    dx[size] = dx[0];
-    dy[size] = dy[0];
-    for (int i = 0; i <= size; ++i)
-        r[i] = std::sqrt(dx[i] * dx[i] + dy[i] * dy[i]);
-    bool special = false;
-    for (int i = 0; i < size; ++i) {
+        const int next = i + 1 < size ? i + 1 : 0;
         const double c = dx[i] * dy[i + 1] - dy[i] * dx[i + 1];
         const double dot = dx[i] * dx[i + 1] + dy[i] * dy[i + 1];
-        const double rr = r[i] * r[i + 1];
-        cross[i] = c;
-        tan[i] = dot > 0.0 ? c / (rr + dot) : (rr - dot) / c; // tanHalfAngle()
-        special = special || r[i] <= m_eps || (dot <= 0.0 && std::abs(c) <= m_eps * (r[i] + r[i + 1]));
-    }
-    if (special) {
-        for (int i = 0; i < size; ++i)
-            if (r[i] <= m_eps)
-                return {qx[i], qy[i]};
-        for (int i = 0; i < size; ++i) {
-            const int next = i + 1 < size ? i + 1 : 0;
-            const double dot = dx[i] * dx[i + 1] + dy[i] * dy[i + 1];
-            if (dot <= 0.0 && std::abs(cross[i]) <= m_eps * (r[i] + r[i + 1])) {
-                // On the edge: both pieces map it linearly.
-                const double t = r[i] / (r[i] + r[i + 1]);
-                return {qx[i] + t * (qx[next] - qx[i]), qy[i] + t * (qy[next] - qy[i])};
-            }
+        if (dot <= 0.0 && std::abs(c) <= m_eps * (r[i] + r[i + 1])) {
+            // On the edge: both pieces map it linearly.
+            const double t = r[i] / (r[i] + r[i + 1]);
+            return {qx[i] + t * (qx[next] - qx[i]), qy[i] + t * (qy[next] - qy[i])};
         }
     }
-    double sw = 0.0, sx = 0.0, sy = 0.0;
-    const double last = tan[size - 1];
-    sw = (last + tan[0]) / r[0];
-    sx = sw * qx[0];
-    sy = sw * qy[0];
-    for (int i = 1; i < size; ++i) {
-        const double w = (tan[i - 1] + tan[i]) / r[i];
-        sw += w;
-        sx += w * qx[i];
-        sy += w * qy[i];
-    }
-    return {sx / sw, sy / sw};
+    // Not reached (the special cases are those two), but the sum keeps it total.
+    meanValueInPiece(kernel, hx, hy, qx, qy, size, px, py, m_eps, true, scratch.data(), out);
+    return {out[0], out[1]};
 }
 
 stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<int> *subset) const
@@ -224,12 +201,51 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
             ++at;
         }
     }
-    // The hull chords' lengths, once per warp rather than once per point and chord.
-    std::vector<double> chordLength(n);
+    // The hull chords (C_i's sample edges a → a + 1), once per warp rather than once per point
+    // and chord, and each piece's chords among its edges (the others are diagonals), in the
+    // piece's edge order.
+    std::vector<double> chordX(n), chordY(n), chordLength(n);
     for (size_t a = 0; a < n; ++a) {
         const size_t b = (a + 1) % n;
-        const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
-        chordLength[a] = std::sqrt(ex * ex + ey * ey);
+        chordX[a] = hx[b] - hx[a];
+        chordY[a] = hy[b] - hy[a];
+        chordLength[a] = std::sqrt(chordX[a] * chordX[a] + chordY[a] * chordY[a]);
+    }
+    std::vector<size_t> chordStart(size_t(pieces.size()) + 1, 0);
+    std::vector<int> chordEdge, chordFrom; // per piece's chord: its edge index, its sample a
+    chordEdge.reserve(cornerStart.back());
+    chordFrom.reserve(cornerStart.back());
+    for (int p = 0; p < pieces.size(); ++p) {
+        const QVector<int> &indices = pieces[p];
+        const int size = int(indices.size());
+        for (int e = 0; e < size; ++e) {
+            const int a = indices[e], b = indices[e + 1 < size ? e + 1 : 0];
+            if (b != (a + 1) % m_n || !(chordLength[size_t(a)] > m_eps))
+                continue; // a diagonal, or a chord of no length
+            chordEdge.push_back(e);
+            chordFrom.push_back(a);
+        }
+        chordStart[size_t(p) + 1] = chordEdge.size();
+    }
+    // How far C_i reaches beyond its farthest chord (the largest sagitta, over C_i's vertices): a
+    // point deeper inside C_i than that cannot lie beyond any chord — the ray from it away from a
+    // chord's line leaves C_i no farther out than C_i's farthest vertex — so its chords are not
+    // looked at (most points of a glyph, a tenth of a 200-letter pack).
+    const int hullSize = int(m_hull.size());
+    std::vector<double> hullX(static_cast<size_t>(hullSize)), hullY(static_cast<size_t>(hullSize));
+    for (int v = 0; v < hullSize; ++v) {
+        hullX[size_t(v)] = m_hull[v].x();
+        hullY[size_t(v)] = m_hull[v].y();
+    }
+    double sagitta = 0.0;
+    for (size_t a = 0; a < n; ++a) {
+        if (!(chordLength[a] > m_eps))
+            continue;
+        const double cx = chordX[a], cy = chordY[a], ax = hx[a], ay = hy[a];
+        double beyond = 0.0; // the largest −(cross product), divided by the length once
+        for (int v = 0; v < hullSize; ++v)
+            beyond = std::max(beyond, cy * (hullX[size_t(v)] - ax) - cx * (hullY[size_t(v)] - ay));
+        sagitta = std::max(sagitta, beyond / chordLength[a]);
     }
     stages::WarpOutput output;
     output.regionArea = m_regionArea;
@@ -248,26 +264,20 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
         // A point of C_i between two hull points lies outside their chord, where mean value
         // coordinates extrapolate badly: it goes to the region's chord, where its foot on the
         // hull chord goes (the sliver between chord and hull is flattened onto R_i's boundary).
-        {
-            const QVector<int> &indices = m_partition.pieces.at(piece);
-            const int size = int(indices.size());
+        if (!(m_hullDepth[size_t(i)] > sagitta)) {
             double worst = -m_eps;
             int edge = -1;
-            for (int e = 0; e < size; ++e) {
-                const int a = indices[e], b = indices[e + 1 < size ? e + 1 : 0];
-                if (b != (a + 1) % m_n)
-                    continue; // a diagonal
-                const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
-                const double length = chordLength[size_t(a)];
-                if (!(length > m_eps))
-                    continue;
-                const double distance = (ex * (py - hy[a]) - ey * (px - hx[a])) / length;
+            for (size_t t = chordStart[size_t(piece)]; t < chordStart[size_t(piece) + 1]; ++t) {
+                const size_t a = size_t(chordFrom[t]);
+                const double distance = (chordX[a] * (py - hy[a]) - chordY[a] * (px - hx[a])) / chordLength[a];
                 if (distance < worst) {
                     worst = distance;
-                    edge = e;
+                    edge = chordEdge[t];
                 }
             }
             if (edge >= 0) {
+                const QVector<int> &indices = pieces[piece];
+                const int size = int(indices.size());
                 const int a = indices[edge], b = indices[edge + 1 < size ? edge + 1 : 0];
                 const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
                 const double t = std::clamp(((px - hx[a]) * ex + (py - hy[a]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);

@@ -7,6 +7,7 @@
 // at the shift closest to a plain scaling (the panels of the paper's Fig. 7).
 #include "convex_partition.h"
 #include "fitted_correspondence.h"
+#include "mean_value_kernel.h"
 #include "mean_value_warp_plan.h"
 #include "warp_geometry.h"
 
@@ -24,6 +25,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <thread>
@@ -271,6 +273,7 @@ private slots:
 
     void meanValueCoordinatesAgreeWithCgal_data();
     void meanValueCoordinatesAgreeWithCgal();
+    void meanValueKernelsAgree();
 
     void identityWhenRegionIsTheHull_data();
     void identityWhenRegionIsTheHull();
@@ -598,6 +601,80 @@ void TestWarpMeanValue::meanValueCoordinatesAgreeWithCgal()
         // Linear precision: Σ λ_i v_i = p.
         QVERIFY(std::hypot(reproduced.x() - p.x(), reproduced.y() - p.y()) <= 1e-9 * diagonal(polygon));
     }
+}
+
+void TestWarpMeanValue::meanValueKernelsAgree()
+{
+    // The fitted warp's kernel (mean_value_kernel.h) maps a point of a convex piece by its mean
+    // value coordinates (meanValueCoordinates(), itself held to CGAL's above; CGAL's own give NaN
+    // for some of these 100-corner pieces), and its SSE2 and AVX2 builds give the same bits;
+    // on a corner or an edge it declines (the caller maps such points linearly).
+    std::mt19937 random(20261225);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const bool avx2 = meanValueKernelAvailable(MeanValueKernel::Avx2);
+    if (!avx2)
+        qInfo("no AVX2 here: only the portable kernel is checked");
+    int compared = 0;
+    for (const int size : {3, 4, 7, 16, 41, 100}) {
+        // A convex piece: corners on an ellipse at sorted random angles; its image any polygon.
+        std::vector<double> angles(static_cast<size_t>(size));
+        for (double &a : angles)
+            a = 2.0 * M_PI * unit(random);
+        std::sort(angles.begin(), angles.end());
+        QPolygonF piece;
+        std::vector<double> hx, hy, qx, qy;
+        for (const double a : angles) {
+            piece.append(QPointF(50.0 + 40.0 * std::cos(a), 30.0 + 25.0 * std::sin(a)));
+            hx.push_back(piece.last().x());
+            hy.push_back(piece.last().y());
+            qx.push_back(200.0 * unit(random));
+            qy.push_back(200.0 * unit(random));
+        }
+        if (QLineF(piece.first(), piece.last()).length() < 1e-3 || std::adjacent_find(angles.begin(), angles.end()) != angles.end())
+            continue; // coincident corners: not a polygon
+        std::vector<double> scratch(static_cast<size_t>(5 * (size + 1))), other(scratch.size());
+        const QRectF box = piece.boundingRect();
+        int inside = 0;
+        for (int tries = 0; inside < 100 && tries < 10000; ++tries) {
+            const QPointF p(box.left() + box.width() * unit(random), box.top() + box.height() * unit(random));
+            if (!piece.containsPoint(p, Qt::OddEvenFill))
+                continue;
+            ++inside;
+            double out[2] = {0.0, 0.0};
+            QVERIFY(meanValueInPiece(MeanValueKernel::Portable, hx.data(), hy.data(), qx.data(), qy.data(), size,
+                                     p.x(), p.y(), 1e-9, false, scratch.data(), out));
+            const QVector<double> lambda = meanValueCoordinates(piece, p);
+            QCOMPARE(lambda.size(), size);
+            double ex = 0.0, ey = 0.0;
+            for (int i = 0; i < size; ++i) {
+                ex += lambda[i] * qx[size_t(i)];
+                ey += lambda[i] * qy[size_t(i)];
+            }
+            QVERIFY2(std::abs(out[0] - ex) < 1e-7 && std::abs(out[1] - ey) < 1e-7,
+                     qPrintable(QStringLiteral("%1 corners: (%2, %3) against (%4, %5)")
+                                    .arg(size).arg(out[0], 0, 'g', 17).arg(out[1], 0, 'g', 17)
+                                    .arg(ex, 0, 'g', 17).arg(ey, 0, 'g', 17)));
+            if (avx2) {
+                double wide[2] = {0.0, 0.0};
+                QVERIFY(meanValueInPiece(MeanValueKernel::Avx2, hx.data(), hy.data(), qx.data(), qy.data(), size,
+                                         p.x(), p.y(), 1e-9, false, other.data(), wide));
+                QVERIFY2(std::memcmp(out, wide, sizeof out) == 0,
+                         qPrintable(QStringLiteral("%1 corners: AVX2 (%2, %3), SSE2 (%4, %5)")
+                                        .arg(size).arg(wide[0], 0, 'g', 17).arg(wide[1], 0, 'g', 17)
+                                        .arg(out[0], 0, 'g', 17).arg(out[1], 0, 'g', 17)));
+                ++compared;
+            }
+        }
+        QCOMPARE(inside, 100);
+        // On a corner and on an edge between two corners: declined by both.
+        for (const QPointF &p : {piece[1], (piece[0] + piece[1]) / 2.0})
+            for (const MeanValueKernel kernel : {MeanValueKernel::Portable, MeanValueKernel::Avx2}) {
+                double out[2];
+                QVERIFY(!meanValueInPiece(kernel, hx.data(), hy.data(), qx.data(), qy.data(), size, p.x(), p.y(),
+                                          1e-9, false, scratch.data(), out));
+            }
+    }
+    QVERIFY(!avx2 || compared >= 500);
 }
 
 void TestWarpMeanValue::identityWhenRegionIsTheHull_data()
