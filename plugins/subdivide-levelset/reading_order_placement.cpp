@@ -36,8 +36,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
+#include <thread>
 #include <vector>
 
 namespace callipack::subdivide {
@@ -55,6 +57,7 @@ constexpr double kNearGapFraction = 0.03;   // of the longest side: a gap that n
 constexpr double kEvennessWeight = 4.0;     // × coefficient of variation of the cluster areas
 constexpr double kSpreadWeight = 8.0;       // × relative excess of the clustering energy
 constexpr int kPlacedLayouts = 4;           // layouts the letters are placed into and grown
+constexpr int kTwoThreadLetters = 32;       // … on two threads from this many letters
 constexpr double kUnevenLimit = 0.4;        // cluster areas' variation above which …
 constexpr double kUnevenPenalty = 20.0;     // … each unit of it costs this much more
 constexpr double kUnevenCv = 0.25;          // layouts more uneven than this also try balancing
@@ -481,14 +484,51 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
         return score(a.pathCost, a.regions.cv, a) < score(b.pathCost, b.regions.cv, b);
     });
     layouts.resize(std::min(layouts.size(), size_t(kPlacedLayouts)));
+    // Each layout grown on its own; a long text's on two threads, the second with its own copy
+    // of the letters' shapes (a QPainterPath caches its bounds in its shared data). The same
+    // placements either way, compared in the layouts' order.
+    std::vector<Placement> placed(layouts.size());
+    if (n >= kTwoThreadLetters && layouts.size() >= 2 && std::thread::hardware_concurrency() > 1) {
+        QVector<QPainterPath> shapes;
+        for (const QPainterPath &shape : input.letterShapes) {
+            QPainterPath copy;
+            copy.addPath(shape);
+            copy.setFillRule(shape.fillRule());
+            shapes.append(copy);
+        }
+        std::exception_ptr failure;
+        std::thread other([&] {
+            try {
+                for (size_t i = 1; i < layouts.size(); i += 2)
+                    placed[i] = placeIntoLayout(room, grid, layouts[i], shapes, params.fill, progress);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+        });
+        try {
+            for (size_t i = 0; i < layouts.size(); i += 2) {
+                placed[i] = placeIntoLayout(room, grid, layouts[i], input.letterShapes, params.fill, progress);
+                progress.report(0.6 + 0.4 * double(i + 1) / double(layouts.size()), message);
+            }
+        } catch (...) {
+            other.join();
+            throw;
+        }
+        other.join();
+        if (failure)
+            std::rethrow_exception(failure);
+    } else {
+        for (size_t i = 0; i < layouts.size(); ++i) {
+            placed[i] = placeIntoLayout(room, grid, layouts[i], input.letterShapes, params.fill, progress);
+            progress.report(0.6 + 0.4 * double(i + 1) / double(layouts.size()), message);
+        }
+    }
     Placement chosen;
     for (size_t i = 0; i < layouts.size(); ++i) {
-        Placement p = placeIntoLayout(room, grid, layouts[i], input.letterShapes, params.fill,
-                                      progress);
+        Placement &p = placed[i];
         p.score = score(p.readingCost, p.cv, layouts[i]);
         if (p.score < chosen.score)
             chosen = std::move(p);
-        progress.report(0.6 + 0.4 * double(i + 1) / double(layouts.size()), message);
     }
     result.seeds = chosen.seeds;
     return result;

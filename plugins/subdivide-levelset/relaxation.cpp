@@ -6,14 +6,20 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 namespace callipack::subdivide {
 
 namespace {
+
+/// From this many letters the seeds of a step are relaxed on two threads.
+constexpr int kTwoThreadLetters = 32;
 
 constexpr double kPixelsPerEm = 100.0;
 constexpr double kPi = 3.14159265358979323846;
@@ -159,14 +165,17 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
 
     RelaxationStep step;
     step.seeds = seeds;
+    model::Seed *seedData = step.seeds.data(); // detached here, before any thread writes to it
     std::vector<double> fitted(size_t(n), 0.0); // largest fitting scale per letter, 0 if none
+    std::vector<double> movement(size_t(n), 0.0);
     cv::Mat1f depth;
-    for (int i = 0; i < n; ++i) {
+    std::once_flag depthMade;
+    auto relaxOne = [&](int i) {
         const ClusterMoments &m = moments[size_t(i)];
         if (m.count <= 0)
-            continue;
+            return;
         const ushort label = ushort(i + 1);
-        model::Seed &seed = step.seeds[i];
+        model::Seed &seed = seedData[i];
         // §3.2: "moving each letter to the centroid of its cluster" (Hiller et al.'s Lloyd).
         QPointF target(m.sx / m.count, m.sy / m.count);
         const int cx = int(std::floor(target.x()));
@@ -175,8 +184,7 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
             // A bent cluster's centroid lies outside it: take the cluster pixel nearest to the
             // centroid among those at least half as deep as the cluster's deepest pixel, so the
             // letter does not land on the cluster's edge.
-            if (depth.empty())
-                depth = clusterDepth(labels);
+            std::call_once(depthMade, [&] { depth = clusterDepth(labels); });
             float deepest = 0.0f;
             for (int y = 0; y < labels.rows; ++y) {
                 const ushort *row = labels.ptr<ushort>(y);
@@ -203,13 +211,16 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
             }
             target = chosen;
         }
-        step.movement = std::max(step.movement, std::hypot(target.x() - seed.position.x(),
-                                                           target.y() - seed.position.y()));
+        movement[size_t(i)] = std::hypot(target.x() - seed.position.x(), target.y() - seed.position.y());
         seed.position = target;
 
-        const QPainterPath &shape = shapes[i];
-        if (shape.isEmpty())
-            continue;
+        if (shapes[i].isEmpty())
+            return;
+        // A copy of its own: a QPainterPath caches its bounds in its shared data, and two letters
+        // of one glyph share theirs.
+        QPainterPath shape;
+        shape.addPath(shapes[i]);
+        shape.setFillRule(shapes[i].fillRule());
         if (settings.autoOrient) {
             const double mx = m.sx / m.count;
             const double my = m.sy / m.count;
@@ -225,10 +236,24 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
         const QSizeF em = shape.boundingRect().size();
         const double maxScale = std::hypot(m.x1 - m.x0 + 1, m.y1 - m.y0 + 1)
             / (kPixelsPerEm * std::max({em.width(), em.height(), 1e-3}));
-        const double largest =
-            largestFittingScale(labels, label, seed.position, seed.angle, em, maxScale);
-        fitted[size_t(i)] = largest;
+        fitted[size_t(i)] = largestFittingScale(labels, label, seed.position, seed.angle, em, maxScale);
+    };
+    // Each letter on its own (reads the labels and its own seed); a long text's on two threads.
+    if (n >= kTwoThreadLetters && std::thread::hardware_concurrency() > 1) {
+        std::atomic<int> next{0};
+        auto worker = [&] {
+            for (int i = next++; i < n; i = next++)
+                relaxOne(i);
+        };
+        std::thread other(worker);
+        worker();
+        other.join();
+    } else {
+        for (int i = 0; i < n; ++i)
+            relaxOne(i);
     }
+    for (const double d : movement)
+        step.movement = std::max(step.movement, d);
     // One type size for the word: a letter may not exceed the median fitting size, else a big
     // cluster gets a big letter, which claims a bigger cluster in the next growth, and the
     // areas drift apart step after step (measured: area CV 0.12 → 0.94 in ten steps on a
@@ -246,7 +271,7 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
     }
     for (int i = 0; i < n; ++i)
         if (fitted[size_t(i)] > 0)
-            step.seeds[i].scale = settings.snugness * std::min(fitted[size_t(i)], cap);
+            seedData[i].scale = settings.snugness * std::min(fitted[size_t(i)], cap);
     return step;
 }
 

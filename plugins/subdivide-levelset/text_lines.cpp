@@ -22,9 +22,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <thread>
 #include <utility>
 
 namespace callipack::subdivide {
@@ -50,6 +52,9 @@ constexpr double kBlockHeights[] = {0.85, 0.7, 0.55}; // a single line's shorter
 constexpr double kBlockStep = 0.15;        // … tried every this × the height from the top
 constexpr double kUncoveredCost = 1.0;     // per letter's area of inside pixels a band leaves out
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// From this many letters the line counts are set on two threads (a 200-letter text's ~30
+/// programmes are 16 % of its subdivision; for a word a thread costs more than it saves).
+constexpr int kTwoThreadLetters = 40;
 
 struct Run {
     int band = 0;
@@ -346,9 +351,13 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
     };
 
     const int most = std::min(n, std::max(textLines + 2, int(2.0 * std::sqrt(double(n))) + 2));
-    for (int lines = textLines; lines <= most; ++lines) {
-        if (height / lines < 2.0)
-            break;
+    int last = textLines - 1; // the line counts tried: textLines … last
+    for (int lines = textLines; lines <= most && height / lines >= 2.0; ++lines)
+        last = lines;
+    // Each line count's setting on its own; a long text's on two threads (each count's
+    // programme is independent of the others', and the results are kept in line-count order).
+    std::vector<std::optional<TextSetting>> byLines(size_t(std::max(0, last - textLines + 1)));
+    auto setLines = [&](int lines) {
         // The bands' rows [from, to): the whole height, and for one line shorter bands too.
         std::vector<std::pair<int, int>> blocks{{top, bottom + 1}};
         if (lines == 1)
@@ -361,9 +370,35 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
             if (setting && (!cheapest || setting->cost < cheapest->cost))
                 cheapest = std::move(setting);
         }
-        if (cheapest)
-            out.push_back(std::move(*cheapest));
+        byLines[size_t(lines - textLines)] = std::move(cheapest);
+    };
+    if (n >= kTwoThreadLetters && byLines.size() >= 2 && std::thread::hardware_concurrency() > 1) {
+        std::exception_ptr failure;
+        std::thread other([&] {
+            try {
+                for (int lines = textLines + 1; lines <= last; lines += 2)
+                    setLines(lines);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+        });
+        try {
+            for (int lines = textLines; lines <= last; lines += 2)
+                setLines(lines);
+        } catch (...) {
+            other.join();
+            throw;
+        }
+        other.join();
+        if (failure)
+            std::rethrow_exception(failure);
+    } else {
+        for (int lines = textLines; lines <= last; ++lines)
+            setLines(lines);
     }
+    for (std::optional<TextSetting> &setting : byLines)
+        if (setting)
+            out.push_back(std::move(*setting));
     std::stable_sort(out.begin(), out.end(), [](const TextSetting &a, const TextSetting &b) { return a.cost < b.cost; });
     if (int(out.size()) > options.best)
         out.resize(size_t(options.best));
