@@ -11,7 +11,8 @@
 namespace callipack::stages {
 
 /// What long stage work reports to and asks of its caller. Implementations must be callable from
-/// the worker thread a stage runs on.
+/// the worker thread a stage runs on, and isCanceled() also from the helper threads a stage
+/// starts, concurrently (matching, and the subdivision of a long text, use one per core).
 class CALLIPACK_CORE_EXPORT Progress
 {
 public:
