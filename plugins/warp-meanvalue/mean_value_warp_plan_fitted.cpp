@@ -258,12 +258,12 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
         const int i = subset ? (*subset)[size_t(k)] : k;
         const double px = m_px[size_t(i)], py = m_py[size_t(i)];
         piece = locateFitted(px, py, piece, lines, empty);
-        const size_t at = cornerStart[size_t(piece)];
-        QPointF w = warpInPiece(cornerHx + at, cornerHy + at, cornerRx + at, cornerRy + at,
-                                int(cornerStart[size_t(piece) + 1] - at), px, py, scratch);
         // A point of C_i between two hull points lies outside their chord, where mean value
         // coordinates extrapolate badly: it goes to the region's chord, where its foot on the
         // hull chord goes (the sliver between chord and hull is flattened onto R_i's boundary).
+        // Tested first: such a point needs no mean value coordinates.
+        QPointF w;
+        bool beyondChord = false;
         if (!(m_hullDepth[size_t(i)] > sagitta)) {
             double worst = -m_eps;
             int edge = -1;
@@ -282,7 +282,13 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
                 const double ex = hx[b] - hx[a], ey = hy[b] - hy[a];
                 const double t = std::clamp(((px - hx[a]) * ex + (py - hy[a]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
                 w = m_regionSamples[a] + t * (m_regionSamples[b] - m_regionSamples[a]);
+                beyondChord = true;
             }
+        }
+        if (!beyondChord) {
+            const size_t at = cornerStart[size_t(piece)];
+            w = warpInPiece(cornerHx + at, cornerHy + at, cornerRx + at, cornerRy + at,
+                            int(cornerStart[size_t(piece) + 1] - at), px, py, scratch);
         }
         if (!std::isfinite(w.x()) || !std::isfinite(w.y())) {
             finite = false;
