@@ -257,6 +257,7 @@ void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int s
             m_scoringPoints.push_back(i);
             thinned.append(QPointF(m_px[size_t(i)], m_py[size_t(i)]));
         }
+        m_scoringContourSize.push_back(int(thinned.size()));
         const double full = geometry::signedArea(contours[c]);
         const double thin = geometry::signedArea(thinned);
         const double ratio = std::abs(thin) > 1e-9 * std::abs(full) ? full / thin : 1.0;

@@ -210,6 +210,9 @@ private:
     QPointF warpInPiece(const double *hx, const double *hy, const double *qx, const double *qy, int size,
                         double px, double py, std::vector<double> &scratch) const;
     void finish(stages::WarpOutput &output, bool thinned = false) const;
+    /// The output's outline contours and match points, reserved for the points a warp of all of
+    /// them (thinned: of the scoring subset) appends.
+    void reserveOutput(stages::WarpOutput &output, bool thinned) const;
     /// Puts glyph point i's warped place `w` where it belongs: on its contour of the outline
     /// (`contour` follows the points along it), or among the correspondence samples. Inlined: it
     /// runs once per glyph point in every warp, as the code it folds did.
@@ -289,6 +292,7 @@ private:
     // thinned unwarped area (the warped thinned area is scaled by it).
     std::vector<int> m_scoringPoints;
     std::vector<double> m_areaCorrection;
+    std::vector<int> m_scoringContourSize; ///< per contour, its points in m_scoringPoints
     /// Fitted only: per point, its distance to the nearest edge line of C_i (≤ 0 outside it).
     std::vector<double> m_hullDepth;
     std::vector<int> m_boundaryEdge; ///< hull sample edge a point lies on, or −1

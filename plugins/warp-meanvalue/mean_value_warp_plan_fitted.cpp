@@ -250,7 +250,7 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
     stages::WarpOutput output;
     output.regionArea = m_regionArea;
     output.folded = m_whole;
-    output.outline.resize(int(m_contourEnd.size()));
+    reserveOutput(output, subset != nullptr);
     int piece = 0, contour = 0;
     bool finite = true;
     const int count = subset ? int(subset->size()) : int(m_px.size());
@@ -471,7 +471,7 @@ stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which) const
 {
     stages::WarpOutput output;
     output.regionArea = m_regionArea;
-    output.outline.resize(int(m_contourEnd.size()));
+    reserveOutput(output, false);
     const std::array<double, 6> &a = m_inscribed[size_t(which)];
     int contour = 0;
     for (int i = 0; i < int(m_px.size()); ++i) {

@@ -188,11 +188,7 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
     stages::WarpOutput output;
     output.regionArea = m_regionArea;
     output.folded = m_whole || m_degenerate[size_t(shift)] != 0;
-    output.outline.resize(int(m_contourEnd.size()));
-    for (int c = 0; c < int(m_contourEnd.size()); ++c)
-        output.outline[c].reserve(m_contourEnd[size_t(c)] - (c > 0 ? m_contourEnd[size_t(c - 1)] : 0));
-    output.sourcePoints.reserve(int(m_px.size()) - m_contourPoints);
-    output.warpedPoints.reserve(int(m_px.size()) - m_contourPoints);
+    reserveOutput(output, false);
     // Hull sample h goes to region sample h + shift < 2n: the region arrays are doubled.
     const double *rx = m_rx.data() + shift;
     const double *ry = m_ry.data() + shift;
@@ -224,6 +220,17 @@ stages::WarpOutput MeanValueWarpPlan::warp(int shift) const
     output.folded = output.folded || !finite;
     finish(output);
     return output;
+}
+
+void MeanValueWarpPlan::reserveOutput(stages::WarpOutput &output, bool thinned) const
+{
+    output.outline.resize(int(m_contourEnd.size()));
+    for (size_t c = 0; c < m_contourEnd.size(); ++c)
+        output.outline[int(c)].reserve(thinned && c < m_scoringContourSize.size()
+                                           ? m_scoringContourSize[c]
+                                           : m_contourEnd[c] - (c > 0 ? m_contourEnd[c - 1] : 0));
+    output.sourcePoints.reserve(int(m_px.size()) - m_contourPoints);
+    output.warpedPoints.reserve(int(m_px.size()) - m_contourPoints);
 }
 
 void MeanValueWarpPlan::finish(stages::WarpOutput &output, bool thinned) const
