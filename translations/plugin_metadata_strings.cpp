@@ -344,6 +344,10 @@ static const char *const kPluginMetadataStrings[] = {
     QT_TRANSLATE_NOOP("PluginMetadata", "Scoring outline stride"),
     //: warp-meanvalue scoringStride description
     QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th point of the glyph's outline (its area corrected for the chords); the two cheapest and the drawn glyph use every point. 1 ranks on the whole outline (slower)."),
+    //: warp-meanvalue scoringMatchStride label
+    QT_TRANSLATE_NOOP("PluginMetadata", "Scoring match point stride"),
+    //: warp-meanvalue scoringMatchStride description
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th of the matcher's points (shape contexts of fewer points); the two cheapest and the drawn glyph are scored on all of them. 1 ranks on every point."),
     //: warp-meanvalue coarseTurns label
     QT_TRANSLATE_NOOP("PluginMetadata", "Search turns coarse to fine"),
     //: warp-meanvalue coarseTurns description

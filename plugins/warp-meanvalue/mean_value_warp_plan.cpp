@@ -163,8 +163,8 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         m_contourSign.push_back(depths[c] % 2 == 0 ? orientation : -orientation);
         m_contourIsInk.push_back(depths[c] % 2 == 0 ? 1 : 0);
     }
-    if (options.fitted && options.scoringStride > 1)
-        prepareScoring(dense, options.scoringStride);
+    if (options.fitted && (options.scoringStride > 1 || options.scoringMatchStride > 1))
+        prepareScoring(dense, options.scoringStride, options.scoringMatchStride);
     m_coarseTurns = options.fitted && options.coarseTurns;
 }
 
@@ -243,7 +243,7 @@ void MeanValueWarpPlan::RegionCache::insert(const RegionKey &key, std::shared_pt
         m_entries.pop_back();
 }
 
-void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int stride)
+void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int stride, int matchStride)
 {
     // Every stride-th point of each contour, a contour of fewer than 4 · stride points whole;
     // the area lost to the thinned contour's chords, as a ratio of the unwarped areas, is put
@@ -264,8 +264,17 @@ void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int s
         m_areaCorrection.push_back(std::isfinite(ratio) && ratio > 0.5 && ratio < 2.0 ? ratio : 1.0);
         begin = end;
     }
-    for (int i = m_contourPoints; i < int(m_px.size()); ++i)
+    // Every matchStride-th match point (all of them when there are few).
+    const int matchPoints = int(m_px.size()) - m_contourPoints;
+    const int matchStep = matchPoints < 16 * matchStride ? 1 : matchStride;
+    for (int i = m_contourPoints; i < int(m_px.size()); i += matchStep)
         m_scoringPoints.push_back(i);
+    if (matchStep > 1) {
+        for (int i = 0; i < m_contourPoints; ++i)
+            m_inscribedScoringPoints.push_back(i);
+        for (int i = m_contourPoints; i < int(m_px.size()); i += matchStep)
+            m_inscribedScoringPoints.push_back(i);
+    }
 }
 
 std::vector<int> MeanValueWarpPlan::shiftOrder() const
@@ -282,8 +291,10 @@ std::vector<int> MeanValueWarpPlan::shiftOrder() const
 
 stages::WarpOutput MeanValueWarpPlan::warpForScoring(int shift) const
 {
-    if (m_scoringPoints.empty() || m_fx.empty() || shift < 0 || shift >= m_shifts)
+    if (m_scoringPoints.empty() || m_fx.empty() || shift < 0 || shift >= shiftCount())
         return warp(shift);
+    if (shift >= m_shifts) // an inscribed copy: its whole outline, the turns' match points
+        return m_inscribedScoringPoints.empty() ? warp(shift) : warpInscribed(shift - m_shifts, &m_inscribedScoringPoints);
     return warpFitted(shift, &m_scoringPoints);
 }
 

@@ -47,6 +47,9 @@ struct PlanOptions {
     /// area corrected by the ratio of the unwarped contour's area to its thinned one's); the
     /// outlines that are drawn use every point. 1 scores on the whole outline.
     int scoringStride = 1;
+    /// Fitted only: … and on every `scoringMatchStride`-th match point (the host then scores
+    /// the cheapest few again on all of them; WarpPlan::scoresThinned). 1 scores on every one.
+    int scoringMatchStride = 1;
     /// Fitted only: offer the turns in angle order (WarpPlan::shiftOrder), so the host searches
     /// them coarse to fine; false: every turn is scored.
     bool coarseTurns = false;
@@ -230,7 +233,7 @@ private:
     void buildShifts();
     void preparePoints(const QVector<QPolygonF> &contours, const QPolygonF &matchPoints);
     void prepareSmoothing(const QVector<QPolygonF> &contours, double sigma);
-    void prepareScoring(const QVector<QPolygonF> &contours, int stride);
+    void prepareScoring(const QVector<QPolygonF> &contours, int stride, int matchStride);
     int locate(double px, double py, int start, const double *lines) const;
     int locateFitted(double px, double py, int start, const double *lines, const char *empty) const;
     QPointF warpInterior(int point, int piece, int shift, const double *lines, const double *rx,
@@ -278,7 +281,9 @@ private:
     void inscribeFits(double share);
     /// Finds the largest upright copy of the glyph inside R_i (inscribedShift()).
     void buildInscribed();
-    stages::WarpOutput warpInscribed(int which) const;
+    /// `subset`: every contour point, then the match points to warp (m_inscribedScoringPoints),
+    /// or null for all of them.
+    stages::WarpOutput warpInscribed(int which, const std::vector<int> *subset = nullptr) const;
     std::vector<std::array<double, 6>> m_inscribed; ///< per inscribed shift: m00 m01 m10 m11 tx ty
 
     // The points to warp, and what is known about them independently of the shift.
@@ -293,6 +298,10 @@ private:
     std::vector<int> m_scoringPoints;
     std::vector<double> m_areaCorrection;
     std::vector<int> m_scoringContourSize; ///< per contour, its points in m_scoringPoints
+    /// With thinned match points: every contour point, then the scored match points — what an
+    /// inscribed copy is scored on (its area exact, its match points those the turns are scored
+    /// on); empty otherwise.
+    std::vector<int> m_inscribedScoringPoints;
     /// Fitted only: per point, its distance to the nearest edge line of C_i (≤ 0 outside it).
     std::vector<double> m_hullDepth;
     std::vector<int> m_boundaryEdge; ///< hull sample edge a point lies on, or −1

@@ -467,14 +467,16 @@ void MeanValueWarpPlan::buildInscribed()
     }
 }
 
-stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which) const
+stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which, const std::vector<int> *subset) const
 {
     stages::WarpOutput output;
     output.regionArea = m_regionArea;
     reserveOutput(output, false);
     const std::array<double, 6> &a = m_inscribed[size_t(which)];
     int contour = 0;
-    for (int i = 0; i < int(m_px.size()); ++i) {
+    const int count = subset ? int(subset->size()) : int(m_px.size());
+    for (int k = 0; k < count; ++k) {
+        const int i = subset ? (*subset)[size_t(k)] : k;
         const double px = m_px[size_t(i)], py = m_py[size_t(i)];
         const QPointF w(a[0] * px + a[1] * py + a[4], a[2] * px + a[3] * py + a[5]);
         place(output, i, contour, w);
@@ -549,9 +551,10 @@ void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double
             w = blended(w, fitted(subset ? size_t((*subset)[k]) : k));
             ++k;
         }
+    // … then the match points (with a subset, those of them it holds).
     for (int j = 0; j < int(output.warpedPoints.size()); ++j) {
         QPointF &w = output.warpedPoints[j];
-        w = blended(w, fitted(size_t(m_contourPoints + j)));
+        w = blended(w, fitted(subset ? size_t((*subset)[k + size_t(j)]) : size_t(m_contourPoints + j)));
     }
 }
 

@@ -88,6 +88,14 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"scoringStride\" must be an integer in [1, 16], "
                                "not \"%1\"").arg(value.toString()));
     }
+    if (parameters.contains(QStringLiteral("scoringMatchStride"))) {
+        const QVariant value = parameters.value(QStringLiteral("scoringMatchStride"));
+        options.scoringMatchStride = value.toInt(&ok);
+        if (!ok || options.scoringMatchStride < 1 || options.scoringMatchStride > 4)
+            throw stages::StageError(
+                QStringLiteral("warp-meanvalue: \"scoringMatchStride\" must be an integer in [1, 4], "
+                               "not \"%1\"").arg(value.toString()));
+    }
     if (parameters.contains(QStringLiteral("coarseTurns"))) {
         const QVariant value = parameters.value(QStringLiteral("coarseTurns"));
         const QString text = value.toString().trimmed().toLower();

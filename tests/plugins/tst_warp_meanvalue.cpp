@@ -290,6 +290,7 @@ private slots:
     void fittedKeepsTheGlyphsProportions();
     void fittedStaysInsideTheRegion();
     void thinnedScoringKeepsWhatTheMatcherSees();
+    void thinnedMatchPointsAreEveryOtherOne();
     void regionPartsAreSharedOnlyByTheSameRegion();
     void inscribedCopyIsTheGlyphUnwarpedInside();
     void inscribedCopyFindsTheLargestPlace();
@@ -1083,6 +1084,46 @@ void TestWarpMeanValue::thinnedScoringKeepsWhatTheMatcherSees()
     QVERIFY2(errors[errors.size() / 2] <= 0.005, qPrintable(QString::number(errors[errors.size() / 2])));
 }
 
+void TestWarpMeanValue::thinnedMatchPointsAreEveryOtherOne()
+{
+    // Issue 16: with scoringMatchStride 2 a turn, and an inscribed copy, is scored on every other
+    // match point — each exactly where the drawn warp puts it — and the outline as before (here
+    // all of it, so A_w is the drawn warp's to the bit). The host scores the cheapest again on
+    // all the points, with a match plan of its own (matching_search.cpp).
+    const QPolygonF regions[] = {lShape(200), ellipse(QPointF(100, 80), 90, 60, 90)};
+    for (const QPolygonF &region : regions) {
+        for (char32_t letter : {U'a', U'm', U'R', U'o'}) {
+            const QVector<QPolygonF> g = glyph(letter);
+            const QVariantMap fitted{{QStringLiteral("correspondence"), QStringLiteral("fitted")},
+                                     {QStringLiteral("scoringStride"), 1}};
+            QVariantMap halved = fitted;
+            halved.insert(QStringLiteral("scoringMatchStride"), 2);
+            const auto thinned = plan({g, region, 100, {region}}, halved);
+            const auto whole = plan({g, region, 100, {region}}, fitted);
+            QVERIFY(thinned->scoresThinned());
+            QVERIFY(!whole->scoresThinned());
+            const auto *meanValue = dynamic_cast<const MeanValueWarpPlan *>(thinned.get());
+            QVERIFY(meanValue);
+            QVERIFY(meanValue->inscribedCount() > 0);
+            const QString what = QStringLiteral("'%1'").arg(QString::fromUcs4(&letter, 1));
+            for (int k = 0; k < thinned->shiftCount(); ++k) {
+                const WarpOutput a = thinned->warpForScoring(k);
+                const WarpOutput b = whole->warp(k);
+                QCOMPARE(thinned->warp(k).warpedPoints, b.warpedPoints); // the drawn warp: every point
+                QCOMPARE(a.sourcePoints.size(), (b.sourcePoints.size() + 1) / 2);
+                for (int j = 0; j < a.sourcePoints.size(); ++j) {
+                    QCOMPARE(a.sourcePoints[j], b.sourcePoints[2 * j]);
+                    QVERIFY2(a.warpedPoints[j] == b.warpedPoints[2 * j],
+                             qPrintable(QStringLiteral("%1 shift %2 point %3").arg(what).arg(k).arg(j)));
+                }
+                QCOMPARE(a.outline, b.outline);
+                QCOMPARE(a.warpedArea, b.warpedArea);
+                QCOMPARE(a.folded, b.folded);
+            }
+        }
+    }
+}
+
 void TestWarpMeanValue::inscribedCopyIsTheGlyphUnwarpedInside()
 {
     // Issue 13: a dumbbell — two discs and a neck narrower than any stroke of an "o" drawn across
@@ -1326,6 +1367,10 @@ void TestWarpMeanValue::refusesBadParameters_data()
     QTest::newRow("maxStretch NaN") << "maxStretch" << QVariant(std::numeric_limits<double>::quiet_NaN());
     QTest::newRow("fill above 1") << "fill" << QVariant(1.5);
     QTest::newRow("fill negative") << "fill" << QVariant(-0.1);
+    QTest::newRow("scoringStride 0") << "scoringStride" << QVariant(0);
+    QTest::newRow("scoringMatchStride 0") << "scoringMatchStride" << QVariant(0);
+    QTest::newRow("scoringMatchStride 5") << "scoringMatchStride" << QVariant(5);
+    QTest::newRow("scoringMatchStride not a number") << "scoringMatchStride" << QVariant(QStringLiteral("half"));
 }
 
 void TestWarpMeanValue::refusesBadParameters()

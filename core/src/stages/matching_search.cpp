@@ -158,6 +158,16 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
             throw StageError(QStringLiteral("the warper offers %1 correspondences (at most 100000)").arg(shifts));
         const WarpOutput first = plan->warpForScoring(0);
         const std::unique_ptr<MatchPlan> match = settings.matcher->plan(first.sourcePoints, settings.matcherParameters);
+        // A scoring warp may thin the matcher's points (WarpPlan::scoresThinned); a warp of all
+        // of them (an inscribed copy, the exact rescoring) is scored by a plan of its own points.
+        std::unique_ptr<MatchPlan> whole;
+        auto matchFor = [&](const WarpOutput &out) -> const MatchPlan & {
+            if (out.sourcePoints.size() == first.sourcePoints.size())
+                return *match;
+            if (!whole)
+                whole = settings.matcher->plan(out.sourcePoints, settings.matcherParameters);
+            return *whole;
+        };
         // A warp whose pieces fold over themselves draws a self-overlapping glyph that no cost
         // term sees well, and one turned on its side reads as another letter or none: shifts
         // are ranked first (correspondenceRank), and Δ decides within the best rank present.
@@ -176,7 +186,7 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
             if (!geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea)
                 || !std::isfinite(out.regionArea))
                 return; // a warper's garbage is no correspondence
-            const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+            const MatchCosts c = matchFor(out).cost(out.warpedPoints, out.warpedArea, out.regionArea);
             if (!std::isfinite(c.total) || !std::isfinite(c.shape) || !std::isfinite(c.orientation)
                 || !std::isfinite(c.area))
                 return;
@@ -239,21 +249,39 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
         // whenever the best is among them (its Δ within a fraction of a percent of the thinned
         // one's). Free when the scoring warp is the drawn one.
         if (plan->scoresThinned()) {
-            const size_t again = std::min(order.size(), size_t(kExactRescores));
-            for (size_t i = 0; i < again; ++i) {
-                Scored &s = order[i];
+            std::vector<char> exact(size_t(shifts), 0);
+            auto rescore = [&](Scored &s) {
+                exact[size_t(s.shift)] = 1;
                 const WarpOutput out = plan->warp(s.shift);
                 if (!geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea))
-                    continue;
-                const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+                    return;
+                const MatchCosts c = matchFor(out).cost(out.warpedPoints, out.warpedArea, out.regionArea);
                 if (!std::isfinite(c.total) || !std::isfinite(c.shape) || !std::isfinite(c.orientation) || !std::isfinite(c.area))
-                    continue;
+                    return;
                 s.costs = c;
                 s.rank = correspondenceRank(out.folded, c, settings.maxRotation);
                 job.candidate.shiftCosts[s.shift] = std::round(c.total * 1e4) / 1e4;
                 job.candidate.shiftRanks[s.shift] = char('0' + s.rank);
-            }
+            };
+            const size_t again = std::min(order.size(), size_t(kExactRescores));
+            for (size_t i = 0; i < again; ++i)
+                rescore(order[i]);
             std::stable_sort(order.begin(), order.end(), cheaper);
+            if (whole) {
+                // The matcher's points were thinned too, which moves Δ more: the cheapest
+                // kTopologyChecks — those the choice draws — are all scored on every point,
+                // again until no thinned one is left among them.
+                for (bool changed = true; changed;) {
+                    changed = false;
+                    for (size_t i = 0; i < std::min(order.size(), size_t(kTopologyChecks)); ++i)
+                        if (!exact[size_t(order[i].shift)]) {
+                            rescore(order[i]);
+                            changed = true;
+                        }
+                    if (changed)
+                        std::stable_sort(order.begin(), order.end(), cheaper);
+                }
+            }
         }
         // Only correspondences of the best rank are kept: the rotation and fold gate is never
         // traded for wholeness.
