@@ -1095,9 +1095,9 @@
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="350"/>
-        <source>Fitted correspondence: the turns are ranked on every k-th of the matcher&apos;s points (shape contexts of fewer points); the two cheapest and the drawn glyph are scored on all of them. 1 ranks on every point.</source>
+        <source>Fitted correspondence: the turns are ranked on every k-th of the matcher&apos;s points (shape contexts of fewer points); the three cheapest and the drawn glyph are scored on all of them. 1 ranks on every point (slower).</source>
         <extracomment>warp-meanvalue scoringMatchStride description</extracomment>
-        <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Vergleichspunkt gereiht (Formkontexte aus weniger Punkten); die zwei günstigsten und die gezeichnete Glyphe werden an allen bewertet. 1 reiht an jedem Punkt.</translation>
+        <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Vergleichspunkt gereiht (Formkontexte aus weniger Punkten); die drei günstigsten und die gezeichnete Glyphe werden an allen bewertet. 1 reiht an jedem Punkt (langsamer).</translation>
     </message>
     <message>
         <location filename="plugin_metadata_strings.cpp" line="348"/>

@@ -347,7 +347,7 @@ static const char *const kPluginMetadataStrings[] = {
     //: warp-meanvalue scoringMatchStride label
     QT_TRANSLATE_NOOP("PluginMetadata", "Scoring match point stride"),
     //: warp-meanvalue scoringMatchStride description
-    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th of the matcher's points (shape contexts of fewer points); the two cheapest and the drawn glyph are scored on all of them. 1 ranks on every point."),
+    QT_TRANSLATE_NOOP("PluginMetadata", "Fitted correspondence: the turns are ranked on every k-th of the matcher's points (shape contexts of fewer points); the three cheapest and the drawn glyph are scored on all of them. 1 ranks on every point (slower)."),
     //: warp-meanvalue coarseTurns label
     QT_TRANSLATE_NOOP("PluginMetadata", "Search turns coarse to fine"),
     //: warp-meanvalue coarseTurns description

@@ -940,10 +940,11 @@ void TestMainWindow::correspondencePlotStepsAndChooses()
     const callipack::model::WarpedGlyph after = project.glyphs()[g];
     QCOMPARE(after.chosen.shift, k);
     QVERIFY(after.chosen.sameGlyphAs(before.chosen));
-    // The plot's cost of a turn that was not among the cheapest rescored on the whole outline is
-    // its thinned one (docs/warping-and-matching.md, "Ranking the turns on a thinned outline"):
-    // the glyph drawn costs that within a couple of percent (0.5 % here).
-    QVERIFY2(std::abs(after.chosen.costs.total - drawn.shiftCosts[k]) <= 0.02 * drawn.shiftCosts[k],
+    // The plot's cost of a turn that was not among the cheapest rescored on every point is its
+    // thinned one — a thinned outline and half the match points (docs/warping-and-matching.md,
+    // "Ranking the turns on a thinned outline" and "Turns ranked on half the match points"): the
+    // glyph drawn costs that within several percent (5.5 % here).
+    QVERIFY2(std::abs(after.chosen.costs.total - drawn.shiftCosts[k]) <= 0.08 * drawn.shiftCosts[k],
              qPrintable(QStringLiteral("%1 against %2").arg(after.chosen.costs.total).arg(drawn.shiftCosts[k])));
     QVERIFY(after.outline != before.outline);
     QCOMPARE(after.candidates, before.candidates);

@@ -1052,9 +1052,11 @@ void TestWarpMeanValue::thinnedScoringKeepsWhatTheMatcherSees()
         for (char32_t letter : {U'a', U'e', U'm', U'g', U'R', U'o', U'k'}) {
             const QVector<QPolygonF> g = glyph(letter);
             const auto thinned = plan({g, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")},
-                                                                   {QStringLiteral("scoringStride"), 3}});
+                                                                   {QStringLiteral("scoringStride"), 3},
+                                                                   {QStringLiteral("scoringMatchStride"), 1}});
             const auto whole = plan({g, region, 100, {region}}, {{QStringLiteral("correspondence"), QStringLiteral("fitted")},
-                                                                 {QStringLiteral("scoringStride"), 1}});
+                                                                 {QStringLiteral("scoringStride"), 1},
+                                                                 {QStringLiteral("scoringMatchStride"), 1}});
             QVERIFY(thinned->scoresThinned());
             QVERIFY(!whole->scoresThinned());
             QCOMPARE(thinned->shiftCount(), whole->shiftCount());
@@ -1095,7 +1097,8 @@ void TestWarpMeanValue::thinnedMatchPointsAreEveryOtherOne()
         for (char32_t letter : {U'a', U'm', U'R', U'o'}) {
             const QVector<QPolygonF> g = glyph(letter);
             const QVariantMap fitted{{QStringLiteral("correspondence"), QStringLiteral("fitted")},
-                                     {QStringLiteral("scoringStride"), 1}};
+                                     {QStringLiteral("scoringStride"), 1},
+                                     {QStringLiteral("scoringMatchStride"), 1}};
             QVariantMap halved = fitted;
             halved.insert(QStringLiteral("scoringMatchStride"), 2);
             const auto thinned = plan({g, region, 100, {region}}, halved);

@@ -124,12 +124,13 @@ struct Choice {
     QString error;
 };
 
-// The choice for one letter (issue 13): candidates in (rank, Δ) order, and of each its cheapest
-// correspondences, until one draws a glyph with the letter's own pieces and holes — a stroke cut
-// where the warp crosses the subregion's border, or a fold, tears a letter into something else.
-// When none of the first few candidates is whole, the cheapest one stands, marked torn. With a
-// judge that re-ranks, the first whole glyph of each of the cheapest `rerank` candidates is read,
-// and the cheapest one that reads as its letter wins (else the cheapest whole one).
+// The choice for one letter (issue 13): the correspondences of the cheapest few candidates in
+// (rank, Δ) order across them, drawn until one gives a glyph with the letter's own pieces and
+// holes — a stroke cut where the warp crosses the subregion's border, or a fold, tears a letter
+// into something else: the cheapest whole drawing. When none is whole within the budget, the
+// cheapest one stands, marked torn. With a judge that re-ranks, the first whole glyph of each of
+// the cheapest `rerank` candidates is read, and the cheapest one that reads as its letter wins
+// (else the cheapest whole one).
 Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &settings, JudgeSession *judge,
               const Progress &progress);
 

@@ -29,6 +29,8 @@ constexpr int kTopologyChecks = 4;
 /// correspondences are scored again on the whole outline (3 until 2026-12-24; 2 gives the same
 /// glyphs on 145 packings, 1 changes the 200-letter text's: docs/warping-and-matching.md).
 constexpr int kExactRescores = 2;
+/// … and this many when the matcher's points were thinned too (WarpPlan::scoresThinned).
+constexpr int kThinnedMatchRescores = 3;
 /// Coarse to fine along a warper's shift order (WarpPlan::shiftOrder, issue 16): every
 /// kCoarseStep-th shift, then all within kCoarseStep − 1 of the cheapest kRefineAround of them,
 /// each after the first only when its Δ is within kSecondStart of the first's (and of its rank).
@@ -43,7 +45,8 @@ constexpr double kSecondStart = 0.1;
 /// one is taken torn.
 constexpr int kCandidatesChecked = 4;
 /// At most this many more drawings of a letter look for a whole glyph among the other
-/// correspondences when none of the cheapest is whole.
+/// correspondences when none of the cheapest is whole (with kTopologyChecks, the budget of the
+/// cheapest whole drawing's search).
 constexpr int kFallbackDrawings = 60;
 
 QPainterPath outlinePath(const QVector<QPolygonF> &contours)
@@ -268,19 +271,16 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
                 rescore(order[i]);
             std::stable_sort(order.begin(), order.end(), cheaper);
             if (whole) {
-                // The matcher's points were thinned too, which moves Δ more: the cheapest
-                // kTopologyChecks — those the choice draws — are all scored on every point,
-                // again until no thinned one is left among them.
-                for (bool changed = true; changed;) {
-                    changed = false;
-                    for (size_t i = 0; i < std::min(order.size(), size_t(kTopologyChecks)); ++i)
-                        if (!exact[size_t(order[i].shift)]) {
-                            rescore(order[i]);
-                            changed = true;
-                        }
-                    if (changed)
-                        std::stable_sort(order.begin(), order.end(), cheaper);
-                }
+                // The matcher's points were thinned too, which moves Δ more (by 0.01–0.016: χ²
+                // of fewer points): one more of the cheapest is scored on every point.
+                bool changed = false;
+                for (size_t i = 0; i < std::min(order.size(), size_t(kThinnedMatchRescores)); ++i)
+                    if (!exact[size_t(order[i].shift)]) {
+                        rescore(order[i]);
+                        changed = true;
+                    }
+                if (changed)
+                    std::stable_sort(order.begin(), order.end(), cheaper);
             }
         }
         // Only correspondences of the best rank are kept: the rotation and fold gate is never
@@ -391,7 +391,53 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
         return nullptr;
     };
     std::vector<const Job *> tried;
+    if (rerank == 0) {
+        // The cheapest whole drawing among the first kCandidatesChecked candidates'
+        // correspondences, all of them in (rank, Δ) order across the candidates, within a
+        // budget of drawings — not the first whole one among each candidate's cheapest few,
+        // which depends on which few they are.
+        struct Entry {
+            const Job *job;
+            Scored scored;
+        };
+        std::vector<Entry> merged;
+        for (const Job *job : ranked) {
+            if (int(tried.size()) >= kCandidatesChecked)
+                break;
+            tried.push_back(job);
+            for (const Scored &s : job->best)
+                merged.push_back({job, s});
+            for (const Scored &s : job->rest)
+                merged.push_back({job, s});
+        }
+        std::stable_sort(merged.begin(), merged.end(), [](const Entry &a, const Entry &b) {
+            return a.scored.rank != b.scored.rank ? a.scored.rank < b.scored.rank
+                                                  : a.scored.costs.total < b.scored.costs.total;
+        });
+        std::map<const Job *, std::shared_ptr<WarpPlan>> plans;
+        std::map<const Job *, bool> drawnTorn;
+        budget = kFallbackDrawings + kTopologyChecks;
+        for (const Entry &e : merged) {
+            if (budget <= 0 || !whole.empty())
+                break;
+            progress.checkCanceled();
+            auto found = plans.find(e.job);
+            if (found == plans.end())
+                found = plans.emplace(e.job, planOf(e.job)).first;
+            if (!found->second)
+                continue;
+            if (firstWhole(e.job, {e.scored}, *found->second))
+                break;
+            drawnTorn[e.job] = true;
+        }
+        for (const Job *job : tried)
+            if (drawnTorn.count(job) && (whole.empty() || whole.front().job != job))
+                choice.torn.append(job);
+    }
+    // With a judge that re-ranks: the first whole drawing of each of the cheapest candidates.
     for (const Job *job : ranked) {
+        if (rerank == 0)
+            break;
         if (int(tried.size()) >= std::max(kCandidatesChecked, rerank) || int(whole.size()) >= wanted)
             break;
         progress.checkCanceled();
@@ -406,7 +452,7 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
     // None of the cheapest correspondences is whole: the candidates' other ones, cheapest
     // first, within a budget of drawings — among them the warper's unwarped, inscribed copy
     // when it offers one, which a cut can only trim (issue 13: "pick another correspondence").
-    if (whole.empty()) {
+    if (whole.empty() && rerank > 0) {
         budget = kFallbackDrawings;
         for (const Job *job : tried) {
             progress.checkCanceled();
