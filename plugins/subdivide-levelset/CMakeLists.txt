@@ -33,6 +33,7 @@ callipack_add_plugin(subdivide-levelset
     thin_parts.cpp
     text_lines.h
     text_lines.cpp
+    two_threads.h
     working_grid.h
     working_grid.cpp
   LIBRARIES Callipack::OpenCV Callipack::Potrace)

@@ -26,9 +26,12 @@
 #include "reading_path.h"
 #include "text_lines.h"
 #include "thin_parts.h"
+#include "two_threads.h"
 #include "working_grid.h"
 
 #include "raster.h"
+
+#include <callipack/geometry/path_utils.h>
 
 #include <opencv2/imgproc.hpp>
 
@@ -36,10 +39,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <numeric>
-#include <thread>
 #include <vector>
 
 namespace callipack::subdivide {
@@ -488,41 +489,17 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
     // of the letters' shapes (a QPainterPath caches its bounds in its shared data). The same
     // placements either way, compared in the layouts' order.
     std::vector<Placement> placed(layouts.size());
-    if (n >= kTwoThreadLetters && layouts.size() >= 2 && std::thread::hardware_concurrency() > 1) {
-        QVector<QPainterPath> shapes;
-        for (const QPainterPath &shape : input.letterShapes) {
-            QPainterPath copy;
-            copy.addPath(shape);
-            copy.setFillRule(shape.fillRule());
-            shapes.append(copy);
-        }
-        std::exception_ptr failure;
-        std::thread other([&] {
-            try {
-                for (size_t i = 1; i < layouts.size(); i += 2)
-                    placed[i] = placeIntoLayout(room, grid, layouts[i], shapes, params.fill, progress);
-            } catch (...) {
-                failure = std::current_exception();
-            }
-        });
-        try {
-            for (size_t i = 0; i < layouts.size(); i += 2) {
-                placed[i] = placeIntoLayout(room, grid, layouts[i], input.letterShapes, params.fill, progress);
-                progress.report(0.6 + 0.4 * double(i + 1) / double(layouts.size()), message);
-            }
-        } catch (...) {
-            other.join();
-            throw;
-        }
-        other.join();
-        if (failure)
-            std::rethrow_exception(failure);
-    } else {
-        for (size_t i = 0; i < layouts.size(); ++i) {
-            placed[i] = placeIntoLayout(room, grid, layouts[i], input.letterShapes, params.fill, progress);
+    const bool split = twoThreads(n >= kTwoThreadLetters && layouts.size() >= 2);
+    QVector<QPainterPath> shapes; // the second thread's
+    if (split)
+        for (const QPainterPath &shape : input.letterShapes)
+            shapes.append(geometry::unsharedCopy(shape));
+    alternateOverTwoThreads(int(layouts.size()), split, [&](int i, bool second) {
+        placed[size_t(i)] = placeIntoLayout(room, grid, layouts[size_t(i)], second ? shapes : input.letterShapes,
+                                            params.fill, progress);
+        if (!second)
             progress.report(0.6 + 0.4 * double(i + 1) / double(layouts.size()), message);
-        }
-    }
+    });
     Placement chosen;
     for (size_t i = 0; i < layouts.size(); ++i) {
         Placement &p = placed[i];

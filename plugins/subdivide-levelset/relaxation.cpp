@@ -2,16 +2,17 @@
 #include "relaxation.h"
 
 #include "raster.h"
+#include "two_threads.h"
+
+#include <callipack/geometry/path_utils.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <climits>
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 namespace callipack::subdivide {
@@ -218,9 +219,7 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
             return;
         // A copy of its own: a QPainterPath caches its bounds in its shared data, and two letters
         // of one glyph share theirs.
-        QPainterPath shape;
-        shape.addPath(shapes[i]);
-        shape.setFillRule(shapes[i].fillRule());
+        const QPainterPath shape = geometry::unsharedCopy(shapes[i]);
         if (settings.autoOrient) {
             const double mx = m.sx / m.count;
             const double my = m.sy / m.count;
@@ -239,19 +238,7 @@ RelaxationStep relaxSeeds(const cv::Mat1w &labels, const QVector<QPainterPath> &
         fitted[size_t(i)] = largestFittingScale(labels, label, seed.position, seed.angle, em, maxScale);
     };
     // Each letter on its own (reads the labels and its own seed); a long text's on two threads.
-    if (n >= kTwoThreadLetters && std::thread::hardware_concurrency() > 1) {
-        std::atomic<int> next{0};
-        auto worker = [&] {
-            for (int i = next++; i < n; i = next++)
-                relaxOne(i);
-        };
-        std::thread other(worker);
-        worker();
-        other.join();
-    } else {
-        for (int i = 0; i < n; ++i)
-            relaxOne(i);
-    }
+    alternateOverTwoThreads(n, twoThreads(n >= kTwoThreadLetters), [&](int i, bool) { relaxOne(i); });
     for (const double d : movement)
         step.movement = std::max(step.movement, d);
     // One type size for the word: a letter may not exceed the median fitting size, else a big

@@ -20,13 +20,13 @@
 // ("One line along the body").
 #include "text_lines.h"
 
+#include "two_threads.h"
+
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <numeric>
 #include <optional>
-#include <thread>
 #include <utility>
 
 namespace callipack::subdivide {
@@ -372,30 +372,8 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
         }
         byLines[size_t(lines - textLines)] = std::move(cheapest);
     };
-    if (n >= kTwoThreadLetters && byLines.size() >= 2 && std::thread::hardware_concurrency() > 1) {
-        std::exception_ptr failure;
-        std::thread other([&] {
-            try {
-                for (int lines = textLines + 1; lines <= last; lines += 2)
-                    setLines(lines);
-            } catch (...) {
-                failure = std::current_exception();
-            }
-        });
-        try {
-            for (int lines = textLines; lines <= last; lines += 2)
-                setLines(lines);
-        } catch (...) {
-            other.join();
-            throw;
-        }
-        other.join();
-        if (failure)
-            std::rethrow_exception(failure);
-    } else {
-        for (int lines = textLines; lines <= last; ++lines)
-            setLines(lines);
-    }
+    alternateOverTwoThreads(int(byLines.size()), twoThreads(n >= kTwoThreadLetters),
+                            [&](int i, bool) { setLines(textLines + i); });
     for (std::optional<TextSetting> &setting : byLines)
         if (setting)
             out.push_back(std::move(*setting));

@@ -161,6 +161,14 @@ QTransform seedTransform(const model::Seed &seed, const QPointF &centre)
     return t;
 }
 
+QPainterPath unsharedCopy(const QPainterPath &path)
+{
+    QPainterPath copy;
+    copy.addPath(path); // into an empty path: new data
+    copy.setFillRule(path.fillRule());
+    return copy;
+}
+
 bool isFinitePath(const QPainterPath &path, double limit)
 {
     for (int i = 0; i < path.elementCount(); ++i) {

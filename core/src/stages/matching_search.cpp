@@ -120,15 +120,9 @@ QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subreg
     // With a thread to spare (one glyph, a re-match), the polyline's pieces and holes are
     // counted beside the first fit, and the fit's beside its border test, each on a copy of its
     // own (a QPainterPath caches its bounds in its shared data).
-    auto ownCopy = [](const QPainterPath &path) {
-        QPainterPath copy;
-        copy.addPath(path);
-        copy.setFillRule(path.fillRule());
-        return copy;
-    };
     std::future<geometry::Topology> counted;
     if (spareThread)
-        counted = std::async(std::launch::async, [copy = ownCopy(drawn)] { return geometry::pathTopology(copy); });
+        counted = std::async(std::launch::async, [copy = geometry::unsharedCopy(drawn)] { return geometry::pathTopology(copy); });
     std::optional<geometry::Topology> topology;
     for (const double tolerance : {kCurveTolerance, 0.5 * kCurveTolerance}) {
         geometry::CurveFitSettings fit;
@@ -139,7 +133,7 @@ QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subreg
             return drawn;
         std::future<geometry::Topology> fittedCount;
         if (spareThread)
-            fittedCount = std::async(std::launch::async, [copy = ownCopy(fitted)] { return geometry::pathTopology(copy); });
+            fittedCount = std::async(std::launch::async, [copy = geometry::unsharedCopy(fitted)] { return geometry::pathTopology(copy); });
         const bool inside = geometry::filledArea(fitted.subtracted(subregion)) <= 0.1 * perimeter;
         if (!topology)
             topology = counted.valid() ? counted.get() : geometry::pathTopology(drawn);

@@ -34,4 +34,8 @@ CALLIPACK_CORE_EXPORT bool isFinitePath(const QPainterPath &path, double limit =
 /// The same for a polygon.
 CALLIPACK_CORE_EXPORT bool isFinitePolygon(const QPolygonF &polygon, double limit = 1e7);
 
+/// A copy of `path` with data of its own, fill rule included. A QPainterPath caches its bounds
+/// in its implicitly shared data, so two threads must not read one path's copies at once.
+CALLIPACK_CORE_EXPORT QPainterPath unsharedCopy(const QPainterPath &path);
+
 } // namespace callipack::geometry

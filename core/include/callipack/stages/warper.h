@@ -42,13 +42,17 @@ public:
     /// The warp for shift k in [0, shiftCount()). Safe to call from several threads at once.
     virtual WarpOutput warp(int shift) const = 0;
     /// The warp for shift k as the matcher scores it (§3.4): sourcePoints, warpedPoints,
-    /// warpedArea, regionArea and folded must be those of warp(shift); the outline may be left
-    /// empty, so a plan whose drawn outline is costly (the spine warp expands its strokes) draws
-    /// it only for the correspondences that are kept. The default is warp(shift).
+    /// warpedArea, regionArea and folded must be those of warp(shift) (but see scoresThinned());
+    /// the outline may be left empty, so a plan whose drawn outline is costly (the spine warp
+    /// expands its strokes) draws it only for the correspondences that are kept. The default is
+    /// warp(shift).
     virtual WarpOutput warpForScoring(int shift) const { return warp(shift); }
     /// True when warpForScoring() approximates warpedArea (or folded) to save time — a thinned
-    /// outline — so the host scores the cheapest few correspondences again with warp(). The
-    /// default, false: warpForScoring() gives warp()'s figures.
+    /// outline — so the host scores the cheapest few correspondences again with warp(). Such a
+    /// plan's warpForScoring() may also give every k-th of warp()'s sourcePoints and their
+    /// warpedPoints (the same subset for every shift it thins); the host then scores them with a
+    /// match plan of those points, and warp()'s with one of all of them. The default, false:
+    /// warpForScoring() gives warp()'s figures.
     virtual bool scoresThinned() const { return false; }
     /// Shifts in the order of what they vary — a turn's angle, say — so that neighbours in it
     /// warp alike (Warper 2.2, issue 16): the host searches them coarse to fine, every third
