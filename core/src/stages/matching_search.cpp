@@ -418,8 +418,10 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
             auto found = plans.find(e.job);
             if (found == plans.end())
                 found = plans.emplace(e.job, planOf(e.job)).first;
-            if (!found->second)
+            if (!found->second) {
+                drawnTorn[e.job] = true; // its plan could not be made again (choice.error says why)
                 continue;
+            }
             if (firstWhole(e.job, {e.scored}, *found->second))
                 break;
             drawnTorn[e.job] = true;
