@@ -100,6 +100,9 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         m_edges = parts->edges;
         m_pieces = parts->pieces;
         m_diagonals = parts->diagonals;
+        m_chordStart = parts->chordStart;
+        m_chordEdge = parts->chordEdge;
+        m_chordFrom = parts->chordFrom;
         m_toMask = parts->toMask;
         m_regionMask = parts->mask;
     } else {
@@ -114,6 +117,7 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         m_partition = convexPartition(m_regionSamples);
         m_whole = m_partition.method == ConvexPartition::Method::Whole;
         buildPieces();
+        buildChords();
         if (options.fitted)
             buildRegionMask(region, input.regionContours);
         auto made = std::make_shared<RegionParts>();
@@ -126,6 +130,9 @@ MeanValueWarpPlan::MeanValueWarpPlan(const stages::WarpInput &input, const PlanO
         made->edges = m_edges;
         made->pieces = m_pieces;
         made->diagonals = m_diagonals;
+        made->chordStart = m_chordStart;
+        made->chordEdge = m_chordEdge;
+        made->chordFrom = m_chordFrom;
         made->toMask = m_toMask;
         made->mask = m_regionMask;
         regionParts().insert(key, std::move(made));
@@ -267,8 +274,10 @@ void MeanValueWarpPlan::prepareScoring(const QVector<QPolygonF> &contours, int s
     // Every matchStride-th match point (all of them when there are few).
     const int matchPoints = int(m_px.size()) - m_contourPoints;
     const int matchStep = matchPoints < 16 * matchStride ? 1 : matchStride;
-    for (int i = m_contourPoints; i < int(m_px.size()); i += matchStep)
+    for (int i = m_contourPoints; i < int(m_px.size()); i += matchStep) {
         m_scoringPoints.push_back(i);
+        ++m_scoringMatchPoints;
+    }
     if (matchStep > 1) {
         for (int i = 0; i < m_contourPoints; ++i)
             m_inscribedScoringPoints.push_back(i);
@@ -296,6 +305,24 @@ stages::WarpOutput MeanValueWarpPlan::warpForScoring(int shift) const
     if (shift >= m_shifts) // an inscribed copy: its whole outline, the turns' match points
         return m_inscribedScoringPoints.empty() ? warp(shift) : warpInscribed(shift - m_shifts, &m_inscribedScoringPoints);
     return warpFitted(shift, &m_scoringPoints);
+}
+
+void MeanValueWarpPlan::buildChords()
+{
+    const QVector<QVector<int>> &pieces = m_partition.pieces;
+    m_chordStart.assign(size_t(pieces.size()) + 1, 0);
+    for (int p = 0; p < pieces.size(); ++p) {
+        const QVector<int> &indices = pieces[p];
+        const int size = int(indices.size());
+        for (int e = 0; e < size; ++e) {
+            const int a = indices[e], b = indices[e + 1 < size ? e + 1 : 0];
+            if (b != (a + 1) % m_n)
+                continue; // a diagonal
+            m_chordEdge.push_back(e);
+            m_chordFrom.push_back(a);
+        }
+        m_chordStart[size_t(p) + 1] = int(m_chordEdge.size());
+    }
 }
 
 void MeanValueWarpPlan::buildPieces()

@@ -181,6 +181,7 @@ private:
         std::vector<Edge> edges;
         std::vector<Piece> pieces;
         std::vector<std::pair<int, int>> diagonals;
+        std::vector<int> chordStart, chordEdge, chordFrom;
         QTransform toMask;
         QImage mask;
     };
@@ -200,6 +201,7 @@ private:
     static RegionCache &regionParts();
 
     void buildPieces();
+    void buildChords();
     void buildRegionMask(const QPolygonF &region, const QVector<QPolygonF> &regionContours);
     void buildFitted(double maxStretch, double maxTurn);
     /// Builds turn k's fitted correspondence (m_fx, m_fy, its lines and empty pieces).
@@ -255,6 +257,11 @@ private:
     std::vector<Edge> m_edges;
     std::vector<Piece> m_pieces;
     std::vector<std::pair<int, int>> m_diagonals; ///< region sample indices u → v
+    /// Each piece's sample chords a → a + 1 (its other edges are diagonals), in the piece's edge
+    /// order: piece p's are [m_chordStart[p], m_chordStart[p + 1]), each its edge index in the
+    /// piece (m_chordEdge) and its first sample a (m_chordFrom). The fitted warp's test of a
+    /// point beyond a hull chord looks at these.
+    std::vector<int> m_chordStart, m_chordEdge, m_chordFrom;
     std::vector<double> m_lines;     ///< per shift, per diagonal: nx, ny, c (unit normal, left +)
     std::vector<char> m_degenerate;  ///< per shift
 
@@ -298,6 +305,7 @@ private:
     std::vector<int> m_scoringPoints;
     std::vector<double> m_areaCorrection;
     std::vector<int> m_scoringContourSize; ///< per contour, its points in m_scoringPoints
+    int m_scoringMatchPoints = 0;          ///< the match points in m_scoringPoints
     /// With thinned match points: every contour point, then the scored match points — what an
     /// inscribed copy is scored on (its area exact, its match points those the turns are scored
     /// on); empty otherwise.

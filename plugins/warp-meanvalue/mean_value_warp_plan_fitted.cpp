@@ -202,30 +202,13 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
         }
     }
     // The hull chords (C_i's sample edges a → a + 1), once per warp rather than once per point
-    // and chord, and each piece's chords among its edges (the others are diagonals), in the
-    // piece's edge order.
+    // and chord; which of a piece's edges they are is the plan's (m_chordStart …).
     std::vector<double> chordX(n), chordY(n), chordLength(n);
     for (size_t a = 0; a < n; ++a) {
         const size_t b = (a + 1) % n;
         chordX[a] = hx[b] - hx[a];
         chordY[a] = hy[b] - hy[a];
         chordLength[a] = std::sqrt(chordX[a] * chordX[a] + chordY[a] * chordY[a]);
-    }
-    std::vector<size_t> chordStart(size_t(pieces.size()) + 1, 0);
-    std::vector<int> chordEdge, chordFrom; // per piece's chord: its edge index, its sample a
-    chordEdge.reserve(cornerStart.back());
-    chordFrom.reserve(cornerStart.back());
-    for (int p = 0; p < pieces.size(); ++p) {
-        const QVector<int> &indices = pieces[p];
-        const int size = int(indices.size());
-        for (int e = 0; e < size; ++e) {
-            const int a = indices[e], b = indices[e + 1 < size ? e + 1 : 0];
-            if (b != (a + 1) % m_n || !(chordLength[size_t(a)] > m_eps))
-                continue; // a diagonal, or a chord of no length
-            chordEdge.push_back(e);
-            chordFrom.push_back(a);
-        }
-        chordStart[size_t(p) + 1] = chordEdge.size();
     }
     // How far C_i reaches beyond its farthest chord (the largest sagitta, over C_i's vertices): a
     // point deeper inside C_i than that cannot lie beyond any chord — the ray from it away from a
@@ -267,12 +250,14 @@ stages::WarpOutput MeanValueWarpPlan::warpFitted(int shift, const std::vector<in
         if (!(m_hullDepth[size_t(i)] > sagitta)) {
             double worst = -m_eps;
             int edge = -1;
-            for (size_t t = chordStart[size_t(piece)]; t < chordStart[size_t(piece) + 1]; ++t) {
-                const size_t a = size_t(chordFrom[t]);
+            for (int t = m_chordStart[size_t(piece)]; t < m_chordStart[size_t(piece) + 1]; ++t) {
+                const size_t a = size_t(m_chordFrom[size_t(t)]);
+                if (!(chordLength[a] > m_eps))
+                    continue; // a chord of no length
                 const double distance = (chordX[a] * (py - hy[a]) - chordY[a] * (px - hx[a])) / chordLength[a];
                 if (distance < worst) {
                     worst = distance;
-                    edge = chordEdge[t];
+                    edge = m_chordEdge[size_t(t)];
                 }
             }
             if (edge >= 0) {

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 namespace callipack::warp {
 
@@ -230,9 +229,7 @@ void MeanValueWarpPlan::reserveOutput(stages::WarpOutput &output, bool thinned) 
         output.outline[int(c)].reserve(thinned && c < m_scoringContourSize.size()
                                            ? m_scoringContourSize[c]
                                            : m_contourEnd[c] - (c > 0 ? m_contourEnd[c - 1] : 0));
-    const int matchPoints = thinned && !m_scoringPoints.empty()
-        ? int(m_scoringPoints.size()) - std::accumulate(m_scoringContourSize.begin(), m_scoringContourSize.end(), 0)
-        : int(m_px.size()) - m_contourPoints;
+    const int matchPoints = thinned && !m_scoringPoints.empty() ? m_scoringMatchPoints : int(m_px.size()) - m_contourPoints;
     output.sourcePoints.reserve(matchPoints);
     output.warpedPoints.reserve(matchPoints);
 }

@@ -13,14 +13,20 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
     // The defaults and ranges repeat warp_meanvalue.json; the host normally passes resolved values.
     PlanOptions options;
     bool ok = true;
-    if (parameters.contains(QStringLiteral("matchPoints"))) {
-        const QVariant value = parameters.value(QStringLiteral("matchPoints"));
-        options.matchPoints = value.toInt(&ok);
-        if (!ok || options.matchPoints < 8 || options.matchPoints > 5000)
-            throw stages::StageError(
-                QStringLiteral("warp-meanvalue: \"matchPoints\" must be an integer in [8, 5000], "
-                               "not \"%1\"").arg(value.toString()));
-    }
+    // An integer parameter in [least, most], when given.
+    auto integer = [&](const QString &name, int least, int most, int &into) {
+        if (!parameters.contains(name))
+            return;
+        const QVariant value = parameters.value(name);
+        into = value.toInt(&ok);
+        if (!ok || into < least || into > most)
+            throw stages::StageError(QStringLiteral("warp-meanvalue: \"%1\" must be an integer in [%2, %3], not \"%4\"")
+                                         .arg(name)
+                                         .arg(least)
+                                         .arg(most)
+                                         .arg(value.toString()));
+    };
+    integer(QStringLiteral("matchPoints"), 8, 5000, options.matchPoints);
     if (parameters.contains(QStringLiteral("maxEdge"))) {
         const QVariant value = parameters.value(QStringLiteral("maxEdge"));
         options.maxEdgeFraction = value.toDouble(&ok);
@@ -80,22 +86,8 @@ std::unique_ptr<stages::WarpPlan> MeanValueWarper::plan(const stages::WarpInput 
                 QStringLiteral("warp-meanvalue: \"inscribe\" must be a number in [0, 1], "
                                "not \"%1\"").arg(value.toString()));
     }
-    if (parameters.contains(QStringLiteral("scoringStride"))) {
-        const QVariant value = parameters.value(QStringLiteral("scoringStride"));
-        options.scoringStride = value.toInt(&ok);
-        if (!ok || options.scoringStride < 1 || options.scoringStride > 16)
-            throw stages::StageError(
-                QStringLiteral("warp-meanvalue: \"scoringStride\" must be an integer in [1, 16], "
-                               "not \"%1\"").arg(value.toString()));
-    }
-    if (parameters.contains(QStringLiteral("scoringMatchStride"))) {
-        const QVariant value = parameters.value(QStringLiteral("scoringMatchStride"));
-        options.scoringMatchStride = value.toInt(&ok);
-        if (!ok || options.scoringMatchStride < 1 || options.scoringMatchStride > 4)
-            throw stages::StageError(
-                QStringLiteral("warp-meanvalue: \"scoringMatchStride\" must be an integer in [1, 4], "
-                               "not \"%1\"").arg(value.toString()));
-    }
+    integer(QStringLiteral("scoringStride"), 1, 16, options.scoringStride);
+    integer(QStringLiteral("scoringMatchStride"), 1, 4, options.scoringMatchStride);
     if (parameters.contains(QStringLiteral("coarseTurns"))) {
         const QVariant value = parameters.value(QStringLiteral("coarseTurns"));
         const QString text = value.toString().trimmed().toLower();

@@ -429,33 +429,30 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
         for (const Job *job : tried)
             if (drawnTorn.count(job) && (whole.empty() || whole.front().job != job))
                 choice.torn.append(job);
-    }
-    // With a judge that re-ranks: the first whole drawing of each of the cheapest candidates.
-    for (const Job *job : ranked) {
-        if (rerank == 0)
-            break;
-        if (int(tried.size()) >= std::max(kCandidatesChecked, rerank) || int(whole.size()) >= wanted)
-            break;
-        progress.checkCanceled();
-        tried.push_back(job);
-        budget = std::max(budget, int(job->best.size())); // the cheapest few are always drawn
-        const std::shared_ptr<WarpPlan> plan = planOf(job);
-        if (plan && !firstWhole(job, job->best, *plan))
-            choice.torn.append(job);
-        else if (!plan)
-            choice.torn.append(job);
-    }
-    // None of the cheapest correspondences is whole: the candidates' other ones, cheapest
-    // first, within a budget of drawings — among them the warper's unwarped, inscribed copy
-    // when it offers one, which a cut can only trim (issue 13: "pick another correspondence").
-    if (whole.empty() && rerank > 0) {
-        budget = kFallbackDrawings;
-        for (const Job *job : tried) {
-            progress.checkCanceled();
-            const std::shared_ptr<WarpPlan> plan = planOf(job);
-            if (plan && firstWhole(job, job->rest, *plan)) {
-                choice.torn.removeAll(job);
+    } else {
+        // With a judge that re-ranks: the first whole drawing of each of the cheapest candidates.
+        for (const Job *job : ranked) {
+            if (int(tried.size()) >= std::max(kCandidatesChecked, rerank) || int(whole.size()) >= wanted)
                 break;
+            progress.checkCanceled();
+            tried.push_back(job);
+            budget = std::max(budget, int(job->best.size())); // the cheapest few are always drawn
+            const std::shared_ptr<WarpPlan> plan = planOf(job);
+            if (!plan || !firstWhole(job, job->best, *plan))
+                choice.torn.append(job);
+        }
+        // None of the cheapest correspondences is whole: the candidates' other ones, cheapest
+        // first, within a budget of drawings — among them the warper's unwarped, inscribed copy
+        // when it offers one, which a cut can only trim (issue 13: "pick another correspondence").
+        if (whole.empty()) {
+            budget = kFallbackDrawings;
+            for (const Job *job : tried) {
+                progress.checkCanceled();
+                const std::shared_ptr<WarpPlan> plan = planOf(job);
+                if (plan && firstWhole(job, job->rest, *plan)) {
+                    choice.torn.removeAll(job);
+                    break;
+                }
             }
         }
     }
