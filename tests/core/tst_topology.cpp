@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <future>
 #include <initializer_list>
 
 using namespace callipack;
@@ -31,6 +32,7 @@ private slots:
     void checkGlyphComparesWithTheLetter();
     void openAndSelfIntersectingContours();
     void agreesWithAnAntialiasedFill();
+    void rememberedTopologiesSurviveEviction();
 
 private:
     GlyphProvider m_glyphs;
@@ -314,6 +316,38 @@ void TestTopology::agreesWithAnAntialiasedFill()
     QCOMPARE(shapes, 3 * 13 * 2 * 3);
     QVERIFY2(ink > 100000, qPrintable(QString::number(ink)));
     QVERIFY2(double(differ) <= 0.005 * double(ink), qPrintable(QStringLiteral("%1 of %2 ink pixels differ").arg(differ).arg(ink)));
+}
+
+void TestTopology::rememberedTopologiesSurviveEviction()
+{
+    // glyphTopology() remembers the last 256 outlines, found by a hash of their exact elements:
+    // 400 outlines of 1–3 squares, with or without a hole, each a hair apart from the others
+    // (every key distinct), asked from two threads at once, then the first ones again (forgotten
+    // since) and the last ones (remembered), must each give the pieces and holes it has.
+    auto outline = [](int k) {
+        QPainterPath p;
+        p.setFillRule(Qt::OddEvenFill);
+        const double nudge = 1e-6 * k; // a different key for every k, the same shape
+        for (int s = 0; s <= k % 3; ++s) {
+            p.addRect(QRectF(0.3 * s + nudge, 0.0, 0.2, 0.2));
+            if (k % 2)
+                p.addRect(QRectF(0.3 * s + 0.05 + nudge, 0.05, 0.1, 0.1));
+        }
+        return p;
+    };
+    auto expected = [](int k) { return Topology{k % 3 + 1, k % 2 ? k % 3 + 1 : 0}; };
+    auto ask = [&](int from, int to) {
+        int wrong = 0;
+        for (int k = from; k < to; ++k)
+            wrong += glyphTopology(outline(k)) == expected(k) ? 0 : 1;
+        return wrong;
+    };
+    std::future<int> other = std::async(std::launch::async, ask, 200, 400);
+    QCOMPARE(ask(0, 200), 0);
+    QCOMPARE(other.get(), 0);
+    QCOMPARE(ask(0, 50), 0);
+    QCOMPARE(ask(350, 400), 0);
+    QCOMPARE(ask(0, 400), 0);
 }
 
 QTEST_MAIN(TestTopology)

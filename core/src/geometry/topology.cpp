@@ -9,8 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <iterator>
 #include <list>
 #include <mutex>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace callipack::geometry {
@@ -215,14 +219,18 @@ Topology pathTopology(const QPainterPath &path, double pixelsPerUnit, double spe
 Topology glyphTopology(const QPainterPath &emOutline, double speck)
 {
     // Remembered for the last few outlines (issue 16: re-matching one letter asks it of the same
-    // eight candidate glyphs on every mouse move, 0.3 ms each). The key is the outline's exact
-    // elements and fill rule: QPainterPath's == is fuzzy.
+    // eight candidate glyphs on every mouse move, 0.3 ms each), found by a hash of the key (a
+    // 200-letter text asks it 1,600 times: a scan of the list under the lock kept the second
+    // thread waiting). The key is the outline's exact elements and fill rule: QPainterPath's ==
+    // is fuzzy.
     struct Entry {
         std::vector<double> key;
+        size_t hash = 0;
         Topology topology;
     };
     static std::mutex mutex;
     static std::list<Entry> recent;
+    static std::unordered_multimap<size_t, std::list<Entry>::iterator> index;
     constexpr size_t kRemembered = 256;
     std::vector<double> key;
     key.reserve(size_t(emOutline.elementCount()) * 3 + 2);
@@ -234,23 +242,42 @@ Topology glyphTopology(const QPainterPath &emOutline, double speck)
         key.push_back(e.x);
         key.push_back(e.y);
     }
+    const size_t hash = std::hash<std::string_view>()(
+        std::string_view(reinterpret_cast<const char *>(key.data()), key.size() * sizeof(double)));
     auto same = [&](const Entry &entry) {
-        return entry.key.size() == key.size() && std::memcmp(entry.key.data(), key.data(), key.size() * sizeof(double)) == 0;
+        return entry.hash == hash && entry.key.size() == key.size()
+            && std::memcmp(entry.key.data(), key.data(), key.size() * sizeof(double)) == 0;
+    };
+    auto find = [&]() -> std::list<Entry>::iterator {
+        const auto range = index.equal_range(hash);
+        for (auto it = range.first; it != range.second; ++it)
+            if (same(*it->second))
+                return it->second;
+        return recent.end();
     };
     {
         const std::lock_guard<std::mutex> lock(mutex);
-        for (auto it = recent.begin(); it != recent.end(); ++it)
-            if (same(*it)) {
-                recent.splice(recent.begin(), recent, it);
-                return it->topology;
-            }
+        const auto found = find();
+        if (found != recent.end()) {
+            recent.splice(recent.begin(), recent, found); // iterators stay valid
+            return found->topology;
+        }
     }
     const Topology topology = pathTopology(emOutline, 150.0, speck);
     const std::lock_guard<std::mutex> lock(mutex);
-    if (std::none_of(recent.begin(), recent.end(), same)) {
-        recent.push_front({std::move(key), topology});
-        if (recent.size() > kRemembered)
+    if (find() == recent.end()) {
+        recent.push_front({std::move(key), hash, topology});
+        index.emplace(hash, recent.begin());
+        if (recent.size() > kRemembered) {
+            const auto last = std::prev(recent.end());
+            const auto range = index.equal_range(last->hash);
+            for (auto it = range.first; it != range.second; ++it)
+                if (it->second == last) {
+                    index.erase(it);
+                    break;
+                }
             recent.pop_back();
+        }
     }
     return topology;
 }

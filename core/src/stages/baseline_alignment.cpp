@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <callipack/stages/baseline_alignment.h>
 
+#include "parallel_for.h"
+
 #include <QPainter>
 
 #include <algorithm>
@@ -40,6 +42,16 @@ BaselineRoom::BaselineRoom(const QPainterPath &glyph, double baseline, const QPa
     painter.setTransform(m_toMask);
     painter.drawPath(subregion);
     painter.end();
+    // Each row's inside cells (> 200) as bits, for fits().
+    m_words = (size_t(width) + 63) / 64;
+    m_rowBits.assign(m_words * size_t(height), 0);
+    for (int row = 0; row < height; ++row) {
+        const uchar *cells = m_mask.constScanLine(row);
+        uint64_t *bits = m_rowBits.data() + size_t(row) * m_words;
+        for (int c = 0; c < width; ++c)
+            if (cells[c] > 200)
+                bits[size_t(c) / 64] |= uint64_t(1) << (c % 64);
+    }
 
     m_reach = box.height();
     m_anchorX = ink.center().x();
@@ -65,36 +77,72 @@ BaselineRoom::BaselineRoom(const QPainterPath &glyph, double baseline, const QPa
 bool BaselineRoom::fits(double y, double s, double *x) const
 {
     // The anchor's column c is free when every point lands inside; tested for all columns at
-    // once, point by point, until none is left.
+    // once, point by point, until none is left: the free columns are bits, and a point at a
+    // whole number d of cells right of the anchor's column keeps those whose cell c + d of its
+    // row is inside (issue 16: a row's inside cells are bits too, shifted and and-ed a word at
+    // a time).
     const int width = m_mask.width(), height = m_mask.height();
     const double a = m_cellsPerUnit;
     const QPointF origin = m_toMask.map(QPointF(0.0, y));
-    // The columns still free, in order: each point looks only at those (issue 16: most are
-    // ruled out by the first few points).
-    std::vector<int> columns(static_cast<size_t>(width));
-    for (int c = 0; c < width; ++c)
-        columns[size_t(c)] = c;
-    for (size_t k = 0; k < m_x.size() && !columns.empty(); ++k) {
+    const size_t words = m_words;
+    std::vector<uint64_t> free(words, ~uint64_t(0));
+    if (width % 64)
+        free.back() = (uint64_t(1) << (width % 64)) - 1;
+    auto any = [&] { return std::any_of(free.cbegin(), free.cend(), [](uint64_t w) { return w != 0; }); };
+    for (size_t k = 0; k < m_x.size() && any(); ++k) {
         const int row = int(std::floor(origin.y() + a * s * m_y[k]));
         if (row < 0 || row >= height)
             return false;
-        const uchar *cells = m_mask.constScanLine(row);
+        const uint64_t *inside = m_rowBits.data() + size_t(row) * words;
         const double offset = a * s * m_x[k];
-        columns.erase(std::remove_if(columns.begin(), columns.end(),
-                                     [&](int c) {
-                                         const int column = int(std::floor(c + 0.5 + offset));
-                                         return column < 0 || column >= width || cells[column] <= 200;
-                                     }),
-                      columns.end());
+        // Column c of the point is ⌊c + 0.5 + offset⌋: c + ⌊0.5 + offset⌋ unless 0.5 + offset is
+        // so near a whole number that the two could round apart, where each column is tested
+        // as the sum gives it.
+        const double u = 0.5 + offset;
+        const double whole = std::floor(u);
+        if (!(u - whole > 1e-9 && whole + 1.0 - u > 1e-9)) {
+            const uchar *cells = m_mask.constScanLine(row);
+            for (int c = 0; c < width; ++c) {
+                uint64_t &w = free[size_t(c) / 64];
+                const uint64_t bit = uint64_t(1) << (c % 64);
+                if (!(w & bit))
+                    continue;
+                const int column = int(std::floor(c + 0.5 + offset));
+                if (column < 0 || column >= width || cells[column] <= 200)
+                    w &= ~bit;
+            }
+            continue;
+        }
+        // free &= inside >> d (bits beyond the row are outside).
+        const long long d = static_cast<long long>(whole);
+        if (d >= width || d <= -width) {
+            std::fill(free.begin(), free.end(), 0);
+            break;
+        }
+        for (size_t i = 0; i < words; ++i) {
+            // Bit c of the shifted row is bit c + d of `inside`.
+            const long long first = static_cast<long long>(i) * 64 + d; // the bit that lands on bit 0 of word i
+            uint64_t shifted = 0;
+            const long long w0 = first >= 0 ? first / 64 : -((-first + 63) / 64);
+            const int r = int(first - w0 * 64); // 0..63
+            auto word = [&](long long at) -> uint64_t {
+                return at >= 0 && at < static_cast<long long>(words) ? inside[size_t(at)] : 0;
+            };
+            shifted = word(w0) >> r;
+            if (r)
+                shifted |= word(w0 + 1) << (64 - r);
+            free[i] &= shifted;
+        }
     }
-    if (columns.empty())
+    if (!any())
         return false;
     // The free column nearest the glyph's own.
     const double own = m_toMask.map(QPointF(m_anchorX, y)).x() - 0.5;
     int best = -1;
-    for (const int c : columns)
-        if (best < 0 || std::abs(c - own) < std::abs(best - own))
-            best = c;
+    for (int c = 0; c < width; ++c)
+        if ((free[size_t(c) / 64] >> (c % 64)) & 1)
+            if (best < 0 || std::abs(c - own) < std::abs(best - own))
+                best = c;
     // Back to the container frame: the mask is the frame scaled by a and shifted.
     *x = m_anchorX + (best - own) / a;
     return true;
@@ -134,7 +182,7 @@ double BaselineRoom::fitAt(double y, double least, QTransform *moved) const
     return s;
 }
 
-QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items)
+QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items, int threads)
 {
     const int n = items.size();
     QVector<BaselineMove> moves(n);
@@ -174,38 +222,42 @@ QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items)
         QTransform transform;
     };
     std::vector<std::vector<Place>> places(static_cast<size_t>(n));
-    for (const std::vector<int> &run : runs) {
-        if (run.size() < 2)
-            continue;
-        for (const int i : run) {
-            const BaselineSlot &s = items[i];
-            places[size_t(i)].push_back({s.baseline, 1.0, QTransform()});
-            if (!s.room || !s.room->isValid())
+    // Each glyph's places are its own (its room, the run's baselines): on every thread.
+    std::vector<std::pair<const std::vector<int> *, int>> movable;
+    for (const std::vector<int> &run : runs)
+        if (run.size() >= 2)
+            for (const int i : run)
+                movable.push_back({&run, i});
+    parallelFor(movable.size(), threads, [&](size_t m, int) {
+        const std::vector<int> &run = *movable[m].first;
+        const int i = movable[m].second;
+        const BaselineSlot &s = items[i];
+        places[size_t(i)].push_back({s.baseline, 1.0, QTransform()});
+        if (!s.room || !s.room->isValid())
+            return;
+        // The other glyphs' baselines (one of them becomes the run's), and a ladder between.
+        std::vector<double> tries;
+        for (const int j : run)
+            if (j != i)
+                tries.push_back(items[j].baseline);
+        const double reach = s.room->reach();
+        for (int k = -kPlaces; k <= kPlaces; ++k)
+            if (k != 0)
+                tries.push_back(s.baseline + reach * double(k) / kPlaces);
+        const size_t neighbours = run.size() - 1; // the first tries are their baselines
+        for (size_t k = 0; k < tries.size(); ++k) {
+            const double y = tries[k];
+            if (std::abs(y - s.baseline) > reach || std::abs(y - s.baseline) < 1e-9)
                 continue;
-            // The other glyphs' baselines (one of them becomes the run's), and a ladder between.
-            std::vector<double> tries;
-            for (const int j : run)
-                if (j != i)
-                    tries.push_back(items[j].baseline);
-            const double reach = s.room->reach();
-            for (int k = -kPlaces; k <= kPlaces; ++k)
-                if (k != 0)
-                    tries.push_back(s.baseline + reach * double(k) / kPlaces);
-            const size_t neighbours = run.size() - 1; // the first tries are their baselines
-            for (size_t k = 0; k < tries.size(); ++k) {
-                const double y = tries[k];
-                if (std::abs(y - s.baseline) > reach || std::abs(y - s.baseline) < 1e-9)
-                    continue;
-                Place p;
-                p.y = y;
-                p.scale = s.room->fitAt(p.y, kLeastScale, &p.transform);
-                if (!(p.scale > 0.0) && k < neighbours)
-                    p.scale = s.room->fitAt(p.y, kDroppedScale, &p.transform);
-                if (p.scale > 0.0)
-                    places[size_t(i)].push_back(p);
-            }
+            Place p;
+            p.y = y;
+            p.scale = s.room->fitAt(p.y, kLeastScale, &p.transform);
+            if (!(p.scale > 0.0) && k < neighbours)
+                p.scale = s.room->fitAt(p.y, kDroppedScale, &p.transform);
+            if (p.scale > 0.0)
+                places[size_t(i)].push_back(p);
         }
-    }
+    });
     // A run's baseline T: of the baselines its glyphs have now, the one that costs least when
     // each glyph takes its cheapest place, ((y − T) / h)² + (1 − s), h the run's mean height.
     for (const std::vector<int> &run : runs) {

@@ -183,8 +183,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
             job.region = &regions[i];
             job.regionContours = &regionContours[i];
             job.subregion = &subregionPaths[i];
-            job.expected = geometry::glyphTopology(project.letters[i].shape);
-            job.contours = glyphContours(project.letters[i].shape, *job.region, settings.flattenTolerance);
+            job.em = project.letters[i].shape;
             addJobs(std::move(job));
             continue;
         }
@@ -234,8 +233,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
                 job.region = &regions[i];
                 job.regionContours = &regionContours[i];
                 job.subregion = &subregionPaths[i];
-                job.expected = geometry::glyphTopology(outline->path);
-                job.contours = glyphContours(outline->path, *job.region, settings.flattenTolerance);
+                job.em = outline->path;
                 addJobs(std::move(job));
                 any = jobsOf(i) > 0;
             }
@@ -259,6 +257,15 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     if (wanted.isEmpty())
         return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
 
+    // Each candidate's pieces and holes and its outline at the region's scale, on every thread
+    // (a job's em outline is its own copy: a QPainterPath caches its bounds in shared data).
+    parallelFor(jobs.size(), settings.threads, [&](size_t j, int) {
+        Job &job = jobs[j];
+        job.em = geometry::unsharedCopy(job.em);
+        job.expected = geometry::glyphTopology(job.em);
+        job.contours = glyphContours(job.em, *job.region, settings.flattenTolerance);
+        job.em = QPainterPath();
+    });
     for (Job &job : jobs)
         job.keepPlan = jobs.size() <= kJobsKeepingPlans;
     progress.report(0.0, QStringLiteral("Matching %1 candidate glyphs").arg(jobs.size()));
@@ -348,7 +355,7 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
     punctuationAtTextSize(project, glyphs, subregionPaths, out);
     // A text in columns stands on no shared baseline (its letters are stacked).
     if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
-        alignToBaselines(project, glyphs, subregionPaths, out);
+        alignToBaselines(project, glyphs, subregionPaths, out, settings.threads);
     // The outlines as drawn, in their final places: a few curves each (issue 18), glyph by
     // glyph on every thread (each glyph in its own subregion).
     const QHash<int, QPainterPath> &paths = subregionPaths;

@@ -7,22 +7,22 @@
 #include <callipack/geometry/topology.h>
 #include <callipack/stages/glyph_matching.h>
 
+#include "parallel_for.h"
+
 #include <QHash>
 #include <QPainterPath>
 #include <QPolygonF>
 #include <QString>
 #include <QVector>
 
-#include <atomic>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
 namespace callipack::stages::matching {
 
+using stages::parallelFor;
+using stages::threadCount;
 using model::GlyphCandidate;
 using model::MatchCosts;
 using model::ProjectData;
@@ -40,6 +40,7 @@ struct Job {
     const Warper *warper = nullptr; // the warper this job tries (candidate.warper names it)
     const QVariantMap *warperParameters = nullptr;
     GlyphCandidate candidate;       // costs and shift filled in by the job
+    QPainterPath em;                // the glyph in em units, until contours and expected are made
     QVector<QPolygonF> contours;    // the glyph, flattened at the region's scale
     const QPolygonF *region = nullptr;
     const QVector<QPolygonF> *regionContours = nullptr;
@@ -76,41 +77,6 @@ QPainterPath smoothOutline(const QPainterPath &drawn, const QPainterPath &subreg
 // along a warper's shift order, those a coarse-to-fine search reaches; the job keeps its
 // cheapest few, best first.
 void evaluate(Job &job, const MatchSettings &settings, const Progress &progress);
-
-/// `threads`, or the machine's hardware threads when it is 0 or less.
-int threadCount(int threads);
-
-/// Runs body(i, thread) for i in [0, count) on up to `threads` threads (thread in [0, threads));
-/// the first exception thrown stops the others from starting more and is rethrown.
-template <typename Body>
-void parallelFor(size_t count, int threads, Body &&body)
-{
-    threads = threadCount(threads);
-    std::atomic<size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    auto worker = [&](int thread) {
-        for (size_t i = next++; i < count; i = next++) {
-            try {
-                body(i, thread);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure)
-                    failure = std::current_exception();
-                next = count;
-                return;
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min<int>(threads, int(count)); ++t)
-        pool.emplace_back(worker, t);
-    worker(0);
-    for (std::thread &t : pool)
-        t.join();
-    if (failure)
-        std::rethrow_exception(failure);
-}
 
 /// What the choice among a letter's candidates found.
 struct Choice {
@@ -159,8 +125,8 @@ int punctuationAtTextSize(const ProjectData &project, const geometry::GlyphProvi
 
 /// The newly matched glyphs that leave room in their subregions moved onto their neighbours'
 /// baselines (stages/baseline_alignment.h); the project's other glyphs, torn ones and hand
-/// edits hold still and are what the new ones align to.
+/// edits hold still and are what the new ones align to. `threads` as parallelFor's.
 void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider &glyphs,
-                      const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched);
+                      const QHash<int, QPainterPath> &subregions, QVector<WarpedGlyph> &matched, int threads = 1);
 
 } // namespace callipack::stages::matching

@@ -302,12 +302,6 @@ void evaluate(Job &job, const MatchSettings &settings, const Progress &progress)
     }
 }
 
-int threadCount(int threads)
-{
-    // Asked once: glibc reads /sys for it on every call (0.8 % of a one-letter re-match).
-    static const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
-    return threads > 0 ? threads : hardware;
-}
 
 Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &settings, JudgeSession *judge,
               const Progress &progress)
@@ -484,3 +478,14 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
 }
 
 } // namespace callipack::stages::matching
+
+namespace callipack::stages {
+
+int threadCount(int threads)
+{
+    // Asked once: glibc reads /sys for it on every call (0.8 % of a one-letter re-match).
+    static const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
+    return threads > 0 ? threads : hardware;
+}
+
+} // namespace callipack::stages

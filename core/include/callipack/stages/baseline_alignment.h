@@ -14,6 +14,7 @@
 #include <QTransform>
 #include <QVector>
 
+#include <cstdint>
 #include <vector>
 
 namespace callipack::stages {
@@ -36,12 +37,14 @@ public:
 
 private:
     bool fits(double y, double s, double *x) const;
-    QImage m_mask;         // the subregion, 255 where inside (geometry::rasterizeFilled)
+    QImage m_mask;         // the subregion, antialiased: inside where above 200
     QTransform m_toMask;   // container frame → mask cells
     double m_cellsPerUnit = 1.0;
     double m_reach = 0.0;
     double m_anchorX = 0.0, m_anchorY = 0.0; // the glyph's baseline point, container frame
     std::vector<double> m_x, m_y; // outline points about the anchor, container units
+    std::vector<uint64_t> m_rowBits; // per row of m_mask, its inside cells as bits
+    size_t m_words = 0;              // 64-bit words a row
 };
 
 /// One glyph of a text, in reading order, for alignBaselines().
@@ -69,6 +72,8 @@ struct BaselineMove {
 /// a place costs ((y − T) / h)² + ½ (1 − s²) for the run's baseline T, its mean height h and
 /// the scale s it fits at there (never under 0.85; where it is, s = 1). T is the baseline of one of
 /// the run's glyphs: the one whose run total, each glyph at its cheapest place, is least.
-CALLIPACK_CORE_EXPORT QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items);
+/// The glyphs' places are found on up to `threads` threads (0: the machine's); the same moves
+/// for any count.
+CALLIPACK_CORE_EXPORT QVector<BaselineMove> alignBaselines(const QVector<BaselineSlot> &items, int threads = 1);
 
 } // namespace callipack::stages
