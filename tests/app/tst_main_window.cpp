@@ -940,12 +940,15 @@ void TestMainWindow::correspondencePlotStepsAndChooses()
     const callipack::model::WarpedGlyph after = project.glyphs()[g];
     QCOMPARE(after.chosen.shift, k);
     QVERIFY(after.chosen.sameGlyphAs(before.chosen));
-    // The plot's cost of a turn that was not among the cheapest rescored on every point is its
-    // thinned one — a thinned outline and half the match points (docs/warping-and-matching.md,
-    // "Ranking the turns on a thinned outline" and "Turns ranked on half the match points"): the
-    // glyph drawn costs that within several percent (5.5 % here).
-    QVERIFY2(std::abs(after.chosen.costs.total - drawn.shiftCosts[k]) <= 0.08 * drawn.shiftCosts[k],
-             qPrintable(QStringLiteral("%1 against %2").arg(after.chosen.costs.total).arg(drawn.shiftCosts[k])));
+    // The search ranked the turns on thinned points (docs/warping-and-matching.md, "Ranking the
+    // turns on a thinned outline"): what it stored for a turn not among the cheapest it rescored
+    // is off by several percent, but the plot shows every scored turn's Δ on every point, as the
+    // glyph drawn there costs (to the search's rounding).
+    QVERIFY2(std::abs(after.chosen.costs.total - plot->cost(k)) <= 1e-4,
+             qPrintable(QStringLiteral("%1 against %2 plotted (%3 stored by the search)")
+                            .arg(after.chosen.costs.total).arg(plot->cost(k)).arg(drawn.shiftCosts[k])));
+    for (int shift = 0; shift < plot->shiftCount(); ++shift)
+        QCOMPARE(std::isnan(plot->cost(shift)), std::isnan(drawn.shiftCosts[shift])); // the same turns scored
     QVERIFY(after.outline != before.outline);
     QCOMPARE(after.candidates, before.candidates);
     QCOMPARE(letters->correspondencePlot()->shown(), k); // the plot follows the drawn shift

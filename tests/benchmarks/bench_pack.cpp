@@ -103,6 +103,26 @@ void BM_RematchOneLetter(benchmark::State &state)
 }
 BENCHMARK(BM_RematchOneLetter)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+void BM_ExactCorrespondenceCurve(benchmark::State &state)
+{
+    // The candidate browser's Fig. 9 curve of letter 3's chosen candidate: every correspondence
+    // its search scored, Δ on every point (what the editor computes when the letter is shown).
+    Fixture &f = fixture();
+    const int index = 3;
+    stages::SimpleProgress progress;
+    QString error;
+    const auto matched = stages::matchGlyphs(f.sample, {index}, f.glyphs, f.settings, progress, &error);
+    if (!matched || matched->isEmpty() || matched->first().candidates.isEmpty()) {
+        state.SkipWithError(qPrintable(error));
+        return;
+    }
+    const model::GlyphCandidate candidate = matched->first().candidates.first();
+    QByteArray ranks;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(stages::exactShiftCosts(f.sample, index, candidate, f.glyphs, f.settings, &ranks, &error));
+}
+BENCHMARK(BM_ExactCorrespondenceCurve)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_DrawAndExportPacking(benchmark::State &state)
 {
     Fixture &f = fixture();

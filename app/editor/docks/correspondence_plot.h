@@ -2,6 +2,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QtNumeric>
 #include <QVector>
 #include <QWidget>
 
@@ -23,6 +24,10 @@ public:
     void setShown(int shift);
     int shown() const { return m_shown; }
     int shiftCount() const { return int(m_costs.size()); }
+    /// Δ plotted at `shift` (NaN where none is).
+    double cost(int shift) const { return shift >= 0 && shift < m_costs.size() ? m_costs[shift] : qQNaN(); }
+    /// The rank plotted at `shift` ('3' where none is).
+    char rank(int shift) const { return shift >= 0 && shift < m_ranks.size() ? m_ranks[shift] : '3'; }
     /// The shift at widget x (clamped), for clicks and tests.
     int shiftAt(double x) const;
 

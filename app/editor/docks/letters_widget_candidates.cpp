@@ -133,7 +133,18 @@ void LettersWidget::updateCorrespondence()
     const model::GlyphCandidate &c = glyph.candidates[row];
     const bool drawn = c.sameGlyphAs(glyph.chosen);
     const int shown = drawn ? glyph.chosen.shift : c.shift;
-    m_plot->setCurve(c.shiftCosts, c.shiftRanks, drawn ? glyph.chosen.shift : -1, shown);
+    // The search may have ranked the correspondences on thinned points (issue 16); the curve
+    // shows each scored one's Δ on every point, as the glyph drawn at it would cost (about 8 ms
+    // for a letter of the sample), else the search's.
+    QString error;
+    const std::optional<stages::MatchSettings> settings = m_settings ? m_settings(&error) : std::nullopt;
+    QByteArray ranks = c.shiftRanks;
+    std::optional<QVector<double>> costs;
+    if (settings && !c.shiftCosts.isEmpty())
+        costs = stages::exactShiftCosts(m_project->data(), letter, c, m_glyphs, *settings, &ranks, &error);
+    if (!costs)
+        ranks = c.shiftRanks;
+    m_plot->setCurve(costs ? *costs : c.shiftCosts, ranks, drawn ? glyph.chosen.shift : -1, shown);
     showShift(shown);
 }
 

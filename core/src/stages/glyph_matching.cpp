@@ -386,9 +386,17 @@ QVector<WarpedGlyph> mergeGlyphs(const QVector<WarpedGlyph> &glyphs, const QVect
     return kept;
 }
 
-std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter, const GlyphCandidate &candidate,
-                                         const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
-                                         QString *error)
+namespace {
+
+/// What warpCandidate() and exactShiftCosts() warp: one candidate's plan in its letter's subregion.
+struct CandidatePlan {
+    std::unique_ptr<WarpPlan> plan;
+    QPainterPath subregion;
+};
+
+std::optional<CandidatePlan> candidatePlan(const ProjectData &project, int letter, const GlyphCandidate &candidate,
+                                           const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
+                                           QString *error)
 {
     auto setError = [&](const QString &message) {
         if (error)
@@ -428,14 +436,47 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
     }
     if (!warper)
         return setError(QStringLiteral("no warper to warp with"));
+    CandidatePlan made;
+    made.subregion = s->path;
+    made.plan = warper->plan({glyphContours(source, region, settings.flattenTolerance), region, settings.samples,
+                              geometry::flattenPath(s->path, settings.flattenTolerance)},
+                             *parameters);
+    return made;
+}
+
+/// Δ of one warp on every point (a warper may rank on thinned ones: WarpPlan::scoresThinned).
+std::optional<MatchCosts> exactCosts(const WarpOutput &out, const MatchSettings &settings)
+{
+    if (!settings.matcher || !geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea)
+        || !std::isfinite(out.regionArea))
+        return std::nullopt;
+    const std::unique_ptr<MatchPlan> match = settings.matcher->plan(out.sourcePoints, settings.matcherParameters);
+    const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+    if (!std::isfinite(c.total) || !std::isfinite(c.shape) || !std::isfinite(c.orientation) || !std::isfinite(c.area))
+        return std::nullopt;
+    return c;
+}
+
+} // namespace
+
+std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter, const GlyphCandidate &candidate,
+                                         const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
+                                         QString *error)
+{
+    auto setError = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
     try {
-        const std::unique_ptr<WarpPlan> plan = warper->plan(
-            {glyphContours(source, region, settings.flattenTolerance), region, settings.samples,
-             geometry::flattenPath(s->path, settings.flattenTolerance)},
-            *parameters);
-        if (candidate.shift < 0 || candidate.shift >= plan->shiftCount())
+        QString message;
+        std::optional<CandidatePlan> made = candidatePlan(project, letter, candidate, glyphs, settings, &message);
+        if (!made)
+            return setError(message);
+        const WarpPlan &plan = *made->plan;
+        if (candidate.shift < 0 || candidate.shift >= plan.shiftCount())
             return setError(QStringLiteral("shift %1 is out of range").arg(candidate.shift));
-        const WarpOutput out = plan->warp(candidate.shift);
+        const WarpOutput out = plan.warp(candidate.shift);
         for (const QPolygonF &contour : out.outline)
             if (!geometry::isFinitePolygon(contour))
                 throw StageError(QStringLiteral("the warper returned points that are not finite"));
@@ -443,30 +484,75 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
         g.letter = letter;
         g.chosen = candidate;
         g.sampleCount = settings.samples;
-        // The costs of this very correspondence: the browser may pick any shift (Fig. 9), not
-        // only the one matching found cheapest.
-        if (settings.matcher) {
-            const WarpOutput scored = plan->warpForScoring(candidate.shift);
-            const std::unique_ptr<MatchPlan> match = settings.matcher->plan(scored.sourcePoints, settings.matcherParameters);
-            if (geometry::isFinitePolygon(scored.warpedPoints) && std::isfinite(scored.warpedArea) && std::isfinite(scored.regionArea)) {
-                const MatchCosts c = match->cost(scored.warpedPoints, scored.warpedArea, scored.regionArea);
-                if (std::isfinite(c.total) && std::isfinite(c.shape) && std::isfinite(c.orientation) && std::isfinite(c.area))
-                    g.chosen.costs = c;
-            }
-        }
+        // The costs of this very correspondence, on every point as for every drawn glyph: the
+        // browser may pick any shift (Fig. 9), not only the one matching found cheapest.
+        if (const std::optional<MatchCosts> c = exactCosts(out, settings))
+            g.chosen.costs = *c;
         // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
         // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
-        g.outline = cutOutline(out.outline, s->path);
+        g.outline = cutOutline(out.outline, made->subregion);
         // Drawn as matching draws it — a punctuation mark at the size of the text, on its word's
         // baseline, the other glyphs holding still — so that choosing a letter's own candidate
         // again gives back the glyph it had.
         QVector<WarpedGlyph> one{g};
-        punctuationAtTextSize(project, glyphs, {{letter, s->path}}, one);
+        punctuationAtTextSize(project, glyphs, {{letter, made->subregion}}, one);
         if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
-            alignToBaselines(project, glyphs, {{letter, s->path}}, one);
+            alignToBaselines(project, glyphs, {{letter, made->subregion}}, one);
         g = one.front();
-        g.outline = smoothOutline(g.outline, s->path);
+        g.outline = smoothOutline(g.outline, made->subregion);
         return g;
+    } catch (const StageError &e) {
+        return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));
+    } catch (const std::exception &e) {
+        return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), QString::fromLocal8Bit(e.what())));
+    }
+}
+
+std::optional<QVector<double>> exactShiftCosts(const ProjectData &project, int letter, const GlyphCandidate &candidate,
+                                               const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
+                                               QByteArray *ranks, QString *error)
+{
+    auto setError = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return std::nullopt;
+    };
+    try {
+        QString message;
+        std::optional<CandidatePlan> made = candidatePlan(project, letter, candidate, glyphs, settings, &message);
+        if (!made)
+            return setError(message);
+        const WarpPlan &plan = *made->plan;
+        if (candidate.shiftCosts.size() != plan.shiftCount())
+            return setError(QStringLiteral("%1: the candidate has %2 correspondences, its warper now %3")
+                                .arg(letterLabel(project, letter)).arg(candidate.shiftCosts.size()).arg(plan.shiftCount()));
+        QVector<double> costs = candidate.shiftCosts;
+        QByteArray rankOf = candidate.shiftRanks;
+        if (rankOf.size() != costs.size())
+            rankOf = QByteArray(costs.size(), '3');
+        // One matcher plan for every shift (the points warped are the same glyph's).
+        std::unique_ptr<MatchPlan> match;
+        for (int k = 0; k < costs.size(); ++k) {
+            if (!std::isfinite(costs[k]))
+                continue; // not scored by the search: left out of the curve, as it was
+            const WarpOutput out = plan.warp(k);
+            costs[k] = std::numeric_limits<double>::quiet_NaN();
+            rankOf[k] = '3';
+            if (!settings.matcher || !geometry::isFinitePolygon(out.warpedPoints) || !std::isfinite(out.warpedArea)
+                || !std::isfinite(out.regionArea))
+                continue;
+            if (!match)
+                match = settings.matcher->plan(out.sourcePoints, settings.matcherParameters);
+            const MatchCosts c = match->cost(out.warpedPoints, out.warpedArea, out.regionArea);
+            if (!std::isfinite(c.total))
+                continue;
+            // Rounded as the search stores them, so that the drawn glyph's own shift reads the same.
+            costs[k] = std::round(c.total * 1e4) / 1e4;
+            rankOf[k] = char('0' + correspondenceRank(out.folded, c, settings.maxRotation));
+        }
+        if (ranks)
+            *ranks = rankOf;
+        return costs;
     } catch (const StageError &e) {
         return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));
     } catch (const std::exception &e) {

@@ -116,4 +116,13 @@ CALLIPACK_CORE_EXPORT std::optional<model::WarpedGlyph>
 warpCandidate(const model::ProjectData &project, int letter, const model::GlyphCandidate &candidate,
               const geometry::GlyphProvider &glyphs, const MatchSettings &settings, QString *error);
 
+/// Δ on every point (the drawn glyph's own measure) of each correspondence of `candidate` that
+/// its search scored (a non-NaN entry of candidate.shiftCosts; the others stay NaN), rounded as
+/// the search stores them, and in *ranks their correspondenceRank(): the candidate browser's
+/// Fig. 9 curve, exact where the search ranked on thinned points (WarpPlan::scoresThinned).
+CALLIPACK_CORE_EXPORT std::optional<QVector<double>>
+exactShiftCosts(const model::ProjectData &project, int letter, const model::GlyphCandidate &candidate,
+                const geometry::GlyphProvider &glyphs, const MatchSettings &settings, QByteArray *ranks,
+                QString *error = nullptr);
+
 } // namespace callipack::stages
