@@ -384,6 +384,8 @@ stages::PlacementResult placeLettersInReadingOrder(const stages::PlacementInput 
         TextSettingOptions options;
         options.wordGap = params.wordGap;
         options.best = kPlacedLayouts;
+        options.progress = &progress;
+        options.report = [&](double share) { progress.report(0.5 * share, QStringLiteral("Setting the text in lines")); };
         const std::vector<TextSetting> settings = setText(room.low, widths, input.text, options);
         for (const TextSetting &setting : settings) {
             // Only settings nearly as good as the best go on to be grown and judged.

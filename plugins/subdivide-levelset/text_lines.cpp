@@ -255,15 +255,27 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
         for (int r = 0; r < R; ++r) {
             const int most = std::max(1, int(std::ceil(3.0 * runs[size_t(r)].length() / (0.3 * meanWidth * bh))));
             for (int k = 1; k <= n; ++k) {
+                if ((k & 63) == 0 && options.progress)
+                    options.progress->checkCanceled();
                 double best = kInfinity;
                 std::pair<int, int> arg{-2, -1};
-                for (int j = std::max(0, k - most); j < k; ++j) {
+                // The run's first letter j from k − 1 down: once the letters [j, k) are squeezed
+                // (need ≥ length) a smaller j only squeezes them more, and every other term is
+                // ≥ 0, so no smaller j beats a best its segment alone exceeds (issue 16: a long
+                // text tried every j up to ten times a run's letters). Ties go to the smallest
+                // (j, p), as an ascending search finds them.
+                for (int j = k - 1; j >= std::max(0, k - most); --j) {
                     const double seg = segment(r, j, k);
-                    if (!std::isfinite(seg))
+                    if (!std::isfinite(seg)) {
+                        if (lineBreaks[size_t(k)] - lineBreaks[size_t(j + 1)] > 0)
+                            break; // a forced line break inside the run: so for every smaller j
                         continue;
+                    }
+                    if (seg > best && runs[size_t(r)].length() <= need(j, k))
+                        break;
                     if (j == 0) {
                         const double c = empty(0, r) + seg;
-                        if (c < best) {
+                        if (c < best || (c == best && j < arg.second)) {
                             best = c;
                             arg = {-1, 0};
                         }
@@ -273,7 +285,7 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
                         if (!std::isfinite(F[size_t(p)][size_t(j)]))
                             continue;
                         const double c = F[size_t(p)][size_t(j)] + empty(p + 1, r) + seg + breakCost(j, p, r) + staircase(p, r);
-                        if (c < best) {
+                        if (c < best || (c == best && j < arg.second)) {
                             best = c;
                             arg = {p, j};
                         }
@@ -372,8 +384,12 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
         }
         byLines[size_t(lines - textLines)] = std::move(cheapest);
     };
-    alternateOverTwoThreads(int(byLines.size()), twoThreads(n >= kTwoThreadLetters),
-                            [&](int i, bool) { setLines(textLines + i); });
+    const int counts = int(byLines.size());
+    alternateOverTwoThreads(counts, twoThreads(n >= kTwoThreadLetters), [&](int i, bool second) {
+        setLines(textLines + i);
+        if (!second && options.report)
+            options.report(double(i + 1) / counts);
+    });
     for (std::optional<TextSetting> &setting : byLines)
         if (setting)
             out.push_back(std::move(*setting));

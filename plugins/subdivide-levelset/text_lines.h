@@ -4,10 +4,12 @@
 // of one height from the top down, each line's letters along the runs of the shape it crosses,
 // left to right (right to left for RTL), broken at word boundaries where the shape allows.
 // docs/placement.md ("Texts") has the method and its measurements.
+#include <callipack/stages/progress.h>
 #include <callipack/stages/subdivider.h>
 
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace callipack::subdivide {
@@ -25,6 +27,10 @@ struct TextSettingOptions {
     double wordGap = 0.35;       ///< space between words on a line, in letter heights
     double letterHeight = 0.75;  ///< em height a letter's band holds (its advance is its box width)
     int best = 3;                ///< settings returned, cheapest first (different line counts)
+    /// Checked for cancel while the settings are made (from both threads); may be null.
+    const stages::Progress *progress = nullptr;
+    /// Called on the calling thread with the share of the line counts set so far; may be empty.
+    std::function<void(double)> report;
 };
 
 /// Settings of the letters (their em widths `widths`, their words and lines `text`) in the usable

@@ -908,6 +908,34 @@ void TestReadingOrderPlacement::honoursCancel()
     progress.cancel();
     QVERIFY_THROWS_EXCEPTION(callipack::stages::Canceled,
                              m_subdivider->placeLetters(input, {}, progress));
+
+    // Issue 16: a long text's setting in lines (seconds for 600 letters in the heart, all line
+    // counts' programmes) stops soon after a cancel, not when every programme is done.
+    PlacementInput text;
+    text.container = silhouetteContainer(QStringLiteral("Heart-1.png"));
+    const QStringList words = QStringLiteral("love is patient love is kind").split(QLatin1Char(' '));
+    for (int w = 0; text.letterShapes.size() < 600; ++w) {
+        for (const QPainterPath &letter : shapes(words[w % words.size()])) {
+            text.letterShapes << letter;
+            text.text.words << w;
+        }
+    }
+    QVariantMap given{{QStringLiteral("thinParts"), 0.0}};
+    QString error;
+    const auto resolved = m_registry.info(kPluginId)->parameters.resolve(given, &error);
+    QVERIFY2(resolved, qPrintable(error));
+    QElapsedTimer sinceCancel;
+    callipack::stages::SimpleProgress *self = nullptr;
+    callipack::stages::SimpleProgress late([&](double, const QString &) {
+        if (!sinceCancel.isValid()) {
+            sinceCancel.start();
+            self->cancel();
+        }
+    });
+    self = &late;
+    QVERIFY_THROWS_EXCEPTION(callipack::stages::Canceled, m_subdivider->placeLetters(text, *resolved, late));
+    QVERIFY(sinceCancel.isValid());
+    QVERIFY2(sinceCancel.elapsed() <= 500, qPrintable(QStringLiteral("%1 ms after the cancel").arg(sinceCancel.elapsed())));
 }
 
 void TestReadingOrderPlacement::isFastEnough()
