@@ -338,16 +338,42 @@ void DocumentLifecycle::removeAutosave()
     QFile::remove(m_autosaveFile + QStringLiteral(".origin"));
 }
 
+bool DocumentLifecycle::isRunningEditor(const QString &pid)
+{
+    if (pid == QString::number(QCoreApplication::applicationPid()))
+        return true;
+    bool ok = false;
+    if (pid.toLongLong(&ok) <= 0 || !ok)
+        return false;
+    const QString proc = QStringLiteral("/proc/") + pid;
+    // A killed editor whose parent has not yet reaped it is a zombie: its /proc entry stays, but
+    // it owns nothing (the state follows the command's closing parenthesis in /proc/<pid>/stat).
+    QFile stat(proc + QStringLiteral("/stat"));
+    if (!stat.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray line = stat.readAll();
+    const qsizetype close = line.lastIndexOf(')');
+    if (close < 0 || close + 2 >= line.size())
+        return false;
+    const char state = line[close + 2];
+    if (state == 'Z' || state == 'X' || state == 'x')
+        return false;
+    // … and a process that took the dead editor's number is some other program.
+    QString exe = QFileInfo(proc + QStringLiteral("/exe")).symLinkTarget();
+    if (exe.endsWith(QStringLiteral(" (deleted)"))) // the editor rebuilt or upgraded while it runs
+        exe.chop(10);
+    return !exe.isEmpty() && QFileInfo(exe).fileName() == QFileInfo(QCoreApplication::applicationFilePath()).fileName();
+}
+
 QStringList DocumentLifecycle::orphanedAutosaves()
 {
     QDir dir(autosaveDirectory());
     QFileInfoList files = dir.entryInfoList({QStringLiteral("autosave-*.callipack")}, QDir::Files, QDir::Time);
     QStringList out;
-    const QString self = QString::number(QCoreApplication::applicationPid());
     for (const QFileInfo &info : files) {
-        const QString pid = info.fileName().section(QLatin1Char('-'), 1, 1);
-        // A process that is still running (another window of this one included) owns its file.
-        if (pid == self || QFileInfo::exists(QStringLiteral("/proc/") + pid))
+        // A running editor (another window of this one included) owns its file; a dead one's,
+        // a zombie's or one whose number another program now has, is left for recovery.
+        if (isRunningEditor(info.fileName().section(QLatin1Char('-'), 1, 1)))
             continue;
         out << info.absoluteFilePath();
     }

@@ -96,6 +96,10 @@ public:
     /// Autosaves left behind by windows that did not close normally (a crash, a kill), newest
     /// first; those of other running processes are not listed.
     static QStringList orphanedAutosaves();
+    /// Whether the process `pid` (as an autosave's name carries it) is a running editor: this
+    /// one, or a live process of the same program — not a zombie, not another program that was
+    /// given the number since.
+    static bool isRunningEditor(const QString &pid);
     /// Opens an orphaned autosave as unsaved work (one undo entry "Recover unsaved changes" over
     /// the file it belongs to, if any); the autosave is then removed.
     bool recoverAutosave(const QString &autosave);

@@ -27,6 +27,8 @@
 #include <callipack/plugins/plugin_registry.h>
 
 #include <QAction>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <QComboBox>
 #include <QPushButton>
 #include <QProgressDialog>
@@ -296,6 +298,7 @@ private Q_SLOTS:
     void newFromBadImageIsReportedAndKeepsTheDocument();
     void recentFilesRevertAndDrops();
     void autosaveIsOfferedAfterACrash();
+    void autosavesOfZombiesAndOtherProgramsAreOrphans();
     void lassosAndGuideCurvesAreOneEntryEach();
     void styleDockStylesTheSelectionOrAll();
     void layersDockHidesAndLocks();
@@ -1477,6 +1480,53 @@ void TestMainWindow::recentFilesRevertAndDrops()
     QCOMPARE(t.window.document().fileName(), copy);
     QVERIFY(!drop(dir.filePath(QStringLiteral("notes.txt")))); // refused at the door
     QVERIFY2(t.errors.messages.isEmpty(), qPrintable(t.errors.messages.join(QLatin1Char('\n'))));
+}
+
+void TestMainWindow::autosavesOfZombiesAndOtherProgramsAreOrphans()
+{
+    // An autosave's name carries its editor's pid. A designer who kills a hung editor and starts
+    // it again at once may find the dead one a zombie (its /proc entry stays until its parent
+    // reaps it), and a pid may be given to another program since: neither owns the file, and
+    // the work must be offered for recovery. This process's own file and a live editor's are not.
+    TestWindow t;
+    const QString folder = QFileInfo(t.window.autosaveFile()).absolutePath();
+    QVERIFY(QDir().mkpath(folder));
+    QProcess other; // a live program that is not the editor
+    other.start(QStringLiteral("sleep"), {QStringLiteral("30")});
+    QVERIFY(other.waitForStarted(5000));
+    const pid_t zombie = ::fork();
+    if (zombie == 0)
+        ::_exit(0);
+    QVERIFY(zombie > 0);
+    auto state = [](pid_t pid) {
+        QFile stat(QStringLiteral("/proc/%1/stat").arg(pid));
+        if (!stat.open(QIODevice::ReadOnly))
+            return '?';
+        const QByteArray line = stat.readAll();
+        const qsizetype close = line.lastIndexOf(')');
+        return close >= 0 && close + 2 < line.size() ? line[close + 2] : '?';
+    };
+    QTRY_COMPARE_WITH_TIMEOUT(state(zombie), 'Z', 5000);
+    auto file = [&](qint64 pid) {
+        const QString path = folder + QStringLiteral("/autosave-%1-7.callipack").arg(pid);
+        QFile f(path);
+        if (!f.open(QIODevice::WriteOnly))
+            return QString();
+        f.write("{}");
+        return path;
+    };
+    const QString ofZombie = file(zombie), ofOther = file(other.processId()),
+                  ofSelf = file(QCoreApplication::applicationPid());
+    QVERIFY(!ofZombie.isEmpty() && !ofOther.isEmpty() && !ofSelf.isEmpty());
+    const QStringList orphans = callipack::app::MainWindow::orphanedAutosaves();
+    QVERIFY2(orphans.contains(ofZombie), "a zombie's autosave is left for recovery");
+    QVERIFY2(orphans.contains(ofOther), "an autosave whose pid another program has now is left for recovery");
+    QVERIFY2(!orphans.contains(ofSelf), "a running editor's own autosave is its own");
+    ::waitpid(zombie, nullptr, 0);
+    other.kill();
+    other.waitForFinished(5000);
+    for (const QString &path : {ofZombie, ofOther, ofSelf})
+        QFile::remove(path);
 }
 
 void TestMainWindow::autosaveIsOfferedAfterACrash()
