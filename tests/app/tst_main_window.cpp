@@ -3281,6 +3281,10 @@ void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
     QVERIFY(t.project().glyphs()[t.project().glyphIndexOf(5)].handEdited);
     QCOMPARE(t.project().glyphIndexOf(0), -1); // "the" is new: no glyph yet
     QCOMPARE(t.project().subregionIndexOf(12), -1);
+    // … but a place by the kept letters, inside the shape, where it shows and can be moved.
+    for (int j : {0, 1, 2, 11, 12, 18, 22})
+        QVERIFY2(callipack::model::isInsideContainer(t.project().container(), letters[j].seed.position),
+                 qPrintable(QStringLiteral("letter %1 at (%2, %3)").arg(j).arg(letters[j].seed.position.x()).arg(letters[j].seed.position.y())));
     // The table names each letter's word and line.
     QVERIFY(dock->letterTable()->topLevelItem(12)->text(9).contains(QStringLiteral("never")));
     t.stack().undo();

@@ -25,6 +25,7 @@ private slots:
     void renumberMakesIndicesValid();
     void retextKeepsTheLettersThatStay();
     void retextKeepsOnlyTheSameGlyph();
+    void retextPlacesNewLettersByTheirNeighbours();
     void bidiVisualOrder_data();
     void bidiVisualOrder();
     void mixedLinesGiveTheirVisualOrderToPlacement();
@@ -225,6 +226,49 @@ void tst_Text::retextKeepsOnlyTheSameGlyph()
     QVERIFY(joiningOf(beh, 1) == (Joining{true, true}));
     QVERIFY(joiningOf(beh, 2) == (Joining{true, false})); // the next word does not join it
     QVERIFY(joiningOf(beh, 3) == (Joining{false, false}));
+}
+
+void tst_Text::retextPlacesNewLettersByTheirNeighbours()
+{
+    // Issue 14, item 8: new letters are placed by the kept letters around them (so they show
+    // and can be moved and grown at once), the kept ones hold still: "cat dog" along y = 5,
+    // ten pixels apart, in a container whose inside is x ≥ 0 (all of the 200 × 50 image).
+    ProjectData d;
+    d.letters = lettersForText(QStringLiteral("cat dog"));
+    for (int i = 0; i < d.letters.size(); ++i) {
+        d.letters[i].seed.position = QPointF(10.0 * i, 5.0);
+        d.letters[i].seed.scale = 0.5;
+    }
+    d.container = QImage(200, 50, QImage::Format_Grayscale8);
+    d.container.fill(0); // 0: inside
+    auto x = [](const ProjectData &p, int j) { return p.letters[j].seed.position.x(); };
+    // A word between two kept ones (letters 3–5): spread between the "t" (x 20) and the "d" (x 30).
+    const ProjectData between = retext(d, lettersForText(QStringLiteral("cat big dog")));
+    for (int j : {0, 1, 2})
+        QCOMPARE(x(between, j), 10.0 * j);
+    for (int j : {6, 7, 8})
+        QCOMPARE(x(between, j), 10.0 * (j - 3));
+    QCOMPARE(x(between, 3), 22.5);
+    QCOMPARE(x(between, 4), 25.0);
+    QCOMPARE(x(between, 5), 27.5);
+    QCOMPARE(between.letters[4].seed.scale, 0.5);
+    QCOMPARE(between.letters[4].seed.position.y(), 5.0);
+    // A letter at the end: one step (the kept letters' spacing, 10) on from the "g".
+    const ProjectData after = retext(d, lettersForText(QStringLiteral("cat dogs")));
+    QCOMPARE(x(after, 6), 60.0);
+    // A word in front: steps back from the "c" (x 0) would leave the container; each new
+    // letter is on its nearest inside pixel instead, on the left edge.
+    const ProjectData front = retext(d, lettersForText(QStringLiteral("an cat dog")));
+    for (int j : {0, 1}) {
+        QVERIFY(isInsideContainer(front.container, front.letters[j].seed.position));
+        QVERIFY(x(front, j) < 1.0);
+    }
+    QCOMPARE(x(front, 2), 0.0);
+    // Nothing kept: the places the new letters came with.
+    const QVector<Letter> xyz = lettersForText(QStringLiteral("xyz"));
+    const ProjectData none = retext(d, xyz);
+    for (int j = 0; j < xyz.size(); ++j)
+        QCOMPARE(none.letters[j].seed, xyz[j].seed);
 }
 
 void tst_Text::bidiVisualOrder_data()

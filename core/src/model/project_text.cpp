@@ -7,6 +7,8 @@
 #include <QTextBoundaryFinder>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <vector>
 
 namespace callipack::model {
@@ -182,6 +184,79 @@ Joining joiningOf(const QVector<Letter> &letters, int i)
     return joiningOf(letters[i].character, neighbour(i - 1), neighbour(i + 1));
 }
 
+namespace {
+
+/// The new letters of a retext (those no old letter went to) placed near the kept letters
+/// around them in text order, so that they show on the canvas at once, can be moved by hand
+/// and grow in a subdivision, while the kept letters hold still (issue 14, item 8; Auto Place
+/// still sets the whole text anew): between the nearest kept letters before and after one on
+/// its line, by its share of the letters between them; else a step on from the nearer kept
+/// letter (of its line first), a step being the kept letters' mean spacing along their lines;
+/// each on the nearest inside pixel of the container, with its neighbour's angle and scale. A
+/// text that keeps no letter keeps the places its letters came with.
+void placeNewLetters(ProjectData &after, const QVector<int> &newIndex)
+{
+    const int m = int(after.letters.size());
+    std::vector<char> kept(size_t(m), 0);
+    for (const int j : newIndex)
+        if (j >= 0 && j < m)
+            kept[size_t(j)] = 1;
+    if (std::none_of(kept.begin(), kept.end(), [](char k) { return k != 0; }))
+        return;
+    QPointF along(0.0, 0.0);
+    double length = 0.0;
+    int steps = 0;
+    for (int j = 1; j < m; ++j)
+        if (kept[size_t(j)] && kept[size_t(j - 1)] && after.letters[j].line == after.letters[j - 1].line) {
+            const QPointF d = after.letters[j].seed.position - after.letters[j - 1].seed.position;
+            along += d;
+            length += std::hypot(d.x(), d.y());
+            ++steps;
+        }
+    const double alongLength = std::hypot(along.x(), along.y());
+    // No two kept neighbours on a line: a step of a twentieth of the drawing, rightwards.
+    const QSize size = after.container.isNull() ? after.sourceImage.size() : after.container.size();
+    const double step = steps > 0 ? length / steps : 0.05 * std::max(1, std::max(size.width(), size.height()));
+    const QPointF direction = steps > 0 && alongLength > 1e-9 ? along / alongLength : QPointF(1.0, 0.0);
+    for (int j = 0; j < m; ++j) {
+        if (kept[size_t(j)])
+            continue;
+        int before = j - 1, next = j + 1;
+        while (before >= 0 && !kept[size_t(before)])
+            --before;
+        while (next < m && !kept[size_t(next)])
+            ++next;
+        const int line = after.letters[j].line;
+        const bool beforeOnLine = before >= 0 && after.letters[before].line == line;
+        const bool nextOnLine = next < m && after.letters[next].line == line;
+        const Seed *from = nullptr;
+        QPointF at;
+        if (beforeOnLine && nextOnLine) {
+            const double t = double(j - before) / double(next - before);
+            const QPointF a = after.letters[before].seed.position, b = after.letters[next].seed.position;
+            at = a + t * (b - a);
+            from = &after.letters[t <= 0.5 ? before : next].seed;
+        } else if (beforeOnLine || (!nextOnLine && before >= 0)) {
+            from = &after.letters[before].seed;
+            at = from->position + double(j - before) * step * direction;
+        } else if (next < m) {
+            from = &after.letters[next].seed;
+            at = from->position - double(next - j) * step * direction;
+        }
+        if (!from)
+            continue;
+        Seed &seed = after.letters[j].seed;
+        seed.angle = from->angle;
+        seed.scale = from->scale;
+        seed.position = at;
+        if (!after.container.isNull())
+            if (const std::optional<QPointF> inside = nearestInsidePoint(after.container, at, -1))
+                seed.position = *inside;
+    }
+}
+
+} // namespace
+
 ProjectData retext(const ProjectData &before, const QVector<Letter> &letters)
 {
     const QVector<Letter> &old = before.letters;
@@ -247,6 +322,7 @@ ProjectData retext(const ProjectData &before, const QVector<Letter> &letters)
         l.shape = old[i].shape;
         l.shapeName = old[i].shapeName;
     }
+    placeNewLetters(after, newIndex);
     for (const Subregion &s : before.subregions)
         if (s.letter >= 0 && s.letter < n && newIndex[s.letter] >= 0)
             after.subregions.append(Subregion{newIndex[s.letter], s.path});
