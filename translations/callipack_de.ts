@@ -1100,85 +1100,85 @@
         <translation>Korrespondenz „fitted“: Die Drehungen werden an jedem k-ten Vergleichspunkt gereiht (Formkontexte aus weniger Punkten); die drei günstigsten und die gezeichnete Glyphe werden an allen bewertet. 1 reiht an jedem Punkt (langsamer).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="348"/>
+        <location filename="plugin_metadata_strings.cpp" line="352"/>
         <source>Search turns coarse to fine</source>
         <extracomment>warp-meanvalue coarseTurns label</extracomment>
         <translation>Drehungen grob bis fein suchen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="350"/>
+        <location filename="plugin_metadata_strings.cpp" line="354"/>
         <source>Fitted correspondence: every third turn is scored first, then the turns around the cheapest two; off scores every turn (slower, the same choice on every shape measured).</source>
         <extracomment>warp-meanvalue coarseTurns description</extracomment>
         <translation>Angepasste Korrespondenz: zuerst wird jede dritte Drehung bewertet, dann die Drehungen um die zwei günstigsten; aus bewertet jede Drehung (langsamer, dieselbe Wahl auf jeder gemessenen Form).</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="352"/>
+        <location filename="plugin_metadata_strings.cpp" line="356"/>
         <source>Spine warp</source>
         <extracomment>warp-spine name</extracomment>
         <translation>Mittellinien-Verzerrung</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="354"/>
+        <location filename="plugin_metadata_strings.cpp" line="358"/>
         <source>Places the glyph&apos;s centre line in its subregion and draws the letter again around it (the paper&apos;s future work, §6: pack zero-thickness drawings of letters and expand outward from them): the skeleton of the glyph (Zhang–Suen thinning, serifs and terminals pruned), upright, as large as it fits with room for its strokes, which are drawn with the letter&apos;s own stroke contrast, thinner near the subregion&apos;s boundary and heavier where it has room, without closing a counter.</source>
         <extracomment>warp-spine description</extracomment>
         <translation>Setzt die Mittellinie der Glyphe in ihr Teilgebiet und zeichnet den Buchstaben um sie herum neu (der Ausblick des Artikels, §6: Buchstaben ohne Strichstärke packen und von ihnen aus nach außen füllen): das Skelett der Glyphe (Zhang–Suen-Verdünnung, Serifen und Endungen gestutzt), aufrecht, so groß, wie es mit Platz für seine Striche passt; die Striche werden mit dem Strichkontrast des Buchstabens gezeichnet, dünner nahe dem Rand des Teilgebiets und kräftiger, wo Platz ist, ohne eine Punze zu schließen.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="356"/>
+        <location filename="plugin_metadata_strings.cpp" line="360"/>
         <source>Offer spine letters</source>
         <extracomment>warp-spine offer label</extracomment>
         <translation>Mittellinien-Buchstaben anbieten</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="358"/>
+        <location filename="plugin_metadata_strings.cpp" line="362"/>
         <source>Warp &amp; Match also tries every candidate glyph as a spine letter, and the cheapest of all is drawn (§3.4). Off by default: on the measured silhouettes the hull warp alone reads better.</source>
         <extracomment>warp-spine offer description</extracomment>
         <translation>Verzerren &amp; Zuordnen probiert jede Kandidatenglyphe auch als Mittellinien-Buchstaben, und die günstigste von allen wird gezeichnet (§3.4). Standardmäßig aus: auf den gemessenen Silhouetten liest sich die Hüllen-Verzerrung allein besser.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="360"/>
+        <location filename="plugin_metadata_strings.cpp" line="364"/>
         <source>Largest weight</source>
         <extracomment>warp-spine weight label</extracomment>
         <translation>Größte Strichstärke</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="362"/>
+        <location filename="plugin_metadata_strings.cpp" line="366"/>
         <source>The strokes may grow to this many times the letter&apos;s own stroke width where the subregion has room; 1 keeps the letter&apos;s weight. A heavier letter fills more of its subregion.</source>
         <extracomment>warp-spine weight description</extracomment>
         <translation>Die Striche dürfen, wo das Teilgebiet Platz hat, bis auf das so Vielfache der eigenen Strichstärke des Buchstabens wachsen; 1 behält die Strichstärke. Ein kräftigerer Buchstabe füllt mehr von seinem Teilgebiet.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="364"/>
+        <location filename="plugin_metadata_strings.cpp" line="368"/>
         <source>Counters kept</source>
         <extracomment>warp-spine counters label</extracomment>
         <translation>Erhaltene Punzen</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="366"/>
+        <location filename="plugin_metadata_strings.cpp" line="370"/>
         <source>The least share of its counters&apos; area (the holes of a, e, o) a thickened letter keeps; the weight stops growing before it closes them further.</source>
         <extracomment>warp-spine counters description</extracomment>
         <translation>Der kleinste Anteil an der Fläche seiner Punzen (der Löcher von a, e, o), den ein verstärkter Buchstabe behält; die Strichstärke wächst nicht weiter, bevor sie sie stärker schließt.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="368"/>
+        <location filename="plugin_metadata_strings.cpp" line="372"/>
         <source>Spurs pruned</source>
         <extracomment>warp-spine spur label</extracomment>
         <translation>Gestutzte Sporne</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="370"/>
+        <location filename="plugin_metadata_strings.cpp" line="374"/>
         <source>Branches of the centre line from a stroke&apos;s end shorter than this many stroke half-widths (serifs, terminals) are pruned: the spine letter keeps the strokes only.</source>
         <extracomment>warp-spine spur description</extracomment>
         <translation>Äste der Mittellinie an einem Strichende, die kürzer als so viele halbe Strichstärken sind (Serifen, Endungen), werden gestutzt: der Mittellinien-Buchstabe behält nur die Striche.</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="372"/>
+        <location filename="plugin_metadata_strings.cpp" line="376"/>
         <source>Thinnest stroke</source>
         <extracomment>warp-spine thinnest label</extracomment>
         <translation>Dünnster Strich</translation>
     </message>
     <message>
-        <location filename="plugin_metadata_strings.cpp" line="374"/>
+        <location filename="plugin_metadata_strings.cpp" line="378"/>
         <source>Near the subregion&apos;s boundary a stroke is drawn thinner rather than leave it; never thinner than this share of its own width. The letter is placed as large as its centre line fits with that much room.</source>
         <extracomment>warp-spine thinnest description</extracomment>
         <translation>Nahe dem Rand des Teilgebiets wird ein Strich lieber dünner gezeichnet, als es zu verlassen; nie dünner als dieser Anteil seiner eigenen Breite. Der Buchstabe wird so groß gesetzt, wie seine Mittellinie mit so viel Platz passt.</translation>
@@ -1187,7 +1187,7 @@
 <context>
     <name>RegionPaths</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/region_paths.cpp" line="155"/>
+        <location filename="../plugins/subdivide-levelset/region_paths.cpp" line="199"/>
         <source>Letter %1&apos;s subregion is too small to survive smoothing; its unsmoothed region is traced instead.</source>
         <translation>Der Teilbereich von Buchstabe %1 ist zu klein für die Glättung; stattdessen wird sein ungeglätteter Bereich nachgezeichnet.</translation>
     </message>
@@ -1513,7 +1513,7 @@
     </message>
     <message>
         <location filename="../app/editor/document_lifecycle.cpp" line="123"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="371"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="397"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
@@ -1541,7 +1541,7 @@
     <message>
         <location filename="../app/editor/document_lifecycle.cpp" line="161"/>
         <location filename="../app/editor/document_lifecycle.cpp" line="221"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="367"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="393"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
@@ -1591,37 +1591,37 @@
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="362"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="388"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="373"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="399"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="379"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="405"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="388"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="414"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="389"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="415"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="393"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="419"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="393"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="419"/>
         <source>Recover them?</source>
         <translation>Sollen sie wiederhergestellt werden?</translation>
     </message>
@@ -1730,339 +1730,339 @@
 <context>
     <name>callipack::app::LettersWidget</name>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Letter</source>
         <translation>Buchstabe</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Typeface</source>
         <translation>Schriftart</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Glyph</source>
         <translation>Glyphe</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Shift</source>
         <translation>Versatz</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Δg</source>
         <translation>Δg</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Δo</source>
         <translation>Δo</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="83"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="87"/>
         <source>Reads</source>
         <translation>Lesbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="84"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="88"/>
         <source>Δa</source>
         <translation>Δa</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="84"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="88"/>
         <source>Δ</source>
         <translation>Δ</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="84"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="88"/>
         <source>Word</source>
         <translation>Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="85"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="89"/>
         <source>The letter&apos;s word and line in the text</source>
         <translation>Wort und Zeile des Buchstabens im Text</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="90"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="94"/>
         <source>Type the text to pack: words, and lines on lines</source>
         <translation>Den zu packenden Text eingeben: Wörter, und Zeilen in Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="91"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="95"/>
         <source>The text to pack. Set Text (Ctrl+Return) sets it; letters of words you keep keep their places, styles and glyphs.</source>
         <translation>Der zu packende Text. „Text setzen“ (Strg+Eingabe) setzt ihn; Buchstaben von Wörtern, die bleiben, behalten ihre Plätze, Stile und Glyphen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="94"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="99"/>
         <source>Set Text</source>
         <translation>Text setzen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="96"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="101"/>
         <source>Set the text typed above (Ctrl+Return)</source>
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="100"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="105"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="101"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="106"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="102"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="107"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="103"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="108"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="106"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="111"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="107"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="112"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="108"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="113"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="127"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="141"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="128"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="142"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="129"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="143"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="130"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="144"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="131"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="145"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="146"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="160"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="153"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="167"/>
         <source>&amp;Use This Correspondence</source>
         <translation>Diese &amp;Zuordnung verwenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="155"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="169"/>
         <source>Draw the selected candidate with the correspondence shown in the plot</source>
         <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="162"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="176"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="169"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="183"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="287"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="301"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="290"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="304"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="295"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="309"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="297"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="312"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="298"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="314"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="299"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="315"/>
         <source> (stale)</source>
         <translation> (veraltet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="301"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="317"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="307"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="323"/>
         <source>Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it</source>
         <translation>Fixiert: von Hand bearbeitet. Spätere Läufe behalten sie; „Lösen und neu zuordnen“ (Kontextmenü) ersetzt sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="308"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="324"/>
         <source>Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it</source>
         <translation>Fixiert: Ihre Wahl. Spätere Läufe behalten sie; „Fixierung lösen“ oder „Lösen und neu zuordnen“ (Kontextmenü) gibt sie frei</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="353"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="369"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="359"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="375"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="360"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="376"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="366"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="382"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="367"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="383"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="368"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="384"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="371"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="387"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="374"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="390"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="376"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="392"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="376"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="392"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="377"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="393"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="378"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="394"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="75"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="76"/>
         <source>Warp and match (step 4) to see this letter&apos;s candidates.</source>
         <translation>Zuordnen (Schritt 4) ausführen, um die Kandidaten dieses Buchstabens zu sehen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="81"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="82"/>
         <source>An imported shape has one candidate, itself:</source>
         <translation>Eine importierte Form hat einen Kandidaten, sich selbst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="82"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="83"/>
         <source>Candidates for ‘%1’, cheapest first:</source>
         <translation>Kandidaten für ‚%1‘, günstigste zuerst:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="87"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="88"/>
         <source>Shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="91"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="95"/>
         <source> · spine</source>
         <translation> · Mittellinie</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="93"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="97"/>
         <source> · torn</source>
         <translation> · zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="95"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="99"/>
         <source>%1 ‘%2’, shift %3
 Δg %4  Δo %5  Δa %6  Δ %7</source>
         <translation>%1 ‚%2‘, Versatz %3
 Δg %4  Δo %5  Δa %6  Δ %7</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="157"/>
+        <location filename="../app/editor/docks/letters_widget_candidates.cpp" line="172"/>
         <source>Shift %1: Δg %2  Δo %3  Δa %4  Δ %5</source>
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="421"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="437"/>
         <source>&amp;Lock Glyphs</source>
         <translation>Glyphen &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="421"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="437"/>
         <source>&amp;Lock Glyph</source>
         <translation>Glyphe &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="425"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="441"/>
         <source>U&amp;nlock Glyphs</source>
         <translation>Fixierung der Glyphen &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="425"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="441"/>
         <source>U&amp;nlock Glyph</source>
         <translation>Fixierung &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="428"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="444"/>
         <source>Later runs may change it again; a glyph edited by hand stays locked</source>
         <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="430"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="446"/>
         <source>Unlock and &amp;Re-match</source>
         <translation>Lösen und &amp;neu zuordnen</translation>
     </message>
@@ -2070,27 +2070,27 @@
 <context>
     <name>callipack::app::MainWindow</name>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="54"/>
+        <location filename="../app/editor/main_window_files.cpp" line="55"/>
         <source>SVG (*.svg)</source>
         <translation>SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="54"/>
+        <location filename="../app/editor/main_window_files.cpp" line="55"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="55"/>
+        <location filename="../app/editor/main_window_files.cpp" line="56"/>
         <source>PostScript (*.ps)</source>
         <translation>PostScript (*.ps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="56"/>
+        <location filename="../app/editor/main_window_files.cpp" line="57"/>
         <source>Encapsulated PostScript (*.eps)</source>
         <translation>Encapsulated PostScript (*.eps)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="57"/>
+        <location filename="../app/editor/main_window_files.cpp" line="58"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
@@ -2300,7 +2300,7 @@
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
+        <location filename="../app/editor/main_window.cpp" line="441"/>
         <location filename="../app/editor/main_window_actions.cpp" line="186"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
@@ -2437,17 +2437,17 @@
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="376"/>
+        <location filename="../app/editor/main_window.cpp" line="381"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="378"/>
+        <location filename="../app/editor/main_window.cpp" line="383"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="408"/>
+        <location filename="../app/editor/main_window.cpp" line="413"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2677,12 +2677,12 @@
         <translation>Die Schriftarten und Schreibweisen, mit denen die Buchstaben dieses Projekts zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="271"/>
+        <location filename="../app/editor/main_window.cpp" line="276"/>
         <source>Cannot Use This Typeface</source>
         <translation>Schriftart nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="271"/>
+        <location filename="../app/editor/main_window.cpp" line="276"/>
         <source>“%1”: %2</source>
         <translation>„%1“: %2</translation>
     </message>
@@ -2807,7 +2807,7 @@
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="390"/>
+        <location filename="../app/editor/main_window_files.cpp" line="392"/>
         <location filename="../app/editor/main_window_frame.cpp" line="308"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
@@ -2838,18 +2838,18 @@
         <translation>Der Stil von %1 Glyphen wird gezeichnet …</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="297"/>
+        <location filename="../app/editor/main_window.cpp" line="302"/>
         <source>%1%</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="302"/>
+        <location filename="../app/editor/main_window.cpp" line="307"/>
         <source>x %1, y %2</source>
         <translation>x %1, y %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="158"/>
-        <location filename="../app/editor/main_window_files.cpp" line="237"/>
+        <location filename="../app/editor/main_window_files.cpp" line="159"/>
+        <location filename="../app/editor/main_window_files.cpp" line="238"/>
         <source>Cannot Open Image</source>
         <translation>Bild kann nicht geöffnet werden</translation>
     </message>
@@ -2939,27 +2939,27 @@
         <translation>2 Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="486"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="491"/>
         <source>3 Subdivide</source>
         <translation>3 Unterteilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="492"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="497"/>
         <source>4 Warp &amp; match</source>
         <translation>4 Verzerren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="496"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="501"/>
         <source>5 Style</source>
         <translation>5 Stil</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="499"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="504"/>
         <source>6 Export</source>
         <translation>6 Export</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_frame.cpp" line="502"/>
+        <location filename="../app/editor/main_window_frame.cpp" line="507"/>
         <source>&amp;Stages</source>
         <translation>&amp;Stufen</translation>
     </message>
@@ -2974,12 +2974,12 @@
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="394"/>
+        <location filename="../app/editor/main_window.cpp" line="399"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="413"/>
+        <location filename="../app/editor/main_window.cpp" line="418"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
@@ -3037,17 +3037,17 @@
         <translation>Nichts zuzuordnen: Jede gewählte Glyphe wurde von Hand bearbeitet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="200"/>
+        <location filename="../app/editor/main_window_files.cpp" line="201"/>
         <source>Cannot Import the Shape</source>
         <translation>Die Form kann nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="219"/>
+        <location filename="../app/editor/main_window_files.cpp" line="220"/>
         <source>Import shape ‘%1’</source>
         <translation>Form ‚%1‘ importieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="222"/>
+        <location filename="../app/editor/main_window_files.cpp" line="223"/>
         <source>Imported “%1” as the word&apos;s last letter: place it, then subdivide</source>
         <translation>„%1“ als letzten Buchstaben des Worts importiert: platzieren Sie ihn, dann unterteilen</translation>
     </message>
@@ -3097,97 +3097,102 @@
         <translation>Kein Segmentierungs-Plugin geladen (siehe Hilfe › Über Plugins).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="244"/>
+        <location filename="../app/editor/main_window_files.cpp" line="245"/>
         <source>Cannot Use as Container</source>
         <translation>Als Container nicht verwendbar</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="261"/>
+        <location filename="../app/editor/main_window_files.cpp" line="251"/>
+        <source>&lt;New from %1&gt;</source>
+        <translation>&lt;Neu aus %1&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/main_window_files.cpp" line="263"/>
         <source>New project from the container %1</source>
         <translation>Neues Projekt aus dem Container %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="262"/>
+        <location filename="../app/editor/main_window_files.cpp" line="264"/>
         <source>New project from the photo %1: mark the object (F) and the background (B), then Segment (F5)</source>
         <translation>Neues Projekt aus dem Foto %1: Objekt (F) und Hintergrund (B) markieren, dann segmentieren (F5)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="323"/>
+        <location filename="../app/editor/main_window.cpp" line="328"/>
         <source>a stage plugin</source>
         <translation>ein Stufen-Plugin</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="328"/>
+        <location filename="../app/editor/main_window.cpp" line="333"/>
         <source>a style plugin</source>
         <translation>ein Stil-Plugin</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="424"/>
+        <location filename="../app/editor/main_window.cpp" line="429"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="425"/>
+        <location filename="../app/editor/main_window.cpp" line="430"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="427"/>
+        <location filename="../app/editor/main_window.cpp" line="432"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="428"/>
+        <location filename="../app/editor/main_window.cpp" line="433"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="430"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="431"/>
+        <location filename="../app/editor/main_window.cpp" line="436"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="438"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="434"/>
+        <location filename="../app/editor/main_window.cpp" line="439"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="465"/>
+        <location filename="../app/editor/main_window.cpp" line="470"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="466"/>
+        <location filename="../app/editor/main_window.cpp" line="471"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="467"/>
+        <location filename="../app/editor/main_window.cpp" line="472"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="468"/>
+        <location filename="../app/editor/main_window.cpp" line="473"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="477"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="473"/>
+        <location filename="../app/editor/main_window.cpp" line="478"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
@@ -3268,67 +3273,67 @@
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="276"/>
+        <location filename="../app/editor/main_window_files.cpp" line="278"/>
         <source>Export Drawing</source>
         <translation>Zeichnung exportieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="346"/>
+        <location filename="../app/editor/main_window_files.cpp" line="348"/>
         <source>Cannot Export</source>
         <translation>Export nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="349"/>
+        <location filename="../app/editor/main_window_files.cpp" line="351"/>
         <source>There is nothing to export yet.</source>
         <translation>Es gibt noch nichts zu exportieren.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="382"/>
+        <location filename="../app/editor/main_window_files.cpp" line="384"/>
         <source>There is not enough memory to export this drawing.</source>
         <translation>Für den Export dieser Zeichnung reicht der Speicher nicht.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="386"/>
+        <location filename="../app/editor/main_window_files.cpp" line="388"/>
         <source>The export failed with an unknown error.</source>
         <translation>Der Export ist mit einem unbekannten Fehler gescheitert.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="390"/>
+        <location filename="../app/editor/main_window_files.cpp" line="392"/>
         <source>Drawing the styles…</source>
         <translation>Die Stile werden gezeichnet…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="392"/>
+        <location filename="../app/editor/main_window_files.cpp" line="394"/>
         <source>Exporting “%1”</source>
         <translation>„%1“ wird exportiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="400"/>
+        <location filename="../app/editor/main_window_files.cpp" line="402"/>
         <source>Stopping after the glyph being drawn…</source>
         <translation>Nach der Glyphe, die gerade gezeichnet wird, wird angehalten…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="407"/>
+        <location filename="../app/editor/main_window_files.cpp" line="409"/>
         <source>Drawing the style of letter %1 of %2…</source>
         <translation>Stil von Buchstabe %1 von %2 wird gezeichnet…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="408"/>
+        <location filename="../app/editor/main_window_files.cpp" line="410"/>
         <source>Writing the file…</source>
         <translation>Die Datei wird geschrieben…</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="425"/>
+        <location filename="../app/editor/main_window_files.cpp" line="427"/>
         <source>Export cancelled: “%1” was not written</source>
         <translation>Export abgebrochen: „%1“ wurde nicht geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="430"/>
+        <location filename="../app/editor/main_window_files.cpp" line="432"/>
         <source>Cannot write “%1”.</source>
         <translation>„%1“ kann nicht geschrieben werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_files.cpp" line="434"/>
+        <location filename="../app/editor/main_window_files.cpp" line="436"/>
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
@@ -3349,132 +3354,132 @@
 <context>
     <name>callipack::app::NodeEditTool</name>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="141"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="154"/>
         <source>A closed path keeps at least three nodes</source>
         <translation>Ein geschlossener Pfad behält mindestens drei Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="285"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="298"/>
         <source>The Warped Glyphs layer is locked (Layers dock)</source>
         <translation>Die Ebene Verzerrte Glyphen ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="286"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="299"/>
         <source>The Subregions layer is locked (Layers dock)</source>
         <translation>Die Ebene Teilbereiche ist gesperrt (Ebenenfenster)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="287"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="300"/>
         <source>The Constraint Curves layer is locked (Layers dock)</source>
         <translation>Die Ebene „Vorgabekurven“ ist gesperrt (Dock „Ebenen“)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="402"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="417"/>
         <source>Snapped to a node of the subregion of ‘%1’ (hold Alt to drag freely)</source>
         <translation>Am Knoten des Teilbereichs von ‚%1‘ eingerastet (Alt gedrückt halten, um frei zu ziehen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="569"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="584"/>
         <source>A curve needs at least three nodes</source>
         <translation>Eine Kurve braucht mindestens drei Knoten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="576"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="591"/>
         <source>forced cluster</source>
         <translation>erzwungene Gruppe</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="577"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="592"/>
         <source>exclusion</source>
         <translation>Ausschluss</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="578"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="593"/>
         <source>word region</source>
         <translation>Wortbereich</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="580"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="595"/>
         <source>Insert node in %1</source>
         <translation>Knoten einfügen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="582"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="597"/>
         <source>Delete node of %1</source>
         <translation>Knoten löschen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="585"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="600"/>
         <source>This thin part&apos;s exclusion is yours now: Auto Place keeps it; subdivide again to see the change</source>
         <translation>Der Ausschluss dieses dünnen Teils gehört jetzt Ihnen: „Automatisch platzieren“ behält ihn; unterteilen Sie erneut, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="586"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="601"/>
         <source>Subdivide again to see the change</source>
         <translation>Unterteilen Sie erneut, um die Änderung zu sehen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="593"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="608"/>
         <source>Insert node in glyph ‘%1’</source>
         <translation>Knoten in Glyphe ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="594"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="609"/>
         <source>Delete node of glyph ‘%1’</source>
         <translation>Knoten von Glyphe ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="595"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="610"/>
         <source>Make node of glyph ‘%1’ smooth</source>
         <translation>Knoten von Glyphe ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="596"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="611"/>
         <source>Make node of glyph ‘%1’ a corner</source>
         <translation>Knoten von Glyphe ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="597"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="612"/>
         <source>Edit glyph ‘%1’</source>
         <translation>Glyphe ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="606"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="621"/>
         <source>Insert node in subregion of ‘%1’</source>
         <translation>Knoten in Teilbereich von ‚%1‘ einfügen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="607"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="622"/>
         <source>Delete node of subregion of ‘%1’</source>
         <translation>Knoten von Teilbereich von ‚%1‘ löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="608"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="623"/>
         <source>Make node of subregion of ‘%1’ smooth</source>
         <translation>Knoten von Teilbereich von ‚%1‘ glätten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="609"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="624"/>
         <source>Make node of subregion of ‘%1’ a corner</source>
         <translation>Knoten von Teilbereich von ‚%1‘ zur Ecke machen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="610"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="625"/>
         <source>Edit subregion of ‘%1’</source>
         <translation>Teilbereich von ‚%1‘ bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="617"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="632"/>
         <source>‘%1’ keeps its hand-edited glyph; Warp &amp; Match it to re-match</source>
         <translation>‚%1‘ behält seine von Hand bearbeitete Glyphe; zum Neuzuordnen „Zuordnen“ wählen</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="626"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="641"/>
         <source>Re-matched ‘%1’</source>
         <translation>‚%1‘ neu zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/tools/node_edit_tool.cpp" line="628"/>
+        <location filename="../app/editor/tools/node_edit_tool.cpp" line="643"/>
         <source>‘%1’ was not re-matched: %2</source>
         <translation>‚%1‘ wurde nicht neu zugeordnet: %2</translation>
     </message>
@@ -4201,7 +4206,7 @@ Vorgabe: %2</translation>
     </message>
     <message>
         <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="140"/>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="175"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="172"/>
         <source>The container is empty.</source>
         <translation>Der Container ist leer.</translation>
     </message>
@@ -4226,42 +4231,42 @@ Vorgabe: %2</translation>
         <translation>Container wird vorbereitet</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="177"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="176"/>
         <source>The exclusion curves cover the whole container.</source>
         <translation>Die Ausschlusskurven bedecken den ganzen Container.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="180"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="179"/>
         <source>The container has room for at most %1 letters of the %2 given (%3 usable pixels; each letter needs about %4).</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben (%3 nutzbare Pixel; jeder Buchstabe braucht etwa %4).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="192"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="191"/>
         <source>The container has room for at most %1 letters of the %2 given.</source>
         <translation>Der Container hat Platz für höchstens %1 der %2 angegebenen Buchstaben.</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="204"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="203"/>
         <source>Letter %1 had no usable scale; it starts at 1 (a documented correction).</source>
         <translation>Buchstabe %1 hatte keine brauchbare Skalierung; er beginnt bei 1 (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="216"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="215"/>
         <source>Letter %1&apos;s seed %2 is outside the container or inside an exclusion curve; it was moved to the nearest usable pixel %3 (a documented correction).</source>
         <translation>Der Startpunkt %2 von Buchstabe %1 liegt außerhalb des Containers oder in einer Ausschlusskurve; er wurde zum nächsten nutzbaren Pixel %3 verschoben (eine dokumentierte Korrektur).</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="220"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="219"/>
         <source>(not a number)</source>
         <translation>(keine Zahl)</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="271"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="270"/>
         <source>Growing clusters</source>
         <translation>Cluster wachsen</translation>
     </message>
     <message>
-        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="283"/>
+        <location filename="../plugins/subdivide-levelset/levelset_subdivider.cpp" line="282"/>
         <source>Relaxation step %1 of at most %2</source>
         <translation>Relaxationsschritt %1 von höchstens %2</translation>
     </message>
@@ -4287,32 +4292,32 @@ Vorgabe: %2</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/editor/main.cpp" line="55"/>
+        <location filename="../app/editor/main.cpp" line="57"/>
         <source>Calligraphic packing editor.</source>
         <translation>Editor für kalligrafische Packungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="59"/>
+        <location filename="../app/editor/main.cpp" line="61"/>
         <source>A project file to open.</source>
         <translation>Eine zu öffnende Projektdatei.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="64"/>
+        <location filename="../app/editor/main.cpp" line="66"/>
         <source>Save a picture of the window to &lt;file&gt; and quit.</source>
         <translation>Ein Bild des Fensters in &lt;file&gt; speichern und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="72"/>
+        <location filename="../app/editor/main.cpp" line="74"/>
         <source>Trigger these workflow actions in turn (comma-separated).</source>
         <translation>Diese Aktionen des Arbeitsablaufs nacheinander auslösen (durch Kommas getrennt).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="79"/>
+        <location filename="../app/editor/main.cpp" line="81"/>
         <source>Take the screenshot while the last stage runs.</source>
         <translation>Das Bildschirmfoto aufnehmen, während die letzte Stufe läuft.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main.cpp" line="85"/>
+        <location filename="../app/editor/main.cpp" line="87"/>
         <source>Recover the newest unsaved work a crash left, without asking.</source>
         <translation>Die neueste nach einem Absturz ungespeicherte Arbeit ohne Rückfrage wiederherstellen.</translation>
     </message>

@@ -123,6 +123,11 @@ MainWindow::MainWindow(QWidget *parent)
     m_nodeTool->setHandEditQuestion([this](const QString &letter) {
         return m_handEditPrompt(this, {letter}) == QMessageBox::Yes;
     });
+    // The Letters dock (its candidates, its correspondence plot) follows the path picked.
+    m_nodeTool->setPickedLetter([this](int letter) {
+        if (m_letters)
+            m_letters->setCurrentLetter(letter);
+    });
     m_scene->setProject(&m_document->project());
     m_legibility = std::make_unique<LegibilityWatcher>(*m_glyphs);
     m_legibility->setProject(&m_document->project());

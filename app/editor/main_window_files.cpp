@@ -19,6 +19,7 @@
 #include <callipack/model/document.h>
 #include <callipack/plugins/plugin_registry.h>
 
+#include <QUndoView>
 #include <QApplication>
 #include <QDialog>
 #include <QDir>
@@ -247,6 +248,7 @@ bool MainWindow::startFromImage(const QString &fileName, bool isContainer)
     }
     m_document->clear(newProjectTemplate());
     m_lifecycle->removeAutosave();
+    m_historyView->setEmptyLabel(tr("<New from %1>").arg(QFileInfo(fileName).fileName()));
     // The image is the document's starting point, not an edit to undo.
     model::ProjectData data = m_document->project().data();
     if (isContainer)

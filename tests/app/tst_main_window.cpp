@@ -293,6 +293,7 @@ private Q_SLOTS:
     void ctrlWheelScalesAndTurnsALetter();
     void dragSubregionNodeRematchesOnlyThatLetter();
     void dragGlyphNodeMarksItHandEdited();
+    void pickingAPathShowsItsLetterAndANewProjectItsHistory();
     void photoToContainerWithStrokesAndSegmentation();
     void photoToExportedSvgAndPdf();
     void newFromBadImageIsReportedAndKeepsTheDocument();
@@ -1210,6 +1211,66 @@ void TestMainWindow::dragGlyphNodeMarksItHandEdited()
     QCOMPARE(t.stack().count(), 1); // only the undone edit, nothing new
     QCOMPARE(t.stack().index(), 0);
     QCOMPARE(project.glyphs(), before);
+}
+
+void TestMainWindow::pickingAPathShowsItsLetterAndANewProjectItsHistory()
+{
+    // A designer editing a glyph or a subregion with the Nodes tool sees that letter's
+    // candidates in the Letters dock, not those of the letter picked before.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    t.window.findChild<QAction *>(QStringLiteral("editNodesAction"))->trigger();
+    const auto &project = t.project();
+    callipack::app::LettersWidget *letters = t.window.letters();
+    CanvasView *view = t.window.canvas();
+    auto click = [&](const QPointF &scene) {
+        const QPoint at = view->mapFromScene(scene);
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, at);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, at);
+    };
+    // A point well inside a path (inside it and a few pixels from its outline), if any.
+    auto inside = [](const QPainterPath &path, const std::function<bool(const QPointF &)> &also) -> std::optional<QPointF> {
+        const QRectF box = path.boundingRect();
+        for (double y = box.top() + 2; y < box.bottom(); y += 2)
+            for (double x = box.left() + 2; x < box.right(); x += 2) {
+                const QPointF p(x, y);
+                bool deep = path.contains(p);
+                for (const QPointF d : {QPointF(4, 0), QPointF(-4, 0), QPointF(0, 4), QPointF(0, -4)})
+                    deep = deep && path.contains(p + d);
+                if (deep && also(p))
+                    return p;
+            }
+        return std::nullopt;
+    };
+    const int g = project.glyphIndexOf(5);
+    QVERIFY(g >= 0);
+    letters->setCurrentLetter(0);
+    const std::optional<QPointF> onGlyph = inside(project.glyphs()[g].outline, [](const QPointF &) { return true; });
+    QVERIFY(onGlyph);
+    click(*onGlyph);
+    QCOMPARE(t.window.nodeTool()->selectedTarget(), callipack::app::NodeEditTool::Target::Glyph);
+    QCOMPARE(letters->currentLetter(), 5);
+    // A subregion where no glyph is: its letter.
+    const int s = project.subregionIndexOf(2);
+    QVERIFY(s >= 0);
+    const std::optional<QPointF> onRegion = inside(project.subregions()[s].path, [&](const QPointF &p) {
+        for (const callipack::model::WarpedGlyph &glyph : project.glyphs())
+            if (glyph.outline.boundingRect().adjusted(-4, -4, 4, 4).contains(p))
+                return false;
+        return true;
+    });
+    QVERIFY2(onRegion, "no point of letter 2's subregion away from every glyph");
+    click(*onRegion);
+    QCOMPARE(t.window.nodeTool()->selectedTarget(), callipack::app::NodeEditTool::Target::Subregion);
+    QCOMPARE(letters->currentLetter(), 2);
+    QCOMPARE(t.stack().count(), 0); // picking is not an edit
+
+    // File › New from Container Image starts a history of its own, named after the image (it
+    // kept "<Opened sample>").
+    t.stack().setClean();
+    QVERIFY(t.window.startFromImage(QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/data/silhouettes/Heart-1.png"), true));
+    QCOMPARE(t.window.historyView()->emptyLabel(), QStringLiteral("<New from Heart-1.png>"));
 }
 
 void TestMainWindow::photoToContainerWithStrokesAndSegmentation()

@@ -106,6 +106,19 @@ void NodeEditTool::select(Target target, int index)
     showNodes(modelPath());
 }
 
+void NodeEditTool::picked() const
+{
+    if (!m_picked || !m_project)
+        return;
+    int letter = -1;
+    if (m_target == Target::Glyph && m_index >= 0 && m_index < m_project->glyphs().size())
+        letter = m_project->glyphs()[m_index].letter;
+    else if (m_target == Target::Subregion && m_index >= 0 && m_index < m_project->subregions().size())
+        letter = m_project->subregions()[m_index].letter;
+    if (letter >= 0)
+        m_picked(letter);
+}
+
 void NodeEditTool::selectNode(int element)
 {
     m_selectedNode = element >= 0 && element < modelPath().elementCount() ? element : -1;
@@ -315,6 +328,7 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     for (int i = int(glyphs.size()) - 1; !glyphsLocked && i >= 0; --i)
         if (glyphs[i]->isVisible() && glyphs[i]->path().contains(scenePos)) {
             select(Target::Glyph, i);
+            picked();
             return true;
         }
     const auto &curves = m_scene->constraintItems();
@@ -329,6 +343,7 @@ bool NodeEditTool::mousePress(CanvasView *view, QMouseEvent *event, const QPoint
     for (int i = int(regions.size()) - 1; !subregionsLocked && i >= 0; --i)
         if (regions[i]->isVisible() && regions[i]->path().contains(scenePos)) {
             select(Target::Subregion, i);
+            picked();
             return true;
         }
     for (int i = int(curves.size()) - 1; !curvesLocked && i >= 0; --i)

@@ -63,6 +63,9 @@ public:
     /// Asked when a subregion edit would re-match a glyph edited by hand (the letter's name):
     /// true replaces the glyph, false keeps it. Without one the glyph is kept.
     void setHandEditQuestion(std::function<bool(const QString &letter)> question) { m_askHandEdit = std::move(question); }
+    /// Told the letter whose glyph or subregion a click picked (the Letters dock then shows its
+    /// candidates); not called when the model's change re-selects the same path.
+    void setPickedLetter(std::function<void(int letter)> picked) { m_picked = std::move(picked); }
 
     /// Live re-matching while a subregion node is dragged (§3.3–3.4 on the region as it is; issue
     /// 16, item 3): on each move the letter is matched to the path as it is on a worker thread,
@@ -104,6 +107,8 @@ public:
 
 private:
     QGraphicsPathItem *targetItem() const;
+    /// Tells m_picked the letter of the path just picked by a click.
+    void picked() const;
     QPainterPath modelPath() const;
     void showNodes(const QPainterPath &path);
     QPainterPath moved(const QPainterPath &path, int element, const QPointF &to) const;
@@ -143,6 +148,7 @@ private:
     SettingsProvider m_settings;
     Reporter m_status;
     std::function<bool(const QString &)> m_askHandEdit;
+    std::function<void(int)> m_picked;
 
     Target m_target = Target::None;
     int m_index = -1;
