@@ -37,7 +37,8 @@ constexpr double kMinRun = 0.3;            // runs shorter than this many band h
 constexpr double kLetterSpacing = 0.08;    // em added to each letter's box width
 constexpr double kEmptyCost = 3.0;         // per natural letter width of a run left empty
 constexpr double kSplitWordSameLine = 1.0; // a word continued across a gap of its line
-constexpr double kSplitGap = 1.0;          // … and per letter width of the gap it crosses
+constexpr double kSplitGap = 3.0;          // … and per letter width of the gap it crosses
+                                           // (1 until 2026-12-25: docs/placement.md, "Words kept together")
 constexpr double kSplitWordNewLine = 8.0;  // a word of a text broken at the end of a line
 constexpr double kSplitOnlyWord = 2.0;     // … of a one-word text (its only way onto lines)
 constexpr double kUnevenLines = 0.3;       // per letter, × squared log of the line-fill spread

@@ -239,6 +239,7 @@ private slots:
     void aWordAlongABodyReadsInOneLine();
     void readsRowsTopToBottom();
     void noLineEndsWhereTheLineAboveBegins();
+    void wordsStayTogether();
     void lineBreaksReadRowsLikeText();
     void spreadsOverSeparateParts();
     void avoidsExclusions();
@@ -636,6 +637,46 @@ void TestReadingOrderPlacement::readsRowsTopToBottom()
         returns += seeds[i].position.x() < seeds[i - 1].position.x() ? 1 : 0;
     QVERIFY(returns >= 1);
     QVERIFY2(f.adjacentPairs >= f.pairs - returns, qPrintable(QStringLiteral("%1 of %2 pairs touch, %3 line returns").arg(f.adjacentPairs).arg(f.pairs).arg(returns)));
+}
+
+void TestReadingOrderPlacement::wordsStayTogether()
+{
+    // Issue 14: a reader must tell where a word ends. Two humps over a body: "ab cdef" on two
+    // lines could start with "a" in one hump and "b" in the other, a word in pieces across the
+    // gap ("w … i … ld" along a horse's back) — the split cost 1 + 1 per letter width of the
+    // gap did that; at 1 + 3 per letter width (the default) the text takes one line along the
+    // body, and no word's consecutive letters stand on either side of the gap.
+    const QImage container = drawnContainer(QSize(600, 300), [](QPainter &p) {
+        p.drawRect(QRect(20, 150, 560, 130));
+        p.drawRect(QRect(40, 40, 220, 110));
+        p.drawRect(QRect(340, 40, 220, 110));
+    });
+    for (const QString &text : {QStringLiteral("ab cdef"), QStringLiteral("we walk home")}) {
+        QVector<QPainterPath> letters;
+        callipack::stages::TextLayout layout;
+        int word = 0;
+        for (const QString &w : text.split(QLatin1Char(' '))) {
+            for (const QChar c : w) {
+                // In the first of the default typefaces, as a project places its letters.
+                QString error;
+                const auto glyph = m_glyphs.outline(QStringLiteral("URW Bookman:bold"), c.unicode(), &error);
+                QVERIFY2(glyph, qPrintable(error));
+                letters << glyph->path;
+                layout.words << word;
+            }
+            ++word;
+        }
+        // With the defaults, as the editor and the command line place (thin parts left out).
+        const QVector<Seed> seeds = place(container, letters, {}, {{QStringLiteral("thinParts"), 0.5}}, layout);
+        QCOMPARE(seeds.size(), letters.size());
+        for (int i = 1; i < seeds.size(); ++i) {
+            if (layout.words[i] != layout.words[i - 1])
+                continue;
+            const QPointF a = seeds[i - 1].position, b = seeds[i].position;
+            const bool across = a.y() < 150 && b.y() < 150 && std::min(a.x(), b.x()) < 260 && std::max(a.x(), b.x()) > 340;
+            QVERIFY2(!across, qPrintable(QStringLiteral("%1: letters %2 and %3 of one word on either side of the gap").arg(text).arg(i - 1).arg(i)));
+        }
+    }
 }
 
 void TestReadingOrderPlacement::lineBreaksReadRowsLikeText()
