@@ -457,25 +457,42 @@ std::optional<MatchCosts> exactCosts(const WarpOutput &out, const MatchSettings 
     return c;
 }
 
-} // namespace
-
-std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter, const GlyphCandidate &candidate,
-                                         const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
-                                         QString *error)
+/// body(plan, fail) on `candidate`'s plan, where fail(message) returns nullopt with *error set;
+/// a plan that cannot be made or a stage error reports the letter.
+template <typename Result, typename Body>
+std::optional<Result> onCandidatePlan(const ProjectData &project, int letter, const GlyphCandidate &candidate,
+                                      const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
+                                      QString *error, Body &&body)
 {
-    auto setError = [&](const QString &message) {
+    auto fail = [&](const QString &message) -> std::optional<Result> {
         if (error)
             *error = message;
         return std::nullopt;
     };
     try {
         QString message;
-        std::optional<CandidatePlan> made = candidatePlan(project, letter, candidate, glyphs, settings, &message);
+        const std::optional<CandidatePlan> made = candidatePlan(project, letter, candidate, glyphs, settings, &message);
         if (!made)
-            return setError(message);
-        const WarpPlan &plan = *made->plan;
+            return fail(message);
+        return body(*made, fail);
+    } catch (const StageError &e) {
+        return fail(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));
+    } catch (const std::exception &e) {
+        return fail(QStringLiteral("%1: %2").arg(letterLabel(project, letter), QString::fromLocal8Bit(e.what())));
+    }
+}
+
+} // namespace
+
+std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter, const GlyphCandidate &candidate,
+                                         const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
+                                         QString *error)
+{
+    return onCandidatePlan<WarpedGlyph>(project, letter, candidate, glyphs, settings, error,
+                                        [&](const CandidatePlan &made, auto &&fail) -> std::optional<WarpedGlyph> {
+        const WarpPlan &plan = *made.plan;
         if (candidate.shift < 0 || candidate.shift >= plan.shiftCount())
-            return setError(QStringLiteral("shift %1 is out of range").arg(candidate.shift));
+            return fail(QStringLiteral("shift %1 is out of range").arg(candidate.shift));
         const WarpOutput out = plan.warp(candidate.shift);
         for (const QPolygonF &contour : out.outline)
             if (!geometry::isFinitePolygon(contour))
@@ -490,42 +507,30 @@ std::optional<WarpedGlyph> warpCandidate(const ProjectData &project, int letter,
             g.chosen.costs = *c;
         // The glyph never leaves its subregion: what of it a warp puts across R_i's boundary (a
         // chord of R_i's samples that cuts a notch, a thin neck) is cut off there.
-        g.outline = cutOutline(out.outline, made->subregion);
+        g.outline = cutOutline(out.outline, made.subregion);
         // Drawn as matching draws it — a punctuation mark at the size of the text, on its word's
         // baseline, the other glyphs holding still — so that choosing a letter's own candidate
         // again gives back the glyph it had.
         QVector<WarpedGlyph> one{g};
-        punctuationAtTextSize(project, glyphs, {{letter, made->subregion}}, one);
+        punctuationAtTextSize(project, glyphs, {{letter, made.subregion}}, one);
         if (settings.alignBaselines && project.textFlow == TextFlow::Rows)
-            alignToBaselines(project, glyphs, {{letter, made->subregion}}, one);
+            alignToBaselines(project, glyphs, {{letter, made.subregion}}, one);
         g = one.front();
-        g.outline = smoothOutline(g.outline, made->subregion);
+        g.outline = smoothOutline(g.outline, made.subregion);
         return g;
-    } catch (const StageError &e) {
-        return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));
-    } catch (const std::exception &e) {
-        return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), QString::fromLocal8Bit(e.what())));
-    }
+    });
 }
 
 std::optional<QVector<double>> exactShiftCosts(const ProjectData &project, int letter, const GlyphCandidate &candidate,
                                                const geometry::GlyphProvider &glyphs, const MatchSettings &settings,
                                                QByteArray *ranks, QString *error)
 {
-    auto setError = [&](const QString &message) {
-        if (error)
-            *error = message;
-        return std::nullopt;
-    };
-    try {
-        QString message;
-        std::optional<CandidatePlan> made = candidatePlan(project, letter, candidate, glyphs, settings, &message);
-        if (!made)
-            return setError(message);
-        const WarpPlan &plan = *made->plan;
+    return onCandidatePlan<QVector<double>>(project, letter, candidate, glyphs, settings, error,
+                                            [&](const CandidatePlan &made, auto &&fail) -> std::optional<QVector<double>> {
+        const WarpPlan &plan = *made.plan;
         if (candidate.shiftCosts.size() != plan.shiftCount())
-            return setError(QStringLiteral("%1: the candidate has %2 correspondences, its warper now %3")
-                                .arg(letterLabel(project, letter)).arg(candidate.shiftCosts.size()).arg(plan.shiftCount()));
+            return fail(QStringLiteral("%1: the candidate has %2 correspondences, its warper now %3")
+                            .arg(letterLabel(project, letter)).arg(candidate.shiftCosts.size()).arg(plan.shiftCount()));
         QVector<double> costs = candidate.shiftCosts;
         QByteArray rankOf = candidate.shiftRanks;
         if (rankOf.size() != costs.size())
@@ -553,11 +558,7 @@ std::optional<QVector<double>> exactShiftCosts(const ProjectData &project, int l
         if (ranks)
             *ranks = rankOf;
         return costs;
-    } catch (const StageError &e) {
-        return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), e.message()));
-    } catch (const std::exception &e) {
-        return setError(QStringLiteral("%1: %2").arg(letterLabel(project, letter), QString::fromLocal8Bit(e.what())));
-    }
+    });
 }
 
 } // namespace callipack::stages
