@@ -192,7 +192,7 @@ namespace {
 /// still sets the whole text anew): between the nearest kept letters before and after one on
 /// its line, by its share of the letters between them; else a step on from the nearer kept
 /// letter (of its line first), a step being the kept letters' mean spacing along their lines;
-/// each on the nearest inside pixel of the container, with its neighbour's angle and scale. A
+/// each on the nearest inside pixel of the container (within 512 px), with its neighbour's angle and scale. A
 /// text that keeps no letter keeps the places its letters came with.
 void placeNewLetters(ProjectData &after, const QVector<int> &newIndex)
 {
@@ -248,9 +248,13 @@ void placeNewLetters(ProjectData &after, const QVector<int> &newIndex)
         Seed &seed = after.letters[j].seed;
         seed.angle = from->angle;
         seed.scale = from->scale;
+        // Within the drawing, then on the nearest inside pixel a few hundred pixels round (a
+        // seed left outside is moved by the subdivision, with a note).
+        if (!size.isEmpty())
+            at = QPointF(std::clamp(at.x(), 0.0, size.width() - 1.0), std::clamp(at.y(), 0.0, size.height() - 1.0));
         seed.position = at;
         if (!after.container.isNull())
-            if (const std::optional<QPointF> inside = nearestInsidePoint(after.container, at, -1))
+            if (const std::optional<QPointF> inside = nearestInsidePoint(after.container, at, 512))
                 seed.position = *inside;
     }
 }
