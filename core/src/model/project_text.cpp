@@ -192,8 +192,8 @@ namespace {
 /// still sets the whole text anew): between the nearest kept letters before and after one on
 /// its line, by its share of the letters between them; else a step on from the nearer kept
 /// letter (of its line first), a step being the kept letters' mean spacing along their lines;
-/// each on the nearest inside pixel of the container (within 512 px), with its neighbour's angle and scale. A
-/// text that keeps no letter keeps the places its letters came with.
+/// each on the nearest inside pixel of the container (within 512 px), with its neighbour's
+/// angle and scale. A text that keeps no letter keeps the places its letters came with.
 void placeNewLetters(ProjectData &after, const QVector<int> &newIndex)
 {
     const int m = int(after.letters.size());
