@@ -293,6 +293,7 @@ private Q_SLOTS:
     void ctrlWheelScalesAndTurnsALetter();
     void dragSubregionNodeRematchesOnlyThatLetter();
     void dragGlyphNodeMarksItHandEdited();
+    void aLongTextIsSetWithoutFreezing();
     void pickingAPathShowsItsLetterAndANewProjectItsHistory();
     void photoToContainerWithStrokesAndSegmentation();
     void photoToExportedSvgAndPdf();
@@ -1271,6 +1272,32 @@ void TestMainWindow::pickingAPathShowsItsLetterAndANewProjectItsHistory()
     t.stack().setClean();
     QVERIFY(t.window.startFromImage(QStringLiteral(CALLIPACK_SOURCE_DIR "/tests/data/silhouettes/Heart-1.png"), true));
     QCOMPARE(t.window.historyView()->emptyLabel(), QStringLiteral("<New from Heart-1.png>"));
+}
+
+void TestMainWindow::aLongTextIsSetWithoutFreezing()
+{
+    // A designer pasted a 1,840-letter text: Set Text froze the window for 25 s, the letters
+    // table sizing every column over every row at each cell it filled. Now one Set Text of as
+    // many letters takes well under a second (3 s allowed for a busy machine), and the table
+    // holds a row per letter.
+    TestWindow t;
+    QVERIFY(t.window.openFile(kSample));
+    QVERIFY(showAndWait(t.window));
+    QString text;
+    while (text.size() < 2300)
+        text += QStringLiteral("love is patient love is kind ");
+    callipack::app::LettersWidget *dock = t.window.letters();
+    dock->textEdit()->setPlainText(text.trimmed());
+    QElapsedTimer timer;
+    timer.start();
+    QTest::mouseClick(dock->findChild<QPushButton *>(QStringLiteral("setText")), Qt::LeftButton);
+    QCoreApplication::processEvents();
+    const qint64 ms = timer.elapsed();
+    const int letters = int(t.project().letters().size());
+    QVERIFY2(letters > 1800 && letters <= 2000, qPrintable(QString::number(letters)));
+    QCOMPARE(dock->letterTable()->topLevelItemCount(), letters);
+    QVERIFY2(ms < 3000, qPrintable(QStringLiteral("Set Text of %1 letters took %2 ms").arg(letters).arg(ms)));
+    QVERIFY(dock->letterTable()->columnWidth(0) > 0);
 }
 
 void TestMainWindow::photoToContainerWithStrokesAndSegmentation()

@@ -283,11 +283,21 @@ void LettersWidget::applySelection()
     m_settingSelection = false;
 }
 
+namespace {
+/// Up to this many rows the letters table sizes its columns whenever a cell changes.
+constexpr int kSizedRows = 200;
+} // namespace
+
 void LettersWidget::rebuildTable()
 {
     const int current = std::max(0, currentLetter());
     m_rebuilding = true;
     m_table->clear();
+    // The rows made apart and added at once, the columns sized to their contents at the end:
+    // added and filled one by one, every change sized every column again over every row (a text
+    // of 1,840 letters took 25 s on Set Text).
+    m_table->header()->setSectionResizeMode(QHeaderView::Interactive);
+    QList<QTreeWidgetItem *> rows;
     if (m_project) {
         const auto &letters = m_project->letters();
         QVector<QString> words(model::wordCount(letters));
@@ -295,7 +305,8 @@ void LettersWidget::rebuildTable()
             if (l.word >= 0 && l.word < words.size())
                 words[l.word] += model::letterText(l);
         for (int i = 0; i < letters.size(); ++i) {
-            auto *item = new QTreeWidgetItem(m_table);
+            auto *item = new QTreeWidgetItem();
+            rows.append(item);
             item->setData(0, Qt::UserRole, i);
             item->setText(kLetterColumn, model::letterText(letters[i]));
             item->setText(kWordColumn, tr("%1 · %2 (line %3)").arg(letters[i].word + 1).arg(words.value(letters[i].word)).arg(letters[i].line + 1));
@@ -332,12 +343,21 @@ void LettersWidget::rebuildTable()
                 item->setTextAlignment(column, Qt::AlignRight | Qt::AlignVCenter);
         }
     }
+    m_table->addTopLevelItems(rows);
     if (m_table->topLevelItemCount() > 0)
         m_table->setCurrentItem(m_table->topLevelItem(std::min(current, m_table->topLevelItemCount() - 1)), 0,
                                 QItemSelectionModel::NoUpdate);
     applySelection();
     for (int i = 0; i < m_table->topLevelItemCount(); ++i)
         updateReading(i);
+    // Sized to the contents: a short list whenever a cell changes, a long one once here (sized
+    // at every change, each reading the judge reports would size every column over every row).
+    if (m_table->topLevelItemCount() <= kSizedRows) {
+        m_table->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    } else {
+        for (int column = 0; column < m_table->columnCount(); ++column)
+            m_table->resizeColumnToContents(column);
+    }
     m_rebuilding = false;
     rebuildCandidates();
 }
