@@ -199,10 +199,11 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
             return bh * ((width[size_t(k)] - width[size_t(j)])
                          + options.wordGap * (wordBreaks[size_t(k)] - wordBreaks[size_t(j + 1)]));
         };
-        auto segment = [&](int r, int j, int k) {
+        // … given `needed` = need(j, k).
+        auto segment = [&](int r, int j, int k, double needed) {
             if (lineBreaks[size_t(k)] - lineBreaks[size_t(j + 1)] > 0)
                 return kInfinity; // a forced line break inside one run
-            const double ratio = runs[size_t(r)].length() / need(j, k);
+            const double ratio = runs[size_t(r)].length() / needed;
             const double l = std::log(ratio);
             // A letter cannot be squeezed, only made smaller: squeezed to a share s of its width
             // it is drawn at s of the band's height, and the band is the wrong size for it.
@@ -266,13 +267,14 @@ std::vector<TextSetting> setText(const cv::Mat1b &mask, const std::vector<double
                 // text tried every j up to ten times a run's letters). Ties go to the smallest
                 // (j, p), as an ascending search finds them.
                 for (int j = k - 1; j >= std::max(0, k - most); --j) {
-                    const double seg = segment(r, j, k);
+                    const double needed = need(j, k);
+                    const double seg = segment(r, j, k, needed);
                     if (!std::isfinite(seg)) {
                         if (lineBreaks[size_t(k)] - lineBreaks[size_t(j + 1)] > 0)
                             break; // a forced line break inside the run: so for every smaller j
                         continue;
                     }
-                    if (seg > best && runs[size_t(r)].length() <= need(j, k))
+                    if (seg > best && runs[size_t(r)].length() <= needed)
                         break;
                     if (j == 0) {
                         const double c = empty(0, r) + seg;

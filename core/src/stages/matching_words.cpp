@@ -190,7 +190,7 @@ void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider 
         byLetter.insert(g.letter, &g);
     QVector<BaselineSlot> items;
     QVector<int> itemGlyph; // index in `matched`, or −1 for a glyph that holds still
-    std::vector<std::pair<int, const WarpedGlyph *>> roomless; // slots that get a room, and their glyphs
+    std::vector<std::pair<int, const WarpedGlyph *>> movable; // the slots that get a room, and their glyphs
     for (auto it = byLetter.cbegin(); it != byLetter.cend(); ++it) {
         const WarpedGlyph &g = **it;
         const std::optional<double> baseline = drawnBaseline(project, g, glyphs);
@@ -204,19 +204,19 @@ void alignToBaselines(const ProjectData &project, const geometry::GlyphProvider 
         slot.baseline = *baseline;
         const int m = fresh.value(g.letter, -1);
         if (m >= 0 && !g.chosen.torn && !g.handEdited && subregions.contains(g.letter))
-            roomless.push_back({int(items.size()), &g});
+            movable.push_back({int(items.size()), &g});
         items.append(slot);
         itemGlyph.append(m);
     }
     // The rooms (a raster of the subregion and the outline's points each) on every thread: each
     // glyph's outline and subregion are its own.
-    std::vector<std::unique_ptr<BaselineRoom>> rooms(roomless.size());
-    parallelFor(roomless.size(), threads, [&](size_t k, int) {
-        const WarpedGlyph &g = *roomless[k].second;
-        rooms[k] = std::make_unique<BaselineRoom>(g.outline, items[roomless[k].first].baseline, subregions.value(g.letter));
+    std::vector<std::unique_ptr<BaselineRoom>> rooms(movable.size());
+    parallelFor(movable.size(), threads, [&](size_t k, int) {
+        const WarpedGlyph &g = *movable[k].second;
+        rooms[k] = std::make_unique<BaselineRoom>(g.outline, items[movable[k].first].baseline, subregions.value(g.letter));
     });
-    for (size_t k = 0; k < roomless.size(); ++k)
-        items[roomless[k].first].room = rooms[k].get();
+    for (size_t k = 0; k < movable.size(); ++k)
+        items[movable[k].first].room = rooms[k].get();
     const QVector<BaselineMove> moves = alignBaselines(items, threads);
     for (int i = 0; i < items.size(); ++i) {
         if (itemGlyph[i] < 0 || moves[i].transform.isIdentity())
