@@ -3473,6 +3473,18 @@ void TestMainWindow::glyphsThatDoNotReadAreMarked()
     QVERIFY(badge);
     QVERIFY(badge->isVisible());
     QVERIFY2(badge->toolTip().startsWith(QStringLiteral("Torn:")), qPrintable(badge->toolTip()));
+    // The badge stands on its own glyph: on screen it lies inside the glyph's box at its
+    // top-right corner, not over the neighbour to the right or above (it was centred on it).
+    {
+        CanvasView *view = t.window.canvas();
+        const QRectF glyphBox = view->mapFromScene(blob.boundingRect()).boundingRect();
+        const QRectF onScreen = badge->deviceTransform(view->viewportTransform()).mapRect(badge->boundingRect());
+        QVERIFY2(onScreen.right() <= glyphBox.right() + 1.5 && onScreen.top() >= glyphBox.top() - 1.5,
+                 qPrintable(QStringLiteral("badge %1,%2 %3x%4 against the glyph's %5,%6 %7x%8")
+                                .arg(onScreen.x()).arg(onScreen.y()).arg(onScreen.width()).arg(onScreen.height())
+                                .arg(glyphBox.x()).arg(glyphBox.y()).arg(glyphBox.width()).arg(glyphBox.height())));
+        QVERIFY(onScreen.width() >= 10.0); // still a badge's size on screen
+    }
     QCOMPARE(table->topLevelItem(letter)->text(kReads), QStringLiteral("torn"));
     if (qEnvironmentVariableIsSet("CALLIPACK_SCREENSHOT_DIR")) // the user guide's picture
         guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-7-legibility.png"));

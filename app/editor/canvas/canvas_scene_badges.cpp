@@ -35,11 +35,14 @@ void CanvasScene::updateBadges()
 namespace {
 
 /// A round badge with "!" that keeps its size on screen at any zoom: red for a problem, amber
-/// for a stale result (issue 18).
+/// for a stale result (issue 18). It hangs below and to the left of its position, the top-right
+/// corner of what it marks, so it stands on that glyph or subregion and not on the neighbour
+/// to the right or above (centred on the corner, it covered the next letter's ink as much as
+/// its own and read as that letter's mark).
 QGraphicsItem *makeBadge(QGraphicsItem *parent, const QString &tip, const QColor &colour = QColor(0xc6, 0x28, 0x28))
 {
     constexpr double kRadius = 9.0;
-    auto *badge = new QGraphicsEllipseItem(QRectF(-kRadius, -kRadius, 2 * kRadius, 2 * kRadius), parent);
+    auto *badge = new QGraphicsEllipseItem(QRectF(-2 * kRadius, 0, 2 * kRadius, 2 * kRadius), parent);
     badge->setBrush(colour);
     badge->setPen(QPen(Qt::white, 1.5));
     badge->setFlag(QGraphicsItem::ItemIgnoresTransformations, true);
@@ -52,7 +55,7 @@ QGraphicsItem *makeBadge(QGraphicsItem *parent, const QString &tip, const QColor
     mark->setFont(font);
     mark->setBrush(Qt::white);
     const QRectF box = mark->boundingRect();
-    mark->setPos(-box.width() / 2.0, -box.height() / 2.0);
+    mark->setPos(-kRadius - box.width() / 2.0, kRadius - box.height() / 2.0);
     mark->setAcceptedMouseButtons(Qt::NoButton);
     return badge;
 }
