@@ -94,6 +94,11 @@ double uprightAngle(double clusterAxisDegrees, double shapeAxisDegrees)
     return a;
 }
 
+// Built for AVX2 as well, for its rounding instruction (std::floor and std::ceil are a dozen
+// instructions each without it); no FMA, so the same arithmetic and the same scales.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 double largestFittingScale(const cv::Mat1w &labels, ushort label, const QPointF &position,
                            double angleDegrees, const QSizeF &emSize, double maxScale)
 {

@@ -30,6 +30,37 @@ constexpr double kInscribedOutside = 0.005;
 /// were tried: Δ (§3.4) never chose one over the copy at its own proportions, whose Δg is 0.
 constexpr double kInscribedAspects[] = {1.0};
 
+/// Whether all but `allowed` of the points (cx + s·ux_i, cy + sa·uy_i), mapped to the mask by
+/// (m11·x + dx, m22·y + dy), fall on mask cells above 127: the inscribed copy's test, the hot
+/// loop of its search. Counted without a branch on the mask (whether a point is inside is
+/// unpredictable), four points a block, stopping after the block where the count first exceeds
+/// `allowed` — the count only grows, so the answer is the one a point-by-point stop gives. Built
+/// for AVX2 as well, for its rounding instruction (std::floor is a dozen instructions without
+/// it); no FMA, so the same arithmetic. (Four points a lane with AVX2 intrinsics measured no
+/// faster: the mask's loads are what is left.)
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+bool copyFits(const double *ux, const double *uy, size_t points, double cx, double cy, double s, double sa,
+              double m11, double dx, double m22, double dy, const uchar *mask, qsizetype stride, int width,
+              int height, int allowed)
+{
+    int outside = 0;
+    for (size_t start = 0; start < points; start += 4) {
+        const size_t end = std::min(points, start + 4);
+        for (size_t i = start; i < end; ++i) {
+            const double x = cx + s * ux[i], y = cy + sa * uy[i];
+            const int ix = int(std::floor(m11 * x + dx)), iy = int(std::floor(m22 * y + dy));
+            const bool onMask = unsigned(ix) < unsigned(width) && unsigned(iy) < unsigned(height);
+            const qsizetype at = onMask ? qsizetype(iy) * stride + ix : 0;
+            outside += int(!(onMask & (mask[at] > 127)));
+        }
+        if (outside > allowed)
+            return false;
+    }
+    return true;
+}
+
 } // namespace
 
 int MeanValueWarpPlan::locateFitted(double px, double py, int start, const double *lines,
@@ -390,11 +421,14 @@ void MeanValueWarpPlan::buildInscribed()
         // copies' search makes ~10^6 of these per candidate).
         const bool scaleOnly = m_toMask.type() <= QTransform::TxScale;
         const double m11 = m_toMask.m11(), m22 = m_toMask.m22(), dx = m_toMask.dx(), dy = m_toMask.dy();
+        const size_t points = ux.size();
         auto fits = [&](double cx, double cy, double s) {
+            if (scaleOnly)
+                return copyFits(ux.data(), uy.data(), points, cx, cy, s, s * aspect, m11, dx, m22, dy, mask, stride,
+                                width, height, allowed);
             int outside = 0;
-            for (size_t i = 0; i < ux.size(); ++i) {
-                const double x = cx + s * ux[i], y = cy + s * aspect * uy[i];
-                const QPointF q = scaleOnly ? QPointF(m11 * x + dx, m22 * y + dy) : m_toMask.map(QPointF(x, y));
+            for (size_t i = 0; i < points; ++i) {
+                const QPointF q = m_toMask.map(QPointF(cx + s * ux[i], cy + s * aspect * uy[i]));
                 const int ix = int(std::floor(q.x())), iy = int(std::floor(q.y()));
                 if (!(ix >= 0 && iy >= 0 && ix < width && iy < height && mask[iy * stride + ix] > 127)
                     && ++outside > allowed)
@@ -470,6 +504,9 @@ stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which, const std::vector
     return output;
 }
 
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double *fit, const std::vector<int> *subset) const
 {
     // Each point moves from where the warp puts it, w, towards where the moment fit puts it, a,
