@@ -1332,7 +1332,7 @@
     </message>
     <message>
         <location filename="../app/editor/canvas/canvas_scene.cpp" line="213"/>
-        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="122"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="125"/>
         <source>Drawn as plain ink: %1</source>
         <translation>Als einfache Tinte gezeichnet: %1</translation>
     </message>
@@ -1347,27 +1347,27 @@
         <translation>Sein Stil wird gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="90"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="93"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="112"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="115"/>
         <source>Could not be matched: %1</source>
         <translation>Nicht zugeordnet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="135"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="138"/>
         <source>Torn: %1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>Zerrissen: %1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="141"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="144"/>
         <source>Does not read: the judge reads no letter here</source>
         <translation>Nicht lesbar: der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="143"/>
+        <location filename="../app/editor/canvas/canvas_scene_badges.cpp" line="146"/>
         <source>Does not read: the judge reads it as ‘%1’</source>
         <translation>Nicht lesbar: der Prüfer liest es als ‚%1‘</translation>
     </message>
@@ -1811,186 +1811,191 @@
     </message>
     <message>
         <location filename="../app/editor/docks/letters_widget.cpp" line="106"/>
+        <source>One case for the text</source>
+        <translation>Eine Schreibweise für den Text</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="107"/>
         <source>Case per letter (the paper)</source>
         <translation>Schreibweise je Buchstabe (der Artikel)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="107"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="108"/>
         <source>As typed</source>
         <translation>Wie eingegeben</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="108"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="109"/>
         <source>How each glyph&apos;s case is chosen among the candidate cases when letters are matched</source>
         <translation>Wie die Schreibweise jeder Glyphe unter den Kandidaten gewählt wird, wenn Buchstaben zugeordnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="111"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="112"/>
         <source>Rows</source>
         <translation>Zeilen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="112"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="113"/>
         <source>Columns</source>
         <translation>Spalten</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="113"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="114"/>
         <source>How Auto Place sets the text: in rows, or in columns from top to bottom, the first on the right (traditional vertical Chinese and Japanese)</source>
         <translation>Wie „Verteilen“ den Text setzt: in Zeilen oder in Spalten von oben nach unten, die erste rechts (traditionelles senkrechtes Chinesisch und Japanisch)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="141"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="142"/>
         <source>Whether the glyph still reads as its letter: its pieces and holes, and what the legibility judge reads</source>
         <translation>Ob die Glyphe noch als ihr Buchstabe lesbar ist: ihre Teile und Löcher, und was der Lesbarkeitsprüfer liest</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="142"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="143"/>
         <source>Shape: mean χ² distance of shape contexts (§3.4)</source>
         <translation>Form: mittlere χ²-Distanz der Shape Contexts (§3.4)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="143"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="144"/>
         <source>Orientation: |θ|/π of the rigid fit</source>
         <translation>Ausrichtung: |θ|/π der starren Anpassung</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="144"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="145"/>
         <source>Area: 1 − A_w/A_r</source>
         <translation>Fläche: 1 − A_w/A_r</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="145"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="146"/>
         <source>Total cost αΔg + βΔo + γΔa</source>
         <translation>Gesamtkosten αΔg + βΔo + γΔa</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="160"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="161"/>
         <source>Double-click a candidate (or press Enter) to draw it instead</source>
         <translation>Einen Kandidaten doppelklicken (oder Eingabe drücken), um ihn stattdessen zu zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="167"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="168"/>
         <source>&amp;Use This Correspondence</source>
         <translation>Diese &amp;Zuordnung verwenden</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="169"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="170"/>
         <source>Draw the selected candidate with the correspondence shown in the plot</source>
         <translation>Den gewählten Kandidaten mit der im Diagramm gezeigten Zuordnung zeichnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="176"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="177"/>
         <source>&amp;Cases:</source>
         <translation>&amp;Schreibweisen:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="183"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="184"/>
         <source>&amp;Flow:</source>
         <translation>&amp;Fluss:</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="301"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="313"/>
         <source>%1 · %2 (line %3)</source>
         <translation>%1 · %2 (Zeile %3)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="304"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="316"/>
         <source>not matched</source>
         <translation>nicht zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="309"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="321"/>
         <source>Imported shape</source>
         <translation>Importierte Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="312"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="324"/>
         <source>shape</source>
         <translation>Form</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="314"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="326"/>
         <source> (edited)</source>
         <translation> (bearbeitet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="315"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="327"/>
         <source> (stale)</source>
         <translation> (veraltet)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="317"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="329"/>
         <source>Stale: %1</source>
         <translation>Veraltet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="323"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="335"/>
         <source>Locked: edited by hand. Later runs keep it; Unlock and Re-match (context menu) replaces it</source>
         <translation>Fixiert: von Hand bearbeitet. Spätere Läufe behalten sie; „Lösen und neu zuordnen“ (Kontextmenü) ersetzt sie</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="324"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="336"/>
         <source>Locked: your choice. Later runs keep it; Unlock Glyph or Unlock and Re-match (context menu) lets them change it</source>
         <translation>Fixiert: Ihre Wahl. Spätere Läufe behalten sie; „Fixierung lösen“ oder „Lösen und neu zuordnen“ (Kontextmenü) gibt sie frei</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="369"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="390"/>
         <source>Being checked</source>
         <translation>Wird geprüft</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="375"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="396"/>
         <source>torn</source>
         <translation>zerrissen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="376"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="397"/>
         <source>%1 pieces and %2 holes where the letter has %3 and %4</source>
         <translation>%1 Teile und %2 Löcher, wo der Buchstabe %3 und %4 hat</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="382"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="403"/>
         <source>whole</source>
         <translation>ganz</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="383"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="404"/>
         <source>The letter&apos;s pieces and holes; no legibility judge is loaded</source>
         <translation>Die Teile und Löcher des Buchstabens; kein Lesbarkeitsprüfer ist geladen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="384"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="405"/>
         <source>The letter&apos;s pieces and holes; the judge is not used: %1</source>
         <translation>Die Teile und Löcher des Buchstabens; der Prüfer wird nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="387"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="408"/>
         <source>Reads as ‘%1’ (confidence %2 %)</source>
         <translation>Liest sich als ‚%1‘ (Sicherheit %2 %)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="390"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="411"/>
         <source>The judge cannot tell: it has no data for this script, or the character is a mark (a period, a hyphen) that only its place on a line makes</source>
         <translation>Der Prüfer kann es nicht sagen: Er hat keine Daten für diese Schrift, oder das Zeichen ist ein Satzzeichen (ein Punkt, ein Bindestrich), das erst seine Stelle in der Zeile dazu macht</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="392"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="413"/>
         <source>no</source>
         <translation>nein</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="392"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="413"/>
         <source>as ‘%1’</source>
         <translation>als ‚%1‘</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="393"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="414"/>
         <source>The judge reads no letter here</source>
         <translation>Der Prüfer liest hier keinen Buchstaben</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="394"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="415"/>
         <source>The judge reads it as ‘%1’</source>
         <translation>Der Prüfer liest es als ‚%1‘</translation>
     </message>
@@ -2037,32 +2042,32 @@
         <translation>Verschiebung %1: Δg %2  Δo %3  Δa %4  Δ %5</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="437"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="458"/>
         <source>&amp;Lock Glyphs</source>
         <translation>Glyphen &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="437"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="458"/>
         <source>&amp;Lock Glyph</source>
         <translation>Glyphe &amp;fixieren</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="441"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="462"/>
         <source>U&amp;nlock Glyphs</source>
         <translation>Fixierung der Glyphen &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="441"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="462"/>
         <source>U&amp;nlock Glyph</source>
         <translation>Fixierung &amp;lösen</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="444"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="465"/>
         <source>Later runs may change it again; a glyph edited by hand stays locked</source>
         <translation>Spätere Läufe dürfen sie wieder ändern; eine von Hand bearbeitete Glyphe bleibt fixiert</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="446"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="467"/>
         <source>Unlock and &amp;Re-match</source>
         <translation>Lösen und &amp;neu zuordnen</translation>
     </message>

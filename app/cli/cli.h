@@ -79,8 +79,10 @@ struct TextOptions {
     QCommandLineOption file{QStringLiteral("text-file"), QStringLiteral("Read the text from a UTF-8 file instead."),
                             QStringLiteral("FILE")};
     QCommandLineOption casePolicy{QStringLiteral("case-policy"),
-                                  QStringLiteral("How glyph cases are chosen: per-word (default: each word in "
-                                                 "one case), per-letter (the paper), as-typed, lower or upper."),
+                                  QStringLiteral("How glyph cases are chosen: per-text (default: the whole text in "
+                                                 "lower case, names and capitals as typed, or all in capitals), "
+                                                 "per-word (each word in one case), per-letter (the paper), "
+                                                 "as-typed, lower or upper."),
                                   QStringLiteral("POLICY")};
     QCommandLineOption columns{QStringLiteral("columns"),
                                QStringLiteral("Set the text in columns, top to bottom, the first on the right "

@@ -223,7 +223,7 @@ bool applyTextSettings(const QCommandLineParser &parser, const TextOptions &opti
     }
     const std::optional<model::CasePolicy> policy = model::casePolicyFromName(name);
     if (!policy) {
-        *error = QStringLiteral("--case-policy must be as-typed, per-word, per-letter, lower or upper, not '%1'").arg(name);
+        *error = QStringLiteral("--case-policy must be as-typed, per-word, per-text, per-letter, lower or upper, not '%1'").arg(name);
         return false;
     }
     data.casePolicy = *policy;

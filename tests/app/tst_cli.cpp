@@ -178,6 +178,7 @@ private Q_SLOTS:
     void wordsOnALineKeepAVisibleGap();
     void packWordRegions();
     void perWordCaseKeepsWordsInOneCase();
+    void perTextCaseSetsTheTextOneWay();
     void wordsStandOnOneBaseline();
     void columnsAndRightToLeft();
     void aNumberInAHebrewLineReadsLeftToRight();
@@ -1356,8 +1357,9 @@ void tst_Cli::packWordRegions()
 
 void tst_Cli::perWordCaseKeepsWordsInOneCase()
 {
-    // Issue 14, item 4: by default each word takes one case — "GI" typed in capitals stays an
-    // acronym, "cow" is all lower or all upper, never mixed.
+    // Issue 14, item 4: by default (per text since 2026-12-25, one case per word before) each
+    // word takes one case — "GI" typed in capitals stays an acronym, "cow" is all lower or all
+    // upper, never mixed.
     QTemporaryDir dir;
     const QString report = dir.filePath(QStringLiteral("r.json"));
     const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"), discContainer(dir), QStringLiteral("--text"),
@@ -1365,7 +1367,7 @@ void tst_Cli::perWordCaseKeepsWordsInOneCase()
                        dir.filePath(QStringLiteral("o.svg")), QStringLiteral("--report"), report});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
-    QCOMPARE(rep.value(QStringLiteral("casePolicy")).toString(), QStringLiteral("per-word"));
+    QCOMPARE(rep.value(QStringLiteral("casePolicy")).toString(), QStringLiteral("per-text"));
     QString drawn;
     QSet<QString> cowCases;
     for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray()) {
@@ -1394,6 +1396,53 @@ void tst_Cli::perWordCaseKeepsWordsInOneCase()
         QVERIFY2(word.at(0).isUpper(), qPrintable(word));
         QVERIFY2(word.mid(1) == word.mid(1).toLower() || word == word.toUpper(), qPrintable(word)); // as typed, or capitals
     }
+}
+
+void tst_Cli::perTextCaseSetsTheTextOneWay()
+{
+    // The per-text policy: the whole text in lower case (a name as typed, an acronym in
+    // capitals) or the whole text in capitals. In the guitar the poem came out "the sun IS WARM /
+    // the WIND is cold / WE walk on home" one case per word — a ransom note.
+    QTemporaryDir dir;
+    const QString report = dir.filePath(QStringLiteral("r.json"));
+    auto wordsOf = [&](const QString &text, const QString &policy) {
+        const Run r = cli({QStringLiteral("pack"), QStringLiteral("--container"),
+                           QStringLiteral(CALLIPACK_TEST_DATA "/silhouettes/guitar-1.png"), QStringLiteral("--text"), text,
+                           QStringLiteral("--case-policy"), policy, QStringLiteral("--judge"), QStringLiteral("none"),
+                           QStringLiteral("--out"), dir.filePath(QStringLiteral("o.svg")), QStringLiteral("--report"), report});
+        QMap<int, QString> words;
+        if (r.exitCode != 0) {
+            qWarning("%s", r.err.constData());
+            return words;
+        }
+        const QJsonObject rep = QJsonDocument::fromJson(readFile(report)).object();
+        if (rep.value(QStringLiteral("casePolicy")).toString() != policy)
+            return QMap<int, QString>();
+        for (const QJsonValue &g : rep.value(QStringLiteral("glyphs")).toArray())
+            words[g.toObject().value(QStringLiteral("word")).toInt()] += g.toObject().value(QStringLiteral("glyph")).toString();
+        return words;
+    };
+    const QString poem = QStringLiteral("the sun is warm\nthe wind is cold\nwe walk on home");
+    const QMap<int, QString> perWord = wordsOf(poem, QStringLiteral("per-word"));
+    QCOMPARE(perWord.size(), 12);
+    int capitalWords = 0;
+    for (const QString &w : perWord)
+        capitalWords += w == w.toUpper() ? 1 : 0;
+    QVERIFY2(capitalWords > 0 && capitalWords < perWord.size(), "the guitar's poem is in mixed case per word");
+    const QMap<int, QString> perText = wordsOf(poem, QStringLiteral("per-text"));
+    QCOMPARE(perText.size(), 12);
+    const bool capitals = perText.first() == perText.first().toUpper();
+    for (const QString &w : perText)
+        QVERIFY2(w == (capitals ? w.toUpper() : w.toLower()), qPrintable(QStringList(perText.values()).join(QLatin1Char(' '))));
+
+    // Names and acronyms keep their capitals in the lower-case form.
+    const QMap<int, QString> named = wordsOf(QStringLiteral("GI Mona code"), QStringLiteral("per-text"));
+    QCOMPARE(named.size(), 3);
+    QCOMPARE(named.value(0), QStringLiteral("GI"));
+    const bool allCapitals = named.value(1) == QStringLiteral("MONA");
+    QVERIFY2(allCapitals ? named.value(2) == QStringLiteral("CODE")
+                         : named.value(1) == QStringLiteral("Mona") && named.value(2) == QStringLiteral("code"),
+             qPrintable(QStringList(named.values()).join(QLatin1Char(' '))));
 }
 
 void tst_Cli::wordsStandOnOneBaseline()

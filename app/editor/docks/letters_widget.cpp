@@ -102,6 +102,7 @@ LettersWidget::LettersWidget(const geometry::GlyphProvider &glyphs, SettingsProv
     m_setText->setEnabled(false);
     m_casePolicy = new QComboBox(this);
     m_casePolicy->setObjectName(QStringLiteral("casePolicy"));
+    m_casePolicy->addItem(tr("One case for the text"), int(model::CasePolicy::PerText));
     m_casePolicy->addItem(tr("One case per word"), int(model::CasePolicy::PerWord));
     m_casePolicy->addItem(tr("Case per letter (the paper)"), int(model::CasePolicy::PerLetter));
     m_casePolicy->addItem(tr("As typed"), int(model::CasePolicy::AsTyped));

@@ -246,7 +246,7 @@ ProjectData parseRoot(const QJsonValue &rootValue)
             const std::optional<CasePolicy> policy = casePolicyFromName(name);
             if (!policy)
                 fail(o.pathOf(QStringLiteral("casePolicy")),
-                     QStringLiteral("expected \"per-letter\", \"per-word\" or \"as-typed\", found \"%1\"").arg(name));
+                     QStringLiteral("expected \"per-letter\", \"per-word\", \"per-text\" or \"as-typed\", found \"%1\"").arg(name));
             d.casePolicy = *policy;
         }
         o.finish();

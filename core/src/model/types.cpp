@@ -56,13 +56,14 @@ QString casePolicyName(CasePolicy policy)
     case CasePolicy::PerLetter: return QStringLiteral("per-letter");
     case CasePolicy::PerWord: return QStringLiteral("per-word");
     case CasePolicy::AsTyped: return QStringLiteral("as-typed");
+    case CasePolicy::PerText: return QStringLiteral("per-text");
     }
     return {};
 }
 
 std::optional<CasePolicy> casePolicyFromName(const QString &name)
 {
-    for (const CasePolicy p : {CasePolicy::PerLetter, CasePolicy::PerWord, CasePolicy::AsTyped})
+    for (const CasePolicy p : {CasePolicy::PerLetter, CasePolicy::PerWord, CasePolicy::AsTyped, CasePolicy::PerText})
         if (casePolicyName(p) == name)
             return p;
     return std::nullopt;

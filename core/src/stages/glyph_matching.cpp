@@ -308,8 +308,9 @@ std::optional<QVector<WarpedGlyph>> matchGlyphs(const ProjectData &project, cons
         return setError(QStringLiteral("no letter could be matched: %1").arg(failureList(project, failed)));
     // The browser lists every candidate; the case policy only narrows what is chosen from.
     const std::vector<std::vector<const Job *>> listed = ranked;
-    if (project.casePolicy == CasePolicy::PerWord)
-        keepOneCasePerWord(project, wanted, ranked, settings.keptCandidates);
+    if (project.casePolicy == CasePolicy::PerWord || project.casePolicy == CasePolicy::PerText)
+        keepOneCasePerWord(project, wanted, ranked, settings.keptCandidates,
+                           project.casePolicy == CasePolicy::PerText);
     std::vector<Choice> choices(size_t(wanted.size()));
     JudgeSessions sessions(settings.judgeRerank > 0 ? settings.judge : nullptr, settings.judgeParameters,
                            threadCount(settings.threads));

@@ -107,9 +107,14 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
 /// of their glyphs have is kept, so the word stays in one case. A word typed in capitals (two or
 /// more, no lower case) stays in capitals; a word typed as a name (a capital, then lower case)
 /// is set as typed or in capitals, never all in lower case.
+///
+/// With `wholeText` (the per-text policy) the words decide together, so that the text is set in
+/// one way: either every word in its own form — lower case, or as typed for a name, capitals for
+/// a word typed in capitals — or every word in capitals, whichever keeps more of the glyphs kept
+/// from before, else costs less summed over the text. A text of one word is decided as per word.
 void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                         std::vector<std::vector<const Job *>> &ranked,
-                        const QHash<int, GlyphCandidate> &keptCandidates);
+                        const QHash<int, GlyphCandidate> &keptCandidates, bool wholeText = false);
 
 /// A punctuation mark (Unicode's P categories: . , 、 。 「 」 - …), which a reader expects at the
 /// size of the text around it, not grown to fill a letter's place.

@@ -2,6 +2,7 @@
 // What a word asks of its letters when they are matched (matching_internal.h): one case per word
 // (issue 14, the per-word case policy), punctuation at the size of the text, and glyphs moved
 // onto their neighbours' baselines.
+#include <optional>
 #include "matching_internal.h"
 
 #include <callipack/geometry/glyph_provider.h>
@@ -58,7 +59,7 @@ std::optional<double> drawnBaseline(const ProjectData &project, const WarpedGlyp
 
 void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                         std::vector<std::vector<const Job *>> &ranked,
-                        const QHash<int, GlyphCandidate> &keptCandidates)
+                        const QHash<int, GlyphCandidate> &keptCandidates, bool wholeText)
 {
     struct Vote {
         int cased = 0;                    // letters being matched that have a cased candidate
@@ -158,6 +159,39 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                 c = 2;
         }
         keep.insert(it.key(), c);
+    }
+    // The per-text policy: the words' own forms together, or capitals throughout.
+    int casedWords = 0;
+    for (const Vote &v : votes)
+        casedWords += v.cased > 0 || v.keptCased > 0 ? 1 : 0;
+    if (wholeText && casedWords > 1) {
+        bool ownOk = true, upperOk = true;
+        double ownSum = 0.0, upperSum = 0.0;
+        int ownKept = 0, upperKept = 0;
+        QMap<int, int> own; // per word: its own form (1 lower, 2 capitals, 3 as typed)
+        for (auto it = votes.cbegin(); it != votes.cend(); ++it) {
+            const Vote &v = it.value();
+            const bool acronym = v.typedUpper >= 2 && v.typedLower == 0;
+            const int form = acronym ? 2 : v.title ? 3 : 1;
+            own.insert(it.key(), form);
+            upperKept += v.kept[2];
+            ownKept += form == 3 ? v.keptTyped : v.kept[size_t(form)];
+            if (v.cased == 0)
+                continue;
+            upperOk = upperOk && v.able[2] == v.cased;
+            upperSum += v.sum[2];
+            const bool able = form == 3 ? v.ableTyped == v.cased : v.able[size_t(form)] == v.cased;
+            ownOk = ownOk && able;
+            ownSum += form == 3 ? v.sumTyped : v.sum[size_t(form)];
+        }
+        std::optional<bool> capitals;
+        if (ownOk && upperOk)
+            capitals = ownKept != upperKept ? upperKept > ownKept : upperSum < ownSum;
+        else if (ownOk || upperOk)
+            capitals = upperOk;
+        if (capitals) // else no form suits every word: each word as per word
+            for (auto it = keep.begin(); it != keep.end(); ++it)
+                it.value() = *capitals ? 2 : own.value(it.key());
     }
     for (int w = 0; w < wanted.size(); ++w) {
         int c = keep.value(project.letters[wanted[w]].word);

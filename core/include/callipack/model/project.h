@@ -33,7 +33,7 @@ struct CALLIPACK_CORE_EXPORT ProjectData {
     bool tryUpperCase = true;        ///< candidates include upper-case glyphs
     /// How a glyph's case is chosen among the candidate cases; files before version 3 read as
     /// PerLetter (what they did).
-    CasePolicy casePolicy = CasePolicy::PerWord;
+    CasePolicy casePolicy = CasePolicy::PerText;
     /// Rows (files before version 4), or top-to-bottom columns read right to left.
     TextFlow textFlow = TextFlow::Rows;
     QMap<QString, QVariantMap> stageParameters; ///< per plugin id, values overriding defaults

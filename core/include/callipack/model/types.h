@@ -239,8 +239,10 @@ enum class CasePolicy {
     PerLetter, ///< each letter takes the case that fits its subregion best (the paper, §3.4)
     PerWord,   ///< each word takes the case whose glyphs cost least summed over the word
     AsTyped,   ///< every letter as typed (the candidate cases are not used)
+    PerText,   ///< the text in one way: each word in its own form (lower case, a name as typed,
+               ///< capitals as typed) or all in capitals, whichever costs least summed over the text
 };
-/// "per-letter", "per-word", "as-typed".
+/// "per-letter", "per-word", "as-typed", "per-text".
 CALLIPACK_CORE_EXPORT QString casePolicyName(CasePolicy policy);
 /// The policy of a name casePolicyName() gives, or nullopt.
 CALLIPACK_CORE_EXPORT std::optional<CasePolicy> casePolicyFromName(const QString &name);
