@@ -359,8 +359,12 @@ void MainWindow::showEvent(QShowEvent *event)
 
 void MainWindow::updateWordEdit()
 {
-    if (m_wordEdit && !m_wordEdit->hasFocus())
+    if (m_wordEdit && !m_wordEdit->hasFocus()) {
         m_wordEdit->setText(m_document->project().text().replace(QLatin1Char('\n'), QStringLiteral(" \u21B5 ")));
+        // From its start: setText leaves the cursor at the end, and a text longer than the field
+        // showed only its last words ("walk on home" of a three-line poem).
+        m_wordEdit->setCursorPosition(0);
+    }
 }
 
 QVector<int> MainWindow::selectedLetters() const

@@ -3353,6 +3353,13 @@ void TestMainWindow::textDockKeepsTheWorkOfUnchangedWords()
         guidePicture(t.window).save(qEnvironmentVariable("CALLIPACK_SCREENSHOT_DIR") + QStringLiteral("/guide-2-text.png"));
     }
     QCOMPARE(t.project().text(), QStringLiteral("the elephant\nnever forgets"));
+    {
+        // The toolbar's field shows the text from its start (it showed its last words).
+        auto *word = t.window.findChild<QLineEdit *>(QStringLiteral("wordEdit"));
+        QVERIFY(word);
+        QCOMPARE(word->text(), QStringLiteral("the elephant \u21B5 never forgets"));
+        QCOMPARE(word->cursorPosition(), 0);
+    }
     const auto &letters = t.project().letters();
     QCOMPARE(letters.size(), 3 + 8 + 5 + 7);
     QCOMPARE(letters[3].word, 1);
