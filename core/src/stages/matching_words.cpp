@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What a word asks of its letters when they are matched (matching_internal.h): one case per word
-// (issue 14, the per-word case policy), punctuation at the size of the text, and glyphs moved
-// onto their neighbours' baselines.
-#include <optional>
+// or for the whole text (issue 14, the case policies), punctuation at the size of the text, and
+// glyphs moved onto their neighbours' baselines.
 #include "matching_internal.h"
 
 #include <callipack/geometry/glyph_provider.h>
@@ -19,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 namespace callipack::stages::matching {
 
