@@ -36,4 +36,4 @@ callipack_add_plugin(subdivide-levelset
     two_threads.h
     working_grid.h
     working_grid.cpp
-  LIBRARIES Callipack::OpenCV Callipack::Potrace)
+  LIBRARIES Callipack::OpenCV Callipack::Potrace plugin-cpu-clones)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "relaxation.h"
 
+#include "cpu_clones.h"
 #include "raster.h"
 #include "two_threads.h"
 
@@ -94,11 +95,8 @@ double uprightAngle(double clusterAxisDegrees, double shapeAxisDegrees)
     return a;
 }
 
-// Built for AVX2 as well, for its rounding instruction (std::floor and std::ceil are a dozen
-// instructions each without it); no FMA, so the same arithmetic and the same scales.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+// Built for AVX2 as well (cpu_clones.h: std::floor and std::ceil are one instruction there).
+CALLIPACK_AVX2_CLONES
 double largestFittingScale(const cv::Mat1w &labels, ushort label, const QPointF &position,
                            double angleDegrees, const QSizeF &emSize, double maxScale)
 {

@@ -22,7 +22,7 @@ add_library(warp-meanvalue-geometry STATIC
   mean_value_kernel.cpp
   plan_indices.h)
 target_include_directories(warp-meanvalue-geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(warp-meanvalue-geometry PUBLIC Callipack::Core PRIVATE CGAL::CGAL)
+target_link_libraries(warp-meanvalue-geometry PUBLIC Callipack::Core PRIVATE CGAL::CGAL plugin-cpu-clones)
 set_target_properties(warp-meanvalue-geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The mean value sums are `omp simd` reductions (vectorised; no OpenMP runtime is used), and
 # sqrt without errno vectorises too; nothing here reads errno.

@@ -4,6 +4,7 @@
 // and the blend of a warp towards its fit.
 #include "mean_value_warp_plan.h"
 
+#include "cpu_clones.h"
 #include "fitted_correspondence.h"
 #include "mean_value_kernel.h"
 #include "plan_indices.h"
@@ -35,12 +36,9 @@ constexpr double kInscribedAspects[] = {1.0};
 /// loop of its search. Counted without a branch on the mask (whether a point is inside is
 /// unpredictable), four points a block, stopping after the block where the count first exceeds
 /// `allowed` — the count only grows, so the answer is the one a point-by-point stop gives. Built
-/// for AVX2 as well, for its rounding instruction (std::floor is a dozen instructions without
-/// it); no FMA, so the same arithmetic. (Four points a lane with AVX2 intrinsics measured no
-/// faster: the mask's loads are what is left.)
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+/// for AVX2 as well (cpu_clones.h: std::floor is one instruction there); four points a lane with
+/// AVX2 intrinsics measured no faster, the mask's loads being what is left.
+CALLIPACK_AVX2_CLONES
 bool copyFits(const double *ux, const double *uy, size_t points, double cx, double cy, double s, double sa,
               double m11, double dx, double m22, double dy, const uchar *mask, qsizetype stride, int width,
               int height, int allowed)
@@ -504,9 +502,7 @@ stages::WarpOutput MeanValueWarpPlan::warpInscribed(int which, const std::vector
     return output;
 }
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CALLIPACK_AVX2_CLONES
 void MeanValueWarpPlan::blendTowardsFit(stages::WarpOutput &output, const double *fit, const std::vector<int> *subset) const
 {
     // Each point moves from where the warp puts it, w, towards where the moment fit puts it, a,

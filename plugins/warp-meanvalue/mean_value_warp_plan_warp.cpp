@@ -4,6 +4,7 @@
 // (thinned points dropped, contours closed).
 #include "mean_value_warp_plan.h"
 
+#include "cpu_clones.h"
 #include "plan_indices.h"
 #include "warp_geometry.h"
 
@@ -26,9 +27,7 @@ struct Sums {
 /// Σ w_h, Σ w_h·rx_h, Σ w_h·ry_h over h0 ≤ h < h1 with w_h = (tan_{h−1} + tan_h)·invR_h: the
 /// mean value weights of a run of hull samples between two hull sample edges. The hot loop of
 /// warp(); built for AVX2 as well where the compiler can dispatch at run time.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+CALLIPACK_AVX2_CLONES
 Sums weightedRun(const double *tan, const double *invR, const double *rx, const double *ry, int h0,
                  int h1)
 {

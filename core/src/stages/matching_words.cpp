@@ -71,6 +71,8 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
         int ableTyped = 0;                // letters being matched with a candidate of their typed case
         double sumTyped = 0.0;            // … their summed best cost
         int keptTyped = 0, keptCased = 0; // kept glyphs in their typed case, and kept cased glyphs
+        /// Typed in capitals ("GI", "NASA"): an acronym, which stays in capitals.
+        bool acronym() const { return typedUpper >= 2 && typedLower == 0; }
     };
     QMap<int, Vote> votes;
     for (int w = 0; w < wanted.size(); ++w) {
@@ -143,7 +145,7 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
                 c = k;
         }
         // A word typed in capitals ("GI", "NASA") is an acronym: it stays in capitals.
-        if (v.typedUpper >= 2 && v.typedLower == 0 && v.cased > 0 && v.able[2] == v.cased)
+        if (v.acronym() && v.cased > 0 && v.able[2] == v.cased)
             c = 2;
         // A word typed as a name ("Mona", "Vinci") keeps its capital: it is set as typed or in
         // capitals, whichever costs less (or whichever its glyphs kept from before are in), never
@@ -171,8 +173,7 @@ void keepOneCasePerWord(const ProjectData &project, const QVector<int> &wanted,
         QMap<int, int> own; // per word: its own form (1 lower, 2 capitals, 3 as typed)
         for (auto it = votes.cbegin(); it != votes.cend(); ++it) {
             const Vote &v = it.value();
-            const bool acronym = v.typedUpper >= 2 && v.typedLower == 0;
-            const int form = acronym ? 2 : v.title ? 3 : 1;
+            const int form = v.acronym() ? 2 : v.title ? 3 : 1;
             own.insert(it.key(), form);
             upperKept += v.kept[2];
             ownKept += form == 3 ? v.keptTyped : v.kept[size_t(form)];
