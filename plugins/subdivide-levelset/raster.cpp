@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace callipack::subdivide {
 
@@ -49,13 +50,106 @@ cv::Mat1b rasterizePolygon(const QPolygonF &polygon, cv::Size size)
     return rasterizePath(path, QTransform(), size);
 }
 
+namespace {
+
+/// Where the run of bytes equal in being set to `row[x]` ends, from x (at most `width`): eight
+/// bytes at a time while they all agree (a silhouette's rows are a few long runs).
+int runEnd(const uchar *row, int x, int width)
+{
+    const bool set = row[x] != 0;
+    constexpr quint64 ones = 0x0101010101010101ull, highs = 0x8080808080808080ull;
+    while (x + 8 <= width) {
+        quint64 v;
+        std::memcpy(&v, row + x, 8);
+        // All eight clear, or (for set) none of the eight zero.
+        const bool same = set ? ((v - ones) & ~v & highs) == 0 : v == 0;
+        if (!same)
+            break;
+        x += 8;
+    }
+    while (x < width && (row[x] != 0) == set)
+        ++x;
+    return x;
+}
+
+} // namespace
+
 cv::Mat1b downscaledMask(const cv::Mat1b &mask, double scale)
 {
-    cv::Mat1b small;
-    cv::resize(mask, small,
-               cv::Size(std::max(1, int(std::lround(mask.cols * scale))), std::max(1, int(std::lround(mask.rows * scale)))),
-               0, 0, cv::INTER_AREA);
-    cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
+    const cv::Size size(std::max(1, int(std::lround(mask.cols * scale))), std::max(1, int(std::lround(mask.rows * scale))));
+    if (mask.empty() || size.width >= mask.cols || size.height >= mask.rows) {
+        cv::Mat1b small;
+        cv::resize(mask, small, size, 0, 0, cv::INTER_AREA);
+        cv::threshold(small, small, 127, 255, cv::THRESH_BINARY);
+        return small;
+    }
+    // The area average set where at least half of a cell is (what cv::resize's INTER_AREA and a
+    // threshold at 127 give, up to its float rounding at exactly half), found from the rows' runs
+    // of set pixels (issue 16): a 24-megapixel mask is a few runs a row, and INTER_AREA's weights
+    // per pixel took 15–35 ms a copy, four copies a packing. Each cell's covered area is the sum of
+    // its rows' runs, kept per output row as partial end cells plus a difference array over the
+    // cells a run spans whole, so a source row costs its runs, not its width.
+    const int W = mask.cols, H = mask.rows, w = size.width, h = size.height;
+    const double sx = double(W) / w, sy = double(H) / h;
+    std::vector<double> bx(size_t(w) + 1);
+    for (int j = 0; j <= w; ++j)
+        bx[size_t(j)] = j * sx;
+    bx[size_t(w)] = W;
+    // The cell holding pixel edge x from the left (bx[j] <= x < bx[j + 1]) and from the right
+    // (bx[j] < x <= bx[j + 1]).
+    auto cellFrom = [&](double x) {
+        int j = std::min(w - 1, int(x / sx));
+        while (j > 0 && bx[size_t(j)] > x)
+            --j;
+        while (j + 1 < w && bx[size_t(j) + 1] <= x)
+            ++j;
+        return j;
+    };
+    auto cellTo = [&](double x) {
+        int j = std::min(w - 1, std::max(0, int(std::ceil(x / sx)) - 1));
+        while (j > 0 && bx[size_t(j)] >= x)
+            --j;
+        while (j + 1 < w && bx[size_t(j) + 1] < x)
+            ++j;
+        return j;
+    };
+    cv::Mat1b small = cv::Mat1b::zeros(size);
+    std::vector<double> ends(size_t(w), 0.0), spans(size_t(w) + 1, 0.0);
+    const double half = 0.5 * sx * sy * (1.0 - 1e-12);
+    int y = 0;
+    for (int i = 0; i < h; ++i) {
+        const double top = i * sy, bottom = i + 1 == h ? double(H) : (i + 1) * sy;
+        std::fill(ends.begin(), ends.end(), 0.0);
+        std::fill(spans.begin(), spans.end(), 0.0);
+        for (y = std::max(0, int(std::floor(top))); y < H && y < bottom; ++y) {
+            const double weight = std::min<double>(y + 1, bottom) - std::max<double>(y, top);
+            if (weight <= 0.0)
+                continue;
+            const uchar *row = mask.ptr<uchar>(y);
+            for (int x = 0; x < W;) {
+                const int end = runEnd(row, x, W);
+                if (row[x]) {
+                    const int a = cellFrom(x), b = cellTo(end);
+                    if (a == b) {
+                        ends[size_t(a)] += weight * (end - x);
+                    } else {
+                        ends[size_t(a)] += weight * (bx[size_t(a) + 1] - x);
+                        ends[size_t(b)] += weight * (end - bx[size_t(b)]);
+                        spans[size_t(a) + 1] += weight * sx;
+                        spans[size_t(b)] -= weight * sx;
+                    }
+                }
+                x = end;
+            }
+        }
+        uchar *out = small.ptr<uchar>(i);
+        double whole = 0.0;
+        for (int j = 0; j < w; ++j) {
+            whole += spans[size_t(j)];
+            if (whole + ends[size_t(j)] >= half)
+                out[j] = 255;
+        }
+    }
     return small;
 }
 

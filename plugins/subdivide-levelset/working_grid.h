@@ -23,7 +23,7 @@ namespace callipack::subdivide {
 
 /// Working-grid inside pixels per letter aimed at (the `workingPixels` parameter's default), and
 /// the fewest letters counted: a working grid has at least kLeastWorkingLetters × that.
-inline constexpr int kWorkingPixelsPerLetter = 50000;
+inline constexpr int kWorkingPixelsPerLetter = 20000;
 inline constexpr int kLeastWorkingLetters = 10;
 
 /// The inside pixels a working grid for `letters` letters aims at, pixelsPerLetter each

@@ -268,6 +268,7 @@ private slots:
     void isLoadedFromTheBuildTree();
     void componentAreasAgreeWithOpenCv();
     void keepOnePieceAgreesWithOpenCv();
+    void downscaledMaskAgreesWithOpenCv();
     void declaresItsParameters();
     void regionsPartitionTheContainer_data();
     void regionsPartitionTheContainer();
@@ -1217,6 +1218,49 @@ void TestSubdivideLevelSet::componentAreasAgreeWithOpenCv()
     }
     QVERIFY(callipack::subdivide::componentAreas(cv::Mat1b(5, 5, uchar(0))).empty());
     QCOMPARE(callipack::subdivide::componentAreas(cv::Mat1b(5, 7, uchar(255))), std::vector<int>{35});
+}
+
+void TestSubdivideLevelSet::downscaledMaskAgreesWithOpenCv()
+{
+    // Issue 16: the working grids' copies of a mask are area averages found from row runs; they
+    // are OpenCV's INTER_AREA thresholded at 127, except where a cell is covered by half to
+    // within OpenCV's float rounding (its average 127 or 128), on shapes, noise, odd and integer
+    // scales, runs reaching both edges, and a row set whole.
+    std::mt19937 random(11);
+    int checked = 0;
+    for (int trial = 0; trial < 36; ++trial) {
+        cv::Mat1b mask(97 + 13 * trial, 181 - 3 * trial, uchar(0));
+        if (trial % 3 == 0) {
+            std::bernoulli_distribution set(0.1 + 0.02 * trial);
+            for (int y = 0; y < mask.rows; ++y)
+                for (int x = 0; x < mask.cols; ++x)
+                    mask(y, x) = set(random) ? 255 : 0;
+        } else {
+            cv::ellipse(mask, {mask.cols / 2, mask.rows / 2}, {mask.cols / 2 + trial % 4, mask.rows / 3}, 7.0 * trial, 0, 360, 255, -1);
+            cv::circle(mask, {mask.cols / 3, mask.rows / 2}, 5 + trial % 7, 0, -1);
+            mask.row(trial % mask.rows).setTo(255);
+            mask.col(0).setTo(255);
+        }
+        const double scale = std::vector<double>{0.5, 0.25, 0.37, 0.113, 0.8, 0.061}[size_t(trial % 6)];
+        const cv::Mat1b ours = callipack::subdivide::downscaledMask(mask, scale);
+        cv::Mat1b average;
+        cv::resize(mask, average, ours.size(), 0, 0, cv::INTER_AREA);
+        QCOMPARE(ours.cols, std::max(1, int(std::lround(mask.cols * scale))));
+        QCOMPARE(ours.rows, std::max(1, int(std::lround(mask.rows * scale))));
+        for (int y = 0; y < ours.rows; ++y)
+            for (int x = 0; x < ours.cols; ++x) {
+                const int a = average(y, x);
+                if (a == 127 || a == 128)
+                    continue;
+                ++checked;
+                QVERIFY2(ours(y, x) == (a > 127 ? 255 : 0),
+                         qPrintable(QStringLiteral("trial %1, scale %2: cell (%3, %4) averages %5, ours %6")
+                                        .arg(trial).arg(scale).arg(x).arg(y).arg(a).arg(ours(y, x))));
+            }
+    }
+    QVERIFY(checked > 50000);
+    QCOMPARE(cv::countNonZero(callipack::subdivide::downscaledMask(cv::Mat1b(40, 60, uchar(255)), 0.3)), 18 * 12);
+    QCOMPARE(cv::countNonZero(callipack::subdivide::downscaledMask(cv::Mat1b(40, 60, uchar(0)), 0.3)), 0);
 }
 
 void TestSubdivideLevelSet::keepOnePieceAgreesWithOpenCv()
