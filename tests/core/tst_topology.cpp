@@ -3,7 +3,12 @@
 // its letter (issue 13), and the legibility helpers around it (stages/legibility.h).
 #include <callipack/geometry/glyph_provider.h>
 #include <callipack/geometry/topology.h>
+#include <callipack/model/project.h>
+#include <callipack/stages/glyph_matching.h>
 #include <callipack/stages/legibility.h>
+#include <callipack/stages/matcher.h>
+#include <callipack/stages/progress.h>
+#include <callipack/stages/warper.h>
 
 #include <QPainter>
 #include <QTest>
@@ -33,6 +38,9 @@ private slots:
     void openAndSelfIntersectingContours();
     void agreesWithAnAntialiasedFill();
     void rememberedTopologiesSurviveEviction();
+    void aSliverIsASpike();
+    void lettersHaveNoSpikes();
+    void aSpikedDrawingIsPassedOver();
 
 private:
     GlyphProvider m_glyphs;
@@ -348,6 +356,192 @@ void TestTopology::rememberedTopologiesSurviveEviction()
     QCOMPARE(ask(0, 50), 0);
     QCOMPARE(ask(350, 400), 0);
     QCOMPARE(ask(0, 400), 0);
+}
+
+void TestTopology::aSliverIsASpike()
+{
+    // A disc of radius 20 (r, a quarter of its deep half width, about 4.6 px) with a one-pixel
+    // line 40 px long out of it: the line's end is 40 px from what the opening keeps, about 9 r.
+    QImage disc(64, 110, QImage::Format_Grayscale8);
+    disc.fill(0);
+    for (int y = 0; y < disc.height(); ++y)
+        for (int x = 0; x < disc.width(); ++x)
+            if (std::hypot(x - 31.5, y - 31.5) <= 20.0)
+                disc.scanLine(y)[x] = 255;
+    const double round = rasterSpikeReach(disc.constBits(), disc.width(), disc.height(), disc.bytesPerLine());
+    QVERIFY2(round < 1.0, qPrintable(QString::number(round)));
+    QImage spiked = disc;
+    for (int y = 52; y < 92; ++y)
+        spiked.scanLine(y)[32] = 255;
+    const double reach = rasterSpikeReach(spiked.constBits(), spiked.width(), spiked.height(), spiked.bytesPerLine());
+    QVERIFY2(reach > 7.5 && reach < 10.5, qPrintable(QString::number(reach)));
+    // A stub as wide as the disc's stroke is part of the shape, not a spike.
+    QImage stub = disc;
+    for (int y = 48; y < 70; ++y)
+        for (int x = 24; x < 40; ++x)
+            stub.scanLine(y)[x] = 255;
+    QVERIFY(rasterSpikeReach(stub.constBits(), stub.width(), stub.height(), stub.bytesPerLine()) < kSpikeReach);
+    QCOMPARE(rasterSpikeReach(nullptr, 0, 0, 0), 0.0);
+    QImage empty(8, 8, QImage::Format_Grayscale8);
+    empty.fill(0);
+    QCOMPARE(rasterSpikeReach(empty.constBits(), 8, 8, empty.bytesPerLine()), 0.0);
+
+    // The same on a path, whatever its size: an "o" with a sliver drawn to a point.
+    QString error;
+    const auto o = m_glyphs.outline(QStringLiteral("DejaVu Serif:bold"), U'o', &error);
+    QVERIFY2(o, qPrintable(error));
+    for (const double size : {30.0, 300.0, 3000.0}) {
+        const QPainterPath drawn = o->path * QTransform::fromScale(size, size);
+        const QRectF box = drawn.boundingRect();
+        QPainterPath sliver;
+        sliver.moveTo(box.right() - 0.3 * box.width(), box.top() + 0.1 * box.height());
+        sliver.lineTo(box.right() - 0.2 * box.width(), box.top() + 0.1 * box.height());
+        sliver.lineTo(box.right() + 0.1 * box.width(), box.top() - 0.6 * box.height());
+        sliver.closeSubpath();
+        QVERIFY2(pathSpikeReach(drawn) < 1.5, qPrintable(QString::number(pathSpikeReach(drawn))));
+        const double spike = pathSpikeReach(drawn.united(sliver));
+        QVERIFY2(spike > kSpikeReach, qPrintable(QStringLiteral("size %1: %2").arg(size).arg(spike)));
+    }
+}
+
+void TestTopology::lettersHaveNoSpikes()
+{
+    // The letters of the default typefaces, unwarped, stay far below a spike: serifs, pointed
+    // apexes, the hooks of "a", "f", "j" and the tail of a "Q" reach at most about 1.7.
+    double most = 0.0;
+    QString worst;
+    for (const QString &family : {QStringLiteral("DejaVu Serif:bold"), QStringLiteral("Bitstream Vera Sans:bold"),
+                                  QStringLiteral("URW Bookman:bold"), QStringLiteral("Nimbus Mono PS:bold")}) {
+        for (const char32_t c : std::u32string(U"abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789")) {
+            QString error;
+            const auto glyph = m_glyphs.outline(family, c, &error);
+            QVERIFY2(glyph, qPrintable(error));
+            const double reach = pathSpikeReach(glyph->path);
+            if (reach > most) {
+                most = reach;
+                worst = family + QStringLiteral(" ") + QString::fromUcs4(&c, 1);
+            }
+        }
+    }
+    QVERIFY2(most < kSpikeReach - 1.0, qPrintable(QStringLiteral("%1: %2").arg(worst).arg(most)));
+}
+
+namespace {
+
+/// A warper with two correspondences: the glyph scaled into its region, shift 0 with a sliver
+/// pulled out to the region's corner (when `spikeBoth`, shift 1 too), shift 1 plain; the matcher
+/// prices shift 0 lower.
+class SliverPlan : public stages::WarpPlan
+{
+public:
+    SliverPlan(const stages::WarpInput &in, bool spikeBoth) : m_in(in), m_spikeBoth(spikeBoth) {}
+    int shiftCount() const override { return 2; }
+    stages::WarpOutput warp(int shift) const override
+    {
+        QRectF g;
+        for (const QPolygonF &c : m_in.glyph)
+            g = g.united(c.boundingRect());
+        const QRectF r = m_in.region.boundingRect().adjusted(8, 8, -8, -8);
+        QTransform t;
+        t.translate(r.left(), r.top() + 0.3 * r.height());
+        t.scale(r.width() / g.width(), 0.7 * r.height() / g.height());
+        t.translate(-g.left(), -g.top());
+        stages::WarpOutput out;
+        for (const QPolygonF &c : m_in.glyph)
+            out.outline.append(t.map(c));
+        if (shift == 0 || m_spikeBoth) {
+            // A sliver from the glyph's top to the region's top right corner, as one more
+            // contour overlapping the glyph (the drawing's fill is odd-even: it is unioned).
+            QPainterPath drawn;
+            drawn.setFillRule(Qt::WindingFill);
+            for (const QPolygonF &c : out.outline)
+                drawn.addPolygon(c);
+            const QRectF box = t.mapRect(g);
+            QPainterPath sliver;
+            sliver.moveTo(box.center().x() - 3, box.top() + 6);
+            sliver.lineTo(box.center().x() + 3, box.top() + 6);
+            sliver.lineTo(r.right(), r.top() - 6);
+            sliver.closeSubpath();
+            out.outline = drawn.simplified().united(sliver).toSubpathPolygons();
+        }
+        out.sourcePoints = m_in.region;
+        out.warpedPoints = m_in.region;
+        out.warpedArea = 1.0 + shift;
+        out.regionArea = 1.0;
+        return out;
+    }
+
+private:
+    stages::WarpInput m_in;
+    bool m_spikeBoth;
+};
+
+class SliverWarper : public stages::Warper
+{
+public:
+    bool spikeBoth = false;
+    std::unique_ptr<stages::WarpPlan> plan(const stages::WarpInput &in, const QVariantMap &) const override
+    {
+        return std::make_unique<SliverPlan>(in, spikeBoth);
+    }
+};
+
+class ByAreaPlan : public stages::MatchPlan
+{
+public:
+    model::MatchCosts cost(const QPolygonF &, double warpedArea, double) const override
+    {
+        model::MatchCosts c;
+        c.total = c.area = 0.1 * warpedArea;
+        return c;
+    }
+};
+
+class ByAreaMatcher : public stages::Matcher
+{
+public:
+    std::unique_ptr<stages::MatchPlan> plan(const QPolygonF &, const QVariantMap &) const override
+    {
+        return std::make_unique<ByAreaPlan>();
+    }
+};
+
+} // namespace
+
+void TestTopology::aSpikedDrawingIsPassedOver()
+{
+    // Issue 13: a whole glyph with a sliver pulled out to its region's corner is not taken while
+    // a drawing without one is found; when every drawing has one, the cheapest is taken, and it
+    // is whole, not torn.
+    model::ProjectData d;
+    d.container = QImage(200, 200, QImage::Format_Grayscale8);
+    d.container.fill(0);
+    d.letters = model::lettersForText(QStringLiteral("o"));
+    QPainterPath region;
+    region.addRect(10, 10, 150, 150);
+    d.subregions.append({0, region});
+    d.typefaces = {QStringLiteral("DejaVu Sans")};
+    d.tryUpperCase = false;
+    SliverWarper warper;
+    const ByAreaMatcher matcher;
+    stages::MatchSettings settings;
+    settings.warper = &warper;
+    settings.matcher = &matcher;
+    settings.samples = 24;
+    stages::SimpleProgress progress;
+    QString error;
+    auto matched = stages::matchGlyphs(d, {}, m_glyphs, settings, progress, &error);
+    QVERIFY2(matched && matched->size() == 1, qPrintable(error));
+    QCOMPARE(matched->at(0).chosen.shift, 1);
+    QVERIFY(!matched->at(0).chosen.torn);
+    QVERIFY(pathSpikeReach(matched->at(0).outline) < kSpikeReach);
+
+    warper.spikeBoth = true;
+    matched = stages::matchGlyphs(d, {}, m_glyphs, settings, progress, &error);
+    QVERIFY2(matched && matched->size() == 1, qPrintable(error));
+    QCOMPARE(matched->at(0).chosen.shift, 0);
+    QVERIFY(!matched->at(0).chosen.torn);
+    QVERIFY(pathSpikeReach(matched->at(0).outline) > kSpikeReach);
 }
 
 QTEST_MAIN(TestTopology)

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <list>
 #include <mutex>
 #include <string_view>
@@ -280,6 +281,106 @@ Topology glyphTopology(const QPainterPath &emOutline, double speck)
         }
     }
     return topology;
+}
+
+namespace {
+
+/// Buffers of rasterSpikeReach, kept by each thread (a drawing is checked per letter matched: a
+/// fresh grid each time was faulted in and zeroed, most of the cost).
+struct SpikeScratch {
+    std::vector<char> ink, target;
+    std::vector<int> depth, toCore, depths;
+};
+
+/// Chamfer steps (Borgefors' 3-4 mask: across, diagonally), three to a pixel.
+constexpr int kAcross = 3, kDiagonal = 4;
+
+/// Distance from every pixel to the nearest pixel where `target` is set, in thirds of a pixel
+/// (within 8 % of the Euclidean), into `out`: two passes of the 3-4 chamfer mask over all but a
+/// one-pixel frame (the frame keeps its start: a target pixel or far).
+void distanceTo(const std::vector<char> &target, int w, int h, std::vector<int> &out)
+{
+    constexpr int far = 1 << 28;
+    out.resize(target.size());
+    for (size_t i = 0; i < target.size(); ++i)
+        out[i] = target[i] ? 0 : far;
+    const ptrdiff_t W = w;
+    for (int y = 1; y < h - 1; ++y) {
+        int *row = out.data() + y * W;
+        const int *up = row - W;
+        // The row above first (no dependency along the row: vectorised), then the left neighbour.
+        for (int x = 1; x < w - 1; ++x)
+            row[x] = std::min({row[x], up[x] + kAcross, up[x - 1] + kDiagonal, up[x + 1] + kDiagonal});
+        for (int x = 1; x < w - 1; ++x)
+            row[x] = std::min(row[x], row[x - 1] + kAcross);
+    }
+    for (int y = h - 2; y >= 1; --y) {
+        int *row = out.data() + y * W;
+        const int *down = row + W;
+        for (int x = 1; x < w - 1; ++x)
+            row[x] = std::min({row[x], down[x] + kAcross, down[x - 1] + kDiagonal, down[x + 1] + kDiagonal});
+        for (int x = w - 2; x >= 1; --x)
+            row[x] = std::min(row[x], row[x + 1] + kAcross);
+    }
+}
+
+} // namespace
+
+double rasterSpikeReach(const uchar *bits, int width, int height, qsizetype bytesPerLine)
+{
+    if (!bits || width <= 0 || height <= 0)
+        return 0.0;
+    thread_local SpikeScratch s;
+    // A frame of background around the raster, for the chamfer mask's reach.
+    const int w = width + 2, h = height + 2;
+    const size_t n = size_t(w) * size_t(h);
+    s.ink.assign(n, 0);
+    int inked = 0;
+    for (int y = 0; y < height; ++y) {
+        const uchar *row = bits + y * bytesPerLine;
+        char *out = s.ink.data() + size_t(y + 1) * size_t(w) + 1;
+        for (int x = 0; x < width; ++x)
+            if (row[x]) {
+                out[x] = 1;
+                ++inked;
+            }
+    }
+    if (inked == 0)
+        return 0.0;
+    s.target.resize(n);
+    for (size_t i = 0; i < n; ++i)
+        s.target[i] = !s.ink[i]; // the background
+    distanceTo(s.target, w, h, s.depth);
+    s.depths.clear();
+    for (size_t i = 0; i < n; ++i)
+        if (s.ink[i])
+            s.depths.push_back(s.depth[i]);
+    const size_t at = std::min(s.depths.size() - 1, size_t(0.95 * double(s.depths.size())));
+    std::nth_element(s.depths.begin(), s.depths.begin() + qsizetype(at), s.depths.end());
+    const double radius = std::max(1.0, 0.25 * s.depths[at] / kAcross); // px
+    const double steps = radius * kAcross;
+    // Opening by the disc: the ink deeper than the radius (the core), grown back by it. The
+    // distance from what the opening keeps is the distance from the core less the radius.
+    for (size_t i = 0; i < n; ++i)
+        s.target[i] = s.ink[i] && s.depth[i] > steps;
+    distanceTo(s.target, w, h, s.toCore);
+    int reach = 0;
+    for (size_t i = 0; i < n; ++i)
+        if (s.ink[i])
+            reach = std::max(reach, s.toCore[i]);
+    return std::max(0.0, reach - steps) / steps;
+}
+
+double pathSpikeReach(const QPainterPath &path)
+{
+    const QRectF box = path.boundingRect();
+    const double side = std::max(box.width(), box.height());
+    if (path.isEmpty() || !(side > 0.0) || !std::isfinite(side))
+        return 0.0;
+    const QImage image = rasterizeFilled(path, (kSpikeRasterSide - 5) / side, kSpikeRasterSide);
+    if (image.isNull())
+        return 0.0;
+    return rasterSpikeReach(image.constBits(), image.width(), image.height(), image.bytesPerLine());
 }
 
 } // namespace callipack::geometry

@@ -13,6 +13,7 @@
 #include <future>
 #include <limits>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 
@@ -321,7 +322,25 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
     // may rank on a thinned one: WarpPlan::scoresThinned); made here, not kept in the jobs, so
     // that memory does not grow with the letters.
     std::map<const Job *, std::unique_ptr<MatchPlan>> matchPlans;
+    // A whole drawing with a spike (a sliver the warp pulled out to its region's corner: the
+    // 24 MP elephant's "p", a hand's "a"; geometry::rasterSpikeReach) is passed over for the next
+    // whole one, and taken only when none is found; a candidate with only such drawings is not
+    // torn. The unwarped glyph's own reach (a serif, a pointed apex) is allowed for.
+    std::optional<Option> spikedWhole;
+    std::set<const Job *> spiked;
+    bool lastSpiked = false;
+    std::map<const Job *, double> cleanReach;
+    auto isSpiked = [&](const Job *job, const QPainterPath &drawn) {
+        const double reach = geometry::pathSpikeReach(drawn);
+        if (reach <= geometry::kSpikeReach)
+            return false;
+        auto clean = cleanReach.find(job);
+        if (clean == cleanReach.end())
+            clean = cleanReach.emplace(job, geometry::pathSpikeReach(outlinePath(job->contours))).first;
+        return reach > clean->second + geometry::kSpikeMargin;
+    };
     auto firstWhole = [&](const Job *job, const std::vector<Scored> &shifts, const WarpPlan &plan) {
+        lastSpiked = false;
         for (const Scored &scored : shifts) {
             if (budget-- <= 0)
                 return false;
@@ -359,6 +378,13 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
                 choice.job = job;
                 choice.scored = exact;
                 choice.outline = drawn;
+            }
+            if (isWhole && isSpiked(job, drawn)) {
+                spiked.insert(job);
+                lastSpiked = true;
+                if (!spikedWhole)
+                    spikedWhole = Option{job, exact, std::move(drawn)};
+                continue;
             }
             if (isWhole) {
                 whole.push_back({job, exact, std::move(drawn)});
@@ -418,7 +444,8 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
             }
             if (firstWhole(e.job, {e.scored}, *found->second))
                 break;
-            drawnTorn[e.job] = true;
+            if (!lastSpiked)
+                drawnTorn[e.job] = true;
         }
         for (const Job *job : tried)
             if (drawnTorn.count(job) && (whole.empty() || whole.front().job != job))
@@ -432,7 +459,7 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
             tried.push_back(job);
             budget = std::max(budget, int(job->best.size())); // the cheapest few are always drawn
             const std::shared_ptr<WarpPlan> plan = planOf(job);
-            if (!plan || !firstWhole(job, job->best, *plan))
+            if (!plan || (!firstWhole(job, job->best, *plan) && !spiked.count(job)))
                 choice.torn.append(job);
         }
         // None of the cheapest correspondences is whole: the candidates' other ones, cheapest
@@ -449,6 +476,10 @@ Choice choose(const std::vector<const Job *> &ranked, const MatchSettings &setti
                 }
             }
         }
+    }
+    if (whole.empty() && spikedWhole) {
+        whole.push_back(std::move(*spikedWhole));
+        choice.torn.removeAll(whole.front().job);
     }
     if (whole.empty())
         return choice;

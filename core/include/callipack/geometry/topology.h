@@ -44,4 +44,24 @@ CALLIPACK_CORE_EXPORT Topology pathTopology(const QPainterPath &path, double pix
 /// (the size callipack-measure draws its unwarped reference at).
 CALLIPACK_CORE_EXPORT Topology glyphTopology(const QPainterPath &emOutline, double speck = kTopologySpeck);
 
+/// How far the longest spike of a bi-level raster (nonzero is ink) reaches out, in units of
+/// r, a quarter of its thick strokes' half width (the 95th percentile of the ink's distance to
+/// the background): the ink an opening by a disc of radius r removes, measured by its distance to
+/// what the opening keeps. Unwarped letters of the four default typefaces reach at most 1.7 (a
+/// "Q"'s tail; tst_topology), 0.20 at the median of 2,494 drawings chosen in the shared and
+/// tuxpaint packings; a sliver that a warp pulled out to its region's corner 3–7 (the
+/// 24-megapixel elephant's "p" 3.6, a hand's "a" 6.8). 0 for an empty raster. Distances by
+/// Borgefors' 3-4 chamfer mask, within 8 % of the Euclidean (core does not link OpenCV; an exact
+/// transform cost three times as much).
+CALLIPACK_CORE_EXPORT double rasterSpikeReach(const uchar *bits, int width, int height, qsizetype bytesPerLine);
+
+/// rasterSpikeReach() of a filled path drawn kSpikeRasterSide px on its longer side, whatever
+/// its size: a spike is a property of the drawing, not of the container's resolution.
+inline constexpr int kSpikeRasterSide = 96;
+CALLIPACK_CORE_EXPORT double pathSpikeReach(const QPainterPath &path);
+
+/// A reach beyond this, and beyond the unwarped glyph's own by kSpikeMargin, is a spike.
+inline constexpr double kSpikeReach = 3.0;
+inline constexpr double kSpikeMargin = 1.5;
+
 } // namespace callipack::geometry
