@@ -10,6 +10,8 @@
 #include <callipack/stages/progress.h>
 #include <callipack/stages/warper.h>
 
+#include <support/fake_stages.h>
+
 #include <QTest>
 
 #include <cmath>
@@ -92,26 +94,14 @@ public:
         t.translate(r.center().x(), r.bottom() - 2.0);
         t.scale(s, s);
         t.translate(-g.center().x(), -g.bottom());
-        stages::WarpOutput out;
+        QVector<QPolygonF> outline;
         for (const QPolygonF &c : m_in.glyph)
-            out.outline.append(t.map(c));
-        out.sourcePoints = m_in.region;
-        out.warpedPoints = m_in.region;
-        out.warpedArea = out.regionArea = 1.0;
-        return out;
+            outline.append(t.map(c));
+        return testsupport::madeUpOutput(m_in, outline);
     }
 
 private:
     stages::WarpInput m_in;
-};
-
-class FootWarper : public stages::Warper
-{
-public:
-    std::unique_ptr<stages::WarpPlan> plan(const stages::WarpInput &in, const QVariantMap &) const override
-    {
-        return std::make_unique<FootPlan>(in);
-    }
 };
 
 class FlatPlan : public stages::MatchPlan
@@ -138,7 +128,7 @@ public:
 struct MatchRig {
     model::ProjectData d;
     const geometry::GlyphProvider glyphs;
-    const FootWarper warper;
+    const testsupport::FunctionWarper warper = testsupport::warperOf<FootPlan>();
     const FlatMatcher matcher;
     stages::MatchSettings settings;
     stages::SimpleProgress progress;

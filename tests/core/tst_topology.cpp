@@ -10,6 +10,8 @@
 #include <callipack/stages/progress.h>
 #include <callipack/stages/warper.h>
 
+#include <support/fake_stages.h>
+
 #include <QPainter>
 #include <QTest>
 
@@ -428,7 +430,7 @@ void TestTopology::lettersHaveNoSpikes()
 
 namespace {
 
-/// A warper with two correspondences: the glyph scaled into its region, shift 0 with a sliver
+/// A plan with two correspondences: the glyph scaled into its region, shift 0 with a sliver
 /// pulled out to the region's corner (when `spikeBoth`, shift 1 too), shift 1 plain; the matcher
 /// prices shift 0 lower.
 class SliverPlan : public stages::WarpPlan
@@ -446,15 +448,15 @@ public:
         t.translate(r.left(), r.top() + 0.3 * r.height());
         t.scale(r.width() / g.width(), 0.7 * r.height() / g.height());
         t.translate(-g.left(), -g.top());
-        stages::WarpOutput out;
+        QVector<QPolygonF> outline;
         for (const QPolygonF &c : m_in.glyph)
-            out.outline.append(t.map(c));
+            outline.append(t.map(c));
         if (shift == 0 || m_spikeBoth) {
             // A sliver from the glyph's top to the region's top right corner, as one more
             // contour overlapping the glyph (the drawing's fill is odd-even: it is unioned).
             QPainterPath drawn;
             drawn.setFillRule(Qt::WindingFill);
-            for (const QPolygonF &c : out.outline)
+            for (const QPolygonF &c : outline)
                 drawn.addPolygon(c);
             const QRectF box = t.mapRect(g);
             QPainterPath sliver;
@@ -462,28 +464,14 @@ public:
             sliver.lineTo(box.center().x() + 3, box.top() + 6);
             sliver.lineTo(r.right(), r.top() - 6);
             sliver.closeSubpath();
-            out.outline = drawn.simplified().united(sliver).toSubpathPolygons();
+            outline = drawn.simplified().united(sliver).toSubpathPolygons();
         }
-        out.sourcePoints = m_in.region;
-        out.warpedPoints = m_in.region;
-        out.warpedArea = 1.0 + shift;
-        out.regionArea = 1.0;
-        return out;
+        return testsupport::madeUpOutput(m_in, outline, 1.0 + shift);
     }
 
 private:
     stages::WarpInput m_in;
     bool m_spikeBoth;
-};
-
-class SliverWarper : public stages::Warper
-{
-public:
-    bool spikeBoth = false;
-    std::unique_ptr<stages::WarpPlan> plan(const stages::WarpInput &in, const QVariantMap &) const override
-    {
-        return std::make_unique<SliverPlan>(in, spikeBoth);
-    }
 };
 
 class ByAreaPlan : public stages::MatchPlan
@@ -494,15 +482,6 @@ public:
         model::MatchCosts c;
         c.total = c.area = 0.1 * warpedArea;
         return c;
-    }
-};
-
-class ByAreaMatcher : public stages::Matcher
-{
-public:
-    std::unique_ptr<stages::MatchPlan> plan(const QPolygonF &, const QVariantMap &) const override
-    {
-        return std::make_unique<ByAreaPlan>();
     }
 };
 
@@ -522,22 +501,25 @@ void TestTopology::aSpikedDrawingIsPassedOver()
     d.subregions.append({0, region});
     d.typefaces = {QStringLiteral("DejaVu Sans")};
     d.tryUpperCase = false;
-    SliverWarper warper;
-    const ByAreaMatcher matcher;
-    stages::MatchSettings settings;
-    settings.warper = &warper;
-    settings.matcher = &matcher;
-    settings.samples = 24;
-    stages::SimpleProgress progress;
+    const testsupport::FunctionWarper clean = testsupport::warperOf<SliverPlan>(false);
+    const testsupport::FunctionWarper spiked = testsupport::warperOf<SliverPlan>(true);
+    const testsupport::FunctionMatcher matcher([](const QPolygonF &) { return std::make_unique<ByAreaPlan>(); });
     QString error;
-    auto matched = stages::matchGlyphs(d, {}, m_glyphs, settings, progress, &error);
+    auto match = [&](const stages::Warper &warper) {
+        stages::MatchSettings settings;
+        settings.warper = &warper;
+        settings.matcher = &matcher;
+        settings.samples = 24;
+        stages::SimpleProgress progress;
+        return stages::matchGlyphs(d, {}, m_glyphs, settings, progress, &error);
+    };
+    auto matched = match(clean);
     QVERIFY2(matched && matched->size() == 1, qPrintable(error));
     QCOMPARE(matched->at(0).chosen.shift, 1);
     QVERIFY(!matched->at(0).chosen.torn);
     QVERIFY(pathSpikeReach(matched->at(0).outline) < kSpikeReach);
 
-    warper.spikeBoth = true;
-    matched = stages::matchGlyphs(d, {}, m_glyphs, settings, progress, &error);
+    matched = match(spiked);
     QVERIFY2(matched && matched->size() == 1, qPrintable(error));
     QCOMPARE(matched->at(0).chosen.shift, 0);
     QVERIFY(!matched->at(0).chosen.torn);

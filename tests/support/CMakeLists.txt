@@ -9,7 +9,8 @@ add_library(callipack-test-support STATIC
   style_test_support.h
   style_test_support.cpp
   container_test_support.h
-  container_test_support.cpp)
+  container_test_support.cpp
+  fake_stages.h)
 target_link_libraries(callipack-test-support PUBLIC Callipack::Core Qt6::Gui)
 target_include_directories(callipack-test-support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(callipack-test-support PRIVATE CALLIPACK_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
