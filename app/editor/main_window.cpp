@@ -419,6 +419,7 @@ bool MainWindow::setWord(const QString &word)
         return false;
     }
     m_document->undoStack().push(new commands::SetTextCommand(&m_document->project(), letters));
+    m_messageBar->retire(tr("Cannot Set the Text"));
     statusBar()->showMessage(tr("Now place the letters: drag them, or Auto Place"), kStatusMessageTimeout);
     return true;
 }

@@ -512,6 +512,7 @@ void MainWindow::onStageFinished(const StageRunner::Outcome &outcome)
         m_document->undoStack().push(new commands::StageRunCommand(
             &m_document->project(), outcome.text, outcome.parts, outcome.result));
         statusBar()->showMessage(tr("Done: %1").arg(outcome.text), kStatusMessageTimeout);
+        m_messageBar->retire(m_stageFailureTitle);
         applied = true;
         if (!m_keptLockedMessage.isEmpty())
             statusBar()->showMessage(tr("Done: %1; %2").arg(outcome.text, m_keptLockedMessage), 2 * kStatusMessageTimeout);

@@ -2728,6 +2728,15 @@ void TestMainWindow::mistakesGoToTheMessageBar()
     bar->actionButton()->click();
     QCOMPARE(ran, 1);
     QVERIFY(!bar->isVisible());
+    // A mistake put right is no longer said: a text of spaces is refused in the bar, a text set
+    // then closes it; an error about something else stays.
+    QVERIFY(!window.setWord(QStringLiteral("   ")));
+    QVERIFY2(bar->isVisible() && bar->text().contains(QStringLiteral("Type a text")), qPrintable(bar->text()));
+    QVERIFY(window.setWord(QStringLiteral("cow")));
+    QVERIFY(!bar->isVisible());
+    bar->showMessage(callipack::app::MessageBar::Kind::Error, QStringLiteral("Cannot Export"), QStringLiteral("The disk is full."));
+    QVERIFY(window.setWord(QStringLiteral("horse")));
+    QVERIFY2(bar->isVisible() && bar->text().contains(QStringLiteral("disk is full")), qPrintable(bar->text()));
 }
 
 void TestMainWindow::lettersListAndCanvasSelectTogether()

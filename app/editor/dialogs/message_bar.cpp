@@ -56,6 +56,7 @@ void MessageBar::showMessage(Kind kind, const QString &title, const QString &mes
                              std::function<void()> action)
 {
     m_kind = kind;
+    m_title = title;
     m_run = std::move(action);
     const QStyle::StandardPixmap icon = kind == Kind::Error ? QStyle::SP_MessageBoxCritical
         : kind == Kind::Warning                            ? QStyle::SP_MessageBoxWarning
@@ -77,6 +78,12 @@ void MessageBar::showMessage(Kind kind, const QString &title, const QString &mes
         m_timer->start(10000);
     else
         m_timer->stop();
+}
+
+void MessageBar::retire(const QString &title)
+{
+    if (!isHidden() && m_kind != Kind::Note && m_title == title)
+        hide();
 }
 
 QString MessageBar::text() const

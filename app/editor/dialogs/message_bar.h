@@ -12,8 +12,8 @@ namespace callipack::app {
 
 /// A strip above the canvas for what went wrong or needs attention (issue 18, item 8): the
 /// message, an action button where one helps, and a close button; the work goes on, nothing
-/// modal. An error or warning stays until it is closed, replaced or its action taken; a note
-/// goes after a while.
+/// modal. An error or warning stays until it is closed, replaced, its action taken or the action
+/// it was about succeeds (retire()); a note goes after a while.
 class MessageBar : public QFrame
 {
     Q_OBJECT
@@ -26,6 +26,9 @@ public:
     void showMessage(Kind kind, const QString &title, const QString &message, const QString &actionText = {},
                      std::function<void()> action = {});
     Kind kind() const { return m_kind; }
+    /// Closes an error or warning titled `title` (what failed: "Cannot Set the Text"), once that
+    /// succeeds: a mistake put right is no longer said. Other messages stay.
+    void retire(const QString &title);
     /// What is shown, title and message as plain text ("" when hidden).
     QString text() const;
     QPushButton *actionButton() const { return m_action; }
@@ -40,6 +43,7 @@ private:
     std::function<void()> m_run;
     Kind m_kind = Kind::Note;
     QString m_plain;
+    QString m_title;
 };
 
 } // namespace callipack::app
