@@ -1481,149 +1481,159 @@
 <context>
     <name>callipack::app::DocumentLifecycle</name>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="43"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="45"/>
         <source>Callipack projects (*.callipack)</source>
         <translation>Callipack-Projekte (*.callipack)</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="44"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="46"/>
         <source>All files (*)</source>
         <translation>Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="53"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="55"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="54"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="56"/>
         <source>The document “%1” has unsaved changes.</source>
         <translation>Das Dokument „%1“ hat ungespeicherte Änderungen.</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="56"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="58"/>
         <source>Do you want to save your changes?</source>
         <translation>Möchten Sie die Änderungen speichern?</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="99"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="241"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="101"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="243"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="123"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="397"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="125"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="399"/>
         <source>&lt;New document&gt;</source>
         <translation>&lt;Neues Dokument&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="125"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="127"/>
         <source>New project</source>
         <translation>Neues Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="133"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="135"/>
         <source>Open Project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="152"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="154"/>
         <source>Cannot Open Project</source>
         <translation>Projekt kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="153"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="218"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="155"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="220"/>
         <source>Cannot open “%1”.</source>
         <translation>„%1“ kann nicht geöffnet werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="161"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="221"/>
-        <location filename="../app/editor/document_lifecycle.cpp" line="393"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="163"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="223"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="395"/>
         <source>&lt;Opened %1&gt;</source>
         <translation>&lt;%1 geöffnet&gt;</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="163"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="165"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="180"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="182"/>
         <source>Save Project As</source>
         <translation>Projekt speichern unter</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="199"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="201"/>
         <source>Cannot Save Project</source>
         <translation>Projekt kann nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="200"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="202"/>
         <source>Cannot save “%1”.</source>
         <translation>„%1“ kann nicht gespeichert werden.</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="207"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="209"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="218"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="220"/>
         <source>Cannot Revert</source>
         <translation>Neu laden nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="223"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="225"/>
         <source>Reverted to %1</source>
         <translation>Auf %1 zurückgesetzt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="295"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="297"/>
         <source>&amp;Clear Menu</source>
         <translation>Menü &amp;leeren</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="328"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="330"/>
         <source>Autosave failed: %1</source>
         <translation>Automatische Sicherung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="388"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="390"/>
         <source>Cannot Recover</source>
         <translation>Wiederherstellung nicht möglich</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="399"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="401"/>
         <source>Recover unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="405"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="407"/>
         <source>Recovered unsaved changes</source>
         <translation>Ungespeicherte Änderungen wiederhergestellt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="414"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="416"/>
         <source>Callipack did not close normally. Unsaved changes to %1 from %2 were kept.</source>
         <translation>Callipack wurde nicht normal beendet. Ungespeicherte Änderungen an %1 vom %2 wurden aufbewahrt.</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="415"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="417"/>
         <source>an untitled project</source>
         <translation>einem unbenannten Projekt</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="419"/>
+        <location filename="../app/editor/document_lifecycle.cpp" line="423"/>
+        <source>Recovering them opens that project in place of %1.</source>
+        <translation>Beim Wiederherstellen wird dieses Projekt anstelle von %1 geöffnet.</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/document_lifecycle.cpp" line="429"/>
         <source>Recover Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen wiederherstellen</translation>
     </message>
     <message>
-        <location filename="../app/editor/document_lifecycle.cpp" line="419"/>
-        <source>Recover them?</source>
-        <translation>Sollen sie wiederhergestellt werden?</translation>
+        <location filename="../app/editor/document_lifecycle.cpp" line="430"/>
+        <source>Recover</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <location filename="../app/editor/document_lifecycle.cpp" line="431"/>
+        <source>Discard Them</source>
+        <translation>Verwerfen</translation>
     </message>
 </context>
 <context>
@@ -1805,12 +1815,12 @@
         <translation>Den oben eingegebenen Text setzen (Strg+Eingabe)</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="105"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="106"/>
         <source>One case per word</source>
         <translation>Eine Schreibweise je Wort</translation>
     </message>
     <message>
-        <location filename="../app/editor/docks/letters_widget.cpp" line="106"/>
+        <location filename="../app/editor/docks/letters_widget.cpp" line="105"/>
         <source>One case for the text</source>
         <translation>Eine Schreibweise für den Text</translation>
     </message>
@@ -2305,7 +2315,7 @@
         <translation>Die ausgewählten oder alle Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="441"/>
+        <location filename="../app/editor/main_window.cpp" line="446"/>
         <location filename="../app/editor/main_window_actions.cpp" line="186"/>
         <source>Warp &amp;&amp; Match</source>
         <translation>Verzerren &amp;&amp; Zuordnen</translation>
@@ -2442,17 +2452,18 @@
         <translation>Der zu packende Text; Eingabe setzt ihn. „↵“ trennt Zeilen (das Text-Dock bearbeitet sie als Zeilen).</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="381"/>
+        <location filename="../app/editor/main_window.cpp" line="385"/>
         <source>Type a text to pack.</source>
         <translation>Einen zu packenden Text eingeben.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="383"/>
+        <location filename="../app/editor/main_window.cpp" line="387"/>
         <source>This text cannot be packed: %1.</source>
         <translation>Dieser Text kann nicht gepackt werden: %1.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="413"/>
+        <location filename="../app/editor/main_window.cpp" line="417"/>
+        <location filename="../app/editor/main_window.cpp" line="422"/>
         <source>Cannot Set the Text</source>
         <translation>Text kann nicht gesetzt werden</translation>
     </message>
@@ -2941,7 +2952,7 @@
     <message>
         <location filename="../app/editor/main_window_frame.cpp" line="464"/>
         <source>2 Letters</source>
-        <translation>2 Wort</translation>
+        <translation>2 Buchstaben</translation>
     </message>
     <message>
         <location filename="../app/editor/main_window_frame.cpp" line="491"/>
@@ -2979,12 +2990,12 @@
         <translation>Die Einstellungen von %1 sind ungültig: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="399"/>
+        <location filename="../app/editor/main_window.cpp" line="403"/>
         <source>The character U+FFFC stands for an imported shape; add shapes with File › Import Shape as Letter.</source>
         <translation>Das Zeichen U+FFFC steht für eine importierte Form; Formen fügen Sie mit Datei › Form als Buchstaben importieren hinzu.</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="418"/>
+        <location filename="../app/editor/main_window.cpp" line="423"/>
         <source>Now place the letters: drag them, or Auto Place</source>
         <translation>Jetzt die Buchstaben platzieren: ziehen oder verteilen</translation>
     </message>
@@ -3132,72 +3143,72 @@
         <translation>ein Stil-Plugin</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="429"/>
+        <location filename="../app/editor/main_window.cpp" line="434"/>
         <source>&amp;Warp &amp;&amp; Match the Selected Letter</source>
         <translation>Den ausgewählten Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="430"/>
+        <location filename="../app/editor/main_window.cpp" line="435"/>
         <source>Warp and match the selected letter (F7); click an empty place to select none</source>
         <translation>Den ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="432"/>
+        <location filename="../app/editor/main_window.cpp" line="437"/>
         <source>&amp;Warp &amp;&amp; Match %1 Selected Letters</source>
         <translation>%1 ausgewählte Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="433"/>
+        <location filename="../app/editor/main_window.cpp" line="438"/>
         <source>Warp and match the %1 selected letters (F7); click an empty place to select none</source>
         <translation>Die %1 ausgewählten Buchstaben verzerren und zuordnen (F7); ein Klick auf eine leere Stelle hebt die Auswahl auf</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="435"/>
+        <location filename="../app/editor/main_window.cpp" line="440"/>
         <source>&amp;Warp &amp;&amp; Match the Letter</source>
         <translation>Den Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="436"/>
+        <location filename="../app/editor/main_window.cpp" line="441"/>
         <source>Warp and match the letter (F7)</source>
         <translation>Den Buchstaben verzerren und zuordnen (F7)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="438"/>
+        <location filename="../app/editor/main_window.cpp" line="443"/>
         <source>&amp;Warp &amp;&amp; Match All %1 Letters</source>
         <translation>Alle %1 Buchstaben &amp;zuordnen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="439"/>
+        <location filename="../app/editor/main_window.cpp" line="444"/>
         <source>Warp and match all %1 letters (F7); select letters to match only them</source>
         <translation>Alle %1 Buchstaben verzerren und zuordnen (F7); ausgewählte Buchstaben werden allein zugeordnet</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="470"/>
+        <location filename="../app/editor/main_window.cpp" line="475"/>
         <source>Pack This Thin Part Too</source>
         <translation>Diesen dünnen Teil auch packen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="471"/>
+        <location filename="../app/editor/main_window.cpp" line="476"/>
         <source>Delete Forced Cluster</source>
         <translation>Erzwungene Gruppe löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="472"/>
+        <location filename="../app/editor/main_window.cpp" line="477"/>
         <source>Delete Word Region</source>
         <translation>Wortbereich löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="473"/>
+        <location filename="../app/editor/main_window.cpp" line="478"/>
         <source>Delete Exclusion Curve</source>
         <translation>Ausschlusskurve löschen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="477"/>
+        <location filename="../app/editor/main_window.cpp" line="482"/>
         <source>Remove the exclusion Auto Place drew round this part; subdivide again to give it to a letter</source>
         <translation>Den Ausschluss entfernen, den das automatische Verteilen um diesen Teil gezogen hat; erneut unterteilen, um ihn einem Buchstaben zu geben</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window.cpp" line="478"/>
+        <location filename="../app/editor/main_window.cpp" line="483"/>
         <source>Remove this curve; subdivide again to see the change</source>
         <translation>Diese Kurve entfernen; erneut unterteilen, um die Änderung zu sehen</translation>
     </message>
@@ -3227,53 +3238,53 @@
         <translation>Fertig: %1</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="517"/>
-        <location filename="../app/editor/main_window_stages.cpp" line="528"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="518"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="529"/>
         <source>Done: %1; %2</source>
         <translation>Fertig: %1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="520"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="521"/>
         <source>1 glyph dropped</source>
         <translation>1 Glyphe entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="520"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="521"/>
         <source>%1 glyphs dropped</source>
         <translation>%1 Glyphen entfallen</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="522"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="523"/>
         <source> (Warp &amp; Match draws them in the new subregions)</source>
         <translation> (Verzerren &amp; Zuordnen zeichnet sie in den neuen Teilbereichen)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="525"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="526"/>
         <source>; ‘%1’ could not be re-fitted and is kept as it was: %2</source>
         <translation>; ‚%1‘ ließ sich nicht neu einpassen und bleibt, wie es war: %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="535"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="536"/>
         <source>%1; %2</source>
         <translation>%1; %2</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="538"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="539"/>
         <source>‘%1’ (letter %2)</source>
         <translation>‚%1‘ (Buchstabe %2)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="541"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="542"/>
         <source>%1 could not be matched: %2 (marked on the canvas)</source>
         <translation>%1 konnte nicht zugeordnet werden: %2 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="542"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="543"/>
         <source>%1 letters could not be matched, %2 first: %3 (marked on the canvas)</source>
         <translation>%1 Buchstaben konnten nicht zugeordnet werden, zuerst %2: %3 (auf der Fläche markiert)</translation>
     </message>
     <message>
-        <location filename="../app/editor/main_window_stages.cpp" line="548"/>
+        <location filename="../app/editor/main_window_stages.cpp" line="549"/>
         <source>Canceled; the project is unchanged</source>
         <translation>Abgebrochen; das Projekt ist unverändert</translation>
     </message>

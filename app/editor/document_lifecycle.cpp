@@ -15,6 +15,8 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
@@ -414,11 +416,23 @@ void DocumentLifecycle::offerRecovery()
         const QString description = tr("Callipack did not close normally. Unsaved changes to %1 from %2 were kept.")
                                         .arg(origin.isEmpty() ? tr("an untitled project") : QDir::toNativeSeparators(origin),
                                              QLocale().toString(QFileInfo(autosave).lastModified(), QLocale::ShortFormat));
-        const bool recover = m_recoveryPrompt
-            ? m_recoveryPrompt(m_host.window, description)
-            : QMessageBox::question(m_host.window, tr("Recover Unsaved Changes"), description + QLatin1Char('\n') + tr("Recover them?"),
-                                    QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes)
-                  == QMessageBox::Yes;
+        // Recovering opens the project the changes belong to: said when another is open (the
+        // editor started with a file), so that it does not come as a surprise.
+        const QString open = m_document->fileName();
+        const QString said = !open.isEmpty() && QFileInfo(open) != QFileInfo(origin)
+            ? description + QLatin1Char(' ') + tr("Recovering them opens that project in place of %1.").arg(QDir::toNativeSeparators(open))
+            : description;
+        bool recover = false;
+        if (m_recoveryPrompt) {
+            recover = m_recoveryPrompt(m_host.window, said);
+        } else {
+            QMessageBox box(QMessageBox::Question, tr("Recover Unsaved Changes"), said, QMessageBox::NoButton, m_host.window);
+            QPushButton *recoverButton = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
+            box.addButton(tr("Discard Them"), QMessageBox::DestructiveRole);
+            box.setDefaultButton(recoverButton);
+            box.exec();
+            recover = box.clickedButton() == recoverButton;
+        }
         if (recover) {
             recoverAutosave(autosave);
             return; // one document per window

@@ -1663,6 +1663,7 @@ void TestMainWindow::autosaveIsOfferedAfterACrash()
     t.window.offerRecovery();
     QCOMPARE(asked.size(), 1);
     QVERIFY(asked.first().contains(QStringLiteral("work.callipack")));
+    QVERIFY2(!asked.first().contains(QStringLiteral("in place of")), qPrintable(asked.first()));
     QVERIFY(!QFile::exists(autosave));
     QCOMPARE(t.window.document().fileName(), copy);
     QVERIFY(t.window.isWindowModified());
@@ -1675,13 +1676,20 @@ void TestMainWindow::autosaveIsOfferedAfterACrash()
     QVERIFY(t.window.saveTo(copy));
     QVERIFY(!QFile::exists(t.window.autosaveFile()));
 
-    // Declining drops it.
+    // Declining drops it. With another project open (the editor started with a file), the
+    // question says that recovering would open the changes' project in its place.
     callipack::io::saveProject(edited, autosave, nullptr);
     TestWindow u;
-    u.window.setRecoveryPrompt([](QWidget *, const QString &) { return false; });
+    QVERIFY(u.window.openFile(kSample));
+    QString question;
+    u.window.setRecoveryPrompt([&question](QWidget *, const QString &description) {
+        question = description;
+        return false;
+    });
     u.window.offerRecovery();
     QVERIFY(!QFile::exists(autosave));
-    QVERIFY(u.project().letters().isEmpty());
+    QVERIFY2(question.contains(QStringLiteral("in place of")) && question.contains(QFileInfo(kSample).fileName()), qPrintable(question));
+    QCOMPARE(QFileInfo(u.window.document().fileName()), QFileInfo(kSample));
 }
 
 namespace {
