@@ -1187,9 +1187,25 @@
 <context>
     <name>RegionPaths</name>
     <message>
-        <location filename="../plugins/subdivide-levelset/region_paths.cpp" line="199"/>
+        <location filename="../plugins/subdivide-levelset/region_paths.cpp" line="211"/>
         <source>Letter %1&apos;s subregion is too small to survive smoothing; its unsmoothed region is traced instead.</source>
         <translation>Der Teilbereich von Buchstabe %1 ist zu klein für die Glättung; stattdessen wird sein ungeglätteter Bereich nachgezeichnet.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../plugins/subdivide-levelset/region_paths.cpp" line="220"/>
+        <source>%1 and %n more</source>
+        <translation>
+            <numerusform>%1 und %n weiterer</numerusform>
+            <numerusform>%1 und %n weitere</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../plugins/subdivide-levelset/region_paths.cpp" line="222"/>
+        <source>%n letters&apos; subregions are too small to survive smoothing (letters %1); their unsmoothed regions are traced instead.</source>
+        <translation>
+            <numerusform>Der Teilbereich von %n Buchstaben ist zu klein für die Glättung (Buchstabe %1); stattdessen wird sein ungeglätteter Bereich nachgezeichnet.</numerusform>
+            <numerusform>Die Teilbereiche von %n Buchstaben sind zu klein für die Glättung (Buchstaben %1); stattdessen werden ihre ungeglätteten Bereiche nachgezeichnet.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

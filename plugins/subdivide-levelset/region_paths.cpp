@@ -163,6 +163,7 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
     const cv::Rect image(0, 0, labels.cols, labels.rows);
 
     QVector<QPainterPath> paths(n);
+    std::vector<int> tracedRaw; // letters (1-based) traced unsmoothed
     for (int i = 0; i < n; ++i) {
         if (progress)
             progress->checkCanceled();
@@ -195,10 +196,7 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
             path = traceMask(keepOnePiece(region, seedInCrop), offset, settings.curveTolerance,
                              settings.cornerThreshold);
         if (path.isEmpty()) {
-            if (notes)
-                *notes << Text::tr("Letter %1's subregion is too small to survive smoothing; its "
-                                   "unsmoothed region is traced instead.")
-                              .arg(i + 1);
+            tracedRaw.push_back(i + 1);
             path = traceMask(keepOnePiece(raw, seedInCrop), offset, settings.curveTolerance,
                              settings.cornerThreshold, 0);
         }
@@ -207,6 +205,24 @@ QVector<QPainterPath> regionPaths(const cv::Mat1w &labels, const cv::Mat1b &usab
             path.setFillRule(Qt::OddEvenFill);
         }
         paths[i] = path;
+    }
+    // One note for them all: a text too long for its shape had a thousand of them.
+    if (notes && tracedRaw.size() == 1) {
+        *notes << Text::tr("Letter %1's subregion is too small to survive smoothing; its "
+                           "unsmoothed region is traced instead.")
+                      .arg(tracedRaw.front());
+    } else if (notes && tracedRaw.size() > 1) {
+        constexpr size_t kNamed = 12;
+        QStringList named;
+        for (size_t k = 0; k < std::min(tracedRaw.size(), kNamed); ++k)
+            named << QString::number(tracedRaw[k]);
+        const QString which = tracedRaw.size() > kNamed
+            ? Text::tr("%1 and %n more", nullptr, int(tracedRaw.size() - kNamed)).arg(named.join(QStringLiteral(", ")))
+            : named.join(QStringLiteral(", "));
+        *notes << Text::tr("%n letters' subregions are too small to survive smoothing (letters %1); their "
+                           "unsmoothed regions are traced instead.",
+                           nullptr, int(tracedRaw.size()))
+                      .arg(which);
     }
     return paths;
 }

@@ -895,8 +895,10 @@ void TestSubdivideLevelSet::regionTooSmallToSmoothIsTracedRaw()
     QCOMPARE(result.subregions.size(), 24);
     for (const QPainterPath &path : result.subregions)
         QVERIFY(!path.isEmpty());
-    QVERIFY2(result.notes.join(QLatin1Char(' ')).contains(QLatin1String("unsmoothed")),
-             qPrintable(result.notes.join(QLatin1Char('\n'))));
+    // One note names them all (a text far too long for its shape had one line a letter).
+    const QStringList unsmoothed = result.notes.filter(QLatin1String("unsmoothed"));
+    QVERIFY2(unsmoothed.size() == 1, qPrintable(result.notes.join(QLatin1Char('\n'))));
+    QVERIFY2(unsmoothed.first().contains(QLatin1String("letters' subregions")), qPrintable(unsmoothed.first()));
     QVERIFY(partitionProblem(input, result).isEmpty());
 }
 
