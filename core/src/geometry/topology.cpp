@@ -11,7 +11,6 @@
 #include <cstring>
 #include <functional>
 #include <iterator>
-#include <limits>
 #include <list>
 #include <mutex>
 #include <string_view>

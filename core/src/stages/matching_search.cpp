@@ -13,9 +13,9 @@
 #include <future>
 #include <limits>
 #include <map>
-#include <set>
 #include <memory>
 #include <optional>
+#include <set>
 
 namespace callipack::stages::matching {
 
