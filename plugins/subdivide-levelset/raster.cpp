@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace callipack::subdivide {
 
@@ -49,30 +48,6 @@ cv::Mat1b rasterizePolygon(const QPolygonF &polygon, cv::Size size)
     path.setFillRule(Qt::WindingFill);
     return rasterizePath(path, QTransform(), size);
 }
-
-namespace {
-
-/// Where the run of bytes equal in being set to `row[x]` ends, from x (at most `width`): eight
-/// bytes at a time while they all agree (a silhouette's rows are a few long runs).
-int runEnd(const uchar *row, int x, int width)
-{
-    const bool set = row[x] != 0;
-    constexpr quint64 ones = 0x0101010101010101ull, highs = 0x8080808080808080ull;
-    while (x + 8 <= width) {
-        quint64 v;
-        std::memcpy(&v, row + x, 8);
-        // All eight clear, or (for set) none of the eight zero.
-        const bool same = set ? ((v - ones) & ~v & highs) == 0 : v == 0;
-        if (!same)
-            break;
-        x += 8;
-    }
-    while (x < width && (row[x] != 0) == set)
-        ++x;
-    return x;
-}
-
-} // namespace
 
 cv::Mat1b downscaledMask(const cv::Mat1b &mask, double scale)
 {
@@ -116,18 +91,17 @@ cv::Mat1b downscaledMask(const cv::Mat1b &mask, double scale)
     cv::Mat1b small = cv::Mat1b::zeros(size);
     std::vector<double> ends(size_t(w), 0.0), spans(size_t(w) + 1, 0.0);
     const double half = 0.5 * sx * sy * (1.0 - 1e-12);
-    int y = 0;
     for (int i = 0; i < h; ++i) {
         const double top = i * sy, bottom = i + 1 == h ? double(H) : (i + 1) * sy;
         std::fill(ends.begin(), ends.end(), 0.0);
         std::fill(spans.begin(), spans.end(), 0.0);
-        for (y = std::max(0, int(std::floor(top))); y < H && y < bottom; ++y) {
+        for (int y = std::max(0, int(std::floor(top))); y < H && y < bottom; ++y) {
             const double weight = std::min<double>(y + 1, bottom) - std::max<double>(y, top);
             if (weight <= 0.0)
                 continue;
             const uchar *row = mask.ptr<uchar>(y);
             for (int x = 0; x < W;) {
-                const int end = runEnd(row, x, W);
+                const int end = geometry::runEnd(row, x, W);
                 if (row[x]) {
                     const int a = cellFrom(x), b = cellTo(end);
                     if (a == b) {

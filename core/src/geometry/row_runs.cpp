@@ -19,16 +19,13 @@ RowRunParts::RowRunParts(const uchar *bits, int width, int height, qsizetype byt
         const uchar *row = bits + qsizetype(y) * bytesPerLine;
         current.clear();
         for (int x = 0; x < width;) {
-            if ((row[x] != 0) != set) {
-                ++x;
-                continue;
+            const int end = runEnd(row, x, width);
+            if ((row[x] != 0) == set) {
+                current.push_back(m_runs.size());
+                m_runs.push_back({y, x, end});
+                m_parent.push_back(m_parent.size());
             }
-            const int x0 = x;
-            while (x < width && (row[x] != 0) == set)
-                ++x;
-            current.push_back(m_runs.size());
-            m_runs.push_back({y, x0, x});
-            m_parent.push_back(m_parent.size());
+            x = end;
         }
         // Both lists are in x order: one sweep joins each run with those above it that touch it.
         std::size_t j = 0;

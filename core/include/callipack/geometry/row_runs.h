@@ -11,9 +11,30 @@
 #include <QtGlobal>
 
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 namespace callipack::geometry {
+
+/// Where the run of bytes that, like row[x], are set (non-zero) or clear ends: the first index
+/// from x (at most `width`) where that changes — eight bytes at a time while all eight agree, for
+/// the long runs of a silhouette's rows.
+inline int runEnd(const uchar *row, int x, int width)
+{
+    const bool set = row[x] != 0;
+    constexpr quint64 ones = 0x0101010101010101ull, highs = 0x8080808080808080ull;
+    while (x + 8 <= width) {
+        quint64 v;
+        std::memcpy(&v, row + x, 8);
+        // All eight clear, or (for set) none of the eight zero.
+        if (set ? ((v - ones) & ~v & highs) != 0 : v != 0)
+            break;
+        x += 8;
+    }
+    while (x < width && (row[x] != 0) == set)
+        ++x;
+    return x;
+}
 
 class CALLIPACK_CORE_EXPORT RowRunParts
 {
